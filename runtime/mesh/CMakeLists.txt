@@ -1,0 +1,1 @@
+mesher_add_stage(mesh LIBS Eigen3::Eigen)

@@ -1,0 +1,126 @@
+// The mesh: index-based arrays of points, tetrahedra, triangles and edge
+// segments (geogram style), with Netgen's face descriptors. Every stage that
+// produces elements writes into this type; io/ writes and reads it, check/
+// validates it.
+//
+// Conventions (all indices 0-based inside the program; writers convert):
+// - Tet (a,b,c,d) is positively oriented: det[b-a, c-a, d-a] > 0.
+//   (Netgen's .vol stores tets the other way round; the .vol writer swaps.)
+// - Domains are numbered 1..n; 0 means "outside / no domain", as in Netgen.
+// - 3D: a surface triangle (a,b,c) belongs to face descriptor `face`. Its
+//   normal (b-a) x (c-a) points from the descriptor's domain_in to its
+//   domain_out. This is Netgen's convention (checked against meshes saved by
+//   Netgen 6.2: the triangles of the unit cube's faces, domin 1 domout 0,
+//   have outward normals). So for domain k the triangles with domain_in == k
+//   are outward oriented, those with domain_out == k inward.
+// - 2D (dim == 2): points have z = 0, the triangles are the elements,
+//   counterclockwise, and carry their domain number in `domain` (face = -1).
+//   A segment (a,b) has domain `left` on its left (seen along a->b) and
+//   `right` on its right; `index` is its boundary-condition number.
+// - 3D segments: `index` is the edge number, `left`/`right` the face
+//   descriptors (0-based) of the two faces meeting there (-1 if none).
+#pragma once
+
+#include <array>
+#include <cassert>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mg {
+
+using Index = std::int32_t;
+using Vec3 = std::array<double, 3>;
+
+struct Tet {
+  std::array<Index, 4> v;
+  int domain = 1;
+};
+
+struct Triangle {
+  std::array<Index, 3> v;
+  Index face = -1;  // face descriptor (3D surface meshes)
+  int domain = 0;   // domain number (2D meshes)
+};
+
+struct Segment {
+  std::array<Index, 2> v;
+  int index = 0;  // 3D: edge number; 2D: boundary-condition number
+  int left = 0;   // 3D: face descriptor or -1; 2D: domain on the left
+  int right = 0;  // 3D: face descriptor or -1; 2D: domain on the right
+};
+
+// Netgen's face descriptor: which surface a face lies on, its boundary
+// condition, and the domains on either side (see the orientation rule above).
+struct FaceDescriptor {
+  int surface = 0;
+  int bc = 0;
+  int domain_in = 0;
+  int domain_out = 0;
+};
+
+class Mesh {
+ public:
+  explicit Mesh(int dim = 3) : dim_(dim) { assert(dim == 2 || dim == 3); }
+
+  int dim() const { return dim_; }
+  void set_dim(int d) { assert(d == 2 || d == 3); dim_ = d; }
+
+  // --- points
+  Index add_point(const Vec3& p) { points_.push_back(p); return Index(points_.size() - 1); }
+  Index num_points() const { return Index(points_.size()); }
+  const Vec3& point(Index i) const { assert(i >= 0 && i < num_points()); return points_[size_t(i)]; }
+  Vec3& point(Index i) { assert(i >= 0 && i < num_points()); return points_[size_t(i)]; }
+  const std::vector<Vec3>& points() const { return points_; }
+
+  // --- volume elements
+  Index add_tet(const Tet& t);
+  Index num_tets() const { return Index(tets_.size()); }
+  const Tet& tet(Index i) const { assert(i >= 0 && i < num_tets()); return tets_[size_t(i)]; }
+  Tet& tet(Index i) { assert(i >= 0 && i < num_tets()); return tets_[size_t(i)]; }
+  const std::vector<Tet>& tets() const { return tets_; }
+  void remove_tet(Index i) { assert(i >= 0 && i < num_tets()); tets_.erase(tets_.begin() + i); }
+
+  // --- surface elements (3D) / elements (2D)
+  Index add_triangle(const Triangle& t);
+  Index num_triangles() const { return Index(triangles_.size()); }
+  const Triangle& triangle(Index i) const { assert(i >= 0 && i < num_triangles()); return triangles_[size_t(i)]; }
+  Triangle& triangle(Index i) { assert(i >= 0 && i < num_triangles()); return triangles_[size_t(i)]; }
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  void remove_triangle(Index i) { assert(i >= 0 && i < num_triangles()); triangles_.erase(triangles_.begin() + i); }
+
+  // --- edge segments
+  Index add_segment(const Segment& s);
+  Index num_segments() const { return Index(segments_.size()); }
+  const Segment& segment(Index i) const { assert(i >= 0 && i < num_segments()); return segments_[size_t(i)]; }
+  Segment& segment(Index i) { assert(i >= 0 && i < num_segments()); return segments_[size_t(i)]; }
+  const std::vector<Segment>& segments() const { return segments_; }
+
+  // --- face descriptors
+  Index add_face_descriptor(const FaceDescriptor& f) { faces_.push_back(f); return Index(faces_.size() - 1); }
+  Index num_face_descriptors() const { return Index(faces_.size()); }
+  const FaceDescriptor& face_descriptor(Index i) const { assert(i >= 0 && i < num_face_descriptors()); return faces_[size_t(i)]; }
+  FaceDescriptor& face_descriptor(Index i) { assert(i >= 0 && i < num_face_descriptors()); return faces_[size_t(i)]; }
+  // The descriptor equal to f, added if there is none yet.
+  Index find_or_add_face_descriptor(const FaceDescriptor& f);
+
+  // --- names (optional): domain number -> name, bc number -> name
+  std::map<int, std::string> domain_names;
+  std::map<int, std::string> bc_names;
+
+  // Largest domain number used by any element or descriptor (0 if none).
+  int max_domain() const;
+  // Bounding box of all points: {min, max}; both zero for an empty mesh.
+  std::array<Vec3, 2> bounding_box() const;
+
+ private:
+  int dim_;
+  std::vector<Vec3> points_;
+  std::vector<Tet> tets_;
+  std::vector<Triangle> triangles_;
+  std::vector<Segment> segments_;
+  std::vector<FaceDescriptor> faces_;
+};
+
+}  // namespace mg
