@@ -15,6 +15,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # interpreter round identically (the property test compares them bit for bit)
 # and the predicates' error bounds hold.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+# GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 option(MESHER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MESHER_BUILD_BENCH "Build the Google Benchmark programs" ON)

@@ -2,11 +2,13 @@
 # and one emitter per output (see docs/ARCHITECTURE.md).
 add_library(rulec_front STATIC
   diagnostics.cpp
-  expr.cpp
+  ast.cpp
+  driver.cpp
   builder.cpp
   checker.cpp
   geometry.cpp
   match_plan.cpp
+  emit_common.cpp
   emit_tables.cpp
   emit_matchers.cpp)
 target_include_directories(rulec_front PUBLIC ${PROJECT_SOURCE_DIR})

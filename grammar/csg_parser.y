@@ -1,0 +1,124 @@
+// Grammar of the CSG geometry language (algebraic3d, paper section 5.3).
+// Style of Bison's calc++ example: C++ LALR(1) parser with variant values,
+// a driver owning the file name and the syntax tree, and a reentrant Flex
+// scanner (grammar/csg_lexer.l). Namespace mg::csg so that this parser and
+// the rule-language parser can be linked into one program.
+%skeleton "lalr1.cc"
+%require "3.6"
+%header
+%define api.namespace {mg::csg}
+%define api.parser.class {Parser}
+%define api.token.raw
+%define api.token.constructor
+%define api.value.type variant
+%define parse.assert
+%define parse.error detailed
+%locations
+
+%code requires {
+#include <string>
+#include <vector>
+#include "csg/ast.h"
+namespace mg::csg { class Driver; }
+}
+
+%param { mg::csg::Driver& drv } { void* scanner }
+
+%code {
+#include "csg/driver.h"
+// The reentrant scanner of csg_lexer.l (prefix csg).
+mg::csg::Parser::symbol_type csglex(mg::csg::Driver& drv, void* scanner);
+#define yylex csglex
+}
+
+%token END 0 "end of file"
+%token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo"
+%token AND "and" OR "or" NOT "not"
+%token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
+%token SEMI ";" COMMA "," ASSIGN "="
+%token PLUS "+" MINUS "-" STAR "*" SLASH "/"
+%token <std::string> NAME "name" PRIMITIVE "primitive" FLAG "flag"
+%token <double> NUMBER "number"
+
+%nterm <int> expr
+%nterm <double> num
+%nterm <std::vector<double>> numlist
+%nterm <std::vector<std::vector<double>>> arggroups
+%nterm <mg::csg::Flags> flags
+
+%left OR
+%left AND
+%precedence NOT
+%left PLUS MINUS
+%left STAR SLASH
+%precedence UMINUS
+
+%start file
+
+%%
+
+file: "algebraic3d" statements { drv.ast.end = drv.loc_of(@2.end); };
+
+statements: %empty | statements statement;
+
+statement:
+  "solid" NAME "=" expr flags ";" {
+    drv.ast.solids.push_back({$2, $4, $5, drv.loc_of(@2.begin)});
+  }
+| "tlo" NAME flags ";" {
+    drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin)});
+  }
+;
+
+expr:
+  expr "or" expr   { $$ = drv.binary(Expr::Kind::Or, $1, $3, @2); }
+| expr "and" expr  { $$ = drv.binary(Expr::Kind::And, $1, $3, @2); }
+| "not" expr       { $$ = drv.binary(Expr::Kind::Not, $2, -1, @1); }
+| "(" expr ")"     { $$ = $2; }
+| NAME             { $$ = drv.ref($1, @1); }
+| PRIMITIVE "(" arggroups ")" { $$ = drv.primitive($1, std::move($3), @1); }
+;
+
+arggroups:
+  numlist               { $$.push_back(std::move($1)); }
+| arggroups ";" numlist { $$ = std::move($1); $$.push_back(std::move($3)); }
+;
+
+numlist:
+  num             { $$.push_back($1); }
+| numlist "," num { $$ = std::move($1); $$.push_back($3); }
+;
+
+// Simple arithmetic in arguments: + - * / and unary minus.
+num:
+  NUMBER                 { $$ = $1; }
+| "(" num ")"            { $$ = $2; }
+| "-" num %prec UMINUS   { $$ = -$2; }
+| "+" num %prec UMINUS   { $$ = $2; }
+| num "+" num            { $$ = $1 + $3; }
+| num "-" num            { $$ = $1 - $3; }
+| num "*" num            { $$ = $1 * $3; }
+| num "/" num            {
+    if ($3 == 0.0) throw syntax_error(@2, "division by zero");
+    $$ = $1 / $3;
+  }
+;
+
+flags:
+  %empty { }
+| flags FLAG {
+    $$ = std::move($1); drv.apply_flag($$, $2, nullptr, @2);
+  }
+| flags FLAG "=" num {
+    $$ = std::move($1); std::vector<double> v{$4}; drv.apply_flag($$, $2, &v, @2);
+  }
+| flags FLAG "=" "[" numlist "]" {
+    $$ = std::move($1); drv.apply_flag_vector($$, $2, $5, @2);
+  }
+;
+
+%%
+
+void mg::csg::Parser::error(const location_type& l, const std::string& m) {
+  drv.fail(l, m);
+}

@@ -1,0 +1,155 @@
+// rulec: the rule compiler (README, "Rule authors").
+//
+//   rulec --check FILE...                 prove the rules, print "FILE: N rules ok"
+//   rulec --emit-cpp DIR [--name N] FILE  write DIR/N_rules.h and DIR/N_rules.cpp
+//
+// Exit status: 0 ok, 1 a rule file has errors, 2 usage error or unreadable
+// file. On error nothing is written.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rulec/builder.h"
+#include "rulec/checker.h"
+#include "rulec/diagnostics.h"
+#include "rulec/driver.h"
+#include "rulec/emit_matchers.h"
+#include "rulec/emit_tables.h"
+#include "rulec/match_plan.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: rulec --check [options] FILE...\n"
+    "       rulec --emit-cpp OUTDIR [--name NAME] [options] FILE\n"
+    "\n"
+    "Compiles advancing-front meshing rules (README, \"Rule authors\").\n"
+    "\n"
+    "modes:\n"
+    "  --check            parse and prove every rule; print 'FILE: N rules ok'\n"
+    "  --emit-cpp OUTDIR  also write OUTDIR/NAME_rules.h (inlined matchers) and\n"
+    "                     OUTDIR/NAME_rules.cpp (tables); files are rewritten\n"
+    "                     only when their content changes\n"
+    "options:\n"
+    "  --name NAME        rule set name for --emit-cpp (default: FILE's stem)\n"
+    "  -Werror            treat warnings as errors\n"
+    "  --quiet            print diagnostics only\n"
+    "  --help, --version\n";
+
+bool read_file(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return true;
+}
+
+// Writes `text` to `path` unless the file already holds exactly that (so the
+// build does not recompile what did not change); via a temporary and rename.
+bool write_if_changed(const std::string& path, const std::string& text) {
+  std::string old;
+  if (read_file(path, old) && old == text) return true;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!(out << text)) return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+// Parses, builds, plans and checks one file. Returns true if it has no
+// errors (and, with -Werror, no warnings).
+bool compile(const std::string& path, bool werror, rulec::RuleFileRecord& rec) {
+  rulec::Diagnostics diag(path, std::cerr);
+  std::string text;
+  if (!read_file(path, text)) {
+    std::cerr << "rulec: error: cannot read '" << path << "': " << std::strerror(errno) << "\n";
+    return false;
+  }
+  diag.set_source(text);
+  rulec::Driver drv(diag);
+  if (!drv.parse(text)) return false;
+  rec.path = path;
+  const bool built = rulec::build_records(drv.file, diag, rec);
+  for (rulec::RuleRecord& r : rec.rules) rulec::make_plan(r);
+  const bool checked = rulec::check_rules(rec, diag);
+  if (built && checked && rec.rules.empty()) diag.error({1, 1}, "the file defines no rules");
+  return diag.errors() == 0 && (!werror || diag.warnings() == 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool check = false, werror = false, quiet = false;
+  std::string outdir, name;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--version") {
+      std::cout << "rulec " << MESHER_VERSION << "\n";
+      return 0;
+    } else if (a == "--check") {
+      check = true;
+    } else if (a == "--emit-cpp" || a == "--name") {
+      if (i + 1 >= argc) {
+        std::cerr << "rulec: error: " << a << " needs an argument\n" << kUsage;
+        return 2;
+      }
+      (a == "--name" ? name : outdir) = argv[++i];
+    } else if (a == "-Werror") {
+      werror = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "rulec: error: unknown option '" << a << "'\n" << kUsage;
+      return 2;
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (!check && outdir.empty()) {
+    std::cerr << "rulec: error: say --check or --emit-cpp OUTDIR\n" << kUsage;
+    return 2;
+  }
+  if (files.empty()) {
+    std::cerr << "rulec: error: no rule file given\n" << kUsage;
+    return 2;
+  }
+  if (!outdir.empty() && files.size() != 1) {
+    std::cerr << "rulec: error: --emit-cpp takes exactly one rule file\n";
+    return 2;
+  }
+  int failed = 0;
+  for (const std::string& f : files) {
+    rulec::RuleFileRecord rec;
+    if (!compile(f, werror, rec)) {
+      ++failed;
+      continue;
+    }
+    if (!quiet) std::cout << f << ": " << rec.rules.size() << " rules ok\n";
+    if (outdir.empty()) continue;
+    if (name.empty()) name = std::filesystem::path(f).stem().string();
+    std::ostringstream h, cpp;
+    rulec::MatcherEmitter(rec, name).run(h);
+    rulec::TableEmitter(rec, name).run(cpp);
+    std::error_code ec;
+    std::filesystem::create_directories(outdir, ec);
+    const std::string base = outdir + "/" + name + "_rules";
+    if (!write_if_changed(base + ".h", h.str()) || !write_if_changed(base + ".cpp", cpp.str())) {
+      std::cerr << "rulec: error: cannot write '" << base << ".{h,cpp}'\n";
+      return 2;
+    }
+  }
+  return failed ? 1 : 0;
+}

@@ -1,0 +1,55 @@
+#include "rules/environment.h"
+
+namespace mg::rules {
+
+void Environment::clear(int dim) {
+  dim_ = dim;
+  finalized_ = false;
+  x_.clear();
+  face_.clear();
+  first_.clear();
+  incident_.clear();
+}
+
+int Environment::add_point(const double* x) {
+  x_.insert(x_.end(), x, x + dim_);
+  finalized_ = false;
+  return npoints() - 1;
+}
+
+int Environment::add_face(const int* pts) {
+  for (int i = 0; i < dim_; ++i) assert(pts[i] >= 0 && pts[i] < npoints());
+  face_.insert(face_.end(), pts, pts + dim_);
+  finalized_ = false;
+  return nfaces() - 1;
+}
+
+void Environment::finalize() {
+  const int np = npoints();
+  first_.assign(np + 1, 0);
+  for (int v : face_) ++first_[v + 1];
+  for (int p = 0; p < np; ++p) first_[p + 1] += first_[p];
+  incident_.resize(face_.size());
+  std::vector<int> fill(first_.begin(), first_.end() - 1);
+  const int nf = nfaces();
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < dim_; ++i) {
+      // A face listing a point twice is degenerate; record it once.
+      const int v = face_[f * dim_ + i];
+      bool seen = false;
+      for (int j = 0; j < i; ++j) seen |= face_[f * dim_ + j] == v;
+      if (!seen) incident_[fill[v]++] = f;
+    }
+  // Shrink the lists of points that appeared twice in one face.
+  int w = 0;
+  for (int p = 0; p < np; ++p) {
+    const int b = first_[p], e = fill[p];
+    first_[p] = w;
+    for (int k = b; k < e; ++k) incident_[w++] = incident_[k];
+  }
+  first_[np] = w;
+  incident_.resize(w);
+  finalized_ = true;
+}
+
+}  // namespace mg::rules
