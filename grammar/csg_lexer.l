@@ -51,7 +51,7 @@ EXP    [eE][+-]?{DIGITS}
 .               {
                   throw Parser::syntax_error(loc, "invalid character '" + std::string(yytext) + "'");
                 }
-<<EOF>>         return Parser::make_END(loc);
+<<EOF>>         { drv.ast.end = drv.loc_of(loc.begin); return Parser::make_END(loc); }
 %%
 
 namespace mg::csg {

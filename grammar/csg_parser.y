@@ -57,7 +57,7 @@ mg::csg::Parser::symbol_type csglex(mg::csg::Driver& drv, void* scanner);
 
 %%
 
-file: "algebraic3d" statements { drv.ast.end = drv.loc_of(@2.end); };
+file: "algebraic3d" statements;
 
 statements: %empty | statements statement;
 

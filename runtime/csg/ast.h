@@ -1,0 +1,63 @@
+// Syntax tree of a CSG geometry file (the algebraic3d language, paper
+// section 5.3). The parser only records what it read; all semantic checks
+// (undefined names, argument counts, degenerate primitives, missing tlo)
+// happen in builder.cpp, which turns the tree into a Geometry.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mg::csg {
+
+// 1-based line and column of a token's first character.
+struct SourceLoc {
+  int line = 1;
+  int col = 1;
+};
+
+// Flags after a solid or tlo: -maxh=H, -bc=N, -col=[r,g,b], -transparent.
+struct Flags {
+  std::optional<double> maxh;
+  std::optional<int> bc;
+  std::optional<std::array<double, 3>> col;
+  bool transparent = false;
+};
+
+// One node of a solid expression; children are indices into Ast::exprs.
+struct Expr {
+  enum class Kind { Primitive, Ref, And, Or, Not };
+  Kind kind = Kind::Ref;
+  std::string name;                       // primitive keyword or solid name
+  std::vector<std::vector<double>> args;  // ';'-separated groups of numbers
+  int a = -1, b = -1;
+  SourceLoc loc;
+};
+
+struct SolidDecl {
+  std::string name;
+  int expr = -1;
+  Flags flags;
+  SourceLoc loc;  // of the name
+};
+
+struct TloDecl {
+  std::string name;
+  Flags flags;
+  SourceLoc loc;  // of the name
+};
+
+struct Ast {
+  std::vector<Expr> exprs;
+  std::vector<SolidDecl> solids;
+  std::vector<TloDecl> tlos;
+  SourceLoc end;  // end of input, for "no tlo"
+
+  int add(Expr e) {
+    exprs.push_back(std::move(e));
+    return static_cast<int>(exprs.size()) - 1;
+  }
+};
+
+}  // namespace mg::csg

@@ -1,0 +1,202 @@
+// Semantic checks and construction of the Geometry from the syntax tree.
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "csg/bounding_box.h"
+#include "csg/driver.h"
+#include "csg/parse.h"
+
+namespace mg::csg {
+
+namespace {
+
+struct Signature {
+  std::vector<int> groups;  // numbers per ';'-group
+  const char* text;
+};
+
+const std::map<std::string, Signature>& signatures() {
+  static const std::map<std::string, Signature> s = {
+      {"plane", {{3, 3}, "(px, py, pz; nx, ny, nz)"}},
+      {"plain", {{3, 3}, "(px, py, pz; nx, ny, nz)"}},
+      {"sphere", {{3, 1}, "(cx, cy, cz; r)"}},
+      {"cylinder", {{3, 3, 1}, "(ax, ay, az; bx, by, bz; r)"}},
+      {"cone", {{3, 1, 3, 1}, "(ax, ay, az; ra; bx, by, bz; rb)"}},
+      {"orthobrick", {{3, 3}, "(x1, y1, z1; x2, y2, z2)"}},
+      {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each"}},
+      {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each"}},
+      {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)"}},
+  };
+  return s;
+}
+
+class Builder {
+ public:
+  Builder(const Ast& ast, const std::string& file) : ast_(ast), file_(file) { g_.file = file; }
+
+  Geometry run() {
+    for (const SolidDecl& d : ast_.solids) {
+      auto it = names_.find(d.name);
+      if (it != names_.end()) {
+        SourceLoc f = g_.solids[it->second].loc;
+        fail(d.loc, "redefinition of solid '" + d.name + "' (first defined at " +
+                        std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
+      }
+      int node = expr(d.expr);
+      if (d.flags.bc)
+        for (int s : g_.surfaces_of(node))
+          if (g_.surface_bc[s] < 0) g_.surface_bc[s] = *d.flags.bc;
+      names_[d.name] = static_cast<int>(g_.solids.size());
+      g_.solids.push_back({d.name, node, d.flags, d.loc});
+    }
+    if (ast_.tlos.empty()) fail(ast_.end, "no tlo: the file defines no top-level object");
+    for (const TloDecl& t : ast_.tlos) {
+      auto it = names_.find(t.name);
+      if (it == names_.end()) fail(t.loc, "undefined solid '" + t.name + "'");
+      TopLevelObject tlo;
+      tlo.name = t.name;
+      tlo.solid = it->second;
+      tlo.node = g_.solids[it->second].node;
+      tlo.flags = t.flags;
+      tlo.loc = t.loc;
+      if (!solid_bounding_box(g_, tlo.node, &tlo.bbox))
+        fail(t.loc, "tlo '" + t.name + "' is unbounded (not contained in a finite box)");
+      g_.tlos.push_back(tlo);
+    }
+    return std::move(g_);
+  }
+
+ private:
+  [[noreturn]] void fail(SourceLoc loc, const std::string& msg) const {
+    throw ParseError(format_error(file_, loc, msg));
+  }
+
+  int expr(int i) {
+    const Expr& e = ast_.exprs[i];
+    switch (e.kind) {
+      case Expr::Kind::Ref: {
+        auto it = names_.find(e.name);
+        if (it == names_.end()) fail(e.loc, "undefined solid '" + e.name + "'");
+        return g_.solids[it->second].node;
+      }
+      case Expr::Kind::And:
+      case Expr::Kind::Or: {
+        int a = expr(e.a), b = expr(e.b);
+        return g_.add_node(Node::op(e.kind == Expr::Kind::And ? Node::Kind::And : Node::Kind::Or, a, b));
+      }
+      case Expr::Kind::Not:
+        return g_.add_node(Node::op(Node::Kind::Not, expr(e.a)));
+      case Expr::Kind::Primitive:
+        return primitive(e);
+    }
+    return -1;
+  }
+
+  int leaf(std::unique_ptr<Surface> s) {
+    bool flipped = false;
+    int idx = g_.add_surface(std::move(s), &flipped);
+    return g_.add_node(Node::primitive(idx, flipped));
+  }
+
+  int primitive(const Expr& e) {
+    const Signature& sig = signatures().at(e.name);
+    bool ok = e.args.size() == sig.groups.size();
+    for (size_t k = 0; ok && k < e.args.size(); ++k) ok = (int)e.args[k].size() == sig.groups[k];
+    if (!ok) {
+      std::string got;
+      for (size_t k = 0; k < e.args.size(); ++k)
+        got += (k ? "; " : "") + std::to_string(e.args[k].size());
+      fail(e.loc, "wrong number of arguments for " + e.name + ": expected " + sig.text +
+                      ", got " + got);
+    }
+    auto v = [&](int k) { return Vec3(e.args[k][0], e.args[k][1], e.args[k][2]); };
+    auto s = [&](int k) { return e.args[k][0]; };
+    for (const auto& grp : e.args)
+      for (double x : grp) g_.note_scale(std::abs(x));
+    const std::string& n = e.name;
+    auto positive = [&](double r, const std::string& what) {
+      if (!(r > 0)) fail(e.loc, n + ": " + what + " must be positive (zero radius)");
+    };
+    if (n == "plane" || n == "plain") {
+      if (v(1).norm() == 0) fail(e.loc, n + ": zero normal vector");
+      return leaf(make_plane(v(0), v(1)));
+    }
+    if (n == "sphere") {
+      positive(s(1), "radius");
+      return leaf(make_sphere(v(0), s(1)));
+    }
+    if (n == "cylinder") {
+      if ((v(1) - v(0)).norm() == 0) fail(e.loc, "cylinder: the two axis points coincide");
+      positive(s(2), "radius");
+      return leaf(make_cylinder(v(0), v(1), s(2)));
+    }
+    if (n == "cone") {
+      if ((v(2) - v(0)).norm() == 0) fail(e.loc, "cone: the two axis points coincide");
+      if (s(1) < 0 || s(3) < 0) fail(e.loc, "cone: radii must not be negative");
+      if (s(1) == 0 && s(3) == 0) fail(e.loc, "cone: both radii are zero (zero radius)");
+      return leaf(make_cone(v(0), s(1), v(2), s(3)));
+    }
+    if (n == "orthobrick") {
+      Vec3 lo = v(0), hi = v(1);
+      if (!(lo.array() < hi.array()).all())
+        fail(e.loc, "orthobrick: needs x1 < x2, y1 < y2 and z1 < z2");
+      int node = -1;
+      for (int k = 0; k < 3; ++k) {
+        for (int side = 0; side < 2; ++side) {
+          Vec3 nrm = (side ? 1.0 : -1.0) * Vec3::Unit(k);
+          int p = leaf(make_plane(side ? hi : lo, nrm));
+          node = node < 0 ? p : g_.add_node(Node::op(Node::Kind::And, node, p));
+        }
+      }
+      return node;
+    }
+    if (n == "ellipsoid" || n == "ellipticcylinder") {
+      Mat3 V;
+      bool ell = n == "ellipsoid";
+      V << v(1), v(2), (ell ? v(3) : v(1).cross(v(2)));
+      double scale = v(1).norm() * v(2).norm() * (ell ? v(3).norm() : v(1).norm() * v(2).norm());
+      if (!(std::abs(V.determinant()) > 1e-12 * scale))
+        fail(e.loc, n + ": the axis vectors are zero or linearly dependent");
+      if (ell) return leaf(make_ellipsoid(v(0), v(1), v(2), v(3)));
+      return leaf(make_elliptic_cylinder(v(0), v(1), v(2)));
+    }
+    if (n == "torus") {
+      if (v(1).norm() == 0) fail(e.loc, "torus: zero axis vector");
+      positive(s(2), "major radius");
+      positive(s(3), "minor radius");
+      if (!(s(3) < s(2))) fail(e.loc, "torus: minor radius must be smaller than major radius");
+      return leaf(make_torus(v(0), v(1), s(2), s(3)));
+    }
+    fail(e.loc, "unknown primitive '" + n + "'");
+  }
+
+  const Ast& ast_;
+  std::string file_;
+  Geometry g_;
+  std::map<std::string, int> names_;
+};
+
+}  // namespace
+
+Geometry build_geometry(const Ast& ast, const std::string& file_name) {
+  return Builder(ast, file_name).run();
+}
+
+Geometry parse_string(const std::string& text, const std::string& file_name) {
+  Driver drv(file_name);
+  drv.scan_and_parse(text);
+  return build_geometry(drv.ast, file_name);
+}
+
+Geometry parse_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path + ":1:1: error: cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_string(ss.str(), path);
+}
+
+}  // namespace mg::csg

@@ -1,0 +1,95 @@
+#include "csg/driver.h"
+
+#include <cmath>
+#include <unordered_set>
+
+#include "csg/parse_error.h"
+
+namespace mg::csg {
+
+namespace {
+const std::unordered_set<std::string> kPrimitives = {
+    "plane", "plain", "sphere", "cylinder", "cone", "orthobrick",
+    "ellipsoid", "ellipticcylinder", "torus"};
+}
+
+Parser::symbol_type Driver::word(const char* text, const class location& loc) const {
+  std::string w(text);
+  if (w == "algebraic3d") return Parser::make_ALGEBRAIC3D(loc);
+  if (w == "solid") return Parser::make_SOLID(loc);
+  if (w == "tlo") return Parser::make_TLO(loc);
+  if (w == "and") return Parser::make_AND(loc);
+  if (w == "or") return Parser::make_OR(loc);
+  if (w == "not") return Parser::make_NOT(loc);
+  if (kPrimitives.count(w)) return Parser::make_PRIMITIVE(w, loc);
+  return Parser::make_NAME(w, loc);
+}
+
+int Driver::binary(Expr::Kind kind, int a, int b, const class location& loc) {
+  Expr e;
+  e.kind = kind;
+  e.a = a;
+  e.b = b;
+  e.loc = loc_of(loc.begin);
+  return ast.add(std::move(e));
+}
+
+int Driver::ref(const std::string& name, const class location& loc) {
+  Expr e;
+  e.kind = Expr::Kind::Ref;
+  e.name = name;
+  e.loc = loc_of(loc.begin);
+  return ast.add(std::move(e));
+}
+
+int Driver::primitive(const std::string& name, std::vector<std::vector<double>> args,
+                      const class location& loc) {
+  Expr e;
+  e.kind = Expr::Kind::Primitive;
+  e.name = name;
+  e.args = std::move(args);
+  e.loc = loc_of(loc.begin);
+  return ast.add(std::move(e));
+}
+
+void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<double>* value,
+                        const class location& loc) const {
+  auto need_value = [&](const char* form) {
+    if (!value) fail(loc, "flag '" + flag + "' needs a value: " + form);
+  };
+  if (flag == "-maxh") {
+    need_value("-maxh=H");
+    if (!((*value)[0] > 0)) fail(loc, "-maxh must be positive");
+    f.maxh = (*value)[0];
+  } else if (flag == "-bc") {
+    need_value("-bc=N");
+    double v = (*value)[0];
+    if (v != std::floor(v) || v < 0 || v > 1e9)
+      fail(loc, "-bc needs a non-negative integer");
+    f.bc = static_cast<int>(v);
+  } else if (flag == "-transparent") {
+    if (value) fail(loc, "flag '-transparent' takes no value");
+    f.transparent = true;
+  } else if (flag == "-col") {
+    fail(loc, "flag '-col' needs a colour: -col=[r,g,b]");
+  } else {
+    fail(loc, "unknown flag '" + flag + "'");
+  }
+}
+
+void Driver::apply_flag_vector(Flags& f, const std::string& flag, const std::vector<double>& v,
+                               const class location& loc) const {
+  if (flag != "-col") {
+    if (flag == "-maxh" || flag == "-bc" || flag == "-transparent")
+      fail(loc, "flag '" + flag + "' does not take a list");
+    fail(loc, "unknown flag '" + flag + "'");
+  }
+  if (v.size() != 3) fail(loc, "-col needs three numbers [r,g,b]");
+  f.col = std::array<double, 3>{v[0], v[1], v[2]};
+}
+
+void Driver::fail(const class location& loc, const std::string& message) const {
+  throw ParseError(format_error(file, loc_of(loc.begin), message));
+}
+
+}  // namespace mg::csg

@@ -1,0 +1,39 @@
+// Driver of the CSG parser (calc++ style): owns the file name, the current
+// scanner location and the syntax tree being built.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "csg/ast.h"
+#include "csg_parser.hpp"
+
+namespace mg::csg {
+
+class Driver {
+ public:
+  explicit Driver(std::string file_name) : file(std::move(file_name)) {}
+
+  // Parses text into ast; throws ParseError on the first error.
+  void scan_and_parse(const std::string& text);
+
+  // --- used by the grammar and the scanner ---
+  Parser::symbol_type word(const char* text, const class location& loc) const;
+  int binary(Expr::Kind kind, int a, int b, const class location& loc);
+  int ref(const std::string& name, const class location& loc);
+  int primitive(const std::string& name, std::vector<std::vector<double>> args,
+                const class location& loc);
+  // value: nullptr for a flag without "=", else its single number.
+  void apply_flag(Flags& f, const std::string& flag, const std::vector<double>* value,
+                  const class location& loc) const;
+  void apply_flag_vector(Flags& f, const std::string& flag, const std::vector<double>& v,
+                         const class location& loc) const;
+  [[noreturn]] void fail(const class location& loc, const std::string& message) const;
+  static SourceLoc loc_of(const position& p) { return {p.line, p.column}; }
+
+  std::string file;
+  class location loc;  // current scanner position
+  Ast ast;
+};
+
+}  // namespace mg::csg

@@ -1,0 +1,93 @@
+// Index-based CSG model (section 2.1): an array of boundary surfaces, an array
+// of solid-tree nodes referring to surfaces and to other nodes by index, the
+// named solids and the top-level objects (tlos, one domain each).
+#pragma once
+
+#include <cassert>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "csg/ast.h"
+#include "csg/box.h"
+#include "csg/surface.h"
+#include "csg/tri.h"
+
+namespace mg::csg {
+
+// A node of a solid tree. Primitive: the inside of surface (f < 0), or with
+// flip its outside (f > 0) -- a surface used with both orientations (a plane
+// given with opposite normals, "not sphere" vs "sphere") is stored once.
+struct Node {
+  enum class Kind : std::uint8_t { Primitive, And, Or, Not };
+  Kind kind = Kind::Primitive;
+  bool flip = false;
+  int surface = -1;
+  int a = -1, b = -1;  // children (b unused for Not)
+
+  static Node primitive(int s, bool flip) { return {Kind::Primitive, flip, s, -1, -1}; }
+  static Node op(Kind k, int a, int b = -1) { return {k, false, -1, a, b}; }
+};
+
+struct NamedSolid {
+  std::string name;
+  int node = -1;
+  Flags flags;
+  SourceLoc loc;
+};
+
+struct TopLevelObject {
+  std::string name;
+  int solid = -1;  // index into Geometry::solids
+  int node = -1;   // root node of its tree
+  Flags flags;
+  Box bbox;        // finite box containing the solid
+  SourceLoc loc;
+};
+
+class Geometry {
+ public:
+  // Adds a surface, or finds an identical one already stored. Returns its
+  // index; *flipped is set if the stored one has the opposite inside.
+  int add_surface(std::unique_ptr<Surface> s, bool* flipped);
+  int add_node(const Node& n) {
+    nodes.push_back(n);
+    return static_cast<int>(nodes.size()) - 1;
+  }
+
+  int num_surfaces() const { return static_cast<int>(surfaces_.size()); }
+  const Surface& surface(int i) const {
+    assert(i >= 0 && i < num_surfaces());
+    return *surfaces_[i];
+  }
+  const Node& node(int i) const {
+    assert(i >= 0 && i < static_cast<int>(nodes.size()));
+    return nodes[i];
+  }
+
+  // Exact-sign point test of a tree: Yes inside, No outside, Maybe if some
+  // deciding f is exactly 0.
+  Tri inside(int root, const Vec3& x) const;
+  // Surfaces referenced by the tree below root (sorted, unique).
+  std::vector<int> surfaces_of(int root) const;
+  // A box containing the solid by interval rules on the tree (And
+  // intersects, Or unites, complements are unbounded); may be infinite.
+  Box interval_bbox(int root) const;
+  // Largest absolute coordinate or length among the primitives' data.
+  double scale() const { return scale_; }
+  void note_scale(double v) { scale_ = std::max(scale_, v); }
+
+  std::vector<Node> nodes;
+  std::vector<int> surface_bc;  // boundary condition per surface, -1 = none
+  std::vector<NamedSolid> solids;
+  std::vector<TopLevelObject> tlos;
+  std::vector<std::string> warnings;
+  std::string file;
+
+ private:
+  std::vector<std::unique_ptr<Surface>> surfaces_;
+  double scale_ = 0;
+};
+
+}  // namespace mg::csg

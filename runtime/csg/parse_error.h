@@ -1,0 +1,21 @@
+// Error in a geometry file; what() is "file:line:col: error: message".
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "csg/ast.h"
+
+namespace mg::csg {
+
+class ParseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline std::string format_error(const std::string& file, SourceLoc loc, const std::string& msg) {
+  return file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col) +
+         ": error: " + msg;
+}
+
+}  // namespace mg::csg
