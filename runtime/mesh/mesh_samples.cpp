@@ -122,9 +122,9 @@ Mesh unit_square(int n) {
 
 Mesh two_domain_rectangle(int n) {
   Mesh m = plane_grid(n, 2 * n, n, [](double x) { return x < 1 ? 1 : 2; });
-  // Interface x = 1 going up: domain 1 on the right, domain 2 on the left.
+  // Interface x = 1 going up (+y): domain 1 (x < 1) on the left, 2 on the right.
   for (int j = 0; j < n; ++j)
-    m.add_segment({{Index(n + (2 * n + 1) * j), Index(n + (2 * n + 1) * (j + 1))}, 5, 2, 1});
+    m.add_segment({{Index(n + (2 * n + 1) * j), Index(n + (2 * n + 1) * (j + 1))}, 5, 1, 2});
   m.domain_names[1] = "left";
   m.domain_names[2] = "right";
   m.bc_names[5] = "interface";

@@ -1,0 +1,1 @@
+mesher_add_stage(io DEPS mesh)

@@ -1,0 +1,77 @@
+#include "io/infer_domains.h"
+
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+namespace mg::io {
+namespace {
+
+// Sorted vertex triple and the parity of the permutation that sorts it.
+std::pair<std::array<Index, 3>, int> sorted_with_parity(std::array<Index, 3> f) {
+  int parity = 0;
+  if (f[0] > f[1]) { std::swap(f[0], f[1]); parity ^= 1; }
+  if (f[1] > f[2]) { std::swap(f[1], f[2]); parity ^= 1; }
+  if (f[0] > f[1]) { std::swap(f[0], f[1]); parity ^= 1; }
+  return {f, parity};
+}
+
+}  // namespace
+
+void infer_face_domains(Mesh& m) {
+  if (m.num_tets() == 0) return;
+  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  struct Side { int domain; int parity; };
+  std::map<std::array<Index, 3>, std::vector<Side>> faces;
+  for (const Tet& t : m.tets())
+    for (const auto& fi : kFace) {
+      auto [key, par] = sorted_with_parity({t.v[fi[0]], t.v[fi[1]], t.v[fi[2]]});
+      faces[key].push_back({t.domain, par});
+    }
+  std::map<std::pair<Index, std::pair<int, int>>, Index> split;  // (old fd, in/out) -> new fd
+  std::vector<FaceDescriptor> old;
+  for (Index i = 0; i < m.num_face_descriptors(); ++i) old.push_back(m.face_descriptor(i));
+  std::vector<bool> used(old.size(), false);
+  for (Index ti = 0; ti < m.num_triangles(); ++ti) {
+    Triangle& tr = m.triangle(ti);
+    if (tr.face < 0) continue;
+    auto [key, par] = sorted_with_parity(tr.v);
+    int in = 0, out = 0;
+    auto it = faces.find(key);
+    if (it != faces.end())
+      for (const Side& s : it->second) (s.parity == par ? in : out) = s.domain;
+    auto k = std::make_pair(tr.face, std::make_pair(in, out));
+    auto f = split.find(k);
+    if (f == split.end()) {
+      Index fd = tr.face;
+      if (used[size_t(fd)]) {
+        FaceDescriptor d = old[size_t(fd)];
+        d.domain_in = in;
+        d.domain_out = out;
+        fd = m.add_face_descriptor(d);
+      } else {
+        used[size_t(fd)] = true;
+        m.face_descriptor(fd).domain_in = in;
+        m.face_descriptor(fd).domain_out = out;
+      }
+      f = split.emplace(k, fd).first;
+    }
+    tr.face = f->second;
+  }
+}
+
+void infer_segment_domains(Mesh& m) {
+  std::unordered_map<long long, int> left_of;  // directed edge a->b -> domain on its left
+  auto key = [](Index a, Index b) { return (static_cast<long long>(a) << 32) | static_cast<unsigned>(b); };
+  for (const Triangle& t : m.triangles())
+    for (int k = 0; k < 3; ++k) left_of[key(t.v[k], t.v[(k + 1) % 3])] = t.domain;
+  for (Index i = 0; i < m.num_segments(); ++i) {
+    Segment& s = m.segment(i);
+    auto l = left_of.find(key(s.v[0], s.v[1]));
+    auto r = left_of.find(key(s.v[1], s.v[0]));
+    s.left = l == left_of.end() ? 0 : l->second;
+    s.right = r == left_of.end() ? 0 : r->second;
+  }
+}
+
+}  // namespace mg::io

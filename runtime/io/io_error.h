@@ -1,0 +1,22 @@
+// Exceptions of the mesh readers and writers.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace mg::io {
+
+// A file cannot be opened, written or renamed; the message names the path.
+struct IoError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A mesh file is malformed: "file:line:col: error: what is wrong".
+struct ParseError : IoError {
+  ParseError(const std::string& file, int line, int col, const std::string& what)
+      : IoError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + what),
+        line(line), col(col) {}
+  int line, col;
+};
+
+}  // namespace mg::io

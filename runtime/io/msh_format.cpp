@@ -1,0 +1,428 @@
+// Entities and physical groups we write (Gmsh numbers physical groups per
+// dimension, so domain 1 and bc 1 do not clash):
+//   3D: volume k   = domain k, physical group k (the domain's name);
+//       surface f+1 = face descriptor f, physical group = its bc number;
+//       curve e    = the segments with edge number e, no physical group.
+//   2D: surface k  = domain k, physical group k;
+//       curve b    = the segments with bc number b, physical group b.
+// All nodes are put in one block on the first entity of the top dimension.
+// Gmsh orders tets and triangles as we do (positive volume, right-hand normal).
+#include "io/msh_format.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "io/infer_domains.h"
+#include "io/text_out.h"
+
+namespace mg::io {
+namespace {
+
+struct Entity {
+  int tag = 0;
+  int physical = 0;                // 0: none
+  std::vector<Index> elements;     // indices into tets / triangles / segments
+  std::vector<int> bounding;       // 4.1 bounding entities (signed tags)
+};
+
+struct Layout {
+  int top = 3;
+  std::map<int, Entity> curves, surfaces, volumes;
+};
+
+Layout make_layout(const Mesh& m) {
+  Layout L;
+  L.top = m.dim() == 3 && m.num_tets() > 0 ? 3 : 2;
+  if (m.dim() == 3) {
+    for (Index i = 0; i < m.num_tets(); ++i) {
+      Entity& e = L.volumes[m.tet(i).domain];
+      e.tag = e.physical = m.tet(i).domain;
+      e.elements.push_back(i);
+    }
+    for (Index i = 0; i < m.num_triangles(); ++i) {
+      Index f = m.triangle(i).face;
+      Entity& e = L.surfaces[f + 1];
+      e.tag = f + 1;
+      e.physical = f >= 0 ? m.face_descriptor(f).bc : 0;
+      e.elements.push_back(i);
+    }
+    for (auto& [tag, s] : L.surfaces) {
+      if (tag <= 0) continue;
+      const FaceDescriptor& fd = m.face_descriptor(tag - 1);
+      if (L.volumes.count(fd.domain_in)) L.volumes[fd.domain_in].bounding.push_back(tag);
+      if (L.volumes.count(fd.domain_out)) L.volumes[fd.domain_out].bounding.push_back(-tag);
+    }
+    for (Index i = 0; i < m.num_segments(); ++i) {
+      Entity& e = L.curves[m.segment(i).index];
+      e.tag = m.segment(i).index;
+      e.elements.push_back(i);
+    }
+  } else {
+    for (Index i = 0; i < m.num_triangles(); ++i) {
+      Entity& e = L.surfaces[m.triangle(i).domain];
+      e.tag = e.physical = m.triangle(i).domain;
+      e.elements.push_back(i);
+    }
+    for (Index i = 0; i < m.num_segments(); ++i) {
+      Entity& e = L.curves[m.segment(i).index];
+      e.tag = e.physical = m.segment(i).index;
+      e.elements.push_back(i);
+    }
+  }
+  return L;
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? '\'' : c;
+  return q + "\"";
+}
+
+// (dim, physical tag) -> name, for every physical group in use.
+std::map<std::pair<int, int>, std::string> physical_names(const Mesh& m, const Layout& L) {
+  std::map<std::pair<int, int>, std::string> out;
+  auto add = [&](int dim, int tag, const std::map<int, std::string>& names, const char* prefix) {
+    if (tag <= 0) return;
+    auto it = names.find(tag);
+    out[{dim, tag}] = it != names.end() ? it->second : prefix + std::to_string(tag);
+  };
+  const std::map<int, Entity>& domains = L.top == 3 ? L.volumes : L.surfaces;
+  for (const auto& [t, e] : domains) add(L.top, e.physical, m.domain_names, "domain");
+  if (m.dim() == 3)
+    for (const auto& [t, e] : L.surfaces) add(2, e.physical, m.bc_names, "bc");
+  else
+    for (const auto& [t, e] : L.curves) add(1, e.physical, m.bc_names, "bc");
+  return out;
+}
+
+template <class GetVerts>
+void bbox_of(const Mesh& m, const Entity& e, GetVerts verts, TextOut& o) {
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  bool first = true;
+  for (Index i : e.elements)
+    for (Index v : verts(i)) {
+      const Vec3& p = m.point(v);
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = first ? p[k] : std::min(lo[k], p[k]);
+        hi[k] = first ? p[k] : std::max(hi[k], p[k]);
+      }
+      first = false;
+    }
+  o << lo[0] << ' ' << lo[1] << ' ' << lo[2] << ' ' << hi[0] << ' ' << hi[1] << ' ' << hi[2];
+}
+
+void write_entity_line(TextOut& o, const Entity& e) {
+  o << ' ' << (e.physical > 0 ? 1 : 0);
+  if (e.physical > 0) o << ' ' << e.physical;
+}
+
+}  // namespace
+
+void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
+  TextOut o(os);
+  Layout L = make_layout(m);
+  auto tri_verts = [&](Index i) { return std::vector<Index>(m.triangle(i).v.begin(), m.triangle(i).v.end()); };
+  auto tet_verts = [&](Index i) { return std::vector<Index>(m.tet(i).v.begin(), m.tet(i).v.end()); };
+  auto seg_verts = [&](Index i) { return std::vector<Index>(m.segment(i).v.begin(), m.segment(i).v.end()); };
+
+  o << "$MeshFormat\n" << (version == MshVersion::V41 ? "4.1" : "2.2") << " 0 8\n$EndMeshFormat\n";
+  auto names = physical_names(m, L);
+  if (!names.empty()) {
+    o << "$PhysicalNames\n" << static_cast<long long>(names.size()) << '\n';
+    for (const auto& [k, name] : names) o << k.first << ' ' << k.second << ' ' << quoted(name) << '\n';
+    o << "$EndPhysicalNames\n";
+  }
+  const long long nelem = (m.dim() == 3 ? m.num_tets() : 0) + m.num_triangles() + m.num_segments();
+
+  if (version == MshVersion::V22) {
+    o << "$Nodes\n" << m.num_points() << '\n';
+    for (Index i = 0; i < m.num_points(); ++i) {
+      const Vec3& p = m.point(i);
+      o << i + 1 << ' ' << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    }
+    o << "$EndNodes\n$Elements\n" << nelem << '\n';
+    long long id = 1;
+    auto block = [&](const std::map<int, Entity>& ents, int type, auto verts) {
+      for (const auto& [t, e] : ents)
+        for (Index i : e.elements) {
+          o << id++ << ' ' << type << " 2 " << e.physical << ' ' << std::max(e.tag, 0);
+          for (Index v : verts(i)) o << ' ' << v + 1;
+          o << '\n';
+        }
+    };
+    block(L.curves, 1, seg_verts);
+    block(L.surfaces, 2, tri_verts);
+    if (m.dim() == 3) block(L.volumes, 4, tet_verts);
+    o << "$EndElements\n";
+    return;
+  }
+
+  // 4.1: entities, then nodes and elements in blocks per entity.
+  o << "$Entities\n0 " << static_cast<long long>(L.curves.size()) << ' '
+    << static_cast<long long>(L.surfaces.size()) << ' '
+    << (m.dim() == 3 ? static_cast<long long>(L.volumes.size()) : 0LL) << '\n';
+  for (const auto& [t, e] : L.curves) {
+    o << e.tag << ' ';
+    bbox_of(m, e, seg_verts, o);
+    write_entity_line(o, e);
+    o << " 0\n";
+  }
+  for (const auto& [t, e] : L.surfaces) {
+    o << e.tag << ' ';
+    bbox_of(m, e, tri_verts, o);
+    write_entity_line(o, e);
+    o << " 0\n";
+  }
+  if (m.dim() == 3)
+    for (const auto& [t, e] : L.volumes) {
+      o << e.tag << ' ';
+      bbox_of(m, e, tet_verts, o);
+      write_entity_line(o, e);
+      o << ' ' << static_cast<long long>(e.bounding.size());
+      for (int b : e.bounding) o << ' ' << b;
+      o << '\n';
+    }
+  o << "$EndEntities\n";
+
+  // The nodes' entity: the first one of the highest dimension there is.
+  int ndim = 0, ntag = 0;
+  if (m.dim() == 3 && !L.volumes.empty()) { ndim = 3; ntag = L.volumes.begin()->second.tag; }
+  else if (!L.surfaces.empty()) { ndim = 2; ntag = L.surfaces.begin()->second.tag; }
+  else if (!L.curves.empty()) { ndim = 1; ntag = L.curves.begin()->second.tag; }
+  const Index np = m.num_points();
+  o << "$Nodes\n" << (np > 0 ? 1 : 0) << ' ' << np << ' ' << (np > 0 ? 1 : 0) << ' ' << np << '\n';
+  if (np > 0) {
+    o << ndim << ' ' << ntag << " 0 " << np << '\n';
+    for (Index i = 0; i < np; ++i) o << i + 1 << '\n';
+    for (const Vec3& p : m.points()) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  }
+  o << "$EndNodes\n";
+  const long long nblocks = static_cast<long long>(L.curves.size() + L.surfaces.size() +
+                                                   (m.dim() == 3 ? L.volumes.size() : 0));
+  o << "$Elements\n" << nblocks << ' ' << nelem << ' ' << (nelem > 0 ? 1 : 0) << ' ' << nelem << '\n';
+  long long id = 1;
+  auto block = [&](const std::map<int, Entity>& ents, int dim, int type, auto verts) {
+    for (const auto& [t, e] : ents) {
+      o << dim << ' ' << e.tag << ' ' << type << ' ' << static_cast<long long>(e.elements.size()) << '\n';
+      for (Index i : e.elements) {
+        o << id++;
+        for (Index v : verts(i)) o << ' ' << v + 1;
+        o << '\n';
+      }
+    }
+  };
+  block(L.curves, 1, 1, seg_verts);
+  block(L.surfaces, 2, 2, tri_verts);
+  if (m.dim() == 3) block(L.volumes, 3, 4, tet_verts);
+  o << "$EndElements\n";
+}
+
+// ---------------------------------------------------------------- reading
+
+namespace {
+
+struct RawElem {
+  int type;
+  int dim_entity;  // 4.1: entity dimension
+  int entity;      // elementary tag
+  int physical;    // 0 if none
+  std::vector<long long> nodes;
+};
+
+int nodes_of_type(int type) {
+  switch (type) {
+    case 1: return 2;
+    case 2: return 3;
+    case 4: return 4;
+    case 15: return 1;
+    default: return -1;
+  }
+}
+
+void skip_section(TextReader& in, std::string_view name) {
+  std::string end = "$End" + std::string(name.substr(1));
+  while (true) {
+    std::string_view t = in.next();
+    if (t.empty()) in.fail("missing '" + end + "'");
+    if (t == end) return;
+  }
+}
+
+}  // namespace
+
+Mesh read_msh(TextReader& in) {
+  in.expect("$MeshFormat");
+  std::string_view ver = in.next();
+  bool v4 = false;
+  if (ver == "4.1") v4 = true;
+  else if (ver == "2.2" || ver == "2.1" || ver == "2")
+    v4 = false;
+  else
+    in.fail("unsupported Gmsh format version '" + std::string(ver) + "' (4.1 and 2.2 are read)");
+  long long filetype = in.integer("file type");
+  if (filetype != 0) in.fail("binary .msh files are not supported, write ASCII");
+  in.integer("data size");
+  in.expect("$EndMeshFormat");
+
+  std::map<std::pair<int, int>, int> entity_physical;  // (dim, tag) -> first physical tag
+  std::map<std::pair<int, int>, std::string> names;
+  std::unordered_map<long long, Index> node_index;
+  std::vector<Vec3> pts;
+  std::vector<RawElem> elems;
+  std::vector<std::array<int, 2>> elem_pos;
+
+  while (true) {
+    std::string_view sec = in.next();
+    if (sec.empty()) break;
+    if (sec == "$PhysicalNames") {
+      long long n = in.count("number of physical names");
+      for (long long i = 0; i < n; ++i) {
+        int dim = int(in.integer("dimension"));
+        int tag = int(in.integer("physical tag"));
+        std::string name = in.rest_of_line();
+        if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+        names[{dim, tag}] = name;
+      }
+      in.expect("$EndPhysicalNames");
+    } else if (sec == "$Entities" && v4) {
+      long long count[4];
+      for (auto& c : count) c = in.count("number of entities");
+      for (int dim = 0; dim < 4; ++dim)
+        for (long long i = 0; i < count[dim]; ++i) {
+          int tag = int(in.integer("entity tag"));
+          for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) in.real("bounding box");
+          long long nph = in.count("number of physical tags");
+          for (long long k = 0; k < nph; ++k) {
+            int ph = int(in.integer("physical tag"));
+            if (k == 0) entity_physical[{dim, tag}] = ph;
+          }
+          if (dim > 0) {
+            long long nb = in.count("number of bounding entities");
+            for (long long k = 0; k < nb; ++k) in.integer("bounding entity");
+          }
+        }
+      in.expect("$EndEntities");
+    } else if (sec == "$Nodes") {
+      if (v4) {
+        long long nblocks = in.count("number of node blocks");
+        long long nn = in.count("number of nodes");
+        in.integer("min node tag");
+        in.integer("max node tag");
+        pts.reserve(size_t(nn));
+        for (long long b = 0; b < nblocks; ++b) {
+          int edim = int(in.integer("entity dimension"));
+          in.integer("entity tag");
+          long long param = in.integer("parametric flag");
+          long long n = in.count("number of nodes in block");
+          std::vector<long long> tags(static_cast<size_t>(n));
+          for (auto& t : tags) t = in.integer("node tag");
+          for (long long t : tags) {
+            Vec3 p;
+            for (double& x : p) x = in.real("coordinate");
+            if (param)
+              for (int k = 0; k < edim; ++k) in.real("parametric coordinate");
+            if (!node_index.emplace(t, Index(pts.size())).second) in.fail("duplicate node tag " + std::to_string(t));
+            pts.push_back(p);
+          }
+        }
+      } else {
+        long long n = in.count("number of nodes");
+        for (long long i = 0; i < n; ++i) {
+          long long t = in.integer("node tag");
+          Vec3 p;
+          for (double& x : p) x = in.real("coordinate");
+          if (!node_index.emplace(t, Index(pts.size())).second) in.fail("duplicate node tag " + std::to_string(t));
+          pts.push_back(p);
+        }
+      }
+      in.expect("$EndNodes");
+    } else if (sec == "$Elements") {
+      if (v4) {
+        long long nblocks = in.count("number of element blocks");
+        in.count("number of elements");
+        in.integer("min element tag");
+        in.integer("max element tag");
+        for (long long b = 0; b < nblocks; ++b) {
+          int edim = int(in.integer("entity dimension"));
+          int etag = int(in.integer("entity tag"));
+          int type = int(in.integer("element type"));
+          int nv = nodes_of_type(type);
+          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
+          long long n = in.count("number of elements in block");
+          auto ph = entity_physical.find({edim, etag});
+          for (long long i = 0; i < n; ++i) {
+            in.integer("element tag");
+            RawElem e{type, edim, etag, ph == entity_physical.end() ? 0 : ph->second, {}};
+            elem_pos.push_back({in.line(), in.col()});
+            for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));
+            elems.push_back(std::move(e));
+          }
+        }
+      } else {
+        long long n = in.count("number of elements");
+        for (long long i = 0; i < n; ++i) {
+          in.integer("element tag");
+          elem_pos.push_back({in.line(), in.col()});
+          int type = int(in.integer("element type"));
+          int nv = nodes_of_type(type);
+          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
+          long long ntags = in.count("number of tags");
+          std::vector<long long> tags(static_cast<size_t>(ntags));
+          for (auto& t : tags) t = in.integer("tag");
+          RawElem e{type, type == 4 ? 3 : type == 2 ? 2 : type == 1 ? 1 : 0, ntags > 1 ? int(tags[1]) : 0,
+                    ntags > 0 ? int(tags[0]) : 0, {}};
+          for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));
+          elems.push_back(std::move(e));
+        }
+      }
+      in.expect("$EndElements");
+    } else if (sec.size() > 1 && sec[0] == '$') {
+      skip_section(in, sec);  // $Comments, $NodeData, ... are not mesh
+    } else {
+      in.fail("expected a section such as '$Nodes', found '" + std::string(sec) + "'");
+    }
+  }
+
+  bool has_tets = false, flat = true;
+  for (const RawElem& e : elems) has_tets |= e.type == 4;
+  for (const Vec3& p : pts) flat &= p[2] == 0;
+  Mesh m(has_tets || !flat ? 3 : 2);
+  for (const Vec3& p : pts) m.add_point(p);
+  const int top = m.dim();
+  for (const auto& [k, name] : names) {
+    if (k.first == top) m.domain_names[k.second] = name;
+    if (k.first == top - 1) m.bc_names[k.second] = name;
+  }
+  std::map<int, Index> fd_of_entity;
+  for (size_t i = 0; i < elems.size(); ++i) {
+    const RawElem& e = elems[i];
+    std::vector<Index> v;
+    for (long long t : e.nodes) {
+      auto it = node_index.find(t);
+      if (it == node_index.end()) in.fail_at(elem_pos[i][0], elem_pos[i][1], "element refers to undefined node " + std::to_string(t));
+      v.push_back(it->second);
+    }
+    int num = e.physical > 0 ? e.physical : e.entity;  // physical group if any
+    if (e.type == 4) {
+      m.add_tet({{v[0], v[1], v[2], v[3]}, num});
+    } else if (e.type == 2) {
+      if (top == 3) {
+        auto f = fd_of_entity.find(e.entity);
+        if (f == fd_of_entity.end())
+          f = fd_of_entity.emplace(e.entity, m.add_face_descriptor({std::max(e.entity, 1), num, 0, 0})).first;
+        m.add_triangle({{v[0], v[1], v[2]}, f->second, 0});
+      } else {
+        m.add_triangle({{v[0], v[1], v[2]}, -1, num});
+      }
+    } else if (e.type == 1) {
+      m.add_segment({{v[0], v[1]}, num, top == 3 ? -1 : 0, top == 3 ? -1 : 0});
+    }
+  }
+  if (top == 3) infer_face_domains(m);
+  else infer_segment_domains(m);
+  return m;
+}
+
+}  // namespace mg::io

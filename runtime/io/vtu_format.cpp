@@ -1,0 +1,124 @@
+#include "io/vtu_format.h"
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "io/text_out.h"
+#include "mesh/element_quality.h"
+
+namespace mg::io {
+namespace {
+
+constexpr std::uint8_t kLine = 3, kTriangle = 5, kTetra = 10;
+
+struct Cells {
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+  std::vector<std::int32_t> domain, bc;
+  std::vector<double> quality;
+  void add(std::uint8_t type, const Index* v, int n, int dom, int b, double q) {
+    for (int k = 0; k < n; ++k) connectivity.push_back(v[k]);
+    offsets.push_back(std::int64_t(connectivity.size()));
+    types.push_back(type);
+    domain.push_back(dom);
+    bc.push_back(b);
+    quality.push_back(q);
+  }
+};
+
+Cells collect(const Mesh& m) {
+  Cells c;
+  if (m.dim() == 3) {
+    for (Index i = 0; i < m.num_tets(); ++i) c.add(kTetra, m.tet(i).v.data(), 4, m.tet(i).domain, 0, tet_quality(m, i));
+    for (Index i = 0; i < m.num_triangles(); ++i) {
+      const Triangle& t = m.triangle(i);
+      FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
+      c.add(kTriangle, t.v.data(), 3, fd.domain_in, fd.bc, triangle_quality(m, i));
+    }
+  } else {
+    for (Index i = 0; i < m.num_triangles(); ++i)
+      c.add(kTriangle, m.triangle(i).v.data(), 3, m.triangle(i).domain, 0, triangle_quality(m, i));
+    for (const Segment& s : m.segments()) c.add(kLine, s.v.data(), 2, s.left, s.index, 1.0);
+  }
+  return c;
+}
+
+// Binary appended data: each array is a UInt64 byte count and the raw bytes.
+class Appended {
+ public:
+  template <class T>
+  std::size_t add(const std::vector<T>& a) {
+    std::size_t offset = data_.size();
+    std::uint64_t bytes = a.size() * sizeof(T);
+    append(&bytes, sizeof bytes);
+    append(a.data(), bytes);
+    return offset;
+  }
+  const std::string& data() const { return data_; }
+
+ private:
+  void append(const void* p, std::size_t n) { data_.append(static_cast<const char*>(p), n); }
+  std::string data_;
+};
+
+template <class T>
+void ascii_array(TextOut& o, const std::vector<T>& a, int per_line) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if constexpr (sizeof(T) == 1) o << int(a[i]);
+    else o << a[i];
+    o << ((i + 1) % std::size_t(per_line) == 0 || i + 1 == a.size() ? '\n' : ' ');
+  }
+}
+
+}  // namespace
+
+void write_vtu(const Mesh& m, std::ostream& os, bool binary) {
+  Cells c = collect(m);
+  std::vector<double> xyz;
+  xyz.reserve(3 * std::size_t(m.num_points()));
+  for (const Vec3& p : m.points()) xyz.insert(xyz.end(), p.begin(), p.end());
+
+  TextOut o(os);
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
+    << "<Piece NumberOfPoints=\"" << m.num_points() << "\" NumberOfCells=\""
+    << static_cast<long long>(c.types.size()) << "\">\n";
+  struct Arr { const char* type; const char* name; int comps; };
+  Appended app;
+  auto open = [&](Arr a, std::size_t offset) {
+    o << "<DataArray type=\"" << a.type << "\"";
+    if (a.name[0]) o << " Name=\"" << a.name << "\"";
+    if (a.comps > 1) o << " NumberOfComponents=\"" << a.comps << "\"";
+    if (binary) o << " format=\"appended\" offset=\"" << static_cast<unsigned long long>(offset) << "\"/>\n";
+    else o << " format=\"ascii\">\n";
+  };
+  auto array = [&](Arr a, const auto& v, int per_line) {
+    std::size_t off = binary ? app.add(v) : 0;
+    open(a, off);
+    if (!binary) {
+      ascii_array(o, v, per_line);
+      o << "</DataArray>\n";
+    }
+  };
+  o << "<Points>\n";
+  array({"Float64", "Points", 3}, xyz, 3);
+  o << "</Points>\n<Cells>\n";
+  array({"Int64", "connectivity", 1}, c.connectivity, 12);
+  array({"Int64", "offsets", 1}, c.offsets, 12);
+  array({"UInt8", "types", 1}, c.types, 24);
+  o << "</Cells>\n<CellData Scalars=\"quality\">\n";
+  array({"Int32", "domain", 1}, c.domain, 24);
+  array({"Int32", "bc", 1}, c.bc, 24);
+  array({"Float64", "quality", 1}, c.quality, 6);
+  o << "</CellData>\n</Piece>\n</UnstructuredGrid>\n";
+  if (binary) {
+    o << "<AppendedData encoding=\"raw\">\n_";
+    o << std::string_view(app.data());
+    o << "\n</AppendedData>\n";
+  }
+  o << "</VTKFile>\n";
+}
+
+}  // namespace mg::io
