@@ -1,0 +1,247 @@
+// Exact arithmetic for the predicates (see exact_arith.h). Compiled with the
+// same strict floating-point flags as predicates.cpp: the error-free
+// transforms below are exact only if every operation is rounded once, to
+// nearest, in double precision, exactly in the order written.
+#include "geom/exact_arith.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace mg::pred {
+namespace {
+
+// x + y == a + b exactly, x = fl(a + b) (Knuth's two-sum; no precondition on
+// the magnitudes).
+inline void two_sum(double a, double b, double& x, double& y) {
+  x = a + b;
+  double bv = x - a;
+  double av = x - bv;
+  double br = b - bv;
+  double ar = a - av;
+  y = ar + br;
+}
+
+// Dekker's split: a = hi + lo with hi, lo of at most 26 significant bits each
+// (2^27 + 1 is the splitter for 53-bit doubles).
+inline void split(double a, double& hi, double& lo) {
+  double c = 134217729.0 * a;
+  double abig = c - a;
+  hi = c - abig;
+  lo = a - hi;
+}
+
+// x + y == a * b exactly, x = fl(a * b) (Dekker / Veltkamp), provided no
+// underflow or overflow; predicates.cpp scales inputs so that none occurs.
+inline void two_product(double a, double b, double& x, double& y) {
+  x = a * b;
+  double ahi, alo, bhi, blo;
+  split(a, ahi, alo);
+  split(b, bhi, blo);
+  double err1 = x - ahi * bhi;
+  double err2 = err1 - alo * bhi;
+  double err3 = err2 - ahi * blo;
+  y = alo * blo - err3;
+}
+
+}  // namespace
+
+// Grow-expansion: adding one double to a nonoverlapping expansion sorted by
+// increasing magnitude keeps it nonoverlapping and sorted once zeros are
+// dropped (Shewchuk 1997, Theorem 10). In place: writes trail the reads.
+void Expansion::grow(double b) {
+  if (b == 0) return;
+  double q = b;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < c_.size(); ++i) {
+    double h;
+    two_sum(q, c_[i], q, h);
+    if (h != 0) c_[k++] = h;
+  }
+  c_.resize(k);
+  if (q != 0) c_.push_back(q);
+}
+
+Expansion operator+(const Expansion& a, const Expansion& b) {
+  const Expansion& big = a.c_.size() >= b.c_.size() ? a : b;
+  const Expansion& small = a.c_.size() >= b.c_.size() ? b : a;
+  Expansion r = big;
+  r.c_.reserve(a.c_.size() + b.c_.size());
+  for (double x : small.c_) r.grow(x);
+  return r;
+}
+
+Expansion operator-(const Expansion& a, const Expansion& b) {
+  Expansion r = a;
+  r.c_.reserve(a.c_.size() + b.c_.size());
+  for (double x : b.c_) r.grow(-x);
+  return r;
+}
+
+Expansion operator*(const Expansion& a, const Expansion& b) {
+  Expansion r;
+  if (a.c_.empty() || b.c_.empty()) return r;
+  r.c_.reserve(2 * a.c_.size() * b.c_.size());
+  if (a.c_.size() == 1 && b.c_.size() == 1) {
+    // |y| <= ulp(x)/2, so (y, x) is already nonoverlapping and sorted.
+    double x, y;
+    two_product(a.c_[0], b.c_[0], x, y);
+    if (y != 0) r.c_.push_back(y);
+    r.c_.push_back(x);
+    return r;
+  }
+  for (double ai : a.c_) {
+    for (double bj : b.c_) {
+      double x, y;
+      two_product(ai, bj, x, y);
+      r.grow(y);
+      r.grow(x);
+    }
+  }
+  return r;
+}
+
+double Expansion::estimate() const {
+  double s = 0;
+  for (double x : c_) s += x;
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// BigFloat
+
+namespace {
+
+using Limbs = std::vector<std::uint32_t>;
+
+Limbs shift_left(const Limbs& m, int bits) {
+  assert(bits >= 0);
+  const std::size_t limbs = static_cast<std::size_t>(bits / 32);
+  const int rem = bits % 32;
+  Limbs r(m.size() + limbs + 1, 0);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    std::uint64_t v = static_cast<std::uint64_t>(m[i]) << rem;
+    r[i + limbs] |= static_cast<std::uint32_t>(v);
+    r[i + limbs + 1] |= static_cast<std::uint32_t>(v >> 32);
+  }
+  return r;
+}
+
+// -1, 0, +1 as a <, ==, > b (magnitudes, possibly with high zero limbs).
+int compare(const Limbs& a, const Limbs& b) {
+  std::size_t n = std::max(a.size(), b.size());
+  for (std::size_t i = n; i-- > 0;) {
+    std::uint32_t x = i < a.size() ? a[i] : 0;
+    std::uint32_t y = i < b.size() ? b[i] : 0;
+    if (x != y) return x < y ? -1 : 1;
+  }
+  return 0;
+}
+
+Limbs add_mag(const Limbs& a, const Limbs& b) {
+  std::size_t n = std::max(a.size(), b.size());
+  Limbs r(n + 1, 0);
+  std::uint64_t carry = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t s = carry;
+    if (i < a.size()) s += a[i];
+    if (i < b.size()) s += b[i];
+    r[i] = static_cast<std::uint32_t>(s);
+    carry = s >> 32;
+  }
+  r[n] = static_cast<std::uint32_t>(carry);
+  return r;
+}
+
+// a - b for a >= b.
+Limbs sub_mag(const Limbs& a, const Limbs& b) {
+  Limbs r(a.size(), 0);
+  std::int64_t borrow = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    std::int64_t d = static_cast<std::int64_t>(a[i]) - borrow -
+                     (i < b.size() ? static_cast<std::int64_t>(b[i]) : 0);
+    borrow = d < 0 ? 1 : 0;
+    if (d < 0) d += (std::int64_t{1} << 32);
+    r[i] = static_cast<std::uint32_t>(d);
+  }
+  assert(borrow == 0);
+  return r;
+}
+
+}  // namespace
+
+BigFloat::BigFloat(double x) {
+  assert(std::isfinite(x));
+  if (x == 0) return;
+  neg_ = x < 0;
+  int e = 0;
+  double m = std::frexp(std::fabs(x), &e);  // m in [0.5, 1), exact
+  auto mant = static_cast<std::uint64_t>(std::ldexp(m, 53));  // exact integer
+  exp_ = e - 53;
+  mag_ = {static_cast<std::uint32_t>(mant), static_cast<std::uint32_t>(mant >> 32)};
+  normalize();
+}
+
+void BigFloat::normalize() {
+  while (!mag_.empty() && mag_.back() == 0) mag_.pop_back();
+  std::size_t low = 0;
+  while (low < mag_.size() && mag_[low] == 0) ++low;
+  if (low > 0) {
+    mag_.erase(mag_.begin(), mag_.begin() + static_cast<std::ptrdiff_t>(low));
+    exp_ += 32 * static_cast<int>(low);
+  }
+  if (mag_.empty()) {
+    neg_ = false;
+    exp_ = 0;
+  }
+}
+
+BigFloat operator+(const BigFloat& a, const BigFloat& b) {
+  if (a.mag_.empty()) return b;
+  if (b.mag_.empty()) return a;
+  const int e = std::min(a.exp_, b.exp_);
+  Limbs am = shift_left(a.mag_, a.exp_ - e);
+  Limbs bm = shift_left(b.mag_, b.exp_ - e);
+  BigFloat r;
+  r.exp_ = e;
+  if (a.neg_ == b.neg_) {
+    r.mag_ = add_mag(am, bm);
+    r.neg_ = a.neg_;
+  } else if (compare(am, bm) >= 0) {
+    r.mag_ = sub_mag(am, bm);
+    r.neg_ = a.neg_;
+  } else {
+    r.mag_ = sub_mag(bm, am);
+    r.neg_ = b.neg_;
+  }
+  r.normalize();
+  return r;
+}
+
+BigFloat operator-(const BigFloat& a, const BigFloat& b) {
+  BigFloat nb = b;
+  if (!nb.mag_.empty()) nb.neg_ = !nb.neg_;
+  return a + nb;
+}
+
+BigFloat operator*(const BigFloat& a, const BigFloat& b) {
+  BigFloat r;
+  if (a.mag_.empty() || b.mag_.empty()) return r;
+  r.mag_.assign(a.mag_.size() + b.mag_.size(), 0);
+  for (std::size_t i = 0; i < a.mag_.size(); ++i) {
+    std::uint64_t carry = 0;
+    for (std::size_t j = 0; j < b.mag_.size(); ++j) {
+      std::uint64_t t = static_cast<std::uint64_t>(a.mag_[i]) * b.mag_[j] +
+                        r.mag_[i + j] + carry;
+      r.mag_[i + j] = static_cast<std::uint32_t>(t);
+      carry = t >> 32;
+    }
+    r.mag_[i + b.mag_.size()] = static_cast<std::uint32_t>(carry);
+  }
+  r.exp_ = a.exp_ + b.exp_;
+  r.neg_ = a.neg_ != b.neg_;
+  r.normalize();
+  return r;
+}
+
+}  // namespace mg::pred

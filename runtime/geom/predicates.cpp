@@ -1,0 +1,416 @@
+// Robust geometric predicates (contracts in predicates.h).
+//
+// ---------------------------------------------------------------------------
+// Filter error bounds (the semi-static stage).
+// Model: IEEE double, round to nearest, u = 2^-53; without underflow every
+// operation gives fl(x op y) = (x op y)(1 + d), |d| <= u. Each predicate is a
+// sum of monomials; in our evaluation order each monomial (its input
+// differences counted as roundings, a squared difference counting twice)
+// passes through at most n roundings, so (Higham, "Accuracy and Stability",
+// Lemma 3.1 and sec. 3.1)
+//     |computed - exact| <= gamma_n * sum |monomials|,  gamma_n = n u/(1-n u).
+// Each monomial is a product of k exact coordinate differences, each bounded
+// by m/(1-u) where m is the largest computed |difference| (per axis for the
+// orientations, overall for the in-circle/sphere tests). Rounding the bound
+// itself (k + 1 multiplications) costs another factor (1-u)^-(k+1). Hence
+//   orient2d:  n = 4,  2 monomials, k = 2:  2*gamma_4  -> c =    9u * mx*my
+//   orient3d:  n = 8,  6 monomials, k = 3:  6*gamma_8  -> c =   50u * mx*my*mz
+//   incircle:  n = 11, 12 monomials, k = 4: 12*gamma_11 -> c =  134u * m^4
+//   insphere:  n = 16, 72 monomials, k = 5: 72*gamma_16 -> c = 1226u * m^5
+// (each c rounds n_mono*n*u*(1 + O(n u)) up by at least 1u of slack).
+// Under/overflow: the filter is used only when every per-axis maximum m lies
+// in [2^-180, 2^180]. Then nothing overflows (all values < 2^930), and an
+// underflowed operation adds an absolute error <= 2^-1075, which later
+// factors magnify at most by max(1, m)^(k-1) times small constants; that is
+// below 2^-1000 * max(1, m)^k, far less than the 1u slack, u * m^k >= 2^-953.
+// If some maximum is exactly 0, a whole coordinate column of differences is
+// exactly 0 (fl(a-b) = 0 iff a = b) and the orientation is exactly 0.
+//
+// ---------------------------------------------------------------------------
+// Exact stages.
+// Every predicate is homogeneous in the translated coordinates, so scaling all
+// input coordinates by one power of two keeps its sign. If the nonzero input
+// magnitudes span at most 2^250, we scale them into [2^-125, 2^126): then
+// every coordinate is an integer multiple of g = 2^-177, every expansion
+// component of a degree-k intermediate is a multiple of g^k >= 2^-885 (so no
+// two-product error term underflows) and every value stays below 2^700 (no
+// overflow, even in Dekker's split). Expansion arithmetic is then exact.
+// Otherwise we evaluate with BigFloat, exact for all finite doubles.
+#include "geom/predicates.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <utility>
+
+#include "geom/exact_arith.h"
+
+namespace mg::pred {
+namespace {
+
+constexpr double kU = 0x1p-53;
+constexpr double kLo = 0x1p-180;
+constexpr double kHi = 0x1p180;
+
+inline bool in_range(double m) { return m >= kLo && m <= kHi; }  // false for NaN
+inline int sign_of(double x) { return (x > 0) - (x < 0); }
+
+// ---- determinant formulas, generic over the number type -------------------
+// T is Expansion or BigFloat; D(x) converts a double.
+
+template <class T>
+T det2(const T& a, const T& b, const T& c, const T& d) {  // a*d - b*c
+  return a * d - b * c;
+}
+
+template <class T>
+int orient2d_t(const double* a, const double* b, const double* c) {
+  T ax(a[0]), ay(a[1]);
+  T bax = T(b[0]) - ax, bay = T(b[1]) - ay;
+  T cax = T(c[0]) - ax, cay = T(c[1]) - ay;
+  return det2(bax, bay, cax, cay).sign();
+}
+
+// det[u, v, w] for vectors given as (x, y, z) triples of T.
+template <class T>
+T det3(const T* u, const T* v, const T* w) {
+  return u[0] * det2(v[1], v[2], w[1], w[2]) + u[1] * det2(v[2], v[0], w[2], w[0]) +
+         u[2] * det2(v[0], v[1], w[0], w[1]);
+}
+
+template <class T>
+int orient3d_t(const double* a, const double* b, const double* c, const double* d) {
+  T u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    T ai(a[i]);
+    u[i] = T(b[i]) - ai;
+    v[i] = T(c[i]) - ai;
+    w[i] = T(d[i]) - ai;
+  }
+  return det3(u, v, w).sign();
+}
+
+template <class T>
+int vectors3d_t(const double* a0, const double* a1, const double* b0, const double* b1,
+                const double* c0, const double* c1) {
+  T u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = T(a1[i]) - T(a0[i]);
+    v[i] = T(b1[i]) - T(b0[i]);
+    w[i] = T(c1[i]) - T(c0[i]);
+  }
+  return det3(u, v, w).sign();
+}
+
+template <class T>
+int incircle_t(const double* a, const double* b, const double* c, const double* d) {
+  T dx(d[0]), dy(d[1]);
+  T adx = T(a[0]) - dx, ady = T(a[1]) - dy;
+  T bdx = T(b[0]) - dx, bdy = T(b[1]) - dy;
+  T cdx = T(c[0]) - dx, cdy = T(c[1]) - dy;
+  T alift = adx * adx + ady * ady;
+  T blift = bdx * bdx + bdy * bdy;
+  T clift = cdx * cdx + cdy * cdy;
+  T det = alift * det2(bdx, bdy, cdx, cdy) + blift * det2(cdx, cdy, adx, ady) +
+          clift * det2(adx, ady, bdx, bdy);
+  return det.sign();
+}
+
+// -det[[a-e, |a-e|^2], ..., [d-e, |d-e|^2]] expanded along the lift column:
+// alift*[bcd] - blift*[acd] + clift*[abd] - dlift*[abc], [pqr] = det3 of the
+// translated points.
+template <class T>
+int insphere_t(const double* a, const double* b, const double* c, const double* d,
+               const double* e) {
+  const double* p[4] = {a, b, c, d};
+  T q[4][3];
+  T lift[4];
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < 3; ++i) q[k][i] = T(p[k][i]) - T(e[i]);
+    lift[k] = q[k][0] * q[k][0] + q[k][1] * q[k][1] + q[k][2] * q[k][2];
+  }
+  T bcd = det3(q[1], q[2], q[3]), acd = det3(q[0], q[2], q[3]);
+  T abd = det3(q[0], q[1], q[3]), abc = det3(q[0], q[1], q[2]);
+  T det = (lift[0] * bcd - lift[1] * acd) + (lift[2] * abd - lift[3] * abc);
+  return det.sign();
+}
+
+// ---- exact dispatch --------------------------------------------------------
+
+// Copies the N points of dimension dim into `out` (contiguous), scaled by a
+// common power of two into [2^-125, 2^126) if their nonzero magnitudes span
+// at most 2^250 (returns true: expansions are exact), else unscaled (false).
+bool gather_scaled(const double* const* pts, int n, int dim, double* out) {
+  int emin = 1 << 20, emax = -(1 << 20);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < dim; ++i) {
+      double x = pts[k][i];
+      assert(std::isfinite(x));
+      out[k * dim + i] = x;
+      if (x != 0) {
+        int e = std::ilogb(x);
+        emin = std::min(emin, e);
+        emax = std::max(emax, e);
+      }
+    }
+  }
+  if (emax < emin) return true;  // all zero
+  if (emax - emin > 250) return false;
+  const int shift = 125 - emax;
+  for (int j = 0; j < n * dim; ++j) out[j] = std::ldexp(out[j], shift);  // exact
+  return true;
+}
+
+int orient2d_exact(const double* a, const double* b, const double* c) {
+  const double* p[3] = {a, b, c};
+  double s[6];
+  if (gather_scaled(p, 3, 2, s)) return orient2d_t<Expansion>(s, s + 2, s + 4);
+  return orient2d_t<BigFloat>(a, b, c);
+}
+
+int orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
+  const double* p[4] = {a, b, c, d};
+  double s[12];
+  if (gather_scaled(p, 4, 3, s)) return orient3d_t<Expansion>(s, s + 3, s + 6, s + 9);
+  return orient3d_t<BigFloat>(a, b, c, d);
+}
+
+int vectors3d_exact(const double* a0, const double* a1, const double* b0,
+                    const double* b1, const double* c0, const double* c1) {
+  const double* p[6] = {a0, a1, b0, b1, c0, c1};
+  double s[18];
+  if (gather_scaled(p, 6, 3, s))
+    return vectors3d_t<Expansion>(s, s + 3, s + 6, s + 9, s + 12, s + 15);
+  return vectors3d_t<BigFloat>(a0, a1, b0, b1, c0, c1);
+}
+
+int incircle_exact(const double* a, const double* b, const double* c, const double* d) {
+  const double* p[4] = {a, b, c, d};
+  double s[8];
+  if (gather_scaled(p, 4, 2, s)) return incircle_t<Expansion>(s, s + 2, s + 4, s + 6);
+  return incircle_t<BigFloat>(a, b, c, d);
+}
+
+int insphere_exact(const double* a, const double* b, const double* c, const double* d,
+                   const double* e) {
+  const double* p[5] = {a, b, c, d, e};
+  double s[15];
+  if (gather_scaled(p, 5, 3, s))
+    return insphere_t<Expansion>(s, s + 3, s + 6, s + 9, s + 12);
+  return insphere_t<BigFloat>(a, b, c, d, e);
+}
+
+// Filter for det[u, v, w] given computed differences; 2 = undecided.
+inline int det3_filter(const double* u, const double* v, const double* w) {
+  double mx = std::max({std::fabs(u[0]), std::fabs(v[0]), std::fabs(w[0])});
+  double my = std::max({std::fabs(u[1]), std::fabs(v[1]), std::fabs(w[1])});
+  double mz = std::max({std::fabs(u[2]), std::fabs(v[2]), std::fabs(w[2])});
+  if (mx == 0 || my == 0 || mz == 0) return 0;
+  if (!in_range(mx) || !in_range(my) || !in_range(mz)) return 2;
+  double det = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
+               u[2] * (v[0] * w[1] - v[1] * w[0]);
+  double bound = 50 * kU * mx * my * mz;
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return 2;
+}
+
+}  // namespace
+
+// ---- public predicates -----------------------------------------------------
+
+int orient2d(const double* a, const double* b, const double* c) {
+  double bax = b[0] - a[0], bay = b[1] - a[1];
+  double cax = c[0] - a[0], cay = c[1] - a[1];
+  double mx = std::max(std::fabs(bax), std::fabs(cax));
+  double my = std::max(std::fabs(bay), std::fabs(cay));
+  if (mx == 0 || my == 0) return 0;
+  if (in_range(mx) && in_range(my)) {
+    double det = bax * cay - bay * cax;
+    double bound = 9 * kU * mx * my;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return orient2d_exact(a, b, c);
+}
+
+int orient3d(const double* a, const double* b, const double* c, const double* d) {
+  double u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = b[i] - a[i];
+    v[i] = c[i] - a[i];
+    w[i] = d[i] - a[i];
+  }
+  int s = det3_filter(u, v, w);
+  return s != 2 ? s : orient3d_exact(a, b, c, d);
+}
+
+int orient3d_vectors(const double* a0, const double* a1, const double* b0,
+                     const double* b1, const double* c0, const double* c1) {
+  double u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = a1[i] - a0[i];
+    v[i] = b1[i] - b0[i];
+    w[i] = c1[i] - c0[i];
+  }
+  int s = det3_filter(u, v, w);
+  return s != 2 ? s : vectors3d_exact(a0, a1, b0, b1, c0, c1);
+}
+
+int incircle(const double* a, const double* b, const double* c, const double* d) {
+  double adx = a[0] - d[0], ady = a[1] - d[1];
+  double bdx = b[0] - d[0], bdy = b[1] - d[1];
+  double cdx = c[0] - d[0], cdy = c[1] - d[1];
+  double m = std::max({std::fabs(adx), std::fabs(ady), std::fabs(bdx), std::fabs(bdy),
+                       std::fabs(cdx), std::fabs(cdy)});
+  if (m == 0) return 0;
+  if (in_range(m)) {
+    double alift = adx * adx + ady * ady;
+    double blift = bdx * bdx + bdy * bdy;
+    double clift = cdx * cdx + cdy * cdy;
+    double det = (alift * (bdx * cdy - bdy * cdx) + blift * (cdx * ady - cdy * adx)) +
+                 clift * (adx * bdy - ady * bdx);
+    double m2 = m * m;
+    double bound = 134 * kU * m2 * m2;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return incircle_exact(a, b, c, d);
+}
+
+int insphere(const double* a, const double* b, const double* c, const double* d,
+             const double* e) {
+  const double* p[4] = {a, b, c, d};
+  double q[4][3], lift[4];
+  double m = 0;
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      q[k][i] = p[k][i] - e[i];
+      m = std::max(m, std::fabs(q[k][i]));
+    }
+  }
+  if (m == 0) return 0;
+  if (in_range(m)) {
+    for (int k = 0; k < 4; ++k)
+      lift[k] = (q[k][0] * q[k][0] + q[k][1] * q[k][1]) + q[k][2] * q[k][2];
+    auto d3 = [](const double* u, const double* v, const double* w) {
+      return (u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2])) +
+             u[2] * (v[0] * w[1] - v[1] * w[0]);
+    };
+    double det = (lift[0] * d3(q[1], q[2], q[3]) - lift[1] * d3(q[0], q[2], q[3])) +
+                 (lift[2] * d3(q[0], q[1], q[3]) - lift[3] * d3(q[0], q[1], q[2]));
+    double m2 = m * m;
+    double bound = 1226 * kU * m2 * m2 * m;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return insphere_exact(a, b, c, d, e);
+}
+
+int orient2d_naive(const double* a, const double* b, const double* c) {
+  return sign_of((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+}
+
+int orient3d_naive(const double* a, const double* b, const double* c, const double* d) {
+  double u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = b[i] - a[i];
+    v[i] = c[i] - a[i];
+    w[i] = d[i] - a[i];
+  }
+  return sign_of(u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
+                 u[2] * (v[0] * w[1] - v[1] * w[0]));
+}
+
+// ---- Simulation of Simplicity ----------------------------------------------
+// Points are sorted by index (P1 has the smallest); `parity` records the sign
+// of the sorting permutation. The perturbed homogeneous determinant
+// det[[P_i, 1]] is multilinear in its rows, so the coefficient of a product of
+// perturbations e_{i,c} (point i, coordinate c) is that determinant with row
+// i replaced by the unit vector of coordinate c. With the exponents of
+// predicates.h the coefficients ordered by increasing eps exponent are the
+// lists below (exponent in brackets).
+
+namespace {
+
+template <int N>
+int sort_by_index(const double* (&p)[N], long (&id)[N]) {
+  int parity = 1;
+  for (int i = 1; i < N; ++i) {  // insertion sort, counting transpositions
+    for (int j = i; j > 0 && id[j - 1] > id[j]; --j) {
+      std::swap(id[j - 1], id[j]);
+      std::swap(p[j - 1], p[j]);
+      parity = -parity;
+    }
+  }
+  return parity;
+}
+
+inline int cmp(double x, double y) { return (x > y) - (x < y); }  // sign(x - y)
+
+// orient2d of the projection of three 3D points onto coordinates (i, j).
+int orient2d_proj(const double* a, const double* b, const double* c, int i, int j) {
+  double pa[2] = {a[i], a[j]}, pb[2] = {b[i], b[j]}, pc[2] = {c[i], c[j]};
+  return orient2d(pa, pb, pc);
+}
+
+}  // namespace
+
+int orient2d_sos(const double* a, const double* b, const double* c, long ia, long ib,
+                 long ic) {
+  int s = orient2d(a, b, c);
+  if (s != 0) return s;
+  const double* p[3] = {a, b, c};
+  long id[3] = {ia, ib, ic};
+  int parity = sort_by_index(p, id);
+  assert(id[0] != id[1] && id[1] != id[2]);
+  const double *p1 = p[0], *p2 = p[1], *p3 = p[2];
+  // det[[P1,1],[P2,1],[P3,1]] = orient2d(P1,P2,P3); exponents e_{i,x} = 2^(2i-1),
+  // e_{i,y} = 2^(2i-2):  [1] e1y: x3-x2   [2] e1x: y2-y3   [4] e2y: x1-x3
+  // [6] e1x*e2y: 1.
+  if ((s = cmp(p3[0], p2[0])) != 0) return parity * s;
+  if ((s = cmp(p2[1], p3[1])) != 0) return parity * s;
+  if ((s = cmp(p1[0], p3[0])) != 0) return parity * s;
+  return parity;
+}
+
+int orient3d_sos(const double* a, const double* b, const double* c, const double* d,
+                 long ia, long ib, long ic, long id_) {
+  int s = orient3d(a, b, c, d);
+  if (s != 0) return s;
+  const double* p[4] = {a, b, c, d};
+  long id[4] = {ia, ib, ic, id_};
+  // orient3d(P1..P4) = -det[[P_i, 1]] (4x4), hence the leading minus.
+  int parity = -sort_by_index(p, id);
+  assert(id[0] != id[1] && id[1] != id[2] && id[2] != id[3]);
+  const double *p1 = p[0], *p2 = p[1], *p3 = p[2], *p4 = p[3];
+  enum { X = 0, Y = 1, Z = 2 };
+  // Exponents e_{i,x} = 2^(3i-1), e_{i,y} = 2^(3i-2), e_{i,z} = 2^(3i-3).
+  // O_xy(i,j,k) = orient2d of the (x,y) projections, etc.
+  // [1] e1z: +O_xy(2,3,4)   [2] e1y: -O_xz(2,3,4)   [4] e1x: +O_yz(2,3,4)
+  // [8] e2z: -O_xy(1,3,4)   [10] e1y e2z: x3-x4     [12] e1x e2z: y4-y3
+  // [16] e2y: +O_xz(1,3,4)  [17] e1z e2y: x4-x3     [20] e1x e2y: z3-z4
+  // [32] e2x: -O_yz(1,3,4)  [33] e1z e2x: y3-y4     [34] e1y e2x: z4-z3
+  // [64] e3z: +O_xy(1,2,4)  [66] e1y e3z: x4-x2     [68] e1x e3z: y2-y4
+  // [80] e2y e3z: x1-x4     [84] e1x e2y e3z: 1
+  // ([17], [33], [34] can only be reached when they are 0, kept for clarity.)
+  if ((s = orient2d_proj(p2, p3, p4, X, Y)) != 0) return parity * s;
+  if ((s = -orient2d_proj(p2, p3, p4, X, Z)) != 0) return parity * s;
+  if ((s = orient2d_proj(p2, p3, p4, Y, Z)) != 0) return parity * s;
+  if ((s = -orient2d_proj(p1, p3, p4, X, Y)) != 0) return parity * s;
+  if ((s = cmp(p3[X], p4[X])) != 0) return parity * s;
+  if ((s = cmp(p4[Y], p3[Y])) != 0) return parity * s;
+  if ((s = orient2d_proj(p1, p3, p4, X, Z)) != 0) return parity * s;
+  if ((s = cmp(p4[X], p3[X])) != 0) return parity * s;
+  if ((s = cmp(p3[Z], p4[Z])) != 0) return parity * s;
+  if ((s = -orient2d_proj(p1, p3, p4, Y, Z)) != 0) return parity * s;
+  if ((s = cmp(p3[Y], p4[Y])) != 0) return parity * s;
+  if ((s = cmp(p4[Z], p3[Z])) != 0) return parity * s;
+  if ((s = orient2d_proj(p1, p2, p4, X, Y)) != 0) return parity * s;
+  if ((s = cmp(p4[X], p2[X])) != 0) return parity * s;
+  if ((s = cmp(p2[Y], p4[Y])) != 0) return parity * s;
+  if ((s = cmp(p1[X], p4[X])) != 0) return parity * s;
+  return parity;
+}
+
+}  // namespace mg::pred

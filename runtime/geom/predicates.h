@@ -1,0 +1,77 @@
+// Robust geometric predicates: the one place where every geometric sign of
+// the mesher is decided (issue 9, "Predicates").
+//
+// Every predicate returns the exact sign (+1, 0, -1) of a polynomial in the
+// input coordinates, as if evaluated with real numbers. Evaluation is layered:
+//   1. a floating-point evaluation with a semi-static error bound (the filter;
+//      almost all calls end here),
+//   2. exact expansion arithmetic (error-free two-sum / two-product transforms)
+//      after scaling the input by a power of two into a safe exponent window,
+//   3. exact big-float arithmetic when the coordinates span more binary orders
+//      of magnitude than expansions can hold without under/overflow.
+// predicates.cpp is compiled with -ffp-contract=off and without fast-math
+// (see CMakeLists.txt); the error bounds assume IEEE round-to-nearest double.
+//
+// Common precondition: all coordinates are finite doubles (no NaN, no inf);
+// any finite doubles are allowed, including subnormals and +-DBL_MAX.
+// Points are passed as pointers to 2 (2D) or 3 (3D) consecutive doubles.
+#pragma once
+
+namespace mg::pred {
+
+// Sign of det[b-a, c-a] (2x2, columns are the difference vectors).
+// +1 iff a, b, c are in counterclockwise order, -1 iff clockwise, 0 iff
+// exactly collinear (including coincident points).
+int orient2d(const double* a, const double* b, const double* c);
+
+// Sign of det[b-a, c-a, d-a] (3x3). +1 iff the tetrahedron (a,b,c,d) is
+// positively oriented, i.e. d lies on the side of plane abc into which
+// (b-a)x(c-a) points; -1 on the other side; 0 iff the four are coplanar.
+// Example: orient3d(0, e_x, e_y, e_z) = +1.
+// (Note: this is the opposite sign of Shewchuk's orient3d.)
+int orient3d(const double* a, const double* b, const double* c, const double* d);
+
+// orient2d / orient3d with Simulation of Simplicity (Edelsbrunner & Muecke
+// 1990): point with stable index i is perturbed to
+//     p_i(eps) = p_i + (eps^(2^(i*D-1)), ..., eps^(2^(i*D-D)))   (D = 2 or 3,
+// coordinate j = 1..D gets exponent 2^(i*D-j)), where the exponents use the
+// rank of i among the arguments' indices, so only the relative order of the
+// indices matters, and eps -> 0+. The sign of the perturbed determinant is
+// the first nonzero coefficient of its expansion in eps, in increasing order
+// of the eps exponent (list in predicates.cpp); the last coefficient is a
+// nonzero constant, so the result is never 0.
+// Precondition: the indices are pairwise distinct (otherwise the result may
+// be 0). Points with equal indices must have equal coordinates for the
+// results of different calls to be mutually consistent.
+// If the unperturbed sign is nonzero it is returned unchanged.
+// Swapping two (point, index) pairs flips the sign.
+int orient2d_sos(const double* a, const double* b, const double* c,
+                 long ia, long ib, long ic);
+int orient3d_sos(const double* a, const double* b, const double* c, const double* d,
+                 long ia, long ib, long ic, long id);
+
+// +1 iff d lies strictly inside the circle through a, b, c when a, b, c are
+// counterclockwise, -1 iff strictly outside, 0 iff the four are cocircular.
+// If a, b, c are clockwise the sign flips. It is the sign of the lifted
+// determinant det[[a-d, |a-d|^2], [b-d, |b-d|^2], [c-d, |c-d|^2]] (3x3, rows).
+int incircle(const double* a, const double* b, const double* c, const double* d);
+
+// +1 iff e lies strictly inside the sphere through a, b, c, d when the
+// tetrahedron (a,b,c,d) is positively oriented in the sense of orient3d
+// (flips if negatively oriented), 0 iff cospherical. It is the sign of
+// -det[[a-e, |a-e|^2], [b-e, |b-e|^2], [c-e, |c-e|^2], [d-e, |d-e|^2]].
+int insphere(const double* a, const double* b, const double* c, const double* d,
+             const double* e);
+
+// Sign of det[a1-a0, b1-b0, c1-c0] for three difference vectors of 3D
+// points: the sign of the scalar triple product ((a1-a0) x (b1-b0)) . (c1-c0).
+// Used for separating-axis tests along edge cross products (intersect.cpp).
+int orient3d_vectors(const double* a0, const double* a1, const double* b0,
+                     const double* b1, const double* c0, const double* c1);
+
+// Naive double evaluations of orient2d / orient3d (no filter, no exact
+// fallback), for tests and benchmarks only: they can return wrong signs.
+int orient2d_naive(const double* a, const double* b, const double* c);
+int orient3d_naive(const double* a, const double* b, const double* c, const double* d);
+
+}  // namespace mg::pred
