@@ -11,7 +11,7 @@
 %define api.token.constructor
 %define api.value.type variant
 %define parse.assert
-%define parse.error detailed
+%define parse.error custom
 %define parse.lac full
 %locations
 
@@ -25,6 +25,7 @@ namespace rulec { class Driver; }
 %param { rulec::Driver& drv }
 
 %code {
+#include <sstream>
 #include "rulec/driver.h"
 #define yylex rulelex_lex
 namespace {
@@ -266,6 +267,38 @@ expr:
 | "-" expr %prec NEG   { $$ = rulec::make_unary(rulec::Expr::Neg, $2, at(@1)); }
 ;
 %%
+
+// "unexpected name 'oops', expecting ';'" — Bison's detailed message plus
+// the offending token's text, which is what a rule author looks for.
+void rulec::RuleParser::report_syntax_error(const context& ctx) const {
+  // Keywords and punctuation in quotes; token classes (name, number) bare.
+  auto show = [](symbol_kind_type k) {
+    const std::string n = symbol_name(k);
+    const bool word_class = k == symbol_kind::S_IDENT || k == symbol_kind::S_STRING ||
+                            k == symbol_kind::S_NUMBER || k == symbol_kind::S_INTEGER ||
+                            k == symbol_kind::S_YYEOF;
+    return word_class ? n : "'" + n + "'";
+  };
+  std::string msg = "syntax error";
+  const symbol_kind_type tok = ctx.token();
+  if (tok != symbol_kind::S_YYEMPTY) {
+    msg += ", unexpected ";
+    msg += show(tok);
+    const symbol_type& la = ctx.lookahead();
+    if (tok == symbol_kind::S_IDENT || tok == symbol_kind::S_STRING)
+      msg += " '" + la.value.as<std::string>() + "'";
+    else if (tok == symbol_kind::S_NUMBER || tok == symbol_kind::S_INTEGER) {
+      std::ostringstream os;
+      if (tok == symbol_kind::S_NUMBER) os << la.value.as<double>(); else os << la.value.as<int>();
+      msg += " " + os.str();
+    }
+  }
+  enum { kMax = 5 };
+  symbol_kind_type expected[kMax];
+  const int n = ctx.expected_tokens(expected, kMax);
+  for (int i = 0; i < n; ++i) msg += std::string(i == 0 ? ", expecting " : " or ") + show(expected[i]);
+  drv.error({ctx.location().begin.line, ctx.location().begin.column}, msg);
+}
 
 void rulec::RuleParser::error(const location_type& l, const std::string& m) {
   drv.error({l.begin.line, l.begin.column}, m);

@@ -24,11 +24,15 @@ class RuleChecker {
  public:
   RuleChecker(const RuleRecord& r, Diagnostics& diag) : r_(r), diag_(diag), dim_(r.dim) {}
 
+  // Each stage assumes the ones before it passed; stop at the first that
+  // fails rather than report its consequences.
   void run() {
-    elements();
-    fill();
-    overlap();
-    zones();
+    const int before = diag_.errors();
+    for (void (RuleChecker::*stage)() : {&RuleChecker::elements, &RuleChecker::fill,
+                                         &RuleChecker::overlap, &RuleChecker::zones}) {
+      (this->*stage)();
+      if (diag_.errors() != before) return;
+    }
     unused();
   }
 

@@ -87,7 +87,7 @@ class PlanWriter {
            "); it != end && !found" + d + "; ++it) {");
       ++indent_;
       line("const int* f = env.face(*it);");
-      line("for (int j = 0; j < " + std::to_string(dim_) + "; ++j) {");
+      line("for (int j = 0; j < " + std::to_string(dim_ == 2 ? 1 : dim_) + "; ++j) {");
       ++indent_;
       std::string cond = "f[j] == a" + d;
       for (int k = 1; k < dim_; ++k)
@@ -127,9 +127,10 @@ class PlanWriter {
          ") {  // walk front element " + std::to_string(st.face + 1));
     ++indent_;
     line("const int* " + f + " = env.face(*it" + d + ");");
-    if (dim_ == 2)
-      line("const int " + j + " = " + f + "[0] == " + av + " ? 0 : 1;");
-    else
+    if (dim_ == 2) {  // directed lines: the anchor keeps its position
+      line("if (" + f + "[" + std::to_string(st.anchor) + "] != " + av + ") continue;");
+      line("const int " + j + " = " + std::to_string(st.anchor) + ";");
+    } else
       line("const int " + j + " = " + f + "[0] == " + av + " ? 0 : " + f + "[1] == " + av + " ? 1 : 2;");
     const std::vector<bool> saved = bound_;
     for (int k = 1; k < dim_; ++k) {

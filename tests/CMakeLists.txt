@@ -6,6 +6,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Extra libraries of a test folder beyond its stage.
+set(TEST_LIBS_rules mesher_rules_generated rulec_front)
+set(TEST_DEPS_rules rulec)
+
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   if(NOT IS_DIRECTORY ${dir})
@@ -22,7 +26,10 @@ foreach(dir ${test_dirs})
   else()
     set(lib meshcore)
   endif()
-  target_link_libraries(test_${name} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
+  target_link_libraries(test_${name} PRIVATE ${lib} ${TEST_LIBS_${name}} GTest::gtest GTest::gtest_main)
+  if(DEFINED TEST_DEPS_${name})
+    add_dependencies(test_${name} ${TEST_DEPS_${name}})
+  endif()
   target_compile_definitions(test_${name} PRIVATE
     MESHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MESHER_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -53,7 +53,9 @@ class Walker {
     const int a = m_.env_point[rf[0]];
     for (const int* it = env_.incident_begin(a); it != env_.incident_end(a); ++it) {
       const int* ef = env_.face(*it);
-      for (int j = 0; j < dim_; ++j) {
+      // Lines (2D) are directed: no rotation. Triangles (3D) match up to a
+      // cyclic rotation, which keeps their orientation.
+      for (int j = 0; j < (dim_ == 2 ? 1 : dim_); ++j) {
         if (ef[j] != a) continue;
         bool same = true;
         for (int k = 1; k < dim_; ++k) same &= ef[(j + k) % dim_] == m_.env_point[rf[k]];
@@ -83,6 +85,7 @@ class Walker {
           const int* ef = env_.face(*it);
           int j = 0;
           while (ef[j] != a) ++j;
+          if (dim_ == 2 && j != st.anchor) continue;  // directed lines
           int fresh[kMaxDim];
           int nfresh = 0;
           bool ok = true;
