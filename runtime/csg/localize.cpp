@@ -123,6 +123,26 @@ LocalModel localize(const Geometry& g, const LocalModel& parent, const Box& box)
   return localize(g, parent.nodes, parent.root, box);
 }
 
+Tri inside(const Geometry& g, const std::vector<Node>& nodes, int root, const Vec3& x) {
+  const Node& n = nodes[root];
+  switch (n.kind) {
+    case Node::Kind::Primitive: {
+      double f = g.surface(n.surface).value(x);
+      if (n.flip) f = -f;
+      return f < 0 ? Tri::Yes : f > 0 ? Tri::No : Tri::Maybe;
+    }
+    case Node::Kind::And: return tri_and(inside(g, nodes, n.a, x), inside(g, nodes, n.b, x));
+    case Node::Kind::Or: return tri_or(inside(g, nodes, n.a, x), inside(g, nodes, n.b, x));
+    case Node::Kind::Not: return tri_not(inside(g, nodes, n.a, x));
+  }
+  return Tri::Maybe;
+}
+
+Tri inside(const Geometry& g, const LocalModel& m, const Vec3& x) {
+  if (m.state != Tri::Maybe) return m.state;
+  return inside(g, m.nodes, m.root, x);
+}
+
 Tri classify(const Geometry& g, int root, const Vec3& x, double eps) {
   return localize(g, g.nodes, root, Box::around(x, eps)).state;
 }

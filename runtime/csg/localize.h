@@ -27,6 +27,12 @@ LocalModel localize(const Geometry& g, const std::vector<Node>& nodes, int root,
 // Localizes a local model further (to a sub-box, for the bisections).
 LocalModel localize(const Geometry& g, const LocalModel& parent, const Box& box);
 
+// Exact-sign point test of a local tree (Yes / No, Maybe when some deciding
+// f is exactly zero); for Empty/Full the state itself.
+Tri inside(const Geometry& g, const LocalModel& m, const Vec3& x);
+// The same for any tree over g's surfaces.
+Tri inside(const Geometry& g, const std::vector<Node>& nodes, int root, const Vec3& x);
+
 // Point classification with tolerance eps: Yes = inside, No = outside,
 // Maybe = within about eps of a surface that matters there.
 Tri classify(const Geometry& g, int root, const Vec3& x, double eps);

@@ -1,0 +1,289 @@
+#include "csg/special_points.h"
+
+#include <cmath>
+#include <limits>
+
+#include "csg/newton.h"
+
+namespace mg::csg {
+
+namespace {
+
+// One nonlinear system searched for in the bisection: crosspoint system (1)
+// of surfaces s[0..2] (dir = -1), or extremal-point system (3) of surfaces
+// s[0], s[1] in direction dir.
+struct System3 {
+  std::array<int, 3> s{-1, -1, -1};
+  int dir = -1;
+  bool cross() const { return dir < 0; }
+};
+
+struct Eval {
+  Vec3 F;
+  Mat3 J;  // rows: gradients of the three equations
+};
+
+Vec3 unit(int d) { return Vec3::Unit(d); }
+
+Eval evaluate(const Geometry& g, const System3& sys, const Vec3& x) {
+  Eval e;
+  if (sys.cross()) {
+    for (int i = 0; i < 3; ++i) {
+      const Surface& s = g.surface(sys.s[i]);
+      e.F[i] = s.value(x);
+      e.J.row(i) = s.gradient(x).transpose();
+    }
+    return e;
+  }
+  const Surface& a = g.surface(sys.s[0]);
+  const Surface& b = g.surface(sys.s[1]);
+  Vec3 g1 = a.gradient(x), g2 = b.gradient(x), ed = unit(sys.dir);
+  e.F = Vec3(a.value(x), b.value(x), ed.dot(g1.cross(g2)));
+  // grad f3 = H1 (g2 x e) + H2 (e x g1), from f3 = e . (g1 x g2).
+  Vec3 g3 = a.hessian(x) * g2.cross(ed) + b.hessian(x) * ed.cross(g1);
+  e.J.row(0) = g1.transpose();
+  e.J.row(1) = g2.transpose();
+  e.J.row(2) = g3.transpose();
+  return e;
+}
+
+// Lipschitz constants of the three rows of J on the box D.
+Vec3 row_lipschitz(const Geometry& g, const System3& sys, const Box& D) {
+  if (sys.cross()) {
+    return Vec3(g.surface(sys.s[0]).hessian_bound(D), g.surface(sys.s[1]).hessian_bound(D),
+                g.surface(sys.s[2]).hessian_bound(D));
+  }
+  const Surface& a = g.surface(sys.s[0]);
+  const Surface& b = g.surface(sys.s[1]);
+  double H1 = a.hessian_bound(D), H2 = b.hessian_bound(D);
+  double T1 = a.third_bound(D), T2 = b.third_bound(D);
+  Vec3 c = D.center();
+  double r = D.radius();
+  double G1 = a.gradient(c).norm() + r * H1, G2 = b.gradient(c).norm() + r * H2;
+  return Vec3(H1, H2, T1 * G2 + T2 * G1 + 2 * H1 * H2);
+}
+
+// Upper bound over the box of |det| of J with normalized rows; small values
+// mean an ill-conditioned (singular) root, which section 3.1.2 leaves out.
+double det_upper_bound(const Mat3& J, const Vec3& L, double R) {
+  Mat3 N;
+  double grow = 1;
+  for (int i = 0; i < 3; ++i) {
+    double n = J.row(i).norm();
+    if (n == 0 && L[i] == 0) return 0;  // the row vanishes on the whole box
+    if (n <= L[i] * R) return std::numeric_limits<double>::infinity();
+    N.row(i) = J.row(i) / n;
+    // |u/|u| - v/|v|| <= 2 |u - v| / |v|; multilinearity and Hadamard.
+    grow *= 1 + 2 * L[i] * R / n;
+  }
+  return std::abs(N.determinant()) + grow - 1;
+}
+
+struct Found {
+  System3 sys;
+  Vec3 p;
+};
+
+class Bisection {
+ public:
+  Bisection(const Geometry& g, int tlo, const SpecialPointOptions& opt, BisectionStats* st,
+            bool cross)
+      : g_(g), tlo_(tlo), opt_(opt), st_(st), cross_(cross) {
+    scale_ = g.tlos[tlo].bbox.diameter() + 1e-300;
+  }
+
+  void run() {
+    Box root = search_box(g_, tlo_);
+    LocalModel m = localize(g_, g_.nodes, g_.tlos[tlo_].node, root);
+    std::vector<System3> open = systems(m.surfaces());
+    descend(root, m, open, 1);
+  }
+
+  std::vector<Found> found;
+
+ private:
+  // All systems whose surfaces are in the (sorted) list.
+  std::vector<System3> systems(const std::vector<int>& s) const {
+    std::vector<System3> out;
+    int n = static_cast<int>(s.size());
+    if (cross_) {
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          for (int k = j + 1; k < n; ++k) out.push_back({{s[i], s[j], s[k]}, -1});
+    } else {
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          for (int d = 0; d < 3; ++d) out.push_back({{s[i], s[j], -1}, d});
+    }
+    return out;
+  }
+
+  static bool has(const std::vector<int>& s, int x) {
+    return std::binary_search(s.begin(), s.end(), x);
+  }
+
+  void count(int level) {
+    if (static_cast<int>(st_->boxes_per_level.size()) < level) st_->boxes_per_level.resize(level, 0);
+    ++st_->boxes_per_level[level - 1];
+  }
+
+  void descend(const Box& box, const LocalModel& m, const std::vector<System3>& open, int level) {
+    count(level);
+    std::vector<System3> still;
+    for (const System3& sys : open)
+      if (!examine(sys, box, m)) still.push_back(sys);
+    if (still.empty()) return;
+    if (level >= opt_.max_level) {
+      st_->unresolved += static_cast<long>(still.size());
+      return;
+    }
+    size_t need = cross_ ? 3 : 2;
+    for (int c = 0; c < 8; ++c) {
+      Box child = box.child(c);
+      LocalModel cm = localize(g_, m, child);
+      if (cm.state != Tri::Maybe) continue;
+      std::vector<int> s = cm.surfaces();
+      if (s.size() < need) continue;
+      std::vector<System3> sub;
+      for (const System3& sys : still) {
+        if (!has(s, sys.s[0]) || !has(s, sys.s[1])) continue;
+        if (cross_ && !has(s, sys.s[2])) continue;
+        sub.push_back(sys);
+      }
+      if (!sub.empty()) descend(child, cm, sub, level + 1);
+    }
+  }
+
+  // Returns true if the system is settled in this box: it has no root here,
+  // or is rejected, or its only root near the box has been computed.
+  bool examine(const System3& sys, const Box& box, const LocalModel& m) {
+    Vec3 c = box.center();
+    double R = box.radius();
+    Eval e = evaluate(g_, sys, c);
+    if (!cross_) {
+      const Surface& a = g_.surface(sys.s[0]);
+      const Surface& b = g_.surface(sys.s[1]);
+      double H1 = a.hessian_bound(box), H2 = b.hessian_bound(box);
+      double G1 = e.J.row(0).norm() + R * H1, G2 = e.J.row(1).norm() + R * H2;
+      // Criterion (5): by the mean value theorem f3 cannot vanish in the box.
+      if (std::abs(e.F[2]) > R * (H1 * G2 + H2 * G1)) return true;
+      // Curvature check of 3.2.1 where the box is small against the
+      // curvature radii and the surfaces are transversal, so that the
+      // curve through the centre represents the edge in the box.
+      double n1 = e.J.row(0).norm(), n2 = e.J.row(1).norm();
+      Vec3 cr = Vec3(e.J.row(0)).cross(Vec3(e.J.row(1)));
+      if (n1 > 0 && n2 > 0 && R * (H1 / n1 + H2 / n2) < 0.25 && cr.norm() > 1e-3 * n1 * n2) {
+        Vec3 k = curve_curvature(a, b, c);
+        if (std::abs(k[sys.dir]) < opt_.curvature_k) return true;
+      }
+    }
+    Vec3 L = row_lipschitz(g_, sys, box);
+    if (det_upper_bound(e.J, L, R) < opt_.cond_eps) {
+      ++st_->rejected_ill_conditioned;
+      return true;
+    }
+    // Theorem 1 on D = B(c, 2R); the box lies in B(c, R).
+    Box D = Box::around(c, 2 * R);
+    Vec3 LD = row_lipschitz(g_, sys, D);
+    Kantorovich k = kantorovich(e.F, e.J, LD.norm());
+    if (!k.ok || !(k.t_star < 2 * R) || !(k.t_star2 > R)) return false;
+    ++st_->newton_runs;
+    Vec3 root;
+    System F = [&](const Vec3& x, Vec3* f, Mat3* J) {
+      Eval ev = evaluate(g_, sys, x);
+      *f = ev.F;
+      *J = ev.J;
+    };
+    if (!newton(F, c, 1e-13 * scale_, 60, &root)) return true;  // cannot happen by Theorem 1
+    if (!box.contains(root, 1e-10 * scale_)) return true;       // the unique root is elsewhere
+    if (!on_boundary(sys, root, m)) return true;
+    for (const Found& f : found) {
+      if (f.sys.s == sys.s && f.sys.dir == sys.dir && (f.p - root).norm() < 1e-9 * scale_) {
+        ++st_->duplicates;
+        return true;
+      }
+    }
+    found.push_back({sys, root});
+    return true;
+  }
+
+  // The root is a special point of the solid only if its surfaces all
+  // survive the localization to a tiny box around it, i.e. they bound the
+  // solid there; extremal points must also satisfy (4).
+  bool on_boundary(const System3& sys, const Vec3& p, const LocalModel& m) const {
+    LocalModel lm = localize(g_, m, Box::around(p, 1e-8 * scale_));
+    if (lm.state != Tri::Maybe) return false;
+    std::vector<int> s = lm.surfaces();
+    int n = cross_ ? 3 : 2;
+    for (int i = 0; i < n; ++i)
+      if (!has(s, sys.s[i])) return false;
+    if (!cross_) {
+      Vec3 k = curve_curvature(g_.surface(sys.s[0]), g_.surface(sys.s[1]), p);
+      if (!(std::abs(k[sys.dir]) > opt_.curvature_k)) return false;
+    }
+    return true;
+  }
+
+  const Geometry& g_;
+  int tlo_;
+  const SpecialPointOptions& opt_;
+  BisectionStats* st_;
+  bool cross_;
+  double scale_;
+};
+
+std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOptions& opt,
+                              BisectionStats* stats, bool cross) {
+  BisectionStats local;
+  if (!stats) stats = &local;
+  Bisection b(g, tlo, opt, stats, cross);
+  b.run();
+  std::vector<SpecialPoint> out;
+  for (const Found& f : b.found) {
+    SpecialPoint sp;
+    sp.kind = cross ? SpecialPoint::Kind::Cross : SpecialPoint::Kind::Extremal;
+    sp.p = f.p;
+    sp.surfaces = f.sys.s;
+    sp.direction = f.sys.dir;
+    sp.tlo = tlo;
+    out.push_back(sp);
+  }
+  return out;
+}
+
+}  // namespace
+
+Box search_box(const Geometry& g, int tlo) {
+  const Box& b = g.tlos[tlo].bbox;
+  // Enlarged so that no surface lies on the faces of the root box.
+  double e = 1e-3 * b.diameter() + 1e-9;
+  return {b.lo - Vec3::Constant(e), b.hi + Vec3::Constant(e)};
+}
+
+Vec3 curve_curvature(const Surface& s1, const Surface& s2, const Vec3& x) {
+  Vec3 g1 = s1.gradient(x), g2 = s2.gradient(x);
+  Vec3 t = g1.cross(g2);
+  double n = t.norm();
+  if (n == 0) return Vec3::Zero();
+  t /= n;
+  // Differentiating f_i(x(s)) = const twice: g_i . x'' + t^T H_i t = 0, and x'' _|_ t.
+  Mat3 A;
+  A.row(0) = g1.transpose();
+  A.row(1) = g2.transpose();
+  A.row(2) = t.transpose();
+  Vec3 rhs(-t.dot(s1.hessian(x) * t), -t.dot(s2.hessian(x) * t), 0);
+  return A.partialPivLu().solve(rhs);
+}
+
+std::vector<SpecialPoint> find_crosspoints(const Geometry& g, int tlo,
+                                           const SpecialPointOptions& opt, BisectionStats* stats) {
+  return run(g, tlo, opt, stats, true);
+}
+
+std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
+                                               const SpecialPointOptions& opt,
+                                               BisectionStats* stats) {
+  return run(g, tlo, opt, stats, false);
+}
+
+}  // namespace mg::csg
