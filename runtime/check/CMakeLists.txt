@@ -1,0 +1,1 @@
+mesher_add_stage(check DEPS mesh geom)

@@ -1,0 +1,306 @@
+#include "check/mesh_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include "check/orientation.h"
+
+namespace mg::check {
+
+// ------------------------------------------------------------- the report
+
+void Report::add(Problem p, size_t max) {
+  ok = false;
+  ++num_problems;
+  if (problems.size() < max) problems.push_back(std::move(p));
+}
+
+void Report::merge(const Report& r, size_t max) {
+  ok = ok && r.ok;
+  num_problems += r.num_problems;
+  for (const Problem& p : r.problems)
+    if (problems.size() < max) problems.push_back(p);
+}
+
+std::string Report::to_string() const {
+  static const char* kind[] = {"tet", "triangle", "segment", "point", "domain"};
+  std::string s;
+  char buf[160];
+  for (const Problem& p : problems) {
+    s += "error: " + p.what;
+    if (!p.elements.empty()) {
+      s += std::string(" (") + kind[int(p.kind)] + (p.elements.size() > 1 ? "s" : "");
+      for (size_t i = 0; i < p.elements.size(); ++i) s += (i ? ", " : " ") + std::to_string(p.elements[i]);
+      s += ")";
+    }
+    std::snprintf(buf, sizeof buf, " at (%.17g, %.17g, %.17g)\n", p.where[0], p.where[1], p.where[2]);
+    s += buf;
+  }
+  if (num_problems > static_cast<long long>(problems.size()))
+    s += "error: ... and " + std::to_string(num_problems - static_cast<long long>(problems.size())) +
+         " more problems\n";
+  return s;
+}
+
+namespace {
+
+Vec3 centroid(const Mesh& m, const Index* v, int n) {
+  Vec3 c{0, 0, 0};
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) c[size_t(k)] += m.point(v[i])[size_t(k)] / n;
+  return c;
+}
+
+Vec3 bbox_centre(const Mesh& m) {
+  auto b = m.bounding_box();
+  return {(b[0][0] + b[1][0]) / 2, (b[0][1] + b[1][1]) / 2, (b[0][2] + b[1][2]) / 2};
+}
+
+// Sorted vertex triple and the parity of the permutation that sorts it.
+std::pair<std::array<Index, 3>, int> sorted3(std::array<Index, 3> f) {
+  int parity = 0;
+  if (f[0] > f[1]) { std::swap(f[0], f[1]); parity ^= 1; }
+  if (f[1] > f[2]) { std::swap(f[1], f[2]); parity ^= 1; }
+  if (f[0] > f[1]) { std::swap(f[0], f[1]); parity ^= 1; }
+  return {f, parity};
+}
+
+// An oriented face on the boundary of one domain, from a tet or a triangle.
+struct FaceRec {
+  std::array<Index, 3> key;
+  int parity;
+  int domain;
+  Index elem;
+  bool operator<(const FaceRec& o) const {
+    return std::tie(key, parity, domain, elem) < std::tie(o.key, o.parity, o.domain, o.elem);
+  }
+  bool same_side(const FaceRec& o) const {
+    return key == o.key && parity == o.parity && domain == o.domain;
+  }
+};
+
+// Signed volume of the cone from c over the oriented triangle abc'.
+double cone_volume(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) {
+  double u[3] = {a[0] - c[0], a[1] - c[1], a[2] - c[2]};
+  double v[3] = {b[0] - c[0], b[1] - c[1], b[2] - c[2]};
+  double w[3] = {d[0] - c[0], d[1] - c[1], d[2] - c[2]};
+  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+          u[2] * (v[0] * w[1] - v[1] * w[0])) / 6.0;
+}
+
+void balance(Report& r, const Options& opt, const std::map<int, double>& inner,
+             const std::map<int, double>& enclosed, const char* measure, const char* by) {
+  std::map<int, std::pair<double, double>> both;
+  for (const auto& [d, v] : inner) both[d].first = v;
+  for (const auto& [d, v] : enclosed) both[d].second = v;
+  for (const auto& [d, v] : both) {
+    double scale = std::max(std::abs(v.first), std::abs(v.second));
+    if (std::abs(v.first - v.second) > opt.volume_tolerance * scale) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "%s of domain %d: elements %.17g, enclosed by its %s %.17g", measure, d,
+                    v.first, by, v.second);
+      r.add({buf, ElementKind::Domain, {Index(d)}, {0, 0, 0}}, opt.max_problems);
+    }
+  }
+}
+
+}  // namespace
+
+// ------------------------------------------------------------ tet meshes
+
+Report check_volume_mesh(const Mesh& m, const Options& opt) {
+  Report r;
+  const size_t maxp = opt.max_problems;
+  // Outward faces of a positive tet (a,b,c,d).
+  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  std::vector<FaceRec> faces;
+  faces.reserve(4 * size_t(m.num_tets()));
+  std::map<int, double> tet_volume;
+  const Vec3 c0 = bbox_centre(m);
+  for (Index i = 0; i < m.num_tets(); ++i) {
+    const Tet& t = m.tet(i);
+    const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
+    if (orient3d(a, b, c, d) <= 0)
+      r.add({orient3d(a, b, c, d) < 0 ? "inverted tet" : "flat tet", ElementKind::Tet, {i},
+             centroid(m, t.v.data(), 4)},
+            maxp);
+    // Volume as four cones from c0: the same sums as the surface side, so
+    // the balance compares like with like (rounding errors stay small).
+    double v = 0;
+    for (const auto& f : kFace) v += cone_volume(c0, m.point(t.v[f[0]]), m.point(t.v[f[1]]), m.point(t.v[f[2]]));
+    tet_volume[t.domain] += v;
+    for (const auto& f : kFace) {
+      auto [key, par] = sorted3({t.v[f[0]], t.v[f[1]], t.v[f[2]]});
+      faces.push_back({key, par, t.domain, i});
+    }
+  }
+  std::sort(faces.begin(), faces.end(),
+            [](const FaceRec& x, const FaceRec& y) { return std::tie(x.key, x.elem) < std::tie(y.key, y.elem); });
+  std::vector<FaceRec> from_tets;  // faces on a domain boundary
+  for (size_t i = 0; i < faces.size();) {
+    size_t j = i;
+    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    const size_t n = j - i;
+    std::vector<Index> tets;
+    for (size_t k = i; k < j; ++k) tets.push_back(faces[k].elem);
+    Vec3 where = centroid(m, faces[i].key.data(), 3);
+    if (n > 2) {
+      r.add({"face shared by " + std::to_string(n) + " tets", ElementKind::Tet, tets, where}, maxp);
+    } else if (n == 2 && faces[i].parity == faces[i + 1].parity) {
+      r.add({"two tets on the same side of a face (overlap)", ElementKind::Tet, tets, where}, maxp);
+    } else if (n == 2 && faces[i].domain == faces[i + 1].domain) {
+      // interior face
+    } else {
+      for (size_t k = i; k < j; ++k) from_tets.push_back(faces[k]);
+    }
+    i = j;
+  }
+  // The surface mesh's view of the same boundary (normals from domain_in
+  // to domain_out: outward for domain_in, inward for domain_out).
+  std::vector<FaceRec> from_surface;
+  std::map<int, double> enclosed;
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    const Triangle& t = m.triangle(i);
+    if (t.face < 0) continue;
+    const FaceDescriptor& fd = m.face_descriptor(t.face);
+    auto [key, par] = sorted3(t.v);
+    double v = cone_volume(c0, m.point(t.v[0]), m.point(t.v[1]), m.point(t.v[2]));
+    if (fd.domain_in > 0) {
+      from_surface.push_back({key, par, fd.domain_in, i});
+      enclosed[fd.domain_in] += v;
+    }
+    if (fd.domain_out > 0) {
+      from_surface.push_back({key, par ^ 1, fd.domain_out, i});
+      enclosed[fd.domain_out] -= v;
+    }
+  }
+  std::sort(from_tets.begin(), from_tets.end());
+  std::sort(from_surface.begin(), from_surface.end());
+  size_t a = 0, b = 0;
+  while (a < from_tets.size() || b < from_surface.size()) {
+    if (a < from_tets.size() && b < from_surface.size() && from_tets[a].same_side(from_surface[b])) {
+      ++a;
+      ++b;
+    } else if (b == from_surface.size() || (a < from_tets.size() && from_tets[a] < from_surface[b])) {
+      const FaceRec& f = from_tets[a++];
+      r.add({"boundary face of a tet of domain " + std::to_string(f.domain) + " is not in the surface mesh",
+             ElementKind::Tet, {f.elem}, centroid(m, f.key.data(), 3)},
+            maxp);
+    } else {
+      const FaceRec& f = from_surface[b++];
+      r.add({"surface triangle has no tet of domain " + std::to_string(f.domain) + " behind it",
+             ElementKind::Triangle, {f.elem}, centroid(m, f.key.data(), 3)},
+            maxp);
+    }
+  }
+  balance(r, opt, tet_volume, enclosed, "volume", "surface");
+  return r;
+}
+
+// ------------------------------------------------------------- 2D meshes
+
+Report check_plane_mesh(const Mesh& m, const Options& opt) {
+  Report r;
+  const size_t maxp = opt.max_problems;
+  // Directed edge a->b with the domain on its left.
+  struct EdgeRec {
+    Index lo, hi;
+    int dir;  // 0: lo->hi
+    int domain;
+    Index elem;
+    auto tie() const { return std::tie(lo, hi, dir, domain, elem); }
+  };
+  const Vec3 c0 = bbox_centre(m);
+  auto cross2 = [&c0](const Vec3& a, const Vec3& b) {
+    return ((a[0] - c0[0]) * (b[1] - c0[1]) - (a[1] - c0[1]) * (b[0] - c0[0])) / 2;
+  };
+  std::vector<EdgeRec> edges;
+  std::map<int, double> area, enclosed;
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    const Triangle& t = m.triangle(i);
+    const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]);
+    int o = orient2d(a, b, c);
+    if (o <= 0)
+      r.add({o < 0 ? "clockwise triangle" : "flat triangle", ElementKind::Triangle, {i}, centroid(m, t.v.data(), 3)},
+            maxp);
+    for (int k = 0; k < 3; ++k) {
+      Index u = t.v[size_t(k)], w = t.v[size_t((k + 1) % 3)];
+      edges.push_back({std::min(u, w), std::max(u, w), u < w ? 0 : 1, t.domain, i});
+      area[t.domain] += cross2(m.point(u), m.point(w));
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const EdgeRec& x, const EdgeRec& y) {
+    return std::tie(x.lo, x.hi, x.elem) < std::tie(y.lo, y.hi, y.elem);
+  });
+  std::vector<EdgeRec> from_tris;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    std::vector<Index> tris;
+    for (size_t k = i; k < j; ++k) tris.push_back(edges[k].elem);
+    Index ev[2] = {edges[i].lo, edges[i].hi};
+    Vec3 where = centroid(m, ev, 2);
+    if (j - i > 2)
+      r.add({"edge shared by " + std::to_string(j - i) + " triangles", ElementKind::Triangle, tris, where}, maxp);
+    else if (j - i == 2 && edges[i].dir == edges[i + 1].dir)
+      r.add({"two triangles on the same side of an edge (overlap)", ElementKind::Triangle, tris, where}, maxp);
+    else if (j - i == 2 && edges[i].domain == edges[i + 1].domain) {
+      // interior edge
+    } else
+      for (size_t k = i; k < j; ++k) from_tris.push_back(edges[k]);
+    i = j;
+  }
+  std::vector<EdgeRec> from_segs;
+  for (Index i = 0; i < m.num_segments(); ++i) {
+    const Segment& s = m.segment(i);
+    Index u = s.v[0], w = s.v[1];
+    double c = cross2(m.point(u), m.point(w));
+    if (s.left > 0) {
+      from_segs.push_back({std::min(u, w), std::max(u, w), u < w ? 0 : 1, s.left, i});
+      enclosed[s.left] += c;
+    }
+    if (s.right > 0) {
+      from_segs.push_back({std::min(u, w), std::max(u, w), u < w ? 1 : 0, s.right, i});
+      enclosed[s.right] -= c;
+    }
+  }
+  auto less = [](const EdgeRec& x, const EdgeRec& y) { return x.tie() < y.tie(); };
+  auto same = [](const EdgeRec& x, const EdgeRec& y) {
+    return x.lo == y.lo && x.hi == y.hi && x.dir == y.dir && x.domain == y.domain;
+  };
+  std::sort(from_tris.begin(), from_tris.end(), less);
+  std::sort(from_segs.begin(), from_segs.end(), less);
+  size_t a = 0, b = 0;
+  while (a < from_tris.size() || b < from_segs.size()) {
+    if (a < from_tris.size() && b < from_segs.size() && same(from_tris[a], from_segs[b])) {
+      ++a;
+      ++b;
+    } else if (b == from_segs.size() || (a < from_tris.size() && less(from_tris[a], from_segs[b]))) {
+      const EdgeRec& e = from_tris[a++];
+      Index ev[2] = {e.lo, e.hi};
+      r.add({"boundary edge of a triangle of domain " + std::to_string(e.domain) + " is not a segment",
+             ElementKind::Triangle, {e.elem}, centroid(m, ev, 2)},
+            maxp);
+    } else {
+      const EdgeRec& e = from_segs[b++];
+      Index ev[2] = {e.lo, e.hi};
+      r.add({"segment has no triangle of domain " + std::to_string(e.domain) + " beside it",
+             ElementKind::Segment, {e.elem}, centroid(m, ev, 2)},
+            maxp);
+    }
+  }
+  balance(r, opt, area, enclosed, "area", "segments");
+  return r;
+}
+
+Report check_mesh(const Mesh& m, const Options& opt) {
+  if (m.dim() == 2) return check_plane_mesh(m, opt);
+  Report r = check_surface_mesh(m, opt);
+  if (m.num_tets() > 0) r.merge(check_volume_mesh(m, opt), opt.max_problems);
+  return r;
+}
+
+}  // namespace mg::check

@@ -1,0 +1,114 @@
+#include "check/quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "mesh/element_quality.h"
+
+namespace mg::check {
+
+void Histogram::add(double x) {
+  int b = int((x - lo) / (hi - lo) * 10);
+  count[size_t(std::clamp(b, 0, 9))]++;
+}
+
+std::string Histogram::to_string(const char* unit) const {
+  long long most = *std::max_element(count.begin(), count.end());
+  std::string s;
+  char buf[128];
+  for (int b = 0; b < 10; ++b) {
+    double a = lo + (hi - lo) * b / 10, z = lo + (hi - lo) * (b + 1) / 10;
+    int bar = most > 0 ? int(std::lround(40.0 * double(count[size_t(b)]) / double(most))) : 0;
+    std::snprintf(buf, sizeof buf, "  [%5.1f, %5.1f%s %s %10lld  ", a, z, b == 9 ? "]" : ")", unit,
+                  count[size_t(b)]);
+    s += buf + std::string(size_t(bar), '#') + "\n";
+  }
+  return s;
+}
+
+TetQuality tet_mesh_quality(const Mesh& m) {
+  TetQuality q;
+  q.min_dihedral_hist.lo = 0;
+  q.min_dihedral_hist.hi = std::acos(1.0 / 3.0) * 180.0 / M_PI;
+  q.tets = m.num_tets();
+  if (q.tets == 0) return q;
+  q.min_volume = q.min_dihedral = q.radius_ratio_min = INFINITY;
+  q.max_dihedral = -INFINITY;
+  long long below20 = 0;
+  double rr_sum = 0;
+  for (const Tet& t : m.tets()) {
+    const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
+    double v = tet_volume(a, b, c, d);
+    q.volume += v;
+    q.min_volume = std::min(q.min_volume, v);
+    auto dih = tet_dihedral_angles(a, b, c, d);
+    double lo = *std::min_element(dih.begin(), dih.end());
+    double hi = *std::max_element(dih.begin(), dih.end());
+    q.min_dihedral = std::min(q.min_dihedral, lo);
+    q.max_dihedral = std::max(q.max_dihedral, hi);
+    if (lo < 20) ++below20;
+    q.min_dihedral_hist.add(lo);
+    double rr = tet_radius_ratio(a, b, c, d);
+    q.radius_ratio_min = std::min(q.radius_ratio_min, rr);
+    rr_sum += rr;
+  }
+  q.radius_ratio_mean = rr_sum / double(q.tets);
+  q.pct_min_dihedral_below_20 = 100.0 * double(below20) / double(q.tets);
+  return q;
+}
+
+TriangleQuality triangle_mesh_quality(const Mesh& m) {
+  TriangleQuality q;
+  q.min_angle_hist.lo = 0;
+  q.min_angle_hist.hi = 60;
+  q.triangles = m.num_triangles();
+  if (q.triangles == 0) return q;
+  q.min_angle = q.quality_min = INFINITY;
+  q.max_angle = -INFINITY;
+  long long below20 = 0;
+  double qsum = 0;
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    const Triangle& t = m.triangle(i);
+    const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]);
+    q.area += triangle_area(a, b, c);
+    auto ang = triangle_angles(a, b, c);
+    double lo = *std::min_element(ang.begin(), ang.end());
+    q.min_angle = std::min(q.min_angle, lo);
+    q.max_angle = std::max(q.max_angle, *std::max_element(ang.begin(), ang.end()));
+    if (lo < 20) ++below20;
+    q.min_angle_hist.add(lo);
+    double tq = triangle_quality(m, i);
+    q.quality_min = std::min(q.quality_min, tq);
+    qsum += tq;
+  }
+  q.quality_mean = qsum / double(q.triangles);
+  q.pct_min_angle_below_20 = 100.0 * double(below20) / double(q.triangles);
+  return q;
+}
+
+std::string to_string(const TetQuality& q) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "tets: %lld, volume %.10g (smallest tet %.3g)\n"
+                "dihedral angles: min %.2f, max %.2f degrees; %.2f%% of tets with min dihedral < 20\n"
+                "radius ratio 3 r_in / R: min %.4f, mean %.4f\n"
+                "minimum dihedral angle per tet:\n",
+                q.tets, q.volume, q.min_volume, q.min_dihedral, q.max_dihedral, q.pct_min_dihedral_below_20,
+                q.radius_ratio_min, q.radius_ratio_mean);
+  return buf + q.min_dihedral_hist.to_string("deg");
+}
+
+std::string to_string(const TriangleQuality& q) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "triangles: %lld, area %.10g\n"
+                "angles: min %.2f, max %.2f degrees; %.2f%% of triangles with min angle < 20\n"
+                "quality 4 sqrt(3) A / sum l^2: min %.4f, mean %.4f\n"
+                "minimum angle per triangle:\n",
+                q.triangles, q.area, q.min_angle, q.max_angle, q.pct_min_angle_below_20, q.quality_min,
+                q.quality_mean);
+  return buf + q.min_angle_hist.to_string("deg");
+}
+
+}  // namespace mg::check

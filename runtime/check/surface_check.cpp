@@ -1,0 +1,204 @@
+// check_surface_mesh (declared in mesh_check.h): the surface triangles of a
+// 3D mesh, per domain and as a whole (issue 5, "Checks the mesher itself
+// makes after this stage").
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <tuple>
+#include <unordered_map>
+
+#include "check/mesh_check.h"
+#include "check/orientation.h"
+#include "check/triangle_intersection.h"
+
+namespace mg::check {
+namespace {
+
+Vec3 centroid(const Mesh& m, const Index* v, int n) {
+  Vec3 c{0, 0, 0};
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) c[size_t(k)] += m.point(v[i])[size_t(k)] / n;
+  return c;
+}
+
+bool degenerate(const Mesh& m, const Triangle& t) {
+  if (t.v[0] == t.v[1] || t.v[1] == t.v[2] || t.v[0] == t.v[2]) return true;
+  const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]);
+  for (int axis = 0; axis < 3; ++axis)
+    if (orient2d_projected(a, b, c, axis) != 0) return false;
+  return true;  // collinear in all three projections: collinear in 3D
+}
+
+struct UnionFind {
+  std::vector<Index> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  Index find(Index x) {
+    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+    return x;
+  }
+  void unite(Index a, Index b) { parent[size_t(find(a))] = find(b); }
+};
+
+// One domain's boundary: closed, manifold (edges and vertices), consistently
+// oriented, enclosing a positive volume.
+void check_domain_surface(const Mesh& m, int domain, const std::vector<std::array<Index, 3>>& tris,
+                          const std::vector<Index>& ids, Report& r, size_t maxp) {
+  const std::string dom = " of domain " + std::to_string(domain);
+  struct E { Index lo, hi; int dir; Index t; };
+  std::vector<E> edges;
+  for (size_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Index u = tris[t][size_t(k)], w = tris[t][size_t((k + 1) % 3)];
+      edges.push_back({std::min(u, w), std::max(u, w), u < w ? 0 : 1, Index(t)});
+    }
+  std::sort(edges.begin(), edges.end(),
+            [](const E& a, const E& b) { return std::tie(a.lo, a.hi, a.t) < std::tie(b.lo, b.hi, b.t); });
+  UnionFind corners(3 * tris.size());
+  auto corner = [&tris](Index t, Index v) {
+    for (int k = 0; k < 3; ++k)
+      if (tris[size_t(t)][size_t(k)] == v) return 3 * t + k;
+    return Index(-1);
+  };
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    std::vector<Index> which;
+    for (size_t k = i; k < j; ++k) which.push_back(ids[size_t(edges[k].t)]);
+    Index ev[2] = {edges[i].lo, edges[i].hi};
+    Vec3 where = centroid(m, ev, 2);
+    if (j - i == 1) {
+      r.add({"open edge: the boundary" + dom + " is not closed", ElementKind::Triangle, which, where}, maxp);
+    } else if (j - i > 2) {
+      r.add({"non-manifold edge shared by " + std::to_string(j - i) + " triangles of the boundary" + dom,
+             ElementKind::Triangle, which, where},
+            maxp);
+    } else if (edges[i].dir == edges[i + 1].dir) {
+      r.add({"inconsistently oriented triangles on the boundary" + dom, ElementKind::Triangle, which, where}, maxp);
+    } else {
+      for (Index v : {edges[i].lo, edges[i].hi}) corners.unite(corner(edges[i].t, v), corner(edges[i + 1].t, v));
+    }
+    i = j;
+  }
+  // A manifold vertex has one fan of triangles around it.
+  std::map<Index, std::vector<Index>> roots;
+  for (size_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) roots[tris[t][size_t(k)]].push_back(corners.find(Index(3 * t + size_t(k))));
+  for (auto& [v, rs] : roots) {
+    std::sort(rs.begin(), rs.end());
+    if (std::unique(rs.begin(), rs.end()) - rs.begin() > 1)
+      r.add({"non-manifold vertex " + std::to_string(v) + " on the boundary" + dom, ElementKind::Point, {v},
+             m.point(v)},
+            maxp);
+  }
+  // Orientation: the enclosed volume must be positive (outward normals).
+  auto bb = m.bounding_box();
+  Vec3 c{(bb[0][0] + bb[1][0]) / 2, (bb[0][1] + bb[1][1]) / 2, (bb[0][2] + bb[1][2]) / 2};
+  double vol = 0;
+  for (const auto& t : tris) {
+    const Vec3 &a = m.point(t[0]), &b = m.point(t[1]), &d = m.point(t[2]);
+    double u[3] = {a[0] - c[0], a[1] - c[1], a[2] - c[2]}, v[3] = {b[0] - c[0], b[1] - c[1], b[2] - c[2]},
+           w[3] = {d[0] - c[0], d[1] - c[1], d[2] - c[2]};
+    vol += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  }
+  if (!tris.empty() && vol <= 0)
+    r.add({"the boundary" + dom + " is oriented inward (enclosed volume " + std::to_string(vol / 6) + ")",
+           ElementKind::Domain, {Index(domain)}, c},
+          maxp);
+}
+
+// All pairs of surface triangles whose bounding boxes overlap, found with a
+// uniform grid of about one cell per triangle; each pair is tested once, in
+// the cell holding the low corner of the two boxes' overlap.
+void check_intersections(const Mesh& m, Report& r, size_t maxp) {
+  const Index n = m.num_triangles();
+  if (n < 2) return;
+  std::vector<std::array<Vec3, 2>> box(static_cast<size_t>(n));
+  double mean = 0;
+  for (Index i = 0; i < n; ++i) {
+    const Triangle& t = m.triangle(i);
+    box[size_t(i)] = {m.point(t.v[0]), m.point(t.v[0])};
+    for (Index v : t.v)
+      for (int k = 0; k < 3; ++k) {
+        box[size_t(i)][0][size_t(k)] = std::min(box[size_t(i)][0][size_t(k)], m.point(v)[size_t(k)]);
+        box[size_t(i)][1][size_t(k)] = std::max(box[size_t(i)][1][size_t(k)], m.point(v)[size_t(k)]);
+      }
+    for (int k = 0; k < 3; ++k) mean += (box[size_t(i)][1][size_t(k)] - box[size_t(i)][0][size_t(k)]) / (3.0 * n);
+  }
+  auto bb = m.bounding_box();
+  double ext = 0;
+  for (int k = 0; k < 3; ++k) ext = std::max(ext, bb[1][size_t(k)] - bb[0][size_t(k)]);
+  if (ext == 0) return;
+  // Cells about the mean triangle size, but not more than ~8n cells.
+  double cell = std::max({mean, ext / 1024.0, ext / std::cbrt(8.0 * n)});
+  int dims[3];
+  for (int k = 0; k < 3; ++k) dims[k] = std::max(1, int(std::ceil((bb[1][size_t(k)] - bb[0][size_t(k)]) / cell)) + 1);
+  auto cell_of = [&](double x, int k) {
+    return std::clamp(int((x - bb[0][size_t(k)]) / cell), 0, dims[k] - 1);
+  };
+  std::unordered_map<long long, std::vector<Index>> grid;
+  auto key = [&](int i, int j, int k) { return (static_cast<long long>(k) * dims[1] + j) * dims[0] + i; };
+  for (Index t = 0; t < n; ++t) {
+    int lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = cell_of(box[size_t(t)][0][size_t(k)], k);
+      hi[k] = cell_of(box[size_t(t)][1][size_t(k)], k);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) grid[key(x, y, z)].push_back(t);
+  }
+  for (const auto& [cellkey, list] : grid) {
+    for (size_t a = 0; a < list.size(); ++a)
+      for (size_t b = a + 1; b < list.size(); ++b) {
+        Index s = list[a], t = list[b];
+        const auto &A = box[size_t(s)], &B = box[size_t(t)];
+        bool overlap = true;
+        int low[3];
+        for (int k = 0; k < 3; ++k) {
+          overlap = overlap && A[0][size_t(k)] <= B[1][size_t(k)] && B[0][size_t(k)] <= A[1][size_t(k)];
+          low[k] = cell_of(std::max(A[0][size_t(k)], B[0][size_t(k)]), k);
+        }
+        if (!overlap || key(low[0], low[1], low[2]) != cellkey) continue;
+        if (triangles_intersect(m, m.triangle(s).v, m.triangle(t).v)) {
+          Vec3 w = centroid(m, m.triangle(s).v.data(), 3);
+          r.add({"surface triangles intersect", ElementKind::Triangle, {s, t}, w}, maxp);
+        }
+      }
+  }
+}
+
+}  // namespace
+
+Report check_surface_mesh(const Mesh& m, const Options& opt) {
+  Report r;
+  const size_t maxp = opt.max_problems;
+  bool any_degenerate = false;
+  for (Index i = 0; i < m.num_triangles(); ++i)
+    if (degenerate(m, m.triangle(i))) {
+      any_degenerate = true;
+      r.add({"degenerate surface triangle", ElementKind::Triangle, {i}, centroid(m, m.triangle(i).v.data(), 3)},
+            maxp);
+    }
+  // Each domain's boundary, oriented outward.
+  std::map<int, std::pair<std::vector<std::array<Index, 3>>, std::vector<Index>>> by_domain;
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    const Triangle& t = m.triangle(i);
+    if (t.face < 0) continue;
+    const FaceDescriptor& fd = m.face_descriptor(t.face);
+    if (fd.domain_in > 0) {
+      by_domain[fd.domain_in].first.push_back(t.v);
+      by_domain[fd.domain_in].second.push_back(i);
+    }
+    if (fd.domain_out > 0) {
+      by_domain[fd.domain_out].first.push_back({t.v[0], t.v[2], t.v[1]});
+      by_domain[fd.domain_out].second.push_back(i);
+    }
+  }
+  for (const auto& [d, tl] : by_domain) check_domain_surface(m, d, tl.first, tl.second, r, maxp);
+  // The intersection tests assume nondegenerate triangles.
+  if (opt.intersections && !any_degenerate) check_intersections(m, r, maxp);
+  return r;
+}
+
+}  // namespace mg::check

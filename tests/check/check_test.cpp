@@ -1,0 +1,253 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "check/mesh_check.h"
+#include "check/orientation.h"
+#include "check/quality.h"
+#include "check/triangle_intersection.h"
+#include "mesh/mesh_samples.h"
+
+using namespace mg;
+using check::Report;
+
+namespace {
+
+bool has(const Report& r, const std::string& what) {
+  for (const auto& p : r.problems)
+    if (p.what.find(what) != std::string::npos) return true;
+  return false;
+}
+
+const check::Problem* find(const Report& r, const std::string& what) {
+  for (const auto& p : r.problems)
+    if (p.what.find(what) != std::string::npos) return &p;
+  return nullptr;
+}
+
+// Two tets of domain 1 meeting only in a vertex (origin) or only along an
+// edge, with their boundary triangles: a non-manifold domain boundary.
+Mesh two_tets(bool share_edge) {
+  Mesh m(3);
+  m.add_point({0, 0, 0});
+  m.add_point({1, 0, 0});
+  m.add_point({0, 1, 0});
+  m.add_point({0, 0, 1});
+  if (share_edge) {
+    // Second tet on the other side of the z axis edge (0 -> 3).
+    m.add_point({-1, 0, 0});
+    m.add_point({0, -1, 0});
+    m.add_tet({{0, 1, 2, 3}, 1});
+    m.add_tet({{0, 4, 5, 3}, 1});
+  } else {
+    m.add_point({-1, 0, 0});
+    m.add_point({0, -1, 0});
+    m.add_point({0, 0, -1});
+    m.add_tet({{0, 1, 2, 3}, 1});
+    m.add_tet({{0, 4, 5, 6}, 1});
+  }
+  samples::add_boundary_triangles(m, [](const Vec3&, const Vec3&) { return 1; });
+  return m;
+}
+
+}  // namespace
+
+TEST(Check, GoodMeshesPass) {
+  for (const Mesh& m : {samples::cube5(), samples::cube6(), samples::two_domain_block(), samples::regular_tet(),
+                        samples::unit_square(4), samples::two_domain_rectangle(3)}) {
+    Report r = check::check_mesh(m);
+    EXPECT_TRUE(r.ok) << r.to_string();
+    EXPECT_EQ(r.num_problems, 0);
+  }
+}
+
+TEST(Check, InvertedTet) {
+  Mesh m = samples::cube6();
+  std::swap(m.tet(2).v[0], m.tet(2).v[1]);
+  Report r = check::check_volume_mesh(m);
+  ASSERT_FALSE(r.ok);
+  const check::Problem* p = find(r, "inverted tet");
+  ASSERT_NE(p, nullptr) << r.to_string();
+  EXPECT_EQ(p->elements, std::vector<Index>{2});
+  EXPECT_NE(r.to_string().find("error: inverted tet (tet 2) at ("), std::string::npos) << r.to_string();
+}
+
+TEST(Check, FlatTet) {
+  Mesh m = samples::cube6();
+  Index p = m.add_point({0.5, 0.5, 0});
+  m.add_tet({{0, 1, 3, p}, 1});
+  Report r = check::check_volume_mesh(m);
+  EXPECT_TRUE(has(r, "flat tet")) << r.to_string();
+}
+
+TEST(Check, DuplicatedTetIsAnOverlap) {
+  Mesh m = samples::cube5();
+  m.add_tet(m.tet(0));  // the central tet twice
+  Report r = check::check_volume_mesh(m);
+  ASSERT_FALSE(r.ok);
+  EXPECT_TRUE(has(r, "face shared by 3 tets")) << r.to_string();
+  EXPECT_TRUE(has(r, "volume of domain 1")) << r.to_string();
+}
+
+TEST(Check, OverlapOnTheSameSideOfAFace) {
+  // A corner tet of cube5 duplicated: its cube-boundary faces now have two
+  // tets on the same side.
+  Mesh m = samples::cube5();
+  m.add_tet(m.tet(1));
+  Report r = check::check_volume_mesh(m);
+  EXPECT_TRUE(has(r, "same side of a face")) << r.to_string();
+}
+
+TEST(Check, MissingTetIsAHole) {
+  Mesh m = samples::cube6();
+  m.remove_tet(3);
+  Report r = check::check_volume_mesh(m);
+  ASSERT_FALSE(r.ok);
+  EXPECT_TRUE(has(r, "is not in the surface mesh")) << r.to_string();
+  EXPECT_TRUE(has(r, "has no tet of domain 1 behind it")) << r.to_string();
+  EXPECT_TRUE(has(r, "volume of domain 1")) << r.to_string();
+}
+
+TEST(Check, FaceSharedByThreeTets) {
+  Mesh m = samples::cube6();
+  // An interior face of cube6 (tets 0 and 1 share the triangle 0, 1, 7) and
+  // a third tet on it, reaching outside the cube.
+  Index p = m.add_point({1.5, -0.5, 0.5});
+  m.add_tet({{0, 1, 7, p}, 1});
+  if (check::orient3d(m.point(0), m.point(1), m.point(7), m.point(p)) < 0) std::swap(m.tet(6).v[0], m.tet(6).v[1]);
+  Report r = check::check_volume_mesh(m);
+  const check::Problem* q = find(r, "face shared by 3 tets");
+  ASSERT_NE(q, nullptr) << r.to_string();
+  EXPECT_EQ(q->elements.size(), 3u);
+}
+
+TEST(Check, WrongDomainOnSurface) {
+  Mesh m = samples::two_domain_block();
+  // Claim that the interface is on the other way round.
+  for (Index f = 0; f < m.num_face_descriptors(); ++f)
+    if (m.face_descriptor(f).surface == 7) std::swap(m.face_descriptor(f).domain_in, m.face_descriptor(f).domain_out);
+  Report r = check::check_volume_mesh(m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(has(r, "not in the surface mesh")) << r.to_string();
+}
+
+TEST(Check, NonManifoldSurfaces) {
+  Report v = check::check_surface_mesh(two_tets(false));
+  EXPECT_TRUE(has(v, "non-manifold vertex 0")) << v.to_string();
+  Report e = check::check_surface_mesh(two_tets(true));
+  EXPECT_TRUE(has(e, "non-manifold edge shared by 4 triangles")) << e.to_string();
+}
+
+TEST(Check, OpenAndMisorientedSurfaces) {
+  Mesh m = samples::cube6();
+  m.remove_triangle(5);
+  Report r = check::check_surface_mesh(m);
+  EXPECT_TRUE(has(r, "open edge")) << r.to_string();
+  Mesh f = samples::cube6();
+  std::swap(f.triangle(4).v[0], f.triangle(4).v[1]);
+  Report rf = check::check_surface_mesh(f);
+  EXPECT_TRUE(has(rf, "inconsistently oriented")) << rf.to_string();
+  Mesh inv = samples::cube6();
+  for (Index i = 0; i < inv.num_triangles(); ++i) std::swap(inv.triangle(i).v[0], inv.triangle(i).v[1]);
+  Report ri = check::check_surface_mesh(inv);
+  EXPECT_TRUE(has(ri, "oriented inward")) << ri.to_string();
+}
+
+TEST(Check, IntersectingSurfaceTriangles) {
+  // Two cubes' surfaces, the second shifted into the first.
+  Mesh m = samples::cube5();
+  Mesh b = samples::cube6();
+  Index base = m.num_points();
+  for (const Vec3& p : b.points()) m.add_point({p[0] + 0.3, p[1] + 0.4, p[2] + 0.2});
+  Index fd = m.add_face_descriptor({10, 10, 2, 0});
+  for (const Triangle& t : b.triangles()) m.add_triangle({{t.v[0] + base, t.v[1] + base, t.v[2] + base}, fd, 0});
+  Report r = check::check_surface_mesh(m);
+  EXPECT_TRUE(has(r, "surface triangles intersect")) << r.to_string();
+  // Moved apart they are fine.
+  for (Index i = base; i < m.num_points(); ++i) m.point(i)[0] += 5;
+  EXPECT_TRUE(check::check_surface_mesh(m).ok) << check::check_surface_mesh(m).to_string();
+}
+
+TEST(Check, TriangleIntersectionCases) {
+  Mesh m(3);
+  for (Vec3 p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0},      // 0-2: base triangle in z=0
+                 Vec3{0.2, 0.2, -1}, Vec3{0.2, 0.2, 1},             // 3,4: pierce the base
+                 Vec3{1, 1, 0}, Vec3{0.5, 0.5, 1},                  // 5,6
+                 Vec3{0.2, 0.2, 0}, Vec3{-1, -1, 0}})               // 7,8: coplanar
+    m.add_point(p);
+  using T = std::array<Index, 3>;
+  EXPECT_TRUE(check::triangles_intersect(m, T{0, 1, 2}, T{3, 4, 5}));   // piercing
+  EXPECT_FALSE(check::triangles_intersect(m, T{0, 1, 2}, T{1, 5, 6}));  // share vertex 1 only
+  EXPECT_FALSE(check::triangles_intersect(m, T{0, 1, 2}, T{2, 1, 5}));  // shared edge, coplanar, other side
+  EXPECT_TRUE(check::triangles_intersect(m, T{0, 1, 2}, T{1, 2, 7}));   // shared edge, folded over
+  EXPECT_FALSE(check::triangles_intersect(m, T{0, 1, 2}, T{1, 2, 6}));  // shared edge, not coplanar
+  EXPECT_TRUE(check::triangles_intersect(m, T{0, 1, 2}, T{0, 7, 6}));   // shared vertex, 7 inside
+  EXPECT_TRUE(check::triangles_intersect(m, T{0, 1, 2}, T{8, 5, 6}));   // edge 8-5 lies in the base plane and crosses the base
+  EXPECT_TRUE(check::triangles_intersect(m, T{0, 1, 2}, T{0, 1, 2}));   // duplicate
+  EXPECT_FALSE(check::segment_meets_triangle(m.point(3), {0.2, 0.2, -0.5}, m.point(0), m.point(1), m.point(2)));
+  EXPECT_TRUE(check::segment_meets_triangle(m.point(3), m.point(7), m.point(0), m.point(1), m.point(2)));
+}
+
+TEST(Check, PlaneMeshDefects) {
+  Mesh cw = samples::unit_square(2);
+  std::swap(cw.triangle(1).v[0], cw.triangle(1).v[1]);
+  Report r = check::check_plane_mesh(cw);
+  const check::Problem* p = find(r, "clockwise triangle");
+  ASSERT_NE(p, nullptr) << r.to_string();
+  EXPECT_EQ(p->elements, std::vector<Index>{1});
+
+  Mesh hole = samples::unit_square(2);
+  hole.remove_triangle(3);
+  Report rh = check::check_plane_mesh(hole);
+  EXPECT_TRUE(has(rh, "is not a segment")) << rh.to_string();
+  EXPECT_TRUE(has(rh, "area of domain 1")) << rh.to_string();
+
+  Mesh dup = samples::unit_square(2);
+  dup.add_triangle(dup.triangle(0));
+  Report rd = check::check_plane_mesh(dup);
+  EXPECT_TRUE(has(rd, "same side of an edge")) << rd.to_string();
+
+  Mesh seg = samples::two_domain_rectangle(2);
+  std::swap(seg.segment(seg.num_segments() - 1).left, seg.segment(seg.num_segments() - 1).right);
+  Report rs = check::check_plane_mesh(seg);
+  EXPECT_TRUE(has(rs, "segment has no triangle of domain")) << rs.to_string();
+}
+
+TEST(Quality, RegularTet) {
+  check::TetQuality q = check::tet_mesh_quality(samples::regular_tet());
+  const double ideal = std::acos(1.0 / 3.0) * 180 / M_PI;
+  EXPECT_EQ(q.tets, 1);
+  EXPECT_NEAR(q.min_dihedral, ideal, 1e-10);
+  EXPECT_NEAR(q.max_dihedral, ideal, 1e-10);
+  EXPECT_NEAR(q.radius_ratio_min, 1.0, 1e-12);
+  EXPECT_NEAR(q.radius_ratio_mean, 1.0, 1e-12);
+  EXPECT_NEAR(q.volume, 1 / (6 * std::sqrt(2.0)), 1e-15);
+  EXPECT_EQ(q.pct_min_dihedral_below_20, 0);
+  EXPECT_EQ(q.min_dihedral_hist.count[9], 1);
+}
+
+TEST(Quality, KuhnTets) {
+  // cube6 is six copies of the Kuhn simplex: dihedral angles 45, 45, 60,
+  // 90, 90, 90; r_in = (1/2)/(1+sqrt 2), R = sqrt(3)/2.
+  check::TetQuality q = check::tet_mesh_quality(samples::cube6());
+  EXPECT_EQ(q.tets, 6);
+  EXPECT_NEAR(q.min_dihedral, 45, 1e-10);
+  EXPECT_NEAR(q.max_dihedral, 90, 1e-10);
+  EXPECT_NEAR(q.radius_ratio_mean, std::sqrt(3.0) / (1 + std::sqrt(2.0)), 1e-12);
+  EXPECT_NEAR(q.volume, 1.0, 1e-15);
+  // 45 degrees in bins of 7.05: bin 6 = [42.3, 49.4).
+  EXPECT_EQ(q.min_dihedral_hist.count[6], 6);
+  EXPECT_NE(check::to_string(q).find("radius ratio"), std::string::npos);
+}
+
+TEST(Quality, Triangles) {
+  // unit_square: right isosceles triangles, angles 45/45/90,
+  // quality 4 sqrt3 (h^2/2) / (4 h^2) = sqrt(3)/2.
+  check::TriangleQuality q = check::triangle_mesh_quality(samples::unit_square(3));
+  EXPECT_EQ(q.triangles, 18);
+  EXPECT_NEAR(q.min_angle, 45, 1e-10);
+  EXPECT_NEAR(q.max_angle, 90, 1e-10);
+  EXPECT_NEAR(q.quality_min, std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_NEAR(q.area, 1.0, 1e-14);
+  EXPECT_EQ(q.min_angle_hist.count[7], 18);  // [42, 48)
+}
