@@ -172,6 +172,17 @@ class Bisection {
       // curve through the centre represents the edge in the box.
       double n1 = e.J.row(0).norm(), n2 = e.J.row(1).norm();
       Vec3 cr = Vec3(e.J.row(0)).cross(Vec3(e.J.row(1)));
+      // Nearly tangent surfaces on the whole box: near a degenerated point
+      // (section 3.3) both surfaces stay in the local model on a patch of
+      // width ~sqrt(d), so the boxes would double per level. System (3) is
+      // ill-posed there; the degenerated points are found by (6) instead.
+      if (n1 > R * H1 && n2 > R * H2) {
+        double sin_ub = cr.norm() / (n1 * n2) + 2 * R * H1 / n1 + 2 * R * H2 / n2;
+        if (sin_ub < opt_.tangent_eps) {
+          ++st_->rejected_ill_conditioned;
+          return true;
+        }
+      }
       if (n1 > 0 && n2 > 0 && R * (H1 / n1 + H2 / n2) < 0.25 && cr.norm() > 1e-3 * n1 * n2) {
         Vec3 k = curve_curvature(a, b, c);
         if (std::abs(k[sys.dir]) < opt_.curvature_k) return true;

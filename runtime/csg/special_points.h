@@ -34,6 +34,9 @@ struct SpecialPointOptions {
   int max_level = 22;        // deepest bisection level (level 1 = the bbox)
   double cond_eps = 1e-4;    // reject Jacobians whose normalized |det| stays below
   double curvature_k = 1e-6; // k of the second-order condition (4)
+  // Extremal points: drop boxes where the two surfaces' normals stay within
+  // this sine of each other (near-tangent surfaces, see special_points.cpp).
+  double tangent_eps = 5e-2;
 };
 
 struct BisectionStats {

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "csg/localize.h"
 #include "csg/parse.h"
 #include "csg/special_points.h"
 
@@ -34,14 +35,109 @@ TEST(CsgSpecialPoints, CubeHasEightCorners) {
   print_levels("cube extremal", se);
 }
 
+// The paper's example of section 3.4: 24 crosspoints (3 in each corner) and
+// 24 extremal points (4 on each of the 6 circles of the inner sphere).
 TEST(CsgSpecialPoints, PaperSection34) {
   Geometry g = example("p3_cubespheres.geo");
   BisectionStats st;
   auto pts = find_crosspoints(g, 0, {}, &st);
   print_levels("p3 cross", st);
-  EXPECT_EQ(pts.size(), 24u);
+  ASSERT_EQ(pts.size(), 24u);
+  // Each crosspoint to 1e-12: two coordinates in {0, 100}, the third
+  // 50 +- 25 (plane, plane and the sphere of radius 75 about (50,50,50)).
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Vec3& p = pts[i].p;
+    int on_faces = 0, free_axis = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(p[k]) < 1e-12 || std::abs(p[k] - 100) < 1e-12) ++on_faces;
+      else free_axis = k;
+    }
+    ASSERT_EQ(on_faces, 2) << p.transpose();
+    double z = p[free_axis];
+    EXPECT_TRUE(std::abs(z - 25) < 1e-12 || std::abs(z - 75) < 1e-12) << p.transpose();
+    EXPECT_LT(std::abs((p - Vec3(50, 50, 50)).norm() - 75), 1e-12);
+    // Found once.
+    for (size_t j = 0; j < i; ++j) EXPECT_GT((pts[j].p - p).norm(), 1.0);
+  }
+  // Bounded boxes per level (no exponential growth), within the paper's
+  // magnitudes of Table 1, and everything resolved by Newton.
+  ASSERT_LE(st.boxes_per_level.size(), 11u);
+  for (long n : st.boxes_per_level) EXPECT_LE(n, 2000);
+  EXPECT_EQ(st.unresolved, 0);
+
   BisectionStats se;
   auto ext = find_extremal_points(g, 0, {}, &se);
   print_levels("p3 extremal", se);
-  EXPECT_EQ(ext.size(), 24u);
+  ASSERT_EQ(ext.size(), 24u);
+  const double rc = std::sqrt(60.0 * 60.0 - 50.0 * 50.0);  // radius of the 6 circles
+  int per_axis[3] = {0, 0, 0};
+  for (size_t i = 0; i < ext.size(); ++i) {
+    const Vec3& p = ext[i].p;
+    int d = ext[i].direction;
+    ++per_axis[d];
+    EXPECT_NEAR(std::abs(p[d] - 50), rc, 1e-12) << p.transpose();
+    EXPECT_NEAR((p - Vec3(50, 50, 50)).norm(), 60, 1e-12);
+    for (size_t j = 0; j < i; ++j)
+      EXPECT_FALSE((ext[j].p - p).norm() < 1e-6 && ext[j].direction == d);
+  }
+  EXPECT_EQ(per_axis[0], 8);
+  EXPECT_EQ(per_axis[1], 8);
+  EXPECT_EQ(per_axis[2], 8);
+  ASSERT_LE(se.boxes_per_level.size(), 22u);
+  for (long n : se.boxes_per_level) EXPECT_LE(n, 3100);
+  EXPECT_EQ(se.unresolved, 0);
+}
+
+TEST(CsgSpecialPoints, CircleEdgesOfRoundPrimitives) {
+  struct Case {
+    const char* file;
+    size_t cross, extremal;
+  } cases[] = {{"cylinder_planes.geo", 0, 8}, {"cone.geo", 0, 8},  {"torus.geo", 0, 0},
+               {"torus_cut.geo", 0, 8},       {"ellipsoid.geo", 0, 4}, {"p1_cylsphere.geo", 0, 16},
+               {"elliptic_cylinder.geo", 0, 8}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    Geometry g = example(c.file);
+    BisectionStats sc, se;
+    auto cp = find_crosspoints(g, 0, {}, &sc);
+    auto ep = find_extremal_points(g, 0, {}, &se);
+    EXPECT_EQ(cp.size(), c.cross);
+    EXPECT_EQ(ep.size(), c.extremal);
+    EXPECT_EQ(se.unresolved, 0);
+    // Every extremal point lies on both of its surfaces and the solid's boundary.
+    for (const auto& p : ep) {
+      EXPECT_LT(std::abs(g.surface(p.surfaces[0]).value(p.p)), 1e-10);
+      EXPECT_LT(std::abs(g.surface(p.surfaces[1]).value(p.p)), 1e-10);
+      EXPECT_EQ(classify(g, g.tlos[0].node, p.p, 1e-7), Tri::Maybe);
+    }
+  }
+  // The cone's circles: radius 10 at z = 0 and 4 at z = 12.
+  Geometry g = example("cone.geo");
+  for (const auto& p : find_extremal_points(g, 0, {}, nullptr)) {
+    double r = std::hypot(p.p[0], p.p[1]);
+    EXPECT_TRUE((std::abs(p.p[2]) < 1e-12 && std::abs(r - 10) < 1e-12) ||
+                (std::abs(p.p[2] - 12) < 1e-12 && std::abs(r - 4) < 1e-12))
+        << p.p.transpose();
+  }
+}
+
+TEST(CsgSpecialPoints, TwoDomainsShareTheBlockCorners) {
+  Geometry g = example("ball_in_block.geo");
+  ASSERT_EQ(g.tlos.size(), 2u);
+  EXPECT_EQ(find_crosspoints(g, 0, {}, nullptr).size(), 8u);
+  EXPECT_EQ(find_crosspoints(g, 1, {}, nullptr).size(), 0u);
+  EXPECT_EQ(find_extremal_points(g, 1, {}, nullptr).size(), 0u);
+}
+
+TEST(CsgSpecialPoints, NearTangentSurfacesStayBounded) {
+  // Two crossing cylinders touch at (0, 0, +-10); the extremal search must
+  // not blow up there.
+  Geometry g = example("two_cylinders.geo");
+  BisectionStats se;
+  auto ep = find_extremal_points(g, 0, {}, &se);
+  print_levels("two cylinders extremal", se);
+  EXPECT_EQ(ep.size(), 8u);  // (+-10, +-10, 0), extremal in x and in y
+  long total = 0;
+  for (long n : se.boxes_per_level) total += n;
+  EXPECT_LT(total, 200000);
 }
