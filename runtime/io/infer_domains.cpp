@@ -21,12 +21,25 @@ std::pair<std::array<Index, 3>, int> sorted_with_parity(std::array<Index, 3> f) 
 void infer_face_domains(Mesh& m) {
   if (m.num_tets() == 0) return;
   static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  struct Side { int domain; int parity; };
-  std::map<std::array<Index, 3>, std::vector<Side>> faces;
+  // Triangle keys sorted, then every tet face looked up among them: a
+  // binary search per tet face, no table of all tet faces.
+  struct Key { std::array<Index, 3> v; Index tri; };
+  std::vector<Key> keys;
+  std::vector<int> tri_parity(size_t(m.num_triangles()));
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    auto [key, par] = sorted_with_parity(m.triangle(i).v);
+    keys.push_back({key, i});
+    tri_parity[size_t(i)] = par;
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.v < b.v; });
+  std::vector<std::array<int, 2>> in_out(size_t(m.num_triangles()), {0, 0});
   for (const Tet& t : m.tets())
     for (const auto& fi : kFace) {
       auto [key, par] = sorted_with_parity({t.v[fi[0]], t.v[fi[1]], t.v[fi[2]]});
-      faces[key].push_back({t.domain, par});
+      auto it = std::lower_bound(keys.begin(), keys.end(), key,
+                                 [](const Key& a, const std::array<Index, 3>& k) { return a.v < k; });
+      for (; it != keys.end() && it->v == key; ++it)
+        in_out[size_t(it->tri)][par == tri_parity[size_t(it->tri)] ? 0 : 1] = t.domain;
     }
   std::map<std::pair<Index, std::pair<int, int>>, Index> split;  // (old fd, in/out) -> new fd
   std::vector<FaceDescriptor> old;
@@ -35,11 +48,7 @@ void infer_face_domains(Mesh& m) {
   for (Index ti = 0; ti < m.num_triangles(); ++ti) {
     Triangle& tr = m.triangle(ti);
     if (tr.face < 0) continue;
-    auto [key, par] = sorted_with_parity(tr.v);
-    int in = 0, out = 0;
-    auto it = faces.find(key);
-    if (it != faces.end())
-      for (const Side& s : it->second) (s.parity == par ? in : out) = s.domain;
+    int in = in_out[size_t(ti)][0], out = in_out[size_t(ti)][1];
     auto k = std::make_pair(tr.face, std::make_pair(in, out));
     auto f = split.find(k);
     if (f == split.end()) {

@@ -1,6 +1,7 @@
 #include "mesh/mesh_samples.h"
 
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "mesh/element_quality.h"
@@ -73,6 +74,36 @@ Mesh two_domain_block() {
   m.domain_names[1] = "left";
   m.domain_names[2] = "right";
   for (int s = 1; s <= 7; ++s) m.bc_names[s] = s == 7 ? "interface" : "side" + std::to_string(s);
+  return m;
+}
+
+Mesh grid_cube(int n, double jitter, unsigned seed) {
+  Mesh m(3);
+  const int k = n + 1;
+  std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto next = [&state]() {  // splitmix64: reproducible on every platform
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return double((z ^ (z >> 31)) >> 11) / 9007199254740992.0 * 2 - 1;
+  };
+  for (int z = 0; z < k; ++z)
+    for (int y = 0; y < k; ++y)
+      for (int x = 0; x < k; ++x) {
+        Vec3 p{double(x) / n, double(y) / n, double(z) / n};
+        bool interior = x > 0 && y > 0 && z > 0 && x < n && y < n && z < n;
+        for (double& c : p) c += interior ? jitter * next() / n : 0.0;
+        m.add_point(p);
+      }
+  auto id = [k](int x, int y, int z) { return Index(x + k * (y + k * z)); };
+  static const int path[6][2] = {{1, 3}, {1, 5}, {2, 3}, {2, 6}, {4, 5}, {4, 6}};
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        auto corner = [&](int c) { return id(x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)); };
+        for (const auto& p : path) add_positive_tet(m, corner(0), corner(p[0]), corner(p[1]), corner(7), 1);
+      }
+  add_boundary_triangles(m, [](const Vec3& nrm, const Vec3& g) { return box_side(nrm, g, 1); });
   return m;
 }
 

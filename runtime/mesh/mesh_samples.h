@@ -17,6 +17,10 @@ Mesh cube6();
 Mesh two_domain_block();
 // The regular tet with unit edges and its 4 boundary triangles.
 Mesh regular_tet();
+// The unit cube as n^3 cells of 6 tets each (6 n^3 tets), with the interior
+// points moved by up to `jitter` * (1/n) per coordinate (pseudo-random from
+// `seed`; jitter <= 0.1 keeps every tet positive). For larger tests.
+Mesh grid_cube(int n, double jitter = 0, unsigned seed = 1);
 // 2D: the unit square cut into n x n squares of two ccw triangles each,
 // domain 1, with boundary segments bc 1..4 (bottom, right, top, left).
 Mesh unit_square(int n);

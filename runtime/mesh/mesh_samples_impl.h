@@ -2,7 +2,7 @@
 #pragma once
 
 #include <algorithm>
-#include <map>
+#include <vector>
 
 namespace mg::samples {
 
@@ -11,26 +11,31 @@ void add_boundary_triangles(Mesh& m, F surface_of) {
   // Outward faces of a positive tet (a,b,c,d): the face opposite each vertex
   // ordered so that its normal points away from that vertex.
   static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  struct Side { std::array<Index, 3> f; int domain; };
-  std::map<std::array<Index, 3>, std::vector<Side>> faces;
+  struct Side { std::array<Index, 3> key, f; int domain; };
+  std::vector<Side> all;
+  all.reserve(4 * size_t(m.num_tets()));
   for (const Tet& t : m.tets())
     for (const auto& fi : kFace) {
       std::array<Index, 3> f{t.v[fi[0]], t.v[fi[1]], t.v[fi[2]]};
       std::array<Index, 3> key = f;
       std::sort(key.begin(), key.end());
-      faces[key].push_back({f, t.domain});
+      all.push_back({key, f, t.domain});
     }
-  for (auto& [key, sides] : faces) {
+  // Sorting (not a map) keeps this fast for the million-tet grid_cube.
+  std::stable_sort(all.begin(), all.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
+  for (size_t i = 0; i < all.size();) {
+    size_t j = i;
+    while (j < all.size() && all[j].key == all[i].key) ++j;
     const Side* use = nullptr;
     int out = 0;
-    if (sides.size() == 1) {
-      use = &sides[0];
-    } else if (sides.size() == 2 && sides[0].domain != sides[1].domain) {
-      use = sides[0].domain < sides[1].domain ? &sides[0] : &sides[1];
-      out = use == &sides[0] ? sides[1].domain : sides[0].domain;
-    } else {
-      continue;
+    if (j - i == 1) {
+      use = &all[i];
+    } else if (j - i == 2 && all[i].domain != all[i + 1].domain) {
+      use = all[i].domain < all[i + 1].domain ? &all[i] : &all[i + 1];
+      out = use == &all[i] ? all[i + 1].domain : all[i].domain;
     }
+    i = j;
+    if (!use) continue;
     const Vec3& a = m.point(use->f[0]);
     const Vec3& b = m.point(use->f[1]);
     const Vec3& c = m.point(use->f[2]);

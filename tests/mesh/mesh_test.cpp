@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesh/element_quality.h"
@@ -109,4 +110,17 @@ TEST(ElementQuality, Triangles) {
   // 4 sqrt3 * 0.5 / (1 + 2 + 1)
   EXPECT_NEAR(triangle_quality(a, b, r), std::sqrt(3.0) / 2, 1e-12);
   EXPECT_LT(triangle_area_2d(a, r, b), 0);
+}
+
+TEST(Mesh, GridCube) {
+  Mesh g = samples::grid_cube(3, 0.1, 7);
+  EXPECT_EQ(g.num_points(), 64);
+  EXPECT_EQ(g.num_tets(), 6 * 27);
+  EXPECT_EQ(g.num_triangles(), 6 * 9 * 2);
+  EXPECT_NEAR(total_volume(g), 1.0, 1e-14);  // the boundary points stay put
+  double vmin = 1;
+  for (const Tet& t : g.tets())
+    vmin = std::min(vmin, tet_volume(g.point(t.v[0]), g.point(t.v[1]), g.point(t.v[2]), g.point(t.v[3])));
+  EXPECT_GT(vmin, 0);
+  EXPECT_NE(g.point(21)[0], 1.0 / 3);  // an interior point moved
 }
