@@ -227,6 +227,16 @@ class RuleChecker {
             diag_.warning(zone.corners[i].loc,
                           "free-zone corner lies inside the hull of the others and has no effect");
       }
+      // Behind the base lies the meshed side: a zone reaching there would
+      // make the rule fail on the base's own neighbours for nothing.
+      for (size_t i = 0; i < pts.size(); ++i) {
+        const double behind = dim_ == 2 ? pts[i].y : pts[i].z;
+        if (behind < -geo::kEps) {
+          diag_.error(zone.corners[i].loc, "free-zone corner lies behind the base " +
+                                               std::string(dim_ == 2 ? "line (y < 0)" : "face (z < 0)"));
+          return;
+        }
+      }
       for (int p = 0; p < dim_; ++p)
         if (!geo::inside(hs, at(p))) {
           diag_.error(zone.loc, zname + " does not contain the base element: base point " +
