@@ -1,20 +1,35 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build needs, only those that are missing.
-# Idempotent and silent when everything is there. Extra packages (for the
-# optional peer comparisons and file-format cross-checks) can be passed as
-# arguments: scripts/deps.sh python3-meshio gmsh
+# Idempotent and silent when everything is there.
+#   scripts/deps.sh            build dependencies
+#   scripts/deps.sh --tools    also the peers the tests load our files with
+#                              (meshio, Netgen, Gmsh, TetGen); a failure to
+#                              install these only warns: their tests skip.
 set -euo pipefail
-need=(cmake g++ make flex bison libeigen3-dev libgtest-dev libbenchmark-dev "$@")
-missing=()
-for p in "${need[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
-    missing+=("$p")
-  fi
-done
-[ ${#missing[@]} -eq 0 ] && exit 0
-echo "deps: installing ${missing[*]}" >&2
+need=(cmake g++ make ninja-build flex bison libeigen3-dev libgtest-dev libbenchmark-dev)
+tools=()
+if [ "${1:-}" = "--tools" ]; then
+  tools=(python3-meshio python3-numpy python3-netgen gmsh python3-gmsh tetgen)
+fi
+missing_of() {
+  local p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || echo "$p"
+  done
+}
+missing=($(missing_of "${need[@]}"))
+missing_tools=($(missing_of "${tools[@]}"))
+[ ${#missing[@]} -eq 0 ] && [ ${#missing_tools[@]} -eq 0 ] && exit 0
 SUDO=""
 [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq >/dev/null
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+$SUDO apt-get update -qq >/dev/null || echo "deps: apt-get update failed" >&2
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "deps: installing ${missing[*]}" >&2
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+if [ ${#missing_tools[@]} -gt 0 ]; then
+  echo "deps: installing ${missing_tools[*]}" >&2
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing_tools[@]}" >/dev/null ||
+    echo "deps: warning: could not install ${missing_tools[*]}; the tests that load files with them will skip" >&2
+fi
