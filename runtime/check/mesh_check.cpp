@@ -92,7 +92,7 @@ double cone_volume(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d) {
 }
 
 void balance(Report& r, const Options& opt, const std::map<int, double>& inner,
-             const std::map<int, double>& enclosed, const char* measure, const char* by) {
+             const std::map<int, double>& enclosed, const char* measure, const char* by, const Vec3& where) {
   std::map<int, std::pair<double, double>> both;
   for (const auto& [d, v] : inner) both[d].first = v;
   for (const auto& [d, v] : enclosed) both[d].second = v;
@@ -102,7 +102,7 @@ void balance(Report& r, const Options& opt, const std::map<int, double>& inner,
       char buf[200];
       std::snprintf(buf, sizeof buf, "%s of domain %d: elements %.17g, enclosed by its %s %.17g", measure, d,
                     v.first, by, v.second);
-      r.add({buf, ElementKind::Domain, {Index(d)}, {0, 0, 0}}, opt.max_problems);
+      r.add({buf, ElementKind::Domain, {Index(d)}, where}, opt.max_problems);
     }
   }
 }
@@ -196,7 +196,7 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
             maxp);
     }
   }
-  balance(r, opt, tet_volume, enclosed, "volume", "surface");
+  balance(r, opt, tet_volume, enclosed, "volume", "surface", c0);
   return r;
 }
 
@@ -292,7 +292,7 @@ Report check_plane_mesh(const Mesh& m, const Options& opt) {
             maxp);
     }
   }
-  balance(r, opt, area, enclosed, "area", "segments");
+  balance(r, opt, area, enclosed, "area", "segments", c0);
   return r;
 }
 

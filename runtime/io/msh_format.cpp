@@ -34,7 +34,7 @@ struct Layout {
 
 Layout make_layout(const Mesh& m) {
   Layout L;
-  L.top = m.dim() == 3 && m.num_tets() > 0 ? 3 : 2;
+  L.top = m.dim();
   if (m.dim() == 3) {
     for (Index i = 0; i < m.num_tets(); ++i) {
       Entity& e = L.volumes[m.tet(i).domain];
@@ -48,6 +48,11 @@ Layout make_layout(const Mesh& m) {
       e.physical = f >= 0 ? m.face_descriptor(f).bc : 0;
       e.elements.push_back(i);
     }
+    // Domains without tets too (a surface mesh): their volume entities carry
+    // the sides of each face in the signed bounding-surface lists.
+    for (Index f = 0; f < m.num_face_descriptors(); ++f)
+      for (int d : {m.face_descriptor(f).domain_in, m.face_descriptor(f).domain_out})
+        if (d > 0) L.volumes[d].tag = L.volumes[d].physical = d;
     for (auto& [tag, s] : L.surfaces) {
       if (tag <= 0) continue;
       const FaceDescriptor& fd = m.face_descriptor(tag - 1);
@@ -199,12 +204,14 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
     for (const Vec3& p : m.points()) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
   }
   o << "$EndNodes\n";
-  const long long nblocks = static_cast<long long>(L.curves.size() + L.surfaces.size() +
-                                                   (m.dim() == 3 ? L.volumes.size() : 0));
+  long long nblocks = static_cast<long long>(L.curves.size() + L.surfaces.size());
+  if (m.dim() == 3)
+    for (const auto& [t, e] : L.volumes) nblocks += e.elements.empty() ? 0 : 1;
   o << "$Elements\n" << nblocks << ' ' << nelem << ' ' << (nelem > 0 ? 1 : 0) << ' ' << nelem << '\n';
   long long id = 1;
   auto block = [&](const std::map<int, Entity>& ents, int dim, int type, auto verts) {
     for (const auto& [t, e] : ents) {
+      if (e.elements.empty()) continue;
       o << dim << ' ' << e.tag << ' ' << type << ' ' << static_cast<long long>(e.elements.size()) << '\n';
       for (Index i : e.elements) {
         o << id++;
@@ -267,6 +274,7 @@ Mesh read_msh(TextReader& in) {
   in.expect("$EndMeshFormat");
 
   std::map<std::pair<int, int>, int> entity_physical;  // (dim, tag) -> first physical tag
+  std::vector<std::pair<int, long long>> volume_bounds;  // (volume, signed surface tag)
   std::map<std::pair<int, int>, std::string> names;
   std::unordered_map<long long, Index> node_index;
   std::vector<Vec3> pts;
@@ -300,7 +308,10 @@ Mesh read_msh(TextReader& in) {
           }
           if (dim > 0) {
             long long nb = in.count("number of bounding entities");
-            for (long long k = 0; k < nb; ++k) in.integer("bounding entity");
+            for (long long k = 0; k < nb; ++k) {
+              long long b = in.integer("bounding entity");
+              if (dim == 3) volume_bounds.push_back({tag, b});
+            }
           }
         }
       in.expect("$EndEntities");
@@ -420,8 +431,20 @@ Mesh read_msh(TextReader& in) {
       m.add_segment({{v[0], v[1]}, num, top == 3 ? -1 : 0, top == 3 ? -1 : 0});
     }
   }
-  if (top == 3) infer_face_domains(m);
-  else infer_segment_domains(m);
+  if (top == 3) {
+    // The sides from the volumes' signed bounding surfaces (+: the volume
+    // is inside, i.e. domain_in), then from the tets where there are any.
+    for (const auto& [vol, b] : volume_bounds) {
+      auto f = fd_of_entity.find(int(b < 0 ? -b : b));
+      if (f == fd_of_entity.end()) continue;
+      auto ph = entity_physical.find({3, vol});
+      int d = ph == entity_physical.end() ? vol : ph->second;
+      (b > 0 ? m.face_descriptor(f->second).domain_in : m.face_descriptor(f->second).domain_out) = d;
+    }
+    infer_face_domains(m);
+  } else {
+    infer_segment_domains(m);
+  }
   return m;
 }
 

@@ -46,8 +46,16 @@ struct Sample {
   Mesh mesh;
 };
 
+// The surface of cube6 alone (a 3D surface mesh, as after surface meshing).
+Mesh cube_surface() {
+  Mesh m = samples::cube6();
+  while (m.num_tets() > 0) m.remove_tet(m.num_tets() - 1);
+  return m;
+}
+
 std::vector<Sample> samples_all() {
   return {{"cube5", samples::cube5()},
+          {"surface", cube_surface()},
           {"cube6", samples::cube6()},
           {"block2", samples::two_domain_block()},
           {"square", samples::unit_square(3)},
@@ -55,14 +63,14 @@ std::vector<Sample> samples_all() {
 }
 
 // Every element as (kind, sorted vertices, domain numbers), sorted.
-std::vector<std::vector<long long>> element_set(const Mesh& m) {
+std::vector<std::vector<long long>> element_set(const Mesh& m, bool with_sides = true) {
   std::vector<std::vector<long long>> out;
   for (const Tet& t : m.tets()) out.push_back({4, t.v[0], t.v[1], t.v[2], t.v[3], t.domain});
   for (const Triangle& t : m.triangles()) {
     std::vector<long long> e{3, t.v[0], t.v[1], t.v[2]};
     if (m.dim() == 3) {
       const FaceDescriptor& f = m.face_descriptor(t.face);
-      e.insert(e.end(), {f.domain_in, f.domain_out});
+      if (with_sides) e.insert(e.end(), {f.domain_in, f.domain_out});
     } else {
       e.push_back(t.domain);
     }
@@ -110,7 +118,9 @@ TEST(Io, RoundTripEveryReadableFormat) {
       // Elements may come back grouped differently (.msh writes them per
       // entity): compare as sets, including the domains on either side of
       // each face (stored or inferred).
-      EXPECT_EQ(element_set(r), element_set(s.mesh));
+      // Without tets only .vol and .msh 4.1 store the sides of each face.
+      bool sides = s.mesh.num_tets() > 0 || s.mesh.dim() == 2 || c.ext == ".vol" || c.ext == ".msh";
+      EXPECT_EQ(element_set(r, sides), element_set(s.mesh, sides));
     }
   }
 }
@@ -390,9 +400,12 @@ TEST(IoTools, GmshChecksMsh) {
   if (std::system("command -v gmsh >/dev/null 2>&1") != 0) GTEST_SKIP() << "gmsh not installed";
   fs::path dir = temp_dir("gmsh");
   for (const Sample& s : samples_all()) {
-    // 4.1 for every sample, 2.2 for the two-domain block (each gmsh run costs ~0.3 s).
+    // Each gmsh run costs ~0.3 s or more: the two-domain meshes (3D in both
+    // versions, 2D in 4.1) and the surface-only mesh cover every writer path.
+    const std::string name = s.name;
+    if (name != "block2" && name != "rect2" && name != "surface") continue;
     for (io::MshVersion v : {io::MshVersion::V41, io::MshVersion::V22}) {
-      if (v == io::MshVersion::V22 && std::string(s.name) != "block2") continue;
+      if (v == io::MshVersion::V22 && name != "block2") continue;
       io::WriteOptions opt;
       opt.msh_version = v;
       std::string path = (dir / (std::string(s.name) + (v == io::MshVersion::V41 ? ".msh" : ".22.msh"))).string();
@@ -400,6 +413,9 @@ TEST(IoTools, GmshChecksMsh) {
       std::string out = run("gmsh -check " + path + " 2>&1");
       SCOPED_TRACE(path + ":\n" + out);
       EXPECT_EQ(out.find("Error"), std::string::npos);
+      EXPECT_EQ(out.find("Warning"), std::string::npos);
+      const long long elements = s.mesh.num_tets() + s.mesh.num_triangles() + s.mesh.num_segments();
+      EXPECT_NE(out.find(std::to_string(elements) + " elements"), std::string::npos);
       std::string expect = std::to_string(s.mesh.num_points()) + " nodes";
       EXPECT_NE(out.find(expect), std::string::npos) << expect;
     }
