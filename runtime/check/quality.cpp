@@ -111,4 +111,38 @@ std::string to_string(const TriangleQuality& q) {
   return buf + q.min_angle_hist.to_string("deg");
 }
 
+namespace {
+
+std::string num(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string hist_json(const Histogram& h) {
+  std::string s = "{\"lo\": " + num(h.lo) + ", \"hi\": " + num(h.hi) + ", \"count\": [";
+  for (size_t b = 0; b < h.count.size(); ++b) s += (b ? ", " : "") + std::to_string(h.count[b]);
+  return s + "]}";
+}
+
+}  // namespace
+
+std::string to_json(const TetQuality& q) {
+  return "{\"tets\": " + std::to_string(q.tets) + ", \"volume\": " + num(q.volume) +
+         ", \"min_volume\": " + num(q.min_volume) + ", \"min_dihedral\": " + num(q.min_dihedral) +
+         ", \"max_dihedral\": " + num(q.max_dihedral) + ", \"radius_ratio_min\": " + num(q.radius_ratio_min) +
+         ", \"radius_ratio_mean\": " + num(q.radius_ratio_mean) +
+         ", \"pct_min_dihedral_below_20\": " + num(q.pct_min_dihedral_below_20) +
+         ", \"min_dihedral_histogram\": " + hist_json(q.min_dihedral_hist) + "}";
+}
+
+std::string to_json(const TriangleQuality& q) {
+  return "{\"triangles\": " + std::to_string(q.triangles) + ", \"area\": " + num(q.area) +
+         ", \"min_angle\": " + num(q.min_angle) + ", \"max_angle\": " + num(q.max_angle) +
+         ", \"quality_min\": " + num(q.quality_min) + ", \"quality_mean\": " + num(q.quality_mean) +
+         ", \"pct_min_angle_below_20\": " + num(q.pct_min_angle_below_20) +
+         ", \"min_angle_histogram\": " + hist_json(q.min_angle_hist) + "}";
+}
+
 }  // namespace mg::check

@@ -43,5 +43,11 @@ TriangleQuality triangle_mesh_quality(const Mesh& m);
 
 std::string to_string(const TetQuality& q);
 std::string to_string(const TriangleQuality& q);
+// JSON objects for --report, with issue 6's field names: {"tets", "volume",
+// "min_dihedral", "max_dihedral", "radius_ratio_min", "radius_ratio_mean",
+// "pct_min_dihedral_below_20", "min_dihedral_histogram": {"lo", "hi",
+// "count": [10]}}; triangles likewise ("min_angle", ...).
+std::string to_json(const TetQuality& q);
+std::string to_json(const TriangleQuality& q);
 
 }  // namespace mg::check

@@ -251,3 +251,15 @@ TEST(Quality, Triangles) {
   EXPECT_NEAR(q.area, 1.0, 1e-14);
   EXPECT_EQ(q.min_angle_hist.count[7], 18);  // [42, 48)
 }
+
+TEST(Quality, Json) {
+  std::string j = check::to_json(check::tet_mesh_quality(samples::cube6()));
+  EXPECT_EQ(j.rfind("{\"tets\": 6, \"volume\": ", 0), 0u) << j;
+  EXPECT_NEAR(std::stod(j.substr(j.find("\"volume\": ") + 10)), 1.0, 1e-15) << j;
+  EXPECT_NE(j.find("\"min_dihedral\": 45"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"count\": [0, 0, 0, 0, 0, 0, 6, 0, 0, 0]"), std::string::npos) << j;
+  std::string e = check::to_json(check::tet_mesh_quality(Mesh(3)));
+  EXPECT_NE(e.find("\"min_dihedral\": 0"), std::string::npos) << e;
+  std::string t = check::to_json(check::triangle_mesh_quality(samples::unit_square(2)));
+  EXPECT_NE(t.find("\"triangles\": 8"), std::string::npos) << t;
+}
