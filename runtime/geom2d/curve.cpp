@@ -138,8 +138,9 @@ Vec2 Curve::eval(double t) const {
     case CurveKind::Spline3: {
       if (t <= 0) return pts_[0];
       if (t >= 1) return pts_[2];
+      // relative to p1, so that small curves far from the origin lose no digits
       const double b0 = (1 - t) * (1 - t), b1 = 2 * w_ * t * (1 - t), b2 = t * t;
-      return (b0 * pts_[0] + b1 * pts_[1] + b2 * pts_[2]) / (b0 + b1 + b2);
+      return pts_[0] + (b1 * (pts_[1] - pts_[0]) + b2 * (pts_[2] - pts_[0])) / (b0 + b1 + b2);
     }
     case CurveKind::Circle: {
       if (t <= 0) return pts_[0];
@@ -172,8 +173,12 @@ Vec2 Curve::d1(double t) const {
       const double b0 = (1 - t) * (1 - t), b1 = 2 * w_ * t * (1 - t), b2 = t * t;
       const double db0 = -2 * (1 - t), db1 = 2 * w_ * (1 - 2 * t), db2 = 2 * t;
       const double D = b0 + b1 + b2, dD = db0 + db1 + db2;
-      const Vec2 N = b0 * pts_[0] + b1 * pts_[1] + b2 * pts_[2];
-      const Vec2 dN = db0 * pts_[0] + db1 * pts_[1] + db2 * pts_[2];
+      // in coordinates relative to p1 (the constant drops out of C')
+      const Vec2 q1 = pts_[1] - pts_[0], q2 = pts_[2] - pts_[0];
+      const Vec2 N = b1 * q1 + b2 * q2;
+      const Vec2 dN = db1 * q1 + db2 * q2;
+      (void)b0;
+      (void)db0;
       return (dN - (N / D) * dD) / D;
     }
     case CurveKind::Circle: {
@@ -204,9 +209,11 @@ Vec2 Curve::d2(double t) const {
       const double db0 = -2 * (1 - t), db1 = 2 * w_ * (1 - 2 * t), db2 = 2 * t;
       const double ddb0 = 2, ddb1 = -4 * w_, ddb2 = 2;
       const double D = b0 + b1 + b2, dD = db0 + db1 + db2, ddD = ddb0 + ddb1 + ddb2;
-      const Vec2 N = b0 * pts_[0] + b1 * pts_[1] + b2 * pts_[2];
-      const Vec2 ddN = ddb0 * pts_[0] + ddb1 * pts_[1] + ddb2 * pts_[2];
-      const Vec2 C = N / D;
+      const Vec2 q1 = pts_[1] - pts_[0], q2 = pts_[2] - pts_[0];
+      const Vec2 N = b1 * q1 + b2 * q2;
+      const Vec2 ddN = ddb1 * q1 + ddb2 * q2;
+      (void)ddb0;
+      const Vec2 C = N / D;  // relative to p1
       const Vec2 dC = d1(t);
       return (ddN - 2 * dC * dD - C * ddD) / D;
     }
@@ -251,7 +258,9 @@ double Curve::gauss_length(double a, double b) const {
 double Curve::adaptive_length(double a, double b, double whole, int depth) const {
   const double m = 0.5 * (a + b);
   const double l = gauss_length(a, m), r = gauss_length(m, b);
-  if (depth > 40 || std::abs(l + r - whole) <= 1e-15 * std::max(l + r, 1e-300)) return l + r;
+  // depth is capped: where rounding noise exceeds the tolerance (nearly
+  // degenerate parametrisations) halving cannot help any more
+  if (depth >= 12 || std::abs(l + r - whole) <= 1e-14 * std::max(l + r, 1e-300)) return l + r;
   return adaptive_length(a, m, l, depth + 1) + adaptive_length(m, b, r, depth + 1);
 }
 
