@@ -122,13 +122,22 @@ class Bisection {
     return std::binary_search(s.begin(), s.end(), x);
   }
 
-  void count(int level) {
+  // Counts the box; false once the level is over its limit.
+  bool count(int level) {
     if (static_cast<int>(st_->boxes_per_level.size()) < level) st_->boxes_per_level.resize(level, 0);
+    if (st_->boxes_per_level[level - 1] >= opt_.max_boxes_per_level) {
+      st_->truncated = true;
+      return false;
+    }
     ++st_->boxes_per_level[level - 1];
+    return true;
   }
 
   void descend(const Box& box, const LocalModel& m, const std::vector<System3>& open, int level) {
-    count(level);
+    if (!count(level)) {
+      st_->unresolved += static_cast<long>(open.size());
+      return;
+    }
     std::vector<System3> still;
     for (const System3& sys : open)
       if (!examine(sys, box, m)) still.push_back(sys);

@@ -24,6 +24,7 @@ struct SpecialPoint {
   std::array<int, 3> surfaces{-1, -1, -1};  // third is -1 unless Cross
   int direction = -1;  // Extremal: the coordinate axis (0, 1, 2)
   int tlo = -1;
+  int vertex = -1;  // index into SpecialPoints::vertices (merged positions)
   // Unit tangents of the edges through p along which the edge lies on the
   // solid's boundary (pairs of the surfaces above).
   std::vector<Vec3> tangents;
@@ -37,6 +38,9 @@ struct SpecialPointOptions {
   // Extremal points: drop boxes where the two surfaces' normals stay within
   // this sine of each other (near-tangent surfaces, see special_points.cpp).
   double tangent_eps = 5e-2;
+  // Safety net for ill-posed inputs (surfaces tangent along a curve, ...):
+  // a level with more boxes ends the search, counted as unresolved.
+  long max_boxes_per_level = 200000;
 };
 
 struct BisectionStats {
@@ -45,6 +49,7 @@ struct BisectionStats {
   long rejected_ill_conditioned = 0;  // (box, system) pairs dropped for bad det J
   long unresolved = 0;                // systems still open at max_level
   long duplicates = 0;                // roots found again from a neighbour box
+  bool truncated = false;             // max_boxes_per_level was hit
 };
 
 // Crosspoints of tlo t: roots of (f1, f2, f3) = 0 (system (1)) for every
@@ -58,6 +63,44 @@ std::vector<SpecialPoint> find_crosspoints(const Geometry& g, int tlo,
 std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
                                                const SpecialPointOptions& opt,
                                                BisectionStats* stats);
+
+// Degenerated points (section 3.3, system (6)): points of f1 = f2 = 0 where
+// the normals are colinear, for every pair of surfaces; found as critical
+// points of f2 on the surface f1 = 0 (grad f2 = mu grad f1, f1 = 0) with
+// f2 = 0, by bisection and Newton with the Kantorovich test in (x, mu).
+// Their tangents come from the quadratic form (7).
+std::vector<SpecialPoint> find_degenerate_points(const Geometry& g, int tlo,
+                                                 const SpecialPointOptions& opt,
+                                                 BisectionStats* stats);
+
+// Tangent lines at a degenerated point p of surfaces s1, s2 from (7):
+// none if C = A - B is definite, one if semidefinite, two if indefinite.
+// Unit vectors, one per line (sign arbitrary).
+std::vector<Vec3> degenerate_tangent_lines(const Surface& s1, const Surface& s2, const Vec3& p);
+
+// All special points of all tlos with their tangents. Points at the same
+// position share a vertex (merged), each keeping its own tangents; the same
+// point found for two tlos is kept once.
+struct SpecialPoints {
+  std::vector<SpecialPoint> points;
+  std::vector<Vec3> vertices;
+  BisectionStats cross, extremal, degenerate;  // summed over the tlos
+  long count(SpecialPoint::Kind k) const {
+    long n = 0;
+    for (const auto& p : points) n += p.kind == k;
+    return n;
+  }
+};
+SpecialPoints find_special_points(const Geometry& g, const SpecialPointOptions& opt = {});
+
+// Directions t (unit) at the point p of the edge of surfaces s1, s2 along
+// which the edge lies on the boundary of tlo's solid: +-(grad f1 x grad f2),
+// each kept if a point a short step along it, projected back onto the
+// curve f1 = f2 = 0, still has both surfaces in its local model.
+std::vector<Vec3> edge_directions(const Geometry& g, int tlo, int s1, int s2, const Vec3& p);
+
+// Newton projection of x onto the curve f1 = f2 = 0 (minimum-norm steps).
+bool project_to_curve(const Surface& s1, const Surface& s2, const Vec3& x, double tol, Vec3* out);
 
 // Curvature vector x'' of the curve {f1 = f1(x), f2 = f2(x)} through x, by the
 // implicit function theorem; x''[d] is the quantity of condition (4).
