@@ -113,7 +113,7 @@ class DegenerateSearch {
     if (!k.ok || !(k.t_star < 2 * R) || !(k.t_star2 > 2 * R)) return false;
     ++st_->newton_runs;
     SystemN<4> F = [&](const Vec4& y, Vec4* G, Mat4* J) { eval_g(a, b, y, G, J); };
-    Vec4 root;
+    Vec4 root = Vec4::Zero();
     if (!newton<4>(F, y0, 1e-13 * scale_, 60, &root)) return true;
     Vec3 p = root.head<3>();
     if (!box.contains(p, 1e-10 * scale_)) return true;

@@ -208,7 +208,7 @@ class Bisection {
     Kantorovich k = kantorovich(e.F, e.J, LD.norm());
     if (!k.ok || !(k.t_star < 2 * R) || !(k.t_star2 > R)) return false;
     ++st_->newton_runs;
-    Vec3 root;
+    Vec3 root = Vec3::Zero();
     System F = [&](const Vec3& x, Vec3* f, Mat3* J) {
       Eval ev = evaluate(g_, sys, x);
       *f = ev.F;
