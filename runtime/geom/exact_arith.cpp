@@ -58,7 +58,7 @@ void Expansion::grow(double b) {
     two_sum(q, c_[i], q, h);
     if (h != 0) c_[k++] = h;
   }
-  c_.resize(k);
+  c_.shrink_to(k);
   if (q != 0) c_.push_back(q);
 }
 
@@ -66,14 +66,14 @@ Expansion operator+(const Expansion& a, const Expansion& b) {
   const Expansion& big = a.c_.size() >= b.c_.size() ? a : b;
   const Expansion& small = a.c_.size() >= b.c_.size() ? b : a;
   Expansion r = big;
-  r.c_.reserve(a.c_.size() + b.c_.size());
+  r.c_.reserve(a.c_.size() + b.c_.size() + 1);
   for (double x : small.c_) r.grow(x);
   return r;
 }
 
 Expansion operator-(const Expansion& a, const Expansion& b) {
   Expansion r = a;
-  r.c_.reserve(a.c_.size() + b.c_.size());
+  r.c_.reserve(a.c_.size() + b.c_.size() + 1);
   for (double x : b.c_) r.grow(-x);
   return r;
 }
@@ -81,7 +81,7 @@ Expansion operator-(const Expansion& a, const Expansion& b) {
 Expansion operator*(const Expansion& a, const Expansion& b) {
   Expansion r;
   if (a.c_.empty() || b.c_.empty()) return r;
-  r.c_.reserve(2 * a.c_.size() * b.c_.size());
+  r.c_.reserve(2 * a.c_.size() * b.c_.size() + 1);
   if (a.c_.size() == 1 && b.c_.size() == 1) {
     // |y| <= ulp(x)/2, so (y, x) is already nonoverlapping and sorted.
     double x, y;

@@ -14,10 +14,72 @@
 // Both offer +, -, * and sign(): exactly what the determinant formulas need.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace mg::pred {
+
+// Growable array of doubles with inline storage: the exact stage builds many
+// short-lived expansions, and heap allocation would dominate its cost.
+class SmallDoubles {
+ public:
+  static constexpr std::size_t kInline = 16;
+  SmallDoubles() = default;
+  SmallDoubles(const SmallDoubles& o) { *this = o; }
+  SmallDoubles& operator=(const SmallDoubles& o) {
+    if (this != &o) {
+      n_ = 0;
+      reserve(o.n_);
+      for (std::size_t i = 0; i < o.n_; ++i) p_[i] = o.p_[i];
+      n_ = o.n_;
+    }
+    return *this;
+  }
+  SmallDoubles(SmallDoubles&& o) noexcept { *this = std::move(o); }
+  SmallDoubles& operator=(SmallDoubles&& o) noexcept {
+    if (this == &o) return *this;
+    if (o.heap_) {
+      heap_ = std::move(o.heap_);
+      p_ = heap_.get();
+      cap_ = o.cap_;
+      n_ = o.n_;
+      o.p_ = o.buf_;
+      o.cap_ = kInline;
+      o.n_ = 0;
+    } else {
+      *this = static_cast<const SmallDoubles&>(o);
+    }
+    return *this;
+  }
+  void reserve(std::size_t k) {
+    if (k <= cap_) return;
+    auto h = std::make_unique<double[]>(k);
+    for (std::size_t i = 0; i < n_; ++i) h[i] = p_[i];
+    heap_ = std::move(h);
+    p_ = heap_.get();
+    cap_ = k;
+  }
+  void push_back(double x) {
+    if (n_ == cap_) reserve(2 * cap_);
+    p_[n_++] = x;
+  }
+  void shrink_to(std::size_t k) { n_ = k; }  // precondition: k <= size()
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  double& operator[](std::size_t i) { return p_[i]; }
+  double operator[](std::size_t i) const { return p_[i]; }
+  double back() const { return p_[n_ - 1]; }
+  const double* begin() const { return p_; }
+  const double* end() const { return p_ + n_; }
+
+ private:
+  double buf_[kInline];
+  double* p_ = buf_;
+  std::size_t n_ = 0, cap_ = kInline;
+  std::unique_ptr<double[]> heap_;
+};
 
 class Expansion {
  public:
@@ -33,12 +95,11 @@ class Expansion {
   // Double nearest-ish to the value (sum of components, largest last); for
   // diagnostics only.
   double estimate() const;
-  const std::vector<double>& components() const { return c_; }
 
  private:
   // Adds b into this expansion in place (grow-expansion).
   void grow(double b);
-  std::vector<double> c_;
+  SmallDoubles c_;
 };
 
 class BigFloat {

@@ -39,8 +39,10 @@
 #include "geom/predicates.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "geom/exact_arith.h"
@@ -140,6 +142,21 @@ int insphere_t(const double* a, const double* b, const double* c, const double* 
 // Copies the N points of dimension dim into `out` (contiguous), scaled by a
 // common power of two into [2^-125, 2^126) if their nonzero magnitudes span
 // at most 2^250 (returns true: expansions are exact), else unscaled (false).
+// Binary exponent floor(log2|x|) of a finite nonzero double, also for
+// subnormals (std::ilogb without the library call).
+inline int exponent_of(double x) {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const int field = static_cast<int>((bits >> 52) & 0x7ff);
+  if (field != 0) return field - 1023;
+  const std::uint64_t mant = bits & ((std::uint64_t{1} << 52) - 1);
+  return -1074 + (63 - std::countl_zero(mant));
+}
+
+// 2^k as a double, for -1022 <= k <= 1023.
+inline double pow2(int k) {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
+}
+
 bool gather_scaled(const double* const* pts, int n, int dim, double* out) {
   int emin = 1 << 20, emax = -(1 << 20);
   for (int k = 0; k < n; ++k) {
@@ -148,7 +165,7 @@ bool gather_scaled(const double* const* pts, int n, int dim, double* out) {
       assert(std::isfinite(x));
       out[k * dim + i] = x;
       if (x != 0) {
-        int e = std::ilogb(x);
+        int e = exponent_of(x);
         emin = std::min(emin, e);
         emax = std::max(emax, e);
       }
@@ -156,8 +173,13 @@ bool gather_scaled(const double* const* pts, int n, int dim, double* out) {
   }
   if (emax < emin) return true;  // all zero
   if (emax - emin > 250) return false;
-  const int shift = 125 - emax;
-  for (int j = 0; j < n * dim; ++j) out[j] = std::ldexp(out[j], shift);  // exact
+  // Multiplying by powers of two is exact here: every result lies in
+  // [2^-125, 2^126), and so does the intermediate when two factors are needed.
+  const int shift = 125 - emax;  // in [-898, 1199]
+  const int s1 = shift / 2, s2 = shift - s1;
+  const bool two = shift > 1023;
+  const double f1 = two ? pow2(s1) : pow2(shift), f2 = two ? pow2(s2) : 1.0;
+  for (int j = 0; j < n * dim; ++j) out[j] = out[j] * f1 * f2;
   return true;
 }
 
