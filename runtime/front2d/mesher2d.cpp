@@ -1,0 +1,432 @@
+#include "front2d/mesher2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "front2d/front.h"
+#include "front2d/local_frame.h"
+#include "front2d/rule_step.h"
+#include "geom/intersect.h"
+#include "geom/predicates.h"
+#include "rules/environment.h"
+#include "rules/triangles_rules.h"
+
+namespace mg::front2d {
+namespace {
+
+using rules::Rule;
+
+struct BBox {
+  double lo[2], hi[2];
+  bool misses(const double* p, const double* q) const {
+    return std::max(p[0], q[0]) < lo[0] || std::min(p[0], q[0]) > hi[0] ||
+           std::max(p[1], q[1]) < lo[1] || std::min(p[1], q[1]) > hi[1];
+  }
+  bool outside(const double* p) const {
+    return p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1];
+  }
+};
+
+class PlaneMesher;
+
+// Checks a candidate's triangles in real coordinates, exactly: positively
+// oriented, no front point inside or on them (other than their vertices),
+// no edge crossing or touching a front segment except at shared vertices,
+// and no triangle on the meshed side of a front segment it shares.
+class RealValidator final : public Validator {
+ public:
+  explicit RealValidator(PlaneMesher& m) : m_(m) {}
+  bool accept(const Rule& rule, const Candidate& c) override;
+
+ private:
+  PlaneMesher& m_;
+};
+
+class PlaneMesher {
+ public:
+  PlaneMesher(const Input& in, const SizeFunction& h, const Options& opt, Result& res)
+      : in_(in), h_(h), opt_(opt), res_(res), set_(opt.rules ? *opt.rules : rules::gen_triangles::rule_set),
+        validator_(*this) {}
+
+  void run();
+
+  // --- state the validator reads
+  std::vector<double>& xy() { return res_.xy; }
+  const rules::Environment& env() const { return env_; }
+  const std::vector<int>& env_global() const { return env_global_; }
+  const SimilarityMap& map() const { return map_; }
+  const BBox& domain_box() const { return box_; }
+  // Real coordinates of the rule's point v (mapped or new) in a candidate.
+  void real_point(const Rule& rule, const Candidate& c, int v, double* x) const {
+    if (v < rule.npoints) {
+      const double* p = &res_.xy[2 * env_global_[c.match.env_point[v]]];
+      x[0] = p[0];
+      x[1] = p[1];
+    } else {
+      map_.from_ref(&c.new_points[2 * (v - rule.npoints)], x);
+    }
+  }
+
+ private:
+  bool fail(const std::string& what, int seg);
+  long long expected_triangles() const;
+  void gather(int base);
+  void apply(const Rule& rule, const Candidate& c);
+  bool repair(int base);
+  void finish();
+
+  const Input& in_;
+  const SizeFunction& h_;
+  const Options& opt_;
+  Result& res_;
+  const rules::RuleSet& set_;
+  RealValidator validator_;
+  Front front_;
+  BBox box_{};
+  SimilarityMap map_;
+  rules::Environment env_{2};
+  std::vector<int> env_global_;   // env point -> global point
+  std::vector<int> local_of_;     // global point -> env point (valid if stamp matches)
+  std::vector<int> local_stamp_;
+  int stamp_ = 0;
+  std::vector<int> gathered_;
+  std::vector<char> tri_alive_;
+  int repairs_ = 0;
+};
+
+bool RealValidator::accept(const Rule& rule, const Candidate& c) {
+  const rules::Environment& env = m_.env();
+  const std::vector<int>& glob = m_.env_global();
+  const std::vector<double>& xy = m_.xy();
+  double nxy[rules::kMaxNewPoints * 2];
+  for (int i = 0; i < rule.nnew; ++i) {
+    m_.map().from_ref(&c.new_points[2 * i], &nxy[2 * i]);
+    if (m_.domain_box().outside(&nxy[2 * i])) return false;
+  }
+  // Rule point v -> (real coordinates, env index or -1 for a new point).
+  auto pt = [&](int v) -> const double* {
+    return v < rule.npoints ? &xy[2 * glob[c.match.env_point[v]]] : &nxy[2 * (v - rule.npoints)];
+  };
+  auto env_index = [&](int v) { return v < rule.npoints ? c.match.env_point[v] : -1; };
+  for (int e = 0; e < rule.nelems; ++e) {
+    const std::uint8_t* ev = rule.elems + 3 * e;
+    const double* p[3] = {pt(ev[0]), pt(ev[1]), pt(ev[2])};
+    const int id[3] = {env_index(ev[0]), env_index(ev[1]), env_index(ev[2])};
+    if (pred::orient2d(p[0], p[1], p[2]) <= 0) return false;
+    BBox tb{{p[0][0], p[0][1]}, {p[0][0], p[0][1]}};
+    for (int k = 1; k < 3; ++k)
+      for (int j = 0; j < 2; ++j) {
+        tb.lo[j] = std::min(tb.lo[j], p[k][j]);
+        tb.hi[j] = std::max(tb.hi[j], p[k][j]);
+      }
+    // Front points (and the rule's other new points) off the triangle.
+    for (int q = 0; q < env.npoints(); ++q) {
+      if (q == id[0] || q == id[1] || q == id[2]) continue;
+      const double* x = &xy[2 * glob[q]];
+      if (tb.outside(x)) continue;
+      if (geom::point_in_triangle_2d(x, p[0], p[1], p[2]) != geom::Location::Outside) return false;
+    }
+    for (int i = 0; i < rule.nnew; ++i) {
+      const int v = rule.npoints + i;
+      if (v == ev[0] || v == ev[1] || v == ev[2]) continue;
+      if (geom::point_in_triangle_2d(&nxy[2 * i], p[0], p[1], p[2]) != geom::Location::Outside)
+        return false;
+    }
+    // Edges against the front segments.
+    for (int f = 0; f < env.nfaces(); ++f) {
+      const int* fp = env.face(f);
+      const double* s0 = &xy[2 * glob[fp[0]]];
+      const double* s1 = &xy[2 * glob[fp[1]]];
+      if (tb.misses(s0, s1)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int u = id[k], w = id[(k + 1) % 3];
+        if (fp[0] == u && fp[1] == w) continue;  // the front line this triangle consumes
+        if (fp[0] == w && fp[1] == u) return false;  // triangle on its meshed side
+        const int shared = (fp[0] == u || fp[0] == w) + (fp[1] == u || fp[1] == w);
+        const geom::SegSeg ss = geom::segment_segment_2d(p[k], p[(k + 1) % 3], s0, s1);
+        if (shared == 1 ? ss != geom::SegSeg::Touch : ss != geom::SegSeg::Disjoint) return false;
+      }
+    }
+  }
+  return true;
+}
+
+long long PlaneMesher::expected_triangles() const {
+  // Area over the area of an equilateral triangle of the smallest sampled h.
+  double area = 0;
+  const int ns = static_cast<int>(in_.segments.size() / 2);
+  for (int s = 0; s < ns; ++s) {
+    const double* a = &in_.xy[2 * in_.segments[2 * s]];
+    const double* b = &in_.xy[2 * in_.segments[2 * s + 1]];
+    area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
+  }
+  double hmin = INFINITY;
+  for (size_t p = 0; p < in_.xy.size() / 2; ++p) hmin = std::min(hmin, h_(in_.xy[2 * p], in_.xy[2 * p + 1]));
+  const int g = 32;
+  for (int i = 0; i <= g; ++i)
+    for (int j = 0; j <= g; ++j)
+      hmin = std::min(hmin, h_(box_.lo[0] + (box_.hi[0] - box_.lo[0]) * i / g,
+                               box_.lo[1] + (box_.hi[1] - box_.lo[1]) * j / g));
+  if (!(hmin > 0)) return 0;
+  return static_cast<long long>(std::abs(area) / (0.25 * std::sqrt(3.0) * hmin * hmin)) + 1;
+}
+
+bool PlaneMesher::fail(const std::string& what, int seg) {
+  const FrontSegment& fs = front_.segment(seg);
+  const double* a = &res_.xy[2 * fs.a];
+  const double* b = &res_.xy[2 * fs.b];
+  res_.where[0] = a[0];
+  res_.where[1] = a[1];
+  res_.where[2] = b[0];
+  res_.where[3] = b[1];
+  res_.stuck_class = fs.cls;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, " at front segment (%.17g, %.17g) -> (%.17g, %.17g), class %d", a[0],
+                a[1], b[0], b[1], fs.cls);
+  res_.error = what + buf;
+  res_.ok = false;
+  return false;
+}
+
+// The environment (section 5.1, "get environment", "transform to reference
+// position"): every front segment whose box meets the square of half-width
+// reach*h around the base midpoint, found in the search tree.
+void PlaneMesher::gather(int base) {
+  const FrontSegment& bs = front_.segment(base);
+  const double* a = &res_.xy[2 * bs.a];
+  const double* b = &res_.xy[2 * bs.b];
+  const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+  const double h = h_(mid[0], mid[1]);
+  map_.set(a, b, h);
+  const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+  const double r = opt_.reach * h + 0.5 * len;
+  const double q[4] = {mid[0] - r, mid[1] - r, mid[0] + r, mid[1] + r};
+  gathered_.clear();
+  res_.stats.tree_visits += front_.gather(q, gathered_);
+  res_.stats.gathered += static_cast<long long>(gathered_.size());
+
+  if (++stamp_ == 0) std::fill(local_stamp_.begin(), local_stamp_.end(), 0), stamp_ = 1;
+  if (local_of_.size() < res_.xy.size() / 2) {
+    local_of_.resize(res_.xy.size() / 2);
+    local_stamp_.resize(res_.xy.size() / 2, 0);
+  }
+  env_.clear(2);
+  env_global_.clear();
+  auto local = [&](int g) {
+    if (local_stamp_[g] == stamp_) return local_of_[g];
+    double x[2];
+    map_.to_ref(&res_.xy[2 * g], x);
+    const int l = env_.add_point(x);
+    env_global_.push_back(g);
+    local_of_[g] = l;
+    local_stamp_[g] = stamp_;
+    return l;
+  };
+  const int base_pts[2] = {local(bs.a), local(bs.b)};
+  env_.add_face(base_pts);  // face 0 = the base
+  for (int s : gathered_) {
+    if (s == base) continue;
+    const FrontSegment& fs = front_.segment(s);
+    const int f[2] = {local(fs.a), local(fs.b)};
+    env_.add_face(f);
+  }
+  env_.finalize();
+  res_.stats.max_env_points = std::max<long long>(res_.stats.max_env_points, env_.npoints());
+}
+
+void PlaneMesher::apply(const Rule& rule, const Candidate& c) {
+  int global[rules::kMaxPoints + rules::kMaxNewPoints];
+  for (int v = 0; v < rule.npoints; ++v) global[v] = env_global_[c.match.env_point[v]];
+  for (int i = 0; i < rule.nnew; ++i) {
+    double x[2];
+    map_.from_ref(&c.new_points[2 * i], x);
+    global[rule.npoints + i] = static_cast<int>(res_.xy.size() / 2);
+    res_.xy.push_back(x[0]);
+    res_.xy.push_back(x[1]);
+  }
+  for (int e = 0; e < rule.nelems; ++e) {
+    for (int k = 0; k < 3; ++k) res_.triangles.push_back(global[rule.elems[3 * e + k]]);
+    tri_alive_.push_back(1);
+  }
+  for (int i = 0; i < rule.nfront; ++i) {
+    if (!rule.front_deleted[i]) continue;  // a catalyst stays
+    const int s = front_.find(global[rule.front[2 * i]], global[rule.front[2 * i + 1]]);
+    assert(s >= 0);
+    front_.remove(s);
+  }
+  for (int i = 0; i < rule.nnewfront; ++i)
+    front_.add_or_cancel(global[rule.newfront[2 * i]], global[rule.newfront[2 * i + 1]]);
+}
+
+// Local repair: remove the triangles near the stuck segment and put their
+// outline back on the front (cancelling against the front where they touch
+// it), then start the hole over in class 1. The radius grows with every
+// attempt. O(#triangles) per repair; repairs are rare and bounded.
+bool PlaneMesher::repair(int base) {
+  if (repairs_ >= opt_.max_repairs) return false;
+  ++repairs_;
+  ++res_.stats.repairs;
+  const FrontSegment bs = front_.segment(base);
+  const double* a = &res_.xy[2 * bs.a];
+  const double* b = &res_.xy[2 * bs.b];
+  const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+  const double h = h_(mid[0], mid[1]);
+  const double r = h * (1.0 + 0.75 * repairs_) + 0.5 * std::hypot(b[0] - a[0], b[1] - a[1]);
+  const int nt = static_cast<int>(tri_alive_.size());
+  for (int t = 0; t < nt; ++t) {
+    if (!tri_alive_[t]) continue;
+    bool near = false;
+    for (int k = 0; k < 3 && !near; ++k) {
+      const double* p = &res_.xy[2 * res_.triangles[3 * t + k]];
+      near = std::hypot(p[0] - mid[0], p[1] - mid[1]) <= r;
+    }
+    if (!near) continue;
+    tri_alive_[t] = 0;
+    for (int k = 0; k < 3; ++k)
+      front_.add_or_cancel(res_.triangles[3 * t + k], res_.triangles[3 * t + (k + 1) % 3]);
+  }
+  // The stuck segment, if still there, starts over too.
+  const int s = front_.find(bs.a, bs.b);
+  if (s >= 0) front_.set_class(s, 1);
+  return true;
+}
+
+void PlaneMesher::finish() {
+  // Drop removed triangles and the new points no triangle uses any more.
+  const int nin = static_cast<int>(in_.xy.size() / 2);
+  const int np = static_cast<int>(res_.xy.size() / 2);
+  std::vector<int> tris;
+  std::vector<char> used(np, 0);
+  for (size_t t = 0; t < tri_alive_.size(); ++t)
+    if (tri_alive_[t])
+      for (int k = 0; k < 3; ++k) {
+        tris.push_back(res_.triangles[3 * t + k]);
+        used[tris.back()] = 1;
+      }
+  std::vector<int> renum(np, -1);
+  std::vector<double> xy;
+  xy.reserve(res_.xy.size());
+  for (int p = 0; p < np; ++p)
+    if (p < nin || used[p]) {
+      renum[p] = static_cast<int>(xy.size() / 2);
+      xy.push_back(res_.xy[2 * p]);
+      xy.push_back(res_.xy[2 * p + 1]);
+    }
+  for (int& v : tris) v = renum[v];
+  res_.xy = std::move(xy);
+  res_.triangles = std::move(tris);
+}
+
+void PlaneMesher::run() {
+  res_ = Result{};
+  res_.xy = in_.xy;
+  const int np = static_cast<int>(in_.xy.size() / 2);
+  const int ns = static_cast<int>(in_.segments.size() / 2);
+  if (np < 3 || ns < 3) {
+    res_.error = "input: fewer than 3 points or segments";
+    return;
+  }
+  for (int v : in_.segments)
+    if (v < 0 || v >= np) {
+      res_.error = "input: segment point index out of range";
+      return;
+    }
+  box_ = {{in_.xy[0], in_.xy[1]}, {in_.xy[0], in_.xy[1]}};
+  for (int p = 1; p < np; ++p)
+    for (int k = 0; k < 2; ++k) {
+      box_.lo[k] = std::min(box_.lo[k], in_.xy[2 * p + k]);
+      box_.hi[k] = std::max(box_.hi[k], in_.xy[2 * p + k]);
+    }
+  // New points lie inside the domain, hence in its box; the margin only keeps
+  // the tree's cells nondegenerate for flat inputs.
+  const double pad = 1e-3 * std::max(box_.hi[0] - box_.lo[0], box_.hi[1] - box_.lo[1]) + 1e-300;
+  for (int k = 0; k < 2; ++k) box_.lo[k] -= pad, box_.hi[k] += pad;
+  front_.reset(&res_.xy, box_.lo[0], box_.lo[1], box_.hi[0], box_.hi[1]);
+  for (int s = 0; s < ns; ++s) {
+    const int a = in_.segments[2 * s], b = in_.segments[2 * s + 1];
+    if (a == b || front_.find(a, b) >= 0) {
+      res_.error = "input: degenerate or repeated segment";
+      return;
+    }
+    front_.add_or_cancel(a, b);
+  }
+  const long long expected = expected_triangles();
+  if (expected <= 0) {
+    res_.error = "input: mesh size h must be positive";
+    return;
+  }
+  const long long max_steps = opt_.max_steps > 0 ? opt_.max_steps : 40 * (expected + ns) + 10000;
+  StepOptions so;
+  so.interpret = opt_.interpret;
+  so.quality_weight = opt_.quality_weight;
+  StepStats ss;
+  res_.triangles.reserve(3 * static_cast<size_t>(expected + expected / 4));
+  res_.xy.reserve(res_.xy.size() + static_cast<size_t>(expected));
+
+  while (!front_.empty()) {
+    const int base = front_.pop_base();
+    if (res_.stats.steps++ >= max_steps) {
+      fail("step limit reached", base);
+      break;
+    }
+    res_.stats.max_front = std::max(res_.stats.max_front, front_.size());
+    const int cls = front_.segment(base).cls;
+    gather(base);
+    const double* xb = env_.x(1);
+    so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
+    Candidate best;
+    if (best_rule(set_, env_, cls, so, validator_, best, ss)) {
+      apply(set_.rules[best.rule], best);
+      ++res_.stats.applied;
+      res_.stats.highest_class = std::max(res_.stats.highest_class, cls);
+      continue;
+    }
+    if (cls < opt_.max_class) {
+      front_.set_class(base, cls + 1);
+      ++res_.stats.class_raises;
+      continue;
+    }
+    if (!repair(base)) {
+      fail("no rule applies in the highest class and local repair gave up", base);
+      break;
+    }
+  }
+  res_.stats.matches = ss.matches;
+  res_.stats.zone_rejects = ss.zone_rejects;
+  res_.stats.real_rejects = ss.real_rejects;
+  if (!front_.empty()) return;  // failed; keep the partial mesh for inspection
+  finish();
+  res_.ok = true;
+}
+
+}  // namespace
+
+Result mesh_domain(const Input& in, const SizeFunction& h, const Options& opt) {
+  Result res;
+  PlaneMesher m(in, h, opt, res);
+  m.run();
+  return res;
+}
+
+Mesh to_mesh(const Input& in, const Result& r) {
+  Mesh m(2);
+  for (size_t p = 0; p < r.xy.size() / 2; ++p) m.add_point({r.xy[2 * p], r.xy[2 * p + 1], 0.0});
+  for (size_t t = 0; t < r.triangles.size() / 3; ++t) {
+    Triangle tri;
+    tri.v = {r.triangles[3 * t], r.triangles[3 * t + 1], r.triangles[3 * t + 2]};
+    tri.domain = in.domain;
+    m.add_triangle(tri);
+  }
+  for (size_t s = 0; s < in.segments.size() / 2; ++s) {
+    Segment seg;
+    seg.v = {in.segments[2 * s], in.segments[2 * s + 1]};
+    seg.index = s < in.bc.size() ? in.bc[s] : 1;
+    seg.left = in.domain;
+    seg.right = 0;
+    m.add_segment(seg);
+  }
+  return m;
+}
+
+}  // namespace mg::front2d

@@ -1,0 +1,72 @@
+// The plane advancing-front mesher (paper, section 5.1, figure 7) on a rule
+// set (default: the generated triangle rules, rules/triangles.rules).
+//
+// Input is plain arrays: points, directed boundary segments with the domain
+// on their left (outer loops counterclockwise, holes clockwise), a domain
+// number and a mesh-size function h(x, y). Output: the input points followed
+// by the new ones, and counterclockwise triangles, or a failure that names
+// the stuck front segment.
+//
+//   mg::front2d::Input in;   in.xy = {...}; in.segments = {...};
+//   auto res = mg::front2d::mesh_domain(in, [](double, double) { return 0.1; });
+//   if (res.ok) { mg::Mesh m = mg::front2d::to_mesh(in, res); }
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "rules/rule_table.h"
+
+namespace mg::front2d {
+
+using SizeFunction = std::function<double(double x, double y)>;
+
+struct Input {
+  std::vector<double> xy;     // 2 per point
+  std::vector<int> segments;  // 2 per segment: a -> b, domain on the left
+  std::vector<int> bc;        // optional: boundary condition per segment
+  int domain = 1;
+};
+
+struct Options {
+  int max_class = 12;            // highest quality class tried (section 5.1)
+  bool interpret = false;        // rule interpreter instead of generated matchers
+  long long max_steps = 0;       // 0: 40 x (expected triangles + segments) + 10000
+  double quality_weight = 3.0;   // see rule_step.h: penalty + w * sum(1/q - 1)
+  double reach = 3.0;            // environment radius around the base, in h
+  int max_repairs = 20;          // local repairs before giving up
+  const rules::RuleSet* rules = nullptr;  // nullptr: the generated triangle rules
+};
+
+struct Stats {
+  long long steps = 0;          // loop iterations (rule applied or class raised)
+  long long applied = 0;        // rules applied
+  long long class_raises = 0;
+  long long repairs = 0;
+  long long tree_visits = 0;    // search-tree nodes visited gathering environments
+  long long gathered = 0;       // front segments gathered into environments
+  long long max_env_points = 0;
+  long long matches = 0, zone_rejects = 0, real_rejects = 0;
+  int max_front = 0;
+  int highest_class = 1;        // highest class any applied rule needed
+};
+
+struct Result {
+  bool ok = false;
+  std::string error;            // on failure: what and where
+  double where[4] = {0, 0, 0, 0};  // the stuck segment's end points (x0, y0, x1, y1)
+  int stuck_class = 0;
+  std::vector<double> xy;       // input points, then the new points
+  std::vector<int> triangles;   // 3 per triangle, counterclockwise
+  Stats stats;
+};
+
+Result mesh_domain(const Input& in, const SizeFunction& h, const Options& opt = {});
+
+// The 2D Mesh of a result: points (z = 0), triangles with in.domain, the
+// input segments with the domain on their left and their bc.
+Mesh to_mesh(const Input& in, const Result& r);
+
+}  // namespace mg::front2d
