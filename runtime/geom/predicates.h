@@ -13,7 +13,12 @@
 // (see CMakeLists.txt); the error bounds assume IEEE round-to-nearest double.
 //
 // Common precondition: all coordinates are finite doubles (no NaN, no inf);
-// any finite doubles are allowed, including subnormals and +-DBL_MAX.
+// any finite doubles are allowed, including subnormals and +-DBL_MAX. The
+// floating-point environment must be the default (round to nearest, SSE2
+// doubles as on x86-64); the functions are thread-safe (no shared state).
+// Cost: the filter decides random inputs in ~5-10 ns; exactly degenerate
+// inputs take ~60 ns (2D) / ~150 ns (3D) in the expansion stage
+// (bench/predicates_bench.cpp).
 // Points are passed as pointers to 2 (2D) or 3 (3D) consecutive doubles.
 #pragma once
 

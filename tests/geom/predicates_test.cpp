@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <vector>
@@ -228,6 +229,32 @@ TEST(Predicates, NearDegenerateBeatsNaive) {
   }
   EXPECT_GT(naive_wrong, 0);
   EXPECT_EQ(ours_wrong, 0);
+}
+
+// Random near-degenerate inputs: the last point is a rounded affine
+// combination of the others, so it lies within rounding error of the line or
+// plane, and the naive sign is often wrong.
+TEST(Predicates, RandomNearDegenerateBeatsNaive) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1000), t(0, 1);
+  int naive2 = 0, ours2 = 0, naive3 = 0, ours3 = 0;
+  for (int it = 0; it < 2000; ++it) {
+    P3 a{u(rng), u(rng), u(rng)}, b{u(rng), u(rng), u(rng)}, c{u(rng), u(rng), u(rng)}, d;
+    double s = t(rng), r = t(rng);
+    P2 c2{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])};
+    int ref2 = ref_orient2d(a.data(), b.data(), c2.data());
+    naive2 += orient2d_naive(a.data(), b.data(), c2.data()) != ref2;
+    ours2 += orient2d(a.data(), b.data(), c2.data()) != ref2;
+    for (int k = 0; k < 3; ++k) d[k] = a[k] + s * (b[k] - a[k]) + r * (c[k] - a[k]);
+    int ref3 = ref_orient3d(a.data(), b.data(), c.data(), d.data());
+    naive3 += orient3d_naive(a.data(), b.data(), c.data(), d.data()) != ref3;
+    ours3 += orient3d(a.data(), b.data(), c.data(), d.data()) != ref3;
+  }
+  EXPECT_GT(naive2, 0);
+  EXPECT_GT(naive3, 0);
+  EXPECT_EQ(ours2, 0);
+  EXPECT_EQ(ours3, 0);
+  std::printf("naive wrong: orient2d %d/2000, orient3d %d/2000\n", naive2, naive3);
 }
 
 // Near-cocircular / near-cospherical queries (points around (0.5, 0.5[, 0.5])
