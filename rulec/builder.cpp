@@ -307,6 +307,9 @@ class RuleBuilder {
         }
         for (int i = 0; i < dim_; ++i) m[i * dim_ + i] = s;
       }
+      if (q == 0)
+        diag_.warning(t.loc, "dev() of the base's first point is always zero: the transformation "
+                             "puts it at the origin");
       const double sign = t.negate ? -1.0 : 1.0;
       for (int i = 0; i < dim_; ++i)
         for (int j = 0; j < dim_; ++j) out.disp[i * cols + q * dim_ + j] += sign * m[i * dim_ + j];
@@ -325,6 +328,14 @@ class RuleBuilder {
                   "a mapped point is given by its reference position only; dev() belongs to new "
                   "points and free-zone corners");
     tolerance(p.tol, sc, mp);
+    // Without a tolerance a point would match anywhere: only the base
+    // element's points, fixed by the transformation, may go without.
+    if (p.tol.kind == TolSpec::None && static_cast<int>(out.points.size()) >= dim_) {
+      diag_.error(p.loc, "mapped point " + (p.name.empty() ? std::to_string(out.points.size() + 1)
+                                                             : "'" + p.name + "'") +
+                             " needs a tolerance");
+      diag_.hint("add 'tol R' (a circle/sphere), 'tol [matrix]' or 'tol axes (u) r1, (v) r2'");
+    }
     out.points.push_back(mp);
   }
 
