@@ -268,6 +268,40 @@ bool triangles_intersect(const double* const t[3], const double* const s[3]) {
   return triangles_intersect(t, s, it, is);
 }
 
+ConvexHull::ConvexHull(std::span<const double> xyz_in, std::span<const int> facets_in)
+    : xyz(xyz_in.begin(), xyz_in.end()), facets(facets_in.begin(), facets_in.end()) {
+  assert(facets.size() % 3 == 0 && !facets.empty() && xyz.size() % 3 == 0 && !xyz.empty());
+  edges.reserve(facets.size());
+  for (std::size_t f = 0; f < facets.size(); f += 3) {
+    for (int k = 0; k < 3; ++k) {
+      int i = facets[f + k], j = facets[f + (k + 1) % 3];
+      assert(i >= 0 && 3 * static_cast<std::size_t>(std::max(i, j)) < xyz.size());
+      edges.emplace_back(std::min(i, j), std::max(i, j));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = hi[k] = xyz[k];
+    for (std::size_t i = 1; i < xyz.size() / 3; ++i) {
+      lo[k] = std::min(lo[k], xyz[3 * i + k]);
+      hi[k] = std::max(hi[k], xyz[3 * i + k]);
+    }
+  }
+}
+
+Location point_in_convex_hull(const double* p, const ConvexHull& hull) {
+  bool zero = false;
+  const auto& f = hull.facets;
+  for (std::size_t i = 0; i < f.size(); i += 3) {
+    const int o = orient3d(&hull.xyz[3 * f[i]], &hull.xyz[3 * f[i + 1]],
+                           &hull.xyz[3 * f[i + 2]], p);
+    if (o > 0) return Location::Outside;  // beyond an outward facet
+    if (o == 0) zero = true;
+  }
+  return zero ? Location::Boundary : Location::Inside;
+}
+
 Location point_in_convex_hull(const double* p, std::span<const double> xyz,
                               std::span<const int> facets) {
   assert(facets.size() % 3 == 0 && !facets.empty());
@@ -275,7 +309,7 @@ Location point_in_convex_hull(const double* p, std::span<const double> xyz,
   for (std::size_t f = 0; f < facets.size(); f += 3) {
     const int o = orient3d(&xyz[3 * facets[f]], &xyz[3 * facets[f + 1]],
                            &xyz[3 * facets[f + 2]], p);
-    if (o > 0) return Location::Outside;  // beyond an outward facet
+    if (o > 0) return Location::Outside;
     if (o == 0) zero = true;
   }
   return zero ? Location::Boundary : Location::Inside;
@@ -288,25 +322,20 @@ Location point_in_convex_hull(const double* p, std::span<const double> xyz,
 // weak separation along any direction also proves T n int(P) empty, so the
 // axis-aligned box check up front is a valid shortcut.
 bool triangle_meets_convex_hull(const double* a, const double* b, const double* c,
-                                std::span<const double> xyz, std::span<const int> facets) {
-  assert(facets.size() % 3 == 0 && !facets.empty() && xyz.size() % 3 == 0);
+                                const ConvexHull& hull) {
   const double* tri[3] = {a, b, c};
-  const std::size_t nv = xyz.size() / 3;
-  auto vert = [&](std::size_t i) { return &xyz[3 * i]; };
+  const std::size_t nv = hull.xyz.size() / 3;
+  auto vert = [&](std::size_t i) { return &hull.xyz[3 * i]; };
 
   for (int k = 0; k < 3; ++k) {
     double tlo = std::min({a[k], b[k], c[k]}), thi = std::max({a[k], b[k], c[k]});
-    double plo = xyz[k], phi = xyz[k];
-    for (std::size_t i = 1; i < nv; ++i) {
-      plo = std::min(plo, xyz[3 * i + k]);
-      phi = std::max(phi, xyz[3 * i + k]);
-    }
-    if (thi <= plo || phi <= tlo) return false;
+    if (thi <= hull.lo[k] || hull.hi[k] <= tlo) return false;
   }
 
   // P's facet planes: T entirely on the closed outer side.
-  for (std::size_t f = 0; f < facets.size(); f += 3) {
-    const double *f0 = vert(facets[f]), *f1 = vert(facets[f + 1]), *f2 = vert(facets[f + 2]);
+  const auto& fc = hull.facets;
+  for (std::size_t f = 0; f < fc.size(); f += 3) {
+    const double *f0 = vert(fc[f]), *f1 = vert(fc[f + 1]), *f2 = vert(fc[f + 2]);
     if (orient3d(f0, f1, f2, a) >= 0 && orient3d(f0, f1, f2, b) >= 0 &&
         orient3d(f0, f1, f2, c) >= 0)
       return false;
@@ -326,23 +355,12 @@ bool triangle_meets_convex_hull(const double* a, const double* b, const double* 
 
   // Edge x edge directions n = (e1-e0) x (f1-f0). n.(x - y) has the sign of
   // det[e1-e0, f1-f0, x-y] = orient3d_vectors(e0, e1, f0, f1, y, x).
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(facets.size());
-  for (std::size_t f = 0; f < facets.size(); f += 3) {
-    for (int k = 0; k < 3; ++k) {
-      int i = facets[f + k], j = facets[f + (k + 1) % 3];
-      edges.emplace_back(std::min(i, j), std::max(i, j));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-
   static constexpr double kOrigin[3] = {0, 0, 0};
   static constexpr double kUnit[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   for (int k = 0; k < 3; ++k) {
     const double *e0 = tri[k], *e1 = tri[(k + 1) % 3];
     if (equal3(e0, e1)) continue;
-    for (const auto& [i, j] : edges) {
+    for (const auto& [i, j] : hull.edges) {
       const double *f0 = vert(i), *f1 = vert(j);
       auto cmp = [&](const double* x, const double* y) {  // sign of n.(x - y)
         return pred::orient3d_vectors(e0, e1, f0, f1, y, x);
@@ -365,6 +383,11 @@ bool triangle_meets_convex_hull(const double* a, const double* b, const double* 
     }
   }
   return true;
+}
+
+bool triangle_meets_convex_hull(const double* a, const double* b, const double* c,
+                                std::span<const double> xyz, std::span<const int> facets) {
+  return triangle_meets_convex_hull(a, b, c, ConvexHull(xyz, facets));
 }
 
 }  // namespace mg::geom

@@ -13,6 +13,8 @@
 
 #include <cstddef>
 #include <span>
+#include <utility>
+#include <vector>
 
 namespace mg::geom {
 
@@ -109,5 +111,18 @@ Location point_in_convex_hull(const double* p, std::span<const double> xyz,
 // tests the segment ab, (a,a,a) the point a.
 bool triangle_meets_convex_hull(const double* a, const double* b, const double* c,
                                 std::span<const double> xyz, std::span<const int> facets);
+
+// The same polyhedron prepared once (edge list and bounding box), for testing
+// many points/triangles against one free zone. Copies its input.
+struct ConvexHull {
+  ConvexHull(std::span<const double> xyz, std::span<const int> facets);
+  std::vector<double> xyz;
+  std::vector<int> facets;
+  std::vector<std::pair<int, int>> edges;  // unique, i < j
+  double lo[3], hi[3];                     // bounding box of the vertices
+};
+Location point_in_convex_hull(const double* p, const ConvexHull& hull);
+bool triangle_meets_convex_hull(const double* a, const double* b, const double* c,
+                                const ConvexHull& hull);
 
 }  // namespace mg::geom

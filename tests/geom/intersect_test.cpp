@@ -392,6 +392,7 @@ struct Cube {
 
 TEST(Intersect3d, PointInConvexHull) {
   Cube cube;
+  const ConvexHull prepared(cube.xyz, cube.facets);
   for (int x = -1; x <= 5; ++x)
     for (int y = -1; y <= 5; ++y)
       for (int z = -1; z <= 5; ++z) {
@@ -400,6 +401,7 @@ TEST(Intersect3d, PointInConvexHull) {
         bool bnd = x == 0 || x == 4 || y == 0 || y == 4 || z == 0 || z == 4;
         Location ref = out ? Location::Outside : bnd ? Location::Boundary : Location::Inside;
         ASSERT_EQ(point_in_convex_hull(p, cube.xyz, cube.facets), ref);
+        ASSERT_EQ(point_in_convex_hull(p, prepared), ref);
       }
 }
 
@@ -461,6 +463,7 @@ bool ref_tri_cube(const long v[3][3]) {
 
 TEST(Intersect3d, TriangleConvexHullRandomMatchesClipping) {
   Cube cube;
+  const ConvexHull prepared(cube.xyz, cube.facets);
   std::mt19937_64 rng(15);
   std::uniform_int_distribution<long> c(-2, 6);
   int yes = 0;
@@ -475,9 +478,74 @@ TEST(Intersect3d, TriangleConvexHullRandomMatchesClipping) {
     bool ref = ref_tri_cube(v);
     yes += ref;
     ASSERT_EQ(triangle_meets_convex_hull(d[0], d[1], d[2], cube.xyz, cube.facets), ref) << it;
+    ASSERT_EQ(triangle_meets_convex_hull(d[1], d[2], d[0], prepared), ref) << it;
   }
   EXPECT_GT(yes, 400);
   EXPECT_LT(yes, 3600);
+}
+
+// Octahedron |x-2| + |y-2| + |z-2| <= 2: slanted facets and edges, so the
+// edge x edge axes of the separating-axis test are exercised in general
+// position. Reference: exact clipping by its 8 half-spaces, as above.
+std::vector<QP> clip_plane(const std::vector<QP>& poly, const long* n, long h) {
+  std::vector<QP> out;  // keep n.x <= h
+  auto val = [&](const QP& p) { return Q(n[0]) * p[0] + Q(n[1]) * p[1] + Q(n[2]) * p[2]; };
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const QP &p = poly[i], &q = poly[(i + 1) % poly.size()];
+    Q vp = val(p), vq = val(q);
+    bool ip = vp <= Q(h), iq = vq <= Q(h);
+    if (ip) out.push_back(p);
+    if (ip != iq) {
+      Q t = (Q(h) - vp) / (vq - vp);
+      QP x;
+      for (int j = 0; j < 3; ++j) x[j] = p[j] + t * (q[j] - p[j]);
+      out.push_back(x);
+    }
+  }
+  return out;
+}
+
+TEST(Intersect3d, TriangleOctahedronRandomMatchesClipping) {
+  std::vector<double> xyz = {0, 2, 2, 4, 2, 2, 2, 0, 2, 2, 4, 2, 2, 2, 0, 2, 2, 4};
+  std::vector<int> facets;
+  std::vector<std::array<long, 4>> planes;  // n.x <= h
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+      for (int sz = -1; sz <= 1; sz += 2) {
+        int a = sx > 0 ? 1 : 0, b = sy > 0 ? 3 : 2, c = sz > 0 ? 5 : 4;
+        if (sx * sy * sz > 0) facets.insert(facets.end(), {a, b, c});
+        else facets.insert(facets.end(), {a, c, b});
+        planes.push_back({sx, sy, sz, 2 + 2 * (sx + sy + sz)});
+      }
+  const ConvexHull hull(xyz, facets);
+  // Facets really are outward: the centre is strictly inside.
+  const double centre[3] = {2, 2, 2};
+  ASSERT_EQ(point_in_convex_hull(centre, hull), Location::Inside);
+  std::mt19937_64 rng(16);
+  std::uniform_int_distribution<long> c(-1, 5);
+  int yes = 0;
+  for (int it = 0; it < 3000; ++it) {
+    long v[3][3];
+    double d[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) d[i][k] = double(v[i][k] = c(rng));
+    std::vector<QP> poly;
+    for (int i = 0; i < 3; ++i) poly.push_back({Q(v[i][0]), Q(v[i][1]), Q(v[i][2])});
+    for (auto& pl : planes) poly = clip_plane(poly, pl.data(), pl[3]);
+    bool ref = false;
+    if (!poly.empty()) {
+      QP m{Q(0), Q(0), Q(0)};
+      for (auto& p : poly)
+        for (int k = 0; k < 3; ++k) m[k] = m[k] + p[k] / Q(long(poly.size()));
+      ref = true;
+      for (auto& pl : planes)
+        ref &= Q(pl[0]) * m[0] + Q(pl[1]) * m[1] + Q(pl[2]) * m[2] < Q(pl[3]);
+    }
+    yes += ref;
+    ASSERT_EQ(triangle_meets_convex_hull(d[0], d[1], d[2], hull), ref) << it;
+  }
+  EXPECT_GT(yes, 300);
+  EXPECT_LT(yes, 2700);
 }
 
 }  // namespace
