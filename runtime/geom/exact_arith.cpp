@@ -101,12 +101,6 @@ Expansion operator*(const Expansion& a, const Expansion& b) {
   return r;
 }
 
-double Expansion::estimate() const {
-  double s = 0;
-  for (double x : c_) s += x;
-  return s;
-}
-
 // ---------------------------------------------------------------------------
 // BigFloat
 

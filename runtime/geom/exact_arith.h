@@ -92,9 +92,6 @@ class Expansion {
   friend Expansion operator*(const Expansion& a, const Expansion& b);
   // Sign of the exact value: the sign of the largest component.
   int sign() const { return c_.empty() ? 0 : (c_.back() > 0 ? 1 : -1); }
-  // Double nearest-ish to the value (sum of components, largest last); for
-  // diagnostics only.
-  double estimate() const;
 
  private:
   // Adds b into this expansion in place (grow-expansion).
