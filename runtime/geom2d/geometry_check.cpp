@@ -98,6 +98,7 @@ void check_orientation(const Geometry2D& g) {
 void check_geometry(const Geometry2D& g) {
   check_closed(g);
   check_orientation(g);
+  check_crossings(g);
 }
 
 }  // namespace mg::geom2d
