@@ -80,16 +80,23 @@ void check_domain_surface(const Mesh& m, int domain, const std::vector<std::arra
     }
     i = j;
   }
-  // A manifold vertex has one fan of triangles around it.
-  std::map<Index, std::vector<Index>> roots;
+  // A manifold vertex has one fan of triangles around it: all corners at a
+  // vertex in one union-find class.
+  std::vector<std::pair<Index, Index>> roots;  // (vertex, class)
+  roots.reserve(3 * tris.size());
   for (size_t t = 0; t < tris.size(); ++t)
-    for (int k = 0; k < 3; ++k) roots[tris[t][size_t(k)]].push_back(corners.find(Index(3 * t + size_t(k))));
-  for (auto& [v, rs] : roots) {
-    std::sort(rs.begin(), rs.end());
-    if (std::unique(rs.begin(), rs.end()) - rs.begin() > 1)
+    for (int k = 0; k < 3; ++k) roots.push_back({tris[t][size_t(k)], corners.find(Index(3 * t + size_t(k)))});
+  std::sort(roots.begin(), roots.end());
+  for (size_t i = 0; i < roots.size();) {
+    size_t j = i;
+    while (j < roots.size() && roots[j].first == roots[i].first) ++j;
+    if (roots[j - 1].second != roots[i].second) {
+      Index v = roots[i].first;
       r.add({"non-manifold vertex " + std::to_string(v) + " on the boundary" + dom, ElementKind::Point, {v},
              m.point(v)},
             maxp);
+    }
+    i = j;
   }
   // Orientation: the enclosed volume must be positive (outward normals).
   auto bb = m.bounding_box();
