@@ -57,4 +57,16 @@ struct BoundaryMesh {
 // Signed area of a loop's polygon (shoelace).
 double loop_area(const BoundaryMesh& m, const std::vector<LoopEdge>& loop);
 
+// One domain's boundary as plain arrays, the input form of the plane
+// advancing front (front2d::Input): the domain's points renumbered 0..n-1,
+// segments as index pairs a -> b with the domain on the left.
+struct DomainArrays {
+  std::vector<double> xy;          // 2 per point
+  std::vector<int> segments;       // 2 per segment
+  std::vector<int> bc;             // per segment
+  std::vector<int> point_ids;      // per local point: index into BoundaryMesh::points
+  std::vector<int> segment_ids;    // per local segment: index into BoundaryMesh::segments
+};
+DomainArrays domain_arrays(const BoundaryMesh& m, int domain);
+
 }  // namespace mg::geom2d

@@ -9,21 +9,6 @@
 
 namespace mg::geom2d {
 
-CappedSizeField BoundaryMesh::size_field(int domain) const {
-  assert(domain >= 1 && domain <= static_cast<int>(domains.size()));
-  return CappedSizeField(size, domains[domain - 1].maxh);
-}
-
-double loop_area(const BoundaryMesh& m, const std::vector<LoopEdge>& loop) {
-  double a = 0;
-  for (const LoopEdge& e : loop) {
-    const Vec2& p = m.points[e.p0].x;
-    const Vec2& q = m.points[e.p1].x;
-    a += p.x() * q.y() - p.y() * q.x();
-  }
-  return 0.5 * a;
-}
-
 double effective_grading(const Geometry2D& g, const SubdivisionOptions& opt) {
   double s = opt.grading;
   if (g.grading > 0) s = std::min(s, 1 / g.grading);

@@ -265,3 +265,28 @@ TEST(Subdivision, GlobalMaxh) {
   const BoundaryMesh c = subdivide_boundary(g);
   EXPECT_EQ(c.segments.size(), 4u);
 }
+
+TEST(Subdivision, DomainArraysForTheFront) {
+  const Geometry2D g = example("lshape_two_materials.in2d");
+  const BoundaryMesh m = subdivide_boundary(g);
+  for (int d = 1; d <= 2; ++d) {
+    const DomainArrays a = domain_arrays(m, d);
+    ASSERT_EQ(a.segments.size(), 2 * a.bc.size());
+    ASSERT_EQ(a.xy.size(), 2 * a.point_ids.size());
+    // every local point starts exactly one and ends exactly one segment
+    std::vector<int> starts(a.point_ids.size(), 0), ends(a.point_ids.size(), 0);
+    double area = 0;
+    for (std::size_t s = 0; s < a.bc.size(); ++s) {
+      const int p = a.segments[2 * s], q = a.segments[2 * s + 1];
+      ++starts[p];
+      ++ends[q];
+      area += a.xy[2 * p] * a.xy[2 * q + 1] - a.xy[2 * p + 1] * a.xy[2 * q];
+      EXPECT_EQ(a.bc[s], m.segments[a.segment_ids[s]].bc);
+    }
+    for (std::size_t p = 0; p < starts.size(); ++p) {
+      EXPECT_EQ(starts[p], 1);
+      EXPECT_EQ(ends[p], 1);
+    }
+    EXPECT_NEAR(0.5 * area, d == 1 ? 2.0 : 1.0, 1e-14);
+  }
+}
