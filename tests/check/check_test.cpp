@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "check/mesh_check.h"
 #include "check/orientation.h"
 #include "check/quality.h"
 #include "check/triangle_intersection.h"
+#include "geom/intersect.h"
 #include "mesh/mesh_samples.h"
 
 using namespace mg;
@@ -262,4 +264,40 @@ TEST(Quality, Json) {
   EXPECT_NE(e.find("\"min_dihedral\": 0"), std::string::npos) << e;
   std::string t = check::to_json(check::triangle_mesh_quality(samples::unit_square(2)));
   EXPECT_NE(t.find("\"triangles\": 8"), std::string::npos) << t;
+}
+
+TEST(Check, TriangleIntersectionAgreesWithGeom) {
+  // Two independent implementations (check/ by segment-triangle reduction,
+  // geom/ by separating axes) on small integer grids, where coplanar,
+  // touching and shared-vertex cases are frequent.
+  Mesh m(3);
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) m.add_point({double(x), double(y), double(z)});
+  std::uint64_t state = 12345;
+  auto rnd = [&state](int n) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return Index((state >> 33) % std::uint64_t(n));
+  };
+  auto flat = [&m](const std::array<Index, 3>& t) {
+    for (int axis = 0; axis < 3; ++axis)
+      if (check::orient2d_projected(m.point(t[0]), m.point(t[1]), m.point(t[2]), axis) != 0) return false;
+    return true;
+  };
+  int tested = 0, hits = 0;
+  for (int iter = 0; iter < 20000; ++iter) {
+    std::array<Index, 3> t{rnd(27), rnd(27), rnd(27)}, s{rnd(27), rnd(27), rnd(27)};
+    if (flat(t) || flat(s)) continue;
+    const double* pt[3] = {m.point(t[0]).data(), m.point(t[1]).data(), m.point(t[2]).data()};
+    const double* ps[3] = {m.point(s[0]).data(), m.point(s[1]).data(), m.point(s[2]).data()};
+    const long it[3] = {t[0], t[1], t[2]}, is[3] = {s[0], s[1], s[2]};
+    bool mine = check::triangles_intersect(m, t, s);
+    ASSERT_EQ(mine, geom::triangles_intersect(pt, ps, it, is))
+        << "t = " << t[0] << " " << t[1] << " " << t[2] << ", s = " << s[0] << " " << s[1] << " " << s[2];
+    ++tested;
+    hits += mine;
+  }
+  EXPECT_GT(tested, 10000);
+  EXPECT_GT(hits, 1000);
+  EXPECT_LT(hits, tested);
 }
