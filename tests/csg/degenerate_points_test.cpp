@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "csg/parse.h"
+#include "csg/report.h"
 #include "csg/special_points.h"
 
 using namespace mg::csg;
@@ -110,4 +111,14 @@ TEST(CsgSpecialPointSet, SharedPositionsMerge) {
   EXPECT_EQ(sp.count(SpecialPoint::Kind::Cross), 4);
   EXPECT_LT(sp.vertices.size(), sp.points.size());
   for (const auto& p : sp.points) EXPECT_LT((sp.vertices[p.vertex] - p.p).norm(), 1e-9);
+}
+
+TEST(CsgSpecialPointSet, ReportJson) {
+  Geometry g = example("p3_cubespheres.geo");
+  std::string j = special_points_json(find_special_points(g));
+  EXPECT_NE(j.find("\"special_points\": {\"crosspoints\": 24, \"extremal_points\": 24, "
+                   "\"degenerate_points\": 0}"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(j.find("\"boxes_per_level\": {\"crosspoints\": [1, "), std::string::npos) << j;
 }
