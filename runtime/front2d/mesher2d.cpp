@@ -72,7 +72,7 @@ class PlaneMesher {
   bool fail(const std::string& what, int seg);
   long long expected_triangles() const;
   void gather(int base);
-  void apply(const Rule& rule, const Candidate& c);
+  void apply(const Rule& rule, const Candidate& c, int cls);
   bool repair(int base);
   void finish();
 
@@ -235,7 +235,7 @@ void PlaneMesher::gather(int base) {
   res_.stats.max_env_points = std::max<long long>(res_.stats.max_env_points, env_.npoints());
 }
 
-void PlaneMesher::apply(const Rule& rule, const Candidate& c) {
+void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
   int global[rules::kMaxPoints + rules::kMaxNewPoints];
   for (int v = 0; v < rule.npoints; ++v) global[v] = env_global_[c.match.env_point[v]];
   for (int i = 0; i < rule.nnew; ++i) {
@@ -248,6 +248,8 @@ void PlaneMesher::apply(const Rule& rule, const Candidate& c) {
   for (int e = 0; e < rule.nelems; ++e) {
     for (int k = 0; k < 3; ++k) res_.triangles.push_back(global[rule.elems[3 * e + k]]);
     tri_alive_.push_back(1);
+    res_.triangle_rule.push_back(c.rule);
+    res_.triangle_class.push_back(cls);
   }
   for (int i = 0; i < rule.nfront; ++i) {
     if (!rule.front_deleted[i]) continue;  // a catalyst stays
@@ -296,14 +298,19 @@ void PlaneMesher::finish() {
   // Drop removed triangles and the new points no triangle uses any more.
   const int nin = static_cast<int>(in_.xy.size() / 2);
   const int np = static_cast<int>(res_.xy.size() / 2);
-  std::vector<int> tris;
+  std::vector<int> tris, rule, cls;
   std::vector<char> used(np, 0);
-  for (size_t t = 0; t < tri_alive_.size(); ++t)
-    if (tri_alive_[t])
-      for (int k = 0; k < 3; ++k) {
-        tris.push_back(res_.triangles[3 * t + k]);
-        used[tris.back()] = 1;
-      }
+  for (size_t t = 0; t < tri_alive_.size(); ++t) {
+    if (!tri_alive_[t]) continue;
+    for (int k = 0; k < 3; ++k) {
+      tris.push_back(res_.triangles[3 * t + k]);
+      used[tris.back()] = 1;
+    }
+    rule.push_back(res_.triangle_rule[t]);
+    cls.push_back(res_.triangle_class[t]);
+  }
+  res_.triangle_rule = std::move(rule);
+  res_.triangle_class = std::move(cls);
   std::vector<int> renum(np, -1);
   std::vector<double> xy;
   xy.reserve(res_.xy.size());
@@ -377,7 +384,7 @@ void PlaneMesher::run() {
     so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
     Candidate best;
     if (best_rule(set_, env_, cls, so, validator_, best, ss)) {
-      apply(set_.rules[best.rule], best);
+      apply(set_.rules[best.rule], best, cls);
       ++res_.stats.applied;
       res_.stats.highest_class = std::max(res_.stats.highest_class, cls);
       continue;

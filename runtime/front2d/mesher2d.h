@@ -60,6 +60,8 @@ struct Result {
   int stuck_class = 0;
   std::vector<double> xy;       // input points, then the new points
   std::vector<int> triangles;   // 3 per triangle, counterclockwise
+  std::vector<int> triangle_rule;   // per triangle: the rule that made it
+  std::vector<int> triangle_class;  // per triangle: the class it was made in
   Stats stats;
 };
 

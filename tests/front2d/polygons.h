@@ -1,6 +1,8 @@
 // Test inputs for the plane front: polygons with holes, subdivided by h.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -28,6 +30,44 @@ inline Input polygon_input(const std::vector<Loop>& loops, const SizeFunction& h
         const double t = double(k) / pieces;
         in.xy.push_back(k == 0 ? a[0] : a[0] + t * (b[0] - a[0]));
         in.xy.push_back(k == 0 ? a[1] : a[1] + t * (b[1] - a[1]));
+      }
+    }
+    const int last = static_cast<int>(in.xy.size() / 2);
+    for (int p = first; p < last; ++p) {
+      in.segments.push_back(p);
+      in.segments.push_back(p + 1 < last ? p + 1 : first);
+    }
+  }
+  return in;
+}
+
+// The same with graded pieces: the points are equally spaced in the
+// integral of 1/h along each edge (trapezoidal rule on 512 samples).
+inline Input graded_polygon_input(const std::vector<Loop>& loops, const SizeFunction& h) {
+  Input in;
+  constexpr int kSamples = 512;
+  for (const Loop& loop : loops) {
+    const int first = static_cast<int>(in.xy.size() / 2);
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) {
+      const auto& a = loop[i];
+      const auto& b = loop[(i + 1) % n];
+      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+      std::vector<double> cum(kSamples + 1, 0.0);
+      auto inv_h = [&](double t) { return 1.0 / h(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])); };
+      for (int k = 1; k <= kSamples; ++k) {
+        const double t0 = double(k - 1) / kSamples, t1 = double(k) / kSamples;
+        cum[k] = cum[k - 1] + 0.5 * (inv_h(t0) + inv_h(t1)) * len / kSamples;
+      }
+      const int pieces = std::max(1, static_cast<int>(std::lround(cum[kSamples])));
+      int k = 0;
+      for (int j = 0; j < pieces; ++j) {
+        const double target = cum[kSamples] * j / pieces;
+        while (k < kSamples && cum[k + 1] < target) ++k;
+        const double f = cum[k + 1] > cum[k] ? (target - cum[k]) / (cum[k + 1] - cum[k]) : 0.0;
+        const double t = j == 0 ? 0.0 : (k + f) / kSamples;
+        in.xy.push_back(j == 0 ? a[0] : a[0] + t * (b[0] - a[0]));
+        in.xy.push_back(j == 0 ? a[1] : a[1] + t * (b[1] - a[1]));
       }
     }
     const int last = static_cast<int>(in.xy.size() / 2);
