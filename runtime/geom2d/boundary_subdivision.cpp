@@ -146,15 +146,16 @@ BoundaryMesh subdivide_boundary(const Geometry2D& g, const SubdivisionOptions& o
     const Curve& k = c.curve;
     const double L = k.length();
     const int ic = static_cast<int>(ci);
-    // tabulate G(s) = integral of ds / h on a grid fine against h
+    // tabulate G(s) = integral of ds / h on a grid fine against h (uniform
+    // in t; arc lengths by quadrature on the small steps)
     double hlo = m.size->h(k.start());
-    for (int j = 0; j <= 64; ++j) hlo = std::min(hlo, m.size->h(k.eval(k.param_at_length(L * j / 64))));
-    const int M = static_cast<int>(std::clamp(std::ceil(8 * L / hlo), 64.0, 200000.0));
+    for (int j = 0; j <= 64; ++j) hlo = std::min(hlo, m.size->h(k.eval(j / 64.0)));
+    const int M = static_cast<int>(std::clamp(std::ceil(16 * L / hlo), 64.0, 400000.0));
     std::vector<double> S(M + 1), G(M + 1), T(M + 1);
     double hprev = 0;
     for (int j = 0; j <= M; ++j) {
-      S[j] = L * j / M;
-      T[j] = j == 0 ? 0.0 : j == M ? 1.0 : k.param_at_length(S[j]);
+      T[j] = static_cast<double>(j) / M;
+      S[j] = j == 0 ? 0.0 : j == M ? L : S[j - 1] + k.length(T[j - 1], T[j]);
       const double h = m.size->h(k.eval(T[j]));
       G[j] = j == 0 ? 0.0 : G[j - 1] + 0.5 * (S[j] - S[j - 1]) * (1 / h + 1 / hprev);
       hprev = h;

@@ -124,6 +124,15 @@ class Checker {
         if (chord_hit) where = meeting_point(p, q);
         return chord_hit;
       }
+      if (!chord_hit) {
+        // Smooth pieces leave s within about 4 dev / length of their chords
+        // (a curve of curvature k strays k l^2 / 8 from a chord of length l
+        // and turns by k l / 2 against it at the end); if the chords part at
+        // a clearly larger angle, the pieces meet at s only.
+        const Vec2 u = *pu - *s, v = *qv - *s;
+        const double angle = std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+        if (angle > 8 * (p.dev / u.norm() + q.dev / v.norm())) return false;
+      }
       return split(p, q, depth, where);
     }
     const bool hit = segments_meet(p.a, p.b, q.a, q.b);

@@ -303,6 +303,14 @@ void Curve::finish() {
 }
 
 double Curve::length(double t0, double t1) const {
+  t0 = std::clamp(t0, 0.0, 1.0);
+  t1 = std::clamp(t1, 0.0, 1.0);
+  if (kind_ == CurveKind::Line || kind_ == CurveKind::Circle) return (t1 - t0) * length_;
+  if (t0 < t1 && kind_ != CurveKind::Polyline) {
+    // both in one interval of the table: integrate directly
+    auto it = std::upper_bound(table_t_.begin(), table_t_.end(), t0);
+    if (it != table_t_.end() && t1 <= *it) return adaptive_length(t0, t1, gauss_length(t0, t1), 0);
+  }
   auto s_at = [&](double t) {
     t = std::clamp(t, 0.0, 1.0);
     if (kind_ == CurveKind::Line || kind_ == CurveKind::Circle) return t * length_;

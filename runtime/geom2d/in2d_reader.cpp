@@ -306,16 +306,27 @@ class Reader {
       for (const Vec2& x : s.coords) grow(x);
     const double tol = 1e-12 * std::max((hi - lo).norm(), 1e-300);
 
+    // sweep over x-sorted points: each is merged into the first earlier
+    // canonical point within tol
     std::vector<int> canon(g_.points.size());
-    for (std::size_t i = 0; i < g_.points.size(); ++i) {
-      canon[i] = static_cast<int>(i);
-      for (std::size_t j = 0; j < i; ++j)
-        if (canon[j] == static_cast<int>(j) && (g_.points[j].x - g_.points[i].x).norm() <= tol) {
-          canon[i] = static_cast<int>(j);
-          GeomPoint& c = g_.points[j];
-          c.maxh = std::min(c.maxh, g_.points[i].maxh);
+    std::vector<int> byx(g_.points.size());
+    for (std::size_t i = 0; i < byx.size(); ++i) byx[i] = static_cast<int>(i);
+    std::sort(byx.begin(), byx.end(), [&](int a, int b) { return g_.points[a].x.x() < g_.points[b].x.x(); });
+    for (std::size_t i = 0; i < canon.size(); ++i) canon[i] = static_cast<int>(i);
+    for (std::size_t k = 0; k < byx.size(); ++k) {
+      const int i = byx[k];
+      for (std::size_t l = k; l-- > 0 && g_.points[i].x.x() - g_.points[byx[l]].x.x() <= tol;) {
+        const int j = byx[l];
+        if (canon[j] == j && (g_.points[j].x - g_.points[i].x).norm() <= tol) {
+          // the point defined first in the file stays
+          const int keep = std::min(i, j), gone = std::max(i, j);
+          canon[gone] = keep;
+          for (int& c : canon)
+            if (c == gone) c = keep;
+          g_.points[keep].maxh = std::min(g_.points[keep].maxh, g_.points[gone].maxh);
           break;
         }
+      }
     }
     auto vertex_at = [&](const Vec2& x, const SourceLoc& loc) {
       for (std::size_t j = 0; j < g_.points.size(); ++j)
