@@ -9,6 +9,7 @@ include(GoogleTest)
 # Extra libraries of a test folder beyond its stage.
 set(TEST_LIBS_rules mesher_rules_generated rulec_front)
 set(TEST_DEPS_rules rulec)
+set(TEST_DEPS_app mesher)
 
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})

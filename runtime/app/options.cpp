@@ -1,0 +1,136 @@
+#include "app/options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace mg::app {
+namespace {
+
+double number(const std::string& opt, const char* text) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (errno || end == text || *end || !std::isfinite(v))
+    throw UsageError("option '" + opt + "' needs a number, not '" + text + "'");
+  return v;
+}
+
+long integer(const std::string& opt, const char* text, long lo, long hi) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (errno || end == text || *end || v < lo || v > hi)
+    throw UsageError("option '" + opt + "' needs an integer from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", not '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+const char* help_text() {
+  return
+      "usage: mesher INPUT [options] -o OUTPUT [-o OUTPUT2 ...]\n"
+      "       mesher --check MESHFILE\n"
+      "\n"
+      "INPUT is a CSG geometry (.geo, Netgen's algebraic3d language) or a 2D\n"
+      "geometry (.in2d, Netgen's splinecurves2dv2), recognised by content.\n"
+      "The output format follows each OUTPUT's extension: .vol (Netgen),\n"
+      ".msh (Gmsh), .vtu (ParaView), .mesh (Medit), .stl (surface only).\n"
+      "\n"
+      "options (default in brackets):\n"
+      "  -o, --output FILE        write the mesh to FILE; repeatable\n"
+      "  -h, --maxh H             global maximal mesh size [from the geometry]\n"
+      "      --grading G          how fast the mesh size may change, 0..1 [0.3]\n"
+      "      --curvature-safety S h at most radius of curvature / S [2]\n"
+      "      --optimize-steps N   mesh improvement sweeps, 0 turns it off [3]\n"
+      "      --stage S            stop after points|edges|surface|volume [volume]\n"
+      "      --report FILE.json   write a machine-readable report (also on failure)\n"
+      "      --msh-version V      4.1 or 2.2 for .msh output [4.1]\n"
+      "      --threads N          threads for the stages that use them [1]\n"
+      "      --seed N             seed for anything randomised [1]\n"
+      "      --interpret          match rules with the table interpreter instead\n"
+      "                           of the generated matchers (for rule authors)\n"
+      "      --check MESHFILE     validate an existing mesh and print its quality\n"
+      "  -q, --quiet              no progress and no summary\n"
+      "  -v, --verbose            more detail\n"
+      "      --help, --version\n"
+      "\n"
+      "exit status: 0 mesh written (or --check passed); 1 meshing failed (or the\n"
+      "checked mesh is invalid); 2 bad input or usage.\n";
+}
+
+Options parse_options(int argc, const char* const* argv) {
+  Options o;
+  auto value = [&](int& i, const std::string& opt) -> const char* {
+    if (i + 1 >= argc) throw UsageError("option '" + opt + "' needs a value");
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    // --opt=value is the same as --opt value.
+    std::string inline_value;
+    if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
+      inline_value = a.substr(a.find('=') + 1);
+      a = a.substr(0, a.find('='));
+    }
+    auto val = [&]() -> const char* { return inline_value.empty() ? value(i, a) : inline_value.c_str(); };
+    if (a == "--help") {
+      o.help = true;
+    } else if (a == "--version") {
+      o.version = true;
+    } else if (a == "-o" || a == "--output") {
+      o.outputs.push_back(val());
+    } else if (a == "-h" || a == "--maxh") {
+      o.maxh = number(a, val());
+      if (!(o.maxh > 0)) throw UsageError("option '" + a + "' needs a mesh size > 0");
+    } else if (a == "--grading") {
+      o.grading = number(a, val());
+      if (o.grading < 0 || o.grading > 1) throw UsageError("option '--grading' needs a value from 0 to 1");
+    } else if (a == "--curvature-safety") {
+      o.curvature_safety = number(a, val());
+      if (!(o.curvature_safety > 0)) throw UsageError("option '--curvature-safety' needs a value > 0");
+    } else if (a == "--optimize-steps") {
+      o.optimize_steps = static_cast<int>(integer(a, val(), 0, 1000));
+    } else if (a == "--stage") {
+      const std::string s = val();
+      if (s == "points") o.stage = Stage::Points;
+      else if (s == "edges") o.stage = Stage::Edges;
+      else if (s == "surface") o.stage = Stage::Surface;
+      else if (s == "volume") o.stage = Stage::Volume;
+      else throw UsageError("option '--stage' takes points, edges, surface or volume, not '" + s + "'");
+    } else if (a == "--report") {
+      o.report = val();
+    } else if (a == "--msh-version") {
+      const std::string s = val();
+      if (s == "4.1" || s == "4") o.msh_version = 41;
+      else if (s == "2.2" || s == "2") o.msh_version = 22;
+      else throw UsageError("option '--msh-version' takes 4.1 or 2.2, not '" + s + "'");
+    } else if (a == "--threads") {
+      o.threads = static_cast<int>(integer(a, val(), 1, 256));
+    } else if (a == "--seed") {
+      o.seed = static_cast<unsigned>(integer(a, val(), 0, 4294967295L));
+    } else if (a == "--check") {
+      o.check_file = val();
+    } else if (a == "--interpret") {
+      o.interpret = true;
+    } else if (a == "-q" || a == "--quiet") {
+      o.quiet = true;
+    } else if (a == "-v" || a == "--verbose") {
+      o.verbose = true;
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError("unknown option '" + a + "' (see mesher --help)");
+    } else if (o.input.empty()) {
+      o.input = a;
+    } else {
+      throw UsageError("more than one input file: '" + o.input + "' and '" + a + "'");
+    }
+  }
+  if (o.help || o.version) return o;
+  if (o.check_file.empty() && o.input.empty()) throw UsageError("no input file (see mesher --help)");
+  if (!o.check_file.empty() && !o.input.empty())
+    throw UsageError("--check takes a mesh file and no geometry input");
+  return o;
+}
+
+}  // namespace mg::app

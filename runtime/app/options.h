@@ -1,0 +1,40 @@
+// The command line of `mesher` (issue 7): every option with its default,
+// parsed into one struct. Usage errors name the option and exit with 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mg::app {
+
+enum class Stage { Points, Edges, Surface, Volume };
+
+struct Options {
+  std::string input;                 // .geo or .in2d
+  std::vector<std::string> outputs;  // -o, repeatable
+  std::string check_file;            // --check MESHFILE
+  std::string report;                // --report FILE.json
+  double maxh = 0;                   // -h/--maxh; 0: the geometry's size
+  double grading = 0.3;              // --grading, 0..1
+  double curvature_safety = 2.0;     // --curvature-safety
+  int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
+  Stage stage = Stage::Volume;       // --stage
+  int threads = 1;                   // --threads
+  unsigned seed = 1;                 // --seed
+  int msh_version = 41;              // --msh-version 4.1 | 2.2
+  bool interpret = false;            // --interpret
+  bool quiet = false, verbose = false;
+  bool help = false, version = false;
+};
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws UsageError ("unknown option '--x'", "-h needs a number > 0", ...).
+Options parse_options(int argc, const char* const* argv);
+
+const char* help_text();
+
+}  // namespace mg::app

@@ -1,0 +1,117 @@
+// The mesher program as a user meets it (issue 7): --help, --version,
+// usage errors with exit status 2, --check on valid and broken meshes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/write_mesh.h"
+#include "mesh/mesh_samples.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kMesher = std::string(MESHER_BINARY_DIR) + "/bin/mesher";
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mesher_cli_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+Result mesher(const std::string& args) {
+  const fs::path out = tmp("stdout"), err = tmp("stderr");
+  const int rc = std::system((kMesher + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
+}
+
+TEST(MesherCli, HelpListsEveryOptionWithDefaults) {
+  Result r = mesher("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* opt : {"--maxh", "--grading", "--curvature-safety", "--optimize-steps", "--stage",
+                          "--report", "--quiet", "--verbose", "--threads", "--seed", "--check",
+                          "--interpret", "--msh-version", "--version"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  EXPECT_NE(r.out.find("[0.3]"), std::string::npos);  // a default shown
+}
+
+TEST(MesherCli, VersionPrints) {
+  Result r = mesher("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.rfind("mesher ", 0), 0u);
+}
+
+TEST(MesherCli, UsageErrorsExitTwoAndNameTheOption) {
+  struct Case {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"", "no input file"},
+      {"x.geo --frobnicate", "unknown option '--frobnicate'"},
+      {"x.geo -h", "option '-h' needs a value"},
+      {"x.geo -h abc", "option '-h' needs a number, not 'abc'"},
+      {"x.geo -h -1", "option '-h' needs a mesh size > 0"},
+      {"x.geo --grading 2", "option '--grading' needs a value from 0 to 1"},
+      {"x.geo --stage tets", "option '--stage' takes points, edges, surface or volume"},
+      {"x.geo --msh-version 3", "option '--msh-version' takes 4.1 or 2.2"},
+      {"a.geo b.geo", "more than one input file"},
+  };
+  for (const Case& c : cases) {
+    Result r = mesher(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+  }
+}
+
+TEST(MesherCli, UnreadableInputExitsTwo) {
+  Result r = mesher("/nonexistent/x.geo");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cannot read '/nonexistent/x.geo'"), std::string::npos) << r.err;
+}
+
+TEST(MesherCli, CheckAcceptsAValidMeshAndPrintsQuality) {
+  const fs::path f = tmp("cube.vol");
+  mg::io::write_mesh(mg::samples::cube6(), f.string());
+  Result r = mesher("--check " + f.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("valid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6 tets"), std::string::npos) << r.out;
+}
+
+TEST(MesherCli, CheckRejectsAnInvertedTet) {
+  mg::Mesh m = mg::samples::cube6();
+  std::swap(m.tet(2).v[0], m.tet(2).v[1]);
+  const fs::path f = tmp("bad.mesh");
+  mg::io::write_mesh(m, f.string());
+  Result r = mesher("--check " + f.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("invalid mesh"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("inverted"), std::string::npos) << r.err;
+}
+
+TEST(MesherCli, CheckOfAMalformedFileNamesTheLine) {
+  const fs::path f = tmp("broken.mesh");
+  std::ofstream(f) << "MeshVersionFormatted 2\nDimension 3\nVertices\nbanana\n";
+  Result r = mesher("--check " + f.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(f.string() + ":4:"), std::string::npos) << r.err;
+}
+
+}  // namespace
