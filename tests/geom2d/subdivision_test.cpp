@@ -51,10 +51,11 @@ void expect_consistent(const Geometry2D& g, const BoundaryMesh& m) {
   }
 }
 
-// Every piece is between 0.45 and 1.1 times h at its middle. (Rounding the
+// Every piece is between 0.45 and 1.06 times h at its middle. (Rounding the
 // number of pieces up makes them at most about h; a curve with h-length F
 // just above an integer gets pieces down to F / ceil(F) ~ 1/2 of h; h
-// changes by at most grading * length along a piece.)
+// changes by at most grading * length along a piece. On the examples the
+// range is 0.78 .. 1.03.)
 void expect_lengths_follow_h(const Geometry2D& g, const BoundaryMesh& m) {
   for (const BoundarySegment& s : m.segments) {
     const Curve& c = g.curves[s.curve].curve;
@@ -62,17 +63,18 @@ void expect_lengths_follow_h(const Geometry2D& g, const BoundaryMesh& m) {
     const double h = m.size->h(c.eval(c.param_at_length(0.5 * (c.length(0, s.t0) + c.length(0, s.t1)))));
     // a curve much shorter than h is a single piece
     if (s.t0 == 0 && s.t1 == 1) {
-      EXPECT_LE(len, 1.1 * h);
+      EXPECT_LE(len, 1.06 * h);
       continue;
     }
     EXPECT_GE(len / h, 0.45) << "curve " << s.curve << " t " << s.t0;
-    EXPECT_LE(len / h, 1.1) << "curve " << s.curve << " t " << s.t0;
+    EXPECT_LE(len / h, 1.06) << "curve " << s.curve << " t " << s.t0;
   }
 }
 
 // Neighbouring pieces along a loop: within a curve their ratio is at most
-// 1 + 3 * grading; across a vertex (each curve rounds its own number of
-// pieces) at most 2.5.
+// 1 + 1.5 * grading (h is Lipschitz with the grading); across a vertex, where
+// each curve rounds its own number of pieces, at most 2 (on the examples:
+// 1.35 and 1.3 for grading 0.3).
 void expect_graded(const BoundaryMesh& m, double grading) {
   for (const DomainBoundary& d : m.domains)
     for (const auto& loop : d.loops)
@@ -80,8 +82,8 @@ void expect_graded(const BoundaryMesh& m, double grading) {
         const BoundarySegment& a = m.segments[loop[i].segment];
         const BoundarySegment& b = m.segments[loop[(i + 1) % loop.size()].segment];
         const double r = std::max(seg_len(m, a) / seg_len(m, b), seg_len(m, b) / seg_len(m, a));
-        if (a.curve == b.curve) EXPECT_LE(r, 1 + 3 * grading);
-        else EXPECT_LE(r, 2.5);
+        if (a.curve == b.curve) EXPECT_LE(r, 1 + 1.5 * grading);
+        else EXPECT_LE(r, 2.0);
       }
 }
 
