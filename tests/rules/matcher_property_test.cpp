@@ -200,20 +200,27 @@ TEST(MatcherProperty, TetrahedraGeneratedEqualsInterpreted) {
   EXPECT_GT(t.matches, t.envs / 5) << t.matches << " matches in " << t.envs << " environments";
 }
 
+// The rule's own pattern: its mapped points at their reference positions,
+// its front elements as the front.
+Environment reference_env(const Rule& rule) {
+  Environment env(rule.dim);
+  for (int p = 0; p < rule.npoints; ++p) env.add_point(rule.ref + p * rule.dim);
+  for (int f = 0; f < rule.nfront; ++f) {
+    int fp[3];
+    for (int k = 0; k < rule.dim; ++k) fp[k] = rule.front[f * rule.dim + k];
+    env.add_face(fp);
+  }
+  env.finalize();
+  return env;
+}
+
 TEST(MatcherProperty, ExactReferencePositionMatchesEveryRule) {
   // Every rule matches its own pattern in reference position, in class 1
   // or its minimum class, with zero deviations for exactly placed points.
   for (const RuleSet* set : {&mg::rules::gen_triangles::rule_set, &mg::rules::gen_tetrahedra::rule_set}) {
     for (int r = 0; r < set->nrules; ++r) {
       const Rule& rule = set->rules[r];
-      Environment env(rule.dim);
-      for (int p = 0; p < rule.npoints; ++p) env.add_point(rule.ref + p * rule.dim);
-      for (int f = 0; f < rule.nfront; ++f) {
-        int fp[3];
-        for (int k = 0; k < rule.dim; ++k) fp[k] = rule.front[f * rule.dim + k];
-        env.add_face(fp);
-      }
-      env.finalize();
+      Environment env = reference_env(rule);
       Collect c;
       set->matchers[r](env, std::max(1, rule.min_class), c);
       ASSERT_FALSE(c.got.empty()) << rule.name;
@@ -236,14 +243,7 @@ TEST(MatcherProperty, MinClassIsHonoured) {
     for (int r = 0; r < set->nrules; ++r) {
       const Rule& rule = set->rules[r];
       if (rule.min_class <= 1) continue;
-      Environment env(rule.dim);
-      for (int p = 0; p < rule.npoints; ++p) env.add_point(rule.ref + p * rule.dim);
-      for (int f = 0; f < rule.nfront; ++f) {
-        int fp[3];
-        for (int k = 0; k < rule.dim; ++k) fp[k] = rule.front[f * rule.dim + k];
-        env.add_face(fp);
-      }
-      env.finalize();
+      Environment env = reference_env(rule);
       Collect c;
       EXPECT_FALSE(set->matchers[r](env, rule.min_class - 1, c));
       EXPECT_TRUE(c.got.empty()) << rule.name;
