@@ -1,7 +1,8 @@
 // rulec: the rule compiler (README, "Rule authors").
 //
 //   rulec --check FILE...                 prove the rules, print "FILE: N rules ok"
-//   rulec --emit-cpp DIR [--name N] FILE  write DIR/N_rules.h and DIR/N_rules.cpp
+//   rulec --emit-cpp DIR [--name N] FILE...  write DIR/N_rules.h and DIR/N_rules.cpp
+//                                            per file (N: the file's stem)
 //
 // Exit status: 0 ok, 1 a rule file has errors, 2 usage error or unreadable
 // file. On error nothing is written.
@@ -26,7 +27,7 @@ namespace {
 
 const char* kUsage =
     "usage: rulec --check [options] FILE...\n"
-    "       rulec --emit-cpp OUTDIR [--name NAME] [options] FILE\n"
+    "       rulec --emit-cpp OUTDIR [--name NAME] [options] FILE...\n"
     "\n"
     "Compiles advancing-front meshing rules (README, \"Rule authors\").\n"
     "\n"
@@ -36,7 +37,8 @@ const char* kUsage =
     "                     OUTDIR/NAME_rules.cpp (tables); files are rewritten\n"
     "                     only when their content changes\n"
     "options:\n"
-    "  --name NAME        rule set name for --emit-cpp (default: FILE's stem)\n"
+    "  --name NAME        rule set name for --emit-cpp with one FILE (default:\n"
+    "                     each FILE's stem)\n"
     "  -Werror            treat warnings as errors\n"
     "  --quiet            print diagnostics only\n"
     "  --help, --version\n";
@@ -126,26 +128,29 @@ int main(int argc, char** argv) {
     std::cerr << "rulec: error: no rule file given\n" << kUsage;
     return 2;
   }
-  if (!outdir.empty() && files.size() != 1) {
-    std::cerr << "rulec: error: --emit-cpp takes exactly one rule file\n";
+  if (!name.empty() && files.size() != 1) {
+    std::cerr << "rulec: error: --name goes with exactly one rule file\n";
     return 2;
   }
+  // Compile everything first: on any error nothing is written.
   int failed = 0;
-  for (const std::string& f : files) {
-    rulec::RuleFileRecord rec;
-    if (!compile(f, werror, rec)) {
+  std::vector<rulec::RuleFileRecord> recs(files.size());
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (!compile(files[i], werror, recs[i])) {
       ++failed;
       continue;
     }
-    if (!quiet) std::cout << f << ": " << rec.rules.size() << " rules ok\n";
-    if (outdir.empty()) continue;
-    if (name.empty()) name = std::filesystem::path(f).stem().string();
+    if (!quiet) std::cout << files[i] << ": " << recs[i].rules.size() << " rules ok\n";
+  }
+  if (failed || outdir.empty()) return failed ? 1 : 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string set = name.empty() ? std::filesystem::path(files[i]).stem().string() : name;
     std::ostringstream h, cpp;
-    rulec::MatcherEmitter(rec, name).run(h);
-    rulec::TableEmitter(rec, name).run(cpp);
+    rulec::MatcherEmitter(recs[i], set).run(h);
+    rulec::TableEmitter(recs[i], set).run(cpp);
     std::error_code ec;
     std::filesystem::create_directories(outdir, ec);
-    const std::string base = outdir + "/" + name + "_rules";
+    const std::string base = outdir + "/" + set + "_rules";
     if (!write_if_changed(base + ".h", h.str()) || !write_if_changed(base + ".cpp", cpp.str())) {
       std::cerr << "rulec: error: cannot write '" << base << ".{h,cpp}'\n";
       return 2;
