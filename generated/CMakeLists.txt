@@ -14,7 +14,7 @@ foreach(set ${MESHER_RULE_SETS})
   add_custom_command(
     OUTPUT ${gen_dir}/${set}.stamp
     BYPRODUCTS ${outs}
-    COMMAND $<TARGET_FILE:rulec> --emit-cpp ${gen_dir}/rules --name ${set} ${src}
+    COMMAND $<TARGET_FILE:rulec> --quiet --emit-cpp ${gen_dir}/rules --name ${set} ${src}
     COMMAND ${CMAKE_COMMAND} -E touch ${gen_dir}/${set}.stamp
     DEPENDS rulec ${src}
     COMMENT "rulec: generating matchers for rules/${set}.rules"
