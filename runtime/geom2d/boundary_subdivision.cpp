@@ -1,10 +1,13 @@
 #include "geom2d/boundary_subdivision.h"
 
+#include "geom2d/segment_tests.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 
 namespace mg::geom2d {
@@ -65,6 +68,50 @@ std::vector<std::vector<LoopEdge>> trace_loops(const BoundaryMesh& m, int d) {
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+// The chords must not cross where the curves do not: where two curves come
+// closer than the sagitta of their pieces, or one bends back near another,
+// halve the curved pieces whose chords meet other than at a common end point
+// (exact tests), until no chords meet. Straight pieces are never split
+// (their chords are the curves, which check_crossings keeps apart).
+void separate_chords(const Geometry2D& g, std::vector<std::vector<double>>& ts) {
+  struct Chord {
+    int curve, k;
+    Vec2 a, b;
+  };
+  for (int round = 0; round < 30; ++round) {
+    std::vector<Chord> ch;
+    for (std::size_t ci = 0; ci < ts.size(); ++ci) {
+      const Curve& c = g.curves[ci].curve;
+      for (std::size_t k = 0; k + 1 < ts[ci].size(); ++k)
+        ch.push_back({static_cast<int>(ci), static_cast<int>(k), c.eval(ts[ci][k]), c.eval(ts[ci][k + 1])});
+    }
+    std::sort(ch.begin(), ch.end(),
+              [](const Chord& p, const Chord& q) { return std::min(p.a.x(), p.b.x()) < std::min(q.a.x(), q.b.x()); });
+    std::set<std::pair<int, int>> split;
+    for (std::size_t i = 0; i < ch.size(); ++i) {
+      const Chord& p = ch[i];
+      const double pxmax = std::max(p.a.x(), p.b.x());
+      for (std::size_t j = i + 1; j < ch.size() && std::min(ch[j].a.x(), ch[j].b.x()) <= pxmax; ++j) {
+        const Chord& q = ch[j];
+        if (std::max(p.a.y(), p.b.y()) < std::min(q.a.y(), q.b.y()) ||
+            std::max(q.a.y(), q.b.y()) < std::min(p.a.y(), p.b.y()))
+          continue;
+        if (!segments_meet_elsewhere(p.a, p.b, q.a, q.b)) continue;
+        for (const Chord* c : {&p, &q})
+          if (g.curves[c->curve].curve.kind() != CurveKind::Line) split.insert({c->curve, c->k});
+      }
+    }
+    if (split.empty()) return;
+    for (auto it = split.rbegin(); it != split.rend(); ++it) {
+      const auto [ci, k] = *it;
+      const Curve& c = g.curves[ci].curve;
+      std::vector<double>& t = ts[ci];
+      const double s = 0.5 * (c.length(0, t[k]) + c.length(0, t[k + 1]));
+      t.insert(t.begin() + k + 1, c.param_at_length(s));
+    }
+  }
 }
 
 }  // namespace
@@ -131,21 +178,11 @@ BoundaryMesh subdivide_boundary(const Geometry2D& g, const SubdivisionOptions& o
         for (int i : list) nmin[i] = std::max(nmin[i], 2);
   }
 
-  // ---- split the curves
-  std::vector<int> vertex_point(g.points.size(), -1);
-  auto vertex = [&](int v, int curve, double t) {
-    if (vertex_point[v] < 0) {
-      vertex_point[v] = static_cast<int>(m.points.size());
-      m.points.push_back({g.points[v].x, curve, t, v});
-    }
-    return vertex_point[v];
-  };
-  m.curve_points.resize(nc);
+  // ---- split the curves: parameters of the cuts, 0 and 1 included
+  std::vector<std::vector<double>> ts(nc);
   for (std::size_t ci = 0; ci < nc; ++ci) {
-    const GeomCurve& c = g.curves[ci];
-    const Curve& k = c.curve;
+    const Curve& k = g.curves[ci].curve;
     const double L = k.length();
-    const int ic = static_cast<int>(ci);
     // tabulate G(s) = integral of ds / h on a grid fine against h (uniform
     // in t; arc lengths by quadrature on the small steps)
     double hlo = m.size->h(k.start());
@@ -163,17 +200,37 @@ BoundaryMesh subdivide_boundary(const Geometry2D& g, const SubdivisionOptions& o
     const double F = G[M];
     // round up (as Netgen does), so pieces are at most about h long
     const int n = std::max(nmin[ci], static_cast<int>(std::ceil(F - 1e-9)));
-    std::vector<int>& pts = m.curve_points[ci];
-    pts.push_back(vertex(c.v0, ic, 0.0));
+    ts[ci].push_back(0.0);
     int j = 0;
     for (int p = 1; p < n; ++p) {
       const double target = F * p / n;
       while (j + 1 < M && G[j + 1] < target) ++j;
       const double f = G[j + 1] > G[j] ? (target - G[j]) / (G[j + 1] - G[j]) : 0.5;
-      const double s = S[j] + f * (S[j + 1] - S[j]);
-      const double t = k.param_at_length(s);
+      ts[ci].push_back(k.param_at_length(S[j] + f * (S[j + 1] - S[j])));
+    }
+    ts[ci].push_back(1.0);
+  }
+  separate_chords(g, ts);
+
+  // ---- points and segments
+  std::vector<int> vertex_point(g.points.size(), -1);
+  auto vertex = [&](int v, int curve, double t) {
+    if (vertex_point[v] < 0) {
+      vertex_point[v] = static_cast<int>(m.points.size());
+      m.points.push_back({g.points[v].x, curve, t, v});
+    }
+    return vertex_point[v];
+  };
+  m.curve_points.resize(nc);
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    const GeomCurve& c = g.curves[ci];
+    const int ic = static_cast<int>(ci);
+    const std::vector<double>& t = ts[ci];
+    std::vector<int>& pts = m.curve_points[ci];
+    pts.push_back(vertex(c.v0, ic, 0.0));
+    for (std::size_t q = 1; q + 1 < t.size(); ++q) {
       pts.push_back(static_cast<int>(m.points.size()));
-      m.points.push_back({k.eval(t), ic, t, -1});
+      m.points.push_back({c.curve.eval(t[q]), ic, t[q], -1});
     }
     pts.push_back(vertex(c.v1, ic, 1.0));
     for (std::size_t q = 0; q + 1 < pts.size(); ++q) {
@@ -181,8 +238,8 @@ BoundaryMesh subdivide_boundary(const Geometry2D& g, const SubdivisionOptions& o
       seg.p0 = pts[q];
       seg.p1 = pts[q + 1];
       seg.curve = ic;
-      seg.t0 = q == 0 ? 0.0 : m.points[pts[q]].t;
-      seg.t1 = q + 2 == pts.size() ? 1.0 : m.points[pts[q + 1]].t;
+      seg.t0 = t[q];
+      seg.t1 = t[q + 1];
       seg.bc = c.bc;
       seg.left = c.left;
       seg.right = c.right;

@@ -14,6 +14,7 @@
 
 #include "geom/predicates.h"
 #include "geom2d/geometry_check.h"
+#include "geom2d/segment_tests.h"
 
 namespace mg::geom2d {
 
@@ -52,29 +53,6 @@ Piece make_piece(const Geometry2D& g, int ci, double t0, double t1) {
 
 bool boxes_overlap(const Piece& p, const Piece& q) {
   return p.lo.x() <= q.hi.x() && q.lo.x() <= p.hi.x() && p.lo.y() <= q.hi.y() && q.lo.y() <= p.hi.y();
-}
-
-int orient(const Vec2& a, const Vec2& b, const Vec2& c) { return mg::pred::orient2d(a.data(), b.data(), c.data()); }
-
-// For collinear p, q, r: is r on the closed segment pq?
-bool on_segment(const Vec2& p, const Vec2& q, const Vec2& r) {
-  return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) && std::min(p.y(), q.y()) <= r.y() &&
-         r.y() <= std::max(p.y(), q.y());
-}
-
-// Exact: do the closed segments ab and cd have a common point?
-bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
-         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
-}
-
-// Exact, for chords sharing the end point s (a = s + u, c = s + v): do they
-// have a common point other than s? Only if they overlap along a line.
-bool overlap_beyond_shared(const Vec2& s, const Vec2& u_end, const Vec2& v_end) {
-  if (orient(s, u_end, v_end) != 0) return false;
-  return (u_end - s).dot(v_end - s) > 0;  // same direction from s
 }
 
 // Where the chords of p and q meet (for the message): their intersection

@@ -10,6 +10,7 @@
 
 #include "geom2d/boundary_subdivision.h"
 #include "geom2d/in2d_reader.h"
+#include "geom2d/segment_tests.h"
 
 using namespace mg::geom2d;
 
@@ -291,4 +292,28 @@ TEST(Subdivision, DomainArraysForTheFront) {
     }
     EXPECT_NEAR(0.5 * area, d == 1 ? 2.0 : 1.0, 1e-14);
   }
+}
+
+TEST(Subdivision, ChordsKeptApartWhereCurvesComeClose) {
+  // a quarter-circle arc (radius sqrt 2, apex y = 0.41421) over a base line,
+  // and a small square hole whose top is 0.004 below the apex: coarse chords
+  // of the arc would cut through the hole, so the arc is refined there
+  const std::string t =
+      "splinecurves2dv2\n1\npoints\n1 -1 0\n2 1 0\n3 0 1\n"
+      "4 -0.05 0.35\n5 0.05 0.35\n6 0.05 0.41\n7 -0.05 0.41\n"
+      "segments\n1 0 2 1 2\n1 0 3 2 3 1\n"
+      "1 0 2 4 7\n1 0 2 7 6\n1 0 2 6 5\n1 0 2 5 4\n";
+  const Geometry2D g = parse_in2d(t, "close.in2d");
+  SubdivisionOptions o;
+  o.maxh = 0.5;
+  const BoundaryMesh m = subdivide_boundary(g, o);
+  expect_consistent(g, m);
+  for (std::size_t i = 0; i < m.segments.size(); ++i)
+    for (std::size_t j = i + 1; j < m.segments.size(); ++j) {
+      const BoundarySegment &a = m.segments[i], &b = m.segments[j];
+      EXPECT_FALSE(segments_meet_elsewhere(m.points[a.p0].x, m.points[a.p1].x, m.points[b.p0].x, m.points[b.p1].x))
+          << i << " " << j;
+    }
+  // the arc got more pieces than its length asks for (2.22 / 0.5 -> 5)
+  EXPECT_GT(m.curve_points[1].size() - 1, 5u);
 }
