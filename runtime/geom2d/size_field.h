@@ -1,6 +1,9 @@
-// Local mesh size h(x) for the plane mesher. The boundary subdivision fills
-// a PointSourceSizeField from the boundary; the advancing front queries the
-// same field (capped per domain) for the size of new elements.
+// Local mesh size h(x) for the plane mesher (paper, section 6: the local
+// parameter h is given on the boundary and extended into the domain). The
+// boundary subdivision fills a PointSourceSizeField from the boundary; the
+// advancing front queries the same field (capped per domain) for the size of
+// new elements. This is the cheap graded field; the BEM extension of
+// section 6 can implement the same SizeField interface.
 #pragma once
 
 #include <memory>

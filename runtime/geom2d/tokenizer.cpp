@@ -43,6 +43,7 @@ Tokenizer::Tokenizer(std::string_view text, std::string file) : file_(std::move(
   int line = 1, col = 1;
   std::size_t i = 0;
   const std::size_t n = text.size();
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") i = 3;  // UTF-8 byte order mark
   while (i < n) {
     const char c = text[i];
     if (c == '\n') {

@@ -246,11 +246,23 @@ TEST(Reader, CountedFormats) {
   EXPECT_DOUBLE_EQ(g.points[g.point_index(3)].maxh, 0.1);
 
   const std::string old =
-      "splinecurves2d\n1\n3\n0 0 1\n1 0 1\n0 1 1\n"
+      "splinecurves2d\n1\n3\n0 0 1\n+1 0 1\n0 +1 1\n"
       "3\n1 0 2 1 2 1 -bc=1\n1 0 2 2 3 1\n1 0 2 3 1 1\n";
   const Geometry2D h = parse_in2d(old, "t.in2d");
   EXPECT_EQ(h.curves.size(), 3u);
   EXPECT_EQ(h.curves[1].bc, 2);
+  EXPECT_EQ(h.points[1].x, Vec2(1, 0));
+}
+
+TEST(Reader, TabsCrLfAndByteOrderMark) {
+  std::string t = "\xEF\xBB\xBF" + std::string(kSquare);
+  for (std::size_t p = 0; (p = t.find('\n', p)) != std::string::npos; p += 2) t.replace(p, 1, "\r\n");
+  for (std::size_t p = 0; (p = t.find(' ', p)) != std::string::npos;) t[p] = '\t';
+  const Geometry2D g = parse_in2d(t, "t.in2d");
+  EXPECT_EQ(g.curves.size(), 4u);
+  std::string bad = t;
+  bad.replace(bad.find("1\t0\t2\t3\t4"), 9, "1\t0\t2\t3\t9");
+  EXPECT_EQ(error_of(bad), "t.in2d:11:9: error: point 9 does not exist");
 }
 
 TEST(Reader, ShippedExamplesParse) {
