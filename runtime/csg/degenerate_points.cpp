@@ -51,7 +51,10 @@ class DegenerateSearch {
  private:
   void descend(const Box& box, const LocalModel& m, const std::vector<std::array<int, 2>>& open,
                int level) {
+    if (st_->truncated) return;
     if (static_cast<int>(st_->boxes_per_level.size()) < level) st_->boxes_per_level.resize(level, 0);
+    // Too many boxes on a level: surfaces touching along a curve (C of (7)
+    // singular everywhere on it); give up the search, reported as truncated.
     if (st_->boxes_per_level[level - 1] >= opt_.max_boxes_per_level) {
       st_->truncated = true;
       st_->unresolved += static_cast<long>(open.size());

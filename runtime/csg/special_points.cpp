@@ -124,8 +124,11 @@ class Bisection {
 
   // Counts the box; false once the level is over its limit.
   bool count(int level) {
+    if (st_->truncated) return false;  // the search was given up (see below)
     if (static_cast<int>(st_->boxes_per_level.size()) < level) st_->boxes_per_level.resize(level, 0);
     if (st_->boxes_per_level[level - 1] >= opt_.max_boxes_per_level) {
+      // Exponential growth: a singular (not isolated) solution set.
+      // Give up the whole search rather than bisecting it to max_level.
       st_->truncated = true;
       return false;
     }

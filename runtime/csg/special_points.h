@@ -40,7 +40,7 @@ struct SpecialPointOptions {
   double tangent_eps = 5e-2;
   // Safety net for ill-posed inputs (surfaces tangent along a curve, ...):
   // a level with more boxes ends the search, counted as unresolved.
-  long max_boxes_per_level = 200000;
+  long max_boxes_per_level = 50000;
 };
 
 struct BisectionStats {

@@ -122,3 +122,30 @@ TEST(CsgSpecialPointSet, ReportJson) {
       << j;
   EXPECT_NE(j.find("\"boxes_per_level\": {\"crosspoints\": [1, "), std::string::npos) << j;
 }
+
+TEST(CsgDegeneratePoints, PlaneTouchingSphereIsIsolated) {
+  // The plane z = 10 touches the sphere at its top: a degenerated point
+  // with a definite form C, so no edge leaves it.
+  Geometry g = parse_string(
+      "algebraic3d\nsolid s = sphere (0, 0, 0; 10) and plane (0, 0, 10; 0, 0, 1)"
+      " and plane (0, 0, -5; 0, 0, -1);\ntlo s;\n",
+      "touch.geo");
+  auto pts = find_degenerate_points(g, 0, {}, nullptr);
+  ASSERT_EQ(pts.size(), 1u);
+  EXPECT_LT((pts[0].p - Vec3(0, 0, 10)).norm(), 1e-12);
+  EXPECT_TRUE(pts[0].tangents.empty());
+}
+
+TEST(CsgDegeneratePoints, TouchingAlongACurveIsGivenUp) {
+  // A sphere inside a cylinder of the same radius touches it along a
+  // circle: not isolated (section 3.1.2); the search stops at the box limit.
+  Geometry g = parse_string(
+      "algebraic3d\nsolid s = cylinder (0, 0, -1; 0, 0, 1; 10) and sphere (0, 0, 0; 10);\ntlo s;\n",
+      "circle.geo");
+  SpecialPointOptions opt;
+  opt.max_boxes_per_level = 2000;
+  BisectionStats st;
+  find_degenerate_points(g, 0, opt, &st);
+  EXPECT_TRUE(st.truncated);
+  for (long n : st.boxes_per_level) EXPECT_LE(n, 2000);
+}
