@@ -73,7 +73,7 @@ class PlaneMesher {
   long long expected_triangles() const;
   void gather(int base);
   void apply(const Rule& rule, const Candidate& c, int cls);
-  bool repair(int base);
+  bool repair(int base, int max_level);
   void finish();
 
   const Input& in_;
@@ -92,7 +92,9 @@ class PlaneMesher {
   int stamp_ = 0;
   std::vector<int> gathered_;
   std::vector<char> tri_alive_;
-  int repairs_ = 0;
+  BoxTree tri_tree_;              // the triangles, for local repair
+  std::vector<int> repair_level_;  // per point: repairs that touched it
+  long long repair_budget_ = 0;
 };
 
 bool RealValidator::accept(const Rule& rule, const Candidate& c) {
@@ -246,7 +248,16 @@ void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
     res_.xy.push_back(x[1]);
   }
   for (int e = 0; e < rule.nelems; ++e) {
-    for (int k = 0; k < 3; ++k) res_.triangles.push_back(global[rule.elems[3 * e + k]]);
+    double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int k = 0; k < 3; ++k) {
+      const int v = global[rule.elems[3 * e + k]];
+      res_.triangles.push_back(v);
+      for (int j = 0; j < 2; ++j) {
+        box[j] = std::min(box[j], res_.xy[2 * v + j]);
+        box[2 + j] = std::max(box[2 + j], res_.xy[2 * v + j]);
+      }
+    }
+    tri_tree_.insert(static_cast<int>(tri_alive_.size()), box);
     tri_alive_.push_back(1);
     res_.triangle_rule.push_back(c.rule);
     res_.triangle_class.push_back(cls);
@@ -263,21 +274,25 @@ void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
 
 // Local repair: remove the triangles near the stuck segment and put their
 // outline back on the front (cancelling against the front where they touch
-// it), then start the hole over in class 1. The radius grows with every
-// attempt. O(#triangles) per repair; repairs are rare and bounded.
-bool PlaneMesher::repair(int base) {
-  if (repairs_ >= opt_.max_repairs) return false;
-  ++repairs_;
-  ++res_.stats.repairs;
+// it), then start the hole over in class 1. Repeated repairs at the same
+// place (counted on the points they touched) remove a wider patch; it gives
+// up at max_level there, or when the global budget is spent.
+bool PlaneMesher::repair(int base, int max_level) {
   const FrontSegment bs = front_.segment(base);
+  if (repair_level_.size() < res_.xy.size() / 2) repair_level_.resize(res_.xy.size() / 2, 0);
+  const int level = std::max(repair_level_[bs.a], repair_level_[bs.b]);
+  if (level >= max_level || res_.stats.repairs >= repair_budget_) return false;
+  ++res_.stats.repairs;
   const double* a = &res_.xy[2 * bs.a];
   const double* b = &res_.xy[2 * bs.b];
   const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
   const double h = h_(mid[0], mid[1]);
-  const double r = h * (1.0 + 0.75 * repairs_) + 0.5 * std::hypot(b[0] - a[0], b[1] - a[1]);
-  const int nt = static_cast<int>(tri_alive_.size());
-  for (int t = 0; t < nt; ++t) {
-    if (!tri_alive_[t]) continue;
+  const double r = h * (1.0 + 0.75 * (level + 1)) + 0.5 * std::hypot(b[0] - a[0], b[1] - a[1]);
+  const double q[4] = {mid[0] - r, mid[1] - r, mid[0] + r, mid[1] + r};
+  std::vector<int> near_tris;
+  tri_tree_.query(q, near_tris);
+  std::sort(near_tris.begin(), near_tris.end());  // deterministic order
+  for (int t : near_tris) {
     bool near = false;
     for (int k = 0; k < 3 && !near; ++k) {
       const double* p = &res_.xy[2 * res_.triangles[3 * t + k]];
@@ -285,9 +300,15 @@ bool PlaneMesher::repair(int base) {
     }
     if (!near) continue;
     tri_alive_[t] = 0;
-    for (int k = 0; k < 3; ++k)
-      front_.add_or_cancel(res_.triangles[3 * t + k], res_.triangles[3 * t + (k + 1) % 3]);
+    tri_tree_.remove(t);
+    for (int k = 0; k < 3; ++k) {
+      const int v = res_.triangles[3 * t + k];
+      front_.add_or_cancel(v, res_.triangles[3 * t + (k + 1) % 3]);
+      repair_level_[v] = std::max(repair_level_[v], level + 1);
+    }
   }
+  repair_level_[bs.a] = std::max(repair_level_[bs.a], level + 1);
+  repair_level_[bs.b] = std::max(repair_level_[bs.b], level + 1);
   // The stuck segment, if still there, starts over too.
   const int s = front_.find(bs.a, bs.b);
   if (s >= 0) front_.set_class(s, 1);
@@ -350,6 +371,7 @@ void PlaneMesher::run() {
   const double pad = 1e-3 * std::max(box_.hi[0] - box_.lo[0], box_.hi[1] - box_.lo[1]) + 1e-300;
   for (int k = 0; k < 2; ++k) box_.lo[k] -= pad, box_.hi[k] += pad;
   front_.reset(&res_.xy, box_.lo[0], box_.lo[1], box_.hi[0], box_.hi[1]);
+  tri_tree_.reset(box_.lo[0], box_.lo[1], box_.hi[0], box_.hi[1]);
   for (int s = 0; s < ns; ++s) {
     const int a = in_.segments[2 * s], b = in_.segments[2 * s + 1];
     if (a == b || front_.find(a, b) >= 0) {
@@ -364,6 +386,7 @@ void PlaneMesher::run() {
     return;
   }
   const long long max_steps = opt_.max_steps > 0 ? opt_.max_steps : 40 * (expected + ns) + 10000;
+  repair_budget_ = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + expected / 20;
   StepOptions so;
   so.interpret = opt_.interpret;
   so.quality_weight = opt_.quality_weight;
@@ -382,6 +405,8 @@ void PlaneMesher::run() {
     gather(base);
     const double* xb = env_.x(1);
     so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
+    // The shape floor falls with the class (and is dropped as a last resort).
+    so.min_shape = std::max(0.0, opt_.shape_floor - opt_.shape_floor_step * (cls - 1));
     Candidate best;
     if (best_rule(set_, env_, cls, so, validator_, best, ss)) {
       apply(set_.rules[best.rule], best, cls);
@@ -394,17 +419,27 @@ void PlaneMesher::run() {
       ++res_.stats.class_raises;
       continue;
     }
-    if (!repair(base)) {
-      fail("no rule applies in the highest class and local repair gave up", base);
-      break;
+    // Stuck in the highest class: repair (6 times at one place), then accept
+    // triangles below the shape floor, then repair with wider patches.
+    if (repair(base, 6)) continue;
+    if (so.min_shape > 0) {
+      so.min_shape = 0;
+      if (best_rule(set_, env_, cls, so, validator_, best, ss)) {
+        apply(set_.rules[best.rule], best, cls);
+        ++res_.stats.applied;
+        ++res_.stats.last_resort;
+        continue;
+      }
     }
+    if (repair(base, 12)) continue;
+    fail("no rule applies in the highest class and local repair gave up", base);
+    break;
   }
   res_.stats.matches = ss.matches;
   res_.stats.zone_rejects = ss.zone_rejects;
   res_.stats.real_rejects = ss.real_rejects;
-  if (!front_.empty()) return;  // failed; keep the partial mesh for inspection
-  finish();
-  res_.ok = true;
+  finish();  // on failure: the partial mesh, for inspection
+  res_.ok = front_.empty();
 }
 
 }  // namespace

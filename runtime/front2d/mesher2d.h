@@ -36,7 +36,11 @@ struct Options {
   long long max_steps = 0;       // 0: 40 x (expected triangles + segments) + 10000
   double quality_weight = 3.0;   // see rule_step.h: penalty + w * sum(1/q - 1)
   double reach = 3.0;            // environment radius around the base, in h
-  int max_repairs = 20;          // local repairs before giving up
+  long long max_repairs = -1;    // local repairs in all; -1: 20 + expected triangles / 20
+  // Shape floor: in class c a rule may make no triangle with shape
+  // 4 sqrt(3) A / sum l^2 below shape_floor - shape_floor_step * (c - 1).
+  double shape_floor = 0.8;
+  double shape_floor_step = 0.02;
   const rules::RuleSet* rules = nullptr;  // nullptr: the generated triangle rules
 };
 
@@ -45,6 +49,7 @@ struct Stats {
   long long applied = 0;        // rules applied
   long long class_raises = 0;
   long long repairs = 0;
+  long long last_resort = 0;    // rules applied below the shape floor
   long long tree_visits = 0;    // search-tree nodes visited gathering environments
   long long gathered = 0;       // front segments gathered into environments
   long long max_env_points = 0;

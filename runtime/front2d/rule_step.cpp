@@ -100,6 +100,7 @@ class BestSink final : public rules::MatchSink {
       }
       const double q = triangle_shape(p[0], p[1], p[2]);
       if (!(q > 0)) return false;  // the validator decides exactly; this is a shortcut
+      if (q < opt_.min_shape) return false;
       bad += 1.0 / q - 1.0;
     }
     c.score = rule.penalty + opt_.quality_weight * bad;

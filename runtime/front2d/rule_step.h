@@ -34,6 +34,9 @@ struct StepOptions {
   // the disc of this radius (reference units) around the base midpoint: the
   // environment was gathered for it.
   double reach = 3.0;
+  // Reject a match whose worst triangle has shape q below this floor (the
+  // caller lowers it with the quality class).
+  double min_shape = 0.0;
 };
 
 struct StepStats {

@@ -90,7 +90,7 @@ TEST(Front2dShapes, SquareWithSquareHole) {
         {test::rectangle(0, 0, 1, 1), test::rectangle(0.3, 0.3, 0.7, 0.7, false)}, constant(h));
     const Outcome o = mesh_and_check(in, constant(h));
     report("square with hole", h, o);
-    EXPECT_GE(o.min_angle, 14.0);
+    EXPECT_GE(o.min_angle, 20.0);
   }
 }
 
@@ -112,7 +112,7 @@ TEST(Front2dShapes, GradedSquare) {
   const Input in = test::graded_polygon_input({test::rectangle(0, 0, 1, 1)}, h);
   const Outcome o = mesh_and_check(in, h);
   report("graded square", 0.02, o);
-  EXPECT_GE(o.min_angle, 4.0);
+  EXPECT_GE(o.min_angle, 20.0);
 }
 
 TEST(Front2dShapes, RandomStars) {
@@ -137,6 +137,9 @@ TEST(Front2dShapes, RandomStars) {
   std::printf("random stars: 100 seeds, %d failed, min angle worst %.1f (seed %d), mean %.1f\n",
               failures, worst, worst_seed, sum / 100);
   EXPECT_EQ(failures, 0);
+  // Measured with the shipped rules and defaults: worst 12.5, mean 24.9.
+  EXPECT_GE(worst, 10.0);
+  EXPECT_GE(sum / 100, 22.0);
 }
 
 TEST(Front2dShapes, RandomStarsWithHoles) {
@@ -165,6 +168,7 @@ TEST(Front2dShapes, RandomStarsWithHoles) {
   }
   std::printf("random stars with holes: 40 seeds, %d failed, worst min angle %.1f\n", failures, worst);
   EXPECT_EQ(failures, 0);
+  EXPECT_GE(worst, 14.0);  // measured: 16.2
 }
 
 }  // namespace
