@@ -141,3 +141,20 @@ TEST(CsgSpecialPoints, NearTangentSurfacesStayBounded) {
   for (long n : se.boxes_per_level) total += n;
   EXPECT_LT(total, 200000);
 }
+
+TEST(CsgSpecialPoints, EveryPointIsOnItsSurfacesAndTheBoundary) {
+  for (const char* f : {"cube.geo", "p2_tool.geo", "p3_cubespheres.geo", "ball_in_block.geo"}) {
+    SCOPED_TRACE(f);
+    Geometry g = example(f);
+    for (int t = 0; t < static_cast<int>(g.tlos.size()); ++t) {
+      for (const auto& p : find_crosspoints(g, t, {}, nullptr)) {
+        for (int s : p.surfaces) EXPECT_LT(std::abs(g.surface(s).value(p.p)), 1e-12 * 100);
+        EXPECT_EQ(classify(g, g.tlos[t].node, p.p, 1e-7), Tri::Maybe);
+        // Regular: the three normals are independent (section 3.1.2).
+        Mat3 J;
+        for (int i = 0; i < 3; ++i) J.row(i) = g.surface(p.surfaces[i]).gradient(p.p).normalized();
+        EXPECT_GT(std::abs(J.determinant()), 1e-3);
+      }
+    }
+  }
+}
