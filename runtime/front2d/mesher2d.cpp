@@ -240,12 +240,23 @@ void PlaneMesher::gather(int base) {
 void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
   int global[rules::kMaxPoints + rules::kMaxNewPoints];
   for (int v = 0; v < rule.npoints; ++v) global[v] = env_global_[c.match.env_point[v]];
+  // New points inherit the repair level of the points they grew from, so
+  // repeated repairs of one hole count as repairs at one place.
+  int level = 0;
+  if (!repair_level_.empty())
+    for (int v = 0; v < rule.npoints; ++v)
+      if (global[v] < static_cast<int>(repair_level_.size()))
+        level = std::max(level, repair_level_[global[v]]);
   for (int i = 0; i < rule.nnew; ++i) {
     double x[2];
     map_.from_ref(&c.new_points[2 * i], x);
     global[rule.npoints + i] = static_cast<int>(res_.xy.size() / 2);
     res_.xy.push_back(x[0]);
     res_.xy.push_back(x[1]);
+    if (level > 0) {
+      repair_level_.resize(res_.xy.size() / 2, 0);
+      repair_level_.back() = level;
+    }
   }
   for (int e = 0; e < rule.nelems; ++e) {
     double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};

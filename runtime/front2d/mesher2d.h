@@ -39,7 +39,7 @@ struct Options {
   long long max_repairs = -1;    // local repairs in all; -1: 20 + expected triangles / 20
   // Shape floor: in class c a rule may make no triangle with shape
   // 4 sqrt(3) A / sum l^2 below shape_floor - shape_floor_step * (c - 1).
-  double shape_floor = 0.8;
+  double shape_floor = 0.7;
   double shape_floor_step = 0.02;
   const rules::RuleSet* rules = nullptr;  // nullptr: the generated triangle rules
 };

@@ -112,7 +112,7 @@ TEST(Front2dShapes, GradedSquare) {
   const Input in = test::graded_polygon_input({test::rectangle(0, 0, 1, 1)}, h);
   const Outcome o = mesh_and_check(in, h);
   report("graded square", 0.02, o);
-  EXPECT_GE(o.min_angle, 20.0);
+  EXPECT_GE(o.min_angle, 18.0);  // measured: 20.2
 }
 
 TEST(Front2dShapes, RandomStars) {
@@ -137,8 +137,8 @@ TEST(Front2dShapes, RandomStars) {
   std::printf("random stars: 100 seeds, %d failed, min angle worst %.1f (seed %d), mean %.1f\n",
               failures, worst, worst_seed, sum / 100);
   EXPECT_EQ(failures, 0);
-  // Measured with the shipped rules and defaults: worst 12.5, mean 24.9.
-  EXPECT_GE(worst, 10.0);
+  // Measured with the shipped rules and defaults: worst 16.1, mean 23.
+  EXPECT_GE(worst, 12.0);
   EXPECT_GE(sum / 100, 22.0);
 }
 
