@@ -82,7 +82,6 @@ class Geometry {
   std::vector<int> surface_bc;  // boundary condition per surface, -1 = none
   std::vector<NamedSolid> solids;
   std::vector<TopLevelObject> tlos;
-  std::vector<std::string> warnings;
   std::string file;
 
  private:

@@ -46,8 +46,8 @@ class Surface {
   virtual Box bounding_box() const;
 
   // 10 coefficients of f as a quadric (xx yy zz xy xz yz x y z 1), scaled to
-  // max |c| = 1 with f's sign, for finding identical surfaces; an empty
-  // key() means "not a quadric", compared by same_nonquadric().
+  // max |c| = 1 with f's sign, for finding identical surfaces. Surfaces that
+  // are not quadrics (is_quadric() false) are compared by same_nonquadric().
   virtual std::array<double, 10> quadric() const { return {}; }
   virtual bool is_quadric() const { return true; }
   // For non-quadrics: +1 if other is the same surface with the same inside.
