@@ -2,7 +2,9 @@
 // dispatches on the input's kind, runs the stages that exist, checks what
 // it made and writes the files. Exit status: 0 ok, 1 meshing failed or the
 // checked mesh is invalid, 2 bad input or usage.
+#include <chrono>
 #include <cstdio>
+#include <map>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -10,10 +12,14 @@
 #include <string>
 
 #include "app/options.h"
+#include "app/plane_pipeline.h"
+#include "app/report.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
+#include "geom2d/input_error.h"
 #include "io/io_error.h"
 #include "io/read_mesh.h"
+#include "io/write_mesh.h"
 
 namespace {
 
@@ -60,6 +66,70 @@ int check_file(const mg::app::Options& o) {
   return 0;
 }
 
+// The plane pipeline end to end: mesh, check, write, summarise.
+int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
+  mg::Mesh mesh(2);
+  mg::app::StageTimes times;
+  std::string error;
+  const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error);
+  rep.set("input", o.input);
+  rep.set("dimension", 2);
+  rep.set_json("timings_s", times.to_json());
+  if (!ok) {
+    rep.set("ok", false);
+    rep.set("error", error);
+    std::cerr << "mesher: error: " << error << "\n";
+    return 1;
+  }
+  auto t = std::chrono::steady_clock::now();
+  const mg::check::Report chk = mg::check::check_plane_mesh(mesh);
+  times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  if (!chk.ok) {
+    // Never write an invalid mesh: say where it is wrong instead.
+    rep.set("ok", false);
+    rep.set("error", "the plane mesh failed its own check: " + chk.to_string());
+    std::cerr << "mesher: error: the plane mesh failed its own check (" << chk.num_problems
+              << " problems):\n" << chk.to_string();
+    return 1;
+  }
+  t = std::chrono::steady_clock::now();
+  mg::io::WriteOptions wo;
+  wo.msh_version = o.msh_version == 22 ? mg::io::MshVersion::V22 : mg::io::MshVersion::V41;
+  for (const std::string& f : o.outputs) mg::io::write_mesh(mesh, f, wo);
+  times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+
+  const mg::check::TriangleQuality q = mg::check::triangle_mesh_quality(mesh);
+  std::map<int, long long> per_domain;
+  for (const auto& tri : mesh.triangles()) ++per_domain[tri.domain];
+  double total = 0;
+  for (const auto& [stage, sec] : times.seconds) total += sec;
+  rep.set("ok", true);
+  rep.set("points", static_cast<long long>(mesh.num_points()));
+  rep.set("triangles", static_cast<long long>(mesh.num_triangles()));
+  rep.set_json("quality", mg::check::to_json(q));
+  rep.set_json("timings_s", times.to_json());
+  if (!o.quiet) {
+    std::cout << o.input << ": " << mesh.num_points() << " points, " << mesh.num_triangles()
+              << " triangles in " << per_domain.size() << " domain" << (per_domain.size() == 1 ? "" : "s")
+              << " (";
+    bool first = true;
+    for (const auto& [d, n] : per_domain) {
+      std::cout << (first ? "" : ", ") << "domain " << d << ": " << n;
+      first = false;
+    }
+    std::printf("), %zu boundary segments; valid; %.3f s (", mesh.segments().size(), total);
+    first = true;
+    for (const auto& [stage, sec] : times.seconds) {
+      std::printf("%s%s %.3f", first ? "" : ", ", stage.c_str(), sec);
+      first = false;
+    }
+    std::printf(").\n");
+    std::cout << mg::check::to_string(q);
+    for (const std::string& f : o.outputs) std::cout << "wrote " << f << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,9 +159,36 @@ int main(int argc, char** argv) {
       std::cerr << o.input << ":1:1: error: not a CSG (.geo) or 2D (.in2d) geometry\n";
       return 2;
     }
-    std::cerr << "mesher: error: the " << (kind == InputKind::Csg ? "CSG" : "plane")
-              << " meshing stages are not built into mesher yet (see README, Status)\n";
-    return 1;
+    for (const std::string& f : o.outputs)
+      if (mg::io::format_of(f) == mg::io::MeshFormat::Unknown) {
+        std::cerr << "mesher: error: output '" << f << "': unknown format; use one of "
+                  << mg::io::known_extensions() << "\n";
+        return 2;
+      }
+    if (kind == InputKind::Csg) {
+      std::cerr << "mesher: error: the CSG meshing stages are not built into mesher yet (see README, Status)\n";
+      return 1;
+    }
+    if (o.outputs.empty() && o.report.empty()) {
+      std::cerr << "mesher: error: no output: give -o FILE (or --report FILE.json)\n";
+      return 2;
+    }
+    mg::app::Report rep;
+    int rc = 1;
+    try {
+      rc = run_plane(o, rep);
+    } catch (const mg::geom2d::InputError& e) {
+      rep.set("ok", false);
+      rep.set("error", e.what());
+      if (!o.report.empty()) rep.write(o.report);
+      std::cerr << e.what() << "\n";
+      return 2;
+    }
+    if (!o.report.empty()) rep.write(o.report);
+    return rc;
+  } catch (const mg::geom2d::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   } catch (const mg::io::ParseError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -115,3 +115,64 @@ TEST(MesherCli, CheckOfAMalformedFileNamesTheLine) {
 }
 
 }  // namespace
+
+namespace {
+
+const std::string kExamples = std::string(MESHER_SOURCE_DIR) + "/examples/in2d/";
+
+TEST(MesherPlane, MeshesAnExampleWritesValidFilesAndAReport) {
+  const fs::path vol = tmp("lens.vol"), vtu = tmp("lens.vtu"), rep = tmp("lens.json");
+  fs::remove(vol);
+  Result r = mesher(kExamples + "lens.in2d -o " + vol.string() + " -o " + vtu.string() + " --report " +
+                    rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("triangles"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(vol));
+  ASSERT_TRUE(fs::exists(vtu));
+  // What we wrote passes our own independent reading and checking.
+  Result c = mesher("--check " + vol.string());
+  EXPECT_EQ(c.status, 0) << c.err;
+  const std::string json = slurp(rep);
+  for (const char* key : {"\"ok\": true", "\"triangles\"", "\"min_angle\"", "\"timings_s\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
+}
+
+TEST(MesherPlane, TwoMaterialsConform) {
+  const fs::path vol = tmp("lshape.vol");
+  Result r = mesher(kExamples + "lshape_two_materials.in2d -o " + vol.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 domains"), std::string::npos) << r.out;
+  EXPECT_EQ(mesher("--check " + vol.string()).status, 0);
+}
+
+TEST(MesherPlane, BadGeometryExitsTwoWithItsLocation) {
+  const fs::path f = tmp("bad.in2d");
+  std::ofstream(f) << "splinecurves2dv2\n5\n\npoints\n1 0 0\n2 1 0\n3 0 1\n\nsegments\n1 0 2 1 2\n1 0 2 2 9\n";
+  const fs::path out = tmp("bad.vol");
+  fs::remove(out);
+  Result r = mesher(f.string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(f.string() + ":11:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written on failure";
+}
+
+TEST(MesherPlane, UnknownOutputFormatIsAUsageError) {
+  Result r = mesher(kExamples + "lens.in2d -o " + tmp("x.foo").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown format"), std::string::npos) << r.err;
+}
+
+TEST(MesherPlane, UnwritableOutputNamesThePath) {
+  Result r = mesher(kExamples + "lens.in2d -o /nonexistent/dir/x.vol");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/nonexistent/dir/x.vol"), std::string::npos) << r.err;
+}
+
+TEST(MesherPlane, InterpreterGivesTheSameMesh) {
+  const fs::path a = tmp("gen.mesh"), b = tmp("interp.mesh");
+  ASSERT_EQ(mesher(kExamples + "lens.in2d -q -o " + a.string()).status, 0);
+  ASSERT_EQ(mesher(kExamples + "lens.in2d -q --interpret -o " + b.string()).status, 0);
+  EXPECT_EQ(slurp(a), slurp(b));
+}
+
+}  // namespace

@@ -1,0 +1,98 @@
+#include "app/plane_pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "front2d/mesher2d.h"
+#include "geom2d/boundary_mesh.h"
+#include "geom2d/boundary_subdivision.h"
+#include "geom2d/in2d_reader.h"
+
+namespace mg::app {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string StageTimes::to_json() const {
+  std::string out = "{";
+  for (size_t i = 0; i < seconds.size(); ++i)
+    out += (i ? ", " : "") + json_string(seconds[i].first) + ": " + json_number(seconds[i].second);
+  return out + "}";
+}
+
+bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error) {
+  auto t = std::chrono::steady_clock::now();
+  const geom2d::Geometry2D geo = geom2d::read_in2d(o.input);
+  times.add("read", since(t));
+
+  t = std::chrono::steady_clock::now();
+  geom2d::SubdivisionOptions sub;
+  if (o.maxh > 0) sub.maxh = o.maxh;
+  sub.grading = o.grading;
+  sub.curvature_factor = 1.0 / o.curvature_safety;
+  const geom2d::BoundaryMesh bm = geom2d::subdivide_boundary(geo, sub);
+  times.add("boundary", since(t));
+  rep.set("boundary_segments", static_cast<long long>(bm.segments.size()));
+
+  // The boundary points first, shared by all domains; each domain's new
+  // points after them.
+  out = Mesh(2);
+  for (const auto& p : bm.points) out.add_point({p.x.x(), p.x.y(), 0.0});
+  for (const auto& s : bm.segments) {
+    Segment seg;
+    seg.v = {s.p0, s.p1};
+    seg.index = s.bc;
+    seg.left = s.left;
+    seg.right = s.right;
+    out.add_segment(seg);
+  }
+
+  t = std::chrono::steady_clock::now();
+  front2d::Options fo;
+  fo.interpret = o.interpret;
+  long long steps = 0, repairs = 0;
+  int highest_class = 1;
+  for (const auto& dom : bm.domains) {
+    if (dom.loops.empty()) continue;
+    const geom2d::DomainArrays arr = geom2d::domain_arrays(bm, dom.domain);
+    front2d::Input in;
+    in.xy = arr.xy;
+    in.segments = arr.segments;
+    in.bc = arr.bc;
+    in.domain = dom.domain;
+    const geom2d::CappedSizeField size = bm.size_field(dom.domain);
+    const front2d::Result res =
+        front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
+    if (!res.ok) {
+      char where[160];
+      std::snprintf(where, sizeof where, " (domain %d, front segment (%.6g, %.6g)-(%.6g, %.6g), class %d)",
+                    dom.domain, res.where[0], res.where[1], res.where[2], res.where[3], res.stuck_class);
+      error = "plane front failed: " + res.error + where;
+      return false;
+    }
+    const int nlocal = static_cast<int>(arr.point_ids.size());
+    std::vector<Index> global(res.xy.size() / 2);
+    for (int i = 0; i < static_cast<int>(global.size()); ++i)
+      global[i] = i < nlocal ? arr.point_ids[i] : out.add_point({res.xy[2 * i], res.xy[2 * i + 1], 0.0});
+    for (size_t k = 0; k + 2 < res.triangles.size(); k += 3) {
+      Triangle tri;
+      tri.v = {global[res.triangles[k]], global[res.triangles[k + 1]], global[res.triangles[k + 2]]};
+      tri.domain = dom.domain;
+      out.add_triangle(tri);
+    }
+    steps += res.stats.steps;
+    repairs += res.stats.repairs;
+    highest_class = std::max(highest_class, res.stats.highest_class);
+  }
+  times.add("front", since(t));
+  rep.set("front_steps", steps);
+  rep.set("front_repairs", repairs);
+  rep.set("front_highest_class", highest_class);
+  return true;
+}
+
+}  // namespace mg::app
