@@ -5,8 +5,8 @@
 // The rule step (rule_step.h) sees only reference coordinates through this
 // interface, so the surface mesher can drive the same step with a map into a
 // tangent plane, and graded plane meshes can use the local curvilinear system
-// of section 6 (|grad h| >= 0.3) by supplying another RefMap (the hook:
-// Options::make_map in mesher2d.h).
+// of section 6 (|grad h| >= 0.3) by supplying another BaseMap (the hook:
+// Options::map in mesher2d.h).
 #pragma once
 
 namespace mg::front2d {
@@ -18,11 +18,17 @@ class RefMap {
   virtual void from_ref(const double* r, double* x) const = 0;
 };
 
-// The similarity of the locally constant h: rotation, translation, 1/h.
-class SimilarityMap final : public RefMap {
+// A RefMap the mesher re-targets at every base segment.
+class BaseMap : public RefMap {
  public:
-  // a, b: the base's real end points; h: the local mesh size.
-  void set(const double* a, const double* b, double h);
+  // a, b: the base's real end points; h: the mesh size at its midpoint.
+  virtual void set(const double* a, const double* b, double h) = 0;
+};
+
+// The similarity of the locally constant h: rotation, translation, 1/h.
+class SimilarityMap final : public BaseMap {
+ public:
+  void set(const double* a, const double* b, double h) override;
   void to_ref(const double* x, double* r) const override {
     const double dx = x[0] - o_[0], dy = x[1] - o_[1];
     r[0] = (u_[0] * dx + u_[1] * dy) / h_;

@@ -47,7 +47,9 @@ class PlaneMesher {
  public:
   PlaneMesher(const Input& in, const SizeFunction& h, const Options& opt, Result& res)
       : in_(in), h_(h), opt_(opt), res_(res), set_(opt.rules ? *opt.rules : rules::gen_triangles::rule_set),
-        validator_(*this) {}
+        validator_(*this) {
+    if (opt.map) map_ = opt.map;
+  }
 
   void run();
 
@@ -55,19 +57,8 @@ class PlaneMesher {
   std::vector<double>& xy() { return res_.xy; }
   const rules::Environment& env() const { return env_; }
   const std::vector<int>& env_global() const { return env_global_; }
-  const SimilarityMap& map() const { return map_; }
+  const BaseMap& map() const { return *map_; }
   const BBox& domain_box() const { return box_; }
-  // Real coordinates of the rule's point v (mapped or new) in a candidate.
-  void real_point(const Rule& rule, const Candidate& c, int v, double* x) const {
-    if (v < rule.npoints) {
-      const double* p = &res_.xy[2 * env_global_[c.match.env_point[v]]];
-      x[0] = p[0];
-      x[1] = p[1];
-    } else {
-      map_.from_ref(&c.new_points[2 * (v - rule.npoints)], x);
-    }
-  }
-
  private:
   bool fail(const std::string& what, int seg);
   long long expected_triangles() const;
@@ -84,7 +75,8 @@ class PlaneMesher {
   RealValidator validator_;
   Front front_;
   BBox box_{};
-  SimilarityMap map_;
+  SimilarityMap similarity_;
+  BaseMap* map_ = &similarity_;
   rules::Environment env_{2};
   std::vector<int> env_global_;   // env point -> global point
   std::vector<int> local_of_;     // global point -> env point (valid if stamp matches)
@@ -200,7 +192,7 @@ void PlaneMesher::gather(int base) {
   const double* b = &res_.xy[2 * bs.b];
   const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
   const double h = h_(mid[0], mid[1]);
-  map_.set(a, b, h);
+  map_->set(a, b, h);
   const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
   const double r = opt_.reach * h + 0.5 * len;
   const double q[4] = {mid[0] - r, mid[1] - r, mid[0] + r, mid[1] + r};
@@ -218,7 +210,7 @@ void PlaneMesher::gather(int base) {
   auto local = [&](int g) {
     if (local_stamp_[g] == stamp_) return local_of_[g];
     double x[2];
-    map_.to_ref(&res_.xy[2 * g], x);
+    map_->to_ref(&res_.xy[2 * g], x);
     const int l = env_.add_point(x);
     env_global_.push_back(g);
     local_of_[g] = l;
@@ -249,7 +241,7 @@ void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
         level = std::max(level, repair_level_[global[v]]);
   for (int i = 0; i < rule.nnew; ++i) {
     double x[2];
-    map_.from_ref(&c.new_points[2 * i], x);
+    map_->from_ref(&c.new_points[2 * i], x);
     global[rule.npoints + i] = static_cast<int>(res_.xy.size() / 2);
     res_.xy.push_back(x[0]);
     res_.xy.push_back(x[1]);

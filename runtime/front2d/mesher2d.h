@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "front2d/local_frame.h"
 #include "mesh/mesh.h"
 #include "rules/rule_table.h"
 
@@ -42,6 +43,9 @@ struct Options {
   double shape_floor = 0.7;
   double shape_floor_step = 0.02;
   const rules::RuleSet* rules = nullptr;  // nullptr: the generated triangle rules
+  // The map to reference position; nullptr: the similarity of a locally
+  // constant h. The hook for the curvilinear system of section 6.
+  BaseMap* map = nullptr;
 };
 
 struct Stats {

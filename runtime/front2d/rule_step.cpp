@@ -85,10 +85,6 @@ class BestSink final : public rules::MatchSink {
       if (far(&c.new_points[2 * i])) return false;
     for (int i = 0; i < rule.ncorners(); ++i)
       if (far(&zone[2 * i])) return false;
-    if (!free_zone_clear(rule, m, zone, env_)) {
-      ++stats_.zone_rejects;
-      return false;
-    }
     // Score from the shapes of the triangles it makes (section 5.1: "the one
     // with the best produced elements will be chosen").
     double bad = 0;
@@ -104,7 +100,11 @@ class BestSink final : public rules::MatchSink {
       bad += 1.0 / q - 1.0;
     }
     c.score = rule.penalty + opt_.quality_weight * bad;
-    if (found && !(c.score < best_.score)) return false;
+    if (found && !(c.score < best_.score)) return false;  // cannot win: skip the tests
+    if (!free_zone_clear(rule, m, zone, env_)) {
+      ++stats_.zone_rejects;
+      return false;
+    }
     if (!v_.accept(rule, c)) {
       ++stats_.real_rejects;
       return false;

@@ -165,6 +165,28 @@ TEST(Front2dEngine, StepLimitStopsWithAnError) {
   EXPECT_NE(r.error.find("step limit"), std::string::npos) << r.error;
 }
 
+// The map hook (section 6's curvilinear system will plug in here): a map
+// supplied in the options is the one the mesher uses.
+TEST(Front2dEngine, SuppliedReferenceMapIsUsed) {
+  struct CountingMap final : BaseMap {
+    SimilarityMap inner;
+    long long sets = 0;
+    void set(const double* a, const double* b, double h) override { ++sets, inner.set(a, b, h); }
+    void to_ref(const double* x, double* r) const override { ++maps_, inner.to_ref(x, r); }
+    void from_ref(const double* r, double* x) const override { ++maps_, inner.from_ref(r, x); }
+    mutable long long maps_ = 0;
+  } map;
+  const Input in = test::polygon_input({test::rectangle(0, 0, 1, 1)}, constant(0.1));
+  Options opt;
+  opt.map = &map;
+  const Result a = mesh_domain(in, constant(0.1), opt);
+  const Result b = mesh_domain(in, constant(0.1));
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_EQ(map.sets, a.stats.steps);
+  EXPECT_GT(map.maps_, a.stats.steps);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
 TEST(Front2dEngine, RejectsBadInput) {
   Input in;
   in.xy = {0, 0, 1, 0, 0, 1};
