@@ -105,6 +105,25 @@ TEST(Front2dShapes, Circle64) {
   }
 }
 
+// Sharp corners and a slit one element wide: still valid and complete; the
+// min angle is bounded by the input's angle.
+TEST(Front2dShapes, SharpWedgesAndASlit) {
+  for (double deg : {10.0, 20.0, 30.0}) {
+    const double a = deg * M_PI / 180;
+    const Input in = test::polygon_input({{{0, 0}, {1, 0}, {std::cos(a), std::sin(a)}}}, constant(0.05));
+    const Outcome o = mesh_and_check(in, constant(0.05));
+    report(deg == 10 ? "wedge 10" : deg == 20 ? "wedge 20" : "wedge 30", 0.05, o);
+    EXPECT_GE(o.min_angle, 0.5 * deg);
+  }
+  const Loop slit = {{0, 0}, {1, 0}, {1, 1}, {0.55, 1}, {0.55, 0.2}, {0.45, 0.2}, {0.45, 1}, {0, 1}};
+  for (double h : {0.1, 0.05}) {
+    const Input in = test::polygon_input({slit}, constant(h));
+    const Outcome o = mesh_and_check(in, constant(h));
+    report("slit", h, o);
+    EXPECT_GE(o.min_angle, 15.0);
+  }
+}
+
 TEST(Front2dShapes, GradedSquare) {
   // h from 0.02 at x = 0 to 0.12 at x = 1: |grad h| = 0.1 < 0.3, locally
   // constant h per step is enough (section 6).
