@@ -1,0 +1,72 @@
+// Edges of a CSG geometry (paper section 4): pieces of intersection curves
+// of two surfaces that bound some domain, between special points, followed
+// numerically (4.2) and subdivided into segments of about the local h.
+#pragma once
+
+#include <array>
+#include <cassert>
+#include <string>
+#include <vector>
+
+#include "csg/box.h"
+
+namespace mg::edges {
+
+using csg::Vec3;
+
+// One face meeting the edge: the half of surface `surface` on the side
+// `other_sign` (sign of the other surface's f) of the edge, with the domain
+// numbers (tlo index + 1, 0 = outside) where f < 0 (in) and f > 0 (out).
+struct EdgeFace {
+  int surface = -1;
+  int other_sign = 0;
+  int domain_in = 0;
+  int domain_out = 0;
+};
+
+struct Edge {
+  std::array<int, 2> surfaces{-1, -1};  // s1 < s2
+  // Index into EdgeSet::vertices of the start and end point; equal for a
+  // closed edge. The curve runs from start to end along `sign` * (grad f1 x grad f2).
+  int start = -1, end = -1;
+  int sign = 1;
+  bool closed = false;
+  std::vector<EdgeFace> faces;  // 2 for an edge of one domain, 3-4 if shared
+  std::vector<Vec3> curve;      // the followed polyline (on the curve to ~1e-14)
+  double length = 0;
+  // Subdivision (section 4): points[0] and points.back() are the vertices'
+  // positions, the others projected onto the curve; h at each point.
+  std::vector<Vec3> points;
+  std::vector<double> h;
+  // The domains on either side of the edge (sorted, unique, 0 = outside excluded).
+  std::vector<int> domains() const;
+};
+
+struct EdgeSet {
+  std::vector<Vec3> vertices;  // = csg::SpecialPoints::vertices
+  std::vector<Edge> edges;
+  std::vector<std::string> problems;  // edges that could not be followed
+  long follow_steps = 0;              // accepted curve-following steps
+  long rejected_steps = 0;            // steps halved by the step-length control
+  double total_length() const {
+    double s = 0;
+    for (const Edge& e : edges) s += e.length;
+    return s;
+  }
+  long num_segments() const {
+    long n = 0;
+    for (const Edge& e : edges) n += static_cast<long>(e.points.size()) - 1;
+    return n;
+  }
+};
+
+struct EdgeOptions {
+  double maxh = 0;               // global h; 0 = the geometry's diameter
+  double curvature_safety = 2;   // h <= radius of curvature / curvature_safety
+  // Curve following: largest turn of the tangent in one step (radians)
+  // and largest step relative to h.
+  double max_turn = 0.1;
+  double max_step_over_h = 0.25;
+};
+
+}  // namespace mg::edges

@@ -1,0 +1,37 @@
+// Subdividing a followed edge into pieces of about the local mesh size h
+// (section 4: "subdivided into pieces of the length of about the demanded
+// gridsize"; the new points are projected onto the edge to machine precision).
+#pragma once
+
+#include <vector>
+
+#include "csg/geometry.h"
+#include "edges/edge.h"
+
+namespace mg::edges {
+
+// The parts of h known before meshing: the global h, the -maxh flags of the
+// named solids (on their surfaces) and of the tlos (on their domains), and
+// the curvature rule h <= radius / curvature_safety.
+struct SizeRules {
+  double global = 0;
+  double curvature_safety = 2;
+  std::vector<double> surface_maxh;  // per surface, +inf if no flag
+  std::vector<double> domain_maxh;   // per domain number (0 = outside: +inf)
+
+  static SizeRules from(const csg::Geometry& g, const EdgeOptions& opt, double scale);
+  // The h of an edge without curvature: global, its surfaces, its domains.
+  double edge_limit(const Edge& e) const;
+};
+
+// Curvature of the polyline at each point (circle through it and its two
+// neighbours; ends copy their neighbour). The points lie on the curve, so
+// this is the curve's curvature up to O(step).
+std::vector<double> polyline_curvature(const std::vector<Vec3>& poly);
+
+// Fills e->points and e->h from e->curve: n = round(integral of ds / h)
+// pieces (at least 1, closed edges at least 3) of equal integral, the inner
+// points projected onto the curve of e->surfaces.
+void subdivide_edge(const csg::Geometry& g, const SizeRules& rules, double scale, Edge* e);
+
+}  // namespace mg::edges
