@@ -65,6 +65,7 @@ class PlaneMesher {
   void gather(int base);
   void apply(const Rule& rule, const Candidate& c, int cls);
   bool repair(int base, int max_level);
+  void index_triangle(int t);
   void finish();
 
   const Input& in_;
@@ -84,7 +85,10 @@ class PlaneMesher {
   int stamp_ = 0;
   std::vector<int> gathered_;
   std::vector<char> tri_alive_;
-  BoxTree tri_tree_;              // the triangles, for local repair
+  // The triangles, for local repair; built at the first repair (most runs
+  // never need it), kept up to date after that.
+  BoxTree tri_tree_;
+  bool tri_tree_built_ = false;
   std::vector<int> repair_level_;  // per point: repairs that touched it
   long long repair_budget_ = 0;
 };
@@ -251,16 +255,8 @@ void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
     }
   }
   for (int e = 0; e < rule.nelems; ++e) {
-    double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (int k = 0; k < 3; ++k) {
-      const int v = global[rule.elems[3 * e + k]];
-      res_.triangles.push_back(v);
-      for (int j = 0; j < 2; ++j) {
-        box[j] = std::min(box[j], res_.xy[2 * v + j]);
-        box[2 + j] = std::max(box[2 + j], res_.xy[2 * v + j]);
-      }
-    }
-    tri_tree_.insert(static_cast<int>(tri_alive_.size()), box);
+    for (int k = 0; k < 3; ++k) res_.triangles.push_back(global[rule.elems[3 * e + k]]);
+    if (tri_tree_built_) index_triangle(static_cast<int>(tri_alive_.size()));
     tri_alive_.push_back(1);
     res_.triangle_rule.push_back(c.rule);
     res_.triangle_class.push_back(cls);
@@ -286,6 +282,11 @@ bool PlaneMesher::repair(int base, int max_level) {
   const int level = std::max(repair_level_[bs.a], repair_level_[bs.b]);
   if (level >= max_level || res_.stats.repairs >= repair_budget_) return false;
   ++res_.stats.repairs;
+  if (!tri_tree_built_) {
+    tri_tree_built_ = true;
+    for (int t = 0; t < static_cast<int>(tri_alive_.size()); ++t)
+      if (tri_alive_[t]) index_triangle(t);
+  }
   const double* a = &res_.xy[2 * bs.a];
   const double* b = &res_.xy[2 * bs.b];
   const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
@@ -316,6 +317,18 @@ bool PlaneMesher::repair(int base, int max_level) {
   const int s = front_.find(bs.a, bs.b);
   if (s >= 0) front_.set_class(s, 1);
   return true;
+}
+
+void PlaneMesher::index_triangle(int t) {
+  double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (int k = 0; k < 3; ++k) {
+    const int v = res_.triangles[3 * t + k];
+    for (int j = 0; j < 2; ++j) {
+      box[j] = std::min(box[j], res_.xy[2 * v + j]);
+      box[2 + j] = std::max(box[2 + j], res_.xy[2 * v + j]);
+    }
+  }
+  tri_tree_.insert(t, box);
 }
 
 void PlaneMesher::finish() {
