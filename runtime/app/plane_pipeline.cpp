@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 
 #include "front2d/mesher2d.h"
 #include "geom2d/boundary_mesh.h"
 #include "geom2d/boundary_subdivision.h"
 #include "geom2d/in2d_reader.h"
+#include "improve/plane_improve.h"
 
 namespace mg::app {
 namespace {
@@ -56,6 +58,7 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   fo.interpret = o.interpret;
   long long steps = 0, repairs = 0;
   int highest_class = 1;
+  std::map<int, geom2d::CappedSizeField> sizes;  // per domain, for the improver
   for (const auto& dom : bm.domains) {
     if (dom.loops.empty()) continue;
     const geom2d::DomainArrays arr = geom2d::domain_arrays(bm, dom.domain);
@@ -64,7 +67,7 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     in.segments = arr.segments;
     in.bc = arr.bc;
     in.domain = dom.domain;
-    const geom2d::CappedSizeField size = bm.size_field(dom.domain);
+    const geom2d::CappedSizeField& size = sizes.emplace(dom.domain, bm.size_field(dom.domain)).first->second;
     const front2d::Result res =
         front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
     if (!res.ok) {
@@ -92,6 +95,17 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   rep.set("front_steps", steps);
   rep.set("front_repairs", repairs);
   rep.set("front_highest_class", highest_class);
+
+  if (o.optimize_steps > 0) {  // section 7: swaps and smoothing
+    t = std::chrono::steady_clock::now();
+    improve::PlaneImproveOptions io;
+    io.sweeps = o.optimize_steps;
+    const auto st = improve::improve_plane(
+        out, [&](double x, double y, int d) { return sizes.at(d).h(geom2d::Vec2(x, y)); }, io);
+    times.add("improve", since(t));
+    rep.set("improve_min_angle_before", st.min_angle_before);
+    rep.set("improve_min_angle_after", st.min_angle_after);
+  }
   return true;
 }
 

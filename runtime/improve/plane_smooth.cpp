@@ -1,0 +1,154 @@
+#include "improve/plane_smooth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mg::improve {
+
+double spring_energy(const PlaneData& d) {
+  double e = 0;
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const double *a = d.p(d.v(t, k)), *b = d.p(d.v(t, (k + 1) % 3));
+      e += 0.5 * ((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]));
+    }
+  return e;
+}
+
+long long laplace_gauss_seidel(PlaneData& d, const PlaneTopology& topo) {
+  long long moved = 0;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.fixed[size_t(p)] || topo.star_size(p) == 0) continue;
+    // Each neighbour of a closed star is in two of its triangles, so the
+    // mean over the triangles' other corners is the centre of the neighbours.
+    double cx = 0, cy = 0;
+    const Index* s = topo.star_of(p);
+    for (Index j = 0; j < topo.star_size(p); ++j)
+      for (int k = 0; k < 3; ++k) {
+        const Index v = d.v(s[j], k);
+        if (v == p) continue;
+        cx += d.p(v)[0];
+        cy += d.p(v)[1];
+      }
+    const double n = 2.0 * topo.star_size(p);
+    const double x0 = d.p(p)[0], y0 = d.p(p)[1];
+    const double dx = cx / n - x0, dy = cy / n - y0;
+    double step = 1;
+    for (int tries = 0; tries < 5; ++tries, step *= 0.5) {
+      const double q[2] = {x0 + step * dx, y0 + step * dy};
+      if (q[0] == x0 && q[1] == y0) break;
+      if (star_valid_with(d, topo, p, q)) {
+        d.p(p)[0] = q[0];
+        d.p(p)[1] = q[1];
+        ++moved;
+        break;
+      }
+    }
+  }
+  return moved;
+}
+
+long long laplace_jacobi(PlaneData& d, double damping) {
+  const size_t np = size_t(d.num_points());
+  std::vector<double> sum(2 * np, 0.0), old = d.xy;
+  std::vector<int> count(np, 0);
+  // The defect, triangle by triangle.
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const size_t v = size_t(d.v(t, k));
+      for (int j = 1; j < 3; ++j) {
+        const double* o = d.p(d.v(t, (k + j) % 3));
+        sum[2 * v] += o[0];
+        sum[2 * v + 1] += o[1];
+      }
+      count[v] += 2;
+    }
+  std::vector<double> step(np, damping);
+  auto place = [&](size_t v) {
+    d.xy[2 * v] = old[2 * v] + step[v] * (sum[2 * v] / count[v] - old[2 * v]);
+    d.xy[2 * v + 1] = old[2 * v + 1] + step[v] * (sum[2 * v + 1] / count[v] - old[2 * v + 1]);
+  };
+  for (size_t v = 0; v < np; ++v)
+    if (!d.fixed[v] && count[v] > 0) place(v);
+    else step[v] = 0;
+  // Back off where a triangle got inverted; every round shrinks some step,
+  // and zero steps restore the valid input, so this ends.
+  for (bool again = true; again;) {
+    again = false;
+    for (Index t = 0; t < d.num_triangles(); ++t) {
+      if (positive(d, t)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const size_t v = size_t(d.v(t, k));
+        if (step[v] == 0) continue;
+        step[v] = step[v] < damping / 8 ? 0.0 : 0.5 * step[v];
+        if (step[v] == 0) {
+          d.xy[2 * v] = old[2 * v];
+          d.xy[2 * v + 1] = old[2 * v + 1];
+        } else {
+          place(v);
+        }
+        again = true;
+      }
+    }
+  }
+  long long moved = 0;
+  for (size_t v = 0; v < np; ++v) moved += (d.xy[2 * v] != old[2 * v] || d.xy[2 * v + 1] != old[2 * v + 1]);
+  return moved;
+}
+
+long long optimize_points(PlaneData& d, const PlaneTopology& topo, const std::vector<double>& node_h,
+                          const FunctionalOptions& o) {
+  long long moved = 0;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.fixed[size_t(p)] || topo.star_size(p) == 0) continue;
+    const double q0[2] = {d.p(p)[0], d.p(p)[1]};
+    double g[2];
+    const double f0 = star_functional(d, topo, node_h, o, p, q0, g);
+    if (!std::isfinite(f0)) continue;
+    // Local length scale: mean distance to the star's corners.
+    double len = 0;
+    const Index* s = topo.star_of(p);
+    for (Index j = 0; j < topo.star_size(p); ++j)
+      for (int k = 0; k < 3; ++k) len += std::hypot(d.p(d.v(s[j], k))[0] - q0[0], d.p(d.v(s[j], k))[1] - q0[1]);
+    len /= 2.0 * topo.star_size(p);
+    const double gn = std::hypot(g[0], g[1]);
+    if (!(gn > 0) || !(len > 0)) continue;
+    // Hessian by forward differences of the gradient.
+    const double eps = 1e-6 * len;
+    double gx[2], gy[2];
+    const double qx[2] = {q0[0] + eps, q0[1]}, qy[2] = {q0[0], q0[1] + eps};
+    const double fx = star_functional(d, topo, node_h, o, p, qx, gx);
+    const double fy = star_functional(d, topo, node_h, o, p, qy, gy);
+    double dir[2] = {-g[0] / gn * 0.1 * len, -g[1] / gn * 0.1 * len};
+    if (std::isfinite(fx) && std::isfinite(fy)) {
+      const double h00 = (gx[0] - g[0]) / eps, h11 = (gy[1] - g[1]) / eps;
+      const double h01 = 0.5 * ((gx[1] - g[1]) / eps + (gy[0] - g[0]) / eps);
+      const double det = h00 * h11 - h01 * h01;
+      if (h00 > 0 && det > 0) {
+        dir[0] = -(h11 * g[0] - h01 * g[1]) / det;
+        dir[1] = -(h00 * g[1] - h01 * g[0]) / det;
+      }
+    }
+    // Never jump further than the star's size.
+    const double dn = std::hypot(dir[0], dir[1]);
+    if (dn > len) {
+      dir[0] *= len / dn;
+      dir[1] *= len / dn;
+    }
+    double alpha = 1;
+    for (int tries = 0; tries < 12; ++tries, alpha *= 0.5) {
+      const double q[2] = {q0[0] + alpha * dir[0], q0[1] + alpha * dir[1]};
+      if (q[0] == q0[0] && q[1] == q0[1]) break;
+      const double f = star_functional(d, topo, node_h, o, p, q, nullptr);
+      if (f < f0 && star_valid_with(d, topo, p, q)) {
+        d.p(p)[0] = q[0];
+        d.p(p)[1] = q[1];
+        ++moved;
+        break;
+      }
+    }
+  }
+  return moved;
+}
+
+}  // namespace mg::improve

@@ -1,0 +1,167 @@
+#include "improve/plane_swap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
+
+#include "geom/predicates.h"
+
+namespace mg::improve {
+namespace {
+
+std::uint64_t edge_key(Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+double corner(const double* a, const double* b, const double* c) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+}
+
+double min_angle3(const double* a, const double* b, const double* c) {
+  return std::min({corner(a, b, c), corner(b, c, a), corner(c, a, b)}) * 180.0 / M_PI;
+}
+
+void replace_nbr(PlaneTopology& topo, Index x, Index from, Index to) {
+  if (x < 0) return;
+  for (int k = 0; k < 3; ++k)
+    if (topo.nbr[3 * size_t(x) + size_t(k)] == from) topo.nbr[3 * size_t(x) + size_t(k)] = to;
+}
+
+// The quadrilateral of edge k of t: t = (a, b, c), its neighbour u = (b, a, e).
+struct Quad {
+  Index t, u;
+  Index a, b, c, e;
+  int k, m;
+};
+
+bool quad_of(const PlaneData& d, const PlaneTopology& topo, Index t, int k, Quad& q) {
+  q.t = t;
+  q.k = k;
+  q.u = topo.nbr[3 * size_t(t) + size_t(k)];
+  if (q.u < 0) return false;
+  q.a = d.v(t, k);
+  q.b = d.v(t, (k + 1) % 3);
+  q.c = d.v(t, (k + 2) % 3);
+  for (q.m = 0; q.m < 3; ++q.m)
+    if (d.v(q.u, q.m) == q.b) break;
+  assert(q.m < 3 && d.v(q.u, (q.m + 1) % 3) == q.a);
+  q.e = d.v(q.u, (q.m + 2) % 3);
+  return true;
+}
+
+// (a, b) -> (c, e): t becomes (c, a, e), u becomes (e, b, c).
+void do_swap(PlaneData& d, PlaneTopology& topo, const Quad& q) {
+  const size_t t3 = 3 * size_t(q.t), u3 = 3 * size_t(q.u);
+  const Index n_bc = topo.nbr[t3 + size_t((q.k + 1) % 3)], n_ca = topo.nbr[t3 + size_t((q.k + 2) % 3)];
+  const Index n_ae = topo.nbr[u3 + size_t((q.m + 1) % 3)], n_eb = topo.nbr[u3 + size_t((q.m + 2) % 3)];
+  d.tri[t3] = q.c, d.tri[t3 + 1] = q.a, d.tri[t3 + 2] = q.e;
+  d.tri[u3] = q.e, d.tri[u3 + 1] = q.b, d.tri[u3 + 2] = q.c;
+  topo.nbr[t3] = n_ca, topo.nbr[t3 + 1] = n_ae, topo.nbr[t3 + 2] = q.u;
+  topo.nbr[u3] = n_eb, topo.nbr[u3 + 1] = n_bc, topo.nbr[u3 + 2] = q.t;
+  replace_nbr(topo, n_ae, q.u, q.t);
+  replace_nbr(topo, n_bc, q.t, q.u);
+}
+
+bool swap_keeps_orientation(const PlaneData& d, const Quad& q) {
+  return pred::orient2d(d.p(q.c), d.p(q.a), d.p(q.e)) > 0 && pred::orient2d(d.p(q.e), d.p(q.b), d.p(q.c)) > 0;
+}
+
+// Per pass: the constrained edges, looked up by key.
+struct Constraints {
+  std::unordered_set<std::uint64_t> edges;
+  explicit Constraints(const PlaneData& d) {
+    edges.reserve(d.segments.size() * 2);
+    for (const auto& s : d.segments) edges.insert(edge_key(s[0], s[1]));
+  }
+  bool allows(const PlaneData& d, const Quad& q) const {
+    return d.domain[size_t(q.t)] == d.domain[size_t(q.u)] && !edges.count(edge_key(q.a, q.b));
+  }
+};
+
+// Triangle count of every point.
+std::vector<int> valences(const PlaneData& d) {
+  std::vector<int> n(size_t(d.num_points()), 0);
+  for (Index v : d.tri) n[size_t(v)]++;
+  return n;
+}
+
+}  // namespace
+
+bool swappable(const PlaneData& d, const PlaneTopology& topo, Index t, int k) {
+  Quad q;
+  return quad_of(d, topo, t, k, q) && Constraints(d).allows(d, q);
+}
+
+std::vector<int> ideal_valence(const PlaneData& d, const PlaneTopology& topo) {
+  std::vector<double> angle(size_t(d.num_points()), 0.0);
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k)
+      angle[size_t(d.v(t, k))] += corner(d.p(d.v(t, k)), d.p(d.v(t, (k + 1) % 3)), d.p(d.v(t, (k + 2) % 3)));
+  // A point is inside iff all its star's edges are shared.
+  std::vector<char> boundary(size_t(d.num_points()), 0);
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (topo.nbr[3 * size_t(t) + size_t(k)] < 0) boundary[size_t(d.v(t, k))] = boundary[size_t(d.v(t, (k + 1) % 3))] = 1;
+  std::vector<int> ideal(size_t(d.num_points()), 6);
+  for (size_t p = 0; p < ideal.size(); ++p)
+    if (boundary[p]) ideal[p] = std::max(1, int(std::lround(angle[p] * 3.0 / M_PI)));
+  return ideal;
+}
+
+long long valence_defect(const PlaneData& d, const std::vector<int>& ideal) {
+  const std::vector<int> n = valences(d);
+  long long s = 0;
+  for (size_t p = 0; p < n.size(); ++p)
+    if (n[p] > 0) s += (long long)(n[p] - ideal[p]) * (n[p] - ideal[p]);
+  return s;
+}
+
+long long swap_valence_pass(PlaneData& d, PlaneTopology& topo, const std::vector<int>& ideal,
+                            const SwapOptions& o) {
+  const Constraints cons(d);
+  std::vector<int> n = valences(d);
+  auto sq = [&](Index p, int delta) {
+    const int x = n[size_t(p)] + delta - ideal[size_t(p)];
+    return x * x;
+  };
+  long long swaps = 0;
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Quad q;
+      if (!quad_of(d, topo, t, k, q) || !cons.allows(d, q)) continue;
+      // a, b lose a triangle, c, e gain one.
+      const int before = sq(q.a, 0) + sq(q.b, 0) + sq(q.c, 0) + sq(q.e, 0);
+      const int after = sq(q.a, -1) + sq(q.b, -1) + sq(q.c, 1) + sq(q.e, 1);
+      if (after >= before || !swap_keeps_orientation(d, q)) continue;
+      const double old_min = std::min(min_angle3(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle3(d.p(q.b), d.p(q.a), d.p(q.e)));
+      const double new_min = std::min(min_angle3(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle3(d.p(q.e), d.p(q.b), d.p(q.c)));
+      if (new_min < std::min(old_min, o.angle_floor)) continue;
+      do_swap(d, topo, q);
+      n[size_t(q.a)]--, n[size_t(q.b)]--, n[size_t(q.c)]++, n[size_t(q.e)]++;
+      ++swaps;
+    }
+  return swaps;
+}
+
+long long swap_angle_pass(PlaneData& d, PlaneTopology& topo) {
+  const Constraints cons(d);
+  long long swaps = 0;
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Quad q;
+      if (!quad_of(d, topo, t, k, q) || !cons.allows(d, q) || !swap_keeps_orientation(d, q)) continue;
+      const double old_min = std::min(min_angle3(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle3(d.p(q.b), d.p(q.a), d.p(q.e)));
+      const double new_min = std::min(min_angle3(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle3(d.p(q.e), d.p(q.b), d.p(q.c)));
+      // A margin, so that (nearly) cocircular quadrilaterals do not flip
+      // back and forth.
+      if (!(new_min > old_min + 1e-9)) continue;
+      do_swap(d, topo, q);
+      ++swaps;
+    }
+  return swaps;
+}
+
+}  // namespace mg::improve
