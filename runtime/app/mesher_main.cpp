@@ -11,11 +11,13 @@
 #include <sstream>
 #include <string>
 
+#include "app/csg_pipeline.h"
 #include "app/options.h"
 #include "app/plane_pipeline.h"
 #include "app/report.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
+#include "csg/parse_error.h"
 #include "geom2d/input_error.h"
 #include "io/io_error.h"
 #include "io/read_mesh.h"
@@ -166,8 +168,23 @@ int main(int argc, char** argv) {
         return 2;
       }
     if (kind == InputKind::Csg) {
-      std::cerr << "mesher: error: the CSG meshing stages are not built into mesher yet (see README, Status)\n";
-      return 1;
+      if (o.stage != mg::app::Stage::Points && o.stage != mg::app::Stage::Edges) {
+        std::cerr << "mesher: error: --stage surface and volume are not built yet\n";
+        return 1;
+      }
+      mg::app::Report rep;
+      int rc = 1;
+      try {
+        rc = mg::app::run_csg(o, rep);
+      } catch (const mg::csg::ParseError& e) {
+        rep.set("ok", false);
+        rep.set("error", e.what());
+        if (!o.report.empty()) rep.write(o.report);
+        std::cerr << e.what() << "\n";
+        return 2;
+      }
+      if (!o.report.empty() && rc != 2) rep.write(o.report);
+      return rc;
     }
     if (o.outputs.empty() && o.report.empty()) {
       std::cerr << "mesher: error: no output: give -o FILE (or --report FILE.json)\n";

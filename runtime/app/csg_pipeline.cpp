@@ -1,0 +1,145 @@
+#include "app/csg_pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "app/plane_pipeline.h"
+#include "csg/parse.h"
+#include "csg/special_points.h"
+#include "edges/edge_output.h"
+#include "edges/find_edges.h"
+#include "io/atomic_file.h"
+#include "io/write_mesh.h"
+
+namespace mg::app {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string list(const std::vector<long>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+std::string int_list(const std::vector<int>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+// One object per edge, for the later stages and for checking by hand.
+std::string edge_list_json(const edges::EdgeSet& es) {
+  std::string s = "[";
+  for (size_t i = 0; i < es.edges.size(); ++i) {
+    const edges::Edge& e = es.edges[i];
+    s += std::string(i ? ",\n    " : "\n    ") + "{\"surfaces\": " +
+         int_list({e.surfaces[0], e.surfaces[1]}) + ", \"closed\": " + (e.closed ? "true" : "false") +
+         ", \"length\": " + json_number(e.length) + ", \"segments\": " +
+         std::to_string(e.points.size() - 1) + ", \"domains\": " + int_list(e.domains()) + "}";
+  }
+  return s + (es.edges.empty() ? "]" : "\n  ]");
+}
+
+}  // namespace
+
+int run_csg(const Options& o, Report& rep) {
+  if (o.outputs.empty() && o.report.empty()) {
+    std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
+    return 2;
+  }
+  for (const std::string& f : o.outputs)
+    if (io::format_of(f) != io::MeshFormat::Vtu) {
+      std::cerr << "mesher: error: output '" << f
+                << "': the points and edges stages write only .vtu files\n";
+      return 2;
+    }
+  const bool want_edges = o.stage == Stage::Edges;
+  rep.set("input", o.input);
+  rep.set("dimension", 3);
+  rep.set("stage", want_edges ? "edges" : "points");
+  StageTimes times;
+
+  auto t = std::chrono::steady_clock::now();
+  const csg::Geometry g = csg::parse_file(o.input);
+  times.add("read", since(t));
+
+  t = std::chrono::steady_clock::now();
+  const csg::SpecialPoints sp = csg::find_special_points(g);
+  times.add("special_points", since(t));
+  const long nc = sp.count(csg::SpecialPoint::Kind::Cross);
+  const long ne = sp.count(csg::SpecialPoint::Kind::Extremal);
+  const long nd = sp.count(csg::SpecialPoint::Kind::Degenerate);
+  rep.set_json("special_points", "{\"crosspoints\": " + std::to_string(nc) + ", \"extremal_points\": " +
+                                     std::to_string(ne) + ", \"degenerate_points\": " + std::to_string(nd) + "}");
+  rep.set_json("boxes_per_level", "{\"crosspoints\": " + list(sp.cross.boxes_per_level) +
+                                      ", \"extremal_points\": " + list(sp.extremal.boxes_per_level) +
+                                      ", \"degenerate_points\": " + list(sp.degenerate.boxes_per_level) + "}");
+  const bool truncated = sp.cross.truncated || sp.extremal.truncated || sp.degenerate.truncated;
+  rep.set("special_points_truncated", truncated);
+  if (truncated && !o.quiet)
+    std::cerr << "mesher: warning: a special-point bisection gave up (too many boxes on a level: "
+                 "surfaces touching along a curve?); some special points may be missing\n";
+
+  edges::EdgeSet es;
+  es.vertices = sp.vertices;
+  if (want_edges) {
+    t = std::chrono::steady_clock::now();
+    edges::EdgeOptions eo;
+    eo.maxh = o.maxh;
+    eo.curvature_safety = o.curvature_safety;
+    es = edges::find_edges(g, sp, eo);
+    times.add("edges", since(t));
+    rep.set("edges", static_cast<long long>(es.edges.size()));
+    rep.set("edge_length_total", es.total_length());
+    rep.set("edge_segments", static_cast<long long>(es.num_segments()));
+    rep.set_json("edge_list", edge_list_json(es));
+  }
+  rep.set_json("timings_s", times.to_json());
+  if (!es.problems.empty()) {
+    std::string all;
+    for (const std::string& p : es.problems) {
+      std::cerr << "mesher: error: edges: " << p << "\n";
+      all += (all.empty() ? "" : "; ") + p;
+    }
+    rep.set("ok", false);
+    rep.set("error", "edges: " + all);
+    return 1;
+  }
+
+  t = std::chrono::steady_clock::now();
+  for (const std::string& f : o.outputs) {
+    io::AtomicFile out(f);
+    edges::write_edges_vtu(out.stream(), sp, es.edges);
+    out.commit();
+  }
+  times.add("write", since(t));
+  rep.set("ok", true);
+  rep.set_json("timings_s", times.to_json());
+
+  if (!o.quiet) {
+    double total = 0;
+    for (const auto& [stage, sec] : times.seconds) total += sec;
+    std::cout << o.input << ": " << nc << " crosspoints, " << ne << " extremal points, " << nd
+              << " degenerated points";
+    if (want_edges)
+      std::printf("; %zu edges of total length %.6g in %ld segments", es.edges.size(), es.total_length(),
+                  es.num_segments());
+    std::printf("; %.3f s (", total);
+    bool first = true;
+    for (const auto& [stage, sec] : times.seconds) {
+      std::printf("%s%s %.3f", first ? "" : ", ", stage.c_str(), sec);
+      first = false;
+    }
+    std::printf(").\n");
+    std::fflush(stdout);
+    for (const std::string& f : o.outputs) std::cout << "wrote " << f << "\n";
+  }
+  return 0;
+}
+
+}  // namespace mg::app

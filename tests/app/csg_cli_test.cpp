@@ -1,0 +1,123 @@
+// mesher on CSG geometry files (issue 4): --stage points and --stage edges
+// write the special points and edges as .vtu and a JSON report; bad files
+// exit 2 with file:line:col; the later stages are refused.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kMesher = std::string(MESHER_BINARY_DIR) + "/bin/mesher";
+const std::string kGeo = std::string(MESHER_SOURCE_DIR) + "/examples/csg/";
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mesher_csg_cli_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+Result mesher(const std::string& args) {
+  const fs::path out = tmp("stdout"), err = tmp("stderr");
+  const int rc = std::system((kMesher + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
+}
+
+// The number after "key": in a JSON text (first occurrence), or -1.
+double json_value(const std::string& json, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(json, m, std::regex("\"" + key + "\": (-?[0-9.eE+-]+)"))) return -1;
+  return std::stod(m[1]);
+}
+
+}  // namespace
+
+TEST(MesherCsg, EdgesOfTheSection34ExampleWithReport) {
+  const fs::path vtu = tmp("p3.vtu"), rep = tmp("p3.json");
+  Result r = mesher(kGeo + "p3_cubespheres.geo -h 8 --stage edges -o " + vtu.string() + " --report " +
+                    rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = slurp(rep);
+  for (const char* key : {"\"special_points\"", "\"crosspoints\"", "\"extremal_points\"",
+                          "\"degenerate_points\"", "\"edges\"", "\"edge_length_total\"",
+                          "\"boxes_per_level\"", "\"timings_s\"", "\"special_points\": ", "\"edges\": "})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  EXPECT_EQ(json_value(j, "crosspoints"), 24);
+  EXPECT_EQ(json_value(j, "extremal_points"), 24);
+  EXPECT_EQ(json_value(j, "degenerate_points"), 0);
+  EXPECT_EQ(json_value(j, "edges"), 42);
+  EXPECT_GT(json_value(j, "edge_length_total"), 2713);
+  EXPECT_LT(json_value(j, "edge_length_total"), 2714.5);
+  EXPECT_NE(j.find("\"ok\": true"), std::string::npos);
+  // VTK: 48 special points as vertex cells plus one line cell per segment.
+  const std::string v = slurp(vtu);
+  ASSERT_NE(v.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
+  EXPECT_NE(v.find("Name=\"edge\""), std::string::npos);
+  const long segs = static_cast<long>(json_value(j, "edge_segments"));
+  EXPECT_GT(segs, 42);
+  EXPECT_NE(v.find("NumberOfCells=\"" + std::to_string(48 + segs) + "\""), std::string::npos);
+  EXPECT_NE(r.out.find("42 edges"), std::string::npos) << r.out;
+}
+
+TEST(MesherCsg, PointsStageWritesOnlyThePoints) {
+  const fs::path vtu = tmp("cube.vtu"), rep = tmp("cube.json");
+  Result r = mesher(kGeo + "cube.geo --stage points -o " + vtu.string() + " --report " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = slurp(rep);
+  EXPECT_EQ(json_value(j, "crosspoints"), 8);
+  EXPECT_EQ(j.find("\"edges\""), std::string::npos);
+  const std::string v = slurp(vtu);
+  EXPECT_NE(v.find("NumberOfPoints=\"8\" NumberOfCells=\"8\""), std::string::npos);
+}
+
+TEST(MesherCsg, BadGeometryExitsTwoWithItsLocation) {
+  const fs::path f = tmp("bad.geo");
+  std::ofstream(f) << "algebraic3d\nsolid a = sphere (0, 0, 0; 1);\ntlo b;\n";
+  Result r = mesher(f.string() + " --stage edges -o " + tmp("bad.vtu").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(f.string() + ":3:5: error:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp("bad.vtu")));
+}
+
+TEST(MesherCsg, LaterStagesAndOtherFormatsAreRefused) {
+  Result r = mesher(kGeo + "cube.geo --stage surface -o " + tmp("c.vtu").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--stage surface and volume are not built yet"), std::string::npos) << r.err;
+  r = mesher(kGeo + "cube.geo --stage edges -o " + tmp("c.vol").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("only .vtu"), std::string::npos) << r.err;
+  r = mesher(kGeo + "cube.geo --stage edges");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no output"), std::string::npos) << r.err;
+}
+
+// Every example of the repository gets through the edge stage.
+TEST(MesherCsg, EveryExampleGivesItsEdges) {
+  for (const auto& entry : fs::directory_iterator(kGeo)) {
+    if (entry.path().extension() != ".geo") continue;
+    const fs::path rep = tmp("ex.json");
+    Result r = mesher(entry.path().string() + " --stage edges --report " + rep.string());
+    EXPECT_EQ(r.status, 0) << entry.path() << r.err;
+    EXPECT_GE(json_value(slurp(rep), "edges"), 0) << entry.path();
+  }
+}
