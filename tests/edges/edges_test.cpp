@@ -357,3 +357,56 @@ TEST(Edges, VtuHasVertexAndLineCellsAndMeshHasSegments) {
     EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), 2, 1e-9);
   }
 }
+
+// A curve where only one surface bounds the solid is no edge: the plane
+// z = 0 splits the ball but both halves belong to it.
+TEST(Edges, CurveInsideAFaceIsNoEdge) {
+  EdgeRun r = run(csg::parse_string("algebraic3d\n"
+                                    "solid up = sphere (0, 0, 0; 5) and plane (0, 0, 0; 0, 0, 1);\n"
+                                    "solid down = sphere (0, 0, 0; 5) and plane (0, 0, 0; 0, 0, -1);\n"
+                                    "solid ball = up or down;\ntlo ball;\n",
+                                    "split.geo"));
+  EXPECT_TRUE(r.es.problems.empty());
+  EXPECT_EQ(r.es.edges.size(), 0u);
+  // With the lower half as a second domain the circle is an edge of both.
+  EdgeRun two = run(csg::parse_string("algebraic3d\n"
+                                      "solid up = sphere (0, 0, 0; 5) and plane (0, 0, 0; 0, 0, 1);\n"
+                                      "solid down = sphere (0, 0, 0; 5) and plane (0, 0, 0; 0, 0, -1);\n"
+                                      "tlo up;\ntlo down;\n",
+                                      "halves.geo"));
+  check_edges(two);
+  ASSERT_EQ(two.es.edges.size(), 1u);
+  EXPECT_NEAR(two.es.edges[0].length, 2 * kPi * 5, 1e-6);
+  EXPECT_EQ(two.es.edges[0].faces.size(), 3u);  // two sphere halves and the disc
+  EXPECT_EQ(two.es.edges[0].domains(), (std::vector<int>{1, 2}));
+}
+
+// Curve following keeps the curve with a step far too long for it (the
+// step-length control halves it) and projects to machine precision.
+TEST(Edges, FollowingWithAnOverlongStepStaysOnTheCurve) {
+  Geometry g = example("ellipsoid.geo");  // ellipse at z = 2, semi-axes 20 s, 10 s
+  const csg::Surface &a = g.surface(0), &b = g.surface(1);
+  const double s = std::sqrt(1 - 4.0 / 25);
+  Vec3 p;
+  ASSERT_TRUE(project_to_edge(a, b, Vec3(7, 7, 7), 40, &p));
+  EXPECT_LE(std::abs(a.value(p)), 1e-14 * 40);
+  EXPECT_LE(std::abs(b.value(p)), 1e-14 * 40);
+  const Vec3 x0(20 * s, 0, 2);
+  const Vec3 t = curve_tangent(a, b, x0);
+  std::vector<FollowTarget> back = {{7, x0, -t}};
+  FollowResult r = follow_curve(a, b, x0, t, back, 1000, 40, EdgeOptions{});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.target, 7);
+  EXPECT_GT(r.rejected, 0);
+  double ymax = 0, ymin = 0;
+  for (const Vec3& q : r.curve) {
+    EXPECT_NEAR(q[2], 2, 1e-12);
+    EXPECT_NEAR(q[0] * q[0] / 400 + q[1] * q[1] / 100, s * s, 1e-12);
+    ymax = std::max(ymax, q[1]);
+    ymin = std::min(ymin, q[1]);
+  }
+  EXPECT_GT(ymax, 9 * s);  // once around
+  EXPECT_LT(ymin, -9 * s);
+  const double pe = ellipse_perimeter(20 * s, 10 * s);
+  EXPECT_NEAR(curve_length(a, b, r.curve, 40, nullptr), pe, 1e-6 * pe);
+}
