@@ -105,6 +105,8 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     times.add("improve", since(t));
     rep.set("improve_min_angle_before", st.min_angle_before);
     rep.set("improve_min_angle_after", st.min_angle_after);
+    rep.set("improve_functional_before", st.functional_before);
+    rep.set("improve_functional_after", st.functional_after);
   }
   return true;
 }

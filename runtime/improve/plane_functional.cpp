@@ -27,7 +27,8 @@ double shape_grad_a(const double* a, const double* b, const double* c, const Fun
                     double* g) {
   const double abx = a[0] - b[0], aby = a[1] - b[1], acx = a[0] - c[0], acy = a[1] - c[1];
   const double bcx = b[0] - c[0], bcy = b[1] - c[1];
-  const double lab = std::hypot(abx, aby), lac = std::hypot(acx, acy), lbc = std::hypot(bcx, bcy);
+  const double lab = std::sqrt(abx * abx + aby * aby), lac = std::sqrt(acx * acx + acy * acy);
+  const double lbc = std::sqrt(bcx * bcx + bcy * bcy);
   const double area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
   if (!(area > 0)) return kInf;
   const double perim = lab + lac + lbc;
@@ -64,7 +65,7 @@ double shape_value(const double* a, const double* b, const double* c, const Func
 
 double edge_grad_a(const double* a, const double* b, double h, double* g) {
   const double dx = a[0] - b[0], dy = a[1] - b[1];
-  const double l = std::hypot(dx, dy);
+  const double l = std::sqrt(dx * dx + dy * dy);
   if (!(l > 0) || !(h > 0)) return kInf;
   if (g) {
     const double f = (-h / (l * l) + 1.0 / h) / l;  // d/dl times dl/da = (a-b)/l

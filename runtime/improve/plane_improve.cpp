@@ -10,7 +10,8 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
   PlaneData d = plane_data(m);
   PlaneTopology topo = build_topology(d);
   const std::vector<int> ideal = ideal_valence(d, topo);  // boundary angles do not change
-  std::vector<double> node_h = node_sizes(d, topo, h);
+  const bool sizes = o.functional.edge_weight != 0;
+  std::vector<double> node_h = sizes ? node_sizes(d, topo, h) : std::vector<double>();
   st.functional_before = total_functional(d, topo, node_h, o.functional);
   st.min_angle_before = min_angle(d);
   st.valence_defect_before = valence_defect(d, ideal);
@@ -32,7 +33,7 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
     if (o.laplace) st.moves += laplace_gauss_seidel(d, topo);
     if (o.jacobi) st.moves += laplace_jacobi(d, o.jacobi_damping);
     if (o.optimize) {
-      node_h = node_sizes(d, topo, h);
+      if (sizes) node_h = node_sizes(d, topo, h);  // at the points' current places
       for (int pass = 0; pass < o.optimize_passes; ++pass) {
         const long long n = optimize_points(d, topo, node_h, o.functional);
         st.moves += n;
@@ -48,7 +49,7 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
       if (n == 0) break;
     }
   topo = build_topology(d);
-  node_h = node_sizes(d, topo, h);
+  if (sizes) node_h = node_sizes(d, topo, h);
   st.functional_after = total_functional(d, topo, node_h, o.functional);
   st.min_angle_after = min_angle(d);
   st.valence_defect_after = valence_defect(d, ideal);

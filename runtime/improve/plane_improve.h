@@ -25,10 +25,12 @@ struct PlaneImproveOptions {
   bool laplace = false;         // one Gauss-Seidel Laplace sweep
   bool jacobi = false;          // one Jacobi Laplace sweep
   bool optimize = true;         // node-wise minimisation of err
-  int optimize_passes = 4;      // passes of the minimisation per sweep
-  int swap_passes = 8;          // at most this many passes per swap step
+  // More passes per sweep gained little on the shipped examples (min angle
+  // within 1 degree) at 2-3 times the cost.
+  int optimize_passes = 1;      // passes of the minimisation per sweep
+  int swap_passes = 3;          // at most this many passes per swap step
   double jacobi_damping = 0.5;
-  FunctionalOptions functional; // err's form and edge-length weight
+  FunctionalOptions functional{ShapeTerm::ScaleFree, 1.0, 0.3};  // err's form, edge-length weight
   SwapOptions swap;
 };
 

@@ -109,9 +109,12 @@ long long optimize_points(PlaneData& d, const PlaneTopology& topo, const std::ve
     double len = 0;
     const Index* s = topo.star_of(p);
     for (Index j = 0; j < topo.star_size(p); ++j)
-      for (int k = 0; k < 3; ++k) len += std::hypot(d.p(d.v(s[j], k))[0] - q0[0], d.p(d.v(s[j], k))[1] - q0[1]);
+      for (int k = 0; k < 3; ++k) {
+        const double dx = d.p(d.v(s[j], k))[0] - q0[0], dy = d.p(d.v(s[j], k))[1] - q0[1];
+        len += std::sqrt(dx * dx + dy * dy);  // 0 for p itself
+      }
     len /= 2.0 * topo.star_size(p);
-    const double gn = std::hypot(g[0], g[1]);
+    const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1]);
     if (!(gn > 0) || !(len > 0)) continue;
     // Hessian by forward differences of the gradient.
     const double eps = 1e-6 * len;
@@ -130,7 +133,7 @@ long long optimize_points(PlaneData& d, const PlaneTopology& topo, const std::ve
       }
     }
     // Never jump further than the star's size.
-    const double dn = std::hypot(dir[0], dir[1]);
+    const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1]);
     if (dn > len) {
       dir[0] *= len / dn;
       dir[1] *= len / dn;

@@ -20,8 +20,16 @@ double corner(const double* a, const double* b, const double* c) {
   return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
 }
 
-double min_angle3(const double* a, const double* b, const double* c) {
-  return std::min({corner(a, b, c), corner(b, c, a), corner(c, a, b)}) * 180.0 / M_PI;
+// Sine of the smallest angle: it lies opposite the shortest side, is at
+// most 60 degrees, and sin is increasing there, so comparing sines compares
+// the angles: sin = 2 area / (product of the two longer sides).
+double min_angle_sine(const double* a, const double* b, const double* c) {
+  const double lab = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]));
+  const double lbc = std::sqrt((b[0] - c[0]) * (b[0] - c[0]) + (b[1] - c[1]) * (b[1] - c[1]));
+  const double lca = std::sqrt((c[0] - a[0]) * (c[0] - a[0]) + (c[1] - a[1]) * (c[1] - a[1]));
+  const double twice_area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+  const double denom = lab * lbc * lca / std::min({lab, lbc, lca});
+  return denom > 0 ? twice_area / denom : -1.0;
 }
 
 void replace_nbr(PlaneTopology& topo, Index x, Index from, Index to) {
@@ -50,6 +58,14 @@ bool quad_of(const PlaneData& d, const PlaneTopology& topo, Index t, int k, Quad
   assert(q.m < 3 && d.v(q.u, (q.m + 1) % 3) == q.a);
   q.e = d.v(q.u, (q.m + 2) % 3);
   return true;
+}
+
+// The smaller of the two triangles' min-angle sines before and after the swap.
+double pair_before(const PlaneData& d, const Quad& q) {
+  return std::min(min_angle_sine(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle_sine(d.p(q.b), d.p(q.a), d.p(q.e)));
+}
+double pair_after(const PlaneData& d, const Quad& q) {
+  return std::min(min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c)));
 }
 
 // (a, b) -> (c, e): t becomes (c, a, e), u becomes (e, b, c).
@@ -122,6 +138,7 @@ long long valence_defect(const PlaneData& d, const std::vector<int>& ideal) {
 long long swap_valence_pass(PlaneData& d, PlaneTopology& topo, const std::vector<int>& ideal,
                             const SwapOptions& o) {
   const Constraints cons(d);
+  const double floor_sine = std::sin(std::min(o.angle_floor, 60.0) * M_PI / 180.0);
   std::vector<int> n = valences(d);
   auto sq = [&](Index p, int delta) {
     const int x = n[size_t(p)] + delta - ideal[size_t(p)];
@@ -136,9 +153,7 @@ long long swap_valence_pass(PlaneData& d, PlaneTopology& topo, const std::vector
       const int before = sq(q.a, 0) + sq(q.b, 0) + sq(q.c, 0) + sq(q.e, 0);
       const int after = sq(q.a, -1) + sq(q.b, -1) + sq(q.c, 1) + sq(q.e, 1);
       if (after >= before || !swap_keeps_orientation(d, q)) continue;
-      const double old_min = std::min(min_angle3(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle3(d.p(q.b), d.p(q.a), d.p(q.e)));
-      const double new_min = std::min(min_angle3(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle3(d.p(q.e), d.p(q.b), d.p(q.c)));
-      if (new_min < std::min(old_min, o.angle_floor)) continue;
+      if (pair_after(d, q) < std::min(pair_before(d, q), floor_sine)) continue;
       do_swap(d, topo, q);
       n[size_t(q.a)]--, n[size_t(q.b)]--, n[size_t(q.c)]++, n[size_t(q.e)]++;
       ++swaps;
@@ -153,11 +168,9 @@ long long swap_angle_pass(PlaneData& d, PlaneTopology& topo) {
     for (int k = 0; k < 3; ++k) {
       Quad q;
       if (!quad_of(d, topo, t, k, q) || !cons.allows(d, q) || !swap_keeps_orientation(d, q)) continue;
-      const double old_min = std::min(min_angle3(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle3(d.p(q.b), d.p(q.a), d.p(q.e)));
-      const double new_min = std::min(min_angle3(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle3(d.p(q.e), d.p(q.b), d.p(q.c)));
       // A margin, so that (nearly) cocircular quadrilaterals do not flip
-      // back and forth.
-      if (!(new_min > old_min + 1e-9)) continue;
+      // back and forth on rounding.
+      if (!(pair_after(d, q) > pair_before(d, q) + 1e-12)) continue;
       do_swap(d, topo, q);
       ++swaps;
     }

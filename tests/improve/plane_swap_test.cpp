@@ -71,11 +71,35 @@ TEST(PlaneSwap, ValenceSwapsLowerTheDefect) {
   EXPECT_EQ(topo.nbr, build_topology(d).nbr);
 }
 
+TEST(PlaneSwap, ValenceSwapsOnAFrontMesh) {
+  const Mesh m = test::front_mesh({{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}, 0.1);
+  ASSERT_GT(m.num_triangles(), 100);
+  PlaneData d = plane_data(m);
+  PlaneTopology topo = build_topology(d);
+  const std::vector<int> ideal = ideal_valence(d, topo);
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.p(p)[0] == 0 && d.p(p)[1] == 0) {
+      EXPECT_EQ(ideal[size_t(p)], 2);  // 90 degrees
+    }
+    if (d.p(p)[0] == 1 && d.p(p)[1] == 1) {  // the re-entrant corner: 270 degrees
+      EXPECT_TRUE(ideal[size_t(p)] == 4 || ideal[size_t(p)] == 5) << ideal[size_t(p)];
+    }
+  }
+  const long long before = valence_defect(d, ideal);
+  if (swap_until_done(d, topo, false, ideal) > 0) {
+    EXPECT_LT(valence_defect(d, ideal), before);
+  }
+  EXPECT_TRUE(valid(to_mesh(d, m)));
+  expect_segments_kept(d, m);
+}
+
 TEST(PlaneSwap, AngleSwapsRaiseTheMinimumAngle) {
   // Sheared cells whose diagonal is the long one, and a jittered grid.
   Mesh sheared = samples::unit_square(6);
   for (Index p = 0; p < sheared.num_points(); ++p) sheared.point(p)[0] += 1.5 * sheared.point(p)[1];
-  for (const Mesh& m : {sheared, jittered(samples::unit_square(10), 0.3 / 10, 2)}) {
+  const Mesh front = test::front_mesh({front2d::test::regular_polygon(0, 0, 1, 13)}, 0.1);
+  ASSERT_GT(front.num_triangles(), 100);
+  for (const Mesh& m : {sheared, jittered(samples::unit_square(10), 0.3 / 10, 2), front}) {
     PlaneData d = plane_data(m);
     PlaneTopology topo = build_topology(d);
     const double before = min_angle(d);
