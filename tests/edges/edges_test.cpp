@@ -216,6 +216,15 @@ TEST(Edges, PaperTool) {
   }
   EXPECT_EQ(closed, 2);
   EXPECT_EQ(line, 1);
+  // Open edges run between crosspoints (the 10 extremal points on them are
+  // dropped, 4.1); each closed circle starts at one of its extremal points.
+  std::vector<int> kind(r.es.vertices.size(), -1);
+  for (const auto& p : r.sp.points)
+    if (kind[p.vertex] != 0) kind[p.vertex] = p.kind == csg::SpecialPoint::Kind::Cross ? 0 : 1;
+  for (const Edge& e : r.es.edges) {
+    EXPECT_EQ(kind[e.start], e.closed ? 1 : 0);
+    EXPECT_EQ(kind[e.end], e.closed ? 1 : 0);
+  }
   for (const auto& p : r.sp.points) {
     if (p.kind == csg::SpecialPoint::Kind::Cross) {
       EXPECT_EQ(degree[p.vertex], 3);
