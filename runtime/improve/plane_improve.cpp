@@ -1,5 +1,8 @@
 #include "improve/plane_improve.h"
 
+#include <cassert>
+#include <string>
+
 #include "improve/plane_data.h"
 #include "improve/plane_smooth.h"
 
@@ -16,38 +19,50 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
   st.min_angle_before = min_angle(d);
   st.valence_defect_before = valence_defect(d, ideal);
 
+  std::string seq = o.sequence;
+  if (seq.empty()) {
+    if (o.swap_valence) seq += 'v';
+    if (o.swap_angle) seq += 'a';
+    if (o.laplace) seq += 'l';
+    if (o.jacobi) seq += 'j';
+    if (o.optimize) seq += 'o';
+  }
+  bool stale = false;  // stars out of date after swaps (the neighbours are kept)
+  auto swaps = [&](bool valence) {
+    for (int pass = 0; pass < o.swap_passes; ++pass) {
+      const long long n = valence ? swap_valence_pass(d, topo, ideal, o.swap) : swap_angle_pass(d, topo);
+      st.swaps += n;
+      stale |= n > 0;
+      if (n == 0) break;
+    }
+  };
+  auto fresh = [&] {
+    if (stale) topo = build_topology(d);
+    stale = false;
+  };
   for (int sweep = 0; sweep < o.sweeps; ++sweep) {
-    if (o.swap_valence)
-      for (int pass = 0; pass < o.swap_passes; ++pass) {
-        const long long n = swap_valence_pass(d, topo, ideal, o.swap);
-        st.swaps += n;
-        if (n == 0) break;
-      }
-    if (o.swap_angle)
-      for (int pass = 0; pass < o.swap_passes; ++pass) {
-        const long long n = swap_angle_pass(d, topo);
-        st.swaps += n;
-        if (n == 0) break;
-      }
-    topo = build_topology(d);  // stars are stale after swaps
-    if (o.laplace) st.moves += laplace_gauss_seidel(d, topo);
-    if (o.jacobi) st.moves += laplace_jacobi(d, o.jacobi_damping);
-    if (o.optimize) {
-      if (sizes) node_h = node_sizes(d, topo, h);  // at the points' current places
-      for (int pass = 0; pass < o.optimize_passes; ++pass) {
-        const long long n = optimize_points(d, topo, node_h, o.functional);
-        st.moves += n;
-        if (n == 0) break;
+    for (char step : seq) {
+      switch (step) {
+        case 'v': swaps(true); break;
+        case 'a': swaps(false); break;
+        case 'l': fresh(); st.moves += laplace_gauss_seidel(d, topo); break;
+        case 'j': st.moves += laplace_jacobi(d, o.jacobi_damping); break;  // element data only
+        case 'o':
+          fresh();
+          if (sizes) node_h = node_sizes(d, topo, h);  // at the points' current places
+          for (int pass = 0; pass < o.optimize_passes; ++pass) {
+            const long long n = optimize_points(d, topo, node_h, o.functional);
+            st.moves += n;
+            if (n == 0) break;
+          }
+          break;
+        default: assert(false && "unknown improvement step");
       }
     }
     ++st.sweeps;
   }
-  if (o.sweeps > 0 && o.swap_angle)
-    for (int pass = 0; pass < o.swap_passes; ++pass) {
-      const long long n = swap_angle_pass(d, topo);
-      st.swaps += n;
-      if (n == 0) break;
-    }
+  // Moves can leave edges that an angle swap would now improve.
+  if (o.sequence.empty() && o.sweeps > 0 && o.swap_angle) swaps(false);
   topo = build_topology(d);
   if (sizes) node_h = node_sizes(d, topo, h);
   st.functional_after = total_functional(d, topo, node_h, o.functional);

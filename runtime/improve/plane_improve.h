@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include "improve/plane_functional.h"
 #include "improve/plane_swap.h"
@@ -29,6 +30,11 @@ struct PlaneImproveOptions {
   // within 1 degree) at 2-3 times the cost.
   int optimize_passes = 1;      // passes of the minimisation per sweep
   int swap_passes = 3;          // at most this many passes per swap step
+  // If not empty, the steps of one sweep instead of the flags above, one
+  // letter each, in order and repeatable: v (valence swaps), a (angle swaps),
+  // l (Gauss-Seidel Laplace), j (Jacobi Laplace), o (minimisation of err).
+  // E.g. "aoaoa". Without it a final angle-swap step follows the sweeps.
+  std::string sequence;
   double jacobi_damping = 0.5;
   FunctionalOptions functional{ShapeTerm::ScaleFree, 1.0, 0.3};  // err's form, edge-length weight
   SwapOptions swap;

@@ -163,15 +163,24 @@ long long swap_valence_pass(PlaneData& d, PlaneTopology& topo, const std::vector
 
 long long swap_angle_pass(PlaneData& d, PlaneTopology& topo) {
   const Constraints cons(d);
+  // Each triangle's min-angle sine, updated for the two triangles of a swap.
+  std::vector<double> sine(size_t(d.num_triangles()));
+  for (Index t = 0; t < d.num_triangles(); ++t) sine[size_t(t)] = min_angle_sine(d.p(d.v(t, 0)), d.p(d.v(t, 1)), d.p(d.v(t, 2)));
   long long swaps = 0;
   for (Index t = 0; t < d.num_triangles(); ++t)
     for (int k = 0; k < 3; ++k) {
       Quad q;
-      if (!quad_of(d, topo, t, k, q) || !cons.allows(d, q) || !swap_keeps_orientation(d, q)) continue;
+      // Each edge once, from its lower triangle; cheap tests first.
+      if (!quad_of(d, topo, t, k, q) || q.u < t || d.domain[size_t(q.t)] != d.domain[size_t(q.u)]) continue;
+      const double s_t = min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e));
+      const double s_u = min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c));
       // A margin, so that (nearly) cocircular quadrilaterals do not flip
       // back and forth on rounding.
-      if (!(pair_after(d, q) > pair_before(d, q) + 1e-12)) continue;
+      if (!(std::min(s_t, s_u) > std::min(sine[size_t(q.t)], sine[size_t(q.u)]) + 1e-12)) continue;
+      if (!cons.allows(d, q) || !swap_keeps_orientation(d, q)) continue;
       do_swap(d, topo, q);
+      sine[size_t(q.t)] = s_t;
+      sine[size_t(q.u)] = s_u;
       ++swaps;
     }
   return swaps;

@@ -70,6 +70,30 @@ TEST(PlaneImprove, EachStepAloneKeepsValidity) {
   }
 }
 
+// A sequence repeats steps within a sweep; the functional keeps falling.
+TEST(PlaneImprove, SequenceOfSteps) {
+  const Mesh m = test::front_mesh({front2d::test::regular_polygon(0, 0, 1, 11)}, 0.12);
+  ASSERT_GT(m.num_triangles(), 50);
+  PlaneImproveOptions o;
+  o.sequence = "oooo";
+  o.sweeps = 1;
+  Mesh a = m;
+  const PlaneImproveStats one = improve_plane(a, [](double, double) { return 0.12; }, o);
+  o.sequence = "oooooooo";
+  Mesh b = m;
+  const PlaneImproveStats two = improve_plane(b, [](double, double) { return 0.12; }, o);
+  EXPECT_EQ(one.swaps + two.swaps, 0);
+  EXPECT_LT(one.functional_after, one.functional_before);
+  EXPECT_LE(two.functional_after, one.functional_after);
+  EXPECT_TRUE(valid(a) && valid(b));
+  o.sequence = "vajlo";
+  Mesh c = m;
+  const PlaneImproveStats all = improve_plane(c, [](double, double) { return 0.12; }, o);
+  EXPECT_TRUE(valid(c));
+  expect_boundary_kept(m, c);
+  EXPECT_GT(all.moves, 0);
+}
+
 TEST(PlaneImprove, ZeroSweepsChangeNothing) {
   const Mesh m = test::jittered(samples::unit_square(5), 0.05);
   Mesh out = m;
