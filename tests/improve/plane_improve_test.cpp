@@ -94,6 +94,26 @@ TEST(PlaneImprove, SequenceOfSteps) {
   EXPECT_GT(all.moves, 0);
 }
 
+// Property: on strongly perturbed grids (near-degenerate triangles) every
+// step, in any order, keeps the mesh valid and the boundary in place.
+TEST(PlaneImprove, RandomPerturbedMeshesStayValid) {
+  int tried = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    const Mesh m = test::jittered(samples::two_domain_rectangle(7), 0.4 / 7, seed);
+    if (!valid(m)) continue;  // the jitter may invert a triangle; such starts are skipped
+    ++tried;
+    PlaneImproveOptions o;
+    o.sequence = seed % 2 ? "jlovaoa" : "avojl";
+    o.sweeps = 2;
+    o.jacobi_damping = 1.0;
+    Mesh out = m;
+    improve_plane(out, [](double x, double, int) { return 0.05 + 0.1 * x; }, o);
+    EXPECT_TRUE(valid(out)) << "seed " << seed << ": " << check::check_plane_mesh(out).to_string();
+    expect_boundary_kept(m, out);
+  }
+  EXPECT_GE(tried, 10);
+}
+
 TEST(PlaneImprove, ZeroSweepsChangeNothing) {
   const Mesh m = test::jittered(samples::unit_square(5), 0.05);
   Mesh out = m;
