@@ -32,7 +32,9 @@ std::string int_list(const std::vector<int>& v) {
   return s + "]";
 }
 
-// One object per edge, for the later stages and for checking by hand.
+// One object per edge, for the later stages and for checking by hand: its
+// surfaces, length, pieces, domains and faces (surface, domains where f < 0
+// and f > 0, whether the edge runs counterclockwise around the face).
 std::string edge_list_json(const edges::EdgeSet& es) {
   std::string s = "[";
   for (size_t i = 0; i < es.edges.size(); ++i) {
@@ -40,7 +42,14 @@ std::string edge_list_json(const edges::EdgeSet& es) {
     s += std::string(i ? ",\n    " : "\n    ") + "{\"surfaces\": " +
          int_list({e.surfaces[0], e.surfaces[1]}) + ", \"closed\": " + (e.closed ? "true" : "false") +
          ", \"length\": " + json_number(e.length) + ", \"segments\": " +
-         std::to_string(e.points.size() - 1) + ", \"domains\": " + int_list(e.domains()) + "}";
+         std::to_string(e.points.size() - 1) + ", \"domains\": " + int_list(e.domains()) + ", \"faces\": [";
+    for (size_t k = 0; k < e.faces.size(); ++k) {
+      const edges::EdgeFace& f = e.faces[k];
+      s += std::string(k ? ", " : "") + "{\"surface\": " + std::to_string(f.surface) +
+           ", \"in\": " + std::to_string(f.domain_in) + ", \"out\": " + std::to_string(f.domain_out) +
+           ", \"ccw\": " + (e.runs_ccw(f) ? "true" : "false") + "}";
+    }
+    s += "]}";
   }
   return s + (es.edges.empty() ? "]" : "\n  ]");
 }

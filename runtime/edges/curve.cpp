@@ -53,7 +53,14 @@ FollowResult follow_curve(const Surface& s1, const Surface& s2, const Vec3& star
   FollowResult r;
   r.curve.push_back(start);
   Vec3 x = start, t = dir.normalized();
+  // The orientation relative to grad f1 x grad f2; at a degenerated start
+  // (parallel normals) it is known only after the first step.
   bool sign_known = false;
+  const Vec3 t0 = curve_tangent(s1, s2, start);
+  if (std::abs(t0.dot(t)) > 0.5) {
+    r.sign = t0.dot(t) > 0 ? 1 : -1;
+    sign_known = true;
+  }
   double L = max_step;
   double kappa = 0;  // curvature measured over the last accepted step
   double travelled = 0;
@@ -79,6 +86,12 @@ FollowResult follow_curve(const Surface& s1, const Surface& s2, const Vec3& star
       best_d = dn;
     }
     if (best >= 0) {
+      if (!sign_known) {
+        Vec3 m;
+        const Vec3 chord = targets[best].p - x;
+        if (project_to_edge(s1, s2, x + 0.5 * chord, scale, &m))
+          r.sign = curve_tangent(s1, s2, m).dot(chord) > 0 ? 1 : -1;
+      }
       r.curve.push_back(targets[best].p);
       r.target = targets[best].id;
       r.ok = true;

@@ -40,6 +40,11 @@ struct Edge {
   std::vector<double> h;
   // The domains on either side of the edge (sorted, unique, 0 = outside excluded).
   std::vector<int> domains() const;
+  // Does the edge (start -> end) run counterclockwise around face f, seen
+  // against the normal grad f of f's surface (from its domain_out side),
+  // i.e. with the face on its left? For the surface stage, which walks each
+  // face's boundary counterclockwise.
+  bool runs_ccw(const EdgeFace& f) const;
 };
 
 struct EdgeSet {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "csg/parse.h"
@@ -418,4 +419,50 @@ TEST(Edges, FollowingWithAnOverlongStepStaysOnTheCurve) {
   EXPECT_LT(ymin, -9 * s);
   const double pe = ellipse_perimeter(20 * s, 10 * s);
   EXPECT_NEAR(curve_length(a, b, r.curve, 40, nullptr), pe, 1e-6 * pe);
+}
+
+// Walking every edge of a face of the cube so that the face is on its left
+// (Edge::runs_ccw) gives a loop whose vector area is the face's area times
+// its outward normal.
+TEST(Edges, FaceBoundariesRunCounterclockwise) {
+  for (const char* file : {"cube.geo", "p3_cubespheres.geo"}) {
+    EdgeRun r = run(example(file), 2);
+    std::map<int, Vec3> area;  // per surface: sum over faces' boundary pieces of a x b / 2
+    for (const Edge& e : r.es.edges)
+      for (const EdgeFace& f : e.faces) {
+        if (f.domain_in != 1) continue;  // faces of the solid with grad f outward
+        const bool ccw = e.runs_ccw(f);
+        area.try_emplace(f.surface, Vec3::Zero());
+        for (size_t i = 0; i + 1 < e.points.size(); ++i) {
+          const Vec3 &a = e.points[i], &b = e.points[i + 1];
+          area[f.surface] += 0.5 * (ccw ? a.cross(b) : b.cross(a));
+        }
+      }
+    for (const auto& [s, A] : area) {
+      const csg::Surface& S = r.g.surface(s);
+      if (S.hessian(Vec3::Zero()).norm() != 0) continue;  // planes only
+      const Vec3 n = S.gradient(Vec3::Zero()).normalized();
+      // Projected area of the face loop: positive, the loop is traversed ccw about n.
+      EXPECT_GT(A.dot(n), 0) << file << " surface " << s;
+      EXPECT_NEAR(A.cross(n).norm(), 0, 1e-6 * A.norm()) << file << " surface " << s;
+    }
+    if (std::string(file) == "cube.geo") {
+      ASSERT_EQ(area.size(), 6u);
+      for (const auto& [s, A] : area) EXPECT_NEAR(A.norm(), 100, 1e-9);
+    } else {
+      // A face of p3: the square of side 100 cut by the disc of radius ro
+      // (4 segments beyond the sides removed), minus the inner disc; the
+      // polygon of the pieces misses O((h / r)^2) of the curved parts.
+      const double ro = std::sqrt(75.0 * 75 - 50 * 50), ri = std::sqrt(60.0 * 60 - 50 * 50);
+      const double face = kPi * ro * ro - 4 * (ro * ro * std::acos(50 / ro) - 50 * std::sqrt(ro * ro - 2500)) -
+                          kPi * ri * ri;
+      int planes = 0;
+      for (const auto& [s, A] : area) {
+        if (s >= 6) continue;
+        ++planes;
+        EXPECT_NEAR(A.norm(), face, 1e-3 * face) << s;
+      }
+      EXPECT_EQ(planes, 6);
+    }
+  }
 }
