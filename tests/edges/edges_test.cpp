@@ -466,3 +466,57 @@ TEST(Edges, FaceBoundariesRunCounterclockwise) {
     }
   }
 }
+
+// Every face's boundary is made of closed loops: with each edge directed
+// counterclockwise about its face (runs_ccw), at every vertex as many
+// pieces of a (surface, domain) arrive as leave, in every example.
+TEST(Edges, FaceBoundariesCloseInEveryExample) {
+  for (const char* file : {"cube.geo", "p1_cylsphere.geo", "p2_tool.geo", "p3_cubespheres.geo",
+                           "cone.geo", "torus_cut.geo", "ellipsoid.geo", "elliptic_cylinder.geo",
+                           "ball_in_block.geo", "two_cylinders.geo", "cylinder_planes.geo"}) {
+    EdgeRun r = run(example(file));
+    EXPECT_TRUE(r.es.problems.empty()) << file;
+    std::map<std::array<int, 3>, int> flow;  // (surface, domain_in, vertex) -> out - in
+    for (const Edge& e : r.es.edges)
+      for (const EdgeFace& f : e.faces) {
+        const bool ccw = e.runs_ccw(f);
+        flow[{f.surface, f.domain_in, ccw ? e.start : e.end}] += 1;
+        flow[{f.surface, f.domain_in, ccw ? e.end : e.start}] -= 1;
+      }
+    for (const auto& [key, n] : flow)
+      EXPECT_EQ(n, 0) << file << ": surface " << key[0] << " domain " << key[1] << " vertex " << key[2];
+  }
+}
+
+// More closed forms: a drilled cube, a cube with a corner cut off by a
+// sphere, a pyramid (4 planes through the apex), a half cylinder, a block
+// with a second domain inside.
+TEST(Edges, MoreKnownAnswers) {
+  struct Case {
+    const char* text;
+    size_t edges;
+    double length;
+  };
+  const Case cases[] = {
+      {"solid c = orthobrick (0, 0, 0; 10, 10, 10) and not cylinder (5, 5, -1; 5, 5, 1; 2);\ntlo c;\n",
+       14, 120 + 2 * 2 * kPi * 2},
+      {"solid c = orthobrick (0, 0, 0; 10, 10, 10) and not sphere (10, 10, 10; 4);\ntlo c;\n",
+       15, 9 * 10 + 3 * 6 + 3 * kPi / 2 * 4},
+      {"solid p = plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 5; 1, 0, 1) and plane (0, 0, 5; -1, 0, 1)\n"
+       "  and plane (0, 0, 5; 0, 1, 1) and plane (0, 0, 5; 0, -1, 1);\ntlo p;\n",
+       8, 4 * 10 + 4 * std::sqrt(75.0)},
+      {"solid c = cylinder (0, 0, 0; 0, 0, 1; 5) and plane (0, 0, 0; 0, 0, -1)\n"
+       "  and plane (0, 0, 10; 0, 0, 1) and plane (0, 0, 0; 0, -1, 0);\ntlo c;\n",
+       6, 2 * 5 * kPi + 2 * 10 + 2 * 10},
+      {"solid outer = orthobrick (0, 0, 0; 4, 4, 4);\nsolid inner = orthobrick (1, 1, 1; 3, 3, 3);\n"
+       "solid shell = outer and not inner;\ntlo shell;\ntlo inner;\n",
+       24, 12 * 4 + 12 * 2},
+  };
+  for (const Case& c : cases) {
+    EdgeRun r = run(csg::parse_string(std::string("algebraic3d\n") + c.text, "case.geo"), 1);
+    check_edges(r);
+    EXPECT_TRUE(r.es.problems.empty()) << c.text;
+    EXPECT_EQ(r.es.edges.size(), c.edges) << c.text;
+    EXPECT_NEAR(r.es.total_length(), c.length, 1e-6) << c.text;
+  }
+}
