@@ -1,6 +1,8 @@
 /* Scanner of the CSG geometry language (see csg_parser.y). Reentrant, with
    prefix csg so it can live beside the rule-language scanner. */
 %{
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include "csg_parser.hpp"
@@ -43,13 +45,23 @@ EXP    [eE][+-]?{DIGITS}
 "-"             return Parser::make_MINUS(loc);
 
 ({DIGITS}("."[0-9]*)?|"."{DIGITS}){EXP}? {
-                  return Parser::make_NUMBER(std::strtod(yytext, nullptr), loc);
+                  // Overflow would be inf (1e999); underflow gives 0 or a
+                  // denormal, which the primitives' own checks judge.
+                  const double v = std::strtod(yytext, nullptr);
+                  if (std::isinf(v))
+                    throw Parser::syntax_error(loc, "number out of range: " + std::string(yytext));
+                  return Parser::make_NUMBER(v, loc);
                 }
 
 {ID}            { return drv.word(yytext, loc); }
 
 .               {
-                  throw Parser::syntax_error(loc, "invalid character '" + std::string(yytext) + "'");
+                  // Bytes outside printable ASCII (binary garbage, NUL) as
+                  // \xNN, so that the message stays one readable line.
+                  const unsigned char c = static_cast<unsigned char>(yytext[0]);
+                  char shown[8];
+                  std::snprintf(shown, sizeof shown, c >= 0x20 && c < 0x7f ? "%c" : "\\x%02X", c);
+                  throw Parser::syntax_error(loc, "invalid character '" + std::string(shown) + "'");
                 }
 <<EOF>>         { drv.ast.end = drv.loc_of(loc.begin); return Parser::make_END(loc); }
 %%

@@ -25,10 +25,18 @@ namespace mg::csg { class Driver; }
 %param { mg::csg::Driver& drv } { void* scanner }
 
 %code {
+#include <cmath>
 #include "csg/driver.h"
 // The reentrant scanner of csg_lexer.l (prefix csg).
 mg::csg::Parser::symbol_type csglex(mg::csg::Driver& drv, void* scanner);
 #define yylex csglex
+namespace {
+// Arithmetic in arguments must stay finite (1e300 * 1e300 is no size).
+double finite(double v, const mg::csg::location& l) {
+  if (!std::isfinite(v)) throw mg::csg::Parser::syntax_error(l, "number out of range (the result is not finite)");
+  return v;
+}
+}
 }
 
 %token END 0 "end of file"
@@ -95,12 +103,12 @@ num:
 | "(" num ")"            { $$ = $2; }
 | "-" num %prec UMINUS   { $$ = -$2; }
 | "+" num %prec UMINUS   { $$ = $2; }
-| num "+" num            { $$ = $1 + $3; }
-| num "-" num            { $$ = $1 - $3; }
-| num "*" num            { $$ = $1 * $3; }
+| num "+" num            { $$ = finite($1 + $3, @2); }
+| num "-" num            { $$ = finite($1 - $3, @2); }
+| num "*" num            { $$ = finite($1 * $3, @2); }
 | num "/" num            {
     if ($3 == 0.0) throw syntax_error(@2, "division by zero");
-    $$ = $1 / $3;
+    $$ = finite($1 / $3, @2);
   }
 ;
 

@@ -2,6 +2,7 @@
    a bad character throws RuleParser::syntax_error with its location. */
 %{
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include "rulec/driver.h"
@@ -82,7 +83,12 @@ blank   [ \t\r]
 \"[^"\n]*\"  return rulec::RuleParser::make_STRING(std::string(yytext + 1, yyleng - 2), loc);
 \"[^"\n]*    throw rulec::RuleParser::syntax_error(loc, "unterminated string");
 .     {
-  throw rulec::RuleParser::syntax_error(loc, "invalid character '" + std::string(yytext) + "'");
+  // Bytes outside printable ASCII (binary garbage, NUL) as \xNN, so that
+  // the message stays one readable line.
+  const unsigned char c = static_cast<unsigned char>(yytext[0]);
+  char shown[8];
+  std::snprintf(shown, sizeof shown, c >= 0x20 && c < 0x7f ? "%c" : "\\x%02X", c);
+  throw rulec::RuleParser::syntax_error(loc, "invalid character '" + std::string(shown) + "'");
 }
 <<EOF>>  return rulec::RuleParser::make_END(loc);
 %%

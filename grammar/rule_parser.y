@@ -30,6 +30,16 @@ namespace rulec { class Driver; }
 #define yylex rulelex_lex
 namespace {
 rulec::SrcLoc at(const rulec::location& l) { return {l.begin.line, l.begin.column}; }
+// Expressions are trees that the builder walks (and shared_ptr frees)
+// recursively: bound their height so that hostile input such as 100000
+// nested minus signs is an error, not a stack overflow.
+constexpr int kMaxExprDepth = 1000;
+rulec::ExprPtr bounded(rulec::ExprPtr e, const rulec::location& l) {
+  if (e->depth > kMaxExprDepth)
+    throw rulec::RuleParser::syntax_error(
+        l, "expression nested too deeply (more than " + std::to_string(kMaxExprDepth) + " levels)");
+  return e;
+}
 }
 }
 
@@ -258,13 +268,13 @@ expr:
   NUMBER               { $$ = rulec::make_number($1, at(@1)); }
 | INTEGER              { $$ = rulec::make_number($1, at(@1)); }
 | IDENT                { $$ = rulec::make_name($1, at(@1)); }
-| IDENT "(" expr ")"   { $$ = rulec::make_call($1, $3, at(@1)); }
+| IDENT "(" expr ")"   { $$ = bounded(rulec::make_call($1, $3, at(@1)), @1); }
 | "(" expr ")"         { $$ = $2; }
-| expr "+" expr        { $$ = rulec::make_binary(rulec::Expr::Add, $1, $3, at(@2)); }
-| expr "-" expr        { $$ = rulec::make_binary(rulec::Expr::Sub, $1, $3, at(@2)); }
-| expr "*" expr        { $$ = rulec::make_binary(rulec::Expr::Mul, $1, $3, at(@2)); }
-| expr "/" expr        { $$ = rulec::make_binary(rulec::Expr::Div, $1, $3, at(@2)); }
-| "-" expr %prec NEG   { $$ = rulec::make_unary(rulec::Expr::Neg, $2, at(@1)); }
+| expr "+" expr        { $$ = bounded(rulec::make_binary(rulec::Expr::Add, $1, $3, at(@2)), @2); }
+| expr "-" expr        { $$ = bounded(rulec::make_binary(rulec::Expr::Sub, $1, $3, at(@2)), @2); }
+| expr "*" expr        { $$ = bounded(rulec::make_binary(rulec::Expr::Mul, $1, $3, at(@2)), @2); }
+| expr "/" expr        { $$ = bounded(rulec::make_binary(rulec::Expr::Div, $1, $3, at(@2)), @2); }
+| "-" expr %prec NEG   { $$ = bounded(rulec::make_unary(rulec::Expr::Neg, $2, at(@1)), @1); }
 ;
 %%
 

@@ -1,5 +1,7 @@
 #include "rulec/ast.h"
 
+#include <algorithm>
+
 namespace rulec {
 
 ExprPtr make_number(double v, SrcLoc loc) {
@@ -22,6 +24,7 @@ ExprPtr make_unary(Expr::Kind k, ExprPtr a, SrcLoc loc) {
   auto e = std::make_shared<Expr>();
   e->kind = k;
   e->a = std::move(a);
+  e->depth = 1 + e->a->depth;
   e->loc = loc;
   return e;
 }
@@ -31,6 +34,7 @@ ExprPtr make_binary(Expr::Kind k, ExprPtr a, ExprPtr b, SrcLoc loc) {
   e->kind = k;
   e->a = std::move(a);
   e->b = std::move(b);
+  e->depth = 1 + std::max(e->a->depth, e->b->depth);
   e->loc = loc;
   return e;
 }
@@ -40,6 +44,7 @@ ExprPtr make_call(std::string fn, ExprPtr a, SrcLoc loc) {
   e->kind = Expr::Call;
   e->name = std::move(fn);
   e->a = std::move(a);
+  e->depth = 1 + e->a->depth;
   e->loc = loc;
   return e;
 }

@@ -24,6 +24,7 @@ struct Expr {
   double value = 0;
   std::string name;   // Name, Call
   ExprPtr a, b;       // operands; Call uses a
+  int depth = 1;      // height of this tree; the parser bounds it (rule_parser.y)
 };
 
 ExprPtr make_number(double v, SrcLoc loc);

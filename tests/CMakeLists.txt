@@ -10,6 +10,7 @@ include(GoogleTest)
 set(TEST_LIBS_rules mesher_rules_generated rulec_front)
 set(TEST_DEPS_rules rulec)
 set(TEST_DEPS_app mesher)
+set(TEST_DEPS_hostile rulec mesher)
 
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})

@@ -1,5 +1,6 @@
 #include "csg/driver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -31,7 +32,8 @@ int Driver::binary(Expr::Kind kind, int a, int b, const class location& loc) {
   e.a = a;
   e.b = b;
   e.loc = loc_of(loc.begin);
-  return ast.add(std::move(e));
+  const int d = 1 + std::max(depth_[a], b >= 0 ? depth_[b] : 0);
+  return added(ast.add(std::move(e)), d, loc);
 }
 
 int Driver::ref(const std::string& name, const class location& loc) {
@@ -39,7 +41,13 @@ int Driver::ref(const std::string& name, const class location& loc) {
   e.kind = Expr::Kind::Ref;
   e.name = name;
   e.loc = loc_of(loc.begin);
-  return ast.add(std::move(e));
+  // Solids declared since the last reference (the grammar appends them).
+  for (; solids_seen_ < ast.solids.size(); ++solids_seen_) {
+    const SolidDecl& s = ast.solids[solids_seen_];
+    solid_depth_[s.name] = depth_[s.expr];
+  }
+  auto it = solid_depth_.find(name);  // unknown names: the builder's error
+  return added(ast.add(std::move(e)), it == solid_depth_.end() ? 1 : it->second, loc);
 }
 
 int Driver::primitive(const std::string& name, std::vector<std::vector<double>> args,
@@ -49,7 +57,16 @@ int Driver::primitive(const std::string& name, std::vector<std::vector<double>> 
   e.name = name;
   e.args = std::move(args);
   e.loc = loc_of(loc.begin);
-  return ast.add(std::move(e));
+  return added(ast.add(std::move(e)), 1, loc);
+}
+
+int Driver::added(int expr, int depth, const class location& loc) {
+  if (depth > kMaxDepth)
+    throw Parser::syntax_error(loc, "solid expression nested too deeply (more than " +
+                                        std::to_string(kMaxDepth) + " levels)");
+  depth_.resize(ast.exprs.size());
+  depth_[expr] = depth;
+  return expr;
 }
 
 void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<double>* value,

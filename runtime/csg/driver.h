@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "csg/ast.h"
@@ -34,6 +35,18 @@ class Driver {
   std::string file;
   class location loc;  // current scanner position
   Ast ast;
+
+  // Solid expressions are walked recursively (building, bounding boxes,
+  // classification): their height, counting through references to earlier
+  // solids, is bounded so that hostile input (100000 nested "not") is an
+  // error rather than a stack overflow.
+  static constexpr int kMaxDepth = 1000;
+
+ private:
+  int added(int expr, int depth, const class location& loc);
+  std::vector<int> depth_;                           // per ast.exprs entry
+  std::unordered_map<std::string, int> solid_depth_;  // per solid name
+  size_t solids_seen_ = 0;                           // of ast.solids
 };
 
 }  // namespace mg::csg

@@ -25,7 +25,24 @@ class InputError : public std::runtime_error {
 
   static std::string format(const SourceLoc& loc, const std::string& what) {
     return loc.file + ":" + std::to_string(loc.line) + ":" +
-           std::to_string(loc.col) + ": error: " + what;
+           std::to_string(loc.col) + ": error: " + printable(what);
+  }
+
+  // Messages quote tokens of the file; bytes outside printable ASCII
+  // (binary garbage) appear as \xNN so that a message stays one line.
+  static std::string printable(const std::string& s) {
+    static const char* hex = "0123456789ABCDEF";
+    std::string r;
+    for (unsigned char c : s) {
+      if (c >= 0x20 && c < 0x7f) {
+        r += char(c);
+      } else {
+        r += "\\x";
+        r += hex[c >> 4];
+        r += hex[c & 15];
+      }
+    }
+    return r;
   }
 
  private:

@@ -321,14 +321,16 @@ Mesh read_msh(TextReader& in) {
         long long nn = in.count("number of nodes");
         in.integer("min node tag");
         in.integer("max node tag");
-        pts.reserve(size_t(nn));
+        // The count is the file's claim: reserve no more than a modest
+        // amount up front (a hostile count would exhaust memory).
+        pts.reserve(size_t(std::min(nn, 1LL << 20)));
         for (long long b = 0; b < nblocks; ++b) {
           int edim = int(in.integer("entity dimension"));
           in.integer("entity tag");
           long long param = in.integer("parametric flag");
           long long n = in.count("number of nodes in block");
-          std::vector<long long> tags(static_cast<size_t>(n));
-          for (auto& t : tags) t = in.integer("node tag");
+          std::vector<long long> tags;  // grown as read, not sized by the claimed n
+          for (long long i = 0; i < n; ++i) tags.push_back(in.integer("node tag"));
           for (long long t : tags) {
             Vec3 p;
             for (double& x : p) x = in.real("coordinate");
@@ -380,8 +382,8 @@ Mesh read_msh(TextReader& in) {
           int nv = nodes_of_type(type);
           if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
           long long ntags = in.count("number of tags");
-          std::vector<long long> tags(static_cast<size_t>(ntags));
-          for (auto& t : tags) t = in.integer("tag");
+          std::vector<long long> tags;  // grown as read, not sized by the claimed count
+          for (long long i = 0; i < ntags; ++i) tags.push_back(in.integer("tag"));
           RawElem e{type, type == 4 ? 3 : type == 2 ? 2 : type == 1 ? 1 : 0, ntags > 1 ? int(tags[1]) : 0,
                     ntags > 0 ? int(tags[0]) : 0, {}};
           for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));

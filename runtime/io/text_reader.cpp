@@ -1,6 +1,7 @@
 #include "io/text_reader.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -65,12 +66,33 @@ std::string_view TextReader::peek() {
 
 bool TextReader::at_end() { return peek().empty(); }
 
+namespace {
+
+// Messages quote tokens of the file; show bytes outside printable ASCII
+// (binary garbage) as \xNN so that a message stays one readable line.
+std::string printable(const std::string& s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string r;
+  for (unsigned char c : s) {
+    if (c >= 0x20 && c < 0x7f) {
+      r += char(c);
+    } else {
+      r += "\\x";
+      r += hex[c >> 4];
+      r += hex[c & 15];
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
 void TextReader::fail(const std::string& what) const {
-  throw ParseError(name_, tok_line_, tok_col_, what);
+  throw ParseError(name_, tok_line_, tok_col_, printable(what));
 }
 
 void TextReader::fail_at(int line, int col, const std::string& what) const {
-  throw ParseError(name_, line, col, what);
+  throw ParseError(name_, line, col, printable(what));
 }
 
 long long TextReader::integer(const char* what) {
@@ -90,6 +112,9 @@ double TextReader::real(const char* what) {
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (r.ec != std::errc() || r.ptr != t.data() + t.size())
     fail(std::string("expected ") + what + " (a number), found '" + std::string(t) + "'");
+  // from_chars accepts "nan" and "inf"; no mesh file means them.
+  if (!std::isfinite(v))
+    fail(std::string("expected ") + what + " (a finite number), found '" + std::string(t) + "'");
   return v;
 }
 

@@ -20,6 +20,7 @@
 #include "io/vol_format.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include "io/text_out.h"
@@ -110,9 +111,10 @@ void read_names(TextReader& in, std::map<int, std::string>& names, const char* w
 
 Index point_index(TextReader& in, long long np_declared) {
   long long p = in.integer("point number");
-  if (p < 1 || (np_declared >= 0 && p > np_declared))
-    in.fail("point number " + std::to_string(p) + " out of range 1.." +
-            std::to_string(std::max(np_declared, 0LL)));
+  // Without a declared count, still bound p by what an Index can hold.
+  const long long hi = np_declared >= 0 ? np_declared : std::numeric_limits<Index>::max();
+  if (p < 1 || p > hi)
+    in.fail("point number " + std::to_string(p) + " out of range 1.." + std::to_string(hi));
   return Index(p - 1);
 }
 

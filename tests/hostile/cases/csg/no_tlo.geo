@@ -1,0 +1,2 @@
+algebraic3d
+solid s = sphere (0, 0, 0; 1);
