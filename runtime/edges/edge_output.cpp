@@ -83,18 +83,32 @@ void write_edges_vtu(std::ostream& os, const csg::SpecialPoints& sp, const std::
   os << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
-Mesh edges_to_mesh(const EdgeSet& es) {
+Mesh edges_to_mesh(const EdgeSet& es, const std::vector<int>& surface_bc) {
   const Layout l = layout(es.vertices, es.edges);
   Mesh m(3);
   for (const Vec3& p : l.points) m.add_point({p[0], p[1], p[2]});
-  for (size_t e = 0; e < l.ids.size(); ++e)
+  for (size_t e = 0; e < l.ids.size(); ++e) {
+    const Edge& edge = es.edges[e];
+    Index fd[2] = {-1, -1};
+    for (size_t k = 0; k < 2 && k < edge.faces.size(); ++k) {
+      const EdgeFace& f = edge.faces[k];
+      FaceDescriptor d;
+      d.surface = f.surface;
+      const size_t si = static_cast<size_t>(f.surface);
+      d.bc = si < surface_bc.size() && surface_bc[si] >= 0 ? surface_bc[si] : 0;
+      d.domain_in = f.domain_in;
+      d.domain_out = f.domain_out;
+      fd[k] = m.find_or_add_face_descriptor(d);
+    }
     for (size_t i = 0; i + 1 < l.ids[e].size(); ++i) {
       Segment s;
       s.v = {l.ids[e][i], l.ids[e][i + 1]};
       s.index = static_cast<int>(e) + 1;
-      s.left = s.right = -1;
+      s.left = fd[0];
+      s.right = fd[1];
       m.add_segment(s);
     }
+  }
   return m;
 }
 

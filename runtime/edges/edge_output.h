@@ -22,7 +22,10 @@ std::vector<int> vertex_kinds(const csg::SpecialPoints& sp);
 void write_edges_vtu(std::ostream& os, const csg::SpecialPoints& sp, const std::vector<Edge>& edges);
 
 // The vertices, then the inner points of each edge; one Segment per piece
-// with index = edge number (1-based) and no face descriptors yet (-1).
-Mesh edges_to_mesh(const EdgeSet& es);
+// with index = edge number (1-based), left / right = the face descriptors
+// (surface, bc from surface_bc if given, domain_in, domain_out) of the
+// edge's first two faces (-1 if missing; an edge shared by several domains
+// has 3-4 faces, the others are only in Edge::faces).
+Mesh edges_to_mesh(const EdgeSet& es, const std::vector<int>& surface_bc = {});
 
 }  // namespace mg::edges

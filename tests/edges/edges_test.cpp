@@ -357,12 +357,21 @@ TEST(Edges, VtuHasVertexAndLineCellsAndMeshHasSegments) {
   // 8 vertices + 60 segments; 8 + 4 * 12 inner points... 8 + 12 * 4 points.
   EXPECT_NE(s.find("NumberOfPoints=\"56\" NumberOfCells=\"68\""), std::string::npos);
   EXPECT_NE(s.find("Name=\"edge\""), std::string::npos);
-  mg::Mesh m = edges_to_mesh(r.es);
+  mg::Mesh m = edges_to_mesh(r.es, r.g.surface_bc);
   EXPECT_EQ(m.num_points(), 56);
   ASSERT_EQ(m.num_segments(), 60);
+  ASSERT_EQ(m.num_face_descriptors(), 6);  // one per cube face, domain 1 inside
   for (const auto& seg : m.segments()) {
     EXPECT_GE(seg.index, 1);
     EXPECT_LE(seg.index, 12);
+    ASSERT_GE(seg.left, 0);
+    ASSERT_GE(seg.right, 0);
+    const auto &fl = m.face_descriptor(seg.left), &fr = m.face_descriptor(seg.right);
+    EXPECT_NE(fl.surface, fr.surface);
+    EXPECT_EQ(fl.domain_in, 1);
+    EXPECT_EQ(fl.domain_out, 0);
+    const auto& es = r.es.edges[seg.index - 1].surfaces;
+    EXPECT_TRUE((fl.surface == es[0] && fr.surface == es[1]) || (fl.surface == es[1] && fr.surface == es[0]));
     const auto &a = m.point(seg.v[0]), &b = m.point(seg.v[1]);
     EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), 2, 1e-9);
   }
