@@ -188,7 +188,7 @@ TEST(Edges, PaperTool) {
   EXPECT_TRUE(r.es.problems.empty());
   ASSERT_EQ(r.es.edges.size(), 8u);
   const double R = 70.71067812;
-  int closed = 0, line = 0;
+  int closed = 0, line = 0, ball_arcs = 0;
   std::vector<int> degree(r.es.vertices.size(), 0);
   for (const Edge& e : r.es.edges) {
     if (e.closed) {
@@ -204,17 +204,19 @@ TEST(Edges, PaperTool) {
       EXPECT_NEAR(e.length, 100 - std::sqrt(2700.0) + R, 1e-6);
     }
     // Arcs of the ball on the planes x = 50 and y = 0 (radius R about
-    // (50, 0, 0)): length R times the angle between the end points.
+    // (50, 0, 0), both shorter than half a circle): length R times the
+    // angle between the end points.
     const Vec3 c(50, 0, 0);
-    if (std::abs((a - c).norm() - R) < 1e-6 && std::abs((b - c).norm() - R) < 1e-6 &&
-        (std::abs(a[0] - 50) < 1e-9 || std::abs(a[1]) < 1e-9) && std::abs((a - b).dot(a - b)) > 0 &&
-        ((std::abs(a[0] - 50) < 1e-9 && std::abs(b[0] - 50) < 1e-9) ||
-         (std::abs(a[1]) < 1e-9 && std::abs(b[1]) < 1e-9)) &&
-        std::abs(e.points[e.points.size() / 2][0] - 50) + std::abs(e.points[e.points.size() / 2][1]) > 1e-6) {
-      const double theta = std::acos((a - c).dot(b - c) / (R * R));
-      EXPECT_NEAR(e.length, R * theta, 1e-6);
+    bool on_ball = true;
+    for (const Vec3& p : e.points) on_ball = on_ball && std::abs((p - c).norm() - R) < 1e-6;
+    const bool with_plane = r.g.surface(e.surfaces[0]).hessian(a).norm() == 0 ||
+                            r.g.surface(e.surfaces[1]).hessian(a).norm() == 0;
+    if (on_ball && with_plane) {
+      ++ball_arcs;
+      EXPECT_NEAR(e.length, R * std::acos((a - c).dot(b - c) / (R * R)), 1e-6);
     }
   }
+  EXPECT_EQ(ball_arcs, 2);
   EXPECT_EQ(closed, 2);
   EXPECT_EQ(line, 1);
   // Open edges run between crosspoints (the 10 extremal points on them are
