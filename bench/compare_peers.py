@@ -62,9 +62,9 @@ CASES_2D = {
     "square_hole": 0.02,
     "two_squares_new": 0.02,
 }
-# The generated unit square for scaling: about 22k and 250k triangles
+# The generated unit square for scaling: about 22k and 110k triangles
 # (triangles ~ 2.2 / h^2 on the unit square).
-LARGE_2D_H = [0.01, 0.003]
+LARGE_2D_H = [0.01, 0.0045]
 
 # h per shipped 3D example (a tenth or so of the size; file -maxh applies).
 CASES_3D = {
@@ -382,6 +382,12 @@ def worker(tool, path, h, out):
             geo = SplineGeometry(path)
         else:
             from netgen.csg import CSGeometry
+            text = Path(path).read_text()
+            if re.search(r"\bplain\b", text):
+                # the paper's spelling; Netgen 6.2 only knows "plane"
+                fixed = Path(out).with_suffix(".geo")
+                fixed.write_text(re.sub(r"\bplain\b", "plane", text))
+                path = str(fixed)
             geo = CSGeometry(path)
         rss0 = rss_now_kib()
         c0, t0 = time.process_time(), time.perf_counter()
@@ -609,10 +615,23 @@ def markdown(rows):
     head = ["input", "h", "tool", "wall s (median)", "CPU s", "elements", "elements/s", "min angle",
             "mean quality", "peer / our wall", "peer / our CPU", "peer / our front+improve", "peak RSS MiB"]
     out = ["| " + " | ".join(head) + " |", "| " + " | ".join(["---"] * 3 + ["---:"] * (len(head) - 3)) + " |"]
+    # rows of ours that fail alike (today: every 3D input) become one row
+    same = {}
+    for r in rows:
+        if r["tool"] == "ours" and r["status"] != "ok":
+            same.setdefault(r["status"], []).append(r)
+    done = set()
     for r in rows:
         if r["status"].startswith("not run") or r["status"] == "n/a: no surface mesh of ours":
             continue  # listed below the table
-        if r["status"] != "ok":
+        if r["tool"] == "ours" and len(same.get(r["status"], [])) > 1:
+            if r["status"] in done:
+                continue
+            done.add(r["status"])
+            group = same[r["status"]]
+            names = ", ".join(f"{g['input']} ({g['h']:g})" for g in group)
+            cells = [names, "see input", "ours", r["status"]] + [""] * (len(head) - 4)
+        elif r["status"] != "ok":
             cells = [r["input"], f"{r['h']:g}", r["tool"], r["status"]] + [""] * (len(head) - 4)
         else:
             tool = r["tool"]
@@ -669,6 +688,8 @@ def main():
         return 0
 
     started = time.time()
+    start_stamp = datetime.datetime.now().strftime('%Y-%m-%d %H:%M')
+    load_start = os.getloadavg()[0]
     outdir = Path(a.out)
     outdir.mkdir(parents=True, exist_ok=True)
     commit = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
@@ -766,8 +787,9 @@ def main():
     versions = peer_versions()
     cmdline = "/usr/bin/python3 bench/compare_peers.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
     header = [
-        f"Measured {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')} on {machine()};",
-        f"load average at the start {os.getloadavg()[0]:.1f} (the machine is shared).",
+        f"Measured {start_stamp} on {machine()};",
+        f"load average {load_start:.1f} at the start, {os.getloadavg()[0]:.1f} at the end "
+        "(the machine is shared: compare ratios, not absolute times).",
         f"Ours: {built_from}, one thread. Netgen {versions['python3-netgen']}, "
         f"Gmsh {versions['gmsh']}, TetGen {versions['tetgen']} (Debian packages).",
         f"Median of {a.reps} runs per row, runs interleaved; the whole run took "
