@@ -26,6 +26,7 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
     if (o.laplace) seq += 'l';
     if (o.jacobi) seq += 'j';
     if (o.optimize) seq += 'o';
+    if (o.polish) seq += 'm';
   }
   bool stale = false;  // stars out of date after swaps (the neighbours are kept)
   auto swaps = [&](bool valence) {
@@ -56,6 +57,7 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
             if (n == 0) break;
           }
           break;
+        case 'm': fresh(); st.moves += polish_min_angle(d, topo, o.polish_below); break;
         default: assert(false && "unknown improvement step");
       }
     }

@@ -28,12 +28,14 @@ struct PlaneImproveOptions {
   bool optimize = true;         // node-wise minimisation of err
   // More passes per sweep gained little on the shipped examples (min angle
   // within 1 degree) at 2-3 times the cost.
+  bool polish = true;           // min-angle polishing of the worst stars
+  double polish_below = 34.0;   // ... of points with a triangle below this (degrees)
   int optimize_passes = 1;      // passes of the minimisation per sweep
   int swap_passes = 3;          // at most this many passes per swap step
   // If not empty, the steps of one sweep instead of the flags above, one
   // letter each, in order and repeatable: v (valence swaps), a (angle swaps),
-  // l (Gauss-Seidel Laplace), j (Jacobi Laplace), o (minimisation of err).
-  // E.g. "aoaoa". Without it a final angle-swap step follows the sweeps.
+  // l (Gauss-Seidel Laplace), j (Jacobi Laplace), o (minimisation of err),
+  // m (min-angle polishing). E.g. "aoaoa". Without it a final angle-swap step follows the sweeps.
   std::string sequence;
   double jacobi_damping = 0.5;
   FunctionalOptions functional{ShapeTerm::ScaleFree, 1.0, 0.3};  // err's form, edge-length weight

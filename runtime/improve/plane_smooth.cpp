@@ -154,4 +154,71 @@ long long optimize_points(PlaneData& d, const PlaneTopology& topo, const std::ve
   return moved;
 }
 
+namespace {
+
+// Smallest angle (degrees) of p's star with p at q; -1 if a triangle of it
+// is not positive by the exact test.
+double star_min_angle(const PlaneData& d, const PlaneTopology& topo, Index p, const double* q) {
+  double m = 180;
+  const Index* s = topo.star_of(p);
+  for (Index j = 0; j < topo.star_size(p); ++j) {
+    if (!positive_with(d, s[j], p, q)) return -1;
+    const double* c[3];
+    for (int k = 0; k < 3; ++k) c[k] = d.v(s[j], k) == p ? q : d.p(d.v(s[j], k));
+    for (int k = 0; k < 3; ++k) {
+      const double* a = c[k];
+      const double* b = c[(k + 1) % 3];
+      const double* e = c[(k + 2) % 3];
+      const double ux = b[0] - a[0], uy = b[1] - a[1], vx = e[0] - a[0], vy = e[1] - a[1];
+      m = std::min(m, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI);
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+long long polish_min_angle(PlaneData& d, const PlaneTopology& topo, double below) {
+  static const double kDir[8][2] = {{1, 0}, {0.7071067811865476, 0.7071067811865476}, {0, 1},
+                                    {-0.7071067811865476, 0.7071067811865476}, {-1, 0},
+                                    {-0.7071067811865476, -0.7071067811865476}, {0, -1},
+                                    {0.7071067811865476, -0.7071067811865476}};
+  long long moved = 0;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.fixed[size_t(p)] || topo.star_size(p) == 0) continue;
+    double q[2] = {d.p(p)[0], d.p(p)[1]};
+    double best = star_min_angle(d, topo, p, q);
+    if (!(best >= 0) || best >= below) continue;
+    double len = 1e300;  // shortest edge from p
+    const Index* s = topo.star_of(p);
+    for (Index j = 0; j < topo.star_size(p); ++j)
+      for (int k = 0; k < 3; ++k) {
+        const Index v = d.v(s[j], k);
+        if (v != p) len = std::min(len, std::sqrt((d.p(v)[0] - q[0]) * (d.p(v)[0] - q[0]) + (d.p(v)[1] - q[1]) * (d.p(v)[1] - q[1])));
+      }
+    const double start = best;
+    for (double step = 0.25 * len; step > 1e-3 * len; step *= 0.5) {
+      bool better = true;
+      for (int rounds = 0; better && rounds < 4; ++rounds) {
+        better = false;
+        for (const auto& dir : kDir) {
+          const double c[2] = {q[0] + step * dir[0], q[1] + step * dir[1]};
+          const double a = star_min_angle(d, topo, p, c);
+          if (a > best) {
+            best = a;
+            q[0] = c[0], q[1] = c[1];
+            better = true;
+          }
+        }
+      }
+    }
+    if (best > start) {
+      d.p(p)[0] = q[0];
+      d.p(p)[1] = q[1];
+      ++moved;
+    }
+  }
+  return moved;
+}
+
 }  // namespace mg::improve

@@ -39,4 +39,14 @@ long long laplace_jacobi(PlaneData& d, double damping = 0.5);
 long long optimize_points(PlaneData& d, const PlaneTopology& topo, const std::vector<double>& node_h,
                           const FunctionalOptions& o);
 
+// One sweep of min-angle polishing: every free point whose star has a
+// triangle with a minimum angle below `below` degrees moves, by a compass
+// search (8 directions, step halved on failure), to where the smallest
+// angle of its star is largest. The minimisation of err averages over the
+// triangles and can leave a single poor triangle in strongly graded meshes;
+// this step works on the worst one directly. A move is accepted only if it
+// raises the star's smallest angle and keeps the star valid, so the mesh's
+// minimum angle never falls. Returns the number of points moved.
+long long polish_min_angle(PlaneData& d, const PlaneTopology& topo, double below = 34.0);
+
 }  // namespace mg::improve

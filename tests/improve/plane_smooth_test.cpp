@@ -117,6 +117,34 @@ TEST(PlaneSmooth, NonConvexStarIsNotInverted) {
   optimize_points(o, topo, std::vector<double>(6, 1.0), FunctionalOptions{ShapeTerm::ScaleFree, 1, 1});
   EXPECT_TRUE(valid(to_mesh(o, m)));
   EXPECT_LT(o.p(0)[0], 0.1);  // never crossed the reflex corner
+  PlaneData pm = plane_data(m);
+  polish_min_angle(pm, topo, 60);
+  EXPECT_TRUE(valid(to_mesh(pm, m)));
+  EXPECT_GE(min_angle(pm), min_angle(plane_data(m)));
+}
+
+TEST(PlaneSmooth, PolishRaisesTheMinimumAngle) {
+  const Mesh grid = jittered(samples::unit_square(10), 0.35 / 10, 13);
+  const Mesh front = jittered(test::front_mesh({front2d::test::regular_polygon(0, 0, 1, 15)}, 0.1), 0.02, 14);
+  for (const Mesh* m : {&grid, &front}) {
+    ASSERT_TRUE(valid(*m));
+    PlaneData d = plane_data(*m);
+    const PlaneTopology topo = build_topology(d);
+    const double start = min_angle(d);
+    ASSERT_LT(start, 30);
+    EXPECT_GT(polish_min_angle(d, topo, 34), 0);
+    EXPECT_GT(min_angle(d), start);
+    for (int sweep = 0; sweep < 3; ++sweep) {  // never falls
+      const double before = min_angle(d);
+      polish_min_angle(d, topo, 34);
+      EXPECT_GE(min_angle(d), before);
+    }
+    EXPECT_TRUE(valid(to_mesh(d, *m)));
+    expect_fixed_points_kept(d, *m);
+  }
+  // Points whose stars are all good enough stay.
+  PlaneData d = plane_data(samples::unit_square(4));
+  EXPECT_EQ(polish_min_angle(d, build_topology(d), 44.0), 0);  // the grid's angles: 45, 45, 90
 }
 
 TEST(PlaneFunctional, StarGradientMatchesDifferences) {
