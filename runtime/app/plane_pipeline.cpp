@@ -5,6 +5,7 @@
 #include <map>
 
 #include "front2d/mesher2d.h"
+#include "geom2d/bem_size_field.h"
 #include "geom2d/boundary_mesh.h"
 #include "geom2d/boundary_subdivision.h"
 #include "geom2d/in2d_reader.h"
@@ -67,7 +68,14 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     in.segments = arr.segments;
     in.bc = arr.bc;
     in.domain = dom.domain;
-    const geom2d::CappedSizeField& size = sizes.emplace(dom.domain, bm.size_field(dom.domain)).first->second;
+    // Section 6: h extended from the boundary by the BEM Laplace solve for
+    // boundaries up to kBemMaxSegments segments (dense O(N^3) solve), the
+    // graded point-source field above that.
+    const bool bem = geom2d::domain_segment_count(bm, dom.domain) <= geom2d::kBemMaxSegments;
+    const geom2d::CappedSizeField& size =
+        sizes.emplace(dom.domain, bem ? geom2d::CappedSizeField(geom2d::make_bem_size_field(bm, dom.domain), dom.maxh)
+                                      : bm.size_field(dom.domain))
+            .first->second;
     const front2d::Result res =
         front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
     if (!res.ok) {

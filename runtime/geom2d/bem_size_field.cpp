@@ -142,7 +142,10 @@ double BemSizeField::finish(double v) const {
   return std::min(v, opt_.cap);
 }
 
-double BemSizeField::h_direct(const Vec2& x) const { return finish(u(x)); }
+double BemSizeField::h_direct(const Vec2& x) const {
+  const double v = finish(u(x));
+  return opt_.limit ? std::min(v, opt_.limit->h(x)) : v;
+}
 
 double BemSizeField::h(const Vec2& x) const {
   if (nodes_.empty()) return h_direct(x);
@@ -160,8 +163,8 @@ double BemSizeField::h(const Vec2& x) const {
   if (nd->kind == 2) return h_direct(x);
   const double s = std::clamp((x.x() - nd->lo.x()) / nd->size, 0.0, 1.0);
   const double t = std::clamp((x.y() - nd->lo.y()) / nd->size, 0.0, 1.0);
-  const double v = (1 - t) * ((1 - s) * nd->v[0] + s * nd->v[1]) + t * ((1 - s) * nd->v[2] + s * nd->v[3]);
-  return finish(v);
+  const double v = finish((1 - t) * ((1 - s) * nd->v[0] + s * nd->v[1]) + t * ((1 - s) * nd->v[2] + s * nd->v[3]));
+  return opt_.limit ? std::min(v, opt_.limit->h(x)) : v;
 }
 
 void BemSizeField::build_cache() {
@@ -296,6 +299,7 @@ std::shared_ptr<BemSizeField> make_bem_size_field(const BoundaryMesh& m, int dom
     }
   }
   if (d.maxh > 0) opt.cap = std::min(opt.cap, d.maxh);
+  if (!opt.limit) opt.limit = m.size;
   return std::make_shared<BemSizeField>(loops, values, opt);
 }
 

@@ -53,6 +53,11 @@ struct BemOptions {
   double cache_tol = 1e-3;   // relative bilinear interpolation error at check points
   double near_factor = 2.0;  // direct evaluation within this many segment lengths
   int max_depth = 12;        // quadtree depth limit
+  // Optional: h = min(BEM value, limit->h(x)). The harmonic extension has no
+  // bound on |grad h| (near a small hole it grows like a logarithm), and the
+  // front without the curvilinear system of section 6 needs a graded h;
+  // make_bem_size_field limits by the boundary's graded point-source field.
+  std::shared_ptr<const SizeField> limit;
 };
 
 class BemSizeField : public SizeField {
@@ -104,7 +109,8 @@ class BemSizeField : public SizeField {
 };
 
 // The BEM field of one domain of a subdivided boundary: boundary values are
-// the segment lengths (paper section 6), the cap is the domain's maxh.
+// the segment lengths (paper section 6), the cap is the domain's maxh, the
+// limit (unless opt.limit is set) the boundary's graded field m.size.
 std::shared_ptr<BemSizeField> make_bem_size_field(const BoundaryMesh& m, int domain, BemOptions opt = {});
 
 // Number of boundary segments of a domain (for choosing the field).

@@ -251,3 +251,24 @@ TEST(BemSizeField, FromSubdividedBoundary) {
   }
   EXPECT_GT(checked, 20);
 }
+
+// The optional limit field bounds h from above everywhere, cached or direct.
+TEST(BemSizeField, LimitField) {
+  const Loops l = disc(200);
+  auto ps = std::make_shared<PointSourceSizeField>(10.0, 0.3);
+  ps->add(Vec2(1, 0), 0.5);
+  ps->build();
+  BemOptions o;
+  o.limit = ps;
+  const BemSizeField bem(l, sample(l, kQuadratic), o);
+  int limited = 0;
+  for (int i = -9; i <= 9; ++i)
+    for (int j = -9; j <= 9; ++j) {
+      const Vec2 x(0.1 * i, 0.1 * j);
+      if (x.norm() > 0.95) continue;
+      EXPECT_LE(bem.h(x), ps->h(x));
+      EXPECT_LE(bem.h_direct(x), ps->h(x));
+      if (ps->h(x) < bem.u(x) - 1e-9) ++limited;
+    }
+  EXPECT_GT(limited, 10);
+}
