@@ -43,7 +43,8 @@
 
 namespace mg::geom2d {
 
-// The dense solve for 2000 segments takes about 0.3 s (bench/bem_bench.cpp).
+// The dense solve (assembly + LU) for 2000 segments takes about 0.56 s CPU
+// on the shared 2-core box, 3000 about 1.6 s (bench/bem_bench.cpp).
 constexpr int kBemMaxSegments = 2000;
 
 struct BemOptions {
