@@ -6,3 +6,4 @@ cd "$(dirname "$0")/.."
 scripts/deps.sh --tools
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j2 "$@"
+scripts/robustness.sh  # sanitizer and fuzz jobs (issue 9); MESHER_SKIP_ROBUSTNESS=1 skips locally
