@@ -734,7 +734,11 @@ def main():
     commit = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     if a.build:
-        mesher, full = snapshot_build(REPO / "build-bench", a.jobs)
+        try:
+            mesher, full = snapshot_build(REPO / "build-bench", a.jobs)
+        except subprocess.CalledProcessError as e:
+            sys.exit(f"compare_peers: building the committed HEAD failed ({' '.join(map(str, e.cmd[:3]))} ...); "
+                     "rerun the command in build-bench/head to see why, or pass --mesher PATH")
         built_from = f"commit {full[:10]} (git archive of HEAD, build-bench/head)"
     else:
         mesher = Path(a.mesher) if a.mesher else REPO / "build-bench" / "bin" / "mesher"
