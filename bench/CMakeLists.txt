@@ -1,4 +1,4 @@
-# Google Benchmark programs: bench/*_bench.cpp -> bench_NAME.
+# Google Benchmark programs: bench/NAME_bench.cpp -> build/bench/NAME_bench.
 find_package(benchmark REQUIRED)
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${benches})
