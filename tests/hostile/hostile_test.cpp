@@ -361,7 +361,10 @@ TEST(HostileIn2d, ThousandsOfSegments) {
   EXPECT_LT(t, 30.0);
 }
 
-TEST(HostileIn2d, LargeFileReadsInLinearTimeSlow) {
+// Disabled in ctest: it compares wall-clock times, which a loaded machine
+// makes flaky (tests must not time things; see DEVELOPERS). Run it by hand with
+// --gtest_also_run_disabled_tests; a counter-based check is still to be written.
+TEST(HostileIn2d, DISABLED_LargeFileReadsInLinearTimeSlow) {
   // 8x apart: a quadratic reader takes 8x as long per byte at the larger.
   const std::string small = polygon_in2d(10000), large = polygon_in2d(80000);
   Outcome o;
@@ -404,7 +407,10 @@ TEST(HostileMesh, TruncatedAtEveryTenthOfTheFile) {
 // would take 17x as long per byte at the larger one. The bound (6x) is
 // generous because caches and a loaded shared machine make the per-byte
 // time of a linear reader grow too (measured: up to 4x at 30 MB).
-TEST(HostileMesh, LargeFilesReadInLinearTimeSlow) {
+// Disabled in ctest: it compares wall-clock times, which a loaded machine
+// makes flaky (tests must not time things; see DEVELOPERS). Run it by hand with
+// --gtest_also_run_disabled_tests; a counter-based check is still to be written.
+TEST(HostileMesh, DISABLED_LargeFilesReadInLinearTimeSlow) {
   for (const char* ext : {".vol", ".msh", ".mesh"}) {
     // 20 and 50 cells per side: about 1.5 and 25 MB as .vol.
     const int ns = 20, nl = 50;
