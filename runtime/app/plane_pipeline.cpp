@@ -79,10 +79,8 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     const front2d::Result res =
         front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
     if (!res.ok) {
-      char where[160];
-      std::snprintf(where, sizeof where, " (domain %d, front segment (%.6g, %.6g)-(%.6g, %.6g), class %d)",
-                    dom.domain, res.where[0], res.where[1], res.where[2], res.where[3], res.stuck_class);
-      error = "plane front failed: " + res.error + where;
+      // res.error already names the stuck front segment and its class.
+      error = "plane front failed in domain " + std::to_string(dom.domain) + ": " + res.error;
       return false;
     }
     const int nlocal = static_cast<int>(arr.point_ids.size());
