@@ -3,8 +3,8 @@
 // exit 2 with file:line:col; the later stages are refused.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "run_mesher.h"
+
 
 #include <filesystem>
 #include <fstream>
@@ -13,35 +13,15 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using mesher_test::mesher;
+using mesher_test::Result;
+using mesher_test::slurp;
+using mesher_test::tmp;
 
 namespace {
 
-const std::string kMesher = std::string(MESHER_BINARY_DIR) + "/bin/mesher";
 const std::string kGeo = std::string(MESHER_SOURCE_DIR) + "/examples/csg/";
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path tmp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mesher_csg_cli_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
-
-Result mesher(const std::string& args) {
-  const fs::path out = tmp("stdout"), err = tmp("stderr");
-  const int rc = std::system((kMesher + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
-}
 
 // The number after "key": in a JSON text (first occurrence), or -1.
 double json_value(const std::string& json, const std::string& key) {

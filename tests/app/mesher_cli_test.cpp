@@ -2,7 +2,8 @@
 // usage errors with exit status 2, --check on valid and broken meshes.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include "run_mesher.h"
+
 
 #include <filesystem>
 #include <fstream>
@@ -13,34 +14,13 @@
 #include "mesh/mesh_samples.h"
 
 namespace fs = std::filesystem;
+using mesher_test::mesher;
+using mesher_test::Result;
+using mesher_test::slurp;
+using mesher_test::tmp;
 
 namespace {
 
-const std::string kMesher = std::string(MESHER_BINARY_DIR) + "/bin/mesher";
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path tmp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mesher_cli_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
-
-Result mesher(const std::string& args) {
-  const fs::path out = tmp("stdout"), err = tmp("stderr");
-  const int rc = std::system((kMesher + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
-}
 
 TEST(MesherCli, HelpListsEveryOptionWithDefaults) {
   Result r = mesher("--help");

@@ -1,0 +1,44 @@
+// Running build/bin/mesher from a test: exit status, stdout and stderr.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace mesher_test {
+
+namespace fs = std::filesystem;
+
+inline const std::string kMesher = std::string(MESHER_BINARY_DIR) + "/bin/mesher";
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A file in this test process's own temporary folder.
+inline fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mesher_cli_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+inline Result mesher(const std::string& args) {
+  const fs::path out = tmp("stdout"), err = tmp("stderr");
+  const int rc = std::system((kMesher + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
+}
+
+}  // namespace mesher_test
