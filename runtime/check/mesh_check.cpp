@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include "check/centroid.h"
 #include "check/orientation.h"
 
 namespace mg::check {
@@ -46,13 +47,6 @@ std::string Report::to_string() const {
 }
 
 namespace {
-
-Vec3 centroid(const Mesh& m, const Index* v, int n) {
-  Vec3 c{0, 0, 0};
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) c[size_t(k)] += m.point(v[i])[size_t(k)] / n;
-  return c;
-}
 
 Vec3 bbox_centre(const Mesh& m) {
   auto b = m.bounding_box();

@@ -9,18 +9,12 @@
 #include <unordered_map>
 
 #include "check/mesh_check.h"
+#include "check/centroid.h"
 #include "check/orientation.h"
 #include "check/triangle_intersection.h"
 
 namespace mg::check {
 namespace {
-
-Vec3 centroid(const Mesh& m, const Index* v, int n) {
-  Vec3 c{0, 0, 0};
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) c[size_t(k)] += m.point(v[i])[size_t(k)] / n;
-  return c;
-}
 
 bool degenerate(const Mesh& m, const Triangle& t) {
   if (t.v[0] == t.v[1] || t.v[1] == t.v[2] || t.v[0] == t.v[2]) return true;
