@@ -411,6 +411,8 @@ void PlaneMesher::run() {
   res_.xy.reserve(res_.xy.size() + static_cast<size_t>(expected));
 
   while (!front_.empty()) {
+    if (opt_.progress && res_.stats.steps % 1024 == 0)
+      opt_.progress(static_cast<long long>(res_.triangles.size() / 3), front_.size());
     const int base = front_.pop_base();
     if (res_.stats.steps++ >= max_steps) {
       fail("step limit reached", base);
@@ -454,6 +456,7 @@ void PlaneMesher::run() {
   res_.stats.matches = ss.matches;
   res_.stats.zone_rejects = ss.zone_rejects;
   res_.stats.real_rejects = ss.real_rejects;
+  if (opt_.progress) opt_.progress(static_cast<long long>(res_.triangles.size() / 3), front_.size());
   finish();  // on failure: the partial mesh, for inspection
   res_.ok = front_.empty();
 }

@@ -46,6 +46,10 @@ struct Options {
   // The map to reference position; nullptr: the similarity of a locally
   // constant h. The hook for the curvilinear system of section 6.
   BaseMap* map = nullptr;
+  // Progress report: called from the main loop about every 1000 steps and
+  // once at the end with the triangles made so far and the front's size
+  // (nullptr: off). For a progress display; must not touch the mesher.
+  std::function<void(long long triangles, int front_size)> progress;
 };
 
 struct Stats {

@@ -187,6 +187,25 @@ TEST(Front2dEngine, SuppliedReferenceMapIsUsed) {
   EXPECT_EQ(a.triangles, b.triangles);
 }
 
+// The progress hook: called every ~1000 steps and once at the end, with the
+// count of triangles made so far (non-decreasing without repairs) and an
+// empty front at the end of a successful run.
+TEST(Front2dEngine, ProgressHookReportsTrianglesAndFront) {
+  const Input in = test::polygon_input({test::rectangle(0, 0, 1, 1)}, constant(0.01));
+  std::vector<std::pair<long long, int>> calls;
+  Options opt;
+  opt.progress = [&](long long t, int f) { calls.emplace_back(t, f); };
+  const Result r = mesh_domain(in, constant(0.01), opt);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GE(calls.size(), 2u);
+  EXPECT_LE(static_cast<long long>(calls.size()), r.stats.steps / 1000 + 2);
+  EXPECT_EQ(calls.back().first, static_cast<long long>(r.triangles.size() / 3));
+  EXPECT_EQ(calls.back().second, 0);
+  EXPECT_GT(calls[calls.size() / 2].second, 0);
+  if (r.stats.repairs == 0)
+    for (size_t i = 1; i < calls.size(); ++i) EXPECT_LE(calls[i - 1].first, calls[i].first);
+}
+
 TEST(Front2dEngine, RejectsBadInput) {
   Input in;
   in.xy = {0, 0, 1, 0, 0, 1};
