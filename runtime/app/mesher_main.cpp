@@ -15,6 +15,7 @@
 #include "app/options.h"
 #include "app/plane_pipeline.h"
 #include "app/report.h"
+#include "app/summary.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
 #include "csg/parse_error.h"
@@ -50,18 +51,30 @@ InputKind input_kind(const std::string& path) {
   return InputKind::Unknown;
 }
 
+// --check: read, validate, and print the same summary as after meshing
+// (on stdout: it is the result); --report FILE.json gets its figures.
 int check_file(const mg::app::Options& o) {
+  mg::app::StageTimes times;
+  auto t = std::chrono::steady_clock::now();
   mg::Mesh m = mg::io::read_mesh(o.check_file);
-  const mg::check::Report rep = mg::check::check_mesh(m);
-  std::cout << o.check_file << ": " << m.num_points() << " points, " << m.num_tets() << " tets, "
-            << m.num_triangles() << " triangles, " << m.num_segments() << " segments\n";
-  if (m.num_tets() > 0)
-    std::cout << mg::check::to_string(mg::check::tet_mesh_quality(m));
-  else if (m.num_triangles() > 0)
-    std::cout << mg::check::to_string(mg::check::triangle_mesh_quality(m));
-  if (!rep.ok) {
-    std::cerr << rep.to_string();
-    std::cerr << o.check_file << ": invalid mesh (" << rep.num_problems << " problems)\n";
+  times.add("read", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  t = std::chrono::steady_clock::now();
+  const mg::check::Report chk = mg::check::check_mesh(m);
+  times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  const mg::app::Summary sum = mg::app::summarize(m, times);
+  std::cout << mg::app::to_text(sum, o.check_file);
+  if (!o.report.empty()) {
+    mg::app::Report rep;
+    rep.set("input", o.check_file);
+    rep.set("dimension", m.dim());
+    rep.set("ok", chk.ok);
+    if (!chk.ok) rep.set("error", chk.to_string());
+    mg::app::add_to_report(sum, rep);
+    rep.write(o.report);
+  }
+  if (!chk.ok) {
+    std::cerr << chk.to_string();
+    std::cerr << o.check_file << ": invalid mesh (" << chk.num_problems << " problems)\n";
     return 1;
   }
   std::cout << o.check_file << ": valid\n";
@@ -100,34 +113,12 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   for (const std::string& f : o.outputs) mg::io::write_mesh(mesh, f, wo);
   times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
 
-  const mg::check::TriangleQuality q = mg::check::triangle_mesh_quality(mesh);
-  std::map<int, long long> per_domain;
-  for (const auto& tri : mesh.triangles()) ++per_domain[tri.domain];
-  double total = 0;
-  for (const auto& [stage, sec] : times.seconds) total += sec;
+  const mg::app::Summary sum = mg::app::summarize(mesh, times);
   rep.set("ok", true);
-  rep.set("points", static_cast<long long>(mesh.num_points()));
-  rep.set("triangles", static_cast<long long>(mesh.num_triangles()));
-  rep.set_json("quality", mg::check::to_json(q));
-  rep.set_json("timings_s", times.to_json());
+  mg::app::add_to_report(sum, rep);
   if (!o.quiet) {
-    std::cout << o.input << ": " << mesh.num_points() << " points, " << mesh.num_triangles()
-              << " triangles in " << per_domain.size() << " domain" << (per_domain.size() == 1 ? "" : "s")
-              << " (";
-    bool first = true;
-    for (const auto& [d, n] : per_domain) {
-      std::cout << (first ? "" : ", ") << "domain " << d << ": " << n;
-      first = false;
-    }
-    std::printf("), %zu boundary segments; valid; %.3f s (", mesh.segments().size(), total);
-    first = true;
-    for (const auto& [stage, sec] : times.seconds) {
-      std::printf("%s%s %.3f", first ? "" : ", ", stage.c_str(), sec);
-      first = false;
-    }
-    std::printf(").\n");
-    std::cout << mg::check::to_string(q);
-    for (const std::string& f : o.outputs) std::cout << "wrote " << f << "\n";
+    std::cerr << mg::app::to_text(sum, o.input);
+    for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   return 0;
 }

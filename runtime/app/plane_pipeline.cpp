@@ -1,5 +1,7 @@
 #include "app/plane_pipeline.h"
 
+#include "app/progress.h"
+
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -20,25 +22,18 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::string StageTimes::to_json() const {
-  std::string out = "{";
-  for (size_t i = 0; i < seconds.size(); ++i)
-    out += (i ? ", " : "") + json_string(seconds[i].first) + ": " + json_number(seconds[i].second);
-  return out + "}";
-}
-
 bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error) {
   auto t = std::chrono::steady_clock::now();
   const geom2d::Geometry2D geo = geom2d::read_in2d(o.input);
   times.add("read", since(t));
 
-  t = std::chrono::steady_clock::now();
+  Progress boundary("boundary", o, "segments", &times);
   geom2d::SubdivisionOptions sub;
   if (o.maxh > 0) sub.maxh = o.maxh;
   sub.grading = o.grading;
   sub.curvature_factor = 1.0 / o.curvature_safety;
   const geom2d::BoundaryMesh bm = geom2d::subdivide_boundary(geo, sub);
-  times.add("boundary", since(t));
+  boundary.done(static_cast<long long>(bm.segments.size()));
   rep.set("boundary_segments", static_cast<long long>(bm.segments.size()));
 
   // The boundary points first, shared by all domains; each domain's new
@@ -54,12 +49,28 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     out.add_segment(seg);
   }
 
-  t = std::chrono::steady_clock::now();
+  // Section 6: h extended from the boundary by the BEM Laplace solve for
+  // boundaries up to kBemMaxSegments segments (dense O(N^3) solve, up to
+  // about a second), the graded point-source field above that. Its own
+  // stage, so the front's rate is the front's.
+  Progress size_stage("size field", o, "domains", &times);
+  std::map<int, geom2d::CappedSizeField> sizes;  // per domain, also for the improver
+  for (const auto& dom : bm.domains) {
+    if (dom.loops.empty()) continue;
+    const bool bem = geom2d::domain_segment_count(bm, dom.domain) <= geom2d::kBemMaxSegments;
+    sizes.emplace(dom.domain, bem ? geom2d::CappedSizeField(geom2d::make_bem_size_field(bm, dom.domain), dom.maxh)
+                                  : bm.size_field(dom.domain));
+    size_stage.update(static_cast<long long>(sizes.size()));
+  }
+  size_stage.done(static_cast<long long>(sizes.size()));
+
+  // One display for all domains: triangles of the finished domains plus
+  // those of the current one.
+  Progress front("front", o, "triangles", &times);
   front2d::Options fo;
   fo.interpret = o.interpret;
   long long steps = 0, repairs = 0;
   int highest_class = 1;
-  std::map<int, geom2d::CappedSizeField> sizes;  // per domain, for the improver
   for (const auto& dom : bm.domains) {
     if (dom.loops.empty()) continue;
     const geom2d::DomainArrays arr = geom2d::domain_arrays(bm, dom.domain);
@@ -68,14 +79,9 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     in.segments = arr.segments;
     in.bc = arr.bc;
     in.domain = dom.domain;
-    // Section 6: h extended from the boundary by the BEM Laplace solve for
-    // boundaries up to kBemMaxSegments segments (dense O(N^3) solve), the
-    // graded point-source field above that.
-    const bool bem = geom2d::domain_segment_count(bm, dom.domain) <= geom2d::kBemMaxSegments;
-    const geom2d::CappedSizeField& size =
-        sizes.emplace(dom.domain, bem ? geom2d::CappedSizeField(geom2d::make_bem_size_field(bm, dom.domain), dom.maxh)
-                                      : bm.size_field(dom.domain))
-            .first->second;
+    const geom2d::CappedSizeField& size = sizes.at(dom.domain);
+    const long long before = out.num_triangles();
+    fo.progress = [&front, before](long long triangles, int) { front.update(before + triangles); };
     const front2d::Result res =
         front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
     if (!res.ok) {
@@ -97,18 +103,18 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     repairs += res.stats.repairs;
     highest_class = std::max(highest_class, res.stats.highest_class);
   }
-  times.add("front", since(t));
+  front.done(out.num_triangles());
   rep.set("front_steps", steps);
   rep.set("front_repairs", repairs);
   rep.set("front_highest_class", highest_class);
 
   if (o.optimize_steps > 0) {  // section 7: swaps and smoothing
-    t = std::chrono::steady_clock::now();
+    Progress improve("improve", o, "triangles", &times);
     improve::PlaneImproveOptions io;
     io.sweeps = o.optimize_steps;
     const auto st = improve::improve_plane(
         out, [&](double x, double y, int d) { return sizes.at(d).h(geom2d::Vec2(x, y)); }, io);
-    times.add("improve", since(t));
+    improve.done(out.num_triangles());
     rep.set("improve_min_angle_before", st.min_angle_before);
     rep.set("improve_min_angle_after", st.min_angle_after);
     rep.set("improve_functional_before", st.functional_before);

@@ -8,17 +8,13 @@
 
 #include "app/options.h"
 #include "app/report.h"
+#include "app/summary.h"
 #include "mesh/mesh.h"
 
 namespace mg::app {
 
-struct StageTimes {
-  std::vector<std::pair<std::string, double>> seconds;
-  void add(const std::string& stage, double s) { seconds.emplace_back(stage, s); }
-  std::string to_json() const;
-};
-
-// Meshes o.input. Throws geom2d::InputError for bad input; returns false
+// Meshes o.input, showing progress (app/progress.h) for the boundary, the
+// front and the improvement and recording their times. Throws geom2d::InputError for bad input; returns false
 // with `error` set (naming the stage and the place) if meshing fails.
 bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error);
 

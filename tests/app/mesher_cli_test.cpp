@@ -106,7 +106,7 @@ TEST(MesherPlane, MeshesAnExampleWritesValidFilesAndAReport) {
   Result r = mesher(kExamples + "lens.in2d -o " + vol.string() + " -o " + vtu.string() + " --report " +
                     rep.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("triangles"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("80 triangles"), std::string::npos) << r.err;
   ASSERT_TRUE(fs::exists(vol));
   ASSERT_TRUE(fs::exists(vtu));
   // What we wrote passes our own independent reading and checking.
@@ -121,7 +121,7 @@ TEST(MesherPlane, TwoMaterialsConform) {
   const fs::path vol = tmp("lshape.vol");
   Result r = mesher(kExamples + "lshape_two_materials.in2d -o " + vol.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("2 domains"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("(2 domains)"), std::string::npos) << r.err;
   EXPECT_EQ(mesher("--check " + vol.string()).status, 0);
 }
 

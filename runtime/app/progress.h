@@ -1,0 +1,67 @@
+// The progress display on stderr (issue 7, "What a person sees"): one per
+// stage that can take more than a second, showing the stage, the elements
+// made so far, the rate and the elapsed time.
+//
+//   mg::app::Progress p("front", opts, "triangles");
+//   for (...) p.update(n);          // as often as you like
+//   p.done(n);                      // final count; records the stage time
+//
+// On a terminal the line is redrawn in place ("\r", about 10 times a
+// second); otherwise one line per stage is printed when it ends, and for
+// long stages also one at most every 5 s while it runs; with --quiet
+// nothing. The environment variable MESHER_PROGRESS=tty|lines|off forces a
+// mode (for tests and for logs of terminals).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "app/options.h"
+
+namespace mg::app {
+
+struct StageTimes;
+
+enum class ProgressMode { Off, Tty, Lines };
+
+// The mode for stderr under these options: Off with --quiet, else the
+// MESHER_PROGRESS override, else Tty when stderr is a terminal.
+ProgressMode progress_mode(const Options& o);
+
+class Progress {
+ public:
+  // `times` (optional) receives (stage, seconds) at done().
+  Progress(std::string stage, const Options& o, std::string unit = "elements", StageTimes* times = nullptr);
+  Progress(std::string stage, ProgressMode mode, std::string unit = "elements", StageTimes* times = nullptr);
+  // A stage left without done() (an exception, a failure) prints its line
+  // ending in "failed": the display names the stage that failed.
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  // Cheap: a counter test on most calls; the clock is read every
+  // `stride_` calls, the stride adapting so that reads are about 1-20 ms
+  // apart whether update() comes every nanosecond or every second.
+  void update(long long n) {
+    count_ = n;
+    if (mode_ != ProgressMode::Off && ++calls_ >= stride_) tick();
+  }
+  void done(long long n);
+  double elapsed() const;
+  long long count() const { return count_; }
+
+ private:
+  void tick();
+  std::string line(double seconds) const;
+  void print(bool final_line, const char* tail);
+
+  std::string stage_, unit_;
+  ProgressMode mode_;
+  StageTimes* times_;
+  std::chrono::steady_clock::time_point start_, last_print_, last_check_;
+  long long count_ = 0;
+  unsigned calls_ = 0, stride_ = 1;
+  bool finished_ = false, drawn_ = false;
+};
+
+}  // namespace mg::app
