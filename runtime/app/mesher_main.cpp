@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
         return 2;
       }
     if (kind == InputKind::Csg) {
-      if (o.stage != mg::app::Stage::Points && o.stage != mg::app::Stage::Edges) {
-        std::cerr << "mesher: error: --stage surface and volume are not built yet\n";
+      if (o.stage == mg::app::Stage::Volume) {
+        std::cerr << "mesher: error: --stage volume is not built yet\n";
         return 1;
       }
       mg::app::Report rep;
