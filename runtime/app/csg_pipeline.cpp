@@ -12,6 +12,8 @@
 #include "edges/find_edges.h"
 #include "io/atomic_file.h"
 #include "io/write_mesh.h"
+#include "check/mesh_check.h"
+#include "surface/mesh_surfaces.h"
 
 namespace mg::app {
 namespace {
@@ -54,6 +56,73 @@ std::string edge_list_json(const edges::EdgeSet& es) {
   return s + (es.edges.empty() ? "]" : "\n  ]");
 }
 
+// --stage surface (issue 5): mesh all faces, check the result (closed,
+// oriented, no intersections, points on their surfaces), write -o files.
+int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
+                      Report& rep) {
+  auto t = std::chrono::steady_clock::now();
+  surface::SurfaceOptions so;
+  so.maxh = o.maxh;
+  so.grading = o.grading;
+  so.curvature_safety = o.curvature_safety;
+  so.optimize_steps = o.optimize_steps;
+  so.interpret = o.interpret;
+  const surface::SurfaceResult sr = surface::mesh_surfaces(g, es, so);
+  times.add("surface", since(t));
+  const Mesh& m = sr.mesh;
+  auto surface_json = [&](bool closed) {
+    return "{\"faces\": " + std::to_string(m.num_face_descriptors()) + ", \"triangles\": " +
+           std::to_string(m.num_triangles()) + ", \"points\": " + std::to_string(m.num_points()) +
+           ", \"min_angle\": " + json_number(sr.stats.min_angle) + ", \"min_angle_before_improve\": " +
+           json_number(sr.stats.min_angle_before) + ", \"improved\": " + (sr.stats.improved ? "true" : "false") +
+           ", \"closed\": " + (closed ? "true" : "false") + ", \"applied\": " + std::to_string(sr.stats.applied) +
+           ", \"class_raises\": " + std::to_string(sr.stats.class_raises) + ", \"repairs\": " +
+           std::to_string(sr.stats.repairs) + ", \"highest_class\": " + std::to_string(sr.stats.highest_class) + "}";
+  };
+  auto failed = [&](const std::string& what) {
+    std::cerr << "mesher: error: surface: " << what << "\n";
+    rep.set_json("surface", surface_json(false));
+    rep.set_json("timings_s", times.to_json());
+    rep.set("ok", false);
+    rep.set("error", "surface: " + what);
+    return 1;
+  };
+  if (!sr.ok) return failed(sr.error);
+  t = std::chrono::steady_clock::now();
+  const check::Report cr = check::check_surface_mesh(m);
+  Index where = -1;
+  const auto bb = m.bounding_box();
+  const double diag = std::hypot(bb[1][0] - bb[0][0], bb[1][1] - bb[0][1], bb[1][2] - bb[0][2]);
+  const double dist = surface::max_surface_distance(g, m, &where);
+  times.add("check", since(t));
+  if (!cr.ok) return failed("check: " + cr.to_string());
+  if (!(dist <= 1e-10 * diag)) {
+    const Vec3& p = m.point(where);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "point %d at (%.12g, %.12g, %.12g) is %.3g off its surface", where, p[0], p[1],
+                  p[2], dist);
+    return failed(buf);
+  }
+  rep.set_json("surface", surface_json(true));
+  t = std::chrono::steady_clock::now();
+  io::WriteOptions wo;
+  wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
+  for (const std::string& f : o.outputs) io::write_mesh(m, f, wo);
+  times.add("write", since(t));
+  rep.set("ok", true);
+  rep.set_json("timings_s", times.to_json());
+  if (!o.quiet) {
+    std::printf("%s: surface mesh of %d faces, %d triangles, %d points, min angle %.2f deg", o.input.c_str(),
+                m.num_face_descriptors(), m.num_triangles(), m.num_points(), sr.stats.min_angle);
+    double total = 0;
+    for (const auto& [stage, sec] : times.seconds) total += sec;
+    std::printf("; %.3f s.\n", total);
+    std::fflush(stdout);
+    for (const std::string& f : o.outputs) std::cout << "wrote " << f << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_csg(const Options& o, Report& rep) {
@@ -61,16 +130,17 @@ int run_csg(const Options& o, Report& rep) {
     std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
     return 2;
   }
+  const bool want_surface = o.stage == Stage::Surface;
   for (const std::string& f : o.outputs)
-    if (io::format_of(f) != io::MeshFormat::Vtu) {
+    if (!want_surface && io::format_of(f) != io::MeshFormat::Vtu) {
       std::cerr << "mesher: error: output '" << f
                 << "': the points and edges stages write only .vtu files\n";
       return 2;
     }
-  const bool want_edges = o.stage == Stage::Edges;
+  const bool want_edges = o.stage == Stage::Edges || want_surface;
   rep.set("input", o.input);
   rep.set("dimension", 3);
-  rep.set("stage", want_edges ? "edges" : "points");
+  rep.set("stage", want_surface ? "surface" : want_edges ? "edges" : "points");
   StageTimes times;
 
   auto t = std::chrono::steady_clock::now();
@@ -119,6 +189,8 @@ int run_csg(const Options& o, Report& rep) {
     rep.set("error", "edges: " + all);
     return 1;
   }
+
+  if (want_surface) return run_surface_stage(o, g, es, times, rep);
 
   t = std::chrono::steady_clock::now();
   for (const std::string& f : o.outputs) {

@@ -1,0 +1,1 @@
+mesher_add_stage(size3d DEPS csg edges LIBS Eigen3::Eigen)

@@ -1,0 +1,180 @@
+#include "size3d/size_field3d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "edges/find_edges.h"
+
+namespace mg::size3d {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Newton on f along grad f (x -= f grad f / |grad f|^2), a few steps.
+bool project(const csg::Surface& s, Vec3& x, double tol) {
+  for (int it = 0; it < 12; ++it) {
+    const Vec3 gr = s.gradient(x);
+    const double g2 = gr.squaredNorm();
+    if (!(g2 > 0)) return false;
+    const Vec3 step = s.value(x) / g2 * gr;
+    x -= step;
+    if (step.norm() <= tol) return true;
+  }
+  return false;
+}
+
+double box_dist(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+  return (x.cwiseMax(lo).cwiseMin(hi) - x).norm();
+}
+}  // namespace
+
+int domain_at(const csg::Geometry& g, const Vec3& x) {
+  for (size_t t = 0; t < g.tlos.size(); ++t)
+    if (g.inside(g.tlos[t].node, x) == csg::Tri::Yes) return static_cast<int>(t) + 1;
+  return 0;
+}
+
+double max_curvature(const csg::Surface& s, const Vec3& x) {
+  const Vec3 gr = s.gradient(x);
+  const double gn = gr.norm();
+  if (!(gn > 0)) return 0;
+  const Vec3 n = gr / gn;
+  // Tangent basis t1, t2 of the plane normal to n.
+  const Vec3 a = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 t1 = n.cross(a).normalized();
+  const Vec3 t2 = n.cross(t1);
+  const csg::Mat3 H = s.hessian(x);
+  const double a11 = t1.dot(H * t1) / gn, a12 = t1.dot(H * t2) / gn, a22 = t2.dot(H * t2) / gn;
+  // Eigenvalues of the symmetric 2x2 shape operator.
+  const double m = 0.5 * (a11 + a22), d = std::sqrt(0.25 * (a11 - a22) * (a11 - a22) + a12 * a12);
+  return std::max(std::abs(m + d), std::abs(m - d));
+}
+
+SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const SizeOptions& opt)
+    : g_(&g), grading_(opt.grading) {
+  const double scale = edges::geometry_scale(g);
+  edges::EdgeOptions eo;
+  eo.maxh = opt.maxh;
+  eo.curvature_safety = opt.curvature_safety;
+  rules_ = edges::SizeRules::from(g, eo, scale);
+  // Edge points with their subdivision h.
+  for (const edges::Edge& e : es.edges)
+    for (size_t i = 0; i < e.points.size(); ++i)
+      if (i < e.h.size() && e.h[i] < rules_.global) add_source(e.points[i], e.h[i]);
+  // Face samples: grid nodes projected onto each surface that could ask for
+  // less than the global h (curved, or with a -maxh on it or its domains).
+  if (g.tlos.empty() || opt.samples_per_axis < 2) return;
+  Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
+  for (const csg::TopLevelObject& t : g.tlos) {
+    lo = lo.cwiseMin(t.bbox.lo);
+    hi = hi.cwiseMax(t.bbox.hi);
+  }
+  const int n = opt.samples_per_axis;
+  const Vec3 step = (hi - lo) / (n - 1);
+  const double cell = step.norm();
+  double dom_min = kInf;
+  for (double v : rules_.domain_maxh) dom_min = std::min(dom_min, v);
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    const csg::Surface& surf = g.surface(s);
+    const bool flat = surf.hessian_bound(csg::Box(lo, hi)) == 0;
+    if (flat && rules_.surface_maxh[s] >= rules_.global && dom_min >= rules_.global) continue;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          const Vec3 x0 = lo + Vec3(i * step.x(), j * step.y(), k * step.z());
+          if (std::abs(surf.distance_bound(x0)) > cell) continue;
+          Vec3 x = x0;
+          if (!project(surf, x, 1e-12 * scale) || (x - x0).norm() > cell) continue;
+          double hs = std::min(rules_.global, rules_.surface_maxh[s]);
+          const double kap = max_curvature(surf, x);
+          if (kap > 0) hs = std::min(hs, 1 / (kap * rules_.curvature_safety));
+          const Vec3 nrm = surf.gradient(x).normalized();
+          const double eps = 1e-7 * scale;
+          const int din = domain_at(g, x - eps * nrm), dout = domain_at(g, x + eps * nrm);
+          if (din == dout) continue;  // not a face here
+          hs = std::min({hs, rules_.domain_maxh[din], rules_.domain_maxh[dout]});
+          if (hs < rules_.global) add_source(x, hs);
+        }
+  }
+}
+
+void SizeField3d::add_source(const Vec3& p, double h) {
+  src_.push_back({p, h});
+  dirty_ = true;
+}
+
+int SizeField3d::build(int begin, int end, int depth) const {
+  Node nd;
+  nd.lo = nd.hi = src_[begin].p;
+  nd.min_h = kInf;
+  for (int i = begin; i < end; ++i) {
+    nd.lo = nd.lo.cwiseMin(src_[i].p);
+    nd.hi = nd.hi.cwiseMax(src_[i].p);
+    nd.min_h = std::min(nd.min_h, src_[i].h);
+  }
+  nd.begin = begin;
+  nd.end = end;
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.push_back(nd);
+  if (end - begin > 8 && depth < 60) {
+    int axis = 0;
+    const Vec3 ext = nd.hi - nd.lo;
+    if (ext.y() > ext[axis]) axis = 1;
+    if (ext.z() > ext[axis]) axis = 2;
+    const int mid = (begin + end) / 2;
+    std::nth_element(src_.begin() + begin, src_.begin() + mid, src_.begin() + end,
+                     [axis](const Source& a, const Source& b) { return a.p[axis] < b.p[axis]; });
+    const int c0 = build(begin, mid, depth + 1);
+    const int c1 = build(mid, end, depth + 1);
+    nodes_[id].child[0] = c0;
+    nodes_[id].child[1] = c1;
+  }
+  return id;
+}
+
+void SizeField3d::ensure_tree() const {
+  if (!dirty_) return;
+  nodes_.clear();
+  if (!src_.empty()) build(0, static_cast<int>(src_.size()), 0);
+  dirty_ = false;
+}
+
+double SizeField3d::graded(const Vec3& x, double best) const {
+  ensure_tree();
+  if (nodes_.empty()) return best;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[stack[--top]];
+    if (nd.min_h + grading_ * box_dist(x, nd.lo, nd.hi) >= best) continue;
+    if (nd.child[0] < 0) {
+      for (int i = nd.begin; i < nd.end; ++i)
+        best = std::min(best, src_[i].h + grading_ * (x - src_[i].p).norm());
+      continue;
+    }
+    // Nearer child last, so it is searched first.
+    const Node& c0 = nodes_[nd.child[0]];
+    const Node& c1 = nodes_[nd.child[1]];
+    const bool first0 = box_dist(x, c0.lo, c0.hi) <= box_dist(x, c1.lo, c1.hi);
+    stack[top++] = first0 ? nd.child[1] : nd.child[0];
+    stack[top++] = first0 ? nd.child[0] : nd.child[1];
+  }
+  return best;
+}
+
+double SizeField3d::h(const Vec3& x) const {
+  double best = rules_.global;
+  if (g_) best = std::min(best, rules_.domain_maxh[domain_at(*g_, x)]);
+  return graded(x, best);
+}
+
+double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) const {
+  double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
+                          rules_.domain_maxh[dout]});
+  const double kap = max_curvature(g_->surface(surface), x);
+  if (kap > 0) best = std::min(best, 1 / (kap * rules_.curvature_safety));
+  return graded(x, best);
+}
+
+}  // namespace mg::size3d

@@ -1,0 +1,86 @@
+// The 3D mesh-size field h(x) of the surface and volume meshers (paper
+// section 6: "the local mesh size is ... given by the user, curvature, and
+// grading"), shared by both so that faces and tets see the same h.
+//
+//   h(x) = min( global -h,
+//               -maxh of the domain containing x,
+//               min over point sources p of  h_p + grading * |x - p| )
+//
+// Point sources: every subdivided edge point with its edge h (so the faces
+// meet the edges with matching lengths), and samples on every face of
+// (curvature: smallest principal radius / curvature_safety; -maxh of the
+// surface and of the domains on either side). The grading term is the linear
+// limit h(x) <= h(p) + g |x - p| (g = --grading, Netgen's default 0.3).
+// Sources live in a static kd-tree whose nodes know their smallest h, so a
+// query prunes every node with min_h + g * dist(x, node box) >= best: exact
+// (no cell interpolation) at O(log n) typical cost.
+//
+// On a face, h_on_face() adds the exact local limits at x: the surface's
+// curvature at x, its -maxh, and the -maxh of both domains.
+#pragma once
+
+#include <vector>
+
+#include "csg/geometry.h"
+#include "edges/edge.h"
+#include "edges/subdivide.h"
+
+namespace mg::size3d {
+
+using csg::Vec3;
+
+struct SizeOptions {
+  double maxh = 0;              // global h; 0: the geometry's diameter
+  double grading = 0.3;         // g in h(x) <= h(p) + g |x - p|
+  double curvature_safety = 2;  // h <= smallest principal radius / safety
+  int samples_per_axis = 40;    // grid of surface samples for curvature/maxh sources
+};
+
+// Domain number of x: 1 + index of the first tlo containing x, 0 outside.
+int domain_at(const csg::Geometry& g, const Vec3& x);
+
+// Largest absolute principal curvature of surface s at x (x near the surface):
+// the Hessian restricted to the tangent plane over |grad f|.
+double max_curvature(const csg::Surface& s, const Vec3& x);
+
+class SizeField3d {
+ public:
+  SizeField3d() = default;
+  SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const SizeOptions& opt);
+
+  // The graded field anywhere (also outside all domains: then no domain maxh).
+  double h(const Vec3& x) const;
+  // The field on a face of surface `surface` between domains din and dout.
+  double h_on_face(const Vec3& x, int surface, int din, int dout) const;
+  // Adds a point source (before queries; rebuilds the tree lazily).
+  void add_source(const Vec3& p, double h);
+
+  double global() const { return rules_.global; }
+  double grading() const { return grading_; }
+  const edges::SizeRules& rules() const { return rules_; }
+  long num_sources() const { return static_cast<long>(src_.size()); }
+
+ private:
+  struct Source {
+    Vec3 p;
+    double h;
+  };
+  struct Node {
+    Vec3 lo, hi;
+    double min_h;
+    int begin, end;    // source range
+    int child[2] = {-1, -1};
+  };
+  int build(int begin, int end, int depth) const;
+  double graded(const Vec3& x, double best) const;
+  void ensure_tree() const;
+
+  const csg::Geometry* g_ = nullptr;
+  edges::SizeRules rules_;
+  double grading_ = 0.3;
+  mutable std::vector<Source> src_;  // reordered by the tree build
+  mutable std::vector<Node> nodes_;
+  mutable bool dirty_ = true;
+};
+
+}  // namespace mg::size3d

@@ -1,0 +1,546 @@
+#include "surface/face_mesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <unordered_map>
+
+#include "front2d/rule_step.h"
+#include "geom/intersect.h"
+#include "geom/predicates.h"
+#include "rules/environment.h"
+#include "rules/triangles_rules.h"
+#include "surface/box_tree3.h"
+
+namespace mg::surface {
+namespace {
+
+using front2d::Candidate;
+using rules::Rule;
+
+// The front of one face: directed segments a->b with the unmeshed face on
+// their left seen against the normal; a directed-edge hash finds the
+// reversed twin (fronts meet: both go), a BoxTree3 finds the environment.
+// Base choice as in the plane (front2d/front.h): lowest class, oldest first.
+class Front3 {
+ public:
+  struct Seg {
+    int a = -1, b = -1, cls = 1, stamp = 0;
+    bool alive() const { return a >= 0; }
+  };
+  void reset(const std::vector<Vec3>* pts, const Vec3& lo, const Vec3& hi) {
+    pts_ = pts;
+    const double l[3] = {lo.x(), lo.y(), lo.z()}, u[3] = {hi.x(), hi.y(), hi.z()};
+    tree_.reset(l, u);
+  }
+  int find(int a, int b) const {
+    auto it = by_edge_.find(key(a, b));
+    return it == by_edge_.end() ? -1 : it->second;
+  }
+  int add_or_cancel(int a, int b) {
+    const int twin = find(b, a);
+    if (twin >= 0) {
+      remove(twin);
+      return -1;
+    }
+    if (find(a, b) >= 0) return -2;  // the same directed segment twice: invalid front
+    int s;
+    if (!free_.empty()) {
+      s = free_.back();
+      free_.pop_back();
+    } else {
+      s = static_cast<int>(segs_.size());
+      segs_.emplace_back();
+    }
+    Seg& fs = segs_[s];
+    fs.a = a;
+    fs.b = b;
+    fs.cls = 1;
+    ++fs.stamp;
+    by_edge_.emplace(key(a, b), s);
+    double box[6];
+    const Vec3 &pa = (*pts_)[a], &pb = (*pts_)[b];
+    for (int k = 0; k < 3; ++k) {
+      box[k] = std::min(pa[k], pb[k]);
+      box[3 + k] = std::max(pa[k], pb[k]);
+    }
+    tree_.insert(s, box);
+    ++alive_;
+    enqueue(s);
+    return s;
+  }
+  void remove(int s) {
+    Seg& fs = segs_[s];
+    by_edge_.erase(key(fs.a, fs.b));
+    tree_.remove(s);
+    fs.a = fs.b = -1;
+    ++fs.stamp;
+    free_.push_back(s);
+    --alive_;
+  }
+  const Seg& seg(int s) const { return segs_[s]; }
+  int size() const { return alive_; }
+  bool empty() const { return alive_ == 0; }
+  void set_class(int s, int cls) {
+    segs_[s].cls = cls;
+    ++segs_[s].stamp;
+    enqueue(s);
+  }
+  int pop_base() {
+    for (auto& q : queue_)
+      while (!q.empty()) {
+        const auto [s, stamp] = q.front();
+        q.pop_front();
+        if (segs_[s].alive() && segs_[s].stamp == stamp) {
+          ++segs_[s].stamp;
+          q.push_front({s, segs_[s].stamp});
+          return s;
+        }
+      }
+    return -1;
+  }
+  long long gather(const double q[6], std::vector<int>& out) const { return tree_.query(q, out); }
+
+ private:
+  static std::uint64_t key(int a, int b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  }
+  void enqueue(int s) {
+    if (static_cast<int>(queue_.size()) <= segs_[s].cls) queue_.resize(segs_[s].cls + 1);
+    queue_[segs_[s].cls].push_back({s, segs_[s].stamp});
+  }
+  const std::vector<Vec3>* pts_ = nullptr;
+  std::vector<Seg> segs_;
+  std::vector<int> free_;
+  std::unordered_map<std::uint64_t, int> by_edge_;
+  BoxTree3 tree_;
+  std::vector<std::deque<std::pair<int, int>>> queue_;
+  int alive_ = 0;
+};
+
+class FaceMesher;
+
+class SurfaceValidator final : public front2d::Validator {
+ public:
+  explicit SurfaceValidator(FaceMesher& m) : m_(m) {}
+  bool accept(const Rule& rule, const Candidate& c) override;
+
+ private:
+  FaceMesher& m_;
+};
+
+class FaceMesher {
+ public:
+  FaceMesher(const csg::Surface& s, const FaceInfo& f, int fi, const SizeAt& h, std::vector<Vec3>& pts,
+             std::vector<char>& kind, const FaceMeshOptions& opt, FaceMeshResult& res)
+      : s_(s), f_(f), fi_(fi), h_(h), pts_(pts), kind_(kind), opt_(opt), res_(res),
+        set_(opt.rules ? *opt.rules : rules::gen_triangles::rule_set), validator_(*this) {}
+
+  void run();
+
+  // --- for the validator
+  const rules::Environment& env() const { return env_; }
+  const std::vector<int>& env_global() const { return env_global_; }
+  const Vec3& normal(int p) {
+    ensure_normals();
+    return nrm_[p];
+  }
+  Vec3 unit_normal(const Vec3& x) const { return s_.gradient(x).normalized(); }
+  // Reference <-> real (tangent plane of the current base).
+  void to_ref(const Vec3& x, double* r) const {
+    const Vec3 d = x - o_;
+    r[0] = d.dot(e1_) / h_base_;
+    r[1] = d.dot(e2_) / h_base_;
+  }
+  Vec3 from_ref(const double* r) const { return o_ + h_base_ * (r[0] * e1_ + r[1] * e2_); }
+  // Maps a rule's new point to the surface; false if it leaves the chart.
+  bool place(const double* r, Vec3& y) const {
+    const Vec3 x = from_ref(r);
+    y = x;
+    if (!project_to_surface(s_, y, tol_)) return false;
+    if ((y - x).norm() > 0.7 * h_base_) return false;
+    return unit_normal(y).dot(n_) > opt_.min_normal_dot;
+  }
+  const Vec3& base_normal() const { return n_; }
+  double base_h() const { return h_base_; }
+  const std::vector<Vec3>& pts() const { return pts_; }
+
+ private:
+  void ensure_normals() {
+    while (nrm_.size() < pts_.size()) nrm_.push_back(unit_normal(pts_[nrm_.size()]));
+  }
+  bool fail(const std::string& what, int seg);
+  void gather(int base);
+  void apply(const Rule& rule, const Candidate& c, int cls);
+  bool repair(int base, int max_level);
+  void index_triangle(int t);
+  int add_point(const Vec3& x) {
+    pts_.push_back(x);
+    kind_.push_back(kFacePoint);
+    return static_cast<int>(pts_.size()) - 1;
+  }
+  void add_triangle(int a, int b, int c) {
+    res_.triangles.push_back({a, b, c});
+    tri_alive_.push_back(1);
+    if (tri_tree_built_) index_triangle(static_cast<int>(tri_alive_.size()) - 1);
+    ++made_;
+    if (opt_.progress && made_ % 1000 == 0) opt_.progress(opt_.progress_offset + made_);
+  }
+  bool seed(const Vec3& p);
+
+  const csg::Surface& s_;
+  const FaceInfo& f_;
+  int fi_;
+  const SizeAt& h_;
+  std::vector<Vec3>& pts_;
+  std::vector<char>& kind_;
+  const FaceMeshOptions& opt_;
+  FaceMeshResult& res_;
+  const rules::RuleSet& set_;
+  SurfaceValidator validator_;
+  Front3 front_;
+  double tol_ = 0;
+  // The current base's frame.
+  Vec3 o_, e1_, e2_, n_;
+  double h_base_ = 1;
+  std::vector<Vec3> nrm_;  // unit normal per point (this face's surface)
+  rules::Environment env_{2};
+  std::vector<int> env_global_;
+  std::vector<int> local_of_, local_stamp_;
+  int stamp_ = 0;
+  std::vector<int> gathered_;
+  std::vector<char> tri_alive_;
+  BoxTree3 tri_tree_;
+  bool tri_tree_built_ = false;
+  std::vector<int> repair_level_;
+  long long made_ = 0;
+};
+
+bool SurfaceValidator::accept(const Rule& rule, const Candidate& c) {
+  const rules::Environment& env = m_.env();
+  const std::vector<int>& glob = m_.env_global();
+  double q[rules::kMaxNewPoints * 2];
+  Vec3 y[rules::kMaxNewPoints];
+  for (int i = 0; i < rule.nnew; ++i) {
+    if (!m_.place(&c.new_points[2 * i], y[i])) return false;
+    m_.to_ref(y[i], &q[2 * i]);
+  }
+  auto pt = [&](int v) -> const double* {
+    return v < rule.npoints ? env.x(c.match.env_point[v]) : &q[2 * (v - rule.npoints)];
+  };
+  auto env_index = [&](int v) { return v < rule.npoints ? c.match.env_point[v] : -1; };
+  auto pos3 = [&](int v) -> const Vec3& {
+    return v < rule.npoints ? m_.pts()[glob[c.match.env_point[v]]] : y[v - rule.npoints];
+  };
+  const double h = m_.base_h();
+  for (int e = 0; e < rule.nelems; ++e) {
+    const std::uint8_t* ev = rule.elems + 3 * e;
+    // 3D: not degenerate, not flipped against the surface at any corner.
+    const Vec3 nt = (pos3(ev[1]) - pos3(ev[0])).cross(pos3(ev[2]) - pos3(ev[0]));
+    const double an = nt.norm();
+    if (!(an > 1e-6 * h * h)) return false;
+    for (int k = 0; k < 3; ++k) {
+      const int v = ev[k];
+      const Vec3 nv = v < rule.npoints ? m_.normal(glob[c.match.env_point[v]]) : m_.unit_normal(y[v - rule.npoints]);
+      if (!(nt.dot(nv) > 0.2 * an)) return false;
+    }
+    // In the reference plane, exactly, on the projected positions.
+    const double* p[3] = {pt(ev[0]), pt(ev[1]), pt(ev[2])};
+    const int id[3] = {env_index(ev[0]), env_index(ev[1]), env_index(ev[2])};
+    if (pred::orient2d(p[0], p[1], p[2]) <= 0) return false;
+    double lo[2], hi[2];
+    for (int j = 0; j < 2; ++j) {
+      lo[j] = std::min({p[0][j], p[1][j], p[2][j]});
+      hi[j] = std::max({p[0][j], p[1][j], p[2][j]});
+    }
+    auto outside = [&](const double* x) { return x[0] < lo[0] || x[0] > hi[0] || x[1] < lo[1] || x[1] > hi[1]; };
+    for (int qq = 0; qq < env.npoints(); ++qq) {
+      if (qq == id[0] || qq == id[1] || qq == id[2]) continue;
+      const double* x = env.x(qq);
+      if (outside(x)) continue;
+      if (geom::point_in_triangle_2d(x, p[0], p[1], p[2]) != geom::Location::Outside) return false;
+    }
+    for (int i = 0; i < rule.nnew; ++i) {
+      const int v = rule.npoints + i;
+      if (v == ev[0] || v == ev[1] || v == ev[2]) continue;
+      if (geom::point_in_triangle_2d(&q[2 * i], p[0], p[1], p[2]) != geom::Location::Outside) return false;
+    }
+    for (int f = 0; f < env.nfaces(); ++f) {
+      const int* fp = env.face(f);
+      const double* s0 = env.x(fp[0]);
+      const double* s1 = env.x(fp[1]);
+      if (std::max(s0[0], s1[0]) < lo[0] || std::min(s0[0], s1[0]) > hi[0] ||
+          std::max(s0[1], s1[1]) < lo[1] || std::min(s0[1], s1[1]) > hi[1])
+        continue;
+      for (int k = 0; k < 3; ++k) {
+        const int u = id[k], w = id[(k + 1) % 3];
+        if (fp[0] == u && fp[1] == w) continue;
+        if (fp[0] == w && fp[1] == u) return false;
+        const int shared = (fp[0] == u || fp[0] == w) + (fp[1] == u || fp[1] == w);
+        const geom::SegSeg ss = geom::segment_segment_2d(p[k], p[(k + 1) % 3], s0, s1);
+        if (shared == 1 ? ss != geom::SegSeg::Touch : ss != geom::SegSeg::Disjoint) return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool FaceMesher::fail(const std::string& what, int seg) {
+  const Front3::Seg& fs = front_.seg(seg);
+  const Vec3 &a = pts_[fs.a], &b = pts_[fs.b];
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "face %d (surface %d, domains %d|%d): %s at front segment (%.12g, %.12g, %.12g) -> "
+                "(%.12g, %.12g, %.12g), class %d",
+                fi_, f_.surface, f_.domain_in, f_.domain_out, what.c_str(), a.x(), a.y(), a.z(), b.x(),
+                b.y(), b.z(), fs.cls);
+  res_.error = buf;
+  res_.ok = false;
+  return false;
+}
+
+void FaceMesher::gather(int base) {
+  const Front3::Seg& bs = front_.seg(base);
+  const Vec3 a = pts_[bs.a], b = pts_[bs.b];
+  const Vec3 mid = 0.5 * (a + b);
+  n_ = unit_normal(mid);
+  h_base_ = h_(mid);
+  const double len = (b - a).norm();
+  o_ = a;
+  e1_ = (b - a) / len;
+  Vec3 e3 = n_ - n_.dot(e1_) * e1_;
+  e3.normalize();
+  e2_ = e3.cross(e1_);
+  const double r = opt_.reach * h_base_ + 0.5 * len;
+  const double q[6] = {mid.x() - r, mid.y() - r, mid.z() - r, mid.x() + r, mid.y() + r, mid.z() + r};
+  gathered_.clear();
+  res_.stats.tree_visits += front_.gather(q, gathered_);
+  res_.stats.gathered += static_cast<long long>(gathered_.size());
+  std::sort(gathered_.begin(), gathered_.end());  // deterministic environment order
+  ensure_normals();
+  if (++stamp_ == 0) std::fill(local_stamp_.begin(), local_stamp_.end(), 0), stamp_ = 1;
+  if (local_of_.size() < pts_.size()) {
+    local_of_.resize(pts_.size());
+    local_stamp_.resize(pts_.size(), 0);
+  }
+  env_.clear(2);
+  env_global_.clear();
+  auto local = [&](int g) {
+    if (local_stamp_[g] == stamp_) return local_of_[g];
+    double x[2];
+    to_ref(pts_[g], x);
+    const int l = env_.add_point(x);
+    env_global_.push_back(g);
+    local_of_[g] = l;
+    local_stamp_[g] = stamp_;
+    return l;
+  };
+  const int base_pts[2] = {local(bs.a), local(bs.b)};
+  env_.add_face(base_pts);
+  for (int s : gathered_) {
+    if (s == base) continue;
+    const Front3::Seg& fs = front_.seg(s);
+    // Other parts of the surface (normals turned away) stay out of the chart.
+    if (nrm_[fs.a].dot(n_) <= opt_.min_normal_dot || nrm_[fs.b].dot(n_) <= opt_.min_normal_dot) {
+      ++res_.stats.filtered;
+      continue;
+    }
+    const int f[2] = {local(fs.a), local(fs.b)};
+    env_.add_face(f);
+  }
+  env_.finalize();
+}
+
+void FaceMesher::apply(const Rule& rule, const Candidate& c, int cls) {
+  int global[rules::kMaxPoints + rules::kMaxNewPoints];
+  for (int v = 0; v < rule.npoints; ++v) global[v] = env_global_[c.match.env_point[v]];
+  int level = 0;
+  if (!repair_level_.empty())
+    for (int v = 0; v < rule.npoints; ++v)
+      if (global[v] < static_cast<int>(repair_level_.size())) level = std::max(level, repair_level_[global[v]]);
+  for (int i = 0; i < rule.nnew; ++i) {
+    Vec3 y;
+    const bool ok = place(&c.new_points[2 * i], y);
+    assert(ok);
+    (void)ok;
+    global[rule.npoints + i] = add_point(y);
+    if (level > 0) {
+      repair_level_.resize(pts_.size(), 0);
+      repair_level_.back() = level;
+    }
+  }
+  for (int e = 0; e < rule.nelems; ++e)
+    add_triangle(global[rule.elems[3 * e]], global[rule.elems[3 * e + 1]], global[rule.elems[3 * e + 2]]);
+  (void)cls;
+  for (int i = 0; i < rule.nfront; ++i) {
+    if (!rule.front_deleted[i]) continue;
+    const int s = front_.find(global[rule.front[2 * i]], global[rule.front[2 * i + 1]]);
+    assert(s >= 0);
+    front_.remove(s);
+  }
+  for (int i = 0; i < rule.nnewfront; ++i)
+    front_.add_or_cancel(global[rule.newfront[2 * i]], global[rule.newfront[2 * i + 1]]);
+}
+
+void FaceMesher::index_triangle(int t) {
+  double box[6];
+  for (int k = 0; k < 3; ++k) {
+    box[k] = INFINITY;
+    box[3 + k] = -INFINITY;
+  }
+  for (int v : res_.triangles[t])
+    for (int k = 0; k < 3; ++k) {
+      box[k] = std::min(box[k], pts_[v][k]);
+      box[3 + k] = std::max(box[3 + k], pts_[v][k]);
+    }
+  tri_tree_.insert(t, box);
+}
+
+// Local repair as in the plane (front2d/mesher2d.cpp): remove the triangles
+// near the stuck segment, put their outline back on the front, start over.
+bool FaceMesher::repair(int base, int max_level) {
+  const Front3::Seg bs = front_.seg(base);
+  if (repair_level_.size() < pts_.size()) repair_level_.resize(pts_.size(), 0);
+  const int level = std::max(repair_level_[bs.a], repair_level_[bs.b]);
+  const long long budget = 20 + made_ / 20;
+  if (level >= max_level || res_.stats.repairs >= budget) return false;
+  ++res_.stats.repairs;
+  if (!tri_tree_built_) {
+    tri_tree_built_ = true;
+    const double lo[3] = {opt_.box_lo.x(), opt_.box_lo.y(), opt_.box_lo.z()};
+    const double hi[3] = {opt_.box_hi.x(), opt_.box_hi.y(), opt_.box_hi.z()};
+    tri_tree_.reset(lo, hi);
+    for (int t = 0; t < static_cast<int>(tri_alive_.size()); ++t)
+      if (tri_alive_[t]) index_triangle(t);
+  }
+  const Vec3 a = pts_[bs.a], b = pts_[bs.b];
+  const Vec3 mid = 0.5 * (a + b);
+  const double h = h_(mid);
+  const double r = h * (1.0 + 0.75 * (level + 1)) + 0.5 * (b - a).norm();
+  const double q[6] = {mid.x() - r, mid.y() - r, mid.z() - r, mid.x() + r, mid.y() + r, mid.z() + r};
+  std::vector<int> near_tris;
+  tri_tree_.query(q, near_tris);
+  std::sort(near_tris.begin(), near_tris.end());
+  for (int t : near_tris) {
+    bool near = false;
+    for (int v : res_.triangles[t]) near = near || (pts_[v] - mid).norm() <= r;
+    if (!near) continue;
+    tri_alive_[t] = 0;
+    tri_tree_.remove(t);
+    for (int k = 0; k < 3; ++k) {
+      const int v = res_.triangles[t][k];
+      front_.add_or_cancel(v, res_.triangles[t][(k + 1) % 3]);
+      repair_level_[v] = std::max(repair_level_[v], level + 1);
+    }
+  }
+  repair_level_[bs.a] = std::max(repair_level_[bs.a], level + 1);
+  repair_level_[bs.b] = std::max(repair_level_[bs.b], level + 1);
+  const int s = front_.find(bs.a, bs.b);
+  if (s >= 0) front_.set_class(s, 1);
+  return true;
+}
+
+// A piece without edges starts from one triangle of side h at p in the
+// tangent plane (projected onto the surface); its reversed sides are the front.
+bool FaceMesher::seed(const Vec3& p) {
+  const Vec3 n = unit_normal(p);
+  const Vec3 ax = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 t1 = n.cross(ax).normalized();
+  const Vec3 t2 = n.cross(t1);
+  const double h = h_(p);
+  Vec3 b = p + h * t1, c = p + h * (0.5 * t1 + 0.5 * std::sqrt(3.0) * t2);
+  if (!project_to_surface(s_, b, tol_) || !project_to_surface(s_, c, tol_)) return false;
+  const int ia = add_point(p), ib = add_point(b), ic = add_point(c);
+  add_triangle(ia, ib, ic);
+  front_.add_or_cancel(ib, ia);
+  front_.add_or_cancel(ic, ib);
+  front_.add_or_cancel(ia, ic);
+  return true;
+}
+
+void FaceMesher::run() {
+  res_ = FaceMeshResult{};
+  tol_ = opt_.tol > 0 ? opt_.tol : 1e-15 * (opt_.box_hi - opt_.box_lo).norm();
+  front_.reset(&pts_, opt_.box_lo, opt_.box_hi);
+  for (const auto& s : f_.boundary) {
+    if (s[0] == s[1] || front_.add_or_cancel(s[0], s[1]) == -2) {
+      res_.error = "face " + std::to_string(fi_) + " (surface " + std::to_string(f_.surface) +
+                   "): degenerate or repeated boundary segment";
+      return;
+    }
+  }
+  for (const Vec3& p : f_.seeds)
+    if (!seed(p)) {
+      res_.error = "face " + std::to_string(fi_) + " (surface " + std::to_string(f_.surface) +
+                   "): the seed triangle does not project onto the surface";
+      return;
+    }
+  front2d::StepOptions so;
+  so.interpret = opt_.interpret;
+  so.quality_weight = opt_.quality_weight;
+  front2d::StepStats ss;
+  const long long nseg = static_cast<long long>(f_.boundary.size());
+  bool failed = false;
+  while (!front_.empty()) {
+    const int base = front_.pop_base();
+    if (res_.stats.steps++ > 60 * (made_ + nseg) + 100000) {
+      fail("step limit reached", base);
+      failed = true;
+      break;
+    }
+    const int cls = front_.seg(base).cls;
+    gather(base);
+    const double* xb = env_.x(1);
+    so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
+    so.min_shape = std::max(0.0, opt_.shape_floor - opt_.shape_floor_step * (cls - 1));
+    Candidate best;
+    if (front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
+      apply(set_.rules[best.rule], best, cls);
+      ++res_.stats.applied;
+      res_.stats.highest_class = std::max(res_.stats.highest_class, cls);
+      continue;
+    }
+    if (cls < opt_.max_class) {
+      front_.set_class(base, cls + 1);
+      ++res_.stats.class_raises;
+      continue;
+    }
+    if (repair(base, 6)) continue;
+    if (so.min_shape > 0) {
+      so.min_shape = 0;
+      if (front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
+        apply(set_.rules[best.rule], best, cls);
+        ++res_.stats.applied;
+        ++res_.stats.last_resort;
+        continue;
+      }
+    }
+    if (repair(base, 12)) continue;
+    fail("no rule applies in the highest class and local repair gave up", base);
+    failed = true;
+    break;
+  }
+  res_.stats.matches = ss.matches;
+  res_.stats.zone_rejects = ss.zone_rejects;
+  res_.stats.real_rejects = ss.real_rejects;
+  // Keep the triangles still alive.
+  std::vector<std::array<int, 3>> tris;
+  for (size_t t = 0; t < res_.triangles.size(); ++t)
+    if (tri_alive_[t]) tris.push_back(res_.triangles[t]);
+  res_.triangles = std::move(tris);
+  res_.ok = !failed && front_.empty();
+}
+
+}  // namespace
+
+FaceMeshResult mesh_face(const csg::Surface& surf, const FaceInfo& face, int face_index, const SizeAt& h,
+                         std::vector<Vec3>& points, std::vector<char>& kind, const FaceMeshOptions& opt) {
+  FaceMeshResult res;
+  FaceMesher m(surf, face, face_index, h, points, kind, opt, res);
+  m.run();
+  return res;
+}
+
+}  // namespace mg::surface

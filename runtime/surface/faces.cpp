@@ -1,0 +1,121 @@
+#include "surface/faces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "edges/find_edges.h"
+#include "size3d/size_field3d.h"
+
+namespace mg::surface {
+
+bool project_to_surface(const csg::Surface& s, Vec3& x, double tol) {
+  double last = INFINITY;
+  for (int it = 0; it < 40; ++it) {
+    const Vec3 gr = s.gradient(x);
+    const double g2 = gr.squaredNorm();
+    if (!(g2 > 0)) return false;
+    const Vec3 step = s.value(x) / g2 * gr;
+    const double len = step.norm();
+    if (!std::isfinite(len)) return false;
+    x -= step;
+    // Quadratic convergence: stop below tol, or when the step stops
+    // shrinking at rounding level.
+    if (len <= tol || (len >= 0.5 * last && len <= 1e3 * tol)) return true;
+    last = len;
+  }
+  return false;
+}
+
+FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
+  FaceSet fs;
+  fs.points = es.vertices;
+  fs.kind.assign(es.vertices.size(), kVertexPoint);
+  std::map<std::tuple<int, int, int>, int> index;
+  auto face_of = [&](int s, int din, int dout) {
+    auto [it, fresh] = index.try_emplace({s, din, dout}, static_cast<int>(fs.faces.size()));
+    if (fresh) {
+      FaceInfo f;
+      f.surface = s;
+      f.bc = s < static_cast<int>(g.surface_bc.size()) && g.surface_bc[s] >= 0 ? g.surface_bc[s] : s + 1;
+      f.domain_in = din;
+      f.domain_out = dout;
+      fs.faces.push_back(f);
+    }
+    return it->second;
+  };
+  std::vector<char> has_edge(g.num_surfaces(), 0);
+  for (size_t ei = 0; ei < es.edges.size(); ++ei) {
+    const edges::Edge& e = es.edges[ei];
+    std::vector<int> ids;
+    const size_t n = e.points.size();
+    for (size_t i = 0; i < n; ++i) {
+      if (i == 0) {
+        ids.push_back(e.start);
+      } else if (i + 1 == n) {
+        ids.push_back(e.end);
+      } else {
+        ids.push_back(static_cast<int>(fs.points.size()));
+        fs.points.push_back(e.points[i]);
+        fs.kind.push_back(kEdgePoint);
+      }
+    }
+    fs.edge_points.push_back(ids);
+    for (int s : e.surfaces) has_edge[s] = 1;
+    for (const edges::EdgeFace& ef : e.faces) {
+      FaceInfo& f = fs.faces[face_of(ef.surface, ef.domain_in, ef.domain_out)];
+      f.edges.push_back(static_cast<int>(ei));
+      const bool ccw = e.runs_ccw(ef);
+      for (size_t i = 0; i + 1 < n; ++i)
+        f.boundary.push_back(ccw ? std::array<int, 2>{ids[i], ids[i + 1]}
+                                 : std::array<int, 2>{ids[i + 1], ids[i]});
+    }
+  }
+  // Closed surfaces without edges: a bounded surface of a tlo with no edge on
+  // it is either a whole face or no face (a proper part of a connected
+  // surface would be bounded by edges).
+  const double scale = edges::geometry_scale(g);
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    if (has_edge[s]) continue;
+    const csg::Surface& surf = g.surface(s);
+    const csg::Box b = surf.bounding_box();
+    if (!(b.lo.array().isFinite().all() && b.hi.array().isFinite().all())) continue;
+    // A point on the surface: the box's top corner pulled onto it.
+    Vec3 x = b.hi + 1e-3 * (b.hi - b.lo);
+    if (!project_to_surface(surf, x, 1e-14 * scale)) {
+      x = b.center() + Vec3(0.31, 0.17, 0.05).cwiseProduct(b.hi - b.lo);
+      if (!project_to_surface(surf, x, 1e-14 * scale)) {
+        fs.problems.push_back("surface " + std::to_string(s) + " (" + surf.describe() +
+                              "): no point found on it");
+        continue;
+      }
+    }
+    const Vec3 n = surf.gradient(x).normalized();
+    const double eps = 1e-7 * scale;
+    const int din = size3d::domain_at(g, x - eps * n), dout = size3d::domain_at(g, x + eps * n);
+    if (din == dout) continue;
+    fs.faces[face_of(s, din, dout)].seeds.push_back(x);
+  }
+  for (FaceInfo& f : fs.faces) {
+    std::sort(f.edges.begin(), f.edges.end());
+    f.edges.erase(std::unique(f.edges.begin(), f.edges.end()), f.edges.end());
+  }
+  // Every boundary must be closed: each point as often a start as an end.
+  for (size_t fi = 0; fi < fs.faces.size(); ++fi) {
+    std::map<int, int> bal;
+    for (const auto& s : fs.faces[fi].boundary) ++bal[s[0]], --bal[s[1]];
+    for (const auto& [p, v] : bal)
+      if (v != 0) {
+        const Vec3& x = fs.points[p];
+        fs.problems.push_back("face " + std::to_string(fi) + " (surface " +
+                              std::to_string(fs.faces[fi].surface) + "): boundary not closed at point (" +
+                              std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                              std::to_string(x.z()) + ")");
+        break;
+      }
+  }
+  return fs;
+}
+
+}  // namespace mg::surface

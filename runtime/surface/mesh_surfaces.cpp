@@ -1,0 +1,163 @@
+#include "surface/mesh_surfaces.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "edges/find_edges.h"
+#include "surface/face_mesher.h"
+
+namespace mg::surface {
+
+double min_angle_degrees(const Mesh& m) {
+  double best = 180;
+  for (const Triangle& t : m.triangles()) {
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = {m.point(t.v[k])[0], m.point(t.v[k])[1], m.point(t.v[k])[2]};
+    for (int k = 0; k < 3; ++k) {
+      double u[3], w[3];
+      for (int j = 0; j < 3; ++j) {
+        u[j] = p[(k + 1) % 3][j] - p[k][j];
+        w[j] = p[(k + 2) % 3][j] - p[k][j];
+      }
+      const double c[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      const double s = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+      const double d = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+      best = std::min(best, std::atan2(s, d) * 180 / M_PI);
+    }
+  }
+  return m.num_triangles() ? best : 0;
+}
+
+double max_surface_distance(const csg::Geometry& g, const Mesh& m, Index* where) {
+  double worst = 0;
+  for (const Triangle& t : m.triangles()) {
+    const csg::Surface& s = g.surface(m.face_descriptor(t.face).surface);
+    for (Index v : t.v) {
+      const csg::Vec3 x(m.point(v)[0], m.point(v)[1], m.point(v)[2]);
+      const double d = std::abs(s.value(x)) / s.gradient(x).norm();
+      if (!(d <= worst)) {
+        worst = d;
+        if (where) *where = v;
+      }
+    }
+  }
+  return worst;
+}
+
+SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, const SurfaceOptions& opt) {
+  size3d::SizeOptions zo;
+  zo.maxh = opt.maxh;
+  zo.grading = opt.grading;
+  zo.curvature_safety = opt.curvature_safety;
+  const size3d::SizeField3d field(g, es, zo);
+  return mesh_surfaces(g, es, field, opt);
+}
+
+SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, const size3d::SizeField3d& field,
+                            const SurfaceOptions& opt) {
+  SurfaceResult res;
+  FaceSet fs = find_faces(g, es);
+  if (!fs.problems.empty()) {
+    res.error = fs.problems.front();
+    return res;
+  }
+  // The box of all tlos, padded: the search trees' domain.
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (!g.tlos.empty()) {
+    lo = g.tlos[0].bbox.lo;
+    hi = g.tlos[0].bbox.hi;
+    for (const csg::TopLevelObject& t : g.tlos) {
+      lo = lo.cwiseMin(t.bbox.lo);
+      hi = hi.cwiseMax(t.bbox.hi);
+    }
+  }
+  for (const Vec3& p : fs.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 pad = Vec3::Constant(0.05 * (hi - lo).norm() + 1e-300);
+  lo -= pad;
+  hi += pad;
+
+  FaceMeshOptions fo;
+  fo.box_lo = lo;
+  fo.box_hi = hi;
+  fo.interpret = opt.interpret;
+  fo.max_class = opt.max_class;
+  fo.progress = opt.progress;
+  Mesh& m = res.mesh;
+  std::vector<std::vector<std::array<int, 3>>> tris(fs.faces.size());
+  long long total = 0;
+  for (size_t fi = 0; fi < fs.faces.size(); ++fi) {
+    const FaceInfo& f = fs.faces[fi];
+    FaceDescriptor d;
+    d.surface = f.surface;
+    d.bc = f.bc;
+    d.domain_in = f.domain_in;
+    d.domain_out = f.domain_out;
+    m.add_face_descriptor(d);
+    res.face_surface.push_back(f.surface);
+    const SizeAt h = [&](const Vec3& x) { return field.h_on_face(x, f.surface, f.domain_in, f.domain_out); };
+    fo.progress_offset = total;
+    FaceMeshResult fr = mesh_face(g.surface(f.surface), f, static_cast<int>(fi), h, fs.points, fs.kind, fo);
+    SurfaceStats& st = res.stats;
+    st.steps += fr.stats.steps;
+    st.applied += fr.stats.applied;
+    st.class_raises += fr.stats.class_raises;
+    st.repairs += fr.stats.repairs;
+    st.last_resort += fr.stats.last_resort;
+    st.tree_visits += fr.stats.tree_visits;
+    st.gathered += fr.stats.gathered;
+    st.highest_class = std::max(st.highest_class, fr.stats.highest_class);
+    total += static_cast<long long>(fr.triangles.size());
+    tris[fi] = std::move(fr.triangles);
+    if (!fr.ok) {
+      res.error = fr.error;
+      break;
+    }
+  }
+  // Points used by a triangle or an edge; the rest (removed by local repair)
+  // are dropped.
+  const int np = static_cast<int>(fs.points.size());
+  std::vector<char> used(np, 0);
+  for (const auto& ft : tris)
+    for (const auto& t : ft)
+      for (int v : t) used[v] = 1;
+  for (const auto& ep : fs.edge_points)
+    for (int v : ep) used[v] = 1;
+  std::vector<Index> renum(np, -1);
+  for (int p = 0; p < np; ++p)
+    if (used[p]) {
+      renum[p] = m.add_point({fs.points[p].x(), fs.points[p].y(), fs.points[p].z()});
+      res.point_kind.push_back(fs.kind[p]);
+    }
+  for (size_t fi = 0; fi < tris.size(); ++fi)
+    for (const auto& t : tris[fi]) {
+      Triangle tr;
+      tr.v = {renum[t[0]], renum[t[1]], renum[t[2]]};
+      tr.face = static_cast<Index>(fi);
+      m.add_triangle(tr);
+    }
+  // Edge segments with the (first two) face descriptors meeting the edge.
+  std::vector<std::vector<int>> faces_of_edge(es.edges.size());
+  for (size_t fi = 0; fi < fs.faces.size(); ++fi)
+    for (int e : fs.faces[fi].edges) faces_of_edge[e].push_back(static_cast<int>(fi));
+  for (size_t e = 0; e < es.edges.size(); ++e) {
+    const std::vector<int>& ids = fs.edge_points[e];
+    const std::vector<int>& fe = faces_of_edge[e];
+    for (size_t i = 0; i + 1 < ids.size(); ++i) {
+      Segment s;
+      s.v = {renum[ids[i]], renum[ids[i + 1]]};
+      s.index = static_cast<int>(e);
+      s.left = fe.size() > 0 ? fe[0] : -1;
+      s.right = fe.size() > 1 ? fe[1] : -1;
+      m.add_segment(s);
+    }
+  }
+  res.stats.min_angle_before = min_angle_degrees(m);
+  res.stats.min_angle = res.stats.min_angle_before;
+  res.ok = res.error.empty();
+  return res;
+}
+
+}  // namespace mg::surface
