@@ -1,0 +1,206 @@
+#include "improve/surface_swap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geom/predicates.h"
+
+namespace mg::improve {
+
+using namespace surf;
+
+namespace {
+
+// The quadrilateral of edge k of t: t = (a, b, c), its neighbour u = (b, a, e).
+struct Quad {
+  Index t, u;
+  Index a, b, c, e;
+  int k, m;
+};
+
+bool quad_of(const SurfaceData& d, const SurfaceTopology& topo, Index t, int k, Quad& q) {
+  q.t = t;
+  q.k = k;
+  q.u = topo.nbr[3 * size_t(t) + size_t(k)];
+  if (q.u < 0) return false;
+  q.a = d.v(t, k);
+  q.b = d.v(t, (k + 1) % 3);
+  q.c = d.v(t, (k + 2) % 3);
+  for (q.m = 0; q.m < 3; ++q.m)
+    if (d.v(q.u, q.m) == q.b) break;
+  assert(q.m < 3 && d.v(q.u, (q.m + 1) % 3) == q.a);
+  q.e = d.v(q.u, (q.m + 2) % 3);
+  return true;
+}
+
+const Vec3& cn(const SurfaceData& d, Index t, int k) { return d.cn[3 * size_t(t) + size_t(k % 3)]; }
+
+double pair_before(const SurfaceData& d, const Quad& q) {
+  return std::min(min_angle_sine(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle_sine(d.p(q.b), d.p(q.a), d.p(q.e)));
+}
+double pair_after(const SurfaceData& d, const Quad& q) {
+  return std::min(min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c)));
+}
+
+// Cheap structural conditions: one face, not a segment, c-e not an edge yet.
+bool allowed(const SurfaceData& d, const Quad& q) {
+  return q.c != q.e && d.face[size_t(q.t)] == d.face[size_t(q.u)] && !d.segments.count(surface_edge_key(q.a, q.b)) &&
+         !d.edges.count(surface_edge_key(q.c, q.e));
+}
+
+Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = cross(sub(b, a), sub(c, a));
+  const double l = norm(n);
+  return l > 0 ? Vec3{n[0] / l, n[1] / l, n[2] / l} : Vec3{0, 0, 0};
+}
+
+// The geometric conditions of a swap (see surface_swap.h).
+bool geometry_ok(const SurfaceData& d, const Quad& q, const SurfaceSwapRules& r) {
+  const Vec3 &A = d.p(q.a), &B = d.p(q.b), &C = d.p(q.c), &E = d.p(q.e);
+  const Vec3 &nA = cn(d, q.t, q.k), &nB = cn(d, q.t, q.k + 1), &nC = cn(d, q.t, q.k + 2), &nE = cn(d, q.u, q.m + 2);
+  // Exact orientation in the tangent plane of the pair (mean corner normal).
+  Vec3 n{nA[0] + nB[0] + nC[0] + nE[0], nA[1] + nB[1] + nC[1] + nE[1], nA[2] + nB[2] + nC[2] + nE[2]};
+  const double ln = norm(n);
+  if (!(ln > 0)) return false;
+  n = {n[0] / ln, n[1] / ln, n[2] / ln};
+  Vec3 e1, e2;
+  tangent_frame(n, e1, e2);
+  auto map = [&](const Vec3& x, double* out) {
+    const Vec3 u = sub(x, A);
+    out[0] = dot(u, e1), out[1] = dot(u, e2);
+  };
+  double a2[2], b2[2], c2[2], e2d[2];
+  map(A, a2), map(B, b2), map(C, c2), map(E, e2d);
+  if (pred::orient2d(c2, a2, e2d) <= 0 || pred::orient2d(e2d, b2, c2) <= 0) return false;
+  // Normals along the surface, not worse than min(before, floor).
+  const Vec3 nt[3] = {nA, nB, nC}, nu[3] = {nB, nA, nE};
+  const double before = std::min(normal_alignment(A, B, C, nt), normal_alignment(B, A, E, nu));
+  const Vec3 n1[3] = {nC, nA, nE}, n2[3] = {nE, nB, nC};
+  const double after = std::min(normal_alignment(C, A, E, n1), normal_alignment(E, B, C, n2));
+  if (!(after >= std::min(before, r.min_normal_cos))) return false;
+  // Nearly flat: the new pair's dihedral angle within max(old, bound).
+  const double cos_old = dot(unit_normal(A, B, C), unit_normal(B, A, E));
+  const double cos_new = dot(unit_normal(C, A, E), unit_normal(E, B, C));
+  return cos_new >= std::min(cos_old, r.cos_max_dihedral);
+}
+
+void replace_nbr(SurfaceTopology& topo, Index x, Index from, Index to) {
+  if (x < 0) return;
+  for (int k = 0; k < 3; ++k)
+    if (topo.nbr[3 * size_t(x) + size_t(k)] == from) topo.nbr[3 * size_t(x) + size_t(k)] = to;
+}
+
+// (a, b) -> (c, e): t becomes (c, a, e), u becomes (e, b, c); corner normals
+// travel with their points (same face).
+void do_swap(SurfaceData& d, SurfaceTopology& topo, const Quad& q) {
+  const size_t t3 = 3 * size_t(q.t), u3 = 3 * size_t(q.u);
+  const Index n_bc = topo.nbr[t3 + size_t((q.k + 1) % 3)], n_ca = topo.nbr[t3 + size_t((q.k + 2) % 3)];
+  const Index n_ae = topo.nbr[u3 + size_t((q.m + 1) % 3)], n_eb = topo.nbr[u3 + size_t((q.m + 2) % 3)];
+  const Vec3 nA = cn(d, q.t, q.k), nB = cn(d, q.t, q.k + 1), nC = cn(d, q.t, q.k + 2), nE = cn(d, q.u, q.m + 2);
+  d.tri[t3] = q.c, d.tri[t3 + 1] = q.a, d.tri[t3 + 2] = q.e;
+  d.tri[u3] = q.e, d.tri[u3 + 1] = q.b, d.tri[u3 + 2] = q.c;
+  d.cn[t3] = nC, d.cn[t3 + 1] = nA, d.cn[t3 + 2] = nE;
+  d.cn[u3] = nE, d.cn[u3 + 1] = nB, d.cn[u3 + 2] = nC;
+  topo.nbr[t3] = n_ca, topo.nbr[t3 + 1] = n_ae, topo.nbr[t3 + 2] = q.u;
+  topo.nbr[u3] = n_eb, topo.nbr[u3 + 1] = n_bc, topo.nbr[u3 + 2] = q.t;
+  replace_nbr(topo, n_ae, q.u, q.t);
+  replace_nbr(topo, n_bc, q.t, q.u);
+  d.edges.erase(surface_edge_key(q.a, q.b));
+  d.edges.insert(surface_edge_key(q.c, q.e));
+}
+
+}  // namespace
+
+int& SurfaceValence::count_of(Index p, Index f) {
+  for (Index i = begin[size_t(p)]; i < begin[size_t(p) + 1]; ++i)
+    if (face[size_t(i)] == f) return count[size_t(i)];
+  assert(false && "point not in a triangle of that face");
+  return count[0];
+}
+
+SurfaceValence surface_valence(const SurfaceData& d) {
+  const SurfaceTopology topo = build_surface_topology(d);
+  SurfaceValence val;
+  val.begin.assign(size_t(d.num_points()) + 1, 0);
+  std::vector<double> angle;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    const Index* s = topo.star_of(p);
+    const Index first = Index(val.face.size());
+    for (Index j = 0; j < topo.star_size(p); ++j) {
+      const Index f = d.face[size_t(s[j])];
+      Index i = first;
+      while (i < Index(val.face.size()) && val.face[size_t(i)] != f) ++i;
+      if (i == Index(val.face.size())) {
+        val.face.push_back(f);
+        val.count.push_back(0);
+        angle.push_back(0);
+      }
+      val.count[size_t(i)]++;
+      int k = 0;
+      while (d.v(s[j], k) != p) ++k;
+      const Vec3 u = sub(d.p(d.v(s[j], (k + 1) % 3)), d.p(p)), w = sub(d.p(d.v(s[j], (k + 2) % 3)), d.p(p));
+      angle[size_t(i)] += std::atan2(norm(cross(u, w)), dot(u, w));
+    }
+    val.begin[size_t(p) + 1] = Index(val.face.size());
+    for (Index i = first; i < Index(val.face.size()); ++i)
+      val.ideal.push_back(d.movable[size_t(p)] ? 6 : std::max(1, int(std::lround(angle[size_t(i)] * 3.0 / M_PI))));
+  }
+  return val;
+}
+
+long long valence_defect(const SurfaceValence& val) {
+  long long s = 0;
+  for (size_t i = 0; i < val.count.size(); ++i) s += (long long)(val.count[i] - val.ideal[i]) * (val.count[i] - val.ideal[i]);
+  return s;
+}
+
+long long surface_swap_valence_pass(SurfaceData& d, SurfaceTopology& topo, SurfaceValence& val,
+                                    const SurfaceSwapRules& r) {
+  long long swaps = 0;
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Quad q;
+      if (!quad_of(d, topo, t, k, q) || !allowed(d, q)) continue;
+      const Index f = d.face[size_t(t)];
+      int &na = val.count_of(q.a, f), &nb = val.count_of(q.b, f), &nc = val.count_of(q.c, f), &ne = val.count_of(q.e, f);
+      auto ideal = [&](Index p) {
+        for (Index i = val.begin[size_t(p)];; ++i)
+          if (val.face[size_t(i)] == f) return val.ideal[size_t(i)];
+      };
+      auto sq = [](int x) { return x * x; };
+      // a, b lose a triangle, c, e gain one.
+      const int ia = ideal(q.a), ib = ideal(q.b), ic = ideal(q.c), ie = ideal(q.e);
+      const int before = sq(na - ia) + sq(nb - ib) + sq(nc - ic) + sq(ne - ie);
+      const int after = sq(na - 1 - ia) + sq(nb - 1 - ib) + sq(nc + 1 - ic) + sq(ne + 1 - ie);
+      if (after >= before) continue;
+      if (pair_after(d, q) < std::min(pair_before(d, q), r.valence_floor_sine)) continue;
+      if (!geometry_ok(d, q, r)) continue;
+      do_swap(d, topo, q);
+      na--, nb--, nc++, ne++;
+      ++swaps;
+    }
+  return swaps;
+}
+
+long long surface_swap_angle_pass(SurfaceData& d, SurfaceTopology& topo, const SurfaceSwapRules& r) {
+  std::vector<double> sine(size_t(d.num_triangles()));
+  for (Index t = 0; t < d.num_triangles(); ++t) sine[size_t(t)] = min_angle_sine(d.p(d.v(t, 0)), d.p(d.v(t, 1)), d.p(d.v(t, 2)));
+  long long swaps = 0;
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Quad q;
+      if (!quad_of(d, topo, t, k, q) || q.u < t || d.face[size_t(q.t)] != d.face[size_t(q.u)]) continue;
+      const double s_t = min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e));
+      const double s_u = min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c));
+      // A margin so nearly cocircular pairs do not flip back and forth.
+      if (!(std::min(s_t, s_u) > std::min(sine[size_t(q.t)], sine[size_t(q.u)]) + 1e-12)) continue;
+      if (!allowed(d, q) || !geometry_ok(d, q, r)) continue;
+      do_swap(d, topo, q);
+      sine[size_t(q.t)] = s_t;
+      sine[size_t(q.u)] = s_u;
+      ++swaps;
+    }
+  return swaps;
+}
+
+}  // namespace mg::improve

@@ -1,0 +1,40 @@
+// Edge swaps on a surface (paper, section 7: "the optimal number of
+// triangles according to one node is six"). A swap replaces the edge a-b of
+// triangles (a,b,c), (b,a,e) by c-e. It is done only inside one face
+// descriptor, never on a mesh segment, never if c-e is an edge already
+// (that would make the surface non-manifold), only if the new pair is
+// nearly flat (dihedral angle <= max(old, max_dihedral)), both new
+// triangles are positive by the exact orient2d in the pair's tangent plane,
+// and their normals stay along the surface normals at their corners.
+// Points do not move, so the surface is not left.
+#pragma once
+
+#include <vector>
+
+#include "improve/surface_data.h"
+
+namespace mg::improve {
+
+struct SurfaceSwapRules {
+  double cos_max_dihedral;  // cos of SurfaceImproveOptions::max_dihedral_deg
+  double min_normal_cos;
+  double valence_floor_sine;  // sine of the valence swaps' angle floor
+};
+
+// Ideal triangle count of every (point, face) pair: 6 for a movable point,
+// else round(angle sum of the face's triangles at it / 60 degrees), >= 1.
+struct SurfaceValence {
+  std::vector<Index> begin;  // per point, into the arrays below
+  std::vector<Index> face;
+  std::vector<int> count, ideal;
+  int& count_of(Index p, Index f);
+};
+SurfaceValence surface_valence(const SurfaceData& d);
+long long valence_defect(const SurfaceValence& val);
+
+// One pass over all edges; neighbours in topo stay current, stars do not.
+long long surface_swap_valence_pass(SurfaceData& d, SurfaceTopology& topo, SurfaceValence& val,
+                                    const SurfaceSwapRules& r);
+long long surface_swap_angle_pass(SurfaceData& d, SurfaceTopology& topo, const SurfaceSwapRules& r);
+
+}  // namespace mg::improve
