@@ -1,0 +1,155 @@
+#include "improve/volume_data.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geom/predicates.h"
+#include "mesh/element_quality.h"
+
+namespace mg::improve {
+namespace {
+
+std::array<Index, 3> sorted3(Index a, Index b, Index c) {
+  std::array<Index, 3> k{a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+inline void sub(const double* a, const double* b, double* r) {
+  r[0] = a[0] - b[0], r[1] = a[1] - b[1], r[2] = a[2] - b[2];
+}
+inline void cross(const double* u, const double* v, double* r) {
+  r[0] = u[1] * v[2] - u[2] * v[1];
+  r[1] = u[2] * v[0] - u[0] * v[2];
+  r[2] = u[0] * v[1] - u[1] * v[0];
+}
+inline double dot(const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+inline double norm(const double* u) { return std::sqrt(dot(u, u)); }
+
+}  // namespace
+
+Index VolumeData::add_tet(const TetV& v, int dom) {
+  Index i;
+  if (!free_slots.empty()) {
+    i = free_slots.back();
+    free_slots.pop_back();
+    tet[size_t(i)] = v;
+    domain[size_t(i)] = dom;
+    alive[size_t(i)] = 1;
+  } else {
+    i = Index(tet.size());
+    tet.push_back(v);
+    domain.push_back(dom);
+    alive.push_back(1);
+  }
+  for (Index p : v) star[size_t(p)].push_back(i);
+  return i;
+}
+
+void VolumeData::remove_tet(Index i) {
+  assert(alive[size_t(i)]);
+  for (Index p : tet[size_t(i)]) {
+    auto& s = star[size_t(p)];
+    auto it = std::find(s.begin(), s.end(), i);
+    assert(it != s.end());
+    *it = s.back();
+    s.pop_back();
+  }
+  alive[size_t(i)] = 0;
+  free_slots.push_back(i);
+}
+
+bool VolumeData::is_protected(Index a, Index b, Index c) const {
+  return std::binary_search(protected_faces.begin(), protected_faces.end(), sorted3(a, b, c));
+}
+
+VolumeData volume_data(const Mesh& m) {
+  VolumeData d;
+  const size_t np = size_t(m.num_points());
+  d.xyz.resize(3 * np);
+  for (size_t i = 0; i < np; ++i)
+    for (int k = 0; k < 3; ++k) d.xyz[3 * i + size_t(k)] = m.points()[i][size_t(k)];
+  d.fixed.assign(np, 0);
+  d.star.resize(np);
+  d.tet.reserve(size_t(m.num_tets()));
+  for (const Tet& t : m.tets()) d.add_tet(t.v, t.domain);
+  for (const Triangle& t : m.triangles()) {
+    d.protected_faces.push_back(sorted3(t.v[0], t.v[1], t.v[2]));
+    for (Index p : t.v) d.fixed[size_t(p)] = 1;
+  }
+  std::sort(d.protected_faces.begin(), d.protected_faces.end());
+  d.protected_faces.erase(std::unique(d.protected_faces.begin(), d.protected_faces.end()),
+                          d.protected_faces.end());
+  for (size_t p = 0; p < np; ++p)
+    if (d.star[p].empty()) d.fixed[p] = 1;
+  return d;
+}
+
+void write_back(const VolumeData& d, Mesh& m) {
+  assert(d.num_points() == m.num_points());
+  for (Index i = 0; i < d.num_points(); ++i)
+    for (int k = 0; k < 3; ++k) m.point(i)[size_t(k)] = d.p(i)[k];
+  std::vector<Tet> live;
+  live.reserve(size_t(d.num_tets()));
+  for (Index i = 0; i < d.num_slots(); ++i)
+    if (d.alive[size_t(i)]) live.push_back(Tet{d.t(i), d.domain[size_t(i)]});
+  while (m.num_tets() > 0) m.remove_tet(m.num_tets() - 1);
+  for (const Tet& t : live) m.add_tet(t);
+}
+
+bool positive(const VolumeData& d, const TetV& v) {
+  return pred::orient3d(d.p(v[0]), d.p(v[1]), d.p(v[2]), d.p(v[3])) > 0;
+}
+
+bool positive_with(const VolumeData& d, const TetV& v, Index moved, const double* q) {
+  const double* c[4];
+  for (int k = 0; k < 4; ++k) c[k] = v[size_t(k)] == moved ? q : d.p(v[size_t(k)]);
+  return pred::orient3d(c[0], c[1], c[2], c[3]) > 0;
+}
+
+bool star_valid_with(const VolumeData& d, Index p, const double* q) {
+  for (Index t : d.star[size_t(p)])
+    if (!positive_with(d, d.t(t), p, q)) return false;
+  return true;
+}
+
+double tet_measure(const double* a, const double* b, const double* c, const double* d, TetMeasure m) {
+  if (m == TetMeasure::RadiusRatio)
+    return tet_radius_ratio({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}, {d[0], d[1], d[2]});
+  // sin of the dihedral angle at edge e = 3 V |e| / (2 A1 A2), A1, A2 the
+  // areas of the two faces at e; normalised by the regular tet's 2 sqrt(2)/3.
+  double ab[3], ac[3], ad[3], bc[3], bd[3], cd[3];
+  sub(b, a, ab), sub(c, a, ac), sub(d, a, ad), sub(c, b, bc), sub(d, b, bd), sub(d, c, cd);
+  double n[3];
+  cross(ab, ac, n);
+  const double vol = dot(n, ad) / 6.0;
+  if (!(vol > 0)) return vol < 0 ? -1.0 : 0.0;
+  const double Ad = 0.5 * norm(n);        // face abc (opposite d)
+  cross(ab, ad, n);
+  const double Ac = 0.5 * norm(n);        // face abd
+  cross(ac, ad, n);
+  const double Ab = 0.5 * norm(n);        // face acd
+  cross(bc, bd, n);
+  const double Aa = 0.5 * norm(n);        // face bcd
+  // Edge ab is shared by abc and abd (opposite d and c), etc.
+  const double s = std::min({norm(ab) / (Ad * Ac), norm(ac) / (Ad * Ab), norm(ad) / (Ac * Ab),
+                             norm(bc) / (Ad * Aa), norm(bd) / (Ac * Aa), norm(cd) / (Ab * Aa)});
+  return 1.5 * vol * s / (2.0 * std::sqrt(2.0) / 3.0);
+}
+
+double tet_measure(const VolumeData& d, const TetV& v, TetMeasure m) {
+  return tet_measure(d.p(v[0]), d.p(v[1]), d.p(v[2]), d.p(v[3]), m);
+}
+
+double min_dihedral(const VolumeData& d) {
+  double lo = 180;
+  for (Index i = 0; i < d.num_slots(); ++i) {
+    if (!d.alive[size_t(i)]) continue;
+    const TetV& v = d.t(i);
+    auto P = [&](int k) { const double* x = d.p(v[size_t(k)]); return Vec3{x[0], x[1], x[2]}; };
+    for (double a : tet_dihedral_angles(P(0), P(1), P(2), P(3))) lo = std::min(lo, a);
+  }
+  return lo;
+}
+
+}  // namespace mg::improve

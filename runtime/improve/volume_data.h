@@ -1,0 +1,70 @@
+// Plain arrays of a tetrahedral mesh for the 3D improvers (paper, section 7;
+// issue 6 "3D mesh improvement"): points, positively oriented tets with their
+// domain, which points are fixed, and which faces are protected. The star of
+// every point (its live tets) is kept up to date by add_tet / remove_tet, so
+// swaps can change the topology in place; removed slots are reused.
+//
+// Rules the improvers keep, through this data:
+// - a point used by any surface triangle (boundary or interface) is fixed;
+// - a face that is a surface triangle is protected: never swapped away;
+// - every swap replaces tets of one domain only.
+#pragma once
+
+#include <array>
+#include <cassert>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace mg::improve {
+
+using TetV = std::array<Index, 4>;
+
+struct VolumeData {
+  std::vector<double> xyz;          // 3 per point
+  std::vector<TetV> tet;            // positively oriented (see mesh.h)
+  std::vector<int> domain;          // per tet slot
+  std::vector<char> alive;          // per tet slot
+  std::vector<Index> free_slots;    // dead slots, reused by add_tet
+  std::vector<char> fixed;          // per point: 1 = never moves
+  std::vector<std::vector<Index>> star;  // per point: its live tets
+  std::vector<std::array<Index, 3>> protected_faces;  // sorted triples, sorted
+
+  Index num_points() const { return Index(xyz.size() / 3); }
+  Index num_slots() const { return Index(tet.size()); }
+  Index num_tets() const { return Index(tet.size() - free_slots.size()); }
+  const double* p(Index i) const { assert(i >= 0 && i < num_points()); return &xyz[3 * size_t(i)]; }
+  double* p(Index i) { assert(i >= 0 && i < num_points()); return &xyz[3 * size_t(i)]; }
+  const TetV& t(Index i) const { assert(i >= 0 && i < num_slots()); return tet[size_t(i)]; }
+
+  Index add_tet(const TetV& v, int dom);
+  void remove_tet(Index i);
+  bool is_protected(Index a, Index b, Index c) const;
+};
+
+// Arrays of a 3D mesh: its tets, its surface triangles as protected faces,
+// their points fixed (also points in no tet).
+VolumeData volume_data(const Mesh& m);
+// Writes points and the live tets back (tets compacted; their order may
+// change); surface triangles are left as they are.
+void write_back(const VolumeData& d, Mesh& m);
+
+// Exact orientation (geom/predicates.h): tet v positive; or positive with
+// point `moved` placed at q.
+bool positive(const VolumeData& d, const TetV& v);
+bool positive_with(const VolumeData& d, const TetV& v, Index moved, const double* q);
+// All tets of p's star positive with p at q.
+bool star_valid_with(const VolumeData& d, Index p, const double* q);
+
+// The quality that decides swaps and the smoothing floor, in [0, 1] (1 for
+// the regular tet, 0 or below for flat or inverted ones).
+enum class TetMeasure {
+  RadiusRatio,     // 3 r_in / R_circ
+  MinSinDihedral,  // smallest sine of the six dihedral angles / sin(acos(1/3))
+};
+double tet_measure(const double* a, const double* b, const double* c, const double* d, TetMeasure m);
+double tet_measure(const VolumeData& d, const TetV& v, TetMeasure m);
+// Smallest dihedral angle (degrees) of the live tets.
+double min_dihedral(const VolumeData& d);
+
+}  // namespace mg::improve

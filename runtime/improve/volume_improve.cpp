@@ -1,0 +1,74 @@
+#include "improve/volume_improve.h"
+
+#include <algorithm>
+
+#include "check/quality.h"
+
+namespace mg::improve {
+namespace {
+
+void quality(const Mesh& m, double& mind, double& maxd, double& rrmean, double& rrmin, double& pct) {
+  const check::TetQuality q = check::tet_mesh_quality(m);
+  mind = q.min_dihedral, maxd = q.max_dihedral, rrmean = q.radius_ratio_mean, rrmin = q.radius_ratio_min;
+  pct = q.pct_min_dihedral_below_20;
+}
+
+}  // namespace
+
+VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveOptions& o) {
+  VolumeImproveStats st;
+  quality(m, st.min_dihedral_before, st.max_dihedral_before, st.radius_ratio_mean_before,
+          st.radius_ratio_min_before, st.pct_below_20_before);
+  st.tets_before = m.num_tets();
+  VolumeData d = volume_data(m);
+  VolumeSmoothOptions so;
+  so.functional = {o.shape_power, o.edge_weight};
+  so.measure = o.measure;
+  so.quality_floor = o.quality_floor;
+  so.jacobi_damping = o.jacobi_damping;
+  VolumeSwapOptions wo = o.swap_options;
+  wo.measure = o.measure;
+  // Points do not move during swaps and h is frozen per sweep, so sizes are
+  // taken once per sweep.
+  std::vector<double> node_h = node_sizes(d, h);
+  st.functional_before = total_functional(d, node_h, so.functional);
+  auto swap_step = [&] {
+    VolumeSwapCounts c = swap_pass(d, wo);
+    st.swaps23 += c.swaps23, st.swaps32 += c.swaps32, st.edge_removals += c.edge_removals;
+    return c.total();
+  };
+  std::string seq = o.sequence;
+  if (seq.empty()) {
+    if (o.swap) seq.append(size_t(std::max(0, o.swap_passes)), 'S');
+    if (o.smooth) seq.append(size_t(std::max(0, o.smooth_passes)), o.jacobi ? 'j' : 'g');
+  }
+  for (int s = 0; s < o.sweeps; ++s) {
+    node_h = node_sizes(d, h);
+    bool swaps_done = false;  // consecutive 'S' stop once a pass changes nothing
+    for (char c : seq) {
+      if (c != 'S') swaps_done = false;
+      switch (c) {
+        case 'S':
+          if (!swaps_done) swaps_done = swap_step() == 0;
+          break;
+        case 's': swap_step(); break;
+        case 'g': st.moves += smooth_gauss_seidel(d, node_h, so); break;
+        case 'j': st.moves += smooth_jacobi(d, node_h, so); break;
+        default: break;
+      }
+    }
+    ++st.sweeps;
+  }
+  if (o.sequence.empty() && o.swap && o.sweeps > 0)
+    for (int k = 0; k < o.swap_passes && swap_step() > 0; ++k) {
+    }
+  node_h = node_sizes(d, h);
+  st.functional_after = total_functional(d, node_h, so.functional);
+  write_back(d, m);
+  st.tets_after = m.num_tets();
+  quality(m, st.min_dihedral_after, st.max_dihedral_after, st.radius_ratio_mean_after, st.radius_ratio_min_after,
+          st.pct_below_20_after);
+  return st;
+}
+
+}  // namespace mg::improve

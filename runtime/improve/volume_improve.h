@@ -1,0 +1,62 @@
+// 3D mesh improvement (paper, section 7; issue 6 "3D mesh improvement"):
+// node smoothing and topological swaps of a tet mesh, each step switchable
+// and repeatable.
+//
+//   mg::improve::VolumeImproveOptions opt;   // opt.sweeps = 3
+//   auto st = mg::improve::improve_volume(mesh, [&](const mg::Vec3& p) { return h(p); }, opt);
+//   // st.min_dihedral_before/after, st.radius_ratio_mean_before/after, ...
+//
+// On a 3D mesh with tets and surface triangles:
+// - points used by any surface triangle never move (the boundary stays
+//   exactly the surface mesh);
+// - faces that are surface triangles are never swapped; swaps never cross
+//   domains, so every domain keeps its volume;
+// - every move and swap is accepted only if every touched tet is positive by
+//   the exact pred::orient3d: no step ever inverts a tet.
+#pragma once
+
+#include <string>
+
+#include "improve/size_at.h"
+#include "improve/volume_smooth.h"
+#include "improve/volume_swap.h"
+#include "mesh/mesh.h"
+
+namespace mg::improve {
+
+struct VolumeImproveOptions {
+  int sweeps = 3;
+  // The steps of one sweep, in this order:
+  bool swap = true;             // swap passes (2-3, 3-2, edge removal)
+  bool smooth = true;           // Gauss-Seidel minimisation of err
+  bool jacobi = false;          // the Jacobi variant instead of Gauss-Seidel
+  int swap_passes = 3;          // at most this many swap passes per sweep (stops when none changes)
+  int smooth_passes = 2;        // smoothing passes per sweep
+  // If not empty, the steps of one sweep instead of the flags above, one
+  // letter each, in order and repeatable: s (swap pass), g (Gauss-Seidel
+  // pass), j (Jacobi pass). E.g. "sgsg". Without it a final swap step
+  // follows the sweeps (if swap is on).
+  std::string sequence;
+  double edge_weight = 0.3;     // w of err's edge term h/l + l/h
+  double shape_power = 1.0;     // p of err's shape term
+  TetMeasure measure = TetMeasure::MinSinDihedral;  // swap criterion and smoothing floor
+  double quality_floor = 0.5;   // see VolumeSmoothOptions
+  double jacobi_damping = 0.5;
+  VolumeSwapOptions swap_options;  // its measure is set from `measure`
+};
+
+struct VolumeImproveStats {
+  double min_dihedral_before = 0, min_dihedral_after = 0;   // degrees
+  double max_dihedral_before = 0, max_dihedral_after = 0;
+  double radius_ratio_mean_before = 0, radius_ratio_mean_after = 0;
+  double radius_ratio_min_before = 0, radius_ratio_min_after = 0;
+  double pct_below_20_before = 0, pct_below_20_after = 0;   // % tets with min dihedral < 20
+  double functional_before = 0, functional_after = 0;       // err with the options' form
+  long long tets_before = 0, tets_after = 0;
+  long long moves = 0, swaps23 = 0, swaps32 = 0, edge_removals = 0;
+  int sweeps = 0;
+};
+
+VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveOptions& o = {});
+
+}  // namespace mg::improve

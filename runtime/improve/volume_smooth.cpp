@@ -1,0 +1,192 @@
+#include "improve/volume_smooth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mg::improve {
+namespace {
+
+// Smallest measure of p's star with p at q.
+double star_measure_with(const VolumeData& d, Index p, const double* q, TetMeasure m) {
+  double lo = 1e300;
+  for (Index t : d.star[size_t(p)]) {
+    const TetV& v = d.t(t);
+    const double* c[4];
+    for (int k = 0; k < 4; ++k) c[k] = v[size_t(k)] == p ? q : d.p(v[size_t(k)]);
+    lo = std::min(lo, tet_measure(c[0], c[1], c[2], c[3], m));
+  }
+  return lo;
+}
+
+// Solves H x = r for a symmetric 3x3 H by Cholesky; false if H is not
+// (numerically) positive definite.
+bool solve_spd(const double H[3][3], const double* r, double* x) {
+  double L[3][3] = {};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j <= i; ++j) {
+      double s = H[i][j];
+      for (int k = 0; k < j; ++k) s -= L[i][k] * L[j][k];
+      if (i == j) {
+        if (!(s > 1e-12 * std::abs(H[i][i]))) return false;
+        L[i][i] = std::sqrt(s);
+      } else {
+        L[i][j] = s / L[j][j];
+      }
+    }
+  double y[3];
+  for (int i = 0; i < 3; ++i) {
+    double s = r[i];
+    for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
+    y[i] = s / L[i][i];
+  }
+  for (int i = 2; i >= 0; --i) {
+    double s = y[i];
+    for (int k = i + 1; k < 3; ++k) s -= L[k][i] * x[k];
+    x[i] = s / L[i][i];
+  }
+  return true;
+}
+
+}  // namespace
+
+long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o) {
+  long long moved = 0;
+  std::vector<Index> nb;
+  const VolumeFunctionalOptions& fo = o.functional;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.fixed[size_t(p)] || d.star[size_t(p)].empty()) continue;
+    neighbours(d, p, nb);
+    const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
+    double g[3];
+    const double f0 = star_functional(d, nb, node_h, fo, p, q0, g);
+    if (!std::isfinite(f0)) continue;
+    double len = 0;
+    for (Index n : nb) {
+      const double* x = d.p(n);
+      len += std::sqrt((x[0] - q0[0]) * (x[0] - q0[0]) + (x[1] - q0[1]) * (x[1] - q0[1]) +
+                       (x[2] - q0[2]) * (x[2] - q0[2]));
+    }
+    len /= double(nb.size());
+    const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (!(gn > 0) || !(len > 0)) continue;
+    // Hessian by forward differences of the gradient.
+    const double eps = 1e-6 * len;
+    double H[3][3];
+    bool finite = true;
+    for (int k = 0; k < 3 && finite; ++k) {
+      double q[3] = {q0[0], q0[1], q0[2]}, gk[3];
+      q[k] += eps;
+      finite = std::isfinite(star_functional(d, nb, node_h, fo, p, q, gk));
+      for (int i = 0; i < 3; ++i) H[i][k] = (gk[i] - g[i]) / eps;
+    }
+    if (!finite) continue;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < i; ++j) H[i][j] = H[j][i] = 0.5 * (H[i][j] + H[j][i]);
+    double dir[3];
+    const double mg[3] = {-g[0], -g[1], -g[2]};
+    if (!solve_spd(H, mg, dir) || dir[0] * g[0] + dir[1] * g[1] + dir[2] * g[2] >= 0)
+      for (int k = 0; k < 3; ++k) dir[k] = -0.1 * len * g[k] / gn;
+    // No step longer than a third of the local edge length.
+    const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+    if (dn > len / 3)
+      for (int k = 0; k < 3; ++k) dir[k] *= len / 3 / dn;
+    const double m0 = star_measure_with(d, p, q0, o.measure);
+    const double need = std::min(m0, o.quality_floor);
+    double step = 1;
+    for (int s = 0; s < o.line_search_steps; ++s, step *= 0.5) {
+      const double q[3] = {q0[0] + step * dir[0], q0[1] + step * dir[1], q0[2] + step * dir[2]};
+      if (q[0] == q0[0] && q[1] == q0[1] && q[2] == q0[2]) break;
+      const double f = star_functional(d, nb, node_h, fo, p, q, nullptr);
+      if (!(f < f0)) continue;
+      if (star_measure_with(d, p, q, o.measure) < need) continue;
+      if (!star_valid_with(d, p, q)) continue;
+      for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
+      ++moved;
+      break;
+    }
+  }
+  return moved;
+}
+
+long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o) {
+  const size_t np = size_t(d.num_points());
+  const VolumeFunctionalOptions& fo = o.functional;
+  const double we = fo.edge_weight / 5.0;
+  std::vector<double> grad(3 * np, 0.0), hess(np, 0.0), old = d.xyz;
+  static const int edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  std::vector<double> qual(size_t(d.num_slots()), 0.0);
+  // The defect, tet by tet.
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    if (!d.alive[size_t(t)]) continue;
+    const TetV& v = d.t(t);
+    qual[size_t(t)] = tet_measure(d, v, o.measure);
+    const double* P[4] = {d.p(v[0]), d.p(v[1]), d.p(v[2]), d.p(v[3])};
+    // Even permutations with vertex k first (orientation kept).
+    static const int perm[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+    double S = 0;
+    for (auto& e : edges) {
+      const double* a = P[e[0]];
+      const double* b = P[e[1]];
+      S += (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+    }
+    for (int k = 0; k < 4; ++k) {
+      const size_t vk = size_t(v[size_t(k)]);
+      if (d.fixed[vk]) continue;
+      const int* pm = perm[k];
+      const double f = tet_shape_grad_a(P[pm[0]], P[pm[1]], P[pm[2]], P[pm[3]], fo.shape_power, &grad[3 * vk]);
+      if (std::isfinite(f)) hess[vk] += 2.0 * fo.shape_power * f / (S / 6.0);
+    }
+    if (we != 0)
+      for (auto& e : edges)
+        for (int s = 0; s < 2; ++s) {
+          const size_t a = size_t(v[size_t(e[s])]), b = size_t(v[size_t(e[1 - s])]);
+          if (d.fixed[a]) continue;
+          const double h = 0.5 * (node_h[a] + node_h[b]);
+          double ge[3] = {0, 0, 0};
+          edge_term_grad_a(d.p(Index(a)), d.p(Index(b)), h, ge);
+          for (int c = 0; c < 3; ++c) grad[3 * a + size_t(c)] += we * ge[c];
+          hess[a] += 2.0 * we / (h * h);
+        }
+  }
+  std::vector<double> step(np, 0.0);
+  auto place = [&](size_t v) {
+    for (int c = 0; c < 3; ++c)
+      d.xyz[3 * v + size_t(c)] = old[3 * v + size_t(c)] - step[v] * grad[3 * v + size_t(c)] / hess[v];
+  };
+  for (size_t v = 0; v < np; ++v)
+    if (!d.fixed[v] && hess[v] > 0 && std::isfinite(hess[v])) {
+      step[v] = o.jacobi_damping;
+      place(v);
+    }
+  // Back off where a tet got inverted or fell below min(old, floor); every
+  // round shrinks some step, and zero steps restore the valid input, so
+  // this ends.
+  const double smallest = o.jacobi_damping / double(1 << std::max(0, o.jacobi_backoff_rounds));
+  for (bool again = true; again;) {
+    again = false;
+    for (Index t = 0; t < d.num_slots(); ++t) {
+      if (!d.alive[size_t(t)]) continue;
+      const TetV& v = d.t(t);
+      bool moved = false;
+      for (Index x : v) moved |= step[size_t(x)] != 0;
+      if (!moved) continue;
+      if (positive(d, v) && tet_measure(d, v, o.measure) >= std::min(qual[size_t(t)], o.quality_floor)) continue;
+      for (Index x : v) {
+        const size_t k = size_t(x);
+        if (step[k] == 0) continue;
+        step[k] = step[k] <= smallest ? 0.0 : 0.5 * step[k];
+        if (step[k] == 0)
+          for (int c = 0; c < 3; ++c) d.xyz[3 * k + size_t(c)] = old[3 * k + size_t(c)];
+        else
+          place(k);
+        again = true;
+      }
+    }
+  }
+  long long moved = 0;
+  for (size_t v = 0; v < np; ++v)
+    moved += (d.xyz[3 * v] != old[3 * v] || d.xyz[3 * v + 1] != old[3 * v + 1] || d.xyz[3 * v + 2] != old[3 * v + 2]);
+  return moved;
+}
+
+}  // namespace mg::improve

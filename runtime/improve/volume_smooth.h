@@ -1,0 +1,45 @@
+// Node smoothing of a tet mesh (paper, section 7, in 3D): minimisation of
+// err = sum_T shape(T)^p + w sum_e (h/l + l/h) (volume_functional.h), point
+// by point (Gauss-Seidel) or simultaneously on plain element data (Jacobi).
+// Fixed points never move; a move is kept only if every tet of the moved
+// point's star stays positive by the exact pred::orient3d, so no tet ever
+// inverts.
+#pragma once
+
+#include <vector>
+
+#include "improve/volume_data.h"
+#include "improve/volume_functional.h"
+
+namespace mg::improve {
+
+struct VolumeSmoothOptions {
+  VolumeFunctionalOptions functional;
+  TetMeasure measure = TetMeasure::MinSinDihedral;
+  // A move may lower the worst measure of the touched tets only while it
+  // stays >= this floor: new_min >= min(old_min, floor).
+  double quality_floor = 0.5;
+  int line_search_steps = 8;   // halvings of the step before giving up on a point
+  double jacobi_damping = 0.5;
+  int jacobi_backoff_rounds = 6;  // halvings of a point's Jacobi step before it stays
+};
+
+// One Gauss-Seidel pass: for every free point a Newton step on its local
+// err (Hessian by differences of the element-wise gradient; steepest descent
+// scaled by the local size where it is not positive definite), with
+// backtracking until err falls, the star is positive and the floor holds.
+// Returns the number of points moved.
+long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o);
+
+// One Jacobi pass on element data only (no stars, no neighbours): a loop
+// over the tets accumulates at every free point the gradient of err (each
+// tet carries its six edges with weight w / 5: an interior edge of a good
+// tet mesh lies in about five tets) and a diagonal Hessian estimate
+// 2 p shape^p / Lbar^2 (+ 2 w / (5 h^2) per edge; Lbar^2 = mean squared edge
+// length; 2 / L^2 is the second derivative of shape at the regular tet);
+// then all free points move at once by -damping * g / H. Tets that became non-positive, or fell below min(old, floor), make
+// their points' steps halve (back-off) until none is left. Returns the
+// number of points moved.
+long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o);
+
+}  // namespace mg::improve

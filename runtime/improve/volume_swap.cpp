@@ -1,0 +1,194 @@
+#include "improve/volume_swap.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <vector>
+
+namespace mg::improve {
+namespace {
+
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+// Whether tet v contains point x.
+inline bool has(const TetV& v, Index x) { return v[0] == x || v[1] == x || v[2] == x || v[3] == x; }
+
+// (u, v): the two vertices of tet t other than a and b, ordered so that
+// (a, b, u, v) is an even permutation of t's vertices (hence positive).
+void other_two(const TetV& t, Index a, Index b, Index& u, Index& w) {
+  int pa = 0, pb = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (t[size_t(k)] == a) pa = k;
+    if (t[size_t(k)] == b) pb = k;
+  }
+  int rest[2], n = 0;
+  for (int k = 0; k < 4; ++k)
+    if (k != pa && k != pb) rest[n++] = k;
+  const int perm[4] = {pa, pb, rest[0], rest[1]};
+  int inv = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) inv += perm[i] > perm[j];
+  u = t[size_t(rest[0])];
+  w = t[size_t(rest[1])];
+  if (inv % 2) std::swap(u, w);
+}
+
+// Measure of the candidate tet, or kNone if it is not positive (exact).
+double candidate(const VolumeData& d, const TetV& v, TetMeasure m) {
+  if (!positive(d, v)) return kNone;
+  return tet_measure(d, v, m);
+}
+
+}  // namespace
+
+bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o, VolumeSwapCounts& c) {
+  if (!d.alive[size_t(t)]) return false;
+  const TetV T = d.t(t);
+  // Face (a, b, c) with T = (a, b, c, apex) as an even permutation.
+  static const int face[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+  const Index a = T[size_t(face[opposite][0])], b = T[size_t(face[opposite][1])], cc = T[size_t(face[opposite][2])];
+  const Index dtop = T[size_t(opposite)];
+  if (d.is_protected(a, b, cc)) return false;
+  // The tet on the other side of the face.
+  Index s = -1;
+  for (Index x : d.star[size_t(a)])
+    if (x != t && has(d.t(x), b) && has(d.t(x), cc)) { s = x; break; }
+  if (s < 0 || d.domain[size_t(s)] != d.domain[size_t(t)]) return false;
+  Index e = -1;
+  for (Index x : d.t(s))
+    if (x != a && x != b && x != cc) e = x;
+  // The new edge e-d must not exist already.
+  for (Index x : d.star[size_t(e)])
+    if (has(d.t(x), dtop)) return false;
+  const double old_q = std::min(tet_measure(d, T, o.measure), tet_measure(d, d.t(s), o.measure));
+  // (a, b, c, d) positive with e across: the tets (e, d, x, y) for the
+  // directed edges (x, y) of (a, b, c) are positive when e-d crosses abc.
+  const TetV n[3] = {{e, dtop, a, b}, {e, dtop, b, cc}, {e, dtop, cc, a}};
+  double new_q = 1e300;
+  for (const TetV& v : n) {
+    new_q = std::min(new_q, candidate(d, v, o.measure));
+    if (new_q == kNone) return false;
+  }
+  if (!(new_q > old_q + o.min_gain)) return false;
+  const int dom = d.domain[size_t(t)];
+  d.remove_tet(t);
+  d.remove_tet(s);
+  for (const TetV& v : n) d.add_tet(v, dom);
+  ++c.swaps23;
+  return true;
+}
+
+bool try_edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, VolumeSwapCounts& c) {
+  // The tets around a-b.
+  Index ring_t[16], us[16], ws[16];
+  int n = 0;
+  for (Index x : d.star[size_t(a)])
+    if (has(d.t(x), b)) {
+      if (n == o.max_ring || n == 16) return false;
+      ring_t[n] = x;
+      other_two(d.t(x), a, b, us[n], ws[n]);
+      ++n;
+    }
+  if (n < 3) return false;
+  const int dom = d.domain[size_t(ring_t[0])];
+  for (int i = 0; i < n; ++i)
+    if (d.domain[size_t(ring_t[i])] != dom) return false;
+  // Order the ring: w of one tet is u of the next; it must close.
+  Index r[16];
+  {
+    int order[16];
+    bool used[16] = {};
+    order[0] = 0;
+    used[0] = true;
+    for (int i = 1; i < n; ++i) {
+      int nx = -1;
+      for (int j = 0; j < n; ++j)
+        if (!used[j] && us[j] == ws[order[i - 1]]) { nx = j; break; }
+      if (nx < 0) return false;  // open ring: a-b is on the boundary
+      order[i] = nx;
+      used[nx] = true;
+    }
+    if (ws[order[n - 1]] != us[order[0]]) return false;
+    for (int i = 0; i < n; ++i) r[i] = us[order[i]];
+  }
+  // The faces (a, b, r_i) go away: none may be protected.
+  for (int i = 0; i < n; ++i)
+    if (d.is_protected(a, b, r[i])) return false;
+  double old_q = 1e300;
+  for (int i = 0; i < n; ++i) old_q = std::min(old_q, tet_measure(d, d.t(ring_t[i]), o.measure));
+  // q(i, j, k), i < j < k: the tets (r_i, r_j, r_k, b) and (r_k, r_j, r_i, a)
+  // (the ring runs counterclockwise seen from b).
+  double q[16][16][16];
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) {
+        const double qb = candidate(d, {r[i], r[j], r[k], b}, o.measure);
+        q[i][j][k] = qb == kNone ? kNone : std::min(qb, candidate(d, {r[k], r[j], r[i], a}, o.measure));
+      }
+  // best[i][j]: the best worst measure over triangulations of the polygon
+  // r_i .. r_j (closed by the chord i-j); split[i][j] the apex k chosen.
+  double best[16][16];
+  int split[16][16];
+  for (int len = 1; len < n; ++len)
+    for (int i = 0; i + len < n; ++i) {
+      const int j = i + len;
+      if (len == 1) { best[i][j] = 1e300; continue; }
+      best[i][j] = kNone;
+      split[i][j] = -1;
+      for (int k = i + 1; k < j; ++k) {
+        const double v = std::min({q[i][k][j], best[i][k], best[k][j]});
+        if (v > best[i][j]) best[i][j] = v, split[i][j] = k;
+      }
+    }
+  if (!(best[0][n - 1] > old_q + o.min_gain)) return false;
+  // Collect the triangles of the best triangulation.
+  std::vector<std::array<int, 3>> tris;
+  std::vector<std::array<int, 2>> todo{{0, n - 1}};
+  while (!todo.empty()) {
+    auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 2) continue;
+    const int k = split[i][j];
+    tris.push_back({i, k, j});
+    todo.push_back({i, k});
+    todo.push_back({k, j});
+  }
+  // No new edge r_i-r_k (a chord) may exist already elsewhere in the mesh.
+  for (auto& tr : tris)
+    for (int e = 0; e < 3; ++e) {
+      const int x = tr[size_t(e)], y = tr[size_t((e + 1) % 3)];
+      if ((y - x + n) % n == 1 || (x - y + n) % n == 1) continue;  // a ring edge
+      for (Index t : d.star[size_t(r[x])])
+        if (has(d.t(t), r[y])) return false;
+    }
+  for (int i = 0; i < n; ++i) d.remove_tet(ring_t[i]);
+  for (auto& tr : tris) {
+    d.add_tet({r[tr[0]], r[tr[1]], r[tr[2]], b}, dom);
+    d.add_tet({r[tr[2]], r[tr[1]], r[tr[0]], a}, dom);
+  }
+  if (n == 3) ++c.swaps32;
+  else ++c.edge_removals;
+  return true;
+}
+
+VolumeSwapCounts swap_pass(VolumeData& d, const VolumeSwapOptions& o) {
+  VolumeSwapCounts c;
+  static const int edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  // Slots appended during the pass are visited too (reused ones may be
+  // skipped until the next pass).
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    if (!d.alive[size_t(t)]) continue;
+    if (o.work_below < 1 && tet_measure(d, d.t(t), o.measure) >= o.work_below) continue;
+    bool done = false;
+    if (o.edge_swaps)
+      for (int e = 0; e < 6 && !done; ++e) {
+        const TetV T = d.t(t);
+        done = try_edge_removal(d, T[size_t(edges[e][0])], T[size_t(edges[e][1])], o, c);
+      }
+    if (o.face_swaps)
+      for (int f = 0; f < 4 && !done; ++f) done = try_face_swap(d, t, f, o, c);
+  }
+  return c;
+}
+
+}  // namespace mg::improve

@@ -1,0 +1,145 @@
+// The 3D improvement driver (issue 6, section 7) on perturbed Kuhn lattices
+// with one and two domains and deliberately flattened tets: valid before
+// and after, volumes per domain kept, surface points bit-identical, quality
+// up, functional down.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "check/mesh_check.h"
+#include "check/quality.h"
+#include "improve/volume_improve.h"
+#include "volume_meshes.h"
+
+namespace mg::improve {
+namespace {
+
+struct Before {
+  std::vector<double> volumes;
+  std::map<Index, Vec3> surface;
+  long long triangles;
+};
+
+Before record(const Mesh& m) {
+  return {test::domain_volumes(m), test::surface_points(m), m.num_triangles()};
+}
+
+void expect_kept(const Mesh& m, const Before& b) {
+  const check::Report r = check::check_volume_mesh(m);
+  EXPECT_TRUE(r.ok) << r.to_string();
+  const auto v = test::domain_volumes(m);
+  ASSERT_EQ(v.size(), b.volumes.size());
+  for (size_t k = 1; k < v.size(); ++k) EXPECT_NEAR(v[k], b.volumes[k], 1e-12 * b.volumes[k]) << "domain " << k;
+  EXPECT_EQ(m.num_triangles(), b.triangles);
+  for (auto& [p, x] : b.surface) {
+    EXPECT_EQ(m.point(p)[0], x[0]);  // bit-identical
+    EXPECT_EQ(m.point(p)[1], x[1]);
+    EXPECT_EQ(m.point(p)[2], x[2]);
+  }
+}
+
+void print(const char* name, const VolumeImproveStats& s) {
+  std::printf("%s: min dihedral %.2f -> %.2f, rr mean %.3f -> %.3f, below 20: %.2f%% -> %.2f%%, err %.4g -> %.4g, "
+              "moves %lld, 2-3 %lld, 3-2 %lld, removals %lld, tets %lld -> %lld\n",
+              name, s.min_dihedral_before, s.min_dihedral_after, s.radius_ratio_mean_before, s.radius_ratio_mean_after,
+              s.pct_below_20_before, s.pct_below_20_after, s.functional_before, s.functional_after, s.moves, s.swaps23,
+              s.swaps32, s.edge_removals, s.tets_before, s.tets_after);
+}
+
+constexpr int kN = 6;
+const double kH = 1.0 / kN;
+
+Mesh hostile_lattice(unsigned seed = 7) {
+  return test::with_flat_tets(test::perturbed(test::kuhn_lattice(kN), 0.35 * kH, seed), 30, 0.9, seed);
+}
+
+TEST(VolumeImprove, PerturbedLatticeGetsBetter) {
+  Mesh m = hostile_lattice();
+  ASSERT_TRUE(check::check_volume_mesh(m).ok);
+  const Before b = record(m);
+  const auto st = improve_volume(m, [](const Vec3&) { return kH; });
+  print("lattice", st);
+  expect_kept(m, b);
+  EXPECT_GT(st.min_dihedral_after, st.min_dihedral_before + 10);
+  EXPECT_GT(st.radius_ratio_mean_after, st.radius_ratio_mean_before + 0.05);
+  EXPECT_LT(st.pct_below_20_after, st.pct_below_20_before);
+  EXPECT_LT(st.functional_after, st.functional_before);
+  EXPECT_GT(st.moves, 0);
+  EXPECT_GT(st.swaps23 + st.swaps32 + st.edge_removals, 0);
+}
+
+TEST(VolumeImprove, TwoDomainsKeepTheirInterface) {
+  Mesh m = test::with_flat_tets(
+      test::perturbed(test::kuhn_lattice(kN, [](const Vec3& g) { return g[0] < 0.5 ? 1 : 2; }), 0.35 * kH), 30, 0.9);
+  ASSERT_TRUE(check::check_volume_mesh(m).ok);
+  const Before b = record(m);
+  ASSERT_EQ(b.volumes.size(), 3u);
+  const auto st = improve_volume(m, [](const Vec3&) { return kH; });
+  print("two domains", st);
+  expect_kept(m, b);
+  // Every tet stays on its side of the interface plane x = 0.5.
+  for (const Tet& t : m.tets()) {
+    double cx = 0;
+    for (Index p : t.v) cx += 0.25 * m.point(p)[0];
+    EXPECT_EQ(t.domain, cx < 0.5 ? 1 : 2);
+  }
+  EXPECT_GT(st.min_dihedral_after, st.min_dihedral_before + 10);
+  EXPECT_GT(st.radius_ratio_mean_after, st.radius_ratio_mean_before + 0.05);
+}
+
+TEST(VolumeImprove, JacobiVariantLowersTheFunctional) {
+  Mesh m = test::perturbed(test::kuhn_lattice(kN), 0.35 * kH);
+  const Before b = record(m);
+  VolumeImproveOptions o;
+  o.swap = false;
+  o.jacobi = true;
+  o.sweeps = 4;
+  const auto st = improve_volume(m, [](const Vec3&) { return kH; }, o);
+  print("jacobi", st);
+  expect_kept(m, b);
+  EXPECT_LT(st.functional_after, st.functional_before);
+  EXPECT_GT(st.radius_ratio_mean_after, st.radius_ratio_mean_before);
+  EXPECT_EQ(st.swaps23 + st.swaps32 + st.edge_removals, 0);
+  EXPECT_EQ(st.tets_after, st.tets_before);
+}
+
+TEST(VolumeImprove, EachStepAlone) {
+  for (const char* seq : {"g", "j", "s", "sgsg"}) {
+    Mesh m = hostile_lattice(11);
+    const Before b = record(m);
+    VolumeImproveOptions o;
+    o.sequence = seq;
+    o.sweeps = 2;
+    const auto st = improve_volume(m, [](const Vec3&) { return kH; }, o);
+    print(seq, st);
+    expect_kept(m, b);
+    const bool swaps = std::string(seq).find('s') != std::string::npos;
+    EXPECT_EQ(st.moves > 0, std::string(seq) != "s") << seq;
+    EXPECT_EQ(st.swaps23 + st.swaps32 + st.edge_removals > 0, swaps) << seq;
+    EXPECT_GE(st.min_dihedral_after, st.min_dihedral_before) << seq;
+  }
+}
+
+TEST(VolumeImprove, HostileSettingsNeverInvert) {
+  // Huge Jacobi damping, a huge edge weight, no floor, every tet a swap
+  // candidate, no required gain: the exact orientation tests still hold.
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Mesh m = test::with_flat_tets(test::perturbed(test::kuhn_lattice(4), 0.45 / 4, seed), 40, 0.99, seed);
+    ASSERT_TRUE(check::check_volume_mesh(m).ok);
+    const Before b = record(m);
+    VolumeImproveOptions o;
+    o.sequence = "jgsjsg";
+    o.sweeps = 3;
+    o.jacobi_damping = 20;
+    o.edge_weight = 50;
+    o.shape_power = 3;
+    o.quality_floor = 0;
+    o.swap_options.work_below = 1;
+    o.swap_options.min_gain = 0;
+    improve_volume(m, [](const Vec3& p) { return 0.01 + p[0]; }, o);
+    expect_kept(m, b);
+  }
+}
+
+}  // namespace
+}  // namespace mg::improve
