@@ -8,6 +8,15 @@
 // or the pieces share an end point) both pieces are halved and the halves
 // compared again, down to pieces whose chords stand for the curve to
 // rounding. Lines have dev = 0, so polygonal geometries are decided exactly.
+//
+// Cost: the pairs of overlapping boxes come from a uniform grid of cells
+// (each box registered in the cells it covers, a pair examined in one cell
+// only), so n pieces cost about O(n log n) plus the overlapping pairs, not
+// O(n^2) when many pieces share an x range. A piece whose deviation from
+// its chord is below the rounding margin is not halved any further (its
+// chord is the curve to rounding): without that, two curves tangent at a
+// shared end point doubled the number of close pairs per level below that
+// scale (tests/hostile/cases/in2d/fuzz_slow_crossing.in2d).
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -25,6 +34,7 @@ struct Piece {
   double t0, t1;
   Vec2 a, b;   // chord
   double dev;  // the curve stays within dev of the chord (estimate)
+  bool resolved;  // dev is the rounding margin alone: halving cannot sharpen it
   Vec2 lo, hi; // chord box widened by dev
 };
 
@@ -37,13 +47,15 @@ double dist_point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 Piece make_piece(const Geometry2D& g, int ci, double t0, double t1) {
   const Curve& c = g.curves[ci].curve;
-  Piece p{ci, t0, t1, c.eval(t0), c.eval(t1), 0, {}, {}};
+  Piece p{ci, t0, t1, c.eval(t0), c.eval(t1), 0, true, {}, {}};
   if (c.kind() != CurveKind::Line) {
     // the largest distance of 7 inner samples from the chord, with a margin
     double d = 0;
     for (int k = 1; k <= 7; ++k) d = std::max(d, dist_point_segment(c.eval(t0 + (t1 - t0) * k / 8), p.a, p.b));
     const double scale = std::max(p.a.cwiseAbs().maxCoeff(), p.b.cwiseAbs().maxCoeff());
-    p.dev = 1.5 * d + 4e-16 * scale;
+    const double rounding = 4e-16 * scale;
+    p.dev = 1.5 * d + rounding;
+    p.resolved = 1.5 * d <= rounding;
   }
   const Vec2 w = Vec2::Constant(p.dev);
   p.lo = p.a.cwiseMin(p.b) - w;
@@ -93,12 +105,13 @@ class Checker {
     // lines are exact; pieces that cannot be halved any more are decided
     // by their chords
     const bool exact = (p.dev == 0 || !splittable(p)) && (q.dev == 0 || !splittable(q));
+    const bool resolved = (p.dev == 0 || p.resolved || !splittable(p)) && (q.dev == 0 || q.resolved || !splittable(q));
     if (s) {
       // both pieces end at s; a second common point of the chords?
       if (p.a == p.b || q.a == q.b) return false;  // a chord of length 0 meets only at s
       const bool both = (p.a == q.a && p.b == q.b) || (p.a == q.b && p.b == q.a);
       const bool chord_hit = both || overlap_beyond_shared(*s, *pu, *qv);
-      if (exact || depth >= kDepth) {
+      if (exact || resolved || depth >= kDepth) {
         if (chord_hit) where = meeting_point(p, q);
         return chord_hit;
       }
@@ -114,7 +127,7 @@ class Checker {
       return split(p, q, depth, where);
     }
     const bool hit = segments_meet(p.a, p.b, q.a, q.b);
-    if (exact || depth >= kDepth) {
+    if (exact || resolved || depth >= kDepth) {
       if (hit) where = meeting_point(p, q);
       return hit;
     }
@@ -139,13 +152,13 @@ class Checker {
     int np = 1, nq = 1;
     ps[0] = p;
     qs[0] = q;
-    if (p.dev > 0 && splittable(p)) {
+    if (p.dev > 0 && !p.resolved && splittable(p)) {
       const double m = 0.5 * (p.t0 + p.t1);
       ps[0] = make_piece(g_, p.curve, p.t0, m);
       ps[1] = make_piece(g_, p.curve, m, p.t1);
       np = 2;
     }
-    if (q.dev > 0 && splittable(q)) {
+    if (q.dev > 0 && !q.resolved && splittable(q)) {
       const double m = 0.5 * (q.t0 + q.t1);
       qs[0] = make_piece(g_, q.curve, q.t0, m);
       qs[1] = make_piece(g_, q.curve, m, q.t1);
@@ -176,6 +189,82 @@ std::string at(const Vec2& x) {
   return s.str();
 }
 
+// Pairs (i, j), i < j, of ranks in order whose pieces' boxes overlap,
+// sorted. A uniform grid of rectangular cells over the pieces' bounding box,
+// cells about the mean width and height of a box, at most about 4 n of them
+// (an axis wanting few cells gives its share to the other, so n stacked
+// horizontal lines get thin rows); each box is registered in the cells it
+// covers, the grid coarsened while that makes more than 16 n registrations,
+// and a pair is reported only in the cell holding the lower corner of the
+// two boxes' intersection, so once.
+std::vector<std::pair<int, int>> overlapping_pairs(const std::vector<Piece>& pieces, const std::vector<int>& order) {
+  const int n = static_cast<int>(order.size());
+  std::vector<std::pair<int, int>> pairs;
+  if (n < 2) return pairs;
+  Vec2 lo = pieces[0].lo, hi = pieces[0].hi, ext(0, 0);
+  for (const Piece& p : pieces) {
+    lo = lo.cwiseMin(p.lo);
+    hi = hi.cwiseMax(p.hi);
+    ext += p.hi - p.lo;
+  }
+  ext /= n;
+  const Vec2 span = hi - lo;
+  const double budget = 4.0 * n, root = std::sqrt(budget);
+  // wanted cells along an axis: span / mean extent (a zero extent wants as
+  // many as the budget allows)
+  const auto wanted = [&](double s, double e) { return e > 0 ? std::clamp(s / e, 1.0, budget) : budget; };
+  double fx = wanted(span.x(), ext.x()), fy = wanted(span.y(), ext.y());
+  if (fx * fy > budget) {
+    if (fx < root) fy = budget / fx;
+    else if (fy < root) fx = budget / fy;
+    else fx = fy = root;
+  }
+  long nx = std::max(1L, static_cast<long>(fx)), ny = std::max(1L, static_cast<long>(fy));
+  double cw = 0, ch = 0;
+  const auto cx = [&](double x) {
+    return cw > 0 ? std::clamp(static_cast<long>(std::floor((x - lo.x()) / cw)), 0L, nx - 1) : 0L;
+  };
+  const auto cy = [&](double y) {
+    return ch > 0 ? std::clamp(static_cast<long>(std::floor((y - lo.y()) / ch)), 0L, ny - 1) : 0L;
+  };
+  for (;;) {
+    cw = span.x() / nx;
+    ch = span.y() / ny;
+    double total = 0;
+    for (const Piece& p : pieces)
+      total += double(cx(p.hi.x()) - cx(p.lo.x()) + 1) * double(cy(p.hi.y()) - cy(p.lo.y()) + 1);
+    if (total <= 16.0 * n || (nx == 1 && ny == 1)) break;
+    nx = (nx + 1) / 2;
+    ny = (ny + 1) / 2;
+  }
+  std::vector<std::pair<long, int>> reg;  // (cell, rank)
+  reg.reserve(2 * static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r) {
+    const Piece& p = pieces[order[r]];
+    const long x0 = cx(p.lo.x()), x1 = cx(p.hi.x()), y0 = cy(p.lo.y()), y1 = cy(p.hi.y());
+    for (long x = x0; x <= x1; ++x)
+      for (long y = y0; y <= y1; ++y) reg.push_back({x * ny + y, r});
+  }
+  std::sort(reg.begin(), reg.end());
+  for (std::size_t a = 0; a < reg.size();) {
+    std::size_t b = a;
+    while (b < reg.size() && reg[b].first == reg[a].first) ++b;
+    const long c = reg[a].first;
+    for (std::size_t u = a; u < b; ++u)
+      for (std::size_t v = u + 1; v < b; ++v) {
+        const Piece& p = pieces[order[reg[u].second]];
+        const Piece& q = pieces[order[reg[v].second]];
+        if (!boxes_overlap(p, q)) continue;
+        // the cell of the intersection's lower corner reports the pair
+        if (cx(std::max(p.lo.x(), q.lo.x())) * ny + cy(std::max(p.lo.y(), q.lo.y())) != c) continue;
+        pairs.push_back({reg[u].second, reg[v].second});  // ranks ascending (reg sorted)
+      }
+    a = b;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 void check_crossings(const Geometry2D& g) {
@@ -204,24 +293,25 @@ void check_crossings(const Geometry2D& g) {
         }
       }
   }
-  // sweep over x: pairs of pieces whose boxes overlap
+  // The pairs of pieces whose boxes overlap, examined in the order of an x
+  // sweep (pieces sorted by lo.x, pair (i, j) with i < j in that order,
+  // lexicographically), so the first crossing reported does not depend on
+  // the grid.
   std::vector<int> order(pieces.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return pieces[a].lo.x() < pieces[b].lo.x(); });
+  const std::vector<std::pair<int, int>> pairs = overlapping_pairs(pieces, order);
   Checker chk(g);
-  for (std::size_t i = 0; i < order.size(); ++i) {
+  for (const auto& [i, j] : pairs) {
     const Piece& p = pieces[order[i]];
-    for (std::size_t j = i + 1; j < order.size() && pieces[order[j]].lo.x() <= p.hi.x(); ++j) {
-      const Piece& q = pieces[order[j]];
-      Vec2 where;
-      if (!chk.meet(p, q, 0, where)) continue;
-      const GeomCurve& a = g.curves[std::min(p.curve, q.curve)];
-      const GeomCurve& b = g.curves[std::max(p.curve, q.curve)];
-      if (p.curve == q.curve)
-        throw InputError(a.loc, "this segment intersects itself near " + at(where));
-      throw InputError(b.loc, "this segment crosses the segment of line " + std::to_string(a.loc.line) + " near " +
-                                  at(where));
-    }
+    const Piece& q = pieces[order[j]];
+    Vec2 where;
+    if (!chk.meet(p, q, 0, where)) continue;
+    const GeomCurve& a = g.curves[std::min(p.curve, q.curve)];
+    const GeomCurve& b = g.curves[std::max(p.curve, q.curve)];
+    if (p.curve == q.curve) throw InputError(a.loc, "this segment intersects itself near " + at(where));
+    throw InputError(b.loc, "this segment crosses the segment of line " + std::to_string(a.loc.line) + " near " +
+                                at(where));
   }
 }
 

@@ -122,6 +122,10 @@ double seconds_of(const std::function<void()>& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+struct Vec2d {
+  double x, y;
+};
+
 std::string repeat(const std::string& s, int n) {
   std::string r;
   r.reserve(s.size() * n);
@@ -359,6 +363,41 @@ TEST(HostileIn2d, ThousandsOfSegments) {
   const double t = seconds_of([&] { o = in2d(polygon_in2d(20000)); });
   EXPECT_EQ(o.status, 0) << o.message;
   EXPECT_LT(t, 30.0);
+}
+
+// A serpentine of n long, nearly horizontal segments stacked in y: every
+// segment spans the whole x range, so an x sweep compares all n^2/2 pairs;
+// the crossing check's grid (rows thinner than the spacing) compares only
+// neighbours. Valid: no two segments meet but at shared ends.
+TEST(HostileIn2d, StackedLongSegmentsAreCheckedWithoutComparingAllPairs) {
+  const int n = 40000;
+  std::vector<Vec2d> pts;
+  for (int i = 0; i < n; ++i) {
+    const Vec2d a{0.0, double(i) / n}, b{1.0, (i + 0.5) / n};
+    if (i % 2 == 0) pts.push_back(a), pts.push_back(b);
+    else pts.push_back(b), pts.push_back(a);
+  }
+  pts.push_back({-0.5, pts.back().y});
+  pts.push_back({-0.5, 0.0});
+  std::ostringstream s;
+  s.precision(17);
+  s << "splinecurves2dv2\n2\npoints\n";
+  // sheared a little so that no two points share an x coordinate
+  for (size_t k = 0; k < pts.size(); ++k) s << k + 1 << " " << pts[k].x + 1e-3 * pts[k].y << " " << pts[k].y << "\n";
+  s << "segments\n";
+  for (size_t k = 0; k < pts.size(); ++k) s << "1 0 2 " << k + 1 << " " << (k + 1) % pts.size() + 1 << "\n";
+  s << "materials\n1 a -maxh=0.1\n";
+  const Outcome o = in2d(s.str());
+  EXPECT_EQ(o.status, 0) << o.message;
+  // the same with a thin triangle standing across all rows: a crossing
+  std::string text = s.str();
+  const int m = static_cast<int>(pts.size());
+  const std::string a = std::to_string(m + 1), b = std::to_string(m + 2), c3 = std::to_string(m + 3);
+  text.insert(text.find("materials"), "1 0 2 " + a + " " + b + "\n1 0 2 " + b + " " + c3 + "\n1 0 2 " + c3 + " " + a + "\n");
+  text.insert(text.find("segments"), a + " 0.5 -0.25\n" + b + " 0.501 -0.25\n" + c3 + " 0.5005 1.25\n");
+  const Outcome c = in2d(text);
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.message.find("error: this segment crosses the segment of line"), std::string::npos) << c.message;
 }
 
 // Disabled in ctest: it compares wall-clock times, which a loaded machine
