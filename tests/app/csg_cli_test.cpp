@@ -1,6 +1,7 @@
 // mesher on CSG geometry files (issue 4): --stage points and --stage edges
-// write the special points and edges as .vtu and a JSON report; bad files
-// exit 2 with file:line:col; the later stages are refused.
+// write the special points and edges as .vtu and a JSON report; --stage
+// surface (issue 5) the checked surface mesh in any mesh format; bad files
+// exit 2 with file:line:col; the volume stage is refused.
 #include <gtest/gtest.h>
 
 #include "run_mesher.h"
@@ -80,9 +81,9 @@ TEST(MesherCsg, BadGeometryExitsTwoWithItsLocation) {
 }
 
 TEST(MesherCsg, LaterStagesAndOtherFormatsAreRefused) {
-  Result r = mesher(kGeo + "cube.geo --stage surface -o " + tmp("c.vtu").string());
+  Result r = mesher(kGeo + "cube.geo --stage volume -o " + tmp("c.vtu").string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("--stage surface and volume are not built yet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--stage volume is not built yet"), std::string::npos) << r.err;
   r = mesher(kGeo + "cube.geo --stage edges -o " + tmp("c.vol").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("only .vtu"), std::string::npos) << r.err;
@@ -99,5 +100,39 @@ TEST(MesherCsg, EveryExampleGivesItsEdges) {
     Result r = mesher(entry.path().string() + " --stage edges --report " + rep.string());
     EXPECT_EQ(r.status, 0) << entry.path() << r.err;
     EXPECT_GE(json_value(slurp(rep), "edges"), 0) << entry.path();
+  }
+}
+
+// --stage surface: the CLI contract of issue 5 (report keys surface.faces,
+// .triangles, .min_angle, .closed; the mesh written by extension).
+TEST(MesherCsg, SurfaceStageWritesTheMeshAndReport) {
+  const fs::path vtu = tmp("bib.vtu"), vol = tmp("bib.vol"), rep = tmp("bib.json");
+  Result r = mesher(kGeo + "ball_in_block.geo -h 4 --stage surface -o " + vtu.string() + " -o " + vol.string() +
+                    " --report " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = slurp(rep);
+  EXPECT_NE(j.find("\"stage\": \"surface\""), std::string::npos) << j;
+  EXPECT_EQ(json_value(j, "faces"), 7);  // 6 block faces + the ball interface (once)
+  EXPECT_GT(json_value(j, "triangles"), 100);
+  EXPECT_GT(json_value(j, "min_angle"), 10);
+  EXPECT_NE(j.find("\"closed\": true"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"ok\": true"), std::string::npos);
+  const std::string v = slurp(vtu);
+  EXPECT_NE(v.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
+  EXPECT_NE(slurp(vol).find("surfaceelements"), std::string::npos);
+  // The written mesh passes the independent --check.
+  r = mesher("--check " + vol.string());
+  EXPECT_EQ(r.status, 0) << r.err << r.out;
+}
+
+TEST(MesherCsg, SurfaceStageOfThePaperExamples) {
+  for (const auto& [file, h] : {std::pair{"p1_cylsphere.geo", "25"}, {"p2_tool.geo", "20"}, {"p3_cubespheres.geo", "8"}}) {
+    const fs::path rep = tmp("paper.json");
+    Result r = mesher(kGeo + file + " -h " + h + " --stage surface -o " + tmp("paper.stl").string() + " --report " +
+                      rep.string());
+    ASSERT_EQ(r.status, 0) << file << r.err;
+    const std::string j = slurp(rep);
+    EXPECT_NE(j.find("\"closed\": true"), std::string::npos) << file;
+    EXPECT_GT(json_value(j, "triangles"), 100) << file;
   }
 }
