@@ -1,5 +1,6 @@
 #include "app/report.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -26,9 +27,11 @@ std::string json_string(const std::string& s) {
 
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
+  // Shortest text that reads back as the same double: figures in the
+  // report compare exactly with those of other tools.
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 void Report::put(const std::string& key, std::string json) {

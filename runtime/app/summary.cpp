@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "mesh/element_quality.h"
+
 namespace mg::app {
 namespace {
 
@@ -53,6 +55,8 @@ Summary summarize(const Mesh& m, const StageTimes& times) {
   s.triangles = m.num_triangles();
   s.segments = m.num_segments();
   s.times = times;
+  for (const Triangle& t : m.triangles())
+    s.triangle_area += triangle_area(m.point(t.v[0]), m.point(t.v[1]), m.point(t.v[2]));
   if (s.kind == Summary::Kind::Volume) {
     for (const Tet& t : m.tets()) ++s.per_domain[t.domain];
     s.tet_quality = check::tet_mesh_quality(m);
@@ -118,6 +122,7 @@ void add_to_report(const Summary& s, Report& rep) {
   rep.set("tets", s.tets);
   rep.set("triangles", s.triangles);
   rep.set("segments", s.segments);
+  rep.set("triangle_area", s.triangle_area);
   rep.set_json("elements_per_domain", count_map_json(s.per_domain));
   if (s.kind != Summary::Kind::Plane) rep.set_json("triangles_per_surface", count_map_json(s.per_surface));
   rep.set("quality_measure", s.kind == Summary::Kind::Volume ? "min_dihedral" : "min_angle");

@@ -34,6 +34,7 @@ struct Summary {
   enum class Kind { Plane, Surface, Volume };
   Kind kind = Kind::Plane;
   long long points = 0, tets = 0, triangles = 0, segments = 0;
+  double triangle_area = 0;  // sum over the triangles (2D: the area meshed)
   // Volume: tets per domain; plane: triangles per domain; surface: the
   // triangles bounding each domain (a triangle between two domains counts
   // for both).
@@ -50,6 +51,7 @@ Summary summarize(const Mesh& m, const StageTimes& times);
 // A few lines plus the histogram, every line ending in '\n'.
 std::string to_text(const Summary& s, const std::string& input);
 // Keys: "mesh_kind", "points", "tets", "triangles", "segments",
+// "triangle_area",
 // "elements_per_domain" {"1": n, ...}, "triangles_per_surface" (3D),
 // "quality" (check::to_json: the histogram under
 // "min_angle_histogram" or "min_dihedral_histogram"), "timings_s",
