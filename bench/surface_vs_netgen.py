@@ -206,8 +206,8 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("out", nargs="?", default=str(REPO / "out" / "bench"), help="output directory [out/bench]")
     ap.add_argument("--reps", type=int, default=3, help="runs per tool and input, median reported [3]")
-    ap.add_argument("--mesher", help="our mesher [build-bench/head/bin/mesher after --build, else build-bench3d/bin/mesher]")
-    ap.add_argument("--build", action="store_true", help="build the committed HEAD (as compare_peers.py --build)")
+    ap.add_argument("--mesher", help="our mesher [build-bench3d/snapshot/head/bin/mesher after --build, else build-bench3d/bin/mesher]")
+    ap.add_argument("--build", action="store_true", help="build the committed HEAD (git archive into build-bench3d/snapshot/src, build in .../head)")
     ap.add_argument("--no-large", action="store_true", help="leave out the 1M-triangle sphere")
     ap.add_argument("--only", help="comma-separated substrings of input names to keep")
     ap.add_argument("--render", action="store_true",
@@ -226,8 +226,8 @@ def main():
     commit = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     if a.build:
-        mesher, full = snapshot_build(REPO / "build-bench", 2)
-        built = f"commit {full[:10]} (git archive of HEAD, build-bench/head)"
+        mesher, full = snapshot_build(REPO / "build-bench3d" / "snapshot", 2)
+        built = f"commit {full[:10]} (git archive of HEAD, build-bench3d/snapshot/head)"
     else:
         mesher = Path(a.mesher) if a.mesher else REPO / "build-bench3d" / "bin" / "mesher"
         dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--", "runtime", "rules", "rulec",
