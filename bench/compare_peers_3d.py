@@ -6,6 +6,7 @@
     /usr/bin/python3 bench/compare_peers_3d.py --build --update-readme
     /usr/bin/python3 bench/compare_peers_3d.py --only cube,p1 --reps 5
     /usr/bin/python3 bench/compare_peers_3d.py --check-rebuild       # Gmsh rebuild volumes vs closed forms
+    /usr/bin/python3 bench/compare_peers_3d.py --self-test           # quality code, .geo reader, .smesh
 
 Rows: every shipped examples/csg/*.geo at the h in CASES, then a cube, a
 sphere and the paper's p3 at h giving about 10k and 100k tets (SCALED; 1M
@@ -684,6 +685,56 @@ def goals(rows, scaled_names):
 
 # --------------------------------------------------------------------------
 
+def self_test():
+    """Checks of this script's own pieces (seconds; no meshing): the quality
+    code on tets with known angles, the .geo reading of every shipped example,
+    the .smesh writer. Returns the number of failures."""
+    import numpy as np
+    bad = []
+
+    def check(what, ok):
+        print(("ok   " if ok else "FAIL ") + what)
+        if not ok:
+            bad.append(what)
+    reg = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], dtype=float)
+    s = tet_stats(reg, [[0, 1, 2, 3]])
+    check("regular tet: dihedral acos(1/3), radius ratio 1, volume 8/3",
+          abs(s["min_dihedral"] - math.degrees(math.acos(1 / 3))) < 1e-9 and abs(s["max_dihedral"] - s["min_dihedral"])
+          < 1e-9 and abs(s["radius_ratio_mean"] - 1) < 1e-12 and abs(s["volume"] - 8 / 3) < 1e-12)
+    s = tet_stats(reg, [[1, 0, 2, 3]])
+    check("orientation does not change the numbers", abs(s["radius_ratio_mean"] - 1) < 1e-12 and s["inverted"] == 0)
+    corner = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
+    s = tet_stats(corner, [[0, 1, 2, 3]])
+    check("corner tet: dihedral angles acos(1/sqrt 3) and 90, volume 1/6",
+          abs(s["min_dihedral"] - math.degrees(math.acos(1 / math.sqrt(3)))) < 1e-9
+          and abs(s["max_dihedral"] - 90) < 1e-9 and abs(s["volume"] - 1 / 6) < 1e-15)
+    flat = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0.3, 0.3, 0.01]], dtype=float)
+    s = tet_stats(np.vstack([reg, flat]), [[0, 1, 2, 3], [4, 5, 6, 7]])
+    check("sliver counted below 20 degrees (50 %)", abs(s["pct_below_20"] - 50) < 1e-12)
+    s = tet_stats(np.vstack([reg, reg]), [[0, 1, 2, 3], [5, 4, 6, 7]])
+    check("one tet of two inverted is reported", s["inverted"] == 1)
+    for f in sorted((REPO / "examples" / "csg").glob("*.geo")):
+        try:
+            g = read_geo(f)
+            check(f"read_geo {f.name}: {len(g['solids'])} solids, {len(g['tlos'])} tlo", bool(g["tlos"]))
+        except Exception as e:
+            check(f"read_geo {f.name}: {e}", False)
+    g = read_geo(REPO / "examples" / "csg" / "elliptic_cylinder.geo")
+    check("arithmetic in numbers (-2*2, 8/2)", "-4.0" in str(g["solids"]) and "4.0" in str(g["solids"]))
+    with tempfile.TemporaryDirectory() as tmp:
+        sm = Path(tmp) / "t.smesh"
+        write_smesh(sm, corner, np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]))
+        lines = sm.read_text().splitlines()
+        check(".smesh: 4 nodes from 1, 4 facets", lines[1] == "4 3 0 0" and lines[2].startswith("1 ")
+              and lines[6] == "4 0" and lines[7] == "3 1 3 2")
+        if shutil.which("tetgen"):
+            r = run_tetgen(sm, 0.5, 60)
+            check(f"tetgen on the corner tet's surface: {r.get('tets')} tets, volume {r.get('volume')}",
+                  r["status"] == "ok" and abs(r["volume"] - 1 / 6) < 1e-12)
+    print(f"{len(bad)} failed" if bad else "all passed")
+    return len(bad)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
@@ -701,11 +752,14 @@ def main():
     ap.add_argument("--check-rebuild", action="store_true",
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
+    ap.add_argument("--self-test", action="store_true", help="check the quality code, .geo reading and .smesh writer")
     ap.add_argument("--worker", nargs=5, metavar=("TOOL", "FILE", "H", "OUT", "TMP"), help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.worker:
         worker(a.worker[0], a.worker[1], float(a.worker[2]), a.worker[3], a.worker[4])
         return 0
+    if a.self_test:
+        return 1 if self_test() else 0
 
     outdir = Path(a.out)
     outdir.mkdir(parents=True, exist_ok=True)
