@@ -52,6 +52,10 @@ class SizeField3d {
   double h(const Vec3& x) const;
   // The field on a face of surface `surface` between domains din and dout.
   double h_on_face(const Vec3& x, int surface, int din, int dout) const;
+  // Near a face whose domains are not known (the improvement's h): the
+  // graded field without the domain lookup (the face samples carry the
+  // curvature and -maxh limits of the faces).
+  double h_near_faces(const Vec3& x) const { return graded(x, rules_.global); }
   // Adds a point source (before queries; rebuilds the tree lazily).
   void add_source(const Vec3& p, double h);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "edges/find_edges.h"
+#include "improve/surface_improve.h"
 #include "surface/face_mesher.h"
 
 namespace mg::surface {
@@ -156,6 +157,29 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, co
   }
   res.stats.min_angle_before = min_angle_degrees(m);
   res.stats.min_angle = res.stats.min_angle_before;
+  // Improvement (section 7, runtime/improve/surface_improve.h): edge and
+  // vertex points stay fixed, moved points are projected onto their face's
+  // surface, swaps stay within one face.
+  if (res.error.empty() && opt.optimize_steps > 0 && m.num_triangles() > 0) {
+    std::vector<char> fixed(res.point_kind.size());
+    for (size_t p = 0; p < fixed.size(); ++p) fixed[p] = res.point_kind[p] != kFacePoint;
+    const double tol = 1e-15 * (hi - lo).norm();
+    const improve::FaceProjector project = [&](int face, mg::Vec3& p) {
+      const csg::Surface& s = g.surface(m.face_descriptor(face).surface);
+      Vec3 x(p[0], p[1], p[2]);
+      project_to_surface(s, x, tol);
+      p = {x.x(), x.y(), x.z()};
+      const Vec3 n = s.gradient(x).normalized();
+      return mg::Vec3{n.x(), n.y(), n.z()};
+    };
+    const improve::SizeAt size = [&](const mg::Vec3& p) { return field.h_near_faces(Vec3(p[0], p[1], p[2])); };
+    improve::SurfaceImproveOptions io;
+    io.sweeps = opt.optimize_steps;
+    const improve::SurfaceImproveStats is = improve::improve_surface(m, fixed, project, size, io);
+    res.stats.improved = true;
+    res.stats.min_angle = min_angle_degrees(m);
+    (void)is;
+  }
   res.ok = res.error.empty();
   return res;
 }
