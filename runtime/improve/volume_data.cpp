@@ -114,8 +114,11 @@ bool star_valid_with(const VolumeData& d, Index p, const double* q) {
 }
 
 double tet_measure(const double* a, const double* b, const double* c, const double* d, TetMeasure m) {
-  if (m == TetMeasure::RadiusRatio)
-    return tet_radius_ratio({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}, {d[0], d[1], d[2]});
+  if (m == TetMeasure::RadiusRatio || m == TetMeasure::Combined) {
+    const double rr = tet_radius_ratio({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}, {d[0], d[1], d[2]});
+    if (m == TetMeasure::RadiusRatio || !(rr > 0)) return rr;
+    return std::min(rr, tet_measure(a, b, c, d, TetMeasure::MinSinDihedral));
+  }
   // sin of the dihedral angle at edge e = 3 V |e| / (2 A1 A2), A1, A2 the
   // areas of the two faces at e; normalised by the regular tet's 2 sqrt(2)/3.
   double ab[3], ac[3], ad[3], bc[3], bd[3], cd[3];

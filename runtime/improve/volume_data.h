@@ -61,6 +61,7 @@ bool star_valid_with(const VolumeData& d, Index p, const double* q);
 enum class TetMeasure {
   RadiusRatio,     // 3 r_in / R_circ
   MinSinDihedral,  // smallest sine of the six dihedral angles / sin(acos(1/3))
+  Combined,        // the smaller of the two
 };
 double tet_measure(const double* a, const double* b, const double* c, const double* d, TetMeasure m);
 double tet_measure(const VolumeData& d, const TetV& v, TetMeasure m);
