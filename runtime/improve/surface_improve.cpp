@@ -22,8 +22,9 @@ SurfaceImproveStats improve_surface(Mesh& m, const std::vector<char>& fixed, con
   st.min_normal_cos_before = surface_min_normal_cos(d);
   st.valence_defect_before = valence_defect(val);
 
-  const SurfaceSwapRules rules{std::cos(o.max_dihedral_deg * M_PI / 180.0), o.min_normal_cos,
-                               std::sin(std::min(o.valence_angle_floor, 60.0) * M_PI / 180.0)};
+  const SurfaceSwapRules rules{o.max_swap_gap, o.min_normal_cos,
+                               std::sin(std::min(o.valence_angle_floor, 60.0) * M_PI / 180.0),
+                               std::sin(std::min(o.angle_swap_valence_guard, 60.0) * M_PI / 180.0)};
   const SurfaceMoveContext ctx{project, o.min_normal_cos};
 
   std::string seq = o.sequence;
@@ -37,7 +38,7 @@ SurfaceImproveStats improve_surface(Mesh& m, const std::vector<char>& fixed, con
   bool stale = false;  // stars out of date after swaps (neighbours are kept)
   auto swaps = [&](bool valence) {
     for (int pass = 0; pass < o.swap_passes; ++pass) {
-      const long long n = valence ? surface_swap_valence_pass(d, topo, val, rules) : surface_swap_angle_pass(d, topo, rules);
+      const long long n = valence ? surface_swap_valence_pass(d, topo, val, rules) : surface_swap_angle_pass(d, topo, val, rules);
       st.swaps += n;
       stale |= n > 0;
       if (n == 0) break;

@@ -15,7 +15,7 @@
 //   consistently oriented triangles;
 // - an edge that is a mesh segment is never swapped; a swap joins two
 //   triangles of one face descriptor, never creates an edge that exists
-//   already, and only where the pair is nearly flat (dihedral bound), so
+//   already, and only where the quadrilateral is nearly coplanar, so
 //   the topology stays a closed manifold wherever it was one;
 // - a move or swap is accepted only if every touched triangle stays
 //   positive in the tangent plane (exact pred::orient2d of the projected
@@ -58,15 +58,22 @@ struct SurfaceImproveOptions {
   // Without it a final angle-swap step follows the sweeps.
   std::string sequence;
   FunctionalOptions functional{ShapeTerm::ScaleFree, 1.0, 0.3};  // err: shape + w (h/l + l/h)
-  // A swap is done only if the dihedral angle of the new pair is at most
-  // max(this, the old pair's): within a face the two triangles must be
-  // nearly coplanar, so the swap does not leave the surface.
-  double max_dihedral_deg = 20.0;
+  // A swap is done only if the quadrilateral a, b, c, e of the two
+  // triangles is nearly coplanar relative to its size: the diagonals ab and
+  // ce pass within this fraction of the longer one of each other (measured
+  // as 6 vol(a,b,c,e) / (|ab| |ce| max(|ab|, |ce|))). The swap moves the
+  // surface by about that distance, so it does not leave the surface and
+  // never swaps across a crease. On a sphere of radius R, quads of size l
+  // measure at most about l / (8 R).
+  double max_swap_gap = 0.1;
   // Touched triangles keep (unit normal . surface normal at each corner) >=
   // min(this, its value before the step).
   double min_normal_cos = 0.8;
   // Valence swaps keep the pair's smaller min angle >= min(before, this).
   double valence_angle_floor = 25.0;
+  // Angle swaps that raise the valence defect only for pairs with a min
+  // angle below this (degrees); better angles elsewhere come from moves.
+  double angle_swap_valence_guard = 20.0;
 };
 
 struct SurfaceImproveStats {

@@ -58,6 +58,12 @@ bool try_candidate(SurfaceData& d, const SurfaceTopology& topo, Index p, const V
   Vec3 q = q0;
   const Vec3 nq = project(d.face[size_t(topo.star_of(p)[0])], q);
   if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]) || q == d.p(p)) return false;
+  // A projection that jumps out of the star (to another part of the
+  // surface) is no local move.
+  double reach = 0;
+  const Index* s = topo.star_of(p);
+  for (Index j = 0; j < topo.star_size(p); ++j) reach = std::max(reach, norm(sub(d.p(corner_of(d, s[j], p).b), d.p(p))));
+  if (!(norm(sub(q, d.p(p))) < reach)) return false;
   if (!surface_star_valid(d, topo, p, q, nq, min_cos) || !accept(q)) return false;
   place(d, topo, p, q, nq);
   return true;

@@ -48,12 +48,6 @@ bool allowed(const SurfaceData& d, const Quad& q) {
          !d.edges.count(surface_edge_key(q.c, q.e));
 }
 
-Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = cross(sub(b, a), sub(c, a));
-  const double l = norm(n);
-  return l > 0 ? Vec3{n[0] / l, n[1] / l, n[2] / l} : Vec3{0, 0, 0};
-}
-
 // The geometric conditions of a swap (see surface_swap.h).
 bool geometry_ok(const SurfaceData& d, const Quad& q, const SurfaceSwapRules& r) {
   const Vec3 &A = d.p(q.a), &B = d.p(q.b), &C = d.p(q.c), &E = d.p(q.e);
@@ -78,10 +72,16 @@ bool geometry_ok(const SurfaceData& d, const Quad& q, const SurfaceSwapRules& r)
   const Vec3 n1[3] = {nC, nA, nE}, n2[3] = {nE, nB, nC};
   const double after = std::min(normal_alignment(C, A, E, n1), normal_alignment(E, B, C, n2));
   if (!(after >= std::min(before, r.min_normal_cos))) return false;
-  // Nearly flat: the new pair's dihedral angle within max(old, bound).
-  const double cos_old = dot(unit_normal(A, B, C), unit_normal(B, A, E));
-  const double cos_new = dot(unit_normal(C, A, E), unit_normal(E, B, C));
-  return cos_new >= std::min(cos_old, r.cos_max_dihedral);
+  // Nearly coplanar relative to its size: the swap replaces one half of
+  // the boundary of the tet (a, b, c, e) by the other, so it moves the
+  // surface by about the tet's height. With l = max(|ab|, |ce|) and d the
+  // distance of the lines ab and ce, 6 vol = |ab| |ce| d sin(angle), so
+  // 6 vol / (|ab| |ce| l) <= d / l bounds the move relative to the size.
+  // (Unlike the dihedral angle of a pair, this stays meaningful for a
+  // sliver, whose normal is ill-conditioned.)
+  const double lab = norm(sub(B, A)), lce = norm(sub(E, C));
+  const double six_vol = std::abs(dot(cross(sub(B, A), sub(C, A)), sub(E, A)));
+  return six_vol <= r.max_gap * lab * lce * std::max(lab, lce);
 }
 
 void replace_nbr(SurfaceTopology& topo, Index x, Index from, Index to) {
@@ -116,6 +116,13 @@ int& SurfaceValence::count_of(Index p, Index f) {
     if (face[size_t(i)] == f) return count[size_t(i)];
   assert(false && "point not in a triangle of that face");
   return count[0];
+}
+
+int SurfaceValence::ideal_of(Index p, Index f) const {
+  for (Index i = begin[size_t(p)]; i < begin[size_t(p) + 1]; ++i)
+    if (face[size_t(i)] == f) return ideal[size_t(i)];
+  assert(false && "point not in a triangle of that face");
+  return 6;
 }
 
 SurfaceValence surface_valence(const SurfaceData& d) {
@@ -163,13 +170,9 @@ long long surface_swap_valence_pass(SurfaceData& d, SurfaceTopology& topo, Surfa
       if (!quad_of(d, topo, t, k, q) || !allowed(d, q)) continue;
       const Index f = d.face[size_t(t)];
       int &na = val.count_of(q.a, f), &nb = val.count_of(q.b, f), &nc = val.count_of(q.c, f), &ne = val.count_of(q.e, f);
-      auto ideal = [&](Index p) {
-        for (Index i = val.begin[size_t(p)];; ++i)
-          if (val.face[size_t(i)] == f) return val.ideal[size_t(i)];
-      };
       auto sq = [](int x) { return x * x; };
       // a, b lose a triangle, c, e gain one.
-      const int ia = ideal(q.a), ib = ideal(q.b), ic = ideal(q.c), ie = ideal(q.e);
+      const int ia = val.ideal_of(q.a, f), ib = val.ideal_of(q.b, f), ic = val.ideal_of(q.c, f), ie = val.ideal_of(q.e, f);
       const int before = sq(na - ia) + sq(nb - ib) + sq(nc - ic) + sq(ne - ie);
       const int after = sq(na - 1 - ia) + sq(nb - 1 - ib) + sq(nc + 1 - ic) + sq(ne + 1 - ie);
       if (after >= before) continue;
@@ -182,7 +185,8 @@ long long surface_swap_valence_pass(SurfaceData& d, SurfaceTopology& topo, Surfa
   return swaps;
 }
 
-long long surface_swap_angle_pass(SurfaceData& d, SurfaceTopology& topo, const SurfaceSwapRules& r) {
+long long surface_swap_angle_pass(SurfaceData& d, SurfaceTopology& topo, SurfaceValence& val,
+                                  const SurfaceSwapRules& r) {
   std::vector<double> sine(size_t(d.num_triangles()));
   for (Index t = 0; t < d.num_triangles(); ++t) sine[size_t(t)] = min_angle_sine(d.p(d.v(t, 0)), d.p(d.v(t, 1)), d.p(d.v(t, 2)));
   long long swaps = 0;
@@ -194,8 +198,19 @@ long long surface_swap_angle_pass(SurfaceData& d, SurfaceTopology& topo, const S
       const double s_u = min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c));
       // A margin so nearly cocircular pairs do not flip back and forth.
       if (!(std::min(s_t, s_u) > std::min(sine[size_t(q.t)], sine[size_t(q.u)]) + 1e-12)) continue;
-      if (!allowed(d, q) || !geometry_ok(d, q, r)) continue;
+      if (!allowed(d, q)) continue;
+      const Index f = d.face[size_t(t)];
+      int &na = val.count_of(q.a, f), &nb = val.count_of(q.b, f), &nc = val.count_of(q.c, f), &ne = val.count_of(q.e, f);
+      if (std::min(sine[size_t(q.t)], sine[size_t(q.u)]) >= r.angle_valence_guard_sine) {
+        const int ia = val.ideal_of(q.a, f), ib = val.ideal_of(q.b, f), ic = val.ideal_of(q.c, f), ie = val.ideal_of(q.e, f);
+        auto sq = [](int x) { return x * x; };
+        const int before = sq(na - ia) + sq(nb - ib) + sq(nc - ic) + sq(ne - ie);
+        const int after = sq(na - 1 - ia) + sq(nb - 1 - ib) + sq(nc + 1 - ic) + sq(ne + 1 - ie);
+        if (after > before) continue;
+      }
+      if (!geometry_ok(d, q, r)) continue;
       do_swap(d, topo, q);
+      na--, nb--, nc++, ne++;
       sine[size_t(q.t)] = s_t;
       sine[size_t(q.u)] = s_u;
       ++swaps;
