@@ -118,7 +118,98 @@ BemSizeField::BemSizeField(const std::vector<std::vector<Vec2>>& loops,
   const Eigen::VectorXd x = A.partialPivLu().solve(f);
   phi_.assign(x.data(), x.data() + n);
   logc_.assign(x.data() + n, x.data() + n + m);
+  build_tree();
   if (opt_.cache) build_cache();
+}
+
+void BemSizeField::build_tree() {
+  const int n = static_cast<int>(a_.size());
+  perm_.resize(n);
+  for (int j = 0; j < n; ++j) perm_[j] = j;
+  clusters_.clear();
+  clusters_.reserve(2 * (n / 4 + 1));
+  clusters_.push_back({});
+  clusters_[0].hi = n;
+  constexpr int kLeaf = 8;
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    const int lo = clusters_[c].lo, hi = clusters_[c].hi;
+    // centre: the middle of the end points' box; radius over the end points
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (int k = lo; k < hi; ++k)
+      for (const Vec2* p : {&a_[perm_[k]], &b_[perm_[k]]}) {
+        x0 = std::min(x0, p->x()), x1 = std::max(x1, p->x());
+        y0 = std::min(y0, p->y()), y1 = std::max(y1, p->y());
+      }
+    Cluster& cl = clusters_[c];
+    cl.cx = 0.5 * (x0 + x1);
+    cl.cy = 0.5 * (y0 + y1);
+    cl.r2 = 0;
+    // C_k = -sum_j phi_j (beta_j^k - alpha_j^k) / k, alpha = a - z0, beta = b - z0:
+    // log(z0 + d - x) = log(z0 - x) - sum_k (d / (x - z0))^k / k.
+    for (int k = 0; k < kMultipoleTerms; ++k) cl.cre[k] = cl.cim[k] = 0;
+    for (int k = lo; k < hi; ++k) {
+      const int j = perm_[k];
+      const double ar = a_[j].x() - cl.cx, ai = a_[j].y() - cl.cy;
+      const double br = b_[j].x() - cl.cx, bi = b_[j].y() - cl.cy;
+      cl.r2 = std::max({cl.r2, ar * ar + ai * ai, br * br + bi * bi});
+      double pa_r = ar, pa_i = ai, pb_r = br, pb_i = bi;  // alpha^k, beta^k
+      for (int t = 0; t < kMultipoleTerms; ++t) {
+        const double w = -phi_[j] / (t + 1);
+        cl.cre[t] += w * (pb_r - pa_r);
+        cl.cim[t] += w * (pb_i - pa_i);
+        const double nar = pa_r * ar - pa_i * ai, nai = pa_r * ai + pa_i * ar;
+        const double nbr = pb_r * br - pb_i * bi, nbi = pb_r * bi + pb_i * br;
+        pa_r = nar, pa_i = nai, pb_r = nbr, pb_i = nbi;
+      }
+    }
+    if (hi - lo <= kLeaf) continue;
+    // split at the median of the midpoints along the box's longer side
+    const bool alongx = x1 - x0 >= y1 - y0;
+    const int mid = (lo + hi) / 2;
+    std::nth_element(perm_.begin() + lo, perm_.begin() + mid, perm_.begin() + hi, [&](int p, int q) {
+      return alongx ? a_[p].x() + b_[p].x() < a_[q].x() + b_[q].x() : a_[p].y() + b_[p].y() < a_[q].y() + b_[q].y();
+    });
+    const int first = static_cast<int>(clusters_.size());
+    clusters_[c].child = first;
+    Cluster l, r;
+    l.lo = lo, l.hi = mid, r.lo = mid, r.hi = hi;
+    clusters_.push_back(l);
+    clusters_.push_back(r);
+  }
+}
+
+double BemSizeField::u_tree(const Vec2& x) const {
+  double s = 0;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Cluster& cl = clusters_[stack[--top]];
+    const double dx = x.x() - cl.cx, dy = x.y() - cl.cy;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 > 4 * cl.r2) {
+      // far: Im sum_k C_k w^k, w = 1 / (x - z0), by Horner
+      const double wr = dx / d2, wi = -dy / d2;
+      double pr = 0, pi = 0;
+      for (int t = kMultipoleTerms - 1; t >= 0; --t) {
+        const double qr = pr + cl.cre[t], qi = pi + cl.cim[t];
+        pr = qr * wr - qi * wi;
+        pi = qr * wi + qi * wr;
+      }
+      s += pi;
+    } else if (cl.child < 0 || top + 2 > 128) {
+      for (int k = cl.lo; k < cl.hi; ++k) {
+        const int j = perm_[k];
+        s += phi_[j] * angle(a_[j], b_[j], x);
+      }
+    } else {
+      stack[top++] = cl.child;
+      stack[top++] = cl.child + 1;
+    }
+  }
+  s /= kTwoPi;
+  for (std::size_t k = 0; k < z_.size(); ++k) s += logc_[k] * std::log((x - z_[k]).norm());
+  return s;
 }
 
 double BemSizeField::sum_angles(const Vec2& x) const {
@@ -143,7 +234,7 @@ double BemSizeField::finish(double v) const {
 }
 
 double BemSizeField::h_direct(const Vec2& x) const {
-  const double v = finish(u(x));
+  const double v = finish(u_tree(x));
   return opt_.limit ? std::min(v, opt_.limit->h(x)) : v;
 }
 
@@ -185,7 +276,7 @@ void BemSizeField::build_cache() {
     const long long key = i * (R + 1) + j;
     auto it = values.find(key);
     if (it != values.end()) return it->second;
-    const double v = u(lo + unit * Vec2(static_cast<double>(i), static_cast<double>(j)));
+    const double v = u_tree(lo + unit * Vec2(static_cast<double>(i), static_cast<double>(j)));
     values.emplace(key, v);
     return v;
   };

@@ -29,6 +29,15 @@
 // (where the discrete potential varies on the segment scale) and outside
 // the domain the boundary sum is evaluated directly.
 //
+// Evaluation (h_direct, and the cache's corner values) uses a treecode: the
+// segments are grouped in a binary tree of spatial clusters; a cluster seen
+// from x under a small angle (radius <= half the distance) contributes
+// through its multipole expansion Im sum_k C_k (x - z0)^-k of the complex
+// form of the double layer, sum_j phi_j [log(b_j - x) - log(a_j - x)]
+// (kMultipoleTerms terms; error below 1e-6 of the boundary values, tested);
+// near clusters are summed exactly. O(log N) per point instead of N atan2.
+// u() stays the exact sum.
+//
 // When used (runtime/app/plane_pipeline.cpp): for domains with at most
 // kBemMaxSegments boundary segments; larger boundaries use the cheaper
 // graded PointSourceSizeField (the dense LU is O(N^3)).
@@ -73,6 +82,7 @@ class BemSizeField : public SizeField {
   double h(const Vec2& x) const override;  // cached, clamped, capped
   double h_direct(const Vec2& x) const;    // boundary sum, clamped, capped
   double u(const Vec2& x) const;           // raw boundary sum (no clamp, no cap)
+  double u_tree(const Vec2& x) const;      // the same by the treecode
 
   int segments() const { return static_cast<int>(a_.size()); }
   double min_boundary_value() const { return vmin_; }
@@ -87,6 +97,7 @@ class BemSizeField : public SizeField {
   double sum_angles(const Vec2& x) const;  // sum_j theta_j(x) (winding number * 2 pi)
   bool inside(const Vec2& x) const;
   void build_cache();
+  void build_tree();
 
   // segments as flat arrays
   std::vector<Vec2> a_, b_;
@@ -107,6 +118,17 @@ class BemSizeField : public SizeField {
   };
   std::vector<Node> nodes_;
   int leaves_ = 0, direct_leaves_ = 0;
+
+  // treecode: clusters of segments perm_[lo, hi)
+  static constexpr int kMultipoleTerms = 20;
+  struct Cluster {
+    int lo = 0, hi = 0;
+    int child = -1;     // first of two children, -1 for a leaf
+    double cx = 0, cy = 0, r2 = 0;  // centre, squared radius (all end points)
+    double cre[kMultipoleTerms], cim[kMultipoleTerms];  // C_1..C_P
+  };
+  std::vector<Cluster> clusters_;
+  std::vector<int> perm_;
 };
 
 // The BEM field of one domain of a subdivided boundary: boundary values are

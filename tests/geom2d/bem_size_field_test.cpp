@@ -224,6 +224,27 @@ TEST(BemSizeField, CacheMatchesDirect) {
   }
 }
 
+// The treecode (multipole expansion of far clusters) against the exact sum,
+// at points anywhere (inside, outside, on the segment scale next to the
+// boundary): stated error below 1e-6 of the boundary value scale (measured
+// up to 1e-8: 20 terms, clusters used when their radius is at most half the
+// distance).
+TEST(BemSizeField, TreecodeMatchesExactSum) {
+  for (const Case& c : kDomains) {
+    const Loops l = c.domain(1000);
+    BemOptions o;
+    o.cache = false;
+    const BemSizeField bem(l, sample(l, kPole), o);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> box(-1.2, 1.2), near(-0.01, 0.01);
+    for (int k = 0; k < 3000; ++k) {
+      Vec2 x(box(rng), box(rng));
+      if (k % 2) x = l[0][k % l[0].size()] + Vec2(near(rng), near(rng));  // next to the boundary
+      EXPECT_NEAR(bem.u_tree(x), bem.u(x), 1e-6 * bem.max_boundary_value()) << c.name << " at " << x.transpose();
+    }
+  }
+}
+
 // The field of a shipped example: between the shortest and longest boundary
 // segment, and close to the local segment length next to the boundary.
 TEST(BemSizeField, FromSubdividedBoundary) {
