@@ -1,6 +1,7 @@
 #include "front2d/local_frame.h"
 
 #include <cassert>
+#include <algorithm>
 #include <cmath>
 
 namespace mg::front2d {
@@ -15,6 +16,117 @@ void SimilarityMap::set(const double* a, const double* b, double h) {
   u_[0] = dx / len;
   u_[1] = dy / len;
   h_ = h;
+}
+
+}  // namespace mg::front2d
+
+namespace mg::front2d {
+
+void CurvilinearMap::set(const double* a, const double* b, double h) {
+  ++sets;
+  m_[0] = 0.5 * (a[0] + b[0]);
+  m_[1] = 0.5 * (a[1] + b[1]);
+  // grad h by forward differences over half an element (h = h(m) is given):
+  // the slope on the scale of the rule, not the wiggles of the field below
+  // it; two evaluations of h per step.
+  const double d = 0.5 * h;
+  const double gx = (h_(m_[0] + d, m_[1]) - h) / d;
+  const double gy = (h_(m_[0], m_[1] + d) - h) / d;
+  grad_ = std::hypot(gx, gy);
+  curved_ = std::isfinite(grad_) && grad_ >= threshold_;
+  if (!curved_) {
+    sim_.set(a, b, h);
+    return;
+  }
+  ++curved_sets;
+  g_ = std::min(grad_, g_max_);
+  u_[0] = gx / grad_;
+  u_[1] = gy / grad_;
+  const double rm = h / g_;
+  c_[0] = m_[0] - rm * u_[0];
+  c_[1] = m_[1] - rm * u_[1];
+  double wb[2];
+  w_of(a, wa_);
+  w_of(b, wb);
+  const double dx = wb[0] - wa_[0], dy = wb[1] - wa_[1];
+  const double len = std::hypot(dx, dy);
+  assert(len > 0);
+  e_[0] = dx / len;
+  e_[1] = dy / len;
+  ref_mid_[0] = 0.5 * len;
+  ref_mid_[1] = 0;
+}
+
+void CurvilinearMap::w_of(const double* x, double* w) const {
+  // p = conj(u) (x - c): the cut (arg = pi) points from c away from m.
+  const double dx = x[0] - c_[0], dy = x[1] - c_[1];
+  const double px = u_[0] * dx + u_[1] * dy, py = u_[0] * dy - u_[1] * dx;
+  const double rho = std::hypot(px, py);
+  w[0] = rho > 0 ? std::log(rho) / g_ : -1e300;
+  w[1] = std::atan2(py, px) / g_;
+}
+
+void CurvilinearMap::ref_of_w(const double* w, double* r) const {
+  const double dx = w[0] - wa_[0], dy = w[1] - wa_[1];
+  r[0] = e_[0] * dx + e_[1] * dy;
+  r[1] = e_[0] * dy - e_[1] * dx;
+}
+
+void CurvilinearMap::to_ref(const double* x, double* r) const {
+  if (!curved_) return sim_.to_ref(x, r);
+  double w[2];
+  w_of(x, w);
+  ref_of_w(w, r);
+}
+
+void CurvilinearMap::from_ref(const double* r, double* x) const {
+  if (!curved_) return sim_.from_ref(r, x);
+  const double w0 = wa_[0] + e_[0] * r[0] - e_[1] * r[1];
+  const double w1 = wa_[1] + e_[1] * r[0] + e_[0] * r[1];
+  const double rho = std::exp(g_ * w0), th = g_ * w1;
+  const double px = rho * std::cos(th), py = rho * std::sin(th);
+  x[0] = c_[0] + u_[0] * px - u_[1] * py;
+  x[1] = c_[1] + u_[1] * px + u_[0] * py;
+}
+
+double CurvilinearMap::real_radius(double ref_radius) const {
+  if (!curved_) return sim_.real_radius(ref_radius);
+  // The image of the disc is not a disc: take the farthest of its boundary
+  // samples (the maximum of |x - m| over the disc is on its boundary) with a
+  // margin for the arcs between samples.
+  constexpr int kSamples = 32;
+  double far = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = 2 * M_PI * i / kSamples;
+    const double r[2] = {ref_mid_[0] + ref_radius * std::cos(t), ref_mid_[1] + ref_radius * std::sin(t)};
+    double x[2];
+    from_ref(r, x);
+    far = std::max(far, std::hypot(x[0] - m_[0], x[1] - m_[1]));
+  }
+  return 1.1 * far;
+}
+
+bool CurvilinearMap::branch_ref(const double* from, const double* x, double* r) const {
+  if (!curved_) return false;
+  auto local = [&](const double* z, double* p) {
+    const double dx = z[0] - c_[0], dy = z[1] - c_[1];
+    p[0] = u_[0] * dx + u_[1] * dy;
+    p[1] = u_[0] * dy - u_[1] * dx;
+  };
+  double p0[2], p1[2];
+  local(from, p0);
+  local(x, p1);
+  // Crosses the cut {p_y = 0, p_x < 0} iff the ends are on opposite sides
+  // (y = 0 on the cut counts as +pi, atan2's side) and the crossing has x < 0.
+  const bool up0 = p0[1] >= 0, up1 = p1[1] >= 0;
+  if (up0 == up1) return false;
+  const double t = p0[1] / (p0[1] - p1[1]);
+  if (!(p0[0] + t * (p1[0] - p0[0]) < 0)) return false;
+  double w[2];
+  w_of(x, w);
+  w[1] += (up0 ? 2 : -2) * M_PI / g_;  // continue from's branch
+  ref_of_w(w, r);
+  return true;
 }
 
 }  // namespace mg::front2d

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "front2d/front.h"
 #include "front2d/local_frame.h"
@@ -48,7 +49,12 @@ class PlaneMesher {
   PlaneMesher(const Input& in, const SizeFunction& h, const Options& opt, Result& res)
       : in_(in), h_(h), opt_(opt), res_(res), set_(opt.rules ? *opt.rules : rules::gen_triangles::rule_set),
         validator_(*this) {
-    if (opt.map) map_ = opt.map;
+    if (opt.map) {
+      map_ = opt.map;
+    } else if (opt.curvilinear) {
+      curvilinear_.emplace(h_, opt.curvilinear_threshold);
+      map_ = &*curvilinear_;
+    }
   }
 
   void run();
@@ -59,6 +65,7 @@ class PlaneMesher {
   const std::vector<int>& env_global() const { return env_global_; }
   const BaseMap& map() const { return *map_; }
   const BBox& domain_box() const { return box_; }
+  const BBox& gather_box() const { return gbox_; }
  private:
   bool fail(const std::string& what, int seg);
   long long expected_triangles() const;
@@ -77,7 +84,10 @@ class PlaneMesher {
   Front front_;
   BBox box_{};
   SimilarityMap similarity_;
+  std::optional<CurvilinearMap> curvilinear_;
   BaseMap* map_ = &similarity_;
+  BBox gbox_{};          // the square the environment was gathered in
+  double reach_ref_ = 0;  // its radius in reference units (StepOptions::reach)
   rules::Environment env_{2};
   std::vector<int> env_global_;   // env point -> global point
   std::vector<int> local_of_;     // global point -> env point (valid if stamp matches)
@@ -101,6 +111,9 @@ bool RealValidator::accept(const Rule& rule, const Candidate& c) {
   for (int i = 0; i < rule.nnew; ++i) {
     m_.map().from_ref(&c.new_points[2 * i], &nxy[2 * i]);
     if (m_.domain_box().outside(&nxy[2 * i])) return false;
+    // Inside the gathered square, so every triangle is (convex hull): no
+    // front segment outside the environment can meet it, whatever the map.
+    if (m_.gather_box().outside(&nxy[2 * i])) return false;
   }
   // Rule point v -> (real coordinates, env index or -1 for a new point).
   auto pt = [&](int v) -> const double* {
@@ -197,9 +210,13 @@ void PlaneMesher::gather(int base) {
   const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
   const double h = h_(mid[0], mid[1]);
   map_->set(a, b, h);
-  const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
-  const double r = opt_.reach * h + 0.5 * len;
+  double rb[2];
+  map_->to_ref(b, rb);
+  reach_ref_ = opt_.reach + 0.5 * std::hypot(rb[0], rb[1]);
+  // For the similarity: reach * h + half the base length.
+  const double r = map_->real_radius(reach_ref_);
   const double q[4] = {mid[0] - r, mid[1] - r, mid[0] + r, mid[1] + r};
+  gbox_ = {{q[0], q[1]}, {q[2], q[3]}};
   gathered_.clear();
   res_.stats.tree_visits += front_.gather(q, gathered_);
   res_.stats.gathered += static_cast<long long>(gathered_.size());
@@ -226,7 +243,14 @@ void PlaneMesher::gather(int base) {
   for (int s : gathered_) {
     if (s == base) continue;
     const FrontSegment& fs = front_.segment(s);
-    const int f[2] = {local(fs.a), local(fs.b)};
+    int f[2] = {local(fs.a), local(fs.b)};
+    double x[2];
+    if (map_->branch_ref(&res_.xy[2 * fs.a], &res_.xy[2 * fs.b], x)) {
+      // Across the map's branch cut: the far end gets a point of its own
+      // on the near end's branch (same global point).
+      f[1] = env_.add_point(x);
+      env_global_.push_back(fs.b);
+    }
     env_.add_face(f);
   }
   env_.finalize();
@@ -421,8 +445,7 @@ void PlaneMesher::run() {
     res_.stats.max_front = std::max(res_.stats.max_front, front_.size());
     const int cls = front_.segment(base).cls;
     gather(base);
-    const double* xb = env_.x(1);
-    so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
+    so.reach = reach_ref_;
     // The shape floor falls with the class (and is dropped as a last resort).
     so.min_shape = std::max(0.0, opt_.shape_floor - opt_.shape_floor_step * (cls - 1));
     Candidate best;
@@ -456,6 +479,7 @@ void PlaneMesher::run() {
   res_.stats.matches = ss.matches;
   res_.stats.zone_rejects = ss.zone_rejects;
   res_.stats.real_rejects = ss.real_rejects;
+  if (curvilinear_) res_.stats.curved_steps = curvilinear_->curved_sets;
   if (opt_.progress) opt_.progress(static_cast<long long>(res_.triangles.size() / 3), front_.size());
   finish();  // on failure: the partial mesh, for inspection
   res_.ok = front_.empty();

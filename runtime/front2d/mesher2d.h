@@ -43,9 +43,13 @@ struct Options {
   double shape_floor = 0.7;
   double shape_floor_step = 0.02;
   const rules::RuleSet* rules = nullptr;  // nullptr: the generated triangle rules
-  // The map to reference position; nullptr: the similarity of a locally
-  // constant h. The hook for the curvilinear system of section 6.
+  // The map to reference position; nullptr: the curvilinear system of
+  // section 6 (CurvilinearMap in local_frame.h: log-polar where |grad h| >=
+  // curvilinear_threshold, else the similarity of a locally constant h), or
+  // only the similarity when curvilinear is false.
   BaseMap* map = nullptr;
+  bool curvilinear = true;
+  double curvilinear_threshold = 0.3;
   // Progress report: called from the main loop about every 1000 steps and
   // once at the end with the triangles made so far and the front's size
   // (nullptr: off). For a progress display; must not touch the mesher.
@@ -61,6 +65,7 @@ struct Stats {
   long long tree_visits = 0;    // search-tree nodes visited gathering environments
   long long gathered = 0;       // front segments gathered into environments
   long long max_env_points = 0;
+  long long curved_steps = 0;   // steps done in the log-polar system (section 6)
   long long matches = 0, zone_rejects = 0, real_rejects = 0;
   int max_front = 0;
   int highest_class = 1;        // highest class any applied rule needed

@@ -174,6 +174,7 @@ TEST(Front2dEngine, SuppliedReferenceMapIsUsed) {
     void set(const double* a, const double* b, double h) override { ++sets, inner.set(a, b, h); }
     void to_ref(const double* x, double* r) const override { ++maps_, inner.to_ref(x, r); }
     void from_ref(const double* r, double* x) const override { ++maps_, inner.from_ref(r, x); }
+    double real_radius(double rr) const override { return inner.real_radius(rr); }
     mutable long long maps_ = 0;
   } map;
   const Input in = test::polygon_input({test::rectangle(0, 0, 1, 1)}, constant(0.1));
