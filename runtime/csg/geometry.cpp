@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <unordered_set>
 
 namespace mg::csg {
 
@@ -37,7 +38,9 @@ Tri Geometry::inside(int root, const Vec3& x) const {
 
 std::vector<int> Geometry::surfaces_of(int root) const {
   std::vector<int> out;
+  std::unordered_set<int> seen;  // shared subtrees once (the tree is a DAG)
   std::function<void(int)> walk = [&](int i) {
+    if (!seen.insert(i).second) return;
     const Node& n = node(i);
     if (n.kind == Node::Kind::Primitive) {
       out.push_back(n.surface);
