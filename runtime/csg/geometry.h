@@ -3,10 +3,12 @@
 // named solids and the top-level objects (tlos, one domain each).
 #pragma once
 
+#include <array>
 #include <cassert>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "csg/ast.h"
@@ -48,8 +50,12 @@ struct TopLevelObject {
 
 class Geometry {
  public:
-  // Adds a surface, or finds an identical one already stored. Returns its
+  // Adds a surface, or finds an identical one already stored (same_surface
+  // with its default tolerance; of several, the first stored). Returns its
   // index; *flipped is set if the stored one has the opposite inside.
+  // Quadrics are found through a hash of their rounded coefficients (the
+  // neighbouring cells within the tolerance are probed too), so n surfaces
+  // cost O(n), not O(n^2).
   int add_surface(std::unique_ptr<Surface> s, bool* flipped);
   int add_node(const Node& n) {
     nodes.push_back(n);
@@ -73,6 +79,8 @@ class Geometry {
   std::vector<int> surfaces_of(int root) const;
   // A box containing the solid by interval rules on the tree (And
   // intersects, Or unites, complements are unbounded); may be infinite.
+  // Each node is evaluated once: the tree is a DAG (solids refer to solids),
+  // and s_k = s_{k-1} and s_{k-1} would otherwise take 2^k steps.
   Box interval_bbox(int root) const;
   // Largest absolute coordinate or length among the primitives' data.
   double scale() const { return scale_; }
@@ -85,6 +93,20 @@ class Geometry {
   std::string file;
 
  private:
+  // Index of add_surface: quadric coefficients rounded to cells of
+  // kCell, cell -> surfaces in it; surfaces without finite, moderate
+  // coefficients (and non-quadrics) are compared one by one.
+  using CellKey = std::array<std::int64_t, 10>;
+  struct CellHash {
+    std::size_t operator()(const CellKey& k) const {
+      std::uint64_t h = 1469598103934665603ull;
+      for (std::int64_t v : k) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<CellKey, std::vector<int>, CellHash> quadric_cells_;
+  std::vector<int> unindexed_;
+
   std::vector<std::unique_ptr<Surface>> surfaces_;
   double scale_ = 0;
 };

@@ -24,7 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "csg/geometry.h"
 #include "csg/parse.h"
+#include "csg/surface.h"
 #include "geom2d/in2d_reader.h"
 #include "geom2d/input_error.h"
 #include "io/io_error.h"
@@ -292,49 +294,91 @@ TEST(HostileCsg, ThousandsOfPrimitives) {
   EXPECT_LT(t, 30.0);
 }
 
-// KNOWN BUG (csg, reported; not a parser matter): Geometry::interval_bbox
-// (and possibly other walks) recurse through shared subtrees without
-// memoization, so this input takes 2^60 steps. Enable when fixed.
-TEST(HostileCsg, DISABLED_SolidsSharingSubtreesAreNotExpanded) {
+// Regression: Geometry::interval_bbox and surfaces_of recursed through
+// shared subtrees without memoization, so these inputs took 2^60 steps.
+TEST(HostileCsg, SolidsSharingSubtreesAreNotExpanded) {
   // s_k = s_{k-1} and s_{k-1}: a DAG of depth 60 whose tree would have
   // 2^60 leaves; every walk over it must share the common subtrees.
   std::string text = "algebraic3d\nsolid s0 = sphere(0, 0, 0; 1);\n";
   const int n = 60;
   for (int i = 1; i <= n; ++i)
     text += "solid s" + std::to_string(i) + " = s" + std::to_string(i - 1) + " and s" +
-            std::to_string(i - 1) + ";\n";
+            std::to_string(i - 1) + " -bc=" + std::to_string(i) + ";\n";
   text += "tlo s" + std::to_string(n) + ";\n";
-  Outcome o;
-  const double t = seconds_of([&] { o = csg(text); });
+  const Outcome o = csg(text);
   EXPECT_EQ(o.status, 0) << o.message;
-  EXPECT_LT(t, 10.0);
 }
 
-// Many solids at two sizes: the time per byte must not grow with the size
-// (a quadratic parser or builder would take 4x as long per byte at 4x the
-// size; the bound allows for noise on a shared machine).
-// KNOWN BUG (csg, reported): Geometry::add_surface compares each new
-// surface with every earlier one (geometry.cpp), so n primitives take
-// O(n^2): 1000/2000/4000 solids of two spheres parse in 0.19/0.67/2.8 s.
-// Enable when surfaces are deduplicated through a hash or a sorted index.
-TEST(HostileCsg, DISABLED_LargeFileParsesInLinearTimeSlow) {
-  auto file = [](int n) {
-    std::string text = "algebraic3d\n# many solids, one tlo\n";
-    for (int i = 0; i < n; ++i)
-      text += "solid s" + std::to_string(i) + " = sphere(" + std::to_string(i) + ", 0, 0; 0.5) and not sphere(" +
-              std::to_string(i) + ", 0, 0; 0.25) -maxh=0.1;\n";
-    return text + "tlo s0;\n";
-  };
-  const std::string small = file(25000), large = file(100000);
-  Outcome o;
-  const double t_small = seconds_of([&] { o = csg(small); });
-  ASSERT_EQ(o.status, 0) << o.message;
-  const double t_large = seconds_of([&] { o = csg(large); });
-  ASSERT_EQ(o.status, 0) << o.message;
-  const double ratio = (t_large / double(large.size())) / (t_small / double(small.size()));
-  EXPECT_LT(ratio, 2.5) << t_small << " s for " << small.size() << " bytes, " << t_large << " s for "
-                        << large.size();
-  EXPECT_LT(t_large, 60.0);
+TEST(HostileCsg, AlternatingAndOrOverSharedSubtrees) {
+  // s1 = a and b; s2 = s1 or s1; s3 = s2 and s2; ... 60 levels; the box of
+  // the result is the box of a and b (two overlapping spheres).
+  std::string text =
+      "algebraic3d\nsolid a = sphere(0, 0, 0; 1);\nsolid b = sphere(0.5, 0, 0; 1);\nsolid s1 = a and b;\n";
+  const int n = 60;
+  for (int i = 2; i <= n; ++i)
+    text += "solid s" + std::to_string(i) + " = s" + std::to_string(i - 1) + (i % 2 ? " and s" : " or s") +
+            std::to_string(i - 1) + " -bc=2;\n";
+  text += "tlo s" + std::to_string(n) + ";\n";
+  const mg::csg::Geometry g = mg::csg::parse_string(text, "hostile.geo");
+  ASSERT_EQ(g.tlos.size(), 1u);
+  const mg::csg::Box& bb = g.tlos[0].bbox;
+  EXPECT_DOUBLE_EQ(bb.lo.x(), -0.5);
+  EXPECT_DOUBLE_EQ(bb.hi.x(), 1.0);
+  EXPECT_DOUBLE_EQ(bb.lo.y(), -1.0);
+  EXPECT_DOUBLE_EQ(bb.hi.z(), 1.0);
+  EXPECT_EQ(g.num_surfaces(), 2);
+  EXPECT_EQ(g.surfaces_of(g.tlos[0].node), (std::vector<int>{0, 1}));
+}
+
+// Regression: Geometry::add_surface compared each new surface with every
+// earlier one (1000/2000/4000 solids of two spheres parsed in 0.19/0.67/
+// 2.8 s); now a hash of the rounded coefficients. 20000 spheres, each used
+// twice (inside and outside): one surface each.
+TEST(HostileCsg, TwentyThousandSpheres) {
+  std::string text = "algebraic3d\n";
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const std::string c = std::to_string(0.3 * i) + ", " + std::to_string(i % 7) + ", 0";
+    text += "solid s" + std::to_string(i) + " = sphere(" + c + "; 0.5) and not sphere(" + c + "; 0.5);\n";
+  }
+  text += "solid all = sphere(0, 0, 0; 1e4);\ntlo all;\n";
+  const mg::csg::Geometry g = mg::csg::parse_string(text, "many.geo");
+  EXPECT_EQ(g.num_surfaces(), n + 1);
+  for (int i = 0; i < n; i += 997) {
+    const mg::csg::Node& and_node = g.node(g.solids[i].node);
+    const mg::csg::Node& a = g.node(and_node.a);
+    const mg::csg::Node& b = g.node(g.node(and_node.b).a);  // under the not
+    EXPECT_EQ(a.surface, i);
+    EXPECT_EQ(b.surface, i);
+    EXPECT_EQ(a.flip, b.flip);
+  }
+}
+
+// add_surface finds exactly what a scan with same_surface would: the same
+// surface within the tolerance 1e-10 of the scaled coefficients (also when
+// the two straddle a cell of the hash), the opposite one as flipped, the
+// first stored of several; a surface 1e-9 away is new.
+TEST(HostileCsg, SurfaceLookupKeepsTheToleranceOfSameSurface) {
+  using mg::csg::Vec3;
+  mg::csg::Geometry g;
+  bool flipped = false;
+  // x <= x0 with x0 on a cell boundary of the hash (cells of 2^-20)
+  const double x0 = (12345 + 0.5) / double(1 << 20);
+  const Vec3 e(1, 0, 0);
+  const int a = g.add_surface(mg::csg::make_plane(Vec3(x0 - 4e-11, 0, 0), e), &flipped);
+  EXPECT_FALSE(flipped);
+  EXPECT_EQ(g.add_surface(mg::csg::make_plane(Vec3(x0 + 4e-11, 0, 0), e), &flipped), a);
+  EXPECT_FALSE(flipped);
+  EXPECT_EQ(g.add_surface(mg::csg::make_plane(Vec3(x0 + 4e-11, 0, 0), -e), &flipped), a);
+  EXPECT_TRUE(flipped);
+  const int b = g.add_surface(mg::csg::make_plane(Vec3(x0 + 1e-9, 0, 0), e), &flipped);
+  EXPECT_NE(b, a);
+  EXPECT_FALSE(flipped);
+  // between a and b, within the tolerance of both: the first stored wins
+  const int s1 = g.add_surface(mg::csg::make_sphere(Vec3(0, 0, 0), 1), &flipped);
+  EXPECT_EQ(g.add_surface(mg::csg::make_sphere(Vec3(0, 0, 0), 1 + 1e-11), &flipped), s1);
+  EXPECT_EQ(g.add_surface(mg::csg::make_sphere(Vec3(0, 0, 0), 1.001), &flipped), s1 + 1);
+  EXPECT_EQ(g.num_surfaces(), 4);
 }
 
 // --- .in2d reader ---------------------------------------------------------------
