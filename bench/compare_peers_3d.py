@@ -509,6 +509,8 @@ def run_worker(tool, path, h, tmp, timeout):
         p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return {"status": f"timeout {timeout:g}s"}
+    if p.returncode < 0:
+        return {"status": f"n/a: killed by signal {-p.returncode}"}
     if p.returncode != 0 or not out.exists():
         lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
         return {"status": "n/a: " + (lines[-1][:100] if lines else f"exit {p.returncode}")}
@@ -748,7 +750,8 @@ def main():
     ap.add_argument("--no-scaled", action="store_true", help="leave out the scaling rows")
     ap.add_argument("--large", action="store_true", help="add the ~1M-tet scaling rows")
     ap.add_argument("--huge", action="store_true", help="add the ~5M-tet scaling rows")
-    ap.add_argument("--timeout", type=float, default=1800, help="seconds per single run [1800]")
+    ap.add_argument("--timeout", type=float, default=600,
+                    help="seconds per single run; a run over it counts as a hang [600]")
     ap.add_argument("--check-rebuild", action="store_true",
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
