@@ -41,6 +41,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
   if (seq.empty()) {
     if (o.swap) seq.append(size_t(std::max(0, o.swap_passes)), 'S');
     if (o.smooth) seq.append(size_t(std::max(0, o.smooth_passes)), o.jacobi ? 'j' : 'g');
+    if (o.polish) seq += 'm';
   }
   for (int s = 0; s < o.sweeps; ++s) {
     node_h = node_sizes(d, h);
@@ -54,6 +55,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
         case 's': swap_step(); break;
         case 'g': st.moves += smooth_gauss_seidel(d, node_h, so); break;
         case 'j': st.moves += smooth_jacobi(d, node_h, so); break;
+        case 'm': st.moves += polish_worst(d, so, o.polish_below); break;
         default: break;
       }
     }

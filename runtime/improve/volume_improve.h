@@ -30,11 +30,13 @@ struct VolumeImproveOptions {
   bool swap = true;             // swap passes (2-3, 3-2, edge removal)
   bool smooth = true;           // Gauss-Seidel minimisation of err
   bool jacobi = false;          // the Jacobi variant instead of Gauss-Seidel
+  bool polish = true;           // max-min polishing of the points of the worst tets
+  double polish_below = 0.5;    // ... of tets below this measure
   int swap_passes = 3;          // at most this many swap passes per sweep (stops when none changes)
   int smooth_passes = 2;        // smoothing passes per sweep
   // If not empty, the steps of one sweep instead of the flags above, one
   // letter each, in order and repeatable: s (swap pass), g (Gauss-Seidel
-  // pass), j (Jacobi pass). E.g. "sgsg". Without it a final swap step
+  // pass), j (Jacobi pass), m (max-min polishing). E.g. "sgsgm". Without it a final swap step
   // follows the sweeps (if swap is on).
   std::string sequence;
   double edge_weight = 0.3;     // w of err's edge term h/l + l/h

@@ -6,6 +6,21 @@
 namespace mg::improve {
 namespace {
 
+double tet_volume6(const double* a, const double* b, const double* c, const double* d) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+// |(b - a) x (c - a)|^2 = (2 area)^2.
+double face_area2(const double* a, const double* b, const double* c) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+}
+
 // Smallest measure of p's star with p at q.
 double star_measure_with(const VolumeData& d, Index p, const double* q, TetMeasure m) {
   double lo = 1e300;
@@ -49,61 +64,81 @@ bool solve_spd(const double H[3][3], const double* r, double* x) {
 
 }  // namespace
 
+namespace {
+
+// One Newton step with backtracking for point p (see smooth_gauss_seidel);
+// true if p moved, from local err f0 to f1.
+bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std::vector<double>& node_h,
+                 const VolumeSmoothOptions& o, double len, double& f0, double& f1) {
+  const VolumeFunctionalOptions& fo = o.functional;
+  const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
+  double g[3];
+  f0 = star_functional(d, nb, node_h, fo, p, q0, g);
+  if (!std::isfinite(f0)) return false;
+  const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  if (!(gn > 0)) return false;
+  // Hessian by forward differences of the gradient.
+  const double eps = 1e-6 * len;
+  double H[3][3];
+  for (int k = 0; k < 3; ++k) {
+    double q[3] = {q0[0], q0[1], q0[2]}, gk[3];
+    q[k] += eps;
+    if (!std::isfinite(star_functional(d, nb, node_h, fo, p, q, gk))) return false;
+    for (int i = 0; i < 3; ++i) H[i][k] = (gk[i] - g[i]) / eps;
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j) H[i][j] = H[j][i] = 0.5 * (H[i][j] + H[j][i]);
+  double dir[3];
+  const double mg[3] = {-g[0], -g[1], -g[2]};
+  if (!solve_spd(H, mg, dir) || dir[0] * g[0] + dir[1] * g[1] + dir[2] * g[2] >= 0)
+    for (int k = 0; k < 3; ++k) dir[k] = -0.1 * len * g[k] / gn;
+  // No step longer than a third of the local edge length.
+  const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  if (dn > len / 3)
+    for (int k = 0; k < 3; ++k) dir[k] *= len / 3 / dn;
+  const double m0 = star_measure_with(d, p, q0, o.measure);
+  const double need = std::min(m0, o.quality_floor);
+  double step = 1;
+  for (int s = 0; s < o.line_search_steps; ++s, step *= 0.5) {
+    const double q[3] = {q0[0] + step * dir[0], q0[1] + step * dir[1], q0[2] + step * dir[2]};
+    if (q[0] == q0[0] && q[1] == q0[1] && q[2] == q0[2]) break;
+    const double f = star_functional(d, nb, node_h, fo, p, q, nullptr);
+    if (!(f < f0)) continue;
+    if (star_measure_with(d, p, q, o.measure) < need) continue;
+    if (!star_valid_with(d, p, q)) continue;
+    for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
+    f1 = f;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o) {
   long long moved = 0;
   std::vector<Index> nb;
-  const VolumeFunctionalOptions& fo = o.functional;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (d.fixed[size_t(p)] || d.star[size_t(p)].empty()) continue;
     neighbours(d, p, nb);
-    const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
-    double g[3];
-    const double f0 = star_functional(d, nb, node_h, fo, p, q0, g);
-    if (!std::isfinite(f0)) continue;
+    const double* x0 = d.p(p);
     double len = 0;
     for (Index n : nb) {
       const double* x = d.p(n);
-      len += std::sqrt((x[0] - q0[0]) * (x[0] - q0[0]) + (x[1] - q0[1]) * (x[1] - q0[1]) +
-                       (x[2] - q0[2]) * (x[2] - q0[2]));
+      len += std::sqrt((x[0] - x0[0]) * (x[0] - x0[0]) + (x[1] - x0[1]) * (x[1] - x0[1]) +
+                       (x[2] - x0[2]) * (x[2] - x0[2]));
     }
     len /= double(nb.size());
-    const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    if (!(gn > 0) || !(len > 0)) continue;
-    // Hessian by forward differences of the gradient.
-    const double eps = 1e-6 * len;
-    double H[3][3];
-    bool finite = true;
-    for (int k = 0; k < 3 && finite; ++k) {
-      double q[3] = {q0[0], q0[1], q0[2]}, gk[3];
-      q[k] += eps;
-      finite = std::isfinite(star_functional(d, nb, node_h, fo, p, q, gk));
-      for (int i = 0; i < 3; ++i) H[i][k] = (gk[i] - g[i]) / eps;
+    if (!(len > 0)) continue;
+    // Newton steps while err falls by more than a per mille.
+    bool any = false;
+    for (int it = 0; it < o.newton_steps; ++it) {
+      double f0 = 0, f1 = 0;
+      if (!newton_move(d, p, nb, node_h, o, len, f0, f1)) break;
+      any = true;
+      if (!(f1 < (1.0 - 1e-3) * f0)) break;
     }
-    if (!finite) continue;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < i; ++j) H[i][j] = H[j][i] = 0.5 * (H[i][j] + H[j][i]);
-    double dir[3];
-    const double mg[3] = {-g[0], -g[1], -g[2]};
-    if (!solve_spd(H, mg, dir) || dir[0] * g[0] + dir[1] * g[1] + dir[2] * g[2] >= 0)
-      for (int k = 0; k < 3; ++k) dir[k] = -0.1 * len * g[k] / gn;
-    // No step longer than a third of the local edge length.
-    const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-    if (dn > len / 3)
-      for (int k = 0; k < 3; ++k) dir[k] *= len / 3 / dn;
-    const double m0 = star_measure_with(d, p, q0, o.measure);
-    const double need = std::min(m0, o.quality_floor);
-    double step = 1;
-    for (int s = 0; s < o.line_search_steps; ++s, step *= 0.5) {
-      const double q[3] = {q0[0] + step * dir[0], q0[1] + step * dir[1], q0[2] + step * dir[2]};
-      if (q[0] == q0[0] && q[1] == q0[1] && q[2] == q0[2]) break;
-      const double f = star_functional(d, nb, node_h, fo, p, q, nullptr);
-      if (!(f < f0)) continue;
-      if (star_measure_with(d, p, q, o.measure) < need) continue;
-      if (!star_valid_with(d, p, q)) continue;
-      for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
-      ++moved;
-      break;
-    }
+    moved += any;
   }
   return moved;
 }
@@ -123,18 +158,21 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
     const double* P[4] = {d.p(v[0]), d.p(v[1]), d.p(v[2]), d.p(v[3])};
     // Even permutations with vertex k first (orientation kept).
     static const int perm[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
-    double S = 0;
-    for (auto& e : edges) {
-      const double* a = P[e[0]];
-      const double* b = P[e[1]];
-      S += (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
-    }
+    const double vol6 = tet_volume6(P[0], P[1], P[2], P[3]);
     for (int k = 0; k < 4; ++k) {
       const size_t vk = size_t(v[size_t(k)]);
       if (d.fixed[vk]) continue;
       const int* pm = perm[k];
       const double f = tet_shape_grad_a(P[pm[0]], P[pm[1]], P[pm[2]], P[pm[3]], fo.shape_power, &grad[3 * vk]);
-      if (std::isfinite(f)) hess[vk] += 2.0 * fo.shape_power * f / (S / 6.0);
+      // shape ~ 1 / V near flat: its second derivative along the height
+      // h_k of vertex k is about 2 shape / h_k^2; (4/3) shape / h_k^2 is
+      // the exact 2 shape / L^2 at the regular tet, and grows like the
+      // barrier as the tet flattens, so steps shrink there.
+      if (std::isfinite(f) && vol6 > 0) {
+        const double area2 = face_area2(P[pm[1]], P[pm[2]], P[pm[3]]);  // (2 A_k)^2
+        const double h2 = vol6 * vol6 / area2;                           // h_k^2 = (6V / 2A_k)^2
+        hess[vk] += (4.0 / 3.0) * fo.shape_power * f / h2;
+      }
     }
     if (we != 0)
       for (auto& e : edges)
@@ -186,6 +224,41 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
   long long moved = 0;
   for (size_t v = 0; v < np; ++v)
     moved += (d.xyz[3 * v] != old[3 * v] || d.xyz[3 * v + 1] != old[3 * v + 1] || d.xyz[3 * v + 2] != old[3 * v + 2]);
+  return moved;
+}
+
+long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below) {
+  long long moved = 0;
+  std::vector<Index> nb;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.fixed[size_t(p)] || d.star[size_t(p)].empty()) continue;
+    double q[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
+    double best = star_measure_with(d, p, q, o.measure);
+    if (!(best < below)) continue;
+    neighbours(d, p, nb);
+    double len = 0;
+    for (Index n : nb) {
+      const double* x = d.p(n);
+      len += std::sqrt((x[0] - q[0]) * (x[0] - q[0]) + (x[1] - q[1]) * (x[1] - q[1]) + (x[2] - q[2]) * (x[2] - q[2]));
+    }
+    len /= double(nb.size());
+    bool any = false;
+    for (double step = 0.2 * len; step > 0.01 * len; step *= 0.5) {
+      for (bool improved = true; improved;) {
+        improved = false;
+        for (int k = 0; k < 6; ++k) {
+          double c[3] = {q[0], q[1], q[2]};
+          c[k / 2] += k % 2 ? -step : step;
+          const double m = star_measure_with(d, p, c, o.measure);
+          if (!(m > best) || !star_valid_with(d, p, c)) continue;
+          best = m;
+          for (int j = 0; j < 3; ++j) q[j] = d.p(p)[j] = c[j];
+          improved = any = true;
+        }
+      }
+    }
+    moved += any;
+  }
   return moved;
 }
 

@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "improve/volume_functional.h"
+
 namespace mg::improve {
 namespace {
 
@@ -39,6 +41,17 @@ double candidate(const VolumeData& d, const TetV& v, TetMeasure m) {
   return tet_measure(d, v, m);
 }
 
+// shape - 1 of tet v (0 for the regular tet; +inf if flat in floating point).
+double excess(const VolumeData& d, const TetV& v) {
+  return tet_shape(d.p(v[0]), d.p(v[1]), d.p(v[2]), d.p(v[3]), 1.0) - 1.0;
+}
+
+// The acceptance rule of the header.
+bool better(double new_min, double new_sum, double old_min, double old_sum, const VolumeSwapOptions& o) {
+  if (new_min > old_min + o.min_gain) return true;
+  return o.sum_criterion && new_min >= old_min && new_sum < (1.0 - o.sum_gain) * old_sum;
+}
+
 }  // namespace
 
 bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o, VolumeSwapCounts& c) {
@@ -61,6 +74,7 @@ bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions
   for (Index x : d.star[size_t(e)])
     if (has(d.t(x), dtop)) return false;
   const double old_q = std::min(tet_measure(d, T, o.measure), tet_measure(d, d.t(s), o.measure));
+  const double old_sum = o.sum_criterion ? excess(d, T) + excess(d, d.t(s)) : 0.0;
   // (a, b, c, d) positive with e across: the tets (e, d, x, y) for the
   // directed edges (x, y) of (a, b, c) are positive when e-d crosses abc.
   const TetV n[3] = {{e, dtop, a, b}, {e, dtop, b, cc}, {e, dtop, cc, a}};
@@ -69,7 +83,10 @@ bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions
     new_q = std::min(new_q, candidate(d, v, o.measure));
     if (new_q == kNone) return false;
   }
-  if (!(new_q > old_q + o.min_gain)) return false;
+  double new_sum = 0;
+  if (o.sum_criterion)
+    for (const TetV& v : n) new_sum += excess(d, v);
+  if (!better(new_q, new_sum, old_q, old_sum, o)) return false;
   const int dom = d.domain[size_t(t)];
   d.remove_tet(t);
   d.remove_tet(s);
@@ -114,33 +131,44 @@ bool try_edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& 
   // The faces (a, b, r_i) go away: none may be protected.
   for (int i = 0; i < n; ++i)
     if (d.is_protected(a, b, r[i])) return false;
-  double old_q = 1e300;
-  for (int i = 0; i < n; ++i) old_q = std::min(old_q, tet_measure(d, d.t(ring_t[i]), o.measure));
+  double old_q = 1e300, old_sum = 0;
+  for (int i = 0; i < n; ++i) {
+    old_q = std::min(old_q, tet_measure(d, d.t(ring_t[i]), o.measure));
+    if (o.sum_criterion) old_sum += excess(d, d.t(ring_t[i]));
+  }
   // q(i, j, k), i < j < k: the tets (r_i, r_j, r_k, b) and (r_k, r_j, r_i, a)
   // (the ring runs counterclockwise seen from b).
-  double q[16][16][16];
+  // The sums (shape - 1) ride along: among triangulations with the same
+  // worst measure the DP keeps the one of smaller sum.
+  double q[16][16][16], qs[16][16][16];
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       for (int k = j + 1; k < n; ++k) {
-        const double qb = candidate(d, {r[i], r[j], r[k], b}, o.measure);
-        q[i][j][k] = qb == kNone ? kNone : std::min(qb, candidate(d, {r[k], r[j], r[i], a}, o.measure));
+        const TetV tb{r[i], r[j], r[k], b}, ta{r[k], r[j], r[i], a};
+        const double qb = candidate(d, tb, o.measure);
+        q[i][j][k] = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure));
+        qs[i][j][k] = q[i][j][k] != kNone && o.sum_criterion ? excess(d, tb) + excess(d, ta) : 0.0;
       }
   // best[i][j]: the best worst measure over triangulations of the polygon
-  // r_i .. r_j (closed by the chord i-j); split[i][j] the apex k chosen.
-  double best[16][16];
+  // r_i .. r_j (closed by the chord i-j), sum[i][j] its sum; split[i][j]
+  // the apex k chosen.
+  double best[16][16], sum[16][16];
   int split[16][16];
   for (int len = 1; len < n; ++len)
     for (int i = 0; i + len < n; ++i) {
       const int j = i + len;
-      if (len == 1) { best[i][j] = 1e300; continue; }
+      if (len == 1) { best[i][j] = 1e300, sum[i][j] = 0; continue; }
       best[i][j] = kNone;
+      sum[i][j] = 0;
       split[i][j] = -1;
       for (int k = i + 1; k < j; ++k) {
         const double v = std::min({q[i][k][j], best[i][k], best[k][j]});
-        if (v > best[i][j]) best[i][j] = v, split[i][j] = k;
+        if (v == kNone) continue;
+        const double s = qs[i][k][j] + sum[i][k] + sum[k][j];
+        if (v > best[i][j] || (v == best[i][j] && s < sum[i][j])) best[i][j] = v, sum[i][j] = s, split[i][j] = k;
       }
     }
-  if (!(best[0][n - 1] > old_q + o.min_gain)) return false;
+  if (best[0][n - 1] == kNone || !better(best[0][n - 1], sum[0][n - 1], old_q, old_sum, o)) return false;
   // Collect the triangles of the best triangulation.
   std::vector<std::array<int, 3>> tris;
   std::vector<std::array<int, 2>> todo{{0, n - 1}};

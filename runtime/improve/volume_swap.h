@@ -11,7 +11,11 @@
 // - the edge of an edge removal is interior (its ring of tets is closed),
 // - every new tet is positive by the exact pred::orient3d,
 // - the worst measure of the new tets exceeds that of the old ones by more
-//   than min_gain.
+//   than min_gain, or (with sum_criterion) it is not lower and the sum of
+//   (shape - 1) over the new tets (shape: err's scale-free term,
+//   volume_functional.h; 0 for the regular tet) is lower than over the old
+//   ones by more than the factor 1 - sum_gain. Both orders are strict, so
+//   swaps cannot cycle.
 // Points never move, so domains and their volumes stay as they were.
 #pragma once
 
@@ -25,6 +29,8 @@ struct VolumeSwapOptions {
   bool edge_swaps = true;      // 3-2 and edge removal (n = 3 .. max_ring)
   int max_ring = 7;            // largest ring of an edge removal
   double min_gain = 1e-6;      // required rise of the worst measure
+  bool sum_criterion = true;   // also swaps that keep the worst and lower the sum
+  double sum_gain = 1e-3;
   // Only tets below this measure start a search (the others are left alone
   // unless a neighbour's swap involves them). 1 visits every tet.
   double work_below = 0.6;

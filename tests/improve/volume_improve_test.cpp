@@ -104,7 +104,7 @@ TEST(VolumeImprove, JacobiVariantLowersTheFunctional) {
 }
 
 TEST(VolumeImprove, EachStepAlone) {
-  for (const char* seq : {"g", "j", "s", "sgsg"}) {
+  for (const char* seq : {"g", "j", "m", "s", "sgsgm"}) {
     Mesh m = hostile_lattice(11);
     const Before b = record(m);
     VolumeImproveOptions o;
