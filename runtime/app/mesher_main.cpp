@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <new>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -89,6 +90,8 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error);
   rep.set("input", o.input);
   rep.set("dimension", 2);
+  rep.set("threads", o.threads);
+  rep.set("seed", static_cast<long long>(o.seed));
   rep.set_json("timings_s", times.to_json());
   if (!ok) {
     rep.set("ok", false);
@@ -191,6 +194,17 @@ int main(int argc, char** argv) {
       if (!o.report.empty()) rep.write(o.report);
       std::cerr << e.what() << "\n";
       return 2;
+    } catch (const mg::io::IoError& e) {
+      // An output that cannot be written: the report says so, if it can.
+      rep.set("ok", false);
+      rep.set("error", e.what());
+      if (!o.report.empty()) rep.write(o.report);
+      throw;
+    } catch (const std::bad_alloc&) {
+      rep.set("ok", false);
+      rep.set("error", "out of memory");
+      if (!o.report.empty()) rep.write(o.report);
+      throw;
     }
     if (!o.report.empty()) rep.write(o.report);
     return rc;
@@ -203,6 +217,10 @@ int main(int argc, char** argv) {
   } catch (const mg::io::IoError& e) {
     std::cerr << "mesher: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // The progress line above says which stage ran out.
+    std::cerr << "mesher: error: out of memory\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "mesher: error: " << e.what() << "\n";
     return 1;

@@ -16,10 +16,10 @@ double number(const std::string& opt, const char* text) {
   return v;
 }
 
-long integer(const std::string& opt, const char* text, long lo, long hi) {
+long long integer(const std::string& opt, const char* text, long long lo, long long hi) {
   errno = 0;
   char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
+  const long long v = std::strtoll(text, &end, 10);
   if (errno || end == text || *end || v < lo || v > hi)
     throw UsageError("option '" + opt + "' needs an integer from " + std::to_string(lo) + " to " +
                      std::to_string(hi) + ", not '" + text + "'");
@@ -49,6 +49,9 @@ const char* help_text() {
       "      --msh-version V      4.1 or 2.2 for .msh output [4.1]\n"
       "      --threads N          threads for the stages that use them [1]\n"
       "      --seed N             seed for anything randomised [1]\n"
+      "                           (the mesh never depends on --threads or --seed)\n"
+      "      --max-front-steps N  give a front up, as failed, after N steps; for\n"
+      "                           seeing where a front gets to [0: automatic]\n"
       "      --interpret          match rules with the table interpreter instead\n"
       "                           of the generated matchers (for rule authors)\n"
       "      --check MESHFILE     validate an existing mesh and print its quality\n"
@@ -109,7 +112,9 @@ Options parse_options(int argc, const char* const* argv) {
     } else if (a == "--threads") {
       o.threads = static_cast<int>(integer(a, val(), 1, 256));
     } else if (a == "--seed") {
-      o.seed = static_cast<unsigned>(integer(a, val(), 0, 4294967295L));
+      o.seed = static_cast<unsigned>(integer(a, val(), 0, 4294967295LL));
+    } else if (a == "--max-front-steps") {
+      o.max_front_steps = integer(a, val(), 0, 1000000000000L);
     } else if (a == "--check") {
       o.check_file = val();
     } else if (a == "--interpret") {

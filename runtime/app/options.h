@@ -20,8 +20,12 @@ struct Options {
   double curvature_safety = 2.0;     // --curvature-safety
   int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
   Stage stage = Stage::Volume;       // --stage
+  // --threads and --seed: results never depend on them (no stage is
+  // threaded or randomised yet; a stage that becomes so must keep its
+  // output identical for every value).
   int threads = 1;                   // --threads
   unsigned seed = 1;                 // --seed
+  long long max_front_steps = 0;     // --max-front-steps, 0: automatic
   int msh_version = 41;              // --msh-version 4.1 | 2.2
   bool interpret = false;            // --interpret
   bool quiet = false, verbose = false;

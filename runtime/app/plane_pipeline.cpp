@@ -69,6 +69,7 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   Progress front("front", o, "triangles", &times);
   front2d::Options fo;
   fo.interpret = o.interpret;
+  fo.max_steps = o.max_front_steps;
   long long steps = 0, repairs = 0;
   int highest_class = 1;
   for (const auto& dom : bm.domains) {

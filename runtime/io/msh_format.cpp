@@ -2,7 +2,9 @@
 // dimension, so domain 1 and bc 1 do not clash):
 //   3D: volume k   = domain k, physical group k (the domain's name);
 //       surface f+1 = face descriptor f, physical group = its bc number;
-//       curve e    = the segments with edge number e, no physical group.
+//       curve e+1  = the segments with edge number e (0-based), physical
+//                    group e+1 ("edge<e+1>"): meshio needs a physical tag on
+//                    every entity once any has one.
 //   2D: surface k  = domain k, physical group k;
 //       curve b    = the segments with bc number b, physical group b.
 // All nodes are put in one block on the first entity of the top dimension.
@@ -61,7 +63,7 @@ Layout make_layout(const Mesh& m) {
     }
     for (Index i = 0; i < m.num_segments(); ++i) {
       Entity& e = L.curves[m.segment(i).index];
-      e.tag = m.segment(i).index;
+      e.tag = e.physical = m.segment(i).index + 1;
       e.elements.push_back(i);
     }
   } else {
@@ -95,9 +97,10 @@ std::map<std::pair<int, int>, std::string> physical_names(const Mesh& m, const L
   };
   const std::map<int, Entity>& domains = L.top == 3 ? L.volumes : L.surfaces;
   for (const auto& [t, e] : domains) add(L.top, e.physical, m.domain_names, "domain");
-  if (m.dim() == 3)
+  if (m.dim() == 3) {
     for (const auto& [t, e] : L.surfaces) add(2, e.physical, m.bc_names, "bc");
-  else
+    for (const auto& [t, e] : L.curves) add(1, e.physical, {}, "edge");
+  } else
     for (const auto& [t, e] : L.curves) add(1, e.physical, m.bc_names, "bc");
   return out;
 }
@@ -430,7 +433,8 @@ Mesh read_msh(TextReader& in) {
         m.add_triangle({{v[0], v[1], v[2]}, -1, num});
       }
     } else if (e.type == 1) {
-      m.add_segment({{v[0], v[1]}, num, top == 3 ? -1 : 0, top == 3 ? -1 : 0});
+      // 3D: curve tags and physicals are edge numbers + 1 (see the top).
+      m.add_segment({{v[0], v[1]}, top == 3 ? num - 1 : num, top == 3 ? -1 : 0, top == 3 ? -1 : 0});
     }
   }
   if (top == 3) {

@@ -2,9 +2,9 @@
 // mesh is written to .vol, .msh 4.1, .msh 2.2, .vtu, .mesh and .stl, then
 // loaded by meshio (all of them), Netgen (.vol) and Gmsh (.msh, .mesh,
 // .stl); the counts and the volume (or area) each tool reads must equal
-// ours. "Ours" is what `mesher --report` states: for meshes the program
-// made, its own report; for the constructed samples, the report of
-// `mesher --check`. Tests skip with a message where a tool is missing.
+// ours. "Ours" is what `mesher --check FILE.vol --report` states of the
+// .vol we wrote (for meshes the program made, it must agree with the run's
+// own report). Tests skip with a message where a tool is missing.
 //
 // To add a case, add a line to kRuns (a geometry the program meshes) or to
 // samples() (a Mesh built in the test).
@@ -41,8 +41,11 @@ const Run kRuns[] = {
     {"lens", "examples/in2d/lens.in2d", ""},
     {"lshape2", "examples/in2d/lshape_two_materials.in2d", ""},
     {"square_hole", "examples/in2d/square_hole.in2d", "-h 0.1"},
-    // The paper's examples, one line each once `mesher` makes their meshes:
-    // {"p1_cylsphere", "examples/csg/p1_cylsphere.geo", "-h 1"},
+    // The paper's three examples (section 3.4): surface meshes now; their
+    // volume meshes, one line each, once `mesher` makes them.
+    {"p1_surface", "examples/csg/p1_cylsphere.geo", "-h 25 --stage surface"},
+    {"p2_surface", "examples/csg/p2_tool.geo", "-h 20 --stage surface"},
+    {"p3_surface", "examples/csg/p3_cubespheres.geo", "-h 8 --stage surface"},
 };
 
 // The surface of a tet mesh: its triangles and the points they use.
@@ -77,6 +80,7 @@ struct Ours {
   long long points = -1, tets = -1, triangles = -1, segments = -1;
   double volume = 0, area = 0;
   std::vector<std::string> files;
+  std::string run_report;  // the meshing run's own --report (empty for samples)
 };
 
 // The integer or number after "key": on a line of its own at the top level.
@@ -113,6 +117,16 @@ Ours from_report(const std::string& name, const fs::path& report) {
 
 const char* const kExts[] = {".vol", ".msh", ".22.msh", ".vtu", ".mesh", ".stl"};
 
+// Our figures of the mesh in base.vol, by `mesher --check --report`.
+Ours checked(const std::string& name, const fs::path& base) {
+  const fs::path rep = tmp(name + ".check.json");
+  Result c = mesher("--check " + base.string() + ".vol --report " + rep.string());
+  EXPECT_EQ(c.status, 0) << name << ": " << c.err;
+  Ours o = from_report(name, rep);
+  for (const char* e : kExts) o.files.push_back(base.string() + e);
+  return o;
+}
+
 // Meshes every kRuns entry and writes every sample; once per test program.
 const std::vector<Ours>& all_meshes() {
   static const std::vector<Ours> all = [] {
@@ -127,20 +141,17 @@ const std::vector<Ours>& all_meshes() {
       Result b = mesher(common + " --msh-version 2.2 -o " + base.string() + ".22.msh");
       EXPECT_EQ(a.status, 0) << r.name << ": " << a.err;
       EXPECT_EQ(b.status, 0) << r.name << ": " << b.err;
-      Ours o = from_report(r.name, rep);
-      for (const char* e : kExts) o.files.push_back(base.string() + e);
+      Ours o = checked(r.name, base);
+      o.run_report = slurp(rep);
       out.push_back(o);
     }
     for (const Sample& s : samples()) {
-      const fs::path base = tmp(std::string("fmt_") + s.name), rep = tmp(std::string(s.name) + ".json");
+      const fs::path base = tmp(std::string("fmt_") + s.name);
       mg::io::WriteOptions v22;
       v22.msh_version = mg::io::MshVersion::V22;
-      for (const char* e : kExts) mg::io::write_mesh(s.mesh, base.string() + e, std::string(e) == ".22.msh" ? v22 : mg::io::WriteOptions{});
-      Result c = mesher("--check " + base.string() + ".vol --report " + rep.string());
-      EXPECT_EQ(c.status, 0) << s.name << ": " << c.err;
-      Ours o = from_report(s.name, rep);
-      for (const char* e : kExts) o.files.push_back(base.string() + e);
-      out.push_back(o);
+      for (const char* e : kExts)
+        mg::io::write_mesh(s.mesh, base.string() + e, std::string(e) == ".22.msh" ? v22 : mg::io::WriteOptions{});
+      out.push_back(checked(s.name, base));
     }
     return out;
   }();
@@ -216,6 +227,14 @@ TEST(Formats, OurFiguresAreSensible) {
     for (const std::string& f : o.files) EXPECT_TRUE(fs::exists(f)) << f;
     if (o.tets > 0) EXPECT_GT(o.volume, 0);
     else EXPECT_GT(o.area, 0);
+    // The run said what --check reads back from its .vol.
+    if (!o.run_report.empty()) {
+      EXPECT_NE(o.run_report.find("\"ok\": true"), std::string::npos);
+      for (const char* key : {"points", "triangles", "segments"}) {
+        const double said = top_level(o.run_report, key);
+        if (!std::isnan(said)) EXPECT_EQ(said, top_level(slurp(tmp(o.name + ".check.json")), key)) << key;
+      }
+    }
   }
 }
 
