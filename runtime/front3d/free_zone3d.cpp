@@ -1,0 +1,110 @@
+#include "front3d/free_zone3d.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "geom/predicates.h"
+
+namespace mg::front3d {
+
+std::optional<geom::ConvexHull> convex_hull_3d(std::span<const double> xyz) {
+  const int n = static_cast<int>(xyz.size() / 3);
+  auto P = [&](int i) { return &xyz[3 * static_cast<size_t>(i)]; };
+  std::vector<int> facets;
+  std::vector<char> used(n, 0);
+  // O(n^4) with n <= kMaxZoneCorners (rules have ~4-10 corners per part).
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) {
+        bool pos = false, neg = false;
+        for (int l = 0; l < n && !(pos && neg); ++l) {
+          if (l == i || l == j || l == k) continue;
+          const int o = pred::orient3d(P(i), P(j), P(k), P(l));
+          pos |= o > 0;
+          neg |= o < 0;
+        }
+        if (pos == neg) continue;  // both: not supporting; neither: degenerate
+        // Outward orientation: the other points lie on the negative side.
+        if (neg) facets.insert(facets.end(), {i, j, k});
+        else facets.insert(facets.end(), {i, k, j});
+        used[i] = used[j] = used[k] = 1;
+      }
+  if (facets.empty()) return std::nullopt;
+  // Drop points no facet uses (ConvexHull's precondition), renumbering.
+  std::vector<int> renum(n, -1);
+  std::vector<double> pts;
+  for (int i = 0; i < n; ++i)
+    if (used[i]) {
+      renum[i] = static_cast<int>(pts.size() / 3);
+      pts.insert(pts.end(), P(i), P(i) + 3);
+    }
+  for (int& f : facets) f = renum[f];
+  return geom::ConvexHull(pts, facets);
+}
+
+bool point_blocks(const double* p, const geom::ConvexHull& hull) {
+  for (int k = 0; k < 3; ++k)
+    if (p[k] < hull.lo[k] || p[k] > hull.hi[k]) return false;
+  return geom::point_in_convex_hull(p, hull) != geom::Location::Outside;
+}
+
+namespace {
+bool same(const double* p, const double* q) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; }
+// orient3d(f0, f1, f2, p), exactly 0 without arithmetic when p is one of the
+// facet's points (a front face sharing a corner with the zone: the common
+// case, which would otherwise go to the slow exact stage).
+int side(const double* f0, const double* f1, const double* f2, const double* p) {
+  if (same(p, f0) || same(p, f1) || same(p, f2)) return 0;
+  return pred::orient3d(f0, f1, f2, p);
+}
+}  // namespace
+
+bool triangle_blocks(const double* a, const double* b, const double* c,
+                     const geom::ConvexHull& hull) {
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});
+    if (hi <= hull.lo[k] || hull.hi[k] <= lo) return false;
+  }
+  // The triangle on the closed outer side of a facet plane misses the open
+  // interior (the first test of the separating-axis test, done here with
+  // the shared-corner shortcut).
+  const auto& f = hull.facets;
+  for (size_t i = 0; i < f.size(); i += 3) {
+    const double *f0 = &hull.xyz[3 * f[i]], *f1 = &hull.xyz[3 * f[i + 1]],
+                 *f2 = &hull.xyz[3 * f[i + 2]];
+    if (side(f0, f1, f2, a) >= 0 && side(f0, f1, f2, b) >= 0 && side(f0, f1, f2, c) >= 0)
+      return false;
+  }
+  // The hull on one closed side of the triangle's plane (skipped for a
+  // degenerate triangle, whose "plane" would give all zeros).
+  bool pos = false, neg = false;
+  const size_t nv = hull.xyz.size() / 3;
+  for (size_t i = 0; i < nv && !(pos && neg); ++i) {
+    const int o = side(a, b, c, &hull.xyz[3 * i]);
+    pos |= o > 0;
+    neg |= o < 0;
+  }
+  if (pos != neg) return false;
+  // Certain hits, cheaper than the full test: a corner strictly inside; a
+  // triangle edge crossing a facet properly (it passes from the outer to
+  // the inner side there); a hull edge crossing the triangle properly (a
+  // plane cutting an edge of a convex body transversally meets its interior).
+  for (const double* p : {a, b, c})
+    if (geom::point_in_convex_hull(p, hull) == geom::Location::Inside) return true;
+  const double* t[3] = {a, b, c};
+  for (int e = 0; e < 3; ++e) {
+    if (same(t[e], t[(e + 1) % 3])) continue;
+    for (size_t i = 0; i < f.size(); i += 3)
+      if (geom::segment_triangle(t[e], t[(e + 1) % 3], &hull.xyz[3 * f[i]],
+                                 &hull.xyz[3 * f[i + 1]], &hull.xyz[3 * f[i + 2]]) ==
+          geom::SegTri::Cross)
+        return true;
+  }
+  if (!same(a, b) && !same(b, c) && !same(a, c))
+    for (const auto& [i, j] : hull.edges)
+      if (geom::segment_triangle(&hull.xyz[3 * i], &hull.xyz[3 * j], a, b, c) == geom::SegTri::Cross)
+        return true;
+  return geom::triangle_meets_convex_hull(a, b, c, hull);
+}
+
+}  // namespace mg::front3d

@@ -1,0 +1,74 @@
+// The 3D advancing front (paper, section 5.1, in three dimensions): a set of
+// oriented triangles, each with the domain on its normal's side, a quality
+// class, and a queue per class (lowest class first, FIFO within a class).
+// A hash on the sorted vertex triple finds a face and its reverse in O(1):
+// adding a face whose reverse is in the front cancels both (the two fronts
+// met there).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <unordered_map>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace mg::front3d {
+
+struct FrontFace {
+  std::array<Index, 3> v;
+  int cls = 1;
+  bool alive = false;
+};
+
+class Front {
+ public:
+  enum class Add { Added, Cancelled, Duplicate };
+
+  // Adds (a,b,c) in class cls; if (a,c,b) (any rotation) is in the front it
+  // is removed instead (Cancelled, *id = the removed face). Duplicate: the
+  // same oriented face is already there (nothing changes).
+  Add add(Index a, Index b, Index c, int cls, int* id = nullptr);
+  void remove(int f);
+  // The face (a,b,c) with this orientation (any rotation), or -1.
+  int find(Index a, Index b, Index c) const;
+  // The face on the same vertices with the opposite orientation, or -1.
+  int find_reverse(Index a, Index b, Index c) const { return find(a, c, b); }
+
+  // Lowest class, then oldest; -1 if the front is empty.
+  int pop();
+  // Puts an alive face back at the end of its class's queue.
+  void requeue(int f, int cls);
+
+  const FrontFace& face(int f) const { return faces_[static_cast<size_t>(f)]; }
+  int num_slots() const { return static_cast<int>(faces_.size()); }
+  int size() const { return alive_; }
+
+ private:
+  struct Key {
+    Index a, b, c;
+    bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      std::uint64_t h = static_cast<std::uint32_t>(k.a);
+      h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
+      h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
+      return static_cast<size_t>(h ^ (h >> 29));
+    }
+  };
+  // Sorted triple and the parity of the permutation that sorts (a,b,c).
+  static Key sorted(Index a, Index b, Index c, bool* odd);
+
+  std::vector<FrontFace> faces_;
+  std::vector<int> free_;
+  std::unordered_map<Key, int, KeyHash> by_key_;
+  std::vector<std::deque<int>> queue_;  // per class
+  std::vector<std::uint32_t> stamp_;    // per face slot: bumped on reuse / requeue
+  std::vector<std::deque<std::uint32_t>> qstamp_;
+  int alive_ = 0;
+  int lowest_ = 1;
+};
+
+}  // namespace mg::front3d

@@ -1,0 +1,432 @@
+#include "front3d/rule_step3d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "front3d/free_zone3d.h"
+#include "geom/predicates.h"
+#include "mesh/element_quality.h"
+#include "rules/interpreter.h"
+#include "rules/tetrahedra_rules.h"
+
+namespace mg::front3d {
+namespace {
+
+using rules::Match;
+using rules::Rule;
+
+// The inward faces of a positive tet (a,b,c,d): normals point into it.
+constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+
+double dist2(const double* a, const double* b) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return s;
+}
+
+// MG_FRONT3D_DEBUG=1 prints why candidates are rejected (development aid).
+bool debug_on() {
+  static const bool on = std::getenv("MG_FRONT3D_DEBUG") != nullptr;
+  return on;
+}
+bool reject(long long& counter, int line) {
+  ++counter;
+  if (debug_on()) std::fprintf(stderr, "  reject at rule_step3d.cpp:%d\n", line);
+  return false;
+}
+
+struct Collect final : rules::MatchSink {
+  std::vector<Match>* out;
+  int cap;
+  bool on_match(const Match& m) override {
+    out->push_back(m);
+    return static_cast<int>(out->size()) >= cap;
+  }
+};
+
+}  // namespace
+
+RuleStep3d::RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree,
+                       const StepOptions& opt)
+    : m_(m), front_(front), tree_(tree), opt_(opt),
+      set_(opt.rules ? opt.rules : &rules::gen_tetrahedra::rule_set) {}
+
+Vec3 RuleStep3d::to_real(const double* r) const {
+  Vec3 x;
+  for (int k = 0; k < 3; ++k)
+    x[k] = frame_o_[k] + scale_ * (r[0] * frame_e_[0][k] + r[1] * frame_e_[1][k] +
+                                   r[2] * frame_e_[2][k]);
+  return x;
+}
+
+// Environment in reference position (section 5.1): the base's first point at
+// the origin, its first edge along +x, its normal (into the domain) as +z,
+// lengths divided by the local size h. The map is a similarity, so the base
+// maps onto the reference triangle up to deviations of b and c that the
+// rules' tolerances absorb. Of the three rotations of the base the one that
+// fits the reference triangle best is used (the rules cover the others by
+// their per-edge variants).
+void RuleStep3d::gather(int face, double h) {
+  const FrontFace& f = front_.face(face);
+  const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(),
+                        m_.point(f.v[2]).data()};
+  const double l2[3] = {dist2(P[0], P[1]), dist2(P[1], P[2]), dist2(P[2], P[0])};
+  const double fit = std::sqrt((l2[0] + l2[1] + l2[2]) / 3);
+  scale_ = std::clamp(h, fit / 1.25, fit * 1.25);
+  // Normal (b-a)x(c-a), unit.
+  double u[3], w[3], n[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = P[1][k] - P[0][k];
+    w[k] = P[2][k] - P[0][k];
+  }
+  n[0] = u[1] * w[2] - u[2] * w[1];
+  n[1] = u[2] * w[0] - u[0] * w[2];
+  n[2] = u[0] * w[1] - u[1] * w[0];
+  const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (double& x : n) x /= nl;
+  int best = 0;
+  double best_err = 1e300;
+  for (int r = 0; r < 3; ++r) {
+    const double* a = P[r];
+    const double* b = P[(r + 1) % 3];
+    const double* c = P[(r + 2) % 3];
+    const double lab = std::sqrt(dist2(a, b));
+    double cx = 0;
+    for (int k = 0; k < 3; ++k) cx += (c[k] - a[k]) * (b[k] - a[k]) / lab;
+    const double cy = std::sqrt(std::max(0.0, dist2(a, c) - cx * cx));
+    const double e = (lab / scale_ - 1) * (lab / scale_ - 1) +
+                     (cx / scale_ - 0.5) * (cx / scale_ - 0.5) +
+                     (cy / scale_ - 0.8660254037844386) * (cy / scale_ - 0.8660254037844386);
+    if (e < best_err) best_err = e, best = r;
+  }
+  const Index base[3] = {f.v[best], f.v[(best + 1) % 3], f.v[(best + 2) % 3]};
+  const double* a = m_.point(base[0]).data();
+  const double* b = m_.point(base[1]).data();
+  const double lab = std::sqrt(dist2(a, b));
+  for (int k = 0; k < 3; ++k) {
+    frame_o_[k] = a[k];
+    frame_e_[0][k] = (b[k] - a[k]) / lab;
+    frame_e_[2][k] = n[k];
+  }
+  frame_e_[1][0] = n[1] * frame_e_[0][2] - n[2] * frame_e_[0][1];
+  frame_e_[1][1] = n[2] * frame_e_[0][0] - n[0] * frame_e_[0][2];
+  frame_e_[1][2] = n[0] * frame_e_[0][1] - n[1] * frame_e_[0][0];
+
+  // Query box around the centroid.
+  const double R = opt_.reach * scale_;
+  for (int k = 0; k < 3; ++k) {
+    const double c = (P[0][k] + P[1][k] + P[2][k]) / 3;
+    box_lo_[k] = c - R;
+    box_hi_[k] = c + R;
+  }
+  found_.clear();
+  tree_visits_ += tree_.query(box_lo_, box_hi_, found_);
+
+  if (static_cast<int>(local_.size()) < m_.num_points()) local_.resize(m_.num_points(), -1);
+  env_.clear(3);
+  env_global_.clear();
+  env_face_.clear();
+  auto local = [&](Index g) {
+    int& l = local_[g];
+    if (l < 0) {
+      const double* x = m_.point(g).data();
+      double d[3] = {x[0] - frame_o_[0], x[1] - frame_o_[1], x[2] - frame_o_[2]};
+      double r[3];
+      for (int i = 0; i < 3; ++i)
+        r[i] = (d[0] * frame_e_[i][0] + d[1] * frame_e_[i][1] + d[2] * frame_e_[i][2]) / scale_;
+      if (g == base[0]) r[0] = r[1] = r[2] = 0;  // exactly at the origin
+      l = env_.add_point(r);
+      env_global_.push_back(g);
+    }
+    return l;
+  };
+  for (Index g : base) local(g);
+  {
+    const int ids[3] = {0, 1, 2};
+    env_.add_face(ids);
+    env_face_.push_back(face);
+  }
+  for (int id : found_) {
+    if (id == face) continue;
+    const FrontFace& ff = front_.face(id);
+    const int ids[3] = {local(ff.v[0]), local(ff.v[1]), local(ff.v[2])};
+    env_.add_face(ids);
+    env_face_.push_back(id);
+  }
+  for (Index g : env_global_) local_[g] = -1;
+  env_.finalize();
+}
+
+void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepStats& stats) {
+  const Rule& rule = set_->rules[mt.rule];
+  double newp[rules::kMaxNewPoints * 3];
+  std::vector<double> zone(static_cast<size_t>(rule.ncorners()) * 3);
+  if (opt_.interpret)
+    rules::interpret_place(rule, mt.dev, newp, zone.data());
+  else
+    set_->placers[mt.rule](mt.dev, newp, zone.data());
+  Scored s;
+  s.match = mt;
+  Candidate& c = s.cand;
+  c.rule = mt.rule;
+  c.nnew = rule.nnew;
+  for (int i = 0; i < rule.nnew; ++i) c.new_points[i] = to_real(&newp[3 * i]);
+  // Zone corners in real coordinates; a corner at a matched point is that
+  // point exactly, so faces through it touch the zone instead of cutting it.
+  s.zone.resize(zone.size());
+  for (int k = 0; k < rule.ncorners(); ++k) {
+    const double* z = &zone[3 * k];
+    int snap = -1;
+    for (int p = 0; p < mt.npoints && snap < 0; ++p)
+      if (dist2(z, env_.x(mt.env_point[p])) < 1e-20) snap = p;
+    Vec3 x = snap >= 0 ? m_.point(env_global_[mt.env_point[snap]]) : to_real(z);
+    for (int i = 0; i < 3; ++i) s.zone[3 * k + i] = x[i];
+  }
+  c.ntets = rule.nelems;
+  const double floor = std::max(opt_.floor_min, opt_.quality_floor - opt_.floor_step * (cls - 1));
+  double sum = 0, qmin = 1e300;
+  for (int e = 0; e < rule.nelems; ++e) {
+    Vec3 x[4];
+    for (int i = 0; i < 4; ++i) {
+      const int p = rule.elems[4 * e + i];
+      if (p < rule.npoints) {
+        const Index g = env_global_[mt.env_point[p]];
+        c.tets[e][i] = g;
+        x[i] = m_.point(g);
+      } else {
+        c.tets[e][i] = -(p - rule.npoints) - 1;
+        x[i] = c.new_points[p - rule.npoints];
+      }
+    }
+    const double q = tet_radius_ratio(x[0], x[1], x[2], x[3]);
+    if (!(q >= floor)) {
+      ++stats.quality_rejects;
+      return;
+    }
+    qmin = std::min(qmin, q);
+    sum += 1 / q - 1;
+  }
+  c.min_quality = qmin;
+  c.score = rule.penalty + opt_.quality_weight * sum;
+  out.push_back(std::move(s));
+}
+
+// Validation in real coordinates, exact (the free zone test of section 5.2,
+// plus the conditions that make the mesh valid whatever the zone says).
+bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
+  const Candidate& c = s.cand;
+  const int nzones = c.rule >= 0 ? set_->rules[c.rule].nzones : 0;
+  auto X = [&](long id) -> const double* {
+    return id >= 0 ? m_.point(static_cast<Index>(id)).data() : c.new_points[-id - 1].data();
+  };
+  auto inside_box = [&](const double* x) {
+    for (int k = 0; k < 3; ++k)
+      if (x[k] < box_lo_[k] || x[k] > box_hi_[k]) return false;
+    return true;
+  };
+  // 1. Tets positive; each outward face must not be in the front (the tet
+  //    would lie on the meshed side of it); everything inside the query box.
+  std::vector<geom::ConvexHull> tets;
+  tets.reserve(c.ntets);
+  for (int e = 0; e < c.ntets; ++e) {
+    const double* x[4];
+    for (int i = 0; i < 4; ++i) {
+      x[i] = X(c.tets[e][i]);
+      if (!inside_box(x[i])) return reject(stats.real_rejects, 224);
+    }
+    if (pred::orient3d(x[0], x[1], x[2], x[3]) <= 0) return reject(stats.real_rejects, 226);
+    for (const auto& f : kTetFace) {
+      const long a = c.tets[e][f[0]], b = c.tets[e][f[1]], cc = c.tets[e][f[2]];
+      if (a >= 0 && b >= 0 && cc >= 0 &&
+          front_.find(static_cast<Index>(a), static_cast<Index>(cc), static_cast<Index>(b)) >= 0)
+        return reject(stats.real_rejects, 231);
+    }
+    std::vector<double> xyz;
+    for (int i = 0; i < 4; ++i) xyz.insert(xyz.end(), x[i], x[i] + 3);
+    const int facets[12] = {0, 2, 1, 0, 3, 2, 0, 1, 3, 1, 2, 3};  // outward
+    tets.emplace_back(xyz, facets);
+  }
+  // 2. Free-zone parts.
+  std::vector<geom::ConvexHull> zones;
+  for (int z = 0; z < nzones; ++z) {
+    const Rule& rule = set_->rules[c.rule];
+    const int b = rule.zone_first[z], e = rule.zone_first[z + 1];
+    for (int k = b; k < e; ++k)
+      if (!inside_box(&s.zone[3 * k])) return reject(stats.zone_rejects, 243);
+    auto hull = convex_hull_3d(std::span<const double>(&s.zone[3 * b], 3 * (e - b)));
+    if (!hull) return reject(stats.zone_rejects, 245);
+    zones.push_back(std::move(*hull));
+  }
+  auto is_tet_vertex = [&](int e, Index g) {
+    for (long v : c.tets[e]) if (v == g) return true;
+    return false;
+  };
+  auto is_matched = [&](int lp) {
+    for (int p = 0; p < s.match.npoints; ++p) if (s.match.env_point[p] == lp) return true;
+    return false;
+  };
+  // 3. Points: none in a zone part (matched points excepted: they are the
+  //    zone's own corners), none in or on a new tet except its vertices.
+  for (int lp = 0; lp < env_.npoints(); ++lp) {
+    const Index g = env_global_[lp];
+    const double* x = m_.point(g).data();
+    if (!is_matched(lp))
+      for (const auto& h : zones)
+        if (point_blocks(x, h)) return reject(stats.zone_rejects, 263);
+    for (int e = 0; e < c.ntets; ++e)
+      if (!is_tet_vertex(e, g) && point_blocks(x, tets[e])) return reject(stats.real_rejects, 265);
+  }
+  // 4. Front triangles: none meets a zone part's or a new tet's interior.
+  for (int lf = 0; lf < env_.nfaces(); ++lf) {
+    const int* v = env_.face(lf);
+    const double* a = m_.point(env_global_[v[0]]).data();
+    const double* b = m_.point(env_global_[v[1]]).data();
+    const double* cc = m_.point(env_global_[v[2]]).data();
+    for (const auto& h : zones)
+      if (triangle_blocks(a, b, cc, h)) {
+        if (debug_on()) {
+          std::fprintf(stderr, "  face %d (%d %d %d) ref:", lf, v[0], v[1], v[2]);
+          for (int i = 0; i < 3; ++i)
+            std::fprintf(stderr, " (%.3f %.3f %.3f)", env_.x(v[i])[0], env_.x(v[i])[1], env_.x(v[i])[2]);
+          std::fprintf(stderr, "\n  matched:");
+          for (int p = 0; p < s.match.npoints; ++p) std::fprintf(stderr, " %d", s.match.env_point[p]);
+          std::fprintf(stderr, "\n");
+        }
+        return reject(stats.zone_rejects, 274);
+      }
+    for (const auto& h : tets)
+      if (triangle_blocks(a, b, cc, h)) return reject(stats.real_rejects, 276);
+  }
+  // 5. The new front faces (tet faces the front does not cancel) cross no
+  //    front triangle (coplanar overlaps included).
+  for (int e = 0; e < c.ntets; ++e)
+    for (const auto& f : kTetFace) {
+      const long id[3] = {c.tets[e][f[0]], c.tets[e][f[2]], c.tets[e][f[1]]};  // outward
+      if (id[0] >= 0 && id[1] >= 0 && id[2] >= 0 &&
+          front_.find(static_cast<Index>(id[0]), static_cast<Index>(id[2]),
+                      static_cast<Index>(id[1])) >= 0)
+        continue;  // cancels a front face
+      const double* t[3] = {X(id[0]), X(id[1]), X(id[2])};
+      double lo[3], hi[3];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min({t[0][k], t[1][k], t[2][k]});
+        hi[k] = std::max({t[0][k], t[1][k], t[2][k]});
+      }
+      for (int lf = 0; lf < env_.nfaces(); ++lf) {
+        const int* v = env_.face(lf);
+        bool apart = false;  // disjoint boxes: no common point
+        for (int k = 0; k < 3 && !apart; ++k) {
+          const double a = env_.x(v[0])[k], b = env_.x(v[1])[k], c = env_.x(v[2])[k];
+          (void)a, (void)b, (void)c;
+          const double* p0 = m_.point(env_global_[v[0]]).data();
+          const double* p1 = m_.point(env_global_[v[1]]).data();
+          const double* p2 = m_.point(env_global_[v[2]]).data();
+          apart = std::max({p0[k], p1[k], p2[k]}) < lo[k] || hi[k] < std::min({p0[k], p1[k], p2[k]});
+        }
+        if (apart) continue;
+        const long is[3] = {env_global_[v[0]], env_global_[v[1]], env_global_[v[2]]};
+        const double* sp[3] = {m_.point(is[0]).data(), m_.point(is[1]).data(),
+                               m_.point(is[2]).data()};
+        if (geom::triangles_intersect(t, sp, id, is)) return reject(stats.real_rejects, 293);
+      }
+    }
+  return true;
+}
+
+// The last resort past the rules (from class fallback_class on): the tet
+// from the base to an existing front point on its inner side, or to a new
+// point on the base's normal at a few heights. No free zone: such a tet is
+// accepted on the real-coordinate validation alone (exact, as for rules:
+// positive, no point in or on it, no front triangle through it, its new faces
+// cross no front triangle), with a quality floor, and a new point must keep a
+// clearance of 0.4 h from the environment's points.
+void RuleStep3d::fallback(int cls, std::vector<Scored>& out) {
+  const double floor = std::max(opt_.floor_min, opt_.quality_floor - opt_.floor_step * (cls - 1));
+  const Index a = env_global_[0], b = env_global_[1], c = env_global_[2];
+  const double *A = m_.point(a).data(), *B = m_.point(b).data(), *C = m_.point(c).data();
+  auto add = [&](long d, const Vec3& x) {
+    const double q = tet_radius_ratio(m_.point(a), m_.point(b), m_.point(c), x);
+    if (!(q >= floor)) return;
+    Scored s;
+    s.match.npoints = 0;
+    s.cand.rule = -1;
+    s.cand.ntets = 1;
+    s.cand.tets[0] = {a, b, c, d};
+    s.cand.min_quality = q;
+    s.cand.score = 1 / q + (d < 0 ? 0.5 : 0);
+    if (d < 0) {
+      s.cand.nnew = 1;
+      s.cand.new_points[0] = x;
+    }
+    out.push_back(std::move(s));
+  };
+  for (int lp = 3; lp < env_.npoints(); ++lp) {
+    const Index g = env_global_[lp];
+    if (pred::orient3d(A, B, C, m_.point(g).data()) > 0) add(g, m_.point(g));
+  }
+  // New points over the base's centroid at a few heights, each at least
+  // 0.4 h from every point of the environment.
+  const double ht = std::sqrt(2.0 / 3.0);
+  for (double f : {1.0, 0.8, 0.6, 0.45}) {
+    const double r[3] = {0.5 * std::sqrt(dist2(A, B)) / scale_, 0.2886751345948129, f * ht};
+    const Vec3 x = to_real(r);
+    bool clear = true;
+    for (int lp = 0; lp < env_.npoints() && clear; ++lp)
+      clear = dist2(m_.point(env_global_[lp]).data(), x.data()) >= 0.16 * scale_ * scale_;
+    if (clear) add(-1, x);
+  }
+}
+
+bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& stats) {
+  tree_visits_ = 0;
+  gather(face, h);
+  stats.tree_visits += tree_visits_;
+  stats.gathered += env_.nfaces();
+  stats.max_env_points = std::max<long long>(stats.max_env_points, env_.npoints());
+  std::vector<Match> matches;
+  Collect sink;
+  sink.out = &matches;
+  for (int r = 0; r < set_->nrules; ++r) {
+    if (cls < set_->rules[r].min_class) continue;
+    sink.cap = static_cast<int>(matches.size()) + opt_.max_matches;
+    if (opt_.interpret)
+      rules::interpret_match(*set_, r, env_, cls, sink);
+    else
+      set_->matchers[r](env_, cls, sink);
+  }
+  stats.matches += static_cast<long long>(matches.size());
+  std::vector<Scored> scored;
+  for (const Match& mt : matches) score(mt, cls, scored, stats);
+  std::vector<int> order(scored.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int i, int j) { return scored[i].cand.score < scored[j].cand.score; });
+  for (int i : order) {
+    if (debug_on())
+      std::fprintf(stderr, "face %d cls %d: %s score %.3f q %.3f\n", face, cls,
+                   set_->rules[scored[i].cand.rule].name, scored[i].cand.score,
+                   scored[i].cand.min_quality);
+    if (validate(scored[i], stats)) {
+      out = scored[i].cand;
+      return true;
+    }
+  }
+  if (cls < opt_.fallback_class) return false;
+  scored.clear();
+  fallback(cls, scored);
+  order.resize(scored.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int i, int j) { return scored[i].cand.score < scored[j].cand.score; });
+  for (int i : order)
+    if (validate(scored[i], stats)) {
+      out = scored[i].cand;
+      ++stats.fallbacks;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace mg::front3d

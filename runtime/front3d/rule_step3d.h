@@ -1,0 +1,90 @@
+// One step of the 3D advancing front (paper, section 5.1, figure 7, in three
+// dimensions): for a base front face, gather the environment from the search
+// tree, transform it to reference position, run the tetrahedron rules, place
+// the new points, test the free zones exactly, validate in real coordinates,
+// and return the best applicable candidate.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "front3d/box_tree3d.h"
+#include "front3d/front3d.h"
+#include "geom/intersect.h"
+#include "mesh/mesh.h"
+#include "rules/environment.h"
+#include "rules/rule_table.h"
+
+namespace mg::front3d {
+
+struct StepOptions {
+  bool interpret = false;        // table interpreter instead of generated matchers
+  double reach = 2.5;            // environment half-box around the base centroid, in h
+  double quality_weight = 3.0;   // score = penalty + w * sum(1/q - 1), q = radius ratio
+  // Class c accepts no tet with radius ratio below
+  // max(floor_min, quality_floor - floor_step * (c - 1)).
+  double quality_floor = 0.35;
+  double floor_step = 0.03;
+  double floor_min = 0.08;
+  int max_matches = 256;
+  int fallback_class = 4;        // from this class on, the last resort of fallback()         // matches scored per step (all rules)
+  const rules::RuleSet* rules = nullptr;
+};
+
+struct StepStats {
+  long long tree_visits = 0, gathered = 0, matches = 0;
+  long long zone_rejects = 0, real_rejects = 0, quality_rejects = 0;
+  long long max_env_points = 0;
+  long long fallbacks = 0;       // steps done by the last resort
+};
+
+// A chosen rule application in real coordinates. Tet vertex ids: >= 0 an
+// existing mesh point, < 0 new point -(id+1).
+struct Candidate {
+  int rule = -1;
+  double score = 0;
+  int nnew = 0;
+  Vec3 new_points[rules::kMaxNewPoints];
+  int ntets = 0;
+  std::array<long, 4> tets[8];
+  double min_quality = 0;
+};
+
+class RuleStep3d {
+ public:
+  RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree, const StepOptions& opt);
+
+  // The best applicable candidate for base face `face` at local size h and
+  // quality class cls; false if none.
+  bool run(int face, double h, int cls, Candidate& out, StepStats& stats);
+
+ private:
+  struct Scored {
+    rules::Match match;
+    Candidate cand;
+    std::vector<double> zone;  // real coordinates, ncorners*3
+  };
+  void gather(int face, double h);
+  void score(const rules::Match& mt, int cls, std::vector<Scored>& out, StepStats& stats);
+  void fallback(int cls, std::vector<Scored>& out);
+  bool validate(const Scored& s, StepStats& stats);
+  Vec3 to_real(const double* r) const;
+
+  const Mesh& m_;
+  const Front& front_;
+  const BoxTree3d& tree_;
+  StepOptions opt_;
+  const rules::RuleSet* set_;
+
+  // The current environment.
+  rules::Environment env_{3};
+  std::vector<Index> env_global_;   // local point -> mesh point
+  std::vector<int> env_face_;       // local face -> front face
+  std::vector<int> local_;          // mesh point -> local point or -1
+  std::vector<int> found_;
+  double frame_o_[3], frame_e_[3][3], scale_ = 1;
+  double box_lo_[3], box_hi_[3];
+  long long tree_visits_ = 0;
+};
+
+}  // namespace mg::front3d

@@ -1,0 +1,300 @@
+#include "front3d/volume_mesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "geom/predicates.h"
+
+namespace mg::front3d {
+namespace {
+
+// The inward faces of a positive tet (a,b,c,d): normals point into it.
+constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+
+std::string fmt(const Vec3& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return s.str();
+}
+
+// One domain: the front, its search tree, the tets made so far.
+class DomainMesher {
+ public:
+  DomainMesher(Mesh& work, int domain, const SizeField3& h, const VolumeOptions& opt,
+               VolumeStats& stats)
+      : work_(work), domain_(domain), h_(h), opt_(opt), stats_(stats),
+        tree_(work.bounding_box()[0], work.bounding_box()[1]),
+        step_(work, front_, tree_, opt.step) {}
+
+  void add_boundary(Index a, Index b, Index c) {
+    int id;
+    if (front_.add(a, b, c, 1, &id) == Front::Add::Added) insert_tree(id);
+    else if (front_.num_slots() > id && !front_.face(id).alive) tree_.remove(id);
+  }
+
+  bool run(std::string& error, Vec3& where);
+  const std::vector<std::array<Index, 4>>& tets() const { return tets_; }
+  const std::vector<char>& alive() const { return tet_alive_; }
+
+ private:
+  void insert_tree(int f) {
+    const FrontFace& ff = front_.face(f);
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = hi[k] = work_.point(ff.v[0])[k];
+      for (int i = 1; i < 3; ++i) {
+        lo[k] = std::min(lo[k], work_.point(ff.v[i])[k]);
+        hi[k] = std::max(hi[k], work_.point(ff.v[i])[k]);
+      }
+    }
+    tree_.insert(f, lo, hi);
+  }
+  // Toggles face (a,b,c) against the front: its reverse there is removed,
+  // otherwise it is added. False if the same oriented face is already there.
+  bool toggle(Index a, Index b, Index c) {
+    int id;
+    switch (front_.add(a, b, c, 1, &id)) {
+      case Front::Add::Added: insert_tree(id); return true;
+      case Front::Add::Cancelled: tree_.remove(id); return true;
+      case Front::Add::Duplicate: return false;
+    }
+    return false;
+  }
+  bool apply(const Candidate& c);
+  void add_tet(const std::array<Index, 4>& t);
+  bool repair(int face, int level);
+  Vec3 centroid(int f) const {
+    const FrontFace& ff = front_.face(f);
+    Vec3 c{0, 0, 0};
+    for (Index v : ff.v)
+      for (int k = 0; k < 3; ++k) c[k] += work_.point(v)[k] / 3;
+    return c;
+  }
+
+  Mesh& work_;
+  int domain_;
+  const SizeField3& h_;
+  const VolumeOptions& opt_;
+  VolumeStats& stats_;
+  Front front_;
+  BoxTree3d tree_;
+  RuleStep3d step_;
+  std::vector<std::array<Index, 4>> tets_;
+  std::vector<char> tet_alive_;
+  std::vector<std::vector<int>> point_tets_;
+  std::unordered_map<Index, int> repairs_at_;  // lowest vertex of a stuck face -> count
+};
+
+void DomainMesher::add_tet(const std::array<Index, 4>& t) {
+  const int id = static_cast<int>(tets_.size());
+  tets_.push_back(t);
+  tet_alive_.push_back(1);
+  if (static_cast<int>(point_tets_.size()) < work_.num_points())
+    point_tets_.resize(work_.num_points());
+  for (Index v : t) point_tets_[v].push_back(id);
+  ++stats_.tets;
+  if (opt_.progress && stats_.tets % 1000 == 0) opt_.progress(stats_.tets);
+}
+
+// New points, tets, and the front update: each tet face toggles against the
+// front (a face meeting its reverse cancels, section 5.1's front update).
+bool DomainMesher::apply(const Candidate& c) {
+  Index base = work_.num_points();
+  for (int i = 0; i < c.nnew; ++i) work_.add_point(c.new_points[i]);
+  for (int e = 0; e < c.ntets; ++e) {
+    std::array<Index, 4> t;
+    for (int i = 0; i < 4; ++i) {
+      const long v = c.tets[e][i];
+      t[i] = v >= 0 ? static_cast<Index>(v) : base + static_cast<Index>(-v - 1);
+    }
+    add_tet(t);
+    // The outward face: cancels the inward one if that is in the front
+    // (consumed), else it is a new front face.
+    for (const auto& f : kTetFace)
+      if (!toggle(t[f[0]], t[f[2]], t[f[1]])) return false;
+  }
+  return true;
+}
+
+// Local repair (past the widest class): remove the tets around the stuck
+// face's vertices (level rings deep) and re-front the hole. Removing a tet
+// toggles its inward faces: its front faces cancel, its faces against kept
+// tets or the surface become front faces pointing into the hole.
+bool DomainMesher::repair(int face, int level) {
+  std::set<Index> pts(front_.face(face).v.begin(), front_.face(face).v.end());
+  auto grow = [&] {
+    std::set<Index> next = pts;
+    for (Index p : pts)
+      if (p < static_cast<Index>(point_tets_.size()))
+        for (int t : point_tets_[p])
+          if (tet_alive_[t]) next.insert(tets_[t].begin(), tets_[t].end());
+    pts.swap(next);
+  };
+  for (int l = 1; l < level; ++l) grow();
+  std::vector<int> kill;
+  for (Index p : pts)
+    if (p < static_cast<Index>(point_tets_.size()))
+      for (int t : point_tets_[p])
+        if (tet_alive_[t]) kill.push_back(t);
+  std::sort(kill.begin(), kill.end());
+  kill.erase(std::unique(kill.begin(), kill.end()), kill.end());
+  for (int t : kill) {
+    tet_alive_[t] = 0;
+    const auto& v = tets_[t];
+    for (Index p : v) {
+      auto& l = point_tets_[p];
+      l.erase(std::find(l.begin(), l.end(), t));
+    }
+    for (const auto& f : kTetFace)
+      if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return false;
+  }
+  stats_.removed_tets += static_cast<long long>(kill.size());
+  stats_.tets -= static_cast<long long>(kill.size());
+  return true;
+}
+
+bool DomainMesher::run(std::string& error, Vec3& where) {
+  const long long faces0 = front_.size();
+  // Expected tets from the enclosed volume and the smallest h on the front.
+  double vol = 0, hmin = 1e300;
+  for (int f = 0; f < front_.num_slots(); ++f) {
+    if (!front_.face(f).alive) continue;
+    const auto& v = front_.face(f).v;
+    const Vec3 &a = work_.point(v[0]), &b = work_.point(v[1]), &c = work_.point(v[2]);
+    // Normals point into the domain: the enclosed volume is -sum a.(b x c)/6.
+    vol -= (a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+            a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+    hmin = std::min(hmin, h_(centroid(f)));
+  }
+  const double expected = hmin > 0 && hmin < 1e300 ? std::abs(vol) / (0.1178 * hmin * hmin * hmin) : 0;
+  const long long max_steps =
+      opt_.max_steps > 0 ? opt_.max_steps
+                         : static_cast<long long>(std::min(4e9, 30 * expected)) + 50 * faces0 + 10000;
+  const long long max_repairs = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + faces0 / 20;
+  long long repairs = 0;
+
+  for (long long steps = 0;; ++steps) {
+    stats_.max_front = std::max(stats_.max_front, front_.size());
+    const int f = front_.pop();
+    if (f < 0) break;
+    if (steps >= max_steps) {
+      where = centroid(f);
+      error = "domain " + std::to_string(domain_) + ": step limit reached with " +
+              std::to_string(front_.size()) + " front faces left, one at " + fmt(where);
+      return false;
+    }
+    ++stats_.steps;
+    const int cls = front_.face(f).cls;
+    Candidate cand;
+    if (step_.run(f, h_(centroid(f)), cls, cand, stats_.step)) {
+      if (!apply(cand)) {
+        where = centroid(f);
+        error = "domain " + std::to_string(domain_) + ": inconsistent front update at " +
+                fmt(where);
+        return false;
+      }
+      ++stats_.applied;
+      stats_.highest_class = std::max(stats_.highest_class, cls);
+      if (front_.face(f).alive) front_.requeue(f, cls);  // a rule kept its base
+      continue;
+    }
+    if (cls < opt_.max_class) {
+      ++stats_.class_raises;
+      front_.requeue(f, cls + 1);
+      continue;
+    }
+    // Past the widest class: local repair, deeper each time at one place.
+    const auto& v = front_.face(f).v;
+    const Index key = std::min({v[0], v[1], v[2]});
+    const int level = ++repairs_at_[key];
+    where = centroid(f);
+    if (level > opt_.max_repair_level || repairs >= max_repairs) {
+      std::ostringstream s;
+      s << "domain " << domain_ << ": the front is stuck at the face with corners "
+        << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
+        << fmt(work_.point(v[2])) << " (no rule applies in class " << cls << " after "
+        << repairs << " local repairs)";
+      error = s.str();
+      return false;
+    }
+    ++repairs;
+    ++stats_.repairs;
+    front_.requeue(f, 1);
+    if (!repair(f, level)) {
+      error = "domain " + std::to_string(domain_) + ": inconsistent front in repair at " +
+              fmt(where);
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt_in) {
+  VolumeResult res;
+  VolumeOptions opt = opt_in;
+  opt.step.interpret = opt.interpret;
+  opt.step.reach = opt.reach;
+  std::set<int> domains;
+  for (const Triangle& t : m.triangles()) {
+    if (t.face < 0 || t.face >= m.num_face_descriptors()) {
+      res.error = "surface triangle without a face descriptor";
+      return res;
+    }
+    const FaceDescriptor& fd = m.face_descriptor(t.face);
+    if (fd.domain_in > 0) domains.insert(fd.domain_in);
+    if (fd.domain_out > 0) domains.insert(fd.domain_out);
+  }
+  for (int k : domains) {
+    Mesh work(3);
+    for (const Vec3& p : m.points()) work.add_point(p);
+    const Index n0 = work.num_points();
+    const long long tets_before = res.stats.tets;
+    DomainMesher dm(work, k, h, opt, res.stats);
+    for (const Triangle& t : m.triangles()) {
+      const FaceDescriptor& fd = m.face_descriptor(t.face);
+      if (fd.domain_in == fd.domain_out) continue;  // no side is domain k's inside
+      if (fd.domain_out == k) dm.add_boundary(t.v[0], t.v[1], t.v[2]);
+      if (fd.domain_in == k) dm.add_boundary(t.v[0], t.v[2], t.v[1]);
+    }
+    std::string err;
+    Vec3 where{0, 0, 0};
+    if (!dm.run(err, where)) {
+      res.error = err;
+      res.where = where;
+      res.domain = k;
+      res.stats.tets = tets_before;
+      return res;
+    }
+    // Append the used new points and the tets.
+    std::vector<Index> renum(static_cast<size_t>(work.num_points()) - n0, -1);
+    long long count = 0;
+    for (size_t t = 0; t < dm.tets().size(); ++t) {
+      if (!dm.alive()[t]) continue;
+      Tet tet;
+      tet.domain = k;
+      for (int i = 0; i < 4; ++i) {
+        Index v = dm.tets()[t][i];
+        if (v >= n0) {
+          Index& r = renum[v - n0];
+          if (r < 0) r = m.add_point(work.point(v)), ++res.stats.points;
+          v = r;
+        }
+        tet.v[i] = v;
+      }
+      m.add_tet(tet);
+      ++count;
+    }
+    res.domains.push_back(k);
+    res.tets_per_domain.push_back(count);
+  }
+  res.ok = true;
+  return res;
+}
+
+}  // namespace mg::front3d

@@ -1,0 +1,113 @@
+// End-to-end tests of the tetrahedral front on surfaces built in
+// surfaces.h: validity (check_volume_mesh: orientation, conformity, boundary
+// = surface, volume balance 1e-9), exact positivity of every tet, tets per
+// domain, and quality figures before any improvement.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "check/mesh_check.h"
+#include "check/quality.h"
+#include "front3d/volume_mesher.h"
+#include "geom/predicates.h"
+#include "mesh/element_quality.h"
+#include "surfaces.h"
+
+namespace mg::front3d {
+namespace {
+
+struct Outcome {
+  VolumeResult res;
+  check::TetQuality q;
+};
+
+Outcome mesh_and_check(Mesh& m, double h, const VolumeOptions& opt = {}) {
+  const Index ntri = m.num_triangles();
+  std::vector<Triangle> before = m.triangles();
+  Outcome o;
+  o.res = mesh_volumes(m, [h](const Vec3&) { return h; }, opt);
+  EXPECT_TRUE(o.res.ok) << o.res.error;
+  {
+    const auto& s = o.res.stats;
+    std::printf("  steps %lld applied %lld raises %lld repairs %lld removed %lld matches %lld "
+                "zone_rej %lld real_rej %lld qual_rej %lld max_env %lld fallbacks %lld\n",
+                s.steps, s.applied, s.class_raises, s.repairs, s.removed_tets, s.step.matches,
+                s.step.zone_rejects, s.step.real_rejects, s.step.quality_rejects,
+                s.step.max_env_points, s.step.fallbacks);
+  }
+  if (!o.res.ok) return o;
+  // The surface is untouched.
+  EXPECT_EQ(m.num_triangles(), ntri);
+  for (Index i = 0; i < ntri; ++i) EXPECT_EQ(m.triangle(i).v, before[i].v);
+  // Every tet positive by the exact predicate.
+  for (const Tet& t : m.tets())
+    EXPECT_GT(pred::orient3d(m.point(t.v[0]).data(), m.point(t.v[1]).data(),
+                             m.point(t.v[2]).data(), m.point(t.v[3]).data()),
+              0);
+  const check::Report rep = check::check_volume_mesh(m);
+  EXPECT_TRUE(rep.ok) << rep.to_string();
+  // Volume per domain against the enclosed volume.
+  for (size_t i = 0; i < o.res.domains.size(); ++i) {
+    const int k = o.res.domains[i];
+    double vol = 0;
+    long long n = 0;
+    for (const Tet& t : m.tets())
+      if (t.domain == k)
+        vol += tet_volume(m.point(t.v[0]), m.point(t.v[1]), m.point(t.v[2]), m.point(t.v[3])), ++n;
+    const double want = test::enclosed_volume(m, k);
+    EXPECT_NEAR(vol, want, 1e-9 * std::abs(want)) << "domain " << k;
+    EXPECT_EQ(n, o.res.tets_per_domain[i]);
+    EXPECT_GT(n, 0);
+  }
+  o.q = check::tet_mesh_quality(m);
+  const auto& s = o.res.stats;
+  std::printf("  tets %lld points %lld  min dihedral %.1f  mean radius ratio %.3f  "
+              "below 20deg %.1f%%  classes<=%d raises %lld repairs %lld\n",
+              o.q.tets, s.points, o.q.min_dihedral, o.q.radius_ratio_mean,
+              o.q.pct_min_dihedral_below_20, s.highest_class, s.class_raises, s.repairs);
+  return o;
+}
+
+TEST(Volume, CubeGrid) {
+  Mesh m = test::cube_surface(4);
+  auto o = mesh_and_check(m, 0.25);
+  ASSERT_TRUE(o.res.ok);
+  EXPECT_EQ(o.res.domains, std::vector<int>{1});
+  EXPECT_GT(o.q.min_dihedral, 3.0);
+  EXPECT_GT(o.q.radius_ratio_mean, 0.6);
+}
+
+TEST(Volume, Sphere) {
+  Mesh m = test::sphere_surface(2);  // 320 triangles
+  auto o = mesh_and_check(m, test::mean_edge(m));
+  ASSERT_TRUE(o.res.ok);
+  EXPECT_GT(o.q.min_dihedral, 3.0);
+  EXPECT_GT(o.q.radius_ratio_mean, 0.6);
+}
+
+// An interior face splits the cube into two domains: the interface
+// triangles are in both fronts, with opposite orientations.
+TEST(Volume, TwoDomainCube) {
+  Mesh m = test::voxel_surface({4, 4, 4}, {0.25, 0.25, 0.25},
+                               [](int i, int, int) { return i < 2 ? 1 : 2; });
+  auto o = mesh_and_check(m, 0.25);
+  ASSERT_TRUE(o.res.ok);
+  EXPECT_EQ(o.res.domains, (std::vector<int>{1, 2}));
+}
+
+TEST(Volume, ThinSlab) {
+  Mesh m = test::voxel_surface({6, 6, 1}, {0.25, 0.25, 0.25}, [](int, int, int) { return 1; });
+  auto o = mesh_and_check(m, 0.25);
+  ASSERT_TRUE(o.res.ok);
+}
+
+TEST(Volume, LBlock) {
+  Mesh m = test::voxel_surface({4, 4, 2}, {0.25, 0.25, 0.25},
+                               [](int i, int j, int) { return (i < 2 || j < 2) ? 1 : 0; });
+  auto o = mesh_and_check(m, 0.25);
+  ASSERT_TRUE(o.res.ok);
+}
+
+}  // namespace
+}  // namespace mg::front3d
