@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <unordered_map>
 
@@ -518,6 +519,11 @@ void FaceMesher::run() {
       }
     }
     if (repair(base, 12)) continue;
+    if (std::getenv("MG_SURF_DEBUG")) {
+      std::fprintf(stderr, "env of the stuck base (h %g):\n", h_base_);
+      for (int q = 0; q < env_.npoints(); ++q) std::fprintf(stderr, "  p%d %g %g\n", q, env_.x(q)[0], env_.x(q)[1]);
+      for (int f = 0; f < env_.nfaces(); ++f) std::fprintf(stderr, "  f %d %d\n", env_.face(f)[0], env_.face(f)[1]);
+    }
     fail("no rule applies in the highest class and local repair gave up", base);
     failed = true;
     break;

@@ -5,6 +5,7 @@
 
 #include "edges/find_edges.h"
 #include "improve/surface_improve.h"
+#include "surface/edge_sizes.h"
 #include "surface/face_mesher.h"
 
 namespace mg::surface {
@@ -54,9 +55,11 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, co
   return mesh_surfaces(g, es, field, opt);
 }
 
-SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, const size3d::SizeField3d& field,
+SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in, const size3d::SizeField3d& field,
                             const SurfaceOptions& opt) {
   SurfaceResult res;
+  edges::EdgeSet es = es_in;
+  res.stats.resubdivided_edges = resubdivide_edges(g, field, es);
   FaceSet fs = find_faces(g, es);
   if (!fs.problems.empty()) {
     res.error = fs.problems.front();

@@ -12,7 +12,9 @@
 // Segment per edge piece (index = edge number, 0-based into EdgeSet::edges;
 // left/right = the first two face descriptors meeting the edge, -1 if none),
 // points: the special vertices first (EdgeSet::vertices order), then the
-// edge points, then the face points; point_kind tells which.
+// edge points, then the face points; point_kind tells which. The edges are
+// re-subdivided first with the faces' h (surface/edge_sizes.h), so the
+// segments may be more than the edge stage's.
 #pragma once
 
 #include <functional>
@@ -42,6 +44,7 @@ struct SurfaceStats {
   long long steps = 0, applied = 0, class_raises = 0, repairs = 0, last_resort = 0;
   long long tree_visits = 0, gathered = 0;
   int highest_class = 1;
+  int resubdivided_edges = 0;   // edges whose subdivision the faces' h changed
   double min_angle_before = 0;  // degrees, before improvement
   double min_angle = 0;         // degrees, of the final mesh
   bool improved = false;

@@ -1,0 +1,337 @@
+// The surface stage (issue 5): closed, conforming, oriented surface meshes of
+// the shipped CSG examples and of closed surfaces without edges; points on
+// their surfaces; areas within the chordal-error bound of the exact areas;
+// minimum angle after improvement; the size field and the search tree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include "check/mesh_check.h"
+#include "csg/parse.h"
+#include "csg/special_points.h"
+#include "edges/find_edges.h"
+#include "size3d/size_field3d.h"
+#include "surface/box_tree3.h"
+#include "surface/mesh_surfaces.h"
+
+namespace {
+
+using mg::surface::SurfaceResult;
+
+const std::string kGeo = std::string(MESHER_SOURCE_DIR) + "/examples/csg/";
+
+struct Meshed {
+  mg::csg::Geometry g;
+  mg::edges::EdgeSet es;
+  SurfaceResult r;
+};
+
+Meshed mesh_geometry(mg::csg::Geometry g, double h, int optimize = 3) {
+  Meshed out;
+  out.g = std::move(g);
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(out.g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = h;
+  out.es = mg::edges::find_edges(out.g, sp, eo);
+  mg::surface::SurfaceOptions so;
+  so.maxh = h;
+  so.optimize_steps = optimize;
+  out.r = mg::surface::mesh_surfaces(out.g, out.es, so);
+  return out;
+}
+
+Meshed mesh_file(const std::string& name, double h) { return mesh_geometry(mg::csg::parse_file(kGeo + name), h); }
+Meshed mesh_text(const std::string& text, double h) {
+  return mesh_geometry(mg::csg::parse_string(text, "test.geo"), h);
+}
+
+double tri_area(const mg::Mesh& m, const mg::Triangle& t) {
+  const auto &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]);
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double x = u[1] * w[2] - u[2] * w[1], y = u[2] * w[0] - u[0] * w[2], z = u[0] * w[1] - u[1] * w[0];
+  return 0.5 * std::sqrt(x * x + y * y + z * z);
+}
+
+double area(const mg::Mesh& m, int face = -1) {
+  double s = 0;
+  for (const mg::Triangle& t : m.triangles())
+    if (face < 0 || t.face == face) s += tri_area(m, t);
+  return s;
+}
+
+double longest_edge(const mg::Mesh& m) {
+  double l = 0;
+  for (const mg::Triangle& t : m.triangles())
+    for (int k = 0; k < 3; ++k) {
+      const auto &a = m.point(t.v[k]), &b = m.point(t.v[(k + 1) % 3]);
+      l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    }
+  return l;
+}
+
+// Everything the mesher itself checks, plus conformity along the edges:
+// every edge segment is a side of a triangle of every face meeting the edge.
+void expect_valid(const Meshed& M, const std::string& what) {
+  const SurfaceResult& r = M.r;
+  ASSERT_TRUE(r.ok) << what << ": " << r.error;
+  const mg::Mesh& m = r.mesh;
+  ASSERT_GT(m.num_triangles(), 0) << what;
+  const mg::check::Report cr = mg::check::check_surface_mesh(m);
+  EXPECT_TRUE(cr.ok) << what << ": " << cr.to_string();
+  const auto bb = m.bounding_box();
+  const double diag = std::hypot(bb[1][0] - bb[0][0], bb[1][1] - bb[0][1], bb[1][2] - bb[0][2]);
+  EXPECT_LE(mg::surface::max_surface_distance(M.g, m), 1e-10 * diag) << what;
+  std::set<std::tuple<int, int, int>> sides;  // (face, min point, max point)
+  for (const mg::Triangle& t : m.triangles())
+    for (int k = 0; k < 3; ++k) {
+      const int a = t.v[k], b = t.v[(k + 1) % 3];
+      sides.insert({t.face, std::min(a, b), std::max(a, b)});
+    }
+  std::map<int, std::set<int>> faces_of_edge;
+  for (int f = 0; f < m.num_face_descriptors(); ++f) (void)f;
+  for (size_t e = 0; e < M.es.edges.size(); ++e)
+    for (const mg::edges::EdgeFace& ef : M.es.edges[e].faces)
+      for (int f = 0; f < m.num_face_descriptors(); ++f) {
+        const mg::FaceDescriptor& d = m.face_descriptor(f);
+        if (d.surface == ef.surface && d.domain_in == ef.domain_in && d.domain_out == ef.domain_out)
+          faces_of_edge[static_cast<int>(e)].insert(f);
+      }
+  for (const mg::Segment& s : m.segments()) {
+    for (int f : faces_of_edge[s.index]) {
+      EXPECT_TRUE(sides.count({f, std::min(s.v[0], s.v[1]), std::max(s.v[0], s.v[1])}))
+          << what << ": edge " << s.index << " segment not a side of face " << f;
+    }
+  }
+  // Point kinds: edge points are the segments' points.
+  ASSERT_EQ(r.point_kind.size(), static_cast<size_t>(m.num_points()));
+  std::vector<char> on_seg(m.num_points(), 0);
+  for (const mg::Segment& s : m.segments()) on_seg[s.v[0]] = on_seg[s.v[1]] = 1;
+  for (int p = 0; p < m.num_points(); ++p)
+    if (r.point_kind[p] == mg::surface::kFacePoint) EXPECT_FALSE(on_seg[p]) << what << " point " << p;
+}
+
+// Inscribed in a convex smooth surface: the mesh area is below the exact
+// one and at most a (L / R)^2 fraction below (L the longest edge, R the
+// smallest radius of curvature): the chordal error of flat triangles.
+void expect_area(const mg::Mesh& m, double exact, double R, const std::string& what, bool convex = true,
+                 int face = -1) {
+  const double a = area(m, face), L = longest_edge(m);
+  const double rel = (L / R) * (L / R);
+  if (convex) EXPECT_LE(a, exact * (1 + 1e-9)) << what;
+  EXPECT_GE(a, exact * (1 - rel)) << what;
+  EXPECT_LE(a, exact * (1 + rel)) << what;
+}
+
+const std::string kSphere = "algebraic3d\nsolid s = sphere (1, 2, 3; 2);\ntlo s;\n";
+
+TEST(SurfaceMesh, SphereWithoutEdgesIsSeededAndClosed) {
+  const Meshed M = mesh_text(kSphere, 0.4);
+  expect_valid(M, "sphere");
+  ASSERT_EQ(M.r.mesh.num_face_descriptors(), 1);
+  const mg::FaceDescriptor& d = M.r.mesh.face_descriptor(0);
+  EXPECT_EQ(d.domain_in, 1);
+  EXPECT_EQ(d.domain_out, 0);
+  expect_area(M.r.mesh, 4 * M_PI * 4, 2, "sphere");
+  EXPECT_GE(M.r.stats.min_angle, 25);
+  // Triangle normals point outwards (along grad f).
+  for (const mg::Triangle& t : M.r.mesh.triangles()) {
+    const auto &a = M.r.mesh.point(t.v[0]), &b = M.r.mesh.point(t.v[1]), &c = M.r.mesh.point(t.v[2]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    EXPECT_GT(n[0] * (a[0] - 1) + n[1] * (a[1] - 2) + n[2] * (a[2] - 3), 0);
+  }
+}
+
+TEST(SurfaceMesh, TwoSeparateBallsInOneTloAreBothMeshed) {
+  const Meshed M = mesh_text(
+      "algebraic3d\nsolid a = sphere (0, 0, 0; 1) or sphere (5, 0, 0; 1.5);\ntlo a;\n", 0.3);
+  expect_valid(M, "two balls");
+  EXPECT_EQ(M.r.mesh.num_face_descriptors(), 2);
+  expect_area(M.r.mesh, 4 * M_PI * (1 + 2.25), 1, "two balls");
+}
+
+TEST(SurfaceMesh, CubeIsExactAndConforming) {
+  const Meshed M = mesh_file("cube.geo", 2);
+  expect_valid(M, "cube");
+  EXPECT_EQ(M.r.mesh.num_face_descriptors(), 6);
+  EXPECT_NEAR(area(M.r.mesh), 600, 1e-9 * 600);
+  EXPECT_GE(M.r.stats.min_angle, 25);
+}
+
+TEST(SurfaceMesh, CylinderBetweenPlanes) {
+  const Meshed M = mesh_file("cylinder_planes.geo", 1);
+  expect_valid(M, "cylinder");
+  EXPECT_EQ(M.r.mesh.num_face_descriptors(), 3);
+  // r = 5, height 20.
+  expect_area(M.r.mesh, 2 * M_PI * 5 * 20 + 2 * M_PI * 25, 5, "cylinder");
+  EXPECT_GE(M.r.stats.min_angle, 25);
+}
+
+TEST(SurfaceMesh, Cone) {
+  const Meshed M = mesh_file("cone.geo", 1.5);
+  expect_valid(M, "cone");
+  // Frustum radius 10 at z = 0, 4 at z = 12: lateral pi (r1 + r2) s + discs.
+  const double s = std::hypot(12.0, 6.0);
+  // Smallest radius of curvature on the lateral face: 4 / cos(alpha), alpha the half angle.
+  expect_area(M.r.mesh, M_PI * 14 * s + M_PI * (100 + 16), 4, "cone");
+  EXPECT_GE(M.r.stats.min_angle, 25);
+}
+
+TEST(SurfaceMesh, TorusWithoutEdges) {
+  const Meshed M = mesh_file("torus.geo", 1);
+  expect_valid(M, "torus");
+  EXPECT_EQ(M.r.mesh.num_face_descriptors(), 1);
+  // Major 10, minor 3; not convex: the bound holds both ways.
+  expect_area(M.r.mesh, 4 * M_PI * M_PI * 10 * 3, 3, "torus", false);
+  EXPECT_GE(M.r.stats.min_angle, 25);
+}
+
+TEST(SurfaceMesh, TorusCutAndEllipsoidCut) {
+  for (const auto& [file, h] : {std::pair{"torus_cut.geo", 1.0}, {"ellipsoid.geo", 2.0}, {"elliptic_cylinder.geo", 1.0},
+                                {"two_cylinders.geo", 2.0}}) {
+    const Meshed M = mesh_file(file, h);
+    expect_valid(M, file);
+    EXPECT_GE(M.r.stats.min_angle, 25) << file;
+  }
+}
+
+TEST(SurfaceMesh, PaperExamplesAtThePapersH) {
+  for (const auto& [file, h] : {std::pair{"p1_cylsphere.geo", 25.0}, {"p2_tool.geo", 20.0}, {"p3_cubespheres.geo", 8.0}}) {
+    const Meshed M = mesh_file(file, h);
+    expect_valid(M, file);
+    EXPECT_GE(M.r.stats.min_angle, 25) << file;
+  }
+}
+
+TEST(SurfaceMesh, BallInBlockInterfaceMeshedOnce) {
+  const Meshed M = mesh_file("ball_in_block.geo", 4);
+  expect_valid(M, "ball_in_block");
+  const mg::Mesh& m = M.r.mesh;
+  ASSERT_EQ(m.num_face_descriptors(), 7);
+  int iface = -1;
+  for (int f = 0; f < m.num_face_descriptors(); ++f) {
+    const mg::FaceDescriptor& d = m.face_descriptor(f);
+    if (d.domain_in > 0 && d.domain_out > 0) {
+      EXPECT_EQ(iface, -1) << "one interface face";
+      iface = f;
+      EXPECT_EQ(d.domain_in, 2);   // the ball (tlo 2) where the sphere's f < 0
+      EXPECT_EQ(d.domain_out, 1);  // the rest
+    }
+  }
+  ASSERT_GE(iface, 0);
+  // Its triangles bound both domains (check_surface_mesh closed both with
+  // opposite orientation); the ball's -maxh=1 makes it fine.
+  expect_area(m, 4 * M_PI * 25, 5, "interface", true, iface);
+  EXPECT_NEAR(area(m) - area(m, iface), 2400, 1e-9 * 2400);
+  for (const mg::Triangle& t : m.triangles())
+    if (t.face == iface) EXPECT_LE(tri_area(m, t), 1.0);  // h <= 1 on the ball
+  EXPECT_GE(M.r.stats.min_angle, 25);
+}
+
+TEST(SurfaceMesh, UnimprovedMeshIsValidToo) {
+  const Meshed M = mesh_geometry(mg::csg::parse_file(kGeo + "p3_cubespheres.geo"), 10, 0);
+  expect_valid(M, "p3 unimproved");
+  EXPECT_FALSE(M.r.stats.improved);
+  EXPECT_EQ(M.r.stats.min_angle, M.r.stats.min_angle_before);
+}
+
+TEST(SurfaceMesh, ProgressIsReported) {
+  mg::csg::Geometry g = mg::csg::parse_string(kSphere, "s.geo");
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
+  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, {});
+  mg::surface::SurfaceOptions so;
+  so.maxh = 0.1;
+  so.optimize_steps = 0;
+  std::vector<long long> calls;
+  so.progress = [&](long long n) { calls.push_back(n); };
+  const SurfaceResult r = mg::surface::mesh_surfaces(g, es, so);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GE(calls.size(), 2u);
+  for (size_t i = 1; i < calls.size(); ++i) EXPECT_GT(calls[i], calls[i - 1]);
+  EXPECT_LE(calls.back(), r.mesh.num_triangles() + 100);
+}
+
+// --- size field
+
+TEST(SizeField3d, GradedLipschitzAndCurvature) {
+  const mg::csg::Geometry g = mg::csg::parse_file(kGeo + "ball_in_block.geo");
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = 4;
+  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 4;
+  zo.grading = 0.3;
+  const mg::size3d::SizeField3d f(g, es, zo);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-10, 10);
+  for (int i = 0; i < 2000; ++i) {
+    const mg::csg::Vec3 x(u(rng), u(rng), u(rng)), y(u(rng), u(rng), u(rng));
+    const double hx = f.h_near_faces(x), hy = f.h_near_faces(y);
+    EXPECT_LE(hx, 4 + 1e-12);
+    EXPECT_LE(std::abs(hx - hy), 0.3 * (x - y).norm() + 1e-12);
+  }
+  // On the ball (-maxh=1, radius 5 / safety 2 = 2.5): h <= 1; nearby graded.
+  EXPECT_LE(f.h_on_face(mg::csg::Vec3(5, 0, 0), 6 /*unused below*/ < g.num_surfaces() ? 6 : 0, 2, 1), 4);
+  for (int s = 0; s < g.num_surfaces(); ++s)
+    if (g.surface(s).describe().find("sphere") != std::string::npos)
+      EXPECT_LE(f.h_on_face(mg::csg::Vec3(0, 0, 5), s, 2, 1), 1 + 1e-12);
+  EXPECT_LE(f.h_near_faces(mg::csg::Vec3(0, 0, 6)), 1 + 0.3 * 1 + 0.3 * 0.5);
+  // Far from the ball the global h.
+  EXPECT_NEAR(f.h_near_faces(mg::csg::Vec3(9.9, 9.9, 9.9)), 4, 1e-12);
+}
+
+TEST(SizeField3d, CurvatureOfASphere) {
+  const mg::csg::Geometry g = mg::csg::parse_string(kSphere, "s.geo");
+  EXPECT_NEAR(mg::size3d::max_curvature(g.surface(0), mg::csg::Vec3(1, 2, 5)), 0.5, 1e-12);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 10;
+  zo.curvature_safety = 2;
+  const mg::size3d::SizeField3d f(g, {}, zo);
+  EXPECT_NEAR(f.h_on_face(mg::csg::Vec3(1, 2, 5), 0, 1, 0), 1.0, 1e-12);  // R / safety
+  EXPECT_LE(f.h(mg::csg::Vec3(1, 2, 3)), 1.0 + 0.3 * 2 + 0.2);             // graded inwards
+}
+
+// --- search tree
+
+TEST(BoxTree3, QueryEqualsBruteForce) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0, 10), w(0, 1);
+  mg::surface::BoxTree3 t;
+  const double lo[3] = {0, 0, 0}, hi[3] = {11, 11, 11};
+  t.reset(lo, hi);
+  std::vector<std::array<double, 6>> boxes(500);
+  for (int i = 0; i < 500; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      boxes[i][k] = u(rng);
+      boxes[i][3 + k] = boxes[i][k] + w(rng);
+    }
+    if (i == 7) boxes[i] = {-3, 1, 1, -2, 2, 2};  // outside the domain box: still found
+    t.insert(i, boxes[i].data());
+  }
+  for (int i = 0; i < 500; i += 3) t.remove(i);
+  for (int q = 0; q < 200; ++q) {
+    double qb[6];
+    for (int k = 0; k < 3; ++k) {
+      qb[k] = u(rng) - 3;
+      qb[3 + k] = qb[k] + 2 * w(rng);
+    }
+    std::vector<int> got;
+    t.query(qb, got);
+    std::sort(got.begin(), got.end());
+    std::vector<int> want;
+    for (int i = 0; i < 500; ++i) {
+      if (i % 3 == 0) continue;
+      bool meets = true;
+      for (int k = 0; k < 3; ++k) meets = meets && boxes[i][k] <= qb[3 + k] && boxes[i][3 + k] >= qb[k];
+      if (meets) want.push_back(i);
+    }
+    EXPECT_EQ(got, want);
+  }
+}
+
+}  // namespace
