@@ -60,6 +60,8 @@ void VolumeData::remove_tet(Index i) {
 }
 
 bool VolumeData::is_protected(Index a, Index b, Index c) const {
+  // A surface triangle's points are all fixed: most faces are rejected here.
+  if (!fixed[size_t(a)] || !fixed[size_t(b)] || !fixed[size_t(c)]) return false;
   return std::binary_search(protected_faces.begin(), protected_faces.end(), sorted3(a, b, c));
 }
 
@@ -121,23 +123,26 @@ double tet_measure(const double* a, const double* b, const double* c, const doub
   }
   // sin of the dihedral angle at edge e = 3 V |e| / (2 A1 A2), A1, A2 the
   // areas of the two faces at e; normalised by the regular tet's 2 sqrt(2)/3.
+  // With N_k = |n_k|^2 = (2 A_k)^2 the smallest |e|^2 / (N1 N2) is found
+  // without square roots (one at the end).
   double ab[3], ac[3], ad[3], bc[3], bd[3], cd[3];
   sub(b, a, ab), sub(c, a, ac), sub(d, a, ad), sub(c, b, bc), sub(d, b, bd), sub(d, c, cd);
   double n[3];
   cross(ab, ac, n);
-  const double vol = dot(n, ad) / 6.0;
-  if (!(vol > 0)) return vol < 0 ? -1.0 : 0.0;
-  const double Ad = 0.5 * norm(n);        // face abc (opposite d)
+  const double v6 = dot(n, ad);
+  if (!(v6 > 0)) return v6 < 0 ? -1.0 : 0.0;
+  const double Nd = dot(n, n);  // face abc (opposite d)
   cross(ab, ad, n);
-  const double Ac = 0.5 * norm(n);        // face abd
+  const double Nc = dot(n, n);  // face abd
   cross(ac, ad, n);
-  const double Ab = 0.5 * norm(n);        // face acd
+  const double Nb = dot(n, n);  // face acd
   cross(bc, bd, n);
-  const double Aa = 0.5 * norm(n);        // face bcd
+  const double Na = dot(n, n);  // face bcd
   // Edge ab is shared by abc and abd (opposite d and c), etc.
-  const double s = std::min({norm(ab) / (Ad * Ac), norm(ac) / (Ad * Ab), norm(ad) / (Ac * Ab),
-                             norm(bc) / (Ad * Aa), norm(bd) / (Ac * Aa), norm(cd) / (Ab * Aa)});
-  return 1.5 * vol * s / (2.0 * std::sqrt(2.0) / 3.0);
+  const double s = std::min({dot(ab, ab) / (Nd * Nc), dot(ac, ac) / (Nd * Nb), dot(ad, ad) / (Nc * Nb),
+                             dot(bc, bc) / (Nd * Na), dot(bd, bd) / (Nc * Na), dot(cd, cd) / (Nb * Na)});
+  // sin = 3 V l / (2 A1 A2) = v6 l / sqrt(N1 N2).
+  return v6 * std::sqrt(s) / (2.0 * std::sqrt(2.0) / 3.0);
 }
 
 double tet_measure(const VolumeData& d, const TetV& v, TetMeasure m) {

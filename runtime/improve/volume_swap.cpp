@@ -52,9 +52,49 @@ bool better(double new_min, double new_sum, double old_min, double old_sum, cons
   return o.sum_criterion && new_min >= old_min && new_sum < (1.0 - o.sum_gain) * old_sum;
 }
 
+// Measures of the live tets during one pass, by slot (NaN = not known);
+// slots that add_tet fills are dropped.
+struct MeasureCache {
+  std::vector<double> q;
+  double get(const VolumeData& d, Index t, TetMeasure m) {
+    if (size_t(t) >= q.size()) q.resize(size_t(d.num_slots()) + 64, std::numeric_limits<double>::quiet_NaN());
+    double& v = q[size_t(t)];
+    if (!(v == v)) v = tet_measure(d, d.t(t), m);
+    return v;
+  }
+  void drop(Index t) {
+    if (size_t(t) < q.size()) q[size_t(t)] = std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+double measure_of(const VolumeData& d, Index t, TetMeasure m, MeasureCache* cache) {
+  return cache ? cache->get(d, t, m) : tet_measure(d, d.t(t), m);
+}
+
+void add(VolumeData& d, const TetV& v, int dom, MeasureCache* cache) {
+  const Index t = d.add_tet(v, dom);
+  if (cache) cache->drop(t);
+}
+
+bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o, VolumeSwapCounts& c,
+               MeasureCache* cache);
+bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, VolumeSwapCounts& c,
+                  MeasureCache* cache);
+
 }  // namespace
 
 bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o, VolumeSwapCounts& c) {
+  return face_swap(d, t, opposite, o, c, nullptr);
+}
+
+bool try_edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, VolumeSwapCounts& c) {
+  return edge_removal(d, a, b, o, c, nullptr);
+}
+
+namespace {
+
+bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o, VolumeSwapCounts& c,
+               MeasureCache* cache) {
   if (!d.alive[size_t(t)]) return false;
   const TetV T = d.t(t);
   // Face (a, b, c) with T = (a, b, c, apex) as an even permutation.
@@ -73,7 +113,7 @@ bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions
   // The new edge e-d must not exist already.
   for (Index x : d.star[size_t(e)])
     if (has(d.t(x), dtop)) return false;
-  const double old_q = std::min(tet_measure(d, T, o.measure), tet_measure(d, d.t(s), o.measure));
+  const double old_q = std::min(measure_of(d, t, o.measure, cache), measure_of(d, s, o.measure, cache));
   const double old_sum = o.sum_criterion ? excess(d, T) + excess(d, d.t(s)) : 0.0;
   // (a, b, c, d) positive with e across: the tets (e, d, x, y) for the
   // directed edges (x, y) of (a, b, c) are positive when e-d crosses abc.
@@ -90,12 +130,13 @@ bool try_face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions
   const int dom = d.domain[size_t(t)];
   d.remove_tet(t);
   d.remove_tet(s);
-  for (const TetV& v : n) d.add_tet(v, dom);
+  for (const TetV& v : n) add(d, v, dom, cache);
   ++c.swaps23;
   return true;
 }
 
-bool try_edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, VolumeSwapCounts& c) {
+bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, VolumeSwapCounts& c,
+                  MeasureCache* cache) {
   // The tets around a-b.
   Index ring_t[16], us[16], ws[16];
   int n = 0;
@@ -133,22 +174,45 @@ bool try_edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& 
     if (d.is_protected(a, b, r[i])) return false;
   double old_q = 1e300, old_sum = 0;
   for (int i = 0; i < n; ++i) {
-    old_q = std::min(old_q, tet_measure(d, d.t(ring_t[i]), o.measure));
+    old_q = std::min(old_q, measure_of(d, ring_t[i], o.measure, cache));
     if (o.sum_criterion) old_sum += excess(d, d.t(ring_t[i]));
   }
   // q(i, j, k), i < j < k: the tets (r_i, r_j, r_k, b) and (r_k, r_j, r_i, a)
   // (the ring runs counterclockwise seen from b).
   // The sums (shape - 1) ride along: among triangulations with the same
-  // worst measure the DP keeps the one of smaller sum.
+  // worst measure the DP keeps the one of smaller sum. q is evaluated
+  // lazily (NaN = not yet): every triangulation has one triangle on each
+  // ring edge (i, i+1), so if no triangle on some ring edge reaches old_q
+  // the removal cannot be accepted and most of the triangles are never
+  // evaluated.
   double q[16][16][16], qs[16][16][16];
+  const double kUnset = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      for (int k = j + 1; k < n; ++k) {
-        const TetV tb{r[i], r[j], r[k], b}, ta{r[k], r[j], r[i], a};
-        const double qb = candidate(d, tb, o.measure);
-        q[i][j][k] = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure));
-        qs[i][j][k] = q[i][j][k] != kNone && o.sum_criterion ? excess(d, tb) + excess(d, ta) : 0.0;
-      }
+      for (int k = j + 1; k < n; ++k) q[i][j][k] = kUnset;
+  auto Q = [&](int i, int j, int k) {  // i < j < k
+    double& v = q[i][j][k];
+    if (v == v) return v;
+    const TetV tb{r[i], r[j], r[k], b}, ta{r[k], r[j], r[i], a};
+    const double qb = candidate(d, tb, o.measure);
+    v = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure));
+    qs[i][j][k] = v != kNone && o.sum_criterion ? excess(d, tb) + excess(d, ta) : 0.0;
+    return v;
+  };
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    double hi = kNone;
+    for (int k = 0; k < n; ++k) {
+      if (k == i || k == j) continue;
+      int t[3] = {i, j, k};
+      std::sort(t, t + 3);
+      hi = std::max(hi, Q(t[0], t[1], t[2]));
+    }
+    if (!(hi >= old_q)) return false;
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) Q(i, j, k);
   // best[i][j]: the best worst measure over triangulations of the polygon
   // r_i .. r_j (closed by the chord i-j), sum[i][j] its sum; split[i][j]
   // the apex k chosen.
@@ -191,30 +255,33 @@ bool try_edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& 
     }
   for (int i = 0; i < n; ++i) d.remove_tet(ring_t[i]);
   for (auto& tr : tris) {
-    d.add_tet({r[tr[0]], r[tr[1]], r[tr[2]], b}, dom);
-    d.add_tet({r[tr[2]], r[tr[1]], r[tr[0]], a}, dom);
+    add(d, {r[tr[0]], r[tr[1]], r[tr[2]], b}, dom, cache);
+    add(d, {r[tr[2]], r[tr[1]], r[tr[0]], a}, dom, cache);
   }
   if (n == 3) ++c.swaps32;
   else ++c.edge_removals;
   return true;
 }
 
+}  // namespace
+
 VolumeSwapCounts swap_pass(VolumeData& d, const VolumeSwapOptions& o) {
   VolumeSwapCounts c;
+  MeasureCache cache;
   static const int edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   // Slots appended during the pass are visited too (reused ones may be
   // skipped until the next pass).
   for (Index t = 0; t < d.num_slots(); ++t) {
     if (!d.alive[size_t(t)]) continue;
-    if (o.work_below < 1 && tet_measure(d, d.t(t), o.measure) >= o.work_below) continue;
+    if (o.work_below < 1 && cache.get(d, t, o.measure) >= o.work_below) continue;
     bool done = false;
     if (o.edge_swaps)
       for (int e = 0; e < 6 && !done; ++e) {
         const TetV T = d.t(t);
-        done = try_edge_removal(d, T[size_t(edges[e][0])], T[size_t(edges[e][1])], o, c);
+        done = edge_removal(d, T[size_t(edges[e][0])], T[size_t(edges[e][1])], o, c, &cache);
       }
     if (o.face_swaps)
-      for (int f = 0; f < 4 && !done; ++f) done = try_face_swap(d, t, f, o, c);
+      for (int f = 0; f < 4 && !done; ++f) done = face_swap(d, t, f, o, c, &cache);
   }
   return c;
 }
