@@ -26,12 +26,22 @@ void CurvilinearMap::set(const double* a, const double* b, double h) {
   ++sets;
   m_[0] = 0.5 * (a[0] + b[0]);
   m_[1] = 0.5 * (a[1] + b[1]);
-  // grad h by forward differences over half an element (h = h(m) is given):
-  // the slope on the scale of the rule, not the wiggles of the field below
-  // it; two evaluations of h per step.
-  const double d = 0.5 * h;
-  const double gx = (h_(m_[0] + d, m_[1]) - h) / d;
-  const double gy = (h_(m_[0], m_[1] + d) - h) / d;
+  // grad h from two samples at distance h/2 on the unmeshed side (the base's
+  // left), at +-60 degrees from its normal n: the slope on the scale of the
+  // rule, and never sampled outside the domain (a boundary base has the
+  // domain only on its left; h outside is meaningless). With e = n/2 +- t
+  // sqrt(3)/2: grad.n = (d1 + d2) / d, grad.t = (d1 - d2) / (sqrt(3) d),
+  // d_i = h(m + d e_i) - h(m). Two evaluations of h per step.
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double len = std::hypot(dx, dy);
+  const double t[2] = {dx / len, dy / len}, n[2] = {-t[1], t[0]};
+  const double d = 0.5 * h, s3 = 0.5 * std::sqrt(3.0);
+  const double e1[2] = {0.5 * n[0] + s3 * t[0], 0.5 * n[1] + s3 * t[1]};
+  const double e2[2] = {0.5 * n[0] - s3 * t[0], 0.5 * n[1] - s3 * t[1]};
+  const double d1 = h_(m_[0] + d * e1[0], m_[1] + d * e1[1]) - h;
+  const double d2 = h_(m_[0] + d * e2[0], m_[1] + d * e2[1]) - h;
+  const double gn = (d1 + d2) / d, gt = (d1 - d2) / (std::sqrt(3.0) * d);
+  const double gx = gn * n[0] + gt * t[0], gy = gn * n[1] + gt * t[1];
   grad_ = std::hypot(gx, gy);
   curved_ = std::isfinite(grad_) && grad_ >= threshold_;
   if (!curved_) {
@@ -48,12 +58,12 @@ void CurvilinearMap::set(const double* a, const double* b, double h) {
   double wb[2];
   w_of(a, wa_);
   w_of(b, wb);
-  const double dx = wb[0] - wa_[0], dy = wb[1] - wa_[1];
-  const double len = std::hypot(dx, dy);
-  assert(len > 0);
-  e_[0] = dx / len;
-  e_[1] = dy / len;
-  ref_mid_[0] = 0.5 * len;
+  const double wx = wb[0] - wa_[0], wy = wb[1] - wa_[1];
+  const double wl = std::hypot(wx, wy);
+  assert(wl > 0);
+  e_[0] = wx / wl;
+  e_[1] = wy / wl;
+  ref_mid_[0] = 0.5 * wl;
   ref_mid_[1] = 0;
 }
 

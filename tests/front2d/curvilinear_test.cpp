@@ -28,7 +28,8 @@ TEST(Front2dCurvilinear, MapIsConformalWithUnitLengthH) {
   const double hm = h(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]));
   map.set(a, b, hm);
   ASSERT_TRUE(map.curved());
-  EXPECT_NEAR(map.gradient(), g, 0.04);  // forward differences over h/2
+  // one-sided differences over h/2 on a cone whose h/r is 0.5: within 12 %
+  EXPECT_NEAR(map.gradient(), g, 0.06);
   double ra[2], rb[2];
   map.to_ref(a, ra);
   map.to_ref(b, rb);
@@ -49,8 +50,8 @@ TEST(Front2dCurvilinear, MapIsConformalWithUnitLengthH) {
       double r2[2];
       map.to_ref(x2, r2);
       const double want = e / h(x[0], x[1]);
-      // the map is built from a forward-difference gradient: within 8 %
-      EXPECT_NEAR(std::hypot(r2[0] - r[0], r2[1] - r[1]), want, 0.08 * want);
+      // the map is built from that gradient estimate: within 12 %
+      EXPECT_NEAR(std::hypot(r2[0] - r[0], r2[1] - r[1]), want, 0.12 * want);
     }
   }
   // The disc of reference radius R around the base midpoint lies within
