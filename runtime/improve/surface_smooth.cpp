@@ -64,17 +64,20 @@ bool try_candidate(SurfaceData& d, const SurfaceTopology& topo, Index p, const V
   const Index* s = topo.star_of(p);
   for (Index j = 0; j < topo.star_size(p); ++j) reach = std::max(reach, norm(sub(d.p(corner_of(d, s[j], p).b), d.p(p))));
   if (!(norm(sub(q, d.p(p))) < reach)) return false;
-  if (!surface_star_valid(d, topo, p, q, nq, min_cos) || !accept(q)) return false;
+  // The objective first: it is cheaper and rejects most candidates.
+  if (!accept(q) || !surface_star_valid(d, topo, p, q, nq, min_cos)) return false;
   place(d, topo, p, q, nq);
   return true;
 }
 
-double star_min_angle(const SurfaceData& d, const SurfaceTopology& topo, Index p, const Vec3& q) {
-  double m = 180;
+// Sine of the smallest angle of p's star with p at q (monotone in the
+// angle, which is at most 60 degrees); stops early once it is <= floor.
+double star_min_sine(const SurfaceData& d, const SurfaceTopology& topo, Index p, const Vec3& q, double floor = -1) {
+  double m = 1;
   const Index* s = topo.star_of(p);
-  for (Index j = 0; j < topo.star_size(p); ++j) {
+  for (Index j = 0; j < topo.star_size(p) && m > floor; ++j) {
     const Corner c = corner_of(d, s[j], p);
-    m = std::min(m, min_angle_deg(q, d.p(c.b), d.p(c.c)));
+    m = std::min(m, min_angle_sine(q, d.p(c.b), d.p(c.c)));
   }
   return m;
 }
@@ -242,11 +245,12 @@ long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double bel
                                     {-0.7071067811865476, 0.7071067811865476}, {-1, 0},
                                     {-0.7071067811865476, -0.7071067811865476}, {0, -1},
                                     {0.7071067811865476, -0.7071067811865476}};
+  const double below_sine = std::sin(std::min(below, 60.0) * M_PI / 180.0);
   long long moved = 0;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (!d.movable[size_t(p)]) continue;
-    const double start = star_min_angle(d, topo, p, d.p(p));
-    if (start >= below) continue;
+    const double start = star_min_sine(d, topo, p, d.p(p));
+    if (start >= below_sine) continue;
     double best = start, shortest = 0;
     star_length(d, topo, p, &shortest);
     const double min_cos = std::min(ctx.min_normal_cos, surface_star_alignment(d, topo, p));
@@ -264,7 +268,7 @@ long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double bel
           for (int i = 0; i < 3; ++i) q[size_t(i)] = x0[size_t(i)] + step * (dir[0] * e1[size_t(i)] + dir[1] * e2[size_t(i)]);
           double a = 0;
           if (try_candidate(d, topo, p, q, min_cos, ctx.project, [&](const Vec3& y) {
-                a = star_min_angle(d, topo, p, y);
+                a = star_min_sine(d, topo, p, y, best);
                 return a > best;
               })) {
             best = a;
