@@ -21,6 +21,7 @@
 #include "check/quality.h"
 #include "csg/parse_error.h"
 #include "geom2d/input_error.h"
+#include "io/atomic_file.h"
 #include "io/io_error.h"
 #include "io/read_mesh.h"
 #include "io/write_mesh.h"
@@ -161,11 +162,12 @@ int main(int argc, char** argv) {
                   << mg::io::known_extensions() << "\n";
         return 2;
       }
+    // Before any work, every file asked for must be creatable: an unwritable
+    // one is found now, not after the meshing, with the others written.
+    // (The probe is the temporary file of io::AtomicFile, removed again.)
+    for (const std::string& f : o.outputs) mg::io::AtomicFile probe(f);
+    if (!o.report.empty()) mg::io::AtomicFile probe(o.report);
     if (kind == InputKind::Csg) {
-      if (o.stage == mg::app::Stage::Volume) {
-        std::cerr << "mesher: error: --stage volume is not built yet\n";
-        return 1;
-      }
       mg::app::Report rep;
       int rc = 1;
       try {
