@@ -164,6 +164,26 @@ TEST(SurfaceImprove, TorusUnionJackValenceSwaps) {
   EXPECT_NEAR(surface_area(r.after), exact, 0.01 * exact);
 }
 
+// A strong perturbation leaves near-degenerate triangles (1.4 degrees here)
+// that moves alone do not repair (they stay below 5 degrees): the swaps
+// must work on slivers, whose own normals are unreliable.
+TEST(SurfaceImprove, TorusWithSlivers) {
+  const double big = 3, small = 1;
+  Mesh m = torus(60, 20, big, small, false);
+  const FaceProjector proj = torus_projector(big, small);
+  perturb(m, {}, proj, 0.29 * mean_edge(m), 9);
+  ASSERT_TRUE(check::check_surface_mesh(m).ok) << check::check_surface_mesh(m).to_string();
+  auto dist = [&](const Vec3& p) { return std::abs(std::hypot(std::hypot(p[0], p[1]) - big, p[2]) - small); };
+  SurfaceImproveOptions moves_only;
+  moves_only.swap = false;
+  const Outcome a = run(m, {}, proj, moves_only);
+  const Outcome r = run(m, {}, proj);
+  expect_sound(r, {}, proj, dist, true);
+  EXPECT_LT(r.st.min_angle_before, 2.0);
+  EXPECT_LT(a.st.min_angle_after, 10.0);
+  EXPECT_GT(r.st.min_angle_after, 30.0);
+}
+
 TEST(SurfaceImprove, CylinderWithFixedRims) {
   std::vector<char> fixed;
   Mesh m = cylinder(40, 12, 1.0, 2.0, true, fixed);
