@@ -1,5 +1,6 @@
 #include "front2d/box_tree.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace mg::front2d {
@@ -13,6 +14,7 @@ void BoxTree::reset(double xmin, double ymin, double xmax, double ymax) {
   nodes_.clear();
   node_of_.clear();
   count_ = 0;
+  extent_[0] = extent_[1] = 0;
 }
 
 void BoxTree::insert(int item, const double box[4]) {
@@ -20,6 +22,8 @@ void BoxTree::insert(int item, const double box[4]) {
   for (int k = 0; k < 4; ++k) assert(box[k] >= lo_[k] && box[k] <= hi_[k]);
   if (static_cast<int>(node_of_.size()) <= item) node_of_.resize(item + 1, -1);
   ++count_;
+  extent_[0] = std::max(extent_[0], box[2] - box[0]);
+  extent_[1] = std::max(extent_[1], box[3] - box[1]);
   auto fill = [&](int n) {
     Node& nd = nodes_[n];
     for (int k = 0; k < 4; ++k) nd.p[k] = box[k];
@@ -65,6 +69,8 @@ void BoxTree::remove(int item) {
 long long BoxTree::query(const double q[4], std::vector<int>& out) const {
   if (nodes_.empty()) return 0;
   long long visited = 0;
+  const double q0x = q[0] - extent_[0], q0y = q[1] - extent_[1];
+  const double q1x = q[2] + extent_[0], q1y = q[3] + extent_[1];
   // Explicit stack of (node, depth) with the node's cell.
   stack_.clear();
   cells_.clear();
@@ -85,6 +91,8 @@ long long BoxTree::query(const double q[4], std::vector<int>& out) const {
     // A cell can hold a meeting box only if some point in it has
     // x0 <= q.x1, y0 <= q.y1, x1 >= q.x0, y1 >= q.y0.
     if (lo[0] > q[2] || lo[1] > q[3] || hi[2] < q[0] || hi[3] < q[1]) continue;
+    // ... and x0 >= q.x0 - extent, x1 <= q.x1 + extent (boxes are small).
+    if (hi[0] < q0x || hi[1] < q0y || lo[2] > q1x || lo[3] > q1y) continue;
     const Node& nd = nodes_[n];
     if (nd.item >= 0 && nd.p[0] <= q[2] && nd.p[1] <= q[3] && nd.p[2] >= q[0] && nd.p[3] >= q[1])
       out.push_back(nd.item);

@@ -44,6 +44,10 @@ class BoxTree {
     int child[2] = {-1, -1};
   };
   double lo_[4] = {0, 0, 0, 0}, hi_[4] = {1, 1, 1, 1};
+  // Largest x and y extent of any box inserted since reset: a box meeting
+  // the query also has x0 >= q.x0 - extent and x1 <= q.x1 + extent, which
+  // bounds the 4D range from both sides (front segments are short).
+  double extent_[2] = {0, 0};
   std::vector<Node> nodes_;
   std::vector<int> node_of_;  // item -> node, -1 if absent
   int count_ = 0;

@@ -213,8 +213,12 @@ void PlaneMesher::gather(int base) {
   double rb[2];
   map_->to_ref(b, rb);
   reach_ref_ = opt_.reach + 0.5 * std::hypot(rb[0], rb[1]);
-  // For the similarity: reach * h + half the base length.
-  const double r = map_->real_radius(reach_ref_);
+  // For the similarity: reach * h + half the base length. A curvilinear map
+  // stretches the disc on the side where h grows (by e^(g reach)); the
+  // square is capped at 1.5 times the similarity's: rules reaching beyond
+  // it are refused by the validator (new points must lie in the square), so
+  // the cap costs no validity, only such rules.
+  const double r = std::min(map_->real_radius(reach_ref_), 1.5 * reach_ref_ * h);
   const double q[4] = {mid[0] - r, mid[1] - r, mid[0] + r, mid[1] + r};
   gbox_ = {{q[0], q[1]}, {q[2], q[3]}};
   gathered_.clear();
