@@ -4,6 +4,7 @@
 // up, functional down.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "check/mesh_check.h"
@@ -138,6 +139,53 @@ TEST(VolumeImprove, HostileSettingsNeverInvert) {
     o.swap_options.min_gain = 0;
     improve_volume(m, [](const Vec3& p) { return 0.01 + p[0]; }, o);
     expect_kept(m, b);
+  }
+}
+
+TEST(VolumeImprove, ZeroSweepsChangeNothing) {
+  Mesh m = hostile_lattice(5);
+  const Mesh before = m;
+  VolumeImproveOptions o;
+  o.sweeps = 0;
+  const auto st = improve_volume(m, [](const Vec3&) { return kH; }, o);
+  EXPECT_EQ(st.min_dihedral_after, st.min_dihedral_before);
+  EXPECT_EQ(st.moves + st.swaps23 + st.swaps32 + st.edge_removals, 0);
+  EXPECT_EQ(m.points(), before.points());
+  ASSERT_EQ(m.num_tets(), before.num_tets());
+  for (Index t = 0; t < m.num_tets(); ++t) EXPECT_EQ(m.tet(t).v, before.tet(t).v);
+}
+
+TEST(VolumeImprove, BadSizesAndEmptyMeshesAreHarmless) {
+  // h = 0, negative or NaN makes err infinite or undefined: no point moves
+  // on its account, swaps (which do not use h) still keep the mesh valid.
+  for (double h : {0.0, -1.0, std::nan("")}) {
+    Mesh m = hostile_lattice(9);
+    const Before b = record(m);
+    improve_volume(m, [h](const Vec3&) { return h; });
+    expect_kept(m, b);
+  }
+  Mesh surface_only = test::kuhn_lattice(2);
+  while (surface_only.num_tets() > 0) surface_only.remove_tet(surface_only.num_tets() - 1);
+  const auto pts = surface_only.points();
+  const auto st = improve_volume(surface_only, [](const Vec3&) { return 0.5; });
+  EXPECT_EQ(st.tets_after, 0);
+  EXPECT_EQ(surface_only.points(), pts);
+}
+
+// Random seeds and strengths: always valid, never worse at the worst tet.
+TEST(VolumeImprove, RandomLatticesNeverGetWorse) {
+  for (unsigned seed = 20; seed < 26; ++seed) {
+    const double amount = 0.1 + 0.05 * (seed % 6);
+    Mesh m = test::with_flat_tets(
+        test::perturbed(test::kuhn_lattice(4, [seed](const Vec3& g) { return (seed % 2 && g[2] > 0.5) ? 2 : 1; }),
+                        amount / 4, seed),
+        int(seed % 4) * 10, 0.95, seed);
+    ASSERT_TRUE(check::check_volume_mesh(m).ok) << seed;
+    const Before b = record(m);
+    const auto st = improve_volume(m, [](const Vec3& p) { return 0.2 + 0.1 * p[1]; });
+    expect_kept(m, b);
+    EXPECT_GE(st.min_dihedral_after, st.min_dihedral_before) << seed;
+    EXPECT_GT(st.min_dihedral_after, 15.0) << seed;
   }
 }
 
