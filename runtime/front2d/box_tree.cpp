@@ -69,45 +69,45 @@ void BoxTree::remove(int item) {
 long long BoxTree::query(const double q[4], std::vector<int>& out) const {
   if (nodes_.empty()) return 0;
   long long visited = 0;
-  const double q0x = q[0] - extent_[0], q0y = q[1] - extent_[1];
-  const double q1x = q[2] + extent_[0], q1y = q[3] + extent_[1];
-  // Explicit stack of (node, depth) with the node's cell.
-  stack_.clear();
-  cells_.clear();
-  stack_.push_back(0);
-  stack_.push_back(0);
-  cells_.insert(cells_.end(), lo_, lo_ + 4);
-  cells_.insert(cells_.end(), hi_, hi_ + 4);
-  while (!stack_.empty()) {
-    const int depth = stack_.back();
-    stack_.pop_back();
-    const int n = stack_.back();
-    stack_.pop_back();
-    double lo[4], hi[4];
-    const std::size_t base = cells_.size() - 8;
-    for (int k = 0; k < 4; ++k) lo[k] = cells_[base + k], hi[k] = cells_[base + 4 + k];
-    cells_.resize(base);
+  // A cell can hold a meeting box only if some point in it has
+  // x0 <= q.x1, y0 <= q.y1, x1 >= q.x0, y1 >= q.y0, and (boxes are small)
+  // x0 >= q.x0 - extent, y0 >= q.y0 - extent, x1 <= q.x1 + extent, ...:
+  // the range [qlo, qhi] in R^4.
+  const double qlo[4] = {q[0] - extent_[0], q[1] - extent_[1], q[0], q[1]};
+  const double qhi[4] = {q[2], q[3], q[2] + extent_[0], q[3] + extent_[1]};
+  // Explicit stack of (node, depth, the cell's bounds in the split
+  // coordinates). Only coordinate depth%4 changes per level, so a frame
+  // keeps the whole cell (8 doubles) and children are made by one update.
+  using Frame = QueryFrame;
+  Frame* st = nullptr;
+  std::size_t top = 0;
+  auto push = [&](const Frame& f) {
+    if (top == stack_.size()) stack_.resize(std::max<std::size_t>(64, 2 * stack_.size()));
+    st = stack_.data();
+    st[top++] = f;
+  };
+  Frame root{0, 0, {lo_[0], lo_[1], lo_[2], lo_[3]}, {hi_[0], hi_[1], hi_[2], hi_[3]}};
+  push(root);
+  while (top > 0) {
+    const Frame f = st[--top];
     ++visited;
-    // A cell can hold a meeting box only if some point in it has
-    // x0 <= q.x1, y0 <= q.y1, x1 >= q.x0, y1 >= q.y0.
-    if (lo[0] > q[2] || lo[1] > q[3] || hi[2] < q[0] || hi[3] < q[1]) continue;
-    // ... and x0 >= q.x0 - extent, x1 <= q.x1 + extent (boxes are small).
-    if (hi[0] < q0x || hi[1] < q0y || lo[2] > q1x || lo[3] > q1y) continue;
-    const Node& nd = nodes_[n];
+    bool miss = false;
+    for (int k = 0; k < 4; ++k) miss |= f.lo[k] > qhi[k] || f.hi[k] < qlo[k];
+    if (miss) continue;
+    const Node& nd = nodes_[f.node];
     if (nd.item >= 0 && nd.p[0] <= q[2] && nd.p[1] <= q[3] && nd.p[2] >= q[0] && nd.p[3] >= q[1])
       out.push_back(nd.item);
-    const int k = depth & 3;
-    const double mid = 0.5 * (lo[k] + hi[k]);
+    const int k = f.depth & 3;
+    const double mid = 0.5 * (f.lo[k] + f.hi[k]);
     for (int side = 0; side < 2; ++side) {
       const int c = nd.child[side];
       if (c < 0) continue;
-      double clo[4], chi[4];
-      for (int j = 0; j < 4; ++j) clo[j] = lo[j], chi[j] = hi[j];
-      (side == 0 ? chi[k] : clo[k]) = mid;
-      stack_.push_back(c);
-      stack_.push_back(depth + 1);
-      cells_.insert(cells_.end(), clo, clo + 4);
-      cells_.insert(cells_.end(), chi, chi + 4);
+      if (side == 0 ? mid < qlo[k] : mid > qhi[k]) continue;  // the child's cell misses the range
+      Frame g = f;
+      g.node = c;
+      g.depth = f.depth + 1;
+      (side == 0 ? g.hi[k] : g.lo[k]) = mid;
+      push(g);
     }
   }
   return visited;

@@ -50,9 +50,12 @@ class BoxTree {
   double extent_[2] = {0, 0};
   std::vector<Node> nodes_;
   std::vector<int> node_of_;  // item -> node, -1 if absent
+  struct QueryFrame {
+    int node, depth;
+    double lo[4], hi[4];
+  };
   int count_ = 0;
-  mutable std::vector<int> stack_;
-  mutable std::vector<double> cells_;
+  mutable std::vector<QueryFrame> stack_;
 };
 
 }  // namespace mg::front2d
