@@ -198,6 +198,30 @@ TEST(Io, MshPhysicalGroups) {
   EXPECT_EQ(r.bc_names.at(7), "interface");
 }
 
+// 3D edge segments: curve entity and physical group edge number + 1 (Gmsh
+// tags are positive; meshio rejects a file where some entities have a
+// physical group and others not), read back as the same edge numbers.
+TEST(Io, MshEdgeCurvesHavePhysicalGroups) {
+  fs::path dir = temp_dir("msh_edges");
+  Mesh m = samples::cube5();
+  m.add_segment({{0, 1}, 0, -1, -1});
+  m.add_segment({{1, 3}, 4, -1, -1});
+  for (io::MshVersion v : {io::MshVersion::V41, io::MshVersion::V22}) {
+    io::WriteOptions opt;
+    opt.msh_version = v;
+    const std::string path = (dir / (v == io::MshVersion::V41 ? "e.msh" : "e22.msh")).string();
+    io::write_mesh(m, path, opt);
+    SCOPED_TRACE(path);
+    const std::string text = slurp(path);
+    EXPECT_NE(text.find("1 1 \"edge1\"\n1 5 \"edge5\"\n"), std::string::npos) << text.substr(0, 400);
+    Mesh r = io::read_mesh(path);
+    ASSERT_EQ(r.num_segments(), 2);
+    std::vector<int> idx{r.segment(0).index, r.segment(1).index};
+    std::sort(idx.begin(), idx.end());
+    EXPECT_EQ(idx, (std::vector<int>{0, 4}));
+  }
+}
+
 TEST(Io, VtuAndStlContents) {
   fs::path dir = temp_dir("vtu");
   Mesh m = samples::cube6();
