@@ -12,7 +12,6 @@ namespace mg::app {
 namespace {
 
 constexpr double kTtyInterval = 0.1;   // seconds between redraws on a terminal
-constexpr double kLineInterval = 5.0;  // seconds between lines of a long stage in a log
 
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -29,7 +28,9 @@ ProgressMode progress_mode(const Options& o) {
 }
 
 Progress::Progress(std::string stage, const Options& o, std::string unit, StageTimes* times)
-    : Progress(std::move(stage), progress_mode(o), std::move(unit), times) {}
+    : Progress(std::move(stage), progress_mode(o), std::move(unit), times) {
+  if (o.verbose) line_interval_ = 1.0;
+}
 
 Progress::Progress(std::string stage, ProgressMode mode, std::string unit, StageTimes* times)
     : stage_(std::move(stage)), unit_(std::move(unit)), mode_(mode), times_(times) {
@@ -77,7 +78,7 @@ void Progress::tick() {
   else if (gap > 2e-2 && stride_ > 1) stride_ /= 2;
   const double since = seconds(now - last_print_);
   if (mode_ == ProgressMode::Tty && since >= kTtyInterval) print(false, "");
-  else if (mode_ == ProgressMode::Lines && since >= kLineInterval) print(false, " ...");
+  else if (mode_ == ProgressMode::Lines && since >= line_interval_) print(false, " ...");
 }
 
 void Progress::done(long long n) {

@@ -8,7 +8,8 @@
 //
 // On a terminal the line is redrawn in place ("\r", about 10 times a
 // second); otherwise one line per stage is printed when it ends, and for
-// long stages also one at most every 5 s while it runs; with --quiet
+// long stages also one at most every 5 s (1 s with --verbose) while it
+// runs; with --quiet
 // nothing. The environment variable MESHER_PROGRESS=tty|lines|off forces a
 // mode (for tests and for logs of terminals).
 #pragma once
@@ -58,6 +59,7 @@ class Progress {
   std::string stage_, unit_;
   ProgressMode mode_;
   StageTimes* times_;
+  double line_interval_ = 5.0;  // seconds between lines of a running stage in a log
   std::chrono::steady_clock::time_point start_, last_print_, last_check_;
   long long count_ = 0;
   unsigned calls_ = 0, stride_ = 1;
