@@ -37,6 +37,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
     st.swaps23 += c.swaps23, st.swaps32 += c.swaps32, st.edge_removals += c.edge_removals;
     return c.total();
   };
+  long long changes_before_sweep = -1;
   std::string seq = o.sequence;
   if (seq.empty()) {
     if (o.swap) seq.append(size_t(std::max(0, o.swap_passes)), 'S');
@@ -44,6 +45,9 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
     if (o.polish) seq += 'm';
   }
   for (int s = 0; s < o.sweeps; ++s) {
+    const long long changes = st.moves + st.swaps23 + st.swaps32 + st.edge_removals;
+    if (s > 0 && changes == changes_before_sweep) break;  // the last sweep changed nothing
+    changes_before_sweep = changes;
     node_h = node_sizes(d, h);
     bool swaps_done = false;  // consecutive 'S' stop once a pass changes nothing
     for (char c : seq) {

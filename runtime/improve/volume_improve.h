@@ -25,7 +25,7 @@
 namespace mg::improve {
 
 struct VolumeImproveOptions {
-  int sweeps = 3;
+  int sweeps = 3;               // at most; stops after a sweep that changed nothing
   // The steps of one sweep, in this order:
   bool swap = true;             // swap passes (2-3, 3-2, edge removal)
   bool smooth = true;           // Gauss-Seidel minimisation of err
@@ -59,6 +59,9 @@ struct VolumeImproveStats {
   int sweeps = 0;
 };
 
+// Precondition: m is a valid volume mesh (check::check_volume_mesh ok);
+// then so is the result, with the same surface triangles and points, the
+// same domains and volumes, and its tets renumbered.
 VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveOptions& o = {});
 
 }  // namespace mg::improve

@@ -110,6 +110,7 @@ bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o,
   Index e = -1;
   for (Index x : d.t(s))
     if (x != a && x != b && x != cc) e = x;
+  if (e < 0) return false;  // a duplicate tet: not a valid mesh, leave it
   // The new edge e-d must not exist already.
   for (Index x : d.star[size_t(e)])
     if (has(d.t(x), dtop)) return false;
