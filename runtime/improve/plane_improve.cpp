@@ -1,12 +1,45 @@
 #include "improve/plane_improve.h"
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <string>
 
 #include "improve/plane_data.h"
 #include "improve/plane_smooth.h"
 
 namespace mg::improve {
+namespace {
+
+// node_sizes again after moves, evaluating h only at points that moved since
+// `at` (the coordinates node_h was computed at): boundary points never move,
+// and many interior ones settle after the first sweep.
+void refresh_node_sizes(const PlaneData& d, const PlaneTopology& topo, const PlaneSizeFunction& h,
+                        std::vector<double>& node_h, std::vector<double>& at) {
+  if (node_h.size() != size_t(d.num_points()) || at.size() != d.xy.size()) {
+    node_h = node_sizes(d, topo, h);
+    at = d.xy;
+    return;
+  }
+  for (Index p = 0; p < d.num_points(); ++p) {
+    const size_t i = 2 * size_t(p);
+    if (d.xy[i] == at[i] && d.xy[i + 1] == at[i + 1]) continue;
+    const Index* s = topo.star_of(p);
+    double best = INFINITY;
+    int last_domain = -1;
+    for (Index j = 0; j < topo.star_size(p); ++j) {
+      const int dom = d.domain[size_t(s[j])];
+      if (dom == last_domain) continue;
+      last_domain = dom;
+      best = std::min(best, h(d.xy[i], d.xy[i + 1], dom));
+    }
+    node_h[size_t(p)] = best < INFINITY ? best : 0.0;
+    at[i] = d.xy[i];
+    at[i + 1] = d.xy[i + 1];
+  }
+}
+
+}  // namespace
 
 PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const PlaneImproveOptions& o) {
   PlaneImproveStats st;
@@ -14,7 +47,8 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
   PlaneTopology topo = build_topology(d);
   const std::vector<int> ideal = ideal_valence(d, topo);  // boundary angles do not change
   const bool sizes = o.functional.edge_weight != 0;
-  std::vector<double> node_h = sizes ? node_sizes(d, topo, h) : std::vector<double>();
+  std::vector<double> node_h, node_h_at;
+  if (sizes) refresh_node_sizes(d, topo, h, node_h, node_h_at);
   st.functional_before = total_functional(d, topo, node_h, o.functional);
   st.min_angle_before = min_angle(d);
   st.valence_defect_before = valence_defect(d, ideal);
@@ -50,7 +84,7 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
         case 'j': st.moves += laplace_jacobi(d, o.jacobi_damping); break;  // element data only
         case 'o':
           fresh();
-          if (sizes) node_h = node_sizes(d, topo, h);  // at the points' current places
+          if (sizes) refresh_node_sizes(d, topo, h, node_h, node_h_at);  // at the points' current places
           for (int pass = 0; pass < o.optimize_passes; ++pass) {
             const long long n = optimize_points(d, topo, node_h, o.functional);
             st.moves += n;
@@ -66,7 +100,7 @@ PlaneImproveStats improve_plane(Mesh& m, const PlaneSizeFunction& h, const Plane
   // Moves can leave edges that an angle swap would now improve.
   if (o.sequence.empty() && o.sweeps > 0 && o.swap_angle) swaps(false);
   topo = build_topology(d);
-  if (sizes) node_h = node_sizes(d, topo, h);
+  if (sizes) refresh_node_sizes(d, topo, h, node_h, node_h_at);
   st.functional_after = total_functional(d, topo, node_h, o.functional);
   st.min_angle_after = min_angle(d);
   st.valence_defect_after = valence_defect(d, ideal);
