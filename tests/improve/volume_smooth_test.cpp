@@ -33,9 +33,10 @@ double worst(const VolumeData& d, TetMeasure m) {
 }
 
 void expect_fixed_kept(const VolumeData& before, const VolumeData& after) {
-  for (Index p = 0; p < before.num_points(); ++p)
-    if (before.fixed[size_t(p)])
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(after.p(p)[k], before.p(p)[k]);
+  for (Index p = 0; p < before.num_points(); ++p) {
+    if (!before.fixed[size_t(p)]) continue;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(after.p(p)[k], before.p(p)[k]);
+  }
 }
 
 TEST(VolumeSmooth, GradientMatchesDifferences) {
