@@ -1,6 +1,7 @@
 // Running build/bin/mesher from a test: exit status, stdout and stderr.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,11 +29,28 @@ inline std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// This test process's own temporary folder, removed when the tests end
+// (kept with MESHER_KEEP_TMP=1, for looking at what a failing test wrote).
+inline fs::path tmp_dir() {
+  static const fs::path d = fs::temp_directory_path() / ("mesher_cli_" + std::to_string(getpid()));
+  return d;
+}
+
+struct TmpCleanup : ::testing::Environment {
+  void TearDown() override {
+    if (std::getenv("MESHER_KEEP_TMP")) return;
+    std::error_code ec;
+    fs::remove_all(tmp_dir(), ec);
+  }
+};
+// One registration per test program (an inline variable is one object
+// however many files include this header).
+inline ::testing::Environment* const kTmpCleanup = ::testing::AddGlobalTestEnvironment(new TmpCleanup);
+
 // A file in this test process's own temporary folder.
 inline fs::path tmp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("mesher_cli_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d / name;
+  fs::create_directories(tmp_dir());
+  return tmp_dir() / name;
 }
 
 inline Result mesher(const std::string& args) {
