@@ -27,7 +27,7 @@ TEST(MesherCli, HelpListsEveryOptionWithDefaults) {
   EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--maxh", "--grading", "--curvature-safety", "--optimize-steps", "--stage",
                           "--report", "--quiet", "--verbose", "--threads", "--seed", "--check",
-                          "--interpret", "--msh-version", "--version"})
+                          "--interpret", "--msh-version", "--version", "--max-front-steps"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_NE(r.out.find("[0.3]"), std::string::npos);  // a default shown
 }
