@@ -61,7 +61,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from compare_peers import ensure_peers, machine, peer_versions, rss_now_kib, run_child, snapshot_build  # noqa: E402
+from compare_peers import ensure_peers, machine, peer_versions, rss_now_kib, snapshot_build  # noqa: E402
 
 # h per shipped example: a few thousand tets each with Netgen (files' own -maxh apply on top).
 CASES = {
@@ -422,11 +422,20 @@ def gmsh_sizes(gmsh, vols, maxh, h):
 # workers (fresh process per run)
 
 def netgen_file(path, tmp):
+    """The file as Netgen 6.2 reads it: the paper's `plain` spelled `plane`, and
+    arithmetic in primitive arguments (`-2*2`, which Netgen's parser rejects
+    with "token ';' expected") replaced by its value. Nothing else changes."""
     text = Path(path).read_text()
-    if not re.search(r"\bplain\b", text):
+
+    def evaluate(m):
+        parts = re.split(r"([,;])", m.group(1))
+        return "(" + "".join(p if p in ",;" else f" {arith(p):.17g}" for p in parts) + ")"
+    fixed_text = re.sub(r"\bplain\b", "plane", text)
+    fixed_text = re.sub(r"\(([-+*/.\deE\s,;]*[*/][-+*/.\deE\s,;()]*)\)", evaluate, fixed_text)
+    if fixed_text == text:
         return str(path)
     fixed = Path(tmp) / ("netgen_" + Path(path).name)
-    fixed.write_text(re.sub(r"\bplain\b", "plane", text))  # Netgen 6.2 knows only 'plane'
+    fixed.write_text(fixed_text)
     return str(fixed)
 
 
@@ -500,20 +509,63 @@ def write_smesh(path, pts, tris, marks=None):
         f.write("0\n0\n")
 
 
+TIME = "/usr/bin/time"
+
+
+def run_measured(cmd, timeout):
+    """Runs cmd; returns (wall s, exit code or "timeout", peak RSS KiB, CPU s, stderr).
+
+    The peak comes from GNU time's %M, not from our own wait4: on Linux a child
+    inherits its parent's resident size as its ru_maxrss high-water mark (fork
+    copies the address space, exec keeps the maximum), so a child of this
+    Python process (tens to hundreds of MiB after reading big meshes) would
+    report at least that. /usr/bin/time is a small C process: its child starts
+    from its size (~1 MiB). CPU time is wait4's (includes time's child)."""
+    use_time = os.path.exists(TIME)
+    full = ([TIME, "-f", "@@peak_kib %M"] if use_time else []) + [str(c) for c in cmd]
+    errf = tempfile.TemporaryFile()
+    t0 = time.perf_counter()
+    p = subprocess.Popen(full, stdout=subprocess.DEVNULL, stderr=errf, start_new_session=True)
+    deadline = t0 + timeout
+    while True:
+        pid, status, ru = os.wait4(p.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.perf_counter() > deadline:
+            os.killpg(p.pid, 9)  # time and its child
+            os.wait4(p.pid, 0)
+            return None, "timeout", None, None, ""
+        time.sleep(0.002)
+    wall = time.perf_counter() - t0
+    rc = os.waitstatus_to_exitcode(status)
+    errf.seek(0)
+    err = errf.read().decode(errors="replace")
+    peak = ru.ru_maxrss
+    if use_time:
+        m = re.search(r"@@peak_kib (\d+)\s*$", err)
+        peak = int(m.group(1)) if m else None
+        err = err[:m.start()] if m else err
+        sig = re.search(r"Command terminated by signal (\d+)", err)
+        if sig:
+            rc = -int(sig.group(1))
+        err = "\n".join(ln for ln in err.splitlines() if not ln.startswith(("Command exited with non-zero status",
+                                                                         "Command terminated by signal")))
+    return wall, rc, peak, ru.ru_utime + ru.ru_stime, err
+
+
 def run_worker(tool, path, h, tmp, timeout):
     out = Path(tmp) / f"{tool}.json"
     if out.exists():
         out.unlink()
     cmd = ["/usr/bin/python3", str(Path(__file__).resolve()), "--worker", tool, str(path), repr(h), str(out), tmp]
-    try:
-        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
+    _, rc, _, _, err = run_measured(cmd, timeout)  # the worker measures its own call and peak
+    if rc == "timeout":
         return {"status": f"timeout {timeout:g}s"}
-    if p.returncode < 0:
-        return {"status": f"n/a: killed by signal {-p.returncode}"}
-    if p.returncode != 0 or not out.exists():
-        lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
-        return {"status": "n/a: " + (lines[-1][:100] if lines else f"exit {p.returncode}")}
+    if rc < 0:
+        return {"status": f"n/a: killed by signal {-rc}"}
+    if rc != 0 or not out.exists():
+        lines = [ln for ln in err.splitlines() if ln.strip()]
+        return {"status": "n/a: " + (lines[-1][:100] if lines else f"exit {rc}")}
     r = json.loads(out.read_text())
     r["status"] = "ok"
     return r
@@ -533,7 +585,7 @@ def run_ours(mesher, path, h, tmp, timeout):
         if f.exists():
             f.unlink()
     cmd = [str(mesher), str(path), "-h", repr(h), "-o", str(vol), "--report", str(rep), "-q"]
-    wall, rc, peak, cpu, err = run_child(cmd, timeout)
+    wall, rc, peak, cpu, err = run_measured(cmd, timeout)
     if rc == "timeout":
         return {"status": f"timeout {timeout:g}s"}
     if rc != 0 or not vol.exists():
@@ -586,7 +638,7 @@ def run_tetgen(smesh, h, timeout):
     for f in smesh.parent.glob(base.name + ".1.*"):
         f.unlink()
     vol = h ** 3 / (6 * math.sqrt(2))  # the regular tet of edge h
-    wall, rc, peak, cpu, err = run_child(["tetgen", f"-pq1.414a{vol:.6g}", "-Q", str(smesh)], timeout)
+    wall, rc, peak, cpu, err = run_measured(["tetgen", f"-pq1.414a{vol:.6g}", "-Q", str(smesh)], timeout)
     if rc == "timeout":
         return {"status": f"timeout {timeout:g}s"}
     if rc != 0:
