@@ -318,3 +318,15 @@ TEST(MesherErrors, MeshingFailureNamesTheStageAndThePlace) {
   Result r = mesher(kSrc + "examples/in2d/lens.in2d --max-front-steps 10 -o " + tmp("ff.vol").string());
   EXPECT_TRUE(std::regex_search(r.err, std::regex("\nfront +[0-9]+ triangles .* failed\n"))) << r.err;
 }
+
+TEST(MesherErrors, NoOutputAndUnknownInputAreUsageErrors) {
+  Result r = mesher(kSrc + "examples/in2d/lens.in2d");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("mesher: error: no output: give -o FILE (or --report FILE.json)"), std::string::npos) << r.err;
+  const fs::path f = tmp("notes.txt");
+  std::ofstream(f) << "hello\n";
+  r = mesher(f.string() + " -o " + tmp("n.vol").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(f.string() + ":1:1: error: not a CSG (.geo) or 2D (.in2d) geometry"), std::string::npos)
+      << r.err;
+}
