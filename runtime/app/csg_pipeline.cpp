@@ -14,6 +14,7 @@
 #include "io/write_mesh.h"
 #include "check/mesh_check.h"
 #include "surface/mesh_surfaces.h"
+#include "app/volume_stage.h"
 
 namespace mg::app {
 namespace {
@@ -130,7 +131,8 @@ int run_csg(const Options& o, Report& rep) {
     std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
     return 2;
   }
-  const bool want_surface = o.stage == Stage::Surface;
+  const bool want_volume = o.stage == Stage::Volume;
+  const bool want_surface = o.stage == Stage::Surface || want_volume;
   for (const std::string& f : o.outputs)
     if (!want_surface && io::format_of(f) != io::MeshFormat::Vtu) {
       std::cerr << "mesher: error: output '" << f
@@ -140,7 +142,7 @@ int run_csg(const Options& o, Report& rep) {
   const bool want_edges = o.stage == Stage::Edges || want_surface;
   rep.set("input", o.input);
   rep.set("dimension", 3);
-  rep.set("stage", want_surface ? "surface" : want_edges ? "edges" : "points");
+  rep.set("stage", want_volume ? "volume" : want_surface ? "surface" : want_edges ? "edges" : "points");
   StageTimes times;
 
   auto t = std::chrono::steady_clock::now();
@@ -190,6 +192,7 @@ int run_csg(const Options& o, Report& rep) {
     return 1;
   }
 
+  if (want_volume) return run_volume_stage(o, g, es, times, rep);
   if (want_surface) return run_surface_stage(o, g, es, times, rep);
 
   t = std::chrono::steady_clock::now();

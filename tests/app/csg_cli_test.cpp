@@ -1,7 +1,7 @@
 // mesher on CSG geometry files (issue 4): --stage points and --stage edges
 // write the special points and edges as .vtu and a JSON report; --stage
 // surface (issue 5) the checked surface mesh in any mesh format; bad files
-// exit 2 with file:line:col; the volume stage is refused.
+// exit 2 with file:line:col; the volume stage writes a checked mesh or nothing.
 #include <gtest/gtest.h>
 
 #include "run_mesher.h"
@@ -80,11 +80,24 @@ TEST(MesherCsg, BadGeometryExitsTwoWithItsLocation) {
   EXPECT_FALSE(fs::exists(tmp("bad.vtu")));
 }
 
-TEST(MesherCsg, LaterStagesAndOtherFormatsAreRefused) {
-  Result r = mesher(kGeo + "cube.geo --stage volume -o " + tmp("c.vtu").string());
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("--stage volume is not built yet"), std::string::npos) << r.err;
-  r = mesher(kGeo + "cube.geo --stage edges -o " + tmp("c.vol").string());
+// The volume stage (the default) either writes a mesh that passes
+// `mesher --check`, or exits 1 naming the stage, writing nothing.
+TEST(MesherCsg, VolumeStageWritesACheckedMeshOrNothing) {
+  const fs::path out = tmp("cube_volume.vol");
+  Result r = mesher(kGeo + "cube.geo -h 4 --quiet -o " + out.string());
+  if (r.status == 0) {
+    ASSERT_TRUE(fs::exists(out));
+    Result c = mesher("--check " + out.string());
+    EXPECT_EQ(c.status, 0) << c.out << c.err;
+  } else {
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("mesher: error: volume: domain 1:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(MesherCsg, EdgeStageWritesOnlyVtu) {
+  Result r = mesher(kGeo + "cube.geo --stage edges -o " + tmp("c.vol").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("only .vtu"), std::string::npos) << r.err;
   r = mesher(kGeo + "cube.geo --stage edges");

@@ -1,0 +1,139 @@
+#include "app/volume_stage.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+
+#include "app/progress.h"
+#include "check/mesh_check.h"
+#include "check/quality.h"
+#include "front3d/volume_mesher.h"
+#include "improve/volume_improve.h"
+#include "io/write_mesh.h"
+#include "size3d/size_field3d.h"
+#include "surface/mesh_surfaces.h"
+
+namespace mg::app {
+namespace {
+
+std::string volume_json(const Mesh& m, const check::TetQuality& q) {
+  // check::to_json has issue 6's field names; add the point count.
+  std::string s = check::to_json(q);
+  return "{\"points\": " + std::to_string(m.num_points()) + ", " + s.substr(1);
+}
+
+}  // namespace
+
+int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
+                     Report& rep) {
+  auto failed = [&](const std::string& what) {
+    std::cerr << "mesher: error: " << what << "\n";
+    rep.set_json("timings_s", times.to_json());
+    rep.set("ok", false);
+    rep.set("error", what);
+    return 1;
+  };
+
+  // One size field for faces and tets, so the front meets the surface mesh
+  // with matching lengths (section 6).
+  size3d::SizeOptions zo;
+  zo.maxh = o.maxh;
+  zo.grading = o.grading;
+  zo.curvature_safety = o.curvature_safety;
+  Progress size_stage("size field", o, "sources", &times);
+  const size3d::SizeField3d field(g, es, zo);
+  size_stage.done(field.num_sources());
+
+  surface::SurfaceOptions so;
+  so.maxh = o.maxh;
+  so.grading = o.grading;
+  so.curvature_safety = o.curvature_safety;
+  so.optimize_steps = o.optimize_steps;
+  so.interpret = o.interpret;
+  Progress surf("surface", o, "triangles", &times);
+  so.progress = [&](long long n) { surf.update(n); };
+  surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
+  if (!sr.ok) return failed("surface: " + sr.error);
+  surf.done(sr.mesh.num_triangles());
+  Mesh& m = sr.mesh;
+  {
+    Progress chk("surface check", o, "triangles", &times);
+    const check::Report cr = check::check_surface_mesh(m);
+    if (!cr.ok) return failed("surface: the surface mesh failed its own check: " + cr.to_string());
+    Index where = -1;
+    const auto bb = m.bounding_box();
+    const double diag = std::hypot(bb[1][0] - bb[0][0], bb[1][1] - bb[0][1], bb[1][2] - bb[0][2]);
+    const double dist = surface::max_surface_distance(g, m, &where);
+    if (!(dist <= 1e-10 * diag)) {
+      const Vec3& p = m.point(where);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "surface: point %d at (%.12g, %.12g, %.12g) is %.3g off its surface", where,
+                    p[0], p[1], p[2], dist);
+      return failed(buf);
+    }
+    chk.done(m.num_triangles());
+  }
+  rep.set_json("surface", "{\"faces\": " + std::to_string(m.num_face_descriptors()) + ", \"triangles\": " +
+                              std::to_string(m.num_triangles()) + ", \"min_angle\": " +
+                              json_number(sr.stats.min_angle) + ", \"closed\": true}");
+
+  // mg::Vec3 (mesh) is an array, csg::Vec3 an Eigen vector.
+  const std::function<double(const mg::Vec3&)> h = [&field](const mg::Vec3& x) {
+    return field.h(csg::Vec3(x[0], x[1], x[2]));
+  };
+  front3d::VolumeOptions vo;
+  vo.interpret = o.interpret;
+  Progress front("volume front", o, "tets", &times);
+  vo.progress = [&](long long n) { front.update(n); };
+  const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
+  if (!vr.ok) return failed("volume: " + vr.error);
+  front.done(m.num_tets());
+
+  if (o.optimize_steps > 0) {
+    Progress imp("volume improve", o, "sweeps", &times);
+    improve::VolumeImproveOptions io;
+    io.sweeps = o.optimize_steps;
+    const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
+    imp.done(is.sweeps);
+    rep.set_json("volume_improve",
+                 "{\"min_dihedral_before\": " + json_number(is.min_dihedral_before) +
+                     ", \"min_dihedral_after\": " + json_number(is.min_dihedral_after) +
+                     ", \"radius_ratio_mean_before\": " + json_number(is.radius_ratio_mean_before) +
+                     ", \"radius_ratio_mean_after\": " + json_number(is.radius_ratio_mean_after) +
+                     ", \"moves\": " + std::to_string(is.moves) + ", \"swaps23\": " + std::to_string(is.swaps23) +
+                     ", \"swaps32\": " + std::to_string(is.swaps32) +
+                     ", \"edge_removals\": " + std::to_string(is.edge_removals) + "}");
+  }
+
+  {
+    // Never write an invalid mesh (issue 6, "Checks the mesher itself makes").
+    Progress chk("volume check", o, "tets", &times);
+    const check::Report cr = check::check_volume_mesh(m);
+    if (!cr.ok) return failed("volume: the tet mesh failed its own check: " + cr.to_string());
+    chk.done(m.num_tets());
+  }
+  rep.set_json("volume", volume_json(m, check::tet_mesh_quality(m)));
+
+  Progress write("write", o, "files", &times);
+  io::WriteOptions wo;
+  wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
+  long long nfiles = 0;
+  for (const std::string& f : o.outputs) {
+    io::write_mesh(m, f, wo);
+    ++nfiles;
+  }
+  write.done(nfiles);
+
+  const Summary sum = summarize(m, times);
+  rep.set("ok", true);
+  add_to_report(sum, rep);
+  rep.set_json("timings_s", times.to_json());
+  if (!o.quiet) {
+    std::cerr << to_text(sum, o.input);
+    for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
+  }
+  return 0;
+}
+
+}  // namespace mg::app
