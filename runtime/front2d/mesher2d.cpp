@@ -72,6 +72,7 @@ class PlaneMesher {
   void gather(int base);
   void apply(const Rule& rule, const Candidate& c, int cls);
   bool repair(int base, int max_level);
+  bool clip_small_loop(int base);
   void index_triangle(int t);
   void finish();
 
@@ -347,6 +348,76 @@ bool PlaneMesher::repair(int base, int max_level) {
   return true;
 }
 
+// Last fallback before the wide repairs: when the base lies on a small closed
+// front loop (at most kMaxLoop segments, all in the environment) that no rule
+// fills - e.g. a concave quadrilateral dart - cut off the loop's best ear:
+// the triangle of two consecutive loop segments that is positively
+// oriented, holds no other front point inside or on it, and whose new edge
+// meets no front segment (the same exact tests as RealValidator). Ears are
+// chosen by shape; one per call, the main loop continues with the rest.
+bool PlaneMesher::clip_small_loop(int base) {
+  constexpr int kMaxLoop = 8;
+  const FrontSegment bs = front_.segment(base);
+  // The loop through the base, followed along the environment's faces.
+  std::vector<int> loop = {bs.a, bs.b};
+  while (true) {
+    const int cur = loop.back();
+    int next = -1, found = 0;
+    for (int f = 0; f < env_.nfaces(); ++f) {
+      const int* fp = env_.face(f);
+      if (env_global_[fp[0]] == cur) next = env_global_[fp[1]], ++found;
+    }
+    if (found != 1) return false;  // open in the environment, or a pinch point
+    if (next == bs.a) break;
+    if (static_cast<int>(loop.size()) >= kMaxLoop) return false;
+    if (std::find(loop.begin(), loop.end(), next) != loop.end()) return false;
+    loop.push_back(next);
+  }
+  const int n = static_cast<int>(loop.size());
+  const std::vector<double>& xy = res_.xy;
+  int best = -1;
+  double best_q = 0;
+  for (int i = 0; i < n; ++i) {
+    const int a = loop[(i + n - 1) % n], b = loop[i], c = loop[(i + 1) % n];
+    const double *pa = &xy[2 * a], *pb = &xy[2 * b], *pc = &xy[2 * c];
+    if (pred::orient2d(pa, pb, pc) <= 0) continue;
+    // Inside the gathered square, so no front segment outside the
+    // environment can meet the triangle.
+    if (gbox_.outside(pa) || gbox_.outside(pb) || gbox_.outside(pc)) continue;
+    bool ok = true;
+    for (int q = 0; q < env_.npoints() && ok; ++q) {
+      const int g = env_global_[q];
+      if (g == a || g == b || g == c) continue;
+      ok = geom::point_in_triangle_2d(&xy[2 * g], pa, pb, pc) == geom::Location::Outside;
+    }
+    // The new edge a-c against every front segment (the two consumed ones
+    // share an end with it and meet it only there: Touch).
+    for (int f = 0; f < env_.nfaces() && ok; ++f) {
+      const int* fp = env_.face(f);
+      const int u = env_global_[fp[0]], w = env_global_[fp[1]];
+      if (u == c && w == a) continue;  // the loop is a triangle: its last side
+      const int shared = (u == a || u == c) + (w == a || w == c);
+      const geom::SegSeg ss = geom::segment_segment_2d(pa, pc, &xy[2 * u], &xy[2 * w]);
+      ok = shared == 1 ? ss == geom::SegSeg::Touch : shared == 0 && ss == geom::SegSeg::Disjoint;
+    }
+    if (!ok) continue;
+    const double q = triangle_shape(pa, pb, pc);
+    if (best < 0 || q > best_q) best = i, best_q = q;
+  }
+  if (best < 0) return false;
+  const int a = loop[(best + n - 1) % n], b = loop[best], c = loop[(best + 1) % n];
+  res_.triangles.insert(res_.triangles.end(), {a, b, c});
+  if (tri_tree_built_) index_triangle(static_cast<int>(tri_alive_.size()));
+  tri_alive_.push_back(1);
+  res_.triangle_rule.push_back(-1);
+  res_.triangle_class.push_back(opt_.max_class);
+  front_.remove(front_.find(a, b));
+  front_.remove(front_.find(b, c));
+  front_.add_or_cancel(a, c);
+  ++res_.stats.ears;
+  return true;
+}
+
 void PlaneMesher::index_triangle(int t) {
   double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
   for (int k = 0; k < 3; ++k) {
@@ -476,6 +547,7 @@ void PlaneMesher::run() {
         continue;
       }
     }
+    if (clip_small_loop(base)) continue;
     if (repair(base, 12)) continue;
     fail("no rule applies in the highest class and local repair gave up", base);
     break;

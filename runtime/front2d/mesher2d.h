@@ -62,6 +62,7 @@ struct Stats {
   long long class_raises = 0;
   long long repairs = 0;
   long long last_resort = 0;    // rules applied below the shape floor
+  long long ears = 0;           // triangles cut off small stuck loops (no rule)
   long long tree_visits = 0;    // search-tree nodes visited gathering environments
   long long gathered = 0;       // front segments gathered into environments
   long long max_env_points = 0;
@@ -78,7 +79,7 @@ struct Result {
   int stuck_class = 0;
   std::vector<double> xy;       // input points, then the new points
   std::vector<int> triangles;   // 3 per triangle, counterclockwise
-  std::vector<int> triangle_rule;   // per triangle: the rule that made it
+  std::vector<int> triangle_rule;   // per triangle: the rule that made it (-1: an ear of a stuck loop)
   std::vector<int> triangle_class;  // per triangle: the class it was made in
   Stats stats;
 };

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -97,35 +99,57 @@ TEST(Front2dSweep, TwoSquaresSteepGrading) {
 
 // Random stars with holes under h = h0 + slope * |x - x0| (x0 a random
 // point: a cone, the shape of a graded field around a small feature).
+struct GradedPolygon {
+  Input in;
+  SizeFunction h;
+  double slope = 0;
+};
+
+GradedPolygon graded_polygon(int seed) {
+  std::mt19937 rng(5000 + seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  std::vector<test::Loop> loops = {test::random_star(rng, 0, 0, 0.6, 1.0, 5 + seed % 9)};
+  if (seed % 3) {
+    test::Loop hole = test::random_star(rng, 0.1, 0.05, 0.12, 0.25, 5 + seed % 4);
+    std::reverse(hole.begin(), hole.end());
+    loops.push_back(hole);
+  }
+  GradedPolygon g;
+  g.slope = std::array<double, 4>{0.1, 0.3, 0.5, 0.8}[seed % 4];
+  const double slope = g.slope, h0 = seed % 2 ? 0.01 : 0.025, x0 = u(rng), y0 = u(rng);
+  g.h = [=](double x, double y) { return std::min(0.25, h0 + slope * std::hypot(x - x0, y - y0)); };
+  g.in = test::graded_polygon_input(loops, g.h);
+  return g;
+}
+
 TEST(Front2dSweep, RandomPolygonsUnderGradedSizes) {
   const int seeds = full_sweep() ? 400 : 40;
   int failures = 0;
   double worst = 90;
   for (int seed = 0; seed < seeds; ++seed) {
-    std::mt19937 rng(5000 + seed);
-    std::uniform_real_distribution<double> u(-0.5, 0.5);
-    std::vector<test::Loop> loops = {test::random_star(rng, 0, 0, 0.6, 1.0, 5 + seed % 9)};
-    if (seed % 3) {
-      test::Loop hole = test::random_star(rng, 0.1, 0.05, 0.12, 0.25, 5 + seed % 4);
-      std::reverse(hole.begin(), hole.end());
-      loops.push_back(hole);
-    }
-    const double slope = std::array<double, 4>{0.1, 0.3, 0.5, 0.8}[seed % 4];
-    const double h0 = seed % 2 ? 0.01 : 0.025, x0 = u(rng), y0 = u(rng);
-    const SizeFunction h = [=](double x, double y) { return std::min(0.25, h0 + slope * std::hypot(x - x0, y - y0)); };
-    const Input in = test::graded_polygon_input(loops, h);
-    const Result r = mesh_domain(in, h);
-    const auto ok = valid_and_exact(in, r);
+    const GradedPolygon g = graded_polygon(seed);
+    const Result r = mesh_domain(g.in, g.h);
+    const auto ok = valid_and_exact(g.in, r);
     if (!ok) {
       ++failures;
-      ADD_FAILURE() << "seed " << seed << " slope " << slope << ": " << ok.message();
+      ADD_FAILURE() << "seed " << seed << " slope " << g.slope << ": " << ok.message();
       continue;
     }
-    worst = std::min(worst, check::triangle_mesh_quality(to_mesh(in, r)).min_angle);
+    worst = std::min(worst, check::triangle_mesh_quality(to_mesh(g.in, r)).min_angle);
   }
   std::printf("graded random polygons: %d seeds, %d failed, worst min angle (before improvement) %.1f\n", seeds,
               failures, worst);
   EXPECT_EQ(failures, 0);
+}
+
+// Seed 143 of the full sweep (slope 0.8) ended in a concave 4-segment dart
+// that no rule fills and repairs kept recreating; the stuck small loop is
+// now closed by cutting off its ears (exact tests).
+TEST(Front2dSweep, StuckDartIsClosedByEars) {
+  const GradedPolygon g = graded_polygon(143);
+  const Result r = mesh_domain(g.in, g.h);
+  EXPECT_TRUE(valid_and_exact(g.in, r));
+  EXPECT_GT(r.stats.ears, 0);
 }
 
 }  // namespace
