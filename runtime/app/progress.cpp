@@ -37,8 +37,12 @@ Progress::Progress(std::string stage, ProgressMode mode, std::string unit, Stage
   start_ = last_print_ = last_check_ = std::chrono::steady_clock::now();
 }
 
-Progress::~Progress() {
-  if (!finished_ && mode_ != ProgressMode::Off) print(true, "  failed");
+Progress::~Progress() { fail(); }
+
+void Progress::fail() {
+  if (finished_) return;
+  finished_ = true;
+  if (mode_ != ProgressMode::Off) print(true, "  failed");
 }
 
 double Progress::elapsed() const { return seconds(std::chrono::steady_clock::now() - start_); }

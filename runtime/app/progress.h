@@ -48,6 +48,9 @@ class Progress {
     if (mode_ != ProgressMode::Off && ++calls_ >= stride_) tick();
   }
   void done(long long n);
+  // Ends the stage's line with "failed" now: call it before printing an
+  // error while the Progress is alive (on a terminal the line is open).
+  void fail();
   double elapsed() const;
   long long count() const { return count_; }
 
