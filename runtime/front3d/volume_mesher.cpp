@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "front3d/cavity_fill.h"
 #include "geom/predicates.h"
 
 namespace mg::front3d {
@@ -67,6 +68,9 @@ class DomainMesher {
   bool apply(const Candidate& c);
   void add_tet(const std::array<Index, 4>& t);
   bool repair(int face, int level);
+  // Closes the front component of `face` by a star (cavity_fill.h) if it has
+  // at most max_faces faces. -1: inconsistent front (fatal), 0: no, 1: done.
+  int fill_component(int face, size_t max_faces, double min_quality);
   Vec3 centroid(int f) const {
     const FrontFace& ff = front_.face(f);
     Vec3 c{0, 0, 0};
@@ -157,6 +161,58 @@ bool DomainMesher::repair(int face, int level) {
   return true;
 }
 
+int DomainMesher::fill_component(int face, size_t max_faces, double min_quality) {
+  // Breadth-first over shared edges: the neighbour across (u,v) holds (v,u).
+  std::vector<int> comp{face};
+  std::set<int> in{face};
+  std::vector<int> near;
+  for (size_t i = 0; i < comp.size(); ++i) {
+    const auto v = front_.face(comp[i]).v;
+    for (int e = 0; e < 3; ++e) {
+      const Index a = v[e], b = v[(e + 1) % 3];
+      near.clear();
+      tree_.query(work_.point(a).data(), work_.point(a).data(), near);
+      for (int g : near) {
+        if (in.count(g)) continue;
+        const auto& w = front_.face(g).v;
+        for (int k = 0; k < 3; ++k)
+          if (w[k] == b && w[(k + 1) % 3] == a) {
+            in.insert(g);
+            comp.push_back(g);
+            break;
+          }
+      }
+      if (comp.size() > max_faces) return 0;
+    }
+  }
+  std::vector<std::array<Index, 3>> faces, others;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int g : comp) {
+    faces.push_back(front_.face(g).v);
+    for (Index v : front_.face(g).v)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], work_.point(v)[k]);
+        hi[k] = std::max(hi[k], work_.point(v)[k]);
+      }
+  }
+  near.clear();
+  tree_.query(lo, hi, near);
+  for (int g : near)
+    if (!in.count(g)) others.push_back(front_.face(g).v);
+  const CavityFill fill = star_fill(work_, faces, others, min_quality);
+  if (!fill.ok) return 0;
+  const Index apex = fill.new_point ? work_.add_point(fill.x) : fill.apex;
+  for (const auto& f : faces) {
+    if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
+    const std::array<Index, 4> t = {f[0], f[1], f[2], apex};
+    add_tet(t);
+    for (const auto& tf : kTetFace)
+      if (!toggle(t[tf[0]], t[tf[2]], t[tf[1]])) return -1;
+  }
+  ++stats_.cavity_fills;
+  return 1;
+}
+
 bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long faces0 = front_.size();
   // Expected tets from the enclosed volume and the smallest h on the front.
@@ -174,7 +230,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long max_steps =
       opt_.max_steps > 0 ? opt_.max_steps
                          : static_cast<long long>(std::min(4e9, 30 * expected)) + 50 * faces0 + 10000;
-  const long long max_repairs = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + faces0 / 20;
+  const long long max_repairs = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + faces0 / 4;
   long long repairs = 0;
 
   for (long long steps = 0;; ++steps) {
@@ -207,17 +263,33 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       front_.requeue(f, cls + 1);
       continue;
     }
-    // Past the widest class: local repair, deeper each time at one place.
+    // Past the widest class: close a small cavity by a star of good tets;
+    // else local repair, deeper each time at one place; at the end a star
+    // of any positive tets.
+    where = centroid(f);
+    const int fill = fill_component(f, opt_.max_cavity_faces, opt_.cavity_quality);
+    if (fill < 0) {
+      error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
+              fmt(where);
+      return false;
+    }
+    if (fill > 0) continue;
     const auto& v = front_.face(f).v;
     const Index key = std::min({v[0], v[1], v[2]});
     const int level = ++repairs_at_[key];
-    where = centroid(f);
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
+      const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
+      if (last < 0) {
+        error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
+                fmt(where);
+        return false;
+      }
+      if (last > 0) continue;
       std::ostringstream s;
       s << "domain " << domain_ << ": the front is stuck at the face with corners "
         << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
         << fmt(work_.point(v[2])) << " (no rule applies in class " << cls << " after "
-        << repairs << " local repairs)";
+        << repairs << " local repairs; " << front_.size() << " front faces left)";
       error = s.str();
       return false;
     }

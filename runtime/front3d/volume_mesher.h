@@ -30,12 +30,17 @@ struct VolumeOptions {
   long long max_repairs = -1;  // per domain; -1: 20 + faces / 20
   int max_repair_level = 4;    // rings of tets removed around one stuck place
   long long max_steps = 0;     // per domain; 0: from the expected tet count
+  // A stuck face's front component of at most this many faces is closed by a
+  // star of tets (cavity_fill.h) if their radius ratios are >= cavity_quality.
+  size_t max_cavity_faces = 400;
+  double cavity_quality = 0.1;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
   std::function<void(long long tets)> progress;  // every ~1000 tets
 };
 
 struct VolumeStats {
   long long steps = 0, applied = 0, class_raises = 0, repairs = 0, removed_tets = 0;
+  long long cavity_fills = 0;
   long long tets = 0, points = 0;
   int highest_class = 1;
   int max_front = 0;

@@ -1,0 +1,182 @@
+// Unit tests of the 3D free-zone tests (exact hull construction, point and
+// triangle against a convex hull) on constructed degenerate configurations:
+// coplanar, touching, shared edge, shared corner; and of the front's
+// cancellation hash and the loose octree.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "front3d/box_tree3d.h"
+#include "front3d/free_zone3d.h"
+#include "front3d/front3d.h"
+#include "geom/intersect.h"
+
+namespace mg::front3d {
+namespace {
+
+// The unit cube's 8 corners (coplanar facets: each square is two or more
+// overlapping triangles).
+std::vector<double> cube_corners() {
+  std::vector<double> v;
+  for (int i = 0; i < 8; ++i) v.insert(v.end(), {double(i & 1), double((i >> 1) & 1), double(i >> 2)});
+  return v;
+}
+
+TEST(FreeZone, HullOfCubeCorners) {
+  auto h = convex_hull_3d(cube_corners());
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->xyz.size(), 24u);
+  const double in[3] = {0.5, 0.5, 0.5}, face[3] = {0.5, 0.5, 1}, corner[3] = {1, 1, 1},
+               edge[3] = {1, 0.5, 0}, out[3] = {0.5, 0.5, 1.0000001}, far[3] = {3, 3, 3};
+  EXPECT_TRUE(point_blocks(in, *h));
+  EXPECT_TRUE(point_blocks(face, *h));    // on a facet: in the closed hull
+  EXPECT_TRUE(point_blocks(corner, *h));
+  EXPECT_TRUE(point_blocks(edge, *h));
+  EXPECT_FALSE(point_blocks(out, *h));
+  EXPECT_FALSE(point_blocks(far, *h));
+  EXPECT_EQ(geom::point_in_convex_hull(in, *h), geom::Location::Inside);
+  EXPECT_EQ(geom::point_in_convex_hull(face, *h), geom::Location::Boundary);
+}
+
+TEST(FreeZone, HullDropsInnerPointsAndRejectsFlatSets) {
+  std::vector<double> v = cube_corners();
+  v.insert(v.end(), {0.5, 0.5, 0.5});  // strictly inside
+  v.insert(v.end(), {0.5, 0.5, 1.0});  // on a facet
+  auto h = convex_hull_3d(v);
+  ASSERT_TRUE(h);
+  // The inner point carries no facet; the facet point may (coplanar facets).
+  for (size_t i = 0; i < h->xyz.size(); i += 3)
+    EXPECT_FALSE(h->xyz[i] == 0.5 && h->xyz[i + 1] == 0.5 && h->xyz[i + 2] == 0.5);
+  // All coplanar: no volume.
+  const std::vector<double> flat = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.3, 0.2, 0};
+  EXPECT_FALSE(convex_hull_3d(flat));
+  // Collinear and repeated points.
+  const std::vector<double> line = {0, 0, 0, 1, 1, 1, 2, 2, 2, 1, 1, 1};
+  EXPECT_FALSE(convex_hull_3d(line));
+}
+
+TEST(FreeZone, TrianglesAgainstACube) {
+  auto h = convex_hull_3d(cube_corners());
+  ASSERT_TRUE(h);
+  auto blocks = [&](std::array<double, 9> t) {
+    const bool r = triangle_blocks(&t[0], &t[3], &t[6], *h);
+    // The prefilters of triangle_blocks agree with the full exact test.
+    EXPECT_EQ(r, geom::triangle_meets_convex_hull(&t[0], &t[3], &t[6], *h));
+    return r;
+  };
+  // Far away; through the middle; corner strictly inside.
+  EXPECT_FALSE(blocks({5, 5, 5, 6, 5, 5, 5, 6, 5}));
+  EXPECT_TRUE(blocks({-1, 0.5, 0.5, 2, 0.5, 0.5, 0.5, 0.6, 3}));
+  EXPECT_TRUE(blocks({0.5, 0.5, 0.5, 3, 3, 3, 3, 0, 3}));
+  // Coplanar with a facet, flat against it (overlapping it): touches only.
+  EXPECT_FALSE(blocks({0.2, 0.2, 1, 0.8, 0.2, 1, 0.5, 0.8, 1}));
+  EXPECT_FALSE(blocks({-1, -1, 0, 3, -1, 0, -1, 3, 0}));
+  // Shared edge, outward (a neighbour face beyond the edge): touches.
+  EXPECT_FALSE(blocks({0, 0, 0, 1, 0, 0, 0.5, -1, 0.5}));
+  EXPECT_FALSE(blocks({0, 0, 0, 1, 0, 0, 0.5, -1, 0}));   // coplanar continuation
+  // Shared edge, folded inward: meets the interior.
+  EXPECT_TRUE(blocks({0, 0, 0, 1, 0, 0, 0.5, 0.5, 0.5}));
+  // Shared corner, outside; through the corner into the cube.
+  EXPECT_FALSE(blocks({1, 1, 1, 2, 1, 1, 1, 2, 1}));
+  EXPECT_TRUE(blocks({1, 1, 1, 0.2, 0.3, 0.4, 2, 2, 0.5}));
+  EXPECT_FALSE(blocks({-1, 0, 1, 2, 0, 1, 0.5, -1, 2}));  // touches the edge y=0,z=1
+  // Every corner outside, edges outside, but the face cuts a corner off.
+  EXPECT_TRUE(blocks({1.5, 1.5, -0.3, 1.5, -0.3, 1.5, -0.3, 1.5, 1.5}));
+  // The plane x+y+z = 3 touches the cube at its corner (1,1,1) only.
+  EXPECT_FALSE(blocks({1.5, 1.5, 0, 1.5, 0, 1.5, 0, 1.5, 1.5}));
+  // Degenerate triangles: a segment through the interior; a point inside;
+  // a segment along an edge.
+  EXPECT_TRUE(blocks({-1, 0.5, 0.5, 2, 0.5, 0.5, 2, 0.5, 0.5}));
+  EXPECT_TRUE(blocks({0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5}));
+  EXPECT_FALSE(blocks({0, 0, 0, 1, 0, 0, 1, 0, 0}));
+}
+
+// Random triangles with lattice coordinates (many exact degeneracies)
+// against random lattice hulls: the prefilters never change the answer.
+TEST(FreeZone, PrefiltersAgreeWithFullTestOnLattice) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> c(0, 4);
+  int tested = 0, hits = 0;
+  for (int round = 0; round < 120; ++round) {
+    std::vector<double> pts;
+    for (int i = 0; i < 7; ++i)
+      for (int k = 0; k < 3; ++k) pts.push_back(c(rng));
+    auto h = convex_hull_3d(pts);
+    if (!h) continue;
+    for (int t = 0; t < 40; ++t) {
+      double tri[9];
+      for (double& x : tri) x = c(rng);
+      const bool full = geom::triangle_meets_convex_hull(tri, tri + 3, tri + 6, *h);
+      EXPECT_EQ(triangle_blocks(tri, tri + 3, tri + 6, *h), full);
+      ++tested;
+      hits += full;
+    }
+  }
+  EXPECT_GT(tested, 2000);
+  EXPECT_GT(hits, 200);
+}
+
+TEST(Front, CancellationAndOrder) {
+  Front f;
+  int a = -1, b = -1, c = -1, id = -1;
+  EXPECT_EQ(f.add(0, 1, 2, 1, &a), Front::Add::Added);
+  EXPECT_EQ(f.add(1, 2, 3, 2, &b), Front::Add::Added);
+  EXPECT_EQ(f.add(2, 3, 4, 1, &c), Front::Add::Added);
+  EXPECT_EQ(f.size(), 3);
+  EXPECT_EQ(f.find(1, 2, 0), a);  // rotations are the same face
+  EXPECT_EQ(f.find(0, 2, 1), -1); // the reverse is not
+  EXPECT_EQ(f.find_reverse(0, 2, 1), a);
+  EXPECT_EQ(f.add(2, 0, 1, 1, &id), Front::Add::Duplicate);
+  EXPECT_EQ(id, a);
+  // Lowest class first, FIFO within a class.
+  EXPECT_EQ(f.pop(), a);
+  EXPECT_EQ(f.pop(), c);
+  EXPECT_EQ(f.pop(), b);
+  EXPECT_EQ(f.pop(), -1);
+  f.requeue(b, 1);
+  f.requeue(a, 3);
+  EXPECT_EQ(f.pop(), b);
+  // Adding the reverse cancels both.
+  EXPECT_EQ(f.add(0, 2, 1, 1, &id), Front::Add::Cancelled);
+  EXPECT_EQ(id, a);
+  EXPECT_EQ(f.size(), 2);
+  EXPECT_EQ(f.find(0, 1, 2), -1);
+  EXPECT_EQ(f.pop(), -1);  // a's queue entry died with it; b, c are out
+}
+
+TEST(BoxTree3d, QueriesMatchBruteForce) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 10), s(0, 0.8);
+  BoxTree3d tree({0, 0, 0}, {10, 10, 10});
+  std::vector<std::array<double, 6>> box(2000);
+  std::vector<char> in(box.size(), 0);
+  for (size_t i = 0; i < box.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      box[i][k] = u(rng) - (i % 50 == 0 ? 5 : 0);  // some outside the root
+      box[i][3 + k] = box[i][k] + s(rng) * (i % 97 == 0 ? 10 : 1);
+    }
+    tree.insert(int(i), &box[i][0], &box[i][3]);
+    in[i] = 1;
+  }
+  for (size_t i = 0; i < box.size(); i += 3) tree.remove(int(i)), in[i] = 0;
+  for (int q = 0; q < 200; ++q) {
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) lo[k] = u(rng) - 1, hi[k] = lo[k] + s(rng) * 3;
+    std::vector<int> got;
+    tree.query(lo, hi, got);
+    std::sort(got.begin(), got.end());
+    std::vector<int> want;
+    for (size_t i = 0; i < box.size(); ++i) {
+      bool hit = in[i];
+      for (int k = 0; k < 3 && hit; ++k) hit = box[i][k] <= hi[k] && lo[k] <= box[i][3 + k];
+      if (hit) want.push_back(int(i));
+    }
+    EXPECT_EQ(got, want);
+  }
+  EXPECT_EQ(tree.size(), int(std::count(in.begin(), in.end(), 1)));
+}
+
+}  // namespace
+}  // namespace mg::front3d
