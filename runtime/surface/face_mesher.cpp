@@ -176,6 +176,7 @@ class FaceMesher {
   void gather(int base);
   void apply(const Rule& rule, const Candidate& c, int cls);
   bool repair(int base, int max_level);
+  bool close_small_loop(int base);
   void index_triangle(int t);
   int add_point(const Vec3& x) {
     pts_.push_back(x);
@@ -443,6 +444,84 @@ bool FaceMesher::repair(int base, int max_level) {
   return true;
 }
 
+// Last resort for a small hole no rule closes (a thin or reflex quad left
+// where fronts meet): if the base lies on a closed front loop of at most 8
+// segments with no other front point inside, triangulate the loop by ear
+// clipping in the reference plane (exact orientation and point-in-triangle
+// tests; of the valid ears the one with the best shape first), each
+// triangle also checked in 3D against the surface normals.
+bool FaceMesher::close_small_loop(int base) {
+  const Front3::Seg bs = front_.seg(base);
+  std::vector<int> loop = {local_of_[bs.a]};  // env indices (gather() just ran for base)
+  int cur = local_of_[bs.b];
+  const int start = loop[0];
+  int prev = start;
+  while (cur != start) {
+    if (loop.size() >= 8) return false;
+    loop.push_back(cur);
+    // At a pinch point (several segments leave cur) the loop bounding the
+    // region on the left goes on along the segment that turns most to the
+    // right: largest counterclockwise angle from the way back to prev.
+    int next = -1;
+    double best = -1;
+    const double* pc = env_.x(cur);
+    const double back = std::atan2(env_.x(prev)[1] - pc[1], env_.x(prev)[0] - pc[0]);
+    for (const int* f = env_.incident_begin(cur); f != env_.incident_end(cur); ++f) {
+      if (env_.face(*f)[0] != cur) continue;
+      const int w = env_.face(*f)[1];
+      double a = std::atan2(env_.x(w)[1] - pc[1], env_.x(w)[0] - pc[0]) - back;
+      while (a <= 0) a += 2 * M_PI;
+      while (a > 2 * M_PI) a -= 2 * M_PI;
+      if (a > best) best = a, next = w;
+    }
+    if (next < 0) return false;
+    prev = cur;
+    cur = next;
+  }
+  if (loop.size() < 3) return false;
+  std::vector<char> in_loop(env_.npoints(), 0);
+  for (int v : loop) in_loop[v] = 1;
+  // Is (a, b, c) a valid triangle: positive, no other environment point in
+  // or on it, not flipped against the surface in 3D. Its shape in *q.
+  auto ear_ok = [&](int a, int b, int c, double* q) {
+    const double *pa = env_.x(a), *pb = env_.x(b), *pc = env_.x(c);
+    if (pred::orient2d(pa, pb, pc) <= 0) return false;
+    for (int k = 0; k < env_.npoints(); ++k)
+      if (k != a && k != b && k != c && geom::point_in_triangle_2d(env_.x(k), pa, pb, pc) != geom::Location::Outside)
+        return false;
+    const Vec3 &A = pts_[env_global_[a]], &B = pts_[env_global_[b]], &C = pts_[env_global_[c]];
+    const Vec3 nt = (B - A).cross(C - A);
+    const double an = nt.norm();
+    for (int v : {a, b, c})
+      if (!(an > 0) || !(nt.dot(nrm_[env_global_[v]]) > 0.2 * an)) return false;
+    *q = front2d::triangle_shape(pa, pb, pc);
+    return true;
+  };
+  std::vector<std::array<int, 3>> ears;
+  std::vector<int> poly = loop;
+  while (poly.size() > 3) {
+    const int n = static_cast<int>(poly.size());
+    int best = -1;
+    double best_q = -1, q = 0;
+    for (int i = 0; i < n; ++i)
+      if (ear_ok(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n], &q) && q > best_q) best_q = q, best = i;
+    if (best < 0) return false;
+    ears.push_back({poly[(best + n - 1) % n], poly[best], poly[(best + 1) % n]});
+    poly.erase(poly.begin() + best);
+  }
+  double q = 0;
+  if (!ear_ok(poly[0], poly[1], poly[2], &q)) return false;
+  ears.push_back({poly[0], poly[1], poly[2]});
+  if (ears.size() != loop.size() - 2) return false;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const int s = front_.find(env_global_[loop[i]], env_global_[loop[(i + 1) % loop.size()]]);
+    assert(s >= 0);
+    front_.remove(s);
+  }
+  for (const auto& t : ears) add_triangle(env_global_[t[0]], env_global_[t[1]], env_global_[t[2]]);
+  return true;
+}
+
 // A piece without edges starts from one triangle of side h at p in the
 // tangent plane (projected onto the surface); its reversed sides are the front.
 bool FaceMesher::seed(const Vec3& p) {
@@ -508,7 +587,9 @@ void FaceMesher::run() {
       ++res_.stats.class_raises;
       continue;
     }
-    if (repair(base, 6)) continue;
+    // Stuck in the highest class: first accept triangles below the shape
+    // floor (a thin quad or triangle left between meeting fronts is closed at
+    // once; the improvement fixes its shape), then repair locally.
     if (so.min_shape > 0) {
       so.min_shape = 0;
       if (front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
@@ -517,6 +598,10 @@ void FaceMesher::run() {
         ++res_.stats.last_resort;
         continue;
       }
+    }
+    if (close_small_loop(base)) {
+      ++res_.stats.last_resort;
+      continue;
     }
     if (repair(base, 12)) continue;
     if (std::getenv("MG_SURF_DEBUG")) {
@@ -537,6 +622,10 @@ void FaceMesher::run() {
     if (tri_alive_[t]) tris.push_back(res_.triangles[t]);
   res_.triangles = std::move(tris);
   res_.ok = !failed && front_.empty();
+  if (std::getenv("MG_SURF_DEBUG"))
+    std::fprintf(stderr, "face %d surface %d: %zu triangles, %lld applied, %lld raises, %lld repairs, class %d\n", fi_,
+                 f_.surface, res_.triangles.size(), res_.stats.applied, res_.stats.class_raises, res_.stats.repairs,
+                 res_.stats.highest_class);
 }
 
 }  // namespace

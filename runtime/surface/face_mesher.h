@@ -15,8 +15,12 @@
 // flipped against the surface normals at its corners.
 //
 // Quality classes, the shape floor and local repair work as in the plane
-// (front2d/mesher2d.h); a face that cannot be finished fails with a message
-// naming the face and the stuck segment.
+// (front2d/mesher2d.h), except that a base stuck in the highest class first
+// tries the rules without shape floor, then closes a small front loop (at
+// most 8 segments, nothing inside) by ear clipping, and only then repairs;
+// a face that cannot be finished fails with a message naming the face and
+// the stuck segment. Diagnostics: MG_SURF_DEBUG=1 in the environment prints
+// per-face statistics and the environment of a base that gives up.
 #pragma once
 
 #include <array>
