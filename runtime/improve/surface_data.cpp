@@ -58,8 +58,7 @@ double normal_alignment(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3*
 
 using namespace surf;
 
-SurfaceTopology build_surface_topology(const SurfaceData& d) {
-  SurfaceTopology topo;
+void rebuild_stars(const SurfaceData& d, SurfaceTopology& topo) {
   const size_t np = size_t(d.num_points()), nt = size_t(d.num_triangles());
   topo.star_begin.assign(np + 1, 0);
   for (Index v : d.tri) topo.star_begin[size_t(v) + 1]++;
@@ -68,32 +67,80 @@ SurfaceTopology build_surface_topology(const SurfaceData& d) {
   std::vector<Index> fill(topo.star_begin.begin(), topo.star_begin.end() - 1);
   for (size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) topo.star[size_t(fill[size_t(d.tri[3 * t + size_t(k)])]++)] = Index(t);
-  // Neighbours: sort the directed edges by their undirected key.
-  struct E { std::uint64_t key; Index corner; };
-  std::vector<E> e;
-  e.reserve(d.tri.size());
-  for (size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k)
-      e.push_back({surface_edge_key(d.tri[3 * t + size_t(k)], d.tri[3 * t + size_t((k + 1) % 3)]), Index(3 * t + size_t(k))});
-  std::sort(e.begin(), e.end(), [](const E& a, const E& b) { return std::tie(a.key, a.corner) < std::tie(b.key, b.corner); });
+}
+
+SurfaceTopology build_surface_topology(const SurfaceData& d) {
+  SurfaceTopology topo;
+  rebuild_stars(d, topo);
+  // Neighbours from the stars (a handful of triangles each, no sorting):
+  // edge a->b of t has neighbour u iff u is the only other triangle of a's
+  // star with both a and b, and runs b->a.
   topo.nbr.assign(d.tri.size(), -1);
-  for (size_t i = 0; i < e.size();) {
-    size_t j = i;
-    while (j < e.size() && e[j].key == e[i].key) ++j;
-    if (j - i == 2) {
-      const Index c0 = e[i].corner, c1 = e[i + 1].corner;
-      const Index a0 = d.tri[size_t(c0)], a1 = d.tri[size_t(c1)];
-      if (a0 != a1) {  // opposite directions: consistently oriented
-        topo.nbr[size_t(c0)] = c1 / 3;
-        topo.nbr[size_t(c1)] = c0 / 3;
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Index a = d.v(t, k), b = d.v(t, (k + 1) % 3);
+      Index other = -1;
+      int count = 0;
+      bool opposite = false;
+      const Index* s = topo.star_of(a);
+      for (Index j = 0; j < topo.star_size(a); ++j) {
+        const Index u = s[j];
+        if (u == t) continue;
+        for (int m = 0; m < 3; ++m)
+          if (d.v(u, m) == b) {
+            ++count;
+            other = u;
+            opposite = d.v(u, (m + 1) % 3) == a;
+          }
       }
+      if (count == 1 && opposite) topo.nbr[3 * size_t(t) + size_t(k)] = other;
     }
-    i = j;
-  }
   return topo;
 }
 
-SurfaceData surface_data(const Mesh& m, const std::vector<char>& fixed, const FaceProjector& project) {
+bool fan_has_edge(const SurfaceData& d, const SurfaceTopology& topo, Index t, Index c, Index e) {
+  // Around c across the edges ending at c (edge (k+2)%3 of a triangle
+  // whose corner k is c), then, if the fan is open, the other way.
+  for (int dir = 0; dir < 2; ++dir) {
+    Index u = t;
+    for (int steps = 0; steps < 1000; ++steps) {
+      int k = 0;
+      while (d.v(u, k) != c) ++k;
+      if (d.v(u, (k + 1) % 3) == e || d.v(u, (k + 2) % 3) == e) return true;
+      u = topo.nbr[3 * size_t(u) + size_t(dir == 0 ? (k + 2) % 3 : k)];
+      if (u == t) return false;  // closed fan, all seen
+      if (u < 0) break;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+// p's star is one fan: closed, or open with both ends on unshared edges,
+// every triangle reached by walking across the shared edges at p.
+bool one_fan(const SurfaceData& d, const SurfaceTopology& topo, Index p) {
+  const Index n = topo.star_size(p);
+  const Index t0 = topo.star_of(p)[0];
+  Index seen = 1;
+  for (int dir = 0; dir < 2; ++dir) {
+    Index u = t0;
+    while (seen <= n) {
+      int k = 0;
+      while (d.v(u, k) != p) ++k;
+      u = topo.nbr[3 * size_t(u) + size_t(dir == 0 ? (k + 2) % 3 : k)];
+      if (u == t0) return seen == n;  // closed
+      if (u < 0) break;
+      ++seen;
+    }
+  }
+  return seen == n;
+}
+
+}  // namespace
+
+SurfaceData surface_data(const Mesh& m, const std::vector<char>& fixed, const FaceProjector& project,
+                         SurfaceTopology* topo_out) {
   SurfaceData d;
   d.x = m.points();
   d.tri.reserve(3 * size_t(m.num_triangles()));
@@ -103,13 +150,14 @@ SurfaceData surface_data(const Mesh& m, const std::vector<char>& fixed, const Fa
     d.face.push_back(t.face);
   }
   for (const Segment& s : m.segments()) d.segments.insert(surface_edge_key(s.v[0], s.v[1]));
-  for (Index t = 0; t < d.num_triangles(); ++t)
-    for (int k = 0; k < 3; ++k) d.edges.insert(surface_edge_key(d.v(t, k), d.v(t, (k + 1) % 3)));
-  const SurfaceTopology topo = build_surface_topology(d);
+  SurfaceTopology topo = build_surface_topology(d);
   const size_t np = size_t(d.num_points());
   d.movable.assign(np, 0);
+  d.one_fan.assign(np, 0);
   for (size_t p = 0; p < np; ++p) {
     const Index n = topo.star_size(Index(p));
+    if (n == 0) continue;
+    d.one_fan[p] = one_fan(d, topo, Index(p));
     if (n < 3 || (p < fixed.size() && fixed[p])) continue;
     const Index* s = topo.star_of(Index(p));
     bool ok = true;
@@ -153,6 +201,7 @@ SurfaceData surface_data(const Mesh& m, const std::vector<char>& fixed, const Fa
         if (d.v(t, k) == Index(p)) d.cn[3 * size_t(t) + size_t(k)] = n;
     }
   }
+  if (topo_out) *topo_out = std::move(topo);
   return d;
 }
 
@@ -167,9 +216,11 @@ void write_back(const SurfaceData& d, Mesh& m) {
 }
 
 double surface_min_angle(const SurfaceData& d) {
-  double m = 180;
-  for (Index t = 0; t < d.num_triangles(); ++t) m = std::min(m, min_angle_deg(d.p(d.v(t, 0)), d.p(d.v(t, 1)), d.p(d.v(t, 2))));
-  return d.num_triangles() ? m : 0.0;
+  // The smallest angle of a triangle is at most 60 degrees, where the sine
+  // is increasing: the smallest sine gives the smallest angle.
+  double m = 1;
+  for (Index t = 0; t < d.num_triangles(); ++t) m = std::min(m, min_angle_sine(d.p(d.v(t, 0)), d.p(d.v(t, 1)), d.p(d.v(t, 2))));
+  return d.num_triangles() ? std::asin(std::clamp(m, 0.0, 1.0)) * 180.0 / M_PI : 0.0;
 }
 
 double surface_min_normal_cos(const SurfaceData& d) {
@@ -188,7 +239,8 @@ std::vector<double> surface_node_sizes(const SurfaceData& d, const SizeAt& h) {
   return node_h;
 }
 
-double surface_functional(const SurfaceData& d, const std::vector<double>& node_h, const FunctionalOptions& o) {
+double surface_functional(const SurfaceData& d, const SurfaceTopology& topo, const std::vector<double>& node_h,
+                          const FunctionalOptions& o) {
   const double kScaleFree = 1.0 / (12.0 * std::sqrt(3.0));
   double err = 0;
   for (Index t = 0; t < d.num_triangles(); ++t) {
@@ -201,8 +253,12 @@ double surface_functional(const SurfaceData& d, const std::vector<double>& node_
     err += s;
   }
   if (o.edge_weight == 0) return err;
-  for (std::uint64_t key : d.edges) {  // each edge once
-    const Index u = Index(key >> 32), w = Index(key & 0xffffffffu);
+  for (Index t = 0; t < d.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+    // Each shared edge once (from its lower triangle), unshared ones too.
+    const Index nb = topo.nbr[3 * size_t(t) + size_t(k)];
+    if (nb >= 0 && nb < t) continue;
+    const Index u = d.v(t, k), w = d.v(t, (k + 1) % 3);
     const double he = 0.5 * (node_h[size_t(u)] + node_h[size_t(w)]);
     const double l = norm(sub(d.p(u), d.p(w)));
     if (l > 0 && he > 0) err += o.edge_weight * (he / l + l / he);

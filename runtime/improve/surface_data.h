@@ -29,8 +29,10 @@ struct SurfaceData {
   // Per point: 1 = may move (not fixed, all its triangles of one face, its
   // star a closed fan of consistently oriented triangles).
   std::vector<char> movable;
+  // Per point: its star is one fan (closed, or open between two unshared
+  // edges); swaps touch only such points (see fan_has_edge).
+  std::vector<char> one_fan;
   std::unordered_set<std::uint64_t> segments;  // never swapped
-  std::unordered_set<std::uint64_t> edges;     // all triangle edges (kept current by swaps)
 
   Index num_points() const { return Index(x.size()); }
   Index num_triangles() const { return Index(tri.size() / 3); }
@@ -51,10 +53,17 @@ struct SurfaceTopology {
 };
 
 SurfaceTopology build_surface_topology(const SurfaceData& d);
+// The stars only (after swaps, which keep nbr current): no sorting.
+void rebuild_stars(const SurfaceData& d, SurfaceTopology& topo);
 
 // Arrays of the surface triangles of m; corner normals from project (on a
-// copy: no point moves here). movable as described above.
-SurfaceData surface_data(const Mesh& m, const std::vector<char>& fixed, const FaceProjector& project);
+// copy: no point moves here). movable as described above. The topology
+// built on the way is returned in topo_out if given.
+SurfaceData surface_data(const Mesh& m, const std::vector<char>& fixed, const FaceProjector& project,
+                         SurfaceTopology* topo_out = nullptr);
+// Whether edge c-e exists, walking c's fan (d.one_fan[c]) from triangle t
+// (which contains c) across the neighbours.
+bool fan_has_edge(const SurfaceData& d, const SurfaceTopology& topo, Index t, Index c, Index e);
 // Writes points and triangles back (same counts; vertices rewritten, faces kept).
 void write_back(const SurfaceData& d, Mesh& m);
 
@@ -79,9 +88,11 @@ double normal_alignment(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3*
 double surface_min_angle(const SurfaceData& d);
 double surface_min_normal_cos(const SurfaceData& d);
 
-// err = sum_T shape(T) + w sum_e (h/l + l/h) in 3D, each edge once; node_h
+// err = sum_T shape(T) + w sum_e (h/l + l/h) in 3D, each edge once (topo's
+// neighbours current); node_h
 // per point (may be empty if the edge weight is 0).
-double surface_functional(const SurfaceData& d, const std::vector<double>& node_h, const FunctionalOptions& o);
+double surface_functional(const SurfaceData& d, const SurfaceTopology& topo, const std::vector<double>& node_h,
+                          const FunctionalOptions& o);
 std::vector<double> surface_node_sizes(const SurfaceData& d, const SizeAt& h);
 
 }  // namespace mg::improve

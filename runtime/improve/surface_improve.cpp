@@ -12,12 +12,12 @@ namespace mg::improve {
 SurfaceImproveStats improve_surface(Mesh& m, const std::vector<char>& fixed, const FaceProjector& project,
                                     const SizeAt& h, const SurfaceImproveOptions& o) {
   SurfaceImproveStats st;
-  SurfaceData d = surface_data(m, fixed, project);
-  SurfaceTopology topo = build_surface_topology(d);
-  SurfaceValence val = surface_valence(d);  // ideal counts from the input's angles
+  SurfaceTopology topo;
+  SurfaceData d = surface_data(m, fixed, project, &topo);
+  SurfaceValence val = surface_valence(d, topo);  // ideal counts from the input's angles
   const bool sizes = o.functional.edge_weight != 0;
   std::vector<double> node_h = sizes ? surface_node_sizes(d, h) : std::vector<double>();
-  st.functional_before = surface_functional(d, node_h, o.functional);
+  st.functional_before = surface_functional(d, topo, node_h, o.functional);
   st.min_angle_before = surface_min_angle(d);
   st.min_normal_cos_before = surface_min_normal_cos(d);
   st.valence_defect_before = valence_defect(val);
@@ -45,7 +45,7 @@ SurfaceImproveStats improve_surface(Mesh& m, const std::vector<char>& fixed, con
     }
   };
   auto fresh = [&] {
-    if (stale) topo = build_surface_topology(d);
+    if (stale) rebuild_stars(d, topo);
     stale = false;
   };
   for (int sweep = 0; sweep < o.sweeps; ++sweep) {
@@ -68,7 +68,8 @@ SurfaceImproveStats improve_surface(Mesh& m, const std::vector<char>& fixed, con
   // Moves can leave edges that an angle swap would now improve.
   if (o.sequence.empty() && o.sweeps > 0 && o.swap && o.swap_angle) swaps(false);
   if (sizes) node_h = surface_node_sizes(d, h);
-  st.functional_after = surface_functional(d, node_h, o.functional);
+  rebuild_stars(d, topo);
+  st.functional_after = surface_functional(d, topo, node_h, o.functional);
   st.min_angle_after = surface_min_angle(d);
   st.min_normal_cos_after = surface_min_normal_cos(d);
   st.valence_defect_after = valence_defect(val);

@@ -52,9 +52,11 @@ void place(SurfaceData& d, const SurfaceTopology& topo, Index p, const Vec3& q, 
 
 // Projects the tangent-plane candidate p + a e1 + b e2 and commits it if
 // valid and accept(q) says so. Returns whether it moved.
+// floor: the star's normal-alignment floor min(option, value before the
+// move); NaN until first needed (most candidates fail on the objective).
 template <class Accept>
-bool try_candidate(SurfaceData& d, const SurfaceTopology& topo, Index p, const Vec3& q0, double min_cos,
-                   const FaceProjector& project, Accept&& accept) {
+bool try_candidate(SurfaceData& d, const SurfaceTopology& topo, Index p, const Vec3& q0, double option_cos,
+                   double& floor, const FaceProjector& project, Accept&& accept) {
   Vec3 q = q0;
   const Vec3 nq = project(d.face[size_t(topo.star_of(p)[0])], q);
   if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]) || q == d.p(p)) return false;
@@ -65,7 +67,9 @@ bool try_candidate(SurfaceData& d, const SurfaceTopology& topo, Index p, const V
   for (Index j = 0; j < topo.star_size(p); ++j) reach = std::max(reach, norm(sub(d.p(corner_of(d, s[j], p).b), d.p(p))));
   if (!(norm(sub(q, d.p(p))) < reach)) return false;
   // The objective first: it is cheaper and rejects most candidates.
-  if (!accept(q) || !surface_star_valid(d, topo, p, q, nq, min_cos)) return false;
+  if (!accept(q)) return false;
+  if (std::isnan(floor)) floor = std::min(option_cos, surface_star_alignment(d, topo, p));
+  if (!surface_star_valid(d, topo, p, q, nq, floor)) return false;
   place(d, topo, p, q, nq);
   return true;
 }
@@ -152,11 +156,11 @@ long long surface_laplace(SurfaceData& d, const SurfaceTopology& topo, const Sur
     Vec3 dir = sub({c[0] / topo.star_size(p), c[1] / topo.star_size(p), c[2] / topo.star_size(p)}, x0);
     const double dn = dot(dir, n);
     for (int i = 0; i < 3; ++i) dir[size_t(i)] -= dn * n[size_t(i)];  // tangential part
-    const double min_cos = std::min(ctx.min_normal_cos, surface_star_alignment(d, topo, p));
+    double floor = std::numeric_limits<double>::quiet_NaN();
     double step = 1;
     for (int tries = 0; tries < 5; ++tries, step *= 0.5) {
       const Vec3 q{x0[0] + step * dir[0], x0[1] + step * dir[1], x0[2] + step * dir[2]};
-      if (try_candidate(d, topo, p, q, min_cos, ctx.project, [](const Vec3&) { return true; })) {
+      if (try_candidate(d, topo, p, q, ctx.min_normal_cos, floor, ctx.project, [](const Vec3&) { return true; })) {
         ++moved;
         break;
       }
@@ -167,14 +171,13 @@ long long surface_laplace(SurfaceData& d, const SurfaceTopology& topo, const Sur
 
 long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const std::vector<double>& node_h,
                            const FunctionalOptions& o, const SurfaceMoveContext& ctx) {
+  const double options_skip = 1e-4;  // relative decrease of the star's err not worth a move
   long long moved = 0;
   std::vector<double> ring;  // 2D coordinates of (b, c) per star triangle
   std::vector<double> ring_h;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (!d.movable[size_t(p)]) continue;
     const Vec3 x0 = d.p(p);
-    const double f0 = surface_star_functional(d, topo, node_h, o, p, x0);
-    if (!std::isfinite(f0)) continue;
     // The star mapped into the tangent plane at p (orthogonal projection).
     Vec3 e1, e2;
     tangent_frame(point_normal(d, topo, p), e1, e2);
@@ -205,7 +208,8 @@ long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const st
     const double len = star_length(d, topo, p);
     const double a0[2] = {0, 0};
     double g[2];
-    if (!std::isfinite(grad2d(a0, g))) continue;
+    const double f2 = grad2d(a0, g);
+    if (!std::isfinite(f2)) continue;
     const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1]);
     if (!(gn > 0) || !(len > 0)) continue;
     // Newton with the Hessian from forward differences of the gradient.
@@ -222,15 +226,20 @@ long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const st
         dir[1] = -(h00 * g[1] - h01 * g[0]) / det;
       }
     }
+    // Nearly at the minimum (the model's decrease -g.dir/2 is tiny, as for
+    // most points in later sweeps): no projection, no 3D evaluation.
+    if (-(g[0] * dir[0] + g[1] * dir[1]) < 2 * options_skip * f2) continue;
     const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1]);
     if (dn > 0.5 * len) dir[0] *= 0.5 * len / dn, dir[1] *= 0.5 * len / dn;  // stay inside the star
-    const double min_cos = std::min(ctx.min_normal_cos, surface_star_alignment(d, topo, p));
+    const double f0 = surface_star_functional(d, topo, node_h, o, p, x0);
+    if (!std::isfinite(f0)) continue;
+    double floor = std::numeric_limits<double>::quiet_NaN();
     double alpha = 1;
     for (int tries = 0; tries < 8; ++tries, alpha *= 0.5) {
       Vec3 q;
       for (int i = 0; i < 3; ++i)
         q[size_t(i)] = x0[size_t(i)] + alpha * (dir[0] * e1[size_t(i)] + dir[1] * e2[size_t(i)]);
-      if (try_candidate(d, topo, p, q, min_cos, ctx.project,
+      if (try_candidate(d, topo, p, q, ctx.min_normal_cos, floor, ctx.project,
                         [&](const Vec3& y) { return surface_star_functional(d, topo, node_h, o, p, y) < f0; })) {
         ++moved;
         break;
@@ -253,7 +262,7 @@ long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double bel
     if (start >= below_sine) continue;
     double best = start, shortest = 0;
     star_length(d, topo, p, &shortest);
-    const double min_cos = std::min(ctx.min_normal_cos, surface_star_alignment(d, topo, p));
+    double floor = std::numeric_limits<double>::quiet_NaN();
     // Each accepted candidate is committed (projected, valid), so the
     // search walks on the surface.
     for (double step = 0.25 * shortest; step > 2e-3 * shortest; step *= 0.5) {
@@ -267,7 +276,7 @@ long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double bel
           Vec3 q;
           for (int i = 0; i < 3; ++i) q[size_t(i)] = x0[size_t(i)] + step * (dir[0] * e1[size_t(i)] + dir[1] * e2[size_t(i)]);
           double a = 0;
-          if (try_candidate(d, topo, p, q, min_cos, ctx.project, [&](const Vec3& y) {
+          if (try_candidate(d, topo, p, q, ctx.min_normal_cos, floor, ctx.project, [&](const Vec3& y) {
                 a = star_min_sine(d, topo, p, y, best);
                 return a > best;
               })) {

@@ -42,10 +42,12 @@ double pair_after(const SurfaceData& d, const Quad& q) {
   return std::min(min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c)));
 }
 
-// Cheap structural conditions: one face, not a segment, c-e not an edge yet.
-bool allowed(const SurfaceData& d, const Quad& q) {
-  return q.c != q.e && d.face[size_t(q.t)] == d.face[size_t(q.u)] && !d.segments.count(surface_edge_key(q.a, q.b)) &&
-         !d.edges.count(surface_edge_key(q.c, q.e));
+// Structural conditions: one face, not a segment, all four points with a
+// single fan (so the walk below sees all of c's edges), c-e not an edge yet.
+bool allowed(const SurfaceData& d, const SurfaceTopology& topo, const Quad& q) {
+  return q.c != q.e && d.face[size_t(q.t)] == d.face[size_t(q.u)] && d.one_fan[size_t(q.a)] &&
+         d.one_fan[size_t(q.b)] && d.one_fan[size_t(q.c)] && d.one_fan[size_t(q.e)] &&
+         !d.segments.count(surface_edge_key(q.a, q.b)) && !fan_has_edge(d, topo, q.t, q.c, q.e);
 }
 
 // The geometric conditions of a swap (see surface_swap.h).
@@ -105,8 +107,6 @@ void do_swap(SurfaceData& d, SurfaceTopology& topo, const Quad& q) {
   topo.nbr[u3] = n_eb, topo.nbr[u3 + 1] = n_bc, topo.nbr[u3 + 2] = q.t;
   replace_nbr(topo, n_ae, q.u, q.t);
   replace_nbr(topo, n_bc, q.t, q.u);
-  d.edges.erase(surface_edge_key(q.a, q.b));
-  d.edges.insert(surface_edge_key(q.c, q.e));
 }
 
 }  // namespace
@@ -127,6 +127,10 @@ int SurfaceValence::ideal_of(Index p, Index f) const {
 
 SurfaceValence surface_valence(const SurfaceData& d) {
   const SurfaceTopology topo = build_surface_topology(d);
+  return surface_valence(d, topo);
+}
+
+SurfaceValence surface_valence(const SurfaceData& d, const SurfaceTopology& topo) {
   SurfaceValence val;
   val.begin.assign(size_t(d.num_points()) + 1, 0);
   std::vector<double> angle;
@@ -167,7 +171,7 @@ long long surface_swap_valence_pass(SurfaceData& d, SurfaceTopology& topo, Surfa
   for (Index t = 0; t < d.num_triangles(); ++t)
     for (int k = 0; k < 3; ++k) {
       Quad q;
-      if (!quad_of(d, topo, t, k, q) || !allowed(d, q)) continue;
+      if (!quad_of(d, topo, t, k, q) || q.c == q.e || d.face[size_t(q.t)] != d.face[size_t(q.u)]) continue;
       const Index f = d.face[size_t(t)];
       int &na = val.count_of(q.a, f), &nb = val.count_of(q.b, f), &nc = val.count_of(q.c, f), &ne = val.count_of(q.e, f);
       auto sq = [](int x) { return x * x; };
@@ -177,7 +181,7 @@ long long surface_swap_valence_pass(SurfaceData& d, SurfaceTopology& topo, Surfa
       const int after = sq(na - 1 - ia) + sq(nb - 1 - ib) + sq(nc + 1 - ic) + sq(ne + 1 - ie);
       if (after >= before) continue;
       if (pair_after(d, q) < std::min(pair_before(d, q), r.valence_floor_sine)) continue;
-      if (!geometry_ok(d, q, r)) continue;
+      if (!allowed(d, topo, q) || !geometry_ok(d, q, r)) continue;
       do_swap(d, topo, q);
       na--, nb--, nc++, ne++;
       ++swaps;
@@ -198,7 +202,7 @@ long long surface_swap_angle_pass(SurfaceData& d, SurfaceTopology& topo, Surface
       const double s_u = min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c));
       // A margin so nearly cocircular pairs do not flip back and forth.
       if (!(std::min(s_t, s_u) > std::min(sine[size_t(q.t)], sine[size_t(q.u)]) + 1e-12)) continue;
-      if (!allowed(d, q)) continue;
+      if (!allowed(d, topo, q)) continue;
       const Index f = d.face[size_t(t)];
       int &na = val.count_of(q.a, f), &nb = val.count_of(q.b, f), &nc = val.count_of(q.c, f), &ne = val.count_of(q.e, f);
       if (std::min(sine[size_t(q.t)], sine[size_t(q.u)]) >= r.angle_valence_guard_sine) {

@@ -37,6 +37,7 @@ struct SurfaceValence {
   int ideal_of(Index p, Index f) const;
 };
 SurfaceValence surface_valence(const SurfaceData& d);
+SurfaceValence surface_valence(const SurfaceData& d, const SurfaceTopology& topo);  // topo's stars current
 long long valence_defect(const SurfaceValence& val);
 
 // One pass over all edges; neighbours in topo and the counts in val stay

@@ -216,10 +216,10 @@ TEST(SurfaceImprove, EachStepAloneKeepsTheRules) {
     SCOPED_TRACE(seq);
     expect_sound(r, {}, proj, dist, true);
     EXPECT_GT(r.st.swaps + r.st.moves, 0);
-    if (seq[0] == 'v') EXPECT_LT(r.st.valence_defect_after, r.st.valence_defect_before);
-    if (seq[0] == 'a') EXPECT_GT(r.st.min_angle_after, r.st.min_angle_before);
-    if (seq[0] == 'o') EXPECT_LT(r.st.functional_after, r.st.functional_before);
-    if (seq[0] == 'm') EXPECT_GT(r.st.min_angle_after, r.st.min_angle_before);
+    if (seq[0] == 'v') { EXPECT_LT(r.st.valence_defect_after, r.st.valence_defect_before); }
+    if (seq[0] == 'a') { EXPECT_GT(r.st.min_angle_after, r.st.min_angle_before); }
+    if (seq[0] == 'o') { EXPECT_LT(r.st.functional_after, r.st.functional_before); }
+    if (seq[0] == 'm') { EXPECT_GT(r.st.min_angle_after, r.st.min_angle_before); }
   }
 }
 
