@@ -850,7 +850,9 @@ def main():
         dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--", "runtime", "rules", "rulec",
                                 "generated", "grammar"], capture_output=True, text=True).stdout.strip()
         shown = mesher.relative_to(REPO) if mesher.is_absolute() and mesher.is_relative_to(REPO) else mesher
-        built = f"{shown} (working tree at {commit}" + (", with uncommitted changes)" if dirty else ")")
+        stamp = datetime.datetime.fromtimestamp(mesher.stat().st_mtime).strftime("%H:%M") if mesher.exists() else "?"
+        built = f"{shown} (built {stamp}; working tree at {commit} when run" + \
+                (", with uncommitted changes)" if dirty else ")")
     have_mesher = Path(mesher).exists()
     peers_ok = ensure_peers()
     tools = [t for t in a.tools.split(",") if t in TOOLS]

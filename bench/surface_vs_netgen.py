@@ -232,7 +232,9 @@ def main():
         mesher = Path(a.mesher) if a.mesher else REPO / "build-bench3d" / "bin" / "mesher"
         dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "--", "runtime", "rules", "rulec",
                                 "generated", "grammar"], capture_output=True, text=True).stdout.strip()
-        built = f"{mesher.relative_to(REPO) if mesher.is_relative_to(REPO) else mesher} (working tree at {commit}" + \
+        stamp = datetime.datetime.fromtimestamp(mesher.stat().st_mtime).strftime("%H:%M") if mesher.exists() else "?"
+        built = f"{mesher.relative_to(REPO) if mesher.is_relative_to(REPO) else mesher} (built {stamp}; working " \
+                f"tree at {commit} when run" + \
                 (", with uncommitted changes)" if dirty else ")")
     if not Path(mesher).exists():
         sys.exit(f"surface_vs_netgen: {mesher} not found; build it or pass --build / --mesher")
