@@ -154,3 +154,68 @@ TEST(SurfaceSwap, ValenceCountsStayCurrent) {
 
 }  // namespace
 }  // namespace mg::improve
+
+namespace mg::improve {
+namespace {
+
+using namespace test;
+
+// Two spheres of one face touching at one shared point (a non-manifold
+// vertex, two fans): that point never moves, no swap touches it, and every
+// edge stays shared by exactly two triangles.
+TEST(SurfaceSwap, NonManifoldVertexLeftAlone) {
+  Mesh a = icosphere(3);
+  const Index touch = 0;  // becomes the shared point
+  const Vec3 c0{0, 0, 0};
+  const Vec3 tp = a.point(touch);
+  const Vec3 c1{2 * tp[0], 2 * tp[1], 2 * tp[2]};  // second sphere's centre: touches at tp
+  Mesh b = icosphere(3);
+  const Index na = a.num_points();
+  std::vector<Index> map(size_t(b.num_points()));
+  for (Index p = 0; p < b.num_points(); ++p) {
+    // b moved by c1: its point -tp lands on tp.
+    const Vec3& q = b.point(p);
+    const Vec3 r{c1[0] + q[0], c1[1] + q[1], c1[2] + q[2]};
+    const bool at_touch = std::abs(r[0] - tp[0]) + std::abs(r[1] - tp[1]) + std::abs(r[2] - tp[2]) < 1e-12;
+    map[size_t(p)] = at_touch ? touch : a.add_point(r);
+  }
+  ASSERT_EQ(a.num_points(), na + b.num_points() - 1);
+  for (const Triangle& t : b.triangles()) a.add_triangle({{map[size_t(t.v[0])], map[size_t(t.v[1])], map[size_t(t.v[2])]}, 0, 0});
+  const FaceProjector proj = [c0, c1](int, Vec3& p) {
+    const double d0 = std::hypot(p[0] - c0[0], p[1] - c0[1], p[2] - c0[2]);
+    const double d1 = std::hypot(p[0] - c1[0], p[1] - c1[1], p[2] - c1[2]);
+    const Vec3& c = std::abs(d0 - 1) <= std::abs(d1 - 1) ? c0 : c1;
+    const double l = std::min(d0, d1) == d0 ? d0 : d1;
+    const Vec3 n{(p[0] - c[0]) / l, (p[1] - c[1]) / l, (p[2] - c[2]) / l};
+    p = {c[0] + n[0], c[1] + n[1], c[2] + n[2]};
+    return n;
+  };
+  std::vector<char> fixed;  // nothing fixed: the rule must come from the topology
+  Mesh m = a;
+  // Perturb all but the touching point, so there is work everywhere.
+  std::vector<char> keep(size_t(m.num_points()), 0);
+  keep[size_t(touch)] = 1;
+  perturb(m, keep, proj, 0.3 * mean_edge(m), 5);
+  const SurfaceData d = surface_data(m, fixed, proj);
+  EXPECT_FALSE(d.one_fan[size_t(touch)]);
+  EXPECT_FALSE(d.movable[size_t(touch)]);
+  std::vector<std::array<Index, 3>> star_before;
+  for (const Triangle& t : m.triangles())
+    if (t.v[0] == touch || t.v[1] == touch || t.v[2] == touch) star_before.push_back(t.v);
+  const Vec3 p_before = m.point(touch);
+  const SurfaceImproveStats st = improve_surface(m, fixed, proj, [](const Vec3&) { return 0.3; });
+  EXPECT_GT(st.swaps, 0);
+  EXPECT_GT(st.min_angle_after, st.min_angle_before);
+  EXPECT_EQ(m.point(touch), p_before);
+  std::vector<std::array<Index, 3>> star_after;
+  for (const Triangle& t : m.triangles())
+    if (t.v[0] == touch || t.v[1] == touch || t.v[2] == touch) star_after.push_back(t.v);
+  EXPECT_EQ(star_after, star_before);
+  std::map<std::pair<Index, Index>, int> uses;
+  for (const Triangle& t : m.triangles())
+    for (int k = 0; k < 3; ++k) uses[std::minmax(t.v[size_t(k)], t.v[size_t((k + 1) % 3)])]++;
+  for (const auto& [e, n] : uses) EXPECT_EQ(n, 2) << e.first << "-" << e.second;
+}
+
+}  // namespace
+}  // namespace mg::improve
