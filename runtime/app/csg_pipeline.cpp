@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/plane_pipeline.h"
+#include "app/progress.h"
 #include "csg/parse.h"
 #include "csg/special_points.h"
 #include "edges/edge_output.h"
@@ -62,14 +63,19 @@ std::string edge_list_json(const edges::EdgeSet& es) {
 int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
                       Report& rep) {
   auto t = std::chrono::steady_clock::now();
+  Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so;
+  so.progress = [&progress](long long triangles) { progress.update(triangles); };
   so.maxh = o.maxh;
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
   const surface::SurfaceResult sr = surface::mesh_surfaces(g, es, so);
-  times.add("surface", since(t));
+  if (sr.ok)
+    progress.done(sr.mesh.num_triangles());
+  else
+    progress.fail();
   const Mesh& m = sr.mesh;
   auto surface_json = [&](bool closed) {
     return "{\"faces\": " + std::to_string(m.num_face_descriptors()) + ", \"triangles\": " +
