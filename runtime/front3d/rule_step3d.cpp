@@ -216,6 +216,16 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
 // Validation in real coordinates, exact (the free zone test of section 5.2,
 // plus the conditions that make the mesh valid whatever the zone says).
 bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
+  blocker_ = kUnknown;
+  auto blocked = [&](int who, bool r) {
+    blocker_ = who;
+    return r;
+  };
+  // A front face through environment point lp (every front point has one).
+  auto point_face = [&](int lp) {
+    return env_.incident_begin(lp) != env_.incident_end(lp) ? env_face_[*env_.incident_begin(lp)]
+                                                            : kUnknown;
+  };
   const Candidate& c = s.cand;
   const int nzones = c.rule >= 0 ? set_->rules[c.rule].nzones : 0;
   auto X = [&](long id) -> const double* {
@@ -234,14 +244,15 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const double* x[4];
     for (int i = 0; i < 4; ++i) {
       x[i] = X(c.tets[e][i]);
-      if (!inside_box(x[i])) return reject(stats.real_rejects, 224);
+      if (!inside_box(x[i])) return blocked(kForever, reject(stats.real_rejects, 224));
     }
-    if (pred::orient3d(x[0], x[1], x[2], x[3]) <= 0) return reject(stats.real_rejects, 226);
+    if (pred::orient3d(x[0], x[1], x[2], x[3]) <= 0)
+      return blocked(kForever, reject(stats.real_rejects, 226));
     for (const auto& f : kTetFace) {
       const long a = c.tets[e][f[0]], b = c.tets[e][f[1]], cc = c.tets[e][f[2]];
-      if (a >= 0 && b >= 0 && cc >= 0 &&
-          front_.find(static_cast<Index>(a), static_cast<Index>(cc), static_cast<Index>(b)) >= 0)
-        return reject(stats.real_rejects, 231);
+      if (a < 0 || b < 0 || cc < 0) continue;
+      const int out = front_.find(static_cast<Index>(a), static_cast<Index>(cc), static_cast<Index>(b));
+      if (out >= 0) return blocked(out, reject(stats.real_rejects, 231));
     }
     std::vector<double> xyz;
     for (int i = 0; i < 4; ++i) xyz.insert(xyz.end(), x[i], x[i] + 3);
@@ -254,9 +265,9 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const Rule& rule = set_->rules[c.rule];
     const int b = rule.zone_first[z], e = rule.zone_first[z + 1];
     for (int k = b; k < e; ++k)
-      if (!inside_box(&s.zone[3 * k])) return reject(stats.zone_rejects, 243);
+      if (!inside_box(&s.zone[3 * k])) return blocked(kForever, reject(stats.zone_rejects, 243));
     auto hull = convex_hull_3d(std::span<const double>(&s.zone[3 * b], 3 * (e - b)));
-    if (!hull) return reject(stats.zone_rejects, 245);
+    if (!hull) return blocked(kForever, reject(stats.zone_rejects, 245));
     zones.push_back(std::move(*hull));
   }
   auto is_tet_vertex = [&](int e, Index g) {
@@ -274,9 +285,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const double* x = m_.point(g).data();
     if (!is_matched(lp))
       for (const auto& h : zones)
-        if (point_blocks(x, h)) return reject(stats.zone_rejects, 263);
+        if (point_blocks(x, h)) return blocked(point_face(lp), reject(stats.zone_rejects, 263));
     for (int e = 0; e < c.ntets; ++e)
-      if (!is_tet_vertex(e, g) && point_blocks(x, tets[e])) return reject(stats.real_rejects, 265);
+      if (!is_tet_vertex(e, g) && point_blocks(x, tets[e]))
+        return blocked(point_face(lp), reject(stats.real_rejects, 265));
   }
   // 4. Front triangles: none meets a zone part's or a new tet's interior.
   for (int lf = 0; lf < env_.nfaces(); ++lf) {
@@ -285,19 +297,9 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const double* b = m_.point(env_global_[v[1]]).data();
     const double* cc = m_.point(env_global_[v[2]]).data();
     for (const auto& h : zones)
-      if (triangle_blocks(a, b, cc, h)) {
-        if (debug_on()) {
-          std::fprintf(stderr, "  face %d (%d %d %d) ref:", lf, v[0], v[1], v[2]);
-          for (int i = 0; i < 3; ++i)
-            std::fprintf(stderr, " (%.3f %.3f %.3f)", env_.x(v[i])[0], env_.x(v[i])[1], env_.x(v[i])[2]);
-          std::fprintf(stderr, "\n  matched:");
-          for (int p = 0; p < s.match.npoints; ++p) std::fprintf(stderr, " %d", s.match.env_point[p]);
-          std::fprintf(stderr, "\n");
-        }
-        return reject(stats.zone_rejects, 274);
-      }
+      if (triangle_blocks(a, b, cc, h)) return blocked(env_face_[lf], reject(stats.zone_rejects, 274));
     for (const auto& h : tets)
-      if (triangle_blocks(a, b, cc, h)) return reject(stats.real_rejects, 276);
+      if (triangle_blocks(a, b, cc, h)) return blocked(env_face_[lf], reject(stats.real_rejects, 276));
   }
   // 5. The new front faces (tet faces the front does not cancel) cross no
   //    front triangle (coplanar overlaps included).
@@ -318,8 +320,6 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         const int* v = env_.face(lf);
         bool apart = false;  // disjoint boxes: no common point
         for (int k = 0; k < 3 && !apart; ++k) {
-          const double a = env_.x(v[0])[k], b = env_.x(v[1])[k], c = env_.x(v[2])[k];
-          (void)a, (void)b, (void)c;
           const double* p0 = m_.point(env_global_[v[0]]).data();
           const double* p1 = m_.point(env_global_[v[1]]).data();
           const double* p2 = m_.point(env_global_[v[2]]).data();
@@ -329,7 +329,8 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         const long is[3] = {env_global_[v[0]], env_global_[v[1]], env_global_[v[2]]};
         const double* sp[3] = {m_.point(is[0]).data(), m_.point(is[1]).data(),
                                m_.point(is[2]).data()};
-        if (geom::triangles_intersect(t, sp, id, is)) return reject(stats.real_rejects, 293);
+        if (geom::triangles_intersect(t, sp, id, is))
+          return blocked(env_face_[lf], reject(stats.real_rejects, 293));
       }
     }
   return true;
@@ -403,14 +404,47 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](int i, int j) { return scored[i].cand.score < scored[j].cand.score; });
+  // Rejections of this base face in earlier classes: the same match gives
+  // the same zone and tets (points do not move), so while its blocker is in
+  // the front it is blocked again.
+  Cache& cache = cache_[face];
+  const FrontFace& bf = front_.face(face);
+  if (cache.base != bf.v) {
+    cache.base = bf.v;
+    cache.rejected.clear();
+  }
   for (int i : order) {
+    const Scored& sc = scored[i];
+    Rejected key;
+    key.rule = sc.cand.rule;
+    key.n = sc.match.npoints;
+    for (int p = 0; p < key.n; ++p) key.pts[p] = env_global_[sc.match.env_point[p]];
+    bool known = false;
+    for (const Rejected& r : cache.rejected)
+      if (r.same_match(key)) {
+        known = r.blocker == kForever ||
+                (r.blocker >= 0 && front_.face(r.blocker).alive && front_.face(r.blocker).v == r.bv);
+        break;
+      }
+    if (known) {
+      ++stats.cached_rejects;
+      continue;
+    }
     if (debug_on())
       std::fprintf(stderr, "face %d cls %d: %s score %.3f q %.3f\n", face, cls,
-                   set_->rules[scored[i].cand.rule].name, scored[i].cand.score,
-                   scored[i].cand.min_quality);
-    if (validate(scored[i], stats)) {
-      out = scored[i].cand;
+                   set_->rules[sc.cand.rule].name, sc.cand.score, sc.cand.min_quality);
+    if (validate(sc, stats)) {
+      out = sc.cand;
+      cache_.erase(face);
       return true;
+    }
+    if (blocker_ != kUnknown) {
+      key.blocker = blocker_;
+      if (blocker_ >= 0) key.bv = front_.face(blocker_).v;
+      auto it = std::find_if(cache.rejected.begin(), cache.rejected.end(),
+                             [&](const Rejected& r) { return r.same_match(key); });
+      if (it != cache.rejected.end()) *it = key;
+      else cache.rejected.push_back(key);
     }
   }
   if (cls < opt_.fallback_class) return false;
@@ -424,6 +458,7 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
     if (validate(scored[i], stats)) {
       out = scored[i].cand;
       ++stats.fallbacks;
+      cache_.erase(face);
       return true;
     }
   return false;

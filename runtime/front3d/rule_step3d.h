@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <unordered_map>
 #include <vector>
 
 #include "front3d/box_tree3d.h"
@@ -36,6 +37,7 @@ struct StepStats {
   long long zone_rejects = 0, real_rejects = 0, quality_rejects = 0;
   long long max_env_points = 0;
   long long fallbacks = 0;       // steps done by the last resort
+  long long cached_rejects = 0;  // candidates skipped: blocked in an earlier class
 };
 
 // A chosen rule application in real coordinates. Tet vertex ids: >= 0 an
@@ -69,6 +71,26 @@ class RuleStep3d {
   void fallback(int cls, std::vector<Scored>& out);
   bool validate(const Scored& s, StepStats& stats);
   Vec3 to_real(const double* r) const;
+
+  static constexpr int kUnknown = -1, kForever = -2;
+  struct Rejected {
+    int rule = -1, n = 0;
+    Index pts[rules::kMaxPoints];
+    int blocker = kUnknown;            // front face, or kForever
+    std::array<Index, 3> bv{};         // its vertices (slots are reused)
+    bool same_match(const Rejected& o) const {
+      if (rule != o.rule || n != o.n) return false;
+      for (int i = 0; i < n; ++i)
+        if (pts[i] != o.pts[i]) return false;
+      return true;
+    }
+  };
+  struct Cache {
+    std::array<Index, 3> base{-1, -1, -1};
+    std::vector<Rejected> rejected;
+  };
+  std::unordered_map<int, Cache> cache_;  // per base face
+  int blocker_ = kUnknown;                // set by validate on rejection
 
   const Mesh& m_;
   const Front& front_;

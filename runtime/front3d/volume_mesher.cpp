@@ -260,7 +260,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     }
     if (cls < opt_.max_class) {
       ++stats_.class_raises;
-      front_.requeue(f, cls + 1);
+      front_.requeue(f, std::min(opt_.max_class, cls + opt_.class_step));
       continue;
     }
     // Past the widest class: close a small cavity by a star of good tets;

@@ -25,6 +25,7 @@ using SizeField3 = std::function<double(const Vec3&)>;
 
 struct VolumeOptions {
   int max_class = 10;          // highest quality class before local repair
+  int class_step = 1;          // classes a failing face moves up
   bool interpret = false;      // rule interpreter instead of generated matchers
   double reach = 2.2;          // environment half-box, in local h
   long long max_repairs = -1;  // per domain; -1: 20 + faces / 20

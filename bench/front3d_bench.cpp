@@ -1,0 +1,50 @@
+// The tetrahedral advancing front alone (issue 6, "Benchmarks"): tets per
+// second and time per tet on a cube (faces as n x n grids split by their
+// diagonals) and a sphere (subdivided icosahedron), at about 10k and 100k
+// tets, h = the surface's edge length. Surfaces from tests/front3d/surfaces.h.
+// Run: build/bench/front3d_bench [--benchmark_filter=10k]
+#include <benchmark/benchmark.h>
+
+#include "../tests/front3d/surfaces.h"
+#include "front3d/volume_mesher.h"
+
+namespace {
+
+void run(benchmark::State& state, const mg::Mesh& surface, double h) {
+  long long tets = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    mg::Mesh m = surface;
+    state.ResumeTiming();
+    const auto res = mg::front3d::mesh_volumes(m, [h](const mg::Vec3&) { return h; });
+    if (!res.ok) state.SkipWithError(res.error.c_str());
+    tets = m.num_tets();
+    benchmark::DoNotOptimize(m.tets().data());
+  }
+  state.counters["tets"] = static_cast<double>(tets);
+  state.counters["tets_per_s"] = benchmark::Counter(static_cast<double>(tets),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["us_per_tet"] = benchmark::Counter(
+      static_cast<double>(tets) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// About 7.3 n^3 tets for grid n (measured at n = 4).
+void BM_FrontCube(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  run(state, mg::front3d::test::cube_surface(n), 1.0 / n);
+}
+BENCHMARK(BM_FrontCube)->Name("BM_FrontCube/10k")->Arg(11)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrontCube)->Name("BM_FrontCube/100k")->Arg(24)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// Levels 3 and 4: about 9k and 75k tets.
+void BM_FrontSphere(benchmark::State& state) {
+  const mg::Mesh s = mg::front3d::test::sphere_surface(static_cast<int>(state.range(0)));
+  run(state, s, mg::front3d::test::mean_edge(s));
+}
+BENCHMARK(BM_FrontSphere)->Name("BM_FrontSphere/10k")->Arg(3)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrontSphere)->Name("BM_FrontSphere/100k")->Arg(4)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
