@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mg::improve {
 namespace {
@@ -67,9 +68,10 @@ bool solve_spd(const double H[3][3], const double* r, double* x) {
 namespace {
 
 // One Newton step with backtracking for point p (see smooth_gauss_seidel);
-// true if p moved, from local err f0 to f1.
+// true if p moved, from local err f0 to f1; m_cur is the star's worst
+// measure at p (NaN: not known yet), updated.
 bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std::vector<double>& node_h,
-                 const VolumeSmoothOptions& o, double len, double& f0, double& f1) {
+                 const VolumeSmoothOptions& o, double len, double& f0, double& f1, double& m_cur) {
   const VolumeFunctionalOptions& fo = o.functional;
   const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
   double g[3];
@@ -96,18 +98,23 @@ bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std
   const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
   if (dn > len / 3)
     for (int k = 0; k < 3; ++k) dir[k] *= len / 3 / dn;
-  const double m0 = star_measure_with(d, p, q0, o.measure);
-  const double need = std::min(m0, o.quality_floor);
+  // The star's worst measure at p (m_cur, NaN if not known yet: it is
+  // needed only once a candidate lowers err).
+  double need = std::numeric_limits<double>::quiet_NaN();
   double step = 1;
   for (int s = 0; s < o.line_search_steps; ++s, step *= 0.5) {
     const double q[3] = {q0[0] + step * dir[0], q0[1] + step * dir[1], q0[2] + step * dir[2]};
     if (q[0] == q0[0] && q[1] == q0[1] && q[2] == q0[2]) break;
     const double f = star_functional(d, nb, node_h, fo, p, q, nullptr);
     if (!(f < f0)) continue;
-    if (star_measure_with(d, p, q, o.measure) < need) continue;
+    if (!(m_cur == m_cur)) m_cur = star_measure_with(d, p, q0, o.measure);
+    if (!(need == need)) need = std::min(m_cur, o.quality_floor);
+    const double mq = star_measure_with(d, p, q, o.measure);
+    if (mq < need) continue;
     if (!star_valid_with(d, p, q)) continue;
     for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
     f1 = f;
+    m_cur = mq;
     return true;
   }
   return false;
@@ -132,9 +139,10 @@ long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, 
     if (!(len > 0)) continue;
     // Newton steps while err falls by more than a per mille.
     bool any = false;
+    double m_cur = std::numeric_limits<double>::quiet_NaN();
     for (int it = 0; it < o.newton_steps; ++it) {
       double f0 = 0, f1 = 0;
-      if (!newton_move(d, p, nb, node_h, o, len, f0, f1)) break;
+      if (!newton_move(d, p, nb, node_h, o, len, f0, f1, m_cur)) break;
       any = true;
       if (!(f1 < (1.0 - 1e-3) * f0)) break;
     }

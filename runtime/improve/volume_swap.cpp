@@ -115,7 +115,7 @@ bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o,
   for (Index x : d.star[size_t(e)])
     if (has(d.t(x), dtop)) return false;
   const double old_q = std::min(measure_of(d, t, o.measure, cache), measure_of(d, s, o.measure, cache));
-  const double old_sum = o.sum_criterion ? excess(d, T) + excess(d, d.t(s)) : 0.0;
+
   // (a, b, c, d) positive with e across: the tets (e, d, x, y) for the
   // directed edges (x, y) of (a, b, c) are positive when e-d crosses abc.
   const TetV n[3] = {{e, dtop, a, b}, {e, dtop, b, cc}, {e, dtop, cc, a}};
@@ -124,10 +124,13 @@ bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o,
     new_q = std::min(new_q, candidate(d, v, o.measure));
     if (new_q == kNone) return false;
   }
-  double new_sum = 0;
-  if (o.sum_criterion)
+  if (!(new_q > old_q + o.min_gain)) {
+    // The sums only where the worst measure alone does not decide.
+    if (!o.sum_criterion || !(new_q >= old_q)) return false;
+    double new_sum = 0;
     for (const TetV& v : n) new_sum += excess(d, v);
-  if (!better(new_q, new_sum, old_q, old_sum, o)) return false;
+    if (!better(new_q, new_sum, old_q, excess(d, T) + excess(d, d.t(s)), o)) return false;
+  }
   const int dom = d.domain[size_t(t)];
   d.remove_tet(t);
   d.remove_tet(s);
@@ -173,15 +176,11 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
   // The faces (a, b, r_i) go away: none may be protected.
   for (int i = 0; i < n; ++i)
     if (d.is_protected(a, b, r[i])) return false;
-  double old_q = 1e300, old_sum = 0;
-  for (int i = 0; i < n; ++i) {
-    old_q = std::min(old_q, measure_of(d, ring_t[i], o.measure, cache));
-    if (o.sum_criterion) old_sum += excess(d, d.t(ring_t[i]));
-  }
+  double old_q = 1e300;
+  for (int i = 0; i < n; ++i) old_q = std::min(old_q, measure_of(d, ring_t[i], o.measure, cache));
   // q(i, j, k), i < j < k: the tets (r_i, r_j, r_k, b) and (r_k, r_j, r_i, a)
   // (the ring runs counterclockwise seen from b).
-  // The sums (shape - 1) ride along: among triangulations with the same
-  // worst measure the DP keeps the one of smaller sum. q is evaluated
+  // q is evaluated
   // lazily (NaN = not yet): every triangulation has one triangle on each
   // ring edge (i, i+1), so if no triangle on some ring edge reaches old_q
   // the removal cannot be accepted and most of the triangles are never
@@ -197,7 +196,12 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
     const TetV tb{r[i], r[j], r[k], b}, ta{r[k], r[j], r[i], a};
     const double qb = candidate(d, tb, o.measure);
     v = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure));
-    qs[i][j][k] = v != kNone && o.sum_criterion ? excess(d, tb) + excess(d, ta) : 0.0;
+    qs[i][j][k] = kUnset;
+    return v;
+  };
+  auto QS = [&](int i, int j, int k) {  // sum of (shape - 1) of the pair, after Q
+    double& v = qs[i][j][k];
+    if (!(v == v)) v = excess(d, {r[i], r[j], r[k], b}) + excess(d, {r[k], r[j], r[i], a});
     return v;
   };
   for (int i = 0; i < n; ++i) {
@@ -215,25 +219,37 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
     for (int j = i + 1; j < n; ++j)
       for (int k = j + 1; k < n; ++k) Q(i, j, k);
   // best[i][j]: the best worst measure over triangulations of the polygon
-  // r_i .. r_j (closed by the chord i-j), sum[i][j] its sum; split[i][j]
-  // the apex k chosen.
+  // r_i .. r_j (closed by the chord i-j); split[i][j] the apex k chosen.
+  // With sums, among triangulations of the same worst measure the one of
+  // smaller sum of (shape - 1) (sum[i][j]); they are computed only where the
+  // worst measure alone does not decide.
   double best[16][16], sum[16][16];
   int split[16][16];
-  for (int len = 1; len < n; ++len)
-    for (int i = 0; i + len < n; ++i) {
-      const int j = i + len;
-      if (len == 1) { best[i][j] = 1e300, sum[i][j] = 0; continue; }
-      best[i][j] = kNone;
-      sum[i][j] = 0;
-      split[i][j] = -1;
-      for (int k = i + 1; k < j; ++k) {
-        const double v = std::min({q[i][k][j], best[i][k], best[k][j]});
-        if (v == kNone) continue;
-        const double s = qs[i][k][j] + sum[i][k] + sum[k][j];
-        if (v > best[i][j] || (v == best[i][j] && s < sum[i][j])) best[i][j] = v, sum[i][j] = s, split[i][j] = k;
+  auto dp = [&](bool sums) {
+    for (int len = 1; len < n; ++len)
+      for (int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        if (len == 1) { best[i][j] = 1e300, sum[i][j] = 0; continue; }
+        best[i][j] = kNone;
+        sum[i][j] = 0;
+        split[i][j] = -1;
+        for (int k = i + 1; k < j; ++k) {
+          const double v = std::min({q[i][k][j], best[i][k], best[k][j]});
+          if (v == kNone || v < best[i][j]) continue;
+          const double s = sums ? QS(i, k, j) + sum[i][k] + sum[k][j] : 0.0;
+          if (v > best[i][j] || s < sum[i][j]) best[i][j] = v, sum[i][j] = s, split[i][j] = k;
+        }
       }
-    }
-  if (best[0][n - 1] == kNone || !better(best[0][n - 1], sum[0][n - 1], old_q, old_sum, o)) return false;
+  };
+  dp(false);
+  if (best[0][n - 1] == kNone) return false;
+  if (!(best[0][n - 1] > old_q + o.min_gain)) {
+    if (!o.sum_criterion || !(best[0][n - 1] >= old_q)) return false;
+    dp(true);
+    double old_sum = 0;
+    for (int i = 0; i < n; ++i) old_sum += excess(d, d.t(ring_t[i]));
+    if (!better(best[0][n - 1], sum[0][n - 1], old_q, old_sum, o)) return false;
+  }
   // Collect the triangles of the best triangulation.
   std::vector<std::array<int, 3>> tris;
   std::vector<std::array<int, 2>> todo{{0, n - 1}};
