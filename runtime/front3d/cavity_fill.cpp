@@ -1,6 +1,7 @@
 #include "front3d/cavity_fill.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "front3d/free_zone3d.h"
@@ -68,6 +69,29 @@ CavityFill star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& fac
     for (int k = 0; k < 3; ++k) c[k] += m.point(v)[k] / static_cast<double>(verts.size());
   }
   cand.push_back({true, -1, c, 0});
+  // More new apexes: half way from the centroid to each vertex, and over
+  // each face's centroid along its (inward) normal at 0.3 and 0.6 of its
+  // size.
+  for (Index v : verts) {
+    Vec3 x;
+    for (int k = 0; k < 3; ++k) x[k] = 0.5 * (c[k] + m.point(v)[k]);
+    cand.push_back({true, -1, x, 0});
+  }
+  for (const auto& f : faces) {
+    const Vec3 &a = m.point(f[0]), &b = m.point(f[1]), &d = m.point(f[2]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                         u[0] * w[1] - u[1] * w[0]};
+    const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(nl > 0)) continue;
+    const double size = std::sqrt(nl);  // ~ edge length
+    for (double t : {0.3, 0.6}) {
+      Vec3 x;
+      for (int k = 0; k < 3; ++k) x[k] = (a[k] + b[k] + d[k]) / 3 + t * size * n[k] / nl;
+      cand.push_back({true, -1, x, 0});
+    }
+  }
   std::vector<Apex> good;
   for (Apex& a : cand) {
     a.q = cone_quality(m, faces, a);

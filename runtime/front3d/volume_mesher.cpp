@@ -301,6 +301,12 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
               fmt(where);
       return false;
     }
+    // The enlarged hole may now be a star (its removed tets shared vertices).
+    if (front_.face(f).alive && fill_component(f, opt_.max_cavity_faces, opt_.cavity_quality) < 0) {
+      error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
+              fmt(where);
+      return false;
+    }
   }
   return true;
 }
