@@ -5,6 +5,7 @@
 
 #include "edges/find_edges.h"
 #include "improve/surface_improve.h"
+#include "surface/coverage.h"
 #include "surface/edge_sizes.h"
 #include "surface/face_mesher.h"
 
@@ -157,6 +158,12 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       s.right = fe.size() > 1 ? fe[1] : -1;
       m.add_segment(s);
     }
+  }
+  // No face piece missed (surface/coverage.h).
+  if (res.error.empty()) {
+    const CoverageStats cov = check_coverage(g, m, field);
+    res.stats.coverage_samples = cov.samples;
+    if (cov.uncovered > 0) res.error = cov.first;
   }
   res.stats.min_angle_before = min_angle_degrees(m);
   res.stats.min_angle = res.stats.min_angle_before;

@@ -44,7 +44,8 @@ struct SurfaceStats {
   long long steps = 0, applied = 0, class_raises = 0, repairs = 0, last_resort = 0;
   long long tree_visits = 0, gathered = 0;
   int highest_class = 1;
-  int resubdivided_edges = 0;   // edges whose subdivision the faces' h changed
+  int resubdivided_edges = 0;
+  long coverage_samples = 0;    // samples of the missed-piece check (coverage.h)   // edges whose subdivision the faces' h changed
   double min_angle_before = 0;  // degrees, before improvement
   double min_angle = 0;         // degrees, of the final mesh
   bool improved = false;

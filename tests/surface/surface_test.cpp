@@ -16,6 +16,7 @@
 #include "edges/find_edges.h"
 #include "size3d/size_field3d.h"
 #include "surface/box_tree3.h"
+#include "surface/coverage.h"
 #include "surface/mesh_surfaces.h"
 
 namespace {
@@ -152,6 +153,27 @@ TEST(SurfaceMesh, TwoSeparateBallsInOneTloAreBothMeshed) {
   expect_valid(M, "two balls");
   EXPECT_EQ(M.r.mesh.num_face_descriptors(), 2);
   expect_area(M.r.mesh, 4 * M_PI * (1 + 2.25), 1, "two balls");
+}
+
+// The missed-piece check: silent on complete meshes, and it names the
+// place when a face piece has no triangles.
+TEST(SurfaceMesh, CoverageCheckFindsAMissingPiece) {
+  const Meshed M = mesh_text(
+      "algebraic3d\nsolid a = sphere (0, 0, 0; 1) or sphere (5, 0, 0; 1.5);\ntlo a;\n", 0.3);
+  ASSERT_TRUE(M.r.ok) << M.r.error;
+  EXPECT_GT(M.r.stats.coverage_samples, 50);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 0.3;
+  const mg::size3d::SizeField3d field(M.g, M.es, zo);
+  const mg::surface::CoverageStats full = mg::surface::check_coverage(M.g, M.r.mesh, field);
+  EXPECT_EQ(full.uncovered, 0) << full.first;
+  EXPECT_GT(full.samples, 50);
+  mg::Mesh cut = M.r.mesh;
+  for (int t = cut.num_triangles() - 1; t >= 0; --t)
+    if (cut.triangle(t).face == 1) cut.remove_triangle(t);
+  const mg::surface::CoverageStats missing = mg::surface::check_coverage(M.g, cut, field);
+  EXPECT_GT(missing.uncovered, 10);
+  EXPECT_NE(missing.first.find("a face piece was missed"), std::string::npos) << missing.first;
 }
 
 TEST(SurfaceMesh, CubeIsExactAndConforming) {

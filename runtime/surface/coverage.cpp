@@ -1,0 +1,123 @@
+#include "surface/coverage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include "edges/find_edges.h"
+#include "surface/box_tree3.h"
+#include "surface/faces.h"
+
+namespace mg::surface {
+namespace {
+
+// Distance from p to triangle abc (closest point by the region tests of
+// Ericson, Real-Time Collision Detection 5.1.5).
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double den = 1 / (va + vb + vc);
+  return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
+}
+
+Vec3 vec(const mg::Vec3& p) { return Vec3(p[0], p[1], p[2]); }
+
+}  // namespace
+
+CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d::SizeField3d& field,
+                             int samples_per_axis) {
+  CoverageStats st;
+  if (g.tlos.empty() || samples_per_axis < 2) return st;
+  Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
+  for (const csg::TopLevelObject& t : g.tlos) {
+    lo = lo.cwiseMin(t.bbox.lo);
+    hi = hi.cwiseMax(t.bbox.hi);
+  }
+  const double scale = edges::geometry_scale(g);
+  std::map<std::tuple<int, int, int>, int> face_of;
+  for (int f = 0; f < m.num_face_descriptors(); ++f) {
+    const FaceDescriptor& d = m.face_descriptor(f);
+    face_of[{d.surface, d.domain_in, d.domain_out}] = f;
+  }
+  BoxTree3 tree;
+  const Vec3 pad = Vec3::Constant(0.05 * (hi - lo).norm());
+  const Vec3 tlo = lo - pad, thi = hi + pad;
+  const double tl[3] = {tlo.x(), tlo.y(), tlo.z()}, th[3] = {thi.x(), thi.y(), thi.z()};
+  tree.reset(tl, th);
+  for (int t = 0; t < m.num_triangles(); ++t) {
+    double box[6] = {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY};
+    for (Index v : m.triangle(t).v)
+      for (int k = 0; k < 3; ++k) {
+        box[k] = std::min(box[k], m.point(v)[k]);
+        box[3 + k] = std::max(box[3 + k], m.point(v)[k]);
+      }
+    tree.insert(t, box);
+  }
+  const int n = samples_per_axis;
+  // Offset from the grid of the size field's samples, so both do not see
+  // the same points.
+  const Vec3 step = (hi - lo) / n;
+  const double cell = step.norm();
+  std::vector<int> near;
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    const csg::Surface& surf = g.surface(s);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          const Vec3 x0 = lo + Vec3((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z());
+          if (std::abs(surf.distance_bound(x0)) > cell) continue;
+          Vec3 x = x0;
+          if (!project_to_surface(surf, x, 1e-14 * scale) || (x - x0).norm() > cell) continue;
+          const Vec3 nrm = surf.gradient(x).normalized();
+          const double eps = 1e-7 * scale;
+          const int din = size3d::domain_at(g, x - eps * nrm), dout = size3d::domain_at(g, x + eps * nrm);
+          if (din == dout) continue;
+          ++st.samples;
+          const double tol = 0.5 * field.h_on_face(x, s, din, dout);
+          bool covered = false;
+          auto it = face_of.find({s, din, dout});
+          if (it != face_of.end()) {
+            const double q[6] = {x.x() - tol, x.y() - tol, x.z() - tol, x.x() + tol, x.y() + tol, x.z() + tol};
+            near.clear();
+            tree.query(q, near);
+            for (int t : near) {
+              const Triangle& tr = m.triangle(t);
+              if (tr.face != it->second) continue;
+              if (point_triangle_distance(x, vec(m.point(tr.v[0])), vec(m.point(tr.v[1])), vec(m.point(tr.v[2]))) <=
+                  tol) {
+                covered = true;
+                break;
+              }
+            }
+          }
+          if (covered) continue;
+          if (st.uncovered++ == 0) {
+            char buf[300];
+            std::snprintf(buf, sizeof buf,
+                          "surface %d (%s) separates domains %d|%d at (%.9g, %.9g, %.9g), but no triangle of that "
+                          "face is near: a face piece was missed (an edge bounding it not found?)",
+                          s, surf.describe().c_str(), din, dout, x.x(), x.y(), x.z());
+            st.first = buf;
+          }
+        }
+  }
+  return st;
+}
+
+}  // namespace mg::surface
