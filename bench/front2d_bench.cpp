@@ -6,9 +6,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "front2d/mesher2d.h"
+#include "improve/plane_improve.h"
 
 namespace {
 
@@ -56,6 +58,31 @@ void BM_FrontSquare(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FrontSquare)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// The front plus the default 2D improvement (3 sweeps of swaps, smoothing,
+// functional optimisation and min-angle polishing, section 7).
+void BM_FrontImproveSquare(benchmark::State& state) {
+  const double target = static_cast<double>(state.range(0));
+  const double h = std::sqrt(2.31 / target);
+  const Input in = square(h);
+  const std::function<double(double, double)> size = [h](double, double) { return h; };
+  long long triangles = 0;
+  for (auto _ : state) {
+    const auto res = mg::front2d::mesh_domain(in, size);
+    if (!res.ok) state.SkipWithError(res.error.c_str());
+    mg::Mesh m = mg::front2d::to_mesh(in, res);
+    mg::improve::improve_plane(m, size, mg::improve::PlaneImproveOptions{});
+    triangles = static_cast<long long>(res.triangles.size() / 3);
+    benchmark::DoNotOptimize(m);
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["tri_per_s"] = benchmark::Counter(static_cast<double>(triangles),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["ns_per_tri"] = benchmark::Counter(
+      static_cast<double>(triangles) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FrontImproveSquare)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
