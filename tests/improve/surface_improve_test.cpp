@@ -255,3 +255,26 @@ TEST(SurfaceImprove, CoarseSphereNeverFlips) {
 
 }  // namespace
 }  // namespace mg::improve
+
+namespace mg::improve {
+namespace {
+
+using namespace test;
+
+// No triangles, and points used by no triangle: nothing moves, no crash.
+TEST(SurfaceImprove, EmptyMeshAndStrayPoints) {
+  Mesh empty(3);
+  const SurfaceImproveStats st0 = improve_surface(empty, {}, sphere_projector(1.0), [](const Vec3&) { return 1.0; });
+  EXPECT_EQ(st0.moves + st0.swaps, 0);
+  Mesh m = icosphere(2);
+  const FaceProjector proj = sphere_projector(1.0);
+  perturb(m, {}, proj, 0.3 * mean_edge(m));
+  const Index stray = m.add_point({5, 5, 5});
+  const SurfaceImproveStats st = improve_surface(m, {}, proj, [](const Vec3&) { return 0.3; });
+  EXPECT_GT(st.moves, 0);
+  EXPECT_EQ(m.point(stray), (Vec3{5, 5, 5}));
+  EXPECT_TRUE(check::check_surface_mesh(m).ok);
+}
+
+}  // namespace
+}  // namespace mg::improve
