@@ -11,12 +11,13 @@
 //
 // Rules every step keeps:
 // - fixed[p] != 0 never moves, nor a point of triangles of two face
-//   descriptors, nor a point on an edge that is not shared by exactly two
-//   consistently oriented triangles;
+//   descriptors, nor a point whose star is not one closed fan of
+//   consistently oriented triangles (open or non-manifold spots);
 // - an edge that is a mesh segment is never swapped; a swap joins two
-//   triangles of one face descriptor, never creates an edge that exists
-//   already, and only where the quadrilateral is nearly coplanar, so
-//   the topology stays a closed manifold wherever it was one;
+//   triangles of one face descriptor, only between points whose stars are
+//   one fan each, never creates an edge that exists already, and only where
+//   the quadrilateral is nearly coplanar relative to its size, so the
+//   topology stays a closed manifold wherever it was one;
 // - a move or swap is accepted only if every touched triangle stays
 //   positive in the tangent plane (exact pred::orient2d of the projected
 //   star), its normal keeps pointing along the surface normals at its

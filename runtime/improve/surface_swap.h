@@ -1,11 +1,12 @@
 // Edge swaps on a surface (paper, section 7: "the optimal number of
 // triangles according to one node is six"). A swap replaces the edge a-b of
 // triangles (a,b,c), (b,a,e) by c-e. It is done only inside one face
-// descriptor, never on a mesh segment, never if c-e is an edge already
-// (that would make the surface non-manifold), only if the quadrilateral is
-// nearly coplanar relative to its size (the diagonals ab and ce pass within
-// max_gap times the longer of each other: the swap moves the surface by
-// about that, see surface_swap.cpp), both new
+// descriptor, never on a mesh segment, only between points whose stars are
+// one fan each, never if c-e is an edge already (that would make the
+// surface non-manifold; found by walking around c), only if the
+// quadrilateral is nearly coplanar relative to its size (the diagonals ab
+// and ce pass within max_gap times the longer of each other: the swap
+// moves the surface by about that, see surface_swap.cpp), both new
 // triangles are positive by the exact orient2d in the pair's tangent plane,
 // and their normals stay along the surface normals at their corners.
 // Points do not move, so the surface is not left.
