@@ -6,12 +6,14 @@
 // .vol we wrote (for meshes the program made, it must agree with the run's
 // own report). Tests skip with a message where a tool is missing.
 //
-// To add a case, add a line to kRuns (a geometry the program meshes) or to
-// samples() (a Mesh built in the test).
+// To add a case, add a line to kRuns (a geometry the program meshes; a
+// run of more than about a second goes to kSlowRuns, tested by one *Slow*
+// test for all three tools) or to samples() (a Mesh built in the test).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -46,6 +48,13 @@ const Run kRuns[] = {
     {"p1_surface", "examples/csg/p1_cylsphere.geo", "-h 25 --stage surface"},
     {"p2_surface", "examples/csg/p2_tool.geo", "-h 20 --stage surface"},
     {"p3_surface", "examples/csg/p3_cubespheres.geo", "-h 8 --stage surface"},
+    {"p3_volume", "examples/csg/p3_cubespheres.geo", "-h 16"},  // ~430 tets, 0.5 s
+};
+// Volume meshes that take seconds (measured 3.6 s CPU for p1 at h 50).
+const Run kSlowRuns[] = {
+    {"p1_volume", "examples/csg/p1_cylsphere.geo", "-h 50"},
+    // p2_tool's volume front is stuck at h 40 and 20 for now:
+    // {"p2_volume", "examples/csg/p2_tool.geo", "-h 40"},
 };
 
 // The surface of a tet mesh: its triangles and the points they use.
@@ -127,24 +136,31 @@ Ours checked(const std::string& name, const fs::path& base) {
   return o;
 }
 
+// Meshes each run into every format (.msh 2.2 by a second run).
+template <size_t N>
+std::vector<Ours> mesh_runs(const Run (&runs)[N]) {
+  std::vector<Ours> out;
+  for (const Run& r : runs) {
+    const fs::path base = tmp(std::string("fmt_") + r.name), rep = tmp(std::string(r.name) + ".json");
+    std::string outs;
+    for (const char* e : kExts)
+      if (std::string(e) != ".22.msh") outs += " -o " + base.string() + e;
+    const std::string common = kSrc + r.input + " -q " + r.args;
+    Result a = mesher(common + outs + " --report " + rep.string());
+    Result b = mesher(common + " --msh-version 2.2 -o " + base.string() + ".22.msh");
+    EXPECT_EQ(a.status, 0) << r.name << ": " << a.err;
+    EXPECT_EQ(b.status, 0) << r.name << ": " << b.err;
+    Ours o = checked(r.name, base);
+    o.run_report = slurp(rep);
+    out.push_back(o);
+  }
+  return out;
+}
+
 // Meshes every kRuns entry and writes every sample; once per test program.
 const std::vector<Ours>& all_meshes() {
   static const std::vector<Ours> all = [] {
-    std::vector<Ours> out;
-    for (const Run& r : kRuns) {
-      const fs::path base = tmp(std::string("fmt_") + r.name), rep = tmp(std::string(r.name) + ".json");
-      std::string outs;
-      for (const char* e : kExts)
-        if (std::string(e) != ".22.msh") outs += " -o " + base.string() + e;
-      const std::string common = kSrc + r.input + " -q " + r.args;
-      Result a = mesher(common + outs + " --report " + rep.string());
-      Result b = mesher(common + " --msh-version 2.2 -o " + base.string() + ".22.msh");
-      EXPECT_EQ(a.status, 0) << r.name << ": " << a.err;
-      EXPECT_EQ(b.status, 0) << r.name << ": " << b.err;
-      Ours o = checked(r.name, base);
-      o.run_report = slurp(rep);
-      out.push_back(o);
-    }
+    std::vector<Ours> out = mesh_runs(kRuns);
     for (const Sample& s : samples()) {
       const fs::path base = tmp(std::string("fmt_") + s.name);
       mg::io::WriteOptions v22;
@@ -181,12 +197,11 @@ peer::Counts expected(const Ours& o, const std::string& file) {
   return c;
 }
 
-void compare_with(peer::Tool tool) {
-  std::string why;
-  if (!peer::available(tool, why)) GTEST_SKIP() << why;
+// Loads every file of `meshes` the tool reads and compares with ours.
+void compare(peer::Tool tool, const std::vector<Ours>& meshes) {
   std::vector<std::string> files;
   std::vector<std::pair<const Ours*, std::string>> which;
-  for (const Ours& o : all_meshes())
+  for (const Ours& o : meshes)
     for (const std::string& f : o.files)
       if (peer::reads(tool, f)) {
         files.push_back(f);
@@ -214,11 +229,15 @@ void compare_with(peer::Tool tool) {
   }
 }
 
-}  // namespace
+void compare_with(peer::Tool tool) {
+  std::string why;
+  if (!peer::available(tool, why)) GTEST_SKIP() << why;
+  compare(tool, all_meshes());
+}
 
-TEST(Formats, OurFiguresAreSensible) {
-  // The comparisons below mean something only if our side is real.
-  for (const Ours& o : all_meshes()) {
+// The comparisons mean something only if our side is real.
+void expect_sensible(const std::vector<Ours>& meshes) {
+  for (const Ours& o : meshes) {
     SCOPED_TRACE(o.name);
     EXPECT_TRUE(o.dim == 2 || o.dim == 3);
     EXPECT_GT(o.points, 3);
@@ -238,6 +257,30 @@ TEST(Formats, OurFiguresAreSensible) {
   }
 }
 
+}  // namespace
+
+TEST(Formats, OurFiguresAreSensible) { expect_sensible(all_meshes()); }
+
 TEST(Formats, MeshioReadsEveryFormat) { compare_with(peer::Tool::Meshio); }
 TEST(Formats, NetgenLoadsVol) { compare_with(peer::Tool::Netgen); }
 TEST(Formats, GmshReadsMshMeditAndStl) { compare_with(peer::Tool::Gmsh); }
+
+// The slow runs, every tool in one test (the meshing is the cost); a
+// missing tool is named and left out, all missing is a skip.
+TEST(FormatsSlow, VolumeMeshesOfThePaperExamples) {
+  const std::vector<Ours> meshes = mesh_runs(kSlowRuns);
+  expect_sensible(meshes);
+  int used = 0;
+  std::string missing;
+  for (peer::Tool tool : {peer::Tool::Meshio, peer::Tool::Netgen, peer::Tool::Gmsh}) {
+    std::string why;
+    if (!peer::available(tool, why)) {
+      missing += why + "; ";
+      continue;
+    }
+    ++used;
+    compare(tool, meshes);
+  }
+  if (!missing.empty()) std::cout << "[ not run  ] " << missing << "\n";
+  if (used == 0) GTEST_SKIP() << missing;
+}
