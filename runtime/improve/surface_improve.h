@@ -51,7 +51,7 @@ struct SurfaceImproveOptions {
   bool laplace = false;         // Laplace in the tangent plane (Gauss-Seidel)
   bool optimize = true;         // node-wise minimisation of err in the tangent plane
   bool polish = true;           // min-angle compass search of the worst stars
-  double polish_below = 34.0;   // ... of points with a triangle below this (degrees)
+  double polish_below = 45.0;   // ... of points with a triangle below this (degrees)
   int swap_passes = 3;          // at most this many passes per swap step
   // If not empty, the steps of one sweep instead of the flags above, one
   // letter each, in order and repeatable: v (valence swaps), a (angle
