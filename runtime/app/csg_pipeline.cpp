@@ -15,6 +15,7 @@
 #include "io/write_mesh.h"
 #include "check/mesh_check.h"
 #include "surface/mesh_surfaces.h"
+#include "app/size_estimate.h"
 #include "app/volume_stage.h"
 
 namespace mg::app {
@@ -154,6 +155,12 @@ int run_csg(const Options& o, Report& rep) {
   auto t = std::chrono::steady_clock::now();
   const csg::Geometry g = csg::parse_file(o.input);
   times.add("read", since(t));
+  if (want_surface) {
+    // an h far below the object's size: refuse with the estimate (exit 2)
+    const std::string too_many = element_limit_error(estimate_csg_elements(g, o.maxh, want_volume), o,
+                                                     want_volume ? "tetrahedra" : "surface triangles");
+    if (!too_many.empty()) throw csg::ParseError(o.input + ": error: " + too_many);
+  }
 
   t = std::chrono::steady_clock::now();
   const csg::SpecialPoints sp = csg::find_special_points(g);

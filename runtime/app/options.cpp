@@ -52,6 +52,9 @@ const char* help_text() {
       "                           (the mesh never depends on --threads or --seed)\n"
       "      --max-front-steps N  give a front up, as failed, after N steps; for\n"
       "                           seeing where a front gets to [0: automatic]\n"
+      "      --max-elements N     refuse a mesh estimated (box size / h) to have\n"
+      "                           more elements, 0: no limit [50000000]\n"
+      "      --force              mesh even above --max-elements\n"
       "      --interpret          match rules with the table interpreter instead\n"
       "                           of the generated matchers (for rule authors)\n"
       "      --check MESHFILE     validate an existing mesh and print its quality\n"
@@ -115,6 +118,10 @@ Options parse_options(int argc, const char* const* argv) {
       o.seed = static_cast<unsigned>(integer(a, val(), 0, 4294967295LL));
     } else if (a == "--max-front-steps") {
       o.max_front_steps = integer(a, val(), 0, 1000000000000L);
+    } else if (a == "--max-elements") {
+      o.max_elements = integer(a, val(), 0, 1000000000000000L);
+    } else if (a == "--force") {
+      o.force = true;
     } else if (a == "--check") {
       o.check_file = val();
     } else if (a == "--interpret") {

@@ -26,6 +26,10 @@ struct Options {
   int threads = 1;                   // --threads
   unsigned seed = 1;                 // --seed
   long long max_front_steps = 0;     // --max-front-steps, 0: automatic
+  // --max-elements N: refuse a mesh estimated larger (app/size_estimate.h),
+  // 0: no limit; --force: mesh anyway.
+  long long max_elements = 50000000;
+  bool force = false;
   int msh_version = 41;              // --msh-version 4.1 | 2.2
   bool interpret = false;            // --interpret
   bool quiet = false, verbose = false;

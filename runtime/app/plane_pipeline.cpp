@@ -1,6 +1,7 @@
 #include "app/plane_pipeline.h"
 
 #include "app/progress.h"
+#include "app/size_estimate.h"
 
 #include <chrono>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "geom2d/boundary_mesh.h"
 #include "geom2d/boundary_subdivision.h"
 #include "geom2d/in2d_reader.h"
+#include "geom2d/input_error.h"
 #include "improve/plane_improve.h"
 
 namespace mg::app {
@@ -26,6 +28,11 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   auto t = std::chrono::steady_clock::now();
   const geom2d::Geometry2D geo = geom2d::read_in2d(o.input);
   times.add("read", since(t));
+  {
+    // an h far below the domain's size: refuse with the estimate (exit 2)
+    const std::string too_many = element_limit_error(estimate_plane_elements(geo, o.maxh), o, "triangles");
+    if (!too_many.empty()) throw geom2d::InputError({o.input, 1, 1}, too_many);
+  }
 
   Progress boundary("boundary", o, "segments", &times);
   geom2d::SubdivisionOptions sub;
