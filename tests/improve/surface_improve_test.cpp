@@ -119,7 +119,7 @@ TEST(SurfaceImprove, PerturbedIcosphere) {
   const Outcome r = run(m, {}, proj);
   expect_sound(r, {}, proj, sphere_dist, true);
   EXPECT_LT(r.st.min_angle_before, 20.0);
-  EXPECT_GT(r.st.min_angle_after, 30.0);
+  EXPECT_GT(r.st.min_angle_after, 42.0);
   EXPECT_NEAR(r.st.min_angle_after, min_angle(r.after), 1e-9);
   EXPECT_LT(r.st.functional_after, r.st.functional_before);
   EXPECT_GT(r.st.moves, 0);
@@ -143,7 +143,7 @@ TEST(SurfaceImprove, SphereWithEquatorFaceBoundary) {
     EXPECT_EQ(t.face, z > 0 ? 0 : 1);
   }
   EXPECT_GT(r.st.min_angle_after, r.st.min_angle_before + 5);
-  EXPECT_GT(r.st.min_angle_after, 28.0);
+  EXPECT_GT(r.st.min_angle_after, 36.0);
   EXPECT_LT(r.st.functional_after, r.st.functional_before);
 }
 
@@ -158,7 +158,7 @@ TEST(SurfaceImprove, TorusUnionJackValenceSwaps) {
   expect_sound(r, {}, proj, dist, true);
   EXPECT_GT(r.st.swaps, 0);
   EXPECT_LT(r.st.valence_defect_after, r.st.valence_defect_before / 4);
-  EXPECT_GT(r.st.min_angle_after, 30.0);
+  EXPECT_GT(r.st.min_angle_after, 35.0);
   EXPECT_LT(r.st.functional_after, r.st.functional_before);
   const double exact = 4 * M_PI * M_PI * big * small;
   EXPECT_NEAR(surface_area(r.after), exact, 0.01 * exact);
@@ -181,7 +181,7 @@ TEST(SurfaceImprove, TorusWithSlivers) {
   expect_sound(r, {}, proj, dist, true);
   EXPECT_LT(r.st.min_angle_before, 2.0);
   EXPECT_LT(a.st.min_angle_after, 10.0);
-  EXPECT_GT(r.st.min_angle_after, 30.0);
+  EXPECT_GT(r.st.min_angle_after, 34.0);
 }
 
 TEST(SurfaceImprove, CylinderWithFixedRims) {
@@ -197,7 +197,7 @@ TEST(SurfaceImprove, CylinderWithFixedRims) {
     EXPECT_LE(r.after.point(p)[2], 2.0);
   }
   EXPECT_GT(r.st.swaps, 0);
-  EXPECT_GT(r.st.min_angle_after, 30.0);
+  EXPECT_GT(r.st.min_angle_after, 38.0);
   EXPECT_LT(r.st.functional_after, r.st.functional_before);
 }
 
