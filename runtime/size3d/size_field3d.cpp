@@ -76,8 +76,12 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   for (double v : rules_.domain_maxh) dom_min = std::min(dom_min, v);
   for (int s = 0; s < g.num_surfaces(); ++s) {
     const csg::Surface& surf = g.surface(s);
-    const bool flat = surf.hessian_bound(csg::Box(lo, hi)) == 0;
-    if (flat && rules_.surface_maxh[s] >= rules_.global && dom_min >= rules_.global) continue;
+    // Planes (zero Hessian) without a -maxh on them or their domains ask for
+    // nothing below the global h: no samples. (The Hessian bound is no
+    // curvature bound for every surface, e.g. the ellipsoid's scaling, so
+    // every curved surface is sampled.)
+    const bool curved = surf.hessian_bound(csg::Box(lo, hi)) > 0;
+    if (!curved && rules_.surface_maxh[s] >= rules_.global && dom_min >= rules_.global) continue;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {

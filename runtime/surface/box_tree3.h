@@ -26,6 +26,7 @@ class BoxTree3 {
   // number of nodes visited.
   long long query(const double q[6], std::vector<int>& out) const;
   int num_items() const { return count_; }
+  int num_nodes() const { return static_cast<int>(nodes_.size()); }
 
  private:
   struct Node {

@@ -33,8 +33,17 @@ class Front3 {
   };
   void reset(const std::vector<Vec3>* pts, const Vec3& lo, const Vec3& hi) {
     pts_ = pts;
-    const double l[3] = {lo.x(), lo.y(), lo.z()}, u[3] = {hi.x(), hi.y(), hi.z()};
-    tree_.reset(l, u);
+    for (int k = 0; k < 3; ++k) lo_[k] = lo[k], hi_[k] = hi[k];
+    tree_.reset(lo_, hi_);
+  }
+  void insert_box(int s) {
+    double box[6];
+    const Vec3 &pa = (*pts_)[segs_[s].a], &pb = (*pts_)[segs_[s].b];
+    for (int k = 0; k < 3; ++k) {
+      box[k] = std::min(pa[k], pb[k]);
+      box[3 + k] = std::max(pa[k], pb[k]);
+    }
+    tree_.insert(s, box);
   }
   int find(int a, int b) const {
     auto it = by_edge_.find(key(a, b));
@@ -61,16 +70,19 @@ class Front3 {
     fs.cls = 1;
     ++fs.stamp;
     by_edge_.emplace(key(a, b), s);
-    double box[6];
-    const Vec3 &pa = (*pts_)[a], &pb = (*pts_)[b];
-    for (int k = 0; k < 3; ++k) {
-      box[k] = std::min(pa[k], pb[k]);
-      box[3 + k] = std::max(pa[k], pb[k]);
-    }
-    tree_.insert(s, box);
+    insert_box(s);
     ++alive_;
     enqueue(s);
+    // Removed segments leave empty tree nodes behind (the front sweeps the
+    // whole face, so they would outnumber the live ones by far and every
+    // query would walk them): rebuild from the live segments when they do.
+    if (tree_.num_nodes() > 4 * alive_ + 1024) rebuild_tree();
     return s;
+  }
+  void rebuild_tree() {
+    tree_.reset(lo_, hi_);
+    for (int s = 0; s < static_cast<int>(segs_.size()); ++s)
+      if (segs_[s].alive()) insert_box(s);
   }
   void remove(int s) {
     Seg& fs = segs_[s];
@@ -113,6 +125,7 @@ class Front3 {
     queue_[segs_[s].cls].push_back({s, segs_[s].stamp});
   }
   const std::vector<Vec3>* pts_ = nullptr;
+  double lo_[3] = {0, 0, 0}, hi_[3] = {1, 1, 1};
   std::vector<Seg> segs_;
   std::vector<int> free_;
   std::unordered_map<std::uint64_t, int> by_edge_;
