@@ -230,7 +230,9 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long max_steps =
       opt_.max_steps > 0 ? opt_.max_steps
                          : static_cast<long long>(std::min(4e9, 30 * expected)) + 50 * faces0 + 10000;
-  const long long max_repairs = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + faces0 / 4;
+  const long long max_repairs =
+      opt_.max_repairs >= 0 ? opt_.max_repairs
+                            : 20 + std::max<long long>(faces0 / 4, static_cast<long long>(expected / 4));
   long long repairs = 0;
 
   for (long long steps = 0;; ++steps) {
