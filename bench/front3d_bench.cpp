@@ -6,12 +6,14 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/front3d/surfaces.h"
+#include "check/mesh_check.h"
 #include "front3d/volume_mesher.h"
 
 namespace {
 
 void run(benchmark::State& state, const mg::Mesh& surface, double h) {
   long long tets = 0;
+  mg::Mesh last;
   for (auto _ : state) {
     state.PauseTiming();
     mg::Mesh m = surface;
@@ -20,7 +22,13 @@ void run(benchmark::State& state, const mg::Mesh& surface, double h) {
     if (!res.ok) state.SkipWithError(res.error.c_str());
     tets = m.num_tets();
     benchmark::DoNotOptimize(m.tets().data());
+    state.PauseTiming();
+    last = std::move(m);
+    state.ResumeTiming();
   }
+  // The mesh timed is valid (outside the timing).
+  const mg::check::Report rep = mg::check::check_volume_mesh(last);
+  if (!rep.ok) state.SkipWithError(rep.to_string().c_str());
   state.counters["tets"] = static_cast<double>(tets);
   state.counters["tets_per_s"] = benchmark::Counter(static_cast<double>(tets),
                                                     benchmark::Counter::kIsIterationInvariantRate);
