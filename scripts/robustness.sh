@@ -1,21 +1,39 @@
 #!/usr/bin/env bash
-# Robustness steps of the test suite (issue 9), run by scripts/test.sh after
-# ctest, so CI (.ci/run) runs them too:
-#   1. sanitizer job: build-asan (Debug, -DMESHER_SANITIZE=ON: ASan + UBSan),
-#      ctest there on the fast tests (label "fast"; the "slow" ones are left
-#      out to keep this step near 10 minutes on 2 cores); must be clean.
-#   2. fuzz job: build-fuzz (clang++, -DMESHER_FUZZ=ON), each libFuzzer
-#      target in fuzz/ for MESHER_FUZZ_SECONDS (default 60) from a temporary
-#      copy of its seed corpus; any crash, leak, timeout or sanitizer report
-#      fails the step (its reproducer is kept under $MESHER_FUZZ_ARTIFACTS,
-#      default build-fuzz/artifacts, and becomes a case in tests/hostile/).
-# Prints one summary line per step and exits non-zero if any failed.
+# Robustness steps of CI (issue 9), to run after scripts/test.sh in .ci/run.
+# Deterministic: fixed fuzzer seeds and run counts (no time limits), fixed
+# inputs with expected outcomes; the result does not depend on machine load.
+#   1. asan+ubsan: build-asan (Debug asserts, -O1, -DMESHER_SANITIZE=ON:
+#      AddressSanitizer + UndefinedBehaviorSanitizer, halt on the first
+#      report), then the robustness subset of the tests there: the test
+#      executables of the parsers, predicates and checks (geom, geom2d, csg,
+#      edges, io, mesh, check, rules, hostile -- the hostile cases,
+#      degeneracies, determinism and generated large files), fast tests only
+#      (gtest filter -*Slow*, as ctest's label "fast"). The meshing folders
+#      (front2d, front3d, improve, surface, app) are left out for time; their
+#      code runs under the sanitizers in 2 and through test_hostile's mesher
+#      runs (build-asan/bin/mesher).
+#   2. examples under asan+ubsan: build-asan/bin/mesher meshes every shipped
+#      .in2d example (plane pipeline to the end) and runs every shipped .geo
+#      example to the last stage that exists (MESHER_CSG_STAGE, default
+#      edges); each must exit 0 with no sanitizer report.
+#   3. fuzz: build-fuzz (clang++, -DMESHER_FUZZ=ON), each libFuzzer target in
+#      fuzz/ for MESHER_FUZZ_RUNS inputs (default 20000) with -seed=1 from a
+#      temporary copy of its seed corpus; any crash, leak, timeout (30 s per
+#      input), memory blow-up or sanitizer report fails the step (the
+#      reproducer is kept under $MESHER_FUZZ_ARTIFACTS, default
+#      build-fuzz/artifacts, and becomes a case in tests/hostile/).
+# Prints one summary line per step (wall and user CPU seconds) and exits
+# non-zero if any failed.
 #
 # Environment:
-#   MESHER_SKIP_ROBUSTNESS=1   skip everything (local runs; CI sets CI=true
-#                              and this is ignored there)
-#   MESHER_SKIP_ASAN=1, MESHER_SKIP_FUZZ=1   skip one step (not in CI)
-#   MESHER_FUZZ_SECONDS=N      time per fuzz target (default 60)
+#   MESHER_SKIP_ROBUSTNESS=1   skip everything (local runs only: when CI=true
+#                              it is ignored, .ci/run always runs this)
+#   MESHER_SKIP_ASAN=1, MESHER_SKIP_FUZZ=1   skip steps 1+2 or 3 (not in CI)
+#   MESHER_FUZZ_RUNS=N         inputs per fuzz target (default 20000)
+#   MESHER_CSG_STAGE=S         last stage for the .geo examples (default edges)
+#   MESHER_ASAN_FOLDERS="a b"  test folders for step 1, MESHER_SKIP_EXAMPLES=1
+#                              skips step 2 (both for trying the script
+#                              locally; not in CI)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -31,43 +49,119 @@ if ! $in_ci; then
   [ "${MESHER_SKIP_ASAN:-0}" = "1" ] && skip_asan=true
   [ "${MESHER_SKIP_FUZZ:-0}" = "1" ] && skip_fuzz=true
 fi
-seconds=${MESHER_FUZZ_SECONDS:-60}
+runs=${MESHER_FUZZ_RUNS:-20000}
+csg_stage=${MESHER_CSG_STAGE:-edges}
 gen=()
 command -v ninja >/dev/null && gen=(-G Ninja)
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 summary=()
 failed=0
 step_start=0
-begin() { step_start=$(date +%s); echo "robustness: == $1 =="; }
+# user CPU seconds of this shell's finished children so far (the builtin
+# times, run in this shell: a $(...) subshell would count its own children)
+times_file=$(mktemp)
+cpu_now() {
+  times >"$times_file"
+  awk 'NR == 2 { split($1, m, "m"); sub("s", "", m[2]); print m[1] * 60 + m[2] }' "$times_file"
+}
+begin() { step_start=$(date +%s); cpu_now >"$times_file.start"; echo "robustness: == $1 =="; }
 finish() {  # finish NAME STATUS DETAIL
   local t=$(( $(date +%s) - step_start ))
-  summary+=("robustness: $1: $2 (${t}s) $3")
+  local u
+  cpu_now >"$times_file.end"
+  u=$(awk 'NR == FNR { b = $1; next } { printf "%.0f", $1 - b }' "$times_file.start" "$times_file.end")
+  summary+=("robustness: $1: $2 (${t} s wall, ${u} s user CPU) $3")
   [ "$2" = "ok" ] || failed=1
 }
 
 # --- 1. sanitizer job ---------------------------------------------------------
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+asan_folders="geom geom2d csg edges io mesh check rules hostile"
+skip_examples=false
+if ! $in_ci; then  # local only: a smaller subset for trying this script
+  asan_folders=${MESHER_ASAN_FOLDERS:-$asan_folders}
+  [ "${MESHER_SKIP_EXAMPLES:-0}" = "1" ] && skip_examples=true
+fi
 if $skip_asan; then
   summary+=("robustness: asan+ubsan: skipped (MESHER_SKIP_ASAN=1)")
 else
-  begin "asan+ubsan: build-asan, ctest -L fast"
-  if cmake -S . -B build-asan "${gen[@]}" -DCMAKE_BUILD_TYPE=Debug -DMESHER_SANITIZE=ON \
-       -DMESHER_BUILD_BENCH=OFF >/dev/null &&
-     cmake --build build-asan -j2 &&
-     ctest --test-dir build-asan --output-on-failure -j2 -L fast; then
-    finish "asan+ubsan" ok "(subset: all tests labelled fast, i.e. without Slow in the name)"
+  begin "asan+ubsan: build-asan, fast tests of test_{${asan_folders// /,}}"
+  targets=()
+  $skip_examples || targets+=(mesher)
+  for f in $asan_folders; do targets+=("test_$f"); done
+  logs=$(mktemp -d "${TMPDIR:-/tmp}/mesher_asan.XXXXXX")
+  if cmake -S . -B build-asan "${gen[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Debug \
+       -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DMESHER_SANITIZE=ON -DMESHER_BUILD_BENCH=OFF >/dev/null &&
+     cmake --build build-asan -j2 --target "${targets[@]}"; then
+    # Each test executable with its fast tests (the ctest label "fast" is
+    # gtest's -*Slow*), two at a time (2 cores), each bounded by 20 minutes.
+    printf '%s\n' $asan_folders | xargs -P 2 -I{} sh -c \
+      'timeout 1200 build-asan/bin/test_{} --gtest_filter=-*Slow* >"$0/{}.log" 2>&1; echo $? >"$0/{}.rc"' "$logs"
+    bad=()
+    for f in $asan_folders; do
+      rc=$(cat "$logs/$f.rc" 2>/dev/null || echo missing)
+      if [ "$rc" != 0 ]; then
+        bad+=("test_$f")
+        echo "robustness: build-asan/bin/test_$f exited with $rc; the end of its log:"
+        tail -n 80 "$logs/$f.log"
+      else
+        echo "robustness: test_$f: $(grep -E '^\[  PASSED  \]' "$logs/$f.log")"
+      fi
+    done
+    if [ ${#bad[@]} -eq 0 ]; then
+      finish "asan+ubsan" ok "(fast tests of test_{${asan_folders// /,}})"
+    else
+      finish "asan+ubsan" FAILED "(${bad[*]})"
+    fi
   else
-    finish "asan+ubsan" FAILED "(see the ctest output above)"
+    finish "asan+ubsan" FAILED "(could not build build-asan)"
+  fi
+  rm -rf "$logs"
+
+  # --- 2. shipped examples under the sanitizers -------------------------------
+  if $skip_examples; then
+    summary+=("robustness: examples: skipped (MESHER_SKIP_EXAMPLES=1)")
+  else
+  begin "examples under asan+ubsan: build-asan/bin/mesher"
+  out=$(mktemp -d "${TMPDIR:-/tmp}/mesher_examples.XXXXXX")
+  bad=()
+  n=0
+  if [ -x build-asan/bin/mesher ]; then
+    for f in examples/in2d/*.in2d examples/csg/*.geo; do
+      n=$((n + 1))
+      base=$(basename "$f")
+      if [ "${f##*.}" = geo ]; then
+        args=(--stage "$csg_stage" -o "$out/$base.vtu")
+      else
+        args=(-o "$out/$base.vol")
+      fi
+      if ! build-asan/bin/mesher "$f" "${args[@]}" -q >"$out/$base.log" 2>&1; then
+        bad+=("$base")
+        echo "robustness: mesher $f ${args[*]} failed:"
+        tail -n 40 "$out/$base.log"
+      fi
+    done
+  else
+    bad+=("(no build-asan/bin/mesher)")
+  fi
+  rm -rf "$out"
+  if [ ${#bad[@]} -eq 0 ]; then
+    finish "examples" ok "($n examples: .in2d to the end, .geo to --stage $csg_stage)"
+  else
+    finish "examples" FAILED "(${bad[*]})"
+  fi
   fi
 fi
 
-# --- 2. fuzz job ----------------------------------------------------------------
+# --- 3. fuzz job ----------------------------------------------------------------
 # target:seed globs (relative to the repo; fuzz_mesh_readers' seeds are
 # written by make_mesh_seeds).
 fuzzers=(
   "fuzz_rules:rules/*.rules tests/rules/broken/*.rules"
-  "fuzz_csg:examples/csg/*.geo"
-  "fuzz_in2d:examples/in2d/*.in2d"
+  "fuzz_csg:examples/csg/*.geo tests/hostile/cases/csg/*.geo"
+  "fuzz_in2d:examples/in2d/*.in2d tests/hostile/cases/in2d/*.in2d"
   "fuzz_mesh_readers:"
 )
 need_clang() {
@@ -83,19 +177,20 @@ need_clang() {
 if $skip_fuzz; then
   summary+=("robustness: fuzz: skipped (MESHER_SKIP_FUZZ=1)")
 else
-  begin "fuzz: build-fuzz, ${seconds}s per target"
+  begin "fuzz: build-fuzz, $runs inputs per target, -seed=1"
   artifacts=${MESHER_FUZZ_ARTIFACTS:-$root/build-fuzz/artifacts}
   work=$(mktemp -d "${TMPDIR:-/tmp}/mesher_fuzz.XXXXXX")
   trap 'rm -rf "$work"' EXIT
   names=()
   for f in "${fuzzers[@]}"; do names+=("${f%%:*}"); done
   if need_clang &&
-     cmake -S . -B build-fuzz "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-       -DMESHER_FUZZ=ON -DMESHER_BUILD_TESTS=OFF -DMESHER_BUILD_BENCH=OFF >/dev/null &&
+     cmake -S . -B build-fuzz "${gen[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+       -DCMAKE_CXX_COMPILER=clang++ -DMESHER_FUZZ=ON -DMESHER_BUILD_TESTS=OFF -DMESHER_BUILD_BENCH=OFF >/dev/null &&
      cmake --build build-fuzz -j2 --target "${names[@]}" make_mesh_seeds; then
     mkdir -p "$artifacts"
     bad=()
-    # Two targets at a time (2 cores); each writes its own log.
+    # Two targets at a time (2 cores); each writes its own log. The corpus
+    # is a fresh copy of the seeds each time, so every run starts alike.
     run_one() {  # run_one NAME SEEDS...
       local name=$1; shift
       local corpus="$work/$name"
@@ -105,9 +200,11 @@ else
       else
         cp $* "$corpus"/ || return 1
       fi
-      # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: a
-      # blow-up of memory is a finding too. ASan reports leaks at exit.
-      build-fuzz/bin/"$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      # -timeout: one input taking over 30 s is a hang (generous: a loaded
+      # machine must not make this flaky; the known slow inputs take < 0.1 s);
+      # -rss_limit_mb: a blow-up of memory is a finding too. ASan reports
+      # leaks at exit.
+      build-fuzz/bin/"$name" -runs="$runs" -seed=1 -timeout=30 -rss_limit_mb=2048 \
         -print_final_stats=1 -artifact_prefix="$artifacts/$name-" "$corpus" \
         >"$work/$name.log" 2>&1
     }
@@ -134,7 +231,7 @@ else
       fi
     done
     if [ ${#bad[@]} -eq 0 ]; then
-      finish fuzz ok "(${names[*]}: no crash, leak or timeout)"
+      finish fuzz ok "(${names[*]}: $runs inputs each, no crash, leak or timeout)"
     else
       finish fuzz FAILED "(${bad[*]}; reproducers in $artifacts)"
     fi
@@ -143,6 +240,7 @@ else
   fi
 fi
 
+rm -f "$times_file" "$times_file.start" "$times_file.end"
 echo
 for line in "${summary[@]}"; do echo "$line"; done
 exit $failed
