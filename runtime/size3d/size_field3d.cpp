@@ -92,6 +92,9 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = max_curvature(surf, x);
           if (kap > 0) hs = std::min(hs, 1 / (kap * rules_.curvature_safety));
+          // Nothing below the global h here even with a domain's -maxh: no
+          // source, and no need for the (costlier) domain tests.
+          if (hs >= rules_.global && dom_min >= rules_.global) continue;
           const Vec3 nrm = surf.gradient(x).normalized();
           const double eps = 1e-7 * scale;
           const int din = domain_at(g, x - eps * nrm), dout = domain_at(g, x + eps * nrm);

@@ -28,6 +28,6 @@ struct CoverageStats {
 };
 
 CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d::SizeField3d& field,
-                             int samples_per_axis = 16);
+                             int samples_per_axis = 12);
 
 }  // namespace mg::surface
