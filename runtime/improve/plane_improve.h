@@ -28,8 +28,10 @@ struct PlaneImproveOptions {
   bool optimize = true;         // node-wise minimisation of err
   // More passes per sweep gained little on the shipped examples (min angle
   // within 1 degree) at 2-3 times the cost.
+  // polish_below 45 (was 34) lifts channel/notched_plate/lens above
+  // Netgen's min angle for ~17% more instructions.
   bool polish = true;           // min-angle polishing of the worst stars
-  double polish_below = 34.0;   // ... of points with a triangle below this (degrees)
+  double polish_below = 45.0;   // ... of points with a triangle below this (degrees)
   int optimize_passes = 1;      // passes of the minimisation per sweep
   int swap_passes = 3;          // at most this many passes per swap step
   // If not empty, the steps of one sweep instead of the flags above, one
