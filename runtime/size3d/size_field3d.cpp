@@ -82,13 +82,24 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     // every curved surface is sampled.)
     const bool curved = surf.hessian_bound(csg::Box(lo, hi)) > 0;
     if (!curved && rules_.surface_maxh[s] >= rules_.global && dom_min >= rules_.global) continue;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) {
+    // Blocks of B^3 nodes whose box (padded by a cell) the surface misses
+    // (sound box test: f of one sign on it) are skipped whole.
+    const int B = 5;
+    for (int bi = 0; bi < n; bi += B)
+      for (int bj = 0; bj < n; bj += B)
+        for (int bk = 0; bk < n; bk += B) {
+          const Vec3 blo = lo + Vec3(bi * step.x(), bj * step.y(), bk * step.z()) - Vec3::Constant(cell);
+          const Vec3 bhi = lo + Vec3(std::min(bi + B - 1, n - 1) * step.x(), std::min(bj + B - 1, n - 1) * step.y(),
+                                     std::min(bk + B - 1, n - 1) * step.z()) +
+                           Vec3::Constant(cell);
+          if (surf.box_test(csg::Box(blo, bhi)) != csg::Tri::Maybe) continue;
+    for (int i = bi; i < std::min(bi + B, n); ++i)
+      for (int j = bj; j < std::min(bj + B, n); ++j)
+        for (int k = bk; k < std::min(bk + B, n); ++k) {
           const Vec3 x0 = lo + Vec3(i * step.x(), j * step.y(), k * step.z());
-          if (std::abs(surf.distance_bound(x0)) > cell) continue;
+          if (std::abs(surf.distance_bound(x0)) > 0.5 * cell) continue;
           Vec3 x = x0;
-          if (!project(surf, x, 1e-12 * scale) || (x - x0).norm() > cell) continue;
+          if (!project(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = max_curvature(surf, x);
           if (kap > 0) hs = std::min(hs, 1 / (kap * rules_.curvature_safety));
@@ -101,6 +112,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (din == dout) continue;  // not a face here
           hs = std::min({hs, rules_.domain_maxh[din], rules_.domain_maxh[dout]});
           if (hs < rules_.global) add_source(x, hs);
+        }
         }
   }
 }
