@@ -57,6 +57,17 @@ constexpr double kHi = 0x1p180;
 inline bool in_range(double m) { return m >= kLo && m <= kHi; }  // false for NaN
 inline int sign_of(double x) { return (x > 0) - (x < 0); }
 
+// x == fl(a - b) is exact (Knuth's two-sum error term is 0; no overflow here).
+inline bool exact_diff(double a, double b, double x) {
+  double bv = a - x, av = x + bv;
+  return (a - av) + (bv - b) == 0;
+}
+// The tail xy - fl(xy) of p = fl(xy) is a double (fma gives it exactly) when
+// no underflow can occur: |p| >= 2^-900, or a factor is 0 (then p = xy = 0).
+inline bool tail_exact(double p, double x, double y) {
+  return std::fabs(p) >= 0x1p-900 || x == 0 || y == 0;
+}
+
 // ---- determinant formulas, generic over the number type -------------------
 // T is Expansion or BigFloat; D(x) converts a double.
 
@@ -252,6 +263,19 @@ int orient2d(const double* a, const double* b, const double* c) {
     double bound = 9 * kU * mx * my;
     if (det > bound) return 1;
     if (-det > bound) return -1;
+    // Cheap exact zero test (collinear boundary points are common). If the
+    // four differences are exact and each product p = fl(xy) has an exact
+    // tail e = xy - p (fma, no underflow), the exact det is (p1 + e1) -
+    // (p2 + e2). An exact det = 0 means p1 + e1 = p2 + e2, so both round to
+    // the same double: p1 == p2 always holds then. And if p1 == p2 the det is
+    // exactly e1 - e2, whose sign the one rounded subtraction keeps (it gives
+    // 0 only for e1 == e2). Other cases go to the exact stage.
+    if (exact_diff(b[0], a[0], bax) && exact_diff(b[1], a[1], bay) &&
+        exact_diff(c[0], a[0], cax) && exact_diff(c[1], a[1], cay)) {
+      double p1 = bax * cay, p2 = bay * cax;
+      if (p1 == p2 && tail_exact(p1, bax, cay) && tail_exact(p2, bay, cax))
+        return sign_of(std::fma(bax, cay, -p1) - std::fma(bay, cax, -p2));
+    }
   }
   return orient2d_exact(a, b, c);
 }

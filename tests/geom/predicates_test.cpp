@@ -102,6 +102,45 @@ TEST(Predicates, GridDegenerateMatchesExact) {
   EXPECT_EQ(zeros, 6 * 300);  // the reference agrees these are exactly collinear
 }
 
+// Exactly collinear points whose differences are exact but whose products
+// are not (b - a = q (p, r), c - a = s (p, r) with 25-bit integers, products
+// ~2^100): the filter's exact-zero shortcut must say 0, and points one ulp
+// off the line, or with inexact differences (fractional base), must match the
+// exact reference. Scales down to products that underflow.
+TEST(Predicates, CollinearInexactProductsMatchExact) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<long> big(-(1L << 25), 1L << 25);
+  std::uniform_real_distribution<double> frac(-1.0, 1.0);
+  int zeros = 0, n = 0;
+  for (int scale : {0, -300, 300, -1000, -1040}) {
+    for (int it = 0; it < 400; ++it) {
+      double p = double(big(rng)), r = double(big(rng)), q = double(big(rng)),
+             t = double(big(rng));
+      P2 a{double(big(rng) >> 5), double(big(rng) >> 5)};
+      P2 b{a[0] + q * p, a[1] + q * r}, c{a[0] + t * p, a[1] + t * r};
+      for (P2* v : {&a, &b, &c})
+        for (double& x : *v) x = std::ldexp(x, scale);
+      ++n;
+      EXPECT_EQ(orient2d(a.data(), b.data(), c.data()), 0);
+      EXPECT_EQ(orient2d(b.data(), c.data(), a.data()), 0);
+      zeros += ref_orient2d(a.data(), b.data(), c.data()) == 0;
+      for (int k = 0; k < 2; ++k) {
+        P2 c2 = c;
+        c2[k] = std::nextafter(c2[k], it % 2 ? INFINITY : -INFINITY);
+        EXPECT_EQ(orient2d(a.data(), b.data(), c2.data()),
+                  ref_orient2d(a.data(), b.data(), c2.data()));
+        EXPECT_EQ(orient2d(c2.data(), a.data(), b.data()),
+                  ref_orient2d(c2.data(), a.data(), b.data()));
+      }
+      // Fractional base: the differences round; near-collinear either way.
+      P2 af{a[0] + std::ldexp(frac(rng), scale), a[1] + std::ldexp(frac(rng), scale)};
+      EXPECT_EQ(orient2d(af.data(), b.data(), c.data()),
+                ref_orient2d(af.data(), b.data(), c.data()));
+    }
+  }
+  EXPECT_EQ(zeros, n);  // the reference agrees these are exactly collinear
+}
+
 // Coordinates spanning more than 2^250 (forces the big-float stage),
 // subnormals, and magnitudes whose differences overflow double.
 TEST(Predicates, ExtremeExponentsMatchExact) {
