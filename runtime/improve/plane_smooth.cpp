@@ -159,21 +159,33 @@ namespace {
 // Smallest angle (degrees) of p's star with p at q; -1 if a triangle of it
 // is not positive by the exact test.
 double star_min_angle(const PlaneData& d, const PlaneTopology& topo, Index p, const double* q) {
-  double m = 180;
+  // A triangle's smallest angle is the one opposite its shortest side (at
+  // most 60 degrees, so its dot product is positive); the star's minimum is
+  // found comparing tangents cross/dot by cross multiplication, and atan2 is
+  // taken once, of the winner (atan2 per corner was 14% of all instructions).
+  double best_cross = 0, best_dot = 1;
+  bool any = false;
   const Index* s = topo.star_of(p);
   for (Index j = 0; j < topo.star_size(p); ++j) {
     if (!positive_with(d, s[j], p, q)) return -1;
     const double* c[3];
     for (int k = 0; k < 3; ++k) c[k] = d.v(s[j], k) == p ? q : d.p(d.v(s[j], k));
-    for (int k = 0; k < 3; ++k) {
-      const double* a = c[k];
-      const double* b = c[(k + 1) % 3];
-      const double* e = c[(k + 2) % 3];
-      const double ux = b[0] - a[0], uy = b[1] - a[1], vx = e[0] - a[0], vy = e[1] - a[1];
-      m = std::min(m, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI);
+    int k = 0;  // corner opposite the shortest side c[k+1] c[k+2]
+    double lmin = 1e300;
+    for (int i = 0; i < 3; ++i) {
+      const double* b = c[(i + 1) % 3];
+      const double* e = c[(i + 2) % 3];
+      const double l = (e[0] - b[0]) * (e[0] - b[0]) + (e[1] - b[1]) * (e[1] - b[1]);
+      if (l < lmin) lmin = l, k = i;
     }
+    const double* a = c[k];
+    const double* b = c[(k + 1) % 3];
+    const double* e = c[(k + 2) % 3];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = e[0] - a[0], vy = e[1] - a[1];
+    const double cross = std::abs(ux * vy - uy * vx), dot = ux * vx + uy * vy;
+    if (!any || cross * best_dot < best_cross * dot) best_cross = cross, best_dot = dot, any = true;
   }
-  return m;
+  return any ? std::atan2(best_cross, best_dot) * 180.0 / M_PI : 180.0;
 }
 
 }  // namespace
