@@ -111,3 +111,26 @@ TEST(Volume, LBlock) {
 
 }  // namespace
 }  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// The interpreter and the generated matchers deliver the same matches in the
+// same order, so the meshes are identical.
+TEST(Volume, InterpreterGivesTheSameMesh) {
+  Mesh a = test::voxel_surface({3, 3, 2}, {0.25, 0.25, 0.25}, [](int, int, int) { return 1; });
+  Mesh b = a;
+  VolumeOptions opt;
+  const auto ra = mesh_volumes(a, [](const Vec3&) { return 0.25; }, opt);
+  opt.interpret = true;
+  const auto rb = mesh_volumes(b, [](const Vec3&) { return 0.25; }, opt);
+  ASSERT_TRUE(ra.ok) << ra.error;
+  ASSERT_TRUE(rb.ok) << rb.error;
+  ASSERT_EQ(a.num_tets(), b.num_tets());
+  for (Index i = 0; i < a.num_tets(); ++i) EXPECT_EQ(a.tet(i).v, b.tet(i).v);
+  EXPECT_EQ(a.points(), b.points());
+  EXPECT_TRUE(check::check_volume_mesh(b).ok);
+}
+
+}  // namespace
+}  // namespace mg::front3d
