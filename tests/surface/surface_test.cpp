@@ -93,7 +93,6 @@ void expect_valid(const Meshed& M, const std::string& what) {
       sides.insert({t.face, std::min(a, b), std::max(a, b)});
     }
   std::map<int, std::set<int>> faces_of_edge;
-  for (int f = 0; f < m.num_face_descriptors(); ++f) (void)f;
   for (size_t e = 0; e < M.es.edges.size(); ++e)
     for (const mg::edges::EdgeFace& ef : M.es.edges[e].faces)
       for (int f = 0; f < m.num_face_descriptors(); ++f) {
@@ -112,7 +111,9 @@ void expect_valid(const Meshed& M, const std::string& what) {
   std::vector<char> on_seg(m.num_points(), 0);
   for (const mg::Segment& s : m.segments()) on_seg[s.v[0]] = on_seg[s.v[1]] = 1;
   for (int p = 0; p < m.num_points(); ++p)
-    if (r.point_kind[p] == mg::surface::kFacePoint) EXPECT_FALSE(on_seg[p]) << what << " point " << p;
+    if (r.point_kind[p] == mg::surface::kFacePoint) {
+      EXPECT_FALSE(on_seg[p]) << what << " point " << p;
+    }
 }
 
 // Inscribed in a convex smooth surface: the mesh area is below the exact
@@ -122,7 +123,9 @@ void expect_area(const mg::Mesh& m, double exact, double R, const std::string& w
                  int face = -1) {
   const double a = area(m, face), L = longest_edge(m);
   const double rel = (L / R) * (L / R);
-  if (convex) EXPECT_LE(a, exact * (1 + 1e-9)) << what;
+  if (convex) {
+    EXPECT_LE(a, exact * (1 + 1e-9)) << what;
+  }
   EXPECT_GE(a, exact * (1 - rel)) << what;
   EXPECT_LE(a, exact * (1 + rel)) << what;
 }
@@ -250,7 +253,9 @@ TEST(SurfaceMesh, BallInBlockInterfaceMeshedOnce) {
   expect_area(m, 4 * M_PI * 25, 5, "interface", true, iface);
   EXPECT_NEAR(area(m) - area(m, iface), 2400, 1e-9 * 2400);
   for (const mg::Triangle& t : m.triangles())
-    if (t.face == iface) EXPECT_LE(tri_area(m, t), 1.0);  // h <= 1 on the ball
+    if (t.face == iface) {
+      EXPECT_LE(tri_area(m, t), 1.0);  // h <= 1 on the ball
+    }
   EXPECT_GE(M.r.stats.min_angle, 25);
 }
 
@@ -298,10 +303,10 @@ TEST(SizeField3d, GradedLipschitzAndCurvature) {
     EXPECT_LE(std::abs(hx - hy), 0.3 * (x - y).norm() + 1e-12);
   }
   // On the ball (-maxh=1, radius 5 / safety 2 = 2.5): h <= 1; nearby graded.
-  EXPECT_LE(f.h_on_face(mg::csg::Vec3(5, 0, 0), 6 /*unused below*/ < g.num_surfaces() ? 6 : 0, 2, 1), 4);
   for (int s = 0; s < g.num_surfaces(); ++s)
-    if (g.surface(s).describe().find("sphere") != std::string::npos)
+    if (g.surface(s).describe().find("sphere") != std::string::npos) {
       EXPECT_LE(f.h_on_face(mg::csg::Vec3(0, 0, 5), s, 2, 1), 1 + 1e-12);
+    }
   EXPECT_LE(f.h_near_faces(mg::csg::Vec3(0, 0, 6)), 1 + 0.3 * 1 + 0.3 * 0.5);
   // Far from the ball the global h.
   EXPECT_NEAR(f.h_near_faces(mg::csg::Vec3(9.9, 9.9, 9.9)), 4, 1e-12);
