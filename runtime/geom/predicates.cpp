@@ -194,7 +194,8 @@ bool gather_scaled(const double* const* pts, int n, int dim, double* out) {
   return true;
 }
 
-int orient2d_exact(const double* a, const double* b, const double* c) {
+// Out of line and cold: inlined, its setup made every orient2d call ~25% dearer.
+[[gnu::noinline, gnu::cold]] int orient2d_exact(const double* a, const double* b, const double* c) {
   const double* p[3] = {a, b, c};
   double s[6];
   if (gather_scaled(p, 3, 2, s)) return orient2d_t<Expansion>(s, s + 2, s + 4);
