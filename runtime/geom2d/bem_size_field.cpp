@@ -1,6 +1,7 @@
 #include "geom2d/bem_size_field.h"
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -115,7 +116,18 @@ BemSizeField::BemSizeField(const std::vector<std::vector<Vec2>>& loops,
     for (int j = 0; j < n; ++j) A(n + k, j) = hole_of[j] == k ? len_[j] : 0.0;
     for (int q = 0; q < m; ++q) A(n + k, n + q) = 0;
   }
-  const Eigen::VectorXd x = A.partialPivLu().solve(f);
+  // The double-layer system is of the second kind (1/2 I + K, well
+  // conditioned): BiCGSTAB needs a few dense products (O(n^2) each) instead
+  // of the O(n^3) LU, which was ~8% of a plane mesh. LU if it stalls.
+  Eigen::VectorXd x;
+  {
+    Eigen::BiCGSTAB<Eigen::MatrixXd, Eigen::IdentityPreconditioner> it;
+    it.setTolerance(1e-13);
+    it.setMaxIterations(200);
+    it.compute(A);
+    x = it.solve(f);
+    if (it.info() != Eigen::Success || !((A * x - f).norm() <= 1e-10 * f.norm())) x = A.partialPivLu().solve(f);
+  }
   phi_.assign(x.data(), x.data() + n);
   logc_.assign(x.data() + n, x.data() + n + m);
   build_tree();
