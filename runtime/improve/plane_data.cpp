@@ -71,11 +71,15 @@ PlaneTopology build_topology(const PlaneData& d) {
     for (int k = 0; k < 3; ++k) {
       const Index a = d.tri[3 * t + size_t(k)], b = d.tri[3 * t + size_t((k + 1) % 3)];
       const Index* s = topo.star_of(b);
+      // b's corner of u is at m, so u has edge b->a iff its next vertex is a.
       for (Index j = 0; j < topo.star_size(b); ++j) {
         const Index u = s[j];
-        if (size_t(u) == t) continue;
-        for (int m = 0; m < 3; ++m)
-          if (d.v(u, m) == b && d.v(u, (m + 1) % 3) == a) topo.nbr[3 * t + size_t(k)] = u;
+        const Index* uv = &d.tri[3 * size_t(u)];
+        const int m = uv[0] == b ? 0 : uv[1] == b ? 1 : 2;
+        if (size_t(u) != t && uv[(m + 1) % 3] == a) {
+          topo.nbr[3 * t + size_t(k)] = u;
+          break;
+        }
       }
     }
   }
