@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The main job on a shipped example: installs what is missing, builds, and
-# meshes examples/in2d/lshape_two_materials.in2d (an L-shape of two
-# materials with different maxh) into out/, printing the summary. The CSG
-# (3D) stages are not behind `mesher` yet; README, Status, says what is.
+# The main job on shipped examples: installs what is missing, builds, proves
+# the rules, meshes examples/in2d/lshape_two_materials.in2d (an L-shape of
+# two materials with different maxh) and the paper's first CSG example
+# (examples/csg/p1_cylsphere.geo, a cylinder and a sphere, at the paper's
+# h = 25) into out/, printing progress and the summaries.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -12,3 +13,6 @@ echo
 build/bin/rulec --check rules/*.rules
 build/bin/mesher examples/in2d/lshape_two_materials.in2d \
   -o out/lshape.vol -o out/lshape.vtu -o out/lshape.msh --report out/lshape.json
+echo
+build/bin/mesher examples/csg/p1_cylsphere.geo -h 25 \
+  -o out/p1.vol -o out/p1.vtu -o out/p1.msh --report out/p1.json

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 scripts/deps.sh --tools
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j2 "$@"
-# The sanitizer and fuzz jobs of issue 9 live in scripts/robustness.sh. They
-# are not part of this suite yet: the .in2d fuzzer still finds a slow case in
-# the crossing check (tests/hostile/cases/in2d/fuzz_slow_crossing.in2d), and
-# the sanitizer job's run time on a clean machine is not yet measured.
+# The sanitizer, sanitized-meshing and fuzz jobs of issue 9 live in
+# scripts/robustness.sh (deterministic: fixed seeds and run counts). They
+# are not part of this suite yet: their run time on a clean 2-core machine
+# is not yet measured, and CI must stay well under its limit.
