@@ -7,6 +7,4 @@ scripts/deps.sh --tools
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j2 "$@"
 # The sanitizer, sanitized-meshing and fuzz jobs of issue 9 live in
-# scripts/robustness.sh (deterministic: fixed seeds and run counts). They
-# are not part of this suite yet: their run time on a clean 2-core machine
-# is not yet measured, and CI must stay well under its limit.
+# scripts/robustness.sh; .ci/run runs it after this suite.
