@@ -87,6 +87,22 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
+  {
+    // The front's own counters: why a run is slow or stuck (section 5.1 steps,
+    // class raises, repairs), machine-readable for the benchmark scripts.
+    const front3d::VolumeStats& st = vr.stats;
+    auto n = [](long long v) { return std::to_string(v); };
+    rep.set_json("volume_front",
+                 "{\"steps\": " + n(st.steps) + ", \"applied\": " + n(st.applied) +
+                     ", \"class_raises\": " + n(st.class_raises) + ", \"highest_class\": " + n(st.highest_class) +
+                     ", \"repairs\": " + n(st.repairs) + ", \"removed_tets\": " + n(st.removed_tets) +
+                     ", \"cavity_fills\": " + n(st.cavity_fills) + ", \"max_front\": " + n(st.max_front) +
+                     ", \"matches\": " + n(st.step.matches) + ", \"gathered_faces\": " + n(st.step.gathered) +
+                     ", \"zone_rejects\": " + n(st.step.zone_rejects) + ", \"real_rejects\": " + n(st.step.real_rejects) +
+                     ", \"quality_rejects\": " + n(st.step.quality_rejects) +
+                     ", \"cached_rejects\": " + n(st.step.cached_rejects) + ", \"fallbacks\": " + n(st.step.fallbacks) +
+                     "}");
+  }
   if (!vr.ok) return failed("volume: " + vr.error);
   front.done(m.num_tets());
 
