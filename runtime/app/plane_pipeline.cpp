@@ -77,6 +77,7 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   front2d::Options fo;
   fo.interpret = o.interpret;
   fo.max_steps = o.max_front_steps;
+  fo.max_elements = o.force ? 0 : o.max_elements;  // the graded field's count (issue 9)
   long long steps = 0, repairs = 0;
   int highest_class = 1;
   for (const auto& dom : bm.domains) {

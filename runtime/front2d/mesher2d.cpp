@@ -500,14 +500,24 @@ void PlaneMesher::run() {
     res_.error = "input: mesh size h must be positive";
     return;
   }
+  if (opt_.max_elements > 0 && expected > opt_.max_elements) {
+    res_.error = "size: the size field asks for about " + std::to_string(expected) +
+                 " triangles in this domain, more than the limit of " +
+                 std::to_string(opt_.max_elements) +
+                 " (the domain is thinner than h somewhere; see --max-elements and --force)";
+    return;
+  }
   const long long max_steps = opt_.max_steps > 0 ? opt_.max_steps : 40 * (expected + ns) + 10000;
   repair_budget_ = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + expected / 20;
   StepOptions so;
   so.interpret = opt_.interpret;
   so.quality_weight = opt_.quality_weight;
   StepStats ss;
-  res_.triangles.reserve(3 * static_cast<size_t>(expected + expected / 4));
-  res_.xy.reserve(res_.xy.size() + static_cast<size_t>(expected));
+  // Reserve for the expected count, but never gigabytes up front: the
+  // estimate uses the smallest h and overshoots strongly graded fields.
+  const size_t reserve = static_cast<size_t>(std::min<long long>(expected, 1 << 22));
+  res_.triangles.reserve(3 * (reserve + reserve / 4));
+  res_.xy.reserve(res_.xy.size() + reserve);
 
   while (!front_.empty()) {
     if (opt_.progress && res_.stats.steps % 1024 == 0)

@@ -54,6 +54,11 @@ struct Options {
   // once at the end with the triangles made so far and the front's size
   // (nullptr: off). For a progress display; must not touch the mesher.
   std::function<void(long long triangles, int front_size)> progress;
+  // Refuse (error, nothing meshed) when the size field asks for more than
+  // this many triangles in the domain (area / area of the equilateral
+  // triangle of the smallest sampled h); 0: no limit. A 1 x 1e-9 strip with
+  // h = 1 asks for ~1e9: better an error with the estimate than out of memory.
+  long long max_elements = 0;
 };
 
 struct Stats {

@@ -217,5 +217,19 @@ TEST(Front2dEngine, RejectsBadInput) {
   EXPECT_TRUE(mesh_domain(in, constant(1.0)).ok);
 }
 
+// A size field asking for far more triangles than allowed is refused before
+// any work (issue 9: an error with the estimate instead of out of memory).
+TEST(Front2dEngine, RefusesMoreElementsThanTheLimit) {
+  const Input in = test::polygon_input({test::rectangle(0, 0, 1, 1)}, constant(0.1));
+  Options opt;
+  opt.max_elements = 1000000;
+  const Result fine = mesh_domain(in, constant(1e-4), opt);
+  ASSERT_FALSE(fine.ok);
+  EXPECT_NE(fine.error.find("asks for about"), std::string::npos) << fine.error;
+  EXPECT_TRUE(fine.triangles.empty());
+  const Result coarse = mesh_domain(in, constant(0.1), opt);
+  EXPECT_TRUE(coarse.ok) << coarse.error;
+}
+
 }  // namespace
 }  // namespace mg::front2d
