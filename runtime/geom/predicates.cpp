@@ -234,6 +234,10 @@ int insphere_exact(const double* a, const double* b, const double* c, const doub
   return insphere_t<BigFloat>(a, b, c, d, e);
 }
 
+inline bool equal_points(const double* p, const double* q) {
+  return p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+}
+
 // Filter for det[u, v, w] given computed differences; 2 = undecided.
 inline int det3_filter(const double* u, const double* v, const double* w) {
   double mx = std::max({std::fabs(u[0]), std::fabs(v[0]), std::fabs(w[0])});
@@ -289,7 +293,14 @@ int orient3d(const double* a, const double* b, const double* c, const double* d)
     w[i] = d[i] - a[i];
   }
   int s = det3_filter(u, v, w);
-  return s != 2 ? s : orient3d_exact(a, b, c, d);
+  if (s != 2) return s;
+  // Two equal points make the determinant exactly 0 (a triangle against its
+  // own corner: common in the free-zone tests, and the filter cannot
+  // certify a zero).
+  if (equal_points(a, b) || equal_points(a, c) || equal_points(a, d) || equal_points(b, c) ||
+      equal_points(b, d) || equal_points(c, d))
+    return 0;
+  return orient3d_exact(a, b, c, d);
 }
 
 int orient3d_vectors(const double* a0, const double* a1, const double* b0,
@@ -301,7 +312,18 @@ int orient3d_vectors(const double* a0, const double* a1, const double* b0,
     w[i] = c1[i] - c0[i];
   }
   int s = det3_filter(u, v, w);
-  return s != 2 ? s : vectors3d_exact(a0, a1, b0, b1, c0, c1);
+  if (s != 2) return s;
+  // Exactly 0 without arithmetic: a vector between equal points, or two
+  // vectors on the same pair of points (a shared edge: the edge-pair axes of
+  // the separating-axis test).
+  auto same_pair = [](const double* p0, const double* p1, const double* q0, const double* q1) {
+    return (equal_points(p0, q0) && equal_points(p1, q1)) ||
+           (equal_points(p0, q1) && equal_points(p1, q0));
+  };
+  if (equal_points(a0, a1) || equal_points(b0, b1) || equal_points(c0, c1) ||
+      same_pair(a0, a1, b0, b1) || same_pair(a0, a1, c0, c1) || same_pair(b0, b1, c0, c1))
+    return 0;
+  return vectors3d_exact(a0, a1, b0, b1, c0, c1);
 }
 
 int incircle(const double* a, const double* b, const double* c, const double* d) {

@@ -432,3 +432,31 @@ TEST(PredicatesSoS, AllCoincidentPoints) {
 }
 
 }  // namespace
+
+// Repeated points (the shortcut past the filter): orient3d with any two equal
+// points, and orient3d_vectors with a zero vector or two vectors on one pair
+// of points, are exactly 0; nearby distinct points still match the reference.
+TEST(Predicates, RepeatedPointsAreExactZeros) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int it = 0; it < 2000; ++it) {
+    P3 p[4];
+    for (auto& q : p) q = {u(rng), u(rng), u(rng)};
+    const int i = it % 4, j = (i + 1 + (it / 4) % 3) % 4;
+    p[j] = p[i];
+    ASSERT_EQ(orient3d(p[0].data(), p[1].data(), p[2].data(), p[3].data()), 0);
+    P3 q = p[j];
+    q[it % 3] = std::nextafter(q[it % 3], 2.0);  // one ulp away: not repeated
+    const double* r[4] = {p[0].data(), p[1].data(), p[2].data(), p[3].data()};
+    r[j] = q.data();
+    ASSERT_EQ(orient3d(r[0], r[1], r[2], r[3]), ref_orient3d(r[0], r[1], r[2], r[3]));
+    // det[a1-a0, b1-b0, c1-c0] = orient3d(0, a1-a0, ...) when the differences
+    // are exact; here: a shared edge, in either direction, and a zero vector.
+    const double *a = p[0].data(), *b = p[1].data(), *c = p[2].data(), *d = p[3].data();
+    ASSERT_EQ(orient3d_vectors(a, c, a, c, b, d), 0);
+    ASSERT_EQ(orient3d_vectors(a, c, b, d, c, a), 0);
+    ASSERT_EQ(orient3d_vectors(a, b, d, d, c, a), 0);
+    const double o[3] = {0, 0, 0};
+    ASSERT_EQ(orient3d_vectors(o, a, o, b, o, c), ref_orient3d(o, a, b, c));
+  }
+}
