@@ -16,6 +16,7 @@
 #include "check/mesh_check.h"
 #include "surface/mesh_surfaces.h"
 #include "app/size_estimate.h"
+#include "app/summary.h"
 #include "app/volume_stage.h"
 
 namespace mg::app {
@@ -117,16 +118,16 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
   for (const std::string& f : o.outputs) io::write_mesh(m, f, wo);
   times.add("write", since(t));
+  // The same summary as the plane and volume runs (issue 7): points,
+  // triangles per surface and per domain, time per stage, the ten-bin
+  // histogram of the triangles' minimum angles; its figures in the report.
+  const Summary sum = summarize(m, times);
   rep.set("ok", true);
+  add_to_report(sum, rep);
   rep.set_json("timings_s", times.to_json());
   if (!o.quiet) {
-    std::printf("%s: surface mesh of %d faces, %d triangles, %d points, min angle %.2f deg", o.input.c_str(),
-                m.num_face_descriptors(), m.num_triangles(), m.num_points(), sr.stats.min_angle);
-    double total = 0;
-    for (const auto& [stage, sec] : times.seconds) total += sec;
-    std::printf("; %.3f s.\n", total);
-    std::fflush(stdout);
-    for (const std::string& f : o.outputs) std::cout << "wrote " << f << "\n";
+    std::cerr << to_text(sum, o.input);
+    for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   return 0;
 }
@@ -149,6 +150,8 @@ int run_csg(const Options& o, Report& rep) {
   const bool want_edges = o.stage == Stage::Edges || want_surface;
   rep.set("input", o.input);
   rep.set("dimension", 3);
+  rep.set("threads", o.threads);
+  rep.set("seed", static_cast<long long>(o.seed));
   rep.set("stage", want_volume ? "volume" : want_surface ? "surface" : want_edges ? "edges" : "points");
   StageTimes times;
 

@@ -1,7 +1,8 @@
 // mesher on CSG geometry files (issue 4): --stage points and --stage edges
 // write the special points and edges as .vtu and a JSON report; --stage
 // surface (issue 5) the checked surface mesh in any mesh format; bad files
-// exit 2 with file:line:col; the volume stage writes a checked mesh or nothing.
+// exit 2 with file:line:col; the volume stage writes a checked mesh, or exits 1
+// writing nothing.
 #include <gtest/gtest.h>
 
 #include "run_mesher.h"
@@ -80,20 +81,56 @@ TEST(MesherCsg, BadGeometryExitsTwoWithItsLocation) {
   EXPECT_FALSE(fs::exists(tmp("bad.vtu")));
 }
 
-// The volume stage (the default) either writes a mesh that passes
-// `mesher --check`, or exits 1 naming the stage, writing nothing.
-TEST(MesherCsg, VolumeStageWritesACheckedMeshOrNothing) {
-  const fs::path out = tmp("cube_volume.vol");
-  Result r = mesher(kGeo + "cube.geo -h 4 --quiet -o " + out.string());
-  if (r.status == 0) {
-    ASSERT_TRUE(fs::exists(out));
-    Result c = mesher("--check " + out.string());
-    EXPECT_EQ(c.status, 0) << c.out << c.err;
-  } else {
-    EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_NE(r.err.find("mesher: error: volume: domain 1:"), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(out));
-  }
+// A box of edge 10 without a maxh of its own: at -h 5 the volume stage
+// takes about 0.1 s (47 tets).
+fs::path box_geo() {
+  const fs::path f = tmp("box10.geo");
+  std::ofstream(f) << "algebraic3d\nsolid b = orthobrick (0, 0, 0; 10, 10, 10);\ntlo b;\n";
+  return f;
+}
+
+// The volume stage (the default) on an example it meshes: exit 0, a file
+// that passes the independent `mesher --check`, the volume of the box.
+TEST(MesherCsg, VolumeStageWritesACheckedMesh) {
+  const fs::path out = tmp("box_volume.vol"), rep = tmp("box_volume.json");
+  Result r = mesher(box_geo().string() + " -h 5 --quiet -o " + out.string() + " --report " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  ASSERT_TRUE(fs::exists(out));
+  Result c = mesher("--check " + out.string());
+  EXPECT_EQ(c.status, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("valid"), std::string::npos) << c.out;
+  const std::string j = slurp(rep);
+  EXPECT_NE(j.find("\"ok\": true"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"stage\": \"volume\""), std::string::npos) << j;
+  // Plane faces only: the tets fill the box exactly (up to rounding).
+  const double v = json_value(j.substr(j.find("\"volume\": {")), "volume");
+  EXPECT_NEAR(v, 1000.0, 1e-9);
+  EXPECT_GT(json_value(j, "tets"), 5);
+}
+
+// A front given up after ten steps (--max-front-steps): exit 1, the
+// message names the stage (volume), the domain and a point of the front,
+// the progress line of the stage ends in "failed", no mesh is written (nor
+// a temporary file beside it), and the report says what failed.
+TEST(MesherCsg, VolumeStageFailureWritesNothing) {
+  const fs::path out = tmp("box_failed.vol"), rep = tmp("box_failed.json");
+  fs::remove(out);
+  Result r = mesher(box_geo().string() + " -h 3 --max-front-steps 10 -o " + out.string() + " --report " +
+                    rep.string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("mesher: error: volume: domain 1: step limit reached with [0-9]+ "
+                                                   "front faces left, one at \\(-?[0-9.e+-]+, -?[0-9.e+-]+, "
+                                                   "-?[0-9.e+-]+\\)")))
+      << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("\nvolume front +[0-9]+ tets .* failed\n"))) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_NE(e.path().filename().string().rfind("." + out.filename().string(), 0), 0u) << e.path();
+  const std::string j = slurp(rep);
+  EXPECT_NE(j.find("\"ok\": false"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"error\": \"volume: domain 1: step limit reached"), std::string::npos) << j;
+  EXPECT_EQ(json_value(j, "steps"), 10) << j;  // volume_front: the front's counters
 }
 
 TEST(MesherCsg, EdgeStageWritesOnlyVtu) {
@@ -148,4 +185,44 @@ TEST(MesherCsg, SurfaceStageOfThePaperExamples) {
     EXPECT_NE(j.find("\"closed\": true"), std::string::npos) << file;
     EXPECT_GT(json_value(j, "triangles"), 100) << file;
   }
+}
+
+// --stage surface prints the same summary as the other stages (points,
+// triangles per surface, time per stage, the ten-bin histogram of the
+// triangles' minimum angles) and puts its figures in the report.
+TEST(MesherCsg, SurfaceStageSummaryAndReport) {
+  const fs::path vol = tmp("cone_s.vol"), rep = tmp("cone_s.json");
+  Result r = mesher(kGeo + "cone.geo -h 4 --stage surface -o " + vol.string() + " --report " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = slurp(rep);
+  const long long triangles = static_cast<long long>(json_value(j, "triangles"));
+  const long long points = static_cast<long long>(json_value(j, "points"));
+  ASSERT_GT(triangles, 50);
+  EXPECT_NE(r.err.find("cone.geo: surface mesh, " + std::to_string(points) + " points, " +
+                       std::to_string(triangles) + " surface triangles"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("  triangles per surface: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("  time: read "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", surface "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("minimum angle per triangle"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("wrote " + vol.string()), std::string::npos) << r.err;
+  EXPECT_NE(j.find("\"mesh_kind\": \"surface\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"quality_measure\": \"min_angle\""), std::string::npos) << j;
+  // Ten bins holding every triangle.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(j, m, std::regex("min_angle_histogram\": \\{[^}]*\"count\": \\[([0-9, ]*)\\]"))) << j;
+  std::istringstream in(std::regex_replace(std::string(m[1]), std::regex(","), " "));
+  long long sum = 0, bins = 0;
+  for (long long c; in >> c; ++bins) sum += c;
+  EXPECT_EQ(bins, 10);
+  EXPECT_EQ(sum, triangles);
+  EXPECT_GE(json_value(j, "time_total_s"), 0);
+  EXPECT_GE(json_value(j.substr(j.find("\"timings_s\"")), "surface"), 0) << j;
+  // --check reads the same counts back.
+  Result c = mesher("--check " + vol.string());
+  EXPECT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find(std::to_string(points) + " points, " + std::to_string(triangles) + " surface triangles"),
+            std::string::npos)
+      << c.out;
 }
