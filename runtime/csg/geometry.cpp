@@ -1,5 +1,7 @@
 #include "csg/geometry.h"
 
+#include "csg/dag_eval.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -83,20 +85,7 @@ int Geometry::add_surface(std::unique_ptr<Surface> s, bool* flipped) {
   return index;
 }
 
-Tri Geometry::inside(int root, const Vec3& x) const {
-  const Node& n = node(root);
-  switch (n.kind) {
-    case Node::Kind::Primitive: {
-      double f = surface(n.surface).value(x);
-      if (n.flip) f = -f;
-      return f < 0 ? Tri::Yes : f > 0 ? Tri::No : Tri::Maybe;
-    }
-    case Node::Kind::And: return tri_and(inside(n.a, x), inside(n.b, x));
-    case Node::Kind::Or: return tri_or(inside(n.a, x), inside(n.b, x));
-    case Node::Kind::Not: return tri_not(inside(n.a, x));
-  }
-  return Tri::Maybe;
-}
+Tri Geometry::inside(int root, const Vec3& x) const { return inside_dag(*this, nodes, root, x); }
 
 std::vector<int> Geometry::surfaces_of(int root) const {
   std::vector<int> out;

@@ -73,7 +73,7 @@ class Geometry {
   }
 
   // Exact-sign point test of a tree: Yes inside, No outside, Maybe if some
-  // deciding f is exactly 0.
+  // deciding f is exactly 0. Each node once (csg/dag_eval.h: a DAG).
   Tri inside(int root, const Vec3& x) const;
   // Surfaces referenced by the tree below root (sorted, unique).
   std::vector<int> surfaces_of(int root) const;

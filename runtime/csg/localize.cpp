@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "csg/dag_eval.h"
+
 namespace mg::csg {
 
 namespace {
@@ -15,9 +17,26 @@ struct Part {
 class Localizer {
  public:
   Localizer(const Geometry& g, const std::vector<Node>& in, const Box& box)
-      : g_(g), in_(in), box_(box), tests_(g.num_surfaces(), kUnknown) {}
+      : g_(g), in_(in), box_(box), tests_(g.num_surfaces(), kUnknown), memo_(in.size(), kUnvisited) {}
 
+  // Each input node is simplified once; a node shared by several parents
+  // (the tree is a DAG) gives one shared output node, so the work and the
+  // output are linear in the number of nodes, not in the number of paths.
   Part run(int i) {
+    if (memo_[i].index != kUnvisited.index) return memo_[i];
+    ++dag_node_visits();
+    const Part p = simplify(i);
+    memo_[i] = p;
+    return p;
+  }
+
+  std::vector<Node> out;
+
+ private:
+  static constexpr signed char kUnknown = -1;
+  static constexpr Part kUnvisited = {Tri::Maybe, -2};
+
+  Part simplify(int i) {
     const Node& n = in_[i];
     switch (n.kind) {
       case Node::Kind::Primitive: {
@@ -49,22 +68,15 @@ class Localizer {
       case Node::Kind::Not: {
         Part a = run(n.a);
         if (a.state != Tri::Maybe) return {tri_not(a.state), -1};
-        // not(primitive) folds into the primitive's flip.
-        Node& c = out[a.index];
-        if (c.kind == Node::Kind::Primitive && a.index == static_cast<int>(out.size()) - 1) {
-          c.flip = !c.flip;
-          return a;
-        }
+        // not(primitive) folds into the primitive's flip: a new primitive
+        // (out[a.index] may be shared with other parents).
+        const Node& c = out[a.index];
+        if (c.kind == Node::Kind::Primitive) return {Tri::Maybe, emit(Node::primitive(c.surface, !c.flip))};
         return {Tri::Maybe, emit(Node::op(Node::Kind::Not, a.index))};
       }
     }
     return {Tri::Maybe, -1};
   }
-
-  std::vector<Node> out;
-
- private:
-  static constexpr signed char kUnknown = -1;
 
   // Each surface is box-tested once per localization.
   Tri test(int s) {
@@ -80,18 +92,21 @@ class Localizer {
   const std::vector<Node>& in_;
   Box box_;
   std::vector<signed char> tests_;
+  std::vector<Part> memo_;  // per input node: its result, or kUnvisited
 };
 
 // Copies the nodes reachable from root into dst (dropping subtrees that
-// the simplification discarded); returns the new index of root.
-int compact(const std::vector<Node>& src, int root, std::vector<Node>& dst) {
+// the simplification discarded), children before parents, each shared node
+// once (moved[i]: its index in dst, or -1); returns the new index of root.
+int compact(const std::vector<Node>& src, int root, std::vector<Node>& dst, std::vector<int>& moved) {
+  if (moved[root] >= 0) return moved[root];
   Node n = src[root];
   if (n.kind != Node::Kind::Primitive) {
-    n.a = compact(src, n.a, dst);
-    if (n.b >= 0) n.b = compact(src, n.b, dst);
+    n.a = compact(src, n.a, dst, moved);
+    if (n.b >= 0) n.b = compact(src, n.b, dst, moved);
   }
   dst.push_back(n);
-  return static_cast<int>(dst.size()) - 1;
+  return moved[root] = static_cast<int>(dst.size()) - 1;
 }
 
 }  // namespace
@@ -113,7 +128,8 @@ LocalModel localize(const Geometry& g, const std::vector<Node>& nodes, int root,
   m.state = p.state;
   if (p.state == Tri::Maybe) {
     m.nodes.reserve(loc.out.size());
-    m.root = compact(loc.out, p.index, m.nodes);
+    std::vector<int> moved(loc.out.size(), -1);
+    m.root = compact(loc.out, p.index, m.nodes, moved);
   }
   return m;
 }
@@ -124,18 +140,7 @@ LocalModel localize(const Geometry& g, const LocalModel& parent, const Box& box)
 }
 
 Tri inside(const Geometry& g, const std::vector<Node>& nodes, int root, const Vec3& x) {
-  const Node& n = nodes[root];
-  switch (n.kind) {
-    case Node::Kind::Primitive: {
-      double f = g.surface(n.surface).value(x);
-      if (n.flip) f = -f;
-      return f < 0 ? Tri::Yes : f > 0 ? Tri::No : Tri::Maybe;
-    }
-    case Node::Kind::And: return tri_and(inside(g, nodes, n.a, x), inside(g, nodes, n.b, x));
-    case Node::Kind::Or: return tri_or(inside(g, nodes, n.a, x), inside(g, nodes, n.b, x));
-    case Node::Kind::Not: return tri_not(inside(g, nodes, n.a, x));
-  }
-  return Tri::Maybe;
+  return inside_dag(g, nodes, root, x);
 }
 
 Tri inside(const Geometry& g, const LocalModel& m, const Vec3& x) {
