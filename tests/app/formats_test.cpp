@@ -43,18 +43,22 @@ const Run kRuns[] = {
     {"lens", "examples/in2d/lens.in2d", ""},
     {"lshape2", "examples/in2d/lshape_two_materials.in2d", ""},
     {"square_hole", "examples/in2d/square_hole.in2d", "-h 0.1"},
-    // The paper's three examples (section 3.4): surface meshes now; their
-    // volume meshes, one line each, once `mesher` makes them.
+    // The paper's three examples (section 3.4) as surface meshes at the
+    // paper's h (25, 20, 8), and p3's volume mesh at h 16: the front does
+    // not finish p3 at h 8 (nor at 12) yet; h 16 gives ~430 tets in ~0.3 s
+    // CPU (h 10 also works, 1700 tets in ~1.3 s).
     {"p1_surface", "examples/csg/p1_cylsphere.geo", "-h 25 --stage surface"},
     {"p2_surface", "examples/csg/p2_tool.geo", "-h 20 --stage surface"},
     {"p3_surface", "examples/csg/p3_cubespheres.geo", "-h 8 --stage surface"},
-    {"p3_volume", "examples/csg/p3_cubespheres.geo", "-h 16"},  // ~430 tets, 0.5 s
+    {"p3_volume", "examples/csg/p3_cubespheres.geo", "-h 16"},
 };
-// Volume meshes that take seconds (measured 3.6 s CPU for p1 at h 50).
+// Volume meshes of the paper's p1 and p2 at the paper's h (25 and 20):
+// ~1000 and ~1800 tets, 0.7 s and 1.9 s CPU each (measured on the shared
+// machine, where the wall time is 2-3 times that); each is meshed twice
+// (the second run for --msh-version 2.2).
 const Run kSlowRuns[] = {
-    {"p1_volume", "examples/csg/p1_cylsphere.geo", "-h 50"},
-    // p2_tool's volume front is stuck at h 40 and 20 for now:
-    // {"p2_volume", "examples/csg/p2_tool.geo", "-h 40"},
+    {"p1_volume", "examples/csg/p1_cylsphere.geo", "-h 25"},
+    {"p2_volume", "examples/csg/p2_tool.geo", "-h 20"},
 };
 
 // The surface of a tet mesh: its triangles and the points they use.
@@ -249,9 +253,14 @@ void expect_sensible(const std::vector<Ours>& meshes) {
     // The run said what --check reads back from its .vol.
     if (!o.run_report.empty()) {
       EXPECT_NE(o.run_report.find("\"ok\": true"), std::string::npos);
-      for (const char* key : {"points", "triangles", "segments"}) {
+      const std::string check_report = slurp(tmp(o.name + ".check.json"));
+      for (const char* key : {"points", "tets", "triangles", "segments"}) {
         const double said = top_level(o.run_report, key);
-        if (!std::isnan(said)) EXPECT_EQ(said, top_level(slurp(tmp(o.name + ".check.json")), key)) << key;
+        if (!std::isnan(said)) EXPECT_EQ(said, top_level(check_report, key)) << key;
+      }
+      if (o.tets > 0) {
+        const double said = quality_field(o.run_report, "volume");
+        EXPECT_NEAR(said, o.volume, 1e-12 * o.volume);
       }
     }
   }
