@@ -6,6 +6,9 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "geom2d/geometry_check.h"
 #include "geom2d/tokenizer.h"
@@ -306,37 +309,54 @@ class Reader {
       for (const Vec2& x : s.coords) grow(x);
     const double tol = 1e-12 * std::max((hi - lo).norm(), 1e-300);
 
-    // sweep over x-sorted points: each is merged into the first earlier
-    // canonical point within tol
-    std::vector<int> canon(g_.points.size());
-    std::vector<int> byx(g_.points.size());
-    for (std::size_t i = 0; i < byx.size(); ++i) byx[i] = static_cast<int>(i);
-    std::sort(byx.begin(), byx.end(), [&](int a, int b) { return g_.points[a].x.x() < g_.points[b].x.x(); });
-    for (std::size_t i = 0; i < canon.size(); ++i) canon[i] = static_cast<int>(i);
-    for (std::size_t k = 0; k < byx.size(); ++k) {
-      const int i = byx[k];
-      for (std::size_t l = k; l-- > 0 && g_.points[i].x.x() - g_.points[byx[l]].x.x() <= tol;) {
-        const int j = byx[l];
-        if (canon[j] == j && (g_.points[j].x - g_.points[i].x).norm() <= tol) {
-          // the point defined first in the file stays
-          const int keep = std::min(i, j), gone = std::max(i, j);
-          canon[gone] = keep;
-          for (int& c : canon)
-            if (c == gone) c = keep;
-          g_.points[keep].maxh = std::min(g_.points[keep].maxh, g_.points[gone].maxh);
-          break;
+    // Each point, in file order, is merged into the earliest point within
+    // tol ("the point defined first in the file stays"). A hash grid of cell
+    // tol finds the candidates in O(1): the former x-sorted sweep was
+    // quadratic for points on one vertical line.
+    struct CellHash {
+      std::size_t operator()(const std::pair<long long, long long>& c) const {
+        return std::hash<long long>()(c.first * 0x9E3779B97F4A7C15ULL ^ c.second);
+      }
+    };
+    std::unordered_map<std::pair<long long, long long>, std::vector<int>, CellHash> grid;
+    auto cell = [&](const Vec2& x) {
+      return std::make_pair(static_cast<long long>(std::floor((x.x() - lo.x()) / tol)),
+                            static_cast<long long>(std::floor((x.y() - lo.y()) / tol)));
+    };
+    // The earliest canonical point within tol of x, or -1.
+    auto near = [&](const Vec2& x) {
+      const auto c = cell(x);
+      int best = -1;
+      for (long long dx = -1; dx <= 1; ++dx)
+        for (long long dy = -1; dy <= 1; ++dy) {
+          auto it = grid.find({c.first + dx, c.second + dy});
+          if (it == grid.end()) continue;
+          for (int j : it->second)
+            if ((g_.points[j].x - x).norm() <= tol && (best < 0 || j < best)) best = j;
         }
+      return best;
+    };
+    std::vector<int> canon(g_.points.size());
+    for (std::size_t i = 0; i < canon.size(); ++i) {
+      const int j = near(g_.points[i].x);
+      if (j >= 0) {
+        canon[i] = j;
+        g_.points[j].maxh = std::min(g_.points[j].maxh, g_.points[i].maxh);
+      } else {
+        canon[i] = static_cast<int>(i);
+        grid[cell(g_.points[i].x)].push_back(static_cast<int>(i));
       }
     }
     auto vertex_at = [&](const Vec2& x, const SourceLoc& loc) {
-      for (std::size_t j = 0; j < g_.points.size(); ++j)
-        if ((j >= canon.size() || canon[j] == static_cast<int>(j)) && (g_.points[j].x - x).norm() <= tol)
-          return static_cast<int>(j);
+      const int j = near(x);
+      if (j >= 0) return j;
       GeomPoint p;
       p.x = x;
       p.loc = loc;
       g_.points.push_back(p);
-      return static_cast<int>(g_.points.size()) - 1;
+      const int id = static_cast<int>(g_.points.size()) - 1;
+      grid[cell(x)].push_back(id);
+      return id;
     };
 
     for (RawSegment& s : raw_) {

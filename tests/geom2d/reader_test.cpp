@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "geom2d/geometry_check.h"
 #include "geom2d/in2d_reader.h"
@@ -285,5 +287,47 @@ TEST(Reader, MissingFile) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/x.in2d:1:1: error: cannot open the file");
+  }
+}
+
+// Points at one place merge into the first one defined, also among many
+// points on one vertical line (equal x: the case the old x-sweep handled in
+// quadratic time). A 4000-gon on x = 0 and x = 1 with every left point
+// written twice (the copy 1e-14 off) keeps exactly one vertex per place.
+TEST(Reader, CoincidentPointsMergeOnAVerticalLine) {
+  const int n = 2000;
+  std::string t = "splinecurves2dv2\n2\npoints\n";
+  int id = 1;
+  std::vector<int> left, copy;
+  char buf[128];
+  for (int i = 0; i <= n; ++i) {
+    std::snprintf(buf, sizeof buf, "%d 0 %.17g\n%d 1e-14 %.17g\n", id, 1.0 - double(i) / n, id + 1,
+                  1.0 - double(i) / n);
+    t += buf;
+    left.push_back(id);
+    copy.push_back(id + 1);
+    id += 2;
+  }
+  std::snprintf(buf, sizeof buf, "%d 1 0\n%d 1 1\n", id, id + 1);
+  t += buf;
+  t += "segments\n";
+  // Down the left side alternating original and copy, then right and back.
+  std::vector<int> loop;
+  for (int i = 0; i <= n; ++i) loop.push_back(i % 2 ? copy[i] : left[i]);
+  loop.push_back(id);
+  loop.push_back(id + 1);
+  for (size_t k = 0; k < loop.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "1 0 2 %d %d\n", loop[k], loop[(k + 1) % loop.size()]);
+    t += buf;
+  }
+  const Geometry2D g = parse_in2d(t, "t.in2d");
+  ASSERT_EQ(g.curves.size(), loop.size());
+  std::set<int> used;
+  for (const auto& c : g.curves) used.insert(c.v0), used.insert(c.v1);
+  EXPECT_EQ(used.size(), loop.size());
+  // Every left curve vertex is an original (the copies merged into them).
+  for (size_t k = 0; k + 2 < loop.size(); ++k) {
+    const int v = g.curves[k].v0;
+    EXPECT_EQ(g.points[v].x.x(), 0.0) << "curve " << k;
   }
 }
