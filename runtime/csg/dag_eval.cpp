@@ -4,24 +4,7 @@ namespace mg::csg {
 
 namespace {
 
-// Memo of one inside_dag call: value[i] is valid when stamp[i] == epoch.
-struct Memo {
-  std::vector<std::uint32_t> stamp;
-  std::vector<Tri> value;
-  std::uint32_t epoch = 0;
-
-  void begin(size_t n) {
-    if (stamp.size() < n) {
-      stamp.resize(n, 0);
-      value.resize(n, Tri::Maybe);
-    }
-    if (++epoch == 0) {  // wrapped: forget every stamp
-      std::fill(stamp.begin(), stamp.end(), 0);
-      epoch = 1;
-    }
-  }
-};
-
+using Memo = StampedTable<Tri>;
 thread_local Memo tl_memo;
 thread_local std::uint64_t tl_visits = 0;
 
@@ -31,7 +14,7 @@ class Evaluator {
       : g_(g), nodes_(nodes), x_(x), m_(m) {}
 
   Tri eval(int i) {
-    if (m_.stamp[i] == m_.epoch) return m_.value[i];
+    if (m_.has(i)) return m_[i];
     ++tl_visits;
     const Node& n = nodes_[i];
     Tri r = Tri::Maybe;
@@ -54,8 +37,7 @@ class Evaluator {
       }
       case Node::Kind::Not: r = tri_not(eval(n.a)); break;
     }
-    m_.stamp[i] = m_.epoch;
-    m_.value[i] = r;
+    m_.set(i, r);
     return r;
   }
 

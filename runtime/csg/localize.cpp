@@ -14,27 +14,32 @@ struct Part {
   int index;
 };
 
+// Scratch of the localisations on this thread (localize never nests).
+thread_local StampedTable<Tri> tl_tests;  // per surface: its box test
+thread_local StampedTable<Part> tl_memo;  // per input node: its result
+
 class Localizer {
  public:
   Localizer(const Geometry& g, const std::vector<Node>& in, const Box& box)
-      : g_(g), in_(in), box_(box), tests_(g.num_surfaces(), kUnknown), memo_(in.size(), kUnvisited) {}
+      : g_(g), in_(in), box_(box), tests_(tl_tests), memo_(tl_memo) {
+    tests_.begin(g.num_surfaces());
+    memo_.begin(in.size());
+  }
 
   // Each input node is simplified once; a node shared by several parents
   // (the tree is a DAG) gives one shared output node, so the work and the
   // output are linear in the number of nodes, not in the number of paths.
   Part run(int i) {
-    if (memo_[i].index != kUnvisited.index) return memo_[i];
+    if (memo_.has(i)) return memo_[i];
     ++dag_node_visits();
     const Part p = simplify(i);
-    memo_[i] = p;
+    memo_.set(i, p);
     return p;
   }
 
   std::vector<Node> out;
 
  private:
-  static constexpr signed char kUnknown = -1;
-  static constexpr Part kUnvisited = {Tri::Maybe, -2};
 
   Part simplify(int i) {
     const Node& n = in_[i];
@@ -80,8 +85,8 @@ class Localizer {
 
   // Each surface is box-tested once per localization.
   Tri test(int s) {
-    if (tests_[s] == kUnknown) tests_[s] = static_cast<signed char>(g_.surface(s).box_test(box_));
-    return static_cast<Tri>(tests_[s]);
+    if (!tests_.has(s)) tests_.set(s, g_.surface(s).box_test(box_));
+    return tests_[s];
   }
   int emit(const Node& n) {
     out.push_back(n);
@@ -91,8 +96,8 @@ class Localizer {
   const Geometry& g_;
   const std::vector<Node>& in_;
   Box box_;
-  std::vector<signed char> tests_;
-  std::vector<Part> memo_;  // per input node: its result, or kUnvisited
+  StampedTable<Tri>& tests_;
+  StampedTable<Part>& memo_;
 };
 
 // Copies the nodes reachable from root into dst (dropping subtrees that
