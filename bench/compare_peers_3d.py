@@ -4,13 +4,23 @@
 
     /usr/bin/python3 bench/compare_peers_3d.py                       # table to stdout and out/bench/
     /usr/bin/python3 bench/compare_peers_3d.py --build --update-readme
-    /usr/bin/python3 bench/compare_peers_3d.py --only cube,p1 --reps 5
+    /usr/bin/python3 bench/compare_peers_3d.py --rows cube,p1 --reps 5
+    /usr/bin/python3 bench/compare_peers_3d.py --sizes 10k --tool-timeout ours=120,netgen=300 --deadline 20:15
     /usr/bin/python3 bench/compare_peers_3d.py --check-rebuild       # Gmsh rebuild volumes vs closed forms
     /usr/bin/python3 bench/compare_peers_3d.py --self-test           # quality code, .geo reader, .smesh
 
 Rows: every shipped examples/csg/*.geo at the h in CASES, then a cube, a
 sphere and the paper's p3 at h giving about 10k and 100k tets (SCALED; 1M
-with --large, 5M with --huge: hours for Netgen on 2 cores).
+with --large, 5M with --huge: hours for Netgen on 2 cores; --sizes picks
+any of 10k,100k,1M,5M, --rows keeps rows whose name has a given substring).
+
+Bounding a run: each single run of a tool is killed after --timeout seconds
+(per tool: --tool-timeout ours=120,netgen=300) and its row says "timeout";
+a failed or timed-out run is not repeated. With --deadline HH:MM no run
+starts after the deadline and none outlives it: the remaining rows say
+"not run: deadline", a row cut after some repetitions keeps the median of
+those (its label says how many). The markdown and CSV are rewritten after
+every row, so a killed run leaves the table of the rows done.
 
 What is timed (wall clock; runs interleaved; median of --reps):
   * ours: the whole `mesher FILE -h H -o OUT.vol --report R.json -q`
@@ -671,8 +681,9 @@ def fmt_rate(n, t):
 
 
 def markdown(rows):
-    head = ["input", "h", "tool", "wall s (median)", "peak RSS MiB", "tets", "tets/s", "min dihedral",
-            "max dihedral", "mean radius ratio", "% tets < 20°", "volume error", "peer / our time"]
+    head = ["input", "h", "tool", "wall s (median)", "CPU s", "peak RSS MiB", "tets", "tets/s", "min dihedral",
+            "max dihedral", "mean radius ratio", "% tets < 20°", "volume error", "peer / our wall",
+            "peer / our CPU"]
     out = ["| " + " | ".join(head) + " |", "| --- | ---: | --- | " + " | ".join(["---:"] * (len(head) - 3)) + " |"]
     for r in rows:
         if r["status"] != "ok":
@@ -680,33 +691,56 @@ def markdown(rows):
             continue
         mem = f"{r['peak_rss_mib']:.0f}" + (f" ({r['rss_before_mib']:.0f} before)" if r.get("rss_before_mib") else "")
         verr = r.get("volume_error")
-        cells = [r["input"], f"{r['h']:g}", r["label"], fmt_t(r["wall_s"]), mem, str(r["tets"]),
+        cells = [r["input"], f"{r['h']:g}", r["label"], fmt_t(r["wall_s"]), fmt_t(r.get("cpu_s")), mem,
+                 str(r["tets"]),
                  fmt_rate(r["tets"], r["wall_s"]), f"{r['min_dihedral']:.1f}", f"{r['max_dihedral']:.1f}",
                  f"{r['radius_ratio_mean']:.3f}", f"{r['pct_below_20']:.2f}",
                  "—" if verr is None else f"{100 * verr:+.3f} %",
-                 "1" if r["tool"] == "ours" else (f"{r['ratio']:.2f}x" if r.get("ratio") else "—")]
+                 "1" if r["tool"] == "ours" else (f"{r['ratio']:.2f}x" if r.get("ratio") else "—"),
+                 "1" if r["tool"] == "ours" else (f"{r['cpu_ratio']:.2f}x" if r.get("cpu_ratio") else "—")]
         out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 
 def goals(rows, scaled_names):
+    """Issue 8's goals, judged plainly from the rows: a row where our mesher
+    failed, timed out or was not run counts as not met."""
     by = {}
     for r in rows:
         by.setdefault((r["input"], r["h"]), {})[r["tool"]] = r
     ok = lambda c, t: t in c and c[t]["status"] == "ok"  # noqa: E731
+    verdict = lambda yes: "**met**" if yes else "**not met**"  # noqa: E731
     out = []
+    ours_all = [c for c in by.values() if "ours" in c]
+    ours_bad = [c["ours"] for c in ours_all if not ok(c, "ours")]
+    if ours_bad:
+        kinds = {}
+        for r in ours_bad:
+            st = r["status"]
+            k = ("timeout" if st.startswith("timeout") else "not run (deadline)" if st.startswith("not run")
+                 else "error")
+            kinds[k] = kinds.get(k, 0) + 1
+        out.append(f"* Our mesher gave no mesh on {len(ours_bad)} of {len(ours_all)} rows ("
+                   + ", ".join(f"{v} {k}" for k, v in sorted(kinds.items())) + "); those rows meet no goal.")
     ng = [(c["ours"], c["netgen"]) for c in by.values() if ok(c, "ours") and ok(c, "netgen")]
+    ng_rows = [c for c in by.values() if "netgen" in c and "ours" in c]
     peers_ng = [c["netgen"] for c in by.values() if ok(c, "netgen")]
     if not ng:
-        out.append("* At least 10x Netgen's end-to-end time at equal or better minimum dihedral angle and mean "
-                   "radius ratio: **not measured yet** (no row has our volume mesh).")
+        out.append("* At least 10x Netgen 6.2's end-to-end time on every 3D row, at equal or better minimum dihedral "
+                   "angle and mean radius ratio: **not met** (no row has both our mesh and Netgen's).")
     else:
         ratios = [n["wall_s"] / o["wall_s"] for o, n in ng]
-        qual = sum(o["min_dihedral"] >= n["min_dihedral"] and o["radius_ratio_mean"] >= n["radius_ratio_mean"]
-                   for o, n in ng)
-        out.append(f"* At least 10x Netgen's time: {sum(x >= 10 for x in ratios)} of {len(ng)} rows (ratios "
-                   f"{min(ratios):.1f}x to {max(ratios):.1f}x); minimum dihedral angle and mean radius ratio both "
-                   f"no worse than Netgen's: {qual} of {len(ng)} rows.")
+        cpu = [n["cpu_s"] / o["cpu_s"] for o, n in ng if n.get("cpu_s") and o.get("cpu_s")]
+        both = sum(n["wall_s"] >= 10 * o["wall_s"] and o["min_dihedral"] >= n["min_dihedral"]
+                   and o["radius_ratio_mean"] >= n["radius_ratio_mean"] for o, n in ng)
+        dih = sum(o["min_dihedral"] >= n["min_dihedral"] for o, n in ng)
+        rr = sum(o["radius_ratio_mean"] >= n["radius_ratio_mean"] for o, n in ng)
+        out.append(f"* At least 10x Netgen 6.2's end-to-end time on every 3D row at equal or better minimum dihedral "
+                   f"and mean radius ratio: {verdict(both == len(ng_rows))}: speed and quality together on {both} of "
+                   f"{len(ng_rows)} rows. Netgen's time / ours: {min(ratios):.2f}x to {max(ratios):.2f}x wall"
+                   + (f", {min(cpu):.2f}x to {max(cpu):.2f}x CPU" if cpu else "") +
+                   f" on the {len(ng)} rows where both meshed ({sum(x >= 10 for x in ratios)} at 10x or more); "
+                   f"minimum dihedral no worse than Netgen's on {dih}, mean radius ratio no worse on {rr} of them.")
     if peers_ng:
         out.append(f"* Netgen 6.2 on these rows: minimum dihedral {min(n['min_dihedral'] for n in peers_ng):.1f} to "
                    f"{max(n['min_dihedral'] for n in peers_ng):.1f} degrees, mean radius ratio "
@@ -715,25 +749,37 @@ def goals(rows, scaled_names):
     big = [c for (name, h), c in by.items() if any(name.startswith(s) and ("100k" in name or "1M" in name)
                                                    for s in scaled_names)]
     gm = [(c["ours"], c["gmsh-delaunay"]) for c in big if ok(c, "ours") and ok(c, "gmsh-delaunay")]
-    if not gm:
-        out.append("* Faster than Gmsh 4.8's Delaunay on the 100k and 1M rows with a better minimum dihedral "
-                   "angle: **not measured yet**" + (" (no row has our volume mesh)." if big else " (no such rows run)."))
+    has_1m = any("1M" in name and ok(c, "ours") for (name, h), c in by.items())
+    if not big:
+        out.append("* Faster than Gmsh 4.8's Delaunay end to end on the 100k and 1M rows with a better minimum "
+                   "dihedral angle: **not measured** (no such rows in this run).")
     else:
-        out.append(f"* Faster than Gmsh's Delaunay on the 100k/1M rows: {sum(g['wall_s'] > o['wall_s'] for o, g in gm)}"
-                   f" of {len(gm)}; better minimum dihedral: {sum(o['min_dihedral'] > g['min_dihedral'] for o, g in gm)}"
-                   f" of {len(gm)}.")
+        won = sum(g["wall_s"] > o["wall_s"] and o["min_dihedral"] > g["min_dihedral"] for o, g in gm)
+        out.append(f"* Faster than Gmsh 4.8's Delaunay end to end on the 100k and 1M rows with a better minimum "
+                   f"dihedral angle: {verdict(won == len(big) and has_1m)}: both on {won} of {len(big)} rows"
+                   + (f" (faster on {sum(g['wall_s'] > o['wall_s'] for o, g in gm)}, better minimum dihedral on "
+                      f"{sum(o['min_dihedral'] > g['min_dihedral'] for o, g in gm)} of the {len(gm)} with both meshes)"
+                      if gm else " (no such row has both meshes)")
+                   + ("" if has_1m else "; the 1M rows have no mesh of ours in this run") + ".")
+    flat_any = False
     for s in scaled_names:
         series = sorted((c["ours"] for (name, h), c in by.items() if name.startswith(s + " (") and ok(c, "ours")),
                         key=lambda o: o["tets"])
         if len(series) >= 2:
+            flat_any = True
             per = [o["wall_s"] / o["tets"] * 1e6 for o in series]
+            pcpu = [o["cpu_s"] / o["tets"] * 1e6 for o in series]
             mem = series[-1]["peak_rss_mib"] * 2 ** 20 / series[-1]["tets"]
-            out.append(f"* {s}: our time per tet {' -> '.join(f'{p:.2f}' for p in per)} us from {series[0]['tets']} to "
-                       f"{series[-1]['tets']} tets ({max(per) / min(per):.2f}x spread; goal within 1.5x); peak memory "
-                       f"{mem:.0f} bytes per tet at {series[-1]['tets']} tets (goal: at most 300 at 5M).")
-    if not any("time per tet" in ln for ln in out):
-        out.append("* Time per tet flat within 1.5x from 10k to 5M tets, at most 300 bytes per tet at 5M: "
-                   "**not measured yet** (needs our volume mesh on the scaling rows; the 5M rows are not run here).")
+            out.append(f"* {s}: our time per tet {' -> '.join(f'{p:.1f}' for p in per)} us wall, "
+                       f"{' -> '.join(f'{p:.1f}' for p in pcpu)} us CPU, from {series[0]['tets']} to "
+                       f"{series[-1]['tets']} tets ({max(pcpu) / min(pcpu):.2f}x spread in CPU; goal within 1.5x "
+                       f"from 10k to 5M); peak memory {mem:.0f} bytes per tet at {series[-1]['tets']} tets "
+                       f"(goal: at most 300 at 5M).")
+    has_5m = any("5M" in name and ok(c, "ours") for (name, h), c in by.items())
+    out.append("* Time per tet flat within 1.5x from 10k to 5M tets and at most 300 bytes per tet at 5M: "
+               + ("judge from the lines above." if has_5m else
+                  "**not met** (not measured to 5M: no 5M row has a mesh of ours in this run"
+                  + ("" if flat_any else "; no scaling series of ours either") + ")."))
     return "\n".join(out)
 
 
@@ -796,14 +842,24 @@ def main():
     ap.add_argument("--reps", type=int, default=3, help="runs per tool and row, median reported [3]")
     ap.add_argument("--mesher", help="our mesher [build-bench3d/snapshot/head/bin/mesher with --build, else build-bench3d/bin/mesher]")
     ap.add_argument("--build", action="store_true", help="build the committed HEAD (git archive into build-bench3d/snapshot/src, build in .../head)")
-    ap.add_argument("--only", help="comma-separated substrings of row names to keep")
+    ap.add_argument("--rows", "--only", dest="rows",
+                    help="comma-separated substrings of row names to keep (e.g. cone,cube10)")
+    ap.add_argument("--sizes", help="scaling sizes to run, comma-separated from 10k,100k,1M,5M [10k,100k]; "
+                    "'none' for no scaling rows")
     ap.add_argument("--tools", default=",".join(TOOLS), help=f"tools to run [{','.join(TOOLS)}]")
     ap.add_argument("--no-examples", action="store_true", help="leave out the shipped examples")
     ap.add_argument("--no-scaled", action="store_true", help="leave out the scaling rows")
-    ap.add_argument("--large", action="store_true", help="add the ~1M-tet scaling rows")
+    ap.add_argument("--large", action="store_true", help="add the ~1M-tet scaling rows (same as --sizes 10k,100k,1M)")
     ap.add_argument("--huge", action="store_true", help="add the ~5M-tet scaling rows")
     ap.add_argument("--timeout", type=float, default=600,
-                    help="seconds per single run; a run over it counts as a hang [600]")
+                    help="seconds per single run of any tool; a run over it is killed and its row says "
+                         "'timeout' (no further repetitions of that tool on that row) [600]")
+    ap.add_argument("--tool-timeout", default="",
+                    help="per-tool timeouts overriding --timeout, e.g. ours=120,netgen=300")
+    ap.add_argument("--deadline", help="HH:MM (today, local time) or seconds from now: no run starts after it "
+                    "and no run outlives it; rows not finished say 'not run: deadline'; the table is written anyway")
+    ap.add_argument("--note", action="append", default=[],
+                    help="a line to add under the table's header (e.g. why the 1M rows were not run); repeatable")
     ap.add_argument("--check-rebuild", action="store_true",
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
@@ -860,17 +916,95 @@ def main():
     rows_in = []  # (row name, file, h)
     if not a.no_examples:
         rows_in += [(n, files[n], h) for n, h in CASES.items()]
-    if not a.no_scaled:
-        sizes = ["10k", "100k"] + (["1M"] if a.large else []) + (["5M"] if a.huge else [])
-        for n, hs in SCALED.items():
-            rows_in += [(f"{n} (~{s})", files[n], hs[s]) for s in sizes]
-    if a.only:
-        rows_in = [r for r in rows_in if any(k in r[0] for k in a.only.split(","))]
+    all_sizes = ["10k", "100k", "1M", "5M"]
+    if a.sizes:
+        sizes = [] if a.sizes == "none" else [x.strip() for x in a.sizes.split(",") if x.strip()]
+        bad = [x for x in sizes if x not in all_sizes]
+        if bad:
+            sys.exit(f"compare_peers_3d: unknown size(s) {','.join(bad)} (choose from {','.join(all_sizes)})")
+    else:
+        sizes = ["10k", "100k"] + (["1M"] if a.large or a.huge else []) + (["5M"] if a.huge else [])
+    if a.no_scaled:
+        sizes = []
+    for n, hs in SCALED.items():
+        rows_in += [(f"{n} (~{s})", files[n], hs[s]) for s in all_sizes if s in sizes]
+    if a.rows:
+        rows_in = [r for r in rows_in if any(k in r[0] for k in a.rows.split(","))]
+    not_selected = [s for s in all_sizes if s not in sizes]
+    tool_timeout = {t: a.timeout for t in TOOLS}
+    for item in filter(None, a.tool_timeout.split(",")):
+        t, _, v = item.partition("=")
+        if t not in TOOLS:
+            sys.exit(f"compare_peers_3d: --tool-timeout: unknown tool {t!r}")
+        tool_timeout[t] = float(v)
+    deadline = None  # time.time() value
+    if a.deadline:
+        if ":" in a.deadline:
+            hh, mm = (int(x) for x in a.deadline.split(":"))
+            now = datetime.datetime.now()
+            deadline = now.replace(hour=hh, minute=mm, second=0, microsecond=0).timestamp()
+        else:
+            deadline = time.time() + float(a.deadline)
 
     started, stamp, load0 = time.time(), datetime.datetime.now().strftime("%Y-%m-%d %H:%M"), os.getloadavg()[0]
+    loads = [load0]
     rows, exact_cache = [], {}
+    cut = []  # (row, tool) stopped by the deadline
+
+    def budget(tool):
+        """(timeout for the next run of tool, True if the deadline shortened it); None: past the deadline."""
+        t = tool_timeout.get(tool, a.timeout)
+        if deadline is None:
+            return t, False
+        left = deadline - time.time()
+        if left <= 1:
+            return None
+        return (left, True) if left < t else (t, False)
+
+    def timed_out(r, by_deadline):
+        if by_deadline and r["status"].startswith("timeout"):
+            r["status"] = "not run: deadline (cut while running)"
+        return r
+
+    def write_tables(final):
+        v = peer_versions()
+        cmdline = "/usr/bin/python3 bench/compare_peers_3d.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
+        skipped = [f"{n} (~{s})" for n in SCALED for s in not_selected]
+        lines = [
+            f"Measured {stamp} on {machine()}; load average {load0:.1f} at the start, {os.getloadavg()[0]:.1f} "
+            f"at the end, {max(loads):.1f} at most between rows (the machine is shared with other engineers' "
+            "builds and tests: compare the ratios measured in one run, not absolute times).",
+            f"Ours: {built}, one thread. Netgen {v['python3-netgen']}, Gmsh {v['gmsh']}, TetGen {v['tetgen']} "
+            "(Debian packages).",
+            f"Median of {a.reps} runs per row, runs interleaved; the run took {time.time() - started:.0f} s"
+            + ("" if final else " so far (partial table: the run was still going)") +
+            f". Timeout per single run: {', '.join(f'{t} {tool_timeout[t]:g} s' for t in tools)}"
+            + (f"; deadline {datetime.datetime.fromtimestamp(deadline).strftime('%H:%M')}" if deadline else "")
+            + f". Reproduce with `{cmdline.strip()}`."]
+        if skipped:
+            lines.append(f"Not run (not selected, `--sizes`): {', '.join(skipped)}.")
+        lines += a.note
+        md = "\n".join(lines + ["", markdown(rows), "", "Goals of issue 8, computed from the rows above:", "",
+                                goals(rows, list(SCALED)), ""])
+        (outdir / "compare_peers_3d.md").write_text(md)
+        cols = ["input", "h", "tool", "label", "status", "reps", "wall_s", "cpu_s", "peak_rss_mib",
+                "rss_before_mib", "tets", "points", "min_dihedral", "max_dihedral", "radius_ratio_mean",
+                "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio", "bytes_per_tet",
+                "front_s", "improve_s", "inverted", "wall_s_all", "cpu_s_all"]
+        with open(outdir / "compare_peers_3d.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
+        return md
+
     with tempfile.TemporaryDirectory(prefix="compare_peers_3d_") as tmp:
         for name, path, h in rows_in:
+            if budget("ours") is None:
+                for tool in tools:
+                    rows.append({"input": name, "h": h, "tool": tool, "label": tool if tool == "ours" else
+                                 {"netgen": "Netgen 6.2", "gmsh-delaunay": "Gmsh 4.8 Delaunay",
+                                  "gmsh-hxt": "Gmsh 4.8 HXT"}.get(tool, tool), "status": "not run: deadline"})
+                continue
             if path not in exact_cache:
                 # closed form first: OCC's mass of affinely mapped solids (ellipsoid, elliptic
                 # cylinder: BSpline surfaces, exact to 1e-15) is integrated only to ~1e-3
@@ -888,7 +1022,11 @@ def main():
                 if not shutil.which("tetgen"):
                     failed["tetgen"] = {"status": "n/a: tetgen not installed"}
                 elif have_mesher or peers_ok:
-                    smesh, lab = tetgen_input(mesher if have_mesher else "false", path, h, tmp, a.timeout)
+                    try:
+                        smesh, lab = tetgen_input(mesher if have_mesher else "false", path, h, tmp,
+                                                  (budget("tetgen") or (1, 0))[0])
+                    except subprocess.TimeoutExpired:
+                        smesh, lab = None, "n/a: no surface mesh (timeout)"
                     if smesh is None:
                         failed["tetgen"] = {"status": lab}
                     else:
@@ -897,15 +1035,23 @@ def main():
                 for tool in tools:
                     if tool in failed:
                         continue
-                    if tool == "ours":
-                        r = run_ours(mesher, path, h, tmp, a.timeout) if have_mesher else \
+                    b = budget(tool)
+                    if b is None:
+                        r = {"status": "not run: deadline"}
+                    elif tool == "ours":
+                        r = timed_out(run_ours(mesher, path, h, tmp, b[0]), b[1]) if have_mesher else \
                             {"status": f"n/a: {mesher} not built"}
                     elif tool == "tetgen":
-                        r = run_tetgen(smesh, h, a.timeout)
+                        r = timed_out(run_tetgen(smesh, h, b[0]), b[1])
                     elif not peers_ok:
                         r = {"status": "n/a: peer not installed"}
                     else:
-                        r = run_worker(tool, path, h, tmp, a.timeout)
+                        r = timed_out(run_worker(tool, path, h, tmp, b[0]), b[1])
+                    if r["status"].startswith("not run: deadline") and runs[tool]:
+                        failed[tool] = None  # the finished runs stay: the median of fewer
+                        print(f"[{time.time() - started:7.1f}s] {name} h={h:g} {tool} rep {rep + 1}: deadline",
+                              file=sys.stderr, flush=True)
+                        continue
                     if r["status"] != "ok":
                         failed[tool] = r  # a failure repeats: do not spend the time again
                     runs[tool].append(r)
@@ -915,11 +1061,13 @@ def main():
             ours = None
             for tool in tools:
                 row = {"input": name, "h": h, "tool": tool, "label": labels[tool]}
-                if tool in failed:
+                if failed.get(tool):
                     row["status"] = failed[tool]["status"]
                     rows.append(row)
                     continue
                 rr = runs[tool]
+                if len(rr) < a.reps:
+                    row["label"] += f" ({len(rr)} of {a.reps} runs: deadline)"
                 last = rr[-1]
                 row.update({k: last.get(k) for k in ("tets", "points", "min_dihedral", "max_dihedral",
                                                       "radius_ratio_mean", "pct_below_20", "volume", "inverted")})
@@ -927,35 +1075,29 @@ def main():
                            cpu_s=statistics.median(r["cpu_s"] for r in rr),
                            peak_rss_mib=max(r["peak_rss_kib"] for r in rr) / 1024,
                            rss_before_mib=(last["rss_before_kib"] / 1024) if last.get("rss_before_kib") else None,
-                           wall_s_all=" ".join(f"{r['wall_s']:.4f}" for r in rr), exact_volume=exact,
+                           wall_s_all=" ".join(f"{r['wall_s']:.4f}" for r in rr),
+                           cpu_s_all=" ".join(f"{r['cpu_s']:.4f}" for r in rr), exact_volume=exact,
                            volume_error=(row["volume"] - exact) / exact if exact and row.get("volume") else None)
+                if row.get("tets"):
+                    row["bytes_per_tet"] = row["peak_rss_mib"] * 2 ** 20 / row["tets"]
                 if tool == "ours":
                     ours = row
+                    tm = [r.get("timings") or {} for r in rr]
+                    if all("volume front" in t for t in tm):
+                        row["front_s"] = statistics.median(t["volume front"] for t in tm)
+                        row["improve_s"] = statistics.median(t.get("volume improve", 0) for t in tm)
+                        row["label"] += f" (volume front {fmt_t(row['front_s'])} s, improve {fmt_t(row['improve_s'])} s)"
                 elif ours:
                     row["ratio"] = row["wall_s"] / ours["wall_s"]
+                    if ours.get("cpu_s") and row.get("cpu_s"):
+                        row["cpu_ratio"] = row["cpu_s"] / ours["cpu_s"]
                 if row.get("inverted"):
                     row["label"] += f" ({row['inverted']} inverted tets)"
                 rows.append(row)
+            loads.append(os.getloadavg()[0])
+            write_tables(final=False)  # a partial table survives a killed run
 
-    v = peer_versions()
-    cmdline = "/usr/bin/python3 bench/compare_peers_3d.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
-    md = "\n".join([
-        f"Measured {stamp} on {machine()}; load average {load0:.1f} at the start, {os.getloadavg()[0]:.1f} at the "
-        "end (the machine is shared: compare ratios measured in one run, not absolute times).",
-        f"Ours: {built}, one thread. Netgen {v['python3-netgen']}, Gmsh {v['gmsh']}, TetGen {v['tetgen']} "
-        "(Debian packages).",
-        f"Median of {a.reps} runs per row, runs interleaved; the run took {time.time() - started:.0f} s. "
-        f"Reproduce with `{cmdline.strip()}`.",
-        "", markdown(rows), "", "Goals of issue 8, computed from the rows above:", "",
-        goals(rows, list(SCALED)), ""])
-    (outdir / "compare_peers_3d.md").write_text(md)
-    cols = ["input", "h", "tool", "label", "status", "reps", "wall_s", "cpu_s", "peak_rss_mib", "rss_before_mib",
-            "tets", "points", "min_dihedral", "max_dihedral", "radius_ratio_mean", "pct_below_20", "volume",
-            "exact_volume", "volume_error", "ratio", "inverted", "wall_s_all"]
-    with open(outdir / "compare_peers_3d.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
+    md = write_tables(final=True)
     if a.update_readme:
         readme = REPO / "bench" / "README.md"
         text = readme.read_text()
