@@ -858,6 +858,9 @@ def main():
                     help="per-tool timeouts overriding --timeout, e.g. ours=120,netgen=300")
     ap.add_argument("--deadline", help="HH:MM (today, local time) or seconds from now: no run starts after it "
                     "and no run outlives it; rows not finished say 'not run: deadline'; the table is written anyway")
+    ap.add_argument("--single-above", type=float, default=0,
+                    help="a tool whose first run on a row took longer than this many seconds (wall) is not "
+                         "repeated on that row (its label says so); 0: always --reps runs [0]")
     ap.add_argument("--note", action="append", default=[],
                     help="a line to add under the table's header (e.g. why the 1M rows were not run); repeatable")
     ap.add_argument("--check-rebuild", action="store_true",
@@ -983,6 +986,9 @@ def main():
             + f". Reproduce with `{cmdline.strip()}`."]
         if skipped:
             lines.append(f"Not run (not selected, `--sizes`): {', '.join(skipped)}.")
+        if a.single_above:
+            lines.append(f"A tool whose first run on a row took over {a.single_above:g} s wall was not repeated "
+                         "there (to bound the run; its label says so).")
         lines += a.note
         md = "\n".join(lines + ["", markdown(rows), "", "Goals of issue 8, computed from the rows above:", "",
                                 goals(rows, list(SCALED)), ""])
@@ -1013,7 +1019,7 @@ def main():
                 exact_cache[path] = CLOSED_FORM.get(path.stem) or r.get("exact_volume")
             exact = exact_cache[path]
             runs = {t: [] for t in tools}
-            failed, labels = {}, {t: t for t in tools}
+            failed, labels, fewer = {}, {t: t for t in tools}, {}
             labels["ours"] = "ours"
             labels["netgen"], labels["gmsh-delaunay"], labels["gmsh-hxt"] = "Netgen 6.2", "Gmsh 4.8 Delaunay", \
                 "Gmsh 4.8 HXT"
@@ -1048,13 +1054,15 @@ def main():
                     else:
                         r = timed_out(run_worker(tool, path, h, tmp, b[0]), b[1])
                     if r["status"].startswith("not run: deadline") and runs[tool]:
-                        failed[tool] = None  # the finished runs stay: the median of fewer
+                        failed[tool], fewer[tool] = None, "deadline"  # the finished runs stay: median of fewer
                         print(f"[{time.time() - started:7.1f}s] {name} h={h:g} {tool} rep {rep + 1}: deadline",
                               file=sys.stderr, flush=True)
                         continue
                     if r["status"] != "ok":
                         failed[tool] = r  # a failure repeats: do not spend the time again
                     runs[tool].append(r)
+                    if r["status"] == "ok" and rep == 0 and a.reps > 1 and 0 < a.single_above < r["wall_s"]:
+                        failed[tool], fewer[tool] = None, f"first over {a.single_above:g} s"
                     print(f"[{time.time() - started:7.1f}s] {name} h={h:g} {tool} rep {rep + 1}: {r['status']}"
                           + (f" {r['wall_s']:.3f}s {r['tets']} tets" if r["status"] == "ok" else ""),
                           file=sys.stderr, flush=True)
@@ -1067,7 +1075,7 @@ def main():
                     continue
                 rr = runs[tool]
                 if len(rr) < a.reps:
-                    row["label"] += f" ({len(rr)} of {a.reps} runs: deadline)"
+                    row["label"] += f" ({len(rr)} of {a.reps} runs: {fewer.get(tool, 'deadline')})"
                 last = rr[-1]
                 row.update({k: last.get(k) for k in ("tets", "points", "min_dihedral", "max_dihedral",
                                                       "radius_ratio_mean", "pct_below_20", "volume", "inverted")})
