@@ -97,6 +97,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
     return 1;
   };
   if (!sr.ok) return failed(sr.error);
+  require_nonempty_tlos(g, m);
   t = std::chrono::steady_clock::now();
   const check::Report cr = check::check_surface_mesh(m);
   Index where = -1;

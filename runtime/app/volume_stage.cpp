@@ -8,6 +8,7 @@
 #include "app/progress.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
+#include "csg/parse_error.h"
 #include "front3d/volume_mesher.h"
 #include "improve/volume_improve.h"
 #include "io/write_mesh.h"
@@ -24,6 +25,20 @@ std::string volume_json(const Mesh& m, const check::TetQuality& q) {
 }
 
 }  // namespace
+
+void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m) {
+  std::vector<char> seen(g.tlos.size() + 1, 0);
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    const FaceDescriptor& f = m.face_descriptor(m.triangle(i).face);
+    for (const int d : {f.domain_in, f.domain_out})
+      if (d > 0 && d <= static_cast<int>(g.tlos.size())) seen[d] = 1;
+  }
+  for (size_t t = 0; t < g.tlos.size(); ++t)
+    if (!seen[t + 1])
+      throw csg::ParseError(csg::format_error(g.file, g.tlos[t].loc,
+                                              "tlo '" + g.tlos[t].name +
+                                                  "' is empty: its solid has no volume (no face of it was found)"));
+}
 
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
                      Report& rep) {
@@ -57,6 +72,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   if (!sr.ok) return failed("surface: " + sr.error);
   surf.done(sr.mesh.num_triangles());
   Mesh& m = sr.mesh;
+  require_nonempty_tlos(g, m);
   {
     Progress chk("surface check", o, "triangles", &times);
     const check::Report cr = check::check_surface_mesh(m);

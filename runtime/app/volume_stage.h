@@ -9,6 +9,7 @@
 #include "app/summary.h"
 #include "csg/geometry.h"
 #include "edges/edge.h"
+#include "mesh/mesh.h"
 
 namespace mg::app {
 
@@ -16,5 +17,11 @@ namespace mg::app {
 // names the stage and the place; nothing is written but the report).
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
                      Report& rep);
+
+// Throws csg::ParseError (exit 2) naming the first tlo whose domain has no
+// surface triangle in m: its solid is empty or has no volume (two disjoint
+// balls intersected, a box minus itself, z <= 0 and z >= 0), which would
+// otherwise give an empty mesh and exit 0.
+void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m);
 
 }  // namespace mg::app
