@@ -1,0 +1,220 @@
+// Issue 6, "Quality and correctness bars": the volume of each domain lies
+// within the chordal-error bound of the exact volume. Each geometry with a
+// known exact volume is meshed through the library as `mesher` does it
+// (runtime/app/volume_stage.cpp: special points, edges, one size field for
+// surfaces and tets, surface mesh, tetrahedral front, 3D improvement, the
+// mesher's own check), and the tet volume of every domain is compared with
+// the exact one.
+//
+// The bound (why |V_mesh - V_exact| <= B):
+//   Every surface triangle T has its corners on the surface S it meshes
+//   (checked by the surface stage), so the part of the solid's symmetric
+//   difference with the polyhedron that lies at T is the sliver between T
+//   and the patch of S over it: volume <= area(T) * delta(T), delta(T) the
+//   largest distance from a point of T to S. Plane triangles give delta = 0
+//   (a cap's polygon lies in its plane; the missing circle segments are the
+//   slivers of the curved triangles beside it).
+//   delta(T): in local coordinates over T's plane, S is the graph of a
+//   function u with u = 0 at the three corners and |u''| <= kappa, the
+//   largest principal curvature of S near T. The linear interpolant of u is
+//   0, and the interpolation error is at most kappa/2 (rho^2 - |x - c|^2) for
+//   the smallest disc (centre c, radius rho) holding T, so delta <=
+//   kappa rho^2 / 2. By Jung's theorem rho <= l / sqrt(3), l the longest
+//   edge of T. We take the exact sphere version of the same estimate,
+//   delta = R - sqrt(R^2 - rho^2), R = 1/kappa (equal to kappa rho^2 / 2 to
+//   second order, and exact for a sphere whose circle through the corners
+//   is the smallest disc), with kappa the largest principal curvature at T's
+//   three corners (size3d::max_curvature).
+//   B(domain) = sum over the triangles bounding the domain of area * delta.
+// On a sphere with equal edges l the mean deviation over a triangle is
+// l^2 / (8R) against the bound's l^2 / (6R): the bound is tight within a
+// factor of about 1.3 times (l_max / l_mean)^2, so a lost tet, a hole or a
+// point off its surface fails it. For convex domains we also check the
+// sign: a polyhedron with its corners on a convex surface lies inside it.
+//
+// Netgen 6.2 at the same h, for comparison (not a test: measured once with
+//   /usr/bin/python3 -c 'from netgen.csg import CSGeometry; ...
+//   m = CSGeometry(FILE).GenerateMesh(maxh=H)', volumes per domain from
+//   m.Elements3D() and m.Points()), see the table at the end of this file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "check/mesh_check.h"
+#include "csg/parse.h"
+#include "csg/special_points.h"
+#include "edges/find_edges.h"
+#include "front3d/volume_mesher.h"
+#include "improve/volume_improve.h"
+#include "mesh/element_quality.h"
+#include "size3d/size_field3d.h"
+#include "surface/mesh_surfaces.h"
+
+namespace {
+
+const std::string kGeo = std::string(MESHER_SOURCE_DIR) + "/examples/csg/";
+constexpr double kPi = 3.14159265358979323846;
+
+struct DomainVolumes {
+  bool ok = false;
+  std::map<int, double> mesh;   // sum of tet volumes per domain
+  std::map<int, double> bound;  // chordal bound per domain (see above)
+  std::map<int, long long> tets;
+};
+
+double dist(const mg::Vec3& a, const mg::Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// The pipeline of runtime/app/volume_stage.cpp with the program's defaults
+// (grading 0.3, curvature safety 2, 3 improvement sweeps).
+DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h) {
+  DomainVolumes out;
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = h;
+  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  EXPECT_TRUE(es.problems.empty());
+  mg::size3d::SizeOptions zo;
+  zo.maxh = h;
+  const mg::size3d::SizeField3d field(g, es, zo);
+  mg::surface::SurfaceOptions so;
+  so.maxh = h;
+  mg::surface::SurfaceResult sr = mg::surface::mesh_surfaces(g, es, field, so);
+  EXPECT_TRUE(sr.ok) << sr.error;
+  if (!sr.ok) return out;
+  mg::Mesh& m = sr.mesh;
+  const auto hf = [&field](const mg::Vec3& x) { return field.h(mg::csg::Vec3(x[0], x[1], x[2])); };
+  const mg::front3d::VolumeResult vr = mg::front3d::mesh_volumes(m, hf);
+  EXPECT_TRUE(vr.ok) << vr.error;
+  if (!vr.ok) return out;
+  mg::improve::improve_volume(m, hf);
+  const mg::check::Report cr = mg::check::check_volume_mesh(m);
+  EXPECT_TRUE(cr.ok) << cr.to_string();
+  if (!cr.ok) return out;
+
+  for (const mg::Tet& t : m.tets()) {
+    out.mesh[t.domain] += mg::tet_volume(m.point(t.v[0]), m.point(t.v[1]), m.point(t.v[2]), m.point(t.v[3]));
+    ++out.tets[t.domain];
+  }
+  for (const mg::Triangle& t : m.triangles()) {
+    const mg::FaceDescriptor& f = m.face_descriptor(t.face);
+    const mg::csg::Surface& s = g.surface(f.surface);
+    const mg::Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]);
+    double kappa = 0;
+    for (const mg::Vec3& p : {a, b, c})
+      kappa = std::max(kappa, mg::size3d::max_curvature(s, mg::csg::Vec3(p[0], p[1], p[2])));
+    if (!(kappa > 1e-12)) continue;  // a plane: the triangle lies in it
+    const double l = std::max({dist(a, b), dist(b, c), dist(c, a)});
+    const double rho = l / std::sqrt(3.0), r = 1 / kappa;
+    const double delta = rho < r ? r - std::sqrt(r * r - rho * rho) : rho;
+    const double area = mg::triangle_area(a, b, c);
+    for (int d : {f.domain_in, f.domain_out})
+      if (d > 0) out.bound[d] += area * delta;
+  }
+  out.ok = true;
+  return out;
+}
+
+enum class Shape { Convex, Any, ConvexHole };  // ConvexHole: the domain is a block minus a convex ball
+
+struct Expect {
+  int domain;
+  double exact;
+  Shape shape;
+};
+
+void expect_volumes(const std::string& name, const mg::csg::Geometry& g, double h, const std::vector<Expect>& want) {
+  SCOPED_TRACE(name);
+  const DomainVolumes v = mesh_domains(g, h);
+  ASSERT_TRUE(v.ok);
+  EXPECT_EQ(v.mesh.size(), want.size());
+  for (const Expect& e : want) {
+    ASSERT_TRUE(v.mesh.count(e.domain)) << "domain " << e.domain << " has no tets";
+    const double vm = v.mesh.at(e.domain);
+    const double b = v.bound.count(e.domain) ? v.bound.at(e.domain) : 0.0;
+    const double err = vm - e.exact;
+    std::printf("  %s h %g domain %d: %lld tets, volume %.6f, exact %.6f, error %.4f (%.3f%%), bound %.4f "
+                "(error/bound %.2f)\n",
+                name.c_str(), h, e.domain, v.tets.at(e.domain), vm, e.exact, err, 100 * err / e.exact, b,
+                b > 0 ? std::abs(err) / b : 0.0);
+    // Rounding of the tet volumes: a few ulps per tet.
+    const double eps = 1e-10 * e.exact;
+    EXPECT_LE(std::abs(err), b + eps) << "domain " << e.domain;
+    if (e.shape == Shape::Convex) {
+      EXPECT_LE(vm, e.exact + eps) << "domain " << e.domain;
+    } else if (e.shape == Shape::ConvexHole) {
+      EXPECT_GE(vm, e.exact - eps) << "domain " << e.domain;
+    }
+  }
+}
+
+mg::csg::Geometry file(const std::string& name) { return mg::csg::parse_file(kGeo + name); }
+mg::csg::Geometry text(const std::string& geo, const std::string& name) { return mg::csg::parse_string(geo, name); }
+
+}  // namespace
+
+TEST(DomainVolume, CubeIsExact) {
+  // Plane faces only: the bound is 0, the volume exact up to rounding.
+  expect_volumes("cube.geo", file("cube.geo"), 4, {{1, 1000.0, Shape::Convex}});
+}
+
+TEST(DomainVolume, Cylinder) {
+  // radius 5 between z = 0 and z = 20
+  expect_volumes("cylinder_planes.geo", file("cylinder_planes.geo"), 4, {{1, kPi * 25 * 20, Shape::Convex}});
+}
+
+TEST(DomainVolume, Sphere) {
+  expect_volumes("sphere r 5", text("algebraic3d\nsolid s = sphere (0, 0, 0; 5);\ntlo s;\n", "sphere.geo"), 2.5,
+                 {{1, 4.0 / 3 * kPi * 125, Shape::Convex}});
+}
+
+TEST(DomainVolume, CutEllipsoid) {
+  // Semi-axes a, b, c = 20, 10, 5 below the plane z = 2:
+  // V = pi a b int_{-c}^{2} (1 - z^2 / c^2) dz = pi a b [z - z^3 / (3 c^2)]_{-5}^{2}.
+  const double a = 20, b = 10, c = 5;
+  auto F = [&](double z) { return z - z * z * z / (3 * c * c); };
+  expect_volumes("ellipsoid.geo", file("ellipsoid.geo"), 5, {{1, kPi * a * b * (F(2) - F(-c)), Shape::Convex}});
+}
+
+TEST(DomainVolume, Torus) {
+  // V = 2 pi^2 R r^2, R = 10, r = 3 (not convex: no sign check).
+  expect_volumes("torus.geo", file("torus.geo"), 4, {{1, 2 * kPi * kPi * 10 * 9, Shape::Any}});
+}
+
+TEST(DomainVolume, ConeFrustum) {
+  // Radii 10 and 4, height 12: V = pi H (R^2 + R r + r^2) / 3.
+  expect_volumes("cone.geo", file("cone.geo"), 4, {{1, kPi * 12 * (100 + 40 + 16) / 3, Shape::Convex}});
+}
+
+TEST(DomainVolume, BallInBlockBothDomains) {
+  // examples/csg/ball_in_block.geo without the ball's -maxh=1 (which makes
+  // ~10^4 tets): domain 1 the block [-10, 10]^3 minus the ball, domain 2 the
+  // ball of radius 5. The interface triangles count for both bounds.
+  const double ball = 4.0 / 3 * kPi * 125;
+  expect_volumes("ball_in_block (no maxh)",
+                 text("algebraic3d\nsolid block = orthobrick (-10, -10, -10; 10, 10, 10);\n"
+                      "solid ball = sphere (0, 0, 0; 5);\nsolid rest = block and not ball;\ntlo rest;\ntlo ball;\n",
+                      "ball_in_block_coarse.geo"),
+                 3, {{1, 8000 - ball, Shape::ConvexHole}, {2, ball, Shape::Convex}});
+}
+
+// Netgen 6.2 at the same h (python3-netgen, default options, measured
+// 2026-12-13 beside our run of this test; relative error of the domain
+// volume, ours | Netgen, and the tet counts):
+//   cube.geo h 4               0        (690)  | 0        (734)
+//   cylinder_planes.geo h 4   -2.98%    (588)  | -2.89%   (354)
+//   sphere r 5 h 2.5          -9.10%    (240)  | -8.43%   (126; 118 vs 126 surface triangles)
+//   ellipsoid.geo h 5         -1.64%   (2878)  | -0.19% (22626: Netgen refines the tips far more)
+//   torus.geo h 4             -3.29%   (3190)  | -8.22%  (1473)
+//   cone.geo h 4              -2.84%    (389)  | -3.15%   (277; "plain" written "plane" for Netgen)
+//   ball_in_block h 3, block  +0.64%   (2317)  | +0.59%  (1207)
+//                      ball   -9.10%    (196)  | -8.41%   (126)
+// So: within the bound everywhere; within 0.7 percentage points of Netgen
+// on the sphere-like cases (Netgen puts a few more triangles on a sphere at
+// the same h), better on the torus and the cone, worse on the cut ellipsoid.
