@@ -68,6 +68,46 @@ class EdgeFinder {
     return local_faces(g_, pr[0], pr[1], q, 1e-4 * delta).is_edge();
   }
 
+  // A point of the curve (polyline through it) at a fraction of its arc
+  // length, projected back onto the curve.
+  Vec3 curve_point(const csg::Surface& s1, const csg::Surface& s2, const std::vector<Vec3>& c,
+                   double fraction) const {
+    double total = 0;
+    for (size_t i = 1; i < c.size(); ++i) total += (c[i] - c[i - 1]).norm();
+    double want = fraction * total;
+    Vec3 x = c[c.size() / 2];
+    for (size_t i = 1; i < c.size(); ++i) {
+      const double l = (c[i] - c[i - 1]).norm();
+      if (want <= l || i + 1 == c.size()) {
+        x = c[i - 1] + (l > 0 ? std::min(want / l, 1.0) : 0.0) * (c[i] - c[i - 1]);
+        break;
+      }
+      want -= l;
+    }
+    Vec3 q;
+    return project_to_edge(s1, s2, x, scale_, &q) ? q : x;
+  }
+
+  // The first of a few points along the curve (its middle first) farther
+  // than clearance from every special point; the middle if none is.
+  Vec3 face_sample_point(const csg::Surface& s1, const csg::Surface& s2, const std::vector<Vec3>& c,
+                         double clearance) const {
+    Vec3 first = Vec3::Zero();
+    bool have_first = false;
+    for (const double f : {0.5, 0.375, 0.625, 0.3, 0.7}) {
+      const Vec3 x = curve_point(s1, s2, c, f);
+      if (!have_first) first = x, have_first = true;
+      bool clear = true;
+      for (const Vec3& v : sp_.vertices)
+        if ((v - x).norm() <= clearance) {
+          clear = false;
+          break;
+        }
+      if (clear) return x;
+    }
+    return first;
+  }
+
   void add_port(int vertex, const std::array<int, 2>& pr, const Vec3& dir, bool conditional) {
     for (const Port& p : ports_)
       if (p.vertex == vertex && p.pair == pr && p.dir.dot(dir) > 1 - 1e-9) return;
@@ -150,13 +190,13 @@ class EdgeFinder {
     e.sign = r.sign;
     e.curve = std::move(r.curve);
     // The faces and domains at a point inside the edge (they cannot change
-    // between special points).
-    Vec3 mid = e.curve[e.curve.size() / 2];
-    if (e.curve.size() == 2 &&
-        !project_to_edge(s1, s2, 0.5 * (e.curve[0] + e.curve[1]), scale_, &mid))
-      mid = 0.5 * (e.curve[0] + e.curve[1]);
+    // between special points). Not at a special point of other surfaces
+    // that the edge passes through without ending there (a cylinder lying
+    // on a box face touches the edge of that face at one point: there the
+    // face is no boundary, and the edge would get the wrong faces).
     const double chord = (e.curve.back() - e.curve.front()).norm();
     const double eps = std::min(1e-6 * scale_, 1e-4 * (e.closed ? scale_ : chord));
+    const Vec3 mid = face_sample_point(s1, s2, e.curve, 1e-3 * (e.closed ? scale_ : chord));
     e.faces = local_faces(g_, e.surfaces[0], e.surfaces[1], mid, eps).faces;
     subdivide_edge(g_, rules_, scale_, &e);
     out_.edges.push_back(std::move(e));

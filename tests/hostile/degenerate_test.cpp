@@ -8,6 +8,8 @@
 // the element count (app/size_estimate.h) unless --force.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -96,6 +98,39 @@ TEST(Degenerate, CylinderTangentToABoxFace) {
                                      "plane(4, 0, 0; 1, 0, 0);\nsolid s = orthobrick(0, 0, 0; 4, 2, 2) or c;\ntlo s;\n");
   EXPECT_TRUE(has(pts, "0 1 2"));
   EXPECT_TRUE(has(pts, "4 1 2"));
+}
+
+// Regression: the faces of an edge were sampled at the middle of its curve,
+// here (0, 1, 2) on the box edge x = 0, z = 2, exactly where the cylinder's
+// end disc touches it; there the top face is no boundary, and the edge got
+// the disc's plane on both sides. Every edge must carry a face on each of
+// its two surfaces (the report's edge_list).
+TEST(Degenerate, EdgeThroughATouchingPointGetsTheFacesOfBothSurfaces) {
+  const fs::path in = geo("cylinder_box_faces",
+                          "solid c = cylinder(-1, 1, 3; 5, 1, 3; 1) and plane(0, 0, 0; -1, 0, 0) and "
+                          "plane(4, 0, 0; 1, 0, 0);\nsolid s = orthobrick(0, 0, 0; 4, 2, 2) or c;\ntlo s;\n");
+  const fs::path rep = tmp("cylinder_box_faces.json");
+  const Result r = mesher(in.string() + " --stage edges -q -o " + tmp("cbf.vtu").string() + " --report " +
+                          rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = mesher_test::slurp(rep);
+  int edges = 0;
+  for (size_t at = j.find("{\"surfaces\": ["); at != std::string::npos;) {
+    const size_t next = j.find("{\"surfaces\": [", at + 1);
+    const std::string e = j.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    int a = -1, b = -1;
+    ASSERT_EQ(std::sscanf(e.c_str(), "{\"surfaces\": [%d, %d]", &a, &b), 2) << e;
+    bool on_a = false, on_b = false;
+    for (size_t f = e.find("\"surface\": "); f != std::string::npos; f = e.find("\"surface\": ", f + 1)) {
+      const int s = std::atoi(e.c_str() + f + 11);
+      on_a = on_a || s == a;
+      on_b = on_b || s == b;
+    }
+    EXPECT_TRUE(on_a && on_b) << e;
+    ++edges;
+    at = next;
+  }
+  EXPECT_EQ(edges, 14);  // the 12 box edges and the 2 circles of the end discs
 }
 
 TEST(Degenerate, ZeroVolumeBrickIsAClearError) {
