@@ -62,6 +62,17 @@ const char* help_text() {
       "  -v, --verbose            more detail\n"
       "      --help, --version\n"
       "\n"
+      "report (--report FILE.json, written also on failure): \"ok\", \"error\" (what\n"
+      "failed, stage and place), \"special_points\", \"edges\", \"surface\" (faces,\n"
+      "triangles, min_angle, closed), \"volume\" (tets, points, volume, min and max\n"
+      "dihedral, radius_ratio_mean, pct_min_dihedral_below_20), \"volume_front\" (the\n"
+      "tetrahedral front's counters, also when it fails: steps, applied rules,\n"
+      "class_raises, highest_class, repairs, removed_tets, cavity_fills, max_front,\n"
+      "matches, gathered_faces, zone_rejects, real_rejects, quality_rejects,\n"
+      "cached_rejects, fallbacks), \"volume_improve\" (before/after quality, moves,\n"
+      "swaps), \"points\", \"tets\", \"triangles\", \"elements_per_domain\", \"quality\"\n"
+      "(with the ten-bin histogram), \"timings_s\" (seconds per stage).\n"
+      "\n"
       "exit status: 0 mesh written (or --check passed); 1 meshing failed (or the\n"
       "checked mesh is invalid); 2 bad input or usage.\n";
 }
