@@ -3,7 +3,8 @@
 // --curvature-safety S sets the edge length on a curved surface to about
 // radius / S, --optimize-steps 0 turns the volume improvement off,
 // --interpret (the rule interpreter) gives the same volume mesh as the
-// generated matchers, --check on a written tet mesh prints its tet quality.
+// generated matchers, --check on a written tet mesh prints its tet quality,
+// a smaller --grading keeps the mesh fine further from a fine part.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -179,4 +180,20 @@ TEST(MesherOptions, CheckOfAWrittenVolumeMeshPrintsTetQuality) {
   EXPECT_DOUBLE_EQ(json_value(json_object(chk, "quality"), "min_dihedral"),
                    json_value(json_object(run, "quality"), "min_dihedral"));
   EXPECT_DOUBLE_EQ(json_value(json_object(chk, "quality"), "volume"), json_value(json_object(run, "quality"), "volume"));
+}
+
+TEST(MesherOptions, GradingControlsHowFastTheSizeGrows) {
+  // ball_in_block: the ball's -maxh=1 inside a block at -h 5; a smaller
+  // grading keeps the block's faces finer further away from the ball.
+  long long triangles[3] = {0, 0, 0};
+  const char* grading[3] = {"0.1", "0.3", "0.9"};
+  for (int k = 0; k < 3; ++k) {
+    const fs::path rep = tmp(std::string("grading") + grading[k] + ".json");
+    Result r = mesher(std::string(MESHER_SOURCE_DIR) + "/examples/csg/ball_in_block.geo -h 5 --stage surface -q " +
+                      "--grading " + grading[k] + " --report " + rep.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    triangles[k] = static_cast<long long>(json_value(slurp(rep), "triangles"));
+  }
+  EXPECT_GT(triangles[0], triangles[1]);
+  EXPECT_GT(triangles[1], triangles[2]);
 }
