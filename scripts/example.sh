@@ -3,7 +3,8 @@
 # the rules, meshes examples/in2d/lshape_two_materials.in2d (an L-shape of
 # two materials with different maxh) and the paper's first CSG example
 # (examples/csg/p1_cylsphere.geo, a cylinder and a sphere, at the paper's
-# h = 25) into out/, printing progress and the summaries.
+# h = 25) and second (examples/csg/p2_tool.geo, at the paper's h = 20) into
+# out/, printing progress and the summaries.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -16,3 +17,6 @@ build/bin/mesher examples/in2d/lshape_two_materials.in2d \
 echo
 build/bin/mesher examples/csg/p1_cylsphere.geo -h 25 \
   -o out/p1.vol -o out/p1.vtu -o out/p1.msh --report out/p1.json
+echo
+build/bin/mesher examples/csg/p2_tool.geo -h 20 \
+  -o out/p2.vol -o out/p2.vtu -o out/p2.msh --report out/p2.json
