@@ -69,19 +69,26 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   Progress surf("surface", o, "triangles", &times);
   so.progress = [&](long long n) { surf.update(n); };
   surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
-  if (!sr.ok) return failed("surface: " + sr.error);
+  if (!sr.ok) {
+    surf.fail();  // the stage's line ends "failed" before the message (a terminal's line is open)
+    return failed("surface: " + sr.error);
+  }
   surf.done(sr.mesh.num_triangles());
   Mesh& m = sr.mesh;
   require_nonempty_tlos(g, m);
   {
     Progress chk("surface check", o, "triangles", &times);
     const check::Report cr = check::check_surface_mesh(m);
-    if (!cr.ok) return failed("surface: the surface mesh failed its own check: " + cr.to_string());
+    if (!cr.ok) {
+      chk.fail();
+      return failed("surface: the surface mesh failed its own check: " + cr.to_string());
+    }
     Index where = -1;
     const auto bb = m.bounding_box();
     const double diag = std::hypot(bb[1][0] - bb[0][0], bb[1][1] - bb[0][1], bb[1][2] - bb[0][2]);
     const double dist = surface::max_surface_distance(g, m, &where);
     if (!(dist <= 1e-10 * diag)) {
+      chk.fail();
       const Vec3& p = m.point(where);
       char buf[200];
       std::snprintf(buf, sizeof buf, "surface: point %d at (%.12g, %.12g, %.12g) is %.3g off its surface", where,
@@ -120,7 +127,10 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"cached_rejects\": " + n(st.step.cached_rejects) + ", \"fallbacks\": " + n(st.step.fallbacks) +
                      "}");
   }
-  if (!vr.ok) return failed("volume: " + vr.error);
+  if (!vr.ok) {
+    front.fail();
+    return failed("volume: " + vr.error);
+  }
   front.done(m.num_tets());
 
   if (o.optimize_steps > 0) {
@@ -143,7 +153,10 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     // Never write an invalid mesh (issue 6, "Checks the mesher itself makes").
     Progress chk("volume check", o, "tets", &times);
     const check::Report cr = check::check_volume_mesh(m);
-    if (!cr.ok) return failed("volume: the tet mesh failed its own check: " + cr.to_string());
+    if (!cr.ok) {
+      chk.fail();
+      return failed("volume: the tet mesh failed its own check: " + cr.to_string());
+    }
     chk.done(m.num_tets());
   }
   rep.set_json("volume", volume_json(m, check::tet_mesh_quality(m)));

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -124,6 +125,7 @@ TEST(MesherCsg, VolumeStageFailureWritesNothing) {
                                                    "-?[0-9.e+-]+\\)")))
       << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("\nvolume front +[0-9]+ tets .* failed\n"))) << r.err;
+  EXPECT_LT(r.err.find(" failed\n"), r.err.find("mesher: error: volume")) << "the stage's line first:\n" << r.err;
   EXPECT_FALSE(fs::exists(out));
   for (const auto& e : fs::directory_iterator(out.parent_path()))
     EXPECT_NE(e.path().filename().string().rfind("." + out.filename().string(), 0), 0u) << e.path();
@@ -225,4 +227,18 @@ TEST(MesherCsg, SurfaceStageSummaryAndReport) {
   EXPECT_NE(c.out.find(std::to_string(points) + " points, " + std::to_string(triangles) + " surface triangles"),
             std::string::npos)
       << c.out;
+}
+
+// On a terminal the progress line is open while a stage runs: the error
+// must start on a line of its own, after the stage's line ends "failed".
+TEST(MesherCsg, VolumeFailureOnATerminalStartsOnItsOwnLine) {
+  setenv("MESHER_PROGRESS", "tty", 1);
+  Result r = mesher(box_geo().string() + " -h 3 --max-front-steps 10 -o " + tmp("box_tty.vol").string());
+  unsetenv("MESHER_PROGRESS");
+  EXPECT_EQ(r.status, 1) << r.err;
+  const size_t at = r.err.find("mesher: error: volume: domain 1: step limit reached");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  ASSERT_GT(at, 0u);
+  EXPECT_EQ(r.err[at - 1], '\n') << r.err;
+  EXPECT_NE(r.err.rfind("failed", at), std::string::npos) << r.err;
 }
