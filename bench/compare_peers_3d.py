@@ -861,6 +861,8 @@ def main():
     ap.add_argument("--single-above", type=float, default=0,
                     help="a tool whose first run on a row took longer than this many seconds (wall) is not "
                          "repeated on that row (its label says so); 0: always --reps runs [0]")
+    ap.add_argument("--peers-once-without-ours", action="store_true",
+                    help="on a row where our mesher gave no mesh, run each peer once (no ratio can be formed)")
     ap.add_argument("--note", action="append", default=[],
                     help="a line to add under the table's header (e.g. why the 1M rows were not run); repeatable")
     ap.add_argument("--check-rebuild", action="store_true",
@@ -989,6 +991,8 @@ def main():
         if a.single_above:
             lines.append(f"A tool whose first run on a row took over {a.single_above:g} s wall was not repeated "
                          "there (to bound the run; its label says so).")
+        if a.peers_once_without_ours:
+            lines.append("On a row where our mesher gave no mesh, each peer ran once (no ratio to form).")
         lines += a.note
         md = "\n".join(lines + ["", markdown(rows), "", "Goals of issue 8, computed from the rows above:", "",
                                 goals(rows, list(SCALED)), ""])
@@ -1063,6 +1067,9 @@ def main():
                     runs[tool].append(r)
                     if r["status"] == "ok" and rep == 0 and a.reps > 1 and 0 < a.single_above < r["wall_s"]:
                         failed[tool], fewer[tool] = None, f"first over {a.single_above:g} s"
+                    if r["status"] == "ok" and rep == 0 and a.reps > 1 and a.peers_once_without_ours and \
+                            tool != "ours" and failed.get("ours"):
+                        failed[tool], fewer[tool] = None, "no mesh of ours on this row"
                     print(f"[{time.time() - started:7.1f}s] {name} h={h:g} {tool} rep {rep + 1}: {r['status']}"
                           + (f" {r['wall_s']:.3f}s {r['tets']} tets" if r["status"] == "ok" else ""),
                           file=sys.stderr, flush=True)
