@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "front2d/box_tree.h"
 #include "front2d/front.h"
 #include "front2d/local_frame.h"
 #include "front2d/rule_step.h"

@@ -8,6 +8,7 @@
 #include <deque>
 #include <unordered_map>
 
+#include "front2d/front.h"
 #include "front2d/rule_step.h"
 #include "geom/intersect.h"
 #include "geom/predicates.h"
@@ -22,117 +23,10 @@ using front2d::Candidate;
 using rules::Rule;
 
 // The front of one face: directed segments a->b with the unmeshed face on
-// their left seen against the normal; a directed-edge hash finds the
-// reversed twin (fronts meet: both go), a BoxTree3 finds the environment.
-// Base choice as in the plane (front2d/front.h): lowest class, oldest first.
-class Front3 {
- public:
-  struct Seg {
-    int a = -1, b = -1, cls = 1, stamp = 0;
-    bool alive() const { return a >= 0; }
-  };
-  void reset(const std::vector<Vec3>* pts, const Vec3& lo, const Vec3& hi) {
-    pts_ = pts;
-    for (int k = 0; k < 3; ++k) lo_[k] = lo[k], hi_[k] = hi[k];
-    tree_.reset(lo_, hi_);
-  }
-  void insert_box(int s) {
-    double box[6];
-    const Vec3 &pa = (*pts_)[segs_[s].a], &pb = (*pts_)[segs_[s].b];
-    for (int k = 0; k < 3; ++k) {
-      box[k] = std::min(pa[k], pb[k]);
-      box[3 + k] = std::max(pa[k], pb[k]);
-    }
-    tree_.insert(s, box);
-  }
-  int find(int a, int b) const {
-    auto it = by_edge_.find(key(a, b));
-    return it == by_edge_.end() ? -1 : it->second;
-  }
-  int add_or_cancel(int a, int b) {
-    const int twin = find(b, a);
-    if (twin >= 0) {
-      remove(twin);
-      return -1;
-    }
-    if (find(a, b) >= 0) return -2;  // the same directed segment twice: invalid front
-    int s;
-    if (!free_.empty()) {
-      s = free_.back();
-      free_.pop_back();
-    } else {
-      s = static_cast<int>(segs_.size());
-      segs_.emplace_back();
-    }
-    Seg& fs = segs_[s];
-    fs.a = a;
-    fs.b = b;
-    fs.cls = 1;
-    ++fs.stamp;
-    by_edge_.emplace(key(a, b), s);
-    insert_box(s);
-    ++alive_;
-    enqueue(s);
-    // Removed segments leave empty tree nodes behind (the front sweeps the
-    // whole face, so they would outnumber the live ones by far and every
-    // query would walk them): rebuild from the live segments when they do.
-    if (tree_.num_nodes() > 4 * alive_ + 1024) rebuild_tree();
-    return s;
-  }
-  void rebuild_tree() {
-    tree_.reset(lo_, hi_);
-    for (int s = 0; s < static_cast<int>(segs_.size()); ++s)
-      if (segs_[s].alive()) insert_box(s);
-  }
-  void remove(int s) {
-    Seg& fs = segs_[s];
-    by_edge_.erase(key(fs.a, fs.b));
-    tree_.remove(s);
-    fs.a = fs.b = -1;
-    ++fs.stamp;
-    free_.push_back(s);
-    --alive_;
-  }
-  const Seg& seg(int s) const { return segs_[s]; }
-  int size() const { return alive_; }
-  bool empty() const { return alive_ == 0; }
-  void set_class(int s, int cls) {
-    segs_[s].cls = cls;
-    ++segs_[s].stamp;
-    enqueue(s);
-  }
-  int pop_base() {
-    for (auto& q : queue_)
-      while (!q.empty()) {
-        const auto [s, stamp] = q.front();
-        q.pop_front();
-        if (segs_[s].alive() && segs_[s].stamp == stamp) {
-          ++segs_[s].stamp;
-          q.push_front({s, segs_[s].stamp});
-          return s;
-        }
-      }
-    return -1;
-  }
-  long long gather(const double q[6], std::vector<int>& out) const { return tree_.query(q, out); }
-
- private:
-  static std::uint64_t key(int a, int b) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-  }
-  void enqueue(int s) {
-    if (static_cast<int>(queue_.size()) <= segs_[s].cls) queue_.resize(segs_[s].cls + 1);
-    queue_[segs_[s].cls].push_back({s, segs_[s].stamp});
-  }
-  const std::vector<Vec3>* pts_ = nullptr;
-  double lo_[3] = {0, 0, 0}, hi_[3] = {1, 1, 1};
-  std::vector<Seg> segs_;
-  std::vector<int> free_;
-  std::unordered_map<std::uint64_t, int> by_edge_;
-  BoxTree3 tree_;
-  std::vector<std::deque<std::pair<int, int>>> queue_;
-  int alive_ = 0;
-};
+// their left seen against the normal, the plane mesher's front
+// (front2d/front.h) over points in space. Base choice as in the plane:
+// lowest class, oldest first.
+using Front3 = front2d::SegmentFront<3, std::vector<Vec3>>;
 
 class FaceMesher;
 
@@ -303,7 +197,7 @@ bool SurfaceValidator::accept(const Rule& rule, const Candidate& c) {
 }
 
 bool FaceMesher::fail(const std::string& what, int seg) {
-  const Front3::Seg& fs = front_.seg(seg);
+  const front2d::FrontSegment& fs = front_.segment(seg);
   const Vec3 &a = pts_[fs.a], &b = pts_[fs.b];
   char buf[400];
   std::snprintf(buf, sizeof buf,
@@ -317,7 +211,7 @@ bool FaceMesher::fail(const std::string& what, int seg) {
 }
 
 void FaceMesher::gather(int base) {
-  const Front3::Seg& bs = front_.seg(base);
+  const front2d::FrontSegment& bs = front_.segment(base);
   const Vec3 a = pts_[bs.a], b = pts_[bs.b];
   const Vec3 mid = 0.5 * (a + b);
   n_ = unit_normal(mid);
@@ -356,7 +250,7 @@ void FaceMesher::gather(int base) {
   env_.add_face(base_pts);
   for (int s : gathered_) {
     if (s == base) continue;
-    const Front3::Seg& fs = front_.seg(s);
+    const front2d::FrontSegment& fs = front_.segment(s);
     // Other parts of the surface (normals turned away) stay out of the chart.
     if (nrm_[fs.a].dot(n_) <= opt_.min_normal_dot || nrm_[fs.b].dot(n_) <= opt_.min_normal_dot) {
       ++res_.stats.filtered;
@@ -416,7 +310,7 @@ void FaceMesher::index_triangle(int t) {
 // Local repair as in the plane (front2d/mesher2d.cpp): remove the triangles
 // near the stuck segment, put their outline back on the front, start over.
 bool FaceMesher::repair(int base, int max_level) {
-  const Front3::Seg bs = front_.seg(base);
+  const front2d::FrontSegment bs = front_.segment(base);
   if (repair_level_.size() < pts_.size()) repair_level_.resize(pts_.size(), 0);
   const int level = std::max(repair_level_[bs.a], repair_level_[bs.b]);
   const long long budget = 20 + made_ / 20;
@@ -464,7 +358,7 @@ bool FaceMesher::repair(int base, int max_level) {
 // tests; of the valid ears the one with the best shape first), each
 // triangle also checked in 3D against the surface normals.
 bool FaceMesher::close_small_loop(int base) {
-  const Front3::Seg bs = front_.seg(base);
+  const front2d::FrontSegment bs = front_.segment(base);
   std::vector<int> loop = {local_of_[bs.a]};  // env indices (gather() just ran for base)
   int cur = local_of_[bs.b];
   const int start = loop[0];
@@ -556,7 +450,10 @@ bool FaceMesher::seed(const Vec3& p) {
 void FaceMesher::run() {
   res_ = FaceMeshResult{};
   tol_ = opt_.tol > 0 ? opt_.tol : 1e-15 * (opt_.box_hi - opt_.box_lo).norm();
-  front_.reset(&pts_, opt_.box_lo, opt_.box_hi);
+  front_.reset(&pts_, opt_.box_lo.data(), opt_.box_hi.data());
+  // The front sweeps the whole face: its emptied tree nodes would outnumber
+  // the live segments by far and every query would walk them.
+  front_.set_rebuild_factor(4);
   for (const auto& s : f_.boundary) {
     if (s[0] == s[1] || front_.add_or_cancel(s[0], s[1]) == -2) {
       res_.error = "face " + std::to_string(fi_) + " (surface " + std::to_string(f_.surface) +
@@ -583,7 +480,7 @@ void FaceMesher::run() {
       failed = true;
       break;
     }
-    const int cls = front_.seg(base).cls;
+    const int cls = front_.segment(base).cls;
     gather(base);
     const double* xb = env_.x(1);
     so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
