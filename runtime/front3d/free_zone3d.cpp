@@ -4,8 +4,12 @@
 #include <cstdio>
 
 #include "geom/predicates.h"
+#include "rules/rule_table.h"
 
 namespace mg::front3d {
+namespace {
+constexpr int rules_max_corners = rules::kMaxZoneCorners;
+}
 
 std::optional<geom::ConvexHull> convex_hull_3d(std::span<const double> xyz) {
   const int n = static_cast<int>(xyz.size() / 3);
@@ -40,6 +44,114 @@ std::optional<geom::ConvexHull> convex_hull_3d(std::span<const double> xyz) {
     }
   for (int& f : facets) f = renum[f];
   return geom::ConvexHull(pts, facets);
+}
+
+namespace {
+// Fills out from the corners and raw facet triples (indices into xyz):
+// unused corners dropped and renumbered, edges unique and sorted, as
+// geom::ConvexHull's constructor makes them.
+void assign_hull(std::span<const double> xyz, const int* facets, int nf3, geom::ConvexHull& out) {
+  const int n = static_cast<int>(xyz.size() / 3);
+  int renum[rules_max_corners];
+  for (int i = 0; i < n; ++i) renum[i] = -1;
+  for (int t = 0; t < nf3; ++t) renum[facets[t]] = 0;
+  out.xyz.clear();
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    if (renum[i] == 0) {
+      renum[i] = m++;
+      out.xyz.insert(out.xyz.end(), &xyz[3 * static_cast<size_t>(i)], &xyz[3 * static_cast<size_t>(i)] + 3);
+    }
+  out.facets.resize(static_cast<size_t>(nf3));
+  out.edges.clear();
+  for (int t = 0; t < nf3; ++t) out.facets[t] = renum[facets[t]];
+  for (int t = 0; t < nf3; t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const int i = out.facets[t + k], j = out.facets[t + (k + 1) % 3];
+      out.edges.emplace_back(std::min(i, j), std::max(i, j));
+    }
+  std::sort(out.edges.begin(), out.edges.end());
+  out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
+  for (int k = 0; k < 3; ++k) {
+    out.lo[k] = out.hi[k] = out.xyz[k];
+    for (int i = 1; i < m; ++i) {
+      out.lo[k] = std::min(out.lo[k], out.xyz[3 * i + k]);
+      out.hi[k] = std::max(out.hi[k], out.xyz[3 * i + k]);
+    }
+  }
+}
+}  // namespace
+
+bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint* hint) {
+  const int n = static_cast<int>(xyz.size() / 3);
+  if (n < 4 || n > rules_max_corners) {
+    auto h = convex_hull_3d(xyz);
+    if (!h) return false;
+    out = std::move(*h);
+    return true;
+  }
+  auto P = [&](int i) { return &xyz[3 * static_cast<size_t>(i)]; };
+  if (hint && hint->n == n && !hint->facets.empty()) {
+    bool ok = true;
+    const auto& f = hint->facets;
+    for (size_t t = 0; t < f.size() && ok; t += 3)
+      for (int l = 0; l < n && ok; ++l) {
+        if (l == f[t] || l == f[t + 1] || l == f[t + 2]) continue;
+        ok = pred::orient3d(P(f[t]), P(f[t + 1]), P(f[t + 2]), P(l)) < 0;
+      }
+    if (ok) {
+      assign_hull(xyz, f.data(), static_cast<int>(f.size()), out);
+      return true;
+    }
+  }
+  // The brute force of convex_hull_3d, noting whether every facet is strict.
+  thread_local std::vector<int> facets;
+  facets.clear();
+  bool general = true;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) {
+        bool pos = false, neg = false, zero = false;
+        for (int l = 0; l < n && !(pos && neg); ++l) {
+          if (l == i || l == j || l == k) continue;
+          const int o = pred::orient3d(P(i), P(j), P(k), P(l));
+          pos |= o > 0;
+          neg |= o < 0;
+          zero |= o == 0;
+        }
+        if (pos == neg) continue;
+        if (neg) facets.insert(facets.end(), {i, j, k});
+        else facets.insert(facets.end(), {i, k, j});
+        general &= !zero;
+      }
+  if (facets.empty()) return false;
+  if (hint && general) {
+    hint->n = n;
+    hint->facets = facets;
+  }
+  assign_hull(xyz, facets.data(), static_cast<int>(facets.size()), out);
+  return true;
+}
+
+void tet_hull(const double* a, const double* b, const double* c, const double* d,
+              geom::ConvexHull& out) {
+  static constexpr int kFacets[12] = {0, 2, 1, 0, 3, 2, 0, 1, 3, 1, 2, 3};  // outward
+  out.xyz.resize(12);
+  const double* x[4] = {a, b, c, d};
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 3; ++k) out.xyz[3 * i + k] = x[i][k];
+  out.facets.assign(kFacets, kFacets + 12);
+  out.edges.assign({{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  for (int k = 0; k < 3; ++k) {
+    out.lo[k] = std::min({a[k], b[k], c[k], d[k]});
+    out.hi[k] = std::max({a[k], b[k], c[k], d[k]});
+  }
+}
+
+geom::ConvexHull unit_tet_hull() {
+  static constexpr double kX[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  static constexpr int kFacets[12] = {0, 2, 1, 0, 3, 2, 0, 1, 3, 1, 2, 3};
+  return geom::ConvexHull(kX, kFacets);
 }
 
 bool point_blocks(const double* p, const geom::ConvexHull& hull) {

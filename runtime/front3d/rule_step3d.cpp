@@ -51,7 +51,17 @@ struct Collect final : rules::MatchSink {
 RuleStep3d::RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree,
                        const StepOptions& opt)
     : m_(m), front_(front), tree_(tree), opt_(opt),
-      set_(opt.rules ? opt.rules : &rules::gen_tetrahedra::rule_set) {}
+      set_(opt.rules ? opt.rules : &rules::gen_tetrahedra::rule_set) {
+  int parts = 0, most = 0;
+  for (int r = 0; r < set_->nrules; ++r) {
+    part_first_.push_back(parts);
+    parts += set_->rules[r].nzones;
+    most = std::max(most, set_->rules[r].nzones);
+  }
+  hints_.resize(static_cast<size_t>(parts));
+  zone_hulls_.assign(static_cast<size_t>(most), unit_tet_hull());
+  tet_hulls_.assign(8, unit_tet_hull());
+}
 
 Vec3 RuleStep3d::to_real(const double* r) const {
   Vec3 x;
@@ -162,12 +172,13 @@ void RuleStep3d::gather(int face, double h) {
 void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepStats& stats) {
   const Rule& rule = set_->rules[mt.rule];
   double newp[rules::kMaxNewPoints * 3];
-  std::vector<double> zone(static_cast<size_t>(rule.ncorners()) * 3);
+  double zone[rules::kMaxZoneCorners * 3];
   if (opt_.interpret)
-    rules::interpret_place(rule, mt.dev, newp, zone.data());
+    rules::interpret_place(rule, mt.dev, newp, zone);
   else
-    set_->placers[mt.rule](mt.dev, newp, zone.data());
-  Scored s;
+    set_->placers[mt.rule](mt.dev, newp, zone);
+  out.emplace_back();
+  Scored& s = out.back();
   s.match = mt;
   Candidate& c = s.cand;
   c.rule = mt.rule;
@@ -175,14 +186,15 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
   for (int i = 0; i < rule.nnew; ++i) c.new_points[i] = to_real(&newp[3 * i]);
   // Zone corners in real coordinates; a corner at a matched point is that
   // point exactly, so faces through it touch the zone instead of cutting it.
-  s.zone.resize(zone.size());
+  // (Placed even if a tet fails the floor below: cheap next to the tests.)
+  s.zone = zone_buf_.size();
   for (int k = 0; k < rule.ncorners(); ++k) {
     const double* z = &zone[3 * k];
     int snap = -1;
     for (int p = 0; p < mt.npoints && snap < 0; ++p)
       if (dist2(z, env_.x(mt.env_point[p])) < 1e-20) snap = p;
     Vec3 x = snap >= 0 ? m_.point(env_global_[mt.env_point[snap]]) : to_real(z);
-    for (int i = 0; i < 3; ++i) s.zone[3 * k + i] = x[i];
+    zone_buf_.insert(zone_buf_.end(), x.begin(), x.end());
   }
   c.ntets = rule.nelems;
   const double floor = std::max(opt_.floor_min, opt_.quality_floor - opt_.floor_step * (cls - 1));
@@ -203,6 +215,8 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
     const double q = tet_radius_ratio(x[0], x[1], x[2], x[3]);
     if (!(q >= floor)) {
       ++stats.quality_rejects;
+      zone_buf_.resize(s.zone);
+      out.pop_back();
       return;
     }
     qmin = std::min(qmin, q);
@@ -210,7 +224,6 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
   }
   c.min_quality = qmin;
   c.score = rule.penalty + opt_.quality_weight * sum;
-  out.push_back(std::move(s));
 }
 
 // Validation in real coordinates, exact (the free zone test of section 5.2,
@@ -238,37 +251,37 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   };
   // 1. Tets positive; each outward face must not be in the front (the tet
   //    would lie on the meshed side of it); everything inside the query box.
-  std::vector<geom::ConvexHull> tets;
-  tets.reserve(c.ntets);
+  const geom::ConvexHull* tets = tet_hulls_.data();
   for (int e = 0; e < c.ntets; ++e) {
     const double* x[4];
     for (int i = 0; i < 4; ++i) {
       x[i] = X(c.tets[e][i]);
-      if (!inside_box(x[i])) return blocked(kForever, reject(stats.real_rejects, 224));
+      if (!inside_box(x[i])) return blocked(kForever, reject(stats.real_rejects, __LINE__));
     }
     if (pred::orient3d(x[0], x[1], x[2], x[3]) <= 0)
-      return blocked(kForever, reject(stats.real_rejects, 226));
+      return blocked(kForever, reject(stats.real_rejects, __LINE__));
     for (const auto& f : kTetFace) {
       const long a = c.tets[e][f[0]], b = c.tets[e][f[1]], cc = c.tets[e][f[2]];
       if (a < 0 || b < 0 || cc < 0) continue;
       const int out = front_.find(static_cast<Index>(a), static_cast<Index>(cc), static_cast<Index>(b));
-      if (out >= 0) return blocked(out, reject(stats.real_rejects, 231));
+      if (out >= 0) return blocked(out, reject(stats.real_rejects, __LINE__));
     }
-    std::vector<double> xyz;
-    for (int i = 0; i < 4; ++i) xyz.insert(xyz.end(), x[i], x[i] + 3);
-    const int facets[12] = {0, 2, 1, 0, 3, 2, 0, 1, 3, 1, 2, 3};  // outward
-    tets.emplace_back(xyz, facets);
   }
-  // 2. Free-zone parts.
-  std::vector<geom::ConvexHull> zones;
+  // 2. Free-zone parts: every corner in the box (all parts first, the cheap
+  //    test), then the hulls.
+  const Rule* rule = c.rule >= 0 ? &set_->rules[c.rule] : nullptr;
+  const double* zc = nzones > 0 ? &zone_buf_[s.zone] : nullptr;
+  for (int z = 0; z < nzones; ++z)
+    for (int k = rule->zone_first[z]; k < rule->zone_first[z + 1]; ++k)
+      if (!inside_box(&zc[3 * k])) return blocked(kForever, reject(stats.zone_rejects, __LINE__));
+  for (int e = 0; e < c.ntets; ++e)
+    tet_hull(X(c.tets[e][0]), X(c.tets[e][1]), X(c.tets[e][2]), X(c.tets[e][3]), tet_hulls_[e]);
+  const geom::ConvexHull* zones = zone_hulls_.data();
   for (int z = 0; z < nzones; ++z) {
-    const Rule& rule = set_->rules[c.rule];
-    const int b = rule.zone_first[z], e = rule.zone_first[z + 1];
-    for (int k = b; k < e; ++k)
-      if (!inside_box(&s.zone[3 * k])) return blocked(kForever, reject(stats.zone_rejects, 243));
-    auto hull = convex_hull_3d(std::span<const double>(&s.zone[3 * b], 3 * (e - b)));
-    if (!hull) return blocked(kForever, reject(stats.zone_rejects, 245));
-    zones.push_back(std::move(*hull));
+    const int b = rule->zone_first[z], e = rule->zone_first[z + 1];
+    if (!build_hull_3d(std::span<const double>(&zc[3 * b], 3 * (e - b)), zone_hulls_[z],
+                       &hints_[part_first_[c.rule] + z]))
+      return blocked(kForever, reject(stats.zone_rejects, __LINE__));
   }
   auto is_tet_vertex = [&](int e, Index g) {
     for (long v : c.tets[e]) if (v == g) return true;
@@ -284,11 +297,11 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const Index g = env_global_[lp];
     const double* x = m_.point(g).data();
     if (!is_matched(lp))
-      for (const auto& h : zones)
-        if (point_blocks(x, h)) return blocked(point_face(lp), reject(stats.zone_rejects, 263));
+      for (int z = 0; z < nzones; ++z)
+        if (point_blocks(x, zones[z])) return blocked(point_face(lp), reject(stats.zone_rejects, __LINE__));
     for (int e = 0; e < c.ntets; ++e)
       if (!is_tet_vertex(e, g) && point_blocks(x, tets[e]))
-        return blocked(point_face(lp), reject(stats.real_rejects, 265));
+        return blocked(point_face(lp), reject(stats.real_rejects, __LINE__));
   }
   // 4. Front triangles: none meets a zone part's or a new tet's interior.
   for (int lf = 0; lf < env_.nfaces(); ++lf) {
@@ -296,10 +309,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const double* a = m_.point(env_global_[v[0]]).data();
     const double* b = m_.point(env_global_[v[1]]).data();
     const double* cc = m_.point(env_global_[v[2]]).data();
-    for (const auto& h : zones)
-      if (triangle_blocks(a, b, cc, h)) return blocked(env_face_[lf], reject(stats.zone_rejects, 274));
-    for (const auto& h : tets)
-      if (triangle_blocks(a, b, cc, h)) return blocked(env_face_[lf], reject(stats.real_rejects, 276));
+    for (int z = 0; z < nzones; ++z)
+      if (triangle_blocks(a, b, cc, zones[z])) return blocked(env_face_[lf], reject(stats.zone_rejects, __LINE__));
+    for (int e = 0; e < c.ntets; ++e)
+      if (triangle_blocks(a, b, cc, tets[e])) return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
   }
   // 5. The new front faces (tet faces the front does not cancel) cross no
   //    front triangle (coplanar overlaps included).
@@ -330,7 +343,7 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         const double* sp[3] = {m_.point(is[0]).data(), m_.point(is[1]).data(),
                                m_.point(is[2]).data()};
         if (geom::triangles_intersect(t, sp, id, is))
-          return blocked(env_face_[lf], reject(stats.real_rejects, 293));
+          return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
       }
     }
   return true;
@@ -386,35 +399,44 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
   stats.tree_visits += tree_visits_;
   stats.gathered += env_.nfaces();
   stats.max_env_points = std::max<long long>(stats.max_env_points, env_.npoints());
-  std::vector<Match> matches;
+  matches_.clear();
   Collect sink;
-  sink.out = &matches;
+  sink.out = &matches_;
   for (int r = 0; r < set_->nrules; ++r) {
     if (cls < set_->rules[r].min_class) continue;
-    sink.cap = static_cast<int>(matches.size()) + opt_.max_matches;
+    sink.cap = static_cast<int>(matches_.size()) + opt_.max_matches;
     if (opt_.interpret)
       rules::interpret_match(*set_, r, env_, cls, sink);
     else
       set_->matchers[r](env_, cls, sink);
   }
-  stats.matches += static_cast<long long>(matches.size());
-  std::vector<Scored> scored;
-  for (const Match& mt : matches) score(mt, cls, scored, stats);
-  std::vector<int> order(scored.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int i, int j) { return scored[i].cand.score < scored[j].cand.score; });
+  stats.matches += static_cast<long long>(matches_.size());
+  scored_.clear();
+  zone_buf_.clear();
+  for (const Match& mt : matches_) score(mt, cls, scored_, stats);
+  auto sort_order = [&] {
+    order_.resize(scored_.size());
+    for (size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](int i, int j) { return scored_[i].cand.score < scored_[j].cand.score; });
+  };
+  sort_order();
   // Rejections of this base face in earlier classes: the same match gives
   // the same zone and tets (points do not move), so while its blocker is in
   // the front it is blocked again.
-  Cache& cache = cache_[face];
+  if (static_cast<int>(cache_.size()) <= face) cache_.resize(static_cast<size_t>(face) + 1);
+  Cache& cache = cache_[static_cast<size_t>(face)];
   const FrontFace& bf = front_.face(face);
   if (cache.base != bf.v) {
     cache.base = bf.v;
     cache.rejected.clear();
   }
-  for (int i : order) {
-    const Scored& sc = scored[i];
+  auto forget = [&] {  // the face is done with (a slot may be reused later)
+    cache.base = {-1, -1, -1};
+    cache.rejected.clear();
+  };
+  for (int i : order_) {
+    const Scored& sc = scored_[i];
     Rejected key;
     key.rule = sc.cand.rule;
     key.n = sc.match.npoints;
@@ -435,7 +457,7 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
                    set_->rules[sc.cand.rule].name, sc.cand.score, sc.cand.min_quality);
     if (validate(sc, stats)) {
       out = sc.cand;
-      cache_.erase(face);
+      forget();
       return true;
     }
     if (blocker_ != kUnknown) {
@@ -448,17 +470,15 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
     }
   }
   if (cls < opt_.fallback_class) return false;
-  scored.clear();
-  fallback(cls, scored);
-  order.resize(scored.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int i, int j) { return scored[i].cand.score < scored[j].cand.score; });
-  for (int i : order)
-    if (validate(scored[i], stats)) {
-      out = scored[i].cand;
+  scored_.clear();
+  zone_buf_.clear();
+  fallback(cls, scored_);
+  sort_order();
+  for (int i : order_)
+    if (validate(scored_[i], stats)) {
+      out = scored_[i].cand;
       ++stats.fallbacks;
-      cache_.erase(face);
+      forget();
       return true;
     }
   return false;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "front3d/box_tree3d.h"
+#include "front3d/free_zone3d.h"
 #include "front3d/front3d.h"
 #include "geom/intersect.h"
 #include "mesh/mesh.h"
@@ -64,7 +65,7 @@ class RuleStep3d {
   struct Scored {
     rules::Match match;
     Candidate cand;
-    std::vector<double> zone;  // real coordinates, ncorners*3
+    size_t zone = 0;  // offset of its corners (real coordinates, ncorners*3) in zone_buf_
   };
   void gather(int face, double h);
   void score(const rules::Match& mt, int cls, std::vector<Scored>& out, StepStats& stats);
@@ -89,7 +90,7 @@ class RuleStep3d {
     std::array<Index, 3> base{-1, -1, -1};
     std::vector<Rejected> rejected;
   };
-  std::unordered_map<int, Cache> cache_;  // per base face
+  std::vector<Cache> cache_;              // per front face slot
   int blocker_ = kUnknown;                // set by validate on rejection
 
   const Mesh& m_;
@@ -104,6 +105,14 @@ class RuleStep3d {
   std::vector<int> env_face_;       // local face -> front face
   std::vector<int> local_;          // mesh point -> local point or -1
   std::vector<int> found_;
+  // Per-step buffers, reused (no allocation per candidate once warm).
+  std::vector<rules::Match> matches_;
+  std::vector<Scored> scored_;
+  std::vector<int> order_;
+  std::vector<double> zone_buf_;
+  std::vector<geom::ConvexHull> zone_hulls_, tet_hulls_;
+  std::vector<int> part_first_;     // rule -> index of its first zone part in hints_
+  std::vector<HullHint> hints_;     // per zone part of every rule
   double frame_o_[3], frame_e_[3][3], scale_ = 1;
   double box_lo_[3], box_hi_[3];
   long long tree_visits_ = 0;
