@@ -118,6 +118,49 @@ TEST(FreeZone, PrefiltersAgreeWithFullTestOnLattice) {
   EXPECT_GT(hits, 200);
 }
 
+// build_hull_3d (the hinted, storage-reusing hull) gives exactly the hull of
+// convex_hull_3d: same corners and facets in the same order, same edges and
+// box, whether its hint is fresh, stale (corners moved past a facet) or from
+// a degenerate (lattice) set; tet_hull matches ConvexHull on the tet.
+TEST(FreeZone, HintedHullEqualsBruteForce) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> lat(0, 2);
+  HullHint hint;
+  geom::ConvexHull out = unit_tet_hull();
+  int from_hint = 0;
+  std::vector<double> base;
+  for (int i = 0; i < 8 * 3; ++i) base.push_back(u(rng));
+  for (int round = 0; round < 600; ++round) {
+    std::vector<double> pts = base;
+    const double amp = round % 3 == 0 ? 0.5 : 0.01;  // small moves keep the hint
+    for (double& x : pts) x += amp * u(rng);
+    if (round % 7 == 0)  // lattice corners: coplanar facets, inner points
+      for (double& x : pts) x = lat(rng);
+    const std::vector<int> before = hint.facets;
+    auto ref = convex_hull_3d(pts);
+    const bool ok = build_hull_3d(pts, out, &hint);
+    ASSERT_EQ(ok, ref.has_value());
+    if (!ok) continue;
+    from_hint += hint.facets == before && !before.empty();
+    EXPECT_EQ(out.xyz, ref->xyz);
+    EXPECT_EQ(out.facets, ref->facets);
+    EXPECT_EQ(out.edges, ref->edges);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(out.lo[k], ref->lo[k]);
+      EXPECT_EQ(out.hi[k], ref->hi[k]);
+    }
+  }
+  EXPECT_GT(from_hint, 100);
+  const double t[12] = {0, 0, 0, 2, 0, 0, 0, 1, 0, 0.3, 0.2, 1};
+  const int facets[12] = {0, 2, 1, 0, 3, 2, 0, 1, 3, 1, 2, 3};
+  const geom::ConvexHull ref(std::span<const double>(t, 12), facets);
+  tet_hull(t, t + 3, t + 6, t + 9, out);
+  EXPECT_EQ(out.xyz, ref.xyz);
+  EXPECT_EQ(out.facets, ref.facets);
+  EXPECT_EQ(out.edges, ref.edges);
+}
+
 TEST(Front, CancellationAndOrder) {
   Front f;
   int a = -1, b = -1, c = -1, id = -1;
