@@ -136,6 +136,8 @@ void RuleStep3d::gather(int face, double h) {
 
   if (static_cast<int>(local_.size()) < m_.num_points()) local_.resize(m_.num_points(), -1);
   env_.clear(3);
+  hot_faces_.clear();
+  hot_points_.clear();
   env_global_.clear();
   env_face_.clear();
   auto local = [&](Index g) {
@@ -283,6 +285,17 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
                        &hints_[part_first_[c.rule] + z]))
       return blocked(kForever, reject(stats.zone_rejects, __LINE__));
   }
+  // A tet whose four corners lie in one closed zone part lies in it (both
+  // convex), so its interior is in the part's: a non-matched point in the
+  // closed tet, or a front triangle meeting its interior, is caught by that
+  // part's test first (same answer, same blocker), which skips its own.
+  bool covered[8] = {};
+  for (int e = 0; e < c.ntets; ++e)
+    for (int z = 0; z < nzones && !covered[e]; ++z) {
+      bool in = true;
+      for (int i = 0; i < 4 && in; ++i) in = point_blocks(X(c.tets[e][i]), zones[z]);
+      covered[e] = in;
+    }
   auto is_tet_vertex = [&](int e, Index g) {
     for (long v : c.tets[e]) if (v == g) return true;
     return false;
@@ -293,18 +306,20 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   };
   // 3. Points: none in a zone part (matched points excepted: they are the
   //    zone's own corners), none in or on a new tet except its vertices.
-  for (int lp = 0; lp < env_.npoints(); ++lp) {
+  auto point_ok = [&](int lp) {
     const Index g = env_global_[lp];
     const double* x = m_.point(g).data();
-    if (!is_matched(lp))
+    const bool matched = is_matched(lp);
+    if (!matched)
       for (int z = 0; z < nzones; ++z)
         if (point_blocks(x, zones[z])) return blocked(point_face(lp), reject(stats.zone_rejects, __LINE__));
     for (int e = 0; e < c.ntets; ++e)
-      if (!is_tet_vertex(e, g) && point_blocks(x, tets[e]))
+      if (!(covered[e] && !matched) && !is_tet_vertex(e, g) && point_blocks(x, tets[e]))
         return blocked(point_face(lp), reject(stats.real_rejects, __LINE__));
-  }
+    return true;
+  };
   // 4. Front triangles: none meets a zone part's or a new tet's interior.
-  for (int lf = 0; lf < env_.nfaces(); ++lf) {
+  auto face_ok = [&](int lf) {
     const int* v = env_.face(lf);
     const double* a = m_.point(env_global_[v[0]]).data();
     const double* b = m_.point(env_global_[v[1]]).data();
@@ -312,8 +327,27 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     for (int z = 0; z < nzones; ++z)
       if (triangle_blocks(a, b, cc, zones[z])) return blocked(env_face_[lf], reject(stats.zone_rejects, __LINE__));
     for (int e = 0; e < c.ntets; ++e)
-      if (triangle_blocks(a, b, cc, tets[e])) return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
-  }
+      if (!covered[e] && triangle_blocks(a, b, cc, tets[e])) return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
+    return true;
+  };
+  // The faces and points that blocked earlier candidates of this step are
+  // tried first: candidates of one base are mostly blocked by the same few.
+  // (Only the order changes: the answer is the same, and any blocker found
+  // is a true one for the reject cache.)
+  for (int lf : hot_faces_)
+    if (!face_ok(lf)) return false;
+  for (int lp : hot_points_)
+    if (!point_ok(lp)) return false;
+  for (int lp = 0; lp < env_.npoints(); ++lp)
+    if (!point_ok(lp)) {
+      if (hot_points_.size() < 8) hot_points_.push_back(lp);
+      return false;
+    }
+  for (int lf = 0; lf < env_.nfaces(); ++lf)
+    if (!face_ok(lf)) {
+      if (hot_faces_.size() < 8) hot_faces_.push_back(lf);
+      return false;
+    }
   // 5. The new front faces (tet faces the front does not cancel) cross no
   //    front triangle (coplanar overlaps included).
   for (int e = 0; e < c.ntets; ++e)

@@ -105,6 +105,7 @@ class RuleStep3d {
   std::vector<int> env_face_;       // local face -> front face
   std::vector<int> local_;          // mesh point -> local point or -1
   std::vector<int> found_;
+  std::vector<int> hot_faces_, hot_points_;  // local ids that blocked a candidate this step
   // Per-step buffers, reused (no allocation per candidate once warm).
   std::vector<rules::Match> matches_;
   std::vector<Scored> scored_;
