@@ -127,11 +127,25 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"cached_rejects\": " + n(st.step.cached_rejects) + ", \"fallbacks\": " + n(st.step.fallbacks) +
                      "}");
   }
+  // --verbose: the same counters as a line of text, also when the front fails.
+  auto print_front_counters = [&] {
+    if (!o.verbose || o.quiet) return;
+    const front3d::VolumeStats& st = vr.stats;
+    std::fprintf(stderr,
+                 "volume front: %lld steps, %lld rules applied, %lld class raises (highest class %d), %lld local "
+                 "repairs (%lld tets removed), %lld cavity fills, largest front %d faces; rejects: %lld free zone, "
+                 "%lld real, %lld quality, %lld cached\n",
+                 st.steps, st.applied, st.class_raises, st.highest_class, st.repairs, st.removed_tets,
+                 st.cavity_fills, st.max_front, st.step.zone_rejects, st.step.real_rejects, st.step.quality_rejects,
+                 st.step.cached_rejects);
+  };
   if (!vr.ok) {
     front.fail();
+    print_front_counters();
     return failed("volume: " + vr.error);
   }
   front.done(m.num_tets());
+  print_front_counters();
 
   if (o.optimize_steps > 0) {
     Progress imp("volume improve", o, "sweeps", &times);

@@ -197,3 +197,33 @@ TEST(MesherOptions, GradingControlsHowFastTheSizeGrows) {
   EXPECT_GT(triangles[0], triangles[1]);
   EXPECT_GT(triangles[1], triangles[2]);
 }
+
+TEST(MesherOptions, VerbosePrintsTheVolumeFrontCounters) {
+  unsetenv("MESHER_PROGRESS");
+  const fs::path rep = tmp("verbose.json");
+  Result v = mesher(sphere_geo().string() + " -h 2.5 --verbose -o " + tmp("v.vol").string() + " --report " +
+                    rep.string());
+  ASSERT_EQ(v.status, 0) << v.err;
+  const std::string front = json_object(slurp(rep), "volume_front");
+  ASSERT_FALSE(front.empty());
+  const long long steps = static_cast<long long>(json_value(front, "steps"));
+  const long long applied = static_cast<long long>(json_value(front, "applied"));
+  EXPECT_GT(steps, 0);
+  EXPECT_GE(steps, applied);
+  // The report's figures, as text.
+  EXPECT_NE(v.err.find("volume front: " + std::to_string(steps) + " steps, " + std::to_string(applied) +
+                       " rules applied, "),
+            std::string::npos)
+      << v.err;
+  // Not without --verbose, and not with --quiet.
+  Result n = mesher(sphere_geo().string() + " -h 2.5 -o " + tmp("n.vol").string());
+  ASSERT_EQ(n.status, 0) << n.err;
+  EXPECT_EQ(n.err.find("volume front: "), std::string::npos) << n.err;
+  Result q = mesher(sphere_geo().string() + " -h 2.5 -v -q -o " + tmp("q.vol").string());
+  ASSERT_EQ(q.status, 0) << q.err;
+  EXPECT_EQ(q.err, "");
+  // A failing front prints them too (after its error's stage line).
+  Result f = mesher(sphere_geo().string() + " -h 2.5 -v --max-front-steps 5 -o " + tmp("f.vol").string());
+  EXPECT_EQ(f.status, 1) << f.err;
+  EXPECT_NE(f.err.find("volume front: 5 steps, "), std::string::npos) << f.err;
+}
