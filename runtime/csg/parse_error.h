@@ -5,6 +5,7 @@
 #include <string>
 
 #include "csg/ast.h"
+#include "diag/diagnostic.h"
 
 namespace mg::csg {
 
@@ -14,8 +15,7 @@ class ParseError : public std::runtime_error {
 };
 
 inline std::string format_error(const std::string& file, SourceLoc loc, const std::string& msg) {
-  return file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col) +
-         ": error: " + msg;
+  return diag::format(file, loc.line, loc.col, msg);
 }
 
 }  // namespace mg::csg

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "diag/diagnostic.h"
+
 namespace mg::geom2d {
 
 // Where something was read: file name plus 1-based line and column.
@@ -24,25 +26,7 @@ class InputError : public std::runtime_error {
   const std::string& bare() const { return what_; }
 
   static std::string format(const SourceLoc& loc, const std::string& what) {
-    return loc.file + ":" + std::to_string(loc.line) + ":" +
-           std::to_string(loc.col) + ": error: " + printable(what);
-  }
-
-  // Messages quote tokens of the file; bytes outside printable ASCII
-  // (binary garbage) appear as \xNN so that a message stays one line.
-  static std::string printable(const std::string& s) {
-    static const char* hex = "0123456789ABCDEF";
-    std::string r;
-    for (unsigned char c : s) {
-      if (c >= 0x20 && c < 0x7f) {
-        r += char(c);
-      } else {
-        r += "\\x";
-        r += hex[c >> 4];
-        r += hex[c & 15];
-      }
-    }
-    return r;
+    return diag::format(loc.file, loc.line, loc.col, diag::printable(what));
   }
 
  private:

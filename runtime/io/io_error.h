@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "diag/diagnostic.h"
+
 namespace mg::io {
 
 // A file cannot be opened, written or renamed; the message names the path.
@@ -14,7 +16,7 @@ struct IoError : std::runtime_error {
 // A mesh file is malformed: "file:line:col: error: what is wrong".
 struct ParseError : IoError {
   ParseError(const std::string& file, int line, int col, const std::string& what)
-      : IoError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + what),
+      : IoError(diag::format(file, line, col, what)),
         line(line), col(col) {}
   int line, col;
 };

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "diag/diagnostic.h"
 #include "io/io_error.h"
 
 namespace mg::io {
@@ -66,33 +67,13 @@ std::string_view TextReader::peek() {
 
 bool TextReader::at_end() { return peek().empty(); }
 
-namespace {
-
-// Messages quote tokens of the file; show bytes outside printable ASCII
-// (binary garbage) as \xNN so that a message stays one readable line.
-std::string printable(const std::string& s) {
-  static const char* hex = "0123456789ABCDEF";
-  std::string r;
-  for (unsigned char c : s) {
-    if (c >= 0x20 && c < 0x7f) {
-      r += char(c);
-    } else {
-      r += "\\x";
-      r += hex[c >> 4];
-      r += hex[c & 15];
-    }
-  }
-  return r;
-}
-
-}  // namespace
 
 void TextReader::fail(const std::string& what) const {
-  throw ParseError(name_, tok_line_, tok_col_, printable(what));
+  throw ParseError(name_, tok_line_, tok_col_, diag::printable(what));
 }
 
 void TextReader::fail_at(int line, int col, const std::string& what) const {
-  throw ParseError(name_, line, col, printable(what));
+  throw ParseError(name_, line, col, diag::printable(what));
 }
 
 long long TextReader::integer(const char* what) {
