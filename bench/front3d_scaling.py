@@ -107,8 +107,9 @@ def main():
     head = ["input", "h", "tets", "front us/tet", "front+improve us/tet", "process CPU us/tet", "wall s",
             "peak RSS MiB", "bytes/tet", "min dihedral", "mean radius ratio"]
     md = [f"Measured {stamp} on {machine()}, load average {load0:.1f} at the start, {os.getloadavg()[0]:.1f} at "
-          f"the end (shared machine). Ours: {a.mesher} at {commit}" + (" (uncommitted changes in the tree)"
-                                                                      if dirty else "") +
+          f"the end (shared machine). Ours: {a.mesher} (built "
+          f"{datetime.datetime.fromtimestamp(Path(a.mesher).stat().st_mtime):%H:%M}; HEAD {commit} when run"
+          + (", uncommitted changes in the tree)" if dirty else ")") +
           f", one thread; median of {a.reps} run(s). Reproduce with `/usr/bin/python3 bench/front3d_scaling.py "
           + " ".join(sys.argv[1:]) + "`.", "",
           "| " + " | ".join(head) + " |", "| --- | ---: | " + " | ".join(["---:"] * (len(head) - 2)) + " |"]
