@@ -1,0 +1,120 @@
+// Degenerate geometry through the volume stage (issue 9, "Hostile and
+// degenerate input"; issue 6, geometry Netgen 6.2 fails on): the cases in
+// degenerate/ with the outcome listed in degenerate/EXPECTED. Each ends in
+// a volume mesh that the test re-checks (check::check_volume_mesh on the
+// written file) or in the listed exit status and message, within a bound
+// given by construction: the mesher runs under `timeout 120` (a hang is
+// status 124, a failure here, never a stuck test). Coarse h keeps the whole
+// folder at a few seconds of meshing.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../app/run_mesher.h"
+#include "check/mesh_check.h"
+#include "csg/parse.h"
+#include "io/read_mesh.h"
+
+namespace fs = std::filesystem;
+using mesher_test::Result;
+using mesher_test::tmp;
+
+namespace {
+
+const std::string kDir = std::string(MESHER_SOURCE_DIR) + "/tests/hostile/degenerate";
+
+struct Case {
+  std::string file, args, status, outcome;  // status "0", "1", "2" or "known"
+};
+
+// A shell command with its exit status and stderr (-1: killed by a signal).
+Result run(const std::string& cmd) {
+  const fs::path out = tmp("stdout"), err = tmp("stderr");
+  const int rc = std::system((cmd + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, mesher_test::slurp(out), mesher_test::slurp(err)};
+}
+
+std::string trim(std::string s) {
+  s.erase(0, s.find_first_not_of(" \t"));
+  s.erase(s.find_last_not_of(" \t") + 1);
+  return s;
+}
+
+std::vector<Case> read_cases() {
+  std::vector<Case> v;
+  std::istringstream in(mesher_test::slurp(kDir + "/EXPECTED"));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    size_t a = 0;
+    for (int k = 0; k < 3; ++k) {
+      const size_t b = line.find('|', a);
+      if (b == std::string::npos) break;
+      f.push_back(trim(line.substr(a, b - a)));
+      a = b + 1;
+    }
+    if (f.size() != 3) {
+      ADD_FAILURE() << "bad EXPECTED line: " << line;
+      continue;
+    }
+    v.push_back({f[0], f[1], f[2], trim(line.substr(a))});
+  }
+  return v;
+}
+
+TEST(DegenerateVolume, EveryCaseIsListed) {
+  const std::vector<Case> cases = read_cases();
+  std::set<std::string> listed;
+  for (const Case& c : cases) listed.insert(c.file);
+  for (const auto& e : fs::directory_iterator(kDir))
+    if (e.path().extension() == ".geo") EXPECT_TRUE(listed.count(e.path().filename().string())) << e.path();
+  for (const std::string& f : listed) EXPECT_TRUE(fs::exists(kDir + "/" + f)) << f;
+  EXPECT_GE(cases.size(), 30u);
+}
+
+TEST(DegenerateVolume, EachCaseHasItsExpectedOutcome) {
+  int n = 0;
+  for (const Case& c : read_cases()) {
+    const std::string in = kDir + "/" + c.file;
+    if (c.status == "known") {
+      std::printf("known problem, not run: %s %s: %s\n", c.file.c_str(), c.args.c_str(), c.outcome.c_str());
+      continue;
+    }
+    SCOPED_TRACE(c.file + " " + c.args);
+    const std::string out = tmp("case" + std::to_string(n++) + ".vol").string();
+    const Result r = run("timeout 120 " + mesher_test::kMesher + " " + in + " " + c.args + " -q -o " + out);
+    EXPECT_NE(r.status, 124) << "timed out (a hang)";
+    EXPECT_EQ(std::to_string(r.status), c.status) << r.err;
+    if (std::to_string(r.status) != c.status) continue;
+    if (c.status == "0") {
+      ASSERT_EQ(c.outcome, "valid");
+      const mg::Mesh m = mg::io::read_mesh(out);
+      const mg::check::Report rep = mg::check::check_volume_mesh(m);
+      EXPECT_TRUE(rep.ok) << rep.to_string();
+      const mg::csg::Geometry g = mg::csg::parse_file(in);
+      std::vector<long> per_domain(g.tlos.size() + 1, 0);
+      for (mg::Index t = 0; t < m.num_tets(); ++t) {
+        const int d = m.tet(t).domain;
+        ASSERT_GE(d, 1);
+        ASSERT_LE(d, static_cast<int>(g.tlos.size()));
+        ++per_domain[d];
+      }
+      for (size_t d = 1; d <= g.tlos.size(); ++d) EXPECT_GT(per_domain[d], 0) << "domain " << d;
+    } else {
+      std::string want = c.outcome;
+      if (want.rfind("FILE", 0) == 0) want = in + want.substr(4);
+      const std::string first = r.err.substr(0, r.err.find('\n'));
+      EXPECT_EQ(first.rfind(want, 0), 0u) << "got: " << first;
+      EXPECT_FALSE(fs::exists(out)) << "a failed run wrote its output";
+    }
+  }
+}
+
+}  // namespace
