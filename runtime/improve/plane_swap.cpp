@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "geom/predicates.h"
+#include "improve/edge_swap.h"
 
 namespace mg::improve {
 namespace {
@@ -32,54 +33,12 @@ double min_angle_sine(const double* a, const double* b, const double* c) {
   return denom > 0 ? twice_area / denom : -1.0;
 }
 
-void replace_nbr(PlaneTopology& topo, Index x, Index from, Index to) {
-  if (x < 0) return;
-  for (int k = 0; k < 3; ++k)
-    if (topo.nbr[3 * size_t(x) + size_t(k)] == from) topo.nbr[3 * size_t(x) + size_t(k)] = to;
-}
+using swap::Quad;
+using swap::quad_of;
 
-// The quadrilateral of edge k of t: t = (a, b, c), its neighbour u = (b, a, e).
-struct Quad {
-  Index t, u;
-  Index a, b, c, e;
-  int k, m;
-};
-
-bool quad_of(const PlaneData& d, const PlaneTopology& topo, Index t, int k, Quad& q) {
-  q.t = t;
-  q.k = k;
-  q.u = topo.nbr[3 * size_t(t) + size_t(k)];
-  if (q.u < 0) return false;
-  q.a = d.v(t, k);
-  q.b = d.v(t, (k + 1) % 3);
-  q.c = d.v(t, (k + 2) % 3);
-  for (q.m = 0; q.m < 3; ++q.m)
-    if (d.v(q.u, q.m) == q.b) break;
-  assert(q.m < 3 && d.v(q.u, (q.m + 1) % 3) == q.a);
-  q.e = d.v(q.u, (q.m + 2) % 3);
-  return true;
-}
-
-// The smaller of the two triangles' min-angle sines before and after the swap.
-double pair_before(const PlaneData& d, const Quad& q) {
-  return std::min(min_angle_sine(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle_sine(d.p(q.b), d.p(q.a), d.p(q.e)));
-}
-double pair_after(const PlaneData& d, const Quad& q) {
-  return std::min(min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c)));
-}
-
-// (a, b) -> (c, e): t becomes (c, a, e), u becomes (e, b, c).
-void do_swap(PlaneData& d, PlaneTopology& topo, const Quad& q) {
-  const size_t t3 = 3 * size_t(q.t), u3 = 3 * size_t(q.u);
-  const Index n_bc = topo.nbr[t3 + size_t((q.k + 1) % 3)], n_ca = topo.nbr[t3 + size_t((q.k + 2) % 3)];
-  const Index n_ae = topo.nbr[u3 + size_t((q.m + 1) % 3)], n_eb = topo.nbr[u3 + size_t((q.m + 2) % 3)];
-  d.tri[t3] = q.c, d.tri[t3 + 1] = q.a, d.tri[t3 + 2] = q.e;
-  d.tri[u3] = q.e, d.tri[u3 + 1] = q.b, d.tri[u3 + 2] = q.c;
-  topo.nbr[t3] = n_ca, topo.nbr[t3 + 1] = n_ae, topo.nbr[t3 + 2] = q.u;
-  topo.nbr[u3] = n_eb, topo.nbr[u3 + 1] = n_bc, topo.nbr[u3 + 2] = q.t;
-  replace_nbr(topo, n_ae, q.u, q.t);
-  replace_nbr(topo, n_bc, q.t, q.u);
-}
+double pair_before(const PlaneData& d, const Quad& q) { return swap::pair_before(d, q, min_angle_sine); }
+double pair_after(const PlaneData& d, const Quad& q) { return swap::pair_after(d, q, min_angle_sine); }
+void do_swap(PlaneData& d, PlaneTopology& topo, const Quad& q) { swap::swap_diagonal(d, topo, q); }
 
 bool swap_keeps_orientation(const PlaneData& d, const Quad& q) {
   return pred::orient2d(d.p(q.c), d.p(q.a), d.p(q.e)) > 0 && pred::orient2d(d.p(q.e), d.p(q.b), d.p(q.c)) > 0;

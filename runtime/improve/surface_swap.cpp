@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geom/predicates.h"
+#include "improve/edge_swap.h"
 
 namespace mg::improve {
 
@@ -11,36 +12,13 @@ using namespace surf;
 
 namespace {
 
-// The quadrilateral of edge k of t: t = (a, b, c), its neighbour u = (b, a, e).
-struct Quad {
-  Index t, u;
-  Index a, b, c, e;
-  int k, m;
-};
-
-bool quad_of(const SurfaceData& d, const SurfaceTopology& topo, Index t, int k, Quad& q) {
-  q.t = t;
-  q.k = k;
-  q.u = topo.nbr[3 * size_t(t) + size_t(k)];
-  if (q.u < 0) return false;
-  q.a = d.v(t, k);
-  q.b = d.v(t, (k + 1) % 3);
-  q.c = d.v(t, (k + 2) % 3);
-  for (q.m = 0; q.m < 3; ++q.m)
-    if (d.v(q.u, q.m) == q.b) break;
-  assert(q.m < 3 && d.v(q.u, (q.m + 1) % 3) == q.a);
-  q.e = d.v(q.u, (q.m + 2) % 3);
-  return true;
-}
+using swap::Quad;
+using swap::quad_of;
 
 const Vec3& cn(const SurfaceData& d, Index t, int k) { return d.cn[3 * size_t(t) + size_t(k % 3)]; }
 
-double pair_before(const SurfaceData& d, const Quad& q) {
-  return std::min(min_angle_sine(d.p(q.a), d.p(q.b), d.p(q.c)), min_angle_sine(d.p(q.b), d.p(q.a), d.p(q.e)));
-}
-double pair_after(const SurfaceData& d, const Quad& q) {
-  return std::min(min_angle_sine(d.p(q.c), d.p(q.a), d.p(q.e)), min_angle_sine(d.p(q.e), d.p(q.b), d.p(q.c)));
-}
+double pair_before(const SurfaceData& d, const Quad& q) { return swap::pair_before(d, q, min_angle_sine); }
+double pair_after(const SurfaceData& d, const Quad& q) { return swap::pair_after(d, q, min_angle_sine); }
 
 // Structural conditions: one face, not a segment, all four points with a
 // single fan (so the walk below sees all of c's edges), c-e not an edge yet.
@@ -86,27 +64,14 @@ bool geometry_ok(const SurfaceData& d, const Quad& q, const SurfaceSwapRules& r)
   return six_vol <= r.max_gap * lab * lce * std::max(lab, lce);
 }
 
-void replace_nbr(SurfaceTopology& topo, Index x, Index from, Index to) {
-  if (x < 0) return;
-  for (int k = 0; k < 3; ++k)
-    if (topo.nbr[3 * size_t(x) + size_t(k)] == from) topo.nbr[3 * size_t(x) + size_t(k)] = to;
-}
-
-// (a, b) -> (c, e): t becomes (c, a, e), u becomes (e, b, c); corner normals
-// travel with their points (same face).
+// (a, b) -> (c, e) (edge_swap.h); corner normals travel with their points
+// (same face).
 void do_swap(SurfaceData& d, SurfaceTopology& topo, const Quad& q) {
   const size_t t3 = 3 * size_t(q.t), u3 = 3 * size_t(q.u);
-  const Index n_bc = topo.nbr[t3 + size_t((q.k + 1) % 3)], n_ca = topo.nbr[t3 + size_t((q.k + 2) % 3)];
-  const Index n_ae = topo.nbr[u3 + size_t((q.m + 1) % 3)], n_eb = topo.nbr[u3 + size_t((q.m + 2) % 3)];
   const Vec3 nA = cn(d, q.t, q.k), nB = cn(d, q.t, q.k + 1), nC = cn(d, q.t, q.k + 2), nE = cn(d, q.u, q.m + 2);
-  d.tri[t3] = q.c, d.tri[t3 + 1] = q.a, d.tri[t3 + 2] = q.e;
-  d.tri[u3] = q.e, d.tri[u3 + 1] = q.b, d.tri[u3 + 2] = q.c;
+  swap::swap_diagonal(d, topo, q);
   d.cn[t3] = nC, d.cn[t3 + 1] = nA, d.cn[t3 + 2] = nE;
   d.cn[u3] = nE, d.cn[u3 + 1] = nB, d.cn[u3 + 2] = nC;
-  topo.nbr[t3] = n_ca, topo.nbr[t3 + 1] = n_ae, topo.nbr[t3 + 2] = q.u;
-  topo.nbr[u3] = n_eb, topo.nbr[u3 + 1] = n_bc, topo.nbr[u3 + 2] = q.t;
-  replace_nbr(topo, n_ae, q.u, q.t);
-  replace_nbr(topo, n_bc, q.t, q.u);
 }
 
 }  // namespace
