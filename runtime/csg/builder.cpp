@@ -1,5 +1,7 @@
 // Semantic checks and construction of the Geometry from the syntax tree.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -120,29 +122,55 @@ class Builder {
     auto positive = [&](double r, const std::string& what) {
       if (!(r > 0)) fail(e.loc, n + ": " + what + " must be positive (zero radius)");
     };
+    // A feature length (radius, extent, axis) that double precision cannot
+    // resolve: below 1e-12 of the primitive's largest coordinate (sphere(1e300,
+    // 0, 0; 1) is lost to rounding) or below 1e-100 (its square, in the
+    // quadric, underflows). Such files failed later as "no point found on
+    // the surface"; they are input errors.
+    double mag = 0;
+    for (const auto& grp : e.args)
+      for (double x : grp) mag = std::max(mag, std::abs(x));
+    auto resolvable = [&](double len, const std::string& what) {
+      char buf[160];
+      if (len < 1e-100) {
+        std::snprintf(buf, sizeof buf, ": %s %.3g is too small (below 1e-100)", what.c_str(), len);
+        fail(e.loc, n + buf);
+      }
+      if (len < 1e-12 * mag) {
+        std::snprintf(buf, sizeof buf, ": %s %.3g is below the precision of its coordinates (up to %.3g)",
+                      what.c_str(), len, mag);
+        fail(e.loc, n + buf);
+      }
+    };
     if (n == "plane" || n == "plain") {
       if (v(1).norm() == 0) fail(e.loc, n + ": zero normal vector");
       return leaf(make_plane(v(0), v(1)));
     }
     if (n == "sphere") {
       positive(s(1), "radius");
+      resolvable(s(1), "radius");
       return leaf(make_sphere(v(0), s(1)));
     }
     if (n == "cylinder") {
       if ((v(1) - v(0)).norm() == 0) fail(e.loc, "cylinder: the two axis points coincide");
       positive(s(2), "radius");
+      resolvable(s(2), "radius");
+      resolvable((v(1) - v(0)).norm(), "axis length");
       return leaf(make_cylinder(v(0), v(1), s(2)));
     }
     if (n == "cone") {
       if ((v(2) - v(0)).norm() == 0) fail(e.loc, "cone: the two axis points coincide");
       if (s(1) < 0 || s(3) < 0) fail(e.loc, "cone: radii must not be negative");
       if (s(1) == 0 && s(3) == 0) fail(e.loc, "cone: both radii are zero (zero radius)");
+      resolvable(std::max(s(1), s(3)), "radius");
+      resolvable((v(2) - v(0)).norm(), "axis length");
       return leaf(make_cone(v(0), s(1), v(2), s(3)));
     }
     if (n == "orthobrick") {
       Vec3 lo = v(0), hi = v(1);
       if (!(lo.array() < hi.array()).all())
         fail(e.loc, "orthobrick: needs x1 < x2, y1 < y2 and z1 < z2");
+      resolvable((hi - lo).minCoeff(), "side");
       int node = -1;
       for (int k = 0; k < 3; ++k) {
         for (int side = 0; side < 2; ++side) {
@@ -160,6 +188,7 @@ class Builder {
       double scale = v(1).norm() * v(2).norm() * (ell ? v(3).norm() : v(1).norm() * v(2).norm());
       if (!(std::abs(V.determinant()) > 1e-12 * scale))
         fail(e.loc, n + ": the axis vectors are zero or linearly dependent");
+      for (int k = 1; k <= (ell ? 3 : 2); ++k) resolvable(v(k).norm(), "axis");
       if (ell) return leaf(make_ellipsoid(v(0), v(1), v(2), v(3)));
       return leaf(make_elliptic_cylinder(v(0), v(1), v(2)));
     }
@@ -168,6 +197,7 @@ class Builder {
       positive(s(2), "major radius");
       positive(s(3), "minor radius");
       if (!(s(3) < s(2))) fail(e.loc, "torus: minor radius must be smaller than major radius");
+      resolvable(s(3), "minor radius");
       return leaf(make_torus(v(0), v(1), s(2), s(3)));
     }
     fail(e.loc, "unknown primitive '" + n + "'");
