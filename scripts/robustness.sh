@@ -14,8 +14,14 @@
 #      runs (build-asan/bin/mesher).
 #   2. examples under asan+ubsan: build-asan/bin/mesher meshes every shipped
 #      .in2d example (plane pipeline to the end) and runs every shipped .geo
-#      example to the last stage that exists (MESHER_CSG_STAGE, default
-#      edges); each must exit 0 with no sanitizer report.
+#      example to MESHER_CSG_STAGE (default edges); then a subset through
+#      the volume stage (surface, tetrahedral front, improvement, checks):
+#      examples/csg/cube.geo at its own h, examples/csg/p1_cylsphere.geo at
+#      -h 25 and the degenerate cases tests/hostile/degenerate/
+#      tangent_spheres.geo and boxes_edge_two_domains.geo at -h 0.5 (each
+#      under 1 s of CPU in Release; the whole .geo set through the volume
+#      stage would not fit the CI time under ASan). Each run must exit 0
+#      with no sanitizer report, within `timeout 600`.
 #   3. fuzz: build-fuzz (clang++, -DMESHER_FUZZ=ON), each libFuzzer target in
 #      fuzz/ for MESHER_FUZZ_RUNS inputs (default 20000) with -seed=1 from a
 #      temporary copy of its seed corpus; any crash, leak, timeout (30 s per
@@ -128,6 +134,7 @@ else
   out=$(mktemp -d "${TMPDIR:-/tmp}/mesher_examples.XXXXXX")
   bad=()
   n=0
+  volume_runs=()
   if [ -x build-asan/bin/mesher ]; then
     for f in examples/in2d/*.in2d examples/csg/*.geo; do
       n=$((n + 1))
@@ -143,12 +150,29 @@ else
         tail -n 40 "$out/$base.log"
       fi
     done
+    # the volume subset (see the header)
+    volume_runs=(
+      "examples/csg/cube.geo"
+      "examples/csg/p1_cylsphere.geo -h 25"
+      "tests/hostile/degenerate/tangent_spheres.geo -h 0.5"
+      "tests/hostile/degenerate/boxes_edge_two_domains.geo -h 0.5"
+    )
+    for run in "${volume_runs[@]}"; do
+      n=$((n + 1))
+      read -r -a argv <<<"$run"
+      base=$(basename "${argv[0]}")
+      if ! timeout 600 build-asan/bin/mesher "${argv[@]}" -o "$out/$base.vol" -q >"$out/$base.volume.log" 2>&1; then
+        bad+=("$base (volume)")
+        echo "robustness: mesher $run -o OUT.vol failed:"
+        tail -n 40 "$out/$base.volume.log"
+      fi
+    done
   else
     bad+=("(no build-asan/bin/mesher)")
   fi
   rm -rf "$out"
   if [ ${#bad[@]} -eq 0 ]; then
-    finish "examples" ok "($n examples: .in2d to the end, .geo to --stage $csg_stage)"
+    finish "examples" ok "($n runs: .in2d to the end, .geo to --stage $csg_stage, ${#volume_runs[@]} .geo to the volume mesh)"
   else
     finish "examples" FAILED "(${bad[*]})"
   fi
