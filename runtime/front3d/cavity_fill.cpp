@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "front3d/free_zone3d.h"
@@ -54,12 +55,10 @@ bool clear_of_others(const Mesh& m, const std::vector<std::array<Index, 3>>& fac
   return true;
 }
 
-}  // namespace
-
-CavityFill star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& faces,
-                     const std::vector<std::array<Index, 3>>& others, double min_quality) {
-  CavityFill out;
-  if (faces.size() < 4) return out;
+// Apex candidates for a component: each vertex, the vertex centroid, half
+// way from the centroid to each vertex, and over each face's centroid along
+// its (inward) normal at 0.3 and 0.6 of its size.
+std::vector<Apex> apex_candidates(const Mesh& m, const std::vector<std::array<Index, 3>>& faces) {
   std::set<Index> verts;
   for (const auto& f : faces) verts.insert(f.begin(), f.end());
   std::vector<Apex> cand;
@@ -69,9 +68,6 @@ CavityFill star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& fac
     for (int k = 0; k < 3; ++k) c[k] += m.point(v)[k] / static_cast<double>(verts.size());
   }
   cand.push_back({true, -1, c, 0});
-  // More new apexes: half way from the centroid to each vertex, and over
-  // each face's centroid along its (inward) normal at 0.3 and 0.6 of its
-  // size.
   for (Index v : verts) {
     Vec3 x;
     for (int k = 0; k < 3; ++k) x[k] = 0.5 * (c[k] + m.point(v)[k]);
@@ -92,6 +88,16 @@ CavityFill star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& fac
       cand.push_back({true, -1, x, 0});
     }
   }
+  return cand;
+}
+
+}  // namespace
+
+CavityFill star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& faces,
+                     const std::vector<std::array<Index, 3>>& others, double min_quality) {
+  CavityFill out;
+  if (faces.size() < 4) return out;
+  std::vector<Apex> cand = apex_candidates(m, faces);
   std::vector<Apex> good;
   for (Apex& a : cand) {
     a.q = cone_quality(m, faces, a);
@@ -108,6 +114,128 @@ CavityFill star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& fac
       return out;
     }
   return out;
+}
+
+}  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// The inward faces of a positive tet (a,b,c,d): normals point into it.
+constexpr int kInward[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+
+std::array<Index, 3> sorted3(const std::array<Index, 3>& f) {
+  std::array<Index, 3> s = f;
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// The cavity boundary as oriented faces keyed by their sorted triple.
+using Cavity = std::map<std::array<Index, 3>, std::array<Index, 3>>;
+
+// Grows the cavity until apex a sees every face with quality >= qmin.
+// False if a face that must go has no meshed tet behind it, or the budget
+// is exceeded.
+bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
+          const GrowSource& src, double qmin, size_t max_removed, double* worst) {
+  std::set<int> gone;
+  std::vector<int> with;
+  for (;;) {
+    std::vector<std::array<Index, 3>> bad;
+    double q_all = 1e300;
+    for (const auto& [key, f] : cav) {
+      if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) continue;
+      const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
+                                      m.point(f[2]).data(), a.x.data()) > 0;
+      const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
+      if (!(q >= qmin)) bad.push_back(f);
+      else q_all = std::min(q_all, q);
+    }
+    if (bad.empty()) {
+      *worst = q_all;
+      return q_all < 1e300;
+    }
+    for (const auto& f : bad) {
+      if (!cav.count(sorted3(f))) continue;  // absorbed by a tet removed this round
+      with.clear();
+      src.tets_with(f[0], f[1], f[2], with);
+      int behind = -1;
+      for (int t : with) {
+        if (gone.count(t)) continue;
+        const auto v = src.tet(t);
+        Index d = -1;
+        for (Index w : v)
+          if (w != f[0] && w != f[1] && w != f[2]) d = w;
+        if (d >= 0 && pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
+                                     m.point(f[2]).data(), m.point(d).data()) < 0)
+          behind = t;
+      }
+      if (behind < 0 || removed.size() >= max_removed) return false;
+      gone.insert(behind);
+      removed.push_back(behind);
+      const auto v = src.tet(behind);
+      for (const auto& tf : kInward) {
+        const std::array<Index, 3> g = {v[tf[0]], v[tf[1]], v[tf[2]]};
+        const auto key = sorted3(g);
+        auto it = cav.find(key);
+        if (it != cav.end()) {
+          // Must be the reverse (the face between cavity and tet).
+          const auto& h = it->second;
+          const bool same = (h[0] == g[0] && h[1] == g[1] && h[2] == g[2]) ||
+                            (h[0] == g[1] && h[1] == g[2] && h[2] == g[0]) ||
+                            (h[0] == g[2] && h[1] == g[0] && h[2] == g[1]);
+          if (same) return false;
+          cav.erase(it);
+        } else {
+          if (src.other_front_face(g[0], g[1], g[2])) return false;
+          cav.emplace(key, g);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
+                         const std::vector<Vec3>& extra, const GrowSource& src,
+                         double min_quality, size_t max_removed) {
+  GrownFill best;
+  if (comp.size() < 4) return best;
+  Cavity start;
+  for (const auto& f : comp) start.emplace(sorted3(f), f);
+  std::vector<Apex> cand = apex_candidates(m, comp);
+  for (const Vec3& x : extra) cand.push_back({true, -1, x, 0});
+  for (const Apex& a : cand) {
+    Cavity cav = start;
+    std::vector<int> removed;
+    double worst = 0;
+    if (!grow(m, cav, removed, a, src, min_quality, max_removed, &worst)) continue;
+    if (best.ok && (removed.size() > best.removed.size() ||
+                    (removed.size() == best.removed.size() && worst <= best.min_quality)))
+      continue;
+    std::vector<std::array<Index, 3>> faces;
+    double lo[3] = {a.x[0], a.x[1], a.x[2]}, hi[3] = {a.x[0], a.x[1], a.x[2]};
+    for (const auto& [key, f] : cav) {
+      faces.push_back(f);
+      for (Index v : f)
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], m.point(v)[k]);
+          hi[k] = std::max(hi[k], m.point(v)[k]);
+        }
+    }
+    std::vector<std::array<Index, 3>> others;
+    src.others_in_box(lo, hi, others);
+    if (!clear_of_others(m, faces, others, a)) continue;
+    best.ok = true;
+    best.new_point = a.is_new;
+    best.apex = a.v;
+    best.x = a.x;
+    best.removed = std::move(removed);
+    best.faces = std::move(faces);
+    best.min_quality = worst;
+  }
+  return best;
 }
 
 }  // namespace mg::front3d

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -32,5 +33,44 @@ struct CavityFill {
 // worst radius ratio is >= min_quality.
 CavityFill star_fill(const Mesh& pts, const std::vector<std::array<Index, 3>>& faces,
                      const std::vector<std::array<Index, 3>>& others, double min_quality);
+
+// Where the star of one apex cannot close a component (a flat or
+// non-star-shaped cavity, typically the sliver-like last holes of the
+// front), the cavity is grown like a point insertion: with the apex P fixed,
+// every cavity face that P does not see strictly from the inner side, or
+// whose cone tet has a radius ratio below min_quality, is removed together
+// with the meshed tet behind it (the cavity absorbs that tet; its other
+// faces join the cavity boundary, cancelling faces met from the other
+// side). A surface face or a face of another front component cannot be
+// crossed; then P fails. As a chain, the boundary of hole + removed tets is
+// the cavity boundary S, so the winding argument above still holds: once
+// every cone over S is positive, the cone tets tile hole + removed tets.
+struct GrowSource {
+  // The alive meshed tets with these three vertices (any order).
+  std::function<void(Index a, Index b, Index c, std::vector<int>& out)> tets_with;
+  std::function<std::array<Index, 4>(int tet)> tet;  // positive, vertices
+  // True iff the oriented face (a,b,c) is a front face outside the component.
+  std::function<bool(Index a, Index b, Index c)> other_front_face;
+  // The front faces outside the component whose boxes meet [lo, hi].
+  std::function<void(const double* lo, const double* hi, std::vector<std::array<Index, 3>>& out)>
+      others_in_box;
+};
+
+struct GrownFill {
+  bool ok = false;
+  bool new_point = false;
+  Index apex = -1;
+  Vec3 x{0, 0, 0};
+  std::vector<int> removed;                  // tets to remove first
+  std::vector<std::array<Index, 3>> faces;   // then one tet (f, apex) per face
+  double min_quality = 0;
+};
+
+// Tries the apexes of star_fill plus `extra` (new points); of those that
+// close the component within max_removed removed tets, the one removing
+// fewest (then best worst tet). Nothing is changed: the caller applies it.
+GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
+                         const std::vector<Vec3>& extra, const GrowSource& src,
+                         double min_quality, size_t max_removed);
 
 }  // namespace mg::front3d

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -14,6 +16,14 @@ namespace {
 
 // The inward faces of a positive tet (a,b,c,d): normals point into it.
 constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+
+// MG_FRONT3D_TRACE=1 prints each local repair and cavity fill (place, front
+// size); MG_FRONT3D_DUMP=FILE writes the front of a stuck domain, one face
+// per line "f v x y z v x y z v x y z" (development aids).
+bool trace_on() {
+  static const bool on = std::getenv("MG_FRONT3D_TRACE") != nullptr;
+  return on;
+}
 
 std::string fmt(const Vec3& p) {
   std::ostringstream s;
@@ -71,6 +81,27 @@ class DomainMesher {
   // Closes the front component of `face` by a star (cavity_fill.h) if it has
   // at most max_faces faces. -1: inconsistent front (fatal), 0: no, 1: done.
   int fill_component(int face, size_t max_faces, double min_quality);
+  // The front component of `face` (breadth-first over shared edges), or
+  // empty if it has more than max_faces faces.
+  std::vector<int> component(int face, size_t max_faces) const;
+  // Closes the component of `face` by a star after removing the fewest
+  // meshed tets (cavity_fill.h, grow_star_fill). Same return as above.
+  int grow_fill(int face, double h, size_t max_faces, double min_quality);
+  void kill_tet(int t);
+  void dump_front() const {
+    const char* path = std::getenv("MG_FRONT3D_DUMP");
+    if (!path) return;
+    FILE* fp = std::fopen(path, "w");
+    if (!fp) return;
+    for (int g = 0; g < front_.num_slots(); ++g) {
+      if (!front_.face(g).alive) continue;
+      std::fprintf(fp, "f");
+      for (Index v : front_.face(g).v)
+        std::fprintf(fp, " %d %.17g %.17g %.17g", v, work_.point(v)[0], work_.point(v)[1], work_.point(v)[2]);
+      std::fprintf(fp, "\n");
+    }
+    std::fclose(fp);
+  }
   Vec3 centroid(int f) const {
     const FrontFace& ff = front_.face(f);
     Vec3 c{0, 0, 0};
@@ -147,12 +178,8 @@ bool DomainMesher::repair(int face, int level) {
   std::sort(kill.begin(), kill.end());
   kill.erase(std::unique(kill.begin(), kill.end()), kill.end());
   for (int t : kill) {
-    tet_alive_[t] = 0;
+    kill_tet(t);
     const auto& v = tets_[t];
-    for (Index p : v) {
-      auto& l = point_tets_[p];
-      l.erase(std::find(l.begin(), l.end(), t));
-    }
     for (const auto& f : kTetFace)
       if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return false;
   }
@@ -161,7 +188,7 @@ bool DomainMesher::repair(int face, int level) {
   return true;
 }
 
-int DomainMesher::fill_component(int face, size_t max_faces, double min_quality) {
+std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
   // Breadth-first over shared edges: the neighbour across (u,v) holds (v,u).
   std::vector<int> comp{face};
   std::set<int> in{face};
@@ -182,9 +209,89 @@ int DomainMesher::fill_component(int face, size_t max_faces, double min_quality)
             break;
           }
       }
-      if (comp.size() > max_faces) return 0;
+      if (comp.size() > max_faces) return {};
     }
   }
+  return comp;
+}
+
+void DomainMesher::kill_tet(int t) {
+  tet_alive_[t] = 0;
+  for (Index p : tets_[t]) {
+    auto& l = point_tets_[p];
+    l.erase(std::find(l.begin(), l.end(), t));
+  }
+}
+
+int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_quality) {
+  const std::vector<int> comp = component(face, max_faces);
+  if (comp.empty()) return 0;
+  const std::set<int> in(comp.begin(), comp.end());
+  std::vector<std::array<Index, 3>> faces;
+  for (int g : comp) faces.push_back(front_.face(g).v);
+  GrowSource src;
+  src.tets_with = [&](Index a, Index b, Index c, std::vector<int>& out) {
+    if (a >= static_cast<Index>(point_tets_.size())) return;
+    for (int t : point_tets_[a]) {
+      const auto& v = tets_[t];
+      if (std::find(v.begin(), v.end(), b) != v.end() && std::find(v.begin(), v.end(), c) != v.end())
+        out.push_back(t);
+    }
+  };
+  src.tet = [&](int t) { return tets_[t]; };
+  src.other_front_face = [&](Index a, Index b, Index c) {
+    const int g = front_.find(a, b, c);
+    return g >= 0 && !in.count(g);
+  };
+  src.others_in_box = [&](const double* lo, const double* hi, std::vector<std::array<Index, 3>>& out) {
+    std::vector<int> near;
+    tree_.query(lo, hi, near);
+    for (int g : near)
+      if (!in.count(g)) out.push_back(front_.face(g).v);
+  };
+  // Extra apexes: over the stuck face's centroid at the heights of a good tet.
+  std::vector<Vec3> extra;
+  {
+    const auto& v = front_.face(face).v;
+    const Vec3 &a = work_.point(v[0]), &b = work_.point(v[1]), &c = work_.point(v[2]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (nl > 0)
+      for (double t : {0.4, 0.6, 0.8}) {
+        Vec3 x;
+        for (int k = 0; k < 3; ++k) x[k] = (a[k] + b[k] + c[k]) / 3 + t * h * n[k] / nl;
+        extra.push_back(x);
+      }
+  }
+  const GrownFill g = grow_star_fill(work_, faces, extra, src, min_quality, opt_.max_grow_tets);
+  if (!g.ok) return 0;
+  for (int t : g.removed) {
+    kill_tet(t);
+    const auto& v = tets_[t];
+    for (const auto& f : kTetFace)
+      if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return -1;
+  }
+  stats_.removed_tets += static_cast<long long>(g.removed.size());
+  stats_.tets -= static_cast<long long>(g.removed.size());
+  const Index apex = g.new_point ? work_.add_point(g.x) : g.apex;
+  for (const auto& f : g.faces) {
+    if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
+    const std::array<Index, 4> t = {f[0], f[1], f[2], apex};
+    add_tet(t);
+    for (const auto& tf : kTetFace)
+      if (!toggle(t[tf[0]], t[tf[2]], t[tf[1]])) return -1;
+  }
+  ++stats_.cavity_fills;
+  return 1;
+}
+
+int DomainMesher::fill_component(int face, size_t max_faces, double min_quality) {
+  const std::vector<int> comp = component(face, max_faces);
+  if (comp.empty()) return 0;
+  const std::set<int> in(comp.begin(), comp.end());
+  std::vector<int> near;
   std::vector<std::array<Index, 3>> faces, others;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (int g : comp) {
@@ -269,13 +376,21 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     // else local repair, deeper each time at one place; at the end a star
     // of any positive tets.
     where = centroid(f);
-    const int fill = fill_component(f, opt_.max_cavity_faces, opt_.cavity_quality);
+    int fill = 0;
+    for (double q : {0.25, 0.1, 0.02}) {
+      fill = grow_fill(f, h_(where), opt_.max_cavity_faces, q);
+      if (fill != 0) break;
+    }
     if (fill < 0) {
       error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
               fmt(where);
       return false;
     }
-    if (fill > 0) continue;
+    if (fill > 0) {
+      if (trace_on())
+        std::fprintf(stderr, "fill step %lld at %s front %d\n", steps, fmt(where).c_str(), front_.size());
+      continue;
+    }
     const auto& v = front_.face(f).v;
     const Index key = std::min({v[0], v[1], v[2]});
     const int level = ++repairs_at_[key];
@@ -287,6 +402,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         return false;
       }
       if (last > 0) continue;
+      dump_front();
       std::ostringstream s;
       s << "domain " << domain_ << ": the front is stuck at the face with corners "
         << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
@@ -297,6 +413,9 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     }
     ++repairs;
     ++stats_.repairs;
+    if (trace_on())
+      std::fprintf(stderr, "repair %lld step %lld at %s level %d front %d tets %lld\n", repairs, steps,
+                   fmt(where).c_str(), level, front_.size(), stats_.tets);
     front_.requeue(f, 1);
     if (!repair(f, level)) {
       error = "domain " + std::to_string(domain_) + ": inconsistent front in repair at " +

@@ -35,6 +35,9 @@ struct VolumeOptions {
   // star of tets (cavity_fill.h) if their radius ratios are >= cavity_quality.
   size_t max_cavity_faces = 400;
   double cavity_quality = 0.1;
+  // A stuck component may absorb up to this many meshed tets to become a
+  // star (cavity_fill.h, grow_star_fill).
+  size_t max_grow_tets = 64;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
   std::function<void(long long tets)> progress;  // every ~1000 tets
 };
