@@ -1,79 +1,45 @@
-// End to end: CSG file -> special points -> edges -> surface mesh
-// (mg::surface::mesh_surfaces, with the size field it shares) -> volume
-// (mg::front3d::mesh_volumes), checked by check_volume_mesh, for the shipped
-// examples of examples/csg. (Its own folder so that it links all stages;
-// tests/front3d links only mg_front3d.)
+// End to end, every shipped example of examples/csg at its listed h (the
+// table in README.md), checked by check_volume_mesh (csg_mesh.h). (Its own
+// folder so that it links all stages; tests/front3d links only mg_front3d.)
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <string>
-
-#include "check/mesh_check.h"
-#include "check/quality.h"
-#include "csg/parse.h"
-#include "csg/special_points.h"
-#include "edges/find_edges.h"
-#include "front3d/volume_mesher.h"
-#include "size3d/size_field3d.h"
-#include "surface/mesh_surfaces.h"
+#include "csg_mesh.h"
 
 namespace {
 
-const std::string kGeo = std::string(MESHER_SOURCE_DIR) + "/examples/csg/";
+using mg::test::Meshed;
+using mg::test::mesh_file;
 
-struct Meshed {
-  bool surface_ok = false;
-  mg::front3d::VolumeResult vol;
-  mg::check::Report report;
-  mg::check::TetQuality q;
-  mg::Mesh mesh{3};
-};
-
-Meshed mesh_file(const std::string& name, double h) {
-  Meshed out;
-  const mg::csg::Geometry g = mg::csg::parse_file(kGeo + name);
-  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
-  mg::edges::EdgeOptions eo;
-  eo.maxh = h;
-  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
-  mg::size3d::SizeOptions zo;
-  zo.maxh = h;
-  const mg::size3d::SizeField3d field(g, es, zo);
-  mg::surface::SurfaceOptions so;
-  so.maxh = h;
-  mg::surface::SurfaceResult sr = mg::surface::mesh_surfaces(g, es, field, so);
-  out.surface_ok = sr.ok;
-  EXPECT_TRUE(sr.ok) << sr.error;
-  if (!sr.ok) return out;
-  out.mesh = std::move(sr.mesh);
-  out.vol = mg::front3d::mesh_volumes(out.mesh, [&](const mg::Vec3& x) { return field.h(mg::csg::Vec3(x[0], x[1], x[2])); });
-  EXPECT_TRUE(out.vol.ok) << name << ": " << out.vol.error;
-  if (!out.vol.ok) return out;
-  out.report = mg::check::check_volume_mesh(out.mesh);
-  EXPECT_TRUE(out.report.ok) << out.report.to_string();
-  out.q = mg::check::tet_mesh_quality(out.mesh);
-  const auto& s = out.vol.stats;
-  std::printf("  %s h %g: ok %d tets %lld min dihedral %.1f mean radius ratio %.3f below 20deg "
-              "%.1f%% raises %lld repairs %lld fallbacks %lld\n",
-              name.c_str(), h, int(out.vol.ok), out.q.tets, out.q.min_dihedral,
-              out.q.radius_ratio_mean, out.q.pct_min_dihedral_below_20, s.class_raises, s.repairs,
-              s.step.fallbacks);
-  return out;
+void expect_meshed(const char* name, double h, long long min_tets) {
+  const Meshed r = mesh_file(name, h);
+  ASSERT_TRUE(r.vol.ok) << name;
+  EXPECT_TRUE(r.report.ok);
+  EXPECT_GT(r.q.tets, min_tets);
+  EXPECT_GT(r.q.min_dihedral, 0);
 }
 
-TEST(CsgVolume, Cube) {
-  Meshed r = mesh_file("cube.geo", 2);
-  EXPECT_TRUE(r.vol.ok);
-  EXPECT_GT(r.q.tets, 100);
-}
+TEST(CsgVolume, Cube) { expect_meshed("cube.geo", 2, 100); }
+TEST(CsgVolume, Cone) { expect_meshed("cone.geo", 2, 500); }
+TEST(CsgVolume, Ellipsoid) { expect_meshed("ellipsoid.geo", 2, 1000); }
+TEST(CsgVolume, TwoCylinders) { expect_meshed("two_cylinders.geo", 2, 1000); }
+TEST(CsgVolume, TorusCut) { expect_meshed("torus_cut.geo", 1, 2000); }
+TEST(CsgVolume, EllipticCylinder) { expect_meshed("elliptic_cylinder.geo", 1, 1000); }
+// The paper's three examples at the paper's h (section 5.3).
+TEST(CsgVolume, P1CylSphere) { expect_meshed("p1_cylsphere.geo", 25, 100); }
+TEST(CsgVolume, P2Tool) { expect_meshed("p2_tool.geo", 20, 500); }
+TEST(CsgVolume, P3CubeSpheres) { expect_meshed("p3_cubespheres.geo", 8, 1000); }
 
-TEST(CsgVolume, P1CylSphere) {
-  Meshed r = mesh_file("p1_cylsphere.geo", 25);  // the paper's h
-  EXPECT_TRUE(r.vol.ok);
-  EXPECT_GT(r.q.tets, 100);
+// The larger shipped examples at their listed h (10-13 s CPU each in
+// Release). ball_in_block has two domains (the ball's maxh 1 sets the size,
+// so a coarser -h does not make it smaller).
+TEST(CsgVolumeSlow, BallInBlock) {
+  const Meshed r = mesh_file("ball_in_block.geo", 2);
+  ASSERT_TRUE(r.vol.ok);
+  EXPECT_TRUE(r.report.ok);
+  EXPECT_EQ(r.vol.domains.size(), 2u);
+  EXPECT_GT(r.q.tets, 5000);
 }
-
-// Not yet: ellipsoid.geo (h 3 and 4) and ball_in_block.geo (h 5) end with a
-// stuck front after the local-repair budget (see the front3d report).
+TEST(CsgVolumeSlow, CylinderPlanes) { expect_meshed("cylinder_planes.geo", 1, 5000); }
+TEST(CsgVolumeSlow, Torus) { expect_meshed("torus.geo", 1, 5000); }
 
 }  // namespace
