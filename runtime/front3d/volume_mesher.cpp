@@ -347,6 +347,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     const int f = front_.pop();
     if (f < 0) break;
     if (steps >= max_steps) {
+      dump_front();
       where = centroid(f);
       error = "domain " + std::to_string(domain_) + ": step limit reached with " +
               std::to_string(front_.size()) + " front faces left, one at " + fmt(where);
