@@ -197,13 +197,49 @@ bool triangle_blocks(const double* a, const double* b, const double* c,
     neg |= o < 0;
   }
   if (pos != neg) return false;
+  // (Here the hull has corners strictly on both sides of the plane: the
+  // triangle is not degenerate.) A triangle corner v at a hull corner: by
+  // convexity T meets int(P) iff it does arbitrarily close to v (the open
+  // segment from v to an inner point is inner), i.e. iff T's wedge at v
+  // meets the interior of P's tangent cone there. Two such cones with one
+  // apex are apart iff a plane through v separates them, and the normals to
+  // try are those of the extreme rays of the dual cones' intersection: P's
+  // facet normals and T's normal (both tried above) and (r - v) x (w - v)
+  // for r a T corner and w a hull neighbour of v (the edges at v generate
+  // P's tangent cone). So these planes decide, and the edge-pair search of
+  // the full test over all edges is not needed.
+  const double* t[3] = {a, b, c};
+  int sv = -1, st = -1;
+  for (size_t i = 0; i < nv && sv < 0; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (same(t[k], &hull.xyz[3 * i])) {
+        sv = static_cast<int>(i);
+        st = k;
+        break;
+      }
+  if (sv >= 0) {
+    const double* v = t[st];
+    const double* r[2] = {t[(st + 1) % 3], t[(st + 2) % 3]};
+    for (const auto& [i, j] : hull.edges) {
+      if (i != sv && j != sv) continue;
+      const double* w = &hull.xyz[3 * (i == sv ? j : i)];
+      for (int k = 0; k < 2; ++k) {
+        // T's third corner on one side; 0: T's own plane, tried above.
+        const int so = side(v, r[k], w, r[1 - k]);
+        if (so == 0) continue;
+        bool apart = true;
+        for (size_t x = 0; x < nv && apart; ++x) apart = side(v, r[k], w, &hull.xyz[3 * x]) * so <= 0;
+        if (apart) return false;
+      }
+    }
+    return true;
+  }
   // Certain hits, cheaper than the full test: a corner strictly inside; a
   // triangle edge crossing a facet properly (it passes from the outer to
   // the inner side there); a hull edge crossing the triangle properly (a
   // plane cutting an edge of a convex body transversally meets its interior).
   for (const double* p : {a, b, c})
     if (geom::point_in_convex_hull(p, hull) == geom::Location::Inside) return true;
-  const double* t[3] = {a, b, c};
   for (int e = 0; e < 3; ++e) {
     if (same(t[e], t[(e + 1) % 3])) continue;
     for (size_t i = 0; i < f.size(); i += 3)

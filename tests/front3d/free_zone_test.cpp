@@ -161,6 +161,46 @@ TEST(FreeZone, HintedHullEqualsBruteForce) {
   EXPECT_EQ(out.edges, ref.edges);
 }
 
+// Triangles with a corner at a hull corner (the tangent-cone decision of
+// triangle_blocks) against the full separating-axis test, on lattice hulls
+// (coplanar facets, shared edges) and random real hulls.
+TEST(FreeZone, SharedCornerDecisionAgreesWithFullTest) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> c(0, 4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int tested = 0, hits = 0, misses = 0;
+  for (int round = 0; round < 300; ++round) {
+    const bool lattice = round % 2 == 0;
+    std::vector<double> pts;
+    for (int i = 0; i < 7; ++i)
+      for (int k = 0; k < 3; ++k) pts.push_back(lattice ? c(rng) : u(rng));
+    auto h = convex_hull_3d(pts);
+    if (!h) continue;
+    const int nv = static_cast<int>(h->xyz.size() / 3);
+    for (int t = 0; t < 30; ++t) {
+      double tri[9];
+      for (double& x : tri) x = lattice ? c(rng) : 2 * u(rng);
+      const int v = static_cast<int>(rng() % nv), k = static_cast<int>(rng() % 3);
+      for (int i = 0; i < 3; ++i) tri[3 * k + i] = h->xyz[3 * v + i];
+      if (t % 3 == 0) {  // a second corner at a neighbouring hull corner: a shared edge
+        const auto& e = h->edges[rng() % h->edges.size()];
+        for (int i = 0; i < 3; ++i) {
+          tri[3 * k + i] = h->xyz[3 * e.first + i];
+          tri[3 * ((k + 1) % 3) + i] = h->xyz[3 * e.second + i];
+        }
+      }
+      const bool full = geom::triangle_meets_convex_hull(tri, tri + 3, tri + 6, *h);
+      ASSERT_EQ(triangle_blocks(tri, tri + 3, tri + 6, *h), full) << "round " << round << " t " << t;
+      ++tested;
+      hits += full;
+      misses += !full;
+    }
+  }
+  EXPECT_GT(tested, 5000);
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(misses, 500);
+}
+
 TEST(Front, CancellationAndOrder) {
   Front f;
   int a = -1, b = -1, c = -1, id = -1;
