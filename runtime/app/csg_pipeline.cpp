@@ -67,13 +67,27 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   auto t = std::chrono::steady_clock::now();
   Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so;
-  so.progress = [&progress](long long triangles) { progress.update(triangles); };
+  const long long limit = surface_triangle_limit(g, o);
+  so.progress = [&progress, limit](long long triangles) {
+    progress.update(triangles);
+    if (limit > 0 && triangles > limit) throw SurfaceRunaway(limit);
+  };
   so.maxh = o.maxh;
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
-  const surface::SurfaceResult sr = surface::mesh_surfaces(g, es, so);
+  surface::SurfaceResult sr;
+  try {
+    sr = surface::mesh_surfaces(g, es, so);
+  } catch (const SurfaceRunaway& e) {
+    progress.fail();
+    std::cerr << "mesher: error: surface: " << e.what() << "\n";
+    rep.set_json("timings_s", times.to_json());
+    rep.set("ok", false);
+    rep.set("error", std::string("surface: ") + e.what());
+    return 1;
+  }
   if (sr.ok)
     progress.done(sr.mesh.num_triangles());
   else

@@ -56,4 +56,17 @@ std::string element_limit_error(double estimate, const Options& o, const std::st
          "--max-elements N or --force";
 }
 
+long long surface_triangle_limit(const csg::Geometry& g, const Options& o) {
+  if (o.force || o.max_elements <= 0) return 0;
+  const double est = estimate_csg_elements(g, o.maxh, false);
+  const double limit = std::min(static_cast<double>(o.max_elements), std::max(1e6, 100 * est));
+  return static_cast<long long>(limit);
+}
+
+SurfaceRunaway::SurfaceRunaway(long long limit)
+    : std::runtime_error("more than " + std::to_string(limit) +
+                         " surface triangles, 100 times the estimate from box size / h (or --max-elements): the "
+                         "size field keeps shrinking somewhere (a singular point such as a cone's apex?); "
+                         "--force goes on") {}
+
 }  // namespace mg::app

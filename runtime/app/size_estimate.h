@@ -4,6 +4,7 @@
 // instead of running out of memory hours later; --force meshes anyway.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "app/options.h"
@@ -22,5 +23,17 @@ double estimate_plane_elements(const geom2d::Geometry2D& g, double maxh);
 // "" if the estimate is within o.max_elements (or o.force); else the error
 // message: the estimate, the limit and the way out.
 std::string element_limit_error(double estimate, const Options& o, const std::string& elements);
+
+// A surface mesh growing far beyond its estimate: the size field keeps
+// shrinking (a singular point such as a cone's apex, where the curvature
+// grows without bound) and the surface stage would not end. The limit is
+// 100 x the estimate, at least 10^6, at most --max-elements; 0 (none) with
+// --force or --max-elements 0.
+long long surface_triangle_limit(const csg::Geometry& g, const Options& o);
+// Thrown from the surface stage's progress callback over the limit; the
+// stage reports it as a failure (exit 1) with this message.
+struct SurfaceRunaway : std::runtime_error {
+  explicit SurfaceRunaway(long long limit);
+};
 
 }  // namespace mg::app

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/progress.h"
+#include "app/size_estimate.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
 #include "csg/parse_error.h"
@@ -67,8 +68,18 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
   Progress surf("surface", o, "triangles", &times);
-  so.progress = [&](long long n) { surf.update(n); };
-  surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
+  const long long limit = surface_triangle_limit(g, o);
+  so.progress = [&](long long n) {
+    surf.update(n);
+    if (limit > 0 && n > limit) throw SurfaceRunaway(limit);
+  };
+  surface::SurfaceResult sr;
+  try {
+    sr = surface::mesh_surfaces(g, es, field, so);
+  } catch (const SurfaceRunaway& e) {
+    surf.fail();
+    return failed(std::string("surface: ") + e.what());
+  }
   if (!sr.ok) {
     surf.fail();  // the stage's line ends "failed" before the message (a terminal's line is open)
     return failed("surface: " + sr.error);
