@@ -7,11 +7,13 @@
 #      report), then the robustness subset of the tests there: the test
 #      executables of the parsers, predicates and checks (geom, geom2d, csg,
 #      edges, io, mesh, check, rules, hostile -- the hostile cases,
-#      degeneracies, determinism and generated large files), fast tests only
-#      (gtest filter -*Slow*, as ctest's label "fast"). The meshing folders
-#      (front2d, front3d, improve, surface, app) are left out for time; their
-#      code runs under the sanitizers in 2 and through test_hostile's mesher
-#      runs (build-asan/bin/mesher).
+#      degeneracies (tests/hostile/degenerate/: about 30 runs of the
+#      sanitized mesher to the volume mesh or its error), shared solid
+#      subtrees, determinism; the 100 MB file is *Slow*, left out), fast
+#      tests only (gtest filter -*Slow*, as ctest's label "fast"). The
+#      meshing folders (front2d, front3d, improve, surface, app) are left
+#      out for time; their code runs under the sanitizers in 2 and through
+#      test_hostile's mesher runs (build-asan/bin/mesher).
 #   2. examples under asan+ubsan: build-asan/bin/mesher meshes every shipped
 #      .in2d example (plane pipeline to the end) and runs every shipped .geo
 #      example to MESHER_CSG_STAGE (default edges); then a subset through
