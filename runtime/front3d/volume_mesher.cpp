@@ -86,7 +86,7 @@ class DomainMesher {
   std::vector<int> component(int face, size_t max_faces) const;
   // Closes the component of `face` by a star after removing the fewest
   // meshed tets (cavity_fill.h, grow_star_fill). Same return as above.
-  int grow_fill(int face, double h, size_t max_faces, double min_quality);
+  int grow_fill(int face, double h, size_t max_faces, double min_quality, size_t max_grow);
   void kill_tet(int t);
   void dump_front() const {
     const char* path = std::getenv("MG_FRONT3D_DUMP");
@@ -223,7 +223,8 @@ void DomainMesher::kill_tet(int t) {
   }
 }
 
-int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_quality) {
+int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_quality,
+                           size_t max_grow) {
   const std::vector<int> comp = component(face, max_faces);
   if (comp.empty()) return 0;
   const std::set<int> in(comp.begin(), comp.end());
@@ -265,7 +266,7 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_qua
         extra.push_back(x);
       }
   }
-  const GrownFill g = grow_star_fill(work_, faces, extra, src, min_quality, opt_.max_grow_tets);
+  const GrownFill g = grow_star_fill(work_, faces, extra, src, min_quality, max_grow);
   if (!g.ok) return 0;
   for (int t : g.removed) {
     kill_tet(t);
@@ -378,8 +379,15 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     // of any positive tets.
     where = centroid(f);
     int fill = 0;
-    for (double q : {0.25, 0.1, 0.02}) {
-      fill = grow_fill(f, h_(where), opt_.max_cavity_faces, q);
+    // Good tets first; then worse ones, and a component and budget 4 times
+    // larger, before tets are removed by rings (repair below).
+    const struct { double q; size_t faces, grow; } tiers[] = {
+        {0.25, opt_.max_cavity_faces, opt_.max_grow_tets},
+        {0.1, opt_.max_cavity_faces, opt_.max_grow_tets},
+        {0.02, opt_.max_cavity_faces, opt_.max_grow_tets},
+        {0.01, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
+    for (const auto& t : tiers) {
+      fill = grow_fill(f, h_(where), t.faces, t.q, t.grow);
       if (fill != 0) break;
     }
     if (fill < 0) {
