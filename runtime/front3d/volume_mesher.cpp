@@ -385,7 +385,8 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         {0.25, opt_.max_cavity_faces, opt_.max_grow_tets},
         {0.1, opt_.max_cavity_faces, opt_.max_grow_tets},
         {0.02, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.01, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
+        {0.01, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets},
+        {1e-3, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
     for (const auto& t : tiers) {
       fill = grow_fill(f, h_(where), t.faces, t.q, t.grow);
       if (fill != 0) break;

@@ -5,7 +5,7 @@
 // positive tets, conforming faces, boundary = surface, volume balance)
 // whose volume is the surface's enclosed volume. Geometry the front's
 // authors did not pick: arbitrary angles between spheres and planes.
-// Seeds 1..14, of which the four of known_problem() are skipped: 10 cases.
+// Seeds 1..14, of which the three of known_problem() are skipped: 11 cases.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,14 +56,12 @@ class RandomUnion : public ::testing::TestWithParam<unsigned> {};
 // front yet (kept in the range so that they show as skipped, with the reason):
 //  1, 4, 5: unions of two or three boxes (with a sphere): the surface mesher's
 //           face front gives up on a box face ("local repair gave up at front
-//           segment ..."), a surface-stage problem;
-//  13:      a sphere grazing a box edge (distance from its centre to the edge
-//           2.901, radius 2.893): the front is stuck at that edge (the grown
-//           star and the ring repairs find no closure).
+//           segment ..."), a surface-stage problem.
+// (13, a sphere grazing a box edge, needed the grown star's last tier,
+// radius ratio >= 0.001.)
 bool known_problem(unsigned seed, const char** why) {
   switch (seed) {
     case 1: case 4: case 5: *why = "surface stage fails on this union of boxes"; return true;
-    case 13: *why = "front stuck where a sphere grazes a box edge"; return true;
     default: return false;
   }
 }
