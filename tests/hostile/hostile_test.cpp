@@ -6,7 +6,8 @@
 //
 // Rule files go through the rulec program, mesh files through
 // `mesher --check`, both with their exit status. CSG and .in2d files go
-// through the library entry points (mesher does not mesh them yet); their
+// through the library readers (the parse alone, no meshing; degenerate
+// geometry through the mesher is in degenerate_volume_test.cpp); their
 // outcome is written as the status mesher gives an input error (2) with the
 // exception's message, or 0 "ok".
 #include <gtest/gtest.h>
