@@ -387,8 +387,10 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         {0.02, opt_.max_cavity_faces, opt_.max_grow_tets},
         {0.01, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets},
         {1e-3, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
+    double tier_q = 0;
     for (const auto& t : tiers) {
       fill = grow_fill(f, h_(where), t.faces, t.q, t.grow);
+      tier_q = t.q;
       if (fill != 0) break;
     }
     if (fill < 0) {
@@ -398,7 +400,8 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     }
     if (fill > 0) {
       if (trace_on())
-        std::fprintf(stderr, "fill step %lld at %s front %d\n", steps, fmt(where).c_str(), front_.size());
+        std::fprintf(stderr, "fill step %lld at %s front %d tier %g removed so far %lld\n", steps,
+                     fmt(where).c_str(), front_.size(), tier_q, stats_.removed_tets);
       continue;
     }
     const auto& v = front_.face(f).v;
