@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -77,7 +78,7 @@ class DomainMesher {
   }
   bool apply(const Candidate& c);
   void add_tet(const std::array<Index, 4>& t);
-  bool repair(int face, int level);
+  bool repair(int face, int level, double h);
   // Closes the front component of `face` by a star (cavity_fill.h) if it has
   // at most max_faces faces. -1: inconsistent front (fatal), 0: no, 1: done.
   int fill_component(int face, size_t max_faces, double min_quality);
@@ -121,7 +122,9 @@ class DomainMesher {
   std::vector<std::array<Index, 4>> tets_;
   std::vector<char> tet_alive_;
   std::vector<std::vector<int>> point_tets_;
-  std::unordered_map<Index, int> repairs_at_;  // lowest vertex of a stuck face -> count
+  // Repairs per place: a cell of size h around the stuck face's centroid
+  // (a repeated repair there removes a larger ball).
+  std::map<std::array<long long, 3>, int> repairs_at_;
 };
 
 void DomainMesher::add_tet(const std::array<Index, 4>& t) {
@@ -159,22 +162,28 @@ bool DomainMesher::apply(const Candidate& c) {
 // face's vertices (level rings deep) and re-front the hole. Removing a tet
 // toggles its inward faces: its front faces cancel, its faces against kept
 // tets or the surface become front faces pointing into the hole.
-bool DomainMesher::repair(int face, int level) {
-  std::set<Index> pts(front_.face(face).v.begin(), front_.face(face).v.end());
-  auto grow = [&] {
-    std::set<Index> next = pts;
-    for (Index p : pts)
-      if (p < static_cast<Index>(point_tets_.size()))
-        for (int t : point_tets_[p])
-          if (tet_alive_[t]) next.insert(tets_[t].begin(), tets_[t].end());
-    pts.swap(next);
-  };
-  for (int l = 1; l < level; ++l) grow();
+bool DomainMesher::repair(int face, int level, double h) {
+  // The tets around the stuck face's vertices, and every tet with a vertex
+  // within level * h of its centroid: a round hole (level 1: about one
+  // layer) that the rules re-front with room to spare.
   std::vector<int> kill;
-  for (Index p : pts)
+  for (Index p : front_.face(face).v)
     if (p < static_cast<Index>(point_tets_.size()))
-      for (int t : point_tets_[p])
-        if (tet_alive_[t]) kill.push_back(t);
+      for (int t : point_tets_[p]) kill.push_back(t);
+  const Vec3 c = centroid(face);
+  const double r2 = (level * h) * (level * h);
+  for (size_t t = 0; t < tets_.size(); ++t) {
+    if (!tet_alive_[t]) continue;
+    for (Index p : tets_[t]) {
+      const Vec3& x = work_.point(p);
+      const double d2 = (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+                        (x[2] - c[2]) * (x[2] - c[2]);
+      if (d2 <= r2) {
+        kill.push_back(static_cast<int>(t));
+        break;
+      }
+    }
+  }
   std::sort(kill.begin(), kill.end());
   kill.erase(std::unique(kill.begin(), kill.end()), kill.end());
   for (int t : kill) {
@@ -405,7 +414,10 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       continue;
     }
     const auto& v = front_.face(f).v;
-    const Index key = std::min({v[0], v[1], v[2]});
+    const double hw = h_(where);
+    const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
+                                          std::llround(std::floor(where[1] / hw)),
+                                          std::llround(std::floor(where[2] / hw))};
     const int level = ++repairs_at_[key];
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
@@ -430,7 +442,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       std::fprintf(stderr, "repair %lld step %lld at %s level %d front %d tets %lld\n", repairs, steps,
                    fmt(where).c_str(), level, front_.size(), stats_.tets);
     front_.requeue(f, 1);
-    if (!repair(f, level)) {
+    if (!repair(f, level, h_(where))) {
       error = "domain " + std::to_string(domain_) + ": inconsistent front in repair at " +
               fmt(where);
       return false;
