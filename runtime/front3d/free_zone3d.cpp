@@ -100,7 +100,18 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
         ok = pred::orient3d(P(f[t]), P(f[t + 1]), P(f[t + 2]), P(l)) < 0;
       }
     if (ok) {
-      assign_hull(xyz, f.data(), static_cast<int>(f.size()), out);
+      out.xyz.clear();
+      for (int i : hint->used)
+        out.xyz.insert(out.xyz.end(), P(i), P(i) + 3);
+      out.facets = hint->hull_facets;
+      out.edges = hint->edges;
+      for (int k = 0; k < 3; ++k) {
+        out.lo[k] = out.hi[k] = out.xyz[k];
+        for (size_t i = 1; i < hint->used.size(); ++i) {
+          out.lo[k] = std::min(out.lo[k], out.xyz[3 * i + k]);
+          out.hi[k] = std::max(out.hi[k], out.xyz[3 * i + k]);
+        }
+      }
       return true;
     }
   }
@@ -125,11 +136,16 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
         general &= !zero;
       }
   if (facets.empty()) return false;
+  assign_hull(xyz, facets.data(), static_cast<int>(facets.size()), out);
   if (hint && general) {
     hint->n = n;
     hint->facets = facets;
+    hint->used.clear();
+    for (int i = 0; i < n; ++i)
+      if (std::find(facets.begin(), facets.end(), i) != facets.end()) hint->used.push_back(i);
+    hint->hull_facets = out.facets;
+    hint->edges = out.edges;
   }
-  assign_hull(xyz, facets.data(), static_cast<int>(facets.size()), out);
   return true;
 }
 

@@ -29,6 +29,11 @@ std::optional<geom::ConvexHull> convex_hull_3d(std::span<const double> xyz);
 struct HullHint {
   int n = 0;                // corner count the facets refer to; 0: none
   std::vector<int> facets;  // outward triples, in convex_hull_3d's order
+  // The hull made from them: corners used (ascending), facets renumbered to
+  // them, edges (copied, not rebuilt, when the hint holds).
+  std::vector<int> used;
+  std::vector<int> hull_facets;
+  std::vector<std::pair<int, int>> edges;
 };
 
 // convex_hull_3d into `out`, reusing its storage; false for a flat set (out
