@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <limits>
+#include <unordered_map>
+#include <vector>
 
 #include "edges/find_edges.h"
 
@@ -61,6 +64,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   for (const edges::Edge& e : es.edges)
     for (size_t i = 0; i < e.points.size(); ++i)
       if (i < e.h.size() && e.h[i] < rules_.global) add_source(e.points[i], e.h[i]);
+  if (opt.close_edge_factor > 0) add_close_edge_sources(es, opt.close_edge_factor);
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
   if (g.tlos.empty() || opt.samples_per_axis < 2) return;
@@ -114,6 +118,68 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (hs < rules_.global) add_source(x, hs);
         }
         }
+  }
+}
+
+// Samples along every edge's followed curve, at most a tenth of the global h
+// apart; for each, the nearest sample of an edge that shares no vertex with
+// its own (a hash grid of cell global h: only gaps below h matter). Edges
+// that meet at a vertex are left out, or every corner would ask for h -> 0.
+void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor) {
+  const double H = rules_.global;
+  if (!(H > 0) || !std::isfinite(H)) return;
+  struct Sample {
+    Vec3 p;
+    int edge;
+  };
+  std::vector<Sample> samples;
+  for (int e = 0; e < static_cast<int>(es.edges.size()); ++e) {
+    const std::vector<Vec3>& c = es.edges[e].curve;
+    if (c.empty()) continue;
+    samples.push_back({c[0], e});
+    Vec3 last = c[0];
+    for (size_t i = 1; i < c.size(); ++i) {
+      // Subdivide long polyline pieces; skip points closer than the spacing.
+      const Vec3 d = c[i] - last;
+      const double len = d.norm();
+      if (len < 0.1 * H && i + 1 < c.size()) continue;
+      const int n = std::max(1, static_cast<int>(std::ceil(len / (0.1 * H))));
+      for (int k = 1; k <= n; ++k) samples.push_back({last + d * (double(k) / n), e});
+      last = c[i];
+    }
+  }
+  if (samples.size() < 2 || samples.size() > 4000000) return;
+  auto adjacent = [&](int a, int b) {
+    if (a == b) return true;
+    const edges::Edge &ea = es.edges[a], &eb = es.edges[b];
+    return ea.start == eb.start || ea.start == eb.end || ea.end == eb.start || ea.end == eb.end;
+  };
+  struct KeyHash {
+    size_t operator()(const std::array<long long, 3>& k) const {
+      return std::hash<long long>()(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+    }
+  };
+  auto key = [&](const Vec3& x) {
+    return std::array<long long, 3>{static_cast<long long>(std::floor(x.x() / H)),
+                                    static_cast<long long>(std::floor(x.y() / H)),
+                                    static_cast<long long>(std::floor(x.z() / H))};
+  };
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
+  for (int i = 0; i < static_cast<int>(samples.size()); ++i) grid[key(samples[i].p)].push_back(i);
+  for (const Sample& s : samples) {
+    const auto k = key(s.p);
+    double best = H;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            const double d = (samples[j].p - s.p).norm();
+            if (d < best && !adjacent(s.edge, samples[j].edge)) best = d;
+          }
+        }
+    if (factor * best < H) add_source(s.p, factor * best);
   }
 }
 

@@ -9,7 +9,8 @@
 // Point sources: every subdivided edge point with its edge h (so the faces
 // meet the edges with matching lengths), and samples on every face of
 // (curvature: smallest principal radius / curvature_safety; -maxh of the
-// surface and of the domains on either side). The grading term is the linear
+// surface and of the domains on either side), and on edges that come close
+// to another edge (see SizeOptions::close_edge_factor). The grading term is the linear
 // limit h(x) <= h(p) + g |x - p| (g = --grading, Netgen's default 0.3).
 // Sources live in a static kd-tree whose nodes know their smallest h, so a
 // query prunes every node with min_h + g * dist(x, node box) >= best: exact
@@ -34,6 +35,11 @@ struct SizeOptions {
   double grading = 0.3;         // g in h(x) <= h(p) + g |x - p|
   double curvature_safety = 2;  // h <= smallest principal radius / safety
   int samples_per_axis = 40;    // grid of surface samples for curvature/maxh sources
+  // Close edges (a local feature size, Netgen's "close edges"): a point of an
+  // edge at distance d from an edge it shares no vertex with gets the source
+  // h = close_edge_factor * d, so a face strip or slab thinner than h is
+  // meshed with triangles that fit across it. 0: off.
+  double close_edge_factor = 1.0;
 };
 
 // Domain number of x: 1 + index of the first tlo containing x, 0 outside.
@@ -78,6 +84,7 @@ class SizeField3d {
   int build(int begin, int end, int depth) const;
   double graded(const Vec3& x, double best) const;
   void ensure_tree() const;
+  void add_close_edge_sources(const edges::EdgeSet& es, double factor);
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;

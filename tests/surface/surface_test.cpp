@@ -323,6 +323,33 @@ TEST(SizeField3d, CurvatureOfASphere) {
   EXPECT_LE(f.h(mg::csg::Vec3(1, 2, 3)), 1.0 + 0.3 * 2 + 0.2);             // graded inwards
 }
 
+// Close edges: the side faces of a 10 x 10 plate 0.3 thick are strips far
+// thinner than h = 2. Edge points that face an edge they share no vertex
+// with (0.3 away) get h <= 0.3, so the strips are meshed (before, the face
+// front gave up on them); corners, where edges meet, ask for nothing.
+TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
+  const mg::csg::Geometry g =
+      mg::csg::parse_string("algebraic3d\nsolid s = orthobrick(0, 0, 0; 10, 10, 0.3);\ntlo s;\n", "slab.geo");
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = 2;
+  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 2;
+  const mg::size3d::SizeField3d on(g, es, zo);
+  EXPECT_LE(on.h(mg::csg::Vec3(5, 0, 0)), 0.3 + 1e-9);     // middle of a long edge
+  EXPECT_LE(on.h(mg::csg::Vec3(5, 0, 0.15)), 0.3 + 0.3 * 0.15 + 1e-9);
+  EXPECT_GT(on.h(mg::csg::Vec3(5, 5, 0.15)), 1.5);          // the plate's middle: graded up
+  zo.close_edge_factor = 0;
+  const mg::size3d::SizeField3d off(g, es, zo);
+  EXPECT_NEAR(off.h(mg::csg::Vec3(5, 0, 0)), 2, 1e-12);
+  // End to end: the surface is closed and conforming at h 2.
+  const Meshed m = mesh_text("algebraic3d\nsolid s = orthobrick(0, 0, 0; 10, 10, 0.3);\ntlo s;\n", 2);
+  ASSERT_TRUE(m.r.ok) << m.r.error;
+  EXPECT_TRUE(mg::check::check_surface_mesh(m.r.mesh).ok);
+  EXPECT_NEAR(area(m.r.mesh), 2 * 100 + 4 * 10 * 0.3, 1e-9);
+}
+
 // --- search tree
 
 TEST(BoxTree3, QueryEqualsBruteForce) {
