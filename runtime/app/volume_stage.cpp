@@ -171,7 +171,8 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"radius_ratio_mean_after\": " + json_number(is.radius_ratio_mean_after) +
                      ", \"moves\": " + std::to_string(is.moves) + ", \"swaps23\": " + std::to_string(is.swaps23) +
                      ", \"swaps32\": " + std::to_string(is.swaps32) +
-                     ", \"edge_removals\": " + std::to_string(is.edge_removals) + "}");
+                     ", \"edge_removals\": " + std::to_string(is.edge_removals) +
+                     ", \"splits\": " + std::to_string(is.splits) + "}");
   }
 
   {

@@ -88,9 +88,12 @@ VolumeData volume_data(const Mesh& m) {
 }
 
 void write_back(const VolumeData& d, Mesh& m) {
-  assert(d.num_points() == m.num_points());
-  for (Index i = 0; i < d.num_points(); ++i)
+  // Points the improvement added (edge splits) are appended.
+  assert(d.num_points() >= m.num_points());
+  const Index n0 = m.num_points();
+  for (Index i = 0; i < n0; ++i)
     for (int k = 0; k < 3; ++k) m.point(i)[size_t(k)] = d.p(i)[k];
+  for (Index i = n0; i < d.num_points(); ++i) m.add_point(Vec3{d.p(i)[0], d.p(i)[1], d.p(i)[2]});
   std::vector<Tet> live;
   live.reserve(size_t(d.num_tets()));
   for (Index i = 0; i < d.num_slots(); ++i)

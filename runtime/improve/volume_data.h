@@ -46,7 +46,8 @@ struct VolumeData {
 // their points fixed (also points in no tet).
 VolumeData volume_data(const Mesh& m);
 // Writes points and the live tets back (tets compacted; their order may
-// change); surface triangles are left as they are.
+// change; points added by edge splits appended); surface triangles are left
+// as they are.
 void write_back(const VolumeData& d, Mesh& m);
 
 // Exact orientation (geom/predicates.h): tet v positive; or positive with

@@ -68,6 +68,20 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
   if (o.sequence.empty() && o.swap && o.sweeps > 0)
     for (int k = 0; k < o.swap_passes && swap_step() > 0; ++k) {
     }
+  if (o.sequence.empty() && o.split && o.sweeps > 0) {
+    VolumeSplitOptions po = o.split_options;
+    po.measure = o.measure;
+    // Split, then let swaps and polishing use the new points; a few rounds
+    // (a split ring's neighbours may be next).
+    for (int round = 0; round < 3; ++round) {
+      const long long n = split_worst(d, po);
+      st.splits += n;
+      if (n == 0) break;
+      for (int k = 0; k < std::max(1, o.swap_passes) && o.swap && swap_step() > 0; ++k) {
+      }
+      if (o.polish) st.moves += polish_worst(d, so, o.polish_below);
+    }
+  }
   node_h = node_sizes(d, h);
   st.functional_after = total_functional(d, node_h, so.functional);
   write_back(d, m);

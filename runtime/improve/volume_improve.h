@@ -19,6 +19,7 @@
 
 #include "improve/size_at.h"
 #include "improve/volume_smooth.h"
+#include "improve/volume_split.h"
 #include "improve/volume_swap.h"
 #include "mesh/mesh.h"
 
@@ -45,6 +46,12 @@ struct VolumeImproveOptions {
   double quality_floor = 0.5;   // see VolumeSmoothOptions
   double jacobi_damping = 0.5;
   VolumeSwapOptions swap_options;  // its measure is set from `measure`
+  // After the sweeps: split the longest interior edge of tets below
+  // split_options.below (volume_split.h: slivers of fixed surface points),
+  // then swaps and polishing once more (with the flags above, not with a
+  // `sequence`).
+  bool split = true;
+  VolumeSplitOptions split_options;  // its measure is set from `measure`
 };
 
 struct VolumeImproveStats {
@@ -55,7 +62,7 @@ struct VolumeImproveStats {
   double pct_below_20_before = 0, pct_below_20_after = 0;   // % tets with min dihedral < 20
   double functional_before = 0, functional_after = 0;       // err with the options' form
   long long tets_before = 0, tets_after = 0;
-  long long moves = 0, swaps23 = 0, swaps32 = 0, edge_removals = 0;
+  long long moves = 0, swaps23 = 0, swaps32 = 0, edge_removals = 0, splits = 0;
   int sweeps = 0;
 };
 
