@@ -114,6 +114,7 @@ class FaceMesher {
   // The current base's frame.
   Vec3 o_, e1_, e2_, n_;
   double h_base_ = 1;
+  bool env_ok_ = true;     // the environment's reference coordinates are finite
   std::vector<Vec3> nrm_;  // unit normal per point (this face's surface)
   rules::Environment env_{2};
   std::vector<int> env_global_;
@@ -236,10 +237,18 @@ void FaceMesher::gather(int base) {
   }
   env_.clear(2);
   env_global_.clear();
+  env_ok_ = std::isfinite(h_base_) && h_base_ > 0;
   auto local = [&](int g) {
     if (local_stamp_[g] == stamp_) return local_of_[g];
     double x[2];
     to_ref(pts_[g], x);
+    // A frame at a point where the surface's normal is undefined or along
+    // the base (a tangency, a singular point) maps to NaN: no rule may be
+    // tried on such an environment (its signs would be meaningless).
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1])) {
+      env_ok_ = false;
+      x[0] = x[1] = 0;
+    }
     const int l = env_.add_point(x);
     env_global_.push_back(g);
     local_of_[g] = l;
@@ -486,7 +495,7 @@ void FaceMesher::run() {
     so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
     so.min_shape = std::max(0.0, opt_.shape_floor - opt_.shape_floor_step * (cls - 1));
     Candidate best;
-    if (front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
+    if (env_ok_ && front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
       apply(set_.rules[best.rule], best, cls);
       ++res_.stats.applied;
       res_.stats.highest_class = std::max(res_.stats.highest_class, cls);
@@ -502,7 +511,7 @@ void FaceMesher::run() {
     // once; the improvement fixes its shape), then repair locally.
     if (so.min_shape > 0) {
       so.min_shape = 0;
-      if (front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
+      if (env_ok_ && front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
         apply(set_.rules[best.rule], best, cls);
         ++res_.stats.applied;
         ++res_.stats.last_resort;
