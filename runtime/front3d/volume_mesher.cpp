@@ -78,6 +78,7 @@ class DomainMesher {
   }
   bool apply(const Candidate& c);
   void add_tet(const std::array<Index, 4>& t);
+  int add_star(Index apex, const std::vector<std::array<Index, 3>>& faces);
   bool repair(int face, int level, double h);
   // Closes the front component of `face` by a star (cavity_fill.h) if it has
   // at most max_faces faces. -1: inconsistent front (fatal), 0: no, 1: done.
@@ -286,7 +287,13 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_qua
   stats_.removed_tets += static_cast<long long>(g.removed.size());
   stats_.tets -= static_cast<long long>(g.removed.size());
   const Index apex = g.new_point ? work_.add_point(g.x) : g.apex;
-  for (const auto& f : g.faces) {
+  return add_star(apex, g.faces);
+}
+
+// The tets from apex to every face not through it (a star that closes a
+// component, cavity_fill.h); 1 done, -1 inconsistent front update.
+int DomainMesher::add_star(Index apex, const std::vector<std::array<Index, 3>>& faces) {
+  for (const auto& f : faces) {
     if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
     const std::array<Index, 4> t = {f[0], f[1], f[2], apex};
     add_tet(t);
@@ -319,15 +326,7 @@ int DomainMesher::fill_component(int face, size_t max_faces, double min_quality)
   const CavityFill fill = star_fill(work_, faces, others, min_quality);
   if (!fill.ok) return 0;
   const Index apex = fill.new_point ? work_.add_point(fill.x) : fill.apex;
-  for (const auto& f : faces) {
-    if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
-    const std::array<Index, 4> t = {f[0], f[1], f[2], apex};
-    add_tet(t);
-    for (const auto& tf : kTetFace)
-      if (!toggle(t[tf[0]], t[tf[2]], t[tf[1]])) return -1;
-  }
-  ++stats_.cavity_fills;
-  return 1;
+  return add_star(apex, faces);
 }
 
 bool DomainMesher::run(std::string& error, Vec3& where) {
