@@ -427,7 +427,42 @@ void RuleStep3d::fallback(int cls, std::vector<Scored>& out) {
   }
 }
 
+void RuleStep3d::prune_cache() {
+  for (size_t f = 0; f < cache_.size(); ++f) {
+    Cache& c = cache_[f];
+    if (c.rec.empty()) continue;
+    const FrontFace& ff = front_.face(static_cast<int>(f));
+    if (!ff.alive || ff.v != c.base) {
+      c.base = {-1, -1, -1};
+      std::vector<Index>().swap(c.rec);
+      continue;
+    }
+    size_t w = 0;
+    for (size_t r = 0; r < c.rec.size();) {
+      const size_t len = kRecHead + static_cast<size_t>(c.rec[r] & 31);
+      const Index b = c.rec[r + 1];
+      const bool keep = b == kForever || (b >= 0 && front_.face(b).alive &&
+                                          std::equal(front_.face(b).v.begin(), front_.face(b).v.end(),
+                                                     c.rec.begin() + static_cast<long>(r) + 2));
+      if (keep) {
+        if (w != r) std::copy(c.rec.begin() + static_cast<long>(r), c.rec.begin() + static_cast<long>(r + len),
+                              c.rec.begin() + static_cast<long>(w));
+        w += len;
+      }
+      r += len;
+    }
+    c.rec.resize(w);
+    if (c.rec.capacity() > 2 * w + 16) c.rec.shrink_to_fit();
+  }
+}
+
 bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& stats) {
+  // A sweep over all slots every few thousand steps: linear in the cache,
+  // a small share of the steps' own work.
+  if (++runs_since_prune_ >= 4096) {
+    runs_since_prune_ = 0;
+    prune_cache();
+  }
   tree_visits_ = 0;
   gather(face, h);
   stats.tree_visits += tree_visits_;
@@ -461,30 +496,40 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
   if (static_cast<int>(cache_.size()) <= face) cache_.resize(static_cast<size_t>(face) + 1);
   Cache& cache = cache_[static_cast<size_t>(face)];
   const FrontFace& bf = front_.face(face);
+  // Dropped lists give their storage back (swap, not clear): a slot's
+  // capacity would otherwise stay at the largest list any of its faces had.
   if (cache.base != bf.v) {
     cache.base = bf.v;
-    cache.rejected.clear();
+    std::vector<Index>().swap(cache.rec);
   }
   auto forget = [&] {  // the face is done with (a slot may be reused later)
     cache.base = {-1, -1, -1};
-    cache.rejected.clear();
+    std::vector<Index>().swap(cache.rec);
   };
+  Index key[rules::kMaxPoints];
+  constexpr size_t kNone = static_cast<size_t>(-1);
   for (int i : order_) {
     const Scored& sc = scored_[i];
-    Rejected key;
-    key.rule = sc.cand.rule;
-    key.n = sc.match.npoints;
-    for (int p = 0; p < key.n; ++p) key.pts[p] = env_global_[sc.match.env_point[p]];
-    bool known = false;
-    for (const Rejected& r : cache.rejected)
-      if (r.same_match(key)) {
-        known = r.blocker == kForever ||
-                (r.blocker >= 0 && front_.face(r.blocker).alive && front_.face(r.blocker).v == r.bv);
+    const int n = sc.match.npoints;
+    const Index head = static_cast<Index>(sc.cand.rule << 5 | n);
+    for (int p = 0; p < n; ++p) key[p] = env_global_[sc.match.env_point[p]];
+    // The record of this key, or npos.
+    size_t at = kNone;
+    for (size_t r = 0; r < cache.rec.size(); r += kRecHead + static_cast<size_t>(cache.rec[r] & 31))
+      if (cache.rec[r] == head && std::equal(key, key + n, cache.rec.begin() + static_cast<long>(r) + kRecHead)) {
+        at = r;
         break;
       }
-    if (known) {
-      ++stats.cached_rejects;
-      continue;
+    if (at != kNone) {
+      const Index blocker = cache.rec[at + 1];
+      const bool known = blocker == kForever ||
+                         (blocker >= 0 && front_.face(blocker).alive &&
+                          std::equal(front_.face(blocker).v.begin(), front_.face(blocker).v.end(),
+                                     cache.rec.begin() + static_cast<long>(at) + 2));
+      if (known) {
+        ++stats.cached_rejects;
+        continue;
+      }
     }
     if (debug_on())
       std::fprintf(stderr, "face %d cls %d: %s score %.3f q %.3f\n", face, cls,
@@ -495,12 +540,16 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
       return true;
     }
     if (blocker_ != kUnknown) {
-      key.blocker = blocker_;
-      if (blocker_ >= 0) key.bv = front_.face(blocker_).v;
-      auto it = std::find_if(cache.rejected.begin(), cache.rejected.end(),
-                             [&](const Rejected& r) { return r.same_match(key); });
-      if (it != cache.rejected.end()) *it = key;
-      else cache.rejected.push_back(key);
+      std::array<Index, 3> bv{};
+      if (blocker_ >= 0) bv = front_.face(blocker_).v;
+      if (at == kNone) {
+        at = cache.rec.size();
+        cache.rec.resize(at + kRecHead + static_cast<size_t>(n));
+        cache.rec[at] = head;
+        std::copy(key, key + n, cache.rec.begin() + static_cast<long>(at) + kRecHead);
+      }
+      cache.rec[at + 1] = blocker_;
+      std::copy(bv.begin(), bv.end(), cache.rec.begin() + static_cast<long>(at) + 2);
     }
   }
   if (cls < opt_.fallback_class) return false;

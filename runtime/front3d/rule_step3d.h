@@ -74,23 +74,23 @@ class RuleStep3d {
   Vec3 to_real(const double* r) const;
 
   static constexpr int kUnknown = -1, kForever = -2;
-  struct Rejected {
-    int rule = -1, n = 0;
-    Index pts[rules::kMaxPoints];
-    int blocker = kUnknown;            // front face, or kForever
-    std::array<Index, 3> bv{};         // its vertices (slots are reused)
-    bool same_match(const Rejected& o) const {
-      if (rule != o.rule || n != o.n) return false;
-      for (int i = 0; i < n; ++i)
-        if (pts[i] != o.pts[i]) return false;
-      return true;
-    }
-  };
+  // Rejections of one base face, packed (issue 8: this cache was most of the
+  // front's peak memory): records of 5 + n Index, one per rejected match,
+  //   [rule << 5 | n, blocker, bv0, bv1, bv2, pts[0 .. n-1]]
+  // blocker: front face or kForever; bv: its vertices (slots are reused);
+  // pts: the match's mesh points. A key (rule, n, pts) appears at most once.
+  static constexpr int kRecHead = 5;
   struct Cache {
     std::array<Index, 3> base{-1, -1, -1};
-    std::vector<Rejected> rejected;
+    std::vector<Index> rec;
   };
+  // Gives back the lists of dead or reused slots and the records whose
+  // blocker left the front: they can never skip a candidate again (a record
+  // only skips while its blocker is there), so the chosen candidates stay
+  // the same; only the memory goes.
+  void prune_cache();
   std::vector<Cache> cache_;              // per front face slot
+  long long runs_since_prune_ = 0;
   int blocker_ = kUnknown;                // set by validate on rejection
 
   const Mesh& m_;
