@@ -75,6 +75,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   so.maxh = o.maxh;
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
+  so.chordal_error = o.chordal_error;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
   surface::SurfaceResult sr;
@@ -173,6 +174,15 @@ int run_csg(const Options& o, Report& rep) {
   auto t = std::chrono::steady_clock::now();
   const csg::Geometry g = csg::parse_file(o.input);
   times.add("read", since(t));
+  {
+    // The size rules in force (section 6): global h, grading, the radius and
+    // the chordal curvature rules (chord_tolerance = chordal_error * h).
+    const double hg = o.maxh > 0 ? o.maxh : edges::geometry_scale(g);
+    rep.set_json("size", "{\"maxh\": " + json_number(hg) + ", \"grading\": " + json_number(o.grading) +
+                             ", \"curvature_safety\": " + json_number(o.curvature_safety) +
+                             ", \"chordal_error\": " + json_number(o.chordal_error) +
+                             ", \"chord_tolerance\": " + json_number(o.chordal_error * hg) + "}");
+  }
   if (want_surface) {
     // an h far below the object's size: refuse with the estimate (exit 2)
     const std::string too_many = element_limit_error(estimate_csg_elements(g, o.maxh, want_volume), o,
@@ -204,6 +214,7 @@ int run_csg(const Options& o, Report& rep) {
     edges::EdgeOptions eo;
     eo.maxh = o.maxh;
     eo.curvature_safety = o.curvature_safety;
+    eo.chordal_error = o.chordal_error;
     es = edges::find_edges(g, sp, eo);
     times.add("edges", since(t));
     rep.set("edges", static_cast<long long>(es.edges.size()));

@@ -43,6 +43,9 @@ const char* help_text() {
       "  -h, --maxh H             global maximal mesh size [from the geometry]\n"
       "      --grading G          how fast the mesh size may change, 0..1 [0.3]\n"
       "      --curvature-safety S h at most radius of curvature / S [2]\n"
+      "      --chordal-error E    chordal rule: the sag h^2/(8 radius) of a mesh\n"
+      "                           edge on a curved surface or edge at most E * the\n"
+      "                           global h (-h), 0 turns it off [0.025]\n"
       "      --optimize-steps N   mesh improvement sweeps, 0 turns it off [3]\n"
       "      --stage S            stop after points|edges|surface|volume [volume]\n"
       "      --report FILE.json   write a machine-readable report (also on failure)\n"
@@ -108,6 +111,9 @@ Options parse_options(int argc, const char* const* argv) {
     } else if (a == "--curvature-safety") {
       o.curvature_safety = number(a, val());
       if (!(o.curvature_safety > 0)) throw UsageError("option '--curvature-safety' needs a value > 0");
+    } else if (a == "--chordal-error") {
+      o.chordal_error = number(a, val());
+      if (!(o.chordal_error >= 0)) throw UsageError("option '--chordal-error' needs a value >= 0");
     } else if (a == "--optimize-steps") {
       o.optimize_steps = static_cast<int>(integer(a, val(), 0, 1000));
     } else if (a == "--stage") {

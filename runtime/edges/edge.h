@@ -65,9 +65,14 @@ struct EdgeSet {
   }
 };
 
+// Default chordal error (SizeRules::chord_tol = chordal_error * global h, see
+// edges/subdivide.h and size3d/size_field3d.h), also `mesher --chordal-error`.
+inline constexpr double kDefaultChordalError = 0.025;
+
 struct EdgeOptions {
   double maxh = 0;               // global h; 0 = the geometry's diameter
   double curvature_safety = 2;   // h <= radius of curvature / curvature_safety
+  double chordal_error = kDefaultChordalError;  // h <= sqrt(8 radius chordal_error maxh); 0: off
   // Curve following: largest turn of the tangent in one step (radians)
   // and largest step relative to h.
   double max_turn = 0.1;

@@ -16,6 +16,7 @@ SizeRules SizeRules::from(const csg::Geometry& g, const EdgeOptions& opt, double
   SizeRules r;
   r.global = opt.maxh > 0 ? opt.maxh : scale;
   r.curvature_safety = opt.curvature_safety;
+  r.chord_tol = opt.chordal_error > 0 ? opt.chordal_error * r.global : 0;
   r.surface_maxh.assign(g.num_surfaces(), kInf);
   for (const csg::NamedSolid& s : g.solids) {
     if (!s.flags.maxh) continue;
@@ -31,6 +32,13 @@ double SizeRules::edge_limit(const Edge& e) const {
   double h = global;
   for (int s : e.surfaces) h = std::min(h, surface_maxh[s]);
   for (int d : e.domains()) h = std::min(h, domain_maxh[d]);
+  return h;
+}
+
+double SizeRules::curvature_h(double kappa) const {
+  if (!(kappa > 0)) return kInf;
+  double h = 1 / (kappa * curvature_safety);
+  if (chord_tol > 0) h = std::min(h, std::sqrt(8 * chord_tol / kappa));
   return h;
 }
 
@@ -61,7 +69,7 @@ void subdivide_edge(const csg::Geometry& g, const SizeRules& rules, double scale
   const std::vector<double> kappa = polyline_curvature(c);
   std::vector<double> h(m);
   for (size_t i = 0; i < m; ++i)
-    h[i] = kappa[i] > 0 ? std::min(limit, 1 / (kappa[i] * rules.curvature_safety)) : limit;
+    h[i] = std::min(limit, rules.curvature_h(kappa[i]));
   // Cumulative integral of ds / h (trapezoid rule on the polyline).
   std::vector<double> I(m, 0.0);
   for (size_t i = 1; i < m; ++i) I[i] = I[i - 1] + 0.5 * piece[i - 1] * (1 / h[i - 1] + 1 / h[i]);

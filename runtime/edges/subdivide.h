@@ -12,16 +12,23 @@ namespace mg::edges {
 
 // The parts of h known before meshing: the global h, the -maxh flags of the
 // named solids (on their surfaces) and of the tlos (on their domains), and
-// the curvature rule h <= radius / curvature_safety.
+// the curvature rules h <= radius / curvature_safety and the chordal rule
+// h <= sqrt(8 radius chord_tol) (the sag of a chord of length h on radius R
+// is about h^2 / (8 R), so this bounds it by chord_tol).
 struct SizeRules {
   double global = 0;
   double curvature_safety = 2;
+  double chord_tol = 0;              // absolute sag bound; 0: no chordal rule
   std::vector<double> surface_maxh;  // per surface, +inf if no flag
   std::vector<double> domain_maxh;   // per domain number (0 = outside: +inf)
 
   static SizeRules from(const csg::Geometry& g, const EdgeOptions& opt, double scale);
   // The h of an edge without curvature: global, its surfaces, its domains.
   double edge_limit(const Edge& e) const;
+  // The curvature part of h at a place of curvature kappa (largest normal
+  // curvature of a surface, or a curve's curvature): the radius rule and the
+  // chordal rule; +inf for kappa <= 0 (flat).
+  double curvature_h(double kappa) const;
 };
 
 // Curvature of the polyline at each point (circle through it and its two

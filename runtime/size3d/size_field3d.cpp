@@ -59,6 +59,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   edges::EdgeOptions eo;
   eo.maxh = opt.maxh;
   eo.curvature_safety = opt.curvature_safety;
+  eo.chordal_error = opt.chordal_error;
   rules_ = edges::SizeRules::from(g, eo, scale);
   // Edge points with their subdivision h.
   for (const edges::Edge& e : es.edges)
@@ -106,7 +107,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (!project(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = max_curvature(surf, x);
-          if (kap > 0) hs = std::min(hs, 1 / (kap * rules_.curvature_safety));
+          hs = std::min(hs, rules_.curvature_h(kap));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
           if (hs >= rules_.global && dom_min >= rules_.global) continue;
@@ -258,7 +259,7 @@ double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) con
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
   const double kap = max_curvature(g_->surface(surface), x);
-  if (kap > 0) best = std::min(best, 1 / (kap * rules_.curvature_safety));
+  best = std::min(best, rules_.curvature_h(kap));
   return graded(x, best);
 }
 

@@ -9,7 +9,9 @@
 // Point sources: every subdivided edge point with its edge h (so the faces
 // meet the edges with matching lengths), and samples on every face of
 // (curvature: smallest principal radius / curvature_safety; -maxh of the
-// surface and of the domains on either side), and on edges that come close
+// surface and of the domains on either side; chordal rule: the sag of a chord
+// of length h on radius R, h^2 / (8 R), at most chordal_error * global h), and
+// on edges that come close
 // to another edge (see SizeOptions::close_edge_factor). The grading term is the linear
 // limit h(x) <= h(p) + g |x - p| (g = --grading, Netgen's default 0.3).
 // Sources live in a static kd-tree whose nodes know their smallest h, so a
@@ -34,6 +36,13 @@ struct SizeOptions {
   double maxh = 0;              // global h; 0: the geometry's diameter
   double grading = 0.3;         // g in h(x) <= h(p) + g |x - p|
   double curvature_safety = 2;  // h <= smallest principal radius / safety
+  // Chordal rule (paper section 6, "curvature"): h <= sqrt(8 R delta) with
+  // delta = chordal_error * global h, so the sag h^2 / (8 R) of an edge of
+  // length h on a surface or curve of radius R stays below delta. The radius
+  // rule alone lets the sag grow with R (R / (8 safety^2)); this bounds it
+  // relative to the asked h, which bounds the volume error where R is a few
+  // h. 0: off. The default is tuned on the bench rows (bench/README.md).
+  double chordal_error = edges::kDefaultChordalError;
   int samples_per_axis = 40;    // grid of surface samples for curvature/maxh sources
   // Close edges (a local feature size, Netgen's "close edges"): a point of an
   // edge at distance d from an edge it shares no vertex with gets the source

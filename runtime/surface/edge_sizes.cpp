@@ -25,7 +25,7 @@ int resubdivide_edges(const csg::Geometry& g, const size3d::SizeField3d& field, 
     const std::vector<double> kappa = edges::polyline_curvature(c);
     std::vector<double> h(m);
     for (size_t i = 0; i < m; ++i) {
-      h[i] = kappa[i] > 0 ? std::min(limit, 1 / (kappa[i] * rules.curvature_safety)) : limit;
+      h[i] = std::min(limit, rules.curvature_h(kappa[i]));
       for (const edges::EdgeFace& f : e.faces)
         h[i] = std::min(h[i], field.h_on_face(c[i], f.surface, f.domain_in, f.domain_out));
     }

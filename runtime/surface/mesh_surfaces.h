@@ -33,6 +33,7 @@ struct SurfaceOptions {
   double maxh = 0;              // global h; 0: the geometry's diameter
   double grading = 0.3;
   double curvature_safety = 2;
+  double chordal_error = edges::kDefaultChordalError;  // size3d::SizeOptions::chordal_error
   int optimize_steps = 3;       // sweeps of the surface improvement (0: none)
   bool interpret = false;       // rule interpreter instead of generated matchers
   int max_class = 12;

@@ -72,19 +72,23 @@ double dist(const mg::Vec3& a, const mg::Vec3& b) {
 }
 
 // The pipeline of runtime/app/volume_stage.cpp with the program's defaults
-// (grading 0.3, curvature safety 2, 3 improvement sweeps).
-DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h) {
+// (grading 0.3, curvature safety 2, chordal error 0.025, 3 improvement
+// sweeps); chordal_error < 0: the default.
+DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h, double chordal_error = -1) {
   DomainVolumes out;
   const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
   mg::edges::EdgeOptions eo;
   eo.maxh = h;
+  if (chordal_error >= 0) eo.chordal_error = chordal_error;
   const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
   EXPECT_TRUE(es.problems.empty());
   mg::size3d::SizeOptions zo;
   zo.maxh = h;
+  zo.chordal_error = eo.chordal_error;
   const mg::size3d::SizeField3d field(g, es, zo);
   mg::surface::SurfaceOptions so;
   so.maxh = h;
+  so.chordal_error = eo.chordal_error;
   mg::surface::SurfaceResult sr = mg::surface::mesh_surfaces(g, es, field, so);
   EXPECT_TRUE(sr.ok) << sr.error;
   if (!sr.ok) return out;
@@ -129,16 +133,23 @@ struct Expect {
   Shape shape;
 };
 
-void expect_volumes(const std::string& name, const mg::csg::Geometry& g, double h, const std::vector<Expect>& want) {
+// Returns the relative error of the first expected domain (for the
+// chordal-rule tests below).
+double expect_volumes(const std::string& name, const mg::csg::Geometry& g, double h, const std::vector<Expect>& want,
+                      double chordal_error = -1) {
   SCOPED_TRACE(name);
-  const DomainVolumes v = mesh_domains(g, h);
-  ASSERT_TRUE(v.ok);
+  const DomainVolumes v = mesh_domains(g, h, chordal_error);
+  double first = 0;
+  EXPECT_TRUE(v.ok);
+  if (!v.ok) return 1;
   EXPECT_EQ(v.mesh.size(), want.size());
   for (const Expect& e : want) {
-    ASSERT_TRUE(v.mesh.count(e.domain)) << "domain " << e.domain << " has no tets";
+    EXPECT_TRUE(v.mesh.count(e.domain)) << "domain " << e.domain << " has no tets";
+    if (!v.mesh.count(e.domain)) return 1;
     const double vm = v.mesh.at(e.domain);
     const double b = v.bound.count(e.domain) ? v.bound.at(e.domain) : 0.0;
     const double err = vm - e.exact;
+    if (&e == &want.front()) first = err / e.exact;
     std::printf("  %s h %g domain %d: %lld tets, volume %.6f, exact %.6f, error %.4f (%.3f%%), bound %.4f "
                 "(error/bound %.2f)\n",
                 name.c_str(), h, e.domain, v.tets.at(e.domain), vm, e.exact, err, 100 * err / e.exact, b,
@@ -152,6 +163,7 @@ void expect_volumes(const std::string& name, const mg::csg::Geometry& g, double 
       EXPECT_GE(vm, e.exact - eps) << "domain " << e.domain;
     }
   }
+  return first;
 }
 
 mg::csg::Geometry file(const std::string& name) { return mg::csg::parse_file(kGeo + name); }
@@ -204,17 +216,43 @@ TEST(DomainVolume, BallInBlockBothDomains) {
                  3, {{1, 8000 - ball, Shape::ConvexHole}, {2, ball, Shape::Convex}});
 }
 
+// The chordal rule (h <= sqrt(8 R delta), delta = chordal_error * h; see
+// edges/subdivide.h) at the bench's h (bench/compare_peers_3d.py): the
+// volume error of the cone frustum is no worse than Netgen 6.2's at the same
+// h (-0.866 %, 1135 tets), which the radius rule alone did not reach
+// (-1.106 %, 1715 tets; now -0.81 %, about 2200 tets).
+TEST(DomainVolume, ChordalRuleConeNoWorseThanNetgen) {
+  const double exact = kPi * 12 * (100 + 40 + 16) / 3;
+  const double with = expect_volumes("cone.geo", file("cone.geo"), 2, {{1, exact, Shape::Convex}});
+  const double without = expect_volumes("cone.geo (no chordal rule)", file("cone.geo"), 2,
+                                        {{1, exact, Shape::Convex}}, 0.0);
+  EXPECT_LE(std::abs(with), 0.00866);
+  EXPECT_GT(std::abs(without), 0.00866);  // the rule makes the difference
+}
+
+// The cut ellipsoid at h 2: the rule takes the error from -1.26 % to about
+// -0.88 % (Netgen 6.2: -0.19 %, but with 23089 tets against our ~5200:
+// Netgen's curvature limit on a quadric holds on the whole surface).
+TEST(DomainVolume, ChordalRuleEllipsoid) {
+  const double a = 20, b = 10, c = 5;
+  auto F = [&](double z) { return z - z * z * z / (3 * c * c); };
+  const double exact = kPi * a * b * (F(2) - F(-c));
+  const double with = expect_volumes("ellipsoid.geo", file("ellipsoid.geo"), 2, {{1, exact, Shape::Convex}});
+  EXPECT_LE(std::abs(with), 0.0100);
+}
+
 // Netgen 6.2 at the same h (python3-netgen, default options, measured
 // 2026-12-13 beside our run of this test; relative error of the domain
-// volume, ours | Netgen, and the tet counts):
-//   cube.geo h 4               0        (690)  | 0        (734)
-//   cylinder_planes.geo h 4   -2.98%    (588)  | -2.89%   (354)
-//   sphere r 5 h 2.5          -9.10%    (240)  | -8.43%   (126; 118 vs 126 surface triangles)
-//   ellipsoid.geo h 5         -1.64%   (2878)  | -0.19% (22626: Netgen refines the tips far more)
-//   torus.geo h 4             -3.29%   (3190)  | -8.22%  (1473)
-//   cone.geo h 4              -2.84%    (389)  | -3.15%   (277; "plain" written "plane" for Netgen)
-//   ball_in_block h 3, block  +0.64%   (2317)  | +0.59%  (1207)
-//                      ball   -9.10%    (196)  | -8.41%   (126)
-// So: within the bound everywhere; within 0.7 percentage points of Netgen
-// on the sphere-like cases (Netgen puts a few more triangles on a sphere at
-// the same h), better on the torus and the cone, worse on the cut ellipsoid.
+// volume, ours | Netgen, and the tet counts; ours with the chordal rule at
+// its default 0.025, before it in brackets):
+//   cube.geo h 4               0        (732)                  | 0        (734)
+//   cylinder_planes.geo h 4   -2.00%   (1260) [-2.98%,  588]   | -2.89%   (354)
+//   sphere r 5 h 2.5          -3.90%    (746) [-9.10%,  240]   | -8.43%   (126)
+//   ellipsoid.geo h 5         -1.64%   (2842) [-1.64%, 2878]   | -0.19% (22626: Netgen refines the tips far more)
+//   torus.geo h 4             -3.29%   (3336) [-3.29%, 3190]   | -8.22%  (1473)
+//   cone.geo h 4              -1.79%    (696) [-2.84%,  389]   | -3.15%   (277; "plain" written "plane" for Netgen)
+//   ball_in_block h 3, block  +0.32%   (3183) [+0.64%, 2317]   | +0.59%  (1207)
+//                      ball   -4.57%    (565) [-9.10%,  196]   | -8.41%   (126)
+// So: within the bound everywhere; better than Netgen except on the cut
+// ellipsoid (Netgen's uniform refinement to the tips' radius; see
+// ChordalRuleEllipsoid above).
