@@ -57,6 +57,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   zo.maxh = o.maxh;
   zo.grading = o.grading;
   zo.curvature_safety = o.curvature_safety;
+  zo.chordal_error = o.chordal_error;
   Progress size_stage("size field", o, "sources", &times);
   const size3d::SizeField3d field(g, es, zo);
   size_stage.done(field.num_sources());
@@ -65,6 +66,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   so.maxh = o.maxh;
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
+  so.chordal_error = o.chordal_error;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
   Progress surf("surface", o, "triangles", &times);
