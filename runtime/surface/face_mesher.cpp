@@ -22,6 +22,28 @@ namespace {
 using front2d::Candidate;
 using rules::Rule;
 
+// Distance from x to segment ab (reference plane).
+double dist_to_segment(const double* x, const double* a, const double* b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? ((x[0] - a[0]) * dx + (x[1] - a[1]) * dy) / l2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(x[0] - a[0] - t * dx, x[1] - a[1] - t * dy);
+}
+
+// Is x in or on the triangle p[0..2], or within tol of its sides? Points of
+// the surface that are collinear in space (a face's boundary edge along a
+// straight line) are mapped to the reference plane with rounding: the exact
+// test alone may see such a point a hair outside a triangle whose side runs
+// along the line over it, and accept a triangle that covers boundary points
+// (a slit in the front the face never recovers from: random_union seed 1).
+bool in_or_near_triangle(const double* x, const double* const* p, double tol) {
+  if (geom::point_in_triangle_2d(x, p[0], p[1], p[2]) != geom::Location::Outside) return true;
+  for (int k = 0; k < 3; ++k)
+    if (dist_to_segment(x, p[k], p[(k + 1) % 3]) <= tol) return true;
+  return false;
+}
+
 // The front of one face: directed segments a->b with the unmeshed face on
 // their left seen against the normal, the plane mesher's front
 // (front2d/front.h) over points in space. Base choice as in the plane:
@@ -72,6 +94,9 @@ class FaceMesher {
     return unit_normal(y).dot(n_) > opt_.min_normal_dot;
   }
   const Vec3& base_normal() const { return n_; }
+  // Rounding bound of the reference coordinates (units of h): points closer
+  // than this to a triangle count as on it.
+  double ref_tol() const { return 1e-10 * (1 + o_.cwiseAbs().maxCoeff() / h_base_); }
   double base_h() const { return h_base_; }
   const std::vector<Vec3>& pts() const { return pts_; }
 
@@ -84,6 +109,8 @@ class FaceMesher {
   void apply(const Rule& rule, const Candidate& c, int cls);
   bool repair(int base, int max_level);
   bool close_small_loop(int base);
+  bool bridge(int base);
+  bool triangle_ok(int a, int b, int c);
   void index_triangle(int t);
   int add_point(const Vec3& x) {
     pts_.push_back(x);
@@ -165,17 +192,20 @@ bool SurfaceValidator::accept(const Rule& rule, const Candidate& c) {
       lo[j] = std::min({p[0][j], p[1][j], p[2][j]});
       hi[j] = std::max({p[0][j], p[1][j], p[2][j]});
     }
-    auto outside = [&](const double* x) { return x[0] < lo[0] || x[0] > hi[0] || x[1] < lo[1] || x[1] > hi[1]; };
+    const double tol = m_.ref_tol();
+    auto outside = [&](const double* x) {
+      return x[0] < lo[0] - tol || x[0] > hi[0] + tol || x[1] < lo[1] - tol || x[1] > hi[1] + tol;
+    };
     for (int qq = 0; qq < env.npoints(); ++qq) {
       if (qq == id[0] || qq == id[1] || qq == id[2]) continue;
       const double* x = env.x(qq);
       if (outside(x)) continue;
-      if (geom::point_in_triangle_2d(x, p[0], p[1], p[2]) != geom::Location::Outside) return false;
+      if (in_or_near_triangle(x, p, tol)) return false;
     }
     for (int i = 0; i < rule.nnew; ++i) {
       const int v = rule.npoints + i;
       if (v == ev[0] || v == ev[1] || v == ev[2]) continue;
-      if (geom::point_in_triangle_2d(&q[2 * i], p[0], p[1], p[2]) != geom::Location::Outside) return false;
+      if (in_or_near_triangle(&q[2 * i], p, tol)) return false;
     }
     for (int f = 0; f < env.nfaces(); ++f) {
       const int* fp = env.face(f);
@@ -402,9 +432,9 @@ bool FaceMesher::close_small_loop(int base) {
   auto ear_ok = [&](int a, int b, int c, double* q) {
     const double *pa = env_.x(a), *pb = env_.x(b), *pc = env_.x(c);
     if (pred::orient2d(pa, pb, pc) <= 0) return false;
+    const double* p[3] = {pa, pb, pc};
     for (int k = 0; k < env_.npoints(); ++k)
-      if (k != a && k != b && k != c && geom::point_in_triangle_2d(env_.x(k), pa, pb, pc) != geom::Location::Outside)
-        return false;
+      if (k != a && k != b && k != c && in_or_near_triangle(env_.x(k), p, ref_tol())) return false;
     const Vec3 &A = pts_[env_global_[a]], &B = pts_[env_global_[b]], &C = pts_[env_global_[c]];
     const Vec3 nt = (B - A).cross(C - A);
     const double an = nt.norm();
@@ -435,6 +465,75 @@ bool FaceMesher::close_small_loop(int base) {
     front_.remove(s);
   }
   for (const auto& t : ears) add_triangle(env_global_[t[0]], env_global_[t[1]], env_global_[t[2]]);
+  return true;
+}
+
+// Is the triangle (a, b, c) of environment points valid to add: positive in
+// the reference plane, no other environment point in, on or within the
+// rounding tolerance of it, no environment segment crossing or overlapping
+// its sides (a segment may share one endpoint with a side, or be that side
+// in the triangle's direction), not flipped against the surface in 3D.
+bool FaceMesher::triangle_ok(int a, int b, int c) {
+  const double* p[3] = {env_.x(a), env_.x(b), env_.x(c)};
+  const int id[3] = {a, b, c};
+  if (pred::orient2d(p[0], p[1], p[2]) <= 0) return false;
+  const double tol = ref_tol();
+  for (int k = 0; k < env_.npoints(); ++k)
+    if (k != a && k != b && k != c && in_or_near_triangle(env_.x(k), p, tol)) return false;
+  for (int f = 0; f < env_.nfaces(); ++f) {
+    const int* fp = env_.face(f);
+    for (int k = 0; k < 3; ++k) {
+      const int u = id[k], w = id[(k + 1) % 3];
+      if (fp[0] == u && fp[1] == w) continue;
+      if (fp[0] == w && fp[1] == u) return false;
+      const int shared = (fp[0] == u || fp[0] == w) + (fp[1] == u || fp[1] == w);
+      const geom::SegSeg ss = geom::segment_segment_2d(p[k], p[(k + 1) % 3], env_.x(fp[0]), env_.x(fp[1]));
+      if (shared == 1 ? ss != geom::SegSeg::Touch : ss != geom::SegSeg::Disjoint) return false;
+    }
+  }
+  const Vec3 &A = pts_[env_global_[a]], &B = pts_[env_global_[b]], &C = pts_[env_global_[c]];
+  const Vec3 nt = (B - A).cross(C - A);
+  const double an = nt.norm();
+  if (!(an > 1e-10 * h_base_ * h_base_)) return false;
+  for (int v : {a, b, c})
+    if (!(nt.dot(nrm_[env_global_[v]]) > 0.2 * an)) return false;
+  return true;
+}
+
+// Last resort after local repair gave up: close the stuck base a->b with a
+// triangle to an existing front point c, of the valid ones (triangle_ok,
+// inside the gathered box) the one that sees the base under the largest
+// angle (the Delaunay choice). This is what a face strip much thinner than h
+// needs (two boundary edges 0.01 apart, random_union seed 1: the rules'
+// reference points lie about h away, no rule matches a point at 0.1 h across
+// the strip): the strip is closed by a zigzag of flat triangles, the only
+// triangles it has room for unless h drops to its width.
+bool FaceMesher::bridge(int base) {
+  if (!env_ok_) return false;
+  const front2d::FrontSegment bs = front_.segment(base);
+  const int a = local_of_[bs.a], b = local_of_[bs.b];
+  const Vec3 mid = 0.5 * (pts_[bs.a] + pts_[bs.b]);
+  const double r = opt_.reach * h_base_ + 0.5 * (pts_[bs.b] - pts_[bs.a]).norm();
+  int best = -1;
+  double best_angle = 0;
+  for (int c = 0; c < env_.npoints(); ++c) {
+    if (c == a || c == b) continue;
+    if (((pts_[env_global_[c]] - mid).cwiseAbs().maxCoeff()) > r) continue;  // the triangle stays in the box
+    const double *pa = env_.x(a), *pb = env_.x(b), *pc = env_.x(c);
+    if (pred::orient2d(pa, pb, pc) <= 0) continue;
+    const double ux = pa[0] - pc[0], uy = pa[1] - pc[1], vx = pb[0] - pc[0], vy = pb[1] - pc[1];
+    const double angle = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+    if (angle <= best_angle) continue;
+    if (!triangle_ok(a, b, c)) continue;
+    best = c;
+    best_angle = angle;
+  }
+  if (best < 0) return false;
+  const int ga = bs.a, gb = bs.b, gc = env_global_[best];
+  front_.remove(base);
+  add_triangle(ga, gb, gc);
+  front_.add_or_cancel(ga, gc);
+  front_.add_or_cancel(gc, gb);
   return true;
 }
 
@@ -523,9 +622,17 @@ void FaceMesher::run() {
       continue;
     }
     if (repair(base, 12)) continue;
+    if (bridge(base)) {
+      ++res_.stats.last_resort;
+      continue;
+    }
     if (std::getenv("MG_SURF_DEBUG")) {
       std::fprintf(stderr, "env of the stuck base (h %g):\n", h_base_);
-      for (int q = 0; q < env_.npoints(); ++q) std::fprintf(stderr, "  p%d %g %g\n", q, env_.x(q)[0], env_.x(q)[1]);
+      for (int q = 0; q < env_.npoints(); ++q) {
+        const Vec3& X = pts_[env_global_[q]];
+        std::fprintf(stderr, "  p%d g%d %g %g  (%.9g, %.9g, %.9g) kind %d\n", q, env_global_[q], env_.x(q)[0], env_.x(q)[1], X.x(), X.y(),
+                     X.z(), int(kind_[env_global_[q]]));
+      }
       for (int f = 0; f < env_.nfaces(); ++f) std::fprintf(stderr, "  f %d %d\n", env_.face(f)[0], env_.face(f)[1]);
     }
     fail("no rule applies in the highest class and local repair gave up", base);

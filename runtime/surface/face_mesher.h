@@ -17,9 +17,13 @@
 // Quality classes, the shape floor and local repair work as in the plane
 // (front2d/mesher2d.h), except that a base stuck in the highest class first
 // tries the rules without shape floor, then closes a small front loop (at
-// most 8 segments, nothing inside) by ear clipping, and only then repairs;
-// a face that cannot be finished fails with a message naming the face and
-// the stuck segment. Diagnostics: MG_SURF_DEBUG=1 in the environment prints
+// most 8 segments, nothing inside) by ear clipping, then repairs; where
+// repair gives up, the base gets a triangle to the front point that sees it
+// under the largest angle (a face strip far thinner than h, which no rule
+// reaches across); a face that cannot be finished fails with a message
+// naming the face and the stuck segment. Points within the rounding bound
+// of a triangle in the reference plane count as on it (collinear boundary
+// points stay out of triangles). Diagnostics: MG_SURF_DEBUG=1 in the environment prints
 // per-face statistics and the environment of a base that gives up.
 #pragma once
 

@@ -350,6 +350,59 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
   EXPECT_NEAR(area(m.r.mesh), 2 * 100 + 4 * 10 * 0.3, 1e-9);
 }
 
+// Face strips far thinner than h (issue 6, faces of boxes that come within
+// 0.01 of each other). Without close-edge sources the side faces of a plate
+// 0.02 thick at h 2 are strips at 1/100 of h: no rule reaches across (their
+// reference points lie about h away), local repair cannot help; the face
+// front closes them with triangles to the opposite boundary point it sees
+// under the largest angle. Closed, conforming, exact area.
+TEST(SurfaceMesh, StripsFarThinnerThanHAreClosed) {
+  const std::string text = "algebraic3d\nsolid s = orthobrick(0, 0, 0; 10, 10, 0.02);\ntlo s;\n";
+  const mg::csg::Geometry g = mg::csg::parse_string(text, "plate.geo");
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = 2;
+  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 2;
+  zo.close_edge_factor = 0;
+  const mg::size3d::SizeField3d field(g, es, zo);
+  mg::surface::SurfaceOptions so;
+  so.maxh = 2;
+  const SurfaceResult r = mg::surface::mesh_surfaces(g, es, field, so);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(mg::check::check_surface_mesh(r.mesh).ok);
+  EXPECT_NEAR(area(r.mesh), 2 * 100 + 4 * 10 * 0.02, 1e-9);
+}
+
+// Unions of boxes whose faces are 0.009 apart (random_union seeds 1, 4, 5 of
+// tests/front3d_csg): a boundary edge along a straight line maps to the
+// reference plane with rounding, and the exact tests alone saw its points a
+// hair outside a triangle whose side ran along the line over them; the
+// triangle was accepted, the front got a slit it never closed ("local repair
+// gave up"). Points within the rounding bound of a triangle now count as on it.
+TEST(SurfaceMesh, BoxesWithFacesAHundredthApart) {
+  const char* unions[] = {
+      "solid p0 = orthobrick (-3.36511, -1.75625, -3.49808; 3.36511, 1.75625, 3.49808);\n"
+      "solid p1 = orthobrick (-3.83457, -3.37425, -2.3234; 2.90758, 3.01099, 1.92969);\n"
+      "solid p2 = orthobrick (-3.73921, -2.71629, -3.13332; 2.91663, 2.11253, 1.58947);\n"
+      "solid all = p0 or p1 or p2;\n",
+      "solid p0 = orthobrick (-1.84539, -3.21124, -2.71807; 1.84539, 3.21124, 2.71807);\n"
+      "solid p1 = orthobrick (-3.12633, -3.42756, -2.01871; 3.48639, 2.10429, 1.00192);\n"
+      "solid p2 = sphere (0.289311, -0.870823, -0.351122; 3.6239);\n"
+      "solid all = p0 or p1 or p2;\n",
+      "solid p0 = sphere (0, 0, 0; 3.66266);\n"
+      "solid p1 = sphere (-0.499085, 1.75604, -1.50234; 2.70828);\n"
+      "solid p2 = orthobrick (-3.67422, 1.10024, -3.69618; 2.60367, 5.0704, 2.36131);\n"
+      "solid p3 = orthobrick (-3.85502, 0.0137718, -4.3873; 1.23968, 4.98232, 1.54018);\n"
+      "solid all = p0 or p1 or p2 or p3;\n"};
+  for (const char* u : unions) {
+    const Meshed M = mesh_text(std::string("algebraic3d\n") + u + "tlo all;\n", 1.5);
+    ASSERT_TRUE(M.r.ok) << u << M.r.error;
+    expect_valid(M, u);
+  }
+}
+
 // --- search tree
 
 TEST(BoxTree3, QueryEqualsBruteForce) {
