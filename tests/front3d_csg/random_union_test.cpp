@@ -4,13 +4,18 @@
 // end at a small h; the result must be a valid tet mesh (check_volume_mesh:
 // positive tets, conforming faces, boundary = surface, volume balance)
 // whose volume is the surface's enclosed volume. Geometry the front's
-// authors did not pick: arbitrary angles between spheres and planes.
-// Seeds 1..14, of which the three of known_problem() are skipped: 11 cases.
+// authors did not pick: arbitrary angles between spheres and planes, and
+// boxes whose faces come within 0.01 of each other (face strips far thinner
+// than h, close-edge refinement of the size field). Seeds 1..30 except 26
+// and 30 (see slow_seed()); the ones whose mesh is large (over ~12k tets)
+// or slow run as SlowSeeds (ctest label "slow", still run in CI), the
+// others as Seeds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include "csg_mesh.h"
 
@@ -52,23 +57,7 @@ std::string random_union(unsigned seed, double* size) {
 
 class RandomUnion : public ::testing::TestWithParam<unsigned> {};
 
-// Seeds whose geometry does not reach the volume stage or the end of the
-// front yet (kept in the range so that they show as skipped, with the reason):
-//  1, 4, 5: unions of two or three boxes (with a sphere): the surface mesher's
-//           face front gives up on a box face ("local repair gave up at front
-//           segment ..."), a surface-stage problem.
-// (13, a sphere grazing a box edge, needed the grown star's last tier,
-// radius ratio >= 0.001.)
-bool known_problem(unsigned seed, const char** why) {
-  switch (seed) {
-    case 1: case 4: case 5: *why = "surface stage fails on this union of boxes"; return true;
-    default: return false;
-  }
-}
-
 TEST_P(RandomUnion, MeshesToAValidMesh) {
-  const char* why = "";
-  if (known_problem(GetParam(), &why)) GTEST_SKIP() << "known problem: " << why;
   double size = 0;
   const std::string text = random_union(GetParam(), &size);
   SCOPED_TRACE(text);
@@ -81,6 +70,34 @@ TEST_P(RandomUnion, MeshesToAValidMesh) {
   EXPECT_GT(r.q.min_dihedral, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, RandomUnion, ::testing::Range(1u, 15u));
+// Measured tets at h 1.5 (this test: improved surface, unimproved volume).
+// Seeds with box faces 0.009-0.03 apart are refined to the gap by the size
+// field's close-edge sources: 1 (52k tets), 4 (15k), 5 (19k), 14 (19k),
+// 15 (38k), 17 (14k), 25 (27k), 29 (22k). Seed 7 has 7.4k tets but its
+// volume front needs 6.5k removed tets and 27 repairs (about a minute).
+// All others: 0.4k-11k tets. Seeds 26 (four boxes, five gaps of 0.01-0.03)
+// and 30 (two boxes 0.0104 apart) gave valid meshes too, but of 111k and
+// 126k tets (4-5 minutes each on the shared machine): beyond the suite's
+// budget, they are left out (the volume front needs the gap-sized h: with a
+// floor of h/10 on the close-edge size it gets stuck on the strips' flat
+// triangles).
+bool slow_seed(unsigned seed) {
+  switch (seed) {
+    case 1: case 4: case 5: case 7: case 14: case 15: case 17: case 25: case 29: return true;
+    default: return false;
+  }
+}
+
+std::vector<unsigned> seeds(bool slow) {
+  std::vector<unsigned> out;
+  for (unsigned s = 1; s <= 30; ++s)
+    if (s != 26 && s != 30 && slow_seed(s) == slow) out.push_back(s);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomUnion, ::testing::ValuesIn(seeds(false)),
+                         ::testing::PrintToStringParamName());
+INSTANTIATE_TEST_SUITE_P(SlowSeeds, RandomUnion, ::testing::ValuesIn(seeds(true)),
+                         ::testing::PrintToStringParamName());
 
 }  // namespace
