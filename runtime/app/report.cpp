@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <sys/resource.h>
+
 #include "io/atomic_file.h"
 
 namespace mg::app {
@@ -32,6 +34,12 @@ std::string json_number(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+long long peak_rss_bytes() {
+  rusage ru{};
+  if (getrusage(RUSAGE_SELF, &ru) != 0) return 0;
+  return static_cast<long long>(ru.ru_maxrss) * 1024;  // Linux: kibibytes
 }
 
 void Report::put(const std::string& key, std::string json) {

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "app/progress.h"
 #include "app/size_estimate.h"
@@ -25,6 +28,23 @@ std::string volume_json(const Mesh& m, const check::TetQuality& q) {
   return "{\"points\": " + std::to_string(m.num_points()) + ", " + s.substr(1);
 }
 
+// The peak resident set after each stage (issue 8's memory goal): the
+// high-water mark only rises, so the stage after which it first reaches its
+// final value is the one that set it.
+struct RssMarks {
+  std::vector<std::pair<std::string, long long>> after;
+  void mark(const std::string& stage) { after.emplace_back(stage, peak_rss_bytes()); }
+  std::string to_json(long long tets) const {
+    const long long peak = peak_rss_bytes();
+    std::string s = "{\"peak_rss_bytes\": " + std::to_string(peak);
+    if (tets > 0) s += ", \"peak_rss_bytes_per_tet\": " + json_number(static_cast<double>(peak) / tets);
+    s += ", \"peak_rss_bytes_after\": {";
+    for (size_t i = 0; i < after.size(); ++i)
+      s += (i ? ", " : "") + json_string(after[i].first) + ": " + std::to_string(after[i].second);
+    return s + "}}";
+  }
+};
+
 }  // namespace
 
 void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m) {
@@ -43,9 +63,11 @@ void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m) {
 
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
                      Report& rep) {
+  RssMarks rss;
   auto failed = [&](const std::string& what) {
     std::cerr << "mesher: error: " << what << "\n";
     rep.set_json("timings_s", times.to_json());
+    rep.set_json("memory", rss.to_json(0));
     rep.set("ok", false);
     rep.set("error", what);
     return 1;
@@ -61,6 +83,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   Progress size_stage("size field", o, "sources", &times);
   const size3d::SizeField3d field(g, es, zo);
   size_stage.done(field.num_sources());
+  rss.mark("size field");
 
   surface::SurfaceOptions so;
   so.maxh = o.maxh;
@@ -87,6 +110,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     return failed("surface: " + sr.error);
   }
   surf.done(sr.mesh.num_triangles());
+  rss.mark("surface");
   Mesh& m = sr.mesh;
   require_nonempty_tlos(g, m);
   {
@@ -110,6 +134,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     }
     chk.done(m.num_triangles());
   }
+  rss.mark("surface check");
   rep.set_json("surface", "{\"faces\": " + std::to_string(m.num_face_descriptors()) + ", \"triangles\": " +
                               std::to_string(m.num_triangles()) + ", \"min_angle\": " +
                               json_number(sr.stats.min_angle) + ", \"closed\": true}");
@@ -158,6 +183,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     return failed("volume: " + vr.error);
   }
   front.done(m.num_tets());
+  rss.mark("volume front");
   print_front_counters();
 
   if (o.optimize_steps > 0) {
@@ -166,6 +192,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     io.sweeps = o.optimize_steps;
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
     imp.done(is.sweeps);
+    rss.mark("volume improve");
     rep.set_json("volume_improve",
                  "{\"min_dihedral_before\": " + json_number(is.min_dihedral_before) +
                      ", \"min_dihedral_after\": " + json_number(is.min_dihedral_after) +
@@ -187,6 +214,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     }
     chk.done(m.num_tets());
   }
+  rss.mark("volume check");
   rep.set_json("volume", volume_json(m, check::tet_mesh_quality(m)));
 
   Progress write("write", o, "files", &times);
@@ -198,11 +226,14 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     ++nfiles;
   }
   write.done(nfiles);
+  rss.mark("write");
 
   const Summary sum = summarize(m, times);
+  rss.mark("summary");
   rep.set("ok", true);
   add_to_report(sum, rep);
   rep.set_json("timings_s", times.to_json());
+  rep.set_json("memory", rss.to_json(m.num_tets()));
   if (!o.quiet) {
     std::cerr << to_text(sum, o.input);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";

@@ -227,3 +227,28 @@ TEST(MesherOptions, VerbosePrintsTheVolumeFrontCounters) {
   EXPECT_EQ(f.status, 1) << f.err;
   EXPECT_NE(f.err.find("volume front: 5 steps, "), std::string::npos) << f.err;
 }
+
+TEST(MesherOptions, ReportHoldsThePeakResidentSetPerStage) {
+  // Issue 8's memory figure: the process's peak RSS, per tet, and the
+  // high-water mark after each stage (never falling, ending at the peak).
+  const fs::path rep = tmp("memory.json");
+  Result r = mesher(sphere_geo().string() + " -h 2.5 -q -o " + tmp("mem.vol").string() + " --report " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = slurp(rep);
+  const std::string mem = json_object(j, "memory");
+  ASSERT_FALSE(mem.empty()) << j;
+  const double peak = json_value(mem, "peak_rss_bytes");
+  const double tets = json_value(json_object(j, "volume"), "tets");
+  ASSERT_GT(tets, 100);
+  EXPECT_GT(peak, 1 << 20);  // the program and its libraries alone are more than 1 MiB
+  EXPECT_NEAR(json_value(mem, "peak_rss_bytes_per_tet"), peak / tets, 1e-6 * peak / tets);
+  const std::string after = json_object(mem, "peak_rss_bytes_after");
+  double last = 0;
+  for (const char* stage : {"surface", "volume front", "volume improve", "volume check", "write", "summary"}) {
+    const double v = json_value(after, stage);
+    EXPECT_GE(v, last) << stage << ": " << after;
+    last = v;
+  }
+  EXPECT_LE(last, peak);
+  EXPECT_GT(last, 0);
+}
