@@ -37,6 +37,17 @@ std::string json_number(double v) {
 }
 
 long long peak_rss_bytes() {
+  // VmHWM of /proc/self/status: the peak of this program's own address
+  // space. ru_maxrss is the fallback only: it survives exec, so a child of
+  // a large process (a Python harness) starts at its parent's size.
+  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    long long kib = -1;
+    while (std::fgets(line, sizeof line, f))
+      if (std::sscanf(line, "VmHWM: %lld kB", &kib) == 1) break;
+    std::fclose(f);
+    if (kib >= 0) return kib * 1024;
+  }
   rusage ru{};
   if (getrusage(RUSAGE_SELF, &ru) != 0) return 0;
   return static_cast<long long>(ru.ru_maxrss) * 1024;  // Linux: kibibytes

@@ -30,8 +30,9 @@ class Report {
 };
 
 std::string json_string(const std::string& s);
-// This process's peak resident set so far, in bytes (getrusage ru_maxrss,
-// a high-water mark: it never goes down); 0 where the system does not say.
+// This process's peak resident set so far, in bytes (Linux VmHWM, else
+// getrusage ru_maxrss; a high-water mark: it never goes down); 0 where the
+// system does not say.
 long long peak_rss_bytes();
 std::string json_number(double v);
 
