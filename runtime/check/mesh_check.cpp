@@ -1,6 +1,8 @@
 #include "check/mesh_check.h"
 
 #include <algorithm>
+#include <cassert>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -110,10 +112,25 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
   const size_t maxp = opt.max_problems;
   // Outward faces of a positive tet (a,b,c,d).
   static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  std::vector<FaceRec> faces;
-  faces.reserve(4 * size_t(m.num_tets()));
+  // The tets' faces, grouped by their smallest vertex (a counting sort) and
+  // sorted within a group: the order of sorting (key, tet) over all faces,
+  // in 12 bytes a face (issue 8: the 24-byte records of one big sort were
+  // this check's peak, 96 bytes a tet). A face is (other two vertices,
+  // tet * 4 + face); its parity and domain are found again from the tet.
+  struct TetFace {
+    Index b, c;
+    std::uint32_t code;
+    bool operator<(const TetFace& o) const { return std::tie(b, c, code) < std::tie(o.b, o.c, o.code); }
+  };
+  assert(size_t(m.num_tets()) < (size_t(1) << 30));
   std::map<int, double> tet_volume;
   const Vec3 c0 = bbox_centre(m);
+  auto face_of = [&](std::uint32_t code) {
+    const Tet& t = m.tet(Index(code >> 2));
+    const int* f = kFace[code & 3];
+    return sorted3({t.v[f[0]], t.v[f[1]], t.v[f[2]]});
+  };
+  std::vector<size_t> first(size_t(m.num_points()) + 1, 0);
   for (Index i = 0; i < m.num_tets(); ++i) {
     const Tet& t = m.tet(i);
     const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
@@ -126,32 +143,51 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
     double v = 0;
     for (const auto& f : kFace) v += cone_volume(c0, m.point(t.v[f[0]]), m.point(t.v[f[1]]), m.point(t.v[f[2]]));
     tet_volume[t.domain] += v;
-    for (const auto& f : kFace) {
-      auto [key, par] = sorted3({t.v[f[0]], t.v[f[1]], t.v[f[2]]});
-      faces.push_back({key, par, t.domain, i});
-    }
+    for (const auto& f : kFace) ++first[size_t(std::min({t.v[f[0]], t.v[f[1]], t.v[f[2]]})) + 1];
   }
-  std::sort(faces.begin(), faces.end(),
-            [](const FaceRec& x, const FaceRec& y) { return std::tie(x.key, x.elem) < std::tie(y.key, y.elem); });
+  for (size_t p = 1; p < first.size(); ++p) first[p] += first[p - 1];
+  std::vector<TetFace> faces(first.back());
+  {
+    std::vector<size_t> at(first.begin(), first.end() - 1);
+    for (Index i = 0; i < m.num_tets(); ++i)
+      for (std::uint32_t f = 0; f < 4; ++f) {
+        const std::uint32_t code = std::uint32_t(i) << 2 | f;
+        const auto key = face_of(code).first;
+        faces[at[size_t(key[0])]++] = {key[1], key[2], code};
+      }
+  }
   std::vector<FaceRec> from_tets;  // faces on a domain boundary
-  for (size_t i = 0; i < faces.size();) {
-    size_t j = i;
-    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
-    const size_t n = j - i;
-    std::vector<Index> tets;
-    for (size_t k = i; k < j; ++k) tets.push_back(faces[k].elem);
-    Vec3 where = centroid(m, faces[i].key.data(), 3);
-    if (n > 2) {
-      r.add({"face shared by " + std::to_string(n) + " tets", ElementKind::Tet, tets, where}, maxp);
-    } else if (n == 2 && faces[i].parity == faces[i + 1].parity) {
-      r.add({"two tets on the same side of a face (overlap)", ElementKind::Tet, tets, where}, maxp);
-    } else if (n == 2 && faces[i].domain == faces[i + 1].domain) {
-      // interior face
-    } else {
-      for (size_t k = i; k < j; ++k) from_tets.push_back(faces[k]);
+  for (size_t p = 0; p + 1 < first.size(); ++p) {
+    std::sort(faces.begin() + long(first[p]), faces.begin() + long(first[p + 1]));
+    for (size_t i = first[p]; i < first[p + 1];) {
+      size_t j = i;
+      while (j < first[p + 1] && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
+      const size_t n = j - i;
+      const std::array<Index, 3> key = {Index(p), faces[i].b, faces[i].c};
+      auto rec = [&](size_t k) {
+        const std::uint32_t code = faces[k].code;
+        return FaceRec{key, face_of(code).second, m.tet(Index(code >> 2)).domain, Index(code >> 2)};
+      };
+      auto tets = [&] {
+        std::vector<Index> t;
+        for (size_t k = i; k < j; ++k) t.push_back(Index(faces[k].code >> 2));
+        return t;
+      };
+      if (n > 2) {
+        r.add({"face shared by " + std::to_string(n) + " tets", ElementKind::Tet, tets(), centroid(m, key.data(), 3)},
+              maxp);
+      } else if (n == 2 && rec(i).parity == rec(i + 1).parity) {
+        r.add({"two tets on the same side of a face (overlap)", ElementKind::Tet, tets(), centroid(m, key.data(), 3)},
+              maxp);
+      } else if (n == 2 && rec(i).domain == rec(i + 1).domain) {
+        // interior face
+      } else {
+        for (size_t k = i; k < j; ++k) from_tets.push_back(rec(k));
+      }
+      i = j;
     }
-    i = j;
   }
+  std::vector<TetFace>().swap(faces);
   // The surface mesh's view of the same boundary (normals from domain_in
   // to domain_out: outward for domain_in, inward for domain_out).
   std::vector<FaceRec> from_surface;
