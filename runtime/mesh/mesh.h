@@ -73,6 +73,9 @@ class Mesh {
   const Vec3& point(Index i) const { assert(i >= 0 && i < num_points()); return points_[size_t(i)]; }
   Vec3& point(Index i) { assert(i >= 0 && i < num_points()); return points_[size_t(i)]; }
   const std::vector<Vec3>& points() const { return points_; }
+  // Room for n points / tets in all (a stage that knows its counts saves the
+  // doubling's slack, issue 8).
+  void reserve_points(Index n) { points_.reserve(size_t(n)); }
 
   // --- volume elements
   Index add_tet(const Tet& t);
@@ -80,6 +83,7 @@ class Mesh {
   const Tet& tet(Index i) const { assert(i >= 0 && i < num_tets()); return tets_[size_t(i)]; }
   Tet& tet(Index i) { assert(i >= 0 && i < num_tets()); return tets_[size_t(i)]; }
   const std::vector<Tet>& tets() const { return tets_; }
+  void reserve_tets(Index n) { tets_.reserve(size_t(n)); }
   void remove_tet(Index i) { assert(i >= 0 && i < num_tets()); tets_.erase(tets_.begin() + i); }
 
   // --- surface elements (3D) / elements (2D)
