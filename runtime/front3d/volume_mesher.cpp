@@ -1,6 +1,7 @@
 #include "front3d/volume_mesher.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,7 +123,16 @@ class DomainMesher {
   RuleStep3d step_;
   std::vector<std::array<Index, 4>> tets_;
   std::vector<char> tet_alive_;
-  std::vector<std::vector<int>> point_tets_;
+  // The live tets at each point, oldest first, as lists threaded through
+  // flat arrays (issue 8: no heap block per point): a corner is 4 * tet + i,
+  // corner_next_ links a point's corners, first_/last_ are per point (-1:
+  // none).
+  std::vector<int> corner_next_, first_, last_;
+  template <class F>
+  void for_tets_at(Index p, F&& f) const {
+    if (p >= static_cast<Index>(first_.size())) return;
+    for (int c = first_[static_cast<size_t>(p)]; c >= 0; c = corner_next_[static_cast<size_t>(c)]) f(c >> 2);
+  }
   // Repairs per place: a cell of size h around the stuck face's centroid
   // (a repeated repair there removes a larger ball).
   std::map<std::array<long long, 3>, int> repairs_at_;
@@ -132,9 +142,18 @@ void DomainMesher::add_tet(const std::array<Index, 4>& t) {
   const int id = static_cast<int>(tets_.size());
   tets_.push_back(t);
   tet_alive_.push_back(1);
-  if (static_cast<int>(point_tets_.size()) < work_.num_points())
-    point_tets_.resize(work_.num_points());
-  for (Index v : t) point_tets_[v].push_back(id);
+  if (static_cast<Index>(first_.size()) < work_.num_points()) {
+    first_.resize(static_cast<size_t>(work_.num_points()), -1);
+    last_.resize(static_cast<size_t>(work_.num_points()), -1);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const int c = 4 * id + i;
+    const size_t v = static_cast<size_t>(t[static_cast<size_t>(i)]);
+    corner_next_.push_back(-1);
+    if (last_[v] >= 0) corner_next_[static_cast<size_t>(last_[v])] = c;
+    else first_[v] = c;
+    last_[v] = c;
+  }
   ++stats_.tets;
   if (opt_.progress && stats_.tets % 1000 == 0) opt_.progress(stats_.tets);
 }
@@ -168,9 +187,7 @@ bool DomainMesher::repair(int face, int level, double h) {
   // within level * h of its centroid: a round hole (level 1: about one
   // layer) that the rules re-front with room to spare.
   std::vector<int> kill;
-  for (Index p : front_.face(face).v)
-    if (p < static_cast<Index>(point_tets_.size()))
-      for (int t : point_tets_[p]) kill.push_back(t);
+  for (Index p : front_.face(face).v) for_tets_at(p, [&](int t) { kill.push_back(t); });
   const Vec3 c = centroid(face);
   const double r2 = (level * h) * (level * h);
   for (size_t t = 0; t < tets_.size(); ++t) {
@@ -227,9 +244,18 @@ std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
 
 void DomainMesher::kill_tet(int t) {
   tet_alive_[t] = 0;
-  for (Index p : tets_[t]) {
-    auto& l = point_tets_[p];
-    l.erase(std::find(l.begin(), l.end(), t));
+  for (int i = 0; i < 4; ++i) {  // unlink corner 4t+i from its point's list
+    const size_t v = static_cast<size_t>(tets_[t][static_cast<size_t>(i)]);
+    const int c = 4 * t + i;
+    int prev = -1;
+    for (int k = first_[v]; k != c; k = corner_next_[static_cast<size_t>(k)]) {
+      assert(k >= 0);  // a live tet is in the lists of its points
+      prev = k;
+    }
+    const int next = corner_next_[static_cast<size_t>(c)];
+    if (prev >= 0) corner_next_[static_cast<size_t>(prev)] = next;
+    else first_[v] = next;
+    if (last_[v] == c) last_[v] = prev;
   }
 }
 
@@ -242,12 +268,11 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_qua
   for (int g : comp) faces.push_back(front_.face(g).v);
   GrowSource src;
   src.tets_with = [&](Index a, Index b, Index c, std::vector<int>& out) {
-    if (a >= static_cast<Index>(point_tets_.size())) return;
-    for (int t : point_tets_[a]) {
+    for_tets_at(a, [&](int t) {
       const auto& v = tets_[t];
       if (std::find(v.begin(), v.end(), b) != v.end() && std::find(v.begin(), v.end(), c) != v.end())
         out.push_back(t);
-    }
+    });
   };
   src.tet = [&](int t) { return tets_[t]; };
   src.other_front_face = [&](Index a, Index b, Index c) {
@@ -475,6 +500,7 @@ VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt
   }
   for (int k : domains) {
     Mesh work(3);
+    work.reserve_points(m.num_points());
     for (const Vec3& p : m.points()) work.add_point(p);
     const Index n0 = work.num_points();
     const long long tets_before = res.stats.tets;
@@ -496,6 +522,11 @@ VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt
     }
     // Append the used new points and the tets.
     std::vector<Index> renum(static_cast<size_t>(work.num_points()) - n0, -1);
+    // Exact sizes (no doubling: the tets are most of the mesh's memory).
+    long long live = 0;
+    for (char a : dm.alive()) live += a;
+    m.reserve_tets(m.num_tets() + static_cast<Index>(live));
+    m.reserve_points(m.num_points() + (work.num_points() - n0));
     long long count = 0;
     for (size_t t = 0; t < dm.tets().size(); ++t) {
       if (!dm.alive()[t]) continue;
