@@ -439,7 +439,7 @@ void RuleStep3d::prune_cache() {
     }
     size_t w = 0;
     for (size_t r = 0; r < c.rec.size();) {
-      const size_t len = kRecHead + static_cast<size_t>(c.rec[r] & 31);
+      const size_t len = kRecHead + static_cast<size_t>(c.rec[r] & kRecCount);
       const Index b = c.rec[r + 1];
       const bool keep = b == kForever || (b >= 0 && front_.face(b).alive &&
                                           std::equal(front_.face(b).v.begin(), front_.face(b).v.end(),
@@ -457,9 +457,9 @@ void RuleStep3d::prune_cache() {
 }
 
 bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& stats) {
-  // A sweep over all slots every few thousand steps: linear in the cache,
-  // a small share of the steps' own work.
-  if (++runs_since_prune_ >= 4096) {
+  // A sweep over all slots once per as many steps as there are slots (at
+  // least 4096): linear in the cache, so O(1) a step.
+  if (++runs_since_prune_ >= std::max<long long>(4096, static_cast<long long>(cache_.size()))) {
     runs_since_prune_ = 0;
     prune_cache();
   }
@@ -510,12 +510,16 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
   constexpr size_t kNone = static_cast<size_t>(-1);
   for (int i : order_) {
     const Scored& sc = scored_[i];
-    const int n = sc.match.npoints;
-    const Index head = static_cast<Index>(sc.cand.rule << 5 | n);
-    for (int p = 0; p < n; ++p) key[p] = env_global_[sc.match.env_point[p]];
+    // A match that maps the rule's base to local points 0, 1, 2 (the base
+    // face, gathered first) keeps only its other points.
+    const int* ep = sc.match.env_point;
+    const int skip = sc.match.npoints >= 3 && ep[0] == 0 && ep[1] == 1 && ep[2] == 2 ? 3 : 0;
+    const int n = sc.match.npoints - skip;
+    const Index head = static_cast<Index>(sc.cand.rule << 6 | (skip ? kRecBased : 0) | n);
+    for (int p = 0; p < n; ++p) key[p] = env_global_[ep[skip + p]];
     // The record of this key, or npos.
     size_t at = kNone;
-    for (size_t r = 0; r < cache.rec.size(); r += kRecHead + static_cast<size_t>(cache.rec[r] & 31))
+    for (size_t r = 0; r < cache.rec.size(); r += kRecHead + static_cast<size_t>(cache.rec[r] & kRecCount))
       if (cache.rec[r] == head && std::equal(key, key + n, cache.rec.begin() + static_cast<long>(r) + kRecHead)) {
         at = r;
         break;

@@ -76,10 +76,12 @@ class RuleStep3d {
   static constexpr int kUnknown = -1, kForever = -2;
   // Rejections of one base face, packed (issue 8: this cache was most of the
   // front's peak memory): records of 5 + n Index, one per rejected match,
-  //   [rule << 5 | n, blocker, bv0, bv1, bv2, pts[0 .. n-1]]
+  //   [rule << 6 | based << 5 | n, blocker, bv0, bv1, bv2, pts[0 .. n-1]]
   // blocker: front face or kForever; bv: its vertices (slots are reused);
-  // pts: the match's mesh points. A key (rule, n, pts) appears at most once.
-  static constexpr int kRecHead = 5;
+  // pts: the match's mesh points, without the base face's three if `based`
+  // (the rule's base mapped to the base face in its own order, as nearly
+  // always). A key (head, pts) appears at most once.
+  static constexpr int kRecHead = 5, kRecBased = 32, kRecCount = 31;
   struct Cache {
     std::array<Index, 3> base{-1, -1, -1};
     std::vector<Index> rec;
