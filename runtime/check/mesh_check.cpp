@@ -112,14 +112,15 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
   const size_t maxp = opt.max_problems;
   // Outward faces of a positive tet (a,b,c,d).
   static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  // The tets' faces, grouped by their smallest vertex (a counting sort) and
-  // sorted within a group: the order of sorting (key, tet) over all faces,
-  // in 12 bytes a face (issue 8: the 24-byte records of one big sort were
-  // this check's peak, 96 bytes a tet). A face is (other two vertices,
-  // tet * 4 + face); its parity and domain are found again from the tet.
+  // The tets' faces, grouped by their smallest vertex p and sorted within a
+  // group by (other vertices, tet, face): the order of one sort of all faces
+  // by (key, tet), without storing them all (issue 8: 24-byte records, 96
+  // bytes a tet, were this check's peak): only each face's code (4 bytes),
+  // grouped by the counting sort; a group's keys are found again from the
+  // tets.
   struct TetFace {
     Index b, c;
-    std::uint32_t code;
+    std::uint32_t code;  // tet * 4 + face
     bool operator<(const TetFace& o) const { return std::tie(b, c, code) < std::tie(o.b, o.c, o.code); }
   };
   assert(size_t(m.num_tets()) < (size_t(1) << 30));
@@ -146,22 +147,28 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
     for (const auto& f : kFace) ++first[size_t(std::min({t.v[f[0]], t.v[f[1]], t.v[f[2]]})) + 1];
   }
   for (size_t p = 1; p < first.size(); ++p) first[p] += first[p - 1];
-  std::vector<TetFace> faces(first.back());
+  // code of each face, grouped by its smallest vertex (increasing code).
+  std::vector<std::uint32_t> at_min(first.back());
   {
     std::vector<size_t> at(first.begin(), first.end() - 1);
     for (Index i = 0; i < m.num_tets(); ++i)
       for (std::uint32_t f = 0; f < 4; ++f) {
         const std::uint32_t code = std::uint32_t(i) << 2 | f;
-        const auto key = face_of(code).first;
-        faces[at[size_t(key[0])]++] = {key[1], key[2], code};
+        at_min[at[size_t(face_of(code).first[0])]++] = code;
       }
   }
+  std::vector<TetFace> faces;  // one group's
   std::vector<FaceRec> from_tets;  // faces on a domain boundary
   for (size_t p = 0; p + 1 < first.size(); ++p) {
-    std::sort(faces.begin() + long(first[p]), faces.begin() + long(first[p + 1]));
-    for (size_t i = first[p]; i < first[p + 1];) {
+    faces.clear();
+    for (size_t k = first[p]; k < first[p + 1]; ++k) {
+      const auto key = face_of(at_min[k]).first;
+      faces.push_back({key[1], key[2], at_min[k]});
+    }
+    std::sort(faces.begin(), faces.end());
+    for (size_t i = 0; i < faces.size();) {
       size_t j = i;
-      while (j < first[p + 1] && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
+      while (j < faces.size() && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
       const size_t n = j - i;
       const std::array<Index, 3> key = {Index(p), faces[i].b, faces[i].c};
       auto rec = [&](size_t k) {
@@ -187,7 +194,7 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
       i = j;
     }
   }
-  std::vector<TetFace>().swap(faces);
+  std::vector<std::uint32_t>().swap(at_min);
   // The surface mesh's view of the same boundary (normals from domain_in
   // to domain_out: outward for domain_in, inward for domain_out).
   std::vector<FaceRec> from_surface;
