@@ -23,6 +23,7 @@ int BoxTree3d::new_node(const double* c, double r) {
   for (int k = 0; k < 3; ++k) n.c[k] = c[k];
   n.r = r;
   std::fill(n.child, n.child + 8, -1);
+  for (int k = 0; k < 3; ++k) n.lo[k] = 1e300, n.hi[k] = -1e300;
   nodes_.push_back(std::move(n));
   return static_cast<int>(nodes_.size()) - 1;
 }
@@ -31,18 +32,21 @@ void BoxTree3d::insert(int id, const double* lo, const double* hi) {
   assert(id >= 0 && !contains(id));
   if (id >= static_cast<int>(where_.size())) {
     where_.resize(id + 1);
-    box_.resize(6 * (id + 1));
   }
+  Item item;
+  item.id = id;
   double ctr[3], ext = 0;
   for (int k = 0; k < 3; ++k) {
     ctr[k] = 0.5 * (lo[k] + hi[k]);
     ext = std::max(ext, hi[k] - lo[k]);
-    box_[6 * id + k] = lo[k];
-    box_[6 * id + 3 + k] = hi[k];
+    item.lo[k] = lo[k];
+    item.hi[k] = hi[k];
   }
   int node = 0;
   // Descend while the child cell (side r) still holds the box's extent and
   // the centre lies inside this cell (else the loose bounds would not cover).
+  // (ext <= 2 rc would also keep the box in the child's loose bounds; the
+  // deeper tree made the queries slower.)
   for (int depth = 0; depth < kMaxDepth; ++depth) {
     const Node& n = nodes_[node];
     const double rc = 0.5 * n.r;
@@ -64,8 +68,10 @@ void BoxTree3d::insert(int id, const double* lo, const double* hi) {
     }
     node = ch;
   }
-  where_[id] = {node, static_cast<int>(nodes_[node].items.size())};
-  nodes_[node].items.push_back(id);
+  Node& n = nodes_[node];
+  where_[id] = {node, static_cast<int>(n.items.size())};
+  n.items.push_back(item);
+  for (int k = 0; k < 3; ++k) n.lo[k] = std::min(n.lo[k], lo[k]), n.hi[k] = std::max(n.hi[k], hi[k]);
   ++count_;
 }
 
@@ -73,10 +79,14 @@ void BoxTree3d::remove(int id) {
   assert(contains(id));
   Where w = where_[id];
   auto& items = nodes_[w.node].items;
-  const int last = items.back();
+  const Item last = items.back();
   items[w.slot] = last;
-  where_[last].slot = w.slot;
+  where_[last.id].slot = w.slot;
   items.pop_back();
+  if (items.empty()) {  // the items' box only grows while items remain
+    Node& n = nodes_[w.node];
+    for (int k = 0; k < 3; ++k) n.lo[k] = 1e300, n.hi[k] = -1e300;
+  }
   where_[id] = {};
   --count_;
 }
@@ -96,12 +106,15 @@ long long BoxTree3d::query(const double* lo, const double* hi, std::vector<int>&
       for (int k = 0; k < 3 && meets; ++k)
         meets = n.c[k] - 2 * n.r <= hi[k] && lo[k] <= n.c[k] + 2 * n.r;
     if (!meets) continue;
-    for (int id : n.items) {
-      const double* b = &box_[6 * id];
-      bool hit = true;
-      for (int k = 0; k < 3 && hit; ++k) hit = b[k] <= hi[k] && lo[k] <= b[3 + k];
-      if (hit) out.push_back(id);
-    }
+    bool scan = !n.items.empty();
+    for (int k = 0; k < 3 && scan; ++k) scan = n.lo[k] <= hi[k] && lo[k] <= n.hi[k];
+    if (scan)
+      for (const Item& it : n.items) {
+        // Branch-free: all six comparisons (most items near the query meet it).
+        const bool hit = (it.lo[0] <= hi[0]) & (lo[0] <= it.hi[0]) & (it.lo[1] <= hi[1]) &
+                         (lo[1] <= it.hi[1]) & (it.lo[2] <= hi[2]) & (lo[2] <= it.hi[2]);
+        if (hit) out.push_back(it.id);
+      }
     for (int ch : n.child)
       if (ch >= 0) stack[top++] = ch;
   }

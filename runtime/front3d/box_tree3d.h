@@ -1,9 +1,10 @@
 // A loose octree of axis-aligned boxes (the 3D front's search tree, paper
 // section 5.1: "get environment" must not scan the front). Each item sits in
 // the deepest node whose cell contains its box centre and whose cell is at
-// least as large as the box; a node's loose bounds are its cell doubled, so
-// a query visits only nodes whose loose bounds meet the query box: O(log n +
-// k) for a front of well-shaped faces.
+// least as large as the box; a node's loose bounds are its cell doubled, so a
+// query visits only nodes whose loose bounds meet the query box: O(log n +
+// k) for a front of well-shaped faces. A node also keeps the box of its own
+// items, tested before they are scanned.
 #pragma once
 
 #include <array>
@@ -29,18 +30,24 @@ class BoxTree3d {
   int size() const { return count_; }
 
  private:
+  // An item's box is kept beside its id in the node (the query scans a
+  // node's items contiguously instead of looking each box up by id).
+  struct Item {
+    double lo[3], hi[3];
+    int id;
+  };
   struct Node {
     double c[3];
     double r;                 // half the cell's side
     int child[8];             // -1: none
-    std::vector<int> items;
+    std::vector<Item> items;
+    double lo[3], hi[3];      // a box holding its items' boxes (empty: lo > hi)
   };
   struct Where {
     int node = -1, slot = -1;
   };
   std::vector<Node> nodes_;
   std::vector<Where> where_;
-  std::vector<double> box_;   // 6 per id
   int count_ = 0;
   int new_node(const double* c, double r);
 };

@@ -59,8 +59,39 @@ RuleStep3d::RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree,
     most = std::max(most, set_->rules[r].nzones);
   }
   hints_.resize(static_cast<size_t>(parts));
+  // The region: every reference position a rule can use (at zero
+  // deviation), and the fallback's apexes over the base, grown by margin.
+  double lo[3] = {0, 0, 0}, hi[3] = {1, std::sqrt(0.75), std::sqrt(2.0 / 3.0)};
+  auto add = [&](const double* x) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+  };
+  for (int r = 0; r < set_->nrules; ++r) {
+    const Rule& rule = set_->rules[r];
+    for (int i = 0; i < rule.npoints; ++i) add(&rule.ref[3 * i]);
+    for (int i = 0; i < rule.nnew; ++i) add(&rule.new_ref[3 * i]);
+    for (int i = 0; i < rule.ncorners(); ++i) add(&rule.zone_ref[3 * i]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    region_lo_[k] = lo[k] - opt_.margin;
+    region_hi_[k] = hi[k] + opt_.margin;
+  }
+  region_lo_[2] = std::min(lo[2], 0.0) - opt_.below;
   zone_hulls_.assign(static_cast<size_t>(most), unit_tet_hull());
   tet_hulls_.assign(8, unit_tet_hull());
+}
+
+void RuleStep3d::to_ref(const double* x, double* r) const {
+  const double d[3] = {x[0] - frame_o_[0], x[1] - frame_o_[1], x[2] - frame_o_[2]};
+  for (int i = 0; i < 3; ++i)
+    r[i] = (d[0] * frame_e_[i][0] + d[1] * frame_e_[i][1] + d[2] * frame_e_[i][2]) / scale_;
+}
+
+bool RuleStep3d::in_region(const double* x) const {
+  double r[3];
+  to_ref(x, r);
+  for (int k = 0; k < 3; ++k)
+    if (!(r[k] >= region_lo_[k] && r[k] <= region_hi_[k])) return false;
+  return true;
 }
 
 Vec3 RuleStep3d::to_real(const double* r) const {
@@ -124,12 +155,25 @@ void RuleStep3d::gather(int face, double h) {
   frame_e_[1][1] = n[2] * frame_e_[0][0] - n[0] * frame_e_[0][2];
   frame_e_[1][2] = n[0] * frame_e_[0][1] - n[1] * frame_e_[0][0];
 
-  // Query box around the centroid.
+  // The query box: the box around the centroid, clipped to the real box of
+  // the region's corners grown by a little more than the filter's tolerance
+  // below (so it holds every face the filter keeps).
+  constexpr double kEps = 1e-6;  // in h; rounding of to_ref is ~1e-15
+  double rlo[3] = {1e300, 1e300, 1e300}, rhi[3] = {-1e300, -1e300, -1e300};
+  for (int corner = 0; corner < 8; ++corner) {
+    double r[3];
+    for (int i = 0; i < 3; ++i)
+      r[i] = (corner >> i & 1) ? region_hi_[i] + 2 * kEps : region_lo_[i] - 2 * kEps;
+    const Vec3 x = to_real(r);
+    for (int k = 0; k < 3; ++k) rlo[k] = std::min(rlo[k], x[k]), rhi[k] = std::max(rhi[k], x[k]);
+  }
   const double R = opt_.reach * scale_;
   for (int k = 0; k < 3; ++k) {
     const double c = (P[0][k] + P[1][k] + P[2][k]) / 3;
-    box_lo_[k] = c - R;
-    box_hi_[k] = c + R;
+    cube_lo_[k] = c - R;
+    cube_hi_[k] = c + R;
+    box_lo_[k] = std::max(cube_lo_[k], rlo[k]);
+    box_hi_[k] = std::min(cube_hi_[k], rhi[k]);
   }
   found_.clear();
   tree_visits_ += tree_.query(box_lo_, box_hi_, found_);
@@ -140,34 +184,81 @@ void RuleStep3d::gather(int face, double h) {
   hot_points_.clear();
   env_global_.clear();
   env_face_.clear();
-  auto local = [&](Index g) {
-    int& l = local_[g];
-    if (l < 0) {
-      const double* x = m_.point(g).data();
-      double d[3] = {x[0] - frame_o_[0], x[1] - frame_o_[1], x[2] - frame_o_[2]};
-      double r[3];
-      for (int i = 0; i < 3; ++i)
-        r[i] = (d[0] * frame_e_[i][0] + d[1] * frame_e_[i][1] + d[2] * frame_e_[i][2]) / scale_;
-      if (g == base[0]) r[0] = r[1] = r[2] = 0;  // exactly at the origin
-      l = env_.add_point(r);
-      env_global_.push_back(g);
+  // local_[g]: -1 not seen; >= 0 its environment point; <= -2 its reference
+  // coordinates are in sref_ at slot -2 - local_[g] (a corner of a face not
+  // yet kept: each point is transformed once per step).
+  sref_.clear();
+  stouched_.clear();
+  auto ref_of = [&](Index g, double* r) {
+    const int l = local_[g];
+    const double* x = l >= 0 ? env_.x(l) : l <= -2 ? &sref_[3 * static_cast<size_t>(-2 - l)] : nullptr;
+    if (x) {
+      r[0] = x[0], r[1] = x[1], r[2] = x[2];
+      return;
     }
-    return l;
+    to_ref(m_.point(g).data(), r);
+    local_[g] = -2 - static_cast<int>(sref_.size() / 3);
+    sref_.insert(sref_.end(), r, r + 3);
+    stouched_.push_back(g);
+  };
+  auto local = [&](Index g) {
+    if (local_[g] >= 0) return local_[g];
+    double r[3];
+    ref_of(g, r);
+    if (g == base[0]) r[0] = r[1] = r[2] = 0;  // exactly at the origin
+    local_[g] = env_.add_point(r);
+    env_global_.push_back(g);
+    return local_[g];
+  };
+  auto add_face = [&](const int* ids, int id) {
+    env_.add_face(ids);
+    env_face_.push_back(id);
   };
   for (Index g : base) local(g);
   {
     const int ids[3] = {0, 1, 2};
-    env_.add_face(ids);
-    env_face_.push_back(face);
+    add_face(ids, face);
   }
   for (int id : found_) {
     if (id == face) continue;
     const FrontFace& ff = front_.face(id);
+    // A face whose corners all lie beyond one side of the region (by more
+    // than kEps, which covers the rounding of to_ref) misses it: no
+    // candidate in the region (validate checks that) can meet it.
+    double r[3][3];
+    for (int i = 0; i < 3; ++i) ref_of(ff.v[i], r[i]);
+    bool misses = false;
+    for (int k = 0; k < 3 && !misses; ++k)
+      misses = (r[0][k] < region_lo_[k] - kEps && r[1][k] < region_lo_[k] - kEps &&
+                r[2][k] < region_lo_[k] - kEps) ||
+               (r[0][k] > region_hi_[k] + kEps && r[1][k] > region_hi_[k] + kEps &&
+                r[2][k] > region_hi_[k] + kEps);
+    if (misses) continue;
     const int ids[3] = {local(ff.v[0]), local(ff.v[1]), local(ff.v[2])};
-    env_.add_face(ids);
-    env_face_.push_back(id);
+    add_face(ids, id);
+  }
+  // The contiguous copies for validate.
+  const int np = static_cast<int>(env_global_.size()), nf = static_cast<int>(env_face_.size());
+  ep_.resize(3 * static_cast<size_t>(np));
+  for (int p = 0; p < np; ++p) {
+    const double* x = m_.point(env_global_[p]).data();
+    ep_[3 * p] = x[0], ep_[3 * p + 1] = x[1], ep_[3 * p + 2] = x[2];
+  }
+  fx_.resize(9 * static_cast<size_t>(nf));
+  fb_.resize(6 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    const int* v = env_.face(f);
+    double* fx = &fx_[9 * static_cast<size_t>(f)];
+    double* fb = &fb_[6 * static_cast<size_t>(f)];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) fx[3 * i + k] = ep_[3 * v[i] + k];
+    for (int k = 0; k < 3; ++k) {
+      fb[k] = std::min({fx[k], fx[3 + k], fx[6 + k]});
+      fb[3 + k] = std::max({fx[k], fx[3 + k], fx[6 + k]});
+    }
   }
   for (Index g : env_global_) local_[g] = -1;
+  for (Index g : stouched_) local_[g] = -1;
   env_.finalize();
 }
 
@@ -248,8 +339,8 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   };
   auto inside_box = [&](const double* x) {
     for (int k = 0; k < 3; ++k)
-      if (x[k] < box_lo_[k] || x[k] > box_hi_[k]) return false;
-    return true;
+      if (x[k] < cube_lo_[k] || x[k] > cube_hi_[k]) return false;
+    return in_region(x);
   };
   // 1. Tets positive; each outward face must not be in the front (the tet
   //    would lie on the meshed side of it); everything inside the query box.
@@ -296,6 +387,14 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
       for (int i = 0; i < 4 && in; ++i) in = point_blocks(X(c.tets[e][i]), zones[z]);
       covered[e] = in;
     }
+  // The box of all parts and tets: a point or face outside it meets none
+  // (point_blocks and triangle_blocks begin with the same box test).
+  double ulo[3] = {1e300, 1e300, 1e300}, uhi[3] = {-1e300, -1e300, -1e300};
+  auto unite = [&](const geom::ConvexHull& h) {
+    for (int k = 0; k < 3; ++k) ulo[k] = std::min(ulo[k], h.lo[k]), uhi[k] = std::max(uhi[k], h.hi[k]);
+  };
+  for (int z = 0; z < nzones; ++z) unite(zones[z]);
+  for (int e = 0; e < c.ntets; ++e) unite(tets[e]);
   auto is_tet_vertex = [&](int e, Index g) {
     for (long v : c.tets[e]) if (v == g) return true;
     return false;
@@ -307,8 +406,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   // 3. Points: none in a zone part (matched points excepted: they are the
   //    zone's own corners), none in or on a new tet except its vertices.
   auto point_ok = [&](int lp) {
+    const double* x = &ep_[3 * static_cast<size_t>(lp)];
+    for (int k = 0; k < 3; ++k)
+      if (x[k] < ulo[k] || x[k] > uhi[k]) return true;
     const Index g = env_global_[lp];
-    const double* x = m_.point(g).data();
     const bool matched = is_matched(lp);
     if (!matched)
       for (int z = 0; z < nzones; ++z)
@@ -320,10 +421,12 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   };
   // 4. Front triangles: none meets a zone part's or a new tet's interior.
   auto face_ok = [&](int lf) {
-    const int* v = env_.face(lf);
-    const double* a = m_.point(env_global_[v[0]]).data();
-    const double* b = m_.point(env_global_[v[1]]).data();
-    const double* cc = m_.point(env_global_[v[2]]).data();
+    const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+    for (int k = 0; k < 3; ++k)
+      if (fb[3 + k] <= ulo[k] || uhi[k] <= fb[k]) return true;
+    const double* a = &fx_[9 * static_cast<size_t>(lf)];
+    const double* b = a + 3;
+    const double* cc = a + 6;
     for (int z = 0; z < nzones; ++z)
       if (triangle_blocks(a, b, cc, zones[z])) return blocked(env_face_[lf], reject(stats.zone_rejects, __LINE__));
     for (int e = 0; e < c.ntets; ++e)
@@ -364,18 +467,14 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         hi[k] = std::max({t[0][k], t[1][k], t[2][k]});
       }
       for (int lf = 0; lf < env_.nfaces(); ++lf) {
-        const int* v = env_.face(lf);
+        const double* fb = &fb_[6 * static_cast<size_t>(lf)];
         bool apart = false;  // disjoint boxes: no common point
-        for (int k = 0; k < 3 && !apart; ++k) {
-          const double* p0 = m_.point(env_global_[v[0]]).data();
-          const double* p1 = m_.point(env_global_[v[1]]).data();
-          const double* p2 = m_.point(env_global_[v[2]]).data();
-          apart = std::max({p0[k], p1[k], p2[k]}) < lo[k] || hi[k] < std::min({p0[k], p1[k], p2[k]});
-        }
+        for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] < lo[k] || hi[k] < fb[k];
         if (apart) continue;
+        const int* v = env_.face(lf);
         const long is[3] = {env_global_[v[0]], env_global_[v[1]], env_global_[v[2]]};
-        const double* sp[3] = {m_.point(is[0]).data(), m_.point(is[1]).data(),
-                               m_.point(is[2]).data()};
+        const double* fx = &fx_[9 * static_cast<size_t>(lf)];
+        const double* sp[3] = {fx, fx + 3, fx + 6};
         if (geom::triangles_intersect(t, sp, id, is))
           return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
       }

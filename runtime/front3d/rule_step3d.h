@@ -21,7 +21,16 @@ namespace mg::front3d {
 
 struct StepOptions {
   bool interpret = false;        // table interpreter instead of generated matchers
-  double reach = 2.5;            // environment half-box around the base centroid, in h
+  // The environment: the front faces meeting both the box of half-size
+  // reach * h around the base centroid and the region, in reference
+  // position (units of h), spanned by every rule's points, new points and
+  // zone corners (and the fallback's apexes) grown by `margin` on each side
+  // except below the base plane (z < 0, the meshed side, where no rule
+  // reaches), where it ends at -below. A candidate must lie in both
+  // (validate), so a front face that misses either cannot block one.
+  double reach = 2.2;
+  double margin = 1.0;
+  double below = 0.25;
   double quality_weight = 3.0;   // score = penalty + w * sum(1/q - 1), q = radius ratio
   // Class c accepts no tet with radius ratio below
   // max(floor_min, quality_floor - floor_step * (c - 1)).
@@ -72,6 +81,9 @@ class RuleStep3d {
   void fallback(int cls, std::vector<Scored>& out);
   bool validate(const Scored& s, StepStats& stats);
   Vec3 to_real(const double* r) const;
+  void to_ref(const double* x, double* r) const;
+  // x in the region (computed reference coordinates, closed box).
+  bool in_region(const double* x) const;
 
   static constexpr int kUnknown = -1, kForever = -2;
   // Rejections of one base face, packed (issue 8: this cache was most of the
@@ -105,7 +117,9 @@ class RuleStep3d {
   rules::Environment env_{3};
   std::vector<Index> env_global_;   // local point -> mesh point
   std::vector<int> env_face_;       // local face -> front face
-  std::vector<int> local_;          // mesh point -> local point or -1
+  std::vector<int> local_;          // mesh point -> local point or -1 (see gather)
+  std::vector<double> sref_;        // reference coordinates of points seen (gather)
+  std::vector<Index> stouched_;
   std::vector<int> found_;
   std::vector<int> hot_faces_, hot_points_;  // local ids that blocked a candidate this step
   // Per-step buffers, reused (no allocation per candidate once warm).
@@ -116,8 +130,13 @@ class RuleStep3d {
   std::vector<geom::ConvexHull> zone_hulls_, tet_hulls_;
   std::vector<int> part_first_;     // rule -> index of its first zone part in hints_
   std::vector<HullHint> hints_;     // per zone part of every rule
+  // Copies of the environment's real coordinates, contiguous for the
+  // validation loops: per point xyz, per face its corners and its box.
+  std::vector<double> ep_, fx_, fb_;
   double frame_o_[3], frame_e_[3][3], scale_ = 1;
-  double box_lo_[3], box_hi_[3];
+  double region_lo_[3], region_hi_[3];  // reference coordinates
+  double cube_lo_[3], cube_hi_[3];      // the box around the centroid
+  double box_lo_[3], box_hi_[3];        // the tree query: it clipped to the region's real box
   long long tree_visits_ = 0;
 };
 

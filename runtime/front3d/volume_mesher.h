@@ -27,7 +27,7 @@ struct VolumeOptions {
   int max_class = 10;          // highest quality class before local repair
   int class_step = 1;          // classes a failing face moves up
   bool interpret = false;      // rule interpreter instead of generated matchers
-  double reach = 2.2;          // environment half-box, in local h
+  double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
   long long max_repairs = -1;  // per domain; -1: 20 + max(faces, expected tets) / 4
   int max_repair_level = 4;    // rings of tets removed around one stuck place
   long long max_steps = 0;     // per domain; 0: from the expected tet count

@@ -244,6 +244,16 @@ TEST(BoxTree3d, QueriesMatchBruteForce) {
     in[i] = 1;
   }
   for (size_t i = 0; i < box.size(); i += 3) tree.remove(int(i)), in[i] = 0;
+  // Some removed ones come back elsewhere (nodes that were emptied get
+  // items again: their items' box starts afresh).
+  for (size_t i = 0; i < box.size(); i += 9) {
+    for (int k = 0; k < 3; ++k) {
+      box[i][k] = u(rng);
+      box[i][3 + k] = box[i][k] + s(rng);
+    }
+    tree.insert(int(i), &box[i][0], &box[i][3]);
+    in[i] = 1;
+  }
   for (int q = 0; q < 200; ++q) {
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) lo[k] = u(rng) - 1, hi[k] = lo[k] + s(rng) * 3;

@@ -134,3 +134,34 @@ TEST(Volume, InterpreterGivesTheSameMesh) {
 
 }  // namespace
 }  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// The environment region (StepOptions::margin around the rules' extents in
+// reference position) leaves out front faces no candidate inside it can
+// meet: with a margin so large that only the box around the centroid
+// limits the environment, the meshes are the same, and the default gathers
+// fewer faces.
+TEST(Volume, EnvironmentRegionKeepsTheMesh) {
+  for (int surface = 0; surface < 2; ++surface) {
+    Mesh a = surface == 0 ? test::cube_surface(8) : test::sphere_surface(3);
+    const double h = surface == 0 ? 0.125 : test::mean_edge(a);
+    Mesh b = a;
+    VolumeOptions opt;
+    const auto ra = mesh_volumes(a, [h](const Vec3&) { return h; }, opt);
+    opt.step.margin = 100;
+    const auto rb = mesh_volumes(b, [h](const Vec3&) { return h; }, opt);
+    ASSERT_TRUE(ra.ok) << ra.error;
+    ASSERT_TRUE(rb.ok) << rb.error;
+    ASSERT_EQ(a.num_tets(), b.num_tets());
+    for (Index i = 0; i < a.num_tets(); ++i) EXPECT_EQ(a.tet(i).v, b.tet(i).v);
+    EXPECT_EQ(a.points(), b.points());
+    EXPECT_EQ(ra.stats.steps, rb.stats.steps);
+    EXPECT_LT(ra.stats.step.gathered, rb.stats.step.gathered * 4 / 5);
+    EXPECT_TRUE(check::check_volume_mesh(a).ok);
+  }
+}
+
+}  // namespace
+}  // namespace mg::front3d
