@@ -76,6 +76,7 @@ SpecialPoints find_special_points(const Geometry& g, const SpecialPointOptions& 
     std::vector<SpecialPoint> ext = find_extremal_points(g, t, opt, &se);
     for (auto& p : ext) p.tangents = edge_directions(g, t, p.surfaces[0], p.surfaces[1], p.p);
     std::vector<SpecialPoint> deg = find_degenerate_points(g, t, opt, &sd);
+    add_touching_crosspoints(g, t, ext);  // section 3.3 touching points on a third surface
     add_stats(&r.cross, sc);
     add_stats(&r.extremal, se);
     add_stats(&r.degenerate, sd);

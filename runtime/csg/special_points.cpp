@@ -309,4 +309,43 @@ std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
   return run(g, tlo, opt, stats, false);
 }
 
+void add_touching_crosspoints(const Geometry& g, int tlo, std::vector<SpecialPoint>& points) {
+  const TopLevelObject& t = g.tlos[tlo];
+  const double scale = t.bbox.diameter() + 1e-300;
+  const size_t n = points.size();
+  std::vector<SpecialPoint> extra;
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 p = points[k].p;
+    LocalModel lm = localize(g, g.nodes, t.node, Box::around(p, 1e-8 * scale));
+    const std::vector<int> s = lm.surfaces();
+    if (s.size() < 3) continue;
+    std::vector<int> on;  // surfaces through p
+    for (int i : s)
+      if (std::abs(g.surface(i).value(p)) <= 1e-9 * scale) on.push_back(i);
+    for (size_t i = 0; i < on.size(); ++i)
+      for (size_t j = i + 1; j < on.size(); ++j) {
+        const Vec3 ga = g.surface(on[i]).gradient(p), gb = g.surface(on[j]).gradient(p);
+        if (!(ga.cross(gb).norm() > 1e-6 * ga.norm() * gb.norm())) continue;  // colinear: no curve
+        bool known = false;
+        for (const auto* list : {&points, &extra})
+          for (const SpecialPoint& q : *list) {
+            const bool pair = (q.surfaces[0] == on[i] || q.surfaces[1] == on[i] || q.surfaces[2] == on[i]) &&
+                              (q.surfaces[0] == on[j] || q.surfaces[1] == on[j] || q.surfaces[2] == on[j]);
+            known = known || (pair && (q.p - p).norm() < 1e-9 * scale);
+          }
+        if (known) continue;
+        std::vector<Vec3> dirs = edge_directions(g, tlo, on[i], on[j], p);
+        if (dirs.empty()) continue;
+        SpecialPoint sp;
+        sp.kind = SpecialPoint::Kind::Degenerate;  // unconditional, two surfaces
+        sp.p = p;
+        sp.surfaces = {on[i], on[j], -1};
+        sp.tlo = tlo;
+        sp.tangents = std::move(dirs);
+        extra.push_back(sp);
+      }
+  }
+  for (SpecialPoint& sp : extra) points.push_back(std::move(sp));
+}
+
 }  // namespace mg::csg

@@ -106,6 +106,17 @@ bool project_to_curve(const Surface& s1, const Surface& s2, const Vec3& x, doubl
 // implicit function theorem; x''[d] is the quantity of condition (4).
 Vec3 curve_curvature(const Surface& s1, const Surface& s2, const Vec3& x);
 
+// Points where three or more surfaces meet but the crosspoint search of
+// system (1) cannot converge because two of them touch there with colinear
+// normals (section 3.3: a cylinder's end disc touching a box face at the
+// cylinder's line of contact with the box's top): at every special point
+// of tlo t, each pair of surfaces through it whose normals are not colinear
+// and whose curve lies on the boundary there (edge_directions) but has no
+// special point of that pair at p yet, gets one (kind Degenerate: an
+// unconditional start of that pair's edges), so the edge of that pair is split at p and the edges meeting there
+// share the vertex. Appended to `points` (vertex -1, merged by the caller).
+void add_touching_crosspoints(const Geometry& g, int tlo, std::vector<SpecialPoint>& points);
+
 // The root box of the bisections for tlo t: its bounding box, slightly enlarged.
 Box search_box(const Geometry& g, int tlo);
 

@@ -130,7 +130,10 @@ TEST(Degenerate, EdgeThroughATouchingPointGetsTheFacesOfBothSurfaces) {
     ++edges;
     at = next;
   }
-  EXPECT_EQ(edges, 14);  // the 12 box edges and the 2 circles of the end discs
+  // The 12 box edges, of which the top ones at x = 0 and x = 4 are split at
+  // the points (0, 1, 2), (4, 1, 2) where the end discs touch them (special
+  // points since csg::add_touching_crosspoints), and the 2 circles.
+  EXPECT_EQ(edges, 16);
 }
 
 TEST(Degenerate, ZeroVolumeBrickIsAClearError) {
