@@ -76,6 +76,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
   so.chordal_error = o.chordal_error;
+  so.surface_curvature = o.surface_curvature;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
   surface::SurfaceResult sr;
@@ -181,7 +182,8 @@ int run_csg(const Options& o, Report& rep) {
     rep.set_json("size", "{\"maxh\": " + json_number(hg) + ", \"grading\": " + json_number(o.grading) +
                              ", \"curvature_safety\": " + json_number(o.curvature_safety) +
                              ", \"chordal_error\": " + json_number(o.chordal_error) +
-                             ", \"chord_tolerance\": " + json_number(o.chordal_error * hg) + "}");
+                             ", \"chord_tolerance\": " + json_number(o.chordal_error * hg) +
+                             ", \"curvature_scope\": \"" + (o.surface_curvature ? "surface" : "point") + "\"}");
   }
   if (want_surface) {
     // an h far below the object's size: refuse with the estimate (exit 2)

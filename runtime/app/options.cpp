@@ -46,6 +46,10 @@ const char* help_text() {
       "      --chordal-error E    chordal rule: the sag h^2/(8 radius) of a mesh\n"
       "                           edge on a curved surface or edge at most E * the\n"
       "                           global h (-h), 0 turns it off [0.025]\n"
+      "      --curvature-scope S  point: the curvature rules use the curvature at\n"
+      "                           each place; surface: a surface's largest (on a\n"
+      "                           surface of bounded curvature, as Netgen on\n"
+      "                           quadrics) on all its faces [surface]\n"
       "      --optimize-steps N   mesh improvement sweeps, 0 turns it off [3]\n"
       "      --stage S            stop after points|edges|surface|volume [volume]\n"
       "      --report FILE.json   write a machine-readable report (also on failure)\n"
@@ -114,6 +118,11 @@ Options parse_options(int argc, const char* const* argv) {
     } else if (a == "--chordal-error") {
       o.chordal_error = number(a, val());
       if (!(o.chordal_error >= 0)) throw UsageError("option '--chordal-error' needs a value >= 0");
+    } else if (a == "--curvature-scope") {
+      const std::string v = val();
+      if (v == "point") o.surface_curvature = false;
+      else if (v == "surface") o.surface_curvature = true;
+      else throw UsageError("option '--curvature-scope' needs point or surface");
     } else if (a == "--optimize-steps") {
       o.optimize_steps = static_cast<int>(integer(a, val(), 0, 1000));
     } else if (a == "--stage") {

@@ -19,6 +19,7 @@ struct Options {
   double grading = 0.3;              // --grading, 0..1
   double curvature_safety = 2.0;     // --curvature-safety
   double chordal_error = 0.025;      // --chordal-error (edges::kDefaultChordalError)
+  bool surface_curvature = true;     // --curvature-scope surface (true) | point
   int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
   Stage stage = Stage::Volume;       // --stage
   // --threads and --seed: results never depend on them (no stage is

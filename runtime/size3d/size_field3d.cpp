@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <array>
 #include <limits>
 #include <unordered_map>
@@ -30,6 +31,33 @@ double box_dist(const Vec3& x, const Vec3& lo, const Vec3& hi) {
   return (x.cwiseMax(lo).cwiseMin(hi) - x).norm();
 }
 }  // namespace
+
+// Pattern search on the surface from x for a local maximum of the largest
+// principal curvature among the places where s is a face (ok(x)): the grid
+// samples pass beside the tips of an ellipsoid or an elliptic cylinder, and
+// the tip's curvature is what the radius rule must see. Steps in the tangent
+// plane, each projected back onto s; the step halves when no move gains.
+static void climb_curvature(const csg::Surface& s, Vec3& x, double& kappa, double step, double tol,
+                            const std::function<bool(const Vec3&)>& ok) {
+  for (int it = 0; it < 200 && step > tol; ++it) {
+    const Vec3 n = s.gradient(x).normalized();
+    const Vec3 a = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 t1 = n.cross(a).normalized(), t2 = n.cross(t1);
+    bool moved = false;
+    for (const Vec3& d : {t1, Vec3(-t1), t2, Vec3(-t2)}) {
+      Vec3 y = x + step * d;
+      if (!project(s, y, tol)) continue;
+      const double k = max_curvature(s, y);
+      if (k > kappa && ok(y)) {
+        x = y;
+        kappa = k;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) step *= 0.5;
+  }
+}
 
 int domain_at(const csg::Geometry& g, const Vec3& x) {
   for (size_t t = 0; t < g.tlos.size(); ++t)
@@ -61,6 +89,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   eo.curvature_safety = opt.curvature_safety;
   eo.chordal_error = opt.chordal_error;
   rules_ = edges::SizeRules::from(g, eo, scale);
+  surface_curvature_h_.assign(g.num_surfaces(), kInf);
   // Edge points with their subdivision h.
   for (const edges::Edge& e : es.edges)
     for (size_t i = 0; i < e.points.size(); ++i)
@@ -87,6 +116,16 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     // every curved surface is sampled.)
     const bool curved = surf.hessian_bound(csg::Box(lo, hi)) > 0;
     if (!curved && rules_.surface_maxh[s] >= rules_.global && dom_min >= rules_.global) continue;
+    // --curvature-scope surface: the face samples of s are kept with their
+    // curvature until the largest over the surface is known (below).
+    const bool whole = opt.surface_curvature && curved;
+    struct FaceSample {
+      Vec3 x;
+      double h, kappa;
+    };
+    std::vector<FaceSample> face_samples;
+    double best_kappa = 0;  // the most curved face sample of s
+    Vec3 best_x = Vec3::Zero();
     // Blocks of B^3 nodes whose box (padded by a cell) the surface misses
     // (sound box test: f of one sign on it) are skipped whole.
     const int B = 5;
@@ -110,15 +149,66 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           hs = std::min(hs, rules_.curvature_h(kap));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
-          if (hs >= rules_.global && dom_min >= rules_.global) continue;
+          if (!whole && hs >= rules_.global && dom_min >= rules_.global) continue;
           const Vec3 nrm = surf.gradient(x).normalized();
           const double eps = 1e-7 * scale;
           const int din = domain_at(g, x - eps * nrm), dout = domain_at(g, x + eps * nrm);
           if (din == dout) continue;  // not a face here
           hs = std::min({hs, rules_.domain_maxh[din], rules_.domain_maxh[dout]});
-          if (hs < rules_.global) add_source(x, hs);
+          if (kap > best_kappa) {
+            best_kappa = kap;
+            best_x = x;
+          }
+          if (whole)
+            face_samples.push_back({x, hs, kap});
+          else if (hs < rules_.global)
+            add_source(x, hs);
         }
         }
+    // The largest curvature of s: climbed from its most curved face sample,
+    // a source there with the rules' h (the grid may miss a tip by a cell).
+    if (curved && best_kappa > 0) {
+      const double eps = 1e-7 * scale;
+      // Within a cell of the sample, and at most 4 times its curvature: a
+      // smooth maximum (a tip), not a singular point such as a cone's apex.
+      const Vec3 x0 = best_x;
+      const double k0 = best_kappa;
+      auto is_face = [&](const Vec3& y) {
+        if ((y - x0).norm() > cell || max_curvature(surf, y) > 4 * k0) return false;
+        const Vec3 nrm = surf.gradient(y).normalized();
+        return domain_at(g, y - eps * nrm) != domain_at(g, y + eps * nrm);
+      };
+      climb_curvature(surf, best_x, best_kappa, 0.25 * cell, 1e-4 * cell, is_face);
+      double hs = std::min({rules_.global, rules_.surface_maxh[s], rules_.curvature_h(best_kappa)});
+      const Vec3 nrm = surf.gradient(best_x).normalized();
+      hs = std::min({hs, rules_.domain_maxh[domain_at(g, best_x - eps * nrm)],
+                     rules_.domain_maxh[domain_at(g, best_x + eps * nrm)]});
+      if (hs < rules_.global) add_source(best_x, hs);
+      if (whole) face_samples.push_back({best_x, kInf, best_kappa});  // its source is added
+    }
+    if (!whole || face_samples.empty()) continue;
+    // The curvature of the whole surface (Netgen 6.2's limit on a quadric):
+    // its largest over the face samples and the edge points on s, in the
+    // radius rule on every face of s. Only where the curvature over the faces stays within
+    // kSurfaceCurvatureRange of its smallest (a cone face reaching its apex,
+    // where it grows without bound, keeps the pointwise rule).
+    double kmax = 0, kmin = kInf;
+    for (const FaceSample& f : face_samples) {
+      kmax = std::max(kmax, f.kappa);
+      kmin = std::min(kmin, f.kappa);
+    }
+    for (const edges::Edge& e : es.edges)
+      if (e.surfaces[0] == s || e.surfaces[1] == s)
+        for (const Vec3& p : e.points) kmax = std::max(kmax, max_curvature(surf, p));
+    // Constant curvature (a sphere, a cylinder, a torus whose largest
+    // curvature is its tube's): the pointwise rule is the same; left to it.
+    const bool bounded = kmin > 0 && kmax <= kSurfaceCurvatureRange * kmin && kmax > 1.05 * kmin;
+    // The radius rule only: the chordal rule stays pointwise (its h at the
+    // largest curvature would refine the flatter faces for no gain).
+    const double hsurf = bounded ? 1 / (kmax * rules_.curvature_safety) : kInf;
+    if (bounded) surface_curvature_h_[s] = hsurf;
+    for (const FaceSample& f : face_samples)
+      if (std::isfinite(f.h) && std::min(f.h, hsurf) < rules_.global) add_source(f.x, std::min(f.h, hsurf));
   }
 }
 
@@ -259,7 +349,7 @@ double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) con
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
   const double kap = max_curvature(g_->surface(surface), x);
-  best = std::min(best, rules_.curvature_h(kap));
+  best = std::min({best, rules_.curvature_h(kap), surface_curvature_h_[surface]});
   return graded(x, best);
 }
 

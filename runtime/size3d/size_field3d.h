@@ -49,7 +49,17 @@ struct SizeOptions {
   // h = close_edge_factor * d, so a face strip or slab thinner than h is
   // meshed with triangles that fit across it. 0: off.
   double close_edge_factor = 1.0;
+  // Curvature scope (--curvature-scope surface): a curved surface whose
+  // curvature over its faces varies (by more than 5 %) but stays bounded
+  // (within kSurfaceCurvatureRange of its smallest) takes the radius rule's h of its largest curvature on all its
+  // faces, as Netgen 6.2 does on quadrics (the volume bar of issue 6: on an
+  // ellipsoid a pointwise rule leaves the flatter parts' sag, and with it
+  // the volume error, several times Netgen's); false: pointwise.
+  bool surface_curvature = true;
 };
+
+// See SizeOptions::surface_curvature.
+inline constexpr double kSurfaceCurvatureRange = 100;
 
 // Domain number of x: 1 + index of the first tlo containing x, 0 outside.
 int domain_at(const csg::Geometry& g, const Vec3& x);
@@ -97,6 +107,7 @@ class SizeField3d {
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;
+  std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
   double grading_ = 0.3;
   mutable std::vector<Source> src_;  // reordered by the tree build
   mutable std::vector<Node> nodes_;

@@ -53,6 +53,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, co
   zo.grading = opt.grading;
   zo.curvature_safety = opt.curvature_safety;
   zo.chordal_error = opt.chordal_error;
+  zo.surface_curvature = opt.surface_curvature;
   const size3d::SizeField3d field(g, es, zo);
   return mesh_surfaces(g, es, field, opt);
 }

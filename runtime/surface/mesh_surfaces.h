@@ -34,6 +34,7 @@ struct SurfaceOptions {
   double grading = 0.3;
   double curvature_safety = 2;
   double chordal_error = edges::kDefaultChordalError;  // size3d::SizeOptions::chordal_error
+  bool surface_curvature = true;                        // size3d::SizeOptions::surface_curvature
   int optimize_steps = 3;       // sweeps of the surface improvement (0: none)
   bool interpret = false;       // rule interpreter instead of generated matchers
   int max_class = 12;

@@ -73,8 +73,9 @@ double dist(const mg::Vec3& a, const mg::Vec3& b) {
 
 // The pipeline of runtime/app/volume_stage.cpp with the program's defaults
 // (grading 0.3, curvature safety 2, chordal error 0.025, 3 improvement
-// sweeps); chordal_error < 0: the default.
-DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h, double chordal_error = -1) {
+// sweeps, curvature scope surface); chordal_error < 0: the default;
+// scope 0: point, 1: surface, -1: the default.
+DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h, double chordal_error = -1, int scope = -1) {
   DomainVolumes out;
   const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
   mg::edges::EdgeOptions eo;
@@ -85,10 +86,12 @@ DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h, double chordal_
   mg::size3d::SizeOptions zo;
   zo.maxh = h;
   zo.chordal_error = eo.chordal_error;
+  if (scope >= 0) zo.surface_curvature = scope == 1;
   const mg::size3d::SizeField3d field(g, es, zo);
   mg::surface::SurfaceOptions so;
   so.maxh = h;
   so.chordal_error = eo.chordal_error;
+  so.surface_curvature = zo.surface_curvature;
   mg::surface::SurfaceResult sr = mg::surface::mesh_surfaces(g, es, field, so);
   EXPECT_TRUE(sr.ok) << sr.error;
   if (!sr.ok) return out;
@@ -136,9 +139,9 @@ struct Expect {
 // Returns the relative error of the first expected domain (for the
 // chordal-rule tests below).
 double expect_volumes(const std::string& name, const mg::csg::Geometry& g, double h, const std::vector<Expect>& want,
-                      double chordal_error = -1) {
+                      double chordal_error = -1, int scope = -1) {
   SCOPED_TRACE(name);
-  const DomainVolumes v = mesh_domains(g, h, chordal_error);
+  const DomainVolumes v = mesh_domains(g, h, chordal_error, scope);
   double first = 0;
   EXPECT_TRUE(v.ok);
   if (!v.ok) return 1;
@@ -191,7 +194,10 @@ TEST(DomainVolume, CutEllipsoid) {
   // V = pi a b int_{-c}^{2} (1 - z^2 / c^2) dz = pi a b [z - z^3 / (3 c^2)]_{-5}^{2}.
   const double a = 20, b = 10, c = 5;
   auto F = [&](double z) { return z - z * z * z / (3 * c * c); };
-  expect_volumes("ellipsoid.geo", file("ellipsoid.geo"), 5, {{1, kPi * a * b * (F(2) - F(-c)), Shape::Convex}});
+  // The pointwise curvature scope: the surface scope (the default) makes
+  // ~30000 tets here (SurfaceScopeEllipsoid below checks it).
+  expect_volumes("ellipsoid.geo", file("ellipsoid.geo"), 5, {{1, kPi * a * b * (F(2) - F(-c)), Shape::Convex}}, -1,
+                 0);
 }
 
 TEST(DomainVolume, Torus) {
@@ -230,29 +236,56 @@ TEST(DomainVolume, ChordalRuleConeNoWorseThanNetgen) {
   EXPECT_GT(std::abs(without), 0.00866);  // the rule makes the difference
 }
 
-// The cut ellipsoid at h 2: the rule takes the error from -1.26 % to about
-// -0.88 % (Netgen 6.2: -0.19 %, but with 23089 tets against our ~5200:
-// Netgen's curvature limit on a quadric holds on the whole surface).
-TEST(DomainVolume, ChordalRuleEllipsoid) {
+// The cut ellipsoid at h 2 with the pointwise curvature scope: the chordal
+// rule takes the error from -1.26 % (4207 tets) to about -0.88 % (~5200).
+TEST(DomainVolume, ChordalRuleEllipsoidPointScope) {
   const double a = 20, b = 10, c = 5;
   auto F = [&](double z) { return z - z * z * z / (3 * c * c); };
   const double exact = kPi * a * b * (F(2) - F(-c));
-  const double with = expect_volumes("ellipsoid.geo", file("ellipsoid.geo"), 2, {{1, exact, Shape::Convex}});
+  const double with = expect_volumes("ellipsoid.geo (point scope)", file("ellipsoid.geo"), 2,
+                                     {{1, exact, Shape::Convex}}, -1, 0);
   EXPECT_LE(std::abs(with), 0.0100);
+}
+
+// The curvature scope "surface" (size3d::SizeOptions::surface_curvature,
+// the default): the elliptic cylinder (semi-axes 6 and 3, radius 1.5 at the
+// x tips) at h 1 is no worse than Netgen 6.2 (-0.386 %, 4214 tets; ours
+// about -0.36 %, ~5200 tets), which the pointwise scope is not (-0.49 %).
+TEST(DomainVolume, SurfaceScopeEllipticCylinderNoWorseThanNetgen) {
+  const double exact = 144 * kPi;  // pi 6 3 (4 + 4)
+  const double surface = expect_volumes("elliptic_cylinder.geo", file("elliptic_cylinder.geo"), 1,
+                                        {{1, exact, Shape::Convex}}, -1, 1);
+  const double point = expect_volumes("elliptic_cylinder.geo (point scope)", file("elliptic_cylinder.geo"), 1,
+                                      {{1, exact, Shape::Convex}}, -1, 0);
+  EXPECT_LE(std::abs(surface), 0.00386);
+  EXPECT_GT(std::abs(point), 0.00386);
+}
+
+// The cut ellipsoid at h 2 with the surface scope: the tips' radius 1.25
+// sets h 0.625 on the whole ellipsoid, as in Netgen 6.2 (-0.1866 %, 23089
+// tets; ours -0.1862 %, ~30000 tets: a tie, so the bound here is 0.25 %,
+// five times below the pointwise scope's -1.26 % before the chordal rule).
+TEST(DomainVolumeSlow, SurfaceScopeEllipsoid) {
+  const double a = 20, b = 10, c = 5;
+  auto F = [&](double z) { return z - z * z * z / (3 * c * c); };
+  const double exact = kPi * a * b * (F(2) - F(-c));
+  const double with = expect_volumes("ellipsoid.geo", file("ellipsoid.geo"), 2, {{1, exact, Shape::Convex}}, -1, 1);
+  EXPECT_LE(std::abs(with), 0.0025);
 }
 
 // Netgen 6.2 at the same h (python3-netgen, default options, measured
 // 2026-12-13 beside our run of this test; relative error of the domain
 // volume, ours | Netgen, and the tet counts; ours with the chordal rule at
-// its default 0.025, before it in brackets):
+// its default 0.025 and the default curvature scope, before both in brackets):
 //   cube.geo h 4               0        (732)                  | 0        (734)
 //   cylinder_planes.geo h 4   -2.00%   (1260) [-2.98%,  588]   | -2.89%   (354)
 //   sphere r 5 h 2.5          -3.90%    (746) [-9.10%,  240]   | -8.43%   (126)
 //   ellipsoid.geo h 5         -1.64%   (2842) [-1.64%, 2878]   | -0.19% (22626: Netgen refines the tips far more)
+//     (point scope; the default surface scope: -0.186 %, 29693 tets)
 //   torus.geo h 4             -3.29%   (3336) [-3.29%, 3190]   | -8.22%  (1473)
 //   cone.geo h 4              -1.79%    (696) [-2.84%,  389]   | -3.15%   (277; "plain" written "plane" for Netgen)
 //   ball_in_block h 3, block  +0.32%   (3183) [+0.64%, 2317]   | +0.59%  (1207)
 //                      ball   -4.57%    (565) [-9.10%,  196]   | -8.41%   (126)
 // So: within the bound everywhere; better than Netgen except on the cut
-// ellipsoid (Netgen's uniform refinement to the tips' radius; see
-// ChordalRuleEllipsoid above).
+// ellipsoid with the point scope (Netgen's uniform refinement to the tips'
+// radius; the surface scope ties it, see SurfaceScopeEllipsoid above).
