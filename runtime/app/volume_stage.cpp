@@ -80,6 +80,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   zo.grading = o.grading;
   zo.curvature_safety = o.curvature_safety;
   zo.chordal_error = o.chordal_error;
+  zo.surface_curvature = o.surface_curvature;
   Progress size_stage("size field", o, "sources", &times);
   const size3d::SizeField3d field(g, es, zo);
   size_stage.done(field.num_sources());
@@ -90,6 +91,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
   so.chordal_error = o.chordal_error;
+  so.surface_curvature = o.surface_curvature;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
   Progress surf("surface", o, "triangles", &times);
