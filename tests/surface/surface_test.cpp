@@ -31,13 +31,18 @@ struct Meshed {
   SurfaceResult r;
 };
 
+// The edges of g subdivided at h (special points, then section 4's edges).
+mg::edges::EdgeSet edges_at(const mg::csg::Geometry& g, double h) {
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = h;
+  return mg::edges::find_edges(g, sp, eo);
+}
+
 Meshed mesh_geometry(mg::csg::Geometry g, double h, int optimize = 3) {
   Meshed out;
   out.g = std::move(g);
-  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(out.g);
-  mg::edges::EdgeOptions eo;
-  eo.maxh = h;
-  out.es = mg::edges::find_edges(out.g, sp, eo);
+  out.es = edges_at(out.g, h);
   mg::surface::SurfaceOptions so;
   so.maxh = h;
   so.optimize_steps = optimize;
@@ -286,10 +291,7 @@ TEST(SurfaceMesh, ProgressIsReported) {
 
 TEST(SizeField3d, GradedLipschitzAndCurvature) {
   const mg::csg::Geometry g = mg::csg::parse_file(kGeo + "ball_in_block.geo");
-  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
-  mg::edges::EdgeOptions eo;
-  eo.maxh = 4;
-  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  const mg::edges::EdgeSet es = edges_at(g, 4);
   mg::size3d::SizeOptions zo;
   zo.maxh = 4;
   zo.grading = 0.3;
@@ -330,10 +332,7 @@ TEST(SizeField3d, CurvatureOfASphere) {
 TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
   const mg::csg::Geometry g =
       mg::csg::parse_string("algebraic3d\nsolid s = orthobrick(0, 0, 0; 10, 10, 0.3);\ntlo s;\n", "slab.geo");
-  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
-  mg::edges::EdgeOptions eo;
-  eo.maxh = 2;
-  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  const mg::edges::EdgeSet es = edges_at(g, 2);
   mg::size3d::SizeOptions zo;
   zo.maxh = 2;
   const mg::size3d::SizeField3d on(g, es, zo);
@@ -359,10 +358,7 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
 TEST(SurfaceMesh, StripsFarThinnerThanHAreClosed) {
   const std::string text = "algebraic3d\nsolid s = orthobrick(0, 0, 0; 10, 10, 0.02);\ntlo s;\n";
   const mg::csg::Geometry g = mg::csg::parse_string(text, "plate.geo");
-  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
-  mg::edges::EdgeOptions eo;
-  eo.maxh = 2;
-  const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
+  const mg::edges::EdgeSet es = edges_at(g, 2);
   mg::size3d::SizeOptions zo;
   zo.maxh = 2;
   zo.close_edge_factor = 0;
