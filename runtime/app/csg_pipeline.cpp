@@ -66,19 +66,12 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
                       Report& rep) {
   auto t = std::chrono::steady_clock::now();
   Progress progress("surface", o, "triangles", &times);
-  surface::SurfaceOptions so;
+  surface::SurfaceOptions so = surface_options(o);
   const long long limit = surface_triangle_limit(g, o);
   so.progress = [&progress, limit](long long triangles) {
     progress.update(triangles);
     if (limit > 0 && triangles > limit) throw SurfaceRunaway(limit);
   };
-  so.maxh = o.maxh;
-  so.grading = o.grading;
-  so.curvature_safety = o.curvature_safety;
-  so.chordal_error = o.chordal_error;
-  so.surface_curvature = o.surface_curvature;
-  so.optimize_steps = o.optimize_steps;
-  so.interpret = o.interpret;
   surface::SurfaceResult sr;
   try {
     sr = surface::mesh_surfaces(g, es, so);

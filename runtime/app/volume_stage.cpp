@@ -61,6 +61,18 @@ void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m) {
                                                   "' is empty: its solid has no volume (no face of it was found)"));
 }
 
+surface::SurfaceOptions surface_options(const Options& o) {
+  surface::SurfaceOptions so;
+  so.maxh = o.maxh;
+  so.grading = o.grading;
+  so.curvature_safety = o.curvature_safety;
+  so.chordal_error = o.chordal_error;
+  so.surface_curvature = o.surface_curvature;
+  so.optimize_steps = o.optimize_steps;
+  so.interpret = o.interpret;
+  return so;
+}
+
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
                      Report& rep) {
   RssMarks rss;
@@ -86,14 +98,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   size_stage.done(field.num_sources());
   rss.mark("size field");
 
-  surface::SurfaceOptions so;
-  so.maxh = o.maxh;
-  so.grading = o.grading;
-  so.curvature_safety = o.curvature_safety;
-  so.chordal_error = o.chordal_error;
-  so.surface_curvature = o.surface_curvature;
-  so.optimize_steps = o.optimize_steps;
-  so.interpret = o.interpret;
+  surface::SurfaceOptions so = surface_options(o);
   Progress surf("surface", o, "triangles", &times);
   const long long limit = surface_triangle_limit(g, o);
   so.progress = [&](long long n) {

@@ -10,6 +10,7 @@
 #include "csg/geometry.h"
 #include "edges/edge.h"
 #include "mesh/mesh.h"
+#include "surface/mesh_surfaces.h"
 
 namespace mg::app {
 
@@ -23,5 +24,10 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
 // balls intersected, a box minus itself, z <= 0 and z >= 0), which would
 // otherwise give an empty mesh and exit 0.
 void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m);
+
+// The surface mesher's options from the command line (h, grading, the
+// curvature rules, improvement, interpreter): one place for --stage surface
+// and the volume stage, so both mesh the same surface.
+surface::SurfaceOptions surface_options(const Options& o);
 
 }  // namespace mg::app
