@@ -45,7 +45,7 @@ const char* help_text() {
       "      --curvature-safety S h at most radius of curvature / S [2]\n"
       "      --chordal-error E    chordal rule: the sag h^2/(8 radius) of a mesh\n"
       "                           edge on a curved surface or edge at most E * the\n"
-      "                           global h (-h), 0 turns it off [0.025]\n"
+      "                           global h (-h), 0 turns it off [0.02]\n"
       "      --curvature-scope S  point: the curvature rules use the curvature at\n"
       "                           each place; surface: a surface's largest (on a\n"
       "                           surface of bounded curvature, as Netgen on\n"

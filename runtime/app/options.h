@@ -18,7 +18,7 @@ struct Options {
   double maxh = 0;                   // -h/--maxh; 0: the geometry's size
   double grading = 0.3;              // --grading, 0..1
   double curvature_safety = 2.0;     // --curvature-safety
-  double chordal_error = 0.025;      // --chordal-error (edges::kDefaultChordalError)
+  double chordal_error = 0.02;       // --chordal-error (edges::kDefaultChordalError)
   bool surface_curvature = true;     // --curvature-scope surface (true) | point
   int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
   Stage stage = Stage::Volume;       // --stage

@@ -67,7 +67,7 @@ struct EdgeSet {
 
 // Default chordal error (SizeRules::chord_tol = chordal_error * global h, see
 // edges/subdivide.h and size3d/size_field3d.h), also `mesher --chordal-error`.
-inline constexpr double kDefaultChordalError = 0.025;
+inline constexpr double kDefaultChordalError = 0.02;
 
 struct EdgeOptions {
   double maxh = 0;               // global h; 0 = the geometry's diameter

@@ -344,11 +344,17 @@ TEST(Edges, PieceLengthsFollowH) {
         EXPECT_NEAR((e.points[i + 1] - e.points[i]).norm(), 2 * 5 * std::sin(kPi / n), 1e-4);
     }
   }
-  // A global h below the curvature limit wins.
+  // A global h below the radius rule's limit wins (the chordal rule off).
   EdgeOptions o;
   o.maxh = 1;
+  o.chordal_error = 0;
   EdgeSet es = find_edges(g, sp, o);
   for (const Edge& e : es.edges) EXPECT_EQ(static_cast<long>(e.points.size()) - 1, 31);
+  // With the default chordal rule, h <= sqrt(8 R chordal_error maxh) = 0.89.
+  o.chordal_error = kDefaultChordalError;
+  es = find_edges(g, sp, o);
+  const long nc = std::lround(2 * kPi * 5 / std::sqrt(8 * 5 * kDefaultChordalError * 1.0));
+  for (const Edge& e : es.edges) EXPECT_EQ(static_cast<long>(e.points.size()) - 1, nc);
 }
 
 TEST(Edges, VtuHasVertexAndLineCellsAndMeshHasSegments) {

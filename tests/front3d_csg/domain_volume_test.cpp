@@ -72,7 +72,7 @@ double dist(const mg::Vec3& a, const mg::Vec3& b) {
 }
 
 // The pipeline of runtime/app/volume_stage.cpp with the program's defaults
-// (grading 0.3, curvature safety 2, chordal error 0.025, 3 improvement
+// (grading 0.3, curvature safety 2, chordal error 0.02, 3 improvement
 // sweeps, curvature scope surface); chordal_error < 0: the default;
 // scope 0: point, 1: surface, -1: the default.
 DomainVolumes mesh_domains(const mg::csg::Geometry& g, double h, double chordal_error = -1, int scope = -1) {
@@ -234,6 +234,21 @@ TEST(DomainVolume, ChordalRuleConeNoWorseThanNetgen) {
                                         {{1, exact, Shape::Convex}}, 0.0);
   EXPECT_LE(std::abs(with), 0.00866);
   EXPECT_GT(std::abs(without), 0.00866);  // the rule makes the difference
+}
+
+// examples/csg/cylinder_planes.geo at its listed h 1 (R 5): Netgen 6.2 gives
+// -0.513 % (11.8k tets, 31 segments per circle, measured 2026-12-13). With a
+// chordal error of 0.025 the rule allows h 1.0 there, we also put 31
+// segments on a circle and lose -0.519 %; the default 0.02 allows 0.89
+// (35 segments) and gives about -0.41 % (13.3k tets).
+TEST(DomainVolume, ChordalRuleCylinderListedHNoWorseThanNetgen) {
+  const double exact = kPi * 25 * 20;
+  const double with = expect_volumes("cylinder_planes.geo", file("cylinder_planes.geo"), 1,
+                                     {{1, exact, Shape::Convex}});
+  const double looser = expect_volumes("cylinder_planes.geo (chordal error 0.025)", file("cylinder_planes.geo"), 1,
+                                       {{1, exact, Shape::Convex}}, 0.025);
+  EXPECT_LE(std::abs(with), 0.00513);
+  EXPECT_GT(std::abs(looser), 0.00513);  // the default's margin matters here
 }
 
 // The cut ellipsoid at h 2 with the pointwise curvature scope: the chordal

@@ -94,14 +94,14 @@ void check_rule(const std::string& name, double h, const std::string& geo, Sag s
 
 TEST(ChordalRule, SphereEdgeSags) {
   // R = 5, h = 2.5: the radius rule allows 2.5 (sag 0.156); the chordal rule
-  // with the default 0.025 gives delta = 0.0625 and h <= sqrt(40 delta) = 1.58.
+  // with the default 0.02 gives delta = 0.05 and h <= sqrt(40 delta) = 1.41.
   check_rule("sphere R 5", 2.5, "algebraic3d\nsolid s = sphere (0, 0, 0; 5);\ntlo s;\n",
              [](const mg::Vec3& x) { return 5 - std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); });
 }
 
 TEST(ChordalRule, CylinderEdgeSags) {
   // R = 5 between z = 0 and 20 (examples/csg/cylinder_planes.geo), h = 3:
-  // delta = 0.075, h <= sqrt(40 delta) = 1.73 instead of 2.5 from the radius.
+  // delta = 0.06, h <= sqrt(40 delta) = 1.55 instead of 2.5 from the radius.
   check_rule("cylinder R 5", 3,
              "algebraic3d\nsolid cyl = cylinder (0, 0, -1; 0, 0, 1; 5) and plane (0, 0, 0; 0, 0, -1)\n"
              "  and plane (0, 0, 20; 0, 0, 1);\ntlo cyl;\n",
