@@ -778,11 +778,32 @@ def goals(rows, scaled_names):
                        f"{series[-1]['tets']} tets ({max(pcpu) / min(pcpu):.2f}x spread in CPU; goal within 1.5x "
                        f"from 10k to 5M); peak memory {mem:.0f} bytes per tet at {series[-1]['tets']} tets "
                        f"(goal: at most 300 at 5M).")
-    has_5m = any("5M" in name and ok(c, "ours") for (name, h), c in by.items())
-    out.append("* Time per tet flat within 1.5x from 10k to 5M tets and at most 300 bytes per tet at 5M: "
-               + ("judge from the lines above." if has_5m else
-                  "**not met** (not measured to 5M: no 5M row has a mesh of ours in this run"
-                  + ("" if flat_any else "; no scaling series of ours either") + ")."))
+    # Judged on the series that reach 5M: CPU per tet of the whole process,
+    # smallest to largest row, and peak RSS per tet at the 5M row.
+    spreads, mems, missing = [], [], []
+    for s in scaled_names:
+        series = sorted((c["ours"] for (name, h), c in by.items() if name.startswith(s + " (") and ok(c, "ours")),
+                        key=lambda o: o["tets"])
+        five = [c["ours"] for (name, h), c in by.items() if name == f"{s} (~5M)" and ok(c, "ours")]
+        if not five or len(series) < 2:
+            missing.append(s)
+            continue
+        pcpu = [o["cpu_s"] / o["tets"] for o in series]
+        spreads.append((s, max(pcpu) / min(pcpu)))
+        mems.append((s, five[0]["peak_rss_mib"] * 2 ** 20 / five[0]["tets"], five[0]["tets"]))
+    if not spreads:
+        out.append("* Time per tet flat within 1.5x from 10k to 5M tets and at most 300 bytes per tet at 5M: "
+                   "**not met** (not measured to 5M: no 5M row has a mesh of ours in this run"
+                   + ("" if flat_any else "; no scaling series of ours either") + ").")
+    else:
+        flat = all(x <= 1.5 for _, x in spreads) and not missing
+        small = all(b <= 300 for _, b, _ in mems) and not missing
+        out.append("* Time per tet flat within 1.5x from 10k to 5M tets: " + verdict(flat) + ": CPU per tet spread "
+                   + ", ".join(f"{s} {x:.2f}x" for s, x in spreads)
+                   + (f"; no 5M row of ours for {', '.join(missing)}" if missing else "") + ".")
+        out.append("* At most 300 bytes per tet at 5M tets: " + verdict(small) + ": "
+                   + ", ".join(f"{s} {b:.0f} bytes per tet at {n} tets" for s, b, n in mems)
+                   + (f"; no 5M row of ours for {', '.join(missing)}" if missing else "") + ".")
     return "\n".join(out)
 
 
@@ -838,6 +859,89 @@ def self_test():
     return len(bad)
 
 
+NUMERIC = {"h", "wall_s", "cpu_s", "peak_rss_mib", "rss_before_mib", "min_dihedral", "max_dihedral",
+           "radius_ratio_mean", "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio",
+           "bytes_per_tet", "front_s", "improve_s"}
+INTEGER = {"reps", "tets", "points", "inverted"}
+
+
+def read_run(d):
+    """(header paragraph, rows) of an earlier run in directory d: the rows
+    from its CSV with the numbers typed back (empty cells dropped, as in a
+    row built by main), the header from the first paragraph of its .md."""
+    rows = []
+    with open(Path(d) / "compare_peers_3d.csv", newline="") as f:
+        for rec in csv.DictReader(f):
+            r = {}
+            for k, v in rec.items():
+                if v == "" or v is None:
+                    continue
+                r[k] = int(float(v)) if k in INTEGER else float(v) if k in NUMERIC else v
+            rows.append(r)
+    header = (Path(d) / "compare_peers_3d.md").read_text().split("\n\n", 1)[0]
+    return header, rows
+
+
+def row_order(name):
+    """Examples first (CASES order), then the scaled rows by geometry and size."""
+    sizes = ["10k", "100k", "1M", "5M"]
+    for i, n in enumerate(CASES):
+        if name == n:
+            return (0, i, 0)
+    for i, n in enumerate(SCALED):
+        for j, sz in enumerate(sizes):
+            if name == f"{n} (~{sz})":
+                return (1, i, j)
+    return (2, 0, 0)
+
+
+def join_runs(dirs, outdir):
+    """The markdown of several runs' rows as one table (stable within a row:
+    the tools keep their order)."""
+    headers, rows = [], []
+    for k, d in enumerate(dirs, 1):
+        hd, rr = read_run(d)
+        got = sorted({r["input"] for r in rr}, key=row_order)
+        headers.append(f"**Run {k}** ({', '.join(got)}): " + hd.replace("\n", " "))
+        rows += rr
+    seen, joined = set(), []
+    for r in sorted(rows, key=lambda r: row_order(r["input"])):  # sorted() is stable
+        key = (r["input"], r["tool"])
+        if key in seen:
+            sys.exit(f"compare_peers_3d: --join: row {r['input']} / {r['tool']} is in more than one run")
+        seen.add(key)
+        joined.append(r)
+    cmdline = "/usr/bin/python3 bench/compare_peers_3d.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
+    lines = [f"This table joins {len(dirs)} runs, made side by side on the same machine (one tool at a time in "
+             "each run, each tool single-threaded, so two tools ran at once on the 2 cores: absolute times carry "
+             "that load; compare ratios within a row, which come from one run). Joined with "
+             f"`{cmdline.strip()}`; each run's own command is in its paragraph.", ""]
+    for hd in headers:
+        lines += [hd, ""]
+    names = {r["input"] for r in joined}
+    absent = [n for n in CASES if n not in names] + \
+        [f"{n} (~{sz})" for n in SCALED for sz in ["10k", "100k", "1M", "5M"] if f"{n} (~{sz})" not in names]
+    lines += [("Rows in none of the joined runs: " + ", ".join(absent) + ".") if absent else
+              "Every row (the shipped examples and every scaled size) is in one of the joined runs; a run's "
+              "\"not selected\" line refers to that run alone.", ""]
+    md = "\n".join(lines + [markdown(joined), "", "Goals of issue 8, computed from the rows above:", "",
+                            goals(joined, list(SCALED)), ""])
+    outdir.mkdir(parents=True, exist_ok=True)
+    (outdir / "compare_peers_3d.md").write_text(md)
+    return md
+
+
+def update_readme(md):
+    readme = REPO / "bench" / "README.md"
+    text = readme.read_text()
+    if BEGIN in text and END in text:
+        pre, rest = text.split(BEGIN, 1)
+        readme.write_text(pre + BEGIN + "\n" + md + END + rest.split(END, 1)[1])
+        print(f"updated {readme}", file=sys.stderr)
+    else:
+        print(f"compare_peers_3d: no {BEGIN} ... {END} block in {readme}", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
@@ -870,6 +974,10 @@ def main():
                     help="a line to add under the table's header (e.g. why the 1M rows were not run); repeatable")
     ap.add_argument("--check-rebuild", action="store_true",
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
+    ap.add_argument("--join", nargs="+", metavar="DIR",
+                    help="mesh nothing: join the tables of earlier runs (each DIR's compare_peers_3d.csv and the "
+                         "header of its .md; runs made at the same time, e.g. the 5M rows beside the others) into "
+                         "one table and one judgement of the goals, written to OUT")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
     ap.add_argument("--self-test", action="store_true", help="check the quality code, .geo reading and .smesh writer")
     ap.add_argument("--worker", nargs=5, metavar=("TOOL", "FILE", "H", "OUT", "TMP"), help=argparse.SUPPRESS)
@@ -881,6 +989,12 @@ def main():
         return 1 if self_test() else 0
 
     outdir = Path(a.out)
+    if a.join:
+        md = join_runs(a.join, outdir)
+        if a.update_readme:
+            update_readme(md)
+        print(md)
+        return 0
     outdir.mkdir(parents=True, exist_ok=True)
     files = {n: REPO / "examples" / "csg" / f"{n}.geo" for n in CASES}
     for n, text in GENERATED.items():
@@ -1117,14 +1231,7 @@ def main():
 
     md = write_tables(final=True)
     if a.update_readme:
-        readme = REPO / "bench" / "README.md"
-        text = readme.read_text()
-        if BEGIN in text and END in text:
-            pre, rest = text.split(BEGIN, 1)
-            readme.write_text(pre + BEGIN + "\n" + md + END + rest.split(END, 1)[1])
-            print(f"updated {readme}", file=sys.stderr)
-        else:
-            print(f"compare_peers_3d: no {BEGIN} ... {END} block in {readme}", file=sys.stderr)
+        update_readme(md)
     print(md)
     return 0
 
