@@ -904,13 +904,45 @@ def join_runs(dirs, outdir):
         got = sorted({r["input"] for r in rr}, key=row_order)
         headers.append(f"**Run {k}** ({', '.join(got)}): " + hd.replace("\n", " "))
         rows += rr
-    seen, joined = set(), []
+    joined, at = [], {}
     for r in sorted(rows, key=lambda r: row_order(r["input"])):  # sorted() is stable
         key = (r["input"], r["tool"])
-        if key in seen:
-            sys.exit(f"compare_peers_3d: --join: row {r['input']} / {r['tool']} is in more than one run")
-        seen.add(key)
-        joined.append(r)
+        if key not in at:
+            at[key] = len(joined)
+            joined.append(dict(r))
+            continue
+        # The same row and tool in a later run (more repetitions of a long row):
+        # its runs join the earlier ones; the median is over all of them.
+        j = joined[at[key]]
+        if j["status"] != "ok" or r["status"] != "ok":
+            if j["status"] != "ok" and r["status"] == "ok":
+                joined[at[key]] = dict(r)
+            continue
+        if j.get("tets") != r.get("tets"):
+            if r["tool"] == "ours":  # our mesher is deterministic: another mesh means another build or input
+                sys.exit(f"compare_peers_3d: --join: {r['input']} / ours gave {j.get('tets')} and "
+                         f"{r.get('tets')} tets in two runs: not the same mesh, not joined")
+            j["label"] += f" (another run: {r.get('tets')} tets)"  # the quality columns are the first run's
+        walls = [float(x) for x in (j["wall_s_all"] + " " + r["wall_s_all"]).split()]
+        cpus = [float(x) for x in (j["cpu_s_all"] + " " + r["cpu_s_all"]).split()]
+        j.update(wall_s=statistics.median(walls), cpu_s=statistics.median(cpus), reps=len(walls),
+                 wall_s_all=" ".join(f"{x:.4f}" for x in walls), cpu_s_all=" ".join(f"{x:.4f}" for x in cpus),
+                 peak_rss_mib=max(j["peak_rss_mib"], r["peak_rss_mib"]))
+        if j.get("tets"):
+            j["bytes_per_tet"] = j["peak_rss_mib"] * 2 ** 20 / j["tets"]
+        base = re.sub(r" \(\d+ of \d+ runs: [^)]*\)", "", j["label"])
+        j["_joined"] = j.get("_joined", 1) + 1
+        j["label"] = base + f" ({len(walls)} runs, from {j['_joined']} of the joined runs)"
+    ours = {}
+    for j in joined:  # ratios from the joined medians
+        if j["tool"] == "ours" and j["status"] == "ok":
+            ours[j["input"]] = j
+    for j in joined:
+        o = ours.get(j["input"])
+        if j["tool"] != "ours" and j["status"] == "ok" and o:
+            j["ratio"] = j["wall_s"] / o["wall_s"]
+            if o.get("cpu_s") and j.get("cpu_s"):
+                j["cpu_ratio"] = j["cpu_s"] / o["cpu_s"]
     cmdline = "/usr/bin/python3 bench/compare_peers_3d.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
     lines = [f"This table joins {len(dirs)} runs, made side by side on the same machine (one tool at a time in "
              "each run, each tool single-threaded, so two tools ran at once on the 2 cores: absolute times carry "
