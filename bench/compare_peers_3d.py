@@ -915,7 +915,8 @@ def join_runs(dirs, outdir):
         # its runs join the earlier ones; the median is over all of them.
         j = joined[at[key]]
         if j["status"] != "ok" or r["status"] != "ok":
-            if j["status"] != "ok" and r["status"] == "ok":
+            # a mesh beats a failure, and a failure (timeout, error) beats "not run"
+            if j["status"] != "ok" and (r["status"] == "ok" or j["status"].startswith("not run")):
                 joined[at[key]] = dict(r)
             continue
         if j.get("tets") != r.get("tets"):
