@@ -52,16 +52,11 @@ struct Front3dSetup {
       if (fd.domain_out == 1) r = front.add(t.v[0], t.v[1], t.v[2], 1, &id);
       else if (fd.domain_in == 1) r = front.add(t.v[0], t.v[2], t.v[1], 1, &id);
       if (r != mg::front3d::Front::Add::Added) continue;
-      double lo[3], hi[3];
       const auto& v = front.face(id).v;
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = hi[k] = m.point(v[0])[k];
-        for (int i = 1; i < 3; ++i) {
-          lo[k] = std::min(lo[k], m.point(v[i])[k]);
-          hi[k] = std::max(hi[k], m.point(v[i])[k]);
-        }
-      }
-      tree.insert(id, lo, hi);
+      double x[9];
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) x[3 * i + k] = m.point(v[i])[k];
+      tree.insert_triangle(id, v.data(), x);
       faces.push_back(id);
     }
   }

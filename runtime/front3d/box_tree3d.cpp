@@ -5,10 +5,6 @@
 
 namespace mg::front3d {
 
-namespace {
-constexpr int kMaxDepth = 24;
-}
-
 BoxTree3d::BoxTree3d(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
   double c[3], r = 0;
   for (int k = 0; k < 3; ++k) {
@@ -29,18 +25,38 @@ int BoxTree3d::new_node(const double* c, double r) {
 }
 
 void BoxTree3d::insert(int id, const double* lo, const double* hi) {
+  Item item;
+  item.id = id;
+  for (int k = 0; k < 3; ++k) item.lo[k] = lo[k], item.hi[k] = hi[k];
+  std::fill(item.x, item.x + 9, 0.0);
+  std::fill(item.v, item.v + 3, -1);
+  insert_item(item);
+}
+
+void BoxTree3d::insert_triangle(int id, const std::int32_t* v, const double* x) {
+  Item item;
+  item.id = id;
+  for (int k = 0; k < 3; ++k) {
+    item.lo[k] = std::min({x[k], x[3 + k], x[6 + k]});
+    item.hi[k] = std::max({x[k], x[3 + k], x[6 + k]});
+  }
+  std::copy(x, x + 9, item.x);
+  std::copy(v, v + 3, item.v);
+  insert_item(item);
+}
+
+void BoxTree3d::insert_item(const Item& item) {
+  const int id = item.id;
+  const double* lo = item.lo;
+  const double* hi = item.hi;
   assert(id >= 0 && !contains(id));
   if (id >= static_cast<int>(where_.size())) {
     where_.resize(id + 1);
   }
-  Item item;
-  item.id = id;
   double ctr[3], ext = 0;
   for (int k = 0; k < 3; ++k) {
     ctr[k] = 0.5 * (lo[k] + hi[k]);
     ext = std::max(ext, hi[k] - lo[k]);
-    item.lo[k] = lo[k];
-    item.hi[k] = hi[k];
   }
   int node = 0;
   // Descend while the child cell (side r) still holds the box's extent and
@@ -71,6 +87,8 @@ void BoxTree3d::insert(int id, const double* lo, const double* hi) {
   Node& n = nodes_[node];
   where_[id] = {node, static_cast<int>(n.items.size())};
   n.items.push_back(item);
+  for (int k = 0; k < 3; ++k) n.fbox.push_back(float_below(lo[k]));
+  for (int k = 0; k < 3; ++k) n.fbox.push_back(float_above(hi[k]));
   for (int k = 0; k < 3; ++k) n.lo[k] = std::min(n.lo[k], lo[k]), n.hi[k] = std::max(n.hi[k], hi[k]);
   ++count_;
 }
@@ -79,8 +97,11 @@ void BoxTree3d::remove(int id) {
   assert(contains(id));
   Where w = where_[id];
   auto& items = nodes_[w.node].items;
+  auto& fbox = nodes_[w.node].fbox;
   const Item last = items.back();
   items[w.slot] = last;
+  std::copy(fbox.end() - 6, fbox.end(), fbox.begin() + 6 * static_cast<long>(w.slot));
+  fbox.resize(fbox.size() - 6);
   where_[last.id].slot = w.slot;
   items.pop_back();
   if (items.empty()) {  // the items' box only grows while items remain
@@ -92,33 +113,7 @@ void BoxTree3d::remove(int id) {
 }
 
 long long BoxTree3d::query(const double* lo, const double* hi, std::vector<int>& out) const {
-  long long visited = 0;
-  int stack[8 * kMaxDepth + 16];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    ++visited;
-    bool meets = true;
-    // Loose bounds: the cell doubled (centre +- 2r); the root also holds
-    // items outside its cell, so it is always visited.
-    if (&n != &nodes_[0])
-      for (int k = 0; k < 3 && meets; ++k)
-        meets = n.c[k] - 2 * n.r <= hi[k] && lo[k] <= n.c[k] + 2 * n.r;
-    if (!meets) continue;
-    bool scan = !n.items.empty();
-    for (int k = 0; k < 3 && scan; ++k) scan = n.lo[k] <= hi[k] && lo[k] <= n.hi[k];
-    if (scan)
-      for (const Item& it : n.items) {
-        // Branch-free: all six comparisons (most items near the query meet it).
-        const bool hit = (it.lo[0] <= hi[0]) & (lo[0] <= it.hi[0]) & (it.lo[1] <= hi[1]) &
-                         (lo[1] <= it.hi[1]) & (it.lo[2] <= hi[2]) & (lo[2] <= it.hi[2]);
-        if (hit) out.push_back(it.id);
-      }
-    for (int ch : n.child)
-      if (ch >= 0) stack[top++] = ch;
-  }
-  return visited;
+  return visit(lo, hi, [&](const Item& it) { out.push_back(it.id); });
 }
 
 }  // namespace mg::front3d

@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cassert>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace mg::front3d {
@@ -18,8 +20,22 @@ class BoxTree3d {
   // lo/hi: the region the items live in (items outside go to the root).
   BoxTree3d(const std::array<double, 3>& lo, const std::array<double, 3>& hi);
 
+  // An item: its box, and for a triangle its corners and vertex ids (the
+  // front step reads a face's geometry from here, next to the box it just
+  // tested, instead of chasing the face and its points through the mesh:
+  // issue 8, those cache misses were a third of the front's time).
+  struct Item {
+    double lo[3], hi[3];
+    double x[9];            // corners (triangles; zero for plain boxes)
+    std::int32_t v[3];      // vertex ids (triangles; -1 for plain boxes)
+    int id;
+  };
+
   // Inserts item id (>= 0, ids need not be dense but index a vector) with box.
   void insert(int id, const double* lo, const double* hi);
+  // Inserts triangle id with vertex ids v and corners x (9 doubles, the
+  // corners in order); its box is theirs.
+  void insert_triangle(int id, const std::int32_t* v, const double* x);
   void remove(int id);
   bool contains(int id) const {
     return id >= 0 && id < static_cast<int>(where_.size()) && where_[id].node >= 0;
@@ -27,20 +43,23 @@ class BoxTree3d {
   // Appends the ids whose boxes meet [lo, hi] (closed) to out; returns the
   // number of nodes visited.
   long long query(const double* lo, const double* hi, std::vector<int>& out) const;
+  // Calls visit(const Item&) for each item whose box meets [lo, hi], in the
+  // order query() appends them; returns the number of nodes visited.
+  template <class Visit>
+  long long visit(const double* lo, const double* hi, Visit&& visit) const;
   int size() const { return count_; }
 
  private:
-  // An item's box is kept beside its id in the node (the query scans a
-  // node's items contiguously instead of looking each box up by id).
-  struct Item {
-    double lo[3], hi[3];
-    int id;
-  };
+  static constexpr int kMaxDepth = 24;
   struct Node {
     double c[3];
     double r;                 // half the cell's side
     int child[8];             // -1: none
     std::vector<Item> items;
+    // The items' boxes again, as floats rounded outward, in item order: the
+    // scan reads these 24 bytes an item, and the item only on a hit (most
+    // items scanned miss the query; the items are 144 bytes).
+    std::vector<float> fbox;  // 6 per item: lo xyz, hi xyz
     double lo[3], hi[3];      // a box holding its items' boxes (empty: lo > hi)
   };
   struct Where {
@@ -50,6 +69,58 @@ class BoxTree3d {
   std::vector<Where> where_;
   int count_ = 0;
   int new_node(const double* c, double r);
+  void insert_item(const Item& item);
+  // The nearest float at most / at least x (for huge |x|, +-FLT_MAX or inf).
+  static float float_below(double x) {
+    float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
+  }
+  static float float_above(double x) {
+    float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? std::nextafter(f, HUGE_VALF) : f;
+  }
 };
+
+template <class Visit>
+long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) const {
+  constexpr int kStack = 8 * kMaxDepth + 16;  // at most 7 siblings wait per level
+  float flo[3], fhi[3];
+  for (int k = 0; k < 3; ++k) flo[k] = float_below(lo[k]), fhi[k] = float_above(hi[k]);
+  long long visited = 0;
+  int stack[kStack];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    ++visited;
+    bool meets = true;
+    // Loose bounds: the cell doubled (centre +- 2r); the root also holds
+    // items outside its cell, so it is always visited.
+    if (&n != &nodes_[0])
+      for (int k = 0; k < 3 && meets; ++k)
+        meets = n.c[k] - 2 * n.r <= hi[k] && lo[k] <= n.c[k] + 2 * n.r;
+    if (!meets) continue;
+    bool scan = !n.items.empty();
+    for (int k = 0; k < 3 && scan; ++k) scan = n.lo[k] <= hi[k] && lo[k] <= n.hi[k];
+    if (scan) {
+      const float* b = n.fbox.data();
+      const size_t count = n.items.size();
+      for (size_t i = 0; i < count; ++i, b += 6) {
+        // Branch-free: all six comparisons. Float boxes are rounded outward,
+        // the query too, so this keeps every item the exact test keeps.
+        const bool may = (b[0] <= fhi[0]) & (flo[0] <= b[3]) & (b[1] <= fhi[1]) &
+                         (flo[1] <= b[4]) & (b[2] <= fhi[2]) & (flo[2] <= b[5]);
+        if (!may) continue;
+        const Item& it = n.items[i];
+        if ((it.lo[0] <= hi[0]) & (lo[0] <= it.hi[0]) & (it.lo[1] <= hi[1]) &
+            (lo[1] <= it.hi[1]) & (it.lo[2] <= hi[2]) & (lo[2] <= it.hi[2]))
+          visit(it);
+      }
+    }
+    for (int ch : n.child)
+      if (ch >= 0) stack[top++] = ch;
+  }
+  return visited;
+}
 
 }  // namespace mg::front3d

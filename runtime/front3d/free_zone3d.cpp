@@ -79,6 +79,7 @@ void assign_hull(std::span<const double> xyz, const int* facets, int nf3, geom::
       out.hi[k] = std::max(out.hi[k], out.xyz[3 * i + k]);
     }
   }
+  out.prepare_planes();
 }
 }  // namespace
 
@@ -112,6 +113,7 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
           out.hi[k] = std::max(out.hi[k], out.xyz[3 * i + k]);
         }
       }
+      out.prepare_planes();
       return true;
     }
   }
@@ -162,6 +164,7 @@ void tet_hull(const double* a, const double* b, const double* c, const double* d
     out.lo[k] = std::min({a[k], b[k], c[k], d[k]});
     out.hi[k] = std::max({a[k], b[k], c[k], d[k]});
   }
+  out.prepare_planes();
 }
 
 geom::ConvexHull unit_tet_hull() {
@@ -200,15 +203,20 @@ bool triangle_blocks(const double* a, const double* b, const double* c,
   for (size_t i = 0; i < f.size(); i += 3) {
     const double *f0 = &hull.xyz[3 * f[i]], *f1 = &hull.xyz[3 * f[i + 1]],
                  *f2 = &hull.xyz[3 * f[i + 2]];
-    if (side(f0, f1, f2, a) >= 0 && side(f0, f1, f2, b) >= 0 && side(f0, f1, f2, c) >= 0)
-      return false;
+    auto facet_side = [&](const double* p) {
+      return same(p, f0) || same(p, f1) || same(p, f2) ? 0 : hull.side(i / 3, p);
+    };
+    if (facet_side(a) >= 0 && facet_side(b) >= 0 && facet_side(c) >= 0) return false;
   }
   // The hull on one closed side of the triangle's plane (skipped for a
   // degenerate triangle, whose "plane" would give all zeros).
   bool pos = false, neg = false;
   const size_t nv = hull.xyz.size() / 3;
+  pred::PreparedPlane plane;  // abc against every hull corner
+  pred::prepare_plane(a, b, c, plane);
   for (size_t i = 0; i < nv && !(pos && neg); ++i) {
-    const int o = side(a, b, c, &hull.xyz[3 * i]);
+    const double* x = &hull.xyz[3 * i];
+    const int o = same(x, a) || same(x, b) || same(x, c) ? 0 : pred::orient3d(plane, x);
     pos |= o > 0;
     neg |= o < 0;
   }

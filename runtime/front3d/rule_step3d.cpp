@@ -175,90 +175,101 @@ void RuleStep3d::gather(int face, double h) {
     box_lo_[k] = std::max(cube_lo_[k], rlo[k]);
     box_hi_[k] = std::min(cube_hi_[k], rhi[k]);
   }
-  found_.clear();
-  tree_visits_ += tree_.query(box_lo_, box_hi_, found_);
-
-  if (static_cast<int>(local_.size()) < m_.num_points()) local_.resize(m_.num_points(), -1);
   env_.clear(3);
   hot_faces_.clear();
   hot_points_.clear();
   env_global_.clear();
   env_face_.clear();
-  // local_[g]: -1 not seen; >= 0 its environment point; <= -2 its reference
-  // coordinates are in sref_ at slot -2 - local_[g] (a corner of a face not
-  // yet kept: each point is transformed once per step).
-  sref_.clear();
-  stouched_.clear();
-  auto ref_of = [&](Index g, double* r) {
-    const int l = local_[g];
-    const double* x = l >= 0 ? env_.x(l) : l <= -2 ? &sref_[3 * static_cast<size_t>(-2 - l)] : nullptr;
-    if (x) {
-      r[0] = x[0], r[1] = x[1], r[2] = x[2];
-      return;
+  ep_.clear();
+  fx_.clear();
+  fb_.clear();
+  // Mesh point -> local point, in a small open-addressing table (a step
+  // sees a few hundred points: it stays in L1, where a per-mesh-point array
+  // missed the caches on large meshes).
+  // A slot is empty unless its stamp is this step's (no clearing pass).
+  if (slot_key_.empty()) {
+    slot_key_.assign(1024, -1);
+    slot_val_.assign(1024, -1);
+    slot_gen_.assign(1024, 0);
+  }
+  if (++gen_ == 0) std::fill(slot_gen_.begin(), slot_gen_.end(), 0), gen_ = 1;
+  auto slot_of = [&](Index g) {
+    const size_t mask = slot_key_.size() - 1;
+    size_t i = (static_cast<std::uint32_t>(g) * 0x9E3779B1u) & mask;
+    while (slot_gen_[i] == gen_ && slot_key_[i] != g) i = (i + 1) & mask;
+    return i;
+  };
+  auto grow_table = [&] {  // keeps the load under a half
+    const size_t n = slot_key_.size() * 2;
+    slot_key_.assign(n, -1);
+    slot_val_.assign(n, -1);
+    slot_gen_.assign(n, 0);
+    for (size_t p = 0; p < env_global_.size(); ++p) {
+      const size_t i = slot_of(env_global_[p]);
+      slot_key_[i] = env_global_[p];
+      slot_val_[i] = static_cast<int>(p);
+      slot_gen_[i] = gen_;
     }
-    to_ref(m_.point(g).data(), r);
-    local_[g] = -2 - static_cast<int>(sref_.size() / 3);
-    sref_.insert(sref_.end(), r, r + 3);
-    stouched_.push_back(g);
   };
-  auto local = [&](Index g) {
-    if (local_[g] >= 0) return local_[g];
-    double r[3];
-    ref_of(g, r);
-    if (g == base[0]) r[0] = r[1] = r[2] = 0;  // exactly at the origin
-    local_[g] = env_.add_point(r);
+  // The local point of mesh point g (real x, reference r), added if new.
+  auto local = [&](Index g, const double* x, const double* r) {
+    size_t i = slot_of(g);
+    if (slot_gen_[i] == gen_) return slot_val_[i];
+    if (2 * (env_global_.size() + 1) > slot_key_.size()) {
+      grow_table();
+      i = slot_of(g);
+    }
+    const int l = env_.add_point(r);
+    slot_key_[i] = g;
+    slot_val_[i] = l;
+    slot_gen_[i] = gen_;
     env_global_.push_back(g);
-    return local_[g];
+    ep_.insert(ep_.end(), x, x + 3);
+    return l;
   };
-  auto add_face = [&](const int* ids, int id) {
+  auto add_face = [&](const int* ids, int id, const double* x, const double* lo, const double* hi) {
     env_.add_face(ids);
     env_face_.push_back(id);
+    fx_.insert(fx_.end(), x, x + 9);
+    fb_.insert(fb_.end(), lo, lo + 3);
+    fb_.insert(fb_.end(), hi, hi + 3);
   };
-  for (Index g : base) local(g);
   {
-    const int ids[3] = {0, 1, 2};
-    add_face(ids, face);
+    double x[9], br[9] = {};
+    for (int i = 0; i < 3; ++i) {
+      const double* p = m_.point(base[i]).data();
+      for (int k = 0; k < 3; ++k) x[3 * i + k] = p[k];
+      if (i > 0) to_ref(p, &br[3 * i]);  // base[0] is the origin, exactly
+    }
+    int ids[3];
+    for (int i = 0; i < 3; ++i) ids[i] = local(base[i], &x[3 * i], &br[3 * i]);
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min({x[k], x[3 + k], x[6 + k]});
+      hi[k] = std::max({x[k], x[3 + k], x[6 + k]});
+    }
+    add_face(ids, face, x, lo, hi);
   }
-  for (int id : found_) {
-    if (id == face) continue;
-    const FrontFace& ff = front_.face(id);
+  tree_visits_ += tree_.visit(box_lo_, box_hi_, [&](const BoxTree3d::Item& it) {
+    if (it.id == face) return;
     // A face whose corners all lie beyond one side of the region (by more
     // than kEps, which covers the rounding of to_ref) misses it: no
     // candidate in the region (validate checks that) can meet it.
     double r[3][3];
-    for (int i = 0; i < 3; ++i) ref_of(ff.v[i], r[i]);
-    bool misses = false;
-    for (int k = 0; k < 3 && !misses; ++k)
-      misses = (r[0][k] < region_lo_[k] - kEps && r[1][k] < region_lo_[k] - kEps &&
-                r[2][k] < region_lo_[k] - kEps) ||
-               (r[0][k] > region_hi_[k] + kEps && r[1][k] > region_hi_[k] + kEps &&
-                r[2][k] > region_hi_[k] + kEps);
-    if (misses) continue;
-    const int ids[3] = {local(ff.v[0]), local(ff.v[1]), local(ff.v[2])};
-    add_face(ids, id);
-  }
-  // The contiguous copies for validate.
-  const int np = static_cast<int>(env_global_.size()), nf = static_cast<int>(env_face_.size());
-  ep_.resize(3 * static_cast<size_t>(np));
-  for (int p = 0; p < np; ++p) {
-    const double* x = m_.point(env_global_[p]).data();
-    ep_[3 * p] = x[0], ep_[3 * p + 1] = x[1], ep_[3 * p + 2] = x[2];
-  }
-  fx_.resize(9 * static_cast<size_t>(nf));
-  fb_.resize(6 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) {
-    const int* v = env_.face(f);
-    double* fx = &fx_[9 * static_cast<size_t>(f)];
-    double* fb = &fb_[6 * static_cast<size_t>(f)];
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) fx[3 * i + k] = ep_[3 * v[i] + k];
-    for (int k = 0; k < 3; ++k) {
-      fb[k] = std::min({fx[k], fx[3 + k], fx[6 + k]});
-      fb[3 + k] = std::max({fx[k], fx[3 + k], fx[6 + k]});
+    for (int i = 0; i < 3; ++i) {
+      if (it.v[i] == base[0]) r[i][0] = r[i][1] = r[i][2] = 0;
+      else to_ref(&it.x[3 * i], r[i]);
     }
-  }
-  for (Index g : env_global_) local_[g] = -1;
-  for (Index g : stouched_) local_[g] = -1;
+    for (int k = 0; k < 3; ++k)
+      if ((r[0][k] < region_lo_[k] - kEps && r[1][k] < region_lo_[k] - kEps &&
+           r[2][k] < region_lo_[k] - kEps) ||
+          (r[0][k] > region_hi_[k] + kEps && r[1][k] > region_hi_[k] + kEps &&
+           r[2][k] > region_hi_[k] + kEps))
+        return;
+    const int ids[3] = {local(it.v[0], &it.x[0], r[0]), local(it.v[1], &it.x[3], r[1]),
+                        local(it.v[2], &it.x[6], r[2])};
+    add_face(ids, it.id, it.x, it.lo, it.hi);
+  });
   env_.finalize();
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -117,10 +118,12 @@ class RuleStep3d {
   rules::Environment env_{3};
   std::vector<Index> env_global_;   // local point -> mesh point
   std::vector<int> env_face_;       // local face -> front face
-  std::vector<int> local_;          // mesh point -> local point or -1 (see gather)
-  std::vector<double> sref_;        // reference coordinates of points seen (gather)
-  std::vector<Index> stouched_;
-  std::vector<int> found_;
+  // gather's map mesh point -> local point: open addressing, a slot in use
+  // iff its stamp is gen_.
+  std::vector<Index> slot_key_;
+  std::vector<int> slot_val_;
+  std::vector<std::uint32_t> slot_gen_;
+  std::uint32_t gen_ = 0;
   std::vector<int> hot_faces_, hot_points_;  // local ids that blocked a candidate this step
   // Per-step buffers, reused (no allocation per candidate once warm).
   std::vector<rules::Match> matches_;

@@ -54,17 +54,14 @@ class DomainMesher {
   const std::vector<char>& alive() const { return tet_alive_; }
 
  private:
+  // Front faces go into the tree with their corners (points do not move
+  // while the front runs; improvement comes after).
   void insert_tree(int f) {
     const FrontFace& ff = front_.face(f);
-    double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = hi[k] = work_.point(ff.v[0])[k];
-      for (int i = 1; i < 3; ++i) {
-        lo[k] = std::min(lo[k], work_.point(ff.v[i])[k]);
-        hi[k] = std::max(hi[k], work_.point(ff.v[i])[k]);
-      }
-    }
-    tree_.insert(f, lo, hi);
+    double x[9];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) x[3 * i + k] = work_.point(ff.v[i])[k];
+    tree_.insert_triangle(f, ff.v.data(), x);
   }
   // Toggles face (a,b,c) against the front: its reverse there is removed,
   // otherwise it is added. False if the same oriented face is already there.

@@ -288,14 +288,20 @@ ConvexHull::ConvexHull(std::span<const double> xyz_in, std::span<const int> face
       hi[k] = std::max(hi[k], xyz[3 * i + k]);
     }
   }
+  prepare_planes();
+}
+
+void ConvexHull::prepare_planes() {
+  planes.resize(facets.size() / 3);
+  for (std::size_t f = 0; f < planes.size(); ++f)
+    pred::prepare_plane(&xyz[3 * facets[3 * f]], &xyz[3 * facets[3 * f + 1]],
+                        &xyz[3 * facets[3 * f + 2]], planes[f]);
 }
 
 Location point_in_convex_hull(const double* p, const ConvexHull& hull) {
   bool zero = false;
-  const auto& f = hull.facets;
-  for (std::size_t i = 0; i < f.size(); i += 3) {
-    const int o = orient3d(&hull.xyz[3 * f[i]], &hull.xyz[3 * f[i + 1]],
-                           &hull.xyz[3 * f[i + 2]], p);
+  for (std::size_t i = 0; i < hull.planes.size(); ++i) {
+    const int o = hull.side(i, p);
     if (o > 0) return Location::Outside;  // beyond an outward facet
     if (o == 0) zero = true;
   }
@@ -334,12 +340,8 @@ bool triangle_meets_convex_hull(const double* a, const double* b, const double* 
 
   // P's facet planes: T entirely on the closed outer side.
   const auto& fc = hull.facets;
-  for (std::size_t f = 0; f < fc.size(); f += 3) {
-    const double *f0 = vert(fc[f]), *f1 = vert(fc[f + 1]), *f2 = vert(fc[f + 2]);
-    if (orient3d(f0, f1, f2, a) >= 0 && orient3d(f0, f1, f2, b) >= 0 &&
-        orient3d(f0, f1, f2, c) >= 0)
-      return false;
-  }
+  for (std::size_t f = 0; f < fc.size() / 3; ++f)
+    if (hull.side(f, a) >= 0 && hull.side(f, b) >= 0 && hull.side(f, c) >= 0) return false;
 
   // T's plane (skipped for a degenerate T, whose normal is 0).
   Projection pr;

@@ -11,10 +11,13 @@
 // vertices not collinear; polygon/polyhedron: nonempty interior.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <span>
 #include <utility>
 #include <vector>
+
+#include "geom/predicates.h"
 
 namespace mg::geom {
 
@@ -112,14 +115,22 @@ Location point_in_convex_hull(const double* p, std::span<const double> xyz,
 bool triangle_meets_convex_hull(const double* a, const double* b, const double* c,
                                 std::span<const double> xyz, std::span<const int> facets);
 
-// The same polyhedron prepared once (edge list and bounding box), for testing
-// many points/triangles against one free zone. Copies its input.
+// The same polyhedron prepared once (edge list, bounding box, facet planes),
+// for testing many points/triangles against one free zone. Copies its input.
+// Whoever fills xyz/facets directly calls prepare_planes() after.
 struct ConvexHull {
   ConvexHull(std::span<const double> xyz, std::span<const int> facets);
   std::vector<double> xyz;
   std::vector<int> facets;
   std::vector<std::pair<int, int>> edges;  // unique, i < j
   double lo[3], hi[3];                     // bounding box of the vertices
+  std::vector<pred::PreparedPlane> planes; // one per facet, in facet order
+  void prepare_planes();
+  // Sign of orient3d(facet corners, p) (> 0: p beyond facet f, f = 0, 1, ...).
+  int side(std::size_t f, const double* p) const {
+    assert(planes.size() * 3 == facets.size() && f < planes.size());
+    return pred::orient3d(planes[f], p);
+  }
 };
 Location point_in_convex_hull(const double* p, const ConvexHull& hull);
 bool triangle_meets_convex_hull(const double* a, const double* b, const double* c,

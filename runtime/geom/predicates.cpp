@@ -303,6 +303,36 @@ int orient3d(const double* a, const double* b, const double* c, const double* d)
   return orient3d_exact(a, b, c, d);
 }
 
+void prepare_plane(const double* a, const double* b, const double* c, PreparedPlane& out) {
+  double u[3], v[3];
+  for (int i = 0; i < 3; ++i) {
+    out.a[i] = a[i], out.b[i] = b[i], out.c[i] = c[i];
+    u[i] = b[i] - a[i];
+    v[i] = c[i] - a[i];
+    out.m[i] = std::max(std::fabs(u[i]), std::fabs(v[i]));
+  }
+  // det3_filter(w, u, v) = w . n with n formed as its minors are
+  // (det[w, u, v] = det[u, v, w]: the same determinant, the same bound).
+  out.n[0] = u[1] * v[2] - u[2] * v[1];
+  out.n[1] = u[2] * v[0] - u[0] * v[2];
+  out.n[2] = u[0] * v[1] - u[1] * v[0];
+}
+
+int orient3d(const PreparedPlane& pl, const double* d) {
+  const double w[3] = {d[0] - pl.a[0], d[1] - pl.a[1], d[2] - pl.a[2]};
+  const double mx = std::max(pl.m[0], std::fabs(w[0]));
+  const double my = std::max(pl.m[1], std::fabs(w[1]));
+  const double mz = std::max(pl.m[2], std::fabs(w[2]));
+  if (mx == 0 || my == 0 || mz == 0) return 0;
+  if (in_range(mx) && in_range(my) && in_range(mz)) {
+    const double det = w[0] * pl.n[0] + w[1] * pl.n[1] + w[2] * pl.n[2];
+    const double bound = 50 * kU * mx * my * mz;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return orient3d(pl.a, pl.b, pl.c, d);
+}
+
 int orient3d_vectors(const double* a0, const double* a1, const double* b0,
                      const double* b1, const double* c0, const double* c1) {
   double u[3], v[3], w[3];

@@ -36,6 +36,21 @@ int orient2d(const double* a, const double* b, const double* c);
 // (Note: this is the opposite sign of Shewchuk's orient3d.)
 int orient3d(const double* a, const double* b, const double* c, const double* d);
 
+// orient3d(a, b, c, d) for many d against one plane (a, b, c): the free-zone
+// tests ask it for every environment point against every hull facet.
+// prepare_plane keeps a, b, c and the filter's d-independent part (the
+// minors of b-a, c-a and their per-axis magnitudes); orient3d(plane, d) is
+// the same filter as orient3d's (same evaluation, same bound; the filter
+// certifies, it never guesses) and falls back to orient3d(a, b, c, d), so
+// the two return the same sign for every input.
+struct PreparedPlane {
+  double a[3], b[3], c[3];
+  double n[3];  // (b-a) x (c-a), evaluated as orient3d's filter does
+  double m[3];  // per axis max(|b-a|, |c-a|)
+};
+void prepare_plane(const double* a, const double* b, const double* c, PreparedPlane& out);
+int orient3d(const PreparedPlane& plane, const double* d);
+
 // orient2d / orient3d with Simulation of Simplicity (Edelsbrunner & Muecke
 // 1990): point with stable index i is perturbed to
 //     p_i(eps) = p_i + (eps^(2^(i*D-1)), ..., eps^(2^(i*D-D)))   (D = 2 or 3,

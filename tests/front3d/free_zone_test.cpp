@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 
@@ -269,6 +271,44 @@ TEST(BoxTree3d, QueriesMatchBruteForce) {
     EXPECT_EQ(got, want);
   }
   EXPECT_EQ(tree.size(), int(std::count(in.begin(), in.end(), 1)));
+}
+
+// Triangles carry their corners and vertex ids; the float pre-test of the
+// scan keeps boxes that touch the query exactly (closed boxes), at values
+// floats cannot represent.
+TEST(BoxTree3d, TrianglesCarryCornersAndTouchingBoxesCount) {
+  BoxTree3d tree({0, 0, 0}, {1, 1, 1});
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 1), s(0, 0.05);
+  std::vector<std::array<double, 9>> x(500);
+  for (size_t i = 0; i < x.size(); ++i) {
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) x[i][3 * c + k] = (c == 0 ? u(rng) : x[i][k] + s(rng));
+    const std::int32_t v[3] = {int(3 * i), int(3 * i + 1), int(3 * i + 2)};
+    tree.insert_triangle(int(i), v, x[i].data());
+  }
+  int touching = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    // The query box ends exactly where triangle i's box begins (in x).
+    const double lo0 = std::min({x[i][0], x[i][3], x[i][6]});
+    const double lo[3] = {lo0 - 0.01, 0, 0}, hi[3] = {lo0, 1.1, 1.1};
+    bool seen = false;
+    tree.visit(lo, hi, [&](const BoxTree3d::Item& it) {
+      if (it.id != int(i)) return;
+      seen = true;
+      for (int k = 0; k < 9; ++k) EXPECT_EQ(it.x[k], x[i][k]);
+      EXPECT_EQ(it.v[0], int(3 * i));
+      EXPECT_EQ(it.v[2], int(3 * i + 2));
+    });
+    EXPECT_TRUE(seen) << i;
+    touching += seen;
+    // One ulp short of it: not met.
+    const double hi2[3] = {std::nextafter(lo0, -1.0), 1.1, 1.1};
+    bool seen2 = false;
+    tree.visit(lo, hi2, [&](const BoxTree3d::Item& it) { seen2 |= it.id == int(i); });
+    EXPECT_FALSE(seen2) << i;
+  }
+  EXPECT_EQ(touching, 500);
 }
 
 }  // namespace

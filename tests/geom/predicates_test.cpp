@@ -460,3 +460,56 @@ TEST(Predicates, RepeatedPointsAreExactZeros) {
     ASSERT_EQ(orient3d_vectors(o, a, o, b, o, c), ref_orient3d(o, a, b, c));
   }
 }
+
+namespace {
+// orient3d against a prepared plane (a, b, c) gives orient3d(a, b, c, d) and
+// the exact reference's sign, for every kind of d: random, exactly coplanar
+// (grid points in the plane), one grid step off it, a corner of the plane's
+// triangle, and coordinates of extreme exponents.
+TEST(Predicates, PreparedPlaneMatchesOrient3d) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> pick(0, 4), small(-3, 3);
+  long long zeros = 0, checked = 0;
+  for (int it = 0; it < 3000; ++it) {
+    P3 a, b, c;
+    const int scale = it % 5 == 4 ? 900 * (it % 2 ? 1 : -1) : 0;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = grid(rng, scale, 64);
+      b[k] = grid(rng, scale, 64);
+      c[k] = grid(rng, scale, 64);
+    }
+    PreparedPlane pl;
+    prepare_plane(a.data(), b.data(), c.data(), pl);
+    for (int j = 0; j < 20; ++j) {
+      P3 d;
+      switch (pick(rng)) {
+        case 0:  // random
+          for (int k = 0; k < 3; ++k) d[k] = std::ldexp(u(rng), scale);
+          break;
+        case 1:  // a + s (b - a) + t (c - a), s, t small integers: coplanar
+        case 2: {
+          const int s = small(rng), t = small(rng);
+          for (int k = 0; k < 3; ++k) d[k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]);
+          break;
+        }
+        case 3: {  // coplanar, then one ulp off in one coordinate
+          const int s = small(rng), t = small(rng);
+          for (int k = 0; k < 3; ++k) d[k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]);
+          d[j % 3] = std::nextafter(d[j % 3], 1e308);
+          break;
+        }
+        default:  // a corner
+          d = j % 3 == 0 ? a : j % 3 == 1 ? b : c;
+      }
+      const int want = orient3d(a.data(), b.data(), c.data(), d.data());
+      ASSERT_EQ(orient3d(pl, d.data()), want) << it << " " << j;
+      ASSERT_EQ(want, ref_orient3d(a.data(), b.data(), c.data(), d.data()));
+      zeros += want == 0;
+      ++checked;
+    }
+  }
+  // The exactly coplanar cases must have happened (the test is not vacuous).
+  EXPECT_GT(zeros, checked / 5);
+}
+}  // namespace
