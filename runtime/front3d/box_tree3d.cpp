@@ -27,8 +27,7 @@ int BoxTree3d::new_node(const double* c, double r) {
 void BoxTree3d::insert(int id, const double* lo, const double* hi) {
   Item item;
   item.id = id;
-  for (int k = 0; k < 3; ++k) item.lo[k] = lo[k], item.hi[k] = hi[k];
-  std::fill(item.x, item.x + 9, 0.0);
+  for (int k = 0; k < 3; ++k) item.x[k] = lo[k], item.x[3 + k] = hi[k], item.x[6 + k] = hi[k];
   std::fill(item.v, item.v + 3, -1);
   insert_item(item);
 }
@@ -36,10 +35,6 @@ void BoxTree3d::insert(int id, const double* lo, const double* hi) {
 void BoxTree3d::insert_triangle(int id, const std::int32_t* v, const double* x) {
   Item item;
   item.id = id;
-  for (int k = 0; k < 3; ++k) {
-    item.lo[k] = std::min({x[k], x[3 + k], x[6 + k]});
-    item.hi[k] = std::max({x[k], x[3 + k], x[6 + k]});
-  }
   std::copy(x, x + 9, item.x);
   std::copy(v, v + 3, item.v);
   insert_item(item);
@@ -47,8 +42,8 @@ void BoxTree3d::insert_triangle(int id, const std::int32_t* v, const double* x) 
 
 void BoxTree3d::insert_item(const Item& item) {
   const int id = item.id;
-  const double* lo = item.lo;
-  const double* hi = item.hi;
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = item.lo(k), hi[k] = item.hi(k);
   assert(id >= 0 && !contains(id));
   if (id >= static_cast<int>(where_.size())) {
     where_.resize(id + 1);

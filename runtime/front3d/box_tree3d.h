@@ -7,6 +7,7 @@
 // items, tested before they are scanned.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -24,11 +25,13 @@ class BoxTree3d {
   // front step reads a face's geometry from here, next to the box it just
   // tested, instead of chasing the face and its points through the mesh:
   // issue 8, those cache misses were a third of the front's time).
+  // A plain box is stored as the "triangle" (lo, hi, hi): the same box.
   struct Item {
-    double lo[3], hi[3];
-    double x[9];            // corners (triangles; zero for plain boxes)
+    double x[9];            // corners
     std::int32_t v[3];      // vertex ids (triangles; -1 for plain boxes)
     int id;
+    double lo(int k) const { return std::min({x[k], x[3 + k], x[6 + k]}); }
+    double hi(int k) const { return std::max({x[k], x[3 + k], x[6 + k]}); }
   };
 
   // Inserts item id (>= 0, ids need not be dense but index a vector) with box.
@@ -56,9 +59,9 @@ class BoxTree3d {
     double r;                 // half the cell's side
     int child[8];             // -1: none
     std::vector<Item> items;
-    // The items' boxes again, as floats rounded outward, in item order: the
-    // scan reads these 24 bytes an item, and the item only on a hit (most
-    // items scanned miss the query; the items are 144 bytes).
+    // The items' boxes, as floats rounded outward, in item order: the scan
+    // reads these 24 bytes an item, and the item (88 bytes) only on a hit
+    // (most items scanned miss the query).
     std::vector<float> fbox;  // 6 per item: lo xyz, hi xyz
     double lo[3], hi[3];      // a box holding its items' boxes (empty: lo > hi)
   };
@@ -112,8 +115,8 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
                          (flo[1] <= b[4]) & (b[2] <= fhi[2]) & (flo[2] <= b[5]);
         if (!may) continue;
         const Item& it = n.items[i];
-        if ((it.lo[0] <= hi[0]) & (lo[0] <= it.hi[0]) & (it.lo[1] <= hi[1]) &
-            (lo[1] <= it.hi[1]) & (it.lo[2] <= hi[2]) & (lo[2] <= it.hi[2]))
+        if ((it.lo(0) <= hi[0]) & (lo[0] <= it.hi(0)) & (it.lo(1) <= hi[1]) &
+            (lo[1] <= it.hi(1)) & (it.lo(2) <= hi[2]) & (lo[2] <= it.hi(2)))
           visit(it);
       }
     }

@@ -95,11 +95,14 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
   if (hint && hint->n == n && !hint->facets.empty()) {
     bool ok = true;
     const auto& f = hint->facets;
-    for (size_t t = 0; t < f.size() && ok; t += 3)
+    for (size_t t = 0; t < f.size() && ok; t += 3) {
+      pred::PreparedPlane pl;  // one facet against the other corners
+      pred::prepare_plane(P(f[t]), P(f[t + 1]), P(f[t + 2]), pl);
       for (int l = 0; l < n && ok; ++l) {
         if (l == f[t] || l == f[t + 1] || l == f[t + 2]) continue;
-        ok = pred::orient3d(P(f[t]), P(f[t + 1]), P(f[t + 2]), P(l)) < 0;
+        ok = pred::orient3d(pl, P(l)) < 0;
       }
+    }
     if (ok) {
       out.xyz.clear();
       for (int i : hint->used)
@@ -125,9 +128,11 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
     for (int j = i + 1; j < n; ++j)
       for (int k = j + 1; k < n; ++k) {
         bool pos = false, neg = false, zero = false;
+        pred::PreparedPlane pl;
+        pred::prepare_plane(P(i), P(j), P(k), pl);
         for (int l = 0; l < n && !(pos && neg); ++l) {
           if (l == i || l == j || l == k) continue;
-          const int o = pred::orient3d(P(i), P(j), P(k), P(l));
+          const int o = pred::orient3d(pl, P(l));
           pos |= o > 0;
           neg |= o < 0;
           zero |= o == 0;

@@ -14,22 +14,52 @@ Front::Key Front::sorted(Index a, Index b, Index c, bool* odd) {
   return {a, b, c};
 }
 
+void Front::insert_key(const Key& k, int face) {
+  if (2 * (used_ + 1) > slots_.size()) {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    for (const Slot& s : old)
+      if (s.face >= 0) slots_[probe(s.key)] = s;
+  }
+  const size_t i = probe(k);
+  assert(slots_[i].face < 0);
+  slots_[i] = {k, face};
+  ++used_;
+}
+
+void Front::erase_key(const Key& k) {
+  const size_t mask = slots_.size() - 1;
+  size_t i = probe(k);
+  assert(slots_[i].face >= 0);
+  // Backward shift: pull later entries of the run into the hole when their
+  // home does not lie cyclically in (hole, their slot].
+  for (size_t j = (i + 1) & mask; slots_[j].face >= 0; j = (j + 1) & mask) {
+    const size_t h = home(slots_[j].key);
+    const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
+    if (stays) continue;
+    slots_[i] = slots_[j];
+    i = j;
+  }
+  slots_[i] = Slot{};
+  --used_;
+}
+
 int Front::find(Index a, Index b, Index c) const {
   bool odd;
-  auto it = by_key_.find(sorted(a, b, c, &odd));
-  if (it == by_key_.end()) return -1;
-  const FrontFace& f = faces_[static_cast<size_t>(it->second)];
+  const Slot& s = slots_[probe(sorted(a, b, c, &odd))];
+  if (s.face < 0) return -1;
+  const FrontFace& f = faces_[static_cast<size_t>(s.face)];
   bool fodd;
   sorted(f.v[0], f.v[1], f.v[2], &fodd);
-  return fodd == odd ? it->second : -1;
+  return fodd == odd ? s.face : -1;
 }
 
 Front::Add Front::add(Index a, Index b, Index c, int cls, int* id) {
   bool odd;
   const Key k = sorted(a, b, c, &odd);
-  auto it = by_key_.find(k);
-  if (it != by_key_.end()) {
-    const int g = it->second;
+  const Slot& slot = slots_[probe(k)];
+  if (slot.face >= 0) {
+    const int g = slot.face;
     const FrontFace& f = faces_[static_cast<size_t>(g)];
     bool fodd;
     sorted(f.v[0], f.v[1], f.v[2], &fodd);
@@ -51,7 +81,7 @@ Front::Add Front::add(Index a, Index b, Index c, int cls, int* id) {
     stamp_.push_back(0);
   }
   faces_[f] = {{a, b, c}, cls, true};
-  by_key_.emplace(k, f);
+  insert_key(k, f);
   ++alive_;
   requeue(f, cls);
   if (id) *id = f;
@@ -62,7 +92,7 @@ void Front::remove(int f) {
   FrontFace& ff = faces_[static_cast<size_t>(f)];
   assert(ff.alive);
   bool odd;
-  by_key_.erase(sorted(ff.v[0], ff.v[1], ff.v[2], &odd));
+  erase_key(sorted(ff.v[0], ff.v[1], ff.v[2], &odd));
   ff.alive = false;
   ++stamp_[f];  // invalidates its queue entry
   free_.push_back(f);

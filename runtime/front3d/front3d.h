@@ -9,7 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <unordered_map>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -50,20 +49,37 @@ class Front {
     Index a, b, c;
     bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c; }
   };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      std::uint64_t h = static_cast<std::uint32_t>(k.a);
-      h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
-      h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
-      return static_cast<size_t>(h ^ (h >> 29));
-    }
-  };
   // Sorted triple and the parity of the permutation that sorts (a,b,c).
   static Key sorted(Index a, Index b, Index c, bool* odd);
 
+  // The faces by sorted triple: open addressing, linear probing, deletion by
+  // backward shift (no tombstones), load at most a half. One probe is
+  // usually one cache line, where a node-based map took two or three misses
+  // on large fronts (issue 8).
+  struct Slot {
+    Key key{-1, -1, -1};
+    int face = -1;  // -1: empty
+  };
+  size_t home(const Key& k) const {
+    std::uint64_t h = static_cast<std::uint32_t>(k.a);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
+    h *= 0x9E3779B97F4A7C15ull;
+    return static_cast<size_t>(h >> 32) & (slots_.size() - 1);
+  }
+  // The slot holding k, or the empty slot where it would go.
+  size_t probe(const Key& k) const {
+    size_t i = home(k);
+    while (slots_[i].face >= 0 && !(slots_[i].key == k)) i = (i + 1) & (slots_.size() - 1);
+    return i;
+  }
+  void insert_key(const Key& k, int face);
+  void erase_key(const Key& k);
+
   std::vector<FrontFace> faces_;
   std::vector<int> free_;
-  std::unordered_map<Key, int, KeyHash> by_key_;
+  std::vector<Slot> slots_ = std::vector<Slot>(64);
+  size_t used_ = 0;
   std::vector<std::deque<int>> queue_;  // per class
   std::vector<std::uint32_t> stamp_;    // per face slot: bumped on reuse / requeue
   std::vector<std::deque<std::uint32_t>> qstamp_;

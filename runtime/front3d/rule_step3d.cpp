@@ -268,7 +268,8 @@ void RuleStep3d::gather(int face, double h) {
         return;
     const int ids[3] = {local(it.v[0], &it.x[0], r[0]), local(it.v[1], &it.x[3], r[1]),
                         local(it.v[2], &it.x[6], r[2])};
-    add_face(ids, it.id, it.x, it.lo, it.hi);
+    const double lo[3] = {it.lo(0), it.lo(1), it.lo(2)}, hi[3] = {it.hi(0), it.hi(1), it.hi(2)};
+    add_face(ids, it.id, it.x, lo, hi);
   });
   env_.finalize();
 }

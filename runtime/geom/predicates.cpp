@@ -330,7 +330,11 @@ int orient3d(const PreparedPlane& pl, const double* d) {
     if (det > bound) return 1;
     if (-det > bound) return -1;
   }
-  return orient3d(pl.a, pl.b, pl.c, d);
+  // As orient3d goes on after its filter: repeated points are exact zeros.
+  if (equal_points(pl.a, pl.b) || equal_points(pl.a, pl.c) || equal_points(pl.b, pl.c) ||
+      equal_points(pl.a, d) || equal_points(pl.b, d) || equal_points(pl.c, d))
+    return 0;
+  return orient3d_exact(pl.a, pl.b, pl.c, d);
 }
 
 int orient3d_vectors(const double* a0, const double* a1, const double* b0,

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <set>
 
@@ -229,6 +230,59 @@ TEST(Front, CancellationAndOrder) {
   EXPECT_EQ(f.size(), 2);
   EXPECT_EQ(f.find(0, 1, 2), -1);
   EXPECT_EQ(f.pop(), -1);  // a's queue entry died with it; b, c are out
+}
+
+// The face table under many adds, cancels and removes (growth and the
+// backward-shift deletion of its open addressing), against a plain map.
+TEST(Front3d, FindMatchesMapUnderChurn) {
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> pt(0, 60);
+  Front f;
+  std::map<std::array<Index, 3>, int> want;  // sorted triple -> face
+  auto key = [](Index a, Index b, Index c) {
+    std::array<Index, 3> k{a, b, c};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (int it = 0; it < 40000; ++it) {
+    Index a = pt(rng), b = pt(rng), c = pt(rng);
+    if (a == b || b == c || a == c) continue;
+    if (it % 3 == 2 && !want.empty()) {  // remove a random live face
+      auto w = want.begin();
+      std::advance(w, static_cast<long>(rng() % want.size()));
+      f.remove(w->second);
+      want.erase(w);
+      continue;
+    }
+    int id = -1;
+    const auto r = f.add(a, b, c, 1, &id);
+    auto w = want.find(key(a, b, c));
+    if (w == want.end()) {
+      ASSERT_EQ(r, Front::Add::Added);
+      want[key(a, b, c)] = id;
+    } else if (f.num_slots() > id && f.face(id).alive) {
+      ASSERT_EQ(r, Front::Add::Duplicate);  // same orientation (any rotation)
+    } else {
+      ASSERT_EQ(r, Front::Add::Cancelled);
+      want.erase(w);
+    }
+    ASSERT_EQ(f.size(), static_cast<int>(want.size()));
+  }
+  for (const auto& [k, g] : want) {
+    const auto& v = f.face(g).v;
+    EXPECT_EQ(f.find(v[0], v[1], v[2]), g);
+    EXPECT_EQ(f.find(v[1], v[2], v[0]), g);
+    EXPECT_EQ(f.find_reverse(v[0], v[1], v[2]), -1);
+  }
+  int alive = 0;
+  for (int g = 0; g < f.num_slots(); ++g)
+    if (f.face(g).alive) {
+      ++alive;
+      const auto& v = f.face(g).v;
+      EXPECT_EQ(want.at(key(v[0], v[1], v[2])), g);
+    }
+  EXPECT_EQ(alive, static_cast<int>(want.size()));
+  EXPECT_GT(alive, 100);
 }
 
 TEST(BoxTree3d, QueriesMatchBruteForce) {
