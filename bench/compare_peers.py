@@ -573,6 +573,22 @@ def peer_versions():
     return v
 
 
+def update_readme_block(name, md, tool):
+    """Replaces the text between <!-- NAME:begin --> and <!-- NAME:end --> in
+    bench/README.md by md (the --update-readme of every bench script); says
+    so, or that the block is missing, on stderr. True if it was replaced."""
+    readme = REPO / "bench" / "README.md"
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    text = readme.read_text()
+    if begin not in text or end not in text:
+        print(f"{tool}: no {begin} ... {end} block in {readme}", file=sys.stderr)
+        return False
+    pre, rest = text.split(begin, 1)
+    readme.write_text(pre + begin + "\n" + md + end + rest.split(end, 1)[1])
+    print(f"updated {readme}", file=sys.stderr)
+    return True
+
+
 def machine():
     model, mem = "?", "?"
     try:
@@ -849,16 +865,7 @@ def main():
         for r in rows:
             w.writerow(r)
     if a.update_readme:
-        readme = REPO / "bench" / "README.md"
-        text = readme.read_text()
-        begin, end = "<!-- compare_peers:begin -->", "<!-- compare_peers:end -->"
-        if begin in text and end in text:
-            pre, rest = text.split(begin, 1)
-            post = rest.split(end, 1)[1]
-            readme.write_text(pre + begin + "\n" + md + end + post)
-            print(f"updated {readme}", file=sys.stderr)
-        else:
-            print(f"compare_peers: no {begin} ... {end} block in {readme}", file=sys.stderr)
+        update_readme_block("compare_peers", md, "compare_peers")
     print(md)
     print(f"wrote {outdir / 'compare_peers.md'} and {outdir / 'compare_peers.csv'}", file=sys.stderr)
     return 0

@@ -71,7 +71,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from compare_peers import ensure_peers, machine, peer_versions, rss_now_kib, snapshot_build  # noqa: E402
+from compare_peers import (ensure_peers, machine, peer_versions, rss_now_kib, snapshot_build,  # noqa: E402
+                           update_readme_block)
 
 # h per shipped example: a few thousand tets each with Netgen (files' own -maxh apply on top).
 CASES = {
@@ -120,7 +121,6 @@ CLOSED_FORM = {
     "two_cylinders": 16000 / 3,
 }
 TOOLS = ["ours", "netgen", "gmsh-delaunay", "gmsh-hxt", "tetgen"]
-BEGIN, END = "<!-- compare_peers_3d:begin -->", "<!-- compare_peers_3d:end -->"
 
 
 # --------------------------------------------------------------------------
@@ -899,10 +899,20 @@ def join_runs(dirs, outdir):
     """The markdown of several runs' rows as one table (stable within a row:
     the tools keep their order)."""
     headers, rows = [], []
-    for k, d in enumerate(dirs, 1):
-        hd, rr = read_run(d)
+    for k, spec in enumerate(dirs, 1):
+        # DIR:tool,tool takes only those tools' rows from DIR (a run whose
+        # rows of ours a later build has replaced, say).
+        d, _, only = str(spec).partition(":")
+        hd, rr = read_run(Path(d))
+        if only:
+            keep = set(only.split(","))
+            unknown = keep - set(TOOLS)
+            if unknown:
+                sys.exit(f"compare_peers_3d: --join {spec}: unknown tools {', '.join(sorted(unknown))}")
+            rr = [r for r in rr if r["tool"] in keep]
         got = sorted({r["input"] for r in rr}, key=row_order)
-        headers.append(f"**Run {k}** ({', '.join(got)}): " + hd.replace("\n", " "))
+        taken = f"; only {', '.join(only.split(','))} taken from it" if only else ""
+        headers.append(f"**Run {k}** ({', '.join(got)}{taken}): " + hd.replace("\n", " "))
         rows += rr
     joined, at = [], {}
     for r in sorted(rows, key=lambda r: row_order(r["input"])):  # sorted() is stable
@@ -965,14 +975,7 @@ def join_runs(dirs, outdir):
 
 
 def update_readme(md):
-    readme = REPO / "bench" / "README.md"
-    text = readme.read_text()
-    if BEGIN in text and END in text:
-        pre, rest = text.split(BEGIN, 1)
-        readme.write_text(pre + BEGIN + "\n" + md + END + rest.split(END, 1)[1])
-        print(f"updated {readme}", file=sys.stderr)
-    else:
-        print(f"compare_peers_3d: no {BEGIN} ... {END} block in {readme}", file=sys.stderr)
+    update_readme_block("compare_peers_3d", md, "compare_peers_3d")
 
 
 def main():
@@ -1007,10 +1010,11 @@ def main():
                     help="a line to add under the table's header (e.g. why the 1M rows were not run); repeatable")
     ap.add_argument("--check-rebuild", action="store_true",
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
-    ap.add_argument("--join", nargs="+", metavar="DIR",
+    ap.add_argument("--join", nargs="+", metavar="DIR[:TOOLS]",
                     help="mesh nothing: join the tables of earlier runs (each DIR's compare_peers_3d.csv and the "
                          "header of its .md; runs made at the same time, e.g. the 5M rows beside the others) into "
-                         "one table and one judgement of the goals, written to OUT")
+                         "one table and one judgement of the goals, written to OUT; DIR:netgen,tetgen takes only "
+                         "those tools' rows from DIR")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
     ap.add_argument("--self-test", action="store_true", help="check the quality code, .geo reading and .smesh writer")
     ap.add_argument("--worker", nargs=5, metavar=("TOOL", "FILE", "H", "OUT", "TMP"), help=argparse.SUPPRESS)

@@ -28,11 +28,10 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from compare_peers import machine  # noqa: E402
+from compare_peers import machine, update_readme_block  # noqa: E402
 from compare_peers_3d import GENERATED, SCALED, run_measured  # noqa: E402
 
 ROWS = ["cube10", "sphere_r10"]
-BEGIN, END = "<!-- front3d_scaling:begin -->", "<!-- front3d_scaling:end -->"
 
 
 def run_once(mesher, geo, h, tmp, timeout):
@@ -137,13 +136,7 @@ def main():
         w.writeheader()
         w.writerows(rows)
     if a.update_readme:
-        readme = REPO / "bench" / "README.md"
-        t = readme.read_text()
-        if BEGIN in t and END in t:
-            pre, rest = t.split(BEGIN, 1)
-            readme.write_text(pre + BEGIN + "\n" + text + END + rest.split(END, 1)[1])
-        else:
-            print(f"front3d_scaling: no {BEGIN} block in {readme}", file=sys.stderr)
+        update_readme_block("front3d_scaling", text, "front3d_scaling")
     print(text)
     return 0
 

@@ -37,12 +37,11 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from compare_peers import machine, peer_versions, run_child, snapshot_build  # noqa: E402
+from compare_peers import machine, peer_versions, run_child, snapshot_build, update_readme_block  # noqa: E402
 
 PAPER = [("p1_cylsphere", 25.0), ("p2_tool", 20.0), ("p3_cubespheres", 8.0)]
 # sphere of radius 10: Netgen gives about 2750 / h^2 triangles
 SPHERE_H = {"10k": 0.52, "100k": 0.165, "1M": 0.052}
-BEGIN, END = "<!-- surface_vs_netgen:begin -->", "<!-- surface_vs_netgen:end -->"
 
 
 def write_sphere(path):
@@ -317,14 +316,7 @@ def main():
     (outdir / "surface_vs_netgen.md").write_text(md)
     (outdir / "surface_vs_netgen.json").write_text(json.dumps(rows, indent=1))
     if a.update_readme:
-        readme = REPO / "bench" / "README.md"
-        text = readme.read_text()
-        if BEGIN in text and END in text:
-            pre, rest = text.split(BEGIN, 1)
-            readme.write_text(pre + BEGIN + "\n" + md + END + rest.split(END, 1)[1])
-            print(f"updated {readme}", file=sys.stderr)
-        else:
-            print(f"surface_vs_netgen: no {BEGIN} ... {END} block in {readme}", file=sys.stderr)
+        update_readme_block("surface_vs_netgen", md, "surface_vs_netgen")
     print(md)
     return 0
 
