@@ -381,6 +381,46 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
       if (!inside_box(&zc[3 * k])) return blocked(kForever, reject(stats.zone_rejects, __LINE__));
   for (int e = 0; e < c.ntets; ++e)
     tet_hull(X(c.tets[e][0]), X(c.tets[e][1]), X(c.tets[e][2]), X(c.tets[e][3]), tet_hulls_[e]);
+  // The faces and points that blocked earlier candidates of this step,
+  // against the new tets alone, before the zone hulls are built (the dear
+  // part): a third of all rejections is a front triangle in a new tet, and
+  // mostly by the same few. Any blocker found is a true one; the answer of
+  // validate does not depend on the order of its tests.
+  for (int lf : hot_faces_) {
+    const double* a = &fx_[9 * static_cast<size_t>(lf)];
+    for (int e = 0; e < c.ntets; ++e)
+      if (triangle_blocks(a, a + 3, a + 6, tets[e]))
+        return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
+  }
+  for (int lp : hot_points_) {
+    const double* x = &ep_[3 * static_cast<size_t>(lp)];
+    const Index g = env_global_[lp];
+    for (int e = 0; e < c.ntets; ++e) {
+      bool vertex = false;
+      for (long v : c.tets[e]) vertex |= v == g;
+      if (!vertex && point_blocks(x, tets[e]))
+        return blocked(point_face(lp), reject(stats.real_rejects, __LINE__));
+    }
+  }
+  // Every front triangle against the new tets, also before the zone hulls.
+  {
+    double tlo[3] = {1e300, 1e300, 1e300}, thi[3] = {-1e300, -1e300, -1e300};
+    for (int e = 0; e < c.ntets; ++e)
+      for (int k = 0; k < 3; ++k) tlo[k] = std::min(tlo[k], tets[e].lo[k]), thi[k] = std::max(thi[k], tets[e].hi[k]);
+    for (int lf = 0; lf < env_.nfaces(); ++lf) {
+      const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+      bool apart = false;
+      for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] <= tlo[k] || thi[k] <= fb[k];
+      if (apart) continue;
+      const double* a = &fx_[9 * static_cast<size_t>(lf)];
+      for (int e = 0; e < c.ntets; ++e)
+        if (triangle_blocks(a, a + 3, a + 6, tets[e])) {
+          if (hot_faces_.size() < 8 && std::find(hot_faces_.begin(), hot_faces_.end(), lf) == hot_faces_.end())
+            hot_faces_.push_back(lf);
+          return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
+        }
+    }
+  }
   const geom::ConvexHull* zones = zone_hulls_.data();
   for (int z = 0; z < nzones; ++z) {
     const int b = rule->zone_first[z], e = rule->zone_first[z + 1];
@@ -441,9 +481,7 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     const double* cc = a + 6;
     for (int z = 0; z < nzones; ++z)
       if (triangle_blocks(a, b, cc, zones[z])) return blocked(env_face_[lf], reject(stats.zone_rejects, __LINE__));
-    for (int e = 0; e < c.ntets; ++e)
-      if (!covered[e] && triangle_blocks(a, b, cc, tets[e])) return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
-    return true;
+    return true;  // (the tets were tested above)
   };
   // The faces and points that blocked earlier candidates of this step are
   // tried first: candidates of one base are mostly blocked by the same few.
