@@ -1,5 +1,7 @@
 #include "rules/environment.h"
 
+#include <cstddef>
+
 namespace mg::rules {
 
 void Environment::clear(int dim) {
@@ -30,25 +32,30 @@ void Environment::finalize() {
   for (int v : face_) ++first_[v + 1];
   for (int p = 0; p < np; ++p) first_[p + 1] += first_[p];
   incident_.resize(face_.size());
-  std::vector<int> fill(first_.begin(), first_.end() - 1);
+  fill_.assign(first_.begin(), first_.end() - 1);  // a member: no allocation per step
   const int nf = nfaces();
-  for (int f = 0; f < nf; ++f)
+  bool repeated = false;
+  for (int f = 0; f < nf; ++f) {
+    const int* v = &face_[static_cast<size_t>(f) * dim_];
     for (int i = 0; i < dim_; ++i) {
       // A face listing a point twice is degenerate; record it once.
-      const int v = face_[f * dim_ + i];
       bool seen = false;
-      for (int j = 0; j < i; ++j) seen |= face_[f * dim_ + j] == v;
-      if (!seen) incident_[fill[v]++] = f;
+      for (int j = 0; j < i; ++j) seen |= v[j] == v[i];
+      if (!seen) incident_[fill_[v[i]]++] = f;
+      repeated |= seen;
     }
-  // Shrink the lists of points that appeared twice in one face.
-  int w = 0;
-  for (int p = 0; p < np; ++p) {
-    const int b = first_[p], e = fill[p];
-    first_[p] = w;
-    for (int k = b; k < e; ++k) incident_[w++] = incident_[k];
   }
-  first_[np] = w;
-  incident_.resize(w);
+  if (repeated) {
+    // Shrink the lists of points that appeared twice in one face.
+    int w = 0;
+    for (int p = 0; p < np; ++p) {
+      const int b = first_[p], e = fill_[p];
+      first_[p] = w;
+      for (int k = b; k < e; ++k) incident_[w++] = incident_[k];
+    }
+    first_[np] = w;
+    incident_.resize(w);
+  }
   finalized_ = true;
 }
 

@@ -47,6 +47,7 @@ class Environment {
   std::vector<int> face_;
   std::vector<int> first_;
   std::vector<int> incident_;
+  std::vector<int> fill_;  // finalize's cursors
 };
 
 }  // namespace mg::rules
