@@ -22,9 +22,10 @@ struct Options {
   bool surface_curvature = true;     // --curvature-scope surface (true) | point
   int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
   Stage stage = Stage::Volume;       // --stage
-  // --threads and --seed: results never depend on them (no stage is
-  // threaded or randomised yet; a stage that becomes so must keep its
-  // output identical for every value).
+  // --threads and --seed: results never depend on them (the volume front
+  // meshes domains side by side and takes them in domain order; nothing is
+  // randomised yet; a stage that becomes threaded or randomised must keep
+  // its output identical for every value).
   int threads = 1;                   // --threads
   unsigned seed = 1;                 // --seed
   long long max_front_steps = 0;     // --max-front-steps, 0: automatic

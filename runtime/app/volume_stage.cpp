@@ -153,6 +153,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   front3d::VolumeOptions vo;
   vo.interpret = o.interpret;
   vo.max_steps = o.max_front_steps;  // 0: the front's own limit from the expected tet count
+  vo.threads = o.threads;            // domains side by side; the mesh is the same
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);

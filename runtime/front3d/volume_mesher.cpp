@@ -5,9 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 
 #include "front3d/cavity_fill.h"
@@ -52,6 +55,8 @@ class DomainMesher {
   bool run(std::string& error, Vec3& where);
   const std::vector<std::array<Index, 4>>& tets() const { return tets_; }
   const std::vector<char>& alive() const { return tet_alive_; }
+  std::vector<std::array<Index, 4>> take_tets() { return std::move(tets_); }
+  std::vector<char> take_alive() { return std::move(tet_alive_); }
 
  private:
   // Front faces go into the tree with their corners (points do not move
@@ -480,6 +485,100 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
 
 }  // namespace
 
+namespace {
+
+// One domain's run: its own copy of the surface points (new points are
+// appended to it), its counters, and on success its tets.
+struct DomainRun {
+  int domain = 0;
+  Mesh work{3};
+  Index n0 = 0;
+  VolumeStats stats;
+  bool ok = false;
+  std::string error;
+  Vec3 where{0, 0, 0};
+  std::vector<std::array<Index, 4>> tets;
+  std::vector<char> alive;
+};
+
+// Only the first nsurf points of m (the surface's) are copied: a domain's
+// run never sees another's points, whatever the order domains finish in.
+void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOptions& opt,
+                DomainRun& r) {
+  r.work.reserve_points(nsurf);
+  for (Index i = 0; i < nsurf; ++i) r.work.add_point(m.point(i));
+  r.n0 = r.work.num_points();
+  DomainMesher dm(r.work, r.domain, h, opt, r.stats);
+  for (const Triangle& t : m.triangles()) {
+    const FaceDescriptor& fd = m.face_descriptor(t.face);
+    if (fd.domain_in == fd.domain_out) continue;  // no side is domain k's inside
+    if (fd.domain_out == r.domain) dm.add_boundary(t.v[0], t.v[1], t.v[2]);
+    if (fd.domain_in == r.domain) dm.add_boundary(t.v[0], t.v[2], t.v[1]);
+  }
+  r.ok = dm.run(r.error, r.where);
+  if (r.ok) {
+    r.tets = dm.take_tets();
+    r.alive = dm.take_alive();
+  }
+}
+
+// Counters of one domain added to those of the domains before it.
+void accumulate(VolumeStats& to, const VolumeStats& d) {
+  to.steps += d.steps;
+  to.applied += d.applied;
+  to.class_raises += d.class_raises;
+  to.repairs += d.repairs;
+  to.removed_tets += d.removed_tets;
+  to.cavity_fills += d.cavity_fills;
+  to.tets += d.tets;
+  to.points += d.points;
+  to.highest_class = std::max(to.highest_class, d.highest_class);
+  to.max_front = std::max(to.max_front, d.max_front);
+  StepStats& s = to.step;
+  const StepStats& e = d.step;
+  s.tree_visits += e.tree_visits;
+  s.gathered += e.gathered;
+  s.matches += e.matches;
+  s.zone_rejects += e.zone_rejects;
+  s.real_rejects += e.real_rejects;
+  s.quality_rejects += e.quality_rejects;
+  s.max_env_points = std::max(s.max_env_points, e.max_env_points);
+  s.fallbacks += e.fallbacks;
+  s.cached_rejects += e.cached_rejects;
+}
+
+// Appends domain run r's new points (those its live tets use, in the order
+// of first use) and live tets to m.
+void append_domain(Mesh& m, const DomainRun& r, VolumeResult& res) {
+  std::vector<Index> renum(static_cast<size_t>(r.work.num_points() - r.n0), -1);
+  // Exact sizes (no doubling: the tets are most of the mesh's memory).
+  long long live = 0;
+  for (char a : r.alive) live += a;
+  m.reserve_tets(m.num_tets() + static_cast<Index>(live));
+  m.reserve_points(m.num_points() + (r.work.num_points() - r.n0));
+  long long count = 0;
+  for (size_t t = 0; t < r.tets.size(); ++t) {
+    if (!r.alive[t]) continue;
+    Tet tet;
+    tet.domain = r.domain;
+    for (int i = 0; i < 4; ++i) {
+      Index v = r.tets[t][i];
+      if (v >= r.n0) {
+        Index& n = renum[v - r.n0];
+        if (n < 0) n = m.add_point(r.work.point(v)), ++res.stats.points;
+        v = n;
+      }
+      tet.v[i] = v;
+    }
+    m.add_tet(tet);
+    ++count;
+  }
+  res.domains.push_back(r.domain);
+  res.tets_per_domain.push_back(count);
+}
+
+}  // namespace
+
 VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt_in) {
   VolumeResult res;
   VolumeOptions opt = opt_in;
@@ -495,54 +594,75 @@ VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt
     if (fd.domain_in > 0) domains.insert(fd.domain_in);
     if (fd.domain_out > 0) domains.insert(fd.domain_out);
   }
-  for (int k : domains) {
-    Mesh work(3);
-    work.reserve_points(m.num_points());
-    for (const Vec3& p : m.points()) work.add_point(p);
-    const Index n0 = work.num_points();
-    const long long tets_before = res.stats.tets;
-    DomainMesher dm(work, k, h, opt, res.stats);
-    for (const Triangle& t : m.triangles()) {
-      const FaceDescriptor& fd = m.face_descriptor(t.face);
-      if (fd.domain_in == fd.domain_out) continue;  // no side is domain k's inside
-      if (fd.domain_out == k) dm.add_boundary(t.v[0], t.v[1], t.v[2]);
-      if (fd.domain_in == k) dm.add_boundary(t.v[0], t.v[2], t.v[1]);
+  // Domains are independent (each has its own copy of the surface points),
+  // so with threads > 1 they run side by side; the results are then taken
+  // in domain order, exactly as one thread makes them: the mesh does not
+  // depend on the thread count. A failure ends the run at that domain, as
+  // it does with one thread (later domains' results are dropped).
+  const std::vector<int> order(domains.begin(), domains.end());
+  const Index nsurf = m.num_points();
+  const int nd = static_cast<int>(order.size());
+  const int threads = std::max(1, std::min(opt.threads, nd));
+  std::vector<DomainRun> runs(static_cast<size_t>(nd));
+  for (int i = 0; i < nd; ++i) runs[i].domain = order[i];
+  // Progress counts the tets of all domains: those finished before (one
+  // thread) or all running ones (several), each reported every ~1000 tets.
+  std::vector<long long> shown(static_cast<size_t>(nd), 0);
+  std::mutex progress_mu;
+  auto options_for = [&](int i) {
+    VolumeOptions o = opt;
+    if (opt.progress)
+      o.progress = [&, i](long long n) {
+        std::lock_guard<std::mutex> lock(progress_mu);
+        shown[i] = n;
+        long long total = 0;
+        for (long long v : shown) total += v;
+        opt.progress(total);
+      };
+    return o;
+  };
+  auto finish = [&](int i) {  // takes run i into the result; false ends
+    DomainRun& r = runs[i];
+    VolumeStats st = r.stats;
+    if (!r.ok) {
+      st.tets = 0;  // the failed domain leaves no tets
+      accumulate(res.stats, st);
+      res.error = r.error;
+      res.where = r.where;
+      res.domain = r.domain;
+      return false;
     }
-    std::string err;
-    Vec3 where{0, 0, 0};
-    if (!dm.run(err, where)) {
-      res.error = err;
-      res.where = where;
-      res.domain = k;
-      res.stats.tets = tets_before;
-      return res;
+    st.points = 0;  // counted by append_domain
+    accumulate(res.stats, st);
+    append_domain(m, r, res);
+    r = DomainRun{};  // its memory goes back now
+    return true;
+  };
+  if (threads == 1) {
+    for (int i = 0; i < nd; ++i) {
+      run_domain(m, nsurf, h, options_for(i), runs[i]);
+      if (!finish(i)) return res;
     }
-    // Append the used new points and the tets.
-    std::vector<Index> renum(static_cast<size_t>(work.num_points()) - n0, -1);
-    // Exact sizes (no doubling: the tets are most of the mesh's memory).
-    long long live = 0;
-    for (char a : dm.alive()) live += a;
-    m.reserve_tets(m.num_tets() + static_cast<Index>(live));
-    m.reserve_points(m.num_points() + (work.num_points() - n0));
-    long long count = 0;
-    for (size_t t = 0; t < dm.tets().size(); ++t) {
-      if (!dm.alive()[t]) continue;
-      Tet tet;
-      tet.domain = k;
-      for (int i = 0; i < 4; ++i) {
-        Index v = dm.tets()[t][i];
-        if (v >= n0) {
-          Index& r = renum[v - n0];
-          if (r < 0) r = m.add_point(work.point(v)), ++res.stats.points;
-          v = r;
+  } else {
+    if (m.num_points() > 0) h(m.point(0));  // a lazily built size field builds here, on one thread
+    std::atomic<int> next{0}, first_failed{nd};
+    auto worker = [&] {
+      for (int i; (i = next.fetch_add(1)) < nd;) {
+        if (i > first_failed.load()) continue;  // one thread would not get here
+        run_domain(m, nsurf, h, options_for(i), runs[i]);
+        if (!runs[i].ok) {
+          int f = first_failed.load();
+          while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+          }
         }
-        tet.v[i] = v;
       }
-      m.add_tet(tet);
-      ++count;
-    }
-    res.domains.push_back(k);
-    res.tets_per_domain.push_back(count);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    for (int i = 0; i < nd; ++i)
+      if (!finish(i)) return res;
   }
   res.ok = true;
   return res;

@@ -39,7 +39,10 @@ struct VolumeOptions {
   // star (cavity_fill.h, grow_star_fill).
   size_t max_grow_tets = 64;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
-  std::function<void(long long tets)> progress;  // every ~1000 tets
+  // Domains meshed side by side (the mesh is the same for any count). The
+  // size field must then allow concurrent calls after a first one.
+  int threads = 1;
+  std::function<void(long long tets)> progress;  // every ~1000 tets (one call at a time)
 };
 
 struct VolumeStats {

@@ -1,10 +1,11 @@
 // Determinism (issue 9): the same input and options give byte-identical
 // output files across runs and across --threads values. Every shipped
 // example is meshed three times (--threads 1, again --threads 1, --threads
-// 2): .in2d examples by the whole plane pipeline, .geo examples to the last
-// CSG stage that exists (edges). The mesh files must be equal byte for byte;
-// the JSON reports too, except the timing lines (keys containing "time" or
-// "timing") and the echo of the option "threads".
+// 2): .in2d examples by the whole plane pipeline, .geo examples to the
+// edge stage, and a two-domain .geo through the volume stage (whose domains
+// --threads 2 meshes side by side). The mesh files must be equal byte for
+// byte; the JSON reports too, except the measured lines (keys containing
+// "time" or "timing", and "memory") and the echo of the option "threads".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,10 +30,10 @@ std::string bytes(const fs::path& p) {
   return ss.str();
 }
 
-// The report without its timing lines ("timings_s": {...}, "time_total_s")
-// and the echo of --threads.
+// The report without its measured lines ("timings_s": {...}, "time_total_s",
+// "memory": {...}) and the echo of --threads.
 std::string without_timings(const std::string& json) {
-  static const std::regex timing("^\\s*\"([a-z_ ]*tim(e|ing)[a-z_ ]*|threads)\":.*$");
+  static const std::regex timing("^\\s*\"([a-z_ ]*tim(e|ing)[a-z_ ]*|threads|memory)\":.*$");
   std::istringstream in(json);
   std::string line, out;
   while (std::getline(in, line))
@@ -75,7 +76,7 @@ void expect_deterministic(const fs::path& input, const std::string& args, const 
 
 TEST(Determinism, TimingLinesAreTheOnlyOnesDropped) {
   const std::string r = "{\n  \"points\": 5,\n  \"timings_s\": {\"read\": 0.1},\n  \"ok\": true,\n"
-                        "  \"threads\": 2,\n  \"time_total_s\": 0.2\n}\n";
+                        "  \"threads\": 2,\n  \"time_total_s\": 0.2,\n  \"memory\": {\"peak_rss_bytes\": 7}\n}\n";
   EXPECT_EQ(without_timings(r), "{\n  \"points\": 5,\n  \"ok\": true,\n}\n");
 }
 
@@ -89,6 +90,12 @@ TEST(Determinism, CsgEdgeStageGivesIdenticalFiles) {
   const std::vector<fs::path> in = examples("csg", ".geo");
   ASSERT_GE(in.size(), 8u);
   for (const fs::path& p : in) expect_deterministic(p, "--stage edges", {".vtu"});
+}
+
+// Two domains (the ball and the block around it): --threads 2 meshes them
+// side by side and must give the mesh of one thread.
+TEST(Determinism, CsgVolumeOfTwoDomainsIsTheSameForAnyThreadCount) {
+  expect_deterministic(kSrc + "/examples/csg/ball_in_block.geo", "-h 3", {".vol"});
 }
 
 }  // namespace
