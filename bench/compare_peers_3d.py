@@ -901,8 +901,13 @@ def join_runs(dirs, outdir):
     headers, rows = [], []
     for k, spec in enumerate(dirs, 1):
         # DIR:tool,tool takes only those tools' rows from DIR (a run whose
-        # rows of ours a later build has replaced, say).
-        d, _, only = str(spec).partition(":")
+        # rows of ours a later build has replaced, say); DIR@word,word (or
+        # DIR:tools@words) only the rows whose name contains one of the words.
+        spec = str(spec)
+        spec_rows = ""
+        if "@" in spec:
+            spec, spec_rows = spec.rsplit("@", 1)
+        d, _, only = spec.partition(":")
         hd, rr = read_run(Path(d))
         if only:
             keep = set(only.split(","))
@@ -910,8 +915,17 @@ def join_runs(dirs, outdir):
             if unknown:
                 sys.exit(f"compare_peers_3d: --join {spec}: unknown tools {', '.join(sorted(unknown))}")
             rr = [r for r in rr if r["tool"] in keep]
+        if spec_rows:
+            words = spec_rows.split(",")
+            rr = [r for r in rr if any(w in r["input"] for w in words)]
+        if not rr:
+            sys.exit(f"compare_peers_3d: --join {spec}{'@' + spec_rows if spec_rows else ''}: no rows taken")
         got = sorted({r["input"] for r in rr}, key=row_order)
-        taken = f"; only {', '.join(only.split(','))} taken from it" if only else ""
+        taken = ""
+        if only or spec_rows:
+            taken = "; only " + (", ".join(only.split(",")) if only else "every tool") + \
+                (f" in the rows with {' or '.join(repr(w) for w in spec_rows.split(','))}" if spec_rows else "") + \
+                " taken from it"
         headers.append(f"**Run {k}** ({', '.join(got)}{taken}): " + hd.replace("\n", " "))
         rows += rr
     joined, at = [], {}
@@ -1010,11 +1024,11 @@ def main():
                     help="a line to add under the table's header (e.g. why the 1M rows were not run); repeatable")
     ap.add_argument("--check-rebuild", action="store_true",
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
-    ap.add_argument("--join", nargs="+", metavar="DIR[:TOOLS]",
+    ap.add_argument("--join", nargs="+", metavar="DIR[:TOOLS][@ROWS]",
                     help="mesh nothing: join the tables of earlier runs (each DIR's compare_peers_3d.csv and the "
                          "header of its .md; runs made at the same time, e.g. the 5M rows beside the others) into "
                          "one table and one judgement of the goals, written to OUT; DIR:netgen,tetgen takes only "
-                         "those tools' rows from DIR")
+                         "those tools' rows from DIR, DIR@1M only the rows whose name contains 1M")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
     ap.add_argument("--self-test", action="store_true", help="check the quality code, .geo reading and .smesh writer")
     ap.add_argument("--worker", nargs=5, metavar=("TOOL", "FILE", "H", "OUT", "TMP"), help=argparse.SUPPRESS)
