@@ -21,10 +21,10 @@ class BoxTree3d {
   // lo/hi: the region the items live in (items outside go to the root).
   BoxTree3d(const std::array<double, 3>& lo, const std::array<double, 3>& hi);
 
-  // An item: its box, and for a triangle its corners and vertex ids (the
-  // front step reads a face's geometry from here, next to the box it just
-  // tested, instead of chasing the face and its points through the mesh:
-  // issue 8, those cache misses were a third of the front's time).
+  // An item: a triangle's corners and vertex ids, its box derived from the
+  // corners (the front step reads a face's geometry from here, next to the
+  // box it just tested, instead of chasing the face and its points through
+  // the mesh: issue 8, those cache misses were a third of the front's time).
   // A plain box is stored as the "triangle" (lo, hi, hi): the same box.
   struct Item {
     double x[9];            // corners

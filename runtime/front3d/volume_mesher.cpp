@@ -1,11 +1,11 @@
 #include "front3d/volume_mesher.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <atomic>
 #include <map>
 #include <mutex>
 #include <set>
@@ -53,8 +53,6 @@ class DomainMesher {
   }
 
   bool run(std::string& error, Vec3& where);
-  const std::vector<std::array<Index, 4>>& tets() const { return tets_; }
-  const std::vector<char>& alive() const { return tet_alive_; }
   std::vector<std::array<Index, 4>> take_tets() { return std::move(tets_); }
   std::vector<char> take_alive() { return std::move(tet_alive_); }
 
