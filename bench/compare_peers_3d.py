@@ -8,6 +8,7 @@
     /usr/bin/python3 bench/compare_peers_3d.py --sizes 10k --tool-timeout ours=120,netgen=300 --deadline 20:15
     /usr/bin/python3 bench/compare_peers_3d.py --check-rebuild       # Gmsh rebuild volumes vs closed forms
     /usr/bin/python3 bench/compare_peers_3d.py --self-test           # quality code, .geo reader, .smesh
+    /usr/bin/python3 bench/compare_peers_3d.py OUT --join DIR... OLD.md --update-readme   # join runs (bench/join_3d.py)
 
 Rows: every shipped examples/csg/*.geo at the h in CASES, then a cube, a
 sphere and the paper's p3 at h giving about 10k and 100k tets (SCALED; 1M
@@ -53,7 +54,6 @@ integrates coarsely).
 
 import argparse
 import ast
-import csv
 import datetime
 import json
 import math
@@ -855,137 +855,10 @@ def self_test():
             r = run_tetgen(sm, 0.5, 60)
             check(f"tetgen on the corner tet's surface: {r.get('tets')} tets, volume {r.get('volume')}",
                   r["status"] == "ok" and abs(r["volume"] - 1 / 6) < 1e-12)
+    import join_3d
+    join_3d.self_test(check)
     print(f"{len(bad)} failed" if bad else "all passed")
     return len(bad)
-
-
-NUMERIC = {"h", "wall_s", "cpu_s", "peak_rss_mib", "rss_before_mib", "min_dihedral", "max_dihedral",
-           "radius_ratio_mean", "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio",
-           "bytes_per_tet", "front_s", "improve_s"}
-INTEGER = {"reps", "tets", "points", "inverted"}
-
-
-def read_run(d):
-    """(header paragraph, rows) of an earlier run in directory d: the rows
-    from its CSV with the numbers typed back (empty cells dropped, as in a
-    row built by main), the header from the first paragraph of its .md."""
-    rows = []
-    with open(Path(d) / "compare_peers_3d.csv", newline="") as f:
-        for rec in csv.DictReader(f):
-            r = {}
-            for k, v in rec.items():
-                if v == "" or v is None:
-                    continue
-                r[k] = int(float(v)) if k in INTEGER else float(v) if k in NUMERIC else v
-            rows.append(r)
-    header = (Path(d) / "compare_peers_3d.md").read_text().split("\n\n", 1)[0]
-    return header, rows
-
-
-def row_order(name):
-    """Examples first (CASES order), then the scaled rows by geometry and size."""
-    sizes = ["10k", "100k", "1M", "5M"]
-    for i, n in enumerate(CASES):
-        if name == n:
-            return (0, i, 0)
-    for i, n in enumerate(SCALED):
-        for j, sz in enumerate(sizes):
-            if name == f"{n} (~{sz})":
-                return (1, i, j)
-    return (2, 0, 0)
-
-
-def join_runs(dirs, outdir):
-    """The markdown of several runs' rows as one table (stable within a row:
-    the tools keep their order)."""
-    headers, rows = [], []
-    for k, spec in enumerate(dirs, 1):
-        # DIR:tool,tool takes only those tools' rows from DIR (a run whose
-        # rows of ours a later build has replaced, say); DIR@word,word (or
-        # DIR:tools@words) only the rows whose name contains one of the words.
-        spec = str(spec)
-        spec_rows = ""
-        if "@" in spec:
-            spec, spec_rows = spec.rsplit("@", 1)
-        d, _, only = spec.partition(":")
-        hd, rr = read_run(Path(d))
-        if only:
-            keep = set(only.split(","))
-            unknown = keep - set(TOOLS)
-            if unknown:
-                sys.exit(f"compare_peers_3d: --join {spec}: unknown tools {', '.join(sorted(unknown))}")
-            rr = [r for r in rr if r["tool"] in keep]
-        if spec_rows:
-            words = spec_rows.split(",")
-            rr = [r for r in rr if any(w in r["input"] for w in words)]
-        if not rr:
-            sys.exit(f"compare_peers_3d: --join {spec}{'@' + spec_rows if spec_rows else ''}: no rows taken")
-        got = sorted({r["input"] for r in rr}, key=row_order)
-        taken = ""
-        if only or spec_rows:
-            taken = "; only " + (", ".join(only.split(",")) if only else "every tool") + \
-                (f" in the rows with {' or '.join(repr(w) for w in spec_rows.split(','))}" if spec_rows else "") + \
-                " taken from it"
-        headers.append(f"**Run {k}** ({', '.join(got)}{taken}): " + hd.replace("\n", " "))
-        rows += rr
-    joined, at = [], {}
-    for r in sorted(rows, key=lambda r: row_order(r["input"])):  # sorted() is stable
-        key = (r["input"], r["tool"])
-        if key not in at:
-            at[key] = len(joined)
-            joined.append(dict(r))
-            continue
-        # The same row and tool in a later run (more repetitions of a long row):
-        # its runs join the earlier ones; the median is over all of them.
-        j = joined[at[key]]
-        if j["status"] != "ok" or r["status"] != "ok":
-            # a mesh beats a failure, and a failure (timeout, error) beats "not run"
-            if j["status"] != "ok" and (r["status"] == "ok" or j["status"].startswith("not run")):
-                joined[at[key]] = dict(r)
-            continue
-        if j.get("tets") != r.get("tets"):
-            if r["tool"] == "ours":  # our mesher is deterministic: another mesh means another build or input
-                sys.exit(f"compare_peers_3d: --join: {r['input']} / ours gave {j.get('tets')} and "
-                         f"{r.get('tets')} tets in two runs: not the same mesh, not joined")
-            j["label"] += f" (another run: {r.get('tets')} tets)"  # the quality columns are the first run's
-        walls = [float(x) for x in (j["wall_s_all"] + " " + r["wall_s_all"]).split()]
-        cpus = [float(x) for x in (j["cpu_s_all"] + " " + r["cpu_s_all"]).split()]
-        j.update(wall_s=statistics.median(walls), cpu_s=statistics.median(cpus), reps=len(walls),
-                 wall_s_all=" ".join(f"{x:.4f}" for x in walls), cpu_s_all=" ".join(f"{x:.4f}" for x in cpus),
-                 peak_rss_mib=max(j["peak_rss_mib"], r["peak_rss_mib"]))
-        if j.get("tets"):
-            j["bytes_per_tet"] = j["peak_rss_mib"] * 2 ** 20 / j["tets"]
-        base = re.sub(r" \(\d+ of \d+ runs: [^)]*\)", "", j["label"])
-        j["_joined"] = j.get("_joined", 1) + 1
-        j["label"] = base + f" ({len(walls)} runs, from {j['_joined']} of the joined runs)"
-    ours = {}
-    for j in joined:  # ratios from the joined medians
-        if j["tool"] == "ours" and j["status"] == "ok":
-            ours[j["input"]] = j
-    for j in joined:
-        o = ours.get(j["input"])
-        if j["tool"] != "ours" and j["status"] == "ok" and o:
-            j["ratio"] = j["wall_s"] / o["wall_s"]
-            if o.get("cpu_s") and j.get("cpu_s"):
-                j["cpu_ratio"] = j["cpu_s"] / o["cpu_s"]
-    cmdline = "/usr/bin/python3 bench/compare_peers_3d.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
-    lines = [f"This table joins {len(dirs)} runs, made side by side on the same machine (one tool at a time in "
-             "each run, each tool single-threaded, so two tools ran at once on the 2 cores: absolute times carry "
-             "that load; compare ratios within a row, which come from one run). Joined with "
-             f"`{cmdline.strip()}`; each run's own command is in its paragraph.", ""]
-    for hd in headers:
-        lines += [hd, ""]
-    names = {r["input"] for r in joined}
-    absent = [n for n in CASES if n not in names] + \
-        [f"{n} (~{sz})" for n in SCALED for sz in ["10k", "100k", "1M", "5M"] if f"{n} (~{sz})" not in names]
-    lines += [("Rows in none of the joined runs: " + ", ".join(absent) + ".") if absent else
-              "Every row (the shipped examples and every scaled size) is in one of the joined runs; a run's "
-              "\"not selected\" line refers to that run alone.", ""]
-    md = "\n".join(lines + [markdown(joined), "", "Goals of issue 8, computed from the rows above:", "",
-                            goals(joined, list(SCALED)), ""])
-    outdir.mkdir(parents=True, exist_ok=True)
-    (outdir / "compare_peers_3d.md").write_text(md)
-    return md
 
 
 def update_readme(md):
@@ -1026,7 +899,8 @@ def main():
                     help="only compare the Gmsh (OpenCASCADE) rebuild's volume with the closed forms")
     ap.add_argument("--join", nargs="+", metavar="DIR[:TOOLS][@ROWS]",
                     help="mesh nothing: join the tables of earlier runs (each DIR's compare_peers_3d.csv and the "
-                         "header of its .md; runs made at the same time, e.g. the 5M rows beside the others) into "
+                         "header of its .md, or a markdown FILE with a table of this script, whose rows are "
+                         "medians; runs made at the same time, e.g. the 5M rows beside the others) into "
                          "one table and one judgement of the goals, written to OUT; DIR:netgen,tetgen takes only "
                          "those tools' rows from DIR, DIR@1M only the rows whose name contains 1M")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
@@ -1041,7 +915,8 @@ def main():
 
     outdir = Path(a.out)
     if a.join:
-        md = join_runs(a.join, outdir)
+        from join_3d import join_runs
+        md = join_runs(a.join, outdir, sys.argv[1:])
         if a.update_readme:
             update_readme(md)
         print(md)
@@ -1165,14 +1040,8 @@ def main():
         md = "\n".join(lines + ["", markdown(rows), "", "Goals of issue 8, computed from the rows above:", "",
                                 goals(rows, list(SCALED)), ""])
         (outdir / "compare_peers_3d.md").write_text(md)
-        cols = ["input", "h", "tool", "label", "status", "reps", "wall_s", "cpu_s", "peak_rss_mib",
-                "rss_before_mib", "tets", "points", "min_dihedral", "max_dihedral", "radius_ratio_mean",
-                "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio", "bytes_per_tet",
-                "front_s", "improve_s", "inverted", "wall_s_all", "cpu_s_all"]
-        with open(outdir / "compare_peers_3d.csv", "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
-            w.writeheader()
-            w.writerows(rows)
+        from join_3d import write_csv
+        write_csv(outdir / "compare_peers_3d.csv", rows)
         return md
 
     with tempfile.TemporaryDirectory(prefix="compare_peers_3d_") as tmp:
@@ -1269,6 +1138,8 @@ def main():
                     if all("volume front" in t for t in tm):
                         row["front_s"] = statistics.median(t["volume front"] for t in tm)
                         row["improve_s"] = statistics.median(t.get("volume improve", 0) for t in tm)
+                        row["front_s_all"] = " ".join(f"{t['volume front']:.4f}" for t in tm)
+                        row["improve_s_all"] = " ".join(f"{t.get('volume improve', 0):.4f}" for t in tm)
                         row["label"] += f" (volume front {fmt_t(row['front_s'])} s, improve {fmt_t(row['improve_s'])} s)"
                 elif ours:
                     row["ratio"] = row["wall_s"] / ours["wall_s"]
