@@ -911,6 +911,11 @@ def main():
         worker(a.worker[0], a.worker[1], float(a.worker[2]), a.worker[3], a.worker[4])
         return 0
     if a.self_test:
+        try:
+            import numpy  # noqa: F401
+        except ImportError:
+            print("compare_peers_3d: --self-test needs numpy (python3-numpy): skipped")
+            return 77  # ctest's SKIP_RETURN_CODE
         return 1 if self_test() else 0
 
     outdir = Path(a.out)
