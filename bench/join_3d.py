@@ -133,6 +133,7 @@ def parse_table(md):
 
 def _rows_named(paragraph):
     """The row names a joined table's run paragraph lists: "(a, b; only ...): Measured ..."."""
+    paragraph = re.sub(r"^(\(from the table in `[^`]*`, medians only\) |\[[^\]]*\] )+", "", paragraph)
     m = re.search(r"\(([^:]*?)\): ", paragraph)
     return m.group(1).split("; only")[0].split(", ") if m else []
 
