@@ -30,13 +30,17 @@
 #      input), memory blow-up or sanitizer report fails the step (the
 #      reproducer is kept under $MESHER_FUZZ_ARTIFACTS, default
 #      build-fuzz/artifacts, and becomes a case in tests/hostile/).
+#   4. tsan: build-tsan (-O1 -g -fsanitize=thread, mesher only) meshes three
+#      multi-domain inputs with --threads 1 and 2 (the threaded path of
+#      the volume front): no ThreadSanitizer report, and the same .vol.
 # Prints one summary line per step (wall and user CPU seconds) and exits
 # non-zero if any failed.
 #
 # Environment:
 #   MESHER_SKIP_ROBUSTNESS=1   skip everything (local runs only: when CI=true
 #                              it is ignored, .ci/run always runs this)
-#   MESHER_SKIP_ASAN=1, MESHER_SKIP_FUZZ=1   skip steps 1+2 or 3 (not in CI)
+#   MESHER_SKIP_ASAN=1, MESHER_SKIP_FUZZ=1, MESHER_SKIP_TSAN=1
+#                              skip steps 1+2, 3 or 4 (not in CI)
 #   MESHER_FUZZ_RUNS=N         inputs per fuzz target (default 20000)
 #   MESHER_CSG_STAGE=S         last stage for the .geo examples (default edges)
 #   MESHER_ASAN_FOLDERS="a b"  test folders for step 1, MESHER_SKIP_EXAMPLES=1
@@ -52,10 +56,11 @@ if ! $in_ci && [ "${MESHER_SKIP_ROBUSTNESS:-0}" = "1" ]; then
   echo "robustness: skipped (MESHER_SKIP_ROBUSTNESS=1)"
   exit 0
 fi
-skip_asan=false skip_fuzz=false
+skip_asan=false skip_fuzz=false skip_tsan=false
 if ! $in_ci; then
   [ "${MESHER_SKIP_ASAN:-0}" = "1" ] && skip_asan=true
   [ "${MESHER_SKIP_FUZZ:-0}" = "1" ] && skip_fuzz=true
+  [ "${MESHER_SKIP_TSAN:-0}" = "1" ] && skip_tsan=true
 fi
 runs=${MESHER_FUZZ_RUNS:-20000}
 csg_stage=${MESHER_CSG_STAGE:-edges}
@@ -263,6 +268,53 @@ else
     fi
   else
     finish fuzz FAILED "(could not build the fuzz targets)"
+  fi
+fi
+
+# --- 4. tsan job ---------------------------------------------------------------
+# The volume front meshes domains on threads (--threads): build-tsan
+# (RelWithDebInfo at -O1, -fsanitize=thread) meshes the multi-domain inputs
+# with --threads 2, which must exit 0 with no race report and write the same
+# .vol, byte for byte, as --threads 1 of the same build.
+if $skip_tsan; then
+  summary+=("robustness: tsan: skipped (MESHER_SKIP_TSAN=1)")
+else
+  begin "tsan: build-tsan, multi-domain volumes with --threads 2"
+  out=$(mktemp -d "${TMPDIR:-/tmp}/mesher_tsan.XXXXXX")
+  bad=()
+  tsan_runs=(
+    "examples/csg/ball_in_block.geo -h 3"
+    "tests/hostile/degenerate/boxes_edge_two_domains.geo -h 0.5"
+    "tests/hostile/degenerate/tangent_spheres_two_domains.geo -h 0.5"
+  )
+  if cmake -S . -B build-tsan "${gen[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fsanitize=thread" \
+       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DMESHER_BUILD_TESTS=OFF -DMESHER_BUILD_BENCH=OFF >/dev/null &&
+     cmake --build build-tsan -j2 --target mesher; then
+    for run in "${tsan_runs[@]}"; do
+      read -r -a argv <<<"$run"
+      base=$(basename "${argv[0]}")
+      for t in 1 2; do
+        if ! TSAN_OPTIONS=halt_on_error=1:exitcode=66 timeout 600 build-tsan/bin/mesher "${argv[@]}" \
+             --threads $t -o "$out/$base.t$t.vol" -q >"$out/$base.t$t.log" 2>&1; then
+          bad+=("$base --threads $t")
+          echo "robustness: build-tsan/bin/mesher $run --threads $t failed:"
+          tail -n 60 "$out/$base.t$t.log"
+        fi
+      done
+      if [ -f "$out/$base.t1.vol" ] && [ -f "$out/$base.t2.vol" ] && ! cmp -s "$out/$base.t1.vol" "$out/$base.t2.vol"; then
+        bad+=("$base: --threads 2 wrote another mesh than --threads 1")
+        echo "robustness: $run: the meshes of --threads 1 and 2 differ"
+      fi
+    done
+  else
+    bad+=("(could not build build-tsan)")
+  fi
+  rm -rf "$out"
+  if [ ${#bad[@]} -eq 0 ]; then
+    finish tsan ok "(${#tsan_runs[@]} inputs, --threads 1 and 2: no race report, the same .vol)"
+  else
+    finish tsan FAILED "(${bad[*]})"
   fi
 fi
 
