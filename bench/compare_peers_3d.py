@@ -53,6 +53,7 @@ integrates coarsely).
 """
 
 import argparse
+import csv
 import ast
 import datetime
 import json
@@ -121,6 +122,13 @@ CLOSED_FORM = {
     "two_cylinders": 16000 / 3,
 }
 TOOLS = ["ours", "netgen", "gmsh-delaunay", "gmsh-hxt", "tetgen"]
+# The columns of a run's CSV (bench/join_3d.py reads them back; "_all": every
+# run's value; median_only: a row of a markdown source, its median alone).
+CSV_COLS = ["input", "h", "tool", "label", "status", "reps", "wall_s", "cpu_s", "peak_rss_mib",
+            "rss_before_mib", "tets", "points", "min_dihedral", "max_dihedral", "radius_ratio_mean",
+            "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio", "bytes_per_tet",
+            "front_s", "improve_s", "inverted", "wall_s_all", "cpu_s_all", "front_s_all", "improve_s_all",
+            "median_only"]
 
 
 # --------------------------------------------------------------------------
@@ -672,6 +680,13 @@ def run_tetgen(smesh, h, timeout):
 # --------------------------------------------------------------------------
 # table
 
+def write_csv(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=CSV_COLS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+
 def fmt_t(v):
     return "—" if v is None else (f"{v:.3g}" if v < 100 else f"{v:.0f}")
 
@@ -1045,7 +1060,6 @@ def main():
         md = "\n".join(lines + ["", markdown(rows), "", "Goals of issue 8, computed from the rows above:", "",
                                 goals(rows, list(SCALED)), ""])
         (outdir / "compare_peers_3d.md").write_text(md)
-        from join_3d import write_csv
         write_csv(outdir / "compare_peers_3d.csv", rows)
         return md
 

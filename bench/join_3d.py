@@ -21,29 +21,17 @@ import statistics
 import sys
 from pathlib import Path
 
-from compare_peers_3d import CASES, SCALED, TOOLS, fmt_t, goals, markdown
+from compare_peers_3d import CASES, SCALED, TOOLS, fmt_t, goals, markdown, write_csv
 
 NUMERIC = {"h", "wall_s", "cpu_s", "peak_rss_mib", "rss_before_mib", "min_dihedral", "max_dihedral",
            "radius_ratio_mean", "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio",
            "bytes_per_tet", "front_s", "improve_s"}
 INTEGER = {"reps", "tets", "points", "inverted", "median_only"}
-CSV_COLS = ["input", "h", "tool", "label", "status", "reps", "wall_s", "cpu_s", "peak_rss_mib",
-            "rss_before_mib", "tets", "points", "min_dihedral", "max_dihedral", "radius_ratio_mean",
-            "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio", "bytes_per_tet",
-            "front_s", "improve_s", "inverted", "wall_s_all", "cpu_s_all", "front_s_all", "improve_s_all",
-            "median_only"]
 LABEL_TOOL = [("ours", "ours"), ("Netgen 6.2", "netgen"), ("Gmsh 4.8 Delaunay", "gmsh-delaunay"),
               ("Gmsh 4.8 HXT", "gmsh-hxt"), ("tetgen", "tetgen")]
 RE_FEWER = re.compile(r" \((\d+) of \d+ runs: [^)]*\)")
 RE_JOINED = re.compile(r" \((\d+) runs, from \d+ of the joined runs[^)]*\)")
 RE_STAGES = re.compile(r" \(volume front ([0-9.e+]+) s, improve ([0-9.e+]+) s\)")
-
-
-def write_csv(path, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=CSV_COLS, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
 
 
 def read_run(d):
