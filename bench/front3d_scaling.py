@@ -29,7 +29,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from compare_peers import machine, update_readme_block  # noqa: E402
-from compare_peers_3d import GENERATED, SCALED, run_measured  # noqa: E402
+from peers3d.cases import GENERATED, SCALED  # noqa: E402
+from peers3d.measure import run_measured  # noqa: E402
 
 ROWS = ["cube10", "sphere_r10"]
 

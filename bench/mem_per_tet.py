@@ -24,7 +24,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from compare_peers_3d import GENERATED, SCALED  # noqa: E402
+from peers3d.cases import GENERATED, SCALED  # noqa: E402
 
 
 def run(mesher, geo, h, tmp, timeout):

@@ -1,8 +1,9 @@
 # Script-driven tests (included from tests/CMakeLists.txt).
 
 # The 3D benchmark harness's own checks (bench/compare_peers_3d.py
-# --self-test: its quality code, .geo reader, .smesh writer and the join's
-# markdown reader and combining rules); seconds, no meshing. Skipped (77)
+# --self-test: its quality code, .geo reader, .smesh writer, the join's
+# markdown reader and combining rules, and that bench/'s Python modules
+# import each other without a cycle); seconds, no meshing. Skipped (77)
 # without numpy.
 find_program(MESHER_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(MESHER_PYTHON3)

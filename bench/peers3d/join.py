@@ -14,109 +14,16 @@ since neither the old median nor the new runs alone would be what the table
 claims.
 """
 
-import csv
 import re
 import shlex
 import statistics
 import sys
 from pathlib import Path
 
-from compare_peers_3d import CASES, SCALED, TOOLS, fmt_t, goals, markdown, write_csv
-
-NUMERIC = {"h", "wall_s", "cpu_s", "peak_rss_mib", "rss_before_mib", "min_dihedral", "max_dihedral",
-           "radius_ratio_mean", "pct_below_20", "volume", "exact_volume", "volume_error", "ratio", "cpu_ratio",
-           "bytes_per_tet", "front_s", "improve_s"}
-INTEGER = {"reps", "tets", "points", "inverted", "median_only"}
-LABEL_TOOL = [("ours", "ours"), ("Netgen 6.2", "netgen"), ("Gmsh 4.8 Delaunay", "gmsh-delaunay"),
-              ("Gmsh 4.8 HXT", "gmsh-hxt"), ("tetgen", "tetgen")]
-RE_FEWER = re.compile(r" \((\d+) of \d+ runs: [^)]*\)")
-RE_JOINED = re.compile(r" \((\d+) runs, from \d+ of the joined runs[^)]*\)")
-RE_STAGES = re.compile(r" \(volume front ([0-9.e+]+) s, improve ([0-9.e+]+) s\)")
-
-
-def read_run(d):
-    """(header paragraphs, rows) of an earlier run in directory d: the rows
-    from its CSV with the numbers typed back (empty cells dropped, as in a
-    row built by main), the header from the first paragraph of its .md (a
-    joined table's directory: its run paragraphs)."""
-    rows = []
-    with open(Path(d) / "compare_peers_3d.csv", newline="") as f:
-        for rec in csv.DictReader(f):
-            r = {}
-            for k, v in rec.items():
-                if v == "" or v is None:
-                    continue
-                r[k] = int(float(v)) if k in INTEGER else float(v) if k in NUMERIC else v
-            rows.append(r)
-    md = (Path(d) / "compare_peers_3d.md").read_text()
-    runs = [p for p in md.split("\n\n") if p.startswith("**Run ")]
-    return (runs if runs else [md.split("\n\n", 1)[0]]), rows
-
-
-def _num(cell):
-    return None if cell in ("", "—") else float(cell)
-
-
-def parse_table(md):
-    """(header paragraphs, rows) of a markdown table this script wrote (a
-    run's .md or a joined block): see the module's comment for what a row
-    of medians can be joined with."""
-    m = re.search(r"<!-- compare_peers_3d:begin -->\n(.*?)<!-- compare_peers_3d:end -->", md, re.S)
-    if m:
-        md = m.group(1)
-    paras = md.strip().split("\n\n")
-    runs = [p for p in paras if p.startswith("**Run ")]
-    run_reps = None
-    if not runs:  # a single run: its header gives the repetitions of an unlabelled row
-        runs = [paras[0]]
-        got = re.search(r"Median of (\d+) runs? per row", paras[0])
-        run_reps = int(got.group(1)) if got else None
-    rows = []
-    lines = md.splitlines()
-    try:
-        start = next(i for i, ln in enumerate(lines) if ln.startswith("| input | h | tool |"))
-    except StopIteration:
-        sys.exit("compare_peers_3d: --join: no table of compare_peers_3d.py in the markdown source")
-    for ln in lines[start + 2:]:
-        if not ln.startswith("| "):
-            break
-        c = [x.strip() for x in ln.strip()[2:-2].split(" | ")]
-        label = c[2]
-        tool = next((t for prefix, t in LABEL_TOOL if label.startswith(prefix)), None)
-        if tool is None:
-            sys.exit(f"compare_peers_3d: --join: row '{c[0]}': unknown tool in label '{label}'")
-        r = {"input": c[0], "h": float(c[1]), "tool": tool, "label": label}
-        try:
-            wall = float(c[3])
-        except ValueError:  # timeout, error, not run
-            r["status"] = c[3]
-            rows.append(r)
-            continue
-        mem = re.match(r"([0-9.]+)(?: \(([0-9.]+) before\))?$", c[5])
-        r.update(status="ok", wall_s=wall, cpu_s=_num(c[4]), peak_rss_mib=float(mem.group(1)),
-                 tets=int(c[6]), min_dihedral=float(c[8]), max_dihedral=float(c[9]),
-                 radius_ratio_mean=float(c[10]), pct_below_20=float(c[11]),
-                 volume_error=None if c[12] == "—" else float(c[12].rstrip(" %")) / 100)
-        if mem.group(2):
-            r["rss_before_mib"] = float(mem.group(2))
-        r["bytes_per_tet"] = r["peak_rss_mib"] * 2 ** 20 / r["tets"]
-        st = RE_STAGES.search(label)
-        if st:
-            r["front_s"], r["improve_s"] = float(st.group(1)), float(st.group(2))
-        fewer, joined = RE_FEWER.search(label), RE_JOINED.search(label)
-        reps = int(fewer.group(1)) if fewer else int(joined.group(1)) if joined else run_reps
-        r["reps"] = reps
-        if reps == 1:
-            r["wall_s_all"] = repr(wall)
-            if r["cpu_s"] is not None:
-                r["cpu_s_all"] = repr(r["cpu_s"])
-            for k in ("front_s", "improve_s"):
-                if k in r:
-                    r[k + "_all"] = repr(r[k])
-        else:
-            r["median_only"] = 1
-        rows.append(r)
-    return runs, rows
+from peers3d.cases import CASES, SCALED, SIZES, TOOLS
+from peers3d.goals import goals
+from peers3d.runcsv import read_run, write_csv
+from peers3d.table import RE_FEWER, RE_STAGES, fmt_t, markdown, parse_table
 
 
 def _rows_named(paragraph):
@@ -128,12 +35,11 @@ def _rows_named(paragraph):
 
 def row_order(name):
     """Examples first (CASES order), then the scaled rows by geometry and size."""
-    sizes = ["10k", "100k", "1M", "5M"]
     for i, n in enumerate(CASES):
         if name == n:
             return (0, i, 0)
     for i, n in enumerate(SCALED):
-        for j, sz in enumerate(sizes):
+        for j, sz in enumerate(SIZES):
             if name == f"{n} (~{sz})":
                 return (1, i, j)
     return (2, 0, 0)
@@ -259,7 +165,7 @@ def join_runs(specs, outdir, argv):
         lines += [f"**Run {k}** " + hd, ""]
     names = {r["input"] for r in joined}
     absent = [n for n in CASES if n not in names] + \
-        [f"{n} (~{sz})" for n in SCALED for sz in ["10k", "100k", "1M", "5M"] if f"{n} (~{sz})" not in names]
+        [f"{n} (~{sz})" for n in SCALED for sz in SIZES if f"{n} (~{sz})" not in names]
     lines += [("Rows in none of the joined runs: " + ", ".join(absent) + ".") if absent else
               "Every row (the shipped examples and every scaled size) is in one of the joined runs; a run's "
               "\"not selected\" line refers to that run alone.", ""]
@@ -269,42 +175,3 @@ def join_runs(specs, outdir, argv):
     (outdir / "compare_peers_3d.md").write_text(md)
     write_csv(outdir / "compare_peers_3d.csv", joined)
     return md
-
-
-def self_test(check):
-    """The markdown reader against the writer: a table written by markdown()
-    reads back to the same numbers, with the runs a label states."""
-    rows = [{"input": "cube10 (~5M)", "h": 0.115, "tool": "ours", "status": "ok",
-             "label": "ours (1 of 3 runs: first over 400 s) (volume front 778 s, improve 89.8 s)",
-             "wall_s": 873.2, "cpu_s": 838.4, "peak_rss_mib": 1095.2, "tets": 4916151, "min_dihedral": 24.12,
-             "max_dihedral": 154.0, "radius_ratio_mean": 0.8741, "pct_below_20": 0.0, "volume_error": 1e-7},
-            {"input": "cube10 (~5M)", "h": 0.115, "tool": "gmsh-hxt", "status": "ok", "label": "Gmsh 4.8 HXT",
-             "wall_s": 11.04, "cpu_s": 10.7, "peak_rss_mib": 608, "rss_before_mib": 93, "tets": 2542174,
-             "min_dihedral": 13.6, "max_dihedral": 152.5, "radius_ratio_mean": 0.778, "pct_below_20": 0.83,
-             "volume_error": -2e-4},
-            {"input": "sphere_r10 (~5M)", "h": 0.185, "tool": "netgen", "status": "timeout 2400s",
-             "label": "Netgen 6.2"}]
-    md = "Measured now. Median of 3 runs per row.\n\n" + markdown(rows) + "\n"
-    hd, back = parse_table(md)
-    o, g, n = back
-    check("markdown source: header, tools and status read back",
-          hd == ["Measured now. Median of 3 runs per row."] and [r["tool"] for r in back] ==
-          ["ours", "gmsh-hxt", "netgen"] and n["status"] == "timeout 2400s")
-    check("markdown source: a row of one run carries it (3 significant digits)",
-          o["reps"] == 1 and o["wall_s_all"] == "873.0" and o["cpu_s_all"] == "838.0" and o["front_s"] == 778
-          and o["improve_s"] == 89.8 and o["tets"] == 4916151 and abs(o["volume_error"] - 0) < 1e-9
-          and not o.get("median_only"))
-    check("markdown source: an unlabelled row has the run's repetitions and is a median only",
-          g["reps"] == 3 and g.get("median_only") == 1 and g["rss_before_mib"] == 93 and g["wall_s"] == 11.0)
-    two = dict(o, wall_s_all="900 910", cpu_s_all="880 890", front_s_all="800 790", improve_s_all="90 91",
-               reps=2)
-    j = combine(("cube10 (~5M)", "ours"), [o, two])
-    check("one run joined with two: median of the three, stages too, label says so",
-          j["wall_s"] == 900 and j["cpu_s"] == 880 and j["reps"] == 3 and j["front_s"] == 790
-          and j["label"] == "ours (volume front 790 s, improve 90 s) (3 runs, from 2 of the joined runs)")
-    three = dict(g, wall_s=13.0, wall_s_all="12 13 14", cpu_s_all="11 12 13", reps=3)
-    three.pop("median_only")
-    j = combine(("cube10 (~5M)", "gmsh-hxt"), [g, three])
-    check("a median only is replaced by three runs", j["wall_s"] == 13 and j["reps"] == 3
-          and j["label"].endswith("(replacing an earlier table's median)"))
-    return back
