@@ -54,12 +54,12 @@ struct DomainBar {
 // p1: (cylinder of radius 50 along x or ball of radius 70.71) between
 //   x = -100 and 100: the cylinder plus the part of the ball outside it,
 //   pi 50^2 200 + 4/3 pi (R^2 - 50^2)^(3/2), R = 70.71. OpenCASCADE's mass of
-//   the rebuilt solid (bench/compare_peers_3d.py, occ_build) is
+//   the rebuilt solid (bench/peers3d/occ.py, occ_build) is
 //   2094364.97362, 6e-10 below.
 const double kP1 = kPi * 2500 * 200 + 4.0 / 3 * kPi * std::pow(70.71 * 70.71 - 2500, 1.5);
 // p2: no closed form; OpenCASCADE's mass of the solid rebuilt by
-//   bench/compare_peers_3d.py (occ_build, Gmsh 4.8's OCC kernel), the
-//   reference of the README's p2 figures.
+//   bench/peers3d/occ.py (occ_build, Gmsh 4.8's OCC kernel), the reference
+//   of the README's p2 figures.
 constexpr double kP2 = 1641308.5314979774;
 // p3: the cube [0, 100]^3 and the ball of radius 75 minus the ball of
 //   radius 60 (same centre): OpenCASCADE's mass as for p2 (the exact_volume
