@@ -8,12 +8,27 @@
     /usr/bin/python3 bench/compare_peers_3d.py --sizes 10k --tool-timeout ours=120,netgen=300 --deadline 20:15
     /usr/bin/python3 bench/compare_peers_3d.py --check-rebuild       # Gmsh rebuild volumes vs closed forms
     /usr/bin/python3 bench/compare_peers_3d.py --self-test           # quality code, .geo reader, .smesh
-    /usr/bin/python3 bench/compare_peers_3d.py OUT --join DIR... OLD.md --update-readme   # join runs (bench/join_3d.py)
+    /usr/bin/python3 bench/compare_peers_3d.py OUT --join DIR... OLD.md --update-readme   # join runs (peers3d/join.py)
+    /usr/bin/python3 bench/compare_peers_3d.py OUT --equal-count 50k,300k --rows p3,sphere   # equal tet counts
+
+The pieces live in bench/peers3d/ (its __init__ lists them); this file is
+the command line.
 
 Rows: every shipped examples/csg/*.geo at the h in CASES, then a cube, a
 sphere and the paper's p3 at h giving about 10k and 100k tets (SCALED; 1M
 with --large, 5M with --huge: hours for Netgen on 2 cores; --sizes picks
 any of 10k,100k,1M,5M, --rows keeps rows whose name has a given substring).
+
+Equal-count mode (--equal-count TETS,..., issue 18): for each case (--rows
+words, default p3_cubespheres, cube10, sphere_r10) and target, each tool's
+h is searched by untimed runs (tets ~ h^-3 from a first guess, then secant
+or bisection in log h on the measured counts, at most --calib-tries runs)
+until its count is within sqrt(1 + --agree/100) of the target, so that all
+counts agree within --agree percent (15); then every tool is timed at its
+own h like a row of the default mode. The h found are cached in
+OUT/equal_count_h.json (--h-cache FILE; --recalibrate searches again). The
+table (OUT/compare_peers_3d_equal.md, .csv) gives each tool's h, tets,
+tets per CPU and per wall second, and says whether the counts agree.
 
 Bounding a run: each single run of a tool is killed after --timeout seconds
 (per tool: --tool-timeout ours=120,netgen=300) and its row says "timeout";
@@ -64,7 +79,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from compare_peers import ensure_peers, machine, peer_versions, snapshot_build, update_readme_block  # noqa: E402
+from peers3d.calibrate import TRIES, Cache  # noqa: E402
 from peers3d.cases import CASES, CLOSED_FORM, GENERATED, REPO, SCALED, SIZES, TOOLS, geo_files  # noqa: E402
+from peers3d import equal  # noqa: E402
 from peers3d.goals import goals  # noqa: E402
 from peers3d.runcsv import write_csv  # noqa: E402
 from peers3d.runloop import Session  # noqa: E402
@@ -114,6 +131,18 @@ def main():
                          "medians; runs made at the same time, e.g. the 5M rows beside the others) into "
                          "one table and one judgement of the goals, written to OUT; DIR:netgen,tetgen takes only "
                          "those tools' rows from DIR, DIR@1M only the rows whose name contains 1M")
+    ap.add_argument("--equal-count", metavar="TETS,...",
+                    help="equal-count mode: for each case (--rows, default p3_cubespheres,cube10,sphere_r10) and "
+                         "target tet count (e.g. 50k,300k), search each tool's h by untimed runs until its count "
+                         "is near the target, then time every tool at its own h")
+    ap.add_argument("--agree", type=float, default=15,
+                    help="equal-count: percent within which the tools' counts must agree (each is searched "
+                         "within a factor sqrt(1 + agree) of the target) [15]")
+    ap.add_argument("--calib-tries", type=int, default=TRIES,
+                    help=f"equal-count: most untimed runs per tool and case to find h [{TRIES}]")
+    ap.add_argument("--h-cache", help="equal-count: JSON file of the h found [OUT/equal_count_h.json]")
+    ap.add_argument("--recalibrate", action="store_true",
+                    help="equal-count: search h again even where the cache has it (e.g. after a change of ours)")
     ap.add_argument("--update-readme", action="store_true", help="replace the generated block in bench/README.md")
     ap.add_argument("--self-test", action="store_true", help="check the quality code, .geo reading and .smesh writer")
     ap.add_argument("--worker", nargs=5, metavar=("TOOL", "FILE", "H", "OUT", "TMP"), help=argparse.SUPPRESS)
@@ -143,6 +172,8 @@ def main():
     files = geo_files(outdir)
     if a.check_rebuild:
         return check_rebuild(files, a.timeout)
+    if a.equal_count:
+        return run_equal(a, outdir, files)
     return run_table(a, outdir, files)
 
 
@@ -274,6 +305,55 @@ def run_table(a, outdir, files):
     md = write_tables(final=True)
     if a.update_readme:
         update_readme(md)
+    print(md)
+    return 0
+
+
+def run_equal(a, outdir, files):
+    """--equal-count: the table at equal tet counts (peers3d.equal)."""
+    try:
+        targets = equal.parse_targets(a.equal_count)
+    except ValueError as e:
+        sys.exit(f"compare_peers_3d: {e}")
+    names = list(dict.fromkeys(list(SCALED) + list(CASES)))
+    cases = [n for n in names if any(k in n for k in a.rows.split(","))] if a.rows else equal.DEFAULT_CASES
+    if not cases:
+        sys.exit(f"compare_peers_3d: --rows {a.rows}: no case (choose from {', '.join(names)})")
+    mesher, built = our_mesher(a)
+    peers_ok = ensure_peers()
+    tools = [t for t in a.tools.split(",") if t in TOOLS]
+    tool_timeout, deadline = timeouts(a)
+    cache = Cache(a.h_cache or outdir / "equal_count_h.json")
+    agree = a.agree / 100
+    started, stamp, load0 = time.time(), datetime.datetime.now().strftime("%Y-%m-%d %H:%M"), os.getloadavg()[0]
+    loads, rows = [load0], []
+
+    def write_tables(final):
+        lines = header(a, built, tools, tool_timeout, deadline, started, stamp, load0, loads, final)
+        shown = cache.path.relative_to(REPO) if cache.path.resolve().is_relative_to(REPO) else cache.path
+        lines.append(equal.describe(agree, a.calib_tries) + f" The h found are cached in `{shown}`.")
+        lines += a.note
+        md = "\n".join(lines + ["", equal.markdown(rows, agree), "", "Tet counts of the timed runs:", "",
+                                equal.agreement(rows, agree), "",
+                                "Goals of issue 18 at equal tet counts, computed from the rows above:", "",
+                                equal.goals(rows, agree), ""])
+        (outdir / "compare_peers_3d_equal.md").write_text(md)
+        write_csv(outdir / "compare_peers_3d_equal.csv", rows, equal.CSV_COLS_EQUAL)
+        return md
+
+    with tempfile.TemporaryDirectory(prefix="compare_peers_3d_") as tmp:
+        s = Session(tools, a.reps, mesher, Path(mesher).exists(), peers_ok, a.timeout, tool_timeout, deadline, tmp,
+                    a.single_above, a.peers_once_without_ours)
+        s.started = started
+        for case in cases:
+            for label, target in targets:
+                rows += equal.run_case(s, cache, case, files[case], label, target, a.recalibrate, a.calib_tries,
+                                       agree)
+                loads.append(os.getloadavg()[0])
+                write_tables(final=False)  # a partial table survives a killed run
+    md = write_tables(final=True)
+    if a.update_readme:
+        update_readme_block("compare_peers_3d_equal", md, "compare_peers_3d")
     print(md)
     return 0
 

@@ -15,6 +15,8 @@ table       the markdown table, written and read back
 goals       issue 8's goals judged from the rows
 runloop     one row: the tools' runs interleaved, medians, deadline
 join        several runs' tables joined into one (--join)
+calibrate   equal-count mode: the search for h at a target tet count, its cache
+equal       equal-count mode: the rows, their table, agreement and issue 18's goals
 imports     bench/'s import graph and its cycles
 selftest    --self-test
 """

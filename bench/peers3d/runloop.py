@@ -79,9 +79,9 @@ class Session:
             r["status"] = "not run: deadline (cut while running)"
         return r
 
-    def measure(self, name, path, hs):
-        """The rows (one per tool) of input `name`: hs[tool] is the tool's h."""
-        tools, reps = self.tools, self.reps
+    def measure(self, name, path, hs, tools=None):
+        """The rows (one per tool, of tools or else the session's) of input `name`: hs[tool] is the tool's h."""
+        tools, reps = tools or self.tools, self.reps
         if self.budget("ours") is None:
             return [{"input": name, "h": hs[t], "tool": t, "label": LABELS[t], "status": "not run: deadline"}
                     for t in tools]
@@ -114,11 +114,11 @@ class Session:
                     failed[tool], fewer[tool] = None, "no mesh of ours on this row"
                 self.log(f"{name} h={hs[tool]:g} {tool} rep {rep + 1}: {r['status']}"
                          + (f" {r['wall_s']:.3f}s {r['tets']} tets" if r["status"] == "ok" else ""))
-        return self._rows(name, hs, exact, runs, failed, labels, fewer)
+        return self._rows(name, hs, tools, exact, runs, failed, labels, fewer)
 
-    def _rows(self, name, hs, exact, runs, failed, labels, fewer):
+    def _rows(self, name, hs, tools, exact, runs, failed, labels, fewer):
         rows, ours = [], None
-        for tool in self.tools:
+        for tool in tools:
             row = {"input": name, "h": hs[tool], "tool": tool, "label": labels[tool]}
             if failed.get(tool):
                 row["status"] = failed[tool]["status"]

@@ -8,6 +8,8 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from peers3d import equal
+from peers3d.calibrate import TRIES, Cache, calibrate, within
 from peers3d.cases import REPO
 from peers3d.geo import read_geo
 from peers3d.imports import import_cycles
@@ -62,6 +64,7 @@ def self_test():
             check(f"tetgen on the corner tet's surface: {r.get('tets')} tets, volume {r.get('volume')}",
                   r["status"] == "ok" and abs(r["volume"] - 1 / 6) < 1e-12)
     join_checks(check)
+    calibration_checks(check)
     with tempfile.TemporaryDirectory() as tmp:  # the cycle finder finds a lazy and a relative cycle
         for f, text in {"a.py": "import b\n", "b.py": "def f():\n    from a import x\n", "pkg/__init__.py": "",
                         "pkg/c.py": "from . import d\n", "pkg/d.py": "from pkg.c import y\nimport a\n"}.items():
@@ -113,3 +116,80 @@ def join_checks(check):
     j = combine(("cube10 (~5M)", "gmsh-hxt"), [g, three])
     check("a median only is replaced by three runs", j["wall_s"] == 13 and j["reps"] == 3
           and j["label"].endswith("(replacing an earlier table's median)"))
+
+
+def calibration_checks(check):
+    """Equal-count mode's search for h against fake tools whose count is known."""
+    import random
+
+    def fake(c, p=3.0, amp=0.05, calls=None):
+        # tets = c h^-p with a noise fixed per h (a mesher's count jumps with h, it does not drift)
+        def count(h):
+            if calls is not None:
+                calls.append(h)
+            return max(1, int(c * h ** -p * (1 + random.Random(repr(h)).uniform(-amp, amp))))
+        return count
+    worst, bad = 0, []
+    for c in (5500, 21000, 0.9e6):
+        for target in (1e4, 5e4, 3e5, 1e6):
+            for p in (3.0, 2.4):
+                for off in (1 / 3, 1, 3):  # first guess 3x too small or too large in h
+                    h0 = (c / target) ** (1 / p) * off
+                    r = calibrate(fake(c, p), target, h0)
+                    worst = max(worst, r["tries"])
+                    if not (r["ok"] and within(r["tets"], target)):
+                        bad.append((c, target, p, off, r["points"]))
+    check(f"calibration: c h^-p with 5 % noise, 72 searches within sqrt(1.15) of the target, at most {worst} "
+          f"runs each (bound {TRIES})" + (f"; failed: {bad[:2]}" if bad else ""), not bad and worst <= TRIES)
+    calls = []
+    r = calibrate(fake(5500, calls=calls), 1e4, 50.0)  # 100x too coarse a first guess
+    steps = [calls[k] / calls[k + 1] for k in range(len(calls) - 1)]
+    check(f"calibration: no step finer than half the last h (steps {', '.join(f'{x:.2f}' for x in steps)})",
+          all(x <= 2 + 1e-9 for x in steps))
+    calls = []
+    r = calibrate(lambda h: calls.append(h) or 1000, 1e4, 2.0)
+    check(f"calibration: a count that does not move stops after {TRIES} runs and says so ({r['why']})",
+          not r["ok"] and r["tries"] == TRIES == len(calls) and "not within" in r["why"] and r["tets"] == 1000)
+    # Netgen's sphere: 8598 tets at h 1.04, 18943 at 1.025; TetGen's cube: 8856 at 1.278, 11150 at 1.273
+    smooth = fake(10000)
+    jumpy = lambda h: int(smooth(h) * (2.2 if h < 1 else 1))  # noqa: E731
+    r = calibrate(jumpy, 15000, 0.87)
+    check(f"calibration: a count that jumps over the band is found out in {r['tries']} runs ({r['why']})",
+          not r["ok"] and "jumps" in r["why"] and r["tries"] <= TRIES and r["tets"] in (smooth(r["h"]),
+                                                                                      int(2.2 * smooth(r["h"]))))
+    r = calibrate(jumpy, 40000, 1.5)
+    check(f"calibration: a jump away from the band does not stop the search ({r['tries']} runs, {r['tets']} "
+          "tets for 40000)", r["ok"])
+    r = calibrate(lambda h: None if h < 0.5 else fake(5500)(h), 1e6, 1.0)
+    check(f"calibration: a failed run stops the search ({r['why']})", not r["ok"] and "failed" in r["why"])
+
+    class FakeSession:  # what equal.calibrate_tool uses of runloop.Session
+        def __init__(self, count):
+            self.count, self.runs = count, 0
+
+        def run_one(self, tool, path, h, smesh=None):
+            self.runs += 1
+            return {"status": "ok", "tets": self.count(h)}
+
+        def log(self, msg):
+            pass
+    with tempfile.TemporaryDirectory() as tmp:
+        fs = FakeSession(fake(21000))
+        a = equal.calibrate_tool(fs, Cache(Path(tmp) / "h.json"), "sphere_r10", None, 20000, "netgen")
+        n1 = fs.runs
+        b = equal.calibrate_tool(fs, Cache(Path(tmp) / "h.json"), "sphere_r10", None, 20000, "netgen")
+        n2 = fs.runs
+        c = equal.calibrate_tool(fs, Cache(Path(tmp) / "h.json"), "sphere_r10", None, 20000, "netgen", fresh=True)
+        check(f"calibration cache: found in {n1} run(s), read back without a run ({b['from']}), searched again "
+              "with --recalibrate", a["ok"] and n1 >= 1 and n2 == n1 and b["from"] == "cached" and b["h"] == a["h"]
+              and fs.runs > n2 and c["from"] != "cached")
+    rows = [{"case": "cube10", "target": 10000, "target_label": "10k", "tool": t, "label": t, "status": "ok",
+             "tets": n, "calib_ok": 1, "calib_from": "2 runs", "calib_why": "", "h": 0.8, "wall_s": 1.0,
+             "cpu_s": 1.0, "min_dihedral": 20.0, "radius_ratio_mean": 0.8, "pct_below_20": 0.0,
+             "peak_rss_mib": 10.0} for t, n in (("ours", 10000), ("netgen", 11400))]
+    yes = equal.agreement(rows)
+    rows[1]["tets"] = 11600
+    no = equal.agreement(rows)
+    check("equal-count table: 10000 and 11400 tets agree within 15 %, 10000 and 11600 do not",
+          "**agree within 15 %**" in yes and "**do not agree within 15 %**" in no
+          and "(outside)" in equal.markdown(rows))
