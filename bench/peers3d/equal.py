@@ -73,7 +73,8 @@ def calibrate_tool(s, cache, case, path, target, tool, fresh=False, tries=TRIES,
         res["why"] += f" ({failed['status']})"
     if not failed:  # a failed run (timeout, deadline, error) may go another way next time: not cached
         cache.put(case, target, tool, dict(res, agree=agree))
-    return dict(res, **{"from": f"{res['tries']} run" + ("s" if res["tries"] > 1 else "")})
+    return dict(res, **{"from": f"search stopped after {len(res['points'])} runs" if failed else
+                        f"{res['tries']} run" + ("s" if res["tries"] > 1 else "")})
 
 
 def run_case(s, cache, case, path, label, target, fresh=False, tries=TRIES, agree=AGREE):
@@ -87,7 +88,7 @@ def run_case(s, cache, case, path, label, target, fresh=False, tries=TRIES, agre
     for t in s.tools:
         c = cal[t]
         r = by.get(t) or {"input": name, "h": c["h"], "tool": t, "label": LABELS[t],
-                          "status": "n/a: no h found"}
+                          "status": "not run: deadline" if "(not run: deadline" in c["why"] else "n/a: no h found"}
         r.update(case=case, target=target, target_label=label, calib_ok=int(bool(c["ok"])),
                  calib_from=c["from"], calib_why=c["why"],
                  calib_points=" ".join(f"{h:.4g}:{n}" for h, n in c.get("points", [])))
