@@ -162,6 +162,18 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     // class raises, repairs), machine-readable for the benchmark scripts.
     const front3d::VolumeStats& st = vr.stats;
     auto n = [](long long v) { return std::to_string(v); };
+    // Up to the highest class reached (the last entry holds any above it).
+    auto per_class = [&](const long long* a) {
+      std::string s = "[";
+      for (int c = 0; c < std::min(st.highest_class, front3d::kCountedClasses); ++c)
+        s += (c ? ", " : "") + n(a[c]);
+      return s + "]";
+    };
+    auto per_tet = [&](long long v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3f", st.tets > 0 ? static_cast<double>(v) / static_cast<double>(st.tets) : 0.0);
+      return std::string(b);
+    };
     rep.set_json("volume_front",
                  "{\"steps\": " + n(st.steps) + ", \"applied\": " + n(st.applied) +
                      ", \"class_raises\": " + n(st.class_raises) + ", \"highest_class\": " + n(st.highest_class) +
@@ -171,7 +183,10 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"zone_rejects\": " + n(st.step.zone_rejects) + ", \"real_rejects\": " + n(st.step.real_rejects) +
                      ", \"quality_rejects\": " + n(st.step.quality_rejects) +
                      ", \"cached_rejects\": " + n(st.step.cached_rejects) + ", \"fallbacks\": " + n(st.step.fallbacks) +
-                     "}");
+                     ", \"blocked_retries\": " + n(st.step.blocked_retries) +
+                     ", \"steps_per_tet\": " + per_tet(st.steps) +
+                     ", \"steps_in_class\": " + per_class(st.steps_in_class) +
+                     ", \"applied_in_class\": " + per_class(st.applied_in_class) + "}");
   }
   // --verbose: the same counters as a line of text, also when the front fails.
   auto print_front_counters = [&] {
@@ -180,10 +195,16 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     std::fprintf(stderr,
                  "volume front: %lld steps, %lld rules applied, %lld class raises (highest class %d), %lld local "
                  "repairs (%lld tets removed), %lld cavity fills, largest front %d faces; rejects: %lld free zone, "
-                 "%lld real, %lld quality, %lld cached\n",
+                 "%lld real, %lld quality, %lld cached; %.2f steps per tet, %lld retries with every blocker still "
+                 "there\n",
                  st.steps, st.applied, st.class_raises, st.highest_class, st.repairs, st.removed_tets,
                  st.cavity_fills, st.max_front, st.step.zone_rejects, st.step.real_rejects, st.step.quality_rejects,
-                 st.step.cached_rejects);
+                 st.step.cached_rejects, st.tets > 0 ? static_cast<double>(st.steps) / static_cast<double>(st.tets) : 0.0,
+                 st.step.blocked_retries);
+    std::fprintf(stderr, "volume front per class (steps/applied):");
+    for (int c = 0; c < std::min(st.highest_class, front3d::kCountedClasses); ++c)
+      std::fprintf(stderr, " %d: %lld/%lld", c + 1, st.steps_in_class[c], st.applied_in_class[c]);
+    std::fprintf(stderr, "\n");
   };
   if (!vr.ok) {
     front.fail();

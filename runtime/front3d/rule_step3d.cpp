@@ -46,7 +46,36 @@ struct Collect final : rules::MatchSink {
   }
 };
 
+// Rules a and b place the same things: the same points, front topology,
+// new points, tets and zone parts, with the same displacements. (Tolerances
+// and penalties may differ: they decide whether and how well a rule
+// matches, not what it places.)
+bool same_placement(const Rule& a, const Rule& b) {
+  const int d = a.dim;
+  auto eq = [](const auto* x, const auto* y, int n) { return n == 0 || std::equal(x, x + n, y); };
+  if (a.dim != b.dim || a.npoints != b.npoints || a.nfront != b.nfront || a.nnew != b.nnew ||
+      a.nnewfront != b.nnewfront || a.nelems != b.nelems || a.nzones != b.nzones ||
+      a.ncorners() != b.ncorners())
+    return false;
+  const int np = a.npoints * d, nc = a.ncorners() * d, nn = a.nnew * d;
+  return eq(a.ref, b.ref, np) && eq(a.front, b.front, a.nfront * d) &&
+         eq(a.front_deleted, b.front_deleted, a.nfront) && eq(a.new_ref, b.new_ref, nn) &&
+         eq(a.new_disp, b.new_disp, nn * np) && eq(a.newfront, b.newfront, a.nnewfront * d) &&
+         eq(a.elems, b.elems, a.nelems * (d + 1)) && eq(a.zone_first, b.zone_first, a.nzones + 1) &&
+         eq(a.zone_ref, b.zone_ref, nc) && eq(a.zone_disp, b.zone_disp, nc * np);
+}
+
 }  // namespace
+
+std::vector<int> rule_twins(const rules::RuleSet& set) {
+  std::vector<int> twin(static_cast<size_t>(set.nrules), -1);
+  for (int r = 0; r < set.nrules; ++r)
+    for (int t = 0; t < r && twin[r] < 0; ++t)
+      if (twin[t] < 0 && set.rules[t].penalty <= set.rules[r].penalty &&
+          same_placement(set.rules[t], set.rules[r]))
+        twin[r] = t;
+  return twin;
+}
 
 RuleStep3d::RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree,
                        const StepOptions& opt)
@@ -59,6 +88,7 @@ RuleStep3d::RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree,
     most = std::max(most, set_->rules[r].nzones);
   }
   hints_.resize(static_cast<size_t>(parts));
+  twin_ = opt_.drop_twins ? rule_twins(*set_) : std::vector<int>(static_cast<size_t>(set_->nrules), -1);
   // The region: every reference position a rule can use (at zero
   // deviation), and the fallback's apexes over the base, grown by margin.
   double lo[3] = {0, 0, 0}, hi[3] = {1, std::sqrt(0.75), std::sqrt(2.0 / 3.0)};
@@ -576,6 +606,32 @@ void RuleStep3d::fallback(int cls, std::vector<Scored>& out) {
   }
 }
 
+bool RuleStep3d::blocker_holds(const std::vector<Index>& rec, size_t r) const {
+  const Index b = rec[r + 1];
+  return b == kForever || (b >= 0 && front_.face(b).alive &&
+                           std::equal(front_.face(b).v.begin(), front_.face(b).v.end(),
+                                      rec.begin() + static_cast<long>(r) + 2));
+}
+
+void RuleStep3d::drop_twin_matches() {
+  size_t w = 0;
+  for (int r = 0; r < set_->nrules; ++r) {
+    const int first = rule_first_[r], end = rule_end_[r];
+    rule_first_[r] = static_cast<int>(w);
+    const int t = twin_[r];
+    for (int i = first; i < end; ++i) {
+      const Match& m = matches_[static_cast<size_t>(i)];
+      bool dominated = false;
+      if (t >= 0)  // the twin's matches are already compacted to [rule_first_, rule_end_)
+        for (int j = rule_first_[t]; j < rule_end_[t] && !dominated; ++j)
+          dominated = std::equal(m.env_point, m.env_point + m.npoints, matches_[static_cast<size_t>(j)].env_point);
+      if (!dominated) matches_[w++] = m;
+    }
+    rule_end_[r] = static_cast<int>(w);
+  }
+  matches_.resize(w);
+}
+
 void RuleStep3d::prune_cache() {
   for (size_t f = 0; f < cache_.size(); ++f) {
     Cache& c = cache_[f];
@@ -589,10 +645,7 @@ void RuleStep3d::prune_cache() {
     size_t w = 0;
     for (size_t r = 0; r < c.rec.size();) {
       const size_t len = kRecHead + static_cast<size_t>(c.rec[r] & kRecCount);
-      const Index b = c.rec[r + 1];
-      const bool keep = b == kForever || (b >= 0 && front_.face(b).alive &&
-                                          std::equal(front_.face(b).v.begin(), front_.face(b).v.end(),
-                                                     c.rec.begin() + static_cast<long>(r) + 2));
+      const bool keep = blocker_holds(c.rec, r);
       if (keep) {
         if (w != r) std::copy(c.rec.begin() + static_cast<long>(r), c.rec.begin() + static_cast<long>(r + len),
                               c.rec.begin() + static_cast<long>(w));
@@ -620,14 +673,20 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
   matches_.clear();
   Collect sink;
   sink.out = &matches_;
+  rule_first_.assign(static_cast<size_t>(set_->nrules), 0);
+  rule_end_.assign(static_cast<size_t>(set_->nrules), 0);
   for (int r = 0; r < set_->nrules; ++r) {
-    if (cls < set_->rules[r].min_class) continue;
-    sink.cap = static_cast<int>(matches_.size()) + opt_.max_matches;
-    if (opt_.interpret)
-      rules::interpret_match(*set_, r, env_, cls, sink);
-    else
-      set_->matchers[r](env_, cls, sink);
+    rule_first_[r] = static_cast<int>(matches_.size());
+    if (cls >= set_->rules[r].min_class) {
+      sink.cap = static_cast<int>(matches_.size()) + opt_.max_matches;
+      if (opt_.interpret)
+        rules::interpret_match(*set_, r, env_, cls, sink);
+      else
+        set_->matchers[r](env_, cls, sink);
+    }
+    rule_end_[r] = static_cast<int>(matches_.size());
   }
+  drop_twin_matches();
   stats.matches += static_cast<long long>(matches_.size());
   scored_.clear();
   zone_buf_.clear();
@@ -650,6 +709,13 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
   if (cache.base != bf.v) {
     cache.base = bf.v;
     std::vector<Index>().swap(cache.rec);
+  }
+  {
+    bool all_known = !cache.rec.empty();
+    for (size_t r = 0; r < cache.rec.size() && all_known;
+         r += kRecHead + static_cast<size_t>(cache.rec[r] & kRecCount))
+      all_known = blocker_holds(cache.rec, r);
+    if (all_known) ++stats.blocked_retries;
   }
   auto forget = [&] {  // the face is done with (a slot may be reused later)
     cache.base = {-1, -1, -1};
@@ -674,12 +740,7 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
         break;
       }
     if (at != kNone) {
-      const Index blocker = cache.rec[at + 1];
-      const bool known = blocker == kForever ||
-                         (blocker >= 0 && front_.face(blocker).alive &&
-                          std::equal(front_.face(blocker).v.begin(), front_.face(blocker).v.end(),
-                                     cache.rec.begin() + static_cast<long>(at) + 2));
-      if (known) {
+      if (blocker_holds(cache.rec, at)) {
         ++stats.cached_rejects;
         continue;
       }

@@ -38,6 +38,9 @@ struct StepOptions {
   double quality_floor = 0.35;
   double floor_step = 0.03;
   double floor_min = 0.08;
+  // Drop the matches of a rule's twin (RuleStep3d::twin_); off only to
+  // show in the tests that the mesh stays the same.
+  bool drop_twins = true;
   int max_matches = 256;
   int fallback_class = 4;        // from this class on, the last resort of fallback()         // matches scored per step (all rules)
   const rules::RuleSet* rules = nullptr;
@@ -49,6 +52,9 @@ struct StepStats {
   long long max_env_points = 0;
   long long fallbacks = 0;       // steps done by the last resort
   long long cached_rejects = 0;  // candidates skipped: blocked in an earlier class
+  // Steps that retried a face while every blocker of its earlier rejections
+  // was still in the front (only what the higher class admits can help).
+  long long blocked_retries = 0;
 };
 
 // A chosen rule application in real coordinates. Tet vertex ids: >= 0 an
@@ -62,6 +68,11 @@ struct Candidate {
   std::array<long, 4> tets[8];
   double min_quality = 0;
 };
+
+// Per rule: an earlier rule of no higher penalty that places exactly what
+// it places (the same points, front, new points, tets and zone parts: rule
+// variants that differ only in tolerances or penalty), or -1.
+std::vector<int> rule_twins(const rules::RuleSet& set);
 
 class RuleStep3d {
  public:
@@ -104,6 +115,9 @@ class RuleStep3d {
   // only skips while its blocker is there), so the chosen candidates stay
   // the same; only the memory goes.
   void prune_cache();
+  // Record r of a list: its blocker is still the front face it was (or the
+  // rejection holds forever), so the match it keys is blocked again.
+  bool blocker_holds(const std::vector<Index>& rec, size_t r) const;
   std::vector<Cache> cache_;              // per front face slot
   long long runs_since_prune_ = 0;
   int blocker_ = kUnknown;                // set by validate on rejection
@@ -131,6 +145,15 @@ class RuleStep3d {
   std::vector<int> order_;
   std::vector<double> zone_buf_;
   std::vector<geom::ConvexHull> zone_hulls_, tet_hulls_;
+  // twin_[r]: a rule that places exactly what r places (the same points,
+  // new points, zones and tets: variants that differ in tolerance or
+  // penalty alone) at no higher penalty and earlier in the rule order, or
+  // -1. A match of r binding the same points as a match of its twin gives
+  // the same candidate, scored no better and validated to the same verdict,
+  // so it is dropped (the chosen candidate stays the same).
+  std::vector<int> twin_;
+  std::vector<int> rule_first_, rule_end_;  // per rule: its matches in matches_
+  void drop_twin_matches();
   std::vector<int> part_first_;     // rule -> index of its first zone part in hints_
   std::vector<HullHint> hints_;     // per zone part of every rule
   // Copies of the environment's real coordinates, contiguous for the

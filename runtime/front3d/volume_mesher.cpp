@@ -389,6 +389,8 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     }
     ++stats_.steps;
     const int cls = front_.face(f).cls;
+    const int ci = std::min(cls, kCountedClasses) - 1;
+    ++stats_.steps_in_class[ci];
     Candidate cand;
     if (step_.run(f, h_(centroid(f)), cls, cand, stats_.step)) {
       if (!apply(cand)) {
@@ -398,6 +400,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         return false;
       }
       ++stats_.applied;
+      ++stats_.applied_in_class[ci];
       stats_.highest_class = std::max(stats_.highest_class, cls);
       if (front_.face(f).alive) front_.requeue(f, cls);  // a rule kept its base
       continue;
@@ -528,6 +531,10 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.repairs += d.repairs;
   to.removed_tets += d.removed_tets;
   to.cavity_fills += d.cavity_fills;
+  for (int c = 0; c < kCountedClasses; ++c) {
+    to.steps_in_class[c] += d.steps_in_class[c];
+    to.applied_in_class[c] += d.applied_in_class[c];
+  }
   to.tets += d.tets;
   to.points += d.points;
   to.highest_class = std::max(to.highest_class, d.highest_class);
@@ -543,6 +550,7 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   s.max_env_points = std::max(s.max_env_points, e.max_env_points);
   s.fallbacks += e.fallbacks;
   s.cached_rejects += e.cached_rejects;
+  s.blocked_retries += e.blocked_retries;
 }
 
 // Appends domain run r's new points (those its live tets use, in the order

@@ -45,8 +45,16 @@ struct VolumeOptions {
   std::function<void(long long tets)> progress;  // every ~1000 tets (one call at a time)
 };
 
+// Classes counted one by one in VolumeStats (a higher one counts in the last).
+inline constexpr int kCountedClasses = 12;
+
 struct VolumeStats {
   long long steps = 0, applied = 0, class_raises = 0, repairs = 0, removed_tets = 0;
+  // Per quality class (index cls - 1, the last holds the rest): steps tried
+  // and rules applied there, so the steps per tet and where the failures
+  // happen can be read from any run.
+  long long steps_in_class[kCountedClasses] = {}, applied_in_class[kCountedClasses] = {};
+
   long long cavity_fills = 0;
   long long tets = 0, points = 0;
   int highest_class = 1;

@@ -6,12 +6,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "check/mesh_check.h"
 #include "check/quality.h"
 #include "front3d/volume_mesher.h"
 #include "geom/predicates.h"
 #include "mesh/element_quality.h"
+#include "rules/tetrahedra_rules.h"
 #include "surfaces.h"
 
 namespace mg::front3d {
@@ -35,6 +37,15 @@ Outcome mesh_and_check(Mesh& m, double h, const VolumeOptions& opt = {}) {
                 s.steps, s.applied, s.class_raises, s.repairs, s.removed_tets, s.step.matches,
                 s.step.zone_rejects, s.step.real_rejects, s.step.quality_rejects,
                 s.step.max_env_points, s.step.fallbacks);
+  }
+  {
+    // The per-class counters add up to the totals.
+    const auto& s = o.res.stats;
+    long long steps = 0, applied = 0;
+    for (int c = 0; c < kCountedClasses; ++c) steps += s.steps_in_class[c], applied += s.applied_in_class[c];
+    EXPECT_EQ(steps, s.steps);
+    EXPECT_EQ(applied, s.applied);
+    EXPECT_LE(s.step.blocked_retries, s.steps - s.steps_in_class[0]);
   }
   if (!o.res.ok) return o;
   // The surface is untouched.
@@ -160,6 +171,60 @@ TEST(Volume, EnvironmentRegionKeepsTheMesh) {
     EXPECT_EQ(ra.stats.steps, rb.stats.steps);
     EXPECT_LT(ra.stats.step.gathered, rb.stats.step.gathered * 4 / 5);
     EXPECT_TRUE(check::check_volume_mesh(a).ok);
+  }
+}
+
+}  // namespace
+}  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// Variants that differ only in tolerance or penalty are twins: free_face's
+// late variant places what its tight one does (every wide variant of
+// rules/tetrahedra.rules is such a twin today); rules of other shapes are
+// not.
+TEST(Volume, RuleTwinsAreVariantsOfTheSamePlacement) {
+  const rules::RuleSet& set = rules::gen_tetrahedra::rule_set;
+  const std::vector<int> twin = rule_twins(set);
+  auto index = [&](const char* name) {
+    for (int r = 0; r < set.nrules; ++r)
+      if (std::string(set.rules[r].name) == name) return r;
+    ADD_FAILURE() << "no rule " << name;
+    return 0;
+  };
+  EXPECT_EQ(twin[index("free_face.late")], index("free_face.tight"));
+  EXPECT_EQ(twin[index("free_face.tight")], -1);
+  EXPECT_EQ(twin[index("connect.wide")], index("connect.tight"));
+  EXPECT_EQ(twin[index("flat_ab.tight")], -1);
+  EXPECT_EQ(twin[index("dihedral_bc.tight")], -1);
+  for (int r = 0; r < set.nrules; ++r)
+    if (twin[r] >= 0) {
+      EXPECT_LT(twin[r], r);
+      EXPECT_LE(set.rules[twin[r]].penalty, set.rules[r].penalty) << set.rules[r].name;
+    }
+}
+
+// Dropping a twin's matches leaves the chosen candidates, so the mesh, as
+// they are, with fewer candidates validated.
+TEST(Volume, DroppingTwinMatchesKeepsTheMesh) {
+  for (int surface = 0; surface < 2; ++surface) {
+    Mesh a = surface == 0 ? test::cube_surface(8) : test::sphere_surface(3);
+    const double h = surface == 0 ? 0.125 : test::mean_edge(a);
+    Mesh b = a;
+    VolumeOptions opt;
+    const auto ra = mesh_volumes(a, [h](const Vec3&) { return h; }, opt);
+    opt.step.drop_twins = false;
+    const auto rb = mesh_volumes(b, [h](const Vec3&) { return h; }, opt);
+    ASSERT_TRUE(ra.ok) << ra.error;
+    ASSERT_TRUE(rb.ok) << rb.error;
+    ASSERT_EQ(a.num_tets(), b.num_tets());
+    for (Index i = 0; i < a.num_tets(); ++i) EXPECT_EQ(a.tet(i).v, b.tet(i).v);
+    EXPECT_EQ(a.points(), b.points());
+    EXPECT_EQ(ra.stats.steps, rb.stats.steps);
+    EXPECT_LT(ra.stats.step.matches, rb.stats.step.matches);
+    EXPECT_LT(ra.stats.step.real_rejects + ra.stats.step.zone_rejects,
+              rb.stats.step.real_rejects + rb.stats.step.zone_rejects);
   }
 }
 
