@@ -65,6 +65,91 @@ bool same_placement(const Rule& a, const Rule& b) {
          eq(a.zone_ref, b.zone_ref, nc) && eq(a.zone_disp, b.zone_disp, nc * np);
 }
 
+// The box (reference coordinates) that every point a rule of `set` binds in
+// class c, and every new point and zone corner it places there, lies in;
+// false if some rule can reach arbitrarily far (a point without a tolerance
+// other than the base's first). A point p matches iff dev_p' T_p dev_p <=
+// s^2, s = 1 + widen (c - 1): an ellipsoid, on which a linear form l' dev_p
+// is at most s sqrt(l' T_p^-1 l). A placed point is ref + D dev, so its
+// coordinate k reaches ref_k +- sum_p s_p sqrt(l_kp' T_p^-1 l_kp), l_kp the
+// row's entries for p.
+bool class_reach(const rules::RuleSet& set, int c, double* lo, double* hi) {
+  for (int k = 0; k < 3; ++k) lo[k] = 1e300, hi[k] = -1e300;
+  for (int r = 0; r < set.nrules; ++r) {
+    const Rule& rule = set.rules[r];
+    if (rule.dim != 3) return false;
+    if (c < rule.min_class) continue;
+    const double sc = 1 + rule.widen * (c - 1);
+    // Inverse tolerance matrices (cofactors / determinant).
+    std::vector<std::array<double, 9>> inv(static_cast<size_t>(rule.npoints));
+    std::vector<char> bounded(static_cast<size_t>(rule.npoints), 0);
+    for (int p = 0; p < rule.npoints; ++p) {
+      if (!rule.has_tol[p]) {
+        bounded[p] = p == 0;  // the base's first point is the origin, exactly
+        inv[p].fill(0);
+        continue;
+      }
+      const double* t = rule.tol + 9 * p;
+      double* v = inv[p].data();
+      v[0] = t[4] * t[8] - t[5] * t[7];
+      v[1] = t[2] * t[7] - t[1] * t[8];
+      v[2] = t[1] * t[5] - t[2] * t[4];
+      v[3] = t[5] * t[6] - t[3] * t[8];
+      v[4] = t[0] * t[8] - t[2] * t[6];
+      v[5] = t[2] * t[3] - t[0] * t[5];
+      v[6] = t[3] * t[7] - t[4] * t[6];
+      v[7] = t[1] * t[6] - t[0] * t[7];
+      v[8] = t[0] * t[4] - t[1] * t[3];
+      const double det = t[0] * v[0] + t[1] * v[3] + t[2] * v[6];
+      if (!(det > 0)) return false;  // not an ellipsoid: no bound
+      for (double& x : inv[p]) x /= det;
+      bounded[p] = 1;
+    }
+    // s sqrt(l' T^-1 l) for point p (0 for the base's exact first point).
+    auto reach = [&](int p, const double* l) {
+      const double* v = inv[p].data();
+      double q = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) q += l[i] * v[3 * i + j] * l[j];
+      return sc * std::sqrt(std::max(0.0, q));
+    };
+    auto add = [&](int k, double x0, double e) {
+      lo[k] = std::min(lo[k], x0 - e);
+      hi[k] = std::max(hi[k], x0 + e);
+    };
+    for (int p = 0; p < rule.npoints; ++p) {
+      if (!bounded[p]) return false;
+      for (int k = 0; k < 3; ++k) {
+        const double l[3] = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+        add(k, rule.ref[3 * p + k], reach(p, l));
+      }
+    }
+    // New points and zone corners: ref + D dev.
+    auto placed = [&](int rows, const double* ref, const double* disp) {
+      const int cols = 3 * rule.npoints;
+      for (int i = 0; i < rows; ++i)
+        for (int k = 0; k < 3; ++k) {
+          const double* row = disp + static_cast<size_t>(3 * i + k) * cols;
+          double e = 0;
+          for (int p = 0; p < rule.npoints; ++p) {
+            const double* l = row + 3 * p;
+            if (l[0] == 0 && l[1] == 0 && l[2] == 0) continue;
+            if (!rule.has_tol[p]) {
+              if (p != 0) return false;
+              continue;  // dev of the origin is 0
+            }
+            e += reach(p, l);
+          }
+          add(k, ref[3 * i + k], e);
+        }
+      return true;
+    };
+    if (!placed(rule.nnew, rule.new_ref, rule.new_disp)) return false;
+    if (!placed(rule.ncorners(), rule.zone_ref, rule.zone_disp)) return false;
+  }
+  return lo[0] <= hi[0];
+}
+
 }  // namespace
 
 std::vector<int> rule_twins(const rules::RuleSet& set) {
@@ -106,6 +191,18 @@ RuleStep3d::RuleStep3d(const Mesh& m, const Front& front, const BoxTree3d& tree,
     region_hi_[k] = hi[k] + opt_.margin;
   }
   region_lo_[2] = std::min(lo[2], 0.0) - opt_.below;
+  for (int c = 1; opt_.class_regions && c < opt_.fallback_class; ++c) {
+    std::array<double, 6> box;
+    for (int k = 0; k < 3; ++k) box[k] = region_lo_[k], box[3 + k] = region_hi_[k];
+    double rlo[3], rhi[3];
+    if (class_reach(*set_, c, rlo, rhi))
+      for (int k = 0; k < 3; ++k) {
+        // 1e-6 h more: rounding in to_ref and the placers is ~1e-15 h.
+        box[k] = std::max(box[k], rlo[k] - 1e-6);
+        box[3 + k] = std::min(box[3 + k], rhi[k] + 1e-6);
+      }
+    class_region_.push_back(box);
+  }
   zone_hulls_.assign(static_cast<size_t>(most), unit_tet_hull());
   tet_hulls_.assign(8, unit_tet_hull());
 }
@@ -139,7 +236,7 @@ Vec3 RuleStep3d::to_real(const double* r) const {
 // rules' tolerances absorb. Of the three rotations of the base the one that
 // fits the reference triangle best is used (the rules cover the others by
 // their per-edge variants).
-void RuleStep3d::gather(int face, double h) {
+void RuleStep3d::gather(int face, double h, int cls) {
   const FrontFace& f = front_.face(face);
   const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(),
                         m_.point(f.v[2]).data()};
@@ -189,11 +286,17 @@ void RuleStep3d::gather(int face, double h) {
   // the region's corners grown by a little more than the filter's tolerance
   // below (so it holds every face the filter keeps).
   constexpr double kEps = 1e-6;  // in h; rounding of to_ref is ~1e-15
+  double glo[3], ghi[3];  // this class's region
+  for (int k = 0; k < 3; ++k) {
+    const bool own = cls >= 1 && cls <= static_cast<int>(class_region_.size());
+    glo[k] = own ? class_region_[cls - 1][k] : region_lo_[k];
+    ghi[k] = own ? class_region_[cls - 1][3 + k] : region_hi_[k];
+  }
   double rlo[3] = {1e300, 1e300, 1e300}, rhi[3] = {-1e300, -1e300, -1e300};
   for (int corner = 0; corner < 8; ++corner) {
     double r[3];
     for (int i = 0; i < 3; ++i)
-      r[i] = (corner >> i & 1) ? region_hi_[i] + 2 * kEps : region_lo_[i] - 2 * kEps;
+      r[i] = (corner >> i & 1) ? ghi[i] + 2 * kEps : glo[i] - 2 * kEps;
     const Vec3 x = to_real(r);
     for (int k = 0; k < 3; ++k) rlo[k] = std::min(rlo[k], x[k]), rhi[k] = std::max(rhi[k], x[k]);
   }
@@ -291,10 +394,8 @@ void RuleStep3d::gather(int face, double h) {
       else to_ref(&it.x[3 * i], r[i]);
     }
     for (int k = 0; k < 3; ++k)
-      if ((r[0][k] < region_lo_[k] - kEps && r[1][k] < region_lo_[k] - kEps &&
-           r[2][k] < region_lo_[k] - kEps) ||
-          (r[0][k] > region_hi_[k] + kEps && r[1][k] > region_hi_[k] + kEps &&
-           r[2][k] > region_hi_[k] + kEps))
+      if ((r[0][k] < glo[k] - kEps && r[1][k] < glo[k] - kEps && r[2][k] < glo[k] - kEps) ||
+          (r[0][k] > ghi[k] + kEps && r[1][k] > ghi[k] + kEps && r[2][k] > ghi[k] + kEps))
         return;
     const int ids[3] = {local(it.v[0], &it.x[0], r[0]), local(it.v[1], &it.x[3], r[1]),
                         local(it.v[2], &it.x[6], r[2])};
@@ -666,7 +767,7 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
     prune_cache();
   }
   tree_visits_ = 0;
-  gather(face, h);
+  gather(face, h, cls);
   stats.tree_visits += tree_visits_;
   stats.gathered += env_.nfaces();
   stats.max_env_points = std::max<long long>(stats.max_env_points, env_.npoints());

@@ -32,6 +32,9 @@ struct StepOptions {
   double reach = 2.2;
   double margin = 1.0;
   double below = 0.25;
+  // Below fallback_class, cut the region to what the rules can reach in
+  // the step's class (RuleStep3d::class_region_); off only for the tests.
+  bool class_regions = true;
   double quality_weight = 3.0;   // score = penalty + w * sum(1/q - 1), q = radius ratio
   // Class c accepts no tet with radius ratio below
   // max(floor_min, quality_floor - floor_step * (c - 1)).
@@ -88,7 +91,7 @@ class RuleStep3d {
     Candidate cand;
     size_t zone = 0;  // offset of its corners (real coordinates, ncorners*3) in zone_buf_
   };
-  void gather(int face, double h);
+  void gather(int face, double h, int cls);
   void score(const rules::Match& mt, int cls, std::vector<Scored>& out, StepStats& stats);
   void fallback(int cls, std::vector<Scored>& out);
   bool validate(const Scored& s, StepStats& stats);
@@ -161,6 +164,13 @@ class RuleStep3d {
   std::vector<double> ep_, fx_, fb_;
   double frame_o_[3], frame_e_[3][3], scale_ = 1;
   double region_lo_[3], region_hi_[3];  // reference coordinates
+  // gather's region in class c < fallback_class (index c - 1): the region
+  // cut to the box every point, new point and zone corner of the rules can
+  // reach there (their tolerances at that class, exactly; see the
+  // constructor). In it lies every candidate validate can accept, so a face
+  // that misses it blocks none; from fallback_class on (the fallback may
+  // use any point of the region) it is the region.
+  std::vector<std::array<double, 6>> class_region_;
   double cube_lo_[3], cube_hi_[3];      // the box around the centroid
   double box_lo_[3], box_hi_[3];        // the tree query: it clipped to the region's real box
   long long tree_visits_ = 0;

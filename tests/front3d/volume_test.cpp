@@ -150,19 +150,26 @@ namespace mg::front3d {
 namespace {
 
 // The environment region (StepOptions::margin around the rules' extents in
-// reference position) leaves out front faces no candidate inside it can
+// reference position, cut below fallback_class to what the rules reach in
+// the step's class) leaves out front faces no candidate inside it can
 // meet: with a margin so large that only the box around the centroid
-// limits the environment, the meshes are the same, and the default gathers
-// fewer faces.
+// limits the environment, and no class cut, the meshes are the same, and
+// the default gathers fewer faces (the class cut alone too).
 TEST(Volume, EnvironmentRegionKeepsTheMesh) {
   for (int surface = 0; surface < 2; ++surface) {
     Mesh a = surface == 0 ? test::cube_surface(8) : test::sphere_surface(3);
     const double h = surface == 0 ? 0.125 : test::mean_edge(a);
-    Mesh b = a;
+    Mesh b = a, c = a;
     VolumeOptions opt;
     const auto ra = mesh_volumes(a, [h](const Vec3&) { return h; }, opt);
+    opt.step.class_regions = false;
+    const auto rc = mesh_volumes(c, [h](const Vec3&) { return h; }, opt);
     opt.step.margin = 100;
     const auto rb = mesh_volumes(b, [h](const Vec3&) { return h; }, opt);
+    ASSERT_TRUE(rc.ok) << rc.error;
+    ASSERT_EQ(a.num_tets(), c.num_tets());
+    for (Index i = 0; i < a.num_tets(); ++i) EXPECT_EQ(a.tet(i).v, c.tet(i).v);
+    EXPECT_LT(ra.stats.step.gathered, rc.stats.step.gathered * 9 / 10);
     ASSERT_TRUE(ra.ok) << ra.error;
     ASSERT_TRUE(rb.ok) << rb.error;
     ASSERT_EQ(a.num_tets(), b.num_tets());
