@@ -92,7 +92,6 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   rep.set("input", o.input);
   rep.set("dimension", 2);
   rep.set("threads", o.threads);
-  rep.set("seed", static_cast<long long>(o.seed));
   rep.set_json("timings_s", times.to_json());
   if (!ok) {
     rep.set("ok", false);

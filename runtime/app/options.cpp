@@ -55,9 +55,7 @@ const char* help_text() {
       "      --report FILE.json   write a machine-readable report (also on failure)\n"
       "      --msh-version V      4.1 or 2.2 for .msh output [4.1]\n"
       "      --threads N          threads: the volume front meshes domains side\n"
-      "                           by side [1]\n"
-      "      --seed N             seed for anything randomised [1]\n"
-      "                           (the mesh never depends on --threads or --seed)\n"
+      "                           by side; the mesh is the same for any N [1]\n"
       "      --max-front-steps N  give a front up, as failed, after N steps; for\n"
       "                           seeing where a front gets to [0: automatic]\n"
       "      --max-elements N     refuse a mesh estimated (box size / h) to have\n"
@@ -142,8 +140,6 @@ Options parse_options(int argc, const char* const* argv) {
       else throw UsageError("option '--msh-version' takes 4.1 or 2.2, not '" + s + "'");
     } else if (a == "--threads") {
       o.threads = static_cast<int>(integer(a, val(), 1, 256));
-    } else if (a == "--seed") {
-      o.seed = static_cast<unsigned>(integer(a, val(), 0, 4294967295LL));
     } else if (a == "--max-front-steps") {
       o.max_front_steps = integer(a, val(), 0, 1000000000000L);
     } else if (a == "--max-elements") {

@@ -22,12 +22,11 @@ struct Options {
   bool surface_curvature = true;     // --curvature-scope surface (true) | point
   int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
   Stage stage = Stage::Volume;       // --stage
-  // --threads and --seed: results never depend on them (the volume front
-  // meshes domains side by side and takes them in domain order; nothing is
-  // randomised yet; a stage that becomes threaded or randomised must keep
-  // its output identical for every value).
+  // --threads: the result never depends on it (the volume front meshes
+  // domains side by side and takes them in domain order; a stage that
+  // becomes threaded must keep its output identical for every value).
+  // Nothing in the mesher is randomised, so there is no --seed.
   int threads = 1;                   // --threads
-  unsigned seed = 1;                 // --seed
   long long max_front_steps = 0;     // --max-front-steps, 0: automatic
   // --max-elements N: refuse a mesh estimated larger (app/size_estimate.h),
   // 0: no limit; --force: mesh anyway.

@@ -26,7 +26,7 @@ TEST(MesherCli, HelpListsEveryOptionWithDefaults) {
   Result r = mesher("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--maxh", "--grading", "--curvature-safety", "--optimize-steps", "--stage",
-                          "--report", "--quiet", "--verbose", "--threads", "--seed", "--check",
+                          "--report", "--quiet", "--verbose", "--threads", "--check",
                           "--interpret", "--msh-version", "--version", "--max-front-steps"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_NE(r.out.find("[0.3]"), std::string::npos);  // a default shown
@@ -51,6 +51,8 @@ TEST(MesherCli, UsageErrorsExitTwoAndNameTheOption) {
       {"x.geo --grading 2", "option '--grading' needs a value from 0 to 1"},
       {"x.geo --stage tets", "option '--stage' takes points, edges, surface or volume"},
       {"x.geo --msh-version 3", "option '--msh-version' takes 4.1 or 2.2"},
+      // nothing is randomised: there is no seed to set
+      {"x.geo --seed 1", "unknown option '--seed'"},
       {"a.geo b.geo", "more than one input file"},
   };
   for (const Case& c : cases) {

@@ -1,7 +1,7 @@
 // What a person sees running mesher (issue 7): the progress display (one
 // line per stage in a log, redrawn in place on a terminal, nothing with
 // --quiet), the summary and its --report twin, results independent of
-// --threads and --seed, and one test per error class with its exit status
+// --threads, and one test per error class with its exit status
 // and message, nothing written under the requested names on failure.
 #include <gtest/gtest.h>
 
@@ -185,20 +185,15 @@ TEST(MesherSession, SurfaceSummaryCountsTrianglesPerSurface) {
   EXPECT_NE(r.out.find("boundary triangles per domain (1 domain): 1: 12"), std::string::npos) << r.out;
 }
 
-TEST(MesherSession, ThreadsAndSeedDoNotChangeTheMesh) {
-  const fs::path a = tmp("base.vol"), b = tmp("threads.vol"), c = tmp("seed.vol");
+TEST(MesherSession, ThreadsDoNotChangeTheMesh) {
+  const fs::path a = tmp("base.vol"), b = tmp("threads.vol");
   const std::string in = kSrc + "examples/in2d/lshape_two_materials.in2d -q ";
   ASSERT_EQ(mesher(in + "-o " + a.string()).status, 0);
   ASSERT_EQ(mesher(in + "--threads 2 -o " + b.string()).status, 0);
-  ASSERT_EQ(mesher(in + "--seed 12345 -o " + c.string()).status, 0);
   EXPECT_EQ(slurp(a), slurp(b));
-  EXPECT_EQ(slurp(a), slurp(c));
   Result r = mesher(in + "--threads 0 -o " + b.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("option '--threads' needs an integer from 1 to 256, not '0'"), std::string::npos) << r.err;
-  r = mesher(in + "--seed x -o " + b.string());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("option '--seed' needs an integer"), std::string::npos) << r.err;
 }
 
 // ------------------------------------------------------------ error classes

@@ -1,5 +1,5 @@
 // The options of issue 7 on CSG input and the volume stage: each does what
-// --help says. --threads and --seed leave the mesh unchanged, the
+// --help says. --threads leaves the mesh unchanged, the
 // --curvature-safety S sets the edge length on a curved surface to about
 // radius / S, --optimize-steps 0 turns the volume improvement off,
 // --interpret (the rule interpreter) gives the same volume mesh as the
@@ -66,7 +66,6 @@ TEST(MesherOptions, HelpShowsEveryDefault) {
                                  {"--stage S", "[volume]"},
                                  {"--msh-version V", "[4.1]"},
                                  {"--threads N", "[1]"},
-                                 {"--seed N", "[1]"},
                                  {"--max-elements N", "[50000000]"}}) {
     std::smatch m;
     // (the default may close the option's continuation line)
@@ -79,15 +78,13 @@ TEST(MesherOptions, HelpShowsEveryDefault) {
   EXPECT_NE(r.out.find("volume_front"), std::string::npos) << r.out;
 }
 
-TEST(MesherOptions, ThreadsAndSeedDoNotChangeTheVolumeMesh) {
+TEST(MesherOptions, ThreadsDoNotChangeTheVolumeMesh) {
   const std::string in = sphere_geo().string() + " -h 2.5 -q ";
-  const fs::path a = tmp("s_base.vol"), b = tmp("s_threads.vol"), c = tmp("s_seed.vol"), rep = tmp("s_ts.json");
+  const fs::path a = tmp("s_base.vol"), b = tmp("s_threads.vol"), rep = tmp("s_ts.json");
   ASSERT_EQ(mesher(in + "-o " + a.string()).status, 0);
   ASSERT_EQ(mesher(in + "--threads 2 -o " + b.string() + " --report " + rep.string()).status, 0);
-  ASSERT_EQ(mesher(in + "--seed 987 -o " + c.string()).status, 0);
   EXPECT_GT(slurp(a).size(), 1000u);
   EXPECT_EQ(slurp(a), slurp(b));
-  EXPECT_EQ(slurp(a), slurp(c));
   // The report records what was asked.
   EXPECT_EQ(json_value(slurp(rep), "threads"), 2);
 }
