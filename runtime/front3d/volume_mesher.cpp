@@ -407,7 +407,8 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     }
     if (cls < opt_.max_class) {
       ++stats_.class_raises;
-      front_.requeue(f, std::min(opt_.max_class, cls + opt_.class_step));
+      const int up = cls >= opt_.late_from ? opt_.late_step : opt_.class_step;
+      front_.requeue(f, std::min(opt_.max_class, cls + up));
       continue;
     }
     // Past the widest class: close a small cavity by a star of good tets;

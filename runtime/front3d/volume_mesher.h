@@ -26,6 +26,14 @@ using SizeField3 = std::function<double(const Vec3&)>;
 struct VolumeOptions {
   int max_class = 10;          // highest quality class before local repair
   int class_step = 1;          // classes a failing face moves up
+  // From class late_from on, late_step classes at a time: a face that failed
+  // three classes seldom succeeds in the next (p3, sphere: 6 % of the steps
+  // in classes 3 to 9 apply a rule, ~25 % of all steps are there), and the
+  // classes it skips cost steps without changing the quality after
+  // improvement (issue 18: steps per tet -8 %, README table's figures the
+  // same within 0.001 in mean radius ratio). The widest class stays max_class.
+  int late_from = 3;
+  int late_step = 2;
   bool interpret = false;      // rule interpreter instead of generated matchers
   double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
   long long max_repairs = -1;  // per domain; -1: 20 + max(faces, expected tets) / 4
