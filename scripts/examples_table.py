@@ -269,6 +269,10 @@ def self_test():
         except Failure as e:
             check(str(e).startswith("x (2 domains):"), f"the failure names the example: {e}")
 
+    check(changed_paths(" M runtime/a.cpp\0R  rulec/new.h\0rulec/old.h\0?? runtime/front3d/b.h\0")
+          == ["runtime/a.cpp", "rulec/new.h", "runtime/front3d/b.h"], "git status -z parsing")
+    check(changed_paths("") == [], "git status -z parsing, clean tree")
+
     if failures:
         for f in failures:
             print(f"self-test FAILED: {f}", file=sys.stderr)
@@ -283,7 +287,20 @@ def git(*args):
     p = subprocess.run(["git", "-C", str(REPO), *args], capture_output=True, text=True)
     if p.returncode != 0:
         raise Failure(f"git {' '.join(args)}: {p.stderr.strip()}")
-    return p.stdout.strip()
+    return p.stdout.rstrip("\n")
+
+
+def changed_paths(porcelain_z):
+    """The paths of `git status --porcelain -z`: entries "XY path", a rename or copy followed by its old path."""
+    entries, paths, i = porcelain_z.split("\0"), [], 0
+    while i < len(entries):
+        e = entries[i]
+        if len(e) > 3:
+            paths.append(e[3:])
+            if "R" in e[:2] or "C" in e[:2]:
+                i += 1  # the old path
+        i += 1
+    return paths
 
 
 def main():
@@ -312,10 +329,11 @@ def main():
 
     try:
         commit = git("rev-parse", "--short", "HEAD")
-        # tracked sources of the binary that differ from HEAD (staged or not): the binary may not be HEAD's
-        changed = git("diff", "--name-only", "HEAD", "--", "runtime", "rules", "rulec", "grammar", "generated",
+        # sources of the binary that differ from HEAD (modified, staged or untracked): the binary may not be HEAD's
+        changed = git("status", "--porcelain", "-z", "--", "runtime", "rules", "rulec", "grammar", "generated",
                       "cmake", "CMakeLists.txt")
-        dirty = ", ".join(sorted({f.split("/")[0] + ("/" if "/" in f else "") for f in changed.splitlines()}))
+        files = changed_paths(changed)
+        dirty = ", ".join(sorted({f.split("/")[0] + ("/" if "/" in f else "") for f in files}))
         built = time.strftime("%Y-%m-%d %H:%M", time.localtime(mesher.stat().st_mtime))
         try:
             shown = mesher.relative_to(REPO)
