@@ -7,6 +7,8 @@ add_library(rulec_front STATIC
   builder.cpp
   checker.cpp
   geometry.cpp
+  region.cpp
+  region_checker.cpp
   match_plan.cpp
   emit_common.cpp
   emit_tables.cpp

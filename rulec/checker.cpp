@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "rulec/geometry.h"
+#include "rulec/region_checker.h"
 
 namespace rulec {
 namespace {
@@ -22,14 +23,18 @@ std::string fmt(double v) {
 
 class RuleChecker {
  public:
-  RuleChecker(const RuleRecord& r, Diagnostics& diag) : r_(r), diag_(diag), dim_(r.dim) {}
+  RuleChecker(const RuleRecord& r, bool region_errors, int proof_class, Diagnostics& diag)
+      : r_(r), diag_(diag), dim_(r.dim), region_errors_(region_errors), proof_class_(proof_class) {}
 
   // Each stage assumes the ones before it passed; stop at the first that
-  // fails rather than report its consequences.
+  // fails rather than report its consequences. The reference position comes
+  // first: the proofs over the tolerance region (region_checker.h) extend
+  // its properties to every deviation the matcher accepts.
   void run() {
     const int before = diag_.errors();
     for (void (RuleChecker::*stage)() : {&RuleChecker::elements, &RuleChecker::fill,
-                                         &RuleChecker::overlap, &RuleChecker::zones}) {
+                                         &RuleChecker::overlap, &RuleChecker::zones,
+                                         &RuleChecker::region}) {
       (this->*stage)();
       if (diag_.errors() != before) return;
     }
@@ -270,6 +275,8 @@ class RuleChecker {
     }
   }
 
+  void region() { check_region(r_, proof_class_, region_errors_, diag_); }
+
   void unused() {
     std::vector<bool> used(r_.nall(), false);
     for (const auto* fs : {&r_.front, &r_.newfront})
@@ -288,6 +295,8 @@ class RuleChecker {
   const RuleRecord& r_;
   Diagnostics& diag_;
   int dim_;
+  bool region_errors_;
+  int proof_class_;
 };
 
 // Everything but name, description and locations.
@@ -325,9 +334,9 @@ bool same_rule(const RuleRecord& a, const RuleRecord& b) {
 
 }  // namespace
 
-bool check_rules(const RuleFileRecord& file, Diagnostics& diag) {
+bool check_rules(const RuleFileRecord& file, Diagnostics& diag, bool region_errors, int proof_class) {
   const int before = diag.errors();
-  for (const RuleRecord& r : file.rules) RuleChecker(r, diag).run();
+  for (const RuleRecord& r : file.rules) RuleChecker(r, region_errors, proof_class, diag).run();
   for (size_t i = 0; i < file.rules.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (same_rule(file.rules[i], file.rules[j])) {

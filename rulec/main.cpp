@@ -4,9 +4,15 @@
 //   rulec --emit-cpp DIR [--name N] FILE...  write DIR/N_rules.h and DIR/N_rules.cpp
 //                                            per file (N: the file's stem)
 //
+// --check makes the proofs over the tolerance region (region_checker.h)
+// errors; a plain --emit-cpp (the build) reports them as warnings, because
+// the runtime validates every placement exactly: such a rule wastes steps,
+// it makes no bad mesh. Everything else is an error in both modes.
+//
 // Exit status: 0 ok, 1 a rule file has errors, 2 usage error or unreadable
 // file. On error nothing is written.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -32,13 +38,17 @@ const char* kUsage =
     "Compiles advancing-front meshing rules (README, \"Rule authors\").\n"
     "\n"
     "modes:\n"
-    "  --check            parse and prove every rule; print 'FILE: N rules ok'\n"
+    "  --check            parse and prove every rule, in reference position and\n"
+    "                     over its tolerances; print 'FILE: N rules ok'\n"
     "  --emit-cpp OUTDIR  also write OUTDIR/NAME_rules.h (inlined matchers) and\n"
     "                     OUTDIR/NAME_rules.cpp (tables); files are rewritten\n"
-    "                     only when their content changes\n"
+    "                     only when their content changes. Without --check, a\n"
+    "                     rule that fails only over its tolerances is a warning\n"
     "options:\n"
     "  --name NAME        rule set name for --emit-cpp with one FILE (default:\n"
     "                     each FILE's stem)\n"
+    "  --proof-class N    prove every rule over the tolerances of quality class N\n"
+    "                     (default 1; they grow by 1 + widen*(N-1))\n"
     "  -Werror            treat warnings as errors\n"
     "  --quiet            print diagnostics only\n"
     "  --help, --version\n";
@@ -69,7 +79,10 @@ bool write_if_changed(const std::string& path, const std::string& text) {
 
 // Parses, builds, plans and checks one file. Returns true if it has no
 // errors (and, with -Werror, no warnings).
-bool compile(const std::string& path, bool werror, rulec::RuleFileRecord& rec) {
+// With `check` the proofs over the tolerance region are errors, else
+// warnings (checker.h).
+bool compile(const std::string& path, bool check, bool werror, int proof_class,
+             rulec::RuleFileRecord& rec) {
   rulec::Diagnostics diag(path, std::cerr);
   std::string text;
   if (!read_file(path, text)) {
@@ -82,7 +95,7 @@ bool compile(const std::string& path, bool werror, rulec::RuleFileRecord& rec) {
   rec.path = path;
   const bool built = rulec::build_records(drv.file, diag, rec);
   for (rulec::RuleRecord& r : rec.rules) rulec::make_plan(r);
-  const bool checked = rulec::check_rules(rec, diag);
+  const bool checked = rulec::check_rules(rec, diag, check, proof_class);
   if (built && checked && rec.rules.empty()) diag.error({1, 1}, "the file defines no rules");
   return diag.errors() == 0 && (!werror || diag.warnings() == 0);
 }
@@ -91,6 +104,7 @@ bool compile(const std::string& path, bool werror, rulec::RuleFileRecord& rec) {
 
 int main(int argc, char** argv) {
   bool check = false, werror = false, quiet = false;
+  int proof_class = rulec::kDefaultProofClass;
   std::string outdir, name;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
@@ -109,6 +123,15 @@ int main(int argc, char** argv) {
         return 2;
       }
       (a == "--name" ? name : outdir) = argv[++i];
+    } else if (a == "--proof-class") {
+      char* end = nullptr;
+      const long n = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+      if (i + 1 >= argc || *end != '\0' || n < 1 || n > 1000) {
+        std::cerr << "rulec: error: --proof-class needs a class from 1 to 1000\n" << kUsage;
+        return 2;
+      }
+      proof_class = static_cast<int>(n);
+      ++i;
     } else if (a == "-Werror") {
       werror = true;
     } else if (a == "--quiet") {
@@ -136,7 +159,7 @@ int main(int argc, char** argv) {
   int failed = 0;
   std::vector<rulec::RuleFileRecord> recs(files.size());
   for (size_t i = 0; i < files.size(); ++i) {
-    if (!compile(files[i], werror, recs[i])) {
+    if (!compile(files[i], check, werror, proof_class, recs[i])) {
       ++failed;
       continue;
     }

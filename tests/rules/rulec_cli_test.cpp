@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -53,7 +54,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 TEST(RulecCli, BrokenRulesGiveTheirExactDiagnostic) {
-  int files = 0, errors = 0;
+  int files = 0, errors = 0, regions = 0;
   for (const auto& e : fs::directory_iterator(kSrc + "/tests/rules/broken")) {
     if (e.path().extension() != ".rules") continue;
     ++files;
@@ -73,12 +74,28 @@ TEST(RulecCli, BrokenRulesGiveTheirExactDiagnostic) {
       continue;
     }
     ++errors;
-    // --emit-cpp on a broken file writes nothing.
+    // --emit-cpp on a broken file writes nothing. A rule that fails only
+    // over its tolerance region is a warning for a plain --emit-cpp (the
+    // build: the runtime validates placements exactly) and an error with
+    // --check.
+    const bool region = m[1].str().find(", within the class-") != std::string::npos;
+    regions += region;
     const fs::path out = fresh_dir("rulec_broken_emit");
-    RunResult emit = rulec("--emit-cpp " + out.string() + " --name x " + e.path().string());
+    const std::string emit_args = "--emit-cpp " + out.string() + " --name x " + e.path().string();
+    if (region) {
+      RunResult emit = rulec(emit_args);
+      EXPECT_EQ(emit.status, 0) << e.path();
+      std::string as_warning = expected;
+      as_warning.replace(as_warning.find(": error: "), 9, ": warning: ");
+      EXPECT_EQ(emit.err.substr(0, emit.err.find('\n')), as_warning);
+      fs::remove_all(out);
+      fs::create_directories(out);
+    }
+    RunResult emit = rulec((region ? "--check " : "") + emit_args);
     EXPECT_NE(emit.status, 0);
     EXPECT_TRUE(fs::is_empty(out)) << "output left behind for " << e.path();
   }
+  EXPECT_GE(regions, 5);
   EXPECT_GE(files, 15);
   EXPECT_GE(errors, 15);
 }
@@ -89,18 +106,52 @@ TEST(RulecCli, StrayTokenOnLineSevenIsLocated) {
   EXPECT_EQ(r.status, 1);
 }
 
-TEST(RulecCli, ShippedRulesPassWithoutWarnings) {
-  RunResult r = rulec("-Werror --check " + kSrc + "/rules/triangles.rules " + kSrc + "/rules/tetrahedra.rules");
+// The variants of the shipped rules that fail the proofs over their class-1
+// tolerance region (an element inverts at a deviation the matcher accepts;
+// README "Rule authors"). They were sound in reference position and are
+// still compiled (the build's --emit-cpp warns); mending one must remove it
+// here, and no other rule may join the list.
+const std::vector<std::string> kKnownRegionDefects = {"close_tet.wide", "wedge_bc.wide",
+                                                      "wedge_ca.wide"};
+
+// The first line of every diagnostic in `err`.
+std::vector<std::string> diagnostics(const std::string& err) {
+  std::vector<std::string> out;
+  std::istringstream in(err);
+  for (std::string l; std::getline(in, l);)
+    if (l.find(": error: ") != std::string::npos || l.find(": warning: ") != std::string::npos)
+      out.push_back(l);
+  return out;
+}
+
+void expect_known_region_defects(const std::string& err, const char* kind) {
+  std::vector<std::string> lines = diagnostics(err);
+  for (const std::string& l : lines) {
+    bool known = false;
+    for (const std::string& name : kKnownRegionDefects)
+      known |= l.find(" of rule '" + name + "' ") != std::string::npos;
+    EXPECT_TRUE(known && l.find(kind) != std::string::npos &&
+                l.find(", within the class-1 tolerances") != std::string::npos)
+        << l;
+  }
+  EXPECT_EQ(lines.size(), kKnownRegionDefects.size()) << err;
+}
+
+TEST(RulecCli, ShippedRulesPassExceptTheKnownRegionDefects) {
+  const std::string tri = kSrc + "/rules/triangles.rules", tet = kSrc + "/rules/tetrahedra.rules";
+  RunResult r = rulec("-Werror --check " + tri);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  std::regex line(R"(([^\n]+\.rules): (\d+) rules ok)");
-  int total = 0, files = 0;
-  for (std::sregex_iterator it(r.out.begin(), r.out.end(), line), end; it != end; ++it) {
-    total += std::stoi((*it)[2]);
-    ++files;
-  }
-  EXPECT_EQ(files, 2) << r.out;
-  EXPECT_GE(total, 32) << r.out;
+  EXPECT_NE(r.out.find("triangles.rules: 19 rules ok"), std::string::npos) << r.out;
+  RunResult t = rulec("--check " + tet);
+  EXPECT_EQ(t.status, 1);
+  expect_known_region_defects(t.err, ": error: ");
+  // The build's mode: the same findings as warnings, the tables written.
+  const fs::path out = fresh_dir("rulec_shipped_emit");
+  RunResult emit = rulec("--quiet --emit-cpp " + out.string() + " " + tri + " " + tet);
+  ASSERT_EQ(emit.status, 0) << emit.err;
+  expect_known_region_defects(emit.err, ": warning: ");
+  EXPECT_TRUE(fs::exists(out / "tetrahedra_rules.cpp"));
 }
 
 TEST(RulecCli, EmitIsDeterministicAndWritesOnlyOnChange) {
