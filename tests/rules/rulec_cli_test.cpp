@@ -106,51 +106,21 @@ TEST(RulecCli, StrayTokenOnLineSevenIsLocated) {
   EXPECT_EQ(r.status, 1);
 }
 
-// The variants of the shipped rules that fail the proofs over their class-1
-// tolerance region (an element inverts at a deviation the matcher accepts;
-// README "Rule authors"). They were sound in reference position and are
-// still compiled (the build's --emit-cpp warns); mending one must remove it
-// here, and no other rule may join the list.
-const std::vector<std::string> kKnownRegionDefects = {"close_tet.wide", "wedge_bc.wide",
-                                                      "wedge_ca.wide"};
-
-// The first line of every diagnostic in `err`.
-std::vector<std::string> diagnostics(const std::string& err) {
-  std::vector<std::string> out;
-  std::istringstream in(err);
-  for (std::string l; std::getline(in, l);)
-    if (l.find(": error: ") != std::string::npos || l.find(": warning: ") != std::string::npos)
-      out.push_back(l);
-  return out;
-}
-
-void expect_known_region_defects(const std::string& err, const char* kind) {
-  std::vector<std::string> lines = diagnostics(err);
-  for (const std::string& l : lines) {
-    bool known = false;
-    for (const std::string& name : kKnownRegionDefects)
-      known |= l.find(" of rule '" + name + "' ") != std::string::npos;
-    EXPECT_TRUE(known && l.find(kind) != std::string::npos &&
-                l.find(", within the class-1 tolerances") != std::string::npos)
-        << l;
-  }
-  EXPECT_EQ(lines.size(), kKnownRegionDefects.size()) << err;
-}
-
-TEST(RulecCli, ShippedRulesPassExceptTheKnownRegionDefects) {
+// Both shipped rule sets pass every proof, over the class-1 tolerance
+// region too (close_tet.wide, wedge_bc.wide and wedge_ca.wide were narrowed
+// for it), with no warning: not even an unfinished proof.
+TEST(RulecCli, ShippedRulesPassWithoutWarnings) {
   const std::string tri = kSrc + "/rules/triangles.rules", tet = kSrc + "/rules/tetrahedra.rules";
-  RunResult r = rulec("-Werror --check " + tri);
+  RunResult r = rulec("-Werror --check " + tri + " " + tet);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("triangles.rules: 19 rules ok"), std::string::npos) << r.out;
-  RunResult t = rulec("--check " + tet);
-  EXPECT_EQ(t.status, 1);
-  expect_known_region_defects(t.err, ": error: ");
-  // The build's mode: the same findings as warnings, the tables written.
+  EXPECT_NE(r.out.find("tetrahedra.rules: 36 rules ok"), std::string::npos) << r.out;
+  // The build's mode: no warnings either, the tables written.
   const fs::path out = fresh_dir("rulec_shipped_emit");
   RunResult emit = rulec("--quiet --emit-cpp " + out.string() + " " + tri + " " + tet);
   ASSERT_EQ(emit.status, 0) << emit.err;
-  expect_known_region_defects(emit.err, ": warning: ");
+  EXPECT_TRUE(emit.err.empty()) << emit.err;
   EXPECT_TRUE(fs::exists(out / "tetrahedra_rules.cpp"));
 }
 
