@@ -31,8 +31,9 @@
 #      reproducer is kept under $MESHER_FUZZ_ARTIFACTS, default
 #      build-fuzz/artifacts, and becomes a case in tests/hostile/).
 #   4. tsan: build-tsan (-O1 -g -fsanitize=thread, mesher only) meshes three
-#      multi-domain inputs with --threads 1 and 2 (the threaded path of
-#      the volume front): no ThreadSanitizer report, and the same .vol.
+#      multi-domain inputs and one domain split into cells (--regions 2)
+#      with --threads 1 and 2 (the threaded paths of the volume front): no
+#      ThreadSanitizer report, and the same .vol.
 # Prints one summary line per step (wall and user CPU seconds) and exits
 # non-zero if any failed.
 #
@@ -272,20 +273,21 @@ else
 fi
 
 # --- 4. tsan job ---------------------------------------------------------------
-# The volume front meshes domains on threads (--threads): build-tsan
-# (RelWithDebInfo at -O1, -fsanitize=thread) meshes the multi-domain inputs
-# with --threads 2, which must exit 0 with no race report and write the same
+# The volume front meshes domains, and the cells of a split domain, on
+# threads (--threads): build-tsan (RelWithDebInfo at -O1, -fsanitize=thread)
+# meshes the multi-domain inputs and a split cube with --threads 2, which must exit 0 with no race report and write the same
 # .vol, byte for byte, as --threads 1 of the same build.
 if $skip_tsan; then
   summary+=("robustness: tsan: skipped (MESHER_SKIP_TSAN=1)")
 else
-  begin "tsan: build-tsan, multi-domain volumes with --threads 2"
+  begin "tsan: build-tsan, multi-domain and split volumes with --threads 2"
   out=$(mktemp -d "${TMPDIR:-/tmp}/mesher_tsan.XXXXXX")
   bad=()
   tsan_runs=(
     "examples/csg/ball_in_block.geo -h 3"
     "tests/hostile/degenerate/boxes_edge_two_domains.geo -h 0.5"
     "tests/hostile/degenerate/tangent_spheres_two_domains.geo -h 0.5"
+    "examples/csg/cube.geo -h 1 --regions 2"
   )
   if cmake -S . -B build-tsan "${gen[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fsanitize=thread" \

@@ -161,6 +161,7 @@ int run_csg(const Options& o, Report& rep) {
   rep.set("input", o.input);
   rep.set("dimension", 3);
   rep.set("threads", o.threads);
+  rep.set("regions", o.regions);
   rep.set("stage", want_volume ? "volume" : want_surface ? "surface" : want_edges ? "edges" : "points");
   StageTimes times;
 

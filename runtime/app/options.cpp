@@ -54,8 +54,13 @@ const char* help_text() {
       "      --stage S            stop after points|edges|surface|volume [volume]\n"
       "      --report FILE.json   write a machine-readable report (also on failure)\n"
       "      --msh-version V      4.1 or 2.2 for .msh output [4.1]\n"
-      "      --threads N          threads: the volume front meshes domains side\n"
-      "                           by side; the mesh is the same for any N [1]\n"
+      "      --threads N          threads: the volume front meshes domains, and\n"
+      "                           cells of a split domain, side by side [1]\n"
+      "                           (the mesh is the same for any N)\n"
+      "      --regions K          cells of a split domain [0: 2 from ~150k tets]\n"
+      "                           (slabs across its longest, then its second\n"
+      "                           axis, seams closed after): the mesh depends on\n"
+      "                           K, never on --threads; 1: no split\n"
       "      --max-front-steps N  give a front up, as failed, after N steps; for\n"
       "                           seeing where a front gets to [0: automatic]\n"
       "      --max-elements N     refuse a mesh estimated (box size / h) to have\n"
@@ -77,7 +82,8 @@ const char* help_text() {
       "class_raises, highest_class, repairs, removed_tets, cavity_fills, max_front,\n"
       "matches, gathered_faces, zone_rejects, real_rejects, quality_rejects,\n"
       "cached_rejects, fallbacks, blocked_retries, steps_per_tet, and per quality\n"
-      "class steps_in_class and applied_in_class), \"volume_improve\" (before/after\n"
+      "class steps_in_class and applied_in_class; of a split domain set_aside,\n"
+      "cell_steps per cell and phase, serial_steps), \"volume_improve\" (before/after\n"
       "quality, moves, swaps), \"points\", \"tets\", \"triangles\",\n"
       "\"elements_per_domain\", \"quality\"\n"
       "(with the ten-bin histogram), \"timings_s\" (seconds per stage).\n"
@@ -142,6 +148,8 @@ Options parse_options(int argc, const char* const* argv) {
       else throw UsageError("option '--msh-version' takes 4.1 or 2.2, not '" + s + "'");
     } else if (a == "--threads") {
       o.threads = static_cast<int>(integer(a, val(), 1, 256));
+    } else if (a == "--regions") {
+      o.regions = static_cast<int>(integer(a, val(), 0, 256));
     } else if (a == "--max-front-steps") {
       o.max_front_steps = integer(a, val(), 0, 1000000000000L);
     } else if (a == "--max-elements") {

@@ -27,6 +27,7 @@ struct Options {
   // becomes threaded must keep its output identical for every value).
   // Nothing in the mesher is randomised, so there is no --seed.
   int threads = 1;                   // --threads
+  int regions = 0;                   // --regions: cells of a split domain, 0: automatic
   long long max_front_steps = 0;     // --max-front-steps, 0: automatic
   // --max-elements N: refuse a mesh estimated larger (app/size_estimate.h),
   // 0: no limit; --force: mesh anyway.

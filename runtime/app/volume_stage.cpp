@@ -153,7 +153,8 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   front3d::VolumeOptions vo;
   vo.interpret = o.interpret;
   vo.max_steps = o.max_front_steps;  // 0: the front's own limit from the expected tet count
-  vo.threads = o.threads;            // domains side by side; the mesh is the same
+  vo.threads = o.threads;            // domains and cells side by side; the mesh is the same
+  vo.regions = o.regions;            // the mesh depends on this
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
@@ -167,6 +168,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
       std::string s = "[";
       for (int c = 0; c < std::min(st.highest_class, front3d::kCountedClasses); ++c)
         s += (c ? ", " : "") + n(a[c]);
+      return s + "]";
+    };
+    auto list = [&](const std::vector<long long>& a) {
+      std::string s = "[";
+      for (size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + n(a[i]);
       return s + "]";
     };
     auto per_tet = [&](long long v) {
@@ -186,7 +192,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"blocked_retries\": " + n(st.step.blocked_retries) +
                      ", \"steps_per_tet\": " + per_tet(st.steps) +
                      ", \"steps_in_class\": " + per_class(st.steps_in_class) +
-                     ", \"applied_in_class\": " + per_class(st.applied_in_class) + "}");
+                     ", \"applied_in_class\": " + per_class(st.applied_in_class) +
+                     ", \"set_aside\": " + n(st.set_aside) + ", \"cell_steps\": " + list(st.cell_steps) +
+                     ", \"serial_steps\": " + n(st.serial_steps) + "}");
   }
   // --verbose: the same counters as a line of text, also when the front fails.
   auto print_front_counters = [&] {
@@ -205,6 +213,12 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     for (int c = 0; c < std::min(st.highest_class, front3d::kCountedClasses); ++c)
       std::fprintf(stderr, " %d: %lld/%lld", c + 1, st.steps_in_class[c], st.applied_in_class[c]);
     std::fprintf(stderr, "\n");
+    if (!st.cell_steps.empty()) {
+      // How evenly a split domain's work went: steps per cell, phase by phase.
+      std::fprintf(stderr, "volume front split: steps per cell");
+      for (long long c : st.cell_steps) std::fprintf(stderr, " %lld", c);
+      std::fprintf(stderr, "; %lld steps after the cells, %lld faces set aside\n", st.serial_steps, st.set_aside);
+    }
   };
   if (!vr.ok) {
     front.fail();

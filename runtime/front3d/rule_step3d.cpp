@@ -236,13 +236,32 @@ Vec3 RuleStep3d::to_real(const double* r) const {
 // rules' tolerances absorb. Of the three rotations of the base the one that
 // fits the reference triangle best is used (the rules cover the others by
 // their per-edge variants).
+double RuleStep3d::step_scale(const double* const* P, double h) {
+  const double l2[3] = {dist2(P[0], P[1]), dist2(P[1], P[2]), dist2(P[2], P[0])};
+  const double fit = std::sqrt((l2[0] + l2[1] + l2[2]) / 3);
+  return std::clamp(h, fit / 1.25, fit * 1.25);
+}
+
+void RuleStep3d::cube_of(const double* const* P, double scale, double* lo, double* hi) const {
+  const double R = opt_.reach * scale;
+  for (int k = 0; k < 3; ++k) {
+    const double c = (P[0][k] + P[1][k] + P[2][k]) / 3;
+    lo[k] = c - R;
+    hi[k] = c + R;
+  }
+}
+
+void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
+  const FrontFace& f = front_.face(face);
+  const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(), m_.point(f.v[2]).data()};
+  cube_of(P, step_scale(P, h), lo, hi);
+}
+
 void RuleStep3d::gather(int face, double h, int cls) {
   const FrontFace& f = front_.face(face);
   const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(),
                         m_.point(f.v[2]).data()};
-  const double l2[3] = {dist2(P[0], P[1]), dist2(P[1], P[2]), dist2(P[2], P[0])};
-  const double fit = std::sqrt((l2[0] + l2[1] + l2[2]) / 3);
-  scale_ = std::clamp(h, fit / 1.25, fit * 1.25);
+  scale_ = step_scale(P, h);
   // Normal (b-a)x(c-a), unit.
   double u[3], w[3], n[3];
   for (int k = 0; k < 3; ++k) {
@@ -300,11 +319,8 @@ void RuleStep3d::gather(int face, double h, int cls) {
     const Vec3 x = to_real(r);
     for (int k = 0; k < 3; ++k) rlo[k] = std::min(rlo[k], x[k]), rhi[k] = std::max(rhi[k], x[k]);
   }
-  const double R = opt_.reach * scale_;
+  cube_of(P, scale_, cube_lo_, cube_hi_);
   for (int k = 0; k < 3; ++k) {
-    const double c = (P[0][k] + P[1][k] + P[2][k]) / 3;
-    cube_lo_[k] = c - R;
-    cube_hi_[k] = c + R;
     box_lo_[k] = std::max(cube_lo_[k], rlo[k]);
     box_hi_[k] = std::min(cube_hi_[k], rhi[k]);
   }

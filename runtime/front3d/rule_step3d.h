@@ -84,6 +84,11 @@ class RuleStep3d {
   // The best applicable candidate for base face `face` at local size h and
   // quality class cls; false if none.
   bool run(int face, double h, int cls, Candidate& out, StepStats& stats);
+  // The box of half-size reach * s around face's centroid (s: h clamped to
+  // the face's size, the scale of its reference position) that holds its
+  // step's environment and every candidate validate accepts, exactly as
+  // the step computes it.
+  void reach_cube(int face, double h, double* lo, double* hi) const;
 
  private:
   struct Scored {
@@ -92,6 +97,10 @@ class RuleStep3d {
     size_t zone = 0;  // offset of its corners (real coordinates, ncorners*3) in zone_buf_
   };
   void gather(int face, double h, int cls);
+  // The reference position's scale for a base with corners P at size h,
+  // and the reach cube around it (reach_cube).
+  static double step_scale(const double* const* P, double h);
+  void cube_of(const double* const* P, double scale, double* lo, double* hi) const;
   void score(const rules::Match& mt, int cls, std::vector<Scored>& out, StepStats& stats);
   void fallback(int cls, std::vector<Scored>& out);
   bool validate(const Scored& s, StepStats& stats);

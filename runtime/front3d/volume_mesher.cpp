@@ -13,480 +13,11 @@
 #include <thread>
 #include <unordered_map>
 
-#include "front3d/cavity_fill.h"
+#include "front3d/domain_mesher.h"
+#include "front3d/domain_split.h"
 #include "geom/predicates.h"
 
 namespace mg::front3d {
-namespace {
-
-// The inward faces of a positive tet (a,b,c,d): normals point into it.
-constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
-
-// MG_FRONT3D_TRACE=1 prints each local repair and cavity fill (place, front
-// size); MG_FRONT3D_DUMP=FILE writes the front of a stuck domain, one face
-// per line "f v x y z v x y z v x y z" (development aids).
-bool trace_on() {
-  static const bool on = std::getenv("MG_FRONT3D_TRACE") != nullptr;
-  return on;
-}
-
-std::string fmt(const Vec3& p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
-  return s.str();
-}
-
-// One domain: the front, its search tree, the tets made so far.
-class DomainMesher {
- public:
-  DomainMesher(Mesh& work, int domain, const SizeField3& h, const VolumeOptions& opt,
-               VolumeStats& stats)
-      : work_(work), domain_(domain), h_(h), opt_(opt), stats_(stats),
-        tree_(work.bounding_box()[0], work.bounding_box()[1]),
-        step_(work, front_, tree_, opt.step) {}
-
-  void add_boundary(Index a, Index b, Index c) {
-    int id;
-    if (front_.add(a, b, c, 1, &id) == Front::Add::Added) insert_tree(id);
-    else if (front_.num_slots() > id && !front_.face(id).alive) tree_.remove(id);
-  }
-
-  bool run(std::string& error, Vec3& where);
-  std::vector<std::array<Index, 4>> take_tets() { return std::move(tets_); }
-  std::vector<char> take_alive() { return std::move(tet_alive_); }
-
- private:
-  // Front faces go into the tree with their corners (points do not move
-  // while the front runs; improvement comes after).
-  void insert_tree(int f) {
-    const FrontFace& ff = front_.face(f);
-    double x[9];
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) x[3 * i + k] = work_.point(ff.v[i])[k];
-    tree_.insert_triangle(f, ff.v.data(), x);
-  }
-  // Toggles face (a,b,c) against the front: its reverse there is removed,
-  // otherwise it is added. False if the same oriented face is already there.
-  bool toggle(Index a, Index b, Index c) {
-    int id;
-    switch (front_.add(a, b, c, 1, &id)) {
-      case Front::Add::Added: insert_tree(id); return true;
-      case Front::Add::Cancelled: tree_.remove(id); return true;
-      case Front::Add::Duplicate: return false;
-    }
-    return false;
-  }
-  bool apply(const Candidate& c);
-  void add_tet(const std::array<Index, 4>& t);
-  int add_star(Index apex, const std::vector<std::array<Index, 3>>& faces);
-  bool repair(int face, int level, double h);
-  // Closes the front component of `face` by a star (cavity_fill.h) if it has
-  // at most max_faces faces. -1: inconsistent front (fatal), 0: no, 1: done.
-  int fill_component(int face, size_t max_faces, double min_quality);
-  // The front component of `face` (breadth-first over shared edges), or
-  // empty if it has more than max_faces faces.
-  std::vector<int> component(int face, size_t max_faces) const;
-  // Closes the component of `face` by a star after removing the fewest
-  // meshed tets (cavity_fill.h, grow_star_fill). Same return as above.
-  int grow_fill(int face, double h, size_t max_faces, double min_quality, size_t max_grow);
-  void kill_tet(int t);
-  void dump_front() const {
-    const char* path = std::getenv("MG_FRONT3D_DUMP");
-    if (!path) return;
-    FILE* fp = std::fopen(path, "w");
-    if (!fp) return;
-    for (int g = 0; g < front_.num_slots(); ++g) {
-      if (!front_.face(g).alive) continue;
-      std::fprintf(fp, "f");
-      for (Index v : front_.face(g).v)
-        std::fprintf(fp, " %d %.17g %.17g %.17g", v, work_.point(v)[0], work_.point(v)[1], work_.point(v)[2]);
-      std::fprintf(fp, "\n");
-    }
-    std::fclose(fp);
-  }
-  Vec3 centroid(int f) const {
-    const FrontFace& ff = front_.face(f);
-    Vec3 c{0, 0, 0};
-    for (Index v : ff.v)
-      for (int k = 0; k < 3; ++k) c[k] += work_.point(v)[k] / 3;
-    return c;
-  }
-
-  Mesh& work_;
-  int domain_;
-  const SizeField3& h_;
-  const VolumeOptions& opt_;
-  VolumeStats& stats_;
-  Front front_;
-  BoxTree3d tree_;
-  RuleStep3d step_;
-  std::vector<std::array<Index, 4>> tets_;
-  std::vector<char> tet_alive_;
-  // The live tets at each point, oldest first, as lists threaded through
-  // flat arrays (issue 8: no heap block per point): a corner is 4 * tet + i,
-  // corner_next_ links a point's corners, first_/last_ are per point (-1:
-  // none).
-  std::vector<int> corner_next_, first_, last_;
-  template <class F>
-  void for_tets_at(Index p, F&& f) const {
-    if (p >= static_cast<Index>(first_.size())) return;
-    for (int c = first_[static_cast<size_t>(p)]; c >= 0; c = corner_next_[static_cast<size_t>(c)]) f(c >> 2);
-  }
-  // Repairs per place: a cell of size h around the stuck face's centroid
-  // (a repeated repair there removes a larger ball).
-  std::map<std::array<long long, 3>, int> repairs_at_;
-};
-
-void DomainMesher::add_tet(const std::array<Index, 4>& t) {
-  const int id = static_cast<int>(tets_.size());
-  tets_.push_back(t);
-  tet_alive_.push_back(1);
-  if (static_cast<Index>(first_.size()) < work_.num_points()) {
-    first_.resize(static_cast<size_t>(work_.num_points()), -1);
-    last_.resize(static_cast<size_t>(work_.num_points()), -1);
-  }
-  for (int i = 0; i < 4; ++i) {
-    const int c = 4 * id + i;
-    const size_t v = static_cast<size_t>(t[static_cast<size_t>(i)]);
-    corner_next_.push_back(-1);
-    if (last_[v] >= 0) corner_next_[static_cast<size_t>(last_[v])] = c;
-    else first_[v] = c;
-    last_[v] = c;
-  }
-  ++stats_.tets;
-  if (opt_.progress && stats_.tets % 1000 == 0) opt_.progress(stats_.tets);
-}
-
-// New points, tets, and the front update: each tet face toggles against the
-// front (a face meeting its reverse cancels, section 5.1's front update).
-bool DomainMesher::apply(const Candidate& c) {
-  Index base = work_.num_points();
-  for (int i = 0; i < c.nnew; ++i) work_.add_point(c.new_points[i]);
-  for (int e = 0; e < c.ntets; ++e) {
-    std::array<Index, 4> t;
-    for (int i = 0; i < 4; ++i) {
-      const long v = c.tets[e][i];
-      t[i] = v >= 0 ? static_cast<Index>(v) : base + static_cast<Index>(-v - 1);
-    }
-    add_tet(t);
-    // The outward face: cancels the inward one if that is in the front
-    // (consumed), else it is a new front face.
-    for (const auto& f : kTetFace)
-      if (!toggle(t[f[0]], t[f[2]], t[f[1]])) return false;
-  }
-  return true;
-}
-
-// Local repair (past the widest class): remove the tets around the stuck
-// face's vertices (level rings deep) and re-front the hole. Removing a tet
-// toggles its inward faces: its front faces cancel, its faces against kept
-// tets or the surface become front faces pointing into the hole.
-bool DomainMesher::repair(int face, int level, double h) {
-  // The tets around the stuck face's vertices, and every tet with a vertex
-  // within level * h of its centroid: a round hole (level 1: about one
-  // layer) that the rules re-front with room to spare.
-  std::vector<int> kill;
-  for (Index p : front_.face(face).v) for_tets_at(p, [&](int t) { kill.push_back(t); });
-  const Vec3 c = centroid(face);
-  const double r2 = (level * h) * (level * h);
-  for (size_t t = 0; t < tets_.size(); ++t) {
-    if (!tet_alive_[t]) continue;
-    for (Index p : tets_[t]) {
-      const Vec3& x = work_.point(p);
-      const double d2 = (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
-                        (x[2] - c[2]) * (x[2] - c[2]);
-      if (d2 <= r2) {
-        kill.push_back(static_cast<int>(t));
-        break;
-      }
-    }
-  }
-  std::sort(kill.begin(), kill.end());
-  kill.erase(std::unique(kill.begin(), kill.end()), kill.end());
-  for (int t : kill) {
-    kill_tet(t);
-    const auto& v = tets_[t];
-    for (const auto& f : kTetFace)
-      if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return false;
-  }
-  stats_.removed_tets += static_cast<long long>(kill.size());
-  stats_.tets -= static_cast<long long>(kill.size());
-  return true;
-}
-
-std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
-  // Breadth-first over shared edges: the neighbour across (u,v) holds (v,u).
-  std::vector<int> comp{face};
-  std::set<int> in{face};
-  std::vector<int> near;
-  for (size_t i = 0; i < comp.size(); ++i) {
-    const auto v = front_.face(comp[i]).v;
-    for (int e = 0; e < 3; ++e) {
-      const Index a = v[e], b = v[(e + 1) % 3];
-      near.clear();
-      tree_.query(work_.point(a).data(), work_.point(a).data(), near);
-      for (int g : near) {
-        if (in.count(g)) continue;
-        const auto& w = front_.face(g).v;
-        for (int k = 0; k < 3; ++k)
-          if (w[k] == b && w[(k + 1) % 3] == a) {
-            in.insert(g);
-            comp.push_back(g);
-            break;
-          }
-      }
-      if (comp.size() > max_faces) return {};
-    }
-  }
-  return comp;
-}
-
-void DomainMesher::kill_tet(int t) {
-  tet_alive_[t] = 0;
-  for (int i = 0; i < 4; ++i) {  // unlink corner 4t+i from its point's list
-    const size_t v = static_cast<size_t>(tets_[t][static_cast<size_t>(i)]);
-    const int c = 4 * t + i;
-    int prev = -1;
-    for (int k = first_[v]; k != c; k = corner_next_[static_cast<size_t>(k)]) {
-      assert(k >= 0);  // a live tet is in the lists of its points
-      prev = k;
-    }
-    const int next = corner_next_[static_cast<size_t>(c)];
-    if (prev >= 0) corner_next_[static_cast<size_t>(prev)] = next;
-    else first_[v] = next;
-    if (last_[v] == c) last_[v] = prev;
-  }
-}
-
-int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_quality,
-                           size_t max_grow) {
-  const std::vector<int> comp = component(face, max_faces);
-  if (comp.empty()) return 0;
-  const std::set<int> in(comp.begin(), comp.end());
-  std::vector<std::array<Index, 3>> faces;
-  for (int g : comp) faces.push_back(front_.face(g).v);
-  GrowSource src;
-  src.tets_with = [&](Index a, Index b, Index c, std::vector<int>& out) {
-    for_tets_at(a, [&](int t) {
-      const auto& v = tets_[t];
-      if (std::find(v.begin(), v.end(), b) != v.end() && std::find(v.begin(), v.end(), c) != v.end())
-        out.push_back(t);
-    });
-  };
-  src.tet = [&](int t) { return tets_[t]; };
-  src.other_front_face = [&](Index a, Index b, Index c) {
-    const int g = front_.find(a, b, c);
-    return g >= 0 && !in.count(g);
-  };
-  src.others_in_box = [&](const double* lo, const double* hi, std::vector<std::array<Index, 3>>& out) {
-    std::vector<int> near;
-    tree_.query(lo, hi, near);
-    for (int g : near)
-      if (!in.count(g)) out.push_back(front_.face(g).v);
-  };
-  // Extra apexes: over the stuck face's centroid at the heights of a good tet.
-  std::vector<Vec3> extra;
-  {
-    const auto& v = front_.face(face).v;
-    const Vec3 &a = work_.point(v[0]), &b = work_.point(v[1]), &c = work_.point(v[2]);
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-    const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (nl > 0)
-      for (double t : {0.4, 0.6, 0.8}) {
-        Vec3 x;
-        for (int k = 0; k < 3; ++k) x[k] = (a[k] + b[k] + c[k]) / 3 + t * h * n[k] / nl;
-        extra.push_back(x);
-      }
-  }
-  const GrownFill g = grow_star_fill(work_, faces, extra, src, min_quality, max_grow);
-  if (!g.ok) return 0;
-  for (int t : g.removed) {
-    kill_tet(t);
-    const auto& v = tets_[t];
-    for (const auto& f : kTetFace)
-      if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return -1;
-  }
-  stats_.removed_tets += static_cast<long long>(g.removed.size());
-  stats_.tets -= static_cast<long long>(g.removed.size());
-  const Index apex = g.new_point ? work_.add_point(g.x) : g.apex;
-  return add_star(apex, g.faces);
-}
-
-// The tets from apex to every face not through it (a star that closes a
-// component, cavity_fill.h); 1 done, -1 inconsistent front update.
-int DomainMesher::add_star(Index apex, const std::vector<std::array<Index, 3>>& faces) {
-  for (const auto& f : faces) {
-    if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
-    const std::array<Index, 4> t = {f[0], f[1], f[2], apex};
-    add_tet(t);
-    for (const auto& tf : kTetFace)
-      if (!toggle(t[tf[0]], t[tf[2]], t[tf[1]])) return -1;
-  }
-  ++stats_.cavity_fills;
-  return 1;
-}
-
-int DomainMesher::fill_component(int face, size_t max_faces, double min_quality) {
-  const std::vector<int> comp = component(face, max_faces);
-  if (comp.empty()) return 0;
-  const std::set<int> in(comp.begin(), comp.end());
-  std::vector<int> near;
-  std::vector<std::array<Index, 3>> faces, others;
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (int g : comp) {
-    faces.push_back(front_.face(g).v);
-    for (Index v : front_.face(g).v)
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], work_.point(v)[k]);
-        hi[k] = std::max(hi[k], work_.point(v)[k]);
-      }
-  }
-  near.clear();
-  tree_.query(lo, hi, near);
-  for (int g : near)
-    if (!in.count(g)) others.push_back(front_.face(g).v);
-  const CavityFill fill = star_fill(work_, faces, others, min_quality);
-  if (!fill.ok) return 0;
-  const Index apex = fill.new_point ? work_.add_point(fill.x) : fill.apex;
-  return add_star(apex, faces);
-}
-
-bool DomainMesher::run(std::string& error, Vec3& where) {
-  const long long faces0 = front_.size();
-  // Expected tets from the enclosed volume and the smallest h on the front.
-  double vol = 0, hmin = 1e300;
-  for (int f = 0; f < front_.num_slots(); ++f) {
-    if (!front_.face(f).alive) continue;
-    const auto& v = front_.face(f).v;
-    const Vec3 &a = work_.point(v[0]), &b = work_.point(v[1]), &c = work_.point(v[2]);
-    // Normals point into the domain: the enclosed volume is -sum a.(b x c)/6.
-    vol -= (a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
-            a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
-    hmin = std::min(hmin, h_(centroid(f)));
-  }
-  const double expected = hmin > 0 && hmin < 1e300 ? std::abs(vol) / (0.1178 * hmin * hmin * hmin) : 0;
-  const long long max_steps =
-      opt_.max_steps > 0 ? opt_.max_steps
-                         : static_cast<long long>(std::min(4e9, 30 * expected)) + 50 * faces0 + 10000;
-  const long long max_repairs =
-      opt_.max_repairs >= 0 ? opt_.max_repairs
-                            : 20 + std::max<long long>(faces0 / 4, static_cast<long long>(expected / 4));
-  long long repairs = 0;
-
-  for (long long steps = 0;; ++steps) {
-    stats_.max_front = std::max(stats_.max_front, front_.size());
-    const int f = front_.pop();
-    if (f < 0) break;
-    if (steps >= max_steps) {
-      dump_front();
-      where = centroid(f);
-      error = "domain " + std::to_string(domain_) + ": step limit reached with " +
-              std::to_string(front_.size()) + " front faces left, one at " + fmt(where);
-      return false;
-    }
-    ++stats_.steps;
-    const int cls = front_.face(f).cls;
-    const int ci = std::min(cls, kCountedClasses) - 1;
-    ++stats_.steps_in_class[ci];
-    Candidate cand;
-    if (step_.run(f, h_(centroid(f)), cls, cand, stats_.step)) {
-      if (!apply(cand)) {
-        where = centroid(f);
-        error = "domain " + std::to_string(domain_) + ": inconsistent front update at " +
-                fmt(where);
-        return false;
-      }
-      ++stats_.applied;
-      ++stats_.applied_in_class[ci];
-      stats_.highest_class = std::max(stats_.highest_class, cls);
-      if (front_.face(f).alive) front_.requeue(f, cls);  // a rule kept its base
-      continue;
-    }
-    if (cls < opt_.max_class) {
-      ++stats_.class_raises;
-      const int up = cls >= opt_.late_from ? opt_.late_step : opt_.class_step;
-      front_.requeue(f, std::min(opt_.max_class, cls + up));
-      continue;
-    }
-    // Past the widest class: close a small cavity by a star of good tets;
-    // else local repair, deeper each time at one place; at the end a star
-    // of any positive tets.
-    where = centroid(f);
-    int fill = 0;
-    // Good tets first; then worse ones, and a component and budget 4 times
-    // larger, before tets are removed by rings (repair below).
-    const struct { double q; size_t faces, grow; } tiers[] = {
-        {0.25, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.1, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.02, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.01, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets},
-        {1e-3, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
-    double tier_q = 0;
-    for (const auto& t : tiers) {
-      fill = grow_fill(f, h_(where), t.faces, t.q, t.grow);
-      tier_q = t.q;
-      if (fill != 0) break;
-    }
-    if (fill < 0) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
-              fmt(where);
-      return false;
-    }
-    if (fill > 0) {
-      if (trace_on())
-        std::fprintf(stderr, "fill step %lld at %s front %d tier %g removed so far %lld\n", steps,
-                     fmt(where).c_str(), front_.size(), tier_q, stats_.removed_tets);
-      continue;
-    }
-    const auto& v = front_.face(f).v;
-    const double hw = h_(where);
-    const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
-                                          std::llround(std::floor(where[1] / hw)),
-                                          std::llround(std::floor(where[2] / hw))};
-    const int level = ++repairs_at_[key];
-    if (level > opt_.max_repair_level || repairs >= max_repairs) {
-      const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
-      if (last < 0) {
-        error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
-                fmt(where);
-        return false;
-      }
-      if (last > 0) continue;
-      dump_front();
-      std::ostringstream s;
-      s << "domain " << domain_ << ": the front is stuck at the face with corners "
-        << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
-        << fmt(work_.point(v[2])) << " (no rule applies in class " << cls << " after "
-        << repairs << " local repairs; " << front_.size() << " front faces left)";
-      error = s.str();
-      return false;
-    }
-    ++repairs;
-    ++stats_.repairs;
-    if (trace_on())
-      std::fprintf(stderr, "repair %lld step %lld at %s level %d front %d tets %lld\n", repairs, steps,
-                   fmt(where).c_str(), level, front_.size(), stats_.tets);
-    front_.requeue(f, 1);
-    if (!repair(f, level, h_(where))) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front in repair at " +
-              fmt(where);
-      return false;
-    }
-    // The enlarged hole may now be a star (its removed tets shared vertices).
-    if (front_.face(f).alive && fill_component(f, opt_.max_cavity_faces, opt_.cavity_quality) < 0) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
-              fmt(where);
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 namespace {
 
 // One domain's run: its own copy of the surface points (new points are
@@ -506,52 +37,37 @@ struct DomainRun {
 // Only the first nsurf points of m (the surface's) are copied: a domain's
 // run never sees another's points, whatever the order domains finish in.
 void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOptions& opt,
-                DomainRun& r) {
+                int threads, DomainRun& r) {
   r.work.reserve_points(nsurf);
   for (Index i = 0; i < nsurf; ++i) r.work.add_point(m.point(i));
   r.n0 = r.work.num_points();
-  DomainMesher dm(r.work, r.domain, h, opt, r.stats);
+  std::vector<std::array<Index, 3>> faces;
   for (const Triangle& t : m.triangles()) {
     const FaceDescriptor& fd = m.face_descriptor(t.face);
     if (fd.domain_in == fd.domain_out) continue;  // no side is domain k's inside
-    if (fd.domain_out == r.domain) dm.add_boundary(t.v[0], t.v[1], t.v[2]);
-    if (fd.domain_in == r.domain) dm.add_boundary(t.v[0], t.v[2], t.v[1]);
+    if (fd.domain_out == r.domain) faces.push_back({t.v[0], t.v[1], t.v[2]});
+    if (fd.domain_in == r.domain) faces.push_back({t.v[0], t.v[2], t.v[1]});
   }
+  const double expected = expected_tets(r.work, faces, h);
+  const int regions = opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
+  if (regions > 1) {
+    const long long max_steps =
+        opt.max_steps > 0 ? opt.max_steps : default_max_steps(expected, static_cast<long long>(faces.size()));
+    SplitRun s = mesh_split_domain(r.work, r.domain, faces, h, opt, regions, threads, max_steps, r.stats);
+    r.ok = s.ok;
+    r.error = std::move(s.error);
+    r.where = s.where;
+    r.tets = std::move(s.tets);
+    r.alive = std::move(s.alive);
+    return;
+  }
+  DomainMesher dm(r.work, r.domain, h, opt, r.stats);
+  for (const auto& f : faces) dm.add_boundary(f[0], f[1], f[2]);
   r.ok = dm.run(r.error, r.where);
   if (r.ok) {
     r.tets = dm.take_tets();
     r.alive = dm.take_alive();
   }
-}
-
-// Counters of one domain added to those of the domains before it.
-void accumulate(VolumeStats& to, const VolumeStats& d) {
-  to.steps += d.steps;
-  to.applied += d.applied;
-  to.class_raises += d.class_raises;
-  to.repairs += d.repairs;
-  to.removed_tets += d.removed_tets;
-  to.cavity_fills += d.cavity_fills;
-  for (int c = 0; c < kCountedClasses; ++c) {
-    to.steps_in_class[c] += d.steps_in_class[c];
-    to.applied_in_class[c] += d.applied_in_class[c];
-  }
-  to.tets += d.tets;
-  to.points += d.points;
-  to.highest_class = std::max(to.highest_class, d.highest_class);
-  to.max_front = std::max(to.max_front, d.max_front);
-  StepStats& s = to.step;
-  const StepStats& e = d.step;
-  s.tree_visits += e.tree_visits;
-  s.gathered += e.gathered;
-  s.matches += e.matches;
-  s.zone_rejects += e.zone_rejects;
-  s.real_rejects += e.real_rejects;
-  s.quality_rejects += e.quality_rejects;
-  s.max_env_points = std::max(s.max_env_points, e.max_env_points);
-  s.fallbacks += e.fallbacks;
-  s.cached_rejects += e.cached_rejects;
-  s.blocked_retries += e.blocked_retries;
 }
 
 // Appends domain run r's new points (those its live tets use, in the order
@@ -647,7 +163,7 @@ VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt
   };
   if (threads == 1) {
     for (int i = 0; i < nd; ++i) {
-      run_domain(m, nsurf, h, options_for(i), runs[i]);
+      run_domain(m, nsurf, h, options_for(i), nd == 1 ? opt.threads : 1, runs[i]);
       if (!finish(i)) return res;
     }
   } else {
@@ -656,7 +172,7 @@ VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt
     auto worker = [&] {
       for (int i; (i = next.fetch_add(1)) < nd;) {
         if (i > first_failed.load()) continue;  // one thread would not get here
-        run_domain(m, nsurf, h, options_for(i), runs[i]);
+        run_domain(m, nsurf, h, options_for(i), nd == 1 ? opt.threads : 1, runs[i]);
         if (!runs[i].ok) {
           int f = first_failed.load();
           while (i < f && !first_failed.compare_exchange_weak(f, i)) {
@@ -676,3 +192,4 @@ VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt
 }
 
 }  // namespace mg::front3d
+

@@ -50,6 +50,10 @@ struct VolumeOptions {
   // Domains meshed side by side (the mesh is the same for any count). The
   // size field must then allow concurrent calls after a first one.
   int threads = 1;
+  // Cells per phase of a split domain (domain_split.h); the mesh depends on
+  // this, not on threads. 0: 2 for a domain of ~150k or more expected tets,
+  // else 1 (no split).
+  int regions = 0;
   std::function<void(long long tets)> progress;  // every ~1000 tets (one call at a time)
 };
 
@@ -66,6 +70,13 @@ struct VolumeStats {
   long long cavity_fills = 0;
   long long tets = 0, points = 0;
   int highest_class = 1;
+  // Split domains (domain_split.h): faces a cell's run left for a later
+  // phase (each time one is); the steps of each cell, phase 1's cells then
+  // phase 2's (summed over domains), and of the last, unsplit phase: how
+  // evenly the work splits.
+  long long set_aside = 0;
+  std::vector<long long> cell_steps;
+  long long serial_steps = 0;
   int max_front = 0;
   StepStats step;
 };

@@ -26,7 +26,7 @@ TEST(MesherCli, HelpListsEveryOptionWithDefaults) {
   Result r = mesher("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--maxh", "--grading", "--curvature-safety", "--optimize-steps", "--stage",
-                          "--report", "--quiet", "--verbose", "--threads", "--check",
+                          "--report", "--quiet", "--verbose", "--threads", "--regions", "--check",
                           "--interpret", "--msh-version", "--version", "--max-front-steps"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_NE(r.out.find("[0.3]"), std::string::npos);  // a default shown

@@ -66,6 +66,7 @@ TEST(MesherOptions, HelpShowsEveryDefault) {
                                  {"--stage S", "[volume]"},
                                  {"--msh-version V", "[4.1]"},
                                  {"--threads N", "[1]"},
+                                 {"--regions K", "[0: 2 from ~150k tets]"},
                                  {"--max-elements N", "[50000000]"}}) {
     std::smatch m;
     // (the default may close the option's continuation line)

@@ -237,3 +237,40 @@ TEST(Volume, DroppingTwinMatchesKeepsTheMesh) {
 
 }  // namespace
 }  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// A split domain (domain_split.h): the mesh is valid, fills the domain, and
+// is the same for any thread count; every cell of both phases took steps.
+TEST(Volume, SplitDomainIsTheSameForAnyThreadCount) {
+  for (int regions : {2, 3}) {
+    const Mesh surface = test::sphere_surface(3);
+    const double h = test::mean_edge(surface);
+    std::vector<Mesh> meshes;
+    std::vector<VolumeResult> results;
+    for (int threads : {1, 2, 3}) {
+      Mesh m = surface;
+      VolumeOptions opt;
+      opt.regions = regions;
+      opt.threads = threads;
+      Outcome o = mesh_and_check(m, h, opt);
+      ASSERT_TRUE(o.res.ok) << o.res.error;
+      meshes.push_back(std::move(m));
+      results.push_back(o.res);
+    }
+    const auto& st = results[0].stats;
+    ASSERT_EQ(st.cell_steps.size(), static_cast<size_t>(2 * regions));
+    for (long long s : st.cell_steps) EXPECT_GT(s, 0) << "regions " << regions;
+    EXPECT_GT(st.set_aside, 0);
+    for (size_t k = 1; k < meshes.size(); ++k) {
+      ASSERT_EQ(meshes[k].num_tets(), meshes[0].num_tets()) << "regions " << regions << " threads " << k + 1;
+      for (Index i = 0; i < meshes[0].num_tets(); ++i) EXPECT_EQ(meshes[k].tet(i).v, meshes[0].tet(i).v);
+      EXPECT_EQ(meshes[k].points(), meshes[0].points());
+      EXPECT_EQ(results[k].stats.cell_steps, st.cell_steps);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mg::front3d

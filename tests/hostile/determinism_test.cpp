@@ -2,8 +2,8 @@
 // output files across runs and across --threads values. Every shipped
 // example is meshed three times (--threads 1, again --threads 1, --threads
 // 2): .in2d examples by the whole plane pipeline, .geo examples to the
-// edge stage, and a two-domain .geo through the volume stage (whose domains
-// --threads 2 meshes side by side). The mesh files must be equal byte for
+// edge stage, a two-domain .geo through the volume stage (whose domains
+// --threads 2 meshes side by side), and one domain split into cells. The mesh files must be equal byte for
 // byte; the JSON reports too, except the measured lines (keys containing
 // "time" or "timing", and "memory") and the echo of the option "threads".
 #include <gtest/gtest.h>
@@ -90,6 +90,22 @@ TEST(Determinism, CsgEdgeStageGivesIdenticalFiles) {
   const std::vector<fs::path> in = examples("csg", ".geo");
   ASSERT_GE(in.size(), 8u);
   for (const fs::path& p : in) expect_deterministic(p, "--stage edges", {".vtu"});
+}
+
+// One domain split into cells (--regions 2, front3d/domain_split.h):
+// --threads 2 meshes the cells side by side and must give the mesh of one
+// thread; the report shows that both cells of both phases took steps (a
+// split that did nothing would compare a run with itself).
+TEST(Determinism, OneDomainSplitIsTheSameForAnyThreadCount) {
+  expect_deterministic(kSrc + "/examples/csg/cube.geo", "-h 0.6 --regions 2", {".vol"});
+  const std::string json = bytes(mesher_test::tmp("cube_run2.json"));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(json, m, std::regex("\"cell_steps\": \\[([0-9, ]*)\\]"))) << json;
+  std::vector<long long> steps;
+  std::istringstream in(std::regex_replace(m[1].str(), std::regex(","), " "));
+  for (long long v; in >> v;) steps.push_back(v);
+  ASSERT_EQ(steps.size(), 4u) << m[0];
+  for (long long v : steps) EXPECT_GT(v, 0) << m[0];
 }
 
 // Two domains (the ball and the block around it): --threads 2 meshes them

@@ -1,0 +1,164 @@
+// The tetrahedral front of one domain (paper, sections 5.1, 5.2): steps,
+// class raises, and past the widest class cavity fills and local repair
+// (volume_mesher.h drives it per domain; domain_split.h per cell).
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "front3d/box_tree3d.h"
+#include "front3d/front3d.h"
+#include "front3d/rule_step3d.h"
+#include "front3d/volume_mesher.h"
+#include "mesh/mesh.h"
+
+namespace mg::front3d {
+
+// A cell of a split domain (domain_split.h): the run only takes steps
+// whose reach cube (RuleStep3d::reach_cube, holding the environment and
+// every candidate) lies in the open box, and only applies a candidate
+// whose tet faces cancel no front face outside it. Every face it makes,
+// cancels or sees then lies in the open box: runs of disjoint cells never
+// see each other's work and may run side by side. A face it cannot take,
+// or one that fails in the widest class, is set aside (alive, not
+// requeued) for a later phase; there are no cavity fills or repairs in a
+// cell (they may reach out of it).
+struct Cell {
+  double lo[3], hi[3];
+};
+
+// One domain (or one cell of it): the front, its search tree, the tets made so far.
+class DomainMesher {
+ public:
+  DomainMesher(Mesh& work, int domain, const SizeField3& h, const VolumeOptions& opt,
+               VolumeStats& stats)
+      : work_(work), domain_(domain), h_(h), opt_(opt), stats_(stats),
+        tree_(work.bounding_box()[0], work.bounding_box()[1]),
+        step_(work, front_, tree_, opt.step) {}
+
+  void add_boundary(Index a, Index b, Index c, int cls = 1) {
+    int id;
+    if (front_.add(a, b, c, cls, &id) == Front::Add::Added) insert_tree(id);
+    else if (front_.num_slots() > id && !front_.face(id).alive) tree_.remove(id);
+  }
+
+  // Tets made before (an earlier phase of a split domain), so that repairs
+  // and fills can remove them.
+  void add_existing_tet(const std::array<Index, 4>& t) { add_tet(t); }
+  // Steps only inside cell c (nullptr: everywhere); c must outlive run().
+  void set_cell(const Cell* c) { cell_ = c; }
+  bool run(std::string& error, Vec3& where);
+  std::vector<std::array<Index, 4>> take_tets() { return std::move(tets_); }
+  std::vector<char> take_alive() { return std::move(tet_alive_); }
+  // Calls f(v, cls) for each face left in the front, in slot order.
+  template <class F>
+  void for_front_faces(F&& f) const {
+    for (int g = 0; g < front_.num_slots(); ++g)
+      if (front_.face(g).alive) f(front_.face(g).v, front_.face(g).cls);
+  }
+
+ private:
+  // Front faces go into the tree with their corners (points do not move
+  // while the front runs; improvement comes after).
+  void insert_tree(int f) {
+    const FrontFace& ff = front_.face(f);
+    double x[9];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) x[3 * i + k] = work_.point(ff.v[i])[k];
+    tree_.insert_triangle(f, ff.v.data(), x);
+  }
+  // Toggles face (a,b,c) against the front: its reverse there is removed,
+  // otherwise it is added. False if the same oriented face is already there.
+  bool toggle(Index a, Index b, Index c) {
+    int id;
+    switch (front_.add(a, b, c, 1, &id)) {
+      case Front::Add::Added: insert_tree(id); return true;
+      case Front::Add::Cancelled: tree_.remove(id); return true;
+      case Front::Add::Duplicate: return false;
+    }
+    return false;
+  }
+  bool apply(const Candidate& c);
+  bool inside_cell(Index p) const {
+    const Vec3& x = work_.point(p);
+    for (int k = 0; k < 3; ++k)
+      if (!(x[k] > cell_->lo[k] && x[k] < cell_->hi[k])) return false;
+    return true;
+  }
+  // Cell mode: face f's reach cube lies in the open cell.
+  bool cube_in_cell(int f, double h) const;
+  // Cell mode: every front face candidate c cancels lies in the open cell.
+  bool cancels_in_cell(const Candidate& c) const;
+  const Cell* cell_ = nullptr;
+  void add_tet(const std::array<Index, 4>& t);
+  int add_star(Index apex, const std::vector<std::array<Index, 3>>& faces);
+  bool repair(int face, int level, double h);
+  // Closes the front component of `face` by a star (cavity_fill.h) if it has
+  // at most max_faces faces. -1: inconsistent front (fatal), 0: no, 1: done.
+  int fill_component(int face, size_t max_faces, double min_quality);
+  // The front component of `face` (breadth-first over shared edges), or
+  // empty if it has more than max_faces faces.
+  std::vector<int> component(int face, size_t max_faces) const;
+  // Closes the component of `face` by a star after removing the fewest
+  // meshed tets (cavity_fill.h, grow_star_fill). Same return as above.
+  int grow_fill(int face, double h, size_t max_faces, double min_quality, size_t max_grow);
+  void kill_tet(int t);
+  void dump_front() const {
+    const char* path = std::getenv("MG_FRONT3D_DUMP");
+    if (!path) return;
+    FILE* fp = std::fopen(path, "w");
+    if (!fp) return;
+    for (int g = 0; g < front_.num_slots(); ++g) {
+      if (!front_.face(g).alive) continue;
+      std::fprintf(fp, "f");
+      for (Index v : front_.face(g).v)
+        std::fprintf(fp, " %d %.17g %.17g %.17g", v, work_.point(v)[0], work_.point(v)[1], work_.point(v)[2]);
+      std::fprintf(fp, "\n");
+    }
+    std::fclose(fp);
+  }
+  Vec3 centroid(int f) const {
+    const FrontFace& ff = front_.face(f);
+    Vec3 c{0, 0, 0};
+    for (Index v : ff.v)
+      for (int k = 0; k < 3; ++k) c[k] += work_.point(v)[k] / 3;
+    return c;
+  }
+
+  Mesh& work_;
+  int domain_;
+  const SizeField3& h_;
+  const VolumeOptions& opt_;
+  VolumeStats& stats_;
+  Front front_;
+  BoxTree3d tree_;
+  RuleStep3d step_;
+  std::vector<std::array<Index, 4>> tets_;
+  std::vector<char> tet_alive_;
+  // The live tets at each point, oldest first, as lists threaded through
+  // flat arrays (issue 8: no heap block per point): a corner is 4 * tet + i,
+  // corner_next_ links a point's corners, first_/last_ are per point (-1:
+  // none).
+  std::vector<int> corner_next_, first_, last_;
+  template <class F>
+  void for_tets_at(Index p, F&& f) const {
+    if (p >= static_cast<Index>(first_.size())) return;
+    for (int c = first_[static_cast<size_t>(p)]; c >= 0; c = corner_next_[static_cast<size_t>(c)]) f(c >> 2);
+  }
+  // Repairs per place: a cell of size h around the stuck face's centroid
+  // (a repeated repair there removes a larger ball).
+  std::map<std::array<long long, 3>, int> repairs_at_;
+};
+
+// Tets to expect in the domain the closed front `faces` bounds (its
+// volume over that of a regular tet at the smallest h at a face centroid),
+// and the step limit that follows when none is given.
+double expected_tets(const Mesh& m, const std::vector<std::array<Index, 3>>& faces, const SizeField3& h);
+long long default_max_steps(double expected, long long faces);
+
+// Counters of one run (a domain, a cell) added to those of the runs before it.
+void accumulate(VolumeStats& to, const VolumeStats& d);
+
+}  // namespace mg::front3d
