@@ -13,6 +13,7 @@
 #include "front3d/box_tree3d.h"
 #include "front3d/free_zone3d.h"
 #include "front3d/front3d.h"
+#include "front3d/rule_analysis.h"
 #include "geom/intersect.h"
 #include "mesh/mesh.h"
 #include "rules/environment.h"
@@ -71,11 +72,6 @@ struct Candidate {
   std::array<long, 4> tets[8];
   double min_quality = 0;
 };
-
-// Per rule: an earlier rule of no higher penalty that places exactly what
-// it places (the same points, front, new points, tets and zone parts: rule
-// variants that differ only in tolerances or penalty), or -1.
-std::vector<int> rule_twins(const rules::RuleSet& set);
 
 class RuleStep3d {
  public:
