@@ -37,6 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rec.path = "fuzz.rules";
   rulec::build_records(drv.file, diag, rec);
   for (rulec::RuleRecord& r : rec.rules) rulec::make_plan(r);
-  rulec::check_rules(rec, diag);
+  // A small proof budget (region_checker.h): every proof's code runs, and a
+  // mutated copy of the shipped rules (whose proofs split ~100k boxes) stays
+  // far inside the per-input time limit under the sanitizers.
+  rulec::check_rules(rec, diag, true, rulec::kDefaultProofClass, 200);
   return 0;
 }

@@ -23,8 +23,9 @@ std::string fmt(double v) {
 
 class RuleChecker {
  public:
-  RuleChecker(const RuleRecord& r, bool region_errors, int proof_class, Diagnostics& diag)
-      : r_(r), diag_(diag), dim_(r.dim), region_errors_(region_errors), proof_class_(proof_class) {}
+  RuleChecker(const RuleRecord& r, bool region_errors, int proof_class, long max_boxes, Diagnostics& diag)
+      : r_(r), diag_(diag), dim_(r.dim), region_errors_(region_errors), proof_class_(proof_class),
+        max_boxes_(max_boxes) {}
 
   // Each stage assumes the ones before it passed; stop at the first that
   // fails rather than report its consequences. The reference position comes
@@ -275,7 +276,7 @@ class RuleChecker {
     }
   }
 
-  void region() { check_region(r_, proof_class_, region_errors_, diag_); }
+  void region() { check_region(r_, proof_class_, region_errors_, diag_, max_boxes_); }
 
   void unused() {
     std::vector<bool> used(r_.nall(), false);
@@ -297,6 +298,7 @@ class RuleChecker {
   int dim_;
   bool region_errors_;
   int proof_class_;
+  long max_boxes_;
 };
 
 // Everything but name, description and locations.
@@ -334,9 +336,10 @@ bool same_rule(const RuleRecord& a, const RuleRecord& b) {
 
 }  // namespace
 
-bool check_rules(const RuleFileRecord& file, Diagnostics& diag, bool region_errors, int proof_class) {
+bool check_rules(const RuleFileRecord& file, Diagnostics& diag, bool region_errors, int proof_class,
+                 long max_boxes) {
   const int before = diag.errors();
-  for (const RuleRecord& r : file.rules) RuleChecker(r, region_errors, proof_class, diag).run();
+  for (const RuleRecord& r : file.rules) RuleChecker(r, region_errors, proof_class, max_boxes, diag).run();
   for (size_t i = 0; i < file.rules.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (same_rule(file.rules[i], file.rules[j])) {

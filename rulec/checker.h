@@ -18,7 +18,8 @@ namespace rulec {
 // Returns false if any error was reported.
 // `region_errors`: report failures of the region proofs as errors (--check)
 // rather than warnings (see check_region).
+// `max_boxes`: the region proofs' budget (region_checker.h).
 bool check_rules(const RuleFileRecord& file, Diagnostics& diag, bool region_errors = true,
-                 int proof_class = kDefaultProofClass);
+                 int proof_class = kDefaultProofClass, long max_boxes = kDefaultMaxBoxes);
 
 }  // namespace rulec

@@ -18,9 +18,6 @@ using region::Affine;
 using Z = std::vector<double>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Boxes one branch and bound may split before it gives up. The shipped
-// rules need at most a few thousand; a thin margin needs far more.
-constexpr long kMaxBoxes = 200000;
 
 std::string fmt(double v) {
   if (std::fabs(v) < 1e-12) v = 0;
@@ -61,8 +58,9 @@ struct Outcome {
 
 class RegionChecker {
  public:
-  RegionChecker(const RuleRecord& r, int cls, bool errors, Diagnostics& diag)
-      : r_(r),
+  RegionChecker(const RuleRecord& r, int cls, bool errors, Diagnostics& diag, long max_boxes)
+      : max_boxes_(max_boxes),
+        r_(r),
         diag_(diag),
         dim_(r.dim),
         cls_(cls),
@@ -92,6 +90,7 @@ class RegionChecker {
   }
 
  private:
+  long max_boxes_;
   std::string pname(int p) const {
     const std::string& n =
         p < r_.npoints() ? r_.points[p].name : r_.newpoints[p - r_.npoints()].name;
@@ -118,7 +117,7 @@ class RegionChecker {
   }
   void gave_up(SrcLoc loc, const std::string& what) {
     diag_.warning(loc, "could not prove that " + what + " over the class-" + std::to_string(cls_) +
-                           " tolerances (" + std::to_string(kMaxBoxes) +
+                           " tolerances (" + std::to_string(max_boxes_) +
                            " boxes); it holds at the " + std::to_string(samples_.size()) +
                            " sampled deviations");
   }
@@ -163,7 +162,7 @@ class RegionChecker {
       const Z zw = region::clip(reg_, zc);
       const double v = value(zw);
       if (bad(v)) return {Verdict::Violated, zw, v};
-      if (++boxes > kMaxBoxes || r[widest] < 1e-7) return {Verdict::GivenUp, {}, 0};
+      if (++boxes > max_boxes_ || r[widest] < 1e-7) return {Verdict::GivenUp, {}, 0};
       Box hi = b;
       b.hi[split] = hi.lo[split] = zc[split];
       stack.push_back(std::move(hi));
@@ -477,8 +476,8 @@ class RegionChecker {
 
 }  // namespace
 
-void check_region(const RuleRecord& r, int proof_class, bool errors, Diagnostics& diag) {
-  RegionChecker(r, proof_class, errors, diag).run();
+void check_region(const RuleRecord& r, int proof_class, bool errors, Diagnostics& diag, long max_boxes) {
+  RegionChecker(r, proof_class, errors, diag, max_boxes).run();
 }
 
 }  // namespace rulec

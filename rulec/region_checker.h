@@ -40,11 +40,17 @@ namespace rulec {
 
 // The class whose tolerances check_rules proves rules over (README).
 inline constexpr int kDefaultProofClass = 1;
+// Boxes one branch and bound may split before it gives up (with a
+// warning). The shipped rules need at most ~100k; a thin margin needs far
+// more. The fuzz target passes a small budget: it runs every proof's code,
+// each input in bounded time.
+inline constexpr long kDefaultMaxBoxes = 200000;
 
 // Reports violations through diag, as errors if `errors` (rulec --check),
 // else as warnings (a plain --emit-cpp, the build: the runtime validates every
 // placement exactly, so a rule that fails here wastes steps but makes no bad
 // mesh); proofs given up are warnings either way.
-void check_region(const RuleRecord& r, int proof_class, bool errors, Diagnostics& diag);
+void check_region(const RuleRecord& r, int proof_class, bool errors, Diagnostics& diag,
+                  long max_boxes = kDefaultMaxBoxes);
 
 }  // namespace rulec
