@@ -11,7 +11,7 @@
 #include "front3d/box_tree3d.h"
 #include "front3d/front3d.h"
 #include "front3d/rule_step3d.h"
-#include "front3d/volume_mesher.h"
+#include "front3d/volume_options.h"
 #include "mesh/mesh.h"
 
 namespace mg::front3d {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "front3d/volume_mesher.h"
+#include "front3d/volume_options.h"
 #include "mesh/mesh.h"
 
 namespace mg::front3d {

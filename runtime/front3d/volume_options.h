@@ -1,0 +1,75 @@
+// The volume front's options and counters (volume_mesher.h), apart from
+// its entry point, so that the per-domain and per-cell runs
+// (domain_mesher.h, domain_split.h) share them without including the
+// driver.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "front3d/rule_step3d.h"
+#include "mesh/mesh.h"
+
+namespace mg::front3d {
+
+using SizeField3 = std::function<double(const Vec3&)>;
+
+struct VolumeOptions {
+  int max_class = 10;          // highest quality class before local repair
+  int class_step = 1;          // classes a failing face moves up
+  // From class late_from on, late_step classes at a time: a face that failed
+  // three classes seldom succeeds in the next (p3, sphere: 6 % of the steps
+  // in classes 3 to 9 apply a rule, ~25 % of all steps are there), and the
+  // classes it skips cost steps without changing the quality after
+  // improvement (issue 18: steps per tet -8 %, README table's figures the
+  // same within 0.001 in mean radius ratio). The widest class stays max_class.
+  int late_from = 3;
+  int late_step = 2;
+  bool interpret = false;      // rule interpreter instead of generated matchers
+  double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
+  long long max_repairs = -1;  // per domain; -1: 20 + max(faces, expected tets) / 4
+  int max_repair_level = 4;    // rings of tets removed around one stuck place
+  long long max_steps = 0;     // per domain; 0: from the expected tet count
+  // A stuck face's front component of at most this many faces is closed by a
+  // star of tets (cavity_fill.h) if their radius ratios are >= cavity_quality.
+  size_t max_cavity_faces = 400;
+  double cavity_quality = 0.1;
+  // A stuck component may absorb up to this many meshed tets to become a
+  // star (cavity_fill.h, grow_star_fill).
+  size_t max_grow_tets = 64;
+  StepOptions step;            // quality floor and scoring (interpret/reach copied in)
+  // Domains meshed side by side (the mesh is the same for any count). The
+  // size field must then allow concurrent calls after a first one.
+  int threads = 1;
+  // Cells per phase of a split domain (domain_split.h); the mesh depends on
+  // this, not on threads. 0: 2 for a domain of ~150k or more expected tets,
+  // else 1 (no split).
+  int regions = 0;
+  std::function<void(long long tets)> progress;  // every ~1000 tets (one call at a time)
+};
+
+// Classes counted one by one in VolumeStats (a higher one counts in the last).
+inline constexpr int kCountedClasses = 12;
+
+struct VolumeStats {
+  long long steps = 0, applied = 0, class_raises = 0, repairs = 0, removed_tets = 0;
+  // Per quality class (index cls - 1, the last holds the rest): steps tried
+  // and rules applied there, so the steps per tet and where the failures
+  // happen can be read from any run.
+  long long steps_in_class[kCountedClasses] = {}, applied_in_class[kCountedClasses] = {};
+
+  long long cavity_fills = 0;
+  long long tets = 0, points = 0;
+  int highest_class = 1;
+  // Split domains (domain_split.h): faces a cell's run left for a later
+  // phase (each time one is); the steps of each cell, phase 1's cells then
+  // phase 2's (summed over domains), and of the last, unsplit phase: how
+  // evenly the work splits.
+  long long set_aside = 0;
+  std::vector<long long> cell_steps;
+  long long serial_steps = 0;
+  int max_front = 0;
+  StepStats step;
+};
+
+}  // namespace mg::front3d
