@@ -82,12 +82,30 @@ void BM_ImproveVolume(benchmark::State& state) {
   per_tet(state, base.num_tets(), changed);
 }
 
+// The same in parts (volume_improve_split.h): Arg = regions, on one
+// thread, so the CPU time shows what the split costs on top of the work.
+void BM_ImproveVolumeRegions(benchmark::State& state) {
+  const mg::Mesh& base = lattice();
+  VolumeImproveOptions o;
+  o.regions = int(state.range(0));
+  long long changed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    mg::Mesh m = base;
+    state.ResumeTiming();
+    const auto st = improve_volume(m, kSize, o);
+    changed = st.moves + st.swaps23 + st.swaps32 + st.edge_removals;
+  }
+  per_tet(state, base.num_tets(), changed);
+}
+
 BENCHMARK(BM_BuildData)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GaussSeidelSweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_JacobiSweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwapPass)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwapPassAllTets)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImproveVolume)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ImproveVolumeRegions)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -233,6 +233,10 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     Progress imp("volume improve", o, "sweeps", &times);
     improve::VolumeImproveOptions io;
     io.sweeps = o.optimize_steps;
+    // Parts side by side as the front's cells (the same threshold, on the
+    // tets there are): the mesh depends on the count, never on --threads.
+    io.regions = o.regions > 0 ? o.regions : m.num_tets() >= 150000 ? 2 : 1;
+    io.threads = o.threads;
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
     imp.done(is.sweeps);
     rss.mark("volume improve");

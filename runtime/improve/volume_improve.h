@@ -52,6 +52,12 @@ struct VolumeImproveOptions {
   // `sequence`).
   bool split = true;
   VolumeSplitOptions split_options;  // its measure is set from `measure`
+  // Parts improved side by side (volume_improve_split.h): slabs of equal
+  // tet counts, each improved on its own with the points it shares frozen,
+  // then the seam between them. The mesh depends on `regions`, never on
+  // `threads`; 1 improves the whole mesh at once.
+  int regions = 1;
+  int threads = 1;
 };
 
 struct VolumeImproveStats {
@@ -70,5 +76,13 @@ struct VolumeImproveStats {
 // then so is the result, with the same surface triangles and points, the
 // same domains and volumes, and its tets renumbered.
 VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveOptions& o = {});
+
+// The sweeps, the final swaps and the splits of improve_volume on plain
+// data (o.regions is not looked at); adds its counts to st (sweeps: the
+// larger). Fixed points never move and protected faces stay.
+void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st);
+// Its last step alone (if o.split): edge splits of the worst tets, each
+// round followed by swaps and polishing.
+void improve_splits(VolumeData& d, const VolumeImproveOptions& o, VolumeImproveStats& st);
 
 }  // namespace mg::improve

@@ -1,0 +1,190 @@
+#include "improve/volume_improve_split.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <thread>
+#include <utility>
+
+namespace mg::improve {
+namespace {
+
+std::array<Index, 3> sorted3(Index a, Index b, Index c) {
+  std::array<Index, 3> k{a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// Slot labels 0..k-1: slabs of equal live-tet counts along the longest
+// axis of the tets' points, by centroid (ties by slot, so the cut is a pure
+// function of the mesh); dead slots -1.
+std::vector<int> slab_labels(const VolumeData& d, int k) {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (d.star[size_t(p)].empty()) continue;
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], d.p(p)[c]), hi[c] = std::max(hi[c], d.p(p)[c]);
+  }
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (hi[c] - lo[c] > hi[axis] - lo[axis]) axis = c;
+  std::vector<std::pair<double, Index>> key;
+  key.reserve(size_t(d.num_tets()));
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    if (!d.alive[size_t(t)]) continue;
+    const TetV& v = d.t(t);
+    // Four times the centroid: the order is the same.
+    key.emplace_back(d.p(v[0])[axis] + d.p(v[1])[axis] + d.p(v[2])[axis] + d.p(v[3])[axis], t);
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int> label(size_t(d.num_slots()), -1);
+  const size_t n = key.size();
+  for (size_t i = 0; i < n; ++i) label[size_t(key[i].second)] = int(i * size_t(k) / std::max<size_t>(n, 1));
+  return label;
+}
+
+void add_counts(VolumeImproveStats& to, const VolumeImproveStats& s) {
+  to.moves += s.moves, to.swaps23 += s.swaps23, to.swaps32 += s.swaps32;
+  to.edge_removals += s.edge_removals, to.splits += s.splits;
+  to.sweeps = std::max(to.sweeps, s.sweeps);
+}
+
+}  // namespace
+
+std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label) {
+  std::vector<char> frozen(size_t(whole.num_points()), 0);
+  for (Index p = 0; p < whole.num_points(); ++p) {
+    const auto& s = whole.star[size_t(p)];
+    for (size_t i = 1; i < s.size(); ++i)
+      if (label[size_t(s[i])] != label[size_t(s[0])]) { frozen[size_t(p)] = 1; break; }
+  }
+  return frozen;
+}
+
+VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,
+                        const std::vector<char>& frozen) {
+  VolumePart out;
+  VolumeData& d = out.d;
+  // Local points in the order of the whole mesh's: Gauss-Seidel visits
+  // them in the same order as the unsplit pass would.
+  std::vector<Index> local(size_t(whole.num_points()), -1);
+  for (Index t = 0; t < whole.num_slots(); ++t)
+    if (whole.alive[size_t(t)] && label[size_t(t)] == part)
+      for (Index g : whole.t(t)) local[size_t(g)] = 0;
+  for (Index g = 0; g < whole.num_points(); ++g) {
+    if (local[size_t(g)] < 0) continue;
+    local[size_t(g)] = Index(out.global.size());
+    out.global.push_back(g);
+    for (int c = 0; c < 3; ++c) d.xyz.push_back(whole.p(g)[c]);
+    d.fixed.push_back(char(whole.fixed[size_t(g)] || frozen[size_t(g)]));
+  }
+  d.star.resize(out.global.size());
+  auto local_of = [&](Index g) { return local[size_t(g)]; };
+  static const int face[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (Index t = 0; t < whole.num_slots(); ++t) {
+    if (!whole.alive[size_t(t)] || label[size_t(t)] != part) continue;
+    const TetV& g = whole.t(t);
+    const TetV v{local_of(g[0]), local_of(g[1]), local_of(g[2]), local_of(g[3])};
+    d.add_tet(v, whole.domain[size_t(t)]);
+    // The part's outer faces (their three points are frozen) must stay, as
+    // the whole mesh's surface triangles do; faces inside the part with
+    // three frozen points are kept too (the seam pass takes them on).
+    for (const auto& f : face)
+      if (frozen[size_t(g[size_t(f[0])])] && frozen[size_t(g[size_t(f[1])])] && frozen[size_t(g[size_t(f[2])])])
+        d.protected_faces.push_back(sorted3(v[size_t(f[0])], v[size_t(f[1])], v[size_t(f[2])]));
+  }
+  for (const auto& f : whole.protected_faces)
+    if (local[size_t(f[0])] >= 0 && local[size_t(f[1])] >= 0 && local[size_t(f[2])] >= 0)
+      d.protected_faces.push_back(sorted3(local[size_t(f[0])], local[size_t(f[1])], local[size_t(f[2])]));
+  std::sort(d.protected_faces.begin(), d.protected_faces.end());
+  d.protected_faces.erase(std::unique(d.protected_faces.begin(), d.protected_faces.end()), d.protected_faces.end());
+  return out;
+}
+
+VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts) {
+  VolumeData out;
+  out.xyz = whole.xyz;
+  out.fixed = whole.fixed;
+  std::vector<std::vector<Index>> to_global(parts.size());
+  for (size_t r = 0; r < parts.size(); ++r) {
+    const VolumePart& pt = parts[r];
+    std::vector<Index>& map = to_global[r];
+    map = pt.global;
+    // Frozen and fixed points did not move: writing them back is a no-op.
+    for (size_t i = 0; i < pt.global.size(); ++i)
+      for (int c = 0; c < 3; ++c) out.xyz[3 * size_t(pt.global[i]) + size_t(c)] = pt.d.p(Index(i))[c];
+    for (Index i = Index(pt.global.size()); i < pt.d.num_points(); ++i) {
+      map.push_back(Index(out.xyz.size() / 3));
+      for (int c = 0; c < 3; ++c) out.xyz.push_back(pt.d.p(i)[c]);
+      out.fixed.push_back(pt.d.fixed[size_t(i)]);
+    }
+  }
+  out.star.resize(out.xyz.size() / 3);
+  out.tet.reserve(size_t(whole.num_tets()));
+  for (Index t = 0; t < whole.num_slots(); ++t)
+    if (whole.alive[size_t(t)] && label[size_t(t)] < 0) out.add_tet(whole.t(t), whole.domain[size_t(t)]);
+  for (size_t r = 0; r < parts.size(); ++r) {
+    const VolumeData& pd = parts[r].d;
+    const std::vector<Index>& map = to_global[r];
+    for (Index t = 0; t < pd.num_slots(); ++t) {
+      if (!pd.alive[size_t(t)]) continue;
+      const TetV& v = pd.t(t);
+      out.add_tet({map[size_t(v[0])], map[size_t(v[1])], map[size_t(v[2])], map[size_t(v[3])]}, pd.domain[size_t(t)]);
+    }
+  }
+  out.protected_faces = whole.protected_faces;
+  return out;
+}
+
+void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st) {
+  const int k = std::max(1, o.regions);
+  VolumeImproveOptions one = o;
+  one.regions = 1;
+  // Splits only once the seams are done: a slab would split the edges of
+  // tets that only wait for their frozen points to move.
+  one.split = false;
+  const std::vector<int> label = slab_labels(d, k);
+  const std::vector<char> frozen = frozen_points(d, label);
+  std::vector<VolumePart> parts(static_cast<size_t>(k));
+  std::vector<VolumeImproveStats> stats(static_cast<size_t>(k));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int r; (r = next.fetch_add(1)) < k;) {
+      parts[size_t(r)] = extract_part(d, label, r, frozen);
+      improve_data(parts[size_t(r)].d, h, one, stats[size_t(r)]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(o.threads, k); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const VolumeImproveStats& s : stats) add_counts(st, s);
+  VolumeData merged = merge_parts(d, label, parts);
+  parts.clear();
+
+  // The seam: the tets within two layers of a point the slabs had frozen
+  // (old points keep their numbers in `merged`). One layer would leave the
+  // seam's points free but all their neighbours frozen, which smooths them
+  // worse than the whole mesh's pass would.
+  std::vector<char> near(frozen);
+  near.resize(size_t(merged.num_points()), 0);
+  std::vector<int> zone(size_t(merged.num_slots()), -1);
+  for (int layer = 0; layer < 2; ++layer) {
+    for (Index t = 0; t < merged.num_slots(); ++t) {
+      if (!merged.alive[size_t(t)]) continue;
+      const TetV& v = merged.t(t);
+      if (near[size_t(v[0])] || near[size_t(v[1])] || near[size_t(v[2])] || near[size_t(v[3])]) zone[size_t(t)] = 0;
+    }
+    for (Index t = 0; t < merged.num_slots(); ++t)
+      if (zone[size_t(t)] == 0)
+        for (Index p : merged.t(t)) near[size_t(p)] = 1;
+  }
+  std::vector<VolumePart> seam(1);
+  seam[0] = extract_part(merged, zone, 0, frozen_points(merged, zone));
+  VolumeImproveStats ss;
+  improve_data(seam[0].d, h, one, ss);
+  add_counts(st, ss);
+  d = merge_parts(merged, zone, seam);
+  improve_splits(d, o, st);
+}
+
+}  // namespace mg::improve

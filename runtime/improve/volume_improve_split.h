@@ -1,0 +1,46 @@
+// 3D mesh improvement on several threads (issue 18, "threads inside one
+// domain"; section 7's steps, unchanged, on parts of the mesh).
+//
+// The tets are cut into o.regions slabs of equal tet counts along the
+// mesh's longest axis (by centroid). Each slab becomes a mesh of its own in
+// which every point that also lies in another slab's tet is frozen (fixed),
+// and every face of three frozen points is protected, so nothing a slab
+// does can reach another: its outer faces and the points on them stay where
+// they are. The slabs are improved side by side, with every step of
+// improve_data, and taken back in slab order. Then the seam: the tets that
+// touch a frozen point are improved once more as one part (now those points
+// are free), everything around it frozen the same way.
+//
+// The result depends on o.regions and never on o.threads: each part is
+// improved from its own copy of the data, by the same serial code, and the
+// parts are merged in a fixed order.
+#pragma once
+
+#include <vector>
+
+#include "improve/volume_improve.h"
+
+namespace mg::improve {
+
+// A part of a VolumeData as one of its own: `global` maps its points to the
+// whole mesh's (points added by edge splits come after and have none).
+struct VolumePart {
+  VolumeData d;
+  std::vector<Index> global;
+};
+
+// The tets of slot label `label` (labels per slot of `whole`, -1 for none)
+// as a part. frozen[p]: p has tets of more than one label (see frozen_points).
+VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,
+                        const std::vector<char>& frozen);
+// Per point of `whole`: whether its live tets carry more than one label.
+std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label);
+// The whole mesh again: the tets of no part as they were (slot order), then
+// each part's live tets in part order; moved points written back, points a
+// part added appended (free) in part order.
+VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts);
+
+// improve_data over o.regions slabs (o.threads side by side), then the seam.
+void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st);
+
+}  // namespace mg::improve

@@ -1,0 +1,153 @@
+// 3D improvement in parts (volume_improve_split.h, issue 18 "threads inside
+// one domain"): the parts' frozen points, the extract/merge round trip, and
+// the whole split improvement: valid, volumes and surface kept, as good as
+// the unsplit improvement, and the same mesh for any thread count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "check/mesh_check.h"
+#include "improve/volume_improve_split.h"
+#include "volume_meshes.h"
+
+namespace mg::improve {
+namespace {
+
+constexpr int kN = 10;
+const double kH = 1.0 / kN;
+const SizeAt kSize = [](const Vec3&) { return kH; };
+
+Mesh hostile_lattice(unsigned seed = 7) {
+  return test::with_flat_tets(test::perturbed(test::kuhn_lattice(kN), 0.35 * kH, seed), 60, 0.9, seed);
+}
+
+bool same_mesh(const Mesh& a, const Mesh& b) {
+  if (a.num_points() != b.num_points() || a.num_tets() != b.num_tets()) return false;
+  for (Index i = 0; i < a.num_points(); ++i)
+    if (a.point(i) != b.point(i)) return false;
+  for (Index i = 0; i < a.num_tets(); ++i)
+    if (a.tet(i).v != b.tet(i).v || a.tet(i).domain != b.tet(i).domain) return false;
+  return true;
+}
+
+TEST(VolumeImproveSplit, FrozenPointsAreExactlyThoseOfSeveralParts) {
+  const Mesh m = hostile_lattice();
+  const VolumeData d = volume_data(m);
+  std::vector<int> label(size_t(d.num_slots()));
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    double cx = 0;
+    for (Index p : d.t(t)) cx += 0.25 * d.p(p)[0];
+    label[size_t(t)] = cx < 0.5 ? 0 : 1;
+  }
+  const std::vector<char> frozen = frozen_points(d, label);
+  long long n_frozen = 0;
+  for (Index p = 0; p < d.num_points(); ++p) {
+    bool in0 = false, in1 = false;
+    for (Index t : d.star[size_t(p)]) (label[size_t(t)] == 0 ? in0 : in1) = true;
+    EXPECT_EQ(bool(frozen[size_t(p)]), in0 && in1) << "point " << p;
+    n_frozen += frozen[size_t(p)];
+  }
+  EXPECT_GT(n_frozen, (kN + 1) * (kN + 1) / 2);  // the cut plane's points at least
+
+  // Each part: its frozen points fixed, every face of three frozen points
+  // protected (the part's outer faces among them), and merging the parts
+  // untouched gives the same tets back.
+  std::vector<VolumePart> parts;
+  for (int r = 0; r < 2; ++r) {
+    parts.push_back(extract_part(d, label, r, frozen));
+    const VolumePart& pt = parts.back();
+    for (Index i = 0; i < pt.d.num_points(); ++i)
+      if (frozen[size_t(pt.global[size_t(i)])]) EXPECT_TRUE(pt.d.fixed[size_t(i)]);
+    for (Index t = 0; t < pt.d.num_slots(); ++t) {
+      const TetV& v = pt.d.t(t);
+      for (int k = 0; k < 4; ++k) {
+        const Index a = v[size_t((k + 1) % 4)], b = v[size_t((k + 2) % 4)], c = v[size_t((k + 3) % 4)];
+        if (frozen[size_t(pt.global[size_t(a)])] && frozen[size_t(pt.global[size_t(b)])] &&
+            frozen[size_t(pt.global[size_t(c)])])
+          EXPECT_TRUE(pt.d.is_protected(a, b, c));
+      }
+    }
+  }
+  EXPECT_EQ(parts[0].d.num_tets() + parts[1].d.num_tets(), d.num_tets());
+  const VolumeData back = merge_parts(d, label, parts);
+  ASSERT_EQ(back.num_tets(), d.num_tets());
+  std::vector<TetV> x, y;
+  for (Index t = 0; t < d.num_slots(); ++t) x.push_back(d.t(t));
+  for (Index t = 0; t < back.num_slots(); ++t) y.push_back(back.t(t));
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  EXPECT_EQ(x, y);
+  EXPECT_EQ(back.xyz, d.xyz);
+}
+
+// On a small hostile lattice the worst tet of any greedy pass depends on
+// the order of its steps (over seeds, the unsplit pass ends between 26.5
+// and 28.1 degrees, the split one between 20 and 28): the parts' quality
+// against the unsplit pass is asserted on real meshes, in
+// tests/app/improve_regions_test.cpp; here that the split pass improves.
+TEST(VolumeImproveSplit, KeepsTheMeshValidAndImprovesIt) {
+  const Mesh base = hostile_lattice();
+  ASSERT_TRUE(check::check_volume_mesh(base).ok);
+  Mesh whole = base;
+  const VolumeImproveStats sw = improve_volume(whole, kSize);
+  for (int regions : {2, 3, 5}) {
+    Mesh m = base;
+    VolumeImproveOptions o;
+    o.regions = regions;
+    const VolumeImproveStats st = improve_volume(m, kSize, o);
+    const check::Report r = check::check_volume_mesh(m);
+    EXPECT_TRUE(r.ok) << regions << " regions: " << r.to_string();
+    // The surface is where it was, bit for bit, and the volume is kept.
+    ASSERT_EQ(m.num_triangles(), base.num_triangles());
+    for (Index i = 0; i < base.num_triangles(); ++i)
+      for (Index p : base.triangle(i).v) EXPECT_EQ(m.point(p), base.point(p));
+    EXPECT_NEAR(test::domain_volumes(m)[1], test::domain_volumes(base)[1], 1e-12);
+    // A different mesh from the whole pass (the parts did the work), much
+    // better than before, and of the whole pass's mean quality.
+    EXPECT_FALSE(same_mesh(m, whole)) << regions;
+    EXPECT_GT(st.min_dihedral_after, st.min_dihedral_before + 10) << regions;
+    EXPECT_GT(st.radius_ratio_mean_after, sw.radius_ratio_mean_after - 0.005) << regions;
+    EXPECT_EQ(st.pct_below_20_after, 0.0) << regions;
+    EXPECT_LT(st.functional_after, st.functional_before) << regions;
+  }
+}
+
+TEST(VolumeImproveSplit, TheSameMeshForAnyThreadCount) {
+  const Mesh base = hostile_lattice(11);
+  for (int regions : {2, 4}) {
+    Mesh ref = base;
+    VolumeImproveOptions o;
+    o.regions = regions;
+    o.threads = 1;
+    improve_volume(ref, kSize, o);
+    for (int threads : {2, 3, 8}) {
+      Mesh m = base;
+      o.threads = threads;
+      improve_volume(m, kSize, o);
+      EXPECT_TRUE(same_mesh(m, ref)) << regions << " regions, " << threads << " threads";
+    }
+  }
+}
+
+TEST(VolumeImproveSplit, TwoDomainsAndMoreRegionsThanTets) {
+  Mesh m = test::with_flat_tets(
+      test::perturbed(test::kuhn_lattice(4, [](const Vec3& g) { return g[0] < 0.5 ? 1 : 2; }), 0.3 / 4), 10, 0.9);
+  const auto before = test::domain_volumes(m);
+  VolumeImproveOptions o;
+  o.regions = 1000;  // most parts empty
+  o.threads = 2;
+  improve_volume(m, kSize, o);
+  EXPECT_TRUE(check::check_volume_mesh(m).ok);
+  const auto after = test::domain_volumes(m);
+  ASSERT_EQ(after.size(), before.size());
+  for (size_t k = 1; k < after.size(); ++k) EXPECT_NEAR(after[k], before[k], 1e-12) << k;
+  for (const Tet& t : m.tets()) {
+    double cx = 0;
+    for (Index p : t.v) cx += 0.25 * m.point(p)[0];
+    EXPECT_EQ(t.domain, cx < 0.5 ? 1 : 2);
+  }
+}
+
+}  // namespace
+}  // namespace mg::improve
