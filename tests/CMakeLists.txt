@@ -12,6 +12,9 @@ set(TEST_LIBS_front2d mg_geom2d)  # the .in2d sweep meshes real geometries
 set(TEST_DEPS_rules rulec)
 set(TEST_DEPS_app mesher)
 set(TEST_DEPS_hostile rulec mesher)
+include(${CMAKE_CURRENT_SOURCE_DIR}/random_csg/random_csg.cmake)
+set(TEST_LIBS_random_csg random_csg_gen)
+set(TEST_DEPS_random_csg mesher)
 
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
