@@ -236,7 +236,7 @@ def goals(rows):
     ours_bad = [r for r in rows if not ok_row(r, "ours")]
 
     def seeds(rs):
-        return ", ".join(str(r["seed"]) for r in rs[:40]) + (" ..." if len(rs) > 40 else "")
+        return ", ".join(str(r["seed"]) for r in rs)
 
     lines = [f"- Both valid on {len(both)} of {len(rows)} models; ours valid on "
              f"{sum(str(r.get('ours_valid')) == '1' for r in rows)}, Netgen on {len(ng_ok)}.",
@@ -265,12 +265,48 @@ def failures(rows):
 def update_readme(rows, stamp):
     readme = ROOT / "README.md"
     text = readme.read_text()
-    body = "\n".join([stamp, ""] + table(rows) + [""] + goals(rows))
-    new = re.sub(r"(<!-- random_csg_sweep:begin -->\n).*?(\n<!-- random_csg_sweep:end -->)",
-                 lambda m: m.group(1) + body + m.group(2), text, flags=re.S)
+    def ng_why(r):
+        return re.sub(r"/tmp/\S+/", "", r["ng_status"])[:100]
+    ng_bad = [f"seed {s} ({rows[s]['category']}): {ng_why(rows[s])}" for s in sorted(rows)
+              if str(rows[s].get("ng_valid")) != "1"]
+    body = "\n".join([stamp, ""] + table(rows) + [""] + goals(rows) + [
+        "", "Our failures (`bench/random_csg_sweep.py --seed N` writes the model; its `# h` line is the h):", ""]
+        + [f"- {f[:220]}" for f in failures(rows)] + ["", "Netgen's: " + ("; ".join(ng_bad) or "none") + "."])
+    new = re.sub(r"(<!-- random_csg_sweep:begin -->\n).*?(<!-- random_csg_sweep:end -->)",
+                 lambda m: m.group(1) + body + "\n" + m.group(2), text, flags=re.S)
     if new == text and "random_csg_sweep:begin" not in text:
         sys.exit("README.md has no <!-- random_csg_sweep:begin --> marker")
     readme.write_text(new)
+
+
+def self_test():
+    """The table and goal lines on made-up rows (no meshing): a model 6x
+    slower than Netgen breaks the time goal, one with 4x Netgen's tets the
+    count goal, our failure counts against both and is listed."""
+    def row(seed, cat, ours, ng):
+        r = {"seed": seed, "category": cat, "kind": "k", "h": 1, "ours_status": "ok", "ng_status": "ok"}
+        for p, v in (("ours", ours), ("ng", ng)):
+            if v is None:
+                r.update({f"{p}_status": "exit 1: stuck", f"{p}_valid": 0})
+            else:
+                r.update({f"{p}_valid": 1, f"{p}_cpu_s": v[0], f"{p}_tets": v[1], f"{p}_min_dihedral": 20,
+                          f"{p}_vol_err": -0.01, f"{p}_verify": ""})
+        return r
+    good = {1: row(1, "generic", (1, 1000), (0.5, 900)), 2: row(2, "thin", (2, 2000), (1, 1000))}
+    g = goals(good)
+    assert "**met**" in g[1] and "**met**" in g[2] and g[3].endswith(": 0."), g
+    bad = dict(good)
+    bad[3] = row(3, "small", (6, 1000), (1, 1000))
+    bad[4] = row(4, "two_domains", (1, 4000), (1, 1000))
+    bad[5] = row(5, "thin", None, (1, 1000))
+    g = goals(bad)
+    assert "**not met** (2 of 5" in g[1] and "seeds 3, 5" in g[1], g[1]
+    assert "**not met** (2 of 5" in g[2] and "seeds 4, 5" in g[2], g[2]
+    assert "seeds 5" in g[3], g[3]
+    t = table(bad)
+    assert len(t) == 2 + 5 and "| thin | 2 | 1 / 2 |" in t[3], t
+    assert failures(bad) == ["seed 5 (thin, k, h 1): exit 1: stuck"], failures(bad)
+    print("random_csg_sweep self-test passed")
 
 
 def main():
@@ -285,7 +321,11 @@ def main():
     ap.add_argument("--no-netgen", action="store_true", help="ours only")
     ap.add_argument("--table-only", action="store_true", help="print (and with --update-readme write) the table of --csv")
     ap.add_argument("--update-readme", action="store_true", help="write the table into README.md")
+    ap.add_argument("--self-test", action="store_true", help="check the table and goal logic, no meshing")
     args = ap.parse_args()
+    if args.self_test:
+        self_test()
+        return
     tool_bin = ROOT / args.build / "bin" / "random_csg"
     if args.seed is not None:
         out = Path(args.out_dir) / f"seed_{args.seed}.geo"
@@ -293,17 +333,24 @@ def main():
         print(out)
         return
     t0 = time.time()
+    meta_path = Path(args.csv).with_suffix(".json")
     if args.table_only:
         with open(args.csv) as f:
             rows = {int(r["seed"]): r for r in csv.DictReader(f)}
+        meta = json.loads(meta_path.read_text()) if meta_path.exists() else {}
     else:
         rows = sweep(args)
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
-                            capture_output=True, text=True).stdout.strip()
-    stamp = (f"Measured by `bench/random_csg_sweep.py --seeds {args.seeds} --timeout {args.timeout:g}` "
-             f"at commit {commit} on {os.cpu_count()} cores (load average {os.getloadavg()[0]:.1f} at the end; "
-             f"the run took {time.time() - t0:.0f} s), {len(rows)} models; "
-             f"CPU time, tets, min dihedral and volume error over each tool's valid meshes:")
+        commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True).stdout.strip()
+        meta = {"seeds": args.seeds, "timeout": args.timeout, "commit": commit, "cores": os.cpu_count(),
+                "seconds": round(time.time() - t0), "load_end": round(os.getloadavg()[0], 1)}
+        meta_path.write_text(json.dumps(meta) + "\n")
+    stamp = (f"Measured by `bench/random_csg_sweep.py --seeds {meta.get('seeds', '?')} --timeout "
+             f"{meta.get('timeout', 0):g}` at commit {meta.get('commit', '?')} (the mesher's code is main's) on "
+             f"{meta.get('cores', '?')} cores shared with other jobs (1-minute load average "
+             f"{meta.get('load_end', '?')} just after the end; the run took {meta.get('seconds', 0) / 60:.0f} minutes), "
+             f"{len(rows)} models, one run each; CPU time, tets, min dihedral and volume error over each "
+             f"tool's valid meshes (ours: the whole `mesher` process; Netgen: the `GenerateMesh` call):")
     print("\n".join(table(rows) + [""] + goals(rows) + [""] + failures(rows)))
     if args.update_readme:
         update_readme(rows, stamp)

@@ -12,3 +12,11 @@ if(MESHER_PYTHON3)
   set_tests_properties(bench.compare_peers_3d.self_test PROPERTIES LABELS fast SKIP_RETURN_CODE 77
                        TIMEOUT 120)
 endif()
+
+# The random CSG sweep's table and goal lines on made-up rows
+# (bench/random_csg_sweep.py --self-test); no meshing.
+if(MESHER_PYTHON3)
+  add_test(NAME bench.random_csg_sweep.self_test
+           COMMAND ${MESHER_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/random_csg_sweep.py --self-test)
+  set_tests_properties(bench.random_csg_sweep.self_test PROPERTIES LABELS fast TIMEOUT 60)
+endif()

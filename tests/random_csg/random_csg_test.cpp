@@ -41,10 +41,11 @@ constexpr int kTimeoutS = 60;
 
 // Seed -> what fails (measured); the test asserts these still fail.
 const std::map<unsigned, std::string> kKnownFailures = {
-    {1, "thin box_wall: volume front stuck in class 10 on the 0.05 wall"},
-    {7, "two_domains in_sphere_not_not: volume front stuck in domain 2"},
-    {21, "thin inner_ball_near: volume front stuck in domain 1 near the 0.04 gap"},
-    {23, "two_domains in_sphere_or_not: volume front stuck in domain 2"},
+    {1, "thin box_wall (0.052 wall): the volume front is stuck on the wall"},
+    {5, "thin half_shell (0.022 wall): the surface front gives up on the sphere"},
+    {7, "two_domains in_sphere_not_not: the volume front is stuck in domain 2"},
+    {21, "thin inner_ball_near (0.04 gap): the volume front is stuck near the gap"},
+    {23, "two_domains in_sphere_or_not: the volume front is stuck in domain 2"},
 };
 
 fs::path tmp_dir() {

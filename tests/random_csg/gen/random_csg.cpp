@@ -364,7 +364,10 @@ Model generate(unsigned seed) {
     for (const csg::TopLevelObject& tlo : g.tlos) {
       const VolumeEstimate v = csg_volume(g, tlo.node, tlo.bbox, 5, 1, 2);
       const csg::Vec3 e = tlo.bbox.hi - tlo.bbox.lo;
-      if (!(v.value > 0.02 * e[0] * e[1] * e[2]) || v.value < 1) ok = false;
+      // A thin wall's volume is a small part of its box by design: it only
+      // has to be there.
+      const double least = m.category == Category::Thin ? 0 : 0.02 * e[0] * e[1] * e[2];
+      if (!(v.value > least) || (m.category != Category::Thin && v.value < 1)) ok = false;
       total += v.value;
     }
     if (!ok && attempt < 100) continue;

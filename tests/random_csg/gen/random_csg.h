@@ -32,8 +32,9 @@ struct Model {
 };
 
 // The model of a seed. A candidate whose solid is nearly empty (coarse
-// reference volume below 2 % of its box) is drawn again from the same
-// generator, so the result is still a function of the seed.
+// reference volume below 2 % of its box; a thin model's need only be
+// nonzero) is drawn again from the same generator, so the result is still
+// a function of the seed.
 Model generate(unsigned seed);
 
 // h for about `target` tets in a solid of volume V: a regular tet of edge h
