@@ -75,7 +75,8 @@ std::string slurp(const fs::path& p) {
 // Meshes text at h with the mesher; "" if the mesh is written, checked and
 // holds against the model, else what failed.
 std::string mesh_and_verify(const std::string& text, const std::string& name, double h,
-                            unsigned seed, const mg::csg::Geometry* against = nullptr) {
+                            unsigned seed, const mg::csg::Geometry* against = nullptr,
+                            Verification* out = nullptr) {
   const fs::path geo = tmp_dir() / (name + ".geo"), vol = tmp_dir() / (name + ".vol"),
                  err = tmp_dir() / (name + ".err");
   std::ofstream(geo) << text;
@@ -103,6 +104,7 @@ std::string mesh_and_verify(const std::string& text, const std::string& name, do
     std::printf(" domain %zu volume error %+.4f %% (bound %.4f %%)", k + 1,
                 100 * v.domains[k].rel_error(), 100 * v.domains[k].bound / v.domains[k].reference);
   std::printf("; %lld points tested, margin %.3g\n", v.points_tested, v.margin);
+  if (out) *out = v;
   return v.message;
 }
 
@@ -193,6 +195,20 @@ TEST(RandomCsgVerify, FindsAMissingSmallPieceAndPassesTheWholeModel) {
   const mg::csg::Geometry g2 = mg::csg::parse_string(two, "two");
   const std::string merged = mesh_and_verify(one, "merged", 2, 1, &g2);
   EXPECT_NE(merged.find("domain 2"), std::string::npos) << merged;
+}
+
+// The volume bound is not vacuous: on a coarse ball (the chordal error
+// large) our error is over half of it, so a missing piece of half the
+// bound shows; and it holds.
+TEST(RandomCsgVerify, VolumeBoundIsTightOnABall) {
+  const std::string ball = "algebraic3d\nsolid m = sphere (0.2, -0.1, 0.3; 3);\ntlo m;\n";
+  Verification v;
+  EXPECT_EQ(mesh_and_verify(ball, "ball", 2, 1, nullptr, &v), "");
+  ASSERT_EQ(v.domains.size(), 1u);
+  const DomainVolume& d = v.domains[0];
+  EXPECT_LT(d.mesh, d.reference);  // an inscribed polyhedron
+  EXPECT_GT(std::abs(d.mesh - d.reference), 0.5 * d.bound);
+  EXPECT_LE(std::abs(d.mesh - d.reference), d.bound);
 }
 
 }  // namespace

@@ -65,7 +65,6 @@ struct Walk {
       hits += in == Tri::Yes ? 1 : in == Tri::Maybe ? 0.5 : 0;
     }
     out.value += vol * hits / k;
-    out.lower += 0;
     out.upper += vol;
     var += vol * vol / (4.0 * k);
     ++out.undecided;

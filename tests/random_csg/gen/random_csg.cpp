@@ -34,8 +34,8 @@ class Rng {
   double u() { return static_cast<double>(g_() >> 11) * 0x1.0p-53; }
   double u(double a, double b) { return a + (b - a) * u(); }
   int i(int n) { return std::min(n - 1, static_cast<int>(u() * n)); }
-  // Half the time an axis direction (tangencies with box faces are then
-  // exact configurations), else uniform on the sphere.
+  // 40 % of the time an axis direction (faces then parallel to box faces:
+  // the configurations people draw), else uniform on the sphere.
   V3 direction() {
     if (u() < 0.4) {
       V3 d{0, 0, 0};
