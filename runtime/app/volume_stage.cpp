@@ -190,6 +190,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"quality_rejects\": " + n(st.step.quality_rejects) +
                      ", \"cached_rejects\": " + n(st.step.cached_rejects) + ", \"fallbacks\": " + n(st.step.fallbacks) +
                      ", \"blocked_retries\": " + n(st.step.blocked_retries) +
+                     ", \"blocked_skips\": " + n(st.step.blocked_skips) +
                      ", \"steps_per_tet\": " + per_tet(st.steps) +
                      ", \"steps_in_class\": " + per_class(st.steps_in_class) +
                      ", \"applied_in_class\": " + per_class(st.applied_in_class) +
@@ -204,11 +205,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                  "volume front: %lld steps, %lld rules applied, %lld class raises (highest class %d), %lld local "
                  "repairs (%lld tets removed), %lld cavity fills, largest front %d faces; rejects: %lld free zone, "
                  "%lld real, %lld quality, %lld cached; %.2f steps per tet, %lld retries with every blocker still "
-                 "there\n",
+                 "there, %lld steps skipped so\n",
                  st.steps, st.applied, st.class_raises, st.highest_class, st.repairs, st.removed_tets,
                  st.cavity_fills, st.max_front, st.step.zone_rejects, st.step.real_rejects, st.step.quality_rejects,
                  st.step.cached_rejects, st.tets > 0 ? static_cast<double>(st.steps) / static_cast<double>(st.tets) : 0.0,
-                 st.step.blocked_retries);
+                 st.step.blocked_retries, st.step.blocked_skips);
     std::fprintf(stderr, "volume front per class (steps/applied):");
     for (int c = 0; c < std::min(st.highest_class, front3d::kCountedClasses); ++c)
       std::fprintf(stderr, " %d: %lld/%lld", c + 1, st.steps_in_class[c], st.applied_in_class[c]);

@@ -461,6 +461,7 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   s.fallbacks += e.fallbacks;
   s.cached_rejects += e.cached_rejects;
   s.blocked_retries += e.blocked_retries;
+  s.blocked_skips += e.blocked_skips;
 }
 
 

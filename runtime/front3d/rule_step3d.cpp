@@ -669,6 +669,18 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
     runs_since_prune_ = 0;
     prune_cache();
   }
+  if (cls < opt_.skip_blocked_below && face < static_cast<int>(cache_.size())) {
+    const Cache& c = cache_[static_cast<size_t>(face)];
+    if (c.base == front_.face(face).v && !c.rec.empty()) {
+      bool all = true;
+      for (size_t r = 0; r < c.rec.size() && all; r += kRecHead + static_cast<size_t>(c.rec[r] & kRecCount))
+        all = blocker_holds(c.rec, r);
+      if (all) {
+        ++stats.blocked_skips;
+        return false;
+      }
+    }
+  }
   tree_visits_ = 0;
   gather(face, h, cls);
   stats.tree_visits += tree_visits_;

@@ -46,6 +46,15 @@ struct StepOptions {
   // show in the tests that the mesh stays the same.
   bool drop_twins = true;
   int max_matches = 256;
+  // Below this class a face whose earlier rejections' blockers are all
+  // still in the front takes no step: its class rises at once. Such retries
+  // are a fifth of all steps and nearly all fail again (the same matches
+  // give the same zones and tets while the blockers stay). Off (0) by
+  // default: at 6 the sphere at ~60k takes 17 % fewer steps and ~9 % less
+  // CPU at the same quality, but the cone's min dihedral falls to 28.1
+  // degrees, under its bar of 28.6 (tests/app/quality_bars_test.cpp), and
+  // dropped twins (drop_twins) no longer leave the mesh unchanged.
+  int skip_blocked_below = 0;
   int fallback_class = 4;        // from this class on, the last resort of fallback()         // matches scored per step (all rules)
   const rules::RuleSet* rules = nullptr;
 };
@@ -59,6 +68,7 @@ struct StepStats {
   // Steps that retried a face while every blocker of its earlier rejections
   // was still in the front (only what the higher class admits can help).
   long long blocked_retries = 0;
+  long long blocked_skips = 0;    // steps skipped so (skip_blocked_below): no gather, no match
 };
 
 // A chosen rule application in real coordinates. Tet vertex ids: >= 0 an

@@ -274,3 +274,31 @@ TEST(Volume, SplitDomainIsTheSameForAnyThreadCount) {
 
 }  // namespace
 }  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// StepOptions::skip_blocked_below (off by default): faces whose blockers
+// all stay skip their steps, the mesh stays valid and closes, and the
+// steps that gather fall.
+TEST(Volume, SkippingBlockedRetriesKeepsAValidMesh) {
+  for (int surface = 0; surface < 2; ++surface) {
+    Mesh a = surface == 0 ? test::cube_surface(8) : test::sphere_surface(3);
+    const double h = surface == 0 ? 0.125 : test::mean_edge(a);
+    Mesh b = a;
+    VolumeOptions opt;
+    const auto ra = mesh_volumes(a, [h](const Vec3&) { return h; }, opt);
+    opt.step.skip_blocked_below = 6;
+    const auto rb = mesh_volumes(b, [h](const Vec3&) { return h; }, opt);
+    ASSERT_TRUE(ra.ok) << ra.error;
+    ASSERT_TRUE(rb.ok) << rb.error;
+    EXPECT_TRUE(check::check_volume_mesh(b).ok);
+    EXPECT_EQ(ra.stats.step.blocked_skips, 0);
+    EXPECT_GT(rb.stats.step.blocked_skips, 0);
+    EXPECT_LT(rb.stats.steps - rb.stats.step.blocked_skips, ra.stats.steps);
+    EXPECT_LT(rb.stats.step.blocked_retries, ra.stats.step.blocked_retries);
+  }
+}
+
+}  // namespace
+}  // namespace mg::front3d
