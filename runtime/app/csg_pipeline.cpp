@@ -13,6 +13,8 @@
 #include "edges/find_edges.h"
 #include "io/atomic_file.h"
 #include "io/write_mesh.h"
+#include "app/second_order.h"
+#include "curve/csg_curving.h"
 #include "check/mesh_check.h"
 #include "surface/mesh_surfaces.h"
 #include "app/size_estimate.h"
@@ -123,9 +125,24 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
     return failed(buf);
   }
   rep.set_json("surface", surface_json(true));
+  // --order 2: 6-node triangles and 3-node segments on the geometry.
+  SecondOrder so2;
+  curve::CurveStats cs;
+  if (o.order == 2) {
+    Progress curving("second order", o, "mid nodes", &times);
+    so2 = curve::curve_csg_mesh(g, es, m, cs);
+    const std::string bad = check_second_order(m, so2);
+    if (!bad.empty()) {
+      curving.fail();
+      return failed("second order: " + bad);
+    }
+    curving.done(cs.mid_nodes);
+    report_second_order(cs, rep);
+  }
   t = std::chrono::steady_clock::now();
   io::WriteOptions wo;
   wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
+  if (o.order == 2) wo.second_order = &so2;
   for (const std::string& f : o.outputs) io::write_mesh(m, f, wo);
   times.add("write", since(t));
   // The same summary as the plane and volume runs (issue 7): points,
@@ -137,6 +154,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   rep.set_json("timings_s", times.to_json());
   if (!o.quiet) {
     std::cerr << to_text(sum, o.input);
+    if (o.order == 2) std::cerr << second_order_text(m, cs);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   return 0;
@@ -157,6 +175,11 @@ int run_csg(const Options& o, Report& rep) {
                 << "': the points and edges stages write only .vtu files\n";
       return 2;
     }
+  if (o.order == 2 && !want_surface) {
+    std::cerr << "mesher: error: --order 2 needs the surface or volume stage (the points and edges stages have "
+                 "no elements)\n";
+    return 2;
+  }
   const bool want_edges = o.stage == Stage::Edges || want_surface;
   rep.set("input", o.input);
   rep.set("dimension", 3);

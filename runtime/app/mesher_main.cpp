@@ -16,6 +16,7 @@
 #include "app/options.h"
 #include "app/plane_pipeline.h"
 #include "app/report.h"
+#include "app/second_order.h"
 #include "app/summary.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
@@ -88,7 +89,9 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   mg::Mesh mesh(2);
   mg::app::StageTimes times;
   std::string error;
-  const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error);
+  mg::SecondOrder so;
+  mg::curve::CurveStats cs;
+  const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error, &so, &cs);
   rep.set("input", o.input);
   rep.set("dimension", 2);
   rep.set("threads", o.threads);
@@ -110,9 +113,20 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
               << " problems):\n" << chk.to_string();
     return 1;
   }
+  if (o.order == 2) {
+    const std::string bad = mg::app::check_second_order(mesh, so);
+    if (!bad.empty()) {
+      rep.set("ok", false);
+      rep.set("error", "second order: " + bad);
+      std::cerr << "mesher: error: second order: " << bad << "\n";
+      return 1;
+    }
+    mg::app::report_second_order(cs, rep);
+  }
   t = std::chrono::steady_clock::now();
   mg::io::WriteOptions wo;
   wo.msh_version = o.msh_version == 22 ? mg::io::MshVersion::V22 : mg::io::MshVersion::V41;
+  if (o.order == 2) wo.second_order = &so;
   for (const std::string& f : o.outputs) mg::io::write_mesh(mesh, f, wo);
   times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
 
@@ -121,6 +135,7 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   mg::app::add_to_report(sum, rep);
   if (!o.quiet) {
     std::cerr << mg::app::to_text(sum, o.input);
+    if (o.order == 2) std::cerr << mg::app::second_order_text(mesh, cs);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   return 0;

@@ -54,6 +54,10 @@ const char* help_text() {
       "      --stage S            stop after points|edges|surface|volume [volume]\n"
       "      --report FILE.json   write a machine-readable report (also on failure)\n"
       "      --msh-version V      4.1 or 2.2 for .msh output [4.1]\n"
+      "      --order N            1: linear elements; 2: second order, curved\n"
+      "                           (10-node tets, 6-node triangles, 3-node\n"
+      "                           segments, mid-edge nodes on the surfaces,\n"
+      "                           edges and curves; .stl stays linear) [1]\n"
       "      --threads N          threads: the volume front meshes domains, and\n"
       "                           cells of a split domain, side by side [1]\n"
       "                           (the mesh is the same for any N)\n"
@@ -84,7 +88,10 @@ const char* help_text() {
       "cached_rejects, fallbacks, blocked_retries, steps_per_tet, and per quality\n"
       "class steps_in_class and applied_in_class; of a split domain set_aside,\n"
       "cell_steps per cell and phase, serial_steps), \"volume_improve\" (before/after\n"
-      "quality, moves, swaps), \"points\", \"tets\", \"triangles\",\n"
+      "quality, moves, swaps), \"second_order\" (with --order 2: mid_nodes, on_surface,\n"
+      "on_edge, projection_failures, corrected_tets/_triangles (a mid node pulled\n"
+      "back to keep the Jacobian positive), straightened_tets/_triangles,\n"
+      "pulled_back_nodes, min_jacobian_ratio, curved_measure), \"points\", \"tets\", \"triangles\",\n"
       "\"elements_per_domain\", \"quality\"\n"
       "(with the ten-bin histogram), \"timings_s\" (seconds per stage).\n"
       "\n"
@@ -146,6 +153,8 @@ Options parse_options(int argc, const char* const* argv) {
       if (s == "4.1" || s == "4") o.msh_version = 41;
       else if (s == "2.2" || s == "2") o.msh_version = 22;
       else throw UsageError("option '--msh-version' takes 4.1 or 2.2, not '" + s + "'");
+    } else if (a == "--order") {
+      o.order = static_cast<int>(integer(a, val(), 1, 2));
     } else if (a == "--threads") {
       o.threads = static_cast<int>(integer(a, val(), 1, 256));
     } else if (a == "--regions") {

@@ -34,6 +34,9 @@ struct Options {
   long long max_elements = 50000000;
   bool force = false;
   int msh_version = 41;              // --msh-version 4.1 | 2.2
+  // --order 2: curved second-order elements (runtime/curve), mid-edge nodes
+  // on the geometry; 1: the linear mesh, unchanged.
+  int order = 1;
   bool interpret = false;            // --interpret
   bool quiet = false, verbose = false;
   bool help = false, version = false;

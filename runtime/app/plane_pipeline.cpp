@@ -14,6 +14,7 @@
 #include "geom2d/in2d_reader.h"
 #include "geom2d/input_error.h"
 #include "improve/plane_improve.h"
+#include "curve/plane_curving.h"
 
 namespace mg::app {
 namespace {
@@ -24,7 +25,8 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error) {
+bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error, SecondOrder* so,
+                curve::CurveStats* cs) {
   auto t = std::chrono::steady_clock::now();
   const geom2d::Geometry2D geo = geom2d::read_in2d(o.input);
   times.add("read", since(t));
@@ -128,6 +130,17 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     rep.set("improve_min_angle_after", st.min_angle_after);
     rep.set("improve_functional_before", st.functional_before);
     rep.set("improve_functional_after", st.functional_after);
+  }
+  if (o.order == 2 && so && cs) {
+    // out's segments are bm's, in order (added above).
+    Progress curving("second order", o, "mid nodes", &times);
+    std::vector<curve::SegmentOnCurve> on(bm.segments.size());
+    for (size_t i = 0; i < bm.segments.size(); ++i) {
+      const geom2d::BoundarySegment& s = bm.segments[i];
+      if (s.curve >= 0) on[i] = {&geo.curves[size_t(s.curve)].curve, s.t0, s.t1};
+    }
+    *so = curve::curve_plane_mesh(out, on, *cs);
+    curving.done(cs->mid_nodes);
   }
   return true;
 }

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "app/progress.h"
+#include "app/second_order.h"
 #include "app/size_estimate.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
+#include "curve/csg_curving.h"
 #include "csg/parse_error.h"
 #include "front3d/volume_mesher.h"
 #include "improve/volume_improve.h"
@@ -260,9 +262,27 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   rss.mark("volume check");
   rep.set_json("volume", volume_json(m, check::tet_mesh_quality(m)));
 
+  // --order 2: mid nodes onto the surfaces and edges, folds pulled back,
+  // then checked again before anything is written.
+  SecondOrder so2;
+  curve::CurveStats cs;
+  if (o.order == 2) {
+    Progress curving("second order", o, "mid nodes", &times);
+    so2 = curve::curve_csg_mesh(g, es, m, cs);
+    const std::string bad = check_second_order(m, so2);
+    if (!bad.empty()) {
+      curving.fail();
+      return failed("second order: " + bad);
+    }
+    curving.done(cs.mid_nodes);
+    rss.mark("second order");
+    report_second_order(cs, rep);
+  }
+
   Progress write("write", o, "files", &times);
   io::WriteOptions wo;
   wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
+  if (o.order == 2) wo.second_order = &so2;
   long long nfiles = 0;
   for (const std::string& f : o.outputs) {
     io::write_mesh(m, f, wo);
@@ -279,6 +299,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   rep.set_json("memory", rss.to_json(m.num_tets()));
   if (!o.quiet) {
     std::cerr << to_text(sum, o.input);
+    if (o.order == 2) std::cerr << second_order_text(m, cs);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   return 0;

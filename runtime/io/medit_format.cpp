@@ -7,30 +7,47 @@
 
 namespace mg::io {
 
-void write_medit(const Mesh& m, std::ostream& os) {
+void write_medit(const Mesh& m, std::ostream& os, const SecondOrder* so) {
   TextOut o(os);
   const bool two_d = m.dim() == 2;
-  o << "MeshVersionFormatted 2\n\nDimension " << m.dim() << "\n\nVertices\n" << m.num_points() << '\n';
-  for (const Vec3& p : m.points()) {
+  const Index num_nodes = m.num_points() + (so ? so->num_nodes() : 0);
+  o << "MeshVersionFormatted 2\n\nDimension " << m.dim() << "\n\nVertices\n" << num_nodes << '\n';
+  for (Index i = 0; i < num_nodes; ++i) {
+    const Vec3& p = so ? node_position(m, *so, i) : m.point(i);
     o << p[0] << ' ' << p[1];
     if (!two_d) o << ' ' << p[2];
     o << " 0\n";
   }
+  const char* p2 = so ? "P2" : "";
   if (m.num_segments() > 0) {
-    o << "\nEdges\n" << m.num_segments() << '\n';
-    for (const Segment& s : m.segments()) o << s.v[0] + 1 << ' ' << s.v[1] + 1 << ' ' << s.index << '\n';
+    o << "\nEdges" << p2 << '\n' << m.num_segments() << '\n';
+    for (Index i = 0; i < m.num_segments(); ++i) {
+      const Segment& s = m.segment(i);
+      o << s.v[0] + 1 << ' ' << s.v[1] + 1 << ' ';
+      if (so) o << so->segment[size_t(i)] + 1 << ' ';
+      o << s.index << '\n';
+    }
   }
   if (m.num_triangles() > 0) {
-    o << "\nTriangles\n" << m.num_triangles() << '\n';
-    for (const Triangle& t : m.triangles()) {
+    o << "\nTriangles" << p2 << '\n' << m.num_triangles() << '\n';
+    for (Index i = 0; i < m.num_triangles(); ++i) {
+      const Triangle& t = m.triangle(i);
       int ref = two_d ? t.domain : (t.face >= 0 ? m.face_descriptor(t.face).bc : 0);
-      o << t.v[0] + 1 << ' ' << t.v[1] + 1 << ' ' << t.v[2] + 1 << ' ' << ref << '\n';
+      o << t.v[0] + 1 << ' ' << t.v[1] + 1 << ' ' << t.v[2] + 1 << ' ';
+      if (so)
+        for (Index id : so->triangle[size_t(i)]) o << id + 1 << ' ';
+      o << ref << '\n';
     }
   }
   if (!two_d && m.num_tets() > 0) {
-    o << "\nTetrahedra\n" << m.num_tets() << '\n';
-    for (const Tet& t : m.tets())
-      o << t.v[0] + 1 << ' ' << t.v[1] + 1 << ' ' << t.v[2] + 1 << ' ' << t.v[3] + 1 << ' ' << t.domain << '\n';
+    o << "\nTetrahedra" << p2 << '\n' << m.num_tets() << '\n';
+    for (Index i = 0; i < m.num_tets(); ++i) {
+      const Tet& t = m.tet(i);
+      o << t.v[0] + 1 << ' ' << t.v[1] + 1 << ' ' << t.v[2] + 1 << ' ' << t.v[3] + 1 << ' ';
+      if (so)
+        for (Index id : so->tet[size_t(i)]) o << id + 1 << ' ';
+      o << t.domain << '\n';
+    }
   }
   o << "\nEnd\n";
 }

@@ -4,13 +4,17 @@
 #include <ostream>
 
 #include "io/text_reader.h"
+#include "mesh/high_order.h"
 #include "mesh/mesh.h"
 
 namespace mg::io {
 
 // References: vertices 0; edges = segment index (edge number / bc);
 // triangles = bc number (3D) or domain (2D); tetrahedra = domain.
-void write_medit(const Mesh& m, std::ostream& os);
+// With so: EdgesP2, TrianglesP2 and TetrahedraP2 (libMeshb's keywords; the
+// node order is ours, mesh/high_order.h, which is what Gmsh reads), the mid
+// nodes after the vertices.
+void write_medit(const Mesh& m, std::ostream& os, const SecondOrder* so = nullptr);
 Mesh read_medit(TextReader& in);
 
 }  // namespace mg::io

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <set>
 #include <unordered_map>
 
@@ -105,13 +106,13 @@ std::map<std::pair<int, int>, std::string> physical_names(const Mesh& m, const L
   return out;
 }
 
-template <class GetVerts>
-void bbox_of(const Mesh& m, const Entity& e, GetVerts verts, TextOut& o) {
+template <class GetVerts, class Position>
+void bbox_of(const Entity& e, GetVerts verts, Position position, TextOut& o) {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   bool first = true;
   for (Index i : e.elements)
     for (Index v : verts(i)) {
-      const Vec3& p = m.point(v);
+      const Vec3& p = position(v);
       for (int k = 0; k < 3; ++k) {
         lo[k] = first ? p[k] : std::min(lo[k], p[k]);
         hi[k] = first ? p[k] : std::max(hi[k], p[k]);
@@ -128,12 +129,33 @@ void write_entity_line(TextOut& o, const Entity& e) {
 
 }  // namespace
 
-void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
+void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const SecondOrder* so) {
   TextOut o(os);
   Layout L = make_layout(m);
-  auto tri_verts = [&](Index i) { return std::vector<Index>(m.triangle(i).v.begin(), m.triangle(i).v.end()); };
-  auto tet_verts = [&](Index i) { return std::vector<Index>(m.tet(i).v.begin(), m.tet(i).v.end()); };
-  auto seg_verts = [&](Index i) { return std::vector<Index>(m.segment(i).v.begin(), m.segment(i).v.end()); };
+  // Second order: the corners, then the mid nodes in Gmsh's order (line 3:
+  // the middle; triangle 6: 01 12 20; tetrahedron 10: 01 12 20 03 23 13, the
+  // last two swapped against ours).
+  auto tri_verts = [&](Index i) {
+    std::vector<Index> v(m.triangle(i).v.begin(), m.triangle(i).v.end());
+    if (so) v.insert(v.end(), so->triangle[size_t(i)].begin(), so->triangle[size_t(i)].end());
+    return v;
+  };
+  auto tet_verts = [&](Index i) {
+    std::vector<Index> v(m.tet(i).v.begin(), m.tet(i).v.end());
+    if (so) {
+      const auto& e = so->tet[size_t(i)];
+      v.insert(v.end(), {e[0], e[1], e[2], e[3], e[5], e[4]});
+    }
+    return v;
+  };
+  auto seg_verts = [&](Index i) {
+    std::vector<Index> v(m.segment(i).v.begin(), m.segment(i).v.end());
+    if (so) v.push_back(so->segment[size_t(i)]);
+    return v;
+  };
+  const int line_type = so ? 8 : 1, tri_type = so ? 9 : 2, tet_type = so ? 11 : 4;
+  auto position = [&](Index id) -> const Vec3& { return so ? node_position(m, *so, id) : m.point(id); };
+  const Index num_nodes = m.num_points() + (so ? so->num_nodes() : 0);
 
   o << "$MeshFormat\n" << (version == MshVersion::V41 ? "4.1" : "2.2") << " 0 8\n$EndMeshFormat\n";
   auto names = physical_names(m, L);
@@ -145,9 +167,9 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
   const long long nelem = (m.dim() == 3 ? m.num_tets() : 0) + m.num_triangles() + m.num_segments();
 
   if (version == MshVersion::V22) {
-    o << "$Nodes\n" << m.num_points() << '\n';
-    for (Index i = 0; i < m.num_points(); ++i) {
-      const Vec3& p = m.point(i);
+    o << "$Nodes\n" << num_nodes << '\n';
+    for (Index i = 0; i < num_nodes; ++i) {
+      const Vec3& p = position(i);
       o << i + 1 << ' ' << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
     }
     o << "$EndNodes\n$Elements\n" << nelem << '\n';
@@ -160,9 +182,9 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
           o << '\n';
         }
     };
-    block(L.curves, 1, seg_verts);
-    block(L.surfaces, 2, tri_verts);
-    if (m.dim() == 3) block(L.volumes, 4, tet_verts);
+    block(L.curves, line_type, seg_verts);
+    block(L.surfaces, tri_type, tri_verts);
+    if (m.dim() == 3) block(L.volumes, tet_type, tet_verts);
     o << "$EndElements\n";
     return;
   }
@@ -173,20 +195,20 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
     << (m.dim() == 3 ? static_cast<long long>(L.volumes.size()) : 0LL) << '\n';
   for (const auto& [t, e] : L.curves) {
     o << e.tag << ' ';
-    bbox_of(m, e, seg_verts, o);
+    bbox_of(e, seg_verts, position, o);
     write_entity_line(o, e);
     o << " 0\n";
   }
   for (const auto& [t, e] : L.surfaces) {
     o << e.tag << ' ';
-    bbox_of(m, e, tri_verts, o);
+    bbox_of(e, tri_verts, position, o);
     write_entity_line(o, e);
     o << " 0\n";
   }
   if (m.dim() == 3)
     for (const auto& [t, e] : L.volumes) {
       o << e.tag << ' ';
-      bbox_of(m, e, tet_verts, o);
+      bbox_of(e, tet_verts, position, o);
       write_entity_line(o, e);
       o << ' ' << static_cast<long long>(e.bounding.size());
       for (int b : e.bounding) o << ' ' << b;
@@ -199,12 +221,15 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
   if (m.dim() == 3 && !L.volumes.empty()) { ndim = 3; ntag = L.volumes.begin()->second.tag; }
   else if (!L.surfaces.empty()) { ndim = 2; ntag = L.surfaces.begin()->second.tag; }
   else if (!L.curves.empty()) { ndim = 1; ntag = L.curves.begin()->second.tag; }
-  const Index np = m.num_points();
+  const Index np = num_nodes;
   o << "$Nodes\n" << (np > 0 ? 1 : 0) << ' ' << np << ' ' << (np > 0 ? 1 : 0) << ' ' << np << '\n';
   if (np > 0) {
     o << ndim << ' ' << ntag << " 0 " << np << '\n';
     for (Index i = 0; i < np; ++i) o << i + 1 << '\n';
-    for (const Vec3& p : m.points()) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for (Index i = 0; i < np; ++i) {
+      const Vec3& p = position(i);
+      o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    }
   }
   o << "$EndNodes\n";
   long long nblocks = static_cast<long long>(L.curves.size() + L.surfaces.size());
@@ -223,9 +248,9 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
       }
     }
   };
-  block(L.curves, 1, 1, seg_verts);
-  block(L.surfaces, 2, 2, tri_verts);
-  if (m.dim() == 3) block(L.volumes, 3, 4, tet_verts);
+  block(L.curves, 1, line_type, seg_verts);
+  block(L.surfaces, 2, tri_type, tri_verts);
+  if (m.dim() == 3) block(L.volumes, 3, tet_type, tet_verts);
   o << "$EndElements\n";
 }
 
@@ -234,18 +259,29 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version) {
 namespace {
 
 struct RawElem {
-  int type;
+  int type;        // 1, 2, 4 or 15; second-order types are read as their linear ones
+  bool quadratic = false;
   int dim_entity;  // 4.1: entity dimension
   int entity;      // elementary tag
   int physical;    // 0 if none
   std::vector<long long> nodes;
 };
 
+// Second-order elements (8, 9, 11) as their linear type, marked quadratic.
+void linearize(RawElem& e) {
+  const int lin = e.type == 8 ? 1 : e.type == 9 ? 2 : e.type == 11 ? 4 : e.type;
+  e.quadratic = lin != e.type;
+  e.type = lin;
+}
+
 int nodes_of_type(int type) {
   switch (type) {
     case 1: return 2;
     case 2: return 3;
     case 4: return 4;
+    case 8: return 3;
+    case 9: return 6;
+    case 11: return 10;
     case 15: return 1;
     default: return -1;
   }
@@ -262,7 +298,7 @@ void skip_section(TextReader& in, std::string_view name) {
 
 }  // namespace
 
-Mesh read_msh(TextReader& in) {
+Mesh read_msh(TextReader& in, SecondOrder* so) {
   in.expect("$MeshFormat");
   std::string_view ver = in.next();
   bool v4 = false;
@@ -370,9 +406,10 @@ Mesh read_msh(TextReader& in) {
           auto ph = entity_physical.find({edim, etag});
           for (long long i = 0; i < n; ++i) {
             in.integer("element tag");
-            RawElem e{type, edim, etag, ph == entity_physical.end() ? 0 : ph->second, {}};
+            RawElem e{type, false, edim, etag, ph == entity_physical.end() ? 0 : ph->second, {}};
             elem_pos.push_back({in.line(), in.col()});
             for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));
+            linearize(e);
             elems.push_back(std::move(e));
           }
         }
@@ -387,9 +424,10 @@ Mesh read_msh(TextReader& in) {
           long long ntags = in.count("number of tags");
           std::vector<long long> tags;  // grown as read, not sized by the claimed count
           for (long long i = 0; i < ntags; ++i) tags.push_back(in.integer("tag"));
-          RawElem e{type, type == 4 ? 3 : type == 2 ? 2 : type == 1 ? 1 : 0, ntags > 1 ? int(tags[1]) : 0,
-                    ntags > 0 ? int(tags[0]) : 0, {}};
+          RawElem e{type, false, 0, ntags > 1 ? int(tags[1]) : 0, ntags > 0 ? int(tags[0]) : 0, {}};
           for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));
+          linearize(e);
+          e.dim_entity = e.type == 4 ? 3 : e.type == 2 ? 2 : e.type == 1 ? 1 : 0;
           elems.push_back(std::move(e));
         }
       }
@@ -404,8 +442,41 @@ Mesh read_msh(TextReader& in) {
   bool has_tets = false, flat = true;
   for (const RawElem& e : elems) has_tets |= e.type == 4;
   for (const Vec3& p : pts) flat &= p[2] == 0;
+  // Second order: the corners become the mesh's points (in file order), the
+  // other nodes the mid nodes; new_index maps a file node to its id (mid
+  // nodes num_corners + k, as in SecondOrder).
+  bool quadratic = false;
+  for (const RawElem& e : elems) quadratic |= e.quadratic;
+  std::vector<Index> new_index(pts.size());
+  std::iota(new_index.begin(), new_index.end(), 0);
+  Index num_corners = Index(pts.size());
+  if (quadratic) {
+    std::vector<char> corner(pts.size(), 0);
+    for (size_t i = 0; i < elems.size(); ++i) {
+      const RawElem& e = elems[i];
+      const size_t nc = e.type == 4 ? 4 : e.type == 2 ? 3 : e.type == 1 ? 2 : 1;
+      for (size_t k = 0; k < nc && k < e.nodes.size(); ++k) {
+        auto it = node_index.find(e.nodes[k]);
+        if (it != node_index.end()) corner[size_t(it->second)] = 1;
+      }
+    }
+    num_corners = 0;
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (corner[i]) new_index[i] = num_corners++;
+    Index mid = num_corners;
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (!corner[i]) new_index[i] = mid++;
+    if (so) {
+      *so = SecondOrder{};
+      so->nodes.resize(size_t(mid - num_corners));
+      so->ends.resize(so->nodes.size(), {-1, -1});
+      for (size_t i = 0; i < pts.size(); ++i)
+        if (!corner[i]) so->nodes[size_t(new_index[i] - num_corners)] = pts[i];
+    }
+  }
   Mesh m(has_tets || !flat ? 3 : 2);
-  for (const Vec3& p : pts) m.add_point(p);
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (new_index[i] < num_corners) m.add_point(pts[i]);
   const int top = m.dim();
   for (const auto& [k, name] : names) {
     if (k.first == top) m.domain_names[k.second] = name;
@@ -418,7 +489,36 @@ Mesh read_msh(TextReader& in) {
     for (long long t : e.nodes) {
       auto it = node_index.find(t);
       if (it == node_index.end()) in.fail_at(elem_pos[i][0], elem_pos[i][1], "element refers to undefined node " + std::to_string(t));
-      v.push_back(it->second);
+      v.push_back(new_index[size_t(it->second)]);
+    }
+    if (quadratic) {
+      // Every element of a second-order file must be of second order (a
+      // linear one would be missing its mid nodes), and a mid node must not
+      // be a corner.
+      const size_t nc = e.type == 4 ? 4 : e.type == 2 ? 3 : e.type == 1 ? 2 : 1;
+      if (e.type != 15 && !e.quadratic)
+        in.fail_at(elem_pos[i][0], elem_pos[i][1], "a linear element in a file of second-order elements");
+      for (size_t k = nc; k < v.size(); ++k)
+        if (v[k] < num_corners)
+          in.fail_at(elem_pos[i][0], elem_pos[i][1], "a mid-edge node that is also an element corner");
+      if (so && e.type != 15) {
+        auto record = [&](Index id, Index a, Index b) { so->ends[size_t(id - num_corners)] = {a, b}; };
+        if (e.type == 4) {
+          // Gmsh's 01 12 20 03 23 13 -> ours 01 12 02 03 13 23.
+          const std::array<Index, 6> ours = {v[4], v[5], v[6], v[7], v[9], v[8]};
+          for (int k = 0; k < 6; ++k) record(ours[size_t(k)], v[size_t(kTetEdges[k][0])], v[size_t(kTetEdges[k][1])]);
+          so->tet.push_back(ours);
+        } else if (e.type == 2) {
+          const std::array<Index, 3> ours = {v[3], v[4], v[5]};
+          for (int k = 0; k < 3; ++k)
+            record(ours[size_t(k)], v[size_t(kTriangleEdges[k][0])], v[size_t(kTriangleEdges[k][1])]);
+          so->triangle.push_back(ours);
+        } else if (e.type == 1) {
+          record(v[2], v[0], v[1]);
+          so->segment.push_back(v[2]);
+        }
+      }
+      if (e.type == 15) continue;
     }
     int num = e.physical > 0 ? e.physical : e.entity;  // physical group if any
     if (e.type == 4) {

@@ -9,14 +9,14 @@
 
 namespace mg::io {
 
-Mesh read_mesh(const std::string& path) {
+Mesh read_mesh(const std::string& path, SecondOrder* so) {
   MeshFormat f = format_of(path);
   if (f != MeshFormat::Vol && f != MeshFormat::Msh && f != MeshFormat::Medit)
     throw IoError("cannot read '" + path + "': unknown mesh format (readable: .vol .msh .mesh)");
   TextReader in = TextReader::from_file(path);
   switch (f) {
     case MeshFormat::Vol: return read_vol(in);
-    case MeshFormat::Msh: return read_msh(in);
+    case MeshFormat::Msh: return read_msh(in, so);
     default: return read_medit(in);
   }
 }

@@ -5,10 +5,13 @@
 
 #include <string>
 
+#include "mesh/high_order.h"
 #include "mesh/mesh.h"
 
 namespace mg::io {
 
-Mesh read_mesh(const std::string& path);
+// A .msh file of second-order elements gives the mesh of their corners and,
+// with so, the mid nodes (the other formats are read as linear meshes).
+Mesh read_mesh(const std::string& path, SecondOrder* so = nullptr);
 
 }  // namespace mg::io

@@ -12,14 +12,18 @@ namespace mg::io {
 namespace {
 
 constexpr std::uint8_t kLine = 3, kTriangle = 5, kTetra = 10;
+constexpr std::uint8_t kQuadraticEdge = 21, kQuadraticTriangle = 22, kQuadraticTetra = 24;
 
 struct Cells {
   std::vector<std::int64_t> connectivity, offsets;
   std::vector<std::uint8_t> types;
   std::vector<std::int32_t> domain, bc;
   std::vector<double> quality;
-  void add(std::uint8_t type, const Index* v, int n, int dom, int b, double q) {
+  // mid: the element's mid nodes (nmid of them) after its n corners.
+  void add(std::uint8_t type, const Index* v, int n, int dom, int b, double q, const Index* mid = nullptr,
+           int nmid = 0) {
     for (int k = 0; k < n; ++k) connectivity.push_back(v[k]);
+    for (int k = 0; k < nmid; ++k) connectivity.push_back(mid[k]);
     offsets.push_back(std::int64_t(connectivity.size()));
     types.push_back(type);
     domain.push_back(dom);
@@ -28,19 +32,28 @@ struct Cells {
   }
 };
 
-Cells collect(const Mesh& m) {
+Cells collect(const Mesh& m, const SecondOrder* so) {
   Cells c;
+  const std::uint8_t tet = so ? kQuadraticTetra : kTetra, tri = so ? kQuadraticTriangle : kTriangle,
+                     line = so ? kQuadraticEdge : kLine;
+  const int ntet = so ? 6 : 0, ntri = so ? 3 : 0, nline = so ? 1 : 0;
+  auto tet_mid = [&](Index i) { return so ? so->tet[size_t(i)].data() : nullptr; };
+  auto tri_mid = [&](Index i) { return so ? so->triangle[size_t(i)].data() : nullptr; };
   if (m.dim() == 3) {
-    for (Index i = 0; i < m.num_tets(); ++i) c.add(kTetra, m.tet(i).v.data(), 4, m.tet(i).domain, 0, tet_quality(m, i));
+    for (Index i = 0; i < m.num_tets(); ++i)
+      c.add(tet, m.tet(i).v.data(), 4, m.tet(i).domain, 0, tet_quality(m, i), tet_mid(i), ntet);
     for (Index i = 0; i < m.num_triangles(); ++i) {
       const Triangle& t = m.triangle(i);
       FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
-      c.add(kTriangle, t.v.data(), 3, fd.domain_in, fd.bc, triangle_quality(m, i));
+      c.add(tri, t.v.data(), 3, fd.domain_in, fd.bc, triangle_quality(m, i), tri_mid(i), ntri);
     }
   } else {
     for (Index i = 0; i < m.num_triangles(); ++i)
-      c.add(kTriangle, m.triangle(i).v.data(), 3, m.triangle(i).domain, 0, triangle_quality(m, i));
-    for (const Segment& s : m.segments()) c.add(kLine, s.v.data(), 2, s.left, s.index, 1.0);
+      c.add(tri, m.triangle(i).v.data(), 3, m.triangle(i).domain, 0, triangle_quality(m, i), tri_mid(i), ntri);
+    for (Index i = 0; i < m.num_segments(); ++i) {
+      const Segment& s = m.segment(i);
+      c.add(line, s.v.data(), 2, s.left, s.index, 1.0, so ? &so->segment[size_t(i)] : nullptr, nline);
+    }
   }
   return c;
 }
@@ -74,16 +87,19 @@ void ascii_array(TextOut& o, const std::vector<T>& a, int per_line) {
 
 }  // namespace
 
-void write_vtu(const Mesh& m, std::ostream& os, bool binary) {
-  Cells c = collect(m);
+void write_vtu(const Mesh& m, std::ostream& os, bool binary, const SecondOrder* so) {
+  Cells c = collect(m, so);
   std::vector<double> xyz;
-  xyz.reserve(3 * std::size_t(m.num_points()));
+  const Index num_nodes = m.num_points() + (so ? so->num_nodes() : 0);
+  xyz.reserve(3 * std::size_t(num_nodes));
   for (const Vec3& p : m.points()) xyz.insert(xyz.end(), p.begin(), p.end());
+  if (so)
+    for (const Vec3& p : so->nodes) xyz.insert(xyz.end(), p.begin(), p.end());
 
   TextOut o(os);
   o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
-    << "<Piece NumberOfPoints=\"" << m.num_points() << "\" NumberOfCells=\""
+    << "<Piece NumberOfPoints=\"" << num_nodes << "\" NumberOfCells=\""
     << static_cast<long long>(c.types.size()) << "\">\n";
   struct Arr { const char* type; const char* name; int comps; };
   Appended app;

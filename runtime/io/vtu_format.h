@@ -5,11 +5,14 @@
 
 #include <ostream>
 
+#include "mesh/high_order.h"
 #include "mesh/mesh.h"
 
 namespace mg::io {
 
 // binary: raw appended data (smaller, faster to load); else ASCII.
-void write_vtu(const Mesh& m, std::ostream& os, bool binary);
+// With so: VTK_QUADRATIC_EDGE 21, _TRIANGLE 22, _TETRA 24, the mid nodes
+// after the points (VTK's node order is ours, mesh/high_order.h).
+void write_vtu(const Mesh& m, std::ostream& os, bool binary, const SecondOrder* so = nullptr);
 
 }  // namespace mg::io

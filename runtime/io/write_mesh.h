@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/msh_format.h"
+#include "mesh/high_order.h"
 #include "mesh/mesh.h"
 
 namespace mg::io {
@@ -15,6 +16,9 @@ namespace mg::io {
 struct WriteOptions {
   MshVersion msh_version = MshVersion::V41;
   bool vtu_binary = false;  // raw appended data instead of ASCII
+  // Second-order elements (mesh/high_order.h) in .msh .vtu .vol .mesh;
+  // .stl has no such elements and gets the straight triangles.
+  const SecondOrder* second_order = nullptr;
 };
 
 enum class MeshFormat { Vol, Msh, Vtu, Medit, Stl, Unknown };
