@@ -9,6 +9,7 @@ include(GoogleTest)
 # Extra libraries of a test folder beyond its stage.
 set(TEST_LIBS_rules mesher_rules_generated rulec_front)
 set(TEST_LIBS_front2d mg_geom2d)  # the .in2d sweep meshes real geometries
+set(TEST_LIBS_curve mg_front3d)  # the curving tests mesh real geometries
 set(TEST_DEPS_rules rulec)
 set(TEST_DEPS_app mesher)
 set(TEST_DEPS_hostile rulec mesher)
