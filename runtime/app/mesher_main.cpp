@@ -59,25 +59,39 @@ InputKind input_kind(const std::string& path) {
 int check_file(const mg::app::Options& o) {
   mg::app::StageTimes times;
   auto t = std::chrono::steady_clock::now();
-  mg::Mesh m = mg::io::read_mesh(o.check_file);
+  mg::SecondOrder so;  // a .msh of second-order elements: its mid nodes
+  mg::Mesh m = mg::io::read_mesh(o.check_file, &so);
   times.add("read", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   t = std::chrono::steady_clock::now();
   const mg::check::Report chk = mg::check::check_mesh(m);
+  // The curved elements: every Jacobian ratio positive at the test points.
+  const std::string curved = so.empty() ? "" : mg::app::check_second_order(m, so);
   times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   const mg::app::Summary sum = mg::app::summarize(m, times);
   std::cout << mg::app::to_text(sum, o.check_file);
+  if (!so.empty()) {
+    char line[200];
+    std::snprintf(line, sizeof line, "  second order: %d mid nodes, min Jacobian ratio %.4f\n", so.num_nodes(),
+                  mg::curve::min_jacobian_ratio(m, so));
+    std::cout << line;
+  }
   if (!o.report.empty()) {
     mg::app::Report rep;
     rep.set("input", o.check_file);
     rep.set("dimension", m.dim());
-    rep.set("ok", chk.ok);
+    rep.set("ok", chk.ok && curved.empty());
     if (!chk.ok) rep.set("error", chk.to_string());
+    else if (!curved.empty()) rep.set("error", curved);
     mg::app::add_to_report(sum, rep);
     rep.write(o.report);
   }
   if (!chk.ok) {
     std::cerr << chk.to_string();
     std::cerr << o.check_file << ": invalid mesh (" << chk.num_problems << " problems)\n";
+    return 1;
+  }
+  if (!curved.empty()) {
+    std::cerr << o.check_file << ": invalid mesh: " << curved << "\n";
     return 1;
   }
   std::cout << o.check_file << ": valid\n";

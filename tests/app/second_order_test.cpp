@@ -27,6 +27,8 @@
 
 #include "csg/parse.h"
 #include "io/read_mesh.h"
+#include "io/write_mesh.h"
+#include "mesh/mesh_samples.h"
 #include "mesh/element_quality.h"
 #include "mesh/high_order.h"
 #include "peer_tools.h"
@@ -491,6 +493,34 @@ TEST(SecondOrder, OrderOneIsTheDefaultAndUnchanged) {
   ASSERT_EQ(ma.num_points(), mc.num_points());
   ASSERT_EQ(ma.num_tets(), mc.num_tets());
   for (mg::Index i = 0; i < ma.num_points(); ++i) ASSERT_EQ(ma.point(i), mc.point(i)) << i;
+}
+
+}  // namespace
+
+namespace {
+
+// `mesher --check` of a second-order .msh tests the curved elements too: a
+// mid node pushed through its tet makes the file invalid.
+TEST(SecondOrder, CheckFindsAFoldedCurvedElement) {
+  const mg::Mesh m = mg::samples::cube6();
+  mg::SecondOrder so = mg::make_second_order(m);
+  mg::io::WriteOptions wo;
+  wo.second_order = &so;
+  const fs::path good = tmp("cube_o2.msh"), bad = tmp("cube_o2_folded.msh");
+  mg::io::write_mesh(m, good.string(), wo);
+  Result r = mesher("--check " + good.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("second order: " + std::to_string(so.num_nodes()) + " mid nodes, min Jacobian ratio 1.0000"),
+            std::string::npos)
+      << r.out;
+  // Move the first tet's first mid node to its opposite corner's far side.
+  const auto x = mg::tet_nodes(m, so, 0);
+  mg::Vec3& p = so.nodes[size_t(so.tet[0][0] - m.num_points())];
+  for (int c = 0; c < 3; ++c) p[c] = x[2][c] + 2 * (x[2][c] - p[c]);
+  mg::io::write_mesh(m, bad.string(), wo);
+  r = mesher("--check " + bad.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("invalid mesh: a curved element has a Jacobian determinant ratio"), std::string::npos) << r.err;
 }
 
 }  // namespace
