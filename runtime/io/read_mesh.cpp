@@ -14,8 +14,9 @@ Mesh read_mesh(const std::string& path, SecondOrder* so) {
   if (f != MeshFormat::Vol && f != MeshFormat::Msh && f != MeshFormat::Medit)
     throw IoError("cannot read '" + path + "': unknown mesh format (readable: .vol .msh .mesh)");
   TextReader in = TextReader::from_file(path);
+  if (so) *so = SecondOrder{};  // stays empty for a linear file
   switch (f) {
-    case MeshFormat::Vol: return read_vol(in);
+    case MeshFormat::Vol: return read_vol(in, so);
     case MeshFormat::Msh: return read_msh(in, so);
     default: return read_medit(in);
   }

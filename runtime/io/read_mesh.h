@@ -10,8 +10,8 @@
 
 namespace mg::io {
 
-// A .msh file of second-order elements gives the mesh of their corners and,
-// with so, the mid nodes (the other formats are read as linear meshes).
+// A .msh or .vol file of second-order elements gives the mesh of their
+// corners and, with so, the mid nodes (.mesh is read as a linear mesh).
 Mesh read_mesh(const std::string& path, SecondOrder* so = nullptr);
 
 }  // namespace mg::io

@@ -141,13 +141,16 @@ Index point_index(TextReader& in, long long np_declared) {
 
 }  // namespace
 
-Mesh read_vol(TextReader& in) {
+Mesh read_vol(TextReader& in, SecondOrder* so) {
   in.set_comment('#');
   in.expect("mesh3d");
   Mesh m(3);
-  struct RawTri { std::array<Index, 3> v; int surf, bc, din, dout; int line, col; };
+  // mid: the mid nodes in our order (01 12 02) of a 6-node element, else -1.
+  struct RawTri { std::array<Index, 3> v; int surf, bc, din, dout; int line, col; std::array<Index, 3> mid; };
   std::vector<RawTri> tris;
   std::vector<Tet> tets;
+  std::vector<std::array<Index, 6>> tet_mid;  // of 10-node elements, in our order
+  bool quadratic = false, linear = false;
   struct RawSeg { Segment s; int a, b; int line, col; };
   std::vector<std::array<int, 2>> tet_pos;
   std::vector<RawSeg> segs;
@@ -175,8 +178,16 @@ Mesh read_vol(TextReader& in) {
         t.dout = int(in.integer("outer domain"));
         long long np = in.integer("number of element points");
         if (np == 0) np = 3;
-        if (np != 3) in.fail("surface element with " + std::to_string(np) + " points: only triangles are supported");
+        if (np != 3 && np != 6)
+          in.fail("surface element with " + std::to_string(np) + " points: only triangles (3 or 6 points) are supported");
         for (auto& v : t.v) v = point_index(in, -1);
+        t.mid = {-1, -1, -1};
+        if (np == 6) {
+          // Netgen's TRIG6: the nodes opposite corners 0, 1, 2, i.e. on 12 02 01.
+          const Index n0 = point_index(in, -1), n1 = point_index(in, -1), n2 = point_index(in, -1);
+          t.mid = {n2, n0, n1};
+        }
+        (np == 6 ? quadratic : linear) = true;
         if (gi)
           for (int k = 0; k < 3; ++k) in.integer("geometry info");
         if (uv)
@@ -191,10 +202,20 @@ Mesh read_vol(TextReader& in) {
         tet_pos.push_back({in.line(), in.col()});
         if (t.domain == 0) t.domain = 1;  // as Netgen's Load
         long long np = in.integer("number of element points");
-        if (np != 4) in.fail("volume element with " + std::to_string(np) + " points: only tetrahedra are supported");
+        if (np != 4 && np != 10)
+          in.fail("volume element with " + std::to_string(np) + " points: only tetrahedra (4 or 10 points) are supported");
         Index a = point_index(in, -1), b = point_index(in, -1), c = point_index(in, -1), d = point_index(in, -1);
         t.v = {a, c, b, d};  // Netgen's orientation is the opposite of ours
         tets.push_back(t);
+        std::array<Index, 6> mid{-1, -1, -1, -1, -1, -1};
+        if (np == 10) {
+          // Netgen's 01 02 03 12 13 23 of (a c b d): ac ab ad cb cd bd.
+          std::array<Index, 6> n{};
+          for (Index& k : n) k = point_index(in, -1);
+          mid = {n[1], n[3], n[0], n[2], n[5], n[4]};
+        }
+        tet_mid.push_back(mid);
+        (np == 10 ? quadratic : linear) = true;
       }
     } else if (kw == "edgesegments" || kw == "edgesegmentsgi" || kw == "edgesegmentsgi2") {
       long long n = in.count("number of edge segments");
@@ -267,6 +288,74 @@ Mesh read_vol(TextReader& in) {
   auto check = [&](Index v, int line, int col, const char* what) {
     if (v >= np) in.fail_at(line, col, std::string(what) + " refers to point " + std::to_string(v + 1) + " but the file has " + std::to_string(np) + " points");
   };
+  if (quadratic) {
+    // Second order: the corners become the mesh's points (in file order),
+    // the other points the mid nodes (ids num_corners + k, as in
+    // SecondOrder). Segments have no mid node in the file: theirs is the
+    // node of the triangle edge they lie on.
+    if (linear) in.fail("linear and second-order elements in one file");
+    for (size_t i = 0; i < tets.size(); ++i)
+      for (Index v : tet_mid[i]) check(v, tet_pos[i][0], tet_pos[i][1], "a volume element");
+    for (const RawTri& r : tris)
+      for (Index v : r.mid) check(v, r.line, r.col, "a surface element");
+    std::vector<char> corner(static_cast<size_t>(np), 0);
+    for (size_t i = 0; i < tets.size(); ++i)
+      for (Index v : tets[i].v) check(v, tet_pos[i][0], tet_pos[i][1], "a volume element"), corner[size_t(v)] = 1;
+    for (const RawTri& r : tris)
+      for (Index v : r.v) check(v, r.line, r.col, "a surface element"), corner[size_t(v)] = 1;
+    for (const RawSeg& r : segs)
+      for (Index v : r.s.v) check(v, r.line, r.col, "an edge segment"), corner[size_t(v)] = 1;
+    std::vector<Index> new_index(static_cast<size_t>(np));
+    Index nc = 0;
+    for (Index i = 0; i < np; ++i)
+      if (corner[size_t(i)]) new_index[size_t(i)] = nc++;
+    Index next = nc;
+    for (Index i = 0; i < np; ++i)
+      if (!corner[size_t(i)]) new_index[size_t(i)] = next++;
+    auto mid_id = [&](Index v, int line, int col) {
+      if (corner[size_t(v)]) in.fail_at(line, col, "a mid-edge node that is also an element corner");
+      return new_index[size_t(v)];
+    };
+    SecondOrder q2;
+    q2.nodes.resize(size_t(np - nc));
+    q2.ends.assign(q2.nodes.size(), {-1, -1});
+    Mesh q(dim);
+    q.domain_names = m.domain_names;
+    q.bc_names = m.bc_names;
+    for (Index i = 0; i < np; ++i)
+      if (corner[size_t(i)]) q.add_point(m.point(i));
+      else q2.nodes[size_t(new_index[size_t(i)] - nc)] = m.point(i);
+    for (size_t i = 0; i < tets.size(); ++i) {
+      for (Index& v : tets[i].v) v = new_index[size_t(v)];
+      std::array<Index, 6> e{};
+      for (int k = 0; k < 6; ++k) {
+        e[size_t(k)] = mid_id(tet_mid[i][size_t(k)], tet_pos[i][0], tet_pos[i][1]);
+        q2.ends[size_t(e[size_t(k)] - nc)] = {tets[i].v[size_t(kTetEdges[k][0])], tets[i].v[size_t(kTetEdges[k][1])]};
+      }
+      q2.tet.push_back(e);
+    }
+    std::map<std::pair<Index, Index>, Index> node_of_edge;
+    for (RawTri& r : tris) {
+      for (Index& v : r.v) v = new_index[size_t(v)];
+      std::array<Index, 3> e{};
+      for (int k = 0; k < 3; ++k) {
+        e[size_t(k)] = mid_id(r.mid[size_t(k)], r.line, r.col);
+        const Index a = r.v[size_t(kTriangleEdges[k][0])], b = r.v[size_t(kTriangleEdges[k][1])];
+        q2.ends[size_t(e[size_t(k)] - nc)] = {a, b};
+        node_of_edge[{std::min(a, b), std::max(a, b)}] = e[size_t(k)];
+      }
+      q2.triangle.push_back(e);
+    }
+    for (RawSeg& r : segs) {
+      for (Index& v : r.s.v) v = new_index[size_t(v)];
+      auto it = node_of_edge.find({std::min(r.s.v[0], r.s.v[1]), std::max(r.s.v[0], r.s.v[1])});
+      if (it == node_of_edge.end()) in.fail_at(r.line, r.col, "an edge segment on no edge of a second-order surface element");
+      q2.segment.push_back(it->second);
+    }
+    m = std::move(q);
+    if (so) *so = std::move(q2);
+  }
+
   for (size_t i = 0; i < tets.size(); ++i) {
     for (Index v : tets[i].v) check(v, tet_pos[i][0], tet_pos[i][1], "a volume element");
     m.add_tet(tets[i]);

@@ -16,6 +16,8 @@ namespace mg::io {
 // two points: Netgen 6.2's edgesegmentsgi2 has no mid node (its own
 // second-order meshes save them so too).
 void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so = nullptr);
-Mesh read_vol(TextReader& in);
+// 6-node surface and 10-node volume elements (Netgen's second order) give
+// the mesh of their corners and, with so, the mid nodes.
+Mesh read_vol(TextReader& in, SecondOrder* so = nullptr);
 
 }  // namespace mg::io

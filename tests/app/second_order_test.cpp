@@ -16,6 +16,7 @@
 //  (d) the volume of a ball at order 2 is far closer to the exact one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -425,6 +426,33 @@ void expect_peers_read(const std::string& input, const std::string& args, const 
   const Expected want{m.num_points() + so.num_nodes(), dim == 3 ? m.num_tets() : 0, m.num_triangles(),
                       m.num_segments()};
   ASSERT_GT(so.num_nodes(), 0);
+  {
+    // Our own reader of the .vol gives the same curved elements, and
+    // --check passes them.
+    mg::SecondOrder sv;
+    const mg::Mesh mv = mg::io::read_mesh(files[3], &sv);
+    ASSERT_EQ(mv.num_points(), m.num_points());
+    ASSERT_EQ(sv.num_nodes(), so.num_nodes());
+    ASSERT_EQ(mv.num_tets(), m.num_tets());
+    ASSERT_EQ(mv.num_triangles(), m.num_triangles());
+    ASSERT_EQ(sv.segment.size(), so.segment.size());
+    for (mg::Index t = 0; t < m.num_tets(); ++t) ASSERT_EQ(mg::tet_nodes(mv, sv, t), mg::tet_nodes(m, so, t)) << t;
+    // (.msh groups the triangles by face: compare them as sets)
+    std::vector<std::array<mg::Vec3, 6>> a, b;
+    for (mg::Index t = 0; t < m.num_triangles(); ++t) {
+      a.push_back(mg::triangle_nodes(mv, sv, t));
+      b.push_back(mg::triangle_nodes(m, so, t));
+    }
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b);
+    for (const std::string& f : {files[0], files[3]}) {
+      const Result c = mesher("--check " + f);
+      EXPECT_EQ(c.status, 0) << f << ": " << c.err;
+      EXPECT_NE(c.out.find("second order: " + std::to_string(so.num_nodes()) + " mid nodes"), std::string::npos)
+          << c.out;
+    }
+  }
   for (const peer::Tool t : {peer::Tool::Gmsh, peer::Tool::Meshio, peer::Tool::Netgen}) {
     std::string why;
     if (!peer::available(t, why)) {
