@@ -52,7 +52,75 @@ void write_medit(const Mesh& m, std::ostream& os, const SecondOrder* so) {
   o << "\nEnd\n";
 }
 
-Mesh read_medit(TextReader& in) {
+namespace {
+
+// A file of P2 elements, read with every vertex as a point: the corners
+// become the mesh's points (in file order), the other vertices the mid
+// nodes of *so (ids num_corners + k). mids: per element its mid vertices in
+// our order (mesh/high_order.h), 0-based file indices.
+Mesh split_p2(const Mesh& m, const std::vector<std::array<Index, 6>>& tet_mid,
+              const std::vector<std::array<Index, 3>>& tri_mid, const std::vector<Index>& seg_mid, SecondOrder* so,
+              TextReader& in) {
+  const Index np = m.num_points();
+  std::vector<char> corner(static_cast<size_t>(np), 0);
+  for (const Tet& t : m.tets())
+    for (Index v : t.v) corner[size_t(v)] = 1;
+  for (const Triangle& t : m.triangles())
+    for (Index v : t.v) corner[size_t(v)] = 1;
+  for (const Segment& s : m.segments())
+    for (Index v : s.v) corner[size_t(v)] = 1;
+  std::vector<Index> id(static_cast<size_t>(np));
+  Index nc = 0;
+  for (Index i = 0; i < np; ++i)
+    if (corner[size_t(i)]) id[size_t(i)] = nc++;
+  Index next = nc;
+  for (Index i = 0; i < np; ++i)
+    if (!corner[size_t(i)]) id[size_t(i)] = next++;
+  SecondOrder q2;
+  q2.nodes.resize(size_t(np - nc));
+  q2.ends.assign(q2.nodes.size(), {-1, -1});
+  Mesh q(m.dim());
+  for (Index i = 0; i < np; ++i)
+    if (corner[size_t(i)]) q.add_point(m.point(i));
+    else q2.nodes[size_t(id[size_t(i)] - nc)] = m.point(i);
+  for (Index f = 0; f < m.num_face_descriptors(); ++f) q.add_face_descriptor(m.face_descriptor(f));
+  auto mid = [&](Index v, Index a, Index b) {
+    if (corner[size_t(v)]) in.fail("a P2 mid-edge vertex " + std::to_string(v + 1) + " that is also an element corner");
+    q2.ends[size_t(id[size_t(v)] - nc)] = {a, b};
+    return id[size_t(v)];
+  };
+  for (Index i = 0; i < m.num_tets(); ++i) {
+    Tet t = m.tet(i);
+    for (Index& v : t.v) v = id[size_t(v)];
+    std::array<Index, 6> e{};
+    for (int k = 0; k < 6; ++k)
+      e[size_t(k)] = mid(tet_mid[size_t(i)][size_t(k)], t.v[size_t(kTetEdges[k][0])], t.v[size_t(kTetEdges[k][1])]);
+    q.add_tet(t);
+    q2.tet.push_back(e);
+  }
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    Triangle t = m.triangle(i);
+    for (Index& v : t.v) v = id[size_t(v)];
+    std::array<Index, 3> e{};
+    for (int k = 0; k < 3; ++k)
+      e[size_t(k)] = mid(tri_mid[size_t(i)][size_t(k)], t.v[size_t(kTriangleEdges[k][0])],
+                         t.v[size_t(kTriangleEdges[k][1])]);
+    q.add_triangle(t);
+    q2.triangle.push_back(e);
+  }
+  for (Index i = 0; i < m.num_segments(); ++i) {
+    Segment s = m.segment(i);
+    for (Index& v : s.v) v = id[size_t(v)];
+    q2.segment.push_back(mid(seg_mid[size_t(i)], s.v[0], s.v[1]));
+    q.add_segment(s);
+  }
+  if (so) *so = std::move(q2);
+  return q;
+}
+
+}  // namespace
+
+Mesh read_medit(TextReader& in, SecondOrder* so) {
   in.set_comment('#');
   in.expect("MeshVersionFormatted");
   long long ver = in.integer("format version");
@@ -61,6 +129,12 @@ Mesh read_medit(TextReader& in) {
   int dim = 3;
   bool seen_dim = false;
   std::map<int, Index> fd_of_ref;
+  // P2 keywords (EdgesP2, TrianglesP2, TetrahedraP2): the mid vertices per
+  // element, in our order, which is libMeshb's and the one Gmsh reads.
+  bool p2 = false, p1 = false;
+  std::vector<std::array<Index, 6>> tet_mid;
+  std::vector<std::array<Index, 3>> tri_mid;
+  std::vector<Index> seg_mid;
   auto vertex = [&](TextReader& r) {
     long long v = r.integer("vertex number");
     if (v < 1 || v > m.num_points())
@@ -84,17 +158,23 @@ Mesh read_medit(TextReader& in) {
         in.integer("vertex reference");
         m.add_point(p);
       }
-    } else if (kw == "Edges") {
+    } else if (kw == "Edges" || kw == "EdgesP2") {
+      const bool q = kw == "EdgesP2";
+      (q ? p2 : p1) = true;
       long long n = in.count("number of edges");
       for (long long i = 0; i < n; ++i) {
         Index a = vertex(in), b = vertex(in);
+        if (q) seg_mid.push_back(vertex(in));
         int ref = int(in.integer("edge reference"));
         m.add_segment({{a, b}, ref, dim == 3 ? -1 : 0, dim == 3 ? -1 : 0});
       }
-    } else if (kw == "Triangles") {
+    } else if (kw == "Triangles" || kw == "TrianglesP2") {
+      const bool q = kw == "TrianglesP2";
+      (q ? p2 : p1) = true;
       long long n = in.count("number of triangles");
       for (long long i = 0; i < n; ++i) {
         Index a = vertex(in), b = vertex(in), c = vertex(in);
+        if (q) tri_mid.push_back({vertex(in), vertex(in), vertex(in)});
         int ref = int(in.integer("triangle reference"));
         if (dim == 2) {
           m.add_triangle({{a, b, c}, -1, ref});
@@ -104,11 +184,18 @@ Mesh read_medit(TextReader& in) {
           m.add_triangle({{a, b, c}, f->second, 0});
         }
       }
-    } else if (kw == "Tetrahedra") {
-      if (dim != 3) in.fail("'Tetrahedra' in a 2D mesh");
+    } else if (kw == "Tetrahedra" || kw == "TetrahedraP2") {
+      const bool q = kw == "TetrahedraP2";
+      (q ? p2 : p1) = true;
+      if (dim != 3) in.fail("'" + std::string(kw) + "' in a 2D mesh");
       long long n = in.count("number of tetrahedra");
       for (long long i = 0; i < n; ++i) {
         Index a = vertex(in), b = vertex(in), c = vertex(in), d = vertex(in);
+        if (q) {
+          std::array<Index, 6> e{};
+          for (Index& k : e) k = vertex(in);
+          tet_mid.push_back(e);
+        }
         int ref = int(in.integer("tetrahedron reference"));
         m.add_tet({{a, b, c, d}, ref});
       }
@@ -118,6 +205,10 @@ Mesh read_medit(TextReader& in) {
     } else {
       in.fail("unsupported Medit keyword '" + std::string(kw) + "'");
     }
+  }
+  if (p2) {
+    if (p1) in.fail("P1 and P2 elements in one file");
+    m = split_p2(m, tet_mid, tri_mid, seg_mid, so, in);
   }
   if (dim == 3) infer_face_domains(m);
   else infer_segment_domains(m);

@@ -15,6 +15,8 @@ namespace mg::io {
 // node order is ours, mesh/high_order.h, which is what Gmsh reads), the mid
 // nodes after the vertices.
 void write_medit(const Mesh& m, std::ostream& os, const SecondOrder* so = nullptr);
-Mesh read_medit(TextReader& in);
+// EdgesP2 / TrianglesP2 / TetrahedraP2 give the mesh of their corners and,
+// with so, the mid nodes.
+Mesh read_medit(TextReader& in, SecondOrder* so = nullptr);
 
 }  // namespace mg::io

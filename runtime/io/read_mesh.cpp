@@ -18,7 +18,7 @@ Mesh read_mesh(const std::string& path, SecondOrder* so) {
   switch (f) {
     case MeshFormat::Vol: return read_vol(in, so);
     case MeshFormat::Msh: return read_msh(in, so);
-    default: return read_medit(in);
+    default: return read_medit(in, so);
   }
 }
 

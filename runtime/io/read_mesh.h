@@ -10,8 +10,8 @@
 
 namespace mg::io {
 
-// A .msh or .vol file of second-order elements gives the mesh of their
-// corners and, with so, the mid nodes (.mesh is read as a linear mesh).
+// A file of second-order elements gives the mesh of their corners and,
+// with so, the mid nodes.
 Mesh read_mesh(const std::string& path, SecondOrder* so = nullptr);
 
 }  // namespace mg::io

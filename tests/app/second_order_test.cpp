@@ -427,10 +427,16 @@ void expect_peers_read(const std::string& input, const std::string& args, const 
                       m.num_segments()};
   ASSERT_GT(so.num_nodes(), 0);
   {
-    // Our own reader of the .vol gives the same curved elements, and
-    // --check passes them.
+    const Result c = mesher("--check " + files[0]);
+    EXPECT_EQ(c.status, 0) << c.err;
+    EXPECT_NE(c.out.find("second order: " + std::to_string(so.num_nodes()) + " mid nodes"), std::string::npos) << c.out;
+  }
+  for (const std::string& other : {files[3], files[4]}) {
+    // Our own readers of the .vol and the .mesh give the same curved
+    // elements, and --check passes them.
+    SCOPED_TRACE(other);
     mg::SecondOrder sv;
-    const mg::Mesh mv = mg::io::read_mesh(files[3], &sv);
+    const mg::Mesh mv = mg::io::read_mesh(other, &sv);
     ASSERT_EQ(mv.num_points(), m.num_points());
     ASSERT_EQ(sv.num_nodes(), so.num_nodes());
     ASSERT_EQ(mv.num_tets(), m.num_tets());
@@ -446,12 +452,9 @@ void expect_peers_read(const std::string& input, const std::string& args, const 
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     EXPECT_EQ(a, b);
-    for (const std::string& f : {files[0], files[3]}) {
-      const Result c = mesher("--check " + f);
-      EXPECT_EQ(c.status, 0) << f << ": " << c.err;
-      EXPECT_NE(c.out.find("second order: " + std::to_string(so.num_nodes()) + " mid nodes"), std::string::npos)
-          << c.out;
-    }
+    const Result c = mesher("--check " + other);
+    EXPECT_EQ(c.status, 0) << c.err;
+    EXPECT_NE(c.out.find("second order: " + std::to_string(so.num_nodes()) + " mid nodes"), std::string::npos) << c.out;
   }
   for (const peer::Tool t : {peer::Tool::Gmsh, peer::Tool::Meshio, peer::Tool::Netgen}) {
     std::string why;
