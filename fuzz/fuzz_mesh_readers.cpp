@@ -29,8 +29,10 @@ void try_read(const char* name, const std::string& text, Read read) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  try_read("fuzz.vol", text, [](mg::io::TextReader& in) { return mg::io::read_vol(in); });
-  try_read("fuzz.msh", text, [](mg::io::TextReader& in) { return mg::io::read_msh(in); });
-  try_read("fuzz.mesh", text, [](mg::io::TextReader& in) { return mg::io::read_medit(in); });
+  // With a SecondOrder, so that second-order files run their whole path.
+  mg::SecondOrder so;
+  try_read("fuzz.vol", text, [&](mg::io::TextReader& in) { return mg::io::read_vol(in, &so); });
+  try_read("fuzz.msh", text, [&](mg::io::TextReader& in) { return mg::io::read_msh(in, &so); });
+  try_read("fuzz.mesh", text, [&](mg::io::TextReader& in) { return mg::io::read_medit(in, &so); });
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/write_mesh.h"
+#include "mesh/high_order.h"
 #include "mesh/mesh_samples.h"
 
 int main(int argc, char** argv) {
@@ -31,6 +32,13 @@ int main(int argc, char** argv) {
     mg::io::WriteOptions v22;
     v22.msh_version = mg::io::MshVersion::V22;
     mg::io::write_mesh(m, base + "_v22.msh", v22);
+    // Second order (straight mid nodes) in each format with such elements.
+    const mg::SecondOrder so = mg::make_second_order(m);
+    mg::io::WriteOptions p2;
+    p2.second_order = &so;
+    mg::io::write_mesh(m, base + "_p2.vol", p2);
+    mg::io::write_mesh(m, base + "_p2.mesh", p2);
+    mg::io::write_mesh(m, base + "_p2.msh", p2);
   }
   return 0;
 }
