@@ -299,22 +299,30 @@ TEST(SecondOrder, PlaneMeshMidNodesLieOnTheCurves) {
   ASSERT_EQ(so.segment.size(), size_t(m.num_segments()));
   const JacobianCheck jc = check_jacobians(m, so);
   EXPECT_GT(jc.min_triangle, 0.0);
-  // Segments on the circle: both ends at one distance from the centre (the
-  // hole's centre from the ends of three segments).
+  // The hole is the circle of radius 0.25 around (0.5, 0.5): every curved
+  // segment's mid node lies on it, halfway between the segment's ends.
   long long on_circle = 0;
   for (mg::Index i = 0; i < m.num_segments(); ++i) {
     const V a = m.point(m.segment(i).v[0]), b = m.point(m.segment(i).v[1]);
     const V x = mg::node_position(m, so, so.segment[size_t(i)]);
     const V s = mg::straight_midpoint(m, so, so.segment[size_t(i)] - m.num_points());
     if (x == s) continue;  // a straight segment
-    // The circle through a, x, b: the mid node is equidistant from a and b
-    // (halfway along the arc) and off the chord.
     const double da = std::hypot(x[0] - a[0], x[1] - a[1]), db = std::hypot(x[0] - b[0], x[1] - b[1]);
     EXPECT_NEAR(da, db, 1e-9 * da);
+    EXPECT_NEAR(std::hypot(x[0] - 0.5, x[1] - 0.5), 0.25, 1e-12) << "segment " << i;
+    EXPECT_GT(0.25 - std::hypot(s[0] - 0.5, s[1] - 0.5), 1e-5) << "the chord's midpoint is inside the circle";
     ++on_circle;
   }
-  EXPECT_EQ(double(on_circle), json_value(slurp(rep.string()), "on_surface"));
+  const std::string json = slurp(rep.string());
+  EXPECT_EQ(double(on_circle), json_value(json, "on_surface"));
   EXPECT_GT(on_circle, 8);
+  // The area: 1 - pi / 16 (measured: +6.2e-3 straight, +1.2e-5 curved).
+  const double exact = 1 - M_PI / 16;
+  const double e1 = std::abs(json_value(json, "triangle_area") - exact) / exact;
+  const double e2 = std::abs(json_value(json, "curved_measure") - exact) / exact;
+  std::printf("  square_hole: area error order 1 %.3e, order 2 %.3e\n", e1, e2);
+  EXPECT_GT(e1, 1e-3);
+  EXPECT_LT(e2, e1 / 100);
 }
 
 // (c) -------------------------------------------------------------- peers
