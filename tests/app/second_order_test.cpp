@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -466,7 +467,11 @@ void expect_peers_read(const std::string& input, const std::string& args, const 
   }
   for (const peer::Tool t : {peer::Tool::Gmsh, peer::Tool::Meshio, peer::Tool::Netgen}) {
     std::string why;
-    if (!peer::available(t, why)) {
+    // (Gmsh is driven through its Python module here: python3-gmsh)
+    const bool gmsh_py = t != peer::Tool::Gmsh ||
+                         std::system("/usr/bin/python3 -c 'import gmsh' >/dev/null 2>&1") == 0;
+    if (!gmsh_py) why = "python3-gmsh not installed (apt-get install python3-gmsh)";
+    if (!gmsh_py || !peer::available(t, why)) {
       std::printf("  skipped %s: %s\n", peer::name(t), why.c_str());
       continue;
     }
