@@ -16,6 +16,7 @@
 #include "app/options.h"
 #include "app/plane_pipeline.h"
 #include "app/report.h"
+#include "app/second_order.h"
 #include "app/summary.h"
 #include "check/mesh_check.h"
 #include "check/quality.h"
@@ -58,25 +59,39 @@ InputKind input_kind(const std::string& path) {
 int check_file(const mg::app::Options& o) {
   mg::app::StageTimes times;
   auto t = std::chrono::steady_clock::now();
-  mg::Mesh m = mg::io::read_mesh(o.check_file);
+  mg::SecondOrder so;  // a .msh of second-order elements: its mid nodes
+  mg::Mesh m = mg::io::read_mesh(o.check_file, &so);
   times.add("read", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   t = std::chrono::steady_clock::now();
   const mg::check::Report chk = mg::check::check_mesh(m);
+  // The curved elements: every Jacobian ratio positive at the test points.
+  const std::string curved = so.empty() ? "" : mg::app::check_second_order(m, so);
   times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   const mg::app::Summary sum = mg::app::summarize(m, times);
   std::cout << mg::app::to_text(sum, o.check_file);
+  if (!so.empty()) {
+    char line[200];
+    std::snprintf(line, sizeof line, "  second order: %d mid nodes, min Jacobian ratio %.4f\n", so.num_nodes(),
+                  mg::curve::min_jacobian_ratio(m, so));
+    std::cout << line;
+  }
   if (!o.report.empty()) {
     mg::app::Report rep;
     rep.set("input", o.check_file);
     rep.set("dimension", m.dim());
-    rep.set("ok", chk.ok);
+    rep.set("ok", chk.ok && curved.empty());
     if (!chk.ok) rep.set("error", chk.to_string());
+    else if (!curved.empty()) rep.set("error", curved);
     mg::app::add_to_report(sum, rep);
     rep.write(o.report);
   }
   if (!chk.ok) {
     std::cerr << chk.to_string();
     std::cerr << o.check_file << ": invalid mesh (" << chk.num_problems << " problems)\n";
+    return 1;
+  }
+  if (!curved.empty()) {
+    std::cerr << o.check_file << ": invalid mesh: " << curved << "\n";
     return 1;
   }
   std::cout << o.check_file << ": valid\n";
@@ -88,7 +103,9 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   mg::Mesh mesh(2);
   mg::app::StageTimes times;
   std::string error;
-  const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error);
+  mg::SecondOrder so;
+  mg::curve::CurveStats cs;
+  const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error, &so, &cs);
   rep.set("input", o.input);
   rep.set("dimension", 2);
   rep.set("threads", o.threads);
@@ -110,9 +127,20 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
               << " problems):\n" << chk.to_string();
     return 1;
   }
+  if (o.order == 2) {
+    const std::string bad = mg::app::check_second_order(mesh, so);
+    if (!bad.empty()) {
+      rep.set("ok", false);
+      rep.set("error", "second order: " + bad);
+      std::cerr << "mesher: error: second order: " << bad << "\n";
+      return 1;
+    }
+    mg::app::report_second_order(cs, rep);
+  }
   t = std::chrono::steady_clock::now();
   mg::io::WriteOptions wo;
   wo.msh_version = o.msh_version == 22 ? mg::io::MshVersion::V22 : mg::io::MshVersion::V41;
+  if (o.order == 2) wo.second_order = &so;
   for (const std::string& f : o.outputs) mg::io::write_mesh(mesh, f, wo);
   times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
 
@@ -121,6 +149,7 @@ int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
   mg::app::add_to_report(sum, rep);
   if (!o.quiet) {
     std::cerr << mg::app::to_text(sum, o.input);
+    if (o.order == 2) std::cerr << mg::app::second_order_text(mesh, cs);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   return 0;
