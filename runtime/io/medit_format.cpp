@@ -1,6 +1,7 @@
 #include "io/medit_format.h"
 
 #include <map>
+#include <sstream>
 
 #include "io/infer_domains.h"
 #include "io/text_out.h"
@@ -10,7 +11,23 @@ namespace mg::io {
 void write_medit(const Mesh& m, std::ostream& os) {
   TextOut o(os);
   const bool two_d = m.dim() == 2;
-  o << "MeshVersionFormatted 2\n\nDimension " << m.dim() << "\n\nVertices\n" << m.num_points() << '\n';
+  o << "MeshVersionFormatted 2\n\nDimension " << m.dim() << "\n\n";
+  // Medit has numbers only (tets: domain, triangles: bc; in 2D triangles:
+  // domain, edges: bc): the names go into comments, "# name DIM REF NAME"
+  // with DIM as in Gmsh's physical names. Gmsh and meshio skip comments;
+  // our reader reads them back.
+  if (!m.domain_names.empty() || !m.bc_names.empty()) {
+    o << "# names of the references: name dimension reference name\n";
+    auto one_line = [](std::string s) {
+      for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+      return s;
+    };
+    for (const auto& [k, name] : m.domain_names) o << "# name " << m.dim() << ' ' << k << ' ' << one_line(name) << '\n';
+    for (const auto& [k, name] : m.bc_names) o << "# name " << m.dim() - 1 << ' ' << k << ' ' << one_line(name) << '\n';
+    o << '\n';
+  }
+  o << "Vertices\n" << m.num_points() << '\n';
   for (const Vec3& p : m.points()) {
     o << p[0] << ' ' << p[1];
     if (!two_d) o << ' ' << p[2];
@@ -37,6 +54,7 @@ void write_medit(const Mesh& m, std::ostream& os) {
 
 Mesh read_medit(TextReader& in) {
   in.set_comment('#');
+  in.keep_comments();
   in.expect("MeshVersionFormatted");
   long long ver = in.integer("format version");
   if (ver < 1 || ver > 2) in.fail("unsupported MeshVersionFormatted " + std::to_string(ver) + " (1 and 2 are read)");
@@ -83,7 +101,7 @@ Mesh read_medit(TextReader& in) {
           m.add_triangle({{a, b, c}, -1, ref});
         } else {
           auto f = fd_of_ref.find(ref);
-          if (f == fd_of_ref.end()) f = fd_of_ref.emplace(ref, m.add_face_descriptor({std::max(ref, 1), ref, 0, 0})).first;
+          if (f == fd_of_ref.end()) f = fd_of_ref.emplace(ref, m.add_face_descriptor({std::max(ref - 1, 0), ref, 0, 0})).first;
           m.add_triangle({{a, b, c}, f->second, 0});
         }
       }
@@ -104,6 +122,14 @@ Mesh read_medit(TextReader& in) {
   }
   if (dim == 3) infer_face_domains(m);
   else infer_segment_domains(m);
+  for (const std::string& c : in.comments()) {  // " name DIM REF NAME" (see the writer)
+    std::istringstream line(c);
+    std::string word, name;
+    int d = 0, ref = 0;
+    if (!(line >> word >> d >> ref) || word != "name" || !std::getline(line >> std::ws, name)) continue;
+    if (d == dim) m.domain_names[ref] = name;
+    else if (d == dim - 1) m.bc_names[ref] = name;
+  }
   return m;
 }
 

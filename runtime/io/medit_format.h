@@ -9,7 +9,9 @@
 namespace mg::io {
 
 // References: vertices 0; edges = segment index (edge number / bc);
-// triangles = bc number (3D) or domain (2D); tetrahedra = domain.
+// triangles = bc number (3D) or domain (2D); tetrahedra = domain. The
+// domain and bc names are comments "# name DIM REF NAME" (read back by
+// read_medit; other readers skip them).
 void write_medit(const Mesh& m, std::ostream& os);
 Mesh read_medit(TextReader& in);
 

@@ -1,7 +1,10 @@
 // Entities and physical groups we write (Gmsh numbers physical groups per
 // dimension, so domain 1 and bc 1 do not clash):
 //   3D: volume k   = domain k, physical group k (the domain's name);
-//       surface f+1 = face descriptor f, physical group = its bc number;
+//       surface f+1 = face descriptor f, physical group = its bc number
+//                    (read back as a descriptor on surface f: Gmsh has no
+//                    place for the CSG surface number, so a round trip keeps
+//                    the descriptors, their bc numbers and sides);
 //       curve e+1  = the segments with edge number e (0-based), physical
 //                    group e+1 ("edge<e+1>"): meshio needs a physical tag on
 //                    every entity once any has one.
@@ -427,7 +430,7 @@ Mesh read_msh(TextReader& in) {
       if (top == 3) {
         auto f = fd_of_entity.find(e.entity);
         if (f == fd_of_entity.end())
-          f = fd_of_entity.emplace(e.entity, m.add_face_descriptor({std::max(e.entity, 1), num, 0, 0})).first;
+          f = fd_of_entity.emplace(e.entity, m.add_face_descriptor({std::max(e.entity - 1, 0), num, 0, 0})).first;
         m.add_triangle({{v[0], v[1], v[2]}, f->second, 0});
       } else {
         m.add_triangle({{v[0], v[1], v[2]}, -1, num});

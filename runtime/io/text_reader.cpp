@@ -32,7 +32,12 @@ void TextReader::skip_space() {
       ++col_;
       ++pos_;
     } else if (comment_ && c == comment_) {
+      const size_t start = pos_ + 1;
       while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+      if (keep_comments_ && start > comments_end_) {  // peek() scans a comment twice
+        comments_.push_back(text_.substr(start, pos_ - start));
+        comments_end_ = start;
+      }
     } else {
       break;
     }

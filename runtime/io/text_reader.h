@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mg::io {
 
@@ -14,6 +15,10 @@ class TextReader {
   TextReader(std::string name, std::string text, char comment = 0);
 
   void set_comment(char c) { comment_ = c; }
+  // Collect the text of every comment skipped from now on (after the
+  // comment character, up to the end of its line).
+  void keep_comments() { keep_comments_ = true; }
+  const std::vector<std::string>& comments() const { return comments_; }
   // Next token, or empty at the end of the file.
   std::string_view next();
   std::string_view peek();
@@ -40,6 +45,9 @@ class TextReader {
   void skip_space();
   std::string name_, text_;
   char comment_;
+  bool keep_comments_ = false;
+  std::vector<std::string> comments_;
+  size_t comments_end_ = 0;
   size_t pos_ = 0;
   int line_ = 1, col_ = 1;
   int tok_line_ = 1, tok_col_ = 1;

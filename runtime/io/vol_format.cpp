@@ -7,7 +7,13 @@
 //   -det/6), so we write (a, c, b, d) for our positive (a, b, c, d).
 // - A surface element line is "surfnr bcnr domin domout np p1 p2 p3"; Netgen
 //   merges lines with equal (surfnr, bcnr, domin, domout) into one face
-//   descriptor, numbered in order of first appearance.
+//   descriptor, numbered in order of first appearance. surfnr is 1-based in
+//   the file (Netgen's SurfNr() + 1): we write our 0-based surface + 1.
+// - materials: "domain name" per named domain; bcnames: "bc name" for bc
+//   1..the largest bc, "default" for the unnamed ones (Netgen's placeholder,
+//   read back as no name); face_colours: "surfnr r g b" per face descriptor
+//   in the order Netgen numbers them (Netgen ignores the section unless it
+//   has one line per descriptor), written when a face has a colour.
 // - In 2D the triangles are surface elements, and NGSolve takes the face
 //   descriptor number as the domain (material) number: Netgen writes
 //   "domain+1 domain 0 0"; we do the same and write the triangles sorted by
@@ -21,6 +27,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <numeric>
 
 #include "io/text_out.h"
@@ -32,6 +39,30 @@ std::string no_space(std::string s) {
   for (char& c : s)
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
   return s.empty() ? "default" : s;
+}
+
+// The descriptors as Netgen numbers them when it loads the file: distinct
+// written (surfnr, bcnr, domin, domout) in order of first appearance.
+std::vector<FaceDescriptor> written_descriptors(const Mesh& m) {
+  std::vector<FaceDescriptor> out;
+  std::map<std::array<int, 4>, size_t> seen;
+  for (const Triangle& t : m.triangles()) {
+    const FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
+    if (seen.emplace(std::array<int, 4>{fd.surface, fd.bc, fd.domain_in, fd.domain_out}, out.size()).second)
+      out.push_back(fd);
+  }
+  return out;
+}
+
+void write_face_colours(const Mesh& m, TextOut& o) {
+  const std::vector<FaceDescriptor> fds = written_descriptors(m);
+  if (std::none_of(fds.begin(), fds.end(), [](const FaceDescriptor& f) { return f.colour.has_value(); }))
+    return;
+  o << "\n#   Surfnr     Red     Green     Blue\nface_colours\n" << static_cast<long long>(fds.size()) << '\n';
+  for (const FaceDescriptor& f : fds) {
+    const std::array<double, 3> c = f.colour.value_or(std::array<double, 3>{0, 1, 0});  // Netgen's default
+    o << f.surface + 1 << ' ' << c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
+  }
 }
 
 }  // namespace
@@ -55,10 +86,9 @@ void write_vol(const Mesh& m, std::ostream& os) {
     }
   } else {
     for (const Triangle& t : m.triangles()) {
-      FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
-      // Netgen's surface numbers are 1-based in the file; 0 would read as -1.
-      o << std::max(fd.surface, 1) << ' ' << fd.bc << ' ' << fd.domain_in << ' ' << fd.domain_out
-        << " 3 " << t.v[0] + 1 << ' ' << t.v[1] + 1 << ' ' << t.v[2] + 1 << '\n';
+      const FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
+      o << fd.surface + 1 << ' ' << fd.bc << ' ' << fd.domain_in << ' ' << fd.domain_out << " 3 "
+        << t.v[0] + 1 << ' ' << t.v[1] + 1 << ' ' << t.v[2] + 1 << '\n';
     }
   }
   o << "\n#  matnr      np      p1      p2      p3      p4\nvolumeelements\n" << m.num_tets() << '\n';
@@ -71,8 +101,8 @@ void write_vol(const Mesh& m, std::ostream& os) {
   for (const Segment& s : m.segments()) {
     int a = s.left, b = s.right;
     if (!two_d) {  // 3D: surface numbers of the faces on either side
-      a = s.left >= 0 ? std::max(m.face_descriptor(s.left).surface, 1) : 0;
-      b = s.right >= 0 ? std::max(m.face_descriptor(s.right).surface, 1) : 0;
+      a = s.left >= 0 ? m.face_descriptor(s.left).surface + 1 : 0;
+      b = s.right >= 0 ? m.face_descriptor(s.right).surface + 1 : 0;
     }
     o << s.index << " 0 " << s.v[0] + 1 << ' ' << s.v[1] + 1 << " 0 0 " << a << ' ' << b << ' '
       << s.index << " 0 " << s.index << " 1\n";
@@ -84,7 +114,13 @@ void write_vol(const Mesh& m, std::ostream& os) {
     for (const auto& [k, name] : m.domain_names) o << k << ' ' << no_space(name) << '\n';
   }
   if (!m.bc_names.empty()) {
+    // Up to the largest bc in use too: Netgen's GetBCName(k) throws for a
+    // k past the list (NGSolve asks it for every boundary).
     int maxbc = m.bc_names.rbegin()->first;
+    if (two_d)
+      for (const Segment& s : m.segments()) maxbc = std::max(maxbc, s.index);
+    else
+      for (Index f = 0; f < m.num_face_descriptors(); ++f) maxbc = std::max(maxbc, m.face_descriptor(f).bc);
     if (maxbc > 0) {
       o << "\nbcnames\n" << maxbc << '\n';
       for (int k = 1; k <= maxbc; ++k) {
@@ -94,18 +130,19 @@ void write_vol(const Mesh& m, std::ostream& os) {
       }
     }
   }
+  if (!two_d) write_face_colours(m, o);
   o << "\nendmesh\n";
 }
 
 namespace {
 
-// "N" then N lines "index [name]".
+// "N" then N lines "index [name]"; "default" is Netgen's word for no name.
 void read_names(TextReader& in, std::map<int, std::string>& names, const char* what) {
   long long n = in.count(what);
   for (long long i = 0; i < n; ++i) {
     int k = int(in.integer("name index"));
     std::string name = in.rest_of_line();
-    if (!name.empty()) names[k] = name;
+    if (!name.empty() && name != "default") names[k] = name;
   }
 }
 
@@ -130,6 +167,8 @@ Mesh read_vol(TextReader& in) {
   struct RawSeg { Segment s; int a, b; int line, col; };
   std::vector<std::array<int, 2>> tet_pos;
   std::vector<RawSeg> segs;
+  struct RawColour { int surf; std::array<double, 3> rgb; };
+  std::vector<RawColour> colours;
   int dim = 3;
   // Point numbers are checked against the count at the end (points may come last).
   while (true) {
@@ -234,8 +273,9 @@ Mesh read_vol(TextReader& in) {
     } else if (kw == "face_colours") {
       long long n = in.count("number of face colours");
       for (long long i = 0; i < n; ++i) {
-        in.integer("surface number");
-        for (int k = 0; k < 3; ++k) in.real("colour");
+        RawColour c{int(in.integer("surface number")), {}};
+        for (double& x : c.rgb) x = in.real("colour");
+        colours.push_back(c);
       }
     } else {
       in.fail("unknown section '" + std::string(kw) + "' in Netgen mesh");
@@ -262,7 +302,7 @@ Mesh read_vol(TextReader& in) {
   } else {
     for (const RawTri& r : tris) {
       for (Index v : r.v) check(v, r.line, r.col, "a surface element");
-      Index f = m.find_or_add_face_descriptor({r.surf, r.bc, r.din, r.dout});
+      Index f = m.find_or_add_face_descriptor({r.surf - 1, r.bc, r.din, r.dout});
       m.add_triangle({r.v, f, 0});
     }
   }
@@ -276,13 +316,23 @@ Mesh read_vol(TextReader& in) {
       auto fd_of = [&](int surf) -> Index {
         if (surf <= 0) return -1;
         for (Index i = 0; i < m.num_face_descriptors(); ++i)
-          if (m.face_descriptor(i).surface == surf) return i;
+          if (m.face_descriptor(i).surface == surf - 1) return i;
         return -1;
       };
       s.left = fd_of(r.a);
       s.right = fd_of(r.b);
     }
     m.add_segment(s);
+  }
+  if (dim == 3) {
+    // One line per descriptor in their order (as we and Netgen write it):
+    // line i is descriptor i; otherwise a line colours its whole surface.
+    const bool by_order = colours.size() == size_t(m.num_face_descriptors());
+    for (size_t i = 0; i < colours.size(); ++i)
+      for (Index f = 0; f < m.num_face_descriptors(); ++f) {
+        FaceDescriptor& d = m.face_descriptor(f);
+        if (d.surface == colours[i].surf - 1 && (!by_order || size_t(f) == i)) d.colour = colours[i].rgb;
+      }
   }
   return m;
 }

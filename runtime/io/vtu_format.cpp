@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,15 @@ constexpr std::uint8_t kLine = 3, kTriangle = 5, kTetra = 10;
 struct Cells {
   std::vector<std::int64_t> connectivity, offsets;
   std::vector<std::uint8_t> types;
-  std::vector<std::int32_t> domain, bc;
+  std::vector<std::int32_t> domain, bc, surface;
   std::vector<double> quality;
-  void add(std::uint8_t type, const Index* v, int n, int dom, int b, double q) {
+  void add(std::uint8_t type, const Index* v, int n, int dom, int b, double q, int surf = 0) {
     for (int k = 0; k < n; ++k) connectivity.push_back(v[k]);
     offsets.push_back(std::int64_t(connectivity.size()));
     types.push_back(type);
     domain.push_back(dom);
     bc.push_back(b);
+    surface.push_back(surf);
     quality.push_back(q);
   }
 };
@@ -35,7 +37,7 @@ Cells collect(const Mesh& m) {
     for (Index i = 0; i < m.num_triangles(); ++i) {
       const Triangle& t = m.triangle(i);
       FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
-      c.add(kTriangle, t.v.data(), 3, fd.domain_in, fd.bc, triangle_quality(m, i));
+      c.add(kTriangle, t.v.data(), 3, fd.domain_in, fd.bc, triangle_quality(m, i), fd.surface + 1);
     }
   } else {
     for (Index i = 0; i < m.num_triangles(); ++i)
@@ -72,6 +74,39 @@ void ascii_array(TextOut& o, const std::vector<T>& a, int per_line) {
   }
 }
 
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+// The names as field data: one Int32 array per name holding (number,
+// dimension) pairs -- meshio's field_data convention (as it reads Gmsh's
+// physical names), so meshio and ParaView show them; a name used by several
+// numbers holds several pairs.
+void write_names(const Mesh& m, TextOut& o) {
+  std::map<std::string, std::vector<int>> pairs;
+  for (const auto& [k, name] : m.domain_names) pairs[name].insert(pairs[name].end(), {k, m.dim()});
+  for (const auto& [k, name] : m.bc_names) pairs[name].insert(pairs[name].end(), {k, m.dim() - 1});
+  if (pairs.empty()) return;
+  o << "<FieldData>\n";
+  for (const auto& [name, v] : pairs) {
+    o << "<DataArray type=\"Int32\" Name=\"" << xml_escaped(name) << "\" NumberOfTuples=\""
+      << static_cast<long long>(v.size()) << "\" format=\"ascii\">\n";
+    ascii_array(o, v, 24);
+    o << "</DataArray>\n";
+  }
+  o << "</FieldData>\n";
+}
+
 }  // namespace
 
 void write_vtu(const Mesh& m, std::ostream& os, bool binary) {
@@ -82,8 +117,9 @@ void write_vtu(const Mesh& m, std::ostream& os, bool binary) {
 
   TextOut o(os);
   o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
-    << "<Piece NumberOfPoints=\"" << m.num_points() << "\" NumberOfCells=\""
+       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n";
+  write_names(m, o);
+  o << "<Piece NumberOfPoints=\"" << m.num_points() << "\" NumberOfCells=\""
     << static_cast<long long>(c.types.size()) << "\">\n";
   struct Arr { const char* type; const char* name; int comps; };
   Appended app;
@@ -111,6 +147,7 @@ void write_vtu(const Mesh& m, std::ostream& os, bool binary) {
   o << "</Cells>\n<CellData Scalars=\"quality\">\n";
   array({"Int32", "domain", 1}, c.domain, 24);
   array({"Int32", "bc", 1}, c.bc, 24);
+  if (m.dim() == 3) array({"Int32", "surface", 1}, c.surface, 24);  // 1-based, 0: a tet
   array({"Float64", "quality", 1}, c.quality, 6);
   o << "</CellData>\n</Piece>\n</UnstructuredGrid>\n";
   if (binary) {

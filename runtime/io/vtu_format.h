@@ -1,6 +1,9 @@
 // VTK XML UnstructuredGrid (.vtu) for ParaView: tets and surface triangles
-// (2D: triangles and boundary segments), with cell data "domain", "bc" and
-// "quality" (radius ratio of tets, normalized quality of triangles).
+// (2D: triangles and boundary segments), with cell data "domain", "bc",
+// "surface" (3D: a triangle's surface number, 1-based as in .vol; 0 on
+// tets) and "quality" (radius ratio of tets, normalized quality of
+// triangles); the domain and bc names as field data, one array per name of
+// (number, dimension) pairs.
 #pragma once
 
 #include <ostream>

@@ -25,6 +25,7 @@
 #include <cassert>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,13 +52,18 @@ struct Segment {
   int right = 0;  // 3D: face descriptor or -1; 2D: domain on the right
 };
 
-// Netgen's face descriptor: which surface a face lies on, its boundary
-// condition, and the domains on either side (see the orientation rule above).
+// Netgen's face descriptor: which surface a face lies on (0-based; the .vol
+// file stores it 1-based), its boundary condition, and the domains on either
+// side (see the orientation rule above). The colour (-col of a tlo) is
+// optional and not part of the descriptor's identity.
 struct FaceDescriptor {
+  FaceDescriptor() = default;
+  FaceDescriptor(int s, int b, int in, int out) : surface(s), bc(b), domain_in(in), domain_out(out) {}
   int surface = 0;
   int bc = 0;
   int domain_in = 0;
   int domain_out = 0;
+  std::optional<std::array<double, 3>> colour;
 };
 
 class Mesh {
@@ -109,7 +115,9 @@ class Mesh {
   // The descriptor equal to f, added if there is none yet.
   Index find_or_add_face_descriptor(const FaceDescriptor& f);
 
-  // --- names (optional): domain number -> name, bc number -> name
+  // --- names (optional): domain number -> name (materials), bc number ->
+  // name. A name belongs to a number, as in Netgen's .vol and Gmsh's
+  // physical groups: every face with bc k carries bc_names[k].
   std::map<int, std::string> domain_names;
   std::map<int, std::string> bc_names;
 

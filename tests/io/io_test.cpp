@@ -180,8 +180,51 @@ TEST(Io, ReadsNetgenLayout) {
   EXPECT_EQ(m.face_descriptor(m.triangle(3).face).bc, 4);
   EXPECT_EQ(m.bc_names.at(4), "slope");
   ASSERT_EQ(m.num_segments(), 1);
-  EXPECT_EQ(m.face_descriptor(m.segment(0).left).surface, 1);
-  EXPECT_EQ(m.face_descriptor(m.segment(0).right).surface, 3);
+  // surfnr is 1-based in the file (Netgen's SurfNr() + 1), 0-based here.
+  EXPECT_EQ(m.face_descriptor(m.segment(0).left).surface, 0);
+  EXPECT_EQ(m.face_descriptor(m.segment(0).right).surface, 2);
+  // One colour line for four descriptors: it colours its surface (1 -> 0).
+  EXPECT_EQ(m.face_descriptor(m.triangle(0).face).colour, (std::array<double, 3>{0, 1, 0}));
+  EXPECT_FALSE(m.face_descriptor(m.triangle(1).face).colour.has_value());
+}
+
+// Issue 20: every descriptor (surface 0 included), its colour and every
+// name survive .vol; the names survive .msh and .mesh; .vtu has them as
+// field data and the surface numbers as cell data.
+TEST(Io, NamesAndDescriptorsRoundTrip) {
+  fs::path dir = temp_dir("names");
+  Mesh m = samples::two_domain_block();
+  for (Index f = 0; f < m.num_face_descriptors(); ++f) {
+    m.face_descriptor(f).surface = f;  // 0, 1, ...: surface 0 must stay apart from 1
+    if (f % 2 == 0) m.face_descriptor(f).colour = std::array<double, 3>{0.25, 0.5, double(f) / 10};
+  }
+  io::write_mesh(m, (dir / "b.vol").string());
+  const Mesh r = io::read_mesh((dir / "b.vol").string());
+  ASSERT_EQ(r.num_face_descriptors(), m.num_face_descriptors());
+  ASSERT_EQ(r.num_triangles(), m.num_triangles());
+  for (Index i = 0; i < r.num_triangles(); ++i) {
+    const FaceDescriptor& a = m.face_descriptor(m.triangle(i).face);
+    const FaceDescriptor& b = r.face_descriptor(r.triangle(i).face);
+    EXPECT_EQ(std::vector<int>({a.surface, a.bc, a.domain_in, a.domain_out}),
+              std::vector<int>({b.surface, b.bc, b.domain_in, b.domain_out}));
+    const std::array<double, 3> green{0, 1, 0}, none{-1, -1, -1};
+    EXPECT_EQ(a.colour.value_or(green), b.colour.value_or(none));
+  }
+  EXPECT_EQ(r.domain_names, m.domain_names);
+  EXPECT_EQ(r.bc_names, m.bc_names);
+  for (const char* ext : {".msh", ".mesh"}) {
+    io::write_mesh(m, (dir / (std::string("b") + ext)).string());
+    const Mesh q = io::read_mesh((dir / (std::string("b") + ext)).string());
+    SCOPED_TRACE(ext);
+    EXPECT_EQ(q.domain_names, m.domain_names);
+    EXPECT_EQ(q.bc_names, m.bc_names);
+  }
+  io::write_mesh(m, (dir / "b.vtu").string());
+  const std::string vtu = slurp(dir / "b.vtu");
+  EXPECT_NE(vtu.find("<FieldData>\n<DataArray type=\"Int32\" Name=\"interface\" NumberOfTuples=\"2\" format=\"ascii\">\n7 2\n"),
+            std::string::npos) << vtu.substr(0, 800);
+  EXPECT_NE(vtu.find("Name=\"left\" NumberOfTuples=\"2\" format=\"ascii\">\n1 3\n"), std::string::npos);
+  EXPECT_NE(vtu.find("Name=\"surface\""), std::string::npos);
 }
 
 TEST(Io, MshPhysicalGroups) {
