@@ -41,6 +41,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo"
+%token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
 %token SEMI ";" COMMA "," ASSIGN "="
@@ -53,6 +54,7 @@ double finite(double v, const mg::csg::location& l) {
 %nterm <std::vector<double>> numlist
 %nterm <std::vector<std::vector<double>>> arggroups
 %nterm <mg::csg::Flags> flags
+%nterm <std::string> word
 
 %left OR
 %left AND
@@ -67,7 +69,7 @@ double finite(double v, const mg::csg::location& l) {
 
 file: "algebraic3d" statements;
 
-statements: %empty | statements statement;
+statements: %empty | statements statement | statements bc_statement;
 
 statement:
   "solid" NAME "=" expr flags ";" {
@@ -75,6 +77,16 @@ statement:
   }
 | "tlo" NAME flags ";" {
     drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin)});
+  }
+;
+
+// Netgen's boundary conditions of the faces between a solid and a tlo.
+bc_statement:
+  "boundarycondition" NAME NAME num ";" {
+    drv.bc_statement($2, $3, &$4, "", @1, @2, @3, @4);
+  }
+| "boundaryconditionname" NAME NAME word ";" {
+    drv.bc_statement($2, $3, nullptr, $4, @1, @2, @3, @4);
   }
 ;
 
@@ -123,7 +135,14 @@ flags:
 | flags FLAG "=" "[" numlist "]" {
     $$ = std::move($1); drv.apply_flag_vector($$, $2, $5, @2);
   }
+| flags FLAG "=" word {
+    $$ = std::move($1); drv.apply_flag_string($$, $2, $4, @2);
+  }
 ;
+
+// A name as a flag value (-bcname=inlet): an identifier, also one that is
+// a primitive's keyword (-bcname=cylinder).
+word: NAME { $$ = $1; } | PRIMITIVE { $$ = $1; };
 
 %%
 

@@ -55,6 +55,17 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     seg.right = s.right;
     out.add_segment(seg);
   }
+  // Names: the materials' and the -bcname of the curves (a name belongs to
+  // a bc number, as in the .vol and .msh files).
+  for (int d = 1; d <= geo.num_domains(); ++d)
+    if (geo.domain(d).has_material) out.domain_names[d] = geo.domain(d).name;
+  for (const geom2d::GeomCurve& c : geo.curves) {
+    if (c.bcname.empty()) continue;
+    auto [it, fresh] = out.bc_names.emplace(c.bc, c.bcname);
+    if (!fresh && it->second != c.bcname)
+      throw geom2d::InputError(c.loc, "bc " + std::to_string(c.bc) + " gets a second name, '" + c.bcname +
+                                          "' (it is '" + it->second + "'): give this segment its own -bc");
+  }
 
   // Section 6: h extended from the boundary by the BEM Laplace solve for
   // boundaries up to kBemMaxSegments segments (dense O(N^3) solve, up to

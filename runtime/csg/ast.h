@@ -17,10 +17,14 @@ struct SourceLoc {
   int col = 1;
 };
 
-// Flags after a solid or tlo: -maxh=H, -bc=N, -col=[r,g,b], -transparent.
+// Flags after a solid or tlo: -maxh=H, -bc=N, -bcname=NAME (solids),
+// -material=NAME (tlos), -col=[r,g,b], -transparent.
 struct Flags {
   std::optional<double> maxh;
   std::optional<int> bc;
+  std::optional<std::string> bcname;
+  SourceLoc bcname_loc;
+  std::optional<std::string> material;
   std::optional<std::array<double, 3>> col;
   bool transparent = false;
 };
@@ -48,10 +52,21 @@ struct TloDecl {
   SourceLoc loc;  // of the name
 };
 
+// Netgen's "boundarycondition SOLID TLO N;" and "boundaryconditionname
+// SOLID TLO NAME;": the faces on SOLID's surfaces that bound TLO's domain
+// get bc N, or the name NAME (keeping their bc number).
+struct BcStatement {
+  std::string solid, tlo;
+  std::optional<int> bc;
+  std::string name;
+  SourceLoc loc, solid_loc, tlo_loc;
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
   std::vector<TloDecl> tlos;
+  std::vector<BcStatement> bc_statements;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

@@ -48,9 +48,17 @@ class Builder {
                         std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
       }
       int node = expr(d.expr);
-      if (d.flags.bc)
-        for (int s : g_.surfaces_of(node))
-          if (g_.surface_bc[s] < 0) g_.surface_bc[s] = *d.flags.bc;
+      if (d.flags.material)
+        fail(d.loc, "-material is a flag of a tlo, not of solid '" + d.name + "'");
+      // Like -bc, a surface keeps the name of the first solid that gives one.
+      if (d.flags.bc || d.flags.bcname)
+        for (int s : g_.surfaces_of(node)) {
+          if (d.flags.bc && g_.surface_bc[s] < 0) g_.surface_bc[s] = *d.flags.bc;
+          if (d.flags.bcname && g_.surface_bcname[s].empty()) {
+            g_.surface_bcname[s] = *d.flags.bcname;
+            g_.surface_bcname_loc[s] = d.flags.bcname_loc;
+          }
+        }
       names_[d.name] = static_cast<int>(g_.solids.size());
       g_.solids.push_back({d.name, node, d.flags, d.loc});
     }
@@ -58,6 +66,9 @@ class Builder {
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
       if (it == names_.end()) fail(t.loc, "undefined solid '" + t.name + "'");
+      if (t.flags.bcname)
+        fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
+                                     " = ...', not on the tlo");
       TopLevelObject tlo;
       tlo.name = t.name;
       tlo.solid = it->second;
@@ -67,6 +78,19 @@ class Builder {
       if (!solid_bounding_box(g_, tlo.node, &tlo.bbox))
         fail(t.loc, "tlo '" + t.name + "' is unbounded (not contained in a finite box)");
       g_.tlos.push_back(tlo);
+    }
+    for (const BcStatement& b : ast_.bc_statements) {
+      auto it = names_.find(b.solid);
+      if (it == names_.end()) fail(b.solid_loc, "undefined solid '" + b.solid + "'");
+      Geometry::BcChange c;
+      c.surfaces = g_.surfaces_of(g_.solids[it->second].node);
+      for (size_t k = 0; k < g_.tlos.size() && c.domain == 0; ++k)
+        if (g_.tlos[k].name == b.tlo) c.domain = static_cast<int>(k) + 1;
+      if (c.domain == 0) fail(b.tlo_loc, "'" + b.tlo + "' is not a tlo");
+      c.bc = b.bc;
+      c.name = b.name;
+      c.loc = b.loc;
+      g_.bc_changes.push_back(std::move(c));
     }
     return std::move(g_);
   }

@@ -22,6 +22,8 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) co
   if (w == "and") return Parser::make_AND(loc);
   if (w == "or") return Parser::make_OR(loc);
   if (w == "not") return Parser::make_NOT(loc);
+  if (w == "boundarycondition") return Parser::make_BOUNDARYCONDITION(loc);
+  if (w == "boundaryconditionname") return Parser::make_BOUNDARYCONDITIONNAME(loc);
   if (kPrimitives.count(w)) return Parser::make_PRIMITIVE(w, loc);
   return Parser::make_NAME(w, loc);
 }
@@ -80,10 +82,9 @@ void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<dou
     f.maxh = (*value)[0];
   } else if (flag == "-bc") {
     need_value("-bc=N");
-    double v = (*value)[0];
-    if (v != std::floor(v) || v < 0 || v > 1e9)
-      fail(loc, "-bc needs a non-negative integer");
-    f.bc = static_cast<int>(v);
+    f.bc = bc_number((*value)[0], loc);
+  } else if (flag == "-bcname" || flag == "-material") {
+    fail(loc, "flag '" + flag + "' needs a name: " + flag + "=NAME");
   } else if (flag == "-transparent") {
     if (value) fail(loc, "flag '-transparent' takes no value");
     f.transparent = true;
@@ -94,10 +95,53 @@ void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<dou
   }
 }
 
+int Driver::bc_number(double v, const class location& loc) const {
+  if (v != std::floor(v) || v < 0 || v > 1e9) fail(loc, "-bc needs a non-negative integer");
+  return static_cast<int>(v);
+}
+
+void Driver::apply_flag_string(Flags& f, const std::string& flag, const std::string& value,
+                               const class location& loc) const {
+  if (flag == "-bcname") {
+    f.bcname = value;
+    f.bcname_loc = loc_of(loc.begin);
+  } else if (flag == "-material") {
+    f.material = value;
+  } else if (flag == "-maxh" || flag == "-bc") {
+    fail(loc, "flag '" + flag + "' needs a number, found '" + value + "'");
+  } else if (flag == "-col") {
+    fail(loc, "flag '-col' needs a colour: -col=[r,g,b]");
+  } else if (flag == "-transparent") {
+    fail(loc, "flag '-transparent' takes no value");
+  } else {
+    fail(loc, "unknown flag '" + flag + "'");
+  }
+}
+
+void Driver::bc_statement(const std::string& solid, const std::string& tlo, const double* bc,
+                          const std::string& name, const class location& at,
+                          const class location& solid_loc, const class location& tlo_loc,
+                          const class location& value_loc) {
+  BcStatement b;
+  b.solid = solid;
+  b.tlo = tlo;
+  if (bc) {
+    if (*bc != std::floor(*bc) || *bc < 0 || *bc > 1e9)
+      fail(value_loc, "boundarycondition needs a non-negative integer bc number");
+    b.bc = static_cast<int>(*bc);
+  }
+  b.name = name;
+  b.loc = loc_of(at.begin);
+  b.solid_loc = loc_of(solid_loc.begin);
+  b.tlo_loc = loc_of(tlo_loc.begin);
+  ast.bc_statements.push_back(std::move(b));
+}
+
 void Driver::apply_flag_vector(Flags& f, const std::string& flag, const std::vector<double>& v,
                                const class location& loc) const {
   if (flag != "-col") {
-    if (flag == "-maxh" || flag == "-bc" || flag == "-transparent")
+    if (flag == "-maxh" || flag == "-bc" || flag == "-transparent" || flag == "-bcname" ||
+        flag == "-material")
       fail(loc, "flag '" + flag + "' does not take a list");
     fail(loc, "unknown flag '" + flag + "'");
   }

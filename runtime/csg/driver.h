@@ -29,6 +29,13 @@ class Driver {
                   const class location& loc) const;
   void apply_flag_vector(Flags& f, const std::string& flag, const std::vector<double>& v,
                          const class location& loc) const;
+  // -bcname=NAME, -material=NAME.
+  void apply_flag_string(Flags& f, const std::string& flag, const std::string& value,
+                         const class location& loc) const;
+  // boundarycondition (bc set) / boundaryconditionname (name set).
+  void bc_statement(const std::string& solid, const std::string& tlo, const double* bc,
+                    const std::string& name, const class location& at, const class location& solid_loc,
+                    const class location& tlo_loc, const class location& value_loc);
   [[noreturn]] void fail(const class location& loc, const std::string& message) const;
   static SourceLoc loc_of(const position& p) { return {p.line, p.column}; }
 
@@ -44,6 +51,7 @@ class Driver {
 
  private:
   int added(int expr, int depth, const class location& loc);
+  int bc_number(double v, const class location& loc) const;
   std::vector<int> depth_;                           // per ast.exprs entry
   std::unordered_map<std::string, int> solid_depth_;  // per solid name
   size_t solids_seen_ = 0;                           // of ast.solids

@@ -82,7 +82,30 @@ int Geometry::add_surface(std::unique_ptr<Surface> s, bool* flipped) {
   }
   surfaces_.push_back(std::move(s));
   surface_bc.push_back(-1);
+  surface_bcname.emplace_back();
+  surface_bcname_loc.emplace_back();
   return index;
+}
+
+Geometry::FaceBc Geometry::face_bc(int surface, int domain_in, int domain_out) const {
+  FaceBc r;
+  const size_t s = static_cast<size_t>(surface);
+  r.bc = s < surface_bc.size() && surface_bc[s] >= 0 ? surface_bc[s] : surface + 1;
+  if (s < surface_bcname.size()) {
+    r.name = surface_bcname[s];
+    r.name_loc = surface_bcname_loc[s];
+  }
+  for (const BcChange& c : bc_changes) {
+    if (c.domain != domain_in && c.domain != domain_out) continue;
+    if (!std::binary_search(c.surfaces.begin(), c.surfaces.end(), surface)) continue;
+    if (c.bc) {
+      r.bc = *c.bc;
+    } else {
+      r.name = c.name;
+      r.name_loc = c.loc;
+    }
+  }
+  return r;
 }
 
 Tri Geometry::inside(int root, const Vec3& x) const { return inside_dag(*this, nodes, root, x); }

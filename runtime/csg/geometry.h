@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -86,8 +87,32 @@ class Geometry {
   double scale() const { return scale_; }
   void note_scale(double v) { scale_ = std::max(scale_, v); }
 
+  // The bc number and name of the face on `surface` between domain_in and
+  // domain_out (Netgen's rules): the surface's -bc (else surface + 1) and
+  // -bcname, then the boundarycondition statements naming the surface and
+  // one of the two domains, in file order. name_loc: where the name was
+  // given (for messages).
+  struct FaceBc {
+    int bc = 0;
+    std::string name;
+    SourceLoc name_loc;
+  };
+  FaceBc face_bc(int surface, int domain_in, int domain_out) const;
+
+  // A boundarycondition / boundaryconditionname statement, resolved.
+  struct BcChange {
+    std::vector<int> surfaces;  // sorted
+    int domain = 0;             // the tlo's domain number
+    std::optional<int> bc;      // set: the bc number, else the name
+    std::string name;
+    SourceLoc loc;
+  };
+
   std::vector<Node> nodes;
   std::vector<int> surface_bc;  // boundary condition per surface, -1 = none
+  std::vector<std::string> surface_bcname;  // -bcname per surface, "" = none
+  std::vector<SourceLoc> surface_bcname_loc;
+  std::vector<BcChange> bc_changes;
   std::vector<NamedSolid> solids;
   std::vector<TopLevelObject> tlos;
   std::string file;

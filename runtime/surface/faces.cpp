@@ -5,6 +5,7 @@
 #include <map>
 #include <tuple>
 
+#include "csg/parse_error.h"
 #include "edges/find_edges.h"
 #include "size3d/size_field3d.h"
 
@@ -28,6 +29,38 @@ bool project_to_surface(const csg::Surface& s, Vec3& x, double tol) {
   return false;
 }
 
+void name_mesh(const csg::Geometry& g, const FaceSet& fs, Mesh& m) {
+  std::map<int, const FaceInfo*> named;  // bc -> the face that named it first
+  for (const FaceInfo& f : fs.faces) {
+    if (f.bcname.empty()) continue;
+    auto [it, fresh] = named.emplace(f.bc, &f);
+    if (!fresh && it->second->bcname != f.bcname) {
+      const csg::SourceLoc first = it->second->bcname_loc;
+      throw csg::ParseError(csg::format_error(
+          g.file, f.bcname_loc,
+          "bc " + std::to_string(f.bc) + " gets a second name, '" + f.bcname + "' (it is '" +
+              it->second->bcname + "' from " + std::to_string(first.line) + ":" + std::to_string(first.col) +
+              "): a name belongs to a bc number in .vol and .msh files; give these surfaces their own -bc"));
+    }
+    m.bc_names[f.bc] = f.bcname;
+  }
+  for (size_t t = 0; t < g.tlos.size(); ++t)
+    if (g.tlos[t].flags.material) m.domain_names[static_cast<int>(t) + 1] = *g.tlos[t].flags.material;
+}
+
+void colour_faces(const csg::Geometry& g, Mesh& m) {
+  // A face shows the colour of the tlo inside it, else of the one outside.
+  auto colour_of = [&](int domain) -> std::optional<std::array<double, 3>> {
+    if (domain < 1 || domain > static_cast<int>(g.tlos.size())) return std::nullopt;
+    return g.tlos[static_cast<size_t>(domain - 1)].flags.col;
+  };
+  for (Index i = 0; i < m.num_face_descriptors(); ++i) {
+    FaceDescriptor& d = m.face_descriptor(i);
+    d.colour = colour_of(d.domain_in);
+    if (!d.colour) d.colour = colour_of(d.domain_out);
+  }
+}
+
 FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
   FaceSet fs;
   fs.points = es.vertices;
@@ -38,7 +71,10 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
     if (fresh) {
       FaceInfo f;
       f.surface = s;
-      f.bc = s < static_cast<int>(g.surface_bc.size()) && g.surface_bc[s] >= 0 ? g.surface_bc[s] : s + 1;
+      const csg::Geometry::FaceBc bc = g.face_bc(s, din, dout);
+      f.bc = bc.bc;
+      f.bcname = bc.name;
+      f.bcname_loc = bc.name_loc;
       f.domain_in = din;
       f.domain_out = dout;
       fs.faces.push_back(f);

@@ -17,6 +17,7 @@
 
 #include "csg/geometry.h"
 #include "edges/edge.h"
+#include "mesh/mesh.h"
 
 namespace mg::surface {
 
@@ -26,7 +27,9 @@ enum PointKind : char { kFacePoint = 0, kEdgePoint = 1, kVertexPoint = 2 };
 
 struct FaceInfo {
   int surface = -1;
-  int bc = 0;          // surface_bc, else surface index + 1
+  int bc = 0;          // Geometry::face_bc: -bc, else surface index + 1, then boundarycondition
+  std::string bcname;  // -bcname or boundaryconditionname, "" = none
+  csg::SourceLoc bcname_loc;
   int domain_in = 0;   // domain where f < 0
   int domain_out = 0;  // domain where f > 0
   // Directed boundary segments (point indices), the face on their left seen
@@ -47,6 +50,14 @@ struct FaceSet {
 // Groups the edges' faces by (surface, domain_in, domain_out) and adds the
 // closed surfaces without edges that separate two domains.
 FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es);
+
+// The names of a mesh of these faces: bc number -> name (a name belongs to
+// a bc number in every file format), domain -> the tlo's -material. Throws
+// csg::ParseError at the second name when one bc number gets two names.
+void name_mesh(const csg::Geometry& g, const FaceSet& fs, Mesh& m);
+// Each face descriptor of m gets the -col of the tlo on its inner side, else
+// of the one on its outer side (none if neither has one).
+void colour_faces(const csg::Geometry& g, Mesh& m);
 
 // Newton on f along grad f, x -= f grad f / |grad f|^2, until the step is
 // below tol (or stalls at machine precision). False if it does not converge.

@@ -93,6 +93,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   fo.max_class = opt.max_class;
   fo.progress = opt.progress;
   Mesh& m = res.mesh;
+  name_mesh(g, fs, m);  // before the work: a clash of names is an input error
   std::vector<std::vector<std::array<int, 3>>> tris(fs.faces.size());
   long long total = 0;
   for (size_t fi = 0; fi < fs.faces.size(); ++fi) {
@@ -123,6 +124,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       break;
     }
   }
+  colour_faces(g, m);
   // Points used by a triangle or an edge; the rest (removed by local repair)
   // are dropped.
   const int np = static_cast<int>(fs.points.size());

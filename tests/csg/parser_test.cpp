@@ -2,6 +2,7 @@
 // and all example files parse.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <string>
 
@@ -81,6 +82,57 @@ TEST(CsgParser, BoundaryConditionFlag) {
   Geometry g = parse_string(kHead + "solid a = orthobrick(0,0,0;1,1,1) -bc=3;\ntlo a;\n", "t.geo");
   ASSERT_EQ(g.num_surfaces(), 6);
   for (int s = 0; s < 6; ++s) EXPECT_EQ(g.surface_bc[s], 3);
+}
+
+// Netgen's names: -bcname on a solid names its surfaces (the first solid
+// that names a surface wins, as with -bc), -material on a tlo; -col and
+// -transparent are kept.
+TEST(CsgParser, NamesAndColours) {
+  Geometry g = parse_string(kHead +
+                                "solid in = plane(0,0,0; -1,0,0) -bcname=inlet;\n"
+                                "solid box = orthobrick(0,0,0; 1,1,1) and in -bc=3 -bcname=cylinder;\n"
+                                "tlo box -material=steel -col=[1, 0, 0.5] -transparent;\n",
+                            "t.geo");
+  ASSERT_EQ(g.num_surfaces(), 6);
+  EXPECT_EQ(g.surface_bcname[0], "inlet");
+  for (int s = 1; s < 6; ++s) EXPECT_EQ(g.surface_bcname[s], "cylinder") << s;  // a primitive's word is a name too
+  EXPECT_EQ(g.surface_bcname_loc[0].line, 2);
+  EXPECT_EQ(g.surface_bcname_loc[0].col, 33);
+  ASSERT_TRUE(g.tlos[0].flags.material.has_value());
+  EXPECT_EQ(*g.tlos[0].flags.material, "steel");
+  EXPECT_EQ(*g.tlos[0].flags.col, (std::array<double, 3>{1, 0, 0.5}));
+  EXPECT_TRUE(g.tlos[0].flags.transparent);
+  // The face's bc and name: surface 0 has its -bc from the box (3).
+  EXPECT_EQ(g.face_bc(0, 1, 0).bc, 3);
+  EXPECT_EQ(g.face_bc(0, 1, 0).name, "inlet");
+  EXPECT_EQ(g.face_bc(4, 1, 0).name, "cylinder");
+}
+
+// Netgen's boundarycondition SOLID TLO N; and boundaryconditionname SOLID
+// TLO NAME;: the faces of SOLID's surfaces next to TLO's domain.
+TEST(CsgParser, BoundaryConditionStatements) {
+  Geometry g = parse_string(kHead +
+                                "solid box = orthobrick(0,0,0; 4,4,4);\n"
+                                "solid ball = sphere(2,2,2; 1);\n"
+                                "solid rest = box and not ball;\n"
+                                "tlo rest; tlo ball;\n"
+                                "boundaryconditionname ball rest iface;\n"
+                                "boundarycondition box rest 9;\n"
+                                "boundarycondition ball ball 12;\n",
+                            "t.geo");
+  ASSERT_EQ(g.bc_changes.size(), 3u);
+  EXPECT_EQ(g.bc_changes[0].domain, 1);
+  EXPECT_EQ(g.bc_changes[2].domain, 2);
+  const int sphere = g.num_surfaces() - 1;  // added after the brick's six planes
+  EXPECT_EQ(g.face_bc(0, 1, 0).bc, 9);
+  EXPECT_EQ(g.face_bc(0, 1, 0).name, "");
+  const Geometry::FaceBc f = g.face_bc(sphere, 2, 1);  // the interface: ball inside, rest outside
+  EXPECT_EQ(f.bc, 12);
+  EXPECT_EQ(f.name, "iface");
+  EXPECT_EQ(f.name_loc.line, 6);
+  // A face next to neither domain keeps the surface's own.
+  EXPECT_EQ(g.face_bc(sphere, 3, 0).bc, sphere + 1);
+  EXPECT_EQ(g.face_bc(sphere, 3, 0).name, "");
 }
 
 TEST(CsgParser, ExamplesParse) {
@@ -183,6 +235,22 @@ TEST(CsgParserErrors, Flags) {
             "t.geo:3:7: error: -col needs three numbers [r,g,b]");
   EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1/0);\ntlo a;\n"),
             "t.geo:2:25: error: division by zero");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -bcname;\ntlo a;\n"),
+            "t.geo:2:27: error: flag '-bcname' needs a name: -bcname=NAME");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -bcname=3;\ntlo a;\n"),
+            "t.geo:2:27: error: flag '-bcname' needs a name: -bcname=NAME");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -maxh=big;\ntlo a;\n"),
+            "t.geo:2:27: error: flag '-maxh' needs a number, found 'big'");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -material=steel;\ntlo a;\n"),
+            "t.geo:2:7: error: -material is a flag of a tlo, not of solid 'a'");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1);\ntlo a -bcname=x;\n"),
+            "t.geo:3:7: error: -bcname names the surfaces of a solid: give it in 'solid a = ...', not on the tlo");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1);\ntlo a;\nboundarycondition b a 3;\n"),
+            "t.geo:4:19: error: undefined solid 'b'");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1);\nsolid b = a;\ntlo a;\nboundaryconditionname a b x;\n"),
+            "t.geo:5:25: error: 'b' is not a tlo");
+  EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1);\ntlo a;\nboundarycondition a a 1.5;\n"),
+            "t.geo:4:23: error: boundarycondition needs a non-negative integer bc number");
 }
 
 TEST(CsgParserErrors, NoTlo) {
