@@ -70,6 +70,7 @@ constexpr double kP3 = 189625.66303629216;
 //   pi a b [z - z^3 / (3 c^2)] from -5 to 2.
 const double kEllipsoid = kPi * 20 * 10 * ((2 - 8.0 / 75) - (-5 + 125.0 / 75));
 const double kBall = 4.0 / 3 * kPi * 125;  // ball_in_block's ball, radius 5
+const double kNamedBall = 4.0 / 3 * kPi * 27;  // named_block's ball, radius 3
 
 // One example: its listed h, the README table's min dihedral and mean
 // radius ratio (the thresholds are these minus the slack above), and the
@@ -104,6 +105,11 @@ const std::vector<Example>& examples() {
       // domain 1 the block [-10, 10]^3 minus the ball, domain 2 the ball
       {"ball_in_block", 2, 28.1, 0.843, {{1, 8000 - kBall, 0.00120}, {2, kBall, 0.0171}}},
       {"p3_cubespheres", 8, 20.4, 0.783, {{1, kP3, 0.0178}}},
+      // domain 1 the block 20 x 10 x 10 minus the ball, domain 2 the ball;
+      // not in the README table (added with issue 20: 24.06 deg, 0.797;
+      // volume errors +0.30 % and -5.0 %, Netgen 6.2 at h 2.5 +0.494 % and
+      // -8.25 %, measured 2026-12-24)
+      {"named_block", 2.5, 24.0, 0.797, {{1, 2000 - kNamedBall, 0.00494}, {2, kNamedBall, 0.0825}}},
   };
   return all;
 }
@@ -170,6 +176,7 @@ TEST(QualityBars, P2Tool) { expect_bars("p2_tool"); }
 TEST(QualityBars, EllipticCylinder) { expect_bars("elliptic_cylinder"); }
 TEST(QualityBars, BallInBlock) { expect_bars("ball_in_block"); }
 TEST(QualityBars, P3CubeSpheres) { expect_bars("p3_cubespheres"); }
+TEST(QualityBars, NamedBlock) { expect_bars("named_block"); }
 // 2-4 s CPU each (ellipsoid ~30k tets, torus ~24k).
 TEST(QualityBarsSlow, Torus) { expect_bars("torus"); }
 TEST(QualityBarsSlow, Ellipsoid) { expect_bars("ellipsoid"); }
