@@ -30,9 +30,16 @@ bool project_to_surface(const csg::Surface& s, Vec3& x, double tol) {
 }
 
 void name_mesh(const csg::Geometry& g, const FaceSet& fs, Mesh& m) {
+  // In file order of the names, so that the message points at the later one.
+  std::vector<const FaceInfo*> order;
+  for (const FaceInfo& f : fs.faces)
+    if (!f.bcname.empty()) order.push_back(&f);
+  std::stable_sort(order.begin(), order.end(), [](const FaceInfo* a, const FaceInfo* b) {
+    return std::make_pair(a->bcname_loc.line, a->bcname_loc.col) < std::make_pair(b->bcname_loc.line, b->bcname_loc.col);
+  });
   std::map<int, const FaceInfo*> named;  // bc -> the face that named it first
-  for (const FaceInfo& f : fs.faces) {
-    if (f.bcname.empty()) continue;
+  for (const FaceInfo* fp : order) {
+    const FaceInfo& f = *fp;
     auto [it, fresh] = named.emplace(f.bc, &f);
     if (!fresh && it->second->bcname != f.bcname) {
       const csg::SourceLoc first = it->second->bcname_loc;

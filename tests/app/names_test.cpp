@@ -82,7 +82,9 @@ std::vector<Case> cases() {
       {"named_block", kSrc + "examples/csg/named_block.geo", "-h 2.5", 3,
        {{{2, 1}, "inlet"}, {{2, 2}, "outlet"}, {{2, 3}, "wall"}, {{2, 4}, "ball_surface"},
         {{3, 1}, "water"}, {{3, 2}, "steel"}}},
-      // The paper's p1 (issue 20: surfaces 0 and 1 came back as one).
+      // The paper's p1 (issue 20: surfaces 0 and 1 came back as one), its
+      // volume mesh (~0.5 s CPU) and its surface mesh.
+      {"p1_volume", kSrc + "examples/csg/p1_cylsphere.geo", "-h 25", 3, {}},
       {"p1_surface", kSrc + "examples/csg/p1_cylsphere.geo", "-h 25 --stage surface", 3, {}},
       {"named_lshape", lshape.string(), "", 2,
        {{{1, 1}, "bottom"}, {{1, 3}, "step"}, {{2, 1}, "steel"}, {{2, 2}, "copper"}}},
@@ -315,4 +317,31 @@ TEST(Names, GmshReadsGroupsAndNames) {
 }
 TEST(Names, NetgenReadsGroupsAndNames) {
   compare_tool(peer::Tool::Netgen, [](const std::string& f) { return peer::ends_with(f, ".vol"); });
+}
+
+// A name belongs to a bc number in every format: two names for one bc is an
+// input error at the second name (exit 2), in .geo and in .in2d files.
+TEST(Names, TwoNamesForOneBcIsAnInputError) {
+  const fs::path geo = tmp("clash.geo"), in2d = tmp("clash.in2d");
+  {
+    std::ofstream(geo) << "algebraic3d\n"
+                          "solid a = plane(0,0,0; -1,0,0) -bcname=left;\n"
+                          "solid box = orthobrick(0,0,0; 1,1,1) and a -bc=3;\n"
+                          "solid b = plane(1,0,0; 1,0,0) -bcname=right;\n"
+                          "tlo box;\n";
+    std::string text = kNamedLshape;
+    text.replace(text.find("-bc=3 -bcname=step\n1 2"), 18, "-bc=3 -bcname=ramp");
+    std::ofstream(in2d) << text;
+  }
+  const fs::path out = tmp("clash.vol");
+  Result r = mesher(geo.string() + " -h 0.5 -q -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(geo.string() + ":4:31: error: bc 3 gets a second name, 'right' (it is 'left' from 2:32)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = mesher(in2d.string() + " -q -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("error: bc 3 gets a second name"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
