@@ -4,7 +4,9 @@
 // .stl); the counts and the volume (or area) each tool reads must equal
 // ours. "Ours" is what `mesher --check FILE.vol --report` states of the
 // .vol we wrote (for meshes the program made, it must agree with the run's
-// own report). Tests skip with a message where a tool is missing.
+// own report). Tests skip with a message where a tool is missing. The
+// counts per surface, domain and bc and the names through the same formats
+// and tools are names_test.cpp's.
 //
 // To add a case, add a line to kRuns (a geometry the program meshes; a
 // run of more than about a second goes to kSlowRuns, tested by one *Slow*

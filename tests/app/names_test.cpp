@@ -271,15 +271,16 @@ void compare_tool(peer::Tool tool, bool (*reads)(const std::string&)) {
 
 }  // namespace
 
-TEST(Names, OurReaderKeepsGroupsAndNames) {
+// Each test program run meshes all cases once (ctest runs every test in a
+// process of its own): our reader's checks are one test.
+TEST(Names, OurReaderKeepsGroupsNamesAndColours) {
   for (const Meshed& m : all_meshed())
     for (const std::string& f : files_of(m, [](const std::string& f) { return !peer::ends_with(f, ".vtu"); }))
       compare("ours", m, f, peer::groups_of(mg::io::read_mesh(f)));
-}
 
-// The bug of issue 20: p1's surfaces 0 and 1 (352 triangles each) were
-// written as one surface of 704.
-TEST(Names, VolKeepsEverySurface) {
+  // The bug of issue 20: p1's surfaces 0 and 1 (352 triangles each at h 25)
+  // were written as one surface of 704; the counts per surface are checked
+  // against the run's summary in all_meshed().
   for (const Meshed& m : all_meshed()) {
     if (m.c->dim != 3) continue;
     SCOPED_TRACE(m.c->name);
@@ -289,11 +290,9 @@ TEST(Names, VolKeepsEverySurface) {
     EXPECT_EQ(surfaces.size(), m.want.counts.at("triangle surface").size());
     EXPECT_EQ(*surfaces.begin(), 0);  // 0-based again after the round trip
   }
-}
 
-// -col of the tlos reaches the .vol's face_colours: a face shows the
-// colour of the tlo inside it.
-TEST(Names, VolKeepsFaceColours) {
+  // -col of the tlos reaches the .vol's face_colours: a face shows the
+  // colour of the tlo inside it.
   const Meshed& m = all_meshed().front();
   ASSERT_STREQ(m.c->name, "named_block");
   const mg::Mesh r = mg::io::read_mesh(m.base + ".vol");

@@ -268,6 +268,16 @@ TEST(Edges, ConeTorusEllipsoidExamples) {
   EXPECT_NEAR(ec.es.total_length(), 2 * ellipse_perimeter(6, 3), 1e-5);
 }
 
+// The named block (issue 20): the box's 12 edges; the ball inside has none.
+TEST(Edges, NamedBlockExample) {
+  EdgeRun r = run(example("named_block.geo"));
+  check_edges(r);
+  EXPECT_EQ(r.sp.count(csg::SpecialPoint::Kind::Cross), 8);
+  EXPECT_EQ(r.sp.count(csg::SpecialPoint::Kind::Extremal), 0);
+  EXPECT_EQ(r.es.edges.size(), 12u);
+  EXPECT_NEAR(r.es.total_length(), 4 * (20 + 10 + 10), 1e-9);
+}
+
 // Two equal cylinders crossing at right angles (section 3.3): the edges are
 // the ellipses x = +-y, z^2 + x^2 = 100, semi-axes 10 sqrt 2 and 10, which
 // cross at the two degenerated points (0, 0, +-10): 4 half-ellipses, each
