@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -343,4 +344,34 @@ TEST(Names, TwoNamesForOneBcIsAnInputError) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("error: bc 3 gets a second name"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Netgen's boundarycondition / boundaryconditionname statements reach the
+// files: the box's faces next to "rest" get bc 9, the ball's interface the
+// name "iface" and bc 12 (its own number, 7, replaced by the statement).
+TEST(Names, BoundaryConditionStatementsReachTheFiles) {
+  const fs::path geo = tmp("bcstat.geo"), vol = tmp("bcstat.vol"), msh = tmp("bcstat.msh");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid box = orthobrick(0,0,0; 4,4,4);\n"
+                        "solid ball = sphere(2,2,2; 1);\n"
+                        "solid rest = box and not ball;\n"
+                        "tlo rest -material=water; tlo ball -material=steel;\n"
+                        "boundaryconditionname ball rest iface;\n"
+                        "boundarycondition box rest 9;\n"
+                        "boundarycondition ball ball 12;\n";
+  Result r = mesher(geo.string() + " -h 1.5 --stage surface -q -o " + vol.string() + " -o " + msh.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const fs::path& p : {vol, msh}) {
+    SCOPED_TRACE(p.string());
+    const mg::Mesh m = mg::io::read_mesh(p.string());
+    std::set<std::array<int, 3>> fds;  // (bc, domain_in, domain_out)
+    for (const mg::Triangle& t : m.triangles()) {
+      const mg::FaceDescriptor& d = m.face_descriptor(t.face);
+      fds.insert({d.bc, d.domain_in, d.domain_out});
+    }
+    EXPECT_EQ(fds, (std::set<std::array<int, 3>>{{9, 1, 0}, {12, 2, 1}}));
+    EXPECT_EQ(m.bc_names.at(12), "iface");
+    EXPECT_EQ(m.bc_names.count(9), p == msh ? 1u : 0u);  // .msh names unnamed groups "bc9"
+    EXPECT_EQ(m.domain_names, (std::map<int, std::string>{{1, "water"}, {2, "steel"}}));
+  }
 }
