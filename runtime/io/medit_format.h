@@ -10,7 +10,9 @@
 namespace mg::io {
 
 // References: vertices 0; edges = segment index (edge number / bc);
-// triangles = bc number (3D) or domain (2D); tetrahedra = domain.
+// triangles = bc number (3D) or domain (2D); tetrahedra = domain. The
+// domain and bc names are comments "# name DIM REF NAME" (read back by
+// read_medit; other readers skip them).
 // With so: EdgesP2, TrianglesP2 and TetrahedraP2 (libMeshb's keywords; the
 // node order is ours, mesh/high_order.h, which is what Gmsh reads), the mid
 // nodes after the vertices.
