@@ -75,6 +75,52 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
   const Vec3 step = (hi - lo) / n;
   const double cell = step.norm();
   std::vector<int> near;
+  const double eps = 1e-7 * scale;  // the offset of the side tests along the normal
+  // Is the sample x on surface s within tol of a triangle of its face?
+  // Samples between two equal domains are no face's and count as covered.
+  auto covered_at = [&](int s, const Vec3& x, int& din, int& dout) {
+    const Vec3 nrm = g.surface(s).gradient(x).normalized();
+    din = size3d::domain_at(g, x - eps * nrm);
+    dout = size3d::domain_at(g, x + eps * nrm);
+    if (din == dout) return true;
+    const double tol = 0.5 * field.h_on_face(x, s, din, dout);
+    auto it = face_of.find({s, din, dout});
+    if (it == face_of.end()) return false;
+    const double q[6] = {x.x() - tol, x.y() - tol, x.z() - tol, x.x() + tol, x.y() + tol, x.z() + tol};
+    near.clear();
+    tree.query(q, near);
+    for (int t : near) {
+      const Triangle& tr = m.triangle(t);
+      if (tr.face != it->second) continue;
+      if (point_triangle_distance(x, vec(m.point(tr.v[0])), vec(m.point(tr.v[1])), vec(m.point(tr.v[2]))) <= tol)
+        return true;
+    }
+    return false;
+  };
+  // A sample on an edge of its face (within the side tests' offset of
+  // another surface r) says nothing about the domains there: its side points
+  // x -+ eps n lie on r too, where the point tests are undecided (a grid
+  // node on the edge of a box: trafo.geo's y = -6, tests/hostile/degenerate).
+  // Such a sample is moved along s off r to both sides of the edge, each
+  // side a sample of its own face; a direction t of r's normal in s's
+  // tangent plane of zero length (r tangent to or the same as s) gives none.
+  auto edge_direction = [&](int s, const Vec3& x, Vec3& t) {
+    const Vec3 n = g.surface(s).gradient(x).normalized();
+    for (int r = 0; r < g.num_surfaces(); ++r) {
+      if (r == s) continue;
+      const csg::Surface& sr = g.surface(r);
+      const Vec3 gr = sr.gradient(x);
+      const double gn = gr.norm();
+      if (!(gn > 0) || !(std::abs(sr.value(x)) <= 10 * eps * gn)) continue;
+      const Vec3 d = gr / gn - (gr.dot(n) / gn) * n;
+      if (d.norm() < 0.1) continue;  // nearly tangent: no way off r along s
+      t = d.normalized();
+      return true;
+    }
+    return false;
+  };
+  struct Pending { Vec3 x; int depth; };
+  std::vector<Pending> todo;
   for (int s = 0; s < g.num_surfaces(); ++s) {
     const csg::Surface& surf = g.surface(s);
     for (int i = 0; i < n; ++i)
@@ -84,36 +130,35 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
           if (std::abs(surf.distance_bound(x0)) > cell) continue;
           Vec3 x = x0;
           if (!project_to_surface(surf, x, 1e-14 * scale) || (x - x0).norm() > cell) continue;
-          const Vec3 nrm = surf.gradient(x).normalized();
-          const double eps = 1e-7 * scale;
-          const int din = size3d::domain_at(g, x - eps * nrm), dout = size3d::domain_at(g, x + eps * nrm);
-          if (din == dout) continue;
-          ++st.samples;
-          const double tol = 0.5 * field.h_on_face(x, s, din, dout);
-          bool covered = false;
-          auto it = face_of.find({s, din, dout});
-          if (it != face_of.end()) {
-            const double q[6] = {x.x() - tol, x.y() - tol, x.z() - tol, x.x() + tol, x.y() + tol, x.z() + tol};
-            near.clear();
-            tree.query(q, near);
-            for (int t : near) {
-              const Triangle& tr = m.triangle(t);
-              if (tr.face != it->second) continue;
-              if (point_triangle_distance(x, vec(m.point(tr.v[0])), vec(m.point(tr.v[1])), vec(m.point(tr.v[2]))) <=
-                  tol) {
-                covered = true;
-                break;
-              }
+          todo.assign(1, {x, 0});
+          while (!todo.empty()) {
+            const Pending p = todo.back();
+            todo.pop_back();
+            int din = 0, dout = 0;
+            if (covered_at(s, p.x, din, dout)) {
+              st.samples += din != dout;
+              continue;
             }
-          }
-          if (covered) continue;
-          if (st.uncovered++ == 0) {
-            char buf[300];
-            std::snprintf(buf, sizeof buf,
-                          "surface %d (%s) separates domains %d|%d at (%.9g, %.9g, %.9g), but no triangle of that "
-                          "face is near: a face piece was missed (an edge bounding it not found?)",
-                          s, surf.describe().c_str(), din, dout, x.x(), x.y(), x.z());
-            st.first = buf;
+            // Off the edge by far more than the side tests' offset, far
+            // less than the tolerance h / 2; two levels reach a corner.
+            Vec3 t;
+            if (p.depth < 2 && edge_direction(s, p.x, t)) {
+              const double delta = std::clamp(0.01 * field.h_on_face(p.x, s, din, dout), 100 * eps, 1e3 * eps);
+              for (const double sign : {1.0, -1.0}) {
+                Vec3 y = p.x + sign * delta * t;
+                if (project_to_surface(surf, y, 1e-14 * scale)) todo.push_back({y, p.depth + 1});
+              }
+              continue;
+            }
+            ++st.samples;
+            if (st.uncovered++ == 0) {
+              char buf[300];
+              std::snprintf(buf, sizeof buf,
+                            "surface %d (%s) separates domains %d|%d at (%.9g, %.9g, %.9g), but no triangle of "
+                            "that face is near: a face piece was missed (an edge bounding it not found?)",
+                            s, surf.describe().c_str(), din, dout, p.x.x(), p.x.y(), p.x.z());
+              st.first = buf;
+            }
           }
         }
   }

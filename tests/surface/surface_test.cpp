@@ -184,6 +184,38 @@ TEST(SurfaceMesh, CoverageCheckFindsAMissingPiece) {
   EXPECT_NE(missing.first.find("a face piece was missed"), std::string::npos) << missing.first;
 }
 
+// Grid nodes of the check on an edge (issue 19: the outer box at y +-8
+// puts nodes at y = -6, the core's edge x = -8, y = -6): moved off the edge
+// to both sides, they find the faces there, and still report the face x = -8
+// when its triangles are taken out.
+TEST(SurfaceMesh, CoverageCheckSamplesOnAnEdgeFindTheirFaces) {
+  const Meshed M = mesh_text(
+      "algebraic3d\nsolid core = orthobrick(-8,-6,-1; 8,6,1);\n"
+      "solid outer = orthobrick(-12,-8,-5; 12,8,5) and not core;\ntlo core;\ntlo outer;\n",
+      2);
+  ASSERT_TRUE(M.r.ok) << M.r.error;
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 2;
+  const mg::size3d::SizeField3d field(M.g, M.es, zo);
+  const mg::surface::CoverageStats full = mg::surface::check_coverage(M.g, M.r.mesh, field);
+  EXPECT_EQ(full.uncovered, 0) << full.first;
+  int face = -1;  // the core's face x = -8
+  for (int f = 0; f < M.r.mesh.num_face_descriptors(); ++f) {
+    const mg::FaceDescriptor& d = M.r.mesh.face_descriptor(f);
+    const mg::csg::Surface& sf = M.g.surface(d.surface);
+    const mg::csg::Vec3 x(-8, 0, 0);
+    if (sf.value(x) == 0 && sf.gradient(x).x() < 0 && d.domain_in == 1) face = f;
+  }
+  ASSERT_GE(face, 0);
+  mg::Mesh cut = M.r.mesh;
+  for (int t = cut.num_triangles() - 1; t >= 0; --t)
+    if (cut.triangle(t).face == face) cut.remove_triangle(t);
+  const mg::surface::CoverageStats missing = mg::surface::check_coverage(M.g, cut, field);
+  EXPECT_GT(missing.uncovered, 0);
+  const std::string want = "surface " + std::to_string(M.r.mesh.face_descriptor(face).surface) + " (plane";
+  EXPECT_EQ(missing.first.rfind(want, 0), 0u) << missing.first;
+}
+
 TEST(SurfaceMesh, CubeIsExactAndConforming) {
   const Meshed M = mesh_file("cube.geo", 2);
   expect_valid(M, "cube");
