@@ -67,22 +67,19 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   auto t = std::chrono::steady_clock::now();
   Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so = surface_options(o);
-  const long long limit = surface_triangle_limit(g, o);
-  so.progress = [&progress, limit](long long triangles) {
-    progress.update(triangles);
-    if (limit > 0 && triangles > limit) throw SurfaceRunaway(limit);
-  };
-  surface::SurfaceResult sr;
-  try {
-    sr = surface::mesh_surfaces(g, es, so);
-  } catch (const SurfaceRunaway& e) {
-    progress.fail();
-    std::cerr << "mesher: error: surface: " << e.what() << "\n";
-    rep.set_json("timings_s", times.to_json());
-    rep.set("ok", false);
-    rep.set("error", std::string("surface: ") + e.what());
-    return 1;
-  }
+  // The size field first: the triangle limit comes from it (issue 20).
+  size3d::SizeOptions zo;
+  zo.maxh = o.maxh;
+  zo.grading = o.grading;
+  zo.curvature_safety = o.curvature_safety;
+  zo.chordal_error = o.chordal_error;
+  zo.surface_curvature = o.surface_curvature;
+  const size3d::SizeField3d field(g, es, zo);
+  const double estimate = estimate_surface_triangles(g, es, field);
+  so.max_triangles = element_run_limit(estimate, o);
+  so.limit_why = run_limit_why(estimate, so.max_triangles, o);
+  so.progress = [&progress](long long triangles) { progress.update(triangles); };
+  surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
   if (sr.ok)
     progress.done(sr.mesh.num_triangles());
   else

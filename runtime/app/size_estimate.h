@@ -4,11 +4,13 @@
 // instead of running out of memory hours later; --force meshes anyway.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
 #include "app/options.h"
 #include "csg/geometry.h"
+#include "edges/edge.h"
+#include "mesh/mesh.h"
+#include "size3d/size_field3d.h"
 #include "geom2d/geometry2d.h"
 
 namespace mg::app {
@@ -24,16 +26,31 @@ double estimate_plane_elements(const geom2d::Geometry2D& g, double maxh);
 // message: the estimate, the limit and the way out.
 std::string element_limit_error(double estimate, const Options& o, const std::string& elements);
 
-// A surface mesh growing far beyond its estimate: the size field keeps
-// shrinking (a singular point such as a cone's apex, where the curvature
-// grows without bound) and the surface stage would not end. The limit is
-// 100 x the estimate, at least 10^6, at most --max-elements; 0 (none) with
-// --force or --max-elements 0.
-long long surface_triangle_limit(const csg::Geometry& g, const Options& o);
-// Thrown from the surface stage's progress callback over the limit; the
-// stage reports it as a failure (exit 1) with this message.
-struct SurfaceRunaway : std::runtime_error {
-  explicit SurfaceRunaway(long long limit);
-};
+// Estimates from the size field (issue 20), before the stage they bound:
+// the triangles of the surface stage, 2.31 (one over an equilateral
+// triangle's area, 0.433 h^2) times the integral of 1 / h^2 over the faces,
+// and the tets of the volume stage, 8.5 (one over a regular tet's volume,
+// 0.118 h^3) times the integral of 1 / h^3 over the domains. The integrals
+// are sampled on a 24^3 grid over the tlos' box (a face: the nodes within
+// half a cell of its surface, each standing for the area cell volume /
+// slab thickness), plus the graded band the grid is too coarse to see: h
+// grows from h0 at an edge (faces) or a surface triangle (domains) by the
+// grading g up to the global H, which adds (1/h0 - 1/H) / g of 1 / h^2 per
+// length of edge and face at it, (1/h0^2 - 1/H^2) / (2g) of 1 / h^3 per area
+// of triangle and domain at it.
+double estimate_surface_triangles(const csg::Geometry& g, const edges::EdgeSet& es,
+                                  const size3d::SizeField3d& field);
+double estimate_tets(const csg::Geometry& g, const Mesh& surface, const size3d::SizeField3d& field);
+
+// A stage's element limit: 10 x its estimate, plus 1000 for meshes too
+// small for a grid to see (a cube at h 1000); at most --max-elements; 0
+// (none) with --force or --max-elements 0. A run past it is a size field
+// that keeps shrinking (a cone's apex, a face that runs away along a surface
+// whose bounding edge was not found) and stops with an error naming the
+// face or domain and the place (surface/face_mesher.h, front3d/domain_mesher.h).
+inline constexpr double kRunawayFactor = 10;
+long long element_run_limit(double estimate, const Options& o);
+// What the error says after "more than LIMIT triangles": which limit and why.
+std::string run_limit_why(double estimate, long long limit, const Options& o);
 
 }  // namespace mg::app

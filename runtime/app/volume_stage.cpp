@@ -100,18 +100,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
 
   surface::SurfaceOptions so = surface_options(o);
   Progress surf("surface", o, "triangles", &times);
-  const long long limit = surface_triangle_limit(g, o);
-  so.progress = [&](long long n) {
-    surf.update(n);
-    if (limit > 0 && n > limit) throw SurfaceRunaway(limit);
-  };
-  surface::SurfaceResult sr;
-  try {
-    sr = surface::mesh_surfaces(g, es, field, so);
-  } catch (const SurfaceRunaway& e) {
-    surf.fail();
-    return failed(std::string("surface: ") + e.what());
-  }
+  const double surface_estimate = estimate_surface_triangles(g, es, field);
+  so.max_triangles = element_run_limit(surface_estimate, o);
+  so.limit_why = run_limit_why(surface_estimate, so.max_triangles, o);
+  so.progress = [&](long long n) { surf.update(n); };
+  surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
   if (!sr.ok) {
     surf.fail();  // the stage's line ends "failed" before the message (a terminal's line is open)
     return failed("surface: " + sr.error);
@@ -157,6 +150,15 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   vo.regions = o.regions;            // the mesh depends on this
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
+  const double tet_estimate = estimate_tets(g, m, field);
+  vo.max_tets = element_run_limit(tet_estimate, o);
+  vo.limit_why = run_limit_why(tet_estimate, vo.max_tets, o);
+  vo.tets_made = std::make_shared<std::atomic<long long>>(0);
+  // Keys of their own: readers look up "tets" and "triangles" by name.
+  rep.set_json("estimate", "{\"estimated_triangles\": " + json_number(surface_estimate) +
+                               ", \"triangle_limit\": " + std::to_string(so.max_triangles) +
+                               ", \"estimated_tets\": " + json_number(tet_estimate) +
+                               ", \"tet_limit\": " + std::to_string(vo.max_tets) + "}");
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
   {
     // The front's own counters: why a run is slow or stuck (section 5.1 steps,

@@ -51,6 +51,7 @@ void DomainMesher::add_tet(const std::array<Index, 4>& t) {
     last_[v] = c;
   }
   ++stats_.tets;
+  if (opt_.tets_made) opt_.tets_made->fetch_add(1, std::memory_order_relaxed);
   if (opt_.progress && stats_.tets % 1000 == 0) opt_.progress(stats_.tets);
 }
 
@@ -271,6 +272,12 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       where = centroid(f);
       error = "domain " + std::to_string(domain_) + ": step limit reached with " +
               std::to_string(front_.size()) + " front faces left, one at " + fmt(where);
+      return false;
+    }
+    if (opt_.max_tets > 0 && opt_.tets_made && opt_.tets_made->load(std::memory_order_relaxed) > opt_.max_tets) {
+      where = centroid(f);
+      error = "domain " + std::to_string(domain_) + ": more than " + std::to_string(opt_.max_tets) + " tets" +
+              opt_.limit_why + "; the front is at " + fmt(where);
       return false;
     }
     const int cls = front_.face(f).cls;

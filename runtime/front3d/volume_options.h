@@ -4,7 +4,10 @@
 // driver.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "front3d/rule_step3d.h"
@@ -46,6 +49,13 @@ struct VolumeOptions {
   // else 1 (no split).
   int regions = 0;
   std::function<void(long long tets)> progress;  // every ~1000 tets (one call at a time)
+  // More tets made than this (0: no limit), counted over all domains and
+  // cells in `tets_made`, stop the run with an error naming the domain and
+  // the place, `limit_why` after the count (a size field that keeps
+  // shrinking). The count is shared by the threads.
+  long long max_tets = 0;
+  std::shared_ptr<std::atomic<long long>> tets_made;
+  std::string limit_why;
 };
 
 // Classes counted one by one in VolumeStats (a higher one counts in the last).

@@ -94,7 +94,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   for (const edges::Edge& e : es.edges)
     for (size_t i = 0; i < e.points.size(); ++i)
       if (i < e.h.size() && e.h[i] < rules_.global) add_source(e.points[i], e.h[i]);
-  if (opt.close_edge_factor > 0) add_close_edge_sources(es, opt.close_edge_factor);
+  if (opt.close_edge_factor > 0) add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction);
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
   if (g.tlos.empty() || opt.samples_per_axis < 2) return;
@@ -216,7 +216,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
 // apart; for each, the nearest sample of an edge that shares no vertex with
 // its own (a hash grid of cell global h: only gaps below h matter). Edges
 // that meet at a vertex are left out, or every corner would ask for h -> 0.
-void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor) {
+void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction) {
   const double H = rules_.global;
   if (!(H > 0) || !std::isfinite(H)) return;
   struct Sample {
@@ -270,7 +270,7 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
             if (d < best && !adjacent(s.edge, samples[j].edge)) best = d;
           }
         }
-    if (factor * best < H) add_source(s.p, factor * best);
+    if (factor * best < H) add_source(s.p, std::max(factor * best, min_fraction * H));
   }
 }
 

@@ -49,6 +49,16 @@ struct SizeOptions {
   // h = close_edge_factor * d, so a face strip or slab thinner than h is
   // meshed with triangles that fit across it. 0: off.
   double close_edge_factor = 1.0;
+  // ... but not below close_edge_min_fraction * the global h: a gap far
+  // thinner than h (a 2.2e-5 annulus where a sphere meets a cylinder's end
+  // at h 0.2) would otherwise refine its surroundings by the grading to
+  // about length / (grading * d) triangles, without end in practice; such
+  // a strip is left to the surface front's flat triangles (face_mesher.h).
+  // A tenth of h bounded the boss of a 2.8e-3 step at h 0.25 too (6k instead
+  // of 24k triangles), but the volume front then got stuck on box faces
+  // 0.009 apart at h 1.5 (random_union seed 1): gaps down to h / 200 keep
+  // their size.
+  double close_edge_min_fraction = 0.005;
   // Curvature scope (--curvature-scope surface): a curved surface whose
   // curvature over its faces varies (by more than 5 %) but stays bounded
   // (within kSurfaceCurvatureRange of its smallest) takes the radius rule's h of its largest curvature on all its
@@ -103,7 +113,7 @@ class SizeField3d {
   int build(int begin, int end, int depth) const;
   double graded(const Vec3& x, double best) const;
   void ensure_tree() const;
-  void add_close_edge_sources(const edges::EdgeSet& es, double factor);
+  void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction);
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;

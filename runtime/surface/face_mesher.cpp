@@ -588,6 +588,12 @@ void FaceMesher::run() {
       failed = true;
       break;
     }
+    if (opt_.max_triangles > 0 && opt_.progress_offset + made_ > opt_.max_triangles) {
+      fail("more than " + std::to_string(opt_.max_triangles) + " surface triangles" + opt_.limit_why +
+               "; the front is", base);
+      failed = true;
+      break;
+    }
     const int cls = front_.segment(base).cls;
     gather(base);
     const double* xb = env_.x(1);

@@ -54,6 +54,10 @@ struct FaceMeshOptions {
   // Called with the running triangle count about every 1000 triangles.
   std::function<void(long long)> progress;
   long long progress_offset = 0;
+  // The stage's triangle limit (SurfaceOptions::max_triangles), counted
+  // from progress_offset; 0: none.
+  long long max_triangles = 0;
+  std::string limit_why;
 };
 
 struct FaceMeshStats {

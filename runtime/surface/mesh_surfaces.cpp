@@ -92,6 +92,8 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   fo.interpret = opt.interpret;
   fo.max_class = opt.max_class;
   fo.progress = opt.progress;
+  fo.max_triangles = opt.max_triangles;
+  fo.limit_why = opt.limit_why;
   Mesh& m = res.mesh;
   std::vector<std::vector<std::array<int, 3>>> tris(fs.faces.size());
   long long total = 0;

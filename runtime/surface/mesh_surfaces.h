@@ -40,6 +40,11 @@ struct SurfaceOptions {
   int max_class = 12;
   // Called with the running triangle count about every 1000 triangles.
   std::function<void(long long triangles)> progress;
+  // More triangles than this (0: no limit) stop the stage with an error
+  // naming the face and its front segment there, `limit_why` after the
+  // count (a size field that keeps shrinking, a face running away).
+  long long max_triangles = 0;
+  std::string limit_why;
 };
 
 struct SurfaceStats {

@@ -274,3 +274,40 @@ TEST(Volume, SplitDomainIsTheSameForAnyThreadCount) {
 
 }  // namespace
 }  // namespace mg::front3d
+
+namespace mg::front3d {
+namespace {
+
+// The tet limit (issue 20: a run past 10 times its estimate stops): with
+// max_tets below what a block needs the run fails naming the domain and the
+// place, counted over two domains on two threads; above it, the mesh is the
+// one without a limit.
+TEST(Volume, TetLimitStopsTheRunNamingThePlace) {
+  const Mesh two = test::voxel_surface({4, 2, 2}, {0.25, 0.25, 0.25}, [](int i, int, int) { return i < 2 ? 1 : 2; });
+  Mesh free_run = two;
+  const auto rf = mesh_volumes(free_run, [](const Vec3&) { return 0.25; }, VolumeOptions{});
+  ASSERT_TRUE(rf.ok) << rf.error;
+  ASSERT_GT(free_run.num_tets(), 40);
+  VolumeOptions opt;
+  opt.threads = 2;
+  opt.max_tets = free_run.num_tets() / 2;
+  opt.tets_made = std::make_shared<std::atomic<long long>>(0);
+  opt.limit_why = " (test)";
+  Mesh limited = two;
+  const auto rl = mesh_volumes(limited, [](const Vec3&) { return 0.25; }, opt);
+  EXPECT_FALSE(rl.ok);
+  EXPECT_NE(rl.error.find("more than " + std::to_string(opt.max_tets) + " tets (test); the front is at ("),
+            std::string::npos)
+      << rl.error;
+  EXPECT_LT(opt.tets_made->load(), free_run.num_tets());  // stopped before the end
+  opt.max_tets = 10 * free_run.num_tets();
+  opt.tets_made->store(0);
+  Mesh roomy = two;
+  const auto rr = mesh_volumes(roomy, [](const Vec3&) { return 0.25; }, opt);
+  ASSERT_TRUE(rr.ok) << rr.error;
+  ASSERT_EQ(roomy.num_tets(), free_run.num_tets());
+  for (Index i = 0; i < roomy.num_tets(); ++i) EXPECT_EQ(roomy.tet(i).v, free_run.tet(i).v);
+}
+
+}  // namespace
+}  // namespace mg::front3d
