@@ -250,3 +250,32 @@ TEST(MesherOptions, ReportHoldsThePeakResidentSetPerStage) {
   EXPECT_LE(last, peak);
   EXPECT_GT(last, 0);
 }
+
+namespace {
+
+// The run limits (issue 20) rest on the size field's estimates: on a cube
+// (flat, h from -h) and a sphere of radius 5 at h 2.5 (curvature sizes) they
+// are within 3x of the counts, so a normal run is far from 10x; the report
+// gives them with the limits.
+TEST(MesherOptions, SizeFieldEstimatesAreNearTheCounts) {
+  const fs::path cube = tmp("est_cube.geo");
+  std::ofstream(cube) << "algebraic3d\nsolid c = orthobrick (0, 0, 0; 10, 10, 10);\ntlo c;\n";
+  for (const auto& in : {cube.string() + " -h 2", sphere_geo().string() + " -h 2.5"}) {
+    SCOPED_TRACE(in);
+    const fs::path vol = tmp("est.vol"), rep = tmp("est.json");
+    ASSERT_EQ(mesher(in + " -q -o " + vol.string() + " --report " + rep.string()).status, 0);
+    const std::string j = slurp(rep);
+    const double tris = json_value(j, "triangles"), tets = json_value(j, "tets");
+    const double etris = json_value(j, "estimated_triangles"), etets = json_value(j, "estimated_tets");
+    ASSERT_GT(tris, 0);
+    ASSERT_GT(tets, 0);
+    EXPECT_GT(etris, tris / 3) << j;
+    EXPECT_LT(etris, tris * 3) << j;
+    EXPECT_GT(etets, tets / 3) << j;
+    EXPECT_LT(etets, tets * 3) << j;
+    EXPECT_EQ(json_value(j, "triangle_limit"), std::floor(10 * etris + 1000)) << j;
+    EXPECT_EQ(json_value(j, "tet_limit"), std::floor(10 * etets + 1000)) << j;
+  }
+}
+
+}  // namespace
