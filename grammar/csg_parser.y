@@ -12,7 +12,7 @@
 %define api.token.constructor
 %define api.value.type variant
 %define parse.assert
-%define parse.error detailed
+%define parse.error custom
 %locations
 
 %code requires {
@@ -29,14 +29,21 @@ namespace mg::csg { class Driver; }
 #include "csg/driver.h"
 // The reentrant scanner of csg_lexer.l (prefix csg).
 mg::csg::Parser::symbol_type csglex(mg::csg::Driver& drv, void* scanner);
-#define yylex csglex
 namespace {
+// The driver remembers the last two tokens for its syntax-error messages
+// (a name before "(" is a mistyped primitive).
+mg::csg::Parser::symbol_type next_token(mg::csg::Driver& drv, void* scanner) {
+  mg::csg::Parser::symbol_type t = csglex(drv, scanner);
+  drv.note_token(t);
+  return t;
+}
 // Arithmetic in arguments must stay finite (1e300 * 1e300 is no size).
 double finite(double v, const mg::csg::location& l) {
   if (!std::isfinite(v)) throw mg::csg::Parser::syntax_error(l, "number out of range (the result is not finite)");
   return v;
 }
 }
+#define yylex next_token
 }
 
 %token END 0 "end of file"
@@ -129,4 +136,10 @@ flags:
 
 void mg::csg::Parser::error(const location_type& l, const std::string& m) {
   drv.fail(l, m);
+}
+
+void mg::csg::Parser::report_syntax_error(const context& ctx) const {
+  std::vector<symbol_kind_type> expected(symbol_kind::YYNTOKENS);
+  expected.resize(ctx.expected_tokens(expected.data(), static_cast<int>(expected.size())));
+  drv.syntax_error(ctx.location(), ctx.token(), expected);
 }

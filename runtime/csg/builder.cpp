@@ -9,6 +9,7 @@
 
 #include "csg/bounding_box.h"
 #include "csg/driver.h"
+#include "csg/keywords.h"
 #include "csg/parse.h"
 
 namespace mg::csg {
@@ -57,7 +58,7 @@ class Builder {
     if (ast_.tlos.empty()) fail(ast_.end, "no tlo: the file defines no top-level object");
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
-      if (it == names_.end()) fail(t.loc, "undefined solid '" + t.name + "'");
+      if (it == names_.end()) fail(t.loc, undefined(t.name));
       TopLevelObject tlo;
       tlo.name = t.name;
       tlo.solid = it->second;
@@ -76,12 +77,22 @@ class Builder {
     throw ParseError(format_error(file_, loc, msg));
   }
 
+  // "undefined solid 'x'", with the closest defined solid (a typo) or
+  // else the closest primitive (written without its arguments).
+  std::string undefined(const std::string& name) const {
+    std::vector<std::string> defined;
+    for (const auto& [n, i] : names_) defined.push_back(n);
+    std::string c = closest_word(name, defined);
+    if (c.empty()) c = closest_word(name, words_of(Word::Role::Solid));
+    return "undefined solid '" + name + "'" + (c.empty() ? "" : "; did you mean '" + c + "'?");
+  }
+
   int expr(int i) {
     const Expr& e = ast_.exprs[i];
     switch (e.kind) {
       case Expr::Kind::Ref: {
         auto it = names_.find(e.name);
-        if (it == names_.end()) fail(e.loc, "undefined solid '" + e.name + "'");
+        if (it == names_.end()) fail(e.loc, undefined(e.name));
         return g_.solids[it->second].node;
       }
       case Expr::Kind::And:

@@ -2,17 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
+#include "csg/keywords.h"
 #include "csg/parse_error.h"
 
 namespace mg::csg {
-
-namespace {
-const std::unordered_set<std::string> kPrimitives = {
-    "plane", "plain", "sphere", "cylinder", "cone", "orthobrick",
-    "ellipsoid", "ellipticcylinder", "torus"};
-}
 
 Parser::symbol_type Driver::word(const char* text, const class location& loc) const {
   std::string w(text);
@@ -22,8 +16,58 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) co
   if (w == "and") return Parser::make_AND(loc);
   if (w == "or") return Parser::make_OR(loc);
   if (w == "not") return Parser::make_NOT(loc);
-  if (kPrimitives.count(w)) return Parser::make_PRIMITIVE(w, loc);
-  return Parser::make_NAME(w, loc);
+  const Word* k = find_word(w);
+  if (!k) return Parser::make_NAME(w, loc);
+  // Netgen reserves its words, so a file of its language never uses one
+  // as a name: an unsupported word is that construct, named at once.
+  if (!k->supported) throw Parser::syntax_error(loc, "`" + w + "` is not supported yet");
+  return Parser::make_PRIMITIVE(w, loc);
+}
+
+void Driver::note_token(const Parser::symbol_type& t) {
+  before_before_last_kind_ = before_last_.kind;
+  before_last_ = std::move(last_);
+  last_.kind = t.kind();
+  last_.text = t.kind() == Parser::symbol_kind::S_NAME ? t.value.as<std::string>() : std::string();
+  last_.loc = t.location;
+}
+
+void Driver::syntax_error(const class location& loc, Parser::symbol_kind_type la,
+                          const std::vector<Parser::symbol_kind_type>& expected) const {
+  using K = Parser::symbol_kind;
+  auto expects = [&](Parser::symbol_kind_type k) {
+    return std::find(expected.begin(), expected.end(), k) != expected.end();
+  };
+  auto suggest = [&](const std::string& w, Word::Role role) {
+    std::string c = closest_word(w, words_of(role));
+    return c.empty() ? c : "; did you mean `" + c + "`?";
+  };
+  // Bison's list of expected tokens is not used to tell these cases apart:
+  // its default reductions (LALR) may have left the state that knew.
+  // A name before "(" where a solid starts: a primitive we do not know
+  // ("(" never follows a name in the language).
+  const auto k2 = before_before_last_kind_;
+  if (la == K::S_LPAREN && before_last_.kind == K::S_NAME &&
+      (k2 == K::S_ASSIGN || k2 == K::S_AND || k2 == K::S_OR || k2 == K::S_NOT ||
+       k2 == K::S_LPAREN || k2 == K::S_SEMI))
+    fail(before_last_.loc, "unknown primitive `" + before_last_.text + "`" +
+                               suggest(before_last_.text, Word::Role::Solid));
+  if (la == K::S_NAME && last_.kind == K::S_NAME) {
+    const auto k1 = before_last_.kind;
+    // A name where a statement starts, or after an operand (an operator).
+    const bool statement = (k1 == K::S_SEMI || k1 == K::S_ALGEBRAIC3D || k1 == K::S_YYEMPTY) &&
+                           !expects(K::S_NUMBER);
+    if (statement || k1 == K::S_NAME || k1 == K::S_RPAREN) {
+      std::string s = suggest(last_.text, statement ? Word::Role::Statement : Word::Role::Operator);
+      if (!s.empty())
+        fail(loc, std::string(statement ? "unknown keyword `" : "unknown operator `") + last_.text + "`" + s);
+    }
+  }
+  std::string m = std::string("syntax error, unexpected ") + Parser::symbol_name(la);
+  if (expected.size() <= 4)
+    for (size_t i = 0; i < expected.size(); ++i)
+      m += std::string(i ? " or " : ", expecting ") + Parser::symbol_name(expected[i]);
+  fail(loc, m);
 }
 
 int Driver::binary(Expr::Kind kind, int a, int b, const class location& loc) {

@@ -30,6 +30,14 @@ class Driver {
   void apply_flag_vector(Flags& f, const std::string& flag, const std::vector<double>& v,
                          const class location& loc) const;
   [[noreturn]] void fail(const class location& loc, const std::string& message) const;
+  // Every token the parser reads, so that a syntax error knows the token
+  // before its lookahead.
+  void note_token(const Parser::symbol_type& t);
+  // A syntax error at lookahead la: a mistyped keyword, operator or
+  // primitive gets "did you mean", the rest Bison's "unexpected X,
+  // expecting A or B" (up to four expected tokens, as Bison words it).
+  [[noreturn]] void syntax_error(const class location& loc, Parser::symbol_kind_type la,
+                                 const std::vector<Parser::symbol_kind_type>& expected) const;
   static SourceLoc loc_of(const position& p) { return {p.line, p.column}; }
 
   std::string file;
@@ -43,7 +51,14 @@ class Driver {
   static constexpr int kMaxDepth = 1000;
 
  private:
+  struct Seen {
+    Parser::symbol_kind_type kind = Parser::symbol_kind::S_YYEMPTY;
+    std::string text;  // of a name
+    class location loc;
+  };
   int added(int expr, int depth, const class location& loc);
+  Seen last_, before_last_;
+  Parser::symbol_kind_type before_before_last_kind_ = Parser::symbol_kind::S_YYEMPTY;
   std::vector<int> depth_;                           // per ast.exprs entry
   std::unordered_map<std::string, int> solid_depth_;  // per solid name
   size_t solids_seen_ = 0;                           // of ast.solids
