@@ -31,17 +31,27 @@ EXP    [eE][+-]?{DIGITS}
 \n+             { loc.lines(yyleng); loc.step(); }
 "#".*           { loc.step(); }
 
-"("             return Parser::make_LPAREN(loc);
-")"             return Parser::make_RPAREN(loc);
-"["             return Parser::make_LBRACKET(loc);
-"]"             return Parser::make_RBRACKET(loc);
-";"             return Parser::make_SEMI(loc);
+"("             { ++drv.nesting; return Parser::make_LPAREN(loc); }
+")"             { --drv.nesting; return Parser::make_RPAREN(loc); }
+"["             { ++drv.nesting; return Parser::make_LBRACKET(loc); }
+"]"             { --drv.nesting; return Parser::make_RBRACKET(loc); }
+";"             { if (drv.nesting <= 0) drv.in_define = false; return Parser::make_SEMI(loc); }
 ","             return Parser::make_COMMA(loc);
 "="             return Parser::make_ASSIGN(loc);
 "+"             return Parser::make_PLUS(loc);
 "*"             return Parser::make_STAR(loc);
 "/"             return Parser::make_SLASH(loc);
-"-"{ID}         return Parser::make_FLAG(std::string(yytext), loc);
+"-"{ID}         {
+                  // Where a number is read (inside parentheses or brackets,
+                  // and in "define constant x = a-b;"), "-r" is minus r.
+                  if (drv.nesting > 0 || drv.in_define) {
+                    yyless(1);
+                    loc.end = loc.begin;
+                    loc.columns(1);
+                    return Parser::make_MINUS(loc);
+                  }
+                  return Parser::make_FLAG(std::string(yytext), loc);
+                }
 "-"             return Parser::make_MINUS(loc);
 
 ({DIGITS}("."[0-9]*)?|"."{DIGITS}){EXP}? {

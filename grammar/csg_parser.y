@@ -47,7 +47,7 @@ double finite(double v, const mg::csg::location& l) {
 }
 
 %token END 0 "end of file"
-%token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo"
+%token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
 %token SEMI ";" COMMA "," ASSIGN "="
@@ -83,6 +83,7 @@ statement:
 | "tlo" NAME flags ";" {
     drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin)});
   }
+| "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
 ;
 
 expr:
@@ -104,9 +105,10 @@ numlist:
 | numlist "," num { $$ = std::move($1); $$.push_back($3); }
 ;
 
-// Simple arithmetic in arguments: + - * / and unary minus.
+// Simple arithmetic in arguments: + - * / and unary minus, and constants.
 num:
   NUMBER                 { $$ = $1; }
+| NAME                   { $$ = drv.constant($1, @1); }
 | "(" num ")"            { $$ = $2; }
 | "-" num %prec UMINUS   { $$ = -$2; }
 | "+" num %prec UMINUS   { $$ = $2; }

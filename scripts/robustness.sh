@@ -192,7 +192,7 @@ fi
 # written by make_mesh_seeds).
 fuzzers=(
   "fuzz_rules:rules/*.rules tests/rules/broken/*.rules"
-  "fuzz_csg:examples/csg/*.geo tests/hostile/cases/csg/*.geo"
+  "fuzz_csg:examples/csg/*.geo examples/csg/language/*.geo tests/csg/diagnostics/*.geo tests/hostile/cases/csg/*.geo"
   "fuzz_in2d:examples/in2d/*.in2d tests/hostile/cases/in2d/*.in2d"
   "fuzz_mesh_readers:"
 )

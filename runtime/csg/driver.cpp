@@ -8,8 +8,13 @@
 
 namespace mg::csg {
 
-Parser::symbol_type Driver::word(const char* text, const class location& loc) const {
+Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   std::string w(text);
+  if (w == "define") {
+    in_define = true;
+    return Parser::make_DEFINE(loc);
+  }
+  if (w == "constant") return Parser::make_CONSTANT(loc);
   if (w == "algebraic3d") return Parser::make_ALGEBRAIC3D(loc);
   if (w == "solid") return Parser::make_SOLID(loc);
   if (w == "tlo") return Parser::make_TLO(loc);
@@ -21,7 +26,25 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) co
   // Netgen reserves its words, so a file of its language never uses one
   // as a name: an unsupported word is that construct, named at once.
   if (!k->supported) throw Parser::syntax_error(loc, "`" + w + "` is not supported yet");
-  return Parser::make_PRIMITIVE(w, loc);
+  if (k->role == Word::Role::Solid) return Parser::make_PRIMITIVE(w, loc);
+  return Parser::make_NAME(w, loc);  // not reached: every other word is handled above
+}
+
+void Driver::define_constant(const std::string& name, double value, const class location& loc) {
+  auto [it, fresh] = constants_.try_emplace(name, Constant{value, loc_of(loc.begin)});
+  if (!fresh)
+    fail(loc, "redefinition of constant `" + name + "` (first defined at " +
+                  std::to_string(it->second.loc.line) + ":" + std::to_string(it->second.loc.col) + ")");
+}
+
+double Driver::constant(const std::string& name, const class location& loc) const {
+  auto it = constants_.find(name);
+  if (it != constants_.end()) return it->second.value;
+  std::vector<std::string> names;
+  for (const auto& [n, c] : constants_) names.push_back(n);
+  std::sort(names.begin(), names.end());  // a fixed order for ties
+  std::string c = closest_word(name, names);
+  fail(loc, "undefined constant `" + name + "`" + (c.empty() ? "" : "; did you mean `" + c + "`?"));
 }
 
 void Driver::note_token(const Parser::symbol_type& t) {

@@ -19,7 +19,10 @@ class Driver {
   void scan_and_parse(const std::string& text);
 
   // --- used by the grammar and the scanner ---
-  Parser::symbol_type word(const char* text, const class location& loc) const;
+  Parser::symbol_type word(const char* text, const class location& loc);
+  // define constant name = value; and a constant's value where a number is read.
+  void define_constant(const std::string& name, double value, const class location& loc);
+  double constant(const std::string& name, const class location& loc) const;
   int binary(Expr::Kind kind, int a, int b, const class location& loc);
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,
@@ -43,6 +46,10 @@ class Driver {
   std::string file;
   class location loc;  // current scanner position
   Ast ast;
+  // Scanner state: open parentheses and brackets, and whether a
+  // "define" statement is being read (both decide what "-r" is).
+  int nesting = 0;
+  bool in_define = false;
 
   // Solid expressions are walked recursively (building, bounding boxes,
   // classification): their height, counting through references to earlier
@@ -59,6 +66,11 @@ class Driver {
   int added(int expr, int depth, const class location& loc);
   Seen last_, before_last_;
   Parser::symbol_kind_type before_before_last_kind_ = Parser::symbol_kind::S_YYEMPTY;
+  struct Constant {
+    double value;
+    SourceLoc loc;
+  };
+  std::unordered_map<std::string, Constant> constants_;
   std::vector<int> depth_;                           // per ast.exprs entry
   std::unordered_map<std::string, int> solid_depth_;  // per solid name
   size_t solids_seen_ = 0;                           // of ast.solids

@@ -12,6 +12,7 @@ struct Word {
     Statement,  // starts a statement: solid, tlo, identify, ...
     Operator,   // and, or, not
     Solid,      // a primitive or a transformation: sphere, translate, ...
+    Other,      // a word inside a statement: constant
   };
   const char* name;
   Role role;

@@ -209,3 +209,35 @@ TEST(CsgParserErrors, MissingFile) {
     EXPECT_STREQ(e.what(), "/nonexistent/x.geo:1:1: error: cannot open file");
   }
 }
+
+TEST(CsgParser, Constants) {
+  // In arguments, with arithmetic, unary and binary minus with and without
+  // spaces ("-r" inside parentheses is minus r, not a flag), in flags, and
+  // defined from earlier constants.
+  Geometry g = parse_string(kHead +
+                                "define constant r = 0.5;\n"
+                                "define constant d = 2*r+1;\n"
+                                "define constant m = d-r;\n"      // 1.5
+                                "define constant n = -r;\n"       // -0.5
+                                "solid s = sphere(-r, d-r, n; m-r/2) -maxh=r/2;\n"
+                                "tlo s -col=[r, 0, 1-r];\n",
+                            "t.geo");
+  const Box& b = g.tlos[0].bbox;
+  EXPECT_NEAR(b.lo[0], -0.5 - 1.25, 1e-12);
+  EXPECT_NEAR(b.hi[1], 1.5 + 1.25, 1e-12);
+  EXPECT_NEAR(b.hi[2], -0.5 + 1.25, 1e-12);
+  EXPECT_DOUBLE_EQ(*g.solids[0].flags.maxh, 0.25);
+  EXPECT_DOUBLE_EQ((*g.tlos[0].flags.col)[2], 0.5);
+  // Flags are still flags after a solid's parentheses.
+  Geometry h = parse_string(kHead + "define constant r = 2;\nsolid s = (sphere(0,0,0;r)) -maxh=r;\ntlo s;\n",
+                            "t.geo");
+  EXPECT_DOUBLE_EQ(*h.solids[0].flags.maxh, 2);
+}
+
+TEST(CsgParserErrors, Constants) {
+  EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = sphere(0,0,0;q);\ntlo a;\n"),
+            "t.geo:3:24: error: undefined constant `q`");
+  EXPECT_EQ(error_of(kHead + "define constant r = 1/0;\n"), "t.geo:2:22: error: division by zero");
+  EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = sphere(0,0,0;1) -maxh=rr;\ntlo a;\n"),
+            "t.geo:3:33: error: undefined constant `rr`; did you mean `r`?");
+}

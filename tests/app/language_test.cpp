@@ -1,0 +1,58 @@
+// Issue 20, "The whole algebraic3d language": each construct's example in
+// examples/csg/language is meshed by `mesher` to the volume (which checks
+// its own mesh before writing it: exit 0 only for a valid mesh), the
+// written .vol is checked again by `mesher --check`, and the mesh volume
+// is compared with the closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "run_mesher.h"
+
+using namespace mesher_test;
+
+namespace {
+
+const std::string kLang = std::string(MESHER_SOURCE_DIR) + "/examples/csg/language/";
+
+struct Meshed {
+  int status = -1;
+  double volume = -1;  // the report's "volume": {"volume": V}
+  long long tets = -1;
+  std::string err;
+};
+
+// Meshes examples/csg/language/NAME.geo at h (plus extra options).
+Meshed mesh(const std::string& name, const std::string& h, const std::string& extra = "") {
+  const fs::path vol = tmp(name + ".vol"), rep = tmp(name + ".json");
+  const Result r = mesher(kLang + name + ".geo -h " + h + " -q -o " + vol.string() + " --report " +
+                          rep.string() + " " + extra);
+  Meshed m;
+  m.status = r.status;
+  m.err = r.err;
+  if (r.status != 0) return m;
+  const std::string json = slurp(rep);
+  std::smatch s;
+  if (std::regex_search(json, s, std::regex("\"volume\": \\{[^}]*\"tets\": ([0-9]+), \"volume\": ([-0-9.eE+]+)"))) {
+    m.tets = std::stoll(s[1].str());
+    m.volume = std::stod(s[2].str());
+  }
+  const Result c = mesher("--check " + vol.string());
+  EXPECT_EQ(c.status, 0) << "mesher --check " << vol << ":\n" << c.out << c.err;
+  return m;
+}
+
+}  // namespace
+
+// A plate with a hole, its sizes as constants: 16 - pi. The hole's polygon
+// lies inside the round hole, so the mesh has a little more volume.
+TEST(Language, ConstantsPlateWithHole) {
+  const Meshed m = mesh("constants", "0.5");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 16 - M_PI;
+  EXPECT_GT(m.tets, 100);
+  EXPECT_GE(m.volume, exact);
+  EXPECT_LE(m.volume, exact * 1.005);
+}
