@@ -48,6 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
+%token BOUNDINGBOX "boundingbox"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
 %token SEMI ";" COMMA "," ASSIGN "="
@@ -84,6 +85,7 @@ statement:
     drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin)});
   }
 | "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
+| "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }
 ;
 
 expr:

@@ -48,10 +48,17 @@ struct TloDecl {
   SourceLoc loc;  // of the name
 };
 
+// boundingbox (x1, y1, z1; x2, y2, z2);
+struct BoundingBoxDecl {
+  std::array<double, 3> lo{}, hi{};
+  SourceLoc loc;  // of the keyword
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
   std::vector<TloDecl> tlos;
+  std::optional<BoundingBoxDecl> bounding_box;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

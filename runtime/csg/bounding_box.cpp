@@ -5,7 +5,8 @@
 //    Or unites. If every side is finite this is a proof of boundedness.
 // 2. Otherwise the solid is examined on a large cube B of half-size
 //    10 * scale + 1, where scale is the largest coordinate or length in the
-//    primitives' data (clipped by the finite sides of step 1). The faces of B
+//    primitives' data, or on the file's boundingbox if it has one (clipped
+//    by the finite sides of step 1). The faces of B
 //    on the infinite sides are bisected (quadtree, localization of
 //    section 3.1.1); if some face cell is not certainly empty the solid
 //    reaches the boundary of B and is reported unbounded (conservatively).
@@ -70,7 +71,7 @@ void collect(const Geometry& g, const LocalModel& m, const Box& b, int depth, Bo
 
 }  // namespace
 
-bool solid_bounding_box(const Geometry& g, int root, Box* out) {
+bool solid_bounding_box(const Geometry& g, int root, Box* out, const Box* region) {
   Box ib = g.interval_bbox(root);
   if (ib.lo.allFinite() && ib.hi.allFinite()) {
     *out = ib;
@@ -78,7 +79,7 @@ bool solid_bounding_box(const Geometry& g, int root, Box* out) {
     return true;
   }
   double L = 10 * g.scale() + 1;
-  Box B(Vec3::Constant(-L), Vec3::Constant(L));
+  Box B = region ? *region : Box(Vec3::Constant(-L), Vec3::Constant(L));
   for (int k = 0; k < 3; ++k) {
     if (std::isfinite(ib.lo[k])) B.lo[k] = ib.lo[k];
     if (std::isfinite(ib.hi[k])) B.hi[k] = ib.hi[k];

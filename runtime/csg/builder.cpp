@@ -56,6 +56,10 @@ class Builder {
       g_.solids.push_back({d.name, node, d.flags, d.loc});
     }
     if (ast_.tlos.empty()) fail(ast_.end, "no tlo: the file defines no top-level object");
+    if (ast_.bounding_box) {
+      const BoundingBoxDecl& b = *ast_.bounding_box;
+      g_.bounding_box = Box(Vec3(b.lo[0], b.lo[1], b.lo[2]), Vec3(b.hi[0], b.hi[1], b.hi[2]));
+    }
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
       if (it == names_.end()) fail(t.loc, undefined(t.name));
@@ -65,8 +69,13 @@ class Builder {
       tlo.node = g_.solids[it->second].node;
       tlo.flags = t.flags;
       tlo.loc = t.loc;
-      if (!solid_bounding_box(g_, tlo.node, &tlo.bbox))
-        fail(t.loc, "tlo '" + t.name + "' is unbounded (not contained in a finite box)");
+      if (!solid_bounding_box(g_, tlo.node, &tlo.bbox, g_.bounding_box ? &*g_.bounding_box : nullptr)) {
+        if (!g_.bounding_box)
+          fail(t.loc, "tlo '" + t.name + "' is unbounded (not contained in a finite box)");
+        const SourceLoc b = ast_.bounding_box->loc;
+        fail(t.loc, "tlo '" + t.name + "' is unbounded or reaches outside the boundingbox (at " +
+                        std::to_string(b.line) + ":" + std::to_string(b.col) + ")");
+      }
       g_.tlos.push_back(tlo);
     }
     return std::move(g_);

@@ -15,6 +15,7 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
     return Parser::make_DEFINE(loc);
   }
   if (w == "constant") return Parser::make_CONSTANT(loc);
+  if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
   if (w == "algebraic3d") return Parser::make_ALGEBRAIC3D(loc);
   if (w == "solid") return Parser::make_SOLID(loc);
   if (w == "tlo") return Parser::make_TLO(loc);
@@ -45,6 +46,24 @@ double Driver::constant(const std::string& name, const class location& loc) cons
   std::sort(names.begin(), names.end());  // a fixed order for ties
   std::string c = closest_word(name, names);
   fail(loc, "undefined constant `" + name + "`" + (c.empty() ? "" : "; did you mean `" + c + "`?"));
+}
+
+void Driver::bounding_box(std::vector<std::vector<double>> args, const class location& loc) {
+  if (ast.bounding_box) {
+    const SourceLoc f = ast.bounding_box->loc;
+    fail(loc, "second boundingbox (the first is at " + std::to_string(f.line) + ":" +
+                  std::to_string(f.col) + ")");
+  }
+  if (args.size() != 2 || args[0].size() != 3 || args[1].size() != 3)
+    fail(loc, "boundingbox needs (x1, y1, z1; x2, y2, z2)");
+  BoundingBoxDecl b;
+  for (int k = 0; k < 3; ++k) {
+    b.lo[k] = args[0][k];
+    b.hi[k] = args[1][k];
+    if (!(b.lo[k] < b.hi[k])) fail(loc, "boundingbox: needs x1 < x2, y1 < y2 and z1 < z2");
+  }
+  b.loc = loc_of(loc.begin);
+  ast.bounding_box = b;
 }
 
 void Driver::note_token(const Parser::symbol_type& t) {

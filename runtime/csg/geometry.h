@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -91,6 +92,9 @@ class Geometry {
   std::vector<NamedSolid> solids;
   std::vector<TopLevelObject> tlos;
   std::string file;
+  // The file's boundingbox, if it has one: where a tlo that interval rules
+  // do not bound is examined (csg/bounding_box.h).
+  std::optional<Box> bounding_box;
 
  private:
   // Index of add_surface: quadric coefficients rounded to cells of

@@ -16,7 +16,7 @@ const Word kWords[] = {
     {"solid", R::Statement, true},
     {"tlo", R::Statement, true},
     {"define", R::Statement, true},
-    {"boundingbox", R::Statement, false},
+    {"boundingbox", R::Statement, true},
     {"point", R::Statement, false},
     {"curve2d", R::Statement, false},
     {"curve3d", R::Statement, false},

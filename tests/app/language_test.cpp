@@ -56,3 +56,12 @@ TEST(Language, ConstantsPlateWithHole) {
   EXPECT_GE(m.volume, exact);
   EXPECT_LE(m.volume, exact * 1.005);
 }
+
+// A prism of planes turned by 45 degrees, examined in its boundingbox:
+// plane faces only, so the mesh volume is exact (to rounding).
+TEST(Language, BoundingBoxTurnedPrism) {
+  const Meshed m = mesh("boundingbox", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 50);
+  EXPECT_NEAR(m.volume, 2.0, 1e-9);
+}

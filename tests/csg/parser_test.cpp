@@ -241,3 +241,40 @@ TEST(CsgParserErrors, Constants) {
   EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = sphere(0,0,0;1) -maxh=rr;\ntlo a;\n"),
             "t.geo:3:33: error: undefined constant `rr`; did you mean `r`?");
 }
+
+TEST(CsgParser, BoundingBoxIsWhereUnboundedLookingSolidsAreExamined) {
+  // The turned prism of examples/csg/language/boundingbox.geo: interval
+  // rules leave x and y open, so the box comes from an octree of the
+  // boundingbox (cells of 4/64) instead of the cube of half-size 11.
+  const std::string prism =
+      "solid c = plane(1,0,0;1,1,0) and plane(-1,0,0;-1,-1,0) and plane(0,1,0;-1,1,0) and "
+      "plane(0,-1,0;1,-1,0) and plane(0,0,0.5;0,0,1) and plane(0,0,-0.5;0,0,-1);\ntlo c;\n";
+  Geometry with = parse_string(kHead + "boundingbox (-2, -2, -1; 2, 2, 1);\n" + prism, "t.geo");
+  Geometry without = parse_string(kHead + prism, "t.geo");
+  ASSERT_TRUE(with.bounding_box.has_value());
+  EXPECT_FALSE(without.bounding_box.has_value());
+  EXPECT_EQ(with.bounding_box->hi, Vec3(2, 2, 1));
+  const Box& b = with.tlos[0].bbox;
+  const Box& w = without.tlos[0].bbox;
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LE(b.lo[k], -1);  // the prism's corners are at +-1
+    EXPECT_GE(b.hi[k], 1);
+    EXPECT_LE(b.hi[k], 1 + 4.0 / 64 + 1e-12);
+    EXPECT_GE(b.lo[k], -1 - 4.0 / 64 - 1e-12);
+    EXPECT_GT(w.hi[k], b.hi[k]);
+  }
+  // A solid that interval rules bound does not need the box.
+  Geometry s = parse_string(kHead + "boundingbox (-2, -2, -2; 2, 2, 2);\n"
+                                    "solid a = sphere(0,0,0;1);\ntlo a;\n", "t.geo");
+  EXPECT_NEAR(s.tlos[0].bbox.hi[0], 1, 1e-12);
+}
+
+TEST(CsgParserErrors, BoundingBox) {
+  // The prism reaches the faces of a box that is too small.
+  EXPECT_EQ(error_of(kHead + "boundingbox (-0.5, -0.5, -1; 0.5, 0.5, 1);\n"
+                     "solid c = plane(1,0,0;1,1,0) and plane(-1,0,0;-1,-1,0) and plane(0,1,0;-1,1,0) and "
+                     "plane(0,-1,0;1,-1,0) and plane(0,0,0.5;0,0,1) and plane(0,0,-0.5;0,0,-1);\ntlo c;\n"),
+            "t.geo:4:5: error: tlo 'c' is unbounded or reaches outside the boundingbox (at 2:1)");
+  EXPECT_EQ(error_of(kHead + "boundingbox (-1, -1, -1; 1, 1, 1);\nsolid a = cylinder(0,0,0;0,0,1;1);\ntlo a;\n"),
+            "t.geo:4:5: error: tlo 'a' is unbounded or reaches outside the boundingbox (at 2:1)");
+}
