@@ -32,6 +32,7 @@ const std::map<std::string, Signature>& signatures() {
       {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each"}},
       {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each"}},
       {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)"}},
+      {"ellipticcone", {{3, 3, 3, 1, 1}, "(a; vl; vs; h; r), a, vl, vs 3 numbers each"}},
   };
   return s;
 }
@@ -123,7 +124,18 @@ class Builder {
     return g_.add_node(Node::primitive(idx, flipped));
   }
 
-  int primitive(const Expr& e) {
+  int primitive(const Expr& e0) {
+    // ellipticcone (a; vl, vs; h, r), as Netgen's manual writes it, is
+    // read as Netgen 6.2's (a; vl; vs; h; r).
+    Expr reshaped;
+    const bool manual_form = e0.name == "ellipticcone" && e0.args.size() == 3 &&
+                             e0.args[1].size() == 6 && e0.args[2].size() == 2;
+    if (manual_form) {
+      reshaped = e0;
+      const auto& g = e0.args;
+      reshaped.args = {g[0], {g[1][0], g[1][1], g[1][2]}, {g[1][3], g[1][4], g[1][5]}, {g[2][0]}, {g[2][1]}};
+    }
+    const Expr& e = manual_form ? reshaped : e0;
     const Signature& sig = signatures().at(e.name);
     bool ok = e.args.size() == sig.groups.size();
     for (size_t k = 0; ok && k < e.args.size(); ++k) ok = (int)e.args[k].size() == sig.groups[k];
@@ -211,6 +223,20 @@ class Builder {
       for (int k = 1; k <= (ell ? 3 : 2); ++k) resolvable(v(k).norm(), "axis");
       if (ell) return leaf(make_ellipsoid(v(0), v(1), v(2), v(3)));
       return leaf(make_elliptic_cylinder(v(0), v(1), v(2)));
+    }
+    if (n == "ellipticcone") {
+      // Netgen takes vl as the longer axis and the cone's axis along
+      // vl x vs: the order of vl and vs does not matter (measured on
+      // Netgen 6.2: swapping them gives the same cone).
+      Vec3 vl = v(1), vs = v(2);
+      if (vs.norm() > vl.norm()) std::swap(vl, vs);
+      if (!(vl.cross(vs).norm() > 1e-12 * vl.norm() * vs.norm()))
+        fail(e.loc, "ellipticcone: the axis vectors are zero or parallel");
+      resolvable(vs.norm(), "axis");
+      if (!(s(3) > 0)) fail(e.loc, "ellipticcone: height h must be positive");
+      if (!(s(4) >= 0)) fail(e.loc, "ellipticcone: ratio r must not be negative");
+      resolvable(s(3), "height");
+      return leaf(make_elliptic_cone(v(0), vl, vs, s(3), s(4)));
     }
     if (n == "torus") {
       if (v(1).norm() == 0) fail(e.loc, "torus: zero axis vector");

@@ -37,7 +37,7 @@ const Word kWords[] = {
     {"ellipsoid", R::Solid, true},
     {"ellipticcylinder", R::Solid, true},
     {"torus", R::Solid, true},
-    {"ellipticcone", R::Solid, false},
+    {"ellipticcone", R::Solid, true},
     {"translate", R::Solid, false},
     {"rotate", R::Solid, false},
     {"multitranslate", R::Solid, false},

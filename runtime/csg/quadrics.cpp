@@ -1,5 +1,6 @@
 // Second-order primitives: sphere, cylinder, ellipsoid, elliptic cylinder
-// (all affine images of a ball, |P (x - c)| <= 1) and the cone.
+// (all affine images of a ball, |P (x - c)| <= 1), the cone and the
+// elliptic cone.
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
@@ -133,7 +134,72 @@ class Cone final : public Surface {
   double ra_, k_, q_, s_;
 };
 
+// Elliptic cone (Netgen's ellipticcone): the ellipse {a + s1 vl + s2 vs :
+// s1^2 + s2^2 = 1} grows linearly along the unit normal n of its plane, to
+// r times its size at height h. With Q the first two rows of
+// [vl vs n]^-1 (Q y = (s1, s2) for y = x - a; Q n = 0), t = n.y and
+// w = 1 + k t, k = (r - 1) / h: f = s (|Q y|^2 - w^2), negative inside
+// both nappes (a quadric, like Cone). s = 1 / (2 max(1, r) L) with
+// L = sqrt(|Q|^2 + k^2) keeps |grad f| near 1 between the two ellipses.
+class EllipticCone final : public Surface {
+ public:
+  EllipticCone(const Vec3& a, const Vec3& vl, const Vec3& vs, double h, double r)
+      : a_(a), vl_(vl), vs_(vs), h_(h), r_(r) {
+    n_ = vl.cross(vs).normalized();
+    Mat3 V;
+    V << vl, vs, n_;
+    Mat3 P = V.inverse();
+    P.row(2).setZero();
+    M_ = P.transpose() * P;
+    k_ = (r - 1) / h;
+    lip_ = std::sqrt(std::pow(spectral_norm(P), 2) + k_ * k_);
+    s_ = 1.0 / (2.0 * std::max(1.0, r) * lip_);
+    A_ = M_ - k_ * k_ * n_ * n_.transpose();
+    hessian_bound_ = 2 * s_ * spectral_norm(A_);
+  }
+  double value(const Vec3& x) const override {
+    const Vec3 y = x - a_;
+    const double w = 1 + k_ * n_.dot(y);
+    return s_ * (y.dot(M_ * y) - w * w);
+  }
+  Vec3 gradient(const Vec3& x) const override {
+    const Vec3 y = x - a_;
+    const double w = 1 + k_ * n_.dot(y);
+    return 2 * s_ * (M_ * y - k_ * w * n_);
+  }
+  Mat3 hessian(const Vec3&) const override { return 2 * s_ * A_; }
+  double hessian_bound(const Box&) const override { return hessian_bound_; }
+  // |Q y| - |w| vanishes on the surface, has the sign of f and is
+  // L-Lipschitz (its two parts have orthogonal gradients: Q n = 0).
+  double distance_bound(const Vec3& x) const override {
+    const Vec3 y = x - a_;
+    return (std::sqrt(std::max(0.0, y.dot(M_ * y))) - std::abs(1 + k_ * n_.dot(y))) / lip_;
+  }
+  // x^T A x - 2 (A a + k n).x + a.A a + 2 k n.a - 1, times s.
+  std::array<double, 10> quadric() const override {
+    return quadric_key(s_ * A_, -2 * s_ * (A_ * a_ + k_ * n_),
+                       s_ * (a_.dot(A_ * a_) + 2 * k_ * n_.dot(a_) - 1));
+  }
+  std::string describe() const override {
+    std::ostringstream s;
+    s << "ellipticcone(a=" << a_.transpose() << ", vl=" << vl_.transpose() << ", vs=" << vs_.transpose()
+      << ", h=" << h_ << ", r=" << r_ << ")";
+    return s.str();
+  }
+
+ private:
+  Vec3 a_, vl_, vs_, n_;
+  double h_, r_;
+  Mat3 M_, A_;
+  double k_, lip_, s_, hessian_bound_;
+};
+
 }  // namespace
+
+std::unique_ptr<Surface> make_elliptic_cone(const Vec3& a, const Vec3& vl, const Vec3& vs, double h,
+                                            double r) {
+  return std::make_unique<EllipticCone>(a, vl, vs, h, r);
+}
 
 std::unique_ptr<Surface> make_sphere(const Vec3& c, double r) {
   return std::make_unique<AffineBall>("sphere", c, Mat3::Identity() / r, true);

@@ -69,6 +69,11 @@ std::unique_ptr<Surface> make_cylinder(const Vec3& a, const Vec3& b, double r);
 // Quadric cone through the circles (a, ra) and (b, rb) perpendicular to the
 // axis ab (both nappes, as a quadric).
 std::unique_ptr<Surface> make_cone(const Vec3& a, double ra, const Vec3& b, double rb);
+// Elliptic cone through the ellipse {a + s1 vl + s2 vs : s1^2 + s2^2 = 1}
+// and, at height h > 0 along n = unit(vl x vs), the same ellipse scaled by
+// r >= 0 (both nappes, as a quadric); vl, vs linearly independent.
+std::unique_ptr<Surface> make_elliptic_cone(const Vec3& a, const Vec3& vl, const Vec3& vs, double h,
+                                            double r);
 // {c + s1 v1 + s2 v2 + s3 v3 : s1^2 + s2^2 + s3^2 <= 1}, v linearly independent.
 std::unique_ptr<Surface> make_ellipsoid(const Vec3& c, const Vec3& v1, const Vec3& v2,
                                         const Vec3& v3);

@@ -65,3 +65,14 @@ TEST(Language, BoundingBoxTurnedPrism) {
   EXPECT_GT(m.tets, 50);
   EXPECT_NEAR(m.volume, 2.0, 1e-9);
 }
+
+// A frustum of an elliptic cone: 3.5 pi. The polyhedron's corners lie on
+// the convex solid's boundary, so it lies inside: a little less volume.
+TEST(Language, EllipticConeFrustum) {
+  const Meshed m = mesh("ellipticcone", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 3.5 * M_PI;
+  EXPECT_GT(m.tets, 500);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.99);
+}

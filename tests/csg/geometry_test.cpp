@@ -22,7 +22,8 @@ const char* kAllPrimitives =
     "solid e = ellipticcylinder (1, 0, 0; 0, 2, 0; 0, 0, 1);\n"
     "solid f = torus (0, 0, 1; 1, 1, 1; 4; 1.5);\n"
     "solid g = plane (1, 1, 1; 1, -2, 0.5);\n"
-    "solid all = (a or b or c or d) and (e or f or not g) and sphere (0, 0, 0; 8);\n"
+    "solid h = ellipticcone (0.5, -1, 0; 2, 1, 0; -0.5, 1, 0.5; 3; 0.4);\n"
+    "solid all = (a or b or c or d) and (e or f or not g or h) and sphere (0, 0, 0; 8);\n"
     "tlo all;\n";
 
 std::vector<std::string> example_files() {
@@ -78,6 +79,36 @@ TEST(CsgSurfaces, DerivativesMatchFiniteDifferences) {
       EXPECT_LE(eig.eigenvalues().cwiseAbs().maxCoeff(), S.hessian_bound(tiny) * (1 + 1e-12));
     }
   }
+}
+
+// quadric() is f's own polynomial, scaled: their ratio is one constant.
+TEST(CsgSurfaces, QuadricKeyIsTheSurfacePolynomial) {
+  Geometry g = parse_string(kAllPrimitives, "all.geo");
+  std::mt19937 rng(4);
+  Box region(Vec3::Constant(-6), Vec3::Constant(6));
+  int quadrics = 0;
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    const Surface& S = g.surface(s);
+    if (!S.is_quadric()) continue;
+    SCOPED_TRACE(S.describe());
+    ++quadrics;
+    const auto q = S.quadric();
+    auto poly = [&](const Vec3& x) {
+      return q[0] * x[0] * x[0] + q[1] * x[1] * x[1] + q[2] * x[2] * x[2] + q[3] * x[0] * x[1] +
+             q[4] * x[0] * x[2] + q[5] * x[1] * x[2] + q[6] * x[0] + q[7] * x[1] + q[8] * x[2] + q[9];
+    };
+    double ratio = 0;
+    for (int it = 0; it < 20; ++it) {
+      const Vec3 x = random_point(rng, region);
+      const double f = S.value(x);
+      if (std::abs(f) < 1e-3) continue;
+      const double r = poly(x) / f;
+      EXPECT_GT(r, 0);  // the same sign: the same inside
+      if (ratio == 0) ratio = r;
+      EXPECT_NEAR(r, ratio, 1e-9 * ratio);
+    }
+  }
+  EXPECT_GE(quadrics, 7);
 }
 
 TEST(CsgSurfaces, BoxTestsAreSound) {

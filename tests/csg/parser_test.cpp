@@ -278,3 +278,40 @@ TEST(CsgParserErrors, BoundingBox) {
   EXPECT_EQ(error_of(kHead + "boundingbox (-1, -1, -1; 1, 1, 1);\nsolid a = cylinder(0,0,0;0,0,1;1);\ntlo a;\n"),
             "t.geo:4:5: error: tlo 'a' is unbounded or reaches outside the boundingbox (at 2:1)");
 }
+
+TEST(CsgParser, EllipticCone) {
+  auto cone = [](const std::string& args) {
+    return parse_string(kHead + "solid s = ellipticcone (" + args +
+                            ") and plane(0,0,0;0,0,-1) and plane(0,0,3;0,0,1);\ntlo s;\n",
+                        "t.geo");
+  };
+  Geometry g = cone("0, 0, 0; 2, 0, 0; 0, 1, 0; 3; 0.5");
+  const int root = g.tlos[0].node;
+  // Semi-axes 2 and 1 at z = 0, 1 and 0.5 at z = 3, 1.5 and 0.75 at z = 1.5.
+  EXPECT_EQ(g.inside(root, Vec3(1.99, 0, 0.001)), Tri::Yes);
+  EXPECT_EQ(g.inside(root, Vec3(0, 1.01, 0.001)), Tri::No);
+  EXPECT_EQ(g.inside(root, Vec3(0.99, 0, 2.999)), Tri::Yes);
+  EXPECT_EQ(g.inside(root, Vec3(1.01, 0, 2.999)), Tri::No);
+  EXPECT_EQ(g.inside(root, Vec3(0, 0.74, 1.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(root, Vec3(0, 0.76, 1.5)), Tri::No);
+  EXPECT_NEAR(g.surface(0).value(Vec3(1.5, 0, 1.5)), 0, 1e-14);
+  // vl and vs swapped, and the manual's form (a; vl, vs; h, r): the same
+  // surface (Netgen 6.2 makes the same cone of both orders).
+  for (const char* other : {"0, 0, 0; 0, 1, 0; 2, 0, 0; 3; 0.5", "0, 0, 0; 2, 0, 0, 0, 1, 0; 3, 0.5"}) {
+    Geometry h = cone(other);
+    ASSERT_EQ(h.num_surfaces(), g.num_surfaces()) << other;
+    EXPECT_EQ(same_surface(h.surface(0), g.surface(0)), 1) << other;
+  }
+}
+
+TEST(CsgParserErrors, EllipticCone) {
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 2,0,0; 1; 0.5);\ntlo a;\n"),
+            "t.geo:2:11: error: ellipticcone: the axis vectors are zero or parallel");
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 0,1,0; 0; 0.5);\ntlo a;\n"),
+            "t.geo:2:11: error: ellipticcone: height h must be positive");
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 0,1,0; 1; -1);\ntlo a;\n"),
+            "t.geo:2:11: error: ellipticcone: ratio r must not be negative");
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 0,1,0; 1);\ntlo a;\n"),
+            "t.geo:2:11: error: wrong number of arguments for ellipticcone: expected "
+            "(a; vl; vs; h; r), a, vl, vs 3 numbers each, got 3; 3; 3; 1");
+}
