@@ -55,6 +55,8 @@ double finite(double v, const mg::csg::location& l) {
 %token PLUS "+" MINUS "-" STAR "*" SLASH "/"
 %token <std::string> NAME "name" PRIMITIVE "primitive" FLAG "flag"
 %token <double> NUMBER "number"
+// After "primitive": syntax errors list them as primitives, in its place.
+%token TRANSLATE "translate" ROTATE "rotate" MULTITRANSLATE "multitranslate" MULTIROTATE "multirotate"
 
 %nterm <int> expr
 %nterm <double> num
@@ -95,6 +97,16 @@ expr:
 | "(" expr ")"     { $$ = $2; }
 | NAME             { $$ = drv.ref($1, @1); }
 | PRIMITIVE "(" arggroups ")" { $$ = drv.primitive($1, std::move($3), @1); }
+// Copies of a solid (Netgen's forms): the groups before the solid are
+// fixed in number, so a name after the last ";" is always a solid.
+| "translate" "(" numlist ";" expr ")" { $$ = drv.transform("translate", {$3}, $5, @1); }
+| "rotate" "(" numlist ";" numlist ";" expr ")" { $$ = drv.transform("rotate", {$3, $5}, $7, @1); }
+| "multitranslate" "(" numlist ";" numlist ";" expr ")" {
+    $$ = drv.transform("multitranslate", {$3, $5}, $7, @1);
+  }
+| "multirotate" "(" numlist ";" numlist ";" numlist ";" expr ")" {
+    $$ = drv.transform("multirotate", {$3, $5, $7}, $9, @1);
+  }
 ;
 
 arggroups:

@@ -26,10 +26,12 @@ struct Flags {
 };
 
 // One node of a solid expression; children are indices into Ast::exprs.
+// Transform: name is translate, rotate, multitranslate or multirotate, args
+// its number groups, a the solid it moves.
 struct Expr {
-  enum class Kind { Primitive, Ref, And, Or, Not };
+  enum class Kind { Primitive, Ref, And, Or, Not, Transform };
   Kind kind = Kind::Ref;
-  std::string name;                       // primitive keyword or solid name
+  std::string name;                       // primitive or transformation keyword, or solid name
   std::vector<std::vector<double>> args;  // ';'-separated groups of numbers
   int a = -1, b = -1;
   SourceLoc loc;

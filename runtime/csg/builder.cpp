@@ -10,6 +10,7 @@
 #include "csg/bounding_box.h"
 #include "csg/driver.h"
 #include "csg/keywords.h"
+#include "csg/motion.h"
 #include "csg/parse.h"
 
 namespace mg::csg {
@@ -19,20 +20,23 @@ namespace {
 struct Signature {
   std::vector<int> groups;  // numbers per ';'-group
   const char* text;
+  // What each group is, for moving the primitive: P a point, V a vector
+  // (direction or axis), S a scalar (orthobrick is moved as six planes).
+  const char* roles;
 };
 
 const std::map<std::string, Signature>& signatures() {
   static const std::map<std::string, Signature> s = {
-      {"plane", {{3, 3}, "(px, py, pz; nx, ny, nz)"}},
-      {"plain", {{3, 3}, "(px, py, pz; nx, ny, nz)"}},
-      {"sphere", {{3, 1}, "(cx, cy, cz; r)"}},
-      {"cylinder", {{3, 3, 1}, "(ax, ay, az; bx, by, bz; r)"}},
-      {"cone", {{3, 1, 3, 1}, "(ax, ay, az; ra; bx, by, bz; rb)"}},
-      {"orthobrick", {{3, 3}, "(x1, y1, z1; x2, y2, z2)"}},
-      {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each"}},
-      {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each"}},
-      {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)"}},
-      {"ellipticcone", {{3, 3, 3, 1, 1}, "(a; vl; vs; h; r), a, vl, vs 3 numbers each"}},
+      {"plane", {{3, 3}, "(px, py, pz; nx, ny, nz)", "PV"}},
+      {"plain", {{3, 3}, "(px, py, pz; nx, ny, nz)", "PV"}},
+      {"sphere", {{3, 1}, "(cx, cy, cz; r)", "PS"}},
+      {"cylinder", {{3, 3, 1}, "(ax, ay, az; bx, by, bz; r)", "PPS"}},
+      {"cone", {{3, 1, 3, 1}, "(ax, ay, az; ra; bx, by, bz; rb)", "PSPS"}},
+      {"orthobrick", {{3, 3}, "(x1, y1, z1; x2, y2, z2)", "PP"}},
+      {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each", "PVVV"}},
+      {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each", "PVV"}},
+      {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)", "PVSS"}},
+      {"ellipticcone", {{3, 3, 3, 1, 1}, "(a; vl; vs; h; r), a, vl, vs 3 numbers each", "PVVSS"}},
   };
   return s;
 }
@@ -103,8 +107,11 @@ class Builder {
       case Expr::Kind::Ref: {
         auto it = names_.find(e.name);
         if (it == names_.end()) fail(e.loc, undefined(e.name));
-        return g_.solids[it->second].node;
+        if (motion_.identity) return g_.solids[it->second].node;
+        return moved_solid(it->second);
       }
+      case Expr::Kind::Transform:
+        return transform(e);
       case Expr::Kind::And:
       case Expr::Kind::Or: {
         int a = expr(e.a), b = expr(e.b);
@@ -116,6 +123,80 @@ class Builder {
         return primitive(e);
     }
     return -1;
+  }
+
+  // A named solid under the current motion: built again from its
+  // expression (once per solid and motion), its -bc given to the copies'
+  // surfaces that have none, as to its own.
+  int moved_solid(int solid) {
+    const auto key = std::make_pair(solid, motion_.key());
+    auto it = moved_.find(key);
+    if (it != moved_.end()) return it->second;
+    const int node = expr(ast_.solids[solid].expr);
+    if (const auto& bc = ast_.solids[solid].flags.bc)
+      for (int s : g_.surfaces_of(node))
+        if (g_.surface_bc[s] < 0) g_.surface_bc[s] = *bc;
+    moved_.emplace(key, node);
+    return node;
+  }
+
+  // translate, rotate: the solid under one more motion; multitranslate
+  // (v; n; s): s + k v for k = 0..n, united; multirotate (c; angles; n; s):
+  // R^k s for k = 0..n-1, R the rotation of rotate (c; angles; s). These
+  // copy counts are Netgen 6.2's (measured).
+  int transform(const Expr& e) {
+    auto v = [&](int k) { return Vec3(e.args[k][0], e.args[k][1], e.args[k][2]); };
+    const Motion outer = motion_;
+    std::vector<Motion> copies;
+    if (e.name == "translate") {
+      copies.push_back(Motion::translation(v(0)));
+    } else if (e.name == "rotate") {
+      copies.push_back(Motion::rotation(v(0), e.args[1][0], e.args[1][1], e.args[1][2]));
+    } else if (e.name == "multitranslate") {
+      const int n = static_cast<int>(e.args[1][0]);
+      for (int k = 0; k <= n; ++k) copies.push_back(k ? Motion::translation(k * v(0)) : Motion());
+    } else {
+      const int n = static_cast<int>(e.args[2][0]);
+      if (n < 1) fail(e.loc, "multirotate: the number of copies n must be at least 1");
+      const Motion r = Motion::rotation(v(0), e.args[1][0], e.args[1][1], e.args[1][2]);
+      Motion m;
+      for (int k = 0; k < n; ++k, m = r.after(m)) copies.push_back(m);
+    }
+    std::vector<int> nodes;
+    const size_t before = g_.nodes.size();
+    for (const Motion& m : copies) {
+      motion_ = outer.after(m);
+      nodes.push_back(expr(e.a));
+      // Copies of copies multiply: a bound on what a file may ask for,
+      // refused early when the first copy's size shows it will be passed.
+      const size_t first = g_.nodes.size() - before;
+      if (g_.nodes.size() > kMaxNodes || (nodes.size() == 1 && first * copies.size() > kMaxNodes))
+        fail(e.loc, e.name + ": the copies make more than " + std::to_string(kMaxNodes) + " solid nodes");
+    }
+    motion_ = outer;
+    // United pairwise, so the tree grows by log2 of the copies, not by
+    // their number (the walks over it are recursive; see Driver::kMaxDepth).
+    while (nodes.size() > 1) {
+      std::vector<int> next;
+      for (size_t k = 0; k + 1 < nodes.size(); k += 2)
+        next.push_back(g_.add_node(Node::op(Node::Kind::Or, nodes[k], nodes[k + 1])));
+      if (nodes.size() % 2) next.push_back(nodes.back());
+      nodes.swap(next);
+    }
+    return nodes[0];
+  }
+
+  // The groups of a primitive under the current motion.
+  std::vector<std::vector<double>> moved_args(const std::vector<std::vector<double>>& args,
+                                              const char* roles) const {
+    std::vector<std::vector<double>> out = args;
+    for (size_t k = 0; k < args.size(); ++k) {
+      if (roles[k] == 'S') continue;
+      const Vec3 x(args[k][0], args[k][1], args[k][2]);
+      const Vec3 y = roles[k] == 'P' ? motion_.point(x) : motion_.vector(x);
+      out[k] = {y[0], y[1], y[2]};
+    }
+    return out;
   }
 
   int leaf(std::unique_ptr<Surface> s) {
@@ -135,17 +216,25 @@ class Builder {
       const auto& g = e0.args;
       reshaped.args = {g[0], {g[1][0], g[1][1], g[1][2]}, {g[1][3], g[1][4], g[1][5]}, {g[2][0]}, {g[2][1]}};
     }
-    const Expr& e = manual_form ? reshaped : e0;
-    const Signature& sig = signatures().at(e.name);
-    bool ok = e.args.size() == sig.groups.size();
-    for (size_t k = 0; ok && k < e.args.size(); ++k) ok = (int)e.args[k].size() == sig.groups[k];
+    const Expr& e1 = manual_form ? reshaped : e0;
+    const Signature& sig = signatures().at(e1.name);
+    bool ok = e1.args.size() == sig.groups.size();
+    for (size_t k = 0; ok && k < e1.args.size(); ++k) ok = (int)e1.args[k].size() == sig.groups[k];
     if (!ok) {
       std::string got;
-      for (size_t k = 0; k < e.args.size(); ++k)
-        got += (k ? "; " : "") + std::to_string(e.args[k].size());
-      fail(e.loc, "wrong number of arguments for " + e.name + ": expected " + sig.text +
-                      ", got " + got);
+      for (size_t k = 0; k < e1.args.size(); ++k)
+        got += (k ? "; " : "") + std::to_string(e1.args[k].size());
+      fail(e1.loc, "wrong number of arguments for " + e1.name + ": expected " + sig.text +
+                       ", got " + got);
     }
+    // Under a motion, the moved primitive (orthobrick: its planes below).
+    Expr moved;
+    const bool move = !motion_.identity && e1.name != "orthobrick";
+    if (move) {
+      moved = e1;
+      moved.args = moved_args(e1.args, sig.roles);
+    }
+    const Expr& e = move ? moved : e1;
     auto v = [&](int k) { return Vec3(e.args[k][0], e.args[k][1], e.args[k][2]); };
     auto s = [&](int k) { return e.args[k][0]; };
     for (const auto& grp : e.args)
@@ -207,7 +296,13 @@ class Builder {
       for (int k = 0; k < 3; ++k) {
         for (int side = 0; side < 2; ++side) {
           Vec3 nrm = (side ? 1.0 : -1.0) * Vec3::Unit(k);
-          int p = leaf(make_plane(side ? hi : lo, nrm));
+          Vec3 at = side ? hi : lo;
+          if (!motion_.identity) {
+            at = motion_.point(at);
+            nrm = motion_.vector(nrm);
+            g_.note_scale(at.cwiseAbs().maxCoeff());
+          }
+          int p = leaf(make_plane(at, nrm));
           node = node < 0 ? p : g_.add_node(Node::op(Node::Kind::And, node, p));
         }
       }
@@ -249,10 +344,14 @@ class Builder {
     fail(e.loc, "unknown primitive '" + n + "'");
   }
 
+  static constexpr size_t kMaxNodes = 500000;
+
   const Ast& ast_;
   std::string file_;
   Geometry g_;
   std::map<std::string, int> names_;
+  Motion motion_;  // applied to the primitives being built
+  std::map<std::pair<int, std::array<double, 12>>, int> moved_;  // (solid, motion) -> node
 };
 
 }  // namespace

@@ -16,6 +16,10 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   }
   if (w == "constant") return Parser::make_CONSTANT(loc);
   if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
+  if (w == "translate") return Parser::make_TRANSLATE(loc);
+  if (w == "rotate") return Parser::make_ROTATE(loc);
+  if (w == "multitranslate") return Parser::make_MULTITRANSLATE(loc);
+  if (w == "multirotate") return Parser::make_MULTIROTATE(loc);
   if (w == "algebraic3d") return Parser::make_ALGEBRAIC3D(loc);
   if (w == "solid") return Parser::make_SOLID(loc);
   if (w == "tlo") return Parser::make_TLO(loc);
@@ -105,10 +109,18 @@ void Driver::syntax_error(const class location& loc, Parser::symbol_kind_type la
         fail(loc, std::string(statement ? "unknown keyword `" : "unknown operator `") + last_.text + "`" + s);
     }
   }
+  // The transformations are listed as "primitive" (where one may stand,
+  // all may), so that the list stays short enough to print.
+  std::vector<std::string> names;
+  for (Parser::symbol_kind_type k : expected) {
+    const bool moves = k == K::S_TRANSLATE || k == K::S_ROTATE || k == K::S_MULTITRANSLATE ||
+                       k == K::S_MULTIROTATE;
+    std::string n = Parser::symbol_name(moves ? K::S_PRIMITIVE : k);
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
   std::string m = std::string("syntax error, unexpected ") + Parser::symbol_name(la);
-  if (expected.size() <= 4)
-    for (size_t i = 0; i < expected.size(); ++i)
-      m += std::string(i ? " or " : ", expecting ") + Parser::symbol_name(expected[i]);
+  if (names.size() <= 4)
+    for (size_t i = 0; i < names.size(); ++i) m += (i ? " or " : ", expecting ") + names[i];
   fail(loc, m);
 }
 
@@ -144,6 +156,36 @@ int Driver::primitive(const std::string& name, std::vector<std::vector<double>> 
   e.args = std::move(args);
   e.loc = loc_of(loc.begin);
   return added(ast.add(std::move(e)), 1, loc);
+}
+
+int Driver::transform(const std::string& name, std::vector<std::vector<double>> args, int solid,
+                      const class location& loc) {
+  // Argument counts here, so that the message names the form.
+  const bool rot = name == "rotate" || name == "multirotate";
+  const bool multi = name == "multitranslate" || name == "multirotate";
+  bool ok = args[0].size() == 3 && (!rot || args[1].size() == 3) &&
+            (!multi || args.back().size() == 1);
+  if (!ok) {
+    const char* form = name == "translate"        ? "(vx, vy, vz; solid)"
+                       : name == "rotate"         ? "(cx, cy, cz; alpha, beta, gamma; solid)"
+                       : name == "multitranslate" ? "(vx, vy, vz; n; solid)"
+                                                  : "(cx, cy, cz; alpha, beta, gamma; n; solid)";
+    fail(loc, "wrong number of arguments for " + name + ": expected " + form);
+  }
+  int levels = 1;  // the builder unites the copies pairwise
+  if (multi) {
+    const double n = args.back()[0];
+    if (n != std::floor(n) || n < 0 || n > 10000)
+      fail(loc, name + ": the number of copies n must be an integer from 0 to 10000");
+    for (double c = n + 1; c > 1; c = std::ceil(c / 2)) ++levels;
+  }
+  Expr e;
+  e.kind = Expr::Kind::Transform;
+  e.name = name;
+  e.args = std::move(args);
+  e.a = solid;
+  e.loc = loc_of(loc.begin);
+  return added(ast.add(std::move(e)), levels + depth_[solid], loc);
 }
 
 int Driver::added(int expr, int depth, const class location& loc) {

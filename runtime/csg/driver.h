@@ -28,6 +28,8 @@ class Driver {
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,
                 const class location& loc);
+  int transform(const std::string& name, std::vector<std::vector<double>> args, int solid,
+                const class location& loc);
   // value: nullptr for a flag without "=", else its single number.
   void apply_flag(Flags& f, const std::string& flag, const std::vector<double>* value,
                   const class location& loc) const;

@@ -76,3 +76,24 @@ TEST(Language, EllipticConeFrustum) {
   EXPECT_LE(m.volume, exact);
   EXPECT_GE(m.volume, exact * 0.99);
 }
+
+// rotate, translate, multitranslate: three disjoint turned unit cubes, one
+// tlo of three components; plane faces: the volume is exact. Netgen 6.2
+// puts the same mesh points at the same box corners (2.7929, -0.2071, 0),
+// (4.2071, 5.2071, 1); we check the volume and the component count.
+TEST(Language, TransformsThreeTurnedCubes) {
+  const Meshed m = mesh("transforms", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 100);
+  EXPECT_NEAR(m.volume, 3.0, 1e-9);
+}
+
+// multirotate: a six-armed star of three bars united; exact by
+// inclusion-exclusion, as Netgen 6.2's mesh of it (2.6752404736).
+TEST(Language, MultirotateStar) {
+  const Meshed m = mesh("multirotate", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 100);
+  const double exact = (6 - 3 * 0.25 / std::sin(M_PI / 3) + 2 * std::sqrt(3.0) * 0.0625) * 0.5;
+  EXPECT_NEAR(m.volume, exact, 1e-9);
+}

@@ -315,3 +315,98 @@ TEST(CsgParserErrors, EllipticCone) {
             "t.geo:2:11: error: wrong number of arguments for ellipticcone: expected "
             "(a; vl; vs; h; r), a, vl, vs 3 numbers each, got 3; 3; 3; 1");
 }
+
+namespace {
+// The centre of the tlo's box (a single moved sphere: its centre).
+Vec3 centre_of(const std::string& solid) {
+  Geometry g = parse_string(kHead + "solid s = " + solid + ";\ntlo s;\n", "t.geo");
+  return g.tlos[0].bbox.center();
+}
+}  // namespace
+
+TEST(CsgParser, TranslateAndRotateMoveASolid) {
+  const double h = M_PI / 2;
+  EXPECT_LT((centre_of("translate (3, -1, 2; sphere (1, 1, 1; 0.5))") - Vec3(4, 0, 3)).norm(), 1e-12);
+  // Netgen 6.2's rotate, measured on single spheres: each angle turns
+  // clockwise (alpha and gamma about z, beta about x), alpha first.
+  const std::string hs = std::to_string(h);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; 0, 0, " + hs + "; sphere (3, 0, 0; 1))") - Vec3(0, -3, 0)).norm(), 1e-5);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; " + hs + ", 0, 0; sphere (0, 3, 0; 1))") - Vec3(3, 0, 0)).norm(), 1e-5);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; 0, " + hs + ", 0; sphere (0, 3, 0; 1))") - Vec3(0, 0, -3)).norm(), 1e-5);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; " + hs + ", " + hs + ", 0; sphere (3, 0, 0; 1))") - Vec3(0, 0, 3)).norm(), 1e-5);
+  // A general one about another centre; Netgen 6.2's mesh of it has its
+  // box centre at (4.1232, -1.1741, 1.1829) (h 0.1).
+  const Vec3 c = centre_of("rotate (1, -1, 0.5; 0.3, 0.5, 0.7; sphere (3, 1, 2; 0.5))");
+  EXPECT_LT((c - Vec3(4.12275738, -1.17586727, 1.18370829)).norm(), 1e-7);
+  EXPECT_LT((c - Vec3(4.1232, -1.1741, 1.1829)).norm(), 3e-3);
+  // Transformations nest: the inner one first.
+  EXPECT_LT((centre_of("translate (0, 0, 1; rotate (0, 0, 0; 0, 0, " + hs + "; sphere (3, 0, 0; 1)))") -
+             Vec3(0, -3, 1)).norm(), 1e-5);
+}
+
+TEST(CsgParser, MultiTransformCopies) {
+  // multitranslate (v; n; s): n + 1 copies, s itself first.
+  Geometry g = parse_string(kHead + "solid s = multitranslate (2, 0, 0; 2; sphere (0, 0, 0; 0.5));\ntlo s;\n", "t.geo");
+  EXPECT_EQ(g.num_surfaces(), 3);
+  for (double x : {0.0, 2.0, 4.0}) EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(x, 0, 0)), Tri::Yes) << x;
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(6, 0, 0)), Tri::No);
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(1, 0, 0)), Tri::No);
+  // multirotate (c; angles; n; s): n copies, s itself first (Netgen 6.2:
+  // with n = 2, the sphere at (3, 0, 0) and its copy at (0, -3, 0)).
+  const std::string q = std::to_string(M_PI / 2);
+  Geometry r = parse_string(kHead + "solid s = multirotate (0, 0, 0; 0, 0, " + q +
+                                "; 2; sphere (3, 0, 0; 1));\ntlo s;\n", "t.geo");
+  EXPECT_EQ(r.num_surfaces(), 2);
+  EXPECT_EQ(r.inside(r.tlos[0].node, Vec3(3, 0, 0)), Tri::Yes);
+  EXPECT_EQ(r.inside(r.tlos[0].node, Vec3(0, -3, 0)), Tri::Yes);
+  EXPECT_EQ(r.inside(r.tlos[0].node, Vec3(-3, 0, 0)), Tri::No);
+  Geometry four = parse_string(kHead + "solid s = multirotate (0, 0, 0; 0, 0, " + q +
+                                   "; 4; sphere (3, 0, 0; 1));\ntlo s;\n", "t.geo");
+  EXPECT_EQ(four.num_surfaces(), 4);
+  EXPECT_NEAR(four.tlos[0].bbox.lo[0], -4, 1e-5);
+  EXPECT_NEAR(four.tlos[0].bbox.hi[1], 4, 1e-5);
+}
+
+TEST(CsgParser, MovedNamedSolidsAndFlags) {
+  // A named solid moved: rebuilt once per motion (the two references to b
+  // under one translate share it), its -bc carried to the copies; the
+  // unmoved b keeps its nodes.
+  Geometry g = parse_string(kHead +
+                                "solid b = orthobrick (0, 0, 0; 1, 1, 1) -bc=4;\n"
+                                "solid c = b or translate (5, 0, 0; b and b);\n"
+                                "tlo c;\n",
+                            "t.geo");
+  EXPECT_EQ(g.num_surfaces(), 8);  // the copy shares the planes y = 0, 1 and z = 0, 1
+  for (int s = 0; s < g.num_surfaces(); ++s) EXPECT_EQ(g.surface_bc[s], 4) << s;
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(5.5, 0.5, 0.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(0.5, 0.5, 0.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(3, 0.5, 0.5)), Tri::No);
+  // A turned brick is six general planes, bounded by the octree.
+  Geometry t = parse_string(kHead + "solid s = rotate (0, 0, 0; 0, 0, 0.5; orthobrick (-1, -1, -1; 1, 1, 1));\ntlo s;\n",
+                            "t.geo");
+  EXPECT_EQ(t.num_surfaces(), 6);
+  // The corner (0.95, 0.95) turned clockwise by 0.5 is in, turned
+  // counterclockwise it is not.
+  EXPECT_EQ(t.inside(t.tlos[0].node, Vec3(1.28, 0.37, 0)), Tri::Yes);
+  EXPECT_EQ(t.inside(t.tlos[0].node, Vec3(0.37, 1.28, 0)), Tri::No);
+  EXPECT_EQ(t.inside(t.tlos[0].node, Vec3(0.95, 0.95, 0)), Tri::No);
+}
+
+TEST(CsgParserErrors, Transformations) {
+  EXPECT_EQ(error_of(kHead + "solid a = translate (1, 0; sphere (0, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: wrong number of arguments for translate: expected (vx, vy, vz; solid)");
+  EXPECT_EQ(error_of(kHead + "solid a = rotate (0, 0, 0; 1; sphere (0, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: wrong number of arguments for rotate: expected "
+            "(cx, cy, cz; alpha, beta, gamma; solid)");
+  EXPECT_EQ(error_of(kHead + "solid a = multitranslate (1, 0, 0; 1.5; sphere (0, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: multitranslate: the number of copies n must be an integer from 0 to 10000");
+  EXPECT_EQ(error_of(kHead + "solid a = multirotate (0, 0, 0; 0, 0, 1; 0; sphere (3, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: multirotate: the number of copies n must be at least 1");
+  // The solid is the last argument; a name there is a solid, not a constant.
+  EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = translate (1, 0, 0; r);\ntlo a;\n"),
+            "t.geo:3:31: error: undefined solid 'r'");
+  // Copies of copies: 10001 x 10001 spheres are refused, not built.
+  EXPECT_EQ(error_of(kHead + "solid a = multitranslate (1, 0, 0; 10000; multitranslate (0, 1, 0; 10000; "
+                             "sphere (0, 0, 0; 0.1)));\ntlo a;\n"),
+            "t.geo:2:11: error: multitranslate: the copies make more than 500000 solid nodes");
+}
