@@ -48,7 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
-%token BOUNDINGBOX "boundingbox"
+%token BOUNDINGBOX "boundingbox" POINT "point"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
 %token SEMI ";" COMMA "," ASSIGN "="
@@ -88,6 +88,7 @@ statement:
   }
 | "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
 | "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }
+| "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
 ;
 
 expr:

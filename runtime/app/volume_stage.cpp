@@ -13,6 +13,7 @@
 #include "check/mesh_check.h"
 #include "check/quality.h"
 #include "csg/parse_error.h"
+#include "front3d/insert_point.h"
 #include "front3d/volume_mesher.h"
 #include "improve/volume_improve.h"
 #include "io/write_mesh.h"
@@ -229,10 +230,24 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   rss.mark("volume front");
   print_front_counters();
 
+  // The file's `point`s (strictly inside a tlo, csg/geometry.h) become
+  // vertices of the tet mesh, kept in place by the improvement.
+  std::vector<Index> user_points;
+  for (const csg::UserPoint& up : g.points) {
+    const front3d::InsertedPoint ip = front3d::insert_point(m, Vec3{up.p[0], up.p[1], up.p[2]});
+    if (!ip.ok) {
+      char at[128];
+      std::snprintf(at, sizeof at, "point (%g, %g, %g) is not in the mesh: ", up.p[0], up.p[1], up.p[2]);
+      return failed("volume: " + csg::format_error(g.file, up.loc, at + ip.error));
+    }
+    user_points.push_back(ip.index);
+  }
+
   if (o.optimize_steps > 0) {
     Progress imp("volume improve", o, "sweeps", &times);
     improve::VolumeImproveOptions io;
     io.sweeps = o.optimize_steps;
+    io.fixed_points = user_points;
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
     imp.done(is.sweeps);
     rss.mark("volume improve");

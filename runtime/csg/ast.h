@@ -56,11 +56,18 @@ struct BoundingBoxDecl {
   SourceLoc loc;  // of the keyword
 };
 
+// point (x, y, z);
+struct PointDecl {
+  std::array<double, 3> p{};
+  SourceLoc loc;  // of the keyword
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
   std::vector<TloDecl> tlos;
   std::optional<BoundingBoxDecl> bounding_box;
+  std::vector<PointDecl> points;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

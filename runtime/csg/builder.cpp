@@ -10,6 +10,7 @@
 #include "csg/bounding_box.h"
 #include "csg/driver.h"
 #include "csg/keywords.h"
+#include "csg/localize.h"
 #include "csg/motion.h"
 #include "csg/parse.h"
 
@@ -83,6 +84,7 @@ class Builder {
       }
       g_.tlos.push_back(tlo);
     }
+    for (const PointDecl& d : ast_.points) user_point(d);
     return std::move(g_);
   }
 
@@ -123,6 +125,29 @@ class Builder {
         return primitive(e);
     }
     return -1;
+  }
+
+  // A point must lie inside a tlo, at least 1e-6 of its box's diameter from
+  // its surfaces (a point on a face or edge would have to be a vertex of
+  // the surface mesh, which we do not do yet).
+  void user_point(const PointDecl& d) {
+    const Vec3 p(d.p[0], d.p[1], d.p[2]);
+    char at[128];
+    std::snprintf(at, sizeof at, "point (%g, %g, %g)", p[0], p[1], p[2]);
+    for (size_t t = 0; t < g_.tlos.size(); ++t) {
+      const TopLevelObject& tlo = g_.tlos[t];
+      if (g_.inside(tlo.node, p) == Tri::No) continue;
+      // Inside if the tree localized to a small box around p is certainly
+      // full (section 3.1.1); surfaces near p but off the tlo's boundary
+      // (a plane cut away by another part) do not count.
+      const double eps = 1e-6 * (tlo.bbox.diameter() + 1e-300);
+      if (!localize(g_, g_.nodes, tlo.node, Box::around(p, eps)).full())
+        fail(d.loc, std::string(at) + " lies on the boundary of tlo '" + tlo.name +
+                        "': only points inside a tlo are supported yet");
+      g_.points.push_back({p, static_cast<int>(t), d.loc});
+      return;
+    }
+    fail(d.loc, std::string(at) + " lies outside every tlo");
   }
 
   // A named solid under the current motion: built again from its

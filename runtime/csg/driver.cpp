@@ -16,6 +16,7 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   }
   if (w == "constant") return Parser::make_CONSTANT(loc);
   if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
+  if (w == "point") return Parser::make_POINT(loc);
   if (w == "translate") return Parser::make_TRANSLATE(loc);
   if (w == "rotate") return Parser::make_ROTATE(loc);
   if (w == "multitranslate") return Parser::make_MULTITRANSLATE(loc);
@@ -68,6 +69,11 @@ void Driver::bounding_box(std::vector<std::vector<double>> args, const class loc
   }
   b.loc = loc_of(loc.begin);
   ast.bounding_box = b;
+}
+
+void Driver::point(std::vector<std::vector<double>> args, const class location& loc) {
+  if (args.size() != 1 || args[0].size() != 3) fail(loc, "point needs (x, y, z)");
+  ast.points.push_back({{args[0][0], args[0][1], args[0][2]}, loc_of(loc.begin)});
 }
 
 void Driver::note_token(const Parser::symbol_type& t) {

@@ -24,6 +24,7 @@ class Driver {
   void define_constant(const std::string& name, double value, const class location& loc);
   double constant(const std::string& name, const class location& loc) const;
   void bounding_box(std::vector<std::vector<double>> args, const class location& loc);
+  void point(std::vector<std::vector<double>> args, const class location& loc);
   int binary(Expr::Kind kind, int a, int b, const class location& loc);
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,

@@ -40,6 +40,14 @@ struct NamedSolid {
   SourceLoc loc;
 };
 
+// A point the mesh must have as a vertex (the `point` statement); we read
+// points strictly inside a tlo (the volume stage inserts them).
+struct UserPoint {
+  Vec3 p = Vec3::Zero();
+  int tlo = -1;  // index into Geometry::tlos of the tlo holding it
+  SourceLoc loc;
+};
+
 struct TopLevelObject {
   std::string name;
   int solid = -1;  // index into Geometry::solids
@@ -95,6 +103,7 @@ class Geometry {
   // The file's boundingbox, if it has one: where a tlo that interval rules
   // do not bound is examined (csg/bounding_box.h).
   std::optional<Box> bounding_box;
+  std::vector<UserPoint> points;
 
  private:
   // Index of add_surface: quadric coefficients rounded to cells of

@@ -17,7 +17,7 @@ const Word kWords[] = {
     {"tlo", R::Statement, true},
     {"define", R::Statement, true},
     {"boundingbox", R::Statement, true},
-    {"point", R::Statement, false},
+    {"point", R::Statement, true},
     {"curve2d", R::Statement, false},
     {"curve3d", R::Statement, false},
     {"identify", R::Statement, false},

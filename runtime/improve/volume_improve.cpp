@@ -21,6 +21,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
           st.radius_ratio_min_before, st.pct_below_20_before);
   st.tets_before = m.num_tets();
   VolumeData d = volume_data(m);
+  for (Index p : o.fixed_points) d.fixed[size_t(p)] = 1;
   VolumeSmoothOptions so;
   so.functional = {o.shape_power, o.edge_weight};
   so.measure = o.measure;

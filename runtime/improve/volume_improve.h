@@ -16,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "improve/size_at.h"
 #include "improve/volume_smooth.h"
@@ -52,6 +53,8 @@ struct VolumeImproveOptions {
   // `sequence`).
   bool split = true;
   VolumeSplitOptions split_options;  // its measure is set from `measure`
+  // Interior points that must not move (the CSG `point` statement's).
+  std::vector<Index> fixed_points;
 };
 
 struct VolumeImproveStats {

@@ -9,6 +9,7 @@
 #include <regex>
 #include <string>
 
+#include "io/read_mesh.h"
 #include "run_mesher.h"
 
 using namespace mesher_test;
@@ -96,4 +97,33 @@ TEST(Language, MultirotateStar) {
   EXPECT_GT(m.tets, 100);
   const double exact = (6 - 3 * 0.25 / std::sin(M_PI / 3) + 2 * std::sqrt(3.0) * 0.0625) * 0.5;
   EXPECT_NEAR(m.volume, exact, 1e-9);
+}
+
+// point (x, y, z) inside a tlo: a vertex of the written mesh, used by tets
+// (not moved by the improvement); the cube's volume stays exact.
+TEST(Language, PointsAreMeshVertices) {
+  const Meshed m = mesh("point", "0.4");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 8.0, 1e-9);
+  const mg::Mesh vol = mg::io::read_mesh(tmp("point.vol").string());
+  for (const mg::Vec3 p : {mg::Vec3{0.123, 0.456, -0.321}, mg::Vec3{-0.5, 0.25, 0.75}}) {
+    mg::Index at = -1;
+    for (mg::Index i = 0; i < vol.num_points(); ++i)
+      if (vol.point(i) == p) at = i;
+    ASSERT_GE(at, 0) << p[0] << " " << p[1] << " " << p[2];
+    int tets = 0;
+    for (const mg::Tet& t : vol.tets())
+      for (mg::Index v : t.v) tets += v == at;
+    EXPECT_GE(tets, 4);
+  }
+}
+
+TEST(Language, PointOnTheBoundaryIsRefused) {
+  const fs::path geo = tmp("point_on_face.geo");
+  std::ofstream(geo) << "algebraic3d\nsolid c = orthobrick (0, 0, 0; 1, 1, 1);\npoint (0.5, 0.5, 1);\ntlo c;\n";
+  const Result r = mesher(geo.string() + " -h 0.5 -q -o " + tmp("x.vol").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, geo.string() +
+                       ":3:1: error: point (0.5, 0.5, 1) lies on the boundary of tlo 'c': only points inside a "
+                       "tlo are supported yet\n");
 }

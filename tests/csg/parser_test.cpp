@@ -410,3 +410,24 @@ TEST(CsgParserErrors, Transformations) {
                              "sphere (0, 0, 0; 0.1)));\ntlo a;\n"),
             "t.geo:2:11: error: multitranslate: the copies make more than 500000 solid nodes");
 }
+
+TEST(CsgParser, PointsInsideTlos) {
+  // Each point knows its tlo; a plane cut away by the union does not make
+  // a point near it a boundary point.
+  Geometry g = parse_string(kHead +
+                                "solid a = orthobrick (0, 0, 0; 1, 1, 1);\n"
+                                "solid b = orthobrick (1, 0, 0; 2, 1, 1) or orthobrick (1.5, 0, 0; 3, 1, 1);\n"
+                                "point (0.5, 0.5, 0.5);\npoint (1.5, 0.5, 0.5);\n"
+                                "tlo a; tlo b;\n",
+                            "t.geo");
+  ASSERT_EQ(g.points.size(), 2u);
+  EXPECT_EQ(g.points[0].tlo, 0);
+  EXPECT_EQ(g.points[1].tlo, 1);
+  EXPECT_EQ(g.points[1].p, Vec3(1.5, 0.5, 0.5));
+  EXPECT_EQ(g.points[1].loc.line, 5);
+  // On the interface of two tlos: a boundary point.
+  EXPECT_EQ(error_of(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1);\nsolid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
+                             "point (1, 0.5, 0.5);\ntlo a; tlo b;\n"),
+            "t.geo:4:1: error: point (1, 0.5, 0.5) lies on the boundary of tlo 'a': only points inside a tlo "
+            "are supported yet");
+}
