@@ -12,7 +12,7 @@
 %define api.token.constructor
 %define api.value.type variant
 %define parse.assert
-%define parse.error detailed
+%define parse.error custom
 %locations
 
 %code requires {
@@ -29,25 +29,39 @@ namespace mg::csg { class Driver; }
 #include "csg/driver.h"
 // The reentrant scanner of csg_lexer.l (prefix csg).
 mg::csg::Parser::symbol_type csglex(mg::csg::Driver& drv, void* scanner);
-#define yylex csglex
 namespace {
+// The driver remembers the last two tokens for its syntax-error messages
+// (a name before "(" is a mistyped primitive).
+mg::csg::Parser::symbol_type next_token(mg::csg::Driver& drv, void* scanner) {
+  mg::csg::Parser::symbol_type t = csglex(drv, scanner);
+  drv.note_token(t);
+  return t;
+}
 // Arithmetic in arguments must stay finite (1e300 * 1e300 is no size).
 double finite(double v, const mg::csg::location& l) {
   if (!std::isfinite(v)) throw mg::csg::Parser::syntax_error(l, "number out of range (the result is not finite)");
   return v;
 }
 }
+#define yylex next_token
 }
 
 %token END 0 "end of file"
-%token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo"
+%token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
+%token BOUNDINGBOX "boundingbox" POINT "point"
 %token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
 %token SEMI ";" COMMA "," ASSIGN "="
 %token PLUS "+" MINUS "-" STAR "*" SLASH "/"
 %token <std::string> NAME "name" PRIMITIVE "primitive" FLAG "flag"
+// The value of a string flag (-bcname=inlet, -material=steel): the driver
+// gives any word right after "-bcname =" or "-material =" this kind, so it
+// is never read as a constant (a num) nor as a keyword.
+%token <std::string> WORD "word"
 %token <double> NUMBER "number"
+// After "primitive": syntax errors list them as primitives, in its place.
+%token TRANSLATE "translate" ROTATE "rotate" MULTITRANSLATE "multitranslate" MULTIROTATE "multirotate"
 
 %nterm <int> expr
 %nterm <double> num
@@ -78,6 +92,9 @@ statement:
 | "tlo" NAME flags ";" {
     drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin)});
   }
+| "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
+| "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }
+| "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
 ;
 
 // Netgen's boundary conditions of the faces between a solid and a tlo.
@@ -97,6 +114,16 @@ expr:
 | "(" expr ")"     { $$ = $2; }
 | NAME             { $$ = drv.ref($1, @1); }
 | PRIMITIVE "(" arggroups ")" { $$ = drv.primitive($1, std::move($3), @1); }
+// Copies of a solid (Netgen's forms): the groups before the solid are
+// fixed in number, so a name after the last ";" is always a solid.
+| "translate" "(" numlist ";" expr ")" { $$ = drv.transform("translate", {$3}, $5, @1); }
+| "rotate" "(" numlist ";" numlist ";" expr ")" { $$ = drv.transform("rotate", {$3, $5}, $7, @1); }
+| "multitranslate" "(" numlist ";" numlist ";" expr ")" {
+    $$ = drv.transform("multitranslate", {$3, $5}, $7, @1);
+  }
+| "multirotate" "(" numlist ";" numlist ";" numlist ";" expr ")" {
+    $$ = drv.transform("multirotate", {$3, $5, $7}, $9, @1);
+  }
 ;
 
 arggroups:
@@ -109,9 +136,10 @@ numlist:
 | numlist "," num { $$ = std::move($1); $$.push_back($3); }
 ;
 
-// Simple arithmetic in arguments: + - * / and unary minus.
+// Simple arithmetic in arguments: + - * / and unary minus, and constants.
 num:
   NUMBER                 { $$ = $1; }
+| NAME                   { $$ = drv.constant($1, @1); }
 | "(" num ")"            { $$ = $2; }
 | "-" num %prec UMINUS   { $$ = -$2; }
 | "+" num %prec UMINUS   { $$ = $2; }
@@ -135,17 +163,23 @@ flags:
 | flags FLAG "=" "[" numlist "]" {
     $$ = std::move($1); drv.apply_flag_vector($$, $2, $5, @2);
   }
-| flags FLAG "=" word {
+| flags FLAG "=" WORD {
     $$ = std::move($1); drv.apply_flag_string($$, $2, $4, @2);
   }
 ;
 
-// A name as a flag value (-bcname=inlet): an identifier, also one that is
-// a primitive's keyword (-bcname=cylinder).
+// A name as the value of boundaryconditionname: an identifier, also one
+// that is a primitive's keyword (cylinder).
 word: NAME { $$ = $1; } | PRIMITIVE { $$ = $1; };
 
 %%
 
 void mg::csg::Parser::error(const location_type& l, const std::string& m) {
   drv.fail(l, m);
+}
+
+void mg::csg::Parser::report_syntax_error(const context& ctx) const {
+  std::vector<symbol_kind_type> expected(symbol_kind::YYNTOKENS);
+  expected.resize(ctx.expected_tokens(expected.data(), static_cast<int>(expected.size())));
+  drv.syntax_error(ctx.location(), ctx.token(), expected);
 }

@@ -15,6 +15,7 @@
 #include "check/quality.h"
 #include "curve/csg_curving.h"
 #include "csg/parse_error.h"
+#include "front3d/insert_point.h"
 #include "front3d/volume_mesher.h"
 #include "improve/volume_improve.h"
 #include "io/write_mesh.h"
@@ -234,6 +235,19 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   rss.mark("volume front");
   print_front_counters();
 
+  // The file's `point`s (strictly inside a tlo, csg/geometry.h) become
+  // vertices of the tet mesh, kept in place by the improvement.
+  std::vector<Index> user_points;
+  for (const csg::UserPoint& up : g.points) {
+    const front3d::InsertedPoint ip = front3d::insert_point(m, Vec3{up.p[0], up.p[1], up.p[2]});
+    if (!ip.ok) {
+      char at[128];
+      std::snprintf(at, sizeof at, "point (%g, %g, %g) is not in the mesh: ", up.p[0], up.p[1], up.p[2]);
+      return failed("volume: " + csg::format_error(g.file, up.loc, at + ip.error));
+    }
+    user_points.push_back(ip.index);
+  }
+
   if (o.optimize_steps > 0) {
     Progress imp("volume improve", o, "sweeps", &times);
     improve::VolumeImproveOptions io;
@@ -242,6 +256,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     // tets there are): the mesh depends on the count, never on --threads.
     io.regions = o.regions > 0 ? o.regions : m.num_tets() >= 150000 ? 2 : 1;
     io.threads = o.threads;
+    io.fixed_points = user_points;
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
     imp.done(is.sweeps);
     rss.mark("volume improve");

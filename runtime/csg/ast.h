@@ -30,10 +30,12 @@ struct Flags {
 };
 
 // One node of a solid expression; children are indices into Ast::exprs.
+// Transform: name is translate, rotate, multitranslate or multirotate, args
+// its number groups, a the solid it moves.
 struct Expr {
-  enum class Kind { Primitive, Ref, And, Or, Not };
+  enum class Kind { Primitive, Ref, And, Or, Not, Transform };
   Kind kind = Kind::Ref;
-  std::string name;                       // primitive keyword or solid name
+  std::string name;                       // primitive or transformation keyword, or solid name
   std::vector<std::vector<double>> args;  // ';'-separated groups of numbers
   int a = -1, b = -1;
   SourceLoc loc;
@@ -62,11 +64,25 @@ struct BcStatement {
   SourceLoc loc, solid_loc, tlo_loc;
 };
 
+// boundingbox (x1, y1, z1; x2, y2, z2);
+struct BoundingBoxDecl {
+  std::array<double, 3> lo{}, hi{};
+  SourceLoc loc;  // of the keyword
+};
+
+// point (x, y, z);
+struct PointDecl {
+  std::array<double, 3> p{};
+  SourceLoc loc;  // of the keyword
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
   std::vector<TloDecl> tlos;
   std::vector<BcStatement> bc_statements;
+  std::optional<BoundingBoxDecl> bounding_box;
+  std::vector<PointDecl> points;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

@@ -9,6 +9,9 @@
 
 #include "csg/bounding_box.h"
 #include "csg/driver.h"
+#include "csg/keywords.h"
+#include "csg/localize.h"
+#include "csg/motion.h"
 #include "csg/parse.h"
 
 namespace mg::csg {
@@ -18,19 +21,23 @@ namespace {
 struct Signature {
   std::vector<int> groups;  // numbers per ';'-group
   const char* text;
+  // What each group is, for moving the primitive: P a point, V a vector
+  // (direction or axis), S a scalar (orthobrick is moved as six planes).
+  const char* roles;
 };
 
 const std::map<std::string, Signature>& signatures() {
   static const std::map<std::string, Signature> s = {
-      {"plane", {{3, 3}, "(px, py, pz; nx, ny, nz)"}},
-      {"plain", {{3, 3}, "(px, py, pz; nx, ny, nz)"}},
-      {"sphere", {{3, 1}, "(cx, cy, cz; r)"}},
-      {"cylinder", {{3, 3, 1}, "(ax, ay, az; bx, by, bz; r)"}},
-      {"cone", {{3, 1, 3, 1}, "(ax, ay, az; ra; bx, by, bz; rb)"}},
-      {"orthobrick", {{3, 3}, "(x1, y1, z1; x2, y2, z2)"}},
-      {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each"}},
-      {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each"}},
-      {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)"}},
+      {"plane", {{3, 3}, "(px, py, pz; nx, ny, nz)", "PV"}},
+      {"plain", {{3, 3}, "(px, py, pz; nx, ny, nz)", "PV"}},
+      {"sphere", {{3, 1}, "(cx, cy, cz; r)", "PS"}},
+      {"cylinder", {{3, 3, 1}, "(ax, ay, az; bx, by, bz; r)", "PPS"}},
+      {"cone", {{3, 1, 3, 1}, "(ax, ay, az; ra; bx, by, bz; rb)", "PSPS"}},
+      {"orthobrick", {{3, 3}, "(x1, y1, z1; x2, y2, z2)", "PP"}},
+      {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each", "PVVV"}},
+      {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each", "PVV"}},
+      {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)", "PVSS"}},
+      {"ellipticcone", {{3, 3, 3, 1, 1}, "(a; vl; vs; h; r), a, vl, vs 3 numbers each", "PVVSS"}},
   };
   return s;
 }
@@ -63,9 +70,13 @@ class Builder {
       g_.solids.push_back({d.name, node, d.flags, d.loc});
     }
     if (ast_.tlos.empty()) fail(ast_.end, "no tlo: the file defines no top-level object");
+    if (ast_.bounding_box) {
+      const BoundingBoxDecl& b = *ast_.bounding_box;
+      g_.bounding_box = Box(Vec3(b.lo[0], b.lo[1], b.lo[2]), Vec3(b.hi[0], b.hi[1], b.hi[2]));
+    }
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
-      if (it == names_.end()) fail(t.loc, "undefined solid '" + t.name + "'");
+      if (it == names_.end()) fail(t.loc, undefined(t.name));
       if (t.flags.bcname)
         fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
                                      " = ...', not on the tlo");
@@ -75,8 +86,13 @@ class Builder {
       tlo.node = g_.solids[it->second].node;
       tlo.flags = t.flags;
       tlo.loc = t.loc;
-      if (!solid_bounding_box(g_, tlo.node, &tlo.bbox))
-        fail(t.loc, "tlo '" + t.name + "' is unbounded (not contained in a finite box)");
+      if (!solid_bounding_box(g_, tlo.node, &tlo.bbox, g_.bounding_box ? &*g_.bounding_box : nullptr)) {
+        if (!g_.bounding_box)
+          fail(t.loc, "tlo '" + t.name + "' is unbounded (not contained in a finite box)");
+        const SourceLoc b = ast_.bounding_box->loc;
+        fail(t.loc, "tlo '" + t.name + "' is unbounded or reaches outside the boundingbox (at " +
+                        std::to_string(b.line) + ":" + std::to_string(b.col) + ")");
+      }
       g_.tlos.push_back(tlo);
     }
     for (const BcStatement& b : ast_.bc_statements) {
@@ -92,6 +108,7 @@ class Builder {
       c.loc = b.loc;
       g_.bc_changes.push_back(std::move(c));
     }
+    for (const PointDecl& d : ast_.points) user_point(d);
     return std::move(g_);
   }
 
@@ -100,14 +117,27 @@ class Builder {
     throw ParseError(format_error(file_, loc, msg));
   }
 
+  // "undefined solid 'x'", with the closest defined solid (a typo) or
+  // else the closest primitive (written without its arguments).
+  std::string undefined(const std::string& name) const {
+    std::vector<std::string> defined;
+    for (const auto& [n, i] : names_) defined.push_back(n);
+    std::string c = closest_word(name, defined);
+    if (c.empty()) c = closest_word(name, words_of(Word::Role::Solid));
+    return "undefined solid '" + name + "'" + (c.empty() ? "" : "; did you mean '" + c + "'?");
+  }
+
   int expr(int i) {
     const Expr& e = ast_.exprs[i];
     switch (e.kind) {
       case Expr::Kind::Ref: {
         auto it = names_.find(e.name);
-        if (it == names_.end()) fail(e.loc, "undefined solid '" + e.name + "'");
-        return g_.solids[it->second].node;
+        if (it == names_.end()) fail(e.loc, undefined(e.name));
+        if (motion_.identity) return g_.solids[it->second].node;
+        return moved_solid(it->second);
       }
+      case Expr::Kind::Transform:
+        return transform(e);
       case Expr::Kind::And:
       case Expr::Kind::Or: {
         int a = expr(e.a), b = expr(e.b);
@@ -121,23 +151,139 @@ class Builder {
     return -1;
   }
 
+  // A point must lie inside a tlo, at least 1e-6 of its box's diameter from
+  // its surfaces (a point on a face or edge would have to be a vertex of
+  // the surface mesh, which we do not do yet).
+  void user_point(const PointDecl& d) {
+    const Vec3 p(d.p[0], d.p[1], d.p[2]);
+    char at[128];
+    std::snprintf(at, sizeof at, "point (%g, %g, %g)", p[0], p[1], p[2]);
+    for (size_t t = 0; t < g_.tlos.size(); ++t) {
+      const TopLevelObject& tlo = g_.tlos[t];
+      if (g_.inside(tlo.node, p) == Tri::No) continue;
+      // Inside if the tree localized to a small box around p is certainly
+      // full (section 3.1.1); surfaces near p but off the tlo's boundary
+      // (a plane cut away by another part) do not count.
+      const double eps = 1e-6 * (tlo.bbox.diameter() + 1e-300);
+      if (!localize(g_, g_.nodes, tlo.node, Box::around(p, eps)).full())
+        fail(d.loc, std::string(at) + " lies on the boundary of tlo '" + tlo.name +
+                        "': only points inside a tlo are supported yet");
+      g_.points.push_back({p, static_cast<int>(t), d.loc});
+      return;
+    }
+    fail(d.loc, std::string(at) + " lies outside every tlo");
+  }
+
+  // A named solid under the current motion: built again from its
+  // expression (once per solid and motion), its -bc given to the copies'
+  // surfaces that have none, as to its own.
+  int moved_solid(int solid) {
+    const auto key = std::make_pair(solid, motion_.key());
+    auto it = moved_.find(key);
+    if (it != moved_.end()) return it->second;
+    const int node = expr(ast_.solids[solid].expr);
+    if (const auto& bc = ast_.solids[solid].flags.bc)
+      for (int s : g_.surfaces_of(node))
+        if (g_.surface_bc[s] < 0) g_.surface_bc[s] = *bc;
+    moved_.emplace(key, node);
+    return node;
+  }
+
+  // translate, rotate: the solid under one more motion; multitranslate
+  // (v; n; s): s + k v for k = 0..n, united; multirotate (c; angles; n; s):
+  // R^k s for k = 0..n-1, R the rotation of rotate (c; angles; s). These
+  // copy counts are Netgen 6.2's (measured).
+  int transform(const Expr& e) {
+    auto v = [&](int k) { return Vec3(e.args[k][0], e.args[k][1], e.args[k][2]); };
+    const Motion outer = motion_;
+    std::vector<Motion> copies;
+    if (e.name == "translate") {
+      copies.push_back(Motion::translation(v(0)));
+    } else if (e.name == "rotate") {
+      copies.push_back(Motion::rotation(v(0), e.args[1][0], e.args[1][1], e.args[1][2]));
+    } else if (e.name == "multitranslate") {
+      const int n = static_cast<int>(e.args[1][0]);
+      for (int k = 0; k <= n; ++k) copies.push_back(k ? Motion::translation(k * v(0)) : Motion());
+    } else {
+      const int n = static_cast<int>(e.args[2][0]);
+      if (n < 1) fail(e.loc, "multirotate: the number of copies n must be at least 1");
+      const Motion r = Motion::rotation(v(0), e.args[1][0], e.args[1][1], e.args[1][2]);
+      Motion m;
+      for (int k = 0; k < n; ++k, m = r.after(m)) copies.push_back(m);
+    }
+    std::vector<int> nodes;
+    const size_t before = g_.nodes.size();
+    for (const Motion& m : copies) {
+      motion_ = outer.after(m);
+      nodes.push_back(expr(e.a));
+      // Copies of copies multiply: a bound on what a file may ask for,
+      // refused early when the first copy's size shows it will be passed.
+      const size_t first = g_.nodes.size() - before;
+      if (g_.nodes.size() > kMaxNodes || (nodes.size() == 1 && first * copies.size() > kMaxNodes))
+        fail(e.loc, e.name + ": the copies make more than " + std::to_string(kMaxNodes) + " solid nodes");
+    }
+    motion_ = outer;
+    // United pairwise, so the tree grows by log2 of the copies, not by
+    // their number (the walks over it are recursive; see Driver::kMaxDepth).
+    while (nodes.size() > 1) {
+      std::vector<int> next;
+      for (size_t k = 0; k + 1 < nodes.size(); k += 2)
+        next.push_back(g_.add_node(Node::op(Node::Kind::Or, nodes[k], nodes[k + 1])));
+      if (nodes.size() % 2) next.push_back(nodes.back());
+      nodes.swap(next);
+    }
+    return nodes[0];
+  }
+
+  // The groups of a primitive under the current motion.
+  std::vector<std::vector<double>> moved_args(const std::vector<std::vector<double>>& args,
+                                              const char* roles) const {
+    std::vector<std::vector<double>> out = args;
+    for (size_t k = 0; k < args.size(); ++k) {
+      if (roles[k] == 'S') continue;
+      const Vec3 x(args[k][0], args[k][1], args[k][2]);
+      const Vec3 y = roles[k] == 'P' ? motion_.point(x) : motion_.vector(x);
+      out[k] = {y[0], y[1], y[2]};
+    }
+    return out;
+  }
+
   int leaf(std::unique_ptr<Surface> s) {
     bool flipped = false;
     int idx = g_.add_surface(std::move(s), &flipped);
     return g_.add_node(Node::primitive(idx, flipped));
   }
 
-  int primitive(const Expr& e) {
-    const Signature& sig = signatures().at(e.name);
-    bool ok = e.args.size() == sig.groups.size();
-    for (size_t k = 0; ok && k < e.args.size(); ++k) ok = (int)e.args[k].size() == sig.groups[k];
+  int primitive(const Expr& e0) {
+    // ellipticcone (a; vl, vs; h, r), as Netgen's manual writes it, is
+    // read as Netgen 6.2's (a; vl; vs; h; r).
+    Expr reshaped;
+    const bool manual_form = e0.name == "ellipticcone" && e0.args.size() == 3 &&
+                             e0.args[1].size() == 6 && e0.args[2].size() == 2;
+    if (manual_form) {
+      reshaped = e0;
+      const auto& g = e0.args;
+      reshaped.args = {g[0], {g[1][0], g[1][1], g[1][2]}, {g[1][3], g[1][4], g[1][5]}, {g[2][0]}, {g[2][1]}};
+    }
+    const Expr& e1 = manual_form ? reshaped : e0;
+    const Signature& sig = signatures().at(e1.name);
+    bool ok = e1.args.size() == sig.groups.size();
+    for (size_t k = 0; ok && k < e1.args.size(); ++k) ok = (int)e1.args[k].size() == sig.groups[k];
     if (!ok) {
       std::string got;
-      for (size_t k = 0; k < e.args.size(); ++k)
-        got += (k ? "; " : "") + std::to_string(e.args[k].size());
-      fail(e.loc, "wrong number of arguments for " + e.name + ": expected " + sig.text +
-                      ", got " + got);
+      for (size_t k = 0; k < e1.args.size(); ++k)
+        got += (k ? "; " : "") + std::to_string(e1.args[k].size());
+      fail(e1.loc, "wrong number of arguments for " + e1.name + ": expected " + sig.text +
+                       ", got " + got);
     }
+    // Under a motion, the moved primitive (orthobrick: its planes below).
+    Expr moved;
+    const bool move = !motion_.identity && e1.name != "orthobrick";
+    if (move) {
+      moved = e1;
+      moved.args = moved_args(e1.args, sig.roles);
+    }
+    const Expr& e = move ? moved : e1;
     auto v = [&](int k) { return Vec3(e.args[k][0], e.args[k][1], e.args[k][2]); };
     auto s = [&](int k) { return e.args[k][0]; };
     for (const auto& grp : e.args)
@@ -199,7 +345,13 @@ class Builder {
       for (int k = 0; k < 3; ++k) {
         for (int side = 0; side < 2; ++side) {
           Vec3 nrm = (side ? 1.0 : -1.0) * Vec3::Unit(k);
-          int p = leaf(make_plane(side ? hi : lo, nrm));
+          Vec3 at = side ? hi : lo;
+          if (!motion_.identity) {
+            at = motion_.point(at);
+            nrm = motion_.vector(nrm);
+            g_.note_scale(at.cwiseAbs().maxCoeff());
+          }
+          int p = leaf(make_plane(at, nrm));
           node = node < 0 ? p : g_.add_node(Node::op(Node::Kind::And, node, p));
         }
       }
@@ -216,6 +368,20 @@ class Builder {
       if (ell) return leaf(make_ellipsoid(v(0), v(1), v(2), v(3)));
       return leaf(make_elliptic_cylinder(v(0), v(1), v(2)));
     }
+    if (n == "ellipticcone") {
+      // Netgen takes vl as the longer axis and the cone's axis along
+      // vl x vs: the order of vl and vs does not matter (measured on
+      // Netgen 6.2: swapping them gives the same cone).
+      Vec3 vl = v(1), vs = v(2);
+      if (vs.norm() > vl.norm()) std::swap(vl, vs);
+      if (!(vl.cross(vs).norm() > 1e-12 * vl.norm() * vs.norm()))
+        fail(e.loc, "ellipticcone: the axis vectors are zero or parallel");
+      resolvable(vs.norm(), "axis");
+      if (!(s(3) > 0)) fail(e.loc, "ellipticcone: height h must be positive");
+      if (!(s(4) >= 0)) fail(e.loc, "ellipticcone: ratio r must not be negative");
+      resolvable(s(3), "height");
+      return leaf(make_elliptic_cone(v(0), vl, vs, s(3), s(4)));
+    }
     if (n == "torus") {
       if (v(1).norm() == 0) fail(e.loc, "torus: zero axis vector");
       positive(s(2), "major radius");
@@ -227,10 +393,14 @@ class Builder {
     fail(e.loc, "unknown primitive '" + n + "'");
   }
 
+  static constexpr size_t kMaxNodes = 500000;
+
   const Ast& ast_;
   std::string file_;
   Geometry g_;
   std::map<std::string, int> names_;
+  Motion motion_;  // applied to the primitives being built
+  std::map<std::pair<int, std::array<double, 12>>, int> moved_;  // (solid, motion) -> node
 };
 
 }  // namespace

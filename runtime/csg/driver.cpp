@@ -2,20 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
+#include "csg/keywords.h"
 #include "csg/parse_error.h"
 
 namespace mg::csg {
 
-namespace {
-const std::unordered_set<std::string> kPrimitives = {
-    "plane", "plain", "sphere", "cylinder", "cone", "orthobrick",
-    "ellipsoid", "ellipticcylinder", "torus"};
-}
-
-Parser::symbol_type Driver::word(const char* text, const class location& loc) const {
+Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   std::string w(text);
+  if (last_.kind == Parser::symbol_kind::S_ASSIGN && before_last_.kind == Parser::symbol_kind::S_FLAG &&
+      (before_last_.text == "-bcname" || before_last_.text == "-material"))
+    return Parser::make_WORD(w, loc);
+  if (w == "define") {
+    in_define = true;
+    return Parser::make_DEFINE(loc);
+  }
+  if (w == "constant") return Parser::make_CONSTANT(loc);
+  if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
+  if (w == "point") return Parser::make_POINT(loc);
+  if (w == "translate") return Parser::make_TRANSLATE(loc);
+  if (w == "rotate") return Parser::make_ROTATE(loc);
+  if (w == "multitranslate") return Parser::make_MULTITRANSLATE(loc);
+  if (w == "multirotate") return Parser::make_MULTIROTATE(loc);
   if (w == "algebraic3d") return Parser::make_ALGEBRAIC3D(loc);
   if (w == "solid") return Parser::make_SOLID(loc);
   if (w == "tlo") return Parser::make_TLO(loc);
@@ -24,8 +32,109 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) co
   if (w == "not") return Parser::make_NOT(loc);
   if (w == "boundarycondition") return Parser::make_BOUNDARYCONDITION(loc);
   if (w == "boundaryconditionname") return Parser::make_BOUNDARYCONDITIONNAME(loc);
-  if (kPrimitives.count(w)) return Parser::make_PRIMITIVE(w, loc);
-  return Parser::make_NAME(w, loc);
+  const Word* k = find_word(w);
+  if (!k) return Parser::make_NAME(w, loc);
+  // Netgen reserves its words, so a file of its language never uses one
+  // as a name: an unsupported word is that construct, named at once.
+  if (!k->supported) throw Parser::syntax_error(loc, "`" + w + "` is not supported yet");
+  if (k->role == Word::Role::Solid) return Parser::make_PRIMITIVE(w, loc);
+  return Parser::make_NAME(w, loc);  // not reached: every other word is handled above
+}
+
+void Driver::define_constant(const std::string& name, double value, const class location& loc) {
+  auto [it, fresh] = constants_.try_emplace(name, Constant{value, loc_of(loc.begin)});
+  if (!fresh)
+    fail(loc, "redefinition of constant `" + name + "` (first defined at " +
+                  std::to_string(it->second.loc.line) + ":" + std::to_string(it->second.loc.col) + ")");
+}
+
+double Driver::constant(const std::string& name, const class location& loc) const {
+  auto it = constants_.find(name);
+  if (it != constants_.end()) return it->second.value;
+  std::vector<std::string> names;
+  for (const auto& [n, c] : constants_) names.push_back(n);
+  std::sort(names.begin(), names.end());  // a fixed order for ties
+  std::string c = closest_word(name, names);
+  fail(loc, "undefined constant `" + name + "`" + (c.empty() ? "" : "; did you mean `" + c + "`?"));
+}
+
+void Driver::bounding_box(std::vector<std::vector<double>> args, const class location& loc) {
+  if (ast.bounding_box) {
+    const SourceLoc f = ast.bounding_box->loc;
+    fail(loc, "second boundingbox (the first is at " + std::to_string(f.line) + ":" +
+                  std::to_string(f.col) + ")");
+  }
+  if (args.size() != 2 || args[0].size() != 3 || args[1].size() != 3)
+    fail(loc, "boundingbox needs (x1, y1, z1; x2, y2, z2)");
+  BoundingBoxDecl b;
+  for (int k = 0; k < 3; ++k) {
+    b.lo[k] = args[0][k];
+    b.hi[k] = args[1][k];
+    if (!(b.lo[k] < b.hi[k])) fail(loc, "boundingbox: needs x1 < x2, y1 < y2 and z1 < z2");
+  }
+  b.loc = loc_of(loc.begin);
+  ast.bounding_box = b;
+}
+
+void Driver::point(std::vector<std::vector<double>> args, const class location& loc) {
+  if (args.size() != 1 || args[0].size() != 3) fail(loc, "point needs (x, y, z)");
+  ast.points.push_back({{args[0][0], args[0][1], args[0][2]}, loc_of(loc.begin)});
+}
+
+void Driver::note_token(const Parser::symbol_type& t) {
+  before_before_last_kind_ = before_last_.kind;
+  before_last_ = std::move(last_);
+  last_.kind = t.kind();
+  last_.text = t.kind() == Parser::symbol_kind::S_NAME || t.kind() == Parser::symbol_kind::S_FLAG
+                   ? t.value.as<std::string>()
+                   : std::string();
+  last_.loc = t.location;
+}
+
+void Driver::syntax_error(const class location& loc, Parser::symbol_kind_type la,
+                          const std::vector<Parser::symbol_kind_type>& expected) const {
+  using K = Parser::symbol_kind;
+  auto expects = [&](Parser::symbol_kind_type k) {
+    return std::find(expected.begin(), expected.end(), k) != expected.end();
+  };
+  auto suggest = [&](const std::string& w, Word::Role role) {
+    std::string c = closest_word(w, words_of(role));
+    return c.empty() ? c : "; did you mean `" + c + "`?";
+  };
+  // Bison's list of expected tokens is not used to tell these cases apart:
+  // its default reductions (LALR) may have left the state that knew.
+  // A name before "(" where a solid starts: a primitive we do not know
+  // ("(" never follows a name in the language).
+  const auto k2 = before_before_last_kind_;
+  if (la == K::S_LPAREN && before_last_.kind == K::S_NAME &&
+      (k2 == K::S_ASSIGN || k2 == K::S_AND || k2 == K::S_OR || k2 == K::S_NOT ||
+       k2 == K::S_LPAREN || k2 == K::S_SEMI))
+    fail(before_last_.loc, "unknown primitive `" + before_last_.text + "`" +
+                               suggest(before_last_.text, Word::Role::Solid));
+  if (la == K::S_NAME && last_.kind == K::S_NAME) {
+    const auto k1 = before_last_.kind;
+    // A name where a statement starts, or after an operand (an operator).
+    const bool statement = (k1 == K::S_SEMI || k1 == K::S_ALGEBRAIC3D || k1 == K::S_YYEMPTY) &&
+                           !expects(K::S_NUMBER);
+    if (statement || k1 == K::S_NAME || k1 == K::S_RPAREN) {
+      std::string s = suggest(last_.text, statement ? Word::Role::Statement : Word::Role::Operator);
+      if (!s.empty())
+        fail(loc, std::string(statement ? "unknown keyword `" : "unknown operator `") + last_.text + "`" + s);
+    }
+  }
+  // The transformations are listed as "primitive" (where one may stand,
+  // all may), so that the list stays short enough to print.
+  std::vector<std::string> names;
+  for (Parser::symbol_kind_type k : expected) {
+    const bool moves = k == K::S_TRANSLATE || k == K::S_ROTATE || k == K::S_MULTITRANSLATE ||
+                       k == K::S_MULTIROTATE;
+    std::string n = Parser::symbol_name(moves ? K::S_PRIMITIVE : k);
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
+  std::string m = std::string("syntax error, unexpected ") + Parser::symbol_name(la);
+  if (names.size() <= 4)
+    for (size_t i = 0; i < names.size(); ++i) m += (i ? " or " : ", expecting ") + names[i];
+  fail(loc, m);
 }
 
 int Driver::binary(Expr::Kind kind, int a, int b, const class location& loc) {
@@ -60,6 +169,36 @@ int Driver::primitive(const std::string& name, std::vector<std::vector<double>> 
   e.args = std::move(args);
   e.loc = loc_of(loc.begin);
   return added(ast.add(std::move(e)), 1, loc);
+}
+
+int Driver::transform(const std::string& name, std::vector<std::vector<double>> args, int solid,
+                      const class location& loc) {
+  // Argument counts here, so that the message names the form.
+  const bool rot = name == "rotate" || name == "multirotate";
+  const bool multi = name == "multitranslate" || name == "multirotate";
+  bool ok = args[0].size() == 3 && (!rot || args[1].size() == 3) &&
+            (!multi || args.back().size() == 1);
+  if (!ok) {
+    const char* form = name == "translate"        ? "(vx, vy, vz; solid)"
+                       : name == "rotate"         ? "(cx, cy, cz; alpha, beta, gamma; solid)"
+                       : name == "multitranslate" ? "(vx, vy, vz; n; solid)"
+                                                  : "(cx, cy, cz; alpha, beta, gamma; n; solid)";
+    fail(loc, "wrong number of arguments for " + name + ": expected " + form);
+  }
+  int levels = 1;  // the builder unites the copies pairwise
+  if (multi) {
+    const double n = args.back()[0];
+    if (n != std::floor(n) || n < 0 || n > 10000)
+      fail(loc, name + ": the number of copies n must be an integer from 0 to 10000");
+    for (double c = n + 1; c > 1; c = std::ceil(c / 2)) ++levels;
+  }
+  Expr e;
+  e.kind = Expr::Kind::Transform;
+  e.name = name;
+  e.args = std::move(args);
+  e.a = solid;
+  e.loc = loc_of(loc.begin);
+  return added(ast.add(std::move(e)), levels + depth_[solid], loc);
 }
 
 int Driver::added(int expr, int depth, const class location& loc) {

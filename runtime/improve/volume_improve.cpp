@@ -104,6 +104,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
           st.radius_ratio_min_before, st.pct_below_20_before);
   st.tets_before = m.num_tets();
   VolumeData d = volume_data(m);
+  for (Index p : o.fixed_points) d.fixed[size_t(p)] = 1;  // the CSG `point`s stay where they are
   const VolumeFunctionalOptions fo = smooth_options(o).functional;
   st.functional_before = total_functional(d, node_sizes(d, h), fo);
   if (o.regions > 1)

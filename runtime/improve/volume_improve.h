@@ -16,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "improve/size_at.h"
 #include "improve/volume_smooth.h"
@@ -58,6 +59,8 @@ struct VolumeImproveOptions {
   // `threads`; 1 improves the whole mesh at once.
   int regions = 1;
   int threads = 1;
+  // Interior points that must not move (the CSG `point` statement's).
+  std::vector<Index> fixed_points;
 };
 
 struct VolumeImproveStats {

@@ -277,3 +277,225 @@ TEST(CsgParserErrors, MissingFile) {
     EXPECT_STREQ(e.what(), "/nonexistent/x.geo:1:1: error: cannot open file");
   }
 }
+
+TEST(CsgParser, Constants) {
+  // In arguments, with arithmetic, unary and binary minus with and without
+  // spaces ("-r" inside parentheses is minus r, not a flag), in flags, and
+  // defined from earlier constants.
+  Geometry g = parse_string(kHead +
+                                "define constant r = 0.5;\n"
+                                "define constant d = 2*r+1;\n"
+                                "define constant m = d-r;\n"      // 1.5
+                                "define constant n = -r;\n"       // -0.5
+                                "solid s = sphere(-r, d-r, n; m-r/2) -maxh=r/2;\n"
+                                "tlo s -col=[r, 0, 1-r];\n",
+                            "t.geo");
+  const Box& b = g.tlos[0].bbox;
+  EXPECT_NEAR(b.lo[0], -0.5 - 1.25, 1e-12);
+  EXPECT_NEAR(b.hi[1], 1.5 + 1.25, 1e-12);
+  EXPECT_NEAR(b.hi[2], -0.5 + 1.25, 1e-12);
+  EXPECT_DOUBLE_EQ(*g.solids[0].flags.maxh, 0.25);
+  EXPECT_DOUBLE_EQ((*g.tlos[0].flags.col)[2], 0.5);
+  // Flags are still flags after a solid's parentheses.
+  Geometry h = parse_string(kHead + "define constant r = 2;\nsolid s = (sphere(0,0,0;r)) -maxh=r;\ntlo s;\n",
+                            "t.geo");
+  EXPECT_DOUBLE_EQ(*h.solids[0].flags.maxh, 2);
+}
+
+TEST(CsgParserErrors, Constants) {
+  EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = sphere(0,0,0;q);\ntlo a;\n"),
+            "t.geo:3:24: error: undefined constant `q`");
+  EXPECT_EQ(error_of(kHead + "define constant r = 1/0;\n"), "t.geo:2:22: error: division by zero");
+  EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = sphere(0,0,0;1) -maxh=rr;\ntlo a;\n"),
+            "t.geo:3:33: error: undefined constant `rr`; did you mean `r`?");
+}
+
+TEST(CsgParser, BoundingBoxIsWhereUnboundedLookingSolidsAreExamined) {
+  // The turned prism of examples/csg/language/boundingbox.geo: interval
+  // rules leave x and y open, so the box comes from an octree of the
+  // boundingbox (cells of 4/64) instead of the cube of half-size 11.
+  const std::string prism =
+      "solid c = plane(1,0,0;1,1,0) and plane(-1,0,0;-1,-1,0) and plane(0,1,0;-1,1,0) and "
+      "plane(0,-1,0;1,-1,0) and plane(0,0,0.5;0,0,1) and plane(0,0,-0.5;0,0,-1);\ntlo c;\n";
+  Geometry with = parse_string(kHead + "boundingbox (-2, -2, -1; 2, 2, 1);\n" + prism, "t.geo");
+  Geometry without = parse_string(kHead + prism, "t.geo");
+  ASSERT_TRUE(with.bounding_box.has_value());
+  EXPECT_FALSE(without.bounding_box.has_value());
+  EXPECT_EQ(with.bounding_box->hi, Vec3(2, 2, 1));
+  const Box& b = with.tlos[0].bbox;
+  const Box& w = without.tlos[0].bbox;
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LE(b.lo[k], -1);  // the prism's corners are at +-1
+    EXPECT_GE(b.hi[k], 1);
+    EXPECT_LE(b.hi[k], 1 + 4.0 / 64 + 1e-12);
+    EXPECT_GE(b.lo[k], -1 - 4.0 / 64 - 1e-12);
+    EXPECT_GT(w.hi[k], b.hi[k]);
+  }
+  // A solid that interval rules bound does not need the box.
+  Geometry s = parse_string(kHead + "boundingbox (-2, -2, -2; 2, 2, 2);\n"
+                                    "solid a = sphere(0,0,0;1);\ntlo a;\n", "t.geo");
+  EXPECT_NEAR(s.tlos[0].bbox.hi[0], 1, 1e-12);
+}
+
+TEST(CsgParserErrors, BoundingBox) {
+  // The prism reaches the faces of a box that is too small.
+  EXPECT_EQ(error_of(kHead + "boundingbox (-0.5, -0.5, -1; 0.5, 0.5, 1);\n"
+                     "solid c = plane(1,0,0;1,1,0) and plane(-1,0,0;-1,-1,0) and plane(0,1,0;-1,1,0) and "
+                     "plane(0,-1,0;1,-1,0) and plane(0,0,0.5;0,0,1) and plane(0,0,-0.5;0,0,-1);\ntlo c;\n"),
+            "t.geo:4:5: error: tlo 'c' is unbounded or reaches outside the boundingbox (at 2:1)");
+  EXPECT_EQ(error_of(kHead + "boundingbox (-1, -1, -1; 1, 1, 1);\nsolid a = cylinder(0,0,0;0,0,1;1);\ntlo a;\n"),
+            "t.geo:4:5: error: tlo 'a' is unbounded or reaches outside the boundingbox (at 2:1)");
+}
+
+TEST(CsgParser, EllipticCone) {
+  auto cone = [](const std::string& args) {
+    return parse_string(kHead + "solid s = ellipticcone (" + args +
+                            ") and plane(0,0,0;0,0,-1) and plane(0,0,3;0,0,1);\ntlo s;\n",
+                        "t.geo");
+  };
+  Geometry g = cone("0, 0, 0; 2, 0, 0; 0, 1, 0; 3; 0.5");
+  const int root = g.tlos[0].node;
+  // Semi-axes 2 and 1 at z = 0, 1 and 0.5 at z = 3, 1.5 and 0.75 at z = 1.5.
+  EXPECT_EQ(g.inside(root, Vec3(1.99, 0, 0.001)), Tri::Yes);
+  EXPECT_EQ(g.inside(root, Vec3(0, 1.01, 0.001)), Tri::No);
+  EXPECT_EQ(g.inside(root, Vec3(0.99, 0, 2.999)), Tri::Yes);
+  EXPECT_EQ(g.inside(root, Vec3(1.01, 0, 2.999)), Tri::No);
+  EXPECT_EQ(g.inside(root, Vec3(0, 0.74, 1.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(root, Vec3(0, 0.76, 1.5)), Tri::No);
+  EXPECT_NEAR(g.surface(0).value(Vec3(1.5, 0, 1.5)), 0, 1e-14);
+  // vl and vs swapped, and the manual's form (a; vl, vs; h, r): the same
+  // surface (Netgen 6.2 makes the same cone of both orders).
+  for (const char* other : {"0, 0, 0; 0, 1, 0; 2, 0, 0; 3; 0.5", "0, 0, 0; 2, 0, 0, 0, 1, 0; 3, 0.5"}) {
+    Geometry h = cone(other);
+    ASSERT_EQ(h.num_surfaces(), g.num_surfaces()) << other;
+    EXPECT_EQ(same_surface(h.surface(0), g.surface(0)), 1) << other;
+  }
+}
+
+TEST(CsgParserErrors, EllipticCone) {
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 2,0,0; 1; 0.5);\ntlo a;\n"),
+            "t.geo:2:11: error: ellipticcone: the axis vectors are zero or parallel");
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 0,1,0; 0; 0.5);\ntlo a;\n"),
+            "t.geo:2:11: error: ellipticcone: height h must be positive");
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 0,1,0; 1; -1);\ntlo a;\n"),
+            "t.geo:2:11: error: ellipticcone: ratio r must not be negative");
+  EXPECT_EQ(error_of(kHead + "solid a = ellipticcone(0,0,0; 1,0,0; 0,1,0; 1);\ntlo a;\n"),
+            "t.geo:2:11: error: wrong number of arguments for ellipticcone: expected "
+            "(a; vl; vs; h; r), a, vl, vs 3 numbers each, got 3; 3; 3; 1");
+}
+
+namespace {
+// The centre of the tlo's box (a single moved sphere: its centre).
+Vec3 centre_of(const std::string& solid) {
+  Geometry g = parse_string(kHead + "solid s = " + solid + ";\ntlo s;\n", "t.geo");
+  return g.tlos[0].bbox.center();
+}
+}  // namespace
+
+TEST(CsgParser, TranslateAndRotateMoveASolid) {
+  const double h = M_PI / 2;
+  EXPECT_LT((centre_of("translate (3, -1, 2; sphere (1, 1, 1; 0.5))") - Vec3(4, 0, 3)).norm(), 1e-12);
+  // Netgen 6.2's rotate, measured on single spheres: each angle turns
+  // clockwise (alpha and gamma about z, beta about x), alpha first.
+  const std::string hs = std::to_string(h);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; 0, 0, " + hs + "; sphere (3, 0, 0; 1))") - Vec3(0, -3, 0)).norm(), 1e-5);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; " + hs + ", 0, 0; sphere (0, 3, 0; 1))") - Vec3(3, 0, 0)).norm(), 1e-5);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; 0, " + hs + ", 0; sphere (0, 3, 0; 1))") - Vec3(0, 0, -3)).norm(), 1e-5);
+  EXPECT_LT((centre_of("rotate (0, 0, 0; " + hs + ", " + hs + ", 0; sphere (3, 0, 0; 1))") - Vec3(0, 0, 3)).norm(), 1e-5);
+  // A general one about another centre; Netgen 6.2's mesh of it has its
+  // box centre at (4.1232, -1.1741, 1.1829) (h 0.1).
+  const Vec3 c = centre_of("rotate (1, -1, 0.5; 0.3, 0.5, 0.7; sphere (3, 1, 2; 0.5))");
+  EXPECT_LT((c - Vec3(4.12275738, -1.17586727, 1.18370829)).norm(), 1e-7);
+  EXPECT_LT((c - Vec3(4.1232, -1.1741, 1.1829)).norm(), 3e-3);
+  // Transformations nest: the inner one first.
+  EXPECT_LT((centre_of("translate (0, 0, 1; rotate (0, 0, 0; 0, 0, " + hs + "; sphere (3, 0, 0; 1)))") -
+             Vec3(0, -3, 1)).norm(), 1e-5);
+}
+
+TEST(CsgParser, MultiTransformCopies) {
+  // multitranslate (v; n; s): n + 1 copies, s itself first.
+  Geometry g = parse_string(kHead + "solid s = multitranslate (2, 0, 0; 2; sphere (0, 0, 0; 0.5));\ntlo s;\n", "t.geo");
+  EXPECT_EQ(g.num_surfaces(), 3);
+  for (double x : {0.0, 2.0, 4.0}) EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(x, 0, 0)), Tri::Yes) << x;
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(6, 0, 0)), Tri::No);
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(1, 0, 0)), Tri::No);
+  // multirotate (c; angles; n; s): n copies, s itself first (Netgen 6.2:
+  // with n = 2, the sphere at (3, 0, 0) and its copy at (0, -3, 0)).
+  const std::string q = std::to_string(M_PI / 2);
+  Geometry r = parse_string(kHead + "solid s = multirotate (0, 0, 0; 0, 0, " + q +
+                                "; 2; sphere (3, 0, 0; 1));\ntlo s;\n", "t.geo");
+  EXPECT_EQ(r.num_surfaces(), 2);
+  EXPECT_EQ(r.inside(r.tlos[0].node, Vec3(3, 0, 0)), Tri::Yes);
+  EXPECT_EQ(r.inside(r.tlos[0].node, Vec3(0, -3, 0)), Tri::Yes);
+  EXPECT_EQ(r.inside(r.tlos[0].node, Vec3(-3, 0, 0)), Tri::No);
+  Geometry four = parse_string(kHead + "solid s = multirotate (0, 0, 0; 0, 0, " + q +
+                                   "; 4; sphere (3, 0, 0; 1));\ntlo s;\n", "t.geo");
+  EXPECT_EQ(four.num_surfaces(), 4);
+  EXPECT_NEAR(four.tlos[0].bbox.lo[0], -4, 1e-5);
+  EXPECT_NEAR(four.tlos[0].bbox.hi[1], 4, 1e-5);
+}
+
+TEST(CsgParser, MovedNamedSolidsAndFlags) {
+  // A named solid moved: rebuilt once per motion (the two references to b
+  // under one translate share it), its -bc carried to the copies; the
+  // unmoved b keeps its nodes.
+  Geometry g = parse_string(kHead +
+                                "solid b = orthobrick (0, 0, 0; 1, 1, 1) -bc=4;\n"
+                                "solid c = b or translate (5, 0, 0; b and b);\n"
+                                "tlo c;\n",
+                            "t.geo");
+  EXPECT_EQ(g.num_surfaces(), 8);  // the copy shares the planes y = 0, 1 and z = 0, 1
+  for (int s = 0; s < g.num_surfaces(); ++s) EXPECT_EQ(g.surface_bc[s], 4) << s;
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(5.5, 0.5, 0.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(0.5, 0.5, 0.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(3, 0.5, 0.5)), Tri::No);
+  // A turned brick is six general planes, bounded by the octree.
+  Geometry t = parse_string(kHead + "solid s = rotate (0, 0, 0; 0, 0, 0.5; orthobrick (-1, -1, -1; 1, 1, 1));\ntlo s;\n",
+                            "t.geo");
+  EXPECT_EQ(t.num_surfaces(), 6);
+  // The corner (0.95, 0.95) turned clockwise by 0.5 is in, turned
+  // counterclockwise it is not.
+  EXPECT_EQ(t.inside(t.tlos[0].node, Vec3(1.28, 0.37, 0)), Tri::Yes);
+  EXPECT_EQ(t.inside(t.tlos[0].node, Vec3(0.37, 1.28, 0)), Tri::No);
+  EXPECT_EQ(t.inside(t.tlos[0].node, Vec3(0.95, 0.95, 0)), Tri::No);
+}
+
+TEST(CsgParserErrors, Transformations) {
+  EXPECT_EQ(error_of(kHead + "solid a = translate (1, 0; sphere (0, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: wrong number of arguments for translate: expected (vx, vy, vz; solid)");
+  EXPECT_EQ(error_of(kHead + "solid a = rotate (0, 0, 0; 1; sphere (0, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: wrong number of arguments for rotate: expected "
+            "(cx, cy, cz; alpha, beta, gamma; solid)");
+  EXPECT_EQ(error_of(kHead + "solid a = multitranslate (1, 0, 0; 1.5; sphere (0, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: multitranslate: the number of copies n must be an integer from 0 to 10000");
+  EXPECT_EQ(error_of(kHead + "solid a = multirotate (0, 0, 0; 0, 0, 1; 0; sphere (3, 0, 0; 1));\ntlo a;\n"),
+            "t.geo:2:11: error: multirotate: the number of copies n must be at least 1");
+  // The solid is the last argument; a name there is a solid, not a constant.
+  EXPECT_EQ(error_of(kHead + "define constant r = 1;\nsolid a = translate (1, 0, 0; r);\ntlo a;\n"),
+            "t.geo:3:31: error: undefined solid 'r'");
+  // Copies of copies: 10001 x 10001 spheres are refused, not built.
+  EXPECT_EQ(error_of(kHead + "solid a = multitranslate (1, 0, 0; 10000; multitranslate (0, 1, 0; 10000; "
+                             "sphere (0, 0, 0; 0.1)));\ntlo a;\n"),
+            "t.geo:2:11: error: multitranslate: the copies make more than 500000 solid nodes");
+}
+
+TEST(CsgParser, PointsInsideTlos) {
+  // Each point knows its tlo; a plane cut away by the union does not make
+  // a point near it a boundary point.
+  Geometry g = parse_string(kHead +
+                                "solid a = orthobrick (0, 0, 0; 1, 1, 1);\n"
+                                "solid b = orthobrick (1, 0, 0; 2, 1, 1) or orthobrick (1.5, 0, 0; 3, 1, 1);\n"
+                                "point (0.5, 0.5, 0.5);\npoint (1.5, 0.5, 0.5);\n"
+                                "tlo a; tlo b;\n",
+                            "t.geo");
+  ASSERT_EQ(g.points.size(), 2u);
+  EXPECT_EQ(g.points[0].tlo, 0);
+  EXPECT_EQ(g.points[1].tlo, 1);
+  EXPECT_EQ(g.points[1].p, Vec3(1.5, 0.5, 0.5));
+  EXPECT_EQ(g.points[1].loc.line, 5);
+  // On the interface of two tlos: a boundary point.
+  EXPECT_EQ(error_of(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1);\nsolid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
+                             "point (1, 0.5, 0.5);\ntlo a; tlo b;\n"),
+            "t.geo:4:1: error: point (1, 0.5, 0.5) lies on the boundary of tlo 'a': only points inside a tlo "
+            "are supported yet");
+}
