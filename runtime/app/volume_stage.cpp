@@ -184,7 +184,8 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                  "{\"steps\": " + n(st.steps) + ", \"applied\": " + n(st.applied) +
                      ", \"class_raises\": " + n(st.class_raises) + ", \"highest_class\": " + n(st.highest_class) +
                      ", \"repairs\": " + n(st.repairs) + ", \"removed_tets\": " + n(st.removed_tets) +
-                     ", \"cavity_fills\": " + n(st.cavity_fills) + ", \"max_front\": " + n(st.max_front) +
+                     ", \"cavity_fills\": " + n(st.cavity_fills) + ", \"flat_tets\": " + n(st.flat_tets) +
+                     ", \"parked\": " + n(st.parked) + ", \"max_front\": " + n(st.max_front) +
                      ", \"matches\": " + n(st.step.matches) + ", \"gathered_faces\": " + n(st.step.gathered) +
                      ", \"zone_rejects\": " + n(st.step.zone_rejects) + ", \"real_rejects\": " + n(st.step.real_rejects) +
                      ", \"quality_rejects\": " + n(st.step.quality_rejects) +
@@ -209,6 +210,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                  st.cavity_fills, st.max_front, st.step.zone_rejects, st.step.real_rejects, st.step.quality_rejects,
                  st.step.cached_rejects, st.tets > 0 ? static_cast<double>(st.steps) / static_cast<double>(st.tets) : 0.0,
                  st.step.blocked_retries);
+    if (st.flat_tets > 0 || st.parked > 0)
+      std::fprintf(stderr, "volume front: %lld flat tets past every rule, fill and repair; %lld faces parked\n",
+                   st.flat_tets, st.parked);
     std::fprintf(stderr, "volume front per class (steps/applied):");
     for (int c = 0; c < std::min(st.highest_class, front3d::kCountedClasses); ++c)
       std::fprintf(stderr, " %d: %lld/%lld", c + 1, st.steps_in_class[c], st.applied_in_class[c]);

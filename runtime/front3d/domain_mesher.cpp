@@ -36,6 +36,7 @@ std::string fmt(const Vec3& p) {
 
 void DomainMesher::add_tet(const std::array<Index, 4>& t) {
   const int id = static_cast<int>(tets_.size());
+  ++made_;
   tets_.push_back(t);
   tet_alive_.push_back(1);
   if (static_cast<Index>(first_.size()) < work_.num_points()) {
@@ -250,6 +251,26 @@ int DomainMesher::fill_component(int face, size_t max_faces, double min_quality)
   return add_star(apex, faces);
 }
 
+int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long steps, std::string& error,
+                            const Vec3& where) {
+  if (!(opt_.flat_floor > 0)) return 0;
+  for (double floor = opt_.flat_floor; floor >= lowest * 0.999; floor *= 0.1) {
+    Candidate cand;
+    if (!step_.run_flat(f, h, cls, floor, cand, stats_.step)) continue;
+    if (!apply(cand)) {
+      error = "domain " + std::to_string(domain_) + ": inconsistent front update at " + fmt(where);
+      return -1;
+    }
+    ++stats_.flat_tets;
+    if (trace_on())
+      std::fprintf(stderr, "flat tet step %lld at %s floor %g q %g front %d\n", steps, fmt(where).c_str(), floor,
+                   cand.min_quality, front_.size());
+    if (front_.face(f).alive) front_.requeue(f, cls);
+    return 1;
+  }
+  return 0;
+}
+
 bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long faces0 = front_.size();
   std::vector<std::array<Index, 3>> alive;
@@ -261,10 +282,36 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       opt_.max_repairs >= 0 ? opt_.max_repairs
                             : 20 + std::max<long long>(faces0 / 4, static_cast<long long>(expected / 4));
   long long repairs = 0;
+  // Faces on which everything failed (rules, fills, repairs at their limit,
+  // flat tets) wait here while the rest of the front moves: a neighbour's
+  // tet may free them. Once the queue is empty they go back into the widest
+  // class if a tet was made since they last did; else the front is stuck.
+  struct Parked {
+    int f;
+    std::array<Index, 3> v;
+  };
+  std::vector<Parked> parked;
+  long long made_at_unpark = -1;
+  std::string stuck_error;
+  Vec3 stuck_where{0, 0, 0};
 
   for (long long steps = 0;; ++steps) {
     stats_.max_front = std::max(stats_.max_front, front_.size());
-    const int f = front_.pop();
+    int f = front_.pop();
+    if (f < 0 && !parked.empty()) {
+      const bool moved = made_ != made_at_unpark;
+      made_at_unpark = made_;
+      for (const Parked& p : parked)
+        if (front_.face(p.f).alive && front_.face(p.f).v == p.v && moved) front_.requeue(p.f, opt_.max_class);
+      parked.clear();
+      if (!moved) {
+        dump_front();
+        error = stuck_error;
+        where = stuck_where;
+        return false;
+      }
+      f = front_.pop();
+    }
     if (f < 0) break;
     if (steps >= max_steps) {
       dump_front();
@@ -344,6 +391,13 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     }
     const auto& v = front_.face(f).v;
     const double hw = h_(where);
+    {
+      // Before tets are removed: where a face is stuck because every good
+      // tet leaves a thin wall or gap, a flat one across it is the answer.
+      const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
+      if (flat < 0) return false;
+      if (flat > 0) continue;
+    }
     const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
                                           std::llround(std::floor(where[1] / hw)),
                                           std::llround(std::floor(where[2] / hw))};
@@ -356,14 +410,21 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         return false;
       }
       if (last > 0) continue;
-      dump_front();
+      const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
+      if (flat < 0) return false;
+      if (flat > 0) continue;
       std::ostringstream s;
       s << "domain " << domain_ << ": the front is stuck at the face with corners "
         << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
         << fmt(work_.point(v[2])) << " (no rule applies in class " << cls << " after "
         << repairs << " local repairs; " << front_.size() << " front faces left)";
-      error = s.str();
-      return false;
+      if (parked.empty()) {
+        stuck_error = s.str();
+        stuck_where = where;
+      }
+      ++stats_.parked;
+      parked.push_back({f, v});
+      continue;
     }
     ++repairs;
     ++stats_.repairs;
@@ -441,6 +502,8 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.repairs += d.repairs;
   to.removed_tets += d.removed_tets;
   to.cavity_fills += d.cavity_fills;
+  to.flat_tets += d.flat_tets;
+  to.parked += d.parked;
   for (int c = 0; c < kCountedClasses; ++c) {
     to.steps_in_class[c] += d.steps_in_class[c];
     to.applied_in_class[c] += d.applied_in_class[c];

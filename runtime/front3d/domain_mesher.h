@@ -105,6 +105,11 @@ class DomainMesher {
   // meshed tets (cavity_fill.h, grow_star_fill). Same return as above.
   int grow_fill(int face, double h, size_t max_faces, double min_quality, size_t max_grow);
   void kill_tet(int t);
+  // The flat tet of RuleStep3d::run_flat at face f, floors flat_floor, then
+  // down by tenths to `lowest`: 1 applied, 0 none, -1 inconsistent front
+  // (error set).
+  int flat_step(int f, double h, int cls, double lowest, long long steps, std::string& error,
+                const Vec3& where);
   void dump_front() const {
     const char* path = std::getenv("MG_FRONT3D_DUMP");
     if (!path) return;
@@ -150,6 +155,8 @@ class DomainMesher {
   // Repairs per place: a cell of size h around the stuck face's centroid
   // (a repeated repair there removes a larger ball).
   std::map<std::array<long long, 3>, int> repairs_at_;
+  long long made_ = 0;  // tets ever made (removed ones too): progress while faces are parked
+
 };
 
 // Tets to expect in the domain the closed front `faces` bounds (its

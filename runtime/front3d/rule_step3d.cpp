@@ -573,8 +573,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
 // positive, no point in or on it, no front triangle through it, its new faces
 // cross no front triangle), with a quality floor, and a new point must keep a
 // clearance of 0.4 h from the environment's points.
-void RuleStep3d::fallback(int cls, std::vector<Scored>& out) {
-  const double floor = std::max(opt_.floor_min, opt_.quality_floor - opt_.floor_step * (cls - 1));
+void RuleStep3d::fallback(int cls, std::vector<Scored>& out, double floor_override) {
+  const double floor = floor_override > 0
+                           ? floor_override
+                           : std::max(opt_.floor_min, opt_.quality_floor - opt_.floor_step * (cls - 1));
   const Index a = env_global_[0], b = env_global_[1], c = env_global_[2];
   const double *A = m_.point(a).data(), *B = m_.point(b).data(), *C = m_.point(c).data();
   auto add = [&](long d, const Vec3& x) {
@@ -608,6 +610,25 @@ void RuleStep3d::fallback(int cls, std::vector<Scored>& out) {
       clear = dist2(m_.point(env_global_[lp]).data(), x.data()) >= 0.16 * scale_ * scale_;
     if (clear) add(-1, x);
   }
+}
+
+bool RuleStep3d::run_flat(int face, double h, int cls, double floor, Candidate& out, StepStats& stats) {
+  tree_visits_ = 0;
+  gather(face, h, std::max(cls, opt_.fallback_class));
+  stats.tree_visits += tree_visits_;
+  scored_.clear();
+  zone_buf_.clear();
+  fallback(std::max(cls, opt_.fallback_class), scored_, floor);
+  order_.resize(scored_.size());
+  for (size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](int i, int j) { return scored_[i].cand.score < scored_[j].cand.score; });
+  for (int i : order_)
+    if (validate(scored_[i], stats)) {
+      out = scored_[i].cand;
+      return true;
+    }
+  return false;
 }
 
 bool RuleStep3d::blocker_holds(const std::vector<Index>& rec, size_t r) const {

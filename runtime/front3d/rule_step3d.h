@@ -85,6 +85,12 @@ class RuleStep3d {
   // step's environment and every candidate validate accepts, exactly as
   // the step computes it.
   void reach_cube(int face, double h, double* lo, double* hi) const;
+  // The last resort of fallback() alone, with quality floor `floor` instead
+  // of the class's: the flat tets a thin wall or gap forces (a tet from the
+  // base to a front point across the gap), on the same exact validation.
+  // For faces where the rules, fills and repairs have all failed
+  // (DomainMesher::run); no rejection is cached.
+  bool run_flat(int face, double h, int cls, double floor, Candidate& out, StepStats& stats);
 
  private:
   struct Scored {
@@ -98,7 +104,8 @@ class RuleStep3d {
   static double step_scale(const double* const* P, double h);
   void cube_of(const double* const* P, double scale, double* lo, double* hi) const;
   void score(const rules::Match& mt, int cls, std::vector<Scored>& out, StepStats& stats);
-  void fallback(int cls, std::vector<Scored>& out);
+  // floor_override > 0 replaces the class's quality floor (run_flat).
+  void fallback(int cls, std::vector<Scored>& out, double floor_override = 0);
   bool validate(const Scored& s, StepStats& stats);
   Vec3 to_real(const double* r) const;
   void to_ref(const double* x, double* r) const;

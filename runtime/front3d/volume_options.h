@@ -37,6 +37,13 @@ struct VolumeOptions {
   // A stuck component may absorb up to this many meshed tets to become a
   // star (cavity_fill.h, grow_star_fill).
   size_t max_grow_tets = 64;
+  // Where rules and fills failed at a face (a thin wall or gap: every good
+  // tet leaves it), before local repair, the fallback's tet to a front
+  // point with radius ratio >= flat_floor, then down by tenths to 1e-2 of
+  // it (RuleStep3d::run_flat); once repairs there are used up, down to
+  // 1e-4 of it. 0 turns it off. A face where all that fails waits (parked)
+  // while the rest of the front moves, and fails only when nothing moves.
+  double flat_floor = 0.02;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
   // Domains meshed side by side (the mesh is the same for any count). The
   // size field must then allow concurrent calls after a first one.
@@ -59,6 +66,9 @@ struct VolumeStats {
   long long steps_in_class[kCountedClasses] = {}, applied_in_class[kCountedClasses] = {};
 
   long long cavity_fills = 0;
+  // Tets made by RuleStep3d::run_flat past every other means, and the times
+  // a face waited for its neighbours (DomainMesher::run).
+  long long flat_tets = 0, parked = 0;
   long long tets = 0, points = 0;
   int highest_class = 1;
   // Split domains (domain_split.h): faces a cell's run left for a later

@@ -8,9 +8,11 @@
 // folder at a few seconds of meshing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -20,6 +22,7 @@
 #include "check/mesh_check.h"
 #include "csg/parse.h"
 #include "io/read_mesh.h"
+#include "mesh/element_quality.h"
 
 namespace fs = std::filesystem;
 using mesher_test::Result;
@@ -115,6 +118,31 @@ TEST(DegenerateVolume, EachCaseHasItsExpectedOutcome) {
       EXPECT_FALSE(fs::exists(out)) << "a failed run wrote its output";
     }
   }
+}
+
+// Issue 19: a wall 1/37 of h thick is spanned by flat tets that the
+// volume front's flat step makes (counted in the report), and the mesh
+// fills the hollowed cube exactly (planar faces: the volume is exact up
+// to rounding), so no piece of the wall is missing or doubled.
+TEST(DegenerateVolume, ThinWallIsClosedByFlatTets) {
+  const std::string in = kDir + "/thin_box_wall.geo";
+  const std::string out = tmp("thin_wall.vol").string(), rep = tmp("thin_wall.json").string();
+  const Result r =
+      run("timeout 120 " + mesher_test::kMesher + " " + in + " -h 1.5 -q -o " + out + " --report " + rep);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = mesher_test::slurp(rep);
+  std::smatch mt;
+  ASSERT_TRUE(std::regex_search(json, mt, std::regex("\"flat_tets\": ([0-9]+)"))) << json;
+  EXPECT_GT(std::stol(mt[1]), 0) << "the wall closed without a flat tet: this test no longer tests the flat step";
+  const mg::Mesh m = mg::io::read_mesh(out);
+  EXPECT_TRUE(mg::check::check_volume_mesh(m).ok);
+  double vol = 0;
+  for (mg::Index t = 0; t < m.num_tets(); ++t) {
+    const auto& v = m.tet(t).v;
+    vol += std::abs(mg::tet_volume(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])));
+  }
+  const double exact = 8.0 * 8 * 8 - 5.0 * 5 * 4.96;
+  EXPECT_NEAR(vol, exact, 1e-9 * exact);
 }
 
 }  // namespace

@@ -41,11 +41,7 @@ constexpr int kTimeoutS = 60;
 
 // Seed -> what fails (measured); the test asserts these still fail.
 const std::map<unsigned, std::string> kKnownFailures = {
-    {1, "thin box_wall (0.052 wall): the volume front is stuck on the wall"},
     {5, "thin half_shell (0.022 wall): the surface front gives up on the sphere"},
-    {7, "two_domains in_sphere_not_not: the volume front is stuck in domain 2"},
-    {21, "thin inner_ball_near (0.04 gap): the volume front is stuck near the gap"},
-    {23, "two_domains in_sphere_or_not: the volume front is stuck in domain 2"},
 };
 
 fs::path tmp_dir() {
