@@ -251,6 +251,52 @@ int DomainMesher::fill_component(int face, size_t max_faces, double min_quality)
   return add_star(apex, faces);
 }
 
+bool DomainMesher::across_gap(int f, double d) const {
+  const auto& v = front_.face(f).v;
+  const Vec3 &a = work_.point(v[0]), &b = work_.point(v[1]), &c = work_.point(v[2]);
+  double n[3] = {(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+                 (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+                 (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
+  const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(nl > 0)) return false;
+  for (double& x : n) x /= nl;
+  const Vec3 o = centroid(f);
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(o[k], o[k] + d * n[k]);
+    hi[k] = std::max(o[k], o[k] + d * n[k]);
+  }
+  std::vector<int> near;
+  tree_.query(lo, hi, near);
+  // A heuristic gate only (floating point): the ray o + t n, 0 < t <= d,
+  // through another front triangle (Moller-Trumbore).
+  for (int g : near) {
+    if (g == f) continue;
+    const auto& w = front_.face(g).v;
+    const Vec3 &p = work_.point(w[0]), &q = work_.point(w[1]), &r = work_.point(w[2]);
+    const double e1[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double e2[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double pv[3] = {n[1] * e2[2] - n[2] * e2[1], n[2] * e2[0] - n[0] * e2[2], n[0] * e2[1] - n[1] * e2[0]};
+    const double det = e1[0] * pv[0] + e1[1] * pv[1] + e1[2] * pv[2];
+    if (std::abs(det) < 1e-300) continue;
+    const double tv[3] = {o[0] - p[0], o[1] - p[1], o[2] - p[2]};
+    const double u = (tv[0] * pv[0] + tv[1] * pv[1] + tv[2] * pv[2]) / det;
+    if (u < 0 || u > 1) continue;
+    const double qv[3] = {tv[1] * e1[2] - tv[2] * e1[1], tv[2] * e1[0] - tv[0] * e1[2], tv[0] * e1[1] - tv[1] * e1[0]};
+    const double vv = (n[0] * qv[0] + n[1] * qv[1] + n[2] * qv[2]) / det;
+    if (vv < 0 || u + vv > 1) continue;
+    const double t = (e2[0] * qv[0] + e2[1] * qv[1] + e2[2] * qv[2]) / det;
+    if (t > 0 && t <= d) {
+      // Both sides on the domain's boundary (points there before the
+      // front): a wall or gap of the geometry, not a pocket of the front.
+      int old = 0;
+      for (int i = 0; i < 3; ++i) old += (v[i] < first_new_) + (w[i] < first_new_);
+      if (old == 6) return true;
+    }
+  }
+  return false;
+}
+
 int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long steps, std::string& error,
                             const Vec3& where) {
   if (!(opt_.flat_floor > 0)) return 0;
@@ -363,6 +409,18 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     // else local repair, deeper each time at one place; at the end a star
     // of any positive tets.
     where = centroid(f);
+    const double hw = h_(where);
+    const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
+                                          std::llround(std::floor(where[1] / hw)),
+                                          std::llround(std::floor(where[2] / hw))};
+    if (flat_at_.count(key)) {
+      // A flat tet was needed here already (the grown star failed): a thin
+      // wall or gap, where the grown star's tiers (most of the time of such
+      // a run) fail again; the flat tet first.
+      const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
+      if (flat < 0) return false;
+      if (flat > 0) continue;
+    }
     int fill = 0;
     // Good tets first; then worse ones, and a component and budget 4 times
     // larger, before tets are removed by rings (repair below).
@@ -390,17 +448,17 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       continue;
     }
     const auto& v = front_.face(f).v;
-    const double hw = h_(where);
-    {
+    if (across_gap(f, opt_.flat_gap * std::min(hw, rms_edge(f)))) {
       // Before tets are removed: where a face is stuck because every good
-      // tet leaves a thin wall or gap, a flat one across it is the answer.
+      // tet leaves a thin wall or gap, a flat one across it is the answer
+      // (elsewhere a flat tet only makes the next pocket worse: repair).
       const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
       if (flat < 0) return false;
-      if (flat > 0) continue;
+      if (flat > 0) {
+        flat_at_.insert(key);
+        continue;
+      }
     }
-    const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
-                                          std::llround(std::floor(where[1] / hw)),
-                                          std::llround(std::floor(where[2] / hw))};
     const int level = ++repairs_at_[key];
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);

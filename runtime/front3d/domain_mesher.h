@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,7 @@ class DomainMesher {
                VolumeStats& stats)
       : work_(work), domain_(domain), h_(h), opt_(opt), stats_(stats),
         tree_(work.bounding_box()[0], work.bounding_box()[1]),
-        step_(work, front_, tree_, opt.step) {}
+        step_(work, front_, tree_, opt.step), first_new_(work.num_points()) {}
 
   void add_boundary(Index a, Index b, Index c, int cls = 1) {
     int id;
@@ -110,6 +112,10 @@ class DomainMesher {
   // (error set).
   int flat_step(int f, double h, int cls, double lowest, long long steps, std::string& error,
                 const Vec3& where);
+  // The ray from face f's centroid along its inner normal meets another
+  // front face within distance d, both with only boundary points: f faces
+  // a wall or gap of the geometry thinner than d.
+  bool across_gap(int f, double d) const;
   void dump_front() const {
     const char* path = std::getenv("MG_FRONT3D_DUMP");
     if (!path) return;
@@ -123,6 +129,16 @@ class DomainMesher {
       std::fprintf(fp, "\n");
     }
     std::fclose(fp);
+  }
+  double rms_edge(int f) const {
+    const FrontFace& ff = front_.face(f);
+    double s = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double d = work_.point(ff.v[i])[k] - work_.point(ff.v[(i + 1) % 3])[k];
+        s += d * d / 3;
+      }
+    return std::sqrt(s);
   }
   Vec3 centroid(int f) const {
     const FrontFace& ff = front_.face(f);
@@ -155,6 +171,10 @@ class DomainMesher {
   // Repairs per place: a cell of size h around the stuck face's centroid
   // (a repeated repair there removes a larger ball).
   std::map<std::array<long long, 3>, int> repairs_at_;
+  // Cells of size h (keyed as repairs_at_) where a face needed a flat tet
+  // after the grown star failed: there the flat step comes first.
+  std::set<std::array<long long, 3>> flat_at_;
+  Index first_new_;     // points from here on were made by the front
   long long made_ = 0;  // tets ever made (removed ones too): progress while faces are parked
 
 };

@@ -44,6 +44,12 @@ struct VolumeOptions {
   // 1e-4 of it. 0 turns it off. A face where all that fails waits (parked)
   // while the rest of the front moves, and fails only when nothing moves.
   double flat_floor = 0.02;
+  // Before a repair the flat step is taken only by a face across a wall or
+  // gap thinner than flat_gap * min(h, the face's rms edge)
+  // (DomainMesher::across_gap): elsewhere a
+  // flat tet makes the next pocket worse (random_csg seed 42: 11 repairs
+  // instead of 4, the front 4x slower) and a repair does better.
+  double flat_gap = 0.1;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
   // Domains meshed side by side (the mesh is the same for any count). The
   // size field must then allow concurrent calls after a first one.
