@@ -36,6 +36,7 @@ std::string fmt(const Vec3& p) {
 
 void DomainMesher::add_tet(const std::array<Index, 4>& t) {
   const int id = static_cast<int>(tets_.size());
+  ++made_;
   tets_.push_back(t);
   tet_alive_.push_back(1);
   if (static_cast<Index>(first_.size()) < work_.num_points()) {
@@ -251,6 +252,72 @@ int DomainMesher::fill_component(int face, size_t max_faces, double min_quality)
   return add_star(apex, faces);
 }
 
+bool DomainMesher::across_gap(int f, double d) const {
+  const auto& v = front_.face(f).v;
+  const Vec3 &a = work_.point(v[0]), &b = work_.point(v[1]), &c = work_.point(v[2]);
+  double n[3] = {(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+                 (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+                 (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
+  const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(nl > 0)) return false;
+  for (double& x : n) x /= nl;
+  const Vec3 o = centroid(f);
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(o[k], o[k] + d * n[k]);
+    hi[k] = std::max(o[k], o[k] + d * n[k]);
+  }
+  std::vector<int> near;
+  tree_.query(lo, hi, near);
+  // A heuristic gate only (floating point): the ray o + t n, 0 < t <= d,
+  // through another front triangle (Moller-Trumbore).
+  for (int g : near) {
+    if (g == f) continue;
+    const auto& w = front_.face(g).v;
+    const Vec3 &p = work_.point(w[0]), &q = work_.point(w[1]), &r = work_.point(w[2]);
+    const double e1[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double e2[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double pv[3] = {n[1] * e2[2] - n[2] * e2[1], n[2] * e2[0] - n[0] * e2[2], n[0] * e2[1] - n[1] * e2[0]};
+    const double det = e1[0] * pv[0] + e1[1] * pv[1] + e1[2] * pv[2];
+    if (std::abs(det) < 1e-300) continue;
+    const double tv[3] = {o[0] - p[0], o[1] - p[1], o[2] - p[2]};
+    const double u = (tv[0] * pv[0] + tv[1] * pv[1] + tv[2] * pv[2]) / det;
+    if (u < 0 || u > 1) continue;
+    const double qv[3] = {tv[1] * e1[2] - tv[2] * e1[1], tv[2] * e1[0] - tv[0] * e1[2], tv[0] * e1[1] - tv[1] * e1[0]};
+    const double vv = (n[0] * qv[0] + n[1] * qv[1] + n[2] * qv[2]) / det;
+    if (vv < 0 || u + vv > 1) continue;
+    const double t = (e2[0] * qv[0] + e2[1] * qv[1] + e2[2] * qv[2]) / det;
+    if (t > 0 && t <= d) {
+      // Both sides on the domain's boundary (points there before the
+      // front): a wall or gap of the geometry, not a pocket of the front.
+      int old = 0;
+      for (int i = 0; i < 3; ++i) old += (v[i] < first_new_) + (w[i] < first_new_);
+      if (old == 6) return true;
+    }
+  }
+  return false;
+}
+
+int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long steps, std::string& error,
+                            const Vec3& where) {
+  if (!(opt_.flat_floor > 0)) return 0;
+  for (double floor = opt_.flat_floor; floor >= lowest * 0.999; floor *= 0.1) {
+    Candidate cand;
+    if (!step_.run_flat(f, h, cls, floor, cand, stats_.step)) continue;
+    if (!apply(cand)) {
+      error = "domain " + std::to_string(domain_) + ": inconsistent front update at " + fmt(where);
+      return -1;
+    }
+    ++stats_.flat_tets;
+    if (trace_on())
+      std::fprintf(stderr, "flat tet step %lld at %s floor %g q %g front %d\n", steps, fmt(where).c_str(), floor,
+                   cand.min_quality, front_.size());
+    if (front_.face(f).alive) front_.requeue(f, cls);
+    return 1;
+  }
+  return 0;
+}
+
 bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long faces0 = front_.size();
   std::vector<std::array<Index, 3>> alive;
@@ -262,10 +329,36 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       opt_.max_repairs >= 0 ? opt_.max_repairs
                             : 20 + std::max<long long>(faces0 / 4, static_cast<long long>(expected / 4));
   long long repairs = 0;
+  // Faces on which everything failed (rules, fills, repairs at their limit,
+  // flat tets) wait here while the rest of the front moves: a neighbour's
+  // tet may free them. Once the queue is empty they go back into the widest
+  // class if a tet was made since they last did; else the front is stuck.
+  struct Parked {
+    int f;
+    std::array<Index, 3> v;
+  };
+  std::vector<Parked> parked;
+  long long made_at_unpark = -1;
+  std::string stuck_error;
+  Vec3 stuck_where{0, 0, 0};
 
   for (long long steps = 0;; ++steps) {
     stats_.max_front = std::max(stats_.max_front, front_.size());
-    const int f = front_.pop();
+    int f = front_.pop();
+    if (f < 0 && !parked.empty()) {
+      const bool moved = made_ != made_at_unpark;
+      made_at_unpark = made_;
+      for (const Parked& p : parked)
+        if (front_.face(p.f).alive && front_.face(p.f).v == p.v && moved) front_.requeue(p.f, opt_.max_class);
+      parked.clear();
+      if (!moved) {
+        dump_front();
+        error = stuck_error;
+        where = stuck_where;
+        return false;
+      }
+      f = front_.pop();
+    }
     if (f < 0) break;
     if (steps >= max_steps) {
       dump_front();
@@ -323,6 +416,18 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     // else local repair, deeper each time at one place; at the end a star
     // of any positive tets.
     where = centroid(f);
+    const double hw = h_(where);
+    const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
+                                          std::llround(std::floor(where[1] / hw)),
+                                          std::llround(std::floor(where[2] / hw))};
+    if (flat_at_.count(key)) {
+      // A flat tet was needed here already (the grown star failed): a thin
+      // wall or gap, where the grown star's tiers (most of the time of such
+      // a run) fail again; the flat tet first.
+      const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
+      if (flat < 0) return false;
+      if (flat > 0) continue;
+    }
     int fill = 0;
     // Good tets first; then worse ones, and a component and budget 4 times
     // larger, before tets are removed by rings (repair below).
@@ -350,10 +455,17 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       continue;
     }
     const auto& v = front_.face(f).v;
-    const double hw = h_(where);
-    const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
-                                          std::llround(std::floor(where[1] / hw)),
-                                          std::llround(std::floor(where[2] / hw))};
+    if (across_gap(f, opt_.flat_gap * std::min(hw, rms_edge(f)))) {
+      // Before tets are removed: where a face is stuck because every good
+      // tet leaves a thin wall or gap, a flat one across it is the answer
+      // (elsewhere a flat tet only makes the next pocket worse: repair).
+      const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
+      if (flat < 0) return false;
+      if (flat > 0) {
+        flat_at_.insert(key);
+        continue;
+      }
+    }
     const int level = ++repairs_at_[key];
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
@@ -363,14 +475,21 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         return false;
       }
       if (last > 0) continue;
-      dump_front();
+      const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
+      if (flat < 0) return false;
+      if (flat > 0) continue;
       std::ostringstream s;
       s << "domain " << domain_ << ": the front is stuck at the face with corners "
         << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
         << fmt(work_.point(v[2])) << " (no rule applies in class " << cls << " after "
         << repairs << " local repairs; " << front_.size() << " front faces left)";
-      error = s.str();
-      return false;
+      if (parked.empty()) {
+        stuck_error = s.str();
+        stuck_where = where;
+      }
+      ++stats_.parked;
+      parked.push_back({f, v});
+      continue;
     }
     ++repairs;
     ++stats_.repairs;
@@ -448,6 +567,8 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.repairs += d.repairs;
   to.removed_tets += d.removed_tets;
   to.cavity_fills += d.cavity_fills;
+  to.flat_tets += d.flat_tets;
+  to.parked += d.parked;
   for (int c = 0; c < kCountedClasses; ++c) {
     to.steps_in_class[c] += d.steps_in_class[c];
     to.applied_in_class[c] += d.applied_in_class[c];
