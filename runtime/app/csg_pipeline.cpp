@@ -63,13 +63,14 @@ std::string edge_list_json(const edges::EdgeSet& es) {
 // --stage surface (issue 5): mesh all faces, check the result (closed,
 // oriented, no intersections, points on their surfaces), write -o files.
 int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                      Report& rep) {
+                      Report& rep, Mesh* keep) {
   auto t = std::chrono::steady_clock::now();
   Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so = surface_options(o);
   const long long limit = surface_triangle_limit(g, o);
   so.progress = [&progress, limit](long long triangles) {
     progress.update(triangles);
+    progress.check_cancel();
     if (limit > 0 && triangles > limit) throw SurfaceRunaway(limit);
   };
   surface::SurfaceResult sr;
@@ -139,13 +140,16 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
     std::cerr << to_text(sum, o.input);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
+  if (keep) *keep = std::move(sr.mesh);
   return 0;
 }
 
 }  // namespace
 
-int run_csg(const Options& o, Report& rep) {
-  if (o.outputs.empty() && o.report.empty()) {
+int run_csg(const Options& o, Report& rep) { return run_csg(o, nullptr, rep, nullptr); }
+
+int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* keep) {
+  if (!keep && o.outputs.empty() && o.report.empty()) {
     std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
     return 2;
   }
@@ -166,8 +170,12 @@ int run_csg(const Options& o, Report& rep) {
   StageTimes times;
 
   auto t = std::chrono::steady_clock::now();
-  const csg::Geometry g = csg::parse_file(o.input);
-  times.add("read", since(t));
+  csg::Geometry parsed;
+  if (!given) {
+    parsed = csg::parse_file(o.input);
+    times.add("read", since(t));
+  }
+  const csg::Geometry& g = given ? *given : parsed;
   {
     // The size rules in force (section 6): global h, grading, the radius and
     // the chordal curvature rules (chord_tolerance = chordal_error * h).
@@ -229,8 +237,9 @@ int run_csg(const Options& o, Report& rep) {
     return 1;
   }
 
-  if (want_volume) return run_volume_stage(o, g, es, times, rep);
-  if (want_surface) return run_surface_stage(o, g, es, times, rep);
+  if (o.control) o.control->throw_if_cancelled();
+  if (want_volume) return run_volume_stage(o, g, es, times, rep, keep);
+  if (want_surface) return run_surface_stage(o, g, es, times, rep, keep);
 
   t = std::chrono::steady_clock::now();
   for (const std::string& f : o.outputs) {

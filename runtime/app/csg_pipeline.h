@@ -6,6 +6,8 @@
 
 #include "app/options.h"
 #include "app/report.h"
+#include "csg/geometry.h"
+#include "mesh/mesh.h"
 
 namespace mg::app {
 
@@ -13,5 +15,11 @@ namespace mg::app {
 // usage (no output, an output that is not .vtu). Throws csg::ParseError
 // for a bad geometry file and io::IoError for an unwritable output.
 int run_csg(const Options& o, Report& rep);
+
+// The same for a library caller: g, if given, is the geometry (o.input only
+// names it in messages); the surface or volume mesh is moved to `keep`
+// after the checks and the -o files (which are then optional). Throws
+// Cancelled when o.control cancelled the run.
+int run_csg(const Options& o, const csg::Geometry* g, Report& rep, Mesh* keep);
 
 }  // namespace mg::app

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "app/csg_pipeline.h"
+#include "app/input_kind.h"
 #include "app/options.h"
 #include "app/plane_pipeline.h"
 #include "app/report.h"
@@ -27,31 +28,6 @@
 #include "io/write_mesh.h"
 
 namespace {
-
-enum class InputKind { Csg, Plane, Unknown };
-
-// By content first ("algebraic3d" or a "splinecurves2d..." header), then
-// by extension.
-InputKind input_kind(const std::string& path) {
-  std::ifstream in(path);
-  std::string word;
-  while (in >> word) {
-    if (word[0] == '#') {
-      std::getline(in, word);
-      continue;
-    }
-    if (word == "algebraic3d" || word == "solid") return InputKind::Csg;
-    if (word.rfind("splinecurves2d", 0) == 0) return InputKind::Plane;
-    break;
-  }
-  auto ends = [&](const char* ext) {
-    const std::string e = ext;
-    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-  };
-  if (ends(".geo")) return InputKind::Csg;
-  if (ends(".in2d")) return InputKind::Plane;
-  return InputKind::Unknown;
-}
 
 // --check: read, validate, and print the same summary as after meshing
 // (on stdout: it is the result); --report FILE.json gets its figures.
@@ -83,49 +59,6 @@ int check_file(const mg::app::Options& o) {
   return 0;
 }
 
-// The plane pipeline end to end: mesh, check, write, summarise.
-int run_plane(const mg::app::Options& o, mg::app::Report& rep) {
-  mg::Mesh mesh(2);
-  mg::app::StageTimes times;
-  std::string error;
-  const bool ok = mg::app::mesh_plane(o, mesh, rep, times, error);
-  rep.set("input", o.input);
-  rep.set("dimension", 2);
-  rep.set("threads", o.threads);
-  rep.set_json("timings_s", times.to_json());
-  if (!ok) {
-    rep.set("ok", false);
-    rep.set("error", error);
-    std::cerr << "mesher: error: " << error << "\n";
-    return 1;
-  }
-  auto t = std::chrono::steady_clock::now();
-  const mg::check::Report chk = mg::check::check_plane_mesh(mesh);
-  times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
-  if (!chk.ok) {
-    // Never write an invalid mesh: say where it is wrong instead.
-    rep.set("ok", false);
-    rep.set("error", "the plane mesh failed its own check: " + chk.to_string());
-    std::cerr << "mesher: error: the plane mesh failed its own check (" << chk.num_problems
-              << " problems):\n" << chk.to_string();
-    return 1;
-  }
-  t = std::chrono::steady_clock::now();
-  mg::io::WriteOptions wo;
-  wo.msh_version = o.msh_version == 22 ? mg::io::MshVersion::V22 : mg::io::MshVersion::V41;
-  for (const std::string& f : o.outputs) mg::io::write_mesh(mesh, f, wo);
-  times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
-
-  const mg::app::Summary sum = mg::app::summarize(mesh, times);
-  rep.set("ok", true);
-  mg::app::add_to_report(sum, rep);
-  if (!o.quiet) {
-    std::cerr << mg::app::to_text(sum, o.input);
-    for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
-  }
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -150,8 +83,8 @@ int main(int argc, char** argv) {
       std::cerr << "mesher: error: cannot read '" << o.input << "'\n";
       return 2;
     }
-    const InputKind kind = input_kind(o.input);
-    if (kind == InputKind::Unknown) {
+    const mg::app::InputKind kind = mg::app::input_kind(o.input);
+    if (kind == mg::app::InputKind::Unknown) {
       std::cerr << o.input << ":1:1: error: not a CSG (.geo) or 2D (.in2d) geometry\n";
       return 2;
     }
@@ -166,7 +99,7 @@ int main(int argc, char** argv) {
     // (The probe is the temporary file of io::AtomicFile, removed again.)
     for (const std::string& f : o.outputs) mg::io::AtomicFile probe(f);
     if (!o.report.empty()) mg::io::AtomicFile probe(o.report);
-    if (kind == InputKind::Csg) {
+    if (kind == mg::app::InputKind::Csg) {
       mg::app::Report rep;
       int rc = 1;
       try {
@@ -188,7 +121,7 @@ int main(int argc, char** argv) {
     mg::app::Report rep;
     int rc = 1;
     try {
-      rc = run_plane(o, rep);
+      rc = mg::app::run_plane(o, nullptr, rep, nullptr);
     } catch (const mg::geom2d::InputError& e) {
       rep.set("ok", false);
       rep.set("error", e.what());

@@ -8,6 +8,8 @@
 
 namespace mg::app {
 
+struct RunControl;
+
 enum class Stage { Points, Edges, Surface, Volume };
 
 struct Options {
@@ -37,6 +39,9 @@ struct Options {
   bool interpret = false;            // --interpret
   bool quiet = false, verbose = false;
   bool help = false, version = false;
+  // Not a command-line option: a library caller's progress hook and cancel
+  // flag (app/run_control.h); null for the program.
+  RunControl* control = nullptr;
 };
 
 struct UsageError : std::runtime_error {

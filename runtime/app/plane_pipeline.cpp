@@ -5,8 +5,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <iostream>
 #include <map>
 
+#include "check/mesh_check.h"
 #include "front2d/mesher2d.h"
 #include "geom2d/bem_size_field.h"
 #include "geom2d/boundary_mesh.h"
@@ -14,6 +16,7 @@
 #include "geom2d/in2d_reader.h"
 #include "geom2d/input_error.h"
 #include "improve/plane_improve.h"
+#include "io/write_mesh.h"
 
 namespace mg::app {
 namespace {
@@ -28,6 +31,11 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   auto t = std::chrono::steady_clock::now();
   const geom2d::Geometry2D geo = geom2d::read_in2d(o.input);
   times.add("read", since(t));
+  return mesh_plane(o, geo, out, rep, times, error);
+}
+
+bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Report& rep, StageTimes& times,
+                std::string& error) {
   {
     // an h far below the domain's size: refuse with the estimate (exit 2)
     const std::string too_many = element_limit_error(estimate_plane_elements(geo, o.maxh), o, "triangles");
@@ -90,7 +98,10 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     in.domain = dom.domain;
     const geom2d::CappedSizeField& size = sizes.at(dom.domain);
     const long long before = out.num_triangles();
-    fo.progress = [&front, before](long long triangles, int) { front.update(before + triangles); };
+    fo.progress = [&front, before](long long triangles, int) {
+      front.update(before + triangles);
+      front.check_cancel();
+    };
     const front2d::Result res =
         front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
     if (!res.ok) {
@@ -130,6 +141,49 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     rep.set("improve_functional_after", st.functional_after);
   }
   return true;
+}
+
+int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep) {
+  Mesh mesh(2);
+  StageTimes times;
+  std::string error;
+  const bool ok = geo ? mesh_plane(o, *geo, mesh, rep, times, error) : mesh_plane(o, mesh, rep, times, error);
+  rep.set("input", o.input);
+  rep.set("dimension", 2);
+  rep.set("threads", o.threads);
+  rep.set_json("timings_s", times.to_json());
+  if (!ok) {
+    rep.set("ok", false);
+    rep.set("error", error);
+    std::cerr << "mesher: error: " << error << "\n";
+    return 1;
+  }
+  auto t = std::chrono::steady_clock::now();
+  const check::Report chk = check::check_plane_mesh(mesh);
+  times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  if (!chk.ok) {
+    // Never write an invalid mesh: say where it is wrong instead.
+    rep.set("ok", false);
+    rep.set("error", "the plane mesh failed its own check: " + chk.to_string());
+    std::cerr << "mesher: error: the plane mesh failed its own check (" << chk.num_problems
+              << " problems):\n" << chk.to_string();
+    return 1;
+  }
+  t = std::chrono::steady_clock::now();
+  io::WriteOptions wo;
+  wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
+  for (const std::string& f : o.outputs) io::write_mesh(mesh, f, wo);
+  times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+
+  const Summary sum = summarize(mesh, times);
+  rep.set("ok", true);
+  add_to_report(sum, rep);
+  if (!o.quiet) {
+    std::cerr << to_text(sum, o.input);
+    for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
+  }
+  if (keep) *keep = std::move(mesh);
+  return 0;
 }
 
 }  // namespace mg::app

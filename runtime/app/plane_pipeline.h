@@ -9,6 +9,7 @@
 #include "app/options.h"
 #include "app/report.h"
 #include "app/summary.h"
+#include "geom2d/geometry2d.h"
 #include "mesh/mesh.h"
 
 namespace mg::app {
@@ -17,5 +18,16 @@ namespace mg::app {
 // front and the improvement and recording their times. Throws geom2d::InputError for bad input; returns false
 // with `error` set (naming the stage and the place) if meshing fails.
 bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error);
+// The same on a geometry already read (o.input only names it in messages).
+bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Report& rep, StageTimes& times,
+                std::string& error);
+
+// The plane pipeline end to end: mesh, check, write the -o files, the
+// summary (unless --quiet) and the report's figures. Returns the exit
+// status (0, or 1 with the error printed and in the report). geo: as
+// above, or null to read o.input; the checked mesh is moved to `keep` if
+// given. Throws geom2d::InputError for bad input, Cancelled when o.control
+// cancelled the run.
+int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep);
 
 }  // namespace mg::app

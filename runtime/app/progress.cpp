@@ -30,11 +30,12 @@ ProgressMode progress_mode(const Options& o) {
 Progress::Progress(std::string stage, const Options& o, std::string unit, StageTimes* times)
     : Progress(std::move(stage), progress_mode(o), std::move(unit), times) {
   if (o.verbose) line_interval_ = 1.0;
+  control_ = o.control;
 }
 
 Progress::Progress(std::string stage, ProgressMode mode, std::string unit, StageTimes* times)
     : stage_(std::move(stage)), unit_(std::move(unit)), mode_(mode), times_(times) {
-  start_ = last_print_ = last_check_ = std::chrono::steady_clock::now();
+  start_ = last_print_ = last_check_ = last_hook_ = std::chrono::steady_clock::now();
 }
 
 Progress::~Progress() { fail(); }
@@ -80,6 +81,11 @@ void Progress::tick() {
   last_check_ = now;
   if (gap < 1e-3 && stride_ < (1u << 16)) stride_ *= 2;
   else if (gap > 2e-2 && stride_ > 1) stride_ /= 2;
+  if (control_ && seconds(now - last_hook_) >= control_->interval) {
+    last_hook_ = now;
+    notify(false);
+  }
+  if (mode_ == ProgressMode::Off) return;
   const double since = seconds(now - last_print_);
   if (mode_ == ProgressMode::Tty && since >= kTtyInterval) print(false, "");
   else if (mode_ == ProgressMode::Lines && since >= line_interval_) print(false, " ...");
@@ -91,6 +97,14 @@ void Progress::done(long long n) {
   finished_ = true;
   if (times_) times_->add(stage_, elapsed());
   if (mode_ != ProgressMode::Off) print(true, "");
+  if (control_) {
+    notify(true);
+    control_->throw_if_cancelled();
+  }
+}
+
+void Progress::notify(bool finished) {
+  control_->notify(ProgressEvent{stage_, unit_, count_, elapsed(), finished});
 }
 
 }  // namespace mg::app

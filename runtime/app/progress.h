@@ -11,13 +11,16 @@
 // long stages also one at most every 5 s (1 s with --verbose) while it
 // runs; with --quiet
 // nothing. The environment variable MESHER_PROGRESS=tty|lines|off forces a
-// mode (for tests and for logs of terminals).
+// mode (for tests and for logs of terminals). A library caller's
+// RunControl (Options::control) gets the same counts through its hook,
+// whatever the mode, and done() throws Cancelled once it cancelled the run.
 #pragma once
 
 #include <chrono>
 #include <string>
 
 #include "app/options.h"
+#include "app/run_control.h"
 
 namespace mg::app {
 
@@ -45,9 +48,15 @@ class Progress {
   // apart whether update() comes every nanosecond or every second.
   void update(long long n) {
     count_ = n;
-    if (mode_ != ProgressMode::Off && ++calls_ >= stride_) tick();
+    if ((mode_ != ProgressMode::Off || control_) && ++calls_ >= stride_) tick();
   }
+  // Throws Cancelled if the run was cancelled (after the hook's last call).
   void done(long long n);
+  // Throws Cancelled if the run was cancelled: for the stages' own progress
+  // callbacks, where unwinding is safe (one thread).
+  void check_cancel() const {
+    if (control_) control_->throw_if_cancelled();
+  }
   // Ends the stage's line with "failed" now: call it before printing an
   // error while the Progress is alive (on a terminal the line is open).
   void fail();
@@ -58,12 +67,14 @@ class Progress {
   void tick();
   std::string line(double seconds) const;
   void print(bool final_line, const char* tail);
+  void notify(bool finished);
 
   std::string stage_, unit_;
   ProgressMode mode_;
   StageTimes* times_;
+  RunControl* control_ = nullptr;
   double line_interval_ = 5.0;  // seconds between lines of a running stage in a log
-  std::chrono::steady_clock::time_point start_, last_print_, last_check_;
+  std::chrono::steady_clock::time_point start_, last_print_, last_check_, last_hook_;
   long long count_ = 0;
   unsigned calls_ = 0, stride_ = 1;
   bool finished_ = false, drawn_ = false;

@@ -74,7 +74,7 @@ surface::SurfaceOptions surface_options(const Options& o) {
 }
 
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                     Report& rep) {
+                     Report& rep, Mesh* keep) {
   RssMarks rss;
   auto failed = [&](const std::string& what) {
     std::cerr << "mesher: error: " << what << "\n";
@@ -103,6 +103,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   const long long limit = surface_triangle_limit(g, o);
   so.progress = [&](long long n) {
     surf.update(n);
+    surf.check_cancel();
     if (limit > 0 && n > limit) throw SurfaceRunaway(limit);
   };
   surface::SurfaceResult sr;
@@ -157,6 +158,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   vo.regions = o.regions;            // the mesh depends on this
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
+  if (o.control) vo.cancel = &o.control->cancel;
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
   {
     // The front's own counters: why a run is slow or stuck (section 5.1 steps,
@@ -222,6 +224,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   };
   if (!vr.ok) {
     front.fail();
+    if (o.control) o.control->throw_if_cancelled();
     print_front_counters();
     return failed("volume: " + vr.error);
   }
@@ -281,6 +284,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     std::cerr << to_text(sum, o.input);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
+  if (keep) *keep = std::move(m);
   return 0;
 }
 

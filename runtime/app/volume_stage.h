@@ -15,9 +15,11 @@
 namespace mg::app {
 
 // Returns the exit status: 0 mesh written; 1 a stage failed (the message
-// names the stage and the place; nothing is written but the report).
+// names the stage and the place; nothing is written but the report). With
+// `keep`, the checked mesh is moved there after the -o files. Throws
+// Cancelled when o.control cancelled the run.
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                     Report& rep);
+                     Report& rep, Mesh* keep = nullptr);
 
 // Throws csg::ParseError (exit 2) naming the first tlo whose domain has no
 // surface triangle in m: its solid is empty or has no volume (two disjoint

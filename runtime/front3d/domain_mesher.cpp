@@ -266,6 +266,11 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     stats_.max_front = std::max(stats_.max_front, front_.size());
     const int f = front_.pop();
     if (f < 0) break;
+    if (opt_.cancel && (steps & 255) == 0 && opt_.cancel->load(std::memory_order_relaxed)) {
+      where = centroid(f);
+      error = "cancelled";
+      return false;
+    }
     if (steps >= max_steps) {
       dump_front();
       where = centroid(f);

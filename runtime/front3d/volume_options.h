@@ -4,6 +4,7 @@
 // driver.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct VolumeOptions {
   // else 1 (no split).
   int regions = 0;
   std::function<void(long long tets)> progress;  // every ~1000 tets (one call at a time)
+  // Set by another thread (a library caller's progress hook): every domain
+  // and cell stops within 256 steps, failing with error "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Classes counted one by one in VolumeStats (a higher one counts in the last).
