@@ -29,6 +29,13 @@ if(MESHER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (python/, issue 21): built when pybind11 (Debian's
+# pybind11-dev) and the Python headers are there, else skipped with its tests,
+# so the C++ build never depends on them. Its static libraries must then be
+# position-independent to go into the shared module.
+option(MESHER_PYTHON "Build the Python module (needs pybind11)" ON)
+include(cmake/Python.cmake)
+
 find_package(BISON 3.6 REQUIRED)
 find_package(FLEX 2.6 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,6 +54,7 @@ if(MESHER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)
 if(MESHER_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

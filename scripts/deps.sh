@@ -6,10 +6,14 @@
 #                              (meshio, Netgen, Gmsh, TetGen); a failure to
 #                              install these only warns: their tests skip.
 set -euo pipefail
-need=(cmake g++ make ninja-build flex bison libeigen3-dev libgtest-dev libbenchmark-dev)
+# pybind11-dev, python3-pybind11, python3-dev: the Python module (python/);
+# python3-numpy, python3-pytest: its arrays and its tests. Without them the
+# C++ build still succeeds and the Python tests skip.
+need=(cmake g++ make ninja-build flex bison libeigen3-dev libgtest-dev libbenchmark-dev
+      pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 tools=()
 if [ "${1:-}" = "--tools" ]; then
-  tools=(python3-meshio python3-numpy python3-netgen gmsh python3-gmsh tetgen)
+  tools=(python3-meshio python3-netgen gmsh python3-gmsh tetgen)
 fi
 missing_of() {
   local p

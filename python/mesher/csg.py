@@ -1,0 +1,293 @@
+"""CSG geometry built in Python, as the algebraic3d language builds it.
+
+    from mesher import csg
+    cube = csg.orthobrick((0, 0, 0), (1, 1, 1)).bc(1)
+    hole = csg.sphere((0.5, 0.5, 0.5), 0.3)
+    geo = csg.CSGeometry()
+    geo.add(cube - hole, maxh=0.2)
+    mesh = geo.generate(maxh=0.25)
+
+A Solid is an immutable tree: primitives (sphere, orthobrick, plane,
+cylinder, cone, torus, ellipsoid, ellipticcylinder), combined by ``&``
+(and), ``|`` (or), ``-`` (a and not b) and ``~`` (not). ``solid.maxh(h)``,
+``.bc(n)``, ``.col(r, g, b)``, ``.transparent()`` and ``.flags(name=value)``
+(any ``-name=value`` flag of the language, for flags this module does not
+know yet) return a *named* copy: it becomes a ``solid NAME = ... flags;``
+declaration, as in a file. A subtree used more than once is declared once
+and referred to by name.
+
+The builder writes algebraic3d text (``to_geo()``) and the program's own
+parser reads it, so a tree means exactly what the same text in a file
+means, and every error (an empty tlo, an unbounded solid, a bad flag) comes
+from the same checks, located in that text.
+"""
+
+import math
+import re
+
+__all__ = ["Solid", "CSGeometry", "sphere", "orthobrick", "plane", "cylinder", "cone", "torus",
+           "ellipsoid", "ellipticcylinder"]
+
+_KEYWORDS = {"algebraic3d", "solid", "tlo", "and", "or", "not", "plane", "plain", "sphere",
+             "cylinder", "cone", "orthobrick", "ellipsoid", "ellipticcylinder", "torus"}
+_NAME = re.compile(r"[A-Za-z][A-Za-z_0-9]*\Z")
+
+
+def _number(x):
+    v = float(x)
+    if not math.isfinite(v):
+        raise ValueError(f"not a finite number: {x!r}")
+    return repr(v)
+
+
+def _vector(v, what):
+    vals = [float(c) for c in v]
+    if len(vals) != 3:
+        raise ValueError(f"{what} needs 3 coordinates, not {len(vals)}")
+    return ", ".join(_number(c) for c in vals)
+
+
+class Solid:
+    """A node of a solid tree (use the primitive functions and operators)."""
+
+    __slots__ = ("_op", "_args", "_children", "_name", "_flags")
+
+    def __init__(self, op, args=None, children=(), name=None, flags=()):
+        self._op = op                  # primitive keyword, "and", "or", "not", "named"
+        self._args = args              # primitive: its argument text
+        self._children = tuple(children)
+        self._name = name
+        self._flags = tuple(flags)     # (("-maxh", "0.5"), ...)
+
+    # -- operators
+    def __and__(self, other):
+        return Solid("and", children=(self, _solid(other)))
+
+    def __or__(self, other):
+        return Solid("or", children=(self, _solid(other)))
+
+    def __sub__(self, other):
+        return Solid("and", children=(self, Solid("not", children=(_solid(other),))))
+
+    def __invert__(self):
+        return Solid("not", children=(self,))
+
+    # -- flags: a named copy
+    def flags(self, **flags):
+        """A named copy with the language's flags ``-name=value`` added (True: ``-name``)."""
+        base = self if self._op == "named" else None
+        old = list(base._flags) if base else []
+        for key, value in flags.items():
+            key = "-" + key
+            old = [(k, v) for k, v in old if k != key]
+            if value is False or value is None:
+                continue
+            old.append((key, None if value is True else _flag_value(value)))
+        child = base._children[0] if base else self
+        return Solid("named", children=(child,), name=base._name if base else None, flags=old)
+
+    def maxh(self, h):
+        return self.flags(maxh=h)
+
+    def bc(self, n):
+        if int(n) != n or n < 0:
+            raise ValueError(f"bc needs a non-negative integer, not {n!r}")
+        return self.flags(bc=int(n))
+
+    def col(self, r, g, b):
+        return self.flags(col=(r, g, b))
+
+    def transparent(self):
+        return self.flags(transparent=True)
+
+    def named(self, name):
+        """A copy declared under this name in the text (for messages and tlo names)."""
+        _check_name(name)
+        if self._op == "named":
+            return Solid("named", children=self._children, name=name, flags=self._flags)
+        return Solid("named", children=(self,), name=name)
+
+    def __repr__(self):
+        return f"<Solid {self._op}{' ' + self._name if self._name else ''}>"
+
+
+def _flag_value(v):
+    if isinstance(v, (tuple, list)):
+        return "[" + ", ".join(_number(c) for c in v) + "]"
+    if isinstance(v, bool):
+        raise ValueError("a boolean flag takes True or False")
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        return _number(v)
+    s = str(v)
+    if not re.fullmatch(r"[A-Za-z_0-9.+\-]+", s):
+        raise ValueError(f"flag value {s!r} is not a number or a name")
+    return s
+
+
+def _check_name(name):
+    if not _NAME.match(name) or name in _KEYWORDS:
+        raise ValueError(f"{name!r} is not a solid name (letters, digits, _; not a keyword)")
+
+
+def _solid(x):
+    if not isinstance(x, Solid):
+        raise TypeError(f"expected a Solid, not {type(x).__name__}")
+    return x
+
+
+def _prim(keyword, *groups):
+    return Solid(keyword, args="; ".join(groups))
+
+
+def sphere(center, radius):
+    return _prim("sphere", _vector(center, "center"), _number(radius))
+
+
+def orthobrick(lo, hi):
+    return _prim("orthobrick", _vector(lo, "lo"), _vector(hi, "hi"))
+
+
+def plane(point, normal):
+    """The half-space behind the plane through point with outward normal."""
+    return _prim("plane", _vector(point, "point"), _vector(normal, "normal"))
+
+
+def cylinder(a, b, radius):
+    """The infinite cylinder through the axis points a and b."""
+    return _prim("cylinder", _vector(a, "a"), _vector(b, "b"), _number(radius))
+
+
+def cone(a, ra, b, rb):
+    return _prim("cone", _vector(a, "a"), _number(ra), _vector(b, "b"), _number(rb))
+
+
+def torus(center, axis, big_radius, small_radius):
+    return _prim("torus", _vector(center, "center"), _vector(axis, "axis"), _number(big_radius),
+                 _number(small_radius))
+
+
+def ellipsoid(center, v1, v2, v3):
+    return _prim("ellipsoid", _vector(center, "center"), _vector(v1, "v1"), _vector(v2, "v2"),
+                 _vector(v3, "v3"))
+
+
+def ellipticcylinder(a, v1, v2):
+    return _prim("ellipticcylinder", _vector(a, "a"), _vector(v1, "v1"), _vector(v2, "v2"))
+
+
+class CSGeometry:
+    """Top-level objects (one domain each), in the order added."""
+
+    def __init__(self):
+        self._tlos = []
+
+    def add(self, solid, *, name=None, **flags):
+        """Adds ``tlo NAME flags;`` for solid; flags as Solid.flags (maxh=, col=, transparent=)."""
+        _solid(solid)
+        if name is not None:
+            _check_name(name)
+        values = []
+        for key, value in flags.items():
+            if value is False or value is None:
+                continue
+            values.append(("-" + key, None if value is True else _flag_value(value)))
+        self._tlos.append((solid, name, values))
+        return self
+
+    def to_geo(self):
+        """The algebraic3d text of this geometry."""
+        used = {}      # id -> how many parents and tlos refer to the node
+        nodes = {}
+        stack = [s for s, _, _ in self._tlos]
+        for s in stack:
+            used[id(s)] = used.get(id(s), 0) + 1
+        seen = set()
+        while stack:
+            s = stack.pop()
+            if id(s) in seen:
+                continue
+            seen.add(id(s))
+            nodes[id(s)] = s
+            for c in s._children:
+                used[id(c)] = used.get(id(c), 0) + 1
+                stack.append(c)
+        taken = {n for _, n, _ in self._tlos if n} | {s._name for s in nodes.values() if s._name}
+        names = {}     # id -> declared name
+        lines = ["algebraic3d"]
+        counter = [0]
+
+        def fresh():
+            while True:
+                counter[0] += 1
+                n = f"s{counter[0]}"
+                if n not in taken:
+                    taken.add(n)
+                    return n
+
+        def declare(s, name=None):
+            if id(s) in names:
+                return names[id(s)]
+            body = s._children[0] if s._op == "named" else s
+            text = expr(body, top=True)
+            n = name or s._name or fresh()
+            flags = "".join(f" {k}" if v is None else f" {k}={v}" for k, v in s._flags)
+            if n in names.values():
+                raise ValueError(f"two different solids are named {n!r}")
+            lines.append(f"solid {n} = {text}{flags};")
+            names[id(s)] = n
+            return n
+
+        def declared_here(s, top=False):
+            return s._op == "named" or (not top and used.get(id(s), 0) > 1 and s._op in ("and", "or", "not"))
+
+        def pending(s):
+            # Would writing s's text first write a declaration line?
+            if id(s) in names:
+                return False
+            return declared_here(s) or any(pending(c) for c in s._children)
+
+        def expr(s, top=False):
+            if not top and id(s) in names:
+                return names[id(s)]
+            if declared_here(s, top):
+                return declare(s)
+            if s._op in ("and", "or"):
+                a, b = s._children
+                # The parser numbers surfaces in the order it reads them: if b's
+                # text needs a declaration line, a goes into one before it, so
+                # the text keeps the tree's left-to-right order.
+                if id(a) not in names and pending(b) and a._op != "named":
+                    left = declare(Solid("named", children=(a,)))
+                    names[id(a)] = left
+                return f" {s._op} ".join(_paren(expr(c), c) for c in s._children)
+            if s._op == "not":
+                c = s._children[0]
+                return "not " + _paren(expr(c), c)
+            return f"{s._op} ({s._args})"
+
+        def _paren(text, child):
+            # "not" binds tighter than "and" and "or": only those need parentheses.
+            return text if names.get(id(child)) == text or child._op not in ("and", "or") else f"({text})"
+
+        if not self._tlos:
+            raise ValueError("the geometry has no top-level object (use add)")
+        for s, name, flags in self._tlos:
+            if name and s._op == "named" and s._name and s._name != name:
+                raise ValueError(f"solid named {s._name!r} added as tlo {name!r}")
+            n = names.get(id(s)) or declare(s, name)
+            if name and n != name:
+                raise ValueError(f"solid {n!r} is added as tlo {name!r} too")
+            tflags = "".join(f" {k}" if v is None else f" {k}={v}" for k, v in flags)
+            lines.append(f"tlo {n}{tflags};")
+        return "\n".join(lines) + "\n"
+
+    def geometry(self, name="<csg>"):
+        """The parsed geometry (mesher.Geometry); errors locate in to_geo()'s text."""
+        from . import parse
+        return parse(self.to_geo(), name=name, kind="csg")
+
+    def generate(self, **options):
+        """geometry().generate(**options): see mesher.generate."""
+        return self.geometry().generate(**options)
