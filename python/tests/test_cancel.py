@@ -81,3 +81,18 @@ def test_plane_front_stops():
 
     with pytest.raises(Stop):
         g.generate(quiet=True, progress=progress)
+
+
+def test_exception_in_the_improvement_stops_before_the_checks():
+    g = csg.CSGeometry().add(csg.sphere((0, 0, 0), 1)).geometry()
+    seen = []
+
+    def progress(e):
+        seen.append(e)
+        if e.stage == "volume improve":
+            raise Stop(e.stage)
+
+    with pytest.raises(Stop):
+        g.generate(maxh=0.12, quiet=True, progress=progress)
+    assert seen[-1].stage == "volume improve"
+    assert "volume check" not in {e.stage for e in seen}

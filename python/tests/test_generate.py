@@ -96,6 +96,18 @@ def test_arrays_match_the_programs_file(tmp_path, p1_mesh):
     assert np.array_equal(m.tets, cli.tets) and np.allclose(m.points, cli.points, rtol=0, atol=1e-12)
 
 
+def test_arrays_match_the_programs_file_read_by_meshio(tmp_path, p1_mesh):
+    meshio = pytest.importorskip("meshio")
+    ref = tmp_path / "cli.msh"
+    run_cli(P1, "-h", 25, "-o", ref, "-q")
+    mm = meshio.read(ref)
+    tets = mm.cells_dict["tetra"]
+    assert len(mm.points) == len(p1_mesh.points) and len(tets) == len(p1_mesh.tets)
+    p = mm.points[tets]
+    v = np.einsum("ij,ij->i", p[:, 1] - p[:, 0], np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 0])) / 6
+    assert abs(v).sum() == pytest.approx(p1_mesh.volume, rel=1e-9)
+
+
 def test_arrays_are_views_of_the_mesh(p1_mesh):
     m = mesher.load(P1).generate(maxh=25, quiet=True)
     tets = m.tets
@@ -125,6 +137,7 @@ def test_numbers_per_element(p1_mesh):
     assert sorted(np.bincount(m.triangle_surfaces).tolist()) == [52, 52, 352, 352]
     assert len(m.segments) == m.report["segments"] == 88
     assert m.segment_left.max() < len(m.faces)
+    assert m.bc_names == {} and m.domain_names == {}  # the .geo language names none (yet)
 
 
 def test_quality_arrays(p1_mesh):
@@ -227,7 +240,7 @@ def test_gil_is_released_while_meshing():
     result = {}
 
     def work():
-        result["mesh"] = g.generate(maxh=0.15, quiet=True)
+        result["mesh"] = g.generate(maxh=0.12, quiet=True)
         done.set()
 
     t = threading.Thread(target=work)
@@ -238,9 +251,9 @@ def test_gil_is_released_while_meshing():
         ticks += 1          # Python code running while the other thread meshes
         time.sleep(0.001)
     t.join()
-    elapsed = time.perf_counter() - start
-    assert elapsed > 0.3 and len(result["mesh"].tets) > 1000
-    assert ticks > 50
+    assert len(result["mesh"].tets) > 1000
+    # Held, the GIL would stop this loop for the whole run (a few ticks).
+    assert ticks > 50, f"{ticks} ticks in {time.perf_counter() - start:.2f} s"
 
 
 def test_to_meshio(tmp_path, p1_mesh):

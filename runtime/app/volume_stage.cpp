@@ -236,6 +236,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     Progress imp("volume improve", o, "sweeps", &times);
     improve::VolumeImproveOptions io;
     io.sweeps = o.optimize_steps;
+    if (o.control)  // the program's display shows the stage's end only, as before
+      io.progress = [&imp](int sweeps) {
+        imp.update(sweeps);
+        imp.check_cancel();
+      };
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
     imp.done(is.sweeps);
     rss.mark("volume improve");

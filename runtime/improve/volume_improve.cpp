@@ -62,6 +62,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
         case 'm': st.moves += polish_worst(d, so, o.polish_below); break;
         default: break;
       }
+      if (o.progress) o.progress(st.sweeps);
     }
     ++st.sweeps;
   }
@@ -80,6 +81,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
       for (int k = 0; k < std::max(1, o.swap_passes) && o.swap && swap_step() > 0; ++k) {
       }
       if (o.polish) st.moves += polish_worst(d, so, o.polish_below);
+      if (o.progress) o.progress(st.sweeps);
     }
   }
   node_h = node_sizes(d, h);

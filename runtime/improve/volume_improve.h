@@ -15,6 +15,7 @@
 //   the exact pred::orient3d: no step ever inverts a tet.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "improve/size_at.h"
@@ -52,6 +53,10 @@ struct VolumeImproveOptions {
   // `sequence`).
   bool split = true;
   VolumeSplitOptions split_options;  // its measure is set from `measure`
+  // Called after every pass with the sweeps finished so far (nullptr: off).
+  // It may throw: the mesh is written back only at the end, so it is then
+  // left as it was.
+  std::function<void(int sweeps)> progress;
 };
 
 struct VolumeImproveStats {
