@@ -65,7 +65,7 @@ std::string edge_list_json(const edges::EdgeSet& es) {
 // --stage surface (issue 5): mesh all faces, check the result (closed,
 // oriented, no intersections, points on their surfaces), write -o files.
 int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                      Report& rep) {
+                      Report& rep, Mesh* keep) {
   auto t = std::chrono::steady_clock::now();
   Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so = surface_options(o);
@@ -80,7 +80,10 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   const double estimate = estimate_surface_triangles(g, es, field);
   so.max_triangles = element_run_limit(estimate, o);
   so.limit_why = run_limit_why(estimate, so.max_triangles, o);
-  so.progress = [&progress](long long triangles) { progress.update(triangles); };
+  so.progress = [&progress](long long triangles) {
+    progress.update(triangles);
+    progress.check_cancel();
+  };
   surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
   if (sr.ok)
     progress.done(sr.mesh.num_triangles());
@@ -154,13 +157,16 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
     if (o.order == 2) std::cerr << second_order_text(m, cs);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
+  if (keep) *keep = std::move(sr.mesh);
   return 0;
 }
 
 }  // namespace
 
-int run_csg(const Options& o, Report& rep) {
-  if (o.outputs.empty() && o.report.empty()) {
+int run_csg(const Options& o, Report& rep) { return run_csg(o, nullptr, rep, nullptr); }
+
+int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* keep) {
+  if (!keep && o.outputs.empty() && o.report.empty()) {
     std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
     return 2;
   }
@@ -186,8 +192,12 @@ int run_csg(const Options& o, Report& rep) {
   StageTimes times;
 
   auto t = std::chrono::steady_clock::now();
-  const csg::Geometry g = csg::parse_file(o.input);
-  times.add("read", since(t));
+  csg::Geometry parsed;
+  if (!given) {
+    parsed = csg::parse_file(o.input);
+    times.add("read", since(t));
+  }
+  const csg::Geometry& g = given ? *given : parsed;
   {
     // The size rules in force (section 6): global h, grading, the radius and
     // the chordal curvature rules (chord_tolerance = chordal_error * h).
@@ -249,8 +259,9 @@ int run_csg(const Options& o, Report& rep) {
     return 1;
   }
 
-  if (want_volume) return run_volume_stage(o, g, es, times, rep);
-  if (want_surface) return run_surface_stage(o, g, es, times, rep);
+  if (o.control) o.control->throw_if_cancelled();
+  if (want_volume) return run_volume_stage(o, g, es, times, rep, keep);
+  if (want_surface) return run_surface_stage(o, g, es, times, rep, keep);
 
   t = std::chrono::steady_clock::now();
   for (const std::string& f : o.outputs) {

@@ -10,6 +10,7 @@
 #include "app/report.h"
 #include "app/summary.h"
 #include "curve/fold_repair.h"
+#include "geom2d/geometry2d.h"
 #include "mesh/high_order.h"
 #include "mesh/mesh.h"
 
@@ -22,5 +23,17 @@ namespace mg::app {
 // segments on their curves, runtime/curve/plane_curving.h) into so and cs.
 bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std::string& error,
                 SecondOrder* so = nullptr, curve::CurveStats* cs = nullptr);
+// The same on a geometry already read (o.input only names it in messages).
+bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Report& rep, StageTimes& times,
+                std::string& error, SecondOrder* so = nullptr, curve::CurveStats* cs = nullptr);
+
+// The plane pipeline end to end: mesh, check, write the -o files (with
+// o.order == 2 of second-order elements), the summary (unless --quiet) and
+// the report's figures. Returns the exit status (0, or 1 with the error
+// printed and in the report). geo: as above, or null to read o.input; the
+// checked (linear) mesh is moved to `keep` if given. Throws
+// geom2d::InputError for bad input, Cancelled when o.control cancelled the
+// run.
+int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep);
 
 }  // namespace mg::app

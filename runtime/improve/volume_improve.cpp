@@ -63,6 +63,7 @@ void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o,
         case 'm': st.moves += polish_worst(d, so, o.polish_below); break;
         default: break;
       }
+      if (o.progress) o.progress(st.sweeps);
     }
     ++sweeps;
   }
@@ -94,6 +95,7 @@ void improve_splits(VolumeData& d, const VolumeImproveOptions& o, VolumeImproveS
       for (int k = 0; k < std::max(1, o.swap_passes) && o.swap && swap_step() > 0; ++k) {
       }
       if (o.polish) st.moves += polish_worst(d, so, o.polish_below);
+      if (o.progress) o.progress(st.sweeps);
     }
   }
 }

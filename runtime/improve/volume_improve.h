@@ -15,6 +15,7 @@
 //   the exact pred::orient3d: no step ever inverts a tet.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ struct VolumeImproveOptions {
   int threads = 1;
   // Interior points that must not move (the CSG `point` statement's).
   std::vector<Index> fixed_points;
+  // Called after every pass with the sweeps finished so far (nullptr: off).
+  // It may throw: the mesh is written back only at the end, so it is then
+  // left as it was.
+  std::function<void(int sweeps)> progress;
 };
 
 struct VolumeImproveStats {
