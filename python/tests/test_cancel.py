@@ -83,16 +83,25 @@ def test_plane_front_stops():
         g.generate(quiet=True, progress=progress)
 
 
-def test_exception_in_the_improvement_stops_before_the_checks():
+# regions 2 and 3: the improvement in parts, the parts on worker threads
+# (the improvement's callback still runs on the calling thread only; the
+# volume front's comes from its worker threads, one call at a time).
+@pytest.mark.parametrize("regions,threads", [(0, 1), (2, 2), (3, 2)])
+def test_exception_in_the_improvement_stops_before_the_checks(regions, threads):
     g = csg.CSGeometry().add(csg.sphere((0, 0, 0), 1)).geometry()
+    caller = threading.get_ident()
+    elsewhere = []
     seen = []
 
     def progress(e):
         seen.append(e)
-        if e.stage == "volume improve":
+        if e.stage == "volume improve" and threading.get_ident() != caller:
+            elsewhere.append(e)
+        # the second report: from inside the improvement (not its start)
+        if e.stage == "volume improve" and sum(s.stage == e.stage for s in seen) == 2:
             raise Stop(e.stage)
 
     with pytest.raises(Stop):
-        g.generate(maxh=0.12, quiet=True, progress=progress)
-    assert seen[-1].stage == "volume improve"
+        g.generate(maxh=0.12, regions=regions, threads=threads, quiet=True, progress=progress)
+    assert seen[-1].stage == "volume improve" and not seen[-1].finished and not elsewhere
     assert "volume check" not in {e.stage for e in seen}

@@ -63,7 +63,7 @@ void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o,
         case 'm': st.moves += polish_worst(d, so, o.polish_below); break;
         default: break;
       }
-      if (o.progress) o.progress(st.sweeps);
+      if (o.progress) o.progress(std::max(st.sweeps, sweeps));
     }
     ++sweeps;
   }

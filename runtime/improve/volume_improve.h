@@ -62,8 +62,10 @@ struct VolumeImproveOptions {
   int threads = 1;
   // Interior points that must not move (the CSG `point` statement's).
   std::vector<Index> fixed_points;
-  // Called after every pass with the sweeps finished so far (nullptr: off).
-  // It may throw: the mesh is written back only at the end, so it is then
+  // Called after every pass with the sweeps finished so far (nullptr: off),
+  // always on the calling thread (with regions > 1 also while the parts run
+  // on other threads, about every 20 ms). It may throw: the parts stop at
+  // their next pass, and as the mesh is written back only at the end, it is
   // left as it was.
   std::function<void(int sweeps)> progress;
 };

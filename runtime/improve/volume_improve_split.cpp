@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
+#include <exception>
 #include <thread>
 #include <utility>
 
@@ -41,6 +43,10 @@ std::vector<int> slab_labels(const VolumeData& d, int k) {
   for (size_t i = 0; i < n; ++i) label[size_t(key[i].second)] = int(i * size_t(k) / std::max<size_t>(n, 1));
   return label;
 }
+
+// Thrown from a part's progress call once the caller's callback has thrown:
+// the part gives up (its copy of the data is dropped).
+struct PartStopped {};
 
 void add_counts(VolumeImproveStats& to, const VolumeImproveStats& s) {
   to.moves += s.moves, to.swaps23 += s.swaps23, to.swaps32 += s.swaps32;
@@ -146,17 +152,52 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   const std::vector<char> frozen = frozen_points(d, label);
   std::vector<VolumePart> parts(static_cast<size_t>(k));
   std::vector<VolumeImproveStats> stats(static_cast<size_t>(k));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int r; (r = next.fetch_add(1)) < k;) {
-      parts[size_t(r)] = extract_part(d, label, r, frozen);
-      improve_data(parts[size_t(r)].d, h, one, stats[size_t(r)]);
+  // o.progress is the caller's (it may throw, e.g. to cancel): it is called
+  // on this thread only. The parts report their sweeps to `swept`; `stop`
+  // makes every part give up at its next pass once the callback has thrown.
+  std::atomic<int> swept{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;
+  const std::thread::id caller = std::this_thread::get_id();
+  auto report = [&] {
+    if (failure || !o.progress) return;
+    try {
+      o.progress(swept.load());
+    } catch (...) {
+      failure = std::current_exception();
+      stop = true;
     }
+  };
+  if (o.progress)
+    one.progress = [&](int sweeps) {
+      for (int was = swept.load(); sweeps > was && !swept.compare_exchange_weak(was, sweeps);) {
+      }
+      if (std::this_thread::get_id() == caller) report();
+      if (stop) throw PartStopped{};
+    };
+  std::atomic<int> next{0}, finished{0};
+  auto worker = [&] {
+    try {
+      for (int r; (r = next.fetch_add(1)) < k; ++finished) {
+        parts[size_t(r)] = extract_part(d, label, r, frozen);
+        improve_data(parts[size_t(r)].d, h, one, stats[size_t(r)]);
+      }
+    } catch (const PartStopped&) {
+    }
+    // What is left of the work is abandoned: the others may stop waiting.
+    if (stop) finished = k;
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < std::min(o.threads, k); ++t) pool.emplace_back(worker);
   worker();
+  // Parts still running on other threads: keep the caller informed (and
+  // able to cancel) until they are done.
+  while (o.progress && finished.load() < k && !stop) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    report();
+  }
   for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);  // d is untouched: the parts were copies
   for (const VolumeImproveStats& s : stats) add_counts(st, s);
   VolumeData merged = merge_parts(d, label, parts);
   parts.clear();
@@ -181,7 +222,11 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   std::vector<VolumePart> seam(1);
   seam[0] = extract_part(merged, zone, 0, frozen_points(merged, zone));
   VolumeImproveStats ss;
-  improve_data(seam[0].d, h, one, ss);
+  try {
+    improve_data(seam[0].d, h, one, ss);
+  } catch (const PartStopped&) {
+  }
+  if (failure) std::rethrow_exception(failure);
   add_counts(st, ss);
   d = merge_parts(merged, zone, seam);
   improve_splits(d, o, st);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "check/mesh_check.h"
 #include "improve/volume_improve_split.h"
@@ -127,6 +128,45 @@ TEST(VolumeImproveSplit, TheSameMeshForAnyThreadCount) {
       improve_volume(m, kSize, o);
       EXPECT_TRUE(same_mesh(m, ref)) << regions << " regions, " << threads << " threads";
     }
+  }
+}
+
+// The progress callback is the caller's (a library caller's display and
+// cancel, app/run_control.h): called on the calling thread only, it does
+// not change the mesh, and when it throws the run stops with that
+// exception, every worker joined and the mesh as it was.
+TEST(VolumeImproveSplit, ProgressOnTheCallingThreadAndAThrowStopsCleanly) {
+  const Mesh base = hostile_lattice(5);
+  VolumeImproveOptions o;
+  o.regions = 4;
+  o.threads = 3;
+  Mesh ref = base;
+  improve_volume(ref, kSize, o);
+  const std::thread::id caller = std::this_thread::get_id();
+  int calls = 0, elsewhere = 0, last = 0;
+  o.progress = [&](int sweeps) {
+    ++calls;
+    if (std::this_thread::get_id() != caller) ++elsewhere;
+    last = sweeps;
+  };
+  Mesh m = base;
+  improve_volume(m, kSize, o);
+  EXPECT_GT(calls, 0);
+  EXPECT_EQ(elsewhere, 0);
+  EXPECT_GT(last, 0);
+  EXPECT_TRUE(same_mesh(m, ref));
+
+  struct Stop {};
+  // The first call, and one in the middle (the seam's passes alone make
+  // more than 3 calls on the calling thread).
+  for (int after : {1, 3}) {
+    int n = 0;
+    o.progress = [&](int) {
+      if (++n >= after) throw Stop{};
+    };
+    Mesh c = base;
+    EXPECT_THROW(improve_volume(c, kSize, o), Stop) << after;
+    EXPECT_TRUE(same_mesh(c, base)) << after;  // nothing written back
   }
 }
 
