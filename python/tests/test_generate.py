@@ -137,7 +137,7 @@ def test_numbers_per_element(p1_mesh):
     assert sorted(np.bincount(m.triangle_surfaces).tolist()) == [52, 52, 352, 352]
     assert len(m.segments) == m.report["segments"] == 88
     assert m.segment_left.max() < len(m.faces)
-    assert m.bc_names == {} and m.domain_names == {}  # the .geo language names none (yet)
+    assert m.bc_names == {} and m.domain_names == {}  # p1_cylsphere.geo names none
 
 
 def test_quality_arrays(p1_mesh):
@@ -188,6 +188,31 @@ def test_plane_mesh(tmp_path):
     assert m.volume == pytest.approx(3.0, rel=1e-12)
     m.write(tmp_path / "py.vol")
     assert (tmp_path / "py.vol").read_bytes() == ref.read_bytes()
+
+
+def test_names_of_the_input(tmp_path):
+    # -bcname and -material (.geo), the materials section (.in2d): the same
+    # names as in the program's files.
+    m = mesher.load(EXAMPLES / "csg" / "named_block.geo").generate(maxh=4, quiet=True)
+    assert m.bc_names == {1: "inlet", 2: "outlet", 3: "wall", 4: "ball_surface"}
+    assert m.domain_names == {1: "water", 2: "steel"}
+    ref = tmp_path / "cli.vol"
+    run_cli(EXAMPLES / "csg" / "named_block.geo", "-h", 4, "-o", ref, "-q")
+    m.write(tmp_path / "py.vol")
+    assert (tmp_path / "py.vol").read_bytes() == ref.read_bytes()
+    assert mesher.load(LSHAPE).generate(quiet=True).domain_names == {1: "steel", 2: "copper"}
+
+
+@pytest.mark.parametrize("geometry,h", [(P1, 25), (LSHAPE, None)])
+def test_order_2_output_is_the_programs(tmp_path, geometry, h):
+    ref = tmp_path / "cli.msh"
+    run_cli(geometry, *(["-h", h] if h else []), "--order", 2, "-o", ref, "-q")
+    out = tmp_path / "py.msh"
+    m = mesher.generate(geometry, maxh=h, order=2, output=out, quiet=True)
+    assert out.read_bytes() == ref.read_bytes()
+    assert m.report["second_order"]["mid_nodes"] > 0
+    with pytest.raises(mesher.OptionError, match="order"):
+        mesher.generate(geometry, maxh=h, order=3, quiet=True)
 
 
 def test_report_option_and_report_dict(tmp_path):
