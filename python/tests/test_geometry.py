@@ -146,6 +146,14 @@ def test_several_tlos_and_bc_numbers():
     assert set(map(tuple, mesh.triangle_domains[ball_tris].tolist())) <= {(1, 2), (2, 1)}
 
 
+def test_builder_names_reach_the_mesh():
+    # -bcname on a solid (its surfaces), -material on a top-level object.
+    ball = csg.sphere((0, 0, 0), 1).bc(3).flags(bcname="wall")
+    mesh = csg.CSGeometry().add(ball, material="steel").generate(maxh=0.5, quiet=True)
+    assert mesh.bc_names == {3: "wall"} and mesh.domain_names == {1: "steel"}
+    assert set(mesh.triangle_bcs.tolist()) == {3}
+
+
 def test_builder_errors_are_located_in_its_text():
     empty = csg.sphere((0, 0, 0), 1) & csg.sphere((5, 0, 0), 1)
     geo = csg.CSGeometry().add(empty, name="gone")
@@ -154,11 +162,12 @@ def test_builder_errors_are_located_in_its_text():
     lines = geo.to_geo().splitlines()
     assert e.value.file == "<csg>" and "tlo 'gone' is empty" in e.value.message
     assert lines[e.value.line - 1][e.value.col - 1:].startswith("gone")
-    # Flags the language does not know (yet) reach its parser, which names them.
-    with pytest.raises(mesher.GeometryError, match=r"^<csg>:2:\d+: error: unknown flag '-bcname'"):
+    # Flags reach the language's parser, which names the ones it does not
+    # know and the bad values of those it does.
+    with pytest.raises(mesher.GeometryError, match=r"^<csg>:2:\d+: error: unknown flag '-frobnicate'"):
+        csg.CSGeometry().add(csg.sphere((0, 0, 0), 1).flags(frobnicate=5)).geometry()
+    with pytest.raises(mesher.GeometryError, match=r"^<csg>:2:\d+: error: flag '-bcname' needs a name"):
         csg.CSGeometry().add(csg.sphere((0, 0, 0), 1).flags(bcname=5)).geometry()
-    with pytest.raises(mesher.GeometryError, match=r"^<csg>:2:\d+: error: "):
-        csg.CSGeometry().add(csg.sphere((0, 0, 0), 1).flags(bcname="wall")).geometry()
     with pytest.raises(ValueError, match="3 coordinates"):
         csg.sphere((0, 0), 1)
     with pytest.raises(ValueError, match="finite"):
