@@ -238,14 +238,15 @@ TEST(SecondOrder, P2Tool) { expect_valid_curved({"p2_tool", 20}); }
 TEST(SecondOrder, EllipticCylinder) { expect_valid_curved({"elliptic_cylinder", 1}); }
 TEST(SecondOrder, BallInBlock) { expect_valid_curved({"ball_in_block", 2}); }
 TEST(SecondOrder, P3CubeSpheres) { expect_valid_curved({"p3_cubespheres", 8}); }
+TEST(SecondOrder, NamedBlock) { expect_valid_curved({"named_block", 2.5}); }
 TEST(SecondOrderSlow, Torus) { expect_valid_curved({"torus", 1}); }
 TEST(SecondOrderSlow, Ellipsoid) { expect_valid_curved({"ellipsoid", 2}); }
 
 TEST(SecondOrder, EveryShippedExampleIsTested) {
-  // The list above must follow examples/csg (12 files).
+  // The list above must follow examples/csg (13 files).
   int n = 0;
   for (const auto& f : fs::directory_iterator(kSrc + "examples/csg")) n += f.path().extension() == ".geo";
-  EXPECT_EQ(n, 12);
+  EXPECT_EQ(n, 13);
 }
 
 // (d) the ball of radius 5 at h 2: the curved volume, integrated here from

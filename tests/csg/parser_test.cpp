@@ -240,7 +240,7 @@ TEST(CsgParserErrors, Flags) {
   EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -bcname=3;\ntlo a;\n"),
             "t.geo:2:27: error: flag '-bcname' needs a name: -bcname=NAME");
   EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -maxh=big;\ntlo a;\n"),
-            "t.geo:2:27: error: flag '-maxh' needs a number, found 'big'");
+            "t.geo:2:33: error: undefined constant `big`");
   EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1) -material=steel;\ntlo a;\n"),
             "t.geo:2:7: error: -material is a flag of a tlo, not of solid 'a'");
   EXPECT_EQ(error_of(kHead + "solid a = sphere(0,0,0;1);\ntlo a -bcname=x;\n"),
