@@ -1,12 +1,15 @@
 #include "app/plane_pipeline.h"
+#include "app/second_order.h"
 
 #include "app/progress.h"
 #include "app/size_estimate.h"
 
 #include <chrono>
 #include <cstdio>
+#include <iostream>
 #include <map>
 
+#include "check/mesh_check.h"
 #include "front2d/mesher2d.h"
 #include "geom2d/bem_size_field.h"
 #include "geom2d/boundary_mesh.h"
@@ -15,6 +18,7 @@
 #include "geom2d/input_error.h"
 #include "improve/plane_improve.h"
 #include "curve/plane_curving.h"
+#include "io/write_mesh.h"
 
 namespace mg::app {
 namespace {
@@ -30,6 +34,11 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
   auto t = std::chrono::steady_clock::now();
   const geom2d::Geometry2D geo = geom2d::read_in2d(o.input);
   times.add("read", since(t));
+  return mesh_plane(o, geo, out, rep, times, error, so, cs);
+}
+
+bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Report& rep, StageTimes& times,
+                std::string& error, SecondOrder* so, curve::CurveStats* cs) {
   {
     // an h far below the domain's size: refuse with the estimate (exit 2)
     const std::string too_many = element_limit_error(estimate_plane_elements(geo, o.maxh), o, "triangles");
@@ -103,7 +112,10 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     in.domain = dom.domain;
     const geom2d::CappedSizeField& size = sizes.at(dom.domain);
     const long long before = out.num_triangles();
-    fo.progress = [&front, before](long long triangles, int) { front.update(before + triangles); };
+    fo.progress = [&front, before](long long triangles, int) {
+      front.update(before + triangles);
+      front.check_cancel();
+    };
     const front2d::Result res =
         front2d::mesh_domain(in, [&](double x, double y) { return size.h(geom2d::Vec2(x, y)); }, fo);
     if (!res.ok) {
@@ -154,6 +166,64 @@ bool mesh_plane(const Options& o, Mesh& out, Report& rep, StageTimes& times, std
     curving.done(cs->mid_nodes);
   }
   return true;
+}
+
+int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep) {
+  Mesh mesh(2);
+  StageTimes times;
+  std::string error;
+  SecondOrder so;
+  curve::CurveStats cs;
+  const bool ok = geo ? mesh_plane(o, *geo, mesh, rep, times, error, &so, &cs)
+                      : mesh_plane(o, mesh, rep, times, error, &so, &cs);
+  rep.set("input", o.input);
+  rep.set("dimension", 2);
+  rep.set("threads", o.threads);
+  rep.set_json("timings_s", times.to_json());
+  if (!ok) {
+    rep.set("ok", false);
+    rep.set("error", error);
+    std::cerr << "mesher: error: " << error << "\n";
+    return 1;
+  }
+  auto t = std::chrono::steady_clock::now();
+  const check::Report chk = check::check_plane_mesh(mesh);
+  times.add("check", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  if (!chk.ok) {
+    // Never write an invalid mesh: say where it is wrong instead.
+    rep.set("ok", false);
+    rep.set("error", "the plane mesh failed its own check: " + chk.to_string());
+    std::cerr << "mesher: error: the plane mesh failed its own check (" << chk.num_problems
+              << " problems):\n" << chk.to_string();
+    return 1;
+  }
+  if (o.order == 2) {
+    const std::string bad = check_second_order(mesh, so);
+    if (!bad.empty()) {
+      rep.set("ok", false);
+      rep.set("error", "second order: " + bad);
+      std::cerr << "mesher: error: second order: " << bad << "\n";
+      return 1;
+    }
+    report_second_order(cs, rep);
+  }
+  t = std::chrono::steady_clock::now();
+  io::WriteOptions wo;
+  wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
+  if (o.order == 2) wo.second_order = &so;
+  for (const std::string& f : o.outputs) io::write_mesh(mesh, f, wo);
+  times.add("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+
+  const Summary sum = summarize(mesh, times);
+  rep.set("ok", true);
+  add_to_report(sum, rep);
+  if (!o.quiet) {
+    std::cerr << to_text(sum, o.input);
+    if (o.order == 2) std::cerr << second_order_text(mesh, cs);
+    for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
+  }
+  if (keep) *keep = std::move(mesh);
+  return 0;
 }
 
 }  // namespace mg::app

@@ -77,7 +77,7 @@ surface::SurfaceOptions surface_options(const Options& o) {
 }
 
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                     Report& rep) {
+                     Report& rep, Mesh* keep) {
   RssMarks rss;
   auto failed = [&](const std::string& what) {
     std::cerr << "mesher: error: " << what << "\n";
@@ -106,7 +106,10 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   const double surface_estimate = estimate_surface_triangles(g, es, field);
   so.max_triangles = element_run_limit(surface_estimate, o);
   so.limit_why = run_limit_why(surface_estimate, so.max_triangles, o);
-  so.progress = [&](long long n) { surf.update(n); };
+  so.progress = [&](long long n) {
+    surf.update(n);
+    surf.check_cancel();
+  };
   surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
   if (!sr.ok) {
     surf.fail();  // the stage's line ends "failed" before the message (a terminal's line is open)
@@ -162,6 +165,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                                ", \"triangle_limit\": " + std::to_string(so.max_triangles) +
                                ", \"estimated_tets\": " + json_number(tet_estimate) +
                                ", \"tet_limit\": " + std::to_string(vo.max_tets) + "}");
+  if (o.control) vo.cancel = &o.control->cancel;
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
   {
     // The front's own counters: why a run is slow or stuck (section 5.1 steps,
@@ -232,6 +236,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   };
   if (!vr.ok) {
     front.fail();
+    if (o.control) o.control->throw_if_cancelled();
     print_front_counters();
     return failed("volume: " + vr.error);
   }
@@ -261,6 +266,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     io.regions = o.regions > 0 ? o.regions : m.num_tets() >= 150000 ? 2 : 1;
     io.threads = o.threads;
     io.fixed_points = user_points;
+    if (o.control)  // the program's display shows the stage's end only, as before
+      io.progress = [&imp](int sweeps) {
+        imp.update(sweeps);
+        imp.check_cancel();
+      };
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
     imp.done(is.sweeps);
     rss.mark("volume improve");
@@ -328,6 +338,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     if (o.order == 2) std::cerr << second_order_text(m, cs);
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
+  if (keep) *keep = std::move(m);
   return 0;
 }
 

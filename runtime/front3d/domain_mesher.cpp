@@ -360,6 +360,11 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       f = front_.pop();
     }
     if (f < 0) break;
+    if (opt_.cancel && (steps & 255) == 0 && opt_.cancel->load(std::memory_order_relaxed)) {
+      where = centroid(f);
+      error = "cancelled";
+      return false;
+    }
     if (steps >= max_steps) {
       dump_front();
       where = centroid(f);

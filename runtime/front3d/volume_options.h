@@ -69,6 +69,9 @@ struct VolumeOptions {
   long long max_tets = 0;
   std::shared_ptr<std::atomic<long long>> tets_made;
   std::string limit_why;
+  // Set by another thread (a library caller's progress hook): every domain
+  // and cell stops within 256 steps, failing with error "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Classes counted one by one in VolumeStats (a higher one counts in the last).
