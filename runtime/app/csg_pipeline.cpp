@@ -128,17 +128,8 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   // --order 2: 6-node triangles and 3-node segments on the geometry.
   SecondOrder so2;
   curve::CurveStats cs;
-  if (o.order == 2) {
-    Progress curving("second order", o, "mid nodes", &times);
-    so2 = curve::curve_csg_mesh(g, es, m, cs);
-    const std::string bad = check_second_order(m, so2);
-    if (!bad.empty()) {
-      curving.fail();
-      return failed("second order: " + bad);
-    }
-    curving.done(cs.mid_nodes);
-    report_second_order(cs, rep);
-  }
+  if (const std::string bad = csg_second_order_stage(o, g, es, m, times, rep, so2, cs); !bad.empty())
+    return failed("second order: " + bad);
   t = std::chrono::steady_clock::now();
   io::WriteOptions wo;
   wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;

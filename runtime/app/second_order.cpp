@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "app/progress.h"
+
 namespace mg::app {
 
 std::string check_second_order(const Mesh& m, const SecondOrder& so) {
@@ -10,6 +12,21 @@ std::string check_second_order(const Mesh& m, const SecondOrder& so) {
   char b[160];
   std::snprintf(b, sizeof b, "a curved element has a Jacobian determinant ratio %.3g <= 0", lo);
   return b;
+}
+
+std::string csg_second_order_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, const Mesh& m,
+                                   StageTimes& times, Report& rep, SecondOrder& so, curve::CurveStats& cs) {
+  if (o.order != 2) return "";
+  Progress curving("second order", o, "mid nodes", &times);
+  so = curve::curve_csg_mesh(g, es, m, cs);
+  const std::string bad = check_second_order(m, so);
+  if (!bad.empty()) {
+    curving.fail();
+    return bad;
+  }
+  curving.done(cs.mid_nodes);
+  report_second_order(cs, rep);
+  return "";
 }
 
 std::string second_order_text(const Mesh& m, const curve::CurveStats& st) {

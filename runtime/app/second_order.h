@@ -6,7 +6,10 @@
 
 #include <string>
 
+#include "app/options.h"
 #include "app/report.h"
+#include "app/summary.h"
+#include "curve/csg_curving.h"
 #include "curve/fold_repair.h"
 #include "mesh/high_order.h"
 
@@ -23,5 +26,12 @@ std::string second_order_text(const Mesh& m, const curve::CurveStats& st);
 inline void report_second_order(const curve::CurveStats& st, Report& rep) {
   rep.set_json("second_order", st.to_json());
 }
+
+// The "second order" stage of a CSG run (surface or volume) with
+// --order 2: curves m into so (stats in cs), checks it before anything is
+// written, reports it. Empty if it passed (or o.order is 1); else what
+// failed, for "second order: ...".
+std::string csg_second_order_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, const Mesh& m,
+                                   StageTimes& times, Report& rep, SecondOrder& so, curve::CurveStats& cs);
 
 }  // namespace mg::app

@@ -302,18 +302,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   // then checked again before anything is written.
   SecondOrder so2;
   curve::CurveStats cs;
-  if (o.order == 2) {
-    Progress curving("second order", o, "mid nodes", &times);
-    so2 = curve::curve_csg_mesh(g, es, m, cs);
-    const std::string bad = check_second_order(m, so2);
-    if (!bad.empty()) {
-      curving.fail();
-      return failed("second order: " + bad);
-    }
-    curving.done(cs.mid_nodes);
-    rss.mark("second order");
-    report_second_order(cs, rep);
-  }
+  if (const std::string bad = csg_second_order_stage(o, g, es, m, times, rep, so2, cs); !bad.empty())
+    return failed("second order: " + bad);
+  if (o.order == 2) rss.mark("second order");
 
   Progress write("write", o, "files", &times);
   io::WriteOptions wo;
