@@ -4,7 +4,7 @@
 # PYTHONPATH=build/python imports it, and installed by cmake --install
 # (component python) into MESHER_PYTHON_INSTALL_DIR under the prefix.
 set(MESHER_PY_DIR ${PROJECT_BINARY_DIR}/python)
-set(py_files __init__.py csg.py)
+set(py_files __init__.py csg.py dolfinx_io.py)
 
 if(MESHER_PYTHON_FOUND)
   pybind11_add_module(_mesher MODULE src/module.cpp src/mesh_object.cpp)

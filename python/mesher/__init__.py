@@ -5,6 +5,8 @@
     mesh = geo.generate(maxh=25)                          # the program's options
     print(mesh.quality()["min_dihedral"], mesh.tets.shape)
     mesh.write("p1.vol")                                  # .vol .msh .vtu .mesh .stl
+    m2 = geo.generate(maxh=25, order=2)                   # + mid-edge nodes: m2.tets10
+    dm = m2.to_dolfinx()                                  # DOLFINx mesh and meshtags
 
 Geometry comes from a file (load), from text (parse) or from the CSG
 builder (mesher.csg). generate() takes every option of ``mesher --help``
@@ -23,7 +25,7 @@ from . import _mesher
 from ._mesher import GeometryError, MeshingError, OptionError, __version__
 
 __all__ = ["Geometry", "Mesh", "ProgressEvent", "GeometryError", "OptionError", "MeshingError",
-           "load", "parse", "generate", "read", "csg", "__version__"]
+           "load", "parse", "generate", "read", "csg", "dolfinx_order", "__version__"]
 
 ProgressEvent = namedtuple("ProgressEvent", "stage unit count seconds finished")
 ProgressEvent.__doc__ = """One progress report: the stage ("surface", "volume front", ...), its unit
@@ -113,8 +115,8 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
     stage ('volume', 'surface'; 'points' and 'edges' only write the .vtu
     outputs and return None), output (-o: a path or a list of them, written
     as the program writes them), report (--report FILE.json), msh_version,
-    order (2: the output files get curved second-order elements; the
-    returned Mesh holds the linear elements, the vertices only), threads, regions, max_front_steps, max_elements, force, interpret,
+    order (2: curved second-order elements, in the output files and in
+    the returned Mesh: see Mesh.order), threads, regions, max_front_steps, max_elements, force, interpret,
     quiet, verbose (the progress lines and the summary on stderr, as the
     program prints them; quiet=True silences them). progress: called with
     a ProgressEvent about 20 times a second while a stage runs and once at
@@ -161,6 +163,20 @@ class Mesh:
     with segment_index (3D: edge number, 2D: boundary condition),
     segment_left / segment_right (3D: face descriptors, 2D: domains);
     faces (n, 4): surface, bc, domain_in, domain_out per face descriptor.
+
+    Second order (generate(order=2), or read() of a second-order file):
+    order is 2 and every edge of the mesh has one mid node (mesh.order 1:
+    none, the arrays below are empty). points stay the corners (the linear
+    mesh, whose checks and quality figures are those above); mid_nodes
+    (k, 3) are the mid nodes, on the surfaces and edges of the geometry,
+    node id len(points) + k; nodes (len(points) + k, 3) is both (a new
+    array). tets10 (n, 10): the tet's 4 corners, then the nodes of its
+    edges 01 12 02 03 13 23 (VTK's order); triangles6 (n, 6): corners, then
+    01 12 02; segments3 (n, 3): ends, then the middle. The raw pieces
+    (views): tet_edge_nodes (n, 6), triangle_edge_nodes (n, 3),
+    segment_mid_nodes (n,), mid_node_ends (k, 2) (each mid node's edge).
+    dolfinx_order() permutes these rows to DOLFINx's (basix's) order and
+    to_dolfinx() makes a DOLFINx mesh with cell and facet tags.
     """
 
     def __init__(self, native):
@@ -180,6 +196,12 @@ class Mesh:
     segment_left = property(lambda self: self._m.segment_left)
     segment_right = property(lambda self: self._m.segment_right)
     faces = property(lambda self: self._m.faces)
+    order = property(lambda self: self._m.order, doc="1, or 2 with mid-edge nodes (see the class doc)")
+    mid_nodes = property(lambda self: self._m.mid_nodes)
+    mid_node_ends = property(lambda self: self._m.mid_node_ends)
+    tet_edge_nodes = property(lambda self: self._m.tet_edge_nodes)
+    triangle_edge_nodes = property(lambda self: self._m.triangle_edge_nodes)
+    segment_mid_nodes = property(lambda self: self._m.segment_mid_nodes)
     domain_names = property(lambda self: self._m.domain_names, doc="{domain number: name} where the input names them")
     bc_names = property(lambda self: self._m.bc_names, doc="{bc number: name} where the input names them")
 
@@ -189,6 +211,47 @@ class Mesh:
             return self._m.triangle_domains_2d
         import numpy
         return numpy.stack([self._m.triangle_domains_in, self._m.triangle_domains_out], axis=1)
+
+    @property
+    def nodes(self):
+        """Corners then mid nodes, (len(points) + len(mid_nodes), 3); at order 1 points."""
+        if self.order == 1:
+            return self.points
+        import numpy
+        return numpy.concatenate([self.points, self.mid_nodes])
+
+    def _second(self, corners, edges, what):
+        if self.order != 2:
+            raise ValueError(f"{what} needs a second-order mesh: generate(..., order=2)")
+        import numpy
+        edges = edges if edges.ndim == 2 else edges[:, None]
+        return numpy.hstack([corners, edges])
+
+    @property
+    def tets10(self):
+        """(n, 10) int32: corners, then the nodes of edges 01 12 02 03 13 23 (VTK's order)."""
+        return self._second(self.tets, self.tet_edge_nodes, "tets10")
+
+    @property
+    def triangles6(self):
+        """(n, 6) int32: corners, then the nodes of edges 01 12 02 (VTK's order)."""
+        return self._second(self.triangles, self.triangle_edge_nodes, "triangles6")
+
+    @property
+    def segments3(self):
+        """(n, 3) int32: the two ends, then the middle node."""
+        return self._second(self.segments, self.segment_mid_nodes, "segments3")
+
+    def to_dolfinx(self, comm=None, degree=None):
+        """The mesh for DOLFINx (0.5): a DolfinxMesh(mesh, cell_tags,
+        facet_tags, domains, bcs) with the cells tagged by their domain, the
+        boundary facets (3D: the surface triangles, 2D: the segments) by
+        their bc, and domains / bcs the {name: number} of the names the input
+        gives. degree: of the coordinate element, 1 (straight) or 2 (curved;
+        needs order 2); default self.order. comm: MPI.COMM_WORLD by default;
+        rank 0 hands the whole mesh to DOLFINx, which distributes it."""
+        from .dolfinx_io import to_dolfinx
+        return to_dolfinx(self, comm, degree)
 
     @property
     def report(self):
@@ -269,3 +332,4 @@ class Mesh:
 
 
 from . import csg  # noqa: E402  (needs parse above)
+from .dolfinx_io import dolfinx_order  # noqa: E402  (numpy only; dolfinx when called)

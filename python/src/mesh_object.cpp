@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -17,14 +18,15 @@ namespace mg::pymod {
 namespace {
 
 // A read-only view of n records of `stride` bytes, `cols` int32 or double
-// fields each starting at byte `offset` of the record (cols 0: a 1-D array).
+// fields each starting at byte `offset` of the record (cols 0: a 1-D array)
+// of storage that `owner_ptr` keeps alive (the mesh or its second order).
 template <class T>
-py::array view(const MeshObject& mo, const void* base, std::size_t n, std::size_t stride, std::size_t offset,
-               std::size_t cols) {
+py::array view(std::shared_ptr<const void> owner_ptr, const void* base, std::size_t n, std::size_t stride,
+               std::size_t offset, std::size_t cols) {
   // The capsule owns a copy of the shared pointer: the array outlives the
   // Python Mesh object if it must.
-  auto* keep = new std::shared_ptr<const Mesh>(mo.mesh);
-  py::capsule owner(keep, [](void* p) { delete static_cast<std::shared_ptr<const Mesh>*>(p); });
+  auto* keep = new std::shared_ptr<const void>(std::move(owner_ptr));
+  py::capsule owner(keep, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
   static const T empty{};
   const char* data = n ? static_cast<const char*>(base) + offset : reinterpret_cast<const char*>(&empty);
   std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(n)}, strides{static_cast<py::ssize_t>(stride)};
@@ -89,6 +91,7 @@ void bind_mesh(py::module_& m) {
                 offsetof(Triangle, domain) == 4 * sizeof(Index));
   static_assert(sizeof(Segment) == 5 * sizeof(Index) && offsetof(Segment, index) == 2 * sizeof(Index));
   static_assert(sizeof(int) == sizeof(Index));  // the index arrays are int32 views
+  static_assert(sizeof(std::array<Index, 6>) == 6 * sizeof(Index) && sizeof(std::array<Index, 2>) == 2 * sizeof(Index));
 
   py::class_<MeshObject, std::shared_ptr<MeshObject>>(m, "_Mesh")
       .def_property_readonly("dim", [](const MeshObject& o) { return o.mesh->dim(); })
@@ -100,52 +103,86 @@ void bind_mesh(py::module_& m) {
       .def_property_readonly("points",
                              [](const MeshObject& o) {
                                const auto& p = o.mesh->points();
-                               return view<double>(o, p.data(), p.size(), sizeof(Vec3), 0, 3);
+                               return view<double>(o.mesh, p.data(), p.size(), sizeof(Vec3), 0, 3);
                              })
       .def_property_readonly("tets",
                              [](const MeshObject& o) {
                                const auto& t = o.mesh->tets();
-                               return view<Index>(o, t.data(), t.size(), sizeof(Tet), 0, 4);
+                               return view<Index>(o.mesh, t.data(), t.size(), sizeof(Tet), 0, 4);
                              })
       .def_property_readonly("tet_domains",
                              [](const MeshObject& o) {
                                const auto& t = o.mesh->tets();
-                               return view<int>(o, t.data(), t.size(), sizeof(Tet), offsetof(Tet, domain), 0);
+                               return view<int>(o.mesh, t.data(), t.size(), sizeof(Tet), offsetof(Tet, domain), 0);
                              })
       .def_property_readonly("triangles",
                              [](const MeshObject& o) {
                                const auto& t = o.mesh->triangles();
-                               return view<Index>(o, t.data(), t.size(), sizeof(Triangle), 0, 3);
+                               return view<Index>(o.mesh, t.data(), t.size(), sizeof(Triangle), 0, 3);
                              })
       .def_property_readonly("triangle_faces",
                              [](const MeshObject& o) {
                                const auto& t = o.mesh->triangles();
-                               return view<Index>(o, t.data(), t.size(), sizeof(Triangle), offsetof(Triangle, face), 0);
+                               return view<Index>(o.mesh, t.data(), t.size(), sizeof(Triangle), offsetof(Triangle, face), 0);
                              })
       .def_property_readonly("triangle_domains_2d",
                              [](const MeshObject& o) {
                                const auto& t = o.mesh->triangles();
-                               return view<int>(o, t.data(), t.size(), sizeof(Triangle), offsetof(Triangle, domain), 0);
+                               return view<int>(o.mesh, t.data(), t.size(), sizeof(Triangle), offsetof(Triangle, domain), 0);
                              })
       .def_property_readonly("segments",
                              [](const MeshObject& o) {
                                const auto& s = o.mesh->segments();
-                               return view<Index>(o, s.data(), s.size(), sizeof(Segment), 0, 2);
+                               return view<Index>(o.mesh, s.data(), s.size(), sizeof(Segment), 0, 2);
                              })
       .def_property_readonly("segment_index",
                              [](const MeshObject& o) {
                                const auto& s = o.mesh->segments();
-                               return view<int>(o, s.data(), s.size(), sizeof(Segment), offsetof(Segment, index), 0);
+                               return view<int>(o.mesh, s.data(), s.size(), sizeof(Segment), offsetof(Segment, index), 0);
                              })
       .def_property_readonly("segment_left",
                              [](const MeshObject& o) {
                                const auto& s = o.mesh->segments();
-                               return view<int>(o, s.data(), s.size(), sizeof(Segment), offsetof(Segment, left), 0);
+                               return view<int>(o.mesh, s.data(), s.size(), sizeof(Segment), offsetof(Segment, left), 0);
                              })
       .def_property_readonly("segment_right",
                              [](const MeshObject& o) {
                                const auto& s = o.mesh->segments();
-                               return view<int>(o, s.data(), s.size(), sizeof(Segment), offsetof(Segment, right), 0);
+                               return view<int>(o.mesh, s.data(), s.size(), sizeof(Segment), offsetof(Segment, right), 0);
+                             })
+      // Second order (mesh/high_order.h): node id num_points + k is mid
+      // node k; per tet the ids of its edges' nodes in the order 01 12 02
+      // 03 13 23 (VTK's), per triangle 01 12 02, per segment one.
+      .def_property_readonly("order", [](const MeshObject& o) { return o.so ? 2 : 1; })
+      .def_property_readonly("mid_nodes",
+                             [](const MeshObject& o) {
+                               static const std::vector<Vec3> none;
+                               const auto& p = o.so ? o.so->nodes : none;
+                               return view<double>(o.so, p.data(), p.size(), sizeof(Vec3), 0, 3);
+                             })
+      .def_property_readonly("mid_node_ends",
+                             [](const MeshObject& o) {
+                               static const std::vector<std::array<Index, 2>> none;
+                               const auto& e = o.so ? o.so->ends : none;
+                               return view<Index>(o.so, e.data(), e.size(), sizeof(e[0]), 0, 2);
+                             })
+      .def_property_readonly("tet_edge_nodes",
+                             [](const MeshObject& o) {
+                               static const std::vector<std::array<Index, 6>> none;
+                               const auto& t = o.so ? o.so->tet : none;
+                               return view<Index>(o.so, t.data(), t.size(), sizeof(t[0]), 0, 6);
+                             })
+      .def_property_readonly("triangle_edge_nodes",
+                             [](const MeshObject& o) {
+                               static const std::vector<std::array<Index, 3>> none;
+                               const auto& t = o.so ? o.so->triangle : none;
+                               return view<Index>(o.so, t.data(), t.size(), sizeof(t[0]), 0, 3);
+                             })
+      .def_property_readonly("segment_mid_nodes",
+                             [](const MeshObject& o) {
+                               static const std::vector<Index> none;
+                               const auto& s = o.so ? o.so->segment : none;
+                               return view<Index>(o.so, s.data(), s.size(), sizeof(Index), 0, 0);
                              })
       .def_property_readonly("faces",
                              [](const MeshObject& o) {

@@ -112,6 +112,7 @@ py::tuple generate(const GeometryObject& g, const std::vector<std::string>& args
   };
   o.control = &ctl;
   auto mesh = std::make_shared<Mesh>(g.kind == app::InputKind::Plane ? 2 : 3);
+  auto so = std::make_shared<SecondOrder>();
   app::Report rep;
   int rc = 1;
   bool keep = false;
@@ -119,10 +120,10 @@ py::tuple generate(const GeometryObject& g, const std::vector<std::string>& args
     py::gil_scoped_release unlocked;
     try {
       if (g.kind == app::InputKind::Csg) {
-        rc = app::run_csg(o, g.csg.get(), rep, mesh.get());
+        rc = app::run_csg(o, g.csg.get(), rep, mesh.get(), so.get());
         keep = rc == 0 && (o.stage == app::Stage::Volume || o.stage == app::Stage::Surface);
       } else {
-        rc = app::run_plane(o, g.plane.get(), rep, mesh.get());
+        rc = app::run_plane(o, g.plane.get(), rep, mesh.get(), so.get());
         keep = rc == 0;
       }
       if (!o.report.empty()) rep.write(o.report);
@@ -144,6 +145,7 @@ py::tuple generate(const GeometryObject& g, const std::vector<std::string>& args
   if (keep) {
     auto mo = std::make_shared<MeshObject>();
     mo->mesh = mesh;
+    if (o.order == 2) mo->so = so;
     mo->report_json = rep.to_json();
     mo->name = g.name;
     m = py::cast(mo);
@@ -231,7 +233,9 @@ PYBIND11_MODULE(_mesher, m) {
     auto mo = std::make_shared<MeshObject>();
     {
       py::gil_scoped_release unlocked;
-      mo->mesh = std::make_shared<const Mesh>(io::read_mesh(path));
+      auto so = std::make_shared<SecondOrder>();
+      mo->mesh = std::make_shared<const Mesh>(io::read_mesh(path, so.get()));
+      if (!so->empty()) mo->so = so;  // a second-order file
     }
     mo->report_json = "{}";
     mo->name = path;

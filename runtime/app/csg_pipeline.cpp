@@ -65,7 +65,7 @@ std::string edge_list_json(const edges::EdgeSet& es) {
 // --stage surface (issue 5): mesh all faces, check the result (closed,
 // oriented, no intersections, points on their surfaces), write -o files.
 int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                      Report& rep, Mesh* keep) {
+                      Report& rep, Mesh* keep, SecondOrder* keep_so) {
   auto t = std::chrono::steady_clock::now();
   Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so = surface_options(o);
@@ -149,6 +149,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   if (keep) *keep = std::move(sr.mesh);
+  if (keep_so && o.order == 2) *keep_so = std::move(so2);
   return 0;
 }
 
@@ -156,7 +157,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
 
 int run_csg(const Options& o, Report& rep) { return run_csg(o, nullptr, rep, nullptr); }
 
-int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* keep) {
+int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* keep, SecondOrder* keep_so) {
   if (!keep && o.outputs.empty() && o.report.empty()) {
     std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
     return 2;
@@ -251,8 +252,8 @@ int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* kee
   }
 
   if (o.control) o.control->throw_if_cancelled();
-  if (want_volume) return run_volume_stage(o, g, es, times, rep, keep);
-  if (want_surface) return run_surface_stage(o, g, es, times, rep, keep);
+  if (want_volume) return run_volume_stage(o, g, es, times, rep, keep, keep_so);
+  if (want_surface) return run_surface_stage(o, g, es, times, rep, keep, keep_so);
 
   t = std::chrono::steady_clock::now();
   for (const std::string& f : o.outputs) {

@@ -7,6 +7,7 @@
 #include "app/options.h"
 #include "app/report.h"
 #include "csg/geometry.h"
+#include "mesh/high_order.h"
 #include "mesh/mesh.h"
 
 namespace mg::app {
@@ -18,8 +19,9 @@ int run_csg(const Options& o, Report& rep);
 
 // The same for a library caller: g, if given, is the geometry (o.input only
 // names it in messages); the surface or volume mesh is moved to `keep`
-// after the checks and the -o files (which are then optional). Throws
-// Cancelled when o.control cancelled the run.
-int run_csg(const Options& o, const csg::Geometry* g, Report& rep, Mesh* keep);
+// after the checks and the -o files (which are then optional), and with
+// --order 2 its curved nodes to `keep_so` if given. Throws Cancelled when
+// o.control cancelled the run.
+int run_csg(const Options& o, const csg::Geometry* g, Report& rep, Mesh* keep, SecondOrder* keep_so = nullptr);
 
 }  // namespace mg::app

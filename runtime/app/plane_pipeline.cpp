@@ -168,7 +168,7 @@ bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Repo
   return true;
 }
 
-int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep) {
+int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep, SecondOrder* keep_so) {
   Mesh mesh(2);
   StageTimes times;
   std::string error;
@@ -223,6 +223,7 @@ int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   if (keep) *keep = std::move(mesh);
+  if (keep_so && o.order == 2) *keep_so = std::move(so);
   return 0;
 }
 

@@ -31,9 +31,11 @@ bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Repo
 // o.order == 2 of second-order elements), the summary (unless --quiet) and
 // the report's figures. Returns the exit status (0, or 1 with the error
 // printed and in the report). geo: as above, or null to read o.input; the
-// checked (linear) mesh is moved to `keep` if given. Throws
+// checked (linear) mesh is moved to `keep` if given (with o.order == 2 its
+// second-order nodes to `keep_so` if given). Throws
 // geom2d::InputError for bad input, Cancelled when o.control cancelled the
 // run.
-int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep);
+int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep,
+              SecondOrder* keep_so = nullptr);
 
 }  // namespace mg::app

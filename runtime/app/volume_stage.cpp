@@ -77,7 +77,7 @@ surface::SurfaceOptions surface_options(const Options& o) {
 }
 
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                     Report& rep, Mesh* keep) {
+                     Report& rep, Mesh* keep, SecondOrder* keep_so) {
   RssMarks rss;
   auto failed = [&](const std::string& what) {
     std::cerr << "mesher: error: " << what << "\n";
@@ -330,6 +330,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     for (const std::string& f : o.outputs) std::cerr << "wrote " << f << "\n";
   }
   if (keep) *keep = std::move(m);
+  if (keep_so && o.order == 2) *keep_so = std::move(so2);
   return 0;
 }
 

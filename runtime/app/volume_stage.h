@@ -9,6 +9,7 @@
 #include "app/summary.h"
 #include "csg/geometry.h"
 #include "edges/edge.h"
+#include "mesh/high_order.h"
 #include "mesh/mesh.h"
 #include "surface/mesh_surfaces.h"
 
@@ -16,10 +17,11 @@ namespace mg::app {
 
 // Returns the exit status: 0 mesh written; 1 a stage failed (the message
 // names the stage and the place; nothing is written but the report). With
-// `keep`, the checked mesh is moved there after the -o files. Throws
+// `keep`, the checked mesh is moved there after the -o files (and with
+// --order 2 its curved nodes to `keep_so`, for the Python module). Throws
 // Cancelled when o.control cancelled the run.
 int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::EdgeSet& es, StageTimes& times,
-                     Report& rep, Mesh* keep = nullptr);
+                     Report& rep, Mesh* keep = nullptr, SecondOrder* keep_so = nullptr);
 
 // Throws csg::ParseError (exit 2) naming the first tlo whose domain has no
 // surface triangle in m: its solid is empty or has no volume (two disjoint
