@@ -3,8 +3,10 @@
 # Idempotent and silent when everything is there.
 #   scripts/deps.sh            build dependencies
 #   scripts/deps.sh --tools    also the peers the tests load our files with
-#                              (meshio, Netgen, Gmsh, TetGen); a failure to
-#                              install these only warns: their tests skip.
+#                              (meshio, Netgen, Gmsh, TetGen) and DOLFINx,
+#                              the solver python/tests/test_dolfinx_poisson.py
+#                              solves on our second-order meshes; a failure
+#                              to install these only warns: their tests skip.
 set -euo pipefail
 # pybind11-dev, python3-pybind11, python3-dev: the Python module (python/);
 # python3-numpy, python3-pytest: its arrays and its tests. Without them the
@@ -13,7 +15,7 @@ need=(cmake g++ make ninja-build flex bison libeigen3-dev libgtest-dev libbenchm
       pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 tools=()
 if [ "${1:-}" = "--tools" ]; then
-  tools=(python3-meshio python3-netgen gmsh python3-gmsh tetgen)
+  tools=(python3-meshio python3-netgen gmsh python3-gmsh tetgen python3-dolfinx)
 fi
 missing_of() {
   local p
