@@ -55,7 +55,7 @@ def test_dolfinx_order_is_basix_and_dolfinx_own():
 
 def test_second_order_arrays_and_the_dolfinx_geometry():
     m = pc.ball_mesh(0.45)
-    assert m.order == 2 and pc.ball_mesh(0.45).order == 2
+    assert m.order == 2
     n, k = len(m.points), len(m.mid_nodes)
     assert m.nodes.shape == (n + k, 3) and m.tets10.shape == (len(m.tets), 10)
     assert m.triangles6.shape == (len(m.triangles), 6)
@@ -87,6 +87,21 @@ def test_second_order_arrays_and_the_dolfinx_geometry():
     key = lambda c: np.lexsort(np.round(c[:, :4].reshape(len(c), -1), 9).T)  # noqa: E731
     assert len(x) == len(ours)
     assert np.allclose(x[key(x)], ours[key(ours)], atol=1e-12)
+
+
+def test_plane_mesh_to_dolfinx():
+    # square_hole.in2d: the unit square minus a disc of radius 1/4.
+    m = mesher.generate(SOURCE / "examples" / "in2d" / "square_hole.in2d", order=2, quiet=True)
+    exact = 1 - math.pi / 16
+    areas = []
+    for degree in (1, 2):
+        dm = m.to_dolfinx(degree=degree)
+        assert dm.mesh.geometry.dim == 2 and len(dm.mesh.geometry.dofmap.links(0)) == 3 * degree
+        assert len(dm.cell_tags.indices) == len(m.triangles) and len(dm.facet_tags.indices) == len(m.segments)
+        assert sorted(set(dm.facet_tags.values.tolist())) == sorted(set(m.segment_index.tolist()))
+        areas.append(fem.assemble_scalar(fem.form(fem.Constant(dm.mesh, 1.0) * ufl.dx(domain=dm.mesh))))
+    assert abs(areas[0] - m.volume) < 1e-12
+    assert abs(areas[1] - exact) < abs(areas[0] - exact) / 100
 
 
 @pytest.fixture(scope="module")
