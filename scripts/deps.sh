@@ -36,6 +36,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 if [ ${#missing_tools[@]} -gt 0 ]; then
   echo "deps: installing ${missing_tools[*]}" >&2
+  # One at a time if all at once fails, so that one missing peer (DOLFINx
+  # pulls in ~180 packages) does not keep the others away.
   $SUDO apt-get install -y -qq --no-install-recommends "${missing_tools[@]}" >/dev/null ||
-    echo "deps: warning: could not install ${missing_tools[*]}; the tests that load files with them will skip" >&2
+    for p in "${missing_tools[@]}"; do
+      $SUDO apt-get install -y -qq --no-install-recommends "$p" >/dev/null ||
+        echo "deps: warning: could not install $p; the tests that use it will skip" >&2
+    done
 fi
