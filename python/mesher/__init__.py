@@ -309,20 +309,22 @@ class Mesh:
         self._m.write(str(path), 22 if v.startswith("2") else 41)
 
     def to_meshio(self):
-        """A meshio.Mesh (needs meshio): tetra, triangle and line cells, each
-        with cell data "ref": tets their domain, triangles their bc (2D:
-        domain), lines their edge number (2D: bc)."""
+        """A meshio.Mesh (needs meshio): tetra, triangle and line cells (at
+        order 2 tetra10, triangle6 and line3 on nodes, VTK's order as
+        meshio's), each with cell data "ref": tets their domain, triangles
+        their bc (2D: domain), lines their edge number (2D: bc)."""
         import meshio
-        pts = self.points if self.dim == 3 else self.points[:, :2]
+        two = self.order == 2
+        pts = self.nodes if self.dim == 3 else self.nodes[:, :2]
         cells, ref = [], []
         if len(self.tets):
-            cells.append(("tetra", self.tets))
+            cells.append(("tetra10", self.tets10) if two else ("tetra", self.tets))
             ref.append(self.tet_domains)
         if len(self.triangles):
-            cells.append(("triangle", self.triangles))
+            cells.append(("triangle6", self.triangles6) if two else ("triangle", self.triangles))
             ref.append(self.triangle_bcs if self.dim == 3 else self.triangle_domains)
         if len(self.segments):
-            cells.append(("line", self.segments))
+            cells.append(("line3", self.segments3) if two else ("line", self.segments))
             ref.append(self.segment_index)
         return meshio.Mesh(pts, cells, cell_data={"ref": ref})
 

@@ -73,3 +73,21 @@ def test_read_gives_the_generated_second_order(tmp_path):
     assert mesher.read(tmp_path / "cli.msh").order == 2
     m1 = mesher.generate(geo, maxh=25, output=tmp_path / "o1.msh", quiet=True)
     assert m1.order == 1 and mesher.read(tmp_path / "o1.msh").order == 1
+
+
+def test_to_meshio_has_the_second_order_cells(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    geo = EXAMPLES / "csg" / "p1_cylsphere.geo"
+    vtu = tmp_path / "p1.vtu"
+    m = mesher.generate(geo, maxh=25, order=2, output=vtu, quiet=True)
+    mine = m.to_meshio()
+    theirs = meshio.read(vtu)  # the program's .vtu, read by meshio
+    assert [c.type for c in mine.cells] == ["tetra10", "triangle6", "line3"]
+    assert len(mine.points) == len(theirs.points) == len(m.points) + len(m.mid_nodes)
+    for kind in ("tetra10", "triangle6"):
+        a = mine.points[mine.get_cells_type(kind)].reshape(-1, 3 * (10 if kind == "tetra10" else 6))
+        b = theirs.points[theirs.get_cells_type(kind)].reshape(a.shape)
+        ka, kb = np.lexsort(np.round(a, 9).T[::-1]), np.lexsort(np.round(b, 9).T[::-1])
+        assert np.allclose(a[ka], b[kb], atol=1e-9)
+    mine.write(tmp_path / "again.vtu")
+    assert len(meshio.read(tmp_path / "again.vtu").get_cells_type("tetra10")) == len(m.tets)
