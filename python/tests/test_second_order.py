@@ -91,3 +91,20 @@ def test_to_meshio_has_the_second_order_cells(tmp_path):
         assert np.allclose(a[ka], b[kb], atol=1e-9)
     mine.write(tmp_path / "again.vtu")
     assert len(meshio.read(tmp_path / "again.vtu").get_cells_type("tetra10")) == len(m.tets)
+
+
+def test_second_order_views_are_read_only_and_keep_their_storage():
+    import gc
+    geo = EXAMPLES / "csg" / "cube.geo"
+    m = mesher.generate(geo, maxh=2, order=2, quiet=True)
+    views = [m.mid_nodes, m.mid_node_ends, m.tet_edge_nodes, m.triangle_edge_nodes, m.segment_mid_nodes]
+    copies = [v.copy() for v in views]
+    assert all(not v.flags.writeable and not v.flags.owndata for v in views)
+    assert [v.shape[0] for v in views] == [len(m.mid_nodes), len(m.mid_nodes), len(m.tets),
+                                            len(m.triangles), len(m.segments)]
+    with pytest.raises(ValueError):
+        views[0][0, 0] = 1.0
+    del m
+    gc.collect()
+    for v, c in zip(views, copies):  # the SecondOrder outlives the Mesh
+        assert np.array_equal(v, c)
