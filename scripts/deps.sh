@@ -3,8 +3,10 @@
 # Idempotent and silent when everything is there.
 #   scripts/deps.sh            build dependencies
 #   scripts/deps.sh --tools    also the peers the tests load our files with
-#                              (meshio, Netgen, Gmsh, TetGen); a failure to
-#                              install these only warns: their tests skip.
+#                              (meshio, Netgen, Gmsh, TetGen) and DOLFINx,
+#                              the solver python/tests/test_dolfinx_poisson.py
+#                              solves on our second-order meshes; a failure
+#                              to install these only warns: their tests skip.
 set -euo pipefail
 # pybind11-dev, python3-pybind11, python3-dev: the Python module (python/);
 # python3-numpy, python3-pytest: its arrays and its tests. Without them the
@@ -13,7 +15,7 @@ need=(cmake g++ make ninja-build flex bison libeigen3-dev libgtest-dev libbenchm
       pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 tools=()
 if [ "${1:-}" = "--tools" ]; then
-  tools=(python3-meshio python3-netgen gmsh python3-gmsh tetgen)
+  tools=(python3-meshio python3-netgen gmsh python3-gmsh tetgen python3-dolfinx)
 fi
 missing_of() {
   local p
@@ -34,6 +36,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 if [ ${#missing_tools[@]} -gt 0 ]; then
   echo "deps: installing ${missing_tools[*]}" >&2
+  # One at a time if all at once fails, so that one missing peer (DOLFINx
+  # pulls in ~180 packages) does not keep the others away.
   $SUDO apt-get install -y -qq --no-install-recommends "${missing_tools[@]}" >/dev/null ||
-    echo "deps: warning: could not install ${missing_tools[*]}; the tests that load files with them will skip" >&2
+    for p in "${missing_tools[@]}"; do
+      $SUDO apt-get install -y -qq --no-install-recommends "$p" >/dev/null ||
+        echo "deps: warning: could not install $p; the tests that use it will skip" >&2
+    done
 fi
