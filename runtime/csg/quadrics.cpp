@@ -128,6 +128,14 @@ class Cone final : public Surface {
     s << "cone(a=" << a_.transpose() << ", ra=" << ra_ << ", k=" << k_ << ")";
     return s.str();
   }
+  // w = ra + k t vanishes at t = -ra / k (a cylinder, k = 0, has none).
+  bool apex(Apex* out) const override {
+    if (!(std::abs(k_) > 0)) return false;
+    out->p = a_ - (ra_ / k_) * e_;
+    out->axis = e_;
+    out->half_angle = std::atan(std::abs(k_));
+    return std::isfinite(out->p.squaredNorm());
+  }
 
  private:
   Vec3 a_, e_;

@@ -77,10 +77,11 @@ SpecialPoints find_special_points(const Geometry& g, const SpecialPointOptions& 
     for (auto& p : ext) p.tangents = edge_directions(g, t, p.surfaces[0], p.surfaces[1], p.p);
     std::vector<SpecialPoint> deg = find_degenerate_points(g, t, opt, &sd);
     add_touching_crosspoints(g, t, ext);  // section 3.3 touching points on a third surface
+    std::vector<SpecialPoint> apx = find_apex_points(g, t);  // singular points of a surface
     add_stats(&r.cross, sc);
     add_stats(&r.extremal, se);
     add_stats(&r.degenerate, sd);
-    for (auto* list : {&pts, &ext, &deg}) {
+    for (auto* list : {&pts, &ext, &deg, &apx}) {
       for (SpecialPoint& p : *list) {
         double tol = 1e-9 * (g.tlos[t].bbox.diameter() + 1);
         bool dup = false;

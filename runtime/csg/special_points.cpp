@@ -1,5 +1,6 @@
 #include "csg/special_points.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -307,6 +308,28 @@ std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
                                                const SpecialPointOptions& opt,
                                                BisectionStats* stats) {
   return run(g, tlo, opt, stats, false);
+}
+
+std::vector<SpecialPoint> find_apex_points(const Geometry& g, int tlo) {
+  const TopLevelObject& t = g.tlos[tlo];
+  const double scale = t.bbox.diameter() + 1e-300;
+  std::vector<SpecialPoint> out;
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    Surface::Apex a;
+    if (!g.surface(s).apex(&a)) continue;
+    if (!search_box(g, tlo).contains(a.p, 0)) continue;
+    LocalModel lm = localize(g, g.nodes, t.node, Box::around(a.p, 1e-8 * scale));
+    if (lm.state != Tri::Maybe) continue;
+    const std::vector<int> on = lm.surfaces();
+    if (!std::binary_search(on.begin(), on.end(), s)) continue;
+    SpecialPoint sp;
+    sp.kind = SpecialPoint::Kind::Apex;
+    sp.p = a.p;
+    sp.surfaces = {s, -1, -1};
+    sp.tlo = tlo;
+    out.push_back(sp);
+  }
+  return out;
 }
 
 void add_touching_crosspoints(const Geometry& g, int tlo, std::vector<SpecialPoint>& points) {

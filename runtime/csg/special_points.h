@@ -18,10 +18,10 @@
 namespace mg::csg {
 
 struct SpecialPoint {
-  enum class Kind { Cross, Extremal, Degenerate };
+  enum class Kind { Cross, Extremal, Degenerate, Apex };
   Kind kind = Kind::Cross;
   Vec3 p = Vec3::Zero();
-  std::array<int, 3> surfaces{-1, -1, -1};  // third is -1 unless Cross
+  std::array<int, 3> surfaces{-1, -1, -1};  // third is -1 unless Cross; Apex: the one surface
   int direction = -1;  // Extremal: the coordinate axis (0, 1, 2)
   int tlo = -1;
   int vertex = -1;  // index into SpecialPoints::vertices (merged positions)
@@ -116,6 +116,13 @@ Vec3 curve_curvature(const Surface& s1, const Surface& s2, const Vec3& x);
 // unconditional start of that pair's edges), so the edge of that pair is split at p and the edges meeting there
 // share the vertex. Appended to `points` (vertex -1, merged by the caller).
 void add_touching_crosspoints(const Geometry& g, int tlo, std::vector<SpecialPoint>& points);
+
+// Singular points of the surfaces (section 3; Surface::apex: a cone's
+// apex, where grad f = 0) on the boundary of tlo t: the surface survives the
+// localization to a tiny box around it. Kind Apex, surfaces {s, -1, -1}, no
+// tangents (no edge of the cone leaves it unless a second surface cuts
+// through the apex; the faces close onto it: surface/faces.h).
+std::vector<SpecialPoint> find_apex_points(const Geometry& g, int tlo);
 
 // The root box of the bisections for tlo t: its bounding box, slightly enlarged.
 Box search_box(const Geometry& g, int tlo);

@@ -21,6 +21,13 @@ Box Surface::bounding_box() const {
   return {Vec3::Constant(-inf), Vec3::Constant(inf)};
 }
 
+Vec3 apex_generator_point(const Surface::Apex& a, int side, double r, double phi) {
+  const Vec3 ax = std::abs(a.axis.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 u = a.axis.cross(ax).normalized(), v = a.axis.cross(u);
+  return a.p + r * (side * std::cos(a.half_angle) * a.axis +
+                    std::sin(a.half_angle) * (std::cos(phi) * u + std::sin(phi) * v));
+}
+
 int same_surface(const Surface& a, const Surface& b, double tol) {
   if (a.is_quadric() != b.is_quadric()) return 0;
   if (!a.is_quadric()) return a.same_nonquadric(b);

@@ -54,7 +54,22 @@ class Surface {
   virtual int same_nonquadric(const Surface&) const { return 0; }
 
   virtual std::string describe() const = 0;
+
+  // A singular point of the surface (section 3: a point of f = 0 where grad
+  // f vanishes, so no tangent plane and no Newton step there): a circular
+  // cone's apex, whose tangent cone is the cone itself, the two nappes
+  // around +-axis at half angle `half_angle`. False: the surface has none.
+  struct Apex {
+    Vec3 p = Vec3::Zero();
+    Vec3 axis = Vec3::UnitZ();  // unit
+    double half_angle = 0;      // radians, in (0, pi/2)
+  };
+  virtual bool apex(Apex*) const { return false; }
 };
+
+// The point at distance r from the apex along the generator of nappe
+// `side` (+1 along the axis, -1 against it) at angle phi around the axis.
+Vec3 apex_generator_point(const Surface::Apex& a, int side, double r, double phi);
 
 // Returns +1 if a and b are the same surface with the same inside, -1 if
 // the same surface with insides swapped, 0 otherwise (relative tolerance tol).

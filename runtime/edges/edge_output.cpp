@@ -11,6 +11,7 @@ std::vector<int> vertex_kinds(const csg::SpecialPoints& sp) {
       case csg::SpecialPoint::Kind::Cross: return 1;
       case csg::SpecialPoint::Kind::Degenerate: return 2;
       case csg::SpecialPoint::Kind::Extremal: return 3;
+      case csg::SpecialPoint::Kind::Apex: return 4;
     }
     return 0;
   };

@@ -125,6 +125,8 @@ class EdgeFinder {
       const Vec3& x = sp_.vertices[v];
       for (const SpecialPoint* p : at[v]) {
         if (p->unconditional() != uncond) continue;
+        // A cone's apex alone (no second surface): no edge starts there.
+        if (p->kind == SpecialPoint::Kind::Apex) continue;
         std::vector<std::array<int, 2>> pairs;
         if (p->kind == SpecialPoint::Kind::Cross) {
           const auto& s = p->surfaces;

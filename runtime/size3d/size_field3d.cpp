@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "csg/special_points.h"
 #include "edges/find_edges.h"
 
 namespace mg::size3d {
@@ -90,6 +91,15 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   eo.chordal_error = opt.chordal_error;
   rules_ = edges::SizeRules::from(g, eo, scale);
   surface_curvature_h_.assign(g.num_surfaces(), kInf);
+  curvature_cap_.assign(g.num_surfaces(), kInf);
+  for (int t = 0; t < static_cast<int>(g.tlos.size()); ++t)
+    for (const csg::SpecialPoint& a : csg::find_apex_points(g, t)) {
+      csg::Surface::Apex ap;
+      g.surface(a.surfaces[0]).apex(&ap);
+      const double r = opt.apex_radius * rules_.global;
+      if (r > 0 && std::isfinite(r))
+        curvature_cap_[a.surfaces[0]] = std::min(curvature_cap_[a.surfaces[0]], 1 / (r * std::tan(ap.half_angle)));
+    }
   // Edge points with their subdivision h.
   for (const edges::Edge& e : es.edges)
     for (size_t i = 0; i < e.points.size(); ++i)
@@ -145,7 +155,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           Vec3 x = x0;
           if (!project(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
-          const double kap = max_curvature(surf, x);
+          const double kap = std::min(max_curvature(surf, x), curvature_cap_[s]);
           hs = std::min(hs, rules_.curvature_h(kap));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
@@ -179,6 +189,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
         return domain_at(g, y - eps * nrm) != domain_at(g, y + eps * nrm);
       };
       climb_curvature(surf, best_x, best_kappa, 0.25 * cell, 1e-4 * cell, is_face);
+      best_kappa = std::min(best_kappa, curvature_cap_[s]);
       double hs = std::min({rules_.global, rules_.surface_maxh[s], rules_.curvature_h(best_kappa)});
       const Vec3 nrm = surf.gradient(best_x).normalized();
       hs = std::min({hs, rules_.domain_maxh[domain_at(g, best_x - eps * nrm)],
@@ -202,7 +213,10 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
         for (const Vec3& p : e.points) kmax = std::max(kmax, max_curvature(surf, p));
     // Constant curvature (a sphere, a cylinder, a torus whose largest
     // curvature is its tube's): the pointwise rule is the same; left to it.
-    const bool bounded = kmin > 0 && kmax <= kSurfaceCurvatureRange * kmin && kmax > 1.05 * kmin;
+    // A cone reaching its apex keeps the pointwise rule (its curvature is
+    // capped there, not bounded).
+    const bool bounded = kmin > 0 && kmax <= kSurfaceCurvatureRange * kmin && kmax > 1.05 * kmin &&
+                         !std::isfinite(curvature_cap_[s]);
     // The radius rule only: the chordal rule stays pointwise (its h at the
     // largest curvature would refine the flatter faces for no gain).
     const double hsurf = bounded ? 1 / (kmax * rules_.curvature_safety) : kInf;
@@ -348,7 +362,7 @@ double SizeField3d::h(const Vec3& x) const {
 double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) const {
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
-  const double kap = max_curvature(g_->surface(surface), x);
+  const double kap = std::min(max_curvature(g_->surface(surface), x), curvature_cap_[surface]);
   best = std::min({best, rules_.curvature_h(kap), surface_curvature_h_[surface]});
   return graded(x, best);
 }

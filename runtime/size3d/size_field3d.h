@@ -22,6 +22,7 @@
 // curvature at x, its -maxh, and the -maxh of both domains.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "csg/geometry.h"
@@ -66,6 +67,14 @@ struct SizeOptions {
   // ellipsoid a pointwise rule leaves the flatter parts' sag, and with it
   // the volume error, several times Netgen's); false: pointwise.
   bool surface_curvature = true;
+  // A cone's apex on the boundary (a singular point, section 3): the
+  // curvature 1 / (r tan alpha) at distance r from it along a generator
+  // would make h go to 0 there. It is taken at r >= apex_radius * global h
+  // at most, so h stays at the curvature rule's h of that ring inside it
+  // (the face's triangles close onto the apex as a fan from that ring:
+  // surface/face_mesher.cpp), and the count of rings from there outwards
+  // is log(size / r) / log(1 + tan(alpha) / safety), bounded.
+  double apex_radius = 0.1;
 };
 
 // See SizeOptions::surface_curvature.
@@ -85,6 +94,8 @@ class SizeField3d {
 
   // The graded field anywhere (also outside all domains: then no domain maxh).
   double h(const Vec3& x) const;
+  // The largest curvature the rules use on surface s (SizeOptions::apex_radius), +inf: none.
+  double curvature_cap(int s) const { return curvature_cap_.empty() ? INFINITY : curvature_cap_[s]; }
   // The field on a face of surface `surface` between domains din and dout.
   double h_on_face(const Vec3& x, int surface, int din, int dout) const;
   // Near a face whose domains are not known (the improvement's h): the
@@ -118,6 +129,7 @@ class SizeField3d {
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;
   std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
+  std::vector<double> curvature_cap_;        // per surface: largest curvature used (apex)
   double grading_ = 0.3;
   mutable std::vector<Source> src_;  // reordered by the tree build
   mutable std::vector<Node> nodes_;

@@ -125,6 +125,7 @@ class FaceMesher {
     if (opt_.progress && made_ % 1000 == 0) opt_.progress(opt_.progress_offset + made_);
   }
   bool seed(const Vec3& p);
+  bool apex_fan(const FaceInfo::ApexStart& a);
 
   const csg::Surface& s_;
   const FaceInfo& f_;
@@ -555,6 +556,46 @@ bool FaceMesher::seed(const Vec3& p) {
   return true;
 }
 
+// A cone's apex (a singular point: no normal, no Newton step there, no
+// rule can be applied with it in the environment) is not left to the
+// front: the face starts there with a fan of k triangles that share the
+// apex, along generators to a ring at distance r0 (the tangent cone at the
+// apex is the cone itself). r0 is the first radius whose ring is at least
+// kRing h long (h of the size field on the ring, which stays bounded at the
+// apex, size3d::SizeOptions::apex_radius), at most half the distance to
+// the face's boundary; k = ring length / h, at least 3. The reversed ring
+// sides are the front, which meets the one from the face's edges.
+bool FaceMesher::apex_fan(const FaceInfo::ApexStart& a) {
+  constexpr double kRing = 8;
+  const double sa = std::sin(a.apex.half_angle);
+  double rmax = INFINITY;
+  for (const auto& seg : f_.boundary) rmax = std::min(rmax, (pts_[seg[0]] - a.apex.p).norm());
+  rmax *= 0.5;
+  const double h0 = h_(a.apex.p);
+  if (!(h0 > 0) || !(rmax > 0)) return false;
+  double r0 = std::min(h0, rmax);
+  auto ring_h = [&](double r) { return h_(csg::apex_generator_point(a.apex, a.side, r, 0)); };
+  for (int it = 0; it < 2000 && r0 < rmax && 2 * M_PI * r0 * sa < kRing * ring_h(r0); ++it) r0 *= 1.02;
+  r0 = std::min(r0, rmax);
+  const int k = std::max(3, static_cast<int>(std::lround(2 * M_PI * r0 * sa / ring_h(r0))));
+  std::vector<int> ring;
+  for (int j = 0; j < k; ++j) {
+    Vec3 x = csg::apex_generator_point(a.apex, a.side, r0, 2 * M_PI * j / k);
+    if (!project_to_surface(s_, x, tol_)) return false;
+    ring.push_back(add_point(x));
+  }
+  // Orientation: the triangles' normal along grad f at the ring.
+  const Vec3& A = pts_[a.point];
+  const Vec3 nt = (pts_[ring[0]] - A).cross(pts_[ring[1]] - A);
+  if (nt.dot(unit_normal(pts_[ring[0]])) < 0) std::reverse(ring.begin(), ring.end());
+  for (int j = 0; j < k; ++j) {
+    const int b = ring[j], c = ring[(j + 1) % k];
+    add_triangle(a.point, b, c);
+    front_.add_or_cancel(c, b);
+  }
+  return true;
+}
+
 void FaceMesher::run() {
   res_ = FaceMeshResult{};
   tol_ = opt_.tol > 0 ? opt_.tol : 1e-15 * (opt_.box_hi - opt_.box_lo).norm();
@@ -573,6 +614,12 @@ void FaceMesher::run() {
     if (!seed(p)) {
       res_.error = "face " + std::to_string(fi_) + " (surface " + std::to_string(f_.surface) +
                    "): the seed triangle does not project onto the surface";
+      return;
+    }
+  for (const FaceInfo::ApexStart& a : f_.apexes)
+    if (!apex_fan(a)) {
+      res_.error = "face " + std::to_string(fi_) + " (surface " + std::to_string(f_.surface) +
+                   "): the triangles around the cone's apex do not project onto the surface";
       return;
     }
   front2d::StepOptions so;

@@ -140,6 +140,47 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
     if (din == dout) continue;
     fs.faces[face_of(s, din, dout)].seeds.push_back(x);
   }
+  // Apexes (section 3, singular points): each nappe around a vertex at a
+  // cone's apex, sampled by generator points at a small distance r all
+  // round, belongs to one face if all of them lie between the same domains.
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    csg::Surface::Apex a;
+    if (!g.surface(s).apex(&a)) continue;
+    int v = -1;
+    for (size_t i = 0; i < es.vertices.size() && v < 0; ++i)
+      if ((es.vertices[i] - a.p).norm() <= 1e-9 * scale) v = static_cast<int>(i);
+    if (v < 0) continue;
+    const double r = 1e-5 * scale, eps = 1e-3 * r * std::sin(a.half_angle);
+    std::vector<int> owner;  // face per nappe found
+    for (int side : {1, -1}) {
+      int din = -1, dout = -1;
+      bool mixed = false;
+      for (int j = 0; j < 8; ++j) {
+        Vec3 x = csg::apex_generator_point(a, side, r, 0.3 + 2 * M_PI * j / 8);
+        const Vec3 n = g.surface(s).gradient(x).normalized();
+        const int di = size3d::domain_at(g, x - eps * n), dou = size3d::domain_at(g, x + eps * n);
+        if (j == 0) din = di, dout = dou;
+        mixed = mixed || di != din || dou != dout;
+      }
+      const std::string where = "the apex (" + std::to_string(a.p.x()) + ", " + std::to_string(a.p.y()) + ", " +
+                                std::to_string(a.p.z()) + ") of surface " + std::to_string(s) + " (" +
+                                g.surface(s).describe() + ")";
+      if (mixed) {
+        fs.problems.push_back(where + ": another surface cuts its nappe at the apex; edges through an apex are not supported");
+        continue;
+      }
+      if (din == dout) continue;
+      const int fi = face_of(s, din, dout);
+      if (std::find(owner.begin(), owner.end(), fi) != owner.end()) {
+        fs.problems.push_back(where + ": both nappes of the cone bound domain " + std::to_string(std::max(din, dout)) +
+                              " there, two parts of it touch at one point (not manifold); make them two tlos or "
+                              "cut the tip off");
+        continue;
+      }
+      owner.push_back(fi);
+      fs.faces[fi].apexes.push_back({v, side, a});
+    }
+  }
   for (FaceInfo& f : fs.faces) {
     std::sort(f.edges.begin(), f.edges.end());
     f.edges.erase(std::unique(f.edges.begin(), f.edges.end()), f.edges.end());

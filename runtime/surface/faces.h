@@ -37,6 +37,15 @@ struct FaceInfo {
   std::vector<std::array<int, 2>> boundary;
   std::vector<int> edges;  // edge numbers bounding the face (sorted)
   std::vector<Vec3> seeds;  // one per piece without edges: a point on it
+  // A cone's apex on this face (a special point, csg::find_apex_points):
+  // the face's nappe `side` around it is closed by a fan of triangles that
+  // share the apex (point index `point`), face_mesher.h.
+  struct ApexStart {
+    int point = -1;
+    int side = 1;  // +1: the nappe along the axis, -1 against it
+    csg::Surface::Apex apex;
+  };
+  std::vector<ApexStart> apexes;
 };
 
 struct FaceSet {
@@ -48,7 +57,10 @@ struct FaceSet {
 };
 
 // Groups the edges' faces by (surface, domain_in, domain_out) and adds the
-// closed surfaces without edges that separate two domains.
+// closed surfaces without edges that separate two domains, and the cones'
+// apexes that are vertices (each nappe that bounds two domains there goes
+// to its face; both nappes on one face, where two parts of one domain touch
+// at the apex, is not manifold: a problem naming the apex).
 FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es);
 
 // The names of a mesh of these faces: bc number -> name (a name belongs to

@@ -145,4 +145,59 @@ TEST(DegenerateVolume, ThinWallIsClosedByFlatTets) {
   EXPECT_NEAR(vol, exact, 1e-9 * exact);
 }
 
+// Issue 19: a cone's apex on the boundary is a special point (section 3,
+// grad f = 0 there) and a vertex of the mesh: the cone's face closes onto
+// it with a fan of triangles that share it, and the curvature size stays
+// bounded there (size3d::SizeOptions::apex_radius), so the tet count does
+// too. The bound: Netgen 6.2 fails on these files (the surface refines
+// towards the apex without end: 1.5M triangles on the 5 degree tip);
+// at -h 0.5 it meshes the same cones truncated 2% below the tip (a disc of
+// radius 0.0017 and 0.0115 at z = 0.98) with kNetgenTets tets, the
+// surface refined down to that disc. Within 3 times of that (the 30 degree
+// tip on or in a ball: the 30 degree cone's figure; Netgen gives an empty
+// mesh there).
+constexpr long kSharpNetgenTets = 7925, kWideNetgenTets = 906;
+
+TEST(DegenerateVolume, ConeApexIsAVertexAndTetsStayBounded) {
+  struct Apex {
+    const char* file;
+    long netgen_truncated_tets;  // Netgen 6.2 at -h 0.5 on the truncated cone (see above)
+  };
+  for (const Apex& c : {Apex{"sharp_cone_tip.geo", kSharpNetgenTets}, Apex{"wide_cone_tip.geo", kWideNetgenTets},
+                        Apex{"cone_in_sphere_sector.geo", kWideNetgenTets}, Apex{"cone_tip_on_sphere.geo", kWideNetgenTets}}) {
+    SCOPED_TRACE(c.file);
+    const std::string in = kDir + "/" + c.file, out = tmp(std::string(c.file) + ".vol").string();
+    const Result r = run("timeout 120 " + mesher_test::kMesher + " " + in + " -h 0.5 -q -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const mg::Mesh m = mg::io::read_mesh(out);
+    ASSERT_TRUE(mg::check::check_volume_mesh(m).ok);
+    mg::Index at = -1;
+    for (mg::Index p = 0; p < m.num_points(); ++p) {
+      const auto& x = m.point(p);
+      if (std::hypot(x[0], x[1], x[2] - 1) < 1e-12) at = p;
+    }
+    ASSERT_GE(at, 0) << "the apex is not a mesh point";
+    long tets_at = 0, tris_at = 0;
+    for (mg::Index t = 0; t < m.num_tets(); ++t)
+      for (mg::Index v : m.tet(t).v) tets_at += v == at;
+    for (mg::Index t = 0; t < m.num_triangles(); ++t)
+      for (mg::Index v : m.triangle(t).v) tris_at += v == at;
+    EXPECT_GE(tris_at, 3) << "the surface does not close onto the apex";
+    EXPECT_GE(tets_at, 1);
+    EXPECT_LE(m.num_tets(), 3 * c.netgen_truncated_tets);
+    EXPECT_GE(3 * m.num_tets(), c.netgen_truncated_tets / 10) << "far coarser than Netgen: check the apex size";
+  }
+}
+
+// Two cones touching at their tips in one domain (both nappes of the cone
+// bound it at the apex): not manifold at the apex; a clear error naming it.
+TEST(DegenerateVolume, ConesTouchingAtTipsInOneDomainIsAClearError) {
+  const std::string in = kDir + "/cones_touching_at_tips.geo", out = tmp("cones_tips.vol").string();
+  const Result r = run("timeout 120 " + mesher_test::kMesher + " " + in + " -h 0.5 -q -o " + out);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("the apex (0.000000, 0.000000, 1.000000)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not manifold"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
