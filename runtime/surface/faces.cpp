@@ -151,6 +151,31 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
       if ((es.vertices[i] - a.p).norm() <= 1e-9 * scale) v = static_cast<int>(i);
     if (v < 0) continue;
     const double r = 1e-5 * scale, eps = 1e-3 * r * std::sin(a.half_angle);
+    const std::string where = "the apex (" + std::to_string(a.p.x()) + ", " + std::to_string(a.p.y()) + ", " +
+                              std::to_string(a.p.z()) + ") of surface " + std::to_string(s) + " (" +
+                              g.surface(s).describe() + ")";
+    // Another surface through the apex whose face passes over it (a cone's
+    // tip touching a box face from inside): that face would need the apex
+    // as an inner vertex, which its front does not make.
+    for (int s2 = 0; s2 < g.num_surfaces(); ++s2) {
+      const csg::Surface& o = g.surface(s2);
+      const Vec3 gn = o.gradient(a.p);
+      if (s2 == s || !(gn.norm() > 0) || std::abs(o.value(a.p)) > 1e-9 * scale * gn.norm()) continue;
+      const Vec3 n = gn.normalized();
+      const Vec3 ax = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+      const Vec3 t1 = n.cross(ax).normalized(), t2 = n.cross(t1);
+      bool face = false;
+      for (int j = 0; j < 8 && !face; ++j) {
+        const double phi = 0.3 + 2 * M_PI * j / 8;
+        Vec3 x = a.p + r * (std::cos(phi) * t1 + std::sin(phi) * t2);
+        if (!project_to_surface(o, x, 1e-14 * scale)) continue;
+        const Vec3 nx = o.gradient(x).normalized();
+        face = size3d::domain_at(g, x - 1e-3 * r * nx) != size3d::domain_at(g, x + 1e-3 * r * nx);
+      }
+      if (face)
+        fs.problems.push_back(where + " lies on a face of surface " + std::to_string(s2) + " (" + o.describe() +
+                              "): a cone's tip touching a face is not supported");
+    }
     std::vector<int> owner;  // face per nappe found
     for (int side : {1, -1}) {
       int din = -1, dout = -1;
@@ -162,9 +187,6 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
         if (j == 0) din = di, dout = dou;
         mixed = mixed || di != din || dou != dout;
       }
-      const std::string where = "the apex (" + std::to_string(a.p.x()) + ", " + std::to_string(a.p.y()) + ", " +
-                                std::to_string(a.p.z()) + ") of surface " + std::to_string(s) + " (" +
-                                g.surface(s).describe() + ")";
       if (mixed) {
         fs.problems.push_back(where + ": another surface cuts its nappe at the apex; edges through an apex are not supported");
         continue;

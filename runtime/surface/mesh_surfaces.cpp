@@ -35,9 +35,16 @@ double max_surface_distance(const csg::Geometry& g, const Mesh& m, Index* where)
   double worst = 0;
   for (const Triangle& t : m.triangles()) {
     const csg::Surface& s = g.surface(m.face_descriptor(t.face).surface);
+    csg::Surface::Apex apex;
+    const bool has_apex = s.apex(&apex);
     for (Index v : t.v) {
       const csg::Vec3 x(m.point(v)[0], m.point(v)[1], m.point(v)[2]);
-      const double d = std::abs(s.value(x)) / s.gradient(x).norm();
+      const double ga = s.gradient(x).norm();
+      double d = std::abs(s.value(x)) / ga;
+      // At a cone's apex grad f vanishes and f is rounding of the size of
+      // |grad f| there: the first-order distance means nothing; the
+      // distance to the apex does (a vertex, csg::find_apex_points).
+      if (has_apex) d = std::min(d, (x - apex.p).norm());
       if (!(d <= worst)) {
         worst = d;
         if (where) *where = v;
