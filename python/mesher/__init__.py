@@ -102,7 +102,7 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
              curvature_scope=_DEFAULTS["curvature_scope"], optimize_steps=_DEFAULTS["optimize_steps"],
              stage=_DEFAULTS["stage"], output=(), report=None, msh_version=_DEFAULTS["msh_version"],
              order=_DEFAULTS["order"], threads=_DEFAULTS["threads"], regions=_DEFAULTS["regions"],
-             max_front_steps=_DEFAULTS["max_front_steps"], max_elements=_DEFAULTS["max_elements"],
+             core=_DEFAULTS["core"], max_front_steps=_DEFAULTS["max_front_steps"], max_elements=_DEFAULTS["max_elements"],
              force=_DEFAULTS["force"], interpret=_DEFAULTS["interpret"], quiet=_DEFAULTS["quiet"],
              verbose=_DEFAULTS["verbose"], progress=None):
     """Meshes geometry (a Geometry, a mesher.csg.CSGeometry or a file path).
@@ -114,8 +114,8 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
     outputs and return None), output (-o: a path or a list of them, written
     as the program writes them), report (--report FILE.json), msh_version,
     order (2: the output files get curved second-order elements; the
-    returned Mesh holds the linear elements, the vertices only), threads, regions, max_front_steps, max_elements, force, interpret,
-    quiet, verbose (the progress lines and the summary on stderr, as the
+    returned Mesh holds the linear elements, the vertices only), threads, regions, core ('auto', 'on', 'off'), max_front_steps, max_elements,
+    force, interpret, quiet, verbose (the progress lines and the summary on stderr, as the
     program prints them; quiet=True silences them). progress: called with
     a ProgressEvent about 20 times a second while a stage runs and once at
     its end; an exception from it stops the run and is raised here.
@@ -133,7 +133,7 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
                    chordal_error=chordal_error, curvature_scope=curvature_scope,
                    optimize_steps=optimize_steps, stage=stage, output=output, report=report,
                    msh_version=msh_version, order=order, threads=threads, regions=regions,
-                   max_front_steps=max_front_steps, max_elements=max_elements, force=force,
+                   core=core, max_front_steps=max_front_steps, max_elements=max_elements, force=force,
                    interpret=interpret, quiet=quiet, verbose=verbose)
     callback = None
     if progress is not None:

@@ -66,6 +66,12 @@ const char* help_text() {
       "                           (slabs across its longest, then its second\n"
       "                           axis, seams closed after): the mesh depends on\n"
       "                           K, never on --threads; 1: no split\n"
+      "      --core MODE          a lattice core of the volume's interior: tets of\n"
+      "                           a body-centred cubic lattice fill it where the\n"
+      "                           size field is flat, 0.5 h away from the\n"
+      "                           surface, and the front meshes the shell (on:\n"
+      "                           every domain; auto: domains of about 50k tets\n"
+      "                           or more; off: the front alone) [auto]\n"
       "      --max-front-steps N  give a front up, as failed, after N steps; for\n"
       "                           seeing where a front gets to [0: automatic]\n"
       "      --max-elements N     refuse a mesh estimated (box size / h) to have\n"
@@ -164,6 +170,10 @@ Options parse_options(int argc, const char* const* argv) {
       o.threads = static_cast<int>(integer(a, val(), 1, 256));
     } else if (a == "--regions") {
       o.regions = static_cast<int>(integer(a, val(), 0, 256));
+    } else if (a == "--core") {
+      o.core = val();
+      if (o.core != "auto" && o.core != "on" && o.core != "off")
+        throw UsageError("option '--core' needs auto, on or off, not '" + o.core + "'");
     } else if (a == "--max-front-steps") {
       o.max_front_steps = integer(a, val(), 0, 1000000000000L);
     } else if (a == "--max-elements") {

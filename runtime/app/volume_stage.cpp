@@ -154,6 +154,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   vo.max_steps = o.max_front_steps;  // 0: the front's own limit from the expected tet count
   vo.threads = o.threads;            // domains and cells side by side; the mesh is the same
   vo.regions = o.regions;            // the mesh depends on this
+  // A lattice core (front3d/lattice_core.h) for large domains: below ~50k
+  // tets the shell is most of the volume and the mesh stays the front's.
+  vo.lattice.min_expected = o.core == "off" ? 0 : o.core == "on" ? 1 : 50000;
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
   const double tet_estimate = estimate_tets(g, m, field);
@@ -195,6 +198,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"repairs\": " + n(st.repairs) + ", \"removed_tets\": " + n(st.removed_tets) +
                      ", \"cavity_fills\": " + n(st.cavity_fills) + ", \"flat_tets\": " + n(st.flat_tets) +
                      ", \"parked\": " + n(st.parked) + ", \"max_front\": " + n(st.max_front) +
+                     ", \"core_tets\": " + n(st.core_tets) + ", \"core_cubes\": " + n(st.core_cubes) +
                      ", \"matches\": " + n(st.step.matches) + ", \"gathered_faces\": " + n(st.step.gathered) +
                      ", \"zone_rejects\": " + n(st.step.zone_rejects) + ", \"real_rejects\": " + n(st.step.real_rejects) +
                      ", \"quality_rejects\": " + n(st.step.quality_rejects) +

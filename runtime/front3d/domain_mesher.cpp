@@ -573,6 +573,8 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.removed_tets += d.removed_tets;
   to.cavity_fills += d.cavity_fills;
   to.flat_tets += d.flat_tets;
+  to.core_tets += d.core_tets;
+  to.core_cubes += d.core_cubes;
   to.parked += d.parked;
   for (int c = 0; c < kCountedClasses; ++c) {
     to.steps_in_class[c] += d.steps_in_class[c];

@@ -69,7 +69,8 @@ void run_cell(const Mesh& work, int domain, const std::vector<Face>& front, cons
 
 SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<Index, 3>>& faces,
                            const SizeField3& h, const VolumeOptions& opt_in, int regions, int threads,
-                           long long max_steps, VolumeStats& stats) {
+                           long long max_steps, VolumeStats& stats,
+                           std::vector<std::array<Index, 4>> core) {
   SplitRun out;
   VolumeOptions opt = opt_in;
   opt.max_steps = max_steps;
@@ -83,7 +84,7 @@ SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], work.point(p)[k]), hi[k] = std::max(hi[k], work.point(p)[k]);
   int axes[3] = {0, 1, 2};
   std::stable_sort(axes, axes + 3, [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
-  std::vector<std::array<Index, 4>> tets;
+  std::vector<std::array<Index, 4>> tets = std::move(core);
   std::mutex progress_mu;
   for (int phase = 0; phase < 2 && regions > 1; ++phase) {
     const int axis = axes[phase];

@@ -38,9 +38,11 @@ struct SplitRun {
 // max_steps bounds every run (cells and the last phase), as the caller's
 // estimate for the whole domain. Counters go to stats, the steps of each
 // cell to stats.cell_steps (phase by phase) and of phase 3 to
-// stats.serial_steps.
+// stats.serial_steps. `core`: tets made before (a lattice core, counted by
+// the caller), whose points are in work; the last phase may remove them.
 SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<Index, 3>>& faces,
                            const SizeField3& h, const VolumeOptions& opt, int regions, int threads,
-                           long long max_steps, VolumeStats& stats);
+                           long long max_steps, VolumeStats& stats,
+                           std::vector<std::array<Index, 4>> core = {});
 
 }  // namespace mg::front3d

@@ -15,6 +15,7 @@
 
 #include "front3d/domain_mesher.h"
 #include "front3d/domain_split.h"
+#include "front3d/lattice_core.h"
 #include "geom/predicates.h"
 
 namespace mg::front3d {
@@ -49,11 +50,24 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     if (fd.domain_in == r.domain) faces.push_back({t.v[0], t.v[2], t.v[1]});
   }
   const double expected = expected_tets(r.work, faces, h);
+  // A lattice core of the interior (lattice_core.h): its points join the
+  // domain's, its tets are made, its boundary joins the front.
+  std::vector<std::array<Index, 4>> core_tets;
+  if (opt.lattice.min_expected > 0 && expected >= opt.lattice.min_expected) {
+    LatticeCore core = lattice_core(r.work, faces, h, opt.lattice);
+    for (const Vec3& x : core.points) r.work.add_point(x);
+    faces.insert(faces.end(), core.front.begin(), core.front.end());
+    r.stats.core_tets = static_cast<long long>(core.tets.size());
+    r.stats.core_cubes = core.cubes;
+    core_tets = std::move(core.tets);
+  }
   const int regions = opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
   if (regions > 1) {
     const long long max_steps =
         opt.max_steps > 0 ? opt.max_steps : default_max_steps(expected, static_cast<long long>(faces.size()));
-    SplitRun s = mesh_split_domain(r.work, r.domain, faces, h, opt, regions, threads, max_steps, r.stats);
+    r.stats.tets += static_cast<long long>(core_tets.size());
+    SplitRun s = mesh_split_domain(r.work, r.domain, faces, h, opt, regions, threads, max_steps, r.stats,
+                                   std::move(core_tets));
     r.ok = s.ok;
     r.error = std::move(s.error);
     r.where = s.where;
@@ -62,6 +76,7 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     return;
   }
   DomainMesher dm(r.work, r.domain, h, opt, r.stats);
+  for (const auto& t : core_tets) dm.add_existing_tet(t);
   for (const auto& f : faces) dm.add_boundary(f[0], f[1], f[2]);
   r.ok = dm.run(r.error, r.where);
   if (r.ok) {

@@ -17,6 +17,18 @@ namespace mg::front3d {
 
 using SizeField3 = std::function<double(const Vec3&)>;
 
+// A lattice core of the domain's interior (lattice_core.h).
+struct LatticeOptions {
+  // Minimal expected tets of a domain (expected_tets) for a core; 0: off.
+  double min_expected = 0;
+  double gap = 0.5;       // free distance from a core cube to the surface, in units of h
+  double flat = 0.1;      // the size field within (1 - flat, 1] of the largest size
+  // The cube's side, in units of h: 1.2 gives about the front's tets per
+  // volume (sphere, ~300k tets: 6 % fewer than the front alone at 1.2, 13 %
+  // more at 1.1); edges 1.04 h and 1.2 h.
+  double spacing = 1.2;
+};
+
 struct VolumeOptions {
   int max_class = 10;          // highest quality class before local repair
   int class_step = 1;          // classes a failing face moves up
@@ -54,6 +66,7 @@ struct VolumeOptions {
   // instead of 4, the front 4x slower) and a repair does better.
   double flat_gap = 0.1;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
+  LatticeOptions lattice;      // off unless lattice.min_expected > 0
   // Domains meshed side by side (the mesh is the same for any count). The
   // size field must then allow concurrent calls after a first one.
   int threads = 1;
@@ -89,6 +102,8 @@ struct VolumeStats {
   // a face waited for its neighbours (DomainMesher::run).
   long long flat_tets = 0, parked = 0;
   long long tets = 0, points = 0;
+  // Tets and cubes of lattice cores (lattice_core.h), made before the front.
+  long long core_tets = 0, core_cubes = 0;
   int highest_class = 1;
   // Split domains (domain_split.h): faces a cell's run left for a later
   // phase (each time one is); the steps of each cell, phase 1's cells then

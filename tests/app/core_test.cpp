@@ -1,0 +1,108 @@
+// The lattice core (front3d/lattice_core.h, `--core`) through the whole
+// program: on a sphere and on a ball in a block (two domains), `--core on` against `--core off`
+// after the improvement: a valid mesh (the program checks it; re-checked
+// here), the same volume, quality within the slack (1 degree of min
+// dihedral, 0.01 of mean radius ratio) and no tet below 20 degrees where
+// the front alone has none, fewer front steps, and the same mesh on 1 and
+// 2 threads. `auto` leaves a small domain to the front alone.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "check/mesh_check.h"
+#include "check/quality.h"
+#include "io/read_mesh.h"
+#include "mesh/element_quality.h"
+#include "run_mesher.h"
+
+namespace {
+
+using mesher_test::mesher;
+using mesher_test::Result;
+using mesher_test::tmp;
+
+const std::string kSrc = std::string(MESHER_SOURCE_DIR) + "/";
+
+// The integer after "key": in a JSON report.
+long long report_int(const std::string& file, const std::string& key) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string s = ss.str();
+  const size_t at = s.find("\"" + key + "\": ");
+  if (at == std::string::npos) return -1;
+  return std::stoll(s.substr(at + key.size() + 4));
+}
+
+struct CoreRun {
+  mg::Mesh m{3};
+  mg::check::TetQuality q;
+  double volume = 0;
+  long long steps = 0, core = 0;
+};
+
+CoreRun run(const std::string& geo, const std::string& args, const std::string& tag) {
+  CoreRun out;
+  const std::string vol = tmp(tag + ".vol").string(), rep = tmp(tag + ".json").string();
+  const Result r = mesher(geo + " " + args + " -q -o " + vol + " --report " + rep);
+  EXPECT_EQ(r.status, 0) << tag << ": " << r.err;
+  if (r.status != 0) return out;
+  out.m = mg::io::read_mesh(vol);
+  const mg::check::Report chk = mg::check::check_volume_mesh(out.m);
+  EXPECT_TRUE(chk.ok) << tag << ": " << chk.to_string();
+  out.q = mg::check::tet_mesh_quality(out.m);
+  for (const mg::Tet& t : out.m.tets())
+    out.volume += mg::tet_volume(out.m.point(t.v[0]), out.m.point(t.v[1]), out.m.point(t.v[2]), out.m.point(t.v[3]));
+  out.steps = report_int(rep, "steps");
+  out.core = report_int(rep, "core_tets");
+  return out;
+}
+
+void expect_core_as_good(const std::string& geo, const std::string& h, const std::string& tag, double min_share) {
+  const CoreRun off = run(geo, "-h " + h + " --core off", tag + ".off");
+  const CoreRun on = run(geo, "-h " + h + " --core on", tag + ".on");
+  const CoreRun on2 = run(geo, "-h " + h + " --core on --threads 2", tag + ".on2");
+  std::printf("  %s h %s: off %d tets, min dihedral %.2f, rr %.4f, %lld steps; on %d tets (%lld core), %.2f, %.4f, %lld steps\n",
+              tag.c_str(), h.c_str(), off.m.num_tets(), off.q.min_dihedral, off.q.radius_ratio_mean, off.steps,
+              on.m.num_tets(), on.core, on.q.min_dihedral, on.q.radius_ratio_mean, on.steps);
+  EXPECT_EQ(off.core, 0);
+  EXPECT_GT(on.core, min_share * on.m.num_tets()) << tag;
+  EXPECT_LT(on.steps, off.steps) << tag;
+  EXPECT_NEAR(on.volume, off.volume, 1e-9 * off.volume) << tag;
+  EXPECT_GE(on.q.min_dihedral, off.q.min_dihedral - 1.0) << tag;
+  EXPECT_GE(on.q.radius_ratio_mean, off.q.radius_ratio_mean - 0.01) << tag;
+  if (off.q.pct_min_dihedral_below_20 == 0) EXPECT_EQ(on.q.pct_min_dihedral_below_20, 0) << tag;
+  EXPECT_EQ(on2.m.points(), on.m.points()) << tag << ": the thread count changed the mesh";
+  ASSERT_EQ(on2.m.num_tets(), on.m.num_tets()) << tag;
+  for (mg::Index i = 0; i < on.m.num_tets(); ++i) ASSERT_EQ(on2.m.tet(i).v, on.m.tet(i).v) << tag;
+}
+
+TEST(Core, SphereAsGoodAsTheFrontAlone) {
+  const std::string geo = tmp("core_sphere.geo").string();
+  std::ofstream(geo) << "algebraic3d\nsolid s = sphere (0, 0, 0; 10);\ntlo s;\n";
+  expect_core_as_good(geo, "1.2", "core_sphere", 0.3);
+}
+
+// Two domains (a ball with its own maxh inside a block): a core in each.
+TEST(Core, BallInBlockAsGoodAsTheFrontAlone) {
+  expect_core_as_good(kSrc + "examples/csg/ball_in_block.geo", "1.3", "core_ball_in_block", 0.15);
+}
+
+TEST(Core, AutoLeavesSmallDomainsToTheFront) {
+  const std::string geo = kSrc + "examples/csg/p1_cylsphere.geo";
+  const CoreRun a = run(geo, "-h 25", "core_auto");
+  const CoreRun off = run(geo, "-h 25 --core off", "core_auto_off");
+  EXPECT_EQ(a.core, 0);
+  EXPECT_EQ(a.m.points(), off.m.points());
+  ASSERT_EQ(a.m.num_tets(), off.m.num_tets());
+}
+
+TEST(Core, BadModeIsAUsageError) {
+  const Result r = mesher(kSrc + "examples/csg/cube.geo --core maybe -q -o " + tmp("core_bad.vol").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("option '--core' needs auto, on or off, not 'maybe'"), std::string::npos) << r.err;
+}
+
+}  // namespace

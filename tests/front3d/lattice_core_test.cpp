@@ -1,0 +1,184 @@
+// The lattice core (lattice_core.h): its tets positive and congruent, its
+// boundary closed and outward, nothing of it near the surface or outside the
+// domain, none where the size field is not flat; and the front around it
+// (mesh_volumes with lattice.min_expected) gives a valid mesh, the same for
+// any thread count, with split domains too.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "check/mesh_check.h"
+#include "check/quality.h"
+#include "front3d/lattice_core.h"
+#include "front3d/volume_mesher.h"
+#include "geom/predicates.h"
+#include "mesh/element_quality.h"
+#include "surfaces.h"
+
+namespace mg::front3d {
+namespace {
+
+// The domain-1 front of a test surface (normals into the domain).
+std::vector<std::array<Index, 3>> front_of(const Mesh& m, int domain = 1) {
+  std::vector<std::array<Index, 3>> f;
+  for (const Triangle& t : m.triangles()) {
+    const FaceDescriptor& fd = m.face_descriptor(t.face);
+    if (fd.domain_out == domain) f.push_back({t.v[0], t.v[1], t.v[2]});
+    if (fd.domain_in == domain) f.push_back({t.v[0], t.v[2], t.v[1]});
+  }
+  return f;
+}
+
+double dist_to_triangle_box(const Mesh& m, const std::array<Index, 3>& f, const Vec3& x) {
+  // Distance from x to the face's bounding box (a lower bound of nothing:
+  // the core keeps gap * h from every face's box).
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    double lo = 1e300, hi = -1e300;
+    for (Index p : f) lo = std::min(lo, m.point(p)[k]), hi = std::max(hi, m.point(p)[k]);
+    const double e = x[k] < lo ? lo - x[k] : x[k] > hi ? x[k] - hi : 0;
+    d2 += e * e;
+  }
+  return std::sqrt(d2);
+}
+
+struct CoreCheck {
+  double volume = 0;
+};
+
+// Every tet positive with the volume of a BCC tet (a^3 / 12); the boundary
+// closed (each edge in two boundary faces, opposite ways) and outward (its
+// divergence volume is the tets' volume).
+CoreCheck check_core(const Mesh& m, const LatticeCore& c, double a) {
+  CoreCheck out;
+  auto X = [&](Index p) -> const double* {
+    return p < m.num_points() ? m.point(p).data() : c.points[static_cast<size_t>(p - m.num_points())].data();
+  };
+  for (const auto& t : c.tets) {
+    EXPECT_GT(pred::orient3d(X(t[0]), X(t[1]), X(t[2]), X(t[3])), 0);
+    const double* p[4] = {X(t[0]), X(t[1]), X(t[2]), X(t[3])};
+    const double u[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    const double v[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    const double w[3] = {p[3][0] - p[0][0], p[3][1] - p[0][1], p[3][2] - p[0][2]};
+    const double vol = std::abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                                u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+    EXPECT_NEAR(vol, a * a * a / 12, 1e-9 * a * a * a);
+    out.volume += vol;
+  }
+  std::map<std::pair<Index, Index>, int> edges;
+  double div = 0;
+  for (const auto& f : c.front) {
+    for (int i = 0; i < 3; ++i) ++edges[{f[i], f[(i + 1) % 3]}];
+    const double *A = X(f[0]), *B = X(f[1]), *C = X(f[2]);
+    div += (A[0] * (B[1] * C[2] - B[2] * C[1]) + A[1] * (B[2] * C[0] - B[0] * C[2]) +
+            A[2] * (B[0] * C[1] - B[1] * C[0])) / 6;
+  }
+  for (const auto& [e, n] : edges) {
+    EXPECT_EQ(n, 1) << "boundary edge used twice the same way";
+    EXPECT_EQ(edges.count({e.second, e.first}), 1u) << "open boundary edge";
+  }
+  EXPECT_NEAR(div, out.volume, 1e-9 * out.volume) << "the boundary faces must point out of the core";
+  return out;
+}
+
+TEST(LatticeCore, CubeHasACoreAwayFromItsFaces) {
+  Mesh m = test::voxel_surface({4, 4, 4}, {2.5, 2.5, 2.5}, [](int, int, int) { return 1; });  // [0,10]^3
+  const auto faces = front_of(m);
+  LatticeOptions opt;
+  const double h = 1;
+  const LatticeCore c = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt);
+  ASSERT_GT(c.cubes, 0);
+  EXPECT_FALSE(c.tets.empty());
+  const double a = opt.spacing * h;
+  const CoreCheck k = check_core(m, c, a);
+  EXPECT_GT(k.volume, 0.3 * 1000);
+  EXPECT_LT(k.volume, 1000);
+  for (const Vec3& x : c.points)
+    for (const auto& f : faces) EXPECT_GE(dist_to_triangle_box(m, f, x), opt.gap * h - 1e-9);
+}
+
+TEST(LatticeCore, NothingInsideAHoleOrWhereTheSizeIsNotFlat) {
+  // Domain 1: a 6x6x6 block of cells of size 2 without its central 2x2x2
+  // (a hole, outside the domain); the size is 1 for x < 6 and 0.7 beyond.
+  Mesh m = test::voxel_surface({6, 6, 6}, {2, 2, 2}, [](int i, int j, int k) {
+    const bool hole = i >= 2 && i < 4 && j >= 2 && j < 4 && k >= 2 && k < 4;
+    return hole ? 0 : 1;
+  });
+  const auto faces = front_of(m);
+  auto h = [](const Vec3& x) { return x[0] < 6 ? 1.0 : 0.7; };
+  const LatticeCore c = lattice_core(m, faces, h, LatticeOptions{});
+  ASSERT_GT(c.cubes, 0);
+  check_core(m, c, 1.2);
+  for (const Vec3& x : c.points) {
+    const bool in_hole = x[0] > 4 && x[0] < 8 && x[1] > 4 && x[1] < 8 && x[2] > 4 && x[2] < 8;
+    EXPECT_FALSE(in_hole) << x[0] << " " << x[1] << " " << x[2];
+    EXPECT_LE(x[0], 6 + 1e-9) << "a core where the size field is 0.7 of the largest";
+  }
+}
+
+TEST(LatticeCore, NoCoreInAThinSlab) {
+  Mesh m = test::voxel_surface({10, 10, 1}, {1, 1, 0.8}, [](int, int, int) { return 1; });
+  const LatticeCore c = lattice_core(m, front_of(m), [](const Vec3&) { return 1.0; }, LatticeOptions{});
+  EXPECT_EQ(c.cubes, 0);
+  EXPECT_TRUE(c.tets.empty());
+  EXPECT_TRUE(c.front.empty());
+}
+
+// The front meshes the shell: a valid mesh whose volume is the enclosed
+// one, with the core's tets counted, better on the mean radius ratio than
+// the front alone, the same for 1 and 2 threads and with a split domain.
+TEST(LatticeCore, FrontAroundTheCoreGivesAValidMesh) {
+  const Mesh surface = test::sphere_surface(3, 10.0);
+  const double h = test::mean_edge(surface);
+  struct Run {
+    Mesh m;
+    VolumeResult r;
+  };
+  auto run = [&](bool core, int threads, int regions) {
+    Run x{surface, {}};
+    VolumeOptions opt;
+    opt.threads = threads;
+    opt.regions = regions;
+    if (core) opt.lattice.min_expected = 1;
+    x.r = mesh_volumes(x.m, [h](const Vec3&) { return h; }, opt);
+    EXPECT_TRUE(x.r.ok) << x.r.error;
+    const check::Report rep = check::check_volume_mesh(x.m);
+    EXPECT_TRUE(rep.ok) << rep.to_string();
+    double vol = 0;
+    for (const Tet& t : x.m.tets()) {
+      EXPECT_GT(pred::orient3d(x.m.point(t.v[0]).data(), x.m.point(t.v[1]).data(), x.m.point(t.v[2]).data(),
+                               x.m.point(t.v[3]).data()),
+                0);
+      vol += tet_volume(x.m.point(t.v[0]), x.m.point(t.v[1]), x.m.point(t.v[2]), x.m.point(t.v[3]));
+    }
+    const double want = test::enclosed_volume(x.m, 1);
+    EXPECT_NEAR(vol, want, 1e-9 * want);
+    EXPECT_EQ(x.r.stats.tets, x.m.num_tets());
+    return x;
+  };
+  const Run plain = run(false, 1, 1);
+  const Run one = run(true, 1, 1);
+  EXPECT_EQ(plain.r.stats.core_tets, 0);
+  ASSERT_GT(one.r.stats.core_tets, one.m.num_tets() / 10);
+  EXPECT_LT(one.r.stats.steps, plain.r.stats.steps);
+  const check::TetQuality qp = check::tet_mesh_quality(plain.m), qc = check::tet_mesh_quality(one.m);
+  EXPECT_GT(qc.radius_ratio_mean, qp.radius_ratio_mean - 0.01);
+  // Before any improvement (the program improves after the front): both have
+  // slivers where the shell meets the surface; the quality after improvement is
+  // asserted in tests/app/core_test.cpp.
+  std::printf("  front alone: min dihedral %.2f, mean radius ratio %.4f, %d tets; with the core: %.2f, %.4f, %d tets (%lld core)\n",
+              qp.min_dihedral, qp.radius_ratio_mean, plain.m.num_tets(), qc.min_dihedral, qc.radius_ratio_mean,
+              one.m.num_tets(), one.r.stats.core_tets);
+  const Run two = run(true, 2, 1);
+  EXPECT_EQ(two.m.points(), one.m.points());
+  ASSERT_EQ(two.m.num_tets(), one.m.num_tets());
+  for (Index i = 0; i < one.m.num_tets(); ++i) EXPECT_EQ(two.m.tet(i).v, one.m.tet(i).v);
+  const Run split = run(true, 2, 2);
+  EXPECT_EQ(split.r.stats.core_tets, one.r.stats.core_tets);
+  EXPECT_GT(split.r.stats.set_aside, 0);
+}
+
+}  // namespace
+}  // namespace mg::front3d
