@@ -42,7 +42,9 @@ struct Options {
 // tet volume equals the volume enclosed by its surface to the tolerance.
 Report check_volume_mesh(const Mesh& m, const Options& opt = {});
 // Surface triangles (3D): per domain a closed, consistently and outward
-// oriented 2-manifold; no degenerate triangles; no two triangles intersect.
+// oriented 2-manifold, or manifold pieces meeting only along edges or at
+// points (solids touching there: around such an edge the orientations
+// alternate); no degenerate triangles; no two triangles intersect.
 Report check_surface_mesh(const Mesh& m, const Options& opt = {});
 // 2D: ccw triangles; each edge shared by at most two (opposite direction);
 // boundary = segments (per domain, left side); area balance per domain.

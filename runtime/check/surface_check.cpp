@@ -3,6 +3,8 @@
 // makes after this stage").
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <map>
 #include <numeric>
 #include <tuple>
@@ -24,18 +26,63 @@ bool degenerate(const Mesh& m, const Triangle& t) {
   return true;  // collinear in all three projections: collinear in 3D
 }
 
-struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  Index find(Index x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
+// Around an edge lo-hi shared by 2k > 2 triangles of one domain (solids
+// touching along an edge or at a point, issue 19): the triangles in order of
+// their angle about the axis lo -> hi. The boundary is a union of manifold
+// pieces meeting there iff the orientations alternate around the edge: an
+// outward normal points to increasing angle for a triangle running lo -> hi
+// (dir 0), so the domain's wedges run from each dir-1 triangle to the next
+// (a dir-0 one), the two faces of one piece there. False if the order does
+// not alternate (also for an odd count) or two triangles are at one angle
+// (a fin folded onto another bounds no wedge).
+template <class E>
+bool alternates_around_edge(const Mesh& m, const std::vector<std::array<Index, 3>>& tris, const std::vector<E>& edges,
+                            size_t i, size_t j) {
+  const Vec3 &a = m.point(edges[i].lo), &b = m.point(edges[i].hi);
+  const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  if (!(ee > 0)) return false;
+  // Each triangle's third vertex, its offset from a made perpendicular to e.
+  auto offset = [&](size_t k, double d[3]) {
+    const auto& t = tris[size_t(edges[k].t)];
+    Index x = t[0];
+    for (Index v : t)
+      if (v != edges[k].lo && v != edges[k].hi) x = v;
+    const Vec3& p = m.point(x);
+    double q[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+    const double s = (q[0] * e[0] + q[1] * e[1] + q[2] * e[2]) / ee;
+    for (int c = 0; c < 3; ++c) d[c] = q[c] - s * e[c];
+  };
+  double u[3], w[3];
+  offset(i, u);
+  w[0] = e[1] * u[2] - e[2] * u[1];
+  w[1] = e[2] * u[0] - e[0] * u[2];
+  w[2] = e[0] * u[1] - e[1] * u[0];
+  std::vector<std::pair<double, size_t>> order;
+  for (size_t k = i; k < j; ++k) {
+    double d[3];
+    offset(k, d);
+    const double x = d[0] * u[0] + d[1] * u[1] + d[2] * u[2], y = (d[0] * w[0] + d[1] * w[1] + d[2] * w[2]);
+    order.push_back({std::atan2(y / std::sqrt(ee), x), k});
   }
-  void unite(Index a, Index b) { parent[size_t(find(a))] = find(b); }
-};
+  std::sort(order.begin(), order.end());
+  const size_t n = order.size();
+  for (size_t k = 0; k < n; ++k) {
+    const auto &cur = order[k], &next = order[(k + 1) % n];
+    double gap = next.first - cur.first;
+    if (k + 1 == n) gap += 2 * M_PI;
+    if (!(gap > 1e-9) || edges[cur.second].dir == edges[next.second].dir) return false;
+  }
+  return true;
+}
 
-// One domain's boundary: closed, manifold (edges and vertices), consistently
-// oriented, enclosing a positive volume.
+// One domain's boundary: closed, consistently oriented, enclosing a positive
+// volume; manifold but where pieces of it meet only along an edge or at a
+// point (alternates_around_edge), as the boundary of two boxes touching along an
+// edge or at a corner, a valid tet mesh (Netgen meshes them too). A vertex
+// with several fans is then such a point: every edge at it has its pairs, so
+// each fan is closed; fans that cross are found by the intersection test, and the
+// volume check holds the tets against these triangles.
 void check_domain_surface(const Mesh& m, int domain, const std::vector<std::array<Index, 3>>& tris,
                           const std::vector<Index>& ids, Report& r, size_t maxp) {
   const std::string dom = " of domain " + std::to_string(domain);
@@ -48,12 +95,6 @@ void check_domain_surface(const Mesh& m, int domain, const std::vector<std::arra
     }
   std::sort(edges.begin(), edges.end(),
             [](const E& a, const E& b) { return std::tie(a.lo, a.hi, a.t) < std::tie(b.lo, b.hi, b.t); });
-  UnionFind corners(3 * tris.size());
-  auto corner = [&tris](Index t, Index v) {
-    for (int k = 0; k < 3; ++k)
-      if (tris[size_t(t)][size_t(k)] == v) return 3 * t + k;
-    return Index(-1);
-  };
   for (size_t i = 0; i < edges.size();) {
     size_t j = i;
     while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
@@ -64,31 +105,12 @@ void check_domain_surface(const Mesh& m, int domain, const std::vector<std::arra
     if (j - i == 1) {
       r.add({"open edge: the boundary" + dom + " is not closed", ElementKind::Triangle, which, where}, maxp);
     } else if (j - i > 2) {
-      r.add({"non-manifold edge shared by " + std::to_string(j - i) + " triangles of the boundary" + dom,
-             ElementKind::Triangle, which, where},
-            maxp);
+      if (!alternates_around_edge(m, tris, edges, i, j))
+        r.add({"non-manifold edge shared by " + std::to_string(j - i) + " triangles of the boundary" + dom,
+               ElementKind::Triangle, which, where},
+              maxp);
     } else if (edges[i].dir == edges[i + 1].dir) {
       r.add({"inconsistently oriented triangles on the boundary" + dom, ElementKind::Triangle, which, where}, maxp);
-    } else {
-      for (Index v : {edges[i].lo, edges[i].hi}) corners.unite(corner(edges[i].t, v), corner(edges[i + 1].t, v));
-    }
-    i = j;
-  }
-  // A manifold vertex has one fan of triangles around it: all corners at a
-  // vertex in one union-find class.
-  std::vector<std::pair<Index, Index>> roots;  // (vertex, class)
-  roots.reserve(3 * tris.size());
-  for (size_t t = 0; t < tris.size(); ++t)
-    for (int k = 0; k < 3; ++k) roots.push_back({tris[t][size_t(k)], corners.find(Index(3 * t + size_t(k)))});
-  std::sort(roots.begin(), roots.end());
-  for (size_t i = 0; i < roots.size();) {
-    size_t j = i;
-    while (j < roots.size() && roots[j].first == roots[i].first) ++j;
-    if (roots[j - 1].second != roots[i].second) {
-      Index v = roots[i].first;
-      r.add({"non-manifold vertex " + std::to_string(v) + " on the boundary" + dom, ElementKind::Point, {v},
-             m.point(v)},
-            maxp);
     }
     i = j;
   }
@@ -106,6 +128,32 @@ void check_domain_surface(const Mesh& m, int domain, const std::vector<std::arra
     r.add({"the boundary" + dom + " is oriented inward (enclosed volume " + std::to_string(vol / 6) + ")",
            ElementKind::Domain, {Index(domain)}, c},
           maxp);
+}
+
+// Why two crossing triangles of different faces may cross: their normals
+// within 10 degrees of colinear, as the chords of two faces touching with
+// colinear normals (section 3.3, a 0-degree cusp: a cavity touching its
+// outer sphere from inside), else "".
+std::string cusp_note(const Mesh& m, const Triangle& a, const Triangle& b) {
+  if (a.face < 0 || b.face < 0 || a.face == b.face) return "";
+  auto normal = [&m](const Triangle& t, double n[3]) {
+    const Vec3 &p = m.point(t.v[0]), &q = m.point(t.v[1]), &r = m.point(t.v[2]);
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  };
+  double na[3], nb[3];
+  const double la = normal(a, na), lb = normal(b, nb);
+  if (!(la > 0 && lb > 0)) return "";
+  const double c = std::min(1.0, std::abs(na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2]) / (la * lb));
+  if (c < std::cos(10 * M_PI / 180)) return "";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                " where faces %d and %d touch with normals %.2g degrees from colinear (a 0-degree cusp, section 3.3)",
+                a.face, b.face, std::acos(c) * 180 / M_PI);
+  return buf;
 }
 
 // All pairs of surface triangles whose bounding boxes overlap, found with a
@@ -163,7 +211,9 @@ void check_intersections(const Mesh& m, Report& r, size_t maxp) {
         if (!overlap || key(low[0], low[1], low[2]) != cellkey) continue;
         if (triangles_intersect(m, m.triangle(s).v, m.triangle(t).v)) {
           Vec3 w = centroid(m, m.triangle(s).v.data(), 3);
-          r.add({"surface triangles intersect", ElementKind::Triangle, {s, t}, w}, maxp);
+          r.add({"surface triangles intersect" + cusp_note(m, m.triangle(s), m.triangle(t)), ElementKind::Triangle,
+                 {s, t}, w},
+                maxp);
         }
       }
   }

@@ -237,6 +237,8 @@ bool FaceMesher::fail(const std::string& what, int seg) {
                 fi_, f_.surface, f_.domain_in, f_.domain_out, what.c_str(), a.x(), a.y(), a.z(), b.x(),
                 b.y(), b.z(), fs.cls);
   res_.error = buf;
+  res_.at_front = true;
+  res_.where = (a + b) / 2;
   res_.ok = false;
   return false;
 }

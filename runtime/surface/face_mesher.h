@@ -70,6 +70,8 @@ struct FaceMeshStats {
 struct FaceMeshResult {
   bool ok = false;
   std::string error;
+  bool at_front = false;      // the error is at a front segment, whose
+  Vec3 where = Vec3::Zero();  // midpoint this is
   std::vector<std::array<int, 3>> triangles;  // normal along grad f
   FaceMeshStats stats;
 };

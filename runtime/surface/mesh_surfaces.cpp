@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "edges/find_edges.h"
 #include "improve/surface_improve.h"
@@ -46,6 +48,47 @@ double max_surface_distance(const csg::Geometry& g, const Mesh& m, Index* where)
   }
   return worst;
 }
+
+namespace {
+
+// After a face front gave up at `where`: two surfaces there (the face's and
+// others bounding one of its domains, within 0.01 h) with normals within 10
+// degrees of colinear, as where a cylinder touches another from inside
+// along a line (colinear normals, section 3.3: a 0-degree cusp of the face
+// itself, or of its boundary where two of its edges touch, which the face
+// front cannot close), else "". Part of the message only.
+std::string cusp_note(const csg::Geometry& g, const FaceSet& fs, size_t fi, const Vec3& where, double h) {
+  const FaceInfo& f = fs.faces[fi];
+  struct Near { int surface, face; double d; csg::Vec3 n; };
+  std::vector<Near> near = {{f.surface, int(fi), 0.0, g.surface(f.surface).gradient(where)}};
+  for (size_t j = 0; j < fs.faces.size(); ++j) {
+    const FaceInfo& o = fs.faces[j];
+    auto shares = [&](int d) { return d > 0 && (d == o.domain_in || d == o.domain_out); };
+    bool seen = false;
+    for (const Near& x : near) seen = seen || x.surface == o.surface;
+    if (seen || !(shares(f.domain_in) || shares(f.domain_out))) continue;
+    const csg::Surface& s = g.surface(o.surface);
+    const double d = std::abs(s.distance_bound(where));
+    if (d <= 0.01 * h) near.push_back({o.surface, int(j), d, s.gradient(where)});
+  }
+  for (size_t a = 0; a < near.size(); ++a)
+    for (size_t b = a + 1; b < near.size(); ++b) {
+      const csg::Vec3 &n = near[a].n, &m = near[b].n;
+      if (!(n.norm() > 0 && m.norm() > 0)) continue;
+      const double c = std::min(1.0, std::abs(n.normalized().dot(m.normalized())));
+      if (c < std::cos(10 * M_PI / 180)) continue;
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "; surfaces %d and %d (faces %d and %d, %.2g and %.2g from there) have normals %.2g degrees "
+                    "from colinear there: they touch or nearly touch (a 0-degree cusp or a thin gap, section 3.3)",
+                    near[a].surface, near[b].surface, near[a].face, near[b].face, near[a].d, near[b].d,
+                    std::acos(c) * 180 / M_PI);
+      return buf;
+    }
+  return "";
+}
+
+}  // namespace
 
 SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, const SurfaceOptions& opt) {
   size3d::SizeOptions zo;
@@ -123,6 +166,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     tris[fi] = std::move(fr.triangles);
     if (!fr.ok) {
       res.error = fr.error;
+      if (fr.at_front) res.error += cusp_note(g, fs, fi, fr.where, h(fr.where));
       break;
     }
   }

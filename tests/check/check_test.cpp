@@ -28,7 +28,8 @@ const check::Problem* find(const Report& r, const std::string& what) {
 }
 
 // Two tets of domain 1 meeting only in a vertex (origin) or only along an
-// edge, with their boundary triangles: a non-manifold domain boundary.
+// edge, with their boundary triangles: a non-manifold domain boundary, a
+// union of two manifold pieces meeting at a point or an edge (issue 19).
 Mesh two_tets(bool share_edge) {
   Mesh m(3);
   m.add_point({0, 0, 0});
@@ -46,11 +47,39 @@ Mesh two_tets(bool share_edge) {
     m.add_point({0, -1, 0});
     m.add_point({0, 0, -1});
     m.add_tet({{0, 1, 2, 3}, 1});
-    m.add_tet({{0, 4, 5, 6}, 1});
+    m.add_tet({{0, 5, 4, 6}, 1});
   }
   samples::add_boundary_triangles(m, [](const Vec3&, const Vec3&) { return 1; });
   return m;
 }
+
+// The first tet of two_tets, (0, 1, 2, 3), and a second one (0, p, q, r)
+// (indices; points `extra` are appended from 4), made positive, with the
+// boundary triangles of each tet on its own (they do not cancel where the
+// tets overlap or touch).
+Mesh tet_and(const std::vector<Vec3>& extra, std::array<Index, 3> pqr) {
+  Mesh first(3), second(3);
+  for (const Vec3& x : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+    first.add_point(x);
+    second.add_point(x);
+  }
+  for (const Vec3& x : extra) {
+    first.add_point(x);
+    second.add_point(x);
+  }
+  std::array<Index, 4> t{0, pqr[0], pqr[1], pqr[2]};
+  if (check::orient3d(first.point(t[0]), first.point(t[1]), first.point(t[2]), first.point(t[3])) < 0)
+    std::swap(t[2], t[3]);
+  first.add_tet({{0, 1, 2, 3}, 1});
+  second.add_tet({t, 1});
+  samples::add_boundary_triangles(first, [](const Vec3&, const Vec3&) { return 1; });
+  samples::add_boundary_triangles(second, [](const Vec3&, const Vec3&) { return 1; });
+  for (const Triangle& tr : second.triangles()) first.add_triangle(tr);
+  first.add_tet({t, 1});
+  return first;
+}
+
+bool uses(const Triangle& t, Index v) { return t.v[0] == v || t.v[1] == v || t.v[2] == v; }
 
 }  // namespace
 
@@ -133,11 +162,47 @@ TEST(Check, WrongDomainOnSurface) {
   EXPECT_TRUE(has(r, "not in the surface mesh")) << r.to_string();
 }
 
+// Solids touching along an edge or at a point: the boundary is a union of
+// manifold pieces meeting there, the tets a valid mesh (issue 19).
+TEST(Check, PiecesMeetingAtAnEdgeOrAPointPass) {
+  for (bool edge : {false, true}) {
+    const Mesh m = two_tets(edge);
+    ASSERT_EQ(m.num_triangles(), 8);
+    Report r = check::check_mesh(m);
+    EXPECT_TRUE(r.ok) << (edge ? "edge: " : "point: ") << r.to_string();
+  }
+}
+
+// Real defects at an edge or a vertex shared by more than one fan are still
+// found.
 TEST(Check, NonManifoldSurfaces) {
-  Report v = check::check_surface_mesh(two_tets(false));
-  EXPECT_TRUE(has(v, "non-manifold vertex 0")) << v.to_string();
-  Report e = check::check_surface_mesh(two_tets(true));
-  EXPECT_TRUE(has(e, "non-manifold edge shared by 4 triangles")) << e.to_string();
+  // A second tet over the wedge 45..135 degrees about the z axis edge 0-3:
+  // the orientations around the edge do not alternate (the pieces overlap).
+  Report o = check::check_surface_mesh(tet_and({{1, 1, 0}, {-1, 1, 0}}, {4, 5, 3}));
+  EXPECT_TRUE(has(o, "non-manifold edge shared by 4 triangles")) << o.to_string();
+  // A second tet over 90..180 degrees whose face at 90 degrees lies on the
+  // first one's (two triangles at one angle about the edge).
+  Report c = check::check_surface_mesh(tet_and({{0, 2, 0}, {-1, 0, 0}}, {4, 5, 3}));
+  EXPECT_TRUE(has(c, "non-manifold edge shared by 4 triangles")) << c.to_string();
+  // Three triangles at the edge 0-3: one of the second tet's removed.
+  Mesh f = two_tets(true);
+  for (Index i = 0; i < f.num_triangles(); ++i)
+    if (uses(f.triangle(i), 0) && uses(f.triangle(i), 3) && uses(f.triangle(i), 4)) {
+      f.remove_triangle(i);
+      break;
+    }
+  ASSERT_EQ(f.num_triangles(), 7);
+  Report fr = check::check_surface_mesh(f);
+  EXPECT_TRUE(has(fr, "non-manifold edge shared by 3 triangles")) << fr.to_string();
+  // The second tet's boundary (the triangles at points 4 or 5) flipped.
+  Mesh in = two_tets(true);
+  for (Index i = 0; i < in.num_triangles(); ++i)
+    if (uses(in.triangle(i), 4) || uses(in.triangle(i), 5)) std::swap(in.triangle(i).v[0], in.triangle(i).v[1]);
+  Report ir = check::check_surface_mesh(in);
+  EXPECT_TRUE(has(ir, "non-manifold edge shared by 4 triangles")) << ir.to_string();
+  // Two tets at one vertex whose fans cross.
+  Report x = check::check_surface_mesh(tet_and({{1, 0.3, -0.5}, {0.3, 1, -0.5}, {0.3, 0.3, 1}}, {4, 5, 6}));
+  EXPECT_TRUE(has(x, "surface triangles intersect")) << x.to_string();
 }
 
 TEST(Check, OpenAndMisorientedSurfaces) {
@@ -168,6 +233,24 @@ TEST(Check, IntersectingSurfaceTriangles) {
   // Moved apart they are fine.
   for (Index i = base; i < m.num_points(); ++i) m.point(i)[0] += 5;
   EXPECT_TRUE(check::check_surface_mesh(m).ok) << check::check_surface_mesh(m).to_string();
+}
+
+// Crossing triangles of two faces whose normals are near colinear (the
+// chords of two faces touching with colinear normals, a 0-degree cusp) are
+// named as such; crossing at a wide angle they are not.
+TEST(Check, CrossingChordsOfTouchingFacesAreNamedACusp) {
+  for (double tilt : {0.05, 1.0}) {
+    Mesh m(3);
+    for (const Vec3& p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0.1, 0.1, -tilt * 0.5},
+                          Vec3{1.1, 0.1, tilt * 0.5}, Vec3{0.1, 1.1, -tilt * 0.5}})
+      m.add_point(p);
+    const Index f0 = m.add_face_descriptor({1, 1, 1, 0}), f1 = m.add_face_descriptor({2, 2, 1, 0});
+    m.add_triangle({{0, 1, 2}, f0, 0});
+    m.add_triangle({{3, 4, 5}, f1, 0});
+    Report r = check::check_surface_mesh(m);
+    ASSERT_TRUE(has(r, "surface triangles intersect")) << r.to_string();
+    EXPECT_EQ(has(r, "where faces 0 and 1 touch with normals"), tilt < 0.1) << r.to_string();
+  }
 }
 
 TEST(Check, TriangleIntersectionCases) {
