@@ -48,7 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
-%token BOUNDINGBOX "boundingbox" POINT "point"
+%token BOUNDINGBOX "boundingbox" POINT "point" SINGULAR "singular"
 %token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
@@ -68,7 +68,8 @@ double finite(double v, const mg::csg::location& l) {
 %nterm <std::vector<double>> numlist
 %nterm <std::vector<std::vector<double>>> arggroups
 %nterm <mg::csg::Flags> flags
-%nterm <std::string> word
+%nterm <std::string> word sing_kind
+%nterm <std::vector<mg::csg::SingularItem>> sing_items
 
 %left OR
 %left AND
@@ -95,6 +96,16 @@ statement:
 | "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
 | "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }
 | "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
+| "singular" sing_kind sing_items flags ";" { drv.singular($2, std::move($3), std::move($4), @1, @2); }
+;
+
+// singular edge|face|point: names and at most one literal factor, in any
+// order here (the driver checks the forms).
+sing_kind: NAME { $$ = $1; } | "point" { $$ = "point"; };
+sing_items:
+  %empty { }
+| sing_items NAME   { $$ = std::move($1); $$.push_back({$2, 0.0, drv.loc_of(@2.begin)}); }
+| sing_items NUMBER { $$ = std::move($1); $$.push_back({"", $2, drv.loc_of(@2.begin)}); }
 ;
 
 // Netgen's boundary conditions of the faces between a solid and a tlo.

@@ -27,6 +27,10 @@ struct Flags {
   std::optional<std::string> material;
   std::optional<std::array<double, 3>> col;
   bool transparent = false;
+  // Of a singular statement only: -factor=Q (the size ratio of neighbouring
+  // layers) and -levels=N (layers down to the finest size).
+  std::optional<double> factor;
+  std::optional<int> levels;
 };
 
 // One node of a solid expression; children are indices into Ast::exprs.
@@ -76,6 +80,20 @@ struct PointDecl {
   SourceLoc loc;  // of the keyword
 };
 
+// singular edge|face|point [q] NAME... [q] [flags];  the names and the
+// optional factor in the order read (the builder checks them).
+struct SingularItem {
+  std::string name;  // empty: a number
+  double value = 0;
+  SourceLoc loc;
+};
+struct SingularDecl {
+  std::string kind;  // "edge", "face" or "point"
+  std::vector<SingularItem> items;
+  Flags flags;
+  SourceLoc loc;  // of the keyword
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
@@ -83,6 +101,7 @@ struct Ast {
   std::vector<BcStatement> bc_statements;
   std::optional<BoundingBoxDecl> bounding_box;
   std::vector<PointDecl> points;
+  std::vector<SingularDecl> singulars;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

@@ -55,6 +55,8 @@ class Builder {
                         std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
       }
       int node = expr(d.expr);
+      if (d.flags.factor || d.flags.levels)
+        fail(d.loc, "-factor and -levels are flags of a singular statement, not of solid '" + d.name + "'");
       if (d.flags.material)
         fail(d.loc, "-material is a flag of a tlo, not of solid '" + d.name + "'");
       // Like -bc, a surface keeps the name of the first solid that gives one.
@@ -77,6 +79,8 @@ class Builder {
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
       if (it == names_.end()) fail(t.loc, undefined(t.name));
+      if (t.flags.factor || t.flags.levels)
+        fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
       if (t.flags.bcname)
         fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
                                      " = ...', not on the tlo");
@@ -109,6 +113,7 @@ class Builder {
       g_.bc_changes.push_back(std::move(c));
     }
     for (const PointDecl& d : ast_.points) user_point(d);
+    for (const SingularDecl& d : ast_.singulars) singular(d);
     return std::move(g_);
   }
 
@@ -172,6 +177,33 @@ class Builder {
       return;
     }
     fail(d.loc, std::string(at) + " lies outside every tlo");
+  }
+
+  // singular edge|face|point: its solids' surfaces; a face with two names
+  // is Netgen 6.2's "singular face TLO SOLID".
+  void singular(const SingularDecl& d) {
+    SingularEntity s;
+    s.kind = d.kind == "edge" ? SingularEntity::Kind::Edge
+             : d.kind == "face" ? SingularEntity::Kind::Face : SingularEntity::Kind::Point;
+    std::vector<const SingularItem*> names;
+    for (const SingularItem& it : d.items)
+      if (!it.name.empty()) names.push_back(&it);
+    if (names.size() == 2 && s.kind == SingularEntity::Kind::Face) {
+      for (size_t k = 0; k < g_.tlos.size() && !s.domain; ++k)
+        if (g_.tlos[k].name == names[0]->name) s.domain = static_cast<int>(k) + 1;
+      if (!s.domain) fail(names[0]->loc, "'" + names[0]->name + "' is not a tlo (singular face TLO SOLID)");
+      names.erase(names.begin());
+    }
+    for (const SingularItem* n : names) {
+      auto it = names_.find(n->name);
+      if (it == names_.end()) fail(n->loc, undefined(n->name));
+      s.surfaces.push_back(g_.surfaces_of(g_.solids[it->second].node));
+    }
+    if (d.flags.factor) s.factor = *d.flags.factor;
+    if (d.flags.levels) s.levels = *d.flags.levels;
+    s.maxh = d.flags.maxh;
+    s.loc = d.loc;
+    g_.singulars.push_back(std::move(s));
   }
 
   // A named solid under the current motion: built again from its

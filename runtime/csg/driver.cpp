@@ -20,6 +20,7 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (w == "constant") return Parser::make_CONSTANT(loc);
   if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
   if (w == "point") return Parser::make_POINT(loc);
+  if (w == "singular") return Parser::make_SINGULAR(loc);
   if (w == "translate") return Parser::make_TRANSLATE(loc);
   if (w == "rotate") return Parser::make_ROTATE(loc);
   if (w == "multitranslate") return Parser::make_MULTITRANSLATE(loc);
@@ -79,6 +80,40 @@ void Driver::bounding_box(std::vector<std::vector<double>> args, const class loc
 void Driver::point(std::vector<std::vector<double>> args, const class location& loc) {
   if (args.size() != 1 || args[0].size() != 3) fail(loc, "point needs (x, y, z)");
   ast.points.push_back({{args[0][0], args[0][1], args[0][2]}, loc_of(loc.begin)});
+}
+
+void Driver::singular(const std::string& kind, std::vector<SingularItem> items, Flags flags,
+                      const class location& loc, const class location& kind_loc) {
+  const int want = kind == "edge" ? 2 : kind == "point" ? 3 : kind == "face" ? 1 : 0;
+  if (!want) fail(kind_loc, "singular needs edge, face or point, found `" + kind + "`");
+  const char* form = kind == "edge"    ? "singular edge [factor] SOLID1 SOLID2 [-factor=Q] [-levels=N] [-maxh=H];"
+                     : kind == "point" ? "singular point [factor] SOLID1 SOLID2 SOLID3 [-factor=Q] [-levels=N] [-maxh=H];"
+                                       : "singular face [factor] [TLO] SOLID [factor] [-factor=Q] [-levels=N] [-maxh=H];";
+  int names = 0, numbers = 0;
+  for (const SingularItem& it : items) {
+    if (it.name.empty()) {
+      ++numbers;
+      if (flags.factor) fail(loc, std::string("singular: the factor is given twice; ") + form);
+      flags.factor = it.value;
+    } else {
+      ++names;
+    }
+  }
+  // A number between the names is no form of Netgen's.
+  bool between = false;
+  for (size_t i = 1; i + 1 < items.size(); ++i) between |= items[i].name.empty();
+  if ((names != want && !(kind == "face" && names == 2)) || numbers > 1 || between)
+    fail(loc, std::string("singular ") + kind + ": wrong form; expected " + form);
+  if (flags.bc || flags.bcname || flags.material || flags.col || flags.transparent)
+    fail(loc, "singular: only -factor, -levels and -maxh apply here");
+  if (flags.factor && !(*flags.factor > 0 && *flags.factor < 1))
+    fail(loc, "singular: the factor must lie between 0 and 1 (the size ratio of neighbouring layers)");
+  SingularDecl d;
+  d.kind = kind;
+  d.items = std::move(items);
+  d.flags = std::move(flags);
+  d.loc = loc_of(loc.begin);
+  ast.singulars.push_back(std::move(d));
 }
 
 void Driver::note_token(const Parser::symbol_type& t) {
@@ -222,6 +257,14 @@ void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<dou
   } else if (flag == "-bc") {
     need_value("-bc=N");
     f.bc = bc_number((*value)[0], loc);
+  } else if (flag == "-factor") {
+    need_value("-factor=Q");
+    f.factor = (*value)[0];
+  } else if (flag == "-levels") {
+    need_value("-levels=N");
+    const double n = (*value)[0];
+    if (n != std::floor(n) || n < 1 || n > 30) fail(loc, "-levels needs an integer from 1 to 30");
+    f.levels = static_cast<int>(n);
   } else if (flag == "-bcname" || flag == "-material") {
     fail(loc, "flag '" + flag + "' needs a name: " + flag + "=NAME");
   } else if (flag == "-transparent") {

@@ -25,6 +25,8 @@ class Driver {
   double constant(const std::string& name, const class location& loc) const;
   void bounding_box(std::vector<std::vector<double>> args, const class location& loc);
   void point(std::vector<std::vector<double>> args, const class location& loc);
+  void singular(const std::string& kind, std::vector<SingularItem> items, Flags flags,
+                const class location& loc, const class location& kind_loc);
   int binary(Expr::Kind kind, int a, int b, const class location& loc);
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,

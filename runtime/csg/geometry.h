@@ -48,6 +48,22 @@ struct UserPoint {
   SourceLoc loc;
 };
 
+// A singular edge, face or point (Netgen's marks for hp-refinement): the
+// mesh size is graded geometrically towards it (size3d/size_field3d.h).
+// Edge: the edges between a surface of solids[0] and one of solids[1];
+// point: the vertices on a surface of each of three solids; face: the faces
+// on the surfaces of solids[0], bounding tlo `domain` if that is not 0.
+struct SingularEntity {
+  enum class Kind { Edge, Face, Point };
+  Kind kind = Kind::Edge;
+  std::vector<std::vector<int>> surfaces;  // per solid named: its surfaces
+  int domain = 0;                          // face form with a tlo: its domain number
+  double factor = 0.5;                     // size ratio of neighbouring layers
+  int levels = 3;                          // layers: the finest h is factor^levels h
+  std::optional<double> maxh;              // the finest h, if given
+  SourceLoc loc;
+};
+
 struct TopLevelObject {
   std::string name;
   int solid = -1;  // index into Geometry::solids
@@ -128,6 +144,7 @@ class Geometry {
   // do not bound is examined (csg/bounding_box.h).
   std::optional<Box> bounding_box;
   std::vector<UserPoint> points;
+  std::vector<SingularEntity> singulars;
 
  private:
   // Index of add_surface: quadric coefficients rounded to cells of

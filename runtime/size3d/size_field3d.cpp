@@ -82,7 +82,7 @@ double max_curvature(const csg::Surface& s, const Vec3& x) {
 }
 
 SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const SizeOptions& opt)
-    : g_(&g), grading_(opt.grading) {
+    : g_(&g), grading_(opt.grading), main_(opt.grading) {
   const double scale = edges::geometry_scale(g);
   edges::EdgeOptions eo;
   eo.maxh = opt.maxh;
@@ -97,12 +97,14 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   if (opt.close_edge_factor > 0) add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction);
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
-  if (g.tlos.empty() || opt.samples_per_axis < 2) return;
+  if (g.tlos.empty()) return;
   Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
   for (const csg::TopLevelObject& t : g.tlos) {
     lo = lo.cwiseMin(t.bbox.lo);
     hi = hi.cwiseMax(t.bbox.hi);
   }
+  add_singular_sources(g, es, lo, hi);
+  if (opt.samples_per_axis < 2) return;
   const int n = opt.samples_per_axis;
   const Vec3 step = (hi - lo) / (n - 1);
   const double cell = step.norm();
@@ -274,12 +276,15 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
   }
 }
 
-void SizeField3d::add_source(const Vec3& p, double h) {
-  src_.push_back({p, h});
-  dirty_ = true;
+void SizeField3d::add_source(const Vec3& p, double h) { main_.add(p, h); }
+
+long SizeField3d::num_singular_sources() const {
+  long n = 0;
+  for (const Sources& t : singular_) n += t.size();
+  return n;
 }
 
-int SizeField3d::build(int begin, int end, int depth) const {
+int SizeField3d::Sources::build(int begin, int end, int depth) const {
   Node nd;
   nd.lo = nd.hi = src_[begin].p;
   nd.min_h = kInf;
@@ -308,25 +313,22 @@ int SizeField3d::build(int begin, int end, int depth) const {
   return id;
 }
 
-void SizeField3d::ensure_tree() const {
-  if (!dirty_) return;
-  nodes_.clear();
-  if (!src_.empty()) build(0, static_cast<int>(src_.size()), 0);
-  dirty_ = false;
-}
-
-double SizeField3d::graded(const Vec3& x, double best) const {
-  ensure_tree();
+double SizeField3d::Sources::query(const Vec3& x, double best) const {
+  if (dirty_) {
+    nodes_.clear();
+    if (!src_.empty()) build(0, static_cast<int>(src_.size()), 0);
+    dirty_ = false;
+  }
   if (nodes_.empty()) return best;
   int stack[128];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& nd = nodes_[stack[--top]];
-    if (nd.min_h + grading_ * box_dist(x, nd.lo, nd.hi) >= best) continue;
+    if (nd.min_h + slope_ * box_dist(x, nd.lo, nd.hi) >= best) continue;
     if (nd.child[0] < 0) {
       for (int i = nd.begin; i < nd.end; ++i)
-        best = std::min(best, src_[i].h + grading_ * (x - src_[i].p).norm());
+        best = std::min(best, src_[i].h + slope_ * (x - src_[i].p).norm());
       continue;
     }
     // Nearer child last, so it is searched first.
@@ -337,6 +339,11 @@ double SizeField3d::graded(const Vec3& x, double best) const {
     stack[top++] = first0 ? nd.child[0] : nd.child[1];
   }
   return best;
+}
+
+double SizeField3d::graded(const Vec3& x, double best) const {
+  for (const Sources& t : singular_) best = t.query(x, best);
+  return main_.query(x, best);
 }
 
 double SizeField3d::h(const Vec3& x) const {

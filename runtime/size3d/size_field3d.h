@@ -18,6 +18,14 @@
 // query prunes every node with min_h + g * dist(x, node box) >= best: exact
 // (no cell interpolation) at O(log n) typical cost.
 //
+// Singular edges, faces and points (csg::SingularEntity) add their own
+// term max(h_f, (1 - q) d(x, E)) roughly (as h_f + (1 - q) |x - p| over
+// samples p of E): with q the factor, the element sizes of successive
+// layers around E form the geometric sequence h, q h, q^2 h, ... (an
+// element of size (1 - q) d at distance d reaches from q d to d), down to
+// the floor h_f = q^levels h (or the statement's -maxh). Outside, the usual
+// field takes over where it is smaller.
+//
 // On a face, h_on_face() adds the exact local limits at x: the surface's
 // curvature at x, its -maxh, and the -maxh of both domains.
 #pragma once
@@ -97,31 +105,54 @@ class SizeField3d {
   double global() const { return rules_.global; }
   double grading() const { return grading_; }
   const edges::SizeRules& rules() const { return rules_; }
-  long num_sources() const { return static_cast<long>(src_.size()); }
+  long num_sources() const { return main_.size(); }
+  // Sources of the singular entities (all of them), and whether there are any.
+  long num_singular_sources() const;
+  bool has_singular() const { return !singular_.empty(); }
 
  private:
-  struct Source {
-    Vec3 p;
-    double h;
+  // Point sources p with their h_p, graded with one slope s: the field
+  // min_p h_p + s |x - p|, in a kd-tree whose nodes know their smallest h.
+  class Sources {
+   public:
+    explicit Sources(double slope = 0.3) : slope_(slope) {}
+    void add(const Vec3& p, double h) {
+      src_.push_back({p, h});
+      dirty_ = true;
+    }
+    // min(best, the field at x).
+    double query(const Vec3& x, double best) const;
+    long size() const { return static_cast<long>(src_.size()); }
+
+   private:
+    struct Source {
+      Vec3 p;
+      double h;
+    };
+    struct Node {
+      Vec3 lo, hi;
+      double min_h;
+      int begin, end;  // source range
+      int child[2] = {-1, -1};
+    };
+    int build(int begin, int end, int depth) const;
+    double slope_;
+    mutable std::vector<Source> src_;  // reordered by the tree build
+    mutable std::vector<Node> nodes_;
+    mutable bool dirty_ = true;
   };
-  struct Node {
-    Vec3 lo, hi;
-    double min_h;
-    int begin, end;    // source range
-    int child[2] = {-1, -1};
-  };
-  int build(int begin, int end, int depth) const;
   double graded(const Vec3& x, double best) const;
-  void ensure_tree() const;
   void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction);
+  void add_singular_sources(const csg::Geometry& g, const edges::EdgeSet& es, const Vec3& lo, const Vec3& hi);
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;
   std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
   double grading_ = 0.3;
-  mutable std::vector<Source> src_;  // reordered by the tree build
-  mutable std::vector<Node> nodes_;
-  mutable bool dirty_ = true;
+  Sources main_;
+  // One set per singular entity (csg::SingularEntity), graded with its
+  // own slope 1 - factor.
+  std::vector<Sources> singular_;
 };
 
 }  // namespace mg::size3d

@@ -16,19 +16,43 @@ int resubdivide_edges(const csg::Geometry& g, const size3d::SizeField3d& field, 
   for (edges::Edge& e : es.edges) {
     const csg::Surface& s1 = g.surface(e.surfaces[0]);
     const csg::Surface& s2 = g.surface(e.surfaces[1]);
-    const std::vector<csg::Vec3>& c = e.curve;
-    const size_t m = c.size();
+    std::vector<csg::Vec3> c = e.curve;
+    size_t m = c.size();
     if (m < 2) continue;
     std::vector<double> piece;
     edges::curve_length(s1, s2, c, scale, &piece);
     const double limit = rules.edge_limit(e);
-    const std::vector<double> kappa = edges::polyline_curvature(c);
-    std::vector<double> h(m);
-    for (size_t i = 0; i < m; ++i) {
-      h[i] = std::min(limit, rules.curvature_h(kappa[i]));
-      for (const edges::EdgeFace& f : e.faces)
-        h[i] = std::min(h[i], field.h_on_face(c[i], f.surface, f.domain_in, f.domain_out));
+    std::vector<double> kappa = edges::polyline_curvature(c);
+    auto h_at = [&](const csg::Vec3& x, double k) {
+      double v = std::min(limit, rules.curvature_h(k));
+      for (const edges::EdgeFace& f : e.faces) v = std::min(v, field.h_on_face(x, f.surface, f.domain_in, f.domain_out));
+      return v;
+    };
+    // Towards a singular entity h falls by orders of magnitude along one
+    // polyline piece: the pieces are split (linearly; the points are
+    // projected below) to about half the smaller h at their ends, so that
+    // the integral sees the grading and the points follow it.
+    if (field.has_singular()) {
+      std::vector<csg::Vec3> nc{c[0]};
+      std::vector<double> np, nk{kappa[0]};
+      for (size_t i = 0; i + 1 < m; ++i) {
+        const double hmin = std::min(h_at(c[i], kappa[i]), h_at(c[i + 1], kappa[i + 1]));
+        const long k = std::clamp(static_cast<long>(std::ceil(2 * piece[i] / hmin)), 1L, 100000L);
+        for (long j = 1; j <= k; ++j) {
+          const double f = static_cast<double>(j) / static_cast<double>(k);
+          nc.push_back((1 - f) * c[i] + f * c[i + 1]);
+          nk.push_back((1 - f) * kappa[i] + f * kappa[i + 1]);
+          np.push_back(piece[i] / static_cast<double>(k));
+        }
+      }
+      nc.back() = c[m - 1];
+      c.swap(nc);
+      piece.swap(np);
+      kappa.swap(nk);
+      m = c.size();
     }
+    std::vector<double> h(m);
+    for (size_t i = 0; i < m; ++i) h[i] = h_at(c[i], kappa[i]);
     // As edges::subdivide_edge: n = round(integral ds / h) pieces of equal
     // integral, the inner points projected onto the curve.
     std::vector<double> I(m, 0.0);

@@ -127,3 +127,57 @@ TEST(Language, PointOnTheBoundaryIsRefused) {
                        ":3:1: error: point (0.5, 0.5, 1) lies on the boundary of tlo 'c': only points inside a "
                        "tlo are supported yet\n");
 }
+
+// Mean edge length of the tets whose centroid is within [d0, d1) of the
+// line x = y = 1.
+double mean_edge_near_line(const mg::Mesh& m, double d0, double d1) {
+  double sum = 0;
+  long n = 0;
+  for (const mg::Tet& t : m.tets()) {
+    double cx = 0, cy = 0;
+    for (mg::Index v : t.v) {
+      cx += 0.25 * m.point(v)[0];
+      cy += 0.25 * m.point(v)[1];
+    }
+    const double d = std::hypot(cx - 1, cy - 1);
+    if (d < d0 || d >= d1) continue;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) {
+        const mg::Vec3 &p = m.point(t.v[a]), &q = m.point(t.v[b]);
+        sum += std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+      }
+    n += 6;
+  }
+  return n ? sum / n : -1;
+}
+
+// singular edge: the L-shape's re-entrant edge. Tets at the edge are about
+// the floor h / 8 (with the grading over the first layers), those far away
+// about h; the same prism without the statement is as coarse at the edge
+// as elsewhere. Volume exact (planes only).
+TEST(Language, SingularEdgeRefinesTowardsIt) {
+  const Meshed m = mesh("singular", "0.4");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 3.0, 1e-9);
+  const mg::Mesh sing = mg::io::read_mesh(tmp("singular.vol").string());
+  const double near = mean_edge_near_line(sing, 0, 0.05), far = mean_edge_near_line(sing, 0.8, 9);
+  EXPECT_GT(near, 0);
+  EXPECT_LT(near, 0.3 * far) << near << " " << far;
+  // Mesh points on the edge (length 1): about 1 / (h / 8), at least 1 / (1.5 h / 8).
+  int on_edge = 0;
+  for (const mg::Vec3& p : sing.points()) on_edge += p[0] == 1 && p[1] == 1;
+  EXPECT_GE(on_edge, 14);
+
+  const fs::path plain = tmp("singular_plain.geo");
+  std::string text = slurp(kLang + "singular.geo");
+  text.replace(text.find("singular edge 0.5"), 13, "# singular edge");
+  std::ofstream(plain) << text;
+  const Result r = mesher(plain.string() + " -h 0.4 -q -o " + tmp("singular_plain.vol").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh pm = mg::io::read_mesh(tmp("singular_plain.vol").string());
+  // (Its tets are too large to have a centroid within 0.05: within 0.2.)
+  const double pnear = mean_edge_near_line(pm, 0, 0.2);
+  EXPECT_GT(pnear, 0.6 * mean_edge_near_line(pm, 0.8, 9));
+  EXPECT_GT(pnear, 2.5 * mean_edge_near_line(sing, 0, 0.2));
+  EXPECT_GT(sing.num_tets(), 2 * pm.num_tets());
+}
