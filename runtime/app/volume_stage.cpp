@@ -244,10 +244,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   rss.mark("volume front");
   print_front_counters();
 
-  // The file's `point`s (strictly inside a tlo, csg/geometry.h) become
+  // The file's `point`s strictly inside a tlo (csg/geometry.h) become
   // vertices of the tet mesh, kept in place by the improvement.
   std::vector<Index> user_points;
   for (const csg::UserPoint& up : g.points) {
+    if (up.tlo < 0) continue;  // on a face or edge: a vertex of the surface mesh already
     const front3d::InsertedPoint ip = front3d::insert_point(m, Vec3{up.p[0], up.p[1], up.p[2]});
     if (!ip.ok) {
       char at[128];

@@ -156,13 +156,15 @@ class Builder {
     return -1;
   }
 
-  // A point must lie inside a tlo, at least 1e-6 of its box's diameter from
-  // its surfaces (a point on a face or edge would have to be a vertex of
-  // the surface mesh, which we do not do yet).
+  // A point inside a tlo (at least 1e-6 of its box's diameter from its
+  // surfaces) is inserted into the tet mesh; one on a face, edge or
+  // interface (tlo -1) becomes a vertex of the surface mesh and, on an
+  // edge, of the edge mesh (surface/edge_sizes.h, surface/user_points.h).
   void user_point(const PointDecl& d) {
     const Vec3 p(d.p[0], d.p[1], d.p[2]);
     char at[128];
     std::snprintf(at, sizeof at, "point (%g, %g, %g)", p[0], p[1], p[2]);
+    bool boundary = false;
     for (size_t t = 0; t < g_.tlos.size(); ++t) {
       const TopLevelObject& tlo = g_.tlos[t];
       if (g_.inside(tlo.node, p) == Tri::No) continue;
@@ -170,10 +172,15 @@ class Builder {
       // full (section 3.1.1); surfaces near p but off the tlo's boundary
       // (a plane cut away by another part) do not count.
       const double eps = 1e-6 * (tlo.bbox.diameter() + 1e-300);
-      if (!localize(g_, g_.nodes, tlo.node, Box::around(p, eps)).full())
-        fail(d.loc, std::string(at) + " lies on the boundary of tlo '" + tlo.name +
-                        "': only points inside a tlo are supported yet");
+      if (!localize(g_, g_.nodes, tlo.node, Box::around(p, eps)).full()) {
+        boundary = true;
+        continue;
+      }
       g_.points.push_back({p, static_cast<int>(t), d.loc});
+      return;
+    }
+    if (boundary) {
+      g_.points.push_back({p, -1, d.loc});
       return;
     }
     fail(d.loc, std::string(at) + " lies outside every tlo");

@@ -40,11 +40,12 @@ struct NamedSolid {
   SourceLoc loc;
 };
 
-// A point the mesh must have as a vertex (the `point` statement); we read
-// points strictly inside a tlo (the volume stage inserts them).
+// A point the mesh must have as a vertex (the `point` statement): strictly
+// inside a tlo (the volume stage inserts it), or on a face, edge or
+// interface (tlo -1: the surface stage makes it a vertex of its mesh).
 struct UserPoint {
   Vec3 p = Vec3::Zero();
-  int tlo = -1;  // index into Geometry::tlos of the tlo holding it
+  int tlo = -1;  // index into Geometry::tlos of the tlo holding it; -1: on the boundary
   SourceLoc loc;
 };
 

@@ -2,12 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "edges/curve.h"
 #include "edges/find_edges.h"
 #include "edges/subdivide.h"
 
 namespace mg::surface {
+
+bool on_edge_polyline(const csg::Surface& s1, const csg::Surface& s2, const std::vector<csg::Vec3>& c,
+                      const csg::Vec3& p, double scale, size_t* piece, double* t) {
+  // On both surfaces (to rounding of the file's decimals)...
+  const double tol = 1e-9 * scale;
+  for (const csg::Surface* s : {&s1, &s2}) {
+    const double gn = s->gradient(p).norm();
+    if (!(gn > 0) || std::abs(s->value(p)) / gn > tol) return false;
+  }
+  // ... and on this branch of their intersection: within a tenth of a
+  // piece's length of the polyline (its chords lie within their sag of
+  // the curve), strictly between the ends.
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < c.size(); ++i) {
+    const csg::Vec3 d = c[i + 1] - c[i];
+    const double l2 = d.squaredNorm();
+    if (!(l2 > 0)) continue;
+    const double f = std::clamp((p - c[i]).dot(d) / l2, 0.0, 1.0);
+    const double dist = (c[i] + f * d - p).norm();
+    if (dist <= 0.1 * std::sqrt(l2) + tol && dist < best) {
+      best = dist;
+      *piece = i;
+      *t = f;
+    }
+  }
+  if (!std::isfinite(best)) return false;
+  return (p - c.front()).norm() > tol && (p - c.back()).norm() > tol;
+}
 
 int resubdivide_edges(const csg::Geometry& g, const size3d::SizeField3d& field, edges::EdgeSet& es) {
   const double scale = edges::geometry_scale(g);
@@ -51,29 +80,55 @@ int resubdivide_edges(const csg::Geometry& g, const size3d::SizeField3d& field, 
       kappa.swap(nk);
       m = c.size();
     }
+    // The file's points on this edge (csg::UserPoint, tlo -1) become
+    // polyline vertices that the subdivision keeps (cuts).
+    std::vector<size_t> cuts{0};
+    for (const csg::UserPoint& up : g.points) {
+      size_t at = 0;
+      double f = 0;
+      if (up.tlo < 0 && on_edge_polyline(s1, s2, c, up.p, scale, &at, &f)) {
+        c.insert(c.begin() + static_cast<long>(at) + 1, up.p);
+        kappa.insert(kappa.begin() + static_cast<long>(at) + 1, (1 - f) * kappa[at] + f * kappa[at + 1]);
+        const double len = piece[at];
+        piece[at] = f * len;
+        piece.insert(piece.begin() + static_cast<long>(at) + 1, (1 - f) * len);
+        ++m;
+        for (size_t& k : cuts) k += k > at;
+        cuts.push_back(at + 1);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.push_back(m - 1);
     std::vector<double> h(m);
     for (size_t i = 0; i < m; ++i) h[i] = h_at(c[i], kappa[i]);
     // As edges::subdivide_edge: n = round(integral ds / h) pieces of equal
-    // integral, the inner points projected onto the curve.
+    // integral, the inner points projected onto the curve (between cuts).
     std::vector<double> I(m, 0.0);
     for (size_t i = 1; i < m; ++i) I[i] = I[i - 1] + 0.5 * piece[i - 1] * (1 / h[i - 1] + 1 / h[i]);
-    const double N = I[m - 1];
-    long n = std::max(1L, std::lround(N));
-    if (e.closed) n = std::max(3L, n);
     const size_t before = e.points.size();
     e.points.assign(1, c.front());
     e.h.assign(1, h.front());
-    size_t i = 0;
-    for (long k = 1; k < n; ++k) {
-      const double target = N * static_cast<double>(k) / static_cast<double>(n);
-      while (i + 2 < m && I[i + 1] < target) ++i;
-      const double span = I[i + 1] - I[i];
-      const double f = span > 0 ? std::clamp((target - I[i]) / span, 0.0, 1.0) : 0.5;
-      const csg::Vec3 guess = (1 - f) * c[i] + f * c[i + 1];
-      csg::Vec3 p;
-      if (!edges::project_to_edge(s1, s2, guess, scale, &p)) p = guess;
-      e.points.push_back(p);
-      e.h.push_back((1 - f) * h[i] + f * h[i + 1]);
+    for (size_t part = 0; part + 1 < cuts.size(); ++part) {
+      const size_t a = cuts[part], b = cuts[part + 1];
+      const double N0 = I[a], N = I[b] - I[a];
+      long n = std::max(1L, std::lround(N));
+      if (e.closed && cuts.size() == 2) n = std::max(3L, n);
+      size_t i = a;
+      for (long k = 1; k < n; ++k) {
+        const double target = N0 + N * static_cast<double>(k) / static_cast<double>(n);
+        while (i + 2 <= b && I[i + 1] < target) ++i;
+        const double span = I[i + 1] - I[i];
+        const double f = span > 0 ? std::clamp((target - I[i]) / span, 0.0, 1.0) : 0.5;
+        const csg::Vec3 guess = (1 - f) * c[i] + f * c[i + 1];
+        csg::Vec3 p;
+        if (!edges::project_to_edge(s1, s2, guess, scale, &p)) p = guess;
+        e.points.push_back(p);
+        e.h.push_back((1 - f) * h[i] + f * h[i + 1]);
+      }
+      if (b + 1 < m) {  // a cut: the file's point itself
+        e.points.push_back(c[b]);
+        e.h.push_back(h[b]);
+      }
     }
     e.points.push_back(c.back());
     e.h.push_back(h.back());

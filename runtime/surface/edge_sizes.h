@@ -14,9 +14,16 @@
 
 namespace mg::surface {
 
+// Whether p lies on both surfaces and on the followed polyline c of their
+// edge, strictly between its ends; then *piece and *t locate it on c
+// (c[piece] + t (c[piece+1] - c[piece]), nearest).
+bool on_edge_polyline(const csg::Surface& s1, const csg::Surface& s2, const std::vector<csg::Vec3>& c,
+                      const csg::Vec3& p, double scale, size_t* piece, double* t);
+
 // Recomputes e.points and e.h of every edge of es (curve, vertices and
 // everything else unchanged). Returns the number of edges whose number of
-// segments changed.
+// segments changed. A file's point on an edge (csg::UserPoint with tlo -1)
+// becomes one of its points.
 int resubdivide_edges(const csg::Geometry& g, const size3d::SizeField3d& field, edges::EdgeSet& es);
 
 }  // namespace mg::surface

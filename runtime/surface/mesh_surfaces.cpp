@@ -8,6 +8,7 @@
 #include "surface/coverage.h"
 #include "surface/edge_sizes.h"
 #include "surface/face_mesher.h"
+#include "surface/user_points.h"
 
 namespace mg::surface {
 
@@ -165,6 +166,8 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       m.add_segment(s);
     }
   }
+  // The file's points on faces (surface/user_points.h).
+  if (res.error.empty() && !g.points.empty()) res.error = insert_user_points(g, m, res.point_kind);
   // No face piece missed (surface/coverage.h).
   if (res.error.empty()) {
     const CoverageStats cov = check_coverage(g, m, field);

@@ -118,14 +118,38 @@ TEST(Language, PointsAreMeshVertices) {
   }
 }
 
-TEST(Language, PointOnTheBoundaryIsRefused) {
-  const fs::path geo = tmp("point_on_face.geo");
-  std::ofstream(geo) << "algebraic3d\nsolid c = orthobrick (0, 0, 0; 1, 1, 1);\npoint (0.5, 0.5, 1);\ntlo c;\n";
+// point (x, y, z) on a face, an edge and an interface: vertices of the
+// surface mesh (the edge point of the edge mesh too), in the tet mesh.
+TEST(Language, PointsOnTheBoundaryAreSurfaceVertices) {
+  const Meshed m = mesh("point_surface", "0.4");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 12.0, 1e-9);
+  const mg::Mesh vol = mg::io::read_mesh(tmp("point_surface.vol").string());
+  const mg::Vec3 face{0.123, 0.456, 1}, edge{0.3, -1, -1}, interface{1, 0.2, -0.35};
+  for (const mg::Vec3 p : {face, edge, interface}) {
+    mg::Index at = -1;
+    for (mg::Index i = 0; i < vol.num_points(); ++i)
+      if (vol.point(i) == p) at = i;
+    ASSERT_GE(at, 0) << p[0] << " " << p[1] << " " << p[2];
+    int triangles = 0, tets = 0, segments = 0;
+    for (const mg::Triangle& t : vol.triangles())
+      for (mg::Index v : t.v) triangles += v == at;
+    for (const mg::Tet& t : vol.tets())
+      for (mg::Index v : t.v) tets += v == at;
+    for (const mg::Segment& s : vol.segments())
+      for (mg::Index v : s.v) segments += v == at;
+    EXPECT_GE(triangles, p == edge ? 2 : 3) << p[0];
+    EXPECT_GE(tets, 1) << p[0];
+    EXPECT_EQ(segments, p == edge ? 2 : 0) << p[0];  // inside the edge: two segments meet there
+  }
+}
+
+TEST(Language, PointOutsideIsRefused) {
+  const fs::path geo = tmp("point_outside.geo");
+  std::ofstream(geo) << "algebraic3d\nsolid c = orthobrick (0, 0, 0; 1, 1, 1);\npoint (0.5, 0.5, 1.5);\ntlo c;\n";
   const Result r = mesher(geo.string() + " -h 0.5 -q -o " + tmp("x.vol").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, geo.string() +
-                       ":3:1: error: point (0.5, 0.5, 1) lies on the boundary of tlo 'c': only points inside a "
-                       "tlo are supported yet\n");
+  EXPECT_EQ(r.err, geo.string() + ":3:1: error: point (0.5, 0.5, 1.5) lies outside every tlo\n");
 }
 
 // Mean edge length of the tets whose centroid is within [d0, d1) of the
@@ -181,3 +205,4 @@ TEST(Language, SingularEdgeRefinesTowardsIt) {
   EXPECT_GT(pnear, 2.5 * mean_edge_near_line(sing, 0, 0.2));
   EXPECT_GT(sing.num_tets(), 2 * pm.num_tets());
 }
+

@@ -493,9 +493,12 @@ TEST(CsgParser, PointsInsideTlos) {
   EXPECT_EQ(g.points[1].tlo, 1);
   EXPECT_EQ(g.points[1].p, Vec3(1.5, 0.5, 0.5));
   EXPECT_EQ(g.points[1].loc.line, 5);
-  // On the interface of two tlos: a boundary point.
-  EXPECT_EQ(error_of(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1);\nsolid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
-                             "point (1, 0.5, 0.5);\ntlo a; tlo b;\n"),
-            "t.geo:4:1: error: point (1, 0.5, 0.5) lies on the boundary of tlo 'a': only points inside a tlo "
-            "are supported yet");
+  // On the interface of two tlos (or any face or edge): a boundary point,
+  // of no tlo (the surface stage makes it a vertex).
+  g = parse_string(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1);\nsolid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
+                           "point (1, 0.5, 0.5);\npoint (0.5, 0, 0);\ntlo a; tlo b;\n",
+                   "t.geo");
+  ASSERT_EQ(g.points.size(), 2u);
+  EXPECT_EQ(g.points[0].tlo, -1);
+  EXPECT_EQ(g.points[1].tlo, -1);
 }
