@@ -125,6 +125,14 @@ expr:
 | "(" expr ")"     { $$ = $2; }
 | NAME             { $$ = drv.ref($1, @1); }
 | PRIMITIVE "(" arggroups ")" { $$ = drv.primitive($1, std::move($3), @1); }
+// polyhedron (p1; p2; ...;; t1; t2; ...): the two lists apart by an empty
+// group in the arguments.
+| PRIMITIVE "(" arggroups ";" ";" arggroups ")" {
+    std::vector<std::vector<double>> a = std::move($3);
+    a.emplace_back();
+    for (auto& g : $6) a.push_back(std::move(g));
+    $$ = drv.primitive($1, std::move(a), @1);
+  }
 // Copies of a solid (Netgen's forms): the groups before the solid are
 // fixed in number, so a name after the last ";" is always a solid.
 | "translate" "(" numlist ";" expr ")" { $$ = drv.transform("translate", {$3}, $5, @1); }

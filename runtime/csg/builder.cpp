@@ -13,6 +13,7 @@
 #include "csg/localize.h"
 #include "csg/motion.h"
 #include "csg/parse.h"
+#include "csg/polyhedron.h"
 
 namespace mg::csg {
 
@@ -293,7 +294,56 @@ class Builder {
     return g_.add_node(Node::primitive(idx, flipped));
   }
 
+  // polyhedron (p1; ...;; t1; ...): corners (under the current motion) and
+  // 1-based triangles; the solid as its half-space formula (csg/polyhedron.h).
+  int polyhedron(const Expr& e) {
+    size_t split = 0;
+    while (split < e.args.size() && !e.args[split].empty()) ++split;
+    const char* form = "polyhedron: expected (x1, y1, z1; x2, y2, z2; ...;; i1, j1, k1; i2, j2, k2; ...)";
+    if (split == e.args.size() || split < 4 || e.args.size() - split - 1 < 4) fail(e.loc, form);
+    std::vector<Vec3> pts;
+    for (size_t k = 0; k < split; ++k) {
+      if (e.args[k].size() != 3) fail(e.loc, form);
+      Vec3 x(e.args[k][0], e.args[k][1], e.args[k][2]);
+      if (!motion_.identity) x = motion_.point(x);
+      g_.note_scale(x.cwiseAbs().maxCoeff());
+      pts.push_back(x);
+    }
+    std::vector<std::array<int, 3>> tris;
+    for (size_t k = split + 1; k < e.args.size(); ++k) {
+      if (e.args[k].size() != 3) fail(e.loc, form);
+      std::array<int, 3> t{};
+      for (int j = 0; j < 3; ++j) {
+        const double v = e.args[k][size_t(j)];
+        if (v != std::floor(v) || v < 1 || v > static_cast<double>(pts.size()))
+          fail(e.loc, "polyhedron: triangle " + std::to_string(k - split) + " names a point that does not exist (points are numbered from 1 to " +
+                          std::to_string(pts.size()) + ")");
+        t[size_t(j)] = static_cast<int>(v) - 1;
+      }
+      tris.push_back(t);
+    }
+    // Its formula is as deep as twice its planes: within the walks' depth.
+    if (tris.size() > 20000) fail(e.loc, "polyhedron: more than 20000 triangles");
+    const PolyhedronSolid ps = make_polyhedron(pts, tris);
+    if (ps.planes.size() > 400) fail(e.loc, "polyhedron: more than 400 face planes are not supported");
+    if (!ps.error.empty()) fail(e.loc, "polyhedron: " + ps.error);
+    std::vector<int> behind(ps.planes.size(), -1);
+    std::function<int(int)> node = [&](int i) -> int {
+      const PolyFormula::Item& it = ps.formula.items[size_t(i)];
+      using K = PolyFormula::Item::Kind;
+      if (it.kind == K::Behind || it.kind == K::Front) {
+        int& b = behind[size_t(it.plane)];
+        if (b < 0) b = leaf(make_plane(ps.planes[size_t(it.plane)].p, ps.planes[size_t(it.plane)].n));
+        return it.kind == K::Behind ? b : g_.add_node(Node::op(Node::Kind::Not, b));
+      }
+      const int a = node(it.a), c = node(it.b);
+      return g_.add_node(Node::op(it.kind == K::And ? Node::Kind::And : Node::Kind::Or, a, c));
+    };
+    return node(ps.formula.root);
+  }
+
   int primitive(const Expr& e0) {
+    if (e0.name == "polyhedron") return polyhedron(e0);
     // ellipticcone (a; vl, vs; h, r), as Netgen's manual writes it, is
     // read as Netgen 6.2's (a; vl; vs; h; r).
     Expr reshaped;

@@ -206,3 +206,11 @@ TEST(Language, SingularEdgeRefinesTowardsIt) {
   EXPECT_GT(sing.num_tets(), 2 * pm.num_tets());
 }
 
+// polyhedron: the L-shaped prism (not convex) and the manual's
+// tetrahedron; plane faces only, so the volume is exact.
+TEST(Language, PolyhedronLPrismAndTetrahedron) {
+  const Meshed m = mesh("polyhedron", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 100);
+  EXPECT_NEAR(m.volume, 3.0 + 1.0 / 6, 1e-9);
+}
