@@ -3,6 +3,8 @@
 // for the convex tetrahedron and the non-convex L-shaped prism.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -46,4 +48,51 @@ TEST(Polyhedron, WindingNumberOfTheTetrahedron) {
   const mg::csg::PolyhedronSolid s = mg::csg::make_polyhedron(p, t);
   EXPECT_TRUE(s.error.empty()) << s.error;
   EXPECT_EQ(s.planes.size(), 4u);
+}
+
+// A prism over a five-pointed star (five reflex edges; top and bottom each
+// ten coplanar triangles): the tree against point-in-polygon.
+TEST(Polyhedron, StarPrismClassifiesExactly) {
+  const int m = 10;
+  const double H = 0.7;
+  std::vector<std::array<double, 2>> poly;
+  for (int k = 0; k < m; ++k) {
+    const double a = M_PI * k / 5, r = k % 2 ? 0.4 : 1.0;
+    poly.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  std::string text = "algebraic3d\nsolid s = polyhedron (";
+  char buf[160];
+  for (int z = 0; z < 2; ++z)
+    for (const auto& p : poly) {
+      std::snprintf(buf, sizeof buf, "%.17g, %.17g, %g; ", p[0], p[1], z * H);
+      text += buf;
+    }
+  text += "0, 0, 0; 0, 0, 0.7;";
+  for (int i = 0; i < m; ++i) {
+    const int j = (i + 1) % m;
+    std::snprintf(buf, sizeof buf, "; %d, %d, %d; %d, %d, %d; %d, %d, %d; %d, %d, %d", 2 * m + 1, j + 1, i + 1,
+                  2 * m + 2, i + 1 + m, j + 1 + m, i + 1, j + 1, j + 1 + m, i + 1, j + 1 + m, i + 1 + m);
+    text += buf;
+  }
+  text += ");\ntlo s;\n";
+  const mg::csg::Geometry g = mg::csg::parse_string(text, "star.geo");
+  EXPECT_EQ(g.surfaces_of(g.tlos[0].node).size(), 12u);  // 10 sides, top, bottom
+  auto in_polygon = [&](double x, double y) {
+    bool in = false;
+    for (int i = 0, j = m - 1; i < m; j = i++)
+      if ((poly[i][1] > y) != (poly[j][1] > y) &&
+          x < (poly[j][0] - poly[i][0]) * (y - poly[i][1]) / (poly[j][1] - poly[i][1]) + poly[i][0])
+        in = !in;
+    return in;
+  };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.1, 1.1);
+  int inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const mg::csg::Vec3 x(u(rng), u(rng), 0.5 * (u(rng) + 1.1) * 0.8 - 0.05);
+    const bool in = x.z() > 0 && x.z() < H && in_polygon(x.x(), x.y());
+    EXPECT_EQ(g.inside(g.tlos[0].node, x) == mg::csg::Tri::Yes, in) << x.transpose();
+    inside += in;
+  }
+  EXPECT_GT(inside, 2000);
 }
