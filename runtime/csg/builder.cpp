@@ -316,7 +316,8 @@ class Builder {
       for (int j = 0; j < 3; ++j) {
         const double v = e.args[k][size_t(j)];
         if (v != std::floor(v) || v < 1 || v > static_cast<double>(pts.size()))
-          fail(e.loc, "polyhedron: triangle " + std::to_string(k - split) + " names a point that does not exist (points are numbered from 1 to " +
+          fail(e.loc, "polyhedron: triangle " + std::to_string(k - split) +
+                          " names a point that does not exist (points are numbered from 1 to " +
                           std::to_string(pts.size()) + ")");
         t[size_t(j)] = static_cast<int>(v) - 1;
       }

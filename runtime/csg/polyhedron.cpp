@@ -106,8 +106,14 @@ class Bsp {
     const int l = build(clip_cell(cell, n, d, 1, tol_), behind, depth + 1);
     const int r = build(clip_cell(cell, n, d, -1, tol_), front, depth + 1);
     if (l == kFull && r == kFull) return kFull;
-    const int left = l == kEmpty ? kEmpty : l == kFull ? lit(PolyFormula::Item::Kind::Behind, k) : op(true, lit(PolyFormula::Item::Kind::Behind, k), l);
-    const int right = r == kEmpty ? kEmpty : r == kFull ? lit(PolyFormula::Item::Kind::Front, k) : op(true, lit(PolyFormula::Item::Kind::Front, k), r);
+    // Each side: its half space and what lies inside there (kFull: all).
+    auto side = [&](PolyFormula::Item::Kind kind, int sub) {
+      if (sub == kEmpty) return kEmpty;
+      const int half = lit(kind, k);
+      return sub == kFull ? half : op(true, half, sub);
+    };
+    const int left = side(PolyFormula::Item::Kind::Behind, l);
+    const int right = side(PolyFormula::Item::Kind::Front, r);
     if (left == kEmpty) return right;
     if (right == kEmpty) return left;
     return op(false, left, right);

@@ -40,8 +40,8 @@ struct PolyhedronSolid {
   std::string error;  // non-empty: why the input is not a solid
 };
 
-// points: the corners; triangles: 0-based corner indices. scale: the size
-// of the coordinates (for tolerances).
+// points: the corners; triangles: 0-based corner indices (tolerances
+// relative to the corners' box).
 PolyhedronSolid make_polyhedron(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
 // Generalized winding number of the closed triangle surface at x (1 inside,
