@@ -13,6 +13,7 @@
 #include "csg/localize.h"
 #include "csg/motion.h"
 #include "csg/parse.h"
+#include "csg/polyhedron.h"
 
 namespace mg::csg {
 
@@ -55,6 +56,8 @@ class Builder {
                         std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
       }
       int node = expr(d.expr);
+      if (d.flags.factor || d.flags.levels)
+        fail(d.loc, "-factor and -levels are flags of a singular statement, not of solid '" + d.name + "'");
       if (d.flags.material)
         fail(d.loc, "-material is a flag of a tlo, not of solid '" + d.name + "'");
       // Like -bc, a surface keeps the name of the first solid that gives one.
@@ -77,6 +80,8 @@ class Builder {
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
       if (it == names_.end()) fail(t.loc, undefined(t.name));
+      if (t.flags.factor || t.flags.levels)
+        fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
       if (t.flags.bcname)
         fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
                                      " = ...', not on the tlo");
@@ -109,6 +114,7 @@ class Builder {
       g_.bc_changes.push_back(std::move(c));
     }
     for (const PointDecl& d : ast_.points) user_point(d);
+    for (const SingularDecl& d : ast_.singulars) singular(d);
     return std::move(g_);
   }
 
@@ -151,13 +157,15 @@ class Builder {
     return -1;
   }
 
-  // A point must lie inside a tlo, at least 1e-6 of its box's diameter from
-  // its surfaces (a point on a face or edge would have to be a vertex of
-  // the surface mesh, which we do not do yet).
+  // A point inside a tlo (at least 1e-6 of its box's diameter from its
+  // surfaces) is inserted into the tet mesh; one on a face, edge or
+  // interface (tlo -1) becomes a vertex of the surface mesh and, on an
+  // edge, of the edge mesh (surface/edge_sizes.h, surface/user_points.h).
   void user_point(const PointDecl& d) {
     const Vec3 p(d.p[0], d.p[1], d.p[2]);
     char at[128];
     std::snprintf(at, sizeof at, "point (%g, %g, %g)", p[0], p[1], p[2]);
+    bool boundary = false;
     for (size_t t = 0; t < g_.tlos.size(); ++t) {
       const TopLevelObject& tlo = g_.tlos[t];
       if (g_.inside(tlo.node, p) == Tri::No) continue;
@@ -165,13 +173,45 @@ class Builder {
       // full (section 3.1.1); surfaces near p but off the tlo's boundary
       // (a plane cut away by another part) do not count.
       const double eps = 1e-6 * (tlo.bbox.diameter() + 1e-300);
-      if (!localize(g_, g_.nodes, tlo.node, Box::around(p, eps)).full())
-        fail(d.loc, std::string(at) + " lies on the boundary of tlo '" + tlo.name +
-                        "': only points inside a tlo are supported yet");
+      if (!localize(g_, g_.nodes, tlo.node, Box::around(p, eps)).full()) {
+        boundary = true;
+        continue;
+      }
       g_.points.push_back({p, static_cast<int>(t), d.loc});
       return;
     }
+    if (boundary) {
+      g_.points.push_back({p, -1, d.loc});
+      return;
+    }
     fail(d.loc, std::string(at) + " lies outside every tlo");
+  }
+
+  // singular edge|face|point: its solids' surfaces; a face with two names
+  // is Netgen 6.2's "singular face TLO SOLID".
+  void singular(const SingularDecl& d) {
+    SingularEntity s;
+    s.kind = d.kind == "edge" ? SingularEntity::Kind::Edge
+             : d.kind == "face" ? SingularEntity::Kind::Face : SingularEntity::Kind::Point;
+    std::vector<const SingularItem*> names;
+    for (const SingularItem& it : d.items)
+      if (!it.name.empty()) names.push_back(&it);
+    if (names.size() == 2 && s.kind == SingularEntity::Kind::Face) {
+      for (size_t k = 0; k < g_.tlos.size() && !s.domain; ++k)
+        if (g_.tlos[k].name == names[0]->name) s.domain = static_cast<int>(k) + 1;
+      if (!s.domain) fail(names[0]->loc, "'" + names[0]->name + "' is not a tlo (singular face TLO SOLID)");
+      names.erase(names.begin());
+    }
+    for (const SingularItem* n : names) {
+      auto it = names_.find(n->name);
+      if (it == names_.end()) fail(n->loc, undefined(n->name));
+      s.surfaces.push_back(g_.surfaces_of(g_.solids[it->second].node));
+    }
+    if (d.flags.factor) s.factor = *d.flags.factor;
+    if (d.flags.levels) s.levels = *d.flags.levels;
+    s.maxh = d.flags.maxh;
+    s.loc = d.loc;
+    g_.singulars.push_back(std::move(s));
   }
 
   // A named solid under the current motion: built again from its
@@ -254,7 +294,57 @@ class Builder {
     return g_.add_node(Node::primitive(idx, flipped));
   }
 
+  // polyhedron (p1; ...;; t1; ...): corners (under the current motion) and
+  // 1-based triangles; the solid as its half-space formula (csg/polyhedron.h).
+  int polyhedron(const Expr& e) {
+    size_t split = 0;
+    while (split < e.args.size() && !e.args[split].empty()) ++split;
+    const char* form = "polyhedron: expected (x1, y1, z1; x2, y2, z2; ...;; i1, j1, k1; i2, j2, k2; ...)";
+    if (split == e.args.size() || split < 4 || e.args.size() - split - 1 < 4) fail(e.loc, form);
+    std::vector<Vec3> pts;
+    for (size_t k = 0; k < split; ++k) {
+      if (e.args[k].size() != 3) fail(e.loc, form);
+      Vec3 x(e.args[k][0], e.args[k][1], e.args[k][2]);
+      if (!motion_.identity) x = motion_.point(x);
+      g_.note_scale(x.cwiseAbs().maxCoeff());
+      pts.push_back(x);
+    }
+    std::vector<std::array<int, 3>> tris;
+    for (size_t k = split + 1; k < e.args.size(); ++k) {
+      if (e.args[k].size() != 3) fail(e.loc, form);
+      std::array<int, 3> t{};
+      for (int j = 0; j < 3; ++j) {
+        const double v = e.args[k][size_t(j)];
+        if (v != std::floor(v) || v < 1 || v > static_cast<double>(pts.size()))
+          fail(e.loc, "polyhedron: triangle " + std::to_string(k - split) +
+                          " names a point that does not exist (points are numbered from 1 to " +
+                          std::to_string(pts.size()) + ")");
+        t[size_t(j)] = static_cast<int>(v) - 1;
+      }
+      tris.push_back(t);
+    }
+    // Its formula is as deep as twice its planes: within the walks' depth.
+    if (tris.size() > 20000) fail(e.loc, "polyhedron: more than 20000 triangles");
+    const PolyhedronSolid ps = make_polyhedron(pts, tris);
+    if (ps.planes.size() > 400) fail(e.loc, "polyhedron: more than 400 face planes are not supported");
+    if (!ps.error.empty()) fail(e.loc, "polyhedron: " + ps.error);
+    std::vector<int> behind(ps.planes.size(), -1);
+    std::function<int(int)> node = [&](int i) -> int {
+      const PolyFormula::Item& it = ps.formula.items[size_t(i)];
+      using K = PolyFormula::Item::Kind;
+      if (it.kind == K::Behind || it.kind == K::Front) {
+        int& b = behind[size_t(it.plane)];
+        if (b < 0) b = leaf(make_plane(ps.planes[size_t(it.plane)].p, ps.planes[size_t(it.plane)].n));
+        return it.kind == K::Behind ? b : g_.add_node(Node::op(Node::Kind::Not, b));
+      }
+      const int a = node(it.a), c = node(it.b);
+      return g_.add_node(Node::op(it.kind == K::And ? Node::Kind::And : Node::Kind::Or, a, c));
+    };
+    return node(ps.formula.root);
+  }
+
   int primitive(const Expr& e0) {
+    if (e0.name == "polyhedron") return polyhedron(e0);
     // ellipticcone (a; vl, vs; h, r), as Netgen's manual writes it, is
     // read as Netgen 6.2's (a; vl; vs; h; r).
     Expr reshaped;
