@@ -15,13 +15,16 @@ std::vector<int> Edge::domains() const {
 }
 
 bool Edge::runs_ccw(const EdgeFace& f) const {
-  assert(f.surface == surfaces[0] || f.surface == surfaces[1]);
+  assert(f.tangent_to >= 0 || f.surface == surfaces[0] || f.surface == surfaces[1]);
   // With T = sign (n1 x n2): a face on surface 1 extends from the edge along
   // w = other_sign (n2 - (n1.n2) n1), and its left side n1 x T equals
   // -sign (n2 - (n1.n2) n1), so the face is on the left iff sign * other_sign < 0.
   // On surface 2, n2 x T = sign (n1 - (n1.n2) n2): left iff sign * other_sign > 0.
+  // A face on a tangent surface runs as the surface it stands in for, the
+  // other way round if its normal is opposite.
   const int s = sign * f.other_sign;
-  return f.surface == surfaces[0] ? s < 0 : s > 0;
+  const bool first = f.tangent_to >= 0 ? f.tangent_to == 0 : f.surface == surfaces[0];
+  return (first ? s < 0 : s > 0) != f.flipped;
 }
 
 }  // namespace mg::edges

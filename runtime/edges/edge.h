@@ -17,11 +17,17 @@ using csg::Vec3;
 // One face meeting the edge: the half of surface `surface` on the side
 // `other_sign` (sign of the other surface's f) of the edge, with the domain
 // numbers (tlo index + 1, 0 = outside) where f < 0 (in) and f > 0 (out).
+// A face may lie on a third surface tangent to one of the edge's two along
+// the edge (section 3.3, colinear normals: a sphere on a cylinder's end):
+// then `tangent_to` is the index (0 or 1) into Edge::surfaces of the surface
+// it stands in for, and `flipped` says its normal is opposite to that one's.
 struct EdgeFace {
   int surface = -1;
   int other_sign = 0;
   int domain_in = 0;
   int domain_out = 0;
+  int tangent_to = -1;
+  bool flipped = false;
 };
 
 struct Edge {

@@ -20,6 +20,11 @@ struct Port {
   Vec3 dir = Vec3::Zero();
   bool conditional = false;
   bool used = false;
+  // Where a face lies on a surface tangent to one of the pair (section
+  // 3.3), the surfaces carrying the faces: the same edge is then also the
+  // curve of other pairs (the cylinder's and the sphere's with the end
+  // plane), found once.
+  std::vector<int> tangent_faces;
 };
 
 std::array<int, 2> sorted_pair(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
@@ -42,13 +47,19 @@ class EdgeFinder {
     make_ports();
     // Unconditional starts first (4.1).
     for (size_t i = 0; i < ports_.size(); ++i)
-      if (!ports_[i].conditional && !ports_[i].used) start_at(static_cast<int>(i));
+      if (!ports_[i].conditional && !ports_[i].used) {
+        if (covered_by_tangent_edge(ports_[i])) {
+          ports_[i].used = true;
+          continue;
+        }
+        start_at(static_cast<int>(i));
+      }
     // Conditional points on edges already found are dropped; each other one
     // starts a closed edge.
     for (size_t i = 0; i < ports_.size(); ++i) {
       Port& p = ports_[i];
       if (!p.conditional || p.used) continue;
-      if (on_some_edge(p)) {
+      if (on_some_edge(p) || covered_by_tangent_edge(p)) {
         p.used = true;
         continue;
       }
@@ -58,14 +69,35 @@ class EdgeFinder {
   }
 
  private:
-  // A short step along dir, back onto the curve: does the curve bound a domain there?
-  bool really_bounds(const std::array<int, 2>& pr, const Vec3& v, const Vec3& dir) const {
+  // A short step along dir, back onto the curve: does the curve bound a
+  // domain there? The surfaces of its faces if some face lies on a tangent
+  // surface.
+  bool really_bounds(const std::array<int, 2>& pr, const Vec3& v, const Vec3& dir,
+                     std::vector<int>* tangent_faces) const {
     const double delta = 1e-4 * scale_;
     Vec3 q;
     if (!project_to_edge(g_.surface(pr[0]), g_.surface(pr[1]), v + delta * dir, scale_, &q))
       return false;
     if ((q - v).dot(dir) < 0.5 * delta) return false;
-    return local_faces(g_, pr[0], pr[1], q, 1e-4 * delta).is_edge();
+    const LocalFaces lf = local_faces(g_, pr[0], pr[1], q, 1e-4 * delta, probe());
+    if (lf.tangent) *tangent_faces = lf.face_surfaces();
+    return lf.is_edge();
+  }
+
+  // The distance at which a face is told from a surface tangent to it.
+  double probe() const { return 1e-3 * scale_; }
+
+  // Is a port with faces on tangent surfaces on an edge found already with
+  // the same faces (the vertex and a short step along its direction)?
+  bool covered_by_tangent_edge(const Port& p) const {
+    if (p.tangent_faces.empty()) return false;
+    const Vec3& v = sp_.vertices[p.vertex];
+    const Vec3 w = v + 1e-4 * scale_ * p.dir;
+    for (size_t i = 0; i < out_.edges.size(); ++i)
+      if (edge_faces_[i] == p.tangent_faces && lies_on_edge(out_.edges[i], v, scale_) &&
+          lies_on_edge(out_.edges[i], w, scale_))
+        return true;
+    return false;
   }
 
   // A point of the curve (polyline through it) at a fraction of its arc
@@ -111,8 +143,9 @@ class EdgeFinder {
   void add_port(int vertex, const std::array<int, 2>& pr, const Vec3& dir, bool conditional) {
     for (const Port& p : ports_)
       if (p.vertex == vertex && p.pair == pr && p.dir.dot(dir) > 1 - 1e-9) return;
-    if (!really_bounds(pr, sp_.vertices[vertex], dir)) return;
-    ports_.push_back({vertex, pr, dir, conditional, false});
+    std::vector<int> tangent_faces;
+    if (!really_bounds(pr, sp_.vertices[vertex], dir, &tangent_faces)) return;
+    ports_.push_back({vertex, pr, dir, conditional, false, std::move(tangent_faces)});
   }
 
   void make_ports() {
@@ -197,14 +230,19 @@ class EdgeFinder {
     const double chord = (e.curve.back() - e.curve.front()).norm();
     const double eps = std::min(1e-6 * scale_, 1e-4 * (e.closed ? scale_ : chord));
     const Vec3 mid = face_sample_point(s1, s2, e.curve, 1e-3 * (e.closed ? scale_ : chord));
-    e.faces = local_faces(g_, e.surfaces[0], e.surfaces[1], mid, eps).faces;
+    const LocalFaces lf = local_faces(g_, e.surfaces[0], e.surfaces[1], mid, eps, probe());
+    e.faces = lf.faces;
     subdivide_edge(g_, rules_, scale_, &e);
     out_.edges.push_back(std::move(e));
+    edge_faces_.push_back(lf.tangent ? lf.face_surfaces() : std::vector<int>{});
     // Conditional points met on the way are dropped (4.1).
     for (Port& q : ports_)
       if (q.conditional && !q.used && q.pair == P.pair &&
           lies_on_edge(out_.edges.back(), sp_.vertices[q.vertex], scale_))
         q.used = true;
+    // And the ports of other pairs on this edge where a face is tangent.
+    for (Port& q : ports_)
+      if (!q.used && covered_by_tangent_edge(q)) q.used = true;
   }
 
   const csg::Geometry& g_;
@@ -214,6 +252,7 @@ class EdgeFinder {
   SizeRules rules_;
   std::vector<Port> ports_;
   EdgeSet out_;
+  std::vector<std::vector<int>> edge_faces_;  // per edge: tangent_faces as for a Port
 };
 
 }  // namespace

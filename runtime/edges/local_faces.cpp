@@ -1,6 +1,70 @@
 #include "edges/local_faces.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace mg::edges {
+
+namespace {
+
+// A few Newton steps along the gradient onto f = 0.
+Vec3 onto(const csg::Surface& s, Vec3 x) {
+  for (int it = 0; it < 8; ++it) {
+    const Vec3 gr = s.gradient(x);
+    const double g2 = gr.squaredNorm();
+    if (!(g2 > 0)) break;
+    x -= (s.value(x) / g2) * gr;
+  }
+  return x;
+}
+
+// Surfaces other than s1, s2 through p with the normal colinear to that of
+// surface `of` (section 3.3); +1 / -1: the same or the opposite normal.
+std::vector<std::pair<int, int>> tangent_surfaces(const csg::Geometry& g, int s1, int s2, int of,
+                                                  const Vec3& p, double tol) {
+  std::vector<std::pair<int, int>> out;
+  const Vec3 n = g.surface(of).gradient(p).normalized();
+  for (int c = 0; c < g.num_surfaces(); ++c) {
+    if (c == s1 || c == s2) continue;
+    const csg::Surface& sc = g.surface(c);
+    const Vec3 gr = sc.gradient(p);
+    const double gn = gr.norm();
+    if (!(gn > 0) || std::abs(sc.value(p)) > tol * gn) continue;
+    const Vec3 nc = gr / gn;
+    if (nc.cross(n).norm() > 1e-6) continue;
+    out.push_back({c, nc.dot(n) > 0 ? 1 : -1});
+  }
+  return out;
+}
+
+// The face found on the half of surface `slot` (0: s1, 1: s2) of the pair at
+// p, extending along w: which of that surface and the ones tangent to it
+// carries it. Each candidate's point at distance probe along w; the domain
+// is compared just inside and outside each, a quarter of the smallest gap
+// between the candidates away. Index into `cand` (0 = the pair's surface),
+// or 0 when undecided.
+size_t face_carrier(const csg::Geometry& g, const std::vector<std::pair<int, int>>& cand,
+                    const Vec3& p, const Vec3& w, double probe) {
+  std::vector<Vec3> q(cand.size());
+  const Vec3 q0 = p + probe * w;
+  for (size_t k = 0; k < cand.size(); ++k) q[k] = onto(g.surface(cand[k].first), q0);
+  double gap = INFINITY;
+  for (size_t a = 0; a < q.size(); ++a)
+    for (size_t b = a + 1; b < q.size(); ++b) gap = std::min(gap, (q[a] - q[b]).norm());
+  // Surfaces that agree to second order here cannot be told apart.
+  if (!(gap > 1e-9 * probe)) return 0;
+  const double d = 0.25 * std::min(gap, probe);
+  size_t found = 0;
+  int count = 0;
+  for (size_t k = 0; k < cand.size(); ++k) {
+    if ((q[k] - q0).norm() > 0.5 * probe) continue;  // its projection went elsewhere
+    const Vec3 n = g.surface(cand[k].first).gradient(q[k]).normalized();
+    if (domain_at(g, q[k] - d * n) != domain_at(g, q[k] + d * n)) found = k, ++count;
+  }
+  return count == 1 ? found : 0;
+}
+
+}  // namespace
 
 int domain_at(const csg::Geometry& g, const Vec3& x) {
   for (size_t t = 0; t < g.tlos.size(); ++t)
@@ -8,13 +72,18 @@ int domain_at(const csg::Geometry& g, const Vec3& x) {
   return 0;
 }
 
-bool LocalFaces::is_edge() const {
-  bool on1 = false, on2 = false;
-  for (const EdgeFace& f : faces) (f.surface == s1 ? on1 : on2) = true;
-  return on1 && on2;
+bool LocalFaces::is_edge() const { return face_surfaces().size() >= 2; }
+
+std::vector<int> LocalFaces::face_surfaces() const {
+  std::vector<int> s;
+  for (const EdgeFace& f : faces) s.push_back(f.surface);
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  return s;
 }
 
-LocalFaces local_faces(const csg::Geometry& g, int s1, int s2, const Vec3& p, double eps) {
+LocalFaces local_faces(const csg::Geometry& g, int s1, int s2, const Vec3& p, double eps,
+                       double probe) {
   LocalFaces lf;
   lf.s1 = s1;
   lf.s2 = s2;
@@ -39,6 +108,28 @@ LocalFaces local_faces(const csg::Geometry& g, int s1, int s2, const Vec3& p, do
   for (int h = 0; h < 2; ++h) {
     const int in = lf.label[2 * h], out = lf.label[2 * h + 1];
     if (in != out) lf.faces.push_back({s2, h ? 1 : -1, in, out});
+  }
+  if (!(probe > eps)) return lf;
+  const double tol = 1e-5 * probe;
+  for (int slot = 0; slot < 2; ++slot) {
+    const int s = slot ? s2 : s1;
+    std::vector<std::pair<int, int>> cand = tangent_surfaces(g, s1, s2, s, p, tol);
+    if (cand.empty()) continue;
+    cand.insert(cand.begin(), {s, 1});
+    // The half of s on the side other_sign of the other surface extends
+    // along other_sign (n_other - (n_s.n_other) n_s).
+    const Vec3 ns = slot ? n2 : n1, no = slot ? n1 : n2;
+    const Vec3 along = (no - ns.dot(no) * ns).normalized();
+    for (EdgeFace& f : lf.faces) {
+      if (f.surface != s) continue;
+      const size_t k = face_carrier(g, cand, p, f.other_sign * along, probe);
+      if (k == 0) continue;
+      f.surface = cand[k].first;
+      f.tangent_to = slot;
+      f.flipped = cand[k].second < 0;
+      if (f.flipped) std::swap(f.domain_in, f.domain_out);
+      lf.tangent = true;
+    }
   }
   return lf;
 }

@@ -107,6 +107,7 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
     fs.edge_points.push_back(ids);
     for (int s : e.surfaces) has_edge[s] = 1;
     for (const edges::EdgeFace& ef : e.faces) {
+      has_edge[ef.surface] = 1;  // also a tangent surface's face (edges/local_faces.h)
       FaceInfo& f = fs.faces[face_of(ef.surface, ef.domain_in, ef.domain_out)];
       f.edges.push_back(static_cast<int>(ei));
       const bool ccw = e.runs_ccw(ef);

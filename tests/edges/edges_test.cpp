@@ -547,3 +547,56 @@ TEST(Edges, MoreKnownAnswers) {
     EXPECT_NEAR(r.es.total_length(), c.length, 1e-6) << c.text;
   }
 }
+
+// Section 3.3, colinear normals along a curve: the Netgen manual's
+// degenerated edge, a sphere of radius 0.5 on the end of a cylinder of
+// radius 0.5. The sphere touches the cylinder along the end circle, where
+// the end plane is no face; the circle is the edge between the cylinder's
+// face and the sphere's, found once (from the cylinder's and the sphere's
+// curve with the plane), with the sphere's face standing in for the
+// cylinder's half beyond the plane. Its faces close with the other circle's.
+TEST(Edges, TangentSphereOnACylindersEnd) {
+  for (const double c : {1.0, 1.5}) {  // on the end; and away from it (no tangency)
+    std::ostringstream t;
+    t << "algebraic3d\nsolid cyl = cylinder (0, 0, 0; 1, 0, 0; 0.5) and plane (0, 0, 0; -1, 0, 0)"
+         " and plane (1, 0, 0; 1, 0, 0);\nsolid main = cyl or sphere ("
+      << c << ", 0, 0; 0.5);\ntlo main;\n";
+    EdgeRun r = run(csg::parse_string(t.str(), "degenerated_edge.geo"), 0.2);
+    check_edges(r);
+    EXPECT_TRUE(r.es.problems.empty());
+    if (c == 1.5) {
+      // The sphere crosses the end plane inside the cylinder: two circles
+      // and nothing tangent.
+      for (const Edge& e : r.es.edges)
+        for (const EdgeFace& f : e.faces) EXPECT_EQ(f.tangent_to, -1);
+      continue;
+    }
+    ASSERT_EQ(r.es.edges.size(), 2u);
+    EXPECT_NEAR(r.es.total_length(), 2 * (2 * kPi * 0.5), 1e-6);  // the two end circles
+    int tangent = 0;
+    for (const Edge& e : r.es.edges) {
+      ASSERT_EQ(e.faces.size(), 2u);
+      EXPECT_TRUE(e.closed);
+      for (const EdgeFace& f : e.faces) {
+        EXPECT_EQ(f.domain_in, 1);
+        EXPECT_EQ(f.domain_out, 0);
+        if (f.tangent_to < 0) continue;
+        ++tangent;
+        // The sphere (surface 3), standing in for the cylinder (surface 0).
+        EXPECT_EQ(f.surface, 3);
+        EXPECT_EQ(e.surfaces[static_cast<size_t>(f.tangent_to)], 0);
+        EXPECT_FALSE(f.flipped);
+        for (const Vec3& p : e.points) EXPECT_NEAR(p[0], 1, 1e-12);
+      }
+    }
+    EXPECT_EQ(tangent, 1);
+    std::map<std::array<int, 2>, int> flow;  // (surface, vertex) -> out - in
+    for (const Edge& e : r.es.edges)
+      for (const EdgeFace& f : e.faces) {
+        const bool ccw = e.runs_ccw(f);
+        flow[{f.surface, ccw ? e.start : e.end}] += 1;
+        flow[{f.surface, ccw ? e.end : e.start}] -= 1;
+      }
+    for (const auto& [key, n] : flow) EXPECT_EQ(n, 0) << "surface " << key[0] << " vertex " << key[1];
+  }
+}
