@@ -110,6 +110,9 @@ class FaceMesher {
   bool repair(int base, int max_level);
   bool close_small_loop(int base);
   bool bridge(int base);
+  bool flip_sliver_hole(int base);
+  std::vector<int> small_loop(int base);
+  void build_tri_tree();
   bool triangle_ok(int a, int b, int c);
   void index_triangle(int t);
   int add_point(const Vec3& x) {
@@ -346,6 +349,16 @@ void FaceMesher::index_triangle(int t) {
   tri_tree_.insert(t, box);
 }
 
+void FaceMesher::build_tri_tree() {
+  if (tri_tree_built_) return;
+  tri_tree_built_ = true;
+  const double lo[3] = {opt_.box_lo.x(), opt_.box_lo.y(), opt_.box_lo.z()};
+  const double hi[3] = {opt_.box_hi.x(), opt_.box_hi.y(), opt_.box_hi.z()};
+  tri_tree_.reset(lo, hi);
+  for (int t = 0; t < static_cast<int>(tri_alive_.size()); ++t)
+    if (tri_alive_[t]) index_triangle(t);
+}
+
 // Local repair as in the plane (front2d/mesher2d.cpp): remove the triangles
 // near the stuck segment, put their outline back on the front, start over.
 bool FaceMesher::repair(int base, int max_level) {
@@ -355,14 +368,7 @@ bool FaceMesher::repair(int base, int max_level) {
   const long long budget = 20 + made_ / 20;
   if (level >= max_level || res_.stats.repairs >= budget) return false;
   ++res_.stats.repairs;
-  if (!tri_tree_built_) {
-    tri_tree_built_ = true;
-    const double lo[3] = {opt_.box_lo.x(), opt_.box_lo.y(), opt_.box_lo.z()};
-    const double hi[3] = {opt_.box_hi.x(), opt_.box_hi.y(), opt_.box_hi.z()};
-    tri_tree_.reset(lo, hi);
-    for (int t = 0; t < static_cast<int>(tri_alive_.size()); ++t)
-      if (tri_alive_[t]) index_triangle(t);
-  }
+  build_tri_tree();
   const Vec3 a = pts_[bs.a], b = pts_[bs.b];
   const Vec3 mid = 0.5 * (a + b);
   const double h = h_(mid);
@@ -396,14 +402,16 @@ bool FaceMesher::repair(int base, int max_level) {
 // clipping in the reference plane (exact orientation and point-in-triangle
 // tests; of the valid ears the one with the best shape first), each
 // triangle also checked in 3D against the surface normals.
-bool FaceMesher::close_small_loop(int base) {
+// The front loop through base (env indices, gather() just ran for base), at
+// most 8 points; empty if it is longer or does not close.
+std::vector<int> FaceMesher::small_loop(int base) {
   const front2d::FrontSegment bs = front_.segment(base);
-  std::vector<int> loop = {local_of_[bs.a]};  // env indices (gather() just ran for base)
+  std::vector<int> loop = {local_of_[bs.a]};
   int cur = local_of_[bs.b];
   const int start = loop[0];
   int prev = start;
   while (cur != start) {
-    if (loop.size() >= 8) return false;
+    if (loop.size() >= 8) return {};
     loop.push_back(cur);
     // At a pinch point (several segments leave cur) the loop bounding the
     // region on the left goes on along the segment that turns most to the
@@ -420,10 +428,15 @@ bool FaceMesher::close_small_loop(int base) {
       while (a > 2 * M_PI) a -= 2 * M_PI;
       if (a > best) best = a, next = w;
     }
-    if (next < 0) return false;
+    if (next < 0) return {};
     prev = cur;
     cur = next;
   }
+  return loop;
+}
+
+bool FaceMesher::close_small_loop(int base) {
+  const std::vector<int> loop = small_loop(base);
   if (loop.size() < 3) return false;
   std::vector<char> in_loop(env_.npoints(), 0);
   for (int v : loop) in_loop[v] = 1;
@@ -537,6 +550,64 @@ bool FaceMesher::bridge(int base) {
   return true;
 }
 
+// Last resort for a small hole whose points lie almost on a curve (fronts
+// meeting along a circle of latitude of a sphere leave such slivers): its
+// own triangles would stand across the surface (their plane is the
+// circle's) and fail the normal test. The triangle behind the hole's
+// longest side is taken out and the polygon of the two fanned from its
+// third point (a swap, section 7), if every new triangle faces along the
+// surface.
+bool FaceMesher::flip_sliver_hole(int base) {
+  std::vector<int> loop = small_loop(base);
+  if (loop.size() < 3) return false;
+  for (int& v : loop) v = env_global_[v];
+  const size_t n = loop.size();
+  size_t li = 0;
+  double longest = -1;
+  for (size_t i = 0; i < n; ++i) {
+    const double l = (pts_[loop[(i + 1) % n]] - pts_[loop[i]]).norm();
+    if (l > longest) longest = l, li = i;
+  }
+  const int u = loop[li], w = loop[(li + 1) % n];
+  build_tri_tree();
+  const Vec3 mid = 0.5 * (pts_[u] + pts_[w]);
+  const double r = 0.5 * longest + 1e-9;
+  const double q[6] = {mid.x() - r, mid.y() - r, mid.z() - r, mid.x() + r, mid.y() + r, mid.z() + r};
+  std::vector<int> near_tris;
+  tri_tree_.query(q, near_tris);
+  std::sort(near_tris.begin(), near_tris.end());
+  int nb = -1, x = -1;
+  for (int t : near_tris) {
+    if (!tri_alive_[t]) continue;
+    const auto& T = res_.triangles[t];
+    for (int k = 0; k < 3; ++k)
+      if (T[k] == w && T[(k + 1) % 3] == u) nb = t, x = T[(k + 2) % 3];
+    if (nb >= 0) break;
+  }
+  if (nb < 0 || std::find(loop.begin(), loop.end(), x) != loop.end()) return false;
+  ensure_normals();
+  auto faces_along = [&](int p0, int p1, int p2) {
+    const Vec3 nt = (pts_[p1] - pts_[p0]).cross(pts_[p2] - pts_[p0]);
+    const double an = nt.norm();
+    if (!(an > 1e-10 * h_base_ * h_base_)) return false;
+    for (int k : {p0, p1, p2})
+      if (!(nt.dot(nrm_[k]) > 0.2 * an)) return false;
+    return true;
+  };
+  // The polygon u, x, w, then the loop from w back to u, fanned from x.
+  std::vector<std::array<int, 3>> fan;
+  for (size_t i = 1; i < n; ++i) {
+    const int p0 = loop[(li + i) % n], p1 = loop[(li + i + 1) % n];
+    if (!faces_along(x, p0, p1)) return false;
+    fan.push_back({x, p0, p1});
+  }
+  for (size_t i = 0; i < n; ++i) front_.remove(front_.find(loop[i], loop[(i + 1) % n]));
+  tri_alive_[nb] = 0;
+  tri_tree_.remove(nb);
+  for (const auto& t : fan) add_triangle(t[0], t[1], t[2]);
+  return true;
+}
+
 // A piece without edges starts from one triangle of side h at p in the
 // tangent plane (projected onto the surface); its reversed sides are the front.
 bool FaceMesher::seed(const Vec3& p) {
@@ -629,6 +700,10 @@ void FaceMesher::run() {
     }
     if (repair(base, 12)) continue;
     if (bridge(base)) {
+      ++res_.stats.last_resort;
+      continue;
+    }
+    if (flip_sliver_hole(base)) {
       ++res_.stats.last_resort;
       continue;
     }

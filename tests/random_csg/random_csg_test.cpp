@@ -40,9 +40,9 @@ const std::string kMesher = std::string(MESHER_BINARY_DIR) + "/bin/mesher";
 constexpr int kTimeoutS = 60;
 
 // Seed -> what fails (measured); the test asserts these still fail.
-const std::map<unsigned, std::string> kKnownFailures = {
-    {5, "thin half_shell (0.022 wall): the surface front gives up on the sphere"},
-};
+// Seed 5 (a thin half shell) left it when the face front learned to swap
+// sliver holes away (surface/face_mesher.cpp).
+const std::map<unsigned, std::string> kKnownFailures = {};
 
 fs::path tmp_dir() {
   static const fs::path d = [] {
