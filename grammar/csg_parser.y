@@ -48,7 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
-%token BOUNDINGBOX "boundingbox" POINT "point"
+%token BOUNDINGBOX "boundingbox" POINT "point" CURVE2D "curve2d"
 %token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
@@ -62,6 +62,7 @@ double finite(double v, const mg::csg::location& l) {
 %token <double> NUMBER "number"
 // After "primitive": syntax errors list them as primitives, in its place.
 %token TRANSLATE "translate" ROTATE "rotate" MULTITRANSLATE "multitranslate" MULTIROTATE "multirotate"
+%token REVOLUTION "revolution"
 
 %nterm <int> expr
 %nterm <double> num
@@ -95,6 +96,7 @@ statement:
 | "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
 | "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }
 | "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
+| "curve2d" NAME "=" "(" arggroups ")" ";" { drv.curve2d($2, std::move($5), @2); }
 ;
 
 // Netgen's boundary conditions of the faces between a solid and a tlo.
@@ -123,6 +125,10 @@ expr:
   }
 | "multirotate" "(" numlist ";" numlist ";" numlist ";" expr ")" {
     $$ = drv.transform("multirotate", {$3, $5, $7}, $9, @1);
+  }
+// revolution (p1; p2; curve): the curve2d's name last.
+| "revolution" "(" numlist ";" numlist ";" NAME ")" {
+    $$ = drv.revolution({$3, $5}, $7, @1, @7);
   }
 ;
 

@@ -39,6 +39,16 @@ struct Expr {
   std::vector<std::vector<double>> args;  // ';'-separated groups of numbers
   int a = -1, b = -1;
   SourceLoc loc;
+  std::string curve;  // revolution: the curve2d's name
+  SourceLoc curve_loc;
+};
+
+// curve2d NAME = (np; x1, y1; ...; ns; 2, i1, i2; 3, i1, i2, i3; ...);
+// as read (csg/curve2d.h makes the curve).
+struct Curve2dDecl {
+  std::string name;
+  std::vector<std::vector<double>> groups;
+  SourceLoc loc;  // of the name
 };
 
 struct SolidDecl {
@@ -83,6 +93,7 @@ struct Ast {
   std::vector<BcStatement> bc_statements;
   std::optional<BoundingBoxDecl> bounding_box;
   std::vector<PointDecl> points;
+  std::vector<Curve2dDecl> curves;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

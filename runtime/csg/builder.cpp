@@ -38,6 +38,7 @@ const std::map<std::string, Signature>& signatures() {
       {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each", "PVV"}},
       {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)", "PVSS"}},
       {"ellipticcone", {{3, 3, 3, 1, 1}, "(a; vl; vs; h; r), a, vl, vs 3 numbers each", "PVVSS"}},
+      {"revolution", {{3, 3}, "(p1x, p1y, p1z; p2x, p2y, p2z; curve)", "PP"}},
   };
   return s;
 }
@@ -47,6 +48,7 @@ class Builder {
   Builder(const Ast& ast, const std::string& file) : ast_(ast), file_(file) { g_.file = file; }
 
   Geometry run() {
+    for (const Curve2dDecl& c : ast_.curves) curve2d(c);
     for (const SolidDecl& d : ast_.solids) {
       auto it = names_.find(d.name);
       if (it != names_.end()) {
@@ -390,7 +392,51 @@ class Builder {
       resolvable(s(3), "minor radius");
       return leaf(make_torus(v(0), v(1), s(2), s(3)));
     }
+    if (n == "revolution") return revolution(e);
     fail(e.loc, "unknown primitive '" + n + "'");
+  }
+
+  void curve2d(const Curve2dDecl& d) {
+    auto it = curves_.find(d.name);
+    if (it != curves_.end()) {
+      const SourceLoc f = it->second.second;
+      fail(d.loc, "redefinition of curve2d '" + d.name + "' (first defined at " +
+                      std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
+    }
+    Curve2d c;
+    const std::string err = make_curve2d(d.name, d.groups, &c);
+    if (!err.empty()) fail(d.loc, "curve2d '" + d.name + "': " + err);
+    for (const Vec2& p : c.points) g_.note_scale(p.cwiseAbs().maxCoeff());
+    curves_.emplace(d.name, std::make_pair(std::move(c), d.loc));
+  }
+
+  // revolution (p1; p2; curve): one Revolution node, a surface per segment
+  // (csg/revolution.h); p1, p2 already moved.
+  int revolution(const Expr& e) {
+    auto it = curves_.find(e.curve);
+    if (it == curves_.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, c] : curves_) names.push_back(name);
+      const std::string c = closest_word(e.curve, names);
+      fail(e.curve_loc, "undefined curve2d '" + e.curve + "'" + (c.empty() ? "" : "; did you mean '" + c + "'?"));
+    }
+    const Vec3 p1(e.args[0][0], e.args[0][1], e.args[0][2]), p2(e.args[1][0], e.args[1][1], e.args[1][2]);
+    if (!((p2 - p1).norm() > 1e-12 * std::max(p1.norm(), p2.norm())))
+      fail(e.loc, "revolution: the two axis points coincide");
+    const Curve2d& c = it->second.first;
+    const std::string err = check_revolution_curve(c);
+    if (!err.empty()) fail(e.curve_loc, "revolution: curve2d '" + c.name + "': " + err);
+    Revolution r;
+    r.p1 = p1;
+    r.e = (p2 - p1).normalized();
+    r.curve = c;
+    for (size_t k = 0; k < c.segments.size(); ++k) {
+      bool flipped = false;
+      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + c.name + "'";
+      r.surface.push_back(g_.add_surface(make_revolution_surface(r.p1, r.e, c.segments[k], what), &flipped));
+    }
+    g_.revolutions.push_back(std::move(r));
+    return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
   }
 
   static constexpr size_t kMaxNodes = 500000;
@@ -399,6 +445,7 @@ class Builder {
   std::string file_;
   Geometry g_;
   std::map<std::string, int> names_;
+  std::map<std::string, std::pair<Curve2d, SourceLoc>> curves_;  // curve2d by name
   Motion motion_;  // applied to the primitives being built
   std::map<std::pair<int, std::array<double, 12>>, int> moved_;  // (solid, motion) -> node
 };

@@ -36,6 +36,7 @@ class Evaluator {
         break;
       }
       case Node::Kind::Not: r = tri_not(eval(n.a)); break;
+      case Node::Kind::Revolution: r = g_.revolutions[size_t(n.surface)].inside(x_); break;
     }
     m_.set(i, r);
     return r;

@@ -20,6 +20,8 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (w == "constant") return Parser::make_CONSTANT(loc);
   if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
   if (w == "point") return Parser::make_POINT(loc);
+  if (w == "curve2d") return Parser::make_CURVE2D(loc);
+  if (w == "revolution") return Parser::make_REVOLUTION(loc);
   if (w == "translate") return Parser::make_TRANSLATE(loc);
   if (w == "rotate") return Parser::make_ROTATE(loc);
   if (w == "multitranslate") return Parser::make_MULTITRANSLATE(loc);
@@ -122,12 +124,12 @@ void Driver::syntax_error(const class location& loc, Parser::symbol_kind_type la
         fail(loc, std::string(statement ? "unknown keyword `" : "unknown operator `") + last_.text + "`" + s);
     }
   }
-  // The transformations are listed as "primitive" (where one may stand,
-  // all may), so that the list stays short enough to print.
+  // The transformations and revolution are listed as "primitive" (where
+  // one may stand, all may), so that the list stays short enough to print.
   std::vector<std::string> names;
   for (Parser::symbol_kind_type k : expected) {
     const bool moves = k == K::S_TRANSLATE || k == K::S_ROTATE || k == K::S_MULTITRANSLATE ||
-                       k == K::S_MULTIROTATE;
+                       k == K::S_MULTIROTATE || k == K::S_REVOLUTION;
     std::string n = Parser::symbol_name(moves ? K::S_PRIMITIVE : k);
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   }
@@ -167,6 +169,23 @@ int Driver::primitive(const std::string& name, std::vector<std::vector<double>> 
   e.kind = Expr::Kind::Primitive;
   e.name = name;
   e.args = std::move(args);
+  e.loc = loc_of(loc.begin);
+  return added(ast.add(std::move(e)), 1, loc);
+}
+
+void Driver::curve2d(const std::string& name, std::vector<std::vector<double>> groups,
+                     const class location& name_loc) {
+  ast.curves.push_back({name, std::move(groups), loc_of(name_loc.begin)});
+}
+
+int Driver::revolution(std::vector<std::vector<double>> args, const std::string& curve,
+                       const class location& loc, const class location& curve_loc) {
+  Expr e;
+  e.kind = Expr::Kind::Primitive;
+  e.name = "revolution";
+  e.args = std::move(args);
+  e.curve = curve;
+  e.curve_loc = loc_of(curve_loc.begin);
   e.loc = loc_of(loc.begin);
   return added(ast.add(std::move(e)), 1, loc);
 }

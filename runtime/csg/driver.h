@@ -29,6 +29,10 @@ class Driver {
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,
                 const class location& loc);
+  void curve2d(const std::string& name, std::vector<std::vector<double>> groups,
+               const class location& name_loc);
+  int revolution(std::vector<std::vector<double>> args, const std::string& curve,
+                 const class location& loc, const class location& curve_loc);
   int transform(const std::string& name, std::vector<std::vector<double>> args, int solid,
                 const class location& loc);
   // value: nullptr for a flag without "=", else its single number.

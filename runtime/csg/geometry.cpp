@@ -120,6 +120,10 @@ std::vector<int> Geometry::surfaces_of(int root) const {
       out.push_back(n.surface);
       return;
     }
+    if (n.kind == Node::Kind::Revolution) {
+      for (int s : revolutions[size_t(n.surface)].surface) out.push_back(s);
+      return;
+    }
     walk(n.a);
     if (n.b >= 0) walk(n.b);
   };
@@ -162,6 +166,9 @@ Box Geometry::interval_bbox(int root) const {
       }
       case Node::Kind::Not:
         r = all;
+        break;
+      case Node::Kind::Revolution:
+        r = revolutions[size_t(n.surface)].bounding_box();
         break;
     }
     memo.emplace(i, r);

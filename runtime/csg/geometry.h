@@ -14,6 +14,7 @@
 
 #include "csg/ast.h"
 #include "csg/box.h"
+#include "csg/revolution.h"
 #include "csg/surface.h"
 #include "csg/tri.h"
 
@@ -22,8 +23,11 @@ namespace mg::csg {
 // A node of a solid tree. Primitive: the inside of surface (f < 0), or with
 // flip its outside (f > 0) -- a surface used with both orientations (a plane
 // given with opposite normals, "not sphere" vs "sphere") is stored once.
+// Revolution: the solid Geometry::revolutions[surface] (csg/revolution.h),
+// bounded by several surfaces; in a local model a and b are the offset and
+// count of its active segments in LocalModel::active, else -1.
 struct Node {
-  enum class Kind : std::uint8_t { Primitive, And, Or, Not };
+  enum class Kind : std::uint8_t { Primitive, And, Or, Not, Revolution };
   Kind kind = Kind::Primitive;
   bool flip = false;
   int surface = -1;
@@ -31,6 +35,7 @@ struct Node {
 
   static Node primitive(int s, bool flip) { return {Kind::Primitive, flip, s, -1, -1}; }
   static Node op(Kind k, int a, int b = -1) { return {k, false, -1, a, b}; }
+  static Node revolution(int r, int a = -1, int b = -1) { return {Kind::Revolution, false, r, a, b}; }
 };
 
 struct NamedSolid {
@@ -128,6 +133,7 @@ class Geometry {
   // do not bound is examined (csg/bounding_box.h).
   std::optional<Box> bounding_box;
   std::vector<UserPoint> points;
+  std::vector<Revolution> revolutions;  // of the Revolution nodes
 
  private:
   // Index of add_surface: quadric coefficients rounded to cells of

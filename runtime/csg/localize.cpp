@@ -38,6 +38,8 @@ class Localizer {
   }
 
   std::vector<Node> out;
+  std::vector<int> active;                   // the output's active segments
+  const std::vector<int>* in_active_ = nullptr;  // the input's, if a local model
 
  private:
 
@@ -70,6 +72,7 @@ class Localizer {
         if (b.state == Tri::No) return a;
         return {Tri::Maybe, emit(Node::op(Node::Kind::Or, a.index, b.index))};
       }
+      case Node::Kind::Revolution: return revolution(n);
       case Node::Kind::Not: {
         Part a = run(n.a);
         if (a.state != Tri::Maybe) return {tri_not(a.state), -1};
@@ -81,6 +84,34 @@ class Localizer {
       }
     }
     return {Tri::Maybe, -1};
+  }
+
+  // A revolution is decided in the box if none of its segments may meet
+  // the box's image in the half plane (then one point tells); else it
+  // stays, its surfaces those of the segments that may meet it. A local
+  // model's node lists its active segments, so a sub-box tests only those.
+  Part revolution(const Node& n) {
+    const Revolution& rv = g_.revolutions[size_t(n.surface)];
+    const Rect2 r = rv.rect(box_);
+    const int at = static_cast<int>(active.size());
+    auto test_segment = [&](int k) {
+      if (rv.curve.segments[size_t(k)].may_meet(r)) {
+        active.push_back(k);
+        active.push_back(rv.surface[size_t(k)]);
+      }
+    };
+    if (n.a >= 0 && in_active_) {
+      for (int j = 0; j < n.b; ++j) test_segment((*in_active_)[size_t(n.a + 2 * j)]);
+    } else {
+      for (int k = 0; k < static_cast<int>(rv.surface.size()); ++k) test_segment(k);
+    }
+    const int count = (static_cast<int>(active.size()) - at) / 2;
+    if (count == 0) {
+      const Tri t = rv.inside(box_.center());
+      // No segment meets the box, so its centre is off the curve.
+      return {t == Tri::Yes ? Tri::Yes : Tri::No, -1};
+    }
+    return {Tri::Maybe, emit(Node::revolution(n.surface, at, count))};
   }
 
   // Each surface is box-tested once per localization.
@@ -106,7 +137,7 @@ class Localizer {
 int compact(const std::vector<Node>& src, int root, std::vector<Node>& dst, std::vector<int>& moved) {
   if (moved[root] >= 0) return moved[root];
   Node n = src[root];
-  if (n.kind != Node::Kind::Primitive) {
+  if (n.kind != Node::Kind::Primitive && n.kind != Node::Kind::Revolution) {
     n.a = compact(src, n.a, dst, moved);
     if (n.b >= 0) n.b = compact(src, n.b, dst, moved);
   }
@@ -119,15 +150,22 @@ int compact(const std::vector<Node>& src, int root, std::vector<Node>& dst, std:
 std::vector<int> LocalModel::surfaces() const {
   std::vector<int> s;
   if (state != Tri::Maybe) return s;
-  for (const Node& n : nodes)
+  for (const Node& n : nodes) {
     if (n.kind == Node::Kind::Primitive) s.push_back(n.surface);
+    if (n.kind == Node::Kind::Revolution)
+      for (int j = 0; j < n.b; ++j) s.push_back(active[size_t(n.a + 2 * j + 1)]);
+  }
   std::sort(s.begin(), s.end());
   s.erase(std::unique(s.begin(), s.end()), s.end());
   return s;
 }
 
-LocalModel localize(const Geometry& g, const std::vector<Node>& nodes, int root, const Box& box) {
+namespace {
+
+LocalModel run_localizer(const Geometry& g, const std::vector<Node>& nodes, int root, const Box& box,
+                         const std::vector<int>* active) {
   Localizer loc(g, nodes, box);
+  loc.in_active_ = active;
   Part p = loc.run(root);
   LocalModel m;
   m.state = p.state;
@@ -135,13 +173,20 @@ LocalModel localize(const Geometry& g, const std::vector<Node>& nodes, int root,
     m.nodes.reserve(loc.out.size());
     std::vector<int> moved(loc.out.size(), -1);
     m.root = compact(loc.out, p.index, m.nodes, moved);
+    m.active = std::move(loc.active);
   }
   return m;
 }
 
+}  // namespace
+
+LocalModel localize(const Geometry& g, const std::vector<Node>& nodes, int root, const Box& box) {
+  return run_localizer(g, nodes, root, box, nullptr);
+}
+
 LocalModel localize(const Geometry& g, const LocalModel& parent, const Box& box) {
   if (parent.state != Tri::Maybe) return parent;
-  return localize(g, parent.nodes, parent.root, box);
+  return run_localizer(g, parent.nodes, parent.root, box, &parent.active);
 }
 
 Tri inside(const Geometry& g, const std::vector<Node>& nodes, int root, const Vec3& x) {

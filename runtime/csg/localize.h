@@ -14,6 +14,9 @@ struct LocalModel {
   Tri state = Tri::Maybe;
   std::vector<Node> nodes;
   int root = -1;
+  // Revolution nodes' active segments: (segment, surface) pairs, a node's
+  // a..a+2b (csg/revolution.h).
+  std::vector<int> active;
 
   bool empty() const { return state == Tri::No; }
   bool full() const { return state == Tri::Yes; }

@@ -2,10 +2,13 @@
 // and all example files parse.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "csg/localize.h"
 #include "csg/parse.h"
 
 using namespace mg::csg;
@@ -498,4 +501,135 @@ TEST(CsgParser, PointsInsideTlos) {
                              "point (1, 0.5, 0.5);\ntlo a; tlo b;\n"),
             "t.geo:4:1: error: point (1, 0.5, 0.5) lies on the boundary of tlo 'a': only points inside a tlo "
             "are supported yet");
+}
+
+// curve2d and revolution (README, "CSG language"): the ring of
+// examples/csg/language/revolution.geo, turned about the z axis.
+namespace {
+const std::string kRing =
+    "curve2d profile = (5; 0, 1; 2, 1; 2, 1.6; 1.8, 2.6; 0.6, 2.4;\n"
+    "                   4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; 2, 5, 1);\n";
+}  // namespace
+
+TEST(CsgParser, Curve2dSegments) {
+  Curve2d c;
+  ASSERT_EQ(make_curve2d("p", {{3}, {0, 1}, {2, 1}, {2, 3}, {2}, {2, 1, 2}, {3, 1, 2, 3}}, &c), "");
+  ASSERT_EQ(c.segments.size(), 2u);
+  EXPECT_TRUE(c.segments[0].line);
+  EXPECT_FALSE(c.segments[1].line);
+  // The spline's middle weight: |P0 P2| / sqrt(2 (|P0 P1|^2 + |P1 P2|^2)),
+  // for legs 2 and 2 at a right angle cos(45 degrees): a quarter circle.
+  EXPECT_NEAR(c.segments[1].w, std::sqrt(0.5), 1e-15);
+  const CurveSegment& arc = c.segments[1];
+  for (double t : {0.0, 0.1, 0.5, 0.9, 1.0}) {
+    const Vec2 p = arc.eval(t);
+    EXPECT_NEAR((p - Vec2(0, 3)).norm(), 2, 1e-12) << t;  // the circle about (0, 3)
+    EXPECT_NEAR(arc.implicit().value(p), 0, 1e-12) << t;
+  }
+  // The implicit is negative left of the direction P0 -> P2 (towards the
+  // circle's centre here) and has |grad| 1 at the midpoint.
+  const Quadratic2 g = arc.implicit();
+  EXPECT_LT(g.value(Vec2(0.5, 2.5)), 0);
+  EXPECT_GT(g.value(Vec2(1.9, 1.1)), 0);
+  EXPECT_NEAR(g.gradient(arc.eval(0.5)).norm(), 1, 1e-12);
+  EXPECT_LT(c.segments[0].implicit().value(Vec2(1, 1.5)), 0);  // left of (0,1) -> (2,1)
+  // Crossings of the ray up from a point: the arc once above (1, 1.5) (its
+  // x = 1 is at y = 3 - sqrt(3)), none above (1, 1.5) for the line, which is below.
+  EXPECT_EQ(ray_crossings(arc, Vec2(1, 1)), 1);
+  EXPECT_EQ(ray_crossings(arc, Vec2(1, 1.3)), 0);
+  EXPECT_EQ(ray_crossings(c.segments[0], Vec2(1, 0.5)), 1);
+  EXPECT_EQ(ray_crossings(c.segments[0], Vec2(1, 1)), -1);  // on it
+  EXPECT_EQ(make_curve2d("p", {{2}, {0, 1}, {1, 1}, {1}, {2, 1, 2, 2}}, &c),
+            "segment 1 must be 2, i1, i2 (a line) or 3, i1, i2, i3 (a spline)");
+  EXPECT_EQ(make_curve2d("p", {{3}, {0, 1}, {1, 1}, {2, 1}, {1}, {3, 1, 2, 3}}, &c),
+            "segment 1: its three points are collinear");
+  EXPECT_EQ(make_curve2d("p", {{2}, {0, 1}, {1, 1}, {2}, {2, 1, 2}}, &c),
+            "expected 2 segments, found 1: (np; x1, y1; ...; ns; 2, i1, i2; 3, i1, i2, i3; ...)");
+}
+
+TEST(CsgParser, Revolution) {
+  Geometry g = parse_string(kHead + kRing + "solid ring = revolution (0, 0, 0; 0, 0, 1; profile);\ntlo ring;\n",
+                            "t.geo");
+  ASSERT_EQ(g.revolutions.size(), 1u);
+  const Revolution& r = g.revolutions[0];
+  ASSERT_EQ(r.surface.size(), 4u);
+  EXPECT_EQ(g.num_surfaces(), 4);
+  // The cylinder r = 1 and the plane z = 2 are the quadric primitives'.
+  EXPECT_NE(g.surface(r.surface[0]).describe().find("cylinder"), std::string::npos);
+  EXPECT_NE(g.surface(r.surface[1]).describe().find("plane"), std::string::npos);
+  EXPECT_FALSE(g.surface(r.surface[2]).is_quadric());  // the conic's surface
+  EXPECT_FALSE(g.surface(r.surface[3]).is_quadric());  // one nappe of a cone
+  const int t = g.tlos[0].node;
+  // x of the curve is z, y the distance from the axis.
+  EXPECT_EQ(g.inside(t, Vec3(1.5, 0, 1)), Tri::Yes);
+  EXPECT_EQ(g.inside(t, Vec3(0, -1.5, 1)), Tri::Yes);
+  EXPECT_EQ(g.inside(t, Vec3(0.5, 0, 1)), Tri::No);   // the hole
+  EXPECT_EQ(g.inside(t, Vec3(0, 0, 1)), Tri::No);     // on the axis
+  EXPECT_EQ(g.inside(t, Vec3(2, 0, 2.2)), Tri::No);   // beyond the plane z = 2
+  EXPECT_EQ(g.inside(t, Vec3(2.6, 0, 1.5)), Tri::No); // beyond the spline
+  EXPECT_EQ(g.inside(t, Vec3(2.1, 0, 1.5)), Tri::Yes);  // the spline is at r = 2.25 there
+  EXPECT_EQ(g.inside(t, Vec3(0, 2.35, 1.5)), Tri::No);
+  // Every surface is zero where its segment is, and negative on its left.
+  for (size_t k = 0; k < 4; ++k) {
+    const CurveSegment& s = r.curve.segments[k];
+    for (double u : {0.2, 0.5, 0.8}) {
+      const Vec2 p = s.eval(u);
+      const double ang = 0.7 + static_cast<double>(k);
+      const Vec3 x(p[1] * std::cos(ang), p[1] * std::sin(ang), p[0]);
+      EXPECT_NEAR(g.surface(r.surface[k]).value(x), 0, 1e-12) << k << " " << u;
+    }
+  }
+  // The bounding box: |x|, |y| <= the largest radius of the curve's
+  // control points (2.6), z in [0, 2].
+  EXPECT_NEAR(g.tlos[0].bbox.hi[0], 2.6, 1e-12);
+  EXPECT_NEAR(g.tlos[0].bbox.lo[2], 0, 1e-12);
+  EXPECT_NEAR(g.tlos[0].bbox.hi[2], 2, 1e-12);
+  // Moved with its axis points by translate.
+  Geometry m = parse_string(kHead + kRing +
+                                "solid ring = translate (5, 0, 0; revolution (0, 0, 0; 0, 0, 1; profile));\n"
+                                "tlo ring;\n",
+                            "t.geo");
+  EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(6.5, 0, 1)), Tri::Yes);
+  EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(1.5, 0, 1)), Tri::No);
+}
+
+TEST(CsgParser, RevolutionLocalModel) {
+  Geometry g = parse_string(kHead + kRing + "solid ring = revolution (0, 0, 0; 0, 0, 1; profile);\ntlo ring;\n",
+                            "t.geo");
+  const Revolution& r = g.revolutions[0];
+  const int t = g.tlos[0].node;
+  // Inside, away from the curve: full; in the hole: empty.
+  EXPECT_TRUE(localize(g, g.nodes, t, Box::around(Vec3(1.5, 0, 1), 0.1)).full());
+  EXPECT_TRUE(localize(g, g.nodes, t, Box::around(Vec3(0.2, 0, 1), 0.1)).empty());
+  // At the corner (2, 1) of the curve (z = 2, r = 1): the cylinder and the
+  // plane only; the extension of the cone does not count.
+  LocalModel m = localize(g, g.nodes, t, Box::around(Vec3(1, 0, 2), 0.05));
+  ASSERT_EQ(m.state, Tri::Maybe);
+  std::vector<int> want = {r.surface[0], r.surface[1]};
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(m.surfaces(), want);
+  // A sub-box of that model keeps the point test of the whole solid.
+  LocalModel c = localize(g, m, Box::around(Vec3(1, 0, 1.9), 0.03));
+  ASSERT_EQ(c.state, Tri::Maybe);
+  EXPECT_EQ(c.surfaces(), std::vector<int>{r.surface[0]});  // the plane z = 2 is beyond it
+  EXPECT_EQ(inside(g, c, Vec3(1.02, 0, 1.9)), Tri::Yes);
+  EXPECT_EQ(inside(g, c, Vec3(0.98, 0, 1.9)), Tri::No);
+  // The whole box: all four.
+  EXPECT_EQ(localize(g, g.nodes, t, g.tlos[0].bbox).surfaces().size(), 4u);
+}
+
+TEST(CsgParser, RevolutionErrors) {
+  const std::string closed = "curve2d c = (3; 0, 1; 1, 1; 1, 2; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n";
+  EXPECT_EQ(error_of(kHead + closed + "solid a = revolution (0, 0, 0; 0, 0, 0; c);\ntlo a;\n"),
+            "t.geo:3:11: error: revolution: the two axis points coincide");
+  EXPECT_EQ(error_of(kHead + closed + closed + "solid a = revolution (0, 0, 0; 0, 0, 1; c);\ntlo a;\n"),
+            "t.geo:3:9: error: redefinition of curve2d 'c' (first defined at 2:9)");
+  EXPECT_EQ(error_of(kHead + "curve2d c = (3; 0, 1; 1, -1; 1, 2; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n"
+                             "solid a = revolution (0, 0, 0; 0, 0, 1; c);\ntlo a;\n"),
+            "t.geo:3:41: error: revolution: curve2d 'c': point 2 lies below the axis (y < 0)");
+  EXPECT_EQ(error_of(kHead + "curve2d c = (3; 0, 1; 1, 1; 1, 2; 2; 2, 1, 2; 2, 3, 1);\n"
+                             "solid a = revolution (0, 0, 0; 0, 0, 1; c);\ntlo a;\n"),
+            "t.geo:3:41: error: revolution: curve2d 'c': segment 2 does not start where segment 1 ends (point 2)");
+  EXPECT_EQ(error_of(kHead + closed + "solid a = revolution (0, 0, 0; 0, 0, 1; 0, 0, 2; c);\ntlo a;\n"),
+            "t.geo:3:41: error: syntax error, unexpected number, expecting name");
 }

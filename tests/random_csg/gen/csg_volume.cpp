@@ -26,6 +26,7 @@ Tri box_inside(const csg::Geometry& g, int node, const Box& b) {
       return a == Tri::Yes ? Tri::Yes : csg::tri_or(a, box_inside(g, n.b, b));
     }
     case Node::Kind::Not: return csg::tri_not(box_inside(g, n.a, b));
+    case Node::Kind::Revolution: break;  // never generated: undecided
   }
   return Tri::Maybe;
 }

@@ -1,0 +1,54 @@
+// Netgen's `revolution (p1; p2; curve)`: the solid swept by the region of
+// a curve2d turned about the axis from p1 to p2, the curve's x the length
+// along the axis from p1, its y the distance from the axis.
+//
+// Each segment gives one boundary surface, the segment's implicit g (line
+// or conic, csg/curve2d.h) composed with (u, r) = (axial, radial)
+// coordinates: a plane, cylinder, cone or a surface of revolution of a
+// conic. Those zero sets reach beyond their segments, so the solid is not a
+// Boolean tree of them: it is one tree node (Node::Kind::Revolution) whose
+// point test is the 2D ray test of the closed curve, and whose local model
+// in a box lists only the surfaces of the segments that may meet the box's
+// image in the half plane (section 3.1.1), so the surfaces only matter
+// where their segments are, and the edges between two segments are the
+// circles where both are active.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "csg/box.h"
+#include "csg/curve2d.h"
+#include "csg/surface.h"
+#include "csg/tri.h"
+
+namespace mg::csg {
+
+struct Revolution {
+  Vec3 p1 = Vec3::Zero(), e = Vec3::UnitX();  // axis origin and unit direction
+  Curve2d curve;
+  std::vector<int> surface;  // per segment: its surface in the Geometry
+
+  // (u, r) of x: the length along the axis from p1 and the distance from it.
+  Vec2 to_plane(const Vec3& x) const;
+  // A rectangle of the half plane holding the (u, r) of every box point.
+  Rect2 rect(const Box& b) const;
+  // Yes inside, No outside, Maybe on the curve (the curve closed along the
+  // axis when it ends there: that part never meets the ray up from r >= 0).
+  Tri inside(const Vec3& x) const;
+  // A box holding the solid (the cylinder of the curve's u and r range).
+  Box bounding_box() const;
+};
+
+// Checks the curve for a revolution (a chain, closed or with both ends on
+// the axis, no point below it, segments meeting the axis at a right angle
+// and smooth there); returns what is wrong, or "".
+std::string check_revolution_curve(const Curve2d& c);
+
+// The surface of segment s of a revolution about (p1, e): f = g(u, r) with
+// g = s.implicit() (negative left of the segment's direction); planes and
+// cylinders (segments across or along the axis) as the quadric primitives.
+std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
+                                                 const CurveSegment& s, const std::string& what);
+
+}  // namespace mg::csg
