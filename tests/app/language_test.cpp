@@ -5,9 +5,11 @@
 // is compared with the closed form.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "io/read_mesh.h"
 #include "run_mesher.h"
@@ -126,4 +128,65 @@ TEST(Language, PointOnTheBoundaryIsRefused) {
   EXPECT_EQ(r.err, geo.string() +
                        ":3:1: error: point (0.5, 0.5, 1) lies on the boundary of tlo 'c': only points inside a "
                        "tlo are supported yet\n");
+}
+
+// The volume of a revolution: 2 pi times the moment of the curve's region
+// about the axis, pi |closed integral of y^2 dx| along the exact curve
+// (x along the axis, y the radius; the closing part on the axis adds 0).
+// Lines exactly, splines by Simpson's rule (converged to 1e-12). pts: the
+// curve2d's points, segs: its segments as {2, i, j} or {3, i, j, k}, 1-based.
+double revolution_volume(const std::vector<std::array<double, 2>>& pts,
+                         const std::vector<std::vector<int>>& segs) {
+  double sum = 0;
+  for (const std::vector<int>& s : segs) {
+    const auto& a = pts[size_t(s[1] - 1)];
+    if (s[0] == 2) {
+      const auto& b = pts[size_t(s[2] - 1)];
+      sum += (b[0] - a[0]) * (a[1] * a[1] + a[1] * b[1] + b[1] * b[1]) / 3;
+      continue;
+    }
+    const auto& c = pts[size_t(s[2] - 1)];
+    const auto& b = pts[size_t(s[3] - 1)];
+    const double l0 = std::hypot(c[0] - a[0], c[1] - a[1]), l1 = std::hypot(b[0] - c[0], b[1] - c[1]);
+    const double w = std::hypot(b[0] - a[0], b[1] - a[1]) / std::sqrt(2 * (l0 * l0 + l1 * l1));
+    const int n = 4000;
+    double part = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      const double b0 = (1 - t) * (1 - t), b1 = 2 * w * t * (1 - t), b2 = t * t, D = b0 + b1 + b2;
+      const double d0 = -2 * (1 - t), d1 = 2 * w * (1 - 2 * t), d2 = 2 * t, dD = d0 + d1 + d2;
+      const double X = b0 * a[0] + b1 * c[0] + b2 * b[0], dX = d0 * a[0] + d1 * c[0] + d2 * b[0];
+      const double y = (b0 * a[1] + b1 * c[1] + b2 * b[1]) / D, dx = (dX * D - X * dD) / (D * D);
+      part += (i == 0 || i == n ? 1 : i % 2 ? 4 : 2) * y * y * dx;
+    }
+    sum += part / (3.0 * n);
+  }
+  return M_PI * std::abs(sum);
+}
+
+// revolution of a closed curve2d (a cone, a spline with unequal legs, a
+// plane and a cylinder about the z axis). The spline bulges outward and
+// the cone is concave seen from outside: the mesh's chords cut the first
+// and add to the second. Netgen 6.2 at h 0.3: 21.8798 (-0.59 %).
+TEST(Language, RevolutionRing) {
+  const Meshed m = mesh("revolution", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 1}, {2, 1}, {2, 1.6}, {1.8, 2.6}, {0.6, 2.4}},
+                                         {{2, 1, 5}, {3, 5, 4, 3}, {2, 3, 2}, {2, 2, 1}});
+  EXPECT_NEAR(exact, 22.009083, 1e-5);  // the same by an independent sum (README)
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.99);
+}
+
+// revolution of a curve ending on the axis at both ends, about a turned
+// axis: two plane discs, a spline bulge and a cone.
+TEST(Language, RevolutionVase) {
+  const Meshed m = mesh("revolution_vase", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {0, 1}, {1, 1.8}, {2, 0.8}, {3, 1.2}, {3, 0}},
+                                         {{2, 1, 2}, {3, 2, 3, 4}, {2, 4, 5}, {2, 5, 6}});
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
 }
