@@ -430,10 +430,12 @@ class Builder {
     r.p1 = p1;
     r.e = (p2 - p1).normalized();
     r.curve = c;
+    const bool clockwise = signed_area(c) < 0;
     for (size_t k = 0; k < c.segments.size(); ++k) {
       bool flipped = false;
       const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + c.name + "'";
-      r.surface.push_back(g_.add_surface(make_revolution_surface(r.p1, r.e, c.segments[k], what), &flipped));
+      r.surface.push_back(
+          g_.add_surface(make_revolution_surface(r.p1, r.e, c.segments[k], clockwise, what), &flipped));
     }
     g_.revolutions.push_back(std::move(r));
     return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));

@@ -173,6 +173,25 @@ int ray_crossings(const CurveSegment& s, const Vec2& q) {
   return count;
 }
 
+double signed_area(const Curve2d& c) {
+  double a = 0;
+  for (const CurveSegment& s : c.segments) {
+    if (s.line) {
+      a += 0.5 * cross2(s.p[0], s.p[2]);
+      continue;
+    }
+    // Simpson's rule on x y' - y x' along the rational arc: plenty for a sign.
+    const int n = 64;
+    double part = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      part += (i == 0 || i == n ? 1 : i % 2 ? 4 : 2) * cross2(s.eval(t), s.tangent(t));
+    }
+    a += 0.5 * part / (3.0 * n);
+  }
+  return a;
+}
+
 std::string make_curve2d(const std::string& name, const std::vector<std::vector<double>>& g,
                          Curve2d* out) {
   auto integer = [](double v) { return v == std::floor(v) && std::abs(v) < 1e9; };

@@ -66,6 +66,11 @@ struct Curve2d {
 std::string make_curve2d(const std::string& name, const std::vector<std::vector<double>>& groups,
                          Curve2d* out);
 
+// The signed area of the region of the closed curve (positive if it runs
+// counterclockwise), half the closed integral of x dy - y dx; a curve that
+// ends on the axis y = 0 is closed along it (which adds nothing).
+double signed_area(const Curve2d& c);
+
 // Crossings of the segment with the ray {(x0, y) : y > y0}: their number
 // (half-open in x, so that a vertex on the ray counts once for a chain),
 // or -1 if (x0, y0) lies on the segment.

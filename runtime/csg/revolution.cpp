@@ -83,6 +83,29 @@ class RevolutionSurface final : public Surface {
     const double d = 2 * std::abs(g0) / (G + std::sqrt(G * G + 2 * H * std::abs(g0)));
     return std::copysign(d, g0);
   }
+  // Where g's zero set is an ellipse and g < 0 inside it (A positive
+  // definite), {f <= 0} is that ellipse turned: a curve of arcs of one
+  // conic only (no edges) is found as a closed surface from this box.
+  Box bounding_box() const override {
+    Mat2 A;
+    A << cuu_, 0.5 * cur_, 0.5 * cur_, crr_;
+    const Vec2 b(cu_, cr_);
+    if (!(A(0, 0) > 0 && A.determinant() > 0)) return Surface::bounding_box();
+    const Mat2 Ai = A.inverse();
+    const Vec2 c = -0.5 * Ai * b;
+    const double gc = c.dot(A * c) + b.dot(c) + c0_;
+    if (!(gc < 0)) return Surface::bounding_box();
+    const double hu = std::sqrt(-gc * Ai(0, 0)), hr = std::sqrt(-gc * Ai(1, 1));
+    const double rmax = std::max(0.0, c[1] + hr);
+    Box bb;
+    for (int k = 0; k < 3; ++k) {
+      const double a0 = p1_[k] + (c[0] - hu) * e_[k], a1 = p1_[k] + (c[0] + hu) * e_[k];
+      const double ext = rmax * std::sqrt(std::max(0.0, 1 - e_[k] * e_[k]));
+      bb.lo[k] = std::min(a0, a1) - ext;
+      bb.hi[k] = std::max(a0, a1) + ext;
+    }
+    return bb;
+  }
   bool is_quadric() const override { return even_; }
   std::array<double, 10> quadric() const override {
     // y = x - p1: cuu (e.y)^2 + crr (|y|^2 - (e.y)^2) + cu e.y + c0.
@@ -251,12 +274,14 @@ std::string check_revolution_curve(const Curve2d& c) {
 }
 
 std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
-                                                 const CurveSegment& s, const std::string& what) {
+                                                 const CurveSegment& s, bool inside_right,
+                                                 const std::string& what) {
   if (s.line && s.p[0][0] == s.p[2][0])  // across the axis: a plane
     return make_plane(p1 + s.p[0][0] * e, (s.p[2][1] > s.p[0][1] ? 1.0 : -1.0) * e);
   if (s.line && s.p[0][1] == s.p[2][1])  // along the axis: a cylinder
     return make_cylinder(p1, p1 + e, s.p[0][1]);
   Quadratic2 g = s.implicit();
+  if (inside_right) g = g.scaled(-1);
   // Symmetric about the axis to rounding (a circle centred on it): made
   // exactly even, so that f is the quadric it is.
   double len = std::max(s.bounds().hi.cwiseAbs().maxCoeff(), s.bounds().lo.cwiseAbs().maxCoeff());

@@ -46,9 +46,12 @@ struct Revolution {
 std::string check_revolution_curve(const Curve2d& c);
 
 // The surface of segment s of a revolution about (p1, e): f = g(u, r) with
-// g = s.implicit() (negative left of the segment's direction); planes and
-// cylinders (segments across or along the axis) as the quadric primitives.
+// g = s.implicit() (negative left of the segment's direction), negated if
+// inside_right (a clockwise curve), so that f < 0 inside the solid near the
+// segment; planes and cylinders (segments across or along the axis) as the
+// quadric primitives.
 std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
-                                                 const CurveSegment& s, const std::string& what);
+                                                 const CurveSegment& s, bool inside_right,
+                                                 const std::string& what);
 
 }  // namespace mg::csg

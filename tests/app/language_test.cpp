@@ -190,3 +190,17 @@ TEST(Language, RevolutionVase) {
   EXPECT_LE(m.volume, exact);
   EXPECT_GE(m.volume, exact * 0.985);
 }
+
+// revolution of a smooth closed curve (four exact quarter-circle splines of
+// one conic: one surface, no edges, found as a closed surface): a torus,
+// R = 2, r = 0.5, volume pi^2 in closed form. At h 0.25 the mesh lacks
+// about 1 %, as the mesh of the `torus` primitive of the same size does
+// (9.7663 against our 9.7653).
+TEST(Language, RevolutionSmoothTorus) {
+  const Meshed m = mesh("revolution_torus", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = M_PI * M_PI;
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}

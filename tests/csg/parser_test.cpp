@@ -579,6 +579,30 @@ TEST(CsgParser, Revolution) {
       EXPECT_NEAR(g.surface(r.surface[k]).value(x), 0, 1e-12) << k << " " << u;
     }
   }
+  // Counterclockwise: positive area; the spline's and the cone's surfaces
+  // are negative inside the solid next to their segments (for either
+  // orientation of the curve).
+  EXPECT_GT(signed_area(r.curve), 0);
+  Geometry cw = parse_string(kHead +
+                                 "curve2d p = (5; 0, 1; 2, 1; 2, 1.6; 1.8, 2.6; 0.6, 2.4;\n"
+                                 "             4; 2, 1, 5; 3, 5, 4, 3; 2, 3, 2; 2, 2, 1);\n"
+                                 "solid ring = revolution (0, 0, 0; 0, 0, 1; p);\ntlo ring;\n",
+                             "t.geo");
+  EXPECT_LT(signed_area(cw.revolutions[0].curve), 0);
+  for (const Geometry* h : {&g, &cw}) {
+    const Revolution& rv = h->revolutions[0];
+    for (size_t k = 0; k < 4; ++k) {
+      const CurveSegment& s = rv.curve.segments[k];
+      if (h->surface(rv.surface[k]).is_quadric()) continue;  // the plane and cylinder primitives
+      const Vec2 p = s.eval(0.5), t = s.tangent(0.5).normalized();
+      for (double side : {-1.0, 1.0}) {
+        const Vec2 q = p + 1e-3 * side * Vec2(-t[1], t[0]);
+        const Vec3 x(q[1], 0, q[0]);
+        const bool in = h->inside(h->tlos[0].node, x) == Tri::Yes;
+        EXPECT_EQ(h->surface(rv.surface[k]).value(x) < 0, in) << k;
+      }
+    }
+  }
   // The bounding box: |x|, |y| <= the largest radius of the curve's
   // control points (2.6), z in [0, 2].
   EXPECT_NEAR(g.tlos[0].bbox.hi[0], 2.6, 1e-12);
