@@ -188,6 +188,41 @@ class RevolutionSurface final : public Surface {
   std::string what_;
 };
 
+double cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
+
+// A curve crossing itself has no simple inside: its segments would meet
+// along curves that are no edges of the parity region. Arcs as polylines
+// of 16 chords (a crossing closer than their sagitta is missed); only
+// proper crossings count, so a shared vertex does not. Segments whose
+// boxes miss each other are skipped.
+std::string crossing(const Curve2d& c) {
+  const size_t ns = c.segments.size();
+  std::vector<std::vector<Vec2>> poly(ns);
+  for (size_t k = 0; k < ns; ++k) {
+    const CurveSegment& s = c.segments[k];
+    const int n = s.line ? 1 : 16;
+    for (int i = 0; i <= n; ++i) poly[k].push_back(s.eval(static_cast<double>(i) / n));
+  }
+  auto proper = [](const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& q) {
+    const double o1 = cross2(b - a, p - a), o2 = cross2(b - a, q - a);
+    const double o3 = cross2(q - p, a - p), o4 = cross2(q - p, b - p);
+    return ((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0));
+  };
+  for (size_t i = 0; i < ns; ++i) {
+    const Rect2 bi = c.segments[i].bounds();
+    for (size_t j = i + 1; j < ns; ++j) {
+      const Rect2 bj = c.segments[j].bounds();
+      if (bi.lo[0] > bj.hi[0] || bj.lo[0] > bi.hi[0] || bi.lo[1] > bj.hi[1] || bj.lo[1] > bi.hi[1]) continue;
+      for (size_t a = 0; a + 1 < poly[i].size(); ++a)
+        for (size_t b = 0; b + 1 < poly[j].size(); ++b)
+          if (proper(poly[i][a], poly[i][a + 1], poly[j][b], poly[j][b + 1]))
+            return "segments " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                   " cross: the curve must not cross itself";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 Vec2 Revolution::to_plane(const Vec3& x) const {
@@ -268,9 +303,7 @@ std::string check_revolution_curve(const Curve2d& c) {
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
   }
-  // Self-intersections would need a sweep; a non-simple curve gives the
-  // parity region, as the ray test reads it.
-  return "";
+  return crossing(c);
 }
 
 std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,

@@ -654,6 +654,9 @@ TEST(CsgParser, RevolutionErrors) {
   EXPECT_EQ(error_of(kHead + "curve2d c = (3; 0, 1; 1, 1; 1, 2; 2; 2, 1, 2; 2, 3, 1);\n"
                              "solid a = revolution (0, 0, 0; 0, 0, 1; c);\ntlo a;\n"),
             "t.geo:3:41: error: revolution: curve2d 'c': segment 2 does not start where segment 1 ends (point 2)");
+  EXPECT_EQ(error_of(kHead + "curve2d c = (4; 0, 1; 1, 2; 1, 1; 0, 2; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n"
+                             "solid a = revolution (0, 0, 0; 0, 0, 1; c);\ntlo a;\n"),
+            "t.geo:3:41: error: revolution: curve2d 'c': segments 1 and 3 cross: the curve must not cross itself");
   EXPECT_EQ(error_of(kHead + closed + "solid a = revolution (0, 0, 0; 0, 0, 1; 0, 0, 2; c);\ntlo a;\n"),
             "t.geo:3:41: error: syntax error, unexpected number, expecting name");
 }
