@@ -48,7 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
-%token BOUNDINGBOX "boundingbox" POINT "point"
+%token BOUNDINGBOX "boundingbox" POINT "point" IDENTIFY "identify"
 %token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
@@ -95,6 +95,9 @@ statement:
 | "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
 | "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }
 | "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
+// identify periodic S1 S2; / identify closesurfaces S1 S2; (the kind is a
+// name: the driver checks it and says which kinds we read).
+| "identify" NAME NAME NAME flags ";" { drv.identify($2, $3, $4, $5, @2, @3, @4); }
 ;
 
 // Netgen's boundary conditions of the faces between a solid and a tlo.

@@ -76,6 +76,15 @@ struct PointDecl {
   SourceLoc loc;  // of the keyword
 };
 
+// identify periodic S1 S2; / identify closesurfaces S1 S2;
+struct IdentifyDecl {
+  enum class Kind { Periodic, CloseSurfaces };
+  Kind kind = Kind::Periodic;
+  std::string s1, s2;
+  Flags flags;
+  SourceLoc loc, s1_loc, s2_loc;  // of the kind word and the two names
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
@@ -83,6 +92,7 @@ struct Ast {
   std::vector<BcStatement> bc_statements;
   std::optional<BoundingBoxDecl> bounding_box;
   std::vector<PointDecl> points;
+  std::vector<IdentifyDecl> identifications;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

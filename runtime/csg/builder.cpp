@@ -109,6 +109,7 @@ class Builder {
       g_.bc_changes.push_back(std::move(c));
     }
     for (const PointDecl& d : ast_.points) user_point(d);
+    for (const IdentifyDecl& d : ast_.identifications) identification(d);
     return std::move(g_);
   }
 
@@ -149,6 +150,62 @@ class Builder {
         return primitive(e);
     }
     return -1;
+  }
+
+  // The one surface of a named solid (identify names solids made of one
+  // surface, as Netgen's manual does: solid p1 = plane (...);).
+  int single_surface(const std::string& name, SourceLoc loc, const char* what) const {
+    auto it = names_.find(name);
+    if (it == names_.end()) fail(loc, undefined(name));
+    const std::vector<int> ss = g_.surfaces_of(g_.solids[it->second].node);
+    if (ss.size() != 1)
+      fail(loc, std::string(what) + ": solid '" + name + "' must be a single surface (it has " +
+                    std::to_string(ss.size()) + ")");
+    return ss[0];
+  }
+
+  static bool is_plane(const Surface& s) {
+    if (!s.is_quadric()) return false;
+    const std::array<double, 10> q = s.quadric();
+    for (int k = 0; k < 6; ++k)
+      if (q[k] != 0) return false;
+    return true;
+  }
+
+  void identification(const IdentifyDecl& d) {
+    const bool periodic = d.kind == IdentifyDecl::Kind::Periodic;
+    const char* what = periodic ? "identify periodic" : "identify closesurfaces";
+    Identification id;
+    id.kind = periodic ? Identification::Kind::Periodic : Identification::Kind::CloseSurfaces;
+    id.s1 = single_surface(d.s1, d.s1_loc, what);
+    id.s2 = single_surface(d.s2, d.s2_loc, what);
+    id.name1 = d.s1;
+    id.name2 = d.s2;
+    id.flags = d.flags;
+    id.loc = d.loc;
+    if (id.s1 == id.s2) fail(d.s2_loc, std::string(what) + ": '" + d.s1 + "' and '" + d.s2 + "' are the same surface");
+    for (const Identification& o : g_.identifications)
+      for (int s : {id.s1, id.s2})
+        if (s == o.s1 || s == o.s2)
+          fail(d.loc, std::string(what) + ": a surface of '" + d.s1 + "' or '" + d.s2 +
+                          "' is already identified (at " + std::to_string(o.loc.line) + ":" +
+                          std::to_string(o.loc.col) + "); each surface in one identification only");
+    if (periodic) {
+      const Surface& a = g_.surface(id.s1);
+      const Surface& b = g_.surface(id.s2);
+      if (!is_plane(a)) fail(d.s1_loc, "identify periodic: '" + d.s1 + "' must be a plane");
+      if (!is_plane(b)) fail(d.s2_loc, "identify periodic: '" + d.s2 + "' must be a plane");
+      // Netgen maps x on s1 to its orthogonal projection onto s2: a
+      // translation when the planes are parallel (the only case we read).
+      const Vec3 na = a.gradient(Vec3::Zero()).normalized(), nb = b.gradient(Vec3::Zero()).normalized();
+      if (na.cross(nb).norm() > 1e-12)
+        fail(d.loc, "identify periodic: the planes '" + d.s1 + "' and '" + d.s2 +
+                        "' are not parallel (only a translation is supported)");
+      const Vec3 x0 = -a.value(Vec3::Zero()) * na / a.gradient(Vec3::Zero()).norm();
+      id.shift = -b.value(x0) * nb / b.gradient(x0).norm();
+      if (!(id.shift.norm() > 0)) fail(d.loc, "identify periodic: the planes coincide");
+    }
+    g_.identifications.push_back(std::move(id));
   }
 
   // A point must lie inside a tlo, at least 1e-6 of its box's diameter from

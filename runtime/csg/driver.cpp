@@ -20,6 +20,7 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (w == "constant") return Parser::make_CONSTANT(loc);
   if (w == "boundingbox") return Parser::make_BOUNDINGBOX(loc);
   if (w == "point") return Parser::make_POINT(loc);
+  if (w == "identify") return Parser::make_IDENTIFY(loc);
   if (w == "translate") return Parser::make_TRANSLATE(loc);
   if (w == "rotate") return Parser::make_ROTATE(loc);
   if (w == "multitranslate") return Parser::make_MULTITRANSLATE(loc);
@@ -32,6 +33,15 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (w == "not") return Parser::make_NOT(loc);
   if (w == "boundarycondition") return Parser::make_BOUNDARYCONDITION(loc);
   if (w == "boundaryconditionname") return Parser::make_BOUNDARYCONDITIONNAME(loc);
+  if (last_.kind == Parser::symbol_kind::S_IDENTIFY) {
+    // The kind of an identification, checked here so that an unsupported
+    // one is named before the rest of the statement is read.
+    if (w == "periodic" || w == "closesurfaces") return Parser::make_NAME(w, loc);
+    if (w == "closeedges") throw Parser::syntax_error(loc, "`identify closeedges` is not supported yet");
+    const std::string c = closest_word(w, {"periodic", "closesurfaces", "closeedges"});
+    throw Parser::syntax_error(loc, "unknown identification `" + w + "`" +
+                                        (c.empty() ? "" : "; did you mean `" + c + "`?"));
+  }
   const Word* k = find_word(w);
   if (!k) return Parser::make_NAME(w, loc);
   // Netgen reserves its words, so a file of its language never uses one
@@ -286,6 +296,22 @@ void Driver::apply_flag_vector(Flags& f, const std::string& flag, const std::vec
   }
   if (v.size() != 3) fail(loc, "-col needs three numbers [r,g,b]");
   f.col = std::array<double, 3>{v[0], v[1], v[2]};
+}
+
+void Driver::identify(const std::string& kind, const std::string& s1, const std::string& s2, const Flags& flags,
+                      const class location& kind_loc, const class location& s1_loc,
+                      const class location& s2_loc) {
+  IdentifyDecl d;
+  d.kind = kind == "periodic" ? IdentifyDecl::Kind::Periodic : IdentifyDecl::Kind::CloseSurfaces;
+  d.s1 = s1;
+  d.s2 = s2;
+  d.flags = flags;
+  d.loc = loc_of(kind_loc.begin);
+  d.s1_loc = loc_of(s1_loc.begin);
+  d.s2_loc = loc_of(s2_loc.begin);
+  if (d.kind == IdentifyDecl::Kind::Periodic && (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col))
+    fail(kind_loc, "identify periodic takes no flags");
+  ast.identifications.push_back(std::move(d));
 }
 
 void Driver::fail(const class location& loc, const std::string& message) const {

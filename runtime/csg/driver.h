@@ -25,6 +25,9 @@ class Driver {
   double constant(const std::string& name, const class location& loc) const;
   void bounding_box(std::vector<std::vector<double>> args, const class location& loc);
   void point(std::vector<std::vector<double>> args, const class location& loc);
+  // identify KIND S1 S2 [flags];
+  void identify(const std::string& kind, const std::string& s1, const std::string& s2, const Flags& flags,
+                const class location& kind_loc, const class location& s1_loc, const class location& s2_loc);
   int binary(Expr::Kind kind, int a, int b, const class location& loc);
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,

@@ -48,6 +48,20 @@ struct UserPoint {
   SourceLoc loc;
 };
 
+// identify periodic S1 S2 (Netgen's manual: the surface meshes of the two
+// faces match node for node): s1 and s2 are parallel planes, and x on s1
+// is x + shift on s2. identify closesurfaces S1 S2: two surfaces close to
+// each other, whose gap gets elements across it (size3d).
+struct Identification {
+  enum class Kind : std::uint8_t { Periodic, CloseSurfaces };
+  Kind kind = Kind::Periodic;
+  int s1 = -1, s2 = -1;  // surface indices
+  Vec3 shift = Vec3::Zero();  // Periodic: the translation from s1 to s2
+  std::string name1, name2;   // the solids' names, for messages
+  Flags flags;
+  SourceLoc loc;  // of the kind word
+};
+
 struct TopLevelObject {
   std::string name;
   int solid = -1;  // index into Geometry::solids
@@ -128,6 +142,7 @@ class Geometry {
   // do not bound is examined (csg/bounding_box.h).
   std::optional<Box> bounding_box;
   std::vector<UserPoint> points;
+  std::vector<Identification> identifications;  // in file order; number k + 1 in .vol
 
  private:
   // Index of add_surface: quadric coefficients rounded to cells of

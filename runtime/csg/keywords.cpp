@@ -20,7 +20,7 @@ const Word kWords[] = {
     {"point", R::Statement, true},
     {"curve2d", R::Statement, false},
     {"curve3d", R::Statement, false},
-    {"identify", R::Statement, false},
+    {"identify", R::Statement, true},
     {"singular", R::Statement, false},
     {"boundarycondition", R::Statement, true},
     {"boundaryconditionname", R::Statement, true},

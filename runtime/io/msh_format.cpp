@@ -125,6 +125,62 @@ void bbox_of(const Entity& e, GetVerts verts, Position position, TextOut& o) {
   o << lo[0] << ' ' << lo[1] << ' ' << lo[2] << ' ' << hi[0] << ' ' << hi[1] << ' ' << hi[2];
 }
 
+// identify periodic (Mesh::identifications) as Gmsh's $Periodic section:
+// per identification and face whose triangles are images of another face's
+// (slave = the image, surface entity fd + 1; master = the source), the
+// affine map master -> slave (row-major 4x4) and every identified node pair
+// "slave master".
+void write_periodic(const Mesh& m, TextOut& o) {
+  if (m.identifications.empty() || m.dim() != 3) return;
+  struct Link {
+    int slave, master, number;
+  };
+  std::vector<Link> links;
+  std::map<std::array<Index, 3>, Index> face_of;  // sorted corners -> face descriptor
+  for (const Triangle& t : m.triangles()) {
+    std::array<Index, 3> k = t.v;
+    std::sort(k.begin(), k.end());
+    face_of.emplace(k, t.face);
+  }
+  std::map<int, std::unordered_map<Index, Index>> image;  // number -> (a -> b)
+  for (const Mesh::Identification& id : m.identifications) image[id.number][id.a] = id.b;
+  for (const auto& [number, map] : image) {
+    std::set<std::pair<int, int>> seen;
+    for (const Triangle& t : m.triangles()) {
+      std::array<Index, 3> k{};
+      bool all = true;
+      for (int j = 0; j < 3 && all; ++j) {
+        auto it = map.find(t.v[j]);
+        all = it != map.end();
+        if (all) k[j] = it->second;
+      }
+      if (!all) continue;
+      std::sort(k.begin(), k.end());
+      auto f = face_of.find(k);
+      if (f != face_of.end() && f->second != t.face && seen.insert({f->second, t.face}).second)
+        links.push_back({f->second, t.face, number});
+    }
+  }
+  o << "$Periodic\n" << static_cast<long long>(links.size()) << '\n';
+  for (const Link& l : links) {
+    o << "2 " << l.slave + 1 << ' ' << l.master + 1 << '\n';
+    const size_t k = static_cast<size_t>(l.number - 1);
+    if (k < m.identification_maps.size()) {
+      o << 16;
+      for (double v : m.identification_maps[k]) o << ' ' << v;
+      o << '\n';
+    } else {
+      o << "0\n";
+    }
+    const std::unordered_map<Index, Index>& map = image[l.number];
+    std::vector<std::pair<Index, Index>> pairs(map.begin(), map.end());
+    std::sort(pairs.begin(), pairs.end());
+    o << static_cast<long long>(pairs.size()) << '\n';
+    for (const auto& [a, b] : pairs) o << b + 1 << ' ' << a + 1 << '\n';
+  }
+  o << "$EndPeriodic\n";
+}
+
 void write_entity_line(TextOut& o, const Entity& e) {
   o << ' ' << (e.physical > 0 ? 1 : 0);
   if (e.physical > 0) o << ' ' << e.physical;
@@ -255,6 +311,7 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
   block(L.surfaces, 2, tri_type, tri_verts);
   if (m.dim() == 3) block(L.volumes, 3, tet_type, tet_verts);
   o << "$EndElements\n";
+  write_periodic(m, o);
 }
 
 // ---------------------------------------------------------------- reading

@@ -130,6 +130,17 @@ void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so) {
   for (const Vec3& p : m.points()) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
   if (so)
     for (const Vec3& p : so->nodes) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  if (!m.identifications.empty()) {
+    // identify periodic: "p1 p2 nr" per identified pair (p1 on the first
+    // surface), then the type of each identification (2: periodic).
+    o << "\nidentifications\n" << static_cast<long long>(m.identifications.size()) << '\n';
+    for (const Mesh::Identification& id : m.identifications)
+      o << id.a + 1 << ' ' << id.b + 1 << ' ' << id.number << '\n';
+    o << "\nidentificationtypes\n" << static_cast<long long>(m.identification_types.size()) << '\n';
+    for (size_t k = 0; k < m.identification_types.size(); ++k)
+      o << (k ? " " : "") << m.identification_types[k];
+    o << '\n';
+  }
   if (!m.domain_names.empty()) {
     o << "\nmaterials\n" << static_cast<long long>(m.domain_names.size()) << '\n';
     for (const auto& [k, name] : m.domain_names) o << k << ' ' << no_space(name) << '\n';
@@ -293,10 +304,17 @@ Mesh read_vol(TextReader& in, SecondOrder* so) {
       for (long long i = 0; i < 2 * n; ++i) in.integer("point element");
     } else if (kw == "identifications") {
       long long n = in.count("number of identifications");
-      for (long long i = 0; i < 3 * n; ++i) in.integer("identification");
+      for (long long i = 0; i < n; ++i) {
+        Mesh::Identification id;
+        id.a = static_cast<Index>(in.integer("identified point") - 1);
+        id.b = static_cast<Index>(in.integer("identified point") - 1);
+        id.number = static_cast<int>(in.integer("identification number"));
+        if (id.a < 0 || id.b < 0 || id.number < 1) in.fail("identification with a point or number below 1");
+        m.identifications.push_back(id);
+      }
     } else if (kw == "identificationtypes") {
       long long n = in.count("number of identification types");
-      for (long long i = 0; i < n; ++i) in.integer("identification type");
+      for (long long i = 0; i < n; ++i) m.identification_types.push_back(static_cast<int>(in.integer("identification type")));
     } else if (kw == "materials") {
       read_names(in, m.domain_names, "number of materials");
     } else if (kw == "bcnames") {
@@ -325,6 +343,10 @@ Mesh read_vol(TextReader& in, SecondOrder* so) {
   }
   m.set_dim(dim);
   const Index np = m.num_points();
+  for (const Mesh::Identification& id : m.identifications)
+    if (id.a >= np || id.b >= np)
+      in.fail("identification refers to point " + std::to_string(std::max(id.a, id.b) + 1) + " but the file has " +
+              std::to_string(np) + " points");
   auto check = [&](Index v, int line, int col, const char* what) {
     if (v >= np) in.fail_at(line, col, std::string(what) + " refers to point " + std::to_string(v + 1) + " but the file has " + std::to_string(np) + " points");
   };

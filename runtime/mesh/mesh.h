@@ -121,6 +121,20 @@ class Mesh {
   std::map<int, std::string> domain_names;
   std::map<int, std::string> bc_names;
 
+  // --- identified points (Netgen's identify periodic): point a on the
+  // first surface is point b on the second; `number` (1-based) is the
+  // identification, whose type is identification_types[number - 1]
+  // (Netgen's numbers: 2 = periodic).
+  struct Identification {
+    Index a = -1, b = -1;
+    int number = 1;
+  };
+  std::vector<Identification> identifications;
+  std::vector<int> identification_types;
+  // The affine map of each identification (row-major 4x4, x_b = M x_a),
+  // for Gmsh's $Periodic section; one per identification_types entry.
+  std::vector<std::array<double, 16>> identification_maps;
+
   // Largest domain number used by any element or descriptor (0 if none).
   int max_domain() const;
   // Bounding box of all points: {min, max}; both zero for an empty mesh.

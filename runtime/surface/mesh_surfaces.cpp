@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "edges/find_edges.h"
 #include "improve/surface_improve.h"
 #include "surface/coverage.h"
 #include "surface/edge_sizes.h"
 #include "surface/face_mesher.h"
+#include "surface/periodic.h"
 
 namespace mg::surface {
 
@@ -63,10 +65,23 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   SurfaceResult res;
   edges::EdgeSet es = es_in;
   res.stats.resubdivided_edges = resubdivide_edges(g, field, es);
+  // identify periodic: the edges on S2 take their partners' subdivision.
+  std::vector<EdgePartner> edge_partners;
+  if (!g.identifications.empty()) {
+    res.error = match_periodic_edges(g, es, &edge_partners);
+    if (!res.error.empty()) return res;
+  }
   FaceSet fs = find_faces(g, es);
   if (!fs.problems.empty()) {
     res.error = fs.problems.front();
     return res;
+  }
+  std::vector<FacePartner> face_partners;
+  std::vector<int> image_face(fs.faces.size(), -1);  // face -> its FacePartner, if an image
+  if (!edge_partners.empty()) {
+    face_partners = match_periodic_faces(g, es, fs, edge_partners, &res.error);
+    if (!res.error.empty()) return res;
+    for (size_t k = 0; k < face_partners.size(); ++k) image_face[face_partners[k].image] = static_cast<int>(k);
   }
   // The box of all tlos, padded: the search trees' domain.
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -107,6 +122,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     d.domain_out = f.domain_out;
     m.add_face_descriptor(d);
     res.face_surface.push_back(f.surface);
+    if (image_face[fi] >= 0) continue;  // the image of a face on S1, made below
     const SizeAt h = [&](const Vec3& x) { return field.h_on_face(x, f.surface, f.domain_in, f.domain_out); };
     fo.progress_offset = total;
     FaceMeshResult fr = mesh_face(g.surface(f.surface), f, static_cast<int>(fi), h, fs.points, fs.kind, fo);
@@ -126,6 +142,14 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       break;
     }
   }
+  // The faces on S2 of identify periodic: their sources' triangles shifted.
+  std::vector<std::vector<int>> image_of(g.identifications.size());
+  if (res.error.empty())
+    for (const FacePartner& fp : face_partners) {
+      if (image_of[fp.id].empty()) image_of[fp.id] = edge_point_images(fs, edge_partners, fp.id);
+      tris[fp.image] = map_face(g, fp, tris[fp.source], fs, image_of[fp.id]);
+      total += static_cast<long long>(tris[fp.image].size());
+    }
   colour_faces(g, m);
   // Points used by a triangle or an edge; the rest (removed by local repair)
   // are dropped.
@@ -149,6 +173,35 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       tr.face = static_cast<Index>(fi);
       m.add_triangle(tr);
     }
+  // The identified point pairs: every point of a source face and its image.
+  if (res.error.empty())
+  for (const FacePartner& fp : face_partners) {
+    std::vector<char> seen(np, 0);
+    for (const auto& t : tris[fp.source])
+      for (int v : t)
+        if (!seen[v]) {
+          seen[v] = 1;
+          m.identifications.push_back({renum[v], renum[image_of[fp.id][v]], fp.id + 1});
+        }
+  }
+  if (!face_partners.empty()) {
+    for (const csg::Identification& id : g.identifications) {
+      // Netgen's identification types: 2 periodic, 3 close surfaces.
+      m.identification_types.push_back(id.kind == csg::Identification::Kind::Periodic ? 2 : 3);
+      const Vec3 t = id.shift;
+      m.identification_maps.push_back({1, 0, 0, t.x(), 0, 1, 0, t.y(), 0, 0, 1, t.z(), 0, 0, 0, 1});
+    }
+    std::sort(m.identifications.begin(), m.identifications.end(),
+              [](const Mesh::Identification& a, const Mesh::Identification& b) {
+                return std::tie(a.number, a.a) < std::tie(b.number, b.a);
+              });
+    // A point on the boundary of two source faces (an interface) once.
+    m.identifications.erase(std::unique(m.identifications.begin(), m.identifications.end(),
+                                        [](const Mesh::Identification& a, const Mesh::Identification& b) {
+                                          return a.number == b.number && a.a == b.a;
+                                        }),
+                            m.identifications.end());
+  }
   // Edge segments with the (first two) face descriptors meeting the edge.
   std::vector<std::vector<int>> faces_of_edge(es.edges.size());
   for (size_t fi = 0; fi < fs.faces.size(); ++fi)
@@ -193,6 +246,9 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     io.sweeps = opt.optimize_steps;
     const improve::SurfaceImproveStats is = improve::improve_surface(m, fixed, project, size, io);
     res.stats.improved = true;
+    // The improvement treats each face on its own: the images again.
+    if (!face_partners.empty())
+      res.error = remap_periodic_faces(g, face_partners, m.identifications, res.point_kind, m);
     res.stats.min_angle = min_angle_degrees(m);
     (void)is;
   }
