@@ -122,11 +122,13 @@ std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std
 std::vector<FacePartner> match_periodic_faces(const csg::Geometry& g, const edges::EdgeSet& es, const FaceSet& fs,
                                               const std::vector<EdgePartner>& edges, std::string* error) {
   std::vector<FacePartner> out;
-  std::vector<int> source_edge(es.edges.size(), -1);
-  for (const EdgePartner& p : edges) source_edge[p.image] = p.source;
   for (size_t id = 0; id < g.identifications.size(); ++id) {
     const csg::Identification& ident = g.identifications[id];
     if (ident.kind != csg::Identification::Kind::Periodic) continue;
+    // Per identification: an edge may be an image under two (x and y).
+    std::vector<int> source_edge(es.edges.size(), -1);
+    for (const EdgePartner& p : edges)
+      if (p.id == static_cast<int>(id)) source_edge[p.image] = p.source;
     const Vec3 n1 = g.surface(ident.s1).gradient(Vec3::Zero());
     const Vec3 n2 = g.surface(ident.s2).gradient(Vec3::Zero());
     int sources = 0, images = 0;

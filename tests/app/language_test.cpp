@@ -5,11 +5,18 @@
 // is compared with the closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <string>
 
 #include "io/read_mesh.h"
+#include "peer_tools.h"
 #include "run_mesher.h"
 
 using namespace mesher_test;
@@ -126,4 +133,167 @@ TEST(Language, PointOnTheBoundaryIsRefused) {
   EXPECT_EQ(r.err, geo.string() +
                        ":3:1: error: point (0.5, 0.5, 1) lies on the boundary of tlo 'c': only points inside a "
                        "tlo are supported yet\n");
+}
+
+// --- identify periodic (Netgen's manual: the surface meshes of the two
+// faces match node for node).
+
+namespace {
+
+// The triangles on the plane coordinate[axis] == at, as sorted corner lists.
+std::set<std::array<mg::Index, 3>> face_triangles(const mg::Mesh& m, int axis, double at) {
+  std::set<std::array<mg::Index, 3>> out;
+  for (const mg::Triangle& t : m.triangles()) {
+    bool on = true;
+    for (mg::Index v : t.v) on = on && m.point(v)[axis] == at;
+    if (!on) continue;
+    std::array<mg::Index, 3> k = t.v;
+    std::sort(k.begin(), k.end());
+    out.insert(k);
+  }
+  return out;
+}
+
+// Every surface point on axis == lo plus shift is a surface point on
+// axis == hi, by the identification `number` of m, and it maps the
+// triangles of the one face onto those of the other, one to one.
+void expect_periodic(const mg::Mesh& m, int number, int axis, double lo, double hi, const mg::Vec3& shift) {
+  std::map<mg::Index, mg::Index> image;
+  for (const mg::Mesh::Identification& id : m.identifications)
+    if (id.number == number) EXPECT_TRUE(image.emplace(id.a, id.b).second) << "point " << id.a << " twice";
+  const auto f1 = face_triangles(m, axis, lo), f2 = face_triangles(m, axis, hi);
+  ASSERT_GT(f1.size(), 10u);
+  EXPECT_EQ(f1.size(), f2.size());
+  std::set<mg::Index> p1, p2;
+  for (const auto& t : f1) p1.insert(t.begin(), t.end());
+  for (const auto& t : f2) p2.insert(t.begin(), t.end());
+  std::set<mg::Index> sources, images;
+  for (const auto& [a, b] : image) sources.insert(a), images.insert(b);
+  EXPECT_EQ(sources, p1);  // every point of face 1 is identified
+  EXPECT_EQ(images, p2);   // with a point of face 2, and all of them
+  for (const auto& [a, b] : image)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m.point(b)[k], m.point(a)[k] + shift[k], 1e-12) << a << " -> " << b;
+  for (const auto& t : f1) {
+    std::array<mg::Index, 3> k{};
+    for (int j = 0; j < 3; ++j) {
+      auto it = image.find(t[j]);
+      ASSERT_NE(it, image.end());
+      k[j] = it->second;
+    }
+    std::sort(k.begin(), k.end());
+    EXPECT_TRUE(f2.count(k)) << "the image of a triangle of face 1 is no triangle of face 2";
+  }
+}
+
+}  // namespace
+
+// The example: a box with an off-centre hole along x, x = 0 and x = 2
+// identified. The volume: 2 - 0.18 pi less what the hole's polygons add.
+TEST(Language, PeriodicBoxWithHole) {
+  const Meshed m = mesh("periodic", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 2 - 0.18 * M_PI;
+  EXPECT_GE(m.volume, exact);
+  EXPECT_LE(m.volume, exact * 1.01);
+  const mg::Mesh vol = mg::io::read_mesh(tmp("periodic.vol").string());
+  ASSERT_EQ(vol.identification_types, std::vector<int>{2});  // Netgen's type: periodic
+  expect_periodic(vol, 1, 0, 0.0, 2.0, {2, 0, 0});
+  // The same pairs in .msh 4.1's $Periodic section: "2 slave master", the
+  // translation as a 4x4 matrix, the node pairs.
+  const fs::path msh = tmp("periodic.msh");
+  ASSERT_EQ(mesher(kLang + "periodic.geo -h 0.25 -q -o " + msh.string()).status, 0);
+  const std::string text = slurp(msh);
+  const size_t at = text.find("$Periodic\n1\n2 ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NE(text.find("\n16 1 0 0 2 0 1 0 0 0 0 1 0 0 0 0 1\n", at), std::string::npos);
+  EXPECT_NE(text.find("$EndPeriodic\n", at), std::string::npos);
+}
+
+// Two identifications (x and y) on a box with a spherical hole; x0 and x1
+// have the same normal direction (the images are not turned), y0 and y1
+// opposite ones. An edge at x = 1, y = 1.5 is an image under both.
+TEST(Language, PeriodicInTwoDirections) {
+  const fs::path geo = tmp("periodic_xy.geo"), vol = tmp("periodic_xy.vol");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid x0 = plane (0, 0, 0; -1, 0, 0);\n"
+                        "solid x1 = plane (1, 0, 0; -1, 0, 0);\n"
+                        "solid y0 = plane (0, 0, 0; 0, -1, 0);\n"
+                        "solid y1 = plane (0, 1.5, 0; 0, 1, 0);\n"
+                        "solid cell = x0 and not x1 and y0 and y1 and plane (0, 0, 0; 0, 0, -1)\n"
+                        "  and plane (0, 0, 1; 0, 0, 1) and not sphere (0.5, 0.7, 0.5; 0.3);\n"
+                        "identify periodic x0 x1;\n"
+                        "identify periodic y0 y1;\n"
+                        "tlo cell;\n";
+  const Result r = mesher(geo.string() + " -h 0.2 -q -o " + vol.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(mesher("--check " + vol.string()).status, 0);
+  const mg::Mesh m = mg::io::read_mesh(vol.string());
+  ASSERT_EQ(m.identification_types, (std::vector<int>{2, 2}));
+  expect_periodic(m, 1, 0, 0.0, 1.0, {1, 0, 0});
+  expect_periodic(m, 2, 1, 0.0, 1.5, {0, 1.5, 0});
+}
+
+// Faces that are not translates of each other: the edge without partner
+// is named.
+TEST(Language, PeriodicFacesThatDoNotMatch) {
+  const fs::path geo = tmp("periodic_bad.geo");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid left = plane (0, 0, 0; -1, 0, 0);\n"
+                        "solid right = plane (1, 0, 0; 1, 0, 0);\n"
+                        "solid cell = left and right and plane (0, 0, 0; 0, -1, 0) and plane (0, 1, 0; 0, 1, 0)\n"
+                        "  and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 1; 0, 0, 1) and not sphere (0, 0.5, 0.5; 0.3);\n"
+                        "identify periodic left right;\n"
+                        "tlo cell;\n";
+  const Result r = mesher(geo.string() + " -h 0.2 -q -o " + tmp("periodic_bad.vol").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("identify periodic left right: edge "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("on 'left' has no translate on 'right'"), std::string::npos) << r.err;
+}
+
+// Netgen 6.2 reads our identifications: it loads the .vol and saves it
+// again with the same pairs and type (its Python module has no call that
+// lists them).
+TEST(Language, PeriodicReadByNetgen) {
+  std::string why;
+  if (!peer::available(peer::Tool::Netgen, why)) GTEST_SKIP() << why;
+  const Meshed m = mesh("periodic", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const fs::path ours = tmp("periodic.vol"), back = tmp("periodic_netgen.vol");
+  fs::remove(back);
+  peer::run_command("/usr/bin/python3 -c 'import netgen.meshing as nm; m = nm.Mesh(); m.Load(\"" + ours.string() +
+                    "\"); m.Save(\"" + back.string() + "\")' 2>&1");
+  ASSERT_TRUE(fs::exists(back));
+  const mg::Mesh a = mg::io::read_mesh(ours.string()), b = mg::io::read_mesh(back.string());
+  auto pairs = [](const mg::Mesh& x) {
+    std::set<std::array<int, 3>> s;
+    for (const mg::Mesh::Identification& id : x.identifications) s.insert({id.a, id.b, id.number});
+    return s;
+  };
+  EXPECT_FALSE(a.identifications.empty());
+  EXPECT_EQ(pairs(a), pairs(b));
+  EXPECT_EQ(b.identification_types, std::vector<int>{2});
+}
+
+// Gmsh 4.8 reads the $Periodic section: the image face's master, the node
+// pairs and the translation.
+TEST(Language, PeriodicReadByGmsh) {
+  if (std::system("/usr/bin/python3 -c 'import gmsh' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3-gmsh missing";
+  const fs::path msh = tmp("periodic_gmsh.msh");
+  ASSERT_EQ(mesher(kLang + "periodic.geo -h 0.3 -q -o " + msh.string()).status, 0);
+  const std::string out = peer::run_command(
+      "/usr/bin/python3 -c 'import gmsh\n"
+      "gmsh.initialize(); gmsh.option.setNumber(\"General.Terminal\", 0); gmsh.open(\"" + msh.string() + "\")\n"
+      "for d, t in gmsh.model.getEntities(2):\n"
+      "    tm, n, nm, a = gmsh.model.mesh.getPeriodicNodes(d, t)\n"
+      "    if tm != t and len(n): print(\"link\", t, tm, len(n), *a[:4])\n"
+      "gmsh.finalize()' 2>&1");
+  const mg::Mesh m = mg::io::read_mesh(msh.string());
+  std::smatch s;
+  ASSERT_TRUE(std::regex_search(out, s, std::regex("link ([0-9]+) ([0-9]+) ([0-9]+) 1.0 0.0 0.0 2.0"))) << out;
+  EXPECT_NE(s[1].str(), s[2].str());
+  // As many node pairs as the .vol has identifications at this h.
+  const Meshed v = mesh("periodic", "0.3");
+  ASSERT_EQ(v.status, 0);
+  EXPECT_EQ(std::stoul(s[3].str()), mg::io::read_mesh(tmp("periodic.vol").string()).identifications.size());
+  (void)m;
 }
