@@ -190,20 +190,23 @@ class Builder {
           fail(d.loc, std::string(what) + ": a surface of '" + d.s1 + "' or '" + d.s2 +
                           "' is already identified (at " + std::to_string(o.loc.line) + ":" +
                           std::to_string(o.loc.col) + "); each surface in one identification only");
-    if (periodic) {
+    {
+      // Both kinds: two parallel planes (closesurfaces: their distance is
+      // the gap the size field resolves).
       const Surface& a = g_.surface(id.s1);
       const Surface& b = g_.surface(id.s2);
-      if (!is_plane(a)) fail(d.s1_loc, "identify periodic: '" + d.s1 + "' must be a plane");
-      if (!is_plane(b)) fail(d.s2_loc, "identify periodic: '" + d.s2 + "' must be a plane");
+      const std::string only = periodic ? "" : " (only two parallel planes are supported yet)";
+      if (!is_plane(a)) fail(d.s1_loc, std::string(what) + ": '" + d.s1 + "' must be a plane" + only);
+      if (!is_plane(b)) fail(d.s2_loc, std::string(what) + ": '" + d.s2 + "' must be a plane" + only);
       // Netgen maps x on s1 to its orthogonal projection onto s2: a
       // translation when the planes are parallel (the only case we read).
       const Vec3 na = a.gradient(Vec3::Zero()).normalized(), nb = b.gradient(Vec3::Zero()).normalized();
       if (na.cross(nb).norm() > 1e-12)
-        fail(d.loc, "identify periodic: the planes '" + d.s1 + "' and '" + d.s2 +
-                        "' are not parallel (only a translation is supported)");
+        fail(d.loc, std::string(what) + ": the planes '" + d.s1 + "' and '" + d.s2 + "' are not parallel" +
+                        (periodic ? " (only a translation is supported)" : only));
       const Vec3 x0 = -a.value(Vec3::Zero()) * na / a.gradient(Vec3::Zero()).norm();
       id.shift = -b.value(x0) * nb / b.gradient(x0).norm();
-      if (!(id.shift.norm() > 0)) fail(d.loc, "identify periodic: the planes coincide");
+      if (!(id.shift.norm() > 0)) fail(d.loc, std::string(what) + ": the planes coincide");
     }
     g_.identifications.push_back(std::move(id));
   }

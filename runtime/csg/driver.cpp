@@ -309,8 +309,8 @@ void Driver::identify(const std::string& kind, const std::string& s1, const std:
   d.loc = loc_of(kind_loc.begin);
   d.s1_loc = loc_of(s1_loc.begin);
   d.s2_loc = loc_of(s2_loc.begin);
-  if (d.kind == IdentifyDecl::Kind::Periodic && (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col))
-    fail(kind_loc, "identify periodic takes no flags");
+  if (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col || flags.transparent)
+    fail(kind_loc, "identify " + kind + " takes no flags");
   ast.identifications.push_back(std::move(d));
 }
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -296,4 +297,33 @@ TEST(Language, PeriodicReadByGmsh) {
   ASSERT_EQ(v.status, 0);
   EXPECT_EQ(std::stoul(s[3].str()), mg::io::read_mesh(tmp("periodic.vol").string()).identifications.size());
   (void)m;
+}
+
+// identify closesurfaces on a slab 0.05 thick at h 0.5: both planes get h
+// at most the gap, so no tet edge is much longer than the gap (Netgen
+// puts one prism layer there); without the statement the same file has
+// tets several gaps long.
+TEST(Language, CloseSurfacesResolveTheGap) {
+  auto longest_edge = [](const mg::Mesh& m) {
+    double l = 0;
+    for (const mg::Tet& t : m.tets())
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const mg::Vec3 &a = m.point(t.v[i]), &b = m.point(t.v[j]);
+          l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+        }
+    return l;
+  };
+  const Meshed m = mesh("closesurfaces", "0.5");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 0.05, 1e-12);
+  const double with = longest_edge(mg::io::read_mesh(tmp("closesurfaces.vol").string()));
+  EXPECT_LE(with, 2 * 0.05);
+  std::ifstream in(kLang + "closesurfaces.geo");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = std::regex_replace(text, std::regex("identify closesurfaces bottom top;"), "");
+  const fs::path geo = tmp("closesurfaces_without.geo"), vol = tmp("closesurfaces_without.vol");
+  std::ofstream(geo) << text;
+  ASSERT_EQ(mesher(geo.string() + " -h 0.5 -q -o " + vol.string()).status, 0);
+  EXPECT_GT(longest_edge(mg::io::read_mesh(vol.string())), 3 * 0.05);
 }
