@@ -11,6 +11,8 @@
 //   2D: surface k  = domain k, physical group k;
 //       curve b    = the segments with bc number b, physical group b.
 // All nodes are put in one block on the first entity of the top dimension.
+// 4.1: identify periodic as $Periodic after $Elements (write_periodic); not
+// in 2.2, whose $Periodic Gmsh 4.8 reads without linking the faces.
 // Gmsh orders tets and triangles as we do (positive volume, right-hand normal).
 #include "io/msh_format.h"
 

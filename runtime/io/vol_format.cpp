@@ -1,6 +1,7 @@
 // Layout, as Netgen 6.2 writes and reads it (Mesh::Save / Mesh::Load):
 //   mesh3d / dimension / geomtype / surfaceelements / volumeelements /
-//   edgesegmentsgi2 / points / materials / bcnames / endmesh,
+//   edgesegmentsgi2 / points / identifications / identificationtypes /
+//   materials / bcnames / endmesh,
 // each keyword on its own line followed by a count and one line per item,
 // indices 1-based. Facts that matter for loading:
 // - Netgen's tets are negatively oriented (its Element::Volume is

@@ -78,7 +78,10 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   }
   std::vector<FacePartner> face_partners;
   std::vector<int> image_face(fs.faces.size(), -1);  // face -> its FacePartner, if an image
-  if (!edge_partners.empty()) {
+  bool periodic = false;
+  for (const csg::Identification& id : g.identifications)
+    periodic = periodic || id.kind == csg::Identification::Kind::Periodic;
+  if (periodic) {
     face_partners = match_periodic_faces(g, es, fs, edge_partners, &res.error);
     if (!res.error.empty()) return res;
     for (size_t k = 0; k < face_partners.size(); ++k) image_face[face_partners[k].image] = static_cast<int>(k);

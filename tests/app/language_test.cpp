@@ -275,28 +275,30 @@ TEST(Language, PeriodicReadByNetgen) {
   EXPECT_EQ(b.identification_types, std::vector<int>{2});
 }
 
-// Gmsh 4.8 reads the $Periodic section: the image face's master, the node
-// pairs and the translation.
+// Gmsh 4.8 reads the $Periodic section of .msh 4.1: the image face's
+// master, the node pairs and the translation (2.2 has none: see
+// io/msh_format.cpp).
 TEST(Language, PeriodicReadByGmsh) {
   if (std::system("/usr/bin/python3 -c 'import gmsh' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3-gmsh missing";
-  const fs::path msh = tmp("periodic_gmsh.msh");
-  ASSERT_EQ(mesher(kLang + "periodic.geo -h 0.3 -q -o " + msh.string()).status, 0);
-  const std::string out = peer::run_command(
-      "/usr/bin/python3 -c 'import gmsh\n"
-      "gmsh.initialize(); gmsh.option.setNumber(\"General.Terminal\", 0); gmsh.open(\"" + msh.string() + "\")\n"
-      "for d, t in gmsh.model.getEntities(2):\n"
-      "    tm, n, nm, a = gmsh.model.mesh.getPeriodicNodes(d, t)\n"
-      "    if tm != t and len(n): print(\"link\", t, tm, len(n), *a[:4])\n"
-      "gmsh.finalize()' 2>&1");
-  const mg::Mesh m = mg::io::read_mesh(msh.string());
-  std::smatch s;
-  ASSERT_TRUE(std::regex_search(out, s, std::regex("link ([0-9]+) ([0-9]+) ([0-9]+) 1.0 0.0 0.0 2.0"))) << out;
-  EXPECT_NE(s[1].str(), s[2].str());
-  // As many node pairs as the .vol has identifications at this h.
   const Meshed v = mesh("periodic", "0.3");
   ASSERT_EQ(v.status, 0);
-  EXPECT_EQ(std::stoul(s[3].str()), mg::io::read_mesh(tmp("periodic.vol").string()).identifications.size());
-  (void)m;
+  const size_t pairs = mg::io::read_mesh(tmp("periodic.vol").string()).identifications.size();
+  for (const std::string version : {"4.1"}) {
+    const fs::path msh = tmp("periodic_gmsh" + version + ".msh");
+    ASSERT_EQ(mesher(kLang + "periodic.geo -h 0.3 -q --msh-version " + version + " -o " + msh.string()).status, 0);
+    const std::string out = peer::run_command(
+        "/usr/bin/python3 -c 'import gmsh\n"
+        "gmsh.initialize(); gmsh.option.setNumber(\"General.Terminal\", 0); gmsh.open(\"" + msh.string() + "\")\n"
+        "for d, t in gmsh.model.getEntities(2):\n"
+        "    tm, n, nm, a = gmsh.model.mesh.getPeriodicNodes(d, t)\n"
+        "    if tm != t and len(n): print(\"link\", t, tm, len(n), *a[:4])\n"
+        "gmsh.finalize()' 2>&1");
+    std::smatch s;
+    ASSERT_TRUE(std::regex_search(out, s, std::regex("link ([0-9]+) ([0-9]+) ([0-9]+) 1.0 0.0 0.0 2.0"))) << version << ": " << out;
+    EXPECT_NE(s[1].str(), s[2].str());
+    // As many node pairs as the .vol has identifications at this h.
+    EXPECT_EQ(std::stoul(s[3].str()), pairs) << version;
+  }
 }
 
 // identify closesurfaces on a slab 0.05 thick at h 0.5: both planes get h
@@ -326,4 +328,18 @@ TEST(Language, CloseSurfacesResolveTheGap) {
   std::ofstream(geo) << text;
   ASSERT_EQ(mesher(geo.string() + " -h 0.5 -q -o " + vol.string()).status, 0);
   EXPECT_GT(longest_edge(mg::io::read_mesh(vol.string())), 3 * 0.05);
+}
+
+// A periodic plane that bounds no face of the tlo is an error, not ignored.
+TEST(Language, PeriodicPlaneOffTheTlo) {
+  const fs::path geo = tmp("periodic_off.geo");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid left = plane (-3, 0, 0; -1, 0, 0);\n"
+                        "solid far = plane (5, 0, 0; 1, 0, 0);\n"
+                        "solid cell = orthobrick (0, 0, 0; 1, 1, 1);\n"
+                        "identify periodic left far;\n"
+                        "tlo cell;\n";
+  const Result r = mesher(geo.string() + " -h 0.5 -q -o " + tmp("periodic_off.vol").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("identify periodic left far: 'left' bounds no face of a tlo"), std::string::npos) << r.err;
 }
