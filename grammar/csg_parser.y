@@ -48,7 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
-%token BOUNDINGBOX "boundingbox" POINT "point" SINGULAR "singular" CURVE2D "curve2d"
+%token BOUNDINGBOX "boundingbox" POINT "point" SINGULAR "singular" CURVE2D "curve2d" IDENTIFY "identify"
 %token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
@@ -99,6 +99,9 @@ statement:
 | "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
 | "singular" sing_kind sing_items flags ";" { drv.singular($2, std::move($3), std::move($4), @1, @2); }
 | "curve2d" NAME "=" "(" arggroups ")" ";" { drv.curve2d($2, std::move($5), @2); }
+// identify periodic S1 S2; / identify closesurfaces S1 S2; (the kind is a
+// name: the driver checks it and says which kinds we read).
+| "identify" NAME NAME NAME flags ";" { drv.identify($2, $3, $4, $5, @2, @3, @4); }
 ;
 
 // singular edge|face|point: names and at most one literal factor, in any

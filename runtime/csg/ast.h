@@ -104,6 +104,15 @@ struct SingularDecl {
   SourceLoc loc;  // of the keyword
 };
 
+// identify periodic S1 S2; / identify closesurfaces S1 S2;
+struct IdentifyDecl {
+  enum class Kind { Periodic, CloseSurfaces };
+  Kind kind = Kind::Periodic;
+  std::string s1, s2;
+  Flags flags;
+  SourceLoc loc, s1_loc, s2_loc;  // of the kind word and the two names
+};
+
 struct Ast {
   std::vector<Expr> exprs;
   std::vector<SolidDecl> solids;
@@ -113,6 +122,7 @@ struct Ast {
   std::vector<PointDecl> points;
   std::vector<SingularDecl> singulars;
   std::vector<Curve2dDecl> curves;
+  std::vector<IdentifyDecl> identifications;
   SourceLoc end;  // end of input, for "no tlo"
 
   int add(Expr e) {

@@ -21,7 +21,7 @@ const Word kWords[] = {
     {"singular", R::Statement, true},
     {"curve2d", R::Statement, true},
     {"curve3d", R::Statement, false},
-    {"identify", R::Statement, false},
+    {"identify", R::Statement, true},
     {"boundarycondition", R::Statement, true},
     {"boundaryconditionname", R::Statement, true},
     {"constant", R::Other, true},
