@@ -115,6 +115,8 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   const double dirs[3][3] = {{0.8431, 0.4122, 0.3451}, {-0.3183, 0.8814, -0.3489}, {0.2718, -0.3141, 0.9093}};
   std::vector<size_t> queue;
   std::vector<size_t> comp;
+  constexpr int kMaxParityTests = 256;
+  int parity_tests = 0;
   for (size_t s0 = 0; s0 < ncell; ++s0) {
     if (state[s0] != 2) continue;
     comp.clear();
@@ -132,6 +134,13 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
         const size_t id = cell_id(q[0], q[1], q[2]);
         if (state[id] == 2) state[id] = 4, queue.push_back(id);
       }
+    }
+    // A lone cube makes no tet (tets join two cubes); the parity tests, each
+    // O(faces), are bounded (many small sets: a thin, twisted domain, where
+    // a core gains little): past the bound a set gets no core.
+    if (comp.size() < 2 || ++parity_tests > kMaxParityTests) {
+      for (size_t id : comp) state[id] = 1;
+      continue;
     }
     const size_t c = comp.front();
     const int i = static_cast<int>(c % n[0]), j = static_cast<int>(c / n[0] % n[1]),
