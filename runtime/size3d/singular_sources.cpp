@@ -7,6 +7,7 @@
 
 #include "edges/find_edges.h"
 #include "size3d/size_field3d.h"
+#include "size3d/surface_projection.h"
 
 namespace mg::size3d {
 namespace {
@@ -22,18 +23,6 @@ bool on_any(const csg::Geometry& g, const std::vector<int>& surfaces, const Vec3
 }
 
 bool contains(const std::vector<int>& v, int s) { return std::find(v.begin(), v.end(), s) != v.end(); }
-
-bool project(const csg::Surface& s, Vec3& x, double tol) {
-  for (int it = 0; it < 12; ++it) {
-    const Vec3 gr = s.gradient(x);
-    const double g2 = gr.squaredNorm();
-    if (!(g2 > 0)) return false;
-    const Vec3 step = s.value(x) / g2 * gr;
-    x -= step;
-    if (step.norm() <= tol) return true;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -91,7 +80,7 @@ void SizeField3d::add_singular_sources(const csg::Geometry& g, const edges::Edge
               const Vec3 x0 = lo + spacing * Vec3(i, j, k);
               if (std::abs(surf.distance_bound(x0)) > spacing) continue;
               Vec3 x = x0;
-              if (!project(surf, x, tol) || (x - x0).norm() > spacing) continue;
+              if (!project_to_surface(surf, x, tol) || (x - x0).norm() > spacing) continue;
               const Vec3 nrm = surf.gradient(x).normalized();
               const double eps = 1e-7 * scale;
               const int din = domain_at(g, x - eps * nrm), dout = domain_at(g, x + eps * nrm);

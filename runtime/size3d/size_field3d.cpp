@@ -10,23 +10,11 @@
 
 #include "csg/special_points.h"
 #include "edges/find_edges.h"
+#include "size3d/surface_projection.h"
 
 namespace mg::size3d {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Newton on f along grad f (x -= f grad f / |grad f|^2), a few steps.
-bool project(const csg::Surface& s, Vec3& x, double tol) {
-  for (int it = 0; it < 12; ++it) {
-    const Vec3 gr = s.gradient(x);
-    const double g2 = gr.squaredNorm();
-    if (!(g2 > 0)) return false;
-    const Vec3 step = s.value(x) / g2 * gr;
-    x -= step;
-    if (step.norm() <= tol) return true;
-  }
-  return false;
-}
 
 double box_dist(const Vec3& x, const Vec3& lo, const Vec3& hi) {
   return (x.cwiseMax(lo).cwiseMin(hi) - x).norm();
@@ -47,7 +35,7 @@ static void climb_curvature(const csg::Surface& s, Vec3& x, double& kappa, doubl
     bool moved = false;
     for (const Vec3& d : {t1, Vec3(-t1), t2, Vec3(-t2)}) {
       Vec3 y = x + step * d;
-      if (!project(s, y, tol)) continue;
+      if (!project_to_surface(s, y, tol)) continue;
       const double k = max_curvature(s, y);
       if (k > kappa && ok(y)) {
         x = y;
@@ -155,7 +143,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           const Vec3 x0 = lo + Vec3(i * step.x(), j * step.y(), k * step.z());
           if (std::abs(surf.distance_bound(x0)) > 0.5 * cell) continue;
           Vec3 x = x0;
-          if (!project(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
+          if (!project_to_surface(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = std::min(max_curvature(surf, x), curvature_cap_[s]);
           hs = std::min(hs, rules_.curvature_h(kap));
