@@ -7,14 +7,16 @@
 // front's steps per tet are ~2.4 and its time is ~85 % of a run, so a core
 // of the domain's volume saves that share of the front.
 //
-// A cube is in the core when its box, grown by `gap` h, meets no face of
-// the domain's front (the surface), the size field at its centre and
-// corners is within `flat` of the largest size, and it lies inside the
-// domain (one parity test of three rays per connected set of such cubes).
-// The core's tets join pairs of face-adjacent core cubes: the centres of
-// the two cubes with an edge of their common face. Its boundary faces are
-// triangles (two half-diagonals of a cube and one edge), handed to the
-// front with the normal into the shell.
+// Cubes of side spacing * h tile the domain's box, and a test grid of
+// cells of half their side: a cell is in the core when its box, grown by
+// `gap` h, meets no face of the domain's front (the surface), the size
+// field at its corners is within `flat` of the largest size, and it lies
+// inside the domain (one parity test of three rays per connected set of
+// such cells). The core's tets join pairs of face-adjacent cubes: the
+// centres of the two cubes with an edge of their common face; a tet is in
+// when its box (2 x 2 x 1 cells) is, and when it is neither on a
+// non-manifold edge of the boundary nor has three faces on it. The
+// boundary faces are handed to the front with the normal into the shell.
 #pragma once
 
 #include <array>

@@ -126,6 +126,42 @@ TEST(LatticeCore, NoCoreInAThinSlab) {
   EXPECT_TRUE(c.front.empty());
 }
 
+// On a curved surface the core follows the surface to within the gap and
+// about a cube (the test grid is half a cube), where whole cubes left a
+// staircase of up to two cube diagonals: its volume is at least that of the
+// ball of radius R - (gap + 1.3 spacing) h. The tets of its boundary were
+// checked for a closed manifold (check_core).
+TEST(LatticeCore, FollowsACurvedSurfaceClosely) {
+  const double R = 10.0;
+  const Mesh m = test::sphere_surface(4, R);
+  const double h = test::mean_edge(m);
+  LatticeOptions opt;
+  const LatticeCore c = lattice_core(m, front_of(m), [h](const Vec3&) { return h; }, opt);
+  const CoreCheck k = check_core(m, c, opt.spacing * h);
+  const double r = R - (opt.gap + 1.3 * opt.spacing) * h;
+  const double want = 4.0 / 3 * M_PI * r * r * r;
+  std::printf("  h %.3f: core volume %.1f, ball of radius %.2f: %.1f, ball: %.1f\n", h, k.volume, r, want,
+              4.0 / 3 * M_PI * R * R * R);
+  EXPECT_GT(k.volume, want);
+}
+
+// A part of the core of fewer than ~2000 tets (a block's corner) is
+// dropped: it saves few steps and its shell is tight on several sides.
+TEST(LatticeCore, NoSmallParts) {
+  // A block of 14 x 14 x 14 with h 1 (a core of ~15k tets) and one of
+  // 6 x 6 x 6 (at most ~600 tets) apart, one domain.
+  Mesh m = test::voxel_surface({11, 11, 11}, {2, 2, 2}, [](int i, int j, int k) {
+    const bool big = i < 7 && j < 7 && k < 7;
+    const bool small = i >= 8 && j >= 8 && k >= 8;
+    return big || small ? 1 : 0;
+  });
+  const LatticeCore c = lattice_core(m, front_of(m), [](const Vec3&) { return 1.0; }, LatticeOptions{});
+  ASSERT_GT(c.tets.size(), 2000u);
+  check_core(m, c, 1.2);
+  for (const Vec3& x : c.points)
+    EXPECT_LT(std::max({x[0], x[1], x[2]}), 15.0) << "a core point in the small block";
+}
+
 // The front meshes the shell: a valid mesh whose volume is the enclosed
 // one, with the core's tets counted, better on the mean radius ratio than
 // the front alone, the same for 1 and 2 threads and with a split domain.
