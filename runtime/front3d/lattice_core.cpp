@@ -4,7 +4,6 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 
 #include "geom/predicates.h"
 
@@ -112,7 +111,7 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
     N[k] = 2 * n[k];
     o[k] = lo[k] + (len - n[k] * a) / 2;  // the grid centred in the box
   }
-  if (static_cast<double>(N[0]) * N[1] * N[2] > 2e8) return core;  // a memory bound; no core
+  if (static_cast<double>(N[0] + 1) * (N[1] + 1) * (N[2] + 1) > 6e7) return core;  // a memory bound; no core
   const size_t ncell = static_cast<size_t>(N[0]) * N[1] * N[2];
   auto cell_id = [&](int i, int j, int l) { return (static_cast<size_t>(l) * N[1] + j) * N[0] + i; };
   // 0: free, 1: blocked (near the surface, not flat, outside, or in a set
@@ -252,7 +251,24 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // meeting along an edge) or have spikes (a tet with three or four faces
   // on it, a thin fin the front would have to wrap): such tets are dropped,
   // in rounds, until every boundary edge is used once each way.
-  auto nid = [&](const int* p) { return static_cast<std::uint64_t>(node_id(p[0], p[1], p[2])); };
+  //
+  // Faces and edges are keyed by their smallest grid node and the offsets
+  // of the others (each within -2..2 per axis: 7 bits), sorted instead of
+  // hashed (hash maps were ~8 % of a run on the sphere at ~140k tets).
+  const std::uint64_t nx = static_cast<std::uint64_t>(N[0] + 1), ny = static_cast<std::uint64_t>(N[1] + 1);
+  auto nid = [&](const int* p) { return (static_cast<std::uint64_t>(p[2]) * ny + p[1]) * nx + p[0]; };
+  auto offset = [](const int* from, const int* to) {
+    return static_cast<std::uint64_t>((to[0] - from[0] + 2) + 5 * (to[1] - from[1] + 2) + 25 * (to[2] - from[2] + 2));
+  };
+  auto lex_less = [](const int* a, const int* b) {
+    return a[2] != b[2] ? a[2] < b[2] : a[1] != b[1] ? a[1] < b[1] : a[0] < b[0];
+  };
+  auto face_key = [&](const int* a, const int* b, const int* c) {
+    const int* v[3] = {a, b, c};
+    std::sort(v, v + 3, lex_less);
+    return nid(v[0]) << 14 | offset(v[0], v[1]) << 7 | offset(v[0], v[2]);
+  };
+  auto edge_key = [&](const int* from, const int* to) { return nid(from) << 7 | offset(from, to); };
   constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
   // Orient each candidate positively once (orientation in grid coordinates
   // equals that in space: the map is a positive scaling and a shift).
@@ -264,61 +280,87 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   };
   for (Cand& t : cand)
     if (orient_int(t.v[0], t.v[1], t.v[2], t.v[3]) < 0) std::swap(t.v[2], t.v[3]);
-  std::vector<char> alive(cand.size(), 1);
-  struct FaceKey {
-    std::uint64_t a, b, c;
-    bool operator==(const FaceKey& k) const { return a == k.a && b == k.b && c == k.c; }
-  };
-  struct FaceHash {
-    size_t operator()(const FaceKey& k) const {
-      std::uint64_t x = k.a;
-      x = x * 0x9E3779B97F4A7C15ull ^ k.b;
-      x = x * 0x9E3779B97F4A7C15ull ^ k.c;
-      return static_cast<size_t>(x * 0x9E3779B97F4A7C15ull >> 17);
-    }
-  };
-  auto sorted = [](std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-    std::uint64_t v[3] = {a, b, c};
-    std::sort(v, v + 3);
-    return FaceKey{v[0], v[1], v[2]};
-  };
-  std::unordered_map<FaceKey, int, FaceHash> count;
-  count.reserve(cand.size() * 3);
-  for (const Cand& t : cand)
-    for (const auto& fc : kTetFace) ++count[sorted(nid(t.v[fc[0]]), nid(t.v[fc[1]]), nid(t.v[fc[2]]))];
-  for (int round = 0; round < 32; ++round) {
-    // Directed boundary edges (outward faces: t's face fc reversed).
-    std::unordered_map<std::uint64_t, int> dir_edges;
-    const std::uint64_t nn = static_cast<std::uint64_t>(N[0] + 1) * (N[1] + 1) * (N[2] + 1);
-    auto for_boundary = [&](size_t ti, auto&& fn) {
+  const size_t ntet = cand.size();
+  std::vector<char> alive(ntet, 1);
+  // Tet faces sorted by key: face id per tet face, the tets using each face.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> tf(4 * ntet);
+  for (size_t ti = 0; ti < ntet; ++ti)
+    for (int k = 0; k < 4; ++k) {
       const Cand& t = cand[ti];
-      for (const auto& fc : kTetFace)
-        if (count[sorted(nid(t.v[fc[0]]), nid(t.v[fc[1]]), nid(t.v[fc[2]]))] == 1)
-          fn(nid(t.v[fc[0]]), nid(t.v[fc[2]]), nid(t.v[fc[1]]));
-    };
-    for (size_t ti = 0; ti < cand.size(); ++ti)
-      if (alive[ti])
-        for_boundary(ti, [&](std::uint64_t p, std::uint64_t q, std::uint64_t r) {
-          ++dir_edges[p * nn + q], ++dir_edges[q * nn + r], ++dir_edges[r * nn + p];
-        });
-    std::vector<size_t> drop;
-    for (size_t ti = 0; ti < cand.size(); ++ti) {
+      tf[4 * ti + k] = {face_key(t.v[kTetFace[k][0]], t.v[kTetFace[k][1]], t.v[kTetFace[k][2]]),
+                        static_cast<std::uint32_t>(4 * ti + k)};
+    }
+  std::sort(tf.begin(), tf.end());
+  std::vector<std::uint32_t> face_of(4 * ntet);
+  std::vector<std::uint8_t> count;  // live tets on each face
+  std::vector<std::int64_t> other(4 * ntet, -1);  // the tet across each tet face
+  for (size_t i = 0; i < tf.size();) {
+    size_t j = i;
+    while (j < tf.size() && tf[j].first == tf[i].first) ++j;
+    for (size_t k = i; k < j; ++k) face_of[tf[k].second] = static_cast<std::uint32_t>(count.size());
+    if (j - i == 2) other[tf[i].second] = tf[i + 1].second / 4, other[tf[i + 1].second] = tf[i].second / 4;
+    count.push_back(static_cast<std::uint8_t>(j - i));
+    i = j;
+  }
+  std::vector<std::pair<std::uint64_t, std::uint32_t>>().swap(tf);
+  auto kill = [&](size_t ti) {
+    alive[ti] = 0;
+    for (int k = 0; k < 4; ++k) --count[face_of[4 * ti + k]];
+  };
+  // The tets with a face on the boundary (the only ones a round can drop).
+  std::vector<size_t> rim;
+  for (size_t ti = 0; ti < ntet; ++ti)
+    for (int k = 0; k < 4; ++k)
+      if (count[face_of[4 * ti + k]] == 1) {
+        rim.push_back(ti);
+        break;
+      }
+  std::vector<std::uint64_t> edges, bad;
+  for (int round = 0;; ++round) {
+    // Directed boundary edges of the outward faces (t's face k reversed).
+    edges.clear();
+    for (size_t ti : rim) {
       if (!alive[ti]) continue;
+      const Cand& t = cand[ti];
+      for (int k = 0; k < 4; ++k) {
+        if (count[face_of[4 * ti + k]] != 1) continue;
+        const int* a = t.v[kTetFace[k][0]];
+        const int* b = t.v[kTetFace[k][2]];
+        const int* c = t.v[kTetFace[k][1]];
+        edges.push_back(edge_key(a, b)), edges.push_back(edge_key(b, c)), edges.push_back(edge_key(c, a));
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    bad.clear();
+    for (size_t i = 1; i < edges.size(); ++i)
+      if (edges[i] == edges[i - 1] && (bad.empty() || bad.back() != edges[i])) bad.push_back(edges[i]);
+    std::vector<size_t> drop;
+    for (size_t ti : rim) {
+      if (!alive[ti]) continue;
+      const Cand& t = cand[ti];
       int nb = 0;
-      bool bad = false;
-      for_boundary(ti, [&](std::uint64_t p, std::uint64_t q, std::uint64_t r) {
+      bool is_bad = false;
+      for (int k = 0; k < 4; ++k) {
+        if (count[face_of[4 * ti + k]] != 1) continue;
         ++nb;
-        bad = bad || dir_edges[p * nn + q] > 1 || dir_edges[q * nn + r] > 1 || dir_edges[r * nn + p] > 1;
-      });
-      if (bad || nb >= 3) drop.push_back(ti);
+        const int* a = t.v[kTetFace[k][0]];
+        const int* b = t.v[kTetFace[k][2]];
+        const int* c = t.v[kTetFace[k][1]];
+        for (std::uint64_t e : {edge_key(a, b), edge_key(b, c), edge_key(c, a)})
+          is_bad = is_bad || std::binary_search(bad.begin(), bad.end(), e);
+      }
+      if (is_bad || nb >= 3) drop.push_back(ti);
     }
     if (drop.empty()) break;
     if (round == 31) return LatticeCore{};  // not settled: no core (never seen)
     for (size_t ti : drop) {
-      alive[ti] = 0;
-      const Cand& t = cand[ti];
-      for (const auto& fc : kTetFace) --count[sorted(nid(t.v[fc[0]]), nid(t.v[fc[1]]), nid(t.v[fc[2]]))];
+      kill(ti);
+      for (int k = 0; k < 4; ++k)  // its neighbours join the rim
+        if (other[4 * ti + k] >= 0 && alive[static_cast<size_t>(other[4 * ti + k])])
+          rim.push_back(static_cast<size_t>(other[4 * ti + k]));
     }
+    std::sort(rim.begin(), rim.end());
+    rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
   }
   // A small connected part of the core (a block's corner, far from a finer
   // region) saves few steps, and the shell that wraps it is tight on two or
@@ -327,47 +369,36 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // fewer than kMinPartTets tets are dropped.
   {
     constexpr size_t kMinPartTets = 2000;
-    std::vector<size_t> parent(cand.size());
-    for (size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+    std::vector<size_t> parent(ntet);
+    for (size_t i = 0; i < ntet; ++i) parent[i] = i;
     auto find = [&](size_t x) {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
       return x;
     };
-    std::unordered_map<FaceKey, size_t, FaceHash> first;
-    first.reserve(cand.size() * 2);
-    for (size_t ti = 0; ti < cand.size(); ++ti) {
-      if (!alive[ti]) continue;
-      const Cand& t = cand[ti];
-      for (const auto& fc : kTetFace) {
-        const FaceKey k = sorted(nid(t.v[fc[0]]), nid(t.v[fc[1]]), nid(t.v[fc[2]]));
-        if (count[k] != 2) continue;
-        auto [it, fresh] = first.try_emplace(k, ti);
-        if (!fresh) parent[find(ti)] = find(it->second);
+    for (size_t ti = 0; ti < ntet; ++ti)
+      for (int k = 0; k < 4; ++k) {
+        const std::int64_t u = other[4 * ti + k];
+        if (alive[ti] && u >= 0 && alive[static_cast<size_t>(u)]) parent[find(ti)] = find(static_cast<size_t>(u));
       }
-    }
-    std::vector<size_t> size(cand.size(), 0);
-    for (size_t ti = 0; ti < cand.size(); ++ti)
+    std::vector<size_t> size(ntet, 0);
+    for (size_t ti = 0; ti < ntet; ++ti)
       if (alive[ti]) ++size[find(ti)];
-    for (size_t ti = 0; ti < cand.size(); ++ti) {
-      if (!alive[ti] || size[find(ti)] >= kMinPartTets) continue;
-      alive[ti] = 0;
-      const Cand& t = cand[ti];
-      for (const auto& fc : kTetFace) --count[sorted(nid(t.v[fc[0]]), nid(t.v[fc[1]]), nid(t.v[fc[2]]))];
-    }
+    for (size_t ti = 0; ti < ntet; ++ti)
+      if (alive[ti] && size[find(ti)] < kMinPartTets) kill(ti);
   }
-  // Points and tets.
+  // Points (numbered on first use, in tet order: deterministic) and tets.
   const Index base = m.num_points();
-  std::unordered_map<std::uint64_t, Index> pt;
+  std::vector<Index> pt(static_cast<size_t>(nx * ny * static_cast<std::uint64_t>(N[2] + 1)), -1);
   auto point = [&](const int* p) {
-    auto [it, fresh] = pt.try_emplace(nid(p), 0);
-    if (fresh) {
-      it->second = base + static_cast<Index>(core.points.size());
+    Index& id = pt[nid(p)];
+    if (id < 0) {
+      id = base + static_cast<Index>(core.points.size());
       core.points.push_back({o[0] + p[0] * f, o[1] + p[1] * f, o[2] + p[2] * f});
     }
-    return it->second;
+    return id;
   };
   std::vector<char> centre_used(static_cast<size_t>(n[0]) * n[1] * n[2], 0);
-  for (size_t ti = 0; ti < cand.size(); ++ti) {
+  for (size_t ti = 0; ti < ntet; ++ti) {
     if (!alive[ti]) continue;
     const Cand& t = cand[ti];
     std::array<Index, 4> tet;
@@ -377,18 +408,13 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
       centre_used[(static_cast<size_t>(c[2] / 2) * n[1] + c[1] / 2) * n[0] + c[0] / 2] = 1;
     }
     core.tets.push_back(tet);
+    // The boundary: tet faces not shared by two core tets, outward (the
+    // front's orientation: the normal into the unmeshed shell).
+    for (int k = 0; k < 4; ++k)
+      if (count[face_of[4 * ti + k]] == 1)
+        core.front.push_back({tet[kTetFace[k][0]], tet[kTetFace[k][2]], tet[kTetFace[k][1]]});
   }
   for (char c : centre_used) core.cubes += c;
-  // The boundary: tet faces not shared by two core tets, outward (the
-  // front's orientation: the normal into the unmeshed shell).
-  for (size_t ti = 0, k = 0; ti < cand.size(); ++ti) {
-    if (!alive[ti]) continue;
-    const Cand& t = cand[ti];
-    const std::array<Index, 4>& tet = core.tets[k++];
-    for (const auto& fc : kTetFace)
-      if (count[sorted(nid(t.v[fc[0]]), nid(t.v[fc[1]]), nid(t.v[fc[2]]))] == 1)
-        core.front.push_back({tet[fc[0]], tet[fc[2]], tet[fc[1]]});
-  }
   return core;
 }
 
