@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -131,27 +132,48 @@ std::array<Index, 3> sorted3(const std::array<Index, 3>& f) {
 }
 
 // The cavity boundary as oriented faces keyed by their sorted triple.
-using Cavity = std::map<std::array<Index, 3>, std::array<Index, 3>>;
+// Each face carries its cone tet's quality once evaluated (the apex and the
+// face do not change while it stays, so a round evaluates only new faces):
+// -1 not positive, kOff a face through the apex, NaN not yet evaluated.
+struct CavityFace {
+  std::array<Index, 3> f;
+  double q;
+};
+using Cavity = std::map<std::array<Index, 3>, CavityFace>;
+constexpr double kOff = 1e300;
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
 // Grows the cavity until apex a sees every face with quality >= qmin.
 // False if a face that must go has no meshed tet behind it, or the budget
 // is exceeded.
+// `bad` holds the faces of the first round (the caller evaluated it).
 bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
-          const GrowSource& src, double qmin, size_t max_removed, double* worst) {
+          const GrowSource& src, double qmin, size_t max_removed, double* worst,
+          std::vector<std::array<Index, 3>> bad) {
   std::set<int> gone;
   std::vector<int> with;
-  for (;;) {
-    std::vector<std::array<Index, 3>> bad;
-    double q_all = 1e300;
-    for (const auto& [key, f] : cav) {
-      if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) continue;
-      const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
-                                      m.point(f[2]).data(), a.x.data()) > 0;
-      const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
-      if (!(q >= qmin)) bad.push_back(f);
-      else q_all = std::min(q_all, q);
+  for (bool first = true;; first = false) {
+    if (!first) {
+      // After a round every bad face is gone (its tet removed), so only the
+      // faces it added can be bad.
+      bad.clear();
+      for (auto& [key, e] : cav) {
+        if (!std::isnan(e.q)) continue;
+        const auto& f = e.f;
+        if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
+          e.q = kOff;
+          continue;
+        }
+        const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
+                                        m.point(f[2]).data(), a.x.data()) > 0;
+        e.q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
+        if (!(e.q >= qmin)) bad.push_back(f);
+      }
     }
     if (bad.empty()) {
+      double q_all = 1e300;
+      for (const auto& [key, e] : cav)
+        if (e.q != kOff) q_all = std::min(q_all, e.q);
       *worst = q_all;
       return q_all < 1e300;
     }
@@ -180,7 +202,7 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
         auto it = cav.find(key);
         if (it != cav.end()) {
           // Must be the reverse (the face between cavity and tet).
-          const auto& h = it->second;
+          const auto& h = it->second.f;
           const bool same = (h[0] == g[0] && h[1] == g[1] && h[2] == g[2]) ||
                             (h[0] == g[1] && h[1] == g[2] && h[2] == g[0]) ||
                             (h[0] == g[2] && h[1] == g[0] && h[2] == g[1]);
@@ -188,7 +210,7 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
           cav.erase(it);
         } else {
           if (src.other_front_face(g[0], g[1], g[2])) return false;
-          cav.emplace(key, g);
+          cav.emplace(key, CavityFace{g, kUnknown});
         }
       }
     }
@@ -200,42 +222,135 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
 GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
                          const std::vector<Vec3>& extra, const GrowSource& src,
                          double min_quality, size_t max_removed) {
-  GrownFill best;
-  if (comp.size() < 4) return best;
+  return grow_star_fill(m, comp, extra, src, std::vector<double>{min_quality}, max_removed).fill;
+}
+
+TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
+                          const std::vector<Vec3>& extra, const GrowSource& src,
+                          const std::vector<double>& tiers, size_t max_removed) {
+  TieredFill out;
+  const int nt = static_cast<int>(tiers.size());
+  if (comp.size() < 4 || nt == 0) return out;
   Cavity start;
-  for (const auto& f : comp) start.emplace(sorted3(f), f);
+  for (const auto& f : comp) start.emplace(sorted3(f), CavityFace{f, kUnknown});
   std::vector<Apex> cand = apex_candidates(m, comp);
   for (const Vec3& x : extra) cand.push_back({true, -1, x, 0});
+  std::vector<GrownFill> best(static_cast<size_t>(nt));
+  Cavity cav;
+  std::vector<std::array<Index, 3>> bad;
+  std::vector<double> qv;  // round one: the cone tet's quality per face, -1 not positive
+  std::vector<char> off;   // the face is through the apex
+  std::vector<char> fail(static_cast<size_t>(nt));
   for (const Apex& a : cand) {
-    Cavity cav = start;
-    std::vector<int> removed;
-    double worst = 0;
-    if (!grow(m, cav, removed, a, src, min_quality, max_removed, &worst)) continue;
-    if (best.ok && (removed.size() > best.removed.size() ||
-                    (removed.size() == best.removed.size() && worst <= best.min_quality)))
-      continue;
-    std::vector<std::array<Index, 3>> faces;
-    double lo[3] = {a.x[0], a.x[1], a.x[2]}, hi[3] = {a.x[0], a.x[1], a.x[2]};
-    for (const auto& [key, f] : cav) {
-      faces.push_back(f);
-      for (Index v : f)
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], m.point(v)[k]);
-          hi[k] = std::max(hi[k], m.point(v)[k]);
-        }
+    // The tiers are independent runs on the same component and apexes, so
+    // the cone over the component (round one) is evaluated once for all.
+    // Only tiers up to the first that has a fill matter (the answer is the
+    // first tier with one). In a tier, only an apex removing no more tets
+    // than its best so far can win (fewest removed, then the best worst
+    // tet), so the growth stops past that budget; when the budget is 0 the
+    // cone must be good and beat the best's worst tet, so the first face
+    // that is not settles it, and when that holds for every live tier round
+    // one stops. Round one runs on the component itself: most apexes fail
+    // there or need no growth, and then the cavity is not copied. The
+    // result is the one of growing every apex in full, tier after tier (the
+    // thin walls of the random sweep spent most of their time here).
+    int live = nt;
+    for (int t = 0; t < nt; ++t)
+      if (best[static_cast<size_t>(t)].ok) {
+        live = t + 1;
+        break;
+      }
+    auto budget = [&](int t) { return best[t].ok ? best[t].removed.size() : max_removed; };
+    std::fill(fail.begin(), fail.end(), 0);
+    int failed = 0;
+    bool all_zero = true;
+    for (int t = 0; t < live; ++t) all_zero = all_zero && budget(t) == 0;
+    qv.clear();
+    off.clear();
+    for (const auto& [key, e] : start) {
+      const auto& f = e.f;
+      if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
+        qv.push_back(0);
+        off.push_back(1);
+        continue;
+      }
+      const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
+                                      m.point(f[2]).data(), a.x.data()) > 0;
+      const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
+      qv.push_back(q);
+      off.push_back(0);
+      if (!all_zero) continue;
+      for (int t = 0; t < live; ++t) {
+        if (fail[t]) continue;
+        const GrownFill& b = best[static_cast<size_t>(t)];
+        if (!(q >= tiers[t]) || (b.ok && q <= b.min_quality)) fail[t] = 1, ++failed;
+      }
+      if (failed == live) break;
     }
-    std::vector<std::array<Index, 3>> others;
-    src.others_in_box(lo, hi, others);
-    if (!clear_of_others(m, faces, others, a)) continue;
-    best.ok = true;
-    best.new_point = a.is_new;
-    best.apex = a.v;
-    best.x = a.x;
-    best.removed = std::move(removed);
-    best.faces = std::move(faces);
-    best.min_quality = worst;
+    if (all_zero && failed == live) continue;
+    for (int t = 0; t < live; ++t) {
+      if (fail[t]) continue;
+      GrownFill& b = best[static_cast<size_t>(t)];
+      const size_t bud = budget(t);
+      std::vector<int> removed;
+      double worst = 1e300;
+      bool need_growth = false;
+      bad.clear();
+      size_t i = 0;
+      for (const auto& [key, e] : start) {
+        const size_t k = i++;
+        if (off[k]) continue;
+        if (!(qv[k] >= tiers[t])) need_growth = true, bad.push_back(e.f);
+        else worst = std::min(worst, qv[k]);
+      }
+      const Cavity* done = &start;
+      if (need_growth) {
+        if (bud == 0) continue;
+        cav = start;
+        i = 0;
+        for (auto& [key, e] : cav) {
+          const size_t k = i++;
+          e.q = off[k] ? kOff : qv[k];
+        }
+        if (!grow(m, cav, removed, a, src, tiers[t], bud, &worst, bad)) continue;
+        done = &cav;
+      } else if (!(worst < 1e300)) {
+        continue;  // no face off the apex
+      }
+      if (b.ok && (removed.size() > b.removed.size() ||
+                   (removed.size() == b.removed.size() && worst <= b.min_quality)))
+        continue;
+      std::vector<std::array<Index, 3>> faces;
+      double lo[3] = {a.x[0], a.x[1], a.x[2]}, hi[3] = {a.x[0], a.x[1], a.x[2]};
+      for (const auto& [key, e] : *done) {
+        const auto& f = e.f;
+        faces.push_back(f);
+        for (Index v : f)
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], m.point(v)[k]);
+            hi[k] = std::max(hi[k], m.point(v)[k]);
+          }
+      }
+      std::vector<std::array<Index, 3>> others;
+      src.others_in_box(lo, hi, others);
+      if (!clear_of_others(m, faces, others, a)) continue;
+      b.ok = true;
+      b.new_point = a.is_new;
+      b.apex = a.v;
+      b.x = a.x;
+      b.removed = std::move(removed);
+      b.faces = std::move(faces);
+      b.min_quality = worst;
+      break;  // the tiers after t no longer matter for this apex's successors
+    }
   }
-  return best;
+  for (int t = 0; t < nt; ++t)
+    if (best[static_cast<size_t>(t)].ok) {
+      out.fill = std::move(best[static_cast<size_t>(t)]);
+      out.tier = t;
+      return out;
+    }
+  return out;
 }
 
 }  // namespace mg::front3d

@@ -73,4 +73,15 @@ GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>&
                          const std::vector<Vec3>& extra, const GrowSource& src,
                          double min_quality, size_t max_removed);
 
+// The same for each quality floor of `tiers` in turn, on one component:
+// the fill of the first tier that has one (tier its index; -1 none), as
+// calling the above tier after tier, for about the cost of one call.
+struct TieredFill {
+  GrownFill fill;
+  int tier = -1;
+};
+TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
+                          const std::vector<Vec3>& extra, const GrowSource& src,
+                          const std::vector<double>& tiers, size_t max_removed);
+
 }  // namespace mg::front3d

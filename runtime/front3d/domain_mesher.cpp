@@ -157,8 +157,8 @@ void DomainMesher::kill_tet(int t) {
   }
 }
 
-int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_quality,
-                           size_t max_grow) {
+int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vector<double>& tiers,
+                           size_t max_grow, int* tier) {
   const std::vector<int> comp = component(face, max_faces);
   if (comp.empty()) return 0;
   const std::set<int> in(comp.begin(), comp.end());
@@ -199,8 +199,10 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_qua
         extra.push_back(x);
       }
   }
-  const GrownFill g = grow_star_fill(work_, faces, extra, src, min_quality, max_grow);
+  const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow);
+  const GrownFill& g = tf.fill;
   if (!g.ok) return 0;
+  *tier = tf.tier;
   for (int t : g.removed) {
     kill_tet(t);
     const auto& v = tets_[t];
@@ -436,16 +438,16 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     int fill = 0;
     // Good tets first; then worse ones, and a component and budget 4 times
     // larger, before tets are removed by rings (repair below).
-    const struct { double q; size_t faces, grow; } tiers[] = {
-        {0.25, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.1, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.02, opt_.max_cavity_faces, opt_.max_grow_tets},
-        {0.01, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets},
-        {1e-3, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
+    // Each group of tiers shares its component and budget, so one call
+    // tries its floors in turn (cavity_fill.h, TieredFill).
+    const struct { std::vector<double> q; size_t faces, grow; } tiers[] = {
+        {{0.25, 0.1, 0.02}, opt_.max_cavity_faces, opt_.max_grow_tets},
+        {{0.01, 1e-3}, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
     double tier_q = 0;
     for (const auto& t : tiers) {
-      fill = grow_fill(f, h_(where), t.faces, t.q, t.grow);
-      tier_q = t.q;
+      int k = 0;
+      fill = grow_fill(f, h_(where), t.faces, t.q, t.grow, &k);
+      tier_q = t.q[static_cast<size_t>(k)];
       if (fill != 0) break;
     }
     if (fill < 0) {
