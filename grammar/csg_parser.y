@@ -101,7 +101,9 @@ statement:
 | "curve2d" NAME "=" "(" arggroups ")" ";" { drv.curve2d($2, std::move($5), @2); }
 // identify periodic S1 S2; / identify closesurfaces S1 S2; (the kind is a
 // name: the driver checks it and says which kinds we read).
-| "identify" NAME NAME NAME flags ";" { drv.identify($2, $3, $4, $5, @2, @3, @4); }
+| "identify" NAME NAME NAME flags ";" { drv.identify($2, {$3, $4}, $5, @2, {@3, @4}); }
+// identify closeedges FACET S1 S2;
+| "identify" NAME NAME NAME NAME flags ";" { drv.identify($2, {$3, $4, $5}, $6, @2, {@3, @4, @5}); }
 ;
 
 // singular edge|face|point: names and at most one literal factor, in any

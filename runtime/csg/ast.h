@@ -31,6 +31,8 @@ struct Flags {
   // layers) and -levels=N (layers down to the finest size).
   std::optional<double> factor;
   std::optional<int> levels;
+  // Of a singular statement only: -tlo=N, the N-th tlo (1-based, file order).
+  std::optional<int> tlo;
 };
 
 // One node of a solid expression; children are indices into Ast::exprs.
@@ -104,13 +106,14 @@ struct SingularDecl {
   SourceLoc loc;  // of the keyword
 };
 
-// identify periodic S1 S2; / identify closesurfaces S1 S2;
+// identify periodic S1 S2; / identify closesurfaces S1 S2; / identify
+// closeedges F S1 S2; (F the facet: s1, s2 are F, S1 and S2 is s3 then).
 struct IdentifyDecl {
-  enum class Kind { Periodic, CloseSurfaces };
+  enum class Kind { Periodic, CloseSurfaces, CloseEdges };
   Kind kind = Kind::Periodic;
-  std::string s1, s2;
+  std::string s1, s2, s3;
   Flags flags;
-  SourceLoc loc, s1_loc, s2_loc;  // of the kind word and the two names
+  SourceLoc loc, s1_loc, s2_loc, s3_loc;  // of the kind word and the names
 };
 
 struct Ast {

@@ -35,6 +35,7 @@ const std::map<std::string, Signature>& signatures() {
       {"cylinder", {{3, 3, 1}, "(ax, ay, az; bx, by, bz; r)", "PPS"}},
       {"cone", {{3, 1, 3, 1}, "(ax, ay, az; ra; bx, by, bz; rb)", "PSPS"}},
       {"orthobrick", {{3, 3}, "(x1, y1, z1; x2, y2, z2)", "PP"}},
+      {"brick", {{3, 3, 3, 3}, "(p1; p2; p3; p4), 3 numbers each", "PPPP"}},
       {"ellipsoid", {{3, 3, 3, 3}, "(c; v1; v2; v3), 3 numbers each", "PVVV"}},
       {"ellipticcylinder", {{3, 3, 3}, "(a; v1; v2), 3 numbers each", "PVV"}},
       {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)", "PVSS"}},
@@ -58,8 +59,8 @@ class Builder {
                         std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
       }
       int node = expr(d.expr);
-      if (d.flags.factor || d.flags.levels)
-        fail(d.loc, "-factor and -levels are flags of a singular statement, not of solid '" + d.name + "'");
+      if (d.flags.factor || d.flags.levels || d.flags.tlo)
+        fail(d.loc, "-factor, -levels and -tlo are flags of a singular statement, not of solid '" + d.name + "'");
       if (d.flags.material)
         fail(d.loc, "-material is a flag of a tlo, not of solid '" + d.name + "'");
       // Like -bc, a surface keeps the name of the first solid that gives one.
@@ -82,8 +83,8 @@ class Builder {
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
       if (it == names_.end()) fail(t.loc, undefined(t.name));
-      if (t.flags.factor || t.flags.levels)
-        fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
+      if (t.flags.factor || t.flags.levels || t.flags.tlo)
+        fail(t.loc, "-factor, -levels and -tlo are flags of a singular statement, not of tlo '" + t.name + "'");
       if (t.flags.bcname)
         fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
                                      " = ...', not on the tlo");
@@ -180,7 +181,34 @@ class Builder {
     return true;
   }
 
+  // identify closeedges F S1 S2 (Netgen's CloseEdgesIdentification takes
+  // the facet first, then the two surfaces): any surfaces, each a solid of
+  // one; the edges F-S1 and F-S2 are matched in the surface stage.
+  void close_edges(const IdentifyDecl& d) {
+    const char* what = "identify closeedges";
+    Identification id;
+    id.kind = Identification::Kind::CloseEdges;
+    id.facet = single_surface(d.s1, d.s1_loc, what);
+    id.s1 = single_surface(d.s2, d.s2_loc, what);
+    id.s2 = single_surface(d.s3, d.s3_loc, what);
+    id.name1 = d.s2;
+    id.name2 = d.s3;
+    id.flags = d.flags;
+    id.loc = d.loc;
+    if (id.s1 == id.s2 || id.facet == id.s1 || id.facet == id.s2)
+      fail(d.loc, std::string(what) + ": '" + d.s1 + "', '" + d.s2 + "' and '" + d.s3 +
+                      "' must be three different surfaces");
+    for (const Identification& o : g_.identifications)
+      for (int s : {id.s1, id.s2})
+        if (s == o.s1 || s == o.s2)
+          fail(d.loc, std::string(what) + ": a surface of '" + d.s2 + "' or '" + d.s3 +
+                          "' is already identified (at " + std::to_string(o.loc.line) + ":" +
+                          std::to_string(o.loc.col) + "); each surface in one identification only");
+    g_.identifications.push_back(std::move(id));
+  }
+
   void identification(const IdentifyDecl& d) {
+    if (d.kind == IdentifyDecl::Kind::CloseEdges) return close_edges(d);
     const bool periodic = d.kind == IdentifyDecl::Kind::Periodic;
     const char* what = periodic ? "identify periodic" : "identify closesurfaces";
     Identification id;
@@ -268,6 +296,17 @@ class Builder {
       auto it = names_.find(n->name);
       if (it == names_.end()) fail(n->loc, undefined(n->name));
       s.surfaces.push_back(g_.surfaces_of(g_.solids[it->second].node));
+    }
+    // -tlo=N: only the parts of the entity on the boundary of the N-th tlo
+    // (for a face the same as the TLO SOLID form).
+    if (d.flags.tlo) {
+      if (*d.flags.tlo > static_cast<int>(g_.tlos.size()))
+        fail(d.loc, "singular " + d.kind + ": -tlo=" + std::to_string(*d.flags.tlo) + " names no tlo (the file has " +
+                        std::to_string(g_.tlos.size()) + ")");
+      if (s.domain && s.domain != *d.flags.tlo)
+        fail(d.loc, "singular face: the tlo is given twice, as '" + g_.tlos[size_t(s.domain) - 1].name +
+                        "' and as -tlo=" + std::to_string(*d.flags.tlo));
+      s.domain = *d.flags.tlo;
     }
     if (d.flags.factor) s.factor = *d.flags.factor;
     if (d.flags.levels) s.levels = *d.flags.levels;
@@ -405,6 +444,36 @@ class Builder {
     return node(ps.formula.root);
   }
 
+  // brick (p1; p2; p3; p4): the parallelepiped of corner p1 and its three
+  // neighbours, p1 + a u + b v + c w for a, b, c in [0, 1] (u = p2 - p1,
+  // v = p3 - p1, w = p4 - p1), as six planes. Either handedness of (u, v, w)
+  // gives it: each plane's normal is turned away from the opposite face.
+  // (Netgen's orthobrick, a brick of its corners, meshes nothing when they
+  // come in a left-handed order, measured on Netgen 6.2, whose parser does
+  // not read brick.) The points are already moved.
+  int brick(const Expr& e) {
+    const Vec3 p1(e.args[0][0], e.args[0][1], e.args[0][2]);
+    Vec3 d[3];
+    for (int k = 0; k < 3; ++k)
+      d[k] = Vec3(e.args[size_t(k) + 1][0], e.args[size_t(k) + 1][1], e.args[size_t(k) + 1][2]) - p1;
+    const double vol = d[0].dot(d[1].cross(d[2]));
+    const double scale = d[0].norm() * d[1].norm() * d[2].norm();
+    if (!(std::abs(vol) > 1e-12 * scale))
+      fail(e.loc, "brick: p1, p2, p3 and p4 lie in one plane (the brick has no volume)");
+    int node = -1;
+    for (int k = 0; k < 3; ++k) {
+      // The face spanned by the other two directions, through p1 and
+      // through p1 + d[k]; its normal points away from d[k] at p1.
+      Vec3 nrm = d[(k + 1) % 3].cross(d[(k + 2) % 3]);
+      if (nrm.dot(d[k]) > 0) nrm = -nrm;
+      for (int side = 0; side < 2; ++side) {
+        const int p = leaf(make_plane(side ? Vec3(p1 + d[k]) : p1, side ? Vec3(-nrm) : nrm));
+        node = node < 0 ? p : g_.add_node(Node::op(Node::Kind::And, node, p));
+      }
+    }
+    return node;
+  }
+
   int primitive(const Expr& e0) {
     if (e0.name == "polyhedron") return polyhedron(e0);
     // ellipticcone (a; vl, vs; h, r), as Netgen's manual writes it, is
@@ -508,6 +577,10 @@ class Builder {
         }
       }
       return node;
+    }
+    if (n == "brick") {
+      for (int k = 1; k <= 3; ++k) resolvable((v(k) - v(0)).norm(), "side");
+      return brick(e);
     }
     if (n == "ellipsoid" || n == "ellipticcylinder") {
       Mat3 V;

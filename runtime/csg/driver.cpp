@@ -39,8 +39,7 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (last_.kind == Parser::symbol_kind::S_IDENTIFY) {
     // The kind of an identification, checked here so that an unsupported
     // one is named before the rest of the statement is read.
-    if (w == "periodic" || w == "closesurfaces") return Parser::make_NAME(w, loc);
-    if (w == "closeedges") throw Parser::syntax_error(loc, "`identify closeedges` is not supported yet");
+    if (w == "periodic" || w == "closesurfaces" || w == "closeedges") return Parser::make_NAME(w, loc);
     const std::string c = closest_word(w, {"periodic", "closesurfaces", "closeedges"});
     throw Parser::syntax_error(loc, "unknown identification `" + w + "`" +
                                         (c.empty() ? "" : "; did you mean `" + c + "`?"));
@@ -49,6 +48,8 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (!k) return Parser::make_NAME(w, loc);
   // Netgen reserves its words, so a file of its language never uses one
   // as a name: an unsupported word is that construct, named at once.
+  if (!k->supported && k->no_meaning)
+    throw Parser::syntax_error(loc, "`" + w + "` is not supported: " + k->no_meaning);
   if (!k->supported) throw Parser::syntax_error(loc, "`" + w + "` is not supported yet");
   if (k->role == Word::Role::Solid) return Parser::make_PRIMITIVE(w, loc);
   return Parser::make_NAME(w, loc);  // not reached: every other word is handled above
@@ -98,9 +99,9 @@ void Driver::singular(const std::string& kind, std::vector<SingularItem> items, 
                       const class location& loc, const class location& kind_loc) {
   const int want = kind == "edge" ? 2 : kind == "point" ? 3 : kind == "face" ? 1 : 0;
   if (!want) fail(kind_loc, "singular needs edge, face or point, found `" + kind + "`");
-  const char* form = kind == "edge"    ? "singular edge [factor] SOLID1 SOLID2 [-factor=Q] [-levels=N] [-maxh=H];"
-                     : kind == "point" ? "singular point [factor] SOLID1 SOLID2 SOLID3 [-factor=Q] [-levels=N] [-maxh=H];"
-                                       : "singular face [factor] [TLO] SOLID [factor] [-factor=Q] [-levels=N] [-maxh=H];";
+  const char* form = kind == "edge"    ? "singular edge [factor] SOLID1 SOLID2 [-factor=Q] [-levels=N] [-maxh=H] [-tlo=N];"
+                     : kind == "point" ? "singular point [factor] SOLID1 SOLID2 SOLID3 [-factor=Q] [-levels=N] [-maxh=H] [-tlo=N];"
+                                       : "singular face [factor] [TLO] SOLID [factor] [-factor=Q] [-levels=N] [-maxh=H] [-tlo=N];";
   int names = 0, numbers = 0;
   for (const SingularItem& it : items) {
     if (it.name.empty()) {
@@ -117,7 +118,7 @@ void Driver::singular(const std::string& kind, std::vector<SingularItem> items, 
   if ((names != want && !(kind == "face" && names == 2)) || numbers > 1 || between)
     fail(loc, std::string("singular ") + kind + ": wrong form; expected " + form);
   if (flags.bc || flags.bcname || flags.material || flags.col || flags.transparent)
-    fail(loc, "singular: only -factor, -levels and -maxh apply here");
+    fail(loc, "singular: only -factor, -levels, -maxh and -tlo apply here");
   if (flags.factor && !(*flags.factor > 0 && *flags.factor < 1))
     fail(loc, "singular: the factor must lie between 0 and 1 (the size ratio of neighbouring layers)");
   SingularDecl d;
@@ -294,6 +295,11 @@ void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<dou
     const double n = (*value)[0];
     if (n != std::floor(n) || n < 1 || n > 30) fail(loc, "-levels needs an integer from 1 to 30");
     f.levels = static_cast<int>(n);
+  } else if (flag == "-tlo") {
+    need_value("-tlo=N");
+    const double n = (*value)[0];
+    if (n != std::floor(n) || n < 1 || n > 1e9) fail(loc, "-tlo needs a tlo number (1 for the first tlo)");
+    f.tlo = static_cast<int>(n);
   } else if (flag == "-bcname" || flag == "-material") {
     fail(loc, "flag '" + flag + "' needs a name: " + flag + "=NAME");
   } else if (flag == "-transparent") {
@@ -360,18 +366,27 @@ void Driver::apply_flag_vector(Flags& f, const std::string& flag, const std::vec
   f.col = std::array<double, 3>{v[0], v[1], v[2]};
 }
 
-void Driver::identify(const std::string& kind, const std::string& s1, const std::string& s2, const Flags& flags,
-                      const class location& kind_loc, const class location& s1_loc,
-                      const class location& s2_loc) {
+void Driver::identify(const std::string& kind, const std::vector<std::string>& names, const Flags& flags,
+                      const class location& kind_loc, const std::vector<class location>& name_locs) {
   IdentifyDecl d;
-  d.kind = kind == "periodic" ? IdentifyDecl::Kind::Periodic : IdentifyDecl::Kind::CloseSurfaces;
-  d.s1 = s1;
-  d.s2 = s2;
+  d.kind = kind == "periodic"        ? IdentifyDecl::Kind::Periodic
+           : kind == "closesurfaces" ? IdentifyDecl::Kind::CloseSurfaces
+                                     : IdentifyDecl::Kind::CloseEdges;
+  const size_t want = d.kind == IdentifyDecl::Kind::CloseEdges ? 3 : 2;
+  if (names.size() != want)
+    fail(kind_loc, want == 3 ? "identify closeedges needs three solids: identify closeedges FACET S1 S2;"
+                             : "identify " + kind + " needs two solids: identify " + kind + " S1 S2;");
+  d.s1 = names[0];
+  d.s2 = names[1];
   d.flags = flags;
   d.loc = loc_of(kind_loc.begin);
-  d.s1_loc = loc_of(s1_loc.begin);
-  d.s2_loc = loc_of(s2_loc.begin);
-  if (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col || flags.transparent)
+  d.s1_loc = loc_of(name_locs[0].begin);
+  d.s2_loc = loc_of(name_locs[1].begin);
+  if (want == 3) {
+    d.s3 = names[2];
+    d.s3_loc = loc_of(name_locs[2].begin);
+  }
+  if (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col || flags.transparent || flags.tlo)
     fail(kind_loc, "identify " + kind + " takes no flags");
   ast.identifications.push_back(std::move(d));
 }

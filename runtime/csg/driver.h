@@ -27,9 +27,9 @@ class Driver {
   void point(std::vector<std::vector<double>> args, const class location& loc);
   void singular(const std::string& kind, std::vector<SingularItem> items, Flags flags,
                 const class location& loc, const class location& kind_loc);
-  // identify KIND S1 S2 [flags];
-  void identify(const std::string& kind, const std::string& s1, const std::string& s2, const Flags& flags,
-                const class location& kind_loc, const class location& s1_loc, const class location& s2_loc);
+  // identify KIND S1 S2 [flags]; or identify closeedges F S1 S2 [flags];
+  void identify(const std::string& kind, const std::vector<std::string>& names, const Flags& flags,
+                const class location& kind_loc, const std::vector<class location>& name_locs);
   int binary(Expr::Kind kind, int a, int b, const class location& loc);
   int ref(const std::string& name, const class location& loc);
   int primitive(const std::string& name, std::vector<std::vector<double>> args,

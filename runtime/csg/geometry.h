@@ -63,7 +63,7 @@ struct SingularEntity {
   enum class Kind { Edge, Face, Point };
   Kind kind = Kind::Edge;
   std::vector<std::vector<int>> surfaces;  // per solid named: its surfaces
-  int domain = 0;                          // face form with a tlo: its domain number
+  int domain = 0;                          // -tlo=N or the face form's TLO: its domain number, else 0
   double factor = 0.5;                     // size ratio of neighbouring layers
   int levels = 3;                          // layers: the finest h is factor^levels h
   std::optional<double> maxh;              // the finest h, if given
@@ -73,11 +73,15 @@ struct SingularEntity {
 // identify periodic S1 S2 (Netgen's manual: the surface meshes of the two
 // faces match node for node): s1 and s2 are parallel planes, and x on s1
 // is x + shift on s2. identify closesurfaces S1 S2: two surfaces close to
-// each other, whose gap gets elements across it (size3d).
+// each other, whose gap gets elements across it (size3d). identify
+// closeedges F S1 S2: the edges of F with S1 and of F with S2 are close;
+// the strip of F between them gets matching points and one layer of
+// elements across (surface/close_edges.h); facet is F's surface then.
 struct Identification {
-  enum class Kind : std::uint8_t { Periodic, CloseSurfaces };
+  enum class Kind : std::uint8_t { Periodic, CloseSurfaces, CloseEdges };
   Kind kind = Kind::Periodic;
   int s1 = -1, s2 = -1;  // surface indices
+  int facet = -1;        // CloseEdges: the surface of the strip
   Vec3 shift = Vec3::Zero();  // Periodic: the translation from s1 to s2
   std::string name1, name2;   // the solids' names, for messages
   Flags flags;

@@ -44,10 +44,12 @@ const Word kWords[] = {
     {"rotate", R::Solid, true},
     {"multitranslate", R::Solid, true},
     {"multirotate", R::Solid, true},
-    {"brick", R::Solid, false},
+    {"brick", R::Solid, true},
     {"extrusion", R::Solid, false},
-    {"tube", R::Solid, false},
-    {"gencyl", R::Solid, false},
+    // Netgen 6.2's scanner knows these, its parser stops at them with
+    // "unknown primary tube" (measured): no meaning to follow.
+    {"tube", R::Solid, false, "Netgen 6.2 reserves it but gives it no meaning (its parser refuses it too)"},
+    {"gencyl", R::Solid, false, "Netgen 6.2 reserves it but gives it no meaning (its parser refuses it too)"},
 };
 
 }  // namespace

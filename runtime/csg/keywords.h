@@ -17,6 +17,9 @@ struct Word {
   const char* name;
   Role role;
   bool supported;  // false: Netgen has it, we say "not supported yet"
+  // Of an unsupported word that Netgen 6.2 reserves but gives no meaning
+  // (its parser refuses it too): why we do not read it, for the message.
+  const char* no_meaning = nullptr;
 };
 
 // The entry of w, or nullptr if w is no word of the language (a name).

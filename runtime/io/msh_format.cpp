@@ -145,7 +145,12 @@ void write_periodic(const Mesh& m, TextOut& o) {
     face_of.emplace(k, t.face);
   }
   std::map<int, std::unordered_map<Index, Index>> image;  // number -> (a -> b)
-  for (const Mesh::Identification& id : m.identifications) image[id.number][id.a] = id.b;
+  // Periodic ones only (type 2): close edges (4) pair points, not faces.
+  for (const Mesh::Identification& id : m.identifications) {
+    const size_t k = static_cast<size_t>(id.number - 1);
+    if (k < m.identification_types.size() && m.identification_types[k] != 2) continue;
+    image[id.number][id.a] = id.b;
+  }
   for (const auto& [number, map] : image) {
     std::set<std::pair<int, int>> seen;
     for (const Triangle& t : m.triangles()) {
@@ -163,6 +168,7 @@ void write_periodic(const Mesh& m, TextOut& o) {
         links.push_back({f->second, t.face, number});
     }
   }
+  if (links.empty()) return;
   o << "$Periodic\n" << static_cast<long long>(links.size()) << '\n';
   for (const Link& l : links) {
     o << "2 " << l.slave + 1 << ' ' << l.master + 1 << '\n';

@@ -24,6 +24,10 @@ bool on_any(const csg::Geometry& g, const std::vector<int>& surfaces, const Vec3
 
 bool contains(const std::vector<int>& v, int s) { return std::find(v.begin(), v.end(), s) != v.end(); }
 
+// Whether edge ed bounds domain d (-tlo=d of a singular edge or point; 0:
+// any edge). A point counts where one of its edges bounds d.
+bool bounds(const edges::Edge& ed, int d) { return d == 0 || contains(ed.domains(), d); }
+
 }  // namespace
 
 void SizeField3d::add_singular_sources(const csg::Geometry& g, const edges::EdgeSet& es, const Vec3& lo,
@@ -43,7 +47,7 @@ void SizeField3d::add_singular_sources(const csg::Geometry& g, const edges::Edge
         const int a = ed.surfaces[0], b = ed.surfaces[1];
         const bool match = (contains(e.surfaces[0], a) && contains(e.surfaces[1], b)) ||
                            (contains(e.surfaces[0], b) && contains(e.surfaces[1], a));
-        if (!match || ed.curve.empty()) continue;
+        if (!match || ed.curve.empty() || !bounds(ed, e.domain)) continue;
         t.add(ed.curve[0], floor_h);
         for (size_t i = 1; i < ed.curve.size(); ++i) {
           const Vec3 d = ed.curve[i] - ed.curve[i - 1];
@@ -53,7 +57,8 @@ void SizeField3d::add_singular_sources(const csg::Geometry& g, const edges::Edge
       }
     } else if (e.kind == K::Point) {
       std::vector<Vec3> found;
-      for (const edges::Edge& ed : es.edges)
+      for (const edges::Edge& ed : es.edges) {
+        if (ed.curve.empty() || !bounds(ed, e.domain)) continue;
         for (const Vec3& p : {ed.curve.front(), ed.curve.back()}) {
           bool on_all = true;
           for (const std::vector<int>& s : e.surfaces) on_all = on_all && on_any(g, s, p, tol);
@@ -61,6 +66,7 @@ void SizeField3d::add_singular_sources(const csg::Geometry& g, const edges::Edge
           for (const Vec3& f : found) seen = seen || (f - p).norm() <= tol;
           if (on_all && !seen) found.push_back(p);
         }
+      }
       for (const Vec3& p : found) t.add(p, floor_h);
     } else {
       // Grid nodes near a surface of the solid, projected onto it, where it

@@ -12,6 +12,7 @@
 #include "surface/edge_sizes.h"
 #include "surface/face_mesher.h"
 #include "surface/user_points.h"
+#include "surface/close_edges.h"
 #include "surface/periodic.h"
 
 namespace mg::surface {
@@ -122,6 +123,12 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     res.error = match_periodic_edges(g, es, &edge_partners);
     if (!res.error.empty()) return res;
   }
+  // identify closeedges: the edges F-S2 take their partners' points.
+  std::vector<CloseEdgePair> close_pairs;
+  if (!g.identifications.empty()) {
+    res.error = match_close_edges(g, es, &close_pairs);
+    if (!res.error.empty()) return res;
+  }
   FaceSet fs = find_faces(g, es);
   if (!fs.problems.empty()) {
     res.error = fs.problems.front();
@@ -166,6 +173,13 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   Mesh& m = res.mesh;
   name_mesh(g, fs, m);  // before the work: a clash of names is an input error
   std::vector<std::vector<std::array<int, 3>>> tris(fs.faces.size());
+  // The strips of identify closeedges: one layer of triangles, no front.
+  std::vector<char> strip(fs.faces.size(), 0);
+  std::vector<std::array<int, 3>> close_idents;  // (source point, image point, number)
+  if (!close_pairs.empty()) {
+    res.error = mesh_close_edge_strips(g, es, fs, close_pairs, tris, strip, &close_idents);
+    if (!res.error.empty()) return res;
+  }
   long long total = 0;
   for (size_t fi = 0; fi < fs.faces.size(); ++fi) {
     const FaceInfo& f = fs.faces[fi];
@@ -177,6 +191,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     m.add_face_descriptor(d);
     res.face_surface.push_back(f.surface);
     if (image_face[fi] >= 0) continue;  // the image of a face on S1, made below
+    if (strip[fi]) continue;            // a close-edge strip, made above
     const SizeAt h = [&](const Vec3& x) { return field.h_on_face(x, f.surface, f.domain_in, f.domain_out); };
     fo.progress_offset = total;
     FaceMeshResult fr = mesh_face(g.surface(f.surface), f, static_cast<int>(fi), h, fs.points, fs.kind, fo);
@@ -239,10 +254,13 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
           m.identifications.push_back({renum[v], renum[image_of[fp.id][v]], fp.id + 1});
         }
   }
-  if (!face_partners.empty()) {
+  if (res.error.empty())
+    for (const auto& c : close_idents) m.identifications.push_back({renum[c[0]], renum[c[1]], c[2]});
+  if (!face_partners.empty() || !close_idents.empty()) {
     for (const csg::Identification& id : g.identifications) {
-      // Netgen's identification types: 2 periodic, 3 close surfaces.
-      m.identification_types.push_back(id.kind == csg::Identification::Kind::Periodic ? 2 : 3);
+      // Netgen's identification types: 2 periodic, 3 close surfaces, 4 close edges.
+      using K = csg::Identification::Kind;
+      m.identification_types.push_back(id.kind == K::Periodic ? 2 : id.kind == K::CloseSurfaces ? 3 : 4);
       const Vec3 t = id.shift;
       m.identification_maps.push_back({1, 0, 0, t.x(), 0, 1, 0, t.y(), 0, 0, 1, t.z(), 0, 0, 0, 1});
     }

@@ -215,6 +215,124 @@ TEST(Language, SingularEdgeRefinesTowardsIt) {
   EXPECT_GT(sing.num_tets(), 2 * pm.num_tets());
 }
 
+// singular edge -tlo=2: the edge y = 0, z = 1 runs along both cubes; only
+// its half on the second (x in (1, 2)) gets the fine points (about 1 /
+// (h / 8) of them), the first half fewer than half as many (it is graded
+// from x = 1 only, where the fine half ends). With -tlo=1 the halves
+// swap; without -tlo both are fine.
+TEST(Language, SingularEdgeOfOneTlo) {
+  auto count = [](const std::string& text, const std::string& name, int* first, int* second) {
+    const fs::path geo = tmp(name + ".geo"), vol = tmp(name + ".vol");
+    std::ofstream(geo) << text;
+    const Result r = mesher(geo.string() + " -h 0.4 -q -o " + vol.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const mg::Mesh m = mg::io::read_mesh(vol.string());
+    *first = *second = 0;
+    for (const mg::Vec3& p : m.points())
+      if (p[1] == 0 && p[2] == 1 && p[0] > 0 && p[0] < 2 && p[0] != 1) ++(p[0] < 1 ? *first : *second);
+  };
+  const std::string text = slurp(kLang + "singular_tlo.geo");
+  const Meshed m = mesh("singular_tlo", "0.4");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 2.0, 1e-9);
+  int a = 0, b = 0;
+  count(text, "singular_tlo2", &a, &b);
+  EXPECT_GE(b, 12);
+  EXPECT_LT(2 * a, b) << a << " " << b;
+  // (The statement's flag, not the comment's.)
+  const size_t flag = text.find("-tlo=2", text.find("\nsingular edge"));
+  ASSERT_NE(flag, std::string::npos);
+  std::string one = text;
+  one.replace(flag, 6, "-tlo=1");
+  int a1 = 0, b1 = 0;
+  count(one, "singular_tlo1", &a1, &b1);
+  EXPECT_GE(a1, 12);
+  EXPECT_LT(2 * b1, a1) << a1 << " " << b1;
+  std::string both = text;
+  both.replace(flag, 6, "");
+  int a2 = 0, b2 = 0;
+  count(both, "singular_tlo0", &a2, &b2);
+  EXPECT_GE(a2, 12);
+  EXPECT_GE(b2, 12);
+}
+
+// identify closeedges top left slant: the wedge's top strip lies between
+// the edge x = 0 and the slanted edge x = 0.1 + 0.1 y (z = 1). Every point
+// of the first edge is paired (.vol identifications, Netgen's type 4) with
+// a point of the second, its nearest one there (the difference is normal to
+// the slanted edge), no point lies inside the strip, and each strip
+// triangle has corners on both edges: one layer across. Without the
+// statement the slanted edge is subdivided on its own: its points are not
+// those images. Plane faces: the volume is exact.
+TEST(Language, CloseEdgesStripOfOneLayer) {
+  const Meshed m = mesh("closeedges", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 1.4, 1e-9);
+  const double dn = std::hypot(0.1, 1.0);
+  const double d[3] = {0.1 / dn, 1 / dn, 0};
+  auto on_left = [](const mg::Vec3& p) { return std::abs(p[0]) < 1e-9 && std::abs(p[2] - 1) < 1e-9; };
+  auto on_slant = [](const mg::Vec3& p) {
+    return std::abs(p[2] - 1) < 1e-9 && std::abs(p[0] - 0.1 - 0.1 * p[1]) < 1e-9;
+  };
+  // Whether b is the nearest point of the slanted edge to a.
+  auto image = [&](const mg::Vec3& a, const mg::Vec3& b) {
+    return on_slant(b) && std::abs((b[0] - a[0]) * d[0] + (b[1] - a[1]) * d[1]) < 1e-9;
+  };
+  const mg::Mesh w = mg::io::read_mesh(tmp("closeedges.vol").string());
+  ASSERT_EQ(w.identification_types, std::vector<int>{4});
+  long left = 0, inside = 0;
+  for (const mg::Vec3& p : w.points()) {
+    left += on_left(p);
+    inside += std::abs(p[2] - 1) < 1e-9 && !on_left(p) && !on_slant(p);
+  }
+  EXPECT_GE(left, 8);
+  EXPECT_EQ(static_cast<long>(w.identifications.size()), left);
+  EXPECT_EQ(inside, 0);
+  for (const mg::Mesh::Identification& id : w.identifications) {
+    const mg::Vec3 &a = w.point(id.a), &b = w.point(id.b);
+    EXPECT_TRUE(on_left(a));
+    EXPECT_TRUE(on_slant(b));
+    if (a[1] > 1e-9 && a[1] < 2 - 1e-9) {
+      EXPECT_TRUE(image(a, b)) << a[1] << " " << b[1];
+    }
+  }
+  long strip = 0;
+  for (const mg::Triangle& t : w.triangles()) {
+    int l = 0, r = 0;
+    for (mg::Index v : t.v) {
+      l += on_left(w.point(v));
+      r += on_slant(w.point(v));
+    }
+    if (l + r < 3) continue;
+    ++strip;
+    EXPECT_TRUE(l >= 1 && r >= 1) << "a strip triangle on one edge only";
+  }
+  EXPECT_GE(strip, 2 * (left - 1));
+
+  const fs::path plain = tmp("closeedges_plain.geo");
+  std::string text = slurp(kLang + "closeedges.geo");
+  const size_t at = text.find("\nidentify closeedges");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 1, "\n# ");
+  std::ofstream(plain) << text;
+  const Result r = mesher(plain.string() + " -h 0.3 -q -o " + tmp("closeedges_plain.vol").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh pm = mg::io::read_mesh(tmp("closeedges_plain.vol").string());
+  EXPECT_TRUE(pm.identifications.empty());
+  long slant = 0, matched = 0;
+  for (const mg::Vec3& b : pm.points()) {
+    if (!on_slant(b) || b[1] < 1e-9 || b[1] > 2 - 1e-9) continue;
+    ++slant;
+    for (const mg::Vec3& a : pm.points())
+      if (on_left(a) && image(a, b)) {
+        ++matched;
+        break;
+      }
+  }
+  EXPECT_GT(slant, 0);
+  EXPECT_LT(matched, slant);
+}
+
 // polyhedron: the L-shaped prism (not convex) and the manual's
 // tetrahedron; plane faces only, so the volume is exact.
 TEST(Language, PolyhedronLPrismAndTetrahedron) {
@@ -222,6 +340,30 @@ TEST(Language, PolyhedronLPrismAndTetrahedron) {
   ASSERT_EQ(m.status, 0) << m.err;
   EXPECT_GT(m.tets, 100);
   EXPECT_NEAR(m.volume, 3.0 + 1.0 / 6, 1e-9);
+}
+
+// brick: a sheared parallelepiped, a cube given in a left-handed corner
+// order and a turned brick; plane faces only, so the volume is exact. Each
+// tlo's volume on its own (a left-handed order that flipped the planes
+// would leave its brick empty, an error).
+TEST(Language, BrickParallelepipeds) {
+  const Meshed m = mesh("brick", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_NEAR(m.volume, 3.75, 1e-9);
+  const mg::Mesh b = mg::io::read_mesh(tmp("brick.vol").string());
+  std::map<int, double> per_domain;
+  for (mg::Index t = 0; t < b.num_tets(); ++t) {
+    const auto& v = b.tet(t).v;
+    const mg::Vec3 &a = b.point(v[0]), &p = b.point(v[1]), &q = b.point(v[2]), &r = b.point(v[3]);
+    const mg::Vec3 u{p[0] - a[0], p[1] - a[1], p[2] - a[2]}, w{q[0] - a[0], q[1] - a[1], q[2] - a[2]},
+        z{r[0] - a[0], r[1] - a[1], r[2] - a[2]};
+    per_domain[b.tet(t).domain] += (u[0] * (w[1] * z[2] - w[2] * z[1]) - u[1] * (w[0] * z[2] - w[2] * z[0]) +
+                                    u[2] * (w[0] * z[1] - w[1] * z[0])) / 6;
+  }
+  ASSERT_EQ(per_domain.size(), 3u);
+  EXPECT_NEAR(per_domain[1], 2.0, 1e-9);
+  EXPECT_NEAR(per_domain[2], 1.0, 1e-9);
+  EXPECT_NEAR(per_domain[3], 0.75, 1e-9);
 }
 
 // The volume of a revolution: 2 pi times the moment of the curve's region

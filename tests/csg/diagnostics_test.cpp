@@ -59,13 +59,15 @@ TEST(CsgDiagnostics, EveryUnsupportedWordIsNamed) {
   int n = 0;
   for (auto role : {Word::Role::Statement, Word::Role::Solid}) {
     for (const std::string& w : words_of(role)) {
-      if (find_word(w)->supported) continue;
+      const Word* k = find_word(w);
+      if (k->supported) continue;
       SCOPED_TRACE(w);
+      // Words Netgen 6.2 reserves without a meaning (tube, gencyl) say so.
+      const std::string why = k->no_meaning ? std::string(": ") + k->no_meaning : std::string(" yet");
       // As a statement and inside a solid's expression.
-      EXPECT_EQ(error_of("algebraic3d\n" + w + " x;\n"),
-                "t.geo:2:1: error: `" + w + "` is not supported yet");
+      EXPECT_EQ(error_of("algebraic3d\n" + w + " x;\n"), "t.geo:2:1: error: `" + w + "` is not supported" + why);
       EXPECT_EQ(error_of("algebraic3d\nsolid a = sphere(0,0,0;1) and " + w + " (0, 0, 0);\n"),
-                "t.geo:2:31: error: `" + w + "` is not supported yet");
+                "t.geo:2:31: error: `" + w + "` is not supported" + why);
       ++n;
     }
   }

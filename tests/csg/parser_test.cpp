@@ -663,3 +663,57 @@ TEST(CsgParser, RevolutionErrors) {
   EXPECT_EQ(error_of(kHead + closed + "solid a = revolution (0, 0, 0; 0, 0, 1; 0, 0, 2; c);\ntlo a;\n"),
             "t.geo:3:41: error: syntax error, unexpected number, expecting name");
 }
+
+TEST(CsgParser, BrickOfEitherHandedness) {
+  // The sheared brick p1 + a (2, 0, 0) + b (0.5, 1, 0) + c (0.3, 0.2, 1):
+  // six planes; a point is inside exactly when its (a, b, c) lie in [0, 1].
+  for (const char* corners : {"0, 0, 0; 2, 0, 0; 0.5, 1, 0; 0.3, 0.2, 1",   // right-handed
+                              "0, 0, 0; 0.5, 1, 0; 2, 0, 0; 0.3, 0.2, 1"}) {  // the same, left-handed
+    SCOPED_TRACE(corners);
+    Geometry g = parse_string(kHead + "solid b = brick (" + corners + ");\ntlo b;\n", "t.geo");
+    EXPECT_EQ(g.num_surfaces(), 6);
+    auto at = [](double a, double b, double c) -> Vec3 {
+      return Vec3(0, 0, 0) + a * Vec3(2, 0, 0) + b * Vec3(0.5, 1, 0) + c * Vec3(0.3, 0.2, 1);
+    };
+    EXPECT_EQ(g.inside(g.tlos[0].node, at(0.5, 0.5, 0.5)), Tri::Yes);
+    EXPECT_EQ(g.inside(g.tlos[0].node, at(0.99, 0.01, 0.99)), Tri::Yes);
+    EXPECT_EQ(g.inside(g.tlos[0].node, at(1.01, 0.5, 0.5)), Tri::No);
+    EXPECT_EQ(g.inside(g.tlos[0].node, at(0.5, -0.01, 0.5)), Tri::No);
+    EXPECT_EQ(g.inside(g.tlos[0].node, at(0.5, 0.5, 1.01)), Tri::No);
+    // Inside the box of the corners, not in the brick (b = -0.08 there).
+    EXPECT_EQ(g.inside(g.tlos[0].node, Vec3(2.7, 0.1, 0.9)), Tri::No);
+  }
+}
+
+TEST(CsgParser, SingularTloAndCloseEdges) {
+  Geometry g = parse_string(kHead +
+                                "solid a = orthobrick (0, 0, 0; 1, 1, 1);\n"
+                                "solid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
+                                "solid top = plane (0, 0, 1; 0, 0, 1);\n"
+                                "solid front = plane (0, 0, 0; 0, -1, 0);\n"
+                                "solid left = plane (0, 0, 0; -1, 0, 0);\n"
+                                "tlo a;\ntlo b;\n"
+                                "singular edge top front -tlo=2;\n"
+                                "singular point top front left -tlo=1 -maxh=0.1;\n"
+                                "singular face a top -tlo=1;\n"
+                                "identify closeedges top front left;\n",
+                            "t.geo");
+  ASSERT_EQ(g.singulars.size(), 3u);
+  EXPECT_EQ(g.singulars[0].domain, 2);
+  EXPECT_EQ(g.singulars[1].domain, 1);
+  EXPECT_EQ(g.singulars[2].domain, 1);
+  ASSERT_EQ(g.identifications.size(), 1u);
+  const Identification& id = g.identifications[0];
+  EXPECT_EQ(id.kind, Identification::Kind::CloseEdges);
+  EXPECT_EQ(id.name1, "front");
+  EXPECT_EQ(id.name2, "left");
+  EXPECT_NE(id.facet, id.s1);
+  EXPECT_NE(id.s1, id.s2);
+  EXPECT_EQ(error_of(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1);\ntlo a;\nsingular face a a -tlo=2;\n"),
+            "t.geo:4:1: error: singular face: -tlo=2 names no tlo (the file has 1)");
+  EXPECT_EQ(error_of(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1);\nsolid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
+                             "tlo a;\ntlo b;\nsingular face a a -tlo=2;\n"),
+            "t.geo:6:1: error: singular face: the tlo is given twice, as 'a' and as -tlo=2");
+  EXPECT_EQ(error_of(kHead + "solid a = orthobrick (0, 0, 0; 1, 1, 1) -tlo=1;\ntlo a;\n"),
+            "t.geo:2:7: error: -factor, -levels and -tlo are flags of a singular statement, not of solid 'a'");
+}
