@@ -7,14 +7,21 @@
     geo.add(cube - hole, maxh=0.2)
     mesh = geo.generate(maxh=0.25)
 
-A Solid is an immutable tree: primitives (sphere, orthobrick, plane,
-cylinder, cone, torus, ellipsoid, ellipticcylinder), combined by ``&``
+A Solid is an immutable tree: primitives (sphere, orthobrick, brick, plane,
+cylinder, cone, ellipticcone, torus, ellipsoid, ellipticcylinder,
+polyhedron, revolution of a Curve2d), copies moved by translate, rotate,
+multitranslate and multirotate, combined by ``&``
 (and), ``|`` (or), ``-`` (a and not b) and ``~`` (not). ``solid.maxh(h)``,
 ``.bc(n)``, ``.col(r, g, b)``, ``.transparent()`` and ``.flags(name=value)``
 (any ``-name=value`` flag of the language, for flags this module does not
 know yet) return a *named* copy: it becomes a ``solid NAME = ... flags;``
 declaration, as in a file. A subtree used more than once is declared once
-and referred to by name.
+and referred to by name. The statements about solids are methods of
+CSGeometry: point, singular_edge, singular_face, singular_point,
+identify_periodic, identify_closesurfaces, identify_closeedges,
+boundingbox. (The language's
+``define constant`` has no builder: Python's own variables and arithmetic
+are the constants here.)
 
 The builder writes algebraic3d text (``to_geo()``) and the program's own
 parser reads it, so a tree means exactly what the same text in a file
@@ -25,11 +32,16 @@ from the same checks, located in that text.
 import math
 import re
 
-__all__ = ["Solid", "CSGeometry", "sphere", "orthobrick", "plane", "cylinder", "cone", "torus",
-           "ellipsoid", "ellipticcylinder"]
+__all__ = ["Solid", "CSGeometry", "Curve2d", "sphere", "orthobrick", "brick", "plane", "cylinder", "cone",
+           "ellipticcone", "torus", "ellipsoid", "ellipticcylinder", "polyhedron", "revolution",
+           "translate", "rotate", "multitranslate", "multirotate"]
 
 _KEYWORDS = {"algebraic3d", "solid", "tlo", "and", "or", "not", "plane", "plain", "sphere",
-             "cylinder", "cone", "orthobrick", "ellipsoid", "ellipticcylinder", "torus"}
+             "cylinder", "cone", "orthobrick", "ellipsoid", "ellipticcylinder", "torus",
+             "ellipticcone", "polyhedron", "revolution", "translate", "rotate", "multitranslate",
+             "multirotate", "brick", "define", "constant", "boundingbox", "point", "singular",
+             "curve2d", "curve3d", "identify", "boundarycondition", "boundaryconditionname",
+             "extrusion", "tube", "gencyl"}
 _NAME = re.compile(r"[A-Za-z][A-Za-z_0-9]*\Z")
 
 
@@ -50,14 +62,15 @@ def _vector(v, what):
 class Solid:
     """A node of a solid tree (use the primitive functions and operators)."""
 
-    __slots__ = ("_op", "_args", "_children", "_name", "_flags")
+    __slots__ = ("_op", "_args", "_children", "_name", "_flags", "_curve")
 
-    def __init__(self, op, args=None, children=(), name=None, flags=()):
-        self._op = op                  # primitive keyword, "and", "or", "not", "named"
-        self._args = args              # primitive: its argument text
+    def __init__(self, op, args=None, children=(), name=None, flags=(), curve=None):
+        self._op = op                  # primitive or move keyword, "and", "or", "not", "named"
+        self._args = args              # primitive, move: its argument text (a move's before its solid)
         self._children = tuple(children)
         self._name = name
         self._flags = tuple(flags)     # (("-maxh", "0.5"), ...)
+        self._curve = curve            # revolution: its Curve2d
 
     # -- operators
     def __and__(self, other):
@@ -177,11 +190,159 @@ def ellipticcylinder(a, v1, v2):
     return _prim("ellipticcylinder", _vector(a, "a"), _vector(v1, "v1"), _vector(v2, "v2"))
 
 
+def brick(p1, p2, p3, p4):
+    """The parallelepiped of corner p1 and its three neighbours p2, p3, p4 (either handedness)."""
+    return _prim("brick", _vector(p1, "p1"), _vector(p2, "p2"), _vector(p3, "p3"), _vector(p4, "p4"))
+
+
+def ellipticcone(a, vl, vs, h, r):
+    """The elliptic cone of semi-axes vl, vs at a, r times as wide at height h along vl x vs."""
+    return _prim("ellipticcone", _vector(a, "a"), _vector(vl, "vl"), _vector(vs, "vs"), _number(h), _number(r))
+
+
+def polyhedron(points, triangles):
+    """A closed polyhedron: corner points, triangles by 0-based corner indices, normals
+    (b - a) x (c - a) outwards (the file's indices are these plus 1)."""
+    pts = [_vector(p, f"point {i}") for i, p in enumerate(points)]
+    tris = []
+    for t in triangles:
+        idx = [int(i) for i in t]
+        if len(idx) != 3 or any(i != j for i, j in zip(idx, t)):
+            raise ValueError(f"a triangle needs 3 integer corner indices, not {t!r}")
+        if any(i < 0 or i >= len(pts) for i in idx):
+            raise ValueError(f"triangle {t!r} names a corner that does not exist (0 to {len(pts) - 1})")
+        tris.append(", ".join(str(i + 1) for i in idx))
+    if len(pts) < 4 or len(tris) < 4:
+        raise ValueError("a polyhedron needs at least 4 points and 4 triangles")
+    return Solid("polyhedron", args="; ".join(pts) + ";; " + "; ".join(tris))
+
+
+class Curve2d:
+    """A plane curve of points and segments (Netgen's curve2d): a segment is
+    (i, j), a line, or (i, j, k), a rational quadratic spline from i to k
+    with control point j; indices 0-based. For revolution."""
+
+    __slots__ = ("points", "segments", "_text")
+
+    def __init__(self, points, segments):
+        self.points = [tuple(float(c) for c in p) for p in points]
+        for p in self.points:
+            if len(p) != 2:
+                raise ValueError(f"a curve2d point needs 2 coordinates, not {len(p)}")
+        self.segments = [tuple(int(i) for i in seg) for seg in segments]
+        for seg in self.segments:
+            if len(seg) not in (2, 3) or any(i < 0 or i >= len(self.points) for i in seg):
+                raise ValueError(f"segment {seg!r}: 2 or 3 indices of points 0 to {len(self.points) - 1}")
+        groups = [str(len(self.points))] + [f"{_number(x)}, {_number(y)}" for x, y in self.points]
+        groups.append(str(len(self.segments)))
+        groups += [", ".join([str(len(seg))] + [str(i + 1) for i in seg]) for seg in self.segments]
+        self._text = "; ".join(groups)
+
+
+def revolution(p1, p2, curve):
+    """The region of curve turned about the axis from p1 to p2 (x along the axis from p1, y the radius)."""
+    if not isinstance(curve, Curve2d):
+        raise TypeError(f"expected a Curve2d, not {type(curve).__name__}")
+    return Solid("revolution", args=f"{_vector(p1, 'p1')}; {_vector(p2, 'p2')}", curve=curve)
+
+
+_MOVES = ("translate", "rotate", "multitranslate", "multirotate")
+
+
+def _count(n):
+    if int(n) != n or n < 0:
+        raise ValueError(f"the number of copies needs a non-negative integer, not {n!r}")
+    return str(int(n))
+
+
+def translate(v, solid):
+    return Solid("translate", args=_vector(v, "v"), children=(_solid(solid),))
+
+
+def rotate(center, angles, solid):
+    """Netgen 6.2's rotate: x -> c + Rz(-g) Rx(-b) Rz(-a) (x - c), angles (a, b, g) in radians."""
+    return Solid("rotate", args=f"{_vector(center, 'center')}; {_vector(angles, 'angles')}",
+                 children=(_solid(solid),))
+
+
+def multitranslate(v, n, solid):
+    """solid, solid + v, ..., solid + n v united."""
+    return Solid("multitranslate", args=f"{_vector(v, 'v')}; {_count(n)}", children=(_solid(solid),))
+
+
+def multirotate(center, angles, n, solid):
+    """solid, R solid, ..., R^(n-1) solid united (R as in rotate)."""
+    return Solid("multirotate", args=f"{_vector(center, 'center')}; {_vector(angles, 'angles')}; {_count(n)}",
+                 children=(_solid(solid),))
+
+
+def _statement_flags(**flags):
+    return "".join(f" -{k}={_flag_value(v)}" for k, v in flags.items() if v is not None)
+
+
 class CSGeometry:
-    """Top-level objects (one domain each), in the order added."""
+    """Top-level objects (one domain each), in the order added, and the
+    statements about solids (points, singular entities, identifications)."""
 
     def __init__(self):
         self._tlos = []
+        self._statements = []   # (kind, solids, text parts): written after the tlos
+        self._box = None
+
+    def _tlo_number(self, tlo):
+        if tlo is None:
+            return None
+        if isinstance(tlo, Solid):
+            for k, (s, _, _) in enumerate(self._tlos):
+                if s is tlo:
+                    return k + 1
+            raise ValueError("tlo: the solid is not a top-level object of this geometry (add it first)")
+        if int(tlo) != tlo or tlo < 1:
+            raise ValueError(f"tlo needs a tlo number from 1 or a solid added, not {tlo!r}")
+        return int(tlo)
+
+    def point(self, p):
+        """A point the mesh must have as a vertex (inside a tlo or on its boundary)."""
+        self._statements.append(("text", (), f"point ({_vector(p, 'point')});"))
+        return self
+
+    def _singular(self, kind, solids, factor, levels, maxh, tlo):
+        flags = _statement_flags(factor=factor, levels=levels, maxh=maxh, tlo=self._tlo_number(tlo))
+        self._statements.append(("singular " + kind, tuple(_solid(s) for s in solids), flags))
+        return self
+
+    def singular_edge(self, s1, s2, *, factor=None, levels=None, maxh=None, tlo=None):
+        """Refinement towards the edges between a surface of s1 and one of s2 (of tlo only: a solid
+        added or its 1-based number)."""
+        return self._singular("edge", (s1, s2), factor, levels, maxh, tlo)
+
+    def singular_face(self, s, *, factor=None, levels=None, maxh=None, tlo=None):
+        """Refinement towards the faces on s's surfaces (of tlo only)."""
+        return self._singular("face", (s,), factor, levels, maxh, tlo)
+
+    def singular_point(self, s1, s2, s3, *, factor=None, levels=None, maxh=None, tlo=None):
+        """Refinement towards the vertices on a surface of each of s1, s2, s3."""
+        return self._singular("point", (s1, s2, s3), factor, levels, maxh, tlo)
+
+    def identify_periodic(self, s1, s2):
+        """Matching surface meshes on the parallel planes s1 and s2 (solids of one plane each)."""
+        self._statements.append(("identify periodic", (_solid(s1), _solid(s2)), ""))
+        return self
+
+    def identify_closesurfaces(self, s1, s2):
+        """Elements across the gap between the parallel planes s1 and s2."""
+        self._statements.append(("identify closesurfaces", (_solid(s1), _solid(s2)), ""))
+        return self
+
+    def identify_closeedges(self, facet, s1, s2):
+        """The edges of facet with s1 and with s2 are close: matched points, one layer across the strip."""
+        self._statements.append(("identify closeedges", (_solid(facet), _solid(s1), _solid(s2)), ""))
+        return self
+
+    def boundingbox(self, lo, hi):
+        """The box in which tlos that interval rules cannot bound are examined."""
+        self._box = f"boundingbox ({_vector(lo, 'lo')}; {_vector(hi, 'hi')});"
+        return self
 
     def add(self, solid, *, name=None, **flags):
         """Adds ``tlo NAME flags;`` for solid; flags as Solid.flags (maxh=, col=, transparent=)."""
@@ -265,11 +426,34 @@ class CSGeometry:
             if s._op == "not":
                 c = s._children[0]
                 return "not " + _paren(expr(c), c)
+            if s._op in _MOVES:
+                c = s._children[0]
+                return f"{s._op} ({s._args}; {expr(c)})"
+            if s._op == "revolution":
+                return f"revolution ({s._args}; {curve_name(s._curve)})"
             return f"{s._op} ({s._args})"
 
         def _paren(text, child):
             # "not" binds tighter than "and" and "or": only those need parentheses.
             return text if names.get(id(child)) == text or child._op not in ("and", "or") else f"({text})"
+
+        curves = {}    # id(Curve2d) -> its name, declared before the solids
+
+        def curve_name(c):
+            if id(c) not in curves:
+                n = fresh_curve()
+                curves[id(c)] = n
+                lines.insert(1 + len(curves) - 1, f"curve2d {n} = ({c._text});")
+            return curves[id(c)]
+
+        def fresh_curve():
+            k = len(curves)
+            while True:
+                k += 1
+                n = f"c{k}"
+                if n not in taken:
+                    taken.add(n)
+                    return n
 
         if not self._tlos:
             raise ValueError("the geometry has no top-level object (use add)")
@@ -281,6 +465,15 @@ class CSGeometry:
                 raise ValueError(f"solid {n!r} is added as tlo {name!r} too")
             tflags = "".join(f" {k}" if v is None else f" {k}={v}" for k, v in flags)
             lines.append(f"tlo {n}{tflags};")
+        if self._box:
+            lines.append(self._box)
+        for kind, solids, text in self._statements:
+            if kind == "text":
+                lines.append(text)
+                continue
+            # The solids named here are declared (a line each, before this one).
+            named = [names.get(id(s)) or declare(s) for s in solids]
+            lines.append(f"{kind} {' '.join(named)}{text};")
         return "\n".join(lines) + "\n"
 
     def geometry(self, name="<csg>"):
