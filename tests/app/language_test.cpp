@@ -333,6 +333,23 @@ TEST(Language, CloseEdgesStripOfOneLayer) {
   EXPECT_LT(matched, slant);
 }
 
+// identify closeedges whose facet has no edge with the second surface: the
+// surface stage stops and names the statement and the surface.
+TEST(Language, CloseEdgesWithoutEdgeIsAnError) {
+  const fs::path geo = tmp("closeedges_far.geo");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid top = plane (0, 0, 1; 0, 0, 1);\n"
+                        "solid left = plane (0, 0, 0; -1, 0, 0);\n"
+                        "solid far = plane (5, 0, 0; 1, 0, 0);\n"
+                        "solid box = top and left and orthobrick (-1, 0, 0; 1, 1, 2);\n"
+                        "tlo box;\n"
+                        "identify closeedges top left far;\n";
+  const Result r = mesher(geo.string() + " -h 0.5 -q -o " + tmp("closeedges_far.vol").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("identify closeedges (at 7:10): the facet and 'far' have no edge in common"), std::string::npos)
+      << r.err;
+}
+
 // polyhedron: the L-shaped prism (not convex) and the manual's
 // tetrahedron; plane faces only, so the volume is exact.
 TEST(Language, PolyhedronLPrismAndTetrahedron) {
