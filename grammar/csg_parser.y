@@ -48,7 +48,7 @@ double finite(double v, const mg::csg::location& l) {
 
 %token END 0 "end of file"
 %token ALGEBRAIC3D "algebraic3d" SOLID "solid" TLO "tlo" DEFINE "define" CONSTANT "constant"
-%token BOUNDINGBOX "boundingbox" POINT "point" SINGULAR "singular" CURVE2D "curve2d" IDENTIFY "identify"
+%token BOUNDINGBOX "boundingbox" POINT "point" SINGULAR "singular" CURVE2D "curve2d" CURVE3D "curve3d" IDENTIFY "identify"
 %token BOUNDARYCONDITION "boundarycondition" BOUNDARYCONDITIONNAME "boundaryconditionname"
 %token AND "and" OR "or" NOT "not"
 %token LPAREN "(" RPAREN ")" LBRACKET "[" RBRACKET "]"
@@ -62,7 +62,7 @@ double finite(double v, const mg::csg::location& l) {
 %token <double> NUMBER "number"
 // After "primitive": syntax errors list them as primitives, in its place.
 %token TRANSLATE "translate" ROTATE "rotate" MULTITRANSLATE "multitranslate" MULTIROTATE "multirotate"
-%token REVOLUTION "revolution"
+%token REVOLUTION "revolution" EXTRUSION "extrusion"
 
 %nterm <int> expr
 %nterm <double> num
@@ -99,6 +99,7 @@ statement:
 | "point" "(" arggroups ")" ";" { drv.point(std::move($3), @1); }
 | "singular" sing_kind sing_items flags ";" { drv.singular($2, std::move($3), std::move($4), @1, @2); }
 | "curve2d" NAME "=" "(" arggroups ")" ";" { drv.curve2d($2, std::move($5), @2); }
+| "curve3d" NAME "=" "(" arggroups ")" ";" { drv.curve3d($2, std::move($5), @2); }
 // identify periodic S1 S2; / identify closesurfaces S1 S2; (the kind is a
 // name: the driver checks it and says which kinds we read).
 | "identify" NAME NAME NAME flags ";" { drv.identify($2, $3, $4, $5, @2, @3, @4); }
@@ -151,6 +152,10 @@ expr:
 // revolution (p1; p2; curve): the curve2d's name last.
 | "revolution" "(" numlist ";" numlist ";" NAME ")" {
     $$ = drv.revolution({$3, $5}, $7, @1, @7);
+  }
+// extrusion (path; profile; d): a curve3d, a curve2d, a vector.
+| "extrusion" "(" NAME ";" NAME ";" numlist ")" {
+    $$ = drv.extrusion($3, $5, $7, @1, @3, @5);
   }
 ;
 

@@ -43,8 +43,10 @@ struct Expr {
   std::vector<std::vector<double>> args;  // ';'-separated groups of numbers
   int a = -1, b = -1;
   SourceLoc loc;
-  std::string curve;  // revolution: the curve2d's name
+  std::string curve;  // revolution, extrusion: the curve2d's name
   SourceLoc curve_loc;
+  std::string path;  // extrusion: the curve3d's name
+  SourceLoc path_loc;
 };
 
 // curve2d NAME = (np; x1, y1; ...; ns; 2, i1, i2; 3, i1, i2, i3; ...);
@@ -54,6 +56,9 @@ struct Curve2dDecl {
   std::vector<std::vector<double>> groups;
   SourceLoc loc;  // of the name
 };
+
+// curve3d NAME = (np; x1, y1, z1; ...; ns; ...); as read (csg/curve3d.h).
+using Curve3dDecl = Curve2dDecl;
 
 struct SolidDecl {
   std::string name;
@@ -122,6 +127,7 @@ struct Ast {
   std::vector<PointDecl> points;
   std::vector<SingularDecl> singulars;
   std::vector<Curve2dDecl> curves;
+  std::vector<Curve3dDecl> curves3d;
   std::vector<IdentifyDecl> identifications;
   SourceLoc end;  // end of input, for "no tlo"
 

@@ -9,6 +9,7 @@
 
 #include "csg/bounding_box.h"
 #include "csg/driver.h"
+#include "csg/extrusion.h"
 #include "csg/keywords.h"
 #include "csg/localize.h"
 #include "csg/motion.h"
@@ -40,6 +41,7 @@ const std::map<std::string, Signature>& signatures() {
       {"torus", {{3, 3, 1, 1}, "(cx, cy, cz; nx, ny, nz; R; r)", "PVSS"}},
       {"ellipticcone", {{3, 3, 3, 1, 1}, "(a; vl; vs; h; r), a, vl, vs 3 numbers each", "PVVSS"}},
       {"revolution", {{3, 3}, "(p1x, p1y, p1z; p2x, p2y, p2z; curve)", "PP"}},
+      {"extrusion", {{3}, "(path; profile; dx, dy, dz)", "V"}},
   };
   return s;
 }
@@ -50,6 +52,7 @@ class Builder {
 
   Geometry run() {
     for (const Curve2dDecl& c : ast_.curves) curve2d(c);
+    for (const Curve3dDecl& c : ast_.curves3d) curve3d(c);
     for (const SolidDecl& d : ast_.solids) {
       auto it = names_.find(d.name);
       if (it != names_.end()) {
@@ -543,6 +546,7 @@ class Builder {
       return leaf(make_torus(v(0), v(1), s(2), s(3)));
     }
     if (n == "revolution") return revolution(e);
+    if (n == "extrusion") return extrusion(e);
     fail(e.loc, "unknown primitive '" + n + "'");
   }
 
@@ -591,6 +595,103 @@ class Builder {
     return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
   }
 
+  void curve3d(const Curve3dDecl& d) {
+    auto it = curves3d_.find(d.name);
+    if (it != curves3d_.end()) {
+      const SourceLoc f = it->second.second;
+      fail(d.loc, "redefinition of curve3d '" + d.name + "' (first defined at " +
+                      std::to_string(f.line) + ":" + std::to_string(f.col) + ")");
+    }
+    Curve3d c;
+    const std::string err = make_curve3d(d.name, d.groups, &c);
+    if (!err.empty()) fail(d.loc, "curve3d '" + d.name + "': " + err);
+    for (const Vec3& p : c.points) g_.note_scale(p.cwiseAbs().maxCoeff());
+    curves3d_.emplace(d.name, std::make_pair(std::move(c), d.loc));
+  }
+
+  // extrusion (path; profile; d) (csg/extrusion.h): a straight path gives
+  // one Slide node, arcs of one circle a revolution about its axis (cut to
+  // the path's sector when the path is open); d already moved, the path's
+  // points moved here.
+  int extrusion(const Expr& e) {
+    auto undefined = [&](const std::string& kind, const std::string& name, const SourceLoc& at,
+                         std::vector<std::string> names) {
+      const std::string c = closest_word(name, names);
+      fail(at, "undefined " + kind + " '" + name + "'" + (c.empty() ? "" : "; did you mean '" + c + "'?"));
+    };
+    auto pit = curves3d_.find(e.path);
+    if (pit == curves3d_.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, c] : curves3d_) names.push_back(name);
+      undefined("curve3d", e.path, e.path_loc, names);
+    }
+    auto cit = curves_.find(e.curve);
+    if (cit == curves_.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, c] : curves_) names.push_back(name);
+      undefined("curve2d", e.curve, e.curve_loc, names);
+    }
+    const Curve2d& prof = cit->second.first;
+    Curve3d path = pit->second.first;
+    if (!motion_.identity) {
+      for (Vec3& p : path.points) p = motion_.point(p);
+      for (CurveSegment3& s : path.segments)
+        for (Vec3& p : s.p) p = motion_.point(p);
+    }
+    const Vec3 d(e.args[0][0], e.args[0][1], e.args[0][2]);
+    std::string err = check_closed_chain(prof);
+    if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
+    ExtrusionPath p;
+    err = classify_path(path, d, &p);
+    if (!err.empty()) fail(e.path_loc, "extrusion: curve3d '" + path.name + "': " + err);
+    Revolution r;
+    if (p.kind == ExtrusionPath::Kind::Straight) {
+      r.kind = Revolution::Kind::Slide;
+      r.p1 = p.a;
+      r.e = p.t;
+      r.X = p.X;
+      r.Y = p.Y;
+      r.length = p.length;
+      r.curve = prof;
+      const bool clockwise = signed_area(prof) < 0;
+      bool flipped = false;
+      for (size_t k = 0; k < prof.segments.size(); ++k) {
+        const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
+        r.surface.push_back(
+            g_.add_surface(make_slide_surface(p.a, p.X, p.Y, prof.segments[k], clockwise, what), &flipped));
+      }
+      r.surface.push_back(g_.add_surface(make_plane(p.a, -p.t), &flipped));
+      r.surface.push_back(g_.add_surface(make_plane(p.a + p.length * p.t, p.t), &flipped));
+      g_.revolutions.push_back(std::move(r));
+      return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
+    }
+    Curve2d turned;
+    err = profile_about_axis(prof, p, &turned);
+    if (err.empty()) err = check_revolution_curve(turned);
+    if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
+    r.p1 = p.c;
+    r.e = p.axis;
+    r.curve = turned;
+    const bool clockwise = signed_area(turned) < 0;
+    for (size_t k = 0; k < turned.segments.size(); ++k) {
+      bool flipped = false;
+      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
+      r.surface.push_back(
+          g_.add_surface(make_revolution_surface(r.p1, r.e, turned.segments[k], clockwise, what), &flipped));
+    }
+    g_.revolutions.push_back(std::move(r));
+    const int ring = g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
+    if (p.closed) return ring;
+    // The sector of the path: behind the half plane at its start (normal
+    // n x a0 forward), before the one at its end; below 180 degrees both,
+    // above either.
+    const Vec3 a1 = Eigen::AngleAxisd(p.angle, p.n) * p.a0;
+    const int h0 = leaf(make_plane(p.c, -p.n.cross(p.a0)));
+    const int h1 = leaf(make_plane(p.c, p.n.cross(a1)));
+    const int sector = g_.add_node(Node::op(p.angle <= M_PI ? Node::Kind::And : Node::Kind::Or, h0, h1));
+    return g_.add_node(Node::op(Node::Kind::And, ring, sector));
+  }
+
   static constexpr size_t kMaxNodes = 500000;
 
   const Ast& ast_;
@@ -598,6 +699,7 @@ class Builder {
   Geometry g_;
   std::map<std::string, int> names_;
   std::map<std::string, std::pair<Curve2d, SourceLoc>> curves_;  // curve2d by name
+  std::map<std::string, std::pair<Curve3d, SourceLoc>> curves3d_;  // curve3d by name
   Motion motion_;  // applied to the primitives being built
   std::map<std::pair<int, std::array<double, 12>>, int> moved_;  // (solid, motion) -> node
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace mg::csg {
 
@@ -171,6 +172,47 @@ int ray_crossings(const CurveSegment& s, const Vec2& q) {
   }
   if ((d2 > 0) != state && s.p[2][1] > y0) ++count;
   return count;
+}
+
+std::string self_crossing(const Curve2d& c) {
+  const size_t ns = c.segments.size();
+  std::vector<std::vector<Vec2>> poly(ns);
+  for (size_t k = 0; k < ns; ++k) {
+    const CurveSegment& s = c.segments[k];
+    const int n = s.line ? 1 : 16;
+    for (int i = 0; i <= n; ++i) poly[k].push_back(s.eval(static_cast<double>(i) / n));
+  }
+  auto proper = [](const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& q) {
+    const double o1 = cross2(b - a, p - a), o2 = cross2(b - a, q - a);
+    const double o3 = cross2(q - p, a - p), o4 = cross2(q - p, b - p);
+    return ((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0));
+  };
+  for (size_t i = 0; i < ns; ++i) {
+    const Rect2 bi = c.segments[i].bounds();
+    for (size_t j = i + 1; j < ns; ++j) {
+      const Rect2 bj = c.segments[j].bounds();
+      if (bi.lo[0] > bj.hi[0] || bj.lo[0] > bi.hi[0] || bi.lo[1] > bj.hi[1] || bj.lo[1] > bi.hi[1]) continue;
+      for (size_t a = 0; a + 1 < poly[i].size(); ++a)
+        for (size_t b = 0; b + 1 < poly[j].size(); ++b)
+          if (proper(poly[i][a], poly[i][a + 1], poly[j][b], poly[j][b + 1]))
+            return "segments " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                   " cross: the curve must not cross itself";
+    }
+  }
+  return "";
+}
+
+std::string check_closed_chain(const Curve2d& c) {
+  const auto& seg = c.segments;
+  for (size_t k = 0; k + 1 < seg.size(); ++k)
+    if (seg[k].index[2] != seg[k + 1].index[0])
+      return "segment " + std::to_string(k + 2) + " does not start where segment " +
+             std::to_string(k + 1) + " ends (point " + std::to_string(seg[k].index[2]) + ")";
+  if (seg.back().index[2] != seg.front().index[0])
+    return "the curve is not closed: segment " + std::to_string(seg.size()) + " ends at point " +
+           std::to_string(seg.back().index[2]) + ", segment 1 starts at point " +
+           std::to_string(seg.front().index[0]);
+  return self_crossing(c);
 }
 
 double signed_area(const Curve2d& c) {

@@ -76,4 +76,16 @@ double signed_area(const Curve2d& c);
 // or -1 if (x0, y0) lies on the segment.
 int ray_crossings(const CurveSegment& s, const Vec2& q);
 
+// A curve crossing itself has no simple inside: its segments would meet
+// along curves that are no edges of the parity region. Arcs as polylines
+// of 16 chords (a crossing closer than their sagitta is missed); only
+// proper crossings count, so a shared vertex does not. Returns which two
+// segments cross, or "".
+std::string self_crossing(const Curve2d& c);
+
+// A closed chain: each segment starts where the one before ends, the last
+// ends where the first starts, and the curve does not cross itself.
+// Returns what is wrong, or "".
+std::string check_closed_chain(const Curve2d& c);
+
 }  // namespace mg::csg

@@ -22,7 +22,9 @@ Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   if (w == "point") return Parser::make_POINT(loc);
   if (w == "singular") return Parser::make_SINGULAR(loc);
   if (w == "curve2d") return Parser::make_CURVE2D(loc);
+  if (w == "curve3d") return Parser::make_CURVE3D(loc);
   if (w == "revolution") return Parser::make_REVOLUTION(loc);
+  if (w == "extrusion") return Parser::make_EXTRUSION(loc);
   if (w == "identify") return Parser::make_IDENTIFY(loc);
   if (w == "translate") return Parser::make_TRANSLATE(loc);
   if (w == "rotate") return Parser::make_ROTATE(loc);
@@ -174,7 +176,8 @@ void Driver::syntax_error(const class location& loc, Parser::symbol_kind_type la
   std::vector<std::string> names;
   for (Parser::symbol_kind_type k : expected) {
     const bool moves = k == K::S_TRANSLATE || k == K::S_ROTATE || k == K::S_MULTITRANSLATE ||
-                       k == K::S_MULTIROTATE || k == K::S_REVOLUTION;
+                       k == K::S_MULTIROTATE || k == K::S_REVOLUTION ||
+                       k == K::S_EXTRUSION;
     std::string n = Parser::symbol_name(moves ? K::S_PRIMITIVE : k);
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   }
@@ -231,6 +234,27 @@ int Driver::revolution(std::vector<std::vector<double>> args, const std::string&
   e.args = std::move(args);
   e.curve = curve;
   e.curve_loc = loc_of(curve_loc.begin);
+  e.loc = loc_of(loc.begin);
+  return added(ast.add(std::move(e)), 1, loc);
+}
+
+void Driver::curve3d(const std::string& name, std::vector<std::vector<double>> groups,
+                     const class location& name_loc) {
+  ast.curves3d.push_back({name, std::move(groups), loc_of(name_loc.begin)});
+}
+
+int Driver::extrusion(const std::string& path, const std::string& profile, std::vector<double> d,
+                      const class location& loc, const class location& path_loc,
+                      const class location& profile_loc) {
+  if (d.size() != 3) fail(loc, "wrong number of arguments for extrusion: expected (path; profile; dx, dy, dz)");
+  Expr e;
+  e.kind = Expr::Kind::Primitive;
+  e.name = "extrusion";
+  e.args = {std::move(d)};
+  e.curve = profile;
+  e.curve_loc = loc_of(profile_loc.begin);
+  e.path = path;
+  e.path_loc = loc_of(path_loc.begin);
   e.loc = loc_of(loc.begin);
   return added(ast.add(std::move(e)), 1, loc);
 }

@@ -38,6 +38,12 @@ class Driver {
                const class location& name_loc);
   int revolution(std::vector<std::vector<double>> args, const std::string& curve,
                  const class location& loc, const class location& curve_loc);
+  void curve3d(const std::string& name, std::vector<std::vector<double>> groups,
+               const class location& name_loc);
+  // extrusion (path; profile; d): d must be 3 numbers.
+  int extrusion(const std::string& path, const std::string& profile, std::vector<double> d,
+                const class location& loc, const class location& path_loc,
+                const class location& profile_loc);
   int transform(const std::string& name, std::vector<std::vector<double>> args, int solid,
                 const class location& loc);
   // value: nullptr for a flag without "=", else its single number.

@@ -20,7 +20,7 @@ const Word kWords[] = {
     {"point", R::Statement, true},
     {"singular", R::Statement, true},
     {"curve2d", R::Statement, true},
-    {"curve3d", R::Statement, false},
+    {"curve3d", R::Statement, true},
     {"identify", R::Statement, true},
     {"boundarycondition", R::Statement, true},
     {"boundaryconditionname", R::Statement, true},
@@ -45,7 +45,7 @@ const Word kWords[] = {
     {"multitranslate", R::Solid, true},
     {"multirotate", R::Solid, true},
     {"brick", R::Solid, false},
-    {"extrusion", R::Solid, false},
+    {"extrusion", R::Solid, true},
     {"tube", R::Solid, false},
     {"gencyl", R::Solid, false},
 };

@@ -88,14 +88,15 @@ class Localizer {
 
   // A revolution is decided in the box if none of its segments may meet
   // the box's image in the half plane (then one point tells); else it
-  // stays, its surfaces those of the segments that may meet it. A local
+  // stays, its surfaces those of the segments (and a Slide's caps) that
+  // may meet it. A local
   // model's node lists its active segments, so a sub-box tests only those.
   Part revolution(const Node& n) {
     const Revolution& rv = g_.revolutions[size_t(n.surface)];
     const Rect2 r = rv.rect(box_);
     const int at = static_cast<int>(active.size());
     auto test_segment = [&](int k) {
-      if (rv.curve.segments[size_t(k)].may_meet(r)) {
+      if (rv.may_meet(size_t(k), box_, r)) {
         active.push_back(k);
         active.push_back(rv.surface[size_t(k)]);
       }

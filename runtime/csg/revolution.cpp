@@ -188,67 +188,88 @@ class RevolutionSurface final : public Surface {
   std::string what_;
 };
 
-double cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
-
-// A curve crossing itself has no simple inside: its segments would meet
-// along curves that are no edges of the parity region. Arcs as polylines
-// of 16 chords (a crossing closer than their sagitta is missed); only
-// proper crossings count, so a shared vertex does not. Segments whose
-// boxes miss each other are skipped.
-std::string crossing(const Curve2d& c) {
-  const size_t ns = c.segments.size();
-  std::vector<std::vector<Vec2>> poly(ns);
-  for (size_t k = 0; k < ns; ++k) {
-    const CurveSegment& s = c.segments[k];
-    const int n = s.line ? 1 : 16;
-    for (int i = 0; i <= n; ++i) poly[k].push_back(s.eval(static_cast<double>(i) / n));
-  }
-  auto proper = [](const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& q) {
-    const double o1 = cross2(b - a, p - a), o2 = cross2(b - a, q - a);
-    const double o3 = cross2(q - p, a - p), o4 = cross2(q - p, b - p);
-    return ((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0));
-  };
-  for (size_t i = 0; i < ns; ++i) {
-    const Rect2 bi = c.segments[i].bounds();
-    for (size_t j = i + 1; j < ns; ++j) {
-      const Rect2 bj = c.segments[j].bounds();
-      if (bi.lo[0] > bj.hi[0] || bj.lo[0] > bi.hi[0] || bi.lo[1] > bj.hi[1] || bj.lo[1] > bi.hi[1]) continue;
-      for (size_t a = 0; a + 1 < poly[i].size(); ++a)
-        for (size_t b = 0; b + 1 < poly[j].size(); ++b)
-          if (proper(poly[i][a], poly[i][a + 1], poly[j][b], poly[j][b + 1]))
-            return "segments " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                   " cross: the curve must not cross itself";
-    }
-  }
-  return "";
-}
-
 }  // namespace
 
 Vec2 Revolution::to_plane(const Vec3& x) const {
   const Vec3 y = x - p1;
+  if (kind == Kind::Slide) return {X.dot(y), Y.dot(y)};
   const double u = e.dot(y);
   return {u, (y - u * e).norm()};
 }
 
 Rect2 Revolution::rect(const Box& b) const {
   const Vec2 c = to_plane(b.center());
-  const double du = 0.5 * e.cwiseAbs().dot(b.hi - b.lo), R = b.radius();
+  const Vec3 half = 0.5 * (b.hi - b.lo);
+  if (kind == Kind::Slide) {
+    const Vec2 d(X.cwiseAbs().dot(half), Y.cwiseAbs().dot(half));
+    return {c - d, c + d};
+  }
+  const double du = e.cwiseAbs().dot(half), R = b.radius();
   return {Vec2(c[0] - du, std::max(0.0, c[1] - R)), Vec2(c[0] + du, c[1] + R)};
 }
 
+namespace {
+
+// The box of the curve's control points.
+Rect2 curve_bounds(const Curve2d& c) {
+  Rect2 r{Vec2::Constant(INFINITY), Vec2::Constant(-INFINITY)};
+  for (const CurveSegment& s : c.segments) {
+    const Rect2 b = s.bounds();
+    r.lo = r.lo.cwiseMin(b.lo);
+    r.hi = r.hi.cwiseMax(b.hi);
+  }
+  return r;
+}
+
+bool rects_meet(const Rect2& a, const Rect2& b) {
+  return !(a.lo[0] > b.hi[0] || b.lo[0] > a.hi[0] || a.lo[1] > b.hi[1] || b.lo[1] > a.hi[1]);
+}
+
+}  // namespace
+
+bool Revolution::may_meet(size_t k, const Box& b, const Rect2& r) const {
+  const size_t ns = curve.segments.size();
+  if (kind == Kind::Turn) return curve.segments[k].may_meet(r);
+  // The box's range of the length along the path.
+  const double sc = e.dot(b.center() - p1), ds = 0.5 * e.cwiseAbs().dot(b.hi - b.lo);
+  if (k < ns) return sc + ds >= 0 && sc - ds <= length && curve.segments[k].may_meet(r);
+  const double at = k == ns ? 0 : length;
+  return sc - ds <= at && sc + ds >= at && rects_meet(r, curve_bounds(curve));
+}
+
 Tri Revolution::inside(const Vec3& x) const {
+  double s = 0;
+  if (kind == Kind::Slide) {
+    s = e.dot(x - p1);
+    if (s < 0 || s > length) return Tri::No;
+  }
   const Vec2 q = to_plane(x);
   int n = 0;
-  for (const CurveSegment& s : curve.segments) {
-    const int k = ray_crossings(s, q);
+  for (const CurveSegment& seg : curve.segments) {
+    const int k = ray_crossings(seg, q);
     if (k < 0) return Tri::Maybe;
     n += k;
   }
-  return n % 2 ? Tri::Yes : Tri::No;
+  const Tri t = n % 2 ? Tri::Yes : Tri::No;
+  if (kind == Kind::Slide && (s == 0 || s == length) && t == Tri::Yes) return Tri::Maybe;
+  return t;
 }
 
 Box Revolution::bounding_box() const {
+  if (kind == Kind::Slide) {
+    const Rect2 r = curve_bounds(curve);
+    Box b;
+    b.lo = Vec3::Constant(INFINITY);
+    b.hi = Vec3::Constant(-INFINITY);
+    for (double u : {r.lo[0], r.hi[0]})
+      for (double v : {r.lo[1], r.hi[1]})
+        for (double s : {0.0, length}) {
+          const Vec3 c = p1 + u * X + v * Y + s * e;
+          b.lo = b.lo.cwiseMin(c);
+          b.hi = b.hi.cwiseMax(c);
+        }
+    return b;
+  }
   double umin = INFINITY, umax = -INFINITY, rmax = 0;
   for (const CurveSegment& s : curve.segments) {
     const Rect2 r = s.bounds();
@@ -303,7 +324,7 @@ std::string check_revolution_curve(const Curve2d& c) {
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
   }
-  return crossing(c);
+  return self_crossing(c);
 }
 
 std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,

@@ -12,6 +12,12 @@
 // image in the half plane (section 3.1.1), so the surfaces only matter
 // where their segments are, and the edges between two segments are the
 // circles where both are active.
+//
+// A straight `extrusion` (csg/extrusion.h) is the same kind of node with
+// kind Slide: the curve's region in the plane coordinates (X.y, Y.y), y =
+// x - p1, swept along e from p1 over [0, length], closed by two end caps;
+// its surfaces are the segments' (planes and elliptic cylinders) and then
+// the caps'.
 #pragma once
 
 #include <memory>
@@ -25,18 +31,31 @@
 namespace mg::csg {
 
 struct Revolution {
-  Vec3 p1 = Vec3::Zero(), e = Vec3::UnitX();  // axis origin and unit direction
+  enum class Kind { Turn, Slide };
+  Kind kind = Kind::Turn;
+  Vec3 p1 = Vec3::Zero(), e = Vec3::UnitX();  // axis (path) origin and unit direction
+  Vec3 X = Vec3::UnitY(), Y = Vec3::UnitZ();  // Slide: the curve's x and y axes (unit, normal to e)
+  double length = 0;                           // Slide: the path's length along e
   Curve2d curve;
-  std::vector<int> surface;  // per segment: its surface in the Geometry
+  // Per segment its surface in the Geometry; for a Slide then the caps at
+  // length 0 and at length (parts curve.segments.size() and that + 1).
+  std::vector<int> surface;
 
-  // (u, r) of x: the length along the axis from p1 and the distance from it.
+  // May part k (a segment, or a Slide's cap) meet the box, r = rect(b)?
+  // False only if it certainly does not.
+  bool may_meet(size_t k, const Box& b, const Rect2& r) const;
+
+  // (u, r) of x: the length along the axis from p1 and the distance from
+  // it (a Slide: the curve's coordinates (X.y, Y.y)).
   Vec2 to_plane(const Vec3& x) const;
   // A rectangle of the half plane holding the (u, r) of every box point.
   Rect2 rect(const Box& b) const;
   // Yes inside, No outside, Maybe on the curve (the curve closed along the
-  // axis when it ends there: that part never meets the ray up from r >= 0).
+  // axis when it ends there: that part never meets the ray up from r >= 0)
+  // or on a Slide's cap.
   Tri inside(const Vec3& x) const;
-  // A box holding the solid (the cylinder of the curve's u and r range).
+  // A box holding the solid (the cylinder of the curve's u and r range; a
+  // Slide: the prism of the curve's bounds).
   Box bounding_box() const;
 };
 

@@ -299,6 +299,43 @@ TEST(Language, RevolutionSmoothTorus) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// extrusion along a straight path of length 3 (README, "CSG language"): a
+// prism of the profile (the unit square and a circular segment of 90
+// degrees), closed by the planes normal to the path at its ends. Area
+// times length; the chords of the arc cut a little.
+TEST(Language, ExtrusionStraight) {
+  const Meshed m = mesh("extrusion", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 3 * (0.75 + M_PI / 8);
+  EXPECT_GT(m.tets, 500);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// extrusion along a closed circle of radius 3 about z and along three
+// quarters of it (cut by the half planes at the path's ends): the profile
+// turned about the axis, the volume by Pappus, 2 pi (3 A + Mx) over the
+// profile's area A and moment Mx about its y axis. The profile's points in
+// (axial, radial) = (y, 3 + x) give the same by revolution_volume.
+TEST(Language, ExtrusionRingAndArc) {
+  // The segment's moment about its chord's midpoint line: (2/3) r^3
+  // sin^3(45 degrees) = 1/12 for r = sqrt(1/2).
+  const double A = 0.75 + M_PI / 8, Mx = 1.0 / 12;
+  const double ring = 2 * M_PI * (3 * A + Mx);
+  EXPECT_NEAR(ring, revolution_volume({{0, 2.5}, {1, 2.5}, {1, 3.5}, {0.5, 4}, {0, 3.5}},
+                                      {{2, 1, 2}, {2, 2, 3}, {3, 3, 4, 5}, {2, 5, 1}}),
+              1e-6);
+  for (const auto& [name, exact] : {std::pair<std::string, double>{"extrusion_ring", ring},
+                                    std::pair<std::string, double>{"extrusion_arc", 0.75 * ring}}) {
+    SCOPED_TRACE(name);
+    const Meshed m = mesh(name, "0.25");
+    ASSERT_EQ(m.status, 0) << m.err;
+    EXPECT_GT(m.tets, 2000);
+    EXPECT_LE(m.volume, exact * 1.001);
+    EXPECT_GE(m.volume, exact * 0.99);
+  }
+}
+
 // --- identify periodic (Netgen's manual: the surface meshes of the two
 // faces match node for node).
 

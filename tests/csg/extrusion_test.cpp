@@ -1,0 +1,260 @@
+// curve3d and extrusion (README, "CSG language"): the path's curve, the
+// two kinds of path (straight: a Slide node; arcs of one circle: a
+// revolution about its axis, cut to the path's sector when open), Netgen's
+// frame (the profile's y along d made normal to the path, its x along
+// t x y), the point tests, the surfaces and the local models.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "csg/curve3d.h"
+#include "csg/localize.h"
+#include "csg/parse.h"
+
+using namespace mg::csg;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_string(text, "t.geo");
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const std::string kHead = "algebraic3d\n";
+// The unit square and a quarter disc of radius 1 about (1, 0): area 1 + pi/4.
+const std::string kDshape =
+    "curve2d dshape = (5; 0, 0; 0, 1; 1, 1; 2, 1; 2, 0;\n"
+    "                  4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; 2, 5, 1);\n";
+// Along z from (0, 0, 0) to (0, 0, 3), d = x: the profile's y is x, its x
+// is z cross x = y.
+const std::string kBar = kHead + kDshape +
+                         "curve3d line = (2; 0, 0, 0; 0, 0, 3; 1; 2, 1, 2);\n"
+                         "solid bar = extrusion (line; dshape; 1, 0, 0);\ntlo bar;\n";
+// The same profile shifted by -1 in x along a circle of radius 3 about z.
+const std::string kShifted =
+    "curve2d dshape = (5; -1, 0; -1, 1; 0, 1; 1, 1; 1, 0;\n"
+    "                  4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; 2, 5, 1);\n";
+// A path of `quarters` quarter circles of radius 3 about z, counterclockwise
+// from (3, 0, 0); four make it closed.
+std::string circle_path(int quarters) {
+  const char* pts[8] = {"3, 0, 0", "3, 3, 0", "0, 3, 0", "-3, 3, 0", "-3, 0, 0", "-3, -3, 0", "0, -3, 0", "3, -3, 0"};
+  const int np = quarters == 4 ? 8 : 2 * quarters + 1;
+  std::string s = "curve3d path = (" + std::to_string(np);
+  for (int i = 0; i < np; ++i) s += std::string("; ") + pts[i];
+  s += ";\n  " + std::to_string(quarters);
+  for (int q = 0; q < quarters; ++q) {
+    const int end = 2 * q + 3 > np ? 1 : 2 * q + 3;
+    s += "; 3, " + std::to_string(2 * q + 1) + ", " + std::to_string(2 * q + 2) + ", " + std::to_string(end);
+  }
+  return s + ");\n";
+}
+
+}  // namespace
+
+TEST(CsgExtrusion, Curve3dSegments) {
+  Curve3d c;
+  ASSERT_EQ(make_curve3d("p", {{3}, {0, 0, 0}, {0, 2, 0}, {2, 2, 1}, {2}, {2, 1, 2}, {3, 1, 2, 3}}, &c), "");
+  ASSERT_EQ(c.segments.size(), 2u);
+  EXPECT_TRUE(c.segments[0].line);
+  EXPECT_FALSE(c.segments[1].line);
+  // |P0 P2| = 3, legs 2 and sqrt(5): w = 3 / sqrt(2 (4 + 5)) = sqrt(1/2).
+  EXPECT_NEAR(c.segments[1].w, std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(c.segments[1].index[1], 2);
+  EXPECT_EQ(make_curve3d("p", {{2}, {0, 0, 0}, {1, 1}, {1}, {2, 1, 2}}, &c),
+            "point 2 needs three numbers x, y, z: (np; x1, y1, z1; ...; ns; 2, i1, i2; 3, i1, i2, i3; ...)");
+  EXPECT_EQ(make_curve3d("p", {{3}, {0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {1}, {3, 1, 2, 3}}, &c),
+            "segment 1: its three points are collinear");
+  EXPECT_EQ(make_curve3d("p", {{2}, {0, 0, 0}, {0, 0, 0}, {1}, {2, 1, 2}}, &c),
+            "segment 1: its two ends are the same point");
+  EXPECT_EQ(make_curve3d("p", {{2}, {0, 0, 0}, {1, 0, 0}, {2}, {2, 1, 2}}, &c),
+            "expected 2 segments, found 1: (np; x1, y1, z1; ...; ns; 2, i1, i2; 3, i1, i2, i3; ...)");
+}
+
+TEST(CsgExtrusion, StraightPathIsAPrism) {
+  Geometry g = parse_string(kBar, "t.geo");
+  ASSERT_EQ(g.revolutions.size(), 1u);
+  const Revolution& r = g.revolutions[0];
+  EXPECT_EQ(r.kind, Revolution::Kind::Slide);
+  EXPECT_NEAR((r.Y - Vec3::UnitX()).norm(), 0, 1e-15);  // d
+  EXPECT_NEAR((r.X - Vec3::UnitY()).norm(), 0, 1e-15);  // t x d
+  EXPECT_DOUBLE_EQ(r.length, 3);
+  // Four segments and the two caps; the planes x = 0, y = 0, x = 1 (the
+  // three lines) and the caps are planes, the spline an elliptic cylinder.
+  ASSERT_EQ(r.surface.size(), 6u);
+  EXPECT_EQ(g.num_surfaces(), 6);
+  for (size_t k : {0, 1, 3, 4, 5}) EXPECT_NE(g.surface(r.surface[k]).describe().find("plane"), std::string::npos) << k;
+  EXPECT_NE(g.surface(r.surface[2]).describe().find("extrusion surface"), std::string::npos);
+  const int t = g.tlos[0].node;
+  // Profile point (u, v) at height z is (v, u, z).
+  EXPECT_EQ(g.inside(t, Vec3(0.5, 0.5, 1)), Tri::Yes);
+  EXPECT_EQ(g.inside(t, Vec3(0.5, 1.5, 1)), Tri::Yes);   // in the quarter disc
+  EXPECT_EQ(g.inside(t, Vec3(0.9, 1.9, 1)), Tri::No);    // beyond it
+  EXPECT_EQ(g.inside(t, Vec3(1.5, 0.5, 1)), Tri::No);    // x is the profile's y < 1
+  EXPECT_EQ(g.inside(t, Vec3(0.5, 0.5, -0.1)), Tri::No);  // before the start
+  EXPECT_EQ(g.inside(t, Vec3(0.5, 0.5, 3.1)), Tri::No);   // after the end
+  EXPECT_EQ(g.inside(t, Vec3(0.5, 0.5, 3)), Tri::Maybe);  // on the cap
+  // Every surface is zero on its segment's sweep, negative inside next to it.
+  for (size_t k = 0; k < 4; ++k) {
+    const CurveSegment& s = r.curve.segments[k];
+    const Vec2 p = s.eval(0.5), tg = s.tangent(0.5).normalized();
+    const Vec3 x = p[0] * r.X + p[1] * r.Y + 1.3 * r.e;
+    EXPECT_NEAR(g.surface(r.surface[k]).value(x), 0, 1e-12) << k;
+    const Vec2 in = p + 1e-3 * Vec2(tg[1], -tg[0]);  // the right of a clockwise curve
+    EXPECT_LT(g.surface(r.surface[k]).value(in[0] * r.X + in[1] * r.Y + 1.3 * r.e), 0) << k;
+    EXPECT_EQ(g.inside(t, in[0] * r.X + in[1] * r.Y + 1.3 * r.e), Tri::Yes) << k;
+  }
+  // The spline's surface is the circular cylinder of radius 1 about the
+  // line x = 0, y = 1 (the profile's centre (1, 0)).
+  for (double a : {0.1, 0.7, 1.4})
+    EXPECT_NEAR(g.surface(r.surface[2]).value(Vec3(std::sin(a), 1 + std::cos(a), 2)), 0, 1e-12);
+  EXPECT_NEAR(g.tlos[0].bbox.lo[2], 0, 1e-12);
+  EXPECT_NEAR(g.tlos[0].bbox.hi[2], 3, 1e-12);
+  EXPECT_NEAR(g.tlos[0].bbox.hi[1], 2, 1e-12);
+  // Either orientation of the profile gives the same solid.
+  Geometry ccw = parse_string(kHead +
+                                  "curve2d dshape = (5; 0, 0; 0, 1; 1, 1; 2, 1; 2, 0;\n"
+                                  "  4; 2, 1, 5; 3, 5, 4, 3; 2, 3, 2; 2, 2, 1);\n"
+                                  "curve3d line = (2; 0, 0, 0; 0, 0, 3; 1; 2, 1, 2);\n"
+                                  "solid bar = extrusion (line; dshape; 1, 0, 0);\ntlo bar;\n",
+                              "t.geo");
+  for (const Vec3& x : {Vec3(0.5, 0.5, 1), Vec3(0.5, 1.5, 1), Vec3(0.9, 1.9, 1), Vec3(1.5, 0.5, 1)})
+    EXPECT_EQ(ccw.inside(ccw.tlos[0].node, x), g.inside(t, x));
+}
+
+TEST(CsgExtrusion, StraightLocalModel) {
+  Geometry g = parse_string(kBar, "t.geo");
+  const Revolution& r = g.revolutions[0];
+  const int t = g.tlos[0].node;
+  EXPECT_TRUE(localize(g, g.nodes, t, Box::around(Vec3(0.5, 0.5, 1.5), 0.1)).full());
+  EXPECT_TRUE(localize(g, g.nodes, t, Box::around(Vec3(0.5, 0.5, 3.5), 0.1)).empty());
+  EXPECT_TRUE(localize(g, g.nodes, t, Box::around(Vec3(3, 3, 1.5), 0.1)).empty());
+  // On the face x = 0 (the profile's line v = 0, segment 4) mid-way: that
+  // surface only, not the other planes nor the caps.
+  LocalModel m = localize(g, g.nodes, t, Box::around(Vec3(0, 0.5, 1.5), 0.05));
+  ASSERT_EQ(m.state, Tri::Maybe);
+  EXPECT_EQ(m.surfaces(), std::vector<int>{r.surface[3]});
+  // At a corner of the end cap: the cap and the two faces there.
+  m = localize(g, g.nodes, t, Box::around(Vec3(0, 0, 3), 0.05));
+  ASSERT_EQ(m.state, Tri::Maybe);
+  std::vector<int> want = {r.surface[0], r.surface[3], r.surface[5]};
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(m.surfaces(), want);
+  // A sub-box of it keeps the whole point test.
+  LocalModel c = localize(g, m, Box::around(Vec3(0.02, 0.02, 2.98), 0.01));
+  EXPECT_TRUE(c.full());
+}
+
+TEST(CsgExtrusion, ClosedCircleIsARevolution) {
+  Geometry g = parse_string(kHead + kShifted + circle_path(4) +
+                                "solid ring = extrusion (path; dshape; 0, 0, 1);\ntlo ring;\n",
+                            "t.geo");
+  ASSERT_EQ(g.revolutions.size(), 1u);
+  const Revolution& r = g.revolutions[0];
+  EXPECT_EQ(r.kind, Revolution::Kind::Turn);
+  EXPECT_NEAR((r.e - Vec3::UnitZ()).norm(), 0, 1e-15);
+  EXPECT_NEAR(r.p1.norm(), 0, 1e-12);
+  ASSERT_EQ(r.surface.size(), 4u);
+  // The line x = -1 is the cylinder of radius 2, the spline part of the
+  // torus of radii 3 and 1.
+  EXPECT_NE(g.surface(r.surface[0]).describe().find("cylinder"), std::string::npos);
+  for (double a : {0.3, 2.0, 4.0}) {
+    const Vec3 x(3.6 * std::cos(a), 3.6 * std::sin(a), 0.8);  // (3.6 - 3)^2 + 0.8^2 = 1
+    EXPECT_NEAR(g.surface(r.surface[2]).value(x), 0, 1e-12);
+  }
+  const int t = g.tlos[0].node;
+  // Counterclockwise about d: the profile's x points away from the centre.
+  for (double a : {0.0, 1.0, 2.5, 4.0, 5.5}) {
+    const Vec3 dir(std::cos(a), std::sin(a), 0);
+    EXPECT_EQ(g.inside(t, 2.5 * dir + Vec3(0, 0, 0.5)), Tri::Yes) << a;   // profile x = -0.5
+    EXPECT_EQ(g.inside(t, 3.7 * dir + Vec3(0, 0, 0.5)), Tri::Yes) << a;   // in the quarter disc
+    EXPECT_EQ(g.inside(t, 3.9 * dir + Vec3(0, 0, 0.6)), Tri::No) << a;    // beyond it
+    EXPECT_EQ(g.inside(t, 1.9 * dir + Vec3(0, 0, 0.5)), Tri::No) << a;    // inside radius 2
+    EXPECT_EQ(g.inside(t, 2.5 * dir + Vec3(0, 0, -0.1)), Tri::No) << a;   // below z = 0
+  }
+  // d = -z: the profile's y is -z and its x points to the centre.
+  Geometry m = parse_string(kHead + kShifted + circle_path(4) +
+                                "solid ring = extrusion (path; dshape; 0, 0, -1);\ntlo ring;\n",
+                            "t.geo");
+  EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(3.5, 0, -0.5)), Tri::Yes);
+  EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(2.3, 0, -0.5)), Tri::Yes);
+  EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(2.3, 0, 0.5)), Tri::No);
+  EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(4.1, 0, -0.5)), Tri::No);
+}
+
+TEST(CsgExtrusion, OpenArcIsCutToItsSector) {
+  // 270 degrees from the x axis counterclockwise: the sector is the union
+  // of two half spaces; 90 degrees: their intersection.
+  for (int quarters : {3, 1}) {
+    Geometry g = parse_string(kHead + kShifted + circle_path(quarters) +
+                                  "solid arc = extrusion (path; dshape; 0, 0, 1);\ntlo arc;\n",
+                              "t.geo");
+    SCOPED_TRACE(quarters);
+    ASSERT_EQ(g.revolutions.size(), 1u);
+    EXPECT_EQ(g.num_surfaces(), 6);  // the ring's four and the two half planes
+    const int t = g.tlos[0].node;
+    for (int deg = 5; deg < 360; deg += 10) {
+      const double a = deg * M_PI / 180;
+      const Vec3 x(2.5 * std::cos(a), 2.5 * std::sin(a), 0.5);
+      EXPECT_EQ(g.inside(t, x), deg < 90 * quarters ? Tri::Yes : Tri::No) << deg;
+    }
+  }
+}
+
+TEST(CsgExtrusion, MovedWithItsPath) {
+  Geometry g = parse_string(kHead + kDshape +
+                                "curve3d line = (2; 0, 0, 0; 0, 0, 3; 1; 2, 1, 2);\n"
+                                "solid bar = translate (10, 0, 0; rotate (0, 0, 0; 0, 0, 1.5707963267948966;\n"
+                                "    extrusion (line; dshape; 1, 0, 0)));\ntlo bar;\n",
+                            "t.geo");
+  // rotate by gamma turns clockwise about z: x -> -y, y -> x; then +10 in x.
+  const int t = g.tlos[0].node;
+  EXPECT_EQ(g.inside(t, Vec3(10.5, -0.5, 1)), Tri::Yes);
+  EXPECT_EQ(g.inside(t, Vec3(11.5, -0.5, 1)), Tri::Yes);  // the quarter disc
+  EXPECT_EQ(g.inside(t, Vec3(10.5, 0.5, 1)), Tri::No);
+}
+
+TEST(CsgExtrusion, Errors) {
+  const std::string prof = "curve2d p = (3; 1, 0; 1, 1; 0, 1; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n";
+  const std::string path = "curve3d c = (2; 0, 0, 0; 0, 0, 1; 1; 2, 1, 2);\n";
+  EXPECT_EQ(error_of(kHead + prof + path + "solid a = extrusion (c; q; 1, 0, 0);\ntlo a;\n"),
+            "t.geo:4:25: error: undefined curve2d 'q'");
+  EXPECT_EQ(error_of(kHead + "curve2d prof = (3; 1, 0; 1, 1; 0, 1; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n" + path +
+                     "solid a = extrusion (c; prf; 1, 0, 0);\ntlo a;\n"),
+            "t.geo:4:25: error: undefined curve2d 'prf'; did you mean 'prof'?");
+  EXPECT_EQ(error_of(kHead + prof + path + path + "solid a = extrusion (c; p; 1, 0, 0);\ntlo a;\n"),
+            "t.geo:4:9: error: redefinition of curve3d 'c' (first defined at 3:9)");
+  EXPECT_EQ(error_of(kHead + prof + path + "solid a = extrusion (c; p; 1, 0);\ntlo a;\n"),
+            "t.geo:4:11: error: wrong number of arguments for extrusion: expected (path; profile; dx, dy, dz)");
+  EXPECT_EQ(error_of(kHead + prof + path + "solid a = extrusion (c; p; 0, 0, 0);\ntlo a;\n"),
+            "t.geo:4:22: error: extrusion: curve3d 'c': d is the zero vector");
+  // A profile crossing itself.
+  EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 1, 1; 1, 0; 0, 1; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
+                     path + "solid a = extrusion (c; p; 1, 0, 0);\ntlo a;\n"),
+            "t.geo:4:25: error: extrusion: curve2d 'p': segments 1 and 3 cross: the curve must not cross itself");
+  // Two arcs of different circles, and an arc that is no circle.
+  EXPECT_EQ(error_of(kHead + prof +
+                     "curve3d c = (5; 1, 0, 0; 1, 1, 0; 0, 1, 0; -2, 1, 0; -2, -1, 0; 2; 3, 1, 2, 3; 3, 3, 4, 5);\n"
+                     "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
+            "t.geo:4:22: error: extrusion: curve3d 'c': segment 2 is an arc of another circle than segment 1: not supported yet");
+  EXPECT_EQ(error_of(kHead + prof +
+                     "curve3d c = (3; 1, 0, 0; 1, 2, 0; 0, 2, 0; 1; 3, 1, 2, 3);\n"
+                     "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
+            "t.geo:4:22: error: extrusion: curve3d 'c': segment 1 is a spline with legs of unequal length, no "
+            "circular arc: not supported yet");
+  // Five quarters of a circle would sweep the profile over itself.
+  EXPECT_EQ(error_of(kHead + prof +
+                     "curve3d c = (9; 3, 0, 0; 3, 3, 0; 0, 3, 0; -3, 3, 0; -3, 0, 0; -3, -3, 0; 0, -3, 0; 3, -3, 0; 3, 3, 0;\n"
+                     "  5; 3, 1, 2, 3; 3, 3, 4, 5; 3, 5, 6, 7; 3, 7, 8, 1; 3, 1, 9, 3);\n"
+                     "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
+            "t.geo:5:22: error: extrusion: curve3d 'c': the path turns by 450 degrees about its circle's centre: "
+            "it would sweep the profile over itself");
+  // The old catalogue entry: Netgen's arguments are names, not points.
+  EXPECT_EQ(error_of(kHead + "solid a = extrusion (0, 0, 0; 0, 0, 1; 1, 0, 0; prof);\ntlo a;\n"),
+            "t.geo:2:22: error: syntax error, unexpected number, expecting name");
+}
