@@ -609,10 +609,10 @@ class Builder {
     curves3d_.emplace(d.name, std::make_pair(std::move(c), d.loc));
   }
 
-  // extrusion (path; profile; d) (csg/extrusion.h): a straight path gives
-  // one Slide node, arcs of one circle a revolution about its axis (cut to
-  // the path's sector when the path is open); d already moved, the path's
-  // points moved here.
+  // extrusion (path; profile; d) (csg/extrusion.h): the union of the
+  // path's runs, a straight one a Slide node, arcs of one circle a
+  // revolution about its axis (cut to the run's sector unless it is the
+  // whole closed circle); d already moved, the path's points moved here.
   int extrusion(const Expr& e) {
     auto undefined = [&](const std::string& kind, const std::string& name, const SourceLoc& at,
                          std::vector<std::string> names) {
@@ -641,34 +641,48 @@ class Builder {
     const Vec3 d(e.args[0][0], e.args[0][1], e.args[0][2]);
     std::string err = check_closed_chain(prof);
     if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
-    ExtrusionPath p;
-    err = classify_path(path, d, &p);
+    std::vector<ExtrusionPath> runs;
+    err = classify_path(path, d, &runs);
     if (!err.empty()) fail(e.path_loc, "extrusion: curve3d '" + path.name + "': " + err);
-    Revolution r;
-    if (p.kind == ExtrusionPath::Kind::Straight) {
-      r.kind = Revolution::Kind::Slide;
-      r.p1 = p.a;
-      r.e = p.t;
-      r.X = p.X;
-      r.Y = p.Y;
-      r.length = p.length;
-      r.curve = prof;
-      const bool clockwise = signed_area(prof) < 0;
-      bool flipped = false;
-      for (size_t k = 0; k < prof.segments.size(); ++k) {
-        const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
-        r.surface.push_back(
-            g_.add_surface(make_slide_surface(p.a, p.X, p.Y, prof.segments[k], clockwise, what), &flipped));
-      }
-      r.surface.push_back(g_.add_surface(make_plane(p.a, -p.t), &flipped));
-      r.surface.push_back(g_.add_surface(make_plane(p.a + p.length * p.t, p.t), &flipped));
-      g_.revolutions.push_back(std::move(r));
-      return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
+    int solid = -1;
+    for (const ExtrusionPath& p : runs) {
+      const int piece = p.kind == ExtrusionPath::Kind::Straight ? slide(p, prof) : turn(p, prof, e.curve_loc);
+      solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::Or, solid, piece));
     }
+    return solid;
+  }
+
+  // A straight run of an extrusion: one Slide node.
+  int slide(const ExtrusionPath& p, const Curve2d& prof) {
+    Revolution r;
+    r.kind = Revolution::Kind::Slide;
+    r.p1 = p.a;
+    r.e = p.t;
+    r.X = p.X;
+    r.Y = p.Y;
+    r.length = p.length;
+    r.curve = prof;
+    const bool clockwise = signed_area(prof) < 0;
+    bool flipped = false;
+    for (size_t k = 0; k < prof.segments.size(); ++k) {
+      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
+      r.surface.push_back(
+          g_.add_surface(make_slide_surface(p.a, p.X, p.Y, prof.segments[k], clockwise, what), &flipped));
+    }
+    r.surface.push_back(g_.add_surface(make_plane(p.a, -p.t), &flipped));
+    r.surface.push_back(g_.add_surface(make_plane(p.a + p.length * p.t, p.t), &flipped));
+    g_.revolutions.push_back(std::move(r));
+    return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
+  }
+
+  // A run of arcs of one circle: the profile turned about its axis, cut to
+  // the run's sector unless it is the whole closed circle.
+  int turn(const ExtrusionPath& p, const Curve2d& prof, const SourceLoc& at) {
     Curve2d turned;
-    err = profile_about_axis(prof, p, &turned);
+    std::string err = profile_about_axis(prof, p, &turned);
     if (err.empty()) err = check_revolution_curve(turned);
-    if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
+    if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
+    Revolution r;
     r.p1 = p.c;
     r.e = p.axis;
     r.curve = turned;
@@ -682,7 +696,7 @@ class Builder {
     g_.revolutions.push_back(std::move(r));
     const int ring = g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
     if (p.closed) return ring;
-    // The sector of the path: behind the half plane at its start (normal
+    // The sector of the run: behind the half plane at its start (normal
     // n x a0 forward), before the one at its end; below 180 degrees both,
     // above either.
     const Vec3 a1 = Eigen::AngleAxisd(p.angle, p.n) * p.a0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 namespace mg::csg {
 
@@ -58,7 +59,7 @@ class SlideSurface final : public Surface {
   std::string describe() const override {
     std::ostringstream s;
     s << "extrusion surface of " << what_ << " (from " << o_.transpose() << " along "
-      << X_.cross(Y_).transpose() << ")";
+      << Y_.cross(X_).transpose() << ")";
     return s.str();
   }
 
@@ -110,14 +111,40 @@ std::string check_chain(const Curve3d& path) {
   return "";
 }
 
-std::string straight(const Curve3d& path, const Vec3& d, ExtrusionPath* out) {
+// The circle of an arc segment (k its 0-based number): centre, radius,
+// unit normal (the arc counterclockwise about it) and its central angle.
+struct Arc {
+  Vec3 c, n;
+  double R = 0, angle = 0;
+};
+std::string arc_of(const CurveSegment3& s, size_t k, Arc* out) {
+  const double l0 = (s.p[1] - s.p[0]).norm(), l1 = (s.p[2] - s.p[1]).norm();
+  if (std::abs(l0 - l1) > 1e-9 * std::max(l0, l1))
+    return "segment " + std::to_string(k + 1) +
+           " is a spline with legs of unequal length, no circular arc: not supported yet";
+  // Centre: the right triangle C P0 P1 (right angle at P0) has the
+  // altitude P0 m onto C P1, m the chord's midpoint: |P1 P0|^2 = |P1 m| |P1 C|.
+  const Vec3 m = 0.5 * (s.p[0] + s.p[2]);
+  out->c = s.p[1] + (m - s.p[1]) * (l0 * l0 / (m - s.p[1]).squaredNorm());
+  out->R = (s.p[0] - out->c).norm();
+  out->n = (s.p[1] - s.p[0]).cross(s.p[2] - s.p[1]).normalized();
+  const double cosa = std::clamp((s.p[0] - s.p[1]).dot(s.p[2] - s.p[1]) / (l0 * l1), -1.0, 1.0);
+  out->angle = M_PI - std::acos(cosa);
+  return "";
+}
+
+bool same_circle(const Arc& a, const Arc& b, double scale) {
+  return (a.c - b.c).norm() <= 1e-9 * (scale + a.R) && std::abs(a.R - b.R) <= 1e-9 * a.R &&
+         a.n.dot(b.n) >= 1 - 1e-9;
+}
+
+// Segments [first, last) of the path, collinear lines of one direction.
+std::string straight(const Curve3d& path, size_t first, size_t last, const Vec3& d, ExtrusionPath* out) {
   const auto& seg = path.segments;
-  if (seg.back().index[2] == seg.front().index[0])
-    return "a closed path of lines is not supported";  // not reached: a kink first
   ExtrusionPath p;
   p.kind = ExtrusionPath::Kind::Straight;
-  p.a = seg.front().p[0];
-  const Vec3 span = seg.back().p[2] - p.a;
+  p.a = seg[first].p[0];
+  const Vec3 span = seg[last - 1].p[2] - p.a;
   p.length = span.norm();
   p.t = span / p.length;
   const Vec3 dn = d - d.dot(p.t) * p.t;
@@ -129,38 +156,19 @@ std::string straight(const Curve3d& path, const Vec3& d, ExtrusionPath* out) {
   return "";
 }
 
-std::string circle(const Curve3d& path, const Vec3& d, ExtrusionPath* out) {
+// Segments [first, last) of the path, arcs of one circle (arcs[k] their
+// circles); closed if they are the whole path and it is closed.
+std::string circle(const Curve3d& path, const std::vector<Arc>& arcs, size_t first, size_t last,
+                   bool closed, const Vec3& d, ExtrusionPath* out) {
   const auto& seg = path.segments;
   ExtrusionPath p;
   p.kind = ExtrusionPath::Kind::Circle;
-  double scale = 0;
-  for (const Vec3& q : path.points) scale = std::max(scale, q.cwiseAbs().maxCoeff());
-  for (size_t k = 0; k < seg.size(); ++k) {
-    const CurveSegment3& s = seg[k];
-    const std::string which = "segment " + std::to_string(k + 1);
-    const double l0 = (s.p[1] - s.p[0]).norm(), l1 = (s.p[2] - s.p[1]).norm();
-    if (std::abs(l0 - l1) > 1e-9 * std::max(l0, l1))
-      return which + " is a spline with legs of unequal length, no circular arc: not supported yet";
-    // Centre: the right triangle C P0 P1 (right angle at P0) has the
-    // altitude P0 m onto C P1, m the chord's midpoint: |P1 P0|^2 = |P1 m| |P1 C|.
-    const Vec3 m = 0.5 * (s.p[0] + s.p[2]);
-    const Vec3 c = s.p[1] + (m - s.p[1]) * (l0 * l0 / (m - s.p[1]).squaredNorm());
-    const double R = (s.p[0] - c).norm();
-    const Vec3 n = (s.p[1] - s.p[0]).cross(s.p[2] - s.p[1]).normalized();
-    const double cosa = std::clamp((s.p[0] - s.p[1]).dot(s.p[2] - s.p[1]) / (l0 * l1), -1.0, 1.0);
-    p.angle += M_PI - std::acos(cosa);
-    if (k == 0) {
-      p.c = c;
-      p.R = R;
-      p.n = n;
-      p.a0 = (s.p[0] - c) / R;
-      continue;
-    }
-    if ((c - p.c).norm() > 1e-9 * (scale + R) || std::abs(R - p.R) > 1e-9 * R || n.dot(p.n) < 1 - 1e-9)
-      return which + " is an arc of another circle than segment 1: not supported yet";
-  }
-  p.closed = seg.back().index[2] == seg.front().index[0] ||
-             (seg.back().p[2] - seg.front().p[0]).norm() <= 1e-9 * p.R;
+  p.c = arcs[first].c;
+  p.R = arcs[first].R;
+  p.n = arcs[first].n;
+  p.a0 = (seg[first].p[0] - p.c) / p.R;
+  for (size_t k = first; k < last; ++k) p.angle += arcs[k].angle;
+  p.closed = closed;
   if (p.angle > 2 * M_PI * (1 + 1e-9) || (!p.closed && p.angle >= 2 * M_PI * (1 - 1e-9)))
     return "the path turns by " + degrees(p.angle) +
            " degrees about its circle's centre: it would sweep the profile over itself";
@@ -168,7 +176,7 @@ std::string circle(const Curve3d& path, const Vec3& d, ExtrusionPath* out) {
     return "d " + vec(d) + " is not normal to the plane of the path's circle: a profile turning "
            "about the path is not supported yet";
   p.axis = d.dot(p.n) > 0 ? p.n : Vec3(-p.n);
-  const Vec3 t0 = (seg.front().p[1] - seg.front().p[0]).normalized();
+  const Vec3 t0 = (seg[first].p[1] - seg[first].p[0]).normalized();
   p.sigma = t0.cross(p.axis).dot(p.a0) > 0 ? 1 : -1;
   *out = p;
   return "";
@@ -176,15 +184,45 @@ std::string circle(const Curve3d& path, const Vec3& d, ExtrusionPath* out) {
 
 }  // namespace
 
-std::string classify_path(const Curve3d& path, const Vec3& d, ExtrusionPath* out) {
+std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs) {
   if (!(d.norm() > 0)) return "d is the zero vector";
   const std::string chain = check_chain(path);
   if (!chain.empty()) return chain;
-  size_t lines = 0;
-  for (const CurveSegment3& s : path.segments) lines += s.line;
-  if (lines == path.segments.size()) return straight(path, d, out);
-  if (lines == 0) return circle(path, d, out);
-  return "a path of lines and arcs together is not supported yet (a straight path, or arcs of one circle)";
+  const auto& seg = path.segments;
+  double scale = 0;
+  for (const Vec3& q : path.points) scale = std::max(scale, q.cwiseAbs().maxCoeff());
+  std::vector<Arc> arcs(seg.size());
+  for (size_t k = 0; k < seg.size(); ++k) {
+    if (seg[k].line) continue;
+    const std::string err = arc_of(seg[k], k, &arcs[k]);
+    if (!err.empty()) return err;
+  }
+  // Runs: maximal chains of lines (collinear, as there is no kink) or of
+  // arcs of one circle.
+  runs->clear();
+  const bool closed_path = seg.back().index[2] == seg.front().index[0];
+  for (size_t first = 0; first < seg.size();) {
+    size_t last = first + 1;
+    while (last < seg.size() && seg[last].line == seg[first].line &&
+           (seg[first].line || same_circle(arcs[first], arcs[last], scale)))
+      ++last;
+    ExtrusionPath p;
+    const bool whole = first == 0 && last == seg.size();
+    const std::string err = seg[first].line ? straight(path, first, last, d, &p)
+                                            : circle(path, arcs, first, last, whole && closed_path, d, &p);
+    if (!err.empty()) return err;
+    runs->push_back(p);
+    first = last;
+  }
+  // The union of the pieces is not meshed yet: two pieces' surfaces (a
+  // plane and a cylinder, a cylinder and a torus) touch along their joint,
+  // and the edges along the path find no end there (tried on a stadium of
+  // two lines and two half circles; section 3.3's touching surfaces). One
+  // surface per profile segment along the whole path would avoid that.
+  if (runs->size() > 1)
+    return "a path of lines and arcs, or of arcs of different circles, is not supported yet (a "
+           "straight path, or arcs of one circle)";
+  return "";
 }
 
 std::string profile_about_axis(const Curve2d& profile, const ExtrusionPath& p, Curve2d* out) {

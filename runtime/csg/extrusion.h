@@ -3,8 +3,10 @@
 // (measured, README "CSG language"), at each path point with unit tangent
 // t the profile's y axis is d made normal to t and its x axis is t x y.
 //
-// Two kinds of path are read, and each becomes a node of its own with the
-// profile's 2D ray test as its point test (csg/revolution.h):
+// A path is cut into runs of two kinds, each a node of its own with the
+// profile's 2D ray test as its point test (csg/revolution.h); the solid
+// would be their union (the pieces meeting in the normal planes at the
+// joints), but only paths of one run are read yet:
 // - a straight path (collinear lines, one direction): a Slide node, the
 //   profile's prism between the normal planes at the path's two ends, its
 //   surfaces planes (profile lines) and elliptic cylinders (profile arcs);
@@ -17,6 +19,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "csg/box.h"
 #include "csg/curve2d.h"
@@ -40,9 +43,11 @@ struct ExtrusionPath {
   bool closed = false;
 };
 
-// Checks the path (a chain, no kink, one of the two kinds above, d fit for
-// it) and finds its frame; returns what is wrong, or "".
-std::string classify_path(const Curve3d& path, const Vec3& d, ExtrusionPath* out);
+// Checks the path (a chain, no kink, d fit for it) and cuts it into runs,
+// each of one of the two kinds above (the straight runs' frames and the
+// circles' agree where they join, as the joints are smooth); returns what
+// is wrong, or "". One run only for now: see extrusion.cpp.
+std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs);
 
 // The profile as the curve of a revolution about the circle's axis:
 // (x, y) -> (y, R + sigma x). Distances are kept, so the splines' weights

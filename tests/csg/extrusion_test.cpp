@@ -241,7 +241,8 @@ TEST(CsgExtrusion, Errors) {
   EXPECT_EQ(error_of(kHead + prof +
                      "curve3d c = (5; 1, 0, 0; 1, 1, 0; 0, 1, 0; -2, 1, 0; -2, -1, 0; 2; 3, 1, 2, 3; 3, 3, 4, 5);\n"
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
-            "t.geo:4:22: error: extrusion: curve3d 'c': segment 2 is an arc of another circle than segment 1: not supported yet");
+            "t.geo:4:22: error: extrusion: curve3d 'c': a path of lines and arcs, or of arcs of different "
+            "circles, is not supported yet (a straight path, or arcs of one circle)");
   EXPECT_EQ(error_of(kHead + prof +
                      "curve3d c = (3; 1, 0, 0; 1, 2, 0; 0, 2, 0; 1; 3, 1, 2, 3);\n"
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
