@@ -185,6 +185,20 @@ TEST(CsgExtrusion, ClosedCircleIsARevolution) {
   EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(2.3, 0, -0.5)), Tri::Yes);
   EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(2.3, 0, 0.5)), Tri::No);
   EXPECT_EQ(m.inside(m.tlos[0].node, Vec3(4.1, 0, -0.5)), Tri::No);
+  // The circle run clockwise about d = z: the profile's x points to the
+  // centre (Netgen 6.2 measured the same: README).
+  Geometry cw = parse_string(kHead + kShifted +
+                                 "curve3d path = (8; 3, 0, 0; 3, -3, 0; 0, -3, 0; -3, -3, 0; -3, 0, 0; -3, 3, 0;\n"
+                                 "  0, 3, 0; 3, 3, 0; 4; 3, 1, 2, 3; 3, 3, 4, 5; 3, 5, 6, 7; 3, 7, 8, 1);\n"
+                                 "solid ring = extrusion (path; dshape; 0, 0, 1);\ntlo ring;\n",
+                             "t.geo");
+  // Height 0.9: the square (x in [-1, 0]) reaches it, the quarter disc
+  // not at x = 0.9.
+  for (const Geometry* h : {&cw, &g}) {
+    const double s = h == &cw ? -1 : 1;  // radius 3 + s x
+    EXPECT_EQ(h->inside(h->tlos[0].node, Vec3(3 - s * 0.9, 0, 0.9)), Tri::Yes);   // x = -0.9
+    EXPECT_EQ(h->inside(h->tlos[0].node, Vec3(0, -3 - s * 0.9, 0.9)), Tri::No);   // x = 0.9
+  }
 }
 
 TEST(CsgExtrusion, OpenArcIsCutToItsSector) {
