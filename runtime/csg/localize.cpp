@@ -89,8 +89,8 @@ class Localizer {
   // A revolution is decided in the box if none of its segments may meet
   // the box's image in the half plane (then one point tells); else it
   // stays, its surfaces those of the segments (and a Slide's caps) that
-  // may meet it. A local
-  // model's node lists its active segments, so a sub-box tests only those.
+  // may meet it. A local model's node lists its active segments, so a
+  // sub-box tests only those.
   Part revolution(const Node& n) {
     const Revolution& rv = g_.revolutions[size_t(n.surface)];
     const Rect2 r = rv.rect(box_);
