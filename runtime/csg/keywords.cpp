@@ -20,7 +20,7 @@ const Word kWords[] = {
     {"point", R::Statement, true},
     {"singular", R::Statement, true},
     {"curve2d", R::Statement, true},
-    {"curve3d", R::Statement, false},
+    {"curve3d", R::Statement, true},
     {"identify", R::Statement, true},
     {"boundarycondition", R::Statement, true},
     {"boundaryconditionname", R::Statement, true},
@@ -45,7 +45,7 @@ const Word kWords[] = {
     {"multitranslate", R::Solid, true},
     {"multirotate", R::Solid, true},
     {"brick", R::Solid, true},
-    {"extrusion", R::Solid, false},
+    {"extrusion", R::Solid, true},
     // Netgen 6.2's scanner knows these, its parser stops at them with
     // "unknown primary tube" (measured): no meaning to follow.
     {"tube", R::Solid, false, "Netgen 6.2 reserves it but gives it no meaning (its parser refuses it too)"},
