@@ -66,6 +66,9 @@ const char* help_text() {
       "                           (slabs across its longest, then its second\n"
       "                           axis, seams closed after): the mesh depends on\n"
       "                           K, never on --threads; 1: no split\n"
+      "      --prisms MODE        identify closesurfaces' prism layers: keep (prisms\n"
+      "                           and quads in the files) or split (each prism as 3\n"
+      "                           tets, each quad as 2 triangles: tets only)\n"
       "      --core MODE          a lattice core of the volume's interior: tets of\n"
       "                           a body-centred cubic lattice fill it where the\n"
       "                           size field is flat, 0.5 h away from the\n"
@@ -170,6 +173,10 @@ Options parse_options(int argc, const char* const* argv) {
       o.threads = static_cast<int>(integer(a, val(), 1, 256));
     } else if (a == "--regions") {
       o.regions = static_cast<int>(integer(a, val(), 0, 256));
+    } else if (a == "--prisms") {
+      o.prisms = val();
+      if (o.prisms != "keep" && o.prisms != "split")
+        throw UsageError("option '--prisms' needs keep or split, not '" + o.prisms + "'");
     } else if (a == "--core") {
       o.core = val();
       if (o.core != "auto" && o.core != "on" && o.core != "off")

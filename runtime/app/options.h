@@ -30,6 +30,7 @@ struct Options {
   // Nothing in the mesher is randomised, so there is no --seed.
   int threads = 1;                   // --threads
   int regions = 0;                   // --regions: cells of a split domain, 0: automatic
+  std::string prisms = "keep";       // --prisms: identify closesurfaces' layers as prisms (keep) or tets (split)
   std::string core = "auto";         // --core: a lattice core of the volume's interior (auto, on, off)
   long long max_front_steps = 0;     // --max-front-steps, 0: automatic
   // --max-elements N: refuse a mesh estimated larger (app/size_estimate.h),

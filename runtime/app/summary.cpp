@@ -1,5 +1,6 @@
 #include "app/summary.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "mesh/element_quality.h"
@@ -49,7 +50,18 @@ std::string StageTimes::to_json() const {
 
 Summary summarize(const Mesh& m, const StageTimes& times) {
   Summary s;
-  s.kind = m.dim() == 2 ? Summary::Kind::Plane : m.num_tets() > 0 ? Summary::Kind::Volume : Summary::Kind::Surface;
+  s.kind = m.dim() == 2                                   ? Summary::Kind::Plane
+           : m.num_tets() > 0 || m.num_prisms() > 0 ? Summary::Kind::Volume
+                                                    : Summary::Kind::Surface;
+  s.prisms = m.num_prisms();
+  s.quads = m.num_quads();
+  if (s.prisms > 0) {
+    s.prism_min_dihedral = 180;
+    for (Index i = 0; i < m.num_prisms(); ++i) {
+      s.prism_min_dihedral = std::min(s.prism_min_dihedral, prism_min_dihedral(m, i));
+      s.prism_max_aspect = std::max(s.prism_max_aspect, prism_aspect(m, i));
+    }
+  }
   s.points = m.num_points();
   s.tets = m.num_tets();
   s.triangles = m.num_triangles();
@@ -59,6 +71,7 @@ Summary summarize(const Mesh& m, const StageTimes& times) {
     s.triangle_area += triangle_area(m.point(t.v[0]), m.point(t.v[1]), m.point(t.v[2]));
   if (s.kind == Summary::Kind::Volume) {
     for (const Tet& t : m.tets()) ++s.per_domain[t.domain];
+    for (const Prism& p : m.prisms()) ++s.per_domain[p.domain];
     s.tet_quality = check::tet_mesh_quality(m);
   } else {
     s.triangle_quality = check::triangle_mesh_quality(m);
@@ -85,15 +98,22 @@ std::string to_text(const Summary& s, const std::string& input) {
   std::snprintf(buf, sizeof buf, "%s: %s mesh, %lld points", input.c_str(), kind_name(s.kind), s.points);
   out += buf;
   if (s.tets) out += ", " + std::to_string(s.tets) + " tets";
+  if (s.prisms) out += ", " + std::to_string(s.prisms) + " prisms";
   out += ", " + std::to_string(s.triangles) + (s.kind == Summary::Kind::Plane ? " triangles" : " surface triangles");
+  if (s.quads) out += ", " + std::to_string(s.quads) + " surface quads";
   out += ", " + std::to_string(s.segments) + (s.kind == Summary::Kind::Plane ? " boundary segments" : " edge segments");
   out += "\n";
-  const char* unit = s.kind == Summary::Kind::Volume ? "tets" : "triangles";
+  const char* unit = s.kind != Summary::Kind::Volume ? "triangles" : s.prisms ? "elements" : "tets";
   const size_t nd = s.per_domain.size();
   out += "  " + std::string(s.kind == Summary::Kind::Surface ? "boundary triangles" : unit) + " per domain (" +
          std::to_string(nd) + (nd == 1 ? " domain" : " domains") + "): " + count_map_text(s.per_domain) + "\n";
   if (!s.per_surface.empty())
     out += "  triangles per surface: " + count_map_text(s.per_surface) + "\n";
+  if (s.prisms) {
+    std::snprintf(buf, sizeof buf, "  prisms: min dihedral %.2f degrees, max aspect (longest / shortest edge) %.3g\n",
+                  s.prism_min_dihedral, s.prism_max_aspect);
+    out += buf;
+  }
   out += "  time:";
   bool first = true;
   for (const auto& [stage, sec] : s.times.seconds) {
@@ -122,6 +142,12 @@ void add_to_report(const Summary& s, Report& rep) {
   rep.set("tets", s.tets);
   rep.set("triangles", s.triangles);
   rep.set("segments", s.segments);
+  if (s.prisms || s.quads) {
+    rep.set("prisms", s.prisms);
+    rep.set("quads", s.quads);
+    rep.set_json("prism_quality", "{\"min_dihedral\": " + json_number(s.prism_min_dihedral) +
+                                      ", \"max_aspect\": " + json_number(s.prism_max_aspect) + "}");
+  }
   rep.set("triangle_area", s.triangle_area);
   rep.set_json("elements_per_domain", count_map_json(s.per_domain));
   if (s.kind != Summary::Kind::Plane) rep.set_json("triangles_per_surface", count_map_json(s.per_surface));

@@ -34,6 +34,10 @@ struct Summary {
   enum class Kind { Plane, Surface, Volume };
   Kind kind = Kind::Plane;
   long long points = 0, tets = 0, triangles = 0, segments = 0;
+  // identify closesurfaces' layers, their quality apart from the tets'
+  // (mesh/element_quality.h): smallest dihedral angle, largest aspect.
+  long long prisms = 0, quads = 0;
+  double prism_min_dihedral = 0, prism_max_aspect = 0;
   double triangle_area = 0;  // sum over the triangles (2D: the area meshed)
   // Volume: tets per domain; plane: triangles per domain; surface: the
   // triangles bounding each domain (a triangle between two domains counts

@@ -1,5 +1,6 @@
 #include "app/volume_stage.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -19,6 +20,8 @@
 #include "front3d/volume_mesher.h"
 #include "improve/volume_improve.h"
 #include "io/write_mesh.h"
+#include "mesh/element_quality.h"
+#include "mesh/prism_split.h"
 #include "size3d/size_field3d.h"
 #include "surface/mesh_surfaces.h"
 
@@ -26,9 +29,18 @@ namespace mg::app {
 namespace {
 
 std::string volume_json(const Mesh& m, const check::TetQuality& q) {
-  // check::to_json has issue 6's field names; add the point count.
+  // check::to_json has issue 6's field names; add the point count, and the
+  // prisms of identify closesurfaces (their volume apart from the tets').
   std::string s = check::to_json(q);
-  return "{\"points\": " + std::to_string(m.num_points()) + ", " + s.substr(1);
+  std::string prisms;
+  if (m.num_prisms() > 0) {
+    double v = 0;
+    for (const Prism& p : m.prisms())
+      for (const auto& t : split_prism(p.v))
+        v += tet_volume(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]));
+    prisms = "\"prisms\": " + std::to_string(m.num_prisms()) + ", \"prism_volume\": " + json_number(v) + ", ";
+  }
+  return "{\"points\": " + std::to_string(m.num_points()) + ", " + prisms + s.substr(1);
 }
 
 // The peak resident set after each stage (issue 8's memory goal): the
@@ -73,6 +85,9 @@ surface::SurfaceOptions surface_options(const Options& o) {
   so.surface_curvature = o.surface_curvature;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
+  // Prisms have no second-order form here: --order 2 splits them.
+  so.split_prisms = o.prisms == "split" || o.order == 2;
+  so.split_why = o.prisms == "split" ? "--prisms split" : "--order 2 (no second-order prisms)";
   return so;
 }
 
@@ -169,7 +184,22 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                                ", \"estimated_tets\": " + json_number(tet_estimate) +
                                ", \"tet_limit\": " + std::to_string(vo.max_tets) + "}");
   if (o.control) vo.cancel = &o.control->cancel;
+  // identify closesurfaces: the prism layers are meshed already; the front
+  // sees their faces as no domain's (restored after it).
+  std::vector<FaceDescriptor> saved_faces;
+  if (!sr.layer_domains.empty()) {
+    auto is_layer = [&](int d) {
+      return std::find(sr.layer_domains.begin(), sr.layer_domains.end(), d) != sr.layer_domains.end();
+    };
+    for (Index i = 0; i < m.num_face_descriptors(); ++i) {
+      saved_faces.push_back(m.face_descriptor(i));
+      FaceDescriptor& f = m.face_descriptor(i);
+      if (is_layer(f.domain_in)) f.domain_in = 0;
+      if (is_layer(f.domain_out)) f.domain_out = 0;
+    }
+  }
   const front3d::VolumeResult vr = front3d::mesh_volumes(m, h, vo);
+  for (size_t i = 0; i < saved_faces.size(); ++i) m.face_descriptor(Index(i)) = saved_faces[i];
   {
     // The front's own counters: why a run is slow or stuck (section 5.1 steps,
     // class raises, repairs), machine-readable for the benchmark scripts.
@@ -290,6 +320,15 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"splits\": " + std::to_string(is.splits) + "}");
   }
 
+  // Split prism layers become tets now, after the improvement (which leaves
+  // the layers' points alone: they are on the surface or in no tet).
+  if (sr.prisms_split && m.num_prisms() > 0) {
+    const std::vector<Prism> prisms = m.prisms();
+    m.clear_prisms();
+    for (const Prism& p : prisms)
+      for (const auto& t : split_prism(p.v)) m.add_tet({t, p.domain});
+    rep.set("prisms_split", sr.prisms_split_why);
+  }
   {
     // Never write an invalid mesh (issue 6, "Checks the mesher itself makes").
     Progress chk("volume check", o, "tets", &times);

@@ -1,5 +1,7 @@
 #include "check/mesh_check.h"
 
+#include "mesh/prism_split.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
@@ -107,7 +109,7 @@ void balance(Report& r, const Options& opt, const std::map<int, double>& inner,
 
 // ------------------------------------------------------------ tet meshes
 
-Report check_volume_mesh(const Mesh& m, const Options& opt) {
+Report check_tet_mesh(const Mesh& m, const Options& opt) {
   Report r;
   const size_t maxp = opt.max_problems;
   // Outward faces of a positive tet (a,b,c,d).
@@ -333,10 +335,54 @@ Report check_plane_mesh(const Mesh& m, const Options& opt) {
   return r;
 }
 
+namespace {
+
+// A mixed mesh is checked as its split (mesh/prism_split.h): a prism is
+// valid when its three tets are positive, it conforms to its neighbours
+// when the split tets do (a quad shared with tets must be cut as the rule
+// cuts it, else the mesh does not conform), and the boundary is the split
+// quads' triangles. The quads must be planar too (their two triangles'
+// normals agree), since a reader may take them as bilinear.
+Report check_mixed(const Mesh& m, const Options& opt, bool volume) {
+  const Mesh s = split_mixed(m);
+  Report r = volume ? check_tet_mesh(s, opt) : check_surface_mesh_triangles(s, opt);
+  for (Problem& p : r.problems) p.what += " (prisms and quads checked as their split into tets and triangles)";
+  for (Index i = 0; i < m.num_quads() && !volume; ++i) {
+    const Quad& q = m.quad(i);
+    const Vec3 &a = m.point(q.v[0]), &b = m.point(q.v[1]), &c = m.point(q.v[2]), &d = m.point(q.v[3]);
+    double l = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 &x = m.point(q.v[size_t(k)]), &y = m.point(q.v[size_t((k + 1) % 4)]);
+      l = std::max(l, std::hypot(x[0] - y[0], x[1] - y[1], x[2] - y[2]));
+    }
+    // det[b-a, c-a, d-a] is 6 times the volume of the tet of the corners.
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+                 w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                       u[2] * (v[0] * w[1] - v[1] * w[0]);
+    if (!(std::abs(det) <= 1e-9 * l * l * l) || q.v[0] == q.v[2] || q.v[1] == q.v[3])
+      r.add({"quad not planar", ElementKind::Triangle, {i}, centroid(m, q.v.data(), 4)}, opt.max_problems);
+  }
+  r.ok = r.num_problems == 0;
+  return r;
+}
+
+}  // namespace
+
+Report check_volume_mesh(const Mesh& m, const Options& opt) {
+  if (m.num_prisms() > 0 || m.num_quads() > 0) return check_mixed(m, opt, true);
+  return check_tet_mesh(m, opt);
+}
+
+Report check_surface_mesh(const Mesh& m, const Options& opt) {
+  if (m.num_quads() > 0) return check_mixed(m, opt, false);
+  return check_surface_mesh_triangles(m, opt);
+}
+
 Report check_mesh(const Mesh& m, const Options& opt) {
   if (m.dim() == 2) return check_plane_mesh(m, opt);
   Report r = check_surface_mesh(m, opt);
-  if (m.num_tets() > 0) r.merge(check_volume_mesh(m, opt), opt.max_problems);
+  if (m.num_tets() > 0 || m.num_prisms() > 0) r.merge(check_volume_mesh(m, opt), opt.max_problems);
   return r;
 }
 

@@ -49,6 +49,11 @@ Report check_surface_mesh(const Mesh& m, const Options& opt = {});
 // 2D: ccw triangles; each edge shared by at most two (opposite direction);
 // boundary = segments (per domain, left side); area balance per domain.
 Report check_plane_mesh(const Mesh& m, const Options& opt = {});
+// Both for meshes with prisms and quads (identify closesurfaces): checked as
+// their split (mesh/prism_split.h), and every quad planar. The triangle- and
+// tet-only checks themselves:
+Report check_tet_mesh(const Mesh& m, const Options& opt = {});
+Report check_surface_mesh_triangles(const Mesh& m, const Options& opt = {});
 // By content: 2D -> plane; 3D -> surface, plus volume if there are tets.
 Report check_mesh(const Mesh& m, const Options& opt = {});
 

@@ -221,7 +221,7 @@ void check_intersections(const Mesh& m, Report& r, size_t maxp) {
 
 }  // namespace
 
-Report check_surface_mesh(const Mesh& m, const Options& opt) {
+Report check_surface_mesh_triangles(const Mesh& m, const Options& opt) {
   Report r;
   const size_t maxp = opt.max_problems;
   bool any_degenerate = false;

@@ -31,6 +31,14 @@ struct Flags {
   // layers) and -levels=N (layers down to the finest size).
   std::optional<double> factor;
   std::optional<int> levels;
+  // Of identify closesurfaces only: -reflevels=N (2^N prism layers, as
+  // Netgen's z-refinement bisects the layer N times), -tlo=NAME (the layer's
+  // tlo) and -direction=[x,y,z] (must be along the planes' normal).
+  std::optional<int> reflevels;
+  std::optional<std::string> tlo;
+  SourceLoc tlo_loc;
+  std::optional<std::array<double, 3>> direction;
+  SourceLoc direction_loc;
 };
 
 // One node of a solid expression; children are indices into Ast::exprs.

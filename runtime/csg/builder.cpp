@@ -60,6 +60,9 @@ class Builder {
       int node = expr(d.expr);
       if (d.flags.factor || d.flags.levels)
         fail(d.loc, "-factor and -levels are flags of a singular statement, not of solid '" + d.name + "'");
+      if (d.flags.reflevels || d.flags.tlo || d.flags.direction)
+        fail(d.loc, "-reflevels, -tlo and -direction are flags of identify closesurfaces, not of solid '" + d.name +
+                        "'");
       if (d.flags.material)
         fail(d.loc, "-material is a flag of a tlo, not of solid '" + d.name + "'");
       // Like -bc, a surface keeps the name of the first solid that gives one.
@@ -84,6 +87,9 @@ class Builder {
       if (it == names_.end()) fail(t.loc, undefined(t.name));
       if (t.flags.factor || t.flags.levels)
         fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
+      if (t.flags.reflevels || t.flags.tlo || t.flags.direction)
+        fail(t.loc, "-reflevels, -tlo and -direction are flags of identify closesurfaces, not of tlo '" + t.name +
+                        "'");
       if (t.flags.bcname)
         fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
                                      " = ...', not on the tlo");
@@ -215,6 +221,22 @@ class Builder {
       const Vec3 x0 = -a.value(Vec3::Zero()) * na / a.gradient(Vec3::Zero()).norm();
       id.shift = -b.value(x0) * nb / b.gradient(x0).norm();
       if (!(id.shift.norm() > 0)) fail(d.loc, std::string(what) + ": the planes coincide");
+    }
+    if (!periodic) {
+      id.reflevels = d.flags.reflevels.value_or(0);
+      if (d.flags.tlo) {
+        for (size_t k = 0; k < g_.tlos.size(); ++k)
+          if (g_.tlos[k].name == *d.flags.tlo) id.tlo = static_cast<int>(k);
+        if (id.tlo < 0) fail(d.flags.tlo_loc, "identify closesurfaces: -tlo='" + *d.flags.tlo + "' is not a tlo");
+      }
+      if (d.flags.direction) {
+        // Netgen's prisms stand on S1 along the direction; ours along the
+        // planes' normal (the shift), so another direction is refused.
+        const Vec3 dir((*d.flags.direction)[0], (*d.flags.direction)[1], (*d.flags.direction)[2]);
+        if (!(dir.norm() > 0) || dir.normalized().cross(id.shift.normalized()).norm() > 1e-9)
+          fail(d.flags.direction_loc, "identify closesurfaces: -direction must be along the planes' normal "
+                                      "(prisms oblique to the planes are not supported)");
+      }
     }
     g_.identifications.push_back(std::move(id));
   }

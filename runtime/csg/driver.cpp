@@ -11,7 +11,7 @@ namespace mg::csg {
 Parser::symbol_type Driver::word(const char* text, const class location& loc) {
   std::string w(text);
   if (last_.kind == Parser::symbol_kind::S_ASSIGN && before_last_.kind == Parser::symbol_kind::S_FLAG &&
-      (before_last_.text == "-bcname" || before_last_.text == "-material"))
+      (before_last_.text == "-bcname" || before_last_.text == "-material" || before_last_.text == "-tlo"))
     return Parser::make_WORD(w, loc);
   if (w == "define") {
     in_define = true;
@@ -294,7 +294,12 @@ void Driver::apply_flag(Flags& f, const std::string& flag, const std::vector<dou
     const double n = (*value)[0];
     if (n != std::floor(n) || n < 1 || n > 30) fail(loc, "-levels needs an integer from 1 to 30");
     f.levels = static_cast<int>(n);
-  } else if (flag == "-bcname" || flag == "-material") {
+  } else if (flag == "-reflevels") {
+    need_value("-reflevels=N");
+    const double n = (*value)[0];
+    if (n != std::floor(n) || n < 0 || n > 6) fail(loc, "-reflevels needs an integer from 0 to 6");
+    f.reflevels = static_cast<int>(n);
+  } else if (flag == "-bcname" || flag == "-material" || flag == "-tlo") {
     fail(loc, "flag '" + flag + "' needs a name: " + flag + "=NAME");
   } else if (flag == "-transparent") {
     if (value) fail(loc, "flag '-transparent' takes no value");
@@ -318,7 +323,10 @@ void Driver::apply_flag_string(Flags& f, const std::string& flag, const std::str
     f.bcname_loc = loc_of(loc.begin);
   } else if (flag == "-material") {
     f.material = value;
-  } else if (flag == "-maxh" || flag == "-bc") {
+  } else if (flag == "-tlo") {
+    f.tlo = value;
+    f.tlo_loc = loc_of(loc.begin);
+  } else if (flag == "-maxh" || flag == "-bc" || flag == "-reflevels") {
     fail(loc, "flag '" + flag + "' needs a number, found '" + value + "'");
   } else if (flag == "-col") {
     fail(loc, "flag '-col' needs a colour: -col=[r,g,b]");
@@ -350,6 +358,12 @@ void Driver::bc_statement(const std::string& solid, const std::string& tlo, cons
 
 void Driver::apply_flag_vector(Flags& f, const std::string& flag, const std::vector<double>& v,
                                const class location& loc) const {
+  if (flag == "-direction") {
+    if (v.size() != 3) fail(loc, "-direction needs three numbers [x,y,z]");
+    f.direction = std::array<double, 3>{v[0], v[1], v[2]};
+    f.direction_loc = loc_of(loc.begin);
+    return;
+  }
   if (flag != "-col") {
     if (flag == "-maxh" || flag == "-bc" || flag == "-transparent" || flag == "-bcname" ||
         flag == "-material")
@@ -371,8 +385,12 @@ void Driver::identify(const std::string& kind, const std::string& s1, const std:
   d.loc = loc_of(kind_loc.begin);
   d.s1_loc = loc_of(s1_loc.begin);
   d.s2_loc = loc_of(s2_loc.begin);
-  if (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col || flags.transparent)
-    fail(kind_loc, "identify " + kind + " takes no flags");
+  if (flags.maxh || flags.bc || flags.bcname || flags.material || flags.col || flags.transparent || flags.factor ||
+      flags.levels)
+    fail(kind_loc, "identify " + kind + " takes no flags" +
+                       (d.kind == IdentifyDecl::Kind::CloseSurfaces ? " but -reflevels, -tlo and -direction" : ""));
+  if (d.kind == IdentifyDecl::Kind::Periodic && (flags.reflevels || flags.tlo || flags.direction))
+    fail(kind_loc, "identify periodic takes no flags (-reflevels, -tlo and -direction are of closesurfaces)");
   ast.identifications.push_back(std::move(d));
 }
 

@@ -72,8 +72,9 @@ struct SingularEntity {
 
 // identify periodic S1 S2 (Netgen's manual: the surface meshes of the two
 // faces match node for node): s1 and s2 are parallel planes, and x on s1
-// is x + shift on s2. identify closesurfaces S1 S2: two surfaces close to
-// each other, whose gap gets elements across it (size3d).
+// is x + shift on s2. identify closesurfaces S1 S2: two parallel planes
+// whose gap is a layer of prisms (surface/prism_layer.h): the same matched
+// surface meshes, and 2^reflevels prisms across the gap.
 struct Identification {
   enum class Kind : std::uint8_t { Periodic, CloseSurfaces };
   Kind kind = Kind::Periodic;
@@ -82,6 +83,8 @@ struct Identification {
   std::string name1, name2;   // the solids' names, for messages
   Flags flags;
   SourceLoc loc;  // of the kind word
+  int reflevels = 0;  // CloseSurfaces: 2^reflevels layers
+  int tlo = -1;       // CloseSurfaces -tlo=: the only tlo that gets prisms (index), -1 any
 };
 
 struct TopLevelObject {

@@ -22,11 +22,6 @@ SizeRules SizeRules::from(const csg::Geometry& g, const EdgeOptions& opt, double
     if (!s.flags.maxh) continue;
     for (int k : g.surfaces_of(s.node)) r.surface_maxh[k] = std::min(r.surface_maxh[k], *s.flags.maxh);
   }
-  // identify closesurfaces S1 S2: h on both is at most their distance, so
-  // that the gap gets elements across it (tets; Netgen puts a prism layer).
-  for (const csg::Identification& id : g.identifications)
-    if (id.kind == csg::Identification::Kind::CloseSurfaces)
-      for (int k : {id.s1, id.s2}) r.surface_maxh[k] = std::min(r.surface_maxh[k], id.shift.norm());
   r.domain_maxh.assign(g.tlos.size() + 1, kInf);
   for (size_t t = 0; t < g.tlos.size(); ++t)
     if (g.tlos[t].flags.maxh) r.domain_maxh[t + 1] = *g.tlos[t].flags.maxh;

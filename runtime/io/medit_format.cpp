@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "io/infer_domains.h"
+#include "io/io_error.h"
 #include "io/text_out.h"
 
 namespace mg::io {
@@ -64,6 +65,22 @@ void write_medit(const Mesh& m, std::ostream& os, const SecondOrder* so) {
       if (so)
         for (Index id : so->tet[size_t(i)]) o << id + 1 << ' ';
       o << t.domain << '\n';
+    }
+  }
+  // A prism layer (identify closesurfaces): in our (Gmsh's) vertex order.
+  if (!two_d && m.num_quads() > 0) {
+    if (so) throw IoError("second-order prisms and quads are not supported (split the prisms: --prisms split)");
+    o << "\nQuadrilaterals\n" << m.num_quads() << '\n';
+    for (const Quad& q : m.quads())
+      o << q.v[0] + 1 << ' ' << q.v[1] + 1 << ' ' << q.v[2] + 1 << ' ' << q.v[3] + 1 << ' '
+        << (q.face >= 0 ? m.face_descriptor(q.face).bc : 0) << '\n';
+  }
+  if (!two_d && m.num_prisms() > 0) {
+    if (so) throw IoError("second-order prisms and quads are not supported (split the prisms: --prisms split)");
+    o << "\nPrisms\n" << m.num_prisms() << '\n';
+    for (const Prism& p : m.prisms()) {
+      for (Index v : p.v) o << v + 1 << ' ';
+      o << p.domain << '\n';
     }
   }
   o << "\nEnd\n";

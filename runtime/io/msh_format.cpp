@@ -23,6 +23,7 @@
 #include <unordered_map>
 
 #include "io/infer_domains.h"
+#include "io/io_error.h"
 #include "io/text_out.h"
 
 namespace mg::io {
@@ -32,6 +33,7 @@ struct Entity {
   int tag = 0;
   int physical = 0;                // 0: none
   std::vector<Index> elements;     // indices into tets / triangles / segments
+  std::vector<Index> mixed;        // indices into prisms / quads (identify closesurfaces)
   std::vector<int> bounding;       // 4.1 bounding entities (signed tags)
 };
 
@@ -55,6 +57,19 @@ Layout make_layout(const Mesh& m) {
       e.tag = f + 1;
       e.physical = f >= 0 ? m.face_descriptor(f).bc : 0;
       e.elements.push_back(i);
+    }
+    // A prism layer: prisms (type 6) and quads (type 3) in blocks of their own.
+    for (Index i = 0; i < m.num_prisms(); ++i) {
+      Entity& e = L.volumes[m.prism(i).domain];
+      e.tag = e.physical = m.prism(i).domain;
+      e.mixed.push_back(i);
+    }
+    for (Index i = 0; i < m.num_quads(); ++i) {
+      Index f = m.quad(i).face;
+      Entity& e = L.surfaces[f + 1];
+      e.tag = f + 1;
+      e.physical = f >= 0 ? m.face_descriptor(f).bc : 0;
+      e.mixed.push_back(i);
     }
     // Domains without tets too (a surface mesh): their volume entities carry
     // the sides of each face in the signed bounding-surface lists.
@@ -111,12 +126,16 @@ std::map<std::pair<int, int>, std::string> physical_names(const Mesh& m, const L
   return out;
 }
 
-template <class GetVerts, class Position>
-void bbox_of(const Entity& e, GetVerts verts, Position position, TextOut& o) {
+template <class GetVerts, class Position, class GetMixed>
+void bbox_of(const Entity& e, GetVerts verts, Position position, TextOut& o, GetMixed mixed_verts) {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   bool first = true;
+  std::vector<Index> all;
   for (Index i : e.elements)
-    for (Index v : verts(i)) {
+    for (Index v : verts(i)) all.push_back(v);
+  for (Index i : e.mixed)
+    for (Index v : mixed_verts(i)) all.push_back(v);
+  for (Index v : all) {
       const Vec3& p = position(v);
       for (int k = 0; k < 3; ++k) {
         lo[k] = first ? p[k] : std::min(lo[k], p[k]);
@@ -209,6 +228,11 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     }
     return v;
   };
+  if (so && (m.num_prisms() > 0 || m.num_quads() > 0))
+    throw IoError("second-order prisms and quads are not supported (split the prisms: --prisms split)");
+  auto prism_verts = [&](Index i) { return std::vector<Index>(m.prism(i).v.begin(), m.prism(i).v.end()); };
+  auto quad_verts = [&](Index i) { return std::vector<Index>(m.quad(i).v.begin(), m.quad(i).v.end()); };
+  auto no_verts = [](Index) { return std::vector<Index>(); };
   auto seg_verts = [&](Index i) {
     std::vector<Index> v(m.segment(i).v.begin(), m.segment(i).v.end());
     if (so) v.push_back(so->segment[size_t(i)]);
@@ -225,7 +249,8 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     for (const auto& [k, name] : names) o << k.first << ' ' << k.second << ' ' << quoted(name) << '\n';
     o << "$EndPhysicalNames\n";
   }
-  const long long nelem = (m.dim() == 3 ? m.num_tets() : 0) + m.num_triangles() + m.num_segments();
+  const long long nelem = (m.dim() == 3 ? m.num_tets() + m.num_prisms() + m.num_quads() : 0) + m.num_triangles() +
+                          m.num_segments();
 
   if (version == MshVersion::V22) {
     o << "$Nodes\n" << num_nodes << '\n';
@@ -243,9 +268,21 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
           o << '\n';
         }
     };
+    auto mixed_block = [&](const std::map<int, Entity>& ents, int type, auto verts) {
+      for (const auto& [t, e] : ents)
+        for (Index i : e.mixed) {
+          o << id++ << ' ' << type << " 2 " << e.physical << ' ' << std::max(e.tag, 0);
+          for (Index v : verts(i)) o << ' ' << v + 1;
+          o << '\n';
+        }
+    };
     block(L.curves, line_type, seg_verts);
     block(L.surfaces, tri_type, tri_verts);
-    if (m.dim() == 3) block(L.volumes, tet_type, tet_verts);
+    if (m.dim() == 3) {
+      mixed_block(L.surfaces, 3, quad_verts);
+      block(L.volumes, tet_type, tet_verts);
+      mixed_block(L.volumes, 6, prism_verts);
+    }
     o << "$EndElements\n";
     return;
   }
@@ -256,20 +293,20 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     << (m.dim() == 3 ? static_cast<long long>(L.volumes.size()) : 0LL) << '\n';
   for (const auto& [t, e] : L.curves) {
     o << e.tag << ' ';
-    bbox_of(e, seg_verts, position, o);
+    bbox_of(e, seg_verts, position, o, no_verts);
     write_entity_line(o, e);
     o << " 0\n";
   }
   for (const auto& [t, e] : L.surfaces) {
     o << e.tag << ' ';
-    bbox_of(e, tri_verts, position, o);
+    bbox_of(e, tri_verts, position, o, quad_verts);
     write_entity_line(o, e);
     o << " 0\n";
   }
   if (m.dim() == 3)
     for (const auto& [t, e] : L.volumes) {
       o << e.tag << ' ';
-      bbox_of(e, tet_verts, position, o);
+      bbox_of(e, tet_verts, position, o, prism_verts);
       write_entity_line(o, e);
       o << ' ' << static_cast<long long>(e.bounding.size());
       for (int b : e.bounding) o << ' ' << b;
@@ -293,9 +330,10 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     }
   }
   o << "$EndNodes\n";
-  long long nblocks = static_cast<long long>(L.curves.size() + L.surfaces.size());
+  long long nblocks = static_cast<long long>(L.curves.size());
+  for (const auto& [t, e] : L.surfaces) nblocks += (e.elements.empty() ? 0 : 1) + (e.mixed.empty() ? 0 : 1);
   if (m.dim() == 3)
-    for (const auto& [t, e] : L.volumes) nblocks += e.elements.empty() ? 0 : 1;
+    for (const auto& [t, e] : L.volumes) nblocks += (e.elements.empty() ? 0 : 1) + (e.mixed.empty() ? 0 : 1);
   o << "$Elements\n" << nblocks << ' ' << nelem << ' ' << (nelem > 0 ? 1 : 0) << ' ' << nelem << '\n';
   long long id = 1;
   auto block = [&](const std::map<int, Entity>& ents, int dim, int type, auto verts) {
@@ -309,9 +347,24 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
       }
     }
   };
+  auto mixed_block = [&](const std::map<int, Entity>& ents, int dim, int type, auto verts) {
+    for (const auto& [t, e] : ents) {
+      if (e.mixed.empty()) continue;
+      o << dim << ' ' << e.tag << ' ' << type << ' ' << static_cast<long long>(e.mixed.size()) << '\n';
+      for (Index i : e.mixed) {
+        o << id++;
+        for (Index v : verts(i)) o << ' ' << v + 1;
+        o << '\n';
+      }
+    }
+  };
   block(L.curves, 1, line_type, seg_verts);
   block(L.surfaces, 2, tri_type, tri_verts);
-  if (m.dim() == 3) block(L.volumes, 3, tet_type, tet_verts);
+  if (m.dim() == 3) {
+    mixed_block(L.surfaces, 2, 3, quad_verts);  // Gmsh's quad (3) and prism (6): our node orders
+    block(L.volumes, 3, tet_type, tet_verts);
+    mixed_block(L.volumes, 3, 6, prism_verts);
+  }
   o << "$EndElements\n";
   write_periodic(m, o);
 }

@@ -3,10 +3,14 @@
 #include <cmath>
 
 #include "io/text_out.h"
+#include "mesh/prism_split.h"
 
 namespace mg::io {
 
-void write_stl(const Mesh& m, std::ostream& os) {
+void write_stl(const Mesh& mixed, std::ostream& os) {
+  // STL has triangles only: a prism layer's quads as their two triangles.
+  const Mesh split = mixed.num_quads() > 0 ? split_mixed(mixed) : Mesh(3);
+  const Mesh& m = mixed.num_quads() > 0 ? split : mixed;
   TextOut o(os);
   o << "solid mesher\n";
   for (const Triangle& t : m.triangles()) {

@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "io/io_error.h"
 #include "io/text_out.h"
 #include "mesh/element_quality.h"
 
 namespace mg::io {
 namespace {
 
-constexpr std::uint8_t kLine = 3, kTriangle = 5, kTetra = 10;
+constexpr std::uint8_t kLine = 3, kTriangle = 5, kQuad = 9, kTetra = 10, kWedge = 13;
 constexpr std::uint8_t kQuadraticEdge = 21, kQuadraticTriangle = 22, kQuadraticTetra = 24;
 
 struct Cells {
@@ -35,6 +36,8 @@ struct Cells {
 };
 
 Cells collect(const Mesh& m, const SecondOrder* so) {
+  if (so && (m.num_prisms() > 0 || m.num_quads() > 0))
+    throw IoError("second-order prisms and quads are not supported (split the prisms: --prisms split)");
   Cells c;
   const std::uint8_t tet = so ? kQuadraticTetra : kTetra, tri = so ? kQuadraticTriangle : kTriangle,
                      line = so ? kQuadraticEdge : kLine;
@@ -48,6 +51,19 @@ Cells collect(const Mesh& m, const SecondOrder* so) {
       const Triangle& t = m.triangle(i);
       FaceDescriptor fd = t.face >= 0 ? m.face_descriptor(t.face) : FaceDescriptor{};
       c.add(tri, t.v.data(), 3, fd.domain_in, fd.bc, triangle_quality(m, i), tri_mid(i), ntri, fd.surface + 1);
+    }
+    // A prism layer (identify closesurfaces). VTK's wedge has its first
+    // triangle's normal away from the second (the VTK manual; Gmsh writes
+    // its prisms to VTK as 0 2 1 3 5 4): ours turned. Quality: the
+    // prism's (mesh/element_quality.h).
+    for (Index i = 0; i < m.num_prisms(); ++i) {
+      const Prism& p = m.prism(i);
+      const Index v[6] = {p.v[0], p.v[2], p.v[1], p.v[3], p.v[5], p.v[4]};
+      c.add(kWedge, v, 6, p.domain, 0, prism_quality(m, i));
+    }
+    for (const Quad& q : m.quads()) {
+      FaceDescriptor fd = q.face >= 0 ? m.face_descriptor(q.face) : FaceDescriptor{};
+      c.add(kQuad, q.v.data(), 4, fd.domain_in, fd.bc, 1.0, nullptr, 0, fd.surface + 1);
     }
   } else {
     for (Index i = 0; i < m.num_triangles(); ++i)

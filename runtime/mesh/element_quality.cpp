@@ -103,4 +103,59 @@ double triangle_quality(const Mesh& m, Index i) {
   return q;
 }
 
+namespace {
+
+Vec3 psub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 pcross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double pdot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+}  // namespace
+
+double prism_min_dihedral(const Mesh& m, Index i) {
+  const Prism& p = m.prism(i);
+  Vec3 x[6];
+  Vec3 c{0, 0, 0};
+  for (int k = 0; k < 6; ++k) {
+    x[k] = m.point(p.v[size_t(k)]);
+    for (int j = 0; j < 3; ++j) c[j] += x[k][j] / 6;
+  }
+  // The five faces (corners), their outward normals (a quad's from its
+  // diagonals), and the faces meeting at each of the 9 edges.
+  static const int kFaces[5][4] = {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
+  static const int kEdgeFaces[9][2] = {{0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {1, 4}, {2, 4}, {2, 3}, {3, 4}};
+  Vec3 n[5];
+  for (int f = 0; f < 5; ++f) {
+    const int* v = kFaces[f];
+    n[f] = v[3] < 0 ? pcross(psub(x[v[1]], x[v[0]]), psub(x[v[2]], x[v[0]]))
+                    : pcross(psub(x[v[2]], x[v[0]]), psub(x[v[3]], x[v[1]]));
+    Vec3 fc = x[v[0]];
+    if (pdot(n[f], psub(fc, c)) < 0) n[f] = {-n[f][0], -n[f][1], -n[f][2]};
+    const double l = std::sqrt(pdot(n[f], n[f]));
+    if (l > 0) n[f] = {n[f][0] / l, n[f][1] / l, n[f][2] / l};
+  }
+  double best = 180;
+  for (const auto& e : kEdgeFaces) {
+    const double cosang = std::clamp(pdot(n[e[0]], n[e[1]]), -1.0, 1.0);
+    best = std::min(best, 180 - std::acos(cosang) * 180 / M_PI);
+  }
+  return best;
+}
+
+double prism_aspect(const Mesh& m, Index i) {
+  const Prism& p = m.prism(i);
+  static const int kEdges[9][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 3}, {0, 3}, {1, 4}, {2, 5}};
+  double lo = INFINITY, hi = 0;
+  for (const auto& e : kEdges) {
+    const Vec3 d = psub(m.point(p.v[size_t(e[0])]), m.point(p.v[size_t(e[1])]));
+    const double l = std::sqrt(pdot(d, d));
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  return lo > 0 ? hi / lo : INFINITY;
+}
+
+double prism_quality(const Mesh& m, Index i) { return prism_min_dihedral(m, i) / 90; }
+
 }  // namespace mg

@@ -31,6 +31,13 @@ double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c);
 // The per-element quality written as cell data: radius ratio of tet i,
 // normalized quality of triangle i.
 double tet_quality(const Mesh& m, Index i);
+// Prisms (identify closesurfaces), reported apart from the tets: the
+// smallest of the 9 dihedral angles between its faces (degrees; 90 and the
+// base triangle's angles for a right prism), the longest over the shortest
+// of its 9 edges, and as one number in [0, 1]: min dihedral / 90 degrees.
+double prism_min_dihedral(const Mesh& m, Index i);
+double prism_aspect(const Mesh& m, Index i);
+double prism_quality(const Mesh& m, Index i);
 double triangle_quality(const Mesh& m, Index i);
 
 }  // namespace mg

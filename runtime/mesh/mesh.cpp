@@ -42,6 +42,7 @@ Index Mesh::find_or_add_face_descriptor(const FaceDescriptor& f) {
 int Mesh::max_domain() const {
   int m = 0;
   for (const Tet& t : tets_) m = std::max(m, t.domain);
+  for (const Prism& p : prisms_) m = std::max(m, p.domain);
   for (const Triangle& t : triangles_) m = std::max(m, t.domain);
   for (const FaceDescriptor& f : faces_) m = std::max({m, f.domain_in, f.domain_out});
   if (dim_ == 2)

@@ -45,6 +45,24 @@ struct Triangle {
   int domain = 0;   // domain number (2D meshes)
 };
 
+// identify closesurfaces (Netgen's prism layer): a side face of the layer
+// is a quad strip. Quad (a,b,c,d) belongs to face descriptor `face`; its
+// normal (b-a) x (d-a) points from domain_in to domain_out, as a
+// triangle's. The layer's quads are parallelograms (two sides are the
+// shift between the planes), so planar.
+struct Quad {
+  std::array<Index, 4> v;
+  Index face = -1;
+};
+
+// A prism: triangle (a,b,c) and its translate (d,e,f) (d over a, e over b,
+// f over c). Positively oriented: det[b-a, c-a, d-a] > 0 (Gmsh's order;
+// the writers convert).
+struct Prism {
+  std::array<Index, 6> v;
+  int domain = 1;
+};
+
 struct Segment {
   std::array<Index, 2> v;
   int index = 0;  // 3D: edge number; 2D: boundary-condition number
@@ -91,6 +109,20 @@ class Mesh {
   const std::vector<Tet>& tets() const { return tets_; }
   void reserve_tets(Index n) { tets_.reserve(size_t(n)); }
   void remove_tet(Index i) { assert(i >= 0 && i < num_tets()); tets_.erase(tets_.begin() + i); }
+
+  // --- prisms (identify closesurfaces)
+  Index add_prism(const Prism& p) { prisms_.push_back(p); return Index(prisms_.size() - 1); }
+  Index num_prisms() const { return Index(prisms_.size()); }
+  const Prism& prism(Index i) const { assert(i >= 0 && i < num_prisms()); return prisms_[size_t(i)]; }
+  const std::vector<Prism>& prisms() const { return prisms_; }
+  void clear_prisms() { prisms_.clear(); }
+
+  // --- quads (3D surface elements, the side faces of a prism layer)
+  Index add_quad(const Quad& q) { quads_.push_back(q); return Index(quads_.size() - 1); }
+  Index num_quads() const { return Index(quads_.size()); }
+  const Quad& quad(Index i) const { assert(i >= 0 && i < num_quads()); return quads_[size_t(i)]; }
+  const std::vector<Quad>& quads() const { return quads_; }
+  void clear_quads() { quads_.clear(); }
 
   // --- surface elements (3D) / elements (2D)
   Index add_triangle(const Triangle& t);
@@ -147,6 +179,8 @@ class Mesh {
   std::vector<Triangle> triangles_;
   std::vector<Segment> segments_;
   std::vector<FaceDescriptor> faces_;
+  std::vector<Prism> prisms_;
+  std::vector<Quad> quads_;
 };
 
 }  // namespace mg

@@ -92,7 +92,19 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   for (const edges::Edge& e : es.edges)
     for (size_t i = 0; i < e.points.size(); ++i)
       if (i < e.h.size() && e.h[i] < rules_.global) add_source(e.points[i], e.h[i]);
-  if (opt.close_edge_factor > 0) add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction);
+  if (opt.close_edge_factor > 0) {
+    // identify closesurfaces: an edge on S1 and one on S2 are the two ends
+    // of a prism layer's side, not a gap the triangles must fit across.
+    std::vector<int> side(es.edges.size(), -1);
+    for (size_t id = 0; id < g.identifications.size(); ++id) {
+      const csg::Identification& ident = g.identifications[id];
+      if (ident.kind != csg::Identification::Kind::CloseSurfaces) continue;
+      for (size_t e = 0; e < es.edges.size(); ++e)
+        for (int s : es.edges[e].surfaces)
+          if (s == ident.s1 || s == ident.s2) side[e] = 2 * static_cast<int>(id) + (s == ident.s2);
+    }
+    add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction, side);
+  }
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
   if (g.tlos.empty()) return;
@@ -220,7 +232,8 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
 // apart; for each, the nearest sample of an edge that shares no vertex with
 // its own (a hash grid of cell global h: only gaps below h matter). Edges
 // that meet at a vertex are left out, or every corner would ask for h -> 0.
-void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction) {
+void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction,
+                                         const std::vector<int>& layer_side) {
   const double H = rules_.global;
   if (!(H > 0) || !std::isfinite(H)) return;
   struct Sample {
@@ -246,6 +259,7 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
   if (samples.size() < 2 || samples.size() > 4000000) return;
   auto adjacent = [&](int a, int b) {
     if (a == b) return true;
+    if (layer_side[a] >= 0 && layer_side[b] >= 0 && (layer_side[a] ^ 1) == layer_side[b]) return true;
     const edges::Edge &ea = es.edges[a], &eb = es.edges[b];
     return ea.start == eb.start || ea.start == eb.end || ea.end == eb.start || ea.end == eb.end;
   };

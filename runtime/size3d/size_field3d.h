@@ -153,7 +153,10 @@ class SizeField3d {
     mutable bool dirty_ = true;
   };
   double graded(const Vec3& x, double best) const;
-  void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction);
+  // layer_side: per edge 2 id (+1 on S2) of the closesurfaces
+  // identification whose plane it lies in, else -1; such pairs are skipped.
+  void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction,
+                              const std::vector<int>& layer_side);
   void add_singular_sources(const csg::Geometry& g, const edges::EdgeSet& es, const Vec3& lo, const Vec3& hi);
 
   const csg::Geometry* g_ = nullptr;

@@ -41,7 +41,7 @@ Vec3 vec(const mg::Vec3& p) { return Vec3(p[0], p[1], p[2]); }
 }  // namespace
 
 CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d::SizeField3d& field,
-                             int samples_per_axis) {
+                             int samples_per_axis, const std::vector<char>* skip_face) {
   CoverageStats st;
   if (g.tlos.empty() || samples_per_axis < 2) return st;
   Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
@@ -86,6 +86,7 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
     const double tol = 0.5 * field.h_on_face(x, s, din, dout);
     auto it = face_of.find({s, din, dout});
     if (it == face_of.end()) return false;
+    if (skip_face && (*skip_face)[size_t(it->second)]) return true;
     const double q[6] = {x.x() - tol, x.y() - tol, x.z() - tol, x.x() + tol, x.y() + tol, x.z() + tol};
     near.clear();
     tree.query(q, near);

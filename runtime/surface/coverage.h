@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "csg/geometry.h"
 #include "mesh/mesh.h"
@@ -27,7 +28,9 @@ struct CoverageStats {
   std::string first;      // the first uncovered sample: surface, domains, position
 };
 
+// skip_face: descriptors not to test (the quad walls of a prism layer,
+// made after this check).
 CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d::SizeField3d& field,
-                             int samples_per_axis = 12);
+                             int samples_per_axis = 12, const std::vector<char>* skip_face = nullptr);
 
 }  // namespace mg::surface

@@ -13,6 +13,7 @@
 #include "surface/face_mesher.h"
 #include "surface/user_points.h"
 #include "surface/periodic.h"
+#include "surface/prism_layer.h"
 
 namespace mg::surface {
 
@@ -122,6 +123,9 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     res.error = match_periodic_edges(g, es, &edge_partners);
     if (!res.error.empty()) return res;
   }
+  // identify closesurfaces: the straight edges across the gap, one segment
+  // per prism layer.
+  const std::vector<int> gap_of = subdivide_gap_edges(g, es);
   FaceSet fs = find_faces(g, es);
   if (!fs.problems.empty()) {
     res.error = fs.problems.front();
@@ -129,13 +133,23 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   }
   std::vector<FacePartner> face_partners;
   std::vector<int> image_face(fs.faces.size(), -1);  // face -> its FacePartner, if an image
-  bool periodic = false;
-  for (const csg::Identification& id : g.identifications)
-    periodic = periodic || id.kind == csg::Identification::Kind::Periodic;
-  if (periodic) {
+  std::vector<PrismLayer> layers;
+  std::vector<char> wall_face(fs.faces.size(), 0);  // a side of a prism layer: quads, made below
+  if (!g.identifications.empty()) {
     face_partners = match_periodic_faces(g, es, fs, edge_partners, &res.error);
     if (!res.error.empty()) return res;
     for (size_t k = 0; k < face_partners.size(); ++k) image_face[face_partners[k].image] = static_cast<int>(k);
+    layers = find_prism_layers(g, es, fs, edge_partners, gap_of, &res.error);
+    if (!res.error.empty()) return res;
+    for (const PrismLayer& L : layers) {
+      for (int w : L.walls) wall_face[w] = 1;
+      res.layer_domains.push_back(L.domain);
+    }
+    if (!layers.empty()) {
+      const std::string why = layers_need_split(layers, fs);
+      res.prisms_split = opt.split_prisms || !why.empty();
+      res.prisms_split_why = !why.empty() ? why : opt.split_why;
+    }
   }
   // The box of all tlos, padded: the search trees' domain.
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -177,6 +191,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     m.add_face_descriptor(d);
     res.face_surface.push_back(f.surface);
     if (image_face[fi] >= 0) continue;  // the image of a face on S1, made below
+    if (wall_face[fi]) continue;         // a side of a prism layer, made at the end
     const SizeAt h = [&](const Vec3& x) { return field.h_on_face(x, f.surface, f.domain_in, f.domain_out); };
     fo.progress_offset = total;
     FaceMeshResult fr = mesh_face(g.surface(f.surface), f, static_cast<int>(fi), h, fs.points, fs.kind, fo);
@@ -277,7 +292,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   if (res.error.empty() && !g.points.empty()) res.error = insert_user_points(g, m, res.point_kind);
   // No face piece missed (surface/coverage.h).
   if (res.error.empty()) {
-    const CoverageStats cov = check_coverage(g, m, field);
+    const CoverageStats cov = check_coverage(g, m, field, 12, &wall_face);
     res.stats.coverage_samples = cov.samples;
     if (cov.uncovered > 0) res.error = cov.first;
   }
@@ -308,6 +323,14 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       res.error = remap_periodic_faces(g, face_partners, m.identifications, res.point_kind, m);
     res.stats.min_angle = min_angle_degrees(m);
     (void)is;
+  }
+  // The prism layers over the final faces (periodic.h's images included).
+  if (res.error.empty() && !layers.empty()) {
+    std::vector<std::vector<Index>> chain(es.edges.size());
+    for (size_t e = 0; e < es.edges.size(); ++e)
+      for (int v : fs.edge_points[e]) chain[e].push_back(renum[v]);
+    res.error = build_prism_layers(g, layers, fs, chain, res.prisms_split, m);
+    res.point_kind.resize(size_t(m.num_points()), kFacePoint);
   }
   res.ok = res.error.empty();
   return res;

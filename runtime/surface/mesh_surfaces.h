@@ -45,6 +45,10 @@ struct SurfaceOptions {
   // count (a size field that keeps shrinking, a face running away).
   long long max_triangles = 0;
   std::string limit_why;
+  // identify closesurfaces: the prism layers as tets (surface/prism_layer.h;
+  // `--prisms split`, `--order 2`), split_why says which.
+  bool split_prisms = false;
+  std::string split_why;
 };
 
 struct SurfaceStats {
@@ -64,6 +68,11 @@ struct SurfaceResult {
   Mesh mesh{3};
   std::vector<char> point_kind;  // PointKind per mesh point
   std::vector<int> face_surface; // per face descriptor: its surface (= descriptor.surface)
+  // identify closesurfaces: the domains made of prisms (mesh.prisms), which
+  // the volume front leaves alone; split: to become tets, and why.
+  std::vector<int> layer_domains;
+  bool prisms_split = false;
+  std::string prisms_split_why;
   SurfaceStats stats;
 };
 

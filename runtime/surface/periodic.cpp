@@ -25,6 +25,11 @@ double polyline_distance(const std::vector<Vec3>& c, const Vec3& x) {
   return best;
 }
 
+// "identify periodic " or "identify closesurfaces ", for messages.
+std::string what(const csg::Identification& id) {
+  return id.kind == csg::Identification::Kind::Periodic ? "identify periodic " : "identify closesurfaces ";
+}
+
 std::string describe_edge(const edges::EdgeSet& es, int e) {
   const Vec3& a = es.vertices[es.edges[e].start];
   const Vec3& b = es.vertices[es.edges[e].end];
@@ -44,7 +49,6 @@ std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std
   const int ne = static_cast<int>(es.edges.size());
   for (size_t id = 0; id < g.identifications.size(); ++id) {
     const csg::Identification& ident = g.identifications[id];
-    if (ident.kind != csg::Identification::Kind::Periodic) continue;
     const Vec3 t = ident.shift;
     std::vector<int> source_of(ne, -1);
     for (int e = 0; e < ne; ++e) {
@@ -78,18 +82,18 @@ std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std
       }
       // The shifted curve must be the partner's curve, not a chord away.
       if (best < 0 || !(best_d <= 0.05 * std::max(src.length, tol)))
-        return "identify periodic " + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, e) + " on '" +
+        return what(ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, e) + " on '" +
                ident.name1 + "' has no translate on '" + ident.name2 +
                "' (the two faces must be translates of each other)";
       if (source_of[best] >= 0)
-        return "identify periodic " + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, best) +
+        return what(ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, best) +
                " is the translate of two edges";
       source_of[best] = e;
       pairs->push_back({static_cast<int>(id), e, best, best_rev});
     }
     for (int f = 0; f < ne; ++f)
       if (on_surface(es.edges[f], ident.s2) && source_of[f] < 0)
-        return "identify periodic " + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, f) + " on '" +
+        return what(ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, f) + " on '" +
                ident.name2 + "' has no translate on '" + ident.name1 +
                "' (the two faces must be translates of each other)";
   }
@@ -124,7 +128,6 @@ std::vector<FacePartner> match_periodic_faces(const csg::Geometry& g, const edge
   std::vector<FacePartner> out;
   for (size_t id = 0; id < g.identifications.size(); ++id) {
     const csg::Identification& ident = g.identifications[id];
-    if (ident.kind != csg::Identification::Kind::Periodic) continue;
     // Per identification: an edge may be an image under two (x and y).
     std::vector<int> source_edge(es.edges.size(), -1);
     for (const EdgePartner& p : edges)
@@ -144,7 +147,7 @@ std::vector<FacePartner> match_periodic_faces(const csg::Geometry& g, const edge
       for (size_t fj = 0; fj < fs.faces.size() && found < 0; ++fj)
         if (fs.faces[fj].surface == ident.s1 && fs.faces[fj].edges == want) found = static_cast<int>(fj);
       if (found < 0 || !img.seeds.empty()) {
-        *error = "identify periodic " + ident.name1 + " " + ident.name2 + ": the face on '" + ident.name2 +
+        *error = what(ident) + ident.name1 + " " + ident.name2 + ": the face on '" + ident.name2 +
                  "' between domains " + std::to_string(img.domain_in) + " and " + std::to_string(img.domain_out) +
                  " is not the translate of a face on '" + ident.name1 + "'";
         return {};
@@ -152,7 +155,7 @@ std::vector<FacePartner> match_periodic_faces(const csg::Geometry& g, const edge
       out.push_back({static_cast<int>(id), found, static_cast<int>(fi), n1.dot(n2) < 0});
     }
     if (sources == 0 || images == 0) {
-      *error = "identify periodic " + ident.name1 + " " + ident.name2 + ": '" +
+      *error = what(ident) + ident.name1 + " " + ident.name2 + ": '" +
                (sources == 0 ? ident.name1 : ident.name2) + "' bounds no face of a tlo";
       return {};
     }

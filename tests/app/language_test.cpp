@@ -464,33 +464,17 @@ TEST(Language, PeriodicReadByGmsh) {
   }
 }
 
-// identify closesurfaces on a slab 0.05 thick at h 0.5: both planes get h
-// at most the gap, so no tet edge is much longer than the gap (Netgen
-// puts one prism layer there); without the statement the same file has
-// tets several gaps long.
-TEST(Language, CloseSurfacesResolveTheGap) {
-  auto longest_edge = [](const mg::Mesh& m) {
-    double l = 0;
-    for (const mg::Tet& t : m.tets())
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) {
-          const mg::Vec3 &a = m.point(t.v[i]), &b = m.point(t.v[j]);
-          l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
-        }
-    return l;
-  };
+// identify closesurfaces on a slab 0.05 thick: a layer of prisms, no tet
+// (tests/app/prism_layer_test.cpp has the rest), volume 0.05 exactly.
+TEST(Language, CloseSurfacesPrismLayer) {
   const Meshed m = mesh("closesurfaces", "0.5");
   ASSERT_EQ(m.status, 0) << m.err;
-  EXPECT_NEAR(m.volume, 0.05, 1e-12);
-  const double with = longest_edge(mg::io::read_mesh(tmp("closesurfaces.vol").string()));
-  EXPECT_LE(with, 2 * 0.05);
-  std::ifstream in(kLang + "closesurfaces.geo");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = std::regex_replace(text, std::regex("identify closesurfaces bottom top;"), "");
-  const fs::path geo = tmp("closesurfaces_without.geo"), vol = tmp("closesurfaces_without.vol");
-  std::ofstream(geo) << text;
-  ASSERT_EQ(mesher(geo.string() + " -h 0.5 -q -o " + vol.string()).status, 0);
-  EXPECT_GT(longest_edge(mg::io::read_mesh(vol.string())), 3 * 0.05);
+  EXPECT_EQ(m.tets, 0);
+  const std::string json = slurp(tmp("closesurfaces.json"));
+  std::smatch s;
+  ASSERT_TRUE(std::regex_search(json, s, std::regex("\"prisms\": ([0-9]+), \"prism_volume\": ([-0-9.eE+]+)"))) << json;
+  EXPECT_GT(std::stoll(s[1].str()), 0);
+  EXPECT_NEAR(std::stod(s[2].str()), 0.05, 1e-12);
 }
 
 // A periodic plane that bounds no face of the tlo is an error, not ignored.
