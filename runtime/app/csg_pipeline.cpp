@@ -85,6 +85,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
     progress.check_cancel();
   };
   surface::SurfaceResult sr = surface::mesh_surfaces(g, es, field, so);
+  sr.mesh.clear_prisms();  // identify closesurfaces: the surface keeps the layer's quads, not its prisms
   if (sr.ok)
     progress.done(sr.mesh.num_triangles());
   else

@@ -117,6 +117,11 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   rss.mark("size field");
 
   surface::SurfaceOptions so = surface_options(o);
+  if (keep && !so.split_prisms) {
+    // A library caller (the Python module) reads tets and triangles only.
+    so.split_prisms = true;
+    so.split_why = "a library caller's mesh (tets and triangles only)";
+  }
   Progress surf("surface", o, "triangles", &times);
   const double surface_estimate = estimate_surface_triangles(g, es, field);
   so.max_triangles = element_run_limit(surface_estimate, o);

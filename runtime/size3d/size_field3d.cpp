@@ -93,17 +93,30 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     for (size_t i = 0; i < e.points.size(); ++i)
       if (i < e.h.size() && e.h[i] < rules_.global) add_source(e.points[i], e.h[i]);
   if (opt.close_edge_factor > 0) {
-    // identify closesurfaces: an edge on S1 and one on S2 are the two ends
-    // of a prism layer's side, not a gap the triangles must fit across.
+    // identify closesurfaces: an edge on S1 and an edge with an end on S2
+    // (or the other way round) are measured across the gap, which a prism
+    // layer spans: no close-edge source between them (Netgen 6.2 makes
+    // one prism over the gap at the global h). side: the plane an edge lies
+    // in (2 id + 0 or 1), ends: the planes its end points lie on.
     std::vector<int> side(es.edges.size(), -1);
+    std::vector<std::array<int, 2>> ends(es.edges.size(), {-1, -1});
+    const double tol = 1e-8 * (rules_.global > 0 && std::isfinite(rules_.global) ? rules_.global : 1.0);
     for (size_t id = 0; id < g.identifications.size(); ++id) {
       const csg::Identification& ident = g.identifications[id];
       if (ident.kind != csg::Identification::Kind::CloseSurfaces) continue;
-      for (size_t e = 0; e < es.edges.size(); ++e)
+      for (size_t e = 0; e < es.edges.size(); ++e) {
         for (int s : es.edges[e].surfaces)
           if (s == ident.s1 || s == ident.s2) side[e] = 2 * static_cast<int>(id) + (s == ident.s2);
+        const int v[2] = {es.edges[e].start, es.edges[e].end};
+        for (int k = 0; k < 2; ++k)
+          for (int j = 0; j < 2; ++j) {
+            const csg::Surface& sf = g.surface(j == 0 ? ident.s1 : ident.s2);
+            const Vec3& x = es.vertices[size_t(v[k])];
+            if (std::abs(sf.value(x)) <= tol * sf.gradient(x).norm()) ends[e][size_t(k)] = 2 * static_cast<int>(id) + j;
+          }
+      }
     }
-    add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction, side);
+    add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction, side, ends);
   }
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
@@ -233,7 +246,8 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
 // its own (a hash grid of cell global h: only gaps below h matter). Edges
 // that meet at a vertex are left out, or every corner would ask for h -> 0.
 void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction,
-                                         const std::vector<int>& layer_side) {
+                                         const std::vector<int>& layer_side,
+                                         const std::vector<std::array<int, 2>>& layer_ends) {
   const double H = rules_.global;
   if (!(H > 0) || !std::isfinite(H)) return;
   struct Sample {
@@ -259,7 +273,10 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
   if (samples.size() < 2 || samples.size() > 4000000) return;
   auto adjacent = [&](int a, int b) {
     if (a == b) return true;
-    if (layer_side[a] >= 0 && layer_side[b] >= 0 && (layer_side[a] ^ 1) == layer_side[b]) return true;
+    auto across = [&](int x, int y) {
+      return layer_side[x] >= 0 && (layer_ends[y][0] == (layer_side[x] ^ 1) || layer_ends[y][1] == (layer_side[x] ^ 1));
+    };
+    if (across(a, b) || across(b, a)) return true;
     const edges::Edge &ea = es.edges[a], &eb = es.edges[b];
     return ea.start == eb.start || ea.start == eb.end || ea.end == eb.start || ea.end == eb.end;
   };

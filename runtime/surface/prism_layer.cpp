@@ -206,9 +206,12 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
     }
     return col.emplace(p, std::move(c)).first->second;
   };
+  std::vector<char> done(fs.faces.size(), 0);  // a wall between two layers once
   for (const PrismLayer& L : layers) {
     // Walls: a column of quads over each segment of an S1 edge of the wall.
     for (const int w : L.walls) {
+      if (done[size_t(w)]) continue;
+      done[size_t(w)] = 1;
       const csg::Surface& s = g.surface(fs.faces[size_t(w)].surface);
       for (const int e : fs.faces[size_t(w)].edges) {
         if (!std::binary_search(L.source_edges.begin(), L.source_edges.end(), e)) continue;

@@ -44,16 +44,16 @@ std::map<int, double> volumes(const mg::Mesh& m) {
   return v;
 }
 
-struct Run {
+struct Layered {
   int status = -1;
   std::string err, json;
   mg::Mesh mesh;
 };
 
-Run run(const std::string& geo, const std::string& h, const std::string& extra, const std::string& name) {
+Layered run(const std::string& geo, const std::string& h, const std::string& extra, const std::string& name) {
   const fs::path vol = tmp(name + ".vol"), rep = tmp(name + ".json");
   const Result r = mesher(geo + " -h " + h + " -q -o " + vol.string() + " --report " + rep.string() + " " + extra);
-  Run out;
+  Layered out;
   out.status = r.status;
   out.err = r.err;
   if (r.status != 0) return out;
@@ -82,7 +82,7 @@ fs::path write_geo(const std::string& name, const std::string& text) {
 // translate of its base by (0, 0, 0.05); the four sides 0.05 tall are quads
 // (one per segment of the bottom's boundary); volume 0.05 exactly.
 TEST(PrismLayer, SlabIsOneLayerOfPrisms) {
-  const Run r = run(kLang + "closesurfaces.geo", "0.5", "", "slab");
+  const Layered r = run(kLang + "closesurfaces.geo", "0.5", "", "slab");
   ASSERT_EQ(r.status, 0) << r.err;
   const mg::Mesh& m = r.mesh;
   EXPECT_EQ(m.num_tets(), 0);
@@ -112,13 +112,13 @@ TEST(PrismLayer, SlabIsOneLayerOfPrisms) {
 // -reflevels=N: 2^N layers (Netgen's z-refinement bisects N times): four
 // times the prisms and quads of one layer, each 0.0125 tall, same volume.
 TEST(PrismLayer, ReflevelsMakeLayers) {
-  const Run one = run(kLang + "closesurfaces.geo", "0.5", "", "slab1");
+  const Layered one = run(kLang + "closesurfaces.geo", "0.5", "", "slab1");
   ASSERT_EQ(one.status, 0) << one.err;
   std::ifstream in(kLang + "closesurfaces.geo");
   std::stringstream text;
   text << in.rdbuf();
   const std::string geo = std::regex_replace(text.str(), std::regex("bottom top;"), "bottom top -reflevels=2;");
-  const Run four = run(write_geo("slab4", geo).string(), "0.5", "", "slab4");
+  const Layered four = run(write_geo("slab4", geo).string(), "0.5", "", "slab4");
   ASSERT_EQ(four.status, 0) << four.err;
   EXPECT_EQ(four.mesh.num_prisms(), 4 * one.mesh.num_prisms());
   EXPECT_EQ(four.mesh.num_quads(), 4 * one.mesh.num_quads());
@@ -130,8 +130,8 @@ TEST(PrismLayer, ReflevelsMakeLayers) {
 // --prisms split: three tets per prism, no quads, the same volume; --order
 // 2 splits too (no second-order prisms).
 TEST(PrismLayer, SplitGivesTets) {
-  const Run keep = run(kLang + "closesurfaces.geo", "0.5", "", "keep");
-  const Run split = run(kLang + "closesurfaces.geo", "0.5", "--prisms split", "split");
+  const Layered keep = run(kLang + "closesurfaces.geo", "0.5", "", "keep");
+  const Layered split = run(kLang + "closesurfaces.geo", "0.5", "--prisms split", "split");
   ASSERT_EQ(keep.status, 0) << keep.err;
   ASSERT_EQ(split.status, 0) << split.err;
   EXPECT_EQ(split.mesh.num_prisms(), 0);
@@ -139,7 +139,7 @@ TEST(PrismLayer, SplitGivesTets) {
   EXPECT_EQ(split.mesh.num_tets(), 3 * keep.mesh.num_prisms());
   EXPECT_NEAR(volumes(split.mesh)[1], 0.05, 1e-12);
   EXPECT_NE(split.json.find("\"prisms_split\": \"--prisms split\""), std::string::npos) << split.json;
-  const Run p2 = run(kLang + "closesurfaces.geo", "0.5", "--order 2", "order2");
+  const Layered p2 = run(kLang + "closesurfaces.geo", "0.5", "--order 2", "order2");
   ASSERT_EQ(p2.status, 0) << p2.err;
   EXPECT_EQ(p2.mesh.num_prisms(), 0);
   EXPECT_EQ(p2.mesh.num_tets(), 3 * keep.mesh.num_prisms());
@@ -150,7 +150,7 @@ TEST(PrismLayer, SplitGivesTets) {
 // program's check and --check: conforming, boundary = surface). Volumes
 // per domain exact.
 TEST(PrismLayer, LayerMeetingTetsIsSplit) {
-  const Run r = run(kLang + "closesurfaces_interface.geo", "0.25", "", "plate");
+  const Layered r = run(kLang + "closesurfaces_interface.geo", "0.25", "", "plate");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.mesh.num_prisms(), 0);
   EXPECT_EQ(r.mesh.num_quads(), 0);
@@ -171,7 +171,7 @@ TEST(PrismLayer, LayerMeetingTetsIsSplit) {
 // top and bottom are interfaces with tets: prisms kept. (Netgen 6.2 stops
 // on this file: "surface mesh not consistent".)
 TEST(PrismLayer, DiscInRodKeepsPrisms) {
-  const Run r = run(kLang + "closesurfaces_layers.geo", "0.25", "", "disc");
+  const Layered r = run(kLang + "closesurfaces_layers.geo", "0.25", "", "disc");
   ASSERT_EQ(r.status, 0) << r.err;
   const mg::Mesh& m = r.mesh;
   ASSERT_GT(m.num_prisms(), 0);
@@ -199,12 +199,12 @@ TEST(PrismLayer, FlagErrors) {
       "solid slab = orthobrick (0, 0, -1; 1, 1, 1) and bottom and top;\ntlo slab;\n";
   const Result dir = mesher(write_geo("dir", head + "identify closesurfaces bottom top -direction=[1,0,1];\n").string() +
                             " -h 0.5 -q -o " + tmp("dir.vol").string());
-  EXPECT_EQ(dir.status, 1);
+  EXPECT_EQ(dir.status, 2);  // an input error
   EXPECT_NE(dir.err.find("dir.geo:6:"), std::string::npos) << dir.err;
   EXPECT_NE(dir.err.find("-direction must be along the planes' normal"), std::string::npos) << dir.err;
   const Result tlo = mesher(write_geo("tlo", head + "identify closesurfaces bottom top -tlo=nothing;\n").string() +
                             " -h 0.5 -q -o " + tmp("tlo.vol").string());
-  EXPECT_EQ(tlo.status, 1);
+  EXPECT_EQ(tlo.status, 2);
   EXPECT_NE(tlo.err.find("-tlo='nothing' is not a tlo"), std::string::npos) << tlo.err;
   // -direction along the normal is Netgen's default: accepted.
   const Result ok = mesher(write_geo("dirok", head + "identify closesurfaces bottom top -direction=[0,0,1];\n").string() +
@@ -236,7 +236,7 @@ TEST(PrismLayer, TloFlagSelectsTheLayer) {
       "algebraic3d\nsolid bottom = plane (0, 0, 0.4; 0, 0, -1);\nsolid top = plane (0, 0, 0.45; 0, 0, 1);\n"
       "solid slab = orthobrick (0, 0, -1; 1, 1, 1) and bottom and top;\n"
       "solid box = orthobrick (0, 0, 0; 1, 1, 1) and not slab;\ntlo slab;\ntlo box;\n";
-  const Run slab = run(write_geo("tlo_slab", geo + "identify closesurfaces bottom top -tlo=slab;\n").string(), "0.5",
+  const Layered slab = run(write_geo("tlo_slab", geo + "identify closesurfaces bottom top -tlo=slab;\n").string(), "0.5",
                        "", "tlo_slab");
   ASSERT_EQ(slab.status, 0) << slab.err;
   EXPECT_GT(slab.mesh.num_prisms(), 0);
@@ -244,7 +244,7 @@ TEST(PrismLayer, TloFlagSelectsTheLayer) {
   const auto v = volumes(slab.mesh);
   EXPECT_NEAR(v.at(1), 0.05, 1e-12);
   EXPECT_NEAR(v.at(2), 0.95, 1e-9);
-  const Run box = run(write_geo("tlo_box", geo + "identify closesurfaces bottom top -tlo=box;\n").string(), "0.5", "",
+  const Layered box = run(write_geo("tlo_box", geo + "identify closesurfaces bottom top -tlo=box;\n").string(), "0.5", "",
                       "tlo_box");
   ASSERT_EQ(box.status, 0) << box.err;
   EXPECT_EQ(box.mesh.num_prisms(), 0);
@@ -256,7 +256,7 @@ TEST(PrismLayer, TloFlagSelectsTheLayer) {
 // Jacobians of the prisms all positive (our order is Gmsh's).
 TEST(PrismLayer, FormatsReadByPeers) {
   const std::string geo = kLang + "closesurfaces_layers.geo";
-  const Run r = run(geo, "0.25", "", "fmt");
+  const Layered r = run(geo, "0.25", "", "fmt");
   ASSERT_EQ(r.status, 0) << r.err;
   const long long np = r.mesh.num_prisms(), nq = r.mesh.num_quads(), nt = r.mesh.num_tets();
   const double vp = volumes(r.mesh).at(1);
@@ -340,4 +340,35 @@ TEST(PrismLayer, FormatsReadByPeers) {
     EXPECT_EQ(std::stoll(s[3].str()), nt);
     EXPECT_NEAR(std::stod(s[4].str()), vp, 1e-12);
   }
+}
+
+// Two slabs side by side between the same planes: the wall between them is
+// one strip of quads, shared by the prisms of both (kept, not split).
+TEST(PrismLayer, TwoLayersShareAWall) {
+  const fs::path geo = write_geo("two_slabs",
+                                 "algebraic3d\nsolid bottom = plane (0, 0, 0; 0, 0, -1);\n"
+                                 "solid top = plane (0, 0, 0.05; 0, 0, 1);\n"
+                                 "solid a = orthobrick (0, 0, -1; 0.5, 1, 1) and bottom and top;\n"
+                                 "solid b = orthobrick (0.5, 0, -1; 1, 1, 1) and bottom and top;\n"
+                                 "tlo a;\ntlo b;\nidentify closesurfaces bottom top;\n");
+  const Layered r = run(geo.string(), "0.3", "", "two_slabs");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh& m = r.mesh;
+  EXPECT_EQ(m.num_tets(), 0);
+  long long inner = 0;
+  for (const mg::Quad& q : m.quads()) {
+    bool mid = true;
+    for (mg::Index v : q.v) mid = mid && std::abs(m.point(v)[0] - 0.5) < 1e-12;
+    inner += mid;
+  }
+  EXPECT_GT(inner, 0);
+  // Once each: as many as the segments of the edge x = 0.5 on the bottom.
+  long long segs = 0;
+  for (const mg::Segment& s : m.segments())
+    segs += std::abs(m.point(s.v[0])[0] - 0.5) < 1e-12 && std::abs(m.point(s.v[1])[0] - 0.5) < 1e-12 &&
+            std::abs(m.point(s.v[0])[2]) < 1e-12 && std::abs(m.point(s.v[1])[2]) < 1e-12;
+  EXPECT_EQ(inner, segs);
+  const auto v = volumes(m);
+  EXPECT_NEAR(v.at(1), 0.025, 1e-12);
+  EXPECT_NEAR(v.at(2), 0.025, 1e-12);
 }
