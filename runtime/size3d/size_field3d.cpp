@@ -93,8 +93,8 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     for (size_t i = 0; i < e.points.size(); ++i)
       if (i < e.h.size() && e.h[i] < rules_.global) add_source(e.points[i], e.h[i]);
   if (opt.close_edge_factor > 0) {
-    // identify closesurfaces: an edge on S1 and an edge with an end on S2
-    // (or the other way round) are measured across the gap, which a prism
+    // identify closesurfaces: an edge that lies in or ends on S1 and one
+    // that lies in or ends on S2 are measured across the gap, which a prism
     // layer spans: no close-edge source between them (Netgen 6.2 makes
     // one prism over the gap at the global h). side: the plane an edge lies
     // in (2 id + 0 or 1), ends: the planes its end points lie on.
@@ -273,10 +273,12 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
   if (samples.size() < 2 || samples.size() > 4000000) return;
   auto adjacent = [&](int a, int b) {
     if (a == b) return true;
-    auto across = [&](int x, int y) {
-      return layer_side[x] >= 0 && (layer_ends[y][0] == (layer_side[x] ^ 1) || layer_ends[y][1] == (layer_side[x] ^ 1));
-    };
-    if (across(a, b) || across(b, a)) return true;
+    // Touching one plane (lying in it or ending on it) and its partner.
+    const int ca[3] = {layer_side[a], layer_ends[a][0], layer_ends[a][1]};
+    const int cb[3] = {layer_side[b], layer_ends[b][0], layer_ends[b][1]};
+    for (int x : ca)
+      for (int y : cb)
+        if (x >= 0 && y >= 0 && (x ^ 1) == y) return true;
     const edges::Edge &ea = es.edges[a], &eb = es.edges[b];
     return ea.start == eb.start || ea.start == eb.end || ea.end == eb.start || ea.end == eb.end;
   };

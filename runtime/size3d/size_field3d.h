@@ -156,8 +156,8 @@ class SizeField3d {
   double graded(const Vec3& x, double best) const;
   // layer_side: per edge 2 id (+1 on S2) of the closesurfaces
   // identification whose plane it lies in, else -1; layer_ends: the same
-  // for its two end points. An edge in one plane and an edge with an end on
-  // the other are not a close pair (the gap is a prism layer's).
+  // for its two end points. Edges touching (in or ending on) the two planes
+  // of one identification are not a close pair (the gap is a prism layer's).
   void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction,
                               const std::vector<int>& layer_side,
                               const std::vector<std::array<int, 2>>& layer_ends);
