@@ -19,7 +19,7 @@ std::pair<std::array<Index, 3>, int> sorted_with_parity(std::array<Index, 3> f) 
 }  // namespace
 
 void infer_face_domains(Mesh& m) {
-  if (m.num_tets() == 0) return;
+  if (m.num_tets() == 0 && m.num_prisms() == 0) return;
   static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   // Triangle keys sorted, then every tet face looked up among them: a
   // binary search per tet face, no table of all tet faces.
@@ -41,6 +41,43 @@ void infer_face_domains(Mesh& m) {
       for (; it != keys.end() && it->v == key; ++it)
         in_out[size_t(it->tri)][par == tri_parity[size_t(it->tri)] ? 0 : 1] = t.domain;
     }
+  // Prisms (identify closesurfaces): their two triangles, outward as a
+  // tet's faces above; their sides set the quads' descriptors (a quad's
+  // descriptor is its own: the writers give each face one).
+  std::map<std::array<Index, 4>, std::array<int, 2>> quad_sides;  // sorted corners -> (in, out)
+  auto cyclic_key = [](std::array<Index, 4> q) {
+    // The rotation starting at the smallest corner, and whether it runs
+    // the other way round (by its second corner against its last).
+    const int i = int(std::min_element(q.begin(), q.end()) - q.begin());
+    std::rotate(q.begin(), q.begin() + i, q.end());
+    const bool reversed = q[1] > q[3];
+    if (reversed) std::swap(q[1], q[3]);
+    return std::make_pair(q, reversed);
+  };
+  for (const Prism& p : m.prisms()) {
+    static const int kTri[2][3] = {{0, 2, 1}, {3, 4, 5}};
+    for (const auto& fi : kTri) {
+      auto [key, par] = sorted_with_parity({p.v[fi[0]], p.v[fi[1]], p.v[fi[2]]});
+      auto it = std::lower_bound(keys.begin(), keys.end(), key,
+                                 [](const Key& a, const std::array<Index, 3>& k) { return a.v < k; });
+      for (; it != keys.end() && it->v == key; ++it)
+        in_out[size_t(it->tri)][par == tri_parity[size_t(it->tri)] ? 0 : 1] = p.domain;
+    }
+    static const int kQuad[3][4] = {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
+    for (const auto& fq : kQuad) {
+      auto [key, rev] = cyclic_key({p.v[fq[0]], p.v[fq[1]], p.v[fq[2]], p.v[fq[3]]});
+      quad_sides[key][rev ? 1 : 0] = p.domain;  // outward: the prism is its domain_in
+    }
+  }
+  for (const Quad& q : m.quads()) {
+    if (q.face < 0) continue;
+    auto [key, rev] = cyclic_key(q.v);
+    auto it = quad_sides.find(key);
+    if (it == quad_sides.end()) continue;
+    FaceDescriptor& d = m.face_descriptor(q.face);
+    d.domain_in = it->second[rev ? 1 : 0];
+    d.domain_out = it->second[rev ? 0 : 1];
+  }
   std::map<std::pair<Index, std::pair<int, int>>, Index> split;  // (old fd, in/out) -> new fd
   std::vector<FaceDescriptor> old;
   for (Index i = 0; i < m.num_face_descriptors(); ++i) old.push_back(m.face_descriptor(i));

@@ -393,7 +393,9 @@ int nodes_of_type(int type) {
   switch (type) {
     case 1: return 2;
     case 2: return 3;
+    case 3: return 4;  // quad (a prism layer's side)
     case 4: return 4;
+    case 6: return 6;  // prism
     case 8: return 3;
     case 9: return 6;
     case 11: return 10;
@@ -516,7 +518,7 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
           int etag = int(in.integer("entity tag"));
           int type = int(in.integer("element type"));
           int nv = nodes_of_type(type);
-          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
+          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles, quads, tetrahedra and prisms are read)");
           long long n = in.count("number of elements in block");
           auto ph = entity_physical.find({edim, etag});
           for (long long i = 0; i < n; ++i) {
@@ -535,14 +537,14 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
           elem_pos.push_back({in.line(), in.col()});
           int type = int(in.integer("element type"));
           int nv = nodes_of_type(type);
-          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
+          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles, quads, tetrahedra and prisms are read)");
           long long ntags = in.count("number of tags");
           std::vector<long long> tags;  // grown as read, not sized by the claimed count
           for (long long i = 0; i < ntags; ++i) tags.push_back(in.integer("tag"));
           RawElem e{type, false, 0, ntags > 1 ? int(tags[1]) : 0, ntags > 0 ? int(tags[0]) : 0, {}};
           for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));
           linearize(e);
-          e.dim_entity = e.type == 4 ? 3 : e.type == 2 ? 2 : e.type == 1 ? 1 : 0;
+          e.dim_entity = e.type == 4 || e.type == 6 ? 3 : e.type == 2 || e.type == 3 ? 2 : e.type == 1 ? 1 : 0;
           elems.push_back(std::move(e));
         }
       }
@@ -555,7 +557,7 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
   }
 
   bool has_tets = false, flat = true;
-  for (const RawElem& e : elems) has_tets |= e.type == 4;
+  for (const RawElem& e : elems) has_tets |= e.type == 4 || e.type == 6;
   for (const Vec3& p : pts) flat &= p[2] == 0;
   // Second order: the corners become the mesh's points (in file order), the
   // other nodes the mid nodes; new_index maps a file node to its id (mid
@@ -638,6 +640,14 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
     int num = e.physical > 0 ? e.physical : e.entity;  // physical group if any
     if (e.type == 4) {
       m.add_tet({{v[0], v[1], v[2], v[3]}, num});
+    } else if (e.type == 6) {  // Gmsh's prism is ours
+      m.add_prism({{v[0], v[1], v[2], v[3], v[4], v[5]}, num});
+    } else if (e.type == 3) {
+      if (top != 3) in.fail_at(elem_pos[i][0], elem_pos[i][1], "quads are read in 3D meshes only");
+      auto f = fd_of_entity.find(e.entity);
+      if (f == fd_of_entity.end())
+        f = fd_of_entity.emplace(e.entity, m.add_face_descriptor({std::max(e.entity - 1, 0), num, 0, 0})).first;
+      m.add_quad({{v[0], v[1], v[2], v[3]}, f->second});
     } else if (e.type == 2) {
       if (top == 3) {
         auto f = fd_of_entity.find(e.entity);

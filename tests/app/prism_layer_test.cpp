@@ -266,6 +266,17 @@ TEST(PrismLayer, FormatsReadByPeers) {
     files.push_back(tmp(f).string());
     ASSERT_EQ(mesher(geo + " -h 0.25 -q -o " + files.back() + ver).status, 0) << f;
   }
+  // Our own reader: .vol (run) and both .msh versions, prisms and quads
+  // with their domains (the check passes: boundary = surface).
+  for (const std::string f : {"fmt41.msh", "fmt22.msh"}) {
+    const mg::Mesh back = mg::io::read_mesh(tmp(f).string());
+    EXPECT_EQ(back.num_prisms(), np) << f;
+    EXPECT_EQ(back.num_quads(), nq) << f;
+    EXPECT_EQ(back.num_tets(), nt) << f;
+    EXPECT_NEAR(volumes(back).at(1), vp, 1e-12) << f;
+    const Result c = mesher("--check " + tmp(f).string());
+    EXPECT_EQ(c.status, 0) << f << ": " << c.out << c.err;
+  }
   std::string why;
   if (peer::available(peer::Tool::Meshio, why)) {
     std::string cmd =
