@@ -251,7 +251,7 @@ PYBIND11_MODULE(_mesher, m) {
     d["curvature_scope"] = o.surface_curvature ? "surface" : "point";
     d["optimize_steps"] = o.optimize_steps;
     d["stage"] = o.stage == app::Stage::Volume ? "volume" : "?";
-    d["threads"] = o.threads, d["regions"] = o.regions, d["core"] = o.core, d["max_front_steps"] = o.max_front_steps;
+    d["threads"] = o.threads, d["regions"] = o.regions, d["core"] = o.core, d["prisms"] = o.prisms, d["max_front_steps"] = o.max_front_steps;
     d["max_elements"] = o.max_elements, d["force"] = o.force;
     d["msh_version"] = o.msh_version == 22 ? "2.2" : "4.1";
     d["order"] = o.order;

@@ -294,3 +294,15 @@ def test_to_meshio(tmp_path, p1_mesh):
     # our own .msh, read back by meshio, has the same tets
     p1_mesh.write(tmp_path / "p.msh")
     assert len(meshio.read(tmp_path / "p.msh").cells_dict["tetra"]) == 3091
+
+
+def test_closesurfaces_layer_comes_as_tets(tmp_path):
+    # identify closesurfaces: the program writes prisms; the returned Mesh's
+    # arrays are tets, so the layer comes split (3 tets a prism), volume kept.
+    geo = EXAMPLES / "csg" / "language" / "closesurfaces.geo"
+    m = mesher.load(geo).generate(maxh=0.5, quiet=True)
+    rc, _, err = run_cli(geo, "-h", "0.5", "-q", "-o", tmp_path / "x.vol", "--report", tmp_path / "r.json")
+    prisms = json.loads((tmp_path / "r.json").read_text())["prisms"]
+    assert prisms > 0
+    assert len(m.tets) == 3 * prisms
+    assert abs(m.tet_volumes().sum() - 0.05) < 1e-12
