@@ -329,8 +329,50 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     std::vector<std::vector<Index>> chain(es.edges.size());
     for (size_t e = 0; e < es.edges.size(); ++e)
       for (int v : fs.edge_points[e]) chain[e].push_back(renum[v]);
-    res.error = build_prism_layers(g, layers, fs, chain, res.prisms_split, m);
+    res.error = build_prism_layers(g, layers, fs, chain, gap_of, res.prisms_split, m);
     res.point_kind.resize(size_t(m.num_points()), kFacePoint);
+    // identify periodic on two walls (a slab periodic in x): the walls are
+    // translates by construction; their point pairs by position.
+    bool paired = false;
+    for (const FacePartner& fp : face_partners) {
+      if (!wall_face[fp.source] || !res.error.empty()) continue;
+      const Vec3 t = g.identifications[fp.id].shift;
+      const double tol = 1e-9 * (hi - lo).norm();
+      auto points_of = [&](int face) {
+        std::vector<Index> v;
+        for (const Quad& q : m.quads())
+          if (q.face == face) v.insert(v.end(), q.v.begin(), q.v.end());
+        for (const Triangle& tr : m.triangles())
+          if (tr.face == face) v.insert(v.end(), tr.v.begin(), tr.v.end());
+        std::sort(v.begin(), v.end());
+        v.erase(std::unique(v.begin(), v.end()), v.end());
+        return v;
+      };
+      const std::vector<Index> src = points_of(fp.source), img = points_of(fp.image);
+      for (Index a : src) {
+        const Vec3 x = Vec3(m.point(a)[0], m.point(a)[1], m.point(a)[2]) + t;
+        Index b = -1;
+        for (Index c : img)
+          if ((Vec3(m.point(c)[0], m.point(c)[1], m.point(c)[2]) - x).norm() <= tol) b = c;
+        if (b < 0) {
+          res.error = "identify periodic: a point of a prism layer's wall has no translate on the other wall";
+          break;
+        }
+        m.identifications.push_back({a, b, fp.id + 1});
+        paired = true;
+      }
+    }
+    if (paired) {
+      std::sort(m.identifications.begin(), m.identifications.end(),
+                [](const Mesh::Identification& a, const Mesh::Identification& b) {
+                  return std::tie(a.number, a.a) < std::tie(b.number, b.a);
+                });
+      m.identifications.erase(std::unique(m.identifications.begin(), m.identifications.end(),
+                                          [](const Mesh::Identification& a, const Mesh::Identification& b) {
+                                            return a.number == b.number && a.a == b.a;
+                                          }),
+                              m.identifications.end());
+    }
   }
   res.ok = res.error.empty();
   return res;

@@ -161,7 +161,8 @@ std::string layers_need_split(const std::vector<PrismLayer>& layers, const FaceS
 }
 
 std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLayer>& layers, const FaceSet& fs,
-                               const std::vector<std::vector<Index>>& edge_chain, bool split, Mesh& m) {
+                               const std::vector<std::vector<Index>>& edge_chain, const std::vector<int>& gap_of,
+                               bool split, Mesh& m) {
   const double tol = 1e-8 * edges::geometry_scale(g);
   // Per identification one column of points per point of S1: k/n of the
   // way to its image; shared by the layers, their walls and their prisms.
@@ -176,7 +177,7 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
     // The gap edges' own points (shared with the neighbouring faces).
     for (size_t e = 0; e < edge_chain.size(); ++e) {
       const std::vector<Index>& c = edge_chain[e];
-      if (c.size() != size_t(L.layers) + 1) continue;
+      if (gap_of[e] != L.id || c.size() != size_t(L.layers) + 1) continue;
       const Vec3 a = vec(c.front()), b = vec(c.back());
       std::vector<Index> up(c);
       if ((a - b - ident.shift).norm() <= tol) std::reverse(up.begin(), up.end());

@@ -49,8 +49,10 @@ std::string layers_need_split(const std::vector<PrismLayer>& layers, const FaceS
 
 // After the surface improvement and the images' remap: the wall quads (or,
 // split, their triangles) and the prisms into m. edge_chain: per edge its
-// points in m along it. Returns "" or the error.
+// points in m along it; gap_of: subdivide_gap_edges' answer. Returns "" or
+// the error.
 std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLayer>& layers, const FaceSet& fs,
-                               const std::vector<std::vector<Index>>& edge_chain, bool split, Mesh& m);
+                               const std::vector<std::vector<Index>>& edge_chain, const std::vector<int>& gap_of,
+                               bool split, Mesh& m);
 
 }  // namespace mg::surface

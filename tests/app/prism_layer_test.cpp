@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -382,4 +383,33 @@ TEST(PrismLayer, TwoLayersShareAWall) {
   const auto v = volumes(m);
   EXPECT_NEAR(v.at(1), 0.025, 1e-12);
   EXPECT_NEAR(v.at(2), 0.025, 1e-12);
+}
+
+// A slab periodic in x with its gap a prism layer: the walls x = 0 and
+// x = 1 are quads, and every point of x = 0 is identified with its
+// translate by (1, 0, 0) (identification 1, periodic).
+TEST(PrismLayer, PeriodicWallsArePaired) {
+  const fs::path geo = write_geo("periodic_layer",
+                                 "algebraic3d\nsolid bottom = plane (0, 0, 0; 0, 0, -1);\n"
+                                 "solid top = plane (0, 0, 0.05; 0, 0, 1);\n"
+                                 "solid left = plane (0, 0, 0; -1, 0, 0);\nsolid right = plane (1, 0, 0; 1, 0, 0);\n"
+                                 "solid slab = orthobrick (-1, 0, -1; 2, 1, 1) and bottom and top and left and right;\n"
+                                 "tlo slab;\nidentify periodic left right;\nidentify closesurfaces bottom top;\n");
+  const Layered r = run(geo.string(), "0.3", "", "periodic_layer");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh& m = r.mesh;
+  ASSERT_GT(m.num_prisms(), 0);
+  std::set<mg::Index> at0;
+  for (mg::Index i = 0; i < m.num_points(); ++i)
+    if (std::abs(m.point(i)[0]) < 1e-12) at0.insert(i);
+  std::set<mg::Index> paired;
+  for (const mg::Mesh::Identification& id : m.identifications) {
+    if (id.number != 1) continue;
+    paired.insert(id.a);
+    EXPECT_NEAR(m.point(id.b)[0] - m.point(id.a)[0], 1, 1e-12);
+    EXPECT_NEAR(m.point(id.b)[1] - m.point(id.a)[1], 0, 1e-12);
+    EXPECT_NEAR(m.point(id.b)[2] - m.point(id.a)[2], 0, 1e-12);
+  }
+  EXPECT_EQ(paired, at0);
+  EXPECT_EQ(m.identification_types, (std::vector<int>{2, 3}));
 }
