@@ -164,6 +164,7 @@ Mesh read_medit(TextReader& in, SecondOrder* so) {
   int dim = 3;
   bool seen_dim = false;
   std::map<int, Index> fd_of_ref;
+  std::map<int, Index> quad_fd_of_ref;
   // P2 keywords (EdgesP2, TrianglesP2, TetrahedraP2): the mid vertices per
   // element, in our order, which is libMeshb's and the one Gmsh reads.
   bool p2 = false, p1 = false;
@@ -233,6 +234,26 @@ Mesh read_medit(TextReader& in, SecondOrder* so) {
         }
         int ref = int(in.integer("tetrahedron reference"));
         m.add_tet({{a, b, c, d}, ref});
+      }
+    } else if (kw == "Quadrilaterals" || kw == "Prisms") {
+      // A prism layer (identify closesurfaces), in our vertex order; each
+      // quad reference its own descriptor (its sides from the prisms).
+      if (dim != 3) in.fail("'" + std::string(kw) + "' in a 2D mesh");
+      p1 = true;
+      const bool quad = kw == "Quadrilaterals";
+      long long n = in.count(quad ? "number of quadrilaterals" : "number of prisms");
+      for (long long i = 0; i < n; ++i) {
+        std::array<Index, 6> v{};
+        for (int k = 0; k < (quad ? 4 : 6); ++k) v[size_t(k)] = vertex(in);
+        int ref = int(in.integer(quad ? "quadrilateral reference" : "prism reference"));
+        if (quad) {
+          auto f = quad_fd_of_ref.find(ref);
+          if (f == quad_fd_of_ref.end())
+            f = quad_fd_of_ref.emplace(ref, m.add_face_descriptor({std::max(ref - 1, 0), ref, 0, 0})).first;
+          m.add_quad({{v[0], v[1], v[2], v[3]}, f->second});
+        } else {
+          m.add_prism({v, ref});
+        }
       }
     } else if (kw == "Corners" || kw == "RequiredVertices" || kw == "Ridges" || kw == "RequiredEdges") {
       long long n = in.count("number of entries");

@@ -267,9 +267,9 @@ TEST(PrismLayer, FormatsReadByPeers) {
     files.push_back(tmp(f).string());
     ASSERT_EQ(mesher(geo + " -h 0.25 -q -o " + files.back() + ver).status, 0) << f;
   }
-  // Our own reader: .vol (run) and both .msh versions, prisms and quads
-  // with their domains (the check passes: boundary = surface).
-  for (const std::string f : {"fmt41.msh", "fmt22.msh"}) {
+  // Our own reader: .vol (run), both .msh versions and .mesh, prisms and
+  // quads with their domains (the check passes: boundary = surface).
+  for (const std::string f : {"fmt41.msh", "fmt22.msh", "fmt.mesh"}) {
     const mg::Mesh back = mg::io::read_mesh(tmp(f).string());
     EXPECT_EQ(back.num_prisms(), np) << f;
     EXPECT_EQ(back.num_quads(), nq) << f;
