@@ -31,8 +31,17 @@ struct Flags {
   // layers) and -levels=N (layers down to the finest size).
   std::optional<double> factor;
   std::optional<int> levels;
-  // Of a singular statement only: -tlo=N, the N-th tlo (1-based, file order).
+  // -tlo=N (the N-th tlo, 1-based, file order) or -tlo=NAME: of a singular
+  // statement or of identify closesurfaces (the layer's tlo).
   std::optional<int> tlo;
+  std::optional<std::string> tlo_name;
+  SourceLoc tlo_loc;
+  // Of identify closesurfaces only: -reflevels=N (2^N prism layers, as
+  // Netgen's z-refinement bisects the layer N times) and -direction=[x,y,z]
+  // (must be along the planes' normal).
+  std::optional<int> reflevels;
+  std::optional<std::array<double, 3>> direction;
+  SourceLoc direction_loc;
 };
 
 // One node of a solid expression; children are indices into Ast::exprs.

@@ -64,6 +64,9 @@ class Builder {
       int node = expr(d.expr);
       if (d.flags.factor || d.flags.levels || d.flags.tlo)
         fail(d.loc, "-factor, -levels and -tlo are flags of a singular statement, not of solid '" + d.name + "'");
+      if (d.flags.reflevels || d.flags.tlo_name || d.flags.direction)
+        fail(d.loc, "-reflevels, -tlo and -direction are flags of identify closesurfaces, not of solid '" + d.name +
+                        "'");
       if (d.flags.material)
         fail(d.loc, "-material is a flag of a tlo, not of solid '" + d.name + "'");
       // Like -bc, a surface keeps the name of the first solid that gives one.
@@ -88,6 +91,9 @@ class Builder {
       if (it == names_.end()) fail(t.loc, undefined(t.name));
       if (t.flags.factor || t.flags.levels || t.flags.tlo)
         fail(t.loc, "-factor, -levels and -tlo are flags of a singular statement, not of tlo '" + t.name + "'");
+      if (t.flags.reflevels || t.flags.tlo_name || t.flags.direction)
+        fail(t.loc, "-reflevels, -tlo and -direction are flags of identify closesurfaces, not of tlo '" + t.name +
+                        "'");
       if (t.flags.bcname)
         fail(t.flags.bcname_loc, "-bcname names the surfaces of a solid: give it in 'solid " + t.name +
                                      " = ...', not on the tlo");
@@ -247,6 +253,28 @@ class Builder {
       id.shift = -b.value(x0) * nb / b.gradient(x0).norm();
       if (!(id.shift.norm() > 0)) fail(d.loc, std::string(what) + ": the planes coincide");
     }
+    if (!periodic) {
+      id.reflevels = d.flags.reflevels.value_or(0);
+      if (d.flags.tlo_name) {
+        for (size_t k = 0; k < g_.tlos.size(); ++k)
+          if (g_.tlos[k].name == *d.flags.tlo_name) id.tlo = static_cast<int>(k);
+        if (id.tlo < 0)
+          fail(d.flags.tlo_loc, "identify closesurfaces: -tlo='" + *d.flags.tlo_name + "' is not a tlo");
+      } else if (d.flags.tlo) {
+        if (*d.flags.tlo > static_cast<int>(g_.tlos.size()))
+          fail(d.flags.tlo_loc, "identify closesurfaces: -tlo=" + std::to_string(*d.flags.tlo) +
+                                    " names no tlo (the file has " + std::to_string(g_.tlos.size()) + ")");
+        id.tlo = *d.flags.tlo - 1;
+      }
+      if (d.flags.direction) {
+        // Netgen's prisms stand on S1 along the direction; ours along the
+        // planes' normal (the shift), so another direction is refused.
+        const Vec3 dir((*d.flags.direction)[0], (*d.flags.direction)[1], (*d.flags.direction)[2]);
+        if (!(dir.norm() > 0) || dir.normalized().cross(id.shift.normalized()).norm() > 1e-9)
+          fail(d.flags.direction_loc, "identify closesurfaces: -direction must be along the planes' normal "
+                                      "(prisms oblique to the planes are not supported)");
+      }
+    }
     g_.identifications.push_back(std::move(id));
   }
 
@@ -302,14 +330,20 @@ class Builder {
     }
     // -tlo=N: only the parts of the entity on the boundary of the N-th tlo
     // (for a face the same as the TLO SOLID form).
-    if (d.flags.tlo) {
-      if (*d.flags.tlo > static_cast<int>(g_.tlos.size()))
-        fail(d.loc, "singular " + d.kind + ": -tlo=" + std::to_string(*d.flags.tlo) + " names no tlo (the file has " +
+    std::optional<int> tlo_n = d.flags.tlo;  // -tlo=N, or the number of -tlo=NAME
+    if (d.flags.tlo_name) {
+      for (size_t k = 0; k < g_.tlos.size(); ++k)
+        if (g_.tlos[k].name == *d.flags.tlo_name) tlo_n = static_cast<int>(k) + 1;
+      if (!tlo_n) fail(d.flags.tlo_loc, "singular " + d.kind + ": -tlo='" + *d.flags.tlo_name + "' is not a tlo");
+    }
+    if (tlo_n) {
+      if (*tlo_n > static_cast<int>(g_.tlos.size()))
+        fail(d.loc, "singular " + d.kind + ": -tlo=" + std::to_string(*tlo_n) + " names no tlo (the file has " +
                         std::to_string(g_.tlos.size()) + ")");
-      if (s.domain && s.domain != *d.flags.tlo)
+      if (s.domain && s.domain != *tlo_n)
         fail(d.loc, "singular face: the tlo is given twice, as '" + g_.tlos[size_t(s.domain) - 1].name +
-                        "' and as -tlo=" + std::to_string(*d.flags.tlo));
-      s.domain = *d.flags.tlo;
+                        "' and as -tlo=" + std::to_string(*tlo_n));
+      s.domain = *tlo_n;
     }
     if (d.flags.factor) s.factor = *d.flags.factor;
     if (d.flags.levels) s.levels = *d.flags.levels;

@@ -23,6 +23,7 @@
 #include <unordered_map>
 
 #include "io/infer_domains.h"
+#include "io/io_error.h"
 #include "io/text_out.h"
 
 namespace mg::io {
@@ -32,6 +33,7 @@ struct Entity {
   int tag = 0;
   int physical = 0;                // 0: none
   std::vector<Index> elements;     // indices into tets / triangles / segments
+  std::vector<Index> mixed;        // indices into prisms / quads (identify closesurfaces)
   std::vector<int> bounding;       // 4.1 bounding entities (signed tags)
 };
 
@@ -55,6 +57,19 @@ Layout make_layout(const Mesh& m) {
       e.tag = f + 1;
       e.physical = f >= 0 ? m.face_descriptor(f).bc : 0;
       e.elements.push_back(i);
+    }
+    // A prism layer: prisms (type 6) and quads (type 3) in blocks of their own.
+    for (Index i = 0; i < m.num_prisms(); ++i) {
+      Entity& e = L.volumes[m.prism(i).domain];
+      e.tag = e.physical = m.prism(i).domain;
+      e.mixed.push_back(i);
+    }
+    for (Index i = 0; i < m.num_quads(); ++i) {
+      Index f = m.quad(i).face;
+      Entity& e = L.surfaces[f + 1];
+      e.tag = f + 1;
+      e.physical = f >= 0 ? m.face_descriptor(f).bc : 0;
+      e.mixed.push_back(i);
     }
     // Domains without tets too (a surface mesh): their volume entities carry
     // the sides of each face in the signed bounding-surface lists.
@@ -111,12 +126,16 @@ std::map<std::pair<int, int>, std::string> physical_names(const Mesh& m, const L
   return out;
 }
 
-template <class GetVerts, class Position>
-void bbox_of(const Entity& e, GetVerts verts, Position position, TextOut& o) {
+template <class GetVerts, class Position, class GetMixed>
+void bbox_of(const Entity& e, GetVerts verts, Position position, TextOut& o, GetMixed mixed_verts) {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   bool first = true;
+  std::vector<Index> all;
   for (Index i : e.elements)
-    for (Index v : verts(i)) {
+    for (Index v : verts(i)) all.push_back(v);
+  for (Index i : e.mixed)
+    for (Index v : mixed_verts(i)) all.push_back(v);
+  for (Index v : all) {
       const Vec3& p = position(v);
       for (int k = 0; k < 3; ++k) {
         lo[k] = first ? p[k] : std::min(lo[k], p[k]);
@@ -215,6 +234,11 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     }
     return v;
   };
+  if (so && (m.num_prisms() > 0 || m.num_quads() > 0))
+    throw IoError("second-order prisms and quads are not supported (split the prisms: --prisms split)");
+  auto prism_verts = [&](Index i) { return std::vector<Index>(m.prism(i).v.begin(), m.prism(i).v.end()); };
+  auto quad_verts = [&](Index i) { return std::vector<Index>(m.quad(i).v.begin(), m.quad(i).v.end()); };
+  auto no_verts = [](Index) { return std::vector<Index>(); };
   auto seg_verts = [&](Index i) {
     std::vector<Index> v(m.segment(i).v.begin(), m.segment(i).v.end());
     if (so) v.push_back(so->segment[size_t(i)]);
@@ -231,7 +255,8 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     for (const auto& [k, name] : names) o << k.first << ' ' << k.second << ' ' << quoted(name) << '\n';
     o << "$EndPhysicalNames\n";
   }
-  const long long nelem = (m.dim() == 3 ? m.num_tets() : 0) + m.num_triangles() + m.num_segments();
+  const long long nelem = (m.dim() == 3 ? m.num_tets() + m.num_prisms() + m.num_quads() : 0) + m.num_triangles() +
+                          m.num_segments();
 
   if (version == MshVersion::V22) {
     o << "$Nodes\n" << num_nodes << '\n';
@@ -249,9 +274,21 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
           o << '\n';
         }
     };
+    auto mixed_block = [&](const std::map<int, Entity>& ents, int type, auto verts) {
+      for (const auto& [t, e] : ents)
+        for (Index i : e.mixed) {
+          o << id++ << ' ' << type << " 2 " << e.physical << ' ' << std::max(e.tag, 0);
+          for (Index v : verts(i)) o << ' ' << v + 1;
+          o << '\n';
+        }
+    };
     block(L.curves, line_type, seg_verts);
     block(L.surfaces, tri_type, tri_verts);
-    if (m.dim() == 3) block(L.volumes, tet_type, tet_verts);
+    if (m.dim() == 3) {
+      mixed_block(L.surfaces, 3, quad_verts);
+      block(L.volumes, tet_type, tet_verts);
+      mixed_block(L.volumes, 6, prism_verts);
+    }
     o << "$EndElements\n";
     return;
   }
@@ -262,20 +299,20 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     << (m.dim() == 3 ? static_cast<long long>(L.volumes.size()) : 0LL) << '\n';
   for (const auto& [t, e] : L.curves) {
     o << e.tag << ' ';
-    bbox_of(e, seg_verts, position, o);
+    bbox_of(e, seg_verts, position, o, no_verts);
     write_entity_line(o, e);
     o << " 0\n";
   }
   for (const auto& [t, e] : L.surfaces) {
     o << e.tag << ' ';
-    bbox_of(e, tri_verts, position, o);
+    bbox_of(e, tri_verts, position, o, quad_verts);
     write_entity_line(o, e);
     o << " 0\n";
   }
   if (m.dim() == 3)
     for (const auto& [t, e] : L.volumes) {
       o << e.tag << ' ';
-      bbox_of(e, tet_verts, position, o);
+      bbox_of(e, tet_verts, position, o, prism_verts);
       write_entity_line(o, e);
       o << ' ' << static_cast<long long>(e.bounding.size());
       for (int b : e.bounding) o << ' ' << b;
@@ -299,9 +336,10 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
     }
   }
   o << "$EndNodes\n";
-  long long nblocks = static_cast<long long>(L.curves.size() + L.surfaces.size());
+  long long nblocks = static_cast<long long>(L.curves.size());
+  for (const auto& [t, e] : L.surfaces) nblocks += (e.elements.empty() ? 0 : 1) + (e.mixed.empty() ? 0 : 1);
   if (m.dim() == 3)
-    for (const auto& [t, e] : L.volumes) nblocks += e.elements.empty() ? 0 : 1;
+    for (const auto& [t, e] : L.volumes) nblocks += (e.elements.empty() ? 0 : 1) + (e.mixed.empty() ? 0 : 1);
   o << "$Elements\n" << nblocks << ' ' << nelem << ' ' << (nelem > 0 ? 1 : 0) << ' ' << nelem << '\n';
   long long id = 1;
   auto block = [&](const std::map<int, Entity>& ents, int dim, int type, auto verts) {
@@ -315,9 +353,24 @@ void write_msh(const Mesh& m, std::ostream& os, MshVersion version, const Second
       }
     }
   };
+  auto mixed_block = [&](const std::map<int, Entity>& ents, int dim, int type, auto verts) {
+    for (const auto& [t, e] : ents) {
+      if (e.mixed.empty()) continue;
+      o << dim << ' ' << e.tag << ' ' << type << ' ' << static_cast<long long>(e.mixed.size()) << '\n';
+      for (Index i : e.mixed) {
+        o << id++;
+        for (Index v : verts(i)) o << ' ' << v + 1;
+        o << '\n';
+      }
+    }
+  };
   block(L.curves, 1, line_type, seg_verts);
   block(L.surfaces, 2, tri_type, tri_verts);
-  if (m.dim() == 3) block(L.volumes, 3, tet_type, tet_verts);
+  if (m.dim() == 3) {
+    mixed_block(L.surfaces, 2, 3, quad_verts);  // Gmsh's quad (3) and prism (6): our node orders
+    block(L.volumes, 3, tet_type, tet_verts);
+    mixed_block(L.volumes, 3, 6, prism_verts);
+  }
   o << "$EndElements\n";
   write_periodic(m, o);
 }
@@ -346,7 +399,9 @@ int nodes_of_type(int type) {
   switch (type) {
     case 1: return 2;
     case 2: return 3;
+    case 3: return 4;  // quad (a prism layer's side)
     case 4: return 4;
+    case 6: return 6;  // prism
     case 8: return 3;
     case 9: return 6;
     case 11: return 10;
@@ -469,7 +524,7 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
           int etag = int(in.integer("entity tag"));
           int type = int(in.integer("element type"));
           int nv = nodes_of_type(type);
-          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
+          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles, quads, tetrahedra and prisms are read)");
           long long n = in.count("number of elements in block");
           auto ph = entity_physical.find({edim, etag});
           for (long long i = 0; i < n; ++i) {
@@ -488,14 +543,14 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
           elem_pos.push_back({in.line(), in.col()});
           int type = int(in.integer("element type"));
           int nv = nodes_of_type(type);
-          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles and tetrahedra are read)");
+          if (nv < 0) in.fail("unsupported element type " + std::to_string(type) + " (lines, triangles, quads, tetrahedra and prisms are read)");
           long long ntags = in.count("number of tags");
           std::vector<long long> tags;  // grown as read, not sized by the claimed count
           for (long long i = 0; i < ntags; ++i) tags.push_back(in.integer("tag"));
           RawElem e{type, false, 0, ntags > 1 ? int(tags[1]) : 0, ntags > 0 ? int(tags[0]) : 0, {}};
           for (int k = 0; k < nv; ++k) e.nodes.push_back(in.integer("node tag"));
           linearize(e);
-          e.dim_entity = e.type == 4 ? 3 : e.type == 2 ? 2 : e.type == 1 ? 1 : 0;
+          e.dim_entity = e.type == 4 || e.type == 6 ? 3 : e.type == 2 || e.type == 3 ? 2 : e.type == 1 ? 1 : 0;
           elems.push_back(std::move(e));
         }
       }
@@ -508,7 +563,7 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
   }
 
   bool has_tets = false, flat = true;
-  for (const RawElem& e : elems) has_tets |= e.type == 4;
+  for (const RawElem& e : elems) has_tets |= e.type == 4 || e.type == 6;
   for (const Vec3& p : pts) flat &= p[2] == 0;
   // Second order: the corners become the mesh's points (in file order), the
   // other nodes the mid nodes; new_index maps a file node to its id (mid
@@ -591,6 +646,14 @@ Mesh read_msh(TextReader& in, SecondOrder* so) {
     int num = e.physical > 0 ? e.physical : e.entity;  // physical group if any
     if (e.type == 4) {
       m.add_tet({{v[0], v[1], v[2], v[3]}, num});
+    } else if (e.type == 6) {  // Gmsh's prism is ours
+      m.add_prism({{v[0], v[1], v[2], v[3], v[4], v[5]}, num});
+    } else if (e.type == 3) {
+      if (top != 3) in.fail_at(elem_pos[i][0], elem_pos[i][1], "quads are read in 3D meshes only");
+      auto f = fd_of_entity.find(e.entity);
+      if (f == fd_of_entity.end())
+        f = fd_of_entity.emplace(e.entity, m.add_face_descriptor({std::max(e.entity - 1, 0), num, 0, 0})).first;
+      m.add_quad({{v[0], v[1], v[2], v[3]}, f->second});
     } else if (e.type == 2) {
       if (top == 3) {
         auto f = fd_of_entity.find(e.entity);
