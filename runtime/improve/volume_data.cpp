@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geom/predicates.h"
 #include "mesh/element_quality.h"
@@ -43,6 +44,12 @@ Index VolumeData::add_tet(const TetV& v, int dom) {
     alive.push_back(1);
   }
   for (Index p : v) star[size_t(p)].push_back(i);
+  if (tracking) {
+    if (size_t(i) >= measure_cache.size()) measure_cache.resize(size_t(i) + 1);
+    measure_cache[size_t(i)] = std::numeric_limits<double>::quiet_NaN();
+    for (Index p : v)
+      if (size_t(p) < calm.size()) calm[size_t(p)] = 0;
+  }
   return i;
 }
 
@@ -54,9 +61,46 @@ void VolumeData::remove_tet(Index i) {
     assert(it != s.end());
     *it = s.back();
     s.pop_back();
+    if (tracking && size_t(p) < calm.size()) calm[size_t(p)] = 0;
   }
   alive[size_t(i)] = 0;
   free_slots.push_back(i);
+}
+
+void VolumeData::track(TetMeasure m) {
+  if (tracking && tracked_measure == m) return;
+  tracking = true;
+  tracked_measure = m;
+  measure_cache.assign(tet.size(), std::numeric_limits<double>::quiet_NaN());
+  calm.assign(size_t(num_points()), 0);
+}
+
+void VolumeData::moved(Index p) {
+  if (!tracking) return;
+  for (Index t : star[size_t(p)]) {
+    measure_cache[size_t(t)] = std::numeric_limits<double>::quiet_NaN();
+    for (Index x : tet[size_t(t)])
+      if (size_t(x) < calm.size()) calm[size_t(x)] = 0;
+  }
+}
+
+double VolumeData::measure(Index t, TetMeasure m) {
+  if (!tracking || m != tracked_measure) return tet_measure(*this, tet[size_t(t)], m);
+  double& q = measure_cache[size_t(t)];
+  if (!(q == q)) q = tet_measure(*this, tet[size_t(t)], m);
+  return q;
+}
+
+void VolumeData::set_calm(Index p, std::uint8_t bit) {
+  if (!tracking) return;
+  if (size_t(p) >= calm.size()) calm.resize(size_t(num_points()), 0);
+  calm[size_t(p)] |= bit;
+}
+
+double VolumeData::star_measure(Index p, TetMeasure m) {
+  double lo = 1e300;
+  for (Index t : star[size_t(p)]) lo = std::min(lo, measure(t, m));
+  return lo;
 }
 
 bool VolumeData::is_protected(Index a, Index b, Index c) const {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cassert>
+#include <cstdint>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -20,6 +21,19 @@ namespace mg::improve {
 
 using TetV = std::array<Index, 4>;
 
+// The quality that decides swaps and the smoothing floor, in [0, 1] (1 for
+// the regular tet, 0 or below for flat or inverted ones).
+enum class TetMeasure {
+  RadiusRatio,     // 3 r_in / R_circ
+  MinSinDihedral,  // smallest sine of the six dihedral angles / sin(acos(1/3))
+  Combined,        // the smaller of the two
+};
+
+// Bits of VolumeData::calm: a pass whose last visit of a point left it where
+// it was (with the same options), while nothing around it changed since,
+// would leave it again, so it may skip it.
+enum CalmBit : std::uint8_t { kCalmSmooth = 1, kCalmPolish = 2 };
+
 struct VolumeData {
   std::vector<double> xyz;          // 3 per point
   std::vector<TetV> tet;            // positively oriented (see mesh.h)
@@ -27,8 +41,25 @@ struct VolumeData {
   std::vector<char> alive;          // per tet slot
   std::vector<Index> free_slots;    // dead slots, reused by add_tet
   std::vector<char> fixed;          // per point: 1 = never moves
+  // Per point (may be shorter: 0 beyond): 1 = smoothing leaves it where it
+  // is, as its star was near-regular when the improvement started (see
+  // VolumeImproveOptions::settled_above); polishing and splits still may.
+  std::vector<char> settled;
   std::vector<std::vector<Index>> star;  // per point: its live tets
   std::vector<std::array<Index, 3>> protected_faces;  // sorted triples, sorted
+
+  // Change tracking (off until track()): the measure of every live slot
+  // (NaN: not known yet) and per point the CalmBit's of the passes that may
+  // skip it. add_tet, remove_tet and moved() keep both: a point's bits go
+  // when a tet of its star comes or goes or a point of its star moves, a
+  // slot's measure when one of its points moves. Exact: a skipped visit or
+  // a cached measure is what the pass would have found, so the mesh is the
+  // same as without tracking (issue 18: most points and tets, e.g. a
+  // lattice core's, are settled after the first pass).
+  bool tracking = false;
+  TetMeasure tracked_measure = TetMeasure::MinSinDihedral;
+  std::vector<double> measure_cache;  // per slot
+  std::vector<std::uint8_t> calm;     // per point (points appended later: not calm)
 
   Index num_points() const { return Index(xyz.size() / 3); }
   Index num_slots() const { return Index(tet.size()); }
@@ -40,6 +71,20 @@ struct VolumeData {
   Index add_tet(const TetV& v, int dom);
   void remove_tet(Index i);
   bool is_protected(Index a, Index b, Index c) const;
+
+  // Starts tracking with measure m (no-op if it tracks m already; another
+  // measure starts afresh). The caller keeps the passes' options fixed
+  // while it tracks.
+  void track(TetMeasure m);
+  // Point p was moved (call after every change of its coordinates).
+  void moved(Index p);
+  // Measure m of live slot t (cached while tracking m).
+  double measure(Index t, TetMeasure m);
+  bool is_settled(Index p) const { return size_t(p) < settled.size() && settled[size_t(p)]; }
+  bool is_calm(Index p, std::uint8_t bit) const { return size_t(p) < calm.size() && (calm[size_t(p)] & bit); }
+  void set_calm(Index p, std::uint8_t bit);
+  // The smallest measure m of p's star (cached measures while tracking m).
+  double star_measure(Index p, TetMeasure m);
 };
 
 // Arrays of a 3D mesh: its tets, its surface triangles as protected faces,
@@ -57,13 +102,6 @@ bool positive_with(const VolumeData& d, const TetV& v, Index moved, const double
 // All tets of p's star positive with p at q.
 bool star_valid_with(const VolumeData& d, Index p, const double* q);
 
-// The quality that decides swaps and the smoothing floor, in [0, 1] (1 for
-// the regular tet, 0 or below for flat or inverted ones).
-enum class TetMeasure {
-  RadiusRatio,     // 3 r_in / R_circ
-  MinSinDihedral,  // smallest sine of the six dihedral angles / sin(acos(1/3))
-  Combined,        // the smaller of the two
-};
 double tet_measure(const double* a, const double* b, const double* c, const double* d, TetMeasure m);
 double tet_measure(const VolumeData& d, const TetV& v, TetMeasure m);
 // Smallest dihedral angle (degrees) of the live tets.

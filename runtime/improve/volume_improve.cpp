@@ -1,6 +1,8 @@
 #include "improve/volume_improve.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "check/quality.h"
 #include "improve/volume_improve_split.h"
@@ -23,15 +25,57 @@ VolumeSmoothOptions smooth_options(const VolumeImproveOptions& o) {
   return so;
 }
 
+// The sizes at the points (as node_sizes), evaluated anew only where a point
+// is not where it was at the last call (`at`: the places then).
+void update_node_sizes(const VolumeData& d, const SizeAt& h, std::vector<double>& node_h, std::vector<double>& at) {
+  const size_t np = size_t(d.num_points());
+  node_h.resize(np, 0.0);
+  at.resize(3 * np, std::numeric_limits<double>::quiet_NaN());
+  for (size_t p = 0; p < np; ++p) {
+    const double* x = &d.xyz[3 * p];
+    if (d.star[p].empty()) {
+      node_h[p] = 0.0;
+      continue;
+    }
+    if (x[0] == at[3 * p] && x[1] == at[3 * p + 1] && x[2] == at[3 * p + 2]) continue;
+    node_h[p] = h(Vec3{x[0], x[1], x[2]});
+    at[3 * p] = x[0], at[3 * p + 1] = x[1], at[3 * p + 2] = x[2];
+  }
+}
+
+// The measure of a tet of the body-centred cubic lattice: the centres of two
+// face-adjacent cubes and an edge of their common face.
+double lattice_tet_measure(TetMeasure m) {
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0.5, 0.5, 0.5}, e[3] = {0.5, 0.5, -0.5};
+  return std::max(tet_measure(a, b, c, e, m), tet_measure(b, a, c, e, m));  // the positive order
+}
+
+// Marks the free points whose star is 24 tets of the lattice tet's measure
+// (to 1e-9: a front's star of 24 so regular tets does not occur).
+void settle_lattice_points(VolumeData& d, TetMeasure m) {
+  const double q = lattice_tet_measure(m);
+  d.settled.assign(size_t(d.num_points()), 0);
+  for (Index p = 0; p < d.num_points(); ++p) {
+    const auto& s = d.star[size_t(p)];
+    if (d.fixed[size_t(p)] || s.size() != 24) continue;
+    bool lattice = true;
+    for (Index t : s) lattice = lattice && std::abs(d.measure(t, m) - q) <= 1e-9;
+    d.settled[size_t(p)] = lattice;
+  }
+}
+
 }  // namespace
 
 void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st) {
   VolumeSmoothOptions so = smooth_options(o);
   VolumeSwapOptions wo = o.swap_options;
   wo.measure = o.measure;
+  // Cached measures and skipped settled points from here on (exact).
+  d.track(o.measure);
+  if (o.settle_lattice) settle_lattice_points(d, o.measure);
   // Points do not move during swaps and h is frozen per sweep, so sizes are
-  // taken once per sweep.
-  std::vector<double> node_h;
+  // taken once per sweep (and again only at the points that moved).
+  std::vector<double> node_h, node_h_at;
   auto swap_step = [&] {
     VolumeSwapCounts c = swap_pass(d, wo);
     st.swaps23 += c.swaps23, st.swaps32 += c.swaps32, st.edge_removals += c.edge_removals;
@@ -49,7 +93,7 @@ void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o,
     const long long changes = st.moves + st.swaps23 + st.swaps32 + st.edge_removals;
     if (s > 0 && changes == changes_before_sweep) break;  // the last sweep changed nothing
     changes_before_sweep = changes;
-    node_h = node_sizes(d, h);
+    update_node_sizes(d, h, node_h, node_h_at);
     bool swaps_done = false;  // consecutive 'S' stop once a pass changes nothing
     for (char c : seq) {
       if (c != 'S') swaps_done = false;
@@ -78,6 +122,7 @@ void improve_splits(VolumeData& d, const VolumeImproveOptions& o, VolumeImproveS
   const VolumeSmoothOptions so = smooth_options(o);
   VolumeSwapOptions wo = o.swap_options;
   wo.measure = o.measure;
+  d.track(o.measure);
   auto swap_step = [&] {
     VolumeSwapCounts c = swap_pass(d, wo);
     st.swaps23 += c.swaps23, st.swaps32 += c.swaps32, st.edge_removals += c.edge_removals;

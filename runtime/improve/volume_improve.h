@@ -46,6 +46,13 @@ struct VolumeImproveOptions {
   double shape_power = 1.0;     // p of err's shape term
   TetMeasure measure = TetMeasure::MinSinDihedral;  // swap criterion and smoothing floor
   double quality_floor = 0.5;   // see VolumeSmoothOptions
+  // Free points whose star is, when the sweeps start, the 24 congruent tets
+  // of a body-centred cubic lattice (a lattice core's inner points,
+  // front3d/lattice_core.h: each tet of the lattice's measure) are left out
+  // of the smoothing; polishing and splits still see them. They need no
+  // move, yet the Gauss-Seidel wave from the shell would move every one of
+  // them by ~1e-3 of an edge, each at the cost of any other point (issue 18).
+  bool settle_lattice = true;
   double jacobi_damping = 0.5;
   VolumeSwapOptions swap_options;  // its measure is set from `measure`
   // After the sweeps: split the longest interior edge of tets below

@@ -107,12 +107,13 @@ bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std
     if (q[0] == q0[0] && q[1] == q0[1] && q[2] == q0[2]) break;
     const double f = star_functional(d, nb, node_h, fo, p, q, nullptr);
     if (!(f < f0)) continue;
-    if (!(m_cur == m_cur)) m_cur = star_measure_with(d, p, q0, o.measure);
+    if (!(m_cur == m_cur)) m_cur = d.star_measure(p, o.measure);
     if (!(need == need)) need = std::min(m_cur, o.quality_floor);
     const double mq = star_measure_with(d, p, q, o.measure);
     if (mq < need) continue;
     if (!star_valid_with(d, p, q)) continue;
     for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
+    d.moved(p);
     f1 = f;
     m_cur = mq;
     return true;
@@ -126,7 +127,7 @@ long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, 
   long long moved = 0;
   std::vector<Index> nb;
   for (Index p = 0; p < d.num_points(); ++p) {
-    if (d.fixed[size_t(p)] || d.star[size_t(p)].empty()) continue;
+    if (d.fixed[size_t(p)] || d.is_settled(p) || d.star[size_t(p)].empty() || d.is_calm(p, kCalmSmooth)) continue;
     neighbours(d, p, nb);
     const double* x0 = d.p(p);
     double len = 0;
@@ -147,6 +148,7 @@ long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, 
       if (!(f1 < (1.0 - 1e-3) * f0)) break;
     }
     moved += any;
+    if (!any) d.set_calm(p, kCalmSmooth);
   }
   return moved;
 }
@@ -162,14 +164,14 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
   for (Index t = 0; t < d.num_slots(); ++t) {
     if (!d.alive[size_t(t)]) continue;
     const TetV& v = d.t(t);
-    qual[size_t(t)] = tet_measure(d, v, o.measure);
+    qual[size_t(t)] = d.measure(t, o.measure);
     const double* P[4] = {d.p(v[0]), d.p(v[1]), d.p(v[2]), d.p(v[3])};
     // Even permutations with vertex k first (orientation kept).
     static const int perm[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
     const double vol6 = tet_volume6(P[0], P[1], P[2], P[3]);
     for (int k = 0; k < 4; ++k) {
       const size_t vk = size_t(v[size_t(k)]);
-      if (d.fixed[vk]) continue;
+      if (d.fixed[vk] || d.is_settled(Index(vk))) continue;
       const int* pm = perm[k];
       const double f = tet_shape_grad_a(P[pm[0]], P[pm[1]], P[pm[2]], P[pm[3]], fo.shape_power, &grad[3 * vk]);
       // shape ~ 1 / V near flat: its second derivative along the height
@@ -186,7 +188,7 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
       for (auto& e : edges)
         for (int s = 0; s < 2; ++s) {
           const size_t a = size_t(v[size_t(e[s])]), b = size_t(v[size_t(e[1 - s])]);
-          if (d.fixed[a]) continue;
+          if (d.fixed[a] || d.is_settled(Index(a))) continue;
           const double h = 0.5 * (node_h[a] + node_h[b]);
           double ge[3] = {0, 0, 0};
           edge_term_grad_a(d.p(Index(a)), d.p(Index(b)), h, ge);
@@ -200,7 +202,7 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
       d.xyz[3 * v + size_t(c)] = old[3 * v + size_t(c)] - step[v] * grad[3 * v + size_t(c)] / hess[v];
   };
   for (size_t v = 0; v < np; ++v)
-    if (!d.fixed[v] && hess[v] > 0 && std::isfinite(hess[v])) {
+    if (!d.fixed[v] && !d.is_settled(Index(v)) && hess[v] > 0 && std::isfinite(hess[v])) {
       step[v] = o.jacobi_damping;
       place(v);
     }
@@ -231,7 +233,10 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
   }
   long long moved = 0;
   for (size_t v = 0; v < np; ++v)
-    moved += (d.xyz[3 * v] != old[3 * v] || d.xyz[3 * v + 1] != old[3 * v + 1] || d.xyz[3 * v + 2] != old[3 * v + 2]);
+    if (d.xyz[3 * v] != old[3 * v] || d.xyz[3 * v + 1] != old[3 * v + 1] || d.xyz[3 * v + 2] != old[3 * v + 2]) {
+      ++moved;
+      d.moved(Index(v));
+    }
   return moved;
 }
 
@@ -239,10 +244,13 @@ long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below
   long long moved = 0;
   std::vector<Index> nb;
   for (Index p = 0; p < d.num_points(); ++p) {
-    if (d.fixed[size_t(p)] || d.star[size_t(p)].empty()) continue;
+    if (d.fixed[size_t(p)] || d.star[size_t(p)].empty() || d.is_calm(p, kCalmPolish)) continue;
     double q[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
-    double best = star_measure_with(d, p, q, o.measure);
-    if (!(best < below)) continue;
+    double best = d.star_measure(p, o.measure);
+    if (!(best < below)) {
+      d.set_calm(p, kCalmPolish);
+      continue;
+    }
     neighbours(d, p, nb);
     double len = 0;
     for (Index n : nb) {
@@ -261,11 +269,13 @@ long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below
           if (!(m > best) || !star_valid_with(d, p, c)) continue;
           best = m;
           for (int j = 0; j < 3; ++j) q[j] = d.p(p)[j] = c[j];
+          d.moved(p);
           improved = any = true;
         }
       }
     }
     moved += any;
+    if (!any) d.set_calm(p, kCalmPolish);
   }
   return moved;
 }

@@ -66,7 +66,7 @@ bool split_tet(VolumeData& d, Index t, const VolumeSplitOptions& o) {
     int nc = 0;
     std::vector<Index> seen;
     for (Index r : ring) {
-      old_worst = std::min(old_worst, tet_measure(d, d.t(r), o.measure));
+      old_worst = std::min(old_worst, d.measure(r, o.measure));
       for (Index c : d.t(r))
         if (std::find(seen.begin(), seen.end(), c) == seen.end()) {
           seen.push_back(c);
@@ -113,14 +113,14 @@ long long split_worst(VolumeData& d, const VolumeSplitOptions& o) {
   std::vector<std::pair<double, Index>> bad;
   for (Index t = 0; t < d.num_slots(); ++t)
     if (d.alive[size_t(t)]) {
-      const double q = tet_measure(d, d.t(t), o.measure);
+      const double q = d.measure(t, o.measure);
       if (q < o.below) bad.push_back({q, t});
     }
   std::sort(bad.begin(), bad.end());
   long long splits = 0;
   for (const auto& [q0, t] : bad) {
     // A split earlier in the pass may have removed or replaced t.
-    if (!d.alive[size_t(t)] || tet_measure(d, d.t(t), o.measure) >= o.below) continue;
+    if (!d.alive[size_t(t)] || d.measure(t, o.measure) >= o.below) continue;
     if (split_tet(d, t, o)) ++splits;
   }
   return splits;

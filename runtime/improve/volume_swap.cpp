@@ -53,10 +53,12 @@ bool better(double new_min, double new_sum, double old_min, double old_sum, cons
 }
 
 // Measures of the live tets during one pass, by slot (NaN = not known);
-// slots that add_tet fills are dropped.
+// slots that add_tet fills are dropped. While d tracks the measure, d's own
+// cache (kept across passes) is used instead.
 struct MeasureCache {
   std::vector<double> q;
-  double get(const VolumeData& d, Index t, TetMeasure m) {
+  double get(VolumeData& d, Index t, TetMeasure m) {
+    if (d.tracking && d.tracked_measure == m) return d.measure(t, m);
     if (size_t(t) >= q.size()) q.resize(size_t(d.num_slots()) + 64, std::numeric_limits<double>::quiet_NaN());
     double& v = q[size_t(t)];
     if (!(v == v)) v = tet_measure(d, d.t(t), m);
@@ -67,8 +69,8 @@ struct MeasureCache {
   }
 };
 
-double measure_of(const VolumeData& d, Index t, TetMeasure m, MeasureCache* cache) {
-  return cache ? cache->get(d, t, m) : tet_measure(d, d.t(t), m);
+double measure_of(VolumeData& d, Index t, TetMeasure m, MeasureCache* cache) {
+  return cache ? cache->get(d, t, m) : d.measure(t, m);
 }
 
 void add(VolumeData& d, const TetV& v, int dom, MeasureCache* cache) {
