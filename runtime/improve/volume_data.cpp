@@ -45,10 +45,11 @@ Index VolumeData::add_tet(const TetV& v, int dom) {
   }
   for (Index p : v) star[size_t(p)].push_back(i);
   if (tracking) {
-    if (size_t(i) >= measure_cache.size()) measure_cache.resize(size_t(i) + 1);
+    if (size_t(i) >= measure_cache.size()) measure_cache.resize(size_t(i) + 1), swap_tried.resize(size_t(i) + 1);
     measure_cache[size_t(i)] = std::numeric_limits<double>::quiet_NaN();
-    for (Index p : v)
-      if (size_t(p) < calm.size()) calm[size_t(p)] = 0;
+    swap_tried[size_t(i)] = 0;
+    ++clock;
+    for (Index p : v) changed(p, true);
   }
   return i;
 }
@@ -61,7 +62,10 @@ void VolumeData::remove_tet(Index i) {
     assert(it != s.end());
     *it = s.back();
     s.pop_back();
-    if (tracking && size_t(p) < calm.size()) calm[size_t(p)] = 0;
+  }
+  if (tracking) {
+    ++clock;
+    for (Index p : tet[size_t(i)]) changed(p, true);
   }
   alive[size_t(i)] = 0;
   free_slots.push_back(i);
@@ -73,22 +77,38 @@ void VolumeData::track(TetMeasure m) {
   tracked_measure = m;
   measure_cache.assign(tet.size(), std::numeric_limits<double>::quiet_NaN());
   calm.assign(size_t(num_points()), 0);
+  ++clock;
+  topo_stamp.assign(size_t(num_points()), clock);
+  geo_stamp.assign(size_t(num_points()), clock);
+  swap_tried.assign(tet.size(), 0);
 }
 
 void VolumeData::moved(Index p) {
   if (!tracking) return;
+  ++clock;
   for (Index t : star[size_t(p)]) {
     measure_cache[size_t(t)] = std::numeric_limits<double>::quiet_NaN();
-    for (Index x : tet[size_t(t)])
-      if (size_t(x) < calm.size()) calm[size_t(x)] = 0;
+    for (Index x : tet[size_t(t)]) changed(x, false);
   }
 }
 
-double VolumeData::measure(Index t, TetMeasure m) {
-  if (!tracking || m != tracked_measure) return tet_measure(*this, tet[size_t(t)], m);
-  double& q = measure_cache[size_t(t)];
-  if (!(q == q)) q = tet_measure(*this, tet[size_t(t)], m);
-  return q;
+bool VolumeData::swap_still_fails(Index t) const {
+  if (!tracking) return false;
+  const std::uint64_t at = swap_tried[size_t(t)];
+  if (at == 0) return false;
+  // Points appended since tracking began (splits) have no stamps: changed.
+  const size_t n = geo_stamp.size();
+  for (Index v : tet[size_t(t)]) {
+    if (size_t(v) >= n || geo_stamp[size_t(v)] > at) return false;
+    for (Index s : star[size_t(v)])
+      for (Index x : tet[size_t(s)])
+        if (size_t(x) >= n || topo_stamp[size_t(x)] > at) return false;
+  }
+  return true;
+}
+
+void VolumeData::swap_failed(Index t) {
+  if (tracking) swap_tried[size_t(t)] = clock;
 }
 
 void VolumeData::set_calm(Index p, std::uint8_t bit) {

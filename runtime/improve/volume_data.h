@@ -34,6 +34,9 @@ enum class TetMeasure {
 // would leave it again, so it may skip it.
 enum CalmBit : std::uint8_t { kCalmSmooth = 1, kCalmPolish = 2 };
 
+// (below)
+double tet_measure(const double* a, const double* b, const double* c, const double* d, TetMeasure m);
+
 struct VolumeData {
   std::vector<double> xyz;          // 3 per point
   std::vector<TetV> tet;            // positively oriented (see mesh.h)
@@ -60,6 +63,15 @@ struct VolumeData {
   TetMeasure tracked_measure = TetMeasure::MinSinDihedral;
   std::vector<double> measure_cache;  // per slot
   std::vector<std::uint8_t> calm;     // per point (points appended later: not calm)
+  // For the swaps, by a clock that every change advances: per point when
+  // its star last changed (topo: a tet came or went; geo: that, or a point
+  // of its star moved); per slot when a swap pass last found nothing to do
+  // at the tet (0: not since the slot was filled). Such a tet's search would
+  // find nothing again while neither its points' stars nor the stars of
+  // their neighbours (where the new edges are looked for) changed.
+  std::uint64_t clock = 1;
+  std::vector<std::uint64_t> topo_stamp, geo_stamp;  // per point
+  std::vector<std::uint64_t> swap_tried;              // per slot
 
   Index num_points() const { return Index(xyz.size() / 3); }
   Index num_slots() const { return Index(tet.size()); }
@@ -79,12 +91,35 @@ struct VolumeData {
   // Point p was moved (call after every change of its coordinates).
   void moved(Index p);
   // Measure m of live slot t (cached while tracking m).
-  double measure(Index t, TetMeasure m);
+  double measure(Index t, TetMeasure m) {
+    const TetV& v = tet[size_t(t)];
+    if (!tracking || m != tracked_measure) return tet_measure(p(v[0]), p(v[1]), p(v[2]), p(v[3]), m);
+    double& q = measure_cache[size_t(t)];
+    if (!(q == q)) q = tet_measure(p(v[0]), p(v[1]), p(v[2]), p(v[3]), m);
+    return q;
+  }
   bool is_settled(Index p) const { return size_t(p) < settled.size() && settled[size_t(p)]; }
   bool is_calm(Index p, std::uint8_t bit) const { return size_t(p) < calm.size() && (calm[size_t(p)] & bit); }
   void set_calm(Index p, std::uint8_t bit);
+  // Whether a swap search at live slot t would fail as it did last time;
+  // and noting that it failed now.
+  bool swap_still_fails(Index t) const;
+  void swap_failed(Index t);
   // The smallest measure m of p's star (cached measures while tracking m).
   double star_measure(Index p, TetMeasure m);
+
+ private:
+  // p's star changed (a tet came or went if topo) at `clock`. Points
+  // appended after track() (splits) have no entries: never calm, always
+  // changed.
+  void changed(Index p, bool topo) {
+    const size_t i = size_t(p);
+    if (i < calm.size()) calm[i] = 0;
+    if (i < geo_stamp.size()) {
+      geo_stamp[i] = clock;
+      if (topo) topo_stamp[i] = clock;
+    }
+  }
 };
 
 // Arrays of a 3D mesh: its tets, its surface triangles as protected faces,

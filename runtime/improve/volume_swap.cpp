@@ -293,6 +293,7 @@ VolumeSwapCounts swap_pass(VolumeData& d, const VolumeSwapOptions& o) {
   for (Index t = 0; t < d.num_slots(); ++t) {
     if (!d.alive[size_t(t)]) continue;
     if (o.work_below < 1 && cache.get(d, t, o.measure) >= o.work_below) continue;
+    if (d.swap_still_fails(t)) continue;
     bool done = false;
     if (o.edge_swaps)
       for (int e = 0; e < 6 && !done; ++e) {
@@ -301,6 +302,7 @@ VolumeSwapCounts swap_pass(VolumeData& d, const VolumeSwapOptions& o) {
       }
     if (o.face_swaps)
       for (int f = 0; f < 4 && !done; ++f) done = face_swap(d, t, f, o, c, &cache);
+    if (!done) d.swap_failed(t);
   }
   return c;
 }
