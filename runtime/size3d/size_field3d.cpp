@@ -78,6 +78,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   eo.curvature_safety = opt.curvature_safety;
   eo.chordal_error = opt.chordal_error;
   rules_ = edges::SizeRules::from(g, eo, scale);
+  for (double v : rules_.domain_maxh) domain_limits_ = domain_limits_ || v < rules_.global;
   surface_curvature_h_.assign(g.num_surfaces(), kInf);
   curvature_cap_.assign(g.num_surfaces(), kInf);
   for (int t = 0; t < static_cast<int>(g.tlos.size()); ++t)
@@ -350,7 +351,7 @@ double SizeField3d::graded(const Vec3& x, double best) const {
 
 double SizeField3d::h(const Vec3& x) const {
   double best = rules_.global;
-  if (g_) best = std::min(best, rules_.domain_maxh[domain_at(*g_, x)]);
+  if (g_ && domain_limits_) best = std::min(best, rules_.domain_maxh[domain_at(*g_, x)]);
   return graded(x, best);
 }
 

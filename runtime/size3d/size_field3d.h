@@ -158,6 +158,9 @@ class SizeField3d {
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;
+  // Some domain's maxh is below the global h: only then does h() look up
+  // the domain at x (a CSG inside test per tlo, the dearest part of h()).
+  bool domain_limits_ = false;
   std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
   std::vector<double> curvature_cap_;        // per surface: largest curvature used (apex)
   double grading_ = 0.3;
