@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -262,6 +263,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     user_points.push_back(ip.index);
   }
 
+  // The final mesh's quality, once (the improvement's figures after and
+  // the "volume" report are the same numbers).
+  std::optional<check::TetQuality> final_quality;
   if (o.optimize_steps > 0) {
     Progress imp("volume improve", o, "sweeps", &times);
     improve::VolumeImproveOptions io;
@@ -271,19 +275,21 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     io.regions = o.regions > 0 ? o.regions : m.num_tets() >= 150000 ? 2 : 1;
     io.threads = o.threads;
     io.fixed_points = user_points;
+    io.full_stats = false;
     if (o.control)  // the program's display shows the stage's end only, as before
       io.progress = [&imp](int sweeps) {
         imp.update(sweeps);
         imp.check_cancel();
       };
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
+    final_quality = check::tet_mesh_quality(m);
     imp.done(is.sweeps);
     rss.mark("volume improve");
     rep.set_json("volume_improve",
                  "{\"min_dihedral_before\": " + json_number(is.min_dihedral_before) +
-                     ", \"min_dihedral_after\": " + json_number(is.min_dihedral_after) +
+                     ", \"min_dihedral_after\": " + json_number(final_quality->min_dihedral) +
                      ", \"radius_ratio_mean_before\": " + json_number(is.radius_ratio_mean_before) +
-                     ", \"radius_ratio_mean_after\": " + json_number(is.radius_ratio_mean_after) +
+                     ", \"radius_ratio_mean_after\": " + json_number(final_quality->radius_ratio_mean) +
                      ", \"moves\": " + std::to_string(is.moves) + ", \"swaps23\": " + std::to_string(is.swaps23) +
                      ", \"swaps32\": " + std::to_string(is.swaps32) +
                      ", \"edge_removals\": " + std::to_string(is.edge_removals) +
@@ -301,7 +307,8 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     chk.done(m.num_tets());
   }
   rss.mark("volume check");
-  rep.set_json("volume", volume_json(m, check::tet_mesh_quality(m)));
+  if (!final_quality) final_quality = check::tet_mesh_quality(m);
+  rep.set_json("volume", volume_json(m, *final_quality));
 
   // --order 2: mid nodes onto the surfaces and edges, folds pulled back,
   // then checked again before anything is written.

@@ -70,7 +70,9 @@ void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o,
   VolumeSmoothOptions so = smooth_options(o);
   VolumeSwapOptions wo = o.swap_options;
   wo.measure = o.measure;
-  // Cached measures and skipped settled points from here on (exact).
+  // Cached measures and skipped settled points from here on (exact), afresh:
+  // what a pass may skip depends on its options.
+  d.tracking = false;
   d.track(o.measure);
   if (o.settle_lattice) settle_lattice_points(d, o.measure);
   // Points do not move during swaps and h is frozen per sweep, so sizes are
@@ -153,16 +155,17 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
   VolumeData d = volume_data(m);
   for (Index p : o.fixed_points) d.fixed[size_t(p)] = 1;  // the CSG `point`s stay where they are
   const VolumeFunctionalOptions fo = smooth_options(o).functional;
-  st.functional_before = total_functional(d, node_sizes(d, h), fo);
+  if (o.full_stats) st.functional_before = total_functional(d, node_sizes(d, h), fo);
   if (o.regions > 1)
     improve_data_split(d, h, o, st);
   else
     improve_data(d, h, o, st);
-  st.functional_after = total_functional(d, node_sizes(d, h), fo);
+  if (o.full_stats) st.functional_after = total_functional(d, node_sizes(d, h), fo);
   write_back(d, m);
   st.tets_after = m.num_tets();
-  quality(m, st.min_dihedral_after, st.max_dihedral_after, st.radius_ratio_mean_after, st.radius_ratio_min_after,
-          st.pct_below_20_after);
+  if (o.full_stats)
+    quality(m, st.min_dihedral_after, st.max_dihedral_after, st.radius_ratio_mean_after, st.radius_ratio_min_after,
+            st.pct_below_20_after);
   return st;
 }
 

@@ -67,6 +67,10 @@ struct VolumeImproveOptions {
   // `threads`; 1 improves the whole mesh at once.
   int regions = 1;
   int threads = 1;
+  // false: improve_volume leaves out err before and after and the quality
+  // after (the *_after figures and functional_* stay 0), for a caller that
+  // measures the result itself (the mesher; each is a pass over all tets).
+  bool full_stats = true;
   // Interior points that must not move (the CSG `point` statement's).
   std::vector<Index> fixed_points;
   // Called after every pass with the sweeps finished so far (nullptr: off),
