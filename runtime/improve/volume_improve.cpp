@@ -51,17 +51,27 @@ double lattice_tet_measure(TetMeasure m) {
 }
 
 // Marks the free points whose star is 24 tets of the lattice tet's measure
-// (to 1e-9: a front's star of 24 so regular tets does not occur).
+// (to 1e-9: a front's star of 24 so regular tets does not occur) and whose
+// neighbours are all such points: the ring of lattice points next to the
+// shell stays free, so the shell's smoothing can still spread into the
+// core by one layer (with it settled too, the mean radius ratio of the
+// sphere at h 0.8 fell by 0.0004, with it free by 0.00005).
 void settle_lattice_points(VolumeData& d, TetMeasure m) {
   const double q = lattice_tet_measure(m);
-  d.settled.assign(size_t(d.num_points()), 0);
+  std::vector<char> lattice(size_t(d.num_points()), 0);
   for (Index p = 0; p < d.num_points(); ++p) {
     const auto& s = d.star[size_t(p)];
     if (d.fixed[size_t(p)] || s.size() != 24) continue;
-    bool lattice = true;
-    for (Index t : s) lattice = lattice && std::abs(d.measure(t, m) - q) <= 1e-9;
-    d.settled[size_t(p)] = lattice;
+    bool all = true;
+    for (Index t : s) all = all && std::abs(d.measure(t, m) - q) <= 1e-9;
+    lattice[size_t(p)] = all;
   }
+  d.settled = lattice;
+  for (Index p = 0; p < d.num_points(); ++p)
+    if (lattice[size_t(p)])
+      for (Index t : d.star[size_t(p)])
+        for (Index x : d.t(t))
+          if (!lattice[size_t(x)]) d.settled[size_t(p)] = 0;
 }
 
 }  // namespace
