@@ -46,6 +46,13 @@ struct VolumeImproveOptions {
   double shape_power = 1.0;     // p of err's shape term
   TetMeasure measure = TetMeasure::MinSinDihedral;  // swap criterion and smoothing floor
   double quality_floor = 0.5;   // see VolumeSmoothOptions
+  // Free points whose star is, when the sweeps start, the 24 congruent tets
+  // of a body-centred cubic lattice (a lattice core's inner points,
+  // front3d/lattice_core.h: each tet of the lattice's measure) are left out
+  // of the smoothing; polishing and splits still see them. They need no
+  // move, yet the Gauss-Seidel wave from the shell would move every one of
+  // them by ~1e-3 of an edge, each at the cost of any other point (issue 18).
+  bool settle_lattice = true;
   double jacobi_damping = 0.5;
   VolumeSwapOptions swap_options;  // its measure is set from `measure`
   // After the sweeps: split the longest interior edge of tets below
@@ -60,6 +67,10 @@ struct VolumeImproveOptions {
   // `threads`; 1 improves the whole mesh at once.
   int regions = 1;
   int threads = 1;
+  // false: improve_volume leaves out err before and after and the quality
+  // after (the *_after figures and functional_* stay 0), for a caller that
+  // measures the result itself (the mesher; each is a pass over all tets).
+  bool full_stats = true;
   // Interior points that must not move (the CSG `point` statement's).
   std::vector<Index> fixed_points;
   // Called after every pass with the sweeps finished so far (nullptr: off),
