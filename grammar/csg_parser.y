@@ -92,7 +92,11 @@ statement:
     drv.ast.solids.push_back({$2, $4, $5, drv.loc_of(@2.begin)});
   }
 | "tlo" NAME flags ";" {
-    drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin)});
+    drv.ast.tlos.push_back({$2, $3, drv.loc_of(@2.begin), "", {}});
+  }
+// A surface tlo: the part of the second solid's one surface inside the first.
+| "tlo" NAME NAME flags ";" {
+    drv.ast.tlos.push_back({$2, $4, drv.loc_of(@2.begin), $3, drv.loc_of(@3.begin)});
   }
 | "define" "constant" NAME "=" num ";" { drv.define_constant($3, $5, @3); }
 | "boundingbox" "(" arggroups ")" ";" { drv.bounding_box(std::move($3), @1); }

@@ -68,12 +68,8 @@ struct Grid {
 
 Grid tlo_grid(const csg::Geometry& g) {
   Grid gr;
-  if (g.tlos.empty()) return gr;
-  csg::Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
-  for (const csg::TopLevelObject& t : g.tlos) {
-    lo = lo.cwiseMin(t.bbox.lo);
-    hi = hi.cwiseMax(t.bbox.hi);
-  }
+  if (g.num_point_objects() == 0) return gr;
+  const csg::Vec3 lo = g.objects_box().lo, hi = g.objects_box().hi;  // tlos and sheets
   gr.lo = lo;
   gr.step = (hi - lo) / gr.n;
   gr.ok = gr.step.allFinite() && gr.step.prod() > 0;
@@ -106,7 +102,7 @@ double estimate_surface_triangles(const csg::Geometry& g, const edges::EdgeSet& 
             if (!surface::project_to_surface(surf, x, 1e-12 * t) || (x - x0).norm() > t) continue;
             const csg::Vec3 nrm = surf.gradient(x).normalized();
             const int din = size3d::domain_at(g, x - eps * nrm), dout = size3d::domain_at(g, x + eps * nrm);
-            if (din == dout) continue;
+            if (din == dout && !size3d::on_sheet(g, s, x, eps * nrm)) continue;
             const double h = field.h_on_face(x, s, din, dout);
             if (h > 0) sum += w / (h * h);
           }

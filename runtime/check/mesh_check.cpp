@@ -157,6 +157,20 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
         at_min[at[size_t(face_of(code).first[0])]++] = code;
       }
   }
+  // Sheets (surface tlos) inside a domain: triangles with the same domain on
+  // both sides. There the two tets of that domain are checked against the
+  // triangle's two sides (exactly one tet on each: the tets conform to it).
+  std::vector<std::array<Index, 3>> sheet;
+  for (Index i = 0; i < m.num_triangles(); ++i) {
+    const Triangle& t = m.triangle(i);
+    if (t.face < 0) continue;
+    const FaceDescriptor& fd = m.face_descriptor(t.face);
+    if (fd.domain_in > 0 && fd.domain_in == fd.domain_out) sheet.push_back(sorted3(t.v).first);
+  }
+  std::sort(sheet.begin(), sheet.end());
+  auto on_sheet = [&](const std::array<Index, 3>& key) {
+    return !sheet.empty() && std::binary_search(sheet.begin(), sheet.end(), key);
+  };
   std::vector<TetFace> faces;  // one group's
   std::vector<FaceRec> from_tets;  // faces on a domain boundary
   for (size_t p = 0; p + 1 < first.size(); ++p) {
@@ -186,7 +200,7 @@ Report check_volume_mesh(const Mesh& m, const Options& opt) {
       } else if (n == 2 && rec(i).parity == rec(i + 1).parity) {
         r.add({"two tets on the same side of a face (overlap)", ElementKind::Tet, tets(), centroid(m, key.data(), 3)},
               maxp);
-      } else if (n == 2 && rec(i).domain == rec(i + 1).domain) {
+      } else if (n == 2 && rec(i).domain == rec(i + 1).domain && !on_sheet(key)) {
         // interior face
       } else {
         for (size_t k = i; k < j; ++k) from_tets.push_back(rec(k));

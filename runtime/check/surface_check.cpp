@@ -130,6 +130,45 @@ void check_domain_surface(const Mesh& m, int domain, const std::vector<std::arra
           maxp);
 }
 
+// A sheet (a surface tlo: the same domain on both sides of its face): its
+// triangles consistently oriented, an edge shared by at most two of them,
+// and every open edge (one triangle) on an edge of the geometry (a segment
+// of the mesh, if it has any): the sheet's free boundary or its curves on
+// other faces.
+void check_sheet(const Mesh& m, int face, const std::vector<Index>& ids,
+                 const std::vector<std::array<Index, 2>>& segments, Report& r, size_t maxp) {
+  const std::string of = " of the sheet (face " + std::to_string(face) + ")";
+  struct E { Index lo, hi; int dir; Index t; };
+  std::vector<E> edges;
+  for (Index t : ids)
+    for (int k = 0; k < 3; ++k) {
+      const Index u = m.triangle(t).v[size_t(k)], w = m.triangle(t).v[size_t((k + 1) % 3)];
+      edges.push_back({std::min(u, w), std::max(u, w), u < w ? 0 : 1, t});
+    }
+  std::sort(edges.begin(), edges.end(),
+            [](const E& a, const E& b) { return std::tie(a.lo, a.hi, a.t) < std::tie(b.lo, b.hi, b.t); });
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    std::vector<Index> which;
+    for (size_t k = i; k < j; ++k) which.push_back(edges[k].t);
+    Index ev[2] = {edges[i].lo, edges[i].hi};
+    const Vec3 where = centroid(m, ev, 2);
+    if (j - i == 1) {
+      // (A mesh read from a file without its edges says nothing about them.)
+      if (!segments.empty() &&
+          !std::binary_search(segments.begin(), segments.end(), std::array<Index, 2>{edges[i].lo, edges[i].hi}))
+        r.add({"open edge" + of + " is on no edge of the geometry", ElementKind::Triangle, which, where}, maxp);
+    } else if (j - i > 2) {
+      r.add({"edge shared by " + std::to_string(j - i) + " triangles" + of, ElementKind::Triangle, which, where},
+            maxp);
+    } else if (edges[i].dir == edges[i + 1].dir) {
+      r.add({"inconsistently oriented triangles" + of, ElementKind::Triangle, which, where}, maxp);
+    }
+    i = j;
+  }
+}
+
 // Why two crossing triangles of different faces may cross: their normals
 // within 10 degrees of colinear, as the chords of two faces touching with
 // colinear normals (section 3.3, a 0-degree cusp: a cavity touching its
@@ -233,10 +272,15 @@ Report check_surface_mesh(const Mesh& m, const Options& opt) {
     }
   // Each domain's boundary, oriented outward.
   std::map<int, std::pair<std::vector<std::array<Index, 3>>, std::vector<Index>>> by_domain;
+  std::map<int, std::vector<Index>> sheets;  // face -> its triangles
   for (Index i = 0; i < m.num_triangles(); ++i) {
     const Triangle& t = m.triangle(i);
     if (t.face < 0) continue;
     const FaceDescriptor& fd = m.face_descriptor(t.face);
+    if (fd.domain_in == fd.domain_out) {  // a sheet: no part of a domain's boundary
+      sheets[t.face].push_back(i);
+      continue;
+    }
     if (fd.domain_in > 0) {
       by_domain[fd.domain_in].first.push_back(t.v);
       by_domain[fd.domain_in].second.push_back(i);
@@ -247,6 +291,13 @@ Report check_surface_mesh(const Mesh& m, const Options& opt) {
     }
   }
   for (const auto& [d, tl] : by_domain) check_domain_surface(m, d, tl.first, tl.second, r, maxp);
+  if (!sheets.empty()) {
+    std::vector<std::array<Index, 2>> segments;
+    for (Index i = 0; i < m.num_segments(); ++i)
+      segments.push_back({std::min(m.segment(i).v[0], m.segment(i).v[1]), std::max(m.segment(i).v[0], m.segment(i).v[1])});
+    std::sort(segments.begin(), segments.end());
+    for (const auto& [f, ids] : sheets) check_sheet(m, f, ids, segments, r, maxp);
+  }
   // The intersection tests assume nondegenerate triangles.
   if (opt.intersections && !any_degenerate) check_intersections(m, r, maxp);
   return r;

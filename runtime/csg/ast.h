@@ -66,6 +66,9 @@ struct TloDecl {
   std::string name;
   Flags flags;
   SourceLoc loc;  // of the name
+  // tlo SOLID SURFACE [flags];  a surface tlo (csg/geometry.h, SheetObject)
+  std::string surface;
+  SourceLoc surface_loc;
 };
 
 // Netgen's "boundarycondition SOLID TLO N;" and "boundaryconditionname

@@ -82,6 +82,10 @@ class Builder {
     for (const TloDecl& t : ast_.tlos) {
       auto it = names_.find(t.name);
       if (it == names_.end()) fail(t.loc, undefined(t.name));
+      if (!t.surface.empty()) {
+        sheet(t, it->second);
+        continue;
+      }
       if (t.flags.factor || t.flags.levels)
         fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
       if (t.flags.bcname)
@@ -102,6 +106,7 @@ class Builder {
       }
       g_.tlos.push_back(tlo);
     }
+    sheet_point_objects();
     for (const BcStatement& b : ast_.bc_statements) {
       auto it = names_.find(b.solid);
       if (it == names_.end()) fail(b.solid_loc, "undefined solid '" + b.solid + "'");
@@ -122,6 +127,74 @@ class Builder {
   }
 
  private:
+  // tlo SOLID SURFACE: SURFACE must be a solid of one surface (a plane,
+  // sphere, ...); its part inside SOLID is the sheet. Its flags are those
+  // of a face (-bc, -bcname) and of a tlo (-maxh, -col).
+  void sheet(const TloDecl& t, int solid) {
+    auto it = names_.find(t.surface);
+    if (it == names_.end()) fail(t.surface_loc, undefined(t.surface));
+    const std::vector<int> ss = g_.surfaces_of(g_.solids[it->second].node);
+    if (ss.size() != 1)
+      fail(t.surface_loc, "'" + t.surface + "' has " + std::to_string(ss.size()) +
+                              " surfaces: the surface of a surface tlo (tlo SOLID SURFACE) is a solid of one surface, "
+                              "e.g. 'solid " + t.surface + " = plane (...);'");
+    if (t.flags.material) fail(t.loc, "-material is a flag of a volume tlo, not of surface tlo '" + t.name + "'");
+    if (t.flags.maxh)
+      fail(t.loc, "-maxh on a surface tlo is not read: give it on its surface's solid ('solid " + t.surface +
+                      " = ... -maxh=H;')");
+    if (t.flags.factor || t.flags.levels)
+      fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
+    for (const SheetObject& o : g_.sheets)
+      if (o.surface == ss[0])
+        fail(t.surface_loc, "surface tlo on the surface of '" + t.surface + "' again (first at " +
+                                std::to_string(o.loc.line) + ":" + std::to_string(o.loc.col) +
+                                "): one surface tlo per surface");
+    SheetObject o;
+    o.name = t.name;
+    o.surface_name = t.surface;
+    o.solid = solid;
+    o.region = g_.solids[solid].node;
+    o.surface = ss[0];
+    o.flags = t.flags;
+    o.loc = t.loc;
+    o.surface_loc = t.surface_loc;
+    Box box;
+    if (!solid_bounding_box(g_, o.region, &box, g_.bounding_box ? &*g_.bounding_box : nullptr))
+      fail(t.loc, "surface tlo '" + t.name + "': solid '" + t.name +
+                      "' is unbounded (not contained in a finite box" +
+                      (g_.bounding_box ? std::string(" within the boundingbox)") : std::string(")")));
+    g_.sheets.push_back(std::move(o));
+    sheet_boxes_.push_back(box);
+  }
+
+  // After all tlos: the solids of the sheets' special points (SheetObject):
+  // region and f < 0 (its edges are the sheet's free boundary), and that
+  // and each volume tlo whose box meets it (where the sheet's curves meet
+  // the tlo's faces).
+  void sheet_point_objects() {
+    for (size_t k = 0; k < g_.sheets.size(); ++k) {
+      const SheetObject& o = g_.sheets[k];
+      const Box& box = sheet_boxes_[k];
+      TopLevelObject p;
+      p.name = o.name;
+      p.solid = o.solid;
+      p.loc = o.loc;
+      p.bbox = box;
+      p.node = g_.add_node(Node::op(Node::Kind::And, o.region, g_.add_node(Node::primitive(o.surface, false))));
+      const int half = p.node;
+      g_.sheet_points.push_back(p);
+      for (const TopLevelObject& t : g_.tlos) {
+        const Vec3 lo = box.lo.cwiseMax(t.bbox.lo), hi = box.hi.cwiseMin(t.bbox.hi);
+        if (!(lo.array() <= hi.array()).all()) continue;
+        p.node = g_.add_node(Node::op(Node::Kind::And, half, t.node));
+        p.bbox = Box(lo, hi);
+        g_.sheet_points.push_back(p);
+      }
+    }
+  }
+
+  std::vector<Box> sheet_boxes_;  // per sheet: its solid's box
+
   [[noreturn]] void fail(SourceLoc loc, const std::string& msg) const {
     throw ParseError(format_error(file_, loc, msg));
   }

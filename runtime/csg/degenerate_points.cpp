@@ -30,11 +30,11 @@ void eval_g(const Surface& a, const Surface& b, const Vec4& y, Vec4* G, Mat4* J)
 class DegenerateSearch {
  public:
   DegenerateSearch(const Geometry& g, int tlo, const SpecialPointOptions& opt, BisectionStats* st)
-      : g_(g), tlo_(tlo), opt_(opt), st_(st), scale_(g.tlos[tlo].bbox.diameter() + 1e-300) {}
+      : g_(g), tlo_(tlo), opt_(opt), st_(st), scale_(g.point_object(tlo).bbox.diameter() + 1e-300) {}
 
   void run() {
     Box root = search_box(g_, tlo_);
-    LocalModel m = localize(g_, g_.nodes, g_.tlos[tlo_].node, root);
+    LocalModel m = localize(g_, g_.nodes, g_.point_object(tlo_).node, root);
     std::vector<std::array<int, 2>> pairs;
     std::vector<int> s = m.surfaces();
     for (size_t i = 0; i < s.size(); ++i)

@@ -108,6 +108,17 @@ Geometry::FaceBc Geometry::face_bc(int surface, int domain_in, int domain_out) c
   return r;
 }
 
+Box Geometry::objects_box() const {
+  Box b;
+  bool first = true;
+  for (int k = 0; k < num_point_objects(); ++k) {
+    const Box& o = point_object(k).bbox;
+    if (first) b = o, first = false;
+    else b = Box(b.lo.cwiseMin(o.lo), b.hi.cwiseMax(o.hi));
+  }
+  return b;
+}
+
 Tri Geometry::inside(int root, const Vec3& x) const { return inside_dag(*this, nodes, root, x); }
 
 std::vector<int> Geometry::surfaces_of(int root) const {

@@ -93,6 +93,24 @@ struct TopLevelObject {
   SourceLoc loc;
 };
 
+// A surface tlo, `tlo SOLID SURFACE;` (Netgen's manual: the part of
+// SURFACE inside SOLID is meshed as a surface): a sheet. Where it lies in a
+// volume tlo it is an internal face of that domain (the same domain on both
+// sides, the tets conforming to it on both), elsewhere a surface mesh alone.
+// The special points of section 3 are searched as for a tlo on the solid
+// region and (inside of surface), whose boundary holds the sheet's free
+// edges (the curves of surface and SOLID's boundary), and on that solid
+// and each volume tlo (Geometry::sheet_points): there the sheet's curves
+// meet the tlo's faces.
+struct SheetObject {
+  std::string name, surface_name;
+  int solid = -1;    // index into Geometry::solids of SOLID
+  int region = -1;   // root node of SOLID's tree
+  int surface = -1;  // the one surface of SURFACE
+  Flags flags;       // -bc, -bcname, -col
+  SourceLoc loc, surface_loc;
+};
+
 class Geometry {
  public:
   // Adds a surface, or finds an identical one already stored (same_surface
@@ -159,6 +177,18 @@ class Geometry {
   std::vector<BcChange> bc_changes;
   std::vector<NamedSolid> solids;
   std::vector<TopLevelObject> tlos;
+  std::vector<SheetObject> sheets;  // the surface tlos, in file order
+  // The solids searched for the sheets' special points (SheetObject).
+  std::vector<TopLevelObject> sheet_points;
+  // The objects searched for special points (section 3): the tlos, then
+  // sheet_points; k indexes tlos first.
+  int num_point_objects() const { return static_cast<int>(tlos.size() + sheet_points.size()); }
+  const TopLevelObject& point_object(int k) const {
+    const size_t n = tlos.size(), i = static_cast<size_t>(k);
+    return i < n ? tlos[i] : sheet_points[i - n];
+  }
+  // The box of all tlos and sheets (empty box if there are none).
+  Box objects_box() const;
   std::string file;
   // The file's boundingbox, if it has one: where a tlo that interval rules
   // do not bound is examined (csg/bounding_box.h).

@@ -43,7 +43,7 @@ bool project_to_curve(const Surface& s1, const Surface& s2, const Vec3& x0, doub
 std::vector<Vec3> edge_directions(const Geometry& g, int tlo, int s1, int s2, const Vec3& p) {
   const Surface& a = g.surface(s1);
   const Surface& b = g.surface(s2);
-  const TopLevelObject& t = g.tlos[tlo];
+  const TopLevelObject& t = g.point_object(tlo);
   double scale = t.bbox.diameter() + 1e-300;
   Vec3 dir = a.gradient(p).cross(b.gradient(p));
   std::vector<Vec3> out;
@@ -65,7 +65,7 @@ std::vector<Vec3> edge_directions(const Geometry& g, int tlo, int s1, int s2, co
 
 SpecialPoints find_special_points(const Geometry& g, const SpecialPointOptions& opt) {
   SpecialPoints r;
-  for (int t = 0; t < static_cast<int>(g.tlos.size()); ++t) {
+  for (int t = 0; t < g.num_point_objects(); ++t) {
     BisectionStats sc, se, sd;
     std::vector<SpecialPoint> pts = find_crosspoints(g, t, opt, &sc);
     for (auto& p : pts) {
@@ -83,7 +83,7 @@ SpecialPoints find_special_points(const Geometry& g, const SpecialPointOptions& 
     add_stats(&r.degenerate, sd);
     for (auto* list : {&pts, &ext, &deg, &apx}) {
       for (SpecialPoint& p : *list) {
-        double tol = 1e-9 * (g.tlos[t].bbox.diameter() + 1);
+        double tol = 1e-9 * (g.point_object(t).bbox.diameter() + 1);
         bool dup = false;
         for (const SpecialPoint& q : r.points)
           dup = dup || (q.kind == p.kind && q.surfaces == p.surfaces &&

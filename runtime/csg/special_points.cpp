@@ -90,12 +90,12 @@ class Bisection {
   Bisection(const Geometry& g, int tlo, const SpecialPointOptions& opt, BisectionStats* st,
             bool cross)
       : g_(g), tlo_(tlo), opt_(opt), st_(st), cross_(cross) {
-    scale_ = g.tlos[tlo].bbox.diameter() + 1e-300;
+    scale_ = g.point_object(tlo).bbox.diameter() + 1e-300;
   }
 
   void run() {
     Box root = search_box(g_, tlo_);
-    LocalModel m = localize(g_, g_.nodes, g_.tlos[tlo_].node, root);
+    LocalModel m = localize(g_, g_.nodes, g_.point_object(tlo_).node, root);
     std::vector<System3> open = systems(m.surfaces());
     descend(root, m, open, 1);
   }
@@ -278,7 +278,7 @@ std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOpti
 }  // namespace
 
 Box search_box(const Geometry& g, int tlo) {
-  const Box& b = g.tlos[tlo].bbox;
+  const Box& b = g.point_object(tlo).bbox;
   // Enlarged so that no surface lies on the faces of the root box.
   double e = 1e-3 * b.diameter() + 1e-9;
   return {b.lo - Vec3::Constant(e), b.hi + Vec3::Constant(e)};
@@ -311,7 +311,7 @@ std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
 }
 
 std::vector<SpecialPoint> find_apex_points(const Geometry& g, int tlo) {
-  const TopLevelObject& t = g.tlos[tlo];
+  const TopLevelObject& t = g.point_object(tlo);
   const double scale = t.bbox.diameter() + 1e-300;
   std::vector<SpecialPoint> out;
   for (int s = 0; s < g.num_surfaces(); ++s) {
@@ -333,7 +333,7 @@ std::vector<SpecialPoint> find_apex_points(const Geometry& g, int tlo) {
 }
 
 void add_touching_crosspoints(const Geometry& g, int tlo, std::vector<SpecialPoint>& points) {
-  const TopLevelObject& t = g.tlos[tlo];
+  const TopLevelObject& t = g.point_object(tlo);
   const double scale = t.bbox.diameter() + 1e-300;
   const size_t n = points.size();
   std::vector<SpecialPoint> extra;

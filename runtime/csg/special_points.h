@@ -78,7 +78,10 @@ std::vector<SpecialPoint> find_degenerate_points(const Geometry& g, int tlo,
 // Unit vectors, one per line (sign arbitrary).
 std::vector<Vec3> degenerate_tangent_lines(const Surface& s1, const Surface& s2, const Vec3& p);
 
-// All special points of all tlos with their tangents. Points at the same
+// The `tlo` argument of the searches here is an index of
+// Geometry::point_object: the tlos, then the sheets' solids (surface tlos).
+//
+// All special points of all tlos and sheets with their tangents. Points at the same
 // position share a vertex (merged), each keeping its own tangents; the same
 // point found for two tlos is kept once.
 struct SpecialPoints {

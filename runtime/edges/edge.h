@@ -28,6 +28,10 @@ struct EdgeFace {
   int domain_out = 0;
   int tangent_to = -1;
   bool flipped = false;
+  // A sheet's face (a surface tlo, csg::SheetObject): the index into
+  // Geometry::sheets, domain_in == domain_out the domain it lies in; -1 for
+  // a face between two domains.
+  int sheet = -1;
 };
 
 struct Edge {

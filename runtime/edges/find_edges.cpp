@@ -260,12 +260,8 @@ class EdgeFinder {
 }  // namespace
 
 double geometry_scale(const csg::Geometry& g) {
-  if (g.tlos.empty()) return 1;
-  Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
-  for (const auto& t : g.tlos) {
-    lo = lo.cwiseMin(t.bbox.lo);
-    hi = hi.cwiseMax(t.bbox.hi);
-  }
+  if (g.num_point_objects() == 0) return 1;
+  const Vec3 lo = g.objects_box().lo, hi = g.objects_box().hi;  // tlos and sheets
   const double d = (hi - lo).norm();
   return d > 0 ? d : 1;
 }

@@ -64,6 +64,40 @@ size_t face_carrier(const csg::Geometry& g, const std::vector<std::pair<int, int
   return count == 1 ? found : 0;
 }
 
+// The sheets (surface tlos) on s1 or s2 at p: each half of the surface
+// (along the dual basis vector m of the other surface, sign other_sign)
+// whose point at distance eps lies in the sheet's solid (on either side of
+// the surface, by eps / 10: a sheet may lie on its solid's boundary) is a
+// face of the sheet, the domain there on both sides. Where the domains on
+// the two sides differ the sheet lies on a face between them, which is that
+// face already.
+void add_sheet_faces(const csg::Geometry& g, const Vec3& p, double eps, const Vec3& m1, const Vec3& m2,
+                     LocalFaces& lf) {
+  for (size_t k = 0; k < g.sheets.size(); ++k) {
+    const csg::SheetObject& o = g.sheets[k];
+    for (int slot = 0; slot < 2; ++slot) {
+      const int s = slot ? lf.s2 : lf.s1;
+      if (o.surface != s) continue;
+      const Vec3 m = slot ? m1 : m2;  // along s, across the other surface
+      const Vec3 n = g.surface(s).gradient(p).normalized();
+      for (int h = 0; h < 2; ++h) {
+        const double sg = h ? 1 : -1;
+        const Vec3 x = p + eps * sg * m.normalized();
+        const Vec3 a = x - 0.1 * eps * n, b = x + 0.1 * eps * n;
+        if (g.inside(o.region, a) != csg::Tri::Yes && g.inside(o.region, b) != csg::Tri::Yes) continue;
+        const int da = domain_at(g, a), db = domain_at(g, b);
+        if (da != db) continue;
+        EdgeFace f;
+        f.surface = s;
+        f.other_sign = h ? 1 : -1;
+        f.domain_in = f.domain_out = da;
+        f.sheet = static_cast<int>(k);
+        lf.faces.push_back(f);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int domain_at(const csg::Geometry& g, const Vec3& x) {
@@ -72,7 +106,19 @@ int domain_at(const csg::Geometry& g, const Vec3& x) {
   return 0;
 }
 
-bool LocalFaces::is_edge() const { return face_surfaces().size() >= 2; }
+bool LocalFaces::is_edge() const {
+  if (face_surfaces().size() >= 2) return true;
+  // A sheet ending here (its free boundary, inside a domain or not): its
+  // face on one half of the surface and not on the other.
+  for (const EdgeFace& f : faces) {
+    if (f.sheet < 0) continue;
+    bool other = false;
+    for (const EdgeFace& o : faces)
+      other = other || (o.sheet == f.sheet && o.surface == f.surface && o.other_sign != f.other_sign);
+    if (!other) return true;
+  }
+  return false;
+}
 
 std::vector<int> LocalFaces::face_surfaces() const {
   std::vector<int> s;
@@ -109,6 +155,7 @@ LocalFaces local_faces(const csg::Geometry& g, int s1, int s2, const Vec3& p, do
     const int in = lf.label[2 * h], out = lf.label[2 * h + 1];
     if (in != out) lf.faces.push_back({s2, h ? 1 : -1, in, out});
   }
+  add_sheet_faces(g, p, eps, m1, m2, lf);
   if (!(probe > eps)) return lf;
   const double tol = 1e-5 * probe;
   for (int slot = 0; slot < 2; ++slot) {

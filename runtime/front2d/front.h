@@ -67,6 +67,12 @@ class SegmentFront {
       remove(twin);
       return -1;
     }
+    return add_keeping_twin(a, b);
+  }
+  // Adds a->b even if b->a is on the front (an edge inside a face, meshed
+  // on both sides: a sheet's edge, csg::SheetObject). -2 if a->b is there.
+  int add_keeping_twin(int a, int b) {
+    assert(a != b && a >= 0 && b >= 0);
     if (find(a, b) >= 0) return -2;
     int s;
     if (!free_.empty()) {

@@ -106,7 +106,7 @@ bool DomainMesher::repair(int face, int level, double h) {
     kill_tet(t);
     const auto& v = tets_[t];
     for (const auto& f : kTetFace)
-      if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return false;
+      if (!untoggle(v[f[0]], v[f[1]], v[f[2]])) return false;
   }
   stats_.removed_tets += static_cast<long long>(kill.size());
   stats_.tets -= static_cast<long long>(kill.size());
@@ -137,6 +137,14 @@ std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
       if (comp.size() > max_faces) return {};
     }
   }
+  // Both sides of a sheet's triangle in one component: no star closes it
+  // (the sheet lies inside the hole, csg::SheetObject); the rules must.
+  if (!sheet_.empty())
+    for (int g : comp) {
+      const auto& v = front_.face(g).v;
+      const int r = front_.find_reverse(v[0], v[1], v[2]);
+      if (r >= 0 && in.count(r)) return {};
+    }
   return comp;
 }
 
@@ -166,10 +174,15 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_qua
   for (int g : comp) faces.push_back(front_.face(g).v);
   GrowSource src;
   src.tets_with = [&](Index a, Index b, Index c, std::vector<int>& out) {
+    // A tet with a sheet's triangle is never absorbed: the cavity would
+    // reach across the sheet (the tet behind a sheet is on its other side).
+    if (is_sheet(a, b, c)) return;
     for_tets_at(a, [&](int t) {
       const auto& v = tets_[t];
-      if (std::find(v.begin(), v.end(), b) != v.end() && std::find(v.begin(), v.end(), c) != v.end())
-        out.push_back(t);
+      if (std::find(v.begin(), v.end(), b) == v.end() || std::find(v.begin(), v.end(), c) == v.end()) return;
+      for (const auto& f : kTetFace)
+        if (is_sheet(v[f[0]], v[f[1]], v[f[2]])) return;
+      out.push_back(t);
     });
   };
   src.tet = [&](int t) { return tets_[t]; };
@@ -205,7 +218,7 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, double min_qua
     kill_tet(t);
     const auto& v = tets_[t];
     for (const auto& f : kTetFace)
-      if (!toggle(v[f[0]], v[f[1]], v[f[2]])) return -1;
+      if (!untoggle(v[f[0]], v[f[1]], v[f[2]])) return -1;
   }
   stats_.removed_tets += static_cast<long long>(g.removed.size());
   stats_.tets -= static_cast<long long>(g.removed.size());

@@ -3,6 +3,7 @@
 // (volume_mesher.h drives it per domain; domain_split.h per cell).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -46,6 +47,18 @@ class DomainMesher {
     else if (front_.num_slots() > id && !front_.face(id).alive) tree_.remove(id);
   }
 
+  // A sheet's triangle inside the domain (a surface tlo, csg::SheetObject):
+  // both orientations go into the front and stay there until a tet on
+  // that side takes each; a removed tet gives its side back (never
+  // cancelling the other), and the grown star never reaches across it.
+  void add_sheet(Index a, Index b, Index c) {
+    for (const auto& f : {std::array<Index, 3>{a, b, c}, std::array<Index, 3>{a, c, b}}) {
+      int id;
+      if (front_.add_keeping_reverse(f[0], f[1], f[2], 1, &id) == Front::Add::Added) insert_tree(id);
+    }
+    sheet_.insert(sorted3(a, b, c));
+  }
+
   // Tets made before (an earlier phase of a split domain), so that repairs
   // and fills can remove them.
   void add_existing_tet(const std::array<Index, 4>& t) { add_tet(t); }
@@ -73,6 +86,21 @@ class DomainMesher {
   }
   // Toggles face (a,b,c) against the front: its reverse there is removed,
   // otherwise it is added. False if the same oriented face is already there.
+  static std::array<Index, 3> sorted3(Index a, Index b, Index c) {
+    std::array<Index, 3> s{a, b, c};
+    std::sort(s.begin(), s.end());
+    return s;
+  }
+  bool is_sheet(Index a, Index b, Index c) const { return !sheet_.empty() && sheet_.count(sorted3(a, b, c)); }
+  // A removed tet's inward face (a,b,c) back into the front: toggle, but a
+  // sheet's triangle is added beside its other side (csg::SheetObject).
+  bool untoggle(Index a, Index b, Index c) {
+    if (!is_sheet(a, b, c)) return toggle(a, b, c);
+    int id;
+    if (front_.add_keeping_reverse(a, b, c, 1, &id) != Front::Add::Added) return false;
+    insert_tree(id);
+    return true;
+  }
   bool toggle(Index a, Index b, Index c) {
     int id;
     switch (front_.add(a, b, c, 1, &id)) {
@@ -174,6 +202,7 @@ class DomainMesher {
   // Cells of size h (keyed as repairs_at_) where a face needed a flat tet
   // after the grown star failed: there the flat step comes first.
   std::set<std::array<long long, 3>> flat_at_;
+  std::set<std::array<Index, 3>> sheet_;  // sorted triples of the sheets' triangles (add_sheet)
   Index first_new_;     // points from here on were made by the front
   long long made_ = 0;  // tets ever made (removed ones too): progress while faces are parked
 

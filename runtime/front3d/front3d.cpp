@@ -5,13 +5,12 @@
 
 namespace mg::front3d {
 
-Front::Key Front::sorted(Index a, Index b, Index c, bool* odd) {
+Front::Key Front::sorted(Index a, Index b, Index c) {
   bool o = false;
   if (a > b) { std::swap(a, b); o = !o; }
   if (b > c) { std::swap(b, c); o = !o; }
   if (a > b) { std::swap(a, b); o = !o; }
-  *odd = o;
-  return {a, b, c};
+  return {a, b, c, o};
 }
 
 void Front::insert_key(const Key& k, int face) {
@@ -45,31 +44,29 @@ void Front::erase_key(const Key& k) {
 }
 
 int Front::find(Index a, Index b, Index c) const {
-  bool odd;
-  const Slot& s = slots_[probe(sorted(a, b, c, &odd))];
-  if (s.face < 0) return -1;
-  const FrontFace& f = faces_[static_cast<size_t>(s.face)];
-  bool fodd;
-  sorted(f.v[0], f.v[1], f.v[2], &fodd);
-  return fodd == odd ? s.face : -1;
+  return slots_[probe(sorted(a, b, c))].face;
 }
 
 Front::Add Front::add(Index a, Index b, Index c, int cls, int* id) {
-  bool odd;
-  const Key k = sorted(a, b, c, &odd);
-  const Slot& slot = slots_[probe(k)];
-  if (slot.face >= 0) {
-    const int g = slot.face;
-    const FrontFace& f = faces_[static_cast<size_t>(g)];
-    bool fodd;
-    sorted(f.v[0], f.v[1], f.v[2], &fodd);
-    if (fodd == odd) {
-      if (id) *id = g;
-      return Add::Duplicate;
-    }
+  const Key k = sorted(a, b, c);
+  const int g = slots_[probe(k.reversed())].face;
+  if (g >= 0) {
     remove(g);
     if (id) *id = g;
     return Add::Cancelled;
+  }
+  return insert_face(k, a, b, c, cls, id);
+}
+
+Front::Add Front::add_keeping_reverse(Index a, Index b, Index c, int cls, int* id) {
+  return insert_face(sorted(a, b, c), a, b, c, cls, id);
+}
+
+Front::Add Front::insert_face(const Key& k, Index a, Index b, Index c, int cls, int* id) {
+  const int same = slots_[probe(k)].face;
+  if (same >= 0) {
+    if (id) *id = same;
+    return Add::Duplicate;
   }
   int f;
   if (!free_.empty()) {
@@ -91,8 +88,7 @@ Front::Add Front::add(Index a, Index b, Index c, int cls, int* id) {
 void Front::remove(int f) {
   FrontFace& ff = faces_[static_cast<size_t>(f)];
   assert(ff.alive);
-  bool odd;
-  erase_key(sorted(ff.v[0], ff.v[1], ff.v[2], &odd));
+  erase_key(sorted(ff.v[0], ff.v[1], ff.v[2]));
   ff.alive = false;
   ++stamp_[f];  // invalidates its queue entry
   free_.push_back(f);

@@ -1,9 +1,11 @@
 // The 3D advancing front (paper, section 5.1, in three dimensions): a set of
 // oriented triangles, each with the domain on its normal's side, a quality
 // class, and a queue per class (lowest class first, FIFO within a class).
-// A hash on the sorted vertex triple finds a face and its reverse in O(1):
-// adding a face whose reverse is in the front cancels both (the two fronts
-// met there).
+// A hash on the sorted vertex triple and its orientation finds a face and
+// its reverse in O(1): adding a face whose reverse is in the front cancels
+// both (the two fronts met there). A face and its reverse may both be in
+// the front (add_keeping_reverse: the two sides of a sheet's triangle, a
+// surface tlo inside the domain).
 #pragma once
 
 #include <array>
@@ -29,6 +31,9 @@ class Front {
   // is removed instead (Cancelled, *id = the removed face). Duplicate: the
   // same oriented face is already there (nothing changes).
   Add add(Index a, Index b, Index c, int cls, int* id = nullptr);
+  // Adds (a,b,c) whether or not its reverse is in the front (Added, or
+  // Duplicate as above).
+  Add add_keeping_reverse(Index a, Index b, Index c, int cls, int* id = nullptr);
   void remove(int f);
   // The face (a,b,c) with this orientation (any rotation), or -1.
   int find(Index a, Index b, Index c) const;
@@ -47,23 +52,27 @@ class Front {
  private:
   struct Key {
     Index a, b, c;
-    bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c; }
+    bool odd;  // the parity of the permutation that sorts the face's (a,b,c)
+    bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c && odd == o.odd; }
+    Key reversed() const { return {a, b, c, !odd}; }
   };
-  // Sorted triple and the parity of the permutation that sorts (a,b,c).
-  static Key sorted(Index a, Index b, Index c, bool* odd);
+  // Sorted triple with the parity of the permutation that sorts (a,b,c).
+  static Key sorted(Index a, Index b, Index c);
+  Add insert_face(const Key& k, Index a, Index b, Index c, int cls, int* id);
 
   // The faces by sorted triple: open addressing, linear probing, deletion by
   // backward shift (no tombstones), load at most a half. One probe is
   // usually one cache line, where a node-based map took two or three misses
   // on large fronts (issue 8).
   struct Slot {
-    Key key{-1, -1, -1};
+    Key key{-1, -1, -1, false};
     int face = -1;  // -1: empty
   };
   size_t home(const Key& k) const {
     std::uint64_t h = static_cast<std::uint32_t>(k.a);
     h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
     h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.odd);
     h *= 0x9E3779B97F4A7C15ull;
     return static_cast<size_t>(h >> 32) & (slots_.size() - 1);
   }

@@ -286,8 +286,13 @@ void RuleStep3d::gather(int face, double h, int cls) {
     }
     add_face(ids, face, x, lo, hi);
   }
+  auto on_base = [&](Index v) { return v == f.v[0] || v == f.v[1] || v == f.v[2]; };
   tree_visits_ += tree_.visit(box_lo_, box_hi_, [&](const BoxTree3d::Item& it) {
     if (it.id == face) return;
+    // The base's reverse (the other side of a sheet's triangle, a surface
+    // tlo: DomainMesher::add_sheet) lies on the base and bounds the other
+    // side only.
+    if (on_base(it.v[0]) && on_base(it.v[1]) && on_base(it.v[2])) return;
     // A face whose corners all lie beyond one side of the region (by more
     // than kEps, which covers the rounding of to_ref) misses it: no
     // candidate in the region (validate checks that) can meet it.
@@ -403,7 +408,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
       const long a = c.tets[e][f[0]], b = c.tets[e][f[1]], cc = c.tets[e][f[2]];
       if (a < 0 || b < 0 || cc < 0) continue;
       const int out = front_.find(static_cast<Index>(a), static_cast<Index>(cc), static_cast<Index>(b));
-      if (out >= 0) return blocked(out, reject(stats.real_rejects, __LINE__));
+      // (Unless the face itself is there too: a sheet's two sides, the
+      // tet takes this one.)
+      if (out >= 0 && front_.find(static_cast<Index>(a), static_cast<Index>(b), static_cast<Index>(cc)) < 0)
+        return blocked(out, reject(stats.real_rejects, __LINE__));
     }
   }
   // 2. Free-zone parts: every corner in the box (all parts first, the cheap

@@ -42,10 +42,14 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
   r.work.reserve_points(nsurf);
   for (Index i = 0; i < nsurf; ++i) r.work.add_point(m.point(i));
   r.n0 = r.work.num_points();
-  std::vector<std::array<Index, 3>> faces;
+  std::vector<std::array<Index, 3>> faces, sheet;
   for (const Triangle& t : m.triangles()) {
     const FaceDescriptor& fd = m.face_descriptor(t.face);
-    if (fd.domain_in == fd.domain_out) continue;  // no side is domain k's inside
+    if (fd.domain_in == fd.domain_out) {
+      // A sheet inside the domain (a surface tlo): both sides are its inside.
+      if (fd.domain_in == r.domain) sheet.push_back({t.v[0], t.v[1], t.v[2]});
+      continue;
+    }
     if (fd.domain_out == r.domain) faces.push_back({t.v[0], t.v[1], t.v[2]});
     if (fd.domain_in == r.domain) faces.push_back({t.v[0], t.v[2], t.v[1]});
   }
@@ -53,7 +57,9 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
   // A lattice core of the interior (lattice_core.h): its points join the
   // domain's, its tets are made, its boundary joins the front.
   std::vector<std::array<Index, 4>> core_tets;
-  if (opt.lattice.min_expected > 0 && expected >= opt.lattice.min_expected) {
+  // The lattice core and the split into cells do not know sheets yet: a
+  // domain holding one runs whole.
+  if (sheet.empty() && opt.lattice.min_expected > 0 && expected >= opt.lattice.min_expected) {
     LatticeCore core = lattice_core(r.work, faces, h, opt.lattice);
     for (const Vec3& x : core.points) r.work.add_point(x);
     faces.insert(faces.end(), core.front.begin(), core.front.end());
@@ -61,7 +67,7 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     r.stats.core_cubes = core.cubes;
     core_tets = std::move(core.tets);
   }
-  const int regions = opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
+  const int regions = !sheet.empty() ? 1 : opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
   if (regions > 1) {
     const long long max_steps =
         opt.max_steps > 0 ? opt.max_steps : default_max_steps(expected, static_cast<long long>(faces.size()));
@@ -78,6 +84,7 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
   DomainMesher dm(r.work, r.domain, h, opt, r.stats);
   for (const auto& t : core_tets) dm.add_existing_tet(t);
   for (const auto& f : faces) dm.add_boundary(f[0], f[1], f[2]);
+  for (const auto& f : sheet) dm.add_sheet(f[0], f[1], f[2]);
   r.ok = dm.run(r.error, r.where);
   if (r.ok) {
     r.tets = dm.take_tets();

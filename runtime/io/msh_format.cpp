@@ -64,6 +64,7 @@ Layout make_layout(const Mesh& m) {
     for (auto& [tag, s] : L.surfaces) {
       if (tag <= 0) continue;
       const FaceDescriptor& fd = m.face_descriptor(tag - 1);
+      if (fd.domain_in == fd.domain_out) continue;  // a sheet: embedded, bounding nothing
       if (L.volumes.count(fd.domain_in)) L.volumes[fd.domain_in].bounding.push_back(tag);
       if (L.volumes.count(fd.domain_out)) L.volumes[fd.domain_out].bounding.push_back(-tag);
     }

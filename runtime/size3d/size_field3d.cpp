@@ -48,6 +48,14 @@ static void climb_curvature(const csg::Surface& s, Vec3& x, double& kappa, doubl
   }
 }
 
+bool on_sheet(const csg::Geometry& g, int s, const Vec3& x, const Vec3& offset) {
+  for (const csg::SheetObject& o : g.sheets)
+    if (o.surface == s &&
+        (g.inside(o.region, x - offset) == csg::Tri::Yes || g.inside(o.region, x + offset) == csg::Tri::Yes))
+      return true;
+  return false;
+}
+
 int domain_at(const csg::Geometry& g, const Vec3& x) {
   for (size_t t = 0; t < g.tlos.size(); ++t)
     if (g.inside(g.tlos[t].node, x) == csg::Tri::Yes) return static_cast<int>(t) + 1;
@@ -95,12 +103,8 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   if (opt.close_edge_factor > 0) add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction);
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
-  if (g.tlos.empty()) return;
-  Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
-  for (const csg::TopLevelObject& t : g.tlos) {
-    lo = lo.cwiseMin(t.bbox.lo);
-    hi = hi.cwiseMax(t.bbox.hi);
-  }
+  if (g.num_point_objects() == 0) return;
+  const Vec3 lo = g.objects_box().lo, hi = g.objects_box().hi;  // tlos and sheets
   add_singular_sources(g, es, lo, hi);
   if (opt.samples_per_axis < 2) return;
   const int n = opt.samples_per_axis;
@@ -153,7 +157,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           const Vec3 nrm = surf.gradient(x).normalized();
           const double eps = 1e-7 * scale;
           const int din = domain_at(g, x - eps * nrm), dout = domain_at(g, x + eps * nrm);
-          if (din == dout) continue;  // not a face here
+          if (din == dout && !on_sheet(g, s, x, eps * nrm)) continue;  // not a face here
           hs = std::min({hs, rules_.domain_maxh[din], rules_.domain_maxh[dout]});
           if (kap > best_kappa) {
             best_kappa = kap;

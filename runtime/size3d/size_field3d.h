@@ -90,6 +90,10 @@ inline constexpr double kSurfaceCurvatureRange = 100;
 
 // Domain number of x: 1 + index of the first tlo containing x, 0 outside.
 int domain_at(const csg::Geometry& g, const Vec3& x);
+// Is x, on surface s, on a sheet (a surface tlo whose solid holds x -
+// offset or x + offset)? Such a point is on a face although the domains on
+// its two sides are the same.
+bool on_sheet(const csg::Geometry& g, int s, const Vec3& x, const Vec3& offset);
 
 // Largest absolute principal curvature of surface s at x (x near the surface):
 // the Hessian restricted to the tangent plane over |grad f|.

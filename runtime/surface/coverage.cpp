@@ -44,11 +44,7 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
                              int samples_per_axis) {
   CoverageStats st;
   if (g.tlos.empty() || samples_per_axis < 2) return st;
-  Vec3 lo = g.tlos[0].bbox.lo, hi = g.tlos[0].bbox.hi;
-  for (const csg::TopLevelObject& t : g.tlos) {
-    lo = lo.cwiseMin(t.bbox.lo);
-    hi = hi.cwiseMax(t.bbox.hi);
-  }
+  Vec3 lo = g.objects_box().lo, hi = g.objects_box().hi;  // tlos and sheets
   const double scale = edges::geometry_scale(g);
   std::map<std::tuple<int, int, int>, int> face_of;
   for (int f = 0; f < m.num_face_descriptors(); ++f) {

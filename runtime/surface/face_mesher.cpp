@@ -296,6 +296,9 @@ void FaceMesher::gather(int base) {
   for (int s : gathered_) {
     if (s == base) continue;
     const front2d::FrontSegment& fs = front_.segment(s);
+    // The base's twin (an edge inside the face, keep_twin_segments) is the
+    // other side's: it lies on the base and bounds nothing on this side.
+    if (fs.a == bs.b && fs.b == bs.a) continue;
     // Other parts of the surface (normals turned away) stay out of the chart.
     if (nrm_[fs.a].dot(n_) <= opt_.min_normal_dot || nrm_[fs.b].dot(n_) <= opt_.min_normal_dot) {
       ++res_.stats.filtered;
@@ -677,7 +680,10 @@ void FaceMesher::run() {
   // the live segments by far and every query would walk them.
   front_.set_rebuild_factor(4);
   for (const auto& s : f_.boundary) {
-    if (s[0] == s[1] || front_.add_or_cancel(s[0], s[1]) == -2) {
+    const int added = s[0] == s[1]                      ? -2
+                      : opt_.keep_twin_segments ? front_.add_keeping_twin(s[0], s[1])
+                                                : front_.add_or_cancel(s[0], s[1]);
+    if (added == -2) {
       res_.error = "face " + std::to_string(fi_) + " (surface " + std::to_string(f_.surface) +
                    "): degenerate or repeated boundary segment";
       return;

@@ -58,6 +58,10 @@ struct FaceMeshOptions {
   // from progress_offset; 0: none.
   long long max_triangles = 0;
   std::string limit_why;
+  // The boundary's segments a->b and b->a both go into the front (an edge
+  // inside the face: a sheet's edge on it, csg::SheetObject) instead of
+  // cancelling; set when the geometry has surface tlos.
+  bool keep_twin_segments = false;
 };
 
 struct FaceMeshStats {

@@ -72,18 +72,24 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
   FaceSet fs;
   fs.points = es.vertices;
   fs.kind.assign(es.vertices.size(), kVertexPoint);
-  std::map<std::tuple<int, int, int>, int> index;
-  auto face_of = [&](int s, int din, int dout) {
-    auto [it, fresh] = index.try_emplace({s, din, dout}, static_cast<int>(fs.faces.size()));
+  std::map<std::tuple<int, int, int, int>, int> index;
+  auto face_of = [&](int s, int din, int dout, int sheet = -1) {
+    auto [it, fresh] = index.try_emplace({s, din, dout, sheet}, static_cast<int>(fs.faces.size()));
     if (fresh) {
       FaceInfo f;
       f.surface = s;
-      const csg::Geometry::FaceBc bc = g.face_bc(s, din, dout);
+      csg::Geometry::FaceBc bc = g.face_bc(s, din, dout);
+      if (sheet >= 0) {  // a surface tlo's -bc and -bcname come first
+        const csg::Flags& fl = g.sheets[static_cast<size_t>(sheet)].flags;
+        if (fl.bc) bc.bc = *fl.bc;
+        if (fl.bcname) bc.name = *fl.bcname, bc.name_loc = fl.bcname_loc;
+      }
       f.bc = bc.bc;
       f.bcname = bc.name;
       f.bcname_loc = bc.name_loc;
       f.domain_in = din;
       f.domain_out = dout;
+      f.sheet = sheet;
       fs.faces.push_back(f);
     }
     return it->second;
@@ -108,7 +114,7 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
     for (int s : e.surfaces) has_edge[s] = 1;
     for (const edges::EdgeFace& ef : e.faces) {
       has_edge[ef.surface] = 1;  // also a tangent surface's face (edges/local_faces.h)
-      FaceInfo& f = fs.faces[face_of(ef.surface, ef.domain_in, ef.domain_out)];
+      FaceInfo& f = fs.faces[face_of(ef.surface, ef.domain_in, ef.domain_out, ef.sheet)];
       f.edges.push_back(static_cast<int>(ei));
       const bool ccw = e.runs_ccw(ef);
       for (size_t i = 0; i + 1 < n; ++i)
@@ -138,7 +144,14 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
     const Vec3 n = surf.gradient(x).normalized();
     const double eps = 1e-7 * scale;
     const int din = size3d::domain_at(g, x - eps * n), dout = size3d::domain_at(g, x + eps * n);
-    if (din == dout) continue;
+    if (din == dout) {
+      // A closed surface inside a surface tlo's solid: the sheet is all of it.
+      for (size_t k = 0; k < g.sheets.size(); ++k)
+        if (g.sheets[k].surface == s && (g.inside(g.sheets[k].region, x - eps * n) == csg::Tri::Yes ||
+                                         g.inside(g.sheets[k].region, x + eps * n) == csg::Tri::Yes))
+          fs.faces[face_of(s, din, dout, static_cast<int>(k))].seeds.push_back(x);
+      continue;
+    }
     fs.faces[face_of(s, din, dout)].seeds.push_back(x);
   }
   // Apexes (section 3, singular points): each nappe around a vertex at a

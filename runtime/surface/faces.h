@@ -32,6 +32,10 @@ struct FaceInfo {
   csg::SourceLoc bcname_loc;
   int domain_in = 0;   // domain where f < 0
   int domain_out = 0;  // domain where f > 0
+  // A sheet's face (a surface tlo, csg::SheetObject): its index into
+  // Geometry::sheets, and domain_in == domain_out; -1 otherwise. Its
+  // boundary may hold an edge in both directions (none is cancelled).
+  int sheet = -1;
   // Directed boundary segments (point indices), the face on their left seen
   // against the normal grad f (Edge::runs_ccw).
   std::vector<std::array<int, 2>> boundary;
@@ -56,7 +60,7 @@ struct FaceSet {
   std::vector<std::string> problems;          // e.g. a boundary that is not closed
 };
 
-// Groups the edges' faces by (surface, domain_in, domain_out) and adds the
+// Groups the edges' faces by (surface, domain_in, domain_out, sheet) and adds the
 // closed surfaces without edges that separate two domains, and the cones'
 // apexes that are vertices (each nappe that bounds two domains there goes
 // to its face; both nappes on one face, where two parts of one domain touch

@@ -139,13 +139,9 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   }
   // The box of all tlos, padded: the search trees' domain.
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  if (!g.tlos.empty()) {
-    lo = g.tlos[0].bbox.lo;
-    hi = g.tlos[0].bbox.hi;
-    for (const csg::TopLevelObject& t : g.tlos) {
-      lo = lo.cwiseMin(t.bbox.lo);
-      hi = hi.cwiseMax(t.bbox.hi);
-    }
+  if (g.num_point_objects() > 0) {  // tlos and sheets
+    lo = g.objects_box().lo;
+    hi = g.objects_box().hi;
   }
   for (const Vec3& p : fs.points) {
     lo = lo.cwiseMin(p);
@@ -163,6 +159,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   fo.progress = opt.progress;
   fo.max_triangles = opt.max_triangles;
   fo.limit_why = opt.limit_why;
+  fo.keep_twin_segments = !g.sheets.empty();
   Mesh& m = res.mesh;
   name_mesh(g, fs, m);  // before the work: a clash of names is an input error
   std::vector<std::vector<std::array<int, 3>>> tris(fs.faces.size());
@@ -206,6 +203,9 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       total += static_cast<long long>(tris[fp.image].size());
     }
   colour_faces(g, m);
+  for (size_t fi = 0; fi < fs.faces.size(); ++fi)  // a sheet shows its surface tlo's -col
+    if (fs.faces[fi].sheet >= 0 && g.sheets[size_t(fs.faces[fi].sheet)].flags.col)
+      m.face_descriptor(static_cast<Index>(fi)).colour = g.sheets[size_t(fs.faces[fi].sheet)].flags.col;
   // Points used by a triangle or an edge; the rest (removed by local repair)
   // are dropped.
   const int np = static_cast<int>(fs.points.size());

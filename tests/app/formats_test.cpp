@@ -53,6 +53,10 @@ const Run kRuns[] = {
     {"p2_surface", "examples/csg/p2_tool.geo", "-h 20 --stage surface"},
     {"p3_surface", "examples/csg/p3_cubespheres.geo", "-h 8 --stage surface"},
     {"p3_volume", "examples/csg/p3_cubespheres.geo", "-h 16"},
+    // Surface tlos: a sheet inside the volume (its triangles boundary
+    // elements with the same domain on both sides) and one alone.
+    {"sheet_through", "examples/csg/language/sheet_through.geo", "-h 0.4"},
+    {"sheet_alone", "examples/csg/language/sheet_alone.geo", "-h 0.3 --stage surface"},
 };
 // Volume meshes of the paper's p1 and p2 at the paper's h (25 and 20):
 // ~1000 and ~1800 tets, 0.7 s and 1.9 s CPU each (measured on the shared

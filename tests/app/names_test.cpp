@@ -87,6 +87,11 @@ std::vector<Case> cases() {
       // volume mesh (~0.5 s CPU) and its surface mesh.
       {"p1_volume", kSrc + "examples/csg/p1_cylsphere.geo", "-h 25", 3, {}},
       {"p1_surface", kSrc + "examples/csg/p1_cylsphere.geo", "-h 25 --stage surface", 3, {}},
+      // Surface tlos: a named sheet inside the box (bc 7 "crack") and a
+      // named one alone (bc 8 "cap", a surface mesh).
+      {"sheet_through", kSrc + "examples/csg/language/sheet_through.geo", "-h 0.4", 3, {{{2, 7}, "crack"}}},
+      {"sheet_alone", kSrc + "examples/csg/language/sheet_alone.geo", "-h 0.3 --stage surface", 3,
+       {{{2, 8}, "cap"}}},
       {"named_lshape", lshape.string(), "", 2,
        {{{1, 1}, "bottom"}, {{1, 3}, "step"}, {{2, 1}, "steel"}, {{2, 2}, "copper"}}},
   };
@@ -289,7 +294,11 @@ TEST(Names, OurReaderKeepsGroupsNamesAndColours) {
     std::set<int> surfaces;
     for (mg::Index f = 0; f < r.num_face_descriptors(); ++f) surfaces.insert(r.face_descriptor(f).surface);
     EXPECT_EQ(surfaces.size(), m.want.counts.at("triangle surface").size());
-    EXPECT_EQ(*surfaces.begin(), 0);  // 0-based again after the round trip
+    // 0-based again after the round trip: the 1-based surfaces of the
+    // groups, less one (p1's start at 0; the lone cap is surface 6).
+    std::set<int> want;
+    for (const auto& [s, n] : m.want.counts.at("triangle surface")) want.insert(static_cast<int>(s) - 1);
+    EXPECT_EQ(surfaces, want);
   }
 
   // -col of the tlos reaches the .vol's face_colours: a face shows the
