@@ -233,3 +233,54 @@ TEST(Sheet, SurfaceOfSeveralSurfacesIsAnError) {
   EXPECT_NE(r.err.find("5:9: error: 'slab' has 2 surfaces: the surface of a surface tlo"), std::string::npos)
       << r.err;
 }
+
+// A sheet through the interface of two tlos and out of both: its parts in
+// domain 1, in domain 2 and outside (0) are three faces; the points where
+// its boundary meets the tlos' faces are found from its solid and each tlo.
+TEST(Sheet, AcrossTwoDomainsAndOutside) {
+  const fs::path geo = tmp("sheet_two.geo"), vol = tmp("sheet_two.vol");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid a = orthobrick (0, 0, 0; 1, 1, 1);\n"
+                        "solid b = orthobrick (1, 0, 0; 2, 1, 1);\n"
+                        "solid reg = orthobrick (0.5, -1, -1; 1.5, 2, 2);\n"
+                        "solid mid = plane (0, 0, 0.5; 0, 0, 1);\n"
+                        "tlo a;\n"
+                        "tlo b;\n"
+                        "tlo reg mid -bc=9;\n";
+  const Result r = mesher(geo.string() + " -h 0.25 -q -o " + vol.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh m = mg::io::read_mesh(vol.string());
+  std::map<int, double> area_in;  // domain -> sheet area there
+  const Sheet s = sheet_of(m, 9);
+  for (mg::Index t : s.tris) {
+    const mg::FaceDescriptor& fd = m.face_descriptor(m.triangle(t).face);
+    EXPECT_EQ(fd.domain_in, fd.domain_out);
+    area_in[fd.domain_in] += area(m, m.triangle(t));
+  }
+  ASSERT_EQ(area_in.size(), 3u);
+  EXPECT_NEAR(area_in[0], 2.0, 1e-9);
+  EXPECT_NEAR(area_in[1], 0.5, 1e-9);
+  EXPECT_NEAR(area_in[2], 0.5, 1e-9);
+  for (const auto& n : tets_beside(m, s)) EXPECT_TRUE(n == (std::array<int, 2>{1, 1}) || n == (std::array<int, 2>{0, 0}));
+  EXPECT_EQ(mesher("--check " + vol.string()).status, 0);
+}
+
+// A closed sheet without edges (a sphere inside the box) gets a seed, as a
+// closed face between two domains does: no open edge, tets on both sides.
+TEST(Sheet, ClosedSphereInsideTheBox) {
+  const fs::path geo = tmp("sheet_ball.geo"), vol = tmp("sheet_ball.vol");
+  std::ofstream(geo) << "algebraic3d\n"
+                        "solid box = orthobrick (0, 0, 0; 2, 2, 2);\n"
+                        "solid ball = sphere (1, 1, 1; 0.5);\n"
+                        "tlo box;\n"
+                        "tlo box ball -bc=9;\n";
+  const Result r = mesher(geo.string() + " -h 0.3 -q -o " + vol.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh m = mg::io::read_mesh(vol.string());
+  const Sheet s = sheet_of(m, 9);
+  ASSERT_GT(s.tris.size(), 50u);
+  EXPECT_TRUE(s.open_edges.empty());
+  EXPECT_LT(s.area, M_PI);
+  EXPECT_GT(s.area, 0.97 * M_PI);
+  for (const auto& n : tets_beside(m, s)) EXPECT_EQ(n, (std::array<int, 2>{1, 1}));
+}

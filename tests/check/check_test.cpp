@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <cstdint>
 
 #include "check/mesh_check.h"
@@ -383,4 +385,82 @@ TEST(Check, TriangleIntersectionAgreesWithGeom) {
   EXPECT_GT(tested, 10000);
   EXPECT_GT(hits, 1000);
   EXPECT_LT(hits, tested);
+}
+
+// A sheet (a surface tlo inside a domain, csg::SheetObject): a triangle
+// with the same domain on both sides, on a face between two tets of that
+// domain. Valid when each side has its tet and its open edges are edge
+// segments; the checks say which part is missing otherwise.
+namespace {
+struct SheetCube {
+  Mesh m{3};
+  std::array<Index, 3> face{};
+};
+SheetCube sheet_cube() {
+  SheetCube s{samples::cube6(), {}};
+  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  std::map<std::array<Index, 3>, std::pair<int, std::array<Index, 3>>> uses;
+  for (const Tet& t : s.m.tets())
+    for (const auto& f : kFace) {
+      std::array<Index, 3> v = {t.v[f[0]], t.v[f[1]], t.v[f[2]]}, k = v;
+      std::sort(k.begin(), k.end());
+      auto& u = uses[k];
+      ++u.first;
+      u.second = v;
+    }
+  for (const auto& [k, u] : uses)
+    if (u.first == 2) {
+      s.face = u.second;
+      break;
+    }
+  const Index fd = s.m.add_face_descriptor(FaceDescriptor(6, 9, 1, 1));
+  Triangle tr;
+  tr.v = s.face;
+  tr.face = fd;
+  s.m.add_triangle(tr);
+  for (int k = 0; k < 3; ++k) {
+    Segment seg;
+    seg.v = {s.face[k], s.face[(k + 1) % 3]};
+    seg.index = 100 + k;
+    seg.left = seg.right = fd;
+    s.m.add_segment(seg);
+  }
+  return s;
+}
+}  // namespace
+
+TEST(Check, SheetInsideADomainIsValid) {
+  const SheetCube s = sheet_cube();
+  ASSERT_NE(s.face[0], s.face[1]);
+  const Report r = check::check_mesh(s.m);
+  EXPECT_TRUE(r.ok) << r.to_string();
+}
+
+TEST(Check, SheetWithoutATetOnOneSide) {
+  SheetCube s = sheet_cube();
+  // The tet on one side goes: its side of the sheet has no tet.
+  for (Index i = 0; i < s.m.num_tets(); ++i) {
+    const Tet& t = s.m.tet(i);
+    int shared = 0;
+    for (Index v : t.v) shared += v == s.face[0] || v == s.face[1] || v == s.face[2];
+    if (shared == 3) {
+      s.m.remove_tet(i);
+      break;
+    }
+  }
+  const Report r = check::check_volume_mesh(s.m);
+  EXPECT_TRUE(has(r, "surface triangle has no tet of domain 1 behind it")) << r.to_string();
+}
+
+TEST(Check, SheetOpenEdgeOnNoEdge) {
+  SheetCube s = sheet_cube();
+  Mesh m(3);
+  for (Index i = 0; i < s.m.num_points(); ++i) m.add_point(s.m.point(i));
+  for (Index f = 0; f < s.m.num_face_descriptors(); ++f) m.add_face_descriptor(s.m.face_descriptor(f));
+  for (const Triangle& t : s.m.triangles()) m.add_triangle(t);
+  for (const Tet& t : s.m.tets()) m.add_tet(t);
+  for (Index i = 0; i + 1 < s.m.num_segments(); ++i) m.add_segment(s.m.segment(i));  // one segment less
+  const Report r = check::check_surface_mesh(m);
+  EXPECT_TRUE(has(r, "open edge of the sheet (face")) << r.to_string();
+  EXPECT_TRUE(check::check_surface_mesh(s.m).ok);
 }
