@@ -77,7 +77,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   zo.chordal_error = o.chordal_error;
   zo.surface_curvature = o.surface_curvature;
   const size3d::SizeField3d field(g, es, zo);
-  const double estimate = estimate_surface_triangles(g, es, field);
+  const double estimate = o.surface_estimate_scale * estimate_surface_triangles(g, es, field);
   so.max_triangles = element_run_limit(estimate, o);
   so.limit_why = run_limit_why(estimate, so.max_triangles, o);
   so.progress = [&progress](long long triangles) {

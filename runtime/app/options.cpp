@@ -79,6 +79,10 @@ const char* help_text() {
       "                           surface or volume run stops past 10 times\n"
       "                           its estimate from the size field (+1000)\n"
       "      --force              mesh even above --max-elements, no run limit\n"
+      "      --estimate-scale STAGE=F\n"
+      "                           (for tests) multiply the surface or volume\n"
+      "                           stage's estimate by F before its run limit\n"
+      "                           is taken (STAGE surface or volume) [1]\n"
       "      --interpret          match rules with the table interpreter instead\n"
       "                           of the generated matchers (for rule authors)\n"
       "      --check MESHFILE     validate an existing mesh and print its quality\n"
@@ -180,6 +184,15 @@ Options parse_options(int argc, const char* const* argv) {
       o.max_elements = integer(a, val(), 0, 1000000000000000L);
     } else if (a == "--force") {
       o.force = true;
+    } else if (a == "--estimate-scale") {
+      const std::string v = val();
+      const size_t eq = v.find('=');
+      const std::string stage = v.substr(0, eq);
+      if (eq == std::string::npos || (stage != "surface" && stage != "volume"))
+        throw UsageError("option '--estimate-scale' needs surface=F or volume=F, not '" + v + "'");
+      const double f = number(a, v.substr(eq + 1).c_str());
+      if (!(f > 0) || !std::isfinite(f)) throw UsageError("option '--estimate-scale' needs a factor F > 0");
+      (stage == "surface" ? o.surface_estimate_scale : o.volume_estimate_scale) = f;
     } else if (a == "--check") {
       o.check_file = val();
     } else if (a == "--interpret") {

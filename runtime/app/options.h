@@ -36,6 +36,11 @@ struct Options {
   // 0: no limit; --force: mesh anyway.
   long long max_elements = 50000000;
   bool force = false;
+  // --estimate-scale STAGE=F (for tests of the run limits, issue 19): the
+  // surface or volume stage's estimate from the size field is multiplied by
+  // F before its run limit (10 x estimate + 1000) is taken, so an ordinary
+  // run can be made to exceed it; 1: the estimate as computed.
+  double surface_estimate_scale = 1, volume_estimate_scale = 1;
   int msh_version = 41;              // --msh-version 4.1 | 2.2
   // --order 2: curved second-order elements (runtime/curve), mid-edge nodes
   // on the geometry; 1: the linear mesh, unchanged.

@@ -103,7 +103,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
 
   surface::SurfaceOptions so = surface_options(o);
   Progress surf("surface", o, "triangles", &times);
-  const double surface_estimate = estimate_surface_triangles(g, es, field);
+  const double surface_estimate = o.surface_estimate_scale * estimate_surface_triangles(g, es, field);
   so.max_triangles = element_run_limit(surface_estimate, o);
   so.limit_why = run_limit_why(surface_estimate, so.max_triangles, o);
   so.progress = [&](long long n) {
@@ -159,7 +159,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   vo.lattice.min_expected = o.core == "off" ? 0 : o.core == "on" ? 1 : 50000;
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
-  const double tet_estimate = estimate_tets(g, m, field);
+  const double tet_estimate = o.volume_estimate_scale * estimate_tets(g, m, field);
   vo.max_tets = element_run_limit(tet_estimate, o);
   vo.limit_why = run_limit_why(tet_estimate, vo.max_tets, o);
   vo.tets_made = std::make_shared<std::atomic<long long>>(0);
