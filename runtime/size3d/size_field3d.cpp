@@ -108,6 +108,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   const double cell = step.norm();
   double dom_min = kInf;
   for (double v : rules_.domain_maxh) dom_min = std::min(dom_min, v);
+  std::vector<CloseCandidate> close_candidates;  // face samples of curved surfaces
   for (int s = 0; s < g.num_surfaces(); ++s) {
     const csg::Surface& surf = g.surface(s);
     // Planes (zero Hessian) without a -maxh on them or their domains ask for
@@ -155,6 +156,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           const int din = domain_at(g, x - eps * nrm), dout = domain_at(g, x + eps * nrm);
           if (din == dout) continue;  // not a face here
           hs = std::min({hs, rules_.domain_maxh[din], rules_.domain_maxh[dout]});
+          if (curved && opt.close_surfaces) close_candidates.push_back({x, s, hs});
           if (kap > best_kappa) {
             best_kappa = kap;
             best_x = x;
@@ -213,6 +215,105 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     if (bounded) surface_curvature_h_[s] = hsurf;
     for (const FaceSample& f : face_samples)
       if (std::isfinite(f.h) && std::min(f.h, hsurf) < rules_.global) add_source(f.x, std::min(f.h, hsurf));
+  }
+  if (!close_candidates.empty())
+    add_close_surface_sources(g, es, close_candidates, lo, hi, opt.close_edge_min_fraction);
+}
+
+// Signed principal curvatures of s at x (the shape operator's eigenvalues,
+// with n = grad f / |grad f|): the surface bends away from n where k > 0,
+// so a chord there lies on the -n side of it (a sphere's, inside).
+static bool principal_curvatures(const csg::Surface& s, const Vec3& x, Vec3& n, double& k1, double& k2) {
+  const Vec3 gr = s.gradient(x);
+  const double gn = gr.norm();
+  if (!(gn > 0)) return false;
+  n = gr / gn;
+  const Vec3 a = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 t1 = n.cross(a).normalized();
+  const Vec3 t2 = n.cross(t1);
+  const csg::Mat3 H = s.hessian(x);
+  const double a11 = t1.dot(H * t1) / gn, a12 = t1.dot(H * t2) / gn, a22 = t2.dot(H * t2) / gn;
+  const double m = 0.5 * (a11 + a22), d = std::sqrt(0.25 * (a11 - a22) * (a11 - a22) + a12 * a12);
+  k1 = m + d;
+  k2 = m - d;
+  return true;
+}
+
+// See SizeOptions::close_surfaces. The other surfaces near a sample come
+// from blocks of 5^3 grid cells (padded by half the global h, farther
+// than any gap that matters): each surface is box-tested once per block.
+void SizeField3d::add_close_surface_sources(const csg::Geometry& g, const edges::EdgeSet& es,
+                                            const std::vector<CloseCandidate>& cand, const Vec3& lo, const Vec3& hi,
+                                            double min_fraction) {
+  const double H = rules_.global;
+  if (!(H > 0) || !std::isfinite(H) || g.num_surfaces() < 2) return;
+  const double scale = edges::geometry_scale(g);
+  const double cos_max = std::cos(20.0 * M_PI / 180);
+  const int nb = 8;  // blocks per axis
+  const Vec3 bstep = (hi - lo) / nb;
+  const double pad = 0.5 * H;
+  std::vector<std::vector<int>> near(nb * nb * nb);
+  auto block_of = [&](const Vec3& x) {
+    int b[3];
+    for (int a = 0; a < 3; ++a)
+      b[a] = bstep[a] > 0 ? std::clamp(static_cast<int>(std::floor((x[a] - lo[a]) / bstep[a])), 0, nb - 1) : 0;
+    return (b[0] * nb + b[1]) * nb + b[2];
+  };
+  std::vector<char> used(nb * nb * nb, 0);
+  for (const CloseCandidate& c : cand) used[block_of(c.x)] = 1;
+  for (int i = 0; i < nb; ++i)
+    for (int j = 0; j < nb; ++j)
+      for (int k = 0; k < nb; ++k) {
+        const int b = (i * nb + j) * nb + k;
+        if (!used[b]) continue;
+        const Vec3 blo = lo + Vec3(i * bstep.x(), j * bstep.y(), k * bstep.z()) - Vec3::Constant(pad);
+        const Vec3 bhi = blo + bstep + Vec3::Constant(2 * pad);
+        for (int s = 0; s < g.num_surfaces(); ++s)
+          if (g.surface(s).box_test(csg::Box(blo, bhi)) == csg::Tri::Maybe) near[b].push_back(s);
+      }
+  const double eps = 1e-7 * scale;
+  for (const CloseCandidate& c : cand) {
+    const csg::Surface& surf = g.surface(c.surface);
+    Vec3 n;
+    double k1, k2;
+    if (!principal_curvatures(surf, c.x, n, k1, k2)) continue;
+    double best = c.h;
+    for (int s2 : near[block_of(c.x)]) {
+      if (s2 == c.surface) continue;
+      const csg::Surface& other = g.surface(s2);
+      // A lower bound of the distance: no gap below h / 2 there.
+      if (std::abs(other.distance_bound(c.x)) >= 0.5 * c.h) continue;
+      Vec3 y = c.x;
+      if (!project_to_surface(other, y, 1e-12 * scale)) continue;
+      const Vec3 gap = y - c.x;
+      const double d = gap.norm();
+      if (!(d > 0) || d >= 0.5 * c.h) continue;
+      const Vec3 n2 = other.gradient(y).normalized();
+      // Across the gap, the faces near parallel (not two faces meeting at
+      // an edge at an angle, which the edge's own sizes handle).
+      if (std::abs(n.dot(n2)) < cos_max || std::abs(n.dot(gap)) < cos_max * d) continue;
+      if (domain_at(g, y - eps * n2) == domain_at(g, y + eps * n2)) continue;  // no face of s2 there
+      // The two surfaces meet at an edge nearby: not a gap.
+      bool meet = false;
+      for (const edges::Edge& e : es.edges) {
+        if (!((e.surfaces[0] == c.surface && e.surfaces[1] == s2) || (e.surfaces[0] == s2 && e.surfaces[1] == c.surface)))
+          continue;
+        for (const Vec3& p : e.curve)
+          if ((p - c.x).squaredNorm() < 4 * c.h * c.h) {
+            meet = true;
+            break;
+          }
+        if (meet) break;
+      }
+      if (meet) continue;
+      // Chords of surf sag towards -sign(k) n; towards the gap where the
+      // gap's side t and k have opposite signs.
+      const double t = n.dot(gap) > 0 ? 1 : -1;
+      const double kappa = std::max(-t * k1, -t * k2);
+      if (!(kappa > 0)) continue;
+      best = std::min(best, std::sqrt(2 * d / kappa));
+    }
+    if (best < c.h) add_source(c.x, std::max(best, min_fraction * H));
   }
 }
 

@@ -68,6 +68,20 @@ struct SizeOptions {
   // 0.009 apart at h 1.5 (random_union seed 1): gaps down to h / 200 keep
   // their size.
   double close_edge_min_fraction = 0.005;
+  // Close surfaces without an edge between them (issue 19, random seed 29:
+  // a cavity 0.016 inside its sphere at h 1.29): a face sample x of a curved
+  // surface whose chords sag towards another face at distance d across
+  // (normals within 20 degrees of colinear) gets h = sqrt(2 d / kappa),
+  // kappa its curvature towards that face, so a triangle of edge h, whose
+  // deviation from the surface is about h^2 kappa / 6, stays within d / 3
+  // and the two faces' triangles cannot cross. Only gaps below the chordal
+  // rule's sag (d < 4 chordal_error h) ask for less than h, so wider gaps,
+  // planes (no sag), chords that sag away from the other face and two
+  // surfaces that meet at an edge within 2 h of the sample (the edge's
+  // sizes rule there: two cylinders' degenerated points) are untouched;
+  // the same floor as close edges (close_edge_min_fraction h)
+  // bounds the count. false: off.
+  bool close_surfaces = true;
   // Curvature scope (--curvature-scope surface): a curved surface whose
   // curvature over its faces varies (by more than 5 %) but stays bounded
   // (within kSurfaceCurvatureRange of its smallest) takes the radius rule's h of its largest curvature on all its
@@ -154,6 +168,14 @@ class SizeField3d {
   };
   double graded(const Vec3& x, double best) const;
   void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction);
+  struct CloseCandidate {
+    Vec3 x;
+    int surface;
+    double h;  // the face sample's own h
+  };
+  void add_close_surface_sources(const csg::Geometry& g, const edges::EdgeSet& es,
+                                 const std::vector<CloseCandidate>& cand, const Vec3& lo, const Vec3& hi,
+                                 double min_fraction);
   void add_singular_sources(const csg::Geometry& g, const edges::EdgeSet& es, const Vec3& lo, const Vec3& hi);
 
   const csg::Geometry* g_ = nullptr;
