@@ -44,6 +44,9 @@ struct Edge {
   // positions, the others projected onto the curve; h at each point.
   std::vector<Vec3> points;
   std::vector<double> h;
+  // At least this many pieces (2 for a curved edge that shares both ends
+  // with another edge: edges/find_edges.cpp, split_digons).
+  int min_pieces = 1;
   // The domains on either side of the edge (sorted, unique, 0 = outside excluded).
   std::vector<int> domains() const;
   // Does the edge (start -> end) run counterclockwise around face f, seen

@@ -1,6 +1,7 @@
 #include "edges/find_edges.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -65,6 +66,7 @@ class EdgeFinder {
       }
       start_at(static_cast<int>(i));
     }
+    split_digons();
     return std::move(out_);
   }
 
@@ -245,6 +247,29 @@ class EdgeFinder {
     // And the ports of other pairs on this edge where a face is tangent.
     for (Port& q : ports_)
       if (!q.used && covered_by_tangent_edge(q)) q.used = true;
+  }
+
+  // Two edges between the same two vertices (a face bounded by both, a
+  // lens: random seed 67, where a cone's end disc crosses a box face by
+  // 0.012 and the face y = 4 gets a lens 0.32 long between the cone's arc
+  // and the disc's line) subdivided in one piece each would be the same
+  // segment: the lens has no area, the face around it no hole, and the
+  // faces on both edges cross it. A curved edge of such a pair gets two
+  // pieces at least, so the two polylines differ.
+  void split_digons() {
+    std::map<std::pair<int, int>, int> ends;  // open edges per pair of end vertices
+    for (const Edge& e : out_.edges)
+      if (!e.closed) ++ends[std::minmax(e.start, e.end)];
+    for (Edge& e : out_.edges) {
+      if (e.closed || e.points.size() != 2 || ends[std::minmax(e.start, e.end)] < 2) continue;
+      const Vec3 a = e.curve.front(), b = e.curve.back();
+      double off = 0;
+      for (const Vec3& p : e.curve) off = std::max(off, segment_distance(p, a, b));
+      if (off > 1e-9 * scale_ + 1e-6 * (b - a).norm()) {
+        e.min_pieces = 2;
+        subdivide_edge(g_, rules_, scale_, &e);
+      }
+    }
   }
 
   const csg::Geometry& g_;

@@ -79,7 +79,7 @@ void subdivide_edge(const csg::Geometry& g, const SizeRules& rules, double scale
   std::vector<double> I(m, 0.0);
   for (size_t i = 1; i < m; ++i) I[i] = I[i - 1] + 0.5 * piece[i - 1] * (1 / h[i - 1] + 1 / h[i]);
   const double N = I[m - 1];
-  long n = std::max(1L, std::lround(N));
+  long n = std::max({1L, static_cast<long>(e->min_pieces), std::lround(N)});
   if (e->closed) n = std::max(3L, n);
   e->points.assign(1, c.front());
   e->h.assign(1, h.front());

@@ -37,8 +37,8 @@ struct SizeRules {
 std::vector<double> polyline_curvature(const std::vector<Vec3>& poly);
 
 // Fills e->points and e->h from e->curve: n = round(integral of ds / h)
-// pieces (at least 1, closed edges at least 3) of equal integral, the inner
-// points projected onto the curve of e->surfaces.
+// pieces (at least e->min_pieces, closed edges at least 3) of equal
+// integral, the inner points projected onto the curve of e->surfaces.
 void subdivide_edge(const csg::Geometry& g, const SizeRules& rules, double scale, Edge* e);
 
 }  // namespace mg::edges

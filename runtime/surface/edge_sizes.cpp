@@ -113,6 +113,7 @@ int resubdivide_edges(const csg::Geometry& g, const size3d::SizeField3d& field, 
       const double N0 = I[a], N = I[b] - I[a];
       long n = std::max(1L, std::lround(N));
       if (e.closed && cuts.size() == 2) n = std::max(3L, n);
+      if (cuts.size() == 2) n = std::max(n, static_cast<long>(e.min_pieces));
       size_t i = a;
       for (long k = 1; k < n; ++k) {
         const double target = N0 + N * static_cast<double>(k) / static_cast<double>(n);

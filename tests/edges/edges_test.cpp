@@ -600,3 +600,32 @@ TEST(Edges, TangentSphereOnACylindersEnd) {
     for (const auto& [key, n] : flow) EXPECT_EQ(n, 0) << "surface " << key[0] << " vertex " << key[1];
   }
 }
+
+// Issue 19, random seed 67: a cone's end disc crosses the box face y = 4 by
+// 0.012, so that face has a lens 0.32 long between the cone's arc and the
+// disc's line, two edges with the same two ends. In one piece each they
+// were the same segment (no lens, no hole in the face around it, the faces
+// on both edges crossing it); the curved one gets two pieces, so the two
+// polylines bound the lens.
+TEST(Edges, TwoEdgesWithTheSameEndsDiffer) {
+  Geometry g = csg::parse_string(
+      "algebraic3d\nsolid c = orthobrick (-4, -4, -4; 4, 4, 4);\n"
+      "solid i0 = (cone (-0.196280, 0.460979, -1.525692; 0.965144; -1.682908, 3.650129, 0.193030; 0.623906) "
+      "and plane (-1.682908, 3.650129, 0.193030; -0.379633, 0.814398, 0.438902) "
+      "and plane (-0.196280, 0.460979, -1.525692; 0.379633, -0.814398, -0.438902));\n"
+      "solid inc = c and i0;\nsolid rest = c and not i0;\ntlo inc;\ntlo rest;\n",
+      "seed67.geo");
+  csg::SpecialPoints sp = csg::find_special_points(g);
+  EdgeOptions o;
+  o.maxh = 1.632778;
+  const EdgeSet es = find_edges(g, sp, o);
+  int pairs = 0;
+  for (size_t i = 0; i < es.edges.size(); ++i)
+    for (size_t j = i + 1; j < es.edges.size(); ++j) {
+      const Edge &a = es.edges[i], &b = es.edges[j];
+      if (a.closed || b.closed || std::minmax(a.start, a.end) != std::minmax(b.start, b.end)) continue;
+      ++pairs;
+      EXPECT_GT(a.points.size() + b.points.size(), 4u) << "edges " << i << " and " << j << " are one segment";
+    }
+  EXPECT_GE(pairs, 1);  // the lens on y = 4 (and the others of this cut)
+}

@@ -5,7 +5,8 @@
 // derived from the surface triangles' cap heights and the reference's
 // sigma, and the point test that finds a missing or extra piece).
 //
-// Seeds 1-24, six of each category. A model that fails is a test failure
+// Seeds 1-24, six of each category, and the fixed seeds of kFixedSeeds
+// (models the sweep found failing, kept once they mesh). A model that fails is a test failure
 // unless it is in kKnownFailures, where the test asserts it still fails
 // (so a fix shows: take the seed off the list). The larger sweep against
 // Netgen is bench/random_csg_sweep.py.
@@ -122,9 +123,16 @@ TEST_P(RandomCsg, MeshesValidWithTheModelsVolume) {
   }
 }
 
+// Seed 29: a cavity 0.016 inside its sphere at h 1.29, no edge between
+// them (the close-surface size, size3d::SizeOptions::close_surfaces); seed
+// 67: a cone's end disc crossing a box face by 0.012, a lens of two edges
+// with the same ends on that face (edges/find_edges.cpp, split_digons).
+constexpr unsigned kFixedSeeds[] = {29, 67};
+
 std::vector<unsigned> seeds() {
   std::vector<unsigned> s(24);
   std::iota(s.begin(), s.end(), 1u);
+  s.insert(s.end(), std::begin(kFixedSeeds), std::end(kFixedSeeds));
   return s;
 }
 
