@@ -29,7 +29,7 @@ def test_every_command_line_option_is_a_keyword_with_its_default():
     params = inspect.signature(mesher.generate).parameters
     # The program's options that are not meshing options: Mesh methods and module functions.
     elsewhere = {"output": "output", "check": "Mesh.check / mesher.read", "help": "__doc__",
-                 "version": "__version__"}
+                 "version": "__version__", "estimate_scale": "the run-limit tests' hook (tests/hostile)"}
     for opt in sorted(long_opts):
         name = opt.replace("-", "_")
         assert name in params or name in elsewhere, f"--{opt} has no generate() keyword"
