@@ -177,7 +177,6 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
         fs.problems.push_back(where + " lies on a face of surface " + std::to_string(s2) + " (" + o.describe() +
                               "): a cone's tip touching a face is not supported");
     }
-    std::vector<int> owner;  // face per nappe found
     for (int side : {1, -1}) {
       int din = -1, dout = -1;
       bool mixed = false;
@@ -194,13 +193,6 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
       }
       if (din == dout) continue;
       const int fi = face_of(s, din, dout);
-      if (std::find(owner.begin(), owner.end(), fi) != owner.end()) {
-        fs.problems.push_back(where + ": both nappes of the cone bound domain " + std::to_string(std::max(din, dout)) +
-                              " there, two parts of it touch at one point (not manifold); make them two tlos or "
-                              "cut the tip off");
-        continue;
-      }
-      owner.push_back(fi);
       fs.faces[fi].apexes.push_back({v, side, a});
     }
   }

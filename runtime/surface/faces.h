@@ -60,7 +60,8 @@ struct FaceSet {
 // closed surfaces without edges that separate two domains, and the cones'
 // apexes that are vertices (each nappe that bounds two domains there goes
 // to its face; both nappes on one face, where two parts of one domain touch
-// at the apex, is not manifold: a problem naming the apex).
+// at the apex, give that face two fans there: the apex is then a vertex
+// with two closed fans, as where two boxes touch at a corner).
 FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es);
 
 // The names of a mesh of these faces: bc number -> name (a name belongs to

@@ -190,14 +190,44 @@ TEST(DegenerateVolume, ConeApexIsAVertexAndTetsStayBounded) {
 }
 
 // Two cones touching at their tips in one domain (both nappes of the cone
-// bound it at the apex): not manifold at the apex; a clear error naming it.
-TEST(DegenerateVolume, ConesTouchingAtTipsInOneDomainIsAClearError) {
+// bound it at the apex): the apex is a mesh vertex with two closed fans of
+// triangles, one on each nappe (z < 1 and z > 1), and tets on both sides;
+// no triangle and no tet has points on both sides but the apex (the two
+// parts meet only there). Netgen 6.2 meshes it (45920 tets at -h 0.5, with
+// no point at the apex); within 3 times of that.
+TEST(DegenerateVolume, ConesTouchingAtTipsInOneDomainShareTheApex) {
   const std::string in = kDir + "/cones_touching_at_tips.geo", out = tmp("cones_tips.vol").string();
   const Result r = run("timeout 120 " + mesher_test::kMesher + " " + in + " -h 0.5 -q -o " + out);
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("the apex (0.000000, 0.000000, 1.000000)"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("not manifold"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh m = mg::io::read_mesh(out);
+  ASSERT_TRUE(mg::check::check_volume_mesh(m).ok);
+  mg::Index at = -1;
+  for (mg::Index p = 0; p < m.num_points(); ++p)
+    if (std::hypot(m.point(p)[0], m.point(p)[1], m.point(p)[2] - 1) < 1e-12) at = p;
+  ASSERT_GE(at, 0) << "the apex is not a mesh point";
+  // Side of a point: -1 below the apex, +1 above, 0 the apex.
+  auto side = [&](mg::Index p) { return p == at ? 0 : m.point(p)[2] < 1 ? -1 : 1; };
+  long below = 0, above = 0;
+  for (mg::Index t = 0; t < m.num_triangles(); ++t) {
+    int lo = 0, hi = 0;
+    bool apex = false;
+    for (mg::Index v : m.triangle(t).v) {
+      lo += side(v) < 0, hi += side(v) > 0;
+      apex = apex || v == at;
+    }
+    EXPECT_FALSE(lo > 0 && hi > 0) << "triangle " << t << " spans the apex";
+    if (apex) (lo > 0 ? below : above) += 1;
+  }
+  EXPECT_GE(below, 3) << "no fan of the lower nappe closes onto the apex";
+  EXPECT_GE(above, 3) << "no fan of the upper nappe closes onto the apex";
+  long tets_at = 0;
+  for (mg::Index t = 0; t < m.num_tets(); ++t) {
+    int lo = 0, hi = 0;
+    for (mg::Index v : m.tet(t).v) lo += side(v) < 0, hi += side(v) > 0, tets_at += v == at;
+    EXPECT_FALSE(lo > 0 && hi > 0) << "tet " << t << " spans the apex";
+  }
+  EXPECT_GE(tets_at, 2);
+  EXPECT_LE(m.num_tets(), 3 * 45920);
 }
 
 }  // namespace
