@@ -35,6 +35,17 @@ began, and whether the stage is finished (its last report)."""
 _DEFAULTS = _mesher._defaults()
 
 
+class _Unset(float):
+    """A keyword's default that --fineness may replace: equal to the
+    program's default, but not passed on, so that a preset sets it (an
+    explicit value, even the same number, is passed and wins)."""
+
+
+_PRESET = ("grading", "curvature_safety", "segments_per_edge")
+for _k in _PRESET:
+    _DEFAULTS[_k] = _Unset(_DEFAULTS[_k])
+
+
 class Geometry:
     """A parsed CSG (.geo) or plane (.in2d) geometry."""
 
@@ -101,7 +112,8 @@ def _args(options):
 
 def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
              curvature_safety=_DEFAULTS["curvature_safety"], chordal_error=_DEFAULTS["chordal_error"],
-             curvature_scope=_DEFAULTS["curvature_scope"], optimize_steps=_DEFAULTS["optimize_steps"],
+             curvature_scope=_DEFAULTS["curvature_scope"], segments_per_edge=_DEFAULTS["segments_per_edge"],
+             fineness=None, meshsize_file=None, optimize_steps=_DEFAULTS["optimize_steps"],
              stage=_DEFAULTS["stage"], output=(), report=None, msh_version=_DEFAULTS["msh_version"],
              order=_DEFAULTS["order"], threads=_DEFAULTS["threads"], regions=_DEFAULTS["regions"],
              core=_DEFAULTS["core"], max_front_steps=_DEFAULTS["max_front_steps"], max_elements=_DEFAULTS["max_elements"],
@@ -111,7 +123,12 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
 
     The options are the program's (``mesher --help``), with the same
     defaults: maxh (-h; None: from the geometry), grading, curvature_safety,
-    chordal_error, curvature_scope ('surface' or 'point'), optimize_steps,
+    chordal_error, curvature_scope ('surface' or 'point'), segments_per_edge,
+    fineness (None, or Netgen's preset 'very-coarse' ... 'very-fine': it sets
+    grading, curvature_safety and segments_per_edge where they are not
+    given), meshsize_file (Netgen's mesh-size file: local h at points and
+    along segments; a bad file raises GeometryError with its place),
+    optimize_steps,
     stage ('volume', 'surface'; 'points' and 'edges' only write the .vtu
     outputs and return None), output (-o: a path or a list of them, written
     as the program writes them), report (--report FILE.json), msh_version,
@@ -133,10 +150,15 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
             geometry = load(geometry)
     options = dict(maxh=maxh, grading=grading, curvature_safety=curvature_safety,
                    chordal_error=chordal_error, curvature_scope=curvature_scope,
+                   segments_per_edge=segments_per_edge, fineness=fineness,
+                   meshsize_file=None if meshsize_file is None else str(meshsize_file),
                    optimize_steps=optimize_steps, stage=stage, output=output, report=report,
                    msh_version=msh_version, order=order, threads=threads, regions=regions,
                    core=core, max_front_steps=max_front_steps, max_elements=max_elements, force=force,
                    interpret=interpret, quiet=quiet, verbose=verbose)
+    for key in _PRESET:
+        if type(options[key]) is _Unset:
+            options[key] = None  # the program's default, or the preset's
     callback = None
     if progress is not None:
         def callback(stage, unit, count, seconds, finished):

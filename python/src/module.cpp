@@ -249,6 +249,8 @@ PYBIND11_MODULE(_mesher, m) {
     d["maxh"] = o.maxh, d["grading"] = o.grading, d["curvature_safety"] = o.curvature_safety;
     d["chordal_error"] = o.chordal_error;
     d["curvature_scope"] = o.surface_curvature ? "surface" : "point";
+    d["segments_per_edge"] = o.segments_per_edge;
+    d["fineness"] = py::none(), d["meshsize_file"] = py::none();
     d["optimize_steps"] = o.optimize_steps;
     d["stage"] = o.stage == app::Stage::Volume ? "volume" : "?";
     d["threads"] = o.threads, d["regions"] = o.regions, d["core"] = o.core, d["max_front_steps"] = o.max_front_steps;

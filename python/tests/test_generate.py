@@ -294,3 +294,39 @@ def test_to_meshio(tmp_path, p1_mesh):
     # our own .msh, read back by meshio, has the same tets
     p1_mesh.write(tmp_path / "p.msh")
     assert len(meshio.read(tmp_path / "p.msh").cells_dict["tetra"]) == 3091
+
+
+def test_fineness_preset_and_explicit_keywords(tmp_path):
+    box = mesher.parse("algebraic3d\nsolid b = orthobrick (0, 0, 0; 10, 10, 10);\ntlo b;\n")
+    size = box.generate(maxh=20, stage="surface", fineness="fine", quiet=True).report["size"]
+    assert (size["curvature_safety"], size["segments_per_edge"], size["grading"]) == (3, 2, 0.2)
+    assert size["fineness"] == "fine"
+    # A keyword given explicitly wins, even at the program's default value.
+    size = box.generate(maxh=20, stage="surface", fineness="fine", grading=0.3, quiet=True).report["size"]
+    assert (size["curvature_safety"], size["grading"]) == (3, 0.3)
+    # Without a preset the keywords' defaults are the program's.
+    assert box.generate(maxh=20, stage="surface", quiet=True).report["size"]["segments_per_edge"] == 0
+    m = box.generate(maxh=20, stage="surface", segments_per_edge=4, quiet=True)
+    assert m.report["edge_segments"] == 48
+    with pytest.raises(mesher.OptionError, match="--fineness"):
+        box.generate(fineness="medium", quiet=True)
+
+
+def test_meshsize_file_keyword(tmp_path):
+    box = mesher.parse("algebraic3d\nsolid b = orthobrick (0, 0, 0; 10, 10, 10);\ntlo b;\n")
+    f = tmp_path / "top.msz"
+    f.write_text("1\n5 5 10 0.4\n0\n")  # the centre of the top face
+
+    def near(m):
+        return (np.linalg.norm(m.points[m.tets].mean(axis=1) - [5, 5, 9.5], axis=1) < 1).sum()
+
+    coarse = box.generate(maxh=2, quiet=True)
+    fine = box.generate(maxh=2, meshsize_file=f, quiet=True)
+    assert fine.report["size"]["meshsize_points"] == 1
+    assert near(fine) > 20 * max(1, near(coarse))
+    bad = tmp_path / "bad.msz"
+    bad.write_text("1\n5 5 five 0.5\n")
+    # An input error with its place, as a .geo file's.
+    with pytest.raises(mesher.GeometryError, match=r"bad.msz:2:5: error: expected z") as e:
+        box.generate(maxh=2, meshsize_file=bad, quiet=True)
+    assert (e.value.line, e.value.col) == (2, 5)

@@ -12,6 +12,7 @@
 #include "edges/edge_output.h"
 #include "edges/find_edges.h"
 #include "io/atomic_file.h"
+#include "size3d/meshsize_file.h"
 #include "io/write_mesh.h"
 #include "app/second_order.h"
 #include "curve/csg_curving.h"
@@ -70,13 +71,7 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   Progress progress("surface", o, "triangles", &times);
   surface::SurfaceOptions so = surface_options(o);
   // The size field first: the triangle limit comes from it (issue 20).
-  size3d::SizeOptions zo;
-  zo.maxh = o.maxh;
-  zo.grading = o.grading;
-  zo.curvature_safety = o.curvature_safety;
-  zo.chordal_error = o.chordal_error;
-  zo.surface_curvature = o.surface_curvature;
-  const size3d::SizeField3d field(g, es, zo);
+  const size3d::SizeField3d field(g, es, size_options(o));
   const double estimate = estimate_surface_triangles(g, es, field);
   so.max_triangles = element_run_limit(estimate, o);
   so.limit_why = run_limit_why(estimate, so.max_triangles, o);
@@ -158,6 +153,12 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
 int run_csg(const Options& o, Report& rep) { return run_csg(o, nullptr, rep, nullptr); }
 
 int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* keep, SecondOrder* keep_so) {
+  if (!o.meshsize_file.empty() && !o.meshsize) {
+    // Read once, before any work: a bad file is an input error (exit 2).
+    Options with = o;
+    with.meshsize = std::make_shared<const size3d::MeshSizeFile>(size3d::read_meshsize_file(o.meshsize_file));
+    return run_csg(with, given, rep, keep, keep_so);
+  }
   if (!keep && o.outputs.empty() && o.report.empty()) {
     std::cerr << "mesher: error: no output: give -o FILE.vtu (or --report FILE.json)\n";
     return 2;
@@ -198,7 +199,12 @@ int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* kee
                              ", \"curvature_safety\": " + json_number(o.curvature_safety) +
                              ", \"chordal_error\": " + json_number(o.chordal_error) +
                              ", \"chord_tolerance\": " + json_number(o.chordal_error * hg) +
-                             ", \"curvature_scope\": \"" + (o.surface_curvature ? "surface" : "point") + "\"}");
+                             ", \"curvature_scope\": \"" + (o.surface_curvature ? "surface" : "point") +
+                             "\", \"segments_per_edge\": " + json_number(o.segments_per_edge) +
+                             ", \"fineness\": \"" + (o.fineness.empty() ? "none" : o.fineness) + "\"" +
+                             ", \"meshsize_points\": " + std::to_string(o.meshsize ? o.meshsize->points.size() : 0) +
+                             ", \"meshsize_segments\": " +
+                             std::to_string(o.meshsize ? o.meshsize->segments.size() : 0) + "}");
   }
   if (want_surface) {
     // an h far below the object's size: refuse with the estimate (exit 2)
@@ -232,6 +238,7 @@ int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* kee
     eo.maxh = o.maxh;
     eo.curvature_safety = o.curvature_safety;
     eo.chordal_error = o.chordal_error;
+    eo.segments_per_edge = o.segments_per_edge;
     es = edges::find_edges(g, sp, eo);
     times.add("edges", since(t));
     rep.set("edges", static_cast<long long>(es.edges.size()));

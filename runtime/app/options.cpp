@@ -50,6 +50,17 @@ const char* help_text() {
       "                           each place; surface: a surface's largest (on a\n"
       "                           surface of bounded curvature, as Netgen on\n"
       "                           quadrics) on all its faces [surface]\n"
+      "      --segments-per-edge N  h on an edge at most its length / N (a short\n"
+      "                           edge gets about N segments), 0: off [0]\n"
+      "      --fineness F         Netgen's presets: very-coarse, coarse, moderate,\n"
+      "                           fine, very-fine set --curvature-safety,\n"
+      "                           --segments-per-edge and --grading to 1 0.3 0.7,\n"
+      "                           1.5 0.5 0.5, 2 1 0.3, 3 2 0.2, 5 3 0.1; those\n"
+      "                           options given explicitly win [none]\n"
+      "      --meshsize-file FILE local h from a file (Netgen's -meshsizefile):\n"
+      "                           N, N lines 'x y z h', M, M lines\n"
+      "                           'x1 y1 z1 x2 y2 z2 h' (points and segments),\n"
+      "                           graded like the other sizes (.geo input)\n"
       "      --optimize-steps N   mesh improvement sweeps, 0 turns it off [3]\n"
       "      --stage S            stop after points|edges|surface|volume [volume]\n"
       "      --report FILE.json   write a machine-readable report (also on failure)\n"
@@ -112,6 +123,7 @@ const char* help_text() {
 
 Options parse_options(int argc, const char* const* argv) {
   Options o;
+  bool set_safety = false, set_segments = false, set_grading = false;
   auto value = [&](int& i, const std::string& opt) -> const char* {
     if (i + 1 >= argc) throw UsageError("option '" + opt + "' needs a value");
     return argv[++i];
@@ -137,12 +149,28 @@ Options parse_options(int argc, const char* const* argv) {
     } else if (a == "--grading") {
       o.grading = number(a, val());
       if (o.grading < 0 || o.grading > 1) throw UsageError("option '--grading' needs a value from 0 to 1");
+      set_grading = true;
     } else if (a == "--curvature-safety") {
       o.curvature_safety = number(a, val());
       if (!(o.curvature_safety > 0)) throw UsageError("option '--curvature-safety' needs a value > 0");
+      set_safety = true;
     } else if (a == "--chordal-error") {
       o.chordal_error = number(a, val());
       if (!(o.chordal_error >= 0)) throw UsageError("option '--chordal-error' needs a value >= 0");
+    } else if (a == "--segments-per-edge") {
+      o.segments_per_edge = number(a, val());
+      if (!(o.segments_per_edge >= 0)) throw UsageError("option '--segments-per-edge' needs a value >= 0");
+      set_segments = true;
+    } else if (a == "--fineness") {
+      o.fineness = val();
+      bool known = false;
+      for (const Fineness& f : kFineness) known = known || o.fineness == f.name;
+      if (!known)
+        throw UsageError("option '--fineness' needs very-coarse, coarse, moderate, fine or very-fine, not '" +
+                         o.fineness + "'");
+    } else if (a == "--meshsize-file") {
+      o.meshsize_file = val();
+      if (o.meshsize_file.empty()) throw UsageError("option '--meshsize-file' needs a file name");
     } else if (a == "--curvature-scope") {
       const std::string v = val();
       if (v == "point") o.surface_curvature = false;
@@ -196,6 +224,12 @@ Options parse_options(int argc, const char* const* argv) {
       throw UsageError("more than one input file: '" + o.input + "' and '" + a + "'");
     }
   }
+  for (const Fineness& f : kFineness)
+    if (o.fineness == f.name) {
+      if (!set_safety) o.curvature_safety = f.curvature_safety;
+      if (!set_segments) o.segments_per_edge = f.segments_per_edge;
+      if (!set_grading) o.grading = f.grading;
+    }
   if (o.help || o.version) return o;
   if (o.check_file.empty() && o.input.empty()) throw UsageError("no input file (see mesher --help)");
   if (!o.check_file.empty() && !o.input.empty())

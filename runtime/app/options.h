@@ -2,9 +2,14 @@
 // parsed into one struct. Usage errors name the option and exit with 2.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+namespace mg::size3d {
+struct MeshSizeFile;
+}
 
 namespace mg::app {
 
@@ -22,6 +27,15 @@ struct Options {
   double curvature_safety = 2.0;     // --curvature-safety
   double chordal_error = 0.02;       // --chordal-error (edges::kDefaultChordalError)
   bool surface_curvature = true;     // --curvature-scope surface (true) | point
+  double segments_per_edge = 0;      // --segments-per-edge N: h on an edge <= length / N; 0: off
+  // --fineness: one of Netgen's presets (kFineness), "" none. It sets
+  // curvature_safety, segments_per_edge and grading where the command line
+  // does not give them (in any order).
+  std::string fineness;
+  // --meshsize-file FILE (size3d/meshsize_file.h); run_csg reads it into
+  // meshsize before the first stage (its errors: file:line:col, exit 2).
+  std::string meshsize_file;
+  std::shared_ptr<const size3d::MeshSizeFile> meshsize;
   int optimize_steps = 3;            // --optimize-steps, 0 turns improvement off
   Stage stage = Stage::Volume;       // --stage
   // --threads: the result never depends on it (the volume front meshes
@@ -47,6 +61,18 @@ struct Options {
   // flag (app/run_control.h); null for the program.
   RunControl* control = nullptr;
 };
+
+// Netgen's mesh-size presets (its documented values of curvaturesafety,
+// segmentsperedge and grading for meshsize.very_coarse ... very_fine).
+struct Fineness {
+  const char* name;
+  double curvature_safety, segments_per_edge, grading;
+};
+inline constexpr Fineness kFineness[] = {{"very-coarse", 1, 0.3, 0.7},
+                                         {"coarse", 1.5, 0.5, 0.5},
+                                         {"moderate", 2, 1, 0.3},
+                                         {"fine", 3, 2, 0.2},
+                                         {"very-fine", 5, 3, 0.1}};
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -169,6 +169,12 @@ bool mesh_plane(const Options& o, const geom2d::Geometry2D& geo, Mesh& out, Repo
 }
 
 int run_plane(const Options& o, const geom2d::Geometry2D* geo, Report& rep, Mesh* keep, SecondOrder* keep_so) {
+  if (!o.meshsize_file.empty()) {
+    rep.set("ok", false);
+    rep.set("error", "--meshsize-file applies to .geo (3D) input only");
+    std::cerr << "mesher: error: --meshsize-file applies to .geo (3D) input only\n";
+    return 2;
+  }
   Mesh mesh(2);
   StageTimes times;
   std::string error;

@@ -64,6 +64,18 @@ void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m) {
                                                   "' is empty: its solid has no volume (no face of it was found)"));
 }
 
+size3d::SizeOptions size_options(const Options& o) {
+  size3d::SizeOptions zo;
+  zo.maxh = o.maxh;
+  zo.grading = o.grading;
+  zo.curvature_safety = o.curvature_safety;
+  zo.chordal_error = o.chordal_error;
+  zo.surface_curvature = o.surface_curvature;
+  zo.segments_per_edge = o.segments_per_edge;
+  zo.meshsize = o.meshsize;
+  return zo;
+}
+
 surface::SurfaceOptions surface_options(const Options& o) {
   surface::SurfaceOptions so;
   so.maxh = o.maxh;
@@ -90,12 +102,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
 
   // One size field for faces and tets, so the front meets the surface mesh
   // with matching lengths (section 6).
-  size3d::SizeOptions zo;
-  zo.maxh = o.maxh;
-  zo.grading = o.grading;
-  zo.curvature_safety = o.curvature_safety;
-  zo.chordal_error = o.chordal_error;
-  zo.surface_curvature = o.surface_curvature;
+  const size3d::SizeOptions zo = size_options(o);
   Progress size_stage("size field", o, "sources", &times);
   const size3d::SizeField3d field(g, es, zo);
   size_stage.done(field.num_sources());

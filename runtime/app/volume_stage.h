@@ -33,5 +33,8 @@ void require_nonempty_tlos(const csg::Geometry& g, const Mesh& m);
 // curvature rules, improvement, interpreter): one place for --stage surface
 // and the volume stage, so both mesh the same surface.
 surface::SurfaceOptions surface_options(const Options& o);
+// The size field's options (h, grading, the curvature rules, segments per
+// edge, the mesh-size file's sources): the same for both stages.
+size3d::SizeOptions size_options(const Options& o);
 
 }  // namespace mg::app

@@ -79,6 +79,9 @@ struct EdgeOptions {
   double maxh = 0;               // global h; 0 = the geometry's diameter
   double curvature_safety = 2;   // h <= radius of curvature / curvature_safety
   double chordal_error = kDefaultChordalError;  // h <= sqrt(8 radius chordal_error maxh); 0: off
+  // Segments per edge (Netgen's segmentsperedge): h on an edge at most its
+  // length / n, so that a short edge gets about n segments; 0: off.
+  double segments_per_edge = 0;
   // Curve following: largest turn of the tangent in one step (radians)
   // and largest step relative to h.
   double max_turn = 0.1;

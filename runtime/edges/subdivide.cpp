@@ -17,6 +17,7 @@ SizeRules SizeRules::from(const csg::Geometry& g, const EdgeOptions& opt, double
   r.global = opt.maxh > 0 ? opt.maxh : scale;
   r.curvature_safety = opt.curvature_safety;
   r.chord_tol = opt.chordal_error > 0 ? opt.chordal_error * r.global : 0;
+  r.segments_per_edge = opt.segments_per_edge;
   r.surface_maxh.assign(g.num_surfaces(), kInf);
   for (const csg::NamedSolid& s : g.solids) {
     if (!s.flags.maxh) continue;
@@ -37,6 +38,7 @@ double SizeRules::edge_limit(const Edge& e) const {
   double h = global;
   for (int s : e.surfaces) h = std::min(h, surface_maxh[s]);
   for (int d : e.domains()) h = std::min(h, domain_maxh[d]);
+  if (segments_per_edge > 0 && e.length > 0) h = std::min(h, e.length / segments_per_edge);
   return h;
 }
 

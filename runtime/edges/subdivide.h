@@ -19,11 +19,13 @@ struct SizeRules {
   double global = 0;
   double curvature_safety = 2;
   double chord_tol = 0;              // absolute sag bound; 0: no chordal rule
+  double segments_per_edge = 0;      // h <= edge length / n (EdgeOptions); 0: off
   std::vector<double> surface_maxh;  // per surface, +inf if no flag
   std::vector<double> domain_maxh;   // per domain number (0 = outside: +inf)
 
   static SizeRules from(const csg::Geometry& g, const EdgeOptions& opt, double scale);
-  // The h of an edge without curvature: global, its surfaces, its domains.
+  // The h of an edge without curvature: global, its surfaces, its domains,
+  // and its length / segments_per_edge (e.length must be known).
   double edge_limit(const Edge& e) const;
   // The curvature part of h at a place of curvature kappa (largest normal
   // curvature of a surface, or a curve's curvature): the radius rule and the

@@ -77,6 +77,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   eo.maxh = opt.maxh;
   eo.curvature_safety = opt.curvature_safety;
   eo.chordal_error = opt.chordal_error;
+  eo.segments_per_edge = opt.segments_per_edge;
   rules_ = edges::SizeRules::from(g, eo, scale);
   surface_curvature_h_.assign(g.num_surfaces(), kInf);
   curvature_cap_.assign(g.num_surfaces(), kInf);
@@ -88,6 +89,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
       if (r > 0 && std::isfinite(r))
         curvature_cap_[a.surfaces[0]] = std::min(curvature_cap_[a.surfaces[0]], 1 / (r * std::tan(ap.half_angle)));
     }
+  if (opt.meshsize) add_meshsize_sources(*opt.meshsize);
   // Edge points with their subdivision h.
   for (const edges::Edge& e : es.edges)
     for (size_t i = 0; i < e.points.size(); ++i)
@@ -205,8 +207,10 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     // curvature is its tube's): the pointwise rule is the same; left to it.
     // A cone reaching its apex keeps the pointwise rule (its curvature is
     // capped there, not bounded).
-    const bool bounded = kmin > 0 && kmax <= kSurfaceCurvatureRange * kmin && kmax > 1.05 * kmin &&
-                         !std::isfinite(curvature_cap_[s]);
+    // A circular cone (a surface with an apex) only within kConeCurvatureRange.
+    csg::Surface::Apex cone_apex;
+    const double range = surf.apex(&cone_apex) ? kConeCurvatureRange : kSurfaceCurvatureRange;
+    const bool bounded = kmin > 0 && kmax <= range * kmin && kmax > 1.05 * kmin && !std::isfinite(curvature_cap_[s]);
     // The radius rule only: the chordal rule stays pointwise (its h at the
     // largest curvature would refine the flatter faces for no gain).
     const double hsurf = bounded ? 1 / (kmax * rules_.curvature_safety) : kInf;
@@ -279,6 +283,18 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
 }
 
 void SizeField3d::add_source(const Vec3& p, double h) { main_.add(p, h); }
+
+// Only what asks for less than the global h (a source cannot raise h).
+void SizeField3d::add_meshsize_sources(const MeshSizeFile& m) {
+  for (const MeshSizeFile::Point& p : m.points)
+    if (p.h < rules_.global) add_source(p.p, p.h);
+  for (const MeshSizeFile::Segment& s : m.segments) {
+    if (!(s.h < rules_.global)) continue;
+    const double len = (s.b - s.a).norm();
+    const long n = std::clamp(static_cast<long>(std::ceil(len / (0.5 * s.h))), 1L, 10000000L);
+    for (long k = 0; k <= n; ++k) add_source(s.a + (s.b - s.a) * (static_cast<double>(k) / n), s.h);
+  }
+}
 
 long SizeField3d::num_singular_sources() const {
   long n = 0;

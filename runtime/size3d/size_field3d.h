@@ -6,7 +6,8 @@
 //               -maxh of the domain containing x,
 //               min over point sources p of  h_p + grading * |x - p| )
 //
-// Point sources: every subdivided edge point with its edge h (so the faces
+// Point sources: the points and segments of a mesh-size file
+// (--meshsize-file, meshsize_file.h), every subdivided edge point with its edge h (so the faces
 // meet the edges with matching lengths), and samples on every face of
 // (curvature: smallest principal radius / curvature_safety; -maxh of the
 // surface and of the domains on either side; chordal rule: the sag of a chord
@@ -31,11 +32,13 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "csg/geometry.h"
 #include "edges/edge.h"
 #include "edges/subdivide.h"
+#include "size3d/meshsize_file.h"
 
 namespace mg::size3d {
 
@@ -83,10 +86,29 @@ struct SizeOptions {
   // surface/face_mesher.cpp), and the count of rings from there outwards
   // is log(size / r) / log(1 + tan(alpha) / safety), bounded.
   double apex_radius = 0.1;
+  // Segments per edge (edges::EdgeOptions::segments_per_edge): h on an edge
+  // at most its length / n; 0: off.
+  double segments_per_edge = 0;
+  // A mesh-size file's points and segments (meshsize_file.h): point
+  // sources with their h, graded like the others; a segment is sampled at
+  // most h / 2 apart, so the field along it is within 0.25 g h of h.
+  std::shared_ptr<const MeshSizeFile> meshsize;
 };
 
 // See SizeOptions::surface_curvature.
 inline constexpr double kSurfaceCurvatureRange = 100;
+// ... but on a circular cone only where its curvature over its faces stays
+// within 2x (its radius within 2x between the ends: nearly a cylinder, the
+// rule costs at most 4x the triangles at the wide end and keeps the volume
+// error of cylinders: random CSG seeds 43, 83, 107 lost 0.2-1 % of an
+// inclusion's volume without it). A cone's curvature falls as one over the
+// distance to the axis along each generator: on a more tapered one the
+// small end's curvature everywhere refined Netgen's tutorial cone (radius 1
+// to 0.1 over 3) at h 0.15 to 47k tets against Netgen 6.2's 4.4k, which
+// refines towards the small end only; pointwise it is 9.3k (issue 20), and
+// random seeds 35, 47, 79, 80, 99 went from 1.5-3.8x Netgen's count to
+// 1.2-3.3x at volume errors still below Netgen's.
+inline constexpr double kConeCurvatureRange = 2;
 
 // Domain number of x: 1 + index of the first tlo containing x, 0 outside.
 int domain_at(const csg::Geometry& g, const Vec3& x);
@@ -153,6 +175,7 @@ class SizeField3d {
     mutable bool dirty_ = true;
   };
   double graded(const Vec3& x, double best) const;
+  void add_meshsize_sources(const MeshSizeFile& m);
   void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction);
   void add_singular_sources(const csg::Geometry& g, const edges::EdgeSet& es, const Vec3& lo, const Vec3& hi);
 
