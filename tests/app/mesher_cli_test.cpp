@@ -27,7 +27,9 @@ TEST(MesherCli, HelpListsEveryOptionWithDefaults) {
   EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--maxh", "--grading", "--curvature-safety", "--optimize-steps", "--stage",
                           "--report", "--quiet", "--verbose", "--threads", "--regions", "--check",
-                          "--interpret", "--msh-version", "--version", "--max-front-steps"})
+                          "--interpret", "--msh-version", "--version", "--max-front-steps",
+                          "--chordal-error", "--curvature-scope", "--segments-per-edge", "--fineness",
+                          "--meshsize-file"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_NE(r.out.find("[0.3]"), std::string::npos);  // a default shown
 }

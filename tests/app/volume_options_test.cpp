@@ -62,6 +62,8 @@ TEST(MesherOptions, HelpShowsEveryDefault) {
   for (const auto& [opt, def] : {std::pair{"--maxh H", "[from the geometry]"},
                                  {"--grading G", "[0.3]"},
                                  {"--curvature-safety S", "[2]"},
+                                 {"--segments-per-edge N", "[0]"},
+                                 {"--fineness F", "[none]"},
                                  {"--optimize-steps N", "[3]"},
                                  {"--stage S", "[volume]"},
                                  {"--msh-version V", "[4.1]"},
