@@ -131,8 +131,15 @@ def test_identify_periodic_and_closesurfaces():
     slab = _box((0, 0, -1), (1, 1, 1)) & bottom & top
     mesh = csg.CSGeometry().add(slab).identify_closesurfaces(bottom, top).generate(maxh=0.5, quiet=True)
     assert mesh.volume == pytest.approx(0.05, abs=1e-12)
-    edges = mesh.points[mesh.tets[:, [0, 1, 2, 3, 0, 1]]] - mesh.points[mesh.tets[:, [1, 2, 3, 0, 2, 3]]]
-    assert np.linalg.norm(edges, axis=2).max() <= 0.1 + 1e-9
+    # A prism layer (3 tets a prism in Python): every tet spans the gap, so
+    # its points lie on the two planes only, the top ones the bottom ones
+    # shifted by the gap.
+    z = mesh.points[np.unique(mesh.tets)][:, 2]
+    assert np.all((np.abs(z) < 1e-12) | (np.abs(z - 0.05) < 1e-12))
+    lo = {tuple(np.round(p[:2], 12)) for p in mesh.points if abs(p[2]) < 1e-12}
+    hi = {tuple(np.round(p[:2], 12)) for p in mesh.points if abs(p[2] - 0.05) < 1e-12}
+    assert lo and lo == hi
+    assert len(mesh.tets) % 3 == 0
 
 
 def test_identify_closeedges_strip():
