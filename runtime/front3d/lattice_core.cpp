@@ -117,8 +117,24 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // 0: free, 1: blocked (near the surface, not flat, outside, or in a set
   // too small), 2: candidate after the size test, 3: in the core, 4: visited.
   std::vector<std::uint8_t> state(ncell, 0);
-  const double gap = opt.gap * href;
+  // A face within 14 degrees of a grid plane keeps `gap` (a shell of
+  // uniform thickness between gap and gap + half a cube: thinner made the
+  // front take 2-3x the steps on a cube, at some h); a tilted or curved one
+  // meets the core's steps at varying distances and keeps gap_tilted.
+  const double gap_aligned = opt.gap * href;
+  const double gap_tilted = opt.gap_tilted * href;
   for (const auto& t : faces) {
+    double nrm[3];
+    {
+      const double* A = m.point(t[0]).data();
+      const double* B = m.point(t[1]).data();
+      const double* C = m.point(t[2]).data();
+      const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
+      nrm[0] = u[1] * w[2] - u[2] * w[1], nrm[1] = u[2] * w[0] - u[0] * w[2], nrm[2] = u[0] * w[1] - u[1] * w[0];
+    }
+    const double nl = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    const bool aligned = !(nl > 0) || std::max({std::abs(nrm[0]), std::abs(nrm[1]), std::abs(nrm[2])}) > 0.97 * nl;
+    const double gap = aligned ? gap_aligned : gap_tilted;
     int c0[3], c1[3];
     for (int k = 0; k < 3; ++k) {
       double flo = 1e300, fhi = -1e300;

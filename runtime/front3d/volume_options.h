@@ -21,7 +21,11 @@ using SizeField3 = std::function<double(const Vec3&)>;
 struct LatticeOptions {
   // Minimal expected tets of a domain (expected_tets) for a core; 0: off.
   double min_expected = 0;
-  double gap = 0.5;       // free distance from a core cube to the surface, in units of h
+  double gap = 0.5;       // free distance from a core cell to a surface face near a grid plane, in h
+  // ... and to any other face: on the sphere at ~57k tets the front takes
+  // 51.3k steps at 0.5, 37.3k at 0.3, 32.4k at 0.2, 33.9k at 0.1 (p3 at
+  // ~130k: 292k, 284k, 268k, 276k), the mean radius ratio 0.912 -> 0.923.
+  double gap_tilted = 0.2;
   double flat = 0.1;      // the size field within (1 - flat, 1] of the largest size
   // The cube's side, in units of h: 1.2 gives about the front's tets per
   // volume (sphere, ~300k tets: 6 % fewer than the front alone at 1.2, 13 %
