@@ -104,13 +104,55 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   const double a = opt.spacing * href, f = a / 2;
   int n[3], N[3];
   double o[3];
+  // Faces near a grid plane (normal within 14 degrees of axis k), by the
+  // side the domain is on: the shell between such a plane and the core is
+  // of one thickness T, gap <= T < gap + a / 2, and the front does best at
+  // T near gap + a / 4 (a cube at h 0.425 with T = 0.48 h took 1.7x the
+  // steps of T = 0.85 h; p3 at h 1.668 1.44x those at h 1.663). So along
+  // an axis with such faces the grid is shifted to bring T, weighted by
+  // area, nearest that; along the others it is centred in the box.
+  struct Plane {
+    double at, area;
+    bool up;  // the domain on the side of larger coordinates
+  };
+  std::vector<Plane> planes[3];
+  for (const auto& t : faces) {
+    const double* A = m.point(t[0]).data();
+    const double* B = m.point(t[1]).data();
+    const double* C = m.point(t[2]).data();
+    const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
+    const double nr[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double nl = std::sqrt(nr[0] * nr[0] + nr[1] * nr[1] + nr[2] * nr[2]);
+    if (!(nl > 0)) continue;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(nr[k]) > 0.97 * nl) planes[k].push_back({(A[k] + B[k] + C[k]) / 3, nl / 2, nr[k] > 0});
+  }
+  const double gap0 = opt.gap * href, target = gap0 + a / 4;
   for (int k = 0; k < 3; ++k) {
     const double len = hi[k] - lo[k];
     n[k] = static_cast<int>(std::floor(len / a));
     if (n[k] < 3) return core;
-    N[k] = 2 * n[k];
     o[k] = lo[k] + (len - n[k] * a) / 2;  // the grid centred in the box
+    if (planes[k].empty()) {
+      N[k] = 2 * n[k];
+      continue;
+    }
+    double best = 1e300, best_o = o[k];
+    constexpr int kShifts = 32;
+    for (int si = 0; si < kShifts; ++si) {
+      const double oo = lo[k] - a + a * si / kShifts;
+      double cost = 0;
+      for (const Plane& pl : planes[k]) {
+        const double T = pl.up ? oo + std::ceil((pl.at + gap0 - oo) / f) * f - pl.at
+                               : pl.at - (oo + std::floor((pl.at - gap0 - oo) / f) * f);
+        cost += pl.area * (T - target) * (T - target);
+      }
+      if (cost < best) best = cost, best_o = oo;
+    }
+    o[k] = best_o;
+    n[k] = static_cast<int>(std::ceil((hi[k] - o[k]) / a));
   }
+  for (int k = 0; k < 3; ++k) N[k] = 2 * n[k];
   if (static_cast<double>(N[0] + 1) * (N[1] + 1) * (N[2] + 1) > 6e7) return core;  // a memory bound; no core
   const size_t ncell = static_cast<size_t>(N[0]) * N[1] * N[2];
   auto cell_id = [&](int i, int j, int l) { return (static_cast<size_t>(l) * N[1] + j) * N[0] + i; };
