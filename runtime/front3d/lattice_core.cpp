@@ -116,7 +116,9 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
     bool up;  // the domain on the side of larger coordinates
   };
   std::vector<Plane> planes[3];
-  for (const auto& t : faces) {
+  std::vector<char> aligned(faces.size(), 1);  // near a grid plane (or degenerate)
+  for (size_t fi = 0; fi < faces.size(); ++fi) {
+    const auto& t = faces[fi];
     const double* A = m.point(t[0]).data();
     const double* B = m.point(t[1]).data();
     const double* C = m.point(t[2]).data();
@@ -124,8 +126,12 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
     const double nr[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
     const double nl = std::sqrt(nr[0] * nr[0] + nr[1] * nr[1] + nr[2] * nr[2]);
     if (!(nl > 0)) continue;
+    aligned[fi] = 0;
     for (int k = 0; k < 3; ++k)
-      if (std::abs(nr[k]) > 0.97 * nl) planes[k].push_back({(A[k] + B[k] + C[k]) / 3, nl / 2, nr[k] > 0});
+      if (std::abs(nr[k]) > 0.97 * nl) {
+        planes[k].push_back({(A[k] + B[k] + C[k]) / 3, nl / 2, nr[k] > 0});
+        aligned[fi] = 1;
+      }
   }
   const double gap0 = opt.gap * href, target = gap0 + a / 4;
   for (int k = 0; k < 3; ++k) {
@@ -165,18 +171,9 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // meets the core's steps at varying distances and keeps gap_tilted.
   const double gap_aligned = opt.gap * href;
   const double gap_tilted = opt.gap_tilted * href;
-  for (const auto& t : faces) {
-    double nrm[3];
-    {
-      const double* A = m.point(t[0]).data();
-      const double* B = m.point(t[1]).data();
-      const double* C = m.point(t[2]).data();
-      const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
-      nrm[0] = u[1] * w[2] - u[2] * w[1], nrm[1] = u[2] * w[0] - u[0] * w[2], nrm[2] = u[0] * w[1] - u[1] * w[0];
-    }
-    const double nl = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-    const bool aligned = !(nl > 0) || std::max({std::abs(nrm[0]), std::abs(nrm[1]), std::abs(nrm[2])}) > 0.97 * nl;
-    const double gap = aligned ? gap_aligned : gap_tilted;
+  for (size_t fi = 0; fi < faces.size(); ++fi) {
+    const auto& t = faces[fi];
+    const double gap = aligned[fi] ? gap_aligned : gap_tilted;
     int c0[3], c1[3];
     for (int k = 0; k < 3; ++k) {
       double flo = 1e300, fhi = -1e300;
