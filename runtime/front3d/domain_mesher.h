@@ -39,7 +39,9 @@ class DomainMesher {
                VolumeStats& stats)
       : work_(work), domain_(domain), h_(h), opt_(opt), stats_(stats),
         tree_(work.bounding_box()[0], work.bounding_box()[1]),
-        step_(work, front_, tree_, opt.step), first_new_(work.num_points()) {}
+        step_(work, front_, tree_, opt.step), first_new_(work.num_points()) {
+    front_.set_depth_first(opt.depth_first);
+  }
 
   void add_boundary(Index a, Index b, Index c, int cls = 1) {
     int id;

@@ -114,10 +114,15 @@ int Front::pop() {
     auto& q = queue_[c];
     auto& s = qstamp_[c];
     while (!q.empty()) {
-      const int f = q.front();
-      const std::uint32_t st = s.front();
-      q.pop_front();
-      s.pop_front();
+      int f;
+      std::uint32_t st;
+      if (depth_first_) {
+        f = q.back(), st = s.back();
+        q.pop_back(), s.pop_back();
+      } else {
+        f = q.front(), st = s.front();
+        q.pop_front(), s.pop_front();
+      }
       if (faces_[f].alive && stamp_[f] == st) {
         lowest_ = c;
         ++stamp_[f];  // out of the queue until requeued

@@ -1,6 +1,7 @@
 // The 3D advancing front (paper, section 5.1, in three dimensions): a set of
 // oriented triangles, each with the domain on its normal's side, a quality
-// class, and a queue per class (lowest class first, FIFO within a class).
+// class, and a queue per class (lowest class first; within a class oldest
+// first, or newest first when depth-first).
 // A hash on the sorted vertex triple and its orientation finds a face and
 // its reverse in O(1): adding a face whose reverse is in the front cancels
 // both (the two fronts met there). A face and its reverse may both be in
@@ -40,8 +41,11 @@ class Front {
   // The face on the same vertices with the opposite orientation, or -1.
   int find_reverse(Index a, Index b, Index c) const { return find(a, c, b); }
 
-  // Lowest class, then oldest; -1 if the front is empty.
+  // Lowest class, then oldest (newest if depth_first); -1 if the front is empty.
   int pop();
+  // Within a class, newest face first (a stack) instead of oldest first
+  // (a queue): see VolumeOptions::depth_first_in_shell.
+  void set_depth_first(bool on) { depth_first_ = on; }
   // Puts an alive face back at the end of its class's queue.
   void requeue(int f, int cls);
 
@@ -94,6 +98,7 @@ class Front {
   std::vector<std::deque<std::uint32_t>> qstamp_;
   int alive_ = 0;
   int lowest_ = 1;
+  bool depth_first_ = false;
 };
 
 }  // namespace mg::front3d

@@ -37,8 +37,9 @@ struct DomainRun {
 
 // Only the first nsurf points of m (the surface's) are copied: a domain's
 // run never sees another's points, whatever the order domains finish in.
-void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOptions& opt,
+void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOptions& opt_in,
                 int threads, DomainRun& r) {
+  VolumeOptions opt = opt_in;  // depth_first is set below, once the core is known
   r.work.reserve_points(nsurf);
   for (Index i = 0; i < nsurf; ++i) r.work.add_point(m.point(i));
   r.n0 = r.work.num_points();
@@ -67,6 +68,7 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     r.stats.core_cubes = core.cubes;
     core_tets = std::move(core.tets);
   }
+  opt.depth_first = opt.depth_first_in_shell && !core_tets.empty();
   const int regions = !sheet.empty() ? 1 : opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
   if (regions > 1) {
     const long long max_steps =

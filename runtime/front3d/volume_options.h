@@ -44,6 +44,17 @@ struct VolumeOptions {
   // same within 0.001 in mean radius ratio). The widest class stays max_class.
   int late_from = 3;
   int late_step = 2;
+  // In a domain with a lattice core the front fills a shell one or two tets
+  // thick between the surface and the core; there, within a class, the
+  // newest face goes first (Front::set_depth_first): the faces a tet just
+  // made are closed while their neighbourhood is simple, and fewer steps
+  // fail (issue 18; p3 and the sphere at ~300k tets: 12-16 % fewer steps,
+  // 13-17 % less CPU, mean radius ratio the same or higher). Not without a
+  // core: in open growth the newest-first front runs ahead of itself and
+  // meets itself at poor angles (the small shipped examples lost up to 6
+  // degrees of min dihedral).
+  bool depth_first_in_shell = true;
+  bool depth_first = false;    // set per domain by the volume mesher (core or not)
   bool interpret = false;      // rule interpreter instead of generated matchers
   double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
   long long max_repairs = -1;  // per domain; -1: 20 + max(faces, expected tets) / 4
