@@ -156,8 +156,14 @@ bool RealValidator::accept(const Rule& rule, const Candidate& c) {
         const int u = id[k], w = id[(k + 1) % 3];
         if (fp[0] == u && fp[1] == w) continue;  // the front line this triangle consumes
         if (fp[0] == w && fp[1] == u) return false;  // triangle on its meshed side
+        // Closed boxes apart: the segments are Disjoint and share no end
+        // (a shared end is in both boxes), which passes the test below.
+        const double* e0 = p[k];
+        const double* e1 = p[(k + 1) % 3];
+        const BBox eb{{std::min(e0[0], e1[0]), std::min(e0[1], e1[1])}, {std::max(e0[0], e1[0]), std::max(e0[1], e1[1])}};
+        if (eb.misses(s0, s1)) continue;
         const int shared = (fp[0] == u || fp[0] == w) + (fp[1] == u || fp[1] == w);
-        const geom::SegSeg ss = geom::segment_segment_2d(p[k], p[(k + 1) % 3], s0, s1);
+        const geom::SegSeg ss = geom::segment_segment_2d(e0, e1, s0, s1);
         if (shared == 1 ? ss != geom::SegSeg::Touch : ss != geom::SegSeg::Disjoint) return false;
       }
     }
@@ -513,6 +519,7 @@ void PlaneMesher::run() {
   StepOptions so;
   so.interpret = opt_.interpret;
   so.quality_weight = opt_.quality_weight;
+  so.lazy_tests = true;  // same winner, fewer exact tests (RealValidator only reads)
   StepStats ss;
   // Reserve for the expected count, but never gigabytes up front: the
   // estimate uses the smallest h and overshoots strongly graded fields.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <vector>
 
 #include "geom/intersect.h"
 #include "geom/predicates.h"
@@ -100,18 +101,35 @@ class BestSink final : public rules::MatchSink {
       bad += 1.0 / q - 1.0;
     }
     c.score = rule.penalty + opt_.quality_weight * bad;
+    if (opt_.lazy_tests) {
+      if (!std::isnan(c.score)) {  // never NaN (q > 0 above); a NaN would break the sort
+        Pending& pd = pending_.emplace_back();
+        pd.c = c;
+        std::copy(zone, zone + 2 * rule.ncorners(), pd.zone);
+      }
+      return false;
+    }
     if (found && !(c.score < best_.score)) return false;  // cannot win: skip the tests
-    if (!free_zone_clear(rule, m, zone, env_)) {
-      ++stats_.zone_rejects;
-      return false;
-    }
-    if (!v_.accept(rule, c)) {
-      ++stats_.real_rejects;
-      return false;
-    }
+    if (!passes(rule, c, zone)) return false;
     best_ = c;
     found = true;
     return false;  // keep enumerating: the best, not the first
+  }
+
+  // lazy_tests: the collected matches by increasing score (stable: ties in
+  // plan order), the first that passes both exact tests.
+  void finish_lazy() {
+    order_.resize(pending_.size());
+    for (size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](int a, int b) { return pending_[size_t(a)].c.score < pending_[size_t(b)].c.score; });
+    for (int i : order_) {
+      const Pending& pd = pending_[size_t(i)];
+      if (!passes(set_.rules[pd.c.rule], pd.c, pd.zone)) continue;
+      best_ = pd.c;
+      found = true;
+      break;
+    }
   }
 
  private:
@@ -122,7 +140,33 @@ class BestSink final : public rules::MatchSink {
   Candidate& best_;
   StepStats& stats_;
   double mid_[2];
+
+  bool passes(const Rule& rule, const Candidate& c, const double* zone) {
+    if (!free_zone_clear(rule, c.match, zone, env_)) {
+      ++stats_.zone_rejects;
+      return false;
+    }
+    if (!v_.accept(rule, c)) {
+      ++stats_.real_rejects;
+      return false;
+    }
+    return true;
+  }
+
+  struct Pending {
+    Candidate c;
+    double zone[rules::kMaxZoneCorners * 2];
+  };
+  // Reused from step to step (one front per thread).
+  static thread_local std::vector<Pending> pending_;
+  static thread_local std::vector<int> order_;
+
+ public:
+  void clear_pending() { pending_.clear(); }
 };
+
+thread_local std::vector<BestSink::Pending> BestSink::pending_;
+thread_local std::vector<int> BestSink::order_;
 
 }  // namespace
 
@@ -181,6 +225,7 @@ bool free_zone_clear(const Rule& rule, const Match& m, const double* zone, const
 bool best_rule(const rules::RuleSet& set, const Environment& env, int cls, const StepOptions& opt,
                Validator& validator, Candidate& best, StepStats& stats) {
   BestSink sink(set, env, opt, validator, best, stats);
+  if (opt.lazy_tests) sink.clear_pending();
   for (int r = 0; r < set.nrules; ++r) {
     if (cls < set.rules[r].min_class) continue;
     if (opt.interpret)
@@ -188,6 +233,7 @@ bool best_rule(const rules::RuleSet& set, const Environment& env, int cls, const
     else
       set.matchers[r](env, cls, sink);
   }
+  if (opt.lazy_tests) sink.finish_lazy();
   return sink.found;
 }
 

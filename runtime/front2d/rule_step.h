@@ -37,6 +37,14 @@ struct StepOptions {
   // Reject a match whose worst triangle has shape q below this floor (the
   // caller lowers it with the quality class).
   double min_shape = 0.0;
+  // Collect the matches that pass the cheap filters (reach, shape floor),
+  // then run the exact free-zone test and the validator in order of
+  // increasing score, stopping at the first that passes. The winner is the
+  // same as testing each match that beats the best so far in plan order
+  // (both give the lowest score, ties to the first in plan order), with
+  // fewer exact tests; it assumes the validator has no side effects (the
+  // plane mesher's has none).
+  bool lazy_tests = false;
 };
 
 struct StepStats {

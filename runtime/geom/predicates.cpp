@@ -257,7 +257,7 @@ inline int det3_filter(const double* u, const double* v, const double* w) {
 
 // ---- public predicates -----------------------------------------------------
 
-int orient2d(const double* a, const double* b, const double* c) {
+int orient2d_full(const double* a, const double* b, const double* c) {
   double bax = b[0] - a[0], bay = b[1] - a[1];
   double cax = c[0] - a[0], cay = c[1] - a[1];
   double mx = std::max(std::fabs(bax), std::fabs(cax));

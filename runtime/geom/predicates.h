@@ -24,10 +24,33 @@
 
 namespace mg::pred {
 
+// The whole of orient2d below, out of line (the filter again, the exact
+// zero test, the exact stage).
+int orient2d_full(const double* a, const double* b, const double* c);
+
 // Sign of det[b-a, c-a] (2x2, columns are the difference vectors).
 // +1 iff a, b, c are in counterclockwise order, -1 iff clockwise, 0 iff
 // exactly collinear (including coincident points).
-int orient2d(const double* a, const double* b, const double* c);
+// Inline: the filter's certain cases (almost every call), with the
+// error bound of predicates.cpp (9u mx my, mx and my in [2^-180, 2^180]);
+// the call alone was ~40% of a filtered orient2d in the plane mesher.
+inline int orient2d(const double* a, const double* b, const double* c) {
+  const double bax = b[0] - a[0], bay = b[1] - a[1];
+  const double cax = c[0] - a[0], cay = c[1] - a[1];
+  const double fbx = bax < 0 ? -bax : bax, fcx = cax < 0 ? -cax : cax;
+  const double fby = bay < 0 ? -bay : bay, fcy = cay < 0 ? -cay : cay;
+  const double mx = fbx > fcx ? fbx : fcx, my = fby > fcy ? fby : fcy;
+  if (mx >= 0x1p-180 && mx <= 0x1p180 && my >= 0x1p-180 && my <= 0x1p180) {
+    const double det = bax * cay - bay * cax;
+    const double bound = 9 * 0x1p-53 * mx * my;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+    // c = a or b = a (fl(x - y) = 0 iff x = y): exactly collinear. The
+    // plane tests ask this often (a segment against its neighbour's end).
+    if ((cax == 0 && cay == 0) || (bax == 0 && bay == 0)) return 0;
+  }
+  return orient2d_full(a, b, c);
+}
 
 // Sign of det[b-a, c-a, d-a] (3x3). +1 iff the tetrahedron (a,b,c,d) is
 // positively oriented, i.e. d lies on the side of plane abc into which

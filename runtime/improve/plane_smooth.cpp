@@ -158,7 +158,14 @@ namespace {
 
 // Smallest angle (degrees) of p's star with p at q; -1 if a triangle of it
 // is not positive by the exact test.
-double star_min_angle(const PlaneData& d, const PlaneTopology& topo, Index p, const double* q) {
+//
+// With tan_floor > 0 it may give up early, returning -1, once a triangle's
+// smallest angle has a tangent below tan_floor: the caller then only needs
+// to know that the star's minimum is not above the angle whose tangent,
+// enlarged by a relative margin, tan_floor is (see polish_min_angle). The
+// loop and the result are otherwise the same as without it.
+double star_min_angle(const PlaneData& d, const PlaneTopology& topo, Index p, const double* q,
+                      double tan_floor = 0) {
   // A triangle's smallest angle is the one opposite its shortest side (at
   // most 60 degrees, so its dot product is positive); the star's minimum is
   // found comparing tangents cross/dot by cross multiplication, and atan2 is
@@ -167,7 +174,6 @@ double star_min_angle(const PlaneData& d, const PlaneTopology& topo, Index p, co
   bool any = false;
   const Index* s = topo.star_of(p);
   for (Index j = 0; j < topo.star_size(p); ++j) {
-    if (!positive_with(d, s[j], p, q)) return -1;
     const double* c[3];
     for (int k = 0; k < 3; ++k) c[k] = d.v(s[j], k) == p ? q : d.p(d.v(s[j], k));
     int k = 0;  // corner opposite the shortest side c[k+1] c[k+2]
@@ -183,6 +189,11 @@ double star_min_angle(const PlaneData& d, const PlaneTopology& topo, Index p, co
     const double* e = c[(k + 2) % 3];
     const double ux = b[0] - a[0], uy = b[1] - a[1], vx = e[0] - a[0], vy = e[1] - a[1];
     const double cross = std::abs(ux * vy - uy * vx), dot = ux * vx + uy * vy;
+    // Cheap test first: a rejected star is rejected whatever the reason (an
+    // inverted triangle or a small angle), so the exact orientation is only
+    // needed when the angle does not decide.
+    if (cross < tan_floor * dot) return -1;
+    if (!positive_with(d, s[j], p, q)) return -1;
     if (!any || cross * best_dot < best_cross * dot) best_cross = cross, best_dot = dot, any = true;
   }
   return any ? std::atan2(best_cross, best_dot) * 180.0 / M_PI : 180.0;
@@ -209,15 +220,23 @@ long long polish_min_angle(PlaneData& d, const PlaneTopology& topo, double below
         if (v != p) len = std::min(len, std::sqrt((d.p(v)[0] - q[0]) * (d.p(v)[0] - q[0]) + (d.p(v)[1] - q[1]) * (d.p(v)[1] - q[1])));
       }
     const double start = best;
+    // A candidate is taken iff its star's minimum is above best. A triangle
+    // whose smallest angle has tangent t < tan(best) (1 - 1e-9) settles
+    // "not above": the star's computed minimum is within a few ulps of the
+    // smallest t, far inside the margin. So star_min_angle may stop there,
+    // and the moves are the same as with the full evaluation.
+    auto floor_of = [](double deg) { return deg > 0 ? std::tan(deg * M_PI / 180.0) * (1 - 1e-9) : 0.0; };
+    double tan_floor = floor_of(best);
     for (double step = 0.25 * len; step > 1e-3 * len; step *= 0.5) {
       bool better = true;
       for (int rounds = 0; better && rounds < 4; ++rounds) {
         better = false;
         for (const auto& dir : kDir) {
           const double c[2] = {q[0] + step * dir[0], q[1] + step * dir[1]};
-          const double a = star_min_angle(d, topo, p, c);
+          const double a = star_min_angle(d, topo, p, c, tan_floor);
           if (a > best) {
             best = a;
+            tan_floor = floor_of(best);
             q[0] = c[0], q[1] = c[1];
             better = true;
           }

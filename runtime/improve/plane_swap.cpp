@@ -107,11 +107,12 @@ long long swap_valence_pass(PlaneData& d, PlaneTopology& topo, const std::vector
   for (Index t = 0; t < d.num_triangles(); ++t)
     for (int k = 0; k < 3; ++k) {
       Quad q;
-      if (!quad_of(d, topo, t, k, q) || !cons.allows(d, q)) continue;
+      if (!quad_of(d, topo, t, k, q)) continue;
       // a, b lose a triangle, c, e gain one.
       const int before = sq(q.a, 0) + sq(q.b, 0) + sq(q.c, 0) + sq(q.e, 0);
       const int after = sq(q.a, -1) + sq(q.b, -1) + sq(q.c, 1) + sq(q.e, 1);
-      if (after >= before || !swap_keeps_orientation(d, q)) continue;
+      // The valence test first: the constraint lookup hashes the edge.
+      if (after >= before || !cons.allows(d, q) || !swap_keeps_orientation(d, q)) continue;
       if (pair_after(d, q) < std::min(pair_before(d, q), floor_sine)) continue;
       do_swap(d, topo, q);
       n[size_t(q.a)]--, n[size_t(q.b)]--, n[size_t(q.c)]++, n[size_t(q.e)]++;
