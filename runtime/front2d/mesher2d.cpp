@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <bit>
+#include <cstdint>
 #include <optional>
 
 #include "front2d/box_tree.h"
 #include "front2d/front.h"
+#include "front2d/segment_grid.h"
 #include "front2d/local_frame.h"
 #include "front2d/rule_step.h"
 #include "geom/intersect.h"
@@ -53,7 +56,7 @@ class PlaneMesher {
     if (opt.map) {
       map_ = opt.map;
     } else if (opt.curvilinear) {
-      curvilinear_.emplace(h_, opt.curvilinear_threshold);
+      curvilinear_.emplace(cached_h_, opt.curvilinear_threshold);
       map_ = &*curvilinear_;
     }
   }
@@ -76,14 +79,37 @@ class PlaneMesher {
   bool clip_small_loop(int base);
   void index_triangle(int t);
   void finish();
+  // front_.add_or_cancel, and a new segment into grid_.
+  void add_segment(int a, int b) {
+    const int s = front_.add_or_cancel(a, b);
+    if (s >= 0) grid_.insert(s, a, b, &res_.xy[2 * a], &res_.xy[2 * b]);
+  }
 
   const Input& in_;
   const SizeFunction& h_;
+  // h_ remembered at the last points asked (h is a pure function): a base
+  // that is retried in a higher class asks again at the same three points
+  // (its midpoint and the curvilinear map's two samples), about a third of
+  // the steps; the BEM field's direct evaluation near the boundary costs
+  // thousands of instructions a point.
+  struct HMemo {
+    std::uint64_t x = ~0ull, y = ~0ull;
+    double h = 0;
+  };
+  std::vector<HMemo> memo_ = std::vector<HMemo>(4096);
+  double memo_h(double x, double y) {
+    const std::uint64_t bx = std::bit_cast<std::uint64_t>(x), by = std::bit_cast<std::uint64_t>(y);
+    HMemo& m = memo_[((bx * 0x9E3779B97F4A7C15ull) ^ (by * 0xC2B2AE3D27D4EB4Full)) >> 52];
+    if (m.x != bx || m.y != by) m = {bx, by, h_(x, y)};
+    return m.h;
+  }
+  const SizeFunction cached_h_ = [this](double x, double y) { return memo_h(x, y); };
   const Options& opt_;
   Result& res_;
   const rules::RuleSet& set_;
   RealValidator validator_;
   Front front_;
+  SegmentGrid grid_;  // the environment search (front_'s own tree is not queried)
   BBox box_{};
   SimilarityMap similarity_;
   std::optional<CurvilinearMap> curvilinear_;
@@ -216,7 +242,7 @@ void PlaneMesher::gather(int base) {
   const double* a = &res_.xy[2 * bs.a];
   const double* b = &res_.xy[2 * bs.b];
   const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
-  const double h = h_(mid[0], mid[1]);
+  const double h = cached_h_(mid[0], mid[1]);
   map_->set(a, b, h);
   double rb[2];
   map_->to_ref(b, rb);
@@ -230,7 +256,13 @@ void PlaneMesher::gather(int base) {
   const double q[4] = {mid[0] - r, mid[1] - r, mid[0] + r, mid[1] + r};
   gbox_ = {{q[0], q[1]}, {q[2], q[3]}};
   gathered_.clear();
-  res_.stats.tree_visits += front_.gather(q, gathered_);
+  res_.stats.tree_visits += grid_.query(
+      q, gathered_,
+      [this](int s, int a, int b) {
+        const FrontSegment& fs = front_.segment(s);
+        return fs.a == a && fs.b == b;
+      },
+      [this](int p) { return &res_.xy[2 * p]; });
   res_.stats.gathered += static_cast<long long>(gathered_.size());
 
   if (++stamp_ == 0) std::fill(local_stamp_.begin(), local_stamp_.end(), 0), stamp_ = 1;
@@ -304,7 +336,7 @@ void PlaneMesher::apply(const Rule& rule, const Candidate& c, int cls) {
     front_.remove(s);
   }
   for (int i = 0; i < rule.nnewfront; ++i)
-    front_.add_or_cancel(global[rule.newfront[2 * i]], global[rule.newfront[2 * i + 1]]);
+    add_segment(global[rule.newfront[2 * i]], global[rule.newfront[2 * i + 1]]);
 }
 
 // Local repair: remove the triangles near the stuck segment and put their
@@ -343,7 +375,7 @@ bool PlaneMesher::repair(int base, int max_level) {
     tri_tree_.remove(t);
     for (int k = 0; k < 3; ++k) {
       const int v = res_.triangles[3 * t + k];
-      front_.add_or_cancel(v, res_.triangles[3 * t + (k + 1) % 3]);
+      add_segment(v, res_.triangles[3 * t + (k + 1) % 3]);
       repair_level_[v] = std::max(repair_level_[v], level + 1);
     }
   }
@@ -420,7 +452,7 @@ bool PlaneMesher::clip_small_loop(int base) {
   res_.triangle_class.push_back(opt_.max_class);
   front_.remove(front_.find(a, b));
   front_.remove(front_.find(b, c));
-  front_.add_or_cancel(a, c);
+  add_segment(a, c);
   ++res_.stats.ears;
   return true;
 }
@@ -513,6 +545,13 @@ void PlaneMesher::run() {
                  std::to_string(opt_.max_elements) +
                  " (the domain is thinner than h somewhere; see --max-elements and --force)";
     return;
+  }
+  // Cells of about 3.7 times the smallest h: a query square (about 7 h
+  // wide) reads some nine cells where h is smallest.
+  grid_.reset(box_.lo[0], box_.lo[1], box_.hi[0], box_.hi[1], static_cast<double>(expected) / 32.0);
+  for (int s : front_.alive_segments()) {
+    const FrontSegment& fs = front_.segment(s);
+    grid_.insert(s, fs.a, fs.b, &res_.xy[2 * fs.a], &res_.xy[2 * fs.b]);
   }
   const long long max_steps = opt_.max_steps > 0 ? opt_.max_steps : 40 * (expected + ns) + 10000;
   repair_budget_ = opt_.max_repairs >= 0 ? opt_.max_repairs : 20 + expected / 20;
