@@ -224,13 +224,20 @@ double BemSizeField::u_tree(const Vec2& x) const {
   return s;
 }
 
-double BemSizeField::sum_angles(const Vec2& x) const {
-  double s = 0;
-  for (std::size_t j = 0; j < a_.size(); ++j) s += angle(a_[j], b_[j], x);
-  return s;
+// The parity of a horizontal ray's crossings: for the domain's simple,
+// disjoint loops the same as the winding number (the sum of the angles
+// under which the segments are seen, over 2 pi) > 1/2,
+// without an atan2 per segment. Asked only at cell centres that no segment
+// is near (build_cache), where neither test is close to a tie.
+bool BemSizeField::inside(const Vec2& x) const {
+  bool odd = false;
+  for (std::size_t j = 0; j < a_.size(); ++j) {
+    const Vec2 &a = a_[j], &b = b_[j];
+    if ((a.y() > x.y()) != (b.y() > x.y()) && x.x() < a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      odd = !odd;
+  }
+  return odd;
 }
-
-bool BemSizeField::inside(const Vec2& x) const { return sum_angles(x) > 0.5 * kTwoPi; }
 
 double BemSizeField::u(const Vec2& x) const {
   double s = 0;

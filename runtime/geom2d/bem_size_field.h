@@ -94,8 +94,7 @@ class BemSizeField : public SizeField {
 
  private:
   double finish(double v) const;
-  double sum_angles(const Vec2& x) const;  // sum_j theta_j(x) (winding number * 2 pi)
-  bool inside(const Vec2& x) const;
+  bool inside(const Vec2& x) const;  // crossing parity of a horizontal ray
   void build_cache();
   void build_tree();
 
