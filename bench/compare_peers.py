@@ -84,7 +84,8 @@ CASES_3D = {
 
 COLUMNS = ["input", "dim", "h", "tool", "status", "wall_s", "cpu_s", "elements", "elements_per_s",
            "min_angle", "mean_quality", "ratio_peer_over_ours", "ratio_cpu_peer_over_ours", "ours_front_improve_s",
-           "ratio_peer_over_ours_front_improve", "peak_rss_mib", "rss_before_mib", "reps",
+           "ratio_peer_over_ours_front_improve", "ours_mesh_s", "ratio_rate_ours_over_peer_mesh", "peak_rss_mib",
+           "rss_before_mib", "reps",
            "wall_s_all"]
 
 
@@ -491,6 +492,9 @@ def run_ours(mesher, path, h, tmp, timeout):
     return {"status": "ok", "wall_s": wall, "cpu_s": cpu, "elements": els, "min_angle": qmin,
             "mean_quality": qmean, "peak_rss_kib": peak, "front_improve_s": t.get("front", 0) + t.get("improve", 0)
             + t.get("surface", 0) + t.get("volume", 0),
+            # The span Netgen's GenerateMesh covers: every stage but reading
+            # the file, our own validity check and writing the files.
+            "mesh_s": sum(v for k, v in t.items() if k not in ("read", "check", "write")),
             "surface_mesh": str(Path(tmp) / "ours.vol")}
 
 
@@ -629,7 +633,7 @@ def fmt(v, kind):
 
 def markdown(rows):
     head = ["input", "h", "tool", "wall s (median)", "CPU s", "elements", "elements/s", "min angle",
-            "mean quality", "peer / our wall", "peer / our CPU", "peer / our front+improve", "peak RSS MiB"]
+            "mean quality", "peer / our wall", "peer / our CPU", "our / peer elements/s, same span", "peak RSS MiB"]
     out = ["| " + " | ".join(head) + " |", "| " + " | ".join(["---"] * 3 + ["---:"] * (len(head) - 3)) + " |"]
     # rows of ours that fail alike (today: every 3D input) become one row
     same = {}
@@ -651,8 +655,8 @@ def markdown(rows):
             cells = [r["input"], f"{r['h']:g}", r["tool"], r["status"]] + [""] * (len(head) - 4)
         else:
             tool = r["tool"]
-            if tool == "ours" and r.get("ours_front_improve_s") is not None:
-                tool = f"ours (front+improve {fmt(r['ours_front_improve_s'], 't')} s)"
+            if tool == "ours" and r.get("ours_mesh_s") is not None:
+                tool = f"ours (mesh {fmt(r['ours_mesh_s'], 't')} s)"
             mem = fmt(r.get("peak_rss_mib"), "m")
             if r.get("rss_before_mib"):
                 mem += f" ({fmt(r['rss_before_mib'], 'm')} before)"
@@ -661,7 +665,7 @@ def markdown(rows):
                      fmt(r["elements_per_s"], "r"), fmt(r["min_angle"], "a"), fmt(r["mean_quality"], "q"),
                      fmt(r.get("ratio_peer_over_ours"), "x") if r["tool"] != "ours" else "1",
                      fmt(r.get("ratio_cpu_peer_over_ours"), "x") if r["tool"] != "ours" else "1",
-                     fmt(r.get("ratio_peer_over_ours_front_improve"), "x") if r["tool"] != "ours" else "",
+                     fmt(r.get("ratio_rate_ours_over_peer_mesh"), "x") if r["tool"] != "ours" else "",
                      mem]
         out.append("| " + " | ".join(cells) + " |")
     hidden = sorted({f"{r['tool']} ({r['status']})" for r in rows
@@ -692,8 +696,15 @@ def goals(rows):
         quality = sum(o["mean_quality"] >= n["mean_quality"] for o, n in ok)
         word = "angle" if dim == 2 else "dihedral angle"
         out.append(f"* {name}, at least 10x Netgen's time: met on {fast} of {len(ok)} rows (wall-time ratios "
-                   f"{min(ratios):.1f}x to {max(ratios):.1f}x); minimum {word} no worse than Netgen's: "
+                   f"{min(ratios):.1f}x to {max(ratios):.1f}x, our whole process against Netgen's GenerateMesh "
+                   f"call); minimum {word} no worse than Netgen's: "
                    f"{angle} of {len(ok)} rows; mean quality no worse: {quality} of {len(ok)}.")
+        same = [n["ratio_rate_ours_over_peer_mesh"] for o, n in ok if n.get("ratio_rate_ours_over_peer_mesh")]
+        if same:
+            out.append(f"* {name}, like for like (elements per second over the same stages: Netgen's "
+                       f"GenerateMesh against our boundary to improvement, no start-up, reading, check or "
+                       f"writing on either side): at least 10x on {sum(x >= 10 for x in same)} of {len(same)} "
+                       f"rows ({min(same):.1f}x to {max(same):.1f}x).")
         gm = [(c["ours"], c["gmsh"]) for c in by.values() if "ours" in c and "gmsh" in c
               and c["ours"]["dim"] == dim and c["ours"]["status"] == "ok" and c["gmsh"]["status"] == "ok"]
         if gm:
@@ -814,7 +825,7 @@ def main():
                     print(f"[{time.time() - started:6.1f}s] {path.name} h={h:g} {tool} rep {rep + 1}: "
                           f"{r['status']}" + (f" {r['wall_s']:.3f}s {r['elements']} el" if r['status'] == "ok"
                                               else ""), file=sys.stderr, flush=True)
-            ours_wall = ours_fi = ours_cpu = None
+            ours_wall = ours_fi = ours_cpu = ours_rate = None
             for tool in tools:
                 ok = [r for r in runs[tool] if r["status"] == "ok"]
                 row = {"input": path.name, "dim": dim, "h": h, "tool": tool, "reps": len(ok)}
@@ -838,12 +849,19 @@ def main():
                     ours_wall, ours_cpu = med, row["cpu_s"]
                     ours_fi = statistics.median(r["front_improve_s"] for r in ok)
                     row["ours_front_improve_s"] = ours_fi
+                    ours_mesh = statistics.median(r["mesh_s"] for r in ok)
+                    row["ours_mesh_s"] = ours_mesh
+                    ours_rate = row["elements"] / ours_mesh if ours_mesh and row["elements"] else None
                 else:
                     if ours_wall:
                         row["ratio_peer_over_ours"] = med / ours_wall
                         row["ratio_cpu_peer_over_ours"] = row["cpu_s"] / ours_cpu if ours_cpu else None
                     if ours_fi:
                         row["ratio_peer_over_ours_front_improve"] = med / ours_fi
+                    if ours_rate and row["elements_per_s"]:
+                        # Like for like: the peer's timed call against our
+                        # same stages, per element (the counts differ a little).
+                        row["ratio_rate_ours_over_peer_mesh"] = ours_rate / row["elements_per_s"]
                 rows.append(row)
 
     versions = peer_versions()
