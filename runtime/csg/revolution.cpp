@@ -188,6 +188,33 @@ class RevolutionSurface final : public Surface {
   std::string what_;
 };
 
+// The same zero set with inside and outside swapped, -f: a segment's
+// surface must be negative on the solid's side (the node lists surfaces
+// without flips), and for a cone's tip that may be the cone's outside.
+class Complement final : public Surface {
+ public:
+  explicit Complement(std::unique_ptr<Surface> s) : s_(std::move(s)) {}
+  double value(const Vec3& x) const override { return -s_->value(x); }
+  Vec3 gradient(const Vec3& x) const override { return -s_->gradient(x); }
+  Mat3 hessian(const Vec3& x) const override { return -s_->hessian(x); }
+  double hessian_bound(const Box& b) const override { return s_->hessian_bound(b); }
+  double third_bound(const Box& b) const override { return s_->third_bound(b); }
+  double distance_bound(const Vec3& x) const override { return -s_->distance_bound(x); }
+  Tri box_test(const Box& b) const override { return tri_not(s_->box_test(b)); }
+  std::array<double, 10> quadric() const override {
+    std::array<double, 10> q = s_->quadric();
+    for (double& v : q) v = -v;
+    return q;
+  }
+  bool is_quadric() const override { return s_->is_quadric(); }
+  int same_nonquadric(const Surface&) const override { return 0; }
+  std::string describe() const override { return "outside of " + s_->describe(); }
+  bool apex(Apex* out) const override { return s_->apex(out); }
+
+ private:
+  std::unique_ptr<Surface> s_;
+};
+
 }  // namespace
 
 Vec2 Revolution::to_plane(const Vec3& x) const {
@@ -314,12 +341,16 @@ std::string check_revolution_curve(const Curve2d& c) {
                " lies on the axis inside the curve: only the curve's two ends may";
       // Meeting the axis at a right angle and symmetric about it keeps
       // the surface smooth there (a plane or an axis-symmetric conic); a
-      // cone tip is not supported yet.
+      // line at an angle is a cone's tip, a singular point the cone
+      // primitive's apex machinery meshes (make_revolution_surface); a
+      // spline at an angle would be a tip of no cone.
+      if (s.line) continue;
       const Quadratic2 g = s.implicit();
       const double lin = std::abs(2 * g.A(0, 1)) * len + std::abs(g.b[1]);
       if (!(lin <= 1e-9 * (g.b.norm() + g.A.norm() * len)))
         return "segment " + std::to_string(k + 1) +
-               " meets the axis at an angle or is not symmetric about it (a tip): not supported yet";
+               " is a spline meeting the axis at an angle or not symmetric about it (a tip of no "
+               "cone): not supported yet";
     }
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
@@ -336,6 +367,21 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     return make_cylinder(p1, p1 + e, s.p[0][1]);
   Quadratic2 g = s.implicit();
   if (inside_right) g = g.scaled(-1);
+  if (s.line && (s.p[0][1] == 0 || s.p[2][1] == 0)) {
+    // Reaching the axis at an angle: the circular cone with its apex
+    // there, as the primitive (both nappes, a quadric whose gradient
+    // vanishes at the apex, so the apex is a singular point: csg::
+    // find_apex_points, the faces' fans). The segment's side of it is
+    // inside the cone, where the quadric is negative, if g < 0 there.
+    const int tip = s.p[0][1] == 0 ? 0 : 2;
+    const Vec2 a = s.p[tip], b = s.p[2 - tip];
+    auto cone = make_cone(p1 + a[0] * e, 0, p1 + b[0] * e, b[1]);
+    // A point next to the segment's middle towards the axis: inside the
+    // cone; g's sign there says on which side the solid is.
+    const Vec2 m = 0.5 * (a + b), probe(m[0] + 0.25 * (b[0] - a[0]), m[1]);
+    if (g.value(probe) > 0) return std::make_unique<Complement>(std::move(cone));
+    return cone;
+  }
   // Symmetric about the axis to rounding (a circle centred on it): made
   // exactly even, so that f is the quadric it is.
   double len = std::max(s.bounds().hi.cwiseAbs().maxCoeff(), s.bounds().lo.cwiseAbs().maxCoeff());

@@ -444,6 +444,21 @@ TEST(Language, RevolutionVase) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution with cone tips on the axis (a line reaching it at 45
+// degrees at each end): a pencil's point (inside its cone) and a conical
+// dimple (outside its cone), the apexes singular points of the surface.
+// 3 pi by Pappus; at h 0.3 -0.61 % (the cylinder's and the point's chords
+// cut more than the dimple's add); Netgen 6.2 at h 0.3: 9.3231 (-1.08 %).
+TEST(Language, RevolutionConeTips) {
+  const Meshed m = mesh("revolution_cone", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {1, 1}, {4, 1}, {3, 0}}, {{2, 1, 2}, {2, 2, 3}, {2, 3, 4}});
+  EXPECT_NEAR(exact, 3 * M_PI, 1e-12);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
 // revolution of a smooth closed curve (four exact quarter-circle splines of
 // one conic: one surface, no edges, found as a closed surface): a torus,
 // R = 2, r = 0.5, volume pi^2 in closed form. At h 0.25 the mesh lacks

@@ -3,7 +3,9 @@
 // there, and not when the solid ends before it (a truncated cone).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <string>
 
 #include "csg/parse.h"
@@ -49,6 +51,37 @@ TEST(ApexPoints, FoundOnTheBoundaryOnly) {
   // Both nappes of a double cone in one solid: one apex point (the faces
   // stage reports it as not manifold).
   EXPECT_EQ(apexes(find_special_points(parse_file(dir + "/tests/hostile/degenerate/cones_touching_at_tips.geo"))), 1);
+}
+
+// revolution's cone tips (a line reaching the axis at an angle): the two
+// ends of revolution_cone.geo, axis (0, 0, 0) towards (1, 2, 2), tips at
+// lengths 0 and 3 along it; the solid inside the first cone and outside
+// the second (its surface the complement, the same apex).
+TEST(ApexPoints, RevolutionConeTips) {
+  const std::string dir = std::string(MESHER_SOURCE_DIR);
+  const Geometry g = parse_file(dir + "/examples/csg/language/revolution_cone.geo");
+  const SpecialPoints sp = find_special_points(g);
+  ASSERT_EQ(apexes(sp), 2);
+  const Vec3 e = Vec3(1, 2, 2) / 3;
+  std::vector<Vec3> at;
+  for (const SpecialPoint& p : sp.points)
+    if (p.kind == SpecialPoint::Kind::Apex) {
+      at.push_back(p.p);
+      Surface::Apex a;
+      ASSERT_TRUE(g.surface(p.surfaces[0]).apex(&a));
+      EXPECT_NEAR(a.half_angle, M_PI / 4, 1e-12);
+      EXPECT_LT(a.axis.cross(e).norm(), 1e-12);
+      // The solid's side is negative: inside the first cone, outside the second.
+      // (u, r) = (0.5, 0.1) by the first, (3.5, 0.8) by the second.
+      const bool first = p.p.norm() < 1e-9;
+      const Vec3 probe = p.p + 0.5 * e + (first ? 0.1 : 0.8) * Vec3(2, -1, 0).normalized();
+      EXPECT_EQ(g.inside(g.tlos[0].node, probe), Tri::Yes) << probe.transpose();
+      EXPECT_LT(g.surface(p.surfaces[0]).value(probe), 0) << probe.transpose();
+    }
+  ASSERT_EQ(at.size(), 2u);
+  std::sort(at.begin(), at.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
+  EXPECT_LT(at[0].norm(), 1e-12);
+  EXPECT_LT((at[1] - 3 * e).norm(), 1e-12);
 }
 
 }  // namespace
