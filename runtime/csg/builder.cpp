@@ -822,12 +822,32 @@ class Builder {
     std::string err = check_closed_chain(prof);
     if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
     std::vector<ExtrusionPath> runs;
-    err = classify_path(path, d, &runs);
+    SweepPath sweep;
+    err = classify_path(path, d, &runs, &sweep);
     if (!err.empty()) fail(e.path_loc, "extrusion: curve3d '" + path.name + "': " + err);
+    if (!sweep.pieces.empty()) return swept(std::move(sweep), prof, e.curve_loc);
     int solid = -1;
     for (const ExtrusionPath& p : runs) {
       const int piece = p.kind == ExtrusionPath::Kind::Straight ? slide(p, prof) : turn(p, prof, e.curve_loc);
       solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::Or, solid, piece));
+    }
+    return solid;
+  }
+
+  // A closed plane path of lines and arcs: the intersection of the
+  // sweeps of the profile segments' insides, one surface per segment along
+  // the whole path (csg/sweep.h); a convex profile only.
+  int swept(SweepPath path, const Curve2d& prof, const SourceLoc& at) {
+    std::string err = convex_profile(prof);
+    if (err.empty()) err = fit_profile(&path, prof);
+    if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
+    auto shared = std::make_shared<const SweepPath>(std::move(path));
+    const bool clockwise = signed_area(prof) < 0;
+    int solid = -1;
+    for (size_t k = 0; k < prof.segments.size(); ++k) {
+      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
+      const int piece = leaf(make_sweep_surface(shared, prof.segments[k], clockwise, what));
+      solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::And, solid, piece));
     }
     return solid;
   }

@@ -184,7 +184,8 @@ std::string circle(const Curve3d& path, const std::vector<Arc>& arcs, size_t fir
 
 }  // namespace
 
-std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs) {
+std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs,
+                          SweepPath* sweep) {
   if (!(d.norm() > 0)) return "d is the zero vector";
   const std::string chain = check_chain(path);
   if (!chain.empty()) return chain;
@@ -214,14 +215,46 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
     runs->push_back(p);
     first = last;
   }
-  // The union of the pieces is not meshed yet: two pieces' surfaces (a
-  // plane and a cylinder, a cylinder and a torus) touch along their joint,
-  // and the edges along the path find no end there (tried on a stadium of
-  // two lines and two half circles; section 3.3's touching surfaces). One
-  // surface per profile segment along the whole path would avoid that.
-  if (runs->size() > 1)
-    return "a path of lines and arcs, or of arcs of different circles, is not supported yet (a "
-           "straight path, or arcs of one circle)";
+  if (runs->size() == 1) return "";
+  // Several runs: a union of a piece per run would have two surfaces (a
+  // plane and a cylinder, a cylinder and a torus) touching along each
+  // joint, where the edges along the path find no end (section 3.3's
+  // touching surfaces). One surface per profile segment along the whole
+  // path instead (csg/sweep.h), for closed plane paths normal to d.
+  runs->clear();
+  if (!closed_path)
+    return "an open path of lines and arcs, or of arcs of different circles, is not supported yet "
+           "(closed ones are, and open straight or one-circle paths)";
+  SweepPath sw;
+  sw.Y = d.normalized();
+  sw.height = sw.Y.dot(seg.front().p[0]);
+  for (const CurveSegment3& s : seg)
+    for (const Vec3& q : s.p)
+      if (std::abs(sw.Y.dot(q) - sw.height) > 1e-9 * (scale + 1))
+        return "the path does not lie in one plane normal to d " + vec(d) +
+               ": a profile turning about the path is not supported yet";
+  for (size_t k = 0; k < seg.size(); ++k) {
+    SweepPiece p;
+    p.line = seg[k].line;
+    if (p.line) {
+      p.a = seg[k].p[0];
+      const Vec3 span = seg[k].p[2] - p.a;
+      p.length = span.norm();
+      p.t = span / p.length;
+    } else {
+      p.c = arcs[k].c;
+      p.R = arcs[k].R;
+      p.angle = arcs[k].angle;
+      p.a0 = (seg[k].p[0] - p.c) / p.R;
+      p.sigma = arcs[k].n.dot(sw.Y) > 0 ? 1 : -1;
+    }
+    sw.pieces.push_back(p);
+  }
+  double turn = 0;
+  for (const SweepPiece& p : sw.pieces) turn += p.line ? 0 : p.sigma * p.angle;
+  sw.x_outward = turn > 0;
+  sw.find_joints();
+  *sweep = std::move(sw);
   return "";
 }
 

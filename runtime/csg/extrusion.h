@@ -3,10 +3,9 @@
 // (measured, README "CSG language"), at each path point with unit tangent
 // t the profile's y axis is d made normal to t and its x axis is t x y.
 //
-// A path is cut into runs of two kinds, each a node of its own with the
-// profile's 2D ray test as its point test (csg/revolution.h); the solid
-// would be their union (the pieces meeting in the normal planes at the
-// joints), but only paths of one run are read yet:
+// A path is cut into runs of two kinds; a path of one run is a node with
+// the profile's 2D ray test as its point test (csg/revolution.h), a closed
+// plane path of several a Sweep node (csg/sweep.h):
 // - a straight path (collinear lines, one direction): a Slide node, the
 //   profile's prism between the normal planes at the path's two ends, its
 //   surfaces planes (profile lines) and elliptic cylinders (profile arcs);
@@ -25,6 +24,7 @@
 #include "csg/curve2d.h"
 #include "csg/curve3d.h"
 #include "csg/surface.h"
+#include "csg/sweep.h"
 
 namespace mg::csg {
 
@@ -46,8 +46,12 @@ struct ExtrusionPath {
 // Checks the path (a chain, no kink, d fit for it) and cuts it into runs,
 // each of one of the two kinds above (the straight runs' frames and the
 // circles' agree where they join, as the joints are smooth); returns what
-// is wrong, or "". One run only for now: see extrusion.cpp.
-std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs);
+// is wrong, or "". A path of one run fills runs; a closed path of several
+// (lines and arcs, arcs of different circles) in a plane normal to d
+// fills sweep instead (csg/sweep.h: a surface per profile segment along
+// the whole path); an open one of several is an error yet.
+std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs,
+                          SweepPath* sweep);
 
 // The profile as the curve of a revolution about the circle's axis:
 // (x, y) -> (y, R + sigma x). Distances are kept, so the splines' weights

@@ -510,6 +510,34 @@ TEST(Language, ExtrusionRingAndArc) {
   }
 }
 
+// extrusion along a closed stadium (two lines of length 3, two half
+// circles of radius 2): one surface per profile segment along the whole
+// path. The profile (a trapezoid of area 3/4, centroid 1/4 outwards) does
+// not twist, so Pappus gives A L + 2 pi A xbar = 4.5 + 3.375 pi; Netgen 6.2
+// at h 0.25: 15.1037 (+0.006 %).
+TEST(Language, ExtrusionStadium) {
+  const Meshed m = mesh("extrusion_stadium", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.75 * (6 + 4 * M_PI) + 2 * M_PI * 0.75 * 0.25;
+  EXPECT_NEAR(exact, 15.102875, 1e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// The same profile along an oval of four arcs of four circles (radii 1
+// and 3.5, tangent where they meet): L = 14 atan(4/3) + 4 atan(3/4).
+TEST(Language, ExtrusionOvalOfFourCircles) {
+  const Meshed m = mesh("extrusion_oval", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double L = 14 * std::atan(4.0 / 3) + 4 * std::atan(0.75);
+  const double exact = 0.75 * L + 2 * M_PI * 0.75 * 0.25;
+  EXPECT_NEAR(exact, 12.845200, 1e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
 // --- identify periodic (Netgen's manual: the surface meshes of the two
 // faces match node for node).
 

@@ -255,8 +255,8 @@ TEST(CsgExtrusion, Errors) {
   EXPECT_EQ(error_of(kHead + prof +
                      "curve3d c = (5; 1, 0, 0; 1, 1, 0; 0, 1, 0; -2, 1, 0; -2, -1, 0; 2; 3, 1, 2, 3; 3, 3, 4, 5);\n"
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
-            "t.geo:4:22: error: extrusion: curve3d 'c': a path of lines and arcs, or of arcs of different "
-            "circles, is not supported yet (a straight path, or arcs of one circle)");
+            "t.geo:4:22: error: extrusion: curve3d 'c': an open path of lines and arcs, or of arcs of "
+            "different circles, is not supported yet (closed ones are, and open straight or one-circle paths)");
   EXPECT_EQ(error_of(kHead + prof +
                      "curve3d c = (3; 1, 0, 0; 1, 2, 0; 0, 2, 0; 1; 3, 1, 2, 3);\n"
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
@@ -272,4 +272,103 @@ TEST(CsgExtrusion, Errors) {
   // The old catalogue entry: Netgen's arguments are names, not points.
   EXPECT_EQ(error_of(kHead + "solid a = extrusion (0, 0, 0; 0, 0, 1; 1, 0, 0; prof);\ntlo a;\n"),
             "t.geo:2:22: error: syntax error, unexpected number, expecting name");
+}
+
+// A closed stadium of lines and arcs (csg/sweep.h): the stadium of
+// examples/csg/language/extrusion_stadium.geo (lines y = +-2 of length 3,
+// half circles of radius 2 about (+-1.5, 0)), counterclockwise about d = z.
+namespace {
+
+const std::string kStadium =
+    "curve3d st = (10; -1.5, -2, 0; 1.5, -2, 0; 3.5, -2, 0; 3.5, 0, 0; 3.5, 2, 0; 1.5, 2, 0;\n"
+    "  -1.5, 2, 0; -3.5, 2, 0; -3.5, 0, 0; -3.5, -2, 0;\n"
+    "  6; 2, 1, 2; 3, 2, 3, 4; 3, 4, 5, 6; 2, 6, 7; 3, 7, 8, 9; 3, 9, 10, 1);\n";
+
+}  // namespace
+
+// The profile's x points away from the enclosed region, its y along z, all
+// along the path: the point tests across lines, arcs and the joints.
+TEST(CsgExtrusion, StadiumPointTests) {
+  // The square [0, 0.5] x [0, 1] outside the path: |u| in [0, 0.5] outwards.
+  const Geometry g = parse_string(
+      kHead + "curve2d sq = (4; 0, 0; 0, 1; 0.5, 1; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
+          kStadium + "solid a = extrusion (st; sq; 0, 0, 1);\ntlo a;\n",
+      "t.geo");
+  const int t = g.tlos[0].node;
+  EXPECT_EQ(g.inside(t, Vec3(0, -2.25, 0.5)), Tri::Yes);   // outside the line y = -2
+  EXPECT_EQ(g.inside(t, Vec3(0, 2.25, 0.5)), Tri::Yes);    // and y = 2
+  EXPECT_EQ(g.inside(t, Vec3(0, -1.75, 0.5)), Tri::No);    // inside the path
+  EXPECT_EQ(g.inside(t, Vec3(3.75, 0, 0.5)), Tri::Yes);    // on the half circle's far side
+  EXPECT_EQ(g.inside(t, Vec3(3.25, 0, 0.5)), Tri::No);
+  EXPECT_EQ(g.inside(t, Vec3(4.25, 0, 0.5)), Tri::No);
+  EXPECT_EQ(g.inside(t, Vec3(3.75, 0, 1.25)), Tri::No);    // above
+  const Vec3 diag = Vec3(1.5, 0, 0) + 2.25 * Vec3(1, 1, 0).normalized();
+  EXPECT_EQ(g.inside(t, Vec3(diag.x(), diag.y(), 0.5)), Tri::Yes);
+  EXPECT_EQ(g.inside(t, Vec3(1.5, -2.25, 0.5)), Tri::Yes);  // at a joint's normal plane
+  EXPECT_EQ(g.inside(t, Vec3(0, 0, 0.5)), Tri::No);         // the centre
+  // Four surfaces: the planes z = 0, z = 1 and the offsets u = 0, u = 0.5.
+  EXPECT_EQ(g.num_surfaces(), 4);
+}
+
+// A surface along the whole path: continuous with its gradient across the
+// joints, the gradient that of f (central differences) on lines and arcs,
+// and the offset surface's zero set at distance 0.5 from the path.
+TEST(CsgExtrusion, StadiumSurfaceAcrossJoints) {
+  const Geometry g = parse_string(
+      kHead + "curve2d tr = (4; -0.25, 0; 0, 1; 0.5, 1; 0.75, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
+          kStadium + "solid a = extrusion (st; tr; 0, 0, 1);\ntlo a;\n",
+      "t.geo");
+  int slanted = -1;
+  for (int s = 0; s < g.num_surfaces(); ++s)
+    if (!g.surface(s).is_quadric()) slanted = s;
+  ASSERT_GE(slanted, 0);
+  const Surface& f = g.surface(slanted);
+  // Across the joint at (1.5, -2): the line's side and the arc's side.
+  for (double z : {0.1, 0.5, 0.9})
+    for (double r : {1.5, 2.3, 2.8}) {
+      const Vec3 a(1.5 - 1e-7, -r, z), b(1.5 + 1e-7, -r, z);
+      EXPECT_NEAR(f.value(a), f.value(b), 1e-6);
+      EXPECT_LT((f.gradient(a) - f.gradient(b)).norm(), 1e-5);
+    }
+  for (const Vec3& x : {Vec3(0.3, -2.4, 0.6), Vec3(3.1, 1.7, 0.2), Vec3(-3.6, 0.4, 0.8)}) {
+    Vec3 fd;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = 1e-6;
+      fd[k] = (f.value(x + e) - f.value(x - e)) / 2e-6;
+    }
+    EXPECT_LT((fd - f.gradient(x)).norm(), 1e-6) << x.transpose();
+    // Hessian against differences of the gradient.
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = 1e-6;
+      const Vec3 col = (f.gradient(x + e) - f.gradient(x - e)) / 2e-6;
+      EXPECT_LT((col - f.hessian(x).col(k)).norm(), 1e-5) << x.transpose();
+    }
+  }
+  // The bottom's corners: the line x from -0.25 (inside the path) to 0.75.
+  for (const Vec3& x : {Vec3(0, -1.75, 0), Vec3(0, 2.75, 0), Vec3(3.75, 0, 0), Vec3(-5.25, 0, 0)}) {
+    double best = INFINITY;
+    for (int s = 0; s < g.num_surfaces(); ++s) best = std::min(best, std::abs(g.surface(s).value(x)));
+    EXPECT_LT(best, 1e-12) << x.transpose();
+  }
+}
+
+TEST(CsgExtrusion, StadiumErrors) {
+  // A profile reaching the arcs' centres, and a profile that is not convex.
+  EXPECT_EQ(error_of(kHead + "curve2d p = (4; -2, 0; -2, 1; 0, 1; 0, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
+                     kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
+            "t.geo:6:26: error: extrusion: curve2d 'p': point 1 lies 2 from the path towards the centre of an "
+            "arc of radius 2: the sweep would cross itself");
+  EXPECT_EQ(error_of(kHead +
+                     "curve2d p = (5; 0, 0; 0, 1; 0.2, 0.5; 0.5, 1; 0.5, 0; 5; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 5; "
+                     "2, 5, 1);\n" +
+                     kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
+            "t.geo:6:26: error: extrusion: curve2d 'p': segment 3 lies outside segment 2's line or conic: along a "
+            "path of lines and arcs only convex profiles are supported yet");
+  // d not normal to the path's plane.
+  EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 0, 1; 0.5, 1; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
+                     kStadium + "solid a = extrusion (st; p; 0, 1, 1);\ntlo a;\n"),
+            "t.geo:6:22: error: extrusion: curve3d 'st': d (0, 1, 1) is not normal to the plane of the path's "
+            "circle: a profile turning about the path is not supported yet");
 }

@@ -1,0 +1,403 @@
+#include "csg/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace mg::csg {
+
+namespace {
+
+constexpr double kHuge = 1e150;
+
+// The foot of x on piece p: in-plane distance (the height along Y is the
+// same for every piece) and, for an arc, x's radial direction and distance
+// from the centre line.
+struct Foot {
+  double dist = INFINITY;
+  Vec3 radial = Vec3::UnitX();
+  double r = 0;
+};
+
+Foot foot(const SweepPiece& p, const Vec3& Y, const Vec3& x) {
+  Foot f;
+  if (p.line) {
+    const Vec3 w = x - p.a;
+    const double s = std::clamp(p.t.dot(w), 0.0, p.length);
+    const Vec3 q = w - s * p.t;
+    f.dist = (q - Y.dot(q) * Y).norm();
+    return f;
+  }
+  const Vec3 y = x - p.c;
+  const Vec3 q = y - Y.dot(y) * Y;
+  f.r = q.norm();
+  f.radial = f.r > 0 ? Vec3(q / f.r) : p.a0;
+  // The angle of q from a0, counterclockwise about n = sigma Y, in [0, 2 pi).
+  const Vec3 n = p.sigma * Y;
+  double phi = std::atan2(n.cross(p.a0).dot(f.radial), p.a0.dot(f.radial));
+  if (phi < 0) phi += 2 * M_PI;
+  if (phi <= p.angle) {
+    f.dist = std::abs(f.r - p.R);
+    return f;
+  }
+  // Beyond the arc: the nearer of its two ends.
+  const Vec3 e0 = p.c + p.R * p.a0, e1 = p.c + p.R * (Eigen::AngleAxisd(p.angle, n) * p.a0);
+  auto plane_dist = [&](const Vec3& e) {
+    const Vec3 d = x - e;
+    return (d - Y.dot(d) * Y).norm();
+  };
+  f.dist = std::min(plane_dist(e0), plane_dist(e1));
+  return f;
+}
+
+}  // namespace
+
+Vec2 SweepPath::local(const Vec3& x, int* piece) const {
+  double u = 0, v = 0;
+  int k = -1;
+  double best = INFINITY;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const Foot f = foot(pieces[i], Y, x);
+    if (f.dist < best) best = f.dist, k = static_cast<int>(i);
+  }
+  const SweepPiece& p = pieces[size_t(k)];
+  v = Y.dot(x) - height;
+  if (p.line) {
+    u = p.t.cross(Y).dot(x - p.a);
+  } else {
+    const Foot f = foot(p, Y, x);
+    u = p.sigma * (f.r - p.R);
+  }
+  if (piece) *piece = k;
+  return {u, v};
+}
+
+void SweepPath::frame(const Vec3& x, double* u, double* v, Vec3* du, Mat3* hu) const {
+  int k = -1;
+  const Vec2 uv = local(x, &k);
+  *u = uv[0];
+  *v = uv[1];
+  const SweepPiece& p = pieces[size_t(k)];
+  if (p.line) {
+    *du = p.t.cross(Y);
+    hu->setZero();
+    return;
+  }
+  const Foot f = foot(p, Y, x);
+  *du = p.sigma * f.radial;
+  // u = sigma (|q| - R), q the in-plane part of x - c: its Hessian is
+  // sigma (P - rr^T) / |q|, P the projection onto the plane.
+  const Mat3 P = Mat3::Identity() - Y * Y.transpose();
+  const double r = std::max(f.r, 1e-300);
+  *hu = p.sigma * (P - f.radial * f.radial.transpose()) / r;
+}
+
+double SweepPath::curvature_bound(const Box& b) const {
+  double k = 0;
+  const Vec3 c = b.center();
+  const double rad = b.radius();
+  for (const SweepPiece& p : pieces) {
+    if (p.line) continue;
+    const Vec3 y = c - p.c;
+    const double r = (y - Y.dot(y) * Y).norm() - rad;
+    if (!(r > 0)) return INFINITY;
+    k = std::max(k, 1 / r);
+  }
+  return k;
+}
+
+void SweepPath::find_joints() {
+  joints.clear();
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const SweepPiece& p = pieces[k];
+    const SweepPiece& q = pieces[(k + pieces.size() - 1) % pieces.size()];  // the one before
+    const bool same = p.line == q.line &&
+                      (p.line || ((p.c - q.c).norm() <= 1e-9 * (p.R + p.c.norm()) &&
+                                  std::abs(p.R - q.R) <= 1e-9 * p.R && p.sigma == q.sigma));
+    if (same) continue;
+    const Vec3 at = p.line ? p.a : Vec3(p.c + p.R * p.a0);
+    const Vec3 t = p.line ? p.t : Vec3((p.sigma * Y).cross(p.a0));
+    joints.emplace_back(at, t);
+  }
+}
+
+bool SweepPath::straddles_joint(const Box& b) const {
+  const Vec3 c = b.center();
+  const double rad = b.radius();
+  for (const auto& [at, t] : joints)
+    if (std::abs(t.dot(c - at)) <= rad && (c - at).norm() <= width + rad) return true;
+  return false;
+}
+
+Box SweepPath::bounds(double umax, double vlo, double vhi) const {
+  Box b;
+  b.lo = Vec3::Constant(INFINITY);
+  b.hi = Vec3::Constant(-INFINITY);
+  auto add = [&](const Vec3& q, double ext) {
+    b.lo = b.lo.cwiseMin(q - Vec3::Constant(ext));
+    b.hi = b.hi.cwiseMax(q + Vec3::Constant(ext));
+  };
+  for (const SweepPiece& p : pieces) {
+    if (p.line) {
+      add(p.a, umax);
+      add(p.a + p.length * p.t, umax);
+    } else {
+      add(p.c, p.R + umax);  // the whole circle's box
+    }
+  }
+  // Along Y from the plane: v in [vlo, vhi].
+  Box out = b;
+  for (int k = 0; k < 3; ++k) {
+    out.lo[k] += std::min(vlo * Y[k], vhi * Y[k]);
+    out.hi[k] += std::max(vlo * Y[k], vhi * Y[k]);
+  }
+  return out;
+}
+
+std::string fit_profile(SweepPath* path, const Curve2d& profile) {
+  double ext = 0, minR = INFINITY;
+  for (const CurveSegment& s : profile.segments)
+    for (int j = 0; j < 3; ++j)
+      if (s.index[j] >= 0) ext = std::max(ext, std::abs(s.p[j][0]));
+  for (const SweepPiece& p : path->pieces) {
+    if (p.line) continue;
+    minR = std::min(minR, p.R);
+    for (const CurveSegment& s : profile.segments)
+      for (int j = 0; j < 3; ++j) {
+        if (s.index[j] < 0) continue;
+        const double in = -p.sigma * s.p[j][0];  // towards the arc's centre
+        if (!(p.R - in > 1e-9 * p.R)) {
+          char b[200];
+          std::snprintf(b, sizeof b,
+                        "point %d lies %g from the path towards the centre of an arc of radius %g: "
+                        "the sweep would cross itself",
+                        s.index[j], in, p.R);
+          return b;
+        }
+      }
+  }
+  // Samples offset from the path by +-W must find their own path point
+  // nearest (|u| = W): then no other part of the path comes within W of
+  // it there. W starts halfway to the smallest arc radius and halves its
+  // gap to the profile's reach while a sample fails.
+  double hi = std::isfinite(minR) ? minR : 4 * ext + 1;
+  for (int tries = 0; tries < 30; ++tries) {
+    const double W = ext + 0.5 * (hi - ext);
+    bool ok = true;
+    for (const SweepPiece& p : path->pieces) {
+      for (int i = 0; i <= 32 && ok; ++i) {
+        const double s = i / 32.0;
+        Vec3 P, X;
+        if (p.line) {
+          P = p.a + s * p.length * p.t;
+          X = p.t.cross(path->Y);
+        } else {
+          const Vec3 r = Eigen::AngleAxisd(s * p.angle, p.sigma * path->Y) * p.a0;
+          P = p.c + p.R * r;
+          X = p.sigma * r;
+        }
+        for (double side : {1.0, -1.0}) {
+          const Vec2 uv = path->local(P + side * W * X);
+          if (std::abs(uv[0] - side * W) > 1e-9 * (W + p.R + p.length)) ok = false;
+        }
+      }
+    }
+    if (ok) {
+      path->width = W;
+      return "";
+    }
+    hi = W;
+  }
+  char b[160];
+  std::snprintf(b, sizeof b,
+                "the profile reaches %g from the path, where other parts of the path come nearer: the "
+                "sweep would cross itself",
+                ext);
+  return b;
+}
+
+namespace {
+
+// f = g(u, v): grad f = g_u grad u + g_v Y, Hess f = g_uu du du^T +
+// g_uv (du Y^T + Y du^T) + g_vv Y Y^T + g_u Hess u (du, Y orthonormal).
+class SweepSurface final : public Surface {
+ public:
+  SweepSurface(std::shared_ptr<const SweepPath> path, const Quadratic2& g, std::string what)
+      : path_(std::move(path)), g_(g), what_(std::move(what)) {
+    Eigen::SelfAdjointEigenSolver<Mat2> es(2 * g_.A);
+    hnorm_ = es.eigenvalues().cwiseAbs().maxCoeff();
+  }
+  double value(const Vec3& x) const override { return g_.value(path_->local(x)); }
+  Vec3 gradient(const Vec3& x) const override {
+    double u, v;
+    Vec3 du;
+    Mat3 hu;
+    path_->frame(x, &u, &v, &du, &hu);
+    const Vec2 d = g_.gradient({u, v});
+    return d[0] * du + d[1] * path_->Y;
+  }
+  Mat3 hessian(const Vec3& x) const override {
+    double u, v;
+    Vec3 du;
+    Mat3 hu;
+    path_->frame(x, &u, &v, &du, &hu);
+    const Vec2 d = g_.gradient({u, v});
+    const Vec3& Y = path_->Y;
+    return 2 * (g_.A(0, 0) * du * du.transpose() + g_.A(0, 1) * (du * Y.transpose() + Y * du.transpose()) +
+                g_.A(1, 1) * Y * Y.transpose()) +
+           d[0] * hu;
+  }
+  // Where the box stays in the tube: |2A| + max |g_u| times the largest
+  // curvature of the coordinate lines (g_u is affine in (u, v): its
+  // largest modulus over the box's rectangle is at a corner).
+  double hessian_bound(const Box& b) const override {
+    double gu;
+    if (!in_tube(b, &gu)) return kHuge;
+    const double k = path_->curvature_bound(b);
+    if (!std::isfinite(k)) return kHuge;
+    return hnorm_ + gu * k;
+  }
+  // The derivatives of Hess u bring one more factor of the curvature; at a
+  // joint the Hessian jumps, so no bound holds across it.
+  double third_bound(const Box& b) const override {
+    double gu;
+    if (!in_tube(b, &gu) || path_->straddles_joint(b)) return kHuge;
+    const double k = path_->curvature_bound(b);
+    if (!std::isfinite(k)) return kHuge;
+    return 3 * hnorm_ * k + 3 * gu * k * k;
+  }
+  // (u, v) is 1-Lipschitz (u a signed distance in the plane, v the height
+  // above it): the distance in the (u, v) plane to g's zero set bounds the
+  // distance in space from below; |g(p) - g(p0)| <= G rho + H rho^2 / 2.
+  double distance_bound(const Vec3& x) const override {
+    const Vec2 p = path_->local(x);
+    const double g0 = g_.value(p), G = g_.gradient(p).norm();
+    const double d = 2 * std::abs(g0) / (G + std::sqrt(G * G + 2 * hnorm_ * std::abs(g0)));
+    return std::copysign(d, g0);
+  }
+  // The box of {g(u, v) <= 0}: for an ellipse's inside the sweep of its
+  // (u, v) box; for a line along v (a side u < u0, the path's inside
+  // offset) the path's box grown by max(u0, 0) in the plane, unbounded
+  // along Y (bounded there only when Y is an axis: by the box of v's range).
+  Box bounding_box() const override {
+    const Box all = Surface::bounding_box();
+    const Vec3& Y = path_->Y;
+    auto along_y = [&](double vlo, double vhi, Box b) {
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(Y[k]) == 1.0) {
+          const double lo = path_->height + vlo, hi = path_->height + vhi;
+          b.lo[k] = std::max(b.lo[k], Y[k] > 0 ? lo : -hi);
+          b.hi[k] = std::min(b.hi[k], Y[k] > 0 ? hi : -lo);
+        }
+      return b;
+    };
+    const Mat2& A = g_.A;
+    if (A(0, 0) > 0 && A.determinant() > 0) {
+      const Mat2 Ai = A.inverse();
+      const Vec2 c = -0.5 * Ai * g_.b;
+      const double gc = g_.value(c);
+      if (!(gc < 0)) return all;
+      const double hu = std::sqrt(-gc * Ai(0, 0)), hv = std::sqrt(-gc * Ai(1, 1));
+      const double umax = std::max(std::abs(c[0] - hu), std::abs(c[0] + hu));
+      return path_->bounds(umax, c[1] - hv, c[1] + hv);
+    }
+    if (A.norm() > 0) return all;
+    const double a = g_.b[0], b = g_.b[1];
+    if (b == 0 && (a > 0) == path_->x_outward) {
+      // u < u0 (or u > u0 when X points inwards): within |u0| of the path
+      // or inside it.
+      const Box p = path_->bounds(std::abs(g_.c / a), 0, 0);
+      Box out = all;
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(Y[k]) < 1e-300) out.lo[k] = p.lo[k], out.hi[k] = p.hi[k];
+      return out;
+    }
+    if (a == 0 && b != 0) {
+      const double v0 = -g_.c / b;
+      return b > 0 ? along_y(-INFINITY, v0, all) : along_y(v0, INFINITY, all);
+    }
+    return all;
+  }
+  bool is_quadric() const override { return false; }
+  // The same path and the same g (to rounding): one surface (the four
+  // quarter arcs of a circular profile are one).
+  int same_nonquadric(const Surface& o) const override {
+    auto* t = dynamic_cast<const SweepSurface*>(&o);
+    if (!t || t->path_ != path_) return 0;
+    const double a[6] = {g_.A(0, 0), g_.A(0, 1), g_.A(1, 1), g_.b[0], g_.b[1], g_.c};
+    const double b[6] = {t->g_.A(0, 0), t->g_.A(0, 1), t->g_.A(1, 1), t->g_.b[0], t->g_.b[1], t->g_.c};
+    double dp = 0, dm = 0, m = 0;
+    for (int k = 0; k < 6; ++k) {
+      dp = std::max(dp, std::abs(a[k] - b[k]));
+      dm = std::max(dm, std::abs(a[k] + b[k]));
+      m = std::max(m, std::abs(a[k]));
+    }
+    if (dp <= 1e-10 * m) return 1;
+    if (dm <= 1e-10 * m) return -1;
+    return 0;
+  }
+  std::string describe() const override {
+    std::ostringstream s;
+    s << "extrusion surface of " << what_ << " (along a path of " << path_->pieces.size() << " pieces)";
+    return s.str();
+  }
+
+ private:
+  // Is the box within |u| < width, and the largest |g_u| over its (u, v)
+  // rectangle.
+  bool in_tube(const Box& b, double* gu) const {
+    const Vec2 c = path_->local(b.center());
+    const double rad = b.radius();
+    if (!(std::abs(c[0]) + rad < path_->width)) return false;
+    const double dv = 0.5 * path_->Y.cwiseAbs().dot(b.hi - b.lo);
+    *gu = 0;
+    for (double u : {c[0] - rad, c[0] + rad})
+      for (double v : {c[1] - dv, c[1] + dv})
+        *gu = std::max(*gu, std::abs(2 * (g_.A(0, 0) * u + g_.A(0, 1) * v) + g_.b[0]));
+    return true;
+  }
+
+  std::shared_ptr<const SweepPath> path_;
+  Quadratic2 g_;
+  double hnorm_ = 0;
+  std::string what_;
+};
+
+}  // namespace
+
+std::string convex_profile(const Curve2d& profile) {
+  const auto& seg = profile.segments;
+  const bool inside_right = signed_area(profile) < 0;
+  double scale = 0;
+  for (const Vec2& q : profile.points) scale = std::max(scale, q.cwiseAbs().maxCoeff());
+  for (size_t k = 0; k < seg.size(); ++k) {
+    Quadratic2 g = seg[k].implicit();
+    if (inside_right) g = g.scaled(-1);
+    if (!seg[k].line && !(g.A(0, 0) > 0 && g.A.determinant() > 0))
+      return "segment " + std::to_string(k + 1) +
+             " bulges inward: along a path of lines and arcs only convex profiles are supported yet";
+    for (size_t j = 0; j < seg.size(); ++j)
+      for (int i = 0; i <= 16; ++i)
+        if (g.value(seg[j].eval(i / 16.0)) > 1e-9 * (scale + 1))
+          return "segment " + std::to_string(j + 1) + " lies outside segment " + std::to_string(k + 1) +
+                 "'s line or conic: along a path of lines and arcs only convex profiles are supported yet";
+  }
+  return "";
+}
+
+std::unique_ptr<Surface> make_sweep_surface(std::shared_ptr<const SweepPath> path,
+                                            const CurveSegment& s, bool inside_right,
+                                            const std::string& what) {
+  Quadratic2 g = s.implicit();
+  if (inside_right) g = g.scaled(-1);
+  // A line along u (v = v0): the plane Y.x = height + v0.
+  if (s.line && g.b[0] == 0 && g.b[1] != 0) {
+    const double v0 = -g.c / g.b[1];
+    return make_plane(path->Y * (path->height + v0), (g.b[1] > 0 ? 1.0 : -1.0) * path->Y);
+  }
+  return std::make_unique<SweepSurface>(std::move(path), g, what);
+}
+
+}  // namespace mg::csg

@@ -1,0 +1,98 @@
+// An `extrusion` along a closed plane path of lines and arcs of circles
+// (a stadium, a rounded rectangle): one surface per profile segment along
+// the whole path. A union of a piece per run (a Slide per line, a
+// revolution per arc) would have two tangent surfaces meeting along each
+// joint (a plane and a cylinder touching, section 3.3) and the edges along
+// the path would find no end there.
+//
+// The path lies in a plane normal to Y = d / |d|, so the frame of Netgen
+// 6.2 (csg/extrusion.h: the profile's y axis d made normal to the tangent
+// t, its x axis t x y) is Y and X = t x Y at every path point: the profile
+// does not twist. Its coordinates at x are those at the nearest path point
+// P: (u, v) = (X.(x - P), Y.(x - P)). For a closed path u is the signed
+// distance in the plane to the path (X always points to the same side), so
+// (u, v) is defined everywhere and 1-Lipschitz in x, and smooth where the
+// nearest point is unique (|u| below the path's reach, `width`); across
+// the normal planes at the joints it is C1 (second derivatives jump from a
+// line's to an arc's).
+//
+// As (u, v) is defined everywhere, the sweep of a region {g < 0} of the
+// profile's plane is {x : g(u(x), v(x)) < 0}, and a convex profile (the
+// intersection of its segments' insides) gives the solid as the
+// intersection of those sweeps: plain primitives, no node of its own.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "csg/box.h"
+#include "csg/curve2d.h"
+#include "csg/surface.h"
+
+namespace mg::csg {
+
+struct SweepPiece {
+  bool line = true;
+  // A line from a along the unit tangent t over length (then a + length t).
+  Vec3 a = Vec3::Zero(), t = Vec3::UnitX();
+  double length = 0;
+  // An arc: centre c, radius R, from the unit radial direction a0 through
+  // angle (radians) counterclockwise about n = sigma Y; X = sigma times the
+  // radial direction (away from the centre for sigma = +1).
+  Vec3 c = Vec3::Zero(), a0 = Vec3::UnitX();
+  double R = 0, angle = 0, sigma = 1;
+};
+
+struct SweepPath {
+  std::vector<SweepPiece> pieces;
+  Vec3 Y = Vec3::UnitZ();  // unit normal of the path's plane (d)
+  double height = 0;       // Y.P for the path's points P
+  // The path runs counterclockwise about Y (its arcs' signed angles sum to
+  // 2 pi), so X points out of the region it encloses and u < 0 inside.
+  bool x_outward = true;
+  // Where |u| < width the nearest path point is unique (checked by
+  // sampling, fit_profile): there the coordinates are smooth (C1 across
+  // the joints).
+  double width = 0;
+
+  // (u, v) of x; *piece (if given) the piece of its nearest point.
+  Vec2 local(const Vec3& x, int* piece = nullptr) const;
+  // u, v and grad u (grad v = Y) at x, and the Hessian of u.
+  void frame(const Vec3& x, double* u, double* v, Vec3* du, Mat3* hu) const;
+  // The largest curvature 1 / r of the coordinate lines u = const over the
+  // box (r its smallest distance from an arc's centre line; 0 for lines
+  // only), +inf where the box may reach the centre line.
+  double curvature_bound(const Box& b) const;
+  // The joints where the second derivatives jump (a line meeting an arc,
+  // arcs of different circles): point and unit tangent there. Set by
+  // find_joints.
+  std::vector<std::pair<Vec3, Vec3>> joints;
+  void find_joints();
+  // Does the box reach across the normal plane of such a joint within the
+  // tube |u| < width?
+  bool straddles_joint(const Box& b) const;
+  // A box holding the sweep of the profile rectangle [-umax, umax] x [vlo, vhi].
+  Box bounds(double umax, double vlo, double vhi) const;
+};
+
+// Checks that the profile fits the path: no point of it (its segments'
+// points) as far as an arc's radius towards the arc's centre, and sets the
+// path's width to a value above the profile's reach in u at which samples
+// offset from the path map back to their own path points (no other part
+// of the path nearer). Returns what is wrong, or "".
+std::string fit_profile(SweepPath* path, const Curve2d& profile);
+
+// Is the profile the intersection of its segments' insides (convex, each
+// arc bulging outward with the whole profile inside its conic's ellipse)?
+// Returns what is wrong, or "". Sampled: 16 points per segment.
+std::string convex_profile(const Curve2d& profile);
+
+// The surface of profile segment s swept along the path: f = g(u, v) with
+// g = s.implicit(), negated if inside_right (a clockwise profile), so f < 0
+// inside next to the segment.
+std::unique_ptr<Surface> make_sweep_surface(std::shared_ptr<const SweepPath> path,
+                                            const CurveSegment& s, bool inside_right,
+                                            const std::string& what);
+
+}  // namespace mg::csg
