@@ -37,8 +37,77 @@ Vec3 nearest_on(const std::vector<Vec3>& c, const Vec3& x, double* arc) {
   return out;
 }
 
+// The nearest point of the edge of f and s2 to a, from a guess near it (the
+// nearest point of the followed polyline, whose chords put it off by up to
+// the gap times their turning angle): projected onto the curve, then moved
+// along its tangent by the component of a - x and projected again, until
+// a - x is normal to the curve.
+Vec3 nearest_on_curve(const csg::Surface& f, const csg::Surface& s2, const Vec3& guess, const Vec3& a,
+                      double scale) {
+  Vec3 x;
+  if (!edges::project_to_edge(f, s2, guess, scale, &x)) return guess;
+  for (int it = 0; it < 30; ++it) {
+    const Vec3 t = f.gradient(x).cross(s2.gradient(x));
+    if (!(t.norm() > 0)) break;
+    Vec3 y;
+    if (!edges::project_to_edge(f, s2, x + (a - x).dot(t) / t.squaredNorm() * t, scale, &y)) break;
+    const double moved = (y - x).norm();
+    x = y;
+    if (!(moved > 1e-15 * scale)) break;
+  }
+  return x;
+}
+
 std::string head(const csg::Identification& id) {
   return "identify closeedges (at " + std::to_string(id.loc.line) + ":" + std::to_string(id.loc.col) + "): ";
+}
+
+// A closed pair: the images of the source's n points (points[n] is
+// points[0]), the one nearest the image's vertex replaced by it and the
+// image's points starting there, in the direction in which the images'
+// positions along the image's curve grow; they must go round once, in
+// order (p->shift, p->reversed).
+std::string map_closed(const csg::Geometry& g, const csg::Identification& id, double scale, const edges::Edge& src,
+                       const Vec3& vertex, edges::Edge* img, CloseEdgePair* p) {
+  const size_t n = src.points.size() - 1;
+  const std::string bad = head(id) + "the points of the closed edge with '" + id.name1 +
+                          "' do not map in order onto the closed edge with '" + id.name2 +
+                          "' (its nearest points there); the edges are not close and alike";
+  if (n < 3) return bad;
+  double len = 0;
+  for (size_t i = 0; i + 1 < img->curve.size(); ++i) len += (img->curve[i + 1] - img->curve[i]).norm();
+  std::vector<Vec3> proj(n);
+  std::vector<double> arc(n);
+  size_t j = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 guess = nearest_on(img->curve, src.points[i], &arc[i]);
+    proj[i] = nearest_on_curve(g.surface(id.facet), g.surface(id.s2), guess, src.points[i], scale);
+    if ((proj[i] - vertex).norm() < (proj[j] - vertex).norm()) j = i;
+  }
+  // Forward distance along the closed curve from position a to b.
+  auto fwd = [&](double a, double b) { return b >= a ? b - a : b - a + len; };
+  p->shift = static_cast<int>(j);
+  p->reversed = fwd(arc[j], arc[(j + 1) % n]) > 0.5 * len;
+  double total = 0;
+  for (size_t i = 1; i <= n; ++i) {
+    const double a = arc[size_t(p->source_of(static_cast<int>(i - 1), static_cast<int>(n)))];
+    const double b = arc[size_t(p->source_of(static_cast<int>(i), static_cast<int>(n)))];
+    const double d = p->reversed ? fwd(b, a) : fwd(a, b);
+    if (!(d > 0) || !(d < 0.5 * len)) return bad;
+    total += d;
+  }
+  if (!(std::abs(total - len) < 0.5 * len)) return bad;  // once round
+  std::vector<Vec3> pts(n + 1);
+  std::vector<double> h(n + 1);
+  for (size_t i = 0; i <= n; ++i) {
+    const size_t k = size_t(p->source_of(static_cast<int>(i), static_cast<int>(n)));
+    pts[i] = proj[k];
+    h[i] = src.h[k];
+  }
+  pts.front() = pts.back() = vertex;
+  img->points = std::move(pts);
+  img->h = std::move(h);
+  return "";
 }
 
 }  // namespace
@@ -62,46 +131,56 @@ std::string match_close_edges(const csg::Geometry& g, edges::EdgeSet& es, std::v
     std::vector<int> taken(ne, 0);
     for (int a : sources) {
       const edges::Edge& src = es.edges[a];
-      if (src.closed) return head(id) + "closed edges (without end points) are not supported yet";
-      // The image: the edge F-S2 nearest to the source's start, middle and end.
+      // The image: the edge F-S2 (open for an open source, closed for a
+      // closed one) nearest to the source's start, middle and end (a closed
+      // one: at four quarters of its curve).
+      const size_t nc = src.curve.size();
+      std::vector<Vec3> probes = {src.points.front(), src.curve[nc / 2], src.points.back()};
+      if (src.closed) probes = {src.curve[0], src.curve[nc / 4], src.curve[nc / 2], src.curve[3 * nc / 4]};
       int best = -1;
       double best_d = std::numeric_limits<double>::infinity(), arc = 0;
       for (int b : images) {
         const edges::Edge& img = es.edges[b];
-        if (img.closed) continue;
+        if (img.closed != src.closed) continue;
         double d = 0;
-        for (const Vec3& x : {src.points.front(), src.curve[src.curve.size() / 2], src.points.back()})
-          d += (nearest_on(img.curve, x, &arc) - x).norm();
+        for (const Vec3& x : probes) d += (nearest_on(img.curve, x, &arc) - x).norm();
         if (d < best_d) {
           best_d = d;
           best = b;
         }
       }
-      if (best < 0) return head(id) + "an edge with '" + id.name1 + "' has no open edge with '" + id.name2 + "' near it";
+      if (best < 0)
+        return head(id) + "an edge with '" + id.name1 + "' has no " + (src.closed ? "closed" : "open") +
+               " edge with '" + id.name2 + "' near it";
       if (taken[best]) return head(id) + "two edges with '" + id.name1 + "' are nearest to one edge with '" + id.name2 + "'";
       taken[best] = 1;
       const edges::Edge& img = es.edges[best];
       const Vec3& s0 = es.vertices[src.start];
-      const bool rev = (es.vertices[img.end] - s0).norm() < (es.vertices[img.start] - s0).norm();
-      pairs->push_back({static_cast<int>(k), a, best, rev});
+      const bool rev = !src.closed && (es.vertices[img.end] - s0).norm() < (es.vertices[img.start] - s0).norm();
+      CloseEdgePair pair{static_cast<int>(k), a, best, rev};
+      pair.closed = src.closed;
+      pairs->push_back(pair);
     }
   }
   // Each image takes its source's points, moved to their nearest points of
   // its curve (projected onto F and S2); its end points stay its vertices.
   for (size_t q = first; q < pairs->size(); ++q) {
-    const CloseEdgePair& p = (*pairs)[q];
+    CloseEdgePair& p = (*pairs)[q];
     const csg::Identification& id = g.identifications[p.id];
     const edges::Edge& src = es.edges[p.source];
     edges::Edge& img = es.edges[p.image];
+    if (p.closed) {
+      const std::string err = map_closed(g, id, scale, src, es.vertices[img.start], &img, &p);
+      if (!err.empty()) return err;
+      continue;
+    }
     const size_t n = src.points.size();
     std::vector<Vec3> pts(n);
     std::vector<double> h(n), arc(n, 0);
     for (size_t i = 0; i < n; ++i) {
       const size_t k = p.reversed ? n - 1 - i : i;
       const Vec3 guess = nearest_on(img.curve, src.points[k], &arc[i]);
-      Vec3 x;
-      if (!edges::project_to_edge(g.surface(id.facet), g.surface(id.s2), guess, scale, &x)) x = guess;
-      pts[i] = x;
+      pts[i] = nearest_on_curve(g.surface(id.facet), g.surface(id.s2), guess, src.points[k], scale);
       h[i] = src.h[k];
     }
     pts.front() = es.vertices[img.start];
@@ -128,10 +207,17 @@ std::string mesh_close_edge_strips(const csg::Geometry& g, const edges::EdgeSet&
     const csg::Identification& id = g.identifications[p.id];
     const std::vector<int>& P = fs.edge_points[p.source];
     std::vector<int> Q = fs.edge_points[p.image];
-    if (p.reversed) std::reverse(Q.begin(), Q.end());
     if (P.size() != Q.size() || P.size() < 2) return head(id) + "the two edges have different subdivisions";
     const size_t n = P.size() - 1;
-    for (size_t i = 0; i <= n; ++i)
+    if (p.closed) {
+      // Q[k]: the image of source point k (Q[n] = Q[0]).
+      const std::vector<int> img = Q;
+      for (size_t i = 0; i < n; ++i) Q[size_t(p.source_of(static_cast<int>(i), static_cast<int>(n)))] = img[i];
+      Q[n] = Q[0];
+    } else if (p.reversed) {
+      std::reverse(Q.begin(), Q.end());
+    }
+    for (size_t i = 0; i + (p.closed ? 1 : 0) <= n; ++i)
       if (P[i] != Q[i]) idents->push_back({P[i], Q[i], p.id + 1});
     std::set<std::pair<int, int>> rails;  // the segments of the two edges
     for (size_t i = 0; i < n; ++i) {
@@ -171,9 +257,13 @@ std::string mesh_close_edge_strips(const csg::Geometry& g, const edges::EdgeSet&
         }
         return true;
       };
-      std::vector<int> c0, cn;
-      if (!chain(P[0], Q[0], &c0) || !chain(P[n], Q[n], &cn) || c0.size() + cn.size() - 2 != others)
+      // Closed edges: an annulus, bounded by the two alone.
+      std::vector<int> c0{P[0], Q[0]}, cn{P[n], Q[n]};
+      if (p.closed) {
+        if (others != 0) return not_strip + " (other edges bound it too)";
+      } else if (!chain(P[0], Q[0], &c0) || !chain(P[n], Q[n], &cn) || c0.size() + cn.size() - 2 != others) {
         return not_strip + " (its other edges do not join their ends)";
+      }
       // The quadrilaterals (P_i, P_i+1, Q_i+1, Q_i) in this cyclic order;
       // at an end with a chain of several segments, a fan over the chain.
       std::vector<std::array<int, 3>> t;

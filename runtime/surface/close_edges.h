@@ -25,11 +25,18 @@ struct CloseEdgePair {
   int source = -1;        // edge on F and S1
   int image = -1;         // edge on F and S2
   bool reversed = false;  // the image runs against the source
+  // Closed edges (circles): image point i is the image of source point
+  // (shift + i) mod n, or (shift - i) mod n when reversed, n the segments.
+  bool closed = false;
+  int shift = 0;
+  // Source point k's image for closed pairs: image point i with k = that.
+  int source_of(int i, int n) const { return ((shift + (reversed ? -i : i)) % n + n) % n; }
 };
 
 // Pairs each edge F-S1 with the edge F-S2 nearest to it (its end points the
-// image's end vertices) and gives the image the source's points moved to
-// their nearest points on its curve, in the same order. Returns "" or the
+// image's end vertices; for a closed edge a closed one, whose vertex takes
+// the place of the nearest image) and gives the image the source's points
+// moved to their nearest points on its curve, in the same order. Returns "" or the
 // error (no edge, an edge without a close partner, points out of order).
 std::string match_close_edges(const csg::Geometry& g, edges::EdgeSet& es, std::vector<CloseEdgePair>* pairs);
 

@@ -333,6 +333,87 @@ TEST(Language, CloseEdgesStripOfOneLayer) {
   EXPECT_LT(matched, slant);
 }
 
+// identify closeedges on closed edges: the annulus on top of a cup between
+// the circles of radius 1 and 1.1 at z = 1. Each point of the inner circle
+// is paired with its radial image on the outer circle (one pair is the
+// outer circle's own vertex, the image nearest to it), no point inside the
+// annulus, and its triangles (two per pair of segments) each join the two
+// circles. Without the statement the outer circle's points are not such
+// images.
+TEST(Language, CloseEdgesOnCircles) {
+  const Meshed m = mesh("closeedges_ring", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.71 * M_PI;
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.98);
+  auto radius = [](const mg::Vec3& p) { return std::hypot(p[0], p[1]); };
+  auto on = [&](const mg::Vec3& p, double r) { return std::abs(p[2] - 1) < 1e-9 && std::abs(radius(p) - r) < 1e-9; };
+  // b is a's radial image (up to the projection's rounding), or close to it
+  // (the vertex of the outer circle, within half a segment).
+  auto radial = [&](const mg::Vec3& a, const mg::Vec3& b) {
+    return std::abs(a[0] * b[1] - a[1] * b[0]) < 1e-9 && a[0] * b[0] + a[1] * b[1] > 0;
+  };
+  const mg::Mesh w = mg::io::read_mesh(tmp("closeedges_ring.vol").string());
+  ASSERT_EQ(w.identification_types, std::vector<int>{4});
+  long inner = 0, between = 0;
+  for (const mg::Vec3& p : w.points()) {
+    inner += on(p, 1);
+    between += std::abs(p[2] - 1) < 1e-9 && radius(p) > 1 + 1e-9 && radius(p) < 1.1 - 1e-9;
+  }
+  EXPECT_GE(inner, 16);
+  EXPECT_EQ(static_cast<long>(w.identifications.size()), inner);
+  EXPECT_EQ(between, 0);
+  long exact_images = 0;
+  std::set<mg::Index> images;
+  for (const mg::Mesh::Identification& id : w.identifications) {
+    const mg::Vec3 &a = w.point(id.a), &b = w.point(id.b);
+    EXPECT_TRUE(on(a, 1));
+    EXPECT_TRUE(on(b, 1.1));
+    exact_images += radial(a, b);
+    // The vertex's pair: within half a segment (2 pi / inner / 2 radians).
+    const double angle = std::acos(std::clamp((a[0] * b[0] + a[1] * b[1]) / (radius(a) * radius(b)), -1.0, 1.0));
+    EXPECT_LT(angle, M_PI / static_cast<double>(inner));
+    images.insert(id.b);
+  }
+  EXPECT_GE(exact_images, inner - 1);
+  EXPECT_EQ(static_cast<long>(images.size()), inner);  // none twice
+  long strip = 0;
+  for (const mg::Triangle& t : w.triangles()) {
+    int i = 0, o = 0;
+    for (mg::Index v : t.v) {
+      i += on(w.point(v), 1);
+      o += on(w.point(v), 1.1);
+    }
+    if (i + o < 3) continue;
+    ++strip;
+    EXPECT_TRUE(i >= 1 && o >= 1) << "an annulus triangle on one circle only";
+  }
+  EXPECT_EQ(strip, 2 * inner);
+
+  const fs::path plain = tmp("closeedges_ring_plain.geo");
+  std::string text = slurp(kLang + "closeedges_ring.geo");
+  const size_t at = text.find("\nidentify closeedges");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 1, "\n# ");
+  std::ofstream(plain) << text;
+  const Result r = mesher(plain.string() + " -h 0.3 -q -o " + tmp("closeedges_ring_plain.vol").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh pm = mg::io::read_mesh(tmp("closeedges_ring_plain.vol").string());
+  EXPECT_TRUE(pm.identifications.empty());
+  long outer = 0, matched = 0;
+  for (const mg::Vec3& b : pm.points()) {
+    if (!on(b, 1.1)) continue;
+    ++outer;
+    for (const mg::Vec3& a : pm.points())
+      if (on(a, 1) && radial(a, b)) {
+        ++matched;
+        break;
+      }
+  }
+  EXPECT_GT(outer, 0);
+  EXPECT_LT(matched, outer / 2);
+}
+
 // identify closeedges whose facet has no edge with the second surface: the
 // surface stage stops and names the statement and the surface.
 TEST(Language, CloseEdgesWithoutEdgeIsAnError) {
