@@ -139,7 +139,8 @@ class Builder {
  private:
   // tlo SOLID SURFACE: SURFACE must be a solid of one surface (a plane,
   // sphere, ...); its part inside SOLID is the sheet. Its flags are those
-  // of a face (-bc, -bcname) and of a tlo (-maxh, -col).
+  // of a face (-bc, -bcname) and of a tlo (-maxh, -col); -maxh limits h on
+  // the surface, as on the surface's solid (edges::SizeRules::from).
   void sheet(const TloDecl& t, int solid) {
     auto it = names_.find(t.surface);
     if (it == names_.end()) fail(t.surface_loc, undefined(t.surface));
@@ -149,9 +150,6 @@ class Builder {
                               " surfaces: the surface of a surface tlo (tlo SOLID SURFACE) is a solid of one surface, "
                               "e.g. 'solid " + t.surface + " = plane (...);'");
     if (t.flags.material) fail(t.loc, "-material is a flag of a volume tlo, not of surface tlo '" + t.name + "'");
-    if (t.flags.maxh)
-      fail(t.loc, "-maxh on a surface tlo is not read: give it on its surface's solid ('solid " + t.surface +
-                      " = ... -maxh=H;')");
     if (t.flags.factor || t.flags.levels)
       fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
     for (const SheetObject& o : g_.sheets)

@@ -23,6 +23,9 @@ SizeRules SizeRules::from(const csg::Geometry& g, const EdgeOptions& opt, double
     if (!s.flags.maxh) continue;
     for (int k : g.surfaces_of(s.node)) r.surface_maxh[k] = std::min(r.surface_maxh[k], *s.flags.maxh);
   }
+  // A surface tlo's -maxh: on its surface, as on the surface's solid.
+  for (const csg::SheetObject& o : g.sheets)
+    if (o.flags.maxh) r.surface_maxh[size_t(o.surface)] = std::min(r.surface_maxh[size_t(o.surface)], *o.flags.maxh);
   r.domain_maxh.assign(g.tlos.size() + 1, kInf);
   for (size_t t = 0; t < g.tlos.size(); ++t)
     if (g.tlos[t].flags.maxh) r.domain_maxh[t + 1] = *g.tlos[t].flags.maxh;

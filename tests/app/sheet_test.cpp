@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -113,6 +114,39 @@ Meshed run(const std::string& name, const std::string& args) {
 }
 
 }  // namespace
+
+// -maxh=H on a surface tlo limits h on its surface, as -maxh on the
+// surface's solid does: the two files give the same mesh, the sheet's
+// triangles about 9 times as many as without it (h 0.3 -> 0.1) and no
+// sheet edge much longer than H.
+TEST(Sheet, MaxhOnTheSurfaceTlo) {
+  const std::string head = "algebraic3d\nsolid box = orthobrick (0, 0, 0; 1, 1, 2);\n";
+  const fs::path on_tlo = tmp("sheet_maxh_tlo.geo"), on_solid = tmp("sheet_maxh_solid.geo");
+  std::ofstream(on_tlo) << head << "solid cut = plane (0.3, 0, 0; 1, 0, 0);\ntlo box;\n"
+                                   "tlo box cut -bc=7 -maxh=0.1;\n";
+  std::ofstream(on_solid) << head << "solid cut = plane (0.3, 0, 0; 1, 0, 0) -maxh=0.1;\ntlo box;\n"
+                                     "tlo box cut -bc=7;\n";
+  std::vector<mg::Mesh> meshes;
+  for (const fs::path& geo : {on_tlo, on_solid}) {
+    const fs::path vol = tmp(geo.stem().string() + ".vol");
+    const Result r = mesher(geo.string() + " -h 0.3 -q -o " + vol.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    meshes.push_back(mg::io::read_mesh(vol.string()));
+    EXPECT_EQ(slurp(vol), slurp(tmp("sheet_maxh_tlo.vol")));
+  }
+  const Sheet s = sheet_of(meshes[0], 7);
+  const Meshed plain = run("sheet_through", "-h 0.3");
+  ASSERT_EQ(plain.r.status, 0) << plain.r.err;
+  EXPECT_GT(s.tris.size(), 5 * sheet_of(plain.mesh, 7).tris.size());
+  double longest = 0;
+  for (mg::Index t : s.tris)
+    for (int k = 0; k < 3; ++k) {
+      const mg::Vec3 &a = meshes[0].point(meshes[0].triangle(t).v[k]),
+                     &b = meshes[0].point(meshes[0].triangle(t).v[(k + 1) % 3]);
+      longest = std::max(longest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    }
+  EXPECT_LT(longest, 0.1 * 1.6);
+}
 
 // (1) The plane x = 0.3 through the whole box: an internal face of domain 1
 // (1 x 2), its open edges on the box's faces, which are edges of the box's
