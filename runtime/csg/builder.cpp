@@ -836,10 +836,14 @@ class Builder {
   // sweeps of the profile segments' insides, one surface per segment along
   // the whole path (csg/sweep.h); a convex profile only.
   int swept(SweepPath path, const Curve2d& prof, const SourceLoc& at) {
-    std::string err = convex_profile(prof);
-    if (err.empty()) err = fit_profile(&path, prof);
+    const std::string convex = convex_profile(prof);
+    bool lines = true;
+    for (const CurveSegment& s : prof.segments) lines = lines && s.line;
+    std::string err = fit_profile(&path, prof);
+    if (err.empty() && !convex.empty() && !lines) err = convex;
     if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
     auto shared = std::make_shared<const SweepPath>(std::move(path));
+    if (!convex.empty()) return swept_polygon(shared, prof, at);
     const bool clockwise = signed_area(prof) < 0;
     int solid = -1;
     for (size_t k = 0; k < prof.segments.size(); ++k) {
@@ -848,6 +852,39 @@ class Builder {
       solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::And, solid, piece));
     }
     return solid;
+  }
+
+  // A polygon profile that is not convex: its half planes' formula
+  // (csg/sweep.h, polygon_formula), each half plane swept along the path.
+  int swept_polygon(const std::shared_ptr<const SweepPath>& path, const Curve2d& prof, const SourceLoc& at) {
+    const PolygonFormula pf = polygon_formula(prof);
+    if (!pf.error.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + pf.error);
+    std::vector<int> behind(pf.lines.size(), -1);
+    // A node, or -2 for true and -3 for false (a cap's literals).
+    constexpr int kTrue = -2, kFalse = -3;
+    std::function<int(int)> node = [&](int i) -> int {
+      const PolyFormula::Item& it = pf.formula.items[size_t(i)];
+      using K = PolyFormula::Item::Kind;
+      if (it.kind == K::Behind || it.kind == K::Front) {
+        const int line = pf.line_of[size_t(it.plane)];
+        if (line < 0) return it.kind == K::Behind ? kTrue : kFalse;
+        int& b = behind[size_t(line)];
+        if (b < 0)
+          b = leaf(make_sweep_surface(path, pf.lines[size_t(line)],
+                                      "line " + std::to_string(line + 1) + " of curve2d '" + prof.name + "'"));
+        return it.kind == K::Behind ? b : g_.add_node(Node::op(Node::Kind::Not, b));
+      }
+      const bool conj = it.kind == K::And;
+      const int a = node(it.a), c = node(it.b);
+      const int absorb = conj ? kFalse : kTrue, neutral = conj ? kTrue : kFalse;
+      if (a == absorb || c == absorb) return absorb;
+      if (a == neutral) return c;
+      if (c == neutral) return a;
+      return g_.add_node(Node::op(conj ? Node::Kind::And : Node::Kind::Or, a, c));
+    };
+    const int root = node(pf.formula.root);
+    if (root < 0) fail(at, "extrusion: curve2d '" + prof.name + "': the profile's formula is empty");
+    return root;
   }
 
   // A straight run of an extrusion: one Slide node.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <array>
 #include <sstream>
 
 namespace mg::csg {
@@ -387,13 +388,96 @@ std::string convex_profile(const Curve2d& profile) {
   return "";
 }
 
+PolygonFormula polygon_formula(const Curve2d& profile) {
+  PolygonFormula out;
+  // The corners counterclockwise.
+  std::vector<Vec2> c;
+  for (const CurveSegment& s : profile.segments) c.push_back(s.p[0]);
+  if (signed_area(profile) < 0) std::reverse(c.begin(), c.end());
+  const int n = static_cast<int>(c.size());
+  // The caps by ear clipping (the curve is simple: check_closed_chain).
+  auto cross = [](const Vec2& a, const Vec2& b, const Vec2& q) {
+    return (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]);
+  };
+  std::vector<int> left(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) left[size_t(i)] = i;
+  std::vector<std::array<int, 3>> ears;
+  while (left.size() > 3) {
+    bool cut = false;
+    const size_t m = left.size();
+    for (size_t i = 0; i < m && !cut; ++i) {
+      const int a = left[(i + m - 1) % m], b = left[i], d = left[(i + 1) % m];
+      if (!(cross(c[size_t(a)], c[size_t(b)], c[size_t(d)]) > 0)) continue;  // reflex or flat
+      bool empty = true;
+      for (int q : left) {
+        if (q == a || q == b || q == d) continue;
+        const Vec2& x = c[size_t(q)];
+        if (cross(c[size_t(a)], c[size_t(b)], x) >= 0 && cross(c[size_t(b)], c[size_t(d)], x) >= 0 &&
+            cross(c[size_t(d)], c[size_t(a)], x) >= 0)
+          empty = false;
+      }
+      if (!empty) continue;
+      ears.push_back({a, b, d});
+      left.erase(left.begin() + static_cast<long>(i));
+      cut = true;
+    }
+    if (!cut) {
+      out.error = "the profile could not be cut into triangles";
+      return out;
+    }
+  }
+  ears.push_back({left[0], left[1], left[2]});
+  // The prism: corners i at w = 0 (index i) and w = 1 (index n + i).
+  std::vector<Vec3> pts;
+  for (int w = 0; w < 2; ++w)
+    for (const Vec2& q : c) pts.emplace_back(q[0], q[1], w);
+  std::vector<std::array<int, 3>> tris;
+  for (const auto& t : ears) {
+    tris.push_back({t[0], t[2], t[1]});              // bottom, facing -w
+    tris.push_back({n + t[0], n + t[1], n + t[2]});  // top, facing +w
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    tris.push_back({i, j, n + j});
+    tris.push_back({i, n + j, n + i});
+  }
+  const PolyhedronSolid ps = make_polyhedron(pts, tris);
+  if (!ps.error.empty()) {
+    out.error = ps.error;
+    return out;
+  }
+  for (const PolyPlane& pl : ps.planes) {
+    if (std::abs(pl.n[2]) > 0.5) {
+      // A cap: on the slab 0 < w < 1 its "behind" literal is true.
+      out.line_of.push_back(-1);
+      continue;
+    }
+    Quadratic2 g;
+    g.b = Vec2(pl.n[0], pl.n[1]).normalized();
+    // Along the profile's x or y axis to rounding: exactly (a plane v = v0
+    // is then made a plane).
+    for (int k = 0; k < 2; ++k)
+      if (std::abs(g.b[k]) < 1e-12) g.b[k] = 0, g.b[1 - k] = g.b[1 - k] > 0 ? 1 : -1;
+    g.c = -g.b.dot(Vec2(pl.p[0], pl.p[1]));
+    out.line_of.push_back(static_cast<int>(out.lines.size()));
+    out.lines.push_back(g);
+  }
+  out.formula = ps.formula;
+  return out;
+}
+
 std::unique_ptr<Surface> make_sweep_surface(std::shared_ptr<const SweepPath> path,
                                             const CurveSegment& s, bool inside_right,
                                             const std::string& what) {
   Quadratic2 g = s.implicit();
   if (inside_right) g = g.scaled(-1);
+  return make_sweep_surface(std::move(path), g, what);
+}
+
+std::unique_ptr<Surface> make_sweep_surface(std::shared_ptr<const SweepPath> path, const Quadratic2& g,
+                                            const std::string& what) {
   // A line along u (v = v0): the plane Y.x = height + v0.
-  if (s.line && g.b[0] == 0 && g.b[1] != 0) {
+  if (g.A.norm() == 0 && g.b[0] == 0 && g.b[1] != 0) {
     const double v0 = -g.c / g.b[1];
     return make_plane(path->Y * (path->height + v0), (g.b[1] > 0 ? 1.0 : -1.0) * path->Y);
   }

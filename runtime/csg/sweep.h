@@ -28,6 +28,7 @@
 
 #include "csg/box.h"
 #include "csg/curve2d.h"
+#include "csg/polyhedron.h"
 #include "csg/surface.h"
 
 namespace mg::csg {
@@ -88,11 +89,29 @@ std::string fit_profile(SweepPath* path, const Curve2d& profile);
 // Returns what is wrong, or "". Sampled: 16 points per segment.
 std::string convex_profile(const Curve2d& profile);
 
+// A profile of lines only, convex or not: its region as a formula over
+// the half planes of its lines (g < 0 behind line k), by the polyhedron's
+// binary space partition (csg/polyhedron.h) of the profile's prism in
+// (x, y, w), its caps' literals then constants. Collinear sides share a
+// line.
+struct PolygonFormula {
+  std::vector<Quadratic2> lines;  // g = n.p + c, |n| = 1, g < 0 behind
+  PolyFormula formula;            // over the prism's planes
+  // Per plane of the prism: its line, or -1 for a cap (whose "behind" is
+  // true on the slab 0 < w < 1, "in front" false).
+  std::vector<int> line_of;
+  std::string error;
+};
+PolygonFormula polygon_formula(const Curve2d& profile);
+
 // The surface of profile segment s swept along the path: f = g(u, v) with
 // g = s.implicit(), negated if inside_right (a clockwise profile), so f < 0
 // inside next to the segment.
 std::unique_ptr<Surface> make_sweep_surface(std::shared_ptr<const SweepPath> path,
                                             const CurveSegment& s, bool inside_right,
+                                            const std::string& what);
+// The same for the region g < 0 of a quadratic g of the profile's plane.
+std::unique_ptr<Surface> make_sweep_surface(std::shared_ptr<const SweepPath> path, const Quadratic2& g,
                                             const std::string& what);
 
 }  // namespace mg::csg

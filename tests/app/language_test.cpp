@@ -619,6 +619,18 @@ TEST(Language, ExtrusionOvalOfFourCircles) {
   EXPECT_GE(m.volume, exact * 0.995);
 }
 
+// A U channel (not convex) along the stadium: its sides' half planes'
+// formula, each side swept along the path. Plane faces across, offsets of
+// the path along it: 2.16 + 1.584 pi by Pappus.
+TEST(Language, ExtrusionChannelNotConvex) {
+  const Meshed m = mesh("extrusion_channel", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.36 * (6 + 4 * M_PI) + 2 * M_PI * 0.36 * 0.2;
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
 // --- identify periodic (Netgen's manual: the surface meshes of the two
 // faces match node for node).
 

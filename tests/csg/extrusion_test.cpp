@@ -354,18 +354,44 @@ TEST(CsgExtrusion, StadiumSurfaceAcrossJoints) {
   }
 }
 
+// A polygon that is not convex (the rectangle [0, 0.5] x [0, 1] with a V
+// notch from its top side down to (0.2, 0.5)): its sides' half planes by
+// the polyhedron's partition, each swept along the path.
+TEST(CsgExtrusion, StadiumNotConvexPolygon) {
+  const Geometry g = parse_string(
+      kHead + "curve2d p = (5; 0, 0; 0, 1; 0.2, 0.5; 0.5, 1; 0.5, 0; 5; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 5; 2, 5, 1);\n" +
+          kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n",
+      "t.geo");
+  const int t = g.tlos[0].node;
+  EXPECT_EQ(g.num_surfaces(), 5);  // the plane z = 0, the offsets x = 0 and 0.5, the notch's two sides
+  // Outside the line y = -2 the profile's x is -y - 2; along the half
+  // circle about (1.5, 0) it is r - 2.
+  for (const Vec3& base : {Vec3(0, -2, 0), Vec3(3.5, 0, 0)}) {
+    const Vec3 out = base.y() < 0 ? Vec3(0, -1, 0) : Vec3(1, 0, 0);
+    auto at = [&](double x, double y) { return Vec3(base + x * out + Vec3(0, 0, y)); };
+    EXPECT_EQ(g.inside(t, at(0.3, 0.5)), Tri::Yes);
+    EXPECT_EQ(g.inside(t, at(0.2, 0.8)), Tri::No);    // in the notch (x in (0.08, 0.38) at y 0.8)
+    EXPECT_EQ(g.inside(t, at(0.02, 0.9)), Tri::Yes);  // the teeth beside it
+    EXPECT_EQ(g.inside(t, at(0.47, 0.9)), Tri::Yes);
+    EXPECT_EQ(g.inside(t, at(0.2, 0.3)), Tri::Yes);   // below its tip
+    EXPECT_EQ(g.inside(t, at(0.6, 0.5)), Tri::No);
+    EXPECT_EQ(g.inside(t, at(0.25, 1.1)), Tri::No);
+  }
+}
+
 TEST(CsgExtrusion, StadiumErrors) {
   // A profile reaching the arcs' centres, and a profile that is not convex.
   EXPECT_EQ(error_of(kHead + "curve2d p = (4; -2, 0; -2, 1; 0, 1; 0, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
                      kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
             "t.geo:6:26: error: extrusion: curve2d 'p': point 1 lies 2 from the path towards the centre of an "
             "arc of radius 2: the sweep would cross itself");
+  // Not convex, with an arc (an arc bulging inward into the square).
   EXPECT_EQ(error_of(kHead +
-                     "curve2d p = (5; 0, 0; 0, 1; 0.2, 0.5; 0.5, 1; 0.5, 0; 5; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 5; "
+                     "curve2d p = (5; 0, 0; 0, 1; 0.5, 1; 0.25, 0.5; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; "
                      "2, 5, 1);\n" +
                      kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
-            "t.geo:6:26: error: extrusion: curve2d 'p': segment 3 lies outside segment 2's line or conic: along a "
-            "path of lines and arcs only convex profiles are supported yet");
+            "t.geo:6:26: error: extrusion: curve2d 'p': segment 3 bulges inward: along a path of lines and arcs "
+            "only convex profiles are supported yet");
   // d not normal to the path's plane.
   EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 0, 1; 0.5, 1; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
                      kStadium + "solid a = extrusion (st; p; 0, 1, 1);\ntlo a;\n"),
