@@ -9,7 +9,8 @@
 
 A Solid is an immutable tree: primitives (sphere, orthobrick, brick, plane,
 cylinder, cone, ellipticcone, torus, ellipsoid, ellipticcylinder,
-polyhedron, revolution of a Curve2d), copies moved by translate, rotate,
+polyhedron, revolution of a Curve2d, extrusion of a Curve2d along a
+Curve3d), copies moved by translate, rotate,
 multitranslate and multirotate, combined by ``&``
 (and), ``|`` (or), ``-`` (a and not b) and ``~`` (not). ``solid.maxh(h)``,
 ``.bc(n)``, ``.col(r, g, b)``, ``.transparent()`` and ``.flags(name=value)``
@@ -19,7 +20,8 @@ declaration, as in a file. A subtree used more than once is declared once
 and referred to by name. The statements about solids are methods of
 CSGeometry: point, singular_edge, singular_face, singular_point,
 identify_periodic, identify_closesurfaces, identify_closeedges,
-boundingbox. (The language's
+boundingbox; add_surface adds a surface tlo (``tlo SOLID SURFACE``: the
+part of a surface inside a solid, meshed as a sheet). (The language's
 ``define constant`` has no builder: Python's own variables and arithmetic
 are the constants here.)
 
@@ -32,9 +34,9 @@ from the same checks, located in that text.
 import math
 import re
 
-__all__ = ["Solid", "CSGeometry", "Curve2d", "sphere", "orthobrick", "brick", "plane", "cylinder", "cone",
+__all__ = ["Solid", "CSGeometry", "Curve2d", "Curve3d", "sphere", "orthobrick", "brick", "plane", "cylinder", "cone",
            "ellipticcone", "torus", "ellipsoid", "ellipticcylinder", "polyhedron", "revolution",
-           "translate", "rotate", "multitranslate", "multirotate"]
+           "extrusion", "translate", "rotate", "multitranslate", "multirotate"]
 
 _KEYWORDS = {"algebraic3d", "solid", "tlo", "and", "or", "not", "plane", "plain", "sphere",
              "cylinder", "cone", "orthobrick", "ellipsoid", "ellipticcylinder", "torus",
@@ -62,15 +64,16 @@ def _vector(v, what):
 class Solid:
     """A node of a solid tree (use the primitive functions and operators)."""
 
-    __slots__ = ("_op", "_args", "_children", "_name", "_flags", "_curve")
+    __slots__ = ("_op", "_args", "_children", "_name", "_flags", "_curve", "_path")
 
-    def __init__(self, op, args=None, children=(), name=None, flags=(), curve=None):
+    def __init__(self, op, args=None, children=(), name=None, flags=(), curve=None, path=None):
         self._op = op                  # primitive or move keyword, "and", "or", "not", "named"
         self._args = args              # primitive, move: its argument text (a move's before its solid)
         self._children = tuple(children)
         self._name = name
         self._flags = tuple(flags)     # (("-maxh", "0.5"), ...)
-        self._curve = curve            # revolution: its Curve2d
+        self._curve = curve            # revolution, extrusion: its Curve2d
+        self._path = path              # extrusion: its Curve3d
 
     # -- operators
     def __and__(self, other):
@@ -246,6 +249,37 @@ def revolution(p1, p2, curve):
     return Solid("revolution", args=f"{_vector(p1, 'p1')}; {_vector(p2, 'p2')}", curve=curve)
 
 
+class Curve3d:
+    """A space curve of points and segments (Netgen's curve3d), as Curve2d
+    with 3 coordinates a point: the path of an extrusion."""
+
+    __slots__ = ("points", "segments", "_text")
+
+    def __init__(self, points, segments):
+        self.points = [tuple(float(c) for c in p) for p in points]
+        for p in self.points:
+            if len(p) != 3:
+                raise ValueError(f"a curve3d point needs 3 coordinates, not {len(p)}")
+        self.segments = [tuple(int(i) for i in seg) for seg in segments]
+        for seg in self.segments:
+            if len(seg) not in (2, 3) or any(i < 0 or i >= len(self.points) for i in seg):
+                raise ValueError(f"segment {seg!r}: 2 or 3 indices of points 0 to {len(self.points) - 1}")
+        groups = [str(len(self.points))] + [_vector(p, "point") for p in self.points]
+        groups.append(str(len(self.segments)))
+        groups += [", ".join([str(len(seg))] + [str(i + 1) for i in seg]) for seg in self.segments]
+        self._text = "; ".join(groups)
+
+
+def extrusion(path, profile, d):
+    """The region of the closed Curve2d profile swept along the Curve3d path, the profile's y
+    axis d made normal to the path (Netgen's frame, README "CSG language")."""
+    if not isinstance(path, Curve3d):
+        raise TypeError(f"expected a Curve3d path, not {type(path).__name__}")
+    if not isinstance(profile, Curve2d):
+        raise TypeError(f"expected a Curve2d profile, not {type(profile).__name__}")
+    return Solid("extrusion", args=_vector(d, "d"), curve=profile, path=path)
+
+
 _MOVES = ("translate", "rotate", "multitranslate", "multirotate")
 
 
@@ -286,6 +320,7 @@ class CSGeometry:
 
     def __init__(self):
         self._tlos = []
+        self._sheets = []       # surface tlos: (solid, surface, flags)
         self._statements = []   # (kind, solids, text parts): written after the tlos
         self._box = None
 
@@ -357,11 +392,24 @@ class CSGeometry:
         self._tlos.append((solid, name, values))
         return self
 
+    def add_surface(self, solid, surface, **flags):
+        """Adds ``tlo SOLID SURFACE flags;``: the part of surface (a solid of one surface, such
+        as a plane) inside solid, meshed as a sheet (bc=, bcname=, col=, maxh=)."""
+        _solid(solid)
+        _solid(surface)
+        values = []
+        for key, value in flags.items():
+            if value is False or value is None:
+                continue
+            values.append(("-" + key, None if value is True else _flag_value(value)))
+        self._sheets.append((solid, surface, values))
+        return self
+
     def to_geo(self):
         """The algebraic3d text of this geometry."""
         used = {}      # id -> how many parents and tlos refer to the node
         nodes = {}
-        stack = [s for s, _, _ in self._tlos]
+        stack = [s for s, _, _ in self._tlos] + [x for s, f, _ in self._sheets for x in (s, f)]
         for s in stack:
             used[id(s)] = used.get(id(s), 0) + 1
         seen = set()
@@ -431,19 +479,21 @@ class CSGeometry:
                 return f"{s._op} ({s._args}; {expr(c)})"
             if s._op == "revolution":
                 return f"revolution ({s._args}; {curve_name(s._curve)})"
+            if s._op == "extrusion":
+                return f"extrusion ({curve_name(s._path, 'curve3d')}; {curve_name(s._curve)}; {s._args})"
             return f"{s._op} ({s._args})"
 
         def _paren(text, child):
             # "not" binds tighter than "and" and "or": only those need parentheses.
             return text if names.get(id(child)) == text or child._op not in ("and", "or") else f"({text})"
 
-        curves = {}    # id(Curve2d) -> its name, declared before the solids
+        curves = {}    # id(Curve2d or Curve3d) -> its name, declared before the solids
 
-        def curve_name(c):
+        def curve_name(c, kind="curve2d"):
             if id(c) not in curves:
                 n = fresh_curve()
                 curves[id(c)] = n
-                lines.insert(1 + len(curves) - 1, f"curve2d {n} = ({c._text});")
+                lines.insert(1 + len(curves) - 1, f"{kind} {n} = ({c._text});")
             return curves[id(c)]
 
         def fresh_curve():
@@ -455,7 +505,7 @@ class CSGeometry:
                     taken.add(n)
                     return n
 
-        if not self._tlos:
+        if not self._tlos and not self._sheets:
             raise ValueError("the geometry has no top-level object (use add)")
         for s, name, flags in self._tlos:
             if name and s._op == "named" and s._name and s._name != name:
@@ -465,6 +515,11 @@ class CSGeometry:
                 raise ValueError(f"solid {n!r} is added as tlo {name!r} too")
             tflags = "".join(f" {k}" if v is None else f" {k}={v}" for k, v in flags)
             lines.append(f"tlo {n}{tflags};")
+        for s, f, flags in self._sheets:
+            n = names.get(id(s)) or declare(s)
+            fn = names.get(id(f)) or declare(f)
+            tflags = "".join(f" {k}" if v is None else f" {k}={v}" for k, v in flags)
+            lines.append(f"tlo {n} {fn}{tflags};")
         if self._box:
             lines.append(self._box)
         for kind, solids, text in self._statements:

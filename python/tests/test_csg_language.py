@@ -60,6 +60,44 @@ def test_revolution_of_a_curve2d_ring():
     assert exact * 0.98 <= mesh.volume <= exact
 
 
+def _stadium():
+    # Lines of length 3 along y = -+2, half circles of radius 2 (two quarter splines each).
+    pts = [(-1.5, -2, 0), (1.5, -2, 0), (3.5, -2, 0), (3.5, 0, 0), (3.5, 2, 0), (1.5, 2, 0),
+           (-1.5, 2, 0), (-3.5, 2, 0), (-3.5, 0, 0), (-3.5, -2, 0)]
+    return csg.Curve3d(pts, [(0, 1), (1, 2, 3), (3, 4, 5), (5, 6), (6, 7, 8), (8, 9, 0)])
+
+
+def test_extrusion_along_a_stadium():
+    # The trapezoid of examples/csg/language/extrusion_stadium.geo: the same text, the same mesh.
+    trapezoid = csg.Curve2d([(-0.25, 0), (0, 1), (0.5, 1), (0.75, 0)], [(0, 1), (1, 2), (2, 3), (3, 0)])
+    track = csg.extrusion(_stadium(), trapezoid, (0, 0, 1))
+    geo = csg.CSGeometry().add(track)
+    text = geo.to_geo()
+    assert "curve3d c" in text and "extrusion (c" in text
+    mesh = geo.generate(maxh=0.25, quiet=True)
+    exact = 0.75 * (6 + 4 * math.pi) + 2 * math.pi * 0.75 * 0.25   # Pappus
+    assert exact * 0.995 <= mesh.volume <= exact * 1.001
+    with pytest.raises(TypeError, match="Curve3d"):
+        csg.extrusion(trapezoid, trapezoid, (0, 0, 1))
+
+
+def test_surface_tlo_sheet():
+    # The plane x = 0.3 through a 1 x 1 x 2 box: a sheet inside domain 1 (area 2).
+    box = _box((0, 0, 0), (1, 1, 2))
+    cut = csg.plane((0.3, 0, 0), (1, 0, 0))
+    geo = csg.CSGeometry().add(box).add_surface(box, cut, bc=7)
+    text = geo.to_geo()
+    assert any(line.startswith("tlo ") and line.endswith(" -bc=7;") and len(line.split()) == 4
+               for line in text.splitlines()), text
+    mesh = geo.generate(maxh=0.3, quiet=True)
+    assert mesh.volume == pytest.approx(2.0, abs=1e-9)
+    tri = mesh.triangles
+    on_sheet = np.all(np.abs(mesh.points[tri][:, :, 0] - 0.3) < 1e-12, axis=1)
+    assert on_sheet.sum() > 20
+    a, b, c = (mesh.points[tri[on_sheet]][:, k] for k in range(3))
+    assert 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum() == pytest.approx(2.0, abs=1e-9)
+
+
 def test_moves_translate_rotate_multi():
     cube = _box((0, 0, 0), (1, 1, 1))
     row = csg.multitranslate((2, 0, 0), 2, cube)                       # 3 cubes
