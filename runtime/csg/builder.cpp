@@ -843,7 +843,17 @@ class Builder {
     if (err.empty() && !convex.empty() && !lines) err = convex;
     if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
     auto shared = std::make_shared<const SweepPath>(std::move(path));
-    if (!convex.empty()) return swept_polygon(shared, prof, at);
+    const int body = !convex.empty() ? swept_polygon(shared, prof, at) : swept_convex(shared, prof);
+    if (shared->closed) return body;
+    // An open path: cut by the normal planes at its ends (the tube lies
+    // behind both: fit_profile).
+    const int caps = g_.add_node(Node::op(Node::Kind::And, leaf(make_plane(shared->start, -shared->start_t)),
+                                          leaf(make_plane(shared->end, shared->end_t))));
+    return g_.add_node(Node::op(Node::Kind::And, body, caps));
+  }
+
+  // A convex profile: the intersection of its segments' sweeps.
+  int swept_convex(const std::shared_ptr<const SweepPath>& shared, const Curve2d& prof) {
     const bool clockwise = signed_area(prof) < 0;
     int solid = -1;
     for (size_t k = 0; k < prof.segments.size(); ++k) {

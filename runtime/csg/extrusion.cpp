@@ -222,10 +222,8 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
   // touching surfaces). One surface per profile segment along the whole
   // path instead (csg/sweep.h), for closed plane paths normal to d.
   runs->clear();
-  if (!closed_path)
-    return "an open path of lines and arcs, or of arcs of different circles, is not supported yet "
-           "(closed ones are, and open straight or one-circle paths)";
   SweepPath sw;
+  sw.closed = closed_path;
   sw.Y = d.normalized();
   sw.height = sw.Y.dot(seg.front().p[0]);
   for (const CurveSegment3& s : seg)
@@ -253,6 +251,13 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
   double turn = 0;
   for (const SweepPiece& p : sw.pieces) turn += p.line ? 0 : p.sigma * p.angle;
   sw.x_outward = turn > 0;
+  // An open path's ends: the caps are the normal planes there.
+  const auto& first = seg.front();
+  const auto& last = seg.back();
+  sw.start = first.p[0];
+  sw.start_t = (first.p[1] - first.p[0]).normalized();
+  sw.end = last.p[2];
+  sw.end_t = (last.p[2] - last.p[1]).normalized();
   sw.find_joints();
   *sweep = std::move(sw);
   return "";

@@ -111,7 +111,7 @@ double SweepPath::curvature_bound(const Box& b) const {
 
 void SweepPath::find_joints() {
   joints.clear();
-  for (size_t k = 0; k < pieces.size(); ++k) {
+  for (size_t k = closed ? 0 : 1; k < pieces.size(); ++k) {
     const SweepPiece& p = pieces[k];
     const SweepPiece& q = pieces[(k + pieces.size() - 1) % pieces.size()];  // the one before
     const bool same = p.line == q.line &&
@@ -204,6 +204,30 @@ std::string fit_profile(SweepPath* path, const Curve2d& profile) {
           if (std::abs(uv[0] - side * W) > 1e-9 * (W + p.R + p.length)) ok = false;
         }
       }
+    }
+    if (ok && !path->closed) {
+      // The tube behind both caps: then the solid is the sweeps cut by the
+      // two half spaces.
+      for (const SweepPiece& p : path->pieces)
+        for (int i = 0; i <= 32; ++i) {
+          const double s = i / 32.0;
+          Vec3 P, X;
+          if (p.line) {
+            P = p.a + s * p.length * p.t;
+            X = p.t.cross(path->Y);
+          } else {
+            const Vec3 r = Eigen::AngleAxisd(s * p.angle, p.sigma * path->Y) * p.a0;
+            P = p.c + p.R * r;
+            X = p.sigma * r;
+          }
+          for (double side : {1.0, -1.0}) {
+            const Vec3 q = P + side * ext * X;
+            const double tol = 1e-9 * (W + p.R + p.length + q.norm());
+            if (path->start_t.dot(q - path->start) < -tol || path->end_t.dot(path->end - q) < -tol)
+              return "the path turns back across the plane at one of its ends: an open path's tube must lie "
+                     "between its end planes";
+          }
+        }
     }
     if (ok) {
       path->width = W;
@@ -306,7 +330,7 @@ class SweepSurface final : public Surface {
     }
     if (A.norm() > 0) return all;
     const double a = g_.b[0], b = g_.b[1];
-    if (b == 0 && (a > 0) == path_->x_outward) {
+    if (b == 0 && path_->closed && (a > 0) == path_->x_outward) {
       // u < u0 (or u > u0 when X points inwards): within |u0| of the path
       // or inside it.
       const Box p = path_->bounds(std::abs(g_.c / a), 0, 0);

@@ -52,6 +52,10 @@ struct SweepPath {
   // The path runs counterclockwise about Y (its arcs' signed angles sum to
   // 2 pi), so X points out of the region it encloses and u < 0 inside.
   bool x_outward = true;
+  // An open path ends at the normal planes at its two ends (caps); the
+  // whole tube lies behind both (fit_profile checks it).
+  bool closed = true;
+  Vec3 start = Vec3::Zero(), start_t = Vec3::UnitX(), end = Vec3::Zero(), end_t = Vec3::UnitX();
   // Where |u| < width the nearest path point is unique (checked by
   // sampling, fit_profile): there the coordinates are smooth (C1 across
   // the joints).
@@ -81,7 +85,9 @@ struct SweepPath {
 // points) as far as an arc's radius towards the arc's centre, and sets the
 // path's width to a value above the profile's reach in u at which samples
 // offset from the path map back to their own path points (no other part
-// of the path nearer). Returns what is wrong, or "".
+// of the path nearer); an open path's tube must lie behind both caps
+// (sampled: the path must not turn back across them). Returns what is
+// wrong, or "".
 std::string fit_profile(SweepPath* path, const Curve2d& profile);
 
 // Is the profile the intersection of its segments' insides (convex, each

@@ -619,6 +619,19 @@ TEST(Language, ExtrusionOvalOfFourCircles) {
   EXPECT_GE(m.volume, exact * 0.995);
 }
 
+// An open path of lines and arcs (a hairpin: a line, a half circle, a line
+// back), cut by the normal planes at its ends: Pappus along an open path,
+// A L + Mx theta with theta = pi the path's turning.
+TEST(Language, ExtrusionHairpinOpenPath) {
+  const Meshed m = mesh("extrusion_hairpin", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.75 * (6 + 2 * M_PI) + 0.75 * 0.25 * M_PI;
+  EXPECT_NEAR(exact, 9.801438, 1e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
 // A U channel (not convex) along the stadium: its sides' half planes'
 // formula, each side swept along the path. Plane faces across, offsets of
 // the path along it: 2.16 + 1.584 pi by Pappus.
