@@ -63,6 +63,7 @@ Vec2 SweepPath::local(const Vec3& x, int* piece) const {
     const Foot f = foot(pieces[i], Y, x);
     if (f.dist < best) best = f.dist, k = static_cast<int>(i);
   }
+  if (k < 0) k = 0;  // x not finite
   const SweepPiece& p = pieces[size_t(k)];
   v = Y.dot(x) - height;
   if (p.line) {
