@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace mg::csg {
@@ -17,8 +18,9 @@ namespace {
 // smooth on the axis too.
 class RevolutionSurface final : public Surface {
  public:
-  RevolutionSurface(const Vec3& p1, const Vec3& e, const Quadratic2& g, std::string what)
-      : p1_(p1), e_(e), what_(std::move(what)) {
+  RevolutionSurface(const Vec3& p1, const Vec3& e, const Quadratic2& g, std::string what,
+                    std::optional<Apex> tip = std::nullopt)
+      : p1_(p1), e_(e), what_(std::move(what)), tip_(tip) {
     cuu_ = g.A(0, 0);
     cur_ = 2 * g.A(0, 1);
     crr_ = g.A(1, 1);
@@ -136,6 +138,13 @@ class RevolutionSurface final : public Surface {
     if (dm <= 1e-10 * m) return -1;
     return 0;
   }
+  // A spline reaching the axis at an angle: a tip whose tangent cone is the
+  // circular cone of its tangent there (a singular point as a cone's apex).
+  bool apex(Apex* out) const override {
+    if (!tip_) return false;
+    *out = *tip_;
+    return true;
+  }
   std::string describe() const override {
     std::ostringstream s;
     s << "revolution surface of " << what_ << " (axis " << p1_.transpose() << "; "
@@ -186,6 +195,7 @@ class RevolutionSurface final : public Surface {
   double cuu_, cur_, crr_, cu_, cr_, c0_;
   bool even_;
   std::string what_;
+  std::optional<Apex> tip_;
 };
 
 // The same zero set with inside and outside swapped, -f: a segment's
@@ -341,19 +351,27 @@ std::string check_revolution_curve(const Curve2d& c) {
                " lies on the axis inside the curve: only the curve's two ends may";
       // Meeting the axis at a right angle and symmetric about it keeps
       // the surface smooth there (a plane or an axis-symmetric conic); a
-      // line at an angle is a cone's tip, a singular point the cone
-      // primitive's apex machinery meshes (make_revolution_surface); a
-      // spline at an angle would be a tip of no cone.
+      // line or a spline at an angle is a tip, a singular point whose
+      // tangent cone is circular, meshed as the cone primitive's apex is
+      // (make_revolution_surface); a spline at a right angle that is not
+      // symmetric would be a ridge.
       if (s.line) continue;
+      const Vec2 d = s.p[1] - s.p[end];  // its tangent at the axis
+      if (std::abs(d[0]) > 1e-9 * d.norm()) continue;
       const Quadratic2 g = s.implicit();
       const double lin = std::abs(2 * g.A(0, 1)) * len + std::abs(g.b[1]);
       if (!(lin <= 1e-9 * (g.b.norm() + g.A.norm() * len)))
         return "segment " + std::to_string(k + 1) +
-               " is a spline meeting the axis at an angle or not symmetric about it (a tip of no "
-               "cone): not supported yet";
+               " is a spline meeting the axis at a right angle but not symmetric about it (a ridge): not "
+               "supported yet";
     }
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
+    if (!s.line && s.p[0][1] == 0 && s.p[2][1] == 0 && std::abs(s.p[1][0] - s.p[0][0]) > 0 &&
+        std::abs(s.p[2][0] - s.p[1][0]) > 0)
+      return "segment " + std::to_string(k + 1) +
+             " is a spline with a tip on the axis at both ends (one surface, two singular points): not "
+             "supported yet";
   }
   return self_crossing(c);
 }
@@ -389,7 +407,20 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     g.A(0, 1) = g.A(1, 0) = 0;
     g.b[1] = 0;
   }
-  return std::make_unique<RevolutionSurface>(p1, e, g, what);
+  // A spline reaching the axis at an angle: its tip, the tangent cone's
+  // half angle that of the tangent there (towards the control point).
+  std::optional<Surface::Apex> tip;
+  for (int end : {0, 2}) {
+    if (s.line || s.p[end][1] != 0) continue;
+    const Vec2 d = s.p[1] - s.p[end];
+    if (!(std::abs(d[0]) > 1e-9 * d.norm())) continue;
+    Surface::Apex a;
+    a.p = p1 + s.p[end][0] * e;
+    a.axis = e;
+    a.half_angle = std::atan2(std::abs(d[1]), std::abs(d[0]));
+    tip = a;
+  }
+  return std::make_unique<RevolutionSurface>(p1, e, g, what, tip);
 }
 
 }  // namespace mg::csg

@@ -540,6 +540,21 @@ TEST(Language, RevolutionConeTips) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution with a spline's tip on the axis (an ogive: the spline leaves
+// the axis at 63.4 degrees, a tip of no cone, meshed as a cone's apex),
+// then a cylinder and a plane disc. The chords of the convex nose and the
+// cylinder cut: -0.66 % at h 0.3.
+TEST(Language, RevolutionSplineTip) {
+  const Meshed m = mesh("revolution_ogive", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {0.5, 1}, {2, 1.25}, {4, 1.25}, {4, 0}},
+                                         {{3, 1, 2, 3}, {2, 3, 4}, {2, 4, 5}});
+  EXPECT_NEAR(exact, 14.9927, 1e-4);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
 // revolution of a smooth closed curve (four exact quarter-circle splines of
 // one conic: one surface, no edges, found as a closed surface): a torus,
 // R = 2, r = 0.5, volume pi^2 in closed form. At h 0.25 the mesh lacks

@@ -84,4 +84,27 @@ TEST(ApexPoints, RevolutionConeTips) {
   EXPECT_LT((at[1] - 3 * e).norm(), 1e-12);
 }
 
+// A spline reaching the axis at an angle (revolution_ogive.geo): a tip of
+// no cone, its tangent cone of half angle atan(1 / 0.5) about z; found as
+// a singular point at the origin.
+TEST(ApexPoints, RevolutionSplineTip) {
+  const std::string dir = std::string(MESHER_SOURCE_DIR);
+  const Geometry g = parse_file(dir + "/examples/csg/language/revolution_ogive.geo");
+  const SpecialPoints sp = find_special_points(g);
+  ASSERT_EQ(apexes(sp), 1);
+  for (const SpecialPoint& p : sp.points)
+    if (p.kind == SpecialPoint::Kind::Apex) {
+      EXPECT_LT(p.p.norm(), 1e-12);
+      Surface::Apex a;
+      ASSERT_TRUE(g.surface(p.surfaces[0]).apex(&a));
+      EXPECT_NEAR(a.half_angle, std::atan(2.0), 1e-12);
+      EXPECT_LT(a.axis.cross(Vec3::UnitZ()).norm(), 1e-12);
+      // The generators of the tangent cone leave the surface to second order.
+      for (double r : {1e-2, 1e-3}) {
+        const Vec3 x = apex_generator_point(a, 1, r, 0.7);
+        EXPECT_LT(std::abs(g.surface(p.surfaces[0]).value(x)), 10 * r * r) << r;
+      }
+    }
+}
+
 }  // namespace
