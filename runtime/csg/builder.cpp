@@ -139,7 +139,8 @@ class Builder {
  private:
   // tlo SOLID SURFACE: SURFACE must be a solid of one surface (a plane,
   // sphere, ...); its part inside SOLID is the sheet. Its flags are those
-  // of a face (-bc, -bcname) and of a tlo (-maxh, -col).
+  // of a face (-bc, -bcname) and of a tlo (-maxh, -col); -maxh limits h on
+  // the surface, as on the surface's solid (edges::SizeRules::from).
   void sheet(const TloDecl& t, int solid) {
     auto it = names_.find(t.surface);
     if (it == names_.end()) fail(t.surface_loc, undefined(t.surface));
@@ -149,9 +150,6 @@ class Builder {
                               " surfaces: the surface of a surface tlo (tlo SOLID SURFACE) is a solid of one surface, "
                               "e.g. 'solid " + t.surface + " = plane (...);'");
     if (t.flags.material) fail(t.loc, "-material is a flag of a volume tlo, not of surface tlo '" + t.name + "'");
-    if (t.flags.maxh)
-      fail(t.loc, "-maxh on a surface tlo is not read: give it on its surface's solid ('solid " + t.surface +
-                      " = ... -maxh=H;')");
     if (t.flags.factor || t.flags.levels)
       fail(t.loc, "-factor and -levels are flags of a singular statement, not of tlo '" + t.name + "'");
     for (const SheetObject& o : g_.sheets)
@@ -822,14 +820,81 @@ class Builder {
     std::string err = check_closed_chain(prof);
     if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
     std::vector<ExtrusionPath> runs;
-    err = classify_path(path, d, &runs);
+    SweepPath sweep;
+    err = classify_path(path, d, &runs, &sweep);
     if (!err.empty()) fail(e.path_loc, "extrusion: curve3d '" + path.name + "': " + err);
+    if (!sweep.pieces.empty()) return swept(std::move(sweep), prof, e.curve_loc);
     int solid = -1;
     for (const ExtrusionPath& p : runs) {
       const int piece = p.kind == ExtrusionPath::Kind::Straight ? slide(p, prof) : turn(p, prof, e.curve_loc);
       solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::Or, solid, piece));
     }
     return solid;
+  }
+
+  // A closed plane path of lines and arcs: the intersection of the
+  // sweeps of the profile segments' insides, one surface per segment along
+  // the whole path (csg/sweep.h); a convex profile only.
+  int swept(SweepPath path, const Curve2d& prof, const SourceLoc& at) {
+    const std::string convex = convex_profile(prof);
+    bool lines = true;
+    for (const CurveSegment& s : prof.segments) lines = lines && s.line;
+    std::string err = fit_profile(&path, prof);
+    if (err.empty() && !convex.empty() && !lines) err = convex;
+    if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
+    auto shared = std::make_shared<const SweepPath>(std::move(path));
+    const int body = !convex.empty() ? swept_polygon(shared, prof, at) : swept_convex(shared, prof);
+    if (shared->closed) return body;
+    // An open path: cut by the normal planes at its ends (the tube lies
+    // behind both: fit_profile).
+    const int caps = g_.add_node(Node::op(Node::Kind::And, leaf(make_plane(shared->start, -shared->start_t)),
+                                          leaf(make_plane(shared->end, shared->end_t))));
+    return g_.add_node(Node::op(Node::Kind::And, body, caps));
+  }
+
+  // A convex profile: the intersection of its segments' sweeps.
+  int swept_convex(const std::shared_ptr<const SweepPath>& shared, const Curve2d& prof) {
+    const bool clockwise = signed_area(prof) < 0;
+    int solid = -1;
+    for (size_t k = 0; k < prof.segments.size(); ++k) {
+      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
+      const int piece = leaf(make_sweep_surface(shared, prof.segments[k], clockwise, what));
+      solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::And, solid, piece));
+    }
+    return solid;
+  }
+
+  // A polygon profile that is not convex: its half planes' formula
+  // (csg/sweep.h, polygon_formula), each half plane swept along the path.
+  int swept_polygon(const std::shared_ptr<const SweepPath>& path, const Curve2d& prof, const SourceLoc& at) {
+    const PolygonFormula pf = polygon_formula(prof);
+    if (!pf.error.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + pf.error);
+    std::vector<int> behind(pf.lines.size(), -1);
+    // A node, or -2 for true and -3 for false (a cap's literals).
+    constexpr int kTrue = -2, kFalse = -3;
+    std::function<int(int)> node = [&](int i) -> int {
+      const PolyFormula::Item& it = pf.formula.items[size_t(i)];
+      using K = PolyFormula::Item::Kind;
+      if (it.kind == K::Behind || it.kind == K::Front) {
+        const int line = pf.line_of[size_t(it.plane)];
+        if (line < 0) return it.kind == K::Behind ? kTrue : kFalse;
+        int& b = behind[size_t(line)];
+        if (b < 0)
+          b = leaf(make_sweep_surface(path, pf.lines[size_t(line)],
+                                      "line " + std::to_string(line + 1) + " of curve2d '" + prof.name + "'"));
+        return it.kind == K::Behind ? b : g_.add_node(Node::op(Node::Kind::Not, b));
+      }
+      const bool conj = it.kind == K::And;
+      const int a = node(it.a), c = node(it.b);
+      const int absorb = conj ? kFalse : kTrue, neutral = conj ? kTrue : kFalse;
+      if (a == absorb || c == absorb) return absorb;
+      if (a == neutral) return c;
+      if (c == neutral) return a;
+      return g_.add_node(Node::op(conj ? Node::Kind::And : Node::Kind::Or, a, c));
+    };
+    const int root = node(pf.formula.root);
+    if (root < 0) fail(at, "extrusion: curve2d '" + prof.name + "': the profile's formula is empty");
+    return root;
   }
 
   // A straight run of an extrusion: one Slide node.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace mg::csg {
@@ -17,8 +18,9 @@ namespace {
 // smooth on the axis too.
 class RevolutionSurface final : public Surface {
  public:
-  RevolutionSurface(const Vec3& p1, const Vec3& e, const Quadratic2& g, std::string what)
-      : p1_(p1), e_(e), what_(std::move(what)) {
+  RevolutionSurface(const Vec3& p1, const Vec3& e, const Quadratic2& g, std::string what,
+                    std::optional<Apex> tip = std::nullopt)
+      : p1_(p1), e_(e), what_(std::move(what)), tip_(tip) {
     cuu_ = g.A(0, 0);
     cur_ = 2 * g.A(0, 1);
     crr_ = g.A(1, 1);
@@ -136,6 +138,13 @@ class RevolutionSurface final : public Surface {
     if (dm <= 1e-10 * m) return -1;
     return 0;
   }
+  // A spline reaching the axis at an angle: a tip whose tangent cone is the
+  // circular cone of its tangent there (a singular point as a cone's apex).
+  bool apex(Apex* out) const override {
+    if (!tip_) return false;
+    *out = *tip_;
+    return true;
+  }
   std::string describe() const override {
     std::ostringstream s;
     s << "revolution surface of " << what_ << " (axis " << p1_.transpose() << "; "
@@ -186,6 +195,34 @@ class RevolutionSurface final : public Surface {
   double cuu_, cur_, crr_, cu_, cr_, c0_;
   bool even_;
   std::string what_;
+  std::optional<Apex> tip_;
+};
+
+// The same zero set with inside and outside swapped, -f: a segment's
+// surface must be negative on the solid's side (the node lists surfaces
+// without flips), and for a cone's tip that may be the cone's outside.
+class Complement final : public Surface {
+ public:
+  explicit Complement(std::unique_ptr<Surface> s) : s_(std::move(s)) {}
+  double value(const Vec3& x) const override { return -s_->value(x); }
+  Vec3 gradient(const Vec3& x) const override { return -s_->gradient(x); }
+  Mat3 hessian(const Vec3& x) const override { return -s_->hessian(x); }
+  double hessian_bound(const Box& b) const override { return s_->hessian_bound(b); }
+  double third_bound(const Box& b) const override { return s_->third_bound(b); }
+  double distance_bound(const Vec3& x) const override { return -s_->distance_bound(x); }
+  Tri box_test(const Box& b) const override { return tri_not(s_->box_test(b)); }
+  std::array<double, 10> quadric() const override {
+    std::array<double, 10> q = s_->quadric();
+    for (double& v : q) v = -v;
+    return q;
+  }
+  bool is_quadric() const override { return s_->is_quadric(); }
+  int same_nonquadric(const Surface&) const override { return 0; }
+  std::string describe() const override { return "outside of " + s_->describe(); }
+  bool apex(Apex* out) const override { return s_->apex(out); }
+
+ private:
+  std::unique_ptr<Surface> s_;
 };
 
 }  // namespace
@@ -314,15 +351,27 @@ std::string check_revolution_curve(const Curve2d& c) {
                " lies on the axis inside the curve: only the curve's two ends may";
       // Meeting the axis at a right angle and symmetric about it keeps
       // the surface smooth there (a plane or an axis-symmetric conic); a
-      // cone tip is not supported yet.
+      // line or a spline at an angle is a tip, a singular point whose
+      // tangent cone is circular, meshed as the cone primitive's apex is
+      // (make_revolution_surface); a spline at a right angle that is not
+      // symmetric would be a ridge.
+      if (s.line) continue;
+      const Vec2 d = s.p[1] - s.p[end];  // its tangent at the axis
+      if (std::abs(d[0]) > 1e-9 * d.norm()) continue;
       const Quadratic2 g = s.implicit();
       const double lin = std::abs(2 * g.A(0, 1)) * len + std::abs(g.b[1]);
       if (!(lin <= 1e-9 * (g.b.norm() + g.A.norm() * len)))
         return "segment " + std::to_string(k + 1) +
-               " meets the axis at an angle or is not symmetric about it (a tip): not supported yet";
+               " is a spline meeting the axis at a right angle but not symmetric about it (a ridge): not "
+               "supported yet";
     }
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
+    if (!s.line && s.p[0][1] == 0 && s.p[2][1] == 0 && std::abs(s.p[1][0] - s.p[0][0]) > 0 &&
+        std::abs(s.p[2][0] - s.p[1][0]) > 0)
+      return "segment " + std::to_string(k + 1) +
+             " is a spline with a tip on the axis at both ends (one surface, two singular points): not "
+             "supported yet";
   }
   return self_crossing(c);
 }
@@ -336,6 +385,21 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     return make_cylinder(p1, p1 + e, s.p[0][1]);
   Quadratic2 g = s.implicit();
   if (inside_right) g = g.scaled(-1);
+  if (s.line && (s.p[0][1] == 0 || s.p[2][1] == 0)) {
+    // Reaching the axis at an angle: the circular cone with its apex
+    // there, as the primitive (both nappes, a quadric whose gradient
+    // vanishes at the apex, so the apex is a singular point: csg::
+    // find_apex_points, the faces' fans). The segment's side of it is
+    // inside the cone, where the quadric is negative, if g < 0 there.
+    const int tip = s.p[0][1] == 0 ? 0 : 2;
+    const Vec2 a = s.p[tip], b = s.p[2 - tip];
+    auto cone = make_cone(p1 + a[0] * e, 0, p1 + b[0] * e, b[1]);
+    // A point next to the segment's middle towards the axis: inside the
+    // cone; g's sign there says on which side the solid is.
+    const Vec2 m = 0.5 * (a + b), probe(m[0] + 0.25 * (b[0] - a[0]), m[1]);
+    if (g.value(probe) > 0) return std::make_unique<Complement>(std::move(cone));
+    return cone;
+  }
   // Symmetric about the axis to rounding (a circle centred on it): made
   // exactly even, so that f is the quadric it is.
   double len = std::max(s.bounds().hi.cwiseAbs().maxCoeff(), s.bounds().lo.cwiseAbs().maxCoeff());
@@ -343,7 +407,20 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     g.A(0, 1) = g.A(1, 0) = 0;
     g.b[1] = 0;
   }
-  return std::make_unique<RevolutionSurface>(p1, e, g, what);
+  // A spline reaching the axis at an angle: its tip, the tangent cone's
+  // half angle that of the tangent there (towards the control point).
+  std::optional<Surface::Apex> tip;
+  for (int end : {0, 2}) {
+    if (s.line || s.p[end][1] != 0) continue;
+    const Vec2 d = s.p[1] - s.p[end];
+    if (!(std::abs(d[0]) > 1e-9 * d.norm())) continue;
+    Surface::Apex a;
+    a.p = p1 + s.p[end][0] * e;
+    a.axis = e;
+    a.half_angle = std::atan2(std::abs(d[1]), std::abs(d[0]));
+    tip = a;
+  }
+  return std::make_unique<RevolutionSurface>(p1, e, g, what, tip);
 }
 
 }  // namespace mg::csg

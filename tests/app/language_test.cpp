@@ -333,6 +333,87 @@ TEST(Language, CloseEdgesStripOfOneLayer) {
   EXPECT_LT(matched, slant);
 }
 
+// identify closeedges on closed edges: the annulus on top of a cup between
+// the circles of radius 1 and 1.1 at z = 1. Each point of the inner circle
+// is paired with its radial image on the outer circle (one pair is the
+// outer circle's own vertex, the image nearest to it), no point inside the
+// annulus, and its triangles (two per pair of segments) each join the two
+// circles. Without the statement the outer circle's points are not such
+// images.
+TEST(Language, CloseEdgesOnCircles) {
+  const Meshed m = mesh("closeedges_ring", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.71 * M_PI;
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.98);
+  auto radius = [](const mg::Vec3& p) { return std::hypot(p[0], p[1]); };
+  auto on = [&](const mg::Vec3& p, double r) { return std::abs(p[2] - 1) < 1e-9 && std::abs(radius(p) - r) < 1e-9; };
+  // b is a's radial image (up to the projection's rounding), or close to it
+  // (the vertex of the outer circle, within half a segment).
+  auto radial = [&](const mg::Vec3& a, const mg::Vec3& b) {
+    return std::abs(a[0] * b[1] - a[1] * b[0]) < 1e-9 && a[0] * b[0] + a[1] * b[1] > 0;
+  };
+  const mg::Mesh w = mg::io::read_mesh(tmp("closeedges_ring.vol").string());
+  ASSERT_EQ(w.identification_types, std::vector<int>{4});
+  long inner = 0, between = 0;
+  for (const mg::Vec3& p : w.points()) {
+    inner += on(p, 1);
+    between += std::abs(p[2] - 1) < 1e-9 && radius(p) > 1 + 1e-9 && radius(p) < 1.1 - 1e-9;
+  }
+  EXPECT_GE(inner, 16);
+  EXPECT_EQ(static_cast<long>(w.identifications.size()), inner);
+  EXPECT_EQ(between, 0);
+  long exact_images = 0;
+  std::set<mg::Index> images;
+  for (const mg::Mesh::Identification& id : w.identifications) {
+    const mg::Vec3 &a = w.point(id.a), &b = w.point(id.b);
+    EXPECT_TRUE(on(a, 1));
+    EXPECT_TRUE(on(b, 1.1));
+    exact_images += radial(a, b);
+    // The vertex's pair: within half a segment (2 pi / inner / 2 radians).
+    const double angle = std::acos(std::clamp((a[0] * b[0] + a[1] * b[1]) / (radius(a) * radius(b)), -1.0, 1.0));
+    EXPECT_LT(angle, M_PI / static_cast<double>(inner));
+    images.insert(id.b);
+  }
+  EXPECT_GE(exact_images, inner - 1);
+  EXPECT_EQ(static_cast<long>(images.size()), inner);  // none twice
+  long strip = 0;
+  for (const mg::Triangle& t : w.triangles()) {
+    int i = 0, o = 0;
+    for (mg::Index v : t.v) {
+      i += on(w.point(v), 1);
+      o += on(w.point(v), 1.1);
+    }
+    if (i + o < 3) continue;
+    ++strip;
+    EXPECT_TRUE(i >= 1 && o >= 1) << "an annulus triangle on one circle only";
+  }
+  EXPECT_EQ(strip, 2 * inner);
+
+  const fs::path plain = tmp("closeedges_ring_plain.geo");
+  std::string text = slurp(kLang + "closeedges_ring.geo");
+  const size_t at = text.find("\nidentify closeedges");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 1, "\n# ");
+  std::ofstream(plain) << text;
+  const Result r = mesher(plain.string() + " -h 0.3 -q -o " + tmp("closeedges_ring_plain.vol").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const mg::Mesh pm = mg::io::read_mesh(tmp("closeedges_ring_plain.vol").string());
+  EXPECT_TRUE(pm.identifications.empty());
+  long outer = 0, matched = 0;
+  for (const mg::Vec3& b : pm.points()) {
+    if (!on(b, 1.1)) continue;
+    ++outer;
+    for (const mg::Vec3& a : pm.points())
+      if (on(a, 1) && radial(a, b)) {
+        ++matched;
+        break;
+      }
+  }
+  EXPECT_GT(outer, 0);
+  EXPECT_LT(matched, outer / 2);
+}
+
 // identify closeedges whose facet has no edge with the second surface: the
 // surface stage stops and names the statement and the surface.
 TEST(Language, CloseEdgesWithoutEdgeIsAnError) {
@@ -444,6 +525,36 @@ TEST(Language, RevolutionVase) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution with cone tips on the axis (a line reaching it at 45
+// degrees at each end): a pencil's point (inside its cone) and a conical
+// dimple (outside its cone), the apexes singular points of the surface.
+// 3 pi by Pappus; at h 0.3 -0.61 % (the cylinder's and the point's chords
+// cut more than the dimple's add); Netgen 6.2 at h 0.3: 9.3231 (-1.08 %).
+TEST(Language, RevolutionConeTips) {
+  const Meshed m = mesh("revolution_cone", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {1, 1}, {4, 1}, {3, 0}}, {{2, 1, 2}, {2, 2, 3}, {2, 3, 4}});
+  EXPECT_NEAR(exact, 3 * M_PI, 1e-12);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
+// revolution with a spline's tip on the axis (an ogive: the spline leaves
+// the axis at 63.4 degrees, a tip of no cone, meshed as a cone's apex),
+// then a cylinder and a plane disc. The chords of the convex nose and the
+// cylinder cut: -0.66 % at h 0.3.
+TEST(Language, RevolutionSplineTip) {
+  const Meshed m = mesh("revolution_ogive", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {0.5, 1}, {2, 1.25}, {4, 1.25}, {4, 0}},
+                                         {{3, 1, 2, 3}, {2, 3, 4}, {2, 4, 5}});
+  EXPECT_NEAR(exact, 14.9927, 1e-4);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
 // revolution of a smooth closed curve (four exact quarter-circle splines of
 // one conic: one surface, no edges, found as a closed surface): a torus,
 // R = 2, r = 0.5, volume pi^2 in closed form. At h 0.25 the mesh lacks
@@ -493,6 +604,59 @@ TEST(Language, ExtrusionRingAndArc) {
     EXPECT_LE(m.volume, exact * 1.001);
     EXPECT_GE(m.volume, exact * 0.99);
   }
+}
+
+// extrusion along a closed stadium (two lines of length 3, two half
+// circles of radius 2): one surface per profile segment along the whole
+// path. The profile (a trapezoid of area 3/4, centroid 1/4 outwards) does
+// not twist, so Pappus gives A L + 2 pi A xbar = 4.5 + 3.375 pi; Netgen 6.2
+// at h 0.25: 15.1037 (+0.006 %).
+TEST(Language, ExtrusionStadium) {
+  const Meshed m = mesh("extrusion_stadium", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.75 * (6 + 4 * M_PI) + 2 * M_PI * 0.75 * 0.25;
+  EXPECT_NEAR(exact, 15.102875, 1e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// The same profile along an oval of four arcs of four circles (radii 1
+// and 3.5, tangent where they meet): L = 14 atan(4/3) + 4 atan(3/4).
+TEST(Language, ExtrusionOvalOfFourCircles) {
+  const Meshed m = mesh("extrusion_oval", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double L = 14 * std::atan(4.0 / 3) + 4 * std::atan(0.75);
+  const double exact = 0.75 * L + 2 * M_PI * 0.75 * 0.25;
+  EXPECT_NEAR(exact, 12.845200, 1e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// An open path of lines and arcs (a hairpin: a line, a half circle, a line
+// back), cut by the normal planes at its ends: Pappus along an open path,
+// A L + Mx theta with theta = pi the path's turning.
+TEST(Language, ExtrusionHairpinOpenPath) {
+  const Meshed m = mesh("extrusion_hairpin", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.75 * (6 + 2 * M_PI) + 0.75 * 0.25 * M_PI;
+  EXPECT_NEAR(exact, 9.801438, 1e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// A U channel (not convex) along the stadium: its sides' half planes'
+// formula, each side swept along the path. Plane faces across, offsets of
+// the path along it: 2.16 + 1.584 pi by Pappus.
+TEST(Language, ExtrusionChannelNotConvex) {
+  const Meshed m = mesh("extrusion_channel", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.36 * (6 + 4 * M_PI) + 2 * M_PI * 0.36 * 0.2;
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
 }
 
 // --- identify periodic (Netgen's manual: the surface meshes of the two
