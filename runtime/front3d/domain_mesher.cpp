@@ -333,6 +333,13 @@ int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long s
   return 0;
 }
 
+double DomainMesher::step_size(int f) const {
+  const FrontFace& ff = front_.face(f);
+  const Index surface = opt_.surface_points >= 0 ? opt_.surface_points : first_new_;
+  const bool interior = ff.v[0] >= surface && ff.v[1] >= surface && ff.v[2] >= surface;
+  return (interior ? opt_.interior_size : 1.0) * h_(centroid(f));
+}
+
 bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long faces0 = front_.size();
   std::vector<std::array<Index, 3>> alive;
@@ -394,7 +401,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       return false;
     }
     const int cls = front_.face(f).cls;
-    const double hf = h_(centroid(f));
+    const double hf = step_size(f);
     if (cell_ && !cube_in_cell(f, hf)) {
       ++stats_.set_aside;  // stays alive, out of the queue: a later phase takes it
       continue;

@@ -171,6 +171,8 @@ class DomainMesher {
       }
     return std::sqrt(s);
   }
+  // The h a step of face f asks (VolumeOptions::interior_size).
+  double step_size(int f) const;
   Vec3 centroid(int f) const {
     const FrontFace& ff = front_.face(f);
     Vec3 c{0, 0, 0};

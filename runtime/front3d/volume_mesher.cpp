@@ -127,6 +127,7 @@ void append_domain(Mesh& m, const DomainRun& r, VolumeResult& res) {
 VolumeResult mesh_volumes(Mesh& m, const SizeField3& h, const VolumeOptions& opt_in) {
   VolumeResult res;
   VolumeOptions opt = opt_in;
+  if (opt.surface_points < 0) opt.surface_points = m.num_points();
   opt.step.interpret = opt.interpret;
   opt.step.reach = opt.reach;
   std::set<int> domains;

@@ -46,6 +46,18 @@ struct VolumeOptions {
   int late_step = 2;
   bool interpret = false;      // rule interpreter instead of generated matchers
   double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
+  // The size a step asks of its new tets where its base face has no
+  // surface point, in units of the size field's h (the step clamps it to
+  // 1.25x the base's rms edge). At 1 the interior tets came out smaller
+  // than h (a 10-cube at h 1: 7360 tets, interior edges 1.09 h; Netgen 6.2
+  // 5520 and 1.26 h); at 1.2 5987 and 1.22 h, mean radius ratio the same.
+  // Faces with a surface point keep h: scaling them too (1.1 to 1.15)
+  // cost the shipped examples 0.01-0.03 of mean radius ratio, the
+  // tets between the surface's size and the larger one being graded too fast.
+  double interior_size = 1.2;
+  // Points below this index are the surface mesh's (set by mesh_volumes;
+  // -1: the points the domain's run starts with).
+  Index surface_points = -1;
   long long max_repairs = -1;  // per domain; -1: 20 + max(faces, expected tets) / 4
   int max_repair_level = 4;    // rings of tets removed around one stuck place
   long long max_steps = 0;     // per domain; 0: from the expected tet count

@@ -97,6 +97,10 @@ void improve_data(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o,
   std::string seq = o.sequence;
   if (seq.empty()) {
     if (o.swap) seq.append(size_t(std::max(0, o.swap_passes)), 'S');
+    if (o.swap && o.smooth && o.smooth_between > 0) {
+      seq.append(size_t(o.smooth_between), o.jacobi ? 'j' : 'g');
+      seq.append(size_t(std::max(0, o.swap_passes)), 'S');
+    }
     if (o.smooth) seq.append(size_t(std::max(0, o.smooth_passes)), o.jacobi ? 'j' : 'g');
     if (o.polish) seq += 'm';
   }

@@ -37,6 +37,10 @@ struct VolumeImproveOptions {
   double polish_below = 0.5;    // ... of tets below this measure
   int swap_passes = 3;          // at most this many swap passes per sweep (stops when none changes)
   int smooth_passes = 2;        // smoothing passes per sweep
+  // Smoothing passes between the swaps and a second round of swaps, before
+  // the smooth_passes (0: one round of swaps). Swaps after a smoothing find
+  // what the moved points allow (the mesher uses 1).
+  int smooth_between = 0;
   // If not empty, the steps of one sweep instead of the flags above, one
   // letter each, in order and repeatable: s (swap pass), g (Gauss-Seidel
   // pass), j (Jacobi pass), m (max-min polishing). E.g. "sgsgm". Without it a final swap step
