@@ -27,10 +27,13 @@ struct LatticeOptions {
   // ~130k: 292k, 284k, 268k, 276k), the mean radius ratio 0.912 -> 0.923.
   double gap_tilted = 0.2;
   double flat = 0.1;      // the size field within (1 - flat, 1] of the largest size
-  // The cube's side, in units of h: 1.2 gives about the front's tets per
-  // volume (sphere, ~300k tets: 6 % fewer than the front alone at 1.2, 13 %
-  // more at 1.1); edges 1.04 h and 1.2 h.
-  double spacing = 1.2;
+  // The cube's side, in units of h: about the front's tets per volume.
+  // With interior_size 1 that was 1.2 (sphere, ~300k tets: 6 % fewer than
+  // the front alone, 13 % more at 1.1); with interior_size 1.2 it is 1.32
+  // (edges 1.14 h and 1.32 h; sphere at h 1.2 13.7k tets against the
+  // front's 13.0k, ball_in_block at h 1.3 23.0k against 23.3k; at 1.2 16.8k
+  // and 27.1k).
+  double spacing = 1.32;
 };
 
 struct VolumeOptions {

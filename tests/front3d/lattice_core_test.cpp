@@ -110,7 +110,7 @@ TEST(LatticeCore, NothingInsideAHoleOrWhereTheSizeIsNotFlat) {
   auto h = [](const Vec3& x) { return x[0] < 6 ? 1.0 : 0.7; };
   const LatticeCore c = lattice_core(m, faces, h, LatticeOptions{});
   ASSERT_GT(c.cubes, 0);
-  check_core(m, c, 1.2);
+  check_core(m, c, LatticeOptions{}.spacing);
   for (const Vec3& x : c.points) {
     const bool in_hole = x[0] > 4 && x[0] < 8 && x[1] > 4 && x[1] < 8 && x[2] > 4 && x[2] < 8;
     EXPECT_FALSE(in_hole) << x[0] << " " << x[1] << " " << x[2];
@@ -157,7 +157,7 @@ TEST(LatticeCore, NoSmallParts) {
   });
   const LatticeCore c = lattice_core(m, front_of(m), [](const Vec3&) { return 1.0; }, LatticeOptions{});
   ASSERT_GT(c.tets.size(), 2000u);
-  check_core(m, c, 1.2);
+  check_core(m, c, LatticeOptions{}.spacing);
   for (const Vec3& x : c.points)
     EXPECT_LT(std::max({x[0], x[1], x[2]}), 15.0) << "a core point in the small block";
 }
