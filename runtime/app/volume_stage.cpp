@@ -319,11 +319,13 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     io.fixed_points = user_points;
     io.full_stats = false;
     // With the front's larger interior tets (front3d::VolumeOptions::
-    // interior_size) a smoothing pass between two rounds of swaps and
-    // polishing up to 28.7 degrees (0.51 of the regular tet's sine) keep the
-    // shipped examples' quality: the mean radius ratio +0.002 to +0.01 and
-    // the worst dihedral up to +0.8 degrees against the improvement as it was.
+    // interior_size) one of the two smoothing passes between two rounds of
+    // swaps, and polishing up to 28.7 degrees (0.51 of the regular tet's
+    // sine), keep the shipped examples' quality: the mean radius ratio
+    // +0.002 to +0.01 and the worst dihedral up to +0.8 degrees against the
+    // sweep as it was (swaps, two smoothing passes, polishing below 0.5).
     io.smooth_between = 1;
+    io.smooth_passes = 1;
     io.polish_below = 0.51;
     if (o.control)  // the program's display shows the stage's end only, as before
       io.progress = [&imp](int sweeps) {

@@ -177,7 +177,8 @@ TEST(SizingOptions, MeshSizeFileErrorsNameFileLineAndColumn) {
 // Issue 20: the tutorial cone at h 0.15. Netgen 6.2 makes 4402 tets at a
 // volume error of -0.504 % (CSGeometry(FILE).GenerateMesh(maxh=0.15),
 // measured 2026-12-24; stored, not run). With the per-surface curvature on
-// the cone we made 47.2k; pointwise on cones 9.3k at -0.51 %.
+// the cone we made 47.2k; pointwise on cones 9.3k at -0.51 %; with the
+// front's interior size 1.2 h (front3d::VolumeOptions::interior_size) 7982.
 TEST(SizingOptions, TutorialConeCountNearNetgens) {
   const fs::path rep = tmp("cone.json");
   ASSERT_EQ(mesher(tutorial_cone().string() + " -h 0.15 -q -o " + tmp("cone.vol").string() + " --report " +
@@ -187,6 +188,6 @@ TEST(SizingOptions, TutorialConeCountNearNetgens) {
   const double exact = M_PI * 3 / 3 * (1 + 0.1 + 0.01);
   const double err = std::abs(json_value(j, "volume") / exact - 1);
   constexpr double kNetgenTets = 4402, kNetgenError = 0.00504;
-  EXPECT_LT(tets, 2.2 * kNetgenTets) << tets;  // issue 20 asks for 2x
+  EXPECT_LT(tets, 2 * kNetgenTets) << tets;  // issue 20 asks for 2x
   EXPECT_LT(err, 1.05 * kNetgenError) << err;  // ours -0.514 %: 2 % behind
 }
