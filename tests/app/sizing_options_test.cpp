@@ -4,12 +4,17 @@
 // and the tutorial cone's count at h 0.15 against a stored Netgen figure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/read_mesh.h"
 #include "run_mesher.h"
@@ -190,4 +195,37 @@ TEST(SizingOptions, TutorialConeCountNearNetgens) {
   constexpr double kNetgenTets = 4402, kNetgenError = 0.00504;
   EXPECT_LT(tets, 2 * kNetgenTets) << tets;  // issue 20 asks for 2x
   EXPECT_LT(err, 1.05 * kNetgenError) << err;  // ours -0.514 %: 2 % behind
+}
+
+// Issues 19, 20: the front's tets inside a domain match h as Netgen's do. A
+// 10-cube at h 1 made 7360 tets of mean edge 1.10 h (1.09 h between interior
+// points) when each step asked h; Netgen 6.2 makes 5520 tets, mean edge 1.18 h
+// (1.26 h inside). With front3d::VolumeOptions::interior_size 1.2: 5987 tets,
+// 1.16 h, 1.22 h inside, mean radius ratio 0.854 (was 0.853).
+TEST(SizingOptions, CubeInteriorTetsMatchH) {
+  const fs::path vol = tmp("cube_h1.vol"), rep = tmp("cube_h1.json");
+  ASSERT_EQ(mesher(box_geo().string() + " -h 1 -q -o " + vol.string() + " --report " + rep.string()).status, 0);
+  const mg::Mesh m = mg::io::read_mesh(vol.string());
+  std::vector<char> on_surface(static_cast<size_t>(m.num_points()), 0);
+  for (const mg::Triangle& t : m.triangles())
+    for (mg::Index v : t.v) on_surface[static_cast<size_t>(v)] = 1;
+  std::set<std::pair<mg::Index, mg::Index>> edges;
+  for (const mg::Tet& t : m.tets())
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) edges.insert(std::minmax(t.v[i], t.v[j]));
+  double sum = 0, inner_sum = 0;
+  int inner = 0;
+  for (const auto& [a, b] : edges) {
+    const mg::Vec3 &p = m.point(a), &q = m.point(b);
+    const double l = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    sum += l;
+    if (!on_surface[static_cast<size_t>(a)] && !on_surface[static_cast<size_t>(b)]) inner_sum += l, ++inner;
+  }
+  ASSERT_GT(inner, 0);
+  const double mean = sum / static_cast<double>(edges.size()), inner_mean = inner_sum / inner;
+  std::printf("  %zu tets, mean edge %.3f h, between interior points %.3f h\n", m.tets().size(), mean, inner_mean);
+  EXPECT_LT(m.tets().size(), 6500u);  // was 7360
+  EXPECT_GT(mean, 1.13);              // was 1.10
+  EXPECT_GT(inner_mean, 1.17);        // was 1.09; Netgen 1.26
+  EXPECT_GE(json_value(slurp(rep), "radius_ratio_mean"), 0.845);
 }
