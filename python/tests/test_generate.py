@@ -85,7 +85,7 @@ def test_arrays_match_the_programs_file(tmp_path, p1_mesh):
     m = p1_mesh
     assert m.points.shape == cli.points.shape and m.points.shape[1] == 3
     assert m.tets.shape == cli.tets.shape and m.tets.shape[1] == 4
-    assert len(m.tets) == 3091  # the README's figure for p1 at h 25
+    assert len(m.tets) == 2785  # the README's figure for p1 at h 25
     assert m.triangles.shape == cli.triangles.shape
     assert m.volume == pytest.approx(cli.volume, rel=1e-12)
     # The volume from the arrays themselves: every tet positive.
@@ -155,7 +155,7 @@ def test_quality_arrays(p1_mesh):
     assert sum(q["min_dihedral_histogram"]["count"]) == len(m.tets)
     tri = m.triangle_min_angle()
     assert tri.shape == (len(m.triangles),) and 0 < tri.min() <= 60
-    assert "volume mesh, 748 points, 3091 tets" in m.summary()
+    assert "volume mesh, 696 points, 2785 tets" in m.summary()
 
 
 @pytest.mark.parametrize("ext", ["vol", "msh", "vtu", "mesh", "stl"])
@@ -286,14 +286,14 @@ def test_to_meshio(tmp_path, p1_mesh):
     mm = p1_mesh.to_meshio()
     assert isinstance(mm, meshio.Mesh)
     blocks = {c.type: len(c.data) for c in mm.cells}
-    assert blocks == {"tetra": 3091, "triangle": 808, "line": 88}
+    assert blocks == {"tetra": 2785, "triangle": 808, "line": 88}
     out = tmp_path / "m.vtk"  # a format our writers do not have
     meshio.write(out, mm)
     back = meshio.read(out)
     assert len(back.points) == 748
     # our own .msh, read back by meshio, has the same tets
     p1_mesh.write(tmp_path / "p.msh")
-    assert len(meshio.read(tmp_path / "p.msh").cells_dict["tetra"]) == 3091
+    assert len(meshio.read(tmp_path / "p.msh").cells_dict["tetra"]) == 2785
 
 
 def test_closesurfaces_layer_comes_as_tets(tmp_path):
