@@ -27,10 +27,13 @@ struct LatticeOptions {
   // ~130k: 292k, 284k, 268k, 276k), the mean radius ratio 0.912 -> 0.923.
   double gap_tilted = 0.2;
   double flat = 0.1;      // the size field within (1 - flat, 1] of the largest size
-  // The cube's side, in units of h: 1.2 gives about the front's tets per
-  // volume (sphere, ~300k tets: 6 % fewer than the front alone at 1.2, 13 %
-  // more at 1.1); edges 1.04 h and 1.2 h.
-  double spacing = 1.2;
+  // The cube's side, in units of h: about the front's tets per volume.
+  // With interior_size 1 that was 1.2 (sphere, ~300k tets: 6 % fewer than
+  // the front alone, 13 % more at 1.1); with interior_size 1.2 it is 1.32
+  // (edges 1.14 h and 1.32 h; sphere at h 1.2 13.7k tets against the
+  // front's 13.0k, ball_in_block at h 1.3 23.0k against 23.3k; at 1.2 16.8k
+  // and 27.1k).
+  double spacing = 1.32;
 };
 
 struct VolumeOptions {
@@ -57,6 +60,18 @@ struct VolumeOptions {
   bool depth_first = false;    // set per domain by the volume mesher (core or not)
   bool interpret = false;      // rule interpreter instead of generated matchers
   double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
+  // The size a step asks of its new tets where its base face has no
+  // surface point, in units of the size field's h (the step clamps it to
+  // 1.25x the base's rms edge). At 1 the interior tets came out smaller
+  // than h (a 10-cube at h 1: 7360 tets, interior edges 1.09 h; Netgen 6.2
+  // 5520 and 1.26 h); at 1.2 5987 and 1.22 h, mean radius ratio the same.
+  // Faces with a surface point keep h: scaling them too (1.1 to 1.15)
+  // cost the shipped examples 0.01-0.03 of mean radius ratio, the
+  // tets between the surface's size and the larger one being graded too fast.
+  double interior_size = 1.2;
+  // Points below this index are the surface mesh's (set by mesh_volumes;
+  // -1: the points the domain's run starts with).
+  Index surface_points = -1;
   long long max_repairs = -1;  // per domain; -1: 20 + max(faces, expected tets) / 4
   int max_repair_level = 4;    // rings of tets removed around one stuck place
   long long max_steps = 0;     // per domain; 0: from the expected tet count
