@@ -27,13 +27,17 @@ struct LatticeOptions {
   // ~130k: 292k, 284k, 268k, 276k), the mean radius ratio 0.912 -> 0.923.
   double gap_tilted = 0.2;
   double flat = 0.1;      // the size field within (1 - flat, 1] of the largest size
-  // The cube's side, in units of h: about the front's tets per volume.
-  // With interior_size 1 that was 1.2 (sphere, ~300k tets: 6 % fewer than
-  // the front alone, 13 % more at 1.1); with interior_size 1.2 it is 1.32
-  // (edges 1.14 h and 1.32 h; sphere at h 1.2 13.7k tets against the
-  // front's 13.0k, ball_in_block at h 1.3 23.0k against 23.3k; at 1.2 16.8k
-  // and 27.1k).
-  double spacing = 1.32;
+  // The cube's side, in units of h (edges 1.04 h and 1.2 h). With
+  // interior_size 1 this was about the front's tets per volume (sphere,
+  // ~300k tets: 6 % fewer than the front alone); with interior_size 1.2 the
+  // front alone makes fewer (sphere at h 1.2: 13.0k, the core at 1.2 16.8k,
+  // at 1.32 13.7k). 1.32 would match the count but it cost 8-11 % more CPU
+  // per tet at ~300k (the sphere 12.9 against 11.9 us, p3 37.4 against 33.6
+  // with the depth-first shell) and 0.003-0.009 of mean radius ratio: the
+  // shell it leaves is thicker (issue 18 measures tets per CPU second at
+  // equal counts), so the core stays 1.2 h, about a quarter denser than the
+  // front's interior.
+  double spacing = 1.2;
 };
 
 struct VolumeOptions {
