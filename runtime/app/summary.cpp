@@ -48,7 +48,7 @@ std::string StageTimes::to_json() const {
   return out + "}";
 }
 
-Summary summarize(const Mesh& m, const StageTimes& times) {
+Summary summarize(const Mesh& m, const StageTimes& times, const check::TetQuality* tets) {
   Summary s;
   s.kind = m.dim() == 2                                   ? Summary::Kind::Plane
            : m.num_tets() > 0 || m.num_prisms() > 0 ? Summary::Kind::Volume
@@ -72,7 +72,7 @@ Summary summarize(const Mesh& m, const StageTimes& times) {
   if (s.kind == Summary::Kind::Volume) {
     for (const Tet& t : m.tets()) ++s.per_domain[t.domain];
     for (const Prism& p : m.prisms()) ++s.per_domain[p.domain];
-    s.tet_quality = check::tet_mesh_quality(m);
+    s.tet_quality = tets ? *tets : check::tet_mesh_quality(m);
   } else {
     s.triangle_quality = check::triangle_mesh_quality(m);
   }

@@ -51,7 +51,9 @@ struct Summary {
   check::TriangleQuality triangle_quality;
 };
 
-Summary summarize(const Mesh& m, const StageTimes& times);
+// tets: the tets' quality if the caller has it for m as it is now (else it
+// is measured here).
+Summary summarize(const Mesh& m, const StageTimes& times, const check::TetQuality* tets = nullptr);
 // A few lines plus the histogram, every line ending in '\n'.
 std::string to_text(const Summary& s, const std::string& input);
 // Keys: "mesh_kind", "points", "tets", "triangles", "segments",

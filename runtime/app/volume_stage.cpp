@@ -324,7 +324,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
         imp.check_cancel();
       };
     const improve::VolumeImproveStats is = improve::improve_volume(m, h, io);
-    final_quality = check::tet_mesh_quality(m);
+    final_quality = check::tet_mesh_quality(m, o.threads);
     imp.done(is.sweeps);
     rss.mark("volume improve");
     rep.set_json("volume_improve",
@@ -340,7 +340,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
 
   // Split prism layers become tets now, after the improvement (which leaves
   // the layers' points alone: they are on the surface or in no tet).
+  bool quality_stale = false;  // final_quality no longer of all of m's tets
   if (sr.prisms_split && m.num_prisms() > 0) {
+    quality_stale = final_quality.has_value();
     const std::vector<Prism> prisms = m.prisms();
     m.clear_prisms();
     for (const Prism& p : prisms)
@@ -358,7 +360,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
     chk.done(m.num_tets());
   }
   rss.mark("volume check");
-  if (!final_quality) final_quality = check::tet_mesh_quality(m);
+  if (!final_quality) final_quality = check::tet_mesh_quality(m, o.threads);
   rep.set_json("volume", volume_json(m, *final_quality));
 
   // --order 2: mid nodes onto the surfaces and edges, folds pulled back,
@@ -381,7 +383,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   write.done(nfiles);
   rss.mark("write");
 
-  const Summary sum = summarize(m, times);
+  // The summary's quality is the one just measured unless prisms became tets
+  // after it (the "volume" figures above are of the tets alone, as before).
+  const Summary sum = summarize(m, times, quality_stale ? nullptr : &*final_quality);
   rss.mark("summary");
   rep.set("ok", true);
   add_to_report(sum, rep);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "mesh/element_quality.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::check {
 
@@ -27,7 +29,7 @@ std::string Histogram::to_string(const char* unit) const {
   return s;
 }
 
-TetQuality tet_mesh_quality(const Mesh& m) {
+TetQuality tet_mesh_quality(const Mesh& m, int threads) {
   TetQuality q;
   q.min_dihedral_hist.lo = 0;
   q.min_dihedral_hist.hi = std::acos(1.0 / 3.0) * 180.0 / M_PI;
@@ -37,21 +39,37 @@ TetQuality tet_mesh_quality(const Mesh& m) {
   q.max_dihedral = -INFINITY;
   long long below20 = 0;
   double rr_sum = 0;
-  for (const Tet& t : m.tets()) {
-    const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
-    double v = tet_volume(a, b, c, d);
-    q.volume += v;
-    q.min_volume = std::min(q.min_volume, v);
-    auto dih = tet_dihedral_angles(a, b, c, d);
-    double lo = *std::min_element(dih.begin(), dih.end());
-    double hi = *std::max_element(dih.begin(), dih.end());
-    q.min_dihedral = std::min(q.min_dihedral, lo);
-    q.max_dihedral = std::max(q.max_dihedral, hi);
-    if (lo < 20) ++below20;
-    q.min_dihedral_hist.add(lo);
-    double rr = tet_radius_ratio(a, b, c, d);
-    q.radius_ratio_min = std::min(q.radius_ratio_min, rr);
-    rr_sum += rr;
+  // The per-tet figures (the costly part: angles and radii) are found side
+  // by side, a round of tets at a time; they are summed on this thread in
+  // tet order, so the result is that of one thread, bit for bit.
+  struct PerTet {
+    double volume, lo, hi, rr;
+  };
+  constexpr long long kBlock = 16384, kRound = 16 * kBlock;
+  const long long n = m.num_tets();
+  std::vector<PerTet> per(size_t(std::min(n, kRound)));
+  for (long long r0 = 0; r0 < n; r0 += kRound) {
+    const long long rn = std::min(kRound, n - r0);
+    parallel_for(num_blocks(rn, kBlock), threads, [&](long long b) {
+      for (long long i = b * kBlock, e = std::min(rn, i + kBlock); i < e; ++i) {
+        const Tet& t = m.tet(Index(r0 + i));
+        const Vec3 &a = m.point(t.v[0]), &b2 = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
+        const auto dih = tet_dihedral_angles(a, b2, c, d);
+        per[size_t(i)] = {tet_volume(a, b2, c, d), *std::min_element(dih.begin(), dih.end()),
+                          *std::max_element(dih.begin(), dih.end()), tet_radius_ratio(a, b2, c, d)};
+      }
+    });
+    for (long long i = 0; i < rn; ++i) {
+      const PerTet& x = per[size_t(i)];
+      q.volume += x.volume;
+      q.min_volume = std::min(q.min_volume, x.volume);
+      q.min_dihedral = std::min(q.min_dihedral, x.lo);
+      q.max_dihedral = std::max(q.max_dihedral, x.hi);
+      if (x.lo < 20) ++below20;
+      q.min_dihedral_hist.add(x.lo);
+      q.radius_ratio_min = std::min(q.radius_ratio_min, x.rr);
+      rr_sum += x.rr;
+    }
   }
   q.radius_ratio_mean = rr_sum / double(q.tets);
   q.pct_min_dihedral_below_20 = 100.0 * double(below20) / double(q.tets);

@@ -37,8 +37,9 @@ struct TriangleQuality {
 };
 
 // Histogram range: [0, acos(1/3)] (the regular tet's dihedral angle, the
-// largest possible minimum) for tets, [0, 60] for triangles.
-TetQuality tet_mesh_quality(const Mesh& m);
+// largest possible minimum) for tets, [0, 60] for triangles. `threads`: the
+// tets' figures side by side; the result is the same for any count.
+TetQuality tet_mesh_quality(const Mesh& m, int threads = 1);
 TriangleQuality triangle_mesh_quality(const Mesh& m);
 
 std::string to_string(const TetQuality& q);

@@ -10,8 +10,8 @@
 namespace mg::improve {
 namespace {
 
-void quality(const Mesh& m, double& mind, double& maxd, double& rrmean, double& rrmin, double& pct) {
-  const check::TetQuality q = check::tet_mesh_quality(m);
+void quality(const Mesh& m, int threads, double& mind, double& maxd, double& rrmean, double& rrmin, double& pct) {
+  const check::TetQuality q = check::tet_mesh_quality(m, threads);
   mind = q.min_dihedral, maxd = q.max_dihedral, rrmean = q.radius_ratio_mean, rrmin = q.radius_ratio_min;
   pct = q.pct_min_dihedral_below_20;
 }
@@ -159,7 +159,7 @@ void improve_splits(VolumeData& d, const VolumeImproveOptions& o, VolumeImproveS
 
 VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveOptions& o) {
   VolumeImproveStats st;
-  quality(m, st.min_dihedral_before, st.max_dihedral_before, st.radius_ratio_mean_before,
+  quality(m, o.threads, st.min_dihedral_before, st.max_dihedral_before, st.radius_ratio_mean_before,
           st.radius_ratio_min_before, st.pct_below_20_before);
   st.tets_before = m.num_tets();
   VolumeData d = volume_data(m);
@@ -174,8 +174,8 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
   write_back(d, m);
   st.tets_after = m.num_tets();
   if (o.full_stats)
-    quality(m, st.min_dihedral_after, st.max_dihedral_after, st.radius_ratio_mean_after, st.radius_ratio_min_after,
-            st.pct_below_20_after);
+    quality(m, o.threads, st.min_dihedral_after, st.max_dihedral_after, st.radius_ratio_mean_after,
+            st.radius_ratio_min_after, st.pct_below_20_after);
   return st;
 }
 
