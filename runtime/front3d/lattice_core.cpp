@@ -4,8 +4,10 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 #include "geom/predicates.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::front3d {
 namespace {
@@ -71,7 +73,7 @@ bool triangle_meets_cube(const double* a, const double* b, const double* c, cons
 }  // namespace
 
 LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>& faces,
-                         const SizeField3& h, const LatticeOptions& opt) {
+                         const SizeField3& h, const LatticeOptions& opt, int threads) {
   LatticeCore core;
   if (faces.empty()) return core;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -268,7 +270,6 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   struct Cand {
     int v[4][3];
   };
-  std::vector<Cand> cand;
   auto in_core = [&](const int* a0, const int* a1) {  // cells [a0, a1) all core
     for (int l = a0[2]; l < a1[2]; ++l)
       for (int j = a0[1]; j < a1[1]; ++j)
@@ -276,32 +277,78 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
           if (state[cell_id(i, j, l)] != 3) return false;
     return true;
   };
-  for (int l = 0; l < n[2]; ++l)
+  // Candidate c (0..3) across cube A's face towards +axis: its grid points
+  // and their box [b0, b1].
+  auto make_cand = [](const int* A, int axis, int c, Cand& t, int* b0, int* b1) {
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+    const int du[4] = {0, 1, 1, 0}, dw[4] = {0, 0, 1, 1};
+    for (int k = 0; k < 3; ++k) t.v[0][k] = 2 * A[k] + 1, t.v[1][k] = 2 * A[k] + 1;
+    t.v[1][axis] += 2;
+    for (int e = 0; e < 2; ++e) {
+      const int cc = (c + e) % 4;
+      t.v[2 + e][axis] = 2 * A[axis] + 2;
+      t.v[2 + e][u] = 2 * (A[u] + du[cc]);
+      t.v[2 + e][w] = 2 * (A[w] + dw[cc]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      b0[k] = std::min({t.v[0][k], t.v[1][k], t.v[2][k], t.v[3][k]});
+      b1[k] = std::max({t.v[0][k], t.v[1][k], t.v[2][k], t.v[3][k]});
+    }
+  };
+  // Orientation in grid coordinates equals that in space (the map is a
+  // positive scaling and a shift).
+  auto orient_int = [](const int* p0, const int* p1, const int* p2, const int* p3) {
+    const long long u[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+    const long long v[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+    const long long w[3] = {p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]};
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  };
+  // Per layer of cubes (side by side): which of a cube's 12 candidates are
+  // in (bit 4 axis + c), then, from the layers' counts, each candidate at
+  // its place in cube order (l, j, i, axis, c): the order of one loop.
+  const size_t ncube = static_cast<size_t>(n[0]) * n[1] * n[2];
+  std::vector<std::uint16_t> cand_bits(ncube, 0);
+  std::vector<size_t> layer_count(static_cast<size_t>(n[2]) + 1, 0);
+  auto cube_id = [&](int i, int j, int l) { return (static_cast<size_t>(l) * n[1] + j) * n[0] + i; };
+  parallel_for(n[2], threads, [&](long long layer) {
+    const int l = static_cast<int>(layer);
+    size_t count = 0;
     for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i)
+      for (int i = 0; i < n[0]; ++i) {
+        const int A[3] = {i, j, l};
+        std::uint16_t bits = 0;
         for (int axis = 0; axis < 3; ++axis) {
-          const int A[3] = {i, j, l};
           if (A[axis] + 1 >= n[axis]) continue;
-          const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-          const int du[4] = {0, 1, 1, 0}, dw[4] = {0, 0, 1, 1};
           for (int c = 0; c < 4; ++c) {
             Cand t;
-            for (int k = 0; k < 3; ++k) t.v[0][k] = 2 * A[k] + 1, t.v[1][k] = 2 * A[k] + 1;
-            t.v[1][axis] += 2;
-            for (int e = 0; e < 2; ++e) {
-              const int cc = (c + e) % 4;
-              t.v[2 + e][axis] = 2 * A[axis] + 2;
-              t.v[2 + e][u] = 2 * (A[u] + du[cc]);
-              t.v[2 + e][w] = 2 * (A[w] + dw[cc]);
-            }
             int b0[3], b1[3];
-            for (int k = 0; k < 3; ++k) {
-              b0[k] = std::min({t.v[0][k], t.v[1][k], t.v[2][k], t.v[3][k]});
-              b1[k] = std::max({t.v[0][k], t.v[1][k], t.v[2][k], t.v[3][k]});
-            }
-            if (in_core(b0, b1)) cand.push_back(t);
+            make_cand(A, axis, c, t, b0, b1);
+            if (in_core(b0, b1)) bits = static_cast<std::uint16_t>(bits | 1u << (4 * axis + c)), ++count;
           }
         }
+        cand_bits[cube_id(i, j, l)] = bits;
+      }
+    layer_count[size_t(l) + 1] = count;
+  });
+  for (int l = 0; l < n[2]; ++l) layer_count[size_t(l) + 1] += layer_count[size_t(l)];
+  const auto cand = std::make_unique_for_overwrite<Cand[]>(layer_count.back());
+  parallel_for(n[2], threads, [&](long long layer) {
+    const int l = static_cast<int>(layer);
+    size_t at = layer_count[size_t(l)];
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const int A[3] = {i, j, l};
+        const std::uint16_t bits = cand_bits[cube_id(i, j, l)];
+        for (int b = 0; b < 12; ++b) {
+          if (!(bits >> b & 1)) continue;
+          Cand& t = cand[at++];
+          int b0[3], b1[3];
+          make_cand(A, b / 4, b % 4, t, b0, b1);
+          if (orient_int(t.v[0], t.v[1], t.v[2], t.v[3]) < 0) std::swap(t.v[2], t.v[3]);
+        }
+      }
+  });
+  std::vector<std::uint16_t>().swap(cand_bits);
   // The boundary of a set of lattice tets may be non-manifold (two parts
   // meeting along an edge) or have spikes (a tet with three or four faces
   // on it, a thin fin the front would have to wrap): such tets are dropped,
@@ -325,39 +372,59 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   };
   auto edge_key = [&](const int* from, const int* to) { return nid(from) << 7 | offset(from, to); };
   constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
-  // Orient each candidate positively once (orientation in grid coordinates
-  // equals that in space: the map is a positive scaling and a shift).
-  auto orient_int = [](const int* p0, const int* p1, const int* p2, const int* p3) {
-    const long long u[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
-    const long long v[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-    const long long w[3] = {p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]};
-    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-  };
-  for (Cand& t : cand)
-    if (orient_int(t.v[0], t.v[1], t.v[2], t.v[3]) < 0) std::swap(t.v[2], t.v[3]);
-  const size_t ntet = cand.size();
+  const size_t ntet = layer_count.back();
   std::vector<char> alive(ntet, 1);
-  // Tet faces sorted by key: face id per tet face, the tets using each face.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> tf(4 * ntet);
-  for (size_t ti = 0; ti < ntet; ++ti)
-    for (int k = 0; k < 4; ++k) {
-      const Cand& t = cand[ti];
-      tf[4 * ti + k] = {face_key(t.v[kTetFace[k][0]], t.v[kTetFace[k][1]], t.v[kTetFace[k][2]]),
-                        static_cast<std::uint32_t>(4 * ti + k)};
-    }
-  std::sort(tf.begin(), tf.end());
-  std::vector<std::uint32_t> face_of(4 * ntet);
+  // Tet faces sorted by (key, tet face): face id per tet face, the tets
+  // using each face. Packed into one word when both fit (half the memory,
+  // a faster sort), else as pairs: the same order either way, and for any
+  // thread count (the elements are distinct).
+  // (Large arrays filled by the threads, not zeroed first: their pages are
+  // first touched side by side.)
+  const auto face_of = std::make_unique_for_overwrite<std::uint32_t[]>(4 * ntet);
   std::vector<std::uint8_t> count;  // live tets on each face
-  std::vector<std::int64_t> other(4 * ntet, -1);  // the tet across each tet face
-  for (size_t i = 0; i < tf.size();) {
-    size_t j = i;
-    while (j < tf.size() && tf[j].first == tf[i].first) ++j;
-    for (size_t k = i; k < j; ++k) face_of[tf[k].second] = static_cast<std::uint32_t>(count.size());
-    if (j - i == 2) other[tf[i].second] = tf[i + 1].second / 4, other[tf[i + 1].second] = tf[i].second / 4;
-    count.push_back(static_cast<std::uint8_t>(j - i));
-    i = j;
+  const auto other = std::make_unique_for_overwrite<std::int64_t[]>(4 * ntet);  // the tet across each tet face
+  auto group = [&](size_t nf, auto key_at, auto id_at) {
+    for (size_t i = 0; i < nf;) {
+      size_t j = i;
+      while (j < nf && key_at(j) == key_at(i)) ++j;
+      for (size_t k = i; k < j; ++k) face_of[id_at(k)] = static_cast<std::uint32_t>(count.size());
+      if (j - i == 2) other[id_at(i)] = id_at(i + 1) / 4, other[id_at(i + 1)] = id_at(i) / 4;
+      count.push_back(static_cast<std::uint8_t>(j - i));
+      i = j;
+    }
+  };
+  auto fill = [&](auto put) {
+    constexpr long long kBlock = 1 << 15;
+    parallel_for(num_blocks(static_cast<long long>(ntet), kBlock), threads, [&](long long b) {
+      for (size_t ti = size_t(b * kBlock), e = std::min(ntet, ti + size_t(kBlock)); ti < e; ++ti)
+        for (int k = 0; k < 4; ++k) {
+          const Cand& t = cand[ti];
+          put(4 * ti + k, face_key(t.v[kTetFace[k][0]], t.v[kTetFace[k][1]], t.v[kTetFace[k][2]]));
+          other[4 * ti + k] = -1;
+        }
+    });
+  };
+  auto bits = [](std::uint64_t x) {
+    int b = 0;
+    while (x >> b) ++b;
+    return b;
+  };
+  const int id_bits = bits(4 * ntet), key_bits = bits(nx * ny * static_cast<std::uint64_t>(N[2] + 1)) + 14;
+  if (id_bits + key_bits <= 64) {
+    const auto tf = std::make_unique_for_overwrite<std::uint64_t[]>(4 * ntet);
+    fill([&](size_t i, std::uint64_t key) { tf[i] = key << id_bits | i; });
+    parallel_sort(tf.get(), tf.get() + 4 * ntet, threads);
+    const std::uint64_t mask = (std::uint64_t{1} << id_bits) - 1;
+    group(
+        4 * ntet, [&](size_t i) { return tf[i] >> id_bits; },
+        [&](size_t i) { return static_cast<std::uint32_t>(tf[i] & mask); });
+  } else {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> tf(4 * ntet);
+    fill([&](size_t i, std::uint64_t key) { tf[i] = {key, static_cast<std::uint32_t>(i)}; });
+    parallel_sort(tf.data(), tf.data() + tf.size(), threads);
+    group(
+        tf.size(), [&](size_t i) { return tf[i].first; }, [&](size_t i) { return tf[i].second; });
   }
-  std::vector<std::pair<std::uint64_t, std::uint32_t>>().swap(tf);
   auto kill = [&](size_t ti) {
     alive[ti] = 0;
     for (int k = 0; k < 4; ++k) --count[face_of[4 * ti + k]];

@@ -38,7 +38,9 @@ struct LatticeCore {
 // The core of the domain bounded by the closed front `faces` (oriented with
 // the domain on the normal side, as the front's faces) with points of m.
 // New points are numbered from m.num_points(). Empty if no cube qualifies.
+// `threads`: its grid loops side by side (h is called from them); the core
+// is the same for any count.
 LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>& faces,
-                         const SizeField3& h, const LatticeOptions& opt);
+                         const SizeField3& h, const LatticeOptions& opt, int threads = 1);
 
 }  // namespace mg::front3d

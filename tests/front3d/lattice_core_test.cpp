@@ -145,6 +145,25 @@ TEST(LatticeCore, FollowsACurvedSurfaceClosely) {
   EXPECT_GT(k.volume, want);
 }
 
+// The grid loops side by side (threads): the same points, tets and
+// boundary, in the same order, for any thread count, on a core large
+// enough for several blocks of its face sort.
+TEST(LatticeCore, SameCoreForAnyThreadCount) {
+  const Mesh m = test::sphere_surface(4, 10.0);
+  const double h = 0.5 * test::mean_edge(m);
+  const LatticeOptions opt;
+  const auto faces = front_of(m);
+  const LatticeCore one = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt, 1);
+  ASSERT_GT(one.tets.size(), 50000u);  // two blocks of the face keys' fill (32,768 tets each)
+  for (int threads : {2, 8}) {
+    const LatticeCore c = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt, threads);
+    EXPECT_EQ(c.cubes, one.cubes) << threads;
+    EXPECT_TRUE(c.points == one.points) << threads;
+    EXPECT_TRUE(c.tets == one.tets) << threads;
+    EXPECT_TRUE(c.front == one.front) << threads;
+  }
+}
+
 // A part of the core of fewer than ~2000 tets (a block's corner) is
 // dropped: it saves few steps and its shell is tight on several sides.
 TEST(LatticeCore, NoSmallParts) {
