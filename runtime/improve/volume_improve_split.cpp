@@ -37,10 +37,18 @@ std::vector<int> slab_labels(const VolumeData& d, int k) {
     // Four times the centroid: the order is the same.
     key.emplace_back(d.p(v[0])[axis] + d.p(v[1])[axis] + d.p(v[2])[axis] + d.p(v[3])[axis], t);
   }
-  std::sort(key.begin(), key.end());
+  // Slab j holds the ranks i with i k / n == j: the ranges between the
+  // ranks ceil(j n / k), found by selection (the keys are distinct, so the
+  // ranges are those of a full sort).
   std::vector<int> label(size_t(d.num_slots()), -1);
   const size_t n = key.size();
-  for (size_t i = 0; i < n; ++i) label[size_t(key[i].second)] = int(i * size_t(k) / std::max<size_t>(n, 1));
+  size_t from = 0;
+  for (int j = 0; j < k; ++j) {
+    const size_t to = j + 1 == k ? n : (size_t(j + 1) * n + size_t(k) - 1) / size_t(k);
+    if (to < n) std::nth_element(key.begin() + long(from), key.begin() + long(to), key.end());
+    for (size_t i = from; i < to; ++i) label[size_t(key[i].second)] = j;
+    from = to;
+  }
   return label;
 }
 
@@ -85,6 +93,13 @@ VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, 
   }
   d.star.resize(out.global.size());
   auto local_of = [&](Index g) { return local[size_t(g)]; };
+  {
+    std::vector<Index> deg(out.global.size(), 0);  // the stars at their size at once
+    for (Index t = 0; t < whole.num_slots(); ++t)
+      if (whole.alive[size_t(t)] && label[size_t(t)] == part)
+        for (Index g : whole.t(t)) ++deg[size_t(local_of(g))];
+    for (size_t p = 0; p < deg.size(); ++p) d.star[p].reserve(size_t(deg[p]));
+  }
   static const int face[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
   for (Index t = 0; t < whole.num_slots(); ++t) {
     if (!whole.alive[size_t(t)] || label[size_t(t)] != part) continue;
@@ -126,6 +141,21 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
   }
   out.star.resize(out.xyz.size() / 3);
   out.tet.reserve(size_t(whole.num_tets()));
+  {
+    // Each star at its final size at once (growing them tet by tet was most
+    // of the merge's time); the same stars.
+    std::vector<Index> deg(out.star.size(), 0);
+    for (Index t = 0; t < whole.num_slots(); ++t)
+      if (whole.alive[size_t(t)] && label[size_t(t)] < 0)
+        for (Index p : whole.t(t)) ++deg[size_t(p)];
+    for (size_t r = 0; r < parts.size(); ++r) {
+      const VolumeData& pd = parts[r].d;
+      for (Index t = 0; t < pd.num_slots(); ++t)
+        if (pd.alive[size_t(t)])
+          for (Index p : pd.t(t)) ++deg[size_t(to_global[r][size_t(p)])];
+    }
+    for (size_t p = 0; p < deg.size(); ++p) out.star[p].reserve(size_t(deg[p]));
+  }
   for (Index t = 0; t < whole.num_slots(); ++t)
     if (whole.alive[size_t(t)] && label[size_t(t)] < 0) out.add_tet(whole.t(t), whole.domain[size_t(t)]);
   for (size_t r = 0; r < parts.size(); ++r) {
