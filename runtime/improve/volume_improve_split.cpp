@@ -8,6 +8,8 @@
 #include <thread>
 #include <utility>
 
+#include "mesh/parallel_for.h"
+
 namespace mg::improve {
 namespace {
 
@@ -50,6 +52,26 @@ std::vector<int> slab_labels(const VolumeData& d, int k) {
     from = to;
   }
   return label;
+}
+
+// The stars of d's points from its tets (all alive, none free), as add_tet
+// would make them: each point's slots in increasing order, each star
+// allocated at its size. Side by side over ranges of points.
+void build_stars(VolumeData& d, int threads) {
+  const size_t np = size_t(d.num_points());
+  d.star.assign(np, {});
+  const long long ranges = std::max(1, threads);
+  parallel_for(ranges, threads, [&](long long r) {
+    const Index lo = Index(np * size_t(r) / size_t(ranges)), hi = Index(np * size_t(r + 1) / size_t(ranges));
+    std::vector<Index> deg(size_t(hi - lo), 0);
+    for (const TetV& v : d.tet)
+      for (Index p : v)
+        if (p >= lo && p < hi) ++deg[size_t(p - lo)];
+    for (Index p = lo; p < hi; ++p) d.star[size_t(p)].reserve(size_t(deg[size_t(p - lo)]));
+    for (Index t = 0; t < d.num_slots(); ++t)
+      for (Index p : d.tet[size_t(t)])
+        if (p >= lo && p < hi) d.star[size_t(p)].push_back(t);
+  });
 }
 
 // Thrown from a part's progress call once the caller's callback has thrown:
@@ -121,7 +143,8 @@ VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, 
   return out;
 }
 
-VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts) {
+VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts,
+                       int threads) {
   VolumeData out;
   out.xyz = whole.xyz;
   out.fixed = whole.fixed;
@@ -139,34 +162,30 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
       out.fixed.push_back(pt.d.fixed[size_t(i)]);
     }
   }
-  out.star.resize(out.xyz.size() / 3);
+  // The tets in the order add_tet would give them slots (the tets of no
+  // part, then each part's), then every star as add_tet would have grown
+  // it: its slots in increasing order. The stars are built side by side,
+  // each thread for its own range of points, scanning all tets (a star's
+  // contents do not depend on the ranges).
   out.tet.reserve(size_t(whole.num_tets()));
-  {
-    // Each star at its final size at once (growing them tet by tet was most
-    // of the merge's time); the same stars.
-    std::vector<Index> deg(out.star.size(), 0);
-    for (Index t = 0; t < whole.num_slots(); ++t)
-      if (whole.alive[size_t(t)] && label[size_t(t)] < 0)
-        for (Index p : whole.t(t)) ++deg[size_t(p)];
-    for (size_t r = 0; r < parts.size(); ++r) {
-      const VolumeData& pd = parts[r].d;
-      for (Index t = 0; t < pd.num_slots(); ++t)
-        if (pd.alive[size_t(t)])
-          for (Index p : pd.t(t)) ++deg[size_t(to_global[r][size_t(p)])];
-    }
-    for (size_t p = 0; p < deg.size(); ++p) out.star[p].reserve(size_t(deg[p]));
-  }
+  out.domain.reserve(size_t(whole.num_tets()));
   for (Index t = 0; t < whole.num_slots(); ++t)
-    if (whole.alive[size_t(t)] && label[size_t(t)] < 0) out.add_tet(whole.t(t), whole.domain[size_t(t)]);
+    if (whole.alive[size_t(t)] && label[size_t(t)] < 0) {
+      out.tet.push_back(whole.t(t));
+      out.domain.push_back(whole.domain[size_t(t)]);
+    }
   for (size_t r = 0; r < parts.size(); ++r) {
     const VolumeData& pd = parts[r].d;
     const std::vector<Index>& map = to_global[r];
     for (Index t = 0; t < pd.num_slots(); ++t) {
       if (!pd.alive[size_t(t)]) continue;
       const TetV& v = pd.t(t);
-      out.add_tet({map[size_t(v[0])], map[size_t(v[1])], map[size_t(v[2])], map[size_t(v[3])]}, pd.domain[size_t(t)]);
+      out.tet.push_back({map[size_t(v[0])], map[size_t(v[1])], map[size_t(v[2])], map[size_t(v[3])]});
+      out.domain.push_back(pd.domain[size_t(t)]);
     }
   }
+  out.alive.assign(out.tet.size(), 1);
+  build_stars(out, threads);
   out.protected_faces = whole.protected_faces;
   return out;
 }
@@ -229,7 +248,8 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);  // d is untouched: the parts were copies
   for (const VolumeImproveStats& s : stats) add_counts(st, s);
-  VolumeData merged = merge_parts(d, label, parts);
+  VolumeData merged = merge_parts(d, label, parts, o.threads);
+  parallel_for(k, o.threads, [&](long long r) { parts[size_t(r)] = VolumePart(); });  // freed side by side
   parts.clear();
 
   // The seam: the tets within two layers of a point the slabs had frozen
@@ -258,7 +278,7 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   }
   if (failure) std::rethrow_exception(failure);
   add_counts(st, ss);
-  d = merge_parts(merged, zone, seam);
+  d = merge_parts(merged, zone, seam, o.threads);
   improve_splits(d, o, st);
 }
 

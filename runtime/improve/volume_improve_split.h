@@ -38,7 +38,9 @@ std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>&
 // The whole mesh again: the tets of no part as they were (slot order), then
 // each part's live tets in part order; moved points written back, points a
 // part added appended (free) in part order.
-VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts);
+// `threads`: the stars are built side by side (the same data for any count).
+VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts,
+                       int threads = 1);
 
 // improve_data over o.regions slabs (o.threads side by side), then the seam.
 void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st);

@@ -80,6 +80,24 @@ TEST(VolumeImproveSplit, FrozenPointsAreExactlyThoseOfSeveralParts) {
   std::sort(y.begin(), y.end());
   EXPECT_EQ(x, y);
   EXPECT_EQ(back.xyz, d.xyz);
+  // Every star holds its point's slots in increasing order (what add_tet
+  // makes), and the merge on several threads gives the same data.
+  for (Index p = 0; p < back.num_points(); ++p) {
+    std::vector<Index> want;
+    for (Index t = 0; t < back.num_slots(); ++t)
+      for (Index q : back.t(t))
+        if (q == p) want.push_back(t);
+    EXPECT_EQ(back.star[size_t(p)], want) << "point " << p;
+  }
+  for (int threads : {2, 3, 7}) {
+    const VolumeData m = merge_parts(d, label, parts, threads);
+    EXPECT_EQ(m.tet, back.tet) << threads;
+    EXPECT_EQ(m.domain, back.domain) << threads;
+    EXPECT_EQ(m.alive, back.alive) << threads;
+    EXPECT_EQ(m.star, back.star) << threads;
+    EXPECT_EQ(m.xyz, back.xyz) << threads;
+    EXPECT_EQ(m.fixed, back.fixed) << threads;
+  }
 }
 
 // On a small hostile lattice the worst tet of any greedy pass depends on
