@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <map>
 #include <set>
+#include <utility>
 
+#include "front3d/cavity_table.h"
 #include "front3d/free_zone3d.h"
 #include "geom/predicates.h"
 #include "mesh/element_quality.h"
@@ -131,86 +133,196 @@ std::array<Index, 3> sorted3(const std::array<Index, 3>& f) {
   return s;
 }
 
-// The cavity boundary as oriented faces keyed by their sorted triple.
-// Each face carries its cone tet's quality once evaluated (the apex and the
-// face do not change while it stays, so a round evaluates only new faces):
-// -1 not positive, kOff a face through the apex, NaN not yet evaluated.
-struct CavityFace {
-  std::array<Index, 3> f;
-  double q;
-};
-using Cavity = std::map<std::array<Index, 3>, CavityFace>;
-constexpr double kOff = 1e300;
+bool by_key(const CavityFace& a, const CavityFace& b) { return a.key < b.key; }
+
+// A cavity face's cone tet quality (CavityFace::q): the apex and the face
+// do not change while it stays, so a round evaluates only new faces.
+constexpr double kOff = 1e300;  // a face through the apex
 constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
-// Grows the cavity until apex a sees every face with quality >= qmin.
-// False if a face that must go has no meshed tet behind it, or the budget
-// is exceeded.
-// `bad` holds the faces of the first round (the caller evaluated it).
-bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
-          const GrowSource& src, double qmin, size_t max_removed, double* worst,
-          std::vector<std::array<Index, 3>> bad) {
-  std::set<int> gone;
-  std::vector<int> with;
+// A set of tet ids with O(1) clear (a stamp per id).
+class TetMarks {
+ public:
+  void clear() {
+    if (++stamp_ == 0) {  // wrapped: forget every old stamp
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      stamp_ = 1;
+    }
+  }
+  bool has(int t) const { return static_cast<size_t>(t) < mark_.size() && mark_[static_cast<size_t>(t)] == stamp_; }
+  // True if t was not in the set.
+  bool add(int t) {
+    if (static_cast<size_t>(t) >= mark_.size()) mark_.resize(static_cast<size_t>(t) + 1, 0u);
+    if (mark_[static_cast<size_t>(t)] == stamp_) return false;
+    mark_[static_cast<size_t>(t)] = stamp_;
+    return true;
+  }
+
+ private:
+  std::vector<std::uint32_t> mark_;
+  std::uint32_t stamp_ = 1;
+};
+
+// The meshed tets behind an oriented face (their fourth vertex on its
+// negative side; one in a valid mesh), in tets_with's order, found once per
+// fill: the mesh does not change while the apexes are tried, and their
+// cavities share most faces (the walks through the tets at a point were a
+// tenth of the two-domain models' time).
+class BehindTets {
+ public:
+  BehindTets(const Mesh& m, const GrowSource& src) : m_(m), src_(src), slots_(256) {}
+  // The last of them not in `gone`, -1 if none: the tet a growth removes
+  // behind f (as the walk through the tets at f's first point finds it).
+  int last_not_in(const std::array<Index, 3>& f, const TetMarks& gone) {
+    const Slot& s = find(f);
+    for (std::uint32_t i = s.first + s.count; i != s.first; --i)
+      if (!gone.has(pool_[i - 1])) return pool_[i - 1];
+    return -1;
+  }
+  long long lookups = 0;  // distinct faces looked up
+
+ private:
+  // Open addressing on f rotated to its smallest vertex (the orientation
+  // stays), at most half full.
+  struct Slot {
+    std::array<Index, 3> key{-1, -1, -1};
+    std::uint32_t first = 0, count = 0;
+  };
+  const Slot& find(const std::array<Index, 3>& f) {
+    const int r = f[0] < f[1] ? (f[0] < f[2] ? 0 : 2) : (f[1] < f[2] ? 1 : 2);
+    const std::array<Index, 3> key = {f[r], f[(r + 1) % 3], f[(r + 2) % 3]};
+    const size_t mask = slots_.size() - 1;
+    size_t i = hash3(key) & mask;
+    for (; slots_[i].key[0] >= 0; i = (i + 1) & mask)
+      if (slots_[i].key[0] == key[0] && slots_[i].key[1] == key[1] && slots_[i].key[2] == key[2])
+        return slots_[i];
+    if (2 * (used_ + 1) > slots_.size()) {
+      std::vector<Slot> old = std::move(slots_);
+      slots_.assign(2 * old.size(), Slot{});
+      for (const Slot& o : old)
+        if (o.key[0] >= 0) {
+          size_t j = hash3(o.key) & (slots_.size() - 1);
+          while (slots_[j].key[0] >= 0) j = (j + 1) & (slots_.size() - 1);
+          slots_[j] = o;
+        }
+      return find(f);
+    }
+    ++used_;
+    ++lookups;
+    Slot& s = slots_[i];
+    s.key = key;
+    s.first = static_cast<std::uint32_t>(pool_.size());
+    with_.clear();
+    src_.tets_with(f[0], f[1], f[2], with_);
+    for (int t : with_) {
+      const auto v = src_.tet(t);
+      Index d = -1;
+      for (Index w : v)
+        if (w != f[0] && w != f[1] && w != f[2]) d = w;
+      if (d >= 0 && pred::orient3d(m_.point(f[0]).data(), m_.point(f[1]).data(), m_.point(f[2]).data(),
+                                   m_.point(d).data()) < 0)
+        pool_.push_back(t);
+    }
+    s.count = static_cast<std::uint32_t>(pool_.size()) - s.first;
+    return s;
+  }
+  const Mesh& m_;
+  const GrowSource& src_;
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
+  std::vector<int> pool_, with_;
+};
+
+// The distinct tets behind the faces `bad` (none in `gone`), or -1 if a face
+// has none. A round of the growth removes exactly these (a bad face absorbed
+// by a tet removed before it in the round has that tet behind it).
+long long behind_count(BehindTets& behind, const std::vector<std::array<Index, 3>>& bad,
+                       const TetMarks& gone, TetMarks& seen) {
+  seen.clear();
+  long long n = 0;
+  for (const auto& f : bad) {
+    const int t = behind.last_not_in(f, gone);
+    if (t < 0) return -1;
+    n += seen.add(t);
+  }
+  return n;
+}
+
+// How a growth ended. kNeedsMore: it needs more tets than the budget, a
+// bad face has no meshed tet behind it (a surface face), or a removed tet
+// has another component's front face; each of these also stops the growth
+// of the same apex at any higher floor (its cavity contains this one's,
+// round by round: a face bad here is bad there or already inside it), so a
+// growth at the lowest floor bounds the others (grow_star_fill). kOdd: no
+// face off the apex, or an inconsistent orientation (no bound follows).
+enum class Grown { kDone, kNeedsMore, kOdd };
+
+// Grows the cavity until apex a sees every face with quality >= qmin. The
+// budget is checked from the tets behind a round's bad faces before the
+// round changes the cavity. `bad` holds the faces of the first round (the
+// caller evaluated it); `stats` counts the tets removed.
+Grown grow(const Mesh& m, CavityTable& cav, std::vector<int>& removed, const Apex& a,
+          const GrowSource& src, BehindTets& behind, double qmin, size_t max_removed, double* worst,
+          std::vector<std::array<Index, 3>> bad, TetMarks& gone, TetMarks& seen, FillStats& stats) {
+  ++stats.growths;
+  gone.clear();  // the tets removed
+  // The keys of the faces a round added: after a round every bad face is
+  // gone (its tet removed), so only these can be bad, and only they are
+  // evaluated (a scan of the whole cavity per round made the growth
+  // quadratic in the tets it absorbs). In key order, as before.
+  std::vector<std::array<Index, 3>> fresh;
   for (bool first = true;; first = false) {
     if (!first) {
-      // After a round every bad face is gone (its tet removed), so only the
-      // faces it added can be bad.
       bad.clear();
-      for (auto& [key, e] : cav) {
-        if (!std::isnan(e.q)) continue;
-        const auto& f = e.f;
+      std::sort(fresh.begin(), fresh.end());
+      fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+      for (const auto& key : fresh) {
+        CavityFace* e = cav.find(key);
+        if (!e || !std::isnan(e->q)) continue;  // cancelled again
+        const auto& f = e->f;
         if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
-          e.q = kOff;
+          e->q = kOff;
           continue;
         }
         const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
                                         m.point(f[2]).data(), a.x.data()) > 0;
-        e.q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
-        if (!(e.q >= qmin)) bad.push_back(f);
+        e->q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
+        if (!(e->q >= qmin)) bad.push_back(f);
       }
+      fresh.clear();
     }
     if (bad.empty()) {
       double q_all = 1e300;
-      for (const auto& [key, e] : cav)
+      cav.for_each([&](const CavityFace& e) {
         if (e.q != kOff) q_all = std::min(q_all, e.q);
+      });
       *worst = q_all;
-      return q_all < 1e300;
+      return q_all < 1e300 ? Grown::kDone : Grown::kOdd;
     }
+    const long long n = behind_count(behind, bad, gone, seen);
+    if (n < 0 || removed.size() + static_cast<size_t>(n) > max_removed) return Grown::kNeedsMore;
     for (const auto& f : bad) {
-      if (!cav.count(sorted3(f))) continue;  // absorbed by a tet removed this round
-      with.clear();
-      src.tets_with(f[0], f[1], f[2], with);
-      int behind = -1;
-      for (int t : with) {
-        if (gone.count(t)) continue;
-        const auto v = src.tet(t);
-        Index d = -1;
-        for (Index w : v)
-          if (w != f[0] && w != f[1] && w != f[2]) d = w;
-        if (d >= 0 && pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
-                                     m.point(f[2]).data(), m.point(d).data()) < 0)
-          behind = t;
-      }
-      if (behind < 0 || removed.size() >= max_removed) return false;
-      gone.insert(behind);
-      removed.push_back(behind);
-      const auto v = src.tet(behind);
+      if (!cav.find(sorted3(f))) continue;  // absorbed by a tet removed this round
+      const int t = behind.last_not_in(f, gone);
+      gone.add(t);
+      removed.push_back(t);
+      ++stats.grown_tets;
+      const auto v = src.tet(t);
       for (const auto& tf : kInward) {
         const std::array<Index, 3> g = {v[tf[0]], v[tf[1]], v[tf[2]]};
         const auto key = sorted3(g);
-        auto it = cav.find(key);
-        if (it != cav.end()) {
+        if (CavityFace* e = cav.find(key)) {
           // Must be the reverse (the face between cavity and tet).
-          const auto& h = it->second.f;
+          const auto& h = e->f;
           const bool same = (h[0] == g[0] && h[1] == g[1] && h[2] == g[2]) ||
                             (h[0] == g[1] && h[1] == g[2] && h[2] == g[0]) ||
                             (h[0] == g[2] && h[1] == g[0] && h[2] == g[1]);
-          if (same) return false;
-          cav.erase(it);
+          if (same) return Grown::kOdd;
+          cav.erase(e);
         } else {
-          if (src.other_front_face(g[0], g[1], g[2])) return false;
-          cav.emplace(key, CavityFace{g, kUnknown});
+          if (src.other_front_face(g[0], g[1], g[2])) return Grown::kNeedsMore;
+          cav.insert(CavityFace{key, g, kUnknown});
+          fresh.push_back(key);
         }
       }
     }
@@ -218,6 +330,14 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
 }
 
 }  // namespace
+
+std::vector<FillApex> fill_apexes(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
+                                  const std::vector<Vec3>& extra) {
+  std::vector<FillApex> out;
+  for (const Apex& a : apex_candidates(m, comp)) out.push_back({a.is_new, a.v, a.x});
+  for (const Vec3& x : extra) out.push_back({true, -1, x});
+  return out;
+}
 
 GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
                          const std::vector<Vec3>& extra, const GrowSource& src,
@@ -231,29 +351,43 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
   TieredFill out;
   const int nt = static_cast<int>(tiers.size());
   if (comp.size() < 4 || nt == 0) return out;
-  Cavity start;
-  for (const auto& f : comp) start.emplace(sorted3(f), CavityFace{f, kUnknown});
+  // The component's faces in key order: the order in which the growth
+  // takes the bad faces and the star's faces are listed.
+  std::vector<CavityFace> start;
+  for (const auto& f : comp) start.push_back({sorted3(f), f, kUnknown});
+  std::stable_sort(start.begin(), start.end(), by_key);  // the first of a key stays, as in a map
+  start.erase(std::unique(start.begin(), start.end(),
+                          [](const CavityFace& a, const CavityFace& b) { return a.key == b.key; }),
+              start.end());
   std::vector<Apex> cand = apex_candidates(m, comp);
   for (const Vec3& x : extra) cand.push_back({true, -1, x, 0});
   std::vector<GrownFill> best(static_cast<size_t>(nt));
-  Cavity cav;
+  CavityTable cav;
+  BehindTets behind(m, src);
   std::vector<std::array<Index, 3>> bad;
   std::vector<double> qv;  // round one: the cone tet's quality per face, -1 not positive
   std::vector<char> off;   // the face is through the apex
   std::vector<char> fail(static_cast<size_t>(nt));
+  std::vector<size_t> nbad(static_cast<size_t>(nt));  // round one's bad faces per tier
+  TetMarks none, gone, seen;  // none: always empty
   for (const Apex& a : cand) {
+    ++out.stats.apexes;
     // The tiers are independent runs on the same component and apexes, so
     // the cone over the component (round one) is evaluated once for all.
     // Only tiers up to the first that has a fill matter (the answer is the
     // first tier with one). In a tier, only an apex removing no more tets
-    // than its best so far can win (fewest removed, then the best worst
-    // tet), so the growth stops past that budget; when the budget is 0 the
+    // than its best so far (the budget) can win (fewest removed, then the
+    // best worst tet), and a growth fails as soon as it is known to need
+    // more: the cone has more than 4 x budget bad faces (a removed tet takes
+    // at most its four faces out of the cavity), or a round more tets
+    // behind its bad faces than the budget leaves. With a budget of 0 the
     // cone must be good and beat the best's worst tet, so the first face
-    // that is not settles it, and when that holds for every live tier round
-    // one stops. Round one runs on the component itself: most apexes fail
+    // that is not settles it. When every live tier has failed round one
+    // stops. Round one runs on the component itself: most apexes fail
     // there or need no growth, and then the cavity is not copied. The
     // result is the one of growing every apex in full, tier after tier (the
-    // thin walls of the random sweep spent most of their time here).
+    // thin walls and two-domain models of the random sweep spent most of
+    // their time here; CavityFill's test compares it with that).
     int live = nt;
     for (int t = 0; t < nt; ++t)
       if (best[static_cast<size_t>(t)].ok) {
@@ -262,75 +396,125 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
       }
     auto budget = [&](int t) { return best[t].ok ? best[t].removed.size() : max_removed; };
     std::fill(fail.begin(), fail.end(), 0);
+    std::fill(nbad.begin(), nbad.end(), 0);
     int failed = 0;
-    bool all_zero = true;
-    for (int t = 0; t < live; ++t) all_zero = all_zero && budget(t) == 0;
     qv.clear();
     off.clear();
-    for (const auto& [key, e] : start) {
+    // A face bad at the lowest live floor is bad at all of them, and round
+    // one of each growth removes the tet behind it: a face with none, or
+    // more such tets than the largest live budget, and no tier can close.
+    const int low = live - 1;
+    size_t top = 0;
+    for (int t = 0; t < live; ++t) top = std::max(top, budget(t));
+    seen.clear();
+    size_t behind_low = 0;
+    bool hopeless = false;
+    for (const CavityFace& e : start) {
       const auto& f = e.f;
       if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
         qv.push_back(0);
         off.push_back(1);
         continue;
       }
+      ++out.stats.cone_tets;
       const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
                                       m.point(f[2]).data(), a.x.data()) > 0;
       const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
       qv.push_back(q);
       off.push_back(0);
-      if (!all_zero) continue;
+      if (!(q >= tiers[low])) {
+        const int bt = behind.last_not_in(f, none);
+        if (bt < 0 || (behind_low += seen.add(bt)) > top) {
+          hopeless = true;
+          break;
+        }
+      }
       for (int t = 0; t < live; ++t) {
         if (fail[t]) continue;
         const GrownFill& b = best[static_cast<size_t>(t)];
-        if (!(q >= tiers[t]) || (b.ok && q <= b.min_quality)) fail[t] = 1, ++failed;
+        const size_t bud = budget(t);
+        if (!(q >= tiers[t]) ? ++nbad[static_cast<size_t>(t)] > 4 * bud : (bud == 0 && b.ok && q <= b.min_quality))
+          fail[t] = 1, ++failed;
       }
       if (failed == live) break;
     }
-    if (all_zero && failed == live) continue;
+    if (hopeless || failed == live) continue;
+    // One tier's run for this apex with budget bud: the tets it removes,
+    // its worst tet and (if it grew) the grown cavity in `cav`.
+    struct Run {
+      Grown how = Grown::kOdd;
+      bool grew = false;
+      std::vector<int> removed;
+      double worst = 1e300;
+    };
+    auto run = [&](int t, size_t bud) {
+      Run r;
+      bad.clear();
+      for (size_t k = 0; k < start.size(); ++k) {
+        if (off[k]) continue;
+        if (!(qv[k] >= tiers[t])) bad.push_back(start[k].f);
+        else r.worst = std::min(r.worst, qv[k]);
+      }
+      if (bad.empty()) {
+        r.how = r.worst < 1e300 ? Grown::kDone : Grown::kOdd;  // kOdd: no face off the apex
+        return r;
+      }
+      r.how = Grown::kNeedsMore;
+      if (bud == 0) return r;
+      const long long n = behind_count(behind, bad, none, seen);  // round one, before the copy
+      if (n < 0 || static_cast<size_t>(n) > bud) return r;
+      cav.clear();
+      for (size_t k = 0; k < start.size(); ++k) cav.insert({start[k].key, start[k].f, off[k] ? kOff : qv[k]});
+      r.grew = true;
+      r.how = grow(m, cav, r.removed, a, src, behind, tiers[t], bud, &r.worst, bad, gone, seen, out.stats);
+      return r;
+    };
+    // The lowest live floor first, with the largest budget of the live
+    // tiers: a growth there that needs more than that stops every live
+    // tier of this apex, and the tets it removes bound theirs from below
+    // (Grown). Its run is that tier's own when within its budget.
+    top = 0;
+    for (int t = 0; t < live; ++t)
+      if (!fail[t]) top = std::max(top, budget(t));
+    // The faces of a run's cavity in key order (the star's faces).
+    auto cavity_faces = [&](const Run& r) {
+      std::vector<std::array<Index, 3>> faces;
+      if (r.grew) {
+        std::vector<CavityFace> grown;
+        cav.for_each([&](const CavityFace& e) { grown.push_back(e); });
+        std::sort(grown.begin(), grown.end(), by_key);
+        for (const CavityFace& e : grown) faces.push_back(e.f);
+      } else {
+        for (const CavityFace& e : start) faces.push_back(e.f);
+      }
+      return faces;
+    };
+    Run probe = run(low, top);
+    if (probe.how == Grown::kNeedsMore) continue;
+    std::vector<std::array<Index, 3>> probe_faces;  // kept: another tier's run reuses cav
+    if (probe.how == Grown::kDone && !fail[low] && probe.removed.size() <= budget(low))
+      probe_faces = cavity_faces(probe);
     for (int t = 0; t < live; ++t) {
       if (fail[t]) continue;
       GrownFill& b = best[static_cast<size_t>(t)];
       const size_t bud = budget(t);
-      std::vector<int> removed;
-      double worst = 1e300;
-      bool need_growth = false;
-      bad.clear();
-      size_t i = 0;
-      for (const auto& [key, e] : start) {
-        const size_t k = i++;
-        if (off[k]) continue;
-        if (!(qv[k] >= tiers[t])) need_growth = true, bad.push_back(e.f);
-        else worst = std::min(worst, qv[k]);
-      }
-      const Cavity* done = &start;
-      if (need_growth) {
-        if (bud == 0) continue;
-        cav = start;
-        i = 0;
-        for (auto& [key, e] : cav) {
-          const size_t k = i++;
-          e.q = off[k] ? kOff : qv[k];
-        }
-        if (!grow(m, cav, removed, a, src, tiers[t], bud, &worst, bad)) continue;
-        done = &cav;
-      } else if (!(worst < 1e300)) {
-        continue;  // no face off the apex
-      }
-      if (b.ok && (removed.size() > b.removed.size() ||
-                   (removed.size() == b.removed.size() && worst <= b.min_quality)))
+      if (probe.how == Grown::kDone && probe.removed.size() > bud) continue;
+      const bool reuse = t == low && probe.how == Grown::kDone;
+      Run r = reuse ? std::move(probe) : run(t, bud);
+      if (r.how != Grown::kDone) continue;
+      if (b.ok && (r.removed.size() > b.removed.size() ||
+                   (r.removed.size() == b.removed.size() && r.worst <= b.min_quality)))
         continue;
-      std::vector<std::array<Index, 3>> faces;
+      std::vector<std::array<Index, 3>> faces = reuse ? std::move(probe_faces) : cavity_faces(r);
+      std::vector<int>& removed = r.removed;
+      const double worst = r.worst;
       double lo[3] = {a.x[0], a.x[1], a.x[2]}, hi[3] = {a.x[0], a.x[1], a.x[2]};
-      for (const auto& [key, e] : *done) {
-        const auto& f = e.f;
-        faces.push_back(f);
+      for (const auto& f : faces)
         for (Index v : f)
           for (int k = 0; k < 3; ++k) {
             lo[k] = std::min(lo[k], m.point(v)[k]);
             hi[k] = std::max(hi[k], m.point(v)[k]);
           }
-      }
       std::vector<std::array<Index, 3>> others;
       src.others_in_box(lo, hi, others);
       if (!clear_of_others(m, faces, others, a)) continue;
@@ -344,6 +528,7 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
       break;  // the tiers after t no longer matter for this apex's successors
     }
   }
+  out.stats.behind_lookups = behind.lookups;
   for (int t = 0; t < nt; ++t)
     if (best[static_cast<size_t>(t)].ok) {
       out.fill = std::move(best[static_cast<size_t>(t)]);

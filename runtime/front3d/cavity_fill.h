@@ -76,9 +76,26 @@ GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>&
 // The same for each quality floor of `tiers` in turn, on one component:
 // the fill of the first tier that has one (tier its index; -1 none), as
 // calling the above tier after tier, for about the cost of one call.
+// The apexes grow_star_fill tries, in its order (for tests): a vertex of
+// the component (is_new false, v its id) or a new point.
+struct FillApex {
+  bool is_new;
+  Index v;
+  Vec3 x;
+};
+std::vector<FillApex> fill_apexes(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
+                                  const std::vector<Vec3>& extra);
+
+// The work of a call (the report's volume_front.fill_*): apexes tried,
+// cone tets evaluated over the component, growths started, tets removed
+// while growing (tried, not kept), faces whose tets behind were looked up.
+struct FillStats {
+  long long apexes = 0, cone_tets = 0, growths = 0, grown_tets = 0, behind_lookups = 0;
+};
 struct TieredFill {
   GrownFill fill;
   int tier = -1;
+  FillStats stats;
 };
 TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
                           const std::vector<Vec3>& extra, const GrowSource& src,

@@ -213,6 +213,11 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vec
       }
   }
   const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow);
+  ++stats_.fill_calls;
+  stats_.fill_apexes += tf.stats.apexes;
+  stats_.fill_cone_tets += tf.stats.cone_tets;
+  stats_.fill_growths += tf.stats.growths;
+  stats_.fill_grown_tets += tf.stats.grown_tets;
   const GrownFill& g = tf.fill;
   if (!g.ok) return 0;
   *tier = tf.tier;
@@ -587,6 +592,11 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.repairs += d.repairs;
   to.removed_tets += d.removed_tets;
   to.cavity_fills += d.cavity_fills;
+  to.fill_calls += d.fill_calls;
+  to.fill_apexes += d.fill_apexes;
+  to.fill_cone_tets += d.fill_cone_tets;
+  to.fill_growths += d.fill_growths;
+  to.fill_grown_tets += d.fill_grown_tets;
   to.flat_tets += d.flat_tets;
   to.core_tets += d.core_tets;
   to.core_cubes += d.core_cubes;

@@ -102,6 +102,9 @@ struct VolumeStats {
   long long steps_in_class[kCountedClasses] = {}, applied_in_class[kCountedClasses] = {};
 
   long long cavity_fills = 0;
+  // The grown star's work (cavity_fill.h, FillStats): calls, apexes tried,
+  // cone tets evaluated, growths started, tets removed while growing.
+  long long fill_calls = 0, fill_apexes = 0, fill_cone_tets = 0, fill_growths = 0, fill_grown_tets = 0;
   // Tets made by RuleStep3d::run_flat past every other means, and the times
   // a face waited for its neighbours (DomainMesher::run).
   long long flat_tets = 0, parked = 0;
