@@ -133,7 +133,7 @@ std::array<Index, 3> sorted3(const std::array<Index, 3>& f) {
   return s;
 }
 
-bool by_key(const CavityFace& a, const CavityFace& b) { return a.key < b.key; }
+bool by_key(const CavityFace& a, const CavityFace& b) { return key_less(a.key, b.key); }
 
 // A cavity face's cone tet quality (CavityFace::q): the apex and the face
 // do not change while it stays, so a round evaluates only new faces.
@@ -274,8 +274,8 @@ Grown grow(const Mesh& m, CavityTable& cav, std::vector<int>& removed, const Ape
   for (bool first = true;; first = false) {
     if (!first) {
       bad.clear();
-      std::sort(fresh.begin(), fresh.end());
-      fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+      std::sort(fresh.begin(), fresh.end(), key_less);
+      fresh.erase(std::unique(fresh.begin(), fresh.end(), same_key), fresh.end());
       for (const auto& key : fresh) {
         CavityFace* e = cav.find(key);
         if (!e || !std::isnan(e->q)) continue;  // cancelled again
@@ -357,7 +357,7 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
   for (const auto& f : comp) start.push_back({sorted3(f), f, kUnknown});
   std::stable_sort(start.begin(), start.end(), by_key);  // the first of a key stays, as in a map
   start.erase(std::unique(start.begin(), start.end(),
-                          [](const CavityFace& a, const CavityFace& b) { return a.key == b.key; }),
+                          [](const CavityFace& a, const CavityFace& b) { return same_key(a.key, b.key); }),
               start.end());
   std::vector<Apex> cand = apex_candidates(m, comp);
   for (const Vec3& x : extra) cand.push_back({true, -1, x, 0});

@@ -25,6 +25,14 @@ struct CavityFace {
   double q;
 };
 
+// (std::array's == is a call to memcmp, a tenth of the growth's time.)
+inline bool same_key(const std::array<Index, 3>& a, const std::array<Index, 3>& b) {
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+inline bool key_less(const std::array<Index, 3>& a, const std::array<Index, 3>& b) {
+  return a[0] != b[0] ? a[0] < b[0] : a[1] != b[1] ? a[1] < b[1] : a[2] < b[2];
+}
+
 inline std::uint64_t hash3(const std::array<Index, 3>& k) {
   std::uint64_t h = static_cast<std::uint32_t>(k[0]);
   h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k[1]);
@@ -48,7 +56,7 @@ class CavityTable {
     for (size_t i = hash3(key) & mask();; i = (i + 1) & mask()) {
       Slot& s = slots_[i];
       if (!s.used) return nullptr;
-      if (s.face.key == key) return &s.face;
+      if (same_key(s.face.key, key)) return &s.face;
     }
   }
   // The key must not be in the table.
