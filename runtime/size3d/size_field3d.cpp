@@ -15,6 +15,7 @@
 namespace mg::size3d {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kCosTangent = std::cos(30.0 * M_PI / 180);
 
 double box_dist(const Vec3& x, const Vec3& lo, const Vec3& hi) {
   return (x.cwiseMax(lo).cwiseMin(hi) - x).norm();
@@ -127,7 +128,8 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           }
       }
     }
-    add_close_edge_sources(es, opt.close_edge_factor, opt.close_edge_min_fraction, side, ends);
+    add_close_edge_sources(g, es, opt.close_edge_factor, opt.close_edge_aspect, opt.close_edge_min_fraction, side,
+                           ends);
   }
   // Face samples: grid nodes projected onto each surface that could ask for
   // less than the global h (curved, or with a -maxh on it or its domains).
@@ -355,7 +357,8 @@ void SizeField3d::add_close_surface_sources(const csg::Geometry& g, const edges:
 // apart; for each, the nearest sample of an edge that shares no vertex with
 // its own (a hash grid of cell global h: only gaps below h matter). Edges
 // that meet at a vertex are left out, or every corner would ask for h -> 0.
-void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction,
+void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::EdgeSet& es, double factor,
+                                         double aspect, double min_fraction,
                                          const std::vector<int>& layer_side,
                                          const std::vector<std::array<int, 2>>& layer_ends) {
   const double H = rules_.global;
@@ -404,9 +407,24 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
   };
   std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
   for (int i = 0; i < static_cast<int>(samples.size()); ++i) grid[key(samples[i].p)].push_back(i);
+  // Two parts of the model facing each other across empty space (two
+  // boxes or a cylinder and a box a gap apart): nothing is meshed in the
+  // gap, so neither side's triangles or tets need to fit across it. The
+  // gap is empty where points along it are outside every tlo (a point on a
+  // face, a strip between the two edges, is not); with sheets, never.
+  auto empty_gap = [&](const Vec3& a, const Vec3& b) {
+    if (!g.sheets.empty()) return false;
+    for (double t : {0.25, 0.5, 0.75}) {
+      const Vec3 x = a + t * (b - a);
+      for (const csg::TopLevelObject& o : g.tlos)
+        if (g.inside(o.node, x) != csg::Tri::No) return false;
+    }
+    return true;
+  };
   for (const Sample& s : samples) {
     const auto k = key(s.p);
     double best = H;
+    int partner = -1;
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy)
         for (long long dz = -1; dz <= 1; ++dz) {
@@ -414,10 +432,46 @@ void SizeField3d::add_close_edge_sources(const edges::EdgeSet& es, double factor
           if (it == grid.end()) continue;
           for (int j : it->second) {
             const double d = (samples[j].p - s.p).norm();
-            if (d < best && !adjacent(s.edge, samples[j].edge)) best = d;
+            if (d < best && !adjacent(s.edge, samples[j].edge) && !empty_gap(s.p, samples[j].p)) {
+              best = d;
+              partner = j;
+            }
           }
         }
-    if (factor * best < H) add_source(s.p, std::max(factor * best, min_fraction * H));
+    if (partner < 0) continue;
+    // Across the gap h = factor d; along it up to aspect d, where the
+    // chords allow: a triangle of edge l on a surface of curvature kappa
+    // deviates from it by about l^2 kappa / 6, within d / 3 for
+    // l <= sqrt(2 d / kappa) (as close surfaces), so the faces on the two
+    // edges cannot cross (two curved faces meeting at a small angle).
+    // An edge whose two faces meet nearly tangentially (a sharp wedge or a
+    // cusp, normals within 30 degrees of colinear: random seed 32's plane
+    // and sphere at 7.7 degrees) keeps h = d: there the faces are closer
+    // than d near the edge, and flat triangles on them crossed.
+    // Nor where two different curved surfaces bound the pair (a curved wall
+    // between them: random seed 5, half a spherical shell 0.023 thick,
+    // whose volume front ran over 60 s instead of 18 s with flat tets at
+    // its rim).
+    double kappa = 0;
+    bool tangent = false;
+    int curved = -1;  // the one curved surface of the pair's edges, -2: more
+    const Sample& other = samples[size_t(partner)];
+    for (const Sample* q : {&s, &other}) {
+      const std::array<int, 2>& sf = es.edges[size_t(q->edge)].surfaces;
+      for (int f : sf) {
+        const double k = max_curvature(g.surface(f), q->p);
+        kappa = std::max(kappa, k);
+        if (k > 0) curved = curved == -1 || curved == f ? f : -2;
+      }
+      const Vec3 n0 = g.surface(sf[0]).gradient(q->p).normalized(), n1 = g.surface(sf[1]).gradient(q->p).normalized();
+      if (std::abs(n0.dot(n1)) > kCosTangent) tangent = true;
+    }
+    double hs = factor * best;
+    if (aspect > factor && !tangent && curved != -2) {
+      const double along = kappa > 0 ? std::min(aspect * best, std::sqrt(2 * best / kappa)) : aspect * best;
+      hs = std::max(hs, along);
+    }
+    if (hs < H) add_source(s.p, std::max(hs, min_fraction * H));
   }
 }
 

@@ -62,6 +62,19 @@ struct SizeOptions {
   // h = close_edge_factor * d, so a face strip or slab thinner than h is
   // meshed with triangles that fit across it. 0: off.
   double close_edge_factor = 1.0;
+  // ... across the gap; along it (in the plane of a strip or a wall) up to
+  // close_edge_aspect * d (issue 19), as far as the chords of curved faces
+  // allow and not where an edge's faces meet nearly tangentially
+  // (SizeField3d::add_close_edge_sources): the elements across a thin
+  // feature are flat, about d by aspect d, and the count the feature and
+  // its grading add (about its length / (grading h) triangles, as many
+  // tets per unit of h) falls by the aspect. 3: random seeds 44, 89, 108
+  // from 13x, 7.7x, 8.3x Netgen 6.2's tets to 4.9x, 2.5x, 2.6x; 6 made the
+  // surface front fail on 108, none (Netgen's way) the volume front on 89.
+  // Two parts facing each other across empty space (no tlo in the gap:
+  // two boxes or a cylinder and a box a gap apart) are no close pair.
+  // 1: h = d everywhere near the gap.
+  double close_edge_aspect = 3.0;
   // ... but not below close_edge_min_fraction * the global h: a gap far
   // thinner than h (a 2.2e-5 annulus where a sphere meets a cylinder's end
   // at h 0.2) would otherwise refine its surroundings by the grading to
@@ -199,7 +212,8 @@ class SizeField3d {
   // identification whose plane it lies in, else -1; layer_ends: the same
   // for its two end points. Edges touching (in or ending on) the two planes
   // of one identification are not a close pair (the gap is a prism layer's).
-  void add_close_edge_sources(const edges::EdgeSet& es, double factor, double min_fraction,
+  void add_close_edge_sources(const csg::Geometry& g, const edges::EdgeSet& es, double factor, double aspect,
+                              double min_fraction,
                               const std::vector<int>& layer_side,
                               const std::vector<std::array<int, 2>>& layer_ends);
   struct CloseCandidate {

@@ -359,8 +359,10 @@ TEST(SizeField3d, CurvatureOfASphere) {
 
 // Close edges: the side faces of a 10 x 10 plate 0.3 thick are strips far
 // thinner than h = 2. Edge points that face an edge they share no vertex
-// with (0.3 away) get h <= 0.3, so the strips are meshed (before, the face
-// front gave up on them); corners, where edges meet, ask for nothing.
+// with (0.3 away) get h <= close_edge_aspect (3) x 0.3 (planes: no chord
+// limit), so the strips are meshed with triangles about 0.3 by 0.9 (before
+// close edges, the face front gave up on them); with aspect 1, h <= 0.3;
+// corners, where edges meet, ask for nothing.
 TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
   const mg::csg::Geometry g =
       mg::csg::parse_string("algebraic3d\nsolid s = orthobrick(0, 0, 0; 10, 10, 0.3);\ntlo s;\n", "slab.geo");
@@ -368,9 +370,14 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
   mg::size3d::SizeOptions zo;
   zo.maxh = 2;
   const mg::size3d::SizeField3d on(g, es, zo);
-  EXPECT_LE(on.h(mg::csg::Vec3(5, 0, 0)), 0.3 + 1e-9);     // middle of a long edge
-  EXPECT_LE(on.h(mg::csg::Vec3(5, 0, 0.15)), 0.3 + 0.3 * 0.15 + 1e-9);
-  EXPECT_GT(on.h(mg::csg::Vec3(5, 5, 0.15)), 1.5);          // the plate's middle: graded up
+  EXPECT_NEAR(on.h(mg::csg::Vec3(5, 0, 0)), 3 * 0.3, 0.3 * 0.1 * 2 + 1e-9);  // a long edge, samples 0.2 apart
+  EXPECT_LE(on.h(mg::csg::Vec3(5, 0, 0.15)), 0.9 + 0.3 * 0.15 + 1e-9);
+  EXPECT_GT(on.h(mg::csg::Vec3(5, 5, 0.15)), 1.5);  // the plate's middle: graded up
+  zo.close_edge_aspect = 1;
+  const mg::size3d::SizeField3d flat(g, es, zo);
+  EXPECT_LE(flat.h(mg::csg::Vec3(5, 0, 0)), 0.3 + 1e-9);
+  EXPECT_LE(flat.h(mg::csg::Vec3(5, 0, 0.15)), 0.3 + 0.3 * 0.15 + 1e-9);
+  zo.close_edge_aspect = 3;
   zo.close_edge_factor = 0;
   const mg::size3d::SizeField3d off(g, es, zo);
   EXPECT_NEAR(off.h(mg::csg::Vec3(5, 0, 0)), 2, 1e-12);
@@ -379,6 +386,38 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
   ASSERT_TRUE(m.r.ok) << m.r.error;
   EXPECT_TRUE(mg::check::check_surface_mesh(m.r.mesh).ok);
   EXPECT_NEAR(area(m.r.mesh), 2 * 100 + 4 * 10 * 0.3, 1e-9);
+}
+
+// Two boxes 0.02 apart face to face (random seeds 9, 33, 61, 105: box_gap):
+// the gap is outside the tlo, nothing is meshed in it, so their facing
+// edges are no close pair (they were refined to h = 0.02 there: 11x Netgen
+// 6.2's tets on seed 105, now 1.3x). Nor are the edges of a slot's mouth
+// (the slot as wide, cut into a block); its floor, a face strip, and a
+// plate 0.02 thick still are pairs.
+TEST(SizeField3d, CloseEdgesAcrossEmptySpaceAskForNothing) {
+  const char* two = "algebraic3d\nsolid s = orthobrick(0, 0, 0; 4, 4, 4) or orthobrick(4.02, 1, 1; 7, 5, 5);\ntlo s;\n";
+  const mg::csg::Geometry g = mg::csg::parse_string(two, "box_gap.geo");
+  const mg::edges::EdgeSet es = edges_at(g, 1);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = 1;
+  const mg::size3d::SizeField3d f(g, es, zo);
+  // The first box's edge x = 4, z = 4 faces the second's edge x = 4.02, y = 1.
+  EXPECT_NEAR(f.h(mg::csg::Vec3(4, 1, 4)), 1, 1e-12);
+  EXPECT_NEAR(f.h(mg::csg::Vec3(4.02, 1, 4)), 1, 1e-12);
+  const char* slot =
+      "algebraic3d\nsolid s = orthobrick(0, 0, 0; 4, 4, 4) and not orthobrick(1, -1, 0.5; 1.02, 5, 5);\ntlo s;\n";
+  const mg::csg::Geometry gs = mg::csg::parse_string(slot, "slot.geo");
+  const mg::size3d::SizeField3d fs(gs, edges_at(gs, 1), zo);
+  // The slot's mouth on the top face: graded from its corners only (the
+  // block's edges end there 0.02 apart, and their points within 0.1 of
+  // the ends see the other piece along the edge line, on the faces: 0.29
+  // at 2 away); a pair across the mouth would ask for 0.06 here.
+  EXPECT_GT(fs.h(mg::csg::Vec3(1, 2, 4)), 0.85);
+  EXPECT_LE(fs.h(mg::csg::Vec3(1, 2, 0.5)), 3 * 0.02 + 0.3 * 0.04 + 1e-9);  // its floor: a strip
+  const char* plate = "algebraic3d\nsolid s = orthobrick(0, 0, 0; 4, 4, 0.02);\ntlo s;\n";
+  const mg::csg::Geometry gp = mg::csg::parse_string(plate, "plate.geo");
+  const mg::size3d::SizeField3d fp(gp, edges_at(gp, 1), zo);
+  EXPECT_LE(fp.h(mg::csg::Vec3(2, 0, 0)), 3 * 0.02 + 0.3 * 0.04 + 1e-9);
 }
 
 // Face strips far thinner than h (issue 6, faces of boxes that come within
