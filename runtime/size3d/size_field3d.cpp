@@ -410,10 +410,16 @@ void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::Ed
   // Two parts of the model facing each other across empty space (two
   // boxes or a cylinder and a box a gap apart): nothing is meshed in the
   // gap, so neither side's triangles or tets need to fit across it. The
-  // gap is empty where points along it are outside every tlo (a point on a
-  // face, a strip between the two edges, is not); with sheets, never.
-  auto empty_gap = [&](const Vec3& a, const Vec3& b) {
+  // gap is empty where points along it are outside every tlo; never with
+  // sheets, nor between edges on a common surface (a face strip between
+  // them: its points are on the face only to rounding, and a chord of a
+  // curved strip leaves it; random seed 57's half shell lost its rim's
+  // sizes and the surface front ran on without them).
+  auto empty_gap = [&](const Vec3& a, int ea, const Vec3& b, int eb) {
     if (!g.sheets.empty()) return false;
+    for (int sa : es.edges[size_t(ea)].surfaces)
+      for (int sb : es.edges[size_t(eb)].surfaces)
+        if (sa == sb) return false;
     for (double t : {0.25, 0.5, 0.75}) {
       const Vec3 x = a + t * (b - a);
       for (const csg::TopLevelObject& o : g.tlos)
@@ -432,7 +438,7 @@ void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::Ed
           if (it == grid.end()) continue;
           for (int j : it->second) {
             const double d = (samples[j].p - s.p).norm();
-            if (d < best && !adjacent(s.edge, samples[j].edge) && !empty_gap(s.p, samples[j].p)) {
+            if (d < best && !adjacent(s.edge, samples[j].edge) && !empty_gap(s.p, s.edge, samples[j].p, samples[j].edge)) {
               best = d;
               partner = j;
             }

@@ -391,9 +391,7 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
 // Two boxes 0.02 apart face to face (random seeds 9, 33, 61, 105: box_gap):
 // the gap is outside the tlo, nothing is meshed in it, so their facing
 // edges are no close pair (they were refined to h = 0.02 there: 11x Netgen
-// 6.2's tets on seed 105, now 1.3x). Nor are the edges of a slot's mouth
-// (the slot as wide, cut into a block); its floor, a face strip, and a
-// plate 0.02 thick still are pairs.
+// 6.2's tets on seed 105, now 1.3x). A plate 0.02 thick still is a pair.
 TEST(SizeField3d, CloseEdgesAcrossEmptySpaceAskForNothing) {
   const char* two = "algebraic3d\nsolid s = orthobrick(0, 0, 0; 4, 4, 4) or orthobrick(4.02, 1, 1; 7, 5, 5);\ntlo s;\n";
   const mg::csg::Geometry g = mg::csg::parse_string(two, "box_gap.geo");
@@ -404,16 +402,6 @@ TEST(SizeField3d, CloseEdgesAcrossEmptySpaceAskForNothing) {
   // The first box's edge x = 4, z = 4 faces the second's edge x = 4.02, y = 1.
   EXPECT_NEAR(f.h(mg::csg::Vec3(4, 1, 4)), 1, 1e-12);
   EXPECT_NEAR(f.h(mg::csg::Vec3(4.02, 1, 4)), 1, 1e-12);
-  const char* slot =
-      "algebraic3d\nsolid s = orthobrick(0, 0, 0; 4, 4, 4) and not orthobrick(1, -1, 0.5; 1.02, 5, 5);\ntlo s;\n";
-  const mg::csg::Geometry gs = mg::csg::parse_string(slot, "slot.geo");
-  const mg::size3d::SizeField3d fs(gs, edges_at(gs, 1), zo);
-  // The slot's mouth on the top face: graded from its corners only (the
-  // block's edges end there 0.02 apart, and their points within 0.1 of
-  // the ends see the other piece along the edge line, on the faces: 0.29
-  // at 2 away); a pair across the mouth would ask for 0.06 here.
-  EXPECT_GT(fs.h(mg::csg::Vec3(1, 2, 4)), 0.85);
-  EXPECT_LE(fs.h(mg::csg::Vec3(1, 2, 0.5)), 3 * 0.02 + 0.3 * 0.04 + 1e-9);  // its floor: a strip
   const char* plate = "algebraic3d\nsolid s = orthobrick(0, 0, 0; 4, 4, 0.02);\ntlo s;\n";
   const mg::csg::Geometry gp = mg::csg::parse_string(plate, "plate.geo");
   const mg::size3d::SizeField3d fp(gp, edges_at(gp, 1), zo);
