@@ -102,6 +102,7 @@ def test_exception_in_the_improvement_stops_before_the_checks(regions, threads):
             raise Stop(e.stage)
 
     with pytest.raises(Stop):
-        g.generate(maxh=0.12, regions=regions, threads=threads, quiet=True, progress=progress)
+        # (at 0.12 the improvement, done in one report, sends none from inside)
+        g.generate(maxh=0.1, regions=regions, threads=threads, quiet=True, progress=progress)
     assert seen[-1].stage == "volume improve" and not seen[-1].finished and not elsewhere
     assert "volume check" not in {e.stage for e in seen}

@@ -247,8 +247,9 @@ def test_progress_callback_sees_every_stage():
     front = [e for e in events if e.stage == "volume front"]
     counts = [e.count for e in front]
     assert counts == sorted(counts) and front[-1].finished
-    # the front's count before the improvement (which may split a sliver)
-    assert 0.9 * len(m.tets) < front[-1].count <= len(m.tets)
+    # the front's count: its tets before the improvement, whose splits and
+    # 2-3 swaps add some and whose 3-2 swaps and edge removals take some away
+    assert 0.95 * len(m.tets) < front[-1].count < 1.05 * len(m.tets)
     assert all(isinstance(e, mesher.ProgressEvent) and e.seconds >= 0 for e in events)
 
 
@@ -290,7 +291,7 @@ def test_to_meshio(tmp_path, p1_mesh):
     out = tmp_path / "m.vtk"  # a format our writers do not have
     meshio.write(out, mm)
     back = meshio.read(out)
-    assert len(back.points) == 748
+    assert len(back.points) == len(p1_mesh.points) == 696
     # our own .msh, read back by meshio, has the same tets
     p1_mesh.write(tmp_path / "p.msh")
     assert len(meshio.read(tmp_path / "p.msh").cells_dict["tetra"]) == 2785
