@@ -152,12 +152,20 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
           std::vector<std::array<Index, 3>> bad) {
   std::set<int> gone;
   std::vector<int> with;
+  std::vector<std::array<Index, 3>> fresh;  // keys the round added
+  std::vector<int> behind_of, distinct;     // per bad face the tet behind it
   for (bool first = true;; first = false) {
     if (!first) {
       // After a round every bad face is gone (its tet removed), so only the
-      // faces it added can be bad.
+      // faces it added can be bad: those still in the cavity, in key order
+      // (as a scan of the cavity meets them).
       bad.clear();
-      for (auto& [key, e] : cav) {
+      std::sort(fresh.begin(), fresh.end());
+      fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+      for (const auto& fk : fresh) {
+        auto it = cav.find(fk);
+        if (it == cav.end()) continue;
+        CavityFace& e = it->second;
         if (!std::isnan(e.q)) continue;
         const auto& f = e.f;
         if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
@@ -169,6 +177,7 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
         e.q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
         if (!(e.q >= qmin)) bad.push_back(f);
       }
+      fresh.clear();
     }
     if (bad.empty()) {
       double q_all = 1e300;
@@ -177,8 +186,11 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
       *worst = q_all;
       return q_all < 1e300;
     }
+    // The round removes exactly the tets behind its bad faces (a face whose
+    // tet another face took is absorbed with it); a bad face with none
+    // behind can never leave. Both are settled before the cavity changes.
+    behind_of.clear();
     for (const auto& f : bad) {
-      if (!cav.count(sorted3(f))) continue;  // absorbed by a tet removed this round
       with.clear();
       src.tets_with(f[0], f[1], f[2], with);
       int behind = -1;
@@ -192,7 +204,19 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
                                      m.point(f[2]).data(), m.point(d).data()) < 0)
           behind = t;
       }
-      if (behind < 0 || removed.size() >= max_removed) return false;
+      if (behind < 0) return false;
+      behind_of.push_back(behind);
+    }
+    distinct = behind_of;
+    std::sort(distinct.begin(), distinct.end());
+    if (removed.size() + static_cast<size_t>(std::unique(distinct.begin(), distinct.end()) - distinct.begin()) >
+        max_removed)
+      return false;
+    for (size_t b = 0; b < bad.size(); ++b) {
+      const auto& f = bad[b];
+      if (!cav.count(sorted3(f))) continue;  // absorbed by a tet removed this round
+      const int behind = behind_of[b];
+      if (removed.size() >= max_removed) return false;
       gone.insert(behind);
       removed.push_back(behind);
       const auto v = src.tet(behind);
@@ -211,6 +235,7 @@ bool grow(const Mesh& m, Cavity& cav, std::vector<int>& removed, const Apex& a,
         } else {
           if (src.other_front_face(g[0], g[1], g[2])) return false;
           cav.emplace(key, CavityFace{g, kUnknown});
+          fresh.push_back(key);
         }
       }
     }
@@ -228,6 +253,16 @@ GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>&
 TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
                           const std::vector<Vec3>& extra, const GrowSource& src,
                           const std::vector<double>& tiers, size_t max_removed) {
+  // The answer is that of growing every apex in full, tier after tier: in
+  // the first tier where some apex closes the component, the one removing
+  // fewest tets, then with the best worst tet, then the first in candidate
+  // order. It is found by branch and bound (the thin walls of the random
+  // sweep spent most of their time growing apexes that could not win):
+  // round one of the growth removes exactly the distinct tets behind the
+  // faces its apex sees badly, a lower bound on all it removes; the apexes
+  // are grown in the order of that bound, each within the budget of the
+  // best so far, until the bound passes it. A bad face with no tet behind
+  // (a surface face; a sheet's) can never leave the cavity: the apex fails.
   TieredFill out;
   const int nt = static_cast<int>(tiers.size());
   if (comp.size() < 4 || nt == 0) return out;
@@ -235,82 +270,130 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
   for (const auto& f : comp) start.emplace(sorted3(f), CavityFace{f, kUnknown});
   std::vector<Apex> cand = apex_candidates(m, comp);
   for (const Vec3& x : extra) cand.push_back({true, -1, x, 0});
-  std::vector<GrownFill> best(static_cast<size_t>(nt));
+  const size_t nf = start.size(), na = cand.size();
+
+  // The tet behind each face of the component, as grow() finds it, by a
+  // local number (-1: none).
+  std::vector<int> behind(nf, -1);
+  int nlocal = 0;
+  {
+    std::vector<int> with, ids;
+    std::map<int, int> local;
+    size_t k = 0;
+    for (const auto& [key, e] : start) {
+      const auto& f = e.f;
+      with.clear();
+      src.tets_with(f[0], f[1], f[2], with);
+      int t_behind = -1;
+      for (int t : with) {
+        const auto v = src.tet(t);
+        Index d = -1;
+        for (Index w : v)
+          if (w != f[0] && w != f[1] && w != f[2]) d = w;
+        if (d >= 0 && pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(), m.point(f[2]).data(),
+                                     m.point(d).data()) < 0)
+          t_behind = t;
+      }
+      if (t_behind >= 0) behind[k] = local.emplace(t_behind, nlocal).first->second, nlocal = static_cast<int>(local.size());
+      ++k;
+    }
+  }
+
+  // Round one of every apex: its lower bound per tier (kNone: it fails).
+  constexpr size_t kNone = std::numeric_limits<size_t>::max();
+  std::vector<size_t> bound(na * static_cast<size_t>(nt), kNone);
+  {
+    std::vector<int> stamp(static_cast<size_t>(nlocal) * static_cast<size_t>(nt), -1);
+    std::vector<size_t> count(static_cast<size_t>(nt));
+    std::vector<char> dead(static_cast<size_t>(nt));
+    for (size_t i = 0; i < na; ++i) {
+      const Apex& a = cand[i];
+      std::fill(count.begin(), count.end(), 0);
+      std::fill(dead.begin(), dead.end(), 0);
+      int ndead = 0;
+      bool any = false;  // a face not through the apex
+      size_t k = 0;
+      for (const auto& [key, e] : start) {
+        const size_t fk = k++;
+        const auto& f = e.f;
+        if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) continue;
+        any = true;
+        const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
+                                        m.point(f[2]).data(), a.x.data()) > 0;
+        const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
+        for (int t = 0; t < nt; ++t) {
+          if (dead[t] || q >= tiers[t]) continue;
+          const int l = behind[fk];
+          if (l < 0) {
+            dead[t] = 1, ++ndead;
+            continue;
+          }
+          int& s = stamp[static_cast<size_t>(l) * static_cast<size_t>(nt) + static_cast<size_t>(t)];
+          if (s == static_cast<int>(i)) continue;
+          s = static_cast<int>(i);
+          if (++count[t] > max_removed) dead[t] = 1, ++ndead;
+        }
+        if (ndead == nt) break;
+      }
+      if (!any) continue;
+      for (int t = 0; t < nt; ++t)
+        if (!dead[t]) bound[i * static_cast<size_t>(nt) + static_cast<size_t>(t)] = count[t];
+    }
+  }
+
   Cavity cav;
   std::vector<std::array<Index, 3>> bad;
   std::vector<double> qv;  // round one: the cone tet's quality per face, -1 not positive
   std::vector<char> off;   // the face is through the apex
-  std::vector<char> fail(static_cast<size_t>(nt));
-  for (const Apex& a : cand) {
-    // The tiers are independent runs on the same component and apexes, so
-    // the cone over the component (round one) is evaluated once for all.
-    // Only tiers up to the first that has a fill matter (the answer is the
-    // first tier with one). In a tier, only an apex removing no more tets
-    // than its best so far can win (fewest removed, then the best worst
-    // tet), so the growth stops past that budget; when the budget is 0 the
-    // cone must be good and beat the best's worst tet, so the first face
-    // that is not settles it, and when that holds for every live tier round
-    // one stops. Round one runs on the component itself: most apexes fail
-    // there or need no growth, and then the cavity is not copied. The
-    // result is the one of growing every apex in full, tier after tier (the
-    // thin walls of the random sweep spent most of their time here).
-    int live = nt;
-    for (int t = 0; t < nt; ++t)
-      if (best[static_cast<size_t>(t)].ok) {
-        live = t + 1;
-        break;
+  std::vector<size_t> order;
+  for (int t = 0; t < nt; ++t) {
+    order.clear();
+    for (size_t i = 0; i < na; ++i)
+      if (bound[i * static_cast<size_t>(nt) + static_cast<size_t>(t)] != kNone) order.push_back(i);
+    auto lb = [&](size_t i) { return bound[i * static_cast<size_t>(nt) + static_cast<size_t>(t)]; };
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return lb(x) < lb(y); });
+    GrownFill b;
+    size_t b_index = 0;
+    for (size_t i : order) {
+      if (b.ok && lb(i) > b.removed.size()) break;
+      const Apex& a = cand[i];
+      const size_t bud = b.ok ? b.removed.size() : max_removed;
+      qv.clear();
+      off.clear();
+      for (const auto& [key, e] : start) {
+        const auto& f = e.f;
+        if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
+          qv.push_back(0);
+          off.push_back(1);
+          continue;
+        }
+        const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
+                                        m.point(f[2]).data(), a.x.data()) > 0;
+        qv.push_back(pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1);
+        off.push_back(0);
       }
-    auto budget = [&](int t) { return best[t].ok ? best[t].removed.size() : max_removed; };
-    std::fill(fail.begin(), fail.end(), 0);
-    int failed = 0;
-    bool all_zero = true;
-    for (int t = 0; t < live; ++t) all_zero = all_zero && budget(t) == 0;
-    qv.clear();
-    off.clear();
-    for (const auto& [key, e] : start) {
-      const auto& f = e.f;
-      if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
-        qv.push_back(0);
-        off.push_back(1);
-        continue;
-      }
-      const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
-                                      m.point(f[2]).data(), a.x.data()) > 0;
-      const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
-      qv.push_back(q);
-      off.push_back(0);
-      if (!all_zero) continue;
-      for (int t = 0; t < live; ++t) {
-        if (fail[t]) continue;
-        const GrownFill& b = best[static_cast<size_t>(t)];
-        if (!(q >= tiers[t]) || (b.ok && q <= b.min_quality)) fail[t] = 1, ++failed;
-      }
-      if (failed == live) break;
-    }
-    if (all_zero && failed == live) continue;
-    for (int t = 0; t < live; ++t) {
-      if (fail[t]) continue;
-      GrownFill& b = best[static_cast<size_t>(t)];
-      const size_t bud = budget(t);
       std::vector<int> removed;
       double worst = 1e300;
       bool need_growth = false;
       bad.clear();
-      size_t i = 0;
+      size_t k = 0;
       for (const auto& [key, e] : start) {
-        const size_t k = i++;
-        if (off[k]) continue;
-        if (!(qv[k] >= tiers[t])) need_growth = true, bad.push_back(e.f);
-        else worst = std::min(worst, qv[k]);
+        const size_t fk = k++;
+        if (off[fk]) continue;
+        if (!(qv[fk] >= tiers[t])) need_growth = true, bad.push_back(e.f);
+        else worst = std::min(worst, qv[fk]);
       }
+      // With no growth left in the budget the cone must beat the best's
+      // worst tet (or tie it from an earlier candidate).
+      if (b.ok && bud == 0 && !(worst > b.min_quality || (worst == b.min_quality && i < b_index))) continue;
       const Cavity* done = &start;
       if (need_growth) {
         if (bud == 0) continue;
         cav = start;
-        i = 0;
+        k = 0;
         for (auto& [key, e] : cav) {
-          const size_t k = i++;
-          e.q = off[k] ? kOff : qv[k];
+          const size_t fk = k++;
+          e.q = off[fk] ? kOff : qv[fk];
         }
         if (!grow(m, cav, removed, a, src, tiers[t], bud, &worst, bad)) continue;
         done = &cav;
@@ -318,7 +401,8 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
         continue;  // no face off the apex
       }
       if (b.ok && (removed.size() > b.removed.size() ||
-                   (removed.size() == b.removed.size() && worst <= b.min_quality)))
+                   (removed.size() == b.removed.size() &&
+                    !(worst > b.min_quality || (worst == b.min_quality && i < b_index)))))
         continue;
       std::vector<std::array<Index, 3>> faces;
       double lo[3] = {a.x[0], a.x[1], a.x[2]}, hi[3] = {a.x[0], a.x[1], a.x[2]};
@@ -326,9 +410,9 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
         const auto& f = e.f;
         faces.push_back(f);
         for (Index v : f)
-          for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], m.point(v)[k]);
-            hi[k] = std::max(hi[k], m.point(v)[k]);
+          for (int d = 0; d < 3; ++d) {
+            lo[d] = std::min(lo[d], m.point(v)[d]);
+            hi[d] = std::max(hi[d], m.point(v)[d]);
           }
       }
       std::vector<std::array<Index, 3>> others;
@@ -341,15 +425,14 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
       b.removed = std::move(removed);
       b.faces = std::move(faces);
       b.min_quality = worst;
-      break;  // the tiers after t no longer matter for this apex's successors
+      b_index = i;
     }
-  }
-  for (int t = 0; t < nt; ++t)
-    if (best[static_cast<size_t>(t)].ok) {
-      out.fill = std::move(best[static_cast<size_t>(t)]);
+    if (b.ok) {
+      out.fill = std::move(b);
       out.tier = t;
       return out;
     }
+  }
   return out;
 }
 
