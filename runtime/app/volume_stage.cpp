@@ -239,7 +239,8 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                  "{\"steps\": " + n(st.steps) + ", \"applied\": " + n(st.applied) +
                      ", \"class_raises\": " + n(st.class_raises) + ", \"highest_class\": " + n(st.highest_class) +
                      ", \"repairs\": " + n(st.repairs) + ", \"removed_tets\": " + n(st.removed_tets) +
-                     ", \"cavity_fills\": " + n(st.cavity_fills) + ", \"flat_tets\": " + n(st.flat_tets) +
+                     ", \"cavity_fills\": " + n(st.cavity_fills) + ", \"failed_fills\": " + n(st.failed_fills) +
+                     ", \"flat_tets\": " + n(st.flat_tets) +
                      ", \"parked\": " + n(st.parked) + ", \"max_front\": " + n(st.max_front) +
                      ", \"core_tets\": " + n(st.core_tets) + ", \"core_cubes\": " + n(st.core_cubes) +
                      ", \"matches\": " + n(st.step.matches) + ", \"gathered_faces\": " + n(st.step.gathered) +

@@ -214,7 +214,10 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vec
   }
   const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow);
   const GrownFill& g = tf.fill;
-  if (!g.ok) return 0;
+  if (!g.ok) {
+    ++stats_.failed_fills;
+    return 0;
+  }
   *tier = tf.tier;
   for (int t : g.removed) {
     kill_tet(t);
@@ -333,6 +336,15 @@ int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long s
   return 0;
 }
 
+bool DomainMesher::near_flat(const std::array<long long, 3>& key) const {
+  if (flat_at_.empty()) return false;
+  for (long long i = -1; i <= 1; ++i)
+    for (long long j = -1; j <= 1; ++j)
+      for (long long k = -1; k <= 1; ++k)
+        if (flat_at_.count({key[0] + i, key[1] + j, key[2] + k})) return true;
+  return false;
+}
+
 bool DomainMesher::run(std::string& error, Vec3& where) {
   const long long faces0 = front_.size();
   std::vector<std::array<Index, 3>> alive;
@@ -440,15 +452,25 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     const std::array<long long, 3> key = {std::llround(std::floor(where[0] / hw)),
                                           std::llround(std::floor(where[1] / hw)),
                                           std::llround(std::floor(where[2] / hw))};
-    if (flat_at_.count(key)) {
-      // A flat tet was needed here already (the grown star failed): a thin
-      // wall or gap, where the grown star's tiers (most of the time of such
-      // a run) fail again; the flat tet first.
+    // At a place where a flat tet was needed already, or next to one (the
+    // cells around it: a thin wall goes on there) at a face across a wall
+    // or gap thinner than flat_gap * min(h, its rms edge) (across_gap):
+    // every good tet leaves the thin wall, and the grown star's tiers fail
+    // there too (random_csg's thin walls: 1 fill in ~1000 such calls, which
+    // were most of those runs' time), so the flat tet comes first. Where no
+    // flat tet was needed near (all 13 examples) the fills come first; a
+    // domain-wide rule made seed 42's worst dihedral 5.9° instead of 9.6°.
+    const bool near = near_flat(key);
+    if (flat_at_.count(key) || (near && across_gap(f, opt_.flat_gap * std::min(hw, rms_edge(f))))) {
       const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
       if (flat < 0) return false;
-      if (flat > 0) continue;
+      if (flat > 0) {
+        flat_at_.insert(key);
+        continue;
+      }
     }
     int fill = 0;
+    const bool gap_first = !near;
     // Good tets first; then worse ones, and a component and budget 4 times
     // larger, before tets are removed by rings (repair below).
     // Each group of tiers shares its component and budget, so one call
@@ -475,7 +497,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       continue;
     }
     const auto& v = front_.face(f).v;
-    if (across_gap(f, opt_.flat_gap * std::min(hw, rms_edge(f)))) {
+    if (gap_first && across_gap(f, opt_.flat_gap * std::min(hw, rms_edge(f)))) {
       // Before tets are removed: where a face is stuck because every good
       // tet leaves a thin wall or gap, a flat one across it is the answer
       // (elsewhere a flat tet only makes the next pocket worse: repair).
@@ -587,6 +609,7 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.repairs += d.repairs;
   to.removed_tets += d.removed_tets;
   to.cavity_fills += d.cavity_fills;
+  to.failed_fills += d.failed_fills;
   to.flat_tets += d.flat_tets;
   to.core_tets += d.core_tets;
   to.core_cubes += d.core_cubes;

@@ -147,6 +147,9 @@ class DomainMesher {
   // front face within distance d, both with only boundary points: f faces
   // a wall or gap of the geometry thinner than d.
   bool across_gap(int f, double d) const;
+  // A flat tet was needed in the cell `key` (keyed as repairs_at_) or in
+  // one of its 26 neighbours.
+  bool near_flat(const std::array<long long, 3>& key) const;
   void dump_front() const {
     const char* path = std::getenv("MG_FRONT3D_DUMP");
     if (!path) return;

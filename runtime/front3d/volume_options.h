@@ -102,6 +102,9 @@ struct VolumeStats {
   long long steps_in_class[kCountedClasses] = {}, applied_in_class[kCountedClasses] = {};
 
   long long cavity_fills = 0;
+  // Grown-star searches (cavity_fill.h) past the widest class that found no
+  // fill: on a thin wall they are most of the front's time.
+  long long failed_fills = 0;
   // Tets made by RuleStep3d::run_flat past every other means, and the times
   // a face waited for its neighbours (DomainMesher::run).
   long long flat_tets = 0, parked = 0;
