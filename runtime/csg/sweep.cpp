@@ -53,6 +53,19 @@ Foot foot(const SweepPiece& p, const Vec3& Y, const Vec3& x) {
   return f;
 }
 
+// The point at fraction s of piece p and the in-plane normal X there (the
+// profile's x axis), Y the path plane's normal: fit_profile's samples.
+void sample(const SweepPiece& p, const Vec3& Y, double s, Vec3& P, Vec3& X) {
+  if (p.line) {
+    P = p.a + s * p.length * p.t;
+    X = p.t.cross(Y);
+  } else {
+    const Vec3 r = Eigen::AngleAxisd(s * p.angle, p.sigma * Y) * p.a0;
+    P = p.c + p.R * r;
+    X = p.sigma * r;
+  }
+}
+
 }  // namespace
 
 Vec2 SweepPath::local(const Vec3& x, int* piece) const {
@@ -190,16 +203,8 @@ std::string fit_profile(SweepPath* path, const Curve2d& profile) {
     bool ok = true;
     for (const SweepPiece& p : path->pieces) {
       for (int i = 0; i <= 32 && ok; ++i) {
-        const double s = i / 32.0;
         Vec3 P, X;
-        if (p.line) {
-          P = p.a + s * p.length * p.t;
-          X = p.t.cross(path->Y);
-        } else {
-          const Vec3 r = Eigen::AngleAxisd(s * p.angle, p.sigma * path->Y) * p.a0;
-          P = p.c + p.R * r;
-          X = p.sigma * r;
-        }
+        sample(p, path->Y, i / 32.0, P, X);
         for (double side : {1.0, -1.0}) {
           const Vec2 uv = path->local(P + side * W * X);
           if (std::abs(uv[0] - side * W) > 1e-9 * (W + p.R + p.length)) ok = false;
@@ -211,16 +216,8 @@ std::string fit_profile(SweepPath* path, const Curve2d& profile) {
       // two half spaces.
       for (const SweepPiece& p : path->pieces)
         for (int i = 0; i <= 32; ++i) {
-          const double s = i / 32.0;
           Vec3 P, X;
-          if (p.line) {
-            P = p.a + s * p.length * p.t;
-            X = p.t.cross(path->Y);
-          } else {
-            const Vec3 r = Eigen::AngleAxisd(s * p.angle, p.sigma * path->Y) * p.a0;
-            P = p.c + p.R * r;
-            X = p.sigma * r;
-          }
+          sample(p, path->Y, i / 32.0, P, X);
           for (double side : {1.0, -1.0}) {
             const Vec3 q = P + side * ext * X;
             const double tol = 1e-9 * (W + p.R + p.length + q.norm());
