@@ -69,6 +69,8 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     core_tets = std::move(core.tets);
   }
   opt.depth_first = opt.depth_first_in_shell && !core_tets.empty();
+  if (opt.skip_blocked_in_shell && !core_tets.empty())
+    opt.step.skip_blocked_below = std::max(opt.step.skip_blocked_below, opt.max_class);
   const int regions = !sheet.empty() ? 1 : opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
   if (regions > 1) {
     const long long max_steps =

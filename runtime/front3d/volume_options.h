@@ -62,6 +62,17 @@ struct VolumeOptions {
   // degrees of min dihedral).
   bool depth_first_in_shell = true;
   bool depth_first = false;    // set per domain by the volume mesher (core or not)
+  // In such a shell, a face whose cached rejections' blockers are all still
+  // in the front takes no step below the widest class (StepOptions::
+  // skip_blocked_below): it rises at once. In the next class such a retry
+  // nearly always failed again (87 %); the widest class still runs the
+  // rules (skipping there too sent ball_in_block's faces to the cavity
+  // fills: 3x the fills, min dihedral 24.4 instead of 28.8). Issue 18:
+  // p3 at ~300k tets 18 % and the sphere 24 % fewer steps with gather and
+  // match, the sphere 7 % less CPU, mean radius ratio the same within
+  // 0.0002. Waking such a face in its own class when a blocker left the
+  // front was tried instead: 4 % more steps (the next tet blocks it again).
+  bool skip_blocked_in_shell = true;
   bool interpret = false;      // rule interpreter instead of generated matchers
   double reach = 2.2;          // environment half-box, in local h (StepOptions::reach)
   // The size a step asks of its new tets where its base face has no
