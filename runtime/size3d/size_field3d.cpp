@@ -79,8 +79,19 @@ double max_curvature(const csg::Surface& s, const Vec3& x) {
   return std::max(std::abs(m + d), std::abs(m - d));
 }
 
+double SizeField3d::edge_kappa(const csg::Surface& s, int surface, const Vec3& x) const {
+  const double kap = std::min(max_curvature(s, x), curvature_cap_[surface]);
+  const double t = cone_tan_.empty() ? 0 : cone_tan_[surface];
+  if (!(t > 0) || !(kap > 0)) return kap;
+  // kappa = cos(alpha) / r at distance r from the axis, and r falls by
+  // sin(alpha) per unit along a generator: d kappa / ds = kappa^2 tan(alpha).
+  const double h = std::min(rules_.global, rules_.curvature_h(kap));
+  if (!std::isfinite(h)) return kap;
+  return std::min(kap * (1 + curvature_reach_ * h * kap * t), curvature_cap_[surface]);
+}
+
 SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const SizeOptions& opt)
-    : g_(&g), grading_(opt.grading), main_(opt.grading) {
+    : g_(&g), curvature_reach_(opt.curvature_reach), grading_(opt.grading), main_(opt.grading) {
   const double scale = edges::geometry_scale(g);
   edges::EdgeOptions eo;
   eo.maxh = opt.maxh;
@@ -91,6 +102,11 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   for (double v : rules_.domain_maxh) domain_limits_ = domain_limits_ || v < rules_.global;
   surface_curvature_h_.assign(g.num_surfaces(), kInf);
   curvature_cap_.assign(g.num_surfaces(), kInf);
+  cone_tan_.assign(g.num_surfaces(), 0);
+  for (int k = 0; k < g.num_surfaces(); ++k) {
+    csg::Surface::Apex ap;
+    if (g.surface(k).apex(&ap)) cone_tan_[k] = std::tan(ap.half_angle);
+  }
   for (int t = 0; t < static_cast<int>(g.tlos.size()); ++t)
     for (const csg::SpecialPoint& a : csg::find_apex_points(g, t)) {
       csg::Surface::Apex ap;
@@ -181,7 +197,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (!project_to_surface(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = std::min(max_curvature(surf, x), curvature_cap_[s]);
-          hs = std::min(hs, rules_.curvature_h(kap));
+          hs = std::min(hs, rules_.curvature_h(edge_kappa(surf, s, x)));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
           if (!whole && hs >= rules_.global && dom_min >= rules_.global) continue;
@@ -572,8 +588,7 @@ double SizeField3d::h(const Vec3& x) const {
 double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) const {
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
-  const double kap = std::min(max_curvature(g_->surface(surface), x), curvature_cap_[surface]);
-  best = std::min({best, rules_.curvature_h(kap), surface_curvature_h_[surface]});
+  best = std::min({best, rules_.curvature_h(edge_kappa(g_->surface(surface), surface, x)), surface_curvature_h_[surface]});
   return graded(x, best);
 }
 

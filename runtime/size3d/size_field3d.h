@@ -114,6 +114,21 @@ struct SizeOptions {
   // surface/face_mesher.cpp), and the count of rings from there outwards
   // is log(size / r) / log(1 + tan(alpha) / safety), bounded.
   double apex_radius = 0.1;
+  // On a circular cone the pointwise curvature rules take kappa(x) +
+  // curvature_reach * h * d kappa / ds (s along the generator towards the
+  // apex; kappa = cos(alpha) / r grows as kappa^2 tan(alpha)): the sag of
+  // an edge of length h from x is set by the curvature along it, on
+  // average the one at its middle, h / 2 away (0.5), and kappa(x) alone let
+  // the edges towards the narrow end sag more than the chordal rule allows.
+  // Issue 20: Netgen's tutorial cone at h 0.15 lost -0.513 % of its volume,
+  // its surface triangles 5-8 % over h at their centroids; -0.494 % with it
+  // (Netgen 6.2 -0.504 %). The same with the curvature's gradient on every
+  // curved surface (by differences) kept the other shipped examples' bars
+  // at 0.5 but not at 0.45 or 0.55 (the 3D mesh's quality is that noisy on
+  // cone, ellipsoid, elliptic_cylinder), and at 0.5 the surface front ran
+  // away on the cut ellipsoid at h 2 with --curvature-scope point: left to
+  // cones, whose curvature always grows along the generators. 0: off.
+  double curvature_reach = 0.5;
   // Segments per edge (edges::EdgeOptions::segments_per_edge): h on an edge
   // at most its length / n; 0: off.
   double segments_per_edge = 0;
@@ -225,6 +240,9 @@ class SizeField3d {
                                  const std::vector<CloseCandidate>& cand, const Vec3& lo, const Vec3& hi,
                                  double min_fraction);
   void add_singular_sources(const csg::Geometry& g, const edges::EdgeSet& es, const Vec3& lo, const Vec3& hi);
+  // The curvature the pointwise rules use at x on surface s (capped; on a
+  // cone along its edges, SizeOptions::curvature_reach).
+  double edge_kappa(const csg::Surface& s, int surface, const Vec3& x) const;
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;
@@ -233,6 +251,8 @@ class SizeField3d {
   bool domain_limits_ = false;
   std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
   std::vector<double> curvature_cap_;        // per surface: largest curvature used (apex)
+  std::vector<double> cone_tan_;             // per surface: tan(half angle) of a circular cone, else 0
+  double curvature_reach_ = 0;
   double grading_ = 0.3;
   Sources main_;
   // One set per singular entity (csg::SingularEntity), graded with its

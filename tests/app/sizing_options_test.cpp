@@ -183,7 +183,8 @@ TEST(SizingOptions, MeshSizeFileErrorsNameFileLineAndColumn) {
 // volume error of -0.504 % (CSGeometry(FILE).GenerateMesh(maxh=0.15),
 // measured 2026-12-24; stored, not run). With the per-surface curvature on
 // the cone we made 47.2k; pointwise on cones 9.3k at -0.51 %; with the
-// front's interior size 1.2 h (front3d::VolumeOptions::interior_size) 7982.
+// front's interior size 1.2 h (front3d::VolumeOptions::interior_size) 7982
+// (8422 at 467f549).
 TEST(SizingOptions, TutorialConeCountNearNetgens) {
   const fs::path rep = tmp("cone.json");
   ASSERT_EQ(mesher(tutorial_cone().string() + " -h 0.15 -q -o " + tmp("cone.vol").string() + " --report " +
@@ -194,7 +195,11 @@ TEST(SizingOptions, TutorialConeCountNearNetgens) {
   const double err = std::abs(json_value(j, "volume") / exact - 1);
   constexpr double kNetgenTets = 4402, kNetgenError = 0.00504;
   EXPECT_LT(tets, 2 * kNetgenTets) << tets;  // issue 20 asks for 2x
-  EXPECT_LT(err, 1.05 * kNetgenError) << err;  // ours -0.514 %: 2 % behind
+  // Issue 20: no worse than Netgen's volume either. Measured: 8436 tets,
+  // 2050 triangles, -0.494 % (with SizeOptions::curvature_reach; without it
+  // 8422 tets, -0.513 %); Netgen 6.2 at maxh 0.15: 4402 tets, 1858
+  // triangles, -0.504 % (2026-12-24).
+  EXPECT_LE(err, kNetgenError) << err;
 }
 
 // Issues 19, 20: the front's tets inside a domain match h as Netgen's do. A

@@ -56,3 +56,47 @@ TEST(ConeCurvatureScope, NearlyCylindricalConeTakesItsLargestCurvature) {
   EXPECT_LT(hs, 0.95 * hp) << hs << " " << hp;
   EXPECT_NEAR(hs, 0.7 / (2 * std::cos(std::atan(0.1))), 0.01);
 }
+
+namespace {
+
+// h on the lateral face at p, with SizeOptions::curvature_reach `reach`.
+double h_reach(const mg::csg::Geometry& g, double maxh, const mg::csg::Vec3& p, double reach) {
+  const mg::edges::EdgeSet es;
+  mg::size3d::SizeOptions opt;
+  opt.maxh = maxh;
+  opt.curvature_reach = reach;
+  const mg::size3d::SizeField3d f(g, es, opt);
+  for (int k = 0; k < g.num_surfaces(); ++k)
+    if (std::abs(g.surface(k).value(p)) < 1e-9 && g.surface(k).hessian_bound(mg::csg::Box(p, p)) > 0)
+      return f.h_on_face(p, k, 1, 0);
+  ADD_FAILURE() << "no curved surface through the point";
+  return 0;
+}
+
+}  // namespace
+
+TEST(ConeCurvatureScope, RulesTakeTheCurvatureAtAnEdgesMiddle) {
+  // Issue 20: on the tutorial cone at x 2.5 (r 0.25) the curvature
+  // cos(alpha) / r grows along the generator by cos sin / r^2; the chordal
+  // rule h = sqrt(8 delta / kappa) (delta 0.02 * 0.15) takes kappa + h0/2
+  // times that, h0 the rule's h at kappa itself.
+  const double r = 0.25, ca = std::cos(std::atan(0.3)), sa = std::sin(std::atan(0.3));
+  const mg::csg::Vec3 p(2.5, r, 0);
+  const double delta = 0.02 * 0.15, kappa = ca / r, h0 = std::sqrt(8 * delta / kappa);
+  const double k_edge = kappa + 0.5 * h0 * ca * sa / (r * r);
+  EXPECT_NEAR(h_reach(cone(0.1), 0.15, p, 0), h0, 1e-9);
+  const double h = h_reach(cone(0.1), 0.15, p, 0.5);
+  EXPECT_NEAR(h, std::sqrt(8 * delta / k_edge), 2e-3 * h);
+  EXPECT_LT(h, 0.985 * h0);  // 2 % finer here
+}
+
+TEST(ConeCurvatureScope, ConstantCurvatureKeepsItsH) {
+  // A cylinder's curvature is the same everywhere: the reach changes nothing
+  // (not even by rounding: the shipped cylinders' meshes stay the same).
+  const mg::csg::Geometry g = mg::csg::parse_string(
+      "algebraic3d\nsolid c = cylinder (0, 0, 0; 3, 0, 0; 0.5)\n and plane (0, 0, 0; -1, 0, 0) and plane (3, 0, 0; "
+      "1, 0, 0);\ntlo c;\n",
+      "cyl.geo");
+  const mg::csg::Vec3 p(1.3, 0.5 * std::cos(0.7), 0.5 * std::sin(0.7));
+  EXPECT_EQ(h_reach(g, 0.15, p, 0.5), h_reach(g, 0.15, p, 0));
+}
