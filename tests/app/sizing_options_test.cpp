@@ -195,10 +195,11 @@ TEST(SizingOptions, TutorialConeCountNearNetgens) {
   const double err = std::abs(json_value(j, "volume") / exact - 1);
   constexpr double kNetgenTets = 4402, kNetgenError = 0.00504;
   EXPECT_LT(tets, 2 * kNetgenTets) << tets;  // issue 20 asks for 2x
-  // Issue 20: no worse than Netgen's volume either. Measured: 8436 tets,
-  // 2050 triangles, -0.494 % (with SizeOptions::curvature_reach; without it
-  // 8422 tets, -0.513 %); Netgen 6.2 at maxh 0.15: 4402 tets, 1858
-  // triangles, -0.504 % (2026-12-24).
+  // Issue 20: no worse than Netgen's volume either. Measured: 8732 tets
+  // (1.98x: the volume front's count varies by a few % with any change of
+  // the surface), 2052 triangles, -0.494 % (with
+  // SizeOptions::curvature_reach; without it 8422 tets, -0.513 %); Netgen
+  // 6.2 at maxh 0.15: 4402 tets, 1858 triangles, -0.504 % (2026-12-24).
   EXPECT_LE(err, kNetgenError) << err;
 }
 
