@@ -12,6 +12,7 @@
 
 #include "check/centroid.h"
 #include "check/orientation.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::check {
 
@@ -133,31 +134,71 @@ Report check_tet_mesh(const Mesh& m, const Options& opt) {
     const int* f = kFace[code & 3];
     return sorted3({t.v[f[0]], t.v[f[1]], t.v[f[2]]});
   };
+  // Side by side on opt.threads (issue 18): fixed blocks of tets, then of
+  // points, each with its own problems and boundary faces, taken in block
+  // order; the volumes are summed in tet order afterwards. The report is
+  // the same for any thread count.
+  const int threads = std::max(1, opt.threads);
+  const size_t nt = size_t(m.num_tets());
+  constexpr long long kTetBlock = 1 << 15;
+  const long long tet_blocks = num_blocks(static_cast<long long>(nt), kTetBlock);
   std::vector<size_t> first(size_t(m.num_points()) + 1, 0);
-  for (Index i = 0; i < m.num_tets(); ++i) {
-    const Tet& t = m.tet(i);
-    const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
-    if (orient3d(a, b, c, d) <= 0)
-      r.add({orient3d(a, b, c, d) < 0 ? "inverted tet" : "flat tet", ElementKind::Tet, {i},
-             centroid(m, t.v.data(), 4)},
-            maxp);
-    // Volume as four cones from c0: the same sums as the surface side, so
-    // the balance compares like with like (rounding errors stay small).
-    double v = 0;
-    for (const auto& f : kFace) v += cone_volume(c0, m.point(t.v[f[0]]), m.point(t.v[f[1]]), m.point(t.v[f[2]]));
-    tet_volume[t.domain] += v;
-    for (const auto& f : kFace) ++first[size_t(std::min({t.v[f[0]], t.v[f[1]], t.v[f[2]]})) + 1];
+  std::vector<double> volume(nt);
+  std::vector<Report> tet_reports(static_cast<size_t>(tet_blocks));
+  parallel_for(tet_blocks, threads, [&](long long blk) {
+    Report& br = tet_reports[size_t(blk)];
+    for (size_t i = size_t(blk) * kTetBlock, e = std::min(nt, i + size_t(kTetBlock)); i < e; ++i) {
+      const Tet& t = m.tet(Index(i));
+      const Vec3 &a = m.point(t.v[0]), &b = m.point(t.v[1]), &c = m.point(t.v[2]), &d = m.point(t.v[3]);
+      if (const int o = orient3d(a, b, c, d); o <= 0)
+        br.add({o < 0 ? "inverted tet" : "flat tet", ElementKind::Tet, {Index(i)}, centroid(m, t.v.data(), 4)},
+               maxp);
+      // Volume as four cones from c0: the same sums as the surface side, so
+      // the balance compares like with like (rounding errors stay small).
+      double v = 0;
+      for (const auto& f : kFace) v += cone_volume(c0, m.point(t.v[f[0]]), m.point(t.v[f[1]]), m.point(t.v[f[2]]));
+      volume[i] = v;
+    }
+  });
+  // The faces counted and grouped by their smallest vertex: each task for
+  // its own range of points, over all tets (no atomics, the same order).
+  const size_t np = size_t(m.num_points());
+  const long long ranges = threads;
+  auto range_of = [&](long long k) { return std::pair<Index, Index>(Index(np * size_t(k) / size_t(ranges)),
+                                                                     Index(np * size_t(k + 1) / size_t(ranges))); };
+  parallel_for(ranges, threads, [&](long long k) {
+    const auto [lo, hi] = range_of(k);
+    for (size_t i = 0; i < nt; ++i) {
+      const Tet& t = m.tet(Index(i));
+      for (const auto& f : kFace)
+        if (const Index p = std::min({t.v[f[0]], t.v[f[1]], t.v[f[2]]}); p >= lo && p < hi) ++first[size_t(p) + 1];
+    }
+  });
+  for (const Report& br : tet_reports) r.merge(br, maxp);
+  {
+    double* sum = nullptr;
+    int at_domain = 0;
+    for (size_t i = 0; i < nt; ++i) {
+      const int d = m.tet(Index(i)).domain;
+      if (!sum || d != at_domain) sum = &tet_volume[d], at_domain = d;
+      *sum += volume[i];
+    }
   }
+  std::vector<double>().swap(volume);
   for (size_t p = 1; p < first.size(); ++p) first[p] += first[p - 1];
   // code of each face, grouped by its smallest vertex (increasing code).
   std::vector<std::uint32_t> at_min(first.back());
   {
     std::vector<size_t> at(first.begin(), first.end() - 1);
-    for (Index i = 0; i < m.num_tets(); ++i)
-      for (std::uint32_t f = 0; f < 4; ++f) {
-        const std::uint32_t code = std::uint32_t(i) << 2 | f;
-        at_min[at[size_t(face_of(code).first[0])]++] = code;
+    parallel_for(ranges, threads, [&](long long k) {
+      const auto [lo, hi] = range_of(k);
+      for (size_t i = 0; i < nt; ++i) {
+        const Tet& t = m.tet(Index(i));
+        for (std::uint32_t f = 0; f < 4; ++f)
+          if (const Index p = std::min({t.v[kFace[f][0]], t.v[kFace[f][1]], t.v[kFace[f][2]]}); p >= lo && p < hi)
+            at_min[at[size_t(p)]++] = std::uint32_t(i) << 2 | f;
       }
+    });
   }
   // Sheets (surface tlos) inside a domain: triangles with the same domain on
   // both sides. There the two tets of that domain are checked against the
@@ -173,42 +214,56 @@ Report check_tet_mesh(const Mesh& m, const Options& opt) {
   auto on_sheet = [&](const std::array<Index, 3>& key) {
     return !sheet.empty() && std::binary_search(sheet.begin(), sheet.end(), key);
   };
-  std::vector<TetFace> faces;  // one group's
-  std::vector<FaceRec> from_tets;  // faces on a domain boundary
-  for (size_t p = 0; p + 1 < first.size(); ++p) {
-    faces.clear();
-    for (size_t k = first[p]; k < first[p + 1]; ++k) {
-      const auto key = face_of(at_min[k]).first;
-      faces.push_back({key[1], key[2], at_min[k]});
-    }
-    std::sort(faces.begin(), faces.end());
-    for (size_t i = 0; i < faces.size();) {
-      size_t j = i;
-      while (j < faces.size() && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
-      const size_t n = j - i;
-      const std::array<Index, 3> key = {Index(p), faces[i].b, faces[i].c};
-      auto rec = [&](size_t k) {
-        const std::uint32_t code = faces[k].code;
-        return FaceRec{key, face_of(code).second, m.tet(Index(code >> 2)).domain, Index(code >> 2)};
-      };
-      auto tets = [&] {
-        std::vector<Index> t;
-        for (size_t k = i; k < j; ++k) t.push_back(Index(faces[k].code >> 2));
-        return t;
-      };
-      if (n > 2) {
-        r.add({"face shared by " + std::to_string(n) + " tets", ElementKind::Tet, tets(), centroid(m, key.data(), 3)},
-              maxp);
-      } else if (n == 2 && rec(i).parity == rec(i + 1).parity) {
-        r.add({"two tets on the same side of a face (overlap)", ElementKind::Tet, tets(), centroid(m, key.data(), 3)},
-              maxp);
-      } else if (n == 2 && rec(i).domain == rec(i + 1).domain && !on_sheet(key)) {
-        // interior face
-      } else {
-        for (size_t k = i; k < j; ++k) from_tets.push_back(rec(k));
+  constexpr long long kPointBlock = 1 << 13;
+  const long long point_blocks = num_blocks(static_cast<long long>(np), kPointBlock);
+  std::vector<Report> group_reports(static_cast<size_t>(point_blocks));
+  std::vector<std::vector<FaceRec>> boundary(static_cast<size_t>(point_blocks));  // faces on a domain boundary
+  parallel_for(point_blocks, threads, [&](long long blk) {
+    Report& br = group_reports[size_t(blk)];
+    std::vector<FaceRec>& from_tets = boundary[size_t(blk)];
+    std::vector<TetFace> faces;  // one group's
+    for (size_t p = size_t(blk) * kPointBlock, pe = std::min(np, p + size_t(kPointBlock)); p < pe; ++p) {
+      faces.clear();
+      for (size_t k = first[p]; k < first[p + 1]; ++k) {
+        const auto key = face_of(at_min[k]).first;
+        faces.push_back({key[1], key[2], at_min[k]});
       }
-      i = j;
+      std::sort(faces.begin(), faces.end());
+      for (size_t i = 0; i < faces.size();) {
+        size_t j = i;
+        while (j < faces.size() && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
+        const size_t n = j - i;
+        const std::array<Index, 3> key = {Index(p), faces[i].b, faces[i].c};
+        auto rec = [&](size_t k) {
+          const std::uint32_t code = faces[k].code;
+          return FaceRec{key, face_of(code).second, m.tet(Index(code >> 2)).domain, Index(code >> 2)};
+        };
+        auto tets = [&] {
+          std::vector<Index> t;
+          for (size_t k = i; k < j; ++k) t.push_back(Index(faces[k].code >> 2));
+          return t;
+        };
+        if (n > 2) {
+          br.add({"face shared by " + std::to_string(n) + " tets", ElementKind::Tet, tets(),
+                  centroid(m, key.data(), 3)},
+                 maxp);
+        } else if (n == 2 && rec(i).parity == rec(i + 1).parity) {
+          br.add({"two tets on the same side of a face (overlap)", ElementKind::Tet, tets(),
+                  centroid(m, key.data(), 3)},
+                 maxp);
+        } else if (n == 2 && rec(i).domain == rec(i + 1).domain && !on_sheet(key)) {
+          // interior face
+        } else {
+          for (size_t k = i; k < j; ++k) from_tets.push_back(rec(k));
+        }
+        i = j;
+      }
     }
+  });
+  std::vector<FaceRec> from_tets;
+  for (size_t b = 0; b < boundary.size(); ++b) {
+    r.merge(group_reports[b], maxp);
+    from_tets.insert(from_tets.end(), boundary[b].begin(), boundary[b].end());
   }
   std::vector<std::uint32_t>().swap(at_min);
   // The surface mesh's view of the same boundary (normals from domain_in
