@@ -69,7 +69,7 @@ void write_face_colours(const Mesh& m, TextOut& o) {
 
 }  // namespace
 
-void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so) {
+void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so, int threads) {
   TextOut o(os);
   const bool two_d = m.dim() == 2;
   // Netgen's TRIG6 has its mid nodes opposite corners 0, 1, 2: 12 02 01.
@@ -115,17 +115,18 @@ void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so) {
     }
   }
   o << "\n#  matnr      np      p1      p2      p3      p4\nvolumeelements\n" << m.num_tets() + m.num_prisms() << '\n';
-  for (Index i = 0; i < m.num_tets(); ++i) {
+  put_lines(o, m.num_tets(), threads, [&](TextOut& out, long long li) {
+    const Index i = Index(li);
     const Tet& t = m.tet(i);
-    o << t.domain << (so ? " 10 " : " 4 ") << t.v[0] + 1 << ' ' << t.v[2] + 1 << ' ' << t.v[1] + 1 << ' '
-      << t.v[3] + 1;
+    out << t.domain << (so ? " 10 " : " 4 ") << t.v[0] + 1 << ' ' << t.v[2] + 1 << ' ' << t.v[1] + 1 << ' '
+        << t.v[3] + 1;
     if (so) {
       // Written as (a c b d): Netgen's 01 02 03 12 13 23 are our ac ab ad cb cd bd.
       const auto& e = so->tet[size_t(i)];
-      for (int k : {2, 0, 3, 1, 5, 4}) o << ' ' << e[size_t(k)] + 1;
+      for (int k : {2, 0, 3, 1, 5, 4}) out << ' ' << e[size_t(k)] + 1;
     }
-    o << '\n';
-  }
+    out << '\n';
+  });
   // Netgen's PRISM is oriented the other way, as its tets: (a c b d f e).
   for (const Prism& p : m.prisms())
     o << p.domain << " 6 " << p.v[0] + 1 << ' ' << p.v[2] + 1 << ' ' << p.v[1] + 1 << ' ' << p.v[3] + 1 << ' '
@@ -143,9 +144,15 @@ void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so) {
       << s.index << " 0 " << s.index << " 1\n";
   }
   o << "\n#          X             Y             Z\npoints\n" << m.num_points() + (so ? so->num_nodes() : 0) << '\n';
-  for (const Vec3& p : m.points()) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  put_lines(o, m.num_points(), threads, [&](TextOut& out, long long i) {
+    const Vec3& p = m.point(Index(i));
+    out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  });
   if (so)
-    for (const Vec3& p : so->nodes) o << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    put_lines(o, static_cast<long long>(so->nodes.size()), threads, [&](TextOut& out, long long i) {
+      const Vec3& p = so->nodes[size_t(i)];
+      out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    });
   if (!m.identifications.empty()) {
     // identify periodic: "p1 p2 nr" per identified pair (p1 on the first
     // surface), then the type of each identification (2: periodic).

@@ -15,7 +15,8 @@ namespace mg::io {
 // the element as written), the mid nodes after the points. Segments keep
 // two points: Netgen 6.2's edgesegmentsgi2 has no mid node (its own
 // second-order meshes save them so too).
-void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so = nullptr);
+// threads: the tets and points formatted side by side (the same bytes).
+void write_vol(const Mesh& m, std::ostream& os, const SecondOrder* so = nullptr, int threads = 1);
 // 6-node surface and 10-node volume elements (Netgen's second order) give
 // the mesh of their corners and, with so, the mid nodes.
 Mesh read_vol(TextReader& in, SecondOrder* so = nullptr);

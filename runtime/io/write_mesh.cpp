@@ -35,7 +35,7 @@ void write_mesh(const Mesh& m, const std::string& path, const WriteOptions& opt)
                   known_extensions() + ")");
   AtomicFile file(path, f == MeshFormat::Vtu && opt.vtu_binary);
   switch (f) {
-    case MeshFormat::Vol: write_vol(m, file.stream(), opt.second_order); break;
+    case MeshFormat::Vol: write_vol(m, file.stream(), opt.second_order, opt.threads); break;
     case MeshFormat::Msh: write_msh(m, file.stream(), opt.msh_version, opt.second_order); break;
     case MeshFormat::Vtu: write_vtu(m, file.stream(), opt.vtu_binary, opt.second_order); break;
     case MeshFormat::Medit: write_medit(m, file.stream(), opt.second_order); break;

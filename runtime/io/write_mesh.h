@@ -19,6 +19,7 @@ struct WriteOptions {
   // Second-order elements (mesh/high_order.h) in .msh .vtu .vol .mesh;
   // .stl has no such elements and gets the straight triangles.
   const SecondOrder* second_order = nullptr;
+  int threads = 1;  // .vol: its large sections formatted side by side (the same bytes for any count)
 };
 
 enum class MeshFormat { Vol, Msh, Vtu, Medit, Stl, Unknown };
