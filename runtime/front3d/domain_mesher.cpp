@@ -10,6 +10,7 @@
 
 #include "front3d/cavity_fill.h"
 #include "geom/predicates.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::front3d {
 namespace {
@@ -54,6 +55,40 @@ void DomainMesher::add_tet(const std::array<Index, 4>& t) {
   ++stats_.tets;
   if (opt_.tets_made) opt_.tets_made->fetch_add(1, std::memory_order_relaxed);
   if (opt_.progress && stats_.tets % 1000 == 0) opt_.progress(stats_.tets);
+}
+
+void DomainMesher::add_existing_tets(std::vector<std::array<Index, 4>> tets, int threads) {
+  if (!tets_.empty() || opt_.progress) {
+    for (const auto& t : tets) add_tet(t);
+    return;
+  }
+  // As add_tet one by one: the tets in order, each point's corners linked
+  // in increasing order. Each task links the points of its own range,
+  // scanning all corners (issue 18: ~0.08 s a million tets on one thread).
+  const size_t n = tets.size(), np = static_cast<size_t>(work_.num_points());
+  tets_ = std::move(tets);
+  tets_.reserve(n + n / 8);  // room for the steps still to come
+  tet_alive_.reserve(n + n / 8);
+  tet_alive_.assign(n, 1);
+  if (first_.size() < np) first_.resize(np, -1), last_.resize(np, -1);
+  corner_next_.reserve(4 * (n + n / 8));
+  corner_next_.assign(4 * n, -1);
+  const long long ranges = std::max(1, threads);
+  parallel_for(ranges, threads, [&](long long r) {
+    const Index lo = static_cast<Index>(np * static_cast<size_t>(r) / static_cast<size_t>(ranges));
+    const Index hi = static_cast<Index>(np * static_cast<size_t>(r + 1) / static_cast<size_t>(ranges));
+    for (size_t c = 0; c < 4 * n; ++c) {
+      const Index v = tets_[c / 4][c % 4];
+      if (v < lo || v >= hi) continue;
+      int& last = last_[static_cast<size_t>(v)];
+      if (last >= 0) corner_next_[static_cast<size_t>(last)] = static_cast<int>(c);
+      else first_[static_cast<size_t>(v)] = static_cast<int>(c);
+      last = static_cast<int>(c);
+    }
+  });
+  made_ += static_cast<long long>(n);
+  stats_.tets += static_cast<long long>(n);
+  if (opt_.tets_made) opt_.tets_made->fetch_add(static_cast<long long>(n), std::memory_order_relaxed);
 }
 
 // New points, tets, and the front update: each tet face toggles against the

@@ -64,6 +64,9 @@ class DomainMesher {
   // Tets made before (an earlier phase of a split domain), so that repairs
   // and fills can remove them.
   void add_existing_tet(const std::array<Index, 4>& t) { add_tet(t); }
+  // The same for all of `tets` at once (before any other tet, with no
+  // progress callback), the points' lists built side by side on `threads`.
+  void add_existing_tets(std::vector<std::array<Index, 4>> tets, int threads);
   // Steps only inside cell c (nullptr: everywhere); c must outlive run().
   void set_cell(const Cell* c) { cell_ = c; }
   bool run(std::string& error, Vec3& where);

@@ -152,8 +152,7 @@ SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<
   lopt.progress = nullptr;
   const long long before = static_cast<long long>(tets.size());
   DomainMesher dm(work, domain, h, lopt, last);
-  for (const auto& t : tets) dm.add_existing_tet(t);
-  std::vector<std::array<Index, 4>>().swap(tets);  // the mesher holds them now
+  dm.add_existing_tets(std::move(tets), threads);  // the mesher holds them now
   last.tets = 0;  // add_existing_tet counted them; stats already has them
   if (opt.progress) lopt.progress = [&](long long n) { opt.progress(before + n); };
   for (const Face& f : front) dm.add_boundary(f.v[0], f.v[1], f.v[2], f.cls);
