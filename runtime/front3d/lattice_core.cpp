@@ -1,6 +1,7 @@
 #include "front3d/lattice_core.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -68,6 +69,75 @@ bool triangle_meets_cube(const double* a, const double* b, const double* c, cons
       if (separated(ax)) return false;
     }
   return true;
+}
+
+// Connected sets of the items [0, n) for which member(a) holds, side by
+// side (issue 18): a union-find in which each task joins the edges within
+// its own range of items, then the edges across ranges are joined one
+// after another. Links go to the smaller root, so a set's root is its
+// smallest item: the sets and their roots are the same for any thread
+// count. edges(a, join) calls join(b) for the members b > a next to a.
+// Returns each member's root (others: themselves).
+template <class Member, class Edges>
+std::vector<std::uint32_t> set_roots(size_t n, int threads, Member&& member, Edges&& edges) {
+  std::vector<std::uint32_t> parent(n);
+  const size_t ranges = static_cast<size_t>(std::max(1, threads));
+  auto range = [&](size_t r) { return std::pair<size_t, size_t>(n * r / ranges, n * (r + 1) / ranges); };
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto unite = [&](std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a < b) parent[b] = a;
+    else if (b < a) parent[a] = b;
+  };
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> cross(ranges);
+  parallel_for(static_cast<long long>(ranges), threads, [&](long long r) {
+    const auto [lo, hi] = range(size_t(r));
+    for (size_t a = lo; a < hi; ++a) parent[a] = static_cast<std::uint32_t>(a);
+    // Within the range every path stays in it: no task touches another's.
+    for (size_t a = lo; a < hi; ++a)
+      if (member(a))
+        edges(a, [&](size_t b) {
+          if (b < hi) unite(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+          else cross[size_t(r)].push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
+        });
+  });
+  for (const auto& c : cross)
+    for (const auto& [a, b] : c) unite(a, b);
+  std::vector<std::uint32_t> root(n);
+  parallel_for(static_cast<long long>(ranges), threads, [&](long long r) {
+    const auto [lo, hi] = range(size_t(r));
+    for (size_t a = lo; a < hi; ++a) {
+      std::uint32_t x = static_cast<std::uint32_t>(a);
+      while (parent[x] != x) x = parent[x];  // no writes: others read these paths too
+      root[a] = x;
+    }
+  });
+  return root;
+}
+
+// The size of each set by its root (members only; the other entries 0):
+// counted per block as runs of equal roots, the runs summed in order.
+template <class Member>
+std::vector<std::uint32_t> set_sizes(const std::vector<std::uint32_t>& root, int threads, Member&& member) {
+  const size_t n = root.size();
+  constexpr long long kBlock = 1 << 16;
+  const long long nb = num_blocks(static_cast<long long>(n), kBlock);
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> runs(static_cast<size_t>(nb));
+  parallel_for(nb, threads, [&](long long b) {
+    auto& out = runs[size_t(b)];
+    for (size_t a = size_t(b) * kBlock, e = std::min(n, a + size_t(kBlock)); a < e; ++a) {
+      if (!member(a)) continue;
+      if (!out.empty() && out.back().first == root[a]) ++out.back().second;
+      else out.push_back({root[a], 1});
+    }
+  });
+  std::vector<std::uint32_t> size(n, 0);
+  for (const auto& r : runs)
+    for (const auto& [x, c] : r) size[x] += c;
+  return size;
 }
 
 }  // namespace
@@ -165,7 +235,7 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   const size_t ncell = static_cast<size_t>(N[0]) * N[1] * N[2];
   auto cell_id = [&](int i, int j, int l) { return (static_cast<size_t>(l) * N[1] + j) * N[0] + i; };
   // 0: free, 1: blocked (near the surface, not flat, outside, or in a set
-  // too small), 2: candidate after the size test, 3: in the core, 4: visited.
+  // too small), 2: candidate after the size test, 3: in the core.
   std::vector<std::uint8_t> state(ncell, 0);
   // A face within 14 degrees of a grid plane keeps `gap` (a shell of
   // uniform thickness between gap and gap + half a cube: thinner made the
@@ -173,19 +243,33 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // meets the core's steps at varying distances and keeps gap_tilted.
   const double gap_aligned = opt.gap * href;
   const double gap_tilted = opt.gap_tilted * href;
+  // Side by side per layer of cells (each face in the layers its box
+  // meets; a cell is blocked by any face: the order does not matter).
+  struct FaceBox {
+    int c0[3], c1[3];
+  };
+  std::vector<FaceBox> fbox(faces.size());
+  std::vector<std::vector<std::uint32_t>> in_layer(static_cast<size_t>(N[2]));
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& t = faces[fi];
     const double gap = aligned[fi] ? gap_aligned : gap_tilted;
-    int c0[3], c1[3];
+    FaceBox& b = fbox[fi];
     for (int k = 0; k < 3; ++k) {
       double flo = 1e300, fhi = -1e300;
       for (Index p : t) flo = std::min(flo, m.point(p)[k]), fhi = std::max(fhi, m.point(p)[k]);
-      c0[k] = std::max(0, static_cast<int>(std::floor((flo - gap - o[k]) / f)));
-      c1[k] = std::min(N[k] - 1, static_cast<int>(std::floor((fhi + gap - o[k]) / f)));
+      b.c0[k] = std::max(0, static_cast<int>(std::floor((flo - gap - o[k]) / f)));
+      b.c1[k] = std::min(N[k] - 1, static_cast<int>(std::floor((fhi + gap - o[k]) / f)));
     }
-    for (int l = c0[2]; l <= c1[2]; ++l)
-      for (int j = c0[1]; j <= c1[1]; ++j)
-        for (int i = c0[0]; i <= c1[0]; ++i) {
+    for (int l = b.c0[2]; l <= b.c1[2]; ++l) in_layer[static_cast<size_t>(l)].push_back(static_cast<std::uint32_t>(fi));
+  }
+  parallel_for(N[2], threads, [&](long long layer) {
+    const int l = static_cast<int>(layer);
+    for (const std::uint32_t fi : in_layer[static_cast<size_t>(l)]) {
+      const auto& t = faces[fi];
+      const double gap = aligned[fi] ? gap_aligned : gap_tilted;
+      const FaceBox& b = fbox[fi];
+      for (int j = b.c0[1]; j <= b.c1[1]; ++j)
+        for (int i = b.c0[0]; i <= b.c1[0]; ++i) {
           std::uint8_t& st = state[cell_id(i, j, l)];
           if (st == 1) continue;
           const double mc[3] = {o[0] + (i + 0.5) * f, o[1] + (j + 0.5) * f, o[2] + (l + 0.5) * f};
@@ -193,75 +277,85 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
                                   f / 2 + gap))
             st = 1;
         }
-  }
-  // The size test at the cells' corners (cached: -1 unknown, 0 no, 1 flat).
-  std::vector<std::int8_t> node_flat(static_cast<size_t>(N[0] + 1) * (N[1] + 1) * (N[2] + 1), -1);
+    }
+  });
+  // The size test at the cells' corners: first at every corner of a cell
+  // not blocked yet (side by side per layer of corners), then per cell.
+  std::vector<std::int8_t> node_flat(static_cast<size_t>(N[0] + 1) * (N[1] + 1) * (N[2] + 1), 0);
   auto node_id = [&](int i, int j, int l) { return (static_cast<size_t>(l) * (N[1] + 1) + j) * (N[0] + 1) + i; };
-  for (int l = 0; l < N[2]; ++l)
+  parallel_for(N[2] + 1, threads, [&](long long layer) {
+    const int ll = static_cast<int>(layer);
+    for (int jj = 0; jj <= N[1]; ++jj)
+      for (int ii = 0; ii <= N[0]; ++ii) {
+        bool needed = false;
+        for (int c = 0; c < 8 && !needed; ++c) {
+          const int i = ii - (c & 1), j = jj - (c >> 1 & 1), l = ll - (c >> 2 & 1);
+          needed = i >= 0 && j >= 0 && l >= 0 && i < N[0] && j < N[1] && l < N[2] && state[cell_id(i, j, l)] == 0;
+        }
+        if (!needed) continue;
+        const double hv = h({o[0] + ii * f, o[1] + jj * f, o[2] + ll * f});
+        node_flat[node_id(ii, jj, ll)] = hv >= (1 - opt.flat) * href && hv <= href * (1 + 1e-9) ? 1 : 0;
+      }
+  });
+  parallel_for(N[2], threads, [&](long long layer) {
+    const int l = static_cast<int>(layer);
     for (int j = 0; j < N[1]; ++j)
       for (int i = 0; i < N[0]; ++i) {
         std::uint8_t& s = state[cell_id(i, j, l)];
         if (s != 0) continue;
         bool ok = true;
-        for (int c = 0; c < 8 && ok; ++c) {
-          const int ii = i + (c & 1), jj = j + (c >> 1 & 1), ll = l + (c >> 2 & 1);
-          std::int8_t& v = node_flat[node_id(ii, jj, ll)];
-          if (v < 0) {
-            const double hv = h({o[0] + ii * f, o[1] + jj * f, o[2] + ll * f});
-            v = hv >= (1 - opt.flat) * href && hv <= href * (1 + 1e-9) ? 1 : 0;
-          }
-          ok = v > 0;
-        }
+        for (int c = 0; c < 8 && ok; ++c) ok = node_flat[node_id(i + (c & 1), j + (c >> 1 & 1), l + (c >> 2 & 1))] > 0;
         s = ok ? 2 : 1;
       }
+  });
   // Connected sets of candidates (6-neighbours); each inside or outside as a
   // whole (no face comes near any of its cells), decided by ray parity.
   // Directions with unrelated components: a ray from a lattice-aligned
   // centre must not run through the edges of axis-aligned faces.
   const double dirs[3][3] = {{0.8431, 0.4122, 0.3451}, {-0.3183, 0.8814, -0.3489}, {0.2718, -0.3141, 0.9093}};
-  std::vector<size_t> queue;
-  std::vector<size_t> comp;
   constexpr int kMaxParityTests = 256;
   constexpr size_t kMinCells = 512;
-  int parity_tests = 0;
-  for (size_t s0 = 0; s0 < ncell; ++s0) {
-    if (state[s0] != 2) continue;
-    comp.clear();
-    queue.assign(1, s0);
-    state[s0] = 4;
-    while (!queue.empty()) {
-      const size_t c = queue.back();
-      queue.pop_back();
-      comp.push_back(c);
+  {
+    // The sets side by side (set_roots); then in the order of their
+    // smallest cells (the order of a scan that floods each set from its
+    // first cell) each is decided, and the verdict goes to its cells.
+    auto is_cand = [&](size_t c) { return state[c] == 2; };
+    const size_t layer = static_cast<size_t>(N[0]) * N[1];
+    const std::vector<std::uint32_t> root = set_roots(ncell, threads, is_cand, [&](size_t c, auto&& join) {
       const int i = static_cast<int>(c % N[0]), j = static_cast<int>(c / N[0] % N[1]),
-                l = static_cast<int>(c / (static_cast<size_t>(N[0]) * N[1]));
-      const int nb[6][3] = {{i - 1, j, l}, {i + 1, j, l}, {i, j - 1, l}, {i, j + 1, l}, {i, j, l - 1}, {i, j, l + 1}};
-      for (const auto& q : nb) {
-        if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= N[0] || q[1] >= N[1] || q[2] >= N[2]) continue;
-        const size_t id = cell_id(q[0], q[1], q[2]);
-        if (state[id] == 2) state[id] = 4, queue.push_back(id);
+                l = static_cast<int>(c / layer);
+      if (i + 1 < N[0] && state[c + 1] == 2) join(c + 1);
+      if (j + 1 < N[1] && state[c + N[0]] == 2) join(c + N[0]);
+      if (l + 1 < N[2] && state[c + layer] == 2) join(c + layer);
+    });
+    const std::vector<std::uint32_t> size = set_sizes(root, threads, is_cand);
+    std::vector<std::uint8_t> verdict(ncell, 0);
+    int parity_tests = 0;
+    for (size_t c = 0; c < ncell; ++c) {
+      if (state[c] != 2 || root[c] != c) continue;
+      // A set of fewer than 8 cells holds at most one tet's box; the parity
+      // tests, each O(faces), are bounded (many small sets: a thin, twisted
+      // domain, where a core gains little): past the bound a set gets no core.
+      if (size[c] < kMinCells || ++parity_tests > kMaxParityTests) {
+        verdict[c] = 1;
+        continue;
       }
+      const int i = static_cast<int>(c % N[0]), j = static_cast<int>(c / N[0] % N[1]),
+                l = static_cast<int>(c / layer);
+      const double x[3] = {o[0] + (i + 0.5) * f, o[1] + (j + 0.5) * f, o[2] + (l + 0.5) * f};
+      int votes = 0;
+      for (const auto& d : dirs) {
+        int hits = 0;
+        for (const auto& t : faces)
+          hits += ray_hits(x, d, m.point(t[0]).data(), m.point(t[1]).data(), m.point(t[2]).data());
+        votes += hits & 1;
+      }
+      verdict[c] = votes >= 2 ? 3 : 1;
     }
-    // A set of fewer than 8 cells holds at most one tet's box; the parity
-    // tests, each O(faces), are bounded (many small sets: a thin, twisted
-    // domain, where a core gains little): past the bound a set gets no core.
-    if (comp.size() < kMinCells || ++parity_tests > kMaxParityTests) {
-      for (size_t id : comp) state[id] = 1;
-      continue;
-    }
-    const size_t c = comp.front();
-    const int i = static_cast<int>(c % N[0]), j = static_cast<int>(c / N[0] % N[1]),
-              l = static_cast<int>(c / (static_cast<size_t>(N[0]) * N[1]));
-    const double x[3] = {o[0] + (i + 0.5) * f, o[1] + (j + 0.5) * f, o[2] + (l + 0.5) * f};
-    int votes = 0;
-    for (const auto& d : dirs) {
-      int hits = 0;
-      for (const auto& t : faces)
-        hits += ray_hits(x, d, m.point(t[0]).data(), m.point(t[1]).data(), m.point(t[2]).data());
-      votes += hits & 1;
-    }
-    const std::uint8_t to = votes >= 2 ? 3 : 1;
-    for (size_t id : comp) state[id] = to;
+    parallel_for(num_blocks(static_cast<long long>(ncell), 1 << 16), threads, [&](long long b) {
+      for (size_t c = size_t(b) << 16, e = std::min(ncell, c + (size_t(1) << 16)); c < e; ++c)
+        if (state[c] == 2) state[c] = verdict[root[c]];
+    });
   }
   // The lattice's tets whose boxes lie in core cells: for each pair of
   // face-adjacent cubes, the two centres with an edge of the common face.
@@ -491,51 +585,83 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // fewer than kMinPartTets tets are dropped.
   {
     constexpr size_t kMinPartTets = 2000;
-    std::vector<size_t> parent(ntet);
-    for (size_t i = 0; i < ntet; ++i) parent[i] = i;
-    auto find = [&](size_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    for (size_t ti = 0; ti < ntet; ++ti)
+    // The parts side by side (set_roots: the same parts for any count).
+    auto live = [&](size_t ti) { return alive[ti] != 0; };
+    const std::vector<std::uint32_t> root = set_roots(ntet, threads, live, [&](size_t ti, auto&& join) {
       for (int k = 0; k < 4; ++k) {
         const std::int64_t u = other[4 * ti + k];
-        if (alive[ti] && u >= 0 && alive[static_cast<size_t>(u)]) parent[find(ti)] = find(static_cast<size_t>(u));
+        if (u > static_cast<std::int64_t>(ti) && alive[static_cast<size_t>(u)]) join(static_cast<size_t>(u));
       }
-    std::vector<size_t> size(ntet, 0);
+    });
+    const std::vector<std::uint32_t> size = set_sizes(root, threads, live);
     for (size_t ti = 0; ti < ntet; ++ti)
-      if (alive[ti]) ++size[find(ti)];
-    for (size_t ti = 0; ti < ntet; ++ti)
-      if (alive[ti] && size[find(ti)] < kMinPartTets) kill(ti);
+      if (alive[ti] && size[root[ti]] < kMinPartTets) kill(ti);
   }
-  // Points (numbered on first use, in tet order: deterministic) and tets.
+  // Points (numbered on first use, in tet order: deterministic) and tets,
+  // side by side: each point's first use found by tasks over ranges of the
+  // grid (each scanning all tets), the uses numbered by a count over blocks
+  // of tets, then the tets and their boundary faces per block, in order.
   const Index base = m.num_points();
-  std::vector<Index> pt(static_cast<size_t>(nx * ny * static_cast<std::uint64_t>(N[2] + 1)), -1);
-  auto point = [&](const int* p) {
-    Index& id = pt[nid(p)];
-    if (id < 0) {
-      id = base + static_cast<Index>(core.points.size());
-      core.points.push_back({o[0] + p[0] * f, o[1] + p[1] * f, o[2] + p[2] * f});
+  const size_t nnode = static_cast<size_t>(nx * ny * static_cast<std::uint64_t>(N[2] + 1));
+  std::vector<Index> pt(nnode, -1);
+  const auto first_use = std::make_unique<std::uint8_t[]>(4 * ntet);  // zeroed
+  const long long ranges = std::max(1, threads);
+  parallel_for(ranges, threads, [&](long long r) {
+    const std::uint64_t lo = nnode * static_cast<std::uint64_t>(r) / static_cast<std::uint64_t>(ranges);
+    const std::uint64_t hi = nnode * static_cast<std::uint64_t>(r + 1) / static_cast<std::uint64_t>(ranges);
+    for (size_t ti = 0; ti < ntet; ++ti) {
+      if (!alive[ti]) continue;
+      for (int k = 0; k < 4; ++k) {
+        const std::uint64_t id = nid(cand[ti].v[k]);
+        if (id >= lo && id < hi && pt[id] == -1) pt[id] = -2, first_use[4 * ti + size_t(k)] = 1;
+      }
     }
-    return id;
-  };
+  });
+  constexpr long long kBlock = 1 << 15;
+  const long long nb = num_blocks(static_cast<long long>(ntet), kBlock);
+  std::vector<size_t> new_before(size_t(nb) + 1, 0), tets_before(size_t(nb) + 1, 0);
+  parallel_for(nb, threads, [&](long long b) {
+    for (size_t ti = size_t(b) * kBlock, e = std::min(ntet, ti + size_t(kBlock)); ti < e; ++ti) {
+      tets_before[size_t(b) + 1] += alive[ti] ? 1 : 0;
+      for (int k = 0; k < 4; ++k) new_before[size_t(b) + 1] += first_use[4 * ti + size_t(k)];
+    }
+  });
+  for (size_t b = 0; b < size_t(nb); ++b) new_before[b + 1] += new_before[b], tets_before[b + 1] += tets_before[b];
+  core.points.resize(new_before.back());
+  core.tets.resize(tets_before.back());
+  std::vector<std::vector<std::array<Index, 3>>> front(static_cast<size_t>(nb));
   std::vector<char> centre_used(static_cast<size_t>(n[0]) * n[1] * n[2], 0);
-  for (size_t ti = 0; ti < ntet; ++ti) {
-    if (!alive[ti]) continue;
-    const Cand& t = cand[ti];
-    std::array<Index, 4> tet;
-    for (int k = 0; k < 4; ++k) tet[k] = point(t.v[k]);
-    for (int k = 0; k < 2; ++k) {
-      const int* c = t.v[k];
-      centre_used[(static_cast<size_t>(c[2] / 2) * n[1] + c[1] / 2) * n[0] + c[0] / 2] = 1;
+  parallel_for(nb, threads, [&](long long b) {
+    size_t at = new_before[size_t(b)];
+    for (size_t ti = size_t(b) * kBlock, e = std::min(ntet, ti + size_t(kBlock)); ti < e; ++ti)
+      for (int k = 0; k < 4; ++k)
+        if (first_use[4 * ti + size_t(k)]) {
+          const int* p = cand[ti].v[k];
+          pt[nid(p)] = base + static_cast<Index>(at);
+          core.points[at++] = {o[0] + p[0] * f, o[1] + p[1] * f, o[2] + p[2] * f};
+        }
+  });
+  parallel_for(nb, threads, [&](long long b) {
+    size_t at = tets_before[size_t(b)];
+    for (size_t ti = size_t(b) * kBlock, e = std::min(ntet, ti + size_t(kBlock)); ti < e; ++ti) {
+      if (!alive[ti]) continue;
+      const Cand& t = cand[ti];
+      std::array<Index, 4> tet;
+      for (int k = 0; k < 4; ++k) tet[k] = pt[nid(t.v[k])];
+      for (int k = 0; k < 2; ++k) {
+        const int* c = t.v[k];
+        std::atomic_ref<char>(centre_used[(static_cast<size_t>(c[2] / 2) * n[1] + c[1] / 2) * n[0] + c[0] / 2])
+            .store(1, std::memory_order_relaxed);
+      }
+      core.tets[at++] = tet;
+      // The boundary: tet faces not shared by two core tets, outward (the
+      // front's orientation: the normal into the unmeshed shell).
+      for (int k = 0; k < 4; ++k)
+        if (count[face_of[4 * ti + k]] == 1)
+          front[size_t(b)].push_back({tet[kTetFace[k][0]], tet[kTetFace[k][2]], tet[kTetFace[k][1]]});
     }
-    core.tets.push_back(tet);
-    // The boundary: tet faces not shared by two core tets, outward (the
-    // front's orientation: the normal into the unmeshed shell).
-    for (int k = 0; k < 4; ++k)
-      if (count[face_of[4 * ti + k]] == 1)
-        core.front.push_back({tet[kTetFace[k][0]], tet[kTetFace[k][2]], tet[kTetFace[k][1]]});
-  }
+  });
+  for (const auto& fb : front) core.front.insert(core.front.end(), fb.begin(), fb.end());
   for (char c : centre_used) core.cubes += c;
   return core;
 }

@@ -155,12 +155,48 @@ TEST(LatticeCore, SameCoreForAnyThreadCount) {
   const auto faces = front_of(m);
   const LatticeCore one = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt, 1);
   ASSERT_GT(one.tets.size(), 50000u);  // two blocks of the face keys' fill (32,768 tets each)
-  for (int threads : {2, 8}) {
+  for (int threads : {2, 3, 8}) {
     const LatticeCore c = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt, threads);
     EXPECT_EQ(c.cubes, one.cubes) << threads;
     EXPECT_TRUE(c.points == one.points) << threads;
     EXPECT_TRUE(c.tets == one.tets) << threads;
     EXPECT_TRUE(c.front == one.front) << threads;
+  }
+}
+
+// The flood fill of the test grid's cells, the removal of small parts and
+// the numbering of the points side by side (connected sets by union-find
+// over ranges of cells or tets, joined across the ranges): the same core
+// for any thread count where there are several sets: a hole (a set outside
+// the domain, dropped by its parity test), a block apart (a part too small,
+// dropped), a region where the size is not flat.
+TEST(LatticeCore, SameSetsAndPartsForAnyThreadCount) {
+  const Mesh holed = test::voxel_surface({6, 6, 6}, {2, 2, 2}, [](int i, int j, int k) {
+    const bool hole = i >= 2 && i < 4 && j >= 2 && j < 4 && k >= 2 && k < 4;
+    return hole ? 0 : 1;
+  });
+  const Mesh blocks = test::voxel_surface({11, 11, 11}, {2, 2, 2}, [](int i, int j, int k) {
+    return (i < 7 && j < 7 && k < 7) || (i >= 8 && j >= 8 && k >= 8) ? 1 : 0;
+  });
+  auto holed_h = [](const Vec3& x) { return x[0] < 6 ? 0.5 : 0.35; };
+  auto blocks_h = [](const Vec3&) { return 1.0; };
+  for (int c = 0; c < 2; ++c) {
+    const Mesh& m = c == 0 ? holed : blocks;
+    const auto faces = front_of(m);
+    auto core = [&](int threads) {
+      return c == 0 ? lattice_core(m, faces, holed_h, LatticeOptions{}, threads)
+                    : lattice_core(m, faces, blocks_h, LatticeOptions{}, threads);
+    };
+    const LatticeCore one = core(1);
+    ASSERT_GT(one.tets.size(), 2000u) << c;
+    check_core(m, one, LatticeOptions{}.spacing * (c == 0 ? 0.5 : 1.0));
+    for (int threads : {2, 3, 8}) {
+      const LatticeCore k = core(threads);
+      EXPECT_EQ(k.cubes, one.cubes) << c << " " << threads;
+      EXPECT_TRUE(k.points == one.points) << c << " " << threads;
+      EXPECT_TRUE(k.tets == one.tets) << c << " " << threads;
+      EXPECT_TRUE(k.front == one.front) << c << " " << threads;
+    }
   }
 }
 
@@ -233,6 +269,14 @@ TEST(LatticeCore, FrontAroundTheCoreGivesAValidMesh) {
   const Run split = run(true, 2, 2);
   EXPECT_EQ(split.r.stats.core_tets, one.r.stats.core_tets);
   EXPECT_GT(split.r.stats.set_aside, 0);
+  // The rest of a split domain after its cells takes the cells' tets at
+  // once (the points' lists built over ranges of points): the same mesh
+  // for 1 and 3 threads.
+  const Run split1 = run(true, 1, 2), split3 = run(true, 3, 2);
+  EXPECT_EQ(split3.m.points(), split1.m.points());
+  ASSERT_EQ(split3.m.num_tets(), split1.m.num_tets());
+  for (Index i = 0; i < split1.m.num_tets(); ++i) EXPECT_EQ(split3.m.tet(i).v, split1.m.tet(i).v);
+  EXPECT_EQ(split.m.points(), split1.m.points());
 }
 
 }  // namespace
