@@ -163,15 +163,23 @@ void improve_splits(VolumeData& d, const VolumeImproveOptions& o, VolumeImproveS
 
 VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveOptions& o) {
   VolumeImproveStats st;
-  quality(m, o.threads, st.min_dihedral_before, st.max_dihedral_before, st.radius_ratio_mean_before,
-          st.radius_ratio_min_before, st.pct_below_20_before);
+  // The figures before: with parts on several threads, on one thread
+  // beside the seam (m is not written before write_back; the figures are
+  // the same for any thread count).
+  const bool quality_beside_seam = o.regions > 1 && o.threads > 1;
+  auto quality_before = [&](int threads) {
+    quality(m, threads, st.min_dihedral_before, st.max_dihedral_before, st.radius_ratio_mean_before,
+            st.radius_ratio_min_before, st.pct_below_20_before);
+  };
+  if (!quality_beside_seam) quality_before(o.threads);
   st.tets_before = m.num_tets();
-  VolumeData d = volume_data(m);
+  VolumeData d = o.regions > 1 ? volume_data(m, o.threads) : volume_data(m);
   for (Index p : o.fixed_points) d.fixed[size_t(p)] = 1;  // the CSG `point`s stay where they are
   const VolumeFunctionalOptions fo = smooth_options(o).functional;
   if (o.full_stats) st.functional_before = total_functional(d, node_sizes(d, h), fo);
   if (o.regions > 1)
-    improve_data_split(d, h, o, st);
+    improve_data_split(d, h, o, st, quality_beside_seam ? std::function<void()>([&] { quality_before(1); })
+                                                        : std::function<void()>());
   else
     improve_data(d, h, o, st);
   if (o.full_stats) st.functional_after = total_functional(d, node_sizes(d, h), fo);

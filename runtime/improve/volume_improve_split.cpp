@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <thread>
 #include <utility>
 
@@ -86,14 +87,49 @@ void add_counts(VolumeImproveStats& to, const VolumeImproveStats& s) {
 
 }  // namespace
 
-std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label) {
+std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label, int threads) {
   std::vector<char> frozen(size_t(whole.num_points()), 0);
-  for (Index p = 0; p < whole.num_points(); ++p) {
-    const auto& s = whole.star[size_t(p)];
-    for (size_t i = 1; i < s.size(); ++i)
-      if (label[size_t(s[i])] != label[size_t(s[0])]) { frozen[size_t(p)] = 1; break; }
-  }
+  constexpr long long kBlock = 1 << 14;
+  parallel_for(num_blocks(whole.num_points(), kBlock), threads, [&](long long b) {
+    for (Index p = Index(b * kBlock), e = Index(std::min<long long>(whole.num_points(), (b + 1) * kBlock)); p < e;
+         ++p) {
+      const auto& s = whole.star[size_t(p)];
+      for (size_t i = 1; i < s.size(); ++i)
+        if (label[size_t(s[i])] != label[size_t(s[0])]) { frozen[size_t(p)] = 1; break; }
+    }
+  });
   return frozen;
+}
+
+VolumeData volume_data(const Mesh& m, int threads) {
+  if (threads <= 1) return volume_data(m);
+  // What volume_data(m) makes (its add_tet per tet: the tets in order, each
+  // star its slots in increasing order), the stars built side by side.
+  VolumeData d;
+  const size_t np = size_t(m.num_points()), nt = size_t(m.num_tets());
+  d.xyz.resize(3 * np);
+  for (size_t i = 0; i < np; ++i)
+    for (int k = 0; k < 3; ++k) d.xyz[3 * i + size_t(k)] = m.points()[i][size_t(k)];
+  d.tet.resize(nt);
+  d.domain.resize(nt);
+  constexpr long long kBlock = 1 << 15;
+  parallel_for(num_blocks(static_cast<long long>(nt), kBlock), threads, [&](long long b) {
+    for (size_t t = size_t(b * kBlock), e = std::min(nt, size_t((b + 1) * kBlock)); t < e; ++t)
+      d.tet[t] = m.tet(Index(t)).v, d.domain[t] = m.tet(Index(t)).domain;
+  });
+  d.alive.assign(nt, 1);
+  build_stars(d, threads);
+  d.fixed.assign(np, 0);
+  for (const Triangle& t : m.triangles()) {
+    d.protected_faces.push_back(sorted3(t.v[0], t.v[1], t.v[2]));
+    for (Index p : t.v) d.fixed[size_t(p)] = 1;
+  }
+  std::sort(d.protected_faces.begin(), d.protected_faces.end());
+  d.protected_faces.erase(std::unique(d.protected_faces.begin(), d.protected_faces.end()),
+                          d.protected_faces.end());
+  for (size_t p = 0; p < np; ++p)
+    if (d.star[p].empty()) d.fixed[p] = 1;
+  return d;
 }
 
 VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,
@@ -167,30 +203,61 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
   // it: its slots in increasing order. The stars are built side by side,
   // each thread for its own range of points, scanning all tets (a star's
   // contents do not depend on the ranges).
-  out.tet.reserve(size_t(whole.num_tets()));
-  out.domain.reserve(size_t(whole.num_tets()));
-  for (Index t = 0; t < whole.num_slots(); ++t)
-    if (whole.alive[size_t(t)] && label[size_t(t)] < 0) {
-      out.tet.push_back(whole.t(t));
-      out.domain.push_back(whole.domain[size_t(t)]);
+  // Filled side by side: fixed blocks of each source's slots, counted
+  // first, each block written at its place (block order = slot order).
+  constexpr long long kBlock = 1 << 15;
+  struct Source {
+    const VolumeData* d;
+    const std::vector<Index>* map;  // nullptr: the whole mesh's tets of no part
+  };
+  std::vector<Source> sources{{&whole, nullptr}};
+  for (size_t r = 0; r < parts.size(); ++r) sources.push_back({&parts[r].d, &to_global[r]});
+  std::vector<std::pair<size_t, long long>> blocks;  // (source, block)
+  for (size_t s = 0; s < sources.size(); ++s)
+    for (long long b = 0; b < num_blocks(sources[s].d->num_slots(), kBlock); ++b) blocks.push_back({s, b});
+  auto taken = [&](const Source& src, Index t) {
+    return src.d->alive[size_t(t)] && (src.map || label[size_t(t)] < 0);
+  };
+  auto block_range = [&](size_t i) {
+    const VolumeData& sd = *sources[blocks[i].first].d;
+    const Index lo = Index(blocks[i].second * kBlock);
+    return std::pair<Index, Index>(lo, Index(std::min<long long>(sd.num_slots(), lo + kBlock)));
+  };
+  std::vector<size_t> before(blocks.size() + 1, 0);
+  parallel_for(static_cast<long long>(blocks.size()), threads, [&](long long i) {
+    const Source& src = sources[blocks[size_t(i)].first];
+    const auto [lo, hi] = block_range(size_t(i));
+    size_t c = 0;
+    for (Index t = lo; t < hi; ++t) c += taken(src, t);
+    before[size_t(i) + 1] = c;
+  });
+  for (size_t i = 0; i < blocks.size(); ++i) before[i + 1] += before[i];
+  out.tet.resize(before.back());
+  out.domain.resize(before.back());
+  parallel_for(static_cast<long long>(blocks.size()), threads, [&](long long i) {
+    const Source& src = sources[blocks[size_t(i)].first];
+    const auto [lo, hi] = block_range(size_t(i));
+    size_t at = before[size_t(i)];
+    for (Index t = lo; t < hi; ++t) {
+      if (!taken(src, t)) continue;
+      const TetV& v = src.d->t(t);
+      if (src.map) {
+        const std::vector<Index>& map = *src.map;
+        out.tet[at] = {map[size_t(v[0])], map[size_t(v[1])], map[size_t(v[2])], map[size_t(v[3])]};
+      } else {
+        out.tet[at] = v;
+      }
+      out.domain[at++] = src.d->domain[size_t(t)];
     }
-  for (size_t r = 0; r < parts.size(); ++r) {
-    const VolumeData& pd = parts[r].d;
-    const std::vector<Index>& map = to_global[r];
-    for (Index t = 0; t < pd.num_slots(); ++t) {
-      if (!pd.alive[size_t(t)]) continue;
-      const TetV& v = pd.t(t);
-      out.tet.push_back({map[size_t(v[0])], map[size_t(v[1])], map[size_t(v[2])], map[size_t(v[3])]});
-      out.domain.push_back(pd.domain[size_t(t)]);
-    }
-  }
+  });
   out.alive.assign(out.tet.size(), 1);
   build_stars(out, threads);
   out.protected_faces = whole.protected_faces;
   return out;
 }
 
-void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st) {
+void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st,
+                        const std::function<void()>& beside_seam) {
   const int k = std::max(1, o.regions);
   VolumeImproveOptions one = o;
   one.regions = 1;
@@ -198,7 +265,7 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   // tets that only wait for their frozen points to move.
   one.split = false;
   const std::vector<int> label = slab_labels(d, k);
-  const std::vector<char> frozen = frozen_points(d, label);
+  const std::vector<char> frozen = frozen_points(d, label, o.threads);
   std::vector<VolumePart> parts(static_cast<size_t>(k));
   std::vector<VolumeImproveStats> stats(static_cast<size_t>(k));
   // o.progress is the caller's (it may throw, e.g. to cancel): it is called
@@ -270,15 +337,45 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
         for (Index p : merged.t(t)) near[size_t(p)] = 1;
   }
   std::vector<VolumePart> seam(1);
-  seam[0] = extract_part(merged, zone, 0, frozen_points(merged, zone));
+  seam[0] = extract_part(merged, zone, 0, frozen_points(merged, zone, o.threads));
+  // The seam is one thread's work: the caller's job beside it on another.
+  std::exception_ptr beside_failed;
+  std::thread beside;
+  if (beside_seam)
+    beside = std::thread([&] {
+      try {
+        beside_seam();
+      } catch (...) {
+        beside_failed = std::current_exception();
+      }
+    });
+  struct Join {
+    std::thread& t;
+    ~Join() {
+      if (t.joinable()) t.join();
+    }
+  } join_beside{beside};
   VolumeImproveStats ss;
   try {
     improve_data(seam[0].d, h, one, ss);
   } catch (const PartStopped&) {
   }
+  if (beside.joinable()) beside.join();
   if (failure) std::rethrow_exception(failure);
+  if (beside_failed) std::rethrow_exception(beside_failed);
   add_counts(st, ss);
   d = merge_parts(merged, zone, seam, o.threads);
+  if (o.sequence.empty() && o.split && o.sweeps > 0) {
+    // improve_splits starts by measuring every tet (split_worst): the
+    // measures side by side into the cache it tracks with (exact: the
+    // values it would find).
+    d.track(o.measure);
+    constexpr long long kBlock = 1 << 15;
+    parallel_for(num_blocks(d.num_slots(), kBlock), o.threads, [&](long long b) {
+      for (Index t = Index(b * kBlock), e = Index(std::min<long long>(d.num_slots(), (b + 1) * kBlock)); t < e; ++t)
+        if (d.alive[size_t(t)]) d.measure(t, o.measure);
+    });
+  }
   improve_splits(d, o, st);
 }
 

@@ -16,6 +16,7 @@
 // parts are merged in a fixed order.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "improve/volume_improve.h"
@@ -33,8 +34,12 @@ struct VolumePart {
 // as a part. frozen[p]: p has tets of more than one label (see frozen_points).
 VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,
                         const std::vector<char>& frozen);
-// Per point of `whole`: whether its live tets carry more than one label.
-std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label);
+// Per point of `whole`: whether its live tets carry more than one label
+// (blocks of points side by side on `threads`).
+std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label, int threads = 1);
+// volume_data(m) with its stars built side by side on `threads` (the same
+// data).
+VolumeData volume_data(const Mesh& m, int threads);
 // The whole mesh again: the tets of no part as they were (slot order), then
 // each part's live tets in part order; moved points written back, points a
 // part added appended (free) in part order.
@@ -43,6 +48,9 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
                        int threads = 1);
 
 // improve_data over o.regions slabs (o.threads side by side), then the seam.
-void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st);
+// beside_seam (if set) runs on a thread of its own while the seam (one
+// thread's work) is improved; its exception is rethrown here.
+void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st,
+                        const std::function<void()>& beside_seam = {});
 
 }  // namespace mg::improve

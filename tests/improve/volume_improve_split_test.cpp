@@ -10,6 +10,7 @@
 
 #include "check/mesh_check.h"
 #include "improve/volume_improve_split.h"
+#include "mesh/mesh_samples.h"
 #include "volume_meshes.h"
 
 namespace mg::improve {
@@ -100,6 +101,65 @@ TEST(VolumeImproveSplit, FrozenPointsAreExactlyThoseOfSeveralParts) {
   }
 }
 
+// The merge of a seam (most tets in no part, one part) over several blocks
+// of slots on several threads: the tets of no part in slot order, then the
+// part's, and the same data for any thread count.
+TEST(VolumeImproveSplit, SeamMergeOverBlocksIsTheSameForAnyThreadCount) {
+  const VolumeData d = volume_data(samples::grid_cube(25, 0.1));
+  ASSERT_GT(d.num_slots(), 2 * 32768);  // three blocks of the merge
+  std::vector<int> label(size_t(d.num_slots()), -1);
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    double x = 0;
+    for (Index p : d.t(t)) x += d.p(p)[0] / 4;
+    if (x > 0.45 && x < 0.55) label[size_t(t)] = 0;
+  }
+  std::vector<VolumePart> parts(1);
+  parts[0] = extract_part(d, label, 0, frozen_points(d, label));
+  ASSERT_GT(parts[0].d.num_tets(), 1000);
+  const VolumeData one = merge_parts(d, label, parts, 1);
+  ASSERT_EQ(one.num_tets(), d.num_tets());
+  size_t at = 0;
+  for (Index t = 0; t < d.num_slots(); ++t)
+    if (label[size_t(t)] < 0) EXPECT_EQ(one.t(Index(at++)), d.t(t));
+  for (Index t = 0; t < parts[0].d.num_slots(); ++t) {
+    const TetV& v = parts[0].d.t(t);
+    const TetV g{parts[0].global[size_t(v[0])], parts[0].global[size_t(v[1])], parts[0].global[size_t(v[2])],
+                 parts[0].global[size_t(v[3])]};
+    EXPECT_EQ(one.t(Index(at++)), g);
+  }
+  for (int threads : {2, 3, 8}) {
+    const VolumeData m = merge_parts(d, label, parts, threads);
+    EXPECT_EQ(m.tet, one.tet) << threads;
+    EXPECT_EQ(m.domain, one.domain) << threads;
+    EXPECT_EQ(m.alive, one.alive) << threads;
+    EXPECT_EQ(m.star, one.star) << threads;
+    EXPECT_EQ(m.xyz, one.xyz) << threads;
+  }
+}
+
+// The arrays of a mesh with their stars built side by side, and the frozen
+// points over blocks of points: what one thread makes.
+TEST(VolumeImproveSplit, DataAndFrozenPointsAreTheSameForAnyThreadCount) {
+  const Mesh m = samples::grid_cube(25, 0.1);
+  const VolumeData one = volume_data(m);
+  std::vector<int> label(size_t(one.num_slots()));
+  for (Index t = 0; t < one.num_slots(); ++t) label[size_t(t)] = int(t % 7 == 0);
+  const std::vector<char> frozen = frozen_points(one, label);
+  ASSERT_GT(std::count(frozen.begin(), frozen.end(), 1), 1000);
+  for (int threads : {2, 3, 8}) {
+    const VolumeData d = volume_data(m, threads);
+    EXPECT_EQ(d.xyz, one.xyz) << threads;
+    EXPECT_EQ(d.tet, one.tet) << threads;
+    EXPECT_EQ(d.domain, one.domain) << threads;
+    EXPECT_EQ(d.alive, one.alive) << threads;
+    EXPECT_EQ(d.fixed, one.fixed) << threads;
+    EXPECT_EQ(d.star, one.star) << threads;
+    EXPECT_EQ(d.protected_faces, one.protected_faces) << threads;
+    EXPECT_TRUE(d.free_slots.empty());
+    EXPECT_EQ(frozen_points(one, label, threads), frozen) << threads;
+  }
+}
+
 // On a small hostile lattice the worst tet of any greedy pass depends on
 // the order of its steps (over seeds, the unsplit pass ends between 26.5
 // and 28.1 degrees, the split one between 20 and 28): the parts' quality
@@ -139,13 +199,24 @@ TEST(VolumeImproveSplit, TheSameMeshForAnyThreadCount) {
     VolumeImproveOptions o;
     o.regions = regions;
     o.threads = 1;
-    improve_volume(ref, kSize, o);
+    const VolumeImproveStats sr = improve_volume(ref, kSize, o);
     for (int threads : {2, 3, 8}) {
       Mesh m = base;
       o.threads = threads;
-      improve_volume(m, kSize, o);
+      const VolumeImproveStats st = improve_volume(m, kSize, o);
       EXPECT_TRUE(same_mesh(m, ref)) << regions << " regions, " << threads << " threads";
+      // The figures before (on another thread beside the seam with more
+      // than one thread) and the counts are those of one thread.
+      EXPECT_EQ(st.min_dihedral_before, sr.min_dihedral_before) << threads;
+      EXPECT_EQ(st.max_dihedral_before, sr.max_dihedral_before) << threads;
+      EXPECT_EQ(st.radius_ratio_mean_before, sr.radius_ratio_mean_before) << threads;
+      EXPECT_EQ(st.radius_ratio_min_before, sr.radius_ratio_min_before) << threads;
+      EXPECT_EQ(st.pct_below_20_before, sr.pct_below_20_before) << threads;
+      EXPECT_EQ(st.moves, sr.moves) << threads;
+      EXPECT_EQ(st.swaps23 + st.swaps32 + st.edge_removals, sr.swaps23 + sr.swaps32 + sr.edge_removals) << threads;
+      EXPECT_EQ(st.splits, sr.splits) << threads;
     }
+    EXPECT_GT(sr.min_dihedral_before, 0);
   }
 }
 
