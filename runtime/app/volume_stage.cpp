@@ -365,7 +365,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   {
     // Never write an invalid mesh (issue 6, "Checks the mesher itself makes").
     Progress chk("volume check", o, "tets", &times);
-    const check::Report cr = check::check_volume_mesh(m);
+    check::Options co;
+    co.threads = o.threads;  // the same report for any count
+    const check::Report cr = check::check_volume_mesh(m, co);
     if (!cr.ok) {
       chk.fail();
       return failed("volume: the tet mesh failed its own check: " + cr.to_string());
@@ -388,6 +390,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   io::WriteOptions wo;
   wo.msh_version = o.msh_version == 22 ? io::MshVersion::V22 : io::MshVersion::V41;
   if (o.order == 2) wo.second_order = &so2;
+  wo.threads = o.threads;  // the same bytes for any count
   long long nfiles = 0;
   for (const std::string& f : o.outputs) {
     io::write_mesh(m, f, wo);

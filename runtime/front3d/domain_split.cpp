@@ -127,6 +127,9 @@ SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<
       for (const CellRun& r : runs) owned |= strictly_inside(work, r.cell, f.v);
       if (!owned) next_front.push_back(f);
     }
+    size_t taken = tets.size();  // room for them all at once (the core's tets may fill their vector)
+    for (const CellRun& r : runs) taken += static_cast<size_t>(std::count(r.alive.begin(), r.alive.end(), 1));
+    tets.reserve(taken);
     for (CellRun& r : runs) {
       if (!r.ok) {
         out.error = r.error;

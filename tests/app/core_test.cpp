@@ -90,6 +90,46 @@ TEST(Core, BallInBlockAsGoodAsTheFrontAlone) {
   expect_core_as_good(kSrc + "examples/csg/ball_in_block.geo", "1.3", "core_ball_in_block", 0.15);
 }
 
+// One domain with a core, split into cells and improved in parts (issue 18:
+// the core's flood fill, small parts and points, the rest phase's tets,
+// the improvement's arrays, merges and quality before it beside the seam,
+// the self-check and the .vol writer run on the threads): the same file
+// and the same report figures on 1, 2 and 3 threads, on a mesh of several
+// blocks of each (over 32,768 tets, 16,384 points).
+TEST(Core, SplitDomainWithACoreIsTheSameOnOneTwoAndThreeThreads) {
+  const std::string geo = tmp("core_split.geo").string();
+  std::ofstream(geo) << "algebraic3d\nsolid s = sphere (0, 0, 0; 10);\ntlo s;\n";
+  std::string vol[3], improve[3], volume[3];
+  for (int t = 0; t < 3; ++t) {
+    const std::string tag = "core_split" + std::to_string(t + 1);
+    const std::string v = tmp(tag + ".vol").string(), rep = tmp(tag + ".json").string();
+    const Result r = mesher(geo + " -h 0.7 --core on --regions 2 --threads " + std::to_string(t + 1) + " -q -o " + v +
+                            " --report " + rep);
+    ASSERT_EQ(r.status, 0) << r.err;
+    vol[t] = mesher_test::slurp(v);
+    const std::string json = mesher_test::slurp(rep);
+    auto object = [&](const std::string& key) {
+      const size_t at = json.find("\"" + key + "\": {");
+      return at == std::string::npos ? std::string() : json.substr(at, json.find('}', at) - at);
+    };
+    improve[t] = object("volume_improve");
+    volume[t] = object("volume");
+    EXPECT_FALSE(improve[t].empty()) << json;
+    EXPECT_NE(improve[t].find("min_dihedral_before"), std::string::npos) << improve[t];
+    if (t == 0) {
+      EXPECT_GT(report_int(rep, "core_tets"), 30000);
+      EXPECT_GT(report_int(rep, "tets"), 32768);
+      EXPECT_GT(report_int(rep, "set_aside"), 0);
+    }
+  }
+  ASSERT_GT(vol[0].size(), 1000000u);
+  for (int t = 1; t < 3; ++t) {
+    EXPECT_TRUE(vol[t] == vol[0]) << t + 1 << " threads changed the .vol";
+    EXPECT_EQ(improve[t], improve[0]) << t + 1 << " threads";
+    EXPECT_EQ(volume[t], volume[0]) << t + 1 << " threads";
+  }
+}
+
 TEST(Core, AutoLeavesSmallDomainsToTheFront) {
   const std::string geo = kSrc + "examples/csg/p1_cylsphere.geo";
   const CoreRun a = run(geo, "-h 25", "core_auto");
