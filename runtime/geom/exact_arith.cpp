@@ -44,7 +44,141 @@ inline void two_product(double a, double b, double& x, double& y) {
   y = alo * blo - err3;
 }
 
+// ---- fixed-size expansions for det3_sign ----------------------------------
+// Window: every nonzero entry x has 2^-240 <= |x| < 2^240, so it is an integer
+// multiple of 2^-292 (53-bit significand), every exact product of k entries
+// a multiple of 2^(-292 k) >= 2^-876, and every two-sum or two-product of
+// such multiples (and their error terms) again one: no value below 2^-876
+// other than 0 is ever formed, and none reaches 2^730 (products of three
+// entries are below 2^720; the sums add a few bits; Dekker's split
+// multiplies by 2^27 + 1). Hence no underflow or overflow, and two_sum and
+// two_product are exact throughout (they need nothing else).
+
+// h = e + f for expansions e, f (components by increasing magnitude):
+// merge by magnitude, then one two-sum chain, zeros dropped (Shewchuk 1997,
+// Fast-Expansion-Sum, with Two-Sum for Fast-Two-Sum so that every step is
+// exact without any ordering precondition). Returns the length of h; h must
+// have room for ne + nf components and may not alias e or f.
+int sum_fixed(const double* e, int ne, const double* f, int nf, double* h) {
+  if (ne == 0 || nf == 0) {
+    const double* g = ne == 0 ? f : e;
+    const int n = ne == 0 ? nf : ne;
+    for (int i = 0; i < n; ++i) h[i] = g[i];
+    return n;
+  }
+  int i = 0, j = 0;
+  auto next = [&] {  // the remaining component of least magnitude
+    if (j == nf || (i < ne && std::fabs(e[i]) <= std::fabs(f[j]))) return e[i++];
+    return f[j++];
+  };
+  double q = next();
+  int n = 0;
+  for (int t = 1; t < ne + nf; ++t) {
+    double err;
+    two_sum(q, next(), q, err);
+    if (err != 0) h[n++] = err;
+  }
+  if (q != 0) h[n++] = q;
+  return n;
+}
+
+// h = e * b (Shewchuk 1997, Scale-Expansion, Two-Sum for Fast-Two-Sum),
+// zeros dropped; h has room for 2 ne components.
+int scale_fixed(const double* e, int ne, double b, double* h) {
+  if (ne == 0 || b == 0) return 0;
+  double q, err;
+  int n = 0;
+  two_product(e[0], b, q, err);
+  if (err != 0) h[n++] = err;
+  for (int i = 1; i < ne; ++i) {
+    double t, tt, s;
+    two_product(e[i], b, t, tt);
+    two_sum(q, tt, s, err);
+    if (err != 0) h[n++] = err;
+    two_sum(t, s, q, err);
+    if (err != 0) h[n++] = err;
+  }
+  if (q != 0) h[n++] = q;
+  return n;
+}
+
+// p*s - q*r as an expansion of up to 4 components.
+int minor_fixed(double p, double s, double q, double r, double* h) {
+  double x1, y1, x2, y2;
+  two_product(p, s, x1, y1);
+  two_product(q, r, x2, y2);
+  const double e[2] = {y1, x1}, f[2] = {-y2, -x2};
+  double ez[2], fz[2];
+  int ne = 0, nf = 0;
+  for (double x : e)
+    if (x != 0) ez[ne++] = x;
+  for (double x : f)
+    if (x != 0) fz[nf++] = x;
+  return sum_fixed(ez, ne, fz, nf, h);
+}
+
+// Sign of the exact sum of expansion h (n components by increasing
+// magnitude), or 2 if the largest does not provably dominate the rest: the
+// rest's absolute values, summed in floating point (no underflow: all are
+// multiples of 2^-876), are at most (1 + n u) times the computed sum, so
+// |h[n-1]| >= 2 * that sum certifies the sign.
+int certified_sign(const double* h, int n) {
+  if (n == 0) return 0;
+  double rest = 0;
+  for (int i = 0; i + 1 < n; ++i) rest += std::fabs(h[i]);
+  const double top = h[n - 1];
+  if (std::fabs(top) < 2 * rest) return 2;
+  return top > 0 ? 1 : -1;
+}
+
+inline bool in_window(double x) {
+  const double a = std::fabs(x);
+  return x == 0 || (a >= 0x1p-240 && a < 0x1p240);  // false for inf, NaN
+}
+
+inline int sign_of(double x) { return (x > 0) - (x < 0); }
+
 }  // namespace
+
+int det3_sign(const double* m) {
+  for (int i = 0; i < 9; ++i)
+    if (!in_window(m[i])) return 2;
+  // A row r (or column) whose only nonzero entry is in column c: the
+  // determinant is (-1)^(r+c) m[r][c] times the complementary 2x2 minor
+  // p s - q r, whose sign is exact from two products: rounding is monotone,
+  // so fl(ps) > fl(qr) implies ps > qr; if fl(ps) == fl(qr) the minor is
+  // the difference of the two exact error terms, whose one rounded
+  // subtraction keeps its sign.
+  for (int t = 0; t < 2; ++t) {  // the matrix, then its transpose (same det)
+    auto e = [&](int i, int j) { return t == 0 ? m[3 * i + j] : m[3 * j + i]; };
+    for (int r = 0; r < 3; ++r) {
+      int nz = 0, c = 0;
+      for (int j = 0; j < 3; ++j)
+        if (e(r, j) != 0) ++nz, c = j;
+      if (nz > 1) continue;
+      if (nz == 0) return 0;
+      // The other two rows and columns, in increasing order.
+      const int r1 = r == 0 ? 1 : 0, r2 = r == 2 ? 1 : 2;
+      const int c1 = c == 0 ? 1 : 0, c2 = c == 2 ? 1 : 2;
+      double x1, y1, x2, y2;
+      two_product(e(r1, c1), e(r2, c2), x1, y1);
+      two_product(e(r1, c2), e(r2, c1), x2, y2);
+      const int minor = x1 != x2 ? (x1 > x2 ? 1 : -1) : sign_of(y1 - y2);
+      return ((r + c) % 2 ? -1 : 1) * sign_of(e(r, c)) * minor;
+    }
+  }
+  // Laplace along row 0: m00 (m11 m22 - m12 m21) + m01 (m12 m20 - m10 m22)
+  // + m02 (m10 m21 - m11 m20).
+  double mi[4], t0[8], t1[8], t2[8], s01[16], det[24];
+  int n = minor_fixed(m[4], m[8], m[5], m[7], mi);
+  const int n0 = scale_fixed(mi, n, m[0], t0);
+  n = minor_fixed(m[5], m[6], m[3], m[8], mi);
+  const int n1 = scale_fixed(mi, n, m[1], t1);
+  n = minor_fixed(m[3], m[7], m[4], m[6], mi);
+  const int n2 = scale_fixed(mi, n, m[2], t2);
+  const int n01 = sum_fixed(t0, n0, t1, n1, s01);
+  return certified_sign(det, sum_fixed(s01, n01, t2, n2, det));
+}
 
 // Grow-expansion: adding one double to a nonoverlapping expansion sorted by
 // increasing magnitude keeps it nonoverlapping and sorted once zeros are

@@ -12,6 +12,9 @@
 // the input spans too many orders of magnitude for expansions.
 //
 // Both offer +, -, * and sign(): exactly what the determinant formulas need.
+//
+// det3_sign: the sign of a 3x3 determinant of doubles on fixed-size stack
+// expansions (no heap, no scaling), for the predicates' common exact cases.
 #pragma once
 
 #include <cstddef>
@@ -98,6 +101,17 @@ class Expansion {
   void grow(double b);
   SmallDoubles c_;
 };
+
+// Sign of the determinant of the 3x3 matrix m (row-major: rows m[0..2],
+// m[3..5], m[6..8]), exact as if in real numbers, or 2 (undecided).
+// Decides whenever every nonzero entry has magnitude in [2^-240, 2^240)
+// (then no operation under- or overflows, see exact_arith.cpp); returns 2 if
+// one does not (also for inf or NaN), or if the sign of the final expansion
+// cannot be certified (not expected: the expansion algorithms keep it
+// nonoverlapping; the check makes the sign rest on exactness alone).
+// A row or column with two zeros reduces to one 2x2 minor (~30 flops); else
+// the three minors of row 0 are expanded exactly (up to 24 components).
+int det3_sign(const double* m);
 
 class BigFloat {
  public:

@@ -26,6 +26,19 @@
 // If some maximum is exactly 0, a whole coordinate column of differences is
 // exactly 0 (fl(a-b) = 0 iff a = b) and the orientation is exactly 0.
 //
+// Second 3x3 filter (det3_permanent_filter), only for the calls the first
+// one leaves undecided: the same evaluation order, the bound from the
+// permanent P = sum |monomials| of the computed differences instead of
+// 6 mx my mz (lattice points give many zero or small entries, so P is often
+// several times smaller). On the computed differences the evaluation makes
+// <= 5 roundings per monomial (error <= gamma_5 P); rounding the differences
+// changes each exact monomial by a factor within (1 +- gamma_3)(1-u)^-3;
+// the computed permanent fl(P) has <= 5 roundings of nonnegative terms, so
+// P <= fl(P) (1-u)^-5. Together |computed - exact| <= 8.01u fl(P), and
+// 9u fl(P), rounded once, exceeds that. Under the same range condition and
+// fl(P) >= 2^-600, underflowed operations (absolute error <= 2^-1075, times
+// at most 2^180 later) stay below 2^-890, far inside the slack u fl(P).
+//
 // ---------------------------------------------------------------------------
 // Exact stages.
 // Every predicate is homogeneous in the translated coordinates, so scaling all
@@ -36,6 +49,10 @@
 // two-product error term underflows) and every value stays below 2^700 (no
 // overflow, even in Dekker's split). Expansion arithmetic is then exact.
 // Otherwise we evaluate with BigFloat, exact for all finite doubles.
+// Before both, 3x3 determinants whose differences are exact doubles (as
+// good as always for points on a common lattice, e.g. the lattice core's)
+// go to det3_sign (exact_arith.h): fixed-size expansions on the unscaled
+// differences, or one 2x2 minor when a row or column has two zeros.
 #include "geom/predicates.h"
 
 #include <algorithm>
@@ -238,19 +255,73 @@ inline bool equal_points(const double* p, const double* q) {
   return p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
 }
 
-// Filter for det[u, v, w] given computed differences; 2 = undecided.
-inline int det3_filter(const double* u, const double* v, const double* w) {
-  double mx = std::max({std::fabs(u[0]), std::fabs(v[0]), std::fabs(w[0])});
-  double my = std::max({std::fabs(u[1]), std::fabs(v[1]), std::fabs(w[1])});
-  double mz = std::max({std::fabs(u[2]), std::fabs(v[2]), std::fabs(w[2])});
-  if (mx == 0 || my == 0 || mz == 0) return 0;
+// The first filter for det[u, v, w] of computed differences: +-1 when
+// certain, 0 when a coordinate column is exactly 0, 2 = undecided. The range
+// test on min and max of the three axis maxima is the three per-axis tests
+// (all three in [2^-180, 2^180]); a maximum of 0 fails it, so the zero
+// columns are looked for only then. Inline in the three callers: this is
+// the whole cost of almost every call.
+inline int det3_filter(double ux, double uy, double uz, double vx, double vy, double vz,
+                       double wx, double wy, double wz) {
+  const double mx = std::max(std::max(std::fabs(ux), std::fabs(vx)), std::fabs(wx));
+  const double my = std::max(std::max(std::fabs(uy), std::fabs(vy)), std::fabs(wy));
+  const double mz = std::max(std::max(std::fabs(uz), std::fabs(vz)), std::fabs(wz));
+  if (std::min(std::min(mx, my), mz) >= kLo && std::max(std::max(mx, my), mz) <= kHi) {
+    const double det = ux * (vy * wz - vz * wy) + uy * (vz * wx - vx * wz) +
+                       uz * (vx * wy - vy * wx);
+    const double bound = 50 * kU * mx * my * mz;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+    return 2;
+  }
+  return mx == 0 || my == 0 || mz == 0 ? 0 : 2;
+}
+
+}  // namespace
+
+// The second filter (top of the file); 2 = undecided.
+int det3_permanent_filter(const double* u, const double* v, const double* w) {
+  const double mx = std::max({std::fabs(u[0]), std::fabs(v[0]), std::fabs(w[0])});
+  const double my = std::max({std::fabs(u[1]), std::fabs(v[1]), std::fabs(w[1])});
+  const double mz = std::max({std::fabs(u[2]), std::fabs(v[2]), std::fabs(w[2])});
   if (!in_range(mx) || !in_range(my) || !in_range(mz)) return 2;
-  double det = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
-               u[2] * (v[0] * w[1] - v[1] * w[0]);
-  double bound = 50 * kU * mx * my * mz;
+  const double p0 = v[1] * w[2], p1 = v[2] * w[1], p2 = v[2] * w[0], p3 = v[0] * w[2];
+  const double p4 = v[0] * w[1], p5 = v[1] * w[0];
+  const double det = u[0] * (p0 - p1) + u[1] * (p2 - p3) + u[2] * (p4 - p5);
+  const double perm = std::fabs(u[0]) * (std::fabs(p0) + std::fabs(p1)) +
+                      std::fabs(u[1]) * (std::fabs(p2) + std::fabs(p3)) +
+                      std::fabs(u[2]) * (std::fabs(p4) + std::fabs(p5));
+  if (!(perm >= 0x1p-600)) return 2;
+  const double bound = 9 * kU * perm;
   if (det > bound) return 1;
   if (-det > bound) return -1;
   return 2;
+}
+
+namespace {
+
+// x == fl(q - p) is exact for all three coordinates.
+inline bool diffs_exact(const double* p, const double* q, const double* x) {
+  return exact_diff(q[0], p[0], x[0]) && exact_diff(q[1], p[1], x[1]) &&
+         exact_diff(q[2], p[2], x[2]);
+}
+
+// Sign of det[u, v, w] from the second filter or, for exact differences,
+// det3_sign; 2 = undecided (the scaled expansion / big-float stage).
+int det3_second_stage(const double* u, const double* v, const double* w, bool exact) {
+  const int s = det3_permanent_filter(u, v, w);
+  if (s != 2 || !exact) return s;
+  const double m[9] = {u[0], u[1], u[2], v[0], v[1], v[2], w[0], w[1], w[2]};
+  return det3_sign(m);
+}
+
+// orient3d after its first filter and the repeated-point test; u, v, w are
+// the computed b - a, c - a, d - a.
+int orient3d_rest(const double* a, const double* b, const double* c, const double* d,
+                  const double* u, const double* v, const double* w) {
+  const bool exact = diffs_exact(a, b, u) && diffs_exact(a, c, v) && diffs_exact(a, d, w);
+  const int s = det3_second_stage(u, v, w, exact);
+  return s != 2 ? s : orient3d_exact(a, b, c, d);
 }
 
 }  // namespace
@@ -285,22 +356,27 @@ int orient2d_full(const double* a, const double* b, const double* c) {
   return orient2d_exact(a, b, c);
 }
 
-int orient3d(const double* a, const double* b, const double* c, const double* d) {
-  double u[3], v[3], w[3];
-  for (int i = 0; i < 3; ++i) {
-    u[i] = b[i] - a[i];
-    v[i] = c[i] - a[i];
-    w[i] = d[i] - a[i];
-  }
-  int s = det3_filter(u, v, w);
-  if (s != 2) return s;
-  // Two equal points make the determinant exactly 0 (a triangle against its
-  // own corner: common in the free-zone tests, and the filter cannot
-  // certify a zero).
+namespace {
+// orient3d past its filter, out of line so that the filter's caller stays
+// small. Two equal points make the determinant exactly 0 (a triangle against
+// its own corner: common in the free-zone tests, and no filter certifies a
+// zero).
+[[gnu::noinline]] int orient3d_undecided(const double* a, const double* b, const double* c,
+                                         const double* d) {
   if (equal_points(a, b) || equal_points(a, c) || equal_points(a, d) || equal_points(b, c) ||
       equal_points(b, d) || equal_points(c, d))
     return 0;
-  return orient3d_exact(a, b, c, d);
+  double u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) u[i] = b[i] - a[i], v[i] = c[i] - a[i], w[i] = d[i] - a[i];
+  return orient3d_rest(a, b, c, d, u, v, w);
+}
+}  // namespace
+
+int orient3d(const double* a, const double* b, const double* c, const double* d) {
+  const double ax = a[0], ay = a[1], az = a[2];
+  const int s = det3_filter(b[0] - ax, b[1] - ay, b[2] - az, c[0] - ax, c[1] - ay, c[2] - az,
+                            d[0] - ax, d[1] - ay, d[2] - az);
+  return s != 2 ? s : orient3d_undecided(a, b, c, d);
 }
 
 void prepare_plane(const double* a, const double* b, const double* c, PreparedPlane& out) {
@@ -318,35 +394,21 @@ void prepare_plane(const double* a, const double* b, const double* c, PreparedPl
   out.n[2] = u[0] * v[1] - u[1] * v[0];
 }
 
-int orient3d(const PreparedPlane& pl, const double* d) {
-  const double w[3] = {d[0] - pl.a[0], d[1] - pl.a[1], d[2] - pl.a[2]};
-  const double mx = std::max(pl.m[0], std::fabs(w[0]));
-  const double my = std::max(pl.m[1], std::fabs(w[1]));
-  const double mz = std::max(pl.m[2], std::fabs(w[2]));
-  if (mx == 0 || my == 0 || mz == 0) return 0;
-  if (in_range(mx) && in_range(my) && in_range(mz)) {
-    const double det = w[0] * pl.n[0] + w[1] * pl.n[1] + w[2] * pl.n[2];
-    const double bound = 50 * kU * mx * my * mz;
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
-  // As orient3d goes on after its filter: repeated points are exact zeros.
+namespace {
+// orient3d(plane, d) past its filter (out of line, as orient3d_undecided):
+// as orient3d goes on after its filter, repeated points are exact zeros.
+[[gnu::noinline]] int plane_undecided(const PreparedPlane& pl, const double* d) {
   if (equal_points(pl.a, pl.b) || equal_points(pl.a, pl.c) || equal_points(pl.b, pl.c) ||
       equal_points(pl.a, d) || equal_points(pl.b, d) || equal_points(pl.c, d))
     return 0;
-  return orient3d_exact(pl.a, pl.b, pl.c, d);
+  double u[3], v[3], w[3];  // the differences as orient3d(a, b, c, d) forms them
+  for (int i = 0; i < 3; ++i)
+    u[i] = pl.b[i] - pl.a[i], v[i] = pl.c[i] - pl.a[i], w[i] = d[i] - pl.a[i];
+  return orient3d_rest(pl.a, pl.b, pl.c, d, u, v, w);
 }
 
-int orient3d_vectors(const double* a0, const double* a1, const double* b0,
-                     const double* b1, const double* c0, const double* c1) {
-  double u[3], v[3], w[3];
-  for (int i = 0; i < 3; ++i) {
-    u[i] = a1[i] - a0[i];
-    v[i] = b1[i] - b0[i];
-    w[i] = c1[i] - c0[i];
-  }
-  int s = det3_filter(u, v, w);
-  if (s != 2) return s;
+[[gnu::noinline]] int vectors_undecided(const double* a0, const double* a1, const double* b0,
+                                        const double* b1, const double* c0, const double* c1) {
   // Exactly 0 without arithmetic: a vector between equal points, or two
   // vectors on the same pair of points (a shared edge: the edge-pair axes of
   // the separating-axis test).
@@ -357,7 +419,37 @@ int orient3d_vectors(const double* a0, const double* a1, const double* b0,
   if (equal_points(a0, a1) || equal_points(b0, b1) || equal_points(c0, c1) ||
       same_pair(a0, a1, b0, b1) || same_pair(a0, a1, c0, c1) || same_pair(b0, b1, c0, c1))
     return 0;
-  return vectors3d_exact(a0, a1, b0, b1, c0, c1);
+  double u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) u[i] = a1[i] - a0[i], v[i] = b1[i] - b0[i], w[i] = c1[i] - c0[i];
+  const bool exact = diffs_exact(a0, a1, u) && diffs_exact(b0, b1, v) && diffs_exact(c0, c1, w);
+  const int s = det3_second_stage(u, v, w, exact);
+  return s != 2 ? s : vectors3d_exact(a0, a1, b0, b1, c0, c1);
+}
+}  // namespace
+
+// The filter as det3_filter, on the plane's precomputed minors and maxima.
+int orient3d(const PreparedPlane& pl, const double* d) {
+  const double wx = d[0] - pl.a[0], wy = d[1] - pl.a[1], wz = d[2] - pl.a[2];
+  const double mx = std::max(pl.m[0], std::fabs(wx));
+  const double my = std::max(pl.m[1], std::fabs(wy));
+  const double mz = std::max(pl.m[2], std::fabs(wz));
+  if (std::min(std::min(mx, my), mz) >= kLo && std::max(std::max(mx, my), mz) <= kHi) {
+    const double det = wx * pl.n[0] + wy * pl.n[1] + wz * pl.n[2];
+    const double bound = 50 * kU * mx * my * mz;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  } else if (mx == 0 || my == 0 || mz == 0) {
+    return 0;
+  }
+  return plane_undecided(pl, d);
+}
+
+int orient3d_vectors(const double* a0, const double* a1, const double* b0,
+                     const double* b1, const double* c0, const double* c1) {
+  const int s = det3_filter(a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2], b1[0] - b0[0],
+                            b1[1] - b0[1], b1[2] - b0[2], c1[0] - c0[0], c1[1] - c0[1],
+                            c1[2] - c0[2]);
+  return s != 2 ? s : vectors_undecided(a0, a1, b0, b1, c0, c1);
 }
 
 int incircle(const double* a, const double* b, const double* c, const double* d) {

@@ -5,6 +5,10 @@
 // input coordinates, as if evaluated with real numbers. Evaluation is layered:
 //   1. a floating-point evaluation with a semi-static error bound (the filter;
 //      almost all calls end here),
+//   (the 3x3 determinants, orient3d and orient3d_vectors, then try a second
+//      filter with a bound from the permanent, and, when the coordinate
+//      differences are exact doubles, exact fixed-size expansions of the
+//      unscaled differences: det3_sign in exact_arith.h),
 //   2. exact expansion arithmetic (error-free two-sum / two-product transforms)
 //      after scaling the input by a power of two into a safe exponent window,
 //   3. exact big-float arithmetic when the coordinates span more binary orders
@@ -116,5 +120,12 @@ int orient3d_vectors(const double* a0, const double* a1, const double* b0,
 // fallback), for tests and benchmarks only: they can return wrong signs.
 int orient2d_naive(const double* a, const double* b, const double* c);
 int orient3d_naive(const double* a, const double* b, const double* c, const double* d);
+
+// Internal stage of orient3d / orient3d_vectors, declared for the tests: the
+// second filter on the computed differences u, v, w (the three vectors of
+// det[u, v, w]). +-1 only when that is the exact sign of the determinant of
+// the exact differences they were rounded from (each within one rounding,
+// |error| <= u |x|, of its exact value); 2 = undecided; never 0.
+int det3_permanent_filter(const double* u, const double* v, const double* w);
 
 }  // namespace mg::pred
