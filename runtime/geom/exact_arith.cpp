@@ -5,6 +5,7 @@
 #include "geom/exact_arith.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -102,19 +103,23 @@ int scale_fixed(const double* e, int ne, double b, double* h) {
   return n;
 }
 
-// p*s - q*r as an expansion of up to 4 components.
+// p*s - q*r as an expansion of up to 4 components: (x1 + y1) - (x2 + y2)
+// by two-sum steps (Shewchuk 1997, Two-Two-Diff), zeros dropped.
 int minor_fixed(double p, double s, double q, double r, double* h) {
   double x1, y1, x2, y2;
   two_product(p, s, x1, y1);
   two_product(q, r, x2, y2);
-  const double e[2] = {y1, x1}, f[2] = {-y2, -x2};
-  double ez[2], fz[2];
-  int ne = 0, nf = 0;
-  for (double x : e)
-    if (x != 0) ez[ne++] = x;
-  for (double x : f)
-    if (x != 0) fz[nf++] = x;
-  return sum_fixed(ez, ne, fz, nf, h);
+  double i, j, k, c0, c1, c2, c3;
+  two_sum(y1, -y2, i, c0);
+  two_sum(x1, i, j, k);
+  two_sum(k, -x2, i, c1);
+  two_sum(j, i, c3, c2);
+  int n = 0;
+  if (c0 != 0) h[n++] = c0;
+  if (c1 != 0) h[n++] = c1;
+  if (c2 != 0) h[n++] = c2;
+  if (c3 != 0) h[n++] = c3;
+  return n;
 }
 
 // Sign of the exact sum of expansion h (n components by increasing
@@ -131,41 +136,44 @@ int certified_sign(const double* h, int n) {
   return top > 0 ? 1 : -1;
 }
 
-inline bool in_window(double x) {
-  const double a = std::fabs(x);
-  return x == 0 || (a >= 0x1p-240 && a < 0x1p240);  // false for inf, NaN
-}
-
 inline int sign_of(double x) { return (x > 0) - (x < 0); }
 
 }  // namespace
 
 int det3_sign(const double* m) {
-  for (int i = 0; i < 9; ++i)
-    if (!in_window(m[i])) return 2;
-  // A row r (or column) whose only nonzero entry is in column c: the
-  // determinant is (-1)^(r+c) m[r][c] times the complementary 2x2 minor
-  // p s - q r, whose sign is exact from two products: rounding is monotone,
-  // so fl(ps) > fl(qr) implies ps > qr; if fl(ps) == fl(qr) the minor is
-  // the difference of the two exact error terms, whose one rounded
-  // subtraction keeps its sign.
-  for (int t = 0; t < 2; ++t) {  // the matrix, then its transpose (same det)
-    auto e = [&](int i, int j) { return t == 0 ? m[3 * i + j] : m[3 * j + i]; };
-    for (int r = 0; r < 3; ++r) {
-      int nz = 0, c = 0;
-      for (int j = 0; j < 3; ++j)
-        if (e(r, j) != 0) ++nz, c = j;
-      if (nz > 1) continue;
-      if (nz == 0) return 0;
-      // The other two rows and columns, in increasing order.
-      const int r1 = r == 0 ? 1 : 0, r2 = r == 2 ? 1 : 2;
-      const int c1 = c == 0 ? 1 : 0, c2 = c == 2 ? 1 : 2;
-      double x1, y1, x2, y2;
-      two_product(e(r1, c1), e(r2, c2), x1, y1);
-      two_product(e(r1, c2), e(r2, c1), x2, y2);
-      const int minor = x1 != x2 ? (x1 > x2 ? 1 : -1) : sign_of(y1 - y2);
-      return ((r + c) % 2 ? -1 : 1) * sign_of(e(r, c)) * minor;
-    }
+  // On the bits (the float compares cost several times more here): x is 0
+  // iff its bits without the sign are 0, and 2^-240 <= |x| < 2^240 iff its
+  // biased exponent is in [1023 - 240, 1023 + 239] (inf, NaN: 2047).
+  unsigned zero = 0;  // bit i: m[i] == 0
+  bool bad = false;
+  for (int i = 0; i < 9; ++i) {
+    const std::uint64_t b = std::bit_cast<std::uint64_t>(m[i]) << 1;
+    zero |= unsigned(b == 0) << i;
+    bad |= b != 0 && (b >> 53) - (1023 - 240) > 479;
+  }
+  if (bad) return 2;
+  // A row or column whose only nonzero entry is m[r][c]: the determinant is
+  // (-1)^(r+c) m[r][c] times the complementary 2x2 minor p s - q t, whose
+  // sign is exact from two products: rounding is monotone, so fl(ps) >
+  // fl(qt) implies ps > qt; if fl(ps) == fl(qt) the minor is the difference
+  // of the two exact error terms, whose one rounded subtraction keeps its
+  // sign.
+  for (int l = 0; zero != 0 && l < 6; ++l) {
+    const int i0 = l < 3 ? 3 * l : l - 3, step = l < 3 ? 1 : 3;  // row l, column l - 3
+    const unsigned z = ((zero >> i0) & 1) | ((zero >> (i0 + step)) & 1) << 1 |
+                       ((zero >> (i0 + 2 * step)) & 1) << 2;
+    if (z == 7) return 0;
+    if (z != 3 && z != 5 && z != 6) continue;
+    const int k = z == 6 ? 0 : z == 5 ? 1 : 2;  // the nonzero one's place on the line
+    const int r = l < 3 ? l : k, c = l < 3 ? k : l - 3;
+    // The other two rows and columns, in increasing order.
+    const int r1 = r == 0 ? 1 : 0, r2 = r == 2 ? 1 : 2;
+    const int c1 = c == 0 ? 1 : 0, c2 = c == 2 ? 1 : 2;
+    double x1, y1, x2, y2;
+    two_product(m[3 * r1 + c1], m[3 * r2 + c2], x1, y1);
+    two_product(m[3 * r1 + c2], m[3 * r2 + c1], x2, y2);
+    const int minor = x1 != x2 ? (x1 > x2 ? 1 : -1) : sign_of(y1 - y2);
+    return ((r + c) % 2 ? -1 : 1) * sign_of(m[3 * r + c]) * minor;
   }
   // Laplace along row 0: m00 (m11 m22 - m12 m21) + m01 (m12 m20 - m10 m22)
   // + m02 (m10 m21 - m11 m20).
