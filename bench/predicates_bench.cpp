@@ -58,6 +58,42 @@ std::vector<double> degenerate_points(bool three_d) {
   return v;
 }
 
+// Sets of 4 points of a body-centred cubic lattice computed as the lattice
+// core computes them (origin + index * step, rounded; corners and cube
+// centres) on the lattice's planes: z = const, x - y = const, x + y = const
+// with centres and corners, x = y with a centre, or an edge along an axis
+// against two other points (a row of the determinant with two zeros). The
+// first filter leaves almost all of them; the differences are exact, so
+// det3_sign decides (the exact zeros of the volume front next to a core).
+std::vector<double> lattice_points() {
+  std::mt19937_64 rng(44);
+  std::uniform_int_distribution<int> idx(-6, 6), kind(0, 4);
+  const double o[3] = {-37.3, 12.9, 55.1}, f = 1.2 * 1.643;
+  auto pt = [&](int i, int j, int k, bool centre, double* p) {
+    const double h = centre ? 0.5 : 0;
+    p[0] = o[0] + (i + h) * f, p[1] = o[1] + (j + h) * f, p[2] = o[2] + (k + h) * f;
+  };
+  std::vector<double> v(kSets * 15);
+  for (int s = 0; s < kSets; ++s) {
+    double* p = &v[s * 15];
+    const int t = kind(rng);
+    for (int q = 0; q < 5; ++q) {
+      int i = idx(rng), j = idx(rng), k = idx(rng);
+      bool centre = false;
+      switch (t) {
+        case 0: k = 2; break;
+        case 1: j = i + 1; break;
+        case 2: centre = q % 2; j = 3 - i - centre; break;
+        case 3: centre = q == 3; j = i; break;
+        default: centre = q % 2; break;  // random; b moved below
+      }
+      pt(i, j, k, centre, p + 3 * q);
+    }
+    if (t == 4) p[4] = p[1], p[5] = p[2];  // b = a + (s, 0, 0)
+  }
+  return v;
+}
+
 template <int (*F)(const double*, const double*, const double*)>
 void bench2(benchmark::State& st, const std::vector<double>& pts, int stride) {
   int i = 0;
@@ -90,6 +126,10 @@ const std::vector<double>& deg3() {
   static const auto v = degenerate_points(true);
   return v;
 }
+const std::vector<double>& lat3() {
+  static const auto v = lattice_points();
+  return v;
+}
 
 int sos2(const double* a, const double* b, const double* c) {
   return mg::pred::orient2d_sos(a, b, c, 1, 2, 3);
@@ -117,6 +157,7 @@ void Orient3dNaiveDegenerate(benchmark::State& st) {
   bench3<mg::pred::orient3d_naive>(st, deg3(), 3);
 }
 void Orient3dSosDegenerate(benchmark::State& st) { bench3<sos3>(st, deg3(), 3); }
+void Orient3dLattice(benchmark::State& st) { bench3<mg::pred::orient3d>(st, lat3(), 3); }
 
 void InCircleRandom(benchmark::State& st) { bench3<mg::pred::incircle>(st, rnd(), 3); }
 
@@ -150,6 +191,7 @@ BENCHMARK(Orient3dNaiveRandom);
 BENCHMARK(Orient3dDegenerate);
 BENCHMARK(Orient3dNaiveDegenerate);
 BENCHMARK(Orient3dSosDegenerate);
+BENCHMARK(Orient3dLattice);
 BENCHMARK(InCircleRandom);
 BENCHMARK(InSphereRandom);
 BENCHMARK(Orient3dWideExponents);

@@ -21,8 +21,9 @@
 // floating-point environment must be the default (round to nearest, SSE2
 // doubles as on x86-64); the functions are thread-safe (no shared state).
 // Cost: the filter decides random inputs in ~5-10 ns; exactly degenerate
-// inputs take ~60 ns (2D) / ~150 ns (3D) in the expansion stage
-// (bench/predicates_bench.cpp).
+// inputs take ~60 ns (2D) in the expansion stage, ~70-100 ns (3D, exact
+// differences, det3_sign) or ~150-200 ns (3D, scaled expansions)
+// (bench/predicates_bench.cpp, CPU time on the loaded machine).
 // Points are passed as pointers to 2 (2D) or 3 (3D) consecutive doubles.
 #pragma once
 
