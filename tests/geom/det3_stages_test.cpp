@@ -213,7 +213,7 @@ TEST(Det3Stages, LatticePointsMatchReference) {
   std::mt19937_64 rng(20);
   std::uniform_int_distribution<int> idx(-6, 6), pick(0, 7);
   std::uniform_real_distribution<double> u(-1, 1);
-  long long zeros = 0, exact_n = 0, declined = 0, n = 0;
+  long long zeros = 0, exact_n = 0, declined = 0, vectors_n = 0, n = 0;
   for (int scale : {0, -150, 150, -200, 200, -400, 400}) {
     for (int it = 0; it < 600; ++it) {
       double o[3], f = std::ldexp(1.2 * (1 + 0.3 * u(rng)), scale);
@@ -257,6 +257,27 @@ TEST(Det3Stages, LatticePointsMatchReference) {
           if (q != t) R[k++] = P[q];
         ASSERT_EQ(orient3d_vectors(T, R[0], T, R[1], T, R[2]), ref_orient3d(T, R[0], R[1], R[2]));
       }
+      // Distinct tails: det[P1-P0, P3-P2, P2-P1]; when those differences are
+      // exact it is orient3d(0, P1-P0, P3-P2, P2-P1) of the reference.
+      {
+        double e[3][3];
+        bool ex = true;
+        const int from[3] = {0, 2, 1}, to[3] = {1, 3, 2};
+        for (int q = 0; q < 3; ++q) {
+          for (int k = 0; k < 3; ++k) {
+            const double a0 = P[from[q]][k], a1 = P[to[q]][k], x = a1 - a0;
+            ex &= x + a0 == a1 && a1 - x == a0;
+            e[q][k] = x;
+          }
+        }
+        if (ex) {
+          const double zero[3] = {0, 0, 0};
+          ASSERT_EQ(orient3d_vectors(P[0], P[1], P[2], P[3], P[1], P[2]),
+                    ref_orient3d(zero, e[0], e[1], e[2]))
+              << scale << " " << it;
+          ++vectors_n;
+        }
+      }
       // det3_sign itself on the differences when they are exact: it must
       // decide inside its window (|x| in [2^-240, 2^240)) and decline outside.
       M3 m;
@@ -288,6 +309,7 @@ TEST(Det3Stages, LatticePointsMatchReference) {
   EXPECT_GT(zeros, n / 8);  // the lattice planes give exact zeros
   EXPECT_GT(exact_n, n / 2);
   EXPECT_GT(declined, 100);  // the scales 2^+-400 are outside the window
+  EXPECT_GT(vectors_n, n / 2);
 }
 
 }  // namespace
