@@ -5,6 +5,7 @@
 #include "geom/exact_arith.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -44,7 +45,148 @@ inline void two_product(double a, double b, double& x, double& y) {
   y = alo * blo - err3;
 }
 
+// ---- fixed-size expansions for det3_sign ----------------------------------
+// Window: every nonzero entry x has 2^-240 <= |x| < 2^240, so it is an integer
+// multiple of 2^-292 (53-bit significand), every exact product of k entries
+// a multiple of 2^(-292 k) >= 2^-876, and every two-sum or two-product of
+// such multiples (and their error terms) again one: no value below 2^-876
+// other than 0 is ever formed, and none reaches 2^730 (products of three
+// entries are below 2^720; the sums add a few bits; Dekker's split
+// multiplies by 2^27 + 1). Hence no underflow or overflow, and two_sum and
+// two_product are exact throughout (they need nothing else).
+
+// h = e + f for expansions e, f (components by increasing magnitude):
+// merge by magnitude, then one two-sum chain, zeros dropped (Shewchuk 1997,
+// Fast-Expansion-Sum, with Two-Sum for Fast-Two-Sum so that every step is
+// exact without any ordering precondition). Returns the length of h; h must
+// have room for ne + nf components and may not alias e or f.
+int sum_fixed(const double* e, int ne, const double* f, int nf, double* h) {
+  if (ne == 0 || nf == 0) {
+    const double* g = ne == 0 ? f : e;
+    const int n = ne == 0 ? nf : ne;
+    for (int i = 0; i < n; ++i) h[i] = g[i];
+    return n;
+  }
+  int i = 0, j = 0;
+  auto next = [&] {  // the remaining component of least magnitude
+    if (j == nf || (i < ne && std::fabs(e[i]) <= std::fabs(f[j]))) return e[i++];
+    return f[j++];
+  };
+  double q = next();
+  int n = 0;
+  for (int t = 1; t < ne + nf; ++t) {
+    double err;
+    two_sum(q, next(), q, err);
+    if (err != 0) h[n++] = err;
+  }
+  if (q != 0) h[n++] = q;
+  return n;
+}
+
+// h = e * b (Shewchuk 1997, Scale-Expansion, Two-Sum for Fast-Two-Sum),
+// zeros dropped; h has room for 2 ne components.
+int scale_fixed(const double* e, int ne, double b, double* h) {
+  if (ne == 0 || b == 0) return 0;
+  double q, err;
+  int n = 0;
+  two_product(e[0], b, q, err);
+  if (err != 0) h[n++] = err;
+  for (int i = 1; i < ne; ++i) {
+    double t, tt, s;
+    two_product(e[i], b, t, tt);
+    two_sum(q, tt, s, err);
+    if (err != 0) h[n++] = err;
+    two_sum(t, s, q, err);
+    if (err != 0) h[n++] = err;
+  }
+  if (q != 0) h[n++] = q;
+  return n;
+}
+
+// p*s - q*r as an expansion of up to 4 components: (x1 + y1) - (x2 + y2)
+// by two-sum steps (Shewchuk 1997, Two-Two-Diff), zeros dropped.
+int minor_fixed(double p, double s, double q, double r, double* h) {
+  double x1, y1, x2, y2;
+  two_product(p, s, x1, y1);
+  two_product(q, r, x2, y2);
+  double i, j, k, c0, c1, c2, c3;
+  two_sum(y1, -y2, i, c0);
+  two_sum(x1, i, j, k);
+  two_sum(k, -x2, i, c1);
+  two_sum(j, i, c3, c2);
+  int n = 0;
+  if (c0 != 0) h[n++] = c0;
+  if (c1 != 0) h[n++] = c1;
+  if (c2 != 0) h[n++] = c2;
+  if (c3 != 0) h[n++] = c3;
+  return n;
+}
+
+// Sign of the exact sum of expansion h (n components by increasing
+// magnitude), or 2 if the largest does not provably dominate the rest: the
+// rest's absolute values, summed in floating point (no underflow: all are
+// multiples of 2^-876), are at most (1 + n u) times the computed sum, so
+// |h[n-1]| >= 2 * that sum certifies the sign.
+int certified_sign(const double* h, int n) {
+  if (n == 0) return 0;
+  double rest = 0;
+  for (int i = 0; i + 1 < n; ++i) rest += std::fabs(h[i]);
+  const double top = h[n - 1];
+  if (std::fabs(top) < 2 * rest) return 2;
+  return top > 0 ? 1 : -1;
+}
+
+inline int sign_of(double x) { return (x > 0) - (x < 0); }
+
 }  // namespace
+
+int det3_sign(const double* m) {
+  // On the bits (the float compares cost several times more here): x is 0
+  // iff its bits without the sign are 0, and 2^-240 <= |x| < 2^240 iff its
+  // biased exponent is in [1023 - 240, 1023 + 239] (inf, NaN: 2047).
+  unsigned zero = 0;  // bit i: m[i] == 0
+  bool bad = false;
+  for (int i = 0; i < 9; ++i) {
+    const std::uint64_t b = std::bit_cast<std::uint64_t>(m[i]) << 1;
+    zero |= unsigned(b == 0) << i;
+    bad |= b != 0 && (b >> 53) - (1023 - 240) > 479;
+  }
+  if (bad) return 2;
+  // A row or column whose only nonzero entry is m[r][c]: the determinant is
+  // (-1)^(r+c) m[r][c] times the complementary 2x2 minor p s - q t, whose
+  // sign is exact from two products: rounding is monotone, so fl(ps) >
+  // fl(qt) implies ps > qt; if fl(ps) == fl(qt) the minor is the difference
+  // of the two exact error terms, whose one rounded subtraction keeps its
+  // sign.
+  for (int l = 0; zero != 0 && l < 6; ++l) {
+    const int i0 = l < 3 ? 3 * l : l - 3, step = l < 3 ? 1 : 3;  // row l, column l - 3
+    const unsigned z = ((zero >> i0) & 1) | ((zero >> (i0 + step)) & 1) << 1 |
+                       ((zero >> (i0 + 2 * step)) & 1) << 2;
+    if (z == 7) return 0;
+    if (z != 3 && z != 5 && z != 6) continue;
+    const int k = z == 6 ? 0 : z == 5 ? 1 : 2;  // the nonzero one's place on the line
+    const int r = l < 3 ? l : k, c = l < 3 ? k : l - 3;
+    // The other two rows and columns, in increasing order.
+    const int r1 = r == 0 ? 1 : 0, r2 = r == 2 ? 1 : 2;
+    const int c1 = c == 0 ? 1 : 0, c2 = c == 2 ? 1 : 2;
+    double x1, y1, x2, y2;
+    two_product(m[3 * r1 + c1], m[3 * r2 + c2], x1, y1);
+    two_product(m[3 * r1 + c2], m[3 * r2 + c1], x2, y2);
+    const int minor = x1 != x2 ? (x1 > x2 ? 1 : -1) : sign_of(y1 - y2);
+    return ((r + c) % 2 ? -1 : 1) * sign_of(m[3 * r + c]) * minor;
+  }
+  // Laplace along row 0: m00 (m11 m22 - m12 m21) + m01 (m12 m20 - m10 m22)
+  // + m02 (m10 m21 - m11 m20).
+  double mi[4], t0[8], t1[8], t2[8], s01[16], det[24];
+  int n = minor_fixed(m[4], m[8], m[5], m[7], mi);
+  const int n0 = scale_fixed(mi, n, m[0], t0);
+  n = minor_fixed(m[5], m[6], m[3], m[8], mi);
+  const int n1 = scale_fixed(mi, n, m[1], t1);
+  n = minor_fixed(m[3], m[7], m[4], m[6], mi);
+  const int n2 = scale_fixed(mi, n, m[2], t2);
+  const int n01 = sum_fixed(t0, n0, t1, n1, s01);
+  return certified_sign(det, sum_fixed(s01, n01, t2, n2, det));
+}
 
 // Grow-expansion: adding one double to a nonoverlapping expansion sorted by
 // increasing magnitude keeps it nonoverlapping and sorted once zeros are
