@@ -81,6 +81,8 @@ void VolumeData::track(TetMeasure m) {
   topo_stamp.assign(size_t(num_points()), clock);
   geo_stamp.assign(size_t(num_points()), clock);
   swap_tried.assign(tet.size(), 0);
+  nbr_cache.assign(size_t(num_points()), {});
+  nbr_at.assign(size_t(num_points()), 0);
 }
 
 void VolumeData::moved(Index p) {
@@ -121,6 +123,32 @@ double VolumeData::star_measure(Index p, TetMeasure m) {
   double lo = 1e300;
   for (Index t : star[size_t(p)]) lo = std::min(lo, measure(t, m));
   return lo;
+}
+
+void neighbours(const VolumeData& d, Index p, std::vector<Index>& out) {
+  // Insertion into the sorted list: a star's ~70 corners hold ~15 distinct
+  // points, so this is cheaper than sorting them all.
+  out.clear();
+  for (Index t : d.star[size_t(p)])
+    for (Index v : d.t(t)) {
+      if (v == p) continue;
+      const auto it = std::lower_bound(out.begin(), out.end(), v);
+      if (it == out.end() || *it != v) out.insert(it, v);
+    }
+}
+
+const std::vector<Index>& VolumeData::neighbours_of(Index p) {
+  const size_t i = size_t(p);
+  if (!tracking || i >= topo_stamp.size()) {  // appended points (splits) have no stamp
+    neighbours(*this, p, nbr_scratch_);
+    return nbr_scratch_;
+  }
+  if (nbr_cache.size() < topo_stamp.size()) nbr_cache.resize(topo_stamp.size()), nbr_at.resize(topo_stamp.size(), 0);
+  if (nbr_at[i] == 0 || topo_stamp[i] > nbr_at[i]) {
+    neighbours(*this, p, nbr_cache[i]);
+    nbr_at[i] = clock;
+  }
+  return nbr_cache[i];
 }
 
 bool VolumeData::is_protected(Index a, Index b, Index c) const {

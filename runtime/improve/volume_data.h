@@ -72,6 +72,12 @@ struct VolumeData {
   std::uint64_t clock = 1;
   std::vector<std::uint64_t> topo_stamp, geo_stamp;  // per point
   std::vector<std::uint64_t> swap_tried;              // per slot
+  // Per point its distinct neighbours as neighbours() gives them, and the
+  // clock when they were found (0: not yet); still right while the point's
+  // topo_stamp is not later. The smoothing and polishing passes ask for
+  // them at every visit, the swaps between change few.
+  std::vector<std::vector<Index>> nbr_cache;
+  std::vector<std::uint64_t> nbr_at;
 
   Index num_points() const { return Index(xyz.size() / 3); }
   Index num_slots() const { return Index(tet.size()); }
@@ -107,8 +113,12 @@ struct VolumeData {
   void swap_failed(Index t);
   // The smallest measure m of p's star (cached measures while tracking m).
   double star_measure(Index p, TetMeasure m);
+  // neighbours(*this, p, ...), cached while tracking; valid until a tet
+  // comes or goes.
+  const std::vector<Index>& neighbours_of(Index p);
 
  private:
+  std::vector<Index> nbr_scratch_;
   // p's star changed (a tet came or went if topo) at `clock`. Points
   // appended after track() (splits) have no entries: never calm, always
   // changed.
@@ -121,6 +131,10 @@ struct VolumeData {
     }
   }
 };
+
+// The distinct neighbours of p (corners of its star other than p), in
+// increasing order.
+void neighbours(const VolumeData& d, Index p, std::vector<Index>& out);
 
 // Arrays of a 3D mesh: its tets, its surface triangles as protected faces,
 // their points fixed (also points in no tet).

@@ -84,15 +84,6 @@ std::vector<double> node_sizes(const VolumeData& d, const SizeAt& h) {
   return out;
 }
 
-void neighbours(const VolumeData& d, Index p, std::vector<Index>& out) {
-  out.clear();
-  for (Index t : d.star[size_t(p)])
-    for (Index v : d.t(t))
-      if (v != p) out.push_back(v);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-}
-
 double total_functional(const VolumeData& d, const std::vector<double>& node_h, const VolumeFunctionalOptions& o) {
   double e = 0;
   for (Index i = 0; i < d.num_slots(); ++i) {
@@ -135,6 +126,83 @@ double star_functional(const VolumeData& d, const std::vector<Index>& nbrs, cons
     }
     if (grad)
       for (int k = 0; k < 3; ++k) grad[k] += o.edge_weight * ge[k];
+  }
+  return e;
+}
+
+void StarTerms::build(const VolumeData& d, const std::vector<Index>& nbrs, const std::vector<double>& node_h,
+                      const VolumeFunctionalOptions& o, Index p) {
+  power_ = o.shape_power;
+  weight_ = o.edge_weight;
+  tets_.clear();
+  edges_.clear();
+  for (Index t : d.star[size_t(p)]) {
+    const TetV& v = d.t(t);
+    Tet x;
+    // The even permutation of star_functional.
+    auto P = [&](int k) { return d.p(v[size_t(k)]); };
+    if (v[0] == p) x.b = P(1), x.c = P(2), x.d = P(3);
+    else if (v[1] == p) x.b = P(0), x.c = P(3), x.d = P(2);
+    else if (v[2] == p) x.b = P(3), x.c = P(0), x.d = P(1);
+    else x.b = P(2), x.c = P(1), x.d = P(0);
+    const double *b = x.b, *c = x.c, *dd = x.d;
+    // As vol6 and sum_l2 compute them.
+    const double e[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+    const double f[3] = {dd[0] - b[0], dd[1] - b[1], dd[2] - b[2]};
+    x.n[0] = -(e[1] * f[2] - e[2] * f[1]);
+    x.n[1] = -(e[2] * f[0] - e[0] * f[2]);
+    x.n[2] = -(e[0] * f[1] - e[1] * f[0]);
+    x.bc = d2(b, c), x.bd = d2(b, dd), x.cd = d2(c, dd);
+    tets_.push_back(x);
+  }
+  if (weight_ != 0)
+    for (Index n : nbrs) edges_.push_back({d.p(n), 0.5 * (node_h[size_t(p)] + node_h[size_t(n)])});
+}
+
+double StarTerms::eval(const double* a, double* grad) const {
+  double e = 0;
+  if (grad) grad[0] = grad[1] = grad[2] = 0;
+  for (const Tet& x : tets_) {
+    const double *b = x.b, *c = x.c, *d = x.d;
+    // tet_shape / tet_shape_grad_a with the terms of b, c, d taken from x.
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double v6 = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
+                      u[2] * (v[0] * w[1] - v[1] * w[0]);
+    if (!(v6 > 0)) return kInf;
+    const double S = d2(a, b) + d2(a, c) + d2(a, d) + x.bc + x.bd + x.cd;
+    const double f = kNorm * S * std::sqrt(S) / (v6 / 6.0);
+    const double fp = power_ == 1.0 ? f : std::pow(f, power_);
+    if (grad) {
+      const double s = power_ * fp;
+      for (int k = 0; k < 3; ++k) {
+        const double dS = 2.0 * (3.0 * a[k] - b[k] - c[k] - d[k]);
+        grad[k] += s * (1.5 * dS / S - x.n[k] / v6);
+      }
+    }
+    if (!std::isfinite(fp)) return kInf;
+    e += fp;
+  }
+  if (weight_ != 0) {
+    double ge[3] = {0, 0, 0};
+    for (const Edge& x : edges_) {
+      const double h = x.h;
+      const double l = std::sqrt(d2(a, x.x));
+      double t;
+      if (!(l > 0)) {
+        t = kInf;
+      } else {
+        if (grad) {
+          const double s = (1.0 / h - h / (l * l)) / l;
+          for (int k = 0; k < 3; ++k) ge[k] += s * (a[k] - x.x[k]);
+        }
+        t = h / l + l / h;
+      }
+      e += weight_ * t;
+    }
+    if (grad)
+      for (int k = 0; k < 3; ++k) grad[k] += weight_ * ge[k];
   }
   return e;
 }

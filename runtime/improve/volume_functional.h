@@ -38,7 +38,32 @@ double total_functional(const VolumeData& d, const std::vector<double>& node_h, 
 // the edges from p (nbrs: p's neighbours). grad (if not null) gets d/dq.
 double star_functional(const VolumeData& d, const std::vector<Index>& nbrs, const std::vector<double>& node_h,
                        const VolumeFunctionalOptions& o, Index p, const double* q, double* grad);
-// The distinct neighbours of p (corners of its star other than p).
-void neighbours(const VolumeData& d, Index p, std::vector<Index>& out);
+// neighbours(d, p, out): volume_data.h.
+
+// star_functional of one point p at many places q while every other point
+// stays where it is (a Gauss-Seidel visit, issue 18): what does not depend
+// on q (the corners opposite p, the normals of the faces opposite p, their
+// squared edges, the edge sizes) is taken once. eval gives the same bits as
+// star_functional: the same operations in the same order.
+class StarTerms {
+ public:
+  void build(const VolumeData& d, const std::vector<Index>& nbrs, const std::vector<double>& node_h,
+             const VolumeFunctionalOptions& o, Index p);
+  double eval(const double* q, double* grad) const;
+
+ private:
+  struct Tet {
+    const double *b, *c, *d;  // p's star tet as (p, b, c, d), positively oriented
+    double n[3];              // -(c - b) x (d - b) = 6 dV/dp
+    double bc, bd, cd;        // squared lengths of the edges opposite p
+  };
+  struct Edge {
+    const double* x;
+    double h;
+  };
+  std::vector<Tet> tets_;
+  std::vector<Edge> edges_;
+  double power_ = 1, weight_ = 0;
+};
 
 }  // namespace mg::improve

@@ -22,14 +22,25 @@ double face_area2(const double* a, const double* b, const double* c) {
   return n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
 }
 
-// Smallest measure of p's star with p at q.
-double star_measure_with(const VolumeData& d, Index p, const double* q, TetMeasure m) {
+// Smallest measure of p's star with p at q; or, as soon as some tet's is
+// <= `enough`, that one (the caller then rejects q whatever the rest are:
+// most candidates of a search fail on one tet). The search starts at star
+// position `first` and leaves there the tet that stopped it, which is
+// likely to stop the next candidate too.
+double star_measure_with(const VolumeData& d, Index p, const double* q, TetMeasure m, double enough, size_t& first) {
+  const std::vector<Index>& star = d.star[size_t(p)];
+  const size_t n = star.size();
+  if (first >= n) first = 0;
   double lo = 1e300;
-  for (Index t : d.star[size_t(p)]) {
-    const TetV& v = d.t(t);
+  for (size_t i = 0, j = first; i < n; ++i, j = j + 1 == n ? 0 : j + 1) {
+    const TetV& v = d.t(star[j]);
     const double* c[4];
     for (int k = 0; k < 4; ++k) c[k] = v[size_t(k)] == p ? q : d.p(v[size_t(k)]);
     lo = std::min(lo, tet_measure(c[0], c[1], c[2], c[3], m));
+    if (lo <= enough) {
+      first = j;
+      break;
+    }
   }
   return lo;
 }
@@ -70,12 +81,11 @@ namespace {
 // One Newton step with backtracking for point p (see smooth_gauss_seidel);
 // true if p moved, from local err f0 to f1; m_cur is the star's worst
 // measure at p (NaN: not known yet), updated.
-bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std::vector<double>& node_h,
-                 const VolumeSmoothOptions& o, double len, double& f0, double& f1, double& m_cur) {
-  const VolumeFunctionalOptions& fo = o.functional;
+bool newton_move(VolumeData& d, Index p, const StarTerms& star, const VolumeSmoothOptions& o, double len, double& f0,
+                 double& f1, double& m_cur) {
   const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
   double g[3];
-  f0 = star_functional(d, nb, node_h, fo, p, q0, g);
+  f0 = star.eval(q0, g);
   if (!std::isfinite(f0)) return false;
   const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   if (!(gn > 0)) return false;
@@ -85,7 +95,7 @@ bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std
   for (int k = 0; k < 3; ++k) {
     double q[3] = {q0[0], q0[1], q0[2]}, gk[3];
     q[k] += eps;
-    if (!std::isfinite(star_functional(d, nb, node_h, fo, p, q, gk))) return false;
+    if (!std::isfinite(star.eval(q, gk))) return false;
     for (int i = 0; i < 3; ++i) H[i][k] = (gk[i] - g[i]) / eps;
   }
   for (int i = 0; i < 3; ++i)
@@ -101,15 +111,17 @@ bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std
   // The star's worst measure at p (m_cur, NaN if not known yet: it is
   // needed only once a candidate lowers err).
   double need = std::numeric_limits<double>::quiet_NaN();
+  size_t first = 0;
   double step = 1;
   for (int s = 0; s < o.line_search_steps; ++s, step *= 0.5) {
     const double q[3] = {q0[0] + step * dir[0], q0[1] + step * dir[1], q0[2] + step * dir[2]};
     if (q[0] == q0[0] && q[1] == q0[1] && q[2] == q0[2]) break;
-    const double f = star_functional(d, nb, node_h, fo, p, q, nullptr);
+    const double f = star.eval(q, nullptr);
     if (!(f < f0)) continue;
     if (!(m_cur == m_cur)) m_cur = d.star_measure(p, o.measure);
     if (!(need == need)) need = std::min(m_cur, o.quality_floor);
-    const double mq = star_measure_with(d, p, q, o.measure);
+    // Below `need` is a rejection: the search may stop at the first such tet.
+    const double mq = star_measure_with(d, p, q, o.measure, std::nextafter(need, -1e300), first);
     if (mq < need) continue;
     if (!star_valid_with(d, p, q)) continue;
     for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
@@ -125,10 +137,10 @@ bool newton_move(VolumeData& d, Index p, const std::vector<Index>& nb, const std
 
 long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o) {
   long long moved = 0;
-  std::vector<Index> nb;
+  StarTerms star;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (d.fixed[size_t(p)] || d.is_settled(p) || d.star[size_t(p)].empty() || d.is_calm(p, kCalmSmooth)) continue;
-    neighbours(d, p, nb);
+    const std::vector<Index>& nb = d.neighbours_of(p);  // p's visit changes no star
     const double* x0 = d.p(p);
     double len = 0;
     for (Index n : nb) {
@@ -138,12 +150,14 @@ long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, 
     }
     len /= double(nb.size());
     if (!(len > 0)) continue;
+    // Only p moves during its visit: what the others give is taken once.
+    star.build(d, nb, node_h, o.functional, p);
     // Newton steps while err falls by more than a per mille.
     bool any = false;
     double m_cur = std::numeric_limits<double>::quiet_NaN();
     for (int it = 0; it < o.newton_steps; ++it) {
       double f0 = 0, f1 = 0;
-      if (!newton_move(d, p, nb, node_h, o, len, f0, f1, m_cur)) break;
+      if (!newton_move(d, p, star, o, len, f0, f1, m_cur)) break;
       any = true;
       if (!(f1 < (1.0 - 1e-3) * f0)) break;
     }
@@ -242,7 +256,6 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
 
 long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below) {
   long long moved = 0;
-  std::vector<Index> nb;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (d.fixed[size_t(p)] || d.star[size_t(p)].empty() || d.is_calm(p, kCalmPolish)) continue;
     double q[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
@@ -251,7 +264,7 @@ long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below
       d.set_calm(p, kCalmPolish);
       continue;
     }
-    neighbours(d, p, nb);
+    const std::vector<Index>& nb = d.neighbours_of(p);
     double len = 0;
     for (Index n : nb) {
       const double* x = d.p(n);
@@ -259,13 +272,15 @@ long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below
     }
     len /= double(nb.size());
     bool any = false;
+    size_t first = 0;
     for (double step = 0.2 * len; step > 0.01 * len; step *= 0.5) {
       for (bool improved = true; improved;) {
         improved = false;
         for (int k = 0; k < 6; ++k) {
           double c[3] = {q[0], q[1], q[2]};
           c[k / 2] += k % 2 ? -step : step;
-          const double m = star_measure_with(d, p, c, o.measure);
+          // Not above best is a rejection: the search may stop there.
+          const double m = star_measure_with(d, p, c, o.measure, best, first);
           if (!(m > best) || !star_valid_with(d, p, c)) continue;
           best = m;
           for (int j = 0; j < 3; ++j) q[j] = d.p(p)[j] = c[j];

@@ -4,7 +4,9 @@
 // gradient matches differences of err.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "improve/volume_smooth.h"
 #include "volume_meshes.h"
@@ -62,6 +64,44 @@ TEST(VolumeSmooth, GradientMatchesDifferences) {
     ++checked;
   }
   EXPECT_EQ(checked, 20);
+}
+
+// The Gauss-Seidel visit's precomputed star gives star_functional's bits
+// (value and gradient), at the point's place, near it, and where a tet of
+// its star is inverted (+inf); neighbours are distinct and increasing.
+TEST(VolumeSmooth, StarTermsGiveStarFunctionalBits) {
+  const VolumeData d = lattice_data();
+  std::vector<double> h(size_t(d.num_points()));
+  for (size_t i = 0; i < h.size(); ++i) h[i] = kH * (1.0 + 0.01 * double(i % 7));
+  std::vector<Index> nb;
+  StarTerms st;
+  int checked = 0, infinite = 0;
+  for (const VolumeFunctionalOptions fo : {VolumeFunctionalOptions{1.0, 0.3}, VolumeFunctionalOptions{2.0, 0.0}}) {
+    for (Index p = 0; p < d.num_points(); ++p) {
+      if (d.fixed[size_t(p)]) continue;
+      neighbours(d, p, nb);
+      ASSERT_FALSE(nb.empty());
+      for (size_t i = 1; i < nb.size(); ++i) ASSERT_LT(nb[i - 1], nb[i]);
+      for (Index t : d.star[size_t(p)])
+        for (Index v : d.t(t)) ASSERT_TRUE(v == p || std::binary_search(nb.begin(), nb.end(), v));
+      st.build(d, nb, h, fo, p);
+      for (double s : {0.0, 1e-6, 0.05, 0.9}) {
+        const double q[3] = {d.p(p)[0] + s * kH, d.p(p)[1] - 0.5 * s * kH, d.p(p)[2] + 0.3 * s * kH};
+        double g1[3], g2[3];
+        const double f1 = star_functional(d, nb, h, fo, p, q, g1), f2 = st.eval(q, g2);
+        EXPECT_EQ(std::memcmp(&f1, &f2, sizeof f1), 0) << p << " " << s;
+        EXPECT_EQ(star_functional(d, nb, h, fo, p, q, nullptr), st.eval(q, nullptr)) << p << " " << s;
+        if (std::isfinite(f1)) {
+          EXPECT_EQ(std::memcmp(g1, g2, sizeof g1), 0) << p << " " << s;
+          ++checked;
+        } else {
+          ++infinite;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(infinite, 0);
 }
 
 TEST(VolumeSmooth, GaussSeidelPassLowersErr) {
