@@ -83,6 +83,17 @@ void VolumeData::track(TetMeasure m) {
   swap_tried.assign(tet.size(), 0);
   nbr_cache.assign(size_t(num_points()), {});
   nbr_at.assign(size_t(num_points()), 0);
+  // protected_faces is sorted: by smallest point already.
+  prot_start.assign(size_t(num_points()) + 1, 0);
+  prot_rest.clear();
+  prot_rest.reserve(protected_faces.size());
+  for (const auto& f : protected_faces) {
+    if (size_t(f[0]) >= size_t(num_points())) continue;
+    ++prot_start[size_t(f[0]) + 1];
+    prot_rest.push_back({f[1], f[2]});
+  }
+  for (size_t i = 1; i < prot_start.size(); ++i) prot_start[i] += prot_start[i - 1];
+  prot_count = prot_rest.size() == protected_faces.size() ? protected_faces.size() : size_t(-1);
 }
 
 void VolumeData::moved(Index p) {
@@ -154,7 +165,12 @@ const std::vector<Index>& VolumeData::neighbours_of(Index p) {
 bool VolumeData::is_protected(Index a, Index b, Index c) const {
   // A surface triangle's points are all fixed: most faces are rejected here.
   if (!fixed[size_t(a)] || !fixed[size_t(b)] || !fixed[size_t(c)]) return false;
-  return std::binary_search(protected_faces.begin(), protected_faces.end(), sorted3(a, b, c));
+  const std::array<Index, 3> k = sorted3(a, b, c);
+  if (prot_count != protected_faces.size() || size_t(k[0]) + 1 >= prot_start.size())
+    return std::binary_search(protected_faces.begin(), protected_faces.end(), k);
+  for (Index i = prot_start[size_t(k[0])]; i < prot_start[size_t(k[0]) + 1]; ++i)
+    if (prot_rest[size_t(i)][0] == k[1] && prot_rest[size_t(i)][1] == k[2]) return true;
+  return false;
 }
 
 VolumeData volume_data(const Mesh& m) {

@@ -78,6 +78,13 @@ struct VolumeData {
   // them at every visit, the swaps between change few.
   std::vector<std::vector<Index>> nbr_cache;
   std::vector<std::uint64_t> nbr_at;
+  // protected_faces by their smallest point (CSR, made by track(); the
+  // other two points of each), for is_protected: a point has a few such
+  // faces, the mesh tens of thousands. Used while it has as many faces as
+  // protected_faces.
+  std::vector<Index> prot_start;
+  std::vector<std::array<Index, 2>> prot_rest;
+  size_t prot_count = size_t(-1);
 
   Index num_points() const { return Index(xyz.size() / 3); }
   Index num_slots() const { return Index(tet.size()); }

@@ -207,4 +207,54 @@ double StarTerms::eval(const double* a, double* grad) const {
   return e;
 }
 
+bool StarTerms::eval4(const double (*q)[3], double* f, double (*grad)[3]) const {
+  for (int j = 0; j < 4; ++j) f[j] = 0, grad[j][0] = grad[j][1] = grad[j][2] = 0;
+  for (const Tet& x : tets_) {
+    const double *b = x.b, *c = x.c, *d = x.d;
+    for (int j = 0; j < 4; ++j) {
+      const double* a = q[j];
+      // As in eval, operation for operation.
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+      const double v6 = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
+                        u[2] * (v[0] * w[1] - v[1] * w[0]);
+      if (!(v6 > 0)) return false;
+      const double S = d2(a, b) + d2(a, c) + d2(a, d) + x.bc + x.bd + x.cd;
+      const double fs = kNorm * S * std::sqrt(S) / (v6 / 6.0);
+      const double fp = power_ == 1.0 ? fs : std::pow(fs, power_);
+      const double s = power_ * fp;
+      for (int k = 0; k < 3; ++k) {
+        const double dS = 2.0 * (3.0 * a[k] - b[k] - c[k] - d[k]);
+        grad[j][k] += s * (1.5 * dS / S - x.n[k] / v6);
+      }
+      if (!std::isfinite(fp)) return false;
+      f[j] += fp;
+    }
+  }
+  if (weight_ != 0) {
+    double ge[4][3] = {};
+    for (const Edge& x : edges_)
+      for (int j = 0; j < 4; ++j) {
+        const double* a = q[j];
+        const double h = x.h;
+        const double l = std::sqrt(d2(a, x.x));
+        double t;
+        if (!(l > 0)) {
+          t = kInf;
+        } else {
+          const double s = (1.0 / h - h / (l * l)) / l;
+          for (int k = 0; k < 3; ++k) ge[j][k] += s * (a[k] - x.x[k]);
+          t = h / l + l / h;
+        }
+        f[j] += weight_ * t;
+      }
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) grad[j][k] += weight_ * ge[j][k];
+  }
+  for (int j = 0; j < 4; ++j)
+    if (!std::isfinite(f[j])) return false;
+  return true;
+}
+
 }  // namespace mg::improve

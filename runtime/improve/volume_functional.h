@@ -50,6 +50,10 @@ class StarTerms {
   void build(const VolumeData& d, const std::vector<Index>& nbrs, const std::vector<double>& node_h,
              const VolumeFunctionalOptions& o, Index p);
   double eval(const double* q, double* grad) const;
+  // eval(q[j], grad[j]) for j = 0..3 in one sweep over the star (a Newton
+  // step's gradient and its three differences); false, with f and grad
+  // undefined, if any of them is not finite.
+  bool eval4(const double (*q)[3], double* f, double (*grad)[3]) const;
 
  private:
   struct Tet {

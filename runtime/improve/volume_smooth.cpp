@@ -84,20 +84,22 @@ namespace {
 bool newton_move(VolumeData& d, Index p, const StarTerms& star, const VolumeSmoothOptions& o, double len, double& f0,
                  double& f1, double& m_cur) {
   const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
-  double g[3];
-  f0 = star.eval(q0, g);
-  if (!std::isfinite(f0)) return false;
+  // The gradient at q0 and, for the Hessian by forward differences, at q0
+  // moved by eps along each axis (all four in one sweep over the star; any
+  // of them not finite gives up the point, as one at a time did).
+  const double eps = 1e-6 * len;
+  double qs[4][3], fs[4], gs[4][3];
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < 3; ++k) qs[j][k] = q0[k];
+  for (int k = 0; k < 3; ++k) qs[k + 1][k] += eps;
+  if (!star.eval4(qs, fs, gs)) return false;
+  f0 = fs[0];
+  const double* g = gs[0];
   const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   if (!(gn > 0)) return false;
-  // Hessian by forward differences of the gradient.
-  const double eps = 1e-6 * len;
   double H[3][3];
-  for (int k = 0; k < 3; ++k) {
-    double q[3] = {q0[0], q0[1], q0[2]}, gk[3];
-    q[k] += eps;
-    if (!std::isfinite(star.eval(q, gk))) return false;
-    for (int i = 0; i < 3; ++i) H[i][k] = (gk[i] - g[i]) / eps;
-  }
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) H[i][k] = (gs[k + 1][i] - g[i]) / eps;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < i; ++j) H[i][j] = H[j][i] = 0.5 * (H[i][j] + H[j][i]);
   double dir[3];

@@ -214,6 +214,7 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
       int t[3] = {i, j, k};
       std::sort(t, t + 3);
       hi = std::max(hi, Q(t[0], t[1], t[2]));
+      if (hi >= old_q) break;  // this ring edge can be served: on to the next
     }
     if (!(hi >= old_q)) return false;
   }

@@ -87,6 +87,19 @@ TEST(VolumeSmooth, StarTermsGiveStarFunctionalBits) {
       st.build(d, nb, h, fo, p);
       for (double s : {0.0, 1e-6, 0.05, 0.9}) {
         const double q[3] = {d.p(p)[0] + s * kH, d.p(p)[1] - 0.5 * s * kH, d.p(p)[2] + 0.3 * s * kH};
+        // Four places at once: each as eval gives it, or false if one is not finite.
+        double q4[4][3], f4[4], g4[4][3];
+        for (int j = 0; j < 4; ++j)
+          for (int k = 0; k < 3; ++k) q4[j][k] = q[k] + (j == k + 1 ? 1e-6 * kH : 0.0);
+        bool finite = true;
+        for (int j = 0; j < 4; ++j) finite = finite && std::isfinite(st.eval(q4[j], nullptr));
+        ASSERT_EQ(st.eval4(q4, f4, g4), finite) << p << " " << s;
+        for (int j = 0; j < 4 && finite; ++j) {
+          double g[3];
+          const double f = st.eval(q4[j], g);
+          EXPECT_EQ(std::memcmp(&f, &f4[j], sizeof f), 0) << p << " " << s << " " << j;
+          EXPECT_EQ(std::memcmp(g, g4[j], sizeof g), 0) << p << " " << s << " " << j;
+        }
         double g1[3], g2[3];
         const double f1 = star_functional(d, nb, h, fo, p, q, g1), f2 = st.eval(q, g2);
         EXPECT_EQ(std::memcmp(&f1, &f2, sizeof f1), 0) << p << " " << s;
