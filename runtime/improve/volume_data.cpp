@@ -81,6 +81,19 @@ void VolumeData::track(TetMeasure m) {
   topo_stamp.assign(size_t(num_points()), clock);
   geo_stamp.assign(size_t(num_points()), clock);
   swap_tried.assign(tet.size(), 0);
+  nbr_cache.assign(size_t(num_points()), {});
+  nbr_at.assign(size_t(num_points()), 0);
+  // protected_faces is sorted: by smallest point already.
+  prot_start.assign(size_t(num_points()) + 1, 0);
+  prot_rest.clear();
+  prot_rest.reserve(protected_faces.size());
+  for (const auto& f : protected_faces) {
+    if (size_t(f[0]) >= size_t(num_points())) continue;
+    ++prot_start[size_t(f[0]) + 1];
+    prot_rest.push_back({f[1], f[2]});
+  }
+  for (size_t i = 1; i < prot_start.size(); ++i) prot_start[i] += prot_start[i - 1];
+  prot_count = prot_rest.size() == protected_faces.size() ? protected_faces.size() : size_t(-1);
 }
 
 void VolumeData::moved(Index p) {
@@ -123,10 +136,41 @@ double VolumeData::star_measure(Index p, TetMeasure m) {
   return lo;
 }
 
+void neighbours(const VolumeData& d, Index p, std::vector<Index>& out) {
+  // Insertion into the sorted list: a star's ~70 corners hold ~15 distinct
+  // points, so this is cheaper than sorting them all.
+  out.clear();
+  for (Index t : d.star[size_t(p)])
+    for (Index v : d.t(t)) {
+      if (v == p) continue;
+      const auto it = std::lower_bound(out.begin(), out.end(), v);
+      if (it == out.end() || *it != v) out.insert(it, v);
+    }
+}
+
+const std::vector<Index>& VolumeData::neighbours_of(Index p) {
+  const size_t i = size_t(p);
+  if (!tracking || i >= topo_stamp.size()) {  // appended points (splits) have no stamp
+    neighbours(*this, p, nbr_scratch_);
+    return nbr_scratch_;
+  }
+  if (nbr_cache.size() < topo_stamp.size()) nbr_cache.resize(topo_stamp.size()), nbr_at.resize(topo_stamp.size(), 0);
+  if (nbr_at[i] == 0 || topo_stamp[i] > nbr_at[i]) {
+    neighbours(*this, p, nbr_cache[i]);
+    nbr_at[i] = clock;
+  }
+  return nbr_cache[i];
+}
+
 bool VolumeData::is_protected(Index a, Index b, Index c) const {
   // A surface triangle's points are all fixed: most faces are rejected here.
   if (!fixed[size_t(a)] || !fixed[size_t(b)] || !fixed[size_t(c)]) return false;
-  return std::binary_search(protected_faces.begin(), protected_faces.end(), sorted3(a, b, c));
+  const std::array<Index, 3> k = sorted3(a, b, c);
+  if (prot_count != protected_faces.size() || size_t(k[0]) + 1 >= prot_start.size())
+    return std::binary_search(protected_faces.begin(), protected_faces.end(), k);
+  for (Index i = prot_start[size_t(k[0])]; i < prot_start[size_t(k[0]) + 1]; ++i)
+    if (prot_rest[size_t(i)][0] == k[1] && prot_rest[size_t(i)][1] == k[2]) return true;
+  return false;
 }
 
 VolumeData volume_data(const Mesh& m) {
