@@ -115,10 +115,14 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // area, nearest that; along the others it is centred in the box.
   struct Plane {
     double at, area;
-    bool up;  // the domain on the side of larger coordinates
+    bool up;      // the domain on the side of larger coordinates
+    bool planar;  // on a grid plane: gap_plane, else gap
   };
+  constexpr double kPlanarCos = 0.9998;
   std::vector<Plane> planes[3];
-  std::vector<char> aligned(faces.size(), 1);  // near a grid plane (or degenerate)
+  // 0: tilted or curved, 1: near a grid plane (or degenerate), 2: on one
+  // (a plane face of the geometry, its normal within ~1 degree of an axis).
+  std::vector<char> aligned(faces.size(), 1);
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& t = faces[fi];
     const double* A = m.point(t[0]).data();
@@ -131,11 +135,12 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
     aligned[fi] = 0;
     for (int k = 0; k < 3; ++k)
       if (std::abs(nr[k]) > 0.97 * nl) {
-        planes[k].push_back({(A[k] + B[k] + C[k]) / 3, nl / 2, nr[k] > 0});
-        aligned[fi] = 1;
+        const bool planar = std::abs(nr[k]) > kPlanarCos * nl;
+        planes[k].push_back({(A[k] + B[k] + C[k]) / 3, nl / 2, nr[k] > 0, planar});
+        aligned[fi] = planar ? 2 : 1;
       }
   }
-  const double gap0 = opt.gap * href, target = gap0 + a / 4;
+  const double gap_aligned = opt.gap * href, gap_plane = opt.gap_plane * href;
   for (int k = 0; k < 3; ++k) {
     const double len = hi[k] - lo[k];
     n[k] = static_cast<int>(std::floor(len / a));
@@ -151,6 +156,7 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
       const double oo = lo[k] - a + a * si / kShifts;
       double cost = 0;
       for (const Plane& pl : planes[k]) {
+        const double gap0 = pl.planar ? gap_plane : gap_aligned, target = gap0 + a / 4;
         const double T = pl.up ? oo + std::ceil((pl.at + gap0 - oo) / f) * f - pl.at
                                : pl.at - (oo + std::floor((pl.at - gap0 - oo) / f) * f);
         cost += pl.area * (T - target) * (T - target);
@@ -171,11 +177,10 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // uniform thickness between gap and gap + half a cube: thinner made the
   // front take 2-3x the steps on a cube, at some h); a tilted or curved one
   // meets the core's steps at varying distances and keeps gap_tilted.
-  const double gap_aligned = opt.gap * href;
   const double gap_tilted = opt.gap_tilted * href;
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& t = faces[fi];
-    const double gap = aligned[fi] ? gap_aligned : gap_tilted;
+    const double gap = aligned[fi] == 2 ? gap_plane : aligned[fi] ? gap_aligned : gap_tilted;
     int c0[3], c1[3];
     for (int k = 0; k < 3; ++k) {
       double flo = 1e300, fhi = -1e300;

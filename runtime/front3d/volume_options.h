@@ -21,11 +21,23 @@ using SizeField3 = std::function<double(const Vec3&)>;
 struct LatticeOptions {
   // Minimal expected tets of a domain (expected_tets) for a core; 0: off.
   double min_expected = 0;
-  double gap = 0.5;       // free distance from a core cell to a surface face near a grid plane, in h
+  double gap = 0.5;       // free distance from a core cell to a surface face near (within 14 degrees of) a grid plane, in h
   // ... and to any other face: on the sphere at ~57k tets the front takes
   // 51.3k steps at 0.5, 37.3k at 0.3, 32.4k at 0.2, 33.9k at 0.1 (p3 at
   // ~130k: 292k, 284k, 268k, 276k), the mean radius ratio 0.912 -> 0.923.
   double gap_tilted = 0.2;
+  // ... and to a face on a grid plane (a plane of the geometry, its normal
+  // within ~1 degree of an axis), whose shell then has one thickness T,
+  // gap_plane <= T < gap_plane + half a cube, the grid shifted to bring T
+  // nearest gap_plane + a quarter cube. T takes one of two values a fifth
+  // of h or so apart, by h; at 0.3 the thinner one is taken more often: p3
+  // at ~300k gained (h 1.67: T 0.53 h instead of 0.84 h, CPU per tet -6 %,
+  // steps per tet 1.017 to 0.932; h 1.69: -4 %; h 1.643: the same T), a
+  // cube of side 10 lost (h 0.40: T 0.49 h instead of 0.80 h, CPU per tet
+  // +9 % in the improvement, mean radius ratio 0.924 to 0.919; h 0.38
+  // the same CPU per tet), the sphere stayed within 0.4 % of its steps. Not
+  // a gain everywhere, so it stays the gap of faces near a grid plane.
+  double gap_plane = 0.5;
   double flat = 0.1;      // the size field within (1 - flat, 1] of the largest size
   // The cube's side, in units of h (edges 1.04 h and 1.2 h). With
   // interior_size 1 this was about the front's tets per volume (sphere,

@@ -5,6 +5,7 @@
 // any thread count, with split domains too.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -83,10 +84,15 @@ CoreCheck check_core(const Mesh& m, const LatticeCore& c, double a) {
   return out;
 }
 
-TEST(LatticeCore, CubeHasACoreAwayFromItsFaces) {
+// gap_plane at its default and at 0.3, where the shell on the cube's faces
+// (T 0.79 h and 0.49 h by the grid shift) is thinner than gap allows.
+class LatticeCoreCube : public ::testing::TestWithParam<double> {};
+
+TEST_P(LatticeCoreCube, HasACoreAwayFromItsFaces) {
   Mesh m = test::voxel_surface({4, 4, 4}, {2.5, 2.5, 2.5}, [](int, int, int) { return 1; });  // [0,10]^3
   const auto faces = front_of(m);
   LatticeOptions opt;
+  if (GetParam() > 0) opt.gap_plane = GetParam();
   const double h = 1;
   const LatticeCore c = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt);
   ASSERT_GT(c.cubes, 0);
@@ -95,9 +101,22 @@ TEST(LatticeCore, CubeHasACoreAwayFromItsFaces) {
   const CoreCheck k = check_core(m, c, a);
   EXPECT_GT(k.volume, 0.3 * 1000);
   EXPECT_LT(k.volume, 1000);
-  for (const Vec3& x : c.points)
-    for (const auto& f : faces) EXPECT_GE(dist_to_triangle_box(m, f, x), opt.gap * h - 1e-9);
+  // The cube's faces lie on grid planes: the core keeps gap_plane from
+  // them, and the shell between each face and the core is one layer of
+  // cells thick at most, gap_plane <= T < gap_plane + a / 2.
+  double T[6] = {1e300, 1e300, 1e300, 1e300, 1e300, 1e300};
+  for (const Vec3& x : c.points) {
+    for (const auto& f : faces) EXPECT_GE(dist_to_triangle_box(m, f, x), opt.gap_plane * h - 1e-9);
+    for (int k = 0; k < 3; ++k) T[2 * k] = std::min(T[2 * k], x[k]), T[2 * k + 1] = std::min(T[2 * k + 1], 10 - x[k]);
+  }
+  for (double t : T) {
+    EXPECT_GE(t, opt.gap_plane * h - 1e-9);
+    EXPECT_LT(t, opt.gap_plane * h + a / 2 + 1e-9);
+  }
+  if (opt.gap_plane < opt.gap) EXPECT_LT(*std::min_element(T, T + 6), opt.gap * h);
 }
+
+INSTANTIATE_TEST_SUITE_P(GapPlane, LatticeCoreCube, ::testing::Values(0.0, 0.3));
 
 TEST(LatticeCore, NothingInsideAHoleOrWhereTheSizeIsNotFlat) {
   // Domain 1: a 6x6x6 block of cells of size 2 without its central 2x2x2
