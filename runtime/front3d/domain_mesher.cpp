@@ -375,7 +375,6 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
   struct Parked {
     int f;
     std::array<Index, 3> v;
-    bool wait;  // waits before a repair (not stuck yet)
   };
   std::vector<Parked> parked;
   long long made_at_unpark = -1;
@@ -388,14 +387,10 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     if (f < 0 && !parked.empty()) {
       const bool moved = made_ != made_at_unpark;
       made_at_unpark = made_;
-      // A face that only waited goes on to its repair even if nothing
-      // moved (the others are retried after it).
-      const bool waits = std::any_of(parked.begin(), parked.end(), [](const Parked& p) { return p.wait; });
       for (const Parked& p : parked)
-        if (front_.face(p.f).alive && front_.face(p.f).v == p.v && (moved || waits))
-          front_.requeue(p.f, opt_.max_class);
+        if (front_.face(p.f).alive && front_.face(p.f).v == p.v && moved) front_.requeue(p.f, opt_.max_class);
       parked.clear();
-      if (!moved && !waits) {
+      if (!moved) {
         dump_front();
         error = stuck_error;
         where = stuck_where;
@@ -525,23 +520,6 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         continue;
       }
     }
-    // Next to a place where a flat tet was needed (a thin wall goes on
-    // there), a face that nothing closed waits once, as a stuck face does,
-    // before its repair: the rest of the wall is closed by flat tets
-    // meanwhile, and the face is often closed with it (random_csg seed 25,
-    // a box wall 1/54 of h: a repair there removes a ball of up to 4 h,
-    // most of the mesh, and the front cycled through 15 of them, 21k steps
-    // for 1.3k tets; now none, 4k steps). The examples never get here
-    // (they need no flat tet).
-    if (near) {
-      std::array<Index, 3> sk = v;
-      std::sort(sk.begin(), sk.end());
-      if (waited_.insert(sk).second) {
-        ++stats_.parked;
-        parked.push_back({f, v, true});
-        continue;
-      }
-    }
     const int level = ++repairs_at_[key];
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
@@ -559,12 +537,12 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "
         << fmt(work_.point(v[2])) << " (no rule applies in class " << cls << " after "
         << repairs << " local repairs; " << front_.size() << " front faces left)";
-      if (std::none_of(parked.begin(), parked.end(), [](const Parked& p) { return !p.wait; })) {
+      if (parked.empty()) {
         stuck_error = s.str();
         stuck_where = where;
       }
       ++stats_.parked;
-      parked.push_back({f, v, false});
+      parked.push_back({f, v});
       continue;
     }
     ++repairs;

@@ -212,9 +212,6 @@ class DomainMesher {
   // Cells of size h (keyed as repairs_at_) where a face needed a flat tet
   // after the grown star failed: there the flat step comes first.
   std::set<std::array<long long, 3>> flat_at_;
-  // Faces (sorted triples) that waited once before a repair near a flat
-  // tet (DomainMesher::run).
-  std::set<std::array<Index, 3>> waited_;
   std::set<std::array<Index, 3>> sheet_;  // sorted triples of the sheets' triangles (add_sheet)
   Index first_new_;     // points from here on were made by the front
   long long made_ = 0;  // tets ever made (removed ones too): progress while faces are parked
