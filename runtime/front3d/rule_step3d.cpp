@@ -138,6 +138,14 @@ void RuleStep3d::cube_of(const double* const* P, double scale, double* lo, doubl
   }
 }
 
+void RuleStep3d::region_of(int cls, double* lo, double* hi) const {
+  const bool own = cls >= 1 && cls <= static_cast<int>(class_region_.size());
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = own ? class_region_[cls - 1][k] : region_lo_[k];
+    hi[k] = own ? class_region_[cls - 1][3 + k] : region_hi_[k];
+  }
+}
+
 void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
   const FrontFace& f = front_.face(face);
   const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(), m_.point(f.v[2]).data()};
@@ -193,11 +201,7 @@ void RuleStep3d::gather(int face, double h, int cls) {
   // below (so it holds every face the filter keeps).
   constexpr double kEps = 1e-6;  // in h; rounding of to_ref is ~1e-15
   double glo[3], ghi[3];  // this class's region
-  for (int k = 0; k < 3; ++k) {
-    const bool own = cls >= 1 && cls <= static_cast<int>(class_region_.size());
-    glo[k] = own ? class_region_[cls - 1][k] : region_lo_[k];
-    ghi[k] = own ? class_region_[cls - 1][3 + k] : region_hi_[k];
-  }
+  region_of(cls, glo, ghi);
   double rlo[3] = {1e300, 1e300, 1e300}, rhi[3] = {-1e300, -1e300, -1e300};
   for (int corner = 0; corner < 8; ++corner) {
     double r[3];
@@ -219,49 +223,60 @@ void RuleStep3d::gather(int face, double h, int cls) {
   ep_.clear();
   fx_.clear();
   fb_.clear();
-  // Mesh point -> local point, in a small open-addressing table (a step
-  // sees a few hundred points: it stays in L1, where a per-mesh-point array
-  // missed the caches on large meshes).
+  // Mesh point -> slot of the seen points (PointSlot), in a small
+  // open-addressing table (a step sees a few hundred points: it stays in
+  // L1, where a per-mesh-point array missed the caches on large meshes).
   // A slot is empty unless its stamp is this step's (no clearing pass).
-  if (slot_key_.empty()) {
-    slot_key_.assign(1024, -1);
-    slot_val_.assign(1024, -1);
-    slot_gen_.assign(1024, 0);
+  if (slots_.empty()) slots_.assign(1024, PointSlot{});
+  if (++gen_ == 0) {
+    for (PointSlot& sl : slots_) sl.gen = 0;
+    gen_ = 1;
   }
-  if (++gen_ == 0) std::fill(slot_gen_.begin(), slot_gen_.end(), 0), gen_ = 1;
+  slots_used_ = 0;
   auto slot_of = [&](Index g) {
-    const size_t mask = slot_key_.size() - 1;
+    const size_t mask = slots_.size() - 1;
     size_t i = (static_cast<std::uint32_t>(g) * 0x9E3779B1u) & mask;
-    while (slot_gen_[i] == gen_ && slot_key_[i] != g) i = (i + 1) & mask;
+    while (slots_[i].gen == gen_ && slots_[i].key != g) i = (i + 1) & mask;
     return i;
   };
-  auto grow_table = [&] {  // keeps the load under a half
-    const size_t n = slot_key_.size() * 2;
-    slot_key_.assign(n, -1);
-    slot_val_.assign(n, -1);
-    slot_gen_.assign(n, 0);
-    for (size_t p = 0; p < env_global_.size(); ++p) {
-      const size_t i = slot_of(env_global_[p]);
-      slot_key_[i] = env_global_[p];
-      slot_val_[i] = static_cast<int>(p);
-      slot_gen_[i] = gen_;
-    }
+  // Room for three more points at a load under a half (called before a
+  // face's corners are looked up, so their slots stay put).
+  auto reserve3 = [&] {
+    if (2 * (slots_used_ + 3) <= slots_.size()) return;
+    std::vector<PointSlot> old(slots_.size() * 2, PointSlot{});
+    old.swap(slots_);
+    for (const PointSlot& sl : old)
+      if (sl.gen == gen_) slots_[slot_of(sl.key)] = sl;
   };
-  // The local point of mesh point g (real x, reference r), added if new.
-  auto local = [&](Index g, const double* x, const double* r) {
-    size_t i = slot_of(g);
-    if (slot_gen_[i] == gen_) return slot_val_[i];
-    if (2 * (env_global_.size() + 1) > slot_key_.size()) {
-      grow_table();
-      i = slot_of(g);
+  auto code_of = [&](const double* r) {
+    unsigned o = 0;
+    for (int k = 0; k < 3; ++k) {
+      o |= (r[k] < glo[k] - kEps ? 1u : 0u) << k;
+      o |= (r[k] > ghi[k] + kEps ? 1u : 0u) << (3 + k);
     }
-    const int l = env_.add_point(r);
-    slot_key_[i] = g;
-    slot_val_[i] = l;
-    slot_gen_[i] = gen_;
-    env_global_.push_back(g);
+    return o;
+  };
+  // The slot of mesh point g at x, filled (r, outcode) if g is new.
+  auto seen = [&](Index g, const double* x, const double* r_known) -> PointSlot& {
+    PointSlot& sl = slots_[slot_of(g)];
+    if (sl.gen != gen_) {
+      sl.key = g;
+      sl.gen = gen_;
+      sl.local = -1;
+      for (int k = 0; k < 3; ++k) sl.x[k] = x[k];
+      if (r_known) for (int k = 0; k < 3; ++k) sl.r[k] = r_known[k];
+      else if (g == base[0]) sl.r[0] = sl.r[1] = sl.r[2] = 0;
+      else to_ref(x, sl.r);
+      sl.out = code_of(sl.r);
+      ++slots_used_;
+    }
+    return sl;
+  };
+  auto add_local = [&](PointSlot& sl, const double* x, const double* r) {
+    sl.local = env_.add_point(r);
+    env_global_.push_back(sl.key);
     ep_.insert(ep_.end(), x, x + 3);
-    return l;
+    return sl.local;
   };
   auto add_face = [&](const int* ids, int id, const double* x, const double* lo, const double* hi) {
     env_.add_face(ids);
@@ -278,7 +293,11 @@ void RuleStep3d::gather(int face, double h, int cls) {
       if (i > 0) to_ref(p, &br[3 * i]);  // base[0] is the origin, exactly
     }
     int ids[3];
-    for (int i = 0; i < 3; ++i) ids[i] = local(base[i], &x[3 * i], &br[3 * i]);
+    reserve3();
+    for (int i = 0; i < 3; ++i) {
+      PointSlot& sl = seen(base[i], &x[3 * i], &br[3 * i]);
+      ids[i] = sl.local >= 0 ? sl.local : add_local(sl, &x[3 * i], &br[3 * i]);
+    }
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min({x[k], x[3 + k], x[6 + k]});
@@ -296,17 +315,30 @@ void RuleStep3d::gather(int face, double h, int cls) {
     // A face whose corners all lie beyond one side of the region (by more
     // than kEps, which covers the rounding of to_ref) misses it: no
     // candidate in the region (validate checks that) can meet it.
-    double r[3][3];
+    reserve3();
+    PointSlot* sl[3];
+    const double* r[3];
+    double fresh[3][3];
+    unsigned out = ~0u;
     for (int i = 0; i < 3; ++i) {
-      if (it.v[i] == base[0]) r[i][0] = r[i][1] = r[i][2] = 0;
-      else to_ref(&it.x[3 * i], r[i]);
+      const double* x = &it.x[3 * i];
+      sl[i] = &seen(it.v[i], x, nullptr);
+      r[i] = sl[i]->r;
+      unsigned o = sl[i]->out;
+      if (!(x[0] == sl[i]->x[0] && x[1] == sl[i]->x[1] && x[2] == sl[i]->x[2])) {
+        // (Not while points stay put: this face's copy of the corner
+        // differs from the one r was computed from.)
+        if (it.v[i] == base[0]) fresh[i][0] = fresh[i][1] = fresh[i][2] = 0;
+        else to_ref(x, fresh[i]);
+        r[i] = fresh[i];
+        o = code_of(fresh[i]);
+      }
+      out &= o;
     }
-    for (int k = 0; k < 3; ++k)
-      if ((r[0][k] < glo[k] - kEps && r[1][k] < glo[k] - kEps && r[2][k] < glo[k] - kEps) ||
-          (r[0][k] > ghi[k] + kEps && r[1][k] > ghi[k] + kEps && r[2][k] > ghi[k] + kEps))
-        return;
-    const int ids[3] = {local(it.v[0], &it.x[0], r[0]), local(it.v[1], &it.x[3], r[1]),
-                        local(it.v[2], &it.x[6], r[2])};
+    if (out != 0) return;
+    int ids[3];
+    for (int i = 0; i < 3; ++i)
+      ids[i] = sl[i]->local >= 0 ? sl[i]->local : add_local(*sl[i], &it.x[3 * i], r[i]);
     const double lo[3] = {it.lo(0), it.lo(1), it.lo(2)}, hi[3] = {it.hi(0), it.hi(1), it.hi(2)};
     add_face(ids, it.id, it.x, lo, hi);
   });

@@ -102,6 +102,22 @@ class RuleStep3d {
   // (DomainMesher::run); no rejection is cached.
   bool run_flat(int face, double h, int cls, double floor, Candidate& out, StepStats& stats);
 
+  // For the tests: the environment of face at h in class cls alone (local
+  // point -> mesh point, local face -> front face), the box the tree was
+  // asked for, and the reference coordinates in that step's frame; region
+  // (lo, hi: reference coordinates) is the one the filter used.
+  const rules::Environment& gather_only(int face, double h, int cls) {
+    gather(face, h, cls);
+    return env_;
+  }
+  const std::vector<Index>& env_points() const { return env_global_; }
+  const std::vector<int>& env_faces() const { return env_face_; }
+  void query_box(double* lo, double* hi) const {
+    for (int k = 0; k < 3; ++k) lo[k] = box_lo_[k], hi[k] = box_hi_[k];
+  }
+  void reference_of(const double* x, double* r) const { to_ref(x, r); }
+  void region_of(int cls, double* lo, double* hi) const;
+
  private:
   struct Scored {
     rules::Match match;
@@ -157,11 +173,23 @@ class RuleStep3d {
   rules::Environment env_{3};
   std::vector<Index> env_global_;   // local point -> mesh point
   std::vector<int> env_face_;       // local face -> front face
-  // gather's map mesh point -> local point: open addressing, a slot in use
-  // iff its stamp is gen_.
-  std::vector<Index> slot_key_;
-  std::vector<int> slot_val_;
-  std::vector<std::uint32_t> slot_gen_;
+  // gather's table of the mesh points seen this step (corners of the faces
+  // the tree returned): open addressing, a slot in use iff its stamp is
+  // gen_. A point's reference coordinates and its outcode against the
+  // class's region are computed once, however many faces it has (a corner
+  // has about six); local is its local point, or -1 while no kept face has
+  // it. x: the coordinates r was computed from (a face whose copy differs
+  // is computed afresh, so the filter sees exactly what it would without
+  // the table).
+  struct PointSlot {
+    Index key = -1;
+    int local = -1;
+    std::uint32_t gen = 0;
+    unsigned out = 0;  // bit k: r[k] below the region, bit 3 + k: above
+    double x[3], r[3];
+  };
+  std::vector<PointSlot> slots_;
+  size_t slots_used_ = 0;
   std::uint32_t gen_ = 0;
   std::vector<int> hot_faces_, hot_points_;  // local ids that blocked a candidate this step
   // Per-step buffers, reused (no allocation per candidate once warm).
