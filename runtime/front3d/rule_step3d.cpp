@@ -223,67 +223,59 @@ void RuleStep3d::gather(int face, double h, int cls) {
   ep_.clear();
   fx_.clear();
   fb_.clear();
-  // Mesh point -> slot of the seen points (PointSlot), in a small
-  // open-addressing table (a step sees a few hundred points: it stays in
-  // L1, where a per-mesh-point array missed the caches on large meshes).
+  // Mesh point -> local point, in a small open-addressing table (a step
+  // sees a few hundred points: it stays in L1, where a per-mesh-point array
+  // missed the caches on large meshes).
   // A slot is empty unless its stamp is this step's (no clearing pass).
-  if (slots_.empty()) slots_.assign(1024, PointSlot{});
-  if (++gen_ == 0) {
-    for (PointSlot& sl : slots_) sl.gen = 0;
-    gen_ = 1;
+  if (slot_key_.empty()) {
+    slot_key_.assign(1024, -1);
+    slot_val_.assign(1024, -1);
+    slot_gen_.assign(1024, 0);
   }
-  slots_used_ = 0;
+  if (++gen_ == 0) std::fill(slot_gen_.begin(), slot_gen_.end(), 0), gen_ = 1;
   auto slot_of = [&](Index g) {
-    const size_t mask = slots_.size() - 1;
+    const size_t mask = slot_key_.size() - 1;
     size_t i = (static_cast<std::uint32_t>(g) * 0x9E3779B1u) & mask;
-    while (slots_[i].gen == gen_ && slots_[i].key != g) i = (i + 1) & mask;
+    while (slot_gen_[i] == gen_ && slot_key_[i] != g) i = (i + 1) & mask;
     return i;
   };
-  // Room for three more points at a load under a half (called before a
-  // face's corners are looked up, so their slots stay put).
-  auto reserve3 = [&] {
-    if (2 * (slots_used_ + 3) <= slots_.size()) return;
-    std::vector<PointSlot> old(slots_.size() * 2, PointSlot{});
-    old.swap(slots_);
-    for (const PointSlot& sl : old)
-      if (sl.gen == gen_) slots_[slot_of(sl.key)] = sl;
-  };
-  auto code_of = [&](const double* r) {
-    unsigned o = 0;
-    for (int k = 0; k < 3; ++k) {
-      o |= (r[k] < glo[k] - kEps ? 1u : 0u) << k;
-      o |= (r[k] > ghi[k] + kEps ? 1u : 0u) << (3 + k);
+  auto grow_table = [&] {  // keeps the load under a half
+    const size_t n = slot_key_.size() * 2;
+    slot_key_.assign(n, -1);
+    slot_val_.assign(n, -1);
+    slot_gen_.assign(n, 0);
+    for (size_t p = 0; p < env_global_.size(); ++p) {
+      const size_t i = slot_of(env_global_[p]);
+      slot_key_[i] = env_global_[p];
+      slot_val_[i] = static_cast<int>(p);
+      slot_gen_[i] = gen_;
     }
-    return o;
   };
-  // The slot of mesh point g at x, filled (r, outcode) if g is new.
-  auto seen = [&](Index g, const double* x, const double* r_known) -> PointSlot& {
-    PointSlot& sl = slots_[slot_of(g)];
-    if (sl.gen != gen_) {
-      sl.key = g;
-      sl.gen = gen_;
-      sl.local = -1;
-      for (int k = 0; k < 3; ++k) sl.x[k] = x[k];
-      if (r_known) for (int k = 0; k < 3; ++k) sl.r[k] = r_known[k];
-      else if (g == base[0]) sl.r[0] = sl.r[1] = sl.r[2] = 0;
-      else to_ref(x, sl.r);
-      sl.out = code_of(sl.r);
-      ++slots_used_;
+  // The local point of mesh point g (real x; ref(r) gives its reference
+  // coordinates), added if new.
+  auto local = [&](Index g, const double* x, auto&& ref) {
+    size_t i = slot_of(g);
+    if (slot_gen_[i] == gen_) return slot_val_[i];
+    if (2 * (env_global_.size() + 1) > slot_key_.size()) {
+      grow_table();
+      i = slot_of(g);
     }
-    return sl;
-  };
-  auto add_local = [&](PointSlot& sl, const double* x, const double* r) {
-    sl.local = env_.add_point(r);
-    env_global_.push_back(sl.key);
-    ep_.insert(ep_.end(), x, x + 3);
-    return sl.local;
+    double r[3];
+    ref(r);
+    const int l = env_.add_point(r);
+    slot_key_[i] = g;
+    slot_val_[i] = l;
+    slot_gen_[i] = gen_;
+    env_global_.push_back(g);
+    for (int k = 0; k < 3; ++k) ep_.push_back(x[k]);  // (a range insert calls memmove)
+    return l;
   };
   auto add_face = [&](const int* ids, int id, const double* x, const double* lo, const double* hi) {
     env_.add_face(ids);
     env_face_.push_back(id);
-    fx_.insert(fx_.end(), x, x + 9);
-    fb_.insert(fb_.end(), lo, lo + 3);
-    fb_.insert(fb_.end(), hi, hi + 3);
+    for (int k = 0; k < 9; ++k) fx_.push_back(x[k]);
+    for (int k = 0; k < 3; ++k) fb_.push_back(lo[k]);
+    for (int k = 0; k < 3; ++k) fb_.push_back(hi[k]);
   };
   {
     double x[9], br[9] = {};
@@ -293,11 +285,8 @@ void RuleStep3d::gather(int face, double h, int cls) {
       if (i > 0) to_ref(p, &br[3 * i]);  // base[0] is the origin, exactly
     }
     int ids[3];
-    reserve3();
-    for (int i = 0; i < 3; ++i) {
-      PointSlot& sl = seen(base[i], &x[3 * i], &br[3 * i]);
-      ids[i] = sl.local >= 0 ? sl.local : add_local(sl, &x[3 * i], &br[3 * i]);
-    }
+    for (int i = 0; i < 3; ++i)
+      ids[i] = local(base[i], &x[3 * i], [&](double* r) { std::copy(&br[3 * i], &br[3 * i] + 3, r); });
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min({x[k], x[3 + k], x[6 + k]});
@@ -305,6 +294,42 @@ void RuleStep3d::gather(int face, double h, int cls) {
     }
     add_face(ids, face, x, lo, hi);
   }
+  // The filter's outcode of a corner (bit k: r[k] < glo[k] - kEps, bit
+  // 3 + k: r[k] > ghi[k] + kEps, r its reference coordinates), without the
+  // division of to_ref where the answer is certain: r[k] is the rounded
+  // quotient dot / scale_ of the dot product to_ref forms (the same
+  // operations, so the same bits), and a dot beyond threshold * scale_ by
+  // a relative 1e-9 (rounding is ~1e-16) gives the same comparison as that
+  // quotient. Within the band, the quotient itself decides.
+  double sure[3][4];  // per axis: below if dot < [0], not below if > [1]; above if > [3], not if < [2]
+  for (int k = 0; k < 3; ++k) {
+    const double tl = glo[k] - kEps, th = ghi[k] + kEps;
+    const double ml = 1e-9 * scale_ * (std::abs(tl) + 1), mh = 1e-9 * scale_ * (std::abs(th) + 1);
+    sure[k][0] = tl * scale_ - ml;
+    sure[k][1] = tl * scale_ + ml;
+    sure[k][2] = th * scale_ - mh;
+    sure[k][3] = th * scale_ + mh;
+  }
+  unsigned origin_code = 0;  // base[0]'s (reference coordinates 0)
+  for (int k = 0; k < 3; ++k)
+    origin_code |= (0.0 < glo[k] - kEps ? 1u : 0u) << k | (0.0 > ghi[k] + kEps ? 1u : 0u) << (3 + k);
+  auto code_of = [&](Index v, const double* x) {
+    if (v == base[0]) return origin_code;
+    const double d[3] = {x[0] - frame_o_[0], x[1] - frame_o_[1], x[2] - frame_o_[2]};
+    unsigned o = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double dot = d[0] * frame_e_[k][0] + d[1] * frame_e_[k][1] + d[2] * frame_e_[k][2];
+      bool below, above;
+      if (dot < sure[k][0]) below = true;
+      else if (dot > sure[k][1]) below = false;
+      else below = dot / scale_ < glo[k] - kEps;
+      if (dot > sure[k][3]) above = true;
+      else if (dot < sure[k][2]) above = false;
+      else above = dot / scale_ > ghi[k] + kEps;
+      o |= (below ? 1u : 0u) << k | (above ? 1u : 0u) << (3 + k);
+    }
+    return o;
+  };
   auto on_base = [&](Index v) { return v == f.v[0] || v == f.v[1] || v == f.v[2]; };
   tree_visits_ += tree_.visit(box_lo_, box_hi_, [&](const BoxTree3d::Item& it) {
     if (it.id == face) return;
@@ -315,30 +340,21 @@ void RuleStep3d::gather(int face, double h, int cls) {
     // A face whose corners all lie beyond one side of the region (by more
     // than kEps, which covers the rounding of to_ref) misses it: no
     // candidate in the region (validate checks that) can meet it.
-    reserve3();
-    PointSlot* sl[3];
-    const double* r[3];
-    double fresh[3][3];
-    unsigned out = ~0u;
+    // (The corners' outcodes one at a time: a corner inside the region
+    // keeps the face, as do two whose outcodes share no side.)
+    unsigned out = code_of(it.v[0], &it.x[0]);
+    if (out) out &= code_of(it.v[1], &it.x[3]);
+    if (out) out &= code_of(it.v[2], &it.x[6]);
+    if (out) return;
+    // Reference coordinates for the face's new points only.
+    int ids[3];
     for (int i = 0; i < 3; ++i) {
       const double* x = &it.x[3 * i];
-      sl[i] = &seen(it.v[i], x, nullptr);
-      r[i] = sl[i]->r;
-      unsigned o = sl[i]->out;
-      if (!(x[0] == sl[i]->x[0] && x[1] == sl[i]->x[1] && x[2] == sl[i]->x[2])) {
-        // (Not while points stay put: this face's copy of the corner
-        // differs from the one r was computed from.)
-        if (it.v[i] == base[0]) fresh[i][0] = fresh[i][1] = fresh[i][2] = 0;
-        else to_ref(x, fresh[i]);
-        r[i] = fresh[i];
-        o = code_of(fresh[i]);
-      }
-      out &= o;
+      ids[i] = local(it.v[i], x, [&](double* r) {
+        if (it.v[i] == base[0]) r[0] = r[1] = r[2] = 0;
+        else to_ref(x, r);
+      });
     }
-    if (out != 0) return;
-    int ids[3];
-    for (int i = 0; i < 3; ++i)
-      ids[i] = sl[i]->local >= 0 ? sl[i]->local : add_local(*sl[i], &it.x[3 * i], r[i]);
     const double lo[3] = {it.lo(0), it.lo(1), it.lo(2)}, hi[3] = {it.hi(0), it.hi(1), it.hi(2)};
     add_face(ids, it.id, it.x, lo, hi);
   });

@@ -116,6 +116,7 @@ class RuleStep3d {
     for (int k = 0; k < 3; ++k) lo[k] = box_lo_[k], hi[k] = box_hi_[k];
   }
   void reference_of(const double* x, double* r) const { to_ref(x, r); }
+  Vec3 real_of(const double* r) const { return to_real(r); }
   void region_of(int cls, double* lo, double* hi) const;
 
  private:
@@ -173,23 +174,11 @@ class RuleStep3d {
   rules::Environment env_{3};
   std::vector<Index> env_global_;   // local point -> mesh point
   std::vector<int> env_face_;       // local face -> front face
-  // gather's table of the mesh points seen this step (corners of the faces
-  // the tree returned): open addressing, a slot in use iff its stamp is
-  // gen_. A point's reference coordinates and its outcode against the
-  // class's region are computed once, however many faces it has (a corner
-  // has about six); local is its local point, or -1 while no kept face has
-  // it. x: the coordinates r was computed from (a face whose copy differs
-  // is computed afresh, so the filter sees exactly what it would without
-  // the table).
-  struct PointSlot {
-    Index key = -1;
-    int local = -1;
-    std::uint32_t gen = 0;
-    unsigned out = 0;  // bit k: r[k] below the region, bit 3 + k: above
-    double x[3], r[3];
-  };
-  std::vector<PointSlot> slots_;
-  size_t slots_used_ = 0;
+  // gather's map mesh point -> local point: open addressing, a slot in use
+  // iff its stamp is gen_.
+  std::vector<Index> slot_key_;
+  std::vector<int> slot_val_;
+  std::vector<std::uint32_t> slot_gen_;
   std::uint32_t gen_ = 0;
   std::vector<int> hot_faces_, hot_points_;  // local ids that blocked a candidate this step
   // Per-step buffers, reused (no allocation per candidate once warm).

@@ -174,9 +174,11 @@ Location point_in_triangle_3d(const double* p, const double* a, const double* b,
   return point_in_triangle_2d(p2, a2, b2, c2);
 }
 
-SegTri segment_triangle(const double* p, const double* q, const double* a,
-                        const double* b, const double* c) {
-  const int op = orient3d(a, b, c, p), oq = orient3d(a, b, c, q);
+namespace {
+// segment_triangle with op = orient3d(a, b, c, p) and oq = orient3d(a, b,
+// c, q) given (triangles_intersect has them from its plane tests).
+SegTri segment_triangle_o(const double* p, const double* q, const double* a, const double* b,
+                          const double* c, int op, int oq) {
   if (op * oq > 0) return SegTri::None;
   if (op == 0 && oq == 0) {
     // Coplanar (or a point in the plane): any contact is a Touch.
@@ -206,6 +208,12 @@ SegTri segment_triangle(const double* p, const double* q, const double* a,
   if (op == 0 || oq == 0 || s1 == 0 || s2 == 0 || s3 == 0) return SegTri::Touch;
   return SegTri::Cross;
 }
+}  // namespace
+
+SegTri segment_triangle(const double* p, const double* q, const double* a,
+                        const double* b, const double* c) {
+  return segment_triangle_o(p, q, a, b, c, orient3d(a, b, c, p), orient3d(a, b, c, q));
+}
 
 // Closed triangles T, S: if they meet, some edge of one meets the other (the
 // intersection's extreme points lie on edges).
@@ -230,9 +238,18 @@ bool triangles_intersect(const double* const t[3], const double* const s[3],
   }
   if (shared >= 3) return true;
   if (shared == 0) {
+    // Each corner's side of the other's plane, once (the edge tests below
+    // need each twice): a triangle strictly on one side of the other's
+    // plane misses it, which settles most pairs in three orientations.
+    int ot[3], os[3];
+    for (int i = 0; i < 3; ++i) ot[i] = orient3d(s[0], s[1], s[2], t[i]);
+    if ((ot[0] > 0 && ot[1] > 0 && ot[2] > 0) || (ot[0] < 0 && ot[1] < 0 && ot[2] < 0)) return false;
+    for (int i = 0; i < 3; ++i) os[i] = orient3d(t[0], t[1], t[2], s[i]);
+    if ((os[0] > 0 && os[1] > 0 && os[2] > 0) || (os[0] < 0 && os[1] < 0 && os[2] < 0)) return false;
     for (int k = 0; k < 3; ++k) {
-      if (segment_meets_triangle(t[k], t[(k + 1) % 3], s[0], s[1], s[2])) return true;
-      if (segment_meets_triangle(s[k], s[(k + 1) % 3], t[0], t[1], t[2])) return true;
+      const int k1 = (k + 1) % 3;
+      if (segment_triangle_o(t[k], t[k1], s[0], s[1], s[2], ot[k], ot[k1]) != SegTri::None) return true;
+      if (segment_triangle_o(s[k], s[k1], t[0], t[1], t[2], os[k], os[k1]) != SegTri::None) return true;
     }
     return false;
   }

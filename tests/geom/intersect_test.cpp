@@ -319,6 +319,44 @@ TEST(Intersect3d, SegmentTriangleRandomMatchesCramer) {
   for (int k = 0; k < 3; ++k) EXPECT_GT(counts[k], 100);
 }
 
+// Triangles with nothing shared meet iff an edge of one meets the other
+// (segment_triangle, checked against Cramer above): triangles_intersect
+// settles most pairs by its plane-side tests first, and must agree with
+// that definition, on a small grid where coplanar and touching pairs are
+// common.
+TEST(Intersect3d, TrianglesRandomMatchEdgeDefinition) {
+  std::mt19937_64 rng(18);
+  std::uniform_int_distribution<long> c(-2, 2);
+  auto flat = [](const double (*p)[3]) {
+    double e1[3], e2[3];
+    for (int k = 0; k < 3; ++k) e1[k] = p[1][k] - p[0][k], e2[k] = p[2][k] - p[0][k];
+    return e1[1] * e2[2] - e1[2] * e2[1] == 0 && e1[2] * e2[0] - e1[0] * e2[2] == 0 &&
+           e1[0] * e2[1] - e1[1] * e2[0] == 0;
+  };
+  int hits = 0, misses = 0, coplanar_hits = 0;
+  for (int it = 0; it < 40000; ++it) {
+    double t[3][3], s[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) t[i][k] = double(c(rng)), s[i][k] = double(c(rng)) + (k == 2 && it % 3 == 0 ? 0.5 : 0);
+    if (it % 4 == 0)  // coplanar pairs: z = 0 for both
+      for (int i = 0; i < 3; ++i) t[i][2] = s[i][2] = 0;
+    if (flat(t) || flat(s)) continue;
+    const double* tp[3] = {t[0], t[1], t[2]};
+    const double* sp[3] = {s[0], s[1], s[2]};
+    bool want = false;
+    for (int k = 0; k < 3 && !want; ++k)
+      want = segment_triangle(tp[k], tp[(k + 1) % 3], sp[0], sp[1], sp[2]) != SegTri::None ||
+             segment_triangle(sp[k], sp[(k + 1) % 3], tp[0], tp[1], tp[2]) != SegTri::None;
+    ASSERT_EQ(triangles_intersect(tp, sp), want) << it;
+    ASSERT_EQ(triangles_intersect(sp, tp), want) << it;
+    (want ? hits : misses) += 1;
+    if (want && it % 4 == 0) ++coplanar_hits;
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(misses, 1000);
+  EXPECT_GT(coplanar_hits, 300);
+}
+
 TEST(Intersect3d, TrianglesSharedVerticesAndDegenerateContacts) {
   auto tt = [](std::array<P3, 3> t, std::array<P3, 3> s, std::array<long, 3> it,
                std::array<long, 3> is) {
