@@ -221,8 +221,7 @@ void RuleStep3d::gather(int face, double h, int cls) {
   env_global_.clear();
   env_face_.clear();
   ep_.clear();
-  fx_.clear();
-  fb_.clear();
+  fg_.clear();
   // Mesh point -> local point, in a small open-addressing table (a step
   // sees a few hundred points: it stays in L1, where a per-mesh-point array
   // missed the caches on large meshes).
@@ -273,9 +272,9 @@ void RuleStep3d::gather(int face, double h, int cls) {
   auto add_face = [&](const int* ids, int id, const double* x, const double* lo, const double* hi) {
     env_.add_face(ids);
     env_face_.push_back(id);
-    for (int k = 0; k < 9; ++k) fx_.push_back(x[k]);
-    for (int k = 0; k < 3; ++k) fb_.push_back(lo[k]);
-    for (int k = 0; k < 3; ++k) fb_.push_back(hi[k]);
+    FaceGeom& g = fg_.emplace_back();  // one growth check, not fifteen
+    for (int k = 0; k < 9; ++k) g.x[k] = x[k];
+    for (int k = 0; k < 3; ++k) g.b[k] = lo[k], g.b[3 + k] = hi[k];
   };
   {
     double x[9], br[9] = {};
@@ -477,7 +476,7 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   // mostly by the same few. Any blocker found is a true one; the answer of
   // validate does not depend on the order of its tests.
   for (int lf : hot_faces_) {
-    const double* a = &fx_[9 * static_cast<size_t>(lf)];
+    const double* a = fg_[static_cast<size_t>(lf)].x;
     for (int e = 0; e < c.ntets; ++e)
       if (triangle_blocks(a, a + 3, a + 6, tets[e]))
         return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
@@ -498,11 +497,11 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     for (int e = 0; e < c.ntets; ++e)
       for (int k = 0; k < 3; ++k) tlo[k] = std::min(tlo[k], tets[e].lo[k]), thi[k] = std::max(thi[k], tets[e].hi[k]);
     for (int lf = 0; lf < env_.nfaces(); ++lf) {
-      const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+      const double* fb = fg_[static_cast<size_t>(lf)].b;
       bool apart = false;
       for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] <= tlo[k] || thi[k] <= fb[k];
       if (apart) continue;
-      const double* a = &fx_[9 * static_cast<size_t>(lf)];
+      const double* a = fg_[static_cast<size_t>(lf)].x;
       for (int e = 0; e < c.ntets; ++e)
         if (triangle_blocks(a, a + 3, a + 6, tets[e])) {
           if (hot_faces_.size() < 8 && std::find(hot_faces_.begin(), hot_faces_.end(), lf) == hot_faces_.end())
@@ -563,10 +562,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   };
   // 4. Front triangles: none meets a zone part's or a new tet's interior.
   auto face_ok = [&](int lf) {
-    const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+    const double* fb = fg_[static_cast<size_t>(lf)].b;
     for (int k = 0; k < 3; ++k)
       if (fb[3 + k] <= ulo[k] || uhi[k] <= fb[k]) return true;
-    const double* a = &fx_[9 * static_cast<size_t>(lf)];
+    const double* a = fg_[static_cast<size_t>(lf)].x;
     const double* b = a + 3;
     const double* cc = a + 6;
     for (int z = 0; z < nzones; ++z)
@@ -607,13 +606,13 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         hi[k] = std::max({t[0][k], t[1][k], t[2][k]});
       }
       for (int lf = 0; lf < env_.nfaces(); ++lf) {
-        const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+        const double* fb = fg_[static_cast<size_t>(lf)].b;
         bool apart = false;  // disjoint boxes: no common point
         for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] < lo[k] || hi[k] < fb[k];
         if (apart) continue;
         const int* v = env_.face(lf);
         const long is[3] = {env_global_[v[0]], env_global_[v[1]], env_global_[v[2]]};
-        const double* fx = &fx_[9 * static_cast<size_t>(lf)];
+        const double* fx = fg_[static_cast<size_t>(lf)].x;
         const double* sp[3] = {fx, fx + 3, fx + 6};
         if (geom::triangles_intersect(t, sp, id, is))
           return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));

@@ -200,7 +200,12 @@ class RuleStep3d {
   std::vector<HullHint> hints_;     // per zone part of every rule
   // Copies of the environment's real coordinates, contiguous for the
   // validation loops: per point xyz, per face its corners and its box.
-  std::vector<double> ep_, fx_, fb_;
+  struct FaceGeom {
+    double x[9];  // corners
+    double b[6];  // box: lo xyz, hi xyz
+  };
+  std::vector<double> ep_;
+  std::vector<FaceGeom> fg_;
   double frame_o_[3], frame_e_[3][3], scale_ = 1;
   double region_lo_[3], region_hi_[3];  // reference coordinates
   // gather's region in class c < fallback_class (index c - 1): the region

@@ -14,14 +14,14 @@ void Environment::clear(int dim) {
 }
 
 int Environment::add_point(const double* x) {
-  for (int k = 0; k < dim_; ++k) x_.push_back(x[k]);  // (a range insert calls memmove)
+  x_.insert(x_.end(), x, x + dim_);
   finalized_ = false;
   return npoints() - 1;
 }
 
 int Environment::add_face(const int* pts) {
   for (int i = 0; i < dim_; ++i) assert(pts[i] >= 0 && pts[i] < npoints());
-  for (int i = 0; i < dim_; ++i) face_.push_back(pts[i]);
+  face_.insert(face_.end(), pts, pts + dim_);
   finalized_ = false;
   return nfaces() - 1;
 }
