@@ -35,14 +35,27 @@ void Environment::finalize() {
   fill_.assign(first_.begin(), first_.end() - 1);  // a member: no allocation per step
   const int nf = nfaces();
   bool repeated = false;
-  for (int f = 0; f < nf; ++f) {
-    const int* v = &face_[static_cast<size_t>(f) * dim_];
-    for (int i = 0; i < dim_; ++i) {
-      // A face listing a point twice is degenerate; record it once.
-      bool seen = false;
-      for (int j = 0; j < i; ++j) seen |= v[j] == v[i];
-      if (!seen) incident_[fill_[v[i]]++] = f;
-      repeated |= seen;
+  if (dim_ == 3) {
+    // The loop below, unrolled for triangles (the 3D step's hot path; a
+    // face listing a point twice is degenerate: it is recorded once).
+    for (int f = 0; f < nf; ++f) {
+      const int* v = &face_[3 * static_cast<size_t>(f)];
+      const int a = v[0], b = v[1], c = v[2];
+      incident_[fill_[a]++] = f;
+      if (b != a) incident_[fill_[b]++] = f;
+      if (c != a && c != b) incident_[fill_[c]++] = f;
+      repeated |= b == a || c == a || c == b;
+    }
+  } else {
+    for (int f = 0; f < nf; ++f) {
+      const int* v = &face_[static_cast<size_t>(f) * dim_];
+      for (int i = 0; i < dim_; ++i) {
+        // A face listing a point twice is degenerate; record it once.
+        bool seen = false;
+        for (int j = 0; j < i; ++j) seen |= v[j] == v[i];
+        if (!seen) incident_[fill_[v[i]]++] = f;
+        repeated |= seen;
+      }
     }
   }
   if (repeated) {
