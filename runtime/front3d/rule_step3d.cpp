@@ -138,6 +138,14 @@ void RuleStep3d::cube_of(const double* const* P, double scale, double* lo, doubl
   }
 }
 
+void RuleStep3d::region_of(int cls, double* lo, double* hi) const {
+  const bool own = cls >= 1 && cls <= static_cast<int>(class_region_.size());
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = own ? class_region_[cls - 1][k] : region_lo_[k];
+    hi[k] = own ? class_region_[cls - 1][3 + k] : region_hi_[k];
+  }
+}
+
 void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
   const FrontFace& f = front_.face(face);
   const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(), m_.point(f.v[2]).data()};
@@ -193,11 +201,7 @@ void RuleStep3d::gather(int face, double h, int cls) {
   // below (so it holds every face the filter keeps).
   constexpr double kEps = 1e-6;  // in h; rounding of to_ref is ~1e-15
   double glo[3], ghi[3];  // this class's region
-  for (int k = 0; k < 3; ++k) {
-    const bool own = cls >= 1 && cls <= static_cast<int>(class_region_.size());
-    glo[k] = own ? class_region_[cls - 1][k] : region_lo_[k];
-    ghi[k] = own ? class_region_[cls - 1][3 + k] : region_hi_[k];
-  }
+  region_of(cls, glo, ghi);
   double rlo[3] = {1e300, 1e300, 1e300}, rhi[3] = {-1e300, -1e300, -1e300};
   for (int corner = 0; corner < 8; ++corner) {
     double r[3];
@@ -217,8 +221,7 @@ void RuleStep3d::gather(int face, double h, int cls) {
   env_global_.clear();
   env_face_.clear();
   ep_.clear();
-  fx_.clear();
-  fb_.clear();
+  fg_.clear();
   // Mesh point -> local point, in a small open-addressing table (a step
   // sees a few hundred points: it stays in L1, where a per-mesh-point array
   // missed the caches on large meshes).
@@ -247,28 +250,31 @@ void RuleStep3d::gather(int face, double h, int cls) {
       slot_gen_[i] = gen_;
     }
   };
-  // The local point of mesh point g (real x, reference r), added if new.
-  auto local = [&](Index g, const double* x, const double* r) {
+  // The local point of mesh point g (real x; ref(r) gives its reference
+  // coordinates), added if new.
+  auto local = [&](Index g, const double* x, auto&& ref) {
     size_t i = slot_of(g);
     if (slot_gen_[i] == gen_) return slot_val_[i];
     if (2 * (env_global_.size() + 1) > slot_key_.size()) {
       grow_table();
       i = slot_of(g);
     }
+    double r[3];
+    ref(r);
     const int l = env_.add_point(r);
     slot_key_[i] = g;
     slot_val_[i] = l;
     slot_gen_[i] = gen_;
     env_global_.push_back(g);
-    ep_.insert(ep_.end(), x, x + 3);
+    for (int k = 0; k < 3; ++k) ep_.push_back(x[k]);  // (a range insert calls memmove)
     return l;
   };
   auto add_face = [&](const int* ids, int id, const double* x, const double* lo, const double* hi) {
     env_.add_face(ids);
     env_face_.push_back(id);
-    fx_.insert(fx_.end(), x, x + 9);
-    fb_.insert(fb_.end(), lo, lo + 3);
-    fb_.insert(fb_.end(), hi, hi + 3);
+    FaceGeom& g = fg_.emplace_back();  // one growth check, not fifteen
+    for (int k = 0; k < 9; ++k) g.x[k] = x[k];
+    for (int k = 0; k < 3; ++k) g.b[k] = lo[k], g.b[3 + k] = hi[k];
   };
   {
     double x[9], br[9] = {};
@@ -278,7 +284,8 @@ void RuleStep3d::gather(int face, double h, int cls) {
       if (i > 0) to_ref(p, &br[3 * i]);  // base[0] is the origin, exactly
     }
     int ids[3];
-    for (int i = 0; i < 3; ++i) ids[i] = local(base[i], &x[3 * i], &br[3 * i]);
+    for (int i = 0; i < 3; ++i)
+      ids[i] = local(base[i], &x[3 * i], [&](double* r) { std::copy(&br[3 * i], &br[3 * i] + 3, r); });
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min({x[k], x[3 + k], x[6 + k]});
@@ -286,6 +293,42 @@ void RuleStep3d::gather(int face, double h, int cls) {
     }
     add_face(ids, face, x, lo, hi);
   }
+  // The filter's outcode of a corner (bit k: r[k] < glo[k] - kEps, bit
+  // 3 + k: r[k] > ghi[k] + kEps, r its reference coordinates), without the
+  // division of to_ref where the answer is certain: r[k] is the rounded
+  // quotient dot / scale_ of the dot product to_ref forms (the same
+  // operations, so the same bits), and a dot beyond threshold * scale_ by
+  // a relative 1e-9 (rounding is ~1e-16) gives the same comparison as that
+  // quotient. Within the band, the quotient itself decides.
+  double sure[3][4];  // per axis: below if dot < [0], not below if > [1]; above if > [3], not if < [2]
+  for (int k = 0; k < 3; ++k) {
+    const double tl = glo[k] - kEps, th = ghi[k] + kEps;
+    const double ml = 1e-9 * scale_ * (std::abs(tl) + 1), mh = 1e-9 * scale_ * (std::abs(th) + 1);
+    sure[k][0] = tl * scale_ - ml;
+    sure[k][1] = tl * scale_ + ml;
+    sure[k][2] = th * scale_ - mh;
+    sure[k][3] = th * scale_ + mh;
+  }
+  unsigned origin_code = 0;  // base[0]'s (reference coordinates 0)
+  for (int k = 0; k < 3; ++k)
+    origin_code |= (0.0 < glo[k] - kEps ? 1u : 0u) << k | (0.0 > ghi[k] + kEps ? 1u : 0u) << (3 + k);
+  auto code_of = [&](Index v, const double* x) {
+    if (v == base[0]) return origin_code;
+    const double d[3] = {x[0] - frame_o_[0], x[1] - frame_o_[1], x[2] - frame_o_[2]};
+    unsigned o = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double dot = d[0] * frame_e_[k][0] + d[1] * frame_e_[k][1] + d[2] * frame_e_[k][2];
+      bool below, above;
+      if (dot < sure[k][0]) below = true;
+      else if (dot > sure[k][1]) below = false;
+      else below = dot / scale_ < glo[k] - kEps;
+      if (dot > sure[k][3]) above = true;
+      else if (dot < sure[k][2]) above = false;
+      else above = dot / scale_ > ghi[k] + kEps;
+      o |= (below ? 1u : 0u) << k | (above ? 1u : 0u) << (3 + k);
+    }
+    return o;
+  };
   auto on_base = [&](Index v) { return v == f.v[0] || v == f.v[1] || v == f.v[2]; };
   tree_visits_ += tree_.visit(box_lo_, box_hi_, [&](const BoxTree3d::Item& it) {
     if (it.id == face) return;
@@ -296,17 +339,21 @@ void RuleStep3d::gather(int face, double h, int cls) {
     // A face whose corners all lie beyond one side of the region (by more
     // than kEps, which covers the rounding of to_ref) misses it: no
     // candidate in the region (validate checks that) can meet it.
-    double r[3][3];
+    // (The corners' outcodes one at a time: a corner inside the region
+    // keeps the face, as do two whose outcodes share no side.)
+    unsigned out = code_of(it.v[0], &it.x[0]);
+    if (out) out &= code_of(it.v[1], &it.x[3]);
+    if (out) out &= code_of(it.v[2], &it.x[6]);
+    if (out) return;
+    // Reference coordinates for the face's new points only.
+    int ids[3];
     for (int i = 0; i < 3; ++i) {
-      if (it.v[i] == base[0]) r[i][0] = r[i][1] = r[i][2] = 0;
-      else to_ref(&it.x[3 * i], r[i]);
+      const double* x = &it.x[3 * i];
+      ids[i] = local(it.v[i], x, [&](double* r) {
+        if (it.v[i] == base[0]) r[0] = r[1] = r[2] = 0;
+        else to_ref(x, r);
+      });
     }
-    for (int k = 0; k < 3; ++k)
-      if ((r[0][k] < glo[k] - kEps && r[1][k] < glo[k] - kEps && r[2][k] < glo[k] - kEps) ||
-          (r[0][k] > ghi[k] + kEps && r[1][k] > ghi[k] + kEps && r[2][k] > ghi[k] + kEps))
-        return;
-    const int ids[3] = {local(it.v[0], &it.x[0], r[0]), local(it.v[1], &it.x[3], r[1]),
-                        local(it.v[2], &it.x[6], r[2])};
     const double lo[3] = {it.lo(0), it.lo(1), it.lo(2)}, hi[3] = {it.hi(0), it.hi(1), it.hi(2)};
     add_face(ids, it.id, it.x, lo, hi);
   });
@@ -429,7 +476,7 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   // mostly by the same few. Any blocker found is a true one; the answer of
   // validate does not depend on the order of its tests.
   for (int lf : hot_faces_) {
-    const double* a = &fx_[9 * static_cast<size_t>(lf)];
+    const double* a = fg_[static_cast<size_t>(lf)].x;
     for (int e = 0; e < c.ntets; ++e)
       if (triangle_blocks(a, a + 3, a + 6, tets[e]))
         return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
@@ -450,11 +497,11 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     for (int e = 0; e < c.ntets; ++e)
       for (int k = 0; k < 3; ++k) tlo[k] = std::min(tlo[k], tets[e].lo[k]), thi[k] = std::max(thi[k], tets[e].hi[k]);
     for (int lf = 0; lf < env_.nfaces(); ++lf) {
-      const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+      const double* fb = fg_[static_cast<size_t>(lf)].b;
       bool apart = false;
       for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] <= tlo[k] || thi[k] <= fb[k];
       if (apart) continue;
-      const double* a = &fx_[9 * static_cast<size_t>(lf)];
+      const double* a = fg_[static_cast<size_t>(lf)].x;
       for (int e = 0; e < c.ntets; ++e)
         if (triangle_blocks(a, a + 3, a + 6, tets[e])) {
           if (hot_faces_.size() < 8 && std::find(hot_faces_.begin(), hot_faces_.end(), lf) == hot_faces_.end())
@@ -515,10 +562,10 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
   };
   // 4. Front triangles: none meets a zone part's or a new tet's interior.
   auto face_ok = [&](int lf) {
-    const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+    const double* fb = fg_[static_cast<size_t>(lf)].b;
     for (int k = 0; k < 3; ++k)
       if (fb[3 + k] <= ulo[k] || uhi[k] <= fb[k]) return true;
-    const double* a = &fx_[9 * static_cast<size_t>(lf)];
+    const double* a = fg_[static_cast<size_t>(lf)].x;
     const double* b = a + 3;
     const double* cc = a + 6;
     for (int z = 0; z < nzones; ++z)
@@ -559,13 +606,13 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         hi[k] = std::max({t[0][k], t[1][k], t[2][k]});
       }
       for (int lf = 0; lf < env_.nfaces(); ++lf) {
-        const double* fb = &fb_[6 * static_cast<size_t>(lf)];
+        const double* fb = fg_[static_cast<size_t>(lf)].b;
         bool apart = false;  // disjoint boxes: no common point
         for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] < lo[k] || hi[k] < fb[k];
         if (apart) continue;
         const int* v = env_.face(lf);
         const long is[3] = {env_global_[v[0]], env_global_[v[1]], env_global_[v[2]]};
-        const double* fx = &fx_[9 * static_cast<size_t>(lf)];
+        const double* fx = fg_[static_cast<size_t>(lf)].x;
         const double* sp[3] = {fx, fx + 3, fx + 6};
         if (geom::triangles_intersect(t, sp, id, is))
           return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));

@@ -102,6 +102,23 @@ class RuleStep3d {
   // (DomainMesher::run); no rejection is cached.
   bool run_flat(int face, double h, int cls, double floor, Candidate& out, StepStats& stats);
 
+  // For the tests: the environment of face at h in class cls alone (local
+  // point -> mesh point, local face -> front face), the box the tree was
+  // asked for, and the reference coordinates in that step's frame; region
+  // (lo, hi: reference coordinates) is the one the filter used.
+  const rules::Environment& gather_only(int face, double h, int cls) {
+    gather(face, h, cls);
+    return env_;
+  }
+  const std::vector<Index>& env_points() const { return env_global_; }
+  const std::vector<int>& env_faces() const { return env_face_; }
+  void query_box(double* lo, double* hi) const {
+    for (int k = 0; k < 3; ++k) lo[k] = box_lo_[k], hi[k] = box_hi_[k];
+  }
+  void reference_of(const double* x, double* r) const { to_ref(x, r); }
+  Vec3 real_of(const double* r) const { return to_real(r); }
+  void region_of(int cls, double* lo, double* hi) const;
+
  private:
   struct Scored {
     rules::Match match;
@@ -183,7 +200,12 @@ class RuleStep3d {
   std::vector<HullHint> hints_;     // per zone part of every rule
   // Copies of the environment's real coordinates, contiguous for the
   // validation loops: per point xyz, per face its corners and its box.
-  std::vector<double> ep_, fx_, fb_;
+  struct FaceGeom {
+    double x[9];  // corners
+    double b[6];  // box: lo xyz, hi xyz
+  };
+  std::vector<double> ep_;
+  std::vector<FaceGeom> fg_;
   double frame_o_[3], frame_e_[3][3], scale_ = 1;
   double region_lo_[3], region_hi_[3];  // reference coordinates
   // gather's region in class c < fallback_class (index c - 1): the region
