@@ -330,7 +330,7 @@ def run_equal(a, outdir, files):
 
     def write_tables(final):
         lines = header(a, built, tools, tool_timeout, deadline, started, stamp, load0, loads, final)
-        shown = cache.path.relative_to(REPO) if cache.path.resolve().is_relative_to(REPO) else cache.path
+        shown = cache.path.resolve().relative_to(REPO) if cache.path.resolve().is_relative_to(REPO) else cache.path
         lines.append(equal.describe(agree, a.calib_tries) + f" The h found are cached in `{shown}`.")
         lines += a.note
         md = "\n".join(lines + ["", equal.markdown(rows, agree), "", "Tet counts of the timed runs:", "",

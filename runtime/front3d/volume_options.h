@@ -80,9 +80,8 @@ struct VolumeOptions {
   // nearly always failed again (87 %); the widest class still runs the
   // rules (skipping there too sent ball_in_block's faces to the cavity
   // fills: 3x the fills, min dihedral 24.4 instead of 28.8). Issue 18:
-  // p3 at ~300k tets 18 % and the sphere 24 % fewer steps with gather and
-  // match, the sphere 7 % less CPU, mean radius ratio the same within
-  // 0.0002. Waking such a face in its own class when a blocker left the
+  // p3 and the sphere at ~300k tets take 18 % and 21 % fewer steps that
+  // gather and match, mean radius ratio the same within 0.0002. Waking such a face in its own class when a blocker left the
   // front was tried instead: 4 % more steps (the next tet blocks it again).
   bool skip_blocked_in_shell = true;
   bool interpret = false;      // rule interpreter instead of generated matchers
