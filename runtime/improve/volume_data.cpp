@@ -173,6 +173,18 @@ bool VolumeData::is_protected(Index a, Index b, Index c) const {
   return false;
 }
 
+void protect_surface(const Mesh& m, VolumeData& d) {
+  for (const Triangle& t : m.triangles()) {
+    d.protected_faces.push_back(sorted3(t.v[0], t.v[1], t.v[2]));
+    for (Index p : t.v) d.fixed[size_t(p)] = 1;
+  }
+  std::sort(d.protected_faces.begin(), d.protected_faces.end());
+  d.protected_faces.erase(std::unique(d.protected_faces.begin(), d.protected_faces.end()),
+                          d.protected_faces.end());
+  for (size_t p = 0; p < d.star.size(); ++p)
+    if (d.star[p].empty()) d.fixed[p] = 1;
+}
+
 VolumeData volume_data(const Mesh& m) {
   VolumeData d;
   const size_t np = size_t(m.num_points());
@@ -183,15 +195,7 @@ VolumeData volume_data(const Mesh& m) {
   d.star.resize(np);
   d.tet.reserve(size_t(m.num_tets()));
   for (const Tet& t : m.tets()) d.add_tet(t.v, t.domain);
-  for (const Triangle& t : m.triangles()) {
-    d.protected_faces.push_back(sorted3(t.v[0], t.v[1], t.v[2]));
-    for (Index p : t.v) d.fixed[size_t(p)] = 1;
-  }
-  std::sort(d.protected_faces.begin(), d.protected_faces.end());
-  d.protected_faces.erase(std::unique(d.protected_faces.begin(), d.protected_faces.end()),
-                          d.protected_faces.end());
-  for (size_t p = 0; p < np; ++p)
-    if (d.star[p].empty()) d.fixed[p] = 1;
+  protect_surface(m, d);
   return d;
 }
 

@@ -146,6 +146,9 @@ void neighbours(const VolumeData& d, Index p, std::vector<Index>& out);
 // Arrays of a 3D mesh: its tets, its surface triangles as protected faces,
 // their points fixed (also points in no tet).
 VolumeData volume_data(const Mesh& m);
+// The surface's triangles as d's protected faces (sorted, unique), their
+// points and the points of no tet fixed; d's stars and fixed are sized.
+void protect_surface(const Mesh& m, VolumeData& d);
 // Writes points and the live tets back (tets compacted; their order may
 // change; points added by edge splits appended); surface triangles are left
 // as they are.

@@ -120,15 +120,7 @@ VolumeData volume_data(const Mesh& m, int threads) {
   d.alive.assign(nt, 1);
   build_stars(d, threads);
   d.fixed.assign(np, 0);
-  for (const Triangle& t : m.triangles()) {
-    d.protected_faces.push_back(sorted3(t.v[0], t.v[1], t.v[2]));
-    for (Index p : t.v) d.fixed[size_t(p)] = 1;
-  }
-  std::sort(d.protected_faces.begin(), d.protected_faces.end());
-  d.protected_faces.erase(std::unique(d.protected_faces.begin(), d.protected_faces.end()),
-                          d.protected_faces.end());
-  for (size_t p = 0; p < np; ++p)
-    if (d.star[p].empty()) d.fixed[p] = 1;
+  protect_surface(m, d);
   return d;
 }
 
