@@ -36,6 +36,45 @@ inline double sum_l2(const double* a, const double* b, const double* c, const do
   return d2(a, b) + d2(a, c) + d2(a, d) + d2(b, c) + d2(b, d) + d2(c, d);
 }
 
+
+// One tet's term of StarTerms at a (eval and eval4 share it, so both give
+// the same bits): tet_shape(a, b, c, d)^power in fp, its gradient in a
+// added to g if g; false if a inverts the tet or the term is not finite.
+template <class Tet>
+inline bool star_tet_term(const double* a, const Tet& x, double power, double& fp, double* g) {
+  const double *b = x.b, *c = x.c, *d = x.d;
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  const double v6 = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
+                    u[2] * (v[0] * w[1] - v[1] * w[0]);
+  if (!(v6 > 0)) return false;
+  const double S = d2(a, b) + d2(a, c) + d2(a, d) + x.bc + x.bd + x.cd;
+  const double f = kNorm * S * std::sqrt(S) / (v6 / 6.0);
+  fp = power == 1.0 ? f : std::pow(f, power);
+  if (g) {
+    const double s = power * fp;
+    for (int k = 0; k < 3; ++k) {
+      const double dS = 2.0 * (3.0 * a[k] - b[k] - c[k] - d[k]);
+      g[k] += s * (1.5 * dS / S - x.n[k] / v6);
+    }
+  }
+  return std::isfinite(fp);
+}
+
+// One edge's term h/l + l/h at a, its gradient in a added to g if g.
+template <class Edge>
+inline double star_edge_term(const double* a, const Edge& x, double* g) {
+  const double h = x.h;
+  const double l = std::sqrt(d2(a, x.x));
+  if (!(l > 0)) return kInf;
+  if (g) {
+    const double s = (1.0 / h - h / (l * l)) / l;
+    for (int k = 0; k < 3; ++k) g[k] += s * (a[k] - x.x[k]);
+  }
+  return h / l + l / h;
+}
+
 }  // namespace
 
 double tet_shape(const double* a, const double* b, const double* c, const double* d, double power) {
@@ -163,44 +202,13 @@ double StarTerms::eval(const double* a, double* grad) const {
   double e = 0;
   if (grad) grad[0] = grad[1] = grad[2] = 0;
   for (const Tet& x : tets_) {
-    const double *b = x.b, *c = x.c, *d = x.d;
-    // tet_shape / tet_shape_grad_a with the terms of b, c, d taken from x.
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    const double v6 = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
-                      u[2] * (v[0] * w[1] - v[1] * w[0]);
-    if (!(v6 > 0)) return kInf;
-    const double S = d2(a, b) + d2(a, c) + d2(a, d) + x.bc + x.bd + x.cd;
-    const double f = kNorm * S * std::sqrt(S) / (v6 / 6.0);
-    const double fp = power_ == 1.0 ? f : std::pow(f, power_);
-    if (grad) {
-      const double s = power_ * fp;
-      for (int k = 0; k < 3; ++k) {
-        const double dS = 2.0 * (3.0 * a[k] - b[k] - c[k] - d[k]);
-        grad[k] += s * (1.5 * dS / S - x.n[k] / v6);
-      }
-    }
-    if (!std::isfinite(fp)) return kInf;
+    double fp;
+    if (!star_tet_term(a, x, power_, fp, grad)) return kInf;
     e += fp;
   }
   if (weight_ != 0) {
     double ge[3] = {0, 0, 0};
-    for (const Edge& x : edges_) {
-      const double h = x.h;
-      const double l = std::sqrt(d2(a, x.x));
-      double t;
-      if (!(l > 0)) {
-        t = kInf;
-      } else {
-        if (grad) {
-          const double s = (1.0 / h - h / (l * l)) / l;
-          for (int k = 0; k < 3; ++k) ge[k] += s * (a[k] - x.x[k]);
-        }
-        t = h / l + l / h;
-      }
-      e += weight_ * t;
-    }
+    for (const Edge& x : edges_) e += weight_ * star_edge_term(a, x, grad ? ge : nullptr);
     if (grad)
       for (int k = 0; k < 3; ++k) grad[k] += weight_ * ge[k];
   }
@@ -209,46 +217,16 @@ double StarTerms::eval(const double* a, double* grad) const {
 
 bool StarTerms::eval4(const double (*q)[3], double* f, double (*grad)[3]) const {
   for (int j = 0; j < 4; ++j) f[j] = 0, grad[j][0] = grad[j][1] = grad[j][2] = 0;
-  for (const Tet& x : tets_) {
-    const double *b = x.b, *c = x.c, *d = x.d;
+  for (const Tet& x : tets_)
     for (int j = 0; j < 4; ++j) {
-      const double* a = q[j];
-      // As in eval, operation for operation.
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-      const double v6 = u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
-                        u[2] * (v[0] * w[1] - v[1] * w[0]);
-      if (!(v6 > 0)) return false;
-      const double S = d2(a, b) + d2(a, c) + d2(a, d) + x.bc + x.bd + x.cd;
-      const double fs = kNorm * S * std::sqrt(S) / (v6 / 6.0);
-      const double fp = power_ == 1.0 ? fs : std::pow(fs, power_);
-      const double s = power_ * fp;
-      for (int k = 0; k < 3; ++k) {
-        const double dS = 2.0 * (3.0 * a[k] - b[k] - c[k] - d[k]);
-        grad[j][k] += s * (1.5 * dS / S - x.n[k] / v6);
-      }
-      if (!std::isfinite(fp)) return false;
+      double fp;
+      if (!star_tet_term(q[j], x, power_, fp, grad[j])) return false;
       f[j] += fp;
     }
-  }
   if (weight_ != 0) {
     double ge[4][3] = {};
     for (const Edge& x : edges_)
-      for (int j = 0; j < 4; ++j) {
-        const double* a = q[j];
-        const double h = x.h;
-        const double l = std::sqrt(d2(a, x.x));
-        double t;
-        if (!(l > 0)) {
-          t = kInf;
-        } else {
-          const double s = (1.0 / h - h / (l * l)) / l;
-          for (int k = 0; k < 3; ++k) ge[j][k] += s * (a[k] - x.x[k]);
-          t = h / l + l / h;
-        }
-        f[j] += weight_ * t;
-      }
+      for (int j = 0; j < 4; ++j) f[j] += weight_ * star_edge_term(q[j], x, ge[j]);
     for (int j = 0; j < 4; ++j)
       for (int k = 0; k < 3; ++k) grad[j][k] += weight_ * ge[j][k];
   }
