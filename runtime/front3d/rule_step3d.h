@@ -53,7 +53,9 @@ struct StepOptions {
   // default: at 6 the sphere at ~60k takes 17 % fewer steps and ~9 % less
   // CPU at the same quality, but the cone's min dihedral falls to 28.1
   // degrees, under its bar of 28.6 (tests/app/quality_bars_test.cpp), and
-  // dropped twins (drop_twins) no longer leave the mesh unchanged.
+  // dropped twins (drop_twins) no longer leave the mesh unchanged. In a
+  // lattice core's shell it is on below the widest class
+  // (VolumeOptions::skip_blocked_in_shell).
   int skip_blocked_below = 0;
   int fallback_class = 4;        // from this class on, the last resort of fallback()         // matches scored per step (all rules)
   const rules::RuleSet* rules = nullptr;
