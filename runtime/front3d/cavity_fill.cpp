@@ -140,27 +140,49 @@ bool by_key(const CavityFace& a, const CavityFace& b) { return key_less(a.key, b
 constexpr double kOff = 1e300;  // a face through the apex
 constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
-// A set of tet ids with O(1) clear (a stamp per id).
+// A small set of tet ids, cleared in the time of its size: open addressing
+// over a table sized to what it holds (a flag per tet of the mesh cost a
+// clear of the whole table whenever a fill met a tet id beyond it: at ~1M
+// tets most of a fill's time, the rest phase of a split domain).
 class TetMarks {
  public:
   void clear() {
-    if (++stamp_ == 0) {  // wrapped: forget every old stamp
-      std::fill(mark_.begin(), mark_.end(), 0u);
-      stamp_ = 1;
+    for (size_t i : used_) slots_[i] = -1;
+    used_.clear();
+  }
+  bool has(int t) const {
+    if (used_.empty()) return false;
+    for (size_t i = home(t);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i] == t) return true;
+      if (slots_[i] < 0) return false;
     }
   }
-  bool has(int t) const { return static_cast<size_t>(t) < mark_.size() && mark_[static_cast<size_t>(t)] == stamp_; }
   // True if t was not in the set.
   bool add(int t) {
-    if (static_cast<size_t>(t) >= mark_.size()) mark_.resize(static_cast<size_t>(t) + 1, 0u);
-    if (mark_[static_cast<size_t>(t)] == stamp_) return false;
-    mark_[static_cast<size_t>(t)] = stamp_;
+    if (2 * (used_.size() + 1) > slots_.size()) rehash(2 * slots_.size());
+    size_t i = home(t);
+    for (; slots_[i] >= 0; i = (i + 1) & (slots_.size() - 1))
+      if (slots_[i] == t) return false;
+    slots_[i] = t;
+    used_.push_back(i);
     return true;
   }
 
  private:
-  std::vector<std::uint32_t> mark_;
-  std::uint32_t stamp_ = 1;
+  size_t home(int t) const {
+    return static_cast<size_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) * 0x9E3779B97F4A7C15ull) >>
+                               32) &
+           (slots_.size() - 1);
+  }
+  void rehash(size_t n) {
+    std::vector<int> old;
+    for (size_t i : used_) old.push_back(slots_[i]);
+    slots_.assign(n, -1);
+    used_.clear();
+    for (int t : old) add(t);
+  }
+  std::vector<int> slots_ = std::vector<int>(64, -1);
+  std::vector<size_t> used_;
 };
 
 // The meshed tets behind an oriented face (their fourth vertex on its

@@ -255,5 +255,80 @@ TEST(CavityFill, GrownStarIsTheFullSearchsAnswerWithLessGrowth) {
   EXPECT_LT(2 * lib_growths, ref_growths);
 }
 
+TEST(CavityFill, TetIdsOfAnySizeGiveTheSameFill) {
+  // The sets of tets a growth keeps (removed, seen) are sized to what they
+  // hold, not to the largest tet id: the same holes with every tet id i
+  // shown as 2^30 + 1009 i (a mesh of a billion tets) give the same fills.
+  Mesh m = test::sphere_surface(2);
+  const double h = test::mean_edge(m);
+  const VolumeResult res = mesh_volumes(m, [h](const Vec3&) { return h; }, {});
+  ASSERT_TRUE(res.ok) << res.error;
+  std::vector<std::array<Index, 4>> tets;
+  for (const Tet& t : m.tets()) tets.push_back(t.v);
+  std::map<std::array<Index, 3>, std::vector<int>> by_face;
+  for (size_t t = 0; t < tets.size(); ++t)
+    for (const auto& tf : kIn) by_face[sorted({tets[t][tf[0]], tets[t][tf[1]], tets[t][tf[2]]})].push_back(int(t));
+  constexpr int kBase = 1 << 30, kStride = 1009;
+  ASSERT_LT(static_cast<long long>(tets.size()) * kStride, (1ll << 31) - kBase);
+  std::uint64_t rng = 777;
+  auto next = [&](std::uint64_t n) {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (rng >> 33) % n;
+  };
+  int grown = 0;
+  for (int c = 0; c < 30; ++c) {
+    std::vector<int> hole{static_cast<int>(next(tets.size()))};
+    std::set<int> in(hole.begin(), hole.end());
+    const size_t want = 2 + next(30);
+    for (int tries = 0; hole.size() < want && tries < 1000; ++tries) {
+      const auto& v = tets[static_cast<size_t>(hole[next(hole.size())])];
+      const auto& tf = kIn[next(4)];
+      for (int u : by_face[sorted({v[tf[0]], v[tf[1]], v[tf[2]]})])
+        if (in.insert(u).second) hole.push_back(u);
+    }
+    std::vector<std::array<Index, 3>> comp;
+    for (int t : hole)
+      for (const auto& tf : kIn) {
+        const std::array<Index, 3> f = {tets[size_t(t)][tf[0]], tets[size_t(t)][tf[1]], tets[size_t(t)][tf[2]]};
+        int inside = 0;
+        for (int u : by_face[sorted(f)]) inside += in.count(u) ? 1 : 0;
+        if (inside == 1) comp.push_back(f);
+      }
+    Kept k{&m, tets, std::vector<char>(tets.size(), 1), std::vector<std::vector<int>>(size_t(m.num_points()))};
+    for (int t : hole) k.alive[size_t(t)] = 0;
+    for (size_t t = 0; t < tets.size(); ++t)
+      if (k.alive[t])
+        for (Index p : tets[t]) k.at[size_t(p)].push_back(int(t));
+    GrowSource dense, sparse;
+    dense.tets_with = [&](Index a, Index b, Index cc, std::vector<int>& out) { k.tets_with(a, b, cc, out); };
+    dense.tet = [&](int t) { return tets[size_t(t)]; };
+    dense.other_front_face = [](Index, Index, Index) { return false; };
+    dense.others_in_box = [](const double*, const double*, std::vector<std::array<Index, 3>>&) {};
+    sparse = dense;
+    sparse.tets_with = [&](Index a, Index b, Index cc, std::vector<int>& out) {
+      const size_t from = out.size();
+      k.tets_with(a, b, cc, out);
+      for (size_t i = from; i < out.size(); ++i) out[i] = kBase + kStride * out[i];
+    };
+    sparse.tet = [&](int t) { return tets[size_t((t - kBase) / kStride)]; };
+    const TieredFill a = grow_star_fill(m, comp, {}, dense, {0.25, 0.1, 0.02}, 64);
+    const TieredFill b = grow_star_fill(m, comp, {}, sparse, {0.25, 0.1, 0.02}, 64);
+    SCOPED_TRACE("hole " + std::to_string(c));
+    ASSERT_EQ(a.fill.ok, b.fill.ok);
+    EXPECT_EQ(a.tier, b.tier);
+    EXPECT_EQ(a.stats.growths, b.stats.growths);
+    EXPECT_EQ(a.stats.grown_tets, b.stats.grown_tets);
+    if (!a.fill.ok) continue;
+    std::vector<int> mapped;
+    for (int t : a.fill.removed) mapped.push_back(kBase + kStride * t);
+    EXPECT_EQ(b.fill.removed, mapped);
+    EXPECT_EQ(b.fill.faces, a.fill.faces);
+    EXPECT_EQ(b.fill.apex, a.fill.apex);
+    EXPECT_EQ(b.fill.min_quality, a.fill.min_quality);
+    grown += !a.fill.removed.empty();
+  }
+  EXPECT_GT(grown, 3);  // the sets were used: fills that removed tets
+}
+
 }  // namespace
 }  // namespace mg::front3d
