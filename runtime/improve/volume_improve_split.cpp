@@ -6,6 +6,7 @@
 #include <chrono>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <thread>
 #include <utility>
 
@@ -101,6 +102,23 @@ std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>&
   return frozen;
 }
 
+std::vector<char> frozen_points_by_tets(const VolumeData& whole, const std::vector<int>& label) {
+  // The label of a point's first live tet, and whether another differs.
+  constexpr int kNone = std::numeric_limits<int>::min();
+  std::vector<int> first(size_t(whole.num_points()), kNone);
+  std::vector<char> frozen(size_t(whole.num_points()), 0);
+  for (Index t = 0; t < whole.num_slots(); ++t) {
+    if (!whole.alive[size_t(t)]) continue;
+    const int l = label[size_t(t)];
+    for (Index p : whole.t(t)) {
+      int& f = first[size_t(p)];
+      if (f == kNone) f = l;
+      else if (f != l) frozen[size_t(p)] = 1;
+    }
+  }
+  return frozen;
+}
+
 VolumeData volume_data(const Mesh& m, int threads) {
   if (threads <= 1) return volume_data(m);
   // What volume_data(m) makes (its add_tet per tet: the tets in order, each
@@ -172,7 +190,7 @@ VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, 
 }
 
 VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts,
-                       int threads) {
+                       int threads, bool stars) {
   VolumeData out;
   out.xyz = whole.xyz;
   out.fixed = whole.fixed;
@@ -243,7 +261,7 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
     }
   });
   out.alive.assign(out.tet.size(), 1);
-  build_stars(out, threads);
+  if (stars) build_stars(out, threads);
   out.protected_faces = whole.protected_faces;
   return out;
 }
@@ -307,7 +325,9 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);  // d is untouched: the parts were copies
   for (const VolumeImproveStats& s : stats) add_counts(st, s);
-  VolumeData merged = merge_parts(d, label, parts, o.threads);
+  // No stars: the seam is extracted from it and merged into it, nothing
+  // else reads it.
+  VolumeData merged = merge_parts(d, label, parts, o.threads, false);
   parallel_for(k, o.threads, [&](long long r) { parts[size_t(r)] = VolumePart(); });  // freed side by side
   parts.clear();
 
@@ -329,7 +349,7 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
         for (Index p : merged.t(t)) near[size_t(p)] = 1;
   }
   std::vector<VolumePart> seam(1);
-  seam[0] = extract_part(merged, zone, 0, frozen_points(merged, zone, o.threads));
+  seam[0] = extract_part(merged, zone, 0, frozen_points_by_tets(merged, zone));
   // The seam is one thread's work: the caller's job beside it on another.
   std::exception_ptr beside_failed;
   std::thread beside;

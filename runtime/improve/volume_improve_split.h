@@ -37,6 +37,8 @@ VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, 
 // Per point of `whole`: whether its live tets carry more than one label
 // (blocks of points side by side on `threads`).
 std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label, int threads = 1);
+// The same from one scan of the tets: for a `whole` without stars.
+std::vector<char> frozen_points_by_tets(const VolumeData& whole, const std::vector<int>& label);
 // volume_data(m) with its stars built side by side on `threads` (the same
 // data).
 VolumeData volume_data(const Mesh& m, int threads);
@@ -44,8 +46,11 @@ VolumeData volume_data(const Mesh& m, int threads);
 // each part's live tets in part order; moved points written back, points a
 // part added appended (free) in part order.
 // `threads`: the stars are built side by side (the same data for any count).
+// stars false: none are built (a mesh only read by extract_part,
+// frozen_points_by_tets and merge_parts, as the slabs' merge before the
+// seam: its stars were a third of that merge).
 VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts,
-                       int threads = 1);
+                       int threads = 1, bool stars = true);
 
 // improve_data over o.regions slabs (o.threads side by side), then the seam.
 // beside_seam (if set) runs on a thread of its own while the seam (one

@@ -160,6 +160,54 @@ TEST(VolumeImproveSplit, DataAndFrozenPointsAreTheSameForAnyThreadCount) {
   }
 }
 
+// The slabs' merge before the seam is built without stars (nothing reads
+// them); its seam's frozen points come from a scan of the tets: the same
+// as from the stars, dead slots skipped, and the merge's other arrays are
+// those of the merge with stars.
+TEST(VolumeImproveSplit, MergeWithoutStarsAndFrozenPointsByTets) {
+  VolumeData d = volume_data(samples::grid_cube(12, 0.1));
+  std::vector<int> label(size_t(d.num_slots()));
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    double x = 0;
+    for (Index p : d.t(t)) x += d.p(p)[0] / 4;
+    label[size_t(t)] = x < 0.5 ? 0 : 1;
+  }
+  for (Index t = 0; t < d.num_slots(); t += 97) d.remove_tet(t);  // dead slots, out of the stars
+  std::vector<int> mixed(size_t(d.num_slots()));
+  for (Index t = 0; t < d.num_slots(); ++t) mixed[size_t(t)] = int(t / 200 % 3) - 1;  // -1 among the labels
+  for (const std::vector<int>* l : {&label, &mixed}) {
+    const std::vector<char> want = frozen_points(d, *l);
+    EXPECT_GT(std::count(want.begin(), want.end(), 1), 100);
+    EXPECT_LT(std::count(want.begin(), want.end(), 1), d.num_points());
+    EXPECT_EQ(frozen_points_by_tets(d, *l), want);
+  }
+  const std::vector<char> frozen = frozen_points(d, label);
+  std::vector<VolumePart> parts;
+  for (int r = 0; r < 2; ++r) parts.push_back(extract_part(d, label, r, frozen));
+  const VolumeData with = merge_parts(d, label, parts, 2);
+  const VolumeData without = merge_parts(d, label, parts, 2, false);
+  EXPECT_EQ(without.tet, with.tet);
+  EXPECT_EQ(without.domain, with.domain);
+  EXPECT_EQ(without.alive, with.alive);
+  EXPECT_EQ(without.xyz, with.xyz);
+  EXPECT_EQ(without.fixed, with.fixed);
+  EXPECT_EQ(without.protected_faces, with.protected_faces);
+  EXPECT_TRUE(std::all_of(without.star.begin(), without.star.end(), [](const auto& s) { return s.empty(); }));
+  // A seam taken from either is the same part.
+  std::vector<int> zone(size_t(with.num_slots()), -1);
+  for (Index t = 0; t < with.num_slots(); ++t)
+    for (Index p : with.t(t))
+      if (std::abs(with.p(p)[0] - 0.5) < 0.1) zone[size_t(t)] = 0;
+  const VolumePart a = extract_part(with, zone, 0, frozen_points(with, zone));
+  const VolumePart b = extract_part(without, zone, 0, frozen_points_by_tets(without, zone));
+  ASSERT_GT(a.d.num_tets(), 100);
+  EXPECT_EQ(b.global, a.global);
+  EXPECT_EQ(b.d.tet, a.d.tet);
+  EXPECT_EQ(b.d.fixed, a.d.fixed);
+  EXPECT_EQ(b.d.star, a.d.star);
+  EXPECT_EQ(b.d.protected_faces, a.d.protected_faces);
+}
+
 // On a small hostile lattice the worst tet of any greedy pass depends on
 // the order of its steps (over seeds, the unsplit pass ends between 26.5
 // and 28.1 degrees, the split one between 20 and 28): the parts' quality
