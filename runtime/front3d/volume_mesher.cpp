@@ -61,7 +61,9 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
   // The lattice core and the split into cells do not know sheets yet: a
   // domain holding one runs whole.
   if (sheet.empty() && opt.lattice.min_expected > 0 && expected >= opt.lattice.min_expected) {
-    LatticeCore core = lattice_core(r.work, faces, h, opt.lattice, threads);
+    LatticeOptions lopt = opt.lattice;
+    lopt.room_for = expected;
+    LatticeCore core = lattice_core(r.work, faces, h, lopt, threads);
     for (const Vec3& x : core.points) r.work.add_point(x);
     faces.insert(faces.end(), core.front.begin(), core.front.end());
     r.stats.core_tets = static_cast<long long>(core.tets.size());

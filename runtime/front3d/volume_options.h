@@ -21,6 +21,12 @@ using SizeField3 = std::function<double(const Vec3&)>;
 struct LatticeOptions {
   // Minimal expected tets of a domain (expected_tets) for a core; 0: off.
   double min_expected = 0;
+  // The domain's expected tets (expected_tets), 0 unknown: the core's tet
+  // array is allocated with room for the shell's tets (at most as many
+  // again as the core's), which a split domain's cells append to it: two
+  // reallocations of the whole array were ~0.05 s of serial time on the
+  // sphere at 1M tets. Room not used is never touched (not resident).
+  double room_for = 0;
   double gap = 0.5;       // free distance from a core cell to a surface face near (within 14 degrees of) a grid plane, in h
   // ... and to any other face: on the sphere at ~57k tets the front takes
   // 51.3k steps at 0.5, 37.3k at 0.3, 32.4k at 0.2, 33.9k at 0.1 (p3 at

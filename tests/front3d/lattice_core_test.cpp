@@ -183,6 +183,28 @@ TEST(LatticeCore, SameCoreForAnyThreadCount) {
   }
 }
 
+// room_for (the domain's expected tets): the same core, its tet array with
+// room for the shell's tets, at most as many again as its own, so a split
+// domain's cells append to it without moving it.
+TEST(LatticeCore, RoomForTheShellsTets) {
+  const Mesh m = test::sphere_surface(3, 10.0);
+  const double h = 0.7 * test::mean_edge(m);
+  const auto faces = front_of(m);
+  const LatticeCore plain = lattice_core(m, faces, [h](const Vec3&) { return h; }, LatticeOptions{});
+  const size_t n = plain.tets.size();
+  ASSERT_GT(n, 1000u);
+  for (double room : {1.3 * double(n), 10.0 * double(n), 0.5 * double(n)}) {
+    LatticeOptions opt;
+    opt.room_for = room;
+    const LatticeCore c = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt);
+    EXPECT_TRUE(c.tets == plain.tets) << room;
+    EXPECT_TRUE(c.points == plain.points) << room;
+    EXPECT_TRUE(c.front == plain.front) << room;
+    EXPECT_GE(c.tets.capacity(), std::min(2 * n, std::max(n, size_t(room)))) << room;
+    EXPECT_LE(c.tets.capacity(), 2 * n + 16) << room;  // not more than as many again (+ the allocator's rounding)
+  }
+}
+
 // The flood fill of the test grid's cells, the removal of small parts and
 // the numbering of the points side by side (connected sets by union-find
 // over ranges of cells or tets, joined across the ranges): the same core
