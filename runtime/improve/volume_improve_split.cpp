@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <thread>
 #include <utility>
 
@@ -19,41 +20,6 @@ std::array<Index, 3> sorted3(Index a, Index b, Index c) {
   std::array<Index, 3> k{a, b, c};
   std::sort(k.begin(), k.end());
   return k;
-}
-
-// Slot labels 0..k-1: slabs of equal live-tet counts along the longest
-// axis of the tets' points, by centroid (ties by slot, so the cut is a pure
-// function of the mesh); dead slots -1.
-std::vector<int> slab_labels(const VolumeData& d, int k) {
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (Index p = 0; p < d.num_points(); ++p) {
-    if (d.star[size_t(p)].empty()) continue;
-    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], d.p(p)[c]), hi[c] = std::max(hi[c], d.p(p)[c]);
-  }
-  int axis = 0;
-  for (int c = 1; c < 3; ++c)
-    if (hi[c] - lo[c] > hi[axis] - lo[axis]) axis = c;
-  std::vector<std::pair<double, Index>> key;
-  key.reserve(size_t(d.num_tets()));
-  for (Index t = 0; t < d.num_slots(); ++t) {
-    if (!d.alive[size_t(t)]) continue;
-    const TetV& v = d.t(t);
-    // Four times the centroid: the order is the same.
-    key.emplace_back(d.p(v[0])[axis] + d.p(v[1])[axis] + d.p(v[2])[axis] + d.p(v[3])[axis], t);
-  }
-  // Slab j holds the ranks i with i k / n == j: the ranges between the
-  // ranks ceil(j n / k), found by selection (the keys are distinct, so the
-  // ranges are those of a full sort).
-  std::vector<int> label(size_t(d.num_slots()), -1);
-  const size_t n = key.size();
-  size_t from = 0;
-  for (int j = 0; j < k; ++j) {
-    const size_t to = j + 1 == k ? n : (size_t(j + 1) * n + size_t(k) - 1) / size_t(k);
-    if (to < n) std::nth_element(key.begin() + long(from), key.begin() + long(to), key.end());
-    for (size_t i = from; i < to; ++i) label[size_t(key[i].second)] = j;
-    from = to;
-  }
-  return label;
 }
 
 // The stars of d's points from its tets (all alive, none free), as add_tet
@@ -87,6 +53,70 @@ void add_counts(VolumeImproveStats& to, const VolumeImproveStats& s) {
 }
 
 }  // namespace
+
+// Slot labels 0..k-1: slabs of equal live-tet counts along the longest
+// axis of the tets' points, by centroid (ties by slot, so the cut is a pure
+// function of the mesh); dead slots -1. The box and the keys are made over
+// fixed blocks side by side on `threads` (min and max do not depend on the
+// order, the keys are written at their block's place): the same labels.
+std::vector<int> slab_labels(const VolumeData& d, int k, int threads) {
+  constexpr long long kBlock = 1 << 15;
+  const long long pb = num_blocks(d.num_points(), kBlock);
+  std::vector<std::array<double, 6>> box(size_t(pb), {1e300, 1e300, 1e300, -1e300, -1e300, -1e300});
+  parallel_for(pb, threads, [&](long long b) {
+    std::array<double, 6>& x = box[size_t(b)];
+    for (Index p = Index(b * kBlock), e = Index(std::min<long long>(d.num_points(), (b + 1) * kBlock)); p < e; ++p) {
+      if (d.star[size_t(p)].empty()) continue;
+      for (int c = 0; c < 3; ++c)
+        x[size_t(c)] = std::min(x[size_t(c)], d.p(p)[c]), x[size_t(c) + 3] = std::max(x[size_t(c) + 3], d.p(p)[c]);
+    }
+  });
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& x : box)
+    for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], x[size_t(c)]), hi[c] = std::max(hi[c], x[size_t(c) + 3]);
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (hi[c] - lo[c] > hi[axis] - lo[axis]) axis = c;
+  // The live slots' keys in slot order: counted per block, then written.
+  const long long tb = num_blocks(d.num_slots(), kBlock);
+  std::vector<size_t> before(size_t(tb) + 1, 0);
+  parallel_for(tb, threads, [&](long long b) {
+    size_t c = 0;
+    for (Index t = Index(b * kBlock), e = Index(std::min<long long>(d.num_slots(), (b + 1) * kBlock)); t < e; ++t)
+      c += d.alive[size_t(t)] ? 1 : 0;
+    before[size_t(b) + 1] = c;
+  });
+  for (size_t b = 0; b < size_t(tb); ++b) before[b + 1] += before[b];
+  // Not zeroed first (its pages are first written side by side).
+  struct Key {
+    double x;
+    Index t;
+    bool operator<(const Key& o) const { return x < o.x || (x == o.x && t < o.t); }  // as std::pair's
+  };
+  const size_t n = before.back();
+  const std::unique_ptr<Key[]> key(new Key[n]);
+  parallel_for(tb, threads, [&](long long b) {
+    size_t at = before[size_t(b)];
+    for (Index t = Index(b * kBlock), e = Index(std::min<long long>(d.num_slots(), (b + 1) * kBlock)); t < e; ++t) {
+      if (!d.alive[size_t(t)]) continue;
+      const TetV& v = d.t(t);
+      // Four times the centroid: the order is the same.
+      key[at++] = {d.p(v[0])[axis] + d.p(v[1])[axis] + d.p(v[2])[axis] + d.p(v[3])[axis], t};
+    }
+  });
+  // Slab j holds the ranks i with i k / n == j: the ranges between the
+  // ranks ceil(j n / k), found by selection (the keys are distinct, so the
+  // ranges are those of a full sort).
+  std::vector<int> label(size_t(d.num_slots()), -1);
+  size_t from = 0;
+  for (int j = 0; j < k; ++j) {
+    const size_t to = j + 1 == k ? n : (size_t(j + 1) * n + size_t(k) - 1) / size_t(k);
+    if (to < n) std::nth_element(key.get() + from, key.get() + to, key.get() + n);
+    for (size_t i = from; i < to; ++i) label[size_t(key[i].t)] = j;
+    from = to;
+  }
+  return label;
+}
 
 std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label, int threads) {
   std::vector<char> frozen(size_t(whole.num_points()), 0);
@@ -274,7 +304,7 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   // Splits only once the seams are done: a slab would split the edges of
   // tets that only wait for their frozen points to move.
   one.split = false;
-  const std::vector<int> label = slab_labels(d, k);
+  const std::vector<int> label = slab_labels(d, k, o.threads);
   const std::vector<char> frozen = frozen_points(d, label, o.threads);
   std::vector<VolumePart> parts(static_cast<size_t>(k));
   std::vector<VolumeImproveStats> stats(static_cast<size_t>(k));

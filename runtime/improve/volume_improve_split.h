@@ -30,6 +30,10 @@ struct VolumePart {
   std::vector<Index> global;
 };
 
+// Slot labels 0..k-1: k slabs of equal live-tet counts along the longest
+// axis of the tets' points, by centroid, ties by slot; dead slots -1. The
+// same for any `threads` (fixed blocks side by side).
+std::vector<int> slab_labels(const VolumeData& d, int k, int threads = 1);
 // The tets of slot label `label` (labels per slot of `whole`, -1 for none)
 // as a part. frozen[p]: p has tets of more than one label (see frozen_points).
 VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,

@@ -160,6 +160,33 @@ TEST(VolumeImproveSplit, DataAndFrozenPointsAreTheSameForAnyThreadCount) {
   }
 }
 
+// The slabs along the longest axis: equal counts, in order along it, dead
+// slots in none, and the same labels for any thread count on a mesh of
+// several blocks (32,768 slots or points each) of the key and box loops.
+TEST(VolumeImproveSplit, SlabLabelsAreTheSameForAnyThreadCount) {
+  VolumeData d = volume_data(samples::grid_cube(25, 0.1));
+  for (Index p = 0; p < d.num_points(); ++p) d.p(p)[1] *= 2;  // y the longest axis
+  ASSERT_GT(d.num_slots(), 2 * 32768);
+  for (Index t = 0; t < d.num_slots(); t += 101) d.remove_tet(t);
+  for (int k : {2, 3}) {
+    const std::vector<int> one = slab_labels(d, k, 1);
+    std::vector<long long> count(size_t(k), 0);
+    std::vector<double> lo(size_t(k), 1e300), hi(size_t(k), -1e300);
+    for (Index t = 0; t < d.num_slots(); ++t) {
+      const int l = one[size_t(t)];
+      ASSERT_EQ(l < 0, !d.alive[size_t(t)]) << t;
+      if (l < 0) continue;
+      ++count[size_t(l)];
+      double y = 0;
+      for (Index p : d.t(t)) y += d.p(p)[1];
+      lo[size_t(l)] = std::min(lo[size_t(l)], y), hi[size_t(l)] = std::max(hi[size_t(l)], y);
+    }
+    for (int j = 0; j < k; ++j) EXPECT_LE(std::abs(count[size_t(j)] - d.num_tets() / k), 1) << k << " " << j;
+    for (int j = 0; j + 1 < k; ++j) EXPECT_LE(hi[size_t(j)], lo[size_t(j) + 1]) << k << " " << j;
+    for (int threads : {2, 3, 8}) EXPECT_EQ(slab_labels(d, k, threads), one) << k << " " << threads;
+  }
+}
+
 // The slabs' merge before the seam is built without stars (nothing reads
 // them); its seam's frozen points come from a scan of the tets: the same
 // as from the stars, dead slots skipped, and the merge's other arrays are
