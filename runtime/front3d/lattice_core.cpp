@@ -633,9 +633,11 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   });
   for (size_t b = 0; b < size_t(nb); ++b) new_before[b + 1] += new_before[b], tets_before[b + 1] += tets_before[b];
   core.points.resize(new_before.back());
-  if (opt.room_for > 0)
-    core.tets.reserve(std::min(2 * tets_before.back(),
-                               std::max(tets_before.back(), static_cast<size_t>(opt.room_for))));
+  if (opt.room_for > 0) {
+    // In doubles: the estimate may be huge (a tiny h somewhere) or not finite.
+    const double n = static_cast<double>(tets_before.back());
+    core.tets.reserve(static_cast<size_t>(std::min(2 * n, std::max(n, opt.room_for))));
+  }
   core.tets.resize(tets_before.back());
   std::vector<std::vector<std::array<Index, 3>>> front(static_cast<size_t>(nb));
   std::vector<char> centre_used(static_cast<size_t>(n[0]) * n[1] * n[2], 0);

@@ -193,14 +193,14 @@ TEST(LatticeCore, RoomForTheShellsTets) {
   const LatticeCore plain = lattice_core(m, faces, [h](const Vec3&) { return h; }, LatticeOptions{});
   const size_t n = plain.tets.size();
   ASSERT_GT(n, 1000u);
-  for (double room : {1.3 * double(n), 10.0 * double(n), 0.5 * double(n)}) {
+  for (double room : {1.3 * double(n), 10.0 * double(n), 0.5 * double(n), 1e300 * 1e300}) {
     LatticeOptions opt;
     opt.room_for = room;
     const LatticeCore c = lattice_core(m, faces, [h](const Vec3&) { return h; }, opt);
     EXPECT_TRUE(c.tets == plain.tets) << room;
     EXPECT_TRUE(c.points == plain.points) << room;
     EXPECT_TRUE(c.front == plain.front) << room;
-    EXPECT_GE(c.tets.capacity(), std::min(2 * n, std::max(n, size_t(room)))) << room;
+    EXPECT_GE(c.tets.capacity(), size_t(std::min(2.0 * double(n), std::max(double(n), room)))) << room;
     EXPECT_LE(c.tets.capacity(), 2 * n + 16) << room;  // not more than as many again (+ the allocator's rounding)
   }
 }
