@@ -198,6 +198,7 @@ int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* kee
     const double hg = o.maxh > 0 ? o.maxh : edges::geometry_scale(g);
     rep.set_json("size", "{\"maxh\": " + json_number(hg) + ", \"grading\": " + json_number(o.grading) +
                              ", \"curvature_safety\": " + json_number(o.curvature_safety) +
+                             ", \"torus_factor\": " + json_number(o.torus_factor) +
                              ", \"chordal_error\": " + json_number(o.chordal_error) +
                              ", \"chord_tolerance\": " + json_number(o.chordal_error * hg) +
                              ", \"curvature_scope\": \"" + (o.surface_curvature ? "surface" : "point") +
@@ -238,6 +239,7 @@ int run_csg(const Options& o, const csg::Geometry* given, Report& rep, Mesh* kee
     edges::EdgeOptions eo;
     eo.maxh = o.maxh;
     eo.curvature_safety = o.curvature_safety;
+    eo.torus_factor = o.torus_factor;
     eo.chordal_error = o.chordal_error;
     eo.segments_per_edge = o.segments_per_edge;
     es = edges::find_edges(g, sp, eo);

@@ -43,6 +43,9 @@ const char* help_text() {
       "  -h, --maxh H             global maximal mesh size [from the geometry]\n"
       "      --grading G          how fast the mesh size may change, 0..1 [0.3]\n"
       "      --curvature-safety S h at most radius of curvature / S [2]\n"
+      "      --torus-factor F     on a torus the radius rule uses curvature\n"
+      "                           safety x F (2: h <= minor radius / 4; 1: as on\n"
+      "                           other surfaces) [1]\n"
       "      --chordal-error E    chordal rule: the sag h^2/(8 radius) of a mesh\n"
       "                           edge on a curved surface or edge at most E * the\n"
       "                           global h (-h), 0 turns it off [0.02]\n"
@@ -163,6 +166,9 @@ Options parse_options(int argc, const char* const* argv) {
       o.curvature_safety = number(a, val());
       if (!(o.curvature_safety > 0)) throw UsageError("option '--curvature-safety' needs a value > 0");
       set_safety = true;
+    } else if (a == "--torus-factor") {
+      o.torus_factor = number(a, val());
+      if (!(o.torus_factor >= 1)) throw UsageError("option '--torus-factor' needs a value >= 1");
     } else if (a == "--chordal-error") {
       o.chordal_error = number(a, val());
       if (!(o.chordal_error >= 0)) throw UsageError("option '--chordal-error' needs a value >= 0");

@@ -82,6 +82,7 @@ size3d::SizeOptions size_options(const Options& o) {
   zo.maxh = o.maxh;
   zo.grading = o.grading;
   zo.curvature_safety = o.curvature_safety;
+  zo.torus_factor = o.torus_factor;
   zo.chordal_error = o.chordal_error;
   zo.surface_curvature = o.surface_curvature;
   zo.segments_per_edge = o.segments_per_edge;
@@ -94,6 +95,7 @@ surface::SurfaceOptions surface_options(const Options& o) {
   so.maxh = o.maxh;
   so.grading = o.grading;
   so.curvature_safety = o.curvature_safety;
+  so.torus_factor = o.torus_factor;
   so.chordal_error = o.chordal_error;
   so.surface_curvature = o.surface_curvature;
   so.optimize_steps = o.optimize_steps;

@@ -55,6 +55,10 @@ class Surface {
 
   virtual std::string describe() const = 0;
 
+  // The minor radius of a torus (a tube around a circle), 0 for any other
+  // surface: the size rules may treat a tube apart (edges::SizeRules).
+  virtual double tube_radius() const { return 0; }
+
   // A singular point of the surface (section 3: a point of f = 0 where grad
   // f vanishes, so no tangent plane and no Newton step there): a circular
   // cone's apex, whose tangent cone is the cone itself, the two nappes

@@ -70,6 +70,7 @@ class Torus final : public Surface {
     return bb;
   }
   bool is_quadric() const override { return false; }
+  double tube_radius() const override { return r_; }
   int same_nonquadric(const Surface& o) const override {
     auto* t = dynamic_cast<const Torus*>(&o);
     if (!t) return 0;

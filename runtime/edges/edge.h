@@ -82,9 +82,20 @@ struct EdgeSet {
 // edges/subdivide.h and size3d/size_field3d.h), also `mesher --chordal-error`.
 inline constexpr double kDefaultChordalError = 0.02;
 
+// Default torus factor (`mesher --torus-factor`): a torus's radius rule is
+// h <= r / (curvature safety * factor). README, "Tori": with r / 2 a tube
+// loses 3 % of its volume (r / 4: 0.8 %); Netgen 6.2 sizes a torus at about
+// 0.26 r^2 (not scale invariant), 3-11x finer than r / 2 on the random
+// models' tori. 1 (off) by default: factors 1.5-2.5 make the surface front
+// fail on one or two of the random suite's 17 torus models.
+inline constexpr double kDefaultTorusFactor = 1.0;
+
 struct EdgeOptions {
   double maxh = 0;               // global h; 0 = the geometry's diameter
   double curvature_safety = 2;   // h <= radius of curvature / curvature_safety
+  // On a torus the radius rule's safety is curvature_safety * torus_factor
+  // (SizeRules::surface_safety; see kDefaultTorusFactor).
+  double torus_factor = kDefaultTorusFactor;
   double chordal_error = kDefaultChordalError;  // h <= sqrt(8 radius chordal_error maxh); 0: off
   // Segments per edge (Netgen's segmentsperedge): h on an edge at most its
   // length / n, so that a short edge gets about n segments; 0: off.

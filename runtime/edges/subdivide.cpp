@@ -19,6 +19,9 @@ SizeRules SizeRules::from(const csg::Geometry& g, const EdgeOptions& opt, double
   r.chord_tol = opt.chordal_error > 0 ? opt.chordal_error * r.global : 0;
   r.segments_per_edge = opt.segments_per_edge;
   r.surface_maxh.assign(g.num_surfaces(), kInf);
+  r.surface_safety.assign(g.num_surfaces(), r.curvature_safety);
+  for (int k = 0; k < g.num_surfaces(); ++k)
+    if (g.surface(k).tube_radius() > 0 && opt.torus_factor > 0) r.surface_safety[size_t(k)] *= opt.torus_factor;
   for (const csg::NamedSolid& s : g.solids) {
     if (!s.flags.maxh) continue;
     for (int k : g.surfaces_of(s.node)) r.surface_maxh[k] = std::min(r.surface_maxh[k], *s.flags.maxh);
@@ -40,9 +43,11 @@ double SizeRules::edge_limit(const Edge& e) const {
   return h;
 }
 
-double SizeRules::curvature_h(double kappa) const {
+double SizeRules::curvature_h(double kappa) const { return curvature_h(kappa, -1); }
+
+double SizeRules::curvature_h(double kappa, int s) const {
   if (!(kappa > 0)) return kInf;
-  double h = 1 / (kappa * curvature_safety);
+  double h = 1 / (kappa * safety(s));
   if (chord_tol > 0) h = std::min(h, std::sqrt(8 * chord_tol / kappa));
   return h;
 }

@@ -18,6 +18,7 @@ namespace mg::edges {
 struct SizeRules {
   double global = 0;
   double curvature_safety = 2;
+  std::vector<double> surface_safety;  // per surface: the radius rule's safety there (tori: x torus factor)
   double chord_tol = 0;              // absolute sag bound; 0: no chordal rule
   double segments_per_edge = 0;      // h <= edge length / n (EdgeOptions); 0: off
   std::vector<double> surface_maxh;  // per surface, +inf if no flag
@@ -31,6 +32,11 @@ struct SizeRules {
   // curvature of a surface, or a curve's curvature): the radius rule and the
   // chordal rule; +inf for kappa <= 0 (flat).
   double curvature_h(double kappa) const;
+  // The same on surface s, with s's own safety (surface_safety[s]).
+  double curvature_h(double kappa, int s) const;
+  double safety(int s) const {
+    return s >= 0 && static_cast<size_t>(s) < surface_safety.size() ? surface_safety[size_t(s)] : curvature_safety;
+  }
 };
 
 // Curvature of the polyline at each point (circle through it and its two

@@ -85,7 +85,7 @@ double SizeField3d::edge_kappa(const csg::Surface& s, int surface, const Vec3& x
   if (!(t > 0) || !(kap > 0)) return kap;
   // kappa = cos(alpha) / r at distance r from the axis, and r falls by
   // sin(alpha) per unit along a generator: d kappa / ds = kappa^2 tan(alpha).
-  const double h = std::min(rules_.global, rules_.curvature_h(kap));
+  const double h = std::min(rules_.global, rules_.curvature_h(kap, surface));
   if (!std::isfinite(h)) return kap;
   return std::min(kap * (1 + curvature_reach_ * h * kap * t), curvature_cap_[surface]);
 }
@@ -96,6 +96,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   edges::EdgeOptions eo;
   eo.maxh = opt.maxh;
   eo.curvature_safety = opt.curvature_safety;
+  eo.torus_factor = opt.torus_factor;
   eo.chordal_error = opt.chordal_error;
   eo.segments_per_edge = opt.segments_per_edge;
   rules_ = edges::SizeRules::from(g, eo, scale);
@@ -197,7 +198,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (!project_to_surface(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = std::min(max_curvature(surf, x), curvature_cap_[s]);
-          hs = std::min(hs, rules_.curvature_h(edge_kappa(surf, s, x)));
+          hs = std::min(hs, rules_.curvature_h(edge_kappa(surf, s, x), s));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
           if (!whole && hs >= rules_.global && dom_min >= rules_.global) continue;
@@ -232,7 +233,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
       };
       climb_curvature(surf, best_x, best_kappa, 0.25 * cell, 1e-4 * cell, is_face);
       best_kappa = std::min(best_kappa, curvature_cap_[s]);
-      double hs = std::min({rules_.global, rules_.surface_maxh[s], rules_.curvature_h(best_kappa)});
+      double hs = std::min({rules_.global, rules_.surface_maxh[s], rules_.curvature_h(best_kappa, s)});
       const Vec3 nrm = surf.gradient(best_x).normalized();
       hs = std::min({hs, rules_.domain_maxh[domain_at(g, best_x - eps * nrm)],
                      rules_.domain_maxh[domain_at(g, best_x + eps * nrm)]});
@@ -263,7 +264,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     const bool bounded = kmin > 0 && kmax <= range * kmin && kmax > 1.05 * kmin && !std::isfinite(curvature_cap_[s]);
     // The radius rule only: the chordal rule stays pointwise (its h at the
     // largest curvature would refine the flatter faces for no gain).
-    const double hsurf = bounded ? 1 / (kmax * rules_.curvature_safety) : kInf;
+    const double hsurf = bounded ? 1 / (kmax * rules_.safety(s)) : kInf;
     if (bounded) surface_curvature_h_[s] = hsurf;
     for (const FaceSample& f : face_samples)
       if (std::isfinite(f.h) && std::min(f.h, hsurf) < rules_.global) add_source(f.x, std::min(f.h, hsurf));
@@ -588,7 +589,8 @@ double SizeField3d::h(const Vec3& x) const {
 double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) const {
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
-  best = std::min({best, rules_.curvature_h(edge_kappa(g_->surface(surface), surface, x)), surface_curvature_h_[surface]});
+  best = std::min({best, rules_.curvature_h(edge_kappa(g_->surface(surface), surface, x), surface),
+                   surface_curvature_h_[surface]});
   return graded(x, best);
 }
 

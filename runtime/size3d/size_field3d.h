@@ -49,6 +49,7 @@ struct SizeOptions {
   double maxh = 0;              // global h; 0: the geometry's diameter
   double grading = 0.3;         // g in h(x) <= h(p) + g |x - p|
   double curvature_safety = 2;  // h <= smallest principal radius / safety
+  double torus_factor = edges::kDefaultTorusFactor;  // a torus's safety: curvature_safety x this
   // Chordal rule (paper section 6, "curvature"): h <= sqrt(8 R delta) with
   // delta = chordal_error * global h, so the sag h^2 / (8 R) of an edge of
   // length h on a surface or curve of radius R stays below delta. The radius

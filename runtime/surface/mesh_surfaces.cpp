@@ -107,6 +107,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es, co
   zo.maxh = opt.maxh;
   zo.grading = opt.grading;
   zo.curvature_safety = opt.curvature_safety;
+  zo.torus_factor = opt.torus_factor;
   zo.chordal_error = opt.chordal_error;
   zo.surface_curvature = opt.surface_curvature;
   const size3d::SizeField3d field(g, es, zo);

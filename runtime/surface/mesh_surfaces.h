@@ -33,6 +33,7 @@ struct SurfaceOptions {
   double maxh = 0;              // global h; 0: the geometry's diameter
   double grading = 0.3;
   double curvature_safety = 2;
+  double torus_factor = edges::kDefaultTorusFactor;  // size3d::SizeOptions::torus_factor
   double chordal_error = edges::kDefaultChordalError;  // size3d::SizeOptions::chordal_error
   bool surface_curvature = true;                        // size3d::SizeOptions::surface_curvature
   int optimize_steps = 3;       // sweeps of the surface improvement (0: none)

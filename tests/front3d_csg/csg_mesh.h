@@ -31,7 +31,9 @@ struct Meshed {
   mg::Mesh mesh{3};
 };
 
-inline Meshed mesh_geometry(const mg::csg::Geometry& g, const std::string& name, double h) {
+// torus_factor: SizeOptions::torus_factor (the default: the program's).
+inline Meshed mesh_geometry(const mg::csg::Geometry& g, const std::string& name, double h,
+                            double torus_factor = mg::edges::kDefaultTorusFactor) {
   Meshed out;
   const mg::csg::SpecialPoints sp = mg::csg::find_special_points(g);
   mg::edges::EdgeOptions eo;
@@ -39,6 +41,7 @@ inline Meshed mesh_geometry(const mg::csg::Geometry& g, const std::string& name,
   const mg::edges::EdgeSet es = mg::edges::find_edges(g, sp, eo);
   mg::size3d::SizeOptions zo;
   zo.maxh = h;
+  zo.torus_factor = torus_factor;
   const mg::size3d::SizeField3d field(g, es, zo);
   mg::surface::SurfaceOptions so;
   so.maxh = h;
