@@ -235,3 +235,31 @@ TEST(SizingOptions, CubeInteriorTetsMatchH) {
   EXPECT_GT(inner_mean, 1.17);        // was 1.09; Netgen 1.26
   EXPECT_GE(json_value(slurp(rep), "radius_ratio_mean"), 0.845);
 }
+
+TEST(SizingOptions, TorusFactorRefinesOnlyTheTorus) {
+  // Seed 91's torus (tests/front3d_csg/torus_size_test.cpp) at h 1.63 with
+  // a sphere of the tube's radius beside it: F 2 halves the torus's h
+  // (r / 2 -> r / 4), so its triangles grow about 4x; the report says F.
+  const fs::path geo = write("torus_sphere.geo",
+                             "algebraic3d\nsolid t = torus (0, 0, 0; 0, 0, 1; 1.642892; 0.562617);\n"
+                             "solid s = sphere (5, 0, 0; 0.562617);\ntlo t;\ntlo s;\n");
+  const fs::path rep = tmp("torus_factor.json");
+  long tris[2] = {0, 0}, sphere[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string f = k == 0 ? "1" : "2";
+    ASSERT_EQ(mesher(geo.string() + " -h 1.632711 --stage surface -q --torus-factor " + f + " --report " +
+                     rep.string() + " -o " + tmp("torus_factor.vol").string()).status, 0) << f;
+    const std::string j = slurp(rep);
+    EXPECT_EQ(json_value(j, "torus_factor"), k + 1.0);
+    const mg::Mesh m = mg::io::read_mesh(tmp("torus_factor.vol").string());
+    for (const mg::Triangle& t : m.triangles()) ++(m.point(t.v[0])[0] > 3 ? sphere[k] : tris[k]);
+  }
+  // The sphere's h is r / 2 at either factor: the same mesh of it.
+  EXPECT_EQ(sphere[1], sphere[0]);
+  EXPECT_GT(sphere[0], 0);
+  EXPECT_GT(tris[1], 3 * tris[0]) << tris[0] << " " << tris[1];
+  EXPECT_LT(tris[1], 6 * tris[0]) << tris[0] << " " << tris[1];
+  const Result bad = mesher(geo.string() + " -h 1 -q --torus-factor 0.5 -o " + tmp("x.vol").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("option '--torus-factor' needs a value >= 1"), std::string::npos) << bad.err;
+}
