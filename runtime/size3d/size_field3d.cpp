@@ -85,16 +85,16 @@ double SizeField3d::edge_kappa(const csg::Surface& s, int surface, const Vec3& x
   if (!(t > 0) || !(kap > 0)) return kap;
   // kappa = cos(alpha) / r at distance r from the axis, and r falls by
   // sin(alpha) per unit along a generator: d kappa / ds = kappa^2 tan(alpha).
-  const double h = std::min(rules_.global, rules_.curvature_h(kap));
+  const double h = std::min(rules_.global, rules_.curvature_h(kap, surface));
   if (!std::isfinite(h)) return kap;
   return std::min(kap * (1 + curvature_reach_ * h * kap * t), curvature_cap_[surface]);
 }
 
 double SizeField3d::curvature_h(int s, double kappa) const {
-  const double h = rules_.curvature_h(kappa);
+  const double h = rules_.curvature_h(kappa, s);
   const double f = chordal_floor_.empty() ? 0 : chordal_floor_[size_t(s)];
   if (!(f > 0) || !(kappa > 0)) return h;
-  const double radius_h = 1 / (kappa * rules_.curvature_safety);
+  const double radius_h = 1 / (kappa * rules_.safety(s));
   return std::min(radius_h, std::max(h, f * std::min(radius_h, rules_.global)));
 }
 
@@ -104,6 +104,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   edges::EdgeOptions eo;
   eo.maxh = opt.maxh;
   eo.curvature_safety = opt.curvature_safety;
+  eo.torus_factor = opt.torus_factor;
   eo.chordal_error = opt.chordal_error;
   eo.segments_per_edge = opt.segments_per_edge;
   rules_ = edges::SizeRules::from(g, eo, scale);
@@ -274,7 +275,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     const bool bounded = kmin > 0 && kmax <= range * kmin && kmax > 1.05 * kmin && !std::isfinite(curvature_cap_[s]);
     // The radius rule only: the chordal rule stays pointwise (its h at the
     // largest curvature would refine the flatter faces for no gain).
-    const double hsurf = bounded ? 1 / (kmax * rules_.curvature_safety) : kInf;
+    const double hsurf = bounded ? 1 / (kmax * rules_.safety(s)) : kInf;
     if (bounded) surface_curvature_h_[s] = hsurf;
     for (const FaceSample& f : face_samples)
       if (std::isfinite(f.h) && std::min(f.h, hsurf) < rules_.global) add_source(f.x, std::min(f.h, hsurf));
