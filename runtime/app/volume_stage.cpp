@@ -98,6 +98,7 @@ surface::SurfaceOptions surface_options(const Options& o) {
   so.surface_curvature = o.surface_curvature;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
+  so.threads = o.threads;  // faces side by side; the mesh is the same
   // Prisms have no second-order form here: --order 2 splits them.
   so.split_prisms = o.prisms == "split" || o.order == 2;
   so.split_why = o.prisms == "split" ? "--prisms split" : "--order 2 (no second-order prisms)";

@@ -69,6 +69,7 @@ class FaceMesher {
         set_(opt.rules ? *opt.rules : rules::gen_triangles::rule_set), validator_(*this) {}
 
   void run();
+  long long made() const { return made_; }
 
   // --- for the validator
   const rules::Environment& env() const { return env_; }
@@ -797,6 +798,7 @@ FaceMeshResult mesh_face(const csg::Surface& surf, const FaceInfo& face, int fac
   FaceMeshResult res;
   FaceMesher m(surf, face, face_index, h, points, kind, opt, res);
   m.run();
+  res.made = m.made();
   return res;
 }
 

@@ -77,11 +77,16 @@ struct FaceMeshResult {
   bool at_front = false;      // the error is at a front segment, whose
   Vec3 where = Vec3::Zero();  // midpoint this is
   std::vector<std::array<int, 3>> triangles;  // normal along grad f
+  // Triangles made, also those local repair took out again (what the
+  // triangle limit counts).
+  long long made = 0;
   FaceMeshStats stats;
 };
 
 // Meshes face `face_index` of `fs` on surface `surf`. New points are
-// appended to points/kind (kFacePoint).
+// appended to points/kind (kFacePoint). Reads only the points of the
+// face's boundary and apexes and its own: safe side by side with other
+// faces on other point lists (surface/face_jobs.h).
 FaceMeshResult mesh_face(const csg::Surface& surf, const FaceInfo& face, int face_index,
                          const SizeAt& h, std::vector<Vec3>& points, std::vector<char>& kind,
                          const FaceMeshOptions& opt);

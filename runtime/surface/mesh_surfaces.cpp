@@ -10,6 +10,7 @@
 #include "improve/surface_improve.h"
 #include "surface/coverage.h"
 #include "surface/edge_sizes.h"
+#include "surface/face_jobs.h"
 #include "surface/face_mesher.h"
 #include "surface/user_points.h"
 #include "surface/close_edges.h"
@@ -191,8 +192,15 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     res.error = mesh_close_edge_strips(g, es, fs, close_pairs, tris, strip, &close_idents);
     if (!res.error.empty()) return res;
   }
-  long long total = 0;
+  // The faces with a front, side by side (surface/face_jobs.h); the mesh
+  // is the one of meshing them one after the other.
+  std::vector<int> todo;
+  for (size_t fi = 0; fi < fs.faces.size(); ++fi)
+    if (image_face[fi] < 0 && !strip[fi] && !wall_face[fi]) todo.push_back(static_cast<int>(fi));
+  FaceJobsResult fj = mesh_faces(g, fs, todo, field, fo, opt.threads, tris, &res.stats);
+  long long total = fj.triangles;
   for (size_t fi = 0; fi < fs.faces.size(); ++fi) {
+    if (fj.failed >= 0 && static_cast<int>(fi) > fj.failed) break;  // as a loop that stops at the failed face
     const FaceInfo& f = fs.faces[fi];
     FaceDescriptor d;
     d.surface = f.surface;
@@ -201,28 +209,14 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     d.domain_out = f.domain_out;
     m.add_face_descriptor(d);
     res.face_surface.push_back(f.surface);
-    if (image_face[fi] >= 0) continue;  // the image of a face on S1, made below
-    if (strip[fi]) continue;            // a close-edge strip, made above
-    if (wall_face[fi]) continue;         // a side of a prism layer, made at the end
-    const SizeAt h = [&](const Vec3& x) { return field.h_on_face(x, f.surface, f.domain_in, f.domain_out); };
-    fo.progress_offset = total;
-    FaceMeshResult fr = mesh_face(g.surface(f.surface), f, static_cast<int>(fi), h, fs.points, fs.kind, fo);
-    SurfaceStats& st = res.stats;
-    st.steps += fr.stats.steps;
-    st.applied += fr.stats.applied;
-    st.class_raises += fr.stats.class_raises;
-    st.repairs += fr.stats.repairs;
-    st.last_resort += fr.stats.last_resort;
-    st.tree_visits += fr.stats.tree_visits;
-    st.gathered += fr.stats.gathered;
-    st.highest_class = std::max(st.highest_class, fr.stats.highest_class);
-    total += static_cast<long long>(fr.triangles.size());
-    tris[fi] = std::move(fr.triangles);
-    if (!fr.ok) {
-      res.error = fr.error;
-      if (fr.at_front) res.error += cusp_note(g, fs, fi, fr.where, h(fr.where));
-      break;
-    }
+  }
+  if (fj.failed >= 0) {
+    const FaceInfo& f = fs.faces[size_t(fj.failed)];
+    const FaceMeshResult& fr = fj.failure;
+    res.error = fr.error;
+    if (fr.at_front)
+      res.error += cusp_note(g, fs, size_t(fj.failed), fr.where,
+                             field.h_on_face(fr.where, f.surface, f.domain_in, f.domain_out));
   }
   // The faces on S2 of identify periodic: their sources' triangles shifted.
   std::vector<std::vector<int>> image_of(g.identifications.size());

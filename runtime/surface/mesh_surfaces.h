@@ -49,6 +49,8 @@ struct SurfaceOptions {
   // `--prisms split`, `--order 2`), split_why says which.
   bool split_prisms = false;
   std::string split_why;
+  // The faces side by side (surface/face_jobs.h): the mesh is the same for any count.
+  int threads = 1;
 };
 
 struct SurfaceStats {
