@@ -106,7 +106,9 @@ int run_surface_stage(const Options& o, const csg::Geometry& g, const edges::Edg
   if (!sr.ok) return failed(sr.error);
   require_nonempty_tlos(g, m);
   t = std::chrono::steady_clock::now();
-  const check::Report cr = check::check_surface_mesh(m);
+  check::Options co;
+  co.threads = o.threads;  // the same report for any count
+  const check::Report cr = check::check_surface_mesh(m, co);
   Index where = -1;
   const auto bb = m.bounding_box();
   const double diag = std::hypot(bb[1][0] - bb[0][0], bb[1][1] - bb[0][1], bb[1][2] - bb[0][2]);

@@ -150,7 +150,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   require_nonempty_tlos(g, m);
   {
     Progress chk("surface check", o, "triangles", &times);
-    const check::Report cr = check::check_surface_mesh(m);
+    check::Options co;
+    co.threads = o.threads;  // the same report for any count
+    const check::Report cr = check::check_surface_mesh(m, co);
     if (!cr.ok) {
       chk.fail();
       return failed("surface: the surface mesh failed its own check: " + cr.to_string());

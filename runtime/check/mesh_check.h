@@ -34,7 +34,7 @@ struct Options {
   double volume_tolerance = 1e-9;  // relative, for the volume/area balance
   bool intersections = true;       // surface self-intersection test
   size_t max_problems = 100;
-  int threads = 1;                 // check_tet_mesh side by side (the same report for any count)
+  int threads = 1;                 // check_tet_mesh and the surface check side by side (the same report for any count)
 };
 
 // Tets: all positively oriented; each face shared by at most two tets, with

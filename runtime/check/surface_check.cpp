@@ -14,6 +14,7 @@
 #include "check/centroid.h"
 #include "check/orientation.h"
 #include "check/triangle_intersection.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::check {
 namespace {
@@ -197,8 +198,11 @@ std::string cusp_note(const Mesh& m, const Triangle& a, const Triangle& b) {
 
 // All pairs of surface triangles whose bounding boxes overlap, found with a
 // uniform grid of about one cell per triangle; each pair is tested once, in
-// the cell holding the low corner of the two boxes' overlap.
-void check_intersections(const Mesh& m, Report& r, size_t maxp) {
+// the cell holding the low corner of the two boxes' overlap. The cells are
+// tested in blocks side by side (threads), each block's crossings kept in
+// its order, and reported in the grid's order of cells: the same report for
+// any thread count.
+void check_intersections(const Mesh& m, Report& r, size_t maxp, int threads) {
   const Index n = m.num_triangles();
   if (n < 2) return;
   std::vector<std::array<Vec3, 2>> box(static_cast<size_t>(n));
@@ -236,26 +240,38 @@ void check_intersections(const Mesh& m, Report& r, size_t maxp) {
       for (int y = lo[1]; y <= hi[1]; ++y)
         for (int x = lo[0]; x <= hi[0]; ++x) grid[key(x, y, z)].push_back(t);
   }
-  for (const auto& [cellkey, list] : grid) {
-    for (size_t a = 0; a < list.size(); ++a)
-      for (size_t b = a + 1; b < list.size(); ++b) {
-        Index s = list[a], t = list[b];
-        const auto &A = box[size_t(s)], &B = box[size_t(t)];
-        bool overlap = true;
-        int low[3];
-        for (int k = 0; k < 3; ++k) {
-          overlap = overlap && A[0][size_t(k)] <= B[1][size_t(k)] && B[0][size_t(k)] <= A[1][size_t(k)];
-          low[k] = cell_of(std::max(A[0][size_t(k)], B[0][size_t(k)]), k);
+  std::vector<const std::pair<const long long, std::vector<Index>>*> cells;
+  cells.reserve(grid.size());
+  for (const auto& c : grid) cells.push_back(&c);
+  constexpr long long kCells = 4096;
+  std::vector<std::vector<std::array<Index, 2>>> crossing(size_t(num_blocks(long(cells.size()), kCells)));
+  parallel_for(static_cast<long long>(crossing.size()), threads, [&](long long blk) {
+    const size_t end = std::min(cells.size(), size_t(blk + 1) * size_t(kCells));
+    for (size_t c = size_t(blk) * size_t(kCells); c < end; ++c) {
+      const long long cellkey = cells[c]->first;
+      const std::vector<Index>& list = cells[c]->second;
+      for (size_t a = 0; a < list.size(); ++a)
+        for (size_t b = a + 1; b < list.size(); ++b) {
+          Index s = list[a], t = list[b];
+          const auto &A = box[size_t(s)], &B = box[size_t(t)];
+          bool overlap = true;
+          int low[3];
+          for (int k = 0; k < 3; ++k) {
+            overlap = overlap && A[0][size_t(k)] <= B[1][size_t(k)] && B[0][size_t(k)] <= A[1][size_t(k)];
+            low[k] = cell_of(std::max(A[0][size_t(k)], B[0][size_t(k)]), k);
+          }
+          if (!overlap || key(low[0], low[1], low[2]) != cellkey) continue;
+          if (triangles_intersect(m, m.triangle(s).v, m.triangle(t).v)) crossing[size_t(blk)].push_back({s, t});
         }
-        if (!overlap || key(low[0], low[1], low[2]) != cellkey) continue;
-        if (triangles_intersect(m, m.triangle(s).v, m.triangle(t).v)) {
-          Vec3 w = centroid(m, m.triangle(s).v.data(), 3);
-          r.add({"surface triangles intersect" + cusp_note(m, m.triangle(s), m.triangle(t)), ElementKind::Triangle,
-                 {s, t}, w},
-                maxp);
-        }
-      }
-  }
+    }
+  });
+  for (const auto& blk : crossing)
+    for (const auto& [s, t] : blk) {
+      Vec3 w = centroid(m, m.triangle(s).v.data(), 3);
+      r.add({"surface triangles intersect" + cusp_note(m, m.triangle(s), m.triangle(t)), ElementKind::Triangle,
+             {s, t}, w},
+            maxp);
+    }
 }
 
 }  // namespace
@@ -264,8 +280,16 @@ Report check_surface_mesh_triangles(const Mesh& m, const Options& opt) {
   Report r;
   const size_t maxp = opt.max_problems;
   bool any_degenerate = false;
-  for (Index i = 0; i < m.num_triangles(); ++i)
-    if (degenerate(m, m.triangle(i))) {
+  // Blocks of triangles side by side, reported in triangle order.
+  constexpr long long kBlock = 1 << 14;
+  std::vector<std::vector<Index>> bad(size_t(num_blocks(m.num_triangles(), kBlock)));
+  parallel_for(static_cast<long long>(bad.size()), opt.threads, [&](long long blk) {
+    const Index end = Index(std::min<long long>(m.num_triangles(), (blk + 1) * kBlock));
+    for (Index i = Index(blk * kBlock); i < end; ++i)
+      if (degenerate(m, m.triangle(i))) bad[size_t(blk)].push_back(i);
+  });
+  for (const auto& blk : bad)
+    for (Index i : blk) {
       any_degenerate = true;
       r.add({"degenerate surface triangle", ElementKind::Triangle, {i}, centroid(m, m.triangle(i).v.data(), 3)},
             maxp);
@@ -299,7 +323,7 @@ Report check_surface_mesh_triangles(const Mesh& m, const Options& opt) {
     for (const auto& [f, ids] : sheets) check_sheet(m, f, ids, segments, r, maxp);
   }
   // The intersection tests assume nondegenerate triangles.
-  if (opt.intersections && !any_degenerate) check_intersections(m, r, maxp);
+  if (opt.intersections && !any_degenerate) check_intersections(m, r, maxp, opt.threads);
   return r;
 }
 
