@@ -25,7 +25,7 @@ SurfaceImproveStats improve_surface(Mesh& m, const std::vector<char>& fixed, con
   const SurfaceSwapRules rules{o.max_swap_gap, o.min_normal_cos,
                                std::sin(std::min(o.valence_angle_floor, 60.0) * M_PI / 180.0),
                                std::sin(std::min(o.angle_swap_valence_guard, 60.0) * M_PI / 180.0)};
-  const SurfaceMoveContext ctx{project, o.min_normal_cos};
+  const SurfaceMoveContext ctx{project, o.min_normal_cos, o.threads};
 
   std::string seq = o.sequence;
   if (seq.empty()) {

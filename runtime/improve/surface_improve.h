@@ -75,6 +75,10 @@ struct SurfaceImproveOptions {
   // Angle swaps that raise the valence defect only for pairs with a min
   // angle below this (degrees); better angles elsewhere come from moves.
   double angle_swap_valence_guard = 20.0;
+  // The point moves of the faces side by side (surface_smooth.h; the swaps
+  // stay on one thread: a swap changes the valence of edge points that
+  // other faces' swaps read). The mesh is the same for any count.
+  int threads = 1;
 };
 
 struct SurfaceImproveStats {

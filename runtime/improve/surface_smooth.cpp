@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geom/predicates.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::improve {
 
@@ -86,6 +87,39 @@ double star_min_sine(const SurfaceData& d, const SurfaceTopology& topo, Index p,
   return m;
 }
 
+// Runs move(p) for every movable point, in increasing order within each
+// face, the faces side by side on up to `threads` threads (largest first);
+// returns the number of moves (move(p) true). A move reads and writes only
+// its point's star, all of one face (a point of two faces never moves, so
+// two neighbours that move are on one face): the faces are independent, and
+// this is the loop over all points, for any thread count.
+template <class Move>
+long long by_face(const SurfaceData& d, const SurfaceTopology& topo, int threads, Move&& move) {
+  long long moved = 0;
+  if (threads <= 1) {
+    for (Index p = 0; p < d.num_points(); ++p)
+      if (d.movable[size_t(p)]) moved += move(p);
+    return moved;
+  }
+  std::vector<std::vector<Index>> group;
+  std::vector<Index> group_of;  // face descriptor -> group
+  for (Index p = 0; p < d.num_points(); ++p) {
+    if (!d.movable[size_t(p)]) continue;
+    const Index f = d.face[size_t(topo.star_of(p)[0])];
+    if (Index(group_of.size()) <= f) group_of.resize(size_t(f) + 1, -1);
+    if (group_of[size_t(f)] < 0) group_of[size_t(f)] = Index(group.size()), group.emplace_back();
+    group[size_t(group_of[size_t(f)])].push_back(p);
+  }
+  std::stable_sort(group.begin(), group.end(),
+                   [](const std::vector<Index>& a, const std::vector<Index>& b) { return a.size() > b.size(); });
+  std::vector<long long> count(group.size(), 0);
+  parallel_for(static_cast<long long>(group.size()), threads, [&](long long g) {
+    for (Index p : group[size_t(g)]) count[size_t(g)] += move(p);
+  });
+  for (long long c : count) moved += c;
+  return moved;
+}
+
 }  // namespace
 
 bool surface_star_valid(const SurfaceData& d, const SurfaceTopology& topo, Index p, const Vec3& q, const Vec3& nq,
@@ -142,9 +176,7 @@ double surface_star_functional(const SurfaceData& d, const SurfaceTopology& topo
 }
 
 long long surface_laplace(SurfaceData& d, const SurfaceTopology& topo, const SurfaceMoveContext& ctx) {
-  long long moved = 0;
-  for (Index p = 0; p < d.num_points(); ++p) {
-    if (!d.movable[size_t(p)]) continue;
+  return by_face(d, topo, ctx.threads, [&](Index p) {
     const Vec3 x0 = d.p(p);
     Vec3 c{0, 0, 0};
     const Index* s = topo.star_of(p);
@@ -160,23 +192,19 @@ long long surface_laplace(SurfaceData& d, const SurfaceTopology& topo, const Sur
     double step = 1;
     for (int tries = 0; tries < 5; ++tries, step *= 0.5) {
       const Vec3 q{x0[0] + step * dir[0], x0[1] + step * dir[1], x0[2] + step * dir[2]};
-      if (try_candidate(d, topo, p, q, ctx.min_normal_cos, floor, ctx.project, [](const Vec3&) { return true; })) {
-        ++moved;
-        break;
-      }
+      if (try_candidate(d, topo, p, q, ctx.min_normal_cos, floor, ctx.project, [](const Vec3&) { return true; }))
+        return true;
     }
-  }
-  return moved;
+    return false;
+  });
 }
 
 long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const std::vector<double>& node_h,
                            const FunctionalOptions& o, const SurfaceMoveContext& ctx) {
   const double options_skip = 1e-4;  // relative decrease of the star's err not worth a move
-  long long moved = 0;
-  std::vector<double> ring;  // 2D coordinates of (b, c) per star triangle
-  std::vector<double> ring_h;
-  for (Index p = 0; p < d.num_points(); ++p) {
-    if (!d.movable[size_t(p)]) continue;
+  return by_face(d, topo, ctx.threads, [&](Index p) {
+    thread_local std::vector<double> ring;  // 2D coordinates of (b, c) per star triangle
+    thread_local std::vector<double> ring_h;
     const Vec3 x0 = d.p(p);
     // The star mapped into the tangent plane at p (orthogonal projection).
     Vec3 e1, e2;
@@ -209,9 +237,9 @@ long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const st
     const double a0[2] = {0, 0};
     double g[2];
     const double f2 = grad2d(a0, g);
-    if (!std::isfinite(f2)) continue;
+    if (!std::isfinite(f2)) return false;
     const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1]);
-    if (!(gn > 0) || !(len > 0)) continue;
+    if (!(gn > 0) || !(len > 0)) return false;
     // Newton with the Hessian from forward differences of the gradient.
     const double eps = 1e-6 * len;
     double gx[2], gy[2];
@@ -228,11 +256,11 @@ long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const st
     }
     // Nearly at the minimum (the model's decrease -g.dir/2 is tiny, as for
     // most points in later sweeps): no projection, no 3D evaluation.
-    if (-(g[0] * dir[0] + g[1] * dir[1]) < 2 * options_skip * f2) continue;
+    if (-(g[0] * dir[0] + g[1] * dir[1]) < 2 * options_skip * f2) return false;
     const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1]);
     if (dn > 0.5 * len) dir[0] *= 0.5 * len / dn, dir[1] *= 0.5 * len / dn;  // stay inside the star
     const double f0 = surface_star_functional(d, topo, node_h, o, p, x0);
-    if (!std::isfinite(f0)) continue;
+    if (!std::isfinite(f0)) return false;
     double floor = std::numeric_limits<double>::quiet_NaN();
     double alpha = 1;
     for (int tries = 0; tries < 8; ++tries, alpha *= 0.5) {
@@ -240,13 +268,11 @@ long long surface_optimize(SurfaceData& d, const SurfaceTopology& topo, const st
       for (int i = 0; i < 3; ++i)
         q[size_t(i)] = x0[size_t(i)] + alpha * (dir[0] * e1[size_t(i)] + dir[1] * e2[size_t(i)]);
       if (try_candidate(d, topo, p, q, ctx.min_normal_cos, floor, ctx.project,
-                        [&](const Vec3& y) { return surface_star_functional(d, topo, node_h, o, p, y) < f0; })) {
-        ++moved;
-        break;
-      }
+                        [&](const Vec3& y) { return surface_star_functional(d, topo, node_h, o, p, y) < f0; }))
+        return true;
     }
-  }
-  return moved;
+    return false;
+  });
 }
 
 long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double below, const SurfaceMoveContext& ctx) {
@@ -255,11 +281,9 @@ long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double bel
                                     {-0.7071067811865476, -0.7071067811865476}, {0, -1},
                                     {0.7071067811865476, -0.7071067811865476}};
   const double below_sine = std::sin(std::min(below, 60.0) * M_PI / 180.0);
-  long long moved = 0;
-  for (Index p = 0; p < d.num_points(); ++p) {
-    if (!d.movable[size_t(p)]) continue;
+  return by_face(d, topo, ctx.threads, [&](Index p) {
     const double start = star_min_sine(d, topo, p, d.p(p));
-    if (start >= below_sine) continue;
+    if (start >= below_sine) return false;
     double best = start, shortest = 0;
     star_length(d, topo, p, &shortest);
     double floor = std::numeric_limits<double>::quiet_NaN();
@@ -287,9 +311,8 @@ long long surface_polish(SurfaceData& d, const SurfaceTopology& topo, double bel
         }
       }
     }
-    if (best > start) ++moved;
-  }
-  return moved;
+    return best > start;
+  });
 }
 
 }  // namespace mg::improve

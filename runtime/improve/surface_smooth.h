@@ -13,8 +13,11 @@
 namespace mg::improve {
 
 struct SurfaceMoveContext {
-  const FaceProjector& project;
+  const FaceProjector& project;  // called side by side from several threads if threads > 1
   double min_normal_cos;
+  // The faces' points side by side (the moves of one face never touch
+  // another's): the same moves for any count.
+  int threads = 1;
 };
 
 // True iff p's star is valid with p at q (on the surface, normal nq there):

@@ -328,6 +328,7 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     const improve::SizeAt size = [&](const mg::Vec3& p) { return field.h_near_faces(Vec3(p[0], p[1], p[2])); };
     improve::SurfaceImproveOptions io;
     io.sweeps = opt.optimize_steps;
+    io.threads = opt.threads;  // faces side by side; the same mesh
     const improve::SurfaceImproveStats is = improve::improve_surface(m, fixed, project, size, io);
     res.stats.improved = true;
     // The improvement treats each face on its own: the images again.
