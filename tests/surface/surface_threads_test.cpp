@@ -2,7 +2,9 @@
 // each face on its own point list, merged in face order, so the surface
 // mesh, its point numbers and the stage's counters are those of one
 // thread, and the triangle limit stops the stage with the same error at
-// the same face and front segment for any thread count.
+// the same face and front segment for any thread count. The meshes are
+// the improved ones, whose point moves run by face on the threads too
+// (improve/surface_smooth.h).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -87,6 +89,7 @@ TEST(SurfaceThreads, SameMeshAndCountersForAnyThreadCount) {
     const SurfaceResult one = run(in, c.h, 1);
     ASSERT_TRUE(one.ok) << c.file << ": " << one.error;
     ASSERT_GT(one.mesh.num_face_descriptors(), 1) << c.file;
+    EXPECT_TRUE(one.stats.improved) << c.file;
     for (int threads : {2, 3}) expect_same(one, run(in, c.h, threads), std::string(c.file) + ", threads " + std::to_string(threads));
   }
   const SurfaceResult p3 = run(input("p3_cubespheres.geo", 8), 8, 1);
