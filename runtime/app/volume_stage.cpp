@@ -100,6 +100,7 @@ surface::SurfaceOptions surface_options(const Options& o) {
   so.surface_curvature = o.surface_curvature;
   so.optimize_steps = o.optimize_steps;
   so.interpret = o.interpret;
+  so.threads = o.threads;  // faces side by side; the mesh is the same
   // Prisms have no second-order form here: --order 2 splits them.
   so.split_prisms = o.prisms == "split" || o.order == 2;
   so.split_why = o.prisms == "split" ? "--prisms split" : "--order 2 (no second-order prisms)";
@@ -151,7 +152,9 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   require_nonempty_tlos(g, m);
   {
     Progress chk("surface check", o, "triangles", &times);
-    const check::Report cr = check::check_surface_mesh(m);
+    check::Options co;
+    co.threads = o.threads;  // the same report for any count
+    const check::Report cr = check::check_surface_mesh(m, co);
     if (!cr.ok) {
       chk.fail();
       return failed("surface: the surface mesh failed its own check: " + cr.to_string());
