@@ -412,6 +412,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     std::array<Index, 3> v;
   };
   std::vector<Parked> parked;
+  bool repair_near_flat = opt_.repair_near_flat;  // set once the front is stuck
   long long made_at_unpark = -1;
   std::string stuck_error;
   Vec3 stuck_where{0, 0, 0};
@@ -425,7 +426,13 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       for (const Parked& p : parked)
         if (front_.face(p.f).alive && front_.face(p.f).v == p.v && moved) front_.requeue(p.f, opt_.max_class);
       parked.clear();
-      if (!moved) {
+      if (!moved && !repair_near_flat) {
+        // Stuck with repairs held back near flat tets: allow them and give
+        // every face one more round before giving up.
+        repair_near_flat = true;
+        for (int g = 0; g < front_.num_slots(); ++g)
+          if (front_.face(g).alive) front_.requeue(g, opt_.max_class);
+      } else if (!moved) {
         dump_front();
         error = stuck_error;
         where = stuck_where;
@@ -555,7 +562,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         continue;
       }
     }
-    const int level = ++repairs_at_[key];
+    const int level = !repair_near_flat && near ? opt_.max_repair_level + 1 : ++repairs_at_[key];
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
       if (last < 0) {

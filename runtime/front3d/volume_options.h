@@ -121,6 +121,15 @@ struct VolumeOptions {
   // flat tet makes the next pocket worse (random_csg seed 42: 11 repairs
   // instead of 4, the front 4x slower) and a repair does better.
   double flat_gap = 0.1;
+  // Local repair next to a place where a flat tet was needed (the cells
+  // around it, DomainMesher::near_flat) only once the front is otherwise
+  // stuck: a repair there removes the flat tets that closed the thin place,
+  // the front comes back to it, and the repairs chase each other along it
+  // (cylinder_sphere_near_tangent, an annulus 2.2e-5 wide: millions of steps
+  // without an end; random_csg seed 25: 15 repairs, the front 3x slower).
+  // Such a face waits (parked) instead; when nothing else moves the repairs
+  // there are allowed once more, before the front is declared stuck.
+  bool repair_near_flat = false;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
   LatticeOptions lattice;      // off unless lattice.min_expected > 0
   // Domains meshed side by side (the mesh is the same for any count). The

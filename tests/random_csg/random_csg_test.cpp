@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -73,13 +74,13 @@ std::string slurp(const fs::path& p) {
 // holds against the model, else what failed.
 std::string mesh_and_verify(const std::string& text, const std::string& name, double h,
                             unsigned seed, const mg::csg::Geometry* against = nullptr,
-                            Verification* out = nullptr) {
+                            Verification* out = nullptr, const std::string& extra = "") {
   const fs::path geo = tmp_dir() / (name + ".geo"), vol = tmp_dir() / (name + ".vol"),
                  err = tmp_dir() / (name + ".err");
   std::ofstream(geo) << text;
   const std::string cmd = "timeout " + std::to_string(kTimeoutS) + " " + kMesher + " " +
                           geo.string() + " -h " + std::to_string(h) + " -o " + vol.string() +
-                          " -q 2>" + err.string();
+                          " -q " + extra + " 2>" + err.string();
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = std::system(cmd.c_str());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -213,6 +214,25 @@ TEST(RandomCsgVerify, VolumeBoundIsTightOnABall) {
   EXPECT_LT(d.mesh, d.reference);  // an inscribed polyhedron
   EXPECT_GT(std::abs(d.mesh - d.reference), 0.5 * d.bound);
   EXPECT_LE(std::abs(d.mesh - d.reference), d.bound);
+}
+
+// Seed 25, a box with a wall 2.7e-3 thick: the wall needs flat tets, and a
+// local repair next to them removed them again and the front came back (15
+// repairs, the front 3x slower: VolumeOptions::repair_near_flat). Now no
+// repair there, the model's volume held.
+TEST(RandomCsgThinWall, NoRepairUndoesTheFlatTetsOfAThinWall) {
+  const Model m = generate(25);
+  ASSERT_EQ(m.kind.rfind("box_wall", 0), 0u) << m.kind;
+  const fs::path rep = tmp_dir() / "seed_25_wall.json";
+  EXPECT_EQ(mesh_and_verify(m.text, "seed_25_wall", m.h, 25, nullptr, nullptr, "--report " + rep.string()), "");
+  const std::string all = slurp(rep);
+  const std::string json = all.substr(std::min(all.size(), all.find("\"volume_front\"")));
+  auto count = [&](const std::string& key) {
+    const size_t at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1LL : std::stoll(json.substr(at + key.size() + 4));
+  };
+  EXPECT_GT(count("flat_tets"), 0) << json;
+  EXPECT_EQ(count("repairs"), 0) << json;
 }
 
 }  // namespace
