@@ -412,7 +412,8 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     std::array<Index, 3> v;
   };
   std::vector<Parked> parked;
-  bool repair_near_flat = opt_.repair_near_flat;  // set once the front is stuck
+  bool repair_near_flat = false;  // set once the front is stuck
+  int near_repairs = 0;           // repairs made next to flat tets
   long long made_at_unpark = -1;
   std::string stuck_error;
   Vec3 stuck_where{0, 0, 0};
@@ -562,7 +563,9 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         continue;
       }
     }
-    const int level = !repair_near_flat && near ? opt_.max_repair_level + 1 : ++repairs_at_[key];
+    const bool hold = !repair_near_flat && near && near_repairs >= opt_.repairs_near_flat;
+    const int level = hold ? opt_.max_repair_level + 1 : ++repairs_at_[key];
+    if (near && !hold) ++near_repairs;
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
       if (last < 0) {

@@ -121,15 +121,16 @@ struct VolumeOptions {
   // flat tet makes the next pocket worse (random_csg seed 42: 11 repairs
   // instead of 4, the front 4x slower) and a repair does better.
   double flat_gap = 0.1;
-  // Local repair next to a place where a flat tet was needed (the cells
-  // around it, DomainMesher::near_flat) only once the front is otherwise
-  // stuck: a repair there removes the flat tets that closed the thin place,
-  // the front comes back to it, and the repairs chase each other along it
-  // (cylinder_sphere_near_tangent, an annulus 2.2e-5 wide: millions of steps
-  // without an end; random_csg seed 25: 15 repairs, the front 3x slower).
-  // Such a face waits (parked) instead; when nothing else moves the repairs
-  // there are allowed once more, before the front is declared stuck.
-  bool repair_near_flat = false;
+  // Local repairs next to a place where a flat tet was needed (the cells
+  // around it, DomainMesher::near_flat): this many per domain, then such a
+  // face waits (parked) until the front is otherwise stuck, when they are
+  // allowed again. A repair there removes the flat tets that closed the
+  // thin place, the front comes back to it, and the repairs chase each
+  // other along it (cylinder_sphere_near_tangent, an annulus 2.2e-5 wide:
+  // millions of steps without an end; random_csg seed 25: 15 repairs, the
+  // whole run 0.87 s against 0.20 s with 2). With none allowed seed 73's
+  // front waits longer (0.37 s against 0.20 s); with 2 it takes 0.17 s.
+  int repairs_near_flat = 2;
   StepOptions step;            // quality floor and scoring (interpret/reach copied in)
   LatticeOptions lattice;      // off unless lattice.min_expected > 0
   // Domains meshed side by side (the mesh is the same for any count). The
