@@ -16,6 +16,7 @@ void add_stats(BisectionStats* to, const BisectionStats& s) {
   to->rejected_ill_conditioned += s.rejected_ill_conditioned;
   to->unresolved += s.unresolved;
   to->duplicates += s.duplicates;
+  to->touching += s.touching;
   to->truncated = to->truncated || s.truncated;
 }
 

@@ -204,6 +204,7 @@ class Bisection {
     Vec3 L = row_lipschitz(g_, sys, box);
     if (det_upper_bound(e.J, L, R) < opt_.cond_eps) {
       ++st_->rejected_ill_conditioned;
+      if (cross_) touching_root(sys, box, m);
       return true;
     }
     // Theorem 1 on D = B(c, 2R); the box lies in B(c, R).
@@ -229,6 +230,64 @@ class Bisection {
     }
     found.push_back({sys, root});
     return true;
+  }
+
+  // A crosspoint where the three normals are dependent, so system (1) is
+  // singular and left out above: the curve of two surfaces touches the
+  // third (two circles on a shared plane tangent at a point, the curve of
+  // the other two surfaces tangent to the plane there). It is a critical
+  // point of f_k on the curve f_i = f_j = 0 with f_k = 0: Newton on the
+  // Lagrange system grad f_k = l grad f_i + m grad f_j, f_i = f_j = 0 in
+  // (x, l, m), regular where the contact is of second order, from the
+  // centre of each box rejected near it, for each choice of k. Such a point
+  // must split the edges through it (their faces meet there), so it is kept
+  // as a crosspoint (unconditional); the root is accepted only in the box,
+  // on f_k = 0 to rounding and with the surfaces on the solid's boundary.
+  void touching_root(const System3& sys, const Box& box, const LocalModel& m) {
+    using V5 = Eigen::Matrix<double, 5, 1>;
+    using M5 = Eigen::Matrix<double, 5, 5>;
+    const Vec3 c = box.center();
+    for (const Found& f : found)
+      if (f.sys.s == sys.s && box.contains(f.p, 1e-10 * scale_)) return;
+    for (int k = 0; k < 3; ++k) {
+      const Surface& a = g_.surface(sys.s[(k + 1) % 3]);
+      const Surface& b = g_.surface(sys.s[(k + 2) % 3]);
+      const Surface& t = g_.surface(sys.s[k]);
+      SystemN<5> F = [&](const V5& y, V5* f, M5* J) {
+        const Vec3 x = y.head<3>();
+        const Vec3 ga = a.gradient(x), gb = b.gradient(x), gt = t.gradient(x);
+        f->head<3>() = gt - y[3] * ga - y[4] * gb;
+        (*f)[3] = a.value(x);
+        (*f)[4] = b.value(x);
+        J->setZero();
+        J->topLeftCorner<3, 3>() = t.hessian(x) - y[3] * a.hessian(x) - y[4] * b.hessian(x);
+        J->block<3, 1>(0, 3) = -ga;
+        J->block<3, 1>(0, 4) = -gb;
+        J->block<1, 3>(3, 0) = ga.transpose();
+        J->block<1, 3>(4, 0) = gb.transpose();
+      };
+      Eigen::Matrix<double, 3, 2> G;
+      G.col(0) = a.gradient(c);
+      G.col(1) = b.gradient(c);
+      const Eigen::Vector2d lm = G.colPivHouseholderQr().solve(t.gradient(c));
+      V5 y0, y;
+      y0 << c, lm;
+      if (!y0.allFinite() || !newton(F, y0, 1e-13 * scale_, 40, &y)) continue;
+      const Vec3 p = y.head<3>();
+      const Vec3 ga = a.gradient(p), gb = b.gradient(p), gt = t.gradient(p);
+      if (!box.contains(p, 1e-10 * scale_)) continue;
+      if (!(std::abs(t.value(p)) <= 1e-10 * scale_ * gt.norm())) continue;
+      // Two colinear normals are a degenerated point (section 3.3), not this.
+      if (!(ga.cross(gb).norm() > 1e-6 * ga.norm() * gb.norm()) ||
+          !(ga.cross(gt).norm() > 1e-6 * ga.norm() * gt.norm()) ||
+          !(gb.cross(gt).norm() > 1e-6 * gb.norm() * gt.norm()))
+        continue;
+      if (!on_boundary(sys, p, m)) continue;
+      bool dup = false;
+      for (const Found& f : found) dup = dup || (f.sys.s == sys.s && (f.p - p).norm() < 1e-9 * scale_);
+      if (!dup) found.push_back({sys, p}), ++st_->touching;
+      return;
+    }
   }
 
   // The root is a special point of the solid only if its surfaces all

@@ -49,6 +49,7 @@ struct BisectionStats {
   long rejected_ill_conditioned = 0;  // (box, system) pairs dropped for bad det J
   long unresolved = 0;                // systems still open at max_level
   long duplicates = 0;                // roots found again from a neighbour box
+  long touching = 0;                  // crosspoints of dependent normals (one curve touching a surface)
   bool truncated = false;             // max_boxes_per_level was hit
 };
 

@@ -158,3 +158,34 @@ TEST(CsgSpecialPoints, EveryPointIsOnItsSurfacesAndTheBoundary) {
     }
   }
 }
+
+// Two solids of a union cut by the same plane, their circles on it tangent
+// at a point (a cone frustum and a cylinder touching at (1, 0, 0)): there
+// the cone, the plane and the cylinder meet with dependent normals, so
+// system (1) is singular; the point is found as a critical point of one
+// surface on the curve of the other two (a touching crosspoint) and splits
+// both circles, also when the plane is tilted (no extremal point there).
+TEST(CsgSpecialPoints, TouchingCirclesOnASharedPlane) {
+  const std::string base =
+      "algebraic3d\n"
+      "solid a = cone (0, 0, 0; 1; 0, 0, 2; 0.5) and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 2; 0, 0, 1);\n"
+      "solid b = cylinder (1.8, 0, 0; 1.8, 0, 2; 0.8) and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 2; 0, 0, 1);\n"
+      "solid u0 = a or b;\n";
+  for (const char* tilt : {"solid u = u0;\n", "solid u = rotate (0, 0, 0; 0.3, 0.5, 0.4; u0);\n"}) {
+    SCOPED_TRACE(tilt);
+    Geometry g = parse_string(base + tilt + "tlo u;\n", "touching.geo");
+    BisectionStats st;
+    const auto pts = find_crosspoints(g, 0, {}, &st);
+    ASSERT_EQ(pts.size(), 1u);
+    EXPECT_EQ(st.touching, 1);
+    for (int s : pts[0].surfaces) EXPECT_LT(std::abs(g.surface(s).value(pts[0].p)), 1e-12);
+    if (std::string(tilt) == "solid u = u0;\n") EXPECT_LT((pts[0].p - Vec3(1, 0, 0)).norm(), 1e-12);
+    // Its vertex starts the two circles both ways (4 tangents), the
+    // cone-cylinder curve leaves it below the plane, off the solid.
+    const SpecialPoints sp = find_special_points(g);
+    size_t tangents = 0;
+    for (const SpecialPoint& p : sp.points)
+      if (p.unconditional() && (p.p - pts[0].p).norm() < 1e-9) tangents += p.tangents.size();
+    EXPECT_EQ(tangents, 4u);
+  }
+}

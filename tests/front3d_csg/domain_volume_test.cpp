@@ -222,6 +222,28 @@ TEST(DomainVolume, BallInBlockBothDomains) {
                  3, {{1, 8000 - ball, Shape::ConvexHole}, {2, ball, Shape::Convex}});
 }
 
+// A union of two solids cut by the same two planes whose circles on the
+// lower plane touch at a point (a cone frustum of radii 1, 0.5 and a
+// cylinder of radius 0.8, height 2, touching at (1, 0, 0)): the touching
+// crosspoint there splits both circles (csg/special_points.cpp), so the
+// two faces on the plane meet at a vertex. Before it, the circles ran past
+// the point unsplit and the surface mesh failed its own check (4 triangles
+// on an edge; tilted, a boundary not closed). Netgen 6.2 stops without a
+// mesh here (measured). V = pi 2 (1 + 0.5 + 0.25) / 3 + pi 0.64 2.
+TEST(DomainVolume, UnionTouchingOnSharedPlane) {
+  const std::string base =
+      "algebraic3d\n"
+      "solid a = cone (0, 0, 0; 1; 0, 0, 2; 0.5) and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 2; 0, 0, 1);\n"
+      "solid b = cylinder (1.8, 0, 0; 1.8, 0, 2; 0.8) and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 2; 0, 0, 1);\n"
+      "solid u0 = a or b;\n";
+  const double exact = kPi * 2 * 1.75 / 3 + kPi * 0.64 * 2;
+  expect_volumes("touching union", text(base + "solid u = u0;\ntlo u;\n", "touching.geo"), 0.3,
+                 {{1, exact, Shape::Any}});
+  expect_volumes("touching union, tilted",
+                 text(base + "solid u = rotate (0, 0, 0; 0.3, 0.5, 0.4; u0);\ntlo u;\n", "touching_tilted.geo"), 0.3,
+                 {{1, exact, Shape::Any}});
+}
+
 // The chordal rule (h <= sqrt(8 R delta), delta = chordal_error * h; see
 // edges/subdivide.h) at the bench's h (bench/compare_peers_3d.py): the
 // volume error of the cone frustum is no worse than Netgen 6.2's at the same
