@@ -244,6 +244,26 @@ TEST(DomainVolume, UnionTouchingOnSharedPlane) {
                  {{1, exact, Shape::Any}});
 }
 
+// A revolution whose profile has a concave arc (curve2d segment 3 with its
+// middle control point): the rectangle 0 <= x <= 2, 1 <= y <= 2 whose top
+// side is the arc from (2, 2) over (1, 1.5) to (0, 2), of the circle
+// about (1, 4) of radius sqrt(5), turned about z. Pappus: V = 2 pi (3 -
+// A_s y_s), A_s = 5/2 (t - sin t), t = 2 asin(1/sqrt(5)), the segment's
+// centroid y_s = 4 - 4 sqrt(5) sin^3(t/2) / (3 (t - sin t)). Measured at h
+// 0.2: ours +0.13 % (12834 tets), Netgen 6.2 +0.23 % (8756 tets; the
+// curve's segments reversed, Netgen meshes clockwise curves only).
+TEST(DomainVolume, RevolutionConcaveArc) {
+  const double t = 2 * std::asin(1 / std::sqrt(5.0));
+  const double seg = 2.5 * (t - std::sin(t));
+  const double ys = 4 - 4 * std::sqrt(5.0) * std::pow(1 / std::sqrt(5.0), 3) / (3 * (t - std::sin(t)));
+  const double exact = 2 * kPi * (3 - seg * ys);
+  expect_volumes("revolution, concave arc",
+                 text("algebraic3d\ncurve2d c = (5; 0, 1; 2, 1; 2, 2; 1, 1.5; 0, 2; 4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; "
+                      "2, 5, 1);\nsolid r = revolution (0, 0, 0; 0, 0, 1; c);\ntlo r;\n",
+                      "revolution_concave.geo"),
+                 0.25, {{1, exact, Shape::Any}});
+}
+
 // The chordal rule (h <= sqrt(8 R delta), delta = chordal_error * h; see
 // edges/subdivide.h) at the bench's h (bench/compare_peers_3d.py): the
 // volume error of the cone frustum is no worse than Netgen 6.2's at the same
