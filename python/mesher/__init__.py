@@ -112,6 +112,7 @@ def _args(options):
 
 def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
              curvature_safety=_DEFAULTS["curvature_safety"], chordal_error=_DEFAULTS["chordal_error"],
+             torus_factor=_DEFAULTS["torus_factor"],
              curvature_scope=_DEFAULTS["curvature_scope"], segments_per_edge=_DEFAULTS["segments_per_edge"],
              fineness=None, meshsize_file=None, optimize_steps=_DEFAULTS["optimize_steps"],
              stage=_DEFAULTS["stage"], output=(), report=None, msh_version=_DEFAULTS["msh_version"],
@@ -123,7 +124,9 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
 
     The options are the program's (``mesher --help``), with the same
     defaults: maxh (-h; None: from the geometry), grading, curvature_safety,
-    chordal_error, curvature_scope ('surface' or 'point'), segments_per_edge,
+    chordal_error, torus_factor (a torus's radius rule h <= r / (curvature_safety
+    * torus_factor); 1: as any surface), curvature_scope ('surface' or 'point'),
+    segments_per_edge,
     fineness (None, or Netgen's preset 'very-coarse' ... 'very-fine': it sets
     grading, curvature_safety and segments_per_edge where they are not
     given), meshsize_file (Netgen's mesh-size file: local h at points and
@@ -152,7 +155,7 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
         else:
             geometry = load(geometry)
     options = dict(maxh=maxh, grading=grading, curvature_safety=curvature_safety,
-                   chordal_error=chordal_error, curvature_scope=curvature_scope,
+                   chordal_error=chordal_error, torus_factor=torus_factor, curvature_scope=curvature_scope,
                    segments_per_edge=segments_per_edge, fineness=fineness,
                    meshsize_file=None if meshsize_file is None else str(meshsize_file),
                    optimize_steps=optimize_steps, stage=stage, output=output, report=report,

@@ -247,7 +247,7 @@ PYBIND11_MODULE(_mesher, m) {
     const app::Options o;
     py::dict d;
     d["maxh"] = o.maxh, d["grading"] = o.grading, d["curvature_safety"] = o.curvature_safety;
-    d["chordal_error"] = o.chordal_error;
+    d["chordal_error"] = o.chordal_error, d["torus_factor"] = o.torus_factor;
     d["curvature_scope"] = o.surface_curvature ? "surface" : "point";
     d["segments_per_edge"] = o.segments_per_edge;
     d["fineness"] = py::none(), d["meshsize_file"] = py::none();

@@ -90,14 +90,6 @@ double SizeField3d::edge_kappa(const csg::Surface& s, int surface, const Vec3& x
   return std::min(kap * (1 + curvature_reach_ * h * kap * t), curvature_cap_[surface]);
 }
 
-double SizeField3d::curvature_h(int s, double kappa) const {
-  const double h = rules_.curvature_h(kappa, s);
-  const double f = chordal_floor_.empty() ? 0 : chordal_floor_[size_t(s)];
-  if (!(f > 0) || !(kappa > 0)) return h;
-  const double radius_h = 1 / (kappa * rules_.safety(s));
-  return std::min(radius_h, std::max(h, f * std::min(radius_h, rules_.global)));
-}
-
 SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const SizeOptions& opt)
     : g_(&g), curvature_reach_(opt.curvature_reach), grading_(opt.grading), main_(opt.grading) {
   const double scale = edges::geometry_scale(g);
@@ -112,9 +104,6 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   surface_curvature_h_.assign(g.num_surfaces(), kInf);
   curvature_cap_.assign(g.num_surfaces(), kInf);
   cone_tan_.assign(g.num_surfaces(), 0);
-  chordal_floor_.assign(g.num_surfaces(), opt.chordal_floor);
-  for (const edges::Edge& e : es.edges)
-    for (int s : e.surfaces) chordal_floor_[size_t(s)] = 0;
   for (int k = 0; k < g.num_surfaces(); ++k) {
     csg::Surface::Apex ap;
     if (g.surface(k).apex(&ap)) cone_tan_[k] = std::tan(ap.half_angle);
@@ -209,7 +198,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (!project_to_surface(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = std::min(max_curvature(surf, x), curvature_cap_[s]);
-          hs = std::min(hs, curvature_h(s, edge_kappa(surf, s, x)));
+          hs = std::min(hs, rules_.curvature_h(edge_kappa(surf, s, x), s));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
           if (!whole && hs >= rules_.global && dom_min >= rules_.global) continue;
@@ -244,7 +233,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
       };
       climb_curvature(surf, best_x, best_kappa, 0.25 * cell, 1e-4 * cell, is_face);
       best_kappa = std::min(best_kappa, curvature_cap_[s]);
-      double hs = std::min({rules_.global, rules_.surface_maxh[s], curvature_h(s, best_kappa)});
+      double hs = std::min({rules_.global, rules_.surface_maxh[s], rules_.curvature_h(best_kappa, s)});
       const Vec3 nrm = surf.gradient(best_x).normalized();
       hs = std::min({hs, rules_.domain_maxh[domain_at(g, best_x - eps * nrm)],
                      rules_.domain_maxh[domain_at(g, best_x + eps * nrm)]});
@@ -600,7 +589,8 @@ double SizeField3d::h(const Vec3& x) const {
 double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) const {
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
-  best = std::min({best, curvature_h(surface, edge_kappa(g_->surface(surface), surface, x)), surface_curvature_h_[surface]});
+  best = std::min({best, rules_.curvature_h(edge_kappa(g_->surface(surface), surface, x), surface),
+                   surface_curvature_h_[surface]});
   return graded(x, best);
 }
 

@@ -57,19 +57,6 @@ struct SizeOptions {
   // relative to the asked h, which bounds the volume error where R is a few
   // h. 0: off. The default is tuned on the bench rows (bench/README.md).
   double chordal_error = edges::kDefaultChordalError;
-  // ... but on a surface that no edge lies on (a whole sphere, torus or
-  // ellipsoid: a ball or cavity in a ball, two spheres a gap apart), the
-  // chordal rule asks for no less than chordal_floor times the radius
-  // rule's h capped at the global h (Netgen 6.2's h there), so its sag is
-  // at most chordal_floor^2 of Netgen's at the same h. Where R is 1-3 h the
-  // chordal rule alone asked for 0.5-0.7 h, 2-4x the tets of Netgen's sizes
-  // at half its volume error (issue 19: random seeds 13, 17, 21, 37, 85, 93
-  // at 3.5-5.6x Netgen's tets, 2.4-3.0x with the floor, volume errors still
-  // below Netgen's). Surfaces with edges keep the chordal rule: with the
-  // floor there too, elliptic_cylinder's volume error reached Netgen's
-  // (-0.385 % against -0.386 %) and its mean radius ratio fell 0.004 below
-  // issue 18's bar. 0: off.
-  double chordal_floor = 0.8;
   int samples_per_axis = 40;    // grid of surface samples for curvature/maxh sources
   // Close edges (a local feature size, Netgen's "close edges"): a point of an
   // edge at distance d from an edge it shares no vertex with gets the source
@@ -257,9 +244,6 @@ class SizeField3d {
   // The curvature the pointwise rules use at x on surface s (capped; on a
   // cone along its edges, SizeOptions::curvature_reach).
   double edge_kappa(const csg::Surface& s, int surface, const Vec3& x) const;
-  // The curvature rules' h at curvature kappa on surface s
-  // (SizeOptions::chordal_floor on surfaces without edges).
-  double curvature_h(int s, double kappa) const;
 
   const csg::Geometry* g_ = nullptr;
   edges::SizeRules rules_;
@@ -268,7 +252,6 @@ class SizeField3d {
   bool domain_limits_ = false;
   std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
   std::vector<double> curvature_cap_;        // per surface: largest curvature used (apex)
-  std::vector<double> chordal_floor_;        // per surface: SizeOptions::chordal_floor, 0 where an edge lies on it
   std::vector<double> cone_tan_;             // per surface: tan(half angle) of a circular cone, else 0
   double curvature_reach_ = 0;
   double grading_ = 0.3;

@@ -25,7 +25,6 @@ void h_both(const mg::csg::Geometry& g, double maxh, double x, double r1, double
   const mg::edges::EdgeSet es;
   mg::size3d::SizeOptions opt;
   opt.maxh = maxh;
-  opt.chordal_floor = 0;  // es has none of the cone's edges: its rules as with them
   const mg::size3d::SizeField3d fs(g, es, opt);
   opt.surface_curvature = false;
   const mg::size3d::SizeField3d fp(g, es, opt);
@@ -65,7 +64,6 @@ double h_reach(const mg::csg::Geometry& g, double maxh, const mg::csg::Vec3& p, 
   const mg::edges::EdgeSet es;
   mg::size3d::SizeOptions opt;
   opt.maxh = maxh;
-  opt.chordal_floor = 0;  // es has none of the cone's edges: its rules as with them
   opt.curvature_reach = reach;
   const mg::size3d::SizeField3d f(g, es, opt);
   for (int k = 0; k < g.num_surfaces(); ++k)
