@@ -33,7 +33,7 @@ namespace {
 const std::string kDir = std::string(MESHER_SOURCE_DIR) + "/tests/hostile/degenerate";
 
 struct Case {
-  std::string file, args, status, outcome;  // status "0", "1", "2" or "known"
+  std::string file, args, status, outcome;  // status "0", "1", "2", "known" or "long"
 };
 
 // A shell command with its exit status and stderr (-1: killed by a signal).
@@ -86,8 +86,9 @@ TEST(DegenerateVolume, EachCaseHasItsExpectedOutcome) {
   int n = 0;
   for (const Case& c : read_cases()) {
     const std::string in = kDir + "/" + c.file;
-    if (c.status == "known") {
-      std::printf("known problem, not run: %s %s: %s\n", c.file.c_str(), c.args.c_str(), c.outcome.c_str());
+    if (c.status == "known" || c.status == "long") {
+      std::printf("%s, not run: %s %s: %s\n", c.status == "known" ? "known problem" : "valid but long",
+                  c.file.c_str(), c.args.c_str(), c.outcome.c_str());
       continue;
     }
     SCOPED_TRACE(c.file + " " + c.args);
