@@ -412,8 +412,12 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     std::array<Index, 3> v;
   };
   std::vector<Parked> parked;
-  bool repair_near_flat = false;  // set once the front is stuck
-  int near_repairs = 0;           // repairs made next to flat tets
+  // VolumeOptions::repairs_near_flat: once the front is stuck, repairs next
+  // to flat tets are no longer held back (near_flat_released).
+  bool near_flat_released = false;
+  // Repair levels granted next to flat tets; a granted level past
+  // max_repair_level makes no repair but counts, as it did when measured.
+  int near_flat_granted = 0;
   long long made_at_unpark = -1;
   std::string stuck_error;
   Vec3 stuck_where{0, 0, 0};
@@ -427,10 +431,10 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       for (const Parked& p : parked)
         if (front_.face(p.f).alive && front_.face(p.f).v == p.v && moved) front_.requeue(p.f, opt_.max_class);
       parked.clear();
-      if (!moved && !repair_near_flat) {
+      if (!moved && !near_flat_released) {
         // Stuck with repairs held back near flat tets: allow them and give
         // every face one more round before giving up.
-        repair_near_flat = true;
+        near_flat_released = true;
         for (int g = 0; g < front_.num_slots(); ++g)
           if (front_.face(g).alive) front_.requeue(g, opt_.max_class);
       } else if (!moved) {
@@ -563,9 +567,9 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         continue;
       }
     }
-    const bool hold = !repair_near_flat && near && near_repairs >= opt_.repairs_near_flat;
+    const bool hold = !near_flat_released && near && near_flat_granted >= opt_.repairs_near_flat;
     const int level = hold ? opt_.max_repair_level + 1 : ++repairs_at_[key];
-    if (near && !hold) ++near_repairs;
+    if (near && !hold) ++near_flat_granted;
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
       if (last < 0) {
