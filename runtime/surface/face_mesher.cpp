@@ -95,6 +95,21 @@ class FaceMesher {
     return unit_normal(y).dot(n_) > opt_.min_normal_dot;
   }
   const Vec3& base_normal() const { return n_; }
+  // Is x inside the box the environment was gathered from? Only there is
+  // the environment complete: a rule may match the far point of a segment
+  // that reaches out of the box, and its triangle could then cover front
+  // the validator never saw (a safeguard; no case of ours needed it).
+  bool in_gathered_box(const Vec3& x) const { return (x - box_mid_).cwiseAbs().maxCoeff() <= box_r_; }
+  // Does the flat triangle (A, B, C) cover an environment point (other
+  // than its corners, env indices ids) or one of the new points xs, seen
+  // along its own normal? The base's tangent plane is only a chart: a long
+  // side nearly along a boundary curve may pass a hair outside the curve's
+  // points there and far over them in space (random_csg seed 7 at
+  // --torus-factor 2: a side 0.58 long, 3.2 h, along a torus face's edge
+  // 0.025 from another; its points 0.00004 outside it in the chart, 0.045
+  // inside in the triangle's plane; the face closed over itself).
+  bool covers_in_own_plane(const Vec3& A, const Vec3& B, const Vec3& C, const int* ids, const Vec3* xs,
+                           int nxs) const;
   // Rounding bound of the reference coordinates (units of h): points closer
   // than this to a triangle count as on it.
   double ref_tol() const { return 1e-10 * (1 + o_.cwiseAbs().maxCoeff() / h_base_); }
@@ -112,6 +127,7 @@ class FaceMesher {
   bool close_small_loop(int base);
   bool bridge(int base);
   bool flip_sliver_hole(int base);
+  bool sliver_hole_at(int base);
   std::vector<int> small_loop(int base);
   void build_tri_tree();
   bool triangle_ok(int a, int b, int c);
@@ -146,6 +162,8 @@ class FaceMesher {
   // The current base's frame.
   Vec3 o_, e1_, e2_, n_;
   double h_base_ = 1;
+  Vec3 box_mid_ = Vec3::Zero();  // the gathered box: centre, half side
+  double box_r_ = 0;
   bool env_ok_ = true;     // the environment's reference coordinates are finite
   std::vector<Vec3> nrm_;  // unit normal per point (this face's surface)
   rules::Environment env_{2};
@@ -180,6 +198,8 @@ bool SurfaceValidator::accept(const Rule& rule, const Candidate& c) {
   for (int e = 0; e < rule.nelems; ++e) {
     const std::uint8_t* ev = rule.elems + 3 * e;
     // 3D: not degenerate, not flipped against the surface at any corner.
+    for (int k = 0; k < 3; ++k)
+      if (!m_.in_gathered_box(pos3(ev[k]))) return false;
     const Vec3 nt = (pos3(ev[1]) - pos3(ev[0])).cross(pos3(ev[2]) - pos3(ev[0]));
     const double an = nt.norm();
     if (!(an > 1e-6 * h * h)) return false;
@@ -192,6 +212,15 @@ bool SurfaceValidator::accept(const Rule& rule, const Candidate& c) {
     const double* p[3] = {pt(ev[0]), pt(ev[1]), pt(ev[2])};
     const int id[3] = {env_index(ev[0]), env_index(ev[1]), env_index(ev[2])};
     if (pred::orient2d(p[0], p[1], p[2]) <= 0) return false;
+    {
+      Vec3 others[rules::kMaxNewPoints];
+      int nothers = 0;
+      for (int i = 0; i < rule.nnew; ++i) {
+        const int v = rule.npoints + i;
+        if (v != ev[0] && v != ev[1] && v != ev[2]) others[nothers++] = y[i];
+      }
+      if (m_.covers_in_own_plane(pos3(ev[0]), pos3(ev[1]), pos3(ev[2]), id, others, nothers)) return false;
+    }
     double lo[2], hi[2];
     for (int j = 0; j < 2; ++j) {
       lo[j] = std::min({p[0][j], p[1][j], p[2][j]});
@@ -232,6 +261,34 @@ bool SurfaceValidator::accept(const Rule& rule, const Candidate& c) {
   return true;
 }
 
+bool FaceMesher::covers_in_own_plane(const Vec3& A, const Vec3& B, const Vec3& C, const int* ids, const Vec3* xs,
+                                     int nxs) const {
+  const Vec3 nt = (B - A).cross(C - A);
+  const double an = nt.norm();
+  if (!(an > 0)) return false;
+  const Vec3 n = nt / an;
+  const double lmax = std::max({(B - A).norm(), (C - B).norm(), (A - C).norm()});
+  // Inside by a margin: a point on a side (collinear in space) is the
+  // reference plane's test's to judge, with its rounding bound.
+  const double margin = 1e-9 * lmax;
+  const Vec3 P[3] = {A, B, C};
+  Vec3 side_n[3];
+  for (int k = 0; k < 3; ++k) side_n[k] = n.cross(P[(k + 1) % 3] - P[k]).normalized();  // points inwards
+  auto inside = [&](const Vec3& x) {
+    if (std::abs((x - A).dot(n)) > lmax) return false;  // another part of the surface
+    for (int k = 0; k < 3; ++k)
+      if (!((x - P[k]).dot(side_n[k]) > margin)) return false;
+    return true;
+  };
+  for (int q = 0; q < env_.npoints(); ++q) {
+    if (q == ids[0] || q == ids[1] || q == ids[2]) continue;
+    if (inside(pts_[env_global_[q]])) return true;
+  }
+  for (int i = 0; i < nxs; ++i)
+    if (inside(xs[i])) return true;
+  return false;
+}
+
 bool FaceMesher::fail(const std::string& what, int seg) {
   const front2d::FrontSegment& fs = front_.segment(seg);
   const Vec3 &a = pts_[fs.a], &b = pts_[fs.b];
@@ -262,6 +319,8 @@ void FaceMesher::gather(int base) {
   e2_ = e3.cross(e1_);
   const double r = opt_.reach * h_base_ + 0.5 * len;
   const double q[6] = {mid.x() - r, mid.y() - r, mid.z() - r, mid.x() + r, mid.y() + r, mid.z() + r};
+  box_mid_ = mid;
+  box_r_ = r;
   gathered_.clear();
   res_.stats.tree_visits += front_.gather(q, gathered_);
   res_.stats.gathered += static_cast<long long>(gathered_.size());
@@ -456,6 +515,8 @@ bool FaceMesher::close_small_loop(int base) {
     for (int k = 0; k < env_.npoints(); ++k)
       if (k != a && k != b && k != c && in_or_near_triangle(env_.x(k), p, ref_tol())) return false;
     const Vec3 &A = pts_[env_global_[a]], &B = pts_[env_global_[b]], &C = pts_[env_global_[c]];
+    const int id[3] = {a, b, c};
+    if (covers_in_own_plane(A, B, C, id, nullptr, 0)) return false;
     const Vec3 nt = (B - A).cross(C - A);
     const double an = nt.norm();
     for (int v : {a, b, c})
@@ -512,6 +573,7 @@ bool FaceMesher::triangle_ok(int a, int b, int c) {
     }
   }
   const Vec3 &A = pts_[env_global_[a]], &B = pts_[env_global_[b]], &C = pts_[env_global_[c]];
+  if (covers_in_own_plane(A, B, C, id, nullptr, 0)) return false;
   const Vec3 nt = (B - A).cross(C - A);
   const double an = nt.norm();
   if (!(an > 1e-10 * h_base_ * h_base_)) return false;
@@ -613,6 +675,32 @@ bool FaceMesher::flip_sliver_hole(int base) {
   tri_tree_.remove(nb);
   for (const auto& t : fan) add_triangle(t[0], t[1], t[2]);
   return true;
+}
+
+// Is the base a side of a front loop of three segments whose triangle
+// stands across the surface (its points almost on a curve: the triangle on
+// the base fails the normal test)? Such a hole has no inside a chart can
+// be sure of: the third point is a hair to the left of the base in one
+// tangent plane and to its right in another, so a rule that puts a new
+// point there would fold over the triangles behind the hole (random_csg
+// seed 56 at --torus-factor 2). gather() has run for base.
+bool FaceMesher::sliver_hole_at(int base) {
+  const front2d::FrontSegment& bs = front_.segment(base);
+  const int lb = local_of_[bs.b];
+  for (const int* f = env_.incident_begin(lb); f != env_.incident_end(lb); ++f) {
+    if (env_.face(*f)[0] != lb) continue;
+    const int p = env_global_[env_.face(*f)[1]];
+    if (p == bs.a || front_.find(p, bs.a) < 0) continue;
+    // Across the surface, not reversed: a loop around a meshed triangle (a
+    // seed's) faces against the normal and is no hole.
+    const Vec3 nt = (pts_[bs.b] - pts_[bs.a]).cross(pts_[p] - pts_[bs.a]);
+    const double an = nt.norm();
+    if (!(an > 0)) return true;  // on a line: all sliver
+    double lo = INFINITY;
+    for (int v : {bs.a, bs.b, p}) lo = std::min(lo, nt.dot(nrm_[v]) / an);
+    if (lo <= 0.2 && lo > -0.5) return true;
+  }
+  return false;
 }
 
 // A piece without edges starts from one triangle of side h at p in the
@@ -727,7 +815,13 @@ void FaceMesher::run() {
     so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
     so.min_shape = std::max(0.0, opt_.shape_floor - opt_.shape_floor_step * (cls - 1));
     Candidate best;
-    if (env_ok_ && front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
+    // A sliver hole is swapped away at once; no rule may touch it.
+    const bool sliver = env_ok_ && sliver_hole_at(base);
+    if (sliver && flip_sliver_hole(base)) {
+      ++res_.stats.last_resort;
+      continue;
+    }
+    if (!sliver && env_ok_ && front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
       apply(set_.rules[best.rule], best, cls);
       ++res_.stats.applied;
       res_.stats.highest_class = std::max(res_.stats.highest_class, cls);
@@ -741,7 +835,7 @@ void FaceMesher::run() {
     // Stuck in the highest class: first accept triangles below the shape
     // floor (a thin quad or triangle left between meeting fronts is closed at
     // once; the improvement fixes its shape), then repair locally.
-    if (so.min_shape > 0) {
+    if (so.min_shape > 0 && !sliver) {
       so.min_shape = 0;
       if (env_ok_ && front2d::best_rule(set_, env_, cls, so, validator_, best, ss)) {
         apply(set_.rules[best.rule], best, cls);
@@ -755,7 +849,7 @@ void FaceMesher::run() {
       continue;
     }
     if (repair(base, 12)) continue;
-    if (bridge(base)) {
+    if (!sliver && bridge(base)) {
       ++res_.stats.last_resort;
       continue;
     }

@@ -458,6 +458,118 @@ TEST(SurfaceMesh, BoxesWithFacesAHundredthApart) {
   }
 }
 
+// Faces beside tori sized finer than the radius rule (--torus-factor,
+// README "Tori"), random_csg seeds at their own h. Each closed over itself
+// before (a triangle of the front on top of earlier ones: non-manifold
+// edges, or the front stuck in the highest class behind the fold).
+Meshed mesh_with_torus_factor(const std::string& text, double h, double factor) {
+  Meshed out;
+  out.g = mg::csg::parse_string(text, "random.geo");
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(out.g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = h;
+  eo.torus_factor = factor;
+  out.es = mg::edges::find_edges(out.g, sp, eo);
+  mg::surface::SurfaceOptions so;
+  so.maxh = h;
+  so.torus_factor = factor;
+  out.r = mg::surface::mesh_surfaces(out.g, out.es, so);
+  return out;
+}
+
+// A long side in the base's chart: on seed 7's torus face, a thin piece
+// between its edges with the cylinder and its cap 0.025 apart (h 0.18);
+// a triangle with a side 3.2 h long along one edge had that edge's points
+// 0.00004 outside it in the base's tangent plane and 0.045 inside in its own
+// plane. Seed 68 (a cone, a cut cone, a torus, an ellipsoid in a box) had
+// the same at --torus-factor 2.5. The triangle is now also tested along its
+// own normal.
+TEST(SurfaceMesh, TriangleIsTestedInItsOwnPlaneToo) {
+  const char* seed7 =
+      "algebraic3d\n"
+      "solid c = sphere (0.000000, 0.000000, 0.000000; 4.500000);\n"
+      "solid i0 = torus (-1.210617, 1.774940, 0.242827; 0.852185, -0.334061, -0.402721; 1.757760; 0.734628);\n"
+      "solid i1 = (cylinder (-2.091290, 0.465321, -0.808222; -2.116606, 2.830117, -1.218578; 1.228808) and "
+      "plane (-2.116606, 2.830117, -1.218578; -0.010547, 0.985221, -0.170963) and "
+      "plane (-2.091290, 0.465321, -0.808222; 0.010547, -0.985221, 0.170963));\n"
+      "solid i2 = sphere (-1.894159, -0.245132, -0.139716; 1.472474);\n"
+      "solid inc = c and ((i0 and not i1) and not i2);\n"
+      "solid rest = c and not ((i0 and not i1) and not i2);\n"
+      "tlo inc;\ntlo rest;\n";
+  const Meshed M7 = mesh_with_torus_factor(seed7, 1.480295, 2);
+  expect_valid(M7, "random_csg seed 7 at torus factor 2");
+  const char* seed68 =
+      "algebraic3d\n"
+      "solid p0 = (cone (0.000000, 0.000000, 2.524600; 1.450422; 0.000000, 0.000000, -2.524600; 0.902830) and "
+      "plane (0.000000, 0.000000, -2.524600; 0.000000, 0.000000, -1.000000) and "
+      "plane (0.000000, 0.000000, 2.524600; 0.000000, 0.000000, 1.000000));\n"
+      "solid p1 = (cone (0.442747, -0.827186, 1.848634; 1.533488; -3.972165, -0.827186, 1.848634; 0.340687) and "
+      "plane (-3.972165, -0.827186, 1.848634; -1.000000, 0.000000, 0.000000) and "
+      "plane (0.442747, -0.827186, 1.848634; 1.000000, 0.000000, 0.000000));\n"
+      "solid p2 = torus (-0.905773, -0.658170, 1.046932; 0.000000, 0.000000, -1.000000; 2.821884; 1.019736);\n"
+      "solid p3 = ellipsoid (-1.372459, 0.978401, -0.206133; 0.000000, 0.000000, 0.930074; 0.000000, 1.166555, "
+      "0.000000; -1.615662, 0.000000, 0.000000);\n"
+      "solid p4 = orthobrick (-4.444078, -2.681507, -2.023569; 2.221750, 2.223605, 3.861389);\n"
+      "solid m = ((((p0 and not p1) and p2) or p3) and p4);\n"
+      "tlo m;\n";
+  const Meshed M68 = mesh_with_torus_factor(seed68, 0.423875, 2.5);
+  expect_valid(M68, "random_csg seed 68 at torus factor 2.5");
+}
+
+// A sliver hole: fronts met and left three points almost on a line in
+// space (the middle one 0.002 off the chord, along the normal, and 6e-5
+// aside), a loop whose triangle stands across the surface. Which side of
+// the base its third point is on differs from one tangent plane to the
+// next, so a rule put a new point over it and folded the front over the
+// triangles behind (seed 56's ellipsoid beside a torus at --torus-factor 2;
+// seeds 88 and 100 at 1.5 and 2.5). Such a hole is now swapped away at
+// once (the triangle behind its longest side taken in) and no rule may
+// touch it.
+TEST(SurfaceMesh, SliverHolesAreSwappedAway) {
+  struct Case {
+    const char* text;
+    double h, factor;
+  };
+  const Case cases[] = {
+      {"algebraic3d\n"
+       "solid p0 = (cylinder (-1.987280, 0.935790, -0.187503; 1.987280, -0.935790, 0.187503; 2.011004) and "
+       "plane (1.987280, -0.935790, 0.187503; 0.901435, -0.424477, 0.085052) and "
+       "plane (-1.987280, 0.935790, -0.187503; -0.901435, 0.424477, -0.085052));\n"
+       "solid p1 = torus (0.192110, 1.571785, -1.165127; 0.566327, -0.266983, -0.779739; 1.658405; 0.338687);\n"
+       "solid p2 = torus (0.163290, 0.867152, 0.173741; -0.370413, 0.051854, 0.927419; 2.616466; 0.914483);\n"
+       "solid p3 = ellipsoid (-0.322593, 0.768921, -0.319754; -0.655138, 1.802857, -2.073692; 0.000000, "
+       "-1.447519, -1.258466; -2.233641, -0.349408, 0.401897);\n"
+       "solid m = (((p0 or p1) or p2) or p3);\ntlo m;\n",
+       0.937707, 2},
+      {"algebraic3d\n"
+       "solid p0 = (cylinder (0.000000, -3.033541, 0.000000; 0.000000, 3.033541, 0.000000; 2.116728) and "
+       "plane (0.000000, 3.033541, 0.000000; 0.000000, 1.000000, 0.000000) and "
+       "plane (0.000000, -3.033541, 0.000000; 0.000000, -1.000000, 0.000000));\n"
+       "solid p1 = sphere (-1.932586, -2.212704, 1.133407; 2.596527);\n"
+       "solid p2 = torus (-3.749995, -2.738367, 1.743696; -0.677411, -0.536954, 0.502786; 1.668699; 0.584540);\n"
+       "solid p3 = (cone (-1.206534, -3.317254, 3.171787; 2.007613; -3.383278, -4.540586, -0.297381; 0.934340) and "
+       "plane (-3.383278, -4.540586, -0.297381; -0.509260, -0.286205, -0.811629) and "
+       "plane (-1.206534, -3.317254, 3.171787; 0.509260, 0.286205, 0.811629));\n"
+       "solid p4 = (cylinder (-1.902457, -2.329661, 2.431472; -4.344189, -2.439053, 0.255326; 0.725419) and "
+       "plane (-4.344189, -2.439053, 0.255326; -0.746124, -0.033427, -0.664968) and "
+       "plane (-1.902457, -2.329661, 2.431472; 0.746124, 0.033427, 0.664968));\n"
+       "solid p5 = ellipsoid (-2.881501, -2.577920, 2.459808; -1.742448, 0.000000, 0.000000; 0.000000, 0.000000, "
+       "-3.213468; 0.000000, -1.611085, 0.000000);\n"
+       "solid m = (((((p0 or p1) and not p2) or p3) or p4) or p5);\ntlo m;\n",
+       1.114007, 1.5},
+      {"algebraic3d\n"
+       "solid p0 = torus (0.000000, 0.000000, 0.000000; 0.000000, 0.000000, -1.000000; 1.959177; 0.650842);\n"
+       "solid p1 = ellipsoid (-0.000051, -0.922462, 1.019809; 0.000000, 0.000000, -2.253216; 0.000000, "
+       "-1.364209, 0.000000; -1.738337, 0.000000, 0.000000);\n"
+       "solid m = (p0 or p1);\ntlo m;\n",
+       0.672516, 2.5},
+  };
+  for (const Case& c : cases) {
+    const Meshed M = mesh_with_torus_factor(c.text, c.h, c.factor);
+    expect_valid(M, std::string(c.text).substr(0, 120));
+  }
+}
+
 // --- search tree
 
 TEST(BoxTree3, QueryEqualsBruteForce) {
