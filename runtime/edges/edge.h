@@ -86,8 +86,9 @@ inline constexpr double kDefaultChordalError = 0.02;
 // h <= r / (curvature safety * factor). README, "Tori": with r / 2 a tube
 // loses 3 % of its volume (r / 4: 0.8 %); Netgen 6.2 sizes a torus at about
 // 0.26 r^2 (not scale invariant), 3-11x finer than r / 2 on the random
-// models' tori. 1 (off) by default: factors 1.5-2.5 make the surface front
-// fail on one or two of the random suite's 17 torus models.
+// models' tori. 1 (off) by default; since the surface front's fixes of
+// issue 19 (README "Tori") 2, 2.5 and 3 mesh all 17 torus models of the
+// random suite, and 2 keeps the shipped examples' meshes.
 inline constexpr double kDefaultTorusFactor = 1.0;
 
 struct EdgeOptions {

@@ -481,9 +481,11 @@ Meshed mesh_with_torus_factor(const std::string& text, double h, double factor) 
 // between its edges with the cylinder and its cap 0.025 apart (h 0.18);
 // a triangle with a side 3.2 h long along one edge had that edge's points
 // 0.00004 outside it in the base's tangent plane and 0.045 inside in its own
-// plane. Seed 68 (a cone, a cut cone, a torus, an ellipsoid in a box) had
-// the same at --torus-factor 2.5. The triangle is now also tested along its
-// own normal.
+// plane. The triangle is now also tested along its own normal. That also
+// cured seed 68 (a cone, a cut cone, a torus, an ellipsoid in a box; not
+// traced): at --torus-factor 2.5, and at 1 with h 5-10 % off its own, the
+// cut cone's face and its cap's, two triangles each, overlapped where they
+// meet (the check: "a 0-degree cusp").
 TEST(SurfaceMesh, TriangleIsTestedInItsOwnPlaneToo) {
   const char* seed7 =
       "algebraic3d\n"
@@ -514,6 +516,8 @@ TEST(SurfaceMesh, TriangleIsTestedInItsOwnPlaneToo) {
       "tlo m;\n";
   const Meshed M68 = mesh_with_torus_factor(seed68, 0.423875, 2.5);
   expect_valid(M68, "random_csg seed 68 at torus factor 2.5");
+  const Meshed M68h = mesh_with_torus_factor(seed68, 0.9 * 0.423875, 1);
+  expect_valid(M68h, "random_csg seed 68 at 0.9 h");
 }
 
 // A sliver hole: fronts met and left three points almost on a line in
