@@ -112,6 +112,8 @@ class FaceMesher {
   bool close_small_loop(int base);
   bool bridge(int base);
   bool flip_sliver_hole(int base);
+  std::vector<int> sliver_at_base() const;
+  bool flip_sliver_hole(int base, std::vector<int> loop);
   std::vector<int> small_loop(int base);
   void build_tri_tree();
   bool triangle_ok(int a, int b, int c);
@@ -564,8 +566,10 @@ bool FaceMesher::bridge(int base) {
 // longest side is taken out and the polygon of the two fanned from its
 // third point (a swap, section 7), if every new triangle faces along the
 // surface.
-bool FaceMesher::flip_sliver_hole(int base) {
-  std::vector<int> loop = small_loop(base);
+bool FaceMesher::flip_sliver_hole(int base) { return flip_sliver_hole(base, small_loop(base)); }
+
+// As above, for the loop `loop` (env indices) through the base.
+bool FaceMesher::flip_sliver_hole(int, std::vector<int> loop) {
   if (loop.size() < 3) return false;
   for (int& v : loop) v = env_global_[v];
   const size_t n = loop.size();
@@ -673,6 +677,44 @@ bool FaceMesher::apex_fan(const FaceInfo::ApexStart& a) {
   return true;
 }
 
+// Is the base one side of a hole of no width: does the front go from its
+// end b back to its start a through points on the base's segment (within
+// 3 % of its length of its line, at most 8 segments)? Then the hole's
+// points lie on the boundary of every rule's free zone (to rounding), so
+// the zone looks clear, and a rule's triangle would cover the meshed side
+// behind the hole (fronts meeting along a circle of latitude: a half
+// spherical shell 0.1 thick cut off-centre at h 0.27 ran on over itself
+// to the triangle limit). The loop in env indices (gathered for the base),
+// from a; empty if there is none.
+std::vector<int> FaceMesher::sliver_at_base() const {
+  const double *p0 = env_.x(0), *p1 = env_.x(1);
+  const double ux = p0[0] - p1[0], uy = p0[1] - p1[1];
+  const double l2 = ux * ux + uy * uy;
+  if (!(l2 > 0)) return {};
+  std::vector<int> loop = {0, 1};
+  int cur = 1;
+  while (loop.size() <= 8) {
+    int next = -1;
+    double best_t = 2;
+    for (const int* f = env_.incident_begin(cur); f != env_.incident_end(cur); ++f) {
+      if (env_.face(*f)[0] != cur) continue;
+      const int w = env_.face(*f)[1];
+      const double* pw = env_.x(w);
+      const double vx = pw[0] - p1[0], vy = pw[1] - p1[1];
+      const double t = (ux * vx + uy * vy) / l2;               // 0 at b, 1 at a
+      const double d = std::abs(ux * vy - uy * vx) / l2;       // distance / length
+      const double tc = cur == 1 ? 0 : ((env_.x(cur)[0] - p1[0]) * ux + (env_.x(cur)[1] - p1[1]) * uy) / l2;
+      if (d < 0.03 && t > tc && t <= 1 + 1e-9 && t < best_t) best_t = t, next = w;
+    }
+    if (next < 0) return {};
+    if (next == 0) return loop;
+    if (std::find(loop.begin(), loop.end(), next) != loop.end()) return {};
+    loop.push_back(next);
+    cur = next;
+  }
+  return {};
+}
+
 void FaceMesher::run() {
   res_ = FaceMeshResult{};
   tol_ = opt_.tol > 0 ? opt_.tol : 1e-15 * (opt_.box_hi - opt_.box_lo).norm();
@@ -723,6 +765,10 @@ void FaceMesher::run() {
     }
     const int cls = front_.segment(base).cls;
     gather(base);
+    if (std::vector<int> hole; env_ok_ && !(hole = sliver_at_base()).empty() && flip_sliver_hole(base, hole)) {
+      ++res_.stats.last_resort;
+      continue;
+    }
     const double* xb = env_.x(1);
     so.reach = opt_.reach + 0.5 * std::hypot(xb[0], xb[1]);
     so.min_shape = std::max(0.0, opt_.shape_floor - opt_.shape_floor_step * (cls - 1));
@@ -754,12 +800,16 @@ void FaceMesher::run() {
       ++res_.stats.last_resort;
       continue;
     }
-    if (repair(base, 12)) continue;
-    if (bridge(base)) {
+    // Before a repair: a sliver hole along a circle of latitude comes back
+    // after the repair, a little further on (a half spherical shell 0.1
+    // thick cut through its centre at h 0.27: 71 repairs and a runaway to
+    // the triangle limit; flipped first, none).
+    if (flip_sliver_hole(base)) {
       ++res_.stats.last_resort;
       continue;
     }
-    if (flip_sliver_hole(base)) {
+    if (repair(base, 12)) continue;
+    if (bridge(base)) {
       ++res_.stats.last_resort;
       continue;
     }
