@@ -78,9 +78,11 @@ bool triangle_meets_cube(const double* a, const double* b, const double* c, cons
 // smallest item: the sets and their roots are the same for any thread
 // count. edges(a, join) calls join(b) for the members b > a next to a.
 // Returns each member's root (others: themselves).
+// (Its arrays are not zeroed first: every entry is written by the task of
+// its range, so the pages are first touched side by side, not on one thread.)
 template <class Member, class Edges>
-std::vector<std::uint32_t> set_roots(size_t n, int threads, Member&& member, Edges&& edges) {
-  std::vector<std::uint32_t> parent(n);
+std::unique_ptr<std::uint32_t[]> set_roots(size_t n, int threads, Member&& member, Edges&& edges) {
+  const auto parent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
   const size_t ranges = static_cast<size_t>(std::max(1, threads));
   auto range = [&](size_t r) { return std::pair<size_t, size_t>(n * r / ranges, n * (r + 1) / ranges); };
   auto find = [&](std::uint32_t x) {
@@ -106,7 +108,7 @@ std::vector<std::uint32_t> set_roots(size_t n, int threads, Member&& member, Edg
   });
   for (const auto& c : cross)
     for (const auto& [a, b] : c) unite(a, b);
-  std::vector<std::uint32_t> root(n);
+  auto root = std::make_unique_for_overwrite<std::uint32_t[]>(n);
   parallel_for(static_cast<long long>(ranges), threads, [&](long long r) {
     const auto [lo, hi] = range(size_t(r));
     for (size_t a = lo; a < hi; ++a) {
@@ -121,8 +123,7 @@ std::vector<std::uint32_t> set_roots(size_t n, int threads, Member&& member, Edg
 // The size of each set by its root (members only; the other entries 0):
 // counted per block as runs of equal roots, the runs summed in order.
 template <class Member>
-std::vector<std::uint32_t> set_sizes(const std::vector<std::uint32_t>& root, int threads, Member&& member) {
-  const size_t n = root.size();
+std::unique_ptr<std::uint32_t[]> set_sizes(const std::uint32_t* root, size_t n, int threads, Member&& member) {
   constexpr long long kBlock = 1 << 16;
   const long long nb = num_blocks(static_cast<long long>(n), kBlock);
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> runs(static_cast<size_t>(nb));
@@ -134,7 +135,10 @@ std::vector<std::uint32_t> set_sizes(const std::vector<std::uint32_t>& root, int
       else out.push_back({root[a], 1});
     }
   });
-  std::vector<std::uint32_t> size(n, 0);
+  auto size = std::make_unique_for_overwrite<std::uint32_t[]>(n);
+  parallel_for(nb, threads, [&](long long b) {  // zeroed side by side (first touch)
+    std::fill(size.get() + size_t(b) * kBlock, size.get() + std::min(n, size_t(b + 1) * size_t(kBlock)), 0u);
+  });
   for (const auto& r : runs)
     for (const auto& [x, c] : r) size[x] += c;
   return size;
@@ -326,37 +330,46 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
     // first cell) each is decided, and the verdict goes to its cells.
     auto is_cand = [&](size_t c) { return state[c] == 2; };
     const size_t layer = static_cast<size_t>(N[0]) * N[1];
-    const std::vector<std::uint32_t> root = set_roots(ncell, threads, is_cand, [&](size_t c, auto&& join) {
+    const auto root = set_roots(ncell, threads, is_cand, [&](size_t c, auto&& join) {
       const int i = static_cast<int>(c % N[0]), j = static_cast<int>(c / N[0] % N[1]),
                 l = static_cast<int>(c / layer);
       if (i + 1 < N[0] && state[c + 1] == 2) join(c + 1);
       if (j + 1 < N[1] && state[c + N[0]] == 2) join(c + N[0]);
       if (l + 1 < N[2] && state[c + layer] == 2) join(c + layer);
     });
-    const std::vector<std::uint32_t> size = set_sizes(root, threads, is_cand);
-    std::vector<std::uint8_t> verdict(ncell, 0);
+    const auto size = set_sizes(root.get(), ncell, threads, is_cand);
+    // The sets' roots in increasing order (found per block side by side);
+    // only their verdicts are read.
+    constexpr long long kRootBlock = 1 << 16;
+    const long long rb = num_blocks(static_cast<long long>(ncell), kRootBlock);
+    std::vector<std::vector<std::uint32_t>> block_roots(static_cast<size_t>(rb));
+    parallel_for(rb, threads, [&](long long b) {
+      for (size_t c = size_t(b) * kRootBlock, e = std::min(ncell, c + size_t(kRootBlock)); c < e; ++c)
+        if (state[c] == 2 && root[c] == c) block_roots[size_t(b)].push_back(static_cast<std::uint32_t>(c));
+    });
+    const auto verdict = std::make_unique_for_overwrite<std::uint8_t[]>(ncell);
     int parity_tests = 0;
-    for (size_t c = 0; c < ncell; ++c) {
-      if (state[c] != 2 || root[c] != c) continue;
-      // A set of fewer than 8 cells holds at most one tet's box; the parity
-      // tests, each O(faces), are bounded (many small sets: a thin, twisted
-      // domain, where a core gains little): past the bound a set gets no core.
-      if (size[c] < kMinCells || ++parity_tests > kMaxParityTests) {
-        verdict[c] = 1;
-        continue;
+    for (const auto& br : block_roots)
+      for (const std::uint32_t c : br) {
+        // A set of fewer than 8 cells holds at most one tet's box; the parity
+        // tests, each O(faces), are bounded (many small sets: a thin, twisted
+        // domain, where a core gains little): past the bound a set gets no core.
+        if (size[c] < kMinCells || ++parity_tests > kMaxParityTests) {
+          verdict[c] = 1;
+          continue;
+        }
+        const int i = static_cast<int>(c % N[0]), j = static_cast<int>(c / N[0] % N[1]),
+                  l = static_cast<int>(c / layer);
+        const double x[3] = {o[0] + (i + 0.5) * f, o[1] + (j + 0.5) * f, o[2] + (l + 0.5) * f};
+        int votes = 0;
+        for (const auto& d : dirs) {
+          int hits = 0;
+          for (const auto& t : faces)
+            hits += ray_hits(x, d, m.point(t[0]).data(), m.point(t[1]).data(), m.point(t[2]).data());
+          votes += hits & 1;
+        }
+        verdict[c] = votes >= 2 ? 3 : 1;
       }
-      const int i = static_cast<int>(c % N[0]), j = static_cast<int>(c / N[0] % N[1]),
-                l = static_cast<int>(c / layer);
-      const double x[3] = {o[0] + (i + 0.5) * f, o[1] + (j + 0.5) * f, o[2] + (l + 0.5) * f};
-      int votes = 0;
-      for (const auto& d : dirs) {
-        int hits = 0;
-        for (const auto& t : faces)
-          hits += ray_hits(x, d, m.point(t[0]).data(), m.point(t[1]).data(), m.point(t[2]).data());
-        votes += hits & 1;
-      }
-      verdict[c] = votes >= 2 ? 3 : 1;
-    }
     parallel_for(num_blocks(static_cast<long long>(ncell), 1 << 16), threads, [&](long long b) {
       for (size_t c = size_t(b) << 16, e = std::min(ncell, c + (size_t(1) << 16)); c < e; ++c)
         if (state[c] == 2) state[c] = verdict[root[c]];
@@ -482,15 +495,34 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   const auto face_of = std::make_unique_for_overwrite<std::uint32_t[]>(4 * ntet);
   std::vector<std::uint8_t> count;  // live tets on each face
   const auto other = std::make_unique_for_overwrite<std::int64_t[]>(4 * ntet);  // the tet across each tet face
+  // Runs of equal keys are the faces, numbered in key order; side by side
+  // over fixed blocks of the sorted array: each block takes the runs that
+  // start in it (counted first, so each knows its first face's number).
   auto group = [&](size_t nf, auto key_at, auto id_at) {
-    for (size_t i = 0; i < nf;) {
-      size_t j = i;
-      while (j < nf && key_at(j) == key_at(i)) ++j;
-      for (size_t k = i; k < j; ++k) face_of[id_at(k)] = static_cast<std::uint32_t>(count.size());
-      if (j - i == 2) other[id_at(i)] = id_at(i + 1) / 4, other[id_at(i + 1)] = id_at(i) / 4;
-      count.push_back(static_cast<std::uint8_t>(j - i));
-      i = j;
-    }
+    constexpr long long kGroupBlock = 1 << 16;
+    const long long gb = num_blocks(static_cast<long long>(nf), kGroupBlock);
+    auto starts = [&](size_t i) { return i == 0 || key_at(i) != key_at(i - 1); };
+    std::vector<size_t> faces_before(size_t(gb) + 1, 0);
+    parallel_for(gb, threads, [&](long long b) {
+      size_t c = 0;
+      for (size_t i = size_t(b) * kGroupBlock, e = std::min(nf, i + size_t(kGroupBlock)); i < e; ++i) c += starts(i);
+      faces_before[size_t(b) + 1] = c;
+    });
+    for (size_t b = 0; b < size_t(gb); ++b) faces_before[b + 1] += faces_before[b];
+    count.resize(faces_before.back());
+    parallel_for(gb, threads, [&](long long b) {
+      size_t i = size_t(b) * kGroupBlock;
+      const size_t e = std::min(nf, i + size_t(kGroupBlock));
+      while (i < e && !starts(i)) ++i;
+      for (size_t g = faces_before[size_t(b)]; i < e; ++g) {
+        size_t j = i + 1;
+        while (j < nf && key_at(j) == key_at(i)) ++j;
+        for (size_t k = i; k < j; ++k) face_of[id_at(k)] = static_cast<std::uint32_t>(g);
+        if (j - i == 2) other[id_at(i)] = id_at(i + 1) / 4, other[id_at(i + 1)] = id_at(i) / 4;
+        count[g] = static_cast<std::uint8_t>(j - i);
+        i = j;
+      }
+    });
   };
   auto fill = [&](auto put) {
     constexpr long long kBlock = 1 << 15;
@@ -530,12 +562,24 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   };
   // The tets with a face on the boundary (the only ones a round can drop).
   std::vector<size_t> rim;
-  for (size_t ti = 0; ti < ntet; ++ti)
-    for (int k = 0; k < 4; ++k)
-      if (count[face_of[4 * ti + k]] == 1) {
-        rim.push_back(ti);
-        break;
-      }
+  {
+    // Found per block side by side, joined in block order (tet order).
+    constexpr long long kRimBlock = 1 << 15;
+    const long long rbn = num_blocks(static_cast<long long>(ntet), kRimBlock);
+    std::vector<std::vector<size_t>> part(static_cast<size_t>(rbn));
+    parallel_for(rbn, threads, [&](long long b) {
+      for (size_t ti = size_t(b) * kRimBlock, e = std::min(ntet, ti + size_t(kRimBlock)); ti < e; ++ti)
+        for (int k = 0; k < 4; ++k)
+          if (count[face_of[4 * ti + k]] == 1) {
+            part[size_t(b)].push_back(ti);
+            break;
+          }
+    });
+    size_t total = 0;
+    for (const auto& p : part) total += p.size();
+    rim.reserve(total);
+    for (const auto& p : part) rim.insert(rim.end(), p.begin(), p.end());
+  }
   std::vector<std::uint64_t> edges, bad;
   for (int round = 0;; ++round) {
     // Directed boundary edges of the outward faces (t's face k reversed).
@@ -592,15 +636,24 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
     constexpr size_t kMinPartTets = 2000;
     // The parts side by side (set_roots: the same parts for any count).
     auto live = [&](size_t ti) { return alive[ti] != 0; };
-    const std::vector<std::uint32_t> root = set_roots(ntet, threads, live, [&](size_t ti, auto&& join) {
+    const auto root = set_roots(ntet, threads, live, [&](size_t ti, auto&& join) {
       for (int k = 0; k < 4; ++k) {
         const std::int64_t u = other[4 * ti + k];
         if (u > static_cast<std::int64_t>(ti) && alive[static_cast<size_t>(u)]) join(static_cast<size_t>(u));
       }
     });
-    const std::vector<std::uint32_t> size = set_sizes(root, threads, live);
-    for (size_t ti = 0; ti < ntet; ++ti)
-      if (alive[ti] && size[root[ti]] < kMinPartTets) kill(ti);
+    const auto size = set_sizes(root.get(), ntet, threads, live);
+    // The tets of small parts found per block side by side, then killed in
+    // tet order on this thread (kill counts down shared faces).
+    constexpr long long kPartBlock = 1 << 15;
+    const long long pbn = num_blocks(static_cast<long long>(ntet), kPartBlock);
+    std::vector<std::vector<size_t>> small(static_cast<size_t>(pbn));
+    parallel_for(pbn, threads, [&](long long b) {
+      for (size_t ti = size_t(b) * kPartBlock, e = std::min(ntet, ti + size_t(kPartBlock)); ti < e; ++ti)
+        if (alive[ti] && size[root[ti]] < kMinPartTets) small[size_t(b)].push_back(ti);
+    });
+    for (const auto& sb : small)
+      for (size_t ti : sb) kill(ti);
   }
   // Points (numbered on first use, in tet order: deterministic) and tets,
   // side by side: each point's first use found by tasks over ranges of the
@@ -608,8 +661,19 @@ LatticeCore lattice_core(const Mesh& m, const std::vector<std::array<Index, 3>>&
   // of tets, then the tets and their boundary faces per block, in order.
   const Index base = m.num_points();
   const size_t nnode = static_cast<size_t>(nx * ny * static_cast<std::uint64_t>(N[2] + 1));
-  std::vector<Index> pt(nnode, -1);
-  const auto first_use = std::make_unique<std::uint8_t[]>(4 * ntet);  // zeroed
+  // (Both filled side by side: their pages are first touched by the threads.)
+  const auto pt = std::make_unique_for_overwrite<Index[]>(nnode);
+  const auto first_use = std::make_unique_for_overwrite<std::uint8_t[]>(4 * ntet);
+  {
+    constexpr long long kFillBlock = 1 << 16;
+    parallel_for(num_blocks(static_cast<long long>(nnode), kFillBlock), threads, [&](long long b) {
+      std::fill(pt.get() + size_t(b) * kFillBlock, pt.get() + std::min(nnode, size_t(b + 1) * size_t(kFillBlock)), Index(-1));
+    });
+    parallel_for(num_blocks(static_cast<long long>(4 * ntet), kFillBlock), threads, [&](long long b) {
+      std::fill(first_use.get() + size_t(b) * kFillBlock,
+                first_use.get() + std::min(4 * ntet, size_t(b + 1) * size_t(kFillBlock)), std::uint8_t{0});
+    });
+  }
   const long long ranges = std::max(1, threads);
   parallel_for(ranges, threads, [&](long long r) {
     const std::uint64_t lo = nnode * static_cast<std::uint64_t>(r) / static_cast<std::uint64_t>(ranges);
