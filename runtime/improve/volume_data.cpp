@@ -6,6 +6,7 @@
 
 #include "geom/predicates.h"
 #include "mesh/element_quality.h"
+#include "mesh/parallel_for.h"
 
 namespace mg::improve {
 namespace {
@@ -199,19 +200,40 @@ VolumeData volume_data(const Mesh& m) {
   return d;
 }
 
-void write_back(const VolumeData& d, Mesh& m) {
+void write_back(const VolumeData& d, Mesh& m, int threads) {
   // Points the improvement added (edge splits) are appended.
   assert(d.num_points() >= m.num_points());
   const Index n0 = m.num_points();
-  for (Index i = 0; i < n0; ++i)
-    for (int k = 0; k < 3; ++k) m.point(i)[size_t(k)] = d.p(i)[k];
+  // Side by side over fixed blocks (issue 18): the points in place; the live
+  // tets counted per block of slots, then written at their block's place in
+  // m's own array (its pages are touched already: no new one is filled on
+  // one thread). The same tets in the same order for any `threads`.
+  constexpr long long kBlock = 1 << 15;
+  parallel_for(num_blocks(n0, kBlock), threads, [&](long long b) {
+    for (Index i = Index(b * kBlock), e = Index(std::min<long long>(n0, (b + 1) * kBlock)); i < e; ++i)
+      for (int k = 0; k < 3; ++k) m.point(i)[size_t(k)] = d.p(i)[k];
+  });
   for (Index i = n0; i < d.num_points(); ++i) m.add_point(Vec3{d.p(i)[0], d.p(i)[1], d.p(i)[2]});
-  std::vector<Tet> live;
-  live.reserve(size_t(d.num_tets()));
-  for (Index i = 0; i < d.num_slots(); ++i)
-    if (d.alive[size_t(i)]) live.push_back(Tet{d.t(i), d.domain[size_t(i)]});
-  while (m.num_tets() > 0) m.remove_tet(m.num_tets() - 1);
-  for (const Tet& t : live) m.add_tet(t);
+  const long long nb = num_blocks(d.num_slots(), kBlock);
+  std::vector<Index> before(size_t(nb) + 1, 0);
+  parallel_for(nb, threads, [&](long long b) {
+    Index c = 0;
+    for (Index i = Index(b * kBlock), e = Index(std::min<long long>(d.num_slots(), (b + 1) * kBlock)); i < e; ++i)
+      c += d.alive[size_t(i)] ? 1 : 0;
+    before[size_t(b) + 1] = c;
+  });
+  for (size_t b = 0; b < size_t(nb); ++b) before[b + 1] += before[b];
+  const Index live = before.back();
+  while (m.num_tets() > live) m.remove_tet(m.num_tets() - 1);  // from the end: no moves
+  if (m.num_tets() < live) {
+    m.reserve_tets(live);
+    while (m.num_tets() < live) m.add_tet(Tet{});  // overwritten below
+  }
+  parallel_for(nb, threads, [&](long long b) {
+    Index at = before[size_t(b)];
+    for (Index i = Index(b * kBlock), e = Index(std::min<long long>(d.num_slots(), (b + 1) * kBlock)); i < e; ++i)
+      if (d.alive[size_t(i)]) m.tet(at++) = Tet{d.t(i), d.domain[size_t(i)]};
+  });
 }
 
 bool positive(const VolumeData& d, const TetV& v) {

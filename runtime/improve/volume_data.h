@@ -151,8 +151,8 @@ VolumeData volume_data(const Mesh& m);
 void protect_surface(const Mesh& m, VolumeData& d);
 // Writes points and the live tets back (tets compacted; their order may
 // change; points added by edge splits appended); surface triangles are left
-// as they are.
-void write_back(const VolumeData& d, Mesh& m);
+// as they are. `threads`: side by side (the same mesh for any count).
+void write_back(const VolumeData& d, Mesh& m, int threads = 1);
 
 // Exact orientation (geom/predicates.h): tet v positive; or positive with
 // point `moved` placed at q.

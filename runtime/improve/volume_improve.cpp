@@ -183,7 +183,7 @@ VolumeImproveStats improve_volume(Mesh& m, const SizeAt& h, const VolumeImproveO
   else
     improve_data(d, h, o, st);
   if (o.full_stats) st.functional_after = total_functional(d, node_sizes(d, h), fo);
-  write_back(d, m);
+  write_back(d, m, o.threads);
   st.tets_after = m.num_tets();
   if (o.full_stats)
     quality(m, o.threads, st.min_dihedral_after, st.max_dihedral_after, st.radius_ratio_mean_after,

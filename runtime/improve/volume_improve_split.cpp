@@ -25,9 +25,11 @@ std::array<Index, 3> sorted3(Index a, Index b, Index c) {
 // The stars of d's points from its tets (all alive, none free), as add_tet
 // would make them: each point's slots in increasing order, each star
 // allocated at its size. Side by side over ranges of points.
+// Stars d holds already are emptied and their room reused (a merge into
+// the arrays of the mesh it replaces frees and allocates none of them).
 void build_stars(VolumeData& d, int threads) {
   const size_t np = size_t(d.num_points());
-  d.star.assign(np, {});
+  d.star.resize(np);
   const long long ranges = std::max(1, threads);
   parallel_for(ranges, threads, [&](long long r) {
     const Index lo = Index(np * size_t(r) / size_t(ranges)), hi = Index(np * size_t(r + 1) / size_t(ranges));
@@ -35,7 +37,10 @@ void build_stars(VolumeData& d, int threads) {
     for (const TetV& v : d.tet)
       for (Index p : v)
         if (p >= lo && p < hi) ++deg[size_t(p - lo)];
-    for (Index p = lo; p < hi; ++p) d.star[size_t(p)].reserve(size_t(deg[size_t(p - lo)]));
+    for (Index p = lo; p < hi; ++p) {
+      d.star[size_t(p)].clear();
+      d.star[size_t(p)].reserve(size_t(deg[size_t(p - lo)]));
+    }
     for (Index t = 0; t < d.num_slots(); ++t)
       for (Index p : d.tet[size_t(t)])
         if (p >= lo && p < hi) d.star[size_t(p)].push_back(t);
@@ -132,20 +137,31 @@ std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>&
   return frozen;
 }
 
-std::vector<char> frozen_points_by_tets(const VolumeData& whole, const std::vector<int>& label) {
-  // The label of a point's first live tet, and whether another differs.
+std::vector<char> frozen_points_by_tets(const VolumeData& whole, const std::vector<int>& label, int threads) {
+  // Two scans of fixed blocks of tets side by side: each point keeps the
+  // label of one of its live tets (whichever thread stores last), then a
+  // point is frozen when a live tet of it has another label. Which label a
+  // point kept depends on the timing; whether its labels differ does not.
   constexpr int kNone = std::numeric_limits<int>::min();
-  std::vector<int> first(size_t(whole.num_points()), kNone);
-  std::vector<char> frozen(size_t(whole.num_points()), 0);
-  for (Index t = 0; t < whole.num_slots(); ++t) {
-    if (!whole.alive[size_t(t)]) continue;
-    const int l = label[size_t(t)];
-    for (Index p : whole.t(t)) {
-      int& f = first[size_t(p)];
-      if (f == kNone) f = l;
-      else if (f != l) frozen[size_t(p)] = 1;
-    }
-  }
+  const size_t np = size_t(whole.num_points());
+  std::vector<int> some(np, kNone);
+  std::vector<char> frozen(np, 0);
+  constexpr long long kBlock = 1 << 15;
+  const long long nb = num_blocks(whole.num_slots(), kBlock);
+  auto over_tets = [&](auto&& visit) {
+    parallel_for(nb, threads, [&](long long b) {
+      for (Index t = Index(b * kBlock), e = Index(std::min<long long>(whole.num_slots(), (b + 1) * kBlock)); t < e;
+           ++t)
+        if (whole.alive[size_t(t)]) visit(label[size_t(t)], whole.t(t));
+    });
+  };
+  over_tets([&](int l, const TetV& v) {
+    for (Index p : v) std::atomic_ref<int>(some[size_t(p)]).store(l, std::memory_order_relaxed);
+  });
+  over_tets([&](int l, const TetV& v) {
+    for (Index p : v)
+      if (some[size_t(p)] != l) std::atomic_ref<char>(frozen[size_t(p)]).store(1, std::memory_order_relaxed);
+  });
   return frozen;
 }
 
@@ -173,15 +189,32 @@ VolumeData volume_data(const Mesh& m, int threads) {
 }
 
 VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,
-                        const std::vector<char>& frozen) {
+                        const std::vector<char>& frozen, int threads) {
   VolumePart out;
   VolumeData& d = out.d;
+  // The part's slots in increasing order, found over fixed blocks side by
+  // side (a seam is a small part of a large mesh: the scans below then go
+  // over its own tets only).
+  std::vector<Index> slots;
+  {
+    constexpr long long kBlock = 1 << 15;
+    const long long nb = num_blocks(whole.num_slots(), kBlock);
+    std::vector<std::vector<Index>> in_block(static_cast<size_t>(nb));
+    parallel_for(nb, threads, [&](long long b) {
+      for (Index t = Index(b * kBlock), e = Index(std::min<long long>(whole.num_slots(), (b + 1) * kBlock)); t < e;
+           ++t)
+        if (whole.alive[size_t(t)] && label[size_t(t)] == part) in_block[size_t(b)].push_back(t);
+    });
+    size_t n = 0;
+    for (const auto& v : in_block) n += v.size();
+    slots.reserve(n);
+    for (const auto& v : in_block) slots.insert(slots.end(), v.begin(), v.end());
+  }
   // Local points in the order of the whole mesh's: Gauss-Seidel visits
   // them in the same order as the unsplit pass would.
   std::vector<Index> local(size_t(whole.num_points()), -1);
-  for (Index t = 0; t < whole.num_slots(); ++t)
-    if (whole.alive[size_t(t)] && label[size_t(t)] == part)
-      for (Index g : whole.t(t)) local[size_t(g)] = 0;
+  for (Index t : slots)
+    for (Index g : whole.t(t)) local[size_t(g)] = 0;
   for (Index g = 0; g < whole.num_points(); ++g) {
     if (local[size_t(g)] < 0) continue;
     local[size_t(g)] = Index(out.global.size());
@@ -193,14 +226,12 @@ VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, 
   auto local_of = [&](Index g) { return local[size_t(g)]; };
   {
     std::vector<Index> deg(out.global.size(), 0);  // the stars at their size at once
-    for (Index t = 0; t < whole.num_slots(); ++t)
-      if (whole.alive[size_t(t)] && label[size_t(t)] == part)
-        for (Index g : whole.t(t)) ++deg[size_t(local_of(g))];
+    for (Index t : slots)
+      for (Index g : whole.t(t)) ++deg[size_t(local_of(g))];
     for (size_t p = 0; p < deg.size(); ++p) d.star[p].reserve(size_t(deg[p]));
   }
   static const int face[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  for (Index t = 0; t < whole.num_slots(); ++t) {
-    if (!whole.alive[size_t(t)] || label[size_t(t)] != part) continue;
+  for (Index t : slots) {
     const TetV& g = whole.t(t);
     const TetV v{local_of(g[0]), local_of(g[1]), local_of(g[2]), local_of(g[3])};
     d.add_tet(v, whole.domain[size_t(t)]);
@@ -222,6 +253,15 @@ VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, 
 VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts,
                        int threads, bool stars) {
   VolumeData out;
+  merge_parts_into(out, whole, label, parts, threads, stars);
+  return out;
+}
+
+void merge_parts_into(VolumeData& out, const VolumeData& whole, const std::vector<int>& label,
+                      const std::vector<VolumePart>& parts, int threads, bool stars) {
+  // Every array below is assigned or resized and then written in full: old
+  // contents of out's arrays only lend their room (no new pages are first
+  // touched on this thread).
   out.xyz = whole.xyz;
   out.fixed = whole.fixed;
   std::vector<std::vector<Index>> to_global(parts.size());
@@ -230,8 +270,13 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
     std::vector<Index>& map = to_global[r];
     map = pt.global;
     // Frozen and fixed points did not move: writing them back is a no-op.
-    for (size_t i = 0; i < pt.global.size(); ++i)
-      for (int c = 0; c < 3; ++c) out.xyz[3 * size_t(pt.global[i]) + size_t(c)] = pt.d.p(Index(i))[c];
+    // (A part's points are distinct: blocks of them side by side.)
+    constexpr long long kPointBlock = 1 << 14;
+    const long long n = static_cast<long long>(pt.global.size());
+    parallel_for(num_blocks(n, kPointBlock), threads, [&](long long b) {
+      for (long long i = b * kPointBlock, e = std::min(n, (b + 1) * kPointBlock); i < e; ++i)
+        for (int c = 0; c < 3; ++c) out.xyz[3 * size_t(pt.global[size_t(i)]) + size_t(c)] = pt.d.p(Index(i))[c];
+    });
     for (Index i = Index(pt.global.size()); i < pt.d.num_points(); ++i) {
       map.push_back(Index(out.xyz.size() / 3));
       for (int c = 0; c < 3; ++c) out.xyz.push_back(pt.d.p(i)[c]);
@@ -292,8 +337,8 @@ VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, c
   });
   out.alive.assign(out.tet.size(), 1);
   if (stars) build_stars(out, threads);
+  else out.star.clear();
   out.protected_faces = whole.protected_faces;
-  return out;
 }
 
 void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptions& o, VolumeImproveStats& st,
@@ -365,21 +410,30 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   // (old points keep their numbers in `merged`). One layer would leave the
   // seam's points free but all their neighbours frozen, which smooths them
   // worse than the whole mesh's pass would.
+  // (Each layer's two scans over fixed blocks of tets side by side: the
+  // first only reads `near`, the second only sets entries of it to 1.)
   std::vector<char> near(frozen);
   near.resize(size_t(merged.num_points()), 0);
   std::vector<int> zone(size_t(merged.num_slots()), -1);
+  constexpr long long kBlock = 1 << 15;
+  const long long tb = num_blocks(merged.num_slots(), kBlock);
+  auto block_end = [&](long long b) { return Index(std::min<long long>(merged.num_slots(), (b + 1) * kBlock)); };
   for (int layer = 0; layer < 2; ++layer) {
-    for (Index t = 0; t < merged.num_slots(); ++t) {
-      if (!merged.alive[size_t(t)]) continue;
-      const TetV& v = merged.t(t);
-      if (near[size_t(v[0])] || near[size_t(v[1])] || near[size_t(v[2])] || near[size_t(v[3])]) zone[size_t(t)] = 0;
-    }
-    for (Index t = 0; t < merged.num_slots(); ++t)
-      if (zone[size_t(t)] == 0)
-        for (Index p : merged.t(t)) near[size_t(p)] = 1;
+    parallel_for(tb, o.threads, [&](long long b) {
+      for (Index t = Index(b * kBlock), e = block_end(b); t < e; ++t) {
+        if (!merged.alive[size_t(t)]) continue;
+        const TetV& v = merged.t(t);
+        if (near[size_t(v[0])] || near[size_t(v[1])] || near[size_t(v[2])] || near[size_t(v[3])]) zone[size_t(t)] = 0;
+      }
+    });
+    parallel_for(tb, o.threads, [&](long long b) {
+      for (Index t = Index(b * kBlock), e = block_end(b); t < e; ++t)
+        if (zone[size_t(t)] == 0)
+          for (Index p : merged.t(t)) std::atomic_ref<char>(near[size_t(p)]).store(1, std::memory_order_relaxed);
+    });
   }
   std::vector<VolumePart> seam(1);
-  seam[0] = extract_part(merged, zone, 0, frozen_points_by_tets(merged, zone));
+  seam[0] = extract_part(merged, zone, 0, frozen_points_by_tets(merged, zone, o.threads), o.threads);
   // The seam is one thread's work: the caller's job beside it on another.
   std::exception_ptr beside_failed;
   std::thread beside;
@@ -406,7 +460,15 @@ void improve_data_split(VolumeData& d, const SizeAt& h, const VolumeImproveOptio
   if (failure) std::rethrow_exception(failure);
   if (beside_failed) std::rethrow_exception(beside_failed);
   add_counts(st, ss);
-  d = merge_parts(merged, zone, seam, o.threads);
+  {
+    // Into the room of d's arrays (d is no longer read: the parts were
+    // copies); the rest of `out` is fresh.
+    VolumeData out;
+    out.xyz = std::move(d.xyz), out.tet = std::move(d.tet), out.domain = std::move(d.domain);
+    out.alive = std::move(d.alive), out.fixed = std::move(d.fixed), out.star = std::move(d.star);
+    merge_parts_into(out, merged, zone, seam, o.threads);
+    d = std::move(out);
+  }
   if (o.sequence.empty() && o.split && o.sweeps > 0) {
     // improve_splits starts by measuring every tet (split_worst): the
     // measures side by side into the cache it tracks with (exact: the

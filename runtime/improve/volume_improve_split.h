@@ -36,13 +36,16 @@ struct VolumePart {
 std::vector<int> slab_labels(const VolumeData& d, int k, int threads = 1);
 // The tets of slot label `label` (labels per slot of `whole`, -1 for none)
 // as a part. frozen[p]: p has tets of more than one label (see frozen_points).
+// `threads`: the part's tets are found over blocks side by side (the same
+// part for any count).
 VolumePart extract_part(const VolumeData& whole, const std::vector<int>& label, int part,
-                        const std::vector<char>& frozen);
+                        const std::vector<char>& frozen, int threads = 1);
 // Per point of `whole`: whether its live tets carry more than one label
 // (blocks of points side by side on `threads`).
 std::vector<char> frozen_points(const VolumeData& whole, const std::vector<int>& label, int threads = 1);
-// The same from one scan of the tets: for a `whole` without stars.
-std::vector<char> frozen_points_by_tets(const VolumeData& whole, const std::vector<int>& label);
+// The same from scans of the tets: for a `whole` without stars (blocks of
+// tets side by side on `threads`; the same points for any count).
+std::vector<char> frozen_points_by_tets(const VolumeData& whole, const std::vector<int>& label, int threads = 1);
 // volume_data(m) with its stars built side by side on `threads` (the same
 // data).
 VolumeData volume_data(const Mesh& m, int threads);
@@ -55,6 +58,11 @@ VolumeData volume_data(const Mesh& m, int threads);
 // seam: its stars were a third of that merge).
 VolumeData merge_parts(const VolumeData& whole, const std::vector<int>& label, const std::vector<VolumePart>& parts,
                        int threads = 1, bool stars = true);
+// The same into `out`, a VolumeData made fresh but for its arrays xyz, tet,
+// domain, alive, fixed and star, which may hold anything (another mesh's:
+// their room is reused, their contents replaced). out must not be whole.
+void merge_parts_into(VolumeData& out, const VolumeData& whole, const std::vector<int>& label,
+                      const std::vector<VolumePart>& parts, int threads = 1, bool stars = true);
 
 // improve_data over o.regions slabs (o.threads side by side), then the seam.
 // beside_seam (if set) runs on a thread of its own while the seam (one

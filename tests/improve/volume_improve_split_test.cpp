@@ -235,6 +235,79 @@ TEST(VolumeImproveSplit, MergeWithoutStarsAndFrozenPointsByTets) {
   EXPECT_EQ(b.d.protected_faces, a.d.protected_faces);
 }
 
+// The seam's scans over blocks of tets side by side (issue 18: they were
+// serial work over the whole mesh on the caller's thread): the frozen points
+// from the tets, dead slots skipped, for any label set and thread count,
+// the part's extraction, and the merge into another mesh's arrays (their
+// room reused, their contents not seen).
+TEST(VolumeImproveSplit, SeamScansOnThreadsAndMergeIntoUsedArrays) {
+  VolumeData d = volume_data(samples::grid_cube(25, 0.1));
+  ASSERT_GT(d.num_slots(), 2 * 32768);  // three blocks of the scans
+  for (Index t = 0; t < d.num_slots(); t += 89) d.remove_tet(t);
+  std::vector<int> zone(size_t(d.num_slots()), -1), mixed(size_t(d.num_slots()));
+  for (Index t = 0; t < d.num_slots(); ++t) {
+    double x = 0;
+    for (Index p : d.t(t)) x += d.p(p)[0] / 4;
+    if (x > 0.4 && x < 0.6) zone[size_t(t)] = 0;
+    mixed[size_t(t)] = int(t / 300 % 4) - 1;
+  }
+  for (const std::vector<int>* l : {&zone, &mixed}) {
+    const std::vector<char> want = frozen_points(d, *l);
+    ASSERT_GT(std::count(want.begin(), want.end(), 1), 100);
+    ASSERT_LT(std::count(want.begin(), want.end(), 1), d.num_points());
+    for (int threads : {1, 2, 3, 8}) EXPECT_EQ(frozen_points_by_tets(d, *l, threads), want) << threads;
+  }
+  const std::vector<char> frozen = frozen_points(d, zone);
+  const VolumePart one = extract_part(d, zone, 0, frozen, 1);
+  ASSERT_GT(one.d.num_tets(), 5000);
+  for (int threads : {2, 3, 8}) {
+    const VolumePart p = extract_part(d, zone, 0, frozen, threads);
+    EXPECT_EQ(p.global, one.global) << threads;
+    EXPECT_EQ(p.d.xyz, one.d.xyz) << threads;
+    EXPECT_EQ(p.d.tet, one.d.tet) << threads;
+    EXPECT_EQ(p.d.domain, one.d.domain) << threads;
+    EXPECT_EQ(p.d.fixed, one.d.fixed) << threads;
+    EXPECT_EQ(p.d.star, one.d.star) << threads;
+    EXPECT_EQ(p.d.protected_faces, one.d.protected_faces) << threads;
+  }
+  // The part's tets are those of the zone, in slot order.
+  std::vector<TetV> want;
+  for (Index t = 0; t < d.num_slots(); ++t)
+    if (d.alive[size_t(t)] && zone[size_t(t)] == 0) want.push_back(d.t(t));
+  ASSERT_EQ(size_t(one.d.num_slots()), want.size());
+  for (Index t = 0; t < one.d.num_slots(); ++t) {
+    const TetV& v = one.d.t(t);
+    const TetV g{one.global[size_t(v[0])], one.global[size_t(v[1])], one.global[size_t(v[2])],
+                 one.global[size_t(v[3])]};
+    EXPECT_EQ(g, want[size_t(t)]);
+  }
+  std::vector<VolumePart> seam{one};
+  Index moved = 0;  // a free point of the part, moved: it goes back too
+  while (moved < one.d.num_points() && one.d.fixed[size_t(moved)]) ++moved;
+  ASSERT_LT(moved, one.d.num_points());
+  seam[0].d.p(moved)[0] += 1e-3 * kH;
+  const VolumeData ref = merge_parts(d, zone, seam, 1);
+  // Arrays of a larger and of a smaller mesh as the room to merge into.
+  for (int n : {30, 8}) {
+    for (int threads : {1, 2, 3}) {
+      const VolumeData other = volume_data(samples::grid_cube(n, 0.1));
+      VolumeData out;
+      out.xyz = other.xyz, out.tet = other.tet, out.domain = other.domain;
+      out.alive = other.alive, out.fixed = other.fixed, out.star = other.star;
+      merge_parts_into(out, d, zone, seam, threads);
+      EXPECT_EQ(out.xyz, ref.xyz) << n << " " << threads;
+      EXPECT_EQ(out.tet, ref.tet) << n << " " << threads;
+      EXPECT_EQ(out.domain, ref.domain) << n << " " << threads;
+      EXPECT_EQ(out.alive, ref.alive) << n << " " << threads;
+      EXPECT_EQ(out.fixed, ref.fixed) << n << " " << threads;
+      EXPECT_EQ(out.star, ref.star) << n << " " << threads;
+      EXPECT_EQ(out.protected_faces, ref.protected_faces) << n << " " << threads;
+    }
+  }
+  EXPECT_EQ(ref.p(one.global[size_t(moved)])[0], seam[0].d.p(moved)[0]);
+  EXPECT_NE(ref.p(one.global[size_t(moved)])[0], d.p(one.global[size_t(moved)])[0]);
+}
+
 // On a small hostile lattice the worst tet of any greedy pass depends on
 // the order of its steps (over seeds, the unsplit pass ends between 26.5
 // and 28.1 degrees, the split one between 20 and 28): the parts' quality

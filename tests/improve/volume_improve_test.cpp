@@ -10,6 +10,7 @@
 #include "check/mesh_check.h"
 #include "check/quality.h"
 #include "improve/volume_improve.h"
+#include "mesh/mesh_samples.h"
 #include "volume_meshes.h"
 
 namespace mg::improve {
@@ -186,6 +187,41 @@ TEST(VolumeImprove, RandomLatticesNeverGetWorse) {
     expect_kept(m, b);
     EXPECT_GE(st.min_dihedral_after, st.min_dihedral_before) << seed;
     EXPECT_GT(st.min_dihedral_after, 15.0) << seed;
+  }
+}
+
+// write_back over blocks side by side (issue 18): the points in place, then
+// the live tets in slot order, into a mesh with more tets than live ones
+// (slots removed) and with fewer (tets added), the same for any count.
+TEST(VolumeImprove, WriteBackOnThreadsKeepsSlotOrder) {
+  const Mesh base = samples::grid_cube(25, 0.1);
+  ASSERT_GT(base.num_tets(), 2 * 32768);  // three blocks of slots
+  for (int grow : {0, 1}) {
+    VolumeData d = volume_data(base);
+    for (Index t = 0; t < d.num_slots(); t += 53) d.remove_tet(t);
+    if (grow) {  // more live tets than the mesh has (the new ones need not be a valid mesh here)
+      for (Index t = 0; t < 40000; ++t) {
+        const TetV v = d.t(t + 1);  // a copy: add_tet may move the array
+        d.add_tet(v, 2);
+      }
+    }
+    for (Index p = 0; p < d.num_points(); p += 7) d.p(p)[1] += 1e-4;
+    std::vector<Tet> want;
+    for (Index t = 0; t < d.num_slots(); ++t)
+      if (d.alive[size_t(t)]) want.push_back(Tet{d.t(t), d.domain[size_t(t)]});
+    ASSERT_EQ(want.size() > size_t(base.num_tets()), bool(grow));
+    for (int threads : {1, 2, 3, 8}) {
+      Mesh m = base;
+      write_back(d, m, threads);
+      ASSERT_EQ(size_t(m.num_tets()), want.size()) << grow << " " << threads;
+      for (size_t i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(m.tet(Index(i)).v, want[i].v) << i;
+        EXPECT_EQ(m.tet(Index(i)).domain, want[i].domain) << i;
+      }
+      ASSERT_EQ(m.num_points(), d.num_points());
+      for (Index p = 0; p < d.num_points(); ++p)
+        EXPECT_TRUE(m.point(p)[0] == d.p(p)[0] && m.point(p)[1] == d.p(p)[1] && m.point(p)[2] == d.p(p)[2]) << p;
+    }
   }
 }
 
