@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <optional>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "edges/find_edges.h"
@@ -303,18 +306,53 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
   }
   // The file's points on faces (surface/user_points.h).
   if (res.error.empty() && !g.points.empty()) res.error = insert_user_points(g, m, res.point_kind);
-  // No face piece missed (surface/coverage.h).
-  if (res.error.empty()) {
-    const CoverageStats cov = check_coverage(g, m, field, 12, &wall_face);
-    res.stats.coverage_samples = cov.samples;
-    if (cov.uncovered > 0) res.error = cov.first;
+  // No face piece missed (surface/coverage.h), and the angles before the
+  // improvement. With threads and an improvement to come, both run on a
+  // copy of the mesh on a thread of their own, beside the improvement (the
+  // surface of a single face is improved on one thread; issue 18): if the
+  // check then finds a missed piece, the improved mesh is dropped for the
+  // copy, as if the improvement had never run. The same mesh and figures
+  // either way.
+  const bool will_improve = opt.optimize_steps > 0 && m.num_triangles() > 0;
+  std::optional<Mesh> unimproved;
+  CoverageStats cov;
+  std::exception_ptr check_failed;
+  std::thread beside;
+  struct Join {
+    std::thread& t;
+    ~Join() {
+      if (t.joinable()) t.join();
+    }
+  } join_beside{beside};
+  auto check = [&](const Mesh& of) {
+    if (res.error.empty()) cov = check_coverage(g, of, field, 12, &wall_face);
+    res.stats.min_angle_before = min_angle_degrees(of);
+  };
+  if (res.error.empty() && will_improve && opt.threads > 1) {
+    unimproved.emplace(m);
+    beside = std::thread([&] {
+      try {
+        check(*unimproved);
+      } catch (...) {
+        check_failed = std::current_exception();
+      }
+    });
+  } else {
+    check(m);
   }
-  res.stats.min_angle_before = min_angle_degrees(m);
-  res.stats.min_angle = res.stats.min_angle_before;
+  auto take_check = [&] {  // joins the check beside; false: a missed piece
+    if (beside.joinable()) beside.join();
+    if (check_failed) std::rethrow_exception(check_failed);
+    res.stats.coverage_samples = cov.samples;
+    if (cov.uncovered > 0 && res.error.empty()) res.error = cov.first;
+    res.stats.min_angle = res.stats.min_angle_before;
+    return cov.uncovered == 0;
+  };
+  if (!beside.joinable()) take_check();
   // Improvement (section 7, runtime/improve/surface_improve.h): edge and
   // vertex points stay fixed, moved points are projected onto their face's
   // surface, swaps stay within one face.
-  if (res.error.empty() && opt.optimize_steps > 0 && m.num_triangles() > 0) {
+  if (res.error.empty() && will_improve) {
     std::vector<char> fixed(res.point_kind.size());
     for (size_t p = 0; p < fixed.size(); ++p) fixed[p] = res.point_kind[p] != kFacePoint;
     const double tol = 1e-15 * (hi - lo).norm();
@@ -331,12 +369,16 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     io.sweeps = opt.optimize_steps;
     io.threads = opt.threads;  // faces side by side; the same mesh
     const improve::SurfaceImproveStats is = improve::improve_surface(m, fixed, project, size, io);
-    res.stats.improved = true;
-    // The improvement treats each face on its own: the images again.
-    if (!face_partners.empty())
-      res.error = remap_periodic_faces(g, face_partners, m.identifications, res.point_kind, m);
-    res.stats.min_angle = min_angle_degrees(m);
     (void)is;
+    if (!unimproved || take_check()) {
+      res.stats.improved = true;
+      // The improvement treats each face on its own: the images again.
+      if (!face_partners.empty())
+        res.error = remap_periodic_faces(g, face_partners, m.identifications, res.point_kind, m);
+      res.stats.min_angle = min_angle_degrees(m);
+    } else {
+      m = std::move(*unimproved);  // the check failed: the mesh it checked
+    }
   }
   // The prism layers over the final faces (periodic.h's images included).
   if (res.error.empty() && !layers.empty()) {

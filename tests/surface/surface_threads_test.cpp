@@ -72,6 +72,10 @@ void expect_same(const SurfaceResult& a, const SurfaceResult& b, const std::stri
   EXPECT_EQ(s.gathered, t.gathered) << what;
   EXPECT_EQ(s.highest_class, t.highest_class) << what;
   EXPECT_EQ(s.coverage_samples, t.coverage_samples) << what;
+  // (With threads the missed-piece check and the angles before run on a
+  // copy of the mesh beside the improvement.)
+  EXPECT_EQ(s.min_angle_before, t.min_angle_before) << what;
+  EXPECT_EQ(s.improved, t.improved) << what;
   EXPECT_EQ(s.min_angle, t.min_angle) << what;
 }
 
@@ -90,6 +94,7 @@ TEST(SurfaceThreads, SameMeshAndCountersForAnyThreadCount) {
     ASSERT_TRUE(one.ok) << c.file << ": " << one.error;
     ASSERT_GT(one.mesh.num_face_descriptors(), 1) << c.file;
     EXPECT_TRUE(one.stats.improved) << c.file;
+    EXPECT_GT(one.stats.coverage_samples, 0) << c.file;
     for (int threads : {2, 3}) expect_same(one, run(in, c.h, threads), std::string(c.file) + ", threads " + std::to_string(threads));
   }
   const SurfaceResult p3 = run(input("p3_cubespheres.geo", 8), 8, 1);
