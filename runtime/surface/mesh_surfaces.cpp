@@ -329,6 +329,8 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     res.stats.min_angle_before = min_angle_degrees(of);
   };
   if (res.error.empty() && will_improve && opt.threads > 1) {
+    const Vec3 x0(m.point(0)[0], m.point(0)[1], m.point(0)[2]);
+    field.h_near_faces(x0);  // its lazy search trees are built here, on one thread
     unimproved.emplace(m);
     beside = std::thread([&] {
       try {
