@@ -68,14 +68,17 @@ void parallel_sort(T* first, T* last, int threads) {
   }
   std::vector<T*> cut{first, last};
   while (int(cut.size()) - 1 < pieces) {
-    // Halve every piece (side by side: the pieces are disjoint).
+    // Halve every piece (side by side: the pieces are disjoint). Piece i
+    // writes its start and middle only (its end is piece i + 1's start:
+    // two tasks writing it would race, if with the same value).
     std::vector<T*> next(2 * cut.size() - 1);
+    next.back() = cut.back();
     parallel_for(static_cast<long long>(cut.size()) - 1, threads, [&](long long i) {
       T* a = cut[size_t(i)];
       T* b = cut[size_t(i) + 1];
       T* mid = a + (b - a) / 2;
       std::nth_element(a, mid, b);
-      next[2 * size_t(i)] = a, next[2 * size_t(i) + 1] = mid, next[2 * size_t(i) + 2] = b;
+      next[2 * size_t(i)] = a, next[2 * size_t(i) + 1] = mid;
     });
     cut.swap(next);
   }
