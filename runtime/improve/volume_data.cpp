@@ -7,6 +7,10 @@
 #include "geom/predicates.h"
 #include "mesh/element_quality.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace mg::improve {
 namespace {
 
@@ -103,6 +107,13 @@ void VolumeData::moved(Index p) {
     measure_cache[size_t(t)] = std::numeric_limits<double>::quiet_NaN();
     for (Index x : tet[size_t(t)]) changed(x, false);
   }
+}
+
+void VolumeData::moved(Index p, TetMeasure m, const double* star_measures) {
+  moved(p);
+  if (!tracking || m != tracked_measure) return;
+  const std::vector<Index>& s = star[size_t(p)];
+  for (size_t i = 0; i < s.size(); ++i) measure_cache[size_t(s[i])] = star_measures[i];
 }
 
 bool VolumeData::swap_still_fails(Index t) const {
@@ -242,6 +253,46 @@ double tet_measure(const double* a, const double* b, const double* c, const doub
   // without square roots (one at the end).
   double ab[3], ac[3], ad[3], bc[3], bd[3], cd[3];
   sub(b, a, ab), sub(c, a, ac), sub(d, a, ad), sub(c, b, bc), sub(d, b, bd), sub(d, c, cd);
+#if defined(__SSE2__)
+  {
+    // The same operations two at a time (the crosses, dots and quotients
+    // in pairs; IEEE rounds them packed as scalar, contraction is off), so
+    // the same bits as the scalar code below (issue 18: the swaps and the
+    // line searches measure ~10^6 tets a pass).
+    auto pair = [](double lo, double hi) { return _mm_set_pd(hi, lo); };
+    auto lo_of = [](__m128d x) { return _mm_cvtsd_f64(x); };
+    auto hi_of = [](__m128d x) { return _mm_cvtsd_f64(_mm_unpackhi_pd(x, x)); };
+    // cross(u, v) of the two lanes, then its squared norm; r0 of lane lo
+    // kept for the volume.
+    auto cross_n2 = [](const __m128d* u, const __m128d* v, __m128d* r) {
+      r[0] = _mm_sub_pd(_mm_mul_pd(u[1], v[2]), _mm_mul_pd(u[2], v[1]));
+      r[1] = _mm_sub_pd(_mm_mul_pd(u[2], v[0]), _mm_mul_pd(u[0], v[2]));
+      r[2] = _mm_sub_pd(_mm_mul_pd(u[0], v[1]), _mm_mul_pd(u[1], v[0]));
+      return _mm_add_pd(_mm_add_pd(_mm_mul_pd(r[0], r[0]), _mm_mul_pd(r[1], r[1])), _mm_mul_pd(r[2], r[2]));
+    };
+    const __m128d u1[3] = {_mm_set1_pd(ab[0]), _mm_set1_pd(ab[1]), _mm_set1_pd(ab[2])};
+    const __m128d v1[3] = {pair(ac[0], ad[0]), pair(ac[1], ad[1]), pair(ac[2], ad[2])};
+    __m128d r1[3];
+    const __m128d n1 = cross_n2(u1, v1, r1);  // (Nd, Nc)
+    // v6 = dot(cross(ab, ac), ad), as dot() sums.
+    const double v6 = lo_of(r1[0]) * ad[0] + lo_of(r1[1]) * ad[1] + lo_of(r1[2]) * ad[2];
+    if (!(v6 > 0)) return v6 < 0 ? -1.0 : 0.0;
+    const __m128d u2[3] = {pair(ac[0], bc[0]), pair(ac[1], bc[1]), pair(ac[2], bc[2])};
+    const __m128d v2[3] = {pair(ad[0], bd[0]), pair(ad[1], bd[1]), pair(ad[2], bd[2])};
+    __m128d r2[3];
+    const __m128d n2 = cross_n2(u2, v2, r2);  // (Nb, Na)
+    const double Nd = lo_of(n1), Nc = hi_of(n1), Nb = lo_of(n2), Na = hi_of(n2);
+    auto len2 = [](const double* x, const double* y) {  // (dot(x, x), dot(y, y))
+      const __m128d p0 = _mm_set_pd(y[0], x[0]), p1 = _mm_set_pd(y[1], x[1]), p2 = _mm_set_pd(y[2], x[2]);
+      return _mm_add_pd(_mm_add_pd(_mm_mul_pd(p0, p0), _mm_mul_pd(p1, p1)), _mm_mul_pd(p2, p2));
+    };
+    const __m128d q1 = _mm_div_pd(len2(ab, ac), pair(Nd * Nc, Nd * Nb));
+    const __m128d q2 = _mm_div_pd(len2(ad, bc), pair(Nc * Nb, Nd * Na));
+    const __m128d q3 = _mm_div_pd(len2(bd, cd), pair(Nc * Na, Nb * Na));
+    const double s = std::min({lo_of(q1), hi_of(q1), lo_of(q2), hi_of(q2), lo_of(q3), hi_of(q3)});
+    return v6 * std::sqrt(s) / (2.0 * std::sqrt(2.0) / 3.0);
+  }
+#endif
   double n[3];
   cross(ab, ac, n);
   const double v6 = dot(n, ad);

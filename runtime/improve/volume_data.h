@@ -103,6 +103,12 @@ struct VolumeData {
   void track(TetMeasure m);
   // Point p was moved (call after every change of its coordinates).
   void moved(Index p);
+  // The same, with measure m of every tet of p's star at p's new place in
+  // star order (as tet_measure gives them): kept as the cache's if it
+  // tracks m (issue 18: the line search and the polishing measured the
+  // whole star before taking a move; the next visit of p or of a
+  // neighbour would measure those tets again).
+  void moved(Index p, TetMeasure m, const double* star_measures);
   // Measure m of live slot t (cached while tracking m).
   double measure(Index t, TetMeasure m) {
     const TetV& v = tet[size_t(t)];

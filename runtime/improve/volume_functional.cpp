@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace mg::improve {
 namespace {
 
@@ -74,6 +78,150 @@ inline double star_edge_term(const double* a, const Edge& x, double* g) {
   }
   return h / l + l / h;
 }
+
+#if defined(__SSE2__)
+// StarTerms::eval4 for power 1 with two places per SSE2 register (lanes
+// (q0, q1) and (q2, q3)): each lane does star_tet_term's and
+// star_edge_term's operations in their order (IEEE add, mul, div, sqrt
+// round the same packed as scalar; contraction is off), so every f and
+// gradient has the same bits; only the checks move to the end (issue 18:
+// a Gauss-Seidel visit's four gradients were its largest cost). A tet
+// that a place inverts clears its lane; a non-finite term (an infinite
+// shape, a zero edge) makes that place's sum non-finite, which the end
+// check sees as star_tet_term's and star_edge_term's own checks would.
+template <class Tet, class Edge>
+bool eval4_packed(const std::vector<Tet>& tets, const std::vector<Edge>& edges, double weight,
+                  const double (*q)[3], double* f, double (*grad)[3]) {
+  const __m128d zero = _mm_setzero_pd();
+  __m128d A[2][3], F[2], G[2][3], ok[2];
+  for (int h = 0; h < 2; ++h) {
+    for (int k = 0; k < 3; ++k) A[h][k] = _mm_set_pd(q[2 * h + 1][k], q[2 * h][k]), G[h][k] = zero;
+    F[h] = zero;
+    ok[h] = _mm_cmpeq_pd(zero, zero);
+  }
+  const __m128d norm = _mm_set1_pd(kNorm), six = _mm_set1_pd(6.0), two = _mm_set1_pd(2.0),
+                three = _mm_set1_pd(3.0), one_half = _mm_set1_pd(1.5);
+  auto d2 = [](const __m128d* a, const __m128d* b) {
+    const __m128d x = _mm_sub_pd(a[0], b[0]), y = _mm_sub_pd(a[1], b[1]), z = _mm_sub_pd(a[2], b[2]);
+    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)), _mm_mul_pd(z, z));
+  };
+  for (const Tet& x : tets) {
+    const __m128d b[3] = {_mm_set1_pd(x.b[0]), _mm_set1_pd(x.b[1]), _mm_set1_pd(x.b[2])};
+    const __m128d c[3] = {_mm_set1_pd(x.c[0]), _mm_set1_pd(x.c[1]), _mm_set1_pd(x.c[2])};
+    const __m128d d[3] = {_mm_set1_pd(x.d[0]), _mm_set1_pd(x.d[1]), _mm_set1_pd(x.d[2])};
+    const __m128d bc = _mm_set1_pd(x.bc), bd = _mm_set1_pd(x.bd), cd = _mm_set1_pd(x.cd);
+    const __m128d n[3] = {_mm_set1_pd(x.n[0]), _mm_set1_pd(x.n[1]), _mm_set1_pd(x.n[2])};
+    for (int h = 0; h < 2; ++h) {
+      const __m128d* a = A[h];
+      __m128d u[3], v[3], w[3];
+      for (int k = 0; k < 3; ++k)
+        u[k] = _mm_sub_pd(b[k], a[k]), v[k] = _mm_sub_pd(c[k], a[k]), w[k] = _mm_sub_pd(d[k], a[k]);
+      const __m128d c0 = _mm_sub_pd(_mm_mul_pd(v[1], w[2]), _mm_mul_pd(v[2], w[1]));
+      const __m128d c1 = _mm_sub_pd(_mm_mul_pd(v[2], w[0]), _mm_mul_pd(v[0], w[2]));
+      const __m128d c2 = _mm_sub_pd(_mm_mul_pd(v[0], w[1]), _mm_mul_pd(v[1], w[0]));
+      const __m128d v6 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(u[0], c0), _mm_mul_pd(u[1], c1)), _mm_mul_pd(u[2], c2));
+      ok[h] = _mm_and_pd(ok[h], _mm_cmpgt_pd(v6, zero));
+      const __m128d S = _mm_add_pd(
+          _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_add_pd(d2(a, b), d2(a, c)), d2(a, d)), bc), bd), cd);
+      const __m128d fp = _mm_div_pd(_mm_mul_pd(_mm_mul_pd(norm, S), _mm_sqrt_pd(S)), _mm_div_pd(v6, six));
+      F[h] = _mm_add_pd(F[h], fp);
+      for (int k = 0; k < 3; ++k) {
+        const __m128d dS = _mm_mul_pd(two, _mm_sub_pd(_mm_sub_pd(_mm_sub_pd(_mm_mul_pd(three, a[k]), b[k]), c[k]), d[k]));
+        G[h][k] = _mm_add_pd(G[h][k], _mm_mul_pd(fp, _mm_sub_pd(_mm_div_pd(_mm_mul_pd(one_half, dS), S),
+                                                                 _mm_div_pd(n[k], v6))));
+      }
+    }
+  }
+  if (weight != 0) {
+    const __m128d one = _mm_set1_pd(1.0), wt = _mm_set1_pd(weight);
+    __m128d GE[2][3];
+    for (int h = 0; h < 2; ++h)
+      for (int k = 0; k < 3; ++k) GE[h][k] = zero;
+    for (const Edge& e : edges) {
+      const __m128d x[3] = {_mm_set1_pd(e.x[0]), _mm_set1_pd(e.x[1]), _mm_set1_pd(e.x[2])};
+      const __m128d hh = _mm_set1_pd(e.h);
+      for (int h = 0; h < 2; ++h) {
+        const __m128d* a = A[h];
+        const __m128d l = _mm_sqrt_pd(d2(a, x));
+        const __m128d s = _mm_div_pd(_mm_sub_pd(_mm_div_pd(one, hh), _mm_div_pd(hh, _mm_mul_pd(l, l))), l);
+        for (int k = 0; k < 3; ++k) GE[h][k] = _mm_add_pd(GE[h][k], _mm_mul_pd(s, _mm_sub_pd(a[k], x[k])));
+        F[h] = _mm_add_pd(F[h], _mm_mul_pd(wt, _mm_add_pd(_mm_div_pd(hh, l), _mm_div_pd(l, hh))));
+      }
+    }
+    for (int h = 0; h < 2; ++h)
+      for (int k = 0; k < 3; ++k) G[h][k] = _mm_add_pd(G[h][k], _mm_mul_pd(wt, GE[h][k]));
+  }
+  for (int h = 0; h < 2; ++h) {
+    if (_mm_movemask_pd(ok[h]) != 3) return false;
+    _mm_storel_pd(&f[2 * h], F[h]);
+    _mm_storeh_pd(&f[2 * h + 1], F[h]);
+    for (int k = 0; k < 3; ++k) _mm_storel_pd(&grad[2 * h][k], G[h][k]), _mm_storeh_pd(&grad[2 * h + 1][k], G[h][k]);
+  }
+  for (int j = 0; j < 4; ++j)
+    if (!std::isfinite(f[j])) return false;
+  return true;
+}
+
+// StarTerms::eval without a gradient for power 1 (the line search), two
+// tets or two edges per register: each lane as star_tet_term and
+// star_edge_term compute it, the sum taken in their order in scalar, the
+// checks per term as theirs, so the same value.
+template <class Tet, class Edge>
+double eval_packed(const std::vector<Tet>& tets, const std::vector<Edge>& edges, double weight, const double* q) {
+  const __m128d zero = _mm_setzero_pd(), six = _mm_set1_pd(6.0), norm = _mm_set1_pd(kNorm);
+  const __m128d a[3] = {_mm_set1_pd(q[0]), _mm_set1_pd(q[1]), _mm_set1_pd(q[2])};
+  auto d2 = [](const __m128d* x, const __m128d* y) {
+    const __m128d u = _mm_sub_pd(x[0], y[0]), v = _mm_sub_pd(x[1], y[1]), w = _mm_sub_pd(x[2], y[2]);
+    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(u, u), _mm_mul_pd(v, v)), _mm_mul_pd(w, w));
+  };
+  auto lo_of = [](__m128d x) { return _mm_cvtsd_f64(x); };
+  auto hi_of = [](__m128d x) { return _mm_cvtsd_f64(_mm_unpackhi_pd(x, x)); };
+  double e = 0;
+  size_t i = 0;
+  for (; i + 1 < tets.size(); i += 2) {
+    const Tet &x = tets[i], &y = tets[i + 1];
+    const __m128d b[3] = {_mm_set_pd(y.b[0], x.b[0]), _mm_set_pd(y.b[1], x.b[1]), _mm_set_pd(y.b[2], x.b[2])};
+    const __m128d c[3] = {_mm_set_pd(y.c[0], x.c[0]), _mm_set_pd(y.c[1], x.c[1]), _mm_set_pd(y.c[2], x.c[2])};
+    const __m128d d[3] = {_mm_set_pd(y.d[0], x.d[0]), _mm_set_pd(y.d[1], x.d[1]), _mm_set_pd(y.d[2], x.d[2])};
+    __m128d u[3], v[3], w[3];
+    for (int k = 0; k < 3; ++k)
+      u[k] = _mm_sub_pd(b[k], a[k]), v[k] = _mm_sub_pd(c[k], a[k]), w[k] = _mm_sub_pd(d[k], a[k]);
+    const __m128d c0 = _mm_sub_pd(_mm_mul_pd(v[1], w[2]), _mm_mul_pd(v[2], w[1]));
+    const __m128d c1 = _mm_sub_pd(_mm_mul_pd(v[2], w[0]), _mm_mul_pd(v[0], w[2]));
+    const __m128d c2 = _mm_sub_pd(_mm_mul_pd(v[0], w[1]), _mm_mul_pd(v[1], w[0]));
+    const __m128d v6 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(u[0], c0), _mm_mul_pd(u[1], c1)), _mm_mul_pd(u[2], c2));
+    if (_mm_movemask_pd(_mm_cmpgt_pd(v6, zero)) != 3) return kInf;
+    const __m128d S = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_add_pd(d2(a, b), d2(a, c)), d2(a, d)),
+                                                       _mm_set_pd(y.bc, x.bc)),
+                                            _mm_set_pd(y.bd, x.bd)),
+                                 _mm_set_pd(y.cd, x.cd));
+    const __m128d fp = _mm_div_pd(_mm_mul_pd(_mm_mul_pd(norm, S), _mm_sqrt_pd(S)), _mm_div_pd(v6, six));
+    const double f0 = lo_of(fp), f1 = hi_of(fp);
+    if (!std::isfinite(f0) || !std::isfinite(f1)) return kInf;
+    e += f0;
+    e += f1;
+  }
+  if (i < tets.size()) {
+    double fp;
+    if (!star_tet_term(q, tets[i], 1.0, fp, nullptr)) return kInf;
+    e += fp;
+  }
+  if (weight != 0) {
+    size_t j = 0;
+    for (; j + 1 < edges.size(); j += 2) {
+      const Edge &x = edges[j], &y = edges[j + 1];
+      const __m128d p[3] = {_mm_set_pd(y.x[0], x.x[0]), _mm_set_pd(y.x[1], x.x[1]), _mm_set_pd(y.x[2], x.x[2])};
+      const __m128d h = _mm_set_pd(y.h, x.h);
+      const __m128d l = _mm_sqrt_pd(d2(a, p));
+      const __m128d t = _mm_add_pd(_mm_div_pd(h, l), _mm_div_pd(l, h));
+      e += weight * (lo_of(l) > 0 ? lo_of(t) : kInf);
+      e += weight * (hi_of(l) > 0 ? hi_of(t) : kInf);
+    }
+    if (j < edges.size()) e += weight * star_edge_term(q, edges[j], nullptr);
+  }
+  return e;
+}
+#endif
 
 }  // namespace
 
@@ -199,6 +347,9 @@ void StarTerms::build(const VolumeData& d, const std::vector<Index>& nbrs, const
 }
 
 double StarTerms::eval(const double* a, double* grad) const {
+#if defined(__SSE2__)
+  if (!grad && power_ == 1.0) return eval_packed(tets_, edges_, weight_, a);
+#endif
   double e = 0;
   if (grad) grad[0] = grad[1] = grad[2] = 0;
   for (const Tet& x : tets_) {
@@ -216,6 +367,9 @@ double StarTerms::eval(const double* a, double* grad) const {
 }
 
 bool StarTerms::eval4(const double (*q)[3], double* f, double (*grad)[3]) const {
+#if defined(__SSE2__)
+  if (power_ == 1.0) return eval4_packed(tets_, edges_, weight_, q, f, grad);
+#endif
   for (int j = 0; j < 4; ++j) f[j] = 0, grad[j][0] = grad[j][1] = grad[j][2] = 0;
   for (const Tet& x : tets_)
     for (int j = 0; j < 4; ++j) {

@@ -26,17 +26,22 @@ double face_area2(const double* a, const double* b, const double* c) {
 // <= `enough`, that one (the caller then rejects q whatever the rest are:
 // most candidates of a search fail on one tet). The search starts at star
 // position `first` and leaves there the tet that stopped it, which is
-// likely to stop the next candidate too.
-double star_measure_with(const VolumeData& d, Index p, const double* q, TetMeasure m, double enough, size_t& first) {
+// likely to stop the next candidate too. each[i] gets the measure of star
+// tet i (all of them if nothing stopped the search: then they are what
+// the cache would compute once p is at q).
+double star_measure_with(const VolumeData& d, Index p, const double* q, TetMeasure m, double enough, size_t& first,
+                         std::vector<double>& each) {
   const std::vector<Index>& star = d.star[size_t(p)];
   const size_t n = star.size();
   if (first >= n) first = 0;
+  if (each.size() < n) each.resize(n);
   double lo = 1e300;
   for (size_t i = 0, j = first; i < n; ++i, j = j + 1 == n ? 0 : j + 1) {
     const TetV& v = d.t(star[j]);
     const double* c[4];
     for (int k = 0; k < 4; ++k) c[k] = v[size_t(k)] == p ? q : d.p(v[size_t(k)]);
-    lo = std::min(lo, tet_measure(c[0], c[1], c[2], c[3], m));
+    each[j] = tet_measure(c[0], c[1], c[2], c[3], m);
+    lo = std::min(lo, each[j]);
     if (lo <= enough) {
       first = j;
       break;
@@ -82,7 +87,7 @@ namespace {
 // true if p moved, from local err f0 to f1; m_cur is the star's worst
 // measure at p (NaN: not known yet), updated.
 bool newton_move(VolumeData& d, Index p, const StarTerms& star, const VolumeSmoothOptions& o, double len, double& f0,
-                 double& f1, double& m_cur) {
+                 double& f1, double& m_cur, std::vector<double>& each) {
   const double q0[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
   // The gradient at q0 and, for the Hessian by forward differences, at q0
   // moved by eps along each axis (all four in one sweep over the star; any
@@ -123,11 +128,11 @@ bool newton_move(VolumeData& d, Index p, const StarTerms& star, const VolumeSmoo
     if (!(m_cur == m_cur)) m_cur = d.star_measure(p, o.measure);
     if (!(need == need)) need = std::min(m_cur, o.quality_floor);
     // Below `need` is a rejection: the search may stop at the first such tet.
-    const double mq = star_measure_with(d, p, q, o.measure, std::nextafter(need, -1e300), first);
+    const double mq = star_measure_with(d, p, q, o.measure, std::nextafter(need, -1e300), first, each);
     if (mq < need) continue;
     if (!star_valid_with(d, p, q)) continue;
     for (int k = 0; k < 3; ++k) d.p(p)[k] = q[k];
-    d.moved(p);
+    d.moved(p, o.measure, each.data());  // nothing stopped the measures: all of them
     f1 = f;
     m_cur = mq;
     return true;
@@ -140,6 +145,7 @@ bool newton_move(VolumeData& d, Index p, const StarTerms& star, const VolumeSmoo
 long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, const VolumeSmoothOptions& o) {
   long long moved = 0;
   StarTerms star;
+  std::vector<double> each;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (d.fixed[size_t(p)] || d.is_settled(p) || d.star[size_t(p)].empty() || d.is_calm(p, kCalmSmooth)) continue;
     const std::vector<Index>& nb = d.neighbours_of(p);  // p's visit changes no star
@@ -159,7 +165,7 @@ long long smooth_gauss_seidel(VolumeData& d, const std::vector<double>& node_h, 
     double m_cur = std::numeric_limits<double>::quiet_NaN();
     for (int it = 0; it < o.newton_steps; ++it) {
       double f0 = 0, f1 = 0;
-      if (!newton_move(d, p, star, o, len, f0, f1, m_cur)) break;
+      if (!newton_move(d, p, star, o, len, f0, f1, m_cur, each)) break;
       any = true;
       if (!(f1 < (1.0 - 1e-3) * f0)) break;
     }
@@ -258,6 +264,7 @@ long long smooth_jacobi(VolumeData& d, const std::vector<double>& node_h, const 
 
 long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below) {
   long long moved = 0;
+  std::vector<double> each;
   for (Index p = 0; p < d.num_points(); ++p) {
     if (d.fixed[size_t(p)] || d.star[size_t(p)].empty() || d.is_calm(p, kCalmPolish)) continue;
     double q[3] = {d.p(p)[0], d.p(p)[1], d.p(p)[2]};
@@ -282,11 +289,11 @@ long long polish_worst(VolumeData& d, const VolumeSmoothOptions& o, double below
           double c[3] = {q[0], q[1], q[2]};
           c[k / 2] += k % 2 ? -step : step;
           // Not above best is a rejection: the search may stop there.
-          const double m = star_measure_with(d, p, c, o.measure, best, first);
+          const double m = star_measure_with(d, p, c, o.measure, best, first, each);
           if (!(m > best) || !star_valid_with(d, p, c)) continue;
           best = m;
           for (int j = 0; j < 3; ++j) q[j] = d.p(p)[j] = c[j];
-          d.moved(p);
+          d.moved(p, o.measure, each.data());  // above best throughout: all measured
           improved = any = true;
         }
       }

@@ -35,10 +35,17 @@ void other_two(const TetV& t, Index a, Index b, Index& u, Index& w) {
   if (inv % 2) std::swap(u, w);
 }
 
-// Measure of the candidate tet, or kNone if it is not positive (exact).
-double candidate(const VolumeData& d, const TetV& v, TetMeasure m) {
-  if (!positive(d, v)) return kNone;
-  return tet_measure(d, v, m);
+// A change is taken only if its new tets' worst measure is at least this
+// (better() and its callers): a candidate tet below it rejects whatever it
+// is part of, so its exact value (and orientation) need not be known.
+double floor_of(double old_q, const VolumeSwapOptions& o) { return std::min(old_q, old_q + o.min_gain); }
+
+// Measure of the candidate tet if it is positive (exact) and its measure at
+// least lo; kNone otherwise (the measure first: most candidates fail it).
+double candidate(const VolumeData& d, const TetV& v, TetMeasure m, double lo) {
+  const double q = tet_measure(d, v, m);
+  if (!(q >= lo) || !positive(d, v)) return kNone;
+  return q;
 }
 
 // shape - 1 of tet v (0 for the regular tet; +inf if flat in floating point).
@@ -121,11 +128,16 @@ bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o,
   // (a, b, c, d) positive with e across: the tets (e, d, x, y) for the
   // directed edges (x, y) of (a, b, c) are positive when e-d crosses abc.
   const TetV n[3] = {{e, dtop, a, b}, {e, dtop, b, cc}, {e, dtop, cc, a}};
+  // Below floor_of(old_q) is a rejection whatever the rest: the measures
+  // first, the exact orientations only if all of them pass.
+  const double lo = floor_of(old_q, o);
   double new_q = 1e300;
   for (const TetV& v : n) {
-    new_q = std::min(new_q, candidate(d, v, o.measure));
-    if (new_q == kNone) return false;
+    new_q = std::min(new_q, tet_measure(d, v, o.measure));
+    if (!(new_q >= lo)) return false;
   }
+  for (const TetV& v : n)
+    if (!positive(d, v)) return false;
   if (!(new_q > old_q + o.min_gain)) {
     // The sums only where the worst measure alone does not decide.
     if (!o.sum_criterion || !(new_q >= old_q)) return false;
@@ -186,7 +198,13 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
   // lazily (NaN = not yet): every triangulation has one triangle on each
   // ring edge (i, i+1), so if no triangle on some ring edge reaches old_q
   // the removal cannot be accepted and most of the triangles are never
-  // evaluated.
+  // evaluated. A triangle below lo = floor_of(old_q) is kNone, as if not
+  // positive: a triangulation with it is rejected either way, and the
+  // dynamic programme's choice among the others is the same, so the
+  // result is that of the exact values (issue 18: most triangles of a
+  // ring fail the measure, and then neither the second tet nor the exact
+  // orientations are computed).
+  const double lo = floor_of(old_q, o);
   double q[16][16][16], qs[16][16][16];
   const double kUnset = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < n; ++i)
@@ -196,8 +214,8 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
     double& v = q[i][j][k];
     if (v == v) return v;
     const TetV tb{r[i], r[j], r[k], b}, ta{r[k], r[j], r[i], a};
-    const double qb = candidate(d, tb, o.measure);
-    v = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure));
+    const double qb = candidate(d, tb, o.measure, lo);
+    v = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure, lo));
     qs[i][j][k] = kUnset;
     return v;
   };
