@@ -18,21 +18,34 @@ inline bool has(const TetV& v, Index x) { return v[0] == x || v[1] == x || v[2] 
 // (u, v): the two vertices of tet t other than a and b, ordered so that
 // (a, b, u, v) is an even permutation of t's vertices (hence positive).
 void other_two(const TetV& t, Index a, Index b, Index& u, Index& w) {
+  // By the positions of a and b (pa != pb), the other two positions in the
+  // order that makes (pa, pb, u, w) an even permutation, tabled once (a
+  // ring's gather asks for it per tet, ~10^6 times a pass).
+  struct Table {
+    signed char uw[4][4][2];
+    Table() {
+      for (int pa = 0; pa < 4; ++pa)
+        for (int pb = 0; pb < 4; ++pb) {
+          int rest[2] = {0, 0}, n = 0;
+          for (int k = 0; k < 4; ++k)
+            if (k != pa && k != pb && n < 2) rest[n++] = k;
+          const int perm[4] = {pa, pb, rest[0], rest[1]};
+          int inv = 0;
+          for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) inv += perm[i] > perm[j];
+          uw[pa][pb][0] = static_cast<signed char>(inv % 2 ? rest[1] : rest[0]);
+          uw[pa][pb][1] = static_cast<signed char>(inv % 2 ? rest[0] : rest[1]);
+        }
+    }
+  };
+  static const Table table;
   int pa = 0, pb = 0;
   for (int k = 0; k < 4; ++k) {
     if (t[size_t(k)] == a) pa = k;
     if (t[size_t(k)] == b) pb = k;
   }
-  int rest[2], n = 0;
-  for (int k = 0; k < 4; ++k)
-    if (k != pa && k != pb) rest[n++] = k;
-  const int perm[4] = {pa, pb, rest[0], rest[1]};
-  int inv = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) inv += perm[i] > perm[j];
-  u = t[size_t(rest[0])];
-  w = t[size_t(rest[1])];
-  if (inv % 2) std::swap(u, w);
+  u = t[size_t(table.uw[pa][pb][0])];
+  w = t[size_t(table.uw[pa][pb][1])];
 }
 
 // A change is taken only if its new tets' worst measure is at least this
@@ -225,16 +238,16 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
     return v;
   };
   for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    double hi = kNone;
+    // The ring edge (i, i + 1) as (e0, e1), e0 < e1; its triangles with a
+    // third corner k sorted without a sort.
+    const int e0 = i + 1 < n ? i : 0, e1 = i + 1 < n ? i + 1 : n - 1;
+    double best_k = kNone;
     for (int k = 0; k < n; ++k) {
-      if (k == i || k == j) continue;
-      int t[3] = {i, j, k};
-      std::sort(t, t + 3);
-      hi = std::max(hi, Q(t[0], t[1], t[2]));
-      if (hi >= old_q) break;  // this ring edge can be served: on to the next
+      if (k == e0 || k == e1) continue;
+      best_k = std::max(best_k, k < e0 ? Q(k, e0, e1) : k < e1 ? Q(e0, k, e1) : Q(e0, e1, k));
+      if (best_k >= old_q) break;  // this ring edge can be served: on to the next
     }
-    if (!(hi >= old_q)) return false;
+    if (!(best_k >= old_q)) return false;
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
