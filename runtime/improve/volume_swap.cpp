@@ -18,27 +18,47 @@ inline bool has(const TetV& v, Index x) { return v[0] == x || v[1] == x || v[2] 
 // (u, v): the two vertices of tet t other than a and b, ordered so that
 // (a, b, u, v) is an even permutation of t's vertices (hence positive).
 void other_two(const TetV& t, Index a, Index b, Index& u, Index& w) {
+  // By the positions of a and b (pa != pb), the other two positions in the
+  // order that makes (pa, pb, u, w) an even permutation, tabled once (a
+  // ring's gather asks for it per tet, ~10^6 times a pass).
+  struct Table {
+    signed char uw[4][4][2];
+    Table() {
+      for (int pa = 0; pa < 4; ++pa)
+        for (int pb = 0; pb < 4; ++pb) {
+          int rest[2] = {0, 0}, n = 0;
+          for (int k = 0; k < 4; ++k)
+            if (k != pa && k != pb && n < 2) rest[n++] = k;
+          const int perm[4] = {pa, pb, rest[0], rest[1]};
+          int inv = 0;
+          for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) inv += perm[i] > perm[j];
+          uw[pa][pb][0] = static_cast<signed char>(inv % 2 ? rest[1] : rest[0]);
+          uw[pa][pb][1] = static_cast<signed char>(inv % 2 ? rest[0] : rest[1]);
+        }
+    }
+  };
+  static const Table table;
   int pa = 0, pb = 0;
   for (int k = 0; k < 4; ++k) {
     if (t[size_t(k)] == a) pa = k;
     if (t[size_t(k)] == b) pb = k;
   }
-  int rest[2], n = 0;
-  for (int k = 0; k < 4; ++k)
-    if (k != pa && k != pb) rest[n++] = k;
-  const int perm[4] = {pa, pb, rest[0], rest[1]};
-  int inv = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) inv += perm[i] > perm[j];
-  u = t[size_t(rest[0])];
-  w = t[size_t(rest[1])];
-  if (inv % 2) std::swap(u, w);
+  u = t[size_t(table.uw[pa][pb][0])];
+  w = t[size_t(table.uw[pa][pb][1])];
 }
 
-// Measure of the candidate tet, or kNone if it is not positive (exact).
-double candidate(const VolumeData& d, const TetV& v, TetMeasure m) {
-  if (!positive(d, v)) return kNone;
-  return tet_measure(d, v, m);
+// A change is taken only if its new tets' worst measure is at least this
+// (better() and its callers): a candidate tet below it rejects whatever it
+// is part of, so its exact value (and orientation) need not be known.
+double floor_of(double old_q, const VolumeSwapOptions& o) { return std::min(old_q, old_q + o.min_gain); }
+
+// Measure of the candidate tet if it is positive (exact) and its measure at
+// least lo; kNone otherwise (the measure first: most candidates fail it).
+double candidate(const VolumeData& d, const TetV& v, TetMeasure m, double lo) {
+  const double q = tet_measure(d, v, m);
+  if (!(q >= lo) || !positive(d, v)) return kNone;
+  return q;
 }
 
 // shape - 1 of tet v (0 for the regular tet; +inf if flat in floating point).
@@ -121,11 +141,16 @@ bool face_swap(VolumeData& d, Index t, int opposite, const VolumeSwapOptions& o,
   // (a, b, c, d) positive with e across: the tets (e, d, x, y) for the
   // directed edges (x, y) of (a, b, c) are positive when e-d crosses abc.
   const TetV n[3] = {{e, dtop, a, b}, {e, dtop, b, cc}, {e, dtop, cc, a}};
+  // Below floor_of(old_q) is a rejection whatever the rest: the measures
+  // first, the exact orientations only if all of them pass.
+  const double lo = floor_of(old_q, o);
   double new_q = 1e300;
   for (const TetV& v : n) {
-    new_q = std::min(new_q, candidate(d, v, o.measure));
-    if (new_q == kNone) return false;
+    new_q = std::min(new_q, tet_measure(d, v, o.measure));
+    if (!(new_q >= lo)) return false;
   }
+  for (const TetV& v : n)
+    if (!positive(d, v)) return false;
   if (!(new_q > old_q + o.min_gain)) {
     // The sums only where the worst measure alone does not decide.
     if (!o.sum_criterion || !(new_q >= old_q)) return false;
@@ -186,7 +211,13 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
   // lazily (NaN = not yet): every triangulation has one triangle on each
   // ring edge (i, i+1), so if no triangle on some ring edge reaches old_q
   // the removal cannot be accepted and most of the triangles are never
-  // evaluated.
+  // evaluated. A triangle below lo = floor_of(old_q) is kNone, as if not
+  // positive: a triangulation with it is rejected either way, and the
+  // dynamic programme's choice among the others is the same, so the
+  // result is that of the exact values (issue 18: most triangles of a
+  // ring fail the measure, and then neither the second tet nor the exact
+  // orientations are computed).
+  const double lo = floor_of(old_q, o);
   double q[16][16][16], qs[16][16][16];
   const double kUnset = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < n; ++i)
@@ -196,8 +227,8 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
     double& v = q[i][j][k];
     if (v == v) return v;
     const TetV tb{r[i], r[j], r[k], b}, ta{r[k], r[j], r[i], a};
-    const double qb = candidate(d, tb, o.measure);
-    v = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure));
+    const double qb = candidate(d, tb, o.measure, lo);
+    v = qb == kNone ? kNone : std::min(qb, candidate(d, ta, o.measure, lo));
     qs[i][j][k] = kUnset;
     return v;
   };
@@ -207,16 +238,16 @@ bool edge_removal(VolumeData& d, Index a, Index b, const VolumeSwapOptions& o, V
     return v;
   };
   for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    double hi = kNone;
+    // The ring edge (i, i + 1) as (e0, e1), e0 < e1; its triangles with a
+    // third corner k sorted without a sort.
+    const int e0 = i + 1 < n ? i : 0, e1 = i + 1 < n ? i + 1 : n - 1;
+    double best_k = kNone;
     for (int k = 0; k < n; ++k) {
-      if (k == i || k == j) continue;
-      int t[3] = {i, j, k};
-      std::sort(t, t + 3);
-      hi = std::max(hi, Q(t[0], t[1], t[2]));
-      if (hi >= old_q) break;  // this ring edge can be served: on to the next
+      if (k == e0 || k == e1) continue;
+      best_k = std::max(best_k, k < e0 ? Q(k, e0, e1) : k < e1 ? Q(e0, k, e1) : Q(e0, e1, k));
+      if (best_k >= old_q) break;  // this ring edge can be served: on to the next
     }
-    if (!(hi >= old_q)) return false;
+    if (!(best_k >= old_q)) return false;
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
