@@ -15,6 +15,7 @@
 #include "csg/motion.h"
 #include "csg/parse.h"
 #include "csg/polyhedron.h"
+#include "csg/round_quadric.h"
 
 namespace mg::csg {
 
@@ -306,7 +307,10 @@ class Builder {
           fail(d.loc, std::string(what) + ": a surface of '" + d.s1 + "' or '" + d.s2 +
                           "' is already identified (at " + std::to_string(o.loc.line) + ":" +
                           std::to_string(o.loc.col) + "); each surface in one identification only");
-    {
+    const RoundQuadric ka = classify_quadric(g_.surface(id.s1)), kb = classify_quadric(g_.surface(id.s2));
+    if (!periodic && (ka.kind != RoundQuadric::Kind::Plane || kb.kind != RoundQuadric::Kind::Plane)) {
+      round_close_surfaces(d, ka, kb, id);
+    } else {
       // Both kinds: two parallel planes (closesurfaces: their distance is
       // the gap the size field resolves).
       const Surface& a = g_.surface(id.s1);
@@ -337,6 +341,9 @@ class Builder {
                                     " names no tlo (the file has " + std::to_string(g_.tlos.size()) + ")");
         id.tlo = *d.flags.tlo - 1;
       }
+      if (d.flags.direction && id.map != Identification::Map::Shift)
+        fail(d.flags.direction_loc, "identify closesurfaces: -direction is not supported between cylinders or "
+                                    "spheres (the prisms stand on the radial lines)");
       if (d.flags.direction) {
         // Netgen's prisms stand on S1 along the direction; ours along the
         // planes' normal (the shift), so another direction is refused.
@@ -347,6 +354,40 @@ class Builder {
       }
     }
     g_.identifications.push_back(std::move(id));
+  }
+
+  // identify closesurfaces between two coaxial cylinders or two concentric
+  // spheres: x on S1 goes to the point of S2 on S1's normal through x,
+  // the radial projection (csg::Identification::image). Anything else
+  // (a cone, a torus, a plane with a sphere, off-centre spheres) is refused.
+  void round_close_surfaces(const IdentifyDecl& d, const RoundQuadric& a, const RoundQuadric& b,
+                            Identification& id) {
+    using K = RoundQuadric::Kind;
+    const std::string what = "identify closesurfaces: ";
+    const std::string supported = " (supported: two parallel planes, two coaxial cylinders, two concentric spheres)";
+    if (a.kind == K::Other) fail(d.s1_loc, what + "'" + d.s1 + "' is " + describe_kind(a.kind) + supported);
+    if (b.kind == K::Other) fail(d.s2_loc, what + "'" + d.s2 + "' is " + describe_kind(b.kind) + supported);
+    if (a.kind != b.kind)
+      fail(d.s2_loc, what + "'" + d.s2 + "' is " + describe_kind(b.kind) + " and '" + d.s1 + "' " +
+                         describe_kind(a.kind) + supported);
+    const bool sphere = a.kind == K::Sphere;
+    const double r = std::max(a.radius, b.radius), tol = 1e-9 * r;
+    if (sphere && (a.centre - b.centre).norm() > tol)
+      fail(d.loc, what + "the spheres '" + d.s1 + "' and '" + d.s2 + "' are not concentric (only concentric "
+                         "spheres are supported)");
+    if (!sphere) {
+      const Vec3 off = b.centre - a.centre;
+      if (a.axis.cross(b.axis).norm() > 1e-9 || (off - off.dot(a.axis) * a.axis).norm() > tol)
+        fail(d.loc, what + "the cylinders '" + d.s1 + "' and '" + d.s2 + "' are not coaxial (only cylinders on "
+                           "one axis are supported)");
+    }
+    if (std::abs(a.radius - b.radius) <= tol)
+      fail(d.loc, what + "'" + d.s1 + "' and '" + d.s2 + "' are the same " + (sphere ? "sphere" : "cylinder"));
+    id.map = sphere ? Identification::Map::Sphere : Identification::Map::Cylinder;
+    id.centre = a.centre;
+    id.axis = a.axis;
+    id.radius1 = a.radius;
+    id.radius2 = b.radius;
   }
 
   // A point inside a tlo (at least 1e-6 of its box's diameter from its

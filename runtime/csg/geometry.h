@@ -72,9 +72,10 @@ struct SingularEntity {
 
 // identify periodic S1 S2 (Netgen's manual: the surface meshes of the two
 // faces match node for node): s1 and s2 are parallel planes, and x on s1
-// is x + shift on s2. identify closesurfaces S1 S2: two parallel planes
-// whose gap is a layer of prisms (surface/prism_layer.h): the same matched
-// surface meshes, and 2^reflevels prisms across the gap. identify
+// is x + shift on s2. identify closesurfaces S1 S2: two parallel planes,
+// two coaxial cylinders or two concentric spheres whose gap is a layer of
+// prisms (surface/prism_layer.h): the same matched surface meshes (x on s1
+// matched with image(x) on s2), and 2^reflevels prisms across the gap. identify
 // closeedges F S1 S2: the edges of F with S1 and of F with S2 are close;
 // the strip of F between them gets matching points and one layer of
 // elements across (surface/close_edges.h); facet is F's surface then.
@@ -89,6 +90,36 @@ struct Identification {
   SourceLoc loc;  // of the kind word
   int reflevels = 0;  // CloseSurfaces: 2^reflevels layers
   int tlo = -1;       // CloseSurfaces -tlo=: the only tlo that gets prisms (index), -1 any
+  // CloseSurfaces between cylinders or spheres: x on s1 is matched with the
+  // point of s2 on s1's normal through x (the nearest point of s2 along it,
+  // Netgen's close-surface map), i.e. the radial projection about the
+  // common centre or axis. Shift: x + shift (planes).
+  enum class Map : std::uint8_t { Shift, Sphere, Cylinder };
+  Map map = Map::Shift;
+  Vec3 centre = Vec3::Zero();  // Sphere: the centre; Cylinder: a point of the axis
+  Vec3 axis = Vec3::UnitZ();   // Cylinder: unit direction of the axis
+  double radius1 = 0, radius2 = 0;  // Sphere, Cylinder: of s1 and s2
+
+  // The partner on s2 of x on s1 (exactly on s2 for the radial maps, to
+  // rounding, even when x is off s1 by rounding).
+  Vec3 image(const Vec3& x) const {
+    if (map == Map::Shift) return x + shift;
+    Vec3 y = x - centre;
+    Vec3 along = Vec3::Zero();
+    if (map == Map::Cylinder) {
+      along = y.dot(axis) * axis;
+      y -= along;
+    }
+    return centre + along + (radius2 / y.norm()) * y;
+  }
+  // From s1 towards s2 along the line through x that image() follows (x
+  // on s1, on s2 or between): the prisms' direction there.
+  Vec3 direction(const Vec3& x) const {
+    if (map == Map::Shift) return shift;
+    Vec3 y = x - centre;
+    if (map == Map::Cylinder) y -= y.dot(axis) * axis;
+    return ((radius2 - radius1) / y.norm()) * y;
+  }
 };
 
 struct TopLevelObject {

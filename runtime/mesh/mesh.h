@@ -48,14 +48,16 @@ struct Triangle {
 // identify closesurfaces (Netgen's prism layer): a side face of the layer
 // is a quad strip. Quad (a,b,c,d) belongs to face descriptor `face`; its
 // normal (b-a) x (d-a) points from domain_in to domain_out, as a
-// triangle's. The layer's quads are parallelograms (two sides are the
-// shift between the planes), so planar.
+// triangle's. The layer's quads are planar: between planes
+// parallelograms (two sides are the shift between the planes); between
+// cylinders or spheres two radial segments in one plane (a wall holds the
+// radial lines: a plane across or through the axis or centre).
 struct Quad {
   std::array<Index, 4> v;
   Index face = -1;
 };
 
-// A prism: triangle (a,b,c) and its translate (d,e,f) (d over a, e over b,
+// A prism: triangle (a,b,c) and its image (d,e,f) across the layer (d over a, e over b,
 // f over c). Positively oriented: det[b-a, c-a, d-a] > 0 (Gmsh's order;
 // the writers convert).
 struct Prism {

@@ -271,8 +271,19 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       // Netgen's identification types: 2 periodic, 3 close surfaces, 4 close edges.
       using K = csg::Identification::Kind;
       m.identification_types.push_back(id.kind == K::Periodic ? 2 : id.kind == K::CloseSurfaces ? 3 : 4);
-      const Vec3 t = id.shift;
-      m.identification_maps.push_back({1, 0, 0, t.x(), 0, 1, 0, t.y(), 0, 0, 1, t.z(), 0, 0, 0, 1});
+      if (id.map == csg::Identification::Map::Shift) {
+        const Vec3 t = id.shift;
+        m.identification_maps.push_back({1, 0, 0, t.x(), 0, 1, 0, t.y(), 0, 0, 1, t.z(), 0, 0, 0, 1});
+      } else {
+        // The radial map restricted to S1 is affine: x -> c + P (x - c), P
+        // the scaling by r2 / r1 across the axis (about the centre).
+        const double l = id.radius2 / id.radius1;
+        const Vec3 a = id.map == csg::Identification::Map::Cylinder ? id.axis : Vec3::Zero();
+        const csg::Mat3 P = l * csg::Mat3::Identity() + (1 - l) * a * a.transpose();
+        const Vec3 t = id.centre - P * id.centre;
+        m.identification_maps.push_back({P(0, 0), P(0, 1), P(0, 2), t.x(), P(1, 0), P(1, 1), P(1, 2), t.y(),
+                                         P(2, 0), P(2, 1), P(2, 2), t.z(), 0, 0, 0, 1});
+      }
     }
     std::sort(m.identifications.begin(), m.identifications.end(),
               [](const Mesh::Identification& a, const Mesh::Identification& b) {

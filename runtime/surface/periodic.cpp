@@ -25,9 +25,15 @@ double polyline_distance(const std::vector<Vec3>& c, const Vec3& x) {
   return best;
 }
 
-// "identify periodic " or "identify closesurfaces ", for messages.
-std::string what(const csg::Identification& id) {
-  return id.kind == csg::Identification::Kind::Periodic ? "identify periodic " : "identify closesurfaces ";
+// What S2's partner of a point of S1 is called, for messages.
+std::string image_word(const csg::Identification& id) {
+  return id.map == csg::Identification::Map::Shift ? "translate" : "radial image";
+}
+
+// "identify periodic " or "FILE:L:C: identify closesurfaces ", for messages.
+std::string what(const csg::Geometry& g, const csg::Identification& id) {
+  return id.kind == csg::Identification::Kind::Periodic ? "identify periodic "
+                                                        : statement_place(g, id) + "identify closesurfaces ";
 }
 
 std::string describe_edge(const edges::EdgeSet& es, int e) {
@@ -41,6 +47,11 @@ std::string describe_edge(const edges::EdgeSet& es, int e) {
 
 }  // namespace
 
+std::string statement_place(const csg::Geometry& g, const csg::Identification& id) {
+  if (id.kind != csg::Identification::Kind::CloseSurfaces) return "";
+  return g.file + ":" + std::to_string(id.loc.line) + ":" + std::to_string(id.loc.col) + ": ";
+}
+
 std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std::vector<EdgePartner>* pairs) {
   const double scale = edges::geometry_scale(g);
   // Vertices are Newton roots to ~1e-14 of the scale; translates of each
@@ -50,13 +61,12 @@ std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std
   for (size_t id = 0; id < g.identifications.size(); ++id) {
     const csg::Identification& ident = g.identifications[id];
     if (ident.kind == csg::Identification::Kind::CloseEdges) continue;  // surface/close_edges.h
-    const Vec3 t = ident.shift;
     std::vector<int> source_of(ne, -1);
     for (int e = 0; e < ne; ++e) {
       const edges::Edge& src = es.edges[e];
       if (!on_surface(src, ident.s1) || src.points.size() < 2) continue;
-      const Vec3 a = es.vertices[src.start] + t, b = es.vertices[src.end] + t;
-      const Vec3 mid = src.curve[src.curve.size() / 2] + t;
+      const Vec3 a = ident.image(es.vertices[src.start]), b = ident.image(es.vertices[src.end]);
+      const Vec3 mid = ident.image(src.curve[src.curve.size() / 2]);
       int best = -1;
       bool best_rev = false;
       double best_d = std::numeric_limits<double>::infinity();
@@ -83,20 +93,20 @@ std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std
       }
       // The shifted curve must be the partner's curve, not a chord away.
       if (best < 0 || !(best_d <= 0.05 * std::max(src.length, tol)))
-        return what(ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, e) + " on '" +
-               ident.name1 + "' has no translate on '" + ident.name2 +
-               "' (the two faces must be translates of each other)";
+        return what(g, ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, e) + " on '" +
+               ident.name1 + "' has no " + image_word(ident) + " on '" + ident.name2 + "' (the two faces must be " +
+               image_word(ident) + "s of each other)";
       if (source_of[best] >= 0)
-        return what(ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, best) +
-               " is the translate of two edges";
+        return what(g, ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, best) + " is the " +
+               image_word(ident) + " of two edges";
       source_of[best] = e;
       pairs->push_back({static_cast<int>(id), e, best, best_rev});
     }
     for (int f = 0; f < ne; ++f)
       if (on_surface(es.edges[f], ident.s2) && source_of[f] < 0)
-        return what(ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, f) + " on '" +
-               ident.name2 + "' has no translate on '" + ident.name1 +
-               "' (the two faces must be translates of each other)";
+        return what(g, ident) + ident.name1 + " " + ident.name2 + ": " + describe_edge(es, f) + " on '" +
+               ident.name2 + "' has no " + image_word(ident) + " on '" + ident.name1 + "' (the two faces must be " +
+               image_word(ident) + "s of each other)";
   }
   // The images take their source's subdivision, shifted (the end points
   // stay the image's own vertices: faces use the vertex indices there).
@@ -107,13 +117,13 @@ std::string match_periodic_edges(const csg::Geometry& g, edges::EdgeSet& es, std
   for (const EdgePartner& p : *pairs) {
     const edges::Edge& src = es.edges[p.source];
     edges::Edge& img = es.edges[p.image];
-    const Vec3 t = g.identifications[p.id].shift;
+    const csg::Identification& ident = g.identifications[p.id];
     const size_t n = src.points.size();
     std::vector<Vec3> pts(n);
     std::vector<double> h(n);
     for (size_t i = 0; i < n; ++i) {
       const size_t k = p.reversed ? n - 1 - i : i;
-      pts[i] = src.points[k] + t;
+      pts[i] = ident.image(src.points[k]);
       h[i] = src.h[k];
     }
     pts.front() = es.vertices[img.start];
@@ -148,16 +158,25 @@ std::vector<FacePartner> match_periodic_faces(const csg::Geometry& g, const edge
       int found = -1;
       for (size_t fj = 0; fj < fs.faces.size() && found < 0; ++fj)
         if (fs.faces[fj].surface == ident.s1 && fs.faces[fj].edges == want) found = static_cast<int>(fj);
-      if (found < 0 || !img.seeds.empty()) {
-        *error = what(ident) + ident.name1 + " " + ident.name2 + ": the face on '" + ident.name2 +
+      // A whole closed surface (a sphere) has a seed and no edges: its
+      // partner is the edge-free face on S1 with as many seeds.
+      if (found < 0 || img.seeds.size() != fs.faces[size_t(found)].seeds.size()) {
+        *error = what(g, ident) + ident.name1 + " " + ident.name2 + ": the face on '" + ident.name2 +
                  "' between domains " + std::to_string(img.domain_in) + " and " + std::to_string(img.domain_out) +
                  " is not the translate of a face on '" + ident.name1 + "'";
         return {};
       }
-      out.push_back({static_cast<int>(id), found, static_cast<int>(fi), n1.dot(n2) < 0});
+      bool turn = n1.dot(n2) < 0;
+      if (ident.map != csg::Identification::Map::Shift) {
+        // The normals at a point of the source face and at its image.
+        const FaceInfo& src = fs.faces[size_t(found)];
+        const Vec3 x = src.edges.empty() ? src.seeds[0] : es.vertices[size_t(es.edges[size_t(src.edges[0])].start)];
+        turn = g.surface(ident.s1).gradient(x).dot(g.surface(ident.s2).gradient(ident.image(x))) < 0;
+      }
+      out.push_back({static_cast<int>(id), found, static_cast<int>(fi), turn});
     }
     if (sources == 0 || images == 0) {
-      *error = what(ident) + ident.name1 + " " + ident.name2 + ": '" +
+      *error = what(g, ident) + ident.name1 + " " + ident.name2 + ": '" +
                (sources == 0 ? ident.name1 : ident.name2) + "' bounds no face of a tlo";
       return {};
     }
@@ -180,7 +199,7 @@ std::vector<int> edge_point_images(const FaceSet& fs, const std::vector<EdgePart
 std::vector<std::array<int, 3>> map_face(const csg::Geometry& g, const FacePartner& fp,
                                          const std::vector<std::array<int, 3>>& source, FaceSet& fs,
                                          std::vector<int>& image_of) {
-  const Vec3 t = g.identifications[fp.id].shift;
+  const csg::Identification& ident = g.identifications[fp.id];
   std::vector<std::array<int, 3>> out;
   out.reserve(source.size());
   for (const std::array<int, 3>& tri : source) {
@@ -191,7 +210,7 @@ std::vector<std::array<int, 3>> map_face(const csg::Geometry& g, const FacePartn
       if (image_of[p] < 0) {
         // A face point (the boundary points come from the edge partners).
         image_of[p] = static_cast<int>(fs.points.size());
-        fs.points.push_back(fs.points[p] + t);
+        fs.points.push_back(ident.image(fs.points[p]));
         fs.kind.push_back(kFacePoint);
       }
       im[k] = image_of[p];
@@ -211,7 +230,7 @@ std::string remap_periodic_faces(const csg::Geometry& g, const std::vector<FaceP
     std::vector<Index> image_of(m.num_points(), -1);
     for (const Mesh::Identification& p : pairs)
       if (p.number == fp.id + 1) image_of[p.a] = p.b;
-    const Vec3 t = g.identifications[fp.id].shift;
+    const csg::Identification& ident = g.identifications[fp.id];
     std::vector<Index> src, img;
     for (Index i = 0; i < m.num_triangles(); ++i) {
       if (m.triangle(i).face == fp.source) src.push_back(i);
@@ -236,7 +255,8 @@ std::string remap_periodic_faces(const csg::Geometry& g, const std::vector<FaceP
       for (Index v : m.triangle(i).v) {
         if (point_kind[v] != kFacePoint) continue;
         const mg::Vec3& a = m.point(v);
-        m.point(image_of[v]) = {a[0] + t.x(), a[1] + t.y(), a[2] + t.z()};
+        const Vec3 b = ident.image(Vec3(a[0], a[1], a[2]));
+        m.point(image_of[v]) = {b.x(), b.y(), b.z()};
       }
   }
   return "";

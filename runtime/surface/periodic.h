@@ -19,6 +19,10 @@
 
 namespace mg::surface {
 
+// "FILE:LINE:COL: " of an identify closesurfaces statement (its errors of
+// the surface stage name it), "" for the other kinds.
+std::string statement_place(const csg::Geometry& g, const csg::Identification& id);
+
 // One edge on S2 and the edge on S1 it is the image of.
 struct EdgePartner {
   int id = 0;           // index into Geometry::identifications

@@ -13,6 +13,7 @@ namespace mg::surface {
 namespace {
 
 using CloseKind = csg::Identification::Kind;
+using CloseMap = csg::Identification::Map;
 
 double plane_distance(const csg::Surface& s, const Vec3& x) { return std::abs(s.value(x)) / s.gradient(x).norm(); }
 
@@ -25,6 +26,12 @@ std::string where(const Vec3& x) {
 std::string tlo_name(const csg::Geometry& g, int domain) {
   return domain >= 1 && domain <= static_cast<int>(g.tlos.size()) ? "tlo '" + g.tlos[domain - 1].name + "'"
                                                                     : "domain " + std::to_string(domain);
+}
+
+// Is b the partner of a across the gap (b = image(a))?
+bool across(const csg::Identification& id, const Vec3& a, const Vec3& b, double tol) {
+  if (id.map == CloseMap::Shift) return (b - a - id.shift).norm() <= tol;
+  return (b - id.image(a)).norm() <= tol;
 }
 
 // The side of face f (domain) toward direction t: out where grad f . t > 0.
@@ -46,8 +53,8 @@ std::vector<int> subdivide_gap_edges(const csg::Geometry& g, edges::EdgeSet& es)
       edges::Edge& ed = es.edges[e];
       if (ed.closed || ed.curve.size() < 2) continue;
       const Vec3 a = es.vertices[ed.start], b = es.vertices[ed.end];
-      const bool up = plane_distance(s1, a) <= tol && plane_distance(s2, b) <= tol && (b - a - ident.shift).norm() <= tol;
-      const bool down = plane_distance(s2, a) <= tol && plane_distance(s1, b) <= tol && (a - b - ident.shift).norm() <= tol;
+      const bool up = plane_distance(s1, a) <= tol && plane_distance(s2, b) <= tol && across(ident, a, b, tol);
+      const bool down = plane_distance(s2, a) <= tol && plane_distance(s1, b) <= tol && across(ident, b, a, tol);
       if (!up && !down) continue;
       // Straight: every point of the followed curve on the chord.
       bool straight = true;
@@ -73,17 +80,20 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
   for (size_t id = 0; id < g.identifications.size(); ++id) {
     const csg::Identification& ident = g.identifications[id];
     if (ident.kind != CloseKind::CloseSurfaces) continue;
-    const std::string what = "identify closesurfaces " + ident.name1 + " " + ident.name2 + ": ";
+    const std::string what =
+        statement_place(g, ident) + "identify closesurfaces " + ident.name1 + " " + ident.name2 + ": ";
+    const std::string pair = ident.map == CloseMap::Shift      ? "planes"
+                             : ident.map == CloseMap::Sphere ? "spheres"
+                                                             : "cylinders";
     std::vector<char> source(es.edges.size(), 0), image(es.edges.size(), 0);
     for (const EdgePartner& p : edges)
       if (p.id == static_cast<int>(id)) source[p.source] = image[p.image] = 1;
-    const Vec3 t = ident.shift;
-    // The domains on the shift side of S1's faces.
+    // The domains on S2's side of S1's faces.
     std::vector<int> domains;
     for (const FaceInfo& f : fs.faces) {
-      if (f.surface != ident.s1 || f.edges.empty()) continue;
-      const Vec3 x = es.vertices[es.edges[f.edges[0]].start];
-      const int d = domain_toward(g, f, x, t);
+      if (f.surface != ident.s1 || (f.edges.empty() && f.seeds.empty())) continue;
+      const Vec3 x = f.edges.empty() ? f.seeds[0] : es.vertices[es.edges[f.edges[0]].start];
+      const int d = domain_toward(g, f, x, ident.direction(x));
       if (d == 0 || (ident.tlo >= 0 && d != ident.tlo + 1)) continue;
       if (std::find(domains.begin(), domains.end(), d) == domains.end()) domains.push_back(d);
     }
@@ -100,19 +110,26 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
         const Vec3 x = f.edges.empty() ? (f.seeds.empty() ? Vec3::Zero() : f.seeds[0])
                                        : es.edges[f.edges[0]].points[es.edges[f.edges[0]].points.size() / 2];
         if (f.surface == ident.s1 || f.surface == ident.s2) {
+          // On S2 the direction back to S1 at x is about -direction(x):
+          // the radial line through x (exactly for planes).
+          const Vec3 t = ident.direction(x);
           const bool ok = f.surface == ident.s1 ? domain_toward(g, f, x, t) == d : domain_toward(g, f, x, -t) == d;
           if (!ok) {
             *error = what + tlo_name(g, d) + " lies on both sides of '" +
                      (f.surface == ident.s1 ? ident.name1 : ident.name2) + "' near " + where(x) +
-                     ": a prism layer needs the tlo between the two planes only";
+                     ": a prism layer needs the tlo between the two " + pair + " only";
             return {};
           }
           if (f.surface == ident.s1) L.sources.push_back(static_cast<int>(fi));
           continue;
         }
         // A wall: bounded by edges on S1, on S2 and across the gap only,
-        // and its surface contains the segments from S1 to S2 (a plane or
-        // cylinder along the shift, not a sphere's band).
+        // and its surface contains the segments from S1 to S2 (between
+        // planes a plane or cylinder along the shift, not a sphere's band;
+        // between cylinders or spheres a surface holding the radial lines:
+        // a plane across the axis or through it, a cone about the centre).
+        // Then its quads are planar: the radial lines of two neighbouring
+        // points lie in one plane there.
         bool wall = !f.edges.empty(), has_source = false;
         for (const int e : f.edges) {
           has_source = has_source || source[e];
@@ -122,16 +139,18 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
         if (wall)
           for (const int e : f.edges) {
             if (!source[e]) continue;
-            for (const Vec3& p : es.edges[e].points)
+            for (const Vec3& p : es.edges[e].points) {
+              const Vec3 t = ident.direction(p);
               for (const double s : {0.25, 0.5, 0.75})
                 wall = wall && plane_distance(g.surface(f.surface), p + s * t) <= tol;
+            }
           }
         if (!wall) {
-          *error = what + tlo_name(g, d) + " lies between the planes, but its face on surface " +
+          *error = what + tlo_name(g, d) + " lies between the " + pair + ", but its face on surface " +
                    std::to_string(f.surface) + " near " + where(x) +
                    " does not span the gap from '" + ident.name1 + "' to '" + ident.name2 +
-                   "' (a prism layer needs the whole tlo between the two planes, its sides along the gap; -tlo= "
-                   "names the tlo to get prisms)";
+                   "' (a prism layer needs the whole tlo between the two " + pair +
+                   ", its sides along the gap; -tlo= names the tlo to get prisms)";
           return {};
         }
         L.walls.push_back(static_cast<int>(fi));
@@ -180,8 +199,8 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
       if (gap_of[e] != L.id || c.size() != size_t(L.layers) + 1) continue;
       const Vec3 a = vec(c.front()), b = vec(c.back());
       std::vector<Index> up(c);
-      if ((a - b - ident.shift).norm() <= tol) std::reverse(up.begin(), up.end());
-      else if ((b - a - ident.shift).norm() > tol) continue;
+      if (across(ident, b, a, tol)) std::reverse(up.begin(), up.end());
+      else if (!across(ident, a, b, tol)) continue;
       if (plane_distance(g.surface(ident.s1), vec(up.front())) > tol) continue;
       col[up.front()] = up;
     }
@@ -195,11 +214,14 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
     c[0] = p;
     auto im = image[size_t(L.id)].find(p);
     if (im == image[size_t(L.id)].end()) {
-      error = "identify closesurfaces: a point of the layer's face on S1 has no image on S2";
+      error = statement_place(g, g.identifications[size_t(L.id)]) +
+              "identify closesurfaces: a point of the layer's face on S1 has no image on S2";
       c.back() = p;
     } else {
       c.back() = im->second;
     }
+    // On the radial line from p to its image (planes: the shift), at
+    // radii in between.
     const Vec3 a = vec(p), t = vec(c.back()) - a;
     for (int k = 1; k < L.layers; ++k) {
       const Vec3 x = a + (double(k) / L.layers) * t;
@@ -240,11 +262,12 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
       }
     }
     // Prisms: over each triangle of the layer's faces on S1.
-    const Vec3 t = g.identifications[size_t(L.id)].shift;
+    const csg::Identification& ident = g.identifications[size_t(L.id)];
     for (Index ti = 0; ti < m.num_triangles(); ++ti) {
       const Triangle tr = m.triangle(ti);
       if (std::find(L.sources.begin(), L.sources.end(), tr.face) == L.sources.end()) continue;
       std::array<Index, 3> v = tr.v;
+      const Vec3 t = ident.direction((vec(v[0]) + vec(v[1]) + vec(v[2])) / 3);
       if ((vec(v[1]) - vec(v[0])).cross(vec(v[2]) - vec(v[0])).dot(t) < 0) std::swap(v[1], v[2]);
       const std::vector<Index> c0 = column(L, v[0]), c1 = column(L, v[1]), c2 = column(L, v[2]);
       for (int k = 0; k < L.layers; ++k)
