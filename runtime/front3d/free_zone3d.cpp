@@ -95,8 +95,11 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
   if (hint && hint->n == n && !hint->facets.empty()) {
     bool ok = true;
     const auto& f = hint->facets;
+    // The facet planes, kept for the hull (the same corners in the same
+    // order as prepare_planes would take them from the renumbered facets).
+    out.planes.resize(f.size() / 3);
     for (size_t t = 0; t < f.size() && ok; t += 3) {
-      pred::PreparedPlane pl;  // one facet against the other corners
+      pred::PreparedPlane& pl = out.planes[t / 3];  // one facet against the other corners
       pred::prepare_plane(P(f[t]), P(f[t + 1]), P(f[t + 2]), pl);
       for (int l = 0; l < n && ok; ++l) {
         if (l == f[t] || l == f[t + 1] || l == f[t + 2]) continue;
@@ -116,7 +119,6 @@ bool build_hull_3d(std::span<const double> xyz, geom::ConvexHull& out, HullHint*
           out.hi[k] = std::max(out.hi[k], out.xyz[3 * i + k]);
         }
       }
-      out.prepare_planes();
       return true;
     }
   }

@@ -20,6 +20,8 @@ using rules::Rule;
 
 // The inward faces of a positive tet (a,b,c,d): normals point into it.
 constexpr int kTetFace[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+// validate's codes of a front face against a new tet (tet_face_code).
+constexpr int kSeparated = 0, kOutside = 1, kUndecided = 2;
 
 double dist2(const double* a, const double* b) {
   double s = 0;
@@ -375,18 +377,8 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
   c.rule = mt.rule;
   c.nnew = rule.nnew;
   for (int i = 0; i < rule.nnew; ++i) c.new_points[i] = to_real(&newp[3 * i]);
-  // Zone corners in real coordinates; a corner at a matched point is that
-  // point exactly, so faces through it touch the zone instead of cutting it.
-  // (Placed even if a tet fails the floor below: cheap next to the tests.)
-  s.zone = zone_buf_.size();
-  for (int k = 0; k < rule.ncorners(); ++k) {
-    const double* z = &zone[3 * k];
-    int snap = -1;
-    for (int p = 0; p < mt.npoints && snap < 0; ++p)
-      if (dist2(z, env_.x(mt.env_point[p])) < 1e-20) snap = p;
-    Vec3 x = snap >= 0 ? m_.point(env_global_[mt.env_point[snap]]) : to_real(z);
-    zone_buf_.insert(zone_buf_.end(), x.begin(), x.end());
-  }
+  // (The zone corners are placed when the candidate is validated:
+  // place_zone.)
   c.ntets = rule.nelems;
   const double floor = std::max(opt_.floor_min, opt_.quality_floor - opt_.floor_step * (cls - 1));
   double sum = 0, qmin = 1e300;
@@ -406,7 +398,6 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
     const double q = tet_radius_ratio(x[0], x[1], x[2], x[3]);
     if (!(q >= floor)) {
       ++stats.quality_rejects;
-      zone_buf_.resize(s.zone);
       out.pop_back();
       return;
     }
@@ -415,6 +406,29 @@ void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepS
   }
   c.min_quality = qmin;
   c.score = rule.penalty + opt_.quality_weight * sum;
+}
+
+void RuleStep3d::place_zone(Scored& s) {
+  if (s.cand.rule < 0 || s.zone != kNoZone) return;
+  const Match& mt = s.match;
+  const Rule& rule = set_->rules[mt.rule];
+  double newp[rules::kMaxNewPoints * 3];
+  double zone[rules::kMaxZoneCorners * 3];
+  if (opt_.interpret)
+    rules::interpret_place(rule, mt.dev, newp, zone);
+  else
+    set_->placers[mt.rule](mt.dev, newp, zone);
+  // Zone corners in real coordinates; a corner at a matched point is that
+  // point exactly, so faces through it touch the zone instead of cutting it.
+  s.zone = zone_buf_.size();
+  for (int k = 0; k < rule.ncorners(); ++k) {
+    const double* z = &zone[3 * k];
+    int snap = -1;
+    for (int p = 0; p < mt.npoints && snap < 0; ++p)
+      if (dist2(z, env_.x(mt.env_point[p])) < 1e-20) snap = p;
+    Vec3 x = snap >= 0 ? m_.point(env_global_[mt.env_point[snap]]) : to_real(z);
+    zone_buf_.insert(zone_buf_.end(), x.begin(), x.end());
+  }
 }
 
 // Validation in real coordinates, exact (the free zone test of section 5.2,
@@ -470,15 +484,60 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
       if (!inside_box(&zc[3 * k])) return blocked(kForever, reject(stats.zone_rejects, __LINE__));
   for (int e = 0; e < c.ntets; ++e)
     tet_hull(X(c.tets[e][0]), X(c.tets[e][1]), X(c.tets[e][2]), X(c.tets[e][3]), tet_hulls_[e]);
+  // Front face lf against tet e, by the tet's facet planes (exact; a corner
+  // of lf that is a tet vertex, by id, is on its facets' planes and inside
+  // the others, without arithmetic): kSeparated if some facet plane leaves
+  // lf on its closed outer side, touching the plane only at vertices lf
+  // shares with the tet and strictly outside at another; then lf meets the
+  // closed tet only in the hull of those shared vertices (a vertex or an
+  // edge of the tet), so it misses the open tet and triangles_intersect,
+  // which discounts shared vertices and edges, is false for it and every
+  // face of the tet (step 5). kOutside if some facet plane leaves it on its
+  // closed outer side otherwise (it misses the open tet: triangle_blocks is
+  // false); kUndecided else. Once per pair and validation (a stamp).
+  const size_t sep_need = static_cast<size_t>(env_.nfaces()) * 8;
+  if (sep_stamp_.size() < sep_need) sep_stamp_.resize(sep_need, 0);
+  if (++sep_gen_ >= 1u << 29) std::fill(sep_stamp_.begin(), sep_stamp_.end(), 0), sep_gen_ = 1;
+  auto tet_face_code = [&](int e, int lf) {
+    std::uint32_t& st = sep_stamp_[8 * static_cast<size_t>(lf) + static_cast<size_t>(e)];
+    if ((st >> 2) == sep_gen_) return static_cast<int>(st & 3u);
+    const int* v = env_.face(lf);
+    const double* fx = fg_[static_cast<size_t>(lf)].x;
+    const geom::ConvexHull& th = tets[e];
+    int code = kUndecided;
+    for (int f = 0; f < 4 && code != kSeparated; ++f) {
+      const int* fv = &th.facets[3 * static_cast<size_t>(f)];
+      const long f0 = c.tets[e][fv[0]], f1 = c.tets[e][fv[1]], f2 = c.tets[e][fv[2]];
+      const long opp = c.tets[e][6 - fv[0] - fv[1] - fv[2]];
+      bool outer = true, strict = false, loose = false;
+      for (int j = 0; j < 3 && outer; ++j) {
+        const long g = env_global_[v[j]];
+        if (g == f0 || g == f1 || g == f2) continue;
+        if (g == opp) { outer = false; break; }
+        const int sd = th.side(static_cast<size_t>(f), fx + 3 * j);
+        if (sd < 0) outer = false;
+        else if (sd > 0) strict = true;
+        else loose = true;
+      }
+      if (outer) code = strict && !loose ? kSeparated : kOutside;
+    }
+    st = sep_gen_ << 2 | static_cast<std::uint32_t>(code);
+    return code;
+  };
+  // Front face lf in tet e (triangle_blocks does its facet planes first:
+  // taking tet_face_code here instead leaves the count about the same).
+  auto face_in_tet = [&](int lf, int e) {
+    const double* a = fg_[static_cast<size_t>(lf)].x;
+    return triangle_blocks(a, a + 3, a + 6, tets[e]);
+  };
   // The faces and points that blocked earlier candidates of this step,
   // against the new tets alone, before the zone hulls are built (the dear
   // part): a third of all rejections is a front triangle in a new tet, and
   // mostly by the same few. Any blocker found is a true one; the answer of
   // validate does not depend on the order of its tests.
   for (int lf : hot_faces_) {
-    const double* a = fg_[static_cast<size_t>(lf)].x;
     for (int e = 0; e < c.ntets; ++e)
-      if (triangle_blocks(a, a + 3, a + 6, tets[e]))
+      if (face_in_tet(lf, e))
         return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
   }
   for (int lp : hot_points_) {
@@ -501,9 +560,8 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
       bool apart = false;
       for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] <= tlo[k] || thi[k] <= fb[k];
       if (apart) continue;
-      const double* a = fg_[static_cast<size_t>(lf)].x;
       for (int e = 0; e < c.ntets; ++e)
-        if (triangle_blocks(a, a + 3, a + 6, tets[e])) {
+        if (face_in_tet(lf, e)) {
           if (hot_faces_.size() < 8 && std::find(hot_faces_.begin(), hot_faces_.end(), lf) == hot_faces_.end())
             hot_faces_.push_back(lf);
           return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
@@ -592,7 +650,9 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
     }
   // 5. The new front faces (tet faces the front does not cancel) cross no
   //    front triangle (coplanar overlaps included).
-  for (int e = 0; e < c.ntets; ++e)
+  //    (A face whose pair with tet e is separated, see tet_face_code, meets
+  //    no face of the tet but in shared vertices and edges: skipped.)
+  for (int e = 0; e < c.ntets; ++e) {
     for (const auto& f : kTetFace) {
       const long id[3] = {c.tets[e][f[0]], c.tets[e][f[2]], c.tets[e][f[1]]};  // outward
       if (id[0] >= 0 && id[1] >= 0 && id[2] >= 0 &&
@@ -610,6 +670,7 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
         bool apart = false;  // disjoint boxes: no common point
         for (int k = 0; k < 3 && !apart; ++k) apart = fb[3 + k] < lo[k] || hi[k] < fb[k];
         if (apart) continue;
+        if (tet_face_code(e, lf) == kSeparated) continue;
         const int* v = env_.face(lf);
         const long is[3] = {env_global_[v[0]], env_global_[v[1]], env_global_[v[2]]};
         const double* fx = fg_[static_cast<size_t>(lf)].x;
@@ -618,6 +679,7 @@ bool RuleStep3d::validate(const Scored& s, StepStats& stats) {
           return blocked(env_face_[lf], reject(stats.real_rejects, __LINE__));
       }
     }
+  }
   return true;
 }
 
@@ -840,6 +902,7 @@ bool RuleStep3d::run(int face, double h, int cls, Candidate& out, StepStats& sta
     if (debug_on())
       std::fprintf(stderr, "face %d cls %d: %s score %.3f q %.3f\n", face, cls,
                    set_->rules[sc.cand.rule].name, sc.cand.score, sc.cand.min_quality);
+    place_zone(scored_[static_cast<size_t>(i)]);
     if (validate(sc, stats)) {
       out = sc.cand;
       forget();

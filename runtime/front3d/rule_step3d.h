@@ -122,11 +122,16 @@ class RuleStep3d {
   void region_of(int cls, double* lo, double* hi) const;
 
  private:
+  static constexpr size_t kNoZone = static_cast<size_t>(-1);
   struct Scored {
     rules::Match match;
     Candidate cand;
-    size_t zone = 0;  // offset of its corners (real coordinates, ncorners*3) in zone_buf_
+    // Offset of its zone corners (real coordinates, ncorners*3) in
+    // zone_buf_, kNoZone until place_zone (only validated candidates need
+    // them).
+    size_t zone = kNoZone;
   };
+  void place_zone(Scored& s);
   void gather(int face, double h, int cls);
   // The reference position's scale for a base with corners P at size h,
   // and the reach cube around it (reach_cube).
@@ -189,6 +194,10 @@ class RuleStep3d {
   std::vector<int> order_;
   std::vector<double> zone_buf_;
   std::vector<geom::ConvexHull> zone_hulls_, tet_hulls_;
+  // validate's codes of a front face against a new tet, per face and tet
+  // (8 a face): (generation << 2) | code (a stamp: no clearing).
+  std::vector<std::uint32_t> sep_stamp_;
+  std::uint32_t sep_gen_ = 0;
   // twin_[r]: a rule that places exactly what r places (the same points,
   // new points, zones and tets: variants that differ in tolerance or
   // penalty alone) at no higher penalty and earlier in the rule order, or
