@@ -427,22 +427,7 @@ namespace {
 }
 }  // namespace
 
-// The filter as det3_filter, on the plane's precomputed minors and maxima.
-int orient3d(const PreparedPlane& pl, const double* d) {
-  const double wx = d[0] - pl.a[0], wy = d[1] - pl.a[1], wz = d[2] - pl.a[2];
-  const double mx = std::max(pl.m[0], std::fabs(wx));
-  const double my = std::max(pl.m[1], std::fabs(wy));
-  const double mz = std::max(pl.m[2], std::fabs(wz));
-  if (std::min(std::min(mx, my), mz) >= kLo && std::max(std::max(mx, my), mz) <= kHi) {
-    const double det = wx * pl.n[0] + wy * pl.n[1] + wz * pl.n[2];
-    const double bound = 50 * kU * mx * my * mz;
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  } else if (mx == 0 || my == 0 || mz == 0) {
-    return 0;
-  }
-  return plane_undecided(pl, d);
-}
+int orient3d_plane_undecided(const PreparedPlane& pl, const double* d) { return plane_undecided(pl, d); }
 
 int orient3d_vectors(const double* a0, const double* a1, const double* b0,
                      const double* b1, const double* c0, const double* c1) {

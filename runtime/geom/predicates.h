@@ -27,6 +27,9 @@
 // Points are passed as pointers to 2 (2D) or 3 (3D) consecutive doubles.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 namespace mg::pred {
 
 // The whole of orient2d below, out of line (the filter again, the exact
@@ -77,7 +80,28 @@ struct PreparedPlane {
   double m[3];  // per axis max(|b-a|, |c-a|)
 };
 void prepare_plane(const double* a, const double* b, const double* c, PreparedPlane& out);
-int orient3d(const PreparedPlane& plane, const double* d);
+// orient3d(plane, d) past its filter, out of line (repeated points, the
+// second filter, the exact stages).
+int orient3d_plane_undecided(const PreparedPlane& plane, const double* d);
+// Inline, as orient2d: the filter (det3_filter's evaluation and bound on the
+// plane's minors and maxima, 50u mx my mz with every maximum in [2^-180,
+// 2^180]) decides almost every call of the free-zone tests, ~10M calls on
+// p3 at h 2.95, and inline they cost 0.7 % fewer instructions in all.
+inline int orient3d(const PreparedPlane& pl, const double* d) {
+  const double wx = d[0] - pl.a[0], wy = d[1] - pl.a[1], wz = d[2] - pl.a[2];
+  const double mx = std::max(pl.m[0], std::fabs(wx));
+  const double my = std::max(pl.m[1], std::fabs(wy));
+  const double mz = std::max(pl.m[2], std::fabs(wz));
+  if (std::min(std::min(mx, my), mz) >= 0x1p-180 && std::max(std::max(mx, my), mz) <= 0x1p180) {
+    const double det = wx * pl.n[0] + wy * pl.n[1] + wz * pl.n[2];
+    const double bound = 50 * 0x1p-53 * mx * my * mz;
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  } else if (mx == 0 || my == 0 || mz == 0) {
+    return 0;
+  }
+  return orient3d_plane_undecided(pl, d);
+}
 
 // orient2d / orient3d with Simulation of Simplicity (Edelsbrunner & Muecke
 // 1990): point with stable index i is perturbed to
