@@ -102,7 +102,9 @@ def test_exception_in_the_improvement_stops_before_the_checks(regions, threads):
             raise Stop(e.stage)
 
     with pytest.raises(Stop):
-        # (at 0.12 the improvement, done in one report, sends none from inside)
-        g.generate(maxh=0.1, regions=regions, threads=threads, quiet=True, progress=progress)
+        # (the reports are spaced in time: at 0.12, and at 0.1 and 0.07 since
+        # the improvement got faster, it is done in one report and sends none
+        # from inside)
+        g.generate(maxh=0.05, regions=regions, threads=threads, quiet=True, progress=progress)
     assert seen[-1].stage == "volume improve" and not seen[-1].finished and not elsewhere
     assert "volume check" not in {e.stage for e in seen}

@@ -45,7 +45,7 @@ const char* help_text() {
       "      --curvature-safety S h at most radius of curvature / S [2]\n"
       "      --torus-factor F     on a torus the radius rule uses curvature\n"
       "                           safety x F (2: h <= minor radius / 4; 1: as on\n"
-      "                           other surfaces) [1]\n"
+      "                           other surfaces) [2]\n"
       "      --chordal-error E    chordal rule: the sag h^2/(8 radius) of a mesh\n"
       "                           edge on a curved surface or edge at most E * the\n"
       "                           global h (-h), 0 turns it off [0.02]\n"

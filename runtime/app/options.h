@@ -26,7 +26,7 @@ struct Options {
   double grading = 0.3;              // --grading, 0..1
   double curvature_safety = 2.0;     // --curvature-safety
   double chordal_error = 0.02;       // --chordal-error (edges::kDefaultChordalError)
-  double torus_factor = 1.0;         // --torus-factor (edges::kDefaultTorusFactor)
+  double torus_factor = 2.0;         // --torus-factor (edges::kDefaultTorusFactor)
   bool surface_curvature = true;     // --curvature-scope surface (true) | point
   double segments_per_edge = 0;      // --segments-per-edge N: h on an edge <= length / N; 0: off
   // --fineness: one of Netgen's presets (kFineness), "" none. It sets

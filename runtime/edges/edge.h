@@ -86,10 +86,12 @@ inline constexpr double kDefaultChordalError = 0.02;
 // h <= r / (curvature safety * factor). README, "Tori": with r / 2 a tube
 // loses 3 % of its volume (r / 4: 0.8 %); Netgen 6.2 sizes a torus at about
 // 0.26 r^2 (not scale invariant), 3-11x finer than r / 2 on the random
-// models' tori. 1 (off) by default; since the surface front's fixes of
-// issue 19 (README "Tori") 2, 2.5 and 3 mesh all 17 torus models of the
-// random suite, and 2 keeps the shipped examples' meshes.
-inline constexpr double kDefaultTorusFactor = 1.0;
+// models' tori. Since the surface front's fixes of issue 19 (README
+// "Tori") 2, 2.5 and 3 mesh all 17 torus models of the random suite; 2 is
+// the default: it keeps the shipped examples' meshes, takes 6 of those
+// models into 3x of Netgen's tets (10 outside at 1, 4 at 2) at under 2x its
+// time, while 2.5 cost torus.geo 8 degrees of min dihedral. 1: as any surface.
+inline constexpr double kDefaultTorusFactor = 2.0;
 
 struct EdgeOptions {
   double maxh = 0;               // global h; 0 = the geometry's diameter
