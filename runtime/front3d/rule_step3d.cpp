@@ -362,14 +362,21 @@ void RuleStep3d::gather(int face, double h, int cls) {
   env_.finalize();
 }
 
+// The rule's new points and zone corners in reference coordinates, by the
+// generated placer or (opt_.interpret) the reference interpreter; score
+// wants the points, place_zone the corners, and both run it.
+void RuleStep3d::run_placer(const Match& mt, double* newp, double* zone) const {
+  if (opt_.interpret)
+    rules::interpret_place(set_->rules[mt.rule], mt.dev, newp, zone);
+  else
+    set_->placers[mt.rule](mt.dev, newp, zone);
+}
+
 void RuleStep3d::score(const Match& mt, int cls, std::vector<Scored>& out, StepStats& stats) {
   const Rule& rule = set_->rules[mt.rule];
   double newp[rules::kMaxNewPoints * 3];
   double zone[rules::kMaxZoneCorners * 3];
-  if (opt_.interpret)
-    rules::interpret_place(rule, mt.dev, newp, zone);
-  else
-    set_->placers[mt.rule](mt.dev, newp, zone);
+  run_placer(mt, newp, zone);
   out.emplace_back();
   Scored& s = out.back();
   s.match = mt;
@@ -414,10 +421,7 @@ void RuleStep3d::place_zone(Scored& s) {
   const Rule& rule = set_->rules[mt.rule];
   double newp[rules::kMaxNewPoints * 3];
   double zone[rules::kMaxZoneCorners * 3];
-  if (opt_.interpret)
-    rules::interpret_place(rule, mt.dev, newp, zone);
-  else
-    set_->placers[mt.rule](mt.dev, newp, zone);
+  run_placer(mt, newp, zone);
   // Zone corners in real coordinates; a corner at a matched point is that
   // point exactly, so faces through it touch the zone instead of cutting it.
   s.zone = zone_buf_.size();

@@ -132,6 +132,7 @@ class RuleStep3d {
     size_t zone = kNoZone;
   };
   void place_zone(Scored& s);
+  void run_placer(const rules::Match& mt, double* newp, double* zone) const;
   void gather(int face, double h, int cls);
   // The reference position's scale for a base with corners P at size h,
   // and the reach cube around it (reach_cube).

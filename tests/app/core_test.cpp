@@ -73,7 +73,7 @@ void expect_core_as_good(const std::string& geo, const std::string& h, const std
   EXPECT_NEAR(on.volume, off.volume, 1e-9 * off.volume) << tag;
   EXPECT_GE(on.q.min_dihedral, off.q.min_dihedral - 1.0) << tag;
   EXPECT_GE(on.q.radius_ratio_mean, off.q.radius_ratio_mean - 0.01) << tag;
-  if (off.q.pct_min_dihedral_below_20 == 0) EXPECT_EQ(on.q.pct_min_dihedral_below_20, 0) << tag;
+  if (off.q.pct_min_dihedral_below_20 == 0) { EXPECT_EQ(on.q.pct_min_dihedral_below_20, 0) << tag; }
   EXPECT_EQ(on2.m.points(), on.m.points()) << tag << ": the thread count changed the mesh";
   ASSERT_EQ(on2.m.num_tets(), on.m.num_tets()) << tag;
   for (mg::Index i = 0; i < on.m.num_tets(); ++i) ASSERT_EQ(on2.m.tet(i).v, on.m.tet(i).v) << tag;

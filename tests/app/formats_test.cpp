@@ -229,7 +229,7 @@ void compare(peer::Tool tool, const std::vector<Ours>& meshes) {
     SCOPED_TRACE(std::string(peer::name(tool)) + " reading " + f);
     ASSERT_TRUE(got[i].ok) << got[i].error;
     const peer::Counts want = expected(o, f), have = got[i].counts;
-    if (want.points >= 0) EXPECT_EQ(have.points, want.points);
+    if (want.points >= 0) { EXPECT_EQ(have.points, want.points); }
     EXPECT_EQ(have.tets, want.tets);
     EXPECT_EQ(have.triangles, want.triangles);
     EXPECT_EQ(have.lines, want.lines);
@@ -254,7 +254,7 @@ void expect_sensible(const std::vector<Ours>& meshes) {
     EXPECT_GT(o.triangles, 0);
     EXPECT_EQ(o.files.size(), std::size(kExts));
     for (const std::string& f : o.files) EXPECT_TRUE(fs::exists(f)) << f;
-    if (o.tets > 0) EXPECT_GT(o.volume, 0);
+    if (o.tets > 0) { EXPECT_GT(o.volume, 0); }
     else EXPECT_GT(o.area, 0);
     // The run said what --check reads back from its .vol.
     if (!o.run_report.empty()) {
@@ -262,7 +262,7 @@ void expect_sensible(const std::vector<Ours>& meshes) {
       const std::string check_report = slurp(tmp(o.name + ".check.json"));
       for (const char* key : {"points", "tets", "triangles", "segments"}) {
         const double said = top_level(o.run_report, key);
-        if (!std::isnan(said)) EXPECT_EQ(said, top_level(check_report, key)) << key;
+        if (!std::isnan(said)) { EXPECT_EQ(said, top_level(check_report, key)) << key; }
       }
       if (o.tets > 0) {
         const double said = quality_field(o.run_report, "volume");

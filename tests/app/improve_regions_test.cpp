@@ -77,7 +77,7 @@ void expect_parts_as_good(const std::string& name, const std::string& h) {
   EXPECT_FALSE(parts.points() == whole.points()) << name << ": the parts gave the unsplit mesh (nothing split?)";
   EXPECT_GE(qp.min_dihedral, qw.min_dihedral - 1.0) << name;
   EXPECT_GE(qp.radius_ratio_mean, qw.radius_ratio_mean - 0.01) << name;
-  if (qw.pct_min_dihedral_below_20 == 0) EXPECT_EQ(qp.pct_min_dihedral_below_20, 0.0) << name;
+  if (qw.pct_min_dihedral_below_20 == 0) { EXPECT_EQ(qp.pct_min_dihedral_below_20, 0.0) << name; }
 }
 
 TEST(ImproveRegions, CylinderPlanes) { expect_parts_as_good("cylinder_planes", "1"); }

@@ -684,7 +684,7 @@ std::set<std::array<mg::Index, 3>> face_triangles(const mg::Mesh& m, int axis, d
 void expect_periodic(const mg::Mesh& m, int number, int axis, double lo, double hi, const mg::Vec3& shift) {
   std::map<mg::Index, mg::Index> image;
   for (const mg::Mesh::Identification& id : m.identifications)
-    if (id.number == number) EXPECT_TRUE(image.emplace(id.a, id.b).second) << "point " << id.a << " twice";
+    if (id.number == number) { EXPECT_TRUE(image.emplace(id.a, id.b).second) << "point " << id.a << " twice"; }
   const auto f1 = face_triangles(m, axis, lo), f2 = face_triangles(m, axis, hi);
   ASSERT_GT(f1.size(), 10u);
   EXPECT_EQ(f1.size(), f2.size());

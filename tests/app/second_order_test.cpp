@@ -494,7 +494,7 @@ void expect_peers_read(const std::string& input, const std::string& args, const 
       EXPECT_EQ(p.tets, want.tets);
       EXPECT_EQ(p.triangles, want.triangles);
       // The .vtu of a 3D mesh has no segments (as at order 1).
-      if (!(peer::ends_with(mine[i], ".vtu") && dim == 3)) EXPECT_EQ(p.lines, want.lines);
+      if (!(peer::ends_with(mine[i], ".vtu") && dim == 3)) { EXPECT_EQ(p.lines, want.lines); }
       EXPECT_LT(p.worst, 0.2) << "a mid node far from its edge: the node order is wrong";
     }
   }

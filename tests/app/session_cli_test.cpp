@@ -81,8 +81,8 @@ TEST(MesherSession, OneProgressLinePerStageWhenNotATerminal) {
       if (!std::regex_match(l, m, std::regex(std::string(stage) + " +([0-9]+) " + unit + " +([0-9]+/s +)?[0-9.]+ s")))
         continue;
       ++seen;
-      if (std::string(unit) == "triangles") EXPECT_EQ(std::stoll(m[1]), triangles) << l;
-      if (std::string(stage) == "size field") EXPECT_EQ(m[1], "2") << l;
+      if (std::string(unit) == "triangles") { EXPECT_EQ(std::stoll(m[1]), triangles) << l; }
+      if (std::string(stage) == "size field") { EXPECT_EQ(m[1], "2") << l; }
     }
     EXPECT_EQ(seen, 1) << stage << " in\n" << r.err;
   }

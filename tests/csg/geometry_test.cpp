@@ -130,7 +130,7 @@ TEST(CsgSurfaces, BoxTestsAreSound) {
       for (int k = 0; k < 20; ++k) {
         Vec3 p = random_point(rng, b);
         double f = S.value(p);
-        if (t == Tri::Yes) EXPECT_LT(f, 0) << S.describe();
+        if (t == Tri::Yes) { EXPECT_LT(f, 0) << S.describe(); }
         else EXPECT_GT(f, 0) << S.describe();
       }
     }
@@ -180,7 +180,7 @@ TEST(CsgLocalization, AgreesWithFullTree) {
           Vec3 q = random_point(rng, sub);
           Tri fq = g.inside(t.node, q);
           if (fq == Tri::Maybe) continue;
-          if (ms.state == Tri::Maybe) EXPECT_EQ(inside(g, ms, q), fq);
+          if (ms.state == Tri::Maybe) { EXPECT_EQ(inside(g, ms, q), fq); }
           else EXPECT_EQ(ms.state, fq);
         }
       }

@@ -179,7 +179,7 @@ TEST(CsgSpecialPoints, TouchingCirclesOnASharedPlane) {
     ASSERT_EQ(pts.size(), 1u);
     EXPECT_EQ(st.touching, 1);
     for (int s : pts[0].surfaces) EXPECT_LT(std::abs(g.surface(s).value(pts[0].p)), 1e-12);
-    if (std::string(tilt) == "solid u = u0;\n") EXPECT_LT((pts[0].p - Vec3(1, 0, 0)).norm(), 1e-12);
+    if (std::string(tilt) == "solid u = u0;\n") { EXPECT_LT((pts[0].p - Vec3(1, 0, 0)).norm(), 1e-12); }
     // Its vertex starts the two circles both ways (4 tangents), the
     // cone-cylinder curve leaves it below the plane, off the solid.
     const SpecialPoints sp = find_special_points(g);

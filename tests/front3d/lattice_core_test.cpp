@@ -113,7 +113,7 @@ TEST_P(LatticeCoreCube, HasACoreAwayFromItsFaces) {
     EXPECT_GE(t, opt.gap_plane * h - 1e-9);
     EXPECT_LT(t, opt.gap_plane * h + a / 2 + 1e-9);
   }
-  if (opt.gap_plane < opt.gap) EXPECT_LT(*std::min_element(T, T + 6), opt.gap * h);
+  if (opt.gap_plane < opt.gap) { EXPECT_LT(*std::min_element(T, T + 6), opt.gap * h); }
 }
 
 INSTANTIATE_TEST_SUITE_P(GapPlane, LatticeCoreCube, ::testing::Values(0.0, 0.3));

@@ -83,7 +83,7 @@ void expect_graded(const BoundaryMesh& m, double grading) {
         const BoundarySegment& a = m.segments[loop[i].segment];
         const BoundarySegment& b = m.segments[loop[(i + 1) % loop.size()].segment];
         const double r = std::max(seg_len(m, a) / seg_len(m, b), seg_len(m, b) / seg_len(m, a));
-        if (a.curve == b.curve) EXPECT_LE(r, 1 + 1.5 * grading);
+        if (a.curve == b.curve) { EXPECT_LE(r, 1 + 1.5 * grading); }
         else EXPECT_LE(r, 2.0);
       }
 }

@@ -77,7 +77,7 @@ TEST(DegenerateVolume, EveryCaseIsListed) {
   std::set<std::string> listed;
   for (const Case& c : cases) listed.insert(c.file);
   for (const auto& e : fs::directory_iterator(kDir))
-    if (e.path().extension() == ".geo") EXPECT_TRUE(listed.count(e.path().filename().string())) << e.path();
+    if (e.path().extension() == ".geo") { EXPECT_TRUE(listed.count(e.path().filename().string())) << e.path(); }
   for (const std::string& f : listed) EXPECT_TRUE(fs::exists(kDir + "/" + f)) << f;
   EXPECT_GE(cases.size(), 30u);
 }

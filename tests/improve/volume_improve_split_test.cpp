@@ -60,14 +60,15 @@ TEST(VolumeImproveSplit, FrozenPointsAreExactlyThoseOfSeveralParts) {
     parts.push_back(extract_part(d, label, r, frozen));
     const VolumePart& pt = parts.back();
     for (Index i = 0; i < pt.d.num_points(); ++i)
-      if (frozen[size_t(pt.global[size_t(i)])]) EXPECT_TRUE(pt.d.fixed[size_t(i)]);
+      if (frozen[size_t(pt.global[size_t(i)])]) { EXPECT_TRUE(pt.d.fixed[size_t(i)]); }
     for (Index t = 0; t < pt.d.num_slots(); ++t) {
       const TetV& v = pt.d.t(t);
       for (int k = 0; k < 4; ++k) {
         const Index a = v[size_t((k + 1) % 4)], b = v[size_t((k + 2) % 4)], c = v[size_t((k + 3) % 4)];
         if (frozen[size_t(pt.global[size_t(a)])] && frozen[size_t(pt.global[size_t(b)])] &&
-            frozen[size_t(pt.global[size_t(c)])])
+            frozen[size_t(pt.global[size_t(c)])]) {
           EXPECT_TRUE(pt.d.is_protected(a, b, c));
+        }
       }
     }
   }
@@ -120,7 +121,7 @@ TEST(VolumeImproveSplit, SeamMergeOverBlocksIsTheSameForAnyThreadCount) {
   ASSERT_EQ(one.num_tets(), d.num_tets());
   size_t at = 0;
   for (Index t = 0; t < d.num_slots(); ++t)
-    if (label[size_t(t)] < 0) EXPECT_EQ(one.t(Index(at++)), d.t(t));
+    if (label[size_t(t)] < 0) { EXPECT_EQ(one.t(Index(at++)), d.t(t)); }
   for (Index t = 0; t < parts[0].d.num_slots(); ++t) {
     const TetV& v = parts[0].d.t(t);
     const TetV g{parts[0].global[size_t(v[0])], parts[0].global[size_t(v[1])], parts[0].global[size_t(v[2])],

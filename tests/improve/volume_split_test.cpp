@@ -39,7 +39,7 @@ TEST(VolumeSplit, SplitsTheInteriorEdgeOfSlivers) {
   EXPECT_FALSE(d.fixed[size_t(d.num_points() - 1)]);
   EXPECT_GT(worst(d, TetMeasure::MinSinDihedral), before + o.min_gain);
   for (Index t = 0; t < d.num_slots(); ++t)
-    if (d.alive[size_t(t)]) EXPECT_TRUE(positive(d, d.t(t)));
+    if (d.alive[size_t(t)]) { EXPECT_TRUE(positive(d, d.t(t))); }
   Mesh m = m0;
   write_back(d, m);
   const check::Report r = check::check_volume_mesh(m);
