@@ -84,10 +84,13 @@ inline constexpr double kDefaultChordalError = 0.02;
 
 // Default torus factor (`mesher --torus-factor`): a torus's radius rule is
 // h <= r / (curvature safety * factor). README, "Tori": with r / 2 a tube
-// loses 3 % of its volume (r / 4: 0.8 %); Netgen 6.2 sizes a torus at about
-// 0.26 r^2 (not scale invariant), 3-11x finer than r / 2 on the random
-// models' tori. Since the surface front's fixes of issue 19 (README
-// "Tori") 2, 2.5 and 3 mesh all 17 torus models of the random suite; 2 is
+// loses 3 % of its volume (r / 4: 0.8 %); Netgen 6.2 sizes a torus at
+// r^2 / (2 safety) (its Torus::HesseNorm is 4 / r^2, a unit error: our r / 4
+// at r = 1, finer below), 3-11x finer than r / 2 on the random models' tori,
+// which is why seeds 31, 48, 104 stay under a third of its tets (README
+// "Tori": scaled to r = 1 they are at 1.65-1.83x). Since the surface
+// front's fixes of issue 19 (README "Tori") 2, 2.5 and 3 mesh all 17 torus
+// models of the random suite; 2 is
 // the default: it keeps the shipped examples' meshes, takes 6 of those
 // models into 3x of Netgen's tets (10 outside at 1, 4 at 2) at under 2x its
 // time, while 2.5 cost torus.geo 8 degrees of min dihedral. 1: as any surface.
