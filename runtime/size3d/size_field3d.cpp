@@ -79,43 +79,13 @@ double max_curvature(const csg::Surface& s, const Vec3& x) {
   return std::max(std::abs(m + d), std::abs(m - d));
 }
 
-static bool principal_curvatures(const csg::Surface& s, const Vec3& x, Vec3& n, double& k1, double& k2);
-
-// The chordal rule's share of the largest curvature at x: the mean of the
-// two principal curvatures' sizes over the largest, 1/2 on a cylinder or a
-// cone, 1 on a sphere (an umbilic point: within 1e-3, kept exactly 1).
-// The rule bounds the sag of a mesh edge, h^2 kappa_n / 8 with kappa_n the
-// normal curvature along it, for the volume error it causes (SizeOptions::
-// chordal_error); over the directions of a triangle's edges kappa_n
-// averages (|k1| + |k2|) / 2, so on a surface curved one way only the
-// edges sag half as much as on a sphere of the same radius, and the
-// volume between the triangles and the surface (the verify bound's
-// area x mean gap) is half. The radius rule keeps the largest curvature.
-static double chord_share(const csg::Surface& s, const Vec3& x) {
-  Vec3 n;
-  double k1, k2;
-  if (!principal_curvatures(s, x, n, k1, k2)) return 1;
-  const double kmax = std::max(std::abs(k1), std::abs(k2));
-  if (!(kmax > 0)) return 1;
-  const double f = 0.5 * (std::abs(k1) + std::abs(k2)) / kmax;
-  return f > 0.999 ? 1 : f;
-}
-
-// The curvature rules' h at curvature kappa on surface s with the chordal
-// rule's share f of it (chord_share): the radius rule at kappa, the
-// chordal one at f kappa (exactly rules_.curvature_h where f = 1).
-static double share_h(const edges::SizeRules& rules, double kappa, double f, int s) {
-  if (f >= 1 || !(kappa > 0)) return rules.curvature_h(kappa, s);
-  return std::min(1 / (kappa * rules.safety(s)), rules.curvature_h(f * kappa, s));
-}
-
 double SizeField3d::edge_kappa(const csg::Surface& s, int surface, const Vec3& x) const {
   const double kap = std::min(max_curvature(s, x), curvature_cap_[surface]);
   const double t = cone_tan_.empty() ? 0 : cone_tan_[surface];
   if (!(t > 0) || !(kap > 0)) return kap;
   // kappa = cos(alpha) / r at distance r from the axis, and r falls by
   // sin(alpha) per unit along a generator: d kappa / ds = kappa^2 tan(alpha).
-  const double h = std::min(rules_.global, share_h(rules_, kap, chord_share(s, x), surface));
+  const double h = std::min(rules_.global, rules_.curvature_h(kap, surface));
   if (!std::isfinite(h)) return kap;
   return std::min(kap * (1 + curvature_reach_ * h * kap * t), curvature_cap_[surface]);
 }
@@ -228,7 +198,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
           if (!project_to_surface(surf, x, 1e-12 * scale) || (x - x0).norm() > 0.5 * cell) continue;
           double hs = std::min(rules_.global, rules_.surface_maxh[s]);
           const double kap = std::min(max_curvature(surf, x), curvature_cap_[s]);
-          hs = std::min(hs, share_h(rules_, edge_kappa(surf, s, x), chord_share(surf, x), s));
+          hs = std::min(hs, rules_.curvature_h(edge_kappa(surf, s, x), s));
           // Nothing below the global h here even with a domain's -maxh: no
           // source, and no need for the (costlier) domain tests.
           if (!whole && hs >= rules_.global && dom_min >= rules_.global) continue;
@@ -263,7 +233,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
       };
       climb_curvature(surf, best_x, best_kappa, 0.25 * cell, 1e-4 * cell, is_face);
       best_kappa = std::min(best_kappa, curvature_cap_[s]);
-      double hs = std::min({rules_.global, rules_.surface_maxh[s], share_h(rules_, best_kappa, chord_share(surf, best_x), s)});
+      double hs = std::min({rules_.global, rules_.surface_maxh[s], rules_.curvature_h(best_kappa, s)});
       const Vec3 nrm = surf.gradient(best_x).normalized();
       hs = std::min({hs, rules_.domain_maxh[domain_at(g, best_x - eps * nrm)],
                      rules_.domain_maxh[domain_at(g, best_x + eps * nrm)]});
@@ -619,8 +589,7 @@ double SizeField3d::h(const Vec3& x) const {
 double SizeField3d::h_on_face(const Vec3& x, int surface, int din, int dout) const {
   double best = std::min({rules_.global, rules_.surface_maxh[surface], rules_.domain_maxh[din],
                           rules_.domain_maxh[dout]});
-  const csg::Surface& sf = g_->surface(surface);
-  best = std::min({best, share_h(rules_, edge_kappa(sf, surface, x), chord_share(sf, x), surface),
+  best = std::min({best, rules_.curvature_h(edge_kappa(g_->surface(surface), surface, x), surface),
                    surface_curvature_h_[surface]});
   return graded(x, best);
 }

@@ -78,17 +78,15 @@ double h_reach(const mg::csg::Geometry& g, double maxh, const mg::csg::Vec3& p, 
 TEST(ConeCurvatureScope, RulesTakeTheCurvatureAtAnEdgesMiddle) {
   // Issue 20: on the tutorial cone at x 2.5 (r 0.25) the curvature
   // cos(alpha) / r grows along the generator by cos sin / r^2; the chordal
-  // rule h = sqrt(8 delta / (kappa / 2)) (delta 0.02 * 0.15; a cone is
-  // curved one way only, its chordal share 1/2) takes kappa + h0/2 times
-  // that, h0 the rule's h at kappa itself (below the radius rule's 1 / (2 kappa)).
+  // rule h = sqrt(8 delta / kappa) (delta 0.02 * 0.15) takes kappa + h0/2
+  // times that, h0 the rule's h at kappa itself.
   const double r = 0.25, ca = std::cos(std::atan(0.3)), sa = std::sin(std::atan(0.3));
   const mg::csg::Vec3 p(2.5, r, 0);
-  const double delta = 0.02 * 0.15, kappa = ca / r, h0 = std::sqrt(16 * delta / kappa);
-  ASSERT_LT(h0, 1 / (2 * kappa));
+  const double delta = 0.02 * 0.15, kappa = ca / r, h0 = std::sqrt(8 * delta / kappa);
   const double k_edge = kappa + 0.5 * h0 * ca * sa / (r * r);
   EXPECT_NEAR(h_reach(cone(0.1), 0.15, p, 0), h0, 1e-9);
   const double h = h_reach(cone(0.1), 0.15, p, 0.5);
-  EXPECT_NEAR(h, std::sqrt(16 * delta / k_edge), 2e-3 * h);
+  EXPECT_NEAR(h, std::sqrt(8 * delta / k_edge), 2e-3 * h);
   EXPECT_LT(h, 0.985 * h0);  // 2 % finer here
 }
 
