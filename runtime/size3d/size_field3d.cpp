@@ -477,20 +477,34 @@ void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::Ed
     // its rim).
     double kappa = 0;
     bool tangent = false;
-    int curved = -1;  // the one curved surface of the pair's edges, -2: more
+    // A wall: two different curved surfaces of the pair's edges facing each
+    // other (normals within 30 degrees of colinear, as the shell's inner and
+    // outer spheres at its rim); two that meet the strip at angles (random
+    // seed 112: a sphere's strip between an ellipsoid and a cylinder) are
+    // no wall.
+    struct Curved {
+      int f;
+      Vec3 n;
+    };
+    std::vector<Curved> curved_at;
+    bool wall = false;
     const Sample& other = samples[size_t(partner)];
     for (const Sample* q : {&s, &other}) {
       const std::array<int, 2>& sf = es.edges[size_t(q->edge)].surfaces;
       for (int f : sf) {
         const double k = max_curvature(g.surface(f), q->p);
         kappa = std::max(kappa, k);
-        if (k > 0) curved = curved == -1 || curved == f ? f : -2;
+        if (!(k > 0)) continue;
+        const Vec3 n = g.surface(f).gradient(q->p).normalized();
+        for (const Curved& c : curved_at)
+          if (c.f != f && std::abs(c.n.dot(n)) > kCosTangent) wall = true;
+        curved_at.push_back({f, n});
       }
       const Vec3 n0 = g.surface(sf[0]).gradient(q->p).normalized(), n1 = g.surface(sf[1]).gradient(q->p).normalized();
       if (std::abs(n0.dot(n1)) > kCosTangent) tangent = true;
     }
     double hs = factor * best;
-    if (aspect > factor && !tangent && curved != -2) {
+    if (aspect > factor && !tangent && !wall) {
       const double along = kappa > 0 ? std::min(aspect * best, std::sqrt(2 * best / kappa)) : aspect * best;
       hs = std::max(hs, along);
     }

@@ -388,6 +388,29 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
   EXPECT_NEAR(area(m.r.mesh), 2 * 100 + 4 * 10 * 0.3, 1e-9);
 }
 
+// A cylinder's rim strip 0.1 high at h 1 between two spherical caps (a lens
+// of radius 2, 0.1 thick at its rim): caps of concentric spheres face each
+// other across the strip (a curved wall, random seed 5's half shell), so
+// h = the gap there; caps whose normals at the rim are 44 degrees apart
+// (random seed 112's sphere strip between an ellipsoid and a cylinder) are
+// no wall, and h along the strip is up to close_edge_aspect x the gap.
+TEST(SizeField3d, CloseEdgesCurvedWallOnlyWhereItsSurfacesFaceEachOther) {
+  auto rim_h = [](const std::string& lower) {
+    const std::string src = "algebraic3d\nsolid s = cylinder (0, 0, -5; 0, 0, 5; 2) and sphere (0, 0, -10; 10.198039)"
+                            " and " + lower + ";\ntlo s;\n";
+    const mg::csg::Geometry g = mg::csg::parse_string(src, "lens.geo");
+    const mg::edges::EdgeSet es = edges_at(g, 1);
+    mg::size3d::SizeOptions zo;
+    zo.maxh = 1;
+    const mg::size3d::SizeField3d f(g, es, zo);
+    return f.h(mg::csg::Vec3(2, 0, -0.05));
+  };
+  // Both caps centred at (0, 0, -10): the lower one 0.1 below at radius 2.
+  EXPECT_LE(rim_h("not sphere (0, 0, -10; 10.098020)"), 0.1 * 1.1 + 0.3 * 0.1);
+  // The lower cap a sphere centred at (0, 0, 3) through (2, 0, -0.1).
+  EXPECT_GT(rim_h("sphere (0, 0, 3; 3.689173)"), 0.2);
+}
+
 // Two boxes 0.02 apart face to face (random seeds 9, 33, 61, 105: box_gap):
 // the gap is outside the tlo, nothing is meshed in it, so their facing
 // edges are no close pair (they were refined to h = 0.02 there: 11x Netgen
