@@ -471,8 +471,8 @@ void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::Ed
     // cusp, normals within 30 degrees of colinear: random seed 32's plane
     // and sphere at 7.7 degrees) keeps h = d: there the faces are closer
     // than d near the edge, and flat triangles on them crossed.
-    // Nor where two different curved surfaces bound the pair (a curved wall
-    // between them: random seed 5, half a spherical shell 0.023 thick,
+    // Nor at a curved wall, two different curved surfaces of the pair
+    // facing each other (random seed 5, half a spherical shell 0.023 thick,
     // whose volume front ran over 60 s instead of 18 s with flat tets at
     // its rim).
     double kappa = 0;
