@@ -193,8 +193,17 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
   double scale = 0;
   for (const Vec3& q : path.points) scale = std::max(scale, q.cwiseAbs().maxCoeff());
   std::vector<Arc> arcs(seg.size());
+  // Splines with unequal legs are arcs of ellipses (Netgen's weight is
+  // below 1 for any legs), no circles: such a path is a sweep (csg/sweep.h).
+  std::vector<bool> conic(seg.size(), false);
+  bool any_conic = false;
   for (size_t k = 0; k < seg.size(); ++k) {
     if (seg[k].line) continue;
+    const double l0 = (seg[k].p[1] - seg[k].p[0]).norm(), l1 = (seg[k].p[2] - seg[k].p[1]).norm();
+    if (std::abs(l0 - l1) > 1e-9 * std::max(l0, l1)) {
+      conic[k] = any_conic = true;
+      continue;
+    }
     const std::string err = arc_of(seg[k], k, &arcs[k]);
     if (!err.empty()) return err;
   }
@@ -202,7 +211,7 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
   // arcs of one circle.
   runs->clear();
   const bool closed_path = seg.back().index[2] == seg.front().index[0];
-  for (size_t first = 0; first < seg.size();) {
+  for (size_t first = 0; first < seg.size() && !any_conic;) {
     size_t last = first + 1;
     while (last < seg.size() && seg[last].line == seg[first].line &&
            (seg[first].line || same_circle(arcs[first], arcs[last], scale)))
@@ -215,7 +224,7 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
     runs->push_back(p);
     first = last;
   }
-  if (runs->size() == 1) return "";
+  if (runs->size() == 1 && !any_conic) return "";
   // Several runs: a union of a piece per run would have two surfaces (a
   // plane and a cylinder, a cylinder and a torus) touching along each
   // joint, where the edges along the path find no end (section 3.3's
@@ -234,7 +243,16 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
   for (size_t k = 0; k < seg.size(); ++k) {
     SweepPiece p;
     p.line = seg[k].line;
-    if (p.line) {
+    if (conic[k]) {
+      p.q = seg[k].p;
+      // In the plane exactly (to rounding it is, checked above).
+      for (Vec3& q : p.q) q -= (sw.Y.dot(q) - sw.height) * sw.Y;
+      p.w = seg[k].w;
+      SweepPath::setup_conic(&p, sw.Y);
+      sw.has_conic = true;
+      const Vec3 t0 = (p.q[1] - p.q[0]).normalized(), t1 = (p.q[2] - p.q[1]).normalized();
+      p.angle = std::atan2(sw.Y.dot(t0.cross(t1)), t0.dot(t1));  // signed about Y
+    } else if (p.line) {
       p.a = seg[k].p[0];
       const Vec3 span = seg[k].p[2] - p.a;
       p.length = span.norm();
@@ -249,7 +267,7 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
     sw.pieces.push_back(p);
   }
   double turn = 0;
-  for (const SweepPiece& p : sw.pieces) turn += p.line ? 0 : p.sigma * p.angle;
+  for (const SweepPiece& p : sw.pieces) turn += p.conic ? p.angle : p.line ? 0 : p.sigma * p.angle;
   sw.x_outward = turn > 0;
   // An open path's ends: the caps are the normal planes there.
   const auto& first = seg.front();

@@ -47,9 +47,10 @@ struct ExtrusionPath {
 // each of one of the two kinds above (the straight runs' frames and the
 // circles' agree where they join, as the joints are smooth); returns what
 // is wrong, or "". A path of one run fills runs; a closed path of several
-// (lines and arcs, arcs of different circles) in a plane normal to d
-// fills sweep instead (csg/sweep.h: a surface per profile segment along
-// the whole path); an open one of several is an error yet.
+// (lines and arcs, arcs of different circles), or any path with a
+// spline of unequal legs (an ellipse arc), in a plane normal to d fills
+// sweep instead (csg/sweep.h: a surface per profile segment along the
+// whole path, an open path cut by its end planes).
 std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs,
                           SweepPath* sweep);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <array>
+#include <atomic>
 #include <sstream>
 
 namespace mg::csg {
@@ -13,17 +14,89 @@ namespace {
 
 constexpr double kHuge = 1e150;
 
+// A conic piece's point, first and second derivatives at parameter t
+// (B = N / D: B' = (N' - B D') / D, B'' = (N'' - 2 B' D' - B D'') / D).
+struct ConicPoint {
+  Vec3 B, d1, d2;
+};
+ConicPoint conic_at(const SweepPiece& p, double t) {
+  const double s = 1 - t, w = p.w;
+  const Vec3 N = s * s * p.q[0] + 2 * w * t * s * p.q[1] + t * t * p.q[2];
+  const Vec3 N1 = -2 * s * p.q[0] + 2 * w * (1 - 2 * t) * p.q[1] + 2 * t * p.q[2];
+  const Vec3 N2 = 2 * p.q[0] - 4 * w * p.q[1] + 2 * p.q[2];
+  const double D = s * s + 2 * w * t * s + t * t, D1 = -2 * s + 2 * w * (1 - 2 * t) + 2 * t, D2 = 4 - 4 * w;
+  ConicPoint c;
+  c.B = N / D;
+  c.d1 = (N1 - c.B * D1) / D;
+  c.d2 = (N2 - 2 * c.d1 * D1 - c.B * D2) / D;
+  return c;
+}
+
+// The signed curvature kappa = -X.dT/ds, X = T x Y (positive where the arc
+// turns away from X, as a circle counterclockwise about Y does).
+double conic_kappa(const ConicPoint& c, const Vec3& Y) {
+  const double sp2 = c.d1.squaredNorm();
+  const Vec3 X = c.d1.cross(Y) / std::sqrt(sp2);
+  return -c.d2.dot(X) / sp2;
+}
+
+// The nearest point of a conic piece to xp (in the path's plane): the
+// samples' nearest, then Newton's method on phi'(t) = (B - xp).B' in the
+// bracket of its two neighbouring samples (bisection where a step leaves
+// it). Newton's root is kept unless a sample is nearer: the squared
+// distance is flat at the foot, so picking the nearest iterate would cost
+// the parameter half the digits (and the normal, grad u, with it).
+constexpr int kConicSamples = 16;
+double conic_foot(const SweepPiece& p, const Vec3& xp, double* tfoot) {
+  int best = 0;
+  double bd = INFINITY;
+  for (int i = 0; i <= kConicSamples; ++i) {
+    const double d = (conic_at(p, double(i) / kConicSamples).B - xp).squaredNorm();
+    if (d < bd) bd = d, best = i;
+  }
+  double t = double(best) / kConicSamples;
+  double lo = std::max(0.0, t - 1.0 / kConicSamples), hi = std::min(1.0, t + 1.0 / kConicSamples);
+  for (int it = 0; it < 60; ++it) {
+    const ConicPoint c = conic_at(p, t);
+    const Vec3 r = c.B - xp;
+    const double g = r.dot(c.d1), h = c.d1.squaredNorm() + r.dot(c.d2);
+    if (g > 0) hi = t;
+    else lo = t;
+    double tn = h > 0 ? t - g / h : 0.5 * (lo + hi);
+    if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
+    const bool done = std::abs(tn - t) <= 1e-15 || hi - lo <= 1e-15;
+    t = tn;
+    if (done) break;
+  }
+  const double d = (conic_at(p, t).B - xp).squaredNorm();
+  if (d <= bd * (1 + 1e-12) + 1e-300) {
+    *tfoot = t;
+    return std::sqrt(d);
+  }
+  *tfoot = double(best) / kConicSamples;
+  return std::sqrt(bd);
+}
+
 // The foot of x on piece p: in-plane distance (the height along Y is the
 // same for every piece) and, for an arc, x's radial direction and distance
-// from the centre line.
+// from the centre line; for a conic its parameter there.
 struct Foot {
   double dist = INFINITY;
   Vec3 radial = Vec3::UnitX();
   double r = 0;
+  double t = 0;
 };
 
-Foot foot(const SweepPiece& p, const Vec3& Y, const Vec3& x) {
+Foot foot(const SweepPiece& p, const Vec3& Y, const Vec3& x, double below = INFINITY) {
   Foot f;
+  if (p.conic) {
+    const Vec3 xp = x - Y.dot(x - p.q[0]) * Y;
+    // The sphere about the control points holds the arc: no nearer foot
+    // than below there.
+    if ((xp - p.mid).norm() - p.rho > below) return f;
+    f.dist = conic_foot(p, xp, &f.t);
+    return f;
+  }
   if (p.line) {
     const Vec3 w = x - p.a;
     const double s = std::clamp(p.t.dot(w), 0.0, p.length);
@@ -56,7 +129,11 @@ Foot foot(const SweepPiece& p, const Vec3& Y, const Vec3& x) {
 // The point at fraction s of piece p and the in-plane normal X there (the
 // profile's x axis), Y the path plane's normal: fit_profile's samples.
 void sample(const SweepPiece& p, const Vec3& Y, double s, Vec3& P, Vec3& X) {
-  if (p.line) {
+  if (p.conic) {
+    const ConicPoint c = conic_at(p, s);
+    P = c.B;
+    X = c.d1.normalized().cross(Y);
+  } else if (p.line) {
     P = p.a + s * p.length * p.t;
     X = p.t.cross(Y);
   } else {
@@ -68,18 +145,50 @@ void sample(const SweepPiece& p, const Vec3& Y, double s, Vec3& P, Vec3& X) {
 
 }  // namespace
 
-Vec2 SweepPath::local(const Vec3& x, int* piece) const {
-  double u = 0, v = 0;
+uint64_t SweepPath::next_id() {
+  static std::atomic<uint64_t> n{0};
+  return ++n;
+}
+
+int SweepPath::nearest(const Vec3& x, double* t) const {
+  // The surfaces of one path (a profile's segments) ask for the same
+  // points in turn (value, gradient, Hessian of each): along conics, whose
+  // feet take Newton's method, the last answer per thread is kept.
+  struct Last {
+    uint64_t id = 0;
+    Vec3 x = Vec3::Constant(NAN);
+    int k = 0;
+    double t = 0;
+  };
+  thread_local Last last;
+  if (has_conic && last.id == id && last.x == x) {
+    *t = last.t;
+    return last.k;
+  }
   int k = -1;
   double best = INFINITY;
+  Foot bf;
   for (size_t i = 0; i < pieces.size(); ++i) {
-    const Foot f = foot(pieces[i], Y, x);
-    if (f.dist < best) best = f.dist, k = static_cast<int>(i);
+    const Foot f = foot(pieces[i], Y, x, best);
+    if (f.dist < best) best = f.dist, k = static_cast<int>(i), bf = f;
   }
   if (k < 0) k = 0;  // x not finite
+  *t = bf.t;
+  if (has_conic) last = {id, x, k, bf.t};
+  return k;
+}
+
+Vec2 SweepPath::local(const Vec3& x, int* piece) const {
+  double u = 0, v = 0, tf = 0;
+  const int k = nearest(x, &tf);
   const SweepPiece& p = pieces[size_t(k)];
   v = Y.dot(x) - height;
-  if (p.line) {
+  if (p.conic) {
+    // X.(x - P) at the foot P: the signed distance where P is inside the
+    // arc; beyond an open path's end the end's normal plane's offset.
+    const ConicPoint c = conic_at(p, tf);
+    u = c.d1.normalized().cross(Y).dot(x - c.B);
+  } else if (p.line) {
     u = p.t.cross(Y).dot(x - p.a);
   } else {
     const Foot f = foot(p, Y, x);
@@ -100,6 +209,27 @@ void SweepPath::frame(const Vec3& x, double* u, double* v, Vec3* du, Mat3* hu) c
     hu->setZero();
     return;
   }
+  if (p.conic) {
+    double t = 0;
+    nearest(x, &t);
+    // u the signed distance in the plane: grad u = X at the foot, and
+    // Hess u = kappa / (1 + kappa u) T T^T (the coordinate line u = const
+    // has curvature kappa / (1 + kappa u); a circle: 1 / (R + sigma u)).
+    // Beyond an open path's end (x - P not along X) u is the end plane's
+    // offset, of zero Hessian.
+    const ConicPoint c = conic_at(p, t);
+    const Vec3 T = c.d1.normalized(), X = T.cross(Y);
+    *du = X;
+    const Vec3 r = x - c.B;
+    const double along = T.dot(r);
+    if (std::abs(along) > 1e-9 * (r.norm() + p.length)) {
+      hu->setZero();
+      return;
+    }
+    const double kappa = conic_kappa(c, Y), den = 1 + kappa * *u;
+    *hu = (den > 0 ? kappa / den : 0.0) * T * T.transpose();
+    return;
+  }
   const Foot f = foot(p, Y, x);
   *du = p.sigma * f.radial;
   // u = sigma (|q| - R), q the in-plane part of x - c: its Hessian is
@@ -113,8 +243,20 @@ double SweepPath::curvature_bound(const Box& b) const {
   double k = 0;
   const Vec3 c = b.center();
   const double rad = b.radius();
+  double uc = -1;
   for (const SweepPiece& p : pieces) {
     if (p.line) continue;
+    if (p.conic) {
+      // Only a piece within reach of the box holds the feet of its points
+      // (u 1-Lipschitz: their feet lie within |u(c)| + 2 rad of c).
+      if (uc < 0) uc = std::abs(local(c)[0]);
+      const Vec3 xp = c - Y.dot(c - p.q[0]) * Y;
+      if ((xp - p.mid).norm() - p.rho > uc + 2 * rad) continue;
+      const double den = 1 - p.kmax * (uc + rad);
+      if (!(den > 0)) return INFINITY;
+      k = std::max(k, p.kmax / den);
+      continue;
+    }
     const Vec3 y = c - p.c;
     const double r = (y - Y.dot(y) * Y).norm() - rad;
     if (!(r > 0)) return INFINITY;
@@ -123,17 +265,86 @@ double SweepPath::curvature_bound(const Box& b) const {
   return k;
 }
 
+double SweepPath::curvature_rate_bound(const Box& b) const {
+  double k = 0;
+  const Vec3 c = b.center();
+  const double rad = b.radius();
+  double uc = -1;
+  for (const SweepPiece& p : pieces) {
+    if (!p.conic) continue;
+    if (uc < 0) uc = std::abs(local(c)[0]);
+    const Vec3 xp = c - Y.dot(c - p.q[0]) * Y;
+    if ((xp - p.mid).norm() - p.rho > uc + 2 * rad) continue;
+    const double den = 1 - p.kmax * (uc + rad);
+    if (!(den > 0)) return INFINITY;
+    k = std::max(k, p.k1max / (den * den * den));
+  }
+  return k;
+}
+
+void SweepPath::setup_conic(SweepPiece* p, const Vec3& Y) {
+  p->line = false;
+  p->conic = true;
+  p->length = (p->q[2] - p->q[0]).norm();
+  p->mid = (p->q[0] + p->q[1] + p->q[2]) / 3;
+  p->rho = 0;
+  for (const Vec3& q : p->q) p->rho = std::max(p->rho, (q - p->mid).norm());
+  // The curvature and its rate along the arc at 256 samples, with margins
+  // for what falls between them (the curvature of a conic arc varies
+  // smoothly and monotonically between its vertices).
+  constexpr int n = 256;
+  double kmin = INFINITY, kmx = -INFINITY, k1 = 0, kprev = 0, sprev = 0;
+  for (int i = 0; i <= n; ++i) {
+    const ConicPoint c = conic_at(*p, double(i) / n);
+    const double k = conic_kappa(c, Y), sp = c.d1.norm();
+    kmin = std::min(kmin, k);
+    kmx = std::max(kmx, k);
+    if (i > 0) k1 = std::max(k1, std::abs(k - kprev) / (0.5 * (sp + sprev) / n));
+    kprev = k;
+    sprev = sp;
+  }
+  p->kpos = kmx;
+  p->kneg = kmin;
+  p->kmax = 1.02 * std::max(std::abs(kmin), std::abs(kmx));
+  p->k1max = 1.1 * k1 + 1e-12;
+}
+
+namespace {
+
+// Do two conic pieces lie on one conic (the quarters of one ellipse)?
+// Then the coordinates' derivatives of every order are continuous across
+// their joint: no joint for the third-derivative bounds (an ellipse's
+// extremal points lie on such joints). Tested by the conic of a through
+// three points of b, in the path's plane.
+bool same_conic(const SweepPiece& a, const SweepPiece& b, const Vec3& Y) {
+  const Vec3 E1 = (a.q[2] - a.q[0]).normalized(), E2 = Y.cross(E1);
+  auto plane = [&](const Vec3& x) { return Vec2(E1.dot(x - a.q[0]), E2.dot(x - a.q[0])); };
+  CurveSegment cs;
+  cs.line = false;
+  cs.w = a.w;
+  for (int i = 0; i < 3; ++i) cs.p[size_t(i)] = plane(a.q[size_t(i)]);
+  const Quadratic2 g = cs.implicit();
+  for (double t : {0.25, 0.5, 0.75})
+    if (!(std::abs(g.value(plane(conic_at(b, t).B))) <= 1e-9 * (a.length + b.length))) return false;
+  return true;
+}
+
+}  // namespace
+
 void SweepPath::find_joints() {
   joints.clear();
   for (size_t k = closed ? 0 : 1; k < pieces.size(); ++k) {
     const SweepPiece& p = pieces[k];
     const SweepPiece& q = pieces[(k + pieces.size() - 1) % pieces.size()];  // the one before
-    const bool same = p.line == q.line &&
+    if (p.conic && q.conic && same_conic(q, p, Y)) continue;
+    const bool same = !p.conic && !q.conic && p.line == q.line &&
                       (p.line || ((p.c - q.c).norm() <= 1e-9 * (p.R + p.c.norm()) &&
                                   std::abs(p.R - q.R) <= 1e-9 * p.R && p.sigma == q.sigma));
     if (same) continue;
-    const Vec3 at = p.line ? p.a : Vec3(p.c + p.R * p.a0);
-    const Vec3 t = p.line ? p.t : Vec3((p.sigma * Y).cross(p.a0));
+    const Vec3 at = p.conic ? p.q[0] : p.line ? p.a : Vec3(p.c + p.R * p.a0);
+    const Vec3 t = p.conic ? Vec3((p.q[1] - p.q[0]).normalized())
+                   : p.line ? p.t
+                            : Vec3((p.sigma * Y).cross(p.a0));
     joints.emplace_back(at, t);
   }
 }
@@ -155,7 +366,9 @@ Box SweepPath::bounds(double umax, double vlo, double vhi) const {
     b.hi = b.hi.cwiseMax(q + Vec3::Constant(ext));
   };
   for (const SweepPiece& p : pieces) {
-    if (p.line) {
+    if (p.conic) {
+      for (const Vec3& q : p.q) add(q, umax);  // the control triangle holds the arc
+    } else if (p.line) {
       add(p.a, umax);
       add(p.a + p.length * p.t, umax);
     } else {
@@ -176,7 +389,27 @@ std::string fit_profile(SweepPath* path, const Curve2d& profile) {
   for (const CurveSegment& s : profile.segments)
     for (int j = 0; j < 3; ++j)
       if (s.index[j] >= 0) ext = std::max(ext, std::abs(s.p[j][0]));
-  for (const SweepPiece& p : path->pieces) {
+  for (size_t k = 0; k < path->pieces.size(); ++k) {
+    const SweepPiece& p = path->pieces[k];
+    if (p.conic) {
+      // 1 + kappa u > 0 at every profile point and arc point: the
+      // coordinate lines u = const do not reach a centre of curvature.
+      minR = std::min(minR, 1 / p.kmax);
+      for (const CurveSegment& s : profile.segments)
+        for (int j = 0; j < 3; ++j) {
+          if (s.index[j] < 0) continue;
+          const double u = s.p[j][0], kk = u < 0 ? p.kpos : p.kneg;
+          if (!(1 + kk * u > 1e-9)) {
+            char b[240];
+            std::snprintf(b, sizeof b,
+                          "point %d lies %g from the path towards a centre of curvature of its segment %zu "
+                          "(radius of curvature down to %g there): the sweep would cross itself",
+                          s.index[j], std::abs(u), k + 1, 1 / std::abs(kk));
+            return b;
+          }
+        }
+      continue;
+    }
     if (p.line) continue;
     minR = std::min(minR, p.R);
     for (const CurveSegment& s : profile.segments)
@@ -282,14 +515,16 @@ class SweepSurface final : public Surface {
     if (!std::isfinite(k)) return kHuge;
     return hnorm_ + gu * k;
   }
-  // The derivatives of Hess u bring one more factor of the curvature; at a
-  // joint the Hessian jumps, so no bound holds across it.
+  // The derivatives of Hess u bring one more factor of the curvature (and
+  // along a conic the curvature's own rate); at a joint the Hessian jumps,
+  // so no bound holds across it.
   double third_bound(const Box& b) const override {
     double gu;
     if (!in_tube(b, &gu) || path_->straddles_joint(b)) return kHuge;
     const double k = path_->curvature_bound(b);
-    if (!std::isfinite(k)) return kHuge;
-    return 3 * hnorm_ * k + 3 * gu * k * k;
+    const double k1 = path_->curvature_rate_bound(b);
+    if (!std::isfinite(k) || !std::isfinite(k1)) return kHuge;
+    return 3 * hnorm_ * k + 3 * gu * k * k + gu * k1;
   }
   // (u, v) is 1-Lipschitz (u a signed distance in the plane, v the height
   // above it): the distance in the (u, v) plane to g's zero set bounds the

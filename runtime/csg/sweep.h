@@ -1,9 +1,10 @@
-// An `extrusion` along a closed plane path of lines and arcs of circles
-// (a stadium, a rounded rectangle): one surface per profile segment along
-// the whole path. A union of a piece per run (a Slide per line, a
-// revolution per arc) would have two tangent surfaces meeting along each
-// joint (a plane and a cylinder touching, section 3.3) and the edges along
-// the path would find no end there.
+// An `extrusion` along a plane path of lines, arcs of circles and arcs of
+// ellipses (Netgen's 3-point splines with unequal legs: any such conic
+// arc) normal to d, closed (a stadium, an ellipse) or open: one surface
+// per profile segment along the whole path. A union of a piece per run
+// (a Slide per line, a revolution per arc) would have two tangent surfaces
+// meeting along each joint (a plane and a cylinder touching, section 3.3)
+// and the edges along the path would find no end there.
 //
 // The path lies in a plane normal to Y = d / |d|, so the frame of Netgen
 // 6.2 (csg/extrusion.h: the profile's y axis d made normal to the tangent
@@ -14,7 +15,9 @@
 // (u, v) is defined everywhere and 1-Lipschitz in x, and smooth where the
 // nearest point is unique (|u| below the path's reach, `width`); across
 // the normal planes at the joints it is C1 (second derivatives jump from a
-// line's to an arc's).
+// line's to an arc's). Along a conic arc the nearest point comes from
+// Newton's method on the arc's parameter (bracketed by samples), and Hess
+// u = kappa / (1 + kappa u) T T^T, kappa the arc's curvature there.
 //
 // As (u, v) is defined everywhere, the sweep of a region {g < 0} of the
 // profile's plane is {x : g(u(x), v(x)) < 0}, and a convex profile (the
@@ -22,6 +25,8 @@
 // intersection of those sweeps: plain primitives, no node of its own.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +40,19 @@ namespace mg::csg {
 
 struct SweepPiece {
   bool line = true;
+  // A conic arc (line false, conic true): Netgen's 3-point spline with
+  // unequal legs, the rational quadratic Bezier q[0], q[1] (weight w),
+  // q[2] in the path's plane (an ellipse arc: w < 1 for any legs). Its
+  // nearest point by Newton's method on the parameter, bracketed by
+  // samples; kmax bounds |kappa|, kpos and kneg the signed curvature
+  // kappa = -X.dT/ds (positive turning away from X) and k1max |dkappa/ds|
+  // (sampled, with a margin). A line's length is also set for a conic
+  // (its chord): the scale of its tolerances.
+  bool conic = false;
+  std::array<Vec3, 3> q{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  double w = 1, kmax = 0, kpos = 0, kneg = 0, k1max = 0;
+  Vec3 mid = Vec3::Zero();  // the control points' centre and radius about it (a sphere holding the arc)
+  double rho = 0;
   // A line from a along the unit tangent t over length (then a + length t).
   Vec3 a = Vec3::Zero(), t = Vec3::UnitX();
   double length = 0;
@@ -61,16 +79,31 @@ struct SweepPath {
   // the joints).
   double width = 0;
 
+  // Any conic piece (set by classify_path): then the nearest point is
+  // kept per thread for the next call at the same x (id tells the paths apart).
+  bool has_conic = false;
+  uint64_t id = next_id();
+  static uint64_t next_id();
+  // The piece of x's nearest point and, on a conic, its parameter there.
+  int nearest(const Vec3& x, double* t) const;
   // (u, v) of x; *piece (if given) the piece of its nearest point.
   Vec2 local(const Vec3& x, int* piece = nullptr) const;
   // u, v and grad u (grad v = Y) at x, and the Hessian of u.
   void frame(const Vec3& x, double* u, double* v, Vec3* du, Mat3* hu) const;
   // The largest curvature 1 / r of the coordinate lines u = const over the
   // box (r its smallest distance from an arc's centre line; 0 for lines
-  // only), +inf where the box may reach the centre line.
+  // only; kappa / (1 + kappa u) along a conic), +inf where the box may
+  // reach the centre line (a conic's centre of curvature).
   double curvature_bound(const Box& b) const;
+  // A bound of the rate of change of that curvature in space over the box
+  // (0 along lines and circles; along a conic |dkappa/ds| / (1 - kmax
+  // |u|)^3), +inf where curvature_bound is.
+  double curvature_rate_bound(const Box& b) const;
+  // Fills a conic piece's curvature figures and bounding sphere (q, w and
+  // the path's Y set).
+  static void setup_conic(SweepPiece* p, const Vec3& Y);
   // The joints where the second derivatives jump (a line meeting an arc,
-  // arcs of different circles): point and unit tangent there. Set by
+  // arcs of different circles, a conic meeting anything): point and unit tangent there. Set by
   // find_joints.
   std::vector<std::pair<Vec3, Vec3>> joints;
   void find_joints();

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "io/read_mesh.h"
 #include "peer_tools.h"
 #include "run_mesher.h"
@@ -645,6 +647,55 @@ TEST(Language, ExtrusionHairpinOpenPath) {
   EXPECT_GT(m.tets, 2000);
   EXPECT_LE(m.volume, exact * 1.001);
   EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// Along a closed ellipse (semi-axes 3 and 2, four quarter splines of
+// unequal legs, csg/sweep.h's conic pieces): Pappus, A L + 2 pi Mx, with
+// the perimeter L by quadrature (the midpoint rule, converged far below
+// the tolerance); Netgen 6.2 at h 0.25: 5.93817 (+0.007 %).
+TEST(Language, ExtrusionEllipse) {
+  const Meshed m = mesh("extrusion_ellipse", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  double L = 0;
+  constexpr int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double a = (i + 0.5) * 2 * M_PI / n;
+    L += std::hypot(3 * std::sin(a), 2 * std::cos(a)) * 2 * M_PI / n;
+  }
+  const double exact = 0.36 * L + 2 * M_PI * 0.036;
+  EXPECT_NEAR(exact, 5.937753, 1e-6);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
+// Along an open path of a line, a quarter ellipse, a general conic arc
+// (not about its axes) and a line, clockwise about d, a profile with a
+// circular arc: Pappus along an open path, A L + Mx theta, the arcs'
+// lengths by quadrature of Netgen's rational splines.
+TEST(Language, ExtrusionArchOfConicArcs) {
+  const Meshed m = mesh("extrusion_arch", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  auto arc_length = [](const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
+    const double w = (p2 - p0).norm() / std::sqrt(2 * ((p1 - p0).squaredNorm() + (p2 - p1).squaredNorm()));
+    auto at = [&](double t) {
+      const double s = 1 - t;
+      return Eigen::Vector2d((s * s * p0 + 2 * w * s * t * p1 + t * t * p2) / (s * s + 2 * w * s * t + t * t));
+    };
+    double L = 0;
+    constexpr int n = 100000;
+    for (int i = 0; i < n; ++i) L += (at(double(i + 1) / n) - at(double(i) / n)).norm();
+    return L;
+  };
+  using V2 = Eigen::Vector2d;
+  const double L = 5 + arc_length(V2(-3, 0), V2(-3, 2), V2(1, 2)) + arc_length(V2(1, 2), V2(3, 2), V2(4, -1)) +
+                   std::sqrt(10.0);
+  const double A = 0.24 + 0.09 * (M_PI / 2 - 1), Mx = 0.012 + 0.05 * 0.09 * (M_PI / 2 - 1);
+  const double exact = A * L - Mx * (M_PI / 2 + std::atan(3.0));
+  EXPECT_NEAR(exact, 5.060014, 1e-5);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.99);
 }
 
 // A U channel (not convex) along the stadium: its sides' half planes'

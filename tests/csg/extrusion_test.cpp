@@ -251,18 +251,14 @@ TEST(CsgExtrusion, Errors) {
   EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 1, 1; 1, 0; 0, 1; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
                      path + "solid a = extrusion (c; p; 1, 0, 0);\ntlo a;\n"),
             "t.geo:4:25: error: extrusion: curve2d 'p': segments 1 and 3 cross: the curve must not cross itself");
-  // Two arcs of different circles, and an arc that is no circle.
+  // Two arcs of different circles.
   // (Open and turning back below its start plane y = 0.)
   EXPECT_EQ(error_of(kHead + "curve2d p = (3; 0.1, 0; 0.3, 0; 0.1, 0.2; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n" +
                      "curve3d c = (5; 1, 0, 0; 1, 1, 0; 0, 1, 0; -2, 1, 0; -2, -1, 0; 2; 3, 1, 2, 3; 3, 3, 4, 5);\n"
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
             "t.geo:4:25: error: extrusion: curve2d 'p': the path turns back across the plane at one of its ends: "
             "an open path's tube must lie between its end planes");
-  EXPECT_EQ(error_of(kHead + prof +
-                     "curve3d c = (3; 1, 0, 0; 1, 2, 0; 0, 2, 0; 1; 3, 1, 2, 3);\n"
-                     "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
-            "t.geo:4:22: error: extrusion: curve3d 'c': segment 1 is a spline with legs of unequal length, no "
-            "circular arc: not supported yet");
+  // (A spline with unequal legs, an arc of an ellipse: extrusion_conic_test.cpp.)
   // Five quarters of a circle would sweep the profile over itself.
   EXPECT_EQ(error_of(kHead + prof +
                      "curve3d c = (9; 3, 0, 0; 3, 3, 0; 0, 3, 0; -3, 3, 0; -3, 0, 0; -3, -3, 0; 0, -3, 0; 3, -3, 0; 3, 3, 0;\n"
