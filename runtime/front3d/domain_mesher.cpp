@@ -201,7 +201,7 @@ void DomainMesher::kill_tet(int t) {
 }
 
 int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vector<double>& tiers,
-                           size_t max_grow, int* tier) {
+                           size_t max_grow, int* tier, bool behind_apexes) {
   const std::vector<int> comp = component(face, max_faces);
   if (comp.empty()) return 0;
   const std::set<int> in(comp.begin(), comp.end());
@@ -247,7 +247,7 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vec
         extra.push_back(x);
       }
   }
-  const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow);
+  const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow, behind_apexes);
   ++stats_.fill_calls;
   stats_.fill_apexes += tf.stats.apexes;
   stats_.fill_cone_tets += tf.stats.cone_tets;
@@ -581,6 +581,25 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
       if (flat < 0) return false;
       if (flat > 0) continue;
+      // The last resort before the face is parked: a grown star of any
+      // positive tets (the last star's floor), the far vertices of the
+      // tets behind the component among the apexes (a component of zero
+      // volume on a sliver surface triangle, cavity_fill.h). Only here, so
+      // that a front which closed before closes as it did.
+      {
+        int k = 0;
+        const int grown = grow_fill(f, hw, 4 * opt_.max_cavity_faces, {1e-6}, 4 * opt_.max_grow_tets, &k, true);
+        if (grown < 0) {
+          error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " + fmt(where);
+          return false;
+        }
+        if (grown > 0) {
+          if (trace_on())
+            std::fprintf(stderr, "last fill step %lld at %s front %d removed so far %lld\n", steps,
+                         fmt(where).c_str(), front_.size(), stats_.removed_tets);
+          continue;
+        }
+      }
       std::ostringstream s;
       s << "domain " << domain_ << ": the front is stuck at the face with corners "
         << fmt(work_.point(v[0])) << ", " << fmt(work_.point(v[1])) << ", "

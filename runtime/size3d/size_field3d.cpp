@@ -490,7 +490,7 @@ void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::Ed
       if (std::abs(n0.dot(n1)) > kCosTangent) tangent = true;
     }
     double hs = factor * best;
-    if (aspect > factor && !tangent && curved != -2) {
+    if (aspect > factor && !tangent) {
       const double along = kappa > 0 ? std::min(aspect * best, std::sqrt(2 * best / kappa)) : aspect * best;
       hs = std::max(hs, along);
     }
