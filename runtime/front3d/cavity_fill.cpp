@@ -369,7 +369,7 @@ GrownFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>&
 
 TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
                           const std::vector<Vec3>& extra, const GrowSource& src,
-                          const std::vector<double>& tiers, size_t max_removed, bool behind_apexes) {
+                          const std::vector<double>& tiers, size_t max_removed) {
   TieredFill out;
   const int nt = static_cast<int>(tiers.size());
   if (comp.size() < 4 || nt == 0) return out;
@@ -392,27 +392,7 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
   std::vector<char> fail(static_cast<size_t>(nt));
   std::vector<size_t> nbad(static_cast<size_t>(nt));  // round one's bad faces per tier
   TetMarks none, gone, seen;  // none: always empty
-  // With behind_apexes, when no apex of those closes the component, the
-  // far vertices of the meshed tets behind its faces are tried too (see
-  // the header).
-  bool behind_tried = !behind_apexes;
-  for (size_t ai = 0;; ++ai) {
-    if (ai == cand.size()) {
-      bool any = false;
-      for (const GrownFill& b : best) any = any || b.ok;
-      if (any || behind_tried) break;
-      behind_tried = true;
-      std::set<Index> verts, far;
-      for (const CavityFace& e : start) verts.insert(e.f.begin(), e.f.end());
-      for (const CavityFace& e : start) {
-        const int t = behind.last_not_in(e.f, none);
-        if (t < 0) continue;
-        for (Index w : src.tet(t))
-          if (!verts.count(w) && far.insert(w).second) cand.push_back({false, w, m.point(w), 0});
-      }
-      if (ai == cand.size()) break;
-    }
-    const Apex a = cand[ai];  // a copy: cand grows above
+  for (const Apex& a : cand) {
     ++out.stats.apexes;
     // The tiers are independent runs on the same component and apexes, so
     // the cone over the component (round one) is evaluated once for all.

@@ -97,18 +97,8 @@ struct TieredFill {
   int tier = -1;
   FillStats stats;
 };
-//
-// behind_apexes: where no apex of those closes the component, the vertices
-// of the meshed tets behind its faces (off the component) are tried too. A
-// component of zero volume, two triangulations of one planar polygon (the
-// surface's triangles and the faces of the tets on them: random seed 57's
-// half-shell rim, all four points in the cut plane, the surface triangle of
-// three rim points a sliver), has no apex on its vertices, and a new point
-// over its faces lies off the tets it must absorb; from the far vertex of a
-// tet behind, growing is a flip (the 2-2 flip if one tet is behind both).
 TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>& comp,
                           const std::vector<Vec3>& extra, const GrowSource& src,
-                          const std::vector<double>& tiers, size_t max_removed,
-                          bool behind_apexes = false);
+                          const std::vector<double>& tiers, size_t max_removed);
 
 }  // namespace mg::front3d

@@ -201,7 +201,7 @@ void DomainMesher::kill_tet(int t) {
 }
 
 int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vector<double>& tiers,
-                           size_t max_grow, int* tier, bool behind_apexes) {
+                           size_t max_grow, int* tier) {
   const std::vector<int> comp = component(face, max_faces);
   if (comp.empty()) return 0;
   const std::set<int> in(comp.begin(), comp.end());
@@ -247,7 +247,7 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vec
         extra.push_back(x);
       }
   }
-  const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow, behind_apexes);
+  const TieredFill tf = grow_star_fill(work_, faces, extra, src, tiers, max_grow);
   ++stats_.fill_calls;
   stats_.fill_apexes += tf.stats.apexes;
   stats_.fill_cone_tets += tf.stats.cone_tets;
@@ -582,13 +582,17 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       if (flat < 0) return false;
       if (flat > 0) continue;
       // The last resort before the face is parked: a grown star of any
-      // positive tets (the last star's floor), the far vertices of the
-      // tets behind the component among the apexes (a component of zero
-      // volume on a sliver surface triangle, cavity_fill.h). Only here, so
-      // that a front which closed before closes as it did.
+      // positive tets (the last star's floor; the tiers above stop at 1e-3).
+      // Every tet on a sliver surface triangle is a sliver: random seed
+      // 57's half-shell rim, three rim points spanning the cut plane's strip,
+      // ended in a pocket of zero volume between it and the faces of two
+      // tets in that plane (its two triangulations of one quad): the tiers
+      // failed down to 1e-3 (the tets' far vertices, on the outer sphere
+      // as the rim points, give 6e-4), this grown star closes it. Only
+      // here, so that a front which closed before closes as it did.
       {
         int k = 0;
-        const int grown = grow_fill(f, hw, 4 * opt_.max_cavity_faces, {1e-6}, 4 * opt_.max_grow_tets, &k, true);
+        const int grown = grow_fill(f, hw, 4 * opt_.max_cavity_faces, {1e-6}, 4 * opt_.max_grow_tets, &k);
         if (grown < 0) {
           error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " + fmt(where);
           return false;

@@ -139,9 +139,9 @@ class DomainMesher {
   // Closes the component of `face` by a star after removing the fewest
   // meshed tets (cavity_fill.h, grow_star_fill), with the first of the
   // quality floors `tiers` that has such a star (its index in *tier). Same
-  // return as above. behind_apexes: as grow_star_fill's.
+  // return as above.
   int grow_fill(int face, double h, size_t max_faces, const std::vector<double>& tiers, size_t max_grow,
-                int* tier, bool behind_apexes = false);
+                int* tier);
   void kill_tet(int t);
   // The flat tet of RuleStep3d::run_flat at face f, floors flat_floor, then
   // down by tenths to `lowest`: 1 applied, 0 none, -1 inconsistent front
