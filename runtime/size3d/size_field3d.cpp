@@ -471,20 +471,19 @@ void SizeField3d::add_close_edge_sources(const csg::Geometry& g, const edges::Ed
     // cusp, normals within 30 degrees of colinear: random seed 32's plane
     // and sphere at 7.7 degrees) keeps h = d: there the faces are closer
     // than d near the edge, and flat triangles on them crossed.
-    // Nor where two different curved surfaces bound the pair (a curved wall
-    // between them: random seed 5, half a spherical shell 0.023 thick,
-    // whose volume front ran over 60 s instead of 18 s with flat tets at
-    // its rim).
+    // Curved walls too (random seeds 5 and 57, half spherical shells 0.022
+    // and 0.03 thick: 37186 and 24676 tets with h = d along their rims,
+    // 19980 and 13381 with the aspect; 57's rim strip then takes sliver
+    // triangles that the volume front closes by its last grown star,
+    // DomainMesher::run).
     double kappa = 0;
     bool tangent = false;
-    int curved = -1;  // the one curved surface of the pair's edges, -2: more
     const Sample& other = samples[size_t(partner)];
     for (const Sample* q : {&s, &other}) {
       const std::array<int, 2>& sf = es.edges[size_t(q->edge)].surfaces;
       for (int f : sf) {
         const double k = max_curvature(g.surface(f), q->p);
         kappa = std::max(kappa, k);
-        if (k > 0) curved = curved == -1 || curved == f ? f : -2;
       }
       const Vec3 n0 = g.surface(sf[0]).gradient(q->p).normalized(), n1 = g.surface(sf[1]).gradient(q->p).normalized();
       if (std::abs(n0.dot(n1)) > kCosTangent) tangent = true;

@@ -146,6 +146,33 @@ TEST(DegenerateVolume, ThinWallIsClosedByFlatTets) {
   EXPECT_NEAR(vol, exact, 1e-9 * exact);
 }
 
+// Issue 19, random seed 57 (half_shell_thin_wall.geo): with the close-edge
+// aspect at curved walls the rim strip of the cut plane, 0.03 wide, takes
+// triangles of three rim points (slivers), and the volume front ended in a
+// pocket of zero volume on one of them that no tier of the grown star
+// closes (every tet on the sliver is below 1e-3): the last resort before a
+// face is parked, a grown star at floor 1e-6, closes it. The tets: within 3x
+// of Netgen 6.2's 7112 at this h (24676 with h = d across the rim).
+TEST(DegenerateVolume, HalfShellRimClosesByTheLastGrownStar) {
+  const std::string in = kDir + "/half_shell_thin_wall.geo";
+  const std::string out = tmp("half_shell.vol").string();
+  const Result r = run("MG_FRONT3D_TRACE=1 timeout 120 " + mesher_test::kMesher + " " + in +
+                       " -h 0.267799 -q -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  EXPECT_NE(r.err.find("last fill step"), std::string::npos)
+      << "the front closed without the last grown star: this test no longer tests it";
+  const mg::Mesh m = mg::io::read_mesh(out);
+  EXPECT_TRUE(mg::check::check_volume_mesh(m).ok);
+  EXPECT_LT(m.num_tets(), 3 * 7112);
+  double vol = 0;
+  for (mg::Index t = 0; t < m.num_tets(); ++t) {
+    const auto& v = m.tet(t).v;
+    vol += std::abs(mg::tet_volume(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])));
+  }
+  const double R = 3.399838, r0 = 3.369543, exact = 2.0 / 3.0 * M_PI * (R * R * R - r0 * r0 * r0);
+  EXPECT_NEAR(vol, exact, 0.01 * exact);  // the chords of the spheres' triangles
+}
+
 // Issue 19: a cone's apex on the boundary is a special point (section 3,
 // grad f = 0 there) and a vertex of the mesh: the cone's face closes onto
 // it with a fan of triangles that share it, and the curvature size stays
