@@ -150,9 +150,18 @@ bool DomainMesher::repair(int face, int level, double h) {
 
 std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
   // Breadth-first over shared edges: the neighbour across (u,v) holds (v,u).
+  // Membership by a mark per front slot, cleared on return (a std::set
+  // here was a third of the stuck faces' fill time on seed 5's half shell,
+  // whose large fronts the search crosses to its limit).
+  std::vector<char>& in = comp_mark_;
+  if (in.size() < static_cast<size_t>(front_.num_slots())) in.resize(static_cast<size_t>(front_.num_slots()), 0);
   std::vector<int> comp{face};
-  std::set<int> in{face};
-  std::vector<int> near;
+  in[static_cast<size_t>(face)] = 1;
+  auto done = [&](std::vector<int> r) {
+    for (int g : comp) in[static_cast<size_t>(g)] = 0;
+    return r;
+  };
+  std::vector<int>& near = comp_near_;
   for (size_t i = 0; i < comp.size(); ++i) {
     const auto v = front_.face(comp[i]).v;
     for (int e = 0; e < 3; ++e) {
@@ -160,16 +169,16 @@ std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
       near.clear();
       tree_.query(work_.point(a).data(), work_.point(a).data(), near);
       for (int g : near) {
-        if (in.count(g)) continue;
+        if (in[static_cast<size_t>(g)]) continue;
         const auto& w = front_.face(g).v;
         for (int k = 0; k < 3; ++k)
           if (w[k] == b && w[(k + 1) % 3] == a) {
-            in.insert(g);
+            in[static_cast<size_t>(g)] = 1;
             comp.push_back(g);
             break;
           }
       }
-      if (comp.size() > max_faces) return {};
+      if (comp.size() > max_faces) return done({});
     }
   }
   // Both sides of a sheet's triangle in one component: no star closes it
@@ -178,9 +187,9 @@ std::vector<int> DomainMesher::component(int face, size_t max_faces) const {
     for (int g : comp) {
       const auto& v = front_.face(g).v;
       const int r = front_.find_reverse(v[0], v[1], v[2]);
-      if (r >= 0 && in.count(r)) return {};
+      if (r >= 0 && in[static_cast<size_t>(r)]) return done({});
     }
-  return comp;
+  return done(comp);
 }
 
 void DomainMesher::kill_tet(int t) {
@@ -201,10 +210,21 @@ void DomainMesher::kill_tet(int t) {
 }
 
 int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vector<double>& tiers,
-                           size_t max_grow, int* tier) {
-  const std::vector<int> comp = component(face, max_faces);
-  if (comp.empty()) return 0;
-  const std::set<int> in(comp.begin(), comp.end());
+                           size_t max_grow, int* tier, const std::vector<int>* found) {
+  const std::vector<int> comp = found ? *found : component(face, max_faces);
+  if (comp.empty() || comp.size() > max_faces) return 0;
+  // The component's faces marked (comp_mark_, cleared on every return).
+  std::vector<char>& mark = comp_mark_;
+  if (mark.size() < static_cast<size_t>(front_.num_slots())) mark.resize(static_cast<size_t>(front_.num_slots()), 0);
+  for (int g : comp) mark[static_cast<size_t>(g)] = 1;
+  struct Unmark {
+    std::vector<char>& m;
+    const std::vector<int>& c;
+    ~Unmark() {
+      for (int g : c) m[static_cast<size_t>(g)] = 0;
+    }
+  } unmark{mark, comp};
+  auto in_comp = [&](int g) { return g >= 0 && static_cast<size_t>(g) < mark.size() && mark[static_cast<size_t>(g)]; };
   std::vector<std::array<Index, 3>> faces;
   for (int g : comp) faces.push_back(front_.face(g).v);
   GrowSource src;
@@ -223,13 +243,13 @@ int DomainMesher::grow_fill(int face, double h, size_t max_faces, const std::vec
   src.tet = [&](int t) { return tets_[t]; };
   src.other_front_face = [&](Index a, Index b, Index c) {
     const int g = front_.find(a, b, c);
-    return g >= 0 && !in.count(g);
+    return g >= 0 && !in_comp(g);
   };
   src.others_in_box = [&](const double* lo, const double* hi, std::vector<std::array<Index, 3>>& out) {
     std::vector<int> near;
     tree_.query(lo, hi, near);
     for (int g : near)
-      if (!in.count(g)) out.push_back(front_.face(g).v);
+      if (!in_comp(g)) out.push_back(front_.face(g).v);
   };
   // Extra apexes: over the stuck face's centroid at the heights of a good tet.
   std::vector<Vec3> extra;
@@ -538,9 +558,14 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         {{0.25, 0.1, 0.02}, opt_.max_cavity_faces, opt_.max_grow_tets},
         {{0.01, 1e-3}, 4 * opt_.max_cavity_faces, 4 * opt_.max_grow_tets}};
     double tier_q = 0;
+    // The component once, to the largest group's size (the same faces in
+    // the same order as each group's own search up to its size).
+    size_t most = 0;
+    for (const auto& t : tiers) most = std::max(most, t.faces);
+    const std::vector<int> comp = component(f, most);
     for (const auto& t : tiers) {
       int k = 0;
-      fill = grow_fill(f, h_(where), t.faces, t.q, t.grow, &k);
+      fill = grow_fill(f, h_(where), t.faces, t.q, t.grow, &k, &comp);
       tier_q = t.q[static_cast<size_t>(k)];
       if (fill != 0) break;
     }

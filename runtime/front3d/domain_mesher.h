@@ -139,9 +139,10 @@ class DomainMesher {
   // Closes the component of `face` by a star after removing the fewest
   // meshed tets (cavity_fill.h, grow_star_fill), with the first of the
   // quality floors `tiers` that has such a star (its index in *tier). Same
-  // return as above.
+  // return as above. found: the component of `face` to at least max_faces
+  // faces (empty: more), if the caller has it.
   int grow_fill(int face, double h, size_t max_faces, const std::vector<double>& tiers, size_t max_grow,
-                int* tier);
+                int* tier, const std::vector<int>* found = nullptr);
   void kill_tet(int t);
   // The flat tet of RuleStep3d::run_flat at face f, floors flat_floor, then
   // down by tenths to `lowest`: 1 applied, 0 none, -1 inconsistent front
@@ -199,6 +200,8 @@ class DomainMesher {
   RuleStep3d step_;
   std::vector<std::array<Index, 4>> tets_;
   std::vector<char> tet_alive_;
+  mutable std::vector<char> comp_mark_;  // component(): per front slot, all 0 between calls
+  mutable std::vector<int> comp_near_;
   // The live tets at each point, oldest first, as lists threaded through
   // flat arrays (issue 8: no heap block per point): a corner is 4 * tet + i,
   // corner_next_ links a point's corners, first_/last_ are per point (-1:
