@@ -389,12 +389,12 @@ TEST(SizeField3d, CloseEdgesLimitHToTheGap) {
 }
 
 // A cylinder's rim strip 0.1 high at h 1 between two spherical caps (a lens
-// of radius 2, 0.1 thick at its rim): caps of concentric spheres face each
-// other across the strip (a curved wall, random seed 5's half shell), so
-// h = the gap there; caps whose normals at the rim are 44 degrees apart
-// (random seed 112's sphere strip between an ellipsoid and a cylinder) are
-// no wall, and h along the strip is up to close_edge_aspect x the gap.
-TEST(SizeField3d, CloseEdgesCurvedWallOnlyWhereItsSurfacesFaceEachOther) {
+// of radius 2, 0.1 thick at its rim): whether the caps face each other
+// across the strip (concentric spheres, a curved wall as random seed 5's
+// half shell) or meet it 44 degrees apart (random seed 112's sphere strip
+// between an ellipsoid and a cylinder), h along the strip is up to
+// close_edge_aspect x the gap, capped by the caps' chords.
+TEST(SizeField3d, CloseEdgesStretchAlongCurvedWalls) {
   auto rim_h = [](const std::string& lower) {
     const std::string src = "algebraic3d\nsolid s = cylinder (0, 0, -5; 0, 0, 5; 2) and sphere (0, 0, -10; 10.198039)"
                             " and " + lower + ";\ntlo s;\n";
@@ -405,8 +405,10 @@ TEST(SizeField3d, CloseEdgesCurvedWallOnlyWhereItsSurfacesFaceEachOther) {
     const mg::size3d::SizeField3d f(g, es, zo);
     return f.h(mg::csg::Vec3(2, 0, -0.05));
   };
-  // Both caps centred at (0, 0, -10): the lower one 0.1 below at radius 2.
-  EXPECT_LE(rim_h("not sphere (0, 0, -10; 10.098020)"), 0.1 * 1.1 + 0.3 * 0.1);
+  // Both caps centred at (0, 0, -10): the lower one 0.1 below at radius 2,
+  // a curved wall (the half shells of random seeds 5 and 57): the aspect
+  // too, h up to 3 d along the rim (h = d there before session 16).
+  EXPECT_GT(rim_h("not sphere (0, 0, -10; 10.098020)"), 0.2);
   // The lower cap a sphere centred at (0, 0, 3) through (2, 0, -0.1).
   EXPECT_GT(rim_h("sphere (0, 0, 3; 3.689173)"), 0.2);
 }
