@@ -366,8 +366,20 @@ void SizeField3d::add_close_surface_sources(const csg::Geometry& g, const edges:
       if (!(kappa > 0)) continue;
       best = std::min(best, std::sqrt(2 * d / kappa));
     }
-    if (best < c.h) add_source(c.x, std::max(best, min_fraction * H));
+    if (!(best < c.h)) continue;
+    const double hs = std::max(best, min_fraction * H);
+    add_source(c.x, hs);
+    if (close_start_.empty()) close_start_.resize(static_cast<size_t>(g.num_surfaces()));
+    CloseStart& cs = close_start_[static_cast<size_t>(c.surface)];
+    if (hs < cs.h) cs = {hs, c.x};
   }
+}
+
+bool SizeField3d::close_surface_start(int s, Vec3* x) const {
+  if (s < 0 || static_cast<size_t>(s) >= close_start_.size() || !std::isfinite(close_start_[static_cast<size_t>(s)].h))
+    return false;
+  *x = close_start_[static_cast<size_t>(s)].x;
+  return true;
 }
 
 // Samples along every edge's followed curve, at most a tenth of the global h

@@ -182,6 +182,11 @@ class SizeField3d {
   double h_near_faces(const Vec3& x) const { return graded(x, rules_.global); }
   // Adds a point source (before queries; rebuilds the tree lazily).
   void add_source(const Vec3& p, double h);
+  // The narrowest place of a close-surface gap on surface s
+  // (SizeOptions::close_surfaces): the face sample of s with the smallest
+  // h of that rule; false where the rule set none on s. A face without
+  // edges starts its front there (surface/mesh_surfaces.cpp).
+  bool close_surface_start(int s, Vec3* x) const;
 
   double global() const { return rules_.global; }
   double grading() const { return grading_; }
@@ -251,6 +256,11 @@ class SizeField3d {
   // the domain at x (a CSG inside test per tlo, the dearest part of h()).
   bool domain_limits_ = false;
   std::vector<double> surface_curvature_h_;  // per surface, +inf: pointwise only
+  struct CloseStart {
+    double h = INFINITY;
+    Vec3 x = Vec3::Zero();
+  };
+  std::vector<CloseStart> close_start_;  // per surface (close_surface_start)
   std::vector<double> curvature_cap_;        // per surface: largest curvature used (apex)
   std::vector<double> cone_tan_;             // per surface: tan(half angle) of a circular cone, else 0
   double curvature_reach_ = 0;

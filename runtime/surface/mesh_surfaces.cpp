@@ -143,6 +143,19 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
     res.error = fs.problems.front();
     return res;
   }
+  // A closed surface without edges near another face (a cavity close to its
+  // ball's wall, SizeOptions::close_surfaces) starts its front at the gap's
+  // narrowest place, the field's smallest h there: a front that grows
+  // towards smaller sizes closes its last hole there with triangles of
+  // the larger h it brings (twice the gap's h on random seed 117 with the
+  // chordal rule off), and those sag across the gap into the other face.
+  // (Not with identifications: the periodic partners go by their seeds.)
+  if (g.identifications.empty())
+    for (FaceInfo& f : fs.faces) {
+      Vec3 x;
+      if (!f.edges.empty() || f.seeds.size() != 1 || f.sheet >= 0 || !field.close_surface_start(f.surface, &x)) continue;
+      if (project_to_surface(g.surface(f.surface), x, 1e-14 * edges::geometry_scale(g))) f.seeds[0] = x;
+    }
   std::vector<FacePartner> face_partners;
   std::vector<int> image_face(fs.faces.size(), -1);  // face -> its FacePartner, if an image
   std::vector<PrismLayer> layers;
