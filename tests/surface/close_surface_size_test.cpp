@@ -5,6 +5,7 @@
 // are left alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -93,4 +94,60 @@ TEST(CloseSurfaceSize, GapsWhoseChordsSagAwayAreUntouched) {
         EXPECT_EQ(f->on.h(p), f->off.h(p)) << x << " " << z;
       }
   }
+}
+
+// Random seed 117: a cavity 0.0132 from its ball's wall at h 1.40. With the
+// chordal rule off the gap's size is the close-surface rule's alone (0.34
+// at the narrowest place). The ball's face, which has no edges, starts its
+// front there (SizeField3d::close_surface_start); from its box's corner
+// the front closed its last hole at the gap with triangles of edge 0.7,
+// which sagged across the gap into the cavity's (the surface check failed).
+TEST(CloseSurfaceSize, ClosedFaceStartsAtTheNarrowestGap) {
+  const char* text =
+      "algebraic3d\nsolid m = sphere (0, 0, 0; 4.399601) and not sphere (1.281218, 0.462526, -1.993406; "
+      "1.972027);\ntlo m;\n";
+  const double h = 1.401654, R = 4.399601;
+  const Vec3 c(1.281218, 0.462526, -1.993406);
+  const Vec3 narrowest = R * c.normalized();
+  auto p = std::make_unique<Field>();
+  p->g = mg::csg::parse_string(text, "close.geo");
+  const mg::csg::SpecialPoints sp = mg::csg::find_special_points(p->g);
+  mg::edges::EdgeOptions eo;
+  eo.maxh = h;
+  eo.chordal_error = 0;
+  p->es = mg::edges::find_edges(p->g, sp, eo);
+  mg::size3d::SizeOptions zo;
+  zo.maxh = h;
+  zo.chordal_error = 0;
+  const mg::size3d::SizeField3d field(p->g, p->es, zo);
+  // On the ball (surface 0), within a face sample's spacing of the gap's
+  // narrowest place; none on the cavity (its chords sag away from the gap).
+  Vec3 x;
+  ASSERT_TRUE(field.close_surface_start(0, &x));
+  EXPECT_LT((x - narrowest).norm(), 0.25);
+  EXPECT_NEAR(x.norm(), R, 1e-9);
+  EXPECT_FALSE(field.close_surface_start(1, &x));
+  mg::surface::SurfaceOptions so;
+  so.maxh = h;
+  so.chordal_error = 0;
+  const mg::surface::SurfaceResult r = mg::surface::mesh_surfaces(p->g, p->es, field, so);
+  ASSERT_TRUE(r.ok) << r.error;
+  const mg::check::Report rep = mg::check::check_surface_mesh(r.mesh);
+  EXPECT_TRUE(rep.ok) << rep.to_string();
+  // The ball's triangles at the gap keep near the field's h there.
+  double longest = 0;
+  for (mg::Index t = 0; t < static_cast<mg::Index>(r.mesh.num_triangles()); ++t) {
+    const auto& tri = r.mesh.triangle(t);
+    Vec3 q[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto& pt = r.mesh.point(tri.v[static_cast<size_t>(k)]);
+      q[k] = Vec3(pt[0], pt[1], pt[2]);
+    }
+    bool on_ball = true;  // not the cavity's
+    for (const Vec3& v : q) on_ball = on_ball && std::abs(v.norm() - R) < 1e-9;
+    if (!on_ball || ((q[0] + q[1] + q[2]) / 3 - narrowest).norm() > 0.2) continue;
+    for (int k = 0; k < 3; ++k) longest = std::max(longest, (q[k] - q[(k + 1) % 3]).norm());
+  }
+  EXPECT_GT(longest, 0);
+  EXPECT_LT(longest, 1.5 * field.h(narrowest)) << "h " << field.h(narrowest);
 }
