@@ -74,7 +74,9 @@ TEST(MeshSizeFile, SourcesAreGradedLikeTheOthers) {
     EXPECT_LE(f.h({x, 9, 9}), 0.1 + 0.25 * 0.3 * 0.1 + 1e-12) << x;
   }
   EXPECT_NEAR(f.h({5, 9, 8}), 0.1 + 0.3, 0.01);
-  const mg::size3d::SizeField3d plain(g, es, mg::size3d::SizeOptions{2});
+  mg::size3d::SizeOptions po;
+  po.maxh = 2;
+  const mg::size3d::SizeField3d plain(g, es, po);
   EXPECT_DOUBLE_EQ(plain.h({5, 5, 5}), 2);
 }
 
