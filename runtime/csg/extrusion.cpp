@@ -1,6 +1,7 @@
 #include "csg/extrusion.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -111,17 +112,16 @@ std::string check_chain(const Curve3d& path) {
   return "";
 }
 
-// The circle of an arc segment (k its 0-based number): centre, radius,
+// The circle of an arc segment: centre, radius,
 // unit normal (the arc counterclockwise about it) and its central angle.
 struct Arc {
   Vec3 c, n;
   double R = 0, angle = 0;
 };
-std::string arc_of(const CurveSegment3& s, size_t k, Arc* out) {
+// Legs of equal length only (the others are conic arcs: classify_path).
+void arc_of(const CurveSegment3& s, Arc* out) {
   const double l0 = (s.p[1] - s.p[0]).norm(), l1 = (s.p[2] - s.p[1]).norm();
-  if (std::abs(l0 - l1) > 1e-9 * std::max(l0, l1))
-    return "segment " + std::to_string(k + 1) +
-           " is a spline with legs of unequal length, no circular arc: not supported yet";
+  assert(std::abs(l0 - l1) <= 1e-9 * std::max(l0, l1));
   // Centre: the right triangle C P0 P1 (right angle at P0) has the
   // altitude P0 m onto C P1, m the chord's midpoint: |P1 P0|^2 = |P1 m| |P1 C|.
   const Vec3 m = 0.5 * (s.p[0] + s.p[2]);
@@ -130,7 +130,6 @@ std::string arc_of(const CurveSegment3& s, size_t k, Arc* out) {
   out->n = (s.p[1] - s.p[0]).cross(s.p[2] - s.p[1]).normalized();
   const double cosa = std::clamp((s.p[0] - s.p[1]).dot(s.p[2] - s.p[1]) / (l0 * l1), -1.0, 1.0);
   out->angle = M_PI - std::acos(cosa);
-  return "";
 }
 
 bool same_circle(const Arc& a, const Arc& b, double scale) {
@@ -204,8 +203,7 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
       conic[k] = any_conic = true;
       continue;
     }
-    const std::string err = arc_of(seg[k], k, &arcs[k]);
-    if (!err.empty()) return err;
+    arc_of(seg[k], &arcs[k]);
   }
   // Runs: maximal chains of lines (collinear, as there is no kink) or of
   // arcs of one circle.

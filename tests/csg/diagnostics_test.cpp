@@ -12,24 +12,17 @@
 
 #include "csg/keywords.h"
 #include "csg/parse.h"
+#include "parse_errors.h"
 
 namespace fs = std::filesystem;
 using namespace mg::csg;
+using mg::csg::test::error_of;
 
 namespace {
 
 std::string error_of_file(const std::string& path) {
   try {
     parse_file(path);
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_string(text, "t.geo");
   } catch (const ParseError& e) {
     return e.what();
   }

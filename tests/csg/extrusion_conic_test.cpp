@@ -13,19 +13,12 @@
 #include <vector>
 
 #include "csg/parse.h"
+#include "parse_errors.h"
 
 using namespace mg::csg;
+using mg::csg::test::error_of;
 
 namespace {
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_string(text, "t.geo");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 const std::string kHead = "algebraic3d\n";
 // The ellipse of semi-axes 3 and 2 about the origin in z = 0 as four

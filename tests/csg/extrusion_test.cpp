@@ -12,19 +12,12 @@
 #include "csg/curve3d.h"
 #include "csg/localize.h"
 #include "csg/parse.h"
+#include "parse_errors.h"
 
 using namespace mg::csg;
+using mg::csg::test::error_of;
 
 namespace {
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_string(text, "t.geo");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 const std::string kHead = "algebraic3d\n";
 // The unit square and a quarter disc of radius 1 about (1, 0): area 1 + pi/4.
