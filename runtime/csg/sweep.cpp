@@ -239,6 +239,19 @@ void SweepPath::frame(const Vec3& x, double* u, double* v, Vec3* du, Mat3* hu) c
   *hu = p.sigma * (P - f.radial * f.radial.transpose()) / r;
 }
 
+// For a conic piece and the ball (c, rad) of a box: 1 - kmax (|u(c)| + rad),
+// the denominator of the bounds below (<= 0: the ball may reach a centre of
+// curvature, -1 then), or exactly 0 when the piece is out of reach and
+// holds no foot of the box's points (u 1-Lipschitz: the feet lie within
+// |u(c)| + 2 rad of c). uc caches |u(c)| (< 0: not yet).
+double SweepPath::conic_den(const SweepPiece& p, const Vec3& c, double rad, double& uc) const {
+  if (uc < 0) uc = std::abs(local(c)[0]);
+  const Vec3 xp = c - Y.dot(c - p.q[0]) * Y;
+  if ((xp - p.mid).norm() - p.rho > uc + 2 * rad) return 0;
+  const double den = 1 - p.kmax * (uc + rad);
+  return den > 0 ? den : -1;
+}
+
 double SweepPath::curvature_bound(const Box& b) const {
   double k = 0;
   const Vec3 c = b.center();
@@ -247,12 +260,8 @@ double SweepPath::curvature_bound(const Box& b) const {
   for (const SweepPiece& p : pieces) {
     if (p.line) continue;
     if (p.conic) {
-      // Only a piece within reach of the box holds the feet of its points
-      // (u 1-Lipschitz: their feet lie within |u(c)| + 2 rad of c).
-      if (uc < 0) uc = std::abs(local(c)[0]);
-      const Vec3 xp = c - Y.dot(c - p.q[0]) * Y;
-      if ((xp - p.mid).norm() - p.rho > uc + 2 * rad) continue;
-      const double den = 1 - p.kmax * (uc + rad);
+      const double den = conic_den(p, c, rad, uc);
+      if (den == 0) continue;
       if (!(den > 0)) return INFINITY;
       k = std::max(k, p.kmax / den);
       continue;
@@ -272,10 +281,8 @@ double SweepPath::curvature_rate_bound(const Box& b) const {
   double uc = -1;
   for (const SweepPiece& p : pieces) {
     if (!p.conic) continue;
-    if (uc < 0) uc = std::abs(local(c)[0]);
-    const Vec3 xp = c - Y.dot(c - p.q[0]) * Y;
-    if ((xp - p.mid).norm() - p.rho > uc + 2 * rad) continue;
-    const double den = 1 - p.kmax * (uc + rad);
+    const double den = conic_den(p, c, rad, uc);
+    if (den == 0) continue;
     if (!(den > 0)) return INFINITY;
     k = std::max(k, p.k1max / (den * den * den));
   }

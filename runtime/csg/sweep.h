@@ -99,6 +99,8 @@ struct SweepPath {
   // (0 along lines and circles; along a conic |dkappa/ds| / (1 - kmax
   // |u|)^3), +inf where curvature_bound is.
   double curvature_rate_bound(const Box& b) const;
+  // The two bounds' shared reach test and denominator (sweep.cpp).
+  double conic_den(const SweepPiece& p, const Vec3& c, double rad, double& uc) const;
   // Fills a conic piece's curvature figures and bounding sphere (q, w and
   // the path's Y set).
   static void setup_conic(SweepPiece* p, const Vec3& Y);
