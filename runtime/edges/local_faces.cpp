@@ -69,8 +69,10 @@ size_t face_carrier(const csg::Geometry& g, const std::vector<std::pair<int, int
 // whose point at distance eps lies in the sheet's solid (on either side of
 // the surface, by eps / 10: a sheet may lie on its solid's boundary) is a
 // face of the sheet, the domain there on both sides. Where the domains on
-// the two sides differ the sheet lies on a face between them, which is that
-// face already.
+// the two sides differ the sheet lies on a face between them: that half of
+// the face is the sheet's (its -bc, -bcname, -col), so the sheet's free
+// boundary splits the face (Netgen's tutorial circle_on_cube: a disc marked
+// on a cube's top face is a face of its own, *measured*).
 void add_sheet_faces(const csg::Geometry& g, const Vec3& p, double eps, const Vec3& m1, const Vec3& m2,
                      LocalFaces& lf) {
   for (size_t k = 0; k < g.sheets.size(); ++k) {
@@ -86,7 +88,11 @@ void add_sheet_faces(const csg::Geometry& g, const Vec3& p, double eps, const Ve
         const Vec3 a = x - 0.1 * eps * n, b = x + 0.1 * eps * n;
         if (g.inside(o.region, a) != csg::Tri::Yes && g.inside(o.region, b) != csg::Tri::Yes) continue;
         const int da = domain_at(g, a), db = domain_at(g, b);
-        if (da != db) continue;
+        if (da != db) {
+          for (EdgeFace& f : lf.faces)
+            if (f.surface == s && f.other_sign == (h ? 1 : -1) && f.sheet < 0) f.sheet = static_cast<int>(k);
+          continue;
+        }
         EdgeFace f;
         f.surface = s;
         f.other_sign = h ? 1 : -1;

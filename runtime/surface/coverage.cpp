@@ -46,10 +46,12 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
   if (g.tlos.empty() || samples_per_axis < 2) return st;
   Vec3 lo = g.objects_box().lo, hi = g.objects_box().hi;  // tlos and sheets
   const double scale = edges::geometry_scale(g);
-  std::map<std::tuple<int, int, int>, int> face_of;
+  // Several faces may share (surface, domains): a surface tlo marking part
+  // of a face between two domains (edges/local_faces.cpp) splits it.
+  std::map<std::tuple<int, int, int>, std::vector<int>> face_of;
   for (int f = 0; f < m.num_face_descriptors(); ++f) {
     const FaceDescriptor& d = m.face_descriptor(f);
-    face_of[{d.surface, d.domain_in, d.domain_out}] = f;
+    face_of[{d.surface, d.domain_in, d.domain_out}].push_back(f);
   }
   BoxTree3 tree;
   const Vec3 pad = Vec3::Constant(0.05 * (hi - lo).norm());
@@ -82,13 +84,16 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
     const double tol = 0.5 * field.h_on_face(x, s, din, dout);
     auto it = face_of.find({s, din, dout});
     if (it == face_of.end()) return false;
-    if (skip_face && (*skip_face)[size_t(it->second)]) return true;
+    const std::vector<int>& fs = it->second;
+    if (skip_face)
+      for (int f : fs)
+        if ((*skip_face)[size_t(f)]) return true;
     const double q[6] = {x.x() - tol, x.y() - tol, x.z() - tol, x.x() + tol, x.y() + tol, x.z() + tol};
     near.clear();
     tree.query(q, near);
     for (int t : near) {
       const Triangle& tr = m.triangle(t);
-      if (tr.face != it->second) continue;
+      if (std::find(fs.begin(), fs.end(), tr.face) == fs.end()) continue;
       if (point_triangle_distance(x, vec(m.point(tr.v[0])), vec(m.point(tr.v[1])), vec(m.point(tr.v[2]))) <= tol)
         return true;
     }

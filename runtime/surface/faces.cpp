@@ -81,6 +81,10 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
       csg::Geometry::FaceBc bc = g.face_bc(s, din, dout);
       if (sheet >= 0) {  // a surface tlo's -bc and -bcname come first
         const csg::Flags& fl = g.sheets[static_cast<size_t>(sheet)].flags;
+        // On a face between two domains the sheet's part is a face of its
+        // own: without -bc it takes a number no surface's default has (as
+        // Netgen gives it the next face number), so the files keep it apart.
+        if (din != dout) bc.bc = g.num_surfaces() + 1 + sheet;
         if (fl.bc) bc.bc = *fl.bc;
         if (fl.bcname) bc.name = *fl.bcname, bc.name_loc = fl.bcname_loc;
       }
@@ -144,15 +148,15 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
     const Vec3 n = surf.gradient(x).normalized();
     const double eps = 1e-7 * scale;
     const int din = size3d::domain_at(g, x - eps * n), dout = size3d::domain_at(g, x + eps * n);
-    if (din == dout) {
-      // A closed surface inside a surface tlo's solid: the sheet is all of it.
-      for (size_t k = 0; k < g.sheets.size(); ++k)
-        if (g.sheets[k].surface == s && (g.inside(g.sheets[k].region, x - eps * n) == csg::Tri::Yes ||
-                                         g.inside(g.sheets[k].region, x + eps * n) == csg::Tri::Yes))
-          fs.faces[face_of(s, din, dout, static_cast<int>(k))].seeds.push_back(x);
-      continue;
-    }
-    fs.faces[face_of(s, din, dout)].seeds.push_back(x);
+    // A closed surface inside a surface tlo's solid: the sheet is all of it
+    // (on a face between two domains: that face, with the sheet's flags).
+    int sheet = -1;
+    for (size_t k = 0; k < g.sheets.size(); ++k)
+      if (g.sheets[k].surface == s && (g.inside(g.sheets[k].region, x - eps * n) == csg::Tri::Yes ||
+                                       g.inside(g.sheets[k].region, x + eps * n) == csg::Tri::Yes))
+        sheet = static_cast<int>(k);
+    if (din == dout && sheet < 0) continue;
+    fs.faces[face_of(s, din, dout, sheet)].seeds.push_back(x);
   }
   // Apexes (section 3, singular points): each nappe around a vertex at a
   // cone's apex, sampled by generator points at a small distance r all

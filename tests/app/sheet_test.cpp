@@ -318,3 +318,64 @@ TEST(Sheet, ClosedSphereInsideTheBox) {
   EXPECT_GT(s.area, 0.97 * M_PI);
   for (const auto& n : tets_beside(m, s)) EXPECT_EQ(n, (std::array<int, 2>{1, 1}));
 }
+
+// A surface tlo on a face of the volume mesh (Netgen's tutorial
+// circle_on_cube marks a disc on a cube's top this way): the part of the
+// face inside the tlo's solid is a face of its own with the tlo's bc, name
+// and colour, the solid's curves on the face split it, and the two parts
+// together are the whole face. examples/csg/language/sheet_on_face.geo: a
+// disc of radius 0.3 on the interface z = 1 of two stacked blocks, the
+// strip x > 1.5 of the top z = 2 (-bc=20).
+TEST(Sheet, OnAFaceOfTheVolumeMesh) {
+  const Meshed r = run("sheet_on_face", "-h 0.2");
+  ASSERT_EQ(r.r.status, 0) << r.r.err;
+  EXPECT_NEAR(r.volume, 4.0, 1e-9);
+  const mg::Mesh& m = r.mesh;
+  int disc_bc = -1;
+  for (const auto& [bc, name] : m.bc_names)
+    if (name == "disc") disc_bc = bc;
+  ASSERT_GT(disc_bc, 0) << "no bc named disc";
+  ASSERT_TRUE(m.bc_names.count(20));
+  EXPECT_EQ(m.bc_names.at(20), "strip");
+  // Area on the plane z = c between the domains {a, b}, apart from bc `bc`.
+  auto area_on = [&](double z, int a, int b, int bc, bool of_bc) {
+    double s = 0;
+    for (mg::Index i = 0; i < m.num_triangles(); ++i) {
+      const mg::Triangle& t = m.triangle(i);
+      const mg::FaceDescriptor& fd = m.face_descriptor(t.face);
+      if ((fd.bc == bc) != of_bc) continue;
+      if (std::minmax(fd.domain_in, fd.domain_out) != std::minmax(a, b)) continue;
+      bool on = true;
+      for (mg::Index v : t.v) on = on && std::abs(m.point(v)[2] - z) < 1e-12;
+      if (on) s += area(m, t);
+    }
+    return s;
+  };
+  const Sheet disc = sheet_of(m, disc_bc);
+  ASSERT_GT(disc.tris.size(), 20u);
+  // An inscribed polygon of the circle, on the interface, between 1 and 2.
+  EXPECT_LT(disc.area, M_PI * 0.09);
+  EXPECT_GT(disc.area, 0.97 * M_PI * 0.09);
+  EXPECT_NEAR(area_on(1, 1, 2, disc_bc, true), disc.area, 1e-12);
+  EXPECT_NEAR(area_on(1, 1, 2, disc_bc, false) + disc.area, 2.0, 1e-9);
+  for (const auto& e : disc.open_edges)
+    for (mg::Index v : e) EXPECT_NEAR(std::hypot(m.point(v)[0] - 1, m.point(v)[1] - 0.5), 0.3, 1e-9);
+  // One tet of each block on each side of every disc triangle.
+  for (const auto& n : tets_beside(m, disc)) EXPECT_EQ(n, (std::array<int, 2>{1, 1}));
+  std::set<int> beside;
+  for (const mg::Tet& t : m.tets())
+    for (mg::Index v : t.v)
+      if (std::abs(m.point(v)[2] - 1) < 1e-12 && std::hypot(m.point(v)[0] - 1, m.point(v)[1] - 0.5) < 0.2)
+        beside.insert(t.domain);
+  EXPECT_EQ(beside, (std::set<int>{1, 2}));
+  // The strip: 0.5 x 1 of the top, the rest of it 1.5 x 1.
+  EXPECT_NEAR(area_on(2, 2, 0, 20, true), 0.5, 1e-9);
+  EXPECT_NEAR(area_on(2, 2, 0, 20, false), 1.5, 1e-9);
+  // The disc's colour reaches the .vol (face_colours) and comes back.
+  bool red = false;
+  for (mg::Index f = 0; f < m.num_face_descriptors(); ++f) {
+    const mg::FaceDescriptor& fd = m.face_descriptor(f);
+    if (fd.bc == disc_bc) red = fd.colour && *fd.colour == (std::array<double, 3>{1, 0, 0});
+  }
+  EXPECT_TRUE(red);
+}
