@@ -1,5 +1,7 @@
 #include "csg/revolution.h"
 
+#include "csg/revolution_cap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -360,10 +362,12 @@ std::string check_revolution_curve(const Curve2d& c) {
       if (std::abs(d[0]) > 1e-9 * d.norm()) continue;
       const Quadratic2 g = s.implicit();
       const double lin = std::abs(2 * g.A(0, 1)) * len + std::abs(g.b[1]);
-      if (!(lin <= 1e-9 * (g.b.norm() + g.A.norm() * len)))
-        return "segment " + std::to_string(k + 1) +
-               " is a spline meeting the axis at a right angle but not symmetric about it (a ridge): not "
-               "supported yet";
+      if (!(lin <= 1e-9 * (g.b.norm() + g.A.norm() * len))) {
+        // Not symmetric: still smooth there, a cap (csg/revolution_cap.h)
+        // when the segment is a graph over the radius.
+        const std::string why = revolution_cap_check(s, end);
+        if (!why.empty()) return "segment " + std::to_string(k + 1) + " " + why;
+      }
     }
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
@@ -406,6 +410,16 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
   if (std::abs(2 * g.A(0, 1)) * len + std::abs(g.b[1]) <= 1e-12 * (g.b.norm() + g.A.norm() * len)) {
     g.A(0, 1) = g.A(1, 0) = 0;
     g.b[1] = 0;
+  }
+  // A spline reaching the axis at a right angle, not symmetric about it:
+  // g(u, |q|) has a kink along the axis (its term c u r), the surface is
+  // smooth there: its graph form (csg/revolution_cap.h).
+  const bool even = g.A(0, 1) == 0 && g.b[1] == 0;
+  for (int end : {0, 2}) {
+    if (even || s.line || s.p[end][1] != 0) continue;
+    const Vec2 d = s.p[1] - s.p[end];
+    if (std::abs(d[0]) > 1e-9 * d.norm()) continue;
+    return make_revolution_cap(p1, e, s, end, g, what);
   }
   // A spline reaching the axis at an angle: its tip, the tangent cone's
   // half angle that of the tangent there (towards the control point).

@@ -557,6 +557,22 @@ TEST(Language, RevolutionSplineTip) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution with caps that are not symmetric about the axis (splines
+// leaving it at a right angle, tilted conics: csg/revolution_cap.h) at
+// both ends, a cylinder between, kinks (circle edges) at the joints.
+// Pappus 38.97827; at h 0.3 -0.58 % (the convex caps' and cylinder's
+// chords cut); Netgen 6.2 at h 0.3: 38.74713 (-0.59 %).
+TEST(Language, RevolutionTiltedCaps) {
+  const Meshed m = mesh("revolution_ridge", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {0, 1.2}, {1, 2}, {3, 2}, {4, 1.4}, {4, 0}},
+                                         {{3, 1, 2, 3}, {2, 3, 4}, {3, 4, 5, 6}});
+  EXPECT_NEAR(exact, 38.97827, 1e-4);  // the same by Gauss-Legendre quadrature (README)
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
 // revolution of a smooth closed curve (four exact quarter-circle splines of
 // one conic: one surface, no edges, found as a closed surface): a torus,
 // R = 2, r = 0.5, volume pi^2 in closed form. At h 0.25 the mesh lacks
