@@ -573,6 +573,20 @@ TEST(Language, RevolutionTiltedCaps) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution with a tilted cap bulging into the solid (the spline leans
+// back over its apex: a concave cap, whose chords add), then a cylinder
+// and a plane disc. At h 0.3 -0.20 %; Netgen 6.2 34.50211 (-0.20 %).
+TEST(Language, RevolutionTiltedDimple) {
+  const Meshed m = mesh("revolution_dimple", "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact =
+      revolution_volume({{0.5, 0}, {0.5, 1}, {0, 2}, {3, 2}, {3, 0}}, {{3, 1, 2, 3}, {2, 3, 4}, {2, 4, 5}});
+  EXPECT_NEAR(exact, 34.56954, 1e-4);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.99);
+}
+
 // revolution of a smooth closed curve (four exact quarter-circle splines of
 // one conic: one surface, no edges, found as a closed surface): a torus,
 // R = 2, r = 0.5, volume pi^2 in closed form. At h 0.25 the mesh lacks
