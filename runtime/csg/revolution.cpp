@@ -419,6 +419,9 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     if (even || s.line || s.p[end][1] != 0) continue;
     const Vec2 d = s.p[1] - s.p[end];
     if (std::abs(d[0]) > 1e-9 * d.norm()) continue;
+    // Not a graph over the radius: the curve check let it pass as
+    // symmetric to its looser tolerance, and g(u, |q|) kinks by as little.
+    if (!revolution_cap_check(s, end).empty()) break;
     return make_revolution_cap(p1, e, s, end, g, what);
   }
   // A spline reaching the axis at an angle: its tip, the tangent cone's
