@@ -89,13 +89,19 @@ TEST(RevolutionCap, ZeroOnTheSplineAndSmoothAtTheAxis) {
     Box b;
     b.lo = Vec3(-0.5, -0.5, u0 - 0.5);
     b.hi = Vec3(0.5, 0.5, u0 + 0.5);
-    const double hb = s.hessian_bound(b);
+    const double hb = s.hessian_bound(b), tb = s.third_bound(b);
     EXPECT_LT(hb, 1e3);  // finite at the axis
+    EXPECT_LT(tb, 1e3);
     for (int i = 0; i < 200; ++i) {
       const Vec3 x = b.lo + (b.hi - b.lo).cwiseProduct(Vec3(std::fmod(i * 0.618034, 1.0),
                                                             std::fmod(i * 0.414214, 1.0), std::fmod(i * 0.732051, 1.0)));
       Eigen::SelfAdjointEigenSolver<Mat3> es(s.hessian(x));
       EXPECT_LE(es.eigenvalues().cwiseAbs().maxCoeff(), hb);
+      // The third derivative: the Hessian's change along a step, within
+      // the bound (Frobenius norm over sqrt 3 <= spectral per direction).
+      const Vec3 v = Vec3(1, -2, 0.5).normalized() * 1e-4;
+      if (((x + v) - b.lo).minCoeff() >= 0 && (b.hi - (x + v)).minCoeff() >= 0)
+        EXPECT_LE((s.hessian(x + v) - s.hessian(x)).norm() / std::sqrt(3.0) / 1e-4, tb);
       const double d = s.distance_bound(x);
       EXPECT_EQ(d > 0, s.value(x) > 0);
       for (int j = 0; j <= 100; ++j) {
