@@ -862,9 +862,11 @@ class Builder {
     if (!err.empty()) fail(e.curve_loc, "extrusion: curve2d '" + prof.name + "': " + err);
     std::vector<ExtrusionPath> runs;
     SweepPath sweep;
-    err = classify_path(path, d, &runs, &sweep);
+    TwistPath twisted;
+    err = classify_path(path, d, &runs, &sweep, &twisted);
     if (!err.empty()) fail(e.path_loc, "extrusion: curve3d '" + path.name + "': " + err);
     if (!sweep.pieces.empty()) return swept(std::move(sweep), prof, e.curve_loc);
+    if (!twisted.pieces.empty()) return swept_twisted(std::move(twisted), prof, e.curve_loc);
     int solid = -1;
     for (const ExtrusionPath& p : runs) {
       const int piece = p.kind == ExtrusionPath::Kind::Straight ? slide(p, prof) : turn(p, prof, e.curve_loc);
@@ -884,7 +886,10 @@ class Builder {
     if (err.empty() && !convex.empty() && !lines) err = convex;
     if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
     auto shared = std::make_shared<const SweepPath>(std::move(path));
-    const int body = !convex.empty() ? swept_polygon(shared, prof, at) : swept_convex(shared, prof);
+    const SurfaceOf surf = [&](const Quadratic2& g, const std::string& what) {
+      return make_sweep_surface(shared, g, what);
+    };
+    const int body = !convex.empty() ? swept_polygon(surf, prof, at) : swept_convex(surf, prof);
     if (shared->closed) return body;
     // An open path: cut by the normal planes at its ends (the tube lies
     // behind both: fit_profile).
@@ -893,13 +898,48 @@ class Builder {
     return g_.add_node(Node::op(Node::Kind::And, body, caps));
   }
 
+  // A path along which the profile twists (csg/sweep3d.h): the same
+  // formulas over its surfaces, cut by the tube about the path within its
+  // reach and, for an open path, by the normal planes at its ends.
+  int swept_twisted(TwistPath path, const Curve2d& prof, const SourceLoc& at) {
+    const std::string convex = convex_profile(prof);
+    bool lines = true;
+    for (const CurveSegment& s : prof.segments) lines = lines && s.line;
+    std::string err = fit_twisted_profile(&path, prof);
+    if (err.empty() && !convex.empty() && !lines) err = convex;
+    if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
+    auto shared = std::make_shared<const TwistPath>(std::move(path));
+    const SurfaceOf surf = [&](const Quadratic2& g, const std::string& what) {
+      return make_twist_surface(shared, g, what);
+    };
+    const int body = !convex.empty() ? swept_polygon(surf, prof, at) : swept_convex(surf, prof);
+    const int solid = g_.add_node(Node::op(Node::Kind::And, body, leaf(make_twist_tube(shared))));
+    if (shared->closed) return solid;
+    // Each end's cap: behind its normal plane, or outside the ball about
+    // the end (the path may pass behind the plane farther away; the
+    // sphere meets the tube only behind the plane, inside the solid).
+    auto cap = [&](const Vec3& at, const Vec3& n) {
+      const int out = g_.add_node(Node::op(Node::Kind::Not, leaf(make_sphere(at, shared->cap_ball))));
+      return g_.add_node(Node::op(Node::Kind::Or, leaf(make_plane(at, n)), out));
+    };
+    const int caps = g_.add_node(Node::op(Node::Kind::And, cap(shared->start, -shared->start_t),
+                                          cap(shared->end, shared->end_t)));
+    return g_.add_node(Node::op(Node::Kind::And, solid, caps));
+  }
+
+  // The surface g(u, v) = 0 of a region g < 0 of the profile's plane swept
+  // along a path.
+  using SurfaceOf = std::function<std::unique_ptr<Surface>(const Quadratic2&, const std::string&)>;
+
   // A convex profile: the intersection of its segments' sweeps.
-  int swept_convex(const std::shared_ptr<const SweepPath>& shared, const Curve2d& prof) {
+  int swept_convex(const SurfaceOf& surf, const Curve2d& prof) {
     const bool clockwise = signed_area(prof) < 0;
     int solid = -1;
     for (size_t k = 0; k < prof.segments.size(); ++k) {
       const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
-      const int piece = leaf(make_sweep_surface(shared, prof.segments[k], clockwise, what));
+      Quadratic2 g = prof.segments[k].implicit();
+      if (clockwise) g = g.scaled(-1);
+      const int piece = leaf(surf(g, what));
       solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::And, solid, piece));
     }
     return solid;
@@ -907,7 +947,7 @@ class Builder {
 
   // A polygon profile that is not convex: its half planes' formula
   // (csg/sweep.h, polygon_formula), each half plane swept along the path.
-  int swept_polygon(const std::shared_ptr<const SweepPath>& path, const Curve2d& prof, const SourceLoc& at) {
+  int swept_polygon(const SurfaceOf& surf, const Curve2d& prof, const SourceLoc& at) {
     const PolygonFormula pf = polygon_formula(prof);
     if (!pf.error.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + pf.error);
     std::vector<int> behind(pf.lines.size(), -1);
@@ -921,8 +961,7 @@ class Builder {
         if (line < 0) return it.kind == K::Behind ? kTrue : kFalse;
         int& b = behind[size_t(line)];
         if (b < 0)
-          b = leaf(make_sweep_surface(path, pf.lines[size_t(line)],
-                                      "line " + std::to_string(line + 1) + " of curve2d '" + prof.name + "'"));
+          b = leaf(surf(pf.lines[size_t(line)], "line " + std::to_string(line + 1) + " of curve2d '" + prof.name + "'"));
         return it.kind == K::Behind ? b : g_.add_node(Node::op(Node::Kind::Not, b));
       }
       const bool conj = it.kind == K::And;

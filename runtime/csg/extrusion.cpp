@@ -184,10 +184,11 @@ std::string circle(const Curve3d& path, const std::vector<Arc>& arcs, size_t fir
 }  // namespace
 
 std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs,
-                          SweepPath* sweep) {
+                          SweepPath* sweep, TwistPath* twisted) {
   if (!(d.norm() > 0)) return "d is the zero vector";
   const std::string chain = check_chain(path);
   if (!chain.empty()) return chain;
+  if (path_twists(path, d)) return make_twisted_path(path, d, twisted);
   const auto& seg = path.segments;
   double scale = 0;
   for (const Vec3& q : path.points) scale = std::max(scale, q.cwiseAbs().maxCoeff());

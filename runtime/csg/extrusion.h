@@ -25,6 +25,7 @@
 #include "csg/curve3d.h"
 #include "csg/surface.h"
 #include "csg/sweep.h"
+#include "csg/sweep3d.h"
 
 namespace mg::csg {
 
@@ -50,9 +51,11 @@ struct ExtrusionPath {
 // (lines and arcs, arcs of different circles), or any path with a
 // spline of unequal legs (an ellipse arc), in a plane normal to d fills
 // sweep instead (csg/sweep.h: a surface per profile segment along the
-// whole path, an open path cut by its end planes).
+// whole path, an open path cut by its end planes). A path of arcs that
+// leaves every plane normal to d fills twisted instead (csg/sweep3d.h:
+// the profile twists along it).
 std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<ExtrusionPath>* runs,
-                          SweepPath* sweep);
+                          SweepPath* sweep, TwistPath* twisted);
 
 // The profile as the curve of a revolution about the circle's axis:
 // (x, y) -> (y, R + sigma x). Distances are kept, so the splines' weights

@@ -45,6 +45,9 @@ namespace {
 
 double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
+// The largest kink of a curve crossed (radians, 30 degrees).
+constexpr double kKinkTurn = M_PI / 6;
+
 }  // namespace
 
 FollowResult follow_curve(const Surface& s1, const Surface& s2, const Vec3& start, const Vec3& dir,
@@ -107,6 +110,7 @@ FollowResult follow_curve(const Surface& s1, const Surface& s2, const Vec3& star
     bool good = project_to_edge(s1, s2, y, scale, &x1);
     Vec3 t1 = Vec3::Zero();
     double turn = 0, dev = 0;
+    bool kink = false;  // rejected by the deviation alone
     if (good) {
       t1 = curve_tangent(s1, s2, x1);
       if (!sign_known && t1.dot(t) < 0) t1 = -t1;
@@ -118,9 +122,15 @@ FollowResult follow_curve(const Surface& s1, const Surface& s2, const Vec3& star
       // turn of the tangent or too little progress mean the step was too
       // long to keep the curve.
       const double predicted = 0.5 * kappa * L * L;
-      good = t1.squaredNorm() > 0 && turn <= opt.max_turn && dev <= 2 * predicted + 0.02 * L &&
-             (x1 - x).dot(t) > 0.5 * L;
+      const bool ahead = t1.squaredNorm() > 0 && (x1 - x).dot(t) > 0.5 * L;
+      good = ahead && turn <= opt.max_turn && dev <= 2 * predicted + 0.02 * L;
+      kink = ahead && turn <= kKinkTurn;
     }
+    // A kink of the curve (surfaces only C0 there: an extrusion whose frame
+    // twists at different rates on the two sides of a path joint,
+    // csg/sweep3d.h) turns and deviates by a fixed fraction of any step:
+    // crossed by a tiny step (no other branch of the curve that near).
+    if (!good && kink && L < 1e-7 * scale) good = true;
     if (!good) {
       ++r.rejected;
       L *= 0.5;
