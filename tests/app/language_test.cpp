@@ -710,6 +710,25 @@ TEST(Language, ExtrusionChannelNotConvex) {
   EXPECT_GE(m.volume, exact * 0.995);
 }
 
+// A rising path of four circular arcs in tilted planes between two lines,
+// the profile twisting with Netgen's frame (csg/sweep3d.h), cut across the
+// lines by two bricks: a hexagon centred on the path, so the volume is its
+// area times the path length between the cuts (the tube map's Jacobian
+// 1 - u kX - v kY has mean 1 over it). The arcs turn by 90 degrees
+// (radii 4 and 6) and twice by acos 0.36 (legs 6 and 4, radius leg /
+// tan(turn / 2)). Netgen 6.2 at h 0.4: 60.8872 (+0.013 %).
+TEST(Language, ExtrusionHelixTwistingProfile) {
+  const Meshed m = mesh("extrusion_helix", "0.4");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double turn = std::acos(0.36);
+  const double L = 3 + 5 * M_PI + (6 + 4) / std::tan(0.5 * turn) * turn;
+  const double exact = 1.68 * L;
+  EXPECT_NEAR(exact, 60.87930, 1e-4);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.002);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
 // --- identify periodic (Netgen's manual: the surface meshes of the two
 // faces match node for node).
 

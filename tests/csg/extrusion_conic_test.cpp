@@ -195,15 +195,18 @@ TEST(CsgExtrusionConic, Errors) {
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
             "t.geo:4:25: error: extrusion: curve2d 'p': point 1 lies 0.6 from the path towards a centre of "
             "curvature of its segment 1 (radius of curvature down to 0.5 there): the sweep would cross itself");
-  // d not normal to the conic's plane: the profile would twist.
+  // d not normal to the conic's plane: the profile would twist along an
+  // arc of an ellipse (csg/sweep3d.h takes circular arcs only).
   EXPECT_EQ(error_of(kHead + "curve2d p = (3; 0.1, 0; 0.2, 0; 0.1, 0.1; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n" + quarter +
                      "solid a = extrusion (c; p; 1, 0, 1);\ntlo a;\n"),
-            "t.geo:4:22: error: extrusion: curve3d 'c': the path does not lie in one plane normal to d (1, 0, 1): "
-            "a profile turning about the path is not supported yet");
+            "t.geo:4:22: error: extrusion: curve3d 'c': segment 1 is a spline of unequal legs (an arc of an "
+            "ellipse): along a path leaving the plane normal to d, only lines and circular arcs (splines of "
+            "equal legs) are supported yet");
   // The same along a conic that leaves the plane.
   EXPECT_EQ(error_of(kHead + "curve2d p = (3; 0.1, 0; 0.2, 0; 0.1, 0.1; 3; 2, 1, 2; 2, 2, 3; 2, 3, 1);\n" +
                      "curve3d c = (3; 1, 0, 0; 1, 2, 1; 0, 2, 2; 1; 3, 1, 2, 3);\n"
                      "solid a = extrusion (c; p; 0, 0, 1);\ntlo a;\n"),
-            "t.geo:4:22: error: extrusion: curve3d 'c': the path does not lie in one plane normal to d (0, 0, 1): "
-            "a profile turning about the path is not supported yet");
+            "t.geo:4:22: error: extrusion: curve3d 'c': segment 1 is a spline of unequal legs (an arc of an "
+            "ellipse): along a path leaving the plane normal to d, only lines and circular arcs (splines of "
+            "equal legs) are supported yet");
 }

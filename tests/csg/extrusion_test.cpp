@@ -382,9 +382,13 @@ TEST(CsgExtrusion, StadiumErrors) {
                      kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
             "t.geo:6:26: error: extrusion: curve2d 'p': segment 3 bulges inward: along a path of lines and arcs "
             "only convex profiles are supported yet");
-  // d not normal to the path's plane.
+  // d not normal to the path's plane: the profile twists (csg/sweep3d.h),
+  // but d along the path where the half circles turn through y.
   EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 0, 1; 0.5, 1; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
                      kStadium + "solid a = extrusion (st; p; 0, 1, 1);\ntlo a;\n"),
-            "t.geo:6:22: error: extrusion: curve3d 'st': d (0, 1, 1) is not normal to the plane of the path's "
-            "circle: a profile turning about the path is not supported yet");
+            "(no error)");
+  EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 0, 1; 0.5, 1; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
+                     kStadium + "solid a = extrusion (st; p; 0, 1, 0);\ntlo a;\n"),
+            "t.geo:6:22: error: extrusion: curve3d 'st': d (0, 1, 0) is parallel to the path at (3.5, 0, 0) "
+            "(segment 2): it fixes no direction of the profile there");
 }
