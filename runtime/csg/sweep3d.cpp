@@ -1,6 +1,7 @@
 #include "csg/sweep3d.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -32,14 +33,22 @@ double TwistPath::piece_length(int k) const {
 
 TwistFrame TwistPath::frame_at(int k, double s) const {
   const TwistPiece& p = pieces[size_t(k)];
+  if (!p.line) return frame_at_radial(k, radial(p, s / p.R));
+  TwistFrame f;
+  f.P = p.a + s * p.t;
+  f.t = p.t;
+  const double c = d.dot(f.t);
+  f.Y = (d - c * f.t) / std::sqrt(std::max(1 - c * c, 1e-300));
+  f.X = f.t.cross(f.Y);
+  return f;
+}
+
+TwistFrame TwistPath::frame_at_radial(int k, const Vec3& r) const {
+  const TwistPiece& p = pieces[size_t(k)];
   TwistFrame f;
   Vec3 t1 = Vec3::Zero();
   double kap = 0;
-  if (p.line) {
-    f.P = p.a + s * p.t;
-    f.t = p.t;
-  } else {
-    const Vec3 r = radial(p, s / p.R);
+  {
     f.P = p.c + p.R * r;
     f.t = p.n.cross(r);
     kap = 1 / p.R;
@@ -49,7 +58,6 @@ TwistFrame TwistPath::frame_at(int k, double s) const {
   const double e = std::sqrt(std::max(1 - c * c, 1e-300));
   f.Y = (d - c * f.t) / e;
   f.X = f.t.cross(f.Y);
-  if (p.line) return f;
   f.kX = t1.dot(f.X);
   f.kY = t1.dot(f.Y);  // = q / e
   // tau = X'.Y = -X.Y', Y' = (e' - Y (Y.e')) / |e|, e' = -q t - c t'.
@@ -75,20 +83,31 @@ TwistPath::Foot TwistPath::nearest(const Vec3& x) const {
       const Vec3 y = x - p.c;
       const double h = p.n.dot(y);
       const Vec3 q = y - h * p.n;
-      double phi = std::atan2(p.n.cross(p.a0).dot(q), p.a0.dot(q));
-      if (phi < 0) phi += 2 * M_PI;
-      if (phi <= p.angle) {
-        f.s = p.R * phi;
-        f.dist = std::hypot(q.norm() - p.R, h);
+      const double qn = q.norm();
+      if (q.dot(p.mid) >= p.cos_half * qn) {
+        // Within the arc (its parameter only for the nearest piece, below).
+        f.s = -1;
+        f.radial = qn > 0 ? Vec3(q / qn) : p.mid;
+        f.dist = std::hypot(qn - p.R, h);
       } else {
         // Beyond the arc: the nearer of its ends.
         const double d0 = (x - p.c - p.R * p.a0).norm(), d1 = (x - p.c - p.R * radial(p, p.angle)).norm();
         f.s = d0 <= d1 ? 0.0 : p.R * p.angle;
+        f.radial = d0 <= d1 ? p.a0 : radial(p, p.angle);
         f.dist = std::min(d0, d1);
         f.clamped = true;
       }
     }
     if (f.dist < best.dist) best = f;
+  }
+  if (best.s < 0) {
+    const TwistPiece& p = pieces[size_t(best.piece)];
+    const Vec3& r = best.radial;
+    double phi = std::atan2(p.n.cross(p.a0).dot(r), p.a0.dot(r));
+    if (phi < 0) phi += 2 * M_PI;
+    // Just outside [0, angle] by rounding: the nearer end.
+    if (phi > p.angle) phi = phi - p.angle < 2 * M_PI - phi ? p.angle : 0.0;
+    best.s = p.R * phi;
   }
   // Beyond a joint the next piece's foot is the same point: only an open
   // path's two ends clamp for real.
@@ -102,8 +121,23 @@ TwistPath::Foot TwistPath::nearest(const Vec3& x) const {
 }
 
 TwistPath::Coords TwistPath::coords(const Vec3& x, bool derivatives, bool hessians) const {
+  struct Last {
+    uint64_t id = 0;
+    Vec3 x = Vec3::Constant(NAN);
+    int level = -1;
+    Coords c;
+  };
+  thread_local Last last;
+  const int level = hessians ? 2 : derivatives ? 1 : 0;
+  if (last.id == id && id != 0 && last.level >= level && last.x == x) return last.c;
+  Coords c = compute(x, derivatives, hessians);
+  last = {id, x, level, c};
+  return c;
+}
+
+TwistPath::Coords TwistPath::compute(const Vec3& x, bool derivatives, bool hessians) const {
   const Foot ft = nearest(x);
-  const TwistFrame F = frame_at(ft.piece, ft.s);
+  const TwistFrame F = pieces[size_t(ft.piece)].line ? frame_at(ft.piece, ft.s) : frame_at_radial(ft.piece, ft.radial);
   const Vec3 r = x - F.P;
   Coords c;
   c.u = F.X.dot(r);
@@ -233,6 +267,8 @@ std::string make_twisted_path(const Curve3d& path, const Vec3& d, TwistPath* out
       p.R = l0.norm() / std::tan(0.5 * p.angle);
       p.c = s.p[0] + p.R * p.n.cross(e0);
       p.a0 = (s.p[0] - p.c) / p.R;
+      p.mid = radial(p, 0.5 * p.angle);
+      p.cos_half = std::cos(0.5 * p.angle);
     }
     tp.pieces.push_back(p);
   }
@@ -289,6 +325,8 @@ std::string make_twisted_path(const Curve3d& path, const Vec3& d, TwistPath* out
     const TwistFrame f = tp.frame_at(static_cast<int>(k), 0);
     tp.joints.emplace_back(f.P, f.t);
   }
+  static std::atomic<uint64_t> ids{0};
+  tp.id = ++ids;
   *out = std::move(tp);
   return "";
 }

@@ -26,6 +26,7 @@
 // reach a plain "outside".
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ struct TwistPiece {
   // from the unit radial direction a0 through angle (radians).
   Vec3 c = Vec3::Zero(), n = Vec3::UnitZ(), a0 = Vec3::UnitX();
   double R = 0, angle = 0;
+  // The radial direction at half the angle and the cosine of half the
+  // angle: a direction q lies within the arc iff q.mid >= cos_half |q|.
+  Vec3 mid = Vec3::UnitX();
+  double cos_half = 1;
 };
 
 // The frame at a path point (arc length s from the piece's start) and its
@@ -75,6 +80,8 @@ struct TwistPath {
   std::vector<std::pair<Vec3, Vec3>> joints;
 
   TwistFrame frame_at(int piece, double s) const;
+  // The same on an arc from its unit radial direction r there.
+  TwistFrame frame_at_radial(int piece, const Vec3& r) const;
   double piece_length(int piece) const;
   // x's nearest path point: its piece and arc length there; clamped says it
   // lies beyond an open path's end (x - P not normal to t).
@@ -82,6 +89,7 @@ struct TwistPath {
     int piece = 0;
     double s = 0, dist = INFINITY;
     bool clamped = false;
+    Vec3 radial = Vec3::UnitX();  // on an arc: the unit radial direction there
   };
   Foot nearest(const Vec3& x) const;
   // u, v, rho of x, and (if du is given) the gradients and (if hu is
@@ -91,7 +99,11 @@ struct TwistPath {
     Vec3 du = Vec3::Zero(), dv = Vec3::Zero(), drho = Vec3::Zero();
     Mat3 hu = Mat3::Zero(), hv = Mat3::Zero(), hrho = Mat3::Zero();
   };
+  // The surfaces of one path ask for the same points in turn: the last
+  // answer per thread is kept (id tells the paths apart).
   Coords coords(const Vec3& x, bool derivatives, bool hessians) const;
+  uint64_t id = 0;  // set by make_twisted_path
+  Coords compute(const Vec3& x, bool derivatives, bool hessians) const;
   // The Lipschitz constant of (u, v) where rho <= r (below the reach):
   // sqrt(1 + (tau r / m)^2), m = 1 - kmax r.
   double lipschitz(double r) const;
