@@ -729,6 +729,54 @@ TEST(Language, ExtrusionHelixTwistingProfile) {
   EXPECT_GE(m.volume, exact * 0.995);
 }
 
+// A closed saddle of four circular arcs in tilted planes, an L profile (not
+// convex) off the path: the volume is the integral of the tube map's
+// Jacobian, A L - Mu int kX - Mv int kY, the curvature vector's components
+// in the twisting frame integrated over samples of Netgen's splines (the
+// frame from their differences). Netgen 6.2 at h 0.15: 3.614190 (+0.006 %).
+TEST(Language, ExtrusionSaddleTwistingLProfile) {
+  const Meshed m = mesh("extrusion_saddle", "0.15");
+  ASSERT_EQ(m.status, 0) << m.err;
+  using V3 = Eigen::Vector3d;
+  const std::vector<std::array<V3, 3>> arcs = {{V3(1.5, 1.5, 0), V3(0, 3, -1), V3(-1.5, 1.5, 0)},
+                                               {V3(-1.5, 1.5, 0), V3(-3, 0, 1), V3(-1.5, -1.5, 0)},
+                                               {V3(-1.5, -1.5, 0), V3(0, -3, -1), V3(1.5, -1.5, 0)},
+                                               {V3(1.5, -1.5, 0), V3(3, 0, 1), V3(1.5, 1.5, 0)}};
+  auto at = [](const std::array<V3, 3>& q, double t) {
+    const double w = (q[2] - q[0]).norm() / std::sqrt(2 * ((q[1] - q[0]).squaredNorm() + (q[2] - q[1]).squaredNorm()));
+    const double s = 1 - t;
+    return V3((s * s * q[0] + 2 * w * s * t * q[1] + t * t * q[2]) / (s * s + 2 * w * s * t + t * t));
+  };
+  struct Frame {
+    V3 P, t, X, Y;
+  };
+  std::vector<Frame> f;
+  constexpr int n = 50000;
+  for (const auto& q : arcs)
+    for (int i = 0; i < n; ++i) {
+      const double a = (i + 0.5) / n;
+      Frame s;
+      s.P = at(q, a);
+      s.t = (at(q, a + 1e-7) - at(q, a - 1e-7)).normalized();
+      s.Y = (V3::UnitZ() - s.t.z() * s.t).normalized();
+      s.X = s.t.cross(s.Y);
+      f.push_back(s);
+    }
+  double L = 0, IX = 0, IY = 0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    const Frame& a = f[i];
+    const Frame& b = f[(i + 1) % f.size()];
+    L += (b.P - a.P).norm();
+    IX += (b.t - a.t).dot((a.X + b.X).normalized());
+    IY += (b.t - a.t).dot((a.Y + b.Y).normalized());
+  }
+  const double exact = 0.27 * L + 0.0135 * (IX + IY);
+  EXPECT_NEAR(exact, 3.613956, 2e-6);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.995);
+}
+
 // --- identify periodic (Netgen's manual: the surface meshes of the two
 // faces match node for node).
 
