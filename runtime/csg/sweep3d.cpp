@@ -178,17 +178,42 @@ TwistPath::Coords TwistPath::compute(const Vec3& x, bool derivatives, bool hessi
   return c;
 }
 
-double TwistPath::lipschitz(double r) const {
-  const double m = 1 - kmax * r;
+double TwistPath::piece_distance(int k, const Vec3& x) const {
+  const TwistPiece& p = pieces[size_t(k)];
+  if (p.line) return (x - p.a - std::clamp(p.t.dot(x - p.a), 0.0, p.length) * p.t).norm();
+  const Vec3 y = x - p.c;
+  const double h = p.n.dot(y);
+  const Vec3 q = y - h * p.n;
+  const double qn = q.norm();
+  if (q.dot(p.mid) >= p.cos_half * qn) return std::hypot(qn - p.R, h);
+  return std::min((x - p.c - p.R * p.a0).norm(), (x - p.c - p.R * radial(p, p.angle)).norm());
+}
+
+TwistRates TwistPath::rates_near(const Vec3& c, double rho_c, double rad) const {
+  TwistRates k;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const TwistPiece& p = pieces[i];
+    if (p.line || piece_distance(static_cast<int>(i), c) > rho_c + 2 * rad) continue;
+    k.kmax = std::max(k.kmax, p.kmax);
+    k.taumax = std::max(k.taumax, p.taumax);
+    k.k1max = std::max(k.k1max, p.k1max);
+    k.tau1max = std::max(k.tau1max, p.tau1max);
+  }
+  return k;
+}
+
+double TwistPath::lipschitz(double r, const TwistRates& k) const {
+  const double m = 1 - k.kmax * r;
   if (!(m > 0)) return kHuge;
-  const double a = taumax * r / m;
+  const double a = k.taumax * r / m;
   return std::sqrt(1 + a * a);
 }
 
-double TwistPath::coord_hessian_bound(double r) const {
+double TwistPath::coord_hessian_bound(double r, const TwistRates& kr) const {
+  const double kmax = kr.kmax, taumax = kr.taumax, tau1max = kr.tau1max;
   const double m = 1 - kmax * r;
   if (!(m > 0)) return kHuge;
-  const double L = lipschitz(r), k1 = std::sqrt(2.0) * k1max;
+  const double L = lipschitz(r, kr), k1 = std::sqrt(2.0) * kr.k1max;
   // The terms of Hess u in coords(), each bounded by its factors' bounds
   // (|u|, |v| <= r, |kX|, |kY| <= kmax, |m_s| <= r k1).
   const double A = kmax + taumax + r * tau1max / m + r * taumax * r * k1 / (m * m) + r * taumax * kmax / m;
@@ -307,10 +332,15 @@ std::string make_twisted_path(const Curve3d& path, const Vec3& d, TwistPath* out
         tau1 = std::max(tau1, std::abs(f.tau1));
         k1 = std::max({k1, std::abs(f.kX1), std::abs(f.kY1)});
       }
-      tp.kmax = std::max(tp.kmax, 1 / p.R);
-      tp.taumax = std::max(tp.taumax, 1.1 * taum + 1e-12);
-      tp.tau1max = std::max(tp.tau1max, 1.1 * tau1 + 1e-12);
-      tp.k1max = std::max(tp.k1max, 1.1 * k1 + 1e-12);
+      TwistPiece& pk = tp.pieces[k];
+      pk.kmax = 1 / p.R;
+      pk.taumax = 1.1 * taum + 1e-12;
+      pk.tau1max = 1.1 * tau1 + 1e-12;
+      pk.k1max = 1.1 * k1 + 1e-12;
+      tp.kmax = std::max(tp.kmax, pk.kmax);
+      tp.taumax = std::max(tp.taumax, pk.taumax);
+      tp.tau1max = std::max(tp.tau1max, pk.tau1max);
+      tp.k1max = std::max(tp.k1max, pk.k1max);
     }
     if (!(worst < 1 - 1e-9))
       return "d " + vec3(d) + " is parallel to the path at " + vec3(at) + " (segment " + std::to_string(k + 1) +
@@ -441,16 +471,18 @@ class TwistSurface final : public Surface {
   // centre plus |2A| L rad).
   double hessian_bound(const Box& b) const override {
     double G, r, L;
-    if (!in_tube(b, &G, &r, &L)) return kHuge;
-    return hnorm_ * L * L + std::sqrt(2.0) * G * path_->coord_hessian_bound(r);
+    TwistRates k;
+    if (!in_tube(b, &G, &r, &L, &k)) return kHuge;
+    return hnorm_ * L * L + std::sqrt(2.0) * G * path_->coord_hessian_bound(r, k);
   }
   // No closed bound: the coordinates' third derivatives bring one more
   // factor of the curvatures (a torus's is 2 / r^2 where its Hessian is
   // 1 / r), taken with a margin; none across a joint.
   double third_bound(const Box& b) const override {
     double G, r, L;
-    if (!in_tube(b, &G, &r, &L) || path_->straddles_joint(b)) return kHuge;
-    const double H = path_->coord_hessian_bound(r);
+    TwistRates k;
+    if (!in_tube(b, &G, &r, &L, &k) || path_->straddles_joint(b)) return kHuge;
+    const double H = path_->coord_hessian_bound(r, k);
     return 3 * hnorm_ * L * H + std::sqrt(2.0) * G * 6 * H * H;
   }
   // (u, v) is L-Lipschitz within the reach: the distance in the (u, v)
@@ -495,13 +527,15 @@ class TwistSurface final : public Surface {
 
  private:
   // Is the box within the reach; then the largest |grad g| over it, its
-  // largest rho and the Lipschitz constant there.
-  bool in_tube(const Box& b, double* G, double* r, double* L) const {
+  // largest rho, the frame's rates of the pieces near it and the Lipschitz
+  // constant there.
+  bool in_tube(const Box& b, double* G, double* r, double* L, TwistRates* k) const {
     const TwistPath::Coords c = path_->coords(b.center(), false, false);
     const double rad = b.radius();
     *r = c.rho + rad;
     if (!(*r < path_->width)) return false;
-    *L = path_->lipschitz(*r);
+    *k = path_->rates_near(b.center(), c.rho, rad);
+    *L = path_->lipschitz(*r, *k);
     *G = g_.gradient({c.u, c.v}).norm() + hnorm_ * *L * rad;
     return true;
   }

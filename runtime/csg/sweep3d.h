@@ -51,6 +51,13 @@ struct TwistPiece {
   // angle: a direction q lies within the arc iff q.mid >= cos_half |q|.
   Vec3 mid = Vec3::UnitX();
   double cos_half = 1;
+  // Bounds along the piece (zero on a line), as TwistPath's below.
+  double kmax = 0, taumax = 0, k1max = 0, tau1max = 0;
+};
+
+// Bounds of the frame's rates over some pieces.
+struct TwistRates {
+  double kmax = 0, taumax = 0, k1max = 0, tau1max = 0;
 };
 
 // The frame at a path point (arc length s from the piece's start) and its
@@ -106,9 +113,16 @@ struct TwistPath {
   Coords compute(const Vec3& x, bool derivatives, bool hessians) const;
   // The Lipschitz constant of (u, v) where rho <= r (below the reach):
   // sqrt(1 + (tau r / m)^2), m = 1 - kmax r.
-  double lipschitz(double r) const;
+  double lipschitz(double r) const { return lipschitz(r, rates()); }
+  double lipschitz(double r, const TwistRates& k) const;
   // A bound of |Hess u| and |Hess v| where rho <= r.
-  double coord_hessian_bound(double r) const;
+  double coord_hessian_bound(double r, const TwistRates& k) const;
+  // The path's bounds, and those of the pieces that may hold the feet of
+  // a box's points (within rho(c) + 2 rad of its centre c: rho is
+  // 1-Lipschitz): along lines only no twist, plain planes' Hessians.
+  TwistRates rates() const { return {kmax, taumax, k1max, tau1max}; }
+  TwistRates rates_near(const Vec3& c, double rho_c, double rad) const;
+  double piece_distance(int piece, const Vec3& x) const;
   bool straddles_joint(const Box& b) const;
   Box bounds(double grow) const;  // the path's box grown by grow
 };
