@@ -30,8 +30,10 @@ class BoxTree3d {
     double x[9];            // corners
     std::int32_t v[3];      // vertex ids (triangles; -1 for plain boxes)
     int id;
-    double lo(int k) const { return std::min({x[k], x[3 + k], x[6 + k]}); }
-    double hi(int k) const { return std::max({x[k], x[3 + k], x[6 + k]}); }
+    // (Two-argument min and max: the same values as the list forms, without
+    // their loops in the step's hot path.)
+    double lo(int k) const { return std::min(std::min(x[k], x[3 + k]), x[6 + k]); }
+    double hi(int k) const { return std::max(std::max(x[k], x[3 + k]), x[6 + k]); }
   };
 
   // Inserts item id (>= 0, ids need not be dense but index a vector) with box.

@@ -398,9 +398,14 @@ int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long s
 
 double DomainMesher::step_size(int f) const {
   const FrontFace& ff = front_.face(f);
+  if (step_size_.size() <= static_cast<size_t>(f)) step_size_.resize(static_cast<size_t>(f) + 1);
+  StepSize& known = step_size_[static_cast<size_t>(f)];
+  if (known.v == ff.v) return known.h;
   const Index surface = opt_.surface_points >= 0 ? opt_.surface_points : first_new_;
   const bool interior = ff.v[0] >= surface && ff.v[1] >= surface && ff.v[2] >= surface;
-  return (interior ? opt_.interior_size : 1.0) * h_(centroid(f));
+  known.v = ff.v;
+  known.h = (interior ? opt_.interior_size : 1.0) * h_(centroid(f));
+  return known.h;
 }
 
 bool DomainMesher::near_flat(const std::array<long long, 3>& key) const {

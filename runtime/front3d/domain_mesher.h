@@ -182,6 +182,14 @@ class DomainMesher {
   }
   // The h a step of face f asks (VolumeOptions::interior_size).
   double step_size(int f) const;
+  // step_size per front slot, for the vertices it was computed for (a face
+  // takes ~2-3 steps, class raises; the size field's query was ~2 % of a
+  // small run): a slot whose face changed is computed again.
+  struct StepSize {
+    std::array<Index, 3> v{-1, -1, -1};
+    double h = 0;
+  };
+  mutable std::vector<StepSize> step_size_;
   Vec3 centroid(int f) const {
     const FrontFace& ff = front_.face(f);
     Vec3 c{0, 0, 0};

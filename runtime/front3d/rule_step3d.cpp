@@ -154,7 +154,9 @@ void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
   cube_of(P, step_scale(P, h), lo, hi);
 }
 
-void RuleStep3d::gather(int face, double h, int cls) {
+// (flatten: the tree visit, its per-face lambda and the environment's adds
+// inlined into one loop; on a small model the scan meets most of the front.)
+[[gnu::flatten]] void RuleStep3d::gather(int face, double h, int cls) {
   const FrontFace& f = front_.face(face);
   const double* P[3] = {m_.point(f.v[0]).data(), m_.point(f.v[1]).data(),
                         m_.point(f.v[2]).data()};

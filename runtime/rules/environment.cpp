@@ -13,19 +13,6 @@ void Environment::clear(int dim) {
   incident_.clear();
 }
 
-int Environment::add_point(const double* x) {
-  x_.insert(x_.end(), x, x + dim_);
-  finalized_ = false;
-  return npoints() - 1;
-}
-
-int Environment::add_face(const int* pts) {
-  for (int i = 0; i < dim_; ++i) assert(pts[i] >= 0 && pts[i] < npoints());
-  face_.insert(face_.end(), pts, pts + dim_);
-  finalized_ = false;
-  return nfaces() - 1;
-}
-
 void Environment::finalize() {
   const int np = npoints();
   first_.assign(np + 1, 0);

@@ -17,8 +17,21 @@ class Environment {
   explicit Environment(int dim = 2) : dim_(dim) {}
 
   void clear(int dim);
-  int add_point(const double* x);
-  int add_face(const int* pts);
+  // (Inline, by element: the 3D step adds ~50 points and ~90 faces a step,
+  // and the out-of-line range inserts were a tenth of its gather.)
+  int add_point(const double* x) {
+    for (int i = 0; i < dim_; ++i) x_.push_back(x[i]);
+    finalized_ = false;
+    return npoints() - 1;
+  }
+  int add_face(const int* pts) {
+    for (int i = 0; i < dim_; ++i) {
+      assert(pts[i] >= 0 && pts[i] < npoints());
+      face_.push_back(pts[i]);
+    }
+    finalized_ = false;
+    return nfaces() - 1;
+  }
   // Builds the point -> face incidence lists; call after the last add_face.
   void finalize();
 
