@@ -316,11 +316,14 @@ void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
   unsigned origin_code = 0;  // base[0]'s (reference coordinates 0)
   for (int k = 0; k < 3; ++k)
     origin_code |= (0.0 < glo[k] - kEps ? 1u : 0u) << k | (0.0 > ghi[k] + kEps ? 1u : 0u) << (3 + k);
-  auto code_of = [&](Index v, const double* x) {
-    if (v == base[0]) return origin_code;
+  // The code's bits in mask only: a later corner's code matters only where
+  // the earlier corners' share a side (mostly one axis of three).
+  auto code_of = [&](Index v, const double* x, unsigned mask) {
+    if (v == base[0]) return origin_code & mask;
     const double d[3] = {x[0] - frame_o_[0], x[1] - frame_o_[1], x[2] - frame_o_[2]};
     unsigned o = 0;
     for (int k = 0; k < 3; ++k) {
+      if (!(mask >> k & 1u) && !(mask >> (3 + k) & 1u)) continue;
       const double dot = d[0] * frame_e_[k][0] + d[1] * frame_e_[k][1] + d[2] * frame_e_[k][2];
       bool below, above;
       if (dot < sure[k][0]) below = true;
@@ -331,7 +334,7 @@ void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
       else above = dot / scale_ > ghi[k] + kEps;
       o |= (below ? 1u : 0u) << k | (above ? 1u : 0u) << (3 + k);
     }
-    return o;
+    return o & mask;
   };
   auto on_base = [&](Index v) { return v == f.v[0] || v == f.v[1] || v == f.v[2]; };
   tree_visits_ += tree_.visit(box_lo_, box_hi_, [&](const BoxTree3d::Item& it) {
@@ -345,9 +348,9 @@ void RuleStep3d::reach_cube(int face, double h, double* lo, double* hi) const {
     // candidate in the region (validate checks that) can meet it.
     // (The corners' outcodes one at a time: a corner inside the region
     // keeps the face, as do two whose outcodes share no side.)
-    unsigned out = code_of(it.v[0], &it.x[0]);
-    if (out) out &= code_of(it.v[1], &it.x[3]);
-    if (out) out &= code_of(it.v[2], &it.x[6]);
+    unsigned out = code_of(it.v[0], &it.x[0], 63u);
+    if (out) out = code_of(it.v[1], &it.x[3], out);
+    if (out) out = code_of(it.v[2], &it.x[6], out);
     if (out) return;
     // Reference coordinates for the face's new points only.
     int ids[3];

@@ -213,8 +213,9 @@ class RuleStep3d {
   // Copies of the environment's real coordinates, contiguous for the
   // validation loops: per point xyz, per face its corners and its box.
   struct FaceGeom {
-    double x[9];  // corners
-    double b[6];  // box: lo xyz, hi xyz
+    FaceGeom() {}  // (no zeroing: gather's emplace_back fills every member)
+    double x[9];   // corners
+    double b[6];   // box: lo xyz, hi xyz
   };
   std::vector<double> ep_;
   std::vector<FaceGeom> fg_;
