@@ -13,6 +13,9 @@
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace mg::front3d {
 
@@ -91,6 +94,10 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
   constexpr int kStack = 8 * kMaxDepth + 16;  // at most 7 siblings wait per level
   float flo[3], fhi[3];
   for (int k = 0; k < 3; ++k) flo[k] = float_below(lo[k]), fhi[k] = float_above(hi[k]);
+#if defined(__SSE2__)
+  const __m128 qhi = _mm_setr_ps(fhi[0], fhi[1], fhi[2], HUGE_VALF);
+  const __m128 qlo = _mm_setr_ps(-HUGE_VALF, flo[0], flo[1], flo[2]);
+#endif
   long long visited = 0;
   int stack[kStack];
   int top = 0;
@@ -113,9 +120,18 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
       for (size_t i = 0; i < count; ++i, b += 6) {
         // Branch-free: all six comparisons. Float boxes are rounded outward,
         // the query too, so this keeps every item the exact test keeps.
+#if defined(__SSE2__)
+        // The same six comparisons, four at a time: (lo xyz, hi x) against
+        // (query hi xyz, inf) and (query lo xyz) against (hi xyz), the
+        // spare lanes true (the scan was most of a small model's gather).
+        const __m128 c1 = _mm_cmple_ps(_mm_loadu_ps(b), qhi);
+        const __m128 c2 = _mm_cmple_ps(qlo, _mm_loadu_ps(b + 2));
+        if (_mm_movemask_ps(_mm_and_ps(c1, c2)) != 15) continue;
+#else
         const bool may = (b[0] <= fhi[0]) & (flo[0] <= b[3]) & (b[1] <= fhi[1]) &
                          (flo[1] <= b[4]) & (b[2] <= fhi[2]) & (flo[2] <= b[5]);
         if (!may) continue;
+#endif
         const Item& it = n.items[i];
         if ((it.lo(0) <= hi[0]) & (lo[0] <= it.hi(0)) & (it.lo(1) <= hi[1]) &
             (lo[1] <= it.hi(1)) & (it.lo(2) <= hi[2]) & (lo[2] <= it.hi(2)))
