@@ -365,5 +365,44 @@ TEST(BoxTree3d, TrianglesCarryCornersAndTouchingBoxesCount) {
   EXPECT_EQ(touching, 500);
 }
 
+// Every side of the scan's box test (the float pre-test takes the six
+// comparisons as two compares of four lanes with SSE2): a query ending
+// exactly where a triangle's box begins or ends, on each axis and at either
+// end, meets it; one ulp short of it does not.
+TEST(BoxTree3d, TouchingOnEverySideCounts) {
+  BoxTree3d tree({0, 0, 0}, {1, 1, 1});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.1, 0.9), s(0, 0.05);
+  std::vector<std::array<double, 9>> x(200);
+  for (size_t i = 0; i < x.size(); ++i) {
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) x[i][3 * c + k] = (c == 0 ? u(rng) : x[i][k] + s(rng));
+    const std::int32_t v[3] = {int(3 * i), int(3 * i + 1), int(3 * i + 2)};
+    tree.insert_triangle(int(i), v, x[i].data());
+  }
+  auto meets = [&](int i, const double* lo, const double* hi) {
+    bool seen = false;
+    tree.visit(lo, hi, [&](const BoxTree3d::Item& it) { seen |= it.id == i; });
+    return seen;
+  };
+  int touching = 0, short_of = 0;
+  for (size_t i = 0; i < x.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double blo = std::min({x[i][k], x[i][3 + k], x[i][6 + k]});
+      const double bhi = std::max({x[i][k], x[i][3 + k], x[i][6 + k]});
+      double lo[3] = {-1, -1, -1}, hi[3] = {2, 2, 2};
+      hi[k] = blo, lo[k] = blo - 0.01;  // the query ends at the box's low side
+      touching += meets(int(i), lo, hi);
+      hi[k] = std::nextafter(blo, -1.0);
+      short_of += meets(int(i), lo, hi);
+      lo[k] = bhi, hi[k] = bhi + 0.01;  // it begins at the box's high side
+      touching += meets(int(i), lo, hi);
+      lo[k] = std::nextafter(bhi, 2.0);
+      short_of += meets(int(i), lo, hi);
+    }
+  EXPECT_EQ(touching, 6 * 200);
+  EXPECT_EQ(short_of, 0);
+}
+
 }  // namespace
 }  // namespace mg::front3d
