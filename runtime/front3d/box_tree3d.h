@@ -97,6 +97,7 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
 #if defined(__SSE2__)
   const __m128 qhi = _mm_setr_ps(fhi[0], fhi[1], fhi[2], HUGE_VALF);
   const __m128 qlo = _mm_setr_ps(-HUGE_VALF, flo[0], flo[1], flo[2]);
+  const __m128d dlo = _mm_loadu_pd(lo), dhi = _mm_loadu_pd(hi);
 #endif
   long long visited = 0;
   int stack[kStack];
@@ -133,9 +134,20 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
         if (!may) continue;
 #endif
         const Item& it = n.items[i];
+#if defined(__SSE2__)
+        // The exact test, x and y in two lanes (minpd and maxpd give the
+        // same values as min and max up to the sign of a zero, which no
+        // comparison sees).
+        const __m128d p0 = _mm_loadu_pd(it.x), p1 = _mm_loadu_pd(it.x + 3), p2 = _mm_loadu_pd(it.x + 6);
+        const __m128d ilo = _mm_min_pd(_mm_min_pd(p0, p1), p2), ihi = _mm_max_pd(_mm_max_pd(p0, p1), p2);
+        if ((_mm_movemask_pd(_mm_and_pd(_mm_cmple_pd(ilo, dhi), _mm_cmple_pd(dlo, ihi))) == 3) &
+            (it.lo(2) <= hi[2]) & (lo[2] <= it.hi(2)))
+          visit(it);
+#else
         if ((it.lo(0) <= hi[0]) & (lo[0] <= it.hi(0)) & (it.lo(1) <= hi[1]) &
             (lo[1] <= it.hi(1)) & (it.lo(2) <= hi[2]) & (lo[2] <= it.hi(2)))
           visit(it);
+#endif
       }
     }
     for (int ch : n.child)
