@@ -13,6 +13,9 @@
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace mg::front3d {
 
@@ -30,8 +33,10 @@ class BoxTree3d {
     double x[9];            // corners
     std::int32_t v[3];      // vertex ids (triangles; -1 for plain boxes)
     int id;
-    double lo(int k) const { return std::min({x[k], x[3 + k], x[6 + k]}); }
-    double hi(int k) const { return std::max({x[k], x[3 + k], x[6 + k]}); }
+    // (Two-argument min and max: the same values as the list forms, without
+    // their loops in the step's hot path.)
+    double lo(int k) const { return std::min(std::min(x[k], x[3 + k]), x[6 + k]); }
+    double hi(int k) const { return std::max(std::max(x[k], x[3 + k]), x[6 + k]); }
   };
 
   // Inserts item id (>= 0, ids need not be dense but index a vector) with box.
@@ -89,6 +94,11 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
   constexpr int kStack = 8 * kMaxDepth + 16;  // at most 7 siblings wait per level
   float flo[3], fhi[3];
   for (int k = 0; k < 3; ++k) flo[k] = float_below(lo[k]), fhi[k] = float_above(hi[k]);
+#if defined(__SSE2__)
+  const __m128 qhi = _mm_setr_ps(fhi[0], fhi[1], fhi[2], HUGE_VALF);
+  const __m128 qlo = _mm_setr_ps(-HUGE_VALF, flo[0], flo[1], flo[2]);
+  const __m128d dlo = _mm_loadu_pd(lo), dhi = _mm_loadu_pd(hi);
+#endif
   long long visited = 0;
   int stack[kStack];
   int top = 0;
@@ -111,13 +121,33 @@ long long BoxTree3d::visit(const double* lo, const double* hi, Visit&& visit) co
       for (size_t i = 0; i < count; ++i, b += 6) {
         // Branch-free: all six comparisons. Float boxes are rounded outward,
         // the query too, so this keeps every item the exact test keeps.
+#if defined(__SSE2__)
+        // The same six comparisons, four at a time: (lo xyz, hi x) against
+        // (query hi xyz, inf) and (query lo xyz) against (hi xyz), the
+        // spare lanes true (the scan was most of a small model's gather).
+        const __m128 c1 = _mm_cmple_ps(_mm_loadu_ps(b), qhi);
+        const __m128 c2 = _mm_cmple_ps(qlo, _mm_loadu_ps(b + 2));
+        if (_mm_movemask_ps(_mm_and_ps(c1, c2)) != 15) continue;
+#else
         const bool may = (b[0] <= fhi[0]) & (flo[0] <= b[3]) & (b[1] <= fhi[1]) &
                          (flo[1] <= b[4]) & (b[2] <= fhi[2]) & (flo[2] <= b[5]);
         if (!may) continue;
+#endif
         const Item& it = n.items[i];
+#if defined(__SSE2__)
+        // The exact test, x and y in two lanes (minpd and maxpd give the
+        // same values as min and max up to the sign of a zero, which no
+        // comparison sees).
+        const __m128d p0 = _mm_loadu_pd(it.x), p1 = _mm_loadu_pd(it.x + 3), p2 = _mm_loadu_pd(it.x + 6);
+        const __m128d ilo = _mm_min_pd(_mm_min_pd(p0, p1), p2), ihi = _mm_max_pd(_mm_max_pd(p0, p1), p2);
+        if ((_mm_movemask_pd(_mm_and_pd(_mm_cmple_pd(ilo, dhi), _mm_cmple_pd(dlo, ihi))) == 3) &
+            (it.lo(2) <= hi[2]) & (lo[2] <= it.hi(2)))
+          visit(it);
+#else
         if ((it.lo(0) <= hi[0]) & (lo[0] <= it.hi(0)) & (it.lo(1) <= hi[1]) &
             (lo[1] <= it.hi(1)) & (it.lo(2) <= hi[2]) & (lo[2] <= it.hi(2)))
           visit(it);
+#endif
       }
     }
     for (int ch : n.child)
