@@ -130,15 +130,7 @@ class RevolutionSurface final : public Surface {
     if ((t->p1_ - p1_).norm() > tol || (t->e_ - e_).norm() > 1e-12) return 0;
     const double a[6] = {cuu_, cur_, crr_, cu_, cr_, c0_};
     const double b[6] = {t->cuu_, t->cur_, t->crr_, t->cu_, t->cr_, t->c0_};
-    double dp = 0, dm = 0, m = 0;
-    for (int k = 0; k < 6; ++k) {
-      dp = std::max(dp, std::abs(a[k] - b[k]));
-      dm = std::max(dm, std::abs(a[k] + b[k]));
-      m = std::max(m, std::abs(a[k]));
-    }
-    if (dp <= 1e-10 * m) return 1;
-    if (dm <= 1e-10 * m) return -1;
-    return 0;
+    return same_coefficients(a, b, 6);
   }
   // A spline reaching the axis at an angle: a tip whose tangent cone is the
   // circular cone of its tangent there (a singular point as a cone's apex).

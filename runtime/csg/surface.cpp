@@ -42,6 +42,18 @@ int same_surface(const Surface& a, const Surface& b, double tol) {
   return 0;
 }
 
+int same_coefficients(const double* a, const double* b, int n) {
+  double dp = 0, dm = 0, m = 0;
+  for (int k = 0; k < n; ++k) {
+    dp = std::max(dp, std::abs(a[k] - b[k]));
+    dm = std::max(dm, std::abs(a[k] + b[k]));
+    m = std::max(m, std::abs(a[k]));
+  }
+  if (dp <= 1e-10 * m) return 1;
+  if (dm <= 1e-10 * m) return -1;
+  return 0;
+}
+
 namespace {
 
 class Plane final : public Surface {

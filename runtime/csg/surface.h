@@ -79,6 +79,11 @@ Vec3 apex_generator_point(const Surface::Apex& a, int side, double r, double phi
 // the same surface with insides swapped, 0 otherwise (relative tolerance tol).
 int same_surface(const Surface& a, const Surface& b, double tol = 1e-10);
 
+// For same_nonquadric of surfaces given by n coefficients of one form (a
+// conic composed with coordinates of one path or axis): +1 if b equals a,
+// -1 if it equals -a, within 1e-10 of a's largest, 0 otherwise.
+int same_coefficients(const double* a, const double* b, int n);
+
 // Factories; they assume already-validated arguments (see builder.cpp).
 // Plane through p with outward normal n (n != 0).
 std::unique_ptr<Surface> make_plane(const Vec3& p, const Vec3& n);

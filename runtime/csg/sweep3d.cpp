@@ -509,15 +509,7 @@ class TwistSurface final : public Surface {
     if (!t || t->path_ != path_) return 0;
     const double a[6] = {g_.A(0, 0), g_.A(0, 1), g_.A(1, 1), g_.b[0], g_.b[1], g_.c};
     const double b[6] = {t->g_.A(0, 0), t->g_.A(0, 1), t->g_.A(1, 1), t->g_.b[0], t->g_.b[1], t->g_.c};
-    double dp = 0, dm = 0, m = 0;
-    for (int k = 0; k < 6; ++k) {
-      dp = std::max(dp, std::abs(a[k] - b[k]));
-      dm = std::max(dm, std::abs(a[k] + b[k]));
-      m = std::max(m, std::abs(a[k]));
-    }
-    if (dp <= 1e-10 * m) return 1;
-    if (dm <= 1e-10 * m) return -1;
-    return 0;
+    return same_coefficients(a, b, 6);
   }
   std::string describe() const override {
     std::ostringstream s;
