@@ -389,6 +389,7 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
   std::vector<std::array<Index, 3>> bad;
   std::vector<double> qv;  // round one: the cone tet's quality per face, -1 not positive
   std::vector<char> off;   // the face is through the apex
+  std::vector<signed char> sign;  // round one's orientation per face: 1, -1, 0 through the apex
   std::vector<char> fail(static_cast<size_t>(nt));
   std::vector<size_t> nbad(static_cast<size_t>(nt));  // round one's bad faces per tier
   TetMarks none, gone, seen;  // none: always empty
@@ -428,20 +429,45 @@ TieredFill grow_star_fill(const Mesh& m, const std::vector<std::array<Index, 3>>
     const int low = live - 1;
     size_t top = 0;
     for (int t = 0; t < live; ++t) top = std::max(top, budget(t));
+    // The signs first, without a radius ratio: a face the apex does not see
+    // strictly is bad at every floor, so the tets behind such faces alone
+    // bound the growth (the test below on a subset of its bad faces: the
+    // same apexes end, sooner). On a large stuck component most apexes end
+    // here: Netgen's tutorial revolution at h 0.2 spent 21 of its 23 s of
+    // front in 104 failing calls on components of 700-1300 faces; this
+    // takes 16 % off its CPU, the mesh the same.
     seen.clear();
     size_t behind_low = 0;
     bool hopeless = false;
-    for (const CavityFace& e : start) {
-      const auto& f = e.f;
+    sign.resize(start.size());
+    for (size_t k = 0; k < start.size(); ++k) {
+      const auto& f = start[k].f;
       if (!a.is_new && (f[0] == a.v || f[1] == a.v || f[2] == a.v)) {
+        sign[k] = 0;
+        continue;
+      }
+      ++out.stats.cone_tets;
+      const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(), m.point(f[2]).data(),
+                                      a.x.data()) > 0;
+      sign[k] = pos ? 1 : -1;
+      if (pos) continue;
+      const int bt = behind.last_not_in(f, none);
+      if (bt < 0 || (behind_low += seen.add(bt)) > top) {
+        hopeless = true;
+        break;
+      }
+    }
+    if (hopeless) continue;
+    seen.clear();
+    behind_low = 0;
+    for (size_t k = 0; k < start.size(); ++k) {
+      const auto& f = start[k].f;
+      if (sign[k] == 0) {
         qv.push_back(0);
         off.push_back(1);
         continue;
       }
-      ++out.stats.cone_tets;
-      const bool pos = pred::orient3d(m.point(f[0]).data(), m.point(f[1]).data(),
-                                      m.point(f[2]).data(), a.x.data()) > 0;
-      const double q = pos ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
+      const double q = sign[k] > 0 ? tet_radius_ratio(m.point(f[0]), m.point(f[1]), m.point(f[2]), a.x) : -1;
       qv.push_back(q);
       off.push_back(0);
       if (!(q >= tiers[low])) {

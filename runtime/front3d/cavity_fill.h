@@ -87,7 +87,7 @@ std::vector<FillApex> fill_apexes(const Mesh& m, const std::vector<std::array<In
                                   const std::vector<Vec3>& extra);
 
 // The work of a call (the report's volume_front.fill_*): apexes tried,
-// cone tets evaluated over the component, growths started, tets removed
+// cone tets whose sign was taken over the component, growths started, tets removed
 // while growing (tried, not kept), faces whose tets behind were looked up.
 struct FillStats {
   long long apexes = 0, cone_tets = 0, growths = 0, grown_tets = 0, behind_lookups = 0;
