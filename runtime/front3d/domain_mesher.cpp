@@ -35,6 +35,10 @@ std::string fmt(const Vec3& p) {
 
 }  // namespace
 
+std::string DomainMesher::inconsistent(const char* what, const Vec3& where) const {
+  return "domain " + std::to_string(domain_) + ": inconsistent front " + what + " at " + fmt(where);
+}
+
 void DomainMesher::add_tet(const std::array<Index, 4>& t) {
   const int id = static_cast<int>(tets_.size());
   ++made_;
@@ -383,7 +387,7 @@ int DomainMesher::flat_step(int f, double h, int cls, double lowest, long long s
     Candidate cand;
     if (!step_.run_flat(f, h, cls, floor, cand, stats_.step)) continue;
     if (!apply(cand)) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front update at " + fmt(where);
+      error = inconsistent("update", where);
       return -1;
     }
     ++stats_.flat_tets;
@@ -506,8 +510,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       }
       if (!apply(cand)) {
         where = centroid(f);
-        error = "domain " + std::to_string(domain_) + ": inconsistent front update at " +
-                fmt(where);
+        error = inconsistent("update", where);
         return false;
       }
       ++stats_.applied;
@@ -575,8 +578,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       if (fill != 0) break;
     }
     if (fill < 0) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
-              fmt(where);
+      error = inconsistent("in cavity fill", where);
       return false;
     }
     if (fill > 0) {
@@ -603,8 +605,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
     if (level > opt_.max_repair_level || repairs >= max_repairs) {
       const int last = fill_component(f, 4 * opt_.max_cavity_faces, 1e-6);
       if (last < 0) {
-        error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
-                fmt(where);
+        error = inconsistent("in cavity fill", where);
         return false;
       }
       if (last > 0) continue;
@@ -624,7 +625,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         int k = 0;
         const int grown = grow_fill(f, hw, 4 * opt_.max_cavity_faces, {1e-6}, 4 * opt_.max_grow_tets, &k);
         if (grown < 0) {
-          error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " + fmt(where);
+          error = inconsistent("in cavity fill", where);
           return false;
         }
         if (grown > 0) {
@@ -654,14 +655,12 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
                    fmt(where).c_str(), level, front_.size(), stats_.tets);
     front_.requeue(f, 1);
     if (!repair(f, level, h_(where))) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front in repair at " +
-              fmt(where);
+      error = inconsistent("in repair", where);
       return false;
     }
     // The enlarged hole may now be a star (its removed tets shared vertices).
     if (front_.face(f).alive && fill_component(f, opt_.max_cavity_faces, opt_.cavity_quality) < 0) {
-      error = "domain " + std::to_string(domain_) + ": inconsistent front in cavity fill at " +
-              fmt(where);
+      error = inconsistent("in cavity fill", where);
       return false;
     }
   }

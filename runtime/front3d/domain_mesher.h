@@ -182,6 +182,9 @@ class DomainMesher {
   }
   // The h a step of face f asks (VolumeOptions::interior_size).
   double step_size(int f) const;
+  // "domain N: inconsistent front WHAT at (x, y, z)": the error of a front
+  // update that does not match the front (a bug, never the geometry).
+  std::string inconsistent(const char* what, const Vec3& where) const;
   // step_size per front slot, for the vertices it was computed for (a face
   // takes ~2-3 steps, class raises; the size field's query was ~2 % of a
   // small run): a slot whose face changed is computed again.
