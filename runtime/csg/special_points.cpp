@@ -180,6 +180,18 @@ class Bisection {
       double G1 = e.J.row(0).norm() + R * H1, G2 = e.J.row(1).norm() + R * H2;
       // Criterion (5): by the mean value theorem f3 cannot vanish in the box.
       if (std::abs(e.F[2]) > R * (H1 * G2 + H2 * G1)) return true;
+      // The same to second order: grad f3 at the centre (exact, J's third
+      // row) and the Lipschitz bound of grad f3 over the box. Tighter where
+      // the Hessian bounds are loose against the Hessians (a twisting
+      // sweep's surfaces) and f3 small along a stretch of the edge: next to
+      // a sweep's joint a straight edge, extremal in every direction
+      // normal to it, begins to curve, and f3 grows from 0 slowly along
+      // the curving part (the stadium with d = (0, 0.3, 1)).
+      {
+        const double T1 = a.third_bound(box), T2 = b.third_bound(box);
+        const double L3 = T1 * G2 + T2 * G1 + 2 * H1 * H2;
+        if (std::abs(e.F[2]) > R * e.J.row(2).norm() + 0.5 * L3 * R * R) return true;
+      }
       // Curvature check of 3.2.1 where the box is small against the
       // curvature radii and the surfaces are transversal, so that the
       // curve through the centre represents the edge in the box.

@@ -143,6 +143,7 @@ TwistPath::Coords TwistPath::compute(const Vec3& x, bool derivatives, bool hessi
   c.u = F.X.dot(r);
   c.v = F.Y.dot(r);
   c.rho = r.norm();
+  c.m = 1 - c.u * F.kX - c.v * F.kY;
   if (!derivatives) return c;
   const Vec3 rh = c.rho > 0 ? Vec3(r / c.rho) : F.X;
   c.drho = rh;
@@ -203,7 +204,7 @@ TwistRates TwistPath::rates_near(const Vec3& c, double rho_c, double rad) const 
 }
 
 double TwistPath::lipschitz(double r, const TwistRates& k) const {
-  const double m = 1 - k.kmax * r;
+  const double m = k.m_at(r);
   if (!(m > 0)) return kHuge;
   const double a = k.taumax * r / m;
   return std::sqrt(1 + a * a);
@@ -211,7 +212,7 @@ double TwistPath::lipschitz(double r, const TwistRates& k) const {
 
 double TwistPath::coord_hessian_bound(double r, const TwistRates& kr) const {
   const double kmax = kr.kmax, taumax = kr.taumax, tau1max = kr.tau1max;
-  const double m = 1 - kmax * r;
+  const double m = kr.m_at(r);
   if (!(m > 0)) return kHuge;
   const double L = lipschitz(r, kr), k1 = std::sqrt(2.0) * kr.k1max;
   // The terms of Hess u in coords(), each bounded by its factors' bounds
@@ -498,10 +499,38 @@ class TwistSurface final : public Surface {
     if (c.rho < W) {
       const double duv = 2 * std::abs(g0) / (G + std::sqrt(G * G + 2 * hnorm_ * std::abs(g0)));
       d = std::min(duv / path_->lipschitz(W), 2 * W - c.rho - cut);
+      // A path shorter than duv stays within rho + duv (rho is
+      // 1-Lipschitz), where (u, v) is L(rho + duv)-Lipschitz: L(W) alone
+      // grows without bound as the reach nears a radius of curvature (m ->
+      // 0) on a twisting path, and the box tests would keep every surface
+      // everywhere (the stadium with d = (0, 1, 1): the special points'
+      // bisection gave up).
+      const double r1 = c.rho + duv;
+      if (r1 < W) d = std::max(d, duv / path_->lipschitz(r1));
     } else {
       d = c.rho - cut;
     }
     return std::copysign(std::max(d, 0.0), g0);
+  }
+  // The box of {g(u, v) <= 0} for an ellipse's inside along a closed path:
+  // there every point's nearest path point is a foot of its normal (the
+  // path is G1, so a clamped piece's end is the next piece's foot), so
+  // rho = |(u, v)| is at most the ellipse's farthest point from the path,
+  // |centre| plus its largest semi-axis. Such a surface may be a face
+  // without edges (a circle profile), seeded from this box
+  // (surface/faces.cpp). Else (a line, an open path, whose end caps are
+  // seen obliquely: rho above |(u, v)|) unbounded.
+  Box bounding_box() const override {
+    const Box all = Surface::bounding_box();
+    const Mat2& A = g_.A;
+    if (!path_->closed || !(A(0, 0) > 0 && A.determinant() > 0)) return all;
+    const Mat2 Ai = A.inverse();
+    const Vec2 c = -0.5 * Ai * g_.b;
+    const double gc = g_.value(c);
+    if (!(gc < 0)) return all;
+    Eigen::SelfAdjointEigenSolver<Mat2> es(Ai);
+    const double r = c.norm() + std::sqrt(-gc * es.eigenvalues().maxCoeff());
+    return path_->bounds(r * (1 + 1e-9) + 1e-12);
   }
   bool is_quadric() const override { return false; }
   int same_nonquadric(const Surface& o) const override {
@@ -527,6 +556,17 @@ class TwistSurface final : public Surface {
     *r = c.rho + rad;
     if (!(*r < path_->width)) return false;
     *k = path_->rates_near(b.center(), c.rho, rad);
+    // m over the box from its value at the centre: |grad m| <= sqrt 2
+    // (kmax L + r k1max / m) (m = 1 - u kX - v kY, |grad s| = 1 / m); m
+    // jumps across a joint (the curvature does), so not there. Far above
+    // the worst case 1 - kmax r where the profile's side towards the
+    // curvature centre is not the box's (the top of a profile tilted by a
+    // twisting frame), whose powers divide the Hessian bounds.
+    const double m0 = 1 - k->kmax * *r;
+    if (m0 > 0 && !path_->straddles_joint(b)) {
+      const double L0 = path_->lipschitz(*r, *k);
+      k->mlo = c.m - rad * std::sqrt(2.0) * (k->kmax * L0 + *r * k->k1max / m0);
+    }
     *L = path_->lipschitz(*r, *k);
     *G = g_.gradient({c.u, c.v}).norm() + hnorm_ * *L * rad;
     return true;

@@ -26,6 +26,7 @@
 // reach a plain "outside".
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -58,6 +59,11 @@ struct TwistPiece {
 // Bounds of the frame's rates over some pieces.
 struct TwistRates {
   double kmax = 0, taumax = 0, k1max = 0, tau1max = 0;
+  // A lower bound of m = 1 - u kX - v kY over the region where known
+  // (a box: its centre's m less the box's radius times |grad m|), used
+  // where above the worst case 1 - kmax r.
+  double mlo = 0;
+  double m_at(double r) const { return std::max(1 - kmax * r, mlo); }
 };
 
 // The frame at a path point (arc length s from the piece's start) and its
@@ -102,7 +108,7 @@ struct TwistPath {
   // u, v, rho of x, and (if du is given) the gradients and (if hu is
   // given) the Hessians of u and v.
   struct Coords {
-    double u = 0, v = 0, rho = 0;
+    double u = 0, v = 0, rho = 0, m = 1;  // m = 1 - u kX - v kY at the foot
     Vec3 du = Vec3::Zero(), dv = Vec3::Zero(), drho = Vec3::Zero();
     Mat3 hu = Mat3::Zero(), hv = Mat3::Zero(), hrho = Mat3::Zero();
   };
