@@ -807,6 +807,56 @@ TEST(Language, ExtrusionSaddleTwistingLProfile) {
   EXPECT_GE(m.volume, exact * 0.995);
 }
 
+// The stadium with d = (0, 0.3, 1), not normal to its plane: the frame
+// twists along the half circles (csg/sweep3d.h), the trapezoid's volume
+// A L - Mu int kX (int kY = 0 by symmetry), kX = -kappa d_z / sqrt(1 -
+// (d.t)^2) there, so int kX = -d_z times the integral over the turning
+// angle of 1 / sqrt(1 - d_y^2 sin^2). Netgen 6.2 at h 0.25: 15.078769.
+TEST(Language, ExtrusionStadiumTiltedTwist) {
+  const Meshed m = mesh("extrusion_stadium_tilted", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double dy = 0.3 / std::hypot(0.3, 1.0), dz = 1 / std::hypot(0.3, 1.0);
+  double I = 0;
+  constexpr int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double a = (i + 0.5) * 2 * M_PI / n;
+    I += 2 * M_PI / n / std::sqrt(1 - dy * dy * std::sin(a) * std::sin(a));
+  }
+  const double exact = 0.75 * (6 + 4 * M_PI) + 0.1875 * dz * I;
+  EXPECT_NEAR(exact, 15.077631, 1e-5);
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.999);
+}
+
+// The stadium with d = (0, 1, 1): the profile leans by 45 degrees along
+// the lines. A rectangle centred on the path: A L. Netgen 6.2 at h 0.25:
+// 4.464048 (+0.18 %).
+TEST(Language, ExtrusionStadiumLeaningRectangle) {
+  const Meshed m = mesh("extrusion_stadium_leaning", "0.25");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = 0.24 * (6 + 4 * M_PI);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact * 1.001);
+  EXPECT_GE(m.volume, exact * 0.999);
+}
+
+// A circle profile along the saddle loop: one closed surface without
+// edges, seeded from its box. Centred on the path: A L = 0.09 pi 4 R theta
+// (each arc's legs sqrt 5.5 at the turn acos(-1 / 5.5), R = leg /
+// tan(turn / 2)); the chords of the tube of radius 0.3 cut about 1 %.
+// Netgen 6.2 meshes nothing here.
+TEST(Language, ExtrusionSaddleTubeWithoutEdges) {
+  const Meshed m = mesh("extrusion_saddle_tube", "0.15");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double turn = std::acos(-1 / 5.5), R = std::sqrt(5.5) / std::tan(0.5 * turn);
+  const double exact = 0.09 * M_PI * 4 * R * turn;
+  EXPECT_NEAR(exact, 3.870095, 1e-5);
+  EXPECT_GT(m.tets, 5000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
 // --- identify periodic (Netgen's manual: the surface meshes of the two
 // faces match node for node).
 

@@ -223,3 +223,94 @@ TEST(CsgExtrusionTwist, Errors) {
             "t.geo:5:25: error: extrusion: curve2d 'hex': the profile reaches 0.806226 from the path, as far as "
             "the radius 0.44527 of its segment 1: the sweep would cross itself");
 }
+
+namespace {
+
+// examples/csg/language/extrusion_stadium_tilted.geo: a plane stadium with
+// d = (0, 0.3, 1), not normal to its plane, so the frame twists along the
+// half circles.
+const std::string kTrapezoid =
+    "curve2d trap = (4; -0.25, 0; 0, 1; 0.5, 1; 0.75, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n";
+const std::string kStadium =
+    "curve3d stadium = (10; -1.5, -2, 0; 1.5, -2, 0; 3.5, -2, 0; 3.5, 0, 0; 3.5, 2, 0; 1.5, 2, 0; -1.5, 2, 0;\n"
+    "  -3.5, 2, 0; -3.5, 0, 0; -3.5, -2, 0; 6; 2, 1, 2; 3, 2, 3, 4; 3, 4, 5, 6; 2, 6, 7; 3, 7, 8, 9; 3, 9, 10, 1);\n";
+
+}  // namespace
+
+// The bounds the special points' bisection and the box tests rest on, for
+// boxes about the tilted stadium (their m and radius taken per box,
+// csg/sweep3d.cpp's in_tube): each surface's Hessian bound over a box is
+// above its Hessian's norm at points of the box, and no point nearer to x
+// than |distance_bound(x)| lies on the other side of the surface.
+TEST(CsgExtrusionTwist, TiltedStadiumBoundsHold) {
+  const Geometry g =
+      parse_string(kHead + kTrapezoid + kStadium + "solid a = extrusion (stadium; trap; 0, 0.3, 1);\ntlo a;\n", "t.geo");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(-4.5, 4.5), uy(-3.2, 3.2), uz(-1.2, 1.5), unit(-1, 1);
+  // The ball test within the cutting tube only: beyond the reach the
+  // surfaces are torn, which distance_bound leaves out (sweep3d.h).
+  const Surface* tube = nullptr;
+  for (int s = 0; s < g.num_surfaces(); ++s)
+    if (g.surface(s).describe().find("cutting tube") != std::string::npos) tube = &g.surface(s);
+  ASSERT_NE(tube, nullptr);
+  int twisted = 0, boxes = 0, balls = 0;
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    const Surface& f = g.surface(s);
+    if (f.is_quadric()) continue;
+    ++twisted;
+    for (int i = 0; i < 400; ++i) {
+      const Vec3 c(ux(rng), uy(rng), uz(rng));
+      const double rad = std::pow(10.0, -3 + 2.5 * (unit(rng) + 1) / 2);  // 1e-3 .. 10^-0.5
+      Box b;
+      b.lo = c - Vec3::Constant(rad);
+      b.hi = c + Vec3::Constant(rad);
+      const double H = f.hessian_bound(b);
+      if (H < 1e100) {
+        ++boxes;
+        for (int j = 0; j < 20; ++j) {
+          const Vec3 y = c + rad * Vec3(unit(rng), unit(rng), unit(rng));
+          const double n = f.hessian(y).operatorNorm();
+          EXPECT_LE(n, H * (1 + 1e-9) + 1e-12) << f.describe() << " at " << y.transpose() << " box radius " << rad;
+        }
+      }
+      const double d = f.distance_bound(c), v = f.value(c);
+      if (std::abs(d) > 1e-6 && tube->value(c) + std::abs(d) < 0) {
+        ++balls;
+        for (int j = 0; j < 20; ++j) {
+          Vec3 e(unit(rng), unit(rng), unit(rng));
+          if (!(e.norm() > 0)) continue;
+          const Vec3 y = c + 0.999 * std::abs(d) * unit(rng) * e.normalized();
+          EXPECT_GT(f.value(y) * v, 0) << f.describe() << " from " << c.transpose() << " bound " << d;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(twisted, 5);  // the trapezoid's four sides and the cutting tube
+  EXPECT_GT(boxes, 500);
+  EXPECT_GT(balls, 500);
+}
+
+// A circle profile along the closed saddle loop: one surface without
+// edges, which the faces seed from its bounding box (surface/faces.cpp):
+// the box is finite and holds the tube's circles.
+TEST(CsgExtrusionTwist, CircleProfileSurfaceIsBounded) {
+  const std::string circle =
+      "curve2d c = (8; 0.3, 0; 0.3, 0.3; 0, 0.3; -0.3, 0.3; -0.3, 0; -0.3, -0.3; 0, -0.3; 0.3, -0.3;\n"
+      "  4; 3, 1, 2, 3; 3, 3, 4, 5; 3, 5, 6, 7; 3, 7, 8, 1);\n";
+  const Geometry g = parse_string(kHead + circle + kSaddle + "solid a = extrusion (loop; c; 0, 0, 1);\ntlo a;\n", "t.geo");
+  int tubes = 0;
+  for (int s = 0; s < g.num_surfaces(); ++s) {
+    const Surface& f = g.surface(s);
+    if (f.is_quadric() || f.describe().find("segment") == std::string::npos) continue;
+    ++tubes;
+    const Box b = f.bounding_box();
+    ASSERT_TRUE(b.lo.array().isFinite().all() && b.hi.array().isFinite().all()) << f.describe();
+    for (const Sample& p : samples(kSaddlePieces, 50))
+      for (int a = 0; a < 16; ++a) {
+        const Vec3 x = p.P + 0.3 * (std::cos(a * M_PI / 8) * p.X + std::sin(a * M_PI / 8) * p.Y);
+        EXPECT_LT(std::abs(f.value(x)), 1e-6);
+        EXPECT_TRUE(b.contains(x, 0)) << x.transpose();
+      }
+  }
+  EXPECT_EQ(tubes, 1);  // the four quarter circles are one surface
+}
