@@ -15,6 +15,7 @@
 #include "csg/motion.h"
 #include "csg/parse.h"
 #include "csg/polyhedron.h"
+#include "csg/revolution_chain.h"
 #include "csg/round_quadric.h"
 
 namespace mg::csg {
@@ -804,14 +805,49 @@ class Builder {
     r.e = (p2 - p1).normalized();
     r.curve = c;
     const bool clockwise = signed_area(c) < 0;
-    for (size_t k = 0; k < c.segments.size(); ++k) {
-      bool flipped = false;
-      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + c.name + "'";
-      r.surface.push_back(
-          g_.add_surface(make_revolution_surface(r.p1, r.e, c.segments[k], clockwise, what), &flipped));
-    }
+    revolution_surfaces(&r, c, clockwise, c.name, [&](const std::string& why) {
+      fail(e.curve_loc, "revolution: curve2d '" + c.name + "': " + why);
+    });
     g_.revolutions.push_back(std::move(r));
     return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
+  }
+
+  static std::string chain_name(const std::vector<int>& chains, int id, const std::string& name) {
+    std::string segs;
+    for (size_t j = 0; j < chains.size(); ++j)
+      if (chains[j] == id) segs += (segs.empty() ? "" : ", ") + std::to_string(j + 1);
+    return "segments " + segs + " of curve2d '" + name + "'";
+  }
+
+  // A surface per segment of a revolution's curve, one per chain of
+  // segments joined tangentially across different conics (csg/
+  // revolution_chain.h: two surfaces touching along the joint's circle
+  // would leave the edge tracing no direction there).
+  template <class Fail>
+  void revolution_surfaces(Revolution* r, const Curve2d& c, bool clockwise, const std::string& name,
+                           Fail&& on_error) {
+    std::string why;
+    const std::vector<int> chains = tangent_chains(c, false, &why);
+    if (!why.empty()) on_error(why);
+    std::map<int, int> of_chain;
+    for (size_t k = 0; k < c.segments.size(); ++k) {
+      bool flipped = false;
+      if (chains[k] >= 0) {
+        auto it = of_chain.find(chains[k]);
+        if (it == of_chain.end()) {
+          const std::string what = chain_name(chains, chains[k], name);
+          const int s = g_.add_surface(
+              make_chain_surface(false, r->p1, r->e, Vec3::Zero(), Vec3::Zero(), c, chains, chains[k], clockwise, what),
+              &flipped);
+          it = of_chain.emplace(chains[k], s).first;
+        }
+        r->surface.push_back(it->second);
+        continue;
+      }
+      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + name + "'";
+      r->surface.push_back(
+          g_.add_surface(make_revolution_surface(r->p1, r->e, c.segments[k], clockwise, what), &flipped));
+    }
   }
 
   void curve3d(const Curve3dDecl& d) {
@@ -989,7 +1025,25 @@ class Builder {
     r.curve = prof;
     const bool clockwise = signed_area(prof) < 0;
     bool flipped = false;
+    // Segments joined tangentially across different conics: one surface
+    // per chain (csg/revolution_chain.h), as for a revolution.
+    std::string why;
+    const std::vector<int> chains = tangent_chains(prof, true, &why);
+    std::map<int, int> of_chain;
     for (size_t k = 0; k < prof.segments.size(); ++k) {
+      if (chains[k] >= 0) {
+        auto it = of_chain.find(chains[k]);
+        if (it == of_chain.end()) {
+          const std::string what = chain_name(chains, chains[k], prof.name);
+          it = of_chain
+                   .emplace(chains[k], g_.add_surface(make_chain_surface(true, p.a, p.t, p.X, p.Y, prof, chains,
+                                                                         chains[k], clockwise, what),
+                                                      &flipped))
+                   .first;
+        }
+        r.surface.push_back(it->second);
+        continue;
+      }
       const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
       r.surface.push_back(
           g_.add_surface(make_slide_surface(p.a, p.X, p.Y, prof.segments[k], clockwise, what), &flipped));
@@ -1012,12 +1066,9 @@ class Builder {
     r.e = p.axis;
     r.curve = turned;
     const bool clockwise = signed_area(turned) < 0;
-    for (size_t k = 0; k < turned.segments.size(); ++k) {
-      bool flipped = false;
-      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
-      r.surface.push_back(
-          g_.add_surface(make_revolution_surface(r.p1, r.e, turned.segments[k], clockwise, what), &flipped));
-    }
+    revolution_surfaces(&r, turned, clockwise, prof.name, [&](const std::string& why) {
+      fail(at, "extrusion: curve2d '" + prof.name + "': " + why);
+    });
     g_.revolutions.push_back(std::move(r));
     const int ring = g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
     if (p.closed) return ring;
