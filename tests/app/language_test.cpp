@@ -601,6 +601,47 @@ TEST(Language, RevolutionSmoothTorus) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution of curves joining segments of different conics tangentially
+// (csg/revolution_chain.h: each such chain one surface, the signed
+// distance to it turned; as two surfaces they would touch along the
+// joints' circles, where the edge tracing has no direction): a capsule (a
+// cylinder between two hemispheres: one closed surface, no edges), a ring
+// of a rounded rectangle (planes, cylinders and tori: one closed surface)
+// and a can with a rounded rim (cylinder, torus and top plane: one
+// surface meeting the bottom disc along an edge). Pappus' volumes; the
+// chords of the convex curves cut, the ring's inner cylinder's add.
+TEST(Language, RevolutionTangentJoints) {
+  struct Case {
+    std::string name, h;
+    double exact, lo, hi;
+    long long min_tets;
+  };
+  const double capsule = revolution_volume({{0, 0}, {0, 1}, {1, 1}, {3, 1}, {4, 1}, {4, 0}},
+                                           {{3, 1, 2, 3}, {2, 3, 4}, {3, 4, 5, 6}});
+  EXPECT_NEAR(capsule, 10 * M_PI / 3, 1e-9);
+  const double rounded = revolution_volume(
+      {{0, 1.5}, {0, 2.5}, {0, 3}, {0.5, 3}, {3.5, 3}, {4, 3}, {4, 2.5}, {4, 1.5}, {4, 1}, {3.5, 1}, {0.5, 1}, {0, 1}},
+      {{2, 1, 2}, {3, 2, 3, 4}, {2, 4, 5}, {3, 5, 6, 7}, {2, 7, 8}, {3, 8, 9, 10}, {2, 10, 11}, {3, 11, 12, 1}});
+  // The rectangle's moment 16 less each corner's (the square 0.5 x 0.5
+  // less the quarter disc: area 1/4 - pi/16, its centroid 0.5 / (12 - 3
+  // pi) from the corner's sides... taken at the corners' radii 1 and 3).
+  const double a = 0.25 - M_PI / 16, d = 0.5 * (10 - 3 * M_PI) / (12 - 3 * M_PI);
+  EXPECT_NEAR(rounded, 2 * M_PI * (16 - 2 * a * (1 + d) - 2 * a * (3 - d)), 1e-9);
+  const double rim = revolution_volume({{0, 0}, {0, 2}, {2.5, 2}, {3, 2}, {3, 1.5}, {3, 0}},
+                                       {{2, 1, 2}, {2, 2, 3}, {3, 3, 4, 5}, {2, 5, 6}});
+  EXPECT_NEAR(rim, 2 * M_PI * (6 - a * (2 - d)), 1e-9);
+  for (const Case& c : {Case{"revolution_capsule", "0.3", capsule, 0.985, 1.0, 2000},
+                        Case{"revolution_rounded", "0.5", rounded, 0.99, 1.002, 5000},
+                        Case{"revolution_rim", "0.3", rim, 0.99, 1.0, 3000}}) {
+    SCOPED_TRACE(c.name);
+    const Meshed m = mesh(c.name, c.h);
+    ASSERT_EQ(m.status, 0) << m.err;
+    EXPECT_GT(m.tets, c.min_tets);
+    EXPECT_LE(m.volume, c.exact * c.hi);
+    EXPECT_GE(m.volume, c.exact * c.lo);
+  }
+}
+
 // extrusion along a straight path of length 3 (README, "CSG language"): a
 // prism of the profile (the unit square and a circular segment of 90
 // degrees), closed by the planes normal to the path at its ends. Area

@@ -127,26 +127,30 @@ TEST(RevolutionChain, OneSurfaceZeroOnTheCurveAndSmooth) {
             EXPECT_LT((s.hessian(x) - fd_hessian(s, x, 1e-6)).norm(), 1e-4) << k << " " << tt << " " << off;
         }
     }
-    // Its bounds hold on samples of a box about a joint's circle (the
-    // Hessian's norm; the distance bound below the distance to the curve).
-    const Vec2 j = rv.curve.segments[1].p[2];
-    Box b;
-    b.lo = at(j[0], j[1], 0) - Vec3::Constant(0.2);
-    b.hi = at(j[0], j[1], 0) + Vec3::Constant(0.2);
-    const double hb = s.hessian_bound(b);
-    EXPECT_LT(hb, 1e3);
-    for (int i = 0; i < 200; ++i) {
-      const Vec3 x = b.lo + (b.hi - b.lo).cwiseProduct(Vec3(std::fmod(i * 0.618034, 1.0),
-                                                            std::fmod(i * 0.414214, 1.0), std::fmod(i * 0.732051, 1.0)));
-      Eigen::SelfAdjointEigenSolver<Mat3> es(s.hessian(x));
-      EXPECT_LE(es.eigenvalues().cwiseAbs().maxCoeff(), hb * (1 + 1e-12));
-      const double d = s.distance_bound(x);
-      for (size_t k = 0; k < n; ++k)
-        for (int m = 0; m <= 100; ++m) {
-          const Vec2 p = rv.curve.segments[k].eval(m / 100.0);
-          const double r = std::hypot(x[0], x[1]);
-          EXPECT_LE(std::abs(d), std::hypot(p[0] - x[2], p[1] - r) + 1e-12);
-        }
+    // Its bounds hold on samples of a box about a joint's circle and (the
+    // capsule) about its end on the axis, a sphere's pole: the Hessian's
+    // norm; the distance bound below the distance to the curve.
+    std::vector<Vec3> centres{at(rv.curve.segments[1].p[2][0], rv.curve.segments[1].p[2][1], 0)};
+    if (n == 3) centres.push_back(at(0, 0, 0));
+    for (const Vec3& centre : centres) {
+      Box b;
+      b.lo = centre - Vec3::Constant(0.08);
+      b.hi = centre + Vec3::Constant(0.08);
+      const double hb = s.hessian_bound(b);
+      EXPECT_LT(hb, 1e3);
+      for (int i = 0; i < 200; ++i) {
+        const Vec3 x = b.lo + (b.hi - b.lo).cwiseProduct(Vec3(std::fmod(i * 0.618034, 1.0),
+                                                              std::fmod(i * 0.414214, 1.0), std::fmod(i * 0.732051, 1.0)));
+        Eigen::SelfAdjointEigenSolver<Mat3> es(s.hessian(x));
+        EXPECT_LE(es.eigenvalues().cwiseAbs().maxCoeff(), hb * (1 + 1e-12));
+        const double d = s.distance_bound(x);
+        for (size_t k = n == 3 ? 0 : 1; k < n; ++k)  // the chain's segments
+          for (int m = 0; m <= 100; ++m) {
+            const Vec2 p = rv.curve.segments[k].eval(m / 100.0);
+            const double r = std::hypot(x[0], x[1]);
+            EXPECT_LE(std::abs(d), std::hypot(p[0] - x[2], p[1] - r) + 1e-12);
+          }
+      }
     }
   }
 }
