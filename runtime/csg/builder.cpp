@@ -842,6 +842,8 @@ class Builder {
           it = of_chain.emplace(chains[k], s).first;
         }
         r->surface.push_back(it->second);
+        r->box_tested.resize(c.segments.size(), 0);
+        r->box_tested[k] = 1;
         continue;
       }
       const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + name + "'";
@@ -1042,6 +1044,8 @@ class Builder {
                    .first;
         }
         r.surface.push_back(it->second);
+        r.box_tested.resize(prof.segments.size() + 2, 0);
+        r.box_tested[k] = 1;
         continue;
       }
       const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";

@@ -96,7 +96,8 @@ class Localizer {
     const Rect2 r = rv.rect(box_);
     const int at = static_cast<int>(active.size());
     auto test_segment = [&](int k) {
-      if (rv.may_meet(size_t(k), box_, r)) {
+      const bool tested = size_t(k) < rv.box_tested.size() && rv.box_tested[size_t(k)];
+      if (rv.may_meet(size_t(k), box_, r) && (!tested || test(rv.surface[size_t(k)]) == Tri::Maybe)) {
         active.push_back(k);
         active.push_back(rv.surface[size_t(k)]);
       }

@@ -40,6 +40,12 @@ struct Revolution {
   // Per segment its surface in the Geometry; for a Slide then the caps at
   // length 0 and at length (parts curve.segments.size() and that + 1).
   std::vector<int> surface;
+  // Per part: 1 where its surface is a chain's (csg/revolution_chain.h),
+  // active in a box only if also its own box test leaves it (sound: its
+  // distance bound is below the distance to the chain). A chain's surface
+  // is active along all its segments' control polygons, where off the
+  // curve the extremal-point system (3) would have roots of f3 alone.
+  std::vector<char> box_tested;
 
   // May part k (a segment, or a Slide's cap) meet the box, r = rect(b)?
   // False only if it certainly does not.

@@ -123,8 +123,9 @@ TEST(RevolutionChain, OneSurfaceZeroOnTheCurveAndSmooth) {
           const Vec3 x = at(q[0], q[1], 0.7);
           EXPECT_NEAR(s.gradient(x).norm(), 1, 1e-9);
           EXPECT_LT((s.gradient(x) - fd_gradient(s, x, 1e-6)).norm(), 1e-6) << k << " " << tt << " " << off;
-          if (tt > 0 && q[1] > 1e-3)
+          if (tt > 0 && q[1] > 1e-3) {
             EXPECT_LT((s.hessian(x) - fd_hessian(s, x, 1e-6)).norm(), 1e-4) << k << " " << tt << " " << off;
+          }
         }
     }
     // Its bounds hold on samples of a box about a joint's circle and (the
