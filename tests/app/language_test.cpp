@@ -630,9 +630,13 @@ TEST(Language, RevolutionTangentJoints) {
   const double rim = revolution_volume({{0, 0}, {0, 2}, {2.5, 2}, {3, 2}, {3, 1.5}, {3, 0}},
                                        {{2, 1, 2}, {2, 2, 3}, {3, 3, 4, 5}, {2, 5, 6}});
   EXPECT_NEAR(rim, 2 * M_PI * (6 - a * (2 - d)), 1e-9);
+  // extrusion_rounded.geo: the same along a straight path (one surface
+  // of a rounded rectangle's eight segments, cut by the end planes).
+  const double bar = 3 * (2 - (4 - M_PI) / 16);
   for (const Case& c : {Case{"revolution_capsule", "0.3", capsule, 0.985, 1.0, 2000},
                         Case{"revolution_rounded", "0.5", rounded, 0.99, 1.002, 5000},
-                        Case{"revolution_rim", "0.3", rim, 0.99, 1.0, 3000}}) {
+                        Case{"revolution_rim", "0.3", rim, 0.99, 1.0, 3000},
+                        Case{"extrusion_rounded", "0.3", bar, 0.99, 1.0, 2000}}) {
     SCOPED_TRACE(c.name);
     const Meshed m = mesh(c.name, c.h);
     ASSERT_EQ(m.status, 0) << m.err;
