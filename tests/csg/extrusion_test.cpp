@@ -77,12 +77,15 @@ TEST(CsgExtrusion, StraightPathIsAPrism) {
   EXPECT_NEAR((r.Y - Vec3::UnitX()).norm(), 0, 1e-15);  // d
   EXPECT_NEAR((r.X - Vec3::UnitY()).norm(), 0, 1e-15);  // t x d
   EXPECT_DOUBLE_EQ(r.length, 3);
-  // Four segments and the two caps; the planes x = 0, y = 0, x = 1 (the
-  // three lines) and the caps are planes, the spline an elliptic cylinder.
+  // Four segments and the two caps; the two lines across the profile and
+  // the caps are planes; the top line runs into the quarter circle
+  // tangentially at (1, 1), so those two are one surface (csg/
+  // revolution_chain.h: a plane and a cylinder would touch along a line).
   ASSERT_EQ(r.surface.size(), 6u);
-  EXPECT_EQ(g.num_surfaces(), 6);
-  for (size_t k : {0, 1, 3, 4, 5}) EXPECT_NE(g.surface(r.surface[k]).describe().find("plane"), std::string::npos) << k;
-  EXPECT_NE(g.surface(r.surface[2]).describe().find("extrusion surface"), std::string::npos);
+  EXPECT_EQ(g.num_surfaces(), 5);
+  for (size_t k : {0, 3, 4, 5}) EXPECT_NE(g.surface(r.surface[k]).describe().find("plane"), std::string::npos) << k;
+  EXPECT_EQ(r.surface[1], r.surface[2]);
+  EXPECT_NE(g.surface(r.surface[2]).describe().find("joined tangentially"), std::string::npos);
   const int t = g.tlos[0].node;
   // Profile point (u, v) at height z is (v, u, z).
   EXPECT_EQ(g.inside(t, Vec3(0.5, 0.5, 1)), Tri::Yes);
@@ -203,7 +206,9 @@ TEST(CsgExtrusion, OpenArcIsCutToItsSector) {
                               "t.geo");
     SCOPED_TRACE(quarters);
     ASSERT_EQ(g.revolutions.size(), 1u);
-    EXPECT_EQ(g.num_surfaces(), 6);  // the ring's four and the two half planes
+    // The ring's three (the top line and the quarter circle, tangent at
+    // (0, 1), one surface) and the two half planes.
+    EXPECT_EQ(g.num_surfaces(), 5);
     const int t = g.tlos[0].node;
     for (int deg = 5; deg < 360; deg += 10) {
       const double a = deg * M_PI / 180;
