@@ -342,8 +342,8 @@ class Builder {
         id.tlo = *d.flags.tlo - 1;
       }
       if (d.flags.direction && id.map != Identification::Map::Shift)
-        fail(d.flags.direction_loc, "identify closesurfaces: -direction is not supported between cylinders or "
-                                    "spheres (the prisms stand on the radial lines)");
+        fail(d.flags.direction_loc, "identify closesurfaces: -direction is not supported between cylinders, "
+                                    "spheres, cones or tori (the prisms stand on S1's normal lines)");
       if (d.flags.direction) {
         // Netgen's prisms stand on S1 along the direction; ours along the
         // planes' normal (the shift), so another direction is refused.
@@ -356,38 +356,84 @@ class Builder {
     g_.identifications.push_back(std::move(id));
   }
 
-  // identify closesurfaces between two coaxial cylinders or two concentric
-  // spheres: x on S1 goes to the point of S2 on S1's normal through x,
-  // the radial projection (csg::Identification::image). Anything else
-  // (a cone, a torus, a plane with a sphere, off-centre spheres) is refused.
+  // identify closesurfaces between two coaxial cylinders, two concentric
+  // spheres, two coaxial cones of one half-angle (offset surfaces of each
+  // other) or two tori of one core circle: x on S1 goes to the point of S2
+  // on S1's normal through x, which is S2's normal there too (the layer has
+  // one thickness; csg::Identification::image); between two ellipsoids
+  // (one may be a sphere) along S1's normal. Anything else (a plane with a
+  // sphere, off-centre spheres, an ellipsoid with a cone) is refused.
   void round_close_surfaces(const IdentifyDecl& d, const RoundQuadric& a, const RoundQuadric& b,
                             Identification& id) {
     using K = RoundQuadric::Kind;
     const std::string what = "identify closesurfaces: ";
-    const std::string supported = " (supported: two parallel planes, two coaxial cylinders, two concentric spheres)";
+    const std::string supported =
+        " (supported: two parallel planes, two coaxial cylinders, two concentric spheres, two coaxial cones of one "
+        "half-angle, two tori of one centre, axis and major radius, two ellipsoids)";
+    if ((a.kind == K::Ellipsoid && (b.kind == K::Ellipsoid || b.kind == K::Sphere)) ||
+        (b.kind == K::Ellipsoid && a.kind == K::Sphere)) {
+      // Two ellipsoids (one a sphere, perhaps): no common normals; x goes
+      // along S1's normal to S2 (Identification::Map::Quadric).
+      id.map = Identification::Map::Quadric;
+      id.q1 = g_.surface(id.s1).quadric();
+      id.q2 = g_.surface(id.s2).quadric();
+      return;
+    }
     if (a.kind == K::Other) fail(d.s1_loc, what + "'" + d.s1 + "' is " + describe_kind(a.kind) + supported);
     if (b.kind == K::Other) fail(d.s2_loc, what + "'" + d.s2 + "' is " + describe_kind(b.kind) + supported);
     if (a.kind != b.kind)
       fail(d.s2_loc, what + "'" + d.s2 + "' is " + describe_kind(b.kind) + " and '" + d.s1 + "' " +
                          describe_kind(a.kind) + supported);
-    const bool sphere = a.kind == K::Sphere;
-    const double r = std::max(a.radius, b.radius), tol = 1e-9 * r;
-    if (sphere && (a.centre - b.centre).norm() > tol)
-      fail(d.loc, what + "the spheres '" + d.s1 + "' and '" + d.s2 + "' are not concentric (only concentric "
-                         "spheres are supported)");
-    if (!sphere) {
-      const Vec3 off = b.centre - a.centre;
-      if (a.axis.cross(b.axis).norm() > 1e-9 || (off - off.dot(a.axis) * a.axis).norm() > tol)
-        fail(d.loc, what + "the cylinders '" + d.s1 + "' and '" + d.s2 + "' are not coaxial (only cylinders on "
-                           "one axis are supported)");
+    const double r = std::max({a.radius, b.radius, a.major, b.major, (a.centre - b.centre).norm()});
+    const double tol = 1e-9 * std::max(r, 1e-300);
+    const bool parallel = a.axis.cross(b.axis).norm() <= 1e-9;
+    const Vec3 off = b.centre - a.centre;
+    const bool on_axis = (off - off.dot(a.axis) * a.axis).norm() <= tol;
+    switch (a.kind) {
+      case K::Sphere:
+        if ((a.centre - b.centre).norm() > tol)
+          fail(d.loc, what + "the spheres '" + d.s1 + "' and '" + d.s2 + "' are not concentric (only concentric "
+                             "spheres are supported)");
+        break;
+      case K::Cylinder:
+        if (!parallel || !on_axis)
+          fail(d.loc, what + "the cylinders '" + d.s1 + "' and '" + d.s2 + "' are not coaxial (only cylinders on "
+                             "one axis are supported)");
+        break;
+      case K::Cone:
+        if (!parallel || !on_axis)
+          fail(d.loc, what + "the cones '" + d.s1 + "' and '" + d.s2 + "' are not coaxial (only cones on one "
+                             "axis are supported)");
+        if (std::abs(a.half_angle - b.half_angle) > 1e-9)
+          fail(d.loc, what + "the cones '" + d.s1 + "' and '" + d.s2 + "' have different half-angles (" +
+                         std::to_string(a.half_angle * 180 / M_PI) + " and " +
+                         std::to_string(b.half_angle * 180 / M_PI) +
+                         " degrees; only cones of one half-angle, a layer of one thickness, are supported)");
+        if (std::abs(off.dot(a.axis)) <= tol)
+          fail(d.loc, what + "'" + d.s1 + "' and '" + d.s2 + "' are the same cone");
+        break;
+      case K::Torus:
+        if (!parallel || (a.centre - b.centre).norm() > tol || std::abs(a.major - b.major) > tol)
+          fail(d.loc, what + "the tori '" + d.s1 + "' and '" + d.s2 + "' do not share their core circle (only "
+                             "tori of one centre, axis and major radius are supported)");
+        break;
+      default:
+        fail(d.loc, what + "'" + d.s1 + "' and '" + d.s2 + "' are both " + describe_kind(a.kind) + supported);
     }
-    if (std::abs(a.radius - b.radius) <= tol)
-      fail(d.loc, what + "'" + d.s1 + "' and '" + d.s2 + "' are the same " + (sphere ? "sphere" : "cylinder"));
-    id.map = sphere ? Identification::Map::Sphere : Identification::Map::Cylinder;
+    if (a.kind != K::Cone && std::abs(a.radius - b.radius) <= tol)
+      fail(d.loc, what + "'" + d.s1 + "' and '" + d.s2 + "' are the same " +
+                      (a.kind == K::Sphere ? "sphere" : a.kind == K::Cylinder ? "cylinder" : "torus"));
+    id.map = a.kind == K::Sphere     ? Identification::Map::Sphere
+             : a.kind == K::Cylinder ? Identification::Map::Cylinder
+             : a.kind == K::Cone     ? Identification::Map::Cone
+                                     : Identification::Map::Torus;
     id.centre = a.centre;
     id.axis = a.axis;
     id.radius1 = a.radius;
     id.radius2 = b.radius;
+    id.major = a.major;
+    id.half_angle = a.half_angle;
+    id.offset = off.dot(a.axis);
   }
 
   // A point inside a tlo (at least 1e-6 of its box's diameter from its

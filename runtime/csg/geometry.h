@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cassert>
 #include <cstdint>
 #include <memory>
@@ -90,25 +91,58 @@ struct Identification {
   SourceLoc loc;  // of the kind word
   int reflevels = 0;  // CloseSurfaces: 2^reflevels layers
   int tlo = -1;       // CloseSurfaces -tlo=: the only tlo that gets prisms (index), -1 any
-  // CloseSurfaces between cylinders or spheres: x on s1 is matched with the
-  // point of s2 on s1's normal through x (the nearest point of s2 along it,
-  // Netgen's close-surface map), i.e. the radial projection about the
-  // common centre or axis. Shift: x + shift (planes).
-  enum class Map : std::uint8_t { Shift, Sphere, Cylinder };
+  // CloseSurfaces between cylinders, spheres, cones or tori: x on s1 is
+  // matched with the point of s2 on s1's normal through x (the nearest
+  // point of s2 along it, Netgen's close-surface map). Cylinders and
+  // spheres: the radial projection about the common axis or centre. Cones
+  // (coaxial, one half-angle, the apexes `offset` apart along the axis):
+  // the offset surfaces of each other, x moves by the gap along the normal
+  // of its generator. Tori (one core circle): the radial projection about
+  // the core circle's nearest point. Quadric (two ellipsoids, not
+  // concentric spheres): the nearest root of s2's quadric q2 on the line
+  // through x along the gradient of s1's q1 (closed form: the line meets a
+  // quadric where a quadratic in the line's parameter vanishes); the lines
+  // are not s2's normals, so the layer's thickness varies. Shift: x +
+  // shift (planes).
+  enum class Map : std::uint8_t { Shift, Sphere, Cylinder, Cone, Torus, Quadric };
   Map map = Map::Shift;
-  Vec3 centre = Vec3::Zero();  // Sphere: the centre; Cylinder: a point of the axis
-  Vec3 axis = Vec3::UnitZ();   // Cylinder: unit direction of the axis
-  double radius1 = 0, radius2 = 0;  // Sphere, Cylinder: of s1 and s2
+  // Sphere, Torus: the centre; Cylinder: a point of the axis; Cone: s1's apex.
+  Vec3 centre = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();        // Cylinder, Cone, Torus: unit direction of the axis
+  double radius1 = 0, radius2 = 0;  // Sphere, Cylinder: of s1 and s2; Torus: their minor radii
+  double major = 0;                 // Torus: the core circle's radius
+  double half_angle = 0;            // Cone: of both, radians
+  double offset = 0;                // Cone: s2's apex is centre + offset axis
+  std::array<double, 10> q1{}, q2{};  // Quadric: s1's and s2's coefficients (Surface::quadric)
 
-  // The partner on s2 of x on s1 (exactly on s2 for the radial maps, to
+  // The partner on s2 of x on s1 (exactly on s2 for the round maps, to
   // rounding, even when x is off s1 by rounding).
   Vec3 image(const Vec3& x) const {
     if (map == Map::Shift) return x + shift;
+    if (map == Map::Quadric) {
+      const Vec3 n = quadric_gradient(q1, x).normalized();
+      return x + line_root(q2, x, n) * n;
+    }
+    if (map == Map::Cone) {
+      // In x's meridian half-plane (z along the axis from s1's apex, rho
+      // from the axis) s2's generator is the parallel of s1's through
+      // (offset, 0); x moves along their normal n onto it.
+      const Vec3 y = x - centre;
+      const double z = y.dot(axis);
+      const Vec3 e = (y - z * axis).normalized();
+      const Vec3 n = cone_normal(z, e);
+      return x + ((offset * axis - y).dot(n)) * n;
+    }
     Vec3 y = x - centre;
     Vec3 along = Vec3::Zero();
-    if (map == Map::Cylinder) {
+    if (map == Map::Cylinder || map == Map::Torus) {
       along = y.dot(axis) * axis;
       y -= along;
+    }
+    if (map == Map::Torus) {
+      const Vec3 k = centre + (major / y.norm()) * y;  // the core circle's point nearest x
+      const Vec3 w = x - k;
+      return k + (radius2 / w.norm()) * w;
     }
     return centre + along + (radius2 / y.norm()) * y;
   }
@@ -116,9 +150,52 @@ struct Identification {
   // on s1, on s2 or between): the prisms' direction there.
   Vec3 direction(const Vec3& x) const {
     if (map == Map::Shift) return shift;
+    if (map == Map::Quadric) {
+      const Vec3 n = quadric_gradient(q1, x).normalized();
+      return (line_root(q2, x, n) - line_root(q1, x, n)) * n;
+    }
     Vec3 y = x - centre;
-    if (map == Map::Cylinder) y -= y.dot(axis) * axis;
+    if (map == Map::Cone) {
+      const double z = y.dot(axis);
+      const Vec3 n = cone_normal(z, (y - z * axis).normalized());
+      return (offset * axis.dot(n)) * n;
+    }
+    if (map == Map::Cylinder || map == Map::Torus) y -= y.dot(axis) * axis;
+    if (map == Map::Torus) {
+      const Vec3 w = x - (centre + (major / y.norm()) * y);
+      return ((radius2 - radius1) / w.norm()) * w;
+    }
     return ((radius2 - radius1) / y.norm()) * y;
+  }
+
+  // Quadric: q's value and gradient at x (xx yy zz xy xz yz x y z 1).
+  static double quadric_value(const std::array<double, 10>& q, const Vec3& x) {
+    return q[0] * x.x() * x.x() + q[1] * x.y() * x.y() + q[2] * x.z() * x.z() + q[3] * x.x() * x.y() +
+           q[4] * x.x() * x.z() + q[5] * x.y() * x.z() + q[6] * x.x() + q[7] * x.y() + q[8] * x.z() + q[9];
+  }
+  static Vec3 quadric_gradient(const std::array<double, 10>& q, const Vec3& x) {
+    return Vec3(2 * q[0] * x.x() + q[3] * x.y() + q[4] * x.z() + q[6],
+                2 * q[1] * x.y() + q[3] * x.x() + q[5] * x.z() + q[7],
+                2 * q[2] * x.z() + q[4] * x.x() + q[5] * x.y() + q[8]);
+  }
+  // The t of smallest |t| with q (x + t n) = 0, a quadratic a t^2 + b t +
+  // c (NaN if the line misses the surface).
+  static double line_root(const std::array<double, 10>& q, const Vec3& x, const Vec3& n) {
+    const double c = quadric_value(q, x), b = quadric_gradient(q, x).dot(n);
+    const double a = quadric_value(q, x + n) - b - c;
+    if (a == 0) return -c / b;
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) return std::nan("");
+    const double h = -0.5 * (b + std::copysign(std::sqrt(disc), b));  // the roots are h / a and c / h
+    if (h == 0) return 0;
+    const double t1 = h / a, t2 = c / h;
+    return std::abs(t1) < std::abs(t2) ? t1 : t2;
+  }
+  // Cone: the unit normal, away from the axis, of the generator of the
+  // nappe at axial coordinate z (its sign) in the half-plane of e.
+  Vec3 cone_normal(double z, const Vec3& e) const {
+    const double s = z >= 0 ? 1 : -1;
+    return -s * std::sin(half_angle) * axis + std::cos(half_angle) * e;
   }
 };
 

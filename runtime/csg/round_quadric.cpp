@@ -7,6 +7,15 @@ namespace mg::csg {
 
 RoundQuadric classify_quadric(const Surface& s) {
   RoundQuadric out;
+  Surface::TorusShape t;
+  if (s.torus(&t)) {
+    out.kind = RoundQuadric::Kind::Torus;
+    out.centre = t.c;
+    out.axis = t.n;
+    out.major = t.R;
+    out.radius = t.r;
+    return out;
+  }
   if (!s.is_quadric()) return out;
   // f = x^T A x + b.x + c, scaled to max |coefficient| = 1 (Surface::quadric).
   const std::array<double, 10> q = s.quadric();
@@ -31,7 +40,45 @@ RoundQuadric classify_quadric(const Surface& s) {
     std::swap(ev[0], ev[2]);
   }
   const double a = ev[2];
-  if (std::abs(ev[1] - a) > tol * a) return out;
+  const bool round = std::abs(ev[1] - a) <= tol * a && std::abs(ev[0] - a) <= tol * a;
+  if (ev[0] > tol * a && !round) {
+    // An ellipsoid (A definite, f < 0 at its centre): the quadric map.
+    const Vec3 lam = es.eigenvalues();
+    Vec3 w = V.transpose() * (-b / 2);
+    for (int k = 0; k < 3; ++k) w[k] /= lam[k];
+    const Vec3 x0 = V * w;
+    if (sign * (c - x0.dot(A * x0)) < 0) {
+      out.kind = RoundQuadric::Kind::Ellipsoid;
+      out.centre = x0;
+    }
+    return out;
+  }
+  if (ev[0] < -tol * a) {
+    // Indefinite. A circular cone: A = l (I - (1 + k^2) d d^T) up to
+    // sign, two equal eigenvalues l and a third -l k^2 of the other sign,
+    // and f vanishing at the centre (the apex); else a hyperboloid or an
+    // elliptic cone.
+    const bool low = std::abs(ev[0] - ev[1]) <= tol * a;  // the pair is ev[0], ev[1]
+    if (!low && std::abs(ev[1] - a) > tol * a) return out;
+    const double l = low ? ev[0] : a, mu = low ? a : ev[0];
+    // x0 = -A^-1 b / 2 by the eigen decomposition (A is indefinite).
+    const Vec3 lam = es.eigenvalues();
+    Vec3 w = V.transpose() * (-b / 2);
+    for (int k = 0; k < 3; ++k) w[k] /= lam[k];
+    const Vec3 x0 = V * w;
+    if (!x0.allFinite()) return out;
+    const double quad = x0.dot(A * x0);
+    // f (x0) = c - x0^T A x0: zero to rounding at a cone's apex (the
+    // coefficients are scaled to max 1; 1e-13 is far below any waist).
+    if (std::abs(c - quad) > 1e-10 * std::max(std::abs(c), std::abs(quad)) + 1e-13) return out;
+    out.kind = RoundQuadric::Kind::Cone;
+    out.centre = x0;
+    // The axis: the eigenvector of the odd eigenvalue (sign mu of A).
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(lam[k] - sign * mu) <= tol * a) out.axis = V.col(k).normalized();
+    out.half_angle = std::atan(std::sqrt(-mu / l));
+    return out;
+  }
   const bool sphere = std::abs(ev[0] - a) <= tol * a;
   const bool cylinder = std::abs(ev[0]) <= tol * a;
   if (!sphere && !cylinder) return out;
@@ -59,7 +106,10 @@ const char* describe_kind(RoundQuadric::Kind k) {
     case RoundQuadric::Kind::Plane: return "a plane";
     case RoundQuadric::Kind::Sphere: return "a sphere";
     case RoundQuadric::Kind::Cylinder: return "a cylinder";
-    default: return "neither a plane, a sphere nor a cylinder";
+    case RoundQuadric::Kind::Cone: return "a cone";
+    case RoundQuadric::Kind::Torus: return "a torus";
+    case RoundQuadric::Kind::Ellipsoid: return "an ellipsoid";
+    default: return "neither a plane, a sphere, a cylinder, a cone, a torus nor an ellipsoid";
   }
 }
 

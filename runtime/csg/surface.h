@@ -69,6 +69,15 @@ class Surface {
     double half_angle = 0;      // radians, in (0, pi/2)
   };
   virtual bool apex(Apex*) const { return false; }
+
+  // A torus's centre c, unit axis n, major radius R and minor radius r
+  // (identify closesurfaces maps a torus onto one of the same core circle).
+  // False: not a torus.
+  struct TorusShape {
+    Vec3 c = Vec3::Zero(), n = Vec3::UnitZ();
+    double R = 0, r = 0;
+  };
+  virtual bool torus(TorusShape*) const { return false; }
 };
 
 // The point at distance r from the apex along the generator of nappe

@@ -71,6 +71,10 @@ class Torus final : public Surface {
   }
   bool is_quadric() const override { return false; }
   double tube_radius() const override { return r_; }
+  bool torus(TorusShape* out) const override {
+    *out = {c_, n_, R_, r_};
+    return true;
+  }
   int same_nonquadric(const Surface& o) const override {
     auto* t = dynamic_cast<const Torus*>(&o);
     if (!t) return 0;

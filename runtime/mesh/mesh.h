@@ -166,7 +166,8 @@ class Mesh {
   std::vector<Identification> identifications;
   std::vector<int> identification_types;
   // The affine map of each identification (row-major 4x4, x_b = M x_a),
-  // for Gmsh's $Periodic section; one per identification_types entry.
+  // for Gmsh's $Periodic section; one per identification_types entry (all
+  // zeros for a map that is not affine: closesurfaces between cones or tori).
   std::vector<std::array<double, 16>> identification_maps;
 
   // Largest domain number used by any element or descriptor (0 if none).

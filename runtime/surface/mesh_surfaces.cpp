@@ -290,6 +290,11 @@ SurfaceResult mesh_surfaces(const csg::Geometry& g, const edges::EdgeSet& es_in,
       if (id.map == csg::Identification::Map::Shift) {
         const Vec3 t = id.shift;
         m.identification_maps.push_back({1, 0, 0, t.x(), 0, 1, 0, t.y(), 0, 0, 1, t.z(), 0, 0, 0, 1});
+      } else if (id.map == csg::Identification::Map::Cone || id.map == csg::Identification::Map::Torus ||
+                 id.map == csg::Identification::Map::Quadric) {
+        // Not affine on S1 (the offset's scaling varies over it): no
+        // matrix (zeros; the maps are written for periodic ones only).
+        m.identification_maps.push_back({});
       } else {
         // The radial map restricted to S1 is affine: x -> c + P (x - c), P
         // the scaling by r2 / r1 across the axis (about the centre).

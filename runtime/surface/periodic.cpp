@@ -27,7 +27,8 @@ double polyline_distance(const std::vector<Vec3>& c, const Vec3& x) {
 
 // What S2's partner of a point of S1 is called, for messages.
 std::string image_word(const csg::Identification& id) {
-  return id.map == csg::Identification::Map::Shift ? "translate" : "radial image";
+  using M = csg::Identification::Map;
+  return id.map == M::Shift ? "translate" : id.map == M::Sphere || id.map == M::Cylinder ? "radial image" : "image";
 }
 
 // "identify periodic " or "FILE:L:C: identify closesurfaces ", for messages.

@@ -84,6 +84,9 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
         statement_place(g, ident) + "identify closesurfaces " + ident.name1 + " " + ident.name2 + ": ";
     const std::string pair = ident.map == CloseMap::Shift      ? "planes"
                              : ident.map == CloseMap::Sphere ? "spheres"
+                             : ident.map == CloseMap::Cone   ? "cones"
+                             : ident.map == CloseMap::Torus  ? "tori"
+                             : ident.map == CloseMap::Quadric ? "ellipsoids"
                                                              : "cylinders";
     std::vector<char> source(es.edges.size(), 0), image(es.edges.size(), 0);
     for (const EdgePartner& p : edges)
@@ -127,7 +130,10 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
         // and its surface contains the segments from S1 to S2 (between
         // planes a plane or cylinder along the shift, not a sphere's band;
         // between cylinders or spheres a surface holding the radial lines:
-        // a plane across the axis or through it, a cone about the centre).
+        // a plane across the axis or through it, a cone about the centre;
+        // between cones or tori one holding S1's normal lines: a plane
+        // through the axis, a cone about it normal to S1; a torus's
+        // equator plane).
         // Then its quads are planar: the radial lines of two neighbouring
         // points lie in one plane there.
         bool wall = !f.edges.empty(), has_source = false;
