@@ -323,31 +323,33 @@ TEST(CloseSurfacesOffset, EllipsoidIsOneLayerOfPrisms) {
 TEST(CloseSurfacesOffset, UnsupportedPairsAreErrors) {
   struct Case {
     std::string name, text, message;
+    int status;  // 2: an input error (the statement), 1: found in the surface stage
   };
   const std::vector<Case> cases = {
       {"angles",
        "solid inner = cone (0, 0, 0; 1; 0, 0, 1; 2);\nsolid outer = cone (0, 0, 0; 1.1; 0, 0, 1; 2.2);\n"
        "solid shade = outer and not inner and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 1; 0, 0, 1);\n",
-       "different half-angles"},
+       "different half-angles", 2},
       {"cores",
        "solid inner = torus (0, 0, 0; 0, 0, 1; 2; 0.5);\nsolid outer = torus (0, 0, 0; 0, 0, 1; 2.01; 0.55);\n"
        "solid shade = outer and not inner;\n",
-       "do not share their core circle"},
+       "do not share their core circle", 2},
       {"mixed",
        "solid inner = ellipsoid (0, 0, 0; 1, 0, 0; 0, 1.2, 0; 0, 0, 1.4);\n"
-       "solid outer = cone (0, 0, -3; 0.5; 0, 0, 3; 3);\nsolid shade = outer and not inner;\n",
-       "'outer' is a cone and 'inner' an ellipsoid"},
+       "solid outer = cone (0, 0, -3; 0.5; 0, 0, 3; 3);\n"
+       "solid shade = outer and not inner and orthobrick (-3, -3, -3; 3, 3, 3);\n",
+       "'outer' is a cone and 'inner' an ellipsoid", 2},
       {"planes",
        "solid inner = cone (0, 0, 0; 1; 0, 0, 1; 2);\n"
        "solid outer = cone (0, 0, 0; 1.0707106781186548; 0, 0, 1; 2.0707106781186548);\n"
        "solid shade = outer and not inner and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 1; 0, 0, 1);\n",
-       "identify closesurfaces inner outer: "},
+       "identify closesurfaces inner outer: ", 1},
   };
   for (const Case& c : cases) {
     const fs::path geo =
         write_geo("bad_" + c.name, "algebraic3d\n" + c.text + "identify closesurfaces inner outer;\ntlo shade;\n");
     const Result r = mesher(geo.string() + " -h 0.3 -q -o " + tmp("bad_" + c.name + ".vol").string());
-    EXPECT_EQ(r.status, 1) << c.name;
+    EXPECT_EQ(r.status, c.status) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find("bad_" + c.name + ".geo:"), std::string::npos) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
   }

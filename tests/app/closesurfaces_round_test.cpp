@@ -19,7 +19,9 @@
 //   cylinder), so the layer misses (l^2 - 1) or (l^3 - 1) times that.
 //
 // And every format (.vol, .msh 4.1 and 2.2, .vtu, .mesh) is read back by
-// our readers, meshio, Gmsh and Netgen with the same prisms and volume.
+// our readers, meshio, Gmsh and Netgen with the same prisms and volume,
+// for these and for the cones', tori's and ellipsoids' layers
+// (closesurfaces_offset_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -286,7 +288,8 @@ TEST(CloseSurfacesRound, SlantedWallIsAnError) {
 // same counts and the same volume as linear wedges, Gmsh's Jacobians all
 // positive.
 TEST(CloseSurfacesRound, FormatsReadBack) {
-  for (const std::string example : {"closesurfaces_tube", "closesurfaces_dome", "closesurfaces_shell"}) {
+  for (const std::string example : {"closesurfaces_tube", "closesurfaces_dome", "closesurfaces_shell",
+                                    "closesurfaces_cone", "closesurfaces_torus", "closesurfaces_ellipsoid"}) {
     const std::string geo = kLang + example + ".geo";
     const Meshed r = run(geo, "0.3", "", example);
     ASSERT_EQ(r.status, 0) << r.err;
