@@ -74,7 +74,8 @@ struct SingularEntity {
 // identify periodic S1 S2 (Netgen's manual: the surface meshes of the two
 // faces match node for node): s1 and s2 are parallel planes, and x on s1
 // is x + shift on s2. identify closesurfaces S1 S2: two parallel planes,
-// two coaxial cylinders or two concentric spheres whose gap is a layer of
+// two coaxial cylinders, two concentric spheres, two coaxial cones of one
+// half-angle, two tori of one core circle or two ellipsoids whose gap is a layer of
 // prisms (surface/prism_layer.h): the same matched surface meshes (x on s1
 // matched with image(x) on s2), and 2^reflevels prisms across the gap. identify
 // closeedges F S1 S2: the edges of F with S1 and of F with S2 are close;

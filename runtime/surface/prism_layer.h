@@ -1,11 +1,13 @@
 // identify closesurfaces S1 S2 (issue 20; Netgen's manual: the gap between
 // two close surfaces is meshed by prisms). S1 and S2 are parallel planes
-// (x on S1 is x + shift on S2), coaxial cylinders or concentric spheres (x
-// on S1 is its radial image on S2): csg::Identification::image. Their
+// (x on S1 is x + shift on S2), coaxial cylinders, concentric spheres,
+// coaxial cones of one half-angle, tori of one core circle or two
+// ellipsoids (x on S1 is the point of S2 on S1's normal through x):
+// csg::Identification::image. Their
 // surface meshes match node for node by the periodic machinery
 // (periodic.h). The tlo between them (on S2's side of S1's faces) becomes
 // 2^reflevels layers of prisms, one over each triangle of S1, the points
-// in between on the radial lines (planes: the shift); its side faces
+// in between on the normal lines (planes: the shift); its side faces
 // (walls: faces whose edges are S1's, S2's, or straight edges across the
 // gap, their surfaces holding those lines) are strips of quads
 // (a,b,image(b),image(a)), never meshed by the front. Where a wall
