@@ -342,8 +342,8 @@ class Builder {
         id.tlo = *d.flags.tlo - 1;
       }
       if (d.flags.direction && id.map != Identification::Map::Shift)
-        fail(d.flags.direction_loc, "identify closesurfaces: -direction is not supported between cylinders, "
-                                    "spheres, cones or tori (the prisms stand on S1's normal lines)");
+        fail(d.flags.direction_loc, "identify closesurfaces: -direction is not supported between curved "
+                                    "surfaces (the prisms stand on S1's normal lines)");
       if (d.flags.direction) {
         // Netgen's prisms stand on S1 along the direction; ours along the
         // planes' normal (the shift), so another direction is refused.

@@ -276,10 +276,24 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
       const Vec3 t = ident.direction((vec(v[0]) + vec(v[1]) + vec(v[2])) / 3);
       if ((vec(v[1]) - vec(v[0])).cross(vec(v[2]) - vec(v[0])).dot(t) < 0) std::swap(v[1], v[2]);
       const std::vector<Index> c0 = column(L, v[0]), c1 = column(L, v[1]), c2 = column(L, v[2]);
-      for (int k = 0; k < L.layers; ++k)
-        m.add_prism({{c0[size_t(k)], c1[size_t(k)], c2[size_t(k)], c0[size_t(k) + 1], c1[size_t(k) + 1],
-                      c2[size_t(k) + 1]},
-                     L.domain});
+      for (int k = 0; k < L.layers; ++k) {
+        const std::array<Index, 6> pv{c0[size_t(k)], c1[size_t(k)], c2[size_t(k)], c0[size_t(k) + 1],
+                                      c1[size_t(k) + 1], c2[size_t(k) + 1]};
+        // S1's normal lines may cross inside the layer (a gap beyond S1's
+        // radius of curvature, or S2's image points bunched by the map
+        // between ellipsoids): then a prism turns over; say so here
+        // rather than as the volume check's inverted tets.
+        for (const auto& t : split_prism(pv)) {
+          const Vec3 a = vec(t[0]);
+          if ((vec(t[1]) - a).cross(vec(t[2]) - a).dot(vec(t[3]) - a) <= 0 && error.empty())
+            error = statement_place(g, ident) + "identify closesurfaces " + ident.name1 + " " + ident.name2 +
+                    ": the prism over the triangle of '" + ident.name1 + "' near " +
+                    where((vec(v[0]) + vec(v[1]) + vec(v[2])) / 3) +
+                    " is inverted: the lines from its corners to their images on '" + ident.name2 +
+                    "' cross inside the layer (it is thicker than the surfaces' curvature allows)";
+        }
+        m.add_prism({pv, L.domain});
+      }
     }
     if (!error.empty()) return error;
   }

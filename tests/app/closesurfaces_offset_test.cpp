@@ -319,7 +319,9 @@ TEST(CloseSurfacesOffset, EllipsoidIsOneLayerOfPrisms) {
 // What is refused, with the statement's place: cones of two half-angles,
 // tori of two core circles, an ellipsoid with a cone, and a shade cut by planes (the
 // planes z = const do not hold the cones' normal lines: the faces on S1
-// and S2 between them are no images of each other).
+// and S2 between them are no images of each other), and a layer whose
+// normal lines cross inside it (a flat ellipsoid's rim, radius of
+// curvature 0.01, under a gap of 0.5: inverted prisms).
 TEST(CloseSurfacesOffset, UnsupportedPairsAreErrors) {
   struct Case {
     std::string name, text, message;
@@ -344,6 +346,11 @@ TEST(CloseSurfacesOffset, UnsupportedPairsAreErrors) {
        "solid outer = cone (0, 0, 0; 1.0707106781186548; 0, 0, 1; 2.0707106781186548);\n"
        "solid shade = outer and not inner and plane (0, 0, 0; 0, 0, -1) and plane (0, 0, 1; 0, 0, 1);\n",
        "identify closesurfaces inner outer: ", 1},
+      {"thick",
+       "solid inner = ellipsoid (0, 0, 0; 1, 0, 0; 0, 1, 0; 0, 0, 0.1);\n"
+       "solid outer = ellipsoid (0, 0, 0; 1.5, 0, 0; 0, 1.5, 0; 0, 0, 0.6);\n"
+       "solid shade = outer and not inner and plane (0, 0, 0; 0, 0, -1);\n",
+       "is inverted: the lines from its corners to their images on 'outer' cross inside the layer", 1},
   };
   for (const Case& c : cases) {
     const fs::path geo =

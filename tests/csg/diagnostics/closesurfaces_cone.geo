@@ -1,5 +1,5 @@
-# identify closesurfaces between a cone and a cylinder: cones are not supported.
-# CHECK: 7:24: error: identify closesurfaces: 'a' is neither a plane, a sphere nor a cylinder (supported: two parallel planes, two coaxial cylinders, two concentric spheres)
+# identify closesurfaces between a cone and a cylinder: surfaces of two kinds are refused.
+# CHECK: 7:26: error: identify closesurfaces: 'b' is a cylinder and 'a' a cone (supported: two parallel planes, two coaxial cylinders, two concentric spheres, two coaxial cones of one half-angle, two tori of one centre, axis and major radius, two ellipsoids)
 algebraic3d
 solid a = cone (0, 0, 0; 1; 0, 0, 1; 0.5);
 solid b = cylinder (0, 0, 0; 0, 0, 1; 2);
