@@ -4,8 +4,8 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
