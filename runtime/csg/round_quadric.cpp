@@ -40,13 +40,18 @@ RoundQuadric classify_quadric(const Surface& s) {
     std::swap(ev[0], ev[2]);
   }
   const double a = ev[2];
+  const Vec3 lam = es.eigenvalues();  // of A itself
+  // The centre, where grad f = 2 A x + b vanishes: x0 = -A^-1 b / 2 by the
+  // eigen decomposition (A invertible).
+  auto centre = [&] {
+    Vec3 w = V.transpose() * (-b / 2);
+    for (int k = 0; k < 3; ++k) w[k] /= lam[k];
+    return Vec3(V * w);
+  };
   const bool round = std::abs(ev[1] - a) <= tol * a && std::abs(ev[0] - a) <= tol * a;
   if (ev[0] > tol * a && !round) {
     // An ellipsoid (A definite, f < 0 at its centre): the quadric map.
-    const Vec3 lam = es.eigenvalues();
-    Vec3 w = V.transpose() * (-b / 2);
-    for (int k = 0; k < 3; ++k) w[k] /= lam[k];
-    const Vec3 x0 = V * w;
+    const Vec3 x0 = centre();
     if (sign * (c - x0.dot(A * x0)) < 0) {
       out.kind = RoundQuadric::Kind::Ellipsoid;
       out.centre = x0;
@@ -61,11 +66,7 @@ RoundQuadric classify_quadric(const Surface& s) {
     const bool low = std::abs(ev[0] - ev[1]) <= tol * a;  // the pair is ev[0], ev[1]
     if (!low && std::abs(ev[1] - a) > tol * a) return out;
     const double l = low ? ev[0] : a, mu = low ? a : ev[0];
-    // x0 = -A^-1 b / 2 by the eigen decomposition (A is indefinite).
-    const Vec3 lam = es.eigenvalues();
-    Vec3 w = V.transpose() * (-b / 2);
-    for (int k = 0; k < 3; ++k) w[k] /= lam[k];
-    const Vec3 x0 = V * w;
+    const Vec3 x0 = centre();
     if (!x0.allFinite()) return out;
     const double quad = x0.dot(A * x0);
     // f (x0) = c - x0^T A x0: zero to rounding at a cone's apex (the
