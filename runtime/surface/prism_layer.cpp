@@ -84,6 +84,9 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
         statement_place(g, ident) + "identify closesurfaces " + ident.name1 + " " + ident.name2 + ": ";
     const std::string pair = ident.map == CloseMap::Shift      ? "planes"
                              : ident.map == CloseMap::Sphere ? "spheres"
+                             : ident.map == CloseMap::Cone   ? "cones"
+                             : ident.map == CloseMap::Torus  ? "tori"
+                             : ident.map == CloseMap::Quadric ? "ellipsoids"
                                                              : "cylinders";
     std::vector<char> source(es.edges.size(), 0), image(es.edges.size(), 0);
     for (const EdgePartner& p : edges)
@@ -127,7 +130,10 @@ std::vector<PrismLayer> find_prism_layers(const csg::Geometry& g, const edges::E
         // and its surface contains the segments from S1 to S2 (between
         // planes a plane or cylinder along the shift, not a sphere's band;
         // between cylinders or spheres a surface holding the radial lines:
-        // a plane across the axis or through it, a cone about the centre).
+        // a plane across the axis or through it, a cone about the centre;
+        // between cones or tori one holding S1's normal lines: a plane
+        // through the axis, a cone about it normal to S1; a torus's
+        // equator plane).
         // Then its quads are planar: the radial lines of two neighbouring
         // points lie in one plane there.
         bool wall = !f.edges.empty(), has_source = false;
@@ -270,10 +276,24 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
       const Vec3 t = ident.direction((vec(v[0]) + vec(v[1]) + vec(v[2])) / 3);
       if ((vec(v[1]) - vec(v[0])).cross(vec(v[2]) - vec(v[0])).dot(t) < 0) std::swap(v[1], v[2]);
       const std::vector<Index> c0 = column(L, v[0]), c1 = column(L, v[1]), c2 = column(L, v[2]);
-      for (int k = 0; k < L.layers; ++k)
-        m.add_prism({{c0[size_t(k)], c1[size_t(k)], c2[size_t(k)], c0[size_t(k) + 1], c1[size_t(k) + 1],
-                      c2[size_t(k) + 1]},
-                     L.domain});
+      for (int k = 0; k < L.layers; ++k) {
+        const std::array<Index, 6> pv{c0[size_t(k)], c1[size_t(k)], c2[size_t(k)], c0[size_t(k) + 1],
+                                      c1[size_t(k) + 1], c2[size_t(k) + 1]};
+        // S1's normal lines may cross inside the layer (a gap beyond S1's
+        // radius of curvature, or S2's image points bunched by the map
+        // between ellipsoids): then a prism turns over; say so here
+        // rather than as the volume check's inverted tets.
+        for (const auto& t : split_prism(pv)) {
+          const Vec3 a = vec(t[0]);
+          if ((vec(t[1]) - a).cross(vec(t[2]) - a).dot(vec(t[3]) - a) <= 0 && error.empty())
+            error = statement_place(g, ident) + "identify closesurfaces " + ident.name1 + " " + ident.name2 +
+                    ": the prism over the triangle of '" + ident.name1 + "' near " +
+                    where((vec(v[0]) + vec(v[1]) + vec(v[2])) / 3) +
+                    " is inverted: the lines from its corners to their images on '" + ident.name2 +
+                    "' cross inside the layer (it is thicker than the surfaces' curvature allows)";
+        }
+        m.add_prism({pv, L.domain});
+      }
     }
     if (!error.empty()) return error;
   }
