@@ -189,7 +189,19 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   vo.regions = o.regions;            // the mesh depends on this
   // A lattice core (front3d/lattice_core.h) for large domains: below ~50k
   // tets the shell is most of the volume and the mesh stays the front's.
-  vo.lattice.min_expected = o.core == "off" ? 0 : o.core == "on" ? 1 : 50000;
+  // Not by default where singular entities grade the size (slope 1 - q,
+  // 0.5 by default, beyond the grading the front is tuned for): the shell
+  // between the core and the refinement got stuck near the entity (the
+  // depth-first, skip-blocked shell steps against its tiny faces). Netgen's
+  // boxcyl.geo at h 0.109: 26.7 s with the core (784 failed fills, 411
+  // repairs) against 4.9 s without (17, 4), at h 0.0795 21 s against 5.9 s;
+  // the shipped singular.geo at h 0.1: 7.0 s against 3.2 s and min dihedral
+  // 20.4 against 22.8, at h 0.07 6.1 s against 6.7 s and 22.0 against 27.2
+  // (235 repairs against 24); a brick with a post and its singular edge at
+  // -factor=0.3 failed with the core (more tets than the limit). --core on
+  // still makes one.
+  const bool core_auto = o.core != "off" && o.core != "on";
+  vo.lattice.min_expected = o.core == "off" || (core_auto && field.has_singular()) ? 0 : o.core == "on" ? 1 : 50000;
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
   const double tet_estimate = o.volume_estimate_scale * estimate_tets(g, m, field);

@@ -146,6 +146,26 @@ TEST(DegenerateVolume, ThinWallIsClosedByFlatTets) {
   EXPECT_NEAR(vol, exact, 1e-9 * exact);
 }
 
+// Issue 20, Netgen's boxcyl.geo (its singular edge, the cylinders' feet on
+// the box) at h 0.109 took 43x Netgen 6.2's CPU: with a lattice core the
+// shell got stuck near the edge, where the singular size falls to h / 8
+// with slope 0.5 (784 failed fills, 411 repairs; without a core 17 and 4).
+// post_singular_edge.geo is that edge on one post: by default no core is
+// made where singular entities grade the size (the main binary made one of
+// 3064 tets here, 5x the CPU of the front alone).
+TEST(DegenerateVolume, SingularEdgeGetsNoLatticeCoreByDefault) {
+  const std::string in = kDir + "/post_singular_edge.geo";
+  const std::string out = tmp("post_singular.vol").string(), rep = tmp("post_singular.json").string();
+  const Result r =
+      run("timeout 120 " + mesher_test::kMesher + " " + in + " -h 0.109 -q -o " + out + " --report " + rep);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = mesher_test::slurp(rep);
+  std::smatch mt;
+  ASSERT_TRUE(std::regex_search(json, mt, std::regex("\"core_tets\": ([0-9]+)"))) << json;
+  EXPECT_EQ(std::stol(mt[1]), 0);
+  EXPECT_TRUE(mg::check::check_volume_mesh(mg::io::read_mesh(out)).ok);
+}
+
 // Issue 19, random seed 57 (half_shell_thin_wall.geo): with the close-edge
 // aspect at curved walls the rim strip of the cut plane, 0.03 wide, takes
 // triangles of three rim points (slivers), and the volume front ended in a
