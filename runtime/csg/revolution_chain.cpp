@@ -168,25 +168,31 @@ class ChainSurface final : public Surface {
   }
 
   double value(const Vec3& x) const override { return sign_ * path_->local(embed(plane(x)))[0]; }
-  Vec3 gradient(const Vec3& x) const override {
-    Vec3 n;
+  // U's derivatives in the curve's plane at x, with the plane's radial
+  // direction n and radius r there.
+  struct Local {
+    Vec3 n, du;
     double r;
-    const Vec2 q = plane(x, &n, &r);
-    double u, v;
-    Vec3 du;
     Mat3 hu;
-    path_->frame(embed(q), &u, &v, &du, &hu);
-    if (slide_) return sign_ * (du[0] * X_ + du[1] * Y_);
-    return sign_ * (du[0] * e_ + du[1] * n);
+  };
+  Local local_at(const Vec3& x) const {
+    Local l;
+    const Vec2 q = plane(x, &l.n, &l.r);
+    double u, v;
+    path_->frame(embed(q), &u, &v, &l.du, &l.hu);
+    return l;
+  }
+  Vec3 gradient(const Vec3& x) const override {
+    const Local l = local_at(x);
+    if (slide_) return sign_ * (l.du[0] * X_ + l.du[1] * Y_);
+    return sign_ * (l.du[0] * e_ + l.du[1] * l.n);
   }
   Mat3 hessian(const Vec3& x) const override {
-    Vec3 n;
-    double r;
-    const Vec2 q = plane(x, &n, &r);
-    double u, v;
-    Vec3 du;
-    Mat3 hu;
-    path_->frame(embed(q), &u, &v, &du, &hu);
+    const Local l = local_at(x);
+    const Vec3& n = l.n;
+    const Vec3& du = l.du;
+    const Mat3& hu = l.hu;
+    const double r = l.r;
     const Vec3& a = slide_ ? X_ : e_;
     const Vec3& b = slide_ ? Y_ : n;
     Mat3 H = hu(0, 0) * a * a.transpose() + hu(0, 1) * (a * b.transpose() + b * a.transpose()) +
