@@ -230,7 +230,12 @@ else
       if [ "$name" = fuzz_mesh_readers ]; then
         build-fuzz/bin/make_mesh_seeds "$corpus" || return 1
       else
-        cp $* "$corpus"/ || return 1
+        # Each seed under its path (a/b.geo as a_b.geo): seed folders may
+        # hold files of one name (examples/csg/language/closesurfaces_cone.geo
+        # and tests/csg/diagnostics/closesurfaces_cone.geo), which one cp
+        # into one folder refuses.
+        local f
+        for f in "$@"; do cp "$f" "$corpus/${f//\//_}" || return 1; done
       fi
       # -timeout: one input taking over 30 s is a hang (generous: a loaded
       # machine must not make this flaky; the known slow inputs take < 0.1 s);
