@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "edges/find_edges.h"
+#include "geom/predicates.h"
 #include "mesh/prism_split.h"
 
 namespace mg::surface {
@@ -283,9 +284,10 @@ std::string build_prism_layers(const csg::Geometry& g, const std::vector<PrismLa
         // radius of curvature, or S2's image points bunched by the map
         // between ellipsoids): then a prism turns over; say so here
         // rather than as the volume check's inverted tets.
+        // (The sign from the predicates, as the volume check takes it.)
         for (const auto& t : split_prism(pv)) {
-          const Vec3 a = vec(t[0]);
-          if ((vec(t[1]) - a).cross(vec(t[2]) - a).dot(vec(t[3]) - a) <= 0 && error.empty())
+          if (error.empty() && pred::orient3d(m.point(t[0]).data(), m.point(t[1]).data(), m.point(t[2]).data(),
+                                              m.point(t[3]).data()) <= 0)
             error = statement_place(g, ident) + "identify closesurfaces " + ident.name1 + " " + ident.name2 +
                     ": the prism over the triangle of '" + ident.name1 + "' near " +
                     where((vec(v[0]) + vec(v[1]) + vec(v[2])) / 3) +
