@@ -865,15 +865,17 @@ class Builder {
     return "segments " + segs + " of curve2d '" + name + "'";
   }
 
-  // A surface per segment of a revolution's curve, one per chain of
-  // segments joined tangentially across different conics (csg/
-  // revolution_chain.h: two surfaces touching along the joint's circle
-  // would leave the edge tracing no direction there).
-  template <class Fail>
-  void revolution_surfaces(Revolution* r, const Curve2d& c, bool clockwise, const std::string& name,
-                           Fail&& on_error) {
+  // A surface per segment of a revolution's or straight extrusion's
+  // (slide's) curve, made by segment(k, what), but one per chain of
+  // segments joined tangentially across different conics, marked
+  // box_tested (csg/revolution_chain.h: two surfaces touching along the
+  // joint's circle would leave the edge tracing no direction there).
+  // `extra`: the surfaces the node adds after the curve's (a slide's caps).
+  template <class Segment, class Fail>
+  void curve_surfaces(Revolution* r, const Curve2d& c, bool slide, bool clockwise, const std::string& name,
+                      size_t extra, Segment&& segment, Fail&& on_error) {
     std::string why;
-    const std::vector<int> chains = tangent_chains(c, false, &why);
+    const std::vector<int> chains = tangent_chains(c, slide, &why);
     if (!why.empty()) on_error(why);
     std::map<int, int> of_chain;
     for (size_t k = 0; k < c.segments.size(); ++k) {
@@ -883,19 +885,28 @@ class Builder {
         if (it == of_chain.end()) {
           const std::string what = chain_name(chains, chains[k], name);
           const int s = g_.add_surface(
-              make_chain_surface(false, r->p1, r->e, Vec3::Zero(), Vec3::Zero(), c, chains, chains[k], clockwise, what),
-              &flipped);
+              make_chain_surface(slide, r->p1, r->e, r->X, r->Y, c, chains, chains[k], clockwise, what), &flipped);
           it = of_chain.emplace(chains[k], s).first;
         }
         r->surface.push_back(it->second);
-        r->box_tested.resize(c.segments.size(), 0);
+        r->box_tested.resize(c.segments.size() + extra, 0);
         r->box_tested[k] = 1;
         continue;
       }
       const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + name + "'";
-      r->surface.push_back(
-          g_.add_surface(make_revolution_surface(r->p1, r->e, c.segments[k], clockwise, what), &flipped));
+      r->surface.push_back(g_.add_surface(segment(k, what), &flipped));
     }
+  }
+
+  template <class Fail>
+  void revolution_surfaces(Revolution* r, const Curve2d& c, bool clockwise, const std::string& name,
+                           Fail&& on_error) {
+    curve_surfaces(
+        r, c, false, clockwise, name, 0,
+        [&](size_t k, const std::string& what) {
+          return make_revolution_surface(r->p1, r->e, c.segments[k], clockwise, what);
+        },
+        on_error);
   }
 
   void curve3d(const Curve3dDecl& d) {
@@ -953,7 +964,7 @@ class Builder {
     if (!twisted.pieces.empty()) return swept_twisted(std::move(twisted), prof, e.curve_loc);
     int solid = -1;
     for (const ExtrusionPath& p : runs) {
-      const int piece = p.kind == ExtrusionPath::Kind::Straight ? slide(p, prof) : turn(p, prof, e.curve_loc);
+      const int piece = p.kind == ExtrusionPath::Kind::Straight ? slide(p, prof, e.curve_loc) : turn(p, prof, e.curve_loc);
       solid = solid < 0 ? piece : g_.add_node(Node::op(Node::Kind::Or, solid, piece));
     }
     return solid;
@@ -1062,7 +1073,7 @@ class Builder {
   }
 
   // A straight run of an extrusion: one Slide node.
-  int slide(const ExtrusionPath& p, const Curve2d& prof) {
+  int slide(const ExtrusionPath& p, const Curve2d& prof, const SourceLoc& at) {
     Revolution r;
     r.kind = Revolution::Kind::Slide;
     r.p1 = p.a;
@@ -1072,32 +1083,15 @@ class Builder {
     r.length = p.length;
     r.curve = prof;
     const bool clockwise = signed_area(prof) < 0;
-    bool flipped = false;
     // Segments joined tangentially across different conics: one surface
     // per chain (csg/revolution_chain.h), as for a revolution.
-    std::string why;
-    const std::vector<int> chains = tangent_chains(prof, true, &why);
-    std::map<int, int> of_chain;
-    for (size_t k = 0; k < prof.segments.size(); ++k) {
-      if (chains[k] >= 0) {
-        auto it = of_chain.find(chains[k]);
-        if (it == of_chain.end()) {
-          const std::string what = chain_name(chains, chains[k], prof.name);
-          it = of_chain
-                   .emplace(chains[k], g_.add_surface(make_chain_surface(true, p.a, p.t, p.X, p.Y, prof, chains,
-                                                                         chains[k], clockwise, what),
-                                                      &flipped))
-                   .first;
-        }
-        r.surface.push_back(it->second);
-        r.box_tested.resize(prof.segments.size() + 2, 0);
-        r.box_tested[k] = 1;
-        continue;
-      }
-      const std::string what = "segment " + std::to_string(k + 1) + " of curve2d '" + prof.name + "'";
-      r.surface.push_back(
-          g_.add_surface(make_slide_surface(p.a, p.X, p.Y, prof.segments[k], clockwise, what), &flipped));
-    }
+    curve_surfaces(
+        &r, prof, true, clockwise, prof.name, 2,
+        [&](size_t k, const std::string& what) {
+          return make_slide_surface(p.a, p.X, p.Y, prof.segments[k], clockwise, what);
+        },
+        [&](const std::string& why) { fail(at, "extrusion: curve2d '" + prof.name + "': " + why); });
+    bool flipped = false;
     r.surface.push_back(g_.add_surface(make_plane(p.a, -p.t), &flipped));
     r.surface.push_back(g_.add_surface(make_plane(p.a + p.length * p.t, p.t), &flipped));
     g_.revolutions.push_back(std::move(r));
