@@ -117,7 +117,7 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
              fineness=None, meshsize_file=None, optimize_steps=_DEFAULTS["optimize_steps"],
              stage=_DEFAULTS["stage"], output=(), report=None, msh_version=_DEFAULTS["msh_version"],
              order=_DEFAULTS["order"], threads=_DEFAULTS["threads"], regions=_DEFAULTS["regions"],
-             core=_DEFAULTS["core"], prisms=_DEFAULTS["prisms"], max_front_steps=_DEFAULTS["max_front_steps"], max_elements=_DEFAULTS["max_elements"],
+             core=_DEFAULTS["core"], core_repairs=_DEFAULTS["core_repairs"], prisms=_DEFAULTS["prisms"], max_front_steps=_DEFAULTS["max_front_steps"], max_elements=_DEFAULTS["max_elements"],
              force=_DEFAULTS["force"], interpret=_DEFAULTS["interpret"], quiet=_DEFAULTS["quiet"],
              verbose=_DEFAULTS["verbose"], progress=None):
     """Meshes geometry (a Geometry, a mesher.csg.CSGeometry or a file path).
@@ -136,7 +136,7 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
     outputs and return None), output (-o: a path or a list of them, written
     as the program writes them), report (--report FILE.json), msh_version,
     order (2: curved second-order elements, in the output files and in
-    the returned Mesh: see Mesh.order), threads, regions, core ('auto', 'on', 'off'), prisms ('keep',
+    the returned Mesh: see Mesh.order), threads, regions, core ('auto', 'on', 'off'), core_repairs, prisms ('keep',
     'split': identify closesurfaces' prism layers; the returned Mesh and the
     files it writes have the layer as tets either way, its arrays being of
     tets and triangles), max_front_steps,
@@ -160,7 +160,7 @@ def generate(geometry, *, maxh=None, grading=_DEFAULTS["grading"],
                    meshsize_file=None if meshsize_file is None else str(meshsize_file),
                    optimize_steps=optimize_steps, stage=stage, output=output, report=report,
                    msh_version=msh_version, order=order, threads=threads, regions=regions,
-                   core=core, prisms=prisms, max_front_steps=max_front_steps, max_elements=max_elements, force=force,
+                   core=core, core_repairs=core_repairs, prisms=prisms, max_front_steps=max_front_steps, max_elements=max_elements, force=force,
                    interpret=interpret, quiet=quiet, verbose=verbose)
     for key in _PRESET:
         if type(options[key]) is _Unset:

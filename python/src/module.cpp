@@ -253,7 +253,7 @@ PYBIND11_MODULE(_mesher, m) {
     d["fineness"] = py::none(), d["meshsize_file"] = py::none();
     d["optimize_steps"] = o.optimize_steps;
     d["stage"] = o.stage == app::Stage::Volume ? "volume" : "?";
-    d["threads"] = o.threads, d["regions"] = o.regions, d["core"] = o.core, d["prisms"] = o.prisms, d["max_front_steps"] = o.max_front_steps;
+    d["threads"] = o.threads, d["regions"] = o.regions, d["core"] = o.core, d["core_repairs"] = o.core_repairs, d["prisms"] = o.prisms, d["max_front_steps"] = o.max_front_steps;
     d["max_elements"] = o.max_elements, d["force"] = o.force;
     d["msh_version"] = o.msh_version == 22 ? "2.2" : "4.1";
     d["order"] = o.order;

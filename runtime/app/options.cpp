@@ -90,6 +90,9 @@ const char* help_text() {
       "                           surface, and the front meshes the shell (on:\n"
       "                           every domain; auto: domains of about 50k tets\n"
       "                           or more; off: the front alone) [auto]\n"
+      "      --core-repairs N     a core whose shell needs N local repairs is\n"
+      "                           given up and the domain meshed again by the\n"
+      "                           front alone; 0: never [8]\n"
       "      --max-front-steps N  give a front up, as failed, after N steps; for\n"
       "                           seeing where a front gets to [0: automatic]\n"
       "      --max-elements N     refuse a mesh estimated (box size / h) to have\n"
@@ -221,6 +224,8 @@ Options parse_options(int argc, const char* const* argv) {
       o.core = val();
       if (o.core != "auto" && o.core != "on" && o.core != "off")
         throw UsageError("option '--core' needs auto, on or off, not '" + o.core + "'");
+    } else if (a == "--core-repairs") {
+      o.core_repairs = static_cast<int>(integer(a, val(), 0, 1000000000));
     } else if (a == "--max-front-steps") {
       o.max_front_steps = integer(a, val(), 0, 1000000000000L);
     } else if (a == "--max-elements") {

@@ -47,6 +47,7 @@ struct Options {
   int regions = 0;                   // --regions: cells of a split domain, 0: automatic
   std::string prisms = "keep";       // --prisms: identify closesurfaces' layers as prisms (keep) or tets (split)
   std::string core = "auto";         // --core: a lattice core of the volume's interior (auto, on, off)
+  int core_repairs = 8;              // --core-repairs (front3d::LatticeOptions::max_shell_repairs)
   long long max_front_steps = 0;     // --max-front-steps, 0: automatic
   // --max-elements N: refuse a mesh estimated larger (app/size_estimate.h),
   // 0: no limit; --force: mesh anyway.

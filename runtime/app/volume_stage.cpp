@@ -202,6 +202,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
   // still makes one.
   const bool core_auto = o.core != "off" && o.core != "on";
   vo.lattice.min_expected = o.core == "off" || (core_auto && field.has_singular()) ? 0 : o.core == "on" ? 1 : 50000;
+  vo.lattice.max_shell_repairs = o.core_repairs;
   Progress front("volume front", o, "tets", &times);
   vo.progress = [&](long long n) { front.update(n); };
   const double tet_estimate = o.volume_estimate_scale * estimate_tets(g, m, field);
@@ -263,6 +264,7 @@ int run_volume_stage(const Options& o, const csg::Geometry& g, const edges::Edge
                      ", \"fill_grown_tets\": " + n(st.fill_grown_tets) + ", \"flat_tets\": " + n(st.flat_tets) +
                      ", \"parked\": " + n(st.parked) + ", \"max_front\": " + n(st.max_front) +
                      ", \"core_tets\": " + n(st.core_tets) + ", \"core_cubes\": " + n(st.core_cubes) +
+                     ", \"cores_dropped\": " + n(st.cores_dropped) +
                      ", \"matches\": " + n(st.step.matches) + ", \"gathered_faces\": " + n(st.step.gathered) +
                      ", \"zone_rejects\": " + n(st.step.zone_rejects) + ", \"real_rejects\": " + n(st.step.real_rejects) +
                      ", \"quality_rejects\": " + n(st.step.quality_rejects) +

@@ -648,6 +648,11 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       parked.push_back({f, v});
       continue;
     }
+    if (repair_budget_ > 0 && repairs + 1 >= repair_budget_) {
+      budget_spent_ = true;
+      error = "the lattice core's shell needs " + std::to_string(repair_budget_) + " local repairs";
+      return false;
+    }
     ++repairs;
     ++stats_.repairs;
     if (trace_on())
@@ -731,6 +736,7 @@ void accumulate(VolumeStats& to, const VolumeStats& d) {
   to.flat_tets += d.flat_tets;
   to.core_tets += d.core_tets;
   to.core_cubes += d.core_cubes;
+  to.cores_dropped += d.cores_dropped;
   to.parked += d.parked;
   for (int c = 0; c < kCountedClasses; ++c) {
     to.steps_in_class[c] += d.steps_in_class[c];

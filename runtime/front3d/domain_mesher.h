@@ -70,6 +70,11 @@ class DomainMesher {
   // Steps only inside cell c (nullptr: everywhere); c must outlive run().
   void set_cell(const Cell* c) { cell_ = c; }
   bool run(std::string& error, Vec3& where);
+  // With n > 0 run() stops (false, repair_budget_spent() true) where it
+  // would make its nth local repair: a lattice core's shell in trouble
+  // (LatticeOptions::max_shell_repairs).
+  void set_repair_budget(long long n) { repair_budget_ = n; }
+  bool repair_budget_spent() const { return budget_spent_; }
   std::vector<std::array<Index, 4>> take_tets() { return std::move(tets_); }
   std::vector<char> take_alive() { return std::move(tet_alive_); }
   // Calls f(v, cls) for each face left in the front, in slot order.
@@ -80,6 +85,8 @@ class DomainMesher {
   }
 
  private:
+  long long repair_budget_ = 0;
+  bool budget_spent_ = false;
   // Front faces go into the tree with their corners (points do not move
   // while the front runs; improvement comes after).
   void insert_tree(int f) {

@@ -72,6 +72,7 @@ SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<
                            long long max_steps, VolumeStats& stats,
                            std::vector<std::array<Index, 4>> core) {
   SplitRun out;
+  const bool with_core = !core.empty();
   VolumeOptions opt = opt_in;
   opt.max_steps = max_steps;
   std::vector<Face> front;
@@ -158,8 +159,11 @@ SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<
   dm.add_existing_tets(std::move(tets), threads);  // the mesher holds them now
   last.tets = 0;  // add_existing_tet counted them; stats already has them
   if (opt.progress) lopt.progress = [&](long long n) { opt.progress(before + n); };
+  // (The cells set their hardest faces aside: the repairs are this phase's.)
+  if (with_core) dm.set_repair_budget(opt.lattice.max_shell_repairs);
   for (const Face& f : front) dm.add_boundary(f.v[0], f.v[1], f.v[2], f.cls);
   out.ok = dm.run(out.error, out.where);
+  out.budget_spent = !out.ok && dm.repair_budget_spent();
   stats.serial_steps += last.steps;
   accumulate(stats, last);
   if (out.ok) {

@@ -31,6 +31,9 @@ struct SplitRun {
   Vec3 where{0, 0, 0};
   std::vector<std::array<Index, 4>> tets;
   std::vector<char> alive;
+  // The last phase stopped at LatticeOptions::max_shell_repairs (a core's
+  // shell in trouble: the caller meshes the domain again without it).
+  bool budget_spent = false;
 };
 
 // Meshes domain `domain` of the front `faces` (oriented into the domain) in

@@ -40,6 +40,7 @@ struct DomainRun {
 void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOptions& opt_in,
                 int threads, DomainRun& r) {
   VolumeOptions opt = opt_in;  // depth_first is set below, once the core is known
+  r.work = Mesh{3};  // (a second run after a dropped core starts afresh)
   r.work.reserve_points(nsurf);
   for (Index i = 0; i < nsurf; ++i) r.work.add_point(m.point(i));
   r.n0 = r.work.num_points();
@@ -74,6 +75,7 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
   if (opt.skip_blocked_in_shell && !core_tets.empty())
     opt.step.skip_blocked_below = std::max(opt.step.skip_blocked_below, opt.max_class);
   const int regions = !sheet.empty() ? 1 : opt.regions > 0 ? opt.regions : expected >= 150000 ? 2 : 1;
+  bool budget_spent = false;
   if (regions > 1) {
     const long long max_steps =
         opt.max_steps > 0 ? opt.max_steps : default_max_steps(expected, static_cast<long long>(faces.size()));
@@ -85,16 +87,30 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     r.where = s.where;
     r.tets = std::move(s.tets);
     r.alive = std::move(s.alive);
-    return;
+    budget_spent = s.budget_spent;
+  } else {
+    DomainMesher dm(r.work, r.domain, h, opt, r.stats);
+    if (!core_tets.empty()) dm.set_repair_budget(opt.lattice.max_shell_repairs);
+    for (const auto& t : core_tets) dm.add_existing_tet(t);
+    for (const auto& f : faces) dm.add_boundary(f[0], f[1], f[2]);
+    for (const auto& f : sheet) dm.add_sheet(f[0], f[1], f[2]);
+    r.ok = dm.run(r.error, r.where);
+    budget_spent = !r.ok && dm.repair_budget_spent();
+    if (r.ok) {
+      r.tets = dm.take_tets();
+      r.alive = dm.take_alive();
+    }
   }
-  DomainMesher dm(r.work, r.domain, h, opt, r.stats);
-  for (const auto& t : core_tets) dm.add_existing_tet(t);
-  for (const auto& f : faces) dm.add_boundary(f[0], f[1], f[2]);
-  for (const auto& f : sheet) dm.add_sheet(f[0], f[1], f[2]);
-  r.ok = dm.run(r.error, r.where);
-  if (r.ok) {
-    r.tets = dm.take_tets();
-    r.alive = dm.take_alive();
+  if (budget_spent) {
+    // The shell is in trouble (LatticeOptions::max_shell_repairs): the
+    // domain again, by the front alone.
+    const long long dropped = r.stats.cores_dropped + 1;
+    VolumeOptions alone = opt_in;
+    alone.lattice.min_expected = 0;
+    r.stats = VolumeStats();
+    r.error.clear();
+    run_domain(m, nsurf, h, alone, threads, r);
+    r.stats.cores_dropped = dropped;
   }
 }
 

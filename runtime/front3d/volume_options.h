@@ -56,6 +56,17 @@ struct LatticeOptions {
   // equal counts), so the core stays 1.2 h, about a quarter denser than the
   // front's interior.
   double spacing = 1.2;
+  // A shell that needs this many local repairs (section 5.3) gives the
+  // core up: the domain is meshed again by the front alone (volume_mesher
+  // run_domain, counted in VolumeStats::cores_dropped). Where the shell is
+  // too thin to grade from a curved surface's small size to the cubes'
+  // (Netgen's revolution tutorial at h 0.2: the chordal rule's 0.13 against
+  // the cubes' 0.24 under a concave ridge) its last faces took 14 s of
+  // fills, repairs and 159 flat tets, min dihedral 20.9; the front alone
+  // 1.2 s, 29.0. Good shells need none (sphere and p3 at ~300k, cube,
+  // torus, ellipsoid at ~50-300k); the trouble starts near the end, so the
+  // first run costs little. 0: never.
+  int max_shell_repairs = 8;
 };
 
 struct VolumeOptions {
@@ -182,6 +193,9 @@ struct VolumeStats {
   long long tets = 0, points = 0;
   // Tets and cubes of lattice cores (lattice_core.h), made before the front.
   long long core_tets = 0, core_cubes = 0;
+  // Cores given up after LatticeOptions::max_shell_repairs (the domain
+  // meshed again without one); the other counters are the second run's.
+  long long cores_dropped = 0;
   int highest_class = 1;
   // Split domains (domain_split.h): faces a cell's run left for a later
   // phase (each time one is); the steps of each cell, phase 1's cells then
