@@ -129,12 +129,14 @@ class Cone final : public Surface {
     return s.str();
   }
   // w = ra + k t vanishes at t = -ra / k (a cylinder, k = 0, has none).
-  bool apex(Apex* out) const override {
-    if (!(std::abs(k_) > 0)) return false;
-    out->p = a_ - (ra_ / k_) * e_;
-    out->axis = e_;
-    out->half_angle = std::atan(std::abs(k_));
-    return std::isfinite(out->p.squaredNorm());
+  std::vector<Apex> apexes() const override {
+    if (!(std::abs(k_) > 0)) return {};
+    Apex a;
+    a.p = a_ - (ra_ / k_) * e_;
+    a.axis = e_;
+    a.half_angle = std::atan(std::abs(k_));
+    if (!std::isfinite(a.p.squaredNorm())) return {};
+    return {a};
   }
 
  private:

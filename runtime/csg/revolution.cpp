@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <sstream>
 
 namespace mg::csg {
@@ -21,8 +20,8 @@ namespace {
 class RevolutionSurface final : public Surface {
  public:
   RevolutionSurface(const Vec3& p1, const Vec3& e, const Quadratic2& g, std::string what,
-                    std::optional<Apex> tip = std::nullopt)
-      : p1_(p1), e_(e), what_(std::move(what)), tip_(tip) {
+                    std::vector<Apex> tips = {})
+      : p1_(p1), e_(e), what_(std::move(what)), tips_(std::move(tips)) {
     cuu_ = g.A(0, 0);
     cur_ = 2 * g.A(0, 1);
     crr_ = g.A(1, 1);
@@ -133,12 +132,9 @@ class RevolutionSurface final : public Surface {
     return same_coefficients(a, b, 6);
   }
   // A spline reaching the axis at an angle: a tip whose tangent cone is the
-  // circular cone of its tangent there (a singular point as a cone's apex).
-  bool apex(Apex* out) const override {
-    if (!tip_) return false;
-    *out = *tip_;
-    return true;
-  }
+  // circular cone of its tangent there (a singular point as a cone's apex);
+  // one at each end that does (a lens: two).
+  std::vector<Apex> apexes() const override { return tips_; }
   std::string describe() const override {
     std::ostringstream s;
     s << "revolution surface of " << what_ << " (axis " << p1_.transpose() << "; "
@@ -189,7 +185,7 @@ class RevolutionSurface final : public Surface {
   double cuu_, cur_, crr_, cu_, cr_, c0_;
   bool even_;
   std::string what_;
-  std::optional<Apex> tip_;
+  std::vector<Apex> tips_;
 };
 
 // The same zero set with inside and outside swapped, -f: a segment's
@@ -213,7 +209,7 @@ class Complement final : public Surface {
   bool is_quadric() const override { return s_->is_quadric(); }
   int same_nonquadric(const Surface&) const override { return 0; }
   std::string describe() const override { return "outside of " + s_->describe(); }
-  bool apex(Apex* out) const override { return s_->apex(out); }
+  std::vector<Apex> apexes() const override { return s_->apexes(); }
 
  private:
   std::unique_ptr<Surface> s_;
@@ -363,11 +359,6 @@ std::string check_revolution_curve(const Curve2d& c) {
     }
     if (s.p[0][1] == 0 && s.p[2][1] == 0 && (s.line || s.p[1][1] == 0))
       return "segment " + std::to_string(k + 1) + " lies on the axis";
-    if (!s.line && s.p[0][1] == 0 && s.p[2][1] == 0 && std::abs(s.p[1][0] - s.p[0][0]) > 0 &&
-        std::abs(s.p[2][0] - s.p[1][0]) > 0)
-      return "segment " + std::to_string(k + 1) +
-             " is a spline with a tip on the axis at both ends (one surface, two singular points): not "
-             "supported yet";
   }
   return self_crossing(c);
 }
@@ -417,8 +408,9 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     return make_revolution_cap(p1, e, s, end, g, what);
   }
   // A spline reaching the axis at an angle: its tip, the tangent cone's
-  // half angle that of the tangent there (towards the control point).
-  std::optional<Surface::Apex> tip;
+  // half angle that of the tangent there (towards the control point); at
+  // both ends (a lens) two tips of the one surface.
+  std::vector<Surface::Apex> tips;
   for (int end : {0, 2}) {
     if (s.line || s.p[end][1] != 0) continue;
     const Vec2 d = s.p[1] - s.p[end];
@@ -427,9 +419,9 @@ std::unique_ptr<Surface> make_revolution_surface(const Vec3& p1, const Vec3& e,
     a.p = p1 + s.p[end][0] * e;
     a.axis = e;
     a.half_angle = std::atan2(std::abs(d[1]), std::abs(d[0]));
-    tip = a;
+    tips.push_back(a);
   }
-  return std::make_unique<RevolutionSurface>(p1, e, g, what, tip);
+  return std::make_unique<RevolutionSurface>(p1, e, g, what, tips);
 }
 
 }  // namespace mg::csg

@@ -385,21 +385,20 @@ std::vector<SpecialPoint> find_apex_points(const Geometry& g, int tlo) {
   const TopLevelObject& t = g.point_object(tlo);
   const double scale = t.bbox.diameter() + 1e-300;
   std::vector<SpecialPoint> out;
-  for (int s = 0; s < g.num_surfaces(); ++s) {
-    Surface::Apex a;
-    if (!g.surface(s).apex(&a)) continue;
-    if (!search_box(g, tlo).contains(a.p, 0)) continue;
-    LocalModel lm = localize(g, g.nodes, t.node, Box::around(a.p, 1e-8 * scale));
-    if (lm.state != Tri::Maybe) continue;
-    const std::vector<int> on = lm.surfaces();
-    if (!std::binary_search(on.begin(), on.end(), s)) continue;
-    SpecialPoint sp;
-    sp.kind = SpecialPoint::Kind::Apex;
-    sp.p = a.p;
-    sp.surfaces = {s, -1, -1};
-    sp.tlo = tlo;
-    out.push_back(sp);
-  }
+  for (int s = 0; s < g.num_surfaces(); ++s)
+    for (const Surface::Apex& a : g.surface(s).apexes()) {
+      if (!search_box(g, tlo).contains(a.p, 0)) continue;
+      LocalModel lm = localize(g, g.nodes, t.node, Box::around(a.p, 1e-8 * scale));
+      if (lm.state != Tri::Maybe) continue;
+      const std::vector<int> on = lm.surfaces();
+      if (!std::binary_search(on.begin(), on.end(), s)) continue;
+      SpecialPoint sp;
+      sp.kind = SpecialPoint::Kind::Apex;
+      sp.p = a.p;
+      sp.surfaces = {s, -1, -1};
+      sp.tlo = tlo;
+      out.push_back(sp);
+    }
   return out;
 }
 

@@ -121,7 +121,7 @@ Vec3 curve_curvature(const Surface& s1, const Surface& s2, const Vec3& x);
 // share the vertex. Appended to `points` (vertex -1, merged by the caller).
 void add_touching_crosspoints(const Geometry& g, int tlo, std::vector<SpecialPoint>& points);
 
-// Singular points of the surfaces (section 3; Surface::apex: a cone's
+// Singular points of the surfaces (section 3; Surface::apexes: a cone's
 // apex, where grad f = 0) on the boundary of tlo t: the surface survives the
 // localization to a tiny box around it. Kind Apex, surfaces {s, -1, -1}, no
 // tangents (no edge of the cone leaves it unless a second surface cuts

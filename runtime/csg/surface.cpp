@@ -21,6 +21,15 @@ Box Surface::bounding_box() const {
   return {Vec3::Constant(-inf), Vec3::Constant(inf)};
 }
 
+bool apex_at(const Surface& s, const Vec3& p, double tol, Surface::Apex* out) {
+  for (const Surface::Apex& a : s.apexes())
+    if ((a.p - p).norm() <= tol) {
+      *out = a;
+      return true;
+    }
+  return false;
+}
+
 Vec3 apex_generator_point(const Surface::Apex& a, int side, double r, double phi) {
   const Vec3 ax = std::abs(a.axis.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
   const Vec3 u = a.axis.cross(ax).normalized(), v = a.axis.cross(u);

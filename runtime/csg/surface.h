@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "csg/box.h"
 #include "csg/tri.h"
@@ -60,15 +61,19 @@ class Surface {
   virtual double tube_radius() const { return 0; }
 
   // A singular point of the surface (section 3: a point of f = 0 where grad
-  // f vanishes, so no tangent plane and no Newton step there): a circular
-  // cone's apex, whose tangent cone is the cone itself, the two nappes
-  // around +-axis at half angle `half_angle`. False: the surface has none.
+  // f vanishes, so no tangent plane and no Newton step there) whose tangent
+  // cone is circular: a circular cone's apex, whose tangent cone is the cone
+  // itself, the two nappes around +-axis at half angle `half_angle`.
   struct Apex {
     Vec3 p = Vec3::Zero();
     Vec3 axis = Vec3::UnitZ();  // unit
     double half_angle = 0;      // radians, in (0, pi/2)
   };
-  virtual bool apex(Apex*) const { return false; }
+  // All of them, each once: none for a smooth surface, one for a cone, two
+  // for a revolution's spline with a tip on the axis at both ends (a lens).
+  // The size field, the special points and the faces' fans take each apex
+  // on its own (apex_at finds the one at a point).
+  virtual std::vector<Apex> apexes() const { return {}; }
 
   // A torus's centre c, unit axis n, major radius R and minor radius r
   // (identify closesurfaces maps a torus onto one of the same core circle).
@@ -79,6 +84,10 @@ class Surface {
   };
   virtual bool torus(TorusShape*) const { return false; }
 };
+
+// The apex of s within tol of p (a special point's location): true and *out
+// set if there is one.
+bool apex_at(const Surface& s, const Vec3& p, double tol, Surface::Apex* out);
 
 // The point at distance r from the apex along the generator of nappe
 // `side` (+1 along the axis, -1 against it) at angle phi around the axis.

@@ -104,14 +104,15 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   surface_curvature_h_.assign(g.num_surfaces(), kInf);
   curvature_cap_.assign(g.num_surfaces(), kInf);
   cone_tan_.assign(g.num_surfaces(), 0);
-  for (int k = 0; k < g.num_surfaces(); ++k) {
-    csg::Surface::Apex ap;
-    if (g.surface(k).apex(&ap)) cone_tan_[k] = std::tan(ap.half_angle);
-  }
+  // A surface with two tips (a lens) grows its curvature towards either:
+  // the steeper one's rate bounds both.
+  for (int k = 0; k < g.num_surfaces(); ++k)
+    for (const csg::Surface::Apex& ap : g.surface(k).apexes())
+      cone_tan_[k] = std::max(cone_tan_[k], std::tan(ap.half_angle));
   for (int t = 0; t < static_cast<int>(g.tlos.size()); ++t)
     for (const csg::SpecialPoint& a : csg::find_apex_points(g, t)) {
       csg::Surface::Apex ap;
-      g.surface(a.surfaces[0]).apex(&ap);
+      if (!csg::apex_at(g.surface(a.surfaces[0]), a.p, 0, &ap)) continue;
       const double r = opt.apex_radius * rules_.global;
       if (r > 0 && std::isfinite(r))
         curvature_cap_[a.surfaces[0]] = std::min(curvature_cap_[a.surfaces[0]], 1 / (r * std::tan(ap.half_angle)));
@@ -259,8 +260,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
     // A cone reaching its apex keeps the pointwise rule (its curvature is
     // capped there, not bounded).
     // A circular cone (a surface with an apex) only within kConeCurvatureRange.
-    csg::Surface::Apex cone_apex;
-    const double range = surf.apex(&cone_apex) ? kConeCurvatureRange : kSurfaceCurvatureRange;
+    const double range = surf.apexes().empty() ? kSurfaceCurvatureRange : kConeCurvatureRange;
     const bool bounded = kmin > 0 && kmax <= range * kmin && kmax > 1.05 * kmin && !std::isfinite(curvature_cap_[s]);
     // The radius rule only: the chordal rule stays pointwise (its h at the
     // largest curvature would refine the flatter faces for no gain).

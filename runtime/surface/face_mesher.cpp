@@ -732,13 +732,18 @@ bool FaceMesher::seed(const Vec3& p) {
 // apex is the cone itself). r0 is the first radius whose ring is at least
 // kRing h long (h of the size field on the ring, which stays bounded at the
 // apex, size3d::SizeOptions::apex_radius), at most half the distance to
-// the face's boundary; k = ring length / h, at least 3. The reversed ring
-// sides are the front, which meets the one from the face's edges.
+// the face's boundary and its other apexes; k = ring length / h, at least
+// 3. The reversed ring sides are the front, which meets the one from the
+// face's edges (or another apex's fan).
 bool FaceMesher::apex_fan(const FaceInfo::ApexStart& a) {
   constexpr double kRing = 8;
   const double sa = std::sin(a.apex.half_angle);
   double rmax = INFINITY;
   for (const auto& seg : f_.boundary) rmax = std::min(rmax, (pts_[seg[0]] - a.apex.p).norm());
+  // And to the face's other apexes (a lens's two tips), whose fans must
+  // not meet this one.
+  for (const FaceInfo::ApexStart& o : f_.apexes)
+    if (o.point != a.point) rmax = std::min(rmax, (o.apex.p - a.apex.p).norm());
   rmax *= 0.5;
   const double h0 = h_(a.apex.p);
   if (!(h0 > 0) || !(rmax > 0)) return false;
@@ -939,10 +944,30 @@ void FaceMesher::run() {
 
 FaceMeshResult mesh_face(const csg::Surface& surf, const FaceInfo& face, int face_index, const SizeAt& h,
                          std::vector<Vec3>& points, std::vector<char>& kind, const FaceMeshOptions& opt) {
+  const size_t n0 = points.size();
   FaceMeshResult res;
-  FaceMesher m(surf, face, face_index, h, points, kind, opt, res);
-  m.run();
-  res.made = m.made();
+  {
+    FaceMesher m(surf, face, face_index, h, points, kind, opt, res);
+    m.run();
+    res.made = m.made();
+  }
+  // A face of several apexes and no edge (a lens: one spline with a tip at
+  // both ends): the fans' first layers around their small rings all need a
+  // higher class, and the first fan's front, through it first, sweeps the
+  // whole face at the lowest class while the other rings wait in the
+  // higher one's queue, then closes onto them. Where that closure fails
+  // (measured: the lens of examples/csg/language/revolution_lens.geo with
+  // its curve reversed, about x, at h 0.1), the sweep from the next apex.
+  FaceInfo turned = face;
+  for (size_t k = 1; !res.ok && face.boundary.empty() && k < face.apexes.size(); ++k) {
+    std::rotate(turned.apexes.begin(), turned.apexes.begin() + 1, turned.apexes.end());
+    points.resize(n0);
+    kind.resize(n0);
+    res = FaceMeshResult{};
+    FaceMesher m(surf, turned, face_index, h, points, kind, opt, res);
+    m.run();
+    res.made = m.made();
+  }
   return res;
 }
 

@@ -133,6 +133,10 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
   for (int s = 0; s < g.num_surfaces(); ++s) {
     if (has_edge[s]) continue;
     const csg::Surface& surf = g.surface(s);
+    // One with apexes (a lens: one spline with a tip at both ends) starts
+    // from their fans (below), which cover its face as a seed would; a seed
+    // too would be one more front to merge.
+    if (!surf.apexes().empty()) continue;
     const csg::Box b = surf.bounding_box();
     if (!(b.lo.array().isFinite().all() && b.hi.array().isFinite().all())) continue;
     // A point on the surface: the box's top corner pulled onto it.
@@ -161,58 +165,58 @@ FaceSet find_faces(const csg::Geometry& g, const edges::EdgeSet& es) {
   // Apexes (section 3, singular points): each nappe around a vertex at a
   // cone's apex, sampled by generator points at a small distance r all
   // round, belongs to one face if all of them lie between the same domains.
-  for (int s = 0; s < g.num_surfaces(); ++s) {
-    csg::Surface::Apex a;
-    if (!g.surface(s).apex(&a)) continue;
-    int v = -1;
-    for (size_t i = 0; i < es.vertices.size() && v < 0; ++i)
-      if ((es.vertices[i] - a.p).norm() <= 1e-9 * scale) v = static_cast<int>(i);
-    if (v < 0) continue;
-    const double r = 1e-5 * scale, eps = 1e-3 * r * std::sin(a.half_angle);
-    const std::string where = "the apex (" + std::to_string(a.p.x()) + ", " + std::to_string(a.p.y()) + ", " +
-                              std::to_string(a.p.z()) + ") of surface " + std::to_string(s) + " (" +
-                              g.surface(s).describe() + ")";
-    // Another surface through the apex whose face passes over it (a cone's
-    // tip touching a box face from inside): that face would need the apex
-    // as an inner vertex, which its front does not make.
-    for (int s2 = 0; s2 < g.num_surfaces(); ++s2) {
-      const csg::Surface& o = g.surface(s2);
-      const Vec3 gn = o.gradient(a.p);
-      if (s2 == s || !(gn.norm() > 0) || std::abs(o.value(a.p)) > 1e-9 * scale * gn.norm()) continue;
-      const Vec3 n = gn.normalized();
-      const Vec3 ax = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
-      const Vec3 t1 = n.cross(ax).normalized(), t2 = n.cross(t1);
-      bool face = false;
-      for (int j = 0; j < 8 && !face; ++j) {
-        const double phi = 0.3 + 2 * M_PI * j / 8;
-        Vec3 x = a.p + r * (std::cos(phi) * t1 + std::sin(phi) * t2);
-        if (!project_to_surface(o, x, 1e-14 * scale)) continue;
-        const Vec3 nx = o.gradient(x).normalized();
-        face = size3d::domain_at(g, x - 1e-3 * r * nx) != size3d::domain_at(g, x + 1e-3 * r * nx);
+  for (int s = 0; s < g.num_surfaces(); ++s)
+    for (const csg::Surface::Apex& a : g.surface(s).apexes()) {
+      int v = -1;
+      for (size_t i = 0; i < es.vertices.size() && v < 0; ++i)
+        if ((es.vertices[i] - a.p).norm() <= 1e-9 * scale) v = static_cast<int>(i);
+      if (v < 0) continue;
+      const double r = 1e-5 * scale, eps = 1e-3 * r * std::sin(a.half_angle);
+      const std::string where = "the apex (" + std::to_string(a.p.x()) + ", " + std::to_string(a.p.y()) + ", " +
+                                std::to_string(a.p.z()) + ") of surface " + std::to_string(s) + " (" +
+                                g.surface(s).describe() + ")";
+      // Another surface through the apex whose face passes over it (a cone's
+      // tip touching a box face from inside): that face would need the apex
+      // as an inner vertex, which its front does not make.
+      for (int s2 = 0; s2 < g.num_surfaces(); ++s2) {
+        const csg::Surface& o = g.surface(s2);
+        const Vec3 gn = o.gradient(a.p);
+        if (s2 == s || !(gn.norm() > 0) || std::abs(o.value(a.p)) > 1e-9 * scale * gn.norm()) continue;
+        const Vec3 n = gn.normalized();
+        const Vec3 ax = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+        const Vec3 t1 = n.cross(ax).normalized(), t2 = n.cross(t1);
+        bool face = false;
+        for (int j = 0; j < 8 && !face; ++j) {
+          const double phi = 0.3 + 2 * M_PI * j / 8;
+          Vec3 x = a.p + r * (std::cos(phi) * t1 + std::sin(phi) * t2);
+          if (!project_to_surface(o, x, 1e-14 * scale)) continue;
+          const Vec3 nx = o.gradient(x).normalized();
+          face = size3d::domain_at(g, x - 1e-3 * r * nx) != size3d::domain_at(g, x + 1e-3 * r * nx);
+        }
+        if (face)
+          fs.problems.push_back(where + " lies on a face of surface " + std::to_string(s2) + " (" + o.describe() +
+                                "): a cone's tip touching a face is not supported");
       }
-      if (face)
-        fs.problems.push_back(where + " lies on a face of surface " + std::to_string(s2) + " (" + o.describe() +
-                              "): a cone's tip touching a face is not supported");
+      for (int side : {1, -1}) {
+        int din = -1, dout = -1;
+        bool mixed = false;
+        for (int j = 0; j < 8; ++j) {
+          Vec3 x = csg::apex_generator_point(a, side, r, 0.3 + 2 * M_PI * j / 8);
+          const Vec3 n = g.surface(s).gradient(x).normalized();
+          const int di = size3d::domain_at(g, x - eps * n), dou = size3d::domain_at(g, x + eps * n);
+          if (j == 0) din = di, dout = dou;
+          mixed = mixed || di != din || dou != dout;
+        }
+        if (mixed) {
+          fs.problems.push_back(
+              where + ": another surface cuts its nappe at the apex; edges through an apex are not supported");
+          continue;
+        }
+        if (din == dout) continue;
+        const int fi = face_of(s, din, dout);
+        fs.faces[fi].apexes.push_back({v, side, a});
+      }
     }
-    for (int side : {1, -1}) {
-      int din = -1, dout = -1;
-      bool mixed = false;
-      for (int j = 0; j < 8; ++j) {
-        Vec3 x = csg::apex_generator_point(a, side, r, 0.3 + 2 * M_PI * j / 8);
-        const Vec3 n = g.surface(s).gradient(x).normalized();
-        const int di = size3d::domain_at(g, x - eps * n), dou = size3d::domain_at(g, x + eps * n);
-        if (j == 0) din = di, dout = dou;
-        mixed = mixed || di != din || dou != dout;
-      }
-      if (mixed) {
-        fs.problems.push_back(where + ": another surface cuts its nappe at the apex; edges through an apex are not supported");
-        continue;
-      }
-      if (din == dout) continue;
-      const int fi = face_of(s, din, dout);
-      fs.faces[fi].apexes.push_back({v, side, a});
-    }
-  }
   for (FaceInfo& f : fs.faces) {
     std::sort(f.edges.begin(), f.edges.end());
     f.edges.erase(std::unique(f.edges.begin(), f.edges.end()), f.edges.end());

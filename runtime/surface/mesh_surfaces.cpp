@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "edges/find_edges.h"
 #include "improve/surface_improve.h"
@@ -44,10 +45,12 @@ double min_angle_degrees(const Mesh& m) {
 
 double max_surface_distance(const csg::Geometry& g, const Mesh& m, Index* where) {
   double worst = 0;
+  std::vector<std::vector<csg::Surface::Apex>> apexes_of(g.num_surfaces());
+  for (int k = 0; k < g.num_surfaces(); ++k) apexes_of[k] = g.surface(k).apexes();
   for (const Triangle& t : m.triangles()) {
-    const csg::Surface& s = g.surface(m.face_descriptor(t.face).surface);
-    csg::Surface::Apex apex;
-    const bool has_apex = s.apex(&apex);
+    const int si = m.face_descriptor(t.face).surface;
+    const csg::Surface& s = g.surface(si);
+    const std::vector<csg::Surface::Apex>& apexes = apexes_of[si];
     for (Index v : t.v) {
       const csg::Vec3 x(m.point(v)[0], m.point(v)[1], m.point(v)[2]);
       const double ga = s.gradient(x).norm();
@@ -55,7 +58,7 @@ double max_surface_distance(const csg::Geometry& g, const Mesh& m, Index* where)
       // At a cone's apex grad f vanishes and f is rounding of the size of
       // |grad f| there: the first-order distance means nothing; the
       // distance to the apex does (a vertex, csg::find_apex_points).
-      if (has_apex) d = std::min(d, (x - apex.p).norm());
+      for (const csg::Surface::Apex& a : apexes) d = std::min(d, (x - a.p).norm());
       if (!(d <= worst)) {
         worst = d;
         if (where) *where = v;

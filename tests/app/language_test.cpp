@@ -557,6 +557,42 @@ TEST(Language, RevolutionSplineTip) {
   EXPECT_GE(m.volume, exact * 0.985);
 }
 
+// revolution of one spline with a tip on the axis at both ends (a lens:
+// the circular arc from (0, 0) over (1, 1) to (2, 0), turned about (1, 2,
+// 2)): one surface with two singular points, no edges. pi (10/3 - pi) in
+// closed form; the chords of the convex lens cut: -0.73 % at h 0.1. Netgen
+// 6.2's surface mesher gives up at h 0.1 (0 tets).
+TEST(Language, RevolutionLens) {
+  const Meshed m = mesh("revolution_lens", "0.1");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {1, 1}, {2, 0}}, {{3, 1, 2, 3}});
+  EXPECT_NEAR(exact, M_PI * (10.0 / 3 - M_PI), 1e-9);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
+// The same lens with its curve reversed, about x, at h 0.1: the first
+// fan's front sweeps the face while the other tip's ring waits (its first
+// layer needs a higher class), and failed to close onto it ("more than
+// 22378 surface triangles, 10 times the estimate"); the sweep from the
+// other tip then meshes it (surface/face_mesher.cpp, mesh_face).
+TEST(Language, RevolutionLensReversedCurve) {
+  const fs::path geo = tmp("revolution_lens_reversed.geo"), vol = tmp("revolution_lens_reversed.vol"),
+                 rep = tmp("revolution_lens_reversed.json");
+  std::ofstream(geo) << "algebraic3d\ncurve2d c = (3; 2, 0; 1, 1; 0, 0; 1; 3, 1, 2, 3);\n"
+                        "solid r = revolution (0, 0, 0; 1, 0, 0; c);\ntlo r;\n";
+  const Result r = mesher(geo.string() + " -h 0.1 -q -o " + vol.string() + " --report " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::smatch s;
+  const std::string json = slurp(rep);
+  ASSERT_TRUE(std::regex_search(json, s, std::regex("\"volume\": \\{[^}]*\"tets\": ([0-9]+), \"volume\": ([-0-9.eE+]+)")));
+  const double v = std::stod(s[2].str()), exact = M_PI * (10.0 / 3 - M_PI);
+  EXPECT_GT(std::stoll(s[1].str()), 1000);
+  EXPECT_LE(v, exact);
+  EXPECT_GE(v, exact * 0.985);
+}
+
 // revolution with caps that are not symmetric about the axis (splines
 // leaving it at a right angle, tilted conics: csg/revolution_cap.h) at
 // both ends, a cylinder between, kinks (circle edges) at the joints.

@@ -19,8 +19,8 @@ long apexes(const SpecialPoints& sp) { return sp.count(SpecialPoint::Kind::Apex)
 
 TEST(ApexPoints, ConeSurfaceKnowsItsApexAndTangentCone) {
   const auto c = make_cone(Vec3(0, 0, 0), 0.5, Vec3(0, 0, 2), 0.25);  // apex at z = 4
-  Surface::Apex a;
-  ASSERT_TRUE(c->apex(&a));
+  ASSERT_EQ(c->apexes().size(), 1u);
+  const Surface::Apex a = c->apexes()[0];
   EXPECT_LT((a.p - Vec3(0, 0, 4)).norm(), 1e-12);
   EXPECT_NEAR(a.half_angle, std::atan(0.125), 1e-12);
   EXPECT_LT(c->gradient(a.p).norm(), 1e-12);  // singular: no normal there
@@ -30,7 +30,7 @@ TEST(ApexPoints, ConeSurfaceKnowsItsApexAndTangentCone) {
       EXPECT_NEAR(c->value(x), 0, 1e-12);      // the generators lie on the cone
       EXPECT_NEAR((x - a.p).norm(), 0.7, 1e-12);
     }
-  EXPECT_FALSE(make_cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 1)->apex(&a));
+  EXPECT_TRUE(make_cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 1)->apexes().empty());
 }
 
 TEST(ApexPoints, FoundOnTheBoundaryOnly) {
@@ -68,7 +68,7 @@ TEST(ApexPoints, RevolutionConeTips) {
     if (p.kind == SpecialPoint::Kind::Apex) {
       at.push_back(p.p);
       Surface::Apex a;
-      ASSERT_TRUE(g.surface(p.surfaces[0]).apex(&a));
+      ASSERT_TRUE(apex_at(g.surface(p.surfaces[0]), p.p, 0, &a));
       EXPECT_NEAR(a.half_angle, M_PI / 4, 1e-12);
       EXPECT_LT(a.axis.cross(e).norm(), 1e-12);
       // The solid's side is negative: inside the first cone, outside the second.
@@ -96,7 +96,7 @@ TEST(ApexPoints, RevolutionSplineTip) {
     if (p.kind == SpecialPoint::Kind::Apex) {
       EXPECT_LT(p.p.norm(), 1e-12);
       Surface::Apex a;
-      ASSERT_TRUE(g.surface(p.surfaces[0]).apex(&a));
+      ASSERT_TRUE(apex_at(g.surface(p.surfaces[0]), p.p, 0, &a));
       EXPECT_NEAR(a.half_angle, std::atan(2.0), 1e-12);
       EXPECT_LT(a.axis.cross(Vec3::UnitZ()).norm(), 1e-12);
       // The generators of the tangent cone leave the surface to second order.
@@ -105,6 +105,48 @@ TEST(ApexPoints, RevolutionSplineTip) {
         EXPECT_LT(std::abs(g.surface(p.surfaces[0]).value(x)), 10 * r * r) << r;
       }
     }
+}
+
+// One spline with a tip on the axis at both ends (revolution_lens.geo: the
+// arc from (0, 0) over (1, 1) to (2, 0), axis (0, 0, 0) towards (1, 2, 2)):
+// one surface with two apexes, both special points, each with the tangent
+// cone of its end (45 degrees, opening towards the other tip).
+TEST(ApexPoints, RevolutionLensTwoTipsOneSurface) {
+  const std::string dir = std::string(MESHER_SOURCE_DIR);
+  const Geometry g = parse_file(dir + "/examples/csg/language/revolution_lens.geo");
+  const Vec3 e = Vec3(1, 2, 2) / 3;
+  const SpecialPoints sp = find_special_points(g);
+  ASSERT_EQ(apexes(sp), 2);
+  std::vector<Vec3> at;
+  int surface = -1;
+  for (const SpecialPoint& p : sp.points)
+    if (p.kind == SpecialPoint::Kind::Apex) {
+      at.push_back(p.p);
+      if (surface < 0) surface = p.surfaces[0];
+      EXPECT_EQ(p.surfaces[0], surface);  // one surface
+      EXPECT_TRUE(p.unconditional());
+      Surface::Apex a;
+      ASSERT_TRUE(apex_at(g.surface(p.surfaces[0]), p.p, 0, &a));
+      EXPECT_NEAR(a.half_angle, M_PI / 4, 1e-12);
+      EXPECT_LT(a.axis.cross(e).norm(), 1e-12);
+      // The nappe towards the other tip lies on the surface to second order,
+      // and half way to the axis is the solid's inside (negative there).
+      const int side = (p.p.norm() < 1e-9) == (a.axis.dot(e) > 0) ? 1 : -1;
+      Surface::Apex half = a;
+      half.half_angle = a.half_angle / 2;
+      for (double r : {1e-2, 1e-3}) {
+        const Vec3 x = apex_generator_point(a, side, r, 0.7);
+        EXPECT_LT(std::abs(g.surface(p.surfaces[0]).value(x)), 10 * r * r) << r;
+        const Vec3 in = apex_generator_point(half, side, r, 0.7);
+        EXPECT_EQ(g.inside(g.tlos[0].node, in), Tri::Yes) << r;
+        EXPECT_LT(g.surface(p.surfaces[0]).value(in), 0) << r;
+      }
+    }
+  ASSERT_EQ(at.size(), 2u);
+  EXPECT_EQ(g.surface(surface).apexes().size(), 2u);
+  std::sort(at.begin(), at.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
+  EXPECT_LT(at[0].norm(), 1e-12);
+  EXPECT_LT((at[1] - 2 * e).norm(), 1e-12);
 }
 
 }  // namespace

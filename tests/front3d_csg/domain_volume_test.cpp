@@ -39,6 +39,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -262,6 +263,63 @@ TEST(DomainVolume, RevolutionConcaveArc) {
                       "2, 5, 1);\nsolid r = revolution (0, 0, 0; 0, 0, 1; c);\ntlo r;\n",
                       "revolution_concave.geo"),
                  0.25, {{1, exact, Shape::Any}});
+}
+
+// Pappus' volume of a curve of rational quadratic splines (Netgen's middle
+// weight |P0 P2| / sqrt(2 (|P0 P1|^2 + |P1 P2|^2))) from the axis back to
+// it, closed along it, turned: pi |int r^2 du| along the splines, by
+// 3-point Gauss-Legendre on 400 pieces of the parameter (converged to
+// 1e-12 relative, far below the chordal bounds). Each spline {P0, P1, P2}
+// as (u, r) pairs.
+double spline_revolution_volume(const std::vector<std::array<double, 6>>& splines) {
+  double sum = 0;
+  for (const std::array<double, 6>& s : splines) {
+    const double l0 = std::hypot(s[2] - s[0], s[3] - s[1]), l1 = std::hypot(s[4] - s[2], s[5] - s[3]);
+    const double w = std::hypot(s[4] - s[0], s[5] - s[1]) / std::sqrt(2 * (l0 * l0 + l1 * l1));
+    const int n = 400;
+    const double gx[3] = {-std::sqrt(0.6), 0, std::sqrt(0.6)}, gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double t = (i + 0.5 + 0.5 * gx[k]) / n;
+        const double b0 = (1 - t) * (1 - t), b1 = 2 * w * t * (1 - t), b2 = t * t, D = b0 + b1 + b2;
+        const double d0 = -2 * (1 - t), d1 = 2 * w * (1 - 2 * t), d2 = 2 * t, dD = d0 + d1 + d2;
+        const double U = b0 * s[0] + b1 * s[2] + b2 * s[4], dU = d0 * s[0] + d1 * s[2] + d2 * s[4];
+        const double r = (b0 * s[1] + b1 * s[3] + b2 * s[5]) / D, du = (dU * D - U * dD) / (D * D);
+        sum += 0.5 * gw[k] / n * r * r * du;
+      }
+  }
+  return kPi * std::abs(sum);
+}
+
+// One spline with a tip on the axis at both ends: one surface with two
+// singular points (csg::Surface::apexes), each a special point whose face
+// closes onto it by a fan, no edges. examples/csg/language/revolution_lens.geo
+// (the circular arc from (0, 0) over (1, 1) to (2, 0), 45 degrees at both
+// tips; pi (10/3 - pi) in closed form) and a lens of unequal legs (an
+// elliptic arc from (0, 0) over (1, 1.5) to (4, 0): tips of 56.3 and 26.6
+// degrees). Netgen 6.2 meshes neither at h 0.1 (0 tets; the circular one
+// about x at h 0.05: 0.599833, 25724 tets).
+TEST(DomainVolume, RevolutionLens) {
+  const double lens = kPi * (10.0 / 3 - kPi);
+  EXPECT_NEAR(spline_revolution_volume({{0, 0, 1, 1, 2, 0}}), lens, 1e-12);
+  expect_volumes("revolution_lens.geo", file("language/revolution_lens.geo"), 0.1, {{1, lens, Shape::Convex}});
+  expect_volumes("revolution, lens of unequal legs",
+                 text("algebraic3d\ncurve2d c = (3; 0, 0; 1, 1.5; 4, 0; 1; 3, 1, 2, 3);\n"
+                      "solid r = revolution (0, 0, 0; 1, 0, 0; c);\ntlo r;\n",
+                      "revolution_lens_unequal.geo"),
+                 0.2, {{1, spline_revolution_volume({{0, 0, 1, 1.5, 4, 0}}), Shape::Convex}});
+}
+
+// Two splines, each with a tip on the axis, meeting at a kink off it (a
+// circle edge at (1.5, 1), the curve concave there): each surface has one
+// apex. Netgen 6.2 meshes nothing at h 0.1, 0.2 and 0.3 (no point found).
+TEST(DomainVolume, RevolutionTwoTipsKink) {
+  expect_volumes("revolution, two tips and a kink",
+                 text("algebraic3d\ncurve2d c = (5; 0, 0; 0.5, 1.2; 1.5, 1; 2.5, 1.2; 3, 0; 2; 3, 1, 2, 3; "
+                      "3, 3, 4, 5);\nsolid r = revolution (0, 0, 0; 0, 0, 1; c);\ntlo r;\n",
+                      "revolution_two_tips_kink.geo"),
+                 0.2,
+                 {{1, spline_revolution_volume({{0, 0, 0.5, 1.2, 1.5, 1}, {1.5, 1, 2.5, 1.2, 3, 0}}), Shape::Any}});
 }
 
 // The chordal rule (h <= sqrt(8 R delta), delta = chordal_error * h; see
