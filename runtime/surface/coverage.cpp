@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <tuple>
+#include <vector>
 
 #include "edges/find_edges.h"
 #include "surface/box_tree3.h"
@@ -76,7 +77,19 @@ CoverageStats check_coverage(const csg::Geometry& g, const Mesh& m, const size3d
   const double eps = 1e-7 * scale;  // the offset of the side tests along the normal
   // Is the sample x on surface s within tol of a triangle of its face?
   // Samples between two equal domains are no face's and count as covered.
+  // A sample at an apex of s (a grid point projected onto a cone may land
+  // on its tip: `revolution` of a line from the axis at 18.4 degrees about
+  // (1, 1, 1), tests/app/language_test.cpp) has no normal: its side points
+  // straddle the tip, one in the solid's nappe, and read a face reversed.
+  // The apex is a vertex of its faces' fans: covered.
+  std::vector<std::vector<csg::Surface::Apex>> apexes(g.num_surfaces());
+  for (int s = 0; s < g.num_surfaces(); ++s) apexes[s] = g.surface(s).apexes();
   auto covered_at = [&](int s, const Vec3& x, int& din, int& dout) {
+    for (const csg::Surface::Apex& a : apexes[s])
+      if ((x - a.p).norm() <= 10 * eps) {
+        din = dout = 0;
+        return true;
+      }
     const Vec3 nrm = g.surface(s).gradient(x).normalized();
     din = size3d::domain_at(g, x - eps * nrm);
     dout = size3d::domain_at(g, x + eps * nrm);

@@ -56,6 +56,24 @@ Meshed mesh(const std::string& name, const std::string& h, const std::string& ex
   return m;
 }
 
+// Meshes the file text `geo` (written to NAME.geo in the tests' folder) at h.
+Meshed mesh_text(const std::string& name, const std::string& geo, const std::string& h) {
+  const fs::path file = tmp(name + ".geo"), vol = tmp(name + ".vol"), rep = tmp(name + ".json");
+  std::ofstream(file) << geo;
+  const Result r = mesher(file.string() + " -h " + h + " -q -o " + vol.string() + " --report " + rep.string());
+  Meshed m;
+  m.status = r.status;
+  m.err = r.err;
+  if (r.status != 0) return m;
+  const std::string json = slurp(rep);
+  std::smatch s;
+  if (std::regex_search(json, s, std::regex("\"volume\": \\{[^}]*\"tets\": ([0-9]+), \"volume\": ([-0-9.eE+]+)"))) {
+    m.tets = std::stoll(s[1].str());
+    m.volume = std::stod(s[2].str());
+  }
+  return m;
+}
+
 }  // namespace
 
 // A plate with a hole, its sizes as constants: 16 - pi. The hole's polygon
@@ -578,19 +596,33 @@ TEST(Language, RevolutionLens) {
 // 22378 surface triangles, 10 times the estimate"); the sweep from the
 // other tip then meshes it (surface/face_mesher.cpp, mesh_face).
 TEST(Language, RevolutionLensReversedCurve) {
-  const fs::path geo = tmp("revolution_lens_reversed.geo"), vol = tmp("revolution_lens_reversed.vol"),
-                 rep = tmp("revolution_lens_reversed.json");
-  std::ofstream(geo) << "algebraic3d\ncurve2d c = (3; 2, 0; 1, 1; 0, 0; 1; 3, 1, 2, 3);\n"
-                        "solid r = revolution (0, 0, 0; 1, 0, 0; c);\ntlo r;\n";
-  const Result r = mesher(geo.string() + " -h 0.1 -q -o " + vol.string() + " --report " + rep.string());
-  ASSERT_EQ(r.status, 0) << r.err;
-  std::smatch s;
-  const std::string json = slurp(rep);
-  ASSERT_TRUE(std::regex_search(json, s, std::regex("\"volume\": \\{[^}]*\"tets\": ([0-9]+), \"volume\": ([-0-9.eE+]+)")));
-  const double v = std::stod(s[2].str()), exact = M_PI * (10.0 / 3 - M_PI);
-  EXPECT_GT(std::stoll(s[1].str()), 1000);
-  EXPECT_LE(v, exact);
-  EXPECT_GE(v, exact * 0.985);
+  const Meshed m = mesh_text("revolution_lens_reversed",
+                             "algebraic3d\ncurve2d c = (3; 2, 0; 1, 1; 0, 0; 1; 3, 1, 2, 3);\n"
+                             "solid r = revolution (0, 0, 0; 1, 0, 0; c);\ntlo r;\n",
+                             "0.1");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = M_PI * (10.0 / 3 - M_PI);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
+// A sharp cone tip (a line from the axis at atan(1/3) = 18.4 degrees, then a
+// cylinder and a disc, about (1, 1, 1)): a grid sample of the coverage
+// check projected onto the cone landed on its apex, where its side points
+// straddle the tip and read the face reversed ("separates domains 0|1 at
+// (-3.8e-11, ...), but no triangle of that face is near", at h 0.3 to
+// 0.1); a sample at an apex is covered by its fan (surface/coverage.cpp).
+// Pappus: a cone and a cylinder of radius 1 and lengths 3 and 1, 2 pi.
+TEST(Language, RevolutionSharpConeTip) {
+  const Meshed m = mesh_text("revolution_sharp_tip",
+                             "algebraic3d\ncurve2d c = (4; 0, 0; 3, 1; 4, 1; 4, 0; 3; 2, 1, 2; 2, 2, 3; 2, 3, 4);\n"
+                             "solid a = revolution (0, 0, 0; 1, 1, 1; c);\ntlo a;\n",
+                             "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, 2 * M_PI);
+  EXPECT_GE(m.volume, 2 * M_PI * 0.985);
 }
 
 // revolution with caps that are not symmetric about the axis (splines
