@@ -105,7 +105,7 @@ SizeField3d::SizeField3d(const csg::Geometry& g, const edges::EdgeSet& es, const
   curvature_cap_.assign(g.num_surfaces(), kInf);
   cone_tan_.assign(g.num_surfaces(), 0);
   // A surface with two tips (a lens) grows its curvature towards either:
-  // the steeper one's rate bounds both.
+  // the wider tip's rate (the larger tan) bounds both.
   for (int k = 0; k < g.num_surfaces(); ++k)
     for (const csg::Surface::Apex& ap : g.surface(k).apexes())
       cone_tan_[k] = std::max(cone_tan_[k], std::tan(ap.half_angle));
