@@ -56,6 +56,24 @@ Meshed mesh(const std::string& name, const std::string& h, const std::string& ex
   return m;
 }
 
+// Meshes the file text `geo` (written to NAME.geo in the tests' folder) at h.
+Meshed mesh_text(const std::string& name, const std::string& geo, const std::string& h) {
+  const fs::path file = tmp(name + ".geo"), vol = tmp(name + ".vol"), rep = tmp(name + ".json");
+  std::ofstream(file) << geo;
+  const Result r = mesher(file.string() + " -h " + h + " -q -o " + vol.string() + " --report " + rep.string());
+  Meshed m;
+  m.status = r.status;
+  m.err = r.err;
+  if (r.status != 0) return m;
+  const std::string json = slurp(rep);
+  std::smatch s;
+  if (std::regex_search(json, s, std::regex("\"volume\": \\{[^}]*\"tets\": ([0-9]+), \"volume\": ([-0-9.eE+]+)"))) {
+    m.tets = std::stoll(s[1].str());
+    m.volume = std::stod(s[2].str());
+  }
+  return m;
+}
+
 }  // namespace
 
 // A plate with a hole, its sizes as constants: 16 - pi. The hole's polygon
@@ -555,6 +573,56 @@ TEST(Language, RevolutionSplineTip) {
   EXPECT_GT(m.tets, 1000);
   EXPECT_LE(m.volume, exact);
   EXPECT_GE(m.volume, exact * 0.985);
+}
+
+// revolution of one spline with a tip on the axis at both ends (a lens:
+// the circular arc from (0, 0) over (1, 1) to (2, 0), turned about (1, 2,
+// 2)): one surface with two singular points, no edges. pi (10/3 - pi) in
+// closed form; the chords of the convex lens cut: -0.73 % at h 0.1. Netgen
+// 6.2's surface mesher gives up at h 0.1 (0 tets).
+TEST(Language, RevolutionLens) {
+  const Meshed m = mesh("revolution_lens", "0.1");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = revolution_volume({{0, 0}, {1, 1}, {2, 0}}, {{3, 1, 2, 3}});
+  EXPECT_NEAR(exact, M_PI * (10.0 / 3 - M_PI), 1e-9);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
+// The same lens with its curve reversed, about x, at h 0.1: the first
+// fan's front sweeps the face while the other tip's ring waits (its first
+// layer needs a higher class), and failed to close onto it ("more than
+// 22378 surface triangles, 10 times the estimate"); the sweep from the
+// other tip then meshes it (surface/face_mesher.cpp, mesh_face).
+TEST(Language, RevolutionLensReversedCurve) {
+  const Meshed m = mesh_text("revolution_lens_reversed",
+                             "algebraic3d\ncurve2d c = (3; 2, 0; 1, 1; 0, 0; 1; 3, 1, 2, 3);\n"
+                             "solid r = revolution (0, 0, 0; 1, 0, 0; c);\ntlo r;\n",
+                             "0.1");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double exact = M_PI * (10.0 / 3 - M_PI);
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
+// A sharp cone tip (a line from the axis at atan(1/3) = 18.4 degrees, then a
+// cylinder and a disc, about (1, 1, 1)): a grid sample of the coverage
+// check projected onto the cone landed on its apex, where its side points
+// straddle the tip and read the face reversed ("separates domains 0|1 at
+// (-3.8e-11, ...), but no triangle of that face is near", at h 0.3 to
+// 0.1); a sample at an apex is covered by its fan (surface/coverage.cpp).
+// Pappus: a cone and a cylinder of radius 1 and lengths 3 and 1, 2 pi.
+TEST(Language, RevolutionSharpConeTip) {
+  const Meshed m = mesh_text("revolution_sharp_tip",
+                             "algebraic3d\ncurve2d c = (4; 0, 0; 3, 1; 4, 1; 4, 0; 3; 2, 1, 2; 2, 2, 3; 2, 3, 4);\n"
+                             "solid a = revolution (0, 0, 0; 1, 1, 1; c);\ntlo a;\n",
+                             "0.3");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 1000);
+  EXPECT_LE(m.volume, 2 * M_PI);
+  EXPECT_GE(m.volume, 2 * M_PI * 0.985);
 }
 
 // revolution with caps that are not symmetric about the axis (splines
