@@ -1,5 +1,6 @@
 // Collecting the special points of all tlos (section 3) with the tangents of
 // the edges leaving them (section 4.1 starts edges there).
+#include <algorithm>
 #include <cmath>
 
 #include "csg/special_points.h"
@@ -76,13 +77,22 @@ SpecialPoints find_special_points(const Geometry& g, const SpecialPointOptions& 
     }
     std::vector<SpecialPoint> ext = find_extremal_points(g, t, opt, &se);
     for (auto& p : ext) p.tangents = edge_directions(g, t, p.surfaces[0], p.surfaces[1], p.p);
+    // The points in the generic direction last (their vertices and the
+    // edges' ports after the others'): they start only the closed edges
+    // that no other point starts.
+    std::vector<SpecialPoint> gen;
+    for (size_t i = 0; i < ext.size(); ++i)
+      if (ext[i].direction == 3) gen.push_back(ext[i]);
+    ext.erase(std::remove_if(ext.begin(), ext.end(), [](const SpecialPoint& p) { return p.direction == 3; }),
+              ext.end());
     std::vector<SpecialPoint> deg = find_degenerate_points(g, t, opt, &sd);
     add_touching_crosspoints(g, t, ext);  // section 3.3 touching points on a third surface
+    add_touching_crosspoints(g, t, gen);
     std::vector<SpecialPoint> apx = find_apex_points(g, t);  // singular points of a surface
     add_stats(&r.cross, sc);
     add_stats(&r.extremal, se);
     add_stats(&r.degenerate, sd);
-    for (auto* list : {&pts, &ext, &deg, &apx}) {
+    for (auto* list : {&pts, &ext, &deg, &apx, &gen}) {
       for (SpecialPoint& p : *list) {
         double tol = 1e-9 * (g.point_object(t).bbox.diameter() + 1);
         bool dup = false;

@@ -24,8 +24,6 @@ struct Eval {
   Mat3 J;  // rows: gradients of the three equations
 };
 
-Vec3 unit(int d) { return Vec3::Unit(d); }
-
 Eval evaluate(const Geometry& g, const System3& sys, const Vec3& x) {
   Eval e;
   if (sys.cross()) {
@@ -38,7 +36,7 @@ Eval evaluate(const Geometry& g, const System3& sys, const Vec3& x) {
   }
   const Surface& a = g.surface(sys.s[0]);
   const Surface& b = g.surface(sys.s[1]);
-  Vec3 g1 = a.gradient(x), g2 = b.gradient(x), ed = unit(sys.dir);
+  Vec3 g1 = a.gradient(x), g2 = b.gradient(x), ed = extremal_direction(sys.dir);
   e.F = Vec3(a.value(x), b.value(x), ed.dot(g1.cross(g2)));
   // grad f3 = H1 (g2 x e) + H2 (e x g1), from f3 = e . (g1 x g2).
   Vec3 g3 = a.hessian(x) * g2.cross(ed) + b.hessian(x) * ed.cross(g1);
@@ -98,6 +96,14 @@ class Bisection {
     LocalModel m = localize(g_, g_.nodes, g_.point_object(tlo_).node, root);
     std::vector<System3> open = systems(m.surfaces());
     descend(root, m, open, 1);
+    if (cross_ || stretch_.empty()) return;
+    // Pairs with a straight stretch normal to an axis, once more in the
+    // direction no such stretch is normal to (find_extremal_points).
+    std::sort(stretch_.begin(), stretch_.end());
+    stretch_.erase(std::unique(stretch_.begin(), stretch_.end()), stretch_.end());
+    std::vector<System3> generic;
+    for (const auto& pr : stretch_) generic.push_back({{pr[0], pr[1], -1}, 3});
+    descend(root, m, generic, 1);
   }
 
   std::vector<Found> found;
@@ -210,7 +216,14 @@ class Bisection {
       }
       if (n1 > 0 && n2 > 0 && R * (H1 / n1 + H2 / n2) < 0.25 && cr.norm() > 1e-3 * n1 * n2) {
         Vec3 k = curve_curvature(a, b, c);
-        if (std::abs(k[sys.dir]) < opt_.curvature_k) return true;
+        if (std::abs(k.dot(extremal_direction(sys.dir))) < opt_.curvature_k) {
+          // The curve through the centre straight and normal to the axis
+          // (f3 / (n1 n2) is the sine of its tangent with the plane normal
+          // to it): extremal along a stretch, never at an isolated root.
+          if (sys.dir < 3 && k.norm() < opt_.curvature_k && std::abs(e.F[2]) < opt_.stretch_eps * n1 * n2)
+            stretch_.push_back({sys.s[0], sys.s[1]});
+          return true;
+        }
       }
     }
     Vec3 L = row_lipschitz(g_, sys, box);
@@ -314,7 +327,7 @@ class Bisection {
       if (!has(s, sys.s[i])) return false;
     if (!cross_) {
       Vec3 k = curve_curvature(g_.surface(sys.s[0]), g_.surface(sys.s[1]), p);
-      if (!(std::abs(k[sys.dir]) > opt_.curvature_k)) return false;
+      if (!(std::abs(k.dot(extremal_direction(sys.dir))) > opt_.curvature_k)) return false;
     }
     return true;
   }
@@ -325,6 +338,7 @@ class Bisection {
   BisectionStats* st_;
   bool cross_;
   double scale_;
+  std::vector<std::array<int, 2>> stretch_;  // pairs with a straight stretch normal to an axis
 };
 
 std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOptions& opt,
@@ -347,6 +361,11 @@ std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOpti
 }
 
 }  // namespace
+
+Vec3 extremal_direction(int d) {
+  if (d < 3) return Vec3::Unit(d);
+  return Vec3(1, std::sqrt(2.0), std::sqrt(3.0)) / std::sqrt(6.0);
+}
 
 Box search_box(const Geometry& g, int tlo) {
   const Box& b = g.point_object(tlo).bbox;

@@ -22,7 +22,7 @@ struct SpecialPoint {
   Kind kind = Kind::Cross;
   Vec3 p = Vec3::Zero();
   std::array<int, 3> surfaces{-1, -1, -1};  // third is -1 unless Cross; Apex: the one surface
-  int direction = -1;  // Extremal: the coordinate axis (0, 1, 2)
+  int direction = -1;  // Extremal: the coordinate axis (0, 1, 2), or 3 (extremal_direction)
   int tlo = -1;
   int vertex = -1;  // index into SpecialPoints::vertices (merged positions)
   // Unit tangents of the edges through p along which the edge lies on the
@@ -38,6 +38,10 @@ struct SpecialPointOptions {
   // Extremal points: drop boxes where the two surfaces' normals stay within
   // this sine of each other (near-tangent surfaces, see special_points.cpp).
   double tangent_eps = 5e-2;
+  // A straight stretch of an edge whose tangent makes a smaller sine than
+  // this with the plane normal to an axis counts as extremal along its
+  // length in that axis (see find_extremal_points).
+  double stretch_eps = 1e-3;
   // Safety net for ill-posed inputs (surfaces tangent along a curve, ...):
   // a level with more boxes ends the search, counted as unresolved.
   long max_boxes_per_level = 50000;
@@ -60,10 +64,24 @@ std::vector<SpecialPoint> find_crosspoints(const Geometry& g, int tlo,
 
 // Extremal points of tlo t: roots of system (3) for every pair of surfaces
 // and coordinate direction, with criterion (5) in the bisection and the
-// second-order condition (4) at the root.
+// second-order condition (4) at the root. A closed edge with a straight
+// stretch normal to an axis (a rounded rectangle's side along y: each
+// point of it is extremal in x) has no isolated extremal point there, and
+// where the stretch runs into an arc the root is not regular, so along an
+// edge of such stretches and arcs (a rounded rectangle with its sides
+// along the axes) no axis gives a point. For each pair of surfaces with
+// such a stretch the search is run once more in direction 3, which no
+// line of rational direction is normal to; those points come after the
+// others (direction 3).
 std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
                                                const SpecialPointOptions& opt,
                                                BisectionStats* stats);
+
+// The unit direction of an extremal point's direction index: the axes for
+// 0, 1, 2; for 3, (1, sqrt 2, sqrt 3) / sqrt 6 (1, sqrt 2, sqrt 3 are
+// linearly independent over the rationals, so t . e = 0 has no rational
+// solution t != 0).
+Vec3 extremal_direction(int d);
 
 // Degenerated points (section 3.3, system (6)): points of f1 = f2 = 0 where
 // the normals are colinear, for every pair of surfaces; found as critical
