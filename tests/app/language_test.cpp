@@ -36,11 +36,11 @@ struct Meshed {
   std::string err;
 };
 
-// Meshes examples/csg/language/NAME.geo at h (plus extra options).
-Meshed mesh(const std::string& name, const std::string& h, const std::string& extra = "") {
+// Meshes the file GEO at h (plus extra options), writing NAME.vol.
+Meshed mesh_file(const std::string& geo, const std::string& name, const std::string& h,
+                 const std::string& extra = "") {
   const fs::path vol = tmp(name + ".vol"), rep = tmp(name + ".json");
-  const Result r = mesher(kLang + name + ".geo -h " + h + " -q -o " + vol.string() + " --report " +
-                          rep.string() + " " + extra);
+  const Result r = mesher(geo + " -h " + h + " -q -o " + vol.string() + " --report " + rep.string() + " " + extra);
   Meshed m;
   m.status = r.status;
   m.err = r.err;
@@ -54,6 +54,11 @@ Meshed mesh(const std::string& name, const std::string& h, const std::string& ex
   const Result c = mesher("--check " + vol.string());
   EXPECT_EQ(c.status, 0) << "mesher --check " << vol << ":\n" << c.out << c.err;
   return m;
+}
+
+// Meshes examples/csg/language/NAME.geo at h (plus extra options).
+Meshed mesh(const std::string& name, const std::string& h, const std::string& extra = "") {
+  return mesh_file(kLang + name + ".geo", name, h, extra);
 }
 
 }  // namespace
@@ -644,6 +649,40 @@ TEST(Language, RevolutionTangentJoints) {
     EXPECT_LE(m.volume, c.exact * c.hi);
     EXPECT_GE(m.volume, c.exact * c.lo);
   }
+}
+
+// Tangent-joined chains whose straight pieces lie along the coordinate
+// axes: extrusion_rounded.geo with d = (1, 0, 0) (the end planes' edges
+// are rounded rectangles with sides along x and y), and the ring of
+// revolution_rounded.geo cut in half by the plane x = 0 (its edges, the
+// rounded rectangle twice, with sides along y and z). Each side of such
+// an edge is extremal along its whole length and no crosspoint lies on
+// it: no axis gives a start point (csg/special_points.h), and a face piece
+// was missed. The bar's volume is area times length, the half ring's
+// half of Pappus' (as in RevolutionTangentJoints).
+TEST(Language, TangentChainsWithSidesAlongTheAxes) {
+  const double bar = 3 * (2 - (4 - M_PI) / 16);
+  {
+    const Meshed m = mesh("extrusion_rounded_axes", "0.3");
+    ASSERT_EQ(m.status, 0) << m.err;
+    EXPECT_GT(m.tets, 2000);
+    EXPECT_LE(m.volume, bar);
+    EXPECT_GE(m.volume, bar * 0.99);
+  }
+  std::ifstream in(kLang + "revolution_rounded.geo");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("tlo ring;");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "solid half = ring and plane (0, 0, 0; -1, 0, 0);\ntlo half;");
+  const fs::path geo = tmp("revolution_rounded_half.geo");
+  std::ofstream(geo) << text;
+  const double a = 0.25 - M_PI / 16;  // a corner's area outside its arc
+  const double half = M_PI * (16 - 8 * a);  // the corners' moments: 2 a (1 + d) + 2 a (3 - d)
+  const Meshed m = mesh_file(geo.string(), "revolution_rounded_half", "0.5");
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 4000);
+  EXPECT_LE(m.volume, half * 1.002);
+  EXPECT_GE(m.volume, half * 0.99);
 }
 
 // extrusion along a straight path of length 3 (README, "CSG language"): a

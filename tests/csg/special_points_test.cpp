@@ -189,3 +189,47 @@ TEST(CsgSpecialPoints, TouchingCirclesOnASharedPlane) {
     EXPECT_EQ(tangents, 4u);
   }
 }
+
+// A rounded rectangle with its sides along the axes (extrusion_rounded_axes
+// .geo: x in [-0.5, 0.5], y in [-1, 1], corner radius 0.25, z in [0, 3]):
+// on the end planes' edges each side is extremal along its length in one
+// axis and no axis has an isolated root, so the generic direction gives
+// the points: its maximum and minimum on each edge, inside corner arcs
+// (off the sides, where the tangent is an axis), on both surfaces.
+TEST(CsgSpecialPoints, StraightStretchesAlongTheAxesGetGenericPoints) {
+  Geometry g = parse_file(std::string(MESHER_SOURCE_DIR) + "/examples/csg/language/extrusion_rounded_axes.geo");
+  BisectionStats se;
+  auto ep = find_extremal_points(g, 0, {}, &se);
+  print_levels("rounded axes extremal", se);
+  ASSERT_EQ(ep.size(), 4u);
+  EXPECT_FALSE(se.truncated);
+  const Vec3 e = extremal_direction(3);
+  EXPECT_NEAR(e.norm(), 1, 1e-15);
+  int low = 0, high = 0;
+  for (const auto& p : ep) {
+    EXPECT_EQ(p.direction, 3);
+    EXPECT_LT(std::abs(g.surface(p.surfaces[0]).value(p.p)), 1e-10);
+    EXPECT_LT(std::abs(g.surface(p.surfaces[1]).value(p.p)), 1e-10);
+    EXPECT_TRUE(std::abs(p.p.z()) < 1e-12 || std::abs(p.p.z() - 3) < 1e-12) << p.p.transpose();
+    // On a corner arc, its tangent normal to e: the point is the arc's
+    // centre plus 0.25 times e's part in the plane, made unit, either sign.
+    const Vec3 ex(e.x(), e.y(), 0);
+    const Vec3 c(p.p.x() > 0 ? 0.25 : -0.25, p.p.y() > 0 ? 0.75 : -0.75, p.p.z());
+    const Vec3 u = (p.p - c) / 0.25;
+    EXPECT_NEAR(std::abs(u.dot(ex.normalized())), 1, 1e-9) << p.p.transpose();
+    (p.p.x() > 0 ? high : low) += 1;
+  }
+  EXPECT_EQ(low, 2);
+  EXPECT_EQ(high, 2);
+  // The same profile turned (d = (1, 0.4, 0)): isolated points in x and y
+  // on each edge; its sides are still straight stretches normal to z (as
+  // every curve in an end plane is), so the generic ones are there too
+  // (the edge finder drops them: they lie on the edges the others start).
+  Geometry t = parse_file(std::string(MESHER_SOURCE_DIR) + "/examples/csg/language/extrusion_rounded.geo");
+  int axes[4] = {0, 0, 0, 0};
+  for (const auto& p : find_extremal_points(t, 0, {}, nullptr)) ++axes[p.direction];
+  EXPECT_EQ(axes[0], 4);
+  EXPECT_EQ(axes[1], 4);
+  EXPECT_EQ(axes[2], 0);
+  EXPECT_EQ(axes[3], 4);
+}

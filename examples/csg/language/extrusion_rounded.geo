@@ -4,9 +4,8 @@
 # along lines: no edge to trace), so the whole closed profile is one
 # smooth surface (csg/revolution_chain.h: the signed distance to the
 # profile, taken in the profile's plane), cut by the two end planes. d =
-# (1, 0.4, 0) turns the profile about the path: with its sides along the
-# coordinate axes the end edges have no isolated extremal point (each
-# side is extremal along its whole length) and are not found yet.
+# (1, 0.4, 0) turns the profile about the path (extrusion_rounded_axes.geo
+# keeps its sides along the coordinate axes).
 # Clockwise. Volume: area (2 - (4 - pi) / 16) times length 3.
 algebraic3d
 
