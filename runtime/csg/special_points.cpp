@@ -93,6 +93,7 @@ class Bisection {
 
   void run() {
     Box root = search_box(g_, tlo_);
+    root_ = root;
     LocalModel m = localize(g_, g_.nodes, g_.point_object(tlo_).node, root);
     std::vector<System3> open = systems(m.surfaces());
     descend(root, m, open, 1);
@@ -220,7 +221,8 @@ class Bisection {
           // The curve through the centre straight and normal to the axis
           // (f3 / (n1 n2) is the sine of its tangent with the plane normal
           // to it): extremal along a stretch, never at an isolated root.
-          if (sys.dir < 3 && k.norm() < opt_.curvature_k && std::abs(e.F[2]) < opt_.stretch_eps * n1 * n2)
+          if (sys.dir < 3 && k.norm() < opt_.curvature_k && std::abs(e.F[2]) < opt_.stretch_eps * n1 * n2 &&
+              !plane_normal_to(sys.s[0], sys.dir, c) && !plane_normal_to(sys.s[1], sys.dir, c))
             stretch_.push_back({sys.s[0], sys.s[1]});
           return true;
         }
@@ -315,6 +317,20 @@ class Bisection {
     }
   }
 
+  // Is surface s a plane (flat on the whole search box) normal to axis d?
+  // Each curve in it is extremal in d along all its length, and the other
+  // axes find its points (a box's edges, an end plane's edge): not a
+  // stretch to search again.
+  bool plane_normal_to(int s, int d, const Vec3& x) {
+    if (flat_.empty()) flat_.assign(static_cast<size_t>(g_.num_surfaces()), -1);
+    signed char& f = flat_[static_cast<size_t>(s)];
+    const Surface& S = g_.surface(s);
+    if (f < 0) f = S.hessian_bound(root_) == 0;
+    if (!f) return false;
+    const Vec3 n = S.gradient(x);
+    return n.cross(Vec3::Unit(d)).norm() <= 1e-9 * n.norm();
+  }
+
   // The root is a special point of the solid only if its surfaces all
   // survive the localization to a tiny box around it, i.e. they bound the
   // solid there; extremal points must also satisfy (4).
@@ -339,6 +355,8 @@ class Bisection {
   bool cross_;
   double scale_;
   std::vector<std::array<int, 2>> stretch_;  // pairs with a straight stretch normal to an axis
+  Box root_;
+  std::vector<signed char> flat_;  // per surface: -1 not known yet, else flat on root_
 };
 
 std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOptions& opt,

@@ -69,10 +69,11 @@ std::vector<SpecialPoint> find_crosspoints(const Geometry& g, int tlo,
 // point of it is extremal in x) has no isolated extremal point there, and
 // where the stretch runs into an arc the root is not regular, so along an
 // edge of such stretches and arcs (a rounded rectangle with its sides
-// along the axes) no axis gives a point. For each pair of surfaces with
-// such a stretch the search is run once more in direction 3, which no
-// line of rational direction is normal to; those points come after the
-// others (direction 3).
+// along the axes) no axis gives a point. Each pair of surfaces with such
+// a stretch is searched once more in direction 3 (extremal_direction),
+// which no line of rational direction is normal to; not for a stretch in
+// a plane normal to that axis (every curve in it is extremal in the axis
+// all along, and the other axes find its points: a box's edges).
 std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
                                                const SpecialPointOptions& opt,
                                                BisectionStats* stats);

@@ -222,14 +222,13 @@ TEST(CsgSpecialPoints, StraightStretchesAlongTheAxesGetGenericPoints) {
   EXPECT_EQ(low, 2);
   EXPECT_EQ(high, 2);
   // The same profile turned (d = (1, 0.4, 0)): isolated points in x and y
-  // on each edge; its sides are still straight stretches normal to z (as
-  // every curve in an end plane is), so the generic ones are there too
-  // (the edge finder drops them: they lie on the edges the others start).
+  // on each edge, and no generic ones: its sides are straight stretches
+  // normal to z only, as every curve in an end plane z = const is.
   Geometry t = parse_file(std::string(MESHER_SOURCE_DIR) + "/examples/csg/language/extrusion_rounded.geo");
   int axes[4] = {0, 0, 0, 0};
   for (const auto& p : find_extremal_points(t, 0, {}, nullptr)) ++axes[p.direction];
   EXPECT_EQ(axes[0], 4);
   EXPECT_EQ(axes[1], 4);
   EXPECT_EQ(axes[2], 0);
-  EXPECT_EQ(axes[3], 4);
+  EXPECT_EQ(axes[3], 0);
 }
