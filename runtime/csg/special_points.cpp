@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "csg/newton.h"
 
@@ -97,14 +98,14 @@ class Bisection {
     LocalModel m = localize(g_, g_.nodes, g_.point_object(tlo_).node, root);
     std::vector<System3> open = systems(m.surfaces());
     descend(root, m, open, 1);
-    if (cross_ || stretch_.empty()) return;
-    // Pairs with a straight stretch normal to an axis, once more in the
-    // direction no such stretch is normal to (find_extremal_points).
-    std::sort(stretch_.begin(), stretch_.end());
-    stretch_.erase(std::unique(stretch_.begin(), stretch_.end()), stretch_.end());
+    if (cross_) return;
+    // Pairs whose edge may have a closed piece extremal along stretches in
+    // every axis, once more in the direction no such stretch is normal to
+    // (find_extremal_points).
     std::vector<System3> generic;
-    for (const auto& pr : stretch_) generic.push_back({{pr[0], pr[1], -1}, 3});
-    descend(root, m, generic, 1);
+    for (const auto& [pr, axes] : stretch_)
+      if (axes == 7) generic.push_back({{pr[0], pr[1], -1}, 3});
+    if (!generic.empty()) descend(root, m, generic, 1);
   }
 
   std::vector<Found> found;
@@ -220,10 +221,13 @@ class Bisection {
         if (std::abs(k.dot(extremal_direction(sys.dir))) < opt_.curvature_k) {
           // The curve through the centre straight and normal to the axis
           // (f3 / (n1 n2) is the sine of its tangent with the plane normal
-          // to it): extremal along a stretch, never at an isolated root.
-          if (sys.dir < 3 && k.norm() < opt_.curvature_k && std::abs(e.F[2]) < opt_.stretch_eps * n1 * n2 &&
-              !plane_normal_to(sys.s[0], sys.dir, c) && !plane_normal_to(sys.s[1], sys.dir, c))
-            stretch_.push_back({sys.s[0], sys.s[1]});
+          // to it), or in a plane normal to it: extremal along a stretch,
+          // never at an isolated root. A closed piece of the edge has no
+          // isolated extremal point only if that holds for all three axes.
+          if (sys.dir < 3 &&
+              ((k.norm() < opt_.curvature_k && std::abs(e.F[2]) < opt_.stretch_eps * n1 * n2) ||
+               plane_normal_to(sys.s[0], sys.dir, c) || plane_normal_to(sys.s[1], sys.dir, c)))
+            stretch_[{sys.s[0], sys.s[1]}] |= 1 << sys.dir;
           return true;
         }
       }
@@ -318,9 +322,7 @@ class Bisection {
   }
 
   // Is surface s a plane (flat on the whole search box) normal to axis d?
-  // Each curve in it is extremal in d along all its length, and the other
-  // axes find its points (a box's edges, an end plane's edge): not a
-  // stretch to search again.
+  // Each curve in it is extremal in d along all its length.
   bool plane_normal_to(int s, int d, const Vec3& x) {
     if (flat_.empty()) flat_.assign(static_cast<size_t>(g_.num_surfaces()), -1);
     signed char& f = flat_[static_cast<size_t>(s)];
@@ -354,7 +356,10 @@ class Bisection {
   BisectionStats* st_;
   bool cross_;
   double scale_;
-  std::vector<std::array<int, 2>> stretch_;  // pairs with a straight stretch normal to an axis
+  // Per pair, the axes (bits) in which some piece of its edge is extremal
+  // along a stretch: straight and normal to the axis, or in a plane
+  // normal to it.
+  std::map<std::array<int, 2>, int> stretch_;
   Box root_;
   std::vector<signed char> flat_;  // per surface: -1 not known yet, else flat on root_
 };

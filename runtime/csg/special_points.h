@@ -69,11 +69,13 @@ std::vector<SpecialPoint> find_crosspoints(const Geometry& g, int tlo,
 // point of it is extremal in x) has no isolated extremal point there, and
 // where the stretch runs into an arc the root is not regular, so along an
 // edge of such stretches and arcs (a rounded rectangle with its sides
-// along the axes) no axis gives a point. Each pair of surfaces with such
-// a stretch is searched once more in direction 3 (extremal_direction),
-// which no line of rational direction is normal to; not for a stretch in
-// a plane normal to that axis (every curve in it is extremal in the axis
-// all along, and the other axes find its points: a box's edges).
+// along the axes) no axis gives a point. Each pair of surfaces whose edge
+// is extremal along stretches in all three axes (straight stretches
+// normal to the axis, or the whole edge in a plane normal to it: the
+// rounded rectangle's sides along x and y in the end plane z = 0) is
+// searched once more in direction 3 (extremal_direction), which no line
+// of rational direction is normal to. A closed piece without isolated
+// extremal points in the axes has such stretches in all three itself.
 std::vector<SpecialPoint> find_extremal_points(const Geometry& g, int tlo,
                                                const SpecialPointOptions& opt,
                                                BisectionStats* stats);

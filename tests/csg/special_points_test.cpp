@@ -222,8 +222,8 @@ TEST(CsgSpecialPoints, StraightStretchesAlongTheAxesGetGenericPoints) {
   EXPECT_EQ(low, 2);
   EXPECT_EQ(high, 2);
   // The same profile turned (d = (1, 0.4, 0)): isolated points in x and y
-  // on each edge, and no generic ones: its sides are straight stretches
-  // normal to z only, as every curve in an end plane z = const is.
+  // on each edge, and no generic ones: its edges are extremal along
+  // stretches in z only (every curve in an end plane z = const is).
   Geometry t = parse_file(std::string(MESHER_SOURCE_DIR) + "/examples/csg/language/extrusion_rounded.geo");
   int axes[4] = {0, 0, 0, 0};
   for (const auto& p : find_extremal_points(t, 0, {}, nullptr)) ++axes[p.direction];
