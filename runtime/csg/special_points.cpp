@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "csg/newton.h"
 
@@ -24,8 +25,6 @@ struct Eval {
   Mat3 J;  // rows: gradients of the three equations
 };
 
-Vec3 unit(int d) { return Vec3::Unit(d); }
-
 Eval evaluate(const Geometry& g, const System3& sys, const Vec3& x) {
   Eval e;
   if (sys.cross()) {
@@ -38,7 +37,7 @@ Eval evaluate(const Geometry& g, const System3& sys, const Vec3& x) {
   }
   const Surface& a = g.surface(sys.s[0]);
   const Surface& b = g.surface(sys.s[1]);
-  Vec3 g1 = a.gradient(x), g2 = b.gradient(x), ed = unit(sys.dir);
+  Vec3 g1 = a.gradient(x), g2 = b.gradient(x), ed = extremal_direction(sys.dir);
   e.F = Vec3(a.value(x), b.value(x), ed.dot(g1.cross(g2)));
   // grad f3 = H1 (g2 x e) + H2 (e x g1), from f3 = e . (g1 x g2).
   Vec3 g3 = a.hessian(x) * g2.cross(ed) + b.hessian(x) * ed.cross(g1);
@@ -95,9 +94,18 @@ class Bisection {
 
   void run() {
     Box root = search_box(g_, tlo_);
+    root_ = root;
     LocalModel m = localize(g_, g_.nodes, g_.point_object(tlo_).node, root);
     std::vector<System3> open = systems(m.surfaces());
     descend(root, m, open, 1);
+    if (cross_) return;
+    // Pairs whose edge may have a closed piece extremal along stretches in
+    // every axis, once more in the direction no such stretch is normal to
+    // (find_extremal_points).
+    std::vector<System3> generic;
+    for (const auto& [pr, axes] : stretch_)
+      if (axes == 7) generic.push_back({{pr[0], pr[1], -1}, 3});
+    if (!generic.empty()) descend(root, m, generic, 1);
   }
 
   std::vector<Found> found;
@@ -210,7 +218,18 @@ class Bisection {
       }
       if (n1 > 0 && n2 > 0 && R * (H1 / n1 + H2 / n2) < 0.25 && cr.norm() > 1e-3 * n1 * n2) {
         Vec3 k = curve_curvature(a, b, c);
-        if (std::abs(k[sys.dir]) < opt_.curvature_k) return true;
+        if (std::abs(k.dot(extremal_direction(sys.dir))) < opt_.curvature_k) {
+          // The curve through the centre straight and normal to the axis
+          // (f3 / (n1 n2) is the sine of its tangent with the plane normal
+          // to it), or in a plane normal to it: extremal along a stretch,
+          // never at an isolated root. A closed piece of the edge has no
+          // isolated extremal point only if that holds for all three axes.
+          if (sys.dir < 3 &&
+              ((k.norm() < opt_.curvature_k && std::abs(e.F[2]) < opt_.stretch_eps * n1 * n2) ||
+               plane_normal_to(sys.s[0], sys.dir, c) || plane_normal_to(sys.s[1], sys.dir, c)))
+            stretch_[{sys.s[0], sys.s[1]}] |= 1 << sys.dir;
+          return true;
+        }
       }
     }
     Vec3 L = row_lipschitz(g_, sys, box);
@@ -302,6 +321,18 @@ class Bisection {
     }
   }
 
+  // Is surface s a plane (flat on the whole search box) normal to axis d?
+  // Each curve in it is extremal in d along all its length.
+  bool plane_normal_to(int s, int d, const Vec3& x) {
+    if (flat_.empty()) flat_.assign(static_cast<size_t>(g_.num_surfaces()), -1);
+    signed char& f = flat_[static_cast<size_t>(s)];
+    const Surface& S = g_.surface(s);
+    if (f < 0) f = S.hessian_bound(root_) == 0;
+    if (!f) return false;
+    const Vec3 n = S.gradient(x);
+    return n.cross(Vec3::Unit(d)).norm() <= 1e-9 * n.norm();
+  }
+
   // The root is a special point of the solid only if its surfaces all
   // survive the localization to a tiny box around it, i.e. they bound the
   // solid there; extremal points must also satisfy (4).
@@ -314,7 +345,7 @@ class Bisection {
       if (!has(s, sys.s[i])) return false;
     if (!cross_) {
       Vec3 k = curve_curvature(g_.surface(sys.s[0]), g_.surface(sys.s[1]), p);
-      if (!(std::abs(k[sys.dir]) > opt_.curvature_k)) return false;
+      if (!(std::abs(k.dot(extremal_direction(sys.dir))) > opt_.curvature_k)) return false;
     }
     return true;
   }
@@ -325,6 +356,12 @@ class Bisection {
   BisectionStats* st_;
   bool cross_;
   double scale_;
+  // Per pair, the axes (bits) in which some piece of its edge is extremal
+  // along a stretch: straight and normal to the axis, or in a plane
+  // normal to it.
+  std::map<std::array<int, 2>, int> stretch_;
+  Box root_;
+  std::vector<signed char> flat_;  // per surface: -1 not known yet, else flat on root_
 };
 
 std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOptions& opt,
@@ -347,6 +384,11 @@ std::vector<SpecialPoint> run(const Geometry& g, int tlo, const SpecialPointOpti
 }
 
 }  // namespace
+
+Vec3 extremal_direction(int d) {
+  if (d < 3) return Vec3::Unit(d);
+  return Vec3(1, std::sqrt(2.0), std::sqrt(3.0)) / std::sqrt(6.0);
+}
 
 Box search_box(const Geometry& g, int tlo) {
   const Box& b = g.point_object(tlo).bbox;
