@@ -61,6 +61,15 @@ Meshed mesh(const std::string& name, const std::string& h, const std::string& ex
   return mesh_file(kLang + name + ".geo", name, h, extra);
 }
 
+// A convex solid's mesh: valid, over `min_tets` tets, its volume inside
+// the exact one (the chords cut) by at most 1.5 %.
+void expect_chords_inside(const Meshed& m, double exact, long long min_tets = 1000) {
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, min_tets);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.985);
+}
+
 // Meshes the file text `geo` (written to NAME.geo in the tests' folder) at h.
 Meshed mesh_text(const std::string& name, const std::string& geo, const std::string& h) {
   const fs::path file = tmp(name + ".geo");
@@ -531,12 +540,9 @@ TEST(Language, RevolutionRing) {
 // axis: two plane discs, a spline bulge and a cone.
 TEST(Language, RevolutionVase) {
   const Meshed m = mesh("revolution_vase", "0.25");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double exact = revolution_volume({{0, 0}, {0, 1}, {1, 1.8}, {2, 0.8}, {3, 1.2}, {3, 0}},
                                          {{2, 1, 2}, {3, 2, 3, 4}, {2, 4, 5}, {2, 5, 6}});
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, exact);
 }
 
 // revolution with cone tips on the axis (a line reaching it at 45
@@ -546,12 +552,9 @@ TEST(Language, RevolutionVase) {
 // cut more than the dimple's add); Netgen 6.2 at h 0.3: 9.3231 (-1.08 %).
 TEST(Language, RevolutionConeTips) {
   const Meshed m = mesh("revolution_cone", "0.3");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double exact = revolution_volume({{0, 0}, {1, 1}, {4, 1}, {3, 0}}, {{2, 1, 2}, {2, 2, 3}, {2, 3, 4}});
   EXPECT_NEAR(exact, 3 * M_PI, 1e-12);
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, exact);
 }
 
 // revolution with a spline's tip on the axis (an ogive: the spline leaves
@@ -560,13 +563,10 @@ TEST(Language, RevolutionConeTips) {
 // cylinder cut: -0.66 % at h 0.3.
 TEST(Language, RevolutionSplineTip) {
   const Meshed m = mesh("revolution_ogive", "0.3");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double exact = revolution_volume({{0, 0}, {0.5, 1}, {2, 1.25}, {4, 1.25}, {4, 0}},
                                          {{3, 1, 2, 3}, {2, 3, 4}, {2, 4, 5}});
   EXPECT_NEAR(exact, 14.9927, 1e-4);
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, exact);
 }
 
 // revolution of one spline with a tip on the axis at both ends (a lens:
@@ -575,13 +575,9 @@ TEST(Language, RevolutionSplineTip) {
 // closed form; the chords of the convex lens cut: -0.73 % at h 0.1. Netgen
 // 6.2's surface mesher gives up at h 0.1 (0 tets).
 TEST(Language, RevolutionLens) {
-  const Meshed m = mesh("revolution_lens", "0.1");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double exact = revolution_volume({{0, 0}, {1, 1}, {2, 0}}, {{3, 1, 2, 3}});
   EXPECT_NEAR(exact, M_PI * (10.0 / 3 - M_PI), 1e-9);
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(mesh("revolution_lens", "0.1"), exact);
 }
 
 // The same lens with its curve reversed, about x, at h 0.1: the first
@@ -594,11 +590,7 @@ TEST(Language, RevolutionLensReversedCurve) {
                              "algebraic3d\ncurve2d c = (3; 2, 0; 1, 1; 0, 0; 1; 3, 1, 2, 3);\n"
                              "solid r = revolution (0, 0, 0; 1, 0, 0; c);\ntlo r;\n",
                              "0.1");
-  ASSERT_EQ(m.status, 0) << m.err;
-  const double exact = M_PI * (10.0 / 3 - M_PI);
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, M_PI * (10.0 / 3 - M_PI));
 }
 
 // A sharp cone tip (a line from the axis at atan(1/3) = 18.4 degrees, then a
@@ -613,10 +605,7 @@ TEST(Language, RevolutionSharpConeTip) {
                              "algebraic3d\ncurve2d c = (4; 0, 0; 3, 1; 4, 1; 4, 0; 3; 2, 1, 2; 2, 2, 3; 2, 3, 4);\n"
                              "solid a = revolution (0, 0, 0; 1, 1, 1; c);\ntlo a;\n",
                              "0.3");
-  ASSERT_EQ(m.status, 0) << m.err;
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, 2 * M_PI);
-  EXPECT_GE(m.volume, 2 * M_PI * 0.985);
+  expect_chords_inside(m, 2 * M_PI);
 }
 
 // revolution with caps that are not symmetric about the axis (splines
@@ -626,13 +615,10 @@ TEST(Language, RevolutionSharpConeTip) {
 // chords cut); Netgen 6.2 at h 0.3: 38.74713 (-0.59 %).
 TEST(Language, RevolutionTiltedCaps) {
   const Meshed m = mesh("revolution_ridge", "0.3");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double exact = revolution_volume({{0, 0}, {0, 1.2}, {1, 2}, {3, 2}, {4, 1.4}, {4, 0}},
                                          {{3, 1, 2, 3}, {2, 3, 4}, {3, 4, 5, 6}});
   EXPECT_NEAR(exact, 38.97827, 1e-4);  // the same by Gauss-Legendre quadrature (README)
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, exact);
 }
 
 // revolution with a tilted cap bulging into the solid (the spline leans
@@ -656,11 +642,8 @@ TEST(Language, RevolutionTiltedDimple) {
 // (9.7663 against our 9.7653).
 TEST(Language, RevolutionSmoothTorus) {
   const Meshed m = mesh("revolution_torus", "0.25");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double exact = M_PI * M_PI;
-  EXPECT_GT(m.tets, 1000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, exact);
 }
 
 // revolution of curves joining segments of different conics tangentially
@@ -989,13 +972,10 @@ TEST(Language, ExtrusionStadiumLeaningRectangle) {
 // Netgen 6.2 meshes nothing here.
 TEST(Language, ExtrusionSaddleTubeWithoutEdges) {
   const Meshed m = mesh("extrusion_saddle_tube", "0.15");
-  ASSERT_EQ(m.status, 0) << m.err;
   const double turn = std::acos(-1 / 5.5), R = std::sqrt(5.5) / std::tan(0.5 * turn);
   const double exact = 0.09 * M_PI * 4 * R * turn;
   EXPECT_NEAR(exact, 3.870095, 1e-5);
-  EXPECT_GT(m.tets, 5000);
-  EXPECT_LE(m.volume, exact);
-  EXPECT_GE(m.volume, exact * 0.985);
+  expect_chords_inside(m, exact, 5000);
 }
 
 // --- identify periodic (Netgen's manual: the surface meshes of the two
