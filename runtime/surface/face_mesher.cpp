@@ -946,11 +946,12 @@ FaceMeshResult mesh_face(const csg::Surface& surf, const FaceInfo& face, int fac
                          std::vector<Vec3>& points, std::vector<char>& kind, const FaceMeshOptions& opt) {
   const size_t n0 = points.size();
   FaceMeshResult res;
-  {
-    FaceMesher m(surf, face, face_index, h, points, kind, opt, res);
+  auto attempt = [&](const FaceInfo& f) {
+    FaceMesher m(surf, f, face_index, h, points, kind, opt, res);
     m.run();
     res.made = m.made();
-  }
+  };
+  attempt(face);
   // A face of several apexes and no edge (a lens: one spline with a tip at
   // both ends): the fans' first layers around their small rings all need a
   // higher class, and the first fan's front, through it first, sweeps the
@@ -964,9 +965,7 @@ FaceMeshResult mesh_face(const csg::Surface& surf, const FaceInfo& face, int fac
     points.resize(n0);
     kind.resize(n0);
     res = FaceMeshResult{};
-    FaceMesher m(surf, turned, face_index, h, points, kind, opt, res);
-    m.run();
-    res.made = m.made();
+    attempt(turned);
   }
   return res;
 }
