@@ -871,6 +871,7 @@ class Builder {
   // box_tested (csg/revolution_chain.h: two surfaces touching along the
   // joint's circle would leave the edge tracing no direction there).
   // `extra`: the surfaces the node adds after the curve's (a slide's caps).
+  // A Path node's chains are swept along its path (make_chain_sweep_surface).
   template <class Segment, class Fail>
   void curve_surfaces(Revolution* r, const Curve2d& c, bool slide, bool clockwise, const std::string& name,
                       size_t extra, Segment&& segment, Fail&& on_error) {
@@ -885,7 +886,10 @@ class Builder {
         if (it == of_chain.end()) {
           const std::string what = chain_name(chains, chains[k], name);
           const int s = g_.add_surface(
-              make_chain_surface(slide, r->p1, r->e, r->X, r->Y, c, chains, chains[k], clockwise, what), &flipped);
+              r->kind == Revolution::Kind::Path
+                  ? make_chain_sweep_surface(r->path, c, chains, chains[k], clockwise, what)
+                  : make_chain_surface(slide, r->p1, r->e, r->X, r->Y, c, chains, chains[k], clockwise, what),
+              &flipped);
           it = of_chain.emplace(chains[k], s).first;
         }
         r->surface.push_back(it->second);
@@ -970,21 +974,25 @@ class Builder {
     return solid;
   }
 
-  // A closed plane path of lines and arcs: the intersection of the
-  // sweeps of the profile segments' insides, one surface per segment along
-  // the whole path (csg/sweep.h); a convex profile only.
+  // A plane path of lines and arcs: one surface per profile segment (or
+  // chain of segments joined tangentially) along the whole path
+  // (csg/sweep.h). A convex profile is the intersection of its segments'
+  // sweeps, a polygon its half planes' formula; any other profile (arcs
+  // bulging inward, tangent joints) one Path node (csg/revolution.h), the
+  // profile's point test in the path's coordinates.
   int swept(SweepPath path, const Curve2d& prof, const SourceLoc& at) {
     const std::string convex = convex_profile(prof);
     bool lines = true;
     for (const CurveSegment& s : prof.segments) lines = lines && s.line;
     std::string err = fit_profile(&path, prof);
-    if (err.empty() && !convex.empty() && !lines) err = convex;
     if (!err.empty()) fail(at, "extrusion: curve2d '" + prof.name + "': " + err);
     auto shared = std::make_shared<const SweepPath>(std::move(path));
     const SurfaceOf surf = [&](const Quadratic2& g, const std::string& what) {
       return make_sweep_surface(shared, g, what);
     };
-    const int body = !convex.empty() ? swept_polygon(surf, prof, at) : swept_convex(surf, prof);
+    const int body = convex.empty() ? swept_convex(surf, prof)
+                     : lines        ? swept_polygon(surf, prof, at)
+                                    : path_node(shared, prof, at);
     if (shared->closed) return body;
     // An open path: cut by the normal planes at its ends (the tube lies
     // behind both: fit_profile).
@@ -1070,6 +1078,32 @@ class Builder {
     const int root = node(pf.formula.root);
     if (root < 0) fail(at, "extrusion: curve2d '" + prof.name + "': the profile's formula is empty");
     return root;
+  }
+
+  // A profile along a plane path as one node (csg/revolution.h, Kind::
+  // Path): its segments' sweeps, one per chain of tangent joints.
+  int path_node(std::shared_ptr<const SweepPath> path, const Curve2d& prof, const SourceLoc& at) {
+    Revolution r;
+    r.kind = Revolution::Kind::Path;
+    r.path = path;
+    r.Y = path->Y;
+    r.curve = prof;
+    const bool clockwise = signed_area(prof) < 0;
+    curve_surfaces(
+        &r, prof, true, clockwise, prof.name, 0,
+        [&](size_t k, const std::string& what) {
+          return make_sweep_surface(path, prof.segments[k], clockwise, what);
+        },
+        [&](const std::string& why) { fail(at, "extrusion: curve2d '" + prof.name + "': " + why); });
+    // Every part box-tested, not only the chains: a segment's control
+    // polygon is a loose bound of where its sweep is (a notch's spans the
+    // notch's depth), and where its surface is active off its zero set the
+    // extremal system (3) with a cap plane has f3 = 0 along whole curves
+    // (the notch's symmetry line: the bisection's boxes doubled per level).
+    // The sweeps' distance bounds are sound: (u, v) is 1-Lipschitz.
+    r.box_tested.assign(prof.segments.size(), 1);
+    g_.revolutions.push_back(std::move(r));
+    return g_.add_node(Node::revolution(static_cast<int>(g_.revolutions.size()) - 1));
   }
 
   // A straight run of an extrusion: one Slide node.

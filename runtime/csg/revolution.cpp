@@ -1,6 +1,7 @@
 #include "csg/revolution.h"
 
 #include "csg/revolution_cap.h"
+#include "csg/sweep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -218,6 +219,7 @@ class Complement final : public Surface {
 }  // namespace
 
 Vec2 Revolution::to_plane(const Vec3& x) const {
+  if (kind == Kind::Path) return path->local(x);
   const Vec3 y = x - p1;
   if (kind == Kind::Slide) return {X.dot(y), Y.dot(y)};
   const double u = e.dot(y);
@@ -229,6 +231,11 @@ Rect2 Revolution::rect(const Box& b) const {
   const Vec3 half = 0.5 * (b.hi - b.lo);
   if (kind == Kind::Slide) {
     const Vec2 d(X.cwiseAbs().dot(half), Y.cwiseAbs().dot(half));
+    return {c - d, c + d};
+  }
+  if (kind == Kind::Path) {
+    // u is 1-Lipschitz (a signed distance in the plane), v the height.
+    const Vec2 d(b.radius(), path->Y.cwiseAbs().dot(half));
     return {c - d, c + d};
   }
   const double du = e.cwiseAbs().dot(half), R = b.radius();
@@ -256,7 +263,7 @@ bool rects_meet(const Rect2& a, const Rect2& b) {
 
 bool Revolution::may_meet(size_t k, const Box& b, const Rect2& r) const {
   const size_t ns = curve.segments.size();
-  if (kind == Kind::Turn) return curve.segments[k].may_meet(r);
+  if (kind != Kind::Slide) return curve.segments[k].may_meet(r);
   // The box's range of the length along the path.
   const double sc = e.dot(b.center() - p1), ds = 0.5 * e.cwiseAbs().dot(b.hi - b.lo);
   if (k < ns) return sc + ds >= 0 && sc - ds <= length && curve.segments[k].may_meet(r);
@@ -283,6 +290,10 @@ Tri Revolution::inside(const Vec3& x) const {
 }
 
 Box Revolution::bounding_box() const {
+  if (kind == Kind::Path) {
+    const Rect2 r = curve_bounds(curve);
+    return path->bounds(std::max(std::abs(r.lo[0]), std::abs(r.hi[0])), r.lo[1], r.hi[1]);
+  }
   if (kind == Kind::Slide) {
     const Rect2 r = curve_bounds(curve);
     Box b;

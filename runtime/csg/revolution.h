@@ -18,6 +18,13 @@
 // x - p1, swept along e from p1 over [0, length], closed by two end caps;
 // its surfaces are the segments' (planes and elliptic cylinders) and then
 // the caps'.
+//
+// An `extrusion` along a plane path of several pieces (csg/sweep.h) whose
+// profile is neither convex nor a polygon (segments joined tangentially, a
+// rounded rectangle; arcs bulging inward) is the same kind of node with
+// kind Path: the curve's region in the path's coordinates (u, v), defined
+// everywhere and 1-Lipschitz, so the same point test and local model hold;
+// an open path's end caps are separate half spaces (builder).
 #pragma once
 
 #include <memory>
@@ -30,12 +37,15 @@
 
 namespace mg::csg {
 
+struct SweepPath;
+
 struct Revolution {
-  enum class Kind { Turn, Slide };
+  enum class Kind { Turn, Slide, Path };
   Kind kind = Kind::Turn;
   Vec3 p1 = Vec3::Zero(), e = Vec3::UnitX();  // axis (path) origin and unit direction
   Vec3 X = Vec3::UnitY(), Y = Vec3::UnitZ();  // Slide: the curve's x and y axes (unit, normal to e)
   double length = 0;                           // Slide: the path's length along e
+  std::shared_ptr<const SweepPath> path;       // Path: the plane path (csg/sweep.h)
   Curve2d curve;
   // Per segment its surface in the Geometry; for a Slide then the caps at
   // length 0 and at length (parts curve.segments.size() and that + 1).
@@ -52,7 +62,8 @@ struct Revolution {
   bool may_meet(size_t k, const Box& b, const Rect2& r) const;
 
   // (u, r) of x: the length along the axis from p1 and the distance from
-  // it (a Slide: the curve's coordinates (X.y, Y.y)).
+  // it (a Slide: the curve's coordinates (X.y, Y.y); a Path: the path's
+  // (u, v), SweepPath::local).
   Vec2 to_plane(const Vec3& x) const;
   // A rectangle of the half plane holding the (u, r) of every box point.
   Rect2 rect(const Box& b) const;
@@ -61,7 +72,8 @@ struct Revolution {
   // or on a Slide's cap.
   Tri inside(const Vec3& x) const;
   // A box holding the solid (the cylinder of the curve's u and r range; a
-  // Slide: the prism of the curve's bounds).
+  // Slide: the prism of the curve's bounds; a Path: the path's box grown
+  // by the curve's reach, SweepPath::bounds).
   Box bounding_box() const;
 };
 

@@ -77,8 +77,10 @@ struct ChainPiece {
 class ChainSurface final : public Surface {
  public:
   ChainSurface(bool slide, const Vec3& p1, const Vec3& e, const Vec3& X, const Vec3& Y,
-               std::vector<CurveSegment> segs, bool closed, bool whole, double sign, std::string what)
-      : slide_(slide), p1_(p1), e_(e), X_(X), Y_(Y), sign_(sign), what_(std::move(what)) {
+               std::vector<CurveSegment> segs, bool closed, bool whole, double sign, std::string what,
+               std::shared_ptr<const SweepPath> outer = nullptr)
+      : slide_(slide || outer), p1_(p1), e_(e), X_(X), Y_(Y), sign_(sign), outer_(std::move(outer)),
+        what_(std::move(what)) {
     Vec3 t = std::abs(e_[0]) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     perp_ = (t - t.dot(e_) * e_).normalized();
     scale_ = 0;
@@ -156,6 +158,12 @@ class ChainSurface final : public Surface {
         r.lo = r.lo.cwiseMin(b.lo);
         r.hi = r.hi.cwiseMax(b.hi);
       }
+      if (outer_) {
+        // Along a plane path: the path's box grown by the chain's reach
+        // (an open path's tube runs on beyond its ends: its caps bound it).
+        box_ = outer_->bounds(std::max(std::abs(r.lo[0]), std::abs(r.hi[0])), r.lo[1], r.hi[1]);
+        bounded_ = outer_->closed;
+      }
       for (int k = 0; k < 3; ++k) {
         if (slide_) continue;
         const double a0 = p1_[k] + r.lo[0] * e_[k], a1 = p1_[k] + r.hi[0] * e_[k];
@@ -163,27 +171,39 @@ class ChainSurface final : public Surface {
         box_.lo[k] = std::min(a0, a1) - ext;
         box_.hi[k] = std::max(a0, a1) + ext;
       }
-      bounded_ = !slide_;
+      if (!slide_) bounded_ = true;
     }
   }
 
   double value(const Vec3& x) const override { return sign_ * path_->local(embed(plane(x)))[0]; }
   // U's derivatives in the curve's plane at x, with the plane's radial
   // direction n and radius r there.
+  // Along a plane path also the gradient gu and Hessian Hg of the path's
+  // coordinate u at x (v's are Y and 0).
   struct Local {
-    Vec3 n, du;
+    Vec3 n, du, gu;
     double r;
-    Mat3 hu;
+    Mat3 hu, Hg;
   };
   Local local_at(const Vec3& x) const {
     Local l;
-    const Vec2 q = plane(x, &l.n, &l.r);
+    Vec2 q;
+    if (outer_) {
+      double u, v;
+      outer_->frame(x, &u, &v, &l.gu, &l.Hg);
+      q = {u, v};
+      l.n = outer_->Y;
+      l.r = 0;
+    } else {
+      q = plane(x, &l.n, &l.r);
+    }
     double u, v;
     path_->frame(embed(q), &u, &v, &l.du, &l.hu);
     return l;
   }
   Vec3 gradient(const Vec3& x) const override {
     const Local l = local_at(x);
+    if (outer_) return sign_ * (l.du[0] * l.gu + l.du[1] * outer_->Y);
     if (slide_) return sign_ * (l.du[0] * X_ + l.du[1] * Y_);
     return sign_ * (l.du[0] * e_ + l.du[1] * l.n);
   }
@@ -193,10 +213,13 @@ class ChainSurface final : public Surface {
     const Vec3& du = l.du;
     const Mat3& hu = l.hu;
     const double r = l.r;
-    const Vec3& a = slide_ ? X_ : e_;
-    const Vec3& b = slide_ ? Y_ : n;
+    const Vec3& a = outer_ ? l.gu : slide_ ? X_ : e_;
+    const Vec3& b = outer_ ? outer_->Y : slide_ ? Y_ : n;
     Mat3 H = hu(0, 0) * a * a.transpose() + hu(0, 1) * (a * b.transpose() + b * a.transpose()) +
              hu(1, 1) * b * b.transpose();
+    // F = U(u, v) along a path: U_u Hess u, Hess u = kappa' T T^T normal
+    // to the plane part (csg/sweep.h).
+    if (outer_) H += du[0] * l.Hg;
     if (!slide_) {
       // The azimuthal curvature U_r / r; its limit on the axis (U even in
       // r there) is U_rr.
@@ -221,9 +244,18 @@ class ChainSurface final : public Surface {
     const double k1 = path_->curvature_rate_bound(plane_box(b));
     if (!std::isfinite(k1)) return kHuge;
     const double K = std::max(k, az);
+    if (outer_) {
+      // D3 (U o phi) = D3U [Dphi]^3 + 3 D2U [Dphi, D2phi] + DU D3phi with
+      // |Dphi| <= 1, |D2U| <= k, |D2phi| <= az, |D3phi| <= 3 az^2 + the
+      // path's rate (csg/sweep.cpp's bound for g = u), |D3U| <= 6 k^2 + k1.
+      if (outer_->straddles_joint(b)) return kHuge;
+      const double kp1 = outer_->curvature_rate_bound(b);
+      if (!std::isfinite(kp1)) return kHuge;
+      return 12 * K * K + k1 + kp1;
+    }
     return 6 * K * K + k1;
   }
-  // (u, r) is 1-Lipschitz in x and U the distance to the chain (or to a
+  // (u, r) (a path's (u, v)) is 1-Lipschitz in x and U the distance to the chain (or to a
   // piece's continuation beyond an open end) where its foot is.
   double distance_bound(const Vec3& x) const override { return value(x); }
   Box bounding_box() const override { return bounded_ ? box_ : Surface::bounding_box(); }
@@ -232,12 +264,19 @@ class ChainSurface final : public Surface {
   std::string describe() const override {
     std::ostringstream s;
     s << (slide_ ? "extrusion" : "revolution") << " surface of " << what_ << " (one surface of "
-      << path_->pieces.size() << " segments joined tangentially)";
+      << path_->pieces.size() << " segments joined tangentially";
+    if (outer_) s << ", along a path of " << outer_->pieces.size() << " pieces";
+    s << ")";
     return s.str();
   }
 
  private:
   Vec2 plane(const Vec3& x, Vec3* n = nullptr, double* r = nullptr) const {
+    if (outer_) {
+      if (n) *n = outer_->Y;
+      if (r) *r = 0;
+      return outer_->local(x);
+    }
     const Vec3 y = x - p1_;
     if (slide_) {
       if (n) *n = Y_;
@@ -269,6 +308,14 @@ class ChainSurface final : public Surface {
     *k = path_->curvature_bound(plane_box(b));
     if (!std::isfinite(*k)) return false;
     *az = 0;
+    if (outer_) {
+      // Along a plane path: within its tube, the curvature of its
+      // coordinate lines (the Hessian of u), in the directions normal to
+      // the profile's plane part.
+      if (!(std::abs(c[0]) + rad < outer_->width)) return false;
+      *az = outer_->curvature_bound(b);
+      return std::isfinite(*az);
+    }
     if (slide_) return true;
     const double rmin = c[1] - rad;
     // The pieces that may hold the feet of the box's points (within U +
@@ -287,6 +334,7 @@ class ChainSurface final : public Surface {
   bool slide_;
   Vec3 p1_, e_, X_, Y_, perp_;
   double sign_, scale_ = 1, width_ = 0;
+  std::shared_ptr<const SweepPath> outer_;  // a plane path the chain is swept along, or null
   std::shared_ptr<SweepPath> path_;
   std::vector<ChainPiece> pieces_;
   bool bounded_ = false;
@@ -351,7 +399,8 @@ std::vector<int> tangent_chains(const Curve2d& c, bool slide, std::string* err) 
 
 std::unique_ptr<Surface> make_chain_surface(bool slide, const Vec3& p1, const Vec3& e, const Vec3& X,
                                             const Vec3& Y, const Curve2d& c, const std::vector<int>& chains,
-                                            int chain, bool inside_right, const std::string& what) {
+                                            int chain, bool inside_right, const std::string& what,
+                                            std::shared_ptr<const SweepPath> outer) {
   const size_t n = c.segments.size();
   // The chain's first segment: one whose predecessor is not in it (none
   // for a closed curve that is all one chain).
@@ -371,7 +420,15 @@ std::unique_ptr<Surface> make_chain_surface(bool slide, const Vec3& p1, const Ve
   std::vector<CurveSegment> segs;
   for (size_t j = 0; j < count; ++j) segs.push_back(c.segments[(first + j) % n]);
   return std::make_unique<ChainSurface>(slide, p1, e, X, Y, std::move(segs), closed, count == n,
-                                        inside_right ? -1.0 : 1.0, what);
+                                        inside_right ? -1.0 : 1.0, what, std::move(outer));
+}
+
+std::unique_ptr<Surface> make_chain_sweep_surface(std::shared_ptr<const SweepPath> path, const Curve2d& c,
+                                                  const std::vector<int>& chains, int chain, bool inside_right,
+                                                  const std::string& what) {
+  auto s = make_chain_surface(true, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), c, chains, chain,
+                              inside_right, what, std::move(path));
+  return s;
 }
 
 }  // namespace mg::csg

@@ -28,6 +28,8 @@
 
 namespace mg::csg {
 
+struct SweepPath;
+
 // Per segment of c the chain it belongs to (0, 1, ...; -1 alone): maximal
 // runs of segments meeting tangentially with at least one joint between
 // different conics (arcs of one conic, collinear lines already share one
@@ -42,6 +44,15 @@ std::vector<int> tangent_chains(const Curve2d& c, bool slide, std::string* err);
 // x - p1 (a straight extrusion's profile plane).
 std::unique_ptr<Surface> make_chain_surface(bool slide, const Vec3& p1, const Vec3& e, const Vec3& X,
                                             const Vec3& Y, const Curve2d& c, const std::vector<int>& chains,
-                                            int chain, bool inside_right, const std::string& what);
+                                            int chain, bool inside_right, const std::string& what,
+                                            std::shared_ptr<const SweepPath> outer = nullptr);
+
+// The same chain swept along a plane path of several pieces (csg/sweep.h,
+// a Path node's profile): f = s U(u(x), v(x)), (u, v) the path's
+// coordinates, 1-Lipschitz and smooth within its tube (width), C1 across
+// its joints' normal planes; the Hessian adds U_u Hess u.
+std::unique_ptr<Surface> make_chain_sweep_surface(std::shared_ptr<const SweepPath> path, const Curve2d& c,
+                                                  const std::vector<int>& chains, int chain, bool inside_right,
+                                                  const std::string& what);
 
 }  // namespace mg::csg

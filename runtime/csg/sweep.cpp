@@ -634,12 +634,12 @@ std::string convex_profile(const Curve2d& profile) {
     if (inside_right) g = g.scaled(-1);
     if (!seg[k].line && !(g.A(0, 0) > 0 && g.A.determinant() > 0))
       return "segment " + std::to_string(k + 1) +
-             " bulges inward: along a path of lines and arcs only convex profiles are supported yet";
+             " bulges inward: along a twisting path only convex profiles and polygons are supported yet";
     for (size_t j = 0; j < seg.size(); ++j)
       for (int i = 0; i <= 16; ++i)
         if (g.value(seg[j].eval(i / 16.0)) > 1e-9 * (scale + 1))
           return "segment " + std::to_string(j + 1) + " lies outside segment " + std::to_string(k + 1) +
-                 "'s line or conic: along a path of lines and arcs only convex profiles are supported yet";
+                 "'s line or conic: along a twisting path only convex profiles and polygons are supported yet";
   }
   return "";
 }

@@ -852,6 +852,35 @@ TEST(Language, ExtrusionArchOfConicArcs) {
   EXPECT_GE(m.volume, exact * 0.99);
 }
 
+// A rounded rectangle along a closed stadium (csg/revolution.h, a Path
+// node): the profile is one surface along the whole path, no edges;
+// Pappus, A (L + 2 pi xbar). The chords of the corners (radius 0.2) cut
+// ~1 % at h 0.3. Netgen 6.2 meshes nothing there (0 tets).
+TEST(Language, ExtrusionRoundedAlongStadium) {
+  const Meshed m = mesh("extrusion_rounded_stadium", "0.3");
+  const double A = 0.48 - (4 - M_PI) * 0.04;
+  const double exact = A * (4 + 2 * M_PI + 0.2 * M_PI);
+  EXPECT_NEAR(exact, 4.862861, 1e-6);
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 5000);
+  EXPECT_LE(m.volume, exact);
+  EXPECT_GE(m.volume, exact * 0.98);
+}
+
+// A profile with a notch bulging inward along the open hairpin: a Path
+// node cut by the caps; A L for the symmetric profile. The chords of the
+// concave notch add volume (+0.56 % at h 0.25, +0.26 % at h 0.12).
+TEST(Language, ExtrusionNotchAlongHairpin) {
+  const Meshed m = mesh("extrusion_notch", "0.25");
+  const double A = 0.48 - 0.16 * (M_PI / 2 - 1);
+  const double exact = A * (6 + 2 * M_PI);
+  EXPECT_NEAR(exact, 4.774137, 1e-6);
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_GT(m.tets, 2000);
+  EXPECT_LE(m.volume, exact * 1.01);
+  EXPECT_GE(m.volume, exact * 0.998);
+}
+
 // A U channel (not convex) along the stadium: its sides' half planes'
 // formula, each side swept along the path. Plane faces across, offsets of
 // the path along it: 2.16 + 1.584 pi by Pappus.

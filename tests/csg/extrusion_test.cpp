@@ -380,13 +380,15 @@ TEST(CsgExtrusion, StadiumErrors) {
                      kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
             "t.geo:6:26: error: extrusion: curve2d 'p': point 1 lies 2 from the path towards the centre of an "
             "arc of radius 2: the sweep would cross itself");
-  // Not convex, with an arc (an arc bulging inward into the square).
-  EXPECT_EQ(error_of(kHead +
-                     "curve2d p = (5; 0, 0; 0, 1; 0.5, 1; 0.25, 0.5; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; "
-                     "2, 5, 1);\n" +
-                     kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"),
-            "t.geo:6:26: error: extrusion: curve2d 'p': segment 3 bulges inward: along a path of lines and arcs "
-            "only convex profiles are supported yet");
+  // Not convex, with an arc (an arc bulging inward into the square): a
+  // Path node along a plane path (StadiumNotConvexArc), not yet along a
+  // twisting one (d not normal to the path's plane).
+  const std::string notch =
+      "curve2d p = (5; 0, 0; 0, 1; 0.5, 1; 0.25, 0.5; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; 2, 5, 1);\n";
+  EXPECT_EQ(error_of(kHead + notch + kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n"), "(no error)");
+  EXPECT_EQ(error_of(kHead + notch + kStadium + "solid a = extrusion (st; p; 0, 0.3, 1);\ntlo a;\n"),
+            "t.geo:6:26: error: extrusion: curve2d 'p': segment 3 bulges inward: along a twisting path only "
+            "convex profiles and polygons are supported yet");
   // d not normal to the path's plane: the profile twists (csg/sweep3d.h),
   // but d along the path where the half circles turn through y.
   EXPECT_EQ(error_of(kHead + "curve2d p = (4; 0, 0; 0, 1; 0.5, 1; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 2, 3, 4; 2, 4, 1);\n" +
@@ -396,4 +398,92 @@ TEST(CsgExtrusion, StadiumErrors) {
                      kStadium + "solid a = extrusion (st; p; 0, 1, 0);\ntlo a;\n"),
             "t.geo:6:22: error: extrusion: curve3d 'st': d (0, 1, 0) is parallel to the path at (3.5, 0, 0) "
             "(segment 2): it fixes no direction of the profile there");
+}
+
+// A profile with an arc bulging inward (the rectangle [0, 0.5] x [0, 1]
+// whose right side is a notch through (0.25, 0.5)) along the stadium: one
+// Path node (csg/revolution.h), the profile's point test in the path's
+// coordinates, a surface per segment along the whole path.
+TEST(CsgExtrusion, StadiumNotConvexArc) {
+  const Geometry g = parse_string(
+      kHead + "curve2d p = (5; 0, 0; 0, 1; 0.5, 1; 0.25, 0.5; 0.5, 0; 4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; 2, 5, 1);\n" +
+          kStadium + "solid a = extrusion (st; p; 0, 0, 1);\ntlo a;\n",
+      "t.geo");
+  ASSERT_EQ(g.revolutions.size(), 1u);
+  EXPECT_EQ(g.revolutions[0].kind, Revolution::Kind::Path);
+  const int t = g.tlos[0].node;
+  // The notch's arc (a circle: equal legs) reaches x = (1 + 2 w 0.25) /
+  // (2 + 2 w) = 0.382 at its middle (Netgen's weight w = 1 / sqrt 1.25).
+  for (const Vec3& base : {Vec3(0, -2, 0), Vec3(3.5, 0, 0), Vec3(-3.5, 0, 0)}) {
+    const Vec3 out = base.y() < 0 ? Vec3(0, -1, 0) : base.x() > 0 ? Vec3(1, 0, 0) : Vec3(-1, 0, 0);
+    auto at = [&](double x, double y) { return Vec3(base + x * out + Vec3(0, 0, y)); };
+    EXPECT_EQ(g.inside(t, at(0.1, 0.5)), Tri::Yes);
+    EXPECT_EQ(g.inside(t, at(0.45, 0.5)), Tri::No);   // in the notch
+    EXPECT_EQ(g.inside(t, at(0.45, 0.05)), Tri::Yes);  // the corners beside it
+    EXPECT_EQ(g.inside(t, at(0.45, 0.95)), Tri::Yes);
+    EXPECT_EQ(g.inside(t, at(-0.05, 0.5)), Tri::No);
+    EXPECT_EQ(g.inside(t, at(0.2, 1.05)), Tri::No);
+  }
+  // A local model far from the notch's arc leaves its surface out (every
+  // part of a Path node is box-tested: its control polygon reaches x 0.25).
+  const Box b(Vec3(-0.01, -2.31, 0.49), Vec3(0.01, -2.29, 0.51));  // (x, y) = (0.3, 0.5): inside
+  const LocalModel m = localize(g, g.nodes, t, b);
+  EXPECT_EQ(m.state, Tri::Yes);
+}
+
+// A rounded rectangle (sides running into quarter circles tangentially)
+// along the stadium: the whole closed profile is one surface (the signed
+// distance to it in the path's coordinates), C1 everywhere, its gradient
+// and Hessian those of its values, zero on the profile.
+TEST(CsgExtrusion, StadiumRoundedProfileIsOneSurface) {
+  const std::string rounded =
+      "curve2d r = (12; -0.3, 0.2; -0.3, 0.4; -0.3, 0.6; -0.1, 0.6; 0.3, 0.6; 0.5, 0.6; 0.5, 0.4; 0.5, 0.2;\n"
+      "  0.5, 0; 0.3, 0; -0.1, 0; -0.3, 0;\n"
+      "  8; 2, 1, 2; 3, 2, 3, 4; 2, 4, 5; 3, 5, 6, 7; 2, 7, 8; 3, 8, 9, 10; 2, 10, 11; 3, 11, 12, 1);\n";
+  const Geometry g = parse_string(kHead + rounded + kStadium + "solid a = extrusion (st; r; 0, 0, 1);\ntlo a;\n", "t.geo");
+  ASSERT_EQ(g.num_surfaces(), 1);
+  ASSERT_EQ(g.revolutions.size(), 1u);
+  EXPECT_EQ(g.revolutions[0].kind, Revolution::Kind::Path);
+  const Surface& f = g.surface(0);
+  const int t = g.tlos[0].node;
+  // Along the line y = -2 the profile's x is -y - 2; along the half circle
+  // about (1.5, 0) it is r - 2.
+  const double s = std::sqrt(0.5);
+  for (const Vec3& base : {Vec3(0, -2, 0), Vec3(3.5, 0, 0), Vec3(1.5 + 2 * s, 2 * s, 0)}) {
+    const Vec3 out = base.y() < -1 ? Vec3(0, -1, 0) : Vec3(base - Vec3(1.5, 0, 0)).normalized();
+    auto at = [&](double x, double y) { return Vec3(base + x * out + Vec3(0, 0, y)); };
+    // On the profile: a side, a corner arc's middle (centre (0.3, 0.4)).
+    EXPECT_NEAR(f.value(at(0.5, 0.3)), 0, 1e-12);
+    EXPECT_NEAR(f.value(at(0.3 + 0.2 * s, 0.4 + 0.2 * s)), 0, 1e-12);
+    EXPECT_NEAR(f.value(at(0.1, 0.6)), 0, 1e-12);
+    EXPECT_EQ(g.inside(t, at(0.1, 0.3)), Tri::Yes);
+    EXPECT_EQ(g.inside(t, at(0.49, 0.59)), Tri::No);  // beyond the corner's arc
+    EXPECT_EQ(g.inside(t, at(0.4, 0.5)), Tri::Yes);
+    // Gradient and Hessian against central differences, inside and outside,
+    // next to the sides and the corners.
+    for (const Vec3& x : {at(0.45, 0.3), at(0.42, 0.52), at(0.55, 0.65), at(-0.25, 0.05), at(0.1, 0.65)}) {
+      Vec3 fd;
+      for (int k = 0; k < 3; ++k) {
+        Vec3 e = Vec3::Zero();
+        e[k] = 1e-6;
+        fd[k] = (f.value(x + e) - f.value(x - e)) / 2e-6;
+      }
+      EXPECT_LT((fd - f.gradient(x)).norm(), 1e-6) << x.transpose();
+      for (int k = 0; k < 3; ++k) {
+        Vec3 e = Vec3::Zero();
+        e[k] = 1e-6;
+        const Vec3 col = (f.gradient(x + e) - f.gradient(x - e)) / 2e-6;
+        EXPECT_LT((col - f.hessian(x).col(k)).norm(), 1e-4) << x.transpose();
+      }
+      // The bounds hold at the point (a small box about it).
+      const Box b = Box::around(x, 1e-3);
+      EXPECT_GE(f.hessian_bound(b) + 1e-9, f.hessian(x).norm()) << x.transpose();
+    }
+  }
+  // Its box: the stadium grown by the profile's reach, z in [0, 0.6].
+  const Box bb = f.bounding_box();
+  EXPECT_LE(bb.lo.z(), 0);
+  EXPECT_GE(bb.hi.z(), 0.6);
+  EXPECT_LE(bb.hi.x(), 4.5);
+  EXPECT_GE(bb.hi.x(), 4.0);
 }
