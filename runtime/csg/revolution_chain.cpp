@@ -64,6 +64,18 @@ bool even_at_axis(const CurveSegment& s, double scale) {
 
 bool on_axis(const CurveSegment& s) { return s.p[0][1] == 0 || s.p[2][1] == 0; }
 
+// The segment's unit tangent at its end `end` (0 or 2) pointing into it.
+Vec2 into(const CurveSegment& s, int end) {
+  const Vec2 d = s.line ? Vec2(s.p[2 - end] - s.p[end]) : Vec2(s.p[1] - s.p[end]);
+  return d.normalized();
+}
+
+// Does the segment reach the axis at an angle (not at a right angle) at
+// its end `end`: a tip there?
+bool tip_at(const CurveSegment& s, int end) {
+  return s.p[end][1] == 0 && std::abs(into(s, end)[0]) > 1e-9;
+}
+
 Vec3 embed(const Vec2& p) { return {p[0], p[1], 0}; }
 
 // The chain's pieces in the plane z = 0 with Y = z: X = T x Y points right
@@ -146,6 +158,20 @@ class ChainSurface final : public Surface {
       hi = W;
     }
     path_ = std::move(path);
+    // A piece reaching the axis at an angle: the chain's tip, a singular
+    // point whose tangent cone is the circular cone of the piece's tangent
+    // there, meshed as a lone spline's tip is (csg/revolution.cpp): the
+    // faces' fans about it, U_r / r unbounded next to it (bounds below).
+    for (const CurveSegment& s : segs)
+      for (int end : {0, 2}) {
+        if (slide_ || !tip_at(s, end)) continue;
+        const Vec2 d = into(s, end);
+        Apex a;
+        a.p = p1_ + s.p[end][0] * e_;
+        a.axis = e_;
+        a.half_angle = std::atan2(std::abs(d[1]), std::abs(d[0]));
+        tips_.push_back(a);
+      }
     if (whole) {
       // The chain is the whole curve (closed, or from the axis to the
       // axis, at right angles: the pieces there even): U is the signed
@@ -228,6 +254,7 @@ class ChainSurface final : public Surface {
   double distance_bound(const Vec3& x) const override { return value(x); }
   Box bounding_box() const override { return bounded_ ? box_ : Surface::bounding_box(); }
   bool is_quadric() const override { return false; }
+  std::vector<Apex> apexes() const override { return tips_; }
   int same_nonquadric(const Surface& o) const override { return &o == this ? 1 : 0; }
   std::string describe() const override {
     std::ostringstream s;
@@ -289,6 +316,7 @@ class ChainSurface final : public Surface {
   double sign_, scale_ = 1, width_ = 0;
   std::shared_ptr<SweepPath> path_;
   std::vector<ChainPiece> pieces_;
+  std::vector<Apex> tips_;
   bool bounded_ = false;
   Box box_;
   std::string what_;
@@ -336,11 +364,14 @@ std::vector<int> tangent_chains(const Curve2d& c, bool slide, std::string* err) 
         const size_t k = (start + i + j) % n;
         out[k] = id;
         const CurveSegment& s = seg[k];
-        if (!slide && on_axis(s) && !even_at_axis(s, scale) && err->empty())
+        // A tip (the axis reached at an angle) is a singular point, the
+        // surface's apex; at a right angle U must be even in r there.
+        const int end = s.p[0][1] == 0 ? 0 : 2;
+        if (!slide && on_axis(s) && !even_at_axis(s, scale) && !tip_at(s, end) && err->empty())
           *err = "segment " + std::to_string(k + 1) +
-                 " is one surface with its neighbour, which it meets tangentially, and reaches the axis, "
-                 "where only a line across it (a plane) or an arc centred on it (a sphere) may end such a "
-                 "surface: not supported yet";
+                 " is one surface with its neighbour, which it meets tangentially, and reaches the axis at "
+                 "a right angle, where only a line across it (a plane) or an arc centred on it (a sphere) "
+                 "may end such a surface: not supported yet";
       }
       ++id;
     }

@@ -16,7 +16,11 @@
 // curvature U_r / r, bounded by 1 / r away from the axis; on the axis
 // only pieces even in r keep f smooth (a line across the axis: a plane;
 // an arc centred on it: a sphere, U_r / r = 1 / rho), so those are the
-// only pieces of a chain that may reach the axis.
+// only pieces of a chain that may reach the axis at a right angle. One
+// reaching it at an angle (a bullet's ogive nose, a cone's tip) is a tip:
+// a singular point, the surface's apex (its tangent cone the piece's
+// tangent turned), meshed by the faces' fans as a lone spline's or a
+// cone's apex is; next to it U_r / r is unbounded and so are the bounds.
 #pragma once
 
 #include <memory>
@@ -32,7 +36,8 @@ namespace mg::csg {
 // runs of segments meeting tangentially with at least one joint between
 // different conics (arcs of one conic, collinear lines already share one
 // surface). *err: what such a chain cannot be (a piece reaching the axis
-// that is not a plane or a sphere there), naming its segments, or "".
+// at a right angle that is not a plane or a sphere there, a tilted cap),
+// naming its segments, or "".
 std::vector<int> tangent_chains(const Curve2d& c, bool slide, std::string* err);
 
 // The surface of chain `chain` (segments with that id, in curve order,

@@ -608,6 +608,46 @@ TEST(Language, RevolutionSharpConeTip) {
   expect_chords_inside(m, 2 * M_PI);
 }
 
+// revolution of a bullet (revolution_bullet.geo: a disc, a cylinder of
+// radius 1 to x = 2 running tangentially into an ogive spline to the tip
+// (4, 0)): the cylinder and the spline one chain surface (csg/
+// revolution_chain.h) whose end is a tip on the axis, its apex, refused
+// before ("segment 3 is one surface with its neighbour ... not supported
+// yet"). The chords of the convex nose and cylinder cut: -0.65 % at h 0.3.
+// Then a cone tip joined tangentially to a fillet (a line from the axis at
+// 30 degrees into an arc of radius 1 about (2, 0), then a cylinder and a
+// disc, about (1, 2, 2)), and a spindle of two such tips joined by the arc
+// (one surface of two apexes, the whole curve, no edge).
+TEST(Language, RevolutionChainTips) {
+  const double bullet = revolution_volume({{0, 0}, {0, 1}, {2, 1}, {3.5, 1}, {4, 0}}, {{2, 1, 2}, {2, 2, 3}, {3, 3, 4, 5}});
+  EXPECT_NEAR(bullet, 10.11030, 1e-5);
+  expect_chords_inside(mesh("revolution_bullet", "0.3"), bullet);
+  const double s = std::sqrt(3.0);
+  const double fillet = revolution_volume({{0, 0}, {1.5, s / 2}, {s, 1}, {2, 1}, {4, 1}, {4, 0}},
+                                          {{2, 1, 2}, {3, 2, 3, 4}, {2, 4, 5}, {2, 5, 6}});
+  // Pappus: the cone to x = 1.5, the sphere's zone from 1.5 to 2, the
+  // cylinder to 4.
+  EXPECT_NEAR(fillet, M_PI * (0.75 * 1.5 / 3 + (0.5 - 0.125 / 3) + 2), 1e-9);
+  expect_chords_inside(mesh_text("revolution_cone_fillet",
+                                 "algebraic3d\ncurve2d c = (6; 0, 0; 1.5, 0.8660254037844386; "
+                                 "1.7320508075688772, 1; 2, 1; 4, 1; 4, 0;\n"
+                                 "  4; 2, 1, 2; 3, 2, 3, 4; 2, 4, 5; 2, 5, 6);\n"
+                                 "solid s = revolution (0, 0, 0; 1, 2, 2; c);\ntlo s;\n",
+                                 "0.3"),
+                       fillet);
+  // Two cones of height 1.5 and the sphere's zone from 1.5 to 2.5.
+  const double spindle = revolution_volume({{0, 0}, {1.5, s / 2}, {2, 2 / s}, {2.5, s / 2}, {4, 0}},
+                                           {{2, 1, 2}, {3, 2, 3, 4}, {2, 4, 5}});
+  EXPECT_NEAR(spindle, M_PI * (2 * 0.75 * 1.5 / 3 + (1 - 0.25 / 3)), 1e-9);
+  expect_chords_inside(mesh_text("revolution_spindle",
+                                 "algebraic3d\ncurve2d c = (5; 0, 0; 1.5, 0.8660254037844386; "
+                                 "2, 1.1547005383792515; 2.5, 0.8660254037844386; 4, 0;\n"
+                                 "  3; 2, 1, 2; 3, 2, 3, 4; 2, 4, 5);\n"
+                                 "solid s = revolution (0, 0, 0; 0, 0, 1; c);\ntlo s;\n",
+                                 "0.3"),
+                       spindle);
+}
+
 // revolution with caps that are not symmetric about the axis (splines
 // leaving it at a right angle, tilted conics: csg/revolution_cap.h) at
 // both ends, a cylinder between, kinks (circle edges) at the joints.

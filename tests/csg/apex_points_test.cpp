@@ -150,3 +150,34 @@ TEST(ApexPoints, RevolutionLensTwoTipsOneSurface) {
 }
 
 }  // namespace
+
+// A chain of tangent segments reaching the axis at an angle
+// (revolution_bullet.geo: a cylinder running into an ogive spline to the
+// tip (4, 0), about x): the chain's one surface has the tip as its apex, a
+// special point, with the tangent cone of the spline's tangent there
+// (atan(2)), its nappe towards the solid on the surface to second order.
+TEST(ApexPoints, RevolutionChainTip) {
+  const std::string dir = std::string(MESHER_SOURCE_DIR);
+  const Geometry g = parse_file(dir + "/examples/csg/language/revolution_bullet.geo");
+  const SpecialPoints sp = find_special_points(g);
+  ASSERT_EQ(apexes(sp), 1);
+  for (const SpecialPoint& p : sp.points)
+    if (p.kind == SpecialPoint::Kind::Apex) {
+      EXPECT_LT((p.p - Vec3(4, 0, 0)).norm(), 1e-12);
+      const Surface& s = g.surface(p.surfaces[0]);
+      EXPECT_NE(s.describe().find("joined tangentially"), std::string::npos) << s.describe();
+      Surface::Apex a;
+      ASSERT_TRUE(apex_at(s, p.p, 0, &a));
+      EXPECT_NEAR(a.half_angle, std::atan(2.0), 1e-12);
+      EXPECT_LT(a.axis.cross(Vec3::UnitX()).norm(), 1e-12);
+      const int side = a.axis.x() > 0 ? -1 : 1;  // the nappe towards x < 4
+      Surface::Apex half = a;
+      half.half_angle = a.half_angle / 2;
+      for (double r : {1e-2, 1e-3}) {
+        EXPECT_LT(std::abs(s.value(apex_generator_point(a, side, r, 0.7))), 10 * r * r) << r;
+        const Vec3 in = apex_generator_point(half, side, r, 0.7);
+        EXPECT_EQ(g.inside(g.tlos[0].node, in), Tri::Yes) << r;
+        EXPECT_LT(s.value(in), 0) << r;
+      }
+    }
+}

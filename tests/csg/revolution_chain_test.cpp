@@ -33,6 +33,13 @@ const std::string kRim =
     "                4; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5; 2, 5, 6);\n"
     "solid s = revolution (0, 0, 0; 0, 0, 1; p);\ntlo s;\n";
 
+// A bullet (examples/csg/language/revolution_bullet.geo about z): a disc,
+// the cylinder of radius 1 to z = 2 running tangentially into an ogive
+// spline of unequal legs to the tip (4, 0) on the axis, at atan(2) to it.
+const std::string kBullet =
+    "algebraic3d\ncurve2d p = (5; 0, 0; 0, 1; 2, 1; 3.5, 1; 4, 0; 3; 2, 1, 2; 2, 2, 3; 3, 3, 4, 5);\n"
+    "solid s = revolution (0, 0, 0; 0, 0, 1; p);\ntlo s;\n";
+
 Vec3 at(double u, double r, double phi) { return Vec3(r * std::cos(phi), r * std::sin(phi), u); }
 
 Vec3 fd_gradient(const Surface& s, const Vec3& x, double h) {
@@ -156,8 +163,8 @@ TEST(RevolutionChain, OneSurfaceZeroOnTheCurveAndSmooth) {
   }
 }
 
-// A chain's piece reaching the axis must be a plane or a sphere there: a
-// tilted cap (a spline leaving the axis at a right angle, not symmetric
+// A chain's piece reaching the axis at a right angle must be a plane or a
+// sphere there: a tilted cap (a spline leaving the axis at a right angle, not symmetric
 // about it) running into a line tangentially is refused by name.
 TEST(RevolutionChain, RefusesACapInAChain) {
   const std::string e = error_of(
@@ -167,4 +174,62 @@ TEST(RevolutionChain, RefusesACapInAChain) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("not supported yet"), std::string::npos) << e;
+}
+
+// A chain's piece reaching the axis at an angle is a tip (the bullet's
+// ogive nose): grouped with the cylinder without an error, the chain's
+// surface carries the tip as its apex (the tangent cone of the spline's
+// tangent there, atan(2) about z), exact on the curve next to it, its
+// derivatives right off the axis, its Hessian bound unbounded in a box
+// about the tip and holding in one beside it.
+TEST(RevolutionChain, ATipEndsTheChain) {
+  std::string err;
+  Curve2d c;
+  ASSERT_EQ(make_curve2d("c", {{5}, {0, 0}, {0, 1}, {2, 1}, {3.5, 1}, {4, 0}, {3}, {2, 1, 2}, {2, 2, 3}, {3, 3, 4, 5}},
+                         &c),
+            "");
+  EXPECT_EQ(tangent_chains(c, false, &err), (std::vector<int>{-1, 0, 0}));
+  EXPECT_EQ(err, "");
+  const Geometry g = parse_string(kBullet, "t.geo");
+  ASSERT_EQ(g.revolutions.size(), 1u);
+  const Revolution& rv = g.revolutions[0];
+  ASSERT_EQ(rv.surface[1], rv.surface[2]);
+  const Surface& s = g.surface(rv.surface[2]);
+  const std::vector<Surface::Apex> tips = s.apexes();
+  ASSERT_EQ(tips.size(), 1u);
+  EXPECT_LT((tips[0].p - Vec3(0, 0, 4)).norm(), 1e-12);
+  EXPECT_LT(tips[0].axis.cross(Vec3::UnitZ()).norm(), 1e-12);
+  EXPECT_NEAR(tips[0].half_angle, std::atan(2.0), 1e-12);
+  const CurveSegment& nose = rv.curve.segments[2];
+  for (double t : {0.9, 0.99, 0.999, 1.0}) {
+    const Vec2 p = nose.eval(t);
+    EXPECT_NEAR(s.value(at(p[0], p[1], 0.3)), 0, 1e-12) << t;
+  }
+  // Off the axis next to the tip, on both sides of the nose.
+  for (double t : {0.95, 0.99})
+    for (double off : {0.0, 0.01, -0.01}) {
+      const Vec2 p = nose.eval(t), d = nose.tangent(t).normalized();
+      const Vec2 q = p + off * Vec2(d[1], -d[0]);
+      const Vec3 x = at(q[0], q[1], 2.1);
+      EXPECT_NEAR(s.gradient(x).norm(), 1, 1e-9);
+      EXPECT_LT((s.gradient(x) - fd_gradient(s, x, 1e-6)).norm(), 1e-6) << t << " " << off;
+      EXPECT_LT((s.hessian(x) - fd_hessian(s, x, 1e-6)).norm(), 1e-3 * s.hessian(x).norm()) << t << " " << off;
+    }
+  Box b;
+  b.lo = Vec3(-0.05, -0.05, 3.95);
+  b.hi = Vec3(0.05, 0.05, 4.05);
+  EXPECT_GE(s.hessian_bound(b), 1e100);
+  EXPECT_GE(s.third_bound(b), 1e100);
+  const Vec2 p = nose.eval(0.8);
+  const Vec3 centre = at(p[0], p[1], 0.5);
+  b.lo = centre - Vec3::Constant(0.03);
+  b.hi = centre + Vec3::Constant(0.03);
+  const double hb = s.hessian_bound(b);
+  EXPECT_LT(hb, 1e3);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 x = b.lo + (b.hi - b.lo).cwiseProduct(Vec3(std::fmod(i * 0.618034, 1.0), std::fmod(i * 0.414214, 1.0),
+                                                          std::fmod(i * 0.732051, 1.0)));
+    Eigen::SelfAdjointEigenSolver<Mat3> es(s.hessian(x));
+    EXPECT_LE(es.eigenvalues().cwiseAbs().maxCoeff(), hb * (1 + 1e-12));
+  }
 }
