@@ -279,6 +279,24 @@ const std::string kStadium =
     "  -1.5, 2, 0; -3.5, 2, 0; -3.5, 0, 0; -3.5, -2, 0;\n"
     "  6; 2, 1, 2; 3, 2, 3, 4; 3, 4, 5, 6; 2, 6, 7; 3, 7, 8, 9; 3, 9, 10, 1);\n";
 
+// f's gradient and Hessian at x against central differences of its values
+// and of its gradient.
+void expect_derivatives(const Surface& f, const Vec3& x, double hess_tol) {
+  Vec3 fd;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 e = Vec3::Zero();
+    e[k] = 1e-6;
+    fd[k] = (f.value(x + e) - f.value(x - e)) / 2e-6;
+  }
+  EXPECT_LT((fd - f.gradient(x)).norm(), 1e-6) << x.transpose();
+  for (int k = 0; k < 3; ++k) {
+    Vec3 e = Vec3::Zero();
+    e[k] = 1e-6;
+    const Vec3 col = (f.gradient(x + e) - f.gradient(x - e)) / 2e-6;
+    EXPECT_LT((col - f.hessian(x).col(k)).norm(), hess_tol) << x.transpose();
+  }
+}
+
 }  // namespace
 
 // The profile's x points away from the enclosed region, its y along z, all
@@ -325,22 +343,7 @@ TEST(CsgExtrusion, StadiumSurfaceAcrossJoints) {
       EXPECT_NEAR(f.value(a), f.value(b), 1e-6);
       EXPECT_LT((f.gradient(a) - f.gradient(b)).norm(), 1e-5);
     }
-  for (const Vec3& x : {Vec3(0.3, -2.4, 0.6), Vec3(3.1, 1.7, 0.2), Vec3(-3.6, 0.4, 0.8)}) {
-    Vec3 fd;
-    for (int k = 0; k < 3; ++k) {
-      Vec3 e = Vec3::Zero();
-      e[k] = 1e-6;
-      fd[k] = (f.value(x + e) - f.value(x - e)) / 2e-6;
-    }
-    EXPECT_LT((fd - f.gradient(x)).norm(), 1e-6) << x.transpose();
-    // Hessian against differences of the gradient.
-    for (int k = 0; k < 3; ++k) {
-      Vec3 e = Vec3::Zero();
-      e[k] = 1e-6;
-      const Vec3 col = (f.gradient(x + e) - f.gradient(x - e)) / 2e-6;
-      EXPECT_LT((col - f.hessian(x).col(k)).norm(), 1e-5) << x.transpose();
-    }
-  }
+  for (const Vec3& x : {Vec3(0.3, -2.4, 0.6), Vec3(3.1, 1.7, 0.2), Vec3(-3.6, 0.4, 0.8)}) expect_derivatives(f, x, 1e-5);
   // The bottom's corners: the line x from -0.25 (inside the path) to 0.75.
   for (const Vec3& x : {Vec3(0, -1.75, 0), Vec3(0, 2.75, 0), Vec3(3.75, 0, 0), Vec3(-5.25, 0, 0)}) {
     double best = INFINITY;
@@ -462,19 +465,7 @@ TEST(CsgExtrusion, StadiumRoundedProfileIsOneSurface) {
     // Gradient and Hessian against central differences, inside and outside,
     // next to the sides and the corners.
     for (const Vec3& x : {at(0.45, 0.3), at(0.42, 0.52), at(0.55, 0.65), at(-0.25, 0.05), at(0.1, 0.65)}) {
-      Vec3 fd;
-      for (int k = 0; k < 3; ++k) {
-        Vec3 e = Vec3::Zero();
-        e[k] = 1e-6;
-        fd[k] = (f.value(x + e) - f.value(x - e)) / 2e-6;
-      }
-      EXPECT_LT((fd - f.gradient(x)).norm(), 1e-6) << x.transpose();
-      for (int k = 0; k < 3; ++k) {
-        Vec3 e = Vec3::Zero();
-        e[k] = 1e-6;
-        const Vec3 col = (f.gradient(x + e) - f.gradient(x - e)) / 2e-6;
-        EXPECT_LT((col - f.hessian(x).col(k)).norm(), 1e-4) << x.transpose();
-      }
+      expect_derivatives(f, x, 1e-4);
       // The bounds hold at the point (a small box about it).
       const Box b = Box::around(x, 1e-3);
       EXPECT_GE(f.hessian_bound(b) + 1e-9, f.hessian(x).norm()) << x.transpose();
