@@ -585,6 +585,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       if (trace_on())
         std::fprintf(stderr, "fill step %lld at %s front %d tier %g removed so far %lld\n", steps,
                      fmt(where).c_str(), front_.size(), tier_q, stats_.removed_tets);
+      if (tier_q < tiers[0].q.back() && poor_fill_spent(error)) return false;
       continue;
     }
     const auto& v = front_.face(f).v;
@@ -632,6 +633,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
           if (trace_on())
             std::fprintf(stderr, "last fill step %lld at %s front %d removed so far %lld\n", steps,
                          fmt(where).c_str(), front_.size(), stats_.removed_tets);
+          if (poor_fill_spent(error)) return false;
           continue;
         }
       }

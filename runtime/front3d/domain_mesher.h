@@ -74,6 +74,8 @@ class DomainMesher {
   // would make its nth local repair: a lattice core's shell in trouble
   // (LatticeOptions::max_shell_repairs).
   void set_repair_budget(long long n) { repair_budget_ = n; }
+  // The same at its nth poor cavity fill (LatticeOptions::max_shell_poor_fills).
+  void set_poor_fill_budget(long long n) { poor_fill_budget_ = n; }
   bool repair_budget_spent() const { return budget_spent_; }
   std::vector<std::array<Index, 4>> take_tets() { return std::move(tets_); }
   std::vector<char> take_alive() { return std::move(tet_alive_); }
@@ -85,7 +87,14 @@ class DomainMesher {
   }
 
  private:
-  long long repair_budget_ = 0;
+  long long repair_budget_ = 0, poor_fill_budget_ = 0, poor_fills_ = 0;
+  // Counts a poor fill; true (error set, budget_spent_) at the budget's last.
+  bool poor_fill_spent(std::string& error) {
+    if (poor_fill_budget_ <= 0 || ++poor_fills_ < poor_fill_budget_) return false;
+    budget_spent_ = true;
+    error = "the lattice core's shell needs " + std::to_string(poor_fill_budget_) + " poor cavity fills";
+    return true;
+  }
   bool budget_spent_ = false;
   // Front faces go into the tree with their corners (points do not move
   // while the front runs; improvement comes after).

@@ -160,7 +160,10 @@ SplitRun mesh_split_domain(Mesh& work, int domain, const std::vector<std::array<
   last.tets = 0;  // add_existing_tet counted them; stats already has them
   if (opt.progress) lopt.progress = [&](long long n) { opt.progress(before + n); };
   // (The cells set their hardest faces aside: the repairs are this phase's.)
-  if (with_core) dm.set_repair_budget(opt.lattice.max_shell_repairs);
+  if (with_core) {
+    dm.set_repair_budget(opt.lattice.max_shell_repairs);
+    dm.set_poor_fill_budget(opt.lattice.max_shell_poor_fills);
+  }
   for (const Face& f : front) dm.add_boundary(f.v[0], f.v[1], f.v[2], f.cls);
   out.ok = dm.run(out.error, out.where);
   out.budget_spent = !out.ok && dm.repair_budget_spent();

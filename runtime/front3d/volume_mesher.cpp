@@ -90,7 +90,10 @@ void run_domain(const Mesh& m, Index nsurf, const SizeField3& h, const VolumeOpt
     budget_spent = s.budget_spent;
   } else {
     DomainMesher dm(r.work, r.domain, h, opt, r.stats);
-    if (!core_tets.empty()) dm.set_repair_budget(opt.lattice.max_shell_repairs);
+    if (!core_tets.empty()) {
+      dm.set_repair_budget(opt.lattice.max_shell_repairs);
+      dm.set_poor_fill_budget(opt.lattice.max_shell_poor_fills);
+    }
     for (const auto& t : core_tets) dm.add_existing_tet(t);
     for (const auto& f : faces) dm.add_boundary(f[0], f[1], f[2]);
     for (const auto& f : sheet) dm.add_sheet(f[0], f[1], f[2]);

@@ -67,6 +67,16 @@ struct LatticeOptions {
   // torus, ellipsoid at ~50-300k); the trouble starts near the end, so the
   // first run costs little. 0: never.
   int max_shell_repairs = 8;
+  // ... and so does a shell whose closure needs this many poor cavity
+  // fills: stars that only closed at the lower floors (radius ratio 0.01
+  // or 1e-3, DomainMesher::run's second tier group, or the last grown star
+  // of any positive tets). Such a star leaves slivers between a curved
+  // surface's small triangles that improvement cannot fix: Netgen's
+  // revolution tutorial at h 0.156 took 8 of them (and no repair) under
+  // its crest, min dihedral 6.4 after improvement against 28.8 for the
+  // front alone. Good shells need none (sphere, p3, cube at ~100-300k
+  // tets); 0: never.
+  int max_shell_poor_fills = 4;
 };
 
 struct VolumeOptions {

@@ -152,6 +152,29 @@ TEST(Core, ShellThatNeedsRepairsGivesTheCoreUp) {
   EXPECT_EQ(r.status, 2) << r.err;
 }
 
+// ... and so does a shell that needs LatticeOptions::max_shell_poor_fills
+// poor cavity fills (stars closed only at radius ratio 0.01 or below):
+// with no repair budget the torus at h 1 with a forced core closed its
+// shell by 211 failed fills, 56 repairs and 466 flat tets (12 s of CPU,
+// min dihedral 23.1, mean radius ratio 0.771 against 28.8 and 0.832 for
+// the front alone). Its fourth poor fill gives the core up: the same file
+// as `--core off`.
+TEST(Core, ShellThatNeedsPoorFillsGivesTheCoreUp) {
+  const std::string geo = kSrc + "examples/csg/torus.geo";
+  const std::string on = tmp("core_poor_on.vol").string(), off = tmp("core_poor_off.vol").string();
+  const std::string rep = tmp("core_poor_on.json").string();
+  Result r = mesher(geo + " -h 1 --core on --core-repairs 0 -q -o " + on + " --report " + rep);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(report_int(rep, "cores_dropped"), 1);
+  EXPECT_EQ(report_int(rep, "core_tets"), 0);
+  EXPECT_EQ(report_int(rep, "repairs"), 0);
+  r = mesher(geo + " -h 1 --core off -q -o " + off);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string a = mesher_test::slurp(on), b = mesher_test::slurp(off);
+  ASSERT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "the run after the dropped core differs from --core off";
+}
+
 TEST(Core, AutoLeavesSmallDomainsToTheFront) {
   const std::string geo = kSrc + "examples/csg/p1_cylsphere.geo";
   const CoreRun a = run(geo, "-h 25", "core_auto");
