@@ -609,7 +609,10 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         error = inconsistent("in cavity fill", where);
         return false;
       }
-      if (last > 0) continue;
+      if (last > 0) {
+        if (poor_fill_spent(error)) return false;
+        continue;
+      }
       const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
       if (flat < 0) return false;
       if (flat > 0) continue;

@@ -69,8 +69,8 @@ struct LatticeOptions {
   int max_shell_repairs = 8;
   // ... and so does a shell whose closure needs this many poor cavity
   // fills: stars that only closed at the lower floors (radius ratio 0.01
-  // or 1e-3, DomainMesher::run's second tier group, or the last grown star
-  // of any positive tets). Such a star leaves slivers between a curved
+  // or 1e-3, DomainMesher::run's second tier group, or the last star or
+  // grown star of any positive tets). Such a star leaves slivers between a curved
   // surface's small triangles that improvement cannot fix: Netgen's
   // revolution tutorial at h 0.156 took 8 of them (and no repair) under
   // its crest, min dihedral 6.4 after improvement against 28.8 for the
