@@ -585,6 +585,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
       if (trace_on())
         std::fprintf(stderr, "fill step %lld at %s front %d tier %g removed so far %lld\n", steps,
                      fmt(where).c_str(), front_.size(), tier_q, stats_.removed_tets);
+      if (tier_q < tiers[0].q.back() && poor_fill_spent(error)) return false;
       continue;
     }
     const auto& v = front_.face(f).v;
@@ -608,7 +609,10 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
         error = inconsistent("in cavity fill", where);
         return false;
       }
-      if (last > 0) continue;
+      if (last > 0) {
+        if (poor_fill_spent(error)) return false;
+        continue;
+      }
       const int flat = flat_step(f, hw, cls, opt_.flat_floor * 1e-4, steps, error, where);
       if (flat < 0) return false;
       if (flat > 0) continue;
@@ -632,6 +636,7 @@ bool DomainMesher::run(std::string& error, Vec3& where) {
           if (trace_on())
             std::fprintf(stderr, "last fill step %lld at %s front %d removed so far %lld\n", steps,
                          fmt(where).c_str(), front_.size(), stats_.removed_tets);
+          if (poor_fill_spent(error)) return false;
           continue;
         }
       }
