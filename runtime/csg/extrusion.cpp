@@ -248,7 +248,6 @@ std::string classify_path(const Curve3d& path, const Vec3& d, std::vector<Extrus
       for (Vec3& q : p.q) q -= (sw.Y.dot(q) - sw.height) * sw.Y;
       p.w = seg[k].w;
       SweepPath::setup_conic(&p, sw.Y);
-      sw.has_conic = true;
       const Vec3 t0 = (p.q[1] - p.q[0]).normalized(), t1 = (p.q[2] - p.q[1]).normalized();
       p.angle = std::atan2(sw.Y.dot(t0.cross(t1)), t0.dot(t1));  // signed about Y
     } else if (p.line) {

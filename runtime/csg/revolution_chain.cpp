@@ -131,7 +131,6 @@ class ChainSurface final : public Surface {
         for (int k = 0; k < 3; ++k) p.q[size_t(k)] = embed(s.p[size_t(k)]);
         p.w = s.w;
         SweepPath::setup_conic(&p, path->Y);
-        path->has_conic = true;
         minR = std::min(minR, 1 / p.kmax);
       }
       path->pieces.push_back(p);

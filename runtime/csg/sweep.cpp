@@ -151,9 +151,12 @@ uint64_t SweepPath::next_id() {
 }
 
 int SweepPath::nearest(const Vec3& x, double* t) const {
-  // The surfaces of one path (a profile's segments) ask for the same
-  // points in turn (value, gradient, Hessian of each): along conics, whose
-  // feet take Newton's method, the last answer per thread is kept.
+  // The surfaces of one path (a profile's segments, a Path node's point
+  // test) ask for the same points in turn (value, gradient, Hessian of
+  // each): the last answer per thread is kept, along conics (Newton's
+  // method for the feet) and along lines and circles alike (an arc's foot
+  // takes an atan2 and its end points a rotation: extrusion_notch.geo at
+  // h 0.25, 0.93x the CPU, the same mesh).
   struct Last {
     uint64_t id = 0;
     Vec3 x = Vec3::Constant(NAN);
@@ -161,7 +164,7 @@ int SweepPath::nearest(const Vec3& x, double* t) const {
     double t = 0;
   };
   thread_local Last last;
-  if (has_conic && last.id == id && last.x == x) {
+  if (last.id == id && last.x == x) {
     *t = last.t;
     return last.k;
   }
@@ -174,7 +177,7 @@ int SweepPath::nearest(const Vec3& x, double* t) const {
   }
   if (k < 0) k = 0;  // x not finite
   *t = bf.t;
-  if (has_conic) last = {id, x, k, bf.t};
+  last = {id, x, k, bf.t};
   return k;
 }
 

@@ -79,9 +79,8 @@ struct SweepPath {
   // the joints).
   double width = 0;
 
-  // Any conic piece (set by classify_path): then the nearest point is
-  // kept per thread for the next call at the same x (id tells the paths apart).
-  bool has_conic = false;
+  // The nearest point is kept per thread for the next call at the same x
+  // (id tells the paths apart).
   uint64_t id = next_id();
   static uint64_t next_id();
   // The piece of x's nearest point and, on a conic, its parameter there.
