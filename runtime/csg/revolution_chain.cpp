@@ -202,9 +202,8 @@ class ChainSurface final : public Surface {
 
   double value(const Vec3& x) const override { return sign_ * path_->local(embed(plane(x)))[0]; }
   // U's derivatives in the curve's plane at x, with the plane's radial
-  // direction n and radius r there.
-  // Along a plane path also the gradient gu and Hessian Hg of the path's
-  // coordinate u at x (v's are Y and 0).
+  // direction n and radius r there; along a plane path also the gradient
+  // gu and Hessian Hg of the path's coordinate u at x (v's are Y and 0).
   struct Local {
     Vec3 n, du, gu;
     double r;
@@ -456,9 +455,8 @@ std::unique_ptr<Surface> make_chain_surface(bool slide, const Vec3& p1, const Ve
 std::unique_ptr<Surface> make_chain_sweep_surface(std::shared_ptr<const SweepPath> path, const Curve2d& c,
                                                   const std::vector<int>& chains, int chain, bool inside_right,
                                                   const std::string& what) {
-  auto s = make_chain_surface(true, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), c, chains, chain,
-                              inside_right, what, std::move(path));
-  return s;
+  return make_chain_surface(true, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), c, chains, chain,
+                            inside_right, what, std::move(path));
 }
 
 }  // namespace mg::csg

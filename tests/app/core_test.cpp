@@ -130,25 +130,33 @@ TEST(Core, SplitDomainWithACoreIsTheSameOnOneTwoAndThreeThreads) {
   }
 }
 
+// The torus at h 1 meshed with `opts` (a forced core) gives its core up
+// (report: cores_dropped 1, no core tets) and writes the `--core off`
+// file; `name` the temporary files'. Returns the run's report.
+std::string expect_core_dropped(const std::string& opts, const std::string& name) {
+  const std::string geo = kSrc + "examples/csg/torus.geo";
+  const std::string on = tmp(name + "_on.vol").string(), off = tmp(name + "_off.vol").string();
+  const std::string rep = tmp(name + "_on.json").string();
+  Result r = mesher(geo + " -h 1 " + opts + " -q -o " + on + " --report " + rep);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(report_int(rep, "cores_dropped"), 1);
+  EXPECT_EQ(report_int(rep, "core_tets"), 0);
+  r = mesher(geo + " -h 1 --core off -q -o " + off);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string a = mesher_test::slurp(on), b = mesher_test::slurp(off);
+  EXPECT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "the run after the dropped core differs from --core off";
+  return rep;
+}
+
 // A shell in trouble gives its core up (LatticeOptions::max_shell_repairs):
 // the torus at h 1 with a forced core needs 56 local repairs and 211
 // failed fills in its shell (13 s of CPU against 1.8 s for the front
 // alone, min dihedral 23.1 against 28.8). At the default budget the domain
 // is meshed again by the front alone: the same file as `--core off`.
 TEST(Core, ShellThatNeedsRepairsGivesTheCoreUp) {
-  const std::string geo = kSrc + "examples/csg/torus.geo";
-  const std::string on = tmp("core_drop_on.vol").string(), off = tmp("core_drop_off.vol").string();
-  const std::string rep = tmp("core_drop_on.json").string();
-  Result r = mesher(geo + " -h 1 --core on -q -o " + on + " --report " + rep);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(report_int(rep, "cores_dropped"), 1);
-  EXPECT_EQ(report_int(rep, "core_tets"), 0);
-  r = mesher(geo + " -h 1 --core off -q -o " + off);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::string a = mesher_test::slurp(on), b = mesher_test::slurp(off);
-  ASSERT_GT(a.size(), 100000u);
-  EXPECT_TRUE(a == b) << "the run after the dropped core differs from --core off";
-  r = mesher(geo + " --core-repairs -1 -q -o " + tmp("core_drop_bad.vol").string());
+  expect_core_dropped("--core on", "core_drop");
+  const Result r = mesher(kSrc + "examples/csg/torus.geo --core-repairs -1 -q -o " + tmp("core_drop_bad.vol").string());
   EXPECT_EQ(r.status, 2) << r.err;
 }
 
@@ -160,19 +168,8 @@ TEST(Core, ShellThatNeedsRepairsGivesTheCoreUp) {
 // the front alone). Its fourth poor fill gives the core up: the same file
 // as `--core off`.
 TEST(Core, ShellThatNeedsPoorFillsGivesTheCoreUp) {
-  const std::string geo = kSrc + "examples/csg/torus.geo";
-  const std::string on = tmp("core_poor_on.vol").string(), off = tmp("core_poor_off.vol").string();
-  const std::string rep = tmp("core_poor_on.json").string();
-  Result r = mesher(geo + " -h 1 --core on --core-repairs 0 -q -o " + on + " --report " + rep);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(report_int(rep, "cores_dropped"), 1);
-  EXPECT_EQ(report_int(rep, "core_tets"), 0);
+  const std::string rep = expect_core_dropped("--core on --core-repairs 0", "core_poor");
   EXPECT_EQ(report_int(rep, "repairs"), 0);
-  r = mesher(geo + " -h 1 --core off -q -o " + off);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::string a = mesher_test::slurp(on), b = mesher_test::slurp(off);
-  ASSERT_GT(a.size(), 100000u);
-  EXPECT_TRUE(a == b) << "the run after the dropped core differs from --core off";
 }
 
 TEST(Core, AutoLeavesSmallDomainsToTheFront) {
